@@ -1,0 +1,39 @@
+"""rbtools: statics, traction and design of rocker-bogie rover suspensions.
+
+Built from symbolic derivations (``derive/``, exported by ``make derive`` into
+``generated/``); the runtime never imports SymPy.  SI units throughout: m, kg, N,
+N*m, rad.  The paper's rover (Cosenza et al., Robotica 2023, Table I) is
+``Rover.paper()``.
+"""
+
+from rbtools.geometry import Rover, h_max
+from rbtools.pose import Pose, Profile, flat_pose, pose_on_profile, solve_pose
+from rbtools.spring import psi0, spring_moment
+from rbtools.statics import (
+    LiftOffError,
+    Reactions,
+    eq1_flat_reactions,
+    reactions_on_slope,
+    slope_limits,
+    static_reactions,
+)
+
+__all__ = [
+    "LiftOffError",
+    "Pose",
+    "Profile",
+    "Reactions",
+    "Rover",
+    "eq1_flat_reactions",
+    "flat_pose",
+    "h_max",
+    "pose_on_profile",
+    "psi0",
+    "reactions_on_slope",
+    "slope_limits",
+    "solve_pose",
+    "spring_moment",
+    "static_reactions",
+]
+
+__version__ = "0.1.0"

@@ -1,0 +1,127 @@
+"""The rover's parameters (paper Table I and Section 2.2), in SI units."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields, replace
+
+
+@dataclass(frozen=True)
+class Rover:
+    """Planar half rover with rocker-bogie suspension (paper Figs. 6-7, Table I).
+
+    All values in SI units: lengths in m, angles in rad, masses in kg, ``g`` in m/s^2.
+
+    Attributes
+    ----------
+    L1, L2 : float
+        Bogie links A-E and E-B (m).
+    L3, L4 : float
+        Rocker links C-D and E-D (m).
+    r : float
+        Wheel radius (m).
+    gamma : float
+        Bogie angle between E-A and E-B (rad), ``0 < gamma < pi``.
+    beta : float
+        Rocker angle between D-E and D-C (rad), ``0 < beta < pi``.
+    m_body : float
+        Body-payload mass of the half rover, lumped at hinge D (kg).
+    m_wheel : float
+        Mass of each wheel-motor unit, lumped at the wheel centre (kg).
+    g : float
+        Gravity (m/s^2).
+    e : float
+        Horizontal eccentricity of the body-payload weight from D (m); ``e > 0`` moves
+        it toward wheel A, the front wheel (Eq. 1).
+    spring_k : float
+        Torsional stiffness of the spring in hinge E (N*m/rad), Eq. 14.
+    spring_preload : float
+        Spring moment ``M_k0`` at the flat-ground angle ``psi0`` (N*m), Eq. 14; positive
+        turns the bogie clockwise, unloading wheels A and C and loading B.
+    spring_one_sided : bool
+        If True the spring only pushes: ``M_k = max(0, M_k0 + k (psi - psi0))`` (a leg
+        resting on a pin); if False (default) Eq. 14 holds for any ``psi``.
+    """
+
+    L1: float = 0.0725
+    L2: float = 0.0725
+    L3: float = 0.12646
+    L4: float = 0.05623
+    r: float = 0.033
+    gamma: float = math.radians(90.0)
+    beta: float = math.radians(120.0)
+    m_body: float = 0.50
+    m_wheel: float = 0.052
+    g: float = 9.81
+    e: float = 0.0
+    spring_k: float = 0.0
+    spring_preload: float = 0.0
+    spring_one_sided: bool = False
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if f.name == "spring_one_sided":
+                if not isinstance(v, bool):
+                    raise ValueError(f"spring_one_sided must be True or False, got {v!r}")
+                continue
+            if isinstance(v, bool) or not isinstance(v, (int, float)):
+                raise ValueError(f"{f.name} must be a real number, got {v!r}")
+            if not math.isfinite(v):
+                raise ValueError(f"{f.name} must be finite, got {v!r}")
+        for name in ("L1", "L2", "L3", "L4", "r", "g"):
+            if getattr(self, name) <= 0:
+                raise ValueError(f"{name} must be > 0, got {getattr(self, name)!r}")
+        for name in ("gamma", "beta"):
+            v = getattr(self, name)
+            if not 0 < v < math.pi:
+                raise ValueError(f"{name} must lie in (0, pi) rad, got {v!r}")
+        for name in ("m_body", "m_wheel", "spring_k"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"{name} must be >= 0, got {getattr(self, name)!r}")
+        if self.m_body + 3 * self.m_wheel <= 0:
+            raise ValueError("m_body + 3*m_wheel must be > 0 (the rover must have weight)")
+
+    # -- constructors -------------------------------------------------------------------
+    @classmethod
+    def paper(cls, **changes) -> Rover:
+        """The paper's rover: Table I geometry, 0.50 kg body-payload at D, 0.052 kg per
+        wheel-motor unit, g = 9.81 m/s^2, no eccentricity, no spring."""
+        return replace(cls(), **changes)
+
+    def with_(self, **changes) -> Rover:
+        """A copy with some fields changed (validated again)."""
+        return replace(self, **changes)
+
+    # -- derived quantities -------------------------------------------------------------
+    @property
+    def weight(self) -> float:
+        """Total weight of the half rover W (N)."""
+        return (self.m_body + 3 * self.m_wheel) * self.g
+
+    @property
+    def geometry(self) -> tuple[float, ...]:
+        """(L1, L2, L3, L4, r, gamma, beta), the order of the generated functions."""
+        return (self.L1, self.L2, self.L3, self.L4, self.r, self.gamma, self.beta)
+
+    @property
+    def bogie_span(self) -> float:
+        """Distance p between the axles of wheels A and B (m)."""
+        return math.sqrt(self.L1**2 + self.L2**2 - 2 * self.L1 * self.L2 * math.cos(self.gamma))
+
+    @property
+    def rocker_span(self) -> float:
+        """Distance between hinge E and the axle of wheel C (m)."""
+        return math.sqrt(self.L3**2 + self.L4**2 - 2 * self.L3 * self.L4 * math.cos(self.beta))
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def h_max(rover: Rover) -> float:
+    """Geometric maximum step height (m), Eq. 20: ``p cos(asin(r/p))`` with p the
+    distance between the axles of wheels A and B (Fig. 23)."""
+    p = rover.bogie_span
+    if rover.r >= p:
+        raise ValueError(f"r = {rover.r} m must be smaller than the bogie span p = {p:.6g} m")
+    return p * math.cos(math.asin(rover.r / p))

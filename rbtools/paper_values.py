@@ -1,0 +1,53 @@
+"""The paper's printed numbers: the reproduction report's reference table.
+
+Only the report (``rbtools.report``) and the tests read this module; no computation
+does.  Units as printed: angles in deg, forces in N, lengths in mm, moments in N*mm.
+"""
+
+from __future__ import annotations
+
+# Table I: geometry (mm, deg)
+TABLE_I = {
+    "L1": 72.5,
+    "L2": 72.5,
+    "L3": 126.46,
+    "L4": 56.23,
+    "r": 33.0,
+    "gamma": 90.0,
+    "beta": 120.0,
+}
+
+# Section 2.2: masses (kg) and gravity (m/s^2)
+MASSES = {"m_body": 0.50, "m_wheel": 0.052, "g": 9.81}
+
+# Section 4: derived lengths (mm) and the half-rover "weight" W = 0.656 (printed as N)
+SECTION_4 = {"L": 153.75, "h": 51.27, "W": 0.656}
+
+# Tables II and III: configuration name -> (h (mm), alpha (deg), printed row)
+# row = (theta1, theta2, theta3, theta4, psi) in deg, (R_a, R_b, R_c) in N.
+TABLE_II = {
+    "II a": ((0, 0, 0), (0, 0, 0), (45.0, 135.0, 144.1, 24.1, 20.9), (2.22, 2.22, 2.22)),
+    "II b": ((0, 0, 33), (0, 0, 0), (45.0, 135.0, 156.0, 36.0, 9.0), (2.34, 2.34, 1.97)),
+    "II c": ((0, 33, 33), (0, 0, 0), (63.8, 153.8, 151.1, 31.1, 32.7), (2.87, 1.71, 2.07)),
+}
+# Table III a/b: uniform slope of +/-20 deg (heights follow from the slope, so the
+# entry gives the slope instead of h); III c: equal heights, alpha = 20 deg (wavy ground)
+TABLE_III = {
+    "III a": ("slope", 20.0, (64.97, 154.97, 164.04, 44.04, 20.93), (3.09, 1.76, 1.81)),
+    "III b": ("slope", -20.0, (25.04, 115.04, 124.11, 4.11, 20.94), (1.46, 2.45, 2.75)),
+    "III c": ("wavy", 20.0, (45.01, 135.01, 144.07, 24.07, 20.93), (2.22, 2.22, 2.22)),
+}
+# Table IV: wheel A on a step of height r (h = (r, 0, 0)); Table V: A and B on it.
+TABLE_IV = ((33, 0, 0), (0, 0, 0), (26.2, 116.0, 139.0, 18.9, 7.37), (1.62, 2.69, 2.34))
+TABLE_V = ((33, 33, 0), (0, 0, 0), (45.0, 135.0, 131.0, 11.2, 33.8), (2.06, 2.06, 2.54))
+# decimals printed for (theta1, theta2, theta3, theta4, psi) in Tables IV and V
+TABLE_IV_DECIMALS = (1, 0, 0, 1, 2)
+TABLE_V_DECIMALS = (1, 0, 0, 1, 1)
+
+# Section 6: minimum preload from Eq. 10 as an equality (N*mm), friction (static, dynamic)
+MIN_PRELOAD_NMM = 13.5
+FRICTION_SECTION_6 = (0.55, 0.5)
+# Fig. 19 / 26 spring
+FIG19_SPRING = {"M_k0_Nmm": 3.0, "k_Nmm_per_rad": 20.0, "F_B_N": 0.1, "f": 0.5}
+# Fig. 18 preload (N*mm)
+FIG18_PRELOAD_NMM = 10.0

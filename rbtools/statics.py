@@ -1,0 +1,181 @@
+"""Static wheel-ground reactions (paper Eq. 1, Tables II-V, Figs. 10 and 18)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from rbtools._generated import function
+from rbtools.geometry import Rover
+from rbtools.pose import WHEELS, Pose, Profile, pose_on_profile
+from rbtools.spring import spring_moment
+
+MassModel = Literal["wheels", "body"]
+Line = Literal["centre", "contact"]
+
+
+class LiftOffError(ValueError):
+    """A wheel would need a negative (pulling) ground reaction: it lifts off."""
+
+
+@dataclass(frozen=True)
+class Reactions:
+    """Ground reactions of the three wheels (A, B, C), in N.
+
+    Attributes
+    ----------
+    vertical : (R_AZ, R_BZ, R_CZ)
+        Vertical wheel reactions (N), the paper's R_a, R_b, R_c.
+    normal : (R_AN, R_BN, R_CN)
+        Their components along the ground normal, ``R_Z cos(alpha)`` (N).
+    tangential : tuple
+        Their components along the ground tangent in the direction of travel,
+        ``-R_Z sin(alpha)`` (N): the braking (< 0) or driving (> 0) force each wheel must
+        exert to stand still.
+    mass_model : "wheels" or "body"
+        "wheels": body-payload at D, wheel-motor units at the wheel centres;
+        "body": the whole mass lumped at D.
+    line : "centre" or "contact"
+        Whether the vertical reactions act through the wheel centres or the contact
+        points.
+    spring_moment : float
+        Spring moment in hinge E used (N*m).
+    lifted_off : tuple of str
+        Wheels whose reaction came out negative; then ``valid`` is False and the forces
+        are not a physical equilibrium.
+    """
+
+    vertical: tuple[float, float, float]
+    normal: tuple[float, float, float]
+    tangential: tuple[float, float, float]
+    mass_model: str
+    line: str
+    spring_moment: float
+    weight: float
+    lifted_off: tuple[str, ...] = ()
+
+    @property
+    def valid(self) -> bool:
+        return not self.lifted_off
+
+
+def loads(rover: Rover, mass_model: MassModel) -> tuple[float, float, float]:
+    """(W_b, W_w, e) for the generated functions: weights in N, eccentricity in m."""
+    if mass_model == "wheels":
+        return (rover.m_body * rover.g, rover.m_wheel * rover.g, rover.e)
+    if mass_model == "body":
+        return (rover.weight, 0.0, rover.e)
+    raise ValueError(f"mass_model must be 'wheels' or 'body', got {mass_model!r}")
+
+
+def line_factor(line: Line) -> float:
+    if line == "centre":
+        return 0.0
+    if line == "contact":
+        return 1.0
+    raise ValueError(f"line must be 'centre' or 'contact', got {line!r}")
+
+
+def static_reactions(
+    rover: Rover,
+    pose: Pose,
+    mass_model: MassModel = "wheels",
+    line: Line = "centre",
+    on_liftoff: Literal["raise", "report"] = "raise",
+) -> Reactions:
+    """Vertical ground reactions of the wheels standing still on the ground of ``pose``.
+
+    The wheel forces are taken vertical (the paper's assumption for Tables II-V and
+    Fig. 10), so the suspension is statically determinate; the spring moment is that
+    of ``rover`` at ``pose.psi`` (Eq. 14).
+
+    Parameters
+    ----------
+    rover, pose : the rover and a pose from :func:`rbtools.solve_pose`
+    mass_model : "wheels" (default, Section 2.2) or "body" (whole mass at D)
+    line : "centre" (default) or "contact": where the vertical reactions act
+    on_liftoff : "raise" (default) raises :class:`LiftOffError` naming the wheel;
+        "report" returns the raw solution with ``lifted_off`` set and ``valid`` False
+
+    Returns
+    -------
+    Reactions
+    """
+    if on_liftoff not in ("raise", "report"):
+        raise ValueError(f"on_liftoff must be 'raise' or 'report', got {on_liftoff!r}")
+    Mk = spring_moment(rover, pose.psi)
+    Z = function("vertical")(
+        rover.geometry,
+        (pose.theta1, pose.theta4),
+        pose.alpha,
+        line_factor(line),
+        loads(rover, mass_model),
+        Mk,
+    )
+    Z = tuple(float(z) for z in np.asarray(Z).ravel())
+    lifted = tuple(w for w, z in zip(WHEELS, Z) if z < 0)
+    if lifted and on_liftoff == "raise":
+        vals = ", ".join(f"R_{w}Z = {z:.4g} N" for w, z in zip(WHEELS, Z) if z < 0)
+        raise LiftOffError(
+            f"wheel(s) {', '.join(lifted)} lift off in this pose ({vals} < 0): "
+            "no static equilibrium with all wheels on the ground"
+        )
+    normal = tuple(z * math.cos(a) for z, a in zip(Z, pose.alpha))
+    tang = tuple(-z * math.sin(a) for z, a in zip(Z, pose.alpha))
+    return Reactions(Z, normal, tang, mass_model, line, Mk, rover.weight, lifted)
+
+
+def eq1_flat_reactions(rover: Rover) -> tuple[float, float, float]:
+    """Eq. (1): vertical reactions on flat ground for an eccentric weight, whole mass at
+    D above wheel B (N).  Only exact for the paper's nominal geometry; the general model
+    is :func:`static_reactions`."""
+    W, e, p = rover.weight, rover.e, rover.bogie_span
+    return (W / 3 * (1 + e / p), W / 3 * (1 + e / p), W / 3 * (1 - 2 * e / p))
+
+
+def reactions_on_slope(
+    rover: Rover, angle: float, mass_model: MassModel = "body", line: Line = "contact"
+) -> Reactions:
+    """Reactions on a uniform slope of ``angle`` rad (positive: ground rising toward the
+    rear, the rover heading downhill); the raw solution, lift-off reported (Fig. 10)."""
+    pose = pose_on_profile(rover, Profile.slope(angle), 0.0)
+    return static_reactions(rover, pose, mass_model, line, on_liftoff="report")
+
+
+def slope_limits(
+    rover: Rover, mass_model: MassModel = "body", line: Line = "contact", tol: float = 1e-10
+) -> tuple[float, float]:
+    """Lowest and highest uniform ground slope (rad) for which both bogie wheels keep a
+    positive normal reaction (paper Fig. 10; Fig. 18 with a spring).
+
+    Found by bisection on ``min(R_AN, R_BN)`` from the flat pose outward.
+
+    Raises
+    ------
+    ValueError
+        if a bogie wheel is already unloaded on flat ground.
+    """
+
+    def margin(a: float) -> float:
+        n = reactions_on_slope(rover, a, mass_model, line).normal
+        return min(n[0], n[1])
+
+    if margin(0.0) <= 0:
+        raise ValueError("a bogie wheel is unloaded on flat ground: no slope range")
+    out = []
+    for sign in (-1.0, 1.0):
+        lo, hi = 0.0, sign * 1.2  # 69 deg: far beyond any bogie lift-off
+        if margin(hi) > 0:
+            out.append(hi)
+            continue
+        while abs(hi - lo) > tol:
+            mid = 0.5 * (lo + hi)
+            if margin(mid) > 0:
+                lo = mid
+            else:
+                hi = mid
+        out.append(lo)
+    return (out[0], out[1])

@@ -1,0 +1,99 @@
+"""generated/ is what `make derive` writes from derive/ (SymForce/acados style checks).
+
+Set RBTOOLS_UPDATE_GENERATED=1 to rewrite generated/ instead of failing.
+"""
+
+import hashlib
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from derive.export import BUILDERS, DEFAULT_OUT, export, source_hash
+
+MANIFEST = DEFAULT_OUT / "manifest.json"
+
+
+def test_manifest_matches_derivation_sources():
+    if os.environ.get("RBTOOLS_UPDATE_GENERATED"):
+        export(DEFAULT_OUT)
+    assert MANIFEST.is_file(), "generated/manifest.json is missing: run `make derive`"
+    m = json.loads(MANIFEST.read_text())
+    current, files = source_hash()
+    assert m["source_hash"] == current, (
+        f"generated/ is stale (changed: {sorted(set(files) ^ set(m['sources']) or files)}); "
+        "run `make derive` and commit generated/"
+    )
+
+
+def test_every_listed_artifact_exists_and_matches_its_hash():
+    m = json.loads(MANIFEST.read_text())
+    assert set(m["functions"]) == set(BUILDERS), "function list changed: run `make derive`"
+    for meta in m["functions"].values():
+        p = DEFAULT_OUT / meta["file"]
+        assert p.is_file(), f"{p} missing: run `make derive`"
+        assert hashlib.sha256(p.read_bytes()).hexdigest() == meta["sha256"], (
+            f"{p} was edited: run `make derive`"
+        )
+
+
+def test_regenerated_functions_agree_numerically(tmp_path):
+    """Regenerate into a temporary folder and compare the functions by their numbers
+    (not as text, which changes with SymPy releases)."""
+    export(tmp_path)
+    rng = np.random.default_rng(1)
+    for name in BUILDERS:
+        old = ca.Function.load(str(DEFAULT_OUT / f"{name}.casadi"))
+        new = ca.Function.load(str(tmp_path / f"{name}.casadi"))
+        assert old.name_in() == new.name_in() and old.name_out() == new.name_out()
+        for _ in range(5):
+            args = [_plausible(old.name_in(i), old.size1_in(i), rng) for i in range(old.n_in())]
+            a, b = old(*args), new(*args)
+            a = a if isinstance(a, (list, tuple)) else [a]
+            b = b if isinstance(b, (list, tuple)) else [b]
+            for u, v in zip(a, b):
+                np.testing.assert_allclose(np.asarray(u), np.asarray(v), rtol=1e-10, atol=1e-12)
+
+
+def _plausible(name, n, rng):
+    if name == "geom":
+        return [0.0725, 0.0725, 0.12646, 0.05623, 0.033, 1.5708, 2.0944] * rng.uniform(0.9, 1.1, 7)
+    if name == "h":
+        return rng.uniform(0, 0.02, n)
+    if name in ("alpha", "angles"):
+        return rng.uniform(-0.3, 0.3, n)
+    if name == "theta":
+        return [0.785, 0.42] + rng.uniform(-0.1, 0.1, 2)
+    return rng.uniform(0, 1, n)
+
+
+def test_runtime_does_not_import_sympy():
+    code = (
+        "import sys, rbtools; rbtools.solve_pose(rbtools.Rover.paper(), (0, 0, 0)); "
+        "print('sympy' in sys.modules)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
+
+
+def test_missing_artifact_fails_loudly(monkeypatch, tmp_path):
+    import rbtools._generated as g
+
+    monkeypatch.setattr(g, "GENERATED_DIR", tmp_path)
+    g.manifest.cache_clear()
+    g.function.cache_clear()
+    try:
+        with pytest.raises(g.GeneratedArtifactError, match="make derive"):
+            g.function("pose")
+    finally:
+        g.manifest.cache_clear()
+        g.function.cache_clear()
+
+
+def test_generated_readme_says_do_not_edit():
+    assert "do not edit" in (Path(DEFAULT_OUT) / "README.md").read_text()

@@ -1,0 +1,11 @@
+"""The reproduction report (``make reproduce``): the paper's values beside ours.
+
+Sections live one per module (``statics``: Section 2; later ``climbing``: Sections
+3-5; ``dynamics``: Section 6) and are listed in :data:`SECTIONS`.
+"""
+
+from rbtools.report.core import Comparison, Context, Section, Table
+
+SECTIONS = ["rbtools.report.statics"]
+
+__all__ = ["SECTIONS", "Comparison", "Context", "Section", "Table"]

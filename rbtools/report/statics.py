@@ -1,0 +1,209 @@
+"""Report section: poses and static wheel loads (paper Section 2, Tables II-III,
+Eq. 1, Fig. 10; Fig. 18 and Tables IV-V poses of Section 5)."""
+
+from __future__ import annotations
+
+import csv
+import math
+
+import numpy as np
+
+import rbtools as rb
+from rbtools import paper_values as P
+from rbtools.report.core import Comparison, Context, Section, Table
+
+ANGLES = ("theta1", "theta2", "theta3", "theta4", "psi")
+#: wheel-motor mass that reproduces the printed reactions (found by a least-squares
+#: scan over body and wheel masses, see docs/errata.md#e3); a reading of the paper, kept
+#: here and in the tests, never in the computation.
+M_WHEEL_TABLES = 0.0595
+
+
+def _cases():
+    """(name, pose builder, printed angles, printed reactions, decimals)."""
+    out = []
+    for name, (h, a, ang, R) in P.TABLE_II.items():
+        hh, aa = [x / 1000 for x in h], [math.radians(x) for x in a]
+        out.append((f"Table {name}", lambda rv, hh=hh, aa=aa: rb.solve_pose(rv, hh, aa), ang, R,
+                    (1,) * 5))  # fmt: skip
+    for name, (kind, a, ang, R) in P.TABLE_III.items():
+        if kind == "slope":
+            fn = lambda rv, a=a: rb.pose_on_profile(rv, rb.Profile.slope(math.radians(a)), 0.0)  # noqa: E731
+        else:
+            fn = lambda rv, a=a: rb.solve_pose(rv, (0, 0, 0), [math.radians(a)] * 3)  # noqa: E731
+        out.append((f"Table {name}", fn, ang, R, (2,) * 5))
+    for name, tab, dec in (
+        ("IV", P.TABLE_IV, P.TABLE_IV_DECIMALS),
+        ("V", P.TABLE_V, P.TABLE_V_DECIMALS),
+    ):
+        hh = [x / 1000 for x in tab[0]]
+        out.append((f"Table {name}", lambda rv, hh=hh: rb.solve_pose(rv, hh), tab[2], tab[3], dec))
+    return out
+
+
+def build(ctx: Context) -> Section:
+    rover = rb.Rover.paper()
+    rover_t = rover.with_(m_wheel=M_WHEEL_TABLES)
+    sec = Section(
+        "Section 2: poses and static wheel loads",
+        intro=(
+            "Poses from the loop closure (Eqs. 2-7, upper branch) and vertical ground "
+            "reactions from the general equilibrium model (mass model 'wheels': body-payload "
+            "at D, wheel-motor units at the wheel centres; reactions through the wheel "
+            "centres, line='centre', which is the only choice that reproduces Table III c).\n\n"
+            f"The printed reactions add up to about 6.66 N, while the stated masses "
+            f"(0.50 kg + 3 x 0.052 kg) weigh {rover.weight:.4f} N. A scan over body and "
+            f"wheel masses shows that every printed reaction of Tables II-V is reproduced "
+            f"within 0.006 N (printing precision 0.005 N; Table III a/b also carry the paper's 0.03 deg pose offset) with 0.50 kg at D and "
+            f"{M_WHEEL_TABLES} kg per wheel-motor unit (W = {rover_t.weight:.4f} N). The "
+            "tables below give ours with that effective wheel mass beside the paper, and "
+            "the load shares with the stated masses (see errata E3)."
+        ),
+    )
+    ang_rows, react_rows, share_rows = [], [], []
+    for name, make, ang, R, dec in _cases():
+        pose = make(rover)
+        deg = pose.degrees()
+        for k, want, d in zip(ANGLES, ang, dec):
+            ang_rows.append(
+                Comparison(f"{name} {k}", want, round(deg[k], 3), "deg", max(0.1, 0.5 * 10.0**-d))
+            )
+        Zt = rb.static_reactions(rover_t, make(rover_t)).vertical
+        Zs = np.array(rb.static_reactions(rover, pose).vertical)
+        for w, want, got in zip("ABC", R, Zt):
+            react_rows.append(
+                Comparison(
+                    f"{name} R_{w}",
+                    want,
+                    round(got, 4),
+                    "N",
+                    0.0051,
+                    note=f"m_wheel = {M_WHEEL_TABLES} kg",
+                )  # fmt: skip
+            )
+        shares = Zs / Zs.sum()
+        for w, want, got in zip("ABC", np.array(R) / sum(R), shares):
+            share_rows.append(
+                Comparison(
+                    f"{name} share {w}",
+                    round(want, 4),
+                    round(float(got), 4),
+                    "-",
+                    0.01,
+                    note="stated masses",
+                )  # fmt: skip
+            )
+    sec.tables.append(
+        Table(
+            "Poses (Tables II-V)",
+            ang_rows,
+            "Tolerance 0.1 deg, or half a unit of the last printed digit.",
+        )
+    )
+    sec.tables.append(Table("Vertical reactions (Tables II-V)", react_rows))
+    sec.tables.append(
+        Table(
+            "Load shares with the stated masses (W = 6.435 N)",
+            share_rows,
+            "Each reaction divided by the sum, paper and ours; tolerance 0.01.",
+        )
+    )
+    # Table III c with the reactions through the contact points instead
+    pose_c = rb.solve_pose(rover_t, (0, 0, 0), [math.radians(20)] * 3)
+    Zk = rb.static_reactions(rover_t, pose_c, line="contact").vertical
+    sec.tables.append(
+        Table(
+            "Table III c with reactions through the contact points (line='contact')",
+            [
+                Comparison(
+                    f"III c R_{w} (contact)",
+                    want,
+                    round(got, 4),
+                    "N",
+                    0.0051,
+                    erratum="e4",
+                    note="tables use line='centre'",
+                )  # fmt: skip
+                for w, want, got in zip("ABC", P.TABLE_III["III c"][3], Zk)
+            ],
+        )
+    )
+    # Eq. 1
+    eq1 = []
+    for e_mm in (10.0, -10.0):
+        rv = rover.with_(e=e_mm / 1000)
+        Z = rb.static_reactions(rv, rb.solve_pose(rv, (0, 0, 0)), mass_model="body").vertical
+        for w, want, got in zip("ABC", rb.eq1_flat_reactions(rv), Z):
+            eq1.append(Comparison(f"e = {e_mm:+.0f} mm, R_{w}", round(want, 4), round(got, 4), "N", 0.01,
+                                  note="Eq. 1 assumes D exactly above B"))  # fmt: skip
+    sec.tables.append(Table("Eq. 1: eccentric payload on flat ground (whole mass at D)", eq1))
+    sec.tables.append(_fig10(ctx, rover))
+    sec.figures += [
+        ("fig10_normal_reactions.png", "Fig. 10: normal reactions vs ground angle; (a) whole "
+         "mass at D, (b) wheel-motor masses at A, B, C (reactions through the contact points)."),
+        ("fig18_spring_slope.png", "Fig. 18: as Fig. 10(a) with a 10 N*mm spring preload."),
+    ]  # fmt: skip
+    return sec
+
+
+def _curves(rover, mass_model, alphas):
+    out = []
+    for a in alphas:
+        out.append(rb.reactions_on_slope(rover, a, mass_model, "contact").normal)
+    return np.array(out)
+
+
+def _fig10(ctx: Context, rover: rb.Rover) -> Table:
+    import matplotlib.pyplot as plt
+
+    lim_a = rb.slope_limits(rover, "body", "contact")
+    lim_b = rb.slope_limits(rover, "wheels", "contact")
+    spr = rover.with_(spring_preload=P.FIG18_PRELOAD_NMM / 1000)
+    lim_s = rb.slope_limits(spr, "body", "contact")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    rows = []
+    for ax, (mm, lim, lab) in zip(axes, (("body", lim_a, "(a)"), ("wheels", lim_b, "(b)"))):
+        al = np.linspace(lim[0], lim[1], 121)
+        N = _curves(rover, mm, al)
+        for i, w in enumerate("ABC"):
+            ax.plot(np.degrees(al), N[:, i], label=f"R_{w}N")
+        ax.set_title(f"{lab} mass model '{mm}'")
+        ax.set_xlabel("ground angle alpha (deg)")
+        ax.grid(True, alpha=0.3)
+        ax.legend()
+        with open(ctx.data / f"fig10{lab.strip('()')}.csv", "w", newline="") as fh:
+            wr = csv.writer(fh)
+            wr.writerow(["alpha_deg", "R_AN_N", "R_BN_N", "R_CN_N"])
+            for a, n in zip(np.degrees(al), N):
+                wr.writerow([f"{a:.4f}", *(f"{v:.6f}" for v in n)])
+    axes[0].set_ylabel("normal reaction (N)")
+    fig.tight_layout()
+    fig.savefig(ctx.figures / "fig10_normal_reactions.png", dpi=110)
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    al = np.linspace(lim_s[0], lim_s[1], 121)
+    N = _curves(spr, "body", al)
+    for i, w in enumerate("ABC"):
+        ax.plot(np.degrees(al), N[:, i], label=f"R_{w}N")
+    ax.set_xlabel("ground angle alpha (deg)")
+    ax.set_ylabel("normal reaction (N)")
+    ax.set_title("Fig. 18: whole mass at D, preload 10 N*mm")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(ctx.figures / "fig18_spring_slope.png", dpi=110)
+    plt.close(fig)
+    d = math.degrees
+    rows.append(Comparison("Fig. 10(a) slope range (deg)", "no value printed",
+                           f"{d(lim_a[0]):.2f} .. {d(lim_a[1]):.2f}", agree=True,
+                           note="ends where E's vertical meets A's or B's contact point"))  # fmt: skip
+    rows.append(Comparison("Fig. 10(b) range wider than (a)", "yes",
+                           "yes" if lim_b[0] < lim_a[0] and lim_b[1] > lim_a[1] else "no",
+                           note=f"(b): {d(lim_b[0]):.2f} .. {d(lim_b[1]):.2f} deg"))  # fmt: skip
+    rows.append(Comparison("Fig. 18: spring narrows alpha < 0 side", "yes",
+                           "yes" if lim_s[0] > lim_a[0] else "no",
+                           note=f"{d(lim_s[0]):.2f} vs {d(lim_a[0]):.2f} deg"))  # fmt: skip
+    rows.append(Comparison("Fig. 18: spring widens alpha > 0 side", "yes",
+                           "yes" if lim_s[1] > lim_a[1] else "no",
+                           note=f"{d(lim_s[1]):.2f} vs {d(lim_a[1]):.2f} deg"))  # fmt: skip
+    return Table("Fig. 10 and Fig. 18: slope range with both bogie wheels loaded", rows)

@@ -24,8 +24,9 @@ def _cases():
     out = []
     for name, (h, a, ang, R) in P.TABLE_II.items():
         hh, aa = [x / 1000 for x in h], [math.radians(x) for x in a]
-        out.append((f"Table {name}", lambda rv, hh=hh, aa=aa: rb.solve_pose(rv, hh, aa), ang, R,
-                    (1,) * 5))  # fmt: skip
+        out.append(
+            (f"Table {name}", lambda rv, hh=hh, aa=aa: rb.solve_pose(rv, hh, aa), ang, R, (1,) * 5)
+        )
     for name, (kind, a, ang, R) in P.TABLE_III.items():
         if kind == "slope":
             fn = lambda rv, a=a: rb.pose_on_profile(rv, rb.Profile.slope(math.radians(a)), 0.0)  # noqa: E731
@@ -54,7 +55,8 @@ def build(ctx: Context) -> Section:
             f"The printed reactions add up to about 6.66 N, while the stated masses "
             f"(0.50 kg + 3 x 0.052 kg) weigh {rover.weight:.4f} N. A scan over body and "
             f"wheel masses shows that every printed reaction of Tables II-V is reproduced "
-            f"within 0.006 N (printing precision 0.005 N; Table III a/b also carry the paper's 0.03 deg pose offset) with 0.50 kg at D and "
+            "within 0.006 N (printing precision 0.005 N; Table III a/b also carry the "
+            "paper's 0.03 deg pose offset) with 0.50 kg at D and "
             f"{M_WHEEL_TABLES} kg per wheel-motor unit (W = {rover_t.weight:.4f} N). The "
             "tables below give ours with that effective wheel mass beside the paper, and "
             "the load shares with the stated masses (see errata E3)."
@@ -79,7 +81,7 @@ def build(ctx: Context) -> Section:
                     "N",
                     0.0051,
                     note=f"m_wheel = {M_WHEEL_TABLES} kg",
-                )  # fmt: skip
+                )
             )
         shares = Zs / Zs.sum()
         for w, want, got in zip("ABC", np.array(R) / sum(R), shares):
@@ -91,7 +93,7 @@ def build(ctx: Context) -> Section:
                     "-",
                     0.01,
                     note="stated masses",
-                )  # fmt: skip
+                )
             )
     sec.tables.append(
         Table(
@@ -123,7 +125,7 @@ def build(ctx: Context) -> Section:
                     0.0051,
                     erratum="e4",
                     note="tables use line='centre'",
-                )  # fmt: skip
+                )
                 for w, want, got in zip("ABC", P.TABLE_III["III c"][3], Zk)
             ],
         )
@@ -134,15 +136,26 @@ def build(ctx: Context) -> Section:
         rv = rover.with_(e=e_mm / 1000)
         Z = rb.static_reactions(rv, rb.solve_pose(rv, (0, 0, 0)), mass_model="body").vertical
         for w, want, got in zip("ABC", rb.eq1_flat_reactions(rv), Z):
-            eq1.append(Comparison(f"e = {e_mm:+.0f} mm, R_{w}", round(want, 4), round(got, 4), "N", 0.01,
-                                  note="Eq. 1 assumes D exactly above B"))  # fmt: skip
+            eq1.append(
+                Comparison(
+                    f"e = {e_mm:+.0f} mm, R_{w}",
+                    round(want, 4),
+                    round(got, 4),
+                    "N",
+                    0.01,
+                    note="Eq. 1 assumes D exactly above B",
+                )
+            )
     sec.tables.append(Table("Eq. 1: eccentric payload on flat ground (whole mass at D)", eq1))
     sec.tables.append(_fig10(ctx, rover))
     sec.figures += [
-        ("fig10_normal_reactions.png", "Fig. 10: normal reactions vs ground angle; (a) whole "
-         "mass at D, (b) wheel-motor masses at A, B, C (reactions through the contact points)."),
+        (
+            "fig10_normal_reactions.png",
+            "Fig. 10: normal reactions vs ground angle; (a) whole "
+            "mass at D, (b) wheel-motor masses at A, B, C (reactions through the contact points).",
+        ),
         ("fig18_spring_slope.png", "Fig. 18: as Fig. 10(a) with a 10 N*mm spring preload."),
-    ]  # fmt: skip
+    ]
     return sec
 
 
@@ -194,16 +207,37 @@ def _fig10(ctx: Context, rover: rb.Rover) -> Table:
     fig.savefig(ctx.figures / "fig18_spring_slope.png", dpi=110)
     plt.close(fig)
     d = math.degrees
-    rows.append(Comparison("Fig. 10(a) slope range (deg)", "no value printed",
-                           f"{d(lim_a[0]):.2f} .. {d(lim_a[1]):.2f}", agree=True,
-                           note="ends where E's vertical meets A's or B's contact point"))  # fmt: skip
-    rows.append(Comparison("Fig. 10(b) range wider than (a)", "yes",
-                           "yes" if lim_b[0] < lim_a[0] and lim_b[1] > lim_a[1] else "no",
-                           note=f"(b): {d(lim_b[0]):.2f} .. {d(lim_b[1]):.2f} deg"))  # fmt: skip
-    rows.append(Comparison("Fig. 18: spring narrows alpha < 0 side", "yes",
-                           "yes" if lim_s[0] > lim_a[0] else "no",
-                           note=f"{d(lim_s[0]):.2f} vs {d(lim_a[0]):.2f} deg"))  # fmt: skip
-    rows.append(Comparison("Fig. 18: spring widens alpha > 0 side", "yes",
-                           "yes" if lim_s[1] > lim_a[1] else "no",
-                           note=f"{d(lim_s[1]):.2f} vs {d(lim_a[1]):.2f} deg"))  # fmt: skip
+    rows.append(
+        Comparison(
+            "Fig. 10(a) slope range (deg)",
+            "no value printed",
+            f"{d(lim_a[0]):.2f} .. {d(lim_a[1]):.2f}",
+            agree=True,
+            note="ends where E's vertical meets a bogie contact point",
+        )
+    )
+    rows.append(
+        Comparison(
+            "Fig. 10(b) range wider than (a)",
+            "yes",
+            "yes" if lim_b[0] < lim_a[0] and lim_b[1] > lim_a[1] else "no",
+            note=f"(b): {d(lim_b[0]):.2f} .. {d(lim_b[1]):.2f} deg",
+        )
+    )
+    rows.append(
+        Comparison(
+            "Fig. 18: spring narrows alpha < 0 side",
+            "yes",
+            "yes" if lim_s[0] > lim_a[0] else "no",
+            note=f"{d(lim_s[0]):.2f} vs {d(lim_a[0]):.2f} deg",
+        )
+    )
+    rows.append(
+        Comparison(
+            "Fig. 18: spring widens alpha > 0 side",
+            "yes",
+            "yes" if lim_s[1] > lim_a[1] else "no",
+            note=f"{d(lim_s[1]):.2f} vs {d(lim_a[1]):.2f} deg",
+        )
+    )
     return Table("Fig. 10 and Fig. 18: slope range with both bogie wheels loaded", rows)

@@ -123,8 +123,11 @@ def pressed(wheel: int):
     res = equilibrium(contact_forces())
     unknowns = [*NORMALS, TANGENTIALS[wheel]]
     M, rhs = sp.linear_eq_to_matrix(list(res), unknowns)
-    sol = M.LUsolve(rhs)
-    return [sol[i] for i in range(4)]
+    # Cramer's rule: a closed form with no symbolic pivot that could vanish numerically
+    # (LU pivots on entries such as sin(a_A), zero on flat ground)
+    det = M.det(method="berkowitz")
+    sol = M.adjugate(method="berkowitz") * rhs
+    return [sol[i] / det for i in range(4)]
 
 
 INPUTS_COMMON = {

@@ -6,6 +6,7 @@ N*m, rad.  The paper's rover (Cosenza et al., Robotica 2023, Table I) is
 ``Rover.paper()``.
 """
 
+from rbtools.climbing import StepContact, against_step, face_angle, step_pose
 from rbtools.geometry import Rover, h_max
 from rbtools.pose import Pose, Profile, flat_pose, pose_on_profile, solve_pose
 from rbtools.spring import psi0, spring_moment
@@ -19,6 +20,11 @@ from rbtools.statics import (
 )
 
 __all__ = [
+    "StepContact",
+    "Traction",
+    "against_step",
+    "face_angle",
+    "step_pose",
     "LiftOffError",
     "Pose",
     "Profile",

@@ -18,6 +18,7 @@ from rbtools.statics import (
     slope_limits,
     static_reactions,
 )
+from rbtools.traction import Traction
 
 __all__ = [
     "StepContact",

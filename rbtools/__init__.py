@@ -9,6 +9,7 @@ N*m, rad.  The paper's rover (Cosenza et al., Robotica 2023, Table I) is
 from rbtools.climbing import StepContact, against_step, face_angle, step_pose
 from rbtools.geometry import Rover, h_max
 from rbtools.pose import Pose, Profile, flat_pose, pose_on_profile, solve_pose
+from rbtools.rover_file import Friction, RoverFileError, load_rover_file
 from rbtools.spring import psi0, spring_moment
 from rbtools.statics import (
     LiftOffError,
@@ -21,6 +22,9 @@ from rbtools.statics import (
 from rbtools.traction import Traction
 
 __all__ = [
+    "Friction",
+    "RoverFileError",
+    "load_rover_file",
     "StepContact",
     "Traction",
     "against_step",

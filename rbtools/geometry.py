@@ -89,6 +89,21 @@ class Rover:
         wheel-motor unit, g = 9.81 m/s^2, no eccentricity, no spring."""
         return replace(cls(), **changes)
 
+    @classmethod
+    def from_toml(cls, path) -> Rover:
+        """The rover described in a rover file (TOML, units in the keys, e.g.
+        ``L1_mm = 72.5``); see :mod:`rbtools.rover_file`.  The file's ``[friction]``
+        table is not a rover field: use :func:`rbtools.load_rover_file` to get it too.
+
+        Raises
+        ------
+        ValueError
+            (:class:`rbtools.rover_file.RoverFileError`) naming the file and the key.
+        """
+        from rbtools.rover_file import load_rover_file
+
+        return load_rover_file(path)[0]
+
     def with_(self, **changes) -> Rover:
         """A copy with some fields changed (validated again)."""
         return replace(self, **changes)

@@ -1,0 +1,337 @@
+"""Rover files: a rover described in TOML, with the unit of every value in its key.
+
+A rover file has four tables; every key is a :class:`~rbtools.geometry.Rover` field name
+followed by its unit, so the unit can never be forgotten::
+
+    name = "paper"                    # optional: name and description (strings)
+
+    [geometry]                        # lengths: _mm or _m; angles: _deg or _rad
+    L1_mm = 72.5
+    L2_mm = 72.5
+    L3_mm = 126.46
+    L4_mm = 56.23
+    r_mm = 33.0
+    gamma_deg = 90.0
+    beta_deg = 120.0
+
+    [mass]                            # masses: _kg or _g
+    m_body_kg = 0.50
+    m_wheel_kg = 0.052
+    g_m_per_s2 = 9.81                 # optional, default 9.81
+    e_mm = 0.0                        # optional, default 0 (toward wheel A > 0)
+
+    [spring]                          # optional table, default: no spring
+    spring_preload_Nmm = 0.0          # _Nmm or _Nm
+    spring_k_Nmm_per_rad = 0.0        # _Nmm_per_rad or _Nm_per_rad
+    spring_one_sided = false
+
+    [friction]                        # optional table, dimensionless coefficients
+    static = 0.55
+    dynamic = 0.5
+
+Policy: a key that names a field without a unit (``L1 = 72.5``), with a unit not
+accepted for it (``L1_deg``), twice in two units, in the wrong table, unknown, or
+missing, raises :class:`RoverFileError` naming the key (and the file).  Values are
+converted to SI exactly (decimal shifts, so ``L4_mm = 56.23`` gives the float
+``0.05623``).  :func:`load_rover_file` returns the :class:`~rbtools.geometry.Rover`
+and the :class:`Friction` (``None`` when the file has no ``[friction]`` table).
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from decimal import Decimal
+from pathlib import Path
+from typing import NamedTuple
+
+from rbtools.geometry import Rover
+
+#: The rover that ships with rbtools (the paper's, Table I) and the CLI's default.
+PAPER_ROVER_FILE = Path(__file__).resolve().parent.parent / "rovers" / "paper.toml"
+
+# unit suffix -> (decimal exponent to SI, or "deg" for degrees)
+_LENGTH = {"mm": -3, "m": 0}
+_ANGLE = {"deg": "deg", "rad": 0}
+_MASS = {"kg": 0, "g": -3}
+_ACCEL = {"m_per_s2": 0}
+_MOMENT = {"Nmm": -3, "Nm": 0}
+_STIFFNESS = {"Nmm_per_rad": -3, "Nm_per_rad": 0}
+
+#: table -> field -> (accepted units, required, description of the quantity)
+SCHEMA: dict[str, dict[str, tuple[dict, bool, str]]] = {
+    "geometry": {
+        "L1": (_LENGTH, True, "bogie link A-E"),
+        "L2": (_LENGTH, True, "bogie link E-B"),
+        "L3": (_LENGTH, True, "rocker link C-D"),
+        "L4": (_LENGTH, True, "rocker link E-D"),
+        "r": (_LENGTH, True, "wheel radius"),
+        "gamma": (_ANGLE, True, "bogie angle AEB"),
+        "beta": (_ANGLE, True, "rocker angle EDC"),
+    },
+    "mass": {
+        "m_body": (_MASS, True, "body-payload mass of the half rover at D"),
+        "m_wheel": (_MASS, True, "mass of each wheel-motor unit"),
+        "g": (_ACCEL, False, "gravity"),
+        "e": (_LENGTH, False, "eccentricity of the body-payload weight toward A"),
+    },
+    "spring": {
+        "spring_preload": (_MOMENT, False, "spring preload M_k0 at psi0"),
+        "spring_k": (_STIFFNESS, False, "spring stiffness k"),
+        "spring_one_sided": ({}, False, "spring only pushes (true/false)"),
+    },
+}
+_FRICTION_KEYS = ("static", "dynamic")
+_TOP_LEVEL_STRINGS = ("name", "description")
+
+
+class RoverFileError(ValueError):
+    """A rover file that cannot be read: the message names the file and the key."""
+
+
+class Friction(NamedTuple):
+    """Wheel-ground friction coefficients (dimensionless), ``0 < dynamic <= static``.
+
+    A tuple ``(static, dynamic)``, so it can be passed as ``friction=`` to
+    ``rbtools.simulate``.
+    """
+
+    static: float
+    dynamic: float
+
+
+def _units_text(field: str, units: dict) -> str:
+    return " or ".join(f"{field}_{u}" for u in units)
+
+
+def _to_si(value: float, unit) -> float:
+    if unit == "deg":
+        return math.radians(value)
+    if unit == 0:
+        return float(value)
+    return float(Decimal(repr(float(value))).scaleb(unit))
+
+
+def _number(where: str, v) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise RoverFileError(f"{where} must be a number, got {v!r}")
+    if not math.isfinite(v):
+        raise RoverFileError(f"{where} must be finite, got {v!r}")
+    return float(v)
+
+
+def _split_key(table: str, key: str) -> tuple[str, str | None]:
+    """(field, unit) of a key; unit None when the key is a bare field name."""
+    fields = SCHEMA[table]
+    if key in fields:
+        return key, None
+    for field in sorted(fields, key=len, reverse=True):  # longest match first
+        if key.startswith(field + "_"):
+            return field, key[len(field) + 1 :]
+    return "", None
+
+
+def _where_else(field: str) -> str | None:
+    for table, fields in SCHEMA.items():
+        if field in fields:
+            return table
+    return None
+
+
+def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Friction | None]:
+    """Build the rover and friction from an already parsed TOML document.
+
+    Parameters
+    ----------
+    data : dict
+        The TOML document (see the module docstring for its keys and units).
+    source : str
+        Name used in error messages (the file path).
+
+    Raises
+    ------
+    RoverFileError
+        naming the offending key: unknown, missing, without or with a wrong unit,
+        given twice, not a number, or rejected by :class:`~rbtools.geometry.Rover`.
+    """
+    if not isinstance(data, dict):
+        raise RoverFileError(f"{source}: the document must be a TOML table")
+    known = (*SCHEMA, "friction", *_TOP_LEVEL_STRINGS)
+    for key, v in data.items():
+        if key in _TOP_LEVEL_STRINGS:
+            if not isinstance(v, str):
+                raise RoverFileError(f"{source}: {key} must be a string, got {v!r}")
+            continue
+        if key not in known:
+            hint = ""
+            for table in SCHEMA:
+                f, _ = _split_key(table, key)
+                if f:
+                    hint = f" (put it in the [{table}] table)"
+            raise RoverFileError(
+                f"{source}: unknown key {key!r}{hint}; expected the tables "
+                "[geometry], [mass], [spring], [friction] and optionally name, description"
+            )
+        if not isinstance(v, dict):
+            raise RoverFileError(f"{source}: {key} must be a table [{key}], got {v!r}")
+    values: dict[str, float | bool] = {}
+    key_of: dict[str, str] = {}
+    for table, fields in SCHEMA.items():
+        tab = data.get(table, {})
+        for key, v in tab.items():
+            field, unit = _split_key(table, key)
+            where = f"{source}: [{table}] {key}"
+            if not field:
+                other = [t for t in SCHEMA if t != table and _split_key(t, key)[0]]
+                other += ["friction"] if key in _FRICTION_KEYS else []
+                hint = f" (it belongs in [{other[0]}])" if other else ""
+                raise RoverFileError(
+                    f"{where}: unknown key{hint}; [{table}] takes "
+                    + ", ".join(_units_text(f, u) if u else f for f, (u, _, _) in fields.items())
+                )
+            units = fields[field][0]
+            if field in key_of:
+                raise RoverFileError(
+                    f"{where}: {field} is given twice ({key_of[field]} and {key}); keep one"
+                )
+            if not units:  # a flag
+                if unit is not None:
+                    raise RoverFileError(f"{where}: {field} takes no unit; write {field}")
+                if not isinstance(v, bool):
+                    raise RoverFileError(f"{where} must be true or false, got {v!r}")
+                values[field] = v
+                key_of[field] = key
+                continue
+            if unit is None:
+                raise RoverFileError(
+                    f"{where}: the unit is missing; write {_units_text(field, units)}"
+                )
+            if unit not in units:
+                raise RoverFileError(
+                    f"{where}: unit {unit!r} is not accepted for {field}; "
+                    f"write {_units_text(field, units)}"
+                )
+            values[field] = _to_si(_number(where, v), units[unit])
+            key_of[field] = key
+        for field, (units, required, what) in fields.items():
+            if required and field not in values:
+                raise RoverFileError(
+                    f"{source}: [{table}] {_units_text(field, units)} ({what}) is missing"
+                )
+    try:
+        rover = Rover(**values)
+    except ValueError as exc:
+        msg = str(exc)
+        field = msg.split(" ", 1)[0]
+        key = key_of.get(field)
+        label = f"[{_where_else(field)}] {key}" if key else "rover"
+        raise RoverFileError(f"{source}: {label}: {msg} (SI units)") from None
+    return rover, _parse_friction(data.get("friction"), source)
+
+
+def _parse_friction(tab: dict | None, source: str) -> Friction | None:
+    if tab is None:
+        return None
+    for key in tab:
+        if key not in _FRICTION_KEYS:
+            raise RoverFileError(
+                f"{source}: [friction] {key}: unknown key; [friction] takes static, dynamic "
+                "(dimensionless coefficients)"
+            )
+    vals = {}
+    for key in _FRICTION_KEYS:
+        if key not in tab:
+            raise RoverFileError(f"{source}: [friction] {key} is missing")
+        v = _number(f"{source}: [friction] {key}", tab[key])
+        if v <= 0:
+            raise RoverFileError(f"{source}: [friction] {key} must be > 0, got {v!r}")
+        vals[key] = v
+    if vals["dynamic"] > vals["static"]:
+        raise RoverFileError(
+            f"{source}: [friction] dynamic = {vals['dynamic']} must not exceed "
+            f"static = {vals['static']}"
+        )
+    return Friction(vals["static"], vals["dynamic"])
+
+
+def load_rover_file(path: str | Path) -> tuple[Rover, Friction | None]:
+    """Read a rover file (TOML, units in the keys; see the module docstring).
+
+    Parameters
+    ----------
+    path : str or Path
+        The file, e.g. ``rovers/paper.toml``.
+
+    Returns
+    -------
+    (Rover, Friction or None)
+        The rover in SI units and its friction coefficients (``None`` without a
+        ``[friction]`` table).
+
+    Raises
+    ------
+    RoverFileError
+        (a ``ValueError``) naming the file and the key for a missing file, invalid
+        TOML, an unknown or missing key, or a missing or wrong unit.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise RoverFileError(f"rover file {path} does not exist") from None
+    except OSError as exc:
+        raise RoverFileError(f"rover file {path} cannot be read: {exc.strerror}") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise RoverFileError(f"{path}: not valid TOML: {exc}") from None
+    return parse_rover(data, str(path))
+
+
+def rover_file_name(path: str | Path) -> str | None:
+    """The optional ``name`` of a rover file (``None`` if absent)."""
+    data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
+    name = data.get("name")
+    return name if isinstance(name, str) else None
+
+
+def _fmt(v: float) -> str:
+    return repr(float(v))
+
+
+def dump_rover(rover: Rover, friction: Friction | None = None, name: str = "") -> str:
+    """A rover file (TOML text) for ``rover``, in mm, deg, kg, N*mm; the inverse of
+    :func:`parse_rover` (round-trips exactly for values with few decimals)."""
+
+    def mm(v: float) -> str:
+        return _fmt(float(Decimal(repr(float(v))).scaleb(3)))
+
+    lines = []
+    if name:
+        lines.append(f'name = "{name}"\n')
+    lines.append("[geometry]")
+    for f in ("L1", "L2", "L3", "L4", "r"):
+        lines.append(f"{f}_mm = {mm(getattr(rover, f))}")
+    for f in ("gamma", "beta"):
+        lines.append(f"{f}_deg = {_fmt(round(math.degrees(getattr(rover, f)), 12))}")
+    lines += [
+        "",
+        "[mass]",
+        f"m_body_kg = {_fmt(rover.m_body)}",
+        f"m_wheel_kg = {_fmt(rover.m_wheel)}",
+        f"g_m_per_s2 = {_fmt(rover.g)}",
+        f"e_mm = {mm(rover.e)}",
+        "",
+        "[spring]",
+        f"spring_preload_Nmm = {mm(rover.spring_preload)}",
+        f"spring_k_Nmm_per_rad = {mm(rover.spring_k)}",
+        f"spring_one_sided = {'true' if rover.spring_one_sided else 'false'}",
+    ]
+    if friction is not None:
+        lines += [
+            "",
+            "[friction]",
+            f"static = {_fmt(friction[0])}",
+            f"dynamic = {_fmt(friction[1])}",
+        ]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,39 @@
+"""Dynamic verification of step climbing in MuJoCo (paper Section 6).
+
+``rbtools.dynamics`` imports MuJoCo; ``import rbtools`` does not (``rbtools.simulate``
+loads this package on first use).  See docs/dynamics.md.
+"""
+
+from rbtools.dynamics.mjcf import Box, Terrain, mjcf, spring_attributes, wheel_names
+from rbtools.dynamics.motors import motor_step, reference_speed, steady_speed
+from rbtools.dynamics.params import POLOLU_LP6V_298, DynamicsParams, GearMotor
+from rbtools.dynamics.simulate import (
+    Classification,
+    Settled,
+    SimResult,
+    classify,
+    settle,
+    simulate,
+    start_pose,
+)
+
+__all__ = [
+    "POLOLU_LP6V_298",
+    "Box",
+    "Classification",
+    "DynamicsParams",
+    "GearMotor",
+    "Settled",
+    "SimResult",
+    "Terrain",
+    "classify",
+    "mjcf",
+    "motor_step",
+    "reference_speed",
+    "settle",
+    "simulate",
+    "spring_attributes",
+    "start_pose",
+    "steady_speed",
+    "wheel_names",
+]

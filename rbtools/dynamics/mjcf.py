@@ -1,0 +1,294 @@
+"""MJCF (MuJoCo XML) of the rover, generated from :class:`rbtools.Rover`.
+
+One source of truth: every length, mass and spring value comes from the ``Rover`` the
+statics use; what only dynamics needs comes from :class:`DynamicsParams`.
+
+Frame (the statics' frame, docs/model.md): x to the right, z up, y = z cross x... i.e.
+y points to the rover's right when it travels toward -x with the bogie forward; the
+**left** side is ``y < 0``.  All hinge axes are ``(0, -1, 0)`` so that a positive joint
+angle is counter-clockwise in the paper's drawings (x right, z up): a positive wheel
+speed rolls the rover toward -x, a positive bogie angle increases psi.
+
+The model is built in the flat-ground pose (``rbtools.flat_pose``): joint angles are zero
+there, so the bogie joint angle is ``psi - psi0`` and the spring of Eq. 14 is the joint
+torque ``-(M_k0 + k q)`` (``M_k > 0`` turns the bogie clockwise, see docs/model.md):
+joint ``stiffness = k`` with ``springref = -M_k0 / k``; with ``k = 0`` or a one-sided
+spring the simulation applies the moment itself (:func:`spring_torque`).
+
+Variants
+--------
+"full": chassis on a free joint (mass ``2 m_body`` at D, displaced by ``e`` toward the
+front), two rocker-bogies at ``y = -+track/2``, rocker differential as a joint equality
+``q_left = -q_right``, six driven wheels.
+"planar": one rocker-bogie in the x-z plane (slide x, slide z, hinge y at D), the
+half-rover body ``m_body`` fixed to the rocker as in the paper's Fig. 5 (rod G-H), three
+driven wheels; for direct comparison with the statics.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+from rbtools.dynamics.params import DynamicsParams
+from rbtools.geometry import Rover
+from rbtools.pose import flat_pose
+
+Variant = Literal["full", "planar"]
+WHEELS = ("A", "B", "C")
+
+
+@dataclass(frozen=True)
+class Box:
+    """A terrain block: top at ``height`` (m) for ``x0 <= x <= x1`` (m), spanning y."""
+
+    x0: float
+    x1: float
+    height: float
+
+    def __post_init__(self):
+        if not (math.isfinite(self.x0) and math.isfinite(self.x1) and self.x1 > self.x0):
+            raise ValueError(f"Box needs finite x0 < x1, got {self.x0!r}, {self.x1!r}")
+        if not (math.isfinite(self.height) and self.height > 0):
+            raise ValueError(f"Box height must be > 0 (m), got {self.height!r}")
+
+
+@dataclass(frozen=True)
+class Terrain:
+    """Flat ground at z = 0 (tilted by ``slope`` rad about y, rising toward +x for
+    ``slope > 0`` as in docs/model.md) plus rectangular blocks."""
+
+    boxes: tuple[Box, ...] = ()
+    slope: float = 0.0
+
+    def __post_init__(self):
+        if not (math.isfinite(self.slope) and abs(self.slope) < math.pi / 2):
+            raise ValueError(f"slope must be finite with |slope| < pi/2 rad, got {self.slope!r}")
+
+
+def wheel_names(variant: Variant) -> tuple[str, ...]:
+    """Wheel names in the order of every per-wheel array: A_L, B_L, C_L, A_R, B_R, C_R
+    (full) or A, B, C (planar)."""
+    if variant == "full":
+        return tuple(f"{w}_{s}" for s in "LR" for w in WHEELS)
+    if variant == "planar":
+        return WHEELS
+    raise ValueError(f"variant must be 'full' or 'planar', got {variant!r}")
+
+
+def spring_attributes(rover: Rover) -> tuple[float, float, float]:
+    """(stiffness N*m/rad, springref rad, constant joint torque N*m) of the bogie joint.
+
+    The joint torque is ``-(M_k0 + k q)`` with ``q = psi - psi0``.  With ``k > 0`` MuJoCo's
+    ``stiffness`` and ``springref = -M_k0/k`` give it exactly; with ``k = 0`` it is a
+    constant torque ``-M_k0``.  A one-sided spring is applied by the simulation
+    (stiffness 0 here, see :func:`spring_torque`).
+    """
+    if rover.spring_one_sided:
+        return 0.0, 0.0, 0.0
+    k, m0 = rover.spring_k, rover.spring_preload
+    if k > 0:
+        return k, -m0 / k, 0.0
+    return 0.0, 0.0, -m0
+
+
+def spring_torque(rover: Rover, q: float) -> float:
+    """Bogie joint torque of the spring (N*m) at joint angle ``q = psi - psi0`` (rad)."""
+    m = rover.spring_preload + rover.spring_k * q
+    if rover.spring_one_sided:
+        m = max(m, 0.0)
+    return -m
+
+
+def _v(*x) -> str:
+    return " ".join(f"{float(v):.9g}" for v in x)
+
+
+def _box_inertia(m, a, b, c):
+    return (m * (b * b + c * c) / 12, m * (a * a + c * c) / 12, m * (a * a + b * b) / 12)
+
+
+def _side(rover: Rover, p: DynamicsParams, side: str, joint_attrs: str, payload: str) -> str:
+    """A rocker-bogie subtree with its frame at D (flat pose)."""
+    fp = flat_pose(rover)
+    D = fp.D
+    rel = {k: (getattr(fp, k)[0] - D[0], getattr(fp, k)[1] - D[1]) for k in "ABCDE"}
+    r, w, lr = rover.r, p.wheel_width, p.link_radius
+    mw = rover.m_wheel
+    Iax, Ioth = 0.5 * mw * r * r, mw * (3 * r * r + w * w) / 12
+    mot = p.motor
+    ks, kref, _ = spring_attributes(rover)
+    sfx = f"_{side}" if side else ""
+
+    def wheel(name, c, parent):
+        return (
+            f'<body name="wheel_{name}{sfx}" pos="{_v(c[0] - parent[0], 0, c[1] - parent[1])}">'
+            f'<joint name="w_{name}{sfx}" type="hinge" axis="0 -1 0" armature="{mot.armature:.9g}"/>'
+            f'<inertial pos="0 0 0" mass="{mw:.9g}" diaginertia="{_v(Ioth, Iax, Ioth)}"/>'
+            f'<geom name="g_{name}{sfx}" class="wheel" type="cylinder" size="{_v(r, w / 2)}" '
+            f'zaxis="0 1 0"/>'
+            f'<geom class="visual" type="box" size="{_v(0.7 * r, w / 2 + 1e-3, 0.08 * r)}" '
+            f'rgba="0.9 0.9 0.9 1"/>'
+            "</body>"
+        )
+
+    E, A, B, C = rel["E"], rel["A"], rel["B"], rel["C"]
+    rc = ((E[0] + C[0]) / 3, (E[1] + C[1]) / 3)
+    lr_len = max(rover.L3, rover.L4)
+    bc = ((A[0] + B[0] + E[0]) / 3 - E[0], (A[1] + B[1] + E[1]) / 3 - E[1])
+    lb_len = max(rover.L1, rover.L2)
+    Ir = p.link_mass * lr_len**2 / 12
+    Ib = p.link_mass * lb_len**2 / 12
+    return (
+        f'<body name="rocker{sfx}" pos="0 0 0">{joint_attrs}'
+        f'<inertial pos="{_v(rc[0], 0, rc[1])}" mass="{p.link_mass:.9g}" '
+        f'diaginertia="{_v(Ir, Ir, Ir)}"/>'
+        f"{payload}"
+        f'<geom class="link" type="capsule" fromto="{_v(0, 0, 0, E[0], 0, E[1])}" size="{lr}"/>'
+        f'<geom class="link" type="capsule" fromto="{_v(0, 0, 0, C[0], 0, C[1])}" size="{lr}"/>'
+        f'<body name="bogie{sfx}" pos="{_v(E[0], 0, E[1])}">'
+        f'<joint name="bogie{sfx}" type="hinge" axis="0 -1 0" stiffness="{ks:.9g}" '
+        f'springref="{kref:.9g}"/>'
+        f'<inertial pos="{_v(bc[0], 0, bc[1])}" mass="{p.link_mass:.9g}" '
+        f'diaginertia="{_v(Ib, Ib, Ib)}"/>'
+        f'<geom class="link" type="capsule" fromto="{_v(0, 0, 0, A[0] - E[0], 0, A[1] - E[1])}" '
+        f'size="{lr}"/>'
+        f'<geom class="link" type="capsule" fromto="{_v(0, 0, 0, B[0] - E[0], 0, B[1] - E[1])}" '
+        f'size="{lr}"/>'
+        f"{wheel('A', A, E)}{wheel('B', B, E)}"
+        "</body>"
+        f"{wheel('C', C, (0.0, 0.0))}"
+        "</body>"
+    )
+
+
+def mjcf(
+    rover: Rover,
+    params: DynamicsParams | None = None,
+    terrain: Terrain | None = None,
+    variant: Variant = "full",
+    friction: float = 0.5,
+    lock_wheels: bool = False,
+) -> str:
+    """The MJCF document of the rover on ``terrain`` (flat-pose reference, chassis frame
+    at hinge D = world origin shifted to D's flat-pose position).
+
+    Parameters
+    ----------
+    rover : Rover
+    params : DynamicsParams (default ``DynamicsParams()``)
+    terrain : Terrain (default flat ground)
+    variant : "full" (six wheels) or "planar" (half rover in the x-z plane)
+    lock_wheels : if True, joint equalities hold every wheel at angle 0 (wheel and link
+        as one body, for settling on slopes)
+    friction : initial sliding friction coefficient of the wheels (the ground's is 0 and
+        MuJoCo takes the larger of the two, so the wheels' coefficient rules)
+    """
+    p = params or DynamicsParams()
+    terrain = terrain or Terrain()
+    wheel_names(variant)  # validates
+    if not (math.isfinite(friction) and friction >= 0):
+        raise ValueError(f"friction must be >= 0, got {friction!r}")
+    fp = flat_pose(rover)
+    D = fp.D
+    mot = p.motor
+    sr, si = p.solref, p.solimp
+    hs = [b for b in terrain.boxes]
+    big = 2.0
+    ground = (
+        f'<geom name="ground" class="ground" type="plane" size="{big} {big} 0.01" '
+        f'euler="0 {-terrain.slope:.9g} 0" material="grid"/>'
+    )
+    boxes = "".join(
+        f'<geom name="step{i}" class="ground" type="box" '
+        f'pos="{_v((b.x0 + b.x1) / 2, 0, b.height / 2)}" '
+        f'size="{_v((b.x1 - b.x0) / 2, big / 4, b.height / 2)}" rgba="0.55 0.45 0.35 1"/>'
+        for i, b in enumerate(hs)
+    )
+    mb = rover.m_body
+    if variant == "full":
+        L, W, H = p.chassis_size
+        Ic = _box_inertia(2 * mb, L, W, H)
+        chassis_inertial = (
+            f'<inertial pos="{_v(-rover.e, 0, 0)}" mass="{2 * mb:.9g}" diaginertia="{_v(*Ic)}"/>'
+        )
+        half = p.track / 2
+        sides = "".join(
+            f'<body name="side_{s}" pos="{_v(0, y, 0)}">'
+            + _side(rover, p, s, f'<joint name="rocker_{s}" type="hinge" axis="0 -1 0"/>', "")
+            + "</body>"
+            for s, y in (("L", -half), ("R", half))
+        )
+        body = (
+            f'<body name="chassis" pos="{_v(D[0], 0, D[1])}"><freejoint name="root"/>'
+            f"{chassis_inertial}"
+            f'<geom class="visual" type="box" size="{_v(L / 2, W / 2, H / 2)}" '
+            f'pos="{_v(-rover.e, 0, H / 2 + 0.01)}" rgba="0.3 0.5 0.8 0.6"/>'
+            f"{sides}</body>"
+        )
+        equality = (
+            '<equality><joint name="differential" joint1="rocker_L" joint2="rocker_R" '
+            'polycoef="0 -1 0 0 0"/></equality>'
+        )
+        wheels = wheel_names("full")
+    else:
+        Ip = 1e-6
+        payload = (
+            f'<body name="payload" pos="{_v(-rover.e, 0, 0)}">'
+            f'<inertial pos="0 0 0" mass="{mb:.9g}" diaginertia="{_v(Ip, Ip, Ip)}"/>'
+            f'<geom class="visual" type="sphere" size="0.012" rgba="0.3 0.5 0.8 1"/></body>'
+        )
+        joints = (
+            '<joint name="root_x" type="slide" axis="1 0 0"/>'
+            '<joint name="root_z" type="slide" axis="0 0 1"/>'
+            '<joint name="root_pitch" type="hinge" axis="0 -1 0"/>'
+        )
+        body = (
+            f'<body name="chassis" pos="{_v(D[0], 0, D[1])}">'
+            + _side(rover, p, "", joints, payload)
+            + "</body>"
+        )
+        equality = ""
+        wheels = wheel_names("planar")
+    if lock_wheels:
+        locks = "".join(
+            f'<joint name="lock_{w}" joint1="w_{w}" polycoef="0 0 0 0 0"/>' for w in wheels
+        )
+        equality = (
+            equality.replace("</equality>", locks + "</equality>")
+            if equality
+            else (f"<equality>{locks}</equality>")
+        )
+    actuators = "".join(
+        f'<motor name="m_{w}" joint="w_{w}" gear="1" ctrllimited="true" '
+        f'ctrlrange="{_v(-mot.torque_limit, mot.torque_limit)}"/>'
+        for w in wheels
+    )
+    return f"""<mujoco model="rbtools_rover_{variant}">
+<compiler angle="radian" autolimits="true"/>
+<option timestep="{p.timestep:.9g}" gravity="0 0 {-rover.g:.9g}" integrator="implicitfast"
+        cone="elliptic" impratio="{p.impratio:.9g}"/>
+<visual><global offwidth="960" offheight="540"/><quality shadowsize="2048"/></visual>
+<asset>
+  <texture name="grid" type="2d" builtin="checker" rgb1="0.82 0.82 0.78" rgb2="0.7 0.7 0.66"
+           width="256" height="256"/>
+  <material name="grid" texture="grid" texrepeat="40 40"/>
+</asset>
+<default>
+  <geom solref="{_v(*sr)}" solimp="{_v(*si)}"/>
+  <default class="wheel"><geom contype="1" conaffinity="0" condim="3"
+      friction="{friction:.9g} 0 0" rgba="0.15 0.15 0.15 1" group="1"/></default>
+  <default class="ground"><geom contype="0" conaffinity="1" condim="3" friction="0 0 0"/></default>
+  <default class="link"><geom contype="0" conaffinity="0" rgba="0.8 0.3 0.2 1" mass="0"/></default>
+  <default class="visual"><geom contype="0" conaffinity="0" mass="0"/></default>
+</default>
+<worldbody>
+  <light pos="0 0 1.5" dir="0 0 -1" directional="true"/>
+  {ground}{boxes}
+  {body}
+</worldbody>
+{equality}
+<actuator>{actuators}</actuator>
+</mujoco>
+"""

@@ -1,0 +1,259 @@
+"""Parameters the dynamic model needs beyond :class:`rbtools.Rover` (SI units).
+
+The statics (:mod:`rbtools.statics`) and the MuJoCo model share one
+:class:`rbtools.Rover` for every length, mass and spring value; what only dynamics needs
+(track width, inertias, link masses, the DC gearmotors, the drive law, contact and
+integration settings, the friction law) lives here, in two frozen dataclasses.
+
+Motor data
+----------
+:class:`GearMotor` defaults are the Pololu **298:1 Micro Metal Gearmotor LP 6V** (items
+#1094/#2208), row "297.92:1" of the performance table in *Pololu Micro Metal Gearmotors*
+datasheet (Pololu Corporation, Rev 2.0 May 2018 / Rev 4.1 June 2019): at 6 V, no-load
+45 RPM and 0.02 A, stall (extrapolated) 20 kg*mm and 0.36 A; Pololu's recommended upper
+limit for the instantaneous output torque of gearboxes other than 380:1 and 1000:1 is
+2 kg*cm.  The datasheet gives no rotor inertia and no inductance: ``rotor_inertia`` is an
+assumed typical value for a 10 mm brushed motor (1e-8 kg*m^2) and the inductance is
+neglected (electrical time constant far below the mechanical one).  The motor constants
+follow from the datasheet in :meth:`GearMotor.from_datasheet`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields, replace
+
+KG_MM = 9.81e-3  # 1 kg*mm in N*m (Pololu's torque unit)
+RPM = 2 * math.pi / 60  # 1 RPM in rad/s
+
+
+def _from_datasheet(voltage, no_load_rpm, no_load_current, stall_torque, stall_current, gear_ratio):
+    """(R, K_t, eta) from a datasheet row; see :meth:`GearMotor.from_datasheet`."""
+    R = voltage / stall_current
+    k = (voltage - R * no_load_current) / (no_load_rpm * RPM * gear_ratio)
+    eta = stall_torque / (gear_ratio * k * (stall_current - no_load_current))
+    return R, k, min(eta, 1.0)
+
+
+#: Pololu 298:1 Micro Metal Gearmotor LP 6V datasheet row (V, RPM, A, N*m, A, ratio)
+POLOLU_LP6V_298 = (6.0, 45.0, 0.02, 20 * KG_MM, 0.36, 297.92)
+_R, _KT, _ETA = _from_datasheet(*POLOLU_LP6V_298)
+
+
+def _check_positive(obj, names, allow_zero=()):
+    for f in fields(obj):
+        v = getattr(obj, f.name)
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            continue
+        if not math.isfinite(v):
+            raise ValueError(f"{f.name} must be finite, got {v!r}")
+        if f.name in names and not v > 0:
+            raise ValueError(f"{f.name} must be > 0, got {v!r}")
+        if f.name in allow_zero and v < 0:
+            raise ValueError(f"{f.name} must be >= 0, got {v!r}")
+
+
+@dataclass(frozen=True)
+class GearMotor:
+    """A brushed DC motor with a gearbox, driving one wheel.
+
+    Electrical: ``V = R i + K_e N omega`` (inductance neglected); mechanical: wheel torque
+    ``tau = eta N (K_t i - K_t i0 sign(omega))`` clipped to ``torque_limit``; the driver
+    clips ``|V| <= voltage`` and ``|i| <= current_limit``.  ``omega`` is the wheel speed.
+
+    Attributes
+    ----------
+    resistance : float
+        Armature resistance R (ohm).
+    k_t : float
+        Torque constant K_t (N*m/A) = back-EMF constant K_e (V*s/rad), SI.
+    gear_ratio : float
+        Gear ratio N (motor turns per wheel turn).
+    efficiency : float
+        Gearbox efficiency eta (0, 1].
+    no_load_current : float
+        i0 (A): the current that overcomes the motor's own friction.
+    voltage : float
+        Supply voltage limit (V).
+    current_limit : float
+        Driver current limit (A).
+    torque_limit : float
+        Maximum output torque at the wheel (N*m), the gearbox rating.
+    rotor_inertia : float
+        Rotor inertia (kg*m^2); the wheel joint gets ``N^2`` times this as armature.
+    """
+
+    resistance: float = _R
+    k_t: float = _KT
+    gear_ratio: float = POLOLU_LP6V_298[5]
+    efficiency: float = _ETA
+    no_load_current: float = POLOLU_LP6V_298[2]
+    voltage: float = POLOLU_LP6V_298[0]
+    current_limit: float = POLOLU_LP6V_298[4]
+    torque_limit: float = POLOLU_LP6V_298[3]
+    rotor_inertia: float = 1e-8
+
+    def __post_init__(self):
+        _check_positive(
+            self,
+            ("resistance", "k_t", "gear_ratio", "efficiency", "voltage", "current_limit",
+             "torque_limit"),
+            ("no_load_current", "rotor_inertia"),
+        )  # fmt: skip
+        if self.efficiency > 1:
+            raise ValueError(f"efficiency must be <= 1, got {self.efficiency!r}")
+
+    @classmethod
+    def from_datasheet(
+        cls,
+        voltage: float,
+        no_load_rpm: float,
+        no_load_current: float,
+        stall_torque: float,
+        stall_current: float,
+        gear_ratio: float,
+        **kw,
+    ) -> GearMotor:
+        """Motor constants from a datasheet row (torque at the output shaft in N*m).
+
+        ``R = V / i_stall``; ``K_e = (V - R i0) / (N omega0)``; the efficiency makes the
+        stall torque ``eta N K_t (i_stall - i0)`` match the datasheet.
+        """
+        for name, v in (
+            ("voltage", voltage),
+            ("no_load_rpm", no_load_rpm),
+            ("stall_torque", stall_torque),
+            ("stall_current", stall_current),
+            ("gear_ratio", gear_ratio),
+        ):
+            if not (math.isfinite(v) and v > 0):
+                raise ValueError(f"{name} must be > 0, got {v!r}")
+        if not 0 <= no_load_current < stall_current:
+            raise ValueError(
+                f"no_load_current must lie in [0, stall_current = {stall_current}) A, "
+                f"got {no_load_current!r}"
+            )
+        R, k, eta = _from_datasheet(
+            voltage, no_load_rpm, no_load_current, stall_torque, stall_current, gear_ratio
+        )
+        kw.setdefault("torque_limit", stall_torque)
+        kw.setdefault("current_limit", stall_current)
+        return cls(R, k, gear_ratio, eta, no_load_current, voltage, **kw)
+
+    @property
+    def armature(self) -> float:
+        """Rotor inertia reflected to the wheel, ``N^2 J_rotor`` (kg*m^2)."""
+        return self.gear_ratio**2 * self.rotor_inertia
+
+    @property
+    def no_load_speed(self) -> float:
+        """Wheel speed at full voltage and no load (rad/s), from the equations."""
+        return (self.voltage - self.resistance * self.no_load_current) / (
+            self.k_t * self.gear_ratio
+        )
+
+    @property
+    def stall_torque(self) -> float:
+        """Wheel torque at zero speed and full voltage (N*m), from the equations, before
+        the current and torque limits."""
+        i = self.voltage / self.resistance
+        return self.efficiency * self.gear_ratio * self.k_t * (i - self.no_load_current)
+
+
+@dataclass(frozen=True)
+class DynamicsParams:
+    """Everything the MuJoCo model needs that :class:`rbtools.Rover` does not hold.
+
+    Attributes
+    ----------
+    track : float
+        Lateral distance between the left and right wheel planes (m).
+    wheel_width : float
+        Width of the cylinder wheels (m).
+    link_mass : float
+        Mass of each rocker and each bogie (kg); the paper neglects them, MuJoCo needs
+        a positive inertia for a jointed body, so they are small.
+    link_radius : float
+        Radius of the (visual, non-colliding) link capsules (m).
+    chassis_size : (float, float, float)
+        Full length, width and height of the chassis box (m): inertia and picture only,
+        the chassis does not collide.
+    motor : GearMotor
+        The six wheel gearmotors.
+    speed : float
+        Maximum rover speed of the drive law (m/s); the wheel speed limit is ``speed / r``.
+        Default 2 cm/s, the speed the paper's introduction gives for rovers.
+    acceleration : float
+        Maximum acceleration of the drive law (m/s^2) of the reference speed ramp.
+    speed_gain : float
+        Proportional gain of the wheel speed loop (V per rad/s), on top of the
+        back-EMF feed-forward.
+    timestep : float
+        Integration step (s).
+    solref : (float, float)
+        Contact time constant (s) and damping ratio (MuJoCo ``solref``).
+    solimp : (float, float, float)
+        Contact impedance (MuJoCo ``solimp`` first three values).
+    impratio : float
+        Ratio of frictional to normal constraint impedance (stiffer friction if > 1).
+    friction_model : "stribeck", "static" or "dynamic"
+        How the paper's static/dynamic pair becomes MuJoCo's one coefficient:
+        "stribeck" (default) updates each wheel's coefficient every step from its slip
+        speed, ``mu = mu_d + (mu_s - mu_d) exp(-(v/v_s)^2)`` (the paper's Eq. 22,
+        mu(V_r) continuous); "static"/"dynamic" use one of the two throughout.
+    stribeck_velocity : float
+        v_s of the "stribeck" law (m/s).
+    step_height : float or None
+        Height of the step (m); None means the wheel radius (the paper's case).
+    gap : float
+        Initial clearance between the leading wheels and the step face (m).
+    """
+
+    track: float = 0.20
+    wheel_width: float = 0.02
+    link_mass: float = 0.005
+    link_radius: float = 0.004
+    chassis_size: tuple[float, float, float] = (0.20, 0.16, 0.05)
+    motor: GearMotor = field(default_factory=GearMotor)
+    speed: float = 0.02
+    acceleration: float = 0.1
+    speed_gain: float = 2.0
+    timestep: float = 5e-4
+    solref: tuple[float, float] = (0.004, 1.0)
+    solimp: tuple[float, float, float] = (0.95, 0.99, 0.001)
+    impratio: float = 10.0
+    friction_model: str = "stribeck"
+    stribeck_velocity: float = 2e-3
+    step_height: float | None = None
+    gap: float = 2e-4
+
+    def __post_init__(self):
+        _check_positive(
+            self,
+            ("track", "wheel_width", "link_mass", "link_radius", "speed", "acceleration",
+             "timestep", "impratio", "stribeck_velocity"),
+            ("speed_gain", "gap"),
+        )  # fmt: skip
+        if self.friction_model not in ("stribeck", "static", "dynamic"):
+            raise ValueError(
+                "friction_model must be 'stribeck', 'static' or 'dynamic', "
+                f"got {self.friction_model!r}"
+            )
+        if self.step_height is not None and not (
+            math.isfinite(self.step_height) and self.step_height >= 0
+        ):
+            raise ValueError(f"step_height must be >= 0 (m) or None, got {self.step_height!r}")
+        if len(self.solref) != 2 or not all(v > 0 for v in self.solref):
+            raise ValueError(f"solref must be two positive numbers, got {self.solref!r}")
+        if len(self.chassis_size) != 3 or not all(v > 0 for v in self.chassis_size):
+            raise ValueError(
+                f"chassis_size must be three positive lengths, got {self.chassis_size!r}"
+            )
+        if self.solref[0] < 2 * self.timestep:
+            raise ValueError(
+                f"solref time constant {self.solref[0]} s must be >= 2 * timestep "
+                f"= {2 * self.timestep} s (MuJoCo would clamp it)"
+            )
+
+    def with_(self, **changes) -> DynamicsParams:
+        return replace(self, **changes)

@@ -1,0 +1,597 @@
+"""Run the MuJoCo rover: step-climbing scenarios (paper Section 6) and settled rests.
+
+:func:`simulate` puts the full rover on flat ground with the chosen wheels against a
+step of height r (or ``params.step_height``), drives the six DC motors with the paper's
+law (:mod:`rbtools.dynamics.motors`) and classifies the run from its trajectory
+(:func:`classify`).  :func:`settle` lets the rover come to rest on a step or slope
+configuration and returns the wheel normal forces, for the cross-check with
+:func:`rbtools.static_reactions`.
+
+Directions
+----------
+``direction="bogie"`` (default): bogie forward, travel toward -x, wheel order of contact
+with the step A, B, C.  ``direction="rocker"``: rocker forward, travel toward +x, wheel C
+first.  ``start`` names the leading wheels' position: "front" (the first wheels of the
+travel direction against the step), "middle" (the middle wheels against it, the front
+ones on top), "rear" (the last wheels against it, the others on top).
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from rbtools.dynamics.mjcf import Box, Terrain, mjcf, spring_torque, wheel_names
+from rbtools.dynamics.motors import motor_step, reference_speed
+from rbtools.dynamics.params import DynamicsParams
+from rbtools.geometry import Rover
+from rbtools.pose import Pose, Profile, flat_pose, pose_on_profile, solve_pose
+
+STARTS = ("front", "middle", "rear")
+DIRECTIONS = ("bogie", "rocker")
+#: contact heights (h_A, h_B, h_C) in units of the step height for each start, and the
+#: index of the leading wheel (the one against the step)
+_START_POSES = {
+    ("bogie", "front"): ((0, 0, 0), 0),
+    ("bogie", "middle"): ((1, 0, 0), 1),
+    ("bogie", "rear"): ((1, 1, 0), 2),
+    ("rocker", "front"): ((0, 0, 0), 2),
+    ("rocker", "middle"): ((0, 0, 1), 1),
+    ("rocker", "rear"): ((0, 1, 1), 0),
+}
+
+
+def _mujoco():
+    try:
+        import mujoco
+    except ImportError as exc:  # pragma: no cover - the dynamics extra is missing
+        raise ImportError("rbtools.simulate needs MuJoCo: pip install 'rbtools[dynamics]'") from exc
+    return mujoco
+
+
+# -- classification ------------------------------------------------------------------
+@dataclass(frozen=True)
+class Classification:
+    """Outcome of a run: "climbed", "stuck, wheels slipping", "stuck" (no progress,
+    wheels not slipping) or "climbing" (still progressing when the run ended)."""
+
+    outcome: str
+    climbed: bool
+    t_climbed: float  # s, nan if not climbed
+    slip: float  # mean slip ratio over the final window (1 = spinning in place)
+    progress: float  # forward travel over the final window (m)
+
+
+def classify(
+    t: np.ndarray,
+    x: np.ndarray,
+    lead_z: np.ndarray,
+    lead_past_face: np.ndarray,
+    wheel_rim_speed: np.ndarray,
+    step_height: float,
+    r: float,
+    window: float = 1.0,
+) -> Classification:
+    """Classify a run from its trajectory.
+
+    Parameters
+    ----------
+    t : (n,) times (s)
+    x : (n,) forward travel of the chassis (m)
+    lead_z : (n, k) centre heights of the leading wheels (m)
+    lead_past_face : (n, k) signed distance of the leading wheel centres beyond the step
+        face in the travel direction (m); > 0 once the centre is over the step's top
+    wheel_rim_speed : (n,) mean ``omega r`` of the driven wheels (m/s)
+    step_height, r : step height and wheel radius (m)
+    window : length of the final window for slip and progress (s)
+
+    Climbed: every leading wheel has its centre over the top of the step, at least
+    ``0.75 r`` above it.  Otherwise, over the final ``window``: slip ratio
+    ``1 - dx / (omega r dt)`` above 0.5 and less than ``0.05 r`` progress is "stuck,
+    wheels slipping", less than ``0.05 r`` progress with turning wheels slipping less
+    is "stuck", else "climbing".
+    """
+    t = np.asarray(t, float)
+    lead_z = np.atleast_2d(np.asarray(lead_z, float).T).T
+    past = np.atleast_2d(np.asarray(lead_past_face, float).T).T
+    if not (len(t) == len(x) == len(lead_z) == len(past) == len(wheel_rim_speed)):
+        raise ValueError("classify: all trajectories must have the same length")
+    if len(t) < 2:
+        raise ValueError("classify needs at least two samples")
+    up = np.all((lead_z >= step_height + 0.75 * r) & (past > 0), axis=1)
+    t_up = float(t[np.argmax(up)]) if up.any() else math.nan
+    sel = t >= t[-1] - window
+    if sel.sum() < 2:
+        sel = np.ones_like(t, bool)
+    progress = float(x[sel][-1] - x[sel][0])
+    rim = float(np.trapezoid(wheel_rim_speed[sel], t[sel]))
+    slip = 1.0 - progress / rim if rim > 1e-9 else 0.0
+    if up.any():
+        return Classification("climbed", True, t_up, slip, progress)
+    if progress < 0.05 * r:
+        outcome = "stuck, wheels slipping" if slip > 0.5 else "stuck"
+        return Classification(outcome, False, t_up, slip, progress)
+    return Classification("climbing", False, t_up, slip, progress)
+
+
+# -- results -------------------------------------------------------------------------
+@dataclass(frozen=True)
+class SimResult:
+    """A simulated run (arrays sampled every ``record_dt``; per-wheel arrays have one
+    column per name in ``wheels``: A_L, B_L, C_L, A_R, B_R, C_R).
+
+    Attributes
+    ----------
+    climbed : bool
+        The leading wheels got over the step (:func:`classify`).
+    outcome : str
+        "climbed", "stuck, wheels slipping", "stuck" or "climbing".
+    t : (n,) time (s)
+    x : (n,) longitudinal position: forward travel of the chassis (hinge D midpoint)
+        from its start, positive in the direction of travel (m)
+    y : (n,) lateral drift of the chassis (m)
+    z : (n,) chassis height (m)
+    pitch : (n,) chassis pitch, counter-clockwise in the x-z drawing (rad)
+    wheel_speed : (n, 6) wheel speeds, positive rolling forward (rad/s)
+    normal_forces : (n, 6) wheel contact normal force, summed over the wheel's contacts
+        with ground and step (N)
+    vertical_forces : (n, 6) vertical component of the wheel contact forces (N)
+    torque : (n, 6) motor torque at the wheel (N*m)
+    current : (n, 6) motor current (A)
+    psi : (n, 2) rocker-bogie angle psi of each side (rad)
+    spring_moment : (n, 2) spring moment M_k of each side (N*m, positive unloads A, C)
+    real_time_factor : float
+        simulated time / wall-clock time of the stepping loop
+    """
+
+    climbed: bool
+    outcome: str
+    t_climbed: float
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    z: np.ndarray
+    pitch: np.ndarray
+    wheels: tuple[str, ...]
+    wheel_speed: np.ndarray
+    normal_forces: np.ndarray
+    vertical_forces: np.ndarray
+    torque: np.ndarray
+    current: np.ndarray
+    wheel_z: np.ndarray
+    psi: np.ndarray
+    spring_moment: np.ndarray
+    real_time_factor: float
+    wall_time: float
+    start: str
+    direction: str
+    friction: tuple[float, float]
+    spring_preload: float
+    spring_k: float
+    timestep: float
+    max_sinkage: float
+    slip: float
+    meta: dict = field(default_factory=dict)
+
+    def summary(self) -> dict:
+        """Scalars of the run (JSON-ready)."""
+        return {
+            "start": self.start,
+            "direction": self.direction,
+            "friction": list(self.friction),
+            "spring_preload_Nmm": self.spring_preload * 1e3,
+            "spring_k_Nmm_per_rad": self.spring_k * 1e3,
+            "climbed": self.climbed,
+            "outcome": self.outcome,
+            "t_climbed": None if math.isnan(self.t_climbed) else self.t_climbed,
+            "duration": float(self.t[-1]),
+            "travel_m": float(self.x[-1]),
+            "final_slip": self.slip,
+            "lateral_drift_m": float(self.y[-1]),
+            "max_sinkage_mm": self.max_sinkage * 1e3,
+            "real_time_factor": self.real_time_factor,
+            "wall_time_s": self.wall_time,
+            "timestep": self.timestep,
+            **self.meta,
+        }
+
+    def to_dict(self, every: int = 1) -> dict:
+        """Summary and (decimated) time series, JSON-ready."""
+        out = {"summary": self.summary(), "wheels": list(self.wheels)}
+        for k in (
+            "t",
+            "x",
+            "y",
+            "z",
+            "pitch",
+            "wheel_speed",
+            "normal_forces",
+            "vertical_forces",
+            "torque",
+            "current",
+            "wheel_z",
+            "psi",
+            "spring_moment",
+        ):
+            out[k] = np.round(np.asarray(getattr(self, k))[::every], 6).tolist()
+        return out  # fmt: skip
+
+
+# -- model assembly ------------------------------------------------------------------
+@dataclass
+class _Handles:
+    model: object
+    data: object
+    wheels: tuple[str, ...]
+    wheel_geoms: np.ndarray
+    wheel_bodies: np.ndarray
+    wheel_dofs: np.ndarray
+    bogie_dofs: np.ndarray
+    bogie_qpos: np.ndarray
+    root_body: int
+    geom_to_wheel: dict
+
+
+def _build(rover, params, terrain, variant, friction, lock_wheels=False) -> _Handles:
+    mj = _mujoco()
+    xml = mjcf(rover, params, terrain, variant, friction, lock_wheels)
+    m = mj.MjModel.from_xml_string(xml)
+    d = mj.MjData(m)
+    names = wheel_names(variant)
+    gid = np.array([mj.mj_name2id(m, mj.mjtObj.mjOBJ_GEOM, f"g_{w}") for w in names])
+    bid = np.array([mj.mj_name2id(m, mj.mjtObj.mjOBJ_BODY, f"wheel_{w}") for w in names])
+    jw = [mj.mj_name2id(m, mj.mjtObj.mjOBJ_JOINT, f"w_{w}") for w in names]
+    sides = ("bogie_L", "bogie_R") if variant == "full" else ("bogie",)
+    jb = [mj.mj_name2id(m, mj.mjtObj.mjOBJ_JOINT, s) for s in sides]
+    return _Handles(
+        m, d, names, gid, bid,
+        np.array([m.jnt_dofadr[j] for j in jw]),
+        np.array([m.jnt_dofadr[j] for j in jb]),
+        np.array([m.jnt_qposadr[j] for j in jb]),
+        mj.mj_name2id(m, mj.mjtObj.mjOBJ_BODY, "chassis"),
+        {int(g): i for i, g in enumerate(gid)},
+    )  # fmt: skip
+
+
+def _set_pose(h: _Handles, rover: Rover, pose: Pose, variant: str) -> None:
+    """Initial state: the rover in ``pose`` (both sides alike), at rest."""
+    mj = _mujoco()
+    m, d = h.model, h.data
+    fp = flat_pose(rover)
+    dth = pose.theta4 - fp.theta4
+    dpsi = pose.psi - fp.psi
+    mj.mj_resetData(m, d)
+    if variant == "full":
+        adr = m.jnt_qposadr[mj.mj_name2id(m, mj.mjtObj.mjOBJ_JOINT, "root")]
+        d.qpos[adr : adr + 3] = (pose.D[0], 0.0, pose.D[1])
+        d.qpos[adr + 3 : adr + 7] = (math.cos(dth / 2), 0.0, -math.sin(dth / 2), 0.0)
+    else:
+        for name, v in (("root_x", pose.D[0] - fp.D[0]), ("root_z", pose.D[1] - fp.D[1]),
+                        ("root_pitch", dth)):  # fmt: skip
+            d.qpos[m.jnt_qposadr[mj.mj_name2id(m, mj.mjtObj.mjOBJ_JOINT, name)]] = v
+    d.qpos[h.bogie_qpos] = dpsi
+    mj.mj_forward(m, d)
+
+
+def _wheel_contacts(h: _Handles):
+    """Per wheel: summed normal force (N), summed vertical force (N), and the contact
+    points (list of (wheel, pos, frame))."""
+    mj = _mujoco()
+    m, d = h.model, h.data
+    nw = len(h.wheels)
+    fn = np.zeros(nw)
+    fz = np.zeros(nw)
+    f6 = np.zeros(6)
+    for i in range(d.ncon):
+        c = d.contact[i]
+        w = h.geom_to_wheel.get(int(c.geom1), h.geom_to_wheel.get(int(c.geom2)))
+        if w is None:
+            continue
+        mj.mj_contactForce(m, d, i, f6)
+        frame = c.frame.reshape(3, 3)  # rows: normal, tangent1, tangent2 (world)
+        fw = frame.T @ f6[:3]  # force on geom2 from geom1, world
+        sign = 1.0 if int(c.geom2) == int(h.wheel_geoms[w]) else -1.0
+        fn[w] += f6[0]
+        fz[w] += sign * fw[2]
+    return fn, fz
+
+
+def _slip_speeds(h: _Handles, vel6: np.ndarray) -> np.ndarray:
+    """Largest contact-point slip speed of each wheel (m/s); 0 without contact."""
+    mj = _mujoco()
+    m, d = h.model, h.data
+    out = np.zeros(len(h.wheels))
+    cache: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+    for i in range(d.ncon):
+        c = d.contact[i]
+        w = h.geom_to_wheel.get(int(c.geom1), h.geom_to_wheel.get(int(c.geom2)))
+        if w is None:
+            continue
+        if w not in cache:
+            mj.mj_objectVelocity(m, d, mj.mjtObj.mjOBJ_BODY, int(h.wheel_bodies[w]), vel6, 0)
+            cache[w] = (vel6[:3].copy(), vel6[3:].copy())
+        rot, lin = cache[w]
+        v = lin + np.cross(rot, c.pos - d.xpos[h.wheel_bodies[w]])
+        n = c.frame[:3]
+        vt = v - np.dot(v, n) * n
+        out[w] = max(out[w], float(np.linalg.norm(vt)))
+    return out
+
+
+def _lead_index(direction: str, start: str) -> int:
+    return _START_POSES[(direction, start)][1]
+
+
+def start_pose(
+    rover: Rover, start: str = "front", direction: str = "bogie", params=None
+) -> tuple[Pose, Terrain, float]:
+    """The starting pose (placed in x), the terrain with the step, and the step face
+    abscissa (m) for a scenario."""
+    if start not in STARTS:
+        raise ValueError(f"start must be one of {STARTS}, got {start!r}")
+    if direction not in DIRECTIONS:
+        raise ValueError(f"direction must be one of {DIRECTIONS}, got {direction!r}")
+    p = params or DynamicsParams()
+    hs = rover.r if p.step_height is None else p.step_height
+    if hs <= 0:
+        raise ValueError(f"step_height must be > 0 for a step scenario, got {hs!r}")
+    units, lead = _START_POSES[(direction, start)]
+    pose = solve_pose(rover, tuple(u * hs for u in units))
+    s = 1.0 if direction == "bogie" else -1.0  # the face lies at smaller x for bogie
+    reach = rover.r if hs >= rover.r else math.sqrt(rover.r**2 - (rover.r - hs) ** 2)
+    x_face = 0.0
+    lead_x = (pose.A, pose.B, pose.C)[lead][0]
+    pose = pose.shifted(x_face + s * (reach + p.gap) - lead_x)
+    box = Box(x_face - 1.5, x_face, hs) if s > 0 else Box(x_face, x_face + 1.5, hs)
+    return pose, Terrain((box,)), x_face
+
+
+def _default_duration(rover: Rover, p: DynamicsParams) -> float:
+    ramp = p.speed / p.acceleration
+    return ramp + 5.0 * rover.r / p.speed
+
+
+def simulate(
+    rover: Rover,
+    start: str = "front",
+    friction: tuple[float, float] = (0.55, 0.5),
+    duration: float | None = None,
+    params: DynamicsParams | None = None,
+    direction: str = "bogie",
+    record_dt: float = 0.01,
+    stop_when_climbed: bool = True,
+    after_climb: float = 0.5,
+    progress: Callable[[float, float], None] | bool | None = None,
+) -> SimResult:
+    """Drive the full six-wheel rover into a step and classify the run.
+
+    Parameters
+    ----------
+    rover : Rover
+        Geometry, masses and spring (``spring_preload`` N*m at psi0, ``spring_k`` N*m/rad)
+        of each side; the full rover is two such halves.
+    start : "front", "middle" or "rear"
+        Which wheels are against the step at t = 0 (see module docstring).
+    friction : (static, dynamic)
+        Friction coefficients for ground and step; how the pair becomes MuJoCo's single
+        coefficient is ``params.friction_model``.
+    duration : float, optional
+        Simulated time (s); default: the ramp time plus the time to travel 5 r at full
+        speed.
+    params : DynamicsParams, optional
+    direction : "bogie" (bogie forward, default) or "rocker" (rocker forward)
+    record_dt : sampling interval of the returned time series (s)
+    stop_when_climbed : end ``after_climb`` s after the leading wheels are up
+    progress : callable ``f(t, duration)``, True for a text bar on stderr, or None
+
+    Returns
+    -------
+    SimResult
+    """
+    mj = _mujoco()
+    p = params or DynamicsParams()
+    try:
+        mu_s, mu_d = (float(f) for f in friction)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"friction must be (static, dynamic), got {friction!r}") from exc
+    if not (0 <= mu_d <= mu_s and math.isfinite(mu_s)):
+        raise ValueError(f"friction must satisfy 0 <= dynamic <= static < inf, got {friction!r}")
+    T = _default_duration(rover, p) if duration is None else float(duration)
+    if not (math.isfinite(T) and T > 0):
+        raise ValueError(f"duration must be > 0 (s), got {duration!r}")
+    if not (record_dt > 0):
+        raise ValueError(f"record_dt must be > 0 (s), got {record_dt!r}")
+    pose, terrain, x_face = start_pose(rover, start, direction, p)
+    hs = terrain.boxes[0].height
+    mu0 = {"static": mu_s, "dynamic": mu_d, "stribeck": mu_s}[p.friction_model]
+    h = _build(rover, p, terrain, "full", mu0)
+    m, d = h.model, h.data
+    _set_pose(h, rover, pose, "full")
+    s = 1.0 if direction == "bogie" else -1.0
+    lead = _lead_index(direction, start)
+    lead_cols = [lead, lead + 3]
+    omega_max = p.speed / rover.r
+    alpha_max = p.acceleration / rover.r
+    const_spring = rover.spring_one_sided or rover.spring_k == 0
+    fp = flat_pose(rover)
+    nrec = int(round(T / record_dt))
+    every = max(1, int(round(record_dt / p.timestep)))
+    nsteps = nrec * every
+    cols = {k: [] for k in ("t", "x", "y", "z", "pitch", "ws", "fn", "fz", "tau", "cur",
+                            "wz", "wx", "psi", "mk")}  # fmt: skip
+    vel6 = np.zeros(6)
+    x0 = float(d.xpos[h.root_body][0])
+    gids = h.wheel_geoms
+    min_z_wheels = math.inf
+    ms = motor_step(p.motor, 0.0, np.zeros(6), p.speed_gain)
+    bar = _progress_bar if progress is True else (progress or None)
+    t_up = math.nan
+    wall0 = time.perf_counter()
+    for k in range(nsteps + 1):
+        if k % every == 0:
+            fn, fz = _wheel_contacts(h)
+            q = d.qpos[h.bogie_qpos]
+            cols["t"].append(d.time)
+            xp = d.xpos[h.root_body]
+            cols["x"].append(s * (x0 - xp[0]))
+            cols["y"].append(float(xp[1]))
+            cols["z"].append(float(xp[2]))
+            R = d.xmat[h.root_body].reshape(3, 3)
+            cols["pitch"].append(math.atan2(R[2, 0], R[0, 0]))
+            cols["ws"].append(s * d.qvel[h.wheel_dofs].copy())
+            cols["fn"].append(fn)
+            cols["fz"].append(fz)
+            cols["tau"].append(s * ms.torque)
+            cols["cur"].append(s * ms.current)
+            wz = d.xpos[h.wheel_bodies][:, 2].copy()
+            wx = d.xpos[h.wheel_bodies][:, 0].copy()
+            cols["wz"].append(wz)
+            cols["wx"].append(wx)
+            cols["psi"].append(fp.psi + q)
+            mk = np.array([-spring_torque(rover, float(qi)) for qi in q])
+            cols["mk"].append(mk)
+            # sinkage of wheels resting on flat ground (centre below r)
+            min_z_wheels = min(
+                min_z_wheels,
+                float(np.min(wz[wz < 0.5 * (rover.r + hs)]))
+                if np.any(wz < 0.5 * (rover.r + hs))
+                else math.inf,
+            )
+            lz = wz[lead_cols]
+            past = s * (x_face - wx[lead_cols])
+            if math.isnan(t_up) and np.all((lz >= hs + 0.75 * rover.r) & (past > 0)):
+                t_up = d.time
+            if bar and k % (every * 20) == 0:
+                bar(d.time, T)
+            if stop_when_climbed and not math.isnan(t_up) and d.time >= t_up + after_climb:
+                break
+        if k == nsteps:
+            break
+        omega = s * d.qvel[h.wheel_dofs]
+        ref = reference_speed(d.time, omega_max, alpha_max)
+        ms = motor_step(p.motor, ref, omega, p.speed_gain)
+        d.ctrl[:] = s * ms.torque
+        if p.friction_model == "stribeck":
+            v = _slip_speeds(h, vel6)
+            mu = mu_d + (mu_s - mu_d) * np.exp(-((v / p.stribeck_velocity) ** 2))
+            m.geom_friction[gids, 0] = mu
+        if const_spring:
+            q = d.qpos[h.bogie_qpos]
+            d.qfrc_applied[h.bogie_dofs] = [spring_torque(rover, float(qi)) for qi in q]
+        mj.mj_step(m, d)
+    wall = time.perf_counter() - wall0
+    if bar:
+        bar(d.time, T, done=True)
+    arr = {k: np.asarray(v) for k, v in cols.items()}
+    rim = np.mean(arr["ws"], axis=1) * rover.r
+    lead_past = s * (x_face - arr["wx"][:, lead_cols])
+    cl = classify(arr["t"], arr["x"], arr["wz"][:, lead_cols], lead_past, rim, hs, rover.r)
+    sink = max(0.0, rover.r - min_z_wheels) if math.isfinite(min_z_wheels) else 0.0
+    return SimResult(
+        climbed=cl.climbed, outcome=cl.outcome, t_climbed=cl.t_climbed,
+        t=arr["t"], x=arr["x"], y=arr["y"], z=arr["z"], pitch=arr["pitch"],
+        wheels=h.wheels, wheel_speed=arr["ws"], normal_forces=arr["fn"],
+        vertical_forces=arr["fz"], torque=arr["tau"], current=arr["cur"],
+        wheel_z=arr["wz"], psi=arr["psi"], spring_moment=arr["mk"],
+        real_time_factor=float(d.time / wall) if wall > 0 else math.inf, wall_time=wall,
+        start=start, direction=direction, friction=(mu_s, mu_d),
+        spring_preload=rover.spring_preload, spring_k=rover.spring_k,
+        timestep=p.timestep, max_sinkage=sink, slip=cl.slip,
+        meta={"friction_model": p.friction_model, "step_height_m": hs},
+    )  # fmt: skip
+
+
+def _progress_bar(t: float, total: float, done: bool = False) -> None:
+    frac = min(1.0, t / total) if total > 0 else 1.0
+    n = int(30 * frac)
+    sys.stderr.write(f"\r  [{'#' * n}{'.' * (30 - n)}] {t:6.2f} / {total:.2f} s")
+    if done:
+        sys.stderr.write("\n")
+    sys.stderr.flush()
+
+
+# -- settling at rest (statics cross-check) ------------------------------------------
+@dataclass(frozen=True)
+class Settled:
+    """Wheel normal forces (N) of the rover at rest, averaged over the final window."""
+
+    normal: np.ndarray  # per wheel (wheel_names(variant) order)
+    vertical: np.ndarray
+    wheels: tuple[str, ...]
+    weight: float  # N, of the simulated model (all bodies)
+    residual_speed: float  # max |qvel| at the end (rad/s or m/s)
+    max_sinkage: float  # m
+
+
+def settle(
+    rover: Rover,
+    h: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    slope: float = 0.0,
+    variant: str = "planar",
+    params: DynamicsParams | None = None,
+    friction: float = 1.0,
+    lock_wheels: bool | None = None,
+    duration: float = 1.5,
+    window: float = 0.3,
+) -> Settled:
+    """Let the rover come to rest and measure the wheel normal forces.
+
+    Either wheels on horizontal surfaces at contact heights ``h`` (m; blocks are added
+    under the raised wheels), or a uniform ``slope`` (rad, rising toward +x).  On
+    horizontal surfaces the wheels turn freely (no motor torque: each contact force
+    passes through the wheel centre, as in the paper's tables); on a slope they are
+    locked (wheel and link one body).
+
+    Returns
+    -------
+    Settled
+    """
+    mj = _mujoco()
+    p = params or DynamicsParams()
+    if slope != 0.0 and any(v != 0 for v in h):
+        raise ValueError("settle: give either contact heights h or a slope, not both")
+    if lock_wheels is None:
+        lock_wheels = slope != 0.0
+    if slope != 0.0:
+        pose = pose_on_profile(rover, Profile.slope(slope), 0.0)
+        terrain = Terrain(slope=slope)
+    else:
+        pose = solve_pose(rover, h)
+        xs = [pose.A[0], pose.B[0], pose.C[0]]
+        boxes = []
+        for i, hi in enumerate(h):
+            if hi > 0:  # a block under the wheel, up to half-way to its neighbours
+                x0 = 0.5 * (xs[i - 1] + xs[i]) if i > 0 else xs[i] - 0.5
+                x1 = 0.5 * (xs[i] + xs[i + 1]) if i < 2 else xs[i] + 0.5
+                boxes.append(Box(x0, x1, hi))
+        terrain = Terrain(tuple(boxes))
+    hd = _build(rover, p, terrain, variant, friction, lock_wheels)
+    m, d = hd.model, hd.data
+    _set_pose(hd, rover, pose, variant)
+    nsteps = int(round(duration / p.timestep))
+    nwin = max(1, int(round(window / p.timestep)))
+    fsum = np.zeros(len(hd.wheels))
+    zsum = np.zeros(len(hd.wheels))
+    cnt = 0
+    const_spring = rover.spring_one_sided or rover.spring_k == 0
+    zmin = math.inf
+    for k in range(nsteps):
+        if const_spring:
+            q = d.qpos[hd.bogie_qpos]
+            d.qfrc_applied[hd.bogie_dofs] = [spring_torque(rover, float(qi)) for qi in q]
+        mj.mj_step(m, d)
+        if k >= nsteps - nwin:
+            fn, fz = _wheel_contacts(hd)
+            fsum += fn
+            zsum += fz
+            cnt += 1
+            wz = d.xpos[hd.wheel_bodies][:, 2]
+            zmin = min(zmin, float(np.min(wz - np.array([h[i % 3] for i in range(len(wz))]))))
+    weight = float(np.sum(m.body_mass)) * rover.g
+    sink = max(0.0, rover.r - zmin) if slope == 0.0 else math.nan
+    return Settled(fsum / cnt, zsum / cnt, hd.wheels, weight, float(np.max(np.abs(d.qvel))), sink)

@@ -1,0 +1,642 @@
+"""The ``rbtools`` command line: rover answers without writing Python.
+
+``rbtools <command> [--rover FILE] [--json] ...``; ``rbtools <command> --help`` lists the
+options, each with its unit in the name (``--step-height-mm``) or in the help.  The
+rover comes from a rover file (``rovers/paper.toml``, the paper's rover, by default;
+see :mod:`rbtools.rover_file`).  Output is a table, or JSON with ``--json`` (units in
+the keys).  Bad input exits with status 2 and one line naming the parameter; no
+traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+import rbtools as rb
+from rbtools.rover_file import PAPER_ROVER_FILE, Friction, load_rover_file
+
+EXIT_USER_ERROR = 2
+EXIT_STALE = 1
+
+
+class UserError(ValueError):
+    """Bad input from the command line (reported in one line, exit status 2)."""
+
+
+# -- argument parsing -------------------------------------------------------------------
+class _Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are one line naming the option."""
+
+    def error(self, message: str):  # noqa: D401 - argparse API
+        self.exit(EXIT_USER_ERROR, f"{self.prog}: error: {message} (see `{self.prog} --help`)\n")
+
+
+def _finite(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not math.isfinite(v):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
+    return v
+
+
+def _positive(text: str) -> float:
+    v = _finite(text)
+    if v <= 0:
+        raise argparse.ArgumentTypeError(f"{text!r} must be > 0")
+    return v
+
+
+def _nonneg(text: str) -> float:
+    v = _finite(text)
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"{text!r} must be >= 0")
+    return v
+
+
+def _count(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if v < 2:
+        raise argparse.ArgumentTypeError(f"{text!r} must be >= 2")
+    return v
+
+
+def _common() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(add_help=False)
+    g = p.add_argument_group("rover and output")
+    g.add_argument(
+        "--rover",
+        metavar="FILE",
+        type=Path,
+        default=None,
+        help="rover file (TOML, units in the keys); default: the paper's rover, rovers/paper.toml",
+    )
+    g.add_argument("--json", action="store_true", help="print JSON (units in the keys)")
+    g.add_argument("--quiet", action="store_true", help="no progress display on stderr")
+    return p
+
+
+def _spring_options(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("spring (overrides the rover file)")
+    g.add_argument(
+        "--preload-nmm",
+        type=_finite,
+        metavar="MK0",
+        help="spring preload M_k0 at psi0 in N*mm (Eq. 14)",
+    )
+    g.add_argument(
+        "--k-nmm-per-rad", type=_nonneg, metavar="K", help="spring stiffness k in N*mm/rad"
+    )
+
+
+def _pose_options(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("ground under the wheels")
+    g.add_argument(
+        "--h-mm",
+        type=_finite,
+        nargs=3,
+        metavar=("HA", "HB", "HC"),
+        default=None,
+        help="heights of the contact points of wheels A, B, C in mm (default 0 0 0)",
+    )
+    g.add_argument(
+        "--alpha-deg",
+        type=_finite,
+        nargs=3,
+        metavar=("AA", "AB", "AC"),
+        default=None,
+        help="ground tangent angles at A, B, C in deg, positive rising toward the rear, "
+        "|alpha| <= 90 (default 0 0 0)",
+    )
+    g.add_argument(
+        "--slope-deg",
+        type=_finite,
+        metavar="ANGLE",
+        default=None,
+        help="a uniform slope in deg instead of --h-mm/--alpha-deg (positive: ground "
+        "rising toward the rear, the rover heading downhill)",
+    )
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``rbtools`` argument parser (all subcommands)."""
+    common = _common()
+    ap = _Parser(
+        prog="rbtools",
+        description="Statics, traction and design of rocker-bogie rover suspensions "
+        "(Cosenza et al., Robotica 2023). Units: mm, deg, N, N*mm as the option names say.",
+        epilog="Run `rbtools COMMAND --help` for the options of each command.",
+    )
+    ap.add_argument("--version", action="version", version=f"rbtools {rb.__version__}")
+    sub = ap.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+
+    p = sub.add_parser(
+        "rover",
+        parents=[common],
+        help="show the rover of a rover file (SI and file units)",
+        description="Read a rover file and print its parameters, e.g. to check a new file.",
+    )
+    p.set_defaults(func=cmd_rover)
+
+    p = sub.add_parser(
+        "pose",
+        parents=[common],
+        help="pose of the suspension on given ground (Eqs. 2-7)",
+        description="Solve the loop closure for the contact heights and ground angles and "
+        "print theta1..theta4 and psi (deg) and the points A..E (mm).",
+    )
+    _pose_options(p)
+    p.set_defaults(func=cmd_pose)
+
+    p = sub.add_parser(
+        "loads",
+        parents=[common],
+        help="static wheel loads on given ground (Tables II-III, Fig. 10)",
+        description="Vertical, normal and tangential ground reactions of wheels A, B, C "
+        "(N) standing still, for one pose or over a sweep of uniform slopes.",
+    )
+    _pose_options(p)
+    _spring_options(p)
+    g = p.add_argument_group("model")
+    g.add_argument(
+        "--mass-model",
+        choices=("wheels", "body"),
+        default="wheels",
+        help="wheels: body-payload at D and wheel-motor units at the wheel centres "
+        "(default); body: the whole mass at D",
+    )
+    g.add_argument(
+        "--line",
+        choices=("centre", "contact"),
+        default="centre",
+        help="vertical reactions through the wheel centres (default, the paper's tables) "
+        "or the contact points (Fig. 10); docs/errata.md#e4",
+    )
+    g.add_argument(
+        "--allow-liftoff",
+        action="store_true",
+        help="print the raw solution when a wheel would need a pulling reaction",
+    )
+    g.add_argument(
+        "--sweep-slope-deg",
+        type=_finite,
+        nargs=3,
+        metavar=("FROM", "TO", "N"),
+        default=None,
+        help="sweep uniform slopes from FROM to TO deg in N points (normal reactions, "
+        "lift-off reported), and print the slope range with both bogie wheels loaded",
+    )
+    p.set_defaults(func=cmd_loads)
+
+    p = sub.add_parser(
+        "climb",
+        parents=[common],
+        help="phase-by-phase grip margins for a step (Eqs. 10-21)",
+        description="For each phase of climbing a step (the first wheel pressed against "
+        "the face, then the second with the first on top, then the third), the forces "
+        "and grip margins with the given drive forces; feasible when every margin >= 0.",
+    )
+    _spring_options(p)
+    g = p.add_argument_group("step and drive")
+    g.add_argument(
+        "--step-height-mm",
+        type=_positive,
+        metavar="H",
+        default=None,
+        help="step height in mm (default: the wheel radius r, the paper's case)",
+    )
+    g.add_argument(
+        "--drive-n",
+        type=_finite,
+        nargs=3,
+        metavar=("FA", "FB", "FC"),
+        default=(0.5, 0.5, 0.5),
+        help="drive forces of wheels A, B, C in N, positive toward the step; the pressed "
+        "wheel's own entry is not used (default 0.5 0.5 0.5)",
+    )
+    g.add_argument(
+        "--friction",
+        type=_positive,
+        metavar="F",
+        default=None,
+        help="friction coefficient of ground and face (default: the rover file's static)",
+    )
+    g.add_argument(
+        "--direction",
+        choices=("bogie_forward", "rocker_forward"),
+        default="bogie_forward",
+        help="bogie forward (A climbs first, the paper's case) or rocker forward",
+    )
+    g.add_argument(
+        "--mass-model",
+        choices=("wheels", "body"),
+        default="wheels",
+        help="wheels (default) or body (whole weight at D, Section 4)",
+    )
+    g.add_argument(
+        "--phase",
+        choices=("A", "B", "C"),
+        action="append",
+        default=None,
+        help="only the phase with this wheel pressed against the face (repeatable)",
+    )
+    p.set_defaults(func=cmd_climb)
+
+    p = sub.add_parser(
+        "reproduce",
+        parents=[common],
+        help="write the reproduction report (reports/index.md and index.html)",
+        description="Regenerate the reproduction report: every table and figure of the "
+        "paper the project covers, the paper's value beside ours. Uses the built-in "
+        "paper rover (--rover is not used).",
+    )
+    p.add_argument("--out", type=Path, default=Path("reports"), help="output folder")
+    p.add_argument("--dynamics", action="store_true", help="include the MuJoCo scenarios")
+    p.set_defaults(func=cmd_reproduce)
+
+    p = sub.add_parser(
+        "derive-check",
+        parents=[common],
+        help="is generated/ what `make derive` would write now? (exit 1 if stale)",
+        description="Compare generated/manifest.json with the hash of derive/*.py and of "
+        "every artifact, without SymPy. Exit status 0 fresh, 1 stale.",
+    )
+    p.set_defaults(func=cmd_derive_check)
+    _add_optional_commands(sub, common)
+    return ap
+
+
+def _add_optional_commands(sub, common) -> None:
+    """Commands whose library functions land with other issues (min-preload, ...)."""
+
+
+# -- helpers ------------------------------------------------------------------------------
+def load_rover(args) -> tuple[rb.Rover, Friction | None]:
+    """The rover (with spring overrides) and friction of the command line."""
+    path = args.rover if args.rover is not None else PAPER_ROVER_FILE
+    rover, friction = load_rover_file(path)
+    changes = {}
+    if getattr(args, "preload_nmm", None) is not None:
+        changes["spring_preload"] = args.preload_nmm / 1000
+    if getattr(args, "k_nmm_per_rad", None) is not None:
+        changes["spring_k"] = args.k_nmm_per_rad / 1000
+    return (rover.with_(**changes) if changes else rover), friction
+
+
+def _static_friction(args, friction: Friction | None) -> float:
+    if getattr(args, "friction", None) is not None:
+        return args.friction
+    if friction is None:
+        raise UserError("--friction: the rover file has no [friction] table; give --friction F")
+    return friction.static
+
+
+def _pose(args, rover: rb.Rover) -> rb.Pose:
+    if args.slope_deg is not None:
+        if args.h_mm is not None or args.alpha_deg is not None:
+            raise UserError("--slope-deg cannot be combined with --h-mm or --alpha-deg")
+        if not abs(args.slope_deg) < 90:
+            raise UserError(f"--slope-deg must lie in (-90, 90) deg, got {args.slope_deg}")
+        return rb.pose_on_profile(rover, rb.Profile.slope(math.radians(args.slope_deg)), 0.0)
+    h = [v / 1000 for v in (args.h_mm or (0, 0, 0))]
+    alpha = [math.radians(v) for v in (args.alpha_deg or (0, 0, 0))]
+    for w, a in zip("ABC", args.alpha_deg or (0, 0, 0)):
+        if abs(a) > 90:
+            raise UserError(f"--alpha-deg for wheel {w} must satisfy |alpha| <= 90 deg, got {a}")
+    return rb.solve_pose(rover, h, alpha)
+
+
+def _fmt(v, nd: int = 4) -> str:
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, float):
+        if not math.isfinite(v):
+            return str(v)
+        return f"{0.0 if abs(v) < 0.5 * 10.0**-nd else v:.{nd}f}"
+    return str(v)
+
+
+def table(headers: Sequence[str], rows: Sequence[Sequence], nd: int = 4) -> str:
+    """A plain-text table with right-aligned numbers."""
+    cells = [[_fmt(c, nd) for c in r] for r in rows]
+    n = len(headers)
+    widths = [max([len(headers[i])] + [len(r[i]) for r in cells]) for i in range(n)]
+    numeric = [
+        all(isinstance(r[i], (int, float)) and not isinstance(r[i], bool) for r in rows)
+        for i in range(n)
+    ]
+    out = [
+        "  ".join(h.rjust(w) if num else h.ljust(w) for h, w, num in zip(headers, widths, numeric)),
+        "  ".join("-" * w for w in widths),
+    ]
+    for r in cells:
+        out.append(
+            "  ".join(c.rjust(w) if num else c.ljust(w) for c, w, num in zip(r, widths, numeric))
+        )
+    return "\n".join(line.rstrip() for line in out)
+
+
+def _emit(args, data: dict, text: str) -> None:
+    if args.json:
+        print(json.dumps(data, indent=2, allow_nan=True))
+    else:
+        print(text)
+
+
+def _progress(args, total: int, label: str):
+    from rbtools.report.core import Progress
+
+    return Progress(total, label, enabled=not getattr(args, "quiet", False))
+
+
+def _pose_dict(pose: rb.Pose) -> dict:
+    d = {f"{k}_deg": v for k, v in pose.degrees().items()}
+    for name in "ABCDE":
+        x, z = getattr(pose, name)
+        d[f"{name}_mm"] = [x * 1000, z * 1000]
+    d["h_mm"] = [v * 1000 for v in pose.h]
+    d["alpha_deg"] = [math.degrees(v) for v in pose.alpha]
+    return d
+
+
+def _rover_header(args, rover: rb.Rover) -> str:
+    path = args.rover if args.rover is not None else PAPER_ROVER_FILE
+    spring = (
+        f", spring M_k0 = {rover.spring_preload * 1000:g} N*mm, k = {rover.spring_k * 1000:g} "
+        "N*mm/rad"
+        if rover.spring_preload or rover.spring_k
+        else ", no spring"
+    )
+    return f"rover: {path} (W = {rover.weight:.4f} N{spring})"
+
+
+# -- commands -----------------------------------------------------------------------------
+def cmd_rover(args) -> int:
+    rover, friction = load_rover(args)
+    rows = [
+        ("L1 (bogie A-E)", rover.L1 * 1000, "mm"),
+        ("L2 (bogie E-B)", rover.L2 * 1000, "mm"),
+        ("L3 (rocker C-D)", rover.L3 * 1000, "mm"),
+        ("L4 (rocker E-D)", rover.L4 * 1000, "mm"),
+        ("r (wheel radius)", rover.r * 1000, "mm"),
+        ("gamma (bogie angle)", math.degrees(rover.gamma), "deg"),
+        ("beta (rocker angle)", math.degrees(rover.beta), "deg"),
+        ("m_body", rover.m_body, "kg"),
+        ("m_wheel", rover.m_wheel, "kg"),
+        ("g", rover.g, "m/s^2"),
+        ("e (eccentricity)", rover.e * 1000, "mm"),
+        ("spring preload M_k0", rover.spring_preload * 1000, "N*mm"),
+        ("spring stiffness k", rover.spring_k * 1000, "N*mm/rad"),
+        ("spring one-sided", rover.spring_one_sided, ""),
+        ("weight W (half rover)", rover.weight, "N"),
+        ("bogie span p", rover.bogie_span * 1000, "mm"),
+        ("h_max (Eq. 20)", rb.h_max(rover) * 1000, "mm"),
+    ]
+    if friction is not None:
+        rows += [
+            ("friction static", friction.static, "-"),
+            ("friction dynamic", friction.dynamic, "-"),
+        ]
+    data = {
+        "rover_SI": rover.to_dict(),
+        "weight_N": rover.weight,
+        "h_max_mm": rb.h_max(rover) * 1000,
+    }
+    data["friction"] = friction._asdict() if friction is not None else None
+    _emit(
+        args, data, _rover_header(args, rover) + "\n" + table(("parameter", "value", "unit"), rows)
+    )
+    return 0
+
+
+def cmd_pose(args) -> int:
+    rover, _ = load_rover(args)
+    pose = _pose(args, rover)
+    deg = pose.degrees()
+    rows = [(k, deg[k], "deg") for k in ("theta1", "theta2", "theta3", "theta4", "psi")]
+    rows += [
+        (f"{n} (x, z)", f"{getattr(pose, n)[0] * 1000:.3f}, {getattr(pose, n)[1] * 1000:.3f}", "mm")
+        for n in "ABCDE"
+    ]
+    text = _rover_header(args, rover) + "\n" + table(("quantity", "value", "unit"), rows, 3)
+    _emit(args, _pose_dict(pose), text)
+    return 0
+
+
+def cmd_loads(args) -> int:
+    rover, _ = load_rover(args)
+    if args.sweep_slope_deg is not None:
+        return _loads_sweep(args, rover)
+    pose = _pose(args, rover)
+    R = rb.static_reactions(
+        rover,
+        pose,
+        mass_model=args.mass_model,
+        line=args.line,
+        on_liftoff="report" if args.allow_liftoff else "raise",
+    )
+    rows = [
+        (w, R.vertical[i], R.normal[i], R.tangential[i], R.vertical[i] / R.weight)
+        for i, w in enumerate("ABC")
+    ]
+    text = "\n".join(
+        [
+            _rover_header(args, rover),
+            f"mass model {args.mass_model}, reactions through the {args.line} line, "
+            f"spring moment {R.spring_moment * 1000:.4g} N*mm, "
+            f"psi = {pose.degrees()['psi']:.3f} deg",
+            table(("wheel", "vertical (N)", "normal (N)", "tangential (N)", "share"), rows),
+        ]
+    )
+    if R.lifted_off:
+        text += f"\nLIFT-OFF: wheel(s) {', '.join(R.lifted_off)} would need a pulling reaction"
+    data = {
+        "vertical_N": list(R.vertical),
+        "normal_N": list(R.normal),
+        "tangential_N": list(R.tangential),
+        "spring_moment_Nmm": R.spring_moment * 1000,
+        "weight_N": R.weight,
+        "mass_model": R.mass_model,
+        "line": R.line,
+        "lifted_off": list(R.lifted_off),
+        "pose": _pose_dict(pose),
+    }
+    _emit(args, data, text)
+    return 0
+
+
+def _loads_sweep(args, rover: rb.Rover) -> int:
+    if args.slope_deg is not None or args.h_mm is not None or args.alpha_deg is not None:
+        raise UserError(
+            "--sweep-slope-deg cannot be combined with --slope-deg, --h-mm, --alpha-deg"
+        )
+    lo, hi, n = args.sweep_slope_deg
+    if n != int(n) or n < 2:
+        raise UserError(f"--sweep-slope-deg N must be a whole number >= 2, got {n:g}")
+    if not (-90 < lo < 90 and -90 < hi < 90):
+        raise UserError("--sweep-slope-deg FROM and TO must lie in (-90, 90) deg")
+    n = int(n)
+    rows, pts = [], []
+    with _progress(args, n, "slope sweep") as prog:
+        for i in range(n):
+            a = lo + (hi - lo) * i / (n - 1)
+            try:
+                R = rb.reactions_on_slope(rover, math.radians(a), args.mass_model, args.line)
+                rows.append((a, *R.normal, ", ".join(R.lifted_off) or "-"))
+                pts.append(
+                    {"slope_deg": a, "normal_N": list(R.normal), "lifted_off": list(R.lifted_off)}
+                )
+            except ValueError as exc:  # pose unreachable on this slope
+                rows.append((a, math.nan, math.nan, math.nan, "unreachable"))
+                pts.append({"slope_deg": a, "normal_N": None, "error": str(exc)})
+            prog.update()
+    try:
+        lim = [math.degrees(v) for v in rb.slope_limits(rover, args.mass_model, args.line)]
+        lim_text = f"both bogie wheels loaded for slopes {lim[0]:.3f} .. {lim[1]:.3f} deg"
+    except ValueError as exc:
+        lim, lim_text = None, f"slope range: {exc}"
+    text = "\n".join(
+        [
+            _rover_header(args, rover),
+            f"mass model {args.mass_model}, reactions through the {args.line} line",
+            table(("slope (deg)", "R_AN (N)", "R_BN (N)", "R_CN (N)", "lift-off"), rows),
+            lim_text,
+        ]
+    )
+    _emit(args, {"sweep": pts, "slope_limits_deg": lim}, text)
+    return 0
+
+
+def cmd_climb(args) -> int:
+    rover, friction = load_rover(args)
+    f = _static_friction(args, friction)
+    H = rover.r if args.step_height_mm is None else args.step_height_mm / 1000
+    order = "ABC" if args.direction == "bogie_forward" else "CBA"
+    phases = [w for w in order if args.phase is None or w in args.phase]
+    out, rows = [], []
+    for w in phases:
+        try:
+            c = rb.against_step(
+                rover, w, args.drive_n, f, args.mass_model, step_height=H, direction=args.direction
+            )
+        except ValueError as exc:  # inputs are checked above: the phase's pose fails
+            out.append({"pressed": w, "reachable": False, "reason": str(exc)})
+            rows.append((w, "-", "-", "-", "-", "-", "unreachable"))
+            continue
+        out.append(
+            {
+                "pressed": w,
+                "reachable": True,
+                "vertical_N": list(c.vertical),
+                "normal_N": list(c.normal),
+                "tangential_N": list(c.tangential),
+                "push_N": c.push,
+                "spring_moment_Nmm": c.spring_moment * 1000,
+                "margins_N": dict(c.margins),
+                "binding": c.binding,
+                "min_margin_N": c.min_margin,
+                "feasible": c.feasible,
+            }
+        )
+        rows.append(
+            (
+                w,
+                c.vertical[0],
+                c.vertical[1],
+                c.vertical[2],
+                c.push,
+                f"{c.min_margin:+.4f} ({c.binding})",
+                "feasible" if c.feasible else "NOT feasible",
+            )
+        )
+    lines = [
+        _rover_header(args, rover),
+        f"step {H * 1000:g} mm, friction {f:g}, drive F = "
+        f"({', '.join(f'{v:g}' for v in args.drive_n)}) N, {args.direction}, "
+        f"mass model {args.mass_model}",
+        table(
+            ("pressed", "V_A (N)", "V_B (N)", "V_C (N)", "push (N)", "min margin (N)", "result"),
+            rows,
+        ),
+    ]
+    for o in out:
+        if o["reachable"]:
+            m = ", ".join(f"{k} {v:+.4f}" for k, v in o["margins_N"].items())
+            lines.append(f"  {o['pressed']} pressed: margins (N) {m}")
+        else:
+            lines.append(f"  {o['pressed']} pressed: {o['reason']}")
+    data = {
+        "step_height_mm": H * 1000,
+        "friction": f,
+        "drive_N": list(args.drive_n),
+        "direction": args.direction,
+        "mass_model": args.mass_model,
+        "phases": out,
+        "feasible": all(o.get("feasible", False) for o in out),
+    }
+    _emit(args, data, "\n".join(lines))
+    return 0
+
+
+def cmd_reproduce(args) -> int:
+    from rbtools.report.__main__ import main as report_main
+
+    argv = ["--out", str(args.out)]
+    if args.dynamics:
+        argv.append("--dynamics")
+    if args.quiet:
+        argv.append("--quiet")
+    return report_main(argv)
+
+
+def cmd_derive_check(args) -> int:
+    from rbtools.freshness import check_generated
+
+    try:
+        f = check_generated()
+    except FileNotFoundError as exc:
+        raise UserError(str(exc)) from None
+    data = {
+        "fresh": f.fresh,
+        "source_hash": f.source_hash,
+        "recorded_hash": f.recorded_hash,
+        "changed_sources": list(f.changed_sources),
+        "bad_artifacts": list(f.bad_artifacts),
+    }
+    _emit(args, data, f.message())
+    return 0 if f.fresh else EXIT_STALE
+
+
+# -- entry point --------------------------------------------------------------------------
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the exit status (0 ok, 1 stale/failed check,
+    2 bad input)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    prog = f"rbtools {args.command}"
+    try:
+        return int(args.func(args) or 0)
+    except (ValueError, FileNotFoundError) as exc:  # user errors: one line, no traceback
+        msg = " ".join(str(exc).split())
+        print(f"{prog}: error: {msg}", file=sys.stderr)
+        return EXIT_USER_ERROR
+    except KeyboardInterrupt:
+        print(f"{prog}: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:  # output piped into `head` and closed
+        sys.stderr.close()
+        return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

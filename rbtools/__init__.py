@@ -48,3 +48,19 @@ __all__ = [
 ]
 
 __version__ = "0.1.0"
+
+
+def simulate(rover, start="front", friction=(0.55, 0.5), duration=None, **kw):
+    """Drive the full six-wheel rover into a step in MuJoCo (paper Section 6).
+
+    A thin wrapper: MuJoCo is imported only here, so ``import rbtools`` works without
+    it.  See :func:`rbtools.dynamics.simulate` for the parameters; returns a
+    :class:`rbtools.dynamics.SimResult` (``climbed``, ``t``, ``x``, ``normal_forces``,
+    ``real_time_factor``, ...).
+    """
+    from rbtools.dynamics.simulate import simulate as _simulate
+
+    return _simulate(rover, start=start, friction=friction, duration=duration, **kw)
+
+
+__all__.append("simulate")

@@ -4,8 +4,9 @@ Every step, for each wheel with speed ``omega`` (rad/s):
 
 1. reference speed (the drive law): ``omega_ref(t) = min(omega_max, a_max t / r)``, the
    speed rising to its maximum without exceeding the maximum acceleration;
-2. speed loop: ``V = K_e N omega_ref + R i0 sign(omega_ref) + G (omega_ref - omega)`` clipped to the
-   supply voltage (back-EMF feed-forward plus a proportional term);
+2. speed loop: ``V = K_e N omega_ref + R i0 sign(omega_ref) + G e + G_i int(e) dt``
+   with ``e = omega_ref - omega``, clipped to the supply voltage (back-EMF feed-forward
+   plus a PI term whose integral stops growing while the voltage or current saturates);
 3. electrical equation (inductance neglected): ``i = (V - K_e N omega) / R``, clipped
    to the driver current limit;
 4. mechanical equation: ``tau = eta N K_t (i - i0 s(omega))`` with ``s`` a smooth sign,
@@ -42,7 +43,11 @@ def reference_speed(t: float, omega_max: float, alpha_max: float) -> float:
 
 
 def motor_step(
-    motor: GearMotor, omega_ref: np.ndarray | float, omega: np.ndarray, gain: float
+    motor: GearMotor,
+    omega_ref: np.ndarray | float,
+    omega: np.ndarray,
+    gain: float,
+    integral: np.ndarray | float = 0.0,
 ) -> MotorState:
     """Voltage, current and wheel torque of the motors for the wheel speeds ``omega``.
 
@@ -51,12 +56,13 @@ def motor_step(
     motor : GearMotor
     omega_ref : reference wheel speed(s) (rad/s)
     omega : measured wheel speeds (rad/s)
-    gain : speed-loop gain (V per rad/s of wheel speed error)
+    gain : speed-loop proportional gain (V per rad/s of wheel speed error)
+    integral : the speed loop's integral term (V), see :class:`SpeedLoop`
     """
     omega = np.asarray(omega, dtype=float)
     N, R, k = motor.gear_ratio, motor.resistance, motor.k_t
     ref = np.asarray(omega_ref, dtype=float)
-    v = k * N * ref + R * motor.no_load_current * np.sign(ref) + gain * (ref - omega)
+    v = k * N * ref + R * motor.no_load_current * np.sign(ref) + gain * (ref - omega) + integral
     v = np.clip(v, -motor.voltage, motor.voltage)
     i = np.clip((v - k * N * omega) / R, -motor.current_limit, motor.current_limit)
     fr = motor.no_load_current * np.tanh(omega / _OMEGA_EPS)
@@ -71,3 +77,20 @@ def steady_speed(motor: GearMotor, voltage: float, load_torque: float) -> float:
     N, R, k, eta = motor.gear_ratio, motor.resistance, motor.k_t, motor.efficiency
     i = load_torque / (eta * N * k) + motor.no_load_current
     return (voltage - R * i) / (k * N)
+
+
+class SpeedLoop:
+    """Integral state of the wheel speed loops (anti-windup: the integral is frozen on
+    wheels whose voltage or current is at its limit)."""
+
+    def __init__(self, n: int, gain_i: float):
+        if not gain_i >= 0:
+            raise ValueError(f"gain_i must be >= 0 (V per rad), got {gain_i!r}")
+        self.gain_i = gain_i
+        self.integral = np.zeros(n)
+
+    def update(self, motor: GearMotor, state: MotorState, error: np.ndarray, dt: float):
+        free = (np.abs(state.voltage) < motor.voltage) & (
+            np.abs(state.current) < motor.current_limit
+        )
+        self.integral = self.integral + np.where(free, self.gain_i * error * dt, 0.0)

@@ -188,6 +188,8 @@ class DynamicsParams:
     speed_gain : float
         Proportional gain of the wheel speed loop (V per rad/s), on top of the
         back-EMF feed-forward.
+    speed_gain_i : float
+        Integral gain of the wheel speed loop (V per rad).
     timestep : float
         Integration step (s).
     solref : (float, float)
@@ -217,7 +219,8 @@ class DynamicsParams:
     motor: GearMotor = field(default_factory=GearMotor)
     speed: float = 0.02
     acceleration: float = 0.1
-    speed_gain: float = 2.0
+    speed_gain: float = 5.0
+    speed_gain_i: float = 50.0
     timestep: float = 5e-4
     solref: tuple[float, float] = (0.004, 1.0)
     solimp: tuple[float, float, float] = (0.95, 0.99, 0.001)
@@ -232,7 +235,7 @@ class DynamicsParams:
             self,
             ("track", "wheel_width", "link_mass", "link_radius", "speed", "acceleration",
              "timestep", "impratio", "stribeck_velocity"),
-            ("speed_gain", "gap"),
+            ("speed_gain", "speed_gain_i", "gap"),
         )  # fmt: skip
         if self.friction_model not in ("stribeck", "static", "dynamic"):
             raise ValueError(

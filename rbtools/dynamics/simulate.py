@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rbtools.dynamics.mjcf import Box, Terrain, mjcf, spring_torque, wheel_names
-from rbtools.dynamics.motors import motor_step, reference_speed
+from rbtools.dynamics.motors import SpeedLoop, motor_step, reference_speed
 from rbtools.dynamics.params import DynamicsParams
 from rbtools.geometry import Rover
 from rbtools.pose import Pose, Profile, flat_pose, pose_on_profile, solve_pose
@@ -139,8 +139,8 @@ class SimResult:
     pitch : (n,) chassis pitch, counter-clockwise in the x-z drawing (rad)
     wheel_speed : (n, 6) wheel speeds, positive rolling forward (rad/s)
     normal_forces : (n, 6) wheel contact normal force, summed over the wheel's contacts
-        with ground and step (N)
-    vertical_forces : (n, 6) vertical component of the wheel contact forces (N)
+        with ground and step, mean over the record interval before each sample (N)
+    vertical_forces : (n, 6) vertical component of the wheel contact forces (N), same
     torque : (n, 6) motor torque at the wheel (N*m)
     current : (n, 6) motor current (A)
     psi : (n, 2) rocker-bogie angle psi of each side (rad)
@@ -429,12 +429,21 @@ def simulate(
     gids = h.wheel_geoms
     min_z_wheels = math.inf
     ms = motor_step(p.motor, 0.0, np.zeros(6), p.speed_gain)
+    loop = SpeedLoop(6, p.speed_gain_i)
     bar = _progress_bar if progress is True else (progress or None)
     t_up = math.nan
     wall0 = time.perf_counter()
+    acc_n = np.zeros(6)
+    acc_z = np.zeros(6)
+    n_acc = 0
     for k in range(nsteps + 1):
+        fn, fz = _wheel_contacts(h)
+        acc_n += fn
+        acc_z += fz
+        n_acc += 1
         if k % every == 0:
-            fn, fz = _wheel_contacts(h)
+            fn, fz = acc_n / n_acc, acc_z / n_acc  # mean over the record interval
+            acc_n, acc_z, n_acc = np.zeros(6), np.zeros(6), 0
             q = d.qpos[h.bogie_qpos]
             cols["t"].append(d.time)
             xp = d.xpos[h.root_body]
@@ -474,7 +483,8 @@ def simulate(
             break
         omega = s * d.qvel[h.wheel_dofs]
         ref = reference_speed(d.time, omega_max, alpha_max)
-        ms = motor_step(p.motor, ref, omega, p.speed_gain)
+        ms = motor_step(p.motor, ref, omega, p.speed_gain, loop.integral)
+        loop.update(p.motor, ms, ref - omega, p.timestep)
         d.ctrl[:] = s * ms.torque
         if p.friction_model == "stribeck":
             v = _slip_speeds(h, vel6)

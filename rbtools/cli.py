@@ -600,10 +600,10 @@ def cmd_reproduce(args) -> int:
 
 
 def cmd_derive_check(args) -> int:
-    from rbtools.freshness import check_generated
+    from rbtools import freshness
 
     try:
-        f = check_generated()
+        f = freshness.check_generated(freshness.DERIVE_DIR, freshness.GENERATED_DIR)
     except FileNotFoundError as exc:
         raise UserError(str(exc)) from None
     data = {

@@ -1,0 +1,251 @@
+"""The ``rbtools`` command line: answers agree with the library, errors are one line."""
+
+import json
+import math
+import shutil
+import subprocess
+import sys
+from importlib.metadata import entry_points
+
+import pytest
+
+import rbtools as rb
+from rbtools import cli, freshness
+from rbtools.rover_file import PAPER_ROVER_FILE, Friction, dump_rover
+
+
+def run(capsys, *argv):
+    code = cli.main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def run_json(capsys, *argv):
+    code, out, err = run(capsys, *argv, "--json", "--quiet")
+    assert code == 0, err
+    return json.loads(out)
+
+
+def test_console_script_is_declared():
+    eps = entry_points(group="console_scripts")
+    assert [e.value for e in eps if e.name == "rbtools"] == ["rbtools.cli:main"]
+
+
+def subcommands():
+    parser = cli.build_parser()
+    action = next(a for a in parser._actions if a.dest == "command")
+    return sorted(action.choices)
+
+
+@pytest.mark.parametrize("cmd", subcommands())
+def test_every_subcommand_has_help_and_the_rover_option(capsys, cmd):
+    with pytest.raises(SystemExit) as ei:
+        cli.main([cmd, "--help"])
+    assert ei.value.code == 0
+    out = capsys.readouterr().out
+    assert "--rover FILE" in out and "--json" in out
+
+
+def test_numeric_options_state_their_unit():
+    """Every option taking numbers says its unit in its name or its help."""
+    units = ("mm", "deg", " N", "N*mm", "(-)", "coefficient", "number")
+    parser = cli.build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    checked = 0
+    for name, p in sub.choices.items():
+        for a in p._actions:
+            if a.type in (cli._finite, cli._positive, cli._nonneg):
+                text = " ".join(a.option_strings) + " " + (a.help or "")
+                assert any(u in text for u in units), f"{name} {a.option_strings}: no unit"
+                checked += 1
+    assert checked >= 8
+
+
+def test_pose_matches_solve_pose(capsys):
+    d = run_json(capsys, "pose", "--h-mm", "0", "0", "33")
+    pose = rb.solve_pose(rb.Rover.paper(), (0, 0, 0.033))
+    for k, v in pose.degrees().items():
+        assert d[f"{k}_deg"] == pytest.approx(v, abs=1e-12)
+    assert d["E_mm"] == pytest.approx([c * 1000 for c in pose.E])
+
+
+def test_pose_table_output(capsys):
+    code, out, _ = run(capsys, "pose")
+    assert code == 0
+    assert "theta1" in out and "45.000" in out and "deg" in out
+    assert "rovers/paper.toml" in out
+
+
+def test_loads_matches_static_reactions(capsys):
+    d = run_json(capsys, "loads", "--h-mm", "0", "33", "33", "--mass-model", "body")
+    rover = rb.Rover.paper()
+    R = rb.static_reactions(rover, rb.solve_pose(rover, (0, 0.033, 0.033)), mass_model="body")
+    assert d["vertical_N"] == pytest.approx(list(R.vertical), abs=1e-12)
+    assert sum(d["vertical_N"]) == pytest.approx(rover.weight)
+
+
+def test_loads_slope_and_line(capsys):
+    d = run_json(capsys, "loads", "--slope-deg", "20", "--line", "contact")
+    R = rb.reactions_on_slope(rb.Rover.paper(), math.radians(20), "wheels", "contact")
+    assert d["normal_N"] == pytest.approx(list(R.normal), abs=1e-12)
+
+
+def test_spring_options_override_the_rover_file(capsys):
+    d = run_json(capsys, "loads", "--preload-nmm", "10", "--k-nmm-per-rad", "20")
+    rover = rb.Rover.paper(spring_preload=0.010, spring_k=0.020)
+    R = rb.static_reactions(rover, rb.solve_pose(rover, (0, 0, 0)))
+    assert d["spring_moment_Nmm"] == pytest.approx(10.0)
+    assert d["vertical_N"] == pytest.approx(list(R.vertical), abs=1e-12)
+    plain = run_json(capsys, "loads")
+    assert plain["vertical_N"][0] > d["vertical_N"][0]  # the preload unloads A
+
+
+def test_rover_option_reads_a_users_file(capsys, tmp_path):
+    mine = rb.Rover.paper(L3=0.14, m_body=0.8, spring_preload=0.005)
+    path = tmp_path / "mine.toml"
+    path.write_text(dump_rover(mine, Friction(0.8, 0.7)))
+    d = run_json(capsys, "loads", "--rover", str(path))
+    R = rb.static_reactions(mine, rb.solve_pose(mine, (0, 0, 0)))
+    assert d["vertical_N"] == pytest.approx(list(R.vertical), abs=1e-12)
+    shown = run_json(capsys, "rover", "--rover", str(path))
+    assert shown["rover_SI"]["L3"] == 0.14 and shown["friction"]["static"] == 0.8
+
+
+def test_slope_sweep_progress_goes_to_stderr(capsys):
+    code, out, err = run(capsys, "loads", "--sweep-slope-deg", "-20", "20", "5", "--json")
+    assert code == 0
+    d = json.loads(out)  # stdout is clean JSON
+    assert [p["slope_deg"] for p in d["sweep"]] == [-20, -10, 0, 10, 20]
+    assert "slope sweep" in err and "5/5" in err
+    lo, hi = (math.degrees(v) for v in rb.slope_limits(rb.Rover.paper(), "wheels", "centre"))
+    assert d["slope_limits_deg"] == pytest.approx([lo, hi])
+
+
+def test_climb_matches_against_step(capsys):
+    d = run_json(capsys, "climb", "--drive-n", "0", "0.4", "0.6", "--friction", "0.9")
+    rover = rb.Rover.paper()
+    assert [p["pressed"] for p in d["phases"]] == ["A", "B", "C"]
+    for p in d["phases"]:
+        c = rb.against_step(rover, p["pressed"], (0, 0.4, 0.6), 0.9)
+        assert p["vertical_N"] == pytest.approx(list(c.vertical), abs=1e-12)
+        assert p["push_N"] == pytest.approx(c.push, abs=1e-12)
+        assert p["margins_N"] == pytest.approx(c.margins, abs=1e-12)
+        assert p["feasible"] == c.feasible
+    assert d["feasible"] == all(p["feasible"] for p in d["phases"])
+
+
+def test_climb_uses_the_rover_files_static_friction(capsys):
+    d = run_json(capsys, "climb", "--phase", "A")
+    assert d["friction"] == 0.55 and len(d["phases"]) == 1
+    c = rb.against_step(rb.Rover.paper(), "A", (0.5, 0.5, 0.5), 0.55)
+    assert d["phases"][0]["min_margin_N"] == pytest.approx(c.min_margin)
+
+
+def test_climb_rocker_forward_order(capsys):
+    d = run_json(capsys, "climb", "--direction", "rocker_forward", "--friction", "1")
+    assert [p["pressed"] for p in d["phases"]] == ["C", "B", "A"]
+
+
+def test_climb_too_high_step_reports_unreachable_phases(capsys):
+    d = run_json(capsys, "climb", "--step-height-mm", "120")
+    assert d["phases"][0]["reachable"] and not d["phases"][1]["reachable"]
+    assert "step_height" in d["phases"][1]["reason"]
+    assert d["feasible"] is False
+
+
+def test_climb_without_friction_names_the_option(capsys, tmp_path):
+    path = tmp_path / "nofriction.toml"
+    path.write_text(dump_rover(rb.Rover.paper()))
+    code, out, err = run(capsys, "climb", "--rover", str(path))
+    assert code == 2 and "--friction" in err and out == ""
+
+
+@pytest.mark.parametrize(
+    "argv,names",
+    [
+        (["pose", "--h-mm", "0", "0", "nan"], "--h-mm"),
+        (["pose", "--h-mm", "0", "0"], "--h-mm"),
+        (["pose", "--alpha-deg", "0", "0", "100"], "--alpha-deg"),
+        (["pose", "--slope-deg", "95"], "--slope-deg"),
+        (["pose", "--slope-deg", "5", "--h-mm", "0", "0", "0"], "--slope-deg"),
+        (["loads", "--h-mm", "0", "0", "300"], "wheel C unreachable"),
+        (["loads", "--mass-model", "payload"], "--mass-model"),
+        (["loads", "--sweep-slope-deg", "-10", "10", "2.5"], "--sweep-slope-deg"),
+        (["loads", "--k-nmm-per-rad", "-1"], "--k-nmm-per-rad"),
+        (["climb", "--step-height-mm", "0"], "--step-height-mm"),
+        (["climb", "--friction", "abc"], "--friction"),
+        (["climb", "--drive-n", "1", "inf", "1"], "--drive-n"),
+        (["pose", "--rover", "/nonexistent/rover.toml"], "/nonexistent/rover.toml"),
+        (["frobnicate"], "frobnicate"),
+    ],
+)
+def test_bad_input_gives_one_line_naming_the_parameter(capsys, argv, names):
+    try:
+        code = cli.main(argv)
+    except SystemExit as exc:  # argparse errors
+        code = exc.code
+    out, err = capsys.readouterr()
+    assert code == cli.EXIT_USER_ERROR
+    assert names in err
+    assert len(err.strip().splitlines()) == 1, err
+    assert "Traceback" not in err and out == ""
+
+
+def test_bad_rover_file_names_the_key(capsys, tmp_path):
+    path = tmp_path / "bad.toml"
+    path.write_text(PAPER_ROVER_FILE.read_text().replace("L1_mm = 72.5", "L1 = 72.5"))
+    code, _, err = run(capsys, "pose", "--rover", str(path))
+    assert code == 2 and "L1" in err and "unit is missing" in err and str(path) in err
+
+
+def test_no_traceback_from_the_installed_command():
+    """The real console process: exit 2, one line on stderr."""
+    exe = shutil.which("rbtools", path=str(sys.executable).rsplit("/", 1)[0])
+    cmd = [exe] if exe else [sys.executable, "-m", "rbtools.cli"]
+    p = subprocess.run([*cmd, "pose", "--h-mm", "0", "0", "nan"], capture_output=True, text=True)
+    assert p.returncode == 2
+    assert p.stderr.count("\n") == 1 and "--h-mm" in p.stderr and "Traceback" not in p.stderr
+
+
+# -- derive-check ---------------------------------------------------------------------------
+def test_sympy_free_hash_equals_the_exporters():
+    from derive.export import source_hash
+
+    assert freshness.source_hash() == source_hash()
+
+
+def test_derive_check_fresh(capsys):
+    code, out, _ = run(capsys, "derive-check")
+    assert code == 0 and "fresh" in out
+
+
+def test_derive_check_detects_an_edited_source(capsys, tmp_path, monkeypatch):
+    d = tmp_path / "derive"
+    shutil.copytree(freshness.DERIVE_DIR, d, ignore=shutil.ignore_patterns("__pycache__"))
+    (d / "statics.py").write_text((d / "statics.py").read_text() + "\n# edited\n")
+    monkeypatch.setattr(freshness, "DERIVE_DIR", d)
+    code, out, _ = run(capsys, "derive-check", "--json")
+    assert code == cli.EXIT_STALE
+    data = json.loads(out)
+    assert data["fresh"] is False and data["changed_sources"] == ["statics.py"]
+
+
+def test_derive_check_detects_an_edited_artifact(tmp_path):
+    g = tmp_path / "generated"
+    shutil.copytree(freshness.GENERATED_DIR, g)
+    art = sorted(g.glob("*.casadi"))[0]
+    art.write_bytes(art.read_bytes() + b" ")
+    f = freshness.check_generated(freshness.DERIVE_DIR, g)
+    assert not f.fresh and f.bad_artifacts == (art.name,) and "make derive" in f.message()
+
+
+def test_derive_check_without_manifest_is_a_user_error(capsys, tmp_path, monkeypatch):
+    monkeypatch.setattr(freshness, "GENERATED_DIR", tmp_path)
+    code, _, err = run(capsys, "derive-check")
+    assert code == 2 and "manifest.json" in err
+
+
+def test_runtime_cli_does_not_import_sympy():
+    code = "import sys, rbtools.cli as c; c.main(['derive-check']); print('sympy' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip().endswith("False")

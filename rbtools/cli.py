@@ -277,7 +277,53 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _add_optional_commands(sub, common) -> None:
-    """Commands whose library functions land with other issues (min-preload, ...)."""
+    """Commands whose library functions land with other issues."""
+    p = sub.add_parser(
+        "simulate",
+        parents=[common],
+        help="drive the six-wheel rover into a step in MuJoCo (Section 6, Figs. 27-34)",
+        description="Run the MuJoCo model of the full rover with the given wheels against "
+        "a step of height r and classify the run (climbed, or stuck with wheels slipping). "
+        "Friction and spring from the rover file unless given here.",
+    )
+    _spring_options(p)
+    g = p.add_argument_group("scenario")
+    g.add_argument(
+        "--start",
+        choices=("front", "middle", "rear"),
+        default="front",
+        help="which wheels are against the step at t = 0 (default front)",
+    )
+    g.add_argument(
+        "--friction",
+        type=_positive,
+        nargs=2,
+        metavar=("STATIC", "DYNAMIC"),
+        default=None,
+        help="static and dynamic friction coefficients (dimensionless; default: the "
+        "rover file's [friction])",
+    )
+    g.add_argument(
+        "--duration-s",
+        type=_positive,
+        metavar="T",
+        default=None,
+        help="simulated time in s (default: the speed ramp plus 5 r of travel)",
+    )
+    g.add_argument(
+        "--direction",
+        choices=("bogie", "rocker"),
+        default="bogie",
+        help="bogie forward (default, the paper's case) or rocker forward",
+    )
+    g.add_argument(
+        "--csv",
+        type=Path,
+        metavar="FILE",
+        default=None,
+        help="write the time series (t in s, x in mm, normal forces in N) to FILE",
+    )
+    p.set_defaults(func=cmd_simulate)
 
 
 # -- helpers ------------------------------------------------------------------------------
@@ -583,6 +629,81 @@ def cmd_climb(args) -> int:
         "mass_model": args.mass_model,
         "phases": out,
         "feasible": all(o.get("feasible", False) for o in out),
+    }
+    _emit(args, data, "\n".join(lines))
+    return 0
+
+
+def cmd_simulate(args) -> int:
+    rover, friction = load_rover(args)
+    if args.friction is not None:
+        fr = tuple(args.friction)
+        if fr[1] > fr[0]:
+            raise UserError(f"--friction: DYNAMIC = {fr[1]} must not exceed STATIC = {fr[0]}")
+    elif friction is not None:
+        fr = (friction.static, friction.dynamic)
+    else:
+        raise UserError(
+            "--friction: the rover file has no [friction] table; give --friction STATIC DYNAMIC"
+        )
+    prog = _progress(args, 1000, f"simulate {args.start}")
+    try:
+        with prog:
+            res = rb.simulate(
+                rover,
+                start=args.start,
+                friction=fr,
+                duration=args.duration_s,
+                direction=args.direction,
+                progress=lambda t, T, **_: prog.set(
+                    round(1000 * t / T) if T else 0, f"t = {t:.2f} s"
+                ),
+            )
+    except ImportError as exc:
+        raise UserError(str(exc)) from None
+    import numpy as np
+
+    nf = np.asarray(res.normal_forces)
+    rows = [
+        (w, float(nf[:, i].mean()), float(nf[:, i].min()), float(nf[:, i].max()))
+        for i, w in enumerate(res.wheels)
+    ]
+    t_up = getattr(res, "t_climbed", math.nan)
+    lines = [
+        _rover_header(args, rover),
+        f"start {args.start} wheels against the step, {args.direction} forward, friction "
+        f"{fr[0]:g}/{fr[1]:g}",
+        f"outcome: {res.outcome} (climbed: {'yes' if res.climbed else 'no'}"
+        + (f", at t = {t_up:.2f} s" if res.climbed and math.isfinite(t_up) else "")
+        + ")",
+        f"forward travel {float(res.x[-1]) * 1000:.1f} mm in {float(res.t[-1]):.2f} s "
+        f"simulated; real-time factor {res.real_time_factor:.2f}",
+        table(("wheel", "mean normal (N)", "min (N)", "max (N)"), rows),
+    ]
+    if args.csv is not None:
+        import csv
+
+        with open(args.csv, "w", newline="") as fh:
+            wr = csv.writer(fh)
+            wr.writerow(["t_s", "x_mm", *(f"N_{w}_N" for w in res.wheels)])
+            for k in range(len(res.t)):
+                wr.writerow(
+                    [f"{res.t[k]:.4f}", f"{res.x[k] * 1000:.4f}"] + [f"{v:.5f}" for v in nf[k]]
+                )
+        lines.append(f"time series written to {args.csv}")
+    data = {
+        "climbed": bool(res.climbed),
+        "outcome": res.outcome,
+        "t_climbed_s": t_up if math.isfinite(t_up) else None,
+        "start": args.start,
+        "direction": args.direction,
+        "friction": list(fr),
+        "spring_preload_Nmm": rover.spring_preload * 1000,
+        "duration_s": float(res.t[-1]),
+        "final_x_mm": float(res.x[-1]) * 1000,
+        "real_time_factor": float(res.real_time_factor),
+        "wheels": list(res.wheels),
+        "normal_force_mean_N": [r[1] for r in rows],
     }
     _emit(args, data, "\n".join(lines))
     return 0

@@ -249,3 +249,21 @@ def test_runtime_cli_does_not_import_sympy():
     code = "import sys, rbtools.cli as c; c.main(['derive-check']); print('sympy' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip().endswith("False")
+
+
+# -- simulate (MuJoCo) ----------------------------------------------------------------------
+def test_simulate_matches_the_library(capsys, tmp_path):
+    pytest.importorskip("mujoco", reason="the dynamics extra (mujoco) is not installed")
+    csv_path = tmp_path / "run.csv"
+    d = run_json(capsys, "simulate", "--duration-s", "0.3", "--csv", str(csv_path))
+    res = rb.simulate(rb.Rover.paper(), start="front", friction=(0.55, 0.5), duration=0.3)
+    assert d["climbed"] == res.climbed and d["outcome"] == res.outcome
+    assert d["final_x_mm"] == pytest.approx(float(res.x[-1]) * 1000, abs=1e-9)
+    assert d["friction"] == [0.55, 0.5] and d["wheels"] == list(res.wheels)
+    rows = csv_path.read_text().splitlines()
+    assert rows[0].startswith("t_s,x_mm,N_A_L_N") and len(rows) == len(res.t) + 1
+
+
+def test_simulate_bad_friction_pair(capsys):
+    code, _, err = run(capsys, "simulate", "--friction", "0.5", "0.6")
+    assert code == 2 and "--friction" in err and len(err.strip().splitlines()) == 1

@@ -102,6 +102,11 @@ class Progress:
         self.done = min(self.done + n, self.total) if self.total else self.done + n
         self._draw(note)
 
+    def set(self, done: int, note: str = "") -> None:
+        """Set the count of items done (e.g. simulated time in ms)."""
+        self.done = max(0, min(int(done), self.total)) if self.total else int(done)
+        self._draw(note)
+
     def _draw(self, note: str) -> None:
         if not self.enabled:
             return

@@ -6,7 +6,19 @@ N*m, rad.  The paper's rover (Cosenza et al., Robotica 2023, Table I) is
 ``Rover.paper()``.
 """
 
-from rbtools.climbing import StepContact, against_step, face_angle, step_pose
+from rbtools.climbing import (
+    DriveRange,
+    PhaseSweep,
+    StepContact,
+    StepResponse,
+    against_step,
+    face_angle,
+    feasible_range,
+    phase_sweep,
+    step_pose,
+    step_response,
+    unloading_drive,
+)
 from rbtools.geometry import Rover, h_max
 from rbtools.pose import Pose, Profile, flat_pose, pose_on_profile, solve_pose
 from rbtools.rover_file import Friction, RoverFileError, load_rover_file
@@ -26,6 +38,13 @@ __all__ = [
     "RoverFileError",
     "load_rover_file",
     "StepContact",
+    "DriveRange",
+    "PhaseSweep",
+    "StepResponse",
+    "feasible_range",
+    "phase_sweep",
+    "step_response",
+    "unloading_drive",
     "Traction",
     "against_step",
     "face_angle",

@@ -14,10 +14,12 @@ wheel; no per-figure formula.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Literal
 
+import casadi as ca
 import numpy as np
 
 from rbtools._generated import function
@@ -169,23 +171,14 @@ def against_step(
         Step height (m); default ``rover.r`` (the paper's case).
     direction : "bogie_forward" (default) or "rocker_forward"
     """
-    _check_wheel(wheel)
-    _check_direction(direction)
     tr = as_traction(friction)
-    H = rover.r if step_height is None else float(step_height)
     F = _drive(drive)
-    pose = step_pose(rover, wheel, H, direction)
-    j = WHEELS.index(wheel)
-    sign = 1.0 if direction == "bogie_forward" else -1.0
-    a_face = face_angle(rover, H, direction)
-    angles = [0.0, 0.0, 0.0]
-    angles[j] = a_face
+    st = _setup(rover, wheel, mass_model, step_height, direction)
+    j, sign, a_face, H, pose = st.j, st.sign, st.a_face, st.H, st.pose
     T_in = [sign * f for f in F]
     T_in[j] = 0.0
-    Mk = spring_moment(rover, pose.psi)
-    N, T_p = function(f"pressed_{wheel}")(
-        rover.geometry, (pose.theta1, pose.theta4), angles, loads(rover, mass_model), Mk, T_in
-    )
+    Mk = st.Mk
+    N, T_p = function(f"pressed_{wheel}")(*st.args, T_in)
     N = [float(v) for v in np.asarray(N).ravel()]
     if not all(math.isfinite(v) for v in (*N, float(T_p))):
         raise ValueError(
@@ -246,3 +239,470 @@ def _drive(drive) -> tuple[float, float, float]:
         if not math.isfinite(f):
             raise ValueError(f"drive force F_{w} must be finite, got {f!r}")
     return F
+
+
+# -- the pressed-wheel system as an affine map of the drives ----------------------------
+@dataclass(frozen=True)
+class _Setup:
+    wheel: str
+    j: int
+    sign: float
+    a_face: float
+    H: float
+    pose: Pose
+    Mk: float
+    args: tuple  # (geom, theta, angles, loads, M_k) for the generated pressed_* function
+
+
+def _setup(rover, wheel, mass_model, step_height, direction) -> _Setup:
+    _check_wheel(wheel)
+    _check_direction(direction)
+    H = rover.r if step_height is None else float(step_height)
+    pose = step_pose(rover, wheel, H, direction)
+    j = WHEELS.index(wheel)
+    sign = 1.0 if direction == "bogie_forward" else -1.0
+    a_face = face_angle(rover, H, direction)
+    angles = [0.0, 0.0, 0.0]
+    angles[j] = a_face
+    Mk = spring_moment(rover, pose.psi)
+    args = (rover.geometry, (pose.theta1, pose.theta4), angles, loads(rover, mass_model), Mk)
+    return _Setup(wheel, j, sign, a_face, H, pose, Mk, args)
+
+
+@functools.cache
+def _pressed_jacobian(wheel: str) -> ca.Function:
+    """``pressed_<wheel>`` with its exact (symbolic, CasADi) derivatives with respect to
+    the drives T and the spring moment M_k: outputs y = (N_A, N_B, N_C, T_pressed),
+    dy/dT (4x3) and dy/dM_k (4x1).  The system is linear in both, so these are the
+    exact coefficients of an affine map, not a linearisation."""
+    f = function(f"pressed_{wheel}")
+    syms = [ca.SX.sym(f.name_in(i), f.size1_in(i), f.size2_in(i)) for i in range(f.n_in())]
+    N, Tp = f(*syms)
+    y = ca.vertcat(N, Tp)
+    T = syms[f.index_in("T")]
+    Mk = syms[f.index_in("M_k")]
+    return ca.Function(f"pressed_{wheel}_affine", syms, [y, ca.jacobian(y, T), ca.jacobian(y, Mk)])
+
+
+@dataclass(frozen=True)
+class StepResponse:
+    """The forces of :func:`against_step` as an exact affine function of the drives and
+    of the spring moment (the equilibrium is linear in both; the pose does not depend on
+    them).
+
+    With ``F = (F_A, F_B, F_C)`` (N, positive propelling toward the step):
+
+    * ``normal = normal0 + normal_per_drive @ F + normal_per_moment * (M_k - spring_moment)``
+    * pressed wheel's tangential force ``pressed0 + pressed_per_drive @ F + ...``
+
+    Attributes
+    ----------
+    wheel, direction, step_height, mass_model, pose
+    spring_moment : float
+        M_k of the rover in this pose (N*m, Eq. 14), included in ``normal0``/``pressed0``.
+    normal0 : (3,) N
+        Normal forces at zero drive (the pressed wheel's entry is the face push).
+    pressed0 : float
+        The pressed wheel's tangential (vertical, on a face) friction at zero drive (N).
+    normal_per_drive : 3x3 tuple, N/N
+        ``[i][k] = d normal_i / d F_k``; the pressed wheel's column is zero.
+    pressed_per_drive : (3,) N/N
+    normal_per_moment : (3,) 1/m
+        ``d normal_i / d M_k`` (N per N*m): the spring terms (Eq. 15 in phase A).
+    pressed_per_moment : float, 1/m
+    """
+
+    wheel: str
+    direction: str
+    step_height: float
+    mass_model: str
+    pose: Pose
+    spring_moment: float
+    normal0: tuple[float, float, float]
+    pressed0: float
+    normal_per_drive: tuple[tuple[float, float, float], ...]
+    pressed_per_drive: tuple[float, float, float]
+    normal_per_moment: tuple[float, float, float]
+    pressed_per_moment: float
+
+    def normal(self, drive) -> np.ndarray:
+        """Normal forces (N) for drives ``drive`` (3,) or (n, 3): shape (3,) or (n, 3)."""
+        F = np.asarray(drive, dtype=float)
+        return np.asarray(self.normal0) + F @ np.asarray(self.normal_per_drive).T
+
+    def pressed(self, drive) -> np.ndarray | float:
+        """The pressed wheel's tangential friction (N) for ``drive`` (3,) or (n, 3)."""
+        F = np.asarray(drive, dtype=float)
+        return self.pressed0 + F @ np.asarray(self.pressed_per_drive)
+
+
+def step_response(
+    rover: Rover,
+    wheel: str,
+    mass_model: MassModel = "wheels",
+    step_height: float | None = None,
+    direction: Direction = "bogie_forward",
+) -> StepResponse:
+    """The exact affine map from drives (and spring moment) to the contact forces with
+    ``wheel`` pressed against a step (same conventions and arguments as
+    :func:`against_step`)."""
+    st = _setup(rover, wheel, mass_model, step_height, direction)
+    y, dT, dM = _pressed_jacobian(wheel)(*st.args, [0.0, 0.0, 0.0])
+    y = np.asarray(y, dtype=float).ravel()
+    dT = np.asarray(dT, dtype=float).reshape(4, 3)
+    dM = np.asarray(dM, dtype=float).ravel()
+    if not np.all(np.isfinite(y)) or not np.all(np.isfinite(dT)) or not np.all(np.isfinite(dM)):
+        raise ValueError(
+            f"wheel {wheel} against a step of {st.H:.6g} m: the equilibrium is singular in "
+            "this pose (no unique contact forces)"
+        )
+    # drives F enter as T_in = sign * F; the pressed wheel's own entry is unused
+    G = dT * st.sign
+    G[:, st.j] = 0.0
+    # reported pressed tangential is sign * T_p (positive lifting the wheel)
+    return StepResponse(
+        wheel=wheel,
+        direction=direction,
+        step_height=st.H,
+        mass_model=mass_model,
+        pose=st.pose,
+        spring_moment=st.Mk,
+        normal0=tuple(float(v) for v in y[:3]),
+        pressed0=float(st.sign * y[3]),
+        normal_per_drive=tuple(tuple(float(v) for v in row) for row in G[:3]),
+        pressed_per_drive=tuple(float(st.sign * v) for v in G[3]),
+        normal_per_moment=tuple(float(v) for v in dM[:3]),
+        pressed_per_moment=float(st.sign * dM[3]),
+    )
+
+
+def _driver_index(wheel: str, driver: str) -> int:
+    if driver not in WHEELS:
+        raise ValueError(f"driver must be 'A', 'B' or 'C', got {driver!r}")
+    if driver == wheel:
+        raise ValueError(
+            f"driver must be a wheel on the ground, not the pressed wheel {wheel!r} "
+            "(its own drive is what produces its friction on the face)"
+        )
+    return WHEELS.index(driver)
+
+
+def unloading_drive(
+    rover: Rover,
+    wheel: str = "A",
+    driver: str = "C",
+    drive: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    mass_model: MassModel = "wheels",
+    step_height: float | None = None,
+    direction: Direction = "bogie_forward",
+    unloads: str | None = None,
+) -> float:
+    """The drive force ``F_<driver>*`` (N) at which wheel ``unloads`` loses contact,
+    with ``wheel`` pressed against the step and the other drives as in ``drive``
+    (paper Figs. 13-16: F_C*, where the middle wheel B unloads, Fig. 14).
+
+    The normal force is affine in the drive, so this is its exact zero, not a search.
+
+    Parameters
+    ----------
+    rover, wheel, mass_model, step_height, direction : as :func:`against_step`
+    driver : "A", "B" or "C"
+        The wheel whose drive force varies (not the pressed wheel).
+    drive : (F_A, F_B, F_C)
+        The other drive forces (N); the driver's own entry is ignored.
+    unloads : "A", "B", "C" or None
+        The wheel whose normal force goes to zero.  Default: the first wheel to unload
+        as the driver's force grows (the middle wheel B with A pressed, Fig. 14).
+
+    Returns
+    -------
+    float
+        ``F*`` in N.  The normal force of ``unloads`` is positive on one side of it (below
+        F* when it decreases with the drive); a negative F* means the wheel is already
+        unloaded at zero drive.
+
+    Raises
+    ------
+    ValueError
+        if ``unloads``' normal force does not depend on the driver, or (``unloads=None``)
+        no wheel's normal force decreases as the drive grows.
+    """
+    k = _driver_index(wheel, driver)
+    resp = step_response(rover, wheel, mass_model, step_height, direction)
+    return _unloading(resp, k, _drive(drive), unloads)[0]
+
+
+def _unloading(resp: StepResponse, k: int, drive, unloads: str | None) -> tuple[float, str]:
+    F = list(drive)
+    F[k] = 0.0
+    driver, wheel = WHEELS[k], resp.wheel
+    n_at0 = resp.normal(F)
+    rate = np.asarray(resp.normal_per_drive)[:, k]
+    scale = max(1.0, float(np.max(np.abs(np.asarray(resp.normal_per_drive)))))
+    if unloads is None:
+        cand = [
+            (float(-n_at0[i] / rate[i]), w)
+            for i, w in enumerate(WHEELS)
+            if w != wheel and rate[i] < -1e-12 * scale
+        ]
+        if not cand:
+            raise ValueError(
+                f"no wheel unloads as F_{driver} grows with wheel {wheel} pressed "
+                f"(normal forces at F_{driver} = 0: "
+                + ", ".join(f"{w} {n:.4g} N" for w, n in zip(WHEELS, n_at0))
+                + ")"
+            )
+        return min(cand)
+    if unloads not in WHEELS:
+        raise ValueError(f"unloads must be 'A', 'B', 'C' or None, got {unloads!r}")
+    i = WHEELS.index(unloads)
+    if abs(rate[i]) <= 1e-12 * scale:
+        raise ValueError(
+            f"the normal force of wheel {unloads} does not depend on F_{driver} with wheel "
+            f"{wheel} pressed (d N_{unloads} / d F_{driver} = {rate[i]:.3g}): no unloading drive"
+        )
+    return float(-n_at0[i] / rate[i]), unloads
+
+
+@dataclass(frozen=True)
+class DriveRange:
+    """The closed interval of one drive force for which every grip condition holds and
+    every wheel stays loaded (the complement of the paper's "out-of-range" band).
+
+    Attributes
+    ----------
+    driver : str
+    low, high : float
+        Ends of the feasible interval of ``F_<driver>`` (N); ``high`` may be ``inf``.
+    low_binding, high_binding : str
+        The condition that sets each end (a margin name such as ``"A grip"`` or
+        ``"B loaded"``, or ``"lower bound"`` / ``"upper bound"`` for the bounds given).
+    """
+
+    driver: str
+    low: float
+    high: float
+    low_binding: str
+    high_binding: str
+
+
+def _conditions(resp: StepResponse, k: int, F, tr: Traction):
+    """Every grip condition as ``(name, a, b)`` meaning ``a + b x >= 0`` in the driver's
+    force ``x``; a ground contact's limit is ``c A + f N`` (Eq. 9)."""
+    F = list(F)
+    F[k] = 0.0
+    n0 = resp.normal(F)
+    rate = np.asarray(resp.normal_per_drive)[:, k]
+    t0 = float(resp.pressed(F))
+    trate = float(np.asarray(resp.pressed_per_drive)[k])
+    j = WHEELS.index(resp.wheel)
+    cA = tr.cohesion * tr.contact_area
+    out = []
+    for i, w in enumerate(WHEELS):
+        out.append((f"{w} loaded", n0[i], rate[i]))
+        if i == j:
+            a, b, c = tr.friction * n0[i], tr.friction * rate[i], 0.0
+            ta, tb = t0, trate
+        else:
+            a, b, c = tr.friction * n0[i], tr.friction * rate[i], cA
+            ta, tb = (0.0, 1.0) if i == k else (F[i], 0.0)
+        out.append((f"{w} grip", c + a - ta, b - tb))  # limit - T >= 0
+        out.append((f"{w} grip", c + a + ta, b + tb))  # limit + T >= 0
+    return out
+
+
+def feasible_range(
+    rover: Rover,
+    wheel: str,
+    driver: str,
+    friction: float | Traction,
+    drive: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    mass_model: MassModel = "wheels",
+    step_height: float | None = None,
+    direction: Direction = "bogie_forward",
+    bounds: tuple[float, float] = (0.0, math.inf),
+) -> DriveRange | None:
+    """The interval of the driver's force (N) over which :func:`against_step` is
+    feasible, the other drives fixed: solved exactly from the linear grip conditions
+    (Eqs. 10, 11, 17 and those after Eq. 21), no search.
+
+    Parameters
+    ----------
+    rover, wheel, friction, mass_model, step_height, direction : as :func:`against_step`
+    driver : the wheel whose drive varies (not the pressed wheel)
+    drive : the other drive forces (N); the driver's entry is ignored
+    bounds : (low, high)
+        Range of the driver's force considered (N); default ``F >= 0`` (driving, not
+        braking).
+
+    Returns
+    -------
+    DriveRange or None
+        None when no value of the drive makes the pressed wheel able to start.  With
+        cohesion the ground limit is ``c A + f N`` for ``N > 0`` and 0 at ``N = 0``:
+        the interval returned is the closure.
+    """
+    k = _driver_index(wheel, driver)
+    F = _drive(drive)
+    lo_b, hi_b = (float(bounds[0]), float(bounds[1]))
+    if math.isnan(lo_b) or math.isnan(hi_b) or lo_b > hi_b:
+        raise ValueError(f"bounds must be (low, high) in N with low <= high, got {bounds!r}")
+    tr = as_traction(friction)
+    resp = step_response(rover, wheel, mass_model, step_height, direction)
+    lo, hi, lo_name, hi_name = lo_b, hi_b, "lower bound", "upper bound"
+    conds = _conditions(resp, k, F, tr)
+    scale = max(1.0, max(abs(b) for _, _, b in conds))
+    for name, a, b in conds:
+        if abs(b) <= 1e-12 * scale:
+            if a < 0:
+                return None
+            continue
+        x = -a / b
+        if b > 0 and x > lo:
+            lo, lo_name = x, name
+        elif b < 0 and x < hi:
+            hi, hi_name = x, name
+    if lo > hi:
+        return None
+    return DriveRange(driver, float(lo), float(hi), lo_name, hi_name)
+
+
+@dataclass(frozen=True)
+class PhaseSweep:
+    """Contact forces and grip margins vs one drive force (the paper's Figs. 13-16,
+    19, 21, 22, 25, 26), from the exact affine map.
+
+    Attributes
+    ----------
+    wheel, driver : the pressed wheel and the wheel whose drive varies
+    values : (n,) N, the driver's force
+    drive : the other drive forces (N)
+    vertical : (n, 3) N, as :attr:`StepContact.vertical`
+    normal, tangential : (n, 3) N, as :class:`StepContact`
+    push : (n,) N, the face's horizontal reaction
+    limits : (n, 3) N
+        Grip limits of the tangential forces: ``c A + f N`` on the ground (0 when not
+        pressed), ``f N`` on the face.
+    margins : dict of (n,) arrays, names as :attr:`StepContact.margins`
+    feasible : (n,) bool
+    binding : tuple of str, the smallest margin at each value
+    unloading, unloading_wheel : float or None, str or None
+        The drive at which the first wheel unloads as the drive grows, and that wheel
+        (:func:`unloading_drive`; F_C* and B with A pressed), None if none does.
+    feasible_range : DriveRange or None, exact (:func:`feasible_range`, ``F >= 0``)
+    spring_moment : float, N*m
+    friction : Traction
+    """
+
+    wheel: str
+    driver: str
+    values: np.ndarray
+    drive: tuple[float, float, float]
+    vertical: np.ndarray
+    normal: np.ndarray
+    tangential: np.ndarray
+    push: np.ndarray
+    limits: np.ndarray
+    margins: dict
+    feasible: np.ndarray
+    binding: tuple[str, ...]
+    unloading: float | None
+    unloading_wheel: str | None
+    feasible_range: DriveRange | None
+    spring_moment: float
+    friction: Traction
+
+    def bands(self) -> list[tuple[float, float, tuple[str, ...]]]:
+        """The out-of-range bands over the swept values: ``(start, end, violated)`` for
+        each run of infeasible values, ``violated`` naming every condition broken in it
+        (the paper's "lower colored band": a wheel unloaded or a grip limit exceeded)."""
+        out = []
+        v = self.values
+        i = 0
+        while i < len(v):
+            if self.feasible[i]:
+                i += 1
+                continue
+            j = i
+            while j + 1 < len(v) and not self.feasible[j + 1]:
+                j += 1
+            names = tuple(n for n, m in self.margins.items() if np.any(m[i : j + 1] < 0))
+            out.append((float(v[i]), float(v[j]), names))
+            i = j + 1
+        return out
+
+
+def phase_sweep(
+    rover: Rover,
+    wheel: str,
+    driver: str,
+    values,
+    friction: float | Traction,
+    drive: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    mass_model: MassModel = "wheels",
+    step_height: float | None = None,
+    direction: Direction = "bogie_forward",
+) -> PhaseSweep:
+    """Reactions and margins of :func:`against_step` for each value of the driver's
+    force in ``values`` (N), the other drives fixed at ``drive``.
+
+    Equal, value by value, to calling :func:`against_step` (tested), but computed from
+    the exact affine map at once.
+    """
+    k = _driver_index(wheel, driver)
+    x = np.asarray(values, dtype=float).ravel()
+    if x.size == 0 or not np.all(np.isfinite(x)):
+        raise ValueError("values must be a non-empty sequence of finite drive forces in N")
+    F0 = list(_drive(drive))
+    F0[k] = 0.0
+    tr = as_traction(friction)
+    resp = step_response(rover, wheel, mass_model, step_height, direction)
+    Fs = np.tile(np.asarray(F0), (x.size, 1))
+    Fs[:, k] = x
+    N = resp.normal(Fs)
+    Tp = np.asarray(resp.pressed(Fs), dtype=float)
+    j = WHEELS.index(wheel)
+    T = Fs.copy()
+    T[:, j] = Tp
+    a = face_angle(rover, resp.step_height, direction)
+    sign = 1.0 if direction == "bogie_forward" else -1.0
+    Tp_raw = sign * Tp
+    fx = -N[:, j] * math.sin(a) - Tp_raw * math.cos(a)
+    fz = N[:, j] * math.cos(a) - Tp_raw * math.sin(a)
+    vertical = N.copy()
+    vertical[:, j] = fz
+    cA = tr.cohesion * tr.contact_area
+    limits = np.where(N > 0, cA + tr.friction * N, 0.0)
+    limits[:, j] = tr.friction * N[:, j]
+    margins = {}
+    for i, w in enumerate(WHEELS):
+        margins[f"{w} grip"] = limits[:, i] - np.abs(T[:, i])
+        margins[f"{w} loaded"] = N[:, i]
+    names = list(margins)
+    stack = np.vstack([margins[n] for n in names])
+    binding = tuple(names[i] for i in np.argmin(stack, axis=0))
+    feasible = np.all(stack >= 0, axis=0)
+    try:
+        F_star, unloads = _unloading(resp, k, F0, None)
+    except ValueError:
+        F_star, unloads = None, None
+    rng = feasible_range(rover, wheel, driver, tr, tuple(F0), mass_model, step_height, direction)
+    return PhaseSweep(
+        wheel=wheel,
+        driver=driver,
+        values=x,
+        drive=tuple(F0),
+        vertical=vertical,
+        normal=N,
+        tangential=T,
+        push=sign * fx,
+        limits=limits,
+        margins=margins,
+        feasible=feasible,
+        binding=binding,
+        unloading=F_star,
+        unloading_wheel=unloads,
+        feasible_range=rng,
+        spring_moment=resp.spring_moment,
+        friction=tr,
+    )

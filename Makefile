@@ -4,12 +4,14 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: help setup test derive reproduce lint bench clean
+.PHONY: help setup test derive reproduce reproduce-dynamics derive-check lint bench clean
 
 help:
 	@echo "make reproduce   reproduce the paper's results with the built-in rover (reports/)"
+	@echo "make reproduce-dynamics   the same with the MuJoCo scenarios (slower)"
 	@echo "make test        run the test suite"
 	@echo "make derive      re-run the SymPy derivations and rewrite generated/"
+	@echo "make derive-check  is generated/ up to date with derive/? (no SymPy)"
 	@echo "make lint        ruff"
 	@echo "make bench       benchmarks (benchmarks/README.md)"
 
@@ -30,8 +32,15 @@ derive: $(STAMP)
 reproduce: $(STAMP)
 	$(PY) -m rbtools.report $(REPORT_ARGS)
 
+reproduce-dynamics: $(STAMP)
+	$(PY) -m rbtools.report --dynamics $(REPORT_ARGS)
+
+derive-check: $(STAMP)
+	$(VENV)/bin/rbtools derive-check
+
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
+	$(VENV)/bin/ruff format --check .
 
 bench: $(STAMP)
 	$(PY) benchmarks/run.py

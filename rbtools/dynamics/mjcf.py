@@ -41,17 +41,22 @@ WHEELS = ("A", "B", "C")
 
 @dataclass(frozen=True)
 class Box:
-    """A terrain block: top at ``height`` (m) for ``x0 <= x <= x1`` (m), spanning y."""
+    """A terrain block: top at ``height`` (m) for ``x0 <= x <= x1`` and
+    ``y0 <= y <= y1`` (m; by default across both sides of the rover)."""
 
     x0: float
     x1: float
     height: float
+    y0: float = -0.5
+    y1: float = 0.5
 
     def __post_init__(self):
         if not (math.isfinite(self.x0) and math.isfinite(self.x1) and self.x1 > self.x0):
             raise ValueError(f"Box needs finite x0 < x1, got {self.x0!r}, {self.x1!r}")
         if not (math.isfinite(self.height) and self.height > 0):
             raise ValueError(f"Box height must be > 0 (m), got {self.height!r}")
+        if not (math.isfinite(self.y0) and math.isfinite(self.y1) and self.y1 > self.y0):
+            raise ValueError(f"Box needs finite y0 < y1, got {self.y0!r}, {self.y1!r}")
 
 
 @dataclass(frozen=True)
@@ -120,11 +125,17 @@ def _side(rover: Rover, p: DynamicsParams, side: str, joint_attrs: str, payload:
     mot = p.motor
     ks, kref, _ = spring_attributes(rover)
     sfx = f"_{side}" if side else ""
+    stops = (
+        f'range="{_v(*p.bogie_stops)}" limited="true" solreflimit="{_v(*p.solref)}" '
+        if p.bogie_stops is not None
+        else ""
+    )
 
     def wheel(name, c, parent):
         return (
             f'<body name="wheel_{name}{sfx}" pos="{_v(c[0] - parent[0], 0, c[1] - parent[1])}">'
-            f'<joint name="w_{name}{sfx}" type="hinge" axis="0 -1 0" armature="{mot.armature:.9g}"/>'
+            f'<joint name="w_{name}{sfx}" type="hinge" axis="0 -1 0" '
+            f'armature="{mot.armature:.9g}"/>'
             f'<inertial pos="0 0 0" mass="{mw:.9g}" diaginertia="{_v(Ioth, Iax, Ioth)}"/>'
             f'<geom name="g_{name}{sfx}" class="wheel" type="cylinder" size="{_v(r, w / 2)}" '
             f'zaxis="0 1 0"/>'
@@ -148,7 +159,7 @@ def _side(rover: Rover, p: DynamicsParams, side: str, joint_attrs: str, payload:
         f'<geom class="link" type="capsule" fromto="{_v(0, 0, 0, E[0], 0, E[1])}" size="{lr}"/>'
         f'<geom class="link" type="capsule" fromto="{_v(0, 0, 0, C[0], 0, C[1])}" size="{lr}"/>'
         f'<body name="bogie{sfx}" pos="{_v(E[0], 0, E[1])}">'
-        f'<joint name="bogie{sfx}" type="hinge" axis="0 -1 0" stiffness="{ks:.9g}" '
+        f'<joint name="bogie{sfx}" type="hinge" axis="0 -1 0" {stops}stiffness="{ks:.9g}" '
         f'springref="{kref:.9g}"/>'
         f'<inertial pos="{_v(bc[0], 0, bc[1])}" mass="{p.link_mass:.9g}" '
         f'diaginertia="{_v(Ib, Ib, Ib)}"/>'
@@ -202,8 +213,8 @@ def mjcf(
     )
     boxes = "".join(
         f'<geom name="step{i}" class="ground" type="box" '
-        f'pos="{_v((b.x0 + b.x1) / 2, 0, b.height / 2)}" '
-        f'size="{_v((b.x1 - b.x0) / 2, big / 4, b.height / 2)}" rgba="0.55 0.45 0.35 1"/>'
+        f'pos="{_v((b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2, b.height / 2)}" '
+        f'size="{_v((b.x1 - b.x0) / 2, (b.y1 - b.y0) / 2, b.height / 2)}" rgba="0.55 0.45 0.35 1"/>'
         for i, b in enumerate(hs)
     )
     mb = rover.m_body
@@ -229,7 +240,7 @@ def mjcf(
         )
         equality = (
             '<equality><joint name="differential" joint1="rocker_L" joint2="rocker_R" '
-            'polycoef="0 -1 0 0 0"/></equality>'
+            f'polycoef="0 -1 0 0 0" solref="{_v(*sr)}" solimp="0.99 0.999 0.001"/></equality>'
         )
         wheels = wheel_names("full")
     else:

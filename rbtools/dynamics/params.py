@@ -178,6 +178,11 @@ class DynamicsParams:
     chassis_size : (float, float, float)
         Full length, width and height of the chassis box (m): inertia and picture only,
         the chassis does not collide.
+    bogie_stops : (float, float) or None
+        Mechanical stops of the bogie about hinge E: the range of ``psi - psi0`` (rad);
+        None for none.  Default +-35 deg, beyond every pose of the statics (Tables IV-V
+        turn it by -13.5 and +12.9 deg); without stops the bogie flips over when the
+        rover drives rocker-forward into the step.
     motor : GearMotor
         The six wheel gearmotors.
     speed : float
@@ -216,6 +221,7 @@ class DynamicsParams:
     link_mass: float = 0.005
     link_radius: float = 0.004
     chassis_size: tuple[float, float, float] = (0.20, 0.16, 0.05)
+    bogie_stops: tuple[float, float] | None = (-math.radians(35.0), math.radians(35.0))
     motor: GearMotor = field(default_factory=GearMotor)
     speed: float = 0.02
     acceleration: float = 0.1
@@ -246,6 +252,12 @@ class DynamicsParams:
             math.isfinite(self.step_height) and self.step_height >= 0
         ):
             raise ValueError(f"step_height must be >= 0 (m) or None, got {self.step_height!r}")
+        if self.bogie_stops is not None and not (
+            len(self.bogie_stops) == 2 and self.bogie_stops[0] < 0 < self.bogie_stops[1]
+        ):
+            raise ValueError(
+                f"bogie_stops must be (lower < 0 < upper) rad or None, got {self.bogie_stops!r}"
+            )
         if len(self.solref) != 2 or not all(v > 0 for v in self.solref):
             raise ValueError(f"solref must be two positive numbers, got {self.solref!r}")
         if len(self.chassis_size) != 3 or not all(v > 0 for v in self.chassis_size):

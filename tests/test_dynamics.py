@@ -1,0 +1,225 @@
+"""MuJoCo model (issue 4): generated from Rover, spring, differential, statics, motors,
+classification.  Short runs only (the full scenarios live in the report)."""
+
+import math
+
+import numpy as np
+import pytest
+
+mujoco = pytest.importorskip("mujoco")
+
+import rbtools as rb  # noqa: E402
+from rbtools.dynamics import (  # noqa: E402
+    POLOLU_LP6V_298,
+    Box,
+    DynamicsParams,
+    GearMotor,
+    Terrain,
+    classify,
+    mjcf,
+    motor_step,
+    settle,
+    steady_speed,
+)
+from rbtools.dynamics.simulate import _build, _set_pose  # noqa: E402
+
+#: coarse but converged step for tests (docs/dynamics.md, convergence table)
+FAST = DynamicsParams(timestep=1e-3)
+LIGHT = FAST.with_(link_mass=1e-4)  # links negligible, as in the statics
+
+
+def _model(rover, variant="full", **kw):
+    return mujoco.MjModel.from_xml_string(mjcf(rover, FAST, variant=variant, **kw))
+
+
+def _body_pos(m, name):
+    return m.body_pos[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, name)]
+
+
+# -- the model is generated from the Rover -------------------------------------------
+@pytest.mark.parametrize("variant", ["full", "planar"])
+def test_mjcf_lengths_and_masses_follow_rover(variant):
+    rv = rb.Rover.paper(L3=0.13, r=0.03, m_body=0.6, m_wheel=0.06)
+    m = _model(rv, variant)
+    sfx = "_L" if variant == "full" else ""
+    E = _body_pos(m, f"bogie{sfx}")  # relative to the rocker frame at D
+    A = _body_pos(m, f"wheel_A{sfx}")  # relative to E
+    B = _body_pos(m, f"wheel_B{sfx}")
+    C = _body_pos(m, f"wheel_C{sfx}")  # relative to D
+    assert np.linalg.norm(A) == pytest.approx(rv.L1, rel=1e-7)
+    assert np.linalg.norm(B) == pytest.approx(rv.L2, rel=1e-7)
+    assert np.linalg.norm(E) == pytest.approx(rv.L4, rel=1e-7)
+    assert np.linalg.norm(C) == pytest.approx(rv.L3, rel=1e-7)
+    assert math.acos(np.dot(A, B) / (rv.L1 * rv.L2)) == pytest.approx(rv.gamma, rel=1e-7)
+    assert math.acos(np.dot(E, C) / (rv.L4 * rv.L3)) == pytest.approx(rv.beta, rel=1e-7)
+    g = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"g_A{sfx}")
+    assert m.geom_size[g][0] == pytest.approx(rv.r)
+    halves = 2 if variant == "full" else 1
+    links = 2 * halves * FAST.link_mass
+    assert sum(m.body_mass) == pytest.approx(halves * (rv.m_body + 3 * rv.m_wheel) + links)
+    for w in "ABC":
+        b = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"wheel_{w}{sfx}")
+        assert m.body_mass[b] == pytest.approx(rv.m_wheel)
+    assert m.opt.timestep == FAST.timestep
+
+
+def test_radian_compiler_and_spring_reference():
+    """springref = -M_k0/k in radians: the joint torque at psi0 (q = 0) is -M_k0."""
+    rv = rb.Rover.paper(spring_preload=0.0135, spring_k=0.02)
+    m = _model(rv, "planar")
+    j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "bogie")
+    assert m.jnt_stiffness[j] == pytest.approx(0.02)
+    assert m.qpos_spring[m.jnt_qposadr[j]] == pytest.approx(-0.0135 / 0.02)  # -0.675 rad
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    assert d.qfrc_spring[m.jnt_dofadr[j]] == pytest.approx(-0.0135, rel=1e-9)
+    d.qpos[m.jnt_qposadr[j]] = 0.1
+    mujoco.mj_forward(m, d)
+    assert d.qfrc_spring[m.jnt_dofadr[j]] == pytest.approx(-(0.0135 + 0.02 * 0.1), rel=1e-9)
+
+
+@pytest.mark.parametrize("k", [0.0, 0.02])
+def test_spring_sign_unloads_A_and_C(k):
+    """Settled on flat ground: the preload moves load from A and C to B, as the statics."""
+    rv = rb.Rover.paper(spring_k=k)
+    rvs = rv.with_(spring_preload=0.0135)
+    n0 = settle(rv, params=LIGHT, duration=0.8).normal
+    n1 = settle(rvs, params=LIGHT, duration=0.8).normal
+    assert n1[0] < n0[0] - 0.05 and n1[2] < n0[2] - 0.05 and n1[1] > n0[1] + 0.1
+    st = rb.static_reactions(rvs, rb.flat_pose(rvs)).vertical
+    np.testing.assert_allclose(n1, st, atol=0.01)
+
+
+def test_differential_opposite_rocker_rotations():
+    """Rover in the air, torque on the left rocker only: the rockers turn by opposite
+    angles (the chassis takes the reaction)."""
+    rv = rb.Rover.paper()
+    h = _build(rv, LIGHT, Terrain(), "full", 1.0)
+    _set_pose(h, rv, rb.flat_pose(rv).shifted(0.0), "full")
+    m, d = h.model, h.data
+    m.opt.gravity[:] = 0.0
+    d.qpos[2] += 0.5  # well above the ground
+    j = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"rocker_{s}") for s in "LR"]
+    d.qfrc_applied[m.jnt_dofadr[j[0]]] = 0.01  # N*m, counter-clockwise on the left rocker
+    for _ in range(200):
+        mujoco.mj_step(m, d)
+    qL, qR = d.qpos[[m.jnt_qposadr[i] for i in j]]
+    assert qL > 0.05  # the torque really turned the rockers
+    assert qR == pytest.approx(-qL, rel=1e-3)
+
+
+# -- statics cross-check -------------------------------------------------------------
+@pytest.mark.parametrize(
+    "h", [(0, 0, 0), (0, 0, 0.033), (0, 0.033, 0.033), (0.033, 0, 0), (0.033, 0.033, 0)]
+)
+def test_settled_normal_forces_match_statics(h):
+    rv = rb.Rover.paper()
+    s = settle(rv, h, params=LIGHT, duration=0.8)
+    assert s.normal.sum() == pytest.approx(s.weight, rel=1e-3)
+    st = rb.static_reactions(rv, rb.solve_pose(rv, h)).vertical
+    np.testing.assert_allclose(s.normal, st, atol=0.01)  # 0.5 % of a wheel load
+    assert s.max_sinkage < 0.01 * rv.r  # stiff contacts
+
+
+def test_full_rover_settled_each_side_half_weight():
+    rv = rb.Rover.paper()
+    s = settle(rv, (0.033, 0, 0), variant="full", params=LIGHT, duration=0.8)
+    np.testing.assert_allclose(s.normal[:3], s.normal[3:], atol=1e-3)
+    st = rb.static_reactions(rv, rb.solve_pose(rv, (0.033, 0, 0))).vertical
+    np.testing.assert_allclose(s.normal[:3], st, atol=0.01)
+
+
+# -- motor model ---------------------------------------------------------------------
+def test_motor_constants_reproduce_datasheet():
+    V, rpm, i0, tau_s, i_s, N = POLOLU_LP6V_298
+    mot = GearMotor()
+    assert mot == GearMotor.from_datasheet(*POLOLU_LP6V_298)
+    assert mot.no_load_speed == pytest.approx(rpm * 2 * math.pi / 60)
+    assert mot.stall_torque == pytest.approx(tau_s)
+    assert steady_speed(mot, V, 0.0) == pytest.approx(mot.no_load_speed)
+    assert steady_speed(mot, V, mot.stall_torque) == pytest.approx(0.0, abs=1e-12)
+    assert 0 < mot.efficiency <= 1
+
+
+def test_motor_step_stall_no_load_and_limits():
+    mot = GearMotor()
+    big = 1e6  # gain so large that the voltage saturates at +-V
+    st = motor_step(mot, 1.0, np.array([0.0]), big)
+    assert st.voltage[0] == pytest.approx(mot.voltage)
+    assert st.torque[0] == pytest.approx(min(mot.stall_torque, mot.torque_limit), rel=1e-6)
+    w0 = mot.no_load_speed
+    st = motor_step(mot, w0, np.array([w0]), 0.0)  # feed-forward only, at no-load speed
+    assert st.torque[0] == pytest.approx(0.0, abs=1e-9)
+    weak = GearMotor(current_limit=0.1)
+    st = motor_step(weak, 1.0, np.array([0.0]), big)
+    assert st.current[0] == pytest.approx(0.1)
+    capped = GearMotor(torque_limit=0.05)
+    assert motor_step(capped, 1.0, np.array([0.0]), big).torque[0] == pytest.approx(0.05)
+
+
+def test_bad_parameters_raise():
+    with pytest.raises(ValueError, match="timestep"):
+        DynamicsParams(timestep=0.0)
+    with pytest.raises(ValueError, match="solref"):
+        DynamicsParams(timestep=5e-3)  # solref 4 ms < 2 dt
+    with pytest.raises(ValueError, match="friction_model"):
+        DynamicsParams(friction_model="coulomb")
+    with pytest.raises(ValueError, match="efficiency"):
+        GearMotor(efficiency=1.5)
+    with pytest.raises(ValueError, match="start"):
+        rb.simulate(rb.Rover.paper(), start="top")
+    with pytest.raises(ValueError, match="friction"):
+        rb.simulate(rb.Rover.paper(), friction=(0.4, 0.5))
+    with pytest.raises(ValueError, match="duration"):
+        rb.simulate(rb.Rover.paper(), duration=-1.0)
+
+
+# -- classification ------------------------------------------------------------------
+def _traj(n=200, T=4.0):
+    return np.linspace(0, T, n)
+
+
+def test_classify_climbed_stuck_slipping_and_climbing():
+    r, hs = 0.033, 0.033
+    t = _traj()
+    rim = np.full_like(t, 0.02)
+    # climbed: lead wheels go up over the face at t = 3 s
+    z = np.where(t > 3, 2 * r, r)[:, None].repeat(2, 1)
+    past = np.where(t > 3, 0.01, -r)[:, None].repeat(2, 1)
+    c = classify(t, 0.02 * t, z, past, rim, hs, r)
+    assert c.climbed and c.outcome == "climbed" and c.t_climbed == pytest.approx(t[t > 3][0])
+    # one wheel up only: not climbed
+    z1 = z.copy()
+    z1[:, 1] = r
+    assert not classify(t, 0.02 * t, z1, past, rim, hs, r).climbed
+    # stuck with wheels spinning at full speed
+    flat = np.full((len(t), 2), r)
+    c = classify(t, np.zeros_like(t), flat, -r + 0 * flat, rim, hs, r)
+    assert c.outcome == "stuck, wheels slipping" and c.slip == pytest.approx(1.0)
+    # stuck, wheels stalled
+    c = classify(t, np.zeros_like(t), flat, -r + 0 * flat, 0 * rim, hs, r)
+    assert c.outcome == "stuck"
+    # still advancing (e.g. a wheel half way up the face)
+    c = classify(t, 0.02 * t, flat, -r + 0 * flat, rim, hs, r)
+    assert c.outcome == "climbing" and not c.climbed
+
+
+def test_simulate_short_run_api():
+    """A short run: the API fields, shapes, the drive law and the spring moment."""
+    rv = rb.Rover.paper(spring_preload=0.0135, spring_k=0.02)
+    res = rb.simulate(rv, "front", (0.55, 0.5), duration=0.4, params=FAST)
+    n = len(res.t)
+    assert res.x.shape == (n,) and res.normal_forces.shape == (n, 6)
+    assert res.real_time_factor > 0 and isinstance(res.climbed, bool)
+    assert not res.climbed  # 0.4 s is far too short to climb a step of r
+    # the drive law: wheel speeds ramp toward speed / r without overshooting it much
+    w_max = FAST.speed / rv.r
+    assert np.max(res.wheel_speed) < 1.2 * w_max
+    assert np.all(np.abs(res.torque) <= FAST.motor.torque_limit + 1e-12)
+    # spring moment at the start equals the preload (psi = psi0 on flat ground)
+    assert res.spring_moment[0] == pytest.approx([0.0135, 0.0135], abs=1e-6)
+    # all six wheels carry the weight before the front wheels are pushed (t = 0.05 s)
+    i = np.searchsorted(res.t, 0.05)
+    assert res.vertical_forces[i].sum() == pytest.approx(
+        (2 * rv.m_body + 6 * rv.m_wheel + 4 * FAST.link_mass) * rv.g, rel=0.05
+    )

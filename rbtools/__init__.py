@@ -20,6 +20,7 @@ from rbtools.climbing import (
     unloading_drive,
 )
 from rbtools.geometry import Rover, h_max
+from rbtools.optimise import PreloadSolution, min_preload, min_preload_solution
 from rbtools.pose import Pose, Profile, flat_pose, pose_on_profile, solve_pose
 from rbtools.rover_file import Friction, RoverFileError, load_rover_file
 from rbtools.spring import psi0, spring_moment
@@ -50,6 +51,9 @@ __all__ = [
     "face_angle",
     "step_pose",
     "LiftOffError",
+    "PreloadSolution",
+    "min_preload",
+    "min_preload_solution",
     "Pose",
     "Profile",
     "Reactions",

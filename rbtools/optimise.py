@@ -1,0 +1,401 @@
+"""Spring preload design (paper Section 6): the minimum preload that lets the first
+wheel start to climb a step, and the preload that maximises the grip margins of a
+whole climb.
+
+The first wheel against the step sits in the flat pose (all wheels on the lower level,
+``Delta psi = 0``), so the spring moment is the preload ``M_k0``, and the forces of that
+phase are affine in ``M_k0`` and the drives (:mod:`rbtools._phase_maps`).  The minimum
+preload is therefore the root of a small linear system, solved exactly.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from rbtools._phase_maps import ORDER, flat_map, phase_map, scaled_loads
+from rbtools.geometry import Rover
+from rbtools.pose import WHEELS
+from rbtools.statics import MassModel, loads
+from rbtools.traction import Traction, as_traction
+
+Direction = Literal["bogie_forward", "rocker_forward"]
+DriveRule = Literal["grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best"]
+DRIVE_RULES = ("grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best")
+
+_TOL = 1e-9  # N: tolerance of the sign checks on forces of order 1 N
+
+
+@dataclass(frozen=True)
+class PreloadSolution:
+    """The minimum preload of :func:`min_preload` with the forces at that instant.
+
+    Attributes
+    ----------
+    preload : float
+        Minimum spring preload ``M_k0`` (N*m); 0 (or, with ``signed``, negative) when the
+        step can be started without a spring.
+    wheel : str
+        The first wheel against the step (A with the bogie forward, C with the rocker
+        forward).
+    drives : (F_A, F_B, F_C)
+        Driving forces of the wheels on the ground (N; the pressed wheel's entry is 0).
+    normal : (N_A, N_B, N_C)
+        Normal forces (N): ground reactions, and the face push for the pressed wheel.
+    face_friction_needed : float
+        Tangential (vertical, for a face at least r tall) force the face gives the pressed
+        wheel (N): ``R_AZ`` of Eq. 10.
+    margins : dict
+        Grip margins (N), as in :class:`rbtools.StepContact`: the pressed wheel's is 0
+        (Eq. 10 as an equality).
+    flat_loads : (R_A, R_B, R_C)
+        Vertical reactions on flat ground with this preload (N), before the engagement.
+    drive_rule, mass_model, ground_friction, face_friction, weight, step_height, direction
+        The assumptions used.
+    """
+
+    preload: float
+    wheel: str
+    drives: tuple[float, float, float]
+    normal: tuple[float, float, float]
+    face_friction_needed: float
+    margins: dict
+    flat_loads: tuple[float, float, float]
+    drive_rule: str
+    mass_model: str
+    ground_friction: Traction
+    face_friction: float
+    weight: float
+    step_height: float
+    direction: str
+
+    @property
+    def preload_nmm(self) -> float:
+        """The preload in N*mm."""
+        return 1000.0 * self.preload
+
+
+def _check_choice(name: str, value, choices) -> None:
+    if value not in choices:
+        raise ValueError(f"{name} must be one of {', '.join(map(repr, choices))}, got {value!r}")
+
+
+def _coefficient(name: str, value) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{name} must be a friction coefficient (number), got {value!r}")
+    if not math.isfinite(value) or value < 0:
+        raise ValueError(f"{name} must be a finite coefficient >= 0, got {value!r}")
+    return float(value)
+
+
+def min_preload(
+    rover: Rover,
+    friction: float | Traction,
+    *,
+    face_friction: float | None = None,
+    drive_rule: DriveRule = "grip_limit",
+    mass_model: MassModel = "body",
+    weight: float | None = None,
+    step_height: float | None = None,
+    direction: Direction = "bogie_forward",
+    signed: bool = False,
+) -> float:
+    """Minimum spring preload ``M_k0`` (N*m) that lets the first wheel start to climb a
+    step (paper Section 6): Eq. (10) as an equality at the instant the wheel is pressed
+    against the face, the drives of the other wheels at their adhesion limits.
+
+    All wheels are on the lower level (``Delta psi = 0``, so ``M_k = M_k0`` and the
+    spring stiffness does not enter).  The paper states neither the drives at engagement
+    nor which friction applies where; each is a parameter.  See
+    :func:`min_preload_solution` for the forces at that instant.
+
+    Parameters
+    ----------
+    rover : Rover
+        Geometry and masses (the rover's own spring is ignored: the preload is the answer).
+    friction : float or Traction
+        Wheel-ground traction of the driving wheels (Eq. 9; a bare number is ``f``).
+    face_friction : float, optional
+        Friction coefficient between the pressed wheel and the face of the step (Eq. 10);
+        default the ground's ``f``.
+    drive_rule : str
+        How the drives of the two wheels on the ground "increase together in observance of
+        the adhesion limits":
+
+        * ``"grip_limit"`` (default): both at their grip limit, ``F_i = T_max(R_iZ)``
+          (Eq. 11 as equalities; drives proportional to the loads reach the limits
+          together; the largest push);
+        * ``"equal"``: equal drives rising until the first reaches its limit;
+        * ``"static_limit"``: each at the limit of its flat-ground load (with the preload)
+          before the engagement;
+        * ``"rear_only"`` / ``"middle_only"``: only the rear (C, bogie forward) or the
+          middle wheel drives, at its limit, the other idle (Section 4's F_B = 0);
+        * ``"best"``: the smallest preload for which any admissible drives (0 <= F_i <=
+          T_max) satisfy Eq. 10 (a linear programme, solved by vertex enumeration).
+    mass_model : "body" (default: the whole weight at D, as Eqs. 10-16 assume) or "wheels"
+    weight : float, optional
+        Half-rover weight W (N) to use instead of ``rover.weight`` (mass distribution
+        kept); e.g. the 6.656 N of the printed tables (docs/errata.md#e3).
+    step_height : float, optional
+        Step height (m), default ``rover.r``; a lower step is touched on its edge and
+        Eq. 10 becomes ``|t| <= f_face N`` along the edge normal.
+    direction : "bogie_forward" (default, wheel A first) or "rocker_forward" (C first)
+    signed : bool
+        If False (default) a step that needs no preload gives 0.0; if True the root of
+        Eq. 10 itself, negative when the step could be started even with a preload of that
+        size in the other sense (clockwise on the rocker, loading A and C).
+
+    Returns
+    -------
+    float
+        ``M_k0`` in N*m (``>= 0`` unless ``signed``).
+
+    Raises
+    ------
+    ValueError
+        for bad input, or when no preload makes the step climbable under the rule: the
+        preload needed lifts a wheel off flat ground, unloads a wheel or needs a negative
+        drive in the pressed pose, or more preload does not relieve the first wheel.
+    """
+    return _solve(
+        rover,
+        friction,
+        face_friction,
+        drive_rule,
+        mass_model,
+        weight,
+        step_height,
+        direction,
+        signed,
+    )[0]
+
+
+def min_preload_solution(
+    rover: Rover,
+    friction: float | Traction,
+    *,
+    face_friction: float | None = None,
+    drive_rule: DriveRule = "grip_limit",
+    mass_model: MassModel = "body",
+    weight: float | None = None,
+    step_height: float | None = None,
+    direction: Direction = "bogie_forward",
+    signed: bool = False,
+) -> PreloadSolution:
+    """:func:`min_preload` with the drives, forces and margins at that instant."""
+    M, x, q, fl, ctx = _solve(
+        rover,
+        friction,
+        face_friction,
+        drive_rule,
+        mass_model,
+        weight,
+        step_height,
+        direction,
+        signed,
+    )
+    tr, ff, pm, W = ctx
+    j = WHEELS.index(pm.wheel)
+    drives = [0.0, 0.0, 0.0]
+    for k, i in enumerate(pm.drivers):
+        drives[i] = float(x[1 + k])
+    margins = {}
+    for i, w in enumerate(WHEELS):
+        if i == j:
+            margins[f"{w} grip"] = ff * q[j] - abs(q[3])
+        else:
+            margins[f"{w} grip"] = tr.limit(q[i]) - abs(drives[i])
+        margins[f"{w} loaded"] = float(q[i])
+    return PreloadSolution(
+        preload=M,
+        wheel=pm.wheel,
+        drives=tuple(drives),
+        normal=tuple(float(v) for v in q[:3]),
+        face_friction_needed=float(q[3]),
+        margins=margins,
+        flat_loads=tuple(float(v) for v in fl),
+        drive_rule=drive_rule,
+        mass_model=mass_model,
+        ground_friction=tr,
+        face_friction=ff,
+        weight=W,
+        step_height=pm.step_height,
+        direction=direction,
+    )
+
+
+def _solve(
+    rover, friction, face_friction, drive_rule, mass_model, weight, step_height, direction, signed
+):
+    _check_choice("drive_rule", drive_rule, DRIVE_RULES)
+    _check_choice("direction", direction, tuple(ORDER))
+    tr = as_traction(friction)
+    ff = tr.friction if face_friction is None else _coefficient("face_friction", face_friction)
+    wl = scaled_loads(loads(rover, mass_model), weight)
+    H = rover.r if step_height is None else float(step_height)
+    wheel = ORDER[direction][0]
+    pm = phase_map(rover.geometry, wl, wheel, H, direction)
+    fm = flat_map(rover.geometry, wl)
+    j = WHEELS.index(wheel)
+    i1, i2 = pm.drivers
+    # q = c + G x with x = (M, F_i1, F_i2)
+    G = pm.J[:, [0, 1 + i1, 1 + i2]]
+    c = pm.c
+    cA = tr.cohesion * tr.contact_area
+    fg = tr.friction
+    face_row = ff * G[j] - G[3]  # margin of Eq. 10: ff * push - t
+    face_rhs = -(ff * c[j] - c[3])
+    e1, e2 = np.array([0.0, 1.0, 0.0]), np.array([0.0, 0.0, 1.0])
+    rear, middle = (i1, i2) if direction == "rocker_forward" else (i2, i1)
+
+    def limit_row(i, e):  # F_i - (cA + fg N_i) = 0
+        return e - fg * G[i], cA + fg * c[i]
+
+    def static_row(i, e):  # F_i - (cA + fg R_i^flat(M)) = 0
+        return e - fg * fm.s[i] * np.array([1.0, 0.0, 0.0]), cA + fg * fm.c[i]
+
+    def idle_row(e):
+        return e, 0.0
+
+    if drive_rule == "best":
+        x = _best(G, c, face_row, face_rhs, fm, fg, cA, (i1, i2), wheel, signed)
+    else:
+        # (the two drive equations, the wheel that must stay within its limit or None)
+        if drive_rule == "grip_limit":
+            candidates = [((limit_row(i1, e1), limit_row(i2, e2)), None)]
+        elif drive_rule == "static_limit":
+            candidates = [((static_row(i1, e1), static_row(i2, e2)), None)]
+        elif drive_rule == "equal":
+            eq = (e1 - e2, 0.0)
+            candidates = [((eq, limit_row(i1, e1)), i2), ((eq, limit_row(i2, e2)), i1)]
+        else:
+            drv = rear if drive_rule == "rear_only" else middle
+            e_drv, e_idle = (e1, e2) if drv == i1 else (e2, e1)
+            candidates = [((limit_row(drv, e_drv), idle_row(e_idle)), None)]
+        x = None
+        for rows, other in candidates:
+            A = np.array([face_row, rows[0][0], rows[1][0]])
+            b = np.array([face_rhs, rows[0][1], rows[1][1]])
+
+            def within(xc, other=other):  # equal drives: the other wheel within its limit
+                return other is None or cA + fg * (c[other] + G[other] @ xc) - xc[1] >= -_TOL
+
+            if not signed:  # no preload needed if the rule's drives at M_k0 = 0 suffice
+                B = A[1:, 1:]
+                if abs(np.linalg.det(B)) > 1e-14:
+                    x0 = np.array([0.0, *np.linalg.solve(B, b[1:])])
+                    if face_row @ x0 - face_rhs >= 0 and within(x0):
+                        x = x0
+                        break
+            xc = _solve3(A, b)
+            if xc is None or not within(xc):
+                continue
+            # the drives as functions of M along the rule: more preload must help the face
+            slope = _margin_slope(A)
+            if slope is None or slope <= 0:
+                raise ValueError(
+                    f"drive_rule={drive_rule!r}: more preload does not relieve wheel {wheel} "
+                    f"(Eq. 10 margin slope {0.0 if slope is None else slope:.4g} N per N*m "
+                    "<= 0), so no minimum preload exists"
+                )
+            x = xc
+            break
+        if x is None:
+            raise ValueError(
+                f"drive_rule={drive_rule!r}: Eq. 10 cannot be made an equality by the preload "
+                f"for wheel {wheel} (singular system, or the other wheel's grip fails first)"
+            )
+    if not signed and x[0] < 0:  # round-off of the LP vertex at the bound M_k0 >= 0
+        x = np.array([0.0, x[1], x[2]])
+    q = c + G @ x
+    M = float(x[0])
+    fl = fm.c + fm.s * M
+    _validate(M, x, q, fl, (i1, i2), j, wheel, drive_rule, cA, fg)
+    return M, x, q, fl, (tr, ff, pm, float(wl[0] + 3 * wl[1]))
+
+
+def _solve3(A: np.ndarray, b: np.ndarray):
+    det = np.linalg.det(A)
+    if not math.isfinite(det) or abs(det) < 1e-12 * max(1.0, np.abs(A).max() ** 3):
+        return None
+    return np.linalg.solve(A, b)
+
+
+def _margin_slope(A: np.ndarray) -> float | None:
+    """d(face margin)/dM along the two drive equations (rows 1, 2 of A): solve them with
+    M = 1 and zero right-hand side, then evaluate row 0."""
+    B = A[1:, 1:]
+    if abs(np.linalg.det(B)) < 1e-14:
+        return None
+    dF = np.linalg.solve(B, -A[1:, 0])
+    return float(A[0, 0] + A[0, 1:] @ dF)
+
+
+def _validate(M, x, q, fl, drivers, j, wheel, rule, cA, fg) -> None:
+    W = WHEELS
+    where = f"the preload needed (M_k0 = {1000 * M:.4g} N*mm, drive_rule={rule!r})"
+    never = "under this drive rule no preload makes the step climbable"
+    for i in range(3):
+        if fl[i] <= 0:
+            raise ValueError(
+                f"{where} lifts wheel {W[i]} off flat ground before the step "
+                f"(R_{W[i]}Z = {fl[i]:.4g} N <= 0): {never}"
+            )
+    for k, i in enumerate(drivers):
+        if x[1 + k] < -_TOL:
+            raise ValueError(
+                f"{where} needs a negative drive F_{W[i]} = {x[1 + k]:.4g} N on the ground: {never}"
+            )
+        if q[i] < -_TOL:
+            raise ValueError(
+                f"{where} unloads wheel {W[i]} in the pressed pose (N_{W[i]} = {q[i]:.4g} N "
+                f"< 0): {never}"
+            )
+        if x[1 + k] > cA + fg * q[i] + _TOL:
+            raise ValueError(
+                f"{where}: wheel {W[i]} slips first, its drive F_{W[i]} = {x[1 + k]:.4g} N "
+                f"exceeds its grip limit {cA + fg * q[i]:.4g} N in the pressed pose (Eq. 11): "
+                f"{never}"
+            )
+    if q[j] <= 0:
+        raise ValueError(f"{where}: wheel {wheel} is not pressed against the face (push <= 0)")
+    if q[3] < -_TOL:
+        raise ValueError(f"{where}: the face would have to pull wheel {wheel} down ({q[3]:.4g} N)")
+
+
+def _best(G, c, face_row, face_rhs, fm, fg, cA, drivers, wheel, signed):
+    """min M s.t. face margin >= 0, 0 <= F_i <= cA + fg N_i, N >= 0, flat loads > 0:
+    a 3-variable LP solved exactly by enumerating its vertices."""
+    rows, rhs = [face_row], [face_rhs]  # row . x >= rhs
+    for k, i in enumerate(drivers):
+        e = np.zeros(3)
+        e[1 + k] = 1.0
+        rows += [fg * G[i] - e, e, G[i]]
+        rhs += [-(cA + fg * c[i]), 0.0, -c[i]]
+    rows.append(G[WHEELS.index(wheel)])
+    rhs.append(-c[WHEELS.index(wheel)])
+    for i in range(3):
+        rows.append(np.array([fm.s[i], 0.0, 0.0]))
+        rhs.append(-fm.c[i])
+    if not signed:
+        rows.append(np.array([1.0, 0.0, 0.0]))
+        rhs.append(0.0)
+    R, h = np.array(rows), np.array(rhs)
+    best = None
+    for tri in itertools.combinations(range(len(R)), 3):
+        A = R[list(tri)]
+        x = _solve3(A, h[list(tri)])
+        if x is None or np.any(R @ x - h < -1e-9):
+            continue
+        if best is None or x[0] < best[0]:
+            best = x
+    if best is None:
+        raise ValueError(
+            f"drive_rule='best': no preload and drives 0 <= F_i <= T_max satisfy Eq. 10 for "
+            f"wheel {wheel} with every wheel loaded"
+        )
+    return best

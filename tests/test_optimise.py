@@ -1,0 +1,182 @@
+"""Spring preload design: min_preload (Section 6) and optimise_preload."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import rbtools as rb
+from rbtools import paper_values as P
+from rbtools.optimise import DRIVE_RULES, min_preload, min_preload_solution
+
+
+def _closed_form(rover, f_ground, f_face):
+    """Eqs. 12-13 with the spring terms of Eq. 15 (whole weight at D), lever arms from the
+    flat pose, Eq. 10 and both Eq. 11 as equalities: three linear equations in
+    (M_k0, F_B, F_C), solved here by hand, independent of the generated model."""
+    pose = rb.flat_pose(rover)
+    (xA, zA), (xB, _), (xC, _), (xD, _), (xE, zE) = pose.A, pose.B, pose.C, pose.D, pose.E
+    r, W = rover.r, rover.weight
+    a, p, L, d, H = xE - xA, xB - xA, xC - xE, xD - xE, zE - zA
+
+    def reactions(M, FB, FC):
+        RC = W * d / L + FC * (H + r) / L - M / L
+        RE = W - RC
+        RB = (RE * (a + r) + FB * r - FC * H + M) / (p + r)
+        return RE - RB, RB, RC
+
+    # affine in x = (M, F_B, F_C): assemble the 3x3 system from unit evaluations
+    c = np.array(reactions(0, 0, 0))
+    J = np.array([np.array(reactions(*e)) - c for e in np.eye(3)]).T
+    push = np.array([0.0, 1.0, 1.0])  # R_AX = F_B + F_C
+    A = np.array([J[0] - f_face * push, [0, 1, 0] - f_ground * J[1], [0, 0, 1] - f_ground * J[2]])
+    b = np.array([-c[0], f_ground * c[1], f_ground * c[2]])
+    return np.linalg.solve(A, b)
+
+
+@pytest.mark.parametrize("f_ground,f_face", [(0.55, 0.55), (0.5, 0.5), (0.5, 0.55), (0.55, 0.5)])
+def test_grip_limit_reading_matches_eqs_12_to_16_by_hand(rover, f_ground, f_face):
+    M, FB, FC = _closed_form(rover, f_ground, f_face)
+    sol = min_preload_solution(rover, f_ground, face_friction=f_face, mass_model="body")
+    assert sol.preload == pytest.approx(M, rel=1e-9)
+    assert sol.drives[1:] == pytest.approx((FB, FC), rel=1e-9)
+
+
+@pytest.mark.parametrize("rule", [r for r in DRIVE_RULES if r != "rear_only"])
+@pytest.mark.parametrize("mass_model", ["body", "wheels"])
+def test_eq10_is_an_equality_at_the_min_preload(rover, rule, mass_model):
+    """Cross-check with against_step (its own call of the generated model): with the
+    spring preloaded to the answer and the solution's drives, wheel A's margin (Eq. 10)
+    is zero and every other condition holds; a little less preload fails Eq. 10."""
+    f = 0.55
+    sol = min_preload_solution(rover, f, drive_rule=rule, mass_model=mass_model)
+    assert sol.preload > 0
+    res = rb.against_step(
+        rover.with_(spring_preload=sol.preload), "A", sol.drives, f, mass_model=mass_model
+    )
+    assert res.margins["A grip"] == pytest.approx(0.0, abs=1e-9)
+    assert all(m >= -1e-9 for m in res.margins.values())
+    assert res.vertical[0] == pytest.approx(sol.face_friction_needed)
+    less = rb.against_step(
+        rover.with_(spring_preload=sol.preload - 1e-4), "A", sol.drives, f, mass_model=mass_model
+    )
+    assert less.margins["A grip"] < 0
+
+
+def test_grip_limit_puts_both_drives_at_their_limit(rover):
+    sol = min_preload_solution(rover, 0.55)
+    assert sol.margins["B grip"] == pytest.approx(0.0, abs=1e-12)
+    assert sol.margins["C grip"] == pytest.approx(0.0, abs=1e-12)
+    assert sol.preload_nmm == pytest.approx(1000 * sol.preload)
+
+
+def test_equal_rule_drives_are_equal_and_one_is_at_its_limit(rover):
+    sol = min_preload_solution(rover, 0.55, drive_rule="equal")
+    assert sol.drives[1] == pytest.approx(sol.drives[2])
+    assert min(sol.margins["B grip"], sol.margins["C grip"]) == pytest.approx(0.0, abs=1e-12)
+    assert max(sol.margins["B grip"], sol.margins["C grip"]) > 0
+
+
+@settings(max_examples=40, deadline=None)
+@given(f=st.floats(0.3, 0.62), ff=st.floats(0.3, 0.62))
+def test_best_is_the_least_preload_of_every_rule(rover, f, ff):
+    best = min_preload(rover, f, face_friction=ff, drive_rule="best")
+    for rule in ("grip_limit", "equal", "static_limit", "middle_only"):  # admissible drives
+        try:
+            m = min_preload(rover, f, face_friction=ff, drive_rule=rule)
+        except ValueError:
+            continue
+        assert best <= m + 1e-12
+
+
+def test_preload_scales_with_the_weight(rover):
+    """The problem is homogeneous in the weight, the preload and the drives."""
+    m1 = min_preload(rover, 0.55, signed=True)
+    m2 = min_preload(rover, 0.55, weight=2 * rover.weight, signed=True)
+    assert m2 == pytest.approx(2 * m1, rel=1e-12)
+
+
+def test_less_friction_needs_more_preload(rover):
+    fs = np.linspace(0.45, 0.6, 7)
+    m = [min_preload(rover, f) for f in fs]
+    assert all(a > b for a, b in zip(m, m[1:]))
+
+
+def test_no_preload_needed_with_high_friction(rover):
+    assert min_preload(rover, 0.75) == 0.0
+    assert min_preload(rover, 0.75, signed=True) < 0
+    assert min_preload(rover, 0.75, drive_rule="best") == 0.0
+
+
+def test_lower_step_needs_less_preload(rover):
+    assert min_preload(rover, 0.55, step_height=0.9 * rover.r) < min_preload(rover, 0.55)
+    # a face at least r tall is touched at the centre height: the height above r is moot
+    assert min_preload(rover, 0.55, step_height=1.5 * rover.r) == pytest.approx(
+        min_preload(rover, 0.55)
+    )
+
+
+def test_rocker_forward_presses_wheel_c_first(rover):
+    sol = min_preload_solution(rover, 0.55, direction="rocker_forward")
+    assert sol.wheel == "C" and sol.drives[2] == 0.0
+    res = rb.against_step(
+        rover.with_(spring_preload=sol.preload),
+        "C",
+        sol.drives,
+        0.55,
+        mass_model="body",
+        direction="rocker_forward",
+    )
+    assert res.margins["C grip"] == pytest.approx(0.0, abs=1e-9)
+
+
+@pytest.mark.parametrize(
+    "kwargs,match",
+    [
+        ({"drive_rule": "fastest"}, "drive_rule must be one of"),
+        ({"face_friction": -0.1}, "face_friction must be"),
+        ({"face_friction": float("nan")}, "face_friction must be"),
+        ({"weight": 0.0}, "weight must be"),
+        ({"mass_model": "rods"}, "mass_model"),
+        ({"direction": "sideways"}, "direction"),
+        ({"step_height": -0.01}, "step_height"),
+    ],
+)
+def test_bad_input(rover, kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        min_preload(rover, 0.55, **kwargs)
+
+
+def test_no_preload_can_help_raises_naming_the_condition(rover):
+    # a payload shifted toward A lightens C: the preload needed lifts C off flat ground
+    with pytest.raises(ValueError, match="lifts wheel C off flat ground"):
+        min_preload(rover.with_(e=0.005), 0.1)
+    with pytest.raises(ValueError, match="drive_rule='best': no preload"):
+        min_preload(rover.with_(e=0.005), 0.1, drive_rule="best")
+    # drives at their grip limit with f = 1 push the bogie over (B unloads, F_C > F_C*):
+    with pytest.raises(ValueError, match="negative drive F_B|unloads wheel B"):
+        min_preload(rover, 1.0)
+    # ... while other drives need no preload at all
+    assert min_preload(rover, 1.0, drive_rule="best") == 0.0
+
+
+def test_paper_value_is_not_reached_by_the_readings_the_text_supports(rover):
+    """Section 6: 13.5 N*mm with f_s = 0.55, f_d = 0.5 (docs/errata.md#e20). Every
+    combination of friction (static or dynamic, on the ground and on the face), mass
+    model and weight reading under the text's drive rules is at least 7 N*mm away."""
+    fs, fd = P.FRICTION_SECTION_6
+    weights = (None, (P.MASSES["m_body"] + 3 * 0.0595) * P.MASSES["g"])
+    out = []
+    for fg in (fs, fd):
+        for ff in (fs, fd):
+            for mm in ("body", "wheels"):
+                for W in weights:
+                    for rule in ("grip_limit", "equal", "best"):
+                        m = min_preload(
+                            rover, fg, face_friction=ff, drive_rule=rule, mass_model=mm, weight=W
+                        )
+                        out.append(1000 * m)
+    assert min(abs(m - P.MIN_PRELOAD_NMM) for m in out) > 7.0
+    assert math.isclose(min(out), 23.62, abs_tol=0.01)  # the closest: f = 0.55 everywhere

@@ -267,3 +267,34 @@ def test_simulate_matches_the_library(capsys, tmp_path):
 def test_simulate_bad_friction_pair(capsys):
     code, _, err = run(capsys, "simulate", "--friction", "0.5", "0.6")
     assert code == 2 and "--friction" in err and len(err.strip().splitlines()) == 1
+
+
+# -- the README's examples run ----------------------------------------------------------------
+README = freshness.ROOT / "README.md"
+
+
+def readme_commands():
+    text = README.read_text()
+    block = text.split("## The command line", 1)[1].split("```", 2)[1]
+    return [ln.split("#", 1)[0].split() for ln in block.splitlines() if ln.startswith("rbtools ")]
+
+
+def test_readme_lists_every_subcommand():
+    assert {c[1] for c in readme_commands()} >= set(subcommands())
+
+
+@pytest.mark.parametrize("argv", readme_commands(), ids=lambda a: " ".join(a[1:3]))
+def test_readme_command_runs(capsys, argv, tmp_path):
+    args = argv[1:]
+    if args[0] == "simulate":
+        args += ["--duration-s", "0.2"]  # the full run is covered by the dynamics tests
+        pytest.importorskip("mujoco")
+    if args[0] == "reproduce":
+        args += ["--out", str(tmp_path)]
+    if "--rover" in args:  # a user's file: use a copy of the paper's
+        i = args.index("--rover") + 1
+        (tmp_path / args[i]).write_text(PAPER_ROVER_FILE.read_text())
+        args[i] = str(tmp_path / args[i])
+    code, out, err = run(capsys, *args, "--quiet")
+    assert code == 0, err
+    assert out.strip()

@@ -105,3 +105,322 @@ def test_phase_B_step_beyond_eq20_is_refused(rover):
     against_step(rover, "B", (0, 0, 0.5), 0.5, step_height=0.99 * hm)
     with pytest.raises(ValueError, match="too high"):
         against_step(rover, "B", (0, 0, 0.5), 0.5, step_height=1.01 * hm)
+
+
+# -- the printed closed forms as special cases of the general model ----------------------
+def _xz(pose):
+    """Centres and hinges (x, z) in m, as numpy arrays."""
+    return (np.array(p) for p in (pose.A, pose.B, pose.C, pose.D, pose.E))
+
+
+def test_eq12_eq13_phase_A_with_the_poses_own_lever_arms(rover):
+    """Eqs. (12)-(13), Fig. 12: A against the face, whole weight at D, no spring: the
+    rocker (R'_CZ, R'_EZ, R'_EX) and bogie (R'_BZ, R'_AZ, R'_AX) equilibria as printed,
+    with the flat pose's own projections in place of L/3, 2L/3."""
+    W, FB, FC = rover.weight, 0.3, 1.1
+    s = against_step(rover, "A", (0.0, FB, FC), 0.5, "body")
+    A, B, C, D, E = _xz(s.pose)
+    r, L, h = rover.r, C[0] - E[0], E[1] - A[1]
+    R_CZ = W * (D[0] - E[0]) / L + FC * (h + r) / L  # Eq. 12 (W/3 when D is above B)
+    R_EZ = W - R_CZ  # Eq. 12
+    R_BZ = (R_EZ * (E[0] - A[0] + r) + FB * r - FC * h) / (B[0] - A[0] + r)  # Eq. 13
+    assert s.vertical == pytest.approx((R_EZ - R_BZ, R_BZ, R_CZ), abs=1e-12)
+    assert s.push == pytest.approx(FB + FC, abs=1e-12)  # R'_AX = F_B + F_C
+    # the paper's rounding L/3 (D above B) is within 0.3 % of the pose's own lever arm
+    assert (D[0] - E[0]) == pytest.approx(L / 3, rel=3e-3)
+
+
+def test_eq15_spring_terms_are_the_exact_preload_coefficients(rover):
+    """Eq. (15): d R_CZ/d M_k0 = -1/L, d R_BZ/d M_k0 = (4L + 3r)/(L (2L + 3r)),
+    d R_AZ/d M_k0 = -2/(2L + 3r), from the exact affine map, and by finite differences of
+    against_step; exact with the pose's lever arms, within 0.3 % with the printed L/3."""
+    resp = rb.step_response(rover, "A", "body")
+    A, B, C, D, E = _xz(resp.pose)
+    r, L = rover.r, C[0] - E[0]
+    dNB, dNC = resp.normal_per_moment[1], resp.normal_per_moment[2]
+    dA = resp.pressed_per_moment
+    a, b = E[0] - A[0] + r, B[0] - A[0] + r  # the exact arms about the face contact A'
+    assert dNC == pytest.approx(-1 / L, rel=1e-12)
+    assert dNB == pytest.approx((a / L + 1) / b, rel=1e-12)
+    assert dA == pytest.approx(1 / L - (a / L + 1) / b, rel=1e-12)
+    assert dNB == pytest.approx((4 * L + 3 * r) / (L * (2 * L + 3 * r)), rel=3e-3)
+    assert dA == pytest.approx(-2 / (2 * L + 3 * r), rel=3e-3)
+    M = 0.004  # finite difference in the preload, against_step itself
+    s0 = against_step(rover, "A", (0, 0.1, 0.5), 0.5, "body")
+    s1 = against_step(rover.with_(spring_preload=M), "A", (0, 0.1, 0.5), 0.5, "body")
+    d = (np.array(s1.vertical) - np.array(s0.vertical)) / M
+    assert d == pytest.approx([dA, dNB, dNC], rel=1e-9)
+
+
+def test_eq16_derived_form_and_the_garbled_first_line(rover):
+    """Eq. (16) with a preload: R'_CZ and R'_BZ as printed (pose's own arms); R'_AZ is
+    R'_EZ - R'_BZ with the spring terms (erratum E2).  The printed first line,
+    2W/3 - F_C (h+r)/L - 2W/3 - F_C (h+r)/L - 2 M_k0/(2L+3r), is not that (it is even
+    negative): the test shows the difference."""
+    W, FB, FC, Mk = rover.weight, 0.1, 0.8, 0.003
+    rv = rover.with_(spring_preload=Mk, spring_k=0.02)
+    s = against_step(rv, "A", (0.0, FB, FC), 0.5, "body")
+    A, B, C, D, E = _xz(s.pose)
+    r, L, h = rover.r, C[0] - E[0], E[1] - A[1]
+    a, b = E[0] - A[0] + r, B[0] - A[0] + r
+    R_CZ = W * (D[0] - E[0]) / L + FC * (h + r) / L - Mk / L
+    R_EZ0 = W - (W * (D[0] - E[0]) / L + FC * (h + r) / L)  # Eq. 12, no spring
+    R_BZ = (R_EZ0 * a + FB * r - FC * h) / b + Mk * (a / L + 1) / b
+    R_AZ = (W - R_CZ) - R_BZ  # R'_AZ = R'_EZ - R'_BZ, spring included
+    assert s.vertical == pytest.approx((R_AZ, R_BZ, R_CZ), abs=1e-12)
+    printed_line1 = (
+        2 * W / 3 - FC * (h + r) / L - 2 * W / 3 - FC * (h + r) / L - 2 * Mk / (2 * L + 3 * r)
+    )
+    assert printed_line1 < 0 < s.vertical[0]
+    assert abs(printed_line1 - s.vertical[0]) > 1.0  # N: not a rounding matter
+
+
+def test_eq19_projections_are_the_poses_coordinates(rover):
+    """Eq. (19) in the Table IV pose: (DC)_x = DC cos(pi - theta3), (DE)_x = DE cos(theta4),
+    (EC)_x = (DC)_x + (DE)_x."""
+    pose = rb.step_pose(rover, "B", rover.r)
+    A, B, C, D, E = _xz(pose)
+    assert C[0] - D[0] == pytest.approx(rover.L3 * math.cos(math.pi - pose.theta3), abs=1e-12)
+    assert D[0] - E[0] == pytest.approx(rover.L4 * math.cos(pose.theta4), abs=1e-12)
+    assert C[0] - E[0] == pytest.approx((C[0] - D[0]) + (D[0] - E[0]), abs=1e-15)
+
+
+def test_eq18_is_the_static_split_in_the_table_IV_pose(rover):
+    """Eq. (18): whole weight at D, B resting on the lower ground (Table IV pose), no
+    drive: R_CZ = W (DE)_x/(EC)_x, R_EZ = W (DC)_x/(EC)_x, R_AZ = R_EZ (EB)_x/(AB)_x,
+    R_BZ = R_EZ (AE)_x/(AB)_x, exactly the general model's vertical reactions."""
+    pose = rb.solve_pose(rover, (rover.r, 0, 0))
+    A, B, C, D, E = _xz(pose)
+    W = rover.weight
+    R_CZ = W * (D[0] - E[0]) / (C[0] - E[0])
+    R_EZ = W * (C[0] - D[0]) / (C[0] - E[0])
+    eq18 = (R_EZ * (B[0] - E[0]) / (B[0] - A[0]), R_EZ * (E[0] - A[0]) / (B[0] - A[0]), R_CZ)
+    for line in ("centre", "contact"):
+        Z = rb.static_reactions(rover, pose, mass_model="body", line=line).vertical
+        assert Z == pytest.approx(eq18, abs=1e-12)
+
+
+def test_eq18_with_B_pressed_its_friction_acts_at_the_face(rover):
+    """Phase B, no drive (Fig. 20, Eq. 18 'B pressed'): the rocker is unchanged (R_CZ of
+    Eq. 18 exactly), but B's vertical force acts at the face contact x_B - r, so the bogie
+    splits R_EZ with (AE)_x / ((AB)_x - r) instead of the printed (AE)_x / (AB)_x
+    (erratum E10).  In the paper's pose B's face contact is 1 mm ahead of E: A unloads."""
+    s = against_step(rover, "B", (0.0, 0.0, 0.0), 0.5, "body")
+    A, B, C, D, E = _xz(s.pose)
+    W, r = rover.weight, rover.r
+    R_CZ = W * (D[0] - E[0]) / (C[0] - E[0])
+    R_EZ = W - R_CZ
+    R_BZ = R_EZ * (E[0] - A[0]) / (B[0] - A[0] - r)
+    assert s.vertical == pytest.approx((R_EZ - R_BZ, R_BZ, R_CZ), abs=1e-12)
+    printed = R_EZ * (E[0] - A[0]) / (B[0] - A[0])
+    assert R_BZ - printed > 1.0  # N
+    assert s.vertical[0] < 0 and not s.feasible and s.margins["A loaded"] < 0
+
+
+def _eq21(rover, pose, FA, FB, Mk, sign_fix):
+    """Eq. (21) with the pose's projections; sign_fix=False is the printed R_BZ
+    (-F_A[r + (EA)_z] - M_k), True the derived one (+F_A[...] + M_k)."""
+    A, B, C, D, E = _xz(pose)
+    W, r = rover.weight, rover.r
+    R_CX = FA + FB
+    R_CZ = (W * (D[0] - E[0]) - R_CX * (E[1] - C[1]) - Mk) / ((C[0] - E[0]) - r)
+    R_EZ = W - R_CZ
+    s = 1.0 if sign_fix else -1.0
+    R_BZ = (FB * (r + E[1] - B[1]) + R_EZ * (E[0] - A[0]) + s * FA * (r + E[1] - A[1]) + s * Mk) / (
+        B[0] - A[0]
+    )
+    return (R_EZ - R_BZ, R_BZ, R_CZ), R_CX
+
+
+def test_eq21_phase_C_with_spring_derived_signs(rover):
+    """Eq. (21), Fig. 24 / Table V pose, whole weight at D, spring M_k0 = 3 N*mm,
+    k = 20 N*mm/rad (M_k = 7.5 N*mm there), F_A and F_B driving: R_CX, R_CZ as printed;
+    R_BZ with +F_A [r + (EA)_z] + M_k (a forward drive at A below E and a clockwise
+    spring moment on the bogie both load B), where the paper prints minus signs
+    (erratum E11).  With F_A = 0 and M_k = 0 the two agree."""
+    rv = rover.with_(spring_preload=0.003, spring_k=0.020)
+    FA, FB = 0.4, 1.3
+    s = against_step(rv, "C", (FA, FB, 0.0), 0.5, "body")
+    assert s.spring_moment == pytest.approx(0.003 + 0.020 * (s.pose.psi - rb.psi0(rv)))
+    assert s.spring_moment * 1000 == pytest.approx(7.50, abs=0.01)
+    derived, R_CX = _eq21(rv, s.pose, FA, FB, s.spring_moment, True)
+    printed, _ = _eq21(rv, s.pose, FA, FB, s.spring_moment, False)
+    assert s.push == pytest.approx(R_CX, abs=1e-12)
+    assert s.vertical == pytest.approx(derived, abs=1e-12)
+    assert abs(s.vertical[1] - printed[1]) > 0.1  # N
+    s0 = against_step(rover, "C", (0.0, FB, 0.0), 0.5, "body")
+    assert s0.vertical == pytest.approx(_eq21(rover, s0.pose, 0.0, FB, 0.0, False)[0], abs=1e-12)
+
+
+def _moment_balance(rover, s, mass_model):
+    """Independent of derive/: horizontal and vertical balance of the suspension and
+    moments of bogie and rocker about E, from the pose's points, the reported forces
+    and the weights (N, N*m)."""
+    A, B, C, D, E = _xz(s.pose)
+    Wb, Ww, e = loads(rover, mass_model)
+    sign = 1.0 if s.direction == "bogie_forward" else -1.0
+    a = face_angle(rover, s.step_height, s.direction)
+    j = "ABC".index(s.wheel)
+    centres = (A, B, C)
+    forces, points = [], []
+    for i in range(3):
+        if i == j:
+            n, t = np.array([-math.sin(a), math.cos(a)]), np.array([-math.cos(a), -math.sin(a)])
+            f = s.normal[i] * n + sign * s.tangential[i] * t
+            P = centres[i] - rover.r * n
+        else:  # on level ground: vertical normal, tangential toward the travel direction
+            f = np.array([-sign * s.tangential[i], s.normal[i]])
+            P = centres[i] - np.array([0.0, rover.r])
+        forces.append(f)
+        points.append(P)
+
+    def mom(P, f):
+        return (P[0] - E[0]) * f[1] - (P[1] - E[1]) * f[0]
+
+    g = np.array([0.0, -Ww])
+    fx = sum(f[0] for f in forces)
+    fz = sum(f[1] for f in forces) - Wb - 3 * Ww
+    bogie = mom(points[0], forces[0]) + mom(points[1], forces[1])
+    bogie += mom(A, g) + mom(B, g) - s.spring_moment
+    rocker = mom(points[2], forces[2]) + mom(C, g) + mom(D, np.array([0.0, -Wb]))
+    rocker += Wb * e + s.spring_moment
+    # the pressed wheel's vertical force is s.vertical, its horizontal one s.push
+    assert forces[j][1] == pytest.approx(s.vertical[j], abs=1e-12)
+    assert -sign * forces[j][0] == pytest.approx(-s.push, abs=1e-12)
+    return np.array([fx, fz, bogie, rocker])
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    phase=st.sampled_from(PHASES),
+    drive=st.tuples(*[st.floats(0, 2.0)] * 3),
+    preload=st.floats(-0.01, 0.02),
+    k=st.floats(0, 0.05),
+    e=st.floats(-0.01, 0.01),
+    mass_model=st.sampled_from(["wheels", "body"]),
+    height=st.floats(0.01, 0.06),
+)
+def test_force_and_moment_balance_by_hand(rover, phase, drive, preload, k, e, mass_model, height):
+    wheel, direction = phase
+    rv = rover.with_(spring_preload=preload, spring_k=k, e=e)
+    try:
+        s = against_step(rv, wheel, drive, 0.5, mass_model, height, direction)
+    except ValueError as exc:
+        assert "step_height" in str(exc)
+        return
+    assert np.abs(_moment_balance(rv, s, mass_model)).max() < 1e-12
+
+
+# -- linearity, F_C*, feasible ranges ----------------------------------------------------
+@pytest.mark.parametrize("wheel,direction", PHASES)
+@pytest.mark.parametrize("mass_model", ["wheels", "body"])
+def test_step_response_is_the_exact_affine_map(rover, wheel, direction, mass_model):
+    """Linearity in the drives and in the spring moment: finite differences of
+    against_step equal the CasADi derivative coefficients, and the affine map
+    reproduces against_step at arbitrary drives."""
+    rv = rover.with_(spring_preload=0.005, spring_k=0.02)
+    resp = rb.step_response(rv, wheel, mass_model, direction=direction)
+    j = "ABC".index(wheel)
+    base = (0.2, 0.3, 0.4)
+    s0 = against_step(rv, wheel, base, 0.5, mass_model, direction=direction)
+    for k in range(3):
+        d = list(base)
+        d[k] += 0.5
+        s1 = against_step(rv, wheel, d, 0.5, mass_model, direction=direction)
+        dn = (np.array(s1.normal) - np.array(s0.normal)) / 0.5
+        assert dn == pytest.approx(np.array(resp.normal_per_drive)[:, k], abs=1e-12)
+        dt = (s1.tangential[j] - s0.tangential[j]) / 0.5
+        assert dt == pytest.approx(resp.pressed_per_drive[k], abs=1e-12)
+    assert resp.normal(base) == pytest.approx(s0.normal, abs=1e-12)
+    assert float(resp.pressed(base)) == pytest.approx(s0.tangential[j], abs=1e-12)
+    sM = against_step(rv.with_(spring_preload=0.015), wheel, base, 0.5, mass_model,
+                      direction=direction)  # fmt: skip
+    dn = (np.array(sM.normal) - np.array(s0.normal)) / 0.010
+    assert dn == pytest.approx(resp.normal_per_moment, rel=1e-9, abs=1e-9)
+
+
+@pytest.mark.parametrize("FB,Mk", [(0.0, 0.0), (0.05, 0.0), (0.1, 0.003)])
+def test_fc_star_is_the_exact_zero_of_R_BZ(rover, FB, Mk):
+    """F_C* (Figs. 13-16, Fig. 14: B unloads beyond it) from the exact affine map equals
+    the zero of Eq. 13/16's R'_BZ solved by hand, and against_step's B normal vanishes
+    there (no search, no tolerance beyond rounding)."""
+    rv = rover.with_(spring_preload=Mk)
+    Fs = rb.unloading_drive(rv, "A", "C", (0.0, FB, 0.0), mass_model="body")
+    s = against_step(rv, "A", (0.0, FB, Fs), 0.5, "body")
+    A, B, C, D, E = _xz(s.pose)
+    W, r, L, h = rv.weight, rv.r, C[0] - E[0], E[1] - A[1]
+    a = E[0] - A[0] + r
+    by_hand = ((W * (1 - (D[0] - E[0]) / L) + Mk / L) * a + FB * r + Mk) / ((h + r) * a / L + h)
+    assert Fs == pytest.approx(by_hand, rel=1e-12)
+    assert abs(s.normal[1]) < 1e-12
+    assert against_step(rv, "A", (0.0, FB, Fs - 1e-6), 0.5, "body").margins["B loaded"] > 0
+    assert against_step(rv, "A", (0.0, FB, Fs + 1e-6), 0.5, "body").margins["B loaded"] < 0
+    assert rb.unloading_drive(rv, "A", "C", (0.0, FB, 0.0), "body", unloads="B") == Fs
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    phase=st.sampled_from(PHASES),
+    f=st.floats(0.2, 1.5),
+    other=st.floats(0.0, 1.0),
+    preload=st.floats(0, 0.02),
+    mass_model=st.sampled_from(["wheels", "body"]),
+)
+def test_feasible_range_matches_a_dense_grid(rover, phase, f, other, preload, mass_model):
+    """The exact interval agrees with against_step evaluated on a grid: every grid value
+    inside is feasible, every one outside is not (the out-of-range bands of
+    Figs. 13-16)."""
+    wheel, direction = phase
+    driver = [w for w in "ABC" if w != wheel][0]
+    third = [w for w in "ABC" if w not in (wheel, driver)][0]
+    drive = [0.0, 0.0, 0.0]
+    drive["ABC".index(third)] = other
+    rv = rover.with_(spring_preload=preload)
+    rng = rb.feasible_range(rv, wheel, driver, f, tuple(drive), mass_model, direction=direction)
+    xs = np.linspace(0, 8, 801)
+    sw = rb.phase_sweep(rv, wheel, driver, xs, f, tuple(drive), mass_model, direction=direction)
+    if rng is None:
+        assert not sw.feasible.any()
+        assert sw.bands() == [(0.0, 8.0, sw.bands()[0][2])]
+        return
+    inside = (xs > rng.low + 1e-9) & (xs < rng.high - 1e-9)
+    outside = (xs < rng.low - 1e-9) | (xs > rng.high + 1e-9)
+    assert sw.feasible[inside].all() and not sw.feasible[outside].any()
+    mid = min(0.5 * (rng.low + rng.high), rng.low + 1.0)
+    drive["ABC".index(driver)] = mid
+    assert against_step(rv, wheel, drive, f, mass_model, direction=direction).feasible
+
+
+def test_phase_sweep_equals_against_step_value_by_value(rover):
+    rv = rover.with_(spring_preload=0.003, spring_k=0.02)
+    xs = np.linspace(0, 4, 9)
+    for wheel, driver, drive in (("A", "C", (0, 0.1, 0)), ("B", "C", (1, 0, 0)),
+                                 ("C", "B", (0.2, 0, 0))):  # fmt: skip
+        sw = rb.phase_sweep(rv, wheel, driver, xs, 0.6, drive, "wheels")
+        for i, x in enumerate(xs):
+            d = list(drive)
+            d["ABC".index(driver)] = x
+            s = against_step(rv, wheel, d, 0.6, "wheels")
+            assert sw.vertical[i] == pytest.approx(s.vertical, abs=1e-12)
+            assert sw.tangential[i] == pytest.approx(s.tangential, abs=1e-12)
+            assert sw.push[i] == pytest.approx(s.push, abs=1e-12)
+            assert sw.binding[i] == s.binding and sw.feasible[i] == s.feasible
+            for name, m in s.margins.items():
+                assert sw.margins[name][i] == pytest.approx(m, abs=1e-12)
+
+
+@pytest.mark.parametrize(
+    "call,match",
+    [
+        (lambda rv: rb.unloading_drive(rv, "A", "A"), "driver must be a wheel on the ground"),
+        (lambda rv: rb.unloading_drive(rv, "A", "D"), "driver must be"),
+        (lambda rv: rb.unloading_drive(rv, "A", "C", unloads="X"), "unloads must be"),
+        (lambda rv: rb.unloading_drive(rv, "B", "A", unloads="A"), "does not depend on F_A"),
+        (lambda rv: rb.feasible_range(rv, "A", "C", 0.5, bounds=(1, 0)), "bounds"),
+        (lambda rv: rb.phase_sweep(rv, "A", "C", [0, float("nan")], 0.5), "values"),
+        (lambda rv: rb.phase_sweep(rv, "A", "B", [], 0.5), "values"),
+    ],
+)
+def test_bad_input_of_the_phase_tools(rover, call, match):
+    with pytest.raises(ValueError, match=match):
+        call(rover)

@@ -51,3 +51,20 @@ FRICTION_SECTION_6 = (0.55, 0.5)
 FIG19_SPRING = {"M_k0_Nmm": 3.0, "k_Nmm_per_rad": 20.0, "F_B_N": 0.1, "f": 0.5}
 # Fig. 18 preload (N*mm)
 FIG18_PRELOAD_NMM = 10.0
+
+# Section 6 (multibody model, Figs. 27-34): outcome of each simulated run, as stated in
+# the text ("climbs" = the wheels against the step get over it)
+SECTION_6_OUTCOMES = {
+    "1": "stuck",  # classic, f 0.55/0.5, front wheels against the step (Fig. 28)
+    "2": "climbs",  # classic, middle wheels against the step, front on top (Fig. 29)
+    "3": "climbs",  # classic, rear wheels against the step (Fig. 30)
+    "4": "climbs",  # classic, f 0.75/0.7, front wheels (Fig. 31)
+    "5": "climbs",  # modified, M_k0 = 13.5 N*mm, f 0.55/0.5, front wheels (Fig. 32)
+    # "Similar results are obtained for moving the rover with the rocker forward"
+    # (stated right after the 0.75/0.7 run)
+    "R4": "climbs",
+}
+SECTION_6_FRICTION_HIGH = (0.75, 0.7)
+# Fig. 34: before the front wheel is pushed against the step (up to 0.1 s) the preload
+# lowers the load of the outer wheels (A, C) and raises the middle one (B)
+FIG34_EARLY_S = 0.1

@@ -68,3 +68,34 @@ SECTION_6_FRICTION_HIGH = (0.75, 0.7)
 # Fig. 34: before the front wheel is pushed against the step (up to 0.1 s) the preload
 # lowers the load of the outer wheels (A, C) and raises the middle one (B)
 FIG34_EARLY_S = 0.1
+
+# Sections 4-5, step climbing (Figs. 13-26): the printed inputs (N, N*mm, -) and claims.
+# Figs. 21-26 print no friction coefficient; Fig. 22 prints F_A = 1 N.
+FIG13 = {"f": 0.5, "F_B_N": 0.0}
+FIG15 = {"f": 1.0, "F_B_N": 0.0}
+FIG16 = {"f": 0.5, "F_B_N": 0.05}
+FIG22 = {"F_A_N": 1.0}
+FIG26_SPRING = {"M_k0_Nmm": 3.0, "k_Nmm_per_rad": 20.0}
+# Section 5.3: "In this pose [Table IV], Delta psi is negative and the elastic moment M_k
+# can be considered equal to zero"; Section 5.4: in the Table V pose "Delta psi is
+# positive and the elastic moment M_k is therefore greater than M_k0"
+TABLE_IV_SPRING_NMM = 0.0
+STEP_CLAIMS = {
+    "13": "cannot start",  # R_AZ below its grip limit only for F_C > F_C*
+    "14": "B unloads",  # for F_C > F_C*, R_BZ becomes null
+    "15": "can start",  # f = 1: a range of F_C below F_C*
+    "16": "cannot start",  # F_B = 0.05 N: R_AZ exceeds the grip limit
+    "16 F_C*": "slightly increased",
+    "16 C grip": "holds slightly below F_C*",  # "F_C does not exceed the grip limit"
+    "19": "can start",  # "the tangential force of each wheel is lower than ... grip limit"
+    "21": "can start",  # "with only the driving action of wheel C ... start the climbing"
+    "21 R_AZ": "grows with F_C",
+    "21 R_BZ": "falls with F_C",  # "F_C must be high enough to have R_BZ ... lower"
+    "22 R_CZ": "unchanged by F_A",  # "the driving capacity of wheel C does not vary"
+    "25 R_BZ": "grows with F_B",
+    "25 R_CZ": "falls with F_B",  # "the vertical friction of wheel C decreases with F_B"
+    "25": "can start",  # "allowing the rover to undertake the last phase"
+    "26 R_BZ": "increases",  # "a slight increase in R_BZ"
+    "26 R_AZ": "decreases",
+    "26 R_CZ": "decreases",
+}

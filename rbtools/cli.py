@@ -279,6 +279,81 @@ def build_parser() -> argparse.ArgumentParser:
 def _add_optional_commands(sub, common) -> None:
     """Commands whose library functions land with other issues."""
     p = sub.add_parser(
+        "min-preload",
+        parents=[common],
+        help="minimum spring preload to start climbing a step (Section 6, Eq. 10)",
+        description="The smallest spring preload M_k0 (N*mm) in hinge E that lets the first "
+        "wheel start to climb a step: Eq. (10) as an equality at the instant it is pressed "
+        "against the face, the other wheels driving by the chosen rule. The rover's own "
+        "spring is ignored (the preload is the answer).",
+    )
+    g = p.add_argument_group("assumptions")
+    g.add_argument(
+        "--friction",
+        type=_positive,
+        metavar="F",
+        default=None,
+        help="wheel-ground friction coefficient (default: the rover file's static)",
+    )
+    g.add_argument(
+        "--face-friction",
+        type=_positive,
+        metavar="F",
+        default=None,
+        help="friction coefficient between the pressed wheel and the face (default: --friction)",
+    )
+    g.add_argument(
+        "--drive-rule",
+        choices=("grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best"),
+        default="grip_limit",
+        help="how the drives of the wheels on the ground rise at engagement (default "
+        "grip_limit: both at their adhesion limit); see rbtools.min_preload",
+    )
+    g.add_argument(
+        "--all-rules", action="store_true", help="one row per drive rule instead of one answer"
+    )
+    g.add_argument(
+        "--mass-model",
+        choices=("body", "wheels"),
+        default="body",
+        help="body: the whole weight at D, as Eqs. 10-16 assume (default); wheels",
+    )
+    g.add_argument(
+        "--weight-n",
+        type=_positive,
+        metavar="W",
+        default=None,
+        help="half-rover weight in N instead of the rover's (mass distribution kept)",
+    )
+    g.add_argument(
+        "--step-height-mm",
+        type=_positive,
+        metavar="H",
+        default=None,
+        help="step height in mm (default: the wheel radius r)",
+    )
+    g.add_argument(
+        "--direction",
+        choices=("bogie_forward", "rocker_forward"),
+        default="bogie_forward",
+        help="bogie forward (wheel A first, default) or rocker forward (C first)",
+    )
+    g.add_argument(
+        "--signed",
+        action="store_true",
+        help="report the root of Eq. 10 even when negative (no preload needed)",
+    )
+    g.add_argument(
+        "--sweep-friction",
+        type=_finite,
+        nargs=3,
+        metavar=("FROM", "TO", "N"),
+        default=None,
+        help="sweep the friction coefficient from FROM to TO in N points (dimensionless)",
+    )
+    p.set_defaults(func=cmd_min_preload)
+
+    p = sub.add_parser(
         "simulate",
         parents=[common],
         help="drive the six-wheel rover into a step in MuJoCo (Section 6, Figs. 27-34)",
@@ -631,6 +706,114 @@ def cmd_climb(args) -> int:
         "feasible": all(o.get("feasible", False) for o in out),
     }
     _emit(args, data, "\n".join(lines))
+    return 0
+
+
+def _preload_kwargs(args, rover: rb.Rover) -> dict:
+    return {
+        "face_friction": args.face_friction,
+        "mass_model": args.mass_model,
+        "weight": args.weight_n,
+        "step_height": None if args.step_height_mm is None else args.step_height_mm / 1000,
+        "direction": args.direction,
+        "signed": args.signed,
+    }
+
+
+def _preload_row(sol) -> dict:
+    return {
+        "preload_Nmm": sol.preload * 1000,
+        "drive_rule": sol.drive_rule,
+        "pressed": sol.wheel,
+        "drives_N": list(sol.drives),
+        "normal_N": list(sol.normal),
+        "face_friction_needed_N": sol.face_friction_needed,
+        "margins_N": {k: float(v) for k, v in sol.margins.items()},
+        "flat_loads_N": list(sol.flat_loads),
+        "weight_N": sol.weight,
+        "step_height_mm": sol.step_height * 1000,
+    }
+
+
+def cmd_min_preload(args) -> int:
+    rover, friction = load_rover(args)
+    f = _static_friction(args, friction)
+    kw = _preload_kwargs(args, rover)
+    head = [
+        _rover_header(args, rover).split(" (W")[0] + " (its own spring is ignored)",
+        f"mass model {args.mass_model}, {args.direction}, face friction "
+        f"{args.face_friction if args.face_friction is not None else f:g}",
+    ]
+    if args.sweep_friction is not None:
+        lo, hi, n = args.sweep_friction
+        if n != int(n) or n < 2:
+            raise UserError(f"--sweep-friction N must be a whole number >= 2, got {n:g}")
+        if lo <= 0 or hi <= 0:
+            raise UserError("--sweep-friction FROM and TO must be > 0")
+        n = int(n)
+        rows, pts = [], []
+        with _progress(args, n, "friction sweep") as prog:
+            for i in range(n):
+                fi = lo + (hi - lo) * i / (n - 1)
+                try:
+                    sol = rb.min_preload_solution(rover, fi, drive_rule=args.drive_rule, **kw)
+                    rows.append((fi, sol.preload * 1000, "-"))
+                    pts.append({"friction": fi, "preload_Nmm": sol.preload * 1000})
+                except ValueError as exc:
+                    rows.append((fi, math.nan, " ".join(str(exc).split())[:70]))
+                    pts.append({"friction": fi, "preload_Nmm": None, "error": str(exc)})
+                prog.update()
+        text = "\n".join(
+            [
+                *head,
+                f"drive rule {args.drive_rule}",
+                table(("friction", "M_k0 (N*mm)", "no solution"), rows, 3),
+            ]
+        )
+        _emit(args, {"drive_rule": args.drive_rule, "sweep": pts}, text)
+        return 0
+    rules = (
+        ("grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best")
+        if args.all_rules
+        else (args.drive_rule,)
+    )
+    sols, rows = [], []
+    for rule in rules:
+        try:
+            sol = rb.min_preload_solution(rover, f, drive_rule=rule, **kw)
+        except ValueError as exc:
+            if not args.all_rules:
+                raise
+            sols.append({"drive_rule": rule, "preload_Nmm": None, "error": str(exc)})
+            rows.append((rule, math.nan, "-", "-", "-", " ".join(str(exc).split())[:60]))
+            continue
+        d = _preload_row(sol)
+        sols.append(d)
+        rows.append(
+            (
+                rule,
+                d["preload_Nmm"],
+                ", ".join(f"{v:.3f}" for v in sol.drives),
+                ", ".join(f"{v:.3f}" for v in sol.normal),
+                ", ".join(f"{v:.3f}" for v in sol.flat_loads),
+                "",
+            )
+        )
+    headers = [
+        "drive rule",
+        "M_k0 (N*mm)",
+        "drives F_A, F_B, F_C (N)",
+        "normal N_A, N_B, N_C (N)",
+        "flat loads (N)",
+        "no solution",
+    ]
+    if not any(r[-1] for r in rows):
+        headers, rows = headers[:-1], [r[:-1] for r in rows]
+    lines = [*head, f"friction {f:g}", table(headers, rows, 3)]
+    if args.all_rules:
+        _emit(args, {"friction": f, "rules": sols}, "\n".join(lines))
+    else:
+        _emit(args, {"friction": f, **sols[0]}, "\n".join(lines))
     return 0
 
 

@@ -48,7 +48,7 @@ def test_every_subcommand_has_help_and_the_rover_option(capsys, cmd):
 
 def test_numeric_options_state_their_unit():
     """Every option taking numbers says its unit in its name or its help."""
-    units = ("mm", "deg", " N", "N*mm", "(-)", "coefficient", "number")
+    units = ("mm", "deg", " N", "N*mm", "in s ", "coefficient", "dimensionless")
     parser = cli.build_parser()
     sub = next(a for a in parser._actions if a.dest == "command")
     checked = 0
@@ -214,28 +214,55 @@ def test_sympy_free_hash_equals_the_exporters():
     assert freshness.source_hash() == source_hash()
 
 
-def test_derive_check_fresh(capsys):
+@pytest.fixture
+def consistent(tmp_path, monkeypatch):
+    """A copy of derive/ and generated/ whose manifest records the copy's sources (so the
+    tests do not depend on whether the working tree is fresh right now)."""
+    from derive.export import source_hash
+
+    d, g = tmp_path / "derive", tmp_path / "generated"
+    shutil.copytree(freshness.DERIVE_DIR, d, ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(freshness.GENERATED_DIR, g)
+    m = json.loads((g / "manifest.json").read_text())
+    m["source_hash"], m["sources"] = source_hash(d)
+    (g / "manifest.json").write_text(json.dumps(m))
+    monkeypatch.setattr(freshness, "DERIVE_DIR", d)
+    monkeypatch.setattr(freshness, "GENERATED_DIR", g)
+    return d, g
+
+
+def test_derive_check_fresh(capsys, consistent):
     code, out, _ = run(capsys, "derive-check")
     assert code == 0 and "fresh" in out
 
 
-def test_derive_check_detects_an_edited_source(capsys, tmp_path, monkeypatch):
-    d = tmp_path / "derive"
-    shutil.copytree(freshness.DERIVE_DIR, d, ignore=shutil.ignore_patterns("__pycache__"))
+def test_derive_check_on_the_working_tree(capsys):
+    code, out, _ = run(capsys, "derive-check")
+    assert code == (0 if freshness.check_generated().fresh else cli.EXIT_STALE)
+    assert ("is fresh" in out) == (code == 0)
+
+
+def test_derive_check_detects_an_edited_source(capsys, consistent):
+    d, _ = consistent
     (d / "statics.py").write_text((d / "statics.py").read_text() + "\n# edited\n")
-    monkeypatch.setattr(freshness, "DERIVE_DIR", d)
     code, out, _ = run(capsys, "derive-check", "--json")
     assert code == cli.EXIT_STALE
     data = json.loads(out)
     assert data["fresh"] is False and data["changed_sources"] == ["statics.py"]
 
 
-def test_derive_check_detects_an_edited_artifact(tmp_path):
-    g = tmp_path / "generated"
-    shutil.copytree(freshness.GENERATED_DIR, g)
+def test_derive_check_detects_a_new_source(consistent):
+    d, g = consistent
+    (d / "extra.py").write_text("x = 1\n")
+    f = freshness.check_generated(d, g)
+    assert not f.fresh and f.changed_sources == ("extra.py",)
+
+
+def test_derive_check_detects_an_edited_artifact(consistent):
+    d, g = consistent
     art = sorted(g.glob("*.casadi"))[0]
     art.write_bytes(art.read_bytes() + b" ")
-    f = freshness.check_generated(freshness.DERIVE_DIR, g)
+    f = freshness.check_generated(d, g)
     assert not f.fresh and f.bad_artifacts == (art.name,) and "make derive" in f.message()
 
 
@@ -246,7 +273,10 @@ def test_derive_check_without_manifest_is_a_user_error(capsys, tmp_path, monkeyp
 
 
 def test_runtime_cli_does_not_import_sympy():
-    code = "import sys, rbtools.cli as c; c.main(['derive-check']); print('sympy' in sys.modules)"
+    code = (
+        "import sys, rbtools.cli as c; c.main(['derive-check', '--quiet']); "
+        "print('sympy' in sys.modules)"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip().endswith("False")
 
@@ -296,5 +326,71 @@ def test_readme_command_runs(capsys, argv, tmp_path):
         (tmp_path / args[i]).write_text(PAPER_ROVER_FILE.read_text())
         args[i] = str(tmp_path / args[i])
     code, out, err = run(capsys, *args, "--quiet")
-    assert code == 0, err
+    # derive-check exits 1 while someone's derive/ edit is not exported yet
+    assert code == 0 or (args[0] == "derive-check" and code == cli.EXIT_STALE), err
     assert out.strip()
+
+
+# -- min-preload --------------------------------------------------------------------------------
+def test_min_preload_matches_the_library(capsys):
+    d = run_json(capsys, "min-preload", "--friction", "0.6", "--drive-rule", "equal")
+    want = rb.min_preload(rb.Rover.paper(), 0.6, drive_rule="equal")
+    assert d["preload_Nmm"] == pytest.approx(want * 1000, rel=1e-12)
+    sol = rb.min_preload_solution(rb.Rover.paper(), 0.6, drive_rule="equal")
+    assert d["drives_N"] == pytest.approx(list(sol.drives)) and d["pressed"] == "A"
+
+
+def test_min_preload_assumptions_reach_the_library(capsys):
+    d = run_json(
+        capsys,
+        "min-preload",
+        "--weight-n",
+        "6.656",
+        "--face-friction",
+        "0.5",
+        "--mass-model",
+        "wheels",
+        "--step-height-mm",
+        "30",
+    )
+    want = rb.min_preload(
+        rb.Rover.paper(),
+        0.55,  # the rover file's static friction
+        weight=6.656,
+        face_friction=0.5,
+        mass_model="wheels",
+        step_height=0.030,
+    )
+    assert d["preload_Nmm"] == pytest.approx(want * 1000, rel=1e-12)
+    assert d["weight_N"] == pytest.approx(6.656) and d["step_height_mm"] == pytest.approx(30)
+
+
+def test_min_preload_ignores_the_rovers_own_spring(capsys):
+    a = run_json(capsys, "min-preload")
+    spring_file = PAPER_ROVER_FILE.parent / "paper_spring.toml"
+    b = run_json(capsys, "min-preload", "--rover", str(spring_file))
+    assert b["preload_Nmm"] == pytest.approx(a["preload_Nmm"], rel=1e-12)
+
+
+def test_min_preload_all_rules_and_sweep(capsys):
+    d = run_json(capsys, "min-preload", "--all-rules")
+    rules = [r["drive_rule"] for r in d["rules"]]
+    assert rules == ["grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best"]
+    code, out, err = run(capsys, "min-preload", "--sweep-friction", "0.4", "0.7", "4", "--json")
+    assert code == 0 and "friction sweep" in err
+    sweep = json.loads(out)["sweep"]
+    assert [p["friction"] for p in sweep] == pytest.approx([0.4, 0.5, 0.6, 0.7])
+    for p in sweep:
+        if p["preload_Nmm"] is not None:
+            want = rb.min_preload(rb.Rover.paper(), p["friction"])
+            assert p["preload_Nmm"] == pytest.approx(want * 1000, rel=1e-12)
+
+
+def test_min_preload_without_solution_is_one_line(capsys):
+    code, out, err = run(capsys, "min-preload", "--friction", "1.0")
+    try:
+        rb.min_preload(rb.Rover.paper(), 1.0)
+    except ValueError:
+        assert code == 2 and len(err.strip().splitlines()) == 1 and out == ""
+    else:
+        assert code == 0

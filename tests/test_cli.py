@@ -394,3 +394,13 @@ def test_min_preload_without_solution_is_one_line(capsys):
         assert code == 2 and len(err.strip().splitlines()) == 1 and out == ""
     else:
         assert code == 0
+
+
+def test_readme_python_example_runs(capsys):
+    text = README.read_text()
+    code = text.split("## Python in five lines", 1)[1].split("```python", 1)[1].split("```")[0]
+    assert len([ln for ln in code.splitlines() if ln.strip()]) <= 6
+    exec(compile(code, "README.md", "exec"), {})
+    out = capsys.readouterr().out.splitlines()
+    assert len(out) == 2
+    assert float(out[1]) == pytest.approx(rb.min_preload(rb.Rover.paper(), 0.55) * 1000)

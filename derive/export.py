@@ -1,14 +1,19 @@
 """``make derive``: turn the SymPy derivations into serialized CasADi functions.
 
 Writes ``generated/<name>.casadi`` (``casadi.Function.save``) for every function in
-``FUNCTIONS``, ``generated/manifest.json`` (SHA-256 of the derivation sources, of each
-artifact, and the library versions) and ``generated/README.md``.  Run as
-``python -m derive.export [--out DIR]``.
+``BUILDERS``, ``generated/kernels.c`` (CasADi C code of the same functions, reloaded from
+the saved files, plus chunked ``Function.map`` versions of the row kernels for batch
+evaluation), ``generated/manifest.json`` (SHA-256 of the derivation sources, of each
+artifact, and the library versions) and ``generated/README.md``.  When a C compiler is
+present it also compiles ``kernels.c`` into the runtime's cache
+(``rbtools._generated.compile_c``), so the first use does not have to.  Run as
+``python -m derive.export [--out DIR] [--no-compile]``.
 """
 
 from __future__ import annotations
 
 import argparse
+import functools
 import hashlib
 import json
 import platform
@@ -66,6 +71,7 @@ def _function(name, groups, outputs: dict[str, list], doc: str) -> tuple[ca.Func
     return f, meta
 
 
+@functools.cache
 def build_pose():
     A, B, C, D, E = K.points(K.theta1_upper, K.theta4_upper)
     pts = [c for P in (A, B, C, D, E) for c in P]
@@ -97,6 +103,7 @@ def _static_groups(with_lam=True, with_T=False):
     return g
 
 
+@functools.cache
 def build_vertical():
     return _function(
         "vertical",
@@ -135,6 +142,86 @@ def build_equilibrium():
     )
 
 
+# -- row kernels: compositions of the functions above, for batch evaluation -------------
+# status bits of a row (a float holding a sum of these; 0 = valid)
+STATUS_BITS = {
+    "A-B unreachable (|s4| > 1)": 1,
+    "C unreachable (|s5| > 1)": 2,
+    "alpha out of [-pi/2, pi/2]": 4,
+    "A lifts off (Z_A < 0)": 8,
+    "B lifts off (Z_B < 0)": 16,
+    "C lifts off (Z_C < 0)": 32,
+}
+
+
+def _flag(cond_ok) -> ca.SX:
+    """1 where ``cond_ok`` is false (NaN compares false, so NaN is flagged), else 0."""
+    return ca.if_else(cond_ok, 0.0, 1.0)
+
+
+def _pose_status(s, alpha) -> ca.SX:
+    half_pi = float(sp.pi.evalf(20)) / 2
+    ok_alpha = ca.logic_and(
+        ca.logic_and(ca.fabs(alpha[0]) <= half_pi, ca.fabs(alpha[1]) <= half_pi),
+        ca.fabs(alpha[2]) <= half_pi,
+    )
+    return _flag(ca.fabs(s[0]) <= 1.0) + 2 * _flag(ca.fabs(s[1]) <= 1.0) + 4 * _flag(ok_alpha)
+
+
+def build_pose_rows():
+    pose, _ = build_pose()
+    geom, h, alpha = (ca.SX.sym(n, pose.size1_in(n)) for n in ("geom", "h", "alpha"))
+    theta, psi, s, _pts, _lower = pose(geom, h, alpha)
+    f = ca.Function(
+        "pose_rows",
+        [geom, h, alpha],
+        [theta, psi, _pose_status(s, alpha)],
+        ["geom", "h", "alpha"],
+        ["theta", "psi", "status"],
+    )
+    meta = {
+        "doc": "One row of a pose batch: `pose` (theta, psi) and a status (sum of "
+        "STATUS_BITS 1, 2, 4 of derive/export.py; 0 = reachable, alpha in range; NaN or "
+        "infinite input is flagged as unreachable).",
+        "inputs": {"geom": [str(x) for x in K.GEOMETRY], "h": ["h1", "h2", "h3"],
+                   "alpha": ["alpha1", "alpha2", "alpha3"]},
+        "outputs": {"theta": 4, "psi": 1, "status": 1},
+        "row_inputs": ["h", "alpha"],
+    }  # fmt: skip
+    return f, meta
+
+
+def build_reactions_rows():
+    pose, _ = build_pose()
+    vertical, _ = build_vertical()
+    geom, h, alpha = (ca.SX.sym(n, pose.size1_in(n)) for n in ("geom", "h", "alpha"))
+    lam, loads = ca.SX.sym("lam"), ca.SX.sym("loads", 3)
+    spring = ca.SX.sym("spring", 4)  # (M_k0, k, psi0, one_sided)
+    theta, psi, s, _pts, _lower = pose(geom, h, alpha)
+    Mk = spring[0] + spring[1] * (psi - spring[2])  # Eq. 14, as rbtools.spring_moment
+    Mk = ca.if_else(spring[3] > 0, ca.fmax(Mk, 0.0), Mk)
+    Z = vertical(geom, ca.vertcat(theta[0], theta[3]), alpha, lam, loads, Mk)
+    status = _pose_status(s, alpha) + 8 * (Z[0] < 0) + 16 * (Z[1] < 0) + 32 * (Z[2] < 0)
+    f = ca.Function(
+        "reactions_rows",
+        [geom, h, alpha, lam, loads, spring],
+        [theta, psi, Mk, Z, status],
+        ["geom", "h", "alpha", "lam", "loads", "spring"],
+        ["theta", "psi", "M_k", "Z", "status"],
+    )
+    meta = {
+        "doc": "One row of a reactions batch: `pose` then the spring moment (Eq. 14; "
+        "spring = (M_k0 N*m, k N*m/rad, psi0 rad, one_sided 0/1)) then `vertical` with "
+        "angles = alpha; status = sum of STATUS_BITS (lift-off: Z < 0).",
+        "inputs": {"geom": [str(x) for x in K.GEOMETRY], "h": ["h1", "h2", "h3"],
+                   "alpha": ["alpha1", "alpha2", "alpha3"], "lam": ["lam"],
+                   "loads": ["W_b", "W_w", "e"], "spring": ["M_k0", "k", "psi0", "one_sided"]},
+        "outputs": {"theta": 4, "psi": 1, "M_k": 1, "Z": 3, "status": 1},
+        "row_inputs": ["h", "alpha"],
+    }  # fmt: skip
+    return f, meta
+
+
 BUILDERS = {
     "pose": build_pose,
     "vertical": build_vertical,
@@ -142,7 +229,42 @@ BUILDERS = {
     "pressed_B": lambda: build_pressed(1),
     "pressed_C": lambda: build_pressed(2),
     "equilibrium": build_equilibrium,
+    "pose_rows": build_pose_rows,
+    "reactions_rows": build_reactions_rows,
 }
+
+# -- C code ----------------------------------------------------------------------------
+C_FILE = "kernels.c"
+#: rows per call of the mapped functions in kernels.c; a batch runs whole chunks of the
+#: largest size, then of the next, then single rows (the scalar function)
+CHUNKS = (4096, 128)
+
+
+def mapped_name(name: str, n: int) -> str:
+    return f"{name}_map{n}"
+
+
+def mapped(f: ca.Function, row_inputs, n: int) -> ca.Function:
+    """``f`` evaluated on ``n`` rows at once: the inputs named in ``row_inputs`` widened
+    to ``n`` columns (one column per row), the others shared (``reduce_in``)."""
+    shared = [i for i in range(f.n_in()) if f.name_in(i) not in row_inputs]
+    return f.map(mapped_name(f.name(), n), "serial", n, shared, [])
+
+
+def write_c(out: Path, functions: dict[str, ca.Function], metas: dict[str, dict]) -> Path:
+    """Generate ``kernels.c``: every function, and the chunked maps of the row kernels."""
+    cg = ca.CodeGenerator(C_FILE, {"with_header": False})
+    for name, f in functions.items():
+        cg.add(f)
+        rows = metas[name].get("row_inputs")
+        if rows:
+            for n in CHUNKS:
+                cg.add(mapped(f, rows, n))
+    code = cg.dump()
+    path = out / C_FILE
+    path.write_text(code)
+    return path
+
 
 README = """# generated/ — do not edit
 
@@ -151,7 +273,9 @@ the SymPy derivations in `derive/`. Edit `derive/` and run `make derive` instead
 `manifest.json` records the SHA-256 of the derivation sources and of every artifact and
 the library versions; `tests/test_generated.py` fails when it is stale.
 
-Functions (CasADi `Function.save` format):
+Functions (CasADi `Function.save` format; the same functions as C in `kernels.c`, with
+chunked maps `<name>_map<n>` of the row kernels, compiled on first use into a cache
+keyed by the hash of the C file when a compiler is present: see `rbtools.backend()`):
 """
 
 
@@ -170,6 +294,7 @@ def export(out: Path = DEFAULT_OUT) -> dict:
         "functions": {},
     }
     lines = [README]
+    loaded = {}
     for name, build in BUILDERS.items():
         f, meta = build()
         path = out / f"{name}.casadi"
@@ -178,6 +303,18 @@ def export(out: Path = DEFAULT_OUT) -> dict:
         meta["sha256"] = hashlib.sha256(path.read_bytes()).hexdigest()
         manifest["functions"][name] = meta
         lines.append(f"- `{path.name}`: {meta['doc']}")
+        loaded[name] = ca.Function.load(str(path))  # C from exactly what was saved
+    cpath = write_c(out, loaded, manifest["functions"])
+    manifest["c_code"] = {
+        "file": cpath.name,
+        "sha256": hashlib.sha256(cpath.read_bytes()).hexdigest(),
+        "chunks": list(CHUNKS),
+        "status_bits": STATUS_BITS,
+    }
+    lines.append(
+        f"- `{cpath.name}`: C code (CasADi CodeGenerator) of all the functions above, and "
+        f"`<row kernel>_map<n>` for n in {list(CHUNKS)}."
+    )
     (out / "manifest.json").write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
     (out / "README.md").write_text("\n".join(lines) + "\n")
     return manifest
@@ -186,9 +323,20 @@ def export(out: Path = DEFAULT_OUT) -> dict:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--out", type=Path, default=DEFAULT_OUT)
+    ap.add_argument(
+        "--no-compile", action="store_true", help="do not compile kernels.c into the cache"
+    )
     args = ap.parse_args(argv)
     m = export(args.out)
     print(f"wrote {len(m['functions'])} functions to {args.out} (sources {m['source_hash'][:12]})")
+    if not args.no_compile and args.out.resolve() == DEFAULT_OUT.resolve():
+        from rbtools import _generated
+
+        cc = _generated.find_compiler()
+        if cc is None:
+            print("no C compiler found: the runtime will use the serialized functions")
+        else:
+            print(f"compiled {C_FILE} -> {_generated.compile_c(cc=cc)}")
     return 0
 
 

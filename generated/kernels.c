@@ -1,0 +1,3917 @@
+/* How to prefix internal symbols */
+#ifdef CASADI_CODEGEN_PREFIX
+  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
+  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
+  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
+#else
+  #define CASADI_PREFIX(ID) kernels_ ## ID
+#endif
+
+#include <math.h>
+
+#ifndef casadi_real
+#define casadi_real double
+#endif
+
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+/* Add prefix to internal symbols */
+#define casadi_copy CASADI_PREFIX(copy)
+#define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f10 CASADI_PREFIX(f10)
+#define casadi_f11 CASADI_PREFIX(f11)
+#define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
+#define casadi_f14 CASADI_PREFIX(f14)
+#define casadi_f15 CASADI_PREFIX(f15)
+#define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f4 CASADI_PREFIX(f4)
+#define casadi_f5 CASADI_PREFIX(f5)
+#define casadi_f6 CASADI_PREFIX(f6)
+#define casadi_f7 CASADI_PREFIX(f7)
+#define casadi_f8 CASADI_PREFIX(f8)
+#define casadi_f9 CASADI_PREFIX(f9)
+#define casadi_fabs CASADI_PREFIX(fabs)
+#define casadi_fmax CASADI_PREFIX(fmax)
+#define casadi_s0 CASADI_PREFIX(s0)
+#define casadi_s1 CASADI_PREFIX(s1)
+#define casadi_s10 CASADI_PREFIX(s10)
+#define casadi_s11 CASADI_PREFIX(s11)
+#define casadi_s12 CASADI_PREFIX(s12)
+#define casadi_s2 CASADI_PREFIX(s2)
+#define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_s4 CASADI_PREFIX(s4)
+#define casadi_s5 CASADI_PREFIX(s5)
+#define casadi_s6 CASADI_PREFIX(s6)
+#define casadi_s7 CASADI_PREFIX(s7)
+#define casadi_s8 CASADI_PREFIX(s8)
+#define casadi_s9 CASADI_PREFIX(s9)
+#define casadi_sq CASADI_PREFIX(sq)
+#define casadi_zeros CASADI_PREFIX(zeros)
+
+/* Symbol visibility in DLLs */
+#ifndef CASADI_SYMBOL_EXPORT
+  #if defined(_WIN32) || defined(__WIN32__) || defined(__CYGWIN__)
+    #if defined(STATIC_LINKED)
+      #define CASADI_SYMBOL_EXPORT
+    #else
+      #define CASADI_SYMBOL_EXPORT __declspec(dllexport)
+    #endif
+  #elif defined(__GNUC__) && defined(GCC_HASCLASSVISIBILITY)
+    #define CASADI_SYMBOL_EXPORT __attribute__ ((visibility ("default")))
+  #else
+    #define CASADI_SYMBOL_EXPORT
+  #endif
+#endif
+
+casadi_real casadi_sq(casadi_real x) { return x*x;}
+
+casadi_real casadi_fabs(casadi_real x) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>0 ? x : -x;
+#else
+  return fabs(x);
+#endif
+}
+
+void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+  casadi_int i;
+  if (y) {
+    if (x) {
+      for (i=0; i<n; ++i) *y++ = *x++;
+    } else {
+      for (i=0; i<n; ++i) *y++ = 0.;
+    }
+  }
+}
+
+casadi_real casadi_fmax(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>y ? x : y;
+#else
+  return fmax(x, y);
+#endif
+}
+
+/* Configuration this file was compiled with */
+CASADI_SYMBOL_EXPORT void kernels_casadi_version(int* major, int* minor, int* patch) {
+  *major = 3;
+  *minor = 8;
+  *patch = 2;
+}
+CASADI_SYMBOL_EXPORT int kernels_casadi_int_size(void) { return (int) sizeof(casadi_int); }
+CASADI_SYMBOL_EXPORT int kernels_casadi_real_size(void) { return (int) sizeof(casadi_real); }
+
+static const casadi_int casadi_s0[3] = {7, 1, 1};
+static const casadi_int casadi_s1[3] = {3, 1, 1};
+static const casadi_int casadi_s2[3] = {4, 1, 1};
+static const casadi_int casadi_s3[3] = {1, 1, 1};
+static const casadi_int casadi_s4[3] = {2, 1, 1};
+static const casadi_int casadi_s5[3] = {10, 1, 1};
+static const casadi_int casadi_s6[3] = {24, 1, 1};
+static const casadi_int casadi_s7[3] = {3, 4096, 1};
+static const casadi_int casadi_s8[3] = {4, 4096, 1};
+static const casadi_int casadi_s9[3] = {1, 4096, 1};
+static const casadi_int casadi_s10[3] = {3, 128, 1};
+static const casadi_int casadi_s11[3] = {4, 128, 1};
+static const casadi_int casadi_s12[3] = {1, 128, 1};
+
+static const casadi_real casadi_zeros[12288] = 
+  {0.};
+
+/* pose:(geom[7],h[3],alpha[3])->(theta[4],psi,s[2],points[10],theta_lower[2]) */
+static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
+  a00=arg[0]? arg[0][5] : 0;
+  a01=sin(a00);
+  a02=arg[0]? arg[0][1] : 0;
+  a03=(a01*a02);
+  a03=(-a03);
+  a04=arg[0]? arg[0][0] : 0;
+  a05=cos(a00);
+  a05=(a02*a05);
+  a05=(a04-a05);
+  a03=atan2(a03,a05);
+  a06=arg[1]? arg[1][0] : 0;
+  a07=arg[1]? arg[1][1] : 0;
+  a08=(a06-a07);
+  a09=arg[0]? arg[0][4] : 0;
+  a10=arg[2]? arg[2][0] : 0;
+  a10=cos(a10);
+  a11=arg[2]? arg[2][1] : 0;
+  a11=cos(a11);
+  a12=(a10-a11);
+  a12=(a09*a12);
+  a08=(a08+a12);
+  a05=casadi_sq(a05);
+  a01=casadi_sq(a01);
+  a12=casadi_sq(a02);
+  a01=(a01*a12);
+  a05=(a05+a01);
+  a05=sqrt(a05);
+  a08=(a08/a05);
+  a05=asin(a08);
+  a01=(a03+a05);
+  a12=(-a01);
+  if (res[0]!=0) res[0][0]=a12;
+  a00=(a01-a00);
+  a12=(-a00);
+  if (res[0]!=0) res[0][1]=a12;
+  a12=arg[0]? arg[0][6] : 0;
+  a13=sin(a12);
+  a14=arg[0]? arg[0][3] : 0;
+  a15=(a13*a14);
+  a16=arg[0]? arg[0][2] : 0;
+  a17=cos(a12);
+  a17=(a14*a17);
+  a17=(a16-a17);
+  a15=atan2(a15,a17);
+  a18=sin(a00);
+  a18=(a02*a18);
+  a07=(a18-a07);
+  a19=arg[1]? arg[1][2] : 0;
+  a07=(a07+a19);
+  a19=arg[2]? arg[2][2] : 0;
+  a19=cos(a19);
+  a11=(a11-a19);
+  a11=(a09*a11);
+  a07=(a07-a11);
+  a17=casadi_sq(a17);
+  a13=casadi_sq(a13);
+  a11=casadi_sq(a14);
+  a13=(a13*a11);
+  a17=(a17+a13);
+  a17=sqrt(a17);
+  a07=(a07/a17);
+  a17=asin(a07);
+  a13=(a15-a17);
+  a11=-3.1415926535897931e+00;
+  a13=(a13+a11);
+  a19=(-a13);
+  if (res[0]!=0) res[0][2]=a19;
+  a13=(a13+a12);
+  a13=(-a13);
+  if (res[0]!=0) res[0][3]=a13;
+  a11=(a12+a11);
+  a13=asin(a07);
+  a19=(a13-a15);
+  a11=(a11-a19);
+  a11=(a11-a01);
+  if (res[1]!=0) res[1][0]=a11;
+  a08=(-a08);
+  if (res[2]!=0) res[2][0]=a08;
+  a07=(-a07);
+  if (res[2]!=0) res[2][1]=a07;
+  a07=0.;
+  if (res[3]!=0) res[3][0]=a07;
+  a10=(a10*a09);
+  a06=(a06+a10);
+  if (res[3]!=0) res[3][1]=a06;
+  a10=cos(a01);
+  a10=(a04*a10);
+  a00=cos(a00);
+  a02=(a02*a00);
+  a02=(a10-a02);
+  if (res[3]!=0) res[3][2]=a02;
+  a01=sin(a01);
+  a04=(a04*a01);
+  a06=(a06-a04);
+  a18=(a18+a06);
+  if (res[3]!=0) res[3][3]=a18;
+  a15=(a15+a12);
+  a13=(a15-a13);
+  a12=cos(a13);
+  a12=(a14*a12);
+  a12=(a10-a12);
+  a18=cos(a19);
+  a18=(a16*a18);
+  a18=(a12+a18);
+  if (res[3]!=0) res[3][4]=a18;
+  a13=sin(a13);
+  a14=(a14*a13);
+  a14=(a06+a14);
+  a19=sin(a19);
+  a16=(a16*a19);
+  a16=(a14+a16);
+  if (res[3]!=0) res[3][5]=a16;
+  if (res[3]!=0) res[3][6]=a12;
+  if (res[3]!=0) res[3][7]=a14;
+  if (res[3]!=0) res[3][8]=a10;
+  if (res[3]!=0) res[3][9]=a06;
+  a06=3.1415926535897931e+00;
+  a06=(a06+a05);
+  a06=(a06-a03);
+  if (res[4]!=0) res[4][0]=a06;
+  a17=(a17+a15);
+  a17=(-a17);
+  if (res[4]!=0) res[4][1]=a17;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pose(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int pose_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void pose_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void pose_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void pose_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int pose_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int pose_n_out(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_real pose_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pose_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "alpha";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pose_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "psi";
+    case 2: return "s";
+    case 3: return "points";
+    case 4: return "theta_lower";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pose_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pose_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s3;
+    case 2: return casadi_s4;
+    case 3: return casadi_s5;
+    case 4: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int pose_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 5;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pose_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 5*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* vertical:(geom[7],theta[2],angles[3],lam,loads[3],M_k)->(Z[3]) */
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
+  a00=arg[1]? arg[1][1] : 0;
+  a01=cos(a00);
+  a02=arg[0]? arg[0][3] : 0;
+  a03=(a01*a02);
+  a04=arg[5]? arg[5][0] : 0;
+  a05=(a03*a04);
+  a06=arg[3]? arg[3][0] : 0;
+  a07=arg[0]? arg[0][4] : 0;
+  a08=(a06*a07);
+  a09=arg[2]? arg[2][2] : 0;
+  a09=sin(a09);
+  a10=(a08*a09);
+  a11=(a10*a04);
+  a12=(a05+a11);
+  a13=arg[0]? arg[0][0] : 0;
+  a14=arg[1]? arg[1][0] : 0;
+  a15=cos(a14);
+  a13=(a13*a15);
+  a15=arg[0]? arg[0][2] : 0;
+  a16=arg[0]? arg[0][6] : 0;
+  a00=(a00+a16);
+  a00=cos(a00);
+  a15=(a15*a00);
+  a00=arg[4]? arg[4][1] : 0;
+  a16=(a15*a00);
+  a17=(a13*a16);
+  a18=(a03*a00);
+  a19=arg[0]? arg[0][1] : 0;
+  a20=arg[0]? arg[0][5] : 0;
+  a14=(a14+a20);
+  a14=cos(a14);
+  a19=(a19*a14);
+  a14=(a18*a19);
+  a17=(a17+a14);
+  a14=(a13*a18);
+  a17=(a17-a14);
+  a14=(a16*a19);
+  a17=(a17-a14);
+  a12=(a12+a17);
+  a14=(a15*a04);
+  a12=(a12-a14);
+  a20=(a10*a13);
+  a21=(a20*a00);
+  a12=(a12-a21);
+  a22=(a10*a19);
+  a23=(a22*a00);
+  a24=(2.*a23);
+  a12=(a12+a24);
+  a24=arg[4]? arg[4][0] : 0;
+  a25=(a22*a24);
+  a12=(a12+a25);
+  a25=arg[2]? arg[2][1] : 0;
+  a25=sin(a25);
+  a26=(a08*a15);
+  a27=(a25*a26);
+  a28=(a27*a24);
+  a12=(a12+a28);
+  a28=arg[4]? arg[4][2] : 0;
+  a28=(a24*a28);
+  a29=(a28*a19);
+  a12=(a12+a29);
+  a29=(2.*a08);
+  a30=(a25*a29);
+  a31=(a30*a16);
+  a12=(a12+a31);
+  a31=(a19*a04);
+  a12=(a12+a31);
+  a31=(a08*a04);
+  a32=(a25*a31);
+  a12=(a12-a32);
+  a32=(a28*a08);
+  a33=(a25*a32);
+  a12=(a12-a33);
+  a33=(a15*a19);
+  a34=(a33*a24);
+  a12=(a12-a34);
+  a06=casadi_sq(a06);
+  a09=(a09*a06);
+  a07=casadi_sq(a07);
+  a09=(a09*a07);
+  a07=(a25*a09);
+  a06=3.;
+  a06=(a06*a00);
+  a34=(a07*a06);
+  a12=(a12-a34);
+  a34=(a07*a24);
+  a12=(a12-a34);
+  a30=(a18*a30);
+  a12=(a12-a30);
+  a22=(a22+a27);
+  a27=arg[2]? arg[2][0] : 0;
+  a27=sin(a27);
+  a09=(a09*a27);
+  a22=(a22+a09);
+  a30=(a13*a15);
+  a22=(a22+a30);
+  a22=(a22-a20);
+  a26=(a26*a27);
+  a22=(a22-a26);
+  a22=(a22-a33);
+  a22=(a22-a07);
+  a19=(a03*a19);
+  a22=(a22+a19);
+  a08=(a03*a08);
+  a19=(a27*a08);
+  a22=(a22+a19);
+  a19=(a03*a13);
+  a22=(a22-a19);
+  a25=(a25*a08);
+  a22=(a22-a25);
+  a12=(a12/a22);
+  if (res[0]!=0) res[0][0]=a12;
+  a14=(a14+a23);
+  a14=(a14+a17);
+  a14=(a14-a05);
+  a14=(a14-a11);
+  a11=-2.;
+  a11=(a11*a21);
+  a14=(a14+a11);
+  a06=(a09*a06);
+  a14=(a14+a06);
+  a09=(a09*a24);
+  a14=(a14+a09);
+  a31=(a31*a27);
+  a14=(a14+a31);
+  a32=(a32*a27);
+  a14=(a14+a32);
+  a27=(a27*a29);
+  a18=(a18*a27);
+  a14=(a14+a18);
+  a30=(a30*a24);
+  a14=(a14+a30);
+  a20=(a20*a24);
+  a14=(a14-a20);
+  a26=(a26*a24);
+  a14=(a14-a26);
+  a26=(a13*a28);
+  a14=(a14-a26);
+  a13=(a13*a04);
+  a14=(a14-a13);
+  a27=(a16*a27);
+  a14=(a14-a27);
+  a14=(a14/a22);
+  if (res[0]!=0) res[0][1]=a14;
+  a24=(a01*a24);
+  a24=(a24*a02);
+  a28=(a28+a16);
+  a28=(a28+a04);
+  a24=(a24-a28);
+  a01=(a01*a00);
+  a01=(a01*a02);
+  a24=(a24+a01);
+  a03=(a03+a10);
+  a03=(a03-a15);
+  a24=(a24/a03);
+  if (res[0]!=0) res[0][2]=a24;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int vertical(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int vertical_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void vertical_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void vertical_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void vertical_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int vertical_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int vertical_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real vertical_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* vertical_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "theta";
+    case 2: return "angles";
+    case 3: return "lam";
+    case 4: return "loads";
+    case 5: return "M_k";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* vertical_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "Z";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* vertical_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s4;
+    case 2: return casadi_s1;
+    case 3: return casadi_s3;
+    case 4: return casadi_s1;
+    case 5: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* vertical_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int vertical_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int vertical_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* pressed_A:(geom[7],theta[2],angles[3],loads[3],M_k,T[3])->(N[3],T_pressed) */
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67;
+  a00=arg[2]? arg[2][2] : 0;
+  a01=cos(a00);
+  a02=arg[0]? arg[0][4] : 0;
+  a03=(a01*a02);
+  a04=arg[0]? arg[0][2] : 0;
+  a05=arg[1]? arg[1][1] : 0;
+  a06=arg[0]? arg[0][6] : 0;
+  a06=(a05+a06);
+  a07=sin(a06);
+  a07=(a04*a07);
+  a08=(a03+a07);
+  a09=arg[0]? arg[0][3] : 0;
+  a10=sin(a05);
+  a10=(a09*a10);
+  a08=(a08-a10);
+  a11=arg[5]? arg[5][2] : 0;
+  a12=(a01*a11);
+  a13=(a08*a12);
+  a14=arg[4]? arg[4][0] : 0;
+  a13=(a13-a14);
+  a05=cos(a05);
+  a09=(a09*a05);
+  a05=arg[3]? arg[3][0] : 0;
+  a15=(a09*a05);
+  a13=(a13+a15);
+  a00=sin(a00);
+  a15=(a00*a02);
+  a16=(a09+a15);
+  a06=cos(a06);
+  a04=(a04*a06);
+  a16=(a16-a04);
+  a11=(a00*a11);
+  a06=(a16*a11);
+  a13=(a13+a06);
+  a06=arg[3]? arg[3][2] : 0;
+  a06=(a05*a06);
+  a13=(a13-a06);
+  a06=arg[3]? arg[3][1] : 0;
+  a17=(a04-a09);
+  a17=(a06*a17);
+  a13=(a13-a17);
+  a17=arg[2]? arg[2][0] : 0;
+  a18=sin(a17);
+  a19=casadi_sq(a18);
+  a20=arg[2]? arg[2][1] : 0;
+  a21=cos(a20);
+  a22=(a15*a21);
+  a23=(a19*a22);
+  a17=cos(a17);
+  a24=casadi_sq(a17);
+  a22=(a24*a22);
+  a25=(a23+a22);
+  a20=sin(a20);
+  a26=(a03*a20);
+  a27=(a19*a26);
+  a25=(a25-a27);
+  a26=(a24*a26);
+  a25=(a25-a26);
+  a28=(a17*a21);
+  a29=arg[0]? arg[0][1] : 0;
+  a30=arg[1]? arg[1][0] : 0;
+  a31=arg[0]? arg[0][5] : 0;
+  a31=(a30+a31);
+  a32=cos(a31);
+  a32=(a29*a32);
+  a33=(a28*a32);
+  a34=(a01*a33);
+  a25=(a25+a34);
+  a34=(a20*a18);
+  a35=arg[0]? arg[0][0] : 0;
+  a36=cos(a30);
+  a36=(a35*a36);
+  a37=(a01*a36);
+  a38=(a34*a37);
+  a25=(a25+a38);
+  a30=sin(a30);
+  a35=(a35*a30);
+  a30=(a00*a35);
+  a38=(a28*a30);
+  a25=(a25+a38);
+  a31=sin(a31);
+  a29=(a29*a31);
+  a31=(a17*a20);
+  a38=(a01*a31);
+  a39=(a29*a38);
+  a25=(a25+a39);
+  a39=(a00*a18);
+  a40=(a20*a29);
+  a41=(a39*a40);
+  a25=(a25+a41);
+  a41=(a21*a32);
+  a42=(a39*a41);
+  a25=(a25+a42);
+  a38=(a35*a38);
+  a25=(a25-a38);
+  a38=(a21*a36);
+  a39=(a38*a39);
+  a25=(a25-a39);
+  a25=(a13*a25);
+  a39=arg[5]? arg[5][1] : 0;
+  a42=(a21*a39);
+  a12=(a42+a12);
+  a43=(a00*a10);
+  a44=(a18*a41);
+  a45=(a43*a44);
+  a46=(a18*a40);
+  a47=(a43*a46);
+  a45=(a45+a47);
+  a47=(a01*a09);
+  a48=(a47*a44);
+  a45=(a45+a48);
+  a48=(a47*a46);
+  a45=(a45+a48);
+  a48=(a00*a07);
+  a49=(a48*a44);
+  a45=(a45-a49);
+  a49=(a48*a46);
+  a45=(a45-a49);
+  a49=(a01*a04);
+  a44=(a49*a44);
+  a45=(a45-a44);
+  a46=(a49*a46);
+  a45=(a45-a46);
+  a46=(a03*a21);
+  a44=(a09*a46);
+  a50=(a24*a44);
+  a50=(a45+a50);
+  a51=(a10*a23);
+  a50=(a50+a51);
+  a51=(a10*a22);
+  a50=(a50+a51);
+  a51=(a43*a28);
+  a52=(a35*a51);
+  a50=(a50+a52);
+  a52=(a47*a28);
+  a53=(a35*a52);
+  a50=(a50+a53);
+  a53=(a18*a38);
+  a54=(a48*a53);
+  a50=(a50+a54);
+  a54=(a49*a53);
+  a50=(a50+a54);
+  a44=(a19*a44);
+  a50=(a50+a44);
+  a46=(a04*a46);
+  a44=(a24*a46);
+  a50=(a50-a44);
+  a23=(a07*a23);
+  a50=(a50-a23);
+  a22=(a07*a22);
+  a50=(a50-a22);
+  a22=(a28*a48);
+  a23=(a35*a22);
+  a50=(a50-a23);
+  a23=(a28*a49);
+  a44=(a35*a23);
+  a50=(a50-a44);
+  a44=(a43*a53);
+  a50=(a50-a44);
+  a53=(a47*a53);
+  a50=(a50-a53);
+  a46=(a19*a46);
+  a50=(a50-a46);
+  a50=(a12*a50);
+  a25=(a25+a50);
+  a39=(a20*a39);
+  a11=(a39+a11);
+  a11=(a11+a05);
+  a05=3.;
+  a05=(a05*a06);
+  a11=(a11+a05);
+  a05=(a48*a31);
+  a50=(a29*a05);
+  a46=(a49*a31);
+  a53=(a29*a46);
+  a44=(a50+a53);
+  a54=(a48*a33);
+  a44=(a44+a54);
+  a55=(a49*a33);
+  a44=(a44+a55);
+  a56=(a43*a31);
+  a57=(a29*a56);
+  a44=(a44-a57);
+  a58=(a47*a31);
+  a59=(a29*a58);
+  a44=(a44-a59);
+  a60=(a43*a33);
+  a44=(a44-a60);
+  a61=(a47*a33);
+  a44=(a44-a61);
+  a62=(a20*a15);
+  a63=(a10*a62);
+  a64=(a24*a63);
+  a44=(a44+a64);
+  a64=(a09*a27);
+  a44=(a44+a64);
+  a64=(a09*a26);
+  a44=(a44+a64);
+  a64=(a35*a56);
+  a44=(a44+a64);
+  a64=(a35*a58);
+  a44=(a44+a64);
+  a64=(a34*a48);
+  a65=(a36*a64);
+  a44=(a44+a65);
+  a65=(a34*a49);
+  a66=(a36*a65);
+  a44=(a44+a66);
+  a63=(a19*a63);
+  a44=(a44+a63);
+  a62=(a07*a62);
+  a63=(a24*a62);
+  a44=(a44-a63);
+  a27=(a04*a27);
+  a44=(a44-a27);
+  a26=(a04*a26);
+  a44=(a44-a26);
+  a26=(a35*a05);
+  a44=(a44-a26);
+  a26=(a35*a46);
+  a44=(a44-a26);
+  a26=(a43*a34);
+  a27=(a36*a26);
+  a44=(a44-a27);
+  a34=(a34*a47);
+  a27=(a36*a34);
+  a44=(a44-a27);
+  a62=(a19*a62);
+  a44=(a44-a62);
+  a44=(a11*a44);
+  a25=(a25+a44);
+  a44=(a20*a02);
+  a62=(a32-a44);
+  a39=(a62*a39);
+  a39=(a39-a14);
+  a14=(a36*a06);
+  a39=(a39+a14);
+  a32=(a32*a06);
+  a39=(a39+a32);
+  a32=(a21*a02);
+  a06=(a32+a29);
+  a42=(a42*a06);
+  a39=(a39-a42);
+  a64=(a64+a65);
+  a64=(a64+a22);
+  a64=(a64+a23);
+  a64=(a64-a26);
+  a64=(a64-a34);
+  a64=(a64-a51);
+  a64=(a64-a52);
+  a64=(a39*a64);
+  a25=(a25-a64);
+  a64=(a18*a02);
+  a64=(a36-a64);
+  a34=(a17*a64);
+  a26=(a17*a02);
+  a65=(a35+a26);
+  a42=(a18*a65);
+  a34=(a34+a42);
+  a42=(a01*a34);
+  a42=(a28-a42);
+  a14=(a21*a42);
+  a62=(a62*a21);
+  a06=(a20*a06);
+  a62=(a62+a06);
+  a06=(a62*a01);
+  a27=(a17*a06);
+  a14=(a14-a27);
+  a08=(a00*a08);
+  a16=(a01*a16);
+  a08=(a08-a16);
+  a16=(a08*a34);
+  a27=(a18*a16);
+  a14=(a14-a27);
+  a14=(a20*a14);
+  a65=(a17*a65);
+  a64=(a18*a64);
+  a65=(a65-a64);
+  a64=(a08*a65);
+  a06=(a06-a64);
+  a34=(a00*a34);
+  a34=(a31-a34);
+  a06=(a06*a34);
+  a14=(a14+a06);
+  a06=(a62*a42);
+  a34=(a16*a65);
+  a06=(a06+a34);
+  a06=(a00*a06);
+  a14=(a14-a06);
+  a16=(a17*a16);
+  a42=(a20*a42);
+  a16=(a16+a42);
+  a42=(a17*a62);
+  a42=(a42*a00);
+  a16=(a16-a42);
+  a16=(a21*a16);
+  a14=(a14-a16);
+  a16=(a24*a62);
+  a16=(a16*a08);
+  a14=(a14+a16);
+  a08=(a18*a08);
+  a62=(a62*a18);
+  a65=(a21*a65);
+  a62=(a62+a65);
+  a08=(a08*a62);
+  a14=(a14+a08);
+  a25=(a25/a14);
+  if (res[0]!=0) res[0][0]=a25;
+  a25=(a48*a19);
+  a08=(a49*a19);
+  a62=(a25+a08);
+  a65=(a24*a48);
+  a62=(a62+a65);
+  a16=(a24*a49);
+  a62=(a62+a16);
+  a42=(a47*a19);
+  a62=(a62-a42);
+  a06=(a24*a43);
+  a62=(a62-a06);
+  a34=(a24*a47);
+  a62=(a62-a34);
+  a64=(a43*a19);
+  a62=(a62-a64);
+  a62=(a39*a62);
+  a27=(a25*a35);
+  a63=(a25*a26);
+  a27=(a27+a63);
+  a63=(a08*a35);
+  a27=(a27+a63);
+  a63=(a08*a26);
+  a27=(a27+a63);
+  a63=(a65*a35);
+  a27=(a27+a63);
+  a63=(a16*a35);
+  a27=(a27+a63);
+  a63=casadi_sq(a17);
+  a17=(a17*a63);
+  a63=(a17*a15);
+  a66=(a63*a07);
+  a27=(a27+a66);
+  a66=(a17*a03);
+  a67=(a66*a04);
+  a27=(a27+a67);
+  a67=(a42*a35);
+  a27=(a27-a67);
+  a67=(a42*a26);
+  a27=(a27-a67);
+  a67=(a06*a35);
+  a27=(a27-a67);
+  a67=(a34*a35);
+  a27=(a27-a67);
+  a67=(a63*a10);
+  a27=(a27-a67);
+  a66=(a66*a09);
+  a27=(a27-a66);
+  a66=(a35*a64);
+  a27=(a27-a66);
+  a66=(a26*a64);
+  a27=(a27-a66);
+  a27=(a12*a27);
+  a62=(a62+a27);
+  a27=casadi_sq(a18);
+  a27=(a18*a27);
+  a03=(a27*a03);
+  a63=(a63-a03);
+  a66=(a24*a37);
+  a63=(a63+a66);
+  a66=(a24*a30);
+  a63=(a63+a66);
+  a26=(a26*a19);
+  a66=(a26*a00);
+  a63=(a63+a66);
+  a66=(a19*a37);
+  a63=(a63+a66);
+  a66=(a19*a30);
+  a63=(a63+a66);
+  a02=(a18*a02);
+  a66=(a24*a02);
+  a67=(a66*a01);
+  a63=(a63-a67);
+  a63=(a13*a63);
+  a62=(a62-a63);
+  a63=(a06*a02);
+  a67=(a34*a02);
+  a63=(a63+a67);
+  a25=(a25*a36);
+  a63=(a63+a25);
+  a08=(a08*a36);
+  a63=(a63+a08);
+  a08=(a65*a36);
+  a63=(a63+a08);
+  a08=(a16*a36);
+  a63=(a63+a08);
+  a09=(a03*a09);
+  a63=(a63+a09);
+  a15=(a27*a15);
+  a10=(a15*a10);
+  a63=(a63+a10);
+  a42=(a42*a36);
+  a63=(a63-a42);
+  a06=(a06*a36);
+  a63=(a63-a06);
+  a34=(a34*a36);
+  a63=(a63-a34);
+  a65=(a65*a02);
+  a63=(a63-a65);
+  a16=(a16*a02);
+  a63=(a63-a16);
+  a03=(a03*a04);
+  a63=(a63-a03);
+  a15=(a15*a07);
+  a63=(a63-a15);
+  a64=(a36*a64);
+  a63=(a63-a64);
+  a63=(a11*a63);
+  a62=(a62-a63);
+  a62=(a62/a14);
+  if (res[0]!=0) res[0][1]=a62;
+  a62=(a13/a14);
+  a63=(a20*a35);
+  a64=(a24*a63);
+  a15=(a24*a38);
+  a64=(a64+a15);
+  a17=(a17*a44);
+  a64=(a64+a17);
+  a26=(a26*a20);
+  a64=(a64+a26);
+  a26=(a63*a19);
+  a64=(a64+a26);
+  a38=(a19*a38);
+  a64=(a64+a38);
+  a38=(a24*a40);
+  a64=(a64-a38);
+  a24=(a24*a41);
+  a64=(a64-a24);
+  a27=(a27*a32);
+  a64=(a64-a27);
+  a66=(a66*a21);
+  a64=(a64-a66);
+  a66=(a19*a40);
+  a64=(a64-a66);
+  a19=(a19*a41);
+  a64=(a64-a19);
+  a62=(a62*a64);
+  if (res[0]!=0) res[0][2]=a62;
+  a21=(a18*a21);
+  a62=(a21*a48);
+  a64=(a21*a49);
+  a19=(a62+a64);
+  a19=(a19+a56);
+  a19=(a19+a58);
+  a66=(a21*a43);
+  a19=(a19-a66);
+  a27=(a21*a47);
+  a19=(a19-a27);
+  a19=(a19-a05);
+  a19=(a19-a46);
+  a39=(a39*a19);
+  a01=(a01*a18);
+  a19=(a63*a01);
+  a33=(a00*a33);
+  a19=(a19+a33);
+  a37=(a37*a31);
+  a19=(a19+a37);
+  a21=(a21*a30);
+  a19=(a19-a21);
+  a40=(a01*a40);
+  a19=(a19-a40);
+  a01=(a01*a41);
+  a19=(a19-a01);
+  a29=(a00*a29);
+  a29=(a29*a31);
+  a19=(a19+a29);
+  a00=(a00*a36);
+  a00=(a00*a28);
+  a19=(a19-a00);
+  a13=(a13*a19);
+  a39=(a39+a13);
+  a57=(a57+a59);
+  a57=(a57+a60);
+  a57=(a57+a61);
+  a57=(a57-a50);
+  a57=(a57-a53);
+  a57=(a57-a54);
+  a57=(a57-a55);
+  a62=(a62*a35);
+  a57=(a57+a62);
+  a64=(a64*a35);
+  a57=(a57+a64);
+  a22=(a36*a22);
+  a57=(a57+a22);
+  a23=(a36*a23);
+  a57=(a57+a23);
+  a66=(a66*a35);
+  a57=(a57-a66);
+  a27=(a27*a35);
+  a57=(a57-a27);
+  a51=(a36*a51);
+  a57=(a57-a51);
+  a52=(a36*a52);
+  a57=(a57-a52);
+  a12=(a12*a57);
+  a39=(a39+a12);
+  a63=(a63*a18);
+  a48=(a63*a48);
+  a45=(a45+a48);
+  a49=(a63*a49);
+  a45=(a45+a49);
+  a05=(a36*a05);
+  a45=(a45+a05);
+  a46=(a36*a46);
+  a45=(a45+a46);
+  a43=(a63*a43);
+  a45=(a45-a43);
+  a63=(a63*a47);
+  a45=(a45-a63);
+  a56=(a36*a56);
+  a45=(a45-a56);
+  a36=(a36*a58);
+  a45=(a45-a36);
+  a11=(a11*a45);
+  a39=(a39+a11);
+  a39=(a39/a14);
+  if (res[1]!=0) res[1][0]=a39;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pressed_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f2(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int pressed_A_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void pressed_A_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void pressed_A_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void pressed_A_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int pressed_A_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int pressed_A_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real pressed_A_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pressed_A_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "theta";
+    case 2: return "angles";
+    case 3: return "loads";
+    case 4: return "M_k";
+    case 5: return "T";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pressed_A_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "N";
+    case 1: return "T_pressed";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pressed_A_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s4;
+    case 2: return casadi_s1;
+    case 3: return casadi_s1;
+    case 4: return casadi_s3;
+    case 5: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pressed_A_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int pressed_A_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pressed_A_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* pressed_B:(geom[7],theta[2],angles[3],loads[3],M_k,T[3])->(N[3],T_pressed) */
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58;
+  a00=arg[2]? arg[2][0] : 0;
+  a01=cos(a00);
+  a02=arg[5]? arg[5][0] : 0;
+  a03=(a01*a02);
+  a04=arg[2]? arg[2][2] : 0;
+  a05=cos(a04);
+  a06=arg[5]? arg[5][2] : 0;
+  a07=(a05*a06);
+  a08=(a03+a07);
+  a09=arg[0]? arg[0][2] : 0;
+  a10=arg[1]? arg[1][1] : 0;
+  a11=arg[0]? arg[0][6] : 0;
+  a11=(a10+a11);
+  a12=sin(a11);
+  a12=(a09*a12);
+  a04=sin(a04);
+  a13=arg[0]? arg[0][4] : 0;
+  a14=(a04*a13);
+  a15=arg[2]? arg[2][1] : 0;
+  a16=cos(a15);
+  a17=casadi_sq(a16);
+  a17=(a16*a17);
+  a18=(a14*a17);
+  a19=(a12*a18);
+  a20=(a16*a13);
+  a15=sin(a15);
+  a21=casadi_sq(a15);
+  a22=(a04*a12);
+  a23=(a21*a22);
+  a24=(a20*a23);
+  a19=(a19+a24);
+  a11=cos(a11);
+  a09=(a09*a11);
+  a11=(a05*a09);
+  a24=(a21*a11);
+  a25=(a20*a24);
+  a19=(a19+a25);
+  a25=(a05*a13);
+  a26=(a25*a17);
+  a27=(a09*a26);
+  a19=(a19+a27);
+  a27=arg[0]? arg[0][1] : 0;
+  a28=arg[1]? arg[1][0] : 0;
+  a29=arg[0]? arg[0][5] : 0;
+  a29=(a28+a29);
+  a30=sin(a29);
+  a30=(a27*a30);
+  a31=(a30*a23);
+  a19=(a19+a31);
+  a31=(a30*a24);
+  a19=(a19+a31);
+  a31=casadi_sq(a16);
+  a32=(a31*a22);
+  a33=(a30*a32);
+  a19=(a19+a33);
+  a33=(a31*a11);
+  a34=(a30*a33);
+  a19=(a19+a34);
+  a34=arg[0]? arg[0][3] : 0;
+  a35=sin(a10);
+  a35=(a34*a35);
+  a36=(a35*a18);
+  a19=(a19-a36);
+  a10=cos(a10);
+  a34=(a34*a10);
+  a26=(a34*a26);
+  a19=(a19-a26);
+  a26=(a04*a35);
+  a10=(a21*a26);
+  a36=(a20*a10);
+  a19=(a19-a36);
+  a36=(a05*a34);
+  a37=(a21*a36);
+  a38=(a20*a37);
+  a19=(a19-a38);
+  a38=(a30*a10);
+  a19=(a19-a38);
+  a38=(a30*a37);
+  a19=(a19-a38);
+  a38=(a26*a31);
+  a39=(a30*a38);
+  a19=(a19-a39);
+  a39=(a36*a31);
+  a40=(a30*a39);
+  a19=(a19-a40);
+  a19=(a08*a19);
+  a40=cos(a28);
+  a41=arg[0]? arg[0][0] : 0;
+  a42=(a40*a41);
+  a00=sin(a00);
+  a43=(a00*a13);
+  a44=(a42-a43);
+  a02=(a00*a02);
+  a45=(a44*a02);
+  a28=sin(a28);
+  a28=(a41*a28);
+  a46=(a01*a13);
+  a47=(a28+a46);
+  a03=(a47*a03);
+  a48=arg[4]? arg[4][0] : 0;
+  a49=(a03+a48);
+  a49=(a45-a49);
+  a50=arg[3]? arg[3][1] : 0;
+  a40=(a40*a50);
+  a40=(a40*a41);
+  a49=(a49+a40);
+  a29=cos(a29);
+  a40=(a29*a50);
+  a40=(a40*a27);
+  a49=(a49+a40);
+  a40=(a23+a24);
+  a40=(a40+a32);
+  a40=(a40+a33);
+  a40=(a40-a10);
+  a40=(a40-a37);
+  a40=(a40-a38);
+  a40=(a40-a39);
+  a49=(a49*a40);
+  a19=(a19+a49);
+  a49=(a25+a12);
+  a49=(a49-a35);
+  a07=(a49*a07);
+  a07=(a07-a48);
+  a40=arg[3]? arg[3][0] : 0;
+  a41=(a34*a40);
+  a07=(a07+a41);
+  a41=(a34+a14);
+  a41=(a41-a09);
+  a06=(a04*a06);
+  a51=(a41*a06);
+  a07=(a07+a51);
+  a51=arg[3]? arg[3][2] : 0;
+  a51=(a40*a51);
+  a07=(a07-a51);
+  a51=(a09-a34);
+  a51=(a50*a51);
+  a07=(a07-a51);
+  a51=casadi_sq(a15);
+  a51=(a15*a51);
+  a52=(a25*a51);
+  a18=(a18-a52);
+  a53=(a20*a21);
+  a54=(a04*a53);
+  a18=(a18+a54);
+  a54=(a04*a30);
+  a55=(a21*a54);
+  a18=(a18+a55);
+  a29=(a29*a27);
+  a27=(a05*a29);
+  a55=(a21*a27);
+  a18=(a18+a55);
+  a55=(a31*a54);
+  a18=(a18+a55);
+  a55=(a31*a27);
+  a18=(a18+a55);
+  a13=(a15*a13);
+  a55=(a31*a13);
+  a56=(a05*a55);
+  a18=(a18-a56);
+  a18=(a07*a18);
+  a19=(a19-a18);
+  a02=(a02+a06);
+  a02=(a02+a40);
+  a40=3.;
+  a40=(a40*a50);
+  a02=(a02+a40);
+  a40=(a14*a51);
+  a06=(a35*a40);
+  a18=(a34*a52);
+  a06=(a06+a18);
+  a18=(a38*a13);
+  a06=(a06+a18);
+  a18=(a39*a13);
+  a06=(a06+a18);
+  a23=(a23*a29);
+  a06=(a06+a23);
+  a24=(a24*a29);
+  a06=(a06+a24);
+  a24=(a32*a29);
+  a06=(a06+a24);
+  a24=(a33*a29);
+  a06=(a06+a24);
+  a40=(a12*a40);
+  a06=(a06-a40);
+  a52=(a09*a52);
+  a06=(a06-a52);
+  a10=(a10*a29);
+  a06=(a06-a10);
+  a37=(a37*a29);
+  a06=(a06-a37);
+  a38=(a38*a29);
+  a06=(a06-a38);
+  a39=(a39*a29);
+  a06=(a06-a39);
+  a32=(a32*a13);
+  a06=(a06-a32);
+  a33=(a33*a13);
+  a06=(a06-a33);
+  a06=(a02*a06);
+  a19=(a19-a06);
+  a06=(a16*a01);
+  a44=(a01*a44);
+  a47=(a00*a47);
+  a44=(a44+a47);
+  a47=(a05*a44);
+  a47=(a06-a47);
+  a33=(a16*a47);
+  a49=(a04*a49);
+  a41=(a05*a41);
+  a49=(a49-a41);
+  a41=(a49*a44);
+  a32=(a15*a41);
+  a33=(a33-a32);
+  a20=(a20+a30);
+  a32=(a15*a20);
+  a13=(a29-a13);
+  a39=(a16*a13);
+  a32=(a32+a39);
+  a39=(a32*a05);
+  a38=(a01*a39);
+  a33=(a33-a38);
+  a33=(a15*a33);
+  a20=(a16*a20);
+  a13=(a15*a13);
+  a20=(a20-a13);
+  a13=(a49*a20);
+  a39=(a39-a13);
+  a13=(a15*a01);
+  a44=(a04*a44);
+  a44=(a13-a44);
+  a39=(a39*a44);
+  a33=(a33+a39);
+  a39=(a15*a47);
+  a44=(a16*a41);
+  a39=(a39+a44);
+  a44=(a32*a04);
+  a44=(a44*a01);
+  a39=(a39-a44);
+  a39=(a16*a39);
+  a33=(a33-a39);
+  a47=(a32*a47);
+  a41=(a20*a41);
+  a47=(a47+a41);
+  a47=(a04*a47);
+  a33=(a33-a47);
+  a47=(a32*a49);
+  a47=(a47*a06);
+  a33=(a33+a47);
+  a49=(a49*a00);
+  a32=(a15*a32);
+  a20=(a16*a20);
+  a32=(a32+a20);
+  a49=(a49*a32);
+  a33=(a33+a49);
+  a19=(a19/a33);
+  a19=(-a19);
+  if (res[0]!=0) res[0][0]=a19;
+  a19=(a11*a13);
+  a49=(a19*a42);
+  a32=(a22*a13);
+  a20=(a32*a42);
+  a49=(a49+a20);
+  a28=(a00*a28);
+  a20=(a15*a28);
+  a47=(a22*a20);
+  a49=(a49+a47);
+  a47=(a11*a20);
+  a49=(a49+a47);
+  a47=(a26*a13);
+  a41=(a47*a42);
+  a49=(a49-a41);
+  a41=(a36*a13);
+  a39=(a42*a41);
+  a49=(a49-a39);
+  a39=(a26*a20);
+  a49=(a49-a39);
+  a39=(a36*a20);
+  a49=(a49-a39);
+  a39=(a47*a29);
+  a39=(a49+a39);
+  a44=(a14*a01);
+  a38=(a21*a44);
+  a37=(a12*a38);
+  a39=(a39+a37);
+  a44=(a31*a44);
+  a37=(a12*a44);
+  a39=(a39+a37);
+  a37=(a06*a22);
+  a10=(a30*a37);
+  a39=(a39+a10);
+  a10=(a06*a11);
+  a52=(a30*a10);
+  a39=(a39+a52);
+  a52=(a25*a01);
+  a40=(a09*a52);
+  a24=(a21*a40);
+  a39=(a39+a24);
+  a40=(a31*a40);
+  a39=(a39+a40);
+  a40=(a29*a41);
+  a39=(a39+a40);
+  a40=(a19*a29);
+  a39=(a39-a40);
+  a40=(a32*a29);
+  a39=(a39-a40);
+  a40=(a35*a38);
+  a39=(a39-a40);
+  a40=(a35*a44);
+  a39=(a39-a40);
+  a40=(a06*a26);
+  a24=(a30*a40);
+  a39=(a39-a24);
+  a24=(a06*a36);
+  a23=(a30*a24);
+  a39=(a39-a23);
+  a52=(a34*a52);
+  a23=(a21*a52);
+  a39=(a39-a23);
+  a52=(a31*a52);
+  a39=(a39-a52);
+  a39=(a08*a39);
+  a52=(a42*a50);
+  a48=(a48+a03);
+  a52=(a52-a48);
+  a52=(a52+a45);
+  a50=(a29*a50);
+  a52=(a52+a50);
+  a50=(a15*a00);
+  a45=(a22*a50);
+  a48=(a11*a50);
+  a03=(a45+a48);
+  a03=(a03+a37);
+  a03=(a03+a10);
+  a23=(a26*a50);
+  a03=(a03-a23);
+  a18=(a36*a50);
+  a03=(a03-a18);
+  a03=(a03-a40);
+  a03=(a03-a24);
+  a03=(a52*a03);
+  a39=(a39+a03);
+  a38=(a38+a44);
+  a25=(a25*a00);
+  a44=(a21*a25);
+  a38=(a38-a44);
+  a25=(a31*a25);
+  a38=(a38-a25);
+  a03=(a04*a20);
+  a38=(a38+a03);
+  a03=(a06*a54);
+  a38=(a38+a03);
+  a03=(a05*a42);
+  a56=(a06*a03);
+  a38=(a38+a56);
+  a56=(a04*a13);
+  a57=(a42*a56);
+  a38=(a38+a57);
+  a50=(a27*a50);
+  a38=(a38+a50);
+  a50=(a16*a05);
+  a57=(a28*a50);
+  a38=(a38+a57);
+  a56=(a29*a56);
+  a38=(a38-a56);
+  a56=(a00*a30);
+  a50=(a50*a56);
+  a38=(a38-a50);
+  a38=(a07*a38);
+  a39=(a39-a38);
+  a38=(a16*a28);
+  a50=(a38*a22);
+  a57=(a38*a11);
+  a50=(a50+a57);
+  a57=(a42*a37);
+  a50=(a50+a57);
+  a57=(a42*a10);
+  a50=(a50+a57);
+  a57=(a38*a26);
+  a50=(a50-a57);
+  a57=(a38*a36);
+  a50=(a50-a57);
+  a57=(a42*a40);
+  a50=(a50-a57);
+  a57=(a42*a24);
+  a50=(a50-a57);
+  a14=(a14*a00);
+  a35=(a14*a35);
+  a57=(a35*a21);
+  a57=(a50+a57);
+  a35=(a35*a31);
+  a57=(a57+a35);
+  a35=(a16*a56);
+  a58=(a35*a26);
+  a57=(a57+a58);
+  a58=(a35*a36);
+  a57=(a57+a58);
+  a58=(a34*a44);
+  a57=(a57+a58);
+  a34=(a34*a25);
+  a57=(a57+a34);
+  a45=(a45*a29);
+  a57=(a57+a45);
+  a48=(a29*a48);
+  a57=(a57+a48);
+  a14=(a14*a12);
+  a12=(a14*a21);
+  a57=(a57-a12);
+  a14=(a14*a31);
+  a57=(a57-a14);
+  a14=(a35*a22);
+  a57=(a57-a14);
+  a35=(a35*a11);
+  a57=(a57-a35);
+  a44=(a09*a44);
+  a57=(a57-a44);
+  a09=(a09*a25);
+  a57=(a57-a09);
+  a23=(a23*a29);
+  a57=(a57-a23);
+  a18=(a18*a29);
+  a57=(a57-a18);
+  a57=(a02*a57);
+  a39=(a39-a57);
+  a39=(a39/a33);
+  if (res[0]!=0) res[0][1]=a39;
+  a39=(a07/a33);
+  a57=(a01*a42);
+  a55=(a01*a55);
+  a57=(a57+a55);
+  a46=(a46*a51);
+  a57=(a57+a46);
+  a46=(a21*a28);
+  a57=(a57+a46);
+  a28=(a31*a28);
+  a57=(a57+a28);
+  a01=(a01*a29);
+  a28=(a01*a21);
+  a57=(a57-a28);
+  a01=(a01*a31);
+  a57=(a57-a01);
+  a53=(a00*a53);
+  a57=(a57-a53);
+  a43=(a43*a17);
+  a57=(a57-a43);
+  a21=(a21*a56);
+  a57=(a57-a21);
+  a31=(a31*a56);
+  a57=(a57-a31);
+  a39=(a39*a57);
+  if (res[0]!=0) res[0][2]=a39;
+  a06=(a04*a06);
+  a39=(a06*a29);
+  a20=(a05*a20);
+  a39=(a39+a20);
+  a54=(a54*a13);
+  a39=(a39+a54);
+  a13=(a13*a03);
+  a39=(a39+a13);
+  a38=(a38*a04);
+  a39=(a39-a38);
+  a16=(a16*a00);
+  a27=(a16*a27);
+  a39=(a39-a27);
+  a06=(a06*a42);
+  a39=(a39-a06);
+  a15=(a15*a56);
+  a05=(a15*a05);
+  a39=(a39-a05);
+  a07=(a07*a39);
+  a39=(a47*a30);
+  a50=(a50+a39);
+  a39=(a30*a41);
+  a50=(a50+a39);
+  a40=(a40*a29);
+  a50=(a50+a40);
+  a24=(a24*a29);
+  a50=(a50+a24);
+  a24=(a19*a30);
+  a50=(a50-a24);
+  a30=(a32*a30);
+  a50=(a50-a30);
+  a37=(a29*a37);
+  a50=(a50-a37);
+  a10=(a29*a10);
+  a50=(a50-a10);
+  a08=(a08*a50);
+  a07=(a07+a08);
+  a08=(a16*a26);
+  a50=(a08*a29);
+  a49=(a49+a50);
+  a50=(a16*a36);
+  a10=(a50*a29);
+  a49=(a49+a10);
+  a26=(a15*a26);
+  a49=(a49+a26);
+  a36=(a15*a36);
+  a49=(a49+a36);
+  a36=(a16*a22);
+  a26=(a36*a29);
+  a49=(a49-a26);
+  a16=(a16*a11);
+  a29=(a16*a29);
+  a49=(a49-a29);
+  a22=(a15*a22);
+  a49=(a49-a22);
+  a15=(a15*a11);
+  a49=(a49-a15);
+  a02=(a02*a49);
+  a07=(a07+a02);
+  a47=(a47+a36);
+  a47=(a47+a16);
+  a47=(a47+a41);
+  a47=(a47-a19);
+  a47=(a47-a32);
+  a47=(a47-a08);
+  a47=(a47-a50);
+  a52=(a52*a47);
+  a07=(a07+a52);
+  a07=(a07/a33);
+  if (res[1]!=0) res[1][0]=a07;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pressed_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int pressed_B_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void pressed_B_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void pressed_B_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void pressed_B_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int pressed_B_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int pressed_B_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real pressed_B_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pressed_B_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "theta";
+    case 2: return "angles";
+    case 3: return "loads";
+    case 4: return "M_k";
+    case 5: return "T";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pressed_B_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "N";
+    case 1: return "T_pressed";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pressed_B_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s4;
+    case 2: return casadi_s1;
+    case 3: return casadi_s1;
+    case 4: return casadi_s3;
+    case 5: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pressed_B_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int pressed_B_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pressed_B_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* pressed_C:(geom[7],theta[2],angles[3],loads[3],M_k,T[3])->(N[3],T_pressed) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64;
+  a00=arg[2]? arg[2][0] : 0;
+  a01=sin(a00);
+  a02=arg[5]? arg[5][0] : 0;
+  a03=(a01*a02);
+  a04=arg[1]? arg[1][0] : 0;
+  a05=cos(a04);
+  a06=arg[0]? arg[0][0] : 0;
+  a07=(a05*a06);
+  a08=arg[0]? arg[0][4] : 0;
+  a09=(a01*a08);
+  a10=(a07-a09);
+  a11=(a03*a10);
+  a00=cos(a00);
+  a02=(a00*a02);
+  a12=sin(a04);
+  a13=(a12*a06);
+  a14=(a00*a08);
+  a15=(a13+a14);
+  a16=(a02*a15);
+  a17=arg[2]? arg[2][1] : 0;
+  a18=cos(a17);
+  a19=arg[5]? arg[5][1] : 0;
+  a20=(a18*a19);
+  a21=(a18*a08);
+  a22=arg[0]? arg[0][5] : 0;
+  a04=(a04+a22);
+  a22=sin(a04);
+  a23=arg[0]? arg[0][1] : 0;
+  a24=(a22*a23);
+  a25=(a21+a24);
+  a26=(a20*a25);
+  a27=(a16+a26);
+  a28=arg[4]? arg[4][0] : 0;
+  a27=(a27+a28);
+  a27=(a11-a27);
+  a17=sin(a17);
+  a19=(a17*a19);
+  a04=cos(a04);
+  a29=(a04*a23);
+  a30=(a17*a08);
+  a31=(a29-a30);
+  a32=(a19*a31);
+  a27=(a27+a32);
+  a33=arg[3]? arg[3][1] : 0;
+  a34=(a04*a33);
+  a34=(a34*a23);
+  a27=(a27+a34);
+  a34=(a05*a33);
+  a34=(a34*a06);
+  a27=(a27+a34);
+  a34=arg[2]? arg[2][2] : 0;
+  a35=cos(a34);
+  a36=casadi_sq(a35);
+  a36=(a35*a36);
+  a37=(a36*a30);
+  a34=sin(a34);
+  a38=casadi_sq(a34);
+  a39=(a30*a38);
+  a40=(a35*a39);
+  a41=(a37+a40);
+  a42=casadi_sq(a34);
+  a42=(a34*a42);
+  a43=(a21*a42);
+  a41=(a41-a43);
+  a44=casadi_sq(a35);
+  a45=(a44*a21);
+  a46=(a45*a34);
+  a41=(a41-a46);
+  a47=arg[0]? arg[0][2] : 0;
+  a48=arg[1]? arg[1][1] : 0;
+  a49=arg[0]? arg[0][6] : 0;
+  a49=(a48+a49);
+  a50=sin(a49);
+  a50=(a47*a50);
+  a51=(a50*a17);
+  a52=(a44*a51);
+  a41=(a41+a52);
+  a49=cos(a49);
+  a47=(a47*a49);
+  a49=(a18*a47);
+  a52=(a44*a49);
+  a41=(a41+a52);
+  a52=(a51*a38);
+  a41=(a41+a52);
+  a52=(a38*a49);
+  a41=(a41+a52);
+  a52=sin(a48);
+  a53=arg[0]? arg[0][3] : 0;
+  a54=(a52*a53);
+  a55=(a54*a17);
+  a56=(a44*a55);
+  a41=(a41-a56);
+  a48=cos(a48);
+  a56=(a48*a53);
+  a57=(a56*a18);
+  a58=(a44*a57);
+  a41=(a41-a58);
+  a58=(a55*a38);
+  a41=(a41-a58);
+  a58=(a57*a38);
+  a41=(a41-a58);
+  a27=(a27*a41);
+  a02=(a02+a20);
+  a20=(a02*a23);
+  a41=(a17*a22);
+  a58=(a41*a38);
+  a59=(a58*a50);
+  a60=(a41*a44);
+  a61=(a60*a50);
+  a59=(a59+a61);
+  a61=(a04*a18);
+  a62=(a61*a38);
+  a63=(a62*a50);
+  a59=(a59+a63);
+  a61=(a44*a61);
+  a63=(a61*a50);
+  a59=(a59+a63);
+  a63=(a04*a21);
+  a64=(a36*a63);
+  a59=(a59+a64);
+  a37=(a37*a22);
+  a59=(a59+a37);
+  a40=(a40*a22);
+  a59=(a59+a40);
+  a40=(a58*a54);
+  a59=(a59-a40);
+  a40=(a60*a54);
+  a59=(a59-a40);
+  a40=(a62*a54);
+  a59=(a59-a40);
+  a40=(a61*a54);
+  a59=(a59-a40);
+  a63=(a35*a63);
+  a63=(a63*a38);
+  a59=(a59+a63);
+  a20=(a20*a59);
+  a27=(a27+a20);
+  a03=(a03+a19);
+  a19=arg[3]? arg[3][0] : 0;
+  a03=(a03+a19);
+  a20=3.;
+  a20=(a20*a33);
+  a03=(a03+a20);
+  a20=(a03*a23);
+  a59=(a56*a58);
+  a63=(a56*a60);
+  a59=(a59+a63);
+  a63=(a56*a62);
+  a59=(a59+a63);
+  a63=(a56*a61);
+  a59=(a59+a63);
+  a43=(a04*a43);
+  a59=(a59+a43);
+  a04=(a04*a46);
+  a59=(a59+a04);
+  a22=(a30*a22);
+  a04=(a42*a22);
+  a59=(a59+a04);
+  a58=(a58*a47);
+  a59=(a59-a58);
+  a60=(a60*a47);
+  a59=(a59-a60);
+  a60=(a62*a47);
+  a59=(a59-a60);
+  a60=(a61*a47);
+  a59=(a59-a60);
+  a22=(a44*a22);
+  a22=(a22*a34);
+  a59=(a59+a22);
+  a20=(a20*a59);
+  a27=(a27+a20);
+  a20=arg[3]? arg[3][2] : 0;
+  a20=(a19*a20);
+  a20=(a28+a20);
+  a59=(a47-a56);
+  a59=(a33*a59);
+  a20=(a20+a59);
+  a48=(a48*a19);
+  a48=(a48*a53);
+  a20=(a20-a48);
+  a23=(a20*a23);
+  a41=(a41+a62);
+  a41=(a41+a61);
+  a23=(a23*a41);
+  a27=(a27+a23);
+  a23=(a18*a00);
+  a10=(a00*a10);
+  a15=(a01*a15);
+  a10=(a10+a15);
+  a15=(a35*a10);
+  a41=(a23-a15);
+  a61=(a18*a41);
+  a31=(a18*a31);
+  a25=(a25*a17);
+  a31=(a31+a25);
+  a25=(a35*a31);
+  a62=(a00*a25);
+  a61=(a61-a62);
+  a62=(a34*a10);
+  a48=(a35*a08);
+  a19=(a50+a48);
+  a52=(a52*a53);
+  a19=(a19-a52);
+  a52=(a34*a19);
+  a08=(a34*a08);
+  a53=(a56+a08);
+  a53=(a53-a47);
+  a59=(a35*a53);
+  a52=(a52-a59);
+  a59=(a62*a52);
+  a61=(a61-a59);
+  a61=(a17*a61);
+  a53=(a34*a53);
+  a59=(a35*a19);
+  a59=(a53+a59);
+  a59=(a18*a59);
+  a25=(a25-a59);
+  a59=(a00*a17);
+  a62=(a59-a62);
+  a25=(a25*a62);
+  a61=(a61+a25);
+  a19=(a35*a19);
+  a53=(a53+a19);
+  a19=(a18-a53);
+  a15=(a15*a52);
+  a25=(a41*a17);
+  a15=(a15+a25);
+  a25=(a00*a34);
+  a25=(a25*a31);
+  a15=(a15-a25);
+  a19=(a19*a15);
+  a61=(a61-a19);
+  a19=(a35*a52);
+  a15=(a00*a31);
+  a10=(a10*a53);
+  a15=(a15-a10);
+  a19=(a19*a15);
+  a61=(a61+a19);
+  a19=(a01*a31);
+  a53=(a35*a53);
+  a52=(a34*a52);
+  a53=(a53+a52);
+  a19=(a19*a53);
+  a61=(a61+a19);
+  a31=(a34*a31);
+  a31=(a31*a41);
+  a61=(a61-a31);
+  a27=(a27/a61);
+  a27=(-a27);
+  if (res[0]!=0) res[0][0]=a27;
+  a16=(a16+a26);
+  a16=(a16+a28);
+  a11=(a11-a16);
+  a11=(a11+a32);
+  a32=(a07*a33);
+  a11=(a11+a32);
+  a33=(a29*a33);
+  a11=(a11+a33);
+  a33=(a36*a09);
+  a32=(a42*a14);
+  a16=(a33-a32);
+  a28=(a50*a01);
+  a26=(a44*a28);
+  a16=(a16+a26);
+  a26=(a00*a47);
+  a27=(a44*a26);
+  a16=(a16+a27);
+  a27=(a38*a28);
+  a16=(a16+a27);
+  a26=(a38*a26);
+  a16=(a16+a26);
+  a26=(a01*a38);
+  a27=(a48*a26);
+  a16=(a16+a27);
+  a27=(a54*a01);
+  a31=(a44*a27);
+  a16=(a16-a31);
+  a31=(a56*a00);
+  a41=(a44*a31);
+  a16=(a16-a41);
+  a41=(a54*a26);
+  a16=(a16-a41);
+  a31=(a38*a31);
+  a16=(a16-a31);
+  a31=(a44*a00);
+  a41=(a08*a31);
+  a16=(a16-a41);
+  a16=(a11*a16);
+  a41=(a02*a06);
+  a19=(a01*a12);
+  a53=(a38*a19);
+  a52=(a50*a53);
+  a19=(a44*a19);
+  a15=(a50*a19);
+  a52=(a52+a15);
+  a15=(a00*a05);
+  a10=(a38*a15);
+  a25=(a50*a10);
+  a52=(a52+a25);
+  a15=(a44*a15);
+  a25=(a50*a15);
+  a52=(a52+a25);
+  a33=(a12*a33);
+  a52=(a52+a33);
+  a33=(a48*a53);
+  a52=(a52+a33);
+  a48=(a48*a10);
+  a52=(a52+a48);
+  a48=(a54*a53);
+  a52=(a52-a48);
+  a48=(a54*a19);
+  a52=(a52-a48);
+  a48=(a54*a10);
+  a52=(a52-a48);
+  a48=(a54*a15);
+  a52=(a52-a48);
+  a36=(a36*a05);
+  a36=(a36*a14);
+  a52=(a52+a36);
+  a41=(a41*a52);
+  a16=(a16+a41);
+  a41=(a03*a06);
+  a52=(a56*a53);
+  a36=(a56*a19);
+  a52=(a52+a36);
+  a36=(a56*a10);
+  a52=(a52+a36);
+  a36=(a56*a15);
+  a52=(a52+a36);
+  a05=(a05*a32);
+  a52=(a52+a05);
+  a05=(a08*a19);
+  a52=(a52+a05);
+  a08=(a08*a15);
+  a52=(a52+a08);
+  a08=(a47*a53);
+  a52=(a52-a08);
+  a08=(a47*a19);
+  a52=(a52-a08);
+  a08=(a47*a10);
+  a52=(a52-a08);
+  a08=(a47*a15);
+  a52=(a52-a08);
+  a42=(a42*a12);
+  a42=(a42*a09);
+  a52=(a52+a42);
+  a41=(a41*a52);
+  a16=(a16+a41);
+  a06=(a20*a06);
+  a53=(a53+a19);
+  a53=(a53+a10);
+  a53=(a53+a15);
+  a06=(a06*a53);
+  a16=(a16+a06);
+  a16=(a16/a61);
+  if (res[0]!=0) res[0][1]=a16;
+  a16=(a34*a23);
+  a06=(a16*a29);
+  a53=(a56*a06);
+  a23=(a35*a23);
+  a15=(a07*a23);
+  a10=(a15*a54);
+  a53=(a53+a10);
+  a23=(a29*a23);
+  a10=(a23*a50);
+  a53=(a53+a10);
+  a10=(a00*a39);
+  a19=(a10*a24);
+  a53=(a53+a19);
+  a31=(a30*a31);
+  a19=(a31*a24);
+  a53=(a53+a19);
+  a19=(a35*a18);
+  a41=(a27*a19);
+  a52=(a41*a13);
+  a53=(a53+a52);
+  a52=(a34*a59);
+  a42=(a56*a52);
+  a09=(a42*a24);
+  a53=(a53+a09);
+  a09=(a01*a34);
+  a12=(a49*a09);
+  a08=(a12*a13);
+  a53=(a53+a08);
+  a59=(a35*a59);
+  a08=(a59*a50);
+  a05=(a08*a24);
+  a53=(a53+a05);
+  a38=(a21*a38);
+  a05=(a00*a29);
+  a32=(a38*a05);
+  a53=(a53+a32);
+  a16=(a16*a07);
+  a32=(a16*a47);
+  a53=(a53+a32);
+  a05=(a05*a45);
+  a53=(a53+a05);
+  a05=(a56*a16);
+  a53=(a53-a05);
+  a05=(a15*a50);
+  a53=(a53-a05);
+  a05=(a23*a54);
+  a53=(a53-a05);
+  a21=(a21*a26);
+  a26=(a21*a13);
+  a53=(a53-a26);
+  a26=(a01*a45);
+  a05=(a26*a13);
+  a53=(a53-a05);
+  a05=(a57*a09);
+  a32=(a05*a13);
+  a53=(a53-a32);
+  a32=(a59*a54);
+  a36=(a32*a24);
+  a53=(a53-a36);
+  a36=(a28*a19);
+  a14=(a36*a13);
+  a53=(a53-a14);
+  a14=(a47*a52);
+  a48=(a14*a24);
+  a53=(a53-a48);
+  a00=(a00*a07);
+  a38=(a38*a00);
+  a53=(a53-a38);
+  a00=(a00*a45);
+  a53=(a53-a00);
+  a00=(a06*a47);
+  a53=(a53-a00);
+  a53=(a02*a53);
+  a00=(a17*a09);
+  a45=(a24*a00);
+  a38=(a56*a45);
+  a48=(a21*a29);
+  a38=(a38+a48);
+  a48=(a26*a29);
+  a38=(a38+a48);
+  a48=(a05*a29);
+  a38=(a38+a48);
+  a48=(a32*a07);
+  a38=(a38+a48);
+  a48=(a36*a29);
+  a38=(a38+a48);
+  a48=(a14*a07);
+  a38=(a38+a48);
+  a48=(a01*a13);
+  a33=(a35*a48);
+  a25=(a33*a55);
+  a38=(a38+a25);
+  a44=(a44*a30);
+  a30=(a01*a24);
+  a25=(a44*a30);
+  a38=(a38+a25);
+  a30=(a30*a39);
+  a38=(a38+a30);
+  a35=(a35*a01);
+  a30=(a35*a24);
+  a25=(a30*a51);
+  a38=(a38+a25);
+  a00=(a13*a00);
+  a25=(a47*a00);
+  a38=(a38+a25);
+  a25=(a56*a00);
+  a38=(a38-a25);
+  a25=(a45*a47);
+  a38=(a38-a25);
+  a25=(a10*a07);
+  a38=(a38-a25);
+  a25=(a31*a07);
+  a38=(a38-a25);
+  a25=(a41*a29);
+  a38=(a38-a25);
+  a25=(a42*a07);
+  a38=(a38-a25);
+  a25=(a12*a29);
+  a38=(a38-a25);
+  a25=(a08*a07);
+  a38=(a38-a25);
+  a25=(a33*a51);
+  a38=(a38-a25);
+  a44=(a44*a48);
+  a38=(a38-a44);
+  a44=(a30*a55);
+  a38=(a38-a44);
+  a39=(a39*a48);
+  a38=(a38-a39);
+  a38=(a03*a38);
+  a53=(a53+a38);
+  a10=(a10+a31);
+  a10=(a10+a41);
+  a10=(a10+a42);
+  a10=(a10+a12);
+  a10=(a10+a08);
+  a10=(a10-a21);
+  a10=(a10-a26);
+  a10=(a10-a05);
+  a10=(a10-a32);
+  a10=(a10-a36);
+  a10=(a10-a14);
+  a10=(a11*a10);
+  a53=(a53+a10);
+  a00=(a15+a00);
+  a10=(a07*a52);
+  a00=(a00+a10);
+  a00=(a00-a45);
+  a45=(a59*a24);
+  a00=(a00-a45);
+  a00=(a00-a23);
+  a48=(a19*a48);
+  a00=(a00+a48);
+  a48=(a18*a09);
+  a14=(a48*a29);
+  a00=(a00-a14);
+  a00=(a20*a00);
+  a53=(a53-a00);
+  a53=(a53/a61);
+  if (res[0]!=0) res[0][2]=a53;
+  a53=(a56*a45);
+  a00=(a56*a23);
+  a53=(a53+a00);
+  a00=(a15*a47);
+  a53=(a53+a00);
+  a00=(a16*a50);
+  a53=(a53+a00);
+  a00=(a06*a54);
+  a53=(a53+a00);
+  a00=(a33*a49);
+  a53=(a53+a00);
+  a00=(a54*a52);
+  a14=(a00*a24);
+  a53=(a53+a14);
+  a18=(a18*a34);
+  a28=(a18*a28);
+  a34=(a28*a13);
+  a53=(a53+a34);
+  a15=(a56*a15);
+  a53=(a53-a15);
+  a45=(a45*a47);
+  a53=(a53-a45);
+  a23=(a23*a47);
+  a53=(a53-a23);
+  a23=(a16*a54);
+  a53=(a53-a23);
+  a23=(a06*a50);
+  a53=(a53-a23);
+  a23=(a33*a57);
+  a53=(a53-a23);
+  a18=(a18*a27);
+  a27=(a18*a13);
+  a53=(a53-a27);
+  a27=(a50*a52);
+  a23=(a27*a24);
+  a53=(a53-a23);
+  a02=(a02*a53);
+  a30=(a30*a17);
+  a53=(a56*a30);
+  a33=(a33*a17);
+  a17=(a33*a47);
+  a53=(a53+a17);
+  a17=(a18*a29);
+  a53=(a53+a17);
+  a57=(a35*a57);
+  a17=(a57*a29);
+  a53=(a53+a17);
+  a17=(a59*a47);
+  a23=(a17*a07);
+  a53=(a53+a23);
+  a23=(a13*a09);
+  a45=(a23*a51);
+  a53=(a53+a45);
+  a09=(a24*a09);
+  a45=(a09*a55);
+  a53=(a53+a45);
+  a50=(a50*a10);
+  a53=(a53+a50);
+  a50=(a56*a33);
+  a53=(a53-a50);
+  a47=(a30*a47);
+  a53=(a53-a47);
+  a56=(a56*a59);
+  a47=(a56*a07);
+  a53=(a53-a47);
+  a47=(a28*a29);
+  a53=(a53-a47);
+  a35=(a35*a49);
+  a49=(a35*a29);
+  a53=(a53-a49);
+  a23=(a23*a55);
+  a53=(a53-a23);
+  a09=(a09*a51);
+  a53=(a53-a09);
+  a54=(a54*a10);
+  a53=(a53-a54);
+  a03=(a03*a53);
+  a02=(a02+a03);
+  a00=(a00+a56);
+  a00=(a00+a28);
+  a00=(a00+a35);
+  a00=(a00-a18);
+  a00=(a00-a57);
+  a00=(a00-a27);
+  a00=(a00-a17);
+  a11=(a11*a00);
+  a02=(a02+a11);
+  a06=(a06+a33);
+  a06=(a06-a16);
+  a06=(a06-a30);
+  a59=(a59*a07);
+  a06=(a06+a59);
+  a24=(a24*a52);
+  a06=(a06+a24);
+  a48=(a48*a13);
+  a06=(a06-a48);
+  a01=(a01*a29);
+  a01=(a01*a19);
+  a06=(a06-a01);
+  a20=(a20*a06);
+  a02=(a02-a20);
+  a02=(a02/a61);
+  if (res[1]!=0) res[1][0]=a02;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pressed_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int pressed_C_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void pressed_C_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void pressed_C_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void pressed_C_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int pressed_C_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int pressed_C_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real pressed_C_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pressed_C_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "theta";
+    case 2: return "angles";
+    case 3: return "loads";
+    case 4: return "M_k";
+    case 5: return "T";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pressed_C_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "N";
+    case 1: return "T_pressed";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pressed_C_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s4;
+    case 2: return casadi_s1;
+    case 3: return casadi_s1;
+    case 4: return casadi_s3;
+    case 5: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pressed_C_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int pressed_C_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pressed_C_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* equilibrium:(geom[7],theta[2],angles[3],lam,loads[3],M_k)->(M[24],b[4]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25;
+  a00=arg[2]? arg[2][0] : 0;
+  a01=sin(a00);
+  a02=(-a01);
+  if (res[0]!=0) res[0][0]=a02;
+  a00=cos(a00);
+  if (res[0]!=0) res[0][1]=a00;
+  a03=arg[3]? arg[3][0] : 0;
+  a04=arg[0]? arg[0][4] : 0;
+  a03=(a03*a04);
+  a04=(a00*a03);
+  a05=arg[0]? arg[0][0] : 0;
+  a06=arg[1]? arg[1][0] : 0;
+  a07=sin(a06);
+  a07=(a05*a07);
+  a04=(a04+a07);
+  a07=(a01*a04);
+  a08=cos(a06);
+  a05=(a05*a08);
+  a08=(a01*a03);
+  a08=(a05-a08);
+  a09=(a00*a08);
+  a07=(a07+a09);
+  a07=(-a07);
+  if (res[0]!=0) res[0][2]=a07;
+  a07=0.;
+  if (res[0]!=0) res[0][3]=a07;
+  a09=arg[2]? arg[2][1] : 0;
+  a10=sin(a09);
+  a11=(-a10);
+  if (res[0]!=0) res[0][4]=a11;
+  a09=cos(a09);
+  if (res[0]!=0) res[0][5]=a09;
+  a12=(a03*a09);
+  a13=arg[0]? arg[0][1] : 0;
+  a14=arg[0]? arg[0][5] : 0;
+  a06=(a06+a14);
+  a14=sin(a06);
+  a14=(a13*a14);
+  a12=(a12+a14);
+  a14=(a12*a10);
+  a06=cos(a06);
+  a13=(a13*a06);
+  a06=(a03*a10);
+  a06=(a13-a06);
+  a15=(a06*a09);
+  a14=(a14+a15);
+  a14=(-a14);
+  if (res[0]!=0) res[0][6]=a14;
+  if (res[0]!=0) res[0][7]=a07;
+  a14=arg[2]? arg[2][2] : 0;
+  a15=sin(a14);
+  a16=(-a15);
+  if (res[0]!=0) res[0][8]=a16;
+  a14=cos(a14);
+  if (res[0]!=0) res[0][9]=a14;
+  if (res[0]!=0) res[0][10]=a07;
+  a17=arg[1]? arg[1][1] : 0;
+  a18=cos(a17);
+  a19=arg[0]? arg[0][3] : 0;
+  a20=(a18*a19);
+  a21=arg[0]? arg[0][2] : 0;
+  a22=arg[0]? arg[0][6] : 0;
+  a22=(a17+a22);
+  a23=cos(a22);
+  a23=(a21*a23);
+  a24=(a20-a23);
+  a25=(a15*a03);
+  a24=(a24+a25);
+  a25=(a14*a24);
+  a03=(a14*a03);
+  a22=sin(a22);
+  a21=(a21*a22);
+  a03=(a03+a21);
+  a17=sin(a17);
+  a17=(a19*a17);
+  a03=(a03-a17);
+  a17=(a15*a03);
+  a25=(a25-a17);
+  if (res[0]!=0) res[0][11]=a25;
+  a25=(-a00);
+  if (res[0]!=0) res[0][12]=a25;
+  if (res[0]!=0) res[0][13]=a02;
+  a01=(a01*a08);
+  a00=(a00*a04);
+  a01=(a01-a00);
+  if (res[0]!=0) res[0][14]=a01;
+  if (res[0]!=0) res[0][15]=a07;
+  a01=(-a09);
+  if (res[0]!=0) res[0][16]=a01;
+  if (res[0]!=0) res[0][17]=a11;
+  a06=(a06*a10);
+  a12=(a12*a09);
+  a06=(a06-a12);
+  if (res[0]!=0) res[0][18]=a06;
+  if (res[0]!=0) res[0][19]=a07;
+  a06=(-a14);
+  if (res[0]!=0) res[0][20]=a06;
+  if (res[0]!=0) res[0][21]=a16;
+  if (res[0]!=0) res[0][22]=a07;
+  a15=(a15*a24);
+  a14=(a14*a03);
+  a15=(a15+a14);
+  a15=(-a15);
+  if (res[0]!=0) res[0][23]=a15;
+  if (res[1]!=0) res[1][0]=a07;
+  a07=arg[4]? arg[4][0] : 0;
+  a15=3.;
+  a14=arg[4]? arg[4][1] : 0;
+  a15=(a15*a14);
+  a15=(a07+a15);
+  if (res[1]!=0) res[1][1]=a15;
+  a15=arg[5]? arg[5][0] : 0;
+  a13=(a13*a14);
+  a13=(a15-a13);
+  a05=(a05*a14);
+  a13=(a13-a05);
+  if (res[1]!=0) res[1][2]=a13;
+  a18=(a18*a07);
+  a18=(a18*a19);
+  a19=arg[4]? arg[4][2] : 0;
+  a07=(a07*a19);
+  a15=(a15+a07);
+  a23=(a23-a20);
+  a14=(a14*a23);
+  a15=(a15+a14);
+  a18=(a18-a15);
+  if (res[1]!=0) res[1][3]=a18;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int equilibrium(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int equilibrium_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void equilibrium_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void equilibrium_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void equilibrium_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int equilibrium_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int equilibrium_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real equilibrium_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* equilibrium_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "theta";
+    case 2: return "angles";
+    case 3: return "lam";
+    case 4: return "loads";
+    case 5: return "M_k";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* equilibrium_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M";
+    case 1: return "b";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* equilibrium_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s4;
+    case 2: return casadi_s1;
+    case 3: return casadi_s3;
+    case 4: return casadi_s1;
+    case 5: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* equilibrium_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int equilibrium_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int equilibrium_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* pose_rows:(geom[7],h[3],alpha[3])->(theta[4],psi,status) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=arg[0]? arg[0][5] : 0;
+  a01=sin(a00);
+  a02=arg[0]? arg[0][1] : 0;
+  a03=(a01*a02);
+  a03=(-a03);
+  a04=arg[0]? arg[0][0] : 0;
+  a05=cos(a00);
+  a05=(a02*a05);
+  a04=(a04-a05);
+  a03=atan2(a03,a04);
+  a05=arg[1]? arg[1][0] : 0;
+  a06=arg[1]? arg[1][1] : 0;
+  a05=(a05-a06);
+  a07=arg[0]? arg[0][4] : 0;
+  a08=arg[2]? arg[2][0] : 0;
+  a09=cos(a08);
+  a10=arg[2]? arg[2][1] : 0;
+  a11=cos(a10);
+  a09=(a09-a11);
+  a09=(a07*a09);
+  a05=(a05+a09);
+  a04=casadi_sq(a04);
+  a01=casadi_sq(a01);
+  a09=casadi_sq(a02);
+  a01=(a01*a09);
+  a04=(a04+a01);
+  a04=sqrt(a04);
+  a05=(a05/a04);
+  a04=asin(a05);
+  a03=(a03+a04);
+  a04=(-a03);
+  if (res[0]!=0) res[0][0]=a04;
+  a00=(a03-a00);
+  a04=(-a00);
+  if (res[0]!=0) res[0][1]=a04;
+  a04=arg[0]? arg[0][6] : 0;
+  a01=sin(a04);
+  a09=arg[0]? arg[0][3] : 0;
+  a12=(a01*a09);
+  a13=arg[0]? arg[0][2] : 0;
+  a14=cos(a04);
+  a14=(a09*a14);
+  a13=(a13-a14);
+  a12=atan2(a12,a13);
+  a00=sin(a00);
+  a02=(a02*a00);
+  a02=(a02-a06);
+  a06=arg[1]? arg[1][2] : 0;
+  a02=(a02+a06);
+  a06=arg[2]? arg[2][2] : 0;
+  a00=cos(a06);
+  a11=(a11-a00);
+  a07=(a07*a11);
+  a02=(a02-a07);
+  a13=casadi_sq(a13);
+  a01=casadi_sq(a01);
+  a09=casadi_sq(a09);
+  a01=(a01*a09);
+  a13=(a13+a01);
+  a13=sqrt(a13);
+  a02=(a02/a13);
+  a13=asin(a02);
+  a13=(a12-a13);
+  a01=-3.1415926535897931e+00;
+  a13=(a13+a01);
+  a09=(-a13);
+  if (res[0]!=0) res[0][2]=a09;
+  a13=(a13+a04);
+  a13=(-a13);
+  if (res[0]!=0) res[0][3]=a13;
+  a04=(a04+a01);
+  a01=asin(a02);
+  a01=(a01-a12);
+  a04=(a04-a01);
+  a04=(a04-a03);
+  if (res[1]!=0) res[1][0]=a04;
+  a05=casadi_fabs(a05);
+  a04=1.;
+  a05=(a05<=a04);
+  a05=(!a05);
+  a05=(a05?a04:0);
+  a02=casadi_fabs(a02);
+  a02=(a02<=a04);
+  a02=(!a02);
+  a04=2.;
+  a02=(a02?a04:0);
+  a05=(a05+a02);
+  a08=casadi_fabs(a08);
+  a02=1.5707963267948966e+00;
+  a08=(a08<=a02);
+  a10=casadi_fabs(a10);
+  a10=(a10<=a02);
+  a08=(a08&&a10);
+  a06=casadi_fabs(a06);
+  a06=(a06<=a02);
+  a08=(a08&&a06);
+  a08=(!a08);
+  a06=4.;
+  a08=(a08?a06:0);
+  a05=(a05+a08);
+  if (res[2]!=0) res[2][0]=a05;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int pose_rows_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void pose_rows_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void pose_rows_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void pose_rows_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int pose_rows_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int pose_rows_n_out(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_real pose_rows_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pose_rows_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "alpha";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pose_rows_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "psi";
+    case 2: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s3;
+    case 2: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int pose_rows_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 3;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pose_rows_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* map4096_pose_rows:(geom[7x4096],h[3x4096],alpha[3x4096])->(theta[4x4096],psi[1x4096],status[1x4096]) */
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+3;
+  for (i=0; i<3; ++i) arg1[i]=arg[i];
+  res1 = res+3;
+  for (i=0; i<3; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=7;
+    if (arg1[1]) arg1[1]+=3;
+    if (arg1[2]) arg1[2]+=3;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=1;
+    if (res1[2]) res1[2]+=1;
+  }
+  return 0;
+}
+
+/* pose_rows_map4096:(geom[7],h[3x4096],alpha[3x4096])->(theta[4x4096],psi[1x4096],status[1x4096]) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+3, *w0=w+15, *w1=w+22, *w4=w+28694, *w5=w+45078, *w6=w+49174;
+  const casadi_real **arg1=arg+3, *wr2, *wr3;
+  /* #0: @0 = input[0][0] */
+  casadi_copy(arg[0], 7, w0);
+  /* #1: @1 = repmat(@0, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w0, 7, w1+ i*7);
+  }
+  /* #2: @2 = input[1][0] */
+  wr2 = arg[1] ? arg[1] : casadi_zeros;
+  /* #3: @3 = input[2][0] */
+  wr3 = arg[2] ? arg[2] : casadi_zeros;
+  /* #4: {@4, @5, @6} = map4096_pose_rows(@1, @2, @3) */
+  arg1[0]=w1;
+  arg1[1]=wr2;
+  arg1[2]=wr3;
+  res1[0]=w4;
+  res1[1]=w5;
+  res1[2]=w6;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  /* #5: output[0][0] = @4 */
+  casadi_copy(w4, 16384, res[0]);
+  /* #6: output[1][0] = @5 */
+  casadi_copy(w5, 4096, res[1]);
+  /* #7: output[2][0] = @6 */
+  casadi_copy(w6, 4096, res[2]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pose_rows_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f7(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int pose_rows_map4096_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void pose_rows_map4096_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void pose_rows_map4096_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void pose_rows_map4096_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int pose_rows_map4096_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int pose_rows_map4096_n_out(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_real pose_rows_map4096_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pose_rows_map4096_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "alpha";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pose_rows_map4096_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "psi";
+    case 2: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_map4096_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s7;
+    case 2: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_map4096_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s8;
+    case 1: return casadi_s9;
+    case 2: return casadi_s9;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int pose_rows_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 9;
+  if (sz_res) *sz_res = 9;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 53270;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pose_rows_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 9*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 53270*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_pose_rows:(geom[7x128],h[3x128],alpha[3x128])->(theta[4x128],psi[1x128],status[1x128]) */
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+3;
+  for (i=0; i<3; ++i) arg1[i]=arg[i];
+  res1 = res+3;
+  for (i=0; i<3; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=7;
+    if (arg1[1]) arg1[1]+=3;
+    if (arg1[2]) arg1[2]+=3;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=1;
+    if (res1[2]) res1[2]+=1;
+  }
+  return 0;
+}
+
+/* pose_rows_map128:(geom[7],h[3x128],alpha[3x128])->(theta[4x128],psi[1x128],status[1x128]) */
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+3, *w0=w+15, *w1=w+22, *w4=w+918, *w5=w+1430, *w6=w+1558;
+  const casadi_real **arg1=arg+3, *wr2, *wr3;
+  /* #0: @0 = input[0][0] */
+  casadi_copy(arg[0], 7, w0);
+  /* #1: @1 = repmat(@0, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w0, 7, w1+ i*7);
+  }
+  /* #2: @2 = input[1][0] */
+  wr2 = arg[1] ? arg[1] : casadi_zeros;
+  /* #3: @3 = input[2][0] */
+  wr3 = arg[2] ? arg[2] : casadi_zeros;
+  /* #4: {@4, @5, @6} = map128_pose_rows(@1, @2, @3) */
+  arg1[0]=w1;
+  arg1[1]=wr2;
+  arg1[2]=wr3;
+  res1[0]=w4;
+  res1[1]=w5;
+  res1[2]=w6;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  /* #5: output[0][0] = @4 */
+  casadi_copy(w4, 512, res[0]);
+  /* #6: output[1][0] = @5 */
+  casadi_copy(w5, 128, res[1]);
+  /* #7: output[2][0] = @6 */
+  casadi_copy(w6, 128, res[2]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pose_rows_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f9(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int pose_rows_map128_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void pose_rows_map128_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void pose_rows_map128_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void pose_rows_map128_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int pose_rows_map128_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int pose_rows_map128_n_out(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_real pose_rows_map128_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pose_rows_map128_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "alpha";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pose_rows_map128_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "psi";
+    case 2: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_map128_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s10;
+    case 2: return casadi_s10;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_map128_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s11;
+    case 1: return casadi_s12;
+    case 2: return casadi_s12;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int pose_rows_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 9;
+  if (sz_res) *sz_res = 9;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 1686;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pose_rows_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 9*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 1686*sizeof(casadi_real);
+  return 0;
+}
+
+/* reactions_rows:(geom[7],h[3],alpha[3],lam,loads[3],spring[4])->(theta[4],psi,M_k,Z[3],status) */
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40;
+  a00=arg[0]? arg[0][5] : 0;
+  a01=sin(a00);
+  a02=arg[0]? arg[0][1] : 0;
+  a03=(a01*a02);
+  a03=(-a03);
+  a04=arg[0]? arg[0][0] : 0;
+  a05=cos(a00);
+  a05=(a02*a05);
+  a05=(a04-a05);
+  a03=atan2(a03,a05);
+  a06=arg[1]? arg[1][0] : 0;
+  a07=arg[1]? arg[1][1] : 0;
+  a06=(a06-a07);
+  a08=arg[0]? arg[0][4] : 0;
+  a09=arg[2]? arg[2][0] : 0;
+  a10=cos(a09);
+  a11=arg[2]? arg[2][1] : 0;
+  a12=cos(a11);
+  a10=(a10-a12);
+  a10=(a08*a10);
+  a06=(a06+a10);
+  a05=casadi_sq(a05);
+  a01=casadi_sq(a01);
+  a10=casadi_sq(a02);
+  a01=(a01*a10);
+  a05=(a05+a01);
+  a05=sqrt(a05);
+  a06=(a06/a05);
+  a05=asin(a06);
+  a03=(a03+a05);
+  a05=(-a03);
+  if (res[0]!=0) res[0][0]=a05;
+  a05=(a03-a00);
+  a01=(-a05);
+  if (res[0]!=0) res[0][1]=a01;
+  a01=arg[0]? arg[0][6] : 0;
+  a10=sin(a01);
+  a13=arg[0]? arg[0][3] : 0;
+  a14=(a10*a13);
+  a15=arg[0]? arg[0][2] : 0;
+  a16=cos(a01);
+  a16=(a13*a16);
+  a16=(a15-a16);
+  a14=atan2(a14,a16);
+  a05=sin(a05);
+  a05=(a02*a05);
+  a05=(a05-a07);
+  a07=arg[1]? arg[1][2] : 0;
+  a05=(a05+a07);
+  a07=arg[2]? arg[2][2] : 0;
+  a17=cos(a07);
+  a12=(a12-a17);
+  a12=(a08*a12);
+  a05=(a05-a12);
+  a16=casadi_sq(a16);
+  a10=casadi_sq(a10);
+  a12=casadi_sq(a13);
+  a10=(a10*a12);
+  a16=(a16+a10);
+  a16=sqrt(a16);
+  a05=(a05/a16);
+  a16=asin(a05);
+  a16=(a14-a16);
+  a10=-3.1415926535897931e+00;
+  a16=(a16+a10);
+  a12=(-a16);
+  if (res[0]!=0) res[0][2]=a12;
+  a12=(a16+a01);
+  a17=(-a12);
+  if (res[0]!=0) res[0][3]=a17;
+  a01=(a01+a10);
+  a10=asin(a05);
+  a10=(a10-a14);
+  a01=(a01-a10);
+  a01=(a01-a03);
+  if (res[1]!=0) res[1][0]=a01;
+  a10=0.;
+  a14=arg[5]? arg[5][3] : 0;
+  a14=(a10<a14);
+  a17=arg[5]? arg[5][0] : 0;
+  a18=arg[5]? arg[5][1] : 0;
+  a19=arg[5]? arg[5][2] : 0;
+  a01=(a01-a19);
+  a18=(a18*a01);
+  a17=(a17+a18);
+  a18=casadi_fmax(a17,a10);
+  a18=(a14?a18:0);
+  a14=(!a14);
+  a14=(a14?a17:0);
+  a18=(a18+a14);
+  if (res[2]!=0) res[2][0]=a18;
+  a12=cos(a12);
+  a14=(a12*a13);
+  a17=(a14*a18);
+  a01=arg[3]? arg[3][0] : 0;
+  a19=(a01*a08);
+  a20=sin(a07);
+  a21=(a19*a20);
+  a22=(a21*a18);
+  a23=(a17+a22);
+  a24=cos(a03);
+  a04=(a04*a24);
+  a16=cos(a16);
+  a15=(a15*a16);
+  a16=arg[4]? arg[4][1] : 0;
+  a24=(a15*a16);
+  a25=(a04*a24);
+  a26=(a14*a16);
+  a00=(a00-a03);
+  a00=cos(a00);
+  a02=(a02*a00);
+  a00=(a26*a02);
+  a25=(a25+a00);
+  a00=(a04*a26);
+  a25=(a25-a00);
+  a00=(a24*a02);
+  a25=(a25-a00);
+  a23=(a23+a25);
+  a00=(a15*a18);
+  a23=(a23-a00);
+  a03=(a21*a04);
+  a27=(a03*a16);
+  a23=(a23-a27);
+  a28=(a21*a02);
+  a29=(a28*a16);
+  a30=(2.*a29);
+  a23=(a23+a30);
+  a30=arg[4]? arg[4][0] : 0;
+  a31=(a28*a30);
+  a23=(a23+a31);
+  a31=sin(a11);
+  a32=(a19*a15);
+  a33=(a31*a32);
+  a34=(a33*a30);
+  a23=(a23+a34);
+  a34=arg[4]? arg[4][2] : 0;
+  a34=(a30*a34);
+  a35=(a34*a02);
+  a23=(a23+a35);
+  a35=(2.*a19);
+  a36=(a31*a35);
+  a37=(a36*a24);
+  a23=(a23+a37);
+  a37=(a02*a18);
+  a23=(a23+a37);
+  a37=(a19*a18);
+  a38=(a31*a37);
+  a23=(a23-a38);
+  a38=(a34*a19);
+  a39=(a31*a38);
+  a23=(a23-a39);
+  a39=(a15*a02);
+  a40=(a39*a30);
+  a23=(a23-a40);
+  a01=casadi_sq(a01);
+  a20=(a20*a01);
+  a08=casadi_sq(a08);
+  a20=(a20*a08);
+  a08=(a31*a20);
+  a01=3.;
+  a01=(a01*a16);
+  a40=(a08*a01);
+  a23=(a23-a40);
+  a40=(a08*a30);
+  a23=(a23-a40);
+  a36=(a26*a36);
+  a23=(a23-a36);
+  a28=(a28+a33);
+  a33=sin(a09);
+  a20=(a20*a33);
+  a28=(a28+a20);
+  a36=(a04*a15);
+  a28=(a28+a36);
+  a28=(a28-a03);
+  a32=(a32*a33);
+  a28=(a28-a32);
+  a28=(a28-a39);
+  a28=(a28-a08);
+  a02=(a14*a02);
+  a28=(a28+a02);
+  a19=(a14*a19);
+  a02=(a33*a19);
+  a28=(a28+a02);
+  a02=(a14*a04);
+  a28=(a28-a02);
+  a31=(a31*a19);
+  a28=(a28-a31);
+  a23=(a23/a28);
+  if (res[3]!=0) res[3][0]=a23;
+  a00=(a00+a29);
+  a00=(a00+a25);
+  a00=(a00-a17);
+  a00=(a00-a22);
+  a22=-2.;
+  a22=(a22*a27);
+  a00=(a00+a22);
+  a01=(a20*a01);
+  a00=(a00+a01);
+  a20=(a20*a30);
+  a00=(a00+a20);
+  a37=(a37*a33);
+  a00=(a00+a37);
+  a38=(a38*a33);
+  a00=(a00+a38);
+  a33=(a33*a35);
+  a26=(a26*a33);
+  a00=(a00+a26);
+  a36=(a36*a30);
+  a00=(a00+a36);
+  a03=(a03*a30);
+  a00=(a00-a03);
+  a32=(a32*a30);
+  a00=(a00-a32);
+  a32=(a04*a34);
+  a00=(a00-a32);
+  a04=(a04*a18);
+  a00=(a00-a04);
+  a33=(a24*a33);
+  a00=(a00-a33);
+  a00=(a00/a28);
+  if (res[3]!=0) res[3][1]=a00;
+  a30=(a12*a30);
+  a30=(a30*a13);
+  a34=(a34+a24);
+  a34=(a34+a18);
+  a30=(a30-a34);
+  a12=(a12*a16);
+  a12=(a12*a13);
+  a30=(a30+a12);
+  a14=(a14+a21);
+  a14=(a14-a15);
+  a30=(a30/a14);
+  if (res[3]!=0) res[3][2]=a30;
+  a06=casadi_fabs(a06);
+  a14=1.;
+  a06=(a06<=a14);
+  a06=(!a06);
+  a06=(a06?a14:0);
+  a05=casadi_fabs(a05);
+  a05=(a05<=a14);
+  a05=(!a05);
+  a14=2.;
+  a05=(a05?a14:0);
+  a06=(a06+a05);
+  a09=casadi_fabs(a09);
+  a05=1.5707963267948966e+00;
+  a09=(a09<=a05);
+  a11=casadi_fabs(a11);
+  a11=(a11<=a05);
+  a09=(a09&&a11);
+  a07=casadi_fabs(a07);
+  a07=(a07<=a05);
+  a09=(a09&&a07);
+  a09=(!a09);
+  a07=4.;
+  a09=(a09?a07:0);
+  a06=(a06+a09);
+  a09=8.;
+  a23=(a23<a10);
+  a09=(a09*a23);
+  a06=(a06+a09);
+  a09=16.;
+  a00=(a00<a10);
+  a09=(a09*a00);
+  a06=(a06+a09);
+  a09=32.;
+  a30=(a30<a10);
+  a09=(a09*a30);
+  a06=(a06+a09);
+  if (res[4]!=0) res[4][0]=a06;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f11(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_n_out(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_real reactions_rows_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "alpha";
+    case 3: return "lam";
+    case 4: return "loads";
+    case 5: return "spring";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "psi";
+    case 2: return "M_k";
+    case 3: return "Z";
+    case 4: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s1;
+    case 3: return casadi_s3;
+    case 4: return casadi_s1;
+    case 5: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s3;
+    case 2: return casadi_s3;
+    case 3: return casadi_s1;
+    case 4: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 5;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 5*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* map4096_reactions_rows:(geom[7x4096],h[3x4096],alpha[3x4096],lam[1x4096],loads[3x4096],spring[4x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+5;
+  for (i=0; i<5; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=7;
+    if (arg1[1]) arg1[1]+=3;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=1;
+    if (arg1[4]) arg1[4]+=3;
+    if (arg1[5]) arg1[5]+=4;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=1;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=3;
+    if (res1[4]) res1[4]+=1;
+  }
+  return 0;
+}
+
+/* reactions_rows_map4096:(geom[7],h[3x4096],alpha[3x4096],lam,loads[3],spring[4])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+5, *w00=w+41, *w01=w+48, w04, *w05=w+28720, *w06=w+32816, *w07=w+32819, *w08=w+45107, *w09=w+45111, *w10=w+61495, *w11=w+77879, *w12=w+81975;
+  casadi_real *w13=w+86071, *w14=w+98359;
+  const casadi_real **arg1=arg+6, *wr02, *wr03;
+  /* #0: @0 = input[0][0] */
+  casadi_copy(arg[0], 7, w00);
+  /* #1: @1 = repmat(@0, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w00, 7, w01+ i*7);
+  }
+  /* #2: @2 = input[1][0] */
+  wr02 = arg[1] ? arg[1] : casadi_zeros;
+  /* #3: @3 = input[2][0] */
+  wr03 = arg[2] ? arg[2] : casadi_zeros;
+  /* #4: @4 = input[3][0] */
+  w04 = arg[3] ? arg[3][0] : 0;
+  /* #5: @5 = repmat(@4, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy((&w04), 1, w05+ i*1);
+  }
+  /* #6: @6 = input[4][0] */
+  casadi_copy(arg[4], 3, w06);
+  /* #7: @7 = repmat(@6, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w06, 3, w07+ i*3);
+  }
+  /* #8: @8 = input[5][0] */
+  casadi_copy(arg[5], 4, w08);
+  /* #9: @9 = repmat(@8, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w08, 4, w09+ i*4);
+  }
+  /* #10: {@10, @11, @12, @13, @14} = map4096_reactions_rows(@1, @2, @3, @5, @7, @9) */
+  arg1[0]=w01;
+  arg1[1]=wr02;
+  arg1[2]=wr03;
+  arg1[3]=w05;
+  arg1[4]=w07;
+  arg1[5]=w09;
+  res1[0]=w10;
+  res1[1]=w11;
+  res1[2]=w12;
+  res1[3]=w13;
+  res1[4]=w14;
+  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
+  /* #11: output[0][0] = @10 */
+  casadi_copy(w10, 16384, res[0]);
+  /* #12: output[1][0] = @11 */
+  casadi_copy(w11, 4096, res[1]);
+  /* #13: output[2][0] = @12 */
+  casadi_copy(w12, 4096, res[2]);
+  /* #14: output[3][0] = @13 */
+  casadi_copy(w13, 12288, res[3]);
+  /* #15: output[4][0] = @14 */
+  casadi_copy(w14, 4096, res[4]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f12(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_map4096_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_map4096_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_map4096_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_map4096_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_map4096_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_map4096_n_out(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_real reactions_rows_map4096_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_map4096_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "alpha";
+    case 3: return "lam";
+    case 4: return "loads";
+    case 5: return "spring";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_map4096_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "psi";
+    case 2: return "M_k";
+    case 3: return "Z";
+    case 4: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_map4096_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s7;
+    case 2: return casadi_s7;
+    case 3: return casadi_s3;
+    case 4: return casadi_s1;
+    case 5: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_map4096_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s8;
+    case 1: return casadi_s9;
+    case 2: return casadi_s9;
+    case 3: return casadi_s7;
+    case 4: return casadi_s9;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 18;
+  if (sz_res) *sz_res = 15;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 102455;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 18*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 15*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 102455*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_reactions_rows:(geom[7x128],h[3x128],alpha[3x128],lam[1x128],loads[3x128],spring[4x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+5;
+  for (i=0; i<5; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=7;
+    if (arg1[1]) arg1[1]+=3;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=1;
+    if (arg1[4]) arg1[4]+=3;
+    if (arg1[5]) arg1[5]+=4;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=1;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=3;
+    if (res1[4]) res1[4]+=1;
+  }
+  return 0;
+}
+
+/* reactions_rows_map128:(geom[7],h[3x128],alpha[3x128],lam,loads[3],spring[4])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+5, *w00=w+41, *w01=w+48, w04, *w05=w+944, *w06=w+1072, *w07=w+1075, *w08=w+1459, *w09=w+1463, *w10=w+1975, *w11=w+2487, *w12=w+2615;
+  casadi_real *w13=w+2743, *w14=w+3127;
+  const casadi_real **arg1=arg+6, *wr02, *wr03;
+  /* #0: @0 = input[0][0] */
+  casadi_copy(arg[0], 7, w00);
+  /* #1: @1 = repmat(@0, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w00, 7, w01+ i*7);
+  }
+  /* #2: @2 = input[1][0] */
+  wr02 = arg[1] ? arg[1] : casadi_zeros;
+  /* #3: @3 = input[2][0] */
+  wr03 = arg[2] ? arg[2] : casadi_zeros;
+  /* #4: @4 = input[3][0] */
+  w04 = arg[3] ? arg[3][0] : 0;
+  /* #5: @5 = repmat(@4, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy((&w04), 1, w05+ i*1);
+  }
+  /* #6: @6 = input[4][0] */
+  casadi_copy(arg[4], 3, w06);
+  /* #7: @7 = repmat(@6, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w06, 3, w07+ i*3);
+  }
+  /* #8: @8 = input[5][0] */
+  casadi_copy(arg[5], 4, w08);
+  /* #9: @9 = repmat(@8, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w08, 4, w09+ i*4);
+  }
+  /* #10: {@10, @11, @12, @13, @14} = map128_reactions_rows(@1, @2, @3, @5, @7, @9) */
+  arg1[0]=w01;
+  arg1[1]=wr02;
+  arg1[2]=wr03;
+  arg1[3]=w05;
+  arg1[4]=w07;
+  arg1[5]=w09;
+  res1[0]=w10;
+  res1[1]=w11;
+  res1[2]=w12;
+  res1[3]=w13;
+  res1[4]=w14;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
+  /* #11: output[0][0] = @10 */
+  casadi_copy(w10, 512, res[0]);
+  /* #12: output[1][0] = @11 */
+  casadi_copy(w11, 128, res[1]);
+  /* #13: output[2][0] = @12 */
+  casadi_copy(w12, 128, res[2]);
+  /* #14: output[3][0] = @13 */
+  casadi_copy(w13, 384, res[3]);
+  /* #15: output[4][0] = @14 */
+  casadi_copy(w14, 128, res[4]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f14(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_map128_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_map128_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_map128_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_map128_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_map128_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_map128_n_out(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_real reactions_rows_map128_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_map128_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "alpha";
+    case 3: return "lam";
+    case 4: return "loads";
+    case 5: return "spring";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_map128_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "psi";
+    case 2: return "M_k";
+    case 3: return "Z";
+    case 4: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_map128_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s10;
+    case 2: return casadi_s10;
+    case 3: return casadi_s3;
+    case 4: return casadi_s1;
+    case 5: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_map128_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s11;
+    case 1: return casadi_s12;
+    case 2: return casadi_s12;
+    case 3: return casadi_s10;
+    case 4: return casadi_s12;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 18;
+  if (sz_res) *sz_res = 15;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 3255;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 18*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 15*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 3255*sizeof(casadi_real);
+  return 0;
+}
+
+

@@ -20,7 +20,13 @@ from rbtools.climbing import (
     unloading_drive,
 )
 from rbtools.geometry import Rover, h_max
-from rbtools.optimise import PreloadSolution, min_preload, min_preload_solution
+from rbtools.optimise import (
+    PreloadOptimum,
+    PreloadSolution,
+    min_preload,
+    min_preload_solution,
+    optimise_preload,
+)
 from rbtools.pose import Pose, Profile, flat_pose, pose_on_profile, solve_pose
 from rbtools.rover_file import Friction, RoverFileError, load_rover_file
 from rbtools.spring import psi0, spring_moment
@@ -51,7 +57,9 @@ __all__ = [
     "face_angle",
     "step_pose",
     "LiftOffError",
+    "PreloadOptimum",
     "PreloadSolution",
+    "optimise_preload",
     "min_preload",
     "min_preload_solution",
     "Pose",

@@ -399,3 +399,272 @@ def _best(G, c, face_row, face_rhs, fm, fg, cA, drivers, wheel, signed):
             f"wheel {wheel} with every wheel loaded"
         )
     return best
+
+
+# -- the preload that maximises the grip margins of a whole climb -----------------------
+DriveSplit = Literal["free", "equal"]
+
+
+@dataclass(frozen=True)
+class PreloadOptimum:
+    """Result of :func:`optimise_preload`.
+
+    Attributes
+    ----------
+    preload : float
+        Optimal spring preload ``M_k0`` (N*m).
+    min_margin : float
+        The smallest grip margin over all phases (N): the objective.
+    margins : dict
+        ``{"A pressed": {"A grip": ..., "A loaded": ..., ...}, "B pressed": ..., ...}``,
+        the margins (N) of every phase as in :class:`rbtools.StepContact`.
+    drives : dict
+        Phase -> (F_A, F_B, F_C), the optimal drives (N; the pressed wheel's entry 0).
+        Where several drives give the same smallest margin the solver's choice is returned.
+    spring_moments : dict
+        Phase -> spring moment ``M_k0 + k (psi - psi0)`` in that pose (N*m).
+    flat_loads : (R_A, R_B, R_C)
+        Vertical reactions on flat ground with the optimal preload (N).
+    disparity : float
+        ``max_i |R_i - W/3| / (W/3)`` on flat ground.
+    active : tuple of str
+        The constraints that hold as equalities at the optimum (grip conditions equal to
+        the smallest margin, unloaded wheels, the disparity bound, preload bounds, ...).
+    binding : str
+        The smallest margin's name, e.g. ``"A pressed: A grip"``.
+    feasible : bool
+        ``min_margin >= 0``: with this preload every phase can be started.
+    status : str
+        The solver's return status.
+    solver : str
+    """
+
+    preload: float
+    min_margin: float
+    margins: dict
+    drives: dict
+    spring_moments: dict
+    flat_loads: tuple[float, float, float]
+    disparity: float
+    active: tuple[str, ...]
+    binding: str
+    feasible: bool
+    status: str
+    solver: str
+
+    @property
+    def preload_nmm(self) -> float:
+        """The preload in N*mm."""
+        return 1000.0 * self.preload
+
+
+def optimise_preload(
+    rover: Rover,
+    friction: float | Traction,
+    *,
+    face_friction: float | None = None,
+    mass_model: MassModel = "wheels",
+    step_height: float | None = None,
+    direction: Direction = "bogie_forward",
+    max_disparity: float = 1.0,
+    drive_split: DriveSplit = "free",
+    preload_bounds: tuple[float, float] = (0.0, math.inf),
+    max_drive: float = math.inf,
+    allow_infeasible: bool = False,
+    solver: str = "highs",
+) -> PreloadOptimum:
+    """The spring preload (and drives) that maximise the smallest grip margin over the
+    three phases of a step climb (first, middle and last wheel pressed against the face),
+    with a bound on the load disparity on flat ground.
+
+    A linear programme, built by calling the generated ``pressed_A|B|C`` functions on
+    CasADi symbols and solved with ``casadi.qpsol``.  In each phase the spring moment is
+    ``M_k0 + k (psi - psi0)`` with the phase's ``psi`` and the rover's stiffness
+    ``rover.spring_k`` (the rover's own preload is ignored: it is the unknown).
+
+    Parameters
+    ----------
+    rover : Rover
+        Geometry, masses and spring stiffness (``spring_one_sided`` is not supported: the
+        problem would no longer be linear).
+    friction : float or Traction
+        Wheel-ground traction (Eq. 9).
+    face_friction : float, optional
+        Friction coefficient of the pressed wheel on the face; default the ground's f.
+    mass_model : "wheels" (default) or "body"
+    step_height : float, optional
+        Step height (m), default ``rover.r``.
+    direction : "bogie_forward" (default) or "rocker_forward"
+    max_disparity : float
+        Bound on ``max_i |R_i - W/3| / (W/3)`` on flat ground with the preload (the paper:
+        too much preload spoils the balance of the loads); 1.0 (default) only keeps every
+        wheel loaded.
+    drive_split : "free" (default) or "equal"
+        Whether the two wheels on the ground may share the drive freely in each phase, or
+        must drive equally.
+    preload_bounds : (lower, upper)
+        Bounds on ``M_k0`` (N*m), default ``(0, inf)``.
+    max_drive : float
+        Upper bound on each drive (N), e.g. the motor torque over r; default none.
+    allow_infeasible : bool
+        If False (default) raise when even the best preload leaves a grip margin < 0;
+        if True return that best (``feasible`` False).
+    solver : str
+        A CasADi ``qpsol`` plugin for LPs: "highs" (default) or "qpoases".
+
+    Raises
+    ------
+    ValueError
+        for bad input, a step the suspension cannot reach, a solver failure, or (unless
+        ``allow_infeasible``) when no preload within the bounds makes every phase
+        climbable, naming the binding condition.
+    """
+    import casadi as ca
+
+    from rbtools._generated import function
+    from rbtools.climbing import face_angle, step_pose
+
+    _check_choice("direction", direction, tuple(ORDER))
+    _check_choice("drive_split", drive_split, ("free", "equal"))
+    _check_choice("solver", solver, ("highs", "qpoases"))
+    if rover.spring_one_sided:
+        raise ValueError("optimise_preload needs spring_one_sided=False (a linear spring)")
+    tr = as_traction(friction)
+    ff = tr.friction if face_friction is None else _coefficient("face_friction", face_friction)
+    md = float(max_disparity)
+    if not md >= 0:
+        raise ValueError(f"max_disparity must be >= 0, got {max_disparity!r}")
+    lo, hi = (float(v) for v in preload_bounds)
+    if math.isnan(lo) or math.isnan(hi) or lo > hi:
+        raise ValueError(f"preload_bounds must be (lower, upper) with lower <= upper, got {lo, hi}")
+    if not float(max_drive) > 0:
+        raise ValueError(f"max_drive must be > 0 N, got {max_drive!r}")
+    H = rover.r if step_height is None else float(step_height)
+    wl = loads(rover, mass_model)
+    W = wl[0] + 3 * wl[1]
+    fm = flat_map(rover.geometry, wl)
+    cA, fg, k = tr.cohesion * tr.contact_area, tr.friction, rover.spring_k
+    sign = 1.0 if direction == "bogie_forward" else -1.0
+
+    M0, t = ca.SX.sym("M0"), ca.SX.sym("t")
+    xs, lbx, ubx, names_x = [M0, t], [lo, -ca.inf], [hi, ca.inf], ["preload", "t"]
+    g, lbg, ubg, names_g = [], [], [], []
+    phases = []
+    for wheel in ORDER[direction]:
+        label = f"{wheel} pressed"
+        pose = step_pose(rover, wheel, H, direction)
+        j = WHEELS.index(wheel)
+        drivers = [i for i in range(3) if i != j]
+        if drive_split == "free":
+            Fs = [ca.SX.sym(f"F_{label}_{WHEELS[i]}") for i in drivers]
+            xs += Fs
+            names_x += [f"{label}: F_{WHEELS[i]}" for i in drivers]
+            F = dict(zip(drivers, Fs))
+        else:
+            Fe = ca.SX.sym(f"F_{label}")
+            xs.append(Fe)
+            names_x.append(f"{label}: F (both)")
+            F = dict.fromkeys(drivers, Fe)
+        lbx += [0.0] * (len(xs) - len(lbx))
+        ubx += [float(max_drive)] * (len(xs) - len(ubx))
+        angles = [0.0, 0.0, 0.0]
+        angles[j] = face_angle(rover, H, direction)
+        Mk = M0 + k * (pose.psi - fm.psi0)
+        T = ca.vertcat(*(sign * F[i] if i != j else 0 for i in range(3)))
+        N, Tp = function(f"pressed_{wheel}")(
+            rover.geometry, (pose.theta1, pose.theta4), angles, wl, Mk, T
+        )
+        for expr, name in (
+            (ff * N[j] - Tp - t, f"{label}: {wheel} grip"),
+            (ff * N[j] + Tp - t, f"{label}: {wheel} grip (downward)"),
+            *((cA + fg * N[i] - F[i] - t, f"{label}: {WHEELS[i]} grip") for i in drivers),
+            *((N[i], f"{label}: {WHEELS[i]} loaded") for i in range(3)),
+        ):
+            g.append(expr)
+            lbg.append(0.0)
+            ubg.append(ca.inf)
+            names_g.append(name)
+        phases.append((label, wheel, j, drivers, pose, N, Tp, F, Mk))
+    for i, w in enumerate(WHEELS):
+        g.append(fm.c[i] + fm.s[i] * M0)
+        lbg.append(W / 3 * (1 - md))
+        ubg.append(W / 3 * (1 + md))
+        names_g.append(f"flat: R_{w} disparity")
+    x = ca.vertcat(*xs)
+    G = ca.vertcat(*g)
+    opts = {"highs": {"output_flag": False}} if solver == "highs" else {}
+    if solver == "qpoases":
+        opts = {"printLevel": "none"}
+    S = ca.qpsol("optimise_preload", solver, {"x": x, "f": -t, "g": G}, opts)
+    sol = S(lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
+    stats = S.stats()
+    status = str(stats.get("return_status", ""))
+    if not stats.get("success", False):
+        raise ValueError(
+            f"optimise_preload: the LP solver {solver!r} failed ({status}); check the "
+            "bounds (preload_bounds, max_disparity) for consistency"
+        )
+    xv = np.asarray(sol["x"], dtype=float).ravel()
+    gv = np.asarray(ca.Function("g", [x], [G])(xv), dtype=float).ravel()
+    M = float(xv[0])
+    tv = float(xv[1])
+    values = dict(zip(names_x, xv))
+    # margins and drives per phase, evaluated exactly at the solution
+    f_eval = ca.Function("ev", [x], [ca.vertcat(*(ca.vertcat(p[5], p[6]) for p in phases))])
+    qv = np.asarray(f_eval(xv), dtype=float).ravel().reshape(len(phases), 4)
+    margins, drives, moments = {}, {}, {}
+    for (label, _wheel, j, drivers, _pose, *_rest), q in zip(phases, qv):
+        d = [0.0, 0.0, 0.0]
+        for i in drivers:
+            key = f"{label}: F_{WHEELS[i]}" if drive_split == "free" else f"{label}: F (both)"
+            d[i] = float(values[key])
+        m = {}
+        for i, w in enumerate(WHEELS):
+            if i == j:
+                m[f"{w} grip"] = ff * q[j] - abs(q[3])
+            else:
+                m[f"{w} grip"] = tr.limit(q[i]) - abs(d[i])
+            m[f"{w} loaded"] = float(q[i])
+        margins[label] = m
+        drives[label] = tuple(d)
+        moments[label] = float(M + k * (_pose.psi - fm.psi0))
+    grips = {f"{p}: {n}": v for p, m in margins.items() for n, v in m.items() if "grip" in n}
+    binding = min(grips, key=grips.get)
+    # active constraints: equalities at the optimum
+    tol = 1e-7
+    active = []
+    for name, val, lb, ub in zip(names_g, gv, lbg, ubg):
+        at_lb = math.isfinite(lb) and abs(val - lb) <= tol * (1 + abs(lb))
+        at_ub = math.isfinite(ub) and abs(val - ub) <= tol * (1 + abs(ub))
+        if at_lb or at_ub:
+            active.append(name if "disparity" not in name else f"{name} {'<=' if at_ub else '>='}")
+    for name, val, lb, ub in zip(names_x, xv, lbx, ubx):
+        if name == "t":
+            continue
+        if abs(val - lb) <= tol * (1 + abs(lb)):
+            active.append(f"{name} >= {lb:g}")
+        elif math.isfinite(ub) and abs(val - ub) <= tol * (1 + abs(ub)):
+            active.append(f"{name} <= {ub:g}")
+    fl = tuple(float(v) for v in fm.c + fm.s * M)
+    disparity = max(abs(r - W / 3) for r in fl) / (W / 3)
+    feasible = tv >= -1e-9
+    if not feasible and not allow_infeasible:
+        raise ValueError(
+            f"no preload in [{lo:g}, {hi:g}] N*m with max_disparity = {md:g} makes every phase "
+            f"climbable: the best leaves {binding} at {grips[binding]:.4g} N < 0 "
+            f"(M_k0 = {1000 * M:.4g} N*mm)"
+        )
+    return PreloadOptimum(
+        preload=M,
+        min_margin=tv,
+        margins=margins,
+        drives=drives,
+        spring_moments=moments,
+        flat_loads=fl,
+        disparity=disparity,
+        active=tuple(active),
+        binding=binding,
+        feasible=feasible,
+        status=status,
+        solver=solver,
+    )

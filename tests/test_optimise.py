@@ -180,3 +180,154 @@ def test_paper_value_is_not_reached_by_the_readings_the_text_supports(rover):
                         out.append(1000 * m)
     assert min(abs(m - P.MIN_PRELOAD_NMM) for m in out) > 7.0
     assert math.isclose(min(out), 23.62, abs_tol=0.01)  # the closest: f = 0.55 everywhere
+
+
+# -- optimise_preload ---------------------------------------------------------------------
+from rbtools._generated import function  # noqa: E402
+from rbtools.climbing import face_angle, step_pose  # noqa: E402
+from rbtools.optimise import optimise_preload  # noqa: E402
+from rbtools.statics import loads  # noqa: E402
+
+
+def _grid_phase(rover, wheel, f, M0, F1, F2, mass_model="wheels"):
+    """Smallest grip margin of one phase (bogie forward, step of height r) on a grid of
+    preloads M0 and drives (F1, F2) of the two wheels on the ground, and whether every
+    wheel is loaded; evaluated by the generated pressed functions, mapped over the grid."""
+    pose = step_pose(rover, wheel, rover.r)
+    j = "ABC".index(wheel)
+    drivers = [i for i in range(3) if i != j]
+    angles = [0.0, 0.0, 0.0]
+    angles[j] = face_angle(rover, rover.r)
+    psi0 = rb.psi0(rover)
+    Mk = M0 + rover.spring_k * (pose.psi - psi0)
+    T = np.zeros((3, Mk.size))
+    T[drivers[0]], T[drivers[1]] = F1, F2
+    fn = function(f"pressed_{wheel}").map(Mk.size)
+    N, Tp = fn(
+        rover.geometry, (pose.theta1, pose.theta4), angles, loads(rover, mass_model), Mk[None], T
+    )
+    N, Tp = np.asarray(N), np.asarray(Tp).ravel()
+    m = f * N[j] - np.abs(Tp)
+    for i in drivers:
+        m = np.minimum(m, f * N[i] - np.abs(T[i]))
+    return m, np.all(N >= 0, axis=0)
+
+
+def _flat_disparity(rover, M0):
+    out = []
+    for m in M0:
+        rv = rover.with_(spring_preload=float(m))
+        R = np.array(rb.static_reactions(rv, rb.flat_pose(rv), on_liftoff="report").vertical)
+        out.append(np.abs(R - rv.weight / 3).max() / (rv.weight / 3))
+    return np.array(out)
+
+
+def _grid_search(rover, f, M0, F, free, max_disparity):
+    """max over the grid of min over phases of max over drives of the phase's margin."""
+    if free:
+        F1, F2 = (a.ravel() for a in np.meshgrid(F, F))
+    else:
+        F1 = F2 = F
+    nd = F1.size
+    best_per_M = np.full(M0.size, np.inf)
+    for wheel in "ABC":
+        MM = np.repeat(M0, nd)
+        m, ok = _grid_phase(rover, wheel, f, MM, np.tile(F1, M0.size), np.tile(F2, M0.size))
+        m = np.where(ok, m, -np.inf).reshape(M0.size, nd).max(axis=1)
+        best_per_M = np.minimum(best_per_M, m)
+    best_per_M[_flat_disparity(rover, M0) > max_disparity] = -np.inf
+    i = int(np.argmax(best_per_M))
+    return best_per_M[i], M0[i]
+
+
+@pytest.mark.parametrize(
+    "f,k,max_disparity,free",
+    [
+        (0.55, 0.02, 1.0, False),
+        (0.6, 0.02, 0.1, False),
+        (0.55, 0.0, 1.0, False),
+        (0.5, 0.02, 1.0, False),
+        (0.55, 0.02, 1.0, True),
+        (0.6, 0.0, 0.1, True),
+    ],
+)
+def test_optimise_preload_against_a_dense_grid_search(f, k, max_disparity, free):
+    rover = rb.Rover.paper(spring_k=k)
+    opt = optimise_preload(
+        rover,
+        f,
+        max_disparity=max_disparity,
+        drive_split="free" if free else "equal",
+        allow_infeasible=True,
+    )
+    M0 = np.linspace(0.0, 0.06, 121)  # 0.5 N*mm steps
+    F = np.linspace(0.0, 3.0, 61 if free else 601)
+    grid_best, grid_M = _grid_search(rover, f, M0, F, free, max_disparity)
+    # the LP optimum is at least as good as any grid point, and the grid comes close to it
+    assert opt.min_margin >= grid_best - 1e-9
+    assert opt.min_margin - grid_best < 0.03
+    # the LP's preload is where the grid's best margins are
+    assert abs(opt.preload - grid_M) < 0.006
+    assert opt.disparity <= max_disparity + 1e-9
+
+
+def test_optimum_margins_agree_with_against_step(rover):
+    rv = rover.with_(spring_k=0.02)
+    opt = optimise_preload(rv, 0.55)
+    assert opt.feasible and opt.min_margin > 0
+    spring = rv.with_(spring_preload=opt.preload)
+    for label, drives in opt.drives.items():
+        res = rb.against_step(spring, label[0], drives, 0.55)
+        for name, value in opt.margins[label].items():
+            assert res.margins[name] == pytest.approx(value, abs=1e-9)
+        assert res.spring_moment == pytest.approx(opt.spring_moments[label])
+    assert min(min(m[n] for n in m if "grip" in n) for m in opt.margins.values()) == (
+        pytest.approx(opt.min_margin, abs=1e-9)
+    )
+    assert opt.binding.split(": ")[1] in opt.margins[opt.binding.split(": ")[0]]
+    assert opt.status and opt.solver == "highs"
+
+
+def test_qpoases_finds_the_same_optimum(rover):
+    rv = rover.with_(spring_k=0.02)
+    a = optimise_preload(rv, 0.55, solver="highs")
+    b = optimise_preload(rv, 0.55, solver="qpoases")
+    assert b.min_margin == pytest.approx(a.min_margin, abs=1e-7)
+
+
+def test_disparity_bound_limits_the_preload(rover):
+    rv = rover.with_(spring_k=0.02)
+    loose = optimise_preload(rv, 0.6, max_disparity=1.0)
+    tight = optimise_preload(rv, 0.6, max_disparity=0.05)
+    assert tight.disparity == pytest.approx(0.05, abs=1e-9)
+    assert tight.preload < loose.preload
+    assert tight.min_margin <= loose.min_margin
+    assert any("disparity" in a for a in tight.active)
+
+
+def test_infeasible_climb_raises_naming_the_binding_condition(rover):
+    with pytest.raises(ValueError, match="no preload .* makes every phase climbable: .* grip"):
+        optimise_preload(rover.with_(spring_k=0.02), 0.5)
+    res = optimise_preload(rover.with_(spring_k=0.02), 0.5, allow_infeasible=True)
+    assert not res.feasible and res.min_margin < 0
+
+
+@pytest.mark.parametrize(
+    "kwargs,match",
+    [
+        ({"drive_split": "halves"}, "drive_split"),
+        ({"solver": "nope"}, "solver"),
+        ({"max_disparity": -1.0}, "max_disparity"),
+        ({"preload_bounds": (0.02, 0.01)}, "preload_bounds"),
+        ({"max_drive": 0.0}, "max_drive"),
+        ({"face_friction": -1.0}, "face_friction"),
+    ],
+)
+def test_optimise_bad_input(rover, kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        optimise_preload(rover, 0.55, **kwargs)
+
+
+def test_one_sided_spring_is_refused(rover):
+    with pytest.raises(ValueError, match="spring_one_sided"):
+        optimise_preload(rover.with_(spring_one_sided=True), 0.55)

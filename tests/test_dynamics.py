@@ -11,7 +11,6 @@ mujoco = pytest.importorskip("mujoco")
 import rbtools as rb  # noqa: E402
 from rbtools.dynamics import (  # noqa: E402
     POLOLU_LP6V_298,
-    Box,
     DynamicsParams,
     GearMotor,
     Terrain,

@@ -2,8 +2,9 @@
 
 Every step, for each wheel with speed ``omega`` (rad/s):
 
-1. reference speed (the drive law): ``omega_ref(t) = min(omega_max, a_max t / r)``, the
-   speed rising to its maximum without exceeding the maximum acceleration;
+1. reference speed (the drive law): ``omega_ref(t) = min(omega_max, a_max (t - t0) / r)``
+   after a delay ``t0`` (zero before), the speed rising to its maximum without exceeding
+   the maximum acceleration;
 2. speed loop: ``V = K_e N omega_ref + R i0 sign(omega_ref) + G e + G_i int(e) dt``
    with ``e = omega_ref - omega``, clipped to the supply voltage (back-EMF feed-forward
    plus a PI term whose integral stops growing while the voltage or current saturates);

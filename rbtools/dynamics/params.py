@@ -190,6 +190,9 @@ class DynamicsParams:
         Default 2 cm/s, the speed the paper's introduction gives for rovers.
     acceleration : float
         Maximum acceleration of the drive law (m/s^2) of the reference speed ramp.
+    drive_delay : float
+        Time (s) the motors wait before the speed ramp starts, so that the rover first
+        rests on the ground under its weight (and spring) alone (Fig. 34's first 0.1 s).
     speed_gain : float
         Proportional gain of the wheel speed loop (V per rad/s), on top of the
         back-EMF feed-forward.
@@ -225,6 +228,7 @@ class DynamicsParams:
     motor: GearMotor = field(default_factory=GearMotor)
     speed: float = 0.02
     acceleration: float = 0.1
+    drive_delay: float = 0.1
     speed_gain: float = 5.0
     speed_gain_i: float = 50.0
     timestep: float = 5e-4
@@ -241,7 +245,7 @@ class DynamicsParams:
             self,
             ("track", "wheel_width", "link_mass", "link_radius", "speed", "acceleration",
              "timestep", "impratio", "stribeck_velocity"),
-            ("speed_gain", "speed_gain_i", "gap"),
+            ("speed_gain", "speed_gain_i", "gap", "drive_delay"),
         )  # fmt: skip
         if self.friction_model not in ("stribeck", "static", "dynamic"):
             raise ValueError(

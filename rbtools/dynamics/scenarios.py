@@ -221,8 +221,8 @@ def preload_sweep(
     params: DynamicsParams | None = None,
     friction: tuple[float, float] = F_LOW,
     k: float = MODIFIED_K,
-    grid_Nmm=(0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 13.5, 17.0, 20.0, 25.0),
-    refine: int = 3,
+    grid_Nmm=(0.0, 5.0, 10.0, 13.5, 17.0, 20.0, 25.0, 30.0, 35.0, 40.0, 50.0, 70.0, 100.0),
+    refine: int = 4,
     progress: Callable[[str], None] | None = None,
 ) -> dict:
     """Smallest preload (N*mm) at which the rover climbs with the front wheels against

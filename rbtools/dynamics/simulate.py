@@ -353,7 +353,7 @@ def start_pose(
 
 def _default_duration(rover: Rover, p: DynamicsParams) -> float:
     ramp = p.speed / p.acceleration
-    return ramp + 5.0 * rover.r / p.speed
+    return p.drive_delay + ramp + 5.0 * rover.r / p.speed
 
 
 def simulate(
@@ -367,6 +367,7 @@ def simulate(
     stop_when_climbed: bool = True,
     after_climb: float = 0.5,
     progress: Callable[[float, float], None] | bool | None = None,
+    callback: Callable[[object, object], None] | None = None,
 ) -> SimResult:
     """Drive the full six-wheel rover into a step and classify the run.
 
@@ -381,13 +382,15 @@ def simulate(
         Friction coefficients for ground and step; how the pair becomes MuJoCo's single
         coefficient is ``params.friction_model``.
     duration : float, optional
-        Simulated time (s); default: the ramp time plus the time to travel 5 r at full
-        speed.
+        Simulated time (s); default: ``params.drive_delay``, the ramp time and the time
+        to travel 5 r at full speed.
     params : DynamicsParams, optional
     direction : "bogie" (bogie forward, default) or "rocker" (rocker forward)
     record_dt : sampling interval of the returned time series (s)
     stop_when_climbed : end ``after_climb`` s after the leading wheels are up
     progress : callable ``f(t, duration)``, True for a text bar on stderr, or None
+    callback : callable ``f(model, data)`` called at every recorded sample (e.g. to
+        render frames)
 
     Returns
     -------
@@ -475,6 +478,8 @@ def simulate(
             past = s * (x_face - wx[lead_cols])
             if math.isnan(t_up) and np.all((lz >= hs + 0.75 * rover.r) & (past > 0)):
                 t_up = d.time
+            if callback is not None:
+                callback(m, d)
             if bar and k % (every * 20) == 0:
                 bar(d.time, T)
             if stop_when_climbed and not math.isnan(t_up) and d.time >= t_up + after_climb:
@@ -482,7 +487,7 @@ def simulate(
         if k == nsteps:
             break
         omega = s * d.qvel[h.wheel_dofs]
-        ref = reference_speed(d.time, omega_max, alpha_max)
+        ref = reference_speed(d.time - p.drive_delay, omega_max, alpha_max)
         ms = motor_step(p.motor, ref, omega, p.speed_gain, loop.integral)
         loop.update(p.motor, ms, ref - omega, p.timestep)
         d.ctrl[:] = s * ms.torque

@@ -1,0 +1,431 @@
+"""Report section: dynamic verification in MuJoCo (paper Section 6, Figs. 27-34).
+
+With ``--dynamics`` (``ctx.dynamics``) the studies run (a few minutes) and are stored in
+``reports/data/dynamics_*.json``; without it the section shows the latest stored
+results, or a note when there are none.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+
+from rbtools import paper_values as P
+from rbtools.report.core import Comparison, Context, Section, Table
+
+STUDIES = ("scenarios", "crosscheck", "convergence", "friction", "sweep")
+LEFT = (0, 1, 2)  # columns A_L, B_L, C_L
+COLOURS = ("tab:blue", "tab:orange", "tab:green")
+
+
+def _load(out: Path, name: str):
+    f = out / "data" / f"dynamics_{name}.json"
+    return json.loads(f.read_text()) if f.exists() else None
+
+
+def _save(out: Path, name: str, obj) -> Path:
+    d = out / "data"
+    d.mkdir(parents=True, exist_ok=True)
+    f = d / f"dynamics_{name}.json"
+    f.write_text(json.dumps(obj, indent=1))
+    return f
+
+
+def run_studies(out: Path, which=STUDIES, log=print) -> None:
+    """Run the MuJoCo studies and store them (JSON) in ``out/data``."""
+    from rbtools.dynamics import scenarios as S
+
+    if "scenarios" in which:
+        rows, res = S.run_scenarios(progress=log)
+        series = {k: r.to_dict(every=2) for k, r in res.items()}
+        _save(out, "scenarios", {"rows": rows, "series": series})
+    if "crosscheck" in which:
+        log("statics cross-check")
+        _save(out, "crosscheck", {"rows": S.crosscheck()})
+    if "convergence" in which:
+        log("time-step convergence")
+        _save(out, "convergence", {"rows": S.convergence()})
+    if "friction" in which:
+        log("friction representation")
+        _save(out, "friction", {"rows": S.friction_sensitivity()})
+    if "sweep" in which:
+        _save(out, "sweep", S.preload_sweep(progress=log))
+
+
+# -- figures -------------------------------------------------------------------------
+def _series_fig(key: str, title: str, s: dict, path: Path) -> None:
+    import matplotlib.pyplot as plt
+
+    t = np.asarray(s["t"])
+    fig, ax = plt.subplots(3, 1, figsize=(7, 7.5), sharex=True)
+    ax[0].plot(t, np.asarray(s["x"]) * 1e3, "k", label="longitudinal x")
+    ax[0].plot(t, np.asarray(s["y"]) * 1e3, "k:", label="lateral y")
+    ax[0].set_ylabel("position (mm)")
+    ax[0].legend(loc="upper left")
+    ws = np.asarray(s["wheel_speed"])
+    fn = np.asarray(s["normal_forces"])
+    for c, col in zip(LEFT, COLOURS):
+        name = s["wheels"][c]
+        ax[1].plot(t, ws[:, c], color=col, label=name)
+        ax[2].plot(t, fn[:, c], color=col, label=name)
+    ax[1].set_ylabel("wheel speed (rad/s)")
+    ax[1].legend(loc="lower right", ncol=3)
+    ax[2].set_ylabel("normal force (N)")
+    ax[2].set_xlabel("t (s)")
+    ax[2].legend(loc="upper right", ncol=3)
+    fig.suptitle(f"Scenario {key}: {title}", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _fig34(sc: dict, path: Path, a="1", b="5") -> bool:
+    import matplotlib.pyplot as plt
+
+    se = sc["series"]
+    if a not in se or b not in se:
+        return False
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for key, ls, lab in ((a, "-", "without spring"), (b, "--", "M_k0 = 13.5 N*mm")):
+        t = np.asarray(se[key]["t"])
+        sel = t <= 1.5
+        fz = np.asarray(se[key]["normal_forces"])
+        for c, col in zip(LEFT, COLOURS):
+            ax.plot(t[sel], fz[sel, c], ls, color=col, label=f"{se[key]['wheels'][c]}, {lab}")
+    ax.axvline(P.FIG34_EARLY_S, color="0.6", lw=0.8)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("normal force, left side (N)")
+    ax.legend(fontsize=7, ncol=2)
+    ax.set_title("Fig. 34 analogue: spring preload and the left wheels' loads", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return True
+
+
+def _sweep_fig(sw: dict, path: Path, static_min: float | None) -> None:
+    import matplotlib.pyplot as plt
+
+    runs = sorted(sw["runs"], key=lambda r: r["preload_Nmm"])
+    m = [r["preload_Nmm"] for r in runs]
+    ok = [r["climbed"] for r in runs]
+    fig, ax = plt.subplots(figsize=(7, 3))
+    ax.scatter(m, [1 if o else 0 for o in ok], c=["tab:green" if o else "tab:red" for o in ok])
+    if sw.get("min_preload_Nmm") is not None:
+        ax.axvline(sw["min_preload_Nmm"], color="tab:green", label="MuJoCo smallest preload")
+    ax.axvline(P.MIN_PRELOAD_NMM, color="k", ls=":", label="paper 13.5 N*mm")
+    if static_min is not None:
+        ax.axvline(static_min, color="tab:purple", ls="--", label="rbtools.min_preload")
+    ax.set_yticks([0, 1], ["stuck", "climbed"])
+    ax.set_xlabel("spring preload M_k0 (N*mm), k = 20 N*mm/rad, f = 0.55/0.5")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_all(out: Path) -> list[Path]:
+    """Draw every figure from the stored JSON; returns the files written."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    figs = out / "figures"
+    figs.mkdir(parents=True, exist_ok=True)
+    written = []
+    sc = _load(out, "scenarios")
+    if sc:
+        titles = {r["key"]: r["title"] for r in sc["rows"]}
+        for key, s in sc["series"].items():
+            f = figs / f"dynamics_scenario_{key}.png"
+            _series_fig(key, titles[key], s, f)
+            written.append(f)
+        f = figs / "dynamics_fig34.png"
+        if _fig34(sc, f):
+            written.append(f)
+    sw = _load(out, "sweep")
+    if sw:
+        f = figs / "dynamics_sweep.png"
+        _sweep_fig(sw, f, _static_min_preload())
+        written.append(f)
+    return written
+
+
+def _static_min_preload() -> float | None:
+    from rbtools.dynamics.scenarios import MODIFIED_K, min_preload_or_none
+    from rbtools.geometry import Rover
+
+    v = min_preload_or_none(Rover.paper(spring_k=MODIFIED_K), P.FRICTION_SECTION_6)
+    return None if v is None else v * 1e3
+
+
+def render_frames(out: Path, key: str = "4", times=(0.0, 1.5, 2.5, 3.4)) -> str:
+    """Render frames of a climb (scenario ``key``) into figures/dynamics_frames.png.
+
+    Uses ``MUJOCO_GL`` (default egl); returns a note on success or why it was skipped.
+    """
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    try:
+        import matplotlib.pyplot as plt
+        import mujoco
+
+        from rbtools.dynamics import scenarios as S
+        from rbtools.dynamics.simulate import simulate
+    except ImportError as exc:
+        return f"rendering skipped: {exc}"
+    sc = next(s for s in S.scenarios() if s.key == key)
+    frames, want = [], list(times)
+    state = {}
+
+    def grab(m, d):
+        if "r" not in state:
+            state["r"] = mujoco.Renderer(m, 360, 640)
+            cam = mujoco.MjvCamera()
+            cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+            cam.azimuth, cam.elevation, cam.distance = 90.0, -12.0, 0.55
+            state["cam"] = cam
+        if want and d.time >= want[0] - 1e-9:
+            want.pop(0)
+            cam = state["cam"]
+            cam.lookat[:] = (d.xpos[1][0] - 0.02, -0.05, 0.06)
+            state["r"].update_scene(d, camera=cam)
+            frames.append((d.time, state["r"].render().copy()))
+
+    try:
+        simulate(sc.rover, sc.start, sc.friction, direction=sc.direction, callback=grab)
+    except Exception as exc:  # no GL backend headless: say so, skip
+        return f"rendering skipped ({os.environ.get('MUJOCO_GL')}): {exc}"
+    if not frames:
+        return "rendering skipped: no frames"
+    fig, ax = plt.subplots(1, len(frames), figsize=(4 * len(frames), 2.6))
+    for a, (t, img) in zip(np.atleast_1d(ax), frames):
+        a.imshow(img)
+        a.set_title(f"t = {t:.2f} s", fontsize=9)
+        a.axis("off")
+    fig.suptitle(f"Scenario {key}: {sc.title} (MuJoCo, left side view)", fontsize=10)
+    fig.tight_layout()
+    f = out / "figures" / "dynamics_frames.png"
+    f.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(f, dpi=100)
+    plt.close(fig)
+    return f"rendered {len(frames)} frames with MUJOCO_GL={os.environ['MUJOCO_GL']}"
+
+
+# -- the section ---------------------------------------------------------------------
+def _ours(row: dict) -> str:
+    return (
+        "climbs"
+        if row["climbed"]
+        else ("stuck" if row["outcome"].startswith("stuck") else row["outcome"])
+    )
+
+
+def _md_table(header: list[str], rows: list[list]) -> str:
+    def f(v):
+        if isinstance(v, float):
+            return f"{v:.4g}"
+        return str(v)
+
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(f(v) for v in r) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+def build(ctx: Context) -> Section:
+    out = ctx.out
+    note = ""
+    if ctx.dynamics:
+        log = (lambda m: ctx.progress(m)) if callable(ctx.progress) else print
+        run_studies(out, log=log)
+        plot_all(out)
+        note = render_frames(out)
+    sec = Section(
+        "Section 6: dynamic verification in MuJoCo",
+        intro=(
+            "The full six-wheel rover in MuJoCo, generated from the same `Rover` as the "
+            "statics (docs/dynamics.md): two rocker-bogies with the rocker differential as "
+            "a joint equality, the spring in hinge E, six DC gearmotors (Pololu 298:1 Micro "
+            "Metal Gearmotor LP 6V datasheet) driven by the paper's law (speed ramp to "
+            "2 cm/s, at most 0.1 m/s^2, within the torque capacity), cylinder wheels on a "
+            "flat ground with a step of height r. Friction mu(v) from the static/dynamic "
+            "pair by slip speed (the paper's Eq. 22). Each run is classified from its "
+            "trajectory. Run `make reproduce REPORT_ARGS=--dynamics` (or "
+            "`python studies/plot_dynamics_scenarios.py`) to refresh the stored results."
+        ),
+    )
+    sc = _load(out, "scenarios")
+    if sc is None:
+        sec.text_after = (
+            "No stored MuJoCo results (reports/data/dynamics_*.json): run the report with "
+            "`--dynamics` to produce them."
+        )
+        return sec
+    rows = []
+    for r in sc["rows"]:
+        paper = P.SECTION_6_OUTCOMES.get(r["key"])
+        ours = _ours(r)
+        tc = "" if r["t_climbed"] is None else f", up at t = {r['t_climbed']:.2f} s"
+        detail = (
+            f"{r['outcome']}{tc}; travel {r['travel_m'] * 1e3:.1f} mm in {r['duration']:.1f} s; "
+            f"final slip {r['final_slip']:.2f}; RTF {r['real_time_factor']:.2f}"
+        )
+        if paper is None:
+            paper = "(not stated)"
+        rows.append(
+            Comparison(
+                f"{r['key']}: {r['title']}, f {r['friction'][0]}/{r['friction'][1]}",
+                paper,
+                ours,
+                agree=(paper == ours) if paper != "(not stated)" else True,
+                erratum="" if paper in (ours, "(not stated)") else "e30",
+                note=detail,
+            )
+        )
+    sec.tables.append(
+        Table(
+            "Scenarios (Figs. 28-32): paper outcome beside ours",
+            rows,
+            caption="Outcome of the leading wheels against the step: climbs or stuck "
+            "(wheels slipping). Scenario 5b uses rbtools.min_preload when available.",
+        )
+    )
+    # Fig. 34 claim: early loads with/without spring
+    se = sc.get("series", {})
+    if "1" in se and "5" in se:
+        early = []
+        for key in ("1", "5"):
+            t = np.asarray(se[key]["t"])
+            sel = (t > 0.05) & (t <= P.FIG34_EARLY_S)
+            early.append(np.asarray(se[key]["normal_forces"])[sel][:, LEFT].mean(axis=0))
+        d = early[1] - early[0]
+        ok = d[0] < 0 and d[2] < 0 and d[1] > 0
+        sec.tables.append(
+            Table(
+                "Fig. 34: the preload moves load from the outer wheels to the middle one",
+                [
+                    Comparison(
+                        "left side, 0.05 < t <= 0.1 s: change of A, B, C normal forces with spring",
+                        "A, C lower; B higher",
+                        f"{d[0]:+.3f}, {d[1]:+.3f}, {d[2]:+.3f} N",
+                        agree=bool(ok),
+                    )
+                ],
+            )
+        )
+    sw = _load(out, "sweep")
+    static_min = _static_min_preload()
+    if sw is not None:
+        mm = sw.get("min_preload_Nmm")
+        sec.tables.append(
+            Table(
+                "Smallest preload that climbs (front wheels, f 0.55/0.5, k = 20 N*mm/rad)",
+                [
+                    Comparison(
+                        "MuJoCo preload sweep (bisection bracket upper end)",
+                        P.MIN_PRELOAD_NMM,
+                        math.nan if mm is None else float(mm),
+                        "N*mm",
+                        tol=1.0,
+                        erratum="e31",
+                        note=f"bracket {sw.get('bracket_Nmm')} N*mm; rbtools.min_preload: "
+                        + ("n/a" if static_min is None else f"{static_min:.2f} N*mm"),
+                    )
+                ],
+            )
+        )
+    sec.figures += [
+        (f"dynamics_scenario_{k}.png", f"Scenario {k}: x, wheel speeds, normal forces (left)")
+        for k in se
+        if (out / "figures" / f"dynamics_scenario_{k}.png").exists()
+    ]
+    for fname, cap in (
+        ("dynamics_fig34.png", "Normal forces of the left wheels with and without the spring"),
+        ("dynamics_sweep.png", "Preload sweep in MuJoCo"),
+        ("dynamics_frames.png", "Rendered frames of a climb"),
+    ):
+        if (out / "figures" / fname).exists():
+            sec.figures.append((fname, cap))
+    sec.text_after = _text_after(out, note)
+    return sec
+
+
+def _text_after(out: Path, note: str) -> str:
+    parts = []
+    cc = _load(out, "crosscheck")
+    if cc:
+        rows = []
+        for r in cc["rows"]:
+            diff = r["max_abs_diff_centre_N"]
+            extra = f"{r['max_abs_diff_contact_N']:.3f}" if "max_abs_diff_contact_N" in r else "-"
+            rows.append([r["case"], r["variant"], " / ".join(f"{v:.3f}" for v in r["mujoco_N"]),
+                         " / ".join(f"{v:.3f}" for v in r["statics_centre_N"]), f"{diff:.4f}",
+                         extra])  # fmt: skip
+        level = [r["max_abs_diff_centre_N"] for r in cc["rows"] if "contact" not in str(r)]
+        parts.append(
+            "**Statics cross-check** (rover settled at rest; normal forces A / B / C of one "
+            "side, N; link masses 1e-4 kg):\n\n"
+            + _md_table(
+                [
+                    "case",
+                    "model",
+                    "MuJoCo",
+                    "static_reactions (centre)",
+                    "max diff",
+                    "max diff (contact)",
+                ],
+                rows,
+            )  # fmt: skip
+            + f"\n\nOn level supports (free wheels) the largest difference is "
+            f"{max(level):.4f} N (< 0.05 % of a wheel load). On the +-20 deg slopes the "
+            "wheels are locked and the tangential forces are statically indeterminate; "
+            "MuJoCo's contact compliance shares them differently from either assumption of "
+            "the statics (vertical forces through the centres or the contact points), see "
+            "docs/errata.md#e32."
+        )
+    cv = _load(out, "convergence")
+    if cv:
+        rows = [[r["scenario"], r["timestep"], r.get("outcome", "-"),
+                 r.get("t_climbed") if r.get("t_climbed") is not None else "-",
+                 r.get("travel_m", float("nan")) * 1e3 if "travel_m" in r else "-",
+                 r.get("real_time_factor", "-")]
+                for r in cv["rows"] if "outcome" in r]  # fmt: skip
+        parts.append(
+            "**Time-step convergence** (solref time constant 4 ms throughout):\n\n"
+            + _md_table(
+                [
+                    "scenario",
+                    "dt (s)",
+                    "outcome",
+                    "t climbed (s)",
+                    "travel (mm)",
+                    "real-time factor",
+                ],
+                rows,
+            )  # fmt: skip
+        )
+    fr = _load(out, "friction")
+    if fr:
+        rows = [[r["scenario"], r["friction_model"], f"{r['friction'][0]}/{r['friction'][1]}",
+                 r["outcome"], r["t_climbed"] if r["t_climbed"] is not None else "-"]
+                for r in fr["rows"]]  # fmt: skip
+        parts.append(
+            "**Friction representation** (MuJoCo has one coefficient per contact):\n\n"
+            + _md_table(
+                ["scenario", "model", "f static/dynamic", "outcome", "t climbed (s)"], rows
+            )  # fmt: skip
+        )
+    sc = _load(out, "scenarios")
+    if sc:
+        rtf = [r["real_time_factor"] for r in sc["rows"]]
+        parts.append(
+            f"**Simulation speed**: real-time factor {min(rtf):.2f}-{max(rtf):.2f} "
+            f"(median {float(np.median(rtf)):.2f}) for the scenarios at dt = "
+            f"{sc['rows'][0]['timestep']} s, Python stepping loop with the motor and friction "
+            "laws every step."
+        )
+    if note:
+        parts.append(note)
+    return "\n\n".join(parts)

@@ -353,6 +353,9 @@ def _add_optional_commands(sub, common) -> None:
     )
     p.set_defaults(func=cmd_min_preload)
 
+    if _optimise_preload() is not None:
+        _add_optimise(sub, common)
+
     p = sub.add_parser(
         "simulate",
         parents=[common],
@@ -399,6 +402,105 @@ def _add_optional_commands(sub, common) -> None:
         help="write the time series (t in s, x in mm, normal forces in N) to FILE",
     )
     p.set_defaults(func=cmd_simulate)
+
+
+def _optimise_preload():
+    """``rbtools.optimise_preload`` if this installation has it (issue 3), else None."""
+    fn = getattr(rb, "optimise_preload", None)
+    if fn is None:
+        try:
+            from rbtools.optimise import optimise_preload as fn
+        except ImportError:
+            return None
+    return fn
+
+
+def _add_optimise(sub, common) -> None:
+    p = sub.add_parser(
+        "optimise",
+        parents=[common],
+        help="spring preload (and drives) maximising the smallest grip margin of a climb",
+        description="Choose the spring preload M_k0 (and the drives of the wheels on the "
+        "ground in each phase) that maximise the smallest grip margin over the three "
+        "phases of climbing a step, with a bound on the load disparity on flat ground (a "
+        "linear programme solved with CasADi). The spring stiffness comes from the rover "
+        "file (or --k-nmm-per-rad); its preload is the unknown.",
+    )
+    g = p.add_argument_group("problem")
+    g.add_argument(
+        "--friction",
+        type=_positive,
+        metavar="F",
+        default=None,
+        help="wheel-ground friction coefficient (default: the rover file's static)",
+    )
+    g.add_argument(
+        "--face-friction",
+        type=_positive,
+        metavar="F",
+        default=None,
+        help="friction coefficient of the pressed wheel on the face (default: --friction)",
+    )
+    g.add_argument(
+        "--k-nmm-per-rad", type=_nonneg, metavar="K", help="spring stiffness k in N*mm/rad"
+    )
+    g.add_argument(
+        "--mass-model", choices=("wheels", "body"), default="wheels", help="default wheels"
+    )
+    g.add_argument(
+        "--step-height-mm",
+        type=_positive,
+        metavar="H",
+        default=None,
+        help="step height in mm (default: the wheel radius r)",
+    )
+    g.add_argument(
+        "--direction",
+        choices=("bogie_forward", "rocker_forward"),
+        default="bogie_forward",
+        help="bogie forward (default) or rocker forward",
+    )
+    g.add_argument(
+        "--max-disparity",
+        type=_nonneg,
+        metavar="D",
+        default=1.0,
+        help="bound on max |R_i - W/3| / (W/3) on flat ground, dimensionless (default 1: "
+        "only keep every wheel loaded)",
+    )
+    g.add_argument(
+        "--drive-split",
+        choices=("free", "equal"),
+        default="free",
+        help="the wheels on the ground share the drive freely (default) or equally",
+    )
+    g.add_argument(
+        "--preload-min-nmm",
+        type=_finite,
+        metavar="LO",
+        default=0.0,
+        help="lower bound on the preload in N*mm (default 0)",
+    )
+    g.add_argument(
+        "--preload-max-nmm",
+        type=_finite,
+        metavar="HI",
+        default=math.inf,
+        help="upper bound on the preload in N*mm (default none)",
+    )
+    g.add_argument(
+        "--max-drive-n",
+        type=_positive,
+        metavar="F",
+        default=math.inf,
+        help="upper bound on each drive force in N (default none)",
+    )
+    g.add_argument(
+        "--allow-infeasible",
+        action="store_true",
+        help="print the best preload even when some grip margin stays negative",
+    )
+    p.set_defaults(func=cmd_optimise)
 
 
 # -- helpers ------------------------------------------------------------------------------
@@ -814,6 +916,66 @@ def cmd_min_preload(args) -> int:
         _emit(args, {"friction": f, "rules": sols}, "\n".join(lines))
     else:
         _emit(args, {"friction": f, **sols[0]}, "\n".join(lines))
+    return 0
+
+
+def cmd_optimise(args) -> int:
+    rover, friction = load_rover(args)
+    f = _static_friction(args, friction)
+    opt = _optimise_preload()(
+        rover,
+        f,
+        face_friction=args.face_friction,
+        mass_model=args.mass_model,
+        step_height=None if args.step_height_mm is None else args.step_height_mm / 1000,
+        direction=args.direction,
+        max_disparity=args.max_disparity,
+        drive_split=args.drive_split,
+        preload_bounds=(args.preload_min_nmm / 1000, args.preload_max_nmm / 1000),
+        max_drive=args.max_drive_n,
+        allow_infeasible=args.allow_infeasible,
+    )
+    rows = []
+    for phase, margins in opt.margins.items():
+        low = min(margins, key=margins.get)
+        rows.append(
+            (
+                phase,
+                ", ".join(f"{v:.3f}" for v in opt.drives[phase]),
+                float(margins[low]),
+                low,
+                opt.spring_moments[phase] * 1000,
+            )
+        )
+    lines = [
+        _rover_header(args, rover).split(" (W")[0]
+        + f" (k = {rover.spring_k * 1000:g} N*mm/rad; its preload is the unknown)",
+        f"friction {f:g}, {args.direction}, mass model {args.mass_model}, max disparity "
+        f"{args.max_disparity:g}, drive split {args.drive_split}",
+        f"optimal preload M_k0 = {opt.preload * 1000:.4f} N*mm: smallest grip margin "
+        f"{opt.min_margin:+.4f} N ({opt.binding}), "
+        + ("feasible" if opt.feasible else "NOT feasible")
+        + f"; flat-ground disparity {opt.disparity:.3f}; solver {opt.solver} {opt.status}",
+        table(("phase", "drives F_A, F_B, F_C (N)", "min margin (N)", "at", "M_k (N*mm)"), rows),
+        "flat-ground loads (N): " + ", ".join(f"{v:.4f}" for v in opt.flat_loads),
+        "active constraints: " + ", ".join(opt.active),
+    ]
+    data = {
+        "preload_Nmm": opt.preload * 1000,
+        "min_margin_N": float(opt.min_margin),
+        "binding": opt.binding,
+        "feasible": bool(opt.feasible),
+        "active": list(opt.active),
+        "margins_N": {ph: {k: float(v) for k, v in m.items()} for ph, m in opt.margins.items()},
+        "drives_N": {ph: list(v) for ph, v in opt.drives.items()},
+        "spring_moments_Nmm": {ph: v * 1000 for ph, v in opt.spring_moments.items()},
+        "flat_loads_N": list(opt.flat_loads),
+        "disparity": float(opt.disparity),
+        "friction": f,
+        "status": opt.status,
+        "solver": opt.solver,
+    }
+    _emit(args, data, "\n".join(lines))
     return 0
 
 

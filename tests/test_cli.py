@@ -404,3 +404,50 @@ def test_readme_python_example_runs(capsys):
     out = capsys.readouterr().out.splitlines()
     assert len(out) == 2
     assert float(out[1]) == pytest.approx(rb.min_preload(rb.Rover.paper(), 0.55) * 1000)
+
+
+# -- optimise ---------------------------------------------------------------------------------
+needs_optimise = pytest.mark.skipif(
+    cli._optimise_preload() is None, reason="optimise_preload (issue 3) is not in this tree"
+)
+
+
+@needs_optimise
+def test_optimise_matches_the_library(capsys):
+    d = run_json(capsys, "optimise", "--friction", "0.7", "--max-disparity", "0.3")
+    opt = cli._optimise_preload()(rb.Rover.paper(), 0.7, max_disparity=0.3)
+    assert d["preload_Nmm"] == pytest.approx(opt.preload * 1000, rel=1e-9, abs=1e-9)
+    assert d["min_margin_N"] == pytest.approx(opt.min_margin, abs=1e-9)
+    assert d["binding"] == opt.binding and d["active"] == list(opt.active)
+    assert d["feasible"] == opt.feasible and set(d["margins_N"]) == set(opt.margins)
+
+
+@needs_optimise
+def test_optimise_bounds_and_stiffness_reach_the_library(capsys):
+    d = run_json(
+        capsys,
+        "optimise",
+        "--k-nmm-per-rad",
+        "20",
+        "--preload-max-nmm",
+        "5",
+        "--drive-split",
+        "equal",
+        "--allow-infeasible",
+    )
+    opt = cli._optimise_preload()(
+        rb.Rover.paper(spring_k=0.02),
+        0.55,
+        preload_bounds=(0.0, 0.005),
+        drive_split="equal",
+        allow_infeasible=True,
+    )
+    assert d["preload_Nmm"] == pytest.approx(opt.preload * 1000, rel=1e-9, abs=1e-9)
+    assert d["preload_Nmm"] <= 5 + 1e-9
+
+
+@needs_optimise
+def test_optimise_infeasible_is_one_line(capsys):
+    code, out, err = run(capsys, "optimise", "--friction", "0.3", "--max-disparity", "0.05")
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert "rbtools optimise: error:" in err

@@ -25,8 +25,8 @@ def _save(name: str, obj) -> None:
 def main(argv: list[str]) -> int:
     from rbtools.dynamics import scenarios as S
 
-    what = argv or ["scenarios", "crosscheck", "convergence", "friction", "sweep", "render",
-                    "plots"]  # fmt: skip
+    what = argv or ["scenarios", "crosscheck", "convergence", "friction", "sweep",
+                    "sweep_static", "render", "plots"]  # fmt: skip
     log = lambda msg: print(f"[{time.strftime('%H:%M:%S')}] {msg}", flush=True)  # noqa: E731
     if "scenarios" in what:
         rows, res = S.run_scenarios(progress=log)
@@ -40,6 +40,11 @@ def main(argv: list[str]) -> int:
         _save("friction", {"rows": S.friction_sensitivity()})
     if "sweep" in what:
         _save("sweep", S.preload_sweep(progress=log))
+    if "sweep_static" in what:
+        from rbtools.dynamics import DynamicsParams
+
+        p = DynamicsParams(friction_model="static")
+        _save("sweep_static", S.preload_sweep(params=p, progress=log))
     if "render" in what or "plots" in what:
         from rbtools.report import dynamics as R
 

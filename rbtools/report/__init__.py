@@ -9,3 +9,5 @@ from rbtools.report.core import Comparison, Context, Section, Table
 SECTIONS = ["rbtools.report.statics"]
 
 __all__ = ["SECTIONS", "Comparison", "Context", "Section", "Table"]
+
+SECTIONS.append("rbtools.report.dynamics")  # Section 6 (MuJoCo); runs only with --dynamics

@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -17,7 +18,7 @@ import numpy as np
 from rbtools import paper_values as P
 from rbtools.report.core import Comparison, Context, Section, Table
 
-STUDIES = ("scenarios", "crosscheck", "convergence", "friction", "sweep")
+STUDIES = ("scenarios", "crosscheck", "convergence", "friction", "sweep", "sweep_static")
 LEFT = (0, 1, 2)  # columns A_L, B_L, C_L
 COLOURS = ("tab:blue", "tab:orange", "tab:green")
 
@@ -54,6 +55,11 @@ def run_studies(out: Path, which=STUDIES, log=print) -> None:
         _save(out, "friction", {"rows": S.friction_sensitivity()})
     if "sweep" in which:
         _save(out, "sweep", S.preload_sweep(progress=log))
+    if "sweep_static" in which:
+        from rbtools.dynamics.params import DynamicsParams
+
+        p = DynamicsParams(friction_model="static")
+        _save(out, "sweep_static", S.preload_sweep(params=p, progress=log))
 
 
 # -- figures -------------------------------------------------------------------------
@@ -107,7 +113,7 @@ def _fig34(sc: dict, path: Path, a="1", b="5") -> bool:
     return True
 
 
-def _sweep_fig(sw: dict, path: Path, static_min: float | None) -> None:
+def _sweep_fig(sw: dict, path: Path, static_min: float | None, name: str = "sweep") -> None:
     import matplotlib.pyplot as plt
 
     runs = sorted(sw["runs"], key=lambda r: r["preload_Nmm"])
@@ -121,7 +127,8 @@ def _sweep_fig(sw: dict, path: Path, static_min: float | None) -> None:
     if static_min is not None:
         ax.axvline(static_min, color="tab:purple", ls="--", label="rbtools.min_preload")
     ax.set_yticks([0, 1], ["stuck", "climbed"])
-    ax.set_xlabel("spring preload M_k0 (N*mm), k = 20 N*mm/rad, f = 0.55/0.5")
+    label = "mu(v), 0.55/0.5" if name == "sweep" else "single coefficient 0.55"
+    ax.set_xlabel(f"spring preload M_k0 (N*mm), k = 20 N*mm/rad, friction {label}")
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -146,11 +153,12 @@ def plot_all(out: Path) -> list[Path]:
         f = figs / "dynamics_fig34.png"
         if _fig34(sc, f):
             written.append(f)
-    sw = _load(out, "sweep")
-    if sw:
-        f = figs / "dynamics_sweep.png"
-        _sweep_fig(sw, f, _static_min_preload())
-        written.append(f)
+    for name in ("sweep", "sweep_static"):
+        sw = _load(out, name)
+        if sw:
+            f = figs / f"dynamics_{name}.png"
+            _sweep_fig(sw, f, _static_min_preload(), name)
+            written.append(f)
     return written
 
 
@@ -238,7 +246,10 @@ def build(ctx: Context) -> Section:
     out = ctx.out
     note = ""
     if ctx.dynamics:
-        log = (lambda m: ctx.progress(m)) if callable(ctx.progress) else print
+
+        def log(msg: str) -> None:
+            print(f"  dynamics: {msg}", file=sys.stderr, flush=True)
+
         run_studies(out, log=log)
         plot_all(out)
         note = render_frames(out)
@@ -315,25 +326,32 @@ def build(ctx: Context) -> Section:
                 ],
             )
         )
-    sw = _load(out, "sweep")
     static_min = _static_min_preload()
-    if sw is not None:
+    sweep_rows = []
+    for name, label in (("sweep", "mu(v) from 0.55/0.5 (default)"),
+                        ("sweep_static", "one coefficient, static 0.55")):  # fmt: skip
+        sw = _load(out, name)
+        if sw is None:
+            continue
         mm = sw.get("min_preload_Nmm")
+        sweep_rows.append(
+            Comparison(
+                f"MuJoCo preload sweep, {label}",
+                P.MIN_PRELOAD_NMM,
+                math.nan if mm is None else float(mm),
+                "N*mm",
+                tol=1.0,
+                erratum="e31",
+                note=f"bracket {sw.get('bracket_Nmm')} N*mm; rbtools.min_preload (f = 0.55): "
+                + ("n/a" if static_min is None else f"{static_min:.2f} N*mm"),
+            )
+        )
+    if sweep_rows:
         sec.tables.append(
             Table(
                 "Smallest preload that climbs (front wheels, f 0.55/0.5, k = 20 N*mm/rad)",
-                [
-                    Comparison(
-                        "MuJoCo preload sweep (bisection bracket upper end)",
-                        P.MIN_PRELOAD_NMM,
-                        math.nan if mm is None else float(mm),
-                        "N*mm",
-                        tol=1.0,
-                        erratum="e31",
-                        note=f"bracket {sw.get('bracket_Nmm')} N*mm; rbtools.min_preload: "
-                        + ("n/a" if static_min is None else f"{static_min:.2f} N*mm"),
-                    )
-                ],
+                sweep_rows,
+                caption="Upper end of the bisection bracket (climbs); the lower end is stuck.",
             )
         )
     sec.figures += [
@@ -343,7 +361,8 @@ def build(ctx: Context) -> Section:
     ]
     for fname, cap in (
         ("dynamics_fig34.png", "Normal forces of the left wheels with and without the spring"),
-        ("dynamics_sweep.png", "Preload sweep in MuJoCo"),
+        ("dynamics_sweep.png", "Preload sweep in MuJoCo, friction mu(v) 0.55/0.5"),
+        ("dynamics_sweep_static.png", "Preload sweep in MuJoCo, single coefficient 0.55"),
         ("dynamics_frames.png", "Rendered frames of a climb"),
     ):
         if (out / "figures" / fname).exists():

@@ -7,9 +7,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-import numpy as np
-
-from rbtools._generated import function
+from rbtools._generated import scalar
 from rbtools.geometry import Rover
 
 WHEELS = ("A", "B", "C")
@@ -57,7 +55,7 @@ class Pose:
         )  # fmt: skip
 
 
-def _triple(name: str, v) -> tuple[float, float, float]:
+def _triple_checked(name: str, v) -> tuple[float, float, float]:
     try:
         vals = tuple(float(x) for x in v)
     except TypeError as exc:
@@ -68,6 +66,44 @@ def _triple(name: str, v) -> tuple[float, float, float]:
         if not math.isfinite(x):
             raise ValueError(f"{name} for wheel {w} must be finite, got {x!r}")
     return vals
+
+
+def _triple(name: str, v) -> tuple[float, float, float]:
+    """``v`` as three finite floats; the slow path only to word the error."""
+    try:
+        a, b, c = v
+        vals = (float(a), float(b), float(c))
+    except (TypeError, ValueError):
+        return _triple_checked(name, v)
+    if not (_isfinite(vals[0]) and _isfinite(vals[1]) and _isfinite(vals[2])):
+        return _triple_checked(name, v)
+    return vals
+
+
+_isfinite = math.isfinite
+_HALF_PI = math.pi / 2
+
+
+def _pose_from(out: list[float], h, alpha) -> Pose:
+    """A :class:`Pose` from the 19 outputs of the generated ``pose`` (theta[4], psi,
+    s[2], points[10], theta_lower[2]), built without the dataclass ``__init__`` (whose
+    frozen ``__setattr__`` costs more than the evaluation)."""
+    p = _new(Pose)
+    d = p.__dict__
+    d["theta1"], d["theta2"], d["theta3"], d["theta4"], d["psi"] = out[:5]
+    d["A"] = (out[7], out[8])
+    d["B"] = (out[9], out[10])
+    d["C"] = (out[11], out[12])
+    d["D"] = (out[13], out[14])
+    d["E"] = (out[15], out[16])
+    d["h"] = h
+    d["alpha"] = alpha
+    d["theta1_lower"] = out[17]
+    d["theta4_lower"] = out[18]
+    return p
+
+
+_new = object.__new__
 
 
 def solve_pose(rover: Rover, h: Sequence[float], alpha: Sequence[float] = (0.0, 0.0, 0.0)) -> Pose:
@@ -91,11 +127,12 @@ def solve_pose(rover: Rover, h: Sequence[float], alpha: Sequence[float] = (0.0, 
     """
     h = _triple("h", h)
     alpha = _triple("alpha", alpha)
-    for w, a in zip(WHEELS, alpha):
-        if abs(a) > math.pi / 2:
-            raise ValueError(f"alpha for wheel {w} must satisfy |alpha| <= pi/2 rad, got {a!r}")
-    theta, psi, s, pts, lower = function("pose")(rover.geometry, h, alpha)
-    s4, s5 = (float(x) for x in np.asarray(s).ravel())
+    if not (abs(alpha[0]) <= _HALF_PI and abs(alpha[1]) <= _HALF_PI and abs(alpha[2]) <= _HALF_PI):
+        for w, a in zip(WHEELS, alpha):
+            if abs(a) > math.pi / 2:
+                raise ValueError(f"alpha for wheel {w} must satisfy |alpha| <= pi/2 rad, got {a!r}")
+    out = scalar("pose")((*rover.geometry, *h, *alpha))
+    s4, s5 = out[5], out[6]
     if not abs(s4) <= 1.0:
         dz = (h[0] + rover.r * math.cos(alpha[0])) - (h[1] + rover.r * math.cos(alpha[1]))
         raise ValueError(
@@ -108,14 +145,7 @@ def solve_pose(rover: Rover, h: Sequence[float], alpha: Sequence[float] = (0.0, 
             f"h_C = {h[2]:.6g} m with the bogie in place (Eq. 7 needs |C|/sqrt(A^2+B^2) <= 1, "
             f"got {abs(s5):.4g})"
         )
-    t = np.asarray(theta).ravel()
-    p = np.asarray(pts).ravel()
-    lo = np.asarray(lower).ravel()
-    xy = [(float(p[2 * i]), float(p[2 * i + 1])) for i in range(5)]
-    return Pose(
-        float(t[0]), float(t[1]), float(t[2]), float(t[3]), float(psi),
-        *xy, h=h, alpha=alpha, theta1_lower=float(lo[0]), theta4_lower=float(lo[1]),
-    )  # fmt: skip
+    return _pose_from(out, h, alpha)
 
 
 @functools.lru_cache(maxsize=256)

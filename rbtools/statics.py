@@ -6,9 +6,7 @@ import math
 from dataclasses import dataclass
 from typing import Literal
 
-import numpy as np
-
-from rbtools._generated import function
+from rbtools._generated import scalar
 from rbtools.geometry import Rover
 from rbtools.pose import WHEELS, Pose, Profile, pose_on_profile
 from rbtools.spring import spring_moment
@@ -107,15 +105,19 @@ def static_reactions(
     if on_liftoff not in ("raise", "report"):
         raise ValueError(f"on_liftoff must be 'raise' or 'report', got {on_liftoff!r}")
     Mk = spring_moment(rover, pose.psi)
-    Z = function("vertical")(
-        rover.geometry,
-        (pose.theta1, pose.theta4),
-        pose.alpha,
-        line_factor(line),
-        loads(rover, mass_model),
-        Mk,
+    Z = tuple(
+        scalar("vertical")(
+            (
+                *rover.geometry,
+                pose.theta1,
+                pose.theta4,
+                *pose.alpha,
+                line_factor(line),
+                *loads(rover, mass_model),
+                Mk,
+            )
+        )
     )
-    Z = tuple(float(z) for z in np.asarray(Z).ravel())
     lifted = tuple(w for w, z in zip(WHEELS, Z) if z < 0)
     if lifted and on_liftoff == "raise":
         vals = ", ".join(f"R_{w}Z = {z:.4g} N" for w, z in zip(WHEELS, Z) if z < 0)

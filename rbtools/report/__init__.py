@@ -7,6 +7,7 @@ Sections live one per module (``statics``: Section 2; later ``climbing``: Sectio
 from rbtools.report.core import Comparison, Context, Section, Table
 
 SECTIONS = ["rbtools.report.statics"]
+SECTIONS.append("rbtools.report.climbing")  # Sections 3-5: a wheel against a step
 
 __all__ = ["SECTIONS", "Comparison", "Context", "Section", "Table"]
 

@@ -1,0 +1,934 @@
+"""Report section: a wheel against a step and the torsion spring (paper Sections 3-5,
+Eqs. 10-21, Figs. 13-26, Tables IV-V).
+
+Every number comes from the general model (:func:`rbtools.against_step` and its exact
+affine map); the paper's printed values and claims are read from
+:mod:`rbtools.paper_values` only to be shown beside ours.
+"""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass
+
+import numpy as np
+
+import rbtools as rb
+from rbtools import paper_values as P
+from rbtools.report.core import Comparison, Context, Section, Table
+
+#: the figures' friction where the paper prints none (Figs. 21-26): Section 4's f = 0.5,
+#: and the Section 6 static value 0.55 as the alternative reading
+F_DEFAULT = 0.5
+F_SECTION6 = P.FRICTION_SECTION_6[0]
+#: wheel-motor mass that reproduces the printed Tables II-V (errata E3), as in the
+#: statics section; used only for the Table IV/V comparison rows
+M_WHEEL_TABLES = 0.0595
+NMM = 1000.0  # N*m -> N*mm
+
+
+@dataclass(frozen=True)
+class _Fig:
+    key: str
+    title: str
+    wheel: str
+    driver: str
+    drive: tuple[float, float, float]
+    f: float
+    preload_nmm: float = 0.0
+    k_nmm: float = 0.0
+    f_printed: bool = True
+
+
+def _figs() -> list[_Fig]:
+    s19, s26 = P.FIG19_SPRING, P.FIG26_SPRING
+    return [
+        _Fig(
+            "13",
+            "A against the step, f = 0.5, F_B = 0",
+            "A",
+            "C",
+            (0.0, P.FIG13["F_B_N"], 0.0),
+            P.FIG13["f"],
+        ),
+        _Fig(
+            "15",
+            "A against the step, f = 1, F_B = 0",
+            "A",
+            "C",
+            (0.0, P.FIG15["F_B_N"], 0.0),
+            P.FIG15["f"],
+        ),
+        _Fig(
+            "16",
+            "A against the step, f = 0.5, F_B = 0.05 N",
+            "A",
+            "C",
+            (0.0, P.FIG16["F_B_N"], 0.0),
+            P.FIG16["f"],
+        ),
+        _Fig(
+            "19",
+            "A against the step with spring (M_k0 = 3 N*mm, k = 20 N*mm/rad), F_B = 0.1 N, f = 0.5",
+            "A",
+            "C",
+            (0.0, s19["F_B_N"], 0.0),
+            s19["f"],
+            s19["M_k0_Nmm"],
+            s19["k_Nmm_per_rad"],
+        ),
+        _Fig(
+            "21",
+            "B against the step, A idler, no spring",
+            "B",
+            "C",
+            (0.0, 0.0, 0.0),
+            F_DEFAULT,
+            f_printed=False,
+        ),
+        _Fig(
+            "22",
+            "B against the step, F_A = 1 N, no spring",
+            "B",
+            "C",
+            (P.FIG22["F_A_N"], 0.0, 0.0),
+            F_DEFAULT,
+            f_printed=False,
+        ),
+        _Fig(
+            "25",
+            "C against the step, B driving, A idler, no spring",
+            "C",
+            "B",
+            (0.0, 0.0, 0.0),
+            F_DEFAULT,
+            f_printed=False,
+        ),
+        _Fig(
+            "26",
+            "C against the step with spring (M_k0 = 3 N*mm, k = 20 N*mm/rad)",
+            "C",
+            "B",
+            (0.0, 0.0, 0.0),
+            F_DEFAULT,
+            s26["M_k0_Nmm"],
+            s26["k_Nmm_per_rad"],
+            False,
+        ),
+    ]
+
+
+def _readings() -> dict[str, tuple[rb.Rover, str]]:
+    rv = rb.Rover.paper()
+    return {
+        "W = 6.435 N at D": (rv, "body"),
+        "W = 0.656 N at D": (rv.with_(g=1.0), "body"),  # the printed 0.656 taken as N
+        "W = 6.435 N, wheel masses": (rv, "wheels"),
+    }
+
+
+def _with_spring(rv: rb.Rover, fig: _Fig) -> rb.Rover:
+    return rv.with_(spring_preload=fig.preload_nmm / NMM, spring_k=fig.k_nmm / NMM)
+
+
+def _range(rv, fig: _Fig, mass_model, f=None):
+    return rb.feasible_range(
+        rv, fig.wheel, fig.driver, fig.f if f is None else f, fig.drive, mass_model
+    )
+
+
+def _min_friction(rv, fig: _Fig, mass_model, hi=5.0) -> float | None:
+    """Smallest friction coefficient (3 decimals) for which some drive of the figure's
+    driver makes the phase feasible (bisection on the exact feasible_range)."""
+    if _range(rv, fig, mass_model, hi) is None:
+        return None
+    lo = 0.0
+    while hi - lo > 5e-4:
+        mid = 0.5 * (lo + hi)
+        if _range(rv, fig, mass_model, mid) is None:
+            lo = mid
+        else:
+            hi = mid
+    return hi
+
+
+def _min_preload_nmm(rv, fig: _Fig, mass_model, top=400.0) -> float | None:
+    """Smallest preload (N*mm, 0.01 N*mm) for which the figure's conditions have a
+    feasible drive range (scan, then bisection)."""
+    grid = np.arange(0.0, top + 1e-9, 1.0)
+    prev = None
+    for m in grid:
+        if _range(rv.with_(spring_preload=m / NMM), fig, mass_model) is not None:
+            if prev is None:
+                return 0.0
+            lo, hi = prev, m
+            while hi - lo > 0.005:
+                mid = 0.5 * (lo + hi)
+                if _range(rv.with_(spring_preload=mid / NMM), fig, mass_model) is None:
+                    lo = mid
+                else:
+                    hi = mid
+            return hi
+        prev = m
+    return None
+
+
+def _can(rng) -> str:
+    return "can start" if rng is not None else "cannot start"
+
+
+def _fmt_range(rng) -> str:
+    if rng is None:
+        return "no feasible drive"
+    return f"{rng.low:.3f} .. {rng.high:.3f} N ({rng.low_binding} .. {rng.high_binding})"
+
+
+def _threshold(sw: rb.PhaseSweep, name: str, side: str) -> float | None:
+    """First swept value where margin ``name`` turns >= 0 (side 'from') or last where
+    it is >= 0 (side 'until'); from the exact affine margins, linear interpolation."""
+    m = sw.margins[name]
+    ok = m >= 0
+    if side == "from":
+        idx = np.flatnonzero(ok)
+        return float(sw.values[idx[0]]) if idx.size else None
+    idx = np.flatnonzero(ok)
+    return float(sw.values[idx[-1]]) if idx.size else None
+
+
+# -- figures ------------------------------------------------------------------------------
+def _plot(ctx: Context, fig: _Fig, sw: rb.PhaseSweep, fname: str, subtitle: str) -> None:
+    import matplotlib.pyplot as plt
+
+    x = sw.values
+    j = "ABC".index(fig.wheel)
+    ground = [i for i in range(3) if i != j]
+    colors = {"A": "tab:blue", "B": "tab:orange", "C": "tab:green"}
+    figp, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    for ax in axes:
+        for lo, hi, _names in sw.bands():
+            ax.axvspan(lo, hi, ymin=0.0, ymax=0.04, color="tab:red", alpha=0.6, lw=0)
+        if sw.feasible_range is not None:
+            r = sw.feasible_range
+            ax.axvspan(r.low, min(r.high, x[-1]), color="tab:green", alpha=0.12, lw=0)
+        if sw.unloading is not None and x[0] <= sw.unloading <= x[-1]:
+            ax.axvline(sw.unloading, color="k", ls=":", lw=1)
+        ax.grid(True, alpha=0.3)
+        ax.set_xlabel(f"F_{fig.driver} (N)")
+    ax = axes[0]
+    for i, w in enumerate("ABC"):
+        lab = f"R_{w}Z" + (" (friction on the face)" if i == j else "")
+        ax.plot(x, sw.vertical[:, i], color=colors[w], label=lab)
+    ax.axhline(0, color="k", lw=0.6)
+    if sw.unloading is not None and x[0] <= sw.unloading <= x[-1]:
+        ax.annotate(
+            f"F_{fig.driver}* = {sw.unloading:.3f} N ({sw.unloading_wheel} unloads)",
+            (sw.unloading, 0),
+            xytext=(4, 8),
+            textcoords="offset points",
+            fontsize=8,
+        )
+    ax.set_ylabel("vertical force (N)")
+    ax.set_title("(a) vertical reactions")
+    ax.legend(fontsize=8)
+    ax = axes[1]
+    for i in ground:
+        w = "ABC"[i]
+        ax.plot(x, np.abs(sw.tangential[:, i]), color=colors[w], label=f"|F_{w}|")
+        ax.plot(x, sw.limits[:, i], color=colors[w], ls="--", label=f"f R_{w}Z (grip limit)")
+    ax.set_ylabel("tangential force (N)")
+    ax.set_title("(b) ground wheels: drive vs grip limit")
+    ax.legend(fontsize=8)
+    ax = axes[2]
+    w = fig.wheel
+    ax.plot(x, sw.tangential[:, j], color=colors[w], label=f"R_{w}Z friction needed")
+    ax.plot(x, sw.limits[:, j], color=colors[w], ls="--", label=f"f R_{w}X (grip limit)")
+    ax.set_ylabel("vertical friction on the face (N)")
+    ax.set_title(f"(c) wheel {w} on the face")
+    ax.legend(fontsize=8)
+    figp.suptitle(f"Fig. {fig.key}: {fig.title} -- {subtitle}", fontsize=10)
+    figp.tight_layout()
+    figp.savefig(ctx.figures / fname, dpi=100)
+    plt.close(figp)
+    with open(ctx.data / fname.replace(".png", ".csv"), "w", newline="") as fh:
+        wr = csv.writer(fh)
+        wr.writerow(
+            [
+                f"F_{fig.driver}_N",
+                "R_AZ_N",
+                "R_BZ_N",
+                "R_CZ_N",
+                "T_A_N",
+                "T_B_N",
+                "T_C_N",
+                "limit_A_N",
+                "limit_B_N",
+                "limit_C_N",
+                "push_N",
+                "feasible",
+                "binding",
+            ]
+        )
+        for i in range(len(x)):
+            wr.writerow(
+                [
+                    f"{x[i]:.5f}",
+                    *(f"{v:.6f}" for v in sw.vertical[i]),
+                    *(f"{v:.6f}" for v in sw.tangential[i]),
+                    *(f"{v:.6f}" for v in sw.limits[i]),
+                    f"{sw.push[i]:.6f}",
+                    int(sw.feasible[i]),
+                    sw.binding[i],
+                ]
+            )
+
+
+def _sweep(rv, fig: _Fig, mass_model, f=None, xmax=None):
+    rvs = _with_spring(rv, fig)
+    Fs = None
+    try:
+        Fs = rb.unloading_drive(rvs, fig.wheel, fig.driver, fig.drive, mass_model)
+    except ValueError:
+        pass
+    top = xmax or (1.25 * Fs if Fs and Fs > 0 else 1.0 * rv.weight)
+    xs = np.linspace(0.0, top, 401)
+    return rb.phase_sweep(
+        rvs, fig.wheel, fig.driver, xs, fig.f if f is None else f, fig.drive, mass_model
+    )
+
+
+# -- tables -------------------------------------------------------------------------------
+def _eq_tables(rover: rb.Rover) -> list[Table]:
+    """Eqs. 12-13 lengths, Eq. 15 coefficients, Eq. 16 first line, Eqs. 18 and 21."""
+    rows = []
+    resp = rb.step_response(rover, "A", "body")
+    p = resp.pose
+    L = (p.C[0] - p.E[0]) * 1000
+    h = (p.E[1] - p.A[1]) * 1000
+    rows.append(
+        Comparison(
+            "Section 4: L = (EC)_x on flat ground", P.SECTION_4["L"], round(L, 3), "mm", 0.01
+        )
+    )
+    rows.append(
+        Comparison("Section 4: h (bogie height E - A)", P.SECTION_4["h"], round(h, 3), "mm", 0.01)
+    )
+    Lp, rp = P.SECTION_4["L"], P.TABLE_I["r"]
+    eq15 = {
+        "C": -1 / Lp,
+        "B": (4 * Lp + 3 * rp) / (Lp * (2 * Lp + 3 * rp)),
+        "A": -2 / (2 * Lp + 3 * rp),
+    }
+    ours = {
+        "A": resp.pressed_per_moment,
+        "B": resp.normal_per_moment[1],
+        "C": resp.normal_per_moment[2],
+    }
+    for w in "ABC":
+        rows.append(
+            Comparison(
+                f"Eq. 15: d R_{w}Z / d M_k0",
+                round(eq15[w] * 1000, 5),
+                round(ours[w], 5),
+                "N per N*m (1/m)",
+                0.004 * abs(eq15[w]) * 1000,
+                note="printed form with L, r of Section 4; ours exact lever arms",
+            )
+        )
+    # Eq. 16, first line, at one point: printed vs derived
+    W, FB, FC, Mk = rover.weight, 0.1, 1.0, 0.003
+    s = rb.against_step(rover.with_(spring_preload=Mk), "A", (0, FB, FC), 0.5, "body")
+    Lm, hm, rm = L / 1000, h / 1000, rover.r
+    line1 = (
+        2 * W / 3
+        - FC * (hm + rm) / Lm
+        - 2 * W / 3
+        - FC * (hm + rm) / Lm
+        - 2 * Mk / (2 * Lm + 3 * rm)
+    )
+    rows.append(
+        Comparison(
+            "Eq. 16 line 1: R'_AZ (W = 6.435 N, F_B = 0.1 N, F_C = 1 N, M_k0 = 3 N*mm)",
+            round(line1, 4),
+            round(s.vertical[0], 4),
+            "N",
+            0.01,
+            erratum="e2",
+            note="printed line garbled; ours R'_AZ = R'_EZ - R'_BZ with the spring term",
+        )
+    )
+    t1 = Table(
+        "Eqs. 12-16: wheel A against the step (whole weight at D)",
+        rows,
+        "Eq. 15 coefficients per N*m of preload; Eq. 16's first line evaluated as printed.",
+    )
+    # Eq. 18 in the Table IV pose, W at D
+    rows = []
+    pose = rb.solve_pose(rover, (rover.r, 0, 0))
+    A, B, C, D, E = (np.array(q) for q in (pose.A, pose.B, pose.C, pose.D, pose.E))
+    R_CZ = W * (D[0] - E[0]) / (C[0] - E[0])
+    R_EZ = W * (C[0] - D[0]) / (C[0] - E[0])
+    eq18 = (R_EZ * (B[0] - E[0]) / (B[0] - A[0]), R_EZ * (E[0] - A[0]) / (B[0] - A[0]), R_CZ)
+    st = rb.static_reactions(rover, pose, mass_model="body").vertical
+    pr = rb.against_step(rover, "B", (0, 0, 0), F_DEFAULT, "body").vertical
+    for i, w in enumerate("ABC"):
+        rows.append(
+            Comparison(
+                f"Eq. 18 R_{w}Z, B resting on the ground",
+                round(eq18[i], 4),
+                round(st[i], 4),
+                "N",
+                1e-4,
+                note="printed form, pose's own projections (Eq. 19)",
+            )
+        )
+    for i, w in enumerate("ABC"):
+        rows.append(
+            Comparison(
+                f"Eq. 18 R_{w}Z, B pressed against the face (no drive)",
+                round(eq18[i], 4),
+                round(pr[i], 4),
+                "N",
+                1e-4,
+                erratum="e10" if i < 2 else "",
+                note="B's friction acts at the face, x_B - r, 1 mm ahead of E"
+                if i < 2
+                else "rocker unchanged",
+            )
+        )
+    # Eq. 21 in the Table V pose, W at D, spring 3 N*mm / 20 N*mm/rad, F_A = 0.4, F_B = 1.3
+    rvs = rover.with_(spring_preload=0.003, spring_k=0.020)
+    FA, FB = 0.4, 1.3
+    s = rb.against_step(rvs, "C", (FA, FB, 0.0), F_DEFAULT, "body")
+    A, B, C, D, E = (np.array(q) for q in (s.pose.A, s.pose.B, s.pose.C, s.pose.D, s.pose.E))
+    Mk, rr = s.spring_moment, rover.r
+    R_CZ = (W * (D[0] - E[0]) - (FA + FB) * (E[1] - C[1]) - Mk) / ((C[0] - E[0]) - rr)
+    R_EZ = W - R_CZ
+    R_BZ = (FB * (rr + E[1] - B[1]) + R_EZ * (E[0] - A[0]) - FA * (rr + E[1] - A[1]) - Mk) / (
+        B[0] - A[0]
+    )
+    printed = (R_EZ - R_BZ, R_BZ, R_CZ)
+    for i, w in enumerate("ABC"):
+        rows.append(
+            Comparison(
+                f"Eq. 21 R_{w}Z (F_A = 0.4 N, F_B = 1.3 N, M_k = 7.5 N*mm)",
+                round(printed[i], 4),
+                round(s.vertical[i], 4),
+                "N",
+                1e-4,
+                erratum="e11" if i < 2 else "",
+                note="printed -F_A[r+(EA)_z] - M_k; derived +, +" if i < 2 else "as printed",
+            )
+        )
+    rows.append(Comparison("Eq. 21 R_CX = F_A + F_B", FA + FB, round(s.push, 6), "N", 1e-9))
+    t2 = Table(
+        "Eqs. 18-21: wheels B and C against the step (whole weight at D)",
+        rows,
+        "Printed closed forms evaluated with the pose's own projections (Eq. 19) "
+        "beside the general model.",
+    )
+    return [t1, t2]
+
+
+def _tables_IV_V(rover: rb.Rover) -> Table:
+    rows = []
+    rv = rover.with_(m_wheel=M_WHEEL_TABLES)
+    for name, tab, wheel in (("IV", P.TABLE_IV, "B"), ("V", P.TABLE_V, "C")):
+        st = rb.static_reactions(rv, rb.solve_pose(rv, [x / 1000 for x in tab[0]])).vertical
+        pr = rb.against_step(rv, wheel, (0, 0, 0), F_DEFAULT, "wheels").vertical
+        for i, w in enumerate("ABC"):
+            rows.append(
+                Comparison(
+                    f"Table {name} R_{w}, resting (static_reactions)",
+                    tab[3][i],
+                    round(st[i], 4),
+                    "N",
+                    0.0051,
+                    note=f"m_wheel = {M_WHEEL_TABLES} kg (E3)",
+                )
+            )
+        j = "ABC".index(wheel)
+        for i, w in enumerate("ABC"):
+            same = name == "IV" and w == "C"
+            rows.append(
+                Comparison(
+                    f"Table {name} R_{w}, {wheel} pressed, zero drive (against_step)",
+                    tab[3][i],
+                    round(pr[i], 4),
+                    "N",
+                    0.0051,
+                    erratum="" if same else "e10",
+                    note=(
+                        "rocker side unchanged"
+                        if same
+                        else f"{wheel}'s vertical force at the face contact, not below its centre"
+                    ),
+                )
+            )
+        tot_bogie = (pr[0] + pr[1]) if name == "IV" else None
+        if tot_bogie is not None:
+            rows.append(
+                Comparison(
+                    "Table IV R_A + R_B, B pressed, zero drive",
+                    round(tab[3][0] + tab[3][1], 3),
+                    round(tot_bogie, 4),
+                    "N",
+                    0.01,
+                    note="the bogie's total is unchanged",
+                )
+            )
+        del j
+    return Table(
+        "Tables IV-V: reactions, resting and pressed against the step",
+        rows,
+        "The tables give the wheels resting on the ground (all reactions vertical, "
+        "through the centres). Pressed against the face with zero drive the pressed "
+        "wheel's vertical force moves to the face contact point, which moves load "
+        "within the bogie (phase B) or between rocker and bogie (phase C).",
+    )
+
+
+def _spring_table(rover: rb.Rover) -> tuple[Table, list]:
+    s19 = P.FIG19_SPRING
+    base = rover.with_(spring_preload=s19["M_k0_Nmm"] / NMM, spring_k=s19["k_Nmm_per_rad"] / NMM)
+    one = base.with_(spring_one_sided=True)
+    rows = []
+    mk_iv = rb.spring_moment(base, rb.step_pose(base, "B", base.r).psi) * NMM
+    mk_iv1 = rb.spring_moment(one, rb.step_pose(one, "B", one.r).psi) * NMM
+    mk_v = rb.spring_moment(base, rb.step_pose(base, "C", base.r).psi) * NMM
+    rows.append(
+        Comparison(
+            "Table IV pose: M_k, Eq. 14 linear",
+            P.TABLE_IV_SPRING_NMM,
+            round(mk_iv, 3),
+            "N*mm",
+            0.5,
+            erratum="e14",
+            note="paper: 'Delta psi negative, M_k can be considered zero'",
+        )
+    )
+    rows.append(
+        Comparison(
+            "Table IV pose: M_k, one-sided spring",
+            P.TABLE_IV_SPRING_NMM,
+            round(mk_iv1, 3),
+            "N*mm",
+            1e-9,
+        )
+    )
+    rows.append(
+        Comparison(
+            "Table V pose: M_k > M_k0",
+            "yes",
+            "yes" if mk_v > s19["M_k0_Nmm"] else "no",
+            note=f"M_k = {mk_v:.3f} N*mm",
+        )
+    )
+    # which reading reproduces Figs. 21-22 (phase B feasible with A idler)?
+    fig21 = [f for f in _figs() if f.key == "21"][0]
+    data = []
+    for label, rv in (("no spring", rover), ("linear", base), ("one-sided", one)):
+        for f in (F_DEFAULT, F_SECTION6):
+            for wname, (rw, mm) in _readings().items():
+                rvx = rw.with_(
+                    spring_preload=rv.spring_preload,
+                    spring_k=rv.spring_k,
+                    spring_one_sided=rv.spring_one_sided,
+                )
+                rng = rb.feasible_range(rvx, "B", "C", f, fig21.drive, mm)
+                data.append((label, f, wname, rng))
+    for label, f, wname, rng in data:
+        if wname != "W = 6.435 N at D" and not (wname == "W = 0.656 N at D" and f == F_DEFAULT):
+            continue
+        spring = "no spring" if label == "no spring" else f"M_k0 = 3 N*mm, {label} spring"
+        rows.append(
+            Comparison(
+                f"Fig. 21 (A idler), {spring}, f = {f}, {wname}",
+                "can start",
+                _can(rng),
+                erratum="" if rng is not None else "e13",
+                note=_fmt_range(rng),
+            )
+        )
+    return Table(
+        "The spring in the Table IV and V poses (M_k0 = 3 N*mm, k = 20 N*mm/rad)",
+        rows,
+        "Eq. 14 with psi0 from the flat pose; Figs. 21-22 are printed without "
+        "spring, so the rows check whether either reading of the spring changes "
+        "their conclusion.",
+    ), data
+
+
+def _fig_rows(ctx: Context, rover: rb.Rover, sec: Section) -> list[Table]:
+    rows, other = [], []
+    readings = _readings()
+    main_rv, main_mm = readings["W = 6.435 N at D"]
+    claims = P.STEP_CLAIMS
+    sweeps = {}
+    for fig in _figs():
+        sw = _sweep(main_rv, fig, main_mm)
+        sweeps[fig.key] = sw
+        fname = f"fig{fig.key}_step.png"
+        ftxt = f"f = {fig.f}" + ("" if fig.f_printed else " (assumed; not printed)")
+        _plot(ctx, fig, sw, fname, f"W = {main_rv.weight:.3f} N at D, {ftxt}")
+        sec.figures.append(
+            (
+                fname,
+                f"Fig. {fig.key}: {fig.title}; ours, W = "
+                f"{main_rv.weight:.3f} N whole at D, {ftxt}. Green: feasible "
+                "drive range; red bottom band: out of range (a wheel unloaded or "
+                "a grip limit exceeded); dotted: the first wheel to unload.",
+            )
+        )
+    rvs = {f.key: _with_spring(main_rv, f) for f in _figs()}
+    figs = {f.key: f for f in _figs()}
+    # Fig. 13
+    sw = sweeps["13"]
+    a_from = _threshold(sw, "A grip", "from")
+    c_until = _threshold(sw, "C grip", "until")
+    rng = sw.feasible_range
+    Fs13 = sw.unloading
+    a_exact = _a_grip_start(rvs["13"], figs["13"], main_mm)
+    rows.append(
+        Comparison(
+            "Fig. 13 (f = 0.5, F_B = 0): can A begin to climb?",
+            claims["13"],
+            _can(rng),
+            note=f"A's grip holds only from F_C = {a_exact:.3f} N > "
+            f"F_C* = {Fs13:.3f} N; C slips above {c_until:.3f} N",
+        )
+    )
+    rows.append(
+        Comparison(
+            "Fig. 13: R_AZ below its grip limit only beyond F_C*",
+            "yes",
+            "yes" if a_exact > Fs13 else "no",
+        )
+    )
+    del a_from
+    rows.append(
+        Comparison(
+            "Fig. 14: the wheel that unloads as F_C grows",
+            claims["14"],
+            f"{sw.unloading_wheel} unloads",
+            note=f"F_C* = {Fs13:.4f} N (no value printed)",
+        )
+    )
+    # Fig. 15
+    sw = sweeps["15"]
+    rng = sw.feasible_range
+    rows.append(
+        Comparison(
+            "Fig. 15 (f = 1): can A begin to climb?", claims["15"], _can(rng), note=_fmt_range(rng)
+        )
+    )
+    below = rng is not None and rng.high <= sw.unloading + 1e-9
+    rows.append(
+        Comparison(
+            "Fig. 15: the feasible F_C lie below F_C*, C does not slip",
+            "yes",
+            "yes" if below and rng.high_binding != "C grip" else "no",
+            note=f"F_C* = {sw.unloading:.3f} N",
+        )
+    )
+    # Fig. 16
+    sw = sweeps["16"]
+    rng = sw.feasible_range
+    dF = sw.unloading - Fs13
+    rows.append(
+        Comparison(
+            "Fig. 16 (f = 0.5, F_B = 0.05 N): can A begin to climb?",
+            claims["16"],
+            _can(rng),
+            note=f"A's grip holds only from F_C = "
+            f"{_a_grip_start(rvs['16'], figs['16'], main_mm):.3f} N",
+        )
+    )
+    rows.append(
+        Comparison(
+            "Fig. 16: F_C* vs Fig. 13",
+            claims["16 F_C*"],
+            "slightly increased" if 0 < dF < 0.05 * Fs13 else f"{dF:+.3g} N",
+            note=f"F_C* = {sw.unloading:.4f} N, {dF:+.4f} N",
+        )
+    )
+    c_until = _threshold(sw, "C grip", "until")
+    b_until = _threshold(sw, "B grip", "until")
+    rows.append(
+        Comparison(
+            "Fig. 16: C's grip (F_C <= f R_CZ) near F_C*",
+            claims["16 C grip"],
+            f"fails above {c_until:.2f} N",
+            agree=False,
+            erratum="e12",
+            note=f"read as B's grip (F_B <= f R_BZ): holds up to {b_until:.3f} N,"
+            f" just below F_C* = {sw.unloading:.3f} N",
+        )
+    )
+    # Fig. 19
+    sw = sweeps["19"]
+    rng = sw.feasible_range
+    fmin = _min_friction(rvs["19"], figs["19"], main_mm)
+    mk_need = _min_preload_nmm(rvs["19"], figs["19"], main_mm)
+    rows.append(
+        Comparison(
+            "Fig. 19 (M_k0 = 3 N*mm, F_B = 0.1 N, f = 0.5): can A begin?",
+            claims["19"],
+            _can(rng),
+            erratum="e12",
+            note=f"A's grip from F_C = "
+            f"{_a_grip_start(rvs['19'], figs['19'], main_mm):.3f} N, C's grip "
+            f"until {_threshold(sw, 'C grip', 'until'):.3f} N; needs f >= "
+            f"{fmin:.3f}, or M_k0 >= {_n(mk_need)} N*mm",
+        )
+    )
+    # Figs. 21, 22 (friction not printed)
+    for key in ("21", "22"):
+        sw = sweeps[key]
+        rng = sw.feasible_range
+        fig = figs[key]
+        rng55 = _range(rvs[key], fig, main_mm, F_SECTION6)
+        fmin = _min_friction(rvs[key], fig, main_mm)
+        rows.append(
+            Comparison(
+                f"Fig. {key}: can B begin to climb (f = {F_DEFAULT} assumed)?",
+                "can start",
+                _can(rng),
+                erratum="" if rng else "e13",
+                note=f"needs f >= {fmin:.3f}",
+            )
+        )
+        rows.append(
+            Comparison(
+                f"Fig. {key}: can B begin to climb (f = {F_SECTION6}, Section 6)?",
+                "can start",
+                _can(rng55),
+                note=_fmt_range(rng55),
+            )
+        )
+    resp = rb.step_response(rvs["21"], "B", main_mm)
+    rA = resp.normal_per_drive[0][2]
+    rB = resp.pressed_per_drive[2]
+    rows.append(
+        Comparison(
+            "Fig. 21: R_AZ vs F_C",
+            claims["21 R_AZ"],
+            "grows with F_C" if rA > 0 else "falls with F_C",
+            note=f"d R_AZ/d F_C = {rA:+.4f}",
+        )
+    )
+    rows.append(
+        Comparison(
+            "Fig. 21: B's friction needed (R_BZ) vs F_C",
+            claims["21 R_BZ"],
+            "falls with F_C" if rB < 0 else "grows with F_C",
+            note=f"d R_BZ/d F_C = {rB:+.4f}",
+        )
+    )
+    rCA = resp.normal_per_drive[2][0]
+    rows.append(
+        Comparison(
+            "Fig. 22: R_CZ (C's driving capacity) vs F_A",
+            claims["22 R_CZ"],
+            "unchanged by F_A" if abs(rCA) < 1e-9 else f"{rCA:+.3g} per N",
+        )
+    )
+    sw22 = sweeps["22"]
+    a_from = _threshold(sw22, "A grip", "from")
+    rows.append(
+        Comparison(
+            "Fig. 22: A (F_A = 1 N) keeps its grip only for higher F_C",
+            "yes",
+            "yes" if a_from and a_from > 0 else "no",
+            note=f"A's grip holds from F_C = {_n(a_from)} N",
+        )
+    )
+    rBA = resp.pressed_per_drive[0]
+    rows.append(
+        Comparison(
+            "Fig. 22: R_BZ increases with the push (F_A)",
+            "increases",
+            "unchanged" if abs(rBA) < 1e-9 else f"{rBA:+.3g} per N",
+            erratum="e13",
+            agree=abs(rBA) > 1e-9 and rBA > 0,
+            note="F_A acts at A's contact, at the height of B's face contact: "
+            "no moment; only B's grip limit f (F_A + F_C) grows",
+        )
+    )
+    # Figs. 25, 26
+    resp25 = rb.step_response(rvs["25"], "C", main_mm)
+    rB = resp25.normal_per_drive[1][1]
+    rC = resp25.pressed_per_drive[1]
+    rows.append(
+        Comparison(
+            "Fig. 25: R_BZ vs F_B",
+            claims["25 R_BZ"],
+            "grows with F_B" if rB > 0 else "falls with F_B",
+            note=f"d R_BZ/d F_B = {rB:+.4f}",
+        )
+    )
+    rows.append(
+        Comparison(
+            "Fig. 25: C's vertical friction vs F_B",
+            claims["25 R_CZ"],
+            "falls with F_B" if rC < 0 else "grows with F_B",
+            note=f"d R_CZ/d F_B = {rC:+.4f}",
+        )
+    )
+    for key in ("25", "26"):
+        sw = sweeps[key]
+        fig = figs[key]
+        rng55 = _range(rvs[key], fig, main_mm, F_SECTION6)
+        fmin = _min_friction(rvs[key], fig, main_mm)
+        rows.append(
+            Comparison(
+                f"Fig. {key}: can C begin to climb (f = {F_DEFAULT} assumed)?",
+                "can start",
+                _can(sw.feasible_range),
+                erratum="" if sw.feasible_range else "e13",
+                note=f"needs f >= {fmin:.3f}",
+            )
+        )
+        rows.append(
+            Comparison(
+                f"Fig. {key}: can C begin to climb (f = {F_SECTION6})?",
+                "can start",
+                _can(rng55),
+                note=_fmt_range(rng55),
+            )
+        )
+    resp26 = rb.step_response(rvs["26"], "C", main_mm)
+    dM = resp26.spring_moment
+    d = {
+        "A": resp26.normal_per_moment[0] * dM,
+        "B": resp26.normal_per_moment[1] * dM,
+        "C": resp26.pressed_per_moment * dM,
+    }
+    for w in "BAC":
+        rows.append(
+            Comparison(
+                f"Fig. 26 vs 25: spring's effect on R_{w}Z",
+                claims[f"26 R_{w}Z"],
+                "increases" if d[w] > 0 else "decreases",
+                note=f"{d[w]:+.4f} N at M_k = {dM * NMM:.2f} N*mm, any F_B",
+            )
+        )
+    # other readings of the weight and mass model
+    for wname, (rv, mm) in readings.items():
+        if wname == "W = 6.435 N at D":
+            continue
+        for fig in _figs():
+            rvx = _with_spring(rv, fig)
+            rng = _range(rvx, fig, mm)
+            paper = (
+                "can start" if fig.key in ("15", "19", "21", "22", "25", "26") else ("cannot start")
+            )
+            fmin = _min_friction(rvx, fig, mm)
+            note = _fmt_range(rng) + f"; needs f >= {_n(fmin)}"
+            if fig.key == "19":
+                note += f"; or M_k0 >= {_n(_min_preload_nmm(rvx, fig, mm))} N*mm"
+            other.append(
+                Comparison(
+                    f"Fig. {fig.key}, {wname}, f = {fig.f}",
+                    paper,
+                    _can(rng),
+                    erratum=""
+                    if _can(rng) == paper
+                    else ("e12" if fig.key in ("16", "19") else "e13"),
+                    note=note,
+                )
+            )
+    _write_summary_csv(ctx, sweeps)
+    return [
+        Table(
+            "Figs. 13-26: the paper's conclusions against our derivation",
+            rows,
+            f"Ours with the stated masses, W = {main_rv.weight:.3f} N, whole weight at D "
+            "(Section 4's assumption; the printed 'W = 0.656 N' is the mass in kg, E3). "
+            f"Figs. 21-26 print no friction: f = {F_DEFAULT} (Section 4) and "
+            f"{F_SECTION6} (Section 6 static) are both shown.",
+        ),
+        Table(
+            "Figs. 13-26 under other readings of the weight and mass model",
+            other,
+            "'W = 0.656 N at D' takes the printed number as a weight in N (g = 1 m/s^2 "
+            "with the stated masses); 'wheel masses' puts 0.052 kg at each wheel centre.",
+        ),
+    ]
+
+
+def _a_grip_start(rv, fig: _Fig, mass_model) -> float:
+    """Exact F_C from which A's face friction is within its limit (Eq. 10 as equality)."""
+    resp = rb.step_response(rv, "A", mass_model)
+    F = list(fig.drive)
+    F[2] = 0.0
+    t0, tr = float(resp.pressed(F)), resp.pressed_per_drive[2]
+    n0, nr = resp.normal(F)[0], resp.normal_per_drive[0][2]
+    return (t0 - fig.f * n0) / (fig.f * nr - tr)
+
+
+def _n(v) -> str:
+    return "n/a" if v is None else f"{v:.3f}"
+
+
+def _write_summary_csv(ctx: Context, sweeps: dict) -> None:
+    with open(ctx.data / "step_phases_summary.csv", "w", newline="") as fh:
+        wr = csv.writer(fh)
+        wr.writerow(
+            [
+                "figure",
+                "friction",
+                "unloading_N",
+                "unloading_wheel",
+                "feasible_low_N",
+                "feasible_high_N",
+                "low_binding",
+                "high_binding",
+            ]
+        )
+        for key, sw in sweeps.items():
+            r = sw.feasible_range
+            wr.writerow(
+                [
+                    key,
+                    sw.friction.friction,
+                    _n(sw.unloading),
+                    sw.unloading_wheel or "",
+                    *(
+                        ("", "", "", "")
+                        if r is None
+                        else (f"{r.low:.5f}", f"{r.high:.5f}", r.low_binding, r.high_binding)
+                    ),
+                ]
+            )
+
+
+def build(ctx: Context) -> Section:
+    rover = rb.Rover.paper()
+    sec = Section(
+        "Sections 3-5: a wheel against a step, the torsion spring",
+        intro=(
+            "Each phase of the climb is the general equilibrium model with one wheel pressed "
+            "against the vertical face of a step of height r (A: all wheels below; B: A on "
+            "top, the Table IV pose; C: A and B on top, the Table V pose). The pressed wheel "
+            "receives a horizontal push and a vertical friction force at its face contact "
+            "(the centre height); the wheels on the ground drive with F_A, F_B, F_C; grip "
+            "limits f N (Eq. 9 with c = 0). The forces are affine in the drives and the "
+            "spring moment, so F_C* (where a wheel unloads) and the feasible drive range "
+            "are solved exactly from the linear conditions, no search.\n\n"
+            "The spring: M_k = M_k0 + k (psi - psi0), psi0 from the flat pose (Eq. 14)."
+        ),
+    )
+    sec.tables += _eq_tables(rover)
+    sec.tables.append(_tables_IV_V(rover))
+    t, _data = _spring_table(rover)
+    sec.tables.append(t)
+    sec.tables += _fig_rows(ctx, rover, sec)
+    sec.text_after = (
+        "Where our model and the paper disagree, see docs/errata.md E2, E10-E14: the garbled "
+        "first line of Eq. 16 (E2); Eq. 18 is the resting split, with B pressed its friction "
+        "acts at the face (E10); two signs of Eq. 21 (E11); Fig. 16's C-grip remark and "
+        "Fig. 19's claim are not reproduced under any reading of the weight (E12); "
+        "Figs. 21-26 print no friction and need f slightly above 0.5 in our model (E13); "
+        "the spring in the Table IV pose (E14)."
+    )
+    return sec

@@ -6,6 +6,14 @@ N*m, rad.  The paper's rover (Cosenza et al., Robotica 2023, Table I) is
 ``Rover.paper()``.
 """
 
+from rbtools._generated import backend, backend_info
+from rbtools.batch import (
+    PoseBatch,
+    ReactionsBatch,
+    reactions_batch,
+    solve_pose_batch,
+    static_reactions_batch,
+)
 from rbtools.climbing import (
     DriveRange,
     PhaseSweep,
@@ -18,6 +26,14 @@ from rbtools.climbing import (
     step_pose,
     step_response,
     unloading_drive,
+)
+from rbtools.design import (
+    ClimbableHeight,
+    MinFriction,
+    TractionDistribution,
+    climbable_height,
+    min_friction,
+    traction_distribution,
 )
 from rbtools.geometry import Rover, h_max
 from rbtools.optimise import (
@@ -41,6 +57,13 @@ from rbtools.statics import (
 from rbtools.traction import Traction
 
 __all__ = [
+    "backend",
+    "backend_info",
+    "PoseBatch",
+    "ReactionsBatch",
+    "reactions_batch",
+    "solve_pose_batch",
+    "static_reactions_batch",
     "Friction",
     "RoverFileError",
     "load_rover_file",
@@ -56,6 +79,12 @@ __all__ = [
     "against_step",
     "face_angle",
     "step_pose",
+    "ClimbableHeight",
+    "MinFriction",
+    "TractionDistribution",
+    "climbable_height",
+    "min_friction",
+    "traction_distribution",
     "LiftOffError",
     "PreloadOptimum",
     "PreloadSolution",

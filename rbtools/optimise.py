@@ -592,9 +592,8 @@ def optimise_preload(
         names_g.append(f"flat: R_{w} disparity")
     x = ca.vertcat(*xs)
     G = ca.vertcat(*g)
-    opts = {"highs": {"output_flag": False}} if solver == "highs" else {}
-    if solver == "qpoases":
-        opts = {"printLevel": "none"}
+    opts = {"highs": {"output_flag": False}} if solver == "highs" else {"printLevel": "none"}
+    opts["error_on_fail"] = False
     S = ca.qpsol("optimise_preload", solver, {"x": x, "f": -t, "g": G}, opts)
     sol = S(lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
     stats = S.stats()

@@ -11,18 +11,19 @@ from rbtools.report import __main__ as driver
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory):
+def report(tmp_path_factory):
     """The report written once (without the dynamic scenarios) into a temporary folder."""
-    out = tmp_path_factory.mktemp("report")
-    status = driver.main(["--out", str(out), "--quiet"])
-    return out, status
+    return driver.write_report(tmp_path_factory.mktemp("report"))
 
 
 @pytest.fixture(scope="module")
-def sections(built):
-    out, _ = built
-    secs, failed = driver.build_sections(Context(out=out))
-    return secs, failed
+def built(report):
+    return report.out, report.status
+
+
+@pytest.fixture(scope="module")
+def sections(report):
+    return report.sections, report.failed
 
 
 def test_report_builds_every_section(built, sections):
@@ -33,6 +34,22 @@ def test_report_builds_every_section(built, sections):
     assert len(secs) == len(SECTIONS) + 1
     for name in ("index.md", "index.html", "errata.html"):
         assert (out / name).is_file()
+
+
+def test_driver_main_writes_and_reports(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(driver, "SECTIONS", ["rbtools.report.statics"])
+    assert driver.main(["--out", str(tmp_path), "--quiet"]) == 0
+    out, err = capsys.readouterr()
+    assert "match" in out and err == ""  # --quiet: no progress
+    assert (tmp_path / "index.md").is_file() and (tmp_path / "errata.html").is_file()
+
+
+def test_driver_main_fails_on_a_missing_anchor(tmp_path, capsys, monkeypatch):
+    bad = Section("bad", tables=[Table("t", [Comparison("a", 1.0, 2.0, erratum="e999")])])
+    monkeypatch.setattr(driver, "SECTIONS", [])
+    monkeypatch.setattr(driver, "rover_section", lambda ctx: bad)
+    assert driver.main(["--out", str(tmp_path), "--quiet"]) == 1
+    assert "e999" in capsys.readouterr().err
 
 
 def test_every_linked_erratum_exists(sections):

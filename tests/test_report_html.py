@@ -195,9 +195,9 @@ def browser():
 
 @pytest.fixture(scope="module")
 def report(tmp_path_factory) -> Path:
-    out = tmp_path_factory.mktemp("html-report")
-    assert driver.main(["--out", str(out), "--quiet"]) == 0
-    return out
+    rep = driver.write_report(tmp_path_factory.mktemp("html-report"))
+    assert not rep.failed, f"sections failed: {rep.failed}"
+    return rep.out
 
 
 def _wait_loaded(browser, session, script, tries=50):

@@ -424,3 +424,152 @@ def test_phase_sweep_equals_against_step_value_by_value(rover):
 def test_bad_input_of_the_phase_tools(rover, call, match):
     with pytest.raises(ValueError, match=match):
         call(rover)
+
+
+# -- Tables IV-V: the pressed phases against the resting loads ---------------------------
+def test_table_IV_rocker_and_bogie_total_unchanged_when_B_is_pressed(rover_tables):
+    """Table IV pose (A on top), m_wheel = 0.0595 kg (E3): with zero drive the rocker's
+    reaction R_C and the bogie's total R_A + R_B equal static_reactions (the printed
+    2.34 N and 1.62 + 2.69 N); only the bogie's split moves, because B's vertical force
+    acts at the face contact x_B - r (erratum E10)."""
+    import rbtools.paper_values as P
+
+    pose = rb.solve_pose(rover_tables, (rover_tables.r, 0, 0))
+    st_ = rb.static_reactions(rover_tables, pose, "wheels").vertical
+    pr = against_step(rover_tables, "B", (0, 0, 0), 0.5, "wheels")
+    assert pr.pose.psi == pytest.approx(pose.psi, abs=1e-12)
+    assert pr.vertical[2] == pytest.approx(st_[2], abs=1e-12)
+    assert pr.vertical[2] == pytest.approx(P.TABLE_IV[3][2], abs=0.005)
+    assert pr.vertical[0] + pr.vertical[1] == pytest.approx(st_[0] + st_[1], abs=1e-12)
+    assert pr.vertical[0] + pr.vertical[1] == pytest.approx(sum(P.TABLE_IV[3][:2]), abs=0.01)
+    assert pr.vertical[1] > st_[1] + 1.0  # B's friction carries more than its resting load
+
+
+def test_table_V_bogie_ratio_unchanged_when_C_is_pressed(rover_tables):
+    """Table V pose (A, B on top), zero drive, no spring: the bogie's split of its load
+    (R_B - W_w)/(R_A - W_w) = (AE)_x/(EB)_x is the same resting and pressed, while C's
+    vertical force moves to x_C - r (erratum E10): R_CZ = W_b (DE)_x/((EC)_x - r) +
+    W_w (EC)_x/((EC)_x - r) instead of the resting W_b (DE)_x/(EC)_x + W_w."""
+    pose = rb.solve_pose(rover_tables, (rover_tables.r, rover_tables.r, 0))
+    st_ = rb.static_reactions(rover_tables, pose, "wheels").vertical
+    pr = against_step(rover_tables, "C", (0, 0, 0), 0.5, "wheels").vertical
+    Wb, Ww, _ = loads(rover_tables, "wheels")
+    ratio = lambda Z: (Z[1] - Ww) / (Z[0] - Ww)  # noqa: E731
+    assert ratio(pr) == pytest.approx(ratio(st_), rel=1e-12)
+    A, B, C, D, E = _xz(pose)
+    r = rover_tables.r
+    assert st_[2] == pytest.approx(Wb * (D[0] - E[0]) / (C[0] - E[0]) + Ww, abs=1e-12)
+    want = (Wb * (D[0] - E[0]) + Ww * (C[0] - E[0])) / (C[0] - E[0] - r)
+    assert pr[2] == pytest.approx(want, abs=1e-12)
+
+
+def test_phase_A_rocker_and_bogie_total_match_table_II_a(rover_tables):
+    """Flat pose (Table II a), A pressed, zero drive: R_C and R_A + R_B as resting."""
+    st_ = rb.static_reactions(rover_tables, rb.flat_pose(rover_tables), "wheels").vertical
+    pr = against_step(rover_tables, "A", (0, 0, 0), 0.5, "wheels").vertical
+    assert pr[2] == pytest.approx(st_[2], abs=1e-12)
+    assert pr[0] + pr[1] == pytest.approx(st_[0] + st_[1], abs=1e-12)
+
+
+def test_spring_in_the_table_IV_pose_linear_and_one_sided(rover):
+    """Section 5.3: 'Delta psi is negative and M_k can be considered equal to zero'.
+    Eq. 14 with M_k0 = 3 N*mm, k = 20 N*mm/rad gives -1.73 N*mm; one-sided 0 (E14).
+    Table V pose: M_k = 7.50 N*mm > M_k0."""
+    rv = rover.with_(spring_preload=0.003, spring_k=0.020)
+    s = against_step(rv, "B", (0, 0, 1.0), 0.5, "body")
+    assert s.pose.psi < rb.psi0(rv)
+    assert s.spring_moment * 1000 == pytest.approx(-1.73, abs=0.01)
+    s1 = against_step(rv.with_(spring_one_sided=True), "B", (0, 0, 1.0), 0.5, "body")
+    assert s1.spring_moment == 0.0
+    assert against_step(rv, "C", (0, 1, 0), 0.5, "body").spring_moment * 1000 == pytest.approx(
+        7.50, abs=0.01
+    )
+
+
+# -- the paper's conclusions (Figs. 13-26), W = 6.435 N whole at D -----------------------
+def test_fig13_f05_A_cannot_start_and_its_grip_holds_only_beyond_fc_star(rover):
+    """Fig. 13 (f = 0.5, F_B = 0): R_AZ <= f R_AX only for F_C > F_C*; no feasible F_C.
+    Fig. 14: B is the wheel that unloads at F_C*."""
+    assert rb.feasible_range(rover, "A", "C", 0.5, mass_model="body") is None
+    Fs = rb.unloading_drive(rover, "A", "C", mass_model="body")
+    sw = rb.phase_sweep(rover, "A", "C", np.linspace(0, 1.5 * Fs, 301), 0.5, mass_model="body")
+    assert sw.unloading_wheel == "B" and sw.unloading == Fs
+    a_ok = sw.values[sw.margins["A grip"] >= 0]
+    assert a_ok.size and a_ok.min() > Fs
+    assert not sw.feasible.any()
+
+
+def test_fig15_f1_feasible_range_below_fc_star(rover):
+    """Fig. 15 (f = 1): a range of F_C below F_C* where A's friction suffices and C does
+    not slip; it ends where B unloads."""
+    rng = rb.feasible_range(rover, "A", "C", 1.0, mass_model="body")
+    Fs = rb.unloading_drive(rover, "A", "C", mass_model="body")
+    assert rng is not None and rng.low_binding == "A grip" and rng.high_binding == "B loaded"
+    assert rng.high == pytest.approx(Fs, rel=1e-12) and 0 < rng.low < rng.high
+
+
+def test_fig16_FB_005_not_enough_fc_star_slightly_up(rover):
+    """Fig. 16 (f = 0.5, F_B = 0.05 N): F_C* slightly larger than in Fig. 13, still no
+    feasible F_C; C's own grip fails far below F_C* (erratum E12)."""
+    d = (0.0, 0.05, 0.0)
+    assert rb.feasible_range(rover, "A", "C", 0.5, d, "body") is None
+    Fs13 = rb.unloading_drive(rover, "A", "C", mass_model="body")
+    Fs16 = rb.unloading_drive(rover, "A", "C", d, "body")
+    assert 0 < Fs16 - Fs13 < 0.01 * Fs13
+    sw = rb.phase_sweep(rover, "A", "C", np.linspace(0, Fs16, 401), 0.5, d, "body")
+    c_ok = sw.values[sw.margins["C grip"] >= 0]
+    assert c_ok.max() < 0.5 * Fs16
+
+
+@pytest.mark.parametrize(
+    "rv_kw,mass_model",
+    [({}, "body"), ({}, "wheels"), ({"m_wheel": 0.0595}, "body"), ({"g": 1.0}, "body")],
+)
+def test_fig19_is_not_feasible_under_any_weight_reading(rover, rv_kw, mass_model):
+    """Fig. 19 (M_k0 = 3 N*mm, k = 20 N*mm/rad, F_B = 0.1 N, f = 0.5): the paper says A
+    can begin; our derivation finds no F_C, whatever the weight (6.435, 6.656, 0.656 N)
+    or mass model (erratum E12)."""
+    rv = rover.with_(spring_preload=0.003, spring_k=0.020, **rv_kw)
+    assert rb.feasible_range(rv, "A", "C", 0.5, (0, 0.1, 0), mass_model) is None
+
+
+def test_fig19_W0656_reading_needs_about_12_Nmm(rover):
+    """With the printed 'W = 0.656 N' taken as a weight, Fig. 19's conditions become
+    feasible from about 12.0 N*mm of preload (E12)."""
+    rv = rover.with_(g=1.0)
+    assert rb.feasible_range(rv.with_(spring_preload=0.0119), "A", "C", 0.5, (0, 0.1, 0),
+                             "body") is None  # fmt: skip
+    assert rb.feasible_range(rv.with_(spring_preload=0.0121), "A", "C", 0.5, (0, 0.1, 0),
+                             "body") is not None  # fmt: skip
+
+
+@pytest.mark.parametrize("wheel,driver,drive,f_min", [
+    ("B", "C", (0, 0, 0), 0.532), ("B", "C", (1, 0, 0), 0.533), ("C", "B", (0, 0, 0), 0.545),
+])  # fmt: skip
+def test_figs_21_22_25_phases_B_C_need_f_just_above_05(rover, wheel, driver, drive, f_min):
+    """Figs. 21, 22, 25 (no friction printed): infeasible at f = 0.5, feasible at the
+    Section 6 static f = 0.55; threshold within 0.001 of f_min (erratum E13)."""
+    assert rb.feasible_range(rover, wheel, driver, 0.5, drive, "body") is None
+    assert rb.feasible_range(rover, wheel, driver, 0.55, drive, "body") is not None
+    assert rb.feasible_range(rover, wheel, driver, f_min - 0.001, drive, "body") is None
+    assert rb.feasible_range(rover, wheel, driver, f_min + 0.001, drive, "body") is not None
+
+
+def test_fig21_22_trends(rover):
+    """Fig. 21: R_AZ grows and B's friction need falls with F_C; Fig. 22: R_CZ and B's
+    friction need do not depend on F_A (A's drive acts at B's face-contact height), the
+    push and so B's limit grow with it (E13)."""
+    resp = rb.step_response(rover, "B", "body")
+    G = np.array(resp.normal_per_drive)
+    assert G[0, 2] > 0 and resp.pressed_per_drive[2] < 0
+    assert abs(G[2, 0]) < 1e-12 and abs(resp.pressed_per_drive[0]) < 1e-12
+    assert G[1, 0] == pytest.approx(1.0) and G[1, 2] == pytest.approx(1.0)  # push
+
+
+def test_fig25_26_trends(rover):
+    """Fig. 25: R_BZ grows and C's friction need falls with F_B.  Fig. 26: the spring
+    (7.5 N*mm in the Table V pose) raises R_BZ, lowers R_AZ and R_CZ."""
+    resp = rb.step_response(rover, "C", "body")
+    assert resp.normal_per_drive[1][1] > 0 and resp.pressed_per_drive[1] < 0
+    assert resp.normal_per_moment[1] > 0 > resp.normal_per_moment[0]
+    assert resp.pressed_per_moment < 0

@@ -97,3 +97,40 @@ def test_missing_artifact_fails_loudly(monkeypatch, tmp_path):
 
 def test_generated_readme_says_do_not_edit():
     assert "do not edit" in (Path(DEFAULT_OUT) / "README.md").read_text()
+
+
+# -- the C code ------------------------------------------------------------------------------
+def test_c_code_is_listed_and_matches_its_hash():
+    m = json.loads(MANIFEST.read_text())
+    meta = m.get("c_code")
+    assert meta, "generated/manifest.json lists no C code: run `make derive`"
+    p = DEFAULT_OUT / meta["file"]
+    assert p.is_file(), f"{p} missing: run `make derive`"
+    assert hashlib.sha256(p.read_bytes()).hexdigest() == meta["sha256"], (
+        f"{p} was edited: run `make derive`"
+    )
+
+
+def test_c_code_is_what_the_committed_functions_generate(tmp_path):
+    """kernels.c is CasADi's C for exactly the committed .casadi functions (and their
+    chunked maps): regenerate it from them and compare the text."""
+    from derive.export import C_FILE, write_c
+
+    m = json.loads(MANIFEST.read_text())
+    if m["versions"]["casadi"] != ca.__version__:
+        pytest.skip(f"generated with casadi {m['versions']['casadi']}, running {ca.__version__}")
+    loaded = {n: ca.Function.load(str(DEFAULT_OUT / f"{n}.casadi")) for n in BUILDERS}
+    new = write_c(tmp_path, loaded, m["functions"]).read_text()
+    assert new == (DEFAULT_OUT / C_FILE).read_text(), "kernels.c is stale: run `make derive`"
+
+
+def test_c_code_exports_every_function_and_map():
+    from derive.export import C_FILE, CHUNKS, mapped_name
+
+    m = json.loads(MANIFEST.read_text())
+    code = (DEFAULT_OUT / C_FILE).read_text()
+    for name, meta in m["functions"].items():
+        assert f"CASADI_SYMBOL_EXPORT int {name}(" in code
+        if meta.get("row_inputs"):
+            for n in CHUNKS:
+                assert f"CASADI_SYMBOL_EXPORT int {mapped_name(name, n)}(" in code

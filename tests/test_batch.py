@@ -1,0 +1,283 @@
+"""Batch paths (rbtools.batch) against the scalar API, both backends, bad rows."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import rbtools as rb
+from rbtools import _generated as g
+
+CHUNK = g.manifest()["c_code"]["chunks"][0]
+
+
+@pytest.fixture(params=["c", "serialized"])
+def backend(request, tmp_path_factory, monkeypatch):
+    """Each backend in turn; the C one compiled afresh into a temporary cache (never a
+    library left on this machine), skipped when there is no compiler."""
+    if request.param == "c":
+        if g.find_compiler() is None:
+            pytest.skip("no C compiler: the C backend is unavailable")
+        monkeypatch.setenv("RBTOOLS_CACHE_DIR", str(_fresh_cache(tmp_path_factory)))
+    info = g.set_backend(request.param)
+    assert info.name == request.param
+    yield request.param
+    monkeypatch.undo()
+    g.set_backend(None)
+
+
+_CACHE = {}
+
+
+def _fresh_cache(factory):
+    if "dir" not in _CACHE:
+        _CACHE["dir"] = factory.mktemp("rbtools-cache")
+    return _CACHE["dir"]
+
+
+def _contacts(n, seed=0, spread=0.03, slope=0.3):
+    rng = np.random.default_rng(seed)
+    H = np.zeros((n, 3))
+    H[:, 1] = rng.uniform(-spread, spread, n)
+    H[:, 2] = rng.uniform(-spread, spread, n)
+    A = rng.uniform(-slope, slope, (n, 3))
+    return H, A
+
+
+ROVERS = [
+    rb.Rover.paper(),
+    rb.Rover.paper(spring_k=0.3, spring_preload=0.02, e=0.01),
+    rb.Rover.paper(spring_k=0.5, spring_preload=-0.01, spring_one_sided=True),
+]
+
+
+def _scalar_rows(rover, H, A, mass_model="wheels", line="centre"):
+    P, Z = [], []
+    for h, a in zip(H, A):
+        p = rb.solve_pose(rover, h, a)
+        R = rb.static_reactions(rover, p, mass_model, line, on_liftoff="report")
+        P.append((p.theta1, p.theta2, p.theta3, p.theta4, p.psi))
+        Z.append((*R.vertical, R.spring_moment))
+    return np.array(P), np.array(Z)
+
+
+@pytest.mark.parametrize("rover", ROVERS)
+@pytest.mark.parametrize("mass_model", ["wheels", "body"])
+@pytest.mark.parametrize("line", ["centre", "contact"])
+def test_batch_agrees_with_scalar(backend, rover, mass_model, line):
+    n = CHUNK + 128 + 5  # a big chunk, a small chunk and single rows
+    H, A = _contacts(n, seed=3)
+    P, Z = _scalar_rows(rover, H, A, mass_model, line)
+    pb = rb.solve_pose_batch(rover, H, A)
+    got = np.column_stack([pb.theta1, pb.theta2, pb.theta3, pb.theta4, pb.psi])
+    np.testing.assert_allclose(got, P, rtol=0, atol=1e-12)
+    assert pb.valid.all() and len(pb) == n
+    rr = rb.reactions_batch(rover, H, A, mass_model, line)
+    np.testing.assert_allclose(rr.vertical, Z[:, :3], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(rr.spring_moment, Z[:, 3], rtol=1e-12, atol=1e-12)
+    np.testing.assert_array_equal(rr.lifted_off, Z[:, :3] < 0)
+
+
+@pytest.mark.parametrize("n", [1, 2, 127, 128, 129, CHUNK - 1, CHUNK, 3 * CHUNK + 131])
+def test_chunking_and_threads(backend, monkeypatch, n):
+    monkeypatch.setenv("RBTOOLS_THREADS", "2")
+    rover = ROVERS[1]
+    H, A = _contacts(n, seed=n)
+    P, Z = _scalar_rows(rover, H, A)
+    pb = rb.solve_pose_batch(rover, H, A)
+    np.testing.assert_allclose(pb.theta3, P[:, 2], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(pb.psi, P[:, 4], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(rb.static_reactions_batch(rover, H, A), Z[:, :3], atol=1e-12)
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    st.lists(
+        st.tuples(
+            st.floats(-0.04, 0.04),
+            st.floats(-0.04, 0.04),
+            st.floats(-1.2, 1.2),
+            st.floats(-1.2, 1.2),
+            st.floats(-1.2, 1.2),
+        ),
+        min_size=1,
+        max_size=40,
+    )
+)
+def test_batch_equals_scalar_row_by_row(rows):
+    """Hypothesis: any rows, reachable or not, on the active backend; the mask is
+    exactly the rows where solve_pose raises, and the rest agree to 1e-12."""
+    rover = ROVERS[1]
+    H = np.array([(0.0, r[0], r[1]) for r in rows])
+    A = np.array([r[2:] for r in rows])
+    pb = rb.solve_pose_batch(rover, H, A, on_unreachable="mask")
+    rr = rb.reactions_batch(rover, H, A, "body", "contact")
+    for i, (h, a) in enumerate(zip(H, A)):
+        try:
+            p = rb.solve_pose(rover, h, a)
+        except ValueError:
+            assert not pb.valid[i] and not rr.reachable[i]
+            assert math.isnan(pb.theta1[i]) or math.isnan(pb.theta4[i])
+            continue
+        assert pb.valid[i] and rr.reachable[i]
+        assert abs(pb.theta1[i] - p.theta1) <= 1e-12 and abs(pb.psi[i] - p.psi) <= 1e-12
+        R = rb.static_reactions(rover, p, "body", "contact", on_liftoff="report")
+        np.testing.assert_allclose(rr.vertical[i], R.vertical, rtol=1e-12, atol=1e-12)
+        assert tuple(w for w, b in zip("ABC", rr.lifted_off[i]) if b) == R.lifted_off
+        assert rr.valid[i] == R.valid
+
+
+def test_c_and_serialized_backends_agree(tmp_path, monkeypatch):
+    if g.find_compiler() is None:
+        pytest.skip("no C compiler")
+    monkeypatch.setenv("RBTOOLS_CACHE_DIR", str(tmp_path))
+    rover = ROVERS[2]
+    H, A = _contacts(2 * CHUNK + 77, seed=9, spread=0.1, slope=0.8)
+    out = {}
+    try:
+        for name in ("c", "serialized"):
+            assert g.set_backend(name).name == name
+            out[name] = (
+                rb.solve_pose_batch(rover, H, A, on_unreachable="mask"),
+                rb.reactions_batch(rover, H, A),
+            )
+    finally:
+        g.set_backend(None)
+    (pc, rc), (ps, rs) = out["c"], out["serialized"]
+    np.testing.assert_array_equal(pc.valid, ps.valid)
+    assert (~pc.valid).any() and pc.valid.any()  # both kinds of row are exercised
+    v = pc.valid
+    np.testing.assert_allclose(pc.theta3[v], ps.theta3[v], rtol=0, atol=1e-13)
+    np.testing.assert_allclose(rc.vertical[v], rs.vertical[v], rtol=1e-13, atol=1e-13)
+    np.testing.assert_array_equal(rc.lifted_off, rs.lifted_off)
+
+
+def test_compiled_library_lands_in_the_cache_keyed_by_hash(tmp_path, monkeypatch):
+    if g.find_compiler() is None:
+        pytest.skip("no C compiler")
+    monkeypatch.setenv("RBTOOLS_CACHE_DIR", str(tmp_path))
+    try:
+        info = g.set_backend("auto")
+        assert info.name == "c" and info.reason.startswith("compiled")
+        lib = g.library_path()
+        assert info.library == str(lib) and lib.parent == tmp_path
+        assert g.set_backend("auto").reason == "compiled library found in the cache"
+        m = dict(g.manifest())
+        m["c_code"] = dict(m["c_code"], sha256="0" * 64)
+        with monkeypatch.context() as mp:
+            mp.setattr(g, "manifest", lambda: m)
+            assert g.library_path() != lib  # another C file, another library
+    finally:
+        g.set_backend(None)
+
+
+def test_failed_compile_is_explicit_not_silent(tmp_path, monkeypatch, caplog):
+    monkeypatch.setenv("RBTOOLS_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(g, "find_compiler", lambda: "/bin/false")
+    try:
+        with caplog.at_level("WARNING", logger="rbtools"):
+            info = g.set_backend("auto")
+        assert info.name == "serialized" and "failed" in info.reason
+        assert any("failed" in r.message for r in caplog.records)
+        assert rb.backend() == "serialized"
+        with pytest.raises(RuntimeError, match="failed"):
+            g.set_backend("c")
+        monkeypatch.setattr(g, "find_compiler", lambda: None)
+        assert "no C compiler" in g.set_backend("auto").reason
+        with pytest.raises(RuntimeError, match="no C compiler"):
+            g.set_backend("c")
+    finally:
+        monkeypatch.undo()
+        g.set_backend(None)
+
+
+def test_backend_names():
+    assert rb.backend() in g.BACKENDS
+    assert rb.backend_info().name == rb.backend()
+    with pytest.raises(ValueError, match="backend"):
+        g.set_backend("fortran")
+
+
+# -- bad rows ------------------------------------------------------------------------------
+def test_unreachable_row_raises_naming_row_and_wheel():
+    rover = ROVERS[0]
+    H, A = _contacts(300)
+    H[17, 2] = 1.0
+    with pytest.raises(ValueError, match=r"row 17: wheel C unreachable"):
+        rb.solve_pose_batch(rover, H, A)
+    with pytest.raises(ValueError, match=r"row 17: wheel C unreachable"):
+        rb.static_reactions_batch(rover, H, A)
+    H[5, 1] = 0.5
+    with pytest.raises(ValueError, match=r"row 5: wheels A and B unreachable"):
+        rb.solve_pose_batch(rover, H, A)
+    pb = rb.solve_pose_batch(rover, H, A, on_unreachable="mask")
+    assert np.flatnonzero(~pb.valid).tolist() == [5, 17]
+    assert np.isnan(pb.theta3[[5, 17]]).all() and np.isfinite(pb.theta3[pb.valid]).all()
+    rr = rb.reactions_batch(rover, H, A)
+    assert np.flatnonzero(~rr.reachable).tolist() == [5, 17]
+    assert not rr.valid[[5, 17]].any()
+
+
+@pytest.mark.parametrize(
+    "where, value, match",
+    [
+        ("h", math.nan, r"row 4: h for wheel B must be finite"),
+        ("h", math.inf, r"row 4: h for wheel B must be finite"),
+        ("alpha", math.nan, r"row 4: alpha for wheel B must be finite"),
+        ("alpha", 1.6, r"row 4: alpha for wheel B must satisfy \|alpha\| <= pi/2"),
+    ],
+)
+def test_invalid_input_always_raises(where, value, match):
+    rover = ROVERS[0]
+    H, A = _contacts(10)
+    (H if where == "h" else A)[4, 1] = value
+    for call in (
+        lambda: rb.solve_pose_batch(rover, H, A),
+        lambda: rb.solve_pose_batch(rover, H, A, on_unreachable="mask"),
+        lambda: rb.reactions_batch(rover, H, A),
+        lambda: rb.static_reactions_batch(rover, H, A),
+    ):
+        with pytest.raises(ValueError, match=match):
+            call()
+
+
+def test_lift_off_rows():
+    rover = rb.Rover.paper(e=0.05)  # the body far forward: C unloads in some poses
+    n = 400
+    H = np.zeros((n, 3))
+    H[:, 2] = np.linspace(-0.04, 0.04, n)
+    A = np.zeros((n, 3))
+    rr = rb.reactions_batch(rover, H, A, "body", "contact")
+    lifted = np.flatnonzero(rr.lifted_off.any(axis=1))
+    assert lifted.size and rr.valid.any()
+    i = int(lifted[0])
+    R = rb.static_reactions(
+        rover, rb.solve_pose(rover, H[i], A[i]), "body", "contact", on_liftoff="report"
+    )
+    assert not R.valid and (rr.vertical[i] < 0).any()
+    with pytest.raises(rb.LiftOffError, match=rf"row {i}: wheel\(s\) "):
+        rb.static_reactions_batch(rover, H, A, "body", "contact")
+    ok = rr.valid
+    np.testing.assert_array_equal(
+        rb.static_reactions_batch(rover, H[ok], A[ok], "body", "contact"), rr.vertical[ok]
+    )
+
+
+def test_shapes_and_choices():
+    rover = ROVERS[0]
+    H, A = _contacts(6)
+    with pytest.raises(ValueError, match=r"h must have shape \(N, 3\)"):
+        rb.solve_pose_batch(rover, H[:, :2], A)
+    with pytest.raises(ValueError, match="alpha must have 6 rows"):
+        rb.solve_pose_batch(rover, H, A[:5])
+    with pytest.raises(ValueError, match="on_unreachable"):
+        rb.solve_pose_batch(rover, H, A, on_unreachable="nan")
+    with pytest.raises(ValueError, match="mass_model"):
+        rb.static_reactions_batch(rover, H, A, mass_model="lumped")
+    with pytest.raises(ValueError, match="line"):
+        rb.static_reactions_batch(rover, H, A, line="axle")
+    flat = rb.solve_pose_batch(rover, np.zeros((3, 3)))  # alpha defaults to 0
+    assert np.allclose(flat.psi, rb.flat_pose(rover).psi, atol=1e-14)
+    assert rb.static_reactions_batch(rover, H.tolist(), A.tolist()).shape == (6, 3)

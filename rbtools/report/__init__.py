@@ -12,3 +12,4 @@ SECTIONS.append("rbtools.report.climbing")  # Sections 3-5: a wheel against a st
 __all__ = ["SECTIONS", "Comparison", "Context", "Section", "Table"]
 
 SECTIONS.append("rbtools.report.dynamics")  # Section 6 (MuJoCo); runs only with --dynamics
+SECTIONS.append("rbtools.report.design")  # design answers: min/optimal preload, friction, height

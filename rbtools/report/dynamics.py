@@ -274,7 +274,7 @@ def build(ctx: Context) -> Section:
             "`--dynamics` to produce them."
         )
         return sec
-    rows = []
+    rows, extra = [], []
     for r in sc["rows"]:
         paper = P.SECTION_6_OUTCOMES.get(r["key"])
         ours = _ours(r)
@@ -283,18 +283,19 @@ def build(ctx: Context) -> Section:
             f"{r['outcome']}{tc}; travel {r['travel_m'] * 1e3:.1f} mm in {r['duration']:.1f} s; "
             f"final slip {r['final_slip']:.2f}; RTF {r['real_time_factor']:.2f}"
         )
-        if paper is None:
-            paper = "(not stated)"
+        item = f"{r['key']}: {r['title']}, f {r['friction'][0]}/{r['friction'][1]}"
+        if paper is None:  # a run the paper does not report: shown, not compared
+            extra.append([item, ours, detail])
+            continue
         rows.append(
-            Comparison(
-                f"{r['key']}: {r['title']}, f {r['friction'][0]}/{r['friction'][1]}",
-                paper,
-                ours,
-                agree=(paper == ours) if paper != "(not stated)" else True,
-                erratum="" if paper in (ours, "(not stated)") else "e30",
-                note=detail,
-            )
+            Comparison(item, paper, ours, erratum="" if paper == ours else "e30", note=detail)
         )
+    sec_extra = (
+        "**Runs the paper does not report** (not counted as comparisons):\n\n"
+        + _md_table(["run", "ours", "details"], extra)
+        if extra
+        else ""
+    )
     sec.tables.append(
         Table(
             "Scenarios (Figs. 28-32): paper outcome beside ours",
@@ -367,7 +368,7 @@ def build(ctx: Context) -> Section:
     ):
         if (out / "figures" / fname).exists():
             sec.figures.append((fname, cap))
-    sec.text_after = _text_after(out, note)
+    sec.text_after = "\n\n".join(x for x in (sec_extra, _text_after(out, note)) if x)
     return sec
 
 

@@ -99,3 +99,6 @@ STEP_CLAIMS = {
     "26 R_AZ": "decreases",
     "26 R_CZ": "decreases",
 }
+
+# Fig. 32 caption: "M_k0 = 13 Nmm" (the text says 13.5 N*mm; docs/errata.md#e21)
+FIG32_CAPTION_PRELOAD_NMM = 13.0

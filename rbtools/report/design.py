@@ -36,36 +36,30 @@ def _study(name: str):
 def _claims(rover: rb.Rover) -> list[Comparison]:
     """Section 6's multibody outcomes checked with the static model (min_friction)."""
     fs, _ = P.FRICTION_SECTION_6
+    fh = P.SECTION_6_FRICTION_HIGH[0]
     k = P.FIG19_SPRING["k_Nmm_per_rad"] / 1000
     bare = rb.min_friction(rover)
     sprung = rb.min_friction(rover.with_(spring_preload=P.MIN_PRELOAD_NMM / 1000, spring_k=k))
 
-    def row(item, paper, need, f, erratum="", note=""):
-        ours = "climbs" if need <= f else "cannot start"
+    def row(item, key, need, f, erratum="", note=""):
+        ours = "climbs" if need <= f else "stuck"
         return Comparison(
-            item, paper, ours, erratum=erratum, note=f"needs f >= {need:.4f}; {note}".strip("; ")
+            item,
+            P.SECTION_6_OUTCOMES[key],
+            ours,
+            erratum=erratum,
+            note=f"needs f >= {need:.4f}; {note}".strip("; "),
         )
 
+    M6 = P.MIN_PRELOAD_NMM
     return [
+        row(f"no spring, f_s = {fs}: front wheels (Fig. 28)", "1", bare.phases["A pressed"], fs),
+        row(f"no spring, f_s = {fs}: middle wheels (Fig. 29)", "2", bare.phases["B pressed"], fs),
+        row(f"no spring, f_s = {fs}: rear wheels (Fig. 30)", "3", bare.phases["C pressed"], fs),
+        row(f"no spring, f_s = {fh}: front wheels (Fig. 31)", "4", bare.phases["A pressed"], fh),
         row(
-            "no spring, f_s = 0.55: front wheels (Fig. 28)",
-            "cannot start",
-            bare.phases["A pressed"],
-            fs,
-        ),
-        row(
-            "no spring, f_s = 0.55: middle wheels (Fig. 29)", "climbs", bare.phases["B pressed"], fs
-        ),
-        row("no spring, f_s = 0.55: rear wheels (Fig. 30)", "climbs", bare.phases["C pressed"], fs),
-        row(
-            "no spring, f_s = 0.75: front wheels (Fig. 31)",
-            "climbs",
-            bare.phases["A pressed"],
-            0.75,
-        ),
-        row(
-            "spring 13.5 N*mm, f_s = 0.55: front wheels (Fig. 32)",
-            "climbs",
+            f"spring {M6} N*mm, f_s = {fs}: front wheels (Fig. 32)",
+            "5",
             sprung.phases["A pressed"],
             fs,
             erratum="e20",

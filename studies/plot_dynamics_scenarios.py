@@ -31,7 +31,7 @@ def main(argv: list[str]) -> int:
     if "scenarios" in what:
         rows, res = S.run_scenarios(progress=log)
         _save("scenarios", {"rows": rows,
-                            "series": {k: r.to_dict(every=2) for k, r in res.items()}})  # fmt: skip
+                            "series": {k: r.to_dict(every=3) for k, r in res.items()}})  # fmt: skip
     if "crosscheck" in what:
         _save("crosscheck", {"rows": S.crosscheck()})
     if "convergence" in what:

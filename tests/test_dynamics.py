@@ -222,3 +222,46 @@ def test_simulate_short_run_api():
     assert res.vertical_forces[i].sum() == pytest.approx(
         (2 * rv.m_body + 6 * rv.m_wheel + 4 * FAST.link_mass) * rv.g, rel=0.05
     )
+
+
+def test_vectorised_contact_forces_match_mj_contactForce():
+    """The per-wheel forces read from efc_force equal MuJoCo's mj_contactForce."""
+    from rbtools.dynamics.simulate import _wheel_contacts, start_pose
+
+    rv = rb.Rover.paper()
+    pose, terrain, _ = start_pose(rv, "front", params=FAST)
+    h = _build(rv, FAST, terrain, "full", 0.55)
+    _set_pose(h, rv, pose, "full")
+    m, d = h.model, h.data
+    d.ctrl[:] = 0.04  # push the front wheels into the step face
+    for _ in range(300):
+        mujoco.mj_step(m, d)
+    fn, fz = _wheel_contacts(h)
+    ref_n, ref_z = np.zeros(6), np.zeros(6)
+    f6 = np.zeros(6)
+    names = list(h.wheels)
+    for i in range(d.ncon):
+        c = d.contact[i]
+        g = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, x) for x in (c.geom1, c.geom2)]
+        k = 1 if g[1].startswith("g_") else 0
+        w = names.index(g[k][2:])
+        mujoco.mj_contactForce(m, d, i, f6)
+        fw = c.frame.reshape(3, 3).T @ f6[:3]
+        ref_n[w] += f6[0]
+        ref_z[w] += fw[2] if k == 1 else -fw[2]
+    assert d.ncon > 6  # the front wheels touch the face and the ground
+    np.testing.assert_allclose(fn, ref_n, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(fz, ref_z, rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.slow
+def test_front_climb_depends_on_friction():
+    """Classic rover, front wheels against the step, coarse converged step (2 ms): with
+    f 0.75/0.7 the front wheels get up; with 0.55/0.5 the run ends stuck and slipping."""
+    p = DynamicsParams(timestep=2e-3)
+    rv = rb.Rover.paper()
+    up = rb.simulate(rv, "front", (0.75, 0.7), params=p)
+    assert up.climbed and up.outcome == "climbed"
+    stuck = rb.simulate(rv, "front", (0.55, 0.5), params=p)
+    assert not stuck.climbed and stuck.outcome == "stuck, wheels slipping"
+    assert abs(stuck.x[-1]) < 0.05 * rv.r

@@ -234,7 +234,13 @@ class _Handles:
     bogie_dofs: np.ndarray
     bogie_qpos: np.ndarray
     root_body: int
-    geom_to_wheel: dict
+    wheel_lut: np.ndarray  # geom id -> wheel index, -1 for other geoms
+
+
+def _lut(ngeom: int, gid: np.ndarray) -> np.ndarray:
+    lut = np.full(ngeom, -1, dtype=int)
+    lut[gid] = np.arange(len(gid))
+    return lut
 
 
 def _build(rover, params, terrain, variant, friction, lock_wheels=False) -> _Handles:
@@ -254,7 +260,7 @@ def _build(rover, params, terrain, variant, friction, lock_wheels=False) -> _Han
         np.array([m.jnt_dofadr[j] for j in jb]),
         np.array([m.jnt_qposadr[j] for j in jb]),
         mj.mj_name2id(m, mj.mjtObj.mjOBJ_BODY, "chassis"),
-        {int(g): i for i, g in enumerate(gid)},
+        _lut(m.ngeom, gid),
     )  # fmt: skip
 
 
@@ -278,26 +284,40 @@ def _set_pose(h: _Handles, rover: Rover, pose: Pose, variant: str) -> None:
     mj.mj_forward(m, d)
 
 
+def _contacts(h: _Handles):
+    """Active wheel contacts: (wheel index, contact index, +1 if the wheel is geom2 else
+    -1) as arrays."""
+    d = h.data
+    n = d.ncon
+    if n == 0:
+        e = np.zeros(0, int)
+        return e, e, np.zeros(0)
+    g1 = d.contact.geom1[:n]
+    g2 = d.contact.geom2[:n]
+    w1, w2 = h.wheel_lut[g1], h.wheel_lut[g2]
+    w = np.where(w2 >= 0, w2, w1)
+    keep = (w >= 0) & (d.contact.efc_address[:n] >= 0)
+    idx = np.nonzero(keep)[0]
+    return w[idx], idx, np.where(w2[idx] >= 0, 1.0, -1.0)
+
+
 def _wheel_contacts(h: _Handles):
-    """Per wheel: summed normal force (N), summed vertical force (N), and the contact
-    points (list of (wheel, pos, frame))."""
-    mj = _mujoco()
-    m, d = h.model, h.data
+    """Per wheel: summed contact normal force (N) and summed vertical component of the
+    contact force on the wheel (N).  Reads the elliptic-cone constraint forces directly
+    (what ``mj_contactForce`` returns for condim 3)."""
+    d = h.data
     nw = len(h.wheels)
     fn = np.zeros(nw)
     fz = np.zeros(nw)
-    f6 = np.zeros(6)
-    for i in range(d.ncon):
-        c = d.contact[i]
-        w = h.geom_to_wheel.get(int(c.geom1), h.geom_to_wheel.get(int(c.geom2)))
-        if w is None:
-            continue
-        mj.mj_contactForce(m, d, i, f6)
-        frame = c.frame.reshape(3, 3)  # rows: normal, tangent1, tangent2 (world)
-        fw = frame.T @ f6[:3]  # force on geom2 from geom1, world
-        sign = 1.0 if int(c.geom2) == int(h.wheel_geoms[w]) else -1.0
-        fn[w] += f6[0]
-        fz[w] += sign * fw[2]
+    w, idx, sign = _contacts(h)
+    if len(idx) == 0:
+        return fn, fz
+    adr = d.contact.efc_address[idx]
+    f = np.stack([d.efc_force[adr + k] for k in range(3)], axis=1)  # contact frame
+    frame = d.contact.frame[idx].reshape(-1, 3, 3)  # rows: normal, tangent1, tangent2
+    fw = np.einsum("cij,ci->cj", frame, f)  # force on geom2, world
+    np.add.at(fn, w, f[:, 0])
+    np.add.at(fz, w, sign * fw[:, 2])
     return fn, fz
 
 
@@ -306,20 +326,19 @@ def _slip_speeds(h: _Handles, vel6: np.ndarray) -> np.ndarray:
     mj = _mujoco()
     m, d = h.model, h.data
     out = np.zeros(len(h.wheels))
-    cache: dict[int, tuple[np.ndarray, np.ndarray]] = {}
-    for i in range(d.ncon):
-        c = d.contact[i]
-        w = h.geom_to_wheel.get(int(c.geom1), h.geom_to_wheel.get(int(c.geom2)))
-        if w is None:
-            continue
-        if w not in cache:
-            mj.mj_objectVelocity(m, d, mj.mjtObj.mjOBJ_BODY, int(h.wheel_bodies[w]), vel6, 0)
-            cache[w] = (vel6[:3].copy(), vel6[3:].copy())
-        rot, lin = cache[w]
-        v = lin + np.cross(rot, c.pos - d.xpos[h.wheel_bodies[w]])
-        n = c.frame[:3]
-        vt = v - np.dot(v, n) * n
-        out[w] = max(out[w], float(np.linalg.norm(vt)))
+    w, idx, _ = _contacts(h)
+    if len(idx) == 0:
+        return out
+    rot = np.zeros((len(h.wheels), 3))
+    lin = np.zeros((len(h.wheels), 3))
+    for i in np.unique(w):
+        mj.mj_objectVelocity(m, d, mj.mjtObj.mjOBJ_BODY, int(h.wheel_bodies[i]), vel6, 0)
+        rot[i], lin[i] = vel6[:3], vel6[3:]
+    rel = d.contact.pos[idx] - d.xpos[h.wheel_bodies[w]]
+    v = lin[w] + np.cross(rot[w], rel)
+    n = d.contact.frame[idx][:, :3]
+    vt = v - np.sum(v * n, axis=1)[:, None] * n
+    np.maximum.at(out, w, np.linalg.norm(vt, axis=1))
     return out
 
 

@@ -42,7 +42,7 @@ def run_studies(out: Path, which=STUDIES, log=print) -> None:
 
     if "scenarios" in which:
         rows, res = S.run_scenarios(progress=log)
-        series = {k: r.to_dict(every=2) for k, r in res.items()}
+        series = {k: r.to_dict(every=3) for k, r in res.items()}
         _save(out, "scenarios", {"rows": rows, "series": series})
     if "crosscheck" in which:
         log("statics cross-check")

@@ -26,7 +26,7 @@ def main(argv: list[str]) -> int:
     from rbtools.dynamics import scenarios as S
 
     what = argv or ["scenarios", "crosscheck", "convergence", "friction", "sweep",
-                    "sweep_static", "render", "plots"]  # fmt: skip
+                    "sweep_static", "friction_sweep", "render", "plots"]  # fmt: skip
     log = lambda msg: print(f"[{time.strftime('%H:%M:%S')}] {msg}", flush=True)  # noqa: E731
     if "scenarios" in what:
         rows, res = S.run_scenarios(progress=log)
@@ -45,6 +45,9 @@ def main(argv: list[str]) -> int:
 
         p = DynamicsParams(friction_model="static")
         _save("sweep_static", S.preload_sweep(params=p, progress=log))
+    if "friction_sweep" in what:
+        rows = [S.friction_sweep(st, progress=log) for st in ("front", "middle", "rear")]
+        _save("friction_sweep", {"rows": rows})
     if "render" in what or "plots" in what:
         from rbtools.report import dynamics as R
 

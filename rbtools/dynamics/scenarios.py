@@ -259,3 +259,43 @@ def preload_sweep(
         "spring_k_Nmm_per_rad": k * 1e3,
         "friction": list(friction),
     }
+
+
+def friction_sweep(
+    start: str = "front",
+    rover: Rover | None = None,
+    params: DynamicsParams | None = None,
+    grid=(0.40, 0.45, 0.50, 0.55, 0.60, 0.65, 0.70, 0.75, 0.80, 0.90),
+    refine: int = 4,
+    progress: Callable[[str], None] | None = None,
+) -> dict:
+    """Smallest single friction coefficient (ground and step, ``friction_model="static"``)
+    with which the classic rover climbs from ``start``: a grid, then bisection.  For
+    comparison with the statics' ``rbtools.min_friction`` of the same phase."""
+    base = (rover or Rover.paper()).with_(spring_preload=0.0, spring_k=0.0)
+    p = (params or DynamicsParams()).with_(friction_model="static")
+    runs = []
+
+    def run(f):
+        res = simulate(base, start, (f, f), params=p)
+        runs.append({"friction": f, **res.summary()})
+        if progress:
+            progress(f"{start}: f = {f:.4f}: {res.outcome}")
+        return res.climbed
+
+    ok = [run(f) for f in grid]
+    out = {"start": start, "runs": runs, "min_friction": None, "bracket": None}
+    if not any(ok):
+        return out
+    i = ok.index(True)
+    if i == 0:
+        return {**out, "min_friction": grid[0], "bracket": [grid[0], grid[0]]}
+    lo, hi = grid[i - 1], grid[i]
+    for _ in range(refine):
+        mid = 0.5 * (lo + hi)
+        if run(mid):
+            hi = mid
+        else:
+            lo = mid
+    return {**out, "min_friction": hi, "bracket": [lo, hi],
+            "grid_monotone": all(not c for c in ok[:i]) and all(ok[i:])}  # fmt: skip

@@ -18,7 +18,10 @@ import numpy as np
 from rbtools import paper_values as P
 from rbtools.report.core import Comparison, Context, Section, Table
 
-STUDIES = ("scenarios", "crosscheck", "convergence", "friction", "sweep", "sweep_static")
+STUDIES = (
+    "scenarios", "crosscheck", "convergence", "friction", "sweep", "sweep_static",
+    "friction_sweep",
+)  # fmt: skip
 LEFT = (0, 1, 2)  # columns A_L, B_L, C_L
 COLOURS = ("tab:blue", "tab:orange", "tab:green")
 
@@ -60,6 +63,9 @@ def run_studies(out: Path, which=STUDIES, log=print) -> None:
 
         p = DynamicsParams(friction_model="static")
         _save(out, "sweep_static", S.preload_sweep(params=p, progress=log))
+    if "friction_sweep" in which:
+        rows = [S.friction_sweep(st, progress=log) for st in ("front", "middle", "rear")]
+        _save(out, "friction_sweep", {"rows": rows})
 
 
 # -- figures -------------------------------------------------------------------------
@@ -425,6 +431,27 @@ def _text_after(out: Path, note: str) -> str:
                 ],
                 rows,
             )  # fmt: skip
+        )
+    fs = _load(out, "friction_sweep")
+    if fs:
+        try:
+            import rbtools as rb
+
+            mf = rb.min_friction(rb.Rover.paper()).phases
+        except (AttributeError, ValueError):
+            mf = {}
+        wheel = {"front": "A", "middle": "B", "rear": "C"}
+        rows = []
+        for r in fs["rows"]:
+            st = mf.get(f"{wheel[r['start']]} pressed")
+            b = r.get("bracket")
+            rows.append([r["start"], "-" if b is None else f"{b[0]:.4f}-{b[1]:.4f}",
+                         "-" if st is None else f"{st:.4f}"])  # fmt: skip
+        parts.append(
+            "**Smallest friction coefficient to climb, classic rover** (one coefficient for "
+            "ground and step; MuJoCo grid + bisection bracket beside the statics' "
+            "`rbtools.min_friction`, whole rover mass model 'wheels', free drive split):\n\n"
+            + _md_table(["wheels against the step", "MuJoCo (stuck-climbs)", "statics"], rows)
         )
     fr = _load(out, "friction")
     if fr:

@@ -1,0 +1,513 @@
+"""Benchmark of the batch and scalar paths against what a user would otherwise write.
+
+Run by ``make bench`` (``python benchmarks/run.py [--rows N] [--repeat R] [--quick]``).
+On the same inputs, in one run:
+
+* pose + vertical reactions of N rows: ``rbtools.reactions_batch`` (both backends, all
+  threads and one), a hand-vectorised numpy implementation of the same closed forms,
+  ``sympy.lambdify(..., "numpy", cse=True)`` of the derivation, and
+  ``scipy.optimize.fsolve`` per row on the loop-closure equations (then a 3x3 solve);
+* scalar latency of ``solve_pose``, ``static_reactions``, ``min_preload``,
+  ``optimise_preload``;
+* a 1e5-point feasibility grid (step height x friction x preload);
+* ``make derive`` (export, and the C compile) and ``import rbtools`` times.
+
+Every timing is the best (and the median) of several repeats: the machine is shared and
+noisy.  Every baseline is checked against ours before it is timed.  Writes
+``benchmarks/results.json`` and ``benchmarks/README.md`` from the numbers of the run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(ROOT))
+
+import rbtools as rb  # noqa: E402
+from rbtools import _generated as g  # noqa: E402
+
+
+def timed(fn, repeat: int, number: int = 1) -> dict:
+    """Best and median wall time of ``fn`` (s per call) over ``repeat`` runs."""
+    ts = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        for _ in range(number):
+            fn()
+        ts.append((time.perf_counter() - t) / number)
+    return {"best": min(ts), "median": statistics.median(ts), "repeat": repeat}
+
+
+def machine() -> dict:
+    cpu = platform.processor()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    import casadi
+    import scipy
+    import sympy
+
+    return {
+        "cpu": cpu,
+        "cores": os.cpu_count(),
+        "platform": platform.platform(),
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "casadi": casadi.__version__,
+        "sympy": sympy.__version__,
+        "scipy": scipy.__version__,
+        "load_average_at_start": list(os.getloadavg()) if hasattr(os, "getloadavg") else None,
+    }
+
+
+# -- inputs ----------------------------------------------------------------------------------
+ROVER = rb.Rover.paper(spring_k=0.3, spring_preload=0.02)
+
+
+def contacts(n: int, seed: int = 0):
+    rng = np.random.default_rng(seed)
+    H = np.zeros((n, 3))
+    H[:, 1] = rng.uniform(-0.03, 0.03, n)
+    H[:, 2] = rng.uniform(-0.03, 0.03, n)
+    A = rng.uniform(-0.3, 0.3, (n, 3))
+    return H, A
+
+
+def shared(rover):
+    from rbtools.statics import loads
+
+    W_b, W_w, e = loads(rover, "wheels")
+    return rover.geometry, (W_b, W_w, e), rb.psi0(rover)
+
+
+# -- baselines -------------------------------------------------------------------------------
+def numpy_closed_forms(rover, H, A):
+    """Eqs. 6-7 (upper branch) and the vertical-force statics, written by hand."""
+    (L1, L2, L3, L4, r, gam, bet), (W_b, W_w, e), psi0 = shared(rover)
+    ca0, ca1, ca2 = np.cos(A[:, 0]), np.cos(A[:, 1]), np.cos(A[:, 2])
+    A6, B6 = L1 - L2 * math.cos(gam), -L2 * math.sin(gam)
+    C6 = (H[:, 0] - H[:, 1]) + r * (ca0 - ca1)
+    t1 = np.arcsin(-C6 / math.hypot(A6, B6)) - math.atan2(B6, A6)
+    t2 = t1 + gam
+    A7, B7 = L3 - L4 * math.cos(bet), L4 * math.sin(bet)
+    C7 = (H[:, 2] - H[:, 1]) + r * (ca2 - ca1) - L2 * np.sin(t2)
+    t3 = math.pi - np.arcsin(-C7 / math.hypot(A7, B7)) - math.atan2(B7, A7)
+    t4 = t3 - bet
+    psi = t1 - t4
+    Mk = rover.spring_preload + rover.spring_k * (psi - psi0)
+    # x of the centres (A at 0) relative to E; line "centre": forces through the centres
+    xE = L1 * np.cos(t1)
+    a = -xE
+    b = -L2 * np.cos(t2)
+    xD = L4 * np.cos(t4)
+    c = xD - L3 * np.cos(t3)
+    ZC = (c * W_w + xD * W_b - W_b * e - Mk) / c
+    S = 3 * W_w + W_b - ZC
+    q = (a + b) * W_w + Mk
+    ZA = (q - b * S) / (a - b)
+    return np.column_stack([t1, t2, t3, t4, psi]), np.column_stack([ZA, S - ZA, ZC])
+
+
+def lambdified(rover):
+    """``sympy.lambdify(..., "numpy", cse=True)`` of the derivation; returns the batch
+    function and the construction time (s)."""
+    import sympy as sp
+
+    from derive import kinematics as K
+    from derive import statics as S
+
+    t = time.perf_counter()
+    fpose = sp.lambdify(
+        [*K.GEOMETRY, *K.HEIGHTS, *K.ALPHAS],
+        [K.theta1_upper, K.theta1_upper + K.gamma, K.theta3_upper, K.theta4_upper],
+        "numpy",
+        cse=True,
+    )
+    fvert = sp.lambdify(
+        [*K.GEOMETRY, S.theta1, S.theta4, *S.ANGLES, S.lam, *S.LOADS, S.M_k],
+        S.vertical_reactions(),
+        "numpy",
+        cse=True,
+    )
+    build = time.perf_counter() - t
+    geom, ld, psi0 = shared(rover)
+
+    def run(H, A):
+        h, a = H.T, A.T
+        t1, t2, t3, t4 = fpose(*geom, *h, *a)
+        psi = t1 - t4
+        Mk = rover.spring_preload + rover.spring_k * (psi - psi0)
+        Z = fvert(*geom, t1, t4, *a, 0.0, *ld, Mk)
+        return np.column_stack([t1, t2, t3, t4, psi]), np.column_stack(np.broadcast_arrays(*Z))
+
+    return run, build
+
+
+def fsolve_rows(rover, H, A):
+    """Per row: ``scipy.optimize.fsolve`` on the loop closure (Eqs. 4-5) from the flat
+    pose, then the three vertical-force equilibrium equations by ``numpy.linalg.solve``."""
+    from scipy.optimize import fsolve
+
+    (L1, L2, L3, L4, r, gam, bet), (W_b, W_w, e), psi0 = shared(rover)
+    fp = rb.flat_pose(rover)
+    x0 = np.array([fp.theta1, fp.theta4])
+    P, Z = [], []
+    for h, al in zip(H, A):
+        zA, zB, zC = h + r * np.cos(al)
+
+        def res(x, zA=zA, zB=zB, zC=zC):
+            t1, t4 = x
+            return [
+                zA + L1 * math.sin(t1) - zB - L2 * math.sin(t1 + gam),
+                zB + L2 * math.sin(t1 + gam) + L4 * math.sin(t4) - zC - L3 * math.sin(t4 + bet),
+            ]
+
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # slow progress near the root
+            t1, t4 = fsolve(res, x0, xtol=1e-13)
+        t2, t3 = t1 + gam, t4 + bet
+        psi = t1 - t4
+        Mk = rover.spring_preload + rover.spring_k * (psi - psi0)
+        xE = L1 * math.cos(t1)
+        a, b = -xE, -L2 * math.cos(t2)
+        xD = L4 * math.cos(t4)
+        c = xD - L3 * math.cos(t3)
+        M = np.array([[1.0, 1.0, 1.0], [a, b, 0.0], [0.0, 0.0, c]])
+        rhs = np.array([3 * W_w + W_b, (a + b) * W_w + Mk, c * W_w + xD * W_b - W_b * e - Mk])
+        P.append((t1, t2, t3, t4, psi))
+        Z.append(np.linalg.solve(M, rhs))
+    return np.array(P), np.array(Z)
+
+
+def ours(rover, H, A):
+    pb = rb.solve_pose_batch(rover, H, A)
+    P = np.column_stack([pb.theta1, pb.theta2, pb.theta3, pb.theta4, pb.psi])
+    return P, rb.static_reactions_batch(rover, H, A)
+
+
+# -- parts ----------------------------------------------------------------------------------
+def bench_batch(n: int, repeat: int, n_fsolve: int) -> dict:
+    H, A = contacts(n)
+    P_ref, Z_ref = ours(ROVER, H, A)
+    out = {"rows": n, "methods": {}}
+
+    def record(name, fn, rows, check=None, note=""):
+        if check is not None:
+            P, Z = check
+            m = slice(0, len(P))
+            dP = float(np.max(np.abs(P - P_ref[m])))
+            dZ = float(np.max(np.abs(Z - Z_ref[m])))
+        else:
+            dP = dZ = 0.0
+        t = timed(fn, repeat if rows >= 1000 else 1)
+        out["methods"][name] = {
+            "rows": rows,
+            "best_s": t["best"],
+            "median_s": t["median"],
+            "rows_per_s": rows / t["best"],
+            "rows_per_s_median": rows / t["median"],
+            "max_dev_angles_rad": dP,
+            "max_dev_reactions_N": dZ,
+            "note": note,
+        }
+        best, med = rows / t["best"] / 1e6, rows / t["median"] / 1e6
+        print(f"  {name:<44} {best:9.3f} M rows/s (median {med:.3f})")
+
+    saved = os.environ.get("RBTOOLS_THREADS")
+    for be in ("c", "serialized"):
+        try:
+            g.set_backend(be)
+        except RuntimeError as exc:
+            print(f"  backend {be} unavailable: {exc}")
+            continue
+        for th in (str(os.cpu_count() or 1), "1"):
+            os.environ["RBTOOLS_THREADS"] = th
+            record(
+                f"rbtools.reactions_batch [{be}, {th} thr]",
+                lambda: rb.reactions_batch(ROVER, H, A),
+                n,
+                note="pose + spring + reactions + masks, one kernel",
+            )
+        os.environ["RBTOOLS_THREADS"] = str(os.cpu_count() or 1)
+        record(
+            f"solve_pose_batch+static_reac. [{be}]",
+            lambda: ours(ROVER, H, A),
+            n,
+            check=ours(ROVER, H, A),
+            note="two calls (pose twice), errors checked",
+        )
+    if saved is None:
+        os.environ.pop("RBTOOLS_THREADS", None)
+    else:
+        os.environ["RBTOOLS_THREADS"] = saved
+    g.set_backend(None)
+    record("numpy hand-vectorised", lambda: numpy_closed_forms(ROVER, H, A), n,
+           check=numpy_closed_forms(ROVER, H, A), note="1 thread (numpy ufuncs)")  # fmt: skip
+    run, build = lambdified(ROVER)
+    out["lambdify_build_s"] = build
+    record("sympy.lambdify numpy cse", lambda: run(H, A), n, check=run(H, A),
+           note=f"1 thread; construction {build:.2f} s not included")  # fmt: skip
+    Hs, As = H[:n_fsolve], A[:n_fsolve]
+    record("scipy fsolve per row", lambda: fsolve_rows(ROVER, Hs, As), n_fsolve,
+           check=fsolve_rows(ROVER, Hs, As), note=f"{n_fsolve} rows timed")  # fmt: skip
+    return out
+
+
+def bench_scalar(repeat: int) -> dict:
+    out = {}
+    r = ROVER
+    pose = rb.solve_pose(r, (0.0, 0.01, 0.0), (0.0, 0.1, 0.0))
+
+    def lat(name, fn, number):
+        fn()
+        t = timed(fn, repeat, number)
+        out[name] = {"best_us": t["best"] * 1e6, "median_us": t["median"] * 1e6}
+        print(f"  {name:<44} {t['best'] * 1e6:9.2f} us (median {t['median'] * 1e6:.2f})")
+
+    for be in ("c", "serialized"):
+        try:
+            g.set_backend(be)
+        except RuntimeError:
+            continue
+        h, a = (0.0, 0.01, 0.0), (0.0, 0.1, 0.0)
+        lat(f"solve_pose [{be}]", lambda h=h, a=a: rb.solve_pose(r, h, a), 20000)
+        lat(f"static_reactions [{be}]", lambda: rb.static_reactions(r, pose), 20000)
+    g.set_backend(None)
+    if hasattr(rb, "min_preload"):
+        lat("min_preload", lambda: rb.min_preload(r, 0.6), 2000)
+    if hasattr(rb, "optimise_preload"):
+        lat(
+            "optimise_preload (warm)",
+            lambda: rb.optimise_preload(r, 0.6, allow_infeasible=True),
+            50,
+        )
+    return out
+
+
+def _need(rover, f, h) -> float:
+    """min_preload, or inf where no preload makes the start possible (it raises)."""
+    try:
+        return rb.min_preload(rover, float(f), step_height=float(h))
+    except ValueError:
+        return math.inf
+
+
+def bench_grid(repeat: int) -> dict | None:
+    """Feasibility of starting the climb (first wheel against the step) over step height
+    x friction x preload: feasible where the preload is at least ``min_preload``."""
+    if not hasattr(rb, "min_preload"):
+        return None
+    heights = np.linspace(0.005, 0.06, 50)
+    frictions = np.linspace(0.3, 1.0, 50)
+    preloads = np.linspace(0.0, 0.1, 40)
+    r = rb.Rover.paper()
+    impl = "scalar min_preload per (height, friction)"
+    batch = getattr(rb, "min_preload_batch", None)
+
+    def run():
+        if batch is not None:
+            Hh, Ff = np.meshgrid(heights, frictions, indexing="ij")
+            need = batch(r, Ff.ravel(), step_height=Hh.ravel()).reshape(Hh.shape)
+        else:
+            need = np.array([[_need(r, f, h) for f in frictions] for h in heights])
+        return preloads[None, None, :] >= need[:, :, None]
+
+    if batch is not None:
+        impl = "rbtools.min_preload_batch over (height, friction)"
+    feas = run()
+    t = timed(run, repeat)
+    pts = feas.size
+    print(f"  grid {pts} points ({impl}): {t['best']:.3f} s (median {t['median']:.3f})")
+    return {
+        "points": int(pts),
+        "shape": list(feas.shape),
+        "feasible_fraction": float(feas.mean()),
+        "best_s": t["best"],
+        "median_s": t["median"],
+        "implementation": impl,
+    }
+
+
+def bench_derive_and_import(repeat: int) -> dict:
+    py = sys.executable
+    ts = []
+    with tempfile.TemporaryDirectory() as d:
+        for _ in range(max(1, repeat // 2)):
+            t = time.perf_counter()
+            subprocess.run(
+                [py, "-m", "derive.export", "--out", d, "--no-compile"],
+                cwd=ROOT,
+                check=True,
+                capture_output=True,
+            )
+            ts.append(time.perf_counter() - t)
+        cts = []
+        for i in range(max(1, repeat // 2)):
+            cache = Path(d) / f"cache{i}"
+            t = time.perf_counter()
+            g.compile_c(cache=cache)
+            cts.append(time.perf_counter() - t)
+    code = "import time; t = time.perf_counter(); import rbtools; print(time.perf_counter() - t)"
+    its = []
+    for _ in range(max(5, repeat)):
+        res = subprocess.run([py, "-c", code], cwd=ROOT, check=True, capture_output=True, text=True)
+        its.append(float(res.stdout.strip()))
+    chk = "import sys, rbtools; rbtools.solve_pose_batch; print('sympy' in sys.modules)"
+    sym = subprocess.run([py, "-c", chk], cwd=ROOT, check=True, capture_output=True, text=True)
+    out = {
+        "derive_export_s": {"best": min(ts), "median": statistics.median(ts)},
+        "c_compile_s": {"best": min(cts), "median": statistics.median(cts)},
+        "import_s": {"best": min(its), "median": statistics.median(its)},
+        "import_pulls_sympy": sym.stdout.strip() == "True",
+    }
+    print(
+        f"  derive export {min(ts):.2f} s, C compile {min(cts):.2f} s, "
+        f"import rbtools {min(its) * 1e3:.0f} ms (median {statistics.median(its) * 1e3:.0f})"
+    )
+    return out
+
+
+# -- report ---------------------------------------------------------------------------------------
+def readme(res: dict) -> str:
+    m = res["machine"]
+    b = res["batch"]["methods"]
+    best_ours = max(
+        (v for k, v in b.items() if k.startswith("rbtools.")), key=lambda v: v["rows_per_s"]
+    )
+    name_ours = next(k for k, v in b.items() if v is best_ours)
+    np_rate = b["numpy hand-vectorised"]["rows_per_s"]
+    fs_rate = b["scipy fsolve per row"]["rows_per_s"]
+    lines = [
+        "# Benchmarks",
+        "",
+        "Written by `benchmarks/run.py` (`make bench`) from the run recorded in",
+        "`results.json`; do not edit by hand.  Times are best-of-n (medians in brackets)",
+        "on a shared, noisy machine.",
+        "",
+        f"Machine: {m['cpu']}, {m['cores']} cores, {m['platform']}; Python {m['python']},",
+        f"numpy {m['numpy']}, casadi {m['casadi']}, sympy {m['sympy']}, scipy {m['scipy']};",
+        f"load average at start {m['load_average_at_start']}.  Run {res['date']}.",
+        f"Default backend: `{res['backend']['name']}` ({res['backend']['reason']}).",
+        "",
+        f"## Pose + vertical reactions, {res['batch']['rows']:,} rows",
+        "",
+        "| method | M rows/s best | (median) | vs fsolve | vs best ours | max dev angles (rad) | max dev Z (N) | note |",  # noqa: E501
+        "|---|---:|---:|---:|---:|---:|---:|---|",
+    ]
+    for k, v in b.items():
+        lines.append(
+            f"| {k} | {v['rows_per_s'] / 1e6:.3f} | ({v['rows_per_s_median'] / 1e6:.3f}) | "
+            f"{v['rows_per_s'] / fs_rate:,.0f}x | "
+            f"{v['rows_per_s'] / best_ours['rows_per_s']:.3f} | "
+            f"{v['max_dev_angles_rad']:.1e} | {v['max_dev_reactions_N']:.1e} | {v['note']} |"
+        )
+    lines += [
+        "",
+        f"Best of ours: {name_ours}, {best_ours['rows_per_s'] / 1e6:.2f} M rows/s = "
+        f"{best_ours['rows_per_s'] / fs_rate:,.0f}x fsolve, "
+        f"{best_ours['rows_per_s'] / np_rate:.2f}x hand-vectorised numpy.",
+        "",
+        "## Scalar latency",
+        "",
+        "| call | best (us) | median (us) |",
+        "|---|---:|---:|",
+    ]
+    for k, v in res["scalar"].items():
+        lines.append(f"| {k} | {v['best_us']:.2f} | {v['median_us']:.2f} |")
+    gr = res.get("grid")
+    lines += ["", "## Feasibility grid", ""]
+    if gr:
+        lines.append(
+            f"{gr['points']:,} points (step height x friction x preload, shape {gr['shape']}; "
+            f"{gr['implementation']}): {gr['best_s']:.3f} s best ({gr['median_s']:.3f} s "
+            f"median); feasible fraction {gr['feasible_fraction']:.3f}."
+        )
+    else:
+        lines.append("(rbtools.min_preload not available)")
+    d = res["derive_import"]
+    lines += [
+        "",
+        "## Build and import",
+        "",
+        f"- `make derive` export (SymPy -> CasADi -> files): {d['derive_export_s']['best']:.2f} s "
+        f"best ({d['derive_export_s']['median']:.2f} s median)",
+        f"- compiling `generated/kernels.c` (gcc {' '.join(g.CFLAGS)}): "
+        f"{d['c_compile_s']['best']:.2f} s best",
+        f"- `import rbtools`: {d['import_s']['best'] * 1e3:.0f} ms best "
+        f"({d['import_s']['median'] * 1e3:.0f} ms median); imports sympy: "
+        f"{d['import_pulls_sympy']}",
+        "",
+        "## Targets (issue 5)",
+        "",
+    ]
+    sc = res["scalar"]
+    checks = [
+        ("pose + reactions >= 5 M rows/s", best_ours["rows_per_s"] >= 5e6),
+        (">= 500x fsolve", best_ours["rows_per_s"] / fs_rate >= 500),
+        ("no slower than the best numpy baseline",
+         best_ours["rows_per_s"] >= max(np_rate, b["sympy.lambdify numpy cse"]["rows_per_s"])),
+        ("scalar min_preload < 20 us", "min_preload" in sc and sc["min_preload"]["best_us"] < 20),
+        ("optimise_preload < 1 ms warm", "optimise_preload (warm)" in sc
+         and sc["optimise_preload (warm)"]["best_us"] < 1000),
+        ("1e5 grid < 1 s", bool(gr) and gr["best_s"] < 1.0),
+        ("import < 0.3 s", d["import_s"]["best"] < 0.3),
+    ]  # fmt: skip
+    for name, ok in checks:
+        lines.append(f"- {'met' if ok else 'NOT met'}: {name}")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--rows", type=int, default=1_000_000)
+    ap.add_argument("--fsolve-rows", type=int, default=2000)
+    ap.add_argument("--repeat", type=int, default=7)
+    ap.add_argument("--quick", action="store_true", help="1e5 rows, 3 repeats, no files")
+    args = ap.parse_args(argv)
+    if args.quick:
+        args.rows, args.repeat, args.fsolve_rows = 100_000, 3, 300
+    info = rb.backend_info()
+    res = {
+        "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+        "machine": machine(),
+        "backend": {"name": info.name, "reason": info.reason},
+    }
+    print(f"backend: {info.name} ({info.reason}); {res['machine']['cpu']}")
+    print("batch:")
+    res["batch"] = bench_batch(args.rows, args.repeat, args.fsolve_rows)
+    print("scalar:")
+    res["scalar"] = bench_scalar(args.repeat)
+    print("grid:")
+    res["grid"] = bench_grid(args.repeat)
+    print("derive / import:")
+    res["derive_import"] = bench_derive_and_import(args.repeat)
+    text = readme(res)
+    print(text)
+    if not args.quick:
+        (HERE / "results.json").write_text(json.dumps(res, indent=2) + "\n")
+        (HERE / "README.md").write_text(text)
+        print(f"wrote {HERE / 'results.json'} and {HERE / 'README.md'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

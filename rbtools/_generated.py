@@ -409,8 +409,8 @@ def evaluate_rows(
     {output name: array of shape (n_rows, size), or (n_rows,) for size 1}
 
     The rows are cut into chunks of ``manifest()['c_code']['chunks']`` rows (then single
-    rows), shared among :func:`threads` workers; CasADi releases the GIL while it
-    evaluates.
+    rows); the largest chunks are shared among :func:`threads` workers (CasADi releases
+    the GIL while it evaluates).
     """
     f = kernel(name)
     names_in = f.name_in()
@@ -433,35 +433,40 @@ def evaluate_rows(
     res = list(outs.values())
     chunks = [*manifest()["c_code"]["chunks"], 1]
 
-    def work(lo: int, hi: int) -> None:
-        k = lo
-        for size in chunks:
-            if hi - k < size:
-                continue
-            fb, ev = _buffers(name, size)
+    def run(size: int, starts) -> None:
+        """Evaluate the ``size``-row kernel on the chunks starting at ``starts``."""
+        fb, ev = _buffers(name, size)
+        for i, (is_row, a) in enumerate(args):
+            if not is_row:
+                fb.set_arg(i, memoryview(a))
+        for k in starts:
             for i, (is_row, a) in enumerate(args):
-                if not is_row:
-                    fb.set_arg(i, memoryview(a))
-            while hi - k >= size:
-                for i, (is_row, a) in enumerate(args):
-                    if is_row:
-                        fb.set_arg(i, memoryview(a[k : k + size]))
-                for i, r in enumerate(res):
-                    fb.set_res(i, memoryview(r[k : k + size]))
-                ev()
-                if fb.ret() != 0:
-                    raise RuntimeError(f"{name} failed on rows {k}..{k + size - 1}")
-                k += size
+                if is_row:
+                    fb.set_arg(i, memoryview(a[k : k + size]))
+            for i, r in enumerate(res):
+                fb.set_res(i, memoryview(r[k : k + size]))
+            ev()
+            if fb.ret() != 0:
+                raise RuntimeError(f"{name} failed on rows {k}..{k + size - 1}")
 
     big = chunks[0]
-    n_workers = min(threads(), max(1, n_rows // big))
-    if n_workers == 1:
-        work(0, n_rows)
-        return outs
-    per = -(-(n_rows // big) // n_workers) * big  # whole big chunks per worker
-    bounds = [(lo, min(lo + per, n_rows)) for lo in range(0, n_rows, per)]
-    bounds[-1] = (bounds[-1][0], n_rows)
-    futs = [_executor(n_workers).submit(work, lo, hi) for lo, hi in bounds]
-    for fu in futs:
-        fu.result()
+    n_big = n_rows // big
+    n_workers = min(threads(), n_big)
+    if n_workers > 1:
+        # dynamic schedule: each worker takes the next big chunk (next() on a shared
+        # iterator is atomic under the GIL), so a core busy with another process does
+        # not hold the others back
+        todo = iter(range(0, n_big * big, big))
+        futs = [_executor(n_workers).submit(run, big, todo) for _ in range(n_workers)]
+        for fu in futs:
+            fu.result()
+        k = n_big * big
+        rest = chunks[1:]
+    else:
+        k, rest = 0, chunks
+    for size in rest:
+        m = (n_rows - k) // size
+        if m:
+            run(size, range(k, k + m * size, size))
+            k += m * size
     return outs

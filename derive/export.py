@@ -115,6 +115,7 @@ def build_vertical():
     )
 
 
+@functools.cache
 def build_pressed(wheel: int):
     letter = "ABC"[wheel]
     sol = [s.subs(S.lam, 1) for s in S.pressed(wheel)]
@@ -222,6 +223,40 @@ def build_reactions_rows():
     return f, meta
 
 
+def build_step_rows(wheel: int):
+    """One row of ``against_step``: the step pose (``pose`` with all alpha = 0), the
+    spring moment, then ``pressed_<wheel>``."""
+    letter = "ABC"[wheel]
+    pose, _ = build_pose()
+    pressed, _ = build_pressed(wheel)
+    geom, h = ca.SX.sym("geom", 7), ca.SX.sym("h", 3)
+    angles, M_k0 = ca.SX.sym("angles", 3), ca.SX.sym("M_k0")
+    spring, loads, T = ca.SX.sym("spring", 3), ca.SX.sym("loads", 3), ca.SX.sym("T", 3)
+    theta, psi, s, pts, _lower = pose(geom, h, ca.DM.zeros(3))
+    Mk = M_k0 + spring[0] * (psi - spring[1])  # Eq. 14, as rbtools.spring_moment
+    Mk = ca.if_else(spring[2] > 0, ca.fmax(Mk, 0.0), Mk)
+    N, Tp = pressed(geom, ca.vertcat(theta[0], theta[3]), angles, loads, Mk, T)
+    names_in = ["geom", "h", "angles", "M_k0", "spring", "loads", "T"]
+    names_out = ["N", "T_pressed", "M_k", "psi", "s", "points"]
+    f = ca.Function(
+        f"step_rows_{letter}",
+        [geom, h, angles, M_k0, spring, loads, T],
+        [N, Tp, Mk, psi, s, pts],
+        names_in,
+        names_out,
+    )
+    meta = {
+        "doc": f"One row of a batch of wheel {letter} against a step: `pose` on the "
+        "contact heights h (alpha = 0), the spring moment M_k = M_k0 + k (psi - psi0) "
+        "(spring = (k N*m/rad, psi0 rad, one_sided 0/1); clipped at 0 if one-sided), then "
+        f"`pressed_{letter}`; s and points as `pose`.",
+        "inputs": {n: int(f.nnz_in(i)) for i, n in enumerate(names_in)},
+        "outputs": {n: int(f.nnz_out(i)) for i, n in enumerate(names_out)},
+        "row_inputs": ["h", "angles", "M_k0", "T"],
+    }
+    return f, meta
+
+
 BUILDERS = {
     "pose": build_pose,
     "vertical": build_vertical,
@@ -231,6 +266,9 @@ BUILDERS = {
     "equilibrium": build_equilibrium,
     "pose_rows": build_pose_rows,
     "reactions_rows": build_reactions_rows,
+    "step_rows_A": lambda: build_step_rows(0),
+    "step_rows_B": lambda: build_step_rows(1),
+    "step_rows_C": lambda: build_step_rows(2),
 }
 
 # -- C code ----------------------------------------------------------------------------

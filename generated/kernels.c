@@ -27,8 +27,23 @@
 #define casadi_f13 CASADI_PREFIX(f13)
 #define casadi_f14 CASADI_PREFIX(f14)
 #define casadi_f15 CASADI_PREFIX(f15)
+#define casadi_f16 CASADI_PREFIX(f16)
+#define casadi_f17 CASADI_PREFIX(f17)
+#define casadi_f18 CASADI_PREFIX(f18)
+#define casadi_f19 CASADI_PREFIX(f19)
 #define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_f20 CASADI_PREFIX(f20)
+#define casadi_f21 CASADI_PREFIX(f21)
+#define casadi_f22 CASADI_PREFIX(f22)
+#define casadi_f23 CASADI_PREFIX(f23)
+#define casadi_f24 CASADI_PREFIX(f24)
+#define casadi_f25 CASADI_PREFIX(f25)
+#define casadi_f26 CASADI_PREFIX(f26)
+#define casadi_f27 CASADI_PREFIX(f27)
+#define casadi_f28 CASADI_PREFIX(f28)
+#define casadi_f29 CASADI_PREFIX(f29)
 #define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f30 CASADI_PREFIX(f30)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
@@ -42,6 +57,10 @@
 #define casadi_s10 CASADI_PREFIX(s10)
 #define casadi_s11 CASADI_PREFIX(s11)
 #define casadi_s12 CASADI_PREFIX(s12)
+#define casadi_s13 CASADI_PREFIX(s13)
+#define casadi_s14 CASADI_PREFIX(s14)
+#define casadi_s15 CASADI_PREFIX(s15)
+#define casadi_s16 CASADI_PREFIX(s16)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -121,6 +140,10 @@ static const casadi_int casadi_s9[3] = {1, 4096, 1};
 static const casadi_int casadi_s10[3] = {3, 128, 1};
 static const casadi_int casadi_s11[3] = {4, 128, 1};
 static const casadi_int casadi_s12[3] = {1, 128, 1};
+static const casadi_int casadi_s13[3] = {2, 4096, 1};
+static const casadi_int casadi_s14[3] = {10, 4096, 1};
+static const casadi_int casadi_s15[3] = {2, 128, 1};
+static const casadi_int casadi_s16[3] = {10, 128, 1};
 
 static const casadi_real casadi_zeros[12288] = 
   {0.};
@@ -3911,6 +3934,3380 @@ CASADI_SYMBOL_EXPORT int reactions_rows_map128_work_bytes(casadi_int *sz_arg, ca
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 3255*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_rows_A:(geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73, a74, a75, a76, a77, a78, a79, a80, a81, a82, a83;
+  casadi_real a84, a85;
+  a00=arg[2]? arg[2][2] : 0;
+  a01=cos(a00);
+  a02=arg[0]? arg[0][4] : 0;
+  a03=(a01*a02);
+  a04=arg[0]? arg[0][2] : 0;
+  a05=arg[0]? arg[0][6] : 0;
+  a06=sin(a05);
+  a07=arg[0]? arg[0][3] : 0;
+  a08=(a06*a07);
+  a09=cos(a05);
+  a09=(a07*a09);
+  a09=(a04-a09);
+  a08=atan2(a08,a09);
+  a10=arg[0]? arg[0][1] : 0;
+  a11=arg[0]? arg[0][5] : 0;
+  a12=sin(a11);
+  a13=(a12*a10);
+  a13=(-a13);
+  a14=arg[0]? arg[0][0] : 0;
+  a15=cos(a11);
+  a15=(a10*a15);
+  a15=(a14-a15);
+  a13=atan2(a13,a15);
+  a16=arg[1]? arg[1][0] : 0;
+  a17=arg[1]? arg[1][1] : 0;
+  a18=(a16-a17);
+  a15=casadi_sq(a15);
+  a12=casadi_sq(a12);
+  a19=casadi_sq(a10);
+  a12=(a12*a19);
+  a15=(a15+a12);
+  a15=sqrt(a15);
+  a18=(a18/a15);
+  a15=asin(a18);
+  a13=(a13+a15);
+  a15=(a13-a11);
+  a12=sin(a15);
+  a12=(a10*a12);
+  a17=(a12-a17);
+  a19=arg[1]? arg[1][2] : 0;
+  a17=(a17+a19);
+  a09=casadi_sq(a09);
+  a06=casadi_sq(a06);
+  a19=casadi_sq(a07);
+  a06=(a06*a19);
+  a09=(a09+a06);
+  a09=sqrt(a09);
+  a17=(a17/a09);
+  a09=asin(a17);
+  a09=(a08-a09);
+  a06=-3.1415926535897931e+00;
+  a09=(a09+a06);
+  a19=(-a09);
+  a19=sin(a19);
+  a19=(a04*a19);
+  a20=(a03+a19);
+  a21=(a09+a05);
+  a22=(-a21);
+  a22=sin(a22);
+  a22=(a07*a22);
+  a20=(a20-a22);
+  a23=arg[6]? arg[6][2] : 0;
+  a24=(a01*a23);
+  a25=(a20*a24);
+  a26=0.;
+  a27=arg[4]? arg[4][2] : 0;
+  a27=(a26<a27);
+  a28=arg[3]? arg[3][0] : 0;
+  a29=arg[4]? arg[4][0] : 0;
+  a06=(a05+a06);
+  a30=asin(a17);
+  a31=(a30-a08);
+  a06=(a06-a31);
+  a06=(a06-a13);
+  a32=arg[4]? arg[4][1] : 0;
+  a32=(a06-a32);
+  a29=(a29*a32);
+  a28=(a28+a29);
+  a29=casadi_fmax(a28,a26);
+  a29=(a27?a29:0);
+  a27=(!a27);
+  a27=(a27?a28:0);
+  a29=(a29+a27);
+  a25=(a25-a29);
+  a21=cos(a21);
+  a21=(a07*a21);
+  a27=arg[5]? arg[5][0] : 0;
+  a28=(a21*a27);
+  a25=(a25+a28);
+  a00=sin(a00);
+  a28=(a00*a02);
+  a32=(a21+a28);
+  a09=cos(a09);
+  a09=(a04*a09);
+  a32=(a32-a09);
+  a23=(a00*a23);
+  a33=(a32*a23);
+  a25=(a25+a33);
+  a33=arg[5]? arg[5][2] : 0;
+  a33=(a27*a33);
+  a25=(a25-a33);
+  a33=arg[5]? arg[5][1] : 0;
+  a34=(a09-a21);
+  a34=(a33*a34);
+  a25=(a25-a34);
+  a34=arg[2]? arg[2][0] : 0;
+  a35=sin(a34);
+  a36=casadi_sq(a35);
+  a37=arg[2]? arg[2][1] : 0;
+  a38=cos(a37);
+  a39=(a28*a38);
+  a40=(a36*a39);
+  a34=cos(a34);
+  a41=casadi_sq(a34);
+  a39=(a41*a39);
+  a42=(a40+a39);
+  a37=sin(a37);
+  a43=(a03*a37);
+  a44=(a36*a43);
+  a42=(a42-a44);
+  a43=(a41*a43);
+  a42=(a42-a43);
+  a45=(a34*a38);
+  a11=(a11-a13);
+  a46=cos(a11);
+  a46=(a10*a46);
+  a47=(a45*a46);
+  a48=(a01*a47);
+  a42=(a42+a48);
+  a48=(a37*a35);
+  a49=cos(a13);
+  a49=(a14*a49);
+  a50=(a01*a49);
+  a51=(a48*a50);
+  a42=(a42+a51);
+  a51=(-a13);
+  a51=sin(a51);
+  a51=(a14*a51);
+  a52=(a00*a51);
+  a53=(a45*a52);
+  a42=(a42+a53);
+  a11=sin(a11);
+  a11=(a10*a11);
+  a53=(a34*a37);
+  a54=(a01*a53);
+  a55=(a11*a54);
+  a42=(a42+a55);
+  a55=(a00*a35);
+  a56=(a37*a11);
+  a57=(a55*a56);
+  a42=(a42+a57);
+  a57=(a38*a46);
+  a58=(a55*a57);
+  a42=(a42+a58);
+  a54=(a51*a54);
+  a42=(a42-a54);
+  a54=(a38*a49);
+  a55=(a54*a55);
+  a42=(a42-a55);
+  a42=(a25*a42);
+  a55=arg[6]? arg[6][1] : 0;
+  a58=(a38*a55);
+  a24=(a58+a24);
+  a59=(a00*a22);
+  a60=(a35*a57);
+  a61=(a59*a60);
+  a62=(a35*a56);
+  a63=(a59*a62);
+  a61=(a61+a63);
+  a63=(a01*a21);
+  a64=(a63*a60);
+  a61=(a61+a64);
+  a64=(a63*a62);
+  a61=(a61+a64);
+  a64=(a00*a19);
+  a65=(a64*a60);
+  a61=(a61-a65);
+  a65=(a64*a62);
+  a61=(a61-a65);
+  a65=(a01*a09);
+  a60=(a65*a60);
+  a61=(a61-a60);
+  a62=(a65*a62);
+  a61=(a61-a62);
+  a62=(a03*a38);
+  a60=(a21*a62);
+  a66=(a41*a60);
+  a66=(a61+a66);
+  a67=(a22*a40);
+  a66=(a66+a67);
+  a67=(a22*a39);
+  a66=(a66+a67);
+  a67=(a59*a45);
+  a68=(a51*a67);
+  a66=(a66+a68);
+  a68=(a63*a45);
+  a69=(a51*a68);
+  a66=(a66+a69);
+  a69=(a35*a54);
+  a70=(a64*a69);
+  a66=(a66+a70);
+  a70=(a65*a69);
+  a66=(a66+a70);
+  a60=(a36*a60);
+  a66=(a66+a60);
+  a62=(a09*a62);
+  a60=(a41*a62);
+  a66=(a66-a60);
+  a40=(a19*a40);
+  a66=(a66-a40);
+  a39=(a19*a39);
+  a66=(a66-a39);
+  a39=(a45*a64);
+  a40=(a51*a39);
+  a66=(a66-a40);
+  a40=(a45*a65);
+  a60=(a51*a40);
+  a66=(a66-a60);
+  a60=(a59*a69);
+  a66=(a66-a60);
+  a69=(a63*a69);
+  a66=(a66-a69);
+  a62=(a36*a62);
+  a66=(a66-a62);
+  a66=(a24*a66);
+  a42=(a42+a66);
+  a55=(a37*a55);
+  a23=(a55+a23);
+  a23=(a23+a27);
+  a27=3.;
+  a27=(a27*a33);
+  a23=(a23+a27);
+  a27=(a64*a53);
+  a66=(a11*a27);
+  a62=(a65*a53);
+  a69=(a11*a62);
+  a60=(a66+a69);
+  a70=(a64*a47);
+  a60=(a60+a70);
+  a71=(a65*a47);
+  a60=(a60+a71);
+  a72=(a59*a53);
+  a73=(a11*a72);
+  a60=(a60-a73);
+  a74=(a63*a53);
+  a75=(a11*a74);
+  a60=(a60-a75);
+  a76=(a59*a47);
+  a60=(a60-a76);
+  a77=(a63*a47);
+  a60=(a60-a77);
+  a78=(a37*a28);
+  a79=(a22*a78);
+  a80=(a41*a79);
+  a60=(a60+a80);
+  a80=(a21*a44);
+  a60=(a60+a80);
+  a80=(a21*a43);
+  a60=(a60+a80);
+  a80=(a51*a72);
+  a60=(a60+a80);
+  a80=(a51*a74);
+  a60=(a60+a80);
+  a80=(a48*a64);
+  a81=(a49*a80);
+  a60=(a60+a81);
+  a81=(a48*a65);
+  a82=(a49*a81);
+  a60=(a60+a82);
+  a79=(a36*a79);
+  a60=(a60+a79);
+  a78=(a19*a78);
+  a79=(a41*a78);
+  a60=(a60-a79);
+  a44=(a09*a44);
+  a60=(a60-a44);
+  a43=(a09*a43);
+  a60=(a60-a43);
+  a43=(a51*a27);
+  a60=(a60-a43);
+  a43=(a51*a62);
+  a60=(a60-a43);
+  a43=(a59*a48);
+  a44=(a49*a43);
+  a60=(a60-a44);
+  a48=(a48*a63);
+  a44=(a49*a48);
+  a60=(a60-a44);
+  a78=(a36*a78);
+  a60=(a60-a78);
+  a60=(a23*a60);
+  a42=(a42+a60);
+  a60=(a37*a02);
+  a78=(a46-a60);
+  a55=(a78*a55);
+  a55=(a55-a29);
+  a44=(a49*a33);
+  a55=(a55+a44);
+  a46=(a46*a33);
+  a55=(a55+a46);
+  a46=(a38*a02);
+  a33=(a46+a11);
+  a58=(a58*a33);
+  a55=(a55-a58);
+  a80=(a80+a81);
+  a80=(a80+a39);
+  a80=(a80+a40);
+  a80=(a80-a43);
+  a80=(a80-a48);
+  a80=(a80-a67);
+  a80=(a80-a68);
+  a80=(a55*a80);
+  a42=(a42-a80);
+  a80=(a35*a02);
+  a80=(a49-a80);
+  a48=(a34*a80);
+  a43=(a34*a02);
+  a81=(a51+a43);
+  a58=(a35*a81);
+  a48=(a48+a58);
+  a58=(a01*a48);
+  a58=(a45-a58);
+  a44=(a38*a58);
+  a78=(a78*a38);
+  a33=(a37*a33);
+  a78=(a78+a33);
+  a33=(a78*a01);
+  a79=(a34*a33);
+  a44=(a44-a79);
+  a20=(a00*a20);
+  a32=(a01*a32);
+  a20=(a20-a32);
+  a32=(a20*a48);
+  a79=(a35*a32);
+  a44=(a44-a79);
+  a44=(a37*a44);
+  a81=(a34*a81);
+  a80=(a35*a80);
+  a81=(a81-a80);
+  a80=(a20*a81);
+  a33=(a33-a80);
+  a48=(a00*a48);
+  a48=(a53-a48);
+  a33=(a33*a48);
+  a44=(a44+a33);
+  a33=(a78*a58);
+  a48=(a32*a81);
+  a33=(a33+a48);
+  a33=(a00*a33);
+  a44=(a44-a33);
+  a32=(a34*a32);
+  a58=(a37*a58);
+  a32=(a32+a58);
+  a58=(a34*a78);
+  a58=(a58*a00);
+  a32=(a32-a58);
+  a32=(a38*a32);
+  a44=(a44-a32);
+  a32=(a41*a78);
+  a32=(a32*a20);
+  a44=(a44+a32);
+  a20=(a35*a20);
+  a78=(a78*a35);
+  a81=(a38*a81);
+  a78=(a78+a81);
+  a20=(a20*a78);
+  a44=(a44+a20);
+  a42=(a42/a44);
+  if (res[0]!=0) res[0][0]=a42;
+  a42=(a64*a36);
+  a20=(a65*a36);
+  a78=(a42+a20);
+  a81=(a41*a64);
+  a78=(a78+a81);
+  a32=(a41*a65);
+  a78=(a78+a32);
+  a58=(a63*a36);
+  a78=(a78-a58);
+  a33=(a41*a59);
+  a78=(a78-a33);
+  a48=(a41*a63);
+  a78=(a78-a48);
+  a80=(a59*a36);
+  a78=(a78-a80);
+  a78=(a55*a78);
+  a79=(a42*a51);
+  a82=(a42*a43);
+  a79=(a79+a82);
+  a82=(a20*a51);
+  a79=(a79+a82);
+  a82=(a20*a43);
+  a79=(a79+a82);
+  a82=(a81*a51);
+  a79=(a79+a82);
+  a82=(a32*a51);
+  a79=(a79+a82);
+  a82=casadi_sq(a34);
+  a34=(a34*a82);
+  a82=(a34*a28);
+  a83=(a82*a19);
+  a79=(a79+a83);
+  a83=(a34*a03);
+  a84=(a83*a09);
+  a79=(a79+a84);
+  a84=(a58*a51);
+  a79=(a79-a84);
+  a84=(a58*a43);
+  a79=(a79-a84);
+  a84=(a33*a51);
+  a79=(a79-a84);
+  a84=(a48*a51);
+  a79=(a79-a84);
+  a84=(a82*a22);
+  a79=(a79-a84);
+  a83=(a83*a21);
+  a79=(a79-a83);
+  a83=(a51*a80);
+  a79=(a79-a83);
+  a83=(a43*a80);
+  a79=(a79-a83);
+  a79=(a24*a79);
+  a78=(a78+a79);
+  a79=casadi_sq(a35);
+  a79=(a35*a79);
+  a03=(a79*a03);
+  a82=(a82-a03);
+  a83=(a41*a50);
+  a82=(a82+a83);
+  a83=(a41*a52);
+  a82=(a82+a83);
+  a43=(a43*a36);
+  a83=(a43*a00);
+  a82=(a82+a83);
+  a83=(a36*a50);
+  a82=(a82+a83);
+  a83=(a36*a52);
+  a82=(a82+a83);
+  a83=(a35*a02);
+  a84=(a41*a83);
+  a85=(a84*a01);
+  a82=(a82-a85);
+  a82=(a25*a82);
+  a78=(a78-a82);
+  a82=(a33*a83);
+  a85=(a48*a83);
+  a82=(a82+a85);
+  a42=(a42*a49);
+  a82=(a82+a42);
+  a20=(a20*a49);
+  a82=(a82+a20);
+  a20=(a81*a49);
+  a82=(a82+a20);
+  a20=(a32*a49);
+  a82=(a82+a20);
+  a21=(a03*a21);
+  a82=(a82+a21);
+  a28=(a79*a28);
+  a22=(a28*a22);
+  a82=(a82+a22);
+  a58=(a58*a49);
+  a82=(a82-a58);
+  a33=(a33*a49);
+  a82=(a82-a33);
+  a48=(a48*a49);
+  a82=(a82-a48);
+  a81=(a81*a83);
+  a82=(a82-a81);
+  a32=(a32*a83);
+  a82=(a82-a32);
+  a03=(a03*a09);
+  a82=(a82-a03);
+  a28=(a28*a19);
+  a82=(a82-a28);
+  a80=(a49*a80);
+  a82=(a82-a80);
+  a82=(a23*a82);
+  a78=(a78-a82);
+  a78=(a78/a44);
+  if (res[0]!=0) res[0][1]=a78;
+  a78=(a25/a44);
+  a82=(a37*a51);
+  a80=(a41*a82);
+  a28=(a41*a54);
+  a80=(a80+a28);
+  a34=(a34*a60);
+  a80=(a80+a34);
+  a43=(a43*a37);
+  a80=(a80+a43);
+  a43=(a82*a36);
+  a80=(a80+a43);
+  a54=(a36*a54);
+  a80=(a80+a54);
+  a54=(a41*a56);
+  a80=(a80-a54);
+  a41=(a41*a57);
+  a80=(a80-a41);
+  a79=(a79*a46);
+  a80=(a80-a79);
+  a84=(a84*a38);
+  a80=(a80-a84);
+  a84=(a36*a56);
+  a80=(a80-a84);
+  a36=(a36*a57);
+  a80=(a80-a36);
+  a78=(a78*a80);
+  if (res[0]!=0) res[0][2]=a78;
+  a38=(a35*a38);
+  a78=(a38*a64);
+  a80=(a38*a65);
+  a36=(a78+a80);
+  a36=(a36+a72);
+  a36=(a36+a74);
+  a84=(a38*a59);
+  a36=(a36-a84);
+  a79=(a38*a63);
+  a36=(a36-a79);
+  a36=(a36-a27);
+  a36=(a36-a62);
+  a55=(a55*a36);
+  a01=(a01*a35);
+  a36=(a82*a01);
+  a47=(a00*a47);
+  a36=(a36+a47);
+  a50=(a50*a53);
+  a36=(a36+a50);
+  a38=(a38*a52);
+  a36=(a36-a38);
+  a56=(a01*a56);
+  a36=(a36-a56);
+  a01=(a01*a57);
+  a36=(a36-a01);
+  a11=(a00*a11);
+  a11=(a11*a53);
+  a36=(a36+a11);
+  a00=(a00*a49);
+  a00=(a00*a45);
+  a36=(a36-a00);
+  a25=(a25*a36);
+  a55=(a55+a25);
+  a73=(a73+a75);
+  a73=(a73+a76);
+  a73=(a73+a77);
+  a73=(a73-a66);
+  a73=(a73-a69);
+  a73=(a73-a70);
+  a73=(a73-a71);
+  a78=(a78*a51);
+  a73=(a73+a78);
+  a80=(a80*a51);
+  a73=(a73+a80);
+  a39=(a49*a39);
+  a73=(a73+a39);
+  a40=(a49*a40);
+  a73=(a73+a40);
+  a84=(a84*a51);
+  a73=(a73-a84);
+  a79=(a79*a51);
+  a73=(a73-a79);
+  a67=(a49*a67);
+  a73=(a73-a67);
+  a68=(a49*a68);
+  a73=(a73-a68);
+  a24=(a24*a73);
+  a55=(a55+a24);
+  a82=(a82*a35);
+  a64=(a82*a64);
+  a61=(a61+a64);
+  a65=(a82*a65);
+  a61=(a61+a65);
+  a27=(a49*a27);
+  a61=(a61+a27);
+  a62=(a49*a62);
+  a61=(a61+a62);
+  a59=(a82*a59);
+  a61=(a61-a59);
+  a82=(a82*a63);
+  a61=(a61-a82);
+  a72=(a49*a72);
+  a61=(a61-a72);
+  a49=(a49*a74);
+  a61=(a61-a49);
+  a23=(a23*a61);
+  a55=(a55+a23);
+  a55=(a55/a44);
+  if (res[1]!=0) res[1][0]=a55;
+  if (res[2]!=0) res[2][0]=a29;
+  if (res[3]!=0) res[3][0]=a06;
+  a18=(-a18);
+  if (res[4]!=0) res[4][0]=a18;
+  a17=(-a17);
+  if (res[4]!=0) res[4][1]=a17;
+  if (res[5]!=0) res[5][0]=a26;
+  a16=(a16+a02);
+  if (res[5]!=0) res[5][1]=a16;
+  a02=cos(a13);
+  a02=(a14*a02);
+  a15=cos(a15);
+  a10=(a10*a15);
+  a10=(a02-a10);
+  if (res[5]!=0) res[5][2]=a10;
+  a13=sin(a13);
+  a14=(a14*a13);
+  a16=(a16-a14);
+  a12=(a12+a16);
+  if (res[5]!=0) res[5][3]=a12;
+  a08=(a08+a05);
+  a08=(a08-a30);
+  a30=cos(a08);
+  a30=(a07*a30);
+  a30=(a02-a30);
+  a05=cos(a31);
+  a05=(a04*a05);
+  a05=(a30+a05);
+  if (res[5]!=0) res[5][4]=a05;
+  a08=sin(a08);
+  a07=(a07*a08);
+  a07=(a16+a07);
+  a31=sin(a31);
+  a04=(a04*a31);
+  a04=(a07+a04);
+  if (res[5]!=0) res[5][5]=a04;
+  if (res[5]!=0) res[5][6]=a30;
+  if (res[5]!=0) res[5][7]=a07;
+  if (res[5]!=0) res[5][8]=a02;
+  if (res[5]!=0) res[5][9]=a16;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f16(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_A_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_A_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_A_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_A_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_A_n_out(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_rows_A_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_A_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "angles";
+    case 3: return "M_k0";
+    case 4: return "spring";
+    case 5: return "loads";
+    case 6: return "T";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_A_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "N";
+    case 1: return "T_pressed";
+    case 2: return "M_k";
+    case 3: return "psi";
+    case 4: return "s";
+    case 5: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s1;
+    case 3: return casadi_s3;
+    case 4: return casadi_s1;
+    case 5: return casadi_s1;
+    case 6: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s3;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 6;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* map4096_step_rows_A:(geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+7;
+  for (i=0; i<7; ++i) arg1[i]=arg[i];
+  res1 = res+6;
+  for (i=0; i<6; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=7;
+    if (arg1[1]) arg1[1]+=3;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=1;
+    if (arg1[4]) arg1[4]+=3;
+    if (arg1[5]) arg1[5]+=3;
+    if (arg1[6]) arg1[6]+=3;
+    if (res1[0]) res1[0]+=3;
+    if (res1[1]) res1[1]+=1;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=2;
+    if (res1[5]) res1[5]+=10;
+  }
+  return 0;
+}
+
+/* step_rows_A_map4096:(geom[7],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3],loads[3],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+6, *w00=w+86, *w01=w+93, *w05=w+28765, *w06=w+28768, *w07=w+41056, *w09=w+53344, *w10=w+65632, *w11=w+69728, *w12=w+73824, *w13=w+77920, *w14=w+86112;
+  const casadi_real **arg1=arg+7, *wr02, *wr03, *wr04, *wr08;
+  /* #0: @0 = input[0][0] */
+  casadi_copy(arg[0], 7, w00);
+  /* #1: @1 = repmat(@0, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w00, 7, w01+ i*7);
+  }
+  /* #2: @2 = input[1][0] */
+  wr02 = arg[1] ? arg[1] : casadi_zeros;
+  /* #3: @3 = input[2][0] */
+  wr03 = arg[2] ? arg[2] : casadi_zeros;
+  /* #4: @4 = input[3][0] */
+  wr04 = arg[3] ? arg[3] : casadi_zeros;
+  /* #5: @5 = input[4][0] */
+  casadi_copy(arg[4], 3, w05);
+  /* #6: @6 = repmat(@5, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w05, 3, w06+ i*3);
+  }
+  /* #7: @5 = input[5][0] */
+  casadi_copy(arg[5], 3, w05);
+  /* #8: @7 = repmat(@5, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w05, 3, w07+ i*3);
+  }
+  /* #9: @8 = input[6][0] */
+  wr08 = arg[6] ? arg[6] : casadi_zeros;
+  /* #10: {@9, @10, @11, @12, @13, @14} = map4096_step_rows_A(@1, @2, @3, @4, @6, @7, @8) */
+  arg1[0]=w01;
+  arg1[1]=wr02;
+  arg1[2]=wr03;
+  arg1[3]=wr04;
+  arg1[4]=w06;
+  arg1[5]=w07;
+  arg1[6]=wr08;
+  res1[0]=w09;
+  res1[1]=w10;
+  res1[2]=w11;
+  res1[3]=w12;
+  res1[4]=w13;
+  res1[5]=w14;
+  if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
+  /* #11: output[0][0] = @9 */
+  casadi_copy(w09, 12288, res[0]);
+  /* #12: output[1][0] = @10 */
+  casadi_copy(w10, 4096, res[1]);
+  /* #13: output[2][0] = @11 */
+  casadi_copy(w11, 4096, res[2]);
+  /* #14: output[3][0] = @12 */
+  casadi_copy(w12, 4096, res[3]);
+  /* #15: output[4][0] = @13 */
+  casadi_copy(w13, 8192, res[4]);
+  /* #16: output[5][0] = @14 */
+  casadi_copy(w14, 40960, res[5]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f17(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_map4096_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_A_map4096_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_A_map4096_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_A_map4096_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_A_map4096_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_A_map4096_n_out(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_rows_A_map4096_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_A_map4096_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "angles";
+    case 3: return "M_k0";
+    case 4: return "spring";
+    case 5: return "loads";
+    case 6: return "T";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_A_map4096_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "N";
+    case 1: return "T_pressed";
+    case 2: return "M_k";
+    case 3: return "psi";
+    case 4: return "s";
+    case 5: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_map4096_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s7;
+    case 2: return casadi_s7;
+    case 3: return casadi_s9;
+    case 4: return casadi_s1;
+    case 5: return casadi_s1;
+    case 6: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_map4096_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    case 1: return casadi_s9;
+    case 2: return casadi_s9;
+    case 3: return casadi_s9;
+    case 4: return casadi_s13;
+    case 5: return casadi_s14;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21;
+  if (sz_res) *sz_res = 18;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 127072;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 18*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 127072*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_step_rows_A:(geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+7;
+  for (i=0; i<7; ++i) arg1[i]=arg[i];
+  res1 = res+6;
+  for (i=0; i<6; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=7;
+    if (arg1[1]) arg1[1]+=3;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=1;
+    if (arg1[4]) arg1[4]+=3;
+    if (arg1[5]) arg1[5]+=3;
+    if (arg1[6]) arg1[6]+=3;
+    if (res1[0]) res1[0]+=3;
+    if (res1[1]) res1[1]+=1;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=2;
+    if (res1[5]) res1[5]+=10;
+  }
+  return 0;
+}
+
+/* step_rows_A_map128:(geom[7],h[3x128],angles[3x128],M_k0[1x128],spring[3],loads[3],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+6, *w00=w+86, *w01=w+93, *w05=w+989, *w06=w+992, *w07=w+1376, *w09=w+1760, *w10=w+2144, *w11=w+2272, *w12=w+2400, *w13=w+2528, *w14=w+2784;
+  const casadi_real **arg1=arg+7, *wr02, *wr03, *wr04, *wr08;
+  /* #0: @0 = input[0][0] */
+  casadi_copy(arg[0], 7, w00);
+  /* #1: @1 = repmat(@0, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w00, 7, w01+ i*7);
+  }
+  /* #2: @2 = input[1][0] */
+  wr02 = arg[1] ? arg[1] : casadi_zeros;
+  /* #3: @3 = input[2][0] */
+  wr03 = arg[2] ? arg[2] : casadi_zeros;
+  /* #4: @4 = input[3][0] */
+  wr04 = arg[3] ? arg[3] : casadi_zeros;
+  /* #5: @5 = input[4][0] */
+  casadi_copy(arg[4], 3, w05);
+  /* #6: @6 = repmat(@5, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w05, 3, w06+ i*3);
+  }
+  /* #7: @5 = input[5][0] */
+  casadi_copy(arg[5], 3, w05);
+  /* #8: @7 = repmat(@5, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w05, 3, w07+ i*3);
+  }
+  /* #9: @8 = input[6][0] */
+  wr08 = arg[6] ? arg[6] : casadi_zeros;
+  /* #10: {@9, @10, @11, @12, @13, @14} = map128_step_rows_A(@1, @2, @3, @4, @6, @7, @8) */
+  arg1[0]=w01;
+  arg1[1]=wr02;
+  arg1[2]=wr03;
+  arg1[3]=wr04;
+  arg1[4]=w06;
+  arg1[5]=w07;
+  arg1[6]=wr08;
+  res1[0]=w09;
+  res1[1]=w10;
+  res1[2]=w11;
+  res1[3]=w12;
+  res1[4]=w13;
+  res1[5]=w14;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #11: output[0][0] = @9 */
+  casadi_copy(w09, 384, res[0]);
+  /* #12: output[1][0] = @10 */
+  casadi_copy(w10, 128, res[1]);
+  /* #13: output[2][0] = @11 */
+  casadi_copy(w11, 128, res[2]);
+  /* #14: output[3][0] = @12 */
+  casadi_copy(w12, 128, res[3]);
+  /* #15: output[4][0] = @13 */
+  casadi_copy(w13, 256, res[4]);
+  /* #16: output[5][0] = @14 */
+  casadi_copy(w14, 1280, res[5]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f19(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_map128_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_A_map128_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_A_map128_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_A_map128_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_A_map128_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_A_map128_n_out(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_rows_A_map128_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_A_map128_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "angles";
+    case 3: return "M_k0";
+    case 4: return "spring";
+    case 5: return "loads";
+    case 6: return "T";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_A_map128_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "N";
+    case 1: return "T_pressed";
+    case 2: return "M_k";
+    case 3: return "psi";
+    case 4: return "s";
+    case 5: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_map128_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s10;
+    case 2: return casadi_s10;
+    case 3: return casadi_s12;
+    case 4: return casadi_s1;
+    case 5: return casadi_s1;
+    case 6: return casadi_s10;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_map128_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s10;
+    case 1: return casadi_s12;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s15;
+    case 5: return casadi_s16;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21;
+  if (sz_res) *sz_res = 18;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 4064;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 18*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 4064*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_rows_B:(geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
+static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73, a74, a75, a76;
+  a00=arg[2]? arg[2][0] : 0;
+  a01=cos(a00);
+  a02=arg[6]? arg[6][0] : 0;
+  a03=(a01*a02);
+  a04=arg[2]? arg[2][2] : 0;
+  a05=cos(a04);
+  a06=arg[6]? arg[6][2] : 0;
+  a07=(a05*a06);
+  a08=(a03+a07);
+  a09=arg[0]? arg[0][2] : 0;
+  a10=arg[0]? arg[0][6] : 0;
+  a11=sin(a10);
+  a12=arg[0]? arg[0][3] : 0;
+  a13=(a11*a12);
+  a14=cos(a10);
+  a14=(a12*a14);
+  a14=(a09-a14);
+  a13=atan2(a13,a14);
+  a15=arg[0]? arg[0][1] : 0;
+  a16=arg[0]? arg[0][5] : 0;
+  a17=sin(a16);
+  a18=(a17*a15);
+  a18=(-a18);
+  a19=arg[0]? arg[0][0] : 0;
+  a20=cos(a16);
+  a20=(a15*a20);
+  a20=(a19-a20);
+  a18=atan2(a18,a20);
+  a21=arg[1]? arg[1][0] : 0;
+  a22=arg[1]? arg[1][1] : 0;
+  a23=(a21-a22);
+  a20=casadi_sq(a20);
+  a17=casadi_sq(a17);
+  a24=casadi_sq(a15);
+  a17=(a17*a24);
+  a20=(a20+a17);
+  a20=sqrt(a20);
+  a23=(a23/a20);
+  a20=asin(a23);
+  a18=(a18+a20);
+  a20=(a18-a16);
+  a17=sin(a20);
+  a17=(a15*a17);
+  a22=(a17-a22);
+  a24=arg[1]? arg[1][2] : 0;
+  a22=(a22+a24);
+  a14=casadi_sq(a14);
+  a11=casadi_sq(a11);
+  a24=casadi_sq(a12);
+  a11=(a11*a24);
+  a14=(a14+a11);
+  a14=sqrt(a14);
+  a22=(a22/a14);
+  a14=asin(a22);
+  a14=(a13-a14);
+  a11=-3.1415926535897931e+00;
+  a14=(a14+a11);
+  a24=(-a14);
+  a24=sin(a24);
+  a24=(a09*a24);
+  a04=sin(a04);
+  a25=arg[0]? arg[0][4] : 0;
+  a26=(a04*a25);
+  a27=arg[2]? arg[2][1] : 0;
+  a28=cos(a27);
+  a29=casadi_sq(a28);
+  a29=(a28*a29);
+  a30=(a26*a29);
+  a31=(a24*a30);
+  a32=(a28*a25);
+  a27=sin(a27);
+  a33=casadi_sq(a27);
+  a34=(a04*a24);
+  a35=(a33*a34);
+  a36=(a32*a35);
+  a31=(a31+a36);
+  a36=cos(a14);
+  a36=(a09*a36);
+  a37=(a05*a36);
+  a38=(a33*a37);
+  a39=(a32*a38);
+  a31=(a31+a39);
+  a39=(a05*a25);
+  a40=(a39*a29);
+  a41=(a36*a40);
+  a31=(a31+a41);
+  a16=(a16-a18);
+  a41=sin(a16);
+  a41=(a15*a41);
+  a42=(a41*a35);
+  a31=(a31+a42);
+  a42=(a41*a38);
+  a31=(a31+a42);
+  a42=casadi_sq(a28);
+  a43=(a42*a34);
+  a44=(a41*a43);
+  a31=(a31+a44);
+  a44=(a42*a37);
+  a45=(a41*a44);
+  a31=(a31+a45);
+  a14=(a14+a10);
+  a45=(-a14);
+  a45=sin(a45);
+  a45=(a12*a45);
+  a46=(a45*a30);
+  a31=(a31-a46);
+  a14=cos(a14);
+  a14=(a12*a14);
+  a40=(a14*a40);
+  a31=(a31-a40);
+  a40=(a04*a45);
+  a46=(a33*a40);
+  a47=(a32*a46);
+  a31=(a31-a47);
+  a47=(a05*a14);
+  a48=(a33*a47);
+  a49=(a32*a48);
+  a31=(a31-a49);
+  a49=(a41*a46);
+  a31=(a31-a49);
+  a49=(a41*a48);
+  a31=(a31-a49);
+  a49=(a40*a42);
+  a50=(a41*a49);
+  a31=(a31-a50);
+  a50=(a47*a42);
+  a51=(a41*a50);
+  a31=(a31-a51);
+  a31=(a08*a31);
+  a51=cos(a18);
+  a52=(a51*a19);
+  a00=sin(a00);
+  a53=(a00*a25);
+  a54=(a52-a53);
+  a02=(a00*a02);
+  a55=(a54*a02);
+  a56=(-a18);
+  a56=sin(a56);
+  a56=(a19*a56);
+  a57=(a01*a25);
+  a58=(a56+a57);
+  a03=(a58*a03);
+  a59=0.;
+  a60=arg[4]? arg[4][2] : 0;
+  a60=(a59<a60);
+  a61=arg[3]? arg[3][0] : 0;
+  a62=arg[4]? arg[4][0] : 0;
+  a11=(a10+a11);
+  a63=asin(a22);
+  a64=(a63-a13);
+  a11=(a11-a64);
+  a11=(a11-a18);
+  a65=arg[4]? arg[4][1] : 0;
+  a65=(a11-a65);
+  a62=(a62*a65);
+  a61=(a61+a62);
+  a62=casadi_fmax(a61,a59);
+  a62=(a60?a62:0);
+  a60=(!a60);
+  a60=(a60?a61:0);
+  a62=(a62+a60);
+  a60=(a03+a62);
+  a60=(a55-a60);
+  a61=arg[5]? arg[5][1] : 0;
+  a51=(a51*a61);
+  a51=(a51*a19);
+  a60=(a60+a51);
+  a16=cos(a16);
+  a51=(a16*a61);
+  a51=(a51*a15);
+  a60=(a60+a51);
+  a51=(a35+a38);
+  a51=(a51+a43);
+  a51=(a51+a44);
+  a51=(a51-a46);
+  a51=(a51-a48);
+  a51=(a51-a49);
+  a51=(a51-a50);
+  a60=(a60*a51);
+  a31=(a31+a60);
+  a60=(a39+a24);
+  a60=(a60-a45);
+  a07=(a60*a07);
+  a07=(a07-a62);
+  a51=arg[5]? arg[5][0] : 0;
+  a65=(a14*a51);
+  a07=(a07+a65);
+  a65=(a14+a26);
+  a65=(a65-a36);
+  a06=(a04*a06);
+  a66=(a65*a06);
+  a07=(a07+a66);
+  a66=arg[5]? arg[5][2] : 0;
+  a66=(a51*a66);
+  a07=(a07-a66);
+  a66=(a36-a14);
+  a66=(a61*a66);
+  a07=(a07-a66);
+  a66=casadi_sq(a27);
+  a66=(a27*a66);
+  a67=(a39*a66);
+  a30=(a30-a67);
+  a68=(a32*a33);
+  a69=(a04*a68);
+  a30=(a30+a69);
+  a69=(a04*a41);
+  a70=(a33*a69);
+  a30=(a30+a70);
+  a16=(a16*a15);
+  a70=(a05*a16);
+  a71=(a33*a70);
+  a30=(a30+a71);
+  a71=(a42*a69);
+  a30=(a30+a71);
+  a71=(a42*a70);
+  a30=(a30+a71);
+  a71=(a27*a25);
+  a72=(a42*a71);
+  a73=(a05*a72);
+  a30=(a30-a73);
+  a30=(a07*a30);
+  a31=(a31-a30);
+  a02=(a02+a06);
+  a02=(a02+a51);
+  a51=3.;
+  a51=(a51*a61);
+  a02=(a02+a51);
+  a51=(a26*a66);
+  a06=(a45*a51);
+  a30=(a14*a67);
+  a06=(a06+a30);
+  a30=(a49*a71);
+  a06=(a06+a30);
+  a30=(a50*a71);
+  a06=(a06+a30);
+  a35=(a35*a16);
+  a06=(a06+a35);
+  a38=(a38*a16);
+  a06=(a06+a38);
+  a38=(a43*a16);
+  a06=(a06+a38);
+  a38=(a44*a16);
+  a06=(a06+a38);
+  a51=(a24*a51);
+  a06=(a06-a51);
+  a67=(a36*a67);
+  a06=(a06-a67);
+  a46=(a46*a16);
+  a06=(a06-a46);
+  a48=(a48*a16);
+  a06=(a06-a48);
+  a49=(a49*a16);
+  a06=(a06-a49);
+  a50=(a50*a16);
+  a06=(a06-a50);
+  a43=(a43*a71);
+  a06=(a06-a43);
+  a44=(a44*a71);
+  a06=(a06-a44);
+  a06=(a02*a06);
+  a31=(a31-a06);
+  a06=(a28*a01);
+  a54=(a01*a54);
+  a58=(a00*a58);
+  a54=(a54+a58);
+  a58=(a05*a54);
+  a58=(a06-a58);
+  a44=(a28*a58);
+  a60=(a04*a60);
+  a65=(a05*a65);
+  a60=(a60-a65);
+  a65=(a60*a54);
+  a43=(a27*a65);
+  a44=(a44-a43);
+  a32=(a32+a41);
+  a43=(a27*a32);
+  a71=(a16-a71);
+  a50=(a28*a71);
+  a43=(a43+a50);
+  a50=(a43*a05);
+  a49=(a01*a50);
+  a44=(a44-a49);
+  a44=(a27*a44);
+  a32=(a28*a32);
+  a71=(a27*a71);
+  a32=(a32-a71);
+  a71=(a60*a32);
+  a50=(a50-a71);
+  a71=(a27*a01);
+  a54=(a04*a54);
+  a54=(a71-a54);
+  a50=(a50*a54);
+  a44=(a44+a50);
+  a50=(a27*a58);
+  a54=(a28*a65);
+  a50=(a50+a54);
+  a54=(a43*a04);
+  a54=(a54*a01);
+  a50=(a50-a54);
+  a50=(a28*a50);
+  a44=(a44-a50);
+  a58=(a43*a58);
+  a65=(a32*a65);
+  a58=(a58+a65);
+  a58=(a04*a58);
+  a44=(a44-a58);
+  a58=(a43*a60);
+  a58=(a58*a06);
+  a44=(a44+a58);
+  a60=(a60*a00);
+  a43=(a27*a43);
+  a32=(a28*a32);
+  a43=(a43+a32);
+  a60=(a60*a43);
+  a44=(a44+a60);
+  a31=(a31/a44);
+  a31=(-a31);
+  if (res[0]!=0) res[0][0]=a31;
+  a31=(a37*a71);
+  a60=(a31*a52);
+  a43=(a34*a71);
+  a32=(a43*a52);
+  a60=(a60+a32);
+  a56=(a00*a56);
+  a32=(a27*a56);
+  a58=(a34*a32);
+  a60=(a60+a58);
+  a58=(a37*a32);
+  a60=(a60+a58);
+  a58=(a40*a71);
+  a65=(a58*a52);
+  a60=(a60-a65);
+  a65=(a47*a71);
+  a50=(a52*a65);
+  a60=(a60-a50);
+  a50=(a40*a32);
+  a60=(a60-a50);
+  a50=(a47*a32);
+  a60=(a60-a50);
+  a50=(a58*a16);
+  a50=(a60+a50);
+  a54=(a26*a01);
+  a49=(a33*a54);
+  a48=(a24*a49);
+  a50=(a50+a48);
+  a54=(a42*a54);
+  a48=(a24*a54);
+  a50=(a50+a48);
+  a48=(a06*a34);
+  a46=(a41*a48);
+  a50=(a50+a46);
+  a46=(a06*a37);
+  a67=(a41*a46);
+  a50=(a50+a67);
+  a67=(a39*a01);
+  a51=(a36*a67);
+  a38=(a33*a51);
+  a50=(a50+a38);
+  a51=(a42*a51);
+  a50=(a50+a51);
+  a51=(a16*a65);
+  a50=(a50+a51);
+  a51=(a31*a16);
+  a50=(a50-a51);
+  a51=(a43*a16);
+  a50=(a50-a51);
+  a51=(a45*a49);
+  a50=(a50-a51);
+  a51=(a45*a54);
+  a50=(a50-a51);
+  a51=(a06*a40);
+  a38=(a41*a51);
+  a50=(a50-a38);
+  a38=(a06*a47);
+  a35=(a41*a38);
+  a50=(a50-a35);
+  a67=(a14*a67);
+  a35=(a33*a67);
+  a50=(a50-a35);
+  a67=(a42*a67);
+  a50=(a50-a67);
+  a50=(a08*a50);
+  a67=(a52*a61);
+  a03=(a62+a03);
+  a67=(a67-a03);
+  a67=(a67+a55);
+  a61=(a16*a61);
+  a67=(a67+a61);
+  a61=(a27*a00);
+  a55=(a34*a61);
+  a03=(a37*a61);
+  a35=(a55+a03);
+  a35=(a35+a48);
+  a35=(a35+a46);
+  a30=(a40*a61);
+  a35=(a35-a30);
+  a73=(a47*a61);
+  a35=(a35-a73);
+  a35=(a35-a51);
+  a35=(a35-a38);
+  a35=(a67*a35);
+  a50=(a50+a35);
+  a49=(a49+a54);
+  a39=(a39*a00);
+  a54=(a33*a39);
+  a49=(a49-a54);
+  a39=(a42*a39);
+  a49=(a49-a39);
+  a35=(a04*a32);
+  a49=(a49+a35);
+  a35=(a06*a69);
+  a49=(a49+a35);
+  a35=(a05*a52);
+  a74=(a06*a35);
+  a49=(a49+a74);
+  a74=(a04*a71);
+  a75=(a52*a74);
+  a49=(a49+a75);
+  a61=(a70*a61);
+  a49=(a49+a61);
+  a61=(a28*a05);
+  a75=(a56*a61);
+  a49=(a49+a75);
+  a74=(a16*a74);
+  a49=(a49-a74);
+  a74=(a00*a41);
+  a61=(a61*a74);
+  a49=(a49-a61);
+  a49=(a07*a49);
+  a50=(a50-a49);
+  a49=(a28*a56);
+  a61=(a49*a34);
+  a75=(a49*a37);
+  a61=(a61+a75);
+  a75=(a52*a48);
+  a61=(a61+a75);
+  a75=(a52*a46);
+  a61=(a61+a75);
+  a75=(a49*a40);
+  a61=(a61-a75);
+  a75=(a49*a47);
+  a61=(a61-a75);
+  a75=(a52*a51);
+  a61=(a61-a75);
+  a75=(a52*a38);
+  a61=(a61-a75);
+  a26=(a26*a00);
+  a45=(a26*a45);
+  a75=(a45*a33);
+  a75=(a61+a75);
+  a45=(a45*a42);
+  a75=(a75+a45);
+  a45=(a28*a74);
+  a76=(a45*a40);
+  a75=(a75+a76);
+  a76=(a45*a47);
+  a75=(a75+a76);
+  a76=(a14*a54);
+  a75=(a75+a76);
+  a14=(a14*a39);
+  a75=(a75+a14);
+  a55=(a55*a16);
+  a75=(a75+a55);
+  a03=(a16*a03);
+  a75=(a75+a03);
+  a26=(a26*a24);
+  a24=(a26*a33);
+  a75=(a75-a24);
+  a26=(a26*a42);
+  a75=(a75-a26);
+  a26=(a45*a34);
+  a75=(a75-a26);
+  a45=(a45*a37);
+  a75=(a75-a45);
+  a54=(a36*a54);
+  a75=(a75-a54);
+  a36=(a36*a39);
+  a75=(a75-a36);
+  a30=(a30*a16);
+  a75=(a75-a30);
+  a73=(a73*a16);
+  a75=(a75-a73);
+  a75=(a02*a75);
+  a50=(a50-a75);
+  a50=(a50/a44);
+  if (res[0]!=0) res[0][1]=a50;
+  a50=(a07/a44);
+  a75=(a01*a52);
+  a72=(a01*a72);
+  a75=(a75+a72);
+  a57=(a57*a66);
+  a75=(a75+a57);
+  a57=(a33*a56);
+  a75=(a75+a57);
+  a56=(a42*a56);
+  a75=(a75+a56);
+  a01=(a01*a16);
+  a56=(a01*a33);
+  a75=(a75-a56);
+  a01=(a01*a42);
+  a75=(a75-a01);
+  a68=(a00*a68);
+  a75=(a75-a68);
+  a53=(a53*a29);
+  a75=(a75-a53);
+  a33=(a33*a74);
+  a75=(a75-a33);
+  a42=(a42*a74);
+  a75=(a75-a42);
+  a50=(a50*a75);
+  if (res[0]!=0) res[0][2]=a50;
+  a06=(a04*a06);
+  a50=(a06*a16);
+  a32=(a05*a32);
+  a50=(a50+a32);
+  a69=(a69*a71);
+  a50=(a50+a69);
+  a71=(a71*a35);
+  a50=(a50+a71);
+  a49=(a49*a04);
+  a50=(a50-a49);
+  a28=(a28*a00);
+  a70=(a28*a70);
+  a50=(a50-a70);
+  a06=(a06*a52);
+  a50=(a50-a06);
+  a27=(a27*a74);
+  a05=(a27*a05);
+  a50=(a50-a05);
+  a07=(a07*a50);
+  a50=(a58*a41);
+  a61=(a61+a50);
+  a50=(a41*a65);
+  a61=(a61+a50);
+  a51=(a51*a16);
+  a61=(a61+a51);
+  a38=(a38*a16);
+  a61=(a61+a38);
+  a38=(a31*a41);
+  a61=(a61-a38);
+  a41=(a43*a41);
+  a61=(a61-a41);
+  a48=(a16*a48);
+  a61=(a61-a48);
+  a46=(a16*a46);
+  a61=(a61-a46);
+  a08=(a08*a61);
+  a07=(a07+a08);
+  a08=(a28*a40);
+  a61=(a08*a16);
+  a60=(a60+a61);
+  a61=(a28*a47);
+  a46=(a61*a16);
+  a60=(a60+a46);
+  a40=(a27*a40);
+  a60=(a60+a40);
+  a47=(a27*a47);
+  a60=(a60+a47);
+  a47=(a28*a34);
+  a40=(a47*a16);
+  a60=(a60-a40);
+  a28=(a28*a37);
+  a16=(a28*a16);
+  a60=(a60-a16);
+  a34=(a27*a34);
+  a60=(a60-a34);
+  a27=(a27*a37);
+  a60=(a60-a27);
+  a02=(a02*a60);
+  a07=(a07+a02);
+  a58=(a58+a47);
+  a58=(a58+a28);
+  a58=(a58+a65);
+  a58=(a58-a31);
+  a58=(a58-a43);
+  a58=(a58-a08);
+  a58=(a58-a61);
+  a67=(a67*a58);
+  a07=(a07+a67);
+  a07=(a07/a44);
+  if (res[1]!=0) res[1][0]=a07;
+  if (res[2]!=0) res[2][0]=a62;
+  if (res[3]!=0) res[3][0]=a11;
+  a23=(-a23);
+  if (res[4]!=0) res[4][0]=a23;
+  a22=(-a22);
+  if (res[4]!=0) res[4][1]=a22;
+  if (res[5]!=0) res[5][0]=a59;
+  a21=(a21+a25);
+  if (res[5]!=0) res[5][1]=a21;
+  a25=cos(a18);
+  a25=(a19*a25);
+  a20=cos(a20);
+  a15=(a15*a20);
+  a15=(a25-a15);
+  if (res[5]!=0) res[5][2]=a15;
+  a18=sin(a18);
+  a19=(a19*a18);
+  a21=(a21-a19);
+  a17=(a17+a21);
+  if (res[5]!=0) res[5][3]=a17;
+  a13=(a13+a10);
+  a13=(a13-a63);
+  a63=cos(a13);
+  a63=(a12*a63);
+  a63=(a25-a63);
+  a10=cos(a64);
+  a10=(a09*a10);
+  a10=(a63+a10);
+  if (res[5]!=0) res[5][4]=a10;
+  a13=sin(a13);
+  a12=(a12*a13);
+  a12=(a21+a12);
+  a64=sin(a64);
+  a09=(a09*a64);
+  a09=(a12+a09);
+  if (res[5]!=0) res[5][5]=a09;
+  if (res[5]!=0) res[5][6]=a63;
+  if (res[5]!=0) res[5][7]=a12;
+  if (res[5]!=0) res[5][8]=a25;
+  if (res[5]!=0) res[5][9]=a21;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f21(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_B_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_B_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_B_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_B_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_B_n_out(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_rows_B_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_B_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "angles";
+    case 3: return "M_k0";
+    case 4: return "spring";
+    case 5: return "loads";
+    case 6: return "T";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_B_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "N";
+    case 1: return "T_pressed";
+    case 2: return "M_k";
+    case 3: return "psi";
+    case 4: return "s";
+    case 5: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s1;
+    case 3: return casadi_s3;
+    case 4: return casadi_s1;
+    case 5: return casadi_s1;
+    case 6: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s3;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 6;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* map4096_step_rows_B:(geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
+static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+7;
+  for (i=0; i<7; ++i) arg1[i]=arg[i];
+  res1 = res+6;
+  for (i=0; i<6; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=7;
+    if (arg1[1]) arg1[1]+=3;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=1;
+    if (arg1[4]) arg1[4]+=3;
+    if (arg1[5]) arg1[5]+=3;
+    if (arg1[6]) arg1[6]+=3;
+    if (res1[0]) res1[0]+=3;
+    if (res1[1]) res1[1]+=1;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=2;
+    if (res1[5]) res1[5]+=10;
+  }
+  return 0;
+}
+
+/* step_rows_B_map4096:(geom[7],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3],loads[3],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
+static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+6, *w00=w+77, *w01=w+84, *w05=w+28756, *w06=w+28759, *w07=w+41047, *w09=w+53335, *w10=w+65623, *w11=w+69719, *w12=w+73815, *w13=w+77911, *w14=w+86103;
+  const casadi_real **arg1=arg+7, *wr02, *wr03, *wr04, *wr08;
+  /* #0: @0 = input[0][0] */
+  casadi_copy(arg[0], 7, w00);
+  /* #1: @1 = repmat(@0, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w00, 7, w01+ i*7);
+  }
+  /* #2: @2 = input[1][0] */
+  wr02 = arg[1] ? arg[1] : casadi_zeros;
+  /* #3: @3 = input[2][0] */
+  wr03 = arg[2] ? arg[2] : casadi_zeros;
+  /* #4: @4 = input[3][0] */
+  wr04 = arg[3] ? arg[3] : casadi_zeros;
+  /* #5: @5 = input[4][0] */
+  casadi_copy(arg[4], 3, w05);
+  /* #6: @6 = repmat(@5, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w05, 3, w06+ i*3);
+  }
+  /* #7: @5 = input[5][0] */
+  casadi_copy(arg[5], 3, w05);
+  /* #8: @7 = repmat(@5, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w05, 3, w07+ i*3);
+  }
+  /* #9: @8 = input[6][0] */
+  wr08 = arg[6] ? arg[6] : casadi_zeros;
+  /* #10: {@9, @10, @11, @12, @13, @14} = map4096_step_rows_B(@1, @2, @3, @4, @6, @7, @8) */
+  arg1[0]=w01;
+  arg1[1]=wr02;
+  arg1[2]=wr03;
+  arg1[3]=wr04;
+  arg1[4]=w06;
+  arg1[5]=w07;
+  arg1[6]=wr08;
+  res1[0]=w09;
+  res1[1]=w10;
+  res1[2]=w11;
+  res1[3]=w12;
+  res1[4]=w13;
+  res1[5]=w14;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+  /* #11: output[0][0] = @9 */
+  casadi_copy(w09, 12288, res[0]);
+  /* #12: output[1][0] = @10 */
+  casadi_copy(w10, 4096, res[1]);
+  /* #13: output[2][0] = @11 */
+  casadi_copy(w11, 4096, res[2]);
+  /* #14: output[3][0] = @12 */
+  casadi_copy(w12, 4096, res[3]);
+  /* #15: output[4][0] = @13 */
+  casadi_copy(w13, 8192, res[4]);
+  /* #16: output[5][0] = @14 */
+  casadi_copy(w14, 40960, res[5]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f22(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_map4096_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_B_map4096_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_B_map4096_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_B_map4096_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_B_map4096_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_B_map4096_n_out(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_rows_B_map4096_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_B_map4096_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "angles";
+    case 3: return "M_k0";
+    case 4: return "spring";
+    case 5: return "loads";
+    case 6: return "T";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_B_map4096_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "N";
+    case 1: return "T_pressed";
+    case 2: return "M_k";
+    case 3: return "psi";
+    case 4: return "s";
+    case 5: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_map4096_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s7;
+    case 2: return casadi_s7;
+    case 3: return casadi_s9;
+    case 4: return casadi_s1;
+    case 5: return casadi_s1;
+    case 6: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_map4096_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    case 1: return casadi_s9;
+    case 2: return casadi_s9;
+    case 3: return casadi_s9;
+    case 4: return casadi_s13;
+    case 5: return casadi_s14;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21;
+  if (sz_res) *sz_res = 18;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 127063;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 18*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 127063*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_step_rows_B:(geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+7;
+  for (i=0; i<7; ++i) arg1[i]=arg[i];
+  res1 = res+6;
+  for (i=0; i<6; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=7;
+    if (arg1[1]) arg1[1]+=3;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=1;
+    if (arg1[4]) arg1[4]+=3;
+    if (arg1[5]) arg1[5]+=3;
+    if (arg1[6]) arg1[6]+=3;
+    if (res1[0]) res1[0]+=3;
+    if (res1[1]) res1[1]+=1;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=2;
+    if (res1[5]) res1[5]+=10;
+  }
+  return 0;
+}
+
+/* step_rows_B_map128:(geom[7],h[3x128],angles[3x128],M_k0[1x128],spring[3],loads[3],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+6, *w00=w+77, *w01=w+84, *w05=w+980, *w06=w+983, *w07=w+1367, *w09=w+1751, *w10=w+2135, *w11=w+2263, *w12=w+2391, *w13=w+2519, *w14=w+2775;
+  const casadi_real **arg1=arg+7, *wr02, *wr03, *wr04, *wr08;
+  /* #0: @0 = input[0][0] */
+  casadi_copy(arg[0], 7, w00);
+  /* #1: @1 = repmat(@0, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w00, 7, w01+ i*7);
+  }
+  /* #2: @2 = input[1][0] */
+  wr02 = arg[1] ? arg[1] : casadi_zeros;
+  /* #3: @3 = input[2][0] */
+  wr03 = arg[2] ? arg[2] : casadi_zeros;
+  /* #4: @4 = input[3][0] */
+  wr04 = arg[3] ? arg[3] : casadi_zeros;
+  /* #5: @5 = input[4][0] */
+  casadi_copy(arg[4], 3, w05);
+  /* #6: @6 = repmat(@5, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w05, 3, w06+ i*3);
+  }
+  /* #7: @5 = input[5][0] */
+  casadi_copy(arg[5], 3, w05);
+  /* #8: @7 = repmat(@5, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w05, 3, w07+ i*3);
+  }
+  /* #9: @8 = input[6][0] */
+  wr08 = arg[6] ? arg[6] : casadi_zeros;
+  /* #10: {@9, @10, @11, @12, @13, @14} = map128_step_rows_B(@1, @2, @3, @4, @6, @7, @8) */
+  arg1[0]=w01;
+  arg1[1]=wr02;
+  arg1[2]=wr03;
+  arg1[3]=wr04;
+  arg1[4]=w06;
+  arg1[5]=w07;
+  arg1[6]=wr08;
+  res1[0]=w09;
+  res1[1]=w10;
+  res1[2]=w11;
+  res1[3]=w12;
+  res1[4]=w13;
+  res1[5]=w14;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
+  /* #11: output[0][0] = @9 */
+  casadi_copy(w09, 384, res[0]);
+  /* #12: output[1][0] = @10 */
+  casadi_copy(w10, 128, res[1]);
+  /* #13: output[2][0] = @11 */
+  casadi_copy(w11, 128, res[2]);
+  /* #14: output[3][0] = @12 */
+  casadi_copy(w12, 128, res[3]);
+  /* #15: output[4][0] = @13 */
+  casadi_copy(w13, 256, res[4]);
+  /* #16: output[5][0] = @14 */
+  casadi_copy(w14, 1280, res[5]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f24(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_map128_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_B_map128_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_B_map128_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_B_map128_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_B_map128_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_B_map128_n_out(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_rows_B_map128_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_B_map128_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "angles";
+    case 3: return "M_k0";
+    case 4: return "spring";
+    case 5: return "loads";
+    case 6: return "T";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_B_map128_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "N";
+    case 1: return "T_pressed";
+    case 2: return "M_k";
+    case 3: return "psi";
+    case 4: return "s";
+    case 5: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_map128_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s10;
+    case 2: return casadi_s10;
+    case 3: return casadi_s12;
+    case 4: return casadi_s1;
+    case 5: return casadi_s1;
+    case 6: return casadi_s10;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_map128_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s10;
+    case 1: return casadi_s12;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s15;
+    case 5: return casadi_s16;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21;
+  if (sz_res) *sz_res = 18;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 4055;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 18*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 4055*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_rows_C:(geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
+static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73, a74, a75, a76, a77;
+  a00=arg[2]? arg[2][0] : 0;
+  a01=sin(a00);
+  a02=arg[6]? arg[6][0] : 0;
+  a03=(a01*a02);
+  a04=arg[0]? arg[0][5] : 0;
+  a05=sin(a04);
+  a06=arg[0]? arg[0][1] : 0;
+  a07=(a05*a06);
+  a07=(-a07);
+  a08=arg[0]? arg[0][0] : 0;
+  a09=cos(a04);
+  a09=(a06*a09);
+  a09=(a08-a09);
+  a07=atan2(a07,a09);
+  a10=arg[1]? arg[1][0] : 0;
+  a11=arg[1]? arg[1][1] : 0;
+  a12=(a10-a11);
+  a09=casadi_sq(a09);
+  a05=casadi_sq(a05);
+  a13=casadi_sq(a06);
+  a05=(a05*a13);
+  a09=(a09+a05);
+  a09=sqrt(a09);
+  a12=(a12/a09);
+  a09=asin(a12);
+  a07=(a07+a09);
+  a09=cos(a07);
+  a05=(a09*a08);
+  a13=arg[0]? arg[0][4] : 0;
+  a14=(a01*a13);
+  a15=(a05-a14);
+  a16=(a03*a15);
+  a00=cos(a00);
+  a02=(a00*a02);
+  a17=(-a07);
+  a17=sin(a17);
+  a18=(a17*a08);
+  a19=(a00*a13);
+  a20=(a18+a19);
+  a21=(a02*a20);
+  a22=arg[2]? arg[2][1] : 0;
+  a23=cos(a22);
+  a24=arg[6]? arg[6][1] : 0;
+  a25=(a23*a24);
+  a26=(a23*a13);
+  a27=(a04-a07);
+  a28=sin(a27);
+  a29=(a28*a06);
+  a30=(a26+a29);
+  a31=(a25*a30);
+  a32=(a21+a31);
+  a33=0.;
+  a34=arg[4]? arg[4][2] : 0;
+  a34=(a33<a34);
+  a35=arg[3]? arg[3][0] : 0;
+  a36=arg[4]? arg[4][0] : 0;
+  a37=arg[0]? arg[0][6] : 0;
+  a38=-3.1415926535897931e+00;
+  a39=(a37+a38);
+  a04=(a07-a04);
+  a40=sin(a04);
+  a40=(a06*a40);
+  a11=(a40-a11);
+  a41=arg[1]? arg[1][2] : 0;
+  a11=(a11+a41);
+  a41=arg[0]? arg[0][2] : 0;
+  a42=arg[0]? arg[0][3] : 0;
+  a43=cos(a37);
+  a43=(a42*a43);
+  a43=(a41-a43);
+  a44=casadi_sq(a43);
+  a45=sin(a37);
+  a46=casadi_sq(a45);
+  a47=casadi_sq(a42);
+  a46=(a46*a47);
+  a44=(a44+a46);
+  a44=sqrt(a44);
+  a11=(a11/a44);
+  a44=asin(a11);
+  a45=(a45*a42);
+  a45=atan2(a45,a43);
+  a43=(a44-a45);
+  a39=(a39-a43);
+  a39=(a39-a07);
+  a46=arg[4]? arg[4][1] : 0;
+  a46=(a39-a46);
+  a36=(a36*a46);
+  a35=(a35+a36);
+  a36=casadi_fmax(a35,a33);
+  a36=(a34?a36:0);
+  a34=(!a34);
+  a34=(a34?a35:0);
+  a36=(a36+a34);
+  a32=(a32+a36);
+  a32=(a16-a32);
+  a22=sin(a22);
+  a24=(a22*a24);
+  a27=cos(a27);
+  a34=(a27*a06);
+  a35=(a22*a13);
+  a46=(a34-a35);
+  a47=(a24*a46);
+  a32=(a32+a47);
+  a48=arg[5]? arg[5][1] : 0;
+  a49=(a27*a48);
+  a49=(a49*a06);
+  a32=(a32+a49);
+  a49=(a09*a48);
+  a49=(a49*a08);
+  a32=(a32+a49);
+  a49=arg[2]? arg[2][2] : 0;
+  a50=cos(a49);
+  a51=casadi_sq(a50);
+  a51=(a50*a51);
+  a52=(a51*a35);
+  a49=sin(a49);
+  a53=casadi_sq(a49);
+  a54=(a35*a53);
+  a55=(a50*a54);
+  a56=(a52+a55);
+  a57=casadi_sq(a49);
+  a57=(a49*a57);
+  a58=(a26*a57);
+  a56=(a56-a58);
+  a59=casadi_sq(a50);
+  a60=(a59*a26);
+  a61=(a60*a49);
+  a56=(a56-a61);
+  a62=asin(a11);
+  a62=(a45-a62);
+  a62=(a62+a38);
+  a38=(-a62);
+  a38=sin(a38);
+  a38=(a41*a38);
+  a63=(a38*a22);
+  a64=(a59*a63);
+  a56=(a56+a64);
+  a64=cos(a62);
+  a64=(a41*a64);
+  a65=(a23*a64);
+  a66=(a59*a65);
+  a56=(a56+a66);
+  a66=(a63*a53);
+  a56=(a56+a66);
+  a66=(a53*a65);
+  a56=(a56+a66);
+  a62=(a62+a37);
+  a66=(-a62);
+  a66=sin(a66);
+  a67=(a66*a42);
+  a68=(a67*a22);
+  a69=(a59*a68);
+  a56=(a56-a69);
+  a62=cos(a62);
+  a69=(a62*a42);
+  a70=(a69*a23);
+  a71=(a59*a70);
+  a56=(a56-a71);
+  a71=(a68*a53);
+  a56=(a56-a71);
+  a71=(a70*a53);
+  a56=(a56-a71);
+  a32=(a32*a56);
+  a02=(a02+a25);
+  a25=(a02*a06);
+  a56=(a22*a28);
+  a71=(a56*a53);
+  a72=(a71*a38);
+  a73=(a56*a59);
+  a74=(a73*a38);
+  a72=(a72+a74);
+  a74=(a27*a23);
+  a75=(a74*a53);
+  a76=(a75*a38);
+  a72=(a72+a76);
+  a74=(a59*a74);
+  a76=(a74*a38);
+  a72=(a72+a76);
+  a76=(a27*a26);
+  a77=(a51*a76);
+  a72=(a72+a77);
+  a52=(a52*a28);
+  a72=(a72+a52);
+  a55=(a55*a28);
+  a72=(a72+a55);
+  a55=(a71*a67);
+  a72=(a72-a55);
+  a55=(a73*a67);
+  a72=(a72-a55);
+  a55=(a75*a67);
+  a72=(a72-a55);
+  a55=(a74*a67);
+  a72=(a72-a55);
+  a76=(a50*a76);
+  a76=(a76*a53);
+  a72=(a72+a76);
+  a25=(a25*a72);
+  a32=(a32+a25);
+  a03=(a03+a24);
+  a24=arg[5]? arg[5][0] : 0;
+  a03=(a03+a24);
+  a25=3.;
+  a25=(a25*a48);
+  a03=(a03+a25);
+  a25=(a03*a06);
+  a72=(a69*a71);
+  a76=(a69*a73);
+  a72=(a72+a76);
+  a76=(a69*a75);
+  a72=(a72+a76);
+  a76=(a69*a74);
+  a72=(a72+a76);
+  a58=(a27*a58);
+  a72=(a72+a58);
+  a27=(a27*a61);
+  a72=(a72+a27);
+  a28=(a35*a28);
+  a27=(a57*a28);
+  a72=(a72+a27);
+  a71=(a71*a64);
+  a72=(a72-a71);
+  a73=(a73*a64);
+  a72=(a72-a73);
+  a73=(a75*a64);
+  a72=(a72-a73);
+  a73=(a74*a64);
+  a72=(a72-a73);
+  a28=(a59*a28);
+  a28=(a28*a49);
+  a72=(a72+a28);
+  a25=(a25*a72);
+  a32=(a32+a25);
+  a25=arg[5]? arg[5][2] : 0;
+  a25=(a24*a25);
+  a25=(a36+a25);
+  a72=(a64-a69);
+  a72=(a48*a72);
+  a25=(a25+a72);
+  a62=(a62*a24);
+  a62=(a62*a42);
+  a25=(a25-a62);
+  a62=(a25*a06);
+  a56=(a56+a75);
+  a56=(a56+a74);
+  a62=(a62*a56);
+  a32=(a32+a62);
+  a62=(a23*a00);
+  a15=(a00*a15);
+  a20=(a01*a20);
+  a15=(a15+a20);
+  a20=(a50*a15);
+  a56=(a62-a20);
+  a74=(a23*a56);
+  a46=(a23*a46);
+  a30=(a30*a22);
+  a46=(a46+a30);
+  a30=(a50*a46);
+  a75=(a00*a30);
+  a74=(a74-a75);
+  a75=(a49*a15);
+  a24=(a50*a13);
+  a72=(a38+a24);
+  a66=(a66*a42);
+  a72=(a72-a66);
+  a66=(a49*a72);
+  a28=(a49*a13);
+  a73=(a69+a28);
+  a73=(a73-a64);
+  a71=(a50*a73);
+  a66=(a66-a71);
+  a71=(a75*a66);
+  a74=(a74-a71);
+  a74=(a22*a74);
+  a73=(a49*a73);
+  a71=(a50*a72);
+  a71=(a73+a71);
+  a71=(a23*a71);
+  a30=(a30-a71);
+  a71=(a00*a22);
+  a75=(a71-a75);
+  a30=(a30*a75);
+  a74=(a74+a30);
+  a72=(a50*a72);
+  a73=(a73+a72);
+  a72=(a23-a73);
+  a20=(a20*a66);
+  a30=(a56*a22);
+  a20=(a20+a30);
+  a30=(a00*a49);
+  a30=(a30*a46);
+  a20=(a20-a30);
+  a72=(a72*a20);
+  a74=(a74-a72);
+  a72=(a50*a66);
+  a20=(a00*a46);
+  a15=(a15*a73);
+  a20=(a20-a15);
+  a72=(a72*a20);
+  a74=(a74+a72);
+  a72=(a01*a46);
+  a73=(a50*a73);
+  a66=(a49*a66);
+  a73=(a73+a66);
+  a72=(a72*a73);
+  a74=(a74+a72);
+  a46=(a49*a46);
+  a46=(a46*a56);
+  a74=(a74-a46);
+  a32=(a32/a74);
+  a32=(-a32);
+  if (res[0]!=0) res[0][0]=a32;
+  a21=(a21+a31);
+  a21=(a21+a36);
+  a16=(a16-a21);
+  a16=(a16+a47);
+  a47=(a05*a48);
+  a16=(a16+a47);
+  a48=(a34*a48);
+  a16=(a16+a48);
+  a48=(a51*a14);
+  a47=(a57*a19);
+  a21=(a48-a47);
+  a31=(a38*a01);
+  a32=(a59*a31);
+  a21=(a21+a32);
+  a32=(a00*a64);
+  a46=(a59*a32);
+  a21=(a21+a46);
+  a46=(a53*a31);
+  a21=(a21+a46);
+  a32=(a53*a32);
+  a21=(a21+a32);
+  a32=(a01*a53);
+  a46=(a24*a32);
+  a21=(a21+a46);
+  a46=(a67*a01);
+  a56=(a59*a46);
+  a21=(a21-a56);
+  a56=(a69*a00);
+  a72=(a59*a56);
+  a21=(a21-a72);
+  a72=(a67*a32);
+  a21=(a21-a72);
+  a56=(a53*a56);
+  a21=(a21-a56);
+  a56=(a59*a00);
+  a72=(a28*a56);
+  a21=(a21-a72);
+  a21=(a16*a21);
+  a72=(a02*a08);
+  a73=(a01*a17);
+  a66=(a53*a73);
+  a20=(a38*a66);
+  a73=(a59*a73);
+  a15=(a38*a73);
+  a20=(a20+a15);
+  a15=(a00*a09);
+  a30=(a53*a15);
+  a75=(a38*a30);
+  a20=(a20+a75);
+  a15=(a59*a15);
+  a75=(a38*a15);
+  a20=(a20+a75);
+  a48=(a17*a48);
+  a20=(a20+a48);
+  a48=(a24*a66);
+  a20=(a20+a48);
+  a24=(a24*a30);
+  a20=(a20+a24);
+  a24=(a67*a66);
+  a20=(a20-a24);
+  a24=(a67*a73);
+  a20=(a20-a24);
+  a24=(a67*a30);
+  a20=(a20-a24);
+  a24=(a67*a15);
+  a20=(a20-a24);
+  a51=(a51*a09);
+  a51=(a51*a19);
+  a20=(a20+a51);
+  a72=(a72*a20);
+  a21=(a21+a72);
+  a72=(a03*a08);
+  a20=(a69*a66);
+  a51=(a69*a73);
+  a20=(a20+a51);
+  a51=(a69*a30);
+  a20=(a20+a51);
+  a51=(a69*a15);
+  a20=(a20+a51);
+  a09=(a09*a47);
+  a20=(a20+a09);
+  a09=(a28*a73);
+  a20=(a20+a09);
+  a28=(a28*a15);
+  a20=(a20+a28);
+  a28=(a64*a66);
+  a20=(a20-a28);
+  a28=(a64*a73);
+  a20=(a20-a28);
+  a28=(a64*a30);
+  a20=(a20-a28);
+  a28=(a64*a15);
+  a20=(a20-a28);
+  a57=(a57*a17);
+  a57=(a57*a14);
+  a20=(a20+a57);
+  a72=(a72*a20);
+  a21=(a21+a72);
+  a72=(a25*a08);
+  a66=(a66+a73);
+  a66=(a66+a30);
+  a66=(a66+a15);
+  a72=(a72*a66);
+  a21=(a21+a72);
+  a21=(a21/a74);
+  if (res[0]!=0) res[0][1]=a21;
+  a21=(a49*a62);
+  a72=(a21*a34);
+  a66=(a69*a72);
+  a62=(a50*a62);
+  a15=(a05*a62);
+  a30=(a15*a67);
+  a66=(a66+a30);
+  a62=(a34*a62);
+  a30=(a62*a38);
+  a66=(a66+a30);
+  a30=(a00*a54);
+  a73=(a30*a29);
+  a66=(a66+a73);
+  a56=(a35*a56);
+  a73=(a56*a29);
+  a66=(a66+a73);
+  a73=(a50*a23);
+  a20=(a46*a73);
+  a57=(a20*a18);
+  a66=(a66+a57);
+  a57=(a49*a71);
+  a14=(a69*a57);
+  a17=(a14*a29);
+  a66=(a66+a17);
+  a17=(a01*a49);
+  a28=(a65*a17);
+  a09=(a28*a18);
+  a66=(a66+a09);
+  a71=(a50*a71);
+  a09=(a71*a38);
+  a47=(a09*a29);
+  a66=(a66+a47);
+  a53=(a26*a53);
+  a47=(a00*a34);
+  a51=(a53*a47);
+  a66=(a66+a51);
+  a21=(a21*a05);
+  a51=(a21*a64);
+  a66=(a66+a51);
+  a47=(a47*a60);
+  a66=(a66+a47);
+  a47=(a69*a21);
+  a66=(a66-a47);
+  a47=(a15*a38);
+  a66=(a66-a47);
+  a47=(a62*a67);
+  a66=(a66-a47);
+  a26=(a26*a32);
+  a32=(a26*a18);
+  a66=(a66-a32);
+  a32=(a01*a60);
+  a47=(a32*a18);
+  a66=(a66-a47);
+  a47=(a70*a17);
+  a51=(a47*a18);
+  a66=(a66-a51);
+  a51=(a71*a67);
+  a19=(a51*a29);
+  a66=(a66-a19);
+  a19=(a31*a73);
+  a24=(a19*a18);
+  a66=(a66-a24);
+  a24=(a64*a57);
+  a48=(a24*a29);
+  a66=(a66-a48);
+  a00=(a00*a05);
+  a53=(a53*a00);
+  a66=(a66-a53);
+  a00=(a00*a60);
+  a66=(a66-a00);
+  a00=(a72*a64);
+  a66=(a66-a00);
+  a66=(a02*a66);
+  a00=(a22*a17);
+  a60=(a29*a00);
+  a53=(a69*a60);
+  a48=(a26*a34);
+  a53=(a53+a48);
+  a48=(a32*a34);
+  a53=(a53+a48);
+  a48=(a47*a34);
+  a53=(a53+a48);
+  a48=(a51*a05);
+  a53=(a53+a48);
+  a48=(a19*a34);
+  a53=(a53+a48);
+  a48=(a24*a05);
+  a53=(a53+a48);
+  a48=(a01*a18);
+  a75=(a50*a48);
+  a27=(a75*a68);
+  a53=(a53+a27);
+  a59=(a59*a35);
+  a35=(a01*a29);
+  a27=(a59*a35);
+  a53=(a53+a27);
+  a35=(a35*a54);
+  a53=(a53+a35);
+  a50=(a50*a01);
+  a35=(a50*a29);
+  a27=(a35*a63);
+  a53=(a53+a27);
+  a00=(a18*a00);
+  a27=(a64*a00);
+  a53=(a53+a27);
+  a27=(a69*a00);
+  a53=(a53-a27);
+  a27=(a60*a64);
+  a53=(a53-a27);
+  a27=(a30*a05);
+  a53=(a53-a27);
+  a27=(a56*a05);
+  a53=(a53-a27);
+  a27=(a20*a34);
+  a53=(a53-a27);
+  a27=(a14*a05);
+  a53=(a53-a27);
+  a27=(a28*a34);
+  a53=(a53-a27);
+  a27=(a09*a05);
+  a53=(a53-a27);
+  a27=(a75*a63);
+  a53=(a53-a27);
+  a59=(a59*a48);
+  a53=(a53-a59);
+  a59=(a35*a68);
+  a53=(a53-a59);
+  a54=(a54*a48);
+  a53=(a53-a54);
+  a53=(a03*a53);
+  a66=(a66+a53);
+  a30=(a30+a56);
+  a30=(a30+a20);
+  a30=(a30+a14);
+  a30=(a30+a28);
+  a30=(a30+a09);
+  a30=(a30-a26);
+  a30=(a30-a32);
+  a30=(a30-a47);
+  a30=(a30-a51);
+  a30=(a30-a19);
+  a30=(a30-a24);
+  a30=(a16*a30);
+  a66=(a66+a30);
+  a00=(a15+a00);
+  a30=(a05*a57);
+  a00=(a00+a30);
+  a00=(a00-a60);
+  a60=(a71*a29);
+  a00=(a00-a60);
+  a00=(a00-a62);
+  a48=(a73*a48);
+  a00=(a00+a48);
+  a48=(a23*a17);
+  a24=(a48*a34);
+  a00=(a00-a24);
+  a00=(a25*a00);
+  a66=(a66-a00);
+  a66=(a66/a74);
+  if (res[0]!=0) res[0][2]=a66;
+  a66=(a69*a60);
+  a00=(a69*a62);
+  a66=(a66+a00);
+  a00=(a15*a64);
+  a66=(a66+a00);
+  a00=(a21*a38);
+  a66=(a66+a00);
+  a00=(a72*a67);
+  a66=(a66+a00);
+  a00=(a75*a65);
+  a66=(a66+a00);
+  a00=(a67*a57);
+  a24=(a00*a29);
+  a66=(a66+a24);
+  a23=(a23*a49);
+  a31=(a23*a31);
+  a49=(a31*a18);
+  a66=(a66+a49);
+  a15=(a69*a15);
+  a66=(a66-a15);
+  a60=(a60*a64);
+  a66=(a66-a60);
+  a62=(a62*a64);
+  a66=(a66-a62);
+  a62=(a21*a67);
+  a66=(a66-a62);
+  a62=(a72*a38);
+  a66=(a66-a62);
+  a62=(a75*a70);
+  a66=(a66-a62);
+  a23=(a23*a46);
+  a46=(a23*a18);
+  a66=(a66-a46);
+  a46=(a38*a57);
+  a62=(a46*a29);
+  a66=(a66-a62);
+  a02=(a02*a66);
+  a35=(a35*a22);
+  a66=(a69*a35);
+  a75=(a75*a22);
+  a22=(a75*a64);
+  a66=(a66+a22);
+  a22=(a23*a34);
+  a66=(a66+a22);
+  a70=(a50*a70);
+  a22=(a70*a34);
+  a66=(a66+a22);
+  a22=(a71*a64);
+  a62=(a22*a05);
+  a66=(a66+a62);
+  a62=(a18*a17);
+  a60=(a62*a63);
+  a66=(a66+a60);
+  a17=(a29*a17);
+  a60=(a17*a68);
+  a66=(a66+a60);
+  a38=(a38*a30);
+  a66=(a66+a38);
+  a38=(a69*a75);
+  a66=(a66-a38);
+  a64=(a35*a64);
+  a66=(a66-a64);
+  a69=(a69*a71);
+  a64=(a69*a05);
+  a66=(a66-a64);
+  a64=(a31*a34);
+  a66=(a66-a64);
+  a50=(a50*a65);
+  a65=(a50*a34);
+  a66=(a66-a65);
+  a62=(a62*a68);
+  a66=(a66-a62);
+  a17=(a17*a63);
+  a66=(a66-a17);
+  a67=(a67*a30);
+  a66=(a66-a67);
+  a03=(a03*a66);
+  a02=(a02+a03);
+  a00=(a00+a69);
+  a00=(a00+a31);
+  a00=(a00+a50);
+  a00=(a00-a23);
+  a00=(a00-a70);
+  a00=(a00-a46);
+  a00=(a00-a22);
+  a16=(a16*a00);
+  a02=(a02+a16);
+  a72=(a72+a75);
+  a72=(a72-a21);
+  a72=(a72-a35);
+  a71=(a71*a05);
+  a72=(a72+a71);
+  a29=(a29*a57);
+  a72=(a72+a29);
+  a48=(a48*a18);
+  a72=(a72-a48);
+  a01=(a01*a34);
+  a01=(a01*a73);
+  a72=(a72-a01);
+  a25=(a25*a72);
+  a02=(a02-a25);
+  a02=(a02/a74);
+  if (res[1]!=0) res[1][0]=a02;
+  if (res[2]!=0) res[2][0]=a36;
+  if (res[3]!=0) res[3][0]=a39;
+  a12=(-a12);
+  if (res[4]!=0) res[4][0]=a12;
+  a11=(-a11);
+  if (res[4]!=0) res[4][1]=a11;
+  if (res[5]!=0) res[5][0]=a33;
+  a10=(a10+a13);
+  if (res[5]!=0) res[5][1]=a10;
+  a13=cos(a07);
+  a13=(a08*a13);
+  a04=cos(a04);
+  a06=(a06*a04);
+  a06=(a13-a06);
+  if (res[5]!=0) res[5][2]=a06;
+  a07=sin(a07);
+  a08=(a08*a07);
+  a10=(a10-a08);
+  a40=(a40+a10);
+  if (res[5]!=0) res[5][3]=a40;
+  a45=(a45+a37);
+  a45=(a45-a44);
+  a44=cos(a45);
+  a44=(a42*a44);
+  a44=(a13-a44);
+  a37=cos(a43);
+  a37=(a41*a37);
+  a37=(a44+a37);
+  if (res[5]!=0) res[5][4]=a37;
+  a45=sin(a45);
+  a42=(a42*a45);
+  a42=(a10+a42);
+  a43=sin(a43);
+  a41=(a41*a43);
+  a41=(a42+a41);
+  if (res[5]!=0) res[5][5]=a41;
+  if (res[5]!=0) res[5][6]=a44;
+  if (res[5]!=0) res[5][7]=a42;
+  if (res[5]!=0) res[5][8]=a13;
+  if (res[5]!=0) res[5][9]=a10;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f26(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_C_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_C_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_C_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_C_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_C_n_out(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_rows_C_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_C_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "angles";
+    case 3: return "M_k0";
+    case 4: return "spring";
+    case 5: return "loads";
+    case 6: return "T";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_C_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "N";
+    case 1: return "T_pressed";
+    case 2: return "M_k";
+    case 3: return "psi";
+    case 4: return "s";
+    case 5: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s1;
+    case 3: return casadi_s3;
+    case 4: return casadi_s1;
+    case 5: return casadi_s1;
+    case 6: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s3;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    case 4: return casadi_s4;
+    case 5: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 6;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* map4096_step_rows_C:(geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
+static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+7;
+  for (i=0; i<7; ++i) arg1[i]=arg[i];
+  res1 = res+6;
+  for (i=0; i<6; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=7;
+    if (arg1[1]) arg1[1]+=3;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=1;
+    if (arg1[4]) arg1[4]+=3;
+    if (arg1[5]) arg1[5]+=3;
+    if (arg1[6]) arg1[6]+=3;
+    if (res1[0]) res1[0]+=3;
+    if (res1[1]) res1[1]+=1;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=2;
+    if (res1[5]) res1[5]+=10;
+  }
+  return 0;
+}
+
+/* step_rows_C_map4096:(geom[7],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3],loads[3],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+6, *w00=w+78, *w01=w+85, *w05=w+28757, *w06=w+28760, *w07=w+41048, *w09=w+53336, *w10=w+65624, *w11=w+69720, *w12=w+73816, *w13=w+77912, *w14=w+86104;
+  const casadi_real **arg1=arg+7, *wr02, *wr03, *wr04, *wr08;
+  /* #0: @0 = input[0][0] */
+  casadi_copy(arg[0], 7, w00);
+  /* #1: @1 = repmat(@0, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w00, 7, w01+ i*7);
+  }
+  /* #2: @2 = input[1][0] */
+  wr02 = arg[1] ? arg[1] : casadi_zeros;
+  /* #3: @3 = input[2][0] */
+  wr03 = arg[2] ? arg[2] : casadi_zeros;
+  /* #4: @4 = input[3][0] */
+  wr04 = arg[3] ? arg[3] : casadi_zeros;
+  /* #5: @5 = input[4][0] */
+  casadi_copy(arg[4], 3, w05);
+  /* #6: @6 = repmat(@5, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w05, 3, w06+ i*3);
+  }
+  /* #7: @5 = input[5][0] */
+  casadi_copy(arg[5], 3, w05);
+  /* #8: @7 = repmat(@5, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w05, 3, w07+ i*3);
+  }
+  /* #9: @8 = input[6][0] */
+  wr08 = arg[6] ? arg[6] : casadi_zeros;
+  /* #10: {@9, @10, @11, @12, @13, @14} = map4096_step_rows_C(@1, @2, @3, @4, @6, @7, @8) */
+  arg1[0]=w01;
+  arg1[1]=wr02;
+  arg1[2]=wr03;
+  arg1[3]=wr04;
+  arg1[4]=w06;
+  arg1[5]=w07;
+  arg1[6]=wr08;
+  res1[0]=w09;
+  res1[1]=w10;
+  res1[2]=w11;
+  res1[3]=w12;
+  res1[4]=w13;
+  res1[5]=w14;
+  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  /* #11: output[0][0] = @9 */
+  casadi_copy(w09, 12288, res[0]);
+  /* #12: output[1][0] = @10 */
+  casadi_copy(w10, 4096, res[1]);
+  /* #13: output[2][0] = @11 */
+  casadi_copy(w11, 4096, res[2]);
+  /* #14: output[3][0] = @12 */
+  casadi_copy(w12, 4096, res[3]);
+  /* #15: output[4][0] = @13 */
+  casadi_copy(w13, 8192, res[4]);
+  /* #16: output[5][0] = @14 */
+  casadi_copy(w14, 40960, res[5]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f27(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_map4096_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_C_map4096_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_C_map4096_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_C_map4096_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_C_map4096_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_C_map4096_n_out(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_rows_C_map4096_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_C_map4096_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "angles";
+    case 3: return "M_k0";
+    case 4: return "spring";
+    case 5: return "loads";
+    case 6: return "T";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_C_map4096_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "N";
+    case 1: return "T_pressed";
+    case 2: return "M_k";
+    case 3: return "psi";
+    case 4: return "s";
+    case 5: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_map4096_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s7;
+    case 2: return casadi_s7;
+    case 3: return casadi_s9;
+    case 4: return casadi_s1;
+    case 5: return casadi_s1;
+    case 6: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_map4096_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    case 1: return casadi_s9;
+    case 2: return casadi_s9;
+    case 3: return casadi_s9;
+    case 4: return casadi_s13;
+    case 5: return casadi_s14;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21;
+  if (sz_res) *sz_res = 18;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 127064;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 18*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 127064*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_step_rows_C:(geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+7;
+  for (i=0; i<7; ++i) arg1[i]=arg[i];
+  res1 = res+6;
+  for (i=0; i<6; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=7;
+    if (arg1[1]) arg1[1]+=3;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=1;
+    if (arg1[4]) arg1[4]+=3;
+    if (arg1[5]) arg1[5]+=3;
+    if (arg1[6]) arg1[6]+=3;
+    if (res1[0]) res1[0]+=3;
+    if (res1[1]) res1[1]+=1;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=2;
+    if (res1[5]) res1[5]+=10;
+  }
+  return 0;
+}
+
+/* step_rows_C_map128:(geom[7],h[3x128],angles[3x128],M_k0[1x128],spring[3],loads[3],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+6, *w00=w+78, *w01=w+85, *w05=w+981, *w06=w+984, *w07=w+1368, *w09=w+1752, *w10=w+2136, *w11=w+2264, *w12=w+2392, *w13=w+2520, *w14=w+2776;
+  const casadi_real **arg1=arg+7, *wr02, *wr03, *wr04, *wr08;
+  /* #0: @0 = input[0][0] */
+  casadi_copy(arg[0], 7, w00);
+  /* #1: @1 = repmat(@0, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w00, 7, w01+ i*7);
+  }
+  /* #2: @2 = input[1][0] */
+  wr02 = arg[1] ? arg[1] : casadi_zeros;
+  /* #3: @3 = input[2][0] */
+  wr03 = arg[2] ? arg[2] : casadi_zeros;
+  /* #4: @4 = input[3][0] */
+  wr04 = arg[3] ? arg[3] : casadi_zeros;
+  /* #5: @5 = input[4][0] */
+  casadi_copy(arg[4], 3, w05);
+  /* #6: @6 = repmat(@5, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w05, 3, w06+ i*3);
+  }
+  /* #7: @5 = input[5][0] */
+  casadi_copy(arg[5], 3, w05);
+  /* #8: @7 = repmat(@5, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w05, 3, w07+ i*3);
+  }
+  /* #9: @8 = input[6][0] */
+  wr08 = arg[6] ? arg[6] : casadi_zeros;
+  /* #10: {@9, @10, @11, @12, @13, @14} = map128_step_rows_C(@1, @2, @3, @4, @6, @7, @8) */
+  arg1[0]=w01;
+  arg1[1]=wr02;
+  arg1[2]=wr03;
+  arg1[3]=wr04;
+  arg1[4]=w06;
+  arg1[5]=w07;
+  arg1[6]=wr08;
+  res1[0]=w09;
+  res1[1]=w10;
+  res1[2]=w11;
+  res1[3]=w12;
+  res1[4]=w13;
+  res1[5]=w14;
+  if (casadi_f30(arg1, res1, iw, w, 0)) return 1;
+  /* #11: output[0][0] = @9 */
+  casadi_copy(w09, 384, res[0]);
+  /* #12: output[1][0] = @10 */
+  casadi_copy(w10, 128, res[1]);
+  /* #13: output[2][0] = @11 */
+  casadi_copy(w11, 128, res[2]);
+  /* #14: output[3][0] = @12 */
+  casadi_copy(w12, 128, res[3]);
+  /* #15: output[4][0] = @13 */
+  casadi_copy(w13, 256, res[4]);
+  /* #16: output[5][0] = @14 */
+  casadi_copy(w14, 1280, res[5]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f29(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_map128_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_C_map128_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_C_map128_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_C_map128_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_C_map128_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_C_map128_n_out(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_rows_C_map128_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_C_map128_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "angles";
+    case 3: return "M_k0";
+    case 4: return "spring";
+    case 5: return "loads";
+    case 6: return "T";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_C_map128_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "N";
+    case 1: return "T_pressed";
+    case 2: return "M_k";
+    case 3: return "psi";
+    case 4: return "s";
+    case 5: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_map128_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s10;
+    case 2: return casadi_s10;
+    case 3: return casadi_s12;
+    case 4: return casadi_s1;
+    case 5: return casadi_s1;
+    case 6: return casadi_s10;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_map128_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s10;
+    case 1: return casadi_s12;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s15;
+    case 5: return casadi_s16;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21;
+  if (sz_res) *sz_res = 18;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 4056;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 18*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 4056*sizeof(casadi_real);
   return 0;
 }
 

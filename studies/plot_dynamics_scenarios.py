@@ -18,7 +18,9 @@ OUT = Path(__file__).resolve().parent.parent / "reports"
 def _save(name: str, obj) -> None:
     d = OUT / "data"
     d.mkdir(parents=True, exist_ok=True)
-    (d / f"dynamics_{name}.json").write_text(json.dumps(obj, indent=1))
+    (d / f"dynamics_{name}.json").write_text(
+        json.dumps(obj, indent=None if name == "scenarios" else 1)
+    )
     print(f"wrote {d / f'dynamics_{name}.json'}", flush=True)
 
 

@@ -35,7 +35,7 @@ def _save(out: Path, name: str, obj) -> Path:
     d = out / "data"
     d.mkdir(parents=True, exist_ok=True)
     f = d / f"dynamics_{name}.json"
-    f.write_text(json.dumps(obj, indent=1))
+    f.write_text(json.dumps(obj, indent=None if name == "scenarios" else 1))
     return f
 
 

@@ -55,7 +55,7 @@ def build(ctx: Context) -> Section:
             f"The printed reactions add up to about 6.66 N, while the stated masses "
             f"(0.50 kg + 3 x 0.052 kg) weigh {rover.weight:.4f} N. A scan over body and "
             f"wheel masses shows that every printed reaction of Tables II-V is reproduced "
-            "within 0.006 N (printing precision 0.005 N; Table III a/b also carry the "
+            "within 0.006 N (printing precision 0.005 N; two rows of Table III a/b also carry the "
             "paper's 0.03 deg pose offset) with 0.50 kg at D and "
             f"{M_WHEEL_TABLES} kg per wheel-motor unit (W = {rover_t.weight:.4f} N). The "
             "tables below give ours with that effective wheel mass beside the paper, and "
@@ -80,6 +80,7 @@ def build(ctx: Context) -> Section:
                     round(got, 4),
                     "N",
                     0.0051,
+                    erratum="e5" if name in ("Table III a", "Table III b") else "",
                     note=f"m_wheel = {M_WHEEL_TABLES} kg",
                 )
             )

@@ -145,7 +145,9 @@ def min_preload(
         Eq. 10 becomes ``|t| <= f_face N`` along the edge normal.
     direction : "bogie_forward" (default, wheel A first) or "rocker_forward" (C first)
     signed : bool
-        If False (default) a step that needs no preload gives 0.0; if True the root of
+        If False (default) a step that needs no preload gives 0.0 (also when the rule's
+        own end point unloads a wheel but admissible drives start the climb without
+        preload); if True the root of
         Eq. 10 itself, negative when the step could be started even with a preload of that
         size in the other sense (clockwise on the rocker, loading A and C).
 
@@ -161,17 +163,22 @@ def min_preload(
         preload needed lifts a wheel off flat ground, unloads a wheel or needs a negative
         drive in the pressed pose, or more preload does not relieve the first wheel.
     """
-    return _solve(
-        rover,
-        friction,
-        face_friction,
-        drive_rule,
-        mass_model,
-        weight,
-        step_height,
-        direction,
-        signed,
-    )[0]
+    args = (rover, friction, face_friction, drive_rule, mass_model, weight, step_height, direction)
+    try:
+        return _solve(*args, signed)[0]
+    except ValueError:
+        # Under a rule's end point (e.g. both drives at their grip limit) a wheel may
+        # unload, yet the drives rising together pass through admissible values first: if
+        # some admissible drives already satisfy Eq. 10 without preload, none is needed.
+        if signed or drive_rule == "best":
+            raise
+        try:
+            no_preload = _solve(*args[:3], "best", *args[4:], False)[0] == 0.0
+        except ValueError:
+            no_preload = False
+        if no_preload:
+            return 0.0
+        raise
 
 
 def min_preload_solution(

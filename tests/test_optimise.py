@@ -331,3 +331,15 @@ def test_optimise_bad_input(rover, kwargs, match):
 def test_one_sided_spring_is_refused(rover):
     with pytest.raises(ValueError, match="spring_one_sided"):
         optimise_preload(rover.with_(spring_one_sided=True), 0.55)
+
+
+@pytest.mark.parametrize("f", [0.8, 0.9, 1.0, 1.5])
+def test_high_friction_needs_no_preload_even_when_the_rule_end_point_unloads_a_wheel(f):
+    """With enough friction the front wheel starts without spring (Fig. 15's f = 1 has a
+    feasible range): min_preload is 0, and against_step confirms a feasible drive."""
+    rover = rb.Rover.paper()
+    assert rb.min_preload(rover, f) == 0.0
+    rng = rb.feasible_range(rover, "A", driver="C", friction=f, mass_model="body")
+    assert rng is not None
+    mid = 0.5 * (rng.low + rng.high)
+    assert rb.against_step(rover, "A", (0, 0, mid), f, mass_model="body").feasible

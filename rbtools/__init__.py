@@ -10,6 +10,8 @@ from rbtools._generated import backend, backend_info
 from rbtools.batch import (
     PoseBatch,
     ReactionsBatch,
+    StepBatch,
+    against_step_batch,
     reactions_batch,
     solve_pose_batch,
     static_reactions_batch,
@@ -61,6 +63,8 @@ __all__ = [
     "backend_info",
     "PoseBatch",
     "ReactionsBatch",
+    "StepBatch",
+    "against_step_batch",
     "reactions_batch",
     "solve_pose_batch",
     "static_reactions_batch",

@@ -286,3 +286,208 @@ def static_reactions_batch(
         wheels = ", ".join(w for w, b in zip(WHEELS, res.lifted_off[i]) if b)
         raise LiftOffError(f"row {i}: wheel(s) {wheels} lift off in this pose")
     return res.vertical
+
+
+# -- a wheel against a step ------------------------------------------------------------------
+@dataclass(frozen=True)
+class StepBatch:
+    """:func:`rbtools.against_step` for N rows (forces in N), as arrays.
+
+    Attributes
+    ----------
+    wheel, direction, mass_model : str
+    step_height : (N,) m
+    vertical, normal, tangential : (N, 3)
+        As :class:`rbtools.StepContact` (columns A, B, C).
+    push : (N,) N, the face's horizontal reaction on the pressed wheel
+    margins : dict of (N,) arrays
+        ``"<W> grip"`` and ``"<W> loaded"`` (N, >= 0 where the condition holds), in the
+        order of :attr:`rbtools.StepContact.margins`.
+    min_margin : (N,) N
+    feasible : (N,) bool
+        Every margin >= 0 (False on invalid rows).
+    spring_moment : (N,) N*m
+    valid : (N,) bool
+        False where the pose is unreachable, the step too high for the wheels on top, or
+        the equilibrium singular (only with ``on_invalid="mask"``; the forces are NaN
+        there).
+    """
+
+    wheel: str
+    direction: str
+    mass_model: str
+    step_height: np.ndarray
+    vertical: np.ndarray
+    push: np.ndarray
+    normal: np.ndarray
+    tangential: np.ndarray
+    margins: dict
+    min_margin: np.ndarray
+    feasible: np.ndarray
+    spring_moment: np.ndarray
+    valid: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.push)
+
+
+def _column(name: str, v, n: int | None) -> np.ndarray:
+    a = np.asarray(v, dtype=float)
+    if a.ndim > 1 or (a.ndim == 1 and n is not None and a.size not in (1, n)):
+        raise ValueError(f"{name} must be a number or an (N,) array, got shape {a.shape}")
+    return a.ravel()
+
+
+def against_step_batch(
+    rover: Rover,
+    wheel: str,
+    drive,
+    friction,
+    mass_model: MassModel = "wheels",
+    step_height=None,
+    direction: str = "bogie_forward",
+    preload=None,
+    on_invalid: Literal["raise", "mask"] = "raise",
+) -> StepBatch:
+    """:func:`rbtools.against_step` over N rows of drives, frictions, step heights and
+    spring preloads (each a single value or one per row), from the generated
+    ``step_rows_<wheel>`` (the step pose, Eq. 14 and ``pressed_<wheel>``).
+
+    Parameters
+    ----------
+    rover, wheel, mass_model, direction : as :func:`rbtools.against_step`
+    drive : (3,) or (N, 3) array
+        Driving forces F_A, F_B, F_C (N); the pressed wheel's entry is not used.
+    friction : float, Traction or (N,) array
+        Friction coefficient f of ground and face (an array: per row, no cohesion; a
+        :class:`rbtools.Traction`: the same Mohr-Coulomb ground for every row).
+    step_height : float or (N,) array, optional
+        Step height (m), default ``rover.r``.
+    preload : float or (N,) array, optional
+        Spring preload M_k0 (N*m) replacing ``rover.spring_preload`` (Eq. 14).
+    on_invalid : "raise" (default) or "mask"
+        For a row the scalar function rejects (unreachable, step too high, singular):
+        raise its ``ValueError`` prefixed by ``row <i>:``, or set ``valid`` False.
+
+    Raises
+    ------
+    ValueError
+        for bad arguments (naming the row for a non-positive or non-finite step height,
+        friction or drive), or an invalid row with ``on_invalid="raise"``.
+    """
+    from rbtools.climbing import _ON_TOP, _check_direction, _check_wheel
+    from rbtools.traction import Traction
+
+    _check_wheel(wheel)
+    _check_direction(direction)
+    if on_invalid not in ("raise", "mask"):
+        raise ValueError(f"on_invalid must be 'raise' or 'mask', got {on_invalid!r}")
+    F = np.asarray(drive, dtype=float)
+    if F.shape[-1:] != (3,) or F.ndim > 2:
+        raise ValueError(f"drive must have shape (3,) or (N, 3) (F_A, F_B, F_C), got {F.shape}")
+    if isinstance(friction, Traction):
+        fr, cA = np.array([friction.friction]), friction.cohesion * friction.contact_area
+    else:
+        fr, cA = _column("friction", friction, None), 0.0
+    Hs = _column("step_height", rover.r if step_height is None else step_height, None)
+    M0 = _column("preload", rover.spring_preload if preload is None else preload, None)
+    sizes = {a.size for a in (fr, Hs, M0)} | ({F.shape[0]} if F.ndim == 2 else set())
+    n = max(sizes)
+    if sizes - {1, n}:
+        raise ValueError(
+            "drive, friction, step_height and preload must have one value or N rows each, "
+            f"got sizes {sorted(sizes)}"
+        )
+    F = np.ascontiguousarray(np.broadcast_to(F, (n, 3)))
+    fr, Hs, M0 = (np.ascontiguousarray(np.broadcast_to(a, (n,))) for a in (fr, Hs, M0))
+    for name, a, ok, need in (
+        ("step_height", Hs, np.isfinite(Hs) & (Hs > 0), "finite and > 0 (m)"),
+        ("friction", fr, np.isfinite(fr) & (fr >= 0), "finite and >= 0"),
+        ("preload", M0, np.isfinite(M0), "finite (N*m)"),
+    ):
+        if not ok.all():
+            i = int(np.flatnonzero(~ok)[0])
+            raise ValueError(f"row {i}: {name} must be {need}, got {float(a[i])!r}")
+    bad_f = ~np.isfinite(F)
+    if bad_f.any():
+        i, k = (int(x) for x in np.argwhere(bad_f)[0])
+        raise ValueError(
+            f"row {i}: drive force F_{WHEELS[k]} must be finite, got {float(F[i, k])!r}"
+        )
+    j = WHEELS.index(wheel)
+    sign = 1.0 if direction == "bogie_forward" else -1.0
+    r = rover.r
+    top = _ON_TOP[direction][wheel]
+    h = np.zeros((n, 3))
+    for w in top:
+        h[:, WHEELS.index(w)] = Hs
+    # face_angle(): -pi/2 for a face at least r tall, else the edge normal
+    a_face = np.where(Hs >= r, -math.pi / 2, -np.arccos(np.clip((r - Hs) / r, -1.0, 1.0)))
+    a_face = a_face if direction == "bogie_forward" else -a_face
+    angles = np.zeros((n, 3))
+    angles[:, j] = a_face
+    T_in = sign * F
+    T_in[:, j] = 0.0
+    shared = {
+        "geom": _shared_geom(rover),
+        "spring": np.array([rover.spring_k, psi0(rover), 1.0 if rover.spring_one_sided else 0.0]),
+        "loads": np.array(loads(rover, mass_model)),
+    }
+    rows = {"h": h, "angles": angles, "M_k0": M0.reshape(n, 1), "T": T_in}
+    out = evaluate_rows(f"step_rows_{wheel}", shared, rows, n)
+    N, Tp = out["N"], out["T_pressed"]
+    s, pts = out["s"], out["points"]
+    valid = (np.abs(s[:, 0]) <= 1.0) & (np.abs(s[:, 1]) <= 1.0)
+    # step_pose(): the wheels on top must stand beyond the edge of the face
+    x_face = pts[:, 2 * j] - sign * r * np.abs(np.sin(a_face))
+    for w in top:
+        valid &= ~(sign * (x_face - pts[:, 2 * WHEELS.index(w)]) < 0)
+    valid &= np.isfinite(N).all(axis=1) & np.isfinite(Tp)
+    if not valid.all():
+        if on_invalid == "raise":
+            from rbtools.climbing import against_step
+
+            i = int(np.flatnonzero(~valid)[0])
+            tr_i = friction if isinstance(friction, Traction) else float(fr[i])
+            try:
+                against_step(
+                    rover.with_(spring_preload=float(M0[i])), wheel, tuple(F[i]), tr_i,
+                    mass_model, float(Hs[i]), direction,
+                )  # fmt: skip
+            except ValueError as exc:
+                raise ValueError(f"row {i}: {exc}") from None
+            raise ValueError(f"row {i}: invalid in the batch kernel but not in against_step")
+        N = np.where(valid[:, None], N, np.nan)
+        Tp = np.where(valid, Tp, np.nan)
+    T = sign * T_in
+    T[:, j] = sign * Tp
+    fx = -N[:, j] * np.sin(a_face) - Tp * np.cos(a_face)
+    fz = N[:, j] * np.cos(a_face) - Tp * np.sin(a_face)
+    vertical = N.copy()
+    vertical[:, j] = fz
+    margins = {}
+    for i, w in enumerate(WHEELS):
+        if i == j:
+            limit = fr * N[:, i]
+        else:
+            limit = np.where(
+                N[:, i] > 0, cA + fr * N[:, i], np.where(np.isnan(N[:, i]), np.nan, 0.0)
+            )
+        margins[f"{w} grip"] = limit - np.abs(T[:, i])
+        margins[f"{w} loaded"] = N[:, i]
+    stack = np.vstack(list(margins.values()))
+    return StepBatch(
+        wheel=wheel,
+        direction=direction,
+        mass_model=mass_model,
+        step_height=Hs,
+        vertical=vertical,
+        push=sign * fx,
+        normal=N,
+        tangential=T,
+        margins=margins,
+        min_margin=stack.min(axis=0),
+        feasible=(stack >= 0).all(axis=0),
+        spring_moment=out["M_k"],
+        valid=valid,
+    )

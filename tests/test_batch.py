@@ -281,3 +281,66 @@ def test_shapes_and_choices():
     flat = rb.solve_pose_batch(rover, np.zeros((3, 3)))  # alpha defaults to 0
     assert np.allclose(flat.psi, rb.flat_pose(rover).psi, atol=1e-14)
     assert rb.static_reactions_batch(rover, H.tolist(), A.tolist()).shape == (6, 3)
+
+
+# -- against_step_batch -----------------------------------------------------------------------
+@pytest.mark.parametrize("wheel", ["A", "B", "C"])
+@pytest.mark.parametrize("direction", ["bogie_forward", "rocker_forward"])
+def test_against_step_batch_agrees_with_scalar(backend, wheel, direction):
+    from rbtools.batch import against_step_batch
+
+    rover = rb.Rover.paper(spring_k=0.2, spring_preload=0.03)
+    rng = np.random.default_rng(7)
+    n = 150
+    H = rng.uniform(0.005, 0.25, n)  # some below r (edge contact), some too high
+    f = rng.uniform(0.3, 1.0, n)
+    M0 = rng.uniform(-0.02, 0.08, n)
+    F = rng.uniform(0, 3, (n, 3))
+    sb = against_step_batch(rover, wheel, F, f, "body", H, direction, M0, on_invalid="mask")
+    n_bad = 0
+    for i in range(n):
+        try:
+            sc = rb.against_step(
+                rover.with_(spring_preload=M0[i]), wheel, F[i], f[i], "body", H[i], direction
+            )
+        except ValueError:
+            n_bad += 1
+            assert not sb.valid[i] and not sb.feasible[i] and np.isnan(sb.normal[i]).all()
+            continue
+        assert sb.valid[i] and sb.feasible[i] == sc.feasible
+        for name, got in (
+            ("normal", sb.normal[i]),
+            ("tangential", sb.tangential[i]),
+            ("vertical", sb.vertical[i]),
+        ):
+            np.testing.assert_allclose(got, getattr(sc, name), rtol=1e-12, atol=1e-12)
+        assert abs(sb.push[i] - sc.push) <= 1e-12
+        assert abs(sb.spring_moment[i] - sc.spring_moment) <= 1e-12
+        for k, m in sc.margins.items():
+            assert abs(sb.margins[k][i] - m) <= 1e-12, k
+        assert abs(sb.min_margin[i] - sc.min_margin) <= 1e-12
+    first = {"bogie_forward": "A", "rocker_forward": "C"}[direction]
+    assert n_bad < n and (n_bad > 0 or wheel == first)  # the first wheel has none on top
+    assert list(sb.margins) == list(sc.margins)
+
+
+def test_against_step_batch_errors_and_broadcasting():
+    from rbtools.batch import against_step_batch
+
+    rover = rb.Rover.paper()
+    H = np.array([0.02, 0.03, 0.5, 0.01])
+    with pytest.raises(ValueError, match=r"row 2: step_height = 0.5 m"):
+        against_step_batch(rover, "B", (1, 0, 1), 0.6, step_height=H)
+    with pytest.raises(ValueError, match=r"row 1: step_height must be finite and > 0"):
+        against_step_batch(rover, "A", (0, 1, 1), 0.6, step_height=[0.02, -0.01])
+    with pytest.raises(ValueError, match=r"row 0: friction must be finite and >= 0"):
+        against_step_batch(rover, "A", (0, 1, 1), [-0.1, 0.5])
+    with pytest.raises(ValueError, match=r"row 1: drive force F_C must be finite"):
+        against_step_batch(rover, "A", [[0, 1, 1], [0, 1, math.nan]], 0.5)
+    with pytest.raises(ValueError, match="one value or N rows"):
+        against_step_batch(rover, "A", np.zeros((3, 3)), [0.5, 0.6])
+    with pytest.raises(ValueError, match="wheel"):
+        against_step_batch(rover, "D", (0, 1, 1), 0.5)
+    sb = against_step_batch(rover, "A", (0, 1, 1), rb.Traction(0.6), step_height=[0.02, 0.03])
+    sc = rb.against_step(rover, "A", (0, 1, 1), rb.Traction(0.6), step_height=0.03)
+    assert len(sb) == 2 and abs(sb.margins["B grip"][1] - sc.margins["B grip"]) <= 1e-12

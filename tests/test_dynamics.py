@@ -265,3 +265,35 @@ def test_front_climb_depends_on_friction():
     stuck = rb.simulate(rv, "front", (0.55, 0.5), params=p)
     assert not stuck.climbed and stuck.outcome == "stuck, wheels slipping"
     assert abs(stuck.x[-1]) < 0.05 * rv.r
+
+
+@pytest.mark.parametrize("direction", ["bogie", "rocker"])
+@pytest.mark.parametrize("start", ["front", "middle", "rear"])
+def test_start_pose_puts_the_leading_wheel_at_the_face(start, direction):
+    from rbtools.dynamics.simulate import _START_POSES, start_pose
+
+    rv = rb.Rover.paper()
+    pose, terrain, x_face = start_pose(rv, start, direction, FAST)
+    units, lead = _START_POSES[(direction, start)]
+    centre = (pose.A, pose.B, pose.C)[lead]
+    s = 1.0 if direction == "bogie" else -1.0
+    assert s * (centre[0] - x_face) == pytest.approx(rv.r + FAST.gap, abs=1e-12)
+    assert centre[1] == pytest.approx(rv.r, abs=1e-12)  # on the lower ground
+    (box,) = terrain.boxes
+    assert box.height == pytest.approx(rv.r)
+    for c, u in zip((pose.A, pose.B, pose.C), units):  # wheels on top sit over the box
+        on_box = box.x0 < c[0] < box.x1
+        assert on_box == bool(u)
+        assert c[1] == pytest.approx(rv.r * (1 + u), abs=1e-9)
+
+
+def test_constant_and_one_sided_spring_applied_by_the_simulation():
+    """k = 0 (constant moment) and a one-sided spring: applied through qfrc_applied, the
+    settled loads match the statics with the same spring."""
+    for rv in (
+        rb.Rover.paper(spring_preload=0.01),
+        rb.Rover.paper(spring_preload=0.002, spring_k=0.02, spring_one_sided=True),  # clipped
+    ):
+        s = settle(rv, (0.033, 0, 0), params=LIGHT, duration=0.8)
+        st = rb.static_reactions(rv, rb.solve_pose(rv, (0.033, 0, 0))).vertical
+        np.testing.assert_allclose(s.normal, st, atol=0.01)

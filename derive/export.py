@@ -192,11 +192,13 @@ def build_pose_rows():
     return f, meta
 
 
-def build_reactions_rows():
+def build_reactions_rows(line: str):
+    """``line`` "centre" (lam = 0) or "contact" (lam = 1), fixed so that the terms it
+    removes are not evaluated."""
     pose, _ = build_pose()
     vertical, _ = build_vertical()
     geom, h, alpha = (ca.SX.sym(n, pose.size1_in(n)) for n in ("geom", "h", "alpha"))
-    lam, loads = ca.SX.sym("lam"), ca.SX.sym("loads", 3)
+    lam, loads = {"centre": 0.0, "contact": 1.0}[line], ca.SX.sym("loads", 3)
     spring = ca.SX.sym("spring", 4)  # (M_k0, k, psi0, one_sided)
     theta, psi, s, _pts, _lower = pose(geom, h, alpha)
     Mk = spring[0] + spring[1] * (psi - spring[2])  # Eq. 14, as rbtools.spring_moment
@@ -204,18 +206,19 @@ def build_reactions_rows():
     Z = vertical(geom, ca.vertcat(theta[0], theta[3]), alpha, lam, loads, Mk)
     status = _pose_status(s, alpha) + 8 * (Z[0] < 0) + 16 * (Z[1] < 0) + 32 * (Z[2] < 0)
     f = ca.Function(
-        "reactions_rows",
-        [geom, h, alpha, lam, loads, spring],
+        f"reactions_rows_{line}",
+        [geom, h, alpha, loads, spring],
         [theta, psi, Mk, Z, status],
-        ["geom", "h", "alpha", "lam", "loads", "spring"],
+        ["geom", "h", "alpha", "loads", "spring"],
         ["theta", "psi", "M_k", "Z", "status"],
     )
     meta = {
         "doc": "One row of a reactions batch: `pose` then the spring moment (Eq. 14; "
         "spring = (M_k0 N*m, k N*m/rad, psi0 rad, one_sided 0/1)) then `vertical` with "
-        "angles = alpha; status = sum of STATUS_BITS (lift-off: Z < 0).",
+        f"angles = alpha and lam = {lam} (line {line!r}); status = sum of STATUS_BITS "
+        "(lift-off: Z < 0).",
         "inputs": {"geom": [str(x) for x in K.GEOMETRY], "h": ["h1", "h2", "h3"],
-                   "alpha": ["alpha1", "alpha2", "alpha3"], "lam": ["lam"],
+                   "alpha": ["alpha1", "alpha2", "alpha3"],
                    "loads": ["W_b", "W_w", "e"], "spring": ["M_k0", "k", "psi0", "one_sided"]},
         "outputs": {"theta": 4, "psi": 1, "M_k": 1, "Z": 3, "status": 1},
         "row_inputs": ["h", "alpha"],
@@ -257,6 +260,50 @@ def build_step_rows(wheel: int):
     return f, meta
 
 
+ROW_KERNELS = {
+    "pose_rows": build_pose_rows,
+    "reactions_rows_centre": lambda: build_reactions_rows("centre"),
+    "reactions_rows_contact": lambda: build_reactions_rows("contact"),
+    "step_rows_A": lambda: build_step_rows(0),
+    "step_rows_B": lambda: build_step_rows(1),
+    "step_rows_C": lambda: build_step_rows(2),
+}
+
+
+@functools.cache
+def hoisted(name: str):
+    """Row kernel ``name`` split in two with ``casadi.extract_parametric``: the parts
+    that depend only on the shared inputs (geometry, loads, spring: the same for every
+    row) become ``<name>_consts(shared) -> c``, evaluated once per batch, and the row
+    kernel takes ``c`` as an extra (shared) first input.  Returns
+    ``((rows, meta), (consts, meta))``."""
+    f, meta = ROW_KERNELS[name]()
+    rows = meta["row_inputs"]
+    syms = [ca.SX.sym(f.name_in(i), f.sparsity_in(i)) for i in range(f.n_in())]
+    shared = [i for i in range(f.n_in()) if f.name_in(i) not in rows]
+    expr, symbols, parametric = ca.extract_parametric(f.call(syms), [syms[i] for i in shared])
+    c = ca.vertcat(*symbols)
+    if c.numel() == 0:
+        raise RuntimeError(f"{name}: nothing to hoist")
+    shared_names = [f.name_in(i) for i in shared]
+    consts = ca.Function(
+        f"{name}_consts", [syms[i] for i in shared], [ca.vertcat(*parametric)],
+        shared_names, ["c"],
+    )  # fmt: skip
+    rows_f = ca.Function(name, [c, *syms], expr, ["c", *f.name_in()], f.name_out())
+    meta = dict(meta)
+    meta["doc"] += f" Its shared-input-only parts are hoisted into c = `{name}_consts`."
+    meta["inputs"] = {"c": int(c.numel()), **meta["inputs"]}
+    meta["consts"] = f"{name}_consts"
+    cmeta = {
+        "doc": f"The parts of `{name}` that depend only on its shared inputs "
+        "(casadi.extract_parametric), its input c.",
+        "inputs": {n: meta["inputs"][n] for n in shared_names},
+        "outputs": {"c": int(c.numel())},
+    }
+    return (rows_f, meta), (consts, cmeta)
+
+
 BUILDERS = {
     "pose": build_pose,
     "vertical": build_vertical,
@@ -264,12 +311,10 @@ BUILDERS = {
     "pressed_B": lambda: build_pressed(1),
     "pressed_C": lambda: build_pressed(2),
     "equilibrium": build_equilibrium,
-    "pose_rows": build_pose_rows,
-    "reactions_rows": build_reactions_rows,
-    "step_rows_A": lambda: build_step_rows(0),
-    "step_rows_B": lambda: build_step_rows(1),
-    "step_rows_C": lambda: build_step_rows(2),
 }
+for _name in ROW_KERNELS:
+    BUILDERS[_name] = functools.partial(lambda n: hoisted(n)[0], _name)
+    BUILDERS[f"{_name}_consts"] = functools.partial(lambda n: hoisted(n)[1], _name)
 
 # -- C code ----------------------------------------------------------------------------
 C_FILE = "kernels.c"

@@ -44,7 +44,18 @@
 #define casadi_f29 CASADI_PREFIX(f29)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f30 CASADI_PREFIX(f30)
+#define casadi_f31 CASADI_PREFIX(f31)
+#define casadi_f32 CASADI_PREFIX(f32)
+#define casadi_f33 CASADI_PREFIX(f33)
+#define casadi_f34 CASADI_PREFIX(f34)
+#define casadi_f35 CASADI_PREFIX(f35)
+#define casadi_f36 CASADI_PREFIX(f36)
+#define casadi_f37 CASADI_PREFIX(f37)
+#define casadi_f38 CASADI_PREFIX(f38)
+#define casadi_f39 CASADI_PREFIX(f39)
 #define casadi_f4 CASADI_PREFIX(f4)
+#define casadi_f40 CASADI_PREFIX(f40)
+#define casadi_f41 CASADI_PREFIX(f41)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
@@ -61,6 +72,9 @@
 #define casadi_s14 CASADI_PREFIX(s14)
 #define casadi_s15 CASADI_PREFIX(s15)
 #define casadi_s16 CASADI_PREFIX(s16)
+#define casadi_s17 CASADI_PREFIX(s17)
+#define casadi_s18 CASADI_PREFIX(s18)
+#define casadi_s19 CASADI_PREFIX(s19)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -134,16 +148,19 @@ static const casadi_int casadi_s3[3] = {1, 1, 1};
 static const casadi_int casadi_s4[3] = {2, 1, 1};
 static const casadi_int casadi_s5[3] = {10, 1, 1};
 static const casadi_int casadi_s6[3] = {24, 1, 1};
-static const casadi_int casadi_s7[3] = {3, 4096, 1};
-static const casadi_int casadi_s8[3] = {4, 4096, 1};
-static const casadi_int casadi_s9[3] = {1, 4096, 1};
-static const casadi_int casadi_s10[3] = {3, 128, 1};
-static const casadi_int casadi_s11[3] = {4, 128, 1};
-static const casadi_int casadi_s12[3] = {1, 128, 1};
-static const casadi_int casadi_s13[3] = {2, 4096, 1};
-static const casadi_int casadi_s14[3] = {10, 4096, 1};
-static const casadi_int casadi_s15[3] = {2, 128, 1};
-static const casadi_int casadi_s16[3] = {10, 128, 1};
+static const casadi_int casadi_s7[3] = {5, 1, 1};
+static const casadi_int casadi_s8[3] = {3, 4096, 1};
+static const casadi_int casadi_s9[3] = {4, 4096, 1};
+static const casadi_int casadi_s10[3] = {1, 4096, 1};
+static const casadi_int casadi_s11[3] = {3, 128, 1};
+static const casadi_int casadi_s12[3] = {4, 128, 1};
+static const casadi_int casadi_s13[3] = {1, 128, 1};
+static const casadi_int casadi_s14[3] = {8, 1, 1};
+static const casadi_int casadi_s15[3] = {12, 1, 1};
+static const casadi_int casadi_s16[3] = {2, 4096, 1};
+static const casadi_int casadi_s17[3] = {10, 4096, 1};
+static const casadi_int casadi_s18[3] = {2, 128, 1};
+static const casadi_int casadi_s19[3] = {10, 128, 1};
 
 static const casadi_real casadi_zeros[12288] = 
   {0.};
@@ -2768,111 +2785,86 @@ CASADI_SYMBOL_EXPORT int equilibrium_work_bytes(casadi_int *sz_arg, casadi_int* 
   return 0;
 }
 
-/* pose_rows:(geom[7],h[3],alpha[3])->(theta[4],psi,status) */
+/* pose_rows:(c[5],geom[7],h[3],alpha[3])->(theta[4],psi,status) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13, a14;
-  a00=arg[0]? arg[0][5] : 0;
-  a01=sin(a00);
-  a02=arg[0]? arg[0][1] : 0;
-  a03=(a01*a02);
-  a03=(-a03);
-  a04=arg[0]? arg[0][0] : 0;
-  a05=cos(a00);
-  a05=(a02*a05);
-  a04=(a04-a05);
-  a03=atan2(a03,a04);
-  a05=arg[1]? arg[1][0] : 0;
-  a06=arg[1]? arg[1][1] : 0;
-  a05=(a05-a06);
-  a07=arg[0]? arg[0][4] : 0;
-  a08=arg[2]? arg[2][0] : 0;
-  a09=cos(a08);
-  a10=arg[2]? arg[2][1] : 0;
-  a11=cos(a10);
-  a09=(a09-a11);
-  a09=(a07*a09);
-  a05=(a05+a09);
-  a04=casadi_sq(a04);
-  a01=casadi_sq(a01);
-  a09=casadi_sq(a02);
-  a01=(a01*a09);
-  a04=(a04+a01);
-  a04=sqrt(a04);
-  a05=(a05/a04);
-  a04=asin(a05);
-  a03=(a03+a04);
-  a04=(-a03);
-  if (res[0]!=0) res[0][0]=a04;
-  a00=(a03-a00);
-  a04=(-a00);
-  if (res[0]!=0) res[0][1]=a04;
-  a04=arg[0]? arg[0][6] : 0;
-  a01=sin(a04);
-  a09=arg[0]? arg[0][3] : 0;
-  a12=(a01*a09);
-  a13=arg[0]? arg[0][2] : 0;
-  a14=cos(a04);
-  a14=(a09*a14);
-  a13=(a13-a14);
-  a12=atan2(a12,a13);
-  a00=sin(a00);
-  a02=(a02*a00);
-  a02=(a02-a06);
-  a06=arg[1]? arg[1][2] : 0;
-  a02=(a02+a06);
-  a06=arg[2]? arg[2][2] : 0;
-  a00=cos(a06);
-  a11=(a11-a00);
-  a07=(a07*a11);
-  a02=(a02-a07);
-  a13=casadi_sq(a13);
-  a01=casadi_sq(a01);
-  a09=casadi_sq(a09);
-  a01=(a01*a09);
-  a13=(a13+a01);
-  a13=sqrt(a13);
-  a02=(a02/a13);
-  a13=asin(a02);
-  a13=(a12-a13);
-  a01=-3.1415926535897931e+00;
-  a13=(a13+a01);
-  a09=(-a13);
-  if (res[0]!=0) res[0][2]=a09;
-  a13=(a13+a04);
-  a13=(-a13);
-  if (res[0]!=0) res[0][3]=a13;
-  a04=(a04+a01);
-  a01=asin(a02);
-  a01=(a01-a12);
-  a04=(a04-a01);
-  a04=(a04-a03);
-  if (res[1]!=0) res[1][0]=a04;
-  a05=casadi_fabs(a05);
-  a04=1.;
-  a05=(a05<=a04);
-  a05=(!a05);
-  a05=(a05?a04:0);
-  a02=casadi_fabs(a02);
-  a02=(a02<=a04);
-  a02=(!a02);
-  a04=2.;
-  a02=(a02?a04:0);
-  a05=(a05+a02);
-  a08=casadi_fabs(a08);
-  a02=1.5707963267948966e+00;
-  a08=(a08<=a02);
-  a10=casadi_fabs(a10);
-  a10=(a10<=a02);
-  a08=(a08&&a10);
-  a06=casadi_fabs(a06);
-  a06=(a06<=a02);
-  a08=(a08&&a06);
-  a08=(!a08);
-  a06=4.;
-  a08=(a08?a06:0);
-  a05=(a05+a08);
-  if (res[2]!=0) res[2][0]=a05;
+  casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
+  a0=arg[0]? arg[0][1] : 0;
+  a1=arg[2]? arg[2][0] : 0;
+  a2=arg[2]? arg[2][1] : 0;
+  a1=(a1-a2);
+  a3=arg[1]? arg[1][4] : 0;
+  a4=arg[3]? arg[3][0] : 0;
+  a5=cos(a4);
+  a6=arg[3]? arg[3][1] : 0;
+  a7=cos(a6);
+  a5=(a5-a7);
+  a5=(a3*a5);
+  a1=(a1+a5);
+  a5=arg[0]? arg[0][0] : 0;
+  a1=(a1/a5);
+  a5=asin(a1);
+  a0=(a0+a5);
+  a5=(-a0);
+  if (res[0]!=0) res[0][0]=a5;
+  a5=arg[1]? arg[1][5] : 0;
+  a5=(a0-a5);
+  a8=(-a5);
+  if (res[0]!=0) res[0][1]=a8;
+  a8=arg[0]? arg[0][3] : 0;
+  a9=arg[1]? arg[1][1] : 0;
+  a5=sin(a5);
+  a9=(a9*a5);
+  a9=(a9-a2);
+  a2=arg[2]? arg[2][2] : 0;
+  a9=(a9+a2);
+  a2=arg[3]? arg[3][2] : 0;
+  a5=cos(a2);
+  a7=(a7-a5);
+  a3=(a3*a7);
+  a9=(a9-a3);
+  a3=arg[0]? arg[0][2] : 0;
+  a9=(a9/a3);
+  a3=asin(a9);
+  a3=(a8-a3);
+  a7=-3.1415926535897931e+00;
+  a3=(a3+a7);
+  a7=(-a3);
+  if (res[0]!=0) res[0][2]=a7;
+  a7=arg[1]? arg[1][6] : 0;
+  a3=(a3+a7);
+  a3=(-a3);
+  if (res[0]!=0) res[0][3]=a3;
+  a3=arg[0]? arg[0][4] : 0;
+  a7=asin(a9);
+  a7=(a7-a8);
+  a3=(a3-a7);
+  a3=(a3-a0);
+  if (res[1]!=0) res[1][0]=a3;
+  a1=casadi_fabs(a1);
+  a3=1.;
+  a1=(a1<=a3);
+  a1=(!a1);
+  a1=(a1?a3:0);
+  a9=casadi_fabs(a9);
+  a9=(a9<=a3);
+  a9=(!a9);
+  a3=2.;
+  a9=(a9?a3:0);
+  a1=(a1+a9);
+  a4=casadi_fabs(a4);
+  a9=1.5707963267948966e+00;
+  a4=(a4<=a9);
+  a6=casadi_fabs(a6);
+  a6=(a6<=a9);
+  a4=(a4&&a6);
+  a2=casadi_fabs(a2);
+  a2=(a2<=a9);
+  a4=(a4&&a2);
+  a4=(!a4);
+  a2=4.;
+  a4=(a4?a2:0);
+  a1=(a1+a4);
+  if (res[2]!=0) res[2][0]=a1;
   return 0;
 }
 
@@ -2893,7 +2885,7 @@ CASADI_SYMBOL_EXPORT void pose_rows_incref(void) {
 CASADI_SYMBOL_EXPORT void pose_rows_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int pose_rows_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int pose_rows_n_in(void) { return 4;}
 
 CASADI_SYMBOL_EXPORT casadi_int pose_rows_n_out(void) { return 3;}
 
@@ -2905,9 +2897,10 @@ CASADI_SYMBOL_EXPORT casadi_real pose_rows_default_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const char* pose_rows_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "geom";
-    case 1: return "h";
-    case 2: return "alpha";
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "alpha";
     default: return 0;
   }
 }
@@ -2923,9 +2916,10 @@ CASADI_SYMBOL_EXPORT const char* pose_rows_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s1;
+    case 0: return casadi_s7;
+    case 1: return casadi_s0;
     case 2: return casadi_s1;
+    case 3: return casadi_s1;
     default: return 0;
   }
 }
@@ -2940,7 +2934,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 3;
+  if (sz_arg) *sz_arg = 4;
   if (sz_res) *sz_res = 3;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -2948,27 +2942,28 @@ CASADI_SYMBOL_EXPORT int pose_rows_work(casadi_int *sz_arg, casadi_int* sz_res, 
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 3*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* map4096_pose_rows:(geom[7x4096],h[3x4096],alpha[3x4096])->(theta[4x4096],psi[1x4096],status[1x4096]) */
+/* map4096_pose_rows:(c[5x4096],geom[7x4096],h[3x4096],alpha[3x4096])->(theta[4x4096],psi[1x4096],status[1x4096]) */
 static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
-  arg1 = arg+3;
-  for (i=0; i<3; ++i) arg1[i]=arg[i];
+  arg1 = arg+4;
+  for (i=0; i<4; ++i) arg1[i]=arg[i];
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
     if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=7;
-    if (arg1[1]) arg1[1]+=3;
+    if (arg1[0]) arg1[0]+=5;
+    if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=3;
     if (res1[0]) res1[0]+=4;
     if (res1[1]) res1[1]+=1;
     if (res1[2]) res1[2]+=1;
@@ -2976,35 +2971,42 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* pose_rows_map4096:(geom[7],h[3x4096],alpha[3x4096])->(theta[4x4096],psi[1x4096],status[1x4096]) */
+/* pose_rows_map4096:(c[5],geom[7],h[3x4096],alpha[3x4096])->(theta[4x4096],psi[1x4096],status[1x4096]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+3, *w0=w+15, *w1=w+22, *w4=w+28694, *w5=w+45078, *w6=w+49174;
-  const casadi_real **arg1=arg+3, *wr2, *wr3;
+  casadi_real **res1=res+3, *w0=w+10, *w1=w+15, *w2=w+20495, *w3=w+20502, *w6=w+49174, *w7=w+65558, *w8=w+69654;
+  const casadi_real **arg1=arg+4, *wr4, *wr5;
   /* #0: @0 = input[0][0] */
-  casadi_copy(arg[0], 7, w0);
+  casadi_copy(arg[0], 5, w0);
   /* #1: @1 = repmat(@0, 4096) */
   for (i=0;i<4096;++i) {
-    casadi_copy(w0, 7, w1+ i*7);
+    casadi_copy(w0, 5, w1+ i*5);
   }
   /* #2: @2 = input[1][0] */
-  wr2 = arg[1] ? arg[1] : casadi_zeros;
-  /* #3: @3 = input[2][0] */
-  wr3 = arg[2] ? arg[2] : casadi_zeros;
-  /* #4: {@4, @5, @6} = map4096_pose_rows(@1, @2, @3) */
+  casadi_copy(arg[1], 7, w2);
+  /* #3: @3 = repmat(@2, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w2, 7, w3+ i*7);
+  }
+  /* #4: @4 = input[2][0] */
+  wr4 = arg[2] ? arg[2] : casadi_zeros;
+  /* #5: @5 = input[3][0] */
+  wr5 = arg[3] ? arg[3] : casadi_zeros;
+  /* #6: {@6, @7, @8} = map4096_pose_rows(@1, @3, @4, @5) */
   arg1[0]=w1;
-  arg1[1]=wr2;
-  arg1[2]=wr3;
-  res1[0]=w4;
-  res1[1]=w5;
-  res1[2]=w6;
+  arg1[1]=w3;
+  arg1[2]=wr4;
+  arg1[3]=wr5;
+  res1[0]=w6;
+  res1[1]=w7;
+  res1[2]=w8;
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #5: output[0][0] = @4 */
-  casadi_copy(w4, 16384, res[0]);
-  /* #6: output[1][0] = @5 */
-  casadi_copy(w5, 4096, res[1]);
-  /* #7: output[2][0] = @6 */
-  casadi_copy(w6, 4096, res[2]);
+  /* #7: output[0][0] = @6 */
+  casadi_copy(w6, 16384, res[0]);
+  /* #8: output[1][0] = @7 */
+  casadi_copy(w7, 4096, res[1]);
+  /* #9: output[2][0] = @8 */
+  casadi_copy(w8, 4096, res[2]);
   return 0;
 }
 
@@ -3025,7 +3027,7 @@ CASADI_SYMBOL_EXPORT void pose_rows_map4096_incref(void) {
 CASADI_SYMBOL_EXPORT void pose_rows_map4096_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int pose_rows_map4096_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int pose_rows_map4096_n_in(void) { return 4;}
 
 CASADI_SYMBOL_EXPORT casadi_int pose_rows_map4096_n_out(void) { return 3;}
 
@@ -3037,9 +3039,10 @@ CASADI_SYMBOL_EXPORT casadi_real pose_rows_map4096_default_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const char* pose_rows_map4096_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "geom";
-    case 1: return "h";
-    case 2: return "alpha";
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "alpha";
     default: return 0;
   }
 }
@@ -3055,52 +3058,54 @@ CASADI_SYMBOL_EXPORT const char* pose_rows_map4096_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_map4096_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s7;
-    case 2: return casadi_s7;
+    case 0: return casadi_s7;
+    case 1: return casadi_s0;
+    case 2: return casadi_s8;
+    case 3: return casadi_s8;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_map4096_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
-    case 1: return casadi_s9;
-    case 2: return casadi_s9;
+    case 0: return casadi_s9;
+    case 1: return casadi_s10;
+    case 2: return casadi_s10;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9;
+  if (sz_arg) *sz_arg = 12;
   if (sz_res) *sz_res = 9;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 53270;
+  if (sz_w) *sz_w = 73750;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 9*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 53270*sizeof(casadi_real);
+  if (sz_w) *sz_w = 73750*sizeof(casadi_real);
   return 0;
 }
 
-/* map128_pose_rows:(geom[7x128],h[3x128],alpha[3x128])->(theta[4x128],psi[1x128],status[1x128]) */
+/* map128_pose_rows:(c[5x128],geom[7x128],h[3x128],alpha[3x128])->(theta[4x128],psi[1x128],status[1x128]) */
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
-  arg1 = arg+3;
-  for (i=0; i<3; ++i) arg1[i]=arg[i];
+  arg1 = arg+4;
+  for (i=0; i<4; ++i) arg1[i]=arg[i];
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
     if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=7;
-    if (arg1[1]) arg1[1]+=3;
+    if (arg1[0]) arg1[0]+=5;
+    if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=3;
     if (res1[0]) res1[0]+=4;
     if (res1[1]) res1[1]+=1;
     if (res1[2]) res1[2]+=1;
@@ -3108,35 +3113,42 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* pose_rows_map128:(geom[7],h[3x128],alpha[3x128])->(theta[4x128],psi[1x128],status[1x128]) */
+/* pose_rows_map128:(c[5],geom[7],h[3x128],alpha[3x128])->(theta[4x128],psi[1x128],status[1x128]) */
 static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+3, *w0=w+15, *w1=w+22, *w4=w+918, *w5=w+1430, *w6=w+1558;
-  const casadi_real **arg1=arg+3, *wr2, *wr3;
+  casadi_real **res1=res+3, *w0=w+10, *w1=w+15, *w2=w+655, *w3=w+662, *w6=w+1558, *w7=w+2070, *w8=w+2198;
+  const casadi_real **arg1=arg+4, *wr4, *wr5;
   /* #0: @0 = input[0][0] */
-  casadi_copy(arg[0], 7, w0);
+  casadi_copy(arg[0], 5, w0);
   /* #1: @1 = repmat(@0, 128) */
   for (i=0;i<128;++i) {
-    casadi_copy(w0, 7, w1+ i*7);
+    casadi_copy(w0, 5, w1+ i*5);
   }
   /* #2: @2 = input[1][0] */
-  wr2 = arg[1] ? arg[1] : casadi_zeros;
-  /* #3: @3 = input[2][0] */
-  wr3 = arg[2] ? arg[2] : casadi_zeros;
-  /* #4: {@4, @5, @6} = map128_pose_rows(@1, @2, @3) */
+  casadi_copy(arg[1], 7, w2);
+  /* #3: @3 = repmat(@2, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w2, 7, w3+ i*7);
+  }
+  /* #4: @4 = input[2][0] */
+  wr4 = arg[2] ? arg[2] : casadi_zeros;
+  /* #5: @5 = input[3][0] */
+  wr5 = arg[3] ? arg[3] : casadi_zeros;
+  /* #6: {@6, @7, @8} = map128_pose_rows(@1, @3, @4, @5) */
   arg1[0]=w1;
-  arg1[1]=wr2;
-  arg1[2]=wr3;
-  res1[0]=w4;
-  res1[1]=w5;
-  res1[2]=w6;
+  arg1[1]=w3;
+  arg1[2]=wr4;
+  arg1[3]=wr5;
+  res1[0]=w6;
+  res1[1]=w7;
+  res1[2]=w8;
   if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
-  /* #5: output[0][0] = @4 */
-  casadi_copy(w4, 512, res[0]);
-  /* #6: output[1][0] = @5 */
-  casadi_copy(w5, 128, res[1]);
-  /* #7: output[2][0] = @6 */
-  casadi_copy(w6, 128, res[2]);
+  /* #7: output[0][0] = @6 */
+  casadi_copy(w6, 512, res[0]);
+  /* #8: output[1][0] = @7 */
+  casadi_copy(w7, 128, res[1]);
+  /* #9: output[2][0] = @8 */
+  casadi_copy(w8, 128, res[2]);
   return 0;
 }
 
@@ -3157,7 +3169,7 @@ CASADI_SYMBOL_EXPORT void pose_rows_map128_incref(void) {
 CASADI_SYMBOL_EXPORT void pose_rows_map128_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int pose_rows_map128_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int pose_rows_map128_n_in(void) { return 4;}
 
 CASADI_SYMBOL_EXPORT casadi_int pose_rows_map128_n_out(void) { return 3;}
 
@@ -3169,9 +3181,10 @@ CASADI_SYMBOL_EXPORT casadi_real pose_rows_map128_default_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const char* pose_rows_map128_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "geom";
-    case 1: return "h";
-    case 2: return "alpha";
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "alpha";
     default: return 0;
   }
 }
@@ -3187,357 +3200,368 @@ CASADI_SYMBOL_EXPORT const char* pose_rows_map128_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_map128_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s10;
-    case 2: return casadi_s10;
+    case 0: return casadi_s7;
+    case 1: return casadi_s0;
+    case 2: return casadi_s11;
+    case 3: return casadi_s11;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_map128_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9;
+  if (sz_arg) *sz_arg = 12;
   if (sz_res) *sz_res = 9;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 1686;
+  if (sz_w) *sz_w = 2326;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 9*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 1686*sizeof(casadi_real);
+  if (sz_w) *sz_w = 2326*sizeof(casadi_real);
   return 0;
 }
 
-/* reactions_rows:(geom[7],h[3],alpha[3],lam,loads[3],spring[4])->(theta[4],psi,M_k,Z[3],status) */
+/* pose_rows_consts:(geom[7])->(c[5]) */
 static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
-  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
-  casadi_real a36, a37, a38, a39, a40;
-  a00=arg[0]? arg[0][5] : 0;
-  a01=sin(a00);
-  a02=arg[0]? arg[0][1] : 0;
-  a03=(a01*a02);
-  a03=(-a03);
-  a04=arg[0]? arg[0][0] : 0;
-  a05=cos(a00);
-  a05=(a02*a05);
-  a05=(a04-a05);
-  a03=atan2(a03,a05);
-  a06=arg[1]? arg[1][0] : 0;
-  a07=arg[1]? arg[1][1] : 0;
-  a06=(a06-a07);
-  a08=arg[0]? arg[0][4] : 0;
-  a09=arg[2]? arg[2][0] : 0;
-  a10=cos(a09);
-  a11=arg[2]? arg[2][1] : 0;
-  a12=cos(a11);
-  a10=(a10-a12);
-  a10=(a08*a10);
-  a06=(a06+a10);
-  a05=casadi_sq(a05);
-  a01=casadi_sq(a01);
-  a10=casadi_sq(a02);
-  a01=(a01*a10);
-  a05=(a05+a01);
-  a05=sqrt(a05);
-  a06=(a06/a05);
-  a05=asin(a06);
-  a03=(a03+a05);
-  a05=(-a03);
-  if (res[0]!=0) res[0][0]=a05;
-  a05=(a03-a00);
-  a01=(-a05);
-  if (res[0]!=0) res[0][1]=a01;
-  a01=arg[0]? arg[0][6] : 0;
-  a10=sin(a01);
-  a13=arg[0]? arg[0][3] : 0;
-  a14=(a10*a13);
-  a15=arg[0]? arg[0][2] : 0;
-  a16=cos(a01);
-  a16=(a13*a16);
-  a16=(a15-a16);
-  a14=atan2(a14,a16);
-  a05=sin(a05);
-  a05=(a02*a05);
-  a05=(a05-a07);
-  a07=arg[1]? arg[1][2] : 0;
-  a05=(a05+a07);
-  a07=arg[2]? arg[2][2] : 0;
-  a17=cos(a07);
-  a12=(a12-a17);
-  a12=(a08*a12);
-  a05=(a05-a12);
-  a16=casadi_sq(a16);
-  a10=casadi_sq(a10);
-  a12=casadi_sq(a13);
-  a10=(a10*a12);
-  a16=(a16+a10);
-  a16=sqrt(a16);
-  a05=(a05/a16);
-  a16=asin(a05);
-  a16=(a14-a16);
-  a10=-3.1415926535897931e+00;
-  a16=(a16+a10);
-  a12=(-a16);
-  if (res[0]!=0) res[0][2]=a12;
-  a12=(a16+a01);
-  a17=(-a12);
-  if (res[0]!=0) res[0][3]=a17;
-  a01=(a01+a10);
-  a10=asin(a05);
-  a10=(a10-a14);
-  a01=(a01-a10);
-  a01=(a01-a03);
-  if (res[1]!=0) res[1][0]=a01;
-  a10=0.;
-  a14=arg[5]? arg[5][3] : 0;
-  a14=(a10<a14);
-  a17=arg[5]? arg[5][0] : 0;
-  a18=arg[5]? arg[5][1] : 0;
-  a19=arg[5]? arg[5][2] : 0;
-  a01=(a01-a19);
-  a18=(a18*a01);
-  a17=(a17+a18);
-  a18=casadi_fmax(a17,a10);
-  a18=(a14?a18:0);
-  a14=(!a14);
-  a14=(a14?a17:0);
-  a18=(a18+a14);
-  if (res[2]!=0) res[2][0]=a18;
-  a12=cos(a12);
-  a14=(a12*a13);
-  a17=(a14*a18);
-  a01=arg[3]? arg[3][0] : 0;
-  a19=(a01*a08);
-  a20=sin(a07);
-  a21=(a19*a20);
-  a22=(a21*a18);
-  a23=(a17+a22);
-  a24=cos(a03);
-  a04=(a04*a24);
-  a16=cos(a16);
-  a15=(a15*a16);
-  a16=arg[4]? arg[4][1] : 0;
-  a24=(a15*a16);
-  a25=(a04*a24);
-  a26=(a14*a16);
-  a00=(a00-a03);
-  a00=cos(a00);
-  a02=(a02*a00);
-  a00=(a26*a02);
-  a25=(a25+a00);
-  a00=(a04*a26);
-  a25=(a25-a00);
-  a00=(a24*a02);
-  a25=(a25-a00);
-  a23=(a23+a25);
-  a00=(a15*a18);
-  a23=(a23-a00);
-  a03=(a21*a04);
-  a27=(a03*a16);
-  a23=(a23-a27);
-  a28=(a21*a02);
-  a29=(a28*a16);
-  a30=(2.*a29);
-  a23=(a23+a30);
-  a30=arg[4]? arg[4][0] : 0;
-  a31=(a28*a30);
-  a23=(a23+a31);
-  a31=sin(a11);
-  a32=(a19*a15);
-  a33=(a31*a32);
-  a34=(a33*a30);
-  a23=(a23+a34);
-  a34=arg[4]? arg[4][2] : 0;
-  a34=(a30*a34);
-  a35=(a34*a02);
-  a23=(a23+a35);
-  a35=(2.*a19);
-  a36=(a31*a35);
-  a37=(a36*a24);
-  a23=(a23+a37);
-  a37=(a02*a18);
-  a23=(a23+a37);
-  a37=(a19*a18);
-  a38=(a31*a37);
-  a23=(a23-a38);
-  a38=(a34*a19);
-  a39=(a31*a38);
-  a23=(a23-a39);
-  a39=(a15*a02);
-  a40=(a39*a30);
-  a23=(a23-a40);
-  a01=casadi_sq(a01);
-  a20=(a20*a01);
-  a08=casadi_sq(a08);
-  a20=(a20*a08);
-  a08=(a31*a20);
-  a01=3.;
-  a01=(a01*a16);
-  a40=(a08*a01);
-  a23=(a23-a40);
-  a40=(a08*a30);
-  a23=(a23-a40);
-  a36=(a26*a36);
-  a23=(a23-a36);
-  a28=(a28+a33);
-  a33=sin(a09);
-  a20=(a20*a33);
-  a28=(a28+a20);
-  a36=(a04*a15);
-  a28=(a28+a36);
-  a28=(a28-a03);
-  a32=(a32*a33);
-  a28=(a28-a32);
-  a28=(a28-a39);
-  a28=(a28-a08);
-  a02=(a14*a02);
-  a28=(a28+a02);
-  a19=(a14*a19);
-  a02=(a33*a19);
-  a28=(a28+a02);
-  a02=(a14*a04);
-  a28=(a28-a02);
-  a31=(a31*a19);
-  a28=(a28-a31);
-  a23=(a23/a28);
-  if (res[3]!=0) res[3][0]=a23;
-  a00=(a00+a29);
-  a00=(a00+a25);
-  a00=(a00-a17);
-  a00=(a00-a22);
-  a22=-2.;
-  a22=(a22*a27);
-  a00=(a00+a22);
-  a01=(a20*a01);
-  a00=(a00+a01);
-  a20=(a20*a30);
-  a00=(a00+a20);
-  a37=(a37*a33);
-  a00=(a00+a37);
-  a38=(a38*a33);
-  a00=(a00+a38);
-  a33=(a33*a35);
-  a26=(a26*a33);
-  a00=(a00+a26);
-  a36=(a36*a30);
-  a00=(a00+a36);
-  a03=(a03*a30);
-  a00=(a00-a03);
-  a32=(a32*a30);
-  a00=(a00-a32);
-  a32=(a04*a34);
-  a00=(a00-a32);
-  a04=(a04*a18);
-  a00=(a00-a04);
-  a33=(a24*a33);
-  a00=(a00-a33);
-  a00=(a00/a28);
-  if (res[3]!=0) res[3][1]=a00;
-  a30=(a12*a30);
-  a30=(a30*a13);
-  a34=(a34+a24);
-  a34=(a34+a18);
-  a30=(a30-a34);
-  a12=(a12*a16);
-  a12=(a12*a13);
-  a30=(a30+a12);
-  a14=(a14+a21);
-  a14=(a14-a15);
-  a30=(a30/a14);
-  if (res[3]!=0) res[3][2]=a30;
-  a06=casadi_fabs(a06);
-  a14=1.;
-  a06=(a06<=a14);
-  a06=(!a06);
-  a06=(a06?a14:0);
-  a05=casadi_fabs(a05);
-  a05=(a05<=a14);
-  a05=(!a05);
-  a14=2.;
-  a05=(a05?a14:0);
-  a06=(a06+a05);
-  a09=casadi_fabs(a09);
-  a05=1.5707963267948966e+00;
-  a09=(a09<=a05);
-  a11=casadi_fabs(a11);
-  a11=(a11<=a05);
-  a09=(a09&&a11);
-  a07=casadi_fabs(a07);
-  a07=(a07<=a05);
-  a09=(a09&&a07);
-  a09=(!a09);
-  a07=4.;
-  a09=(a09?a07:0);
-  a06=(a06+a09);
-  a09=8.;
-  a23=(a23<a10);
-  a09=(a09*a23);
-  a06=(a06+a09);
-  a09=16.;
-  a00=(a00<a10);
-  a09=(a09*a00);
-  a06=(a06+a09);
-  a09=32.;
-  a30=(a30<a10);
-  a09=(a09*a30);
-  a06=(a06+a09);
-  if (res[4]!=0) res[4][0]=a06;
+  casadi_real a0, a1, a2, a3, a4, a5, a6;
+  a0=arg[0]? arg[0][0] : 0;
+  a1=arg[0]? arg[0][1] : 0;
+  a2=arg[0]? arg[0][5] : 0;
+  a3=cos(a2);
+  a3=(a1*a3);
+  a0=(a0-a3);
+  a3=casadi_sq(a0);
+  a2=sin(a2);
+  a4=casadi_sq(a2);
+  a5=casadi_sq(a1);
+  a4=(a4*a5);
+  a3=(a3+a4);
+  a3=sqrt(a3);
+  if (res[0]!=0) res[0][0]=a3;
+  a2=(a2*a1);
+  a2=(-a2);
+  a2=atan2(a2,a0);
+  if (res[0]!=0) res[0][1]=a2;
+  a2=arg[0]? arg[0][2] : 0;
+  a0=arg[0]? arg[0][3] : 0;
+  a1=arg[0]? arg[0][6] : 0;
+  a3=cos(a1);
+  a3=(a0*a3);
+  a2=(a2-a3);
+  a3=casadi_sq(a2);
+  a4=sin(a1);
+  a5=casadi_sq(a4);
+  a6=casadi_sq(a0);
+  a5=(a5*a6);
+  a3=(a3+a5);
+  a3=sqrt(a3);
+  if (res[0]!=0) res[0][2]=a3;
+  a4=(a4*a0);
+  a4=atan2(a4,a2);
+  if (res[0]!=0) res[0][3]=a4;
+  a4=-3.1415926535897931e+00;
+  a1=(a1+a4);
+  if (res[0]!=0) res[0][4]=a1;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int pose_rows_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f11(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_checkout(void) {
+CASADI_SYMBOL_EXPORT int pose_rows_consts_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_release(int mem) {
+CASADI_SYMBOL_EXPORT void pose_rows_consts_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_incref(void) {
+CASADI_SYMBOL_EXPORT void pose_rows_consts_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_decref(void) {
+CASADI_SYMBOL_EXPORT void pose_rows_consts_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int reactions_rows_n_in(void) { return 6;}
+CASADI_SYMBOL_EXPORT casadi_int pose_rows_consts_n_in(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_int reactions_rows_n_out(void) { return 5;}
+CASADI_SYMBOL_EXPORT casadi_int pose_rows_consts_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real reactions_rows_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real pose_rows_consts_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* reactions_rows_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* pose_rows_consts_name_in(casadi_int i) {
   switch (i) {
     case 0: return "geom";
-    case 1: return "h";
-    case 2: return "alpha";
-    case 3: return "lam";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* pose_rows_consts_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_consts_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_consts_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int pose_rows_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int pose_rows_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* reactions_rows_centre:(c[8],geom[7],h[3],alpha[3],loads[3],spring[4])->(theta[4],psi,M_k,Z[3],status) */
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
+  a00=arg[0]? arg[0][1] : 0;
+  a01=arg[2]? arg[2][0] : 0;
+  a02=arg[2]? arg[2][1] : 0;
+  a01=(a01-a02);
+  a03=arg[1]? arg[1][4] : 0;
+  a04=arg[3]? arg[3][0] : 0;
+  a05=cos(a04);
+  a06=arg[3]? arg[3][1] : 0;
+  a07=cos(a06);
+  a05=(a05-a07);
+  a05=(a03*a05);
+  a01=(a01+a05);
+  a05=arg[0]? arg[0][0] : 0;
+  a01=(a01/a05);
+  a05=asin(a01);
+  a00=(a00+a05);
+  a05=(-a00);
+  if (res[0]!=0) res[0][0]=a05;
+  a05=arg[1]? arg[1][5] : 0;
+  a08=(a00-a05);
+  a09=(-a08);
+  if (res[0]!=0) res[0][1]=a09;
+  a09=arg[0]? arg[0][3] : 0;
+  a10=arg[1]? arg[1][1] : 0;
+  a08=sin(a08);
+  a08=(a10*a08);
+  a08=(a08-a02);
+  a02=arg[2]? arg[2][2] : 0;
+  a08=(a08+a02);
+  a02=arg[3]? arg[3][2] : 0;
+  a11=cos(a02);
+  a07=(a07-a11);
+  a03=(a03*a07);
+  a08=(a08-a03);
+  a03=arg[0]? arg[0][2] : 0;
+  a08=(a08/a03);
+  a03=asin(a08);
+  a03=(a09-a03);
+  a07=-3.1415926535897931e+00;
+  a03=(a03+a07);
+  a07=(-a03);
+  if (res[0]!=0) res[0][2]=a07;
+  a07=arg[1]? arg[1][6] : 0;
+  a07=(a03+a07);
+  a11=(-a07);
+  if (res[0]!=0) res[0][3]=a11;
+  a11=arg[0]? arg[0][4] : 0;
+  a12=asin(a08);
+  a12=(a12-a09);
+  a11=(a11-a12);
+  a11=(a11-a00);
+  if (res[1]!=0) res[1][0]=a11;
+  a12=arg[0]? arg[0][5] : 0;
+  a09=arg[5]? arg[5][0] : 0;
+  a13=arg[5]? arg[5][1] : 0;
+  a14=arg[5]? arg[5][2] : 0;
+  a11=(a11-a14);
+  a13=(a13*a11);
+  a09=(a09+a13);
+  a13=0.;
+  a11=casadi_fmax(a09,a13);
+  a12=(a12?a11:0);
+  a11=arg[0]? arg[0][6] : 0;
+  a11=(a11?a09:0);
+  a12=(a12+a11);
+  if (res[2]!=0) res[2][0]=a12;
+  a07=cos(a07);
+  a11=arg[1]? arg[1][3] : 0;
+  a09=(a07*a11);
+  a14=(a09*a12);
+  a15=arg[1]? arg[1][0] : 0;
+  a16=cos(a00);
+  a15=(a15*a16);
+  a16=arg[1]? arg[1][2] : 0;
+  a03=cos(a03);
+  a16=(a16*a03);
+  a03=arg[4]? arg[4][1] : 0;
+  a17=(a16*a03);
+  a18=(a15*a17);
+  a19=(a09*a03);
+  a05=(a05-a00);
+  a05=cos(a05);
+  a10=(a10*a05);
+  a05=(a19*a10);
+  a18=(a18+a05);
+  a19=(a15*a19);
+  a18=(a18-a19);
+  a19=(a17*a10);
+  a18=(a18-a19);
+  a19=(a14+a18);
+  a05=(a16*a12);
+  a19=(a19-a05);
+  a00=arg[0]? arg[0][7] : 0;
+  a20=(a00*a10);
+  a19=(a19+a20);
+  a20=(a10*a12);
+  a19=(a19+a20);
+  a20=(a16*a10);
+  a21=arg[4]? arg[4][0] : 0;
+  a22=(a20*a21);
+  a19=(a19-a22);
+  a22=(a15*a16);
+  a20=(a22-a20);
+  a10=(a09*a10);
+  a20=(a20+a10);
+  a10=(a09*a15);
+  a20=(a20-a10);
+  a19=(a19/a20);
+  if (res[3]!=0) res[3][0]=a19;
+  a05=(a05+a18);
+  a05=(a05-a14);
+  a22=(a22*a21);
+  a05=(a05+a22);
+  a22=(a15*a00);
+  a05=(a05-a22);
+  a15=(a15*a12);
+  a05=(a05-a15);
+  a05=(a05/a20);
+  if (res[3]!=0) res[3][1]=a05;
+  a21=(a07*a21);
+  a21=(a21*a11);
+  a00=(a00+a17);
+  a00=(a00+a12);
+  a21=(a21-a00);
+  a07=(a07*a03);
+  a07=(a07*a11);
+  a21=(a21+a07);
+  a09=(a09-a16);
+  a21=(a21/a09);
+  if (res[3]!=0) res[3][2]=a21;
+  a01=casadi_fabs(a01);
+  a09=1.;
+  a01=(a01<=a09);
+  a01=(!a01);
+  a01=(a01?a09:0);
+  a08=casadi_fabs(a08);
+  a08=(a08<=a09);
+  a08=(!a08);
+  a09=2.;
+  a08=(a08?a09:0);
+  a01=(a01+a08);
+  a04=casadi_fabs(a04);
+  a08=1.5707963267948966e+00;
+  a04=(a04<=a08);
+  a06=casadi_fabs(a06);
+  a06=(a06<=a08);
+  a04=(a04&&a06);
+  a02=casadi_fabs(a02);
+  a02=(a02<=a08);
+  a04=(a04&&a02);
+  a04=(!a04);
+  a02=4.;
+  a04=(a04?a02:0);
+  a01=(a01+a04);
+  a04=8.;
+  a19=(a19<a13);
+  a04=(a04*a19);
+  a01=(a01+a04);
+  a04=16.;
+  a05=(a05<a13);
+  a04=(a04*a05);
+  a01=(a01+a04);
+  a04=32.;
+  a21=(a21<a13);
+  a04=(a04*a21);
+  a01=(a01+a04);
+  if (res[4]!=0) res[4][0]=a01;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f12(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_centre_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_centre_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_centre_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_centre_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_centre_n_out(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_real reactions_rows_centre_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "alpha";
     case 4: return "loads";
     case 5: return "spring";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* reactions_rows_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_name_out(casadi_int i) {
   switch (i) {
     case 0: return "theta";
     case 1: return "psi";
@@ -3548,19 +3572,19 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s1;
+    case 0: return casadi_s14;
+    case 1: return casadi_s0;
     case 2: return casadi_s1;
-    case 3: return casadi_s3;
+    case 3: return casadi_s1;
     case 4: return casadi_s1;
     case 5: return casadi_s2;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
     case 1: return casadi_s3;
@@ -3571,7 +3595,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_sparsity_out(casadi_int i)
   }
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
@@ -3579,7 +3603,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_work(casadi_int *sz_arg, casadi_int* sz_
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 5*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -3587,8 +3611,8 @@ CASADI_SYMBOL_EXPORT int reactions_rows_work_bytes(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-/* map4096_reactions_rows:(geom[7x4096],h[3x4096],alpha[3x4096],lam[1x4096],loads[3x4096],spring[4x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map4096_reactions_rows_centre:(c[8x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[4x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -3597,11 +3621,11 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=7;
-    if (arg1[1]) arg1[1]+=3;
+    if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=8;
+    if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
-    if (arg1[3]) arg1[3]+=1;
+    if (arg1[3]) arg1[3]+=3;
     if (arg1[4]) arg1[4]+=3;
     if (arg1[5]) arg1[5]+=4;
     if (res1[0]) res1[0]+=4;
@@ -3613,28 +3637,28 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* reactions_rows_map4096:(geom[7],h[3x4096],alpha[3x4096],lam,loads[3],spring[4])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* reactions_rows_centre_map4096:(c[8],geom[7],h[3x4096],alpha[3x4096],loads[3],spring[4])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+5, *w00=w+41, *w01=w+48, w04, *w05=w+28720, *w06=w+32816, *w07=w+32819, *w08=w+45107, *w09=w+45111, *w10=w+61495, *w11=w+77879, *w12=w+81975;
-  casadi_real *w13=w+86071, *w14=w+98359;
-  const casadi_real **arg1=arg+6, *wr02, *wr03;
+  casadi_real **res1=res+5, *w01=w+23, *w02=w+32791, *w03=w+32798, *w06=w+61470, *w07=w+61473, *w08=w+73761, *w09=w+73765, *w10=w+90149, *w11=w+106533, *w12=w+110629, *w13=w+114725;
+  casadi_real *w14=w+127013;
+  const casadi_real **arg1=arg+6, *wr00, *wr04, *wr05;
   /* #0: @0 = input[0][0] */
-  casadi_copy(arg[0], 7, w00);
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
   /* #1: @1 = repmat(@0, 4096) */
   for (i=0;i<4096;++i) {
-    casadi_copy(w00, 7, w01+ i*7);
+    casadi_copy(wr00, 8, w01+ i*8);
   }
   /* #2: @2 = input[1][0] */
-  wr02 = arg[1] ? arg[1] : casadi_zeros;
-  /* #3: @3 = input[2][0] */
-  wr03 = arg[2] ? arg[2] : casadi_zeros;
-  /* #4: @4 = input[3][0] */
-  w04 = arg[3] ? arg[3][0] : 0;
-  /* #5: @5 = repmat(@4, 4096) */
+  casadi_copy(arg[1], 7, w02);
+  /* #3: @3 = repmat(@2, 4096) */
   for (i=0;i<4096;++i) {
-    casadi_copy((&w04), 1, w05+ i*1);
+    casadi_copy(w02, 7, w03+ i*7);
   }
+  /* #4: @4 = input[2][0] */
+  wr04 = arg[2] ? arg[2] : casadi_zeros;
+  /* #5: @5 = input[3][0] */
+  wr05 = arg[3] ? arg[3] : casadi_zeros;
   /* #6: @6 = input[4][0] */
   casadi_copy(arg[4], 3, w06);
   /* #7: @7 = repmat(@6, 4096) */
@@ -3647,11 +3671,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0;i<4096;++i) {
     casadi_copy(w08, 4, w09+ i*4);
   }
-  /* #10: {@10, @11, @12, @13, @14} = map4096_reactions_rows(@1, @2, @3, @5, @7, @9) */
+  /* #10: {@10, @11, @12, @13, @14} = map4096_reactions_rows_centre(@1, @3, @4, @5, @7, @9) */
   arg1[0]=w01;
-  arg1[1]=wr02;
-  arg1[2]=wr03;
-  arg1[3]=w05;
+  arg1[1]=w03;
+  arg1[2]=wr04;
+  arg1[3]=wr05;
   arg1[4]=w07;
   arg1[5]=w09;
   res1[0]=w10;
@@ -3659,7 +3683,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[2]=w12;
   res1[3]=w13;
   res1[4]=w14;
-  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
   /* #11: output[0][0] = @10 */
   casadi_copy(w10, 16384, res[0]);
   /* #12: output[1][0] = @11 */
@@ -3673,46 +3697,46 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_map4096_checkout(void) {
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_map4096_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_map4096_release(int mem) {
+CASADI_SYMBOL_EXPORT void reactions_rows_centre_map4096_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_map4096_incref(void) {
+CASADI_SYMBOL_EXPORT void reactions_rows_centre_map4096_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_map4096_decref(void) {
+CASADI_SYMBOL_EXPORT void reactions_rows_centre_map4096_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int reactions_rows_map4096_n_in(void) { return 6;}
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_centre_map4096_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int reactions_rows_map4096_n_out(void) { return 5;}
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_centre_map4096_n_out(void) { return 5;}
 
-CASADI_SYMBOL_EXPORT casadi_real reactions_rows_map4096_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real reactions_rows_centre_map4096_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* reactions_rows_map4096_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_map4096_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "geom";
-    case 1: return "h";
-    case 2: return "alpha";
-    case 3: return "lam";
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "alpha";
     case 4: return "loads";
     case 5: return "spring";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* reactions_rows_map4096_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_map4096_name_out(casadi_int i) {
   switch (i) {
     case 0: return "theta";
     case 1: return "psi";
@@ -3723,47 +3747,47 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_map4096_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_map4096_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_map4096_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s7;
-    case 2: return casadi_s7;
-    case 3: return casadi_s3;
+    case 0: return casadi_s14;
+    case 1: return casadi_s0;
+    case 2: return casadi_s8;
+    case 3: return casadi_s8;
     case 4: return casadi_s1;
     case 5: return casadi_s2;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_map4096_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_map4096_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
-    case 1: return casadi_s9;
-    case 2: return casadi_s9;
-    case 3: return casadi_s7;
-    case 4: return casadi_s9;
+    case 0: return casadi_s9;
+    case 1: return casadi_s10;
+    case 2: return casadi_s10;
+    case 3: return casadi_s8;
+    case 4: return casadi_s10;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 18;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 102455;
+  if (sz_w) *sz_w = 131109;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 18*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 102455*sizeof(casadi_real);
+  if (sz_w) *sz_w = 131109*sizeof(casadi_real);
   return 0;
 }
 
-/* map128_reactions_rows:(geom[7x128],h[3x128],alpha[3x128],lam[1x128],loads[3x128],spring[4x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map128_reactions_rows_centre:(c[8x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[4x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -3772,11 +3796,11 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=7;
-    if (arg1[1]) arg1[1]+=3;
+    if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=8;
+    if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
-    if (arg1[3]) arg1[3]+=1;
+    if (arg1[3]) arg1[3]+=3;
     if (arg1[4]) arg1[4]+=3;
     if (arg1[5]) arg1[5]+=4;
     if (res1[0]) res1[0]+=4;
@@ -3788,28 +3812,28 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* reactions_rows_map128:(geom[7],h[3x128],alpha[3x128],lam,loads[3],spring[4])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* reactions_rows_centre_map128:(c[8],geom[7],h[3x128],alpha[3x128],loads[3],spring[4])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+5, *w00=w+41, *w01=w+48, w04, *w05=w+944, *w06=w+1072, *w07=w+1075, *w08=w+1459, *w09=w+1463, *w10=w+1975, *w11=w+2487, *w12=w+2615;
-  casadi_real *w13=w+2743, *w14=w+3127;
-  const casadi_real **arg1=arg+6, *wr02, *wr03;
+  casadi_real **res1=res+5, *w01=w+23, *w02=w+1047, *w03=w+1054, *w06=w+1950, *w07=w+1953, *w08=w+2337, *w09=w+2341, *w10=w+2853, *w11=w+3365, *w12=w+3493, *w13=w+3621;
+  casadi_real *w14=w+4005;
+  const casadi_real **arg1=arg+6, *wr00, *wr04, *wr05;
   /* #0: @0 = input[0][0] */
-  casadi_copy(arg[0], 7, w00);
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
   /* #1: @1 = repmat(@0, 128) */
   for (i=0;i<128;++i) {
-    casadi_copy(w00, 7, w01+ i*7);
+    casadi_copy(wr00, 8, w01+ i*8);
   }
   /* #2: @2 = input[1][0] */
-  wr02 = arg[1] ? arg[1] : casadi_zeros;
-  /* #3: @3 = input[2][0] */
-  wr03 = arg[2] ? arg[2] : casadi_zeros;
-  /* #4: @4 = input[3][0] */
-  w04 = arg[3] ? arg[3][0] : 0;
-  /* #5: @5 = repmat(@4, 128) */
+  casadi_copy(arg[1], 7, w02);
+  /* #3: @3 = repmat(@2, 128) */
   for (i=0;i<128;++i) {
-    casadi_copy((&w04), 1, w05+ i*1);
+    casadi_copy(w02, 7, w03+ i*7);
   }
+  /* #4: @4 = input[2][0] */
+  wr04 = arg[2] ? arg[2] : casadi_zeros;
+  /* #5: @5 = input[3][0] */
+  wr05 = arg[3] ? arg[3] : casadi_zeros;
   /* #6: @6 = input[4][0] */
   casadi_copy(arg[4], 3, w06);
   /* #7: @7 = repmat(@6, 128) */
@@ -3822,11 +3846,11 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0;i<128;++i) {
     casadi_copy(w08, 4, w09+ i*4);
   }
-  /* #10: {@10, @11, @12, @13, @14} = map128_reactions_rows(@1, @2, @3, @5, @7, @9) */
+  /* #10: {@10, @11, @12, @13, @14} = map128_reactions_rows_centre(@1, @3, @4, @5, @7, @9) */
   arg1[0]=w01;
-  arg1[1]=wr02;
-  arg1[2]=wr03;
-  arg1[3]=w05;
+  arg1[1]=w03;
+  arg1[2]=wr04;
+  arg1[3]=wr05;
   arg1[4]=w07;
   arg1[5]=w09;
   res1[0]=w10;
@@ -3834,7 +3858,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[2]=w12;
   res1[3]=w13;
   res1[4]=w14;
-  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
   /* #11: output[0][0] = @10 */
   casadi_copy(w10, 512, res[0]);
   /* #12: output[1][0] = @11 */
@@ -3848,46 +3872,46 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f14(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f15(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_map128_checkout(void) {
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_map128_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_map128_release(int mem) {
+CASADI_SYMBOL_EXPORT void reactions_rows_centre_map128_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_map128_incref(void) {
+CASADI_SYMBOL_EXPORT void reactions_rows_centre_map128_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_map128_decref(void) {
+CASADI_SYMBOL_EXPORT void reactions_rows_centre_map128_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int reactions_rows_map128_n_in(void) { return 6;}
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_centre_map128_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int reactions_rows_map128_n_out(void) { return 5;}
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_centre_map128_n_out(void) { return 5;}
 
-CASADI_SYMBOL_EXPORT casadi_real reactions_rows_map128_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real reactions_rows_centre_map128_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* reactions_rows_map128_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_map128_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "geom";
-    case 1: return "h";
-    case 2: return "alpha";
-    case 3: return "lam";
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "alpha";
     case 4: return "loads";
     case 5: return "spring";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* reactions_rows_map128_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_map128_name_out(casadi_int i) {
   switch (i) {
     case 0: return "theta";
     case 1: return "psi";
@@ -3898,47 +3922,1006 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_map128_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_map128_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_map128_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s10;
-    case 2: return casadi_s10;
-    case 3: return casadi_s3;
+    case 0: return casadi_s14;
+    case 1: return casadi_s0;
+    case 2: return casadi_s11;
+    case 3: return casadi_s11;
     case 4: return casadi_s1;
     case 5: return casadi_s2;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_map128_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_map128_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s10;
-    case 4: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
+    case 3: return casadi_s11;
+    case 4: return casadi_s13;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 18;
   if (sz_res) *sz_res = 15;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 3255;
+  if (sz_w) *sz_w = 4133;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 18*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 15*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 3255*sizeof(casadi_real);
+  if (sz_w) *sz_w = 4133*sizeof(casadi_real);
   return 0;
 }
 
-/* step_rows_A:(geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* reactions_rows_centre_consts:(geom[7],loads[3],spring[4])->(c[8]) */
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3, a4, a5, a6;
+  a0=arg[0]? arg[0][0] : 0;
+  a1=arg[0]? arg[0][1] : 0;
+  a2=arg[0]? arg[0][5] : 0;
+  a3=cos(a2);
+  a3=(a1*a3);
+  a0=(a0-a3);
+  a3=casadi_sq(a0);
+  a2=sin(a2);
+  a4=casadi_sq(a2);
+  a5=casadi_sq(a1);
+  a4=(a4*a5);
+  a3=(a3+a4);
+  a3=sqrt(a3);
+  if (res[0]!=0) res[0][0]=a3;
+  a2=(a2*a1);
+  a2=(-a2);
+  a2=atan2(a2,a0);
+  if (res[0]!=0) res[0][1]=a2;
+  a2=arg[0]? arg[0][2] : 0;
+  a0=arg[0]? arg[0][3] : 0;
+  a1=arg[0]? arg[0][6] : 0;
+  a3=cos(a1);
+  a3=(a0*a3);
+  a2=(a2-a3);
+  a3=casadi_sq(a2);
+  a4=sin(a1);
+  a5=casadi_sq(a4);
+  a6=casadi_sq(a0);
+  a5=(a5*a6);
+  a3=(a3+a5);
+  a3=sqrt(a3);
+  if (res[0]!=0) res[0][2]=a3;
+  a4=(a4*a0);
+  a4=atan2(a4,a2);
+  if (res[0]!=0) res[0][3]=a4;
+  a4=-3.1415926535897931e+00;
+  a1=(a1+a4);
+  if (res[0]!=0) res[0][4]=a1;
+  a1=0.;
+  a4=arg[2]? arg[2][3] : 0;
+  a1=(a1<a4);
+  if (res[0]!=0) res[0][5]=a1;
+  a1=(!a1);
+  if (res[0]!=0) res[0][6]=a1;
+  a1=arg[1]? arg[1][0] : 0;
+  a4=arg[1]? arg[1][2] : 0;
+  a1=(a1*a4);
+  if (res[0]!=0) res[0][7]=a1;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f17(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_centre_consts_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_centre_consts_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_centre_consts_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_centre_consts_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_centre_consts_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real reactions_rows_centre_consts_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_consts_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "loads";
+    case 2: return "spring";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_consts_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_consts_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_consts_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s14;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* reactions_rows_contact:(c[12],geom[7],h[3],alpha[3],loads[3],spring[4])->(theta[4],psi,M_k,Z[3],status) */
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40;
+  a00=arg[0]? arg[0][1] : 0;
+  a01=arg[2]? arg[2][0] : 0;
+  a02=arg[2]? arg[2][1] : 0;
+  a01=(a01-a02);
+  a03=arg[1]? arg[1][4] : 0;
+  a04=arg[3]? arg[3][0] : 0;
+  a05=cos(a04);
+  a06=arg[3]? arg[3][1] : 0;
+  a07=cos(a06);
+  a05=(a05-a07);
+  a05=(a03*a05);
+  a01=(a01+a05);
+  a05=arg[0]? arg[0][0] : 0;
+  a01=(a01/a05);
+  a05=asin(a01);
+  a00=(a00+a05);
+  a05=(-a00);
+  if (res[0]!=0) res[0][0]=a05;
+  a05=arg[1]? arg[1][5] : 0;
+  a08=(a00-a05);
+  a09=(-a08);
+  if (res[0]!=0) res[0][1]=a09;
+  a09=arg[0]? arg[0][3] : 0;
+  a10=arg[1]? arg[1][1] : 0;
+  a08=sin(a08);
+  a08=(a10*a08);
+  a08=(a08-a02);
+  a02=arg[2]? arg[2][2] : 0;
+  a08=(a08+a02);
+  a02=arg[3]? arg[3][2] : 0;
+  a11=cos(a02);
+  a07=(a07-a11);
+  a07=(a03*a07);
+  a08=(a08-a07);
+  a07=arg[0]? arg[0][2] : 0;
+  a08=(a08/a07);
+  a07=asin(a08);
+  a07=(a09-a07);
+  a11=-3.1415926535897931e+00;
+  a07=(a07+a11);
+  a11=(-a07);
+  if (res[0]!=0) res[0][2]=a11;
+  a11=arg[1]? arg[1][6] : 0;
+  a11=(a07+a11);
+  a12=(-a11);
+  if (res[0]!=0) res[0][3]=a12;
+  a12=arg[0]? arg[0][4] : 0;
+  a13=asin(a08);
+  a13=(a13-a09);
+  a12=(a12-a13);
+  a12=(a12-a00);
+  if (res[1]!=0) res[1][0]=a12;
+  a13=arg[0]? arg[0][5] : 0;
+  a09=arg[5]? arg[5][0] : 0;
+  a14=arg[5]? arg[5][1] : 0;
+  a15=arg[5]? arg[5][2] : 0;
+  a12=(a12-a15);
+  a14=(a14*a12);
+  a09=(a09+a14);
+  a14=0.;
+  a12=casadi_fmax(a09,a14);
+  a13=(a13?a12:0);
+  a12=arg[0]? arg[0][6] : 0;
+  a12=(a12?a09:0);
+  a13=(a13+a12);
+  if (res[2]!=0) res[2][0]=a13;
+  a11=cos(a11);
+  a12=arg[1]? arg[1][3] : 0;
+  a09=(a11*a12);
+  a15=(a09*a13);
+  a16=sin(a02);
+  a17=(a03*a16);
+  a18=(a17*a13);
+  a19=(a15+a18);
+  a20=arg[1]? arg[1][0] : 0;
+  a21=cos(a00);
+  a20=(a20*a21);
+  a21=arg[1]? arg[1][2] : 0;
+  a07=cos(a07);
+  a21=(a21*a07);
+  a07=arg[4]? arg[4][1] : 0;
+  a22=(a21*a07);
+  a23=(a20*a22);
+  a24=(a09*a07);
+  a05=(a05-a00);
+  a05=cos(a05);
+  a10=(a10*a05);
+  a05=(a24*a10);
+  a23=(a23+a05);
+  a05=(a20*a24);
+  a23=(a23-a05);
+  a05=(a22*a10);
+  a23=(a23-a05);
+  a19=(a19+a23);
+  a05=(a21*a13);
+  a19=(a19-a05);
+  a00=(a17*a20);
+  a25=(a00*a07);
+  a19=(a19-a25);
+  a26=(a17*a10);
+  a27=(a26*a07);
+  a28=(2.*a27);
+  a19=(a19+a28);
+  a28=arg[4]? arg[4][0] : 0;
+  a29=(a26*a28);
+  a19=(a19+a29);
+  a29=sin(a06);
+  a30=(a03*a21);
+  a31=(a29*a30);
+  a32=(a31*a28);
+  a19=(a19+a32);
+  a32=arg[0]? arg[0][7] : 0;
+  a33=(a32*a10);
+  a19=(a19+a33);
+  a33=arg[0]? arg[0][8] : 0;
+  a34=(a29*a33);
+  a35=(a34*a22);
+  a19=(a19+a35);
+  a35=(a10*a13);
+  a19=(a19+a35);
+  a35=(a03*a13);
+  a36=(a29*a35);
+  a19=(a19-a36);
+  a36=arg[0]? arg[0][9] : 0;
+  a37=(a29*a36);
+  a19=(a19-a37);
+  a37=(a21*a10);
+  a38=(a37*a28);
+  a19=(a19-a38);
+  a38=arg[0]? arg[0][10] : 0;
+  a16=(a16*a38);
+  a38=(a29*a16);
+  a39=arg[0]? arg[0][11] : 0;
+  a40=(a38*a39);
+  a19=(a19-a40);
+  a40=(a38*a28);
+  a19=(a19-a40);
+  a34=(a24*a34);
+  a19=(a19-a34);
+  a26=(a26+a31);
+  a31=sin(a04);
+  a16=(a16*a31);
+  a26=(a26+a16);
+  a34=(a20*a21);
+  a26=(a26+a34);
+  a26=(a26-a00);
+  a30=(a30*a31);
+  a26=(a26-a30);
+  a26=(a26-a37);
+  a26=(a26-a38);
+  a10=(a09*a10);
+  a26=(a26+a10);
+  a03=(a09*a03);
+  a10=(a31*a03);
+  a26=(a26+a10);
+  a10=(a09*a20);
+  a26=(a26-a10);
+  a29=(a29*a03);
+  a26=(a26-a29);
+  a19=(a19/a26);
+  if (res[3]!=0) res[3][0]=a19;
+  a05=(a05+a27);
+  a05=(a05+a23);
+  a05=(a05-a15);
+  a05=(a05-a18);
+  a18=-2.;
+  a18=(a18*a25);
+  a05=(a05+a18);
+  a39=(a16*a39);
+  a05=(a05+a39);
+  a16=(a16*a28);
+  a05=(a05+a16);
+  a35=(a35*a31);
+  a05=(a05+a35);
+  a36=(a36*a31);
+  a05=(a05+a36);
+  a31=(a31*a33);
+  a24=(a24*a31);
+  a05=(a05+a24);
+  a34=(a34*a28);
+  a05=(a05+a34);
+  a00=(a00*a28);
+  a05=(a05-a00);
+  a30=(a30*a28);
+  a05=(a05-a30);
+  a30=(a20*a32);
+  a05=(a05-a30);
+  a20=(a20*a13);
+  a05=(a05-a20);
+  a31=(a22*a31);
+  a05=(a05-a31);
+  a05=(a05/a26);
+  if (res[3]!=0) res[3][1]=a05;
+  a28=(a11*a28);
+  a28=(a28*a12);
+  a32=(a32+a22);
+  a32=(a32+a13);
+  a28=(a28-a32);
+  a11=(a11*a07);
+  a11=(a11*a12);
+  a28=(a28+a11);
+  a09=(a09+a17);
+  a09=(a09-a21);
+  a28=(a28/a09);
+  if (res[3]!=0) res[3][2]=a28;
+  a01=casadi_fabs(a01);
+  a09=1.;
+  a01=(a01<=a09);
+  a01=(!a01);
+  a01=(a01?a09:0);
+  a08=casadi_fabs(a08);
+  a08=(a08<=a09);
+  a08=(!a08);
+  a09=2.;
+  a08=(a08?a09:0);
+  a01=(a01+a08);
+  a04=casadi_fabs(a04);
+  a08=1.5707963267948966e+00;
+  a04=(a04<=a08);
+  a06=casadi_fabs(a06);
+  a06=(a06<=a08);
+  a04=(a04&&a06);
+  a02=casadi_fabs(a02);
+  a02=(a02<=a08);
+  a04=(a04&&a02);
+  a04=(!a04);
+  a02=4.;
+  a04=(a04?a02:0);
+  a01=(a01+a04);
+  a04=8.;
+  a19=(a19<a14);
+  a04=(a04*a19);
+  a01=(a01+a04);
+  a04=16.;
+  a05=(a05<a14);
+  a04=(a04*a05);
+  a01=(a01+a04);
+  a04=32.;
+  a28=(a28<a14);
+  a04=(a04*a28);
+  a01=(a01+a04);
+  if (res[4]!=0) res[4][0]=a01;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f18(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_contact_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_contact_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_contact_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_contact_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_contact_n_out(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_real reactions_rows_contact_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "alpha";
+    case 4: return "loads";
+    case 5: return "spring";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "psi";
+    case 2: return "M_k";
+    case 3: return "Z";
+    case 4: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s15;
+    case 1: return casadi_s0;
+    case 2: return casadi_s1;
+    case 3: return casadi_s1;
+    case 4: return casadi_s1;
+    case 5: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s3;
+    case 2: return casadi_s3;
+    case 3: return casadi_s1;
+    case 4: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 5;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 5*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* map4096_reactions_rows_contact:(c[12x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[4x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
+static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+5;
+  for (i=0; i<5; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=12;
+    if (arg1[1]) arg1[1]+=7;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=3;
+    if (arg1[4]) arg1[4]+=3;
+    if (arg1[5]) arg1[5]+=4;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=1;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=3;
+    if (res1[4]) res1[4]+=1;
+  }
+  return 0;
+}
+
+/* reactions_rows_contact_map4096:(c[12],geom[7],h[3x4096],alpha[3x4096],loads[3],spring[4])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+5, *w01=w+41, *w02=w+49193, *w03=w+49200, *w06=w+77872, *w07=w+77875, *w08=w+90163, *w09=w+90167, *w10=w+106551, *w11=w+122935, *w12=w+127031, *w13=w+131127;
+  casadi_real *w14=w+143415;
+  const casadi_real **arg1=arg+6, *wr00, *wr04, *wr05;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = repmat(@0, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(wr00, 12, w01+ i*12);
+  }
+  /* #2: @2 = input[1][0] */
+  casadi_copy(arg[1], 7, w02);
+  /* #3: @3 = repmat(@2, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w02, 7, w03+ i*7);
+  }
+  /* #4: @4 = input[2][0] */
+  wr04 = arg[2] ? arg[2] : casadi_zeros;
+  /* #5: @5 = input[3][0] */
+  wr05 = arg[3] ? arg[3] : casadi_zeros;
+  /* #6: @6 = input[4][0] */
+  casadi_copy(arg[4], 3, w06);
+  /* #7: @7 = repmat(@6, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w06, 3, w07+ i*3);
+  }
+  /* #8: @8 = input[5][0] */
+  casadi_copy(arg[5], 4, w08);
+  /* #9: @9 = repmat(@8, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w08, 4, w09+ i*4);
+  }
+  /* #10: {@10, @11, @12, @13, @14} = map4096_reactions_rows_contact(@1, @3, @4, @5, @7, @9) */
+  arg1[0]=w01;
+  arg1[1]=w03;
+  arg1[2]=wr04;
+  arg1[3]=wr05;
+  arg1[4]=w07;
+  arg1[5]=w09;
+  res1[0]=w10;
+  res1[1]=w11;
+  res1[2]=w12;
+  res1[3]=w13;
+  res1[4]=w14;
+  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  /* #11: output[0][0] = @10 */
+  casadi_copy(w10, 16384, res[0]);
+  /* #12: output[1][0] = @11 */
+  casadi_copy(w11, 4096, res[1]);
+  /* #13: output[2][0] = @12 */
+  casadi_copy(w12, 4096, res[2]);
+  /* #14: output[3][0] = @13 */
+  casadi_copy(w13, 12288, res[3]);
+  /* #15: output[4][0] = @14 */
+  casadi_copy(w14, 4096, res[4]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f19(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_map4096_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_contact_map4096_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_contact_map4096_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_contact_map4096_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_contact_map4096_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_contact_map4096_n_out(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_real reactions_rows_contact_map4096_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_map4096_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "alpha";
+    case 4: return "loads";
+    case 5: return "spring";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_map4096_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "psi";
+    case 2: return "M_k";
+    case 3: return "Z";
+    case 4: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_map4096_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s15;
+    case 1: return casadi_s0;
+    case 2: return casadi_s8;
+    case 3: return casadi_s8;
+    case 4: return casadi_s1;
+    case 5: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_map4096_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    case 1: return casadi_s10;
+    case 2: return casadi_s10;
+    case 3: return casadi_s8;
+    case 4: return casadi_s10;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 18;
+  if (sz_res) *sz_res = 15;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 147511;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 18*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 15*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 147511*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_reactions_rows_contact:(c[12x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[4x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
+static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+5;
+  for (i=0; i<5; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=12;
+    if (arg1[1]) arg1[1]+=7;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=3;
+    if (arg1[4]) arg1[4]+=3;
+    if (arg1[5]) arg1[5]+=4;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=1;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=3;
+    if (res1[4]) res1[4]+=1;
+  }
+  return 0;
+}
+
+/* reactions_rows_contact_map128:(c[12],geom[7],h[3x128],alpha[3x128],loads[3],spring[4])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
+static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+5, *w01=w+41, *w02=w+1577, *w03=w+1584, *w06=w+2480, *w07=w+2483, *w08=w+2867, *w09=w+2871, *w10=w+3383, *w11=w+3895, *w12=w+4023, *w13=w+4151;
+  casadi_real *w14=w+4535;
+  const casadi_real **arg1=arg+6, *wr00, *wr04, *wr05;
+  /* #0: @0 = input[0][0] */
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = repmat(@0, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(wr00, 12, w01+ i*12);
+  }
+  /* #2: @2 = input[1][0] */
+  casadi_copy(arg[1], 7, w02);
+  /* #3: @3 = repmat(@2, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w02, 7, w03+ i*7);
+  }
+  /* #4: @4 = input[2][0] */
+  wr04 = arg[2] ? arg[2] : casadi_zeros;
+  /* #5: @5 = input[3][0] */
+  wr05 = arg[3] ? arg[3] : casadi_zeros;
+  /* #6: @6 = input[4][0] */
+  casadi_copy(arg[4], 3, w06);
+  /* #7: @7 = repmat(@6, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w06, 3, w07+ i*3);
+  }
+  /* #8: @8 = input[5][0] */
+  casadi_copy(arg[5], 4, w08);
+  /* #9: @9 = repmat(@8, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w08, 4, w09+ i*4);
+  }
+  /* #10: {@10, @11, @12, @13, @14} = map128_reactions_rows_contact(@1, @3, @4, @5, @7, @9) */
+  arg1[0]=w01;
+  arg1[1]=w03;
+  arg1[2]=wr04;
+  arg1[3]=wr05;
+  arg1[4]=w07;
+  arg1[5]=w09;
+  res1[0]=w10;
+  res1[1]=w11;
+  res1[2]=w12;
+  res1[3]=w13;
+  res1[4]=w14;
+  if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
+  /* #11: output[0][0] = @10 */
+  casadi_copy(w10, 512, res[0]);
+  /* #12: output[1][0] = @11 */
+  casadi_copy(w11, 128, res[1]);
+  /* #13: output[2][0] = @12 */
+  casadi_copy(w12, 128, res[2]);
+  /* #14: output[3][0] = @13 */
+  casadi_copy(w13, 384, res[3]);
+  /* #15: output[4][0] = @14 */
+  casadi_copy(w14, 128, res[4]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f21(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_map128_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_contact_map128_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_contact_map128_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_contact_map128_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_contact_map128_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_contact_map128_n_out(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_real reactions_rows_contact_map128_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_map128_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "alpha";
+    case 4: return "loads";
+    case 5: return "spring";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_map128_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "psi";
+    case 2: return "M_k";
+    case 3: return "Z";
+    case 4: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_map128_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s15;
+    case 1: return casadi_s0;
+    case 2: return casadi_s11;
+    case 3: return casadi_s11;
+    case 4: return casadi_s1;
+    case 5: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_map128_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s12;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
+    case 3: return casadi_s11;
+    case 4: return casadi_s13;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 18;
+  if (sz_res) *sz_res = 15;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 4663;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 18*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 15*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 4663*sizeof(casadi_real);
+  return 0;
+}
+
+/* reactions_rows_contact_consts:(geom[7],loads[3],spring[4])->(c[12]) */
+static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3, a4, a5, a6;
+  a0=arg[0]? arg[0][0] : 0;
+  a1=arg[0]? arg[0][1] : 0;
+  a2=arg[0]? arg[0][5] : 0;
+  a3=cos(a2);
+  a3=(a1*a3);
+  a0=(a0-a3);
+  a3=casadi_sq(a0);
+  a2=sin(a2);
+  a4=casadi_sq(a2);
+  a5=casadi_sq(a1);
+  a4=(a4*a5);
+  a3=(a3+a4);
+  a3=sqrt(a3);
+  if (res[0]!=0) res[0][0]=a3;
+  a2=(a2*a1);
+  a2=(-a2);
+  a2=atan2(a2,a0);
+  if (res[0]!=0) res[0][1]=a2;
+  a2=arg[0]? arg[0][2] : 0;
+  a0=arg[0]? arg[0][3] : 0;
+  a1=arg[0]? arg[0][6] : 0;
+  a3=cos(a1);
+  a3=(a0*a3);
+  a2=(a2-a3);
+  a3=casadi_sq(a2);
+  a4=sin(a1);
+  a5=casadi_sq(a4);
+  a6=casadi_sq(a0);
+  a5=(a5*a6);
+  a3=(a3+a5);
+  a3=sqrt(a3);
+  if (res[0]!=0) res[0][2]=a3;
+  a4=(a4*a0);
+  a4=atan2(a4,a2);
+  if (res[0]!=0) res[0][3]=a4;
+  a4=-3.1415926535897931e+00;
+  a1=(a1+a4);
+  if (res[0]!=0) res[0][4]=a1;
+  a1=0.;
+  a4=arg[2]? arg[2][3] : 0;
+  a1=(a1<a4);
+  if (res[0]!=0) res[0][5]=a1;
+  a1=(!a1);
+  if (res[0]!=0) res[0][6]=a1;
+  a1=arg[1]? arg[1][0] : 0;
+  a4=arg[1]? arg[1][2] : 0;
+  a1=(a1*a4);
+  if (res[0]!=0) res[0][7]=a1;
+  a4=arg[0]? arg[0][4] : 0;
+  a2=(2.*a4);
+  if (res[0]!=0) res[0][8]=a2;
+  a1=(a1*a4);
+  if (res[0]!=0) res[0][9]=a1;
+  a4=casadi_sq(a4);
+  if (res[0]!=0) res[0][10]=a4;
+  a4=3.;
+  a1=arg[1]? arg[1][1] : 0;
+  a4=(a4*a1);
+  if (res[0]!=0) res[0][11]=a4;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f23(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_contact_consts_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_contact_consts_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void reactions_rows_contact_consts_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_contact_consts_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int reactions_rows_contact_consts_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real reactions_rows_contact_consts_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_consts_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "loads";
+    case 2: return "spring";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_consts_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_consts_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_consts_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s15;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_rows_A:(c[10],geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
+static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -3946,637 +4929,612 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
   casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
   casadi_real a72, a73, a74, a75, a76, a77, a78, a79, a80, a81, a82, a83;
-  casadi_real a84, a85;
-  a00=arg[2]? arg[2][2] : 0;
+  a00=arg[3]? arg[3][2] : 0;
   a01=cos(a00);
-  a02=arg[0]? arg[0][4] : 0;
+  a02=arg[1]? arg[1][4] : 0;
   a03=(a01*a02);
-  a04=arg[0]? arg[0][2] : 0;
-  a05=arg[0]? arg[0][6] : 0;
-  a06=sin(a05);
-  a07=arg[0]? arg[0][3] : 0;
-  a08=(a06*a07);
-  a09=cos(a05);
-  a09=(a07*a09);
-  a09=(a04-a09);
-  a08=atan2(a08,a09);
-  a10=arg[0]? arg[0][1] : 0;
-  a11=arg[0]? arg[0][5] : 0;
-  a12=sin(a11);
-  a13=(a12*a10);
-  a13=(-a13);
-  a14=arg[0]? arg[0][0] : 0;
-  a15=cos(a11);
-  a15=(a10*a15);
-  a15=(a14-a15);
-  a13=atan2(a13,a15);
-  a16=arg[1]? arg[1][0] : 0;
-  a17=arg[1]? arg[1][1] : 0;
-  a18=(a16-a17);
-  a15=casadi_sq(a15);
-  a12=casadi_sq(a12);
-  a19=casadi_sq(a10);
-  a12=(a12*a19);
-  a15=(a15+a12);
-  a15=sqrt(a15);
-  a18=(a18/a15);
-  a15=asin(a18);
-  a13=(a13+a15);
-  a15=(a13-a11);
-  a12=sin(a15);
-  a12=(a10*a12);
-  a17=(a12-a17);
-  a19=arg[1]? arg[1][2] : 0;
-  a17=(a17+a19);
-  a09=casadi_sq(a09);
-  a06=casadi_sq(a06);
-  a19=casadi_sq(a07);
-  a06=(a06*a19);
-  a09=(a09+a06);
-  a09=sqrt(a09);
-  a17=(a17/a09);
-  a09=asin(a17);
-  a09=(a08-a09);
-  a06=-3.1415926535897931e+00;
-  a09=(a09+a06);
-  a19=(-a09);
+  a04=arg[1]? arg[1][2] : 0;
+  a05=arg[0]? arg[0][3] : 0;
+  a06=arg[1]? arg[1][1] : 0;
+  a07=arg[0]? arg[0][1] : 0;
+  a08=arg[2]? arg[2][0] : 0;
+  a09=arg[2]? arg[2][1] : 0;
+  a10=(a08-a09);
+  a11=arg[0]? arg[0][0] : 0;
+  a10=(a10/a11);
+  a11=asin(a10);
+  a07=(a07+a11);
+  a11=arg[1]? arg[1][5] : 0;
+  a12=(a07-a11);
+  a13=sin(a12);
+  a13=(a06*a13);
+  a09=(a13-a09);
+  a14=arg[2]? arg[2][2] : 0;
+  a09=(a09+a14);
+  a14=arg[0]? arg[0][2] : 0;
+  a09=(a09/a14);
+  a14=asin(a09);
+  a14=(a05-a14);
+  a15=-3.1415926535897931e+00;
+  a14=(a14+a15);
+  a15=(-a14);
+  a15=sin(a15);
+  a15=(a04*a15);
+  a16=(a03+a15);
+  a17=arg[1]? arg[1][3] : 0;
+  a18=arg[1]? arg[1][6] : 0;
+  a18=(a14+a18);
+  a19=(-a18);
   a19=sin(a19);
-  a19=(a04*a19);
-  a20=(a03+a19);
-  a21=(a09+a05);
-  a22=(-a21);
-  a22=sin(a22);
-  a22=(a07*a22);
-  a20=(a20-a22);
-  a23=arg[6]? arg[6][2] : 0;
-  a24=(a01*a23);
-  a25=(a20*a24);
-  a26=0.;
-  a27=arg[4]? arg[4][2] : 0;
-  a27=(a26<a27);
-  a28=arg[3]? arg[3][0] : 0;
-  a29=arg[4]? arg[4][0] : 0;
-  a06=(a05+a06);
-  a30=asin(a17);
-  a31=(a30-a08);
-  a06=(a06-a31);
-  a06=(a06-a13);
-  a32=arg[4]? arg[4][1] : 0;
-  a32=(a06-a32);
-  a29=(a29*a32);
-  a28=(a28+a29);
-  a29=casadi_fmax(a28,a26);
-  a29=(a27?a29:0);
-  a27=(!a27);
-  a27=(a27?a28:0);
-  a29=(a29+a27);
-  a25=(a25-a29);
-  a21=cos(a21);
-  a21=(a07*a21);
-  a27=arg[5]? arg[5][0] : 0;
-  a28=(a21*a27);
-  a25=(a25+a28);
+  a19=(a17*a19);
+  a16=(a16-a19);
+  a20=arg[7]? arg[7][2] : 0;
+  a21=(a01*a20);
+  a22=(a16*a21);
+  a23=arg[0]? arg[0][5] : 0;
+  a24=arg[4]? arg[4][0] : 0;
+  a25=arg[5]? arg[5][0] : 0;
+  a26=arg[0]? arg[0][4] : 0;
+  a27=asin(a09);
+  a05=(a27-a05);
+  a26=(a26-a05);
+  a26=(a26-a07);
+  a28=arg[5]? arg[5][1] : 0;
+  a28=(a26-a28);
+  a25=(a25*a28);
+  a24=(a24+a25);
+  a25=0.;
+  a28=casadi_fmax(a24,a25);
+  a23=(a23?a28:0);
+  a28=arg[0]? arg[0][6] : 0;
+  a28=(a28?a24:0);
+  a23=(a23+a28);
+  a22=(a22-a23);
+  a18=cos(a18);
+  a18=(a17*a18);
+  a28=arg[6]? arg[6][0] : 0;
+  a24=(a18*a28);
+  a22=(a22+a24);
   a00=sin(a00);
-  a28=(a00*a02);
-  a32=(a21+a28);
-  a09=cos(a09);
-  a09=(a04*a09);
-  a32=(a32-a09);
-  a23=(a00*a23);
-  a33=(a32*a23);
-  a25=(a25+a33);
-  a33=arg[5]? arg[5][2] : 0;
-  a33=(a27*a33);
-  a25=(a25-a33);
-  a33=arg[5]? arg[5][1] : 0;
-  a34=(a09-a21);
-  a34=(a33*a34);
-  a25=(a25-a34);
-  a34=arg[2]? arg[2][0] : 0;
-  a35=sin(a34);
-  a36=casadi_sq(a35);
-  a37=arg[2]? arg[2][1] : 0;
-  a38=cos(a37);
-  a39=(a28*a38);
-  a40=(a36*a39);
-  a34=cos(a34);
-  a41=casadi_sq(a34);
-  a39=(a41*a39);
-  a42=(a40+a39);
-  a37=sin(a37);
-  a43=(a03*a37);
-  a44=(a36*a43);
-  a42=(a42-a44);
-  a43=(a41*a43);
-  a42=(a42-a43);
-  a45=(a34*a38);
-  a11=(a11-a13);
-  a46=cos(a11);
-  a46=(a10*a46);
-  a47=(a45*a46);
-  a48=(a01*a47);
-  a42=(a42+a48);
-  a48=(a37*a35);
-  a49=cos(a13);
-  a49=(a14*a49);
-  a50=(a01*a49);
-  a51=(a48*a50);
-  a42=(a42+a51);
-  a51=(-a13);
-  a51=sin(a51);
-  a51=(a14*a51);
-  a52=(a00*a51);
-  a53=(a45*a52);
-  a42=(a42+a53);
-  a11=sin(a11);
-  a11=(a10*a11);
-  a53=(a34*a37);
-  a54=(a01*a53);
-  a55=(a11*a54);
-  a42=(a42+a55);
-  a55=(a00*a35);
-  a56=(a37*a11);
-  a57=(a55*a56);
-  a42=(a42+a57);
-  a57=(a38*a46);
-  a58=(a55*a57);
-  a42=(a42+a58);
-  a54=(a51*a54);
-  a42=(a42-a54);
-  a54=(a38*a49);
-  a55=(a54*a55);
-  a42=(a42-a55);
-  a42=(a25*a42);
-  a55=arg[6]? arg[6][1] : 0;
-  a58=(a38*a55);
-  a24=(a58+a24);
-  a59=(a00*a22);
-  a60=(a35*a57);
-  a61=(a59*a60);
-  a62=(a35*a56);
-  a63=(a59*a62);
-  a61=(a61+a63);
-  a63=(a01*a21);
-  a64=(a63*a60);
-  a61=(a61+a64);
-  a64=(a63*a62);
-  a61=(a61+a64);
-  a64=(a00*a19);
-  a65=(a64*a60);
-  a61=(a61-a65);
-  a65=(a64*a62);
-  a61=(a61-a65);
-  a65=(a01*a09);
-  a60=(a65*a60);
-  a61=(a61-a60);
-  a62=(a65*a62);
-  a61=(a61-a62);
-  a62=(a03*a38);
-  a60=(a21*a62);
-  a66=(a41*a60);
-  a66=(a61+a66);
-  a67=(a22*a40);
-  a66=(a66+a67);
-  a67=(a22*a39);
-  a66=(a66+a67);
-  a67=(a59*a45);
-  a68=(a51*a67);
-  a66=(a66+a68);
-  a68=(a63*a45);
-  a69=(a51*a68);
-  a66=(a66+a69);
-  a69=(a35*a54);
-  a70=(a64*a69);
-  a66=(a66+a70);
-  a70=(a65*a69);
-  a66=(a66+a70);
-  a60=(a36*a60);
-  a66=(a66+a60);
-  a62=(a09*a62);
-  a60=(a41*a62);
-  a66=(a66-a60);
-  a40=(a19*a40);
-  a66=(a66-a40);
-  a39=(a19*a39);
-  a66=(a66-a39);
-  a39=(a45*a64);
-  a40=(a51*a39);
-  a66=(a66-a40);
-  a40=(a45*a65);
-  a60=(a51*a40);
-  a66=(a66-a60);
-  a60=(a59*a69);
-  a66=(a66-a60);
-  a69=(a63*a69);
-  a66=(a66-a69);
-  a62=(a36*a62);
-  a66=(a66-a62);
-  a66=(a24*a66);
-  a42=(a42+a66);
-  a55=(a37*a55);
-  a23=(a55+a23);
-  a23=(a23+a27);
-  a27=3.;
-  a27=(a27*a33);
-  a23=(a23+a27);
-  a27=(a64*a53);
-  a66=(a11*a27);
-  a62=(a65*a53);
-  a69=(a11*a62);
-  a60=(a66+a69);
-  a70=(a64*a47);
-  a60=(a60+a70);
-  a71=(a65*a47);
-  a60=(a60+a71);
-  a72=(a59*a53);
-  a73=(a11*a72);
-  a60=(a60-a73);
-  a74=(a63*a53);
-  a75=(a11*a74);
-  a60=(a60-a75);
-  a76=(a59*a47);
-  a60=(a60-a76);
-  a77=(a63*a47);
-  a60=(a60-a77);
-  a78=(a37*a28);
-  a79=(a22*a78);
-  a80=(a41*a79);
-  a60=(a60+a80);
-  a80=(a21*a44);
-  a60=(a60+a80);
-  a80=(a21*a43);
-  a60=(a60+a80);
-  a80=(a51*a72);
-  a60=(a60+a80);
-  a80=(a51*a74);
-  a60=(a60+a80);
-  a80=(a48*a64);
-  a81=(a49*a80);
-  a60=(a60+a81);
-  a81=(a48*a65);
-  a82=(a49*a81);
-  a60=(a60+a82);
-  a79=(a36*a79);
-  a60=(a60+a79);
-  a78=(a19*a78);
-  a79=(a41*a78);
-  a60=(a60-a79);
-  a44=(a09*a44);
-  a60=(a60-a44);
-  a43=(a09*a43);
-  a60=(a60-a43);
-  a43=(a51*a27);
-  a60=(a60-a43);
-  a43=(a51*a62);
-  a60=(a60-a43);
-  a43=(a59*a48);
-  a44=(a49*a43);
-  a60=(a60-a44);
-  a48=(a48*a63);
-  a44=(a49*a48);
-  a60=(a60-a44);
-  a78=(a36*a78);
-  a60=(a60-a78);
-  a60=(a23*a60);
-  a42=(a42+a60);
-  a60=(a37*a02);
-  a78=(a46-a60);
-  a55=(a78*a55);
-  a55=(a55-a29);
-  a44=(a49*a33);
-  a55=(a55+a44);
-  a46=(a46*a33);
-  a55=(a55+a46);
-  a46=(a38*a02);
-  a33=(a46+a11);
-  a58=(a58*a33);
-  a55=(a55-a58);
-  a80=(a80+a81);
-  a80=(a80+a39);
-  a80=(a80+a40);
-  a80=(a80-a43);
-  a80=(a80-a48);
-  a80=(a80-a67);
-  a80=(a80-a68);
-  a80=(a55*a80);
-  a42=(a42-a80);
-  a80=(a35*a02);
-  a80=(a49-a80);
-  a48=(a34*a80);
-  a43=(a34*a02);
-  a81=(a51+a43);
-  a58=(a35*a81);
-  a48=(a48+a58);
-  a58=(a01*a48);
-  a58=(a45-a58);
-  a44=(a38*a58);
-  a78=(a78*a38);
-  a33=(a37*a33);
-  a78=(a78+a33);
-  a33=(a78*a01);
-  a79=(a34*a33);
-  a44=(a44-a79);
+  a24=(a00*a02);
+  a29=(a18+a24);
+  a14=cos(a14);
+  a14=(a04*a14);
+  a29=(a29-a14);
   a20=(a00*a20);
-  a32=(a01*a32);
-  a20=(a20-a32);
-  a32=(a20*a48);
-  a79=(a35*a32);
-  a44=(a44-a79);
-  a44=(a37*a44);
-  a81=(a34*a81);
-  a80=(a35*a80);
-  a81=(a81-a80);
-  a80=(a20*a81);
-  a33=(a33-a80);
-  a48=(a00*a48);
-  a48=(a53-a48);
-  a33=(a33*a48);
-  a44=(a44+a33);
-  a33=(a78*a58);
-  a48=(a32*a81);
-  a33=(a33+a48);
-  a33=(a00*a33);
-  a44=(a44-a33);
-  a32=(a34*a32);
-  a58=(a37*a58);
-  a32=(a32+a58);
-  a58=(a34*a78);
-  a58=(a58*a00);
-  a32=(a32-a58);
-  a32=(a38*a32);
-  a44=(a44-a32);
-  a32=(a41*a78);
-  a32=(a32*a20);
-  a44=(a44+a32);
-  a20=(a35*a20);
-  a78=(a78*a35);
-  a81=(a38*a81);
-  a78=(a78+a81);
-  a20=(a20*a78);
-  a44=(a44+a20);
-  a42=(a42/a44);
-  if (res[0]!=0) res[0][0]=a42;
-  a42=(a64*a36);
-  a20=(a65*a36);
-  a78=(a42+a20);
-  a81=(a41*a64);
-  a78=(a78+a81);
-  a32=(a41*a65);
-  a78=(a78+a32);
-  a58=(a63*a36);
-  a78=(a78-a58);
-  a33=(a41*a59);
-  a78=(a78-a33);
-  a48=(a41*a63);
-  a78=(a78-a48);
-  a80=(a59*a36);
-  a78=(a78-a80);
-  a78=(a55*a78);
-  a79=(a42*a51);
-  a82=(a42*a43);
-  a79=(a79+a82);
-  a82=(a20*a51);
-  a79=(a79+a82);
-  a82=(a20*a43);
-  a79=(a79+a82);
-  a82=(a81*a51);
-  a79=(a79+a82);
-  a82=(a32*a51);
-  a79=(a79+a82);
-  a82=casadi_sq(a34);
-  a34=(a34*a82);
-  a82=(a34*a28);
-  a83=(a82*a19);
-  a79=(a79+a83);
-  a83=(a34*a03);
-  a84=(a83*a09);
-  a79=(a79+a84);
-  a84=(a58*a51);
-  a79=(a79-a84);
-  a84=(a58*a43);
-  a79=(a79-a84);
-  a84=(a33*a51);
-  a79=(a79-a84);
-  a84=(a48*a51);
-  a79=(a79-a84);
-  a84=(a82*a22);
-  a79=(a79-a84);
-  a83=(a83*a21);
-  a79=(a79-a83);
-  a83=(a51*a80);
-  a79=(a79-a83);
-  a83=(a43*a80);
-  a79=(a79-a83);
-  a79=(a24*a79);
+  a30=(a29*a20);
+  a22=(a22+a30);
+  a30=arg[0]? arg[0][7] : 0;
+  a22=(a22-a30);
+  a30=arg[6]? arg[6][1] : 0;
+  a31=(a14-a18);
+  a31=(a30*a31);
+  a22=(a22-a31);
+  a31=arg[3]? arg[3][0] : 0;
+  a32=sin(a31);
+  a33=casadi_sq(a32);
+  a34=arg[3]? arg[3][1] : 0;
+  a35=cos(a34);
+  a36=(a24*a35);
+  a37=(a33*a36);
+  a31=cos(a31);
+  a38=casadi_sq(a31);
+  a36=(a38*a36);
+  a39=(a37+a36);
+  a34=sin(a34);
+  a40=(a03*a34);
+  a41=(a33*a40);
+  a39=(a39-a41);
+  a40=(a38*a40);
+  a39=(a39-a40);
+  a42=(a31*a35);
+  a11=(a11-a07);
+  a43=cos(a11);
+  a43=(a06*a43);
+  a44=(a42*a43);
+  a45=(a01*a44);
+  a39=(a39+a45);
+  a45=(a34*a32);
+  a46=arg[1]? arg[1][0] : 0;
+  a47=cos(a07);
+  a47=(a46*a47);
+  a48=(a01*a47);
+  a49=(a45*a48);
+  a39=(a39+a49);
+  a49=(-a07);
+  a49=sin(a49);
+  a49=(a46*a49);
+  a50=(a00*a49);
+  a51=(a42*a50);
+  a39=(a39+a51);
+  a11=sin(a11);
+  a11=(a06*a11);
+  a51=(a31*a34);
+  a52=(a01*a51);
+  a53=(a11*a52);
+  a39=(a39+a53);
+  a53=(a00*a32);
+  a54=(a34*a11);
+  a55=(a53*a54);
+  a39=(a39+a55);
+  a55=(a35*a43);
+  a56=(a53*a55);
+  a39=(a39+a56);
+  a52=(a49*a52);
+  a39=(a39-a52);
+  a52=(a35*a47);
+  a53=(a52*a53);
+  a39=(a39-a53);
+  a39=(a22*a39);
+  a53=arg[7]? arg[7][1] : 0;
+  a56=(a35*a53);
+  a21=(a56+a21);
+  a57=(a00*a19);
+  a58=(a32*a55);
+  a59=(a57*a58);
+  a60=(a32*a54);
+  a61=(a57*a60);
+  a59=(a59+a61);
+  a61=(a01*a18);
+  a62=(a61*a58);
+  a59=(a59+a62);
+  a62=(a61*a60);
+  a59=(a59+a62);
+  a62=(a00*a15);
+  a63=(a62*a58);
+  a59=(a59-a63);
+  a63=(a62*a60);
+  a59=(a59-a63);
+  a63=(a01*a14);
+  a58=(a63*a58);
+  a59=(a59-a58);
+  a60=(a63*a60);
+  a59=(a59-a60);
+  a60=(a03*a35);
+  a58=(a18*a60);
+  a64=(a38*a58);
+  a64=(a59+a64);
+  a65=(a19*a37);
+  a64=(a64+a65);
+  a65=(a19*a36);
+  a64=(a64+a65);
+  a65=(a57*a42);
+  a66=(a49*a65);
+  a64=(a64+a66);
+  a66=(a61*a42);
+  a67=(a49*a66);
+  a64=(a64+a67);
+  a67=(a32*a52);
+  a68=(a62*a67);
+  a64=(a64+a68);
+  a68=(a63*a67);
+  a64=(a64+a68);
+  a58=(a33*a58);
+  a64=(a64+a58);
+  a60=(a14*a60);
+  a58=(a38*a60);
+  a64=(a64-a58);
+  a37=(a15*a37);
+  a64=(a64-a37);
+  a36=(a15*a36);
+  a64=(a64-a36);
+  a36=(a42*a62);
+  a37=(a49*a36);
+  a64=(a64-a37);
+  a37=(a42*a63);
+  a58=(a49*a37);
+  a64=(a64-a58);
+  a58=(a57*a67);
+  a64=(a64-a58);
+  a67=(a61*a67);
+  a64=(a64-a67);
+  a60=(a33*a60);
+  a64=(a64-a60);
+  a64=(a21*a64);
+  a39=(a39+a64);
+  a53=(a34*a53);
+  a20=(a53+a20);
+  a20=(a20+a28);
+  a28=arg[0]? arg[0][8] : 0;
+  a20=(a20+a28);
+  a28=(a62*a51);
+  a64=(a11*a28);
+  a60=(a63*a51);
+  a67=(a11*a60);
+  a58=(a64+a67);
+  a68=(a62*a44);
+  a58=(a58+a68);
+  a69=(a63*a44);
+  a58=(a58+a69);
+  a70=(a57*a51);
+  a71=(a11*a70);
+  a58=(a58-a71);
+  a72=(a61*a51);
+  a73=(a11*a72);
+  a58=(a58-a73);
+  a74=(a57*a44);
+  a58=(a58-a74);
+  a75=(a61*a44);
+  a58=(a58-a75);
+  a76=(a34*a24);
+  a77=(a19*a76);
+  a78=(a38*a77);
+  a58=(a58+a78);
+  a78=(a18*a41);
+  a58=(a58+a78);
+  a78=(a18*a40);
+  a58=(a58+a78);
+  a78=(a49*a70);
+  a58=(a58+a78);
+  a78=(a49*a72);
+  a58=(a58+a78);
+  a78=(a45*a62);
+  a79=(a47*a78);
+  a58=(a58+a79);
+  a79=(a45*a63);
+  a80=(a47*a79);
+  a58=(a58+a80);
+  a77=(a33*a77);
+  a58=(a58+a77);
+  a76=(a15*a76);
+  a77=(a38*a76);
+  a58=(a58-a77);
+  a41=(a14*a41);
+  a58=(a58-a41);
+  a40=(a14*a40);
+  a58=(a58-a40);
+  a40=(a49*a28);
+  a58=(a58-a40);
+  a40=(a49*a60);
+  a58=(a58-a40);
+  a40=(a57*a45);
+  a41=(a47*a40);
+  a58=(a58-a41);
+  a45=(a45*a61);
+  a41=(a47*a45);
+  a58=(a58-a41);
+  a76=(a33*a76);
+  a58=(a58-a76);
+  a58=(a20*a58);
+  a39=(a39+a58);
+  a58=(a34*a02);
+  a76=(a43-a58);
+  a53=(a76*a53);
+  a53=(a53-a23);
+  a41=(a47*a30);
+  a53=(a53+a41);
+  a43=(a43*a30);
+  a53=(a53+a43);
+  a43=(a35*a02);
+  a30=(a43+a11);
+  a56=(a56*a30);
+  a53=(a53-a56);
   a78=(a78+a79);
-  a79=casadi_sq(a35);
+  a78=(a78+a36);
+  a78=(a78+a37);
+  a78=(a78-a40);
+  a78=(a78-a45);
+  a78=(a78-a65);
+  a78=(a78-a66);
+  a78=(a53*a78);
+  a39=(a39-a78);
+  a78=(a32*a02);
+  a78=(a47-a78);
+  a45=(a31*a78);
+  a40=(a31*a02);
+  a79=(a49+a40);
+  a56=(a32*a79);
+  a45=(a45+a56);
+  a56=(a01*a45);
+  a56=(a42-a56);
+  a41=(a35*a56);
+  a76=(a76*a35);
+  a30=(a34*a30);
+  a76=(a76+a30);
+  a30=(a76*a01);
+  a77=(a31*a30);
+  a41=(a41-a77);
+  a16=(a00*a16);
+  a29=(a01*a29);
+  a16=(a16-a29);
+  a29=(a16*a45);
+  a77=(a32*a29);
+  a41=(a41-a77);
+  a41=(a34*a41);
+  a79=(a31*a79);
+  a78=(a32*a78);
+  a79=(a79-a78);
+  a78=(a16*a79);
+  a30=(a30-a78);
+  a45=(a00*a45);
+  a45=(a51-a45);
+  a30=(a30*a45);
+  a41=(a41+a30);
+  a30=(a76*a56);
+  a45=(a29*a79);
+  a30=(a30+a45);
+  a30=(a00*a30);
+  a41=(a41-a30);
+  a29=(a31*a29);
+  a56=(a34*a56);
+  a29=(a29+a56);
+  a56=(a31*a76);
+  a56=(a56*a00);
+  a29=(a29-a56);
+  a29=(a35*a29);
+  a41=(a41-a29);
+  a29=(a38*a76);
+  a29=(a29*a16);
+  a41=(a41+a29);
+  a16=(a32*a16);
+  a76=(a76*a32);
   a79=(a35*a79);
-  a03=(a79*a03);
-  a82=(a82-a03);
-  a83=(a41*a50);
-  a82=(a82+a83);
-  a83=(a41*a52);
-  a82=(a82+a83);
-  a43=(a43*a36);
-  a83=(a43*a00);
-  a82=(a82+a83);
-  a83=(a36*a50);
-  a82=(a82+a83);
-  a83=(a36*a52);
-  a82=(a82+a83);
-  a83=(a35*a02);
-  a84=(a41*a83);
-  a85=(a84*a01);
-  a82=(a82-a85);
-  a82=(a25*a82);
-  a78=(a78-a82);
-  a82=(a33*a83);
-  a85=(a48*a83);
-  a82=(a82+a85);
-  a42=(a42*a49);
-  a82=(a82+a42);
-  a20=(a20*a49);
-  a82=(a82+a20);
-  a20=(a81*a49);
-  a82=(a82+a20);
-  a20=(a32*a49);
-  a82=(a82+a20);
-  a21=(a03*a21);
-  a82=(a82+a21);
-  a28=(a79*a28);
-  a22=(a28*a22);
-  a82=(a82+a22);
-  a58=(a58*a49);
-  a82=(a82-a58);
-  a33=(a33*a49);
-  a82=(a82-a33);
-  a48=(a48*a49);
-  a82=(a82-a48);
-  a81=(a81*a83);
-  a82=(a82-a81);
-  a32=(a32*a83);
-  a82=(a82-a32);
-  a03=(a03*a09);
-  a82=(a82-a03);
-  a28=(a28*a19);
-  a82=(a82-a28);
-  a80=(a49*a80);
-  a82=(a82-a80);
-  a82=(a23*a82);
-  a78=(a78-a82);
-  a78=(a78/a44);
-  if (res[0]!=0) res[0][1]=a78;
-  a78=(a25/a44);
-  a82=(a37*a51);
-  a80=(a41*a82);
-  a28=(a41*a54);
-  a80=(a80+a28);
-  a34=(a34*a60);
-  a80=(a80+a34);
-  a43=(a43*a37);
-  a80=(a80+a43);
-  a43=(a82*a36);
-  a80=(a80+a43);
-  a54=(a36*a54);
-  a80=(a80+a54);
-  a54=(a41*a56);
-  a80=(a80-a54);
-  a41=(a41*a57);
-  a80=(a80-a41);
-  a79=(a79*a46);
+  a76=(a76+a79);
+  a16=(a16*a76);
+  a41=(a41+a16);
+  a39=(a39/a41);
+  if (res[0]!=0) res[0][0]=a39;
+  a39=(a62*a33);
+  a16=(a63*a33);
+  a76=(a39+a16);
+  a79=(a38*a62);
+  a76=(a76+a79);
+  a29=(a38*a63);
+  a76=(a76+a29);
+  a56=(a61*a33);
+  a76=(a76-a56);
+  a30=(a38*a57);
+  a76=(a76-a30);
+  a45=(a38*a61);
+  a76=(a76-a45);
+  a78=(a57*a33);
+  a76=(a76-a78);
+  a76=(a53*a76);
+  a77=(a39*a49);
+  a80=(a39*a40);
+  a77=(a77+a80);
+  a80=(a16*a49);
+  a77=(a77+a80);
+  a80=(a16*a40);
+  a77=(a77+a80);
+  a80=(a79*a49);
+  a77=(a77+a80);
+  a80=(a29*a49);
+  a77=(a77+a80);
+  a80=casadi_sq(a31);
+  a31=(a31*a80);
+  a80=(a31*a24);
+  a81=(a80*a15);
+  a77=(a77+a81);
+  a81=(a31*a03);
+  a82=(a81*a14);
+  a77=(a77+a82);
+  a82=(a56*a49);
+  a77=(a77-a82);
+  a82=(a56*a40);
+  a77=(a77-a82);
+  a82=(a30*a49);
+  a77=(a77-a82);
+  a82=(a45*a49);
+  a77=(a77-a82);
+  a82=(a80*a19);
+  a77=(a77-a82);
+  a81=(a81*a18);
+  a77=(a77-a81);
+  a81=(a49*a78);
+  a77=(a77-a81);
+  a81=(a40*a78);
+  a77=(a77-a81);
+  a77=(a21*a77);
+  a76=(a76+a77);
+  a77=casadi_sq(a32);
+  a77=(a32*a77);
+  a03=(a77*a03);
+  a80=(a80-a03);
+  a81=(a38*a48);
+  a80=(a80+a81);
+  a81=(a38*a50);
+  a80=(a80+a81);
+  a40=(a40*a33);
+  a81=(a40*a00);
+  a80=(a80+a81);
+  a81=(a33*a48);
+  a80=(a80+a81);
+  a81=(a33*a50);
+  a80=(a80+a81);
+  a81=(a32*a02);
+  a82=(a38*a81);
+  a83=(a82*a01);
+  a80=(a80-a83);
+  a80=(a22*a80);
+  a76=(a76-a80);
+  a80=(a30*a81);
+  a83=(a45*a81);
+  a80=(a80+a83);
+  a39=(a39*a47);
+  a80=(a80+a39);
+  a16=(a16*a47);
+  a80=(a80+a16);
+  a16=(a79*a47);
+  a80=(a80+a16);
+  a16=(a29*a47);
+  a80=(a80+a16);
+  a18=(a03*a18);
+  a80=(a80+a18);
+  a24=(a77*a24);
+  a19=(a24*a19);
+  a80=(a80+a19);
+  a56=(a56*a47);
+  a80=(a80-a56);
+  a30=(a30*a47);
+  a80=(a80-a30);
+  a45=(a45*a47);
+  a80=(a80-a45);
+  a79=(a79*a81);
   a80=(a80-a79);
-  a84=(a84*a38);
-  a80=(a80-a84);
-  a84=(a36*a56);
-  a80=(a80-a84);
-  a36=(a36*a57);
-  a80=(a80-a36);
-  a78=(a78*a80);
-  if (res[0]!=0) res[0][2]=a78;
-  a38=(a35*a38);
-  a78=(a38*a64);
-  a80=(a38*a65);
-  a36=(a78+a80);
-  a36=(a36+a72);
-  a36=(a36+a74);
-  a84=(a38*a59);
-  a36=(a36-a84);
-  a79=(a38*a63);
-  a36=(a36-a79);
-  a36=(a36-a27);
-  a36=(a36-a62);
-  a55=(a55*a36);
-  a01=(a01*a35);
-  a36=(a82*a01);
-  a47=(a00*a47);
-  a36=(a36+a47);
-  a50=(a50*a53);
-  a36=(a36+a50);
-  a38=(a38*a52);
-  a36=(a36-a38);
-  a56=(a01*a56);
-  a36=(a36-a56);
-  a01=(a01*a57);
-  a36=(a36-a01);
-  a11=(a00*a11);
-  a11=(a11*a53);
-  a36=(a36+a11);
-  a00=(a00*a49);
-  a00=(a00*a45);
-  a36=(a36-a00);
-  a25=(a25*a36);
-  a55=(a55+a25);
-  a73=(a73+a75);
-  a73=(a73+a76);
-  a73=(a73+a77);
-  a73=(a73-a66);
-  a73=(a73-a69);
-  a73=(a73-a70);
-  a73=(a73-a71);
-  a78=(a78*a51);
-  a73=(a73+a78);
-  a80=(a80*a51);
-  a73=(a73+a80);
-  a39=(a49*a39);
-  a73=(a73+a39);
-  a40=(a49*a40);
-  a73=(a73+a40);
-  a84=(a84*a51);
-  a73=(a73-a84);
-  a79=(a79*a51);
-  a73=(a73-a79);
-  a67=(a49*a67);
-  a73=(a73-a67);
-  a68=(a49*a68);
-  a73=(a73-a68);
-  a24=(a24*a73);
-  a55=(a55+a24);
+  a29=(a29*a81);
+  a80=(a80-a29);
+  a03=(a03*a14);
+  a80=(a80-a03);
+  a24=(a24*a15);
+  a80=(a80-a24);
+  a78=(a47*a78);
+  a80=(a80-a78);
+  a80=(a20*a80);
+  a76=(a76-a80);
+  a76=(a76/a41);
+  if (res[0]!=0) res[0][1]=a76;
+  a76=(a22/a41);
+  a80=(a34*a49);
+  a78=(a38*a80);
+  a24=(a38*a52);
+  a78=(a78+a24);
+  a31=(a31*a58);
+  a78=(a78+a31);
+  a40=(a40*a34);
+  a78=(a78+a40);
+  a40=(a80*a33);
+  a78=(a78+a40);
+  a52=(a33*a52);
+  a78=(a78+a52);
+  a52=(a38*a54);
+  a78=(a78-a52);
+  a38=(a38*a55);
+  a78=(a78-a38);
+  a77=(a77*a43);
+  a78=(a78-a77);
   a82=(a82*a35);
-  a64=(a82*a64);
-  a61=(a61+a64);
-  a65=(a82*a65);
-  a61=(a61+a65);
-  a27=(a49*a27);
-  a61=(a61+a27);
-  a62=(a49*a62);
-  a61=(a61+a62);
-  a59=(a82*a59);
-  a61=(a61-a59);
-  a82=(a82*a63);
-  a61=(a61-a82);
-  a72=(a49*a72);
-  a61=(a61-a72);
-  a49=(a49*a74);
-  a61=(a61-a49);
-  a23=(a23*a61);
-  a55=(a55+a23);
-  a55=(a55/a44);
-  if (res[1]!=0) res[1][0]=a55;
-  if (res[2]!=0) res[2][0]=a29;
-  if (res[3]!=0) res[3][0]=a06;
-  a18=(-a18);
-  if (res[4]!=0) res[4][0]=a18;
-  a17=(-a17);
-  if (res[4]!=0) res[4][1]=a17;
-  if (res[5]!=0) res[5][0]=a26;
-  a16=(a16+a02);
-  if (res[5]!=0) res[5][1]=a16;
-  a02=cos(a13);
-  a02=(a14*a02);
-  a15=cos(a15);
-  a10=(a10*a15);
-  a10=(a02-a10);
-  if (res[5]!=0) res[5][2]=a10;
+  a78=(a78-a82);
+  a82=(a33*a54);
+  a78=(a78-a82);
+  a33=(a33*a55);
+  a78=(a78-a33);
+  a76=(a76*a78);
+  if (res[0]!=0) res[0][2]=a76;
+  a35=(a32*a35);
+  a76=(a35*a62);
+  a78=(a35*a63);
+  a33=(a76+a78);
+  a33=(a33+a70);
+  a33=(a33+a72);
+  a82=(a35*a57);
+  a33=(a33-a82);
+  a77=(a35*a61);
+  a33=(a33-a77);
+  a33=(a33-a28);
+  a33=(a33-a60);
+  a53=(a53*a33);
+  a01=(a01*a32);
+  a33=(a80*a01);
+  a44=(a00*a44);
+  a33=(a33+a44);
+  a48=(a48*a51);
+  a33=(a33+a48);
+  a35=(a35*a50);
+  a33=(a33-a35);
+  a54=(a01*a54);
+  a33=(a33-a54);
+  a01=(a01*a55);
+  a33=(a33-a01);
+  a11=(a00*a11);
+  a11=(a11*a51);
+  a33=(a33+a11);
+  a00=(a00*a47);
+  a00=(a00*a42);
+  a33=(a33-a00);
+  a22=(a22*a33);
+  a53=(a53+a22);
+  a71=(a71+a73);
+  a71=(a71+a74);
+  a71=(a71+a75);
+  a71=(a71-a64);
+  a71=(a71-a67);
+  a71=(a71-a68);
+  a71=(a71-a69);
+  a76=(a76*a49);
+  a71=(a71+a76);
+  a78=(a78*a49);
+  a71=(a71+a78);
+  a36=(a47*a36);
+  a71=(a71+a36);
+  a37=(a47*a37);
+  a71=(a71+a37);
+  a82=(a82*a49);
+  a71=(a71-a82);
+  a77=(a77*a49);
+  a71=(a71-a77);
+  a65=(a47*a65);
+  a71=(a71-a65);
+  a66=(a47*a66);
+  a71=(a71-a66);
+  a21=(a21*a71);
+  a53=(a53+a21);
+  a80=(a80*a32);
+  a62=(a80*a62);
+  a59=(a59+a62);
+  a63=(a80*a63);
+  a59=(a59+a63);
+  a28=(a47*a28);
+  a59=(a59+a28);
+  a60=(a47*a60);
+  a59=(a59+a60);
+  a57=(a80*a57);
+  a59=(a59-a57);
+  a80=(a80*a61);
+  a59=(a59-a80);
+  a70=(a47*a70);
+  a59=(a59-a70);
+  a47=(a47*a72);
+  a59=(a59-a47);
+  a20=(a20*a59);
+  a53=(a53+a20);
+  a53=(a53/a41);
+  if (res[1]!=0) res[1][0]=a53;
+  if (res[2]!=0) res[2][0]=a23;
+  if (res[3]!=0) res[3][0]=a26;
+  a10=(-a10);
+  if (res[4]!=0) res[4][0]=a10;
+  a09=(-a09);
+  if (res[4]!=0) res[4][1]=a09;
+  if (res[5]!=0) res[5][0]=a25;
+  a08=(a08+a02);
+  if (res[5]!=0) res[5][1]=a08;
+  a02=cos(a07);
+  a02=(a46*a02);
+  a12=cos(a12);
+  a06=(a06*a12);
+  a06=(a02-a06);
+  if (res[5]!=0) res[5][2]=a06;
+  a07=sin(a07);
+  a46=(a46*a07);
+  a08=(a08-a46);
+  a13=(a13+a08);
+  if (res[5]!=0) res[5][3]=a13;
+  a13=arg[0]? arg[0][9] : 0;
+  a13=(a13-a27);
+  a27=cos(a13);
+  a27=(a17*a27);
+  a27=(a02-a27);
+  a46=cos(a05);
+  a46=(a04*a46);
+  a46=(a27+a46);
+  if (res[5]!=0) res[5][4]=a46;
   a13=sin(a13);
-  a14=(a14*a13);
-  a16=(a16-a14);
-  a12=(a12+a16);
-  if (res[5]!=0) res[5][3]=a12;
-  a08=(a08+a05);
-  a08=(a08-a30);
-  a30=cos(a08);
-  a30=(a07*a30);
-  a30=(a02-a30);
-  a05=cos(a31);
-  a05=(a04*a05);
-  a05=(a30+a05);
-  if (res[5]!=0) res[5][4]=a05;
-  a08=sin(a08);
-  a07=(a07*a08);
-  a07=(a16+a07);
-  a31=sin(a31);
-  a04=(a04*a31);
-  a04=(a07+a04);
+  a17=(a17*a13);
+  a17=(a08+a17);
+  a05=sin(a05);
+  a04=(a04*a05);
+  a04=(a17+a04);
   if (res[5]!=0) res[5][5]=a04;
-  if (res[5]!=0) res[5][6]=a30;
-  if (res[5]!=0) res[5][7]=a07;
+  if (res[5]!=0) res[5][6]=a27;
+  if (res[5]!=0) res[5][7]=a17;
   if (res[5]!=0) res[5][8]=a02;
-  if (res[5]!=0) res[5][9]=a16;
+  if (res[5]!=0) res[5][9]=a08;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f16(arg, res, iw, w, mem);
+  return casadi_f24(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A_checkout(void) {
@@ -4592,7 +5550,7 @@ CASADI_SYMBOL_EXPORT void step_rows_A_incref(void) {
 CASADI_SYMBOL_EXPORT void step_rows_A_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_A_n_in(void) { return 7;}
+CASADI_SYMBOL_EXPORT casadi_int step_rows_A_n_in(void) { return 8;}
 
 CASADI_SYMBOL_EXPORT casadi_int step_rows_A_n_out(void) { return 6;}
 
@@ -4604,13 +5562,14 @@ CASADI_SYMBOL_EXPORT casadi_real step_rows_A_default_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const char* step_rows_A_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "geom";
-    case 1: return "h";
-    case 2: return "angles";
-    case 3: return "M_k0";
-    case 4: return "spring";
-    case 5: return "loads";
-    case 6: return "T";
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "angles";
+    case 4: return "M_k0";
+    case 5: return "spring";
+    case 6: return "loads";
+    case 7: return "T";
     default: return 0;
   }
 }
@@ -4629,13 +5588,14 @@ CASADI_SYMBOL_EXPORT const char* step_rows_A_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s1;
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
     case 2: return casadi_s1;
-    case 3: return casadi_s3;
-    case 4: return casadi_s1;
+    case 3: return casadi_s1;
+    case 4: return casadi_s3;
     case 5: return casadi_s1;
     case 6: return casadi_s1;
+    case 7: return casadi_s1;
     default: return 0;
   }
 }
@@ -4653,7 +5613,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 7;
+  if (sz_arg) *sz_arg = 8;
   if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -4661,31 +5621,32 @@ CASADI_SYMBOL_EXPORT int step_rows_A_work(casadi_int *sz_arg, casadi_int* sz_res
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* map4096_step_rows_A:(geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map4096_step_rows_A:(c[10x4096],geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
+static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
-  arg1 = arg+7;
-  for (i=0; i<7; ++i) arg1[i]=arg[i];
+  arg1 = arg+8;
+  for (i=0; i<8; ++i) arg1[i]=arg[i];
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=7;
-    if (arg1[1]) arg1[1]+=3;
+    if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=10;
+    if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
-    if (arg1[3]) arg1[3]+=1;
-    if (arg1[4]) arg1[4]+=3;
+    if (arg1[3]) arg1[3]+=3;
+    if (arg1[4]) arg1[4]+=1;
     if (arg1[5]) arg1[5]+=3;
     if (arg1[6]) arg1[6]+=3;
+    if (arg1[7]) arg1[7]+=3;
     if (res1[0]) res1[0]+=3;
     if (res1[1]) res1[1]+=1;
     if (res1[2]) res1[2]+=1;
@@ -4696,69 +5657,77 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* step_rows_A_map4096:(geom[7],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3],loads[3],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_rows_A_map4096:(c[10],geom[7],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3],loads[3],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
+static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+6, *w00=w+86, *w01=w+93, *w05=w+28765, *w06=w+28768, *w07=w+41056, *w09=w+53344, *w10=w+65632, *w11=w+69728, *w12=w+73824, *w13=w+77920, *w14=w+86112;
-  const casadi_real **arg1=arg+7, *wr02, *wr03, *wr04, *wr08;
+  casadi_real **res1=res+6, *w01=w+84, *w02=w+41044, *w03=w+41051, *w07=w+69723, *w08=w+69726, *w09=w+82014, *w11=w+94302, *w12=w+106590, *w13=w+110686, *w14=w+114782, *w15=w+118878;
+  casadi_real *w16=w+127070;
+  const casadi_real **arg1=arg+8, *wr00, *wr04, *wr05, *wr06, *wr10;
   /* #0: @0 = input[0][0] */
-  casadi_copy(arg[0], 7, w00);
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
   /* #1: @1 = repmat(@0, 4096) */
   for (i=0;i<4096;++i) {
-    casadi_copy(w00, 7, w01+ i*7);
+    casadi_copy(wr00, 10, w01+ i*10);
   }
   /* #2: @2 = input[1][0] */
-  wr02 = arg[1] ? arg[1] : casadi_zeros;
-  /* #3: @3 = input[2][0] */
-  wr03 = arg[2] ? arg[2] : casadi_zeros;
-  /* #4: @4 = input[3][0] */
-  wr04 = arg[3] ? arg[3] : casadi_zeros;
-  /* #5: @5 = input[4][0] */
-  casadi_copy(arg[4], 3, w05);
-  /* #6: @6 = repmat(@5, 4096) */
+  casadi_copy(arg[1], 7, w02);
+  /* #3: @3 = repmat(@2, 4096) */
   for (i=0;i<4096;++i) {
-    casadi_copy(w05, 3, w06+ i*3);
+    casadi_copy(w02, 7, w03+ i*7);
   }
-  /* #7: @5 = input[5][0] */
-  casadi_copy(arg[5], 3, w05);
-  /* #8: @7 = repmat(@5, 4096) */
+  /* #4: @4 = input[2][0] */
+  wr04 = arg[2] ? arg[2] : casadi_zeros;
+  /* #5: @5 = input[3][0] */
+  wr05 = arg[3] ? arg[3] : casadi_zeros;
+  /* #6: @6 = input[4][0] */
+  wr06 = arg[4] ? arg[4] : casadi_zeros;
+  /* #7: @7 = input[5][0] */
+  casadi_copy(arg[5], 3, w07);
+  /* #8: @8 = repmat(@7, 4096) */
   for (i=0;i<4096;++i) {
-    casadi_copy(w05, 3, w07+ i*3);
+    casadi_copy(w07, 3, w08+ i*3);
   }
-  /* #9: @8 = input[6][0] */
-  wr08 = arg[6] ? arg[6] : casadi_zeros;
-  /* #10: {@9, @10, @11, @12, @13, @14} = map4096_step_rows_A(@1, @2, @3, @4, @6, @7, @8) */
+  /* #9: @7 = input[6][0] */
+  casadi_copy(arg[6], 3, w07);
+  /* #10: @9 = repmat(@7, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w07, 3, w09+ i*3);
+  }
+  /* #11: @10 = input[7][0] */
+  wr10 = arg[7] ? arg[7] : casadi_zeros;
+  /* #12: {@11, @12, @13, @14, @15, @16} = map4096_step_rows_A(@1, @3, @4, @5, @6, @8, @9, @10) */
   arg1[0]=w01;
-  arg1[1]=wr02;
-  arg1[2]=wr03;
-  arg1[3]=wr04;
-  arg1[4]=w06;
-  arg1[5]=w07;
-  arg1[6]=wr08;
-  res1[0]=w09;
-  res1[1]=w10;
-  res1[2]=w11;
-  res1[3]=w12;
-  res1[4]=w13;
-  res1[5]=w14;
-  if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
-  /* #11: output[0][0] = @9 */
-  casadi_copy(w09, 12288, res[0]);
-  /* #12: output[1][0] = @10 */
-  casadi_copy(w10, 4096, res[1]);
-  /* #13: output[2][0] = @11 */
-  casadi_copy(w11, 4096, res[2]);
-  /* #14: output[3][0] = @12 */
-  casadi_copy(w12, 4096, res[3]);
-  /* #15: output[4][0] = @13 */
-  casadi_copy(w13, 8192, res[4]);
-  /* #16: output[5][0] = @14 */
-  casadi_copy(w14, 40960, res[5]);
+  arg1[1]=w03;
+  arg1[2]=wr04;
+  arg1[3]=wr05;
+  arg1[4]=wr06;
+  arg1[5]=w08;
+  arg1[6]=w09;
+  arg1[7]=wr10;
+  res1[0]=w11;
+  res1[1]=w12;
+  res1[2]=w13;
+  res1[3]=w14;
+  res1[4]=w15;
+  res1[5]=w16;
+  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
+  /* #13: output[0][0] = @11 */
+  casadi_copy(w11, 12288, res[0]);
+  /* #14: output[1][0] = @12 */
+  casadi_copy(w12, 4096, res[1]);
+  /* #15: output[2][0] = @13 */
+  casadi_copy(w13, 4096, res[2]);
+  /* #16: output[3][0] = @14 */
+  casadi_copy(w14, 4096, res[3]);
+  /* #17: output[4][0] = @15 */
+  casadi_copy(w15, 8192, res[4]);
+  /* #18: output[5][0] = @16 */
+  casadi_copy(w16, 40960, res[5]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f25(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A_map4096_checkout(void) {
@@ -4774,7 +5743,7 @@ CASADI_SYMBOL_EXPORT void step_rows_A_map4096_incref(void) {
 CASADI_SYMBOL_EXPORT void step_rows_A_map4096_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_A_map4096_n_in(void) { return 7;}
+CASADI_SYMBOL_EXPORT casadi_int step_rows_A_map4096_n_in(void) { return 8;}
 
 CASADI_SYMBOL_EXPORT casadi_int step_rows_A_map4096_n_out(void) { return 6;}
 
@@ -4786,13 +5755,14 @@ CASADI_SYMBOL_EXPORT casadi_real step_rows_A_map4096_default_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const char* step_rows_A_map4096_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "geom";
-    case 1: return "h";
-    case 2: return "angles";
-    case 3: return "M_k0";
-    case 4: return "spring";
-    case 5: return "loads";
-    case 6: return "T";
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "angles";
+    case 4: return "M_k0";
+    case 5: return "spring";
+    case 6: return "loads";
+    case 7: return "T";
     default: return 0;
   }
 }
@@ -4811,63 +5781,65 @@ CASADI_SYMBOL_EXPORT const char* step_rows_A_map4096_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_map4096_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s7;
-    case 2: return casadi_s7;
-    case 3: return casadi_s9;
-    case 4: return casadi_s1;
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
+    case 2: return casadi_s8;
+    case 3: return casadi_s8;
+    case 4: return casadi_s10;
     case 5: return casadi_s1;
-    case 6: return casadi_s7;
+    case 6: return casadi_s1;
+    case 7: return casadi_s8;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_map4096_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
-    case 1: return casadi_s9;
-    case 2: return casadi_s9;
-    case 3: return casadi_s9;
-    case 4: return casadi_s13;
-    case 5: return casadi_s14;
+    case 0: return casadi_s8;
+    case 1: return casadi_s10;
+    case 2: return casadi_s10;
+    case 3: return casadi_s10;
+    case 4: return casadi_s16;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 21;
+  if (sz_arg) *sz_arg = 24;
   if (sz_res) *sz_res = 18;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 127072;
+  if (sz_w) *sz_w = 168030;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 24*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 18*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 127072*sizeof(casadi_real);
+  if (sz_w) *sz_w = 168030*sizeof(casadi_real);
   return 0;
 }
 
-/* map128_step_rows_A:(geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
-static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map128_step_rows_A:(c[10x128],geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
-  arg1 = arg+7;
-  for (i=0; i<7; ++i) arg1[i]=arg[i];
+  arg1 = arg+8;
+  for (i=0; i<8; ++i) arg1[i]=arg[i];
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=7;
-    if (arg1[1]) arg1[1]+=3;
+    if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=10;
+    if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
-    if (arg1[3]) arg1[3]+=1;
-    if (arg1[4]) arg1[4]+=3;
+    if (arg1[3]) arg1[3]+=3;
+    if (arg1[4]) arg1[4]+=1;
     if (arg1[5]) arg1[5]+=3;
     if (arg1[6]) arg1[6]+=3;
+    if (arg1[7]) arg1[7]+=3;
     if (res1[0]) res1[0]+=3;
     if (res1[1]) res1[1]+=1;
     if (res1[2]) res1[2]+=1;
@@ -4878,69 +5850,77 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* step_rows_A_map128:(geom[7],h[3x128],angles[3x128],M_k0[1x128],spring[3],loads[3],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
-static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_rows_A_map128:(c[10],geom[7],h[3x128],angles[3x128],M_k0[1x128],spring[3],loads[3],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+6, *w00=w+86, *w01=w+93, *w05=w+989, *w06=w+992, *w07=w+1376, *w09=w+1760, *w10=w+2144, *w11=w+2272, *w12=w+2400, *w13=w+2528, *w14=w+2784;
-  const casadi_real **arg1=arg+7, *wr02, *wr03, *wr04, *wr08;
+  casadi_real **res1=res+6, *w01=w+84, *w02=w+1364, *w03=w+1371, *w07=w+2267, *w08=w+2270, *w09=w+2654, *w11=w+3038, *w12=w+3422, *w13=w+3550, *w14=w+3678, *w15=w+3806;
+  casadi_real *w16=w+4062;
+  const casadi_real **arg1=arg+8, *wr00, *wr04, *wr05, *wr06, *wr10;
   /* #0: @0 = input[0][0] */
-  casadi_copy(arg[0], 7, w00);
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
   /* #1: @1 = repmat(@0, 128) */
   for (i=0;i<128;++i) {
-    casadi_copy(w00, 7, w01+ i*7);
+    casadi_copy(wr00, 10, w01+ i*10);
   }
   /* #2: @2 = input[1][0] */
-  wr02 = arg[1] ? arg[1] : casadi_zeros;
-  /* #3: @3 = input[2][0] */
-  wr03 = arg[2] ? arg[2] : casadi_zeros;
-  /* #4: @4 = input[3][0] */
-  wr04 = arg[3] ? arg[3] : casadi_zeros;
-  /* #5: @5 = input[4][0] */
-  casadi_copy(arg[4], 3, w05);
-  /* #6: @6 = repmat(@5, 128) */
+  casadi_copy(arg[1], 7, w02);
+  /* #3: @3 = repmat(@2, 128) */
   for (i=0;i<128;++i) {
-    casadi_copy(w05, 3, w06+ i*3);
+    casadi_copy(w02, 7, w03+ i*7);
   }
-  /* #7: @5 = input[5][0] */
-  casadi_copy(arg[5], 3, w05);
-  /* #8: @7 = repmat(@5, 128) */
+  /* #4: @4 = input[2][0] */
+  wr04 = arg[2] ? arg[2] : casadi_zeros;
+  /* #5: @5 = input[3][0] */
+  wr05 = arg[3] ? arg[3] : casadi_zeros;
+  /* #6: @6 = input[4][0] */
+  wr06 = arg[4] ? arg[4] : casadi_zeros;
+  /* #7: @7 = input[5][0] */
+  casadi_copy(arg[5], 3, w07);
+  /* #8: @8 = repmat(@7, 128) */
   for (i=0;i<128;++i) {
-    casadi_copy(w05, 3, w07+ i*3);
+    casadi_copy(w07, 3, w08+ i*3);
   }
-  /* #9: @8 = input[6][0] */
-  wr08 = arg[6] ? arg[6] : casadi_zeros;
-  /* #10: {@9, @10, @11, @12, @13, @14} = map128_step_rows_A(@1, @2, @3, @4, @6, @7, @8) */
+  /* #9: @7 = input[6][0] */
+  casadi_copy(arg[6], 3, w07);
+  /* #10: @9 = repmat(@7, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w07, 3, w09+ i*3);
+  }
+  /* #11: @10 = input[7][0] */
+  wr10 = arg[7] ? arg[7] : casadi_zeros;
+  /* #12: {@11, @12, @13, @14, @15, @16} = map128_step_rows_A(@1, @3, @4, @5, @6, @8, @9, @10) */
   arg1[0]=w01;
-  arg1[1]=wr02;
-  arg1[2]=wr03;
-  arg1[3]=wr04;
-  arg1[4]=w06;
-  arg1[5]=w07;
-  arg1[6]=wr08;
-  res1[0]=w09;
-  res1[1]=w10;
-  res1[2]=w11;
-  res1[3]=w12;
-  res1[4]=w13;
-  res1[5]=w14;
-  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
-  /* #11: output[0][0] = @9 */
-  casadi_copy(w09, 384, res[0]);
-  /* #12: output[1][0] = @10 */
-  casadi_copy(w10, 128, res[1]);
-  /* #13: output[2][0] = @11 */
-  casadi_copy(w11, 128, res[2]);
-  /* #14: output[3][0] = @12 */
-  casadi_copy(w12, 128, res[3]);
-  /* #15: output[4][0] = @13 */
-  casadi_copy(w13, 256, res[4]);
-  /* #16: output[5][0] = @14 */
-  casadi_copy(w14, 1280, res[5]);
+  arg1[1]=w03;
+  arg1[2]=wr04;
+  arg1[3]=wr05;
+  arg1[4]=wr06;
+  arg1[5]=w08;
+  arg1[6]=w09;
+  arg1[7]=wr10;
+  res1[0]=w11;
+  res1[1]=w12;
+  res1[2]=w13;
+  res1[3]=w14;
+  res1[4]=w15;
+  res1[5]=w16;
+  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  /* #13: output[0][0] = @11 */
+  casadi_copy(w11, 384, res[0]);
+  /* #14: output[1][0] = @12 */
+  casadi_copy(w12, 128, res[1]);
+  /* #15: output[2][0] = @13 */
+  casadi_copy(w13, 128, res[2]);
+  /* #16: output[3][0] = @14 */
+  casadi_copy(w14, 128, res[3]);
+  /* #17: output[4][0] = @15 */
+  casadi_copy(w15, 256, res[4]);
+  /* #18: output[5][0] = @16 */
+  casadi_copy(w16, 1280, res[5]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f19(arg, res, iw, w, mem);
+  return casadi_f27(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A_map128_checkout(void) {
@@ -4956,7 +5936,7 @@ CASADI_SYMBOL_EXPORT void step_rows_A_map128_incref(void) {
 CASADI_SYMBOL_EXPORT void step_rows_A_map128_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_A_map128_n_in(void) { return 7;}
+CASADI_SYMBOL_EXPORT casadi_int step_rows_A_map128_n_in(void) { return 8;}
 
 CASADI_SYMBOL_EXPORT casadi_int step_rows_A_map128_n_out(void) { return 6;}
 
@@ -4968,13 +5948,14 @@ CASADI_SYMBOL_EXPORT casadi_real step_rows_A_map128_default_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const char* step_rows_A_map128_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "geom";
-    case 1: return "h";
-    case 2: return "angles";
-    case 3: return "M_k0";
-    case 4: return "spring";
-    case 5: return "loads";
-    case 6: return "T";
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "angles";
+    case 4: return "M_k0";
+    case 5: return "spring";
+    case 6: return "loads";
+    case 7: return "T";
     default: return 0;
   }
 }
@@ -4993,680 +5974,792 @@ CASADI_SYMBOL_EXPORT const char* step_rows_A_map128_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_map128_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s10;
-    case 2: return casadi_s10;
-    case 3: return casadi_s12;
-    case 4: return casadi_s1;
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
+    case 2: return casadi_s11;
+    case 3: return casadi_s11;
+    case 4: return casadi_s13;
     case 5: return casadi_s1;
-    case 6: return casadi_s10;
+    case 6: return casadi_s1;
+    case 7: return casadi_s11;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_map128_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s15;
-    case 5: return casadi_s16;
+    case 0: return casadi_s11;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s18;
+    case 5: return casadi_s19;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 21;
+  if (sz_arg) *sz_arg = 24;
   if (sz_res) *sz_res = 18;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 4064;
+  if (sz_w) *sz_w = 5342;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 24*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 18*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 4064*sizeof(casadi_real);
+  if (sz_w) *sz_w = 5342*sizeof(casadi_real);
   return 0;
 }
 
-/* step_rows_B:(geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
-static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_rows_A_consts:(geom[7],spring[3],loads[3])->(c[10]) */
+static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3, a4, a5, a6;
+  a0=arg[0]? arg[0][0] : 0;
+  a1=arg[0]? arg[0][1] : 0;
+  a2=arg[0]? arg[0][5] : 0;
+  a3=cos(a2);
+  a3=(a1*a3);
+  a0=(a0-a3);
+  a3=casadi_sq(a0);
+  a2=sin(a2);
+  a4=casadi_sq(a2);
+  a5=casadi_sq(a1);
+  a4=(a4*a5);
+  a3=(a3+a4);
+  a3=sqrt(a3);
+  if (res[0]!=0) res[0][0]=a3;
+  a2=(a2*a1);
+  a2=(-a2);
+  a2=atan2(a2,a0);
+  if (res[0]!=0) res[0][1]=a2;
+  a2=arg[0]? arg[0][2] : 0;
+  a0=arg[0]? arg[0][3] : 0;
+  a1=arg[0]? arg[0][6] : 0;
+  a3=cos(a1);
+  a3=(a0*a3);
+  a2=(a2-a3);
+  a3=casadi_sq(a2);
+  a4=sin(a1);
+  a5=casadi_sq(a4);
+  a6=casadi_sq(a0);
+  a5=(a5*a6);
+  a3=(a3+a5);
+  a3=sqrt(a3);
+  if (res[0]!=0) res[0][2]=a3;
+  a4=(a4*a0);
+  a4=atan2(a4,a2);
+  if (res[0]!=0) res[0][3]=a4;
+  a2=-3.1415926535897931e+00;
+  a2=(a1+a2);
+  if (res[0]!=0) res[0][4]=a2;
+  a2=0.;
+  a0=arg[1]? arg[1][2] : 0;
+  a2=(a2<a0);
+  if (res[0]!=0) res[0][5]=a2;
+  a2=(!a2);
+  if (res[0]!=0) res[0][6]=a2;
+  a2=arg[2]? arg[2][0] : 0;
+  a0=arg[2]? arg[2][2] : 0;
+  a2=(a2*a0);
+  if (res[0]!=0) res[0][7]=a2;
+  a2=3.;
+  a0=arg[2]? arg[2][1] : 0;
+  a2=(a2*a0);
+  if (res[0]!=0) res[0][8]=a2;
+  a4=(a4+a1);
+  if (res[0]!=0) res[0][9]=a4;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f29(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_consts_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_A_consts_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_A_consts_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_A_consts_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_A_consts_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_A_consts_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_rows_A_consts_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_A_consts_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "spring";
+    case 2: return "loads";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_A_consts_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_consts_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_consts_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_A_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_rows_B:(c[10],geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
+static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
   casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
   casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
   casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
-  casadi_real a72, a73, a74, a75, a76;
-  a00=arg[2]? arg[2][0] : 0;
+  casadi_real a72, a73, a74;
+  a00=arg[3]? arg[3][0] : 0;
   a01=cos(a00);
-  a02=arg[6]? arg[6][0] : 0;
+  a02=arg[7]? arg[7][0] : 0;
   a03=(a01*a02);
-  a04=arg[2]? arg[2][2] : 0;
+  a04=arg[3]? arg[3][2] : 0;
   a05=cos(a04);
-  a06=arg[6]? arg[6][2] : 0;
+  a06=arg[7]? arg[7][2] : 0;
   a07=(a05*a06);
   a08=(a03+a07);
-  a09=arg[0]? arg[0][2] : 0;
-  a10=arg[0]? arg[0][6] : 0;
-  a11=sin(a10);
-  a12=arg[0]? arg[0][3] : 0;
-  a13=(a11*a12);
-  a14=cos(a10);
-  a14=(a12*a14);
-  a14=(a09-a14);
-  a13=atan2(a13,a14);
-  a15=arg[0]? arg[0][1] : 0;
-  a16=arg[0]? arg[0][5] : 0;
-  a17=sin(a16);
-  a18=(a17*a15);
-  a18=(-a18);
-  a19=arg[0]? arg[0][0] : 0;
-  a20=cos(a16);
-  a20=(a15*a20);
-  a20=(a19-a20);
-  a18=atan2(a18,a20);
-  a21=arg[1]? arg[1][0] : 0;
-  a22=arg[1]? arg[1][1] : 0;
-  a23=(a21-a22);
-  a20=casadi_sq(a20);
-  a17=casadi_sq(a17);
-  a24=casadi_sq(a15);
-  a17=(a17*a24);
-  a20=(a20+a17);
-  a20=sqrt(a20);
-  a23=(a23/a20);
-  a20=asin(a23);
-  a18=(a18+a20);
-  a20=(a18-a16);
-  a17=sin(a20);
-  a17=(a15*a17);
-  a22=(a17-a22);
-  a24=arg[1]? arg[1][2] : 0;
-  a22=(a22+a24);
-  a14=casadi_sq(a14);
-  a11=casadi_sq(a11);
-  a24=casadi_sq(a12);
-  a11=(a11*a24);
-  a14=(a14+a11);
-  a14=sqrt(a14);
-  a22=(a22/a14);
-  a14=asin(a22);
-  a14=(a13-a14);
-  a11=-3.1415926535897931e+00;
-  a14=(a14+a11);
-  a24=(-a14);
-  a24=sin(a24);
-  a24=(a09*a24);
+  a09=arg[1]? arg[1][2] : 0;
+  a10=arg[0]? arg[0][3] : 0;
+  a11=arg[1]? arg[1][1] : 0;
+  a12=arg[0]? arg[0][1] : 0;
+  a13=arg[2]? arg[2][0] : 0;
+  a14=arg[2]? arg[2][1] : 0;
+  a15=(a13-a14);
+  a16=arg[0]? arg[0][0] : 0;
+  a15=(a15/a16);
+  a16=asin(a15);
+  a12=(a12+a16);
+  a16=arg[1]? arg[1][5] : 0;
+  a17=(a12-a16);
+  a18=sin(a17);
+  a18=(a11*a18);
+  a14=(a18-a14);
+  a19=arg[2]? arg[2][2] : 0;
+  a14=(a14+a19);
+  a19=arg[0]? arg[0][2] : 0;
+  a14=(a14/a19);
+  a19=asin(a14);
+  a19=(a10-a19);
+  a20=-3.1415926535897931e+00;
+  a19=(a19+a20);
+  a20=(-a19);
+  a20=sin(a20);
+  a20=(a09*a20);
   a04=sin(a04);
-  a25=arg[0]? arg[0][4] : 0;
-  a26=(a04*a25);
-  a27=arg[2]? arg[2][1] : 0;
-  a28=cos(a27);
-  a29=casadi_sq(a28);
-  a29=(a28*a29);
-  a30=(a26*a29);
-  a31=(a24*a30);
-  a32=(a28*a25);
-  a27=sin(a27);
-  a33=casadi_sq(a27);
-  a34=(a04*a24);
-  a35=(a33*a34);
-  a36=(a32*a35);
-  a31=(a31+a36);
-  a36=cos(a14);
-  a36=(a09*a36);
-  a37=(a05*a36);
-  a38=(a33*a37);
-  a39=(a32*a38);
-  a31=(a31+a39);
-  a39=(a05*a25);
-  a40=(a39*a29);
-  a41=(a36*a40);
-  a31=(a31+a41);
-  a16=(a16-a18);
-  a41=sin(a16);
-  a41=(a15*a41);
-  a42=(a41*a35);
-  a31=(a31+a42);
-  a42=(a41*a38);
-  a31=(a31+a42);
-  a42=casadi_sq(a28);
-  a43=(a42*a34);
-  a44=(a41*a43);
-  a31=(a31+a44);
-  a44=(a42*a37);
-  a45=(a41*a44);
-  a31=(a31+a45);
-  a14=(a14+a10);
-  a45=(-a14);
-  a45=sin(a45);
-  a45=(a12*a45);
-  a46=(a45*a30);
-  a31=(a31-a46);
-  a14=cos(a14);
-  a14=(a12*a14);
-  a40=(a14*a40);
-  a31=(a31-a40);
-  a40=(a04*a45);
-  a46=(a33*a40);
-  a47=(a32*a46);
-  a31=(a31-a47);
-  a47=(a05*a14);
-  a48=(a33*a47);
-  a49=(a32*a48);
-  a31=(a31-a49);
-  a49=(a41*a46);
-  a31=(a31-a49);
-  a49=(a41*a48);
-  a31=(a31-a49);
-  a49=(a40*a42);
-  a50=(a41*a49);
-  a31=(a31-a50);
-  a50=(a47*a42);
-  a51=(a41*a50);
-  a31=(a31-a51);
-  a31=(a08*a31);
-  a51=cos(a18);
-  a52=(a51*a19);
+  a21=arg[1]? arg[1][4] : 0;
+  a22=(a04*a21);
+  a23=arg[3]? arg[3][1] : 0;
+  a24=cos(a23);
+  a25=casadi_sq(a24);
+  a25=(a24*a25);
+  a26=(a22*a25);
+  a27=(a20*a26);
+  a28=(a24*a21);
+  a23=sin(a23);
+  a29=casadi_sq(a23);
+  a30=(a04*a20);
+  a31=(a29*a30);
+  a32=(a28*a31);
+  a27=(a27+a32);
+  a32=cos(a19);
+  a32=(a09*a32);
+  a33=(a05*a32);
+  a34=(a29*a33);
+  a35=(a28*a34);
+  a27=(a27+a35);
+  a35=(a05*a21);
+  a36=(a35*a25);
+  a37=(a32*a36);
+  a27=(a27+a37);
+  a16=(a16-a12);
+  a37=sin(a16);
+  a37=(a11*a37);
+  a38=(a37*a31);
+  a27=(a27+a38);
+  a38=(a37*a34);
+  a27=(a27+a38);
+  a38=casadi_sq(a24);
+  a39=(a38*a30);
+  a40=(a37*a39);
+  a27=(a27+a40);
+  a40=(a38*a33);
+  a41=(a37*a40);
+  a27=(a27+a41);
+  a41=arg[1]? arg[1][3] : 0;
+  a42=arg[1]? arg[1][6] : 0;
+  a19=(a19+a42);
+  a42=(-a19);
+  a42=sin(a42);
+  a42=(a41*a42);
+  a43=(a42*a26);
+  a27=(a27-a43);
+  a19=cos(a19);
+  a19=(a41*a19);
+  a36=(a19*a36);
+  a27=(a27-a36);
+  a36=(a04*a42);
+  a43=(a29*a36);
+  a44=(a28*a43);
+  a27=(a27-a44);
+  a44=(a05*a19);
+  a45=(a29*a44);
+  a46=(a28*a45);
+  a27=(a27-a46);
+  a46=(a37*a43);
+  a27=(a27-a46);
+  a46=(a37*a45);
+  a27=(a27-a46);
+  a46=(a36*a38);
+  a47=(a37*a46);
+  a27=(a27-a47);
+  a47=(a44*a38);
+  a48=(a37*a47);
+  a27=(a27-a48);
+  a27=(a08*a27);
+  a48=cos(a12);
+  a49=arg[1]? arg[1][0] : 0;
+  a50=(a48*a49);
   a00=sin(a00);
-  a53=(a00*a25);
-  a54=(a52-a53);
+  a51=(a00*a21);
+  a52=(a50-a51);
   a02=(a00*a02);
-  a55=(a54*a02);
-  a56=(-a18);
-  a56=sin(a56);
-  a56=(a19*a56);
-  a57=(a01*a25);
-  a58=(a56+a57);
-  a03=(a58*a03);
+  a53=(a52*a02);
+  a54=(-a12);
+  a54=sin(a54);
+  a54=(a49*a54);
+  a55=(a01*a21);
+  a56=(a54+a55);
+  a03=(a56*a03);
+  a57=arg[0]? arg[0][5] : 0;
+  a58=arg[4]? arg[4][0] : 0;
+  a59=arg[5]? arg[5][0] : 0;
+  a60=arg[0]? arg[0][4] : 0;
+  a61=asin(a14);
+  a10=(a61-a10);
+  a60=(a60-a10);
+  a60=(a60-a12);
+  a62=arg[5]? arg[5][1] : 0;
+  a62=(a60-a62);
+  a59=(a59*a62);
+  a58=(a58+a59);
   a59=0.;
-  a60=arg[4]? arg[4][2] : 0;
-  a60=(a59<a60);
-  a61=arg[3]? arg[3][0] : 0;
-  a62=arg[4]? arg[4][0] : 0;
-  a11=(a10+a11);
-  a63=asin(a22);
-  a64=(a63-a13);
-  a11=(a11-a64);
-  a11=(a11-a18);
-  a65=arg[4]? arg[4][1] : 0;
-  a65=(a11-a65);
-  a62=(a62*a65);
-  a61=(a61+a62);
-  a62=casadi_fmax(a61,a59);
-  a62=(a60?a62:0);
-  a60=(!a60);
-  a60=(a60?a61:0);
-  a62=(a62+a60);
-  a60=(a03+a62);
-  a60=(a55-a60);
-  a61=arg[5]? arg[5][1] : 0;
-  a51=(a51*a61);
-  a51=(a51*a19);
-  a60=(a60+a51);
+  a62=casadi_fmax(a58,a59);
+  a57=(a57?a62:0);
+  a62=arg[0]? arg[0][6] : 0;
+  a62=(a62?a58:0);
+  a57=(a57+a62);
+  a62=(a03+a57);
+  a62=(a53-a62);
+  a58=arg[6]? arg[6][1] : 0;
+  a48=(a48*a58);
+  a48=(a48*a49);
+  a62=(a62+a48);
   a16=cos(a16);
-  a51=(a16*a61);
-  a51=(a51*a15);
-  a60=(a60+a51);
-  a51=(a35+a38);
-  a51=(a51+a43);
-  a51=(a51+a44);
-  a51=(a51-a46);
-  a51=(a51-a48);
-  a51=(a51-a49);
-  a51=(a51-a50);
-  a60=(a60*a51);
-  a31=(a31+a60);
-  a60=(a39+a24);
-  a60=(a60-a45);
-  a07=(a60*a07);
-  a07=(a07-a62);
-  a51=arg[5]? arg[5][0] : 0;
-  a65=(a14*a51);
-  a07=(a07+a65);
-  a65=(a14+a26);
-  a65=(a65-a36);
+  a48=(a16*a58);
+  a48=(a48*a11);
+  a62=(a62+a48);
+  a48=(a31+a34);
+  a48=(a48+a39);
+  a48=(a48+a40);
+  a48=(a48-a43);
+  a48=(a48-a45);
+  a48=(a48-a46);
+  a48=(a48-a47);
+  a62=(a62*a48);
+  a27=(a27+a62);
+  a62=(a35+a20);
+  a62=(a62-a42);
+  a07=(a62*a07);
+  a07=(a07-a57);
+  a48=arg[6]? arg[6][0] : 0;
+  a63=(a19*a48);
+  a07=(a07+a63);
+  a63=(a19+a22);
+  a63=(a63-a32);
   a06=(a04*a06);
-  a66=(a65*a06);
-  a07=(a07+a66);
-  a66=arg[5]? arg[5][2] : 0;
-  a66=(a51*a66);
-  a07=(a07-a66);
-  a66=(a36-a14);
-  a66=(a61*a66);
-  a07=(a07-a66);
-  a66=casadi_sq(a27);
-  a66=(a27*a66);
-  a67=(a39*a66);
-  a30=(a30-a67);
-  a68=(a32*a33);
-  a69=(a04*a68);
-  a30=(a30+a69);
-  a69=(a04*a41);
-  a70=(a33*a69);
-  a30=(a30+a70);
-  a16=(a16*a15);
-  a70=(a05*a16);
-  a71=(a33*a70);
-  a30=(a30+a71);
-  a71=(a42*a69);
-  a30=(a30+a71);
-  a71=(a42*a70);
-  a30=(a30+a71);
-  a71=(a27*a25);
-  a72=(a42*a71);
-  a73=(a05*a72);
-  a30=(a30-a73);
-  a30=(a07*a30);
-  a31=(a31-a30);
+  a64=(a63*a06);
+  a07=(a07+a64);
+  a64=arg[0]? arg[0][7] : 0;
+  a07=(a07-a64);
+  a64=(a32-a19);
+  a64=(a58*a64);
+  a07=(a07-a64);
+  a64=casadi_sq(a23);
+  a64=(a23*a64);
+  a65=(a35*a64);
+  a26=(a26-a65);
+  a66=(a28*a29);
+  a67=(a04*a66);
+  a26=(a26+a67);
+  a67=(a04*a37);
+  a68=(a29*a67);
+  a26=(a26+a68);
+  a16=(a16*a11);
+  a68=(a05*a16);
+  a69=(a29*a68);
+  a26=(a26+a69);
+  a69=(a38*a67);
+  a26=(a26+a69);
+  a69=(a38*a68);
+  a26=(a26+a69);
+  a69=(a23*a21);
+  a70=(a38*a69);
+  a71=(a05*a70);
+  a26=(a26-a71);
+  a26=(a07*a26);
+  a27=(a27-a26);
   a02=(a02+a06);
-  a02=(a02+a51);
-  a51=3.;
-  a51=(a51*a61);
-  a02=(a02+a51);
-  a51=(a26*a66);
-  a06=(a45*a51);
-  a30=(a14*a67);
-  a06=(a06+a30);
-  a30=(a49*a71);
-  a06=(a06+a30);
-  a30=(a50*a71);
-  a06=(a06+a30);
-  a35=(a35*a16);
-  a06=(a06+a35);
-  a38=(a38*a16);
-  a06=(a06+a38);
-  a38=(a43*a16);
-  a06=(a06+a38);
-  a38=(a44*a16);
-  a06=(a06+a38);
-  a51=(a24*a51);
-  a06=(a06-a51);
-  a67=(a36*a67);
-  a06=(a06-a67);
+  a02=(a02+a48);
+  a48=arg[0]? arg[0][8] : 0;
+  a02=(a02+a48);
+  a48=(a22*a64);
+  a06=(a42*a48);
+  a26=(a19*a65);
+  a06=(a06+a26);
+  a26=(a46*a69);
+  a06=(a06+a26);
+  a26=(a47*a69);
+  a06=(a06+a26);
+  a31=(a31*a16);
+  a06=(a06+a31);
+  a34=(a34*a16);
+  a06=(a06+a34);
+  a34=(a39*a16);
+  a06=(a06+a34);
+  a34=(a40*a16);
+  a06=(a06+a34);
+  a48=(a20*a48);
+  a06=(a06-a48);
+  a65=(a32*a65);
+  a06=(a06-a65);
+  a43=(a43*a16);
+  a06=(a06-a43);
+  a45=(a45*a16);
+  a06=(a06-a45);
   a46=(a46*a16);
   a06=(a06-a46);
-  a48=(a48*a16);
-  a06=(a06-a48);
-  a49=(a49*a16);
-  a06=(a06-a49);
-  a50=(a50*a16);
-  a06=(a06-a50);
-  a43=(a43*a71);
-  a06=(a06-a43);
-  a44=(a44*a71);
-  a06=(a06-a44);
+  a47=(a47*a16);
+  a06=(a06-a47);
+  a39=(a39*a69);
+  a06=(a06-a39);
+  a40=(a40*a69);
+  a06=(a06-a40);
   a06=(a02*a06);
-  a31=(a31-a06);
-  a06=(a28*a01);
-  a54=(a01*a54);
-  a58=(a00*a58);
-  a54=(a54+a58);
-  a58=(a05*a54);
-  a58=(a06-a58);
-  a44=(a28*a58);
-  a60=(a04*a60);
-  a65=(a05*a65);
-  a60=(a60-a65);
-  a65=(a60*a54);
-  a43=(a27*a65);
-  a44=(a44-a43);
-  a32=(a32+a41);
-  a43=(a27*a32);
-  a71=(a16-a71);
-  a50=(a28*a71);
-  a43=(a43+a50);
-  a50=(a43*a05);
-  a49=(a01*a50);
-  a44=(a44-a49);
-  a44=(a27*a44);
-  a32=(a28*a32);
-  a71=(a27*a71);
-  a32=(a32-a71);
-  a71=(a60*a32);
-  a50=(a50-a71);
-  a71=(a27*a01);
-  a54=(a04*a54);
-  a54=(a71-a54);
-  a50=(a50*a54);
-  a44=(a44+a50);
-  a50=(a27*a58);
-  a54=(a28*a65);
-  a50=(a50+a54);
-  a54=(a43*a04);
-  a54=(a54*a01);
-  a50=(a50-a54);
-  a50=(a28*a50);
-  a44=(a44-a50);
-  a58=(a43*a58);
-  a65=(a32*a65);
-  a58=(a58+a65);
-  a58=(a04*a58);
-  a44=(a44-a58);
-  a58=(a43*a60);
-  a58=(a58*a06);
-  a44=(a44+a58);
-  a60=(a60*a00);
-  a43=(a27*a43);
-  a32=(a28*a32);
-  a43=(a43+a32);
-  a60=(a60*a43);
-  a44=(a44+a60);
-  a31=(a31/a44);
-  a31=(-a31);
-  if (res[0]!=0) res[0][0]=a31;
-  a31=(a37*a71);
-  a60=(a31*a52);
-  a43=(a34*a71);
-  a32=(a43*a52);
-  a60=(a60+a32);
+  a27=(a27-a06);
+  a06=(a24*a01);
+  a52=(a01*a52);
   a56=(a00*a56);
-  a32=(a27*a56);
-  a58=(a34*a32);
-  a60=(a60+a58);
-  a58=(a37*a32);
-  a60=(a60+a58);
-  a58=(a40*a71);
-  a65=(a58*a52);
-  a60=(a60-a65);
-  a65=(a47*a71);
-  a50=(a52*a65);
-  a60=(a60-a50);
-  a50=(a40*a32);
-  a60=(a60-a50);
-  a50=(a47*a32);
-  a60=(a60-a50);
-  a50=(a58*a16);
-  a50=(a60+a50);
-  a54=(a26*a01);
-  a49=(a33*a54);
-  a48=(a24*a49);
-  a50=(a50+a48);
-  a54=(a42*a54);
-  a48=(a24*a54);
-  a50=(a50+a48);
-  a48=(a06*a34);
-  a46=(a41*a48);
-  a50=(a50+a46);
-  a46=(a06*a37);
-  a67=(a41*a46);
-  a50=(a50+a67);
-  a67=(a39*a01);
-  a51=(a36*a67);
-  a38=(a33*a51);
-  a50=(a50+a38);
-  a51=(a42*a51);
-  a50=(a50+a51);
-  a51=(a16*a65);
-  a50=(a50+a51);
-  a51=(a31*a16);
-  a50=(a50-a51);
-  a51=(a43*a16);
-  a50=(a50-a51);
-  a51=(a45*a49);
-  a50=(a50-a51);
-  a51=(a45*a54);
-  a50=(a50-a51);
-  a51=(a06*a40);
-  a38=(a41*a51);
-  a50=(a50-a38);
-  a38=(a06*a47);
-  a35=(a41*a38);
-  a50=(a50-a35);
-  a67=(a14*a67);
-  a35=(a33*a67);
-  a50=(a50-a35);
-  a67=(a42*a67);
-  a50=(a50-a67);
-  a50=(a08*a50);
-  a67=(a52*a61);
-  a03=(a62+a03);
-  a67=(a67-a03);
-  a67=(a67+a55);
-  a61=(a16*a61);
-  a67=(a67+a61);
-  a61=(a27*a00);
-  a55=(a34*a61);
-  a03=(a37*a61);
-  a35=(a55+a03);
-  a35=(a35+a48);
-  a35=(a35+a46);
-  a30=(a40*a61);
-  a35=(a35-a30);
-  a73=(a47*a61);
-  a35=(a35-a73);
-  a35=(a35-a51);
-  a35=(a35-a38);
-  a35=(a67*a35);
-  a50=(a50+a35);
-  a49=(a49+a54);
-  a39=(a39*a00);
-  a54=(a33*a39);
-  a49=(a49-a54);
-  a39=(a42*a39);
-  a49=(a49-a39);
-  a35=(a04*a32);
-  a49=(a49+a35);
-  a35=(a06*a69);
-  a49=(a49+a35);
-  a35=(a05*a52);
-  a74=(a06*a35);
-  a49=(a49+a74);
-  a74=(a04*a71);
-  a75=(a52*a74);
-  a49=(a49+a75);
-  a61=(a70*a61);
-  a49=(a49+a61);
-  a61=(a28*a05);
-  a75=(a56*a61);
-  a49=(a49+a75);
-  a74=(a16*a74);
-  a49=(a49-a74);
-  a74=(a00*a41);
-  a61=(a61*a74);
-  a49=(a49-a61);
-  a49=(a07*a49);
-  a50=(a50-a49);
-  a49=(a28*a56);
-  a61=(a49*a34);
-  a75=(a49*a37);
-  a61=(a61+a75);
-  a75=(a52*a48);
-  a61=(a61+a75);
-  a75=(a52*a46);
-  a61=(a61+a75);
-  a75=(a49*a40);
-  a61=(a61-a75);
-  a75=(a49*a47);
-  a61=(a61-a75);
-  a75=(a52*a51);
-  a61=(a61-a75);
-  a75=(a52*a38);
-  a61=(a61-a75);
-  a26=(a26*a00);
-  a45=(a26*a45);
-  a75=(a45*a33);
-  a75=(a61+a75);
-  a45=(a45*a42);
-  a75=(a75+a45);
-  a45=(a28*a74);
-  a76=(a45*a40);
-  a75=(a75+a76);
-  a76=(a45*a47);
-  a75=(a75+a76);
-  a76=(a14*a54);
-  a75=(a75+a76);
-  a14=(a14*a39);
-  a75=(a75+a14);
-  a55=(a55*a16);
-  a75=(a75+a55);
+  a52=(a52+a56);
+  a56=(a05*a52);
+  a56=(a06-a56);
+  a40=(a24*a56);
+  a62=(a04*a62);
+  a63=(a05*a63);
+  a62=(a62-a63);
+  a63=(a62*a52);
+  a39=(a23*a63);
+  a40=(a40-a39);
+  a28=(a28+a37);
+  a39=(a23*a28);
+  a69=(a16-a69);
+  a47=(a24*a69);
+  a39=(a39+a47);
+  a47=(a39*a05);
+  a46=(a01*a47);
+  a40=(a40-a46);
+  a40=(a23*a40);
+  a28=(a24*a28);
+  a69=(a23*a69);
+  a28=(a28-a69);
+  a69=(a62*a28);
+  a47=(a47-a69);
+  a69=(a23*a01);
+  a52=(a04*a52);
+  a52=(a69-a52);
+  a47=(a47*a52);
+  a40=(a40+a47);
+  a47=(a23*a56);
+  a52=(a24*a63);
+  a47=(a47+a52);
+  a52=(a39*a04);
+  a52=(a52*a01);
+  a47=(a47-a52);
+  a47=(a24*a47);
+  a40=(a40-a47);
+  a56=(a39*a56);
+  a63=(a28*a63);
+  a56=(a56+a63);
+  a56=(a04*a56);
+  a40=(a40-a56);
+  a56=(a39*a62);
+  a56=(a56*a06);
+  a40=(a40+a56);
+  a62=(a62*a00);
+  a39=(a23*a39);
+  a28=(a24*a28);
+  a39=(a39+a28);
+  a62=(a62*a39);
+  a40=(a40+a62);
+  a27=(a27/a40);
+  a27=(-a27);
+  if (res[0]!=0) res[0][0]=a27;
+  a27=(a33*a69);
+  a62=(a27*a50);
+  a39=(a30*a69);
+  a28=(a39*a50);
+  a62=(a62+a28);
+  a54=(a00*a54);
+  a28=(a23*a54);
+  a56=(a30*a28);
+  a62=(a62+a56);
+  a56=(a33*a28);
+  a62=(a62+a56);
+  a56=(a36*a69);
+  a63=(a56*a50);
+  a62=(a62-a63);
+  a63=(a44*a69);
+  a47=(a50*a63);
+  a62=(a62-a47);
+  a47=(a36*a28);
+  a62=(a62-a47);
+  a47=(a44*a28);
+  a62=(a62-a47);
+  a47=(a56*a16);
+  a47=(a62+a47);
+  a52=(a22*a01);
+  a46=(a29*a52);
+  a45=(a20*a46);
+  a47=(a47+a45);
+  a52=(a38*a52);
+  a45=(a20*a52);
+  a47=(a47+a45);
+  a45=(a06*a30);
+  a43=(a37*a45);
+  a47=(a47+a43);
+  a43=(a06*a33);
+  a65=(a37*a43);
+  a47=(a47+a65);
+  a65=(a35*a01);
+  a48=(a32*a65);
+  a34=(a29*a48);
+  a47=(a47+a34);
+  a48=(a38*a48);
+  a47=(a47+a48);
+  a48=(a16*a63);
+  a47=(a47+a48);
+  a48=(a27*a16);
+  a47=(a47-a48);
+  a48=(a39*a16);
+  a47=(a47-a48);
+  a48=(a42*a46);
+  a47=(a47-a48);
+  a48=(a42*a52);
+  a47=(a47-a48);
+  a48=(a06*a36);
+  a34=(a37*a48);
+  a47=(a47-a34);
+  a34=(a06*a44);
+  a31=(a37*a34);
+  a47=(a47-a31);
+  a65=(a19*a65);
+  a31=(a29*a65);
+  a47=(a47-a31);
+  a65=(a38*a65);
+  a47=(a47-a65);
+  a47=(a08*a47);
+  a65=(a50*a58);
+  a03=(a57+a03);
+  a65=(a65-a03);
+  a65=(a65+a53);
+  a58=(a16*a58);
+  a65=(a65+a58);
+  a58=(a23*a00);
+  a53=(a30*a58);
+  a03=(a33*a58);
+  a31=(a53+a03);
+  a31=(a31+a45);
+  a31=(a31+a43);
+  a26=(a36*a58);
+  a31=(a31-a26);
+  a71=(a44*a58);
+  a31=(a31-a71);
+  a31=(a31-a48);
+  a31=(a31-a34);
+  a31=(a65*a31);
+  a47=(a47+a31);
+  a46=(a46+a52);
+  a35=(a35*a00);
+  a52=(a29*a35);
+  a46=(a46-a52);
+  a35=(a38*a35);
+  a46=(a46-a35);
+  a31=(a04*a28);
+  a46=(a46+a31);
+  a31=(a06*a67);
+  a46=(a46+a31);
+  a31=(a05*a50);
+  a72=(a06*a31);
+  a46=(a46+a72);
+  a72=(a04*a69);
+  a73=(a50*a72);
+  a46=(a46+a73);
+  a58=(a68*a58);
+  a46=(a46+a58);
+  a58=(a24*a05);
+  a73=(a54*a58);
+  a46=(a46+a73);
+  a72=(a16*a72);
+  a46=(a46-a72);
+  a72=(a00*a37);
+  a58=(a58*a72);
+  a46=(a46-a58);
+  a46=(a07*a46);
+  a47=(a47-a46);
+  a46=(a24*a54);
+  a58=(a46*a30);
+  a73=(a46*a33);
+  a58=(a58+a73);
+  a73=(a50*a45);
+  a58=(a58+a73);
+  a73=(a50*a43);
+  a58=(a58+a73);
+  a73=(a46*a36);
+  a58=(a58-a73);
+  a73=(a46*a44);
+  a58=(a58-a73);
+  a73=(a50*a48);
+  a58=(a58-a73);
+  a73=(a50*a34);
+  a58=(a58-a73);
+  a22=(a22*a00);
+  a42=(a22*a42);
+  a73=(a42*a29);
+  a73=(a58+a73);
+  a42=(a42*a38);
+  a73=(a73+a42);
+  a42=(a24*a72);
+  a74=(a42*a36);
+  a73=(a73+a74);
+  a74=(a42*a44);
+  a73=(a73+a74);
+  a74=(a19*a52);
+  a73=(a73+a74);
+  a19=(a19*a35);
+  a73=(a73+a19);
+  a53=(a53*a16);
+  a73=(a73+a53);
   a03=(a16*a03);
-  a75=(a75+a03);
-  a26=(a26*a24);
-  a24=(a26*a33);
-  a75=(a75-a24);
-  a26=(a26*a42);
-  a75=(a75-a26);
-  a26=(a45*a34);
-  a75=(a75-a26);
-  a45=(a45*a37);
-  a75=(a75-a45);
-  a54=(a36*a54);
-  a75=(a75-a54);
-  a36=(a36*a39);
-  a75=(a75-a36);
-  a30=(a30*a16);
-  a75=(a75-a30);
-  a73=(a73*a16);
-  a75=(a75-a73);
-  a75=(a02*a75);
-  a50=(a50-a75);
-  a50=(a50/a44);
-  if (res[0]!=0) res[0][1]=a50;
-  a50=(a07/a44);
-  a75=(a01*a52);
-  a72=(a01*a72);
-  a75=(a75+a72);
-  a57=(a57*a66);
-  a75=(a75+a57);
-  a57=(a33*a56);
-  a75=(a75+a57);
-  a56=(a42*a56);
-  a75=(a75+a56);
+  a73=(a73+a03);
+  a22=(a22*a20);
+  a20=(a22*a29);
+  a73=(a73-a20);
+  a22=(a22*a38);
+  a73=(a73-a22);
+  a22=(a42*a30);
+  a73=(a73-a22);
+  a42=(a42*a33);
+  a73=(a73-a42);
+  a52=(a32*a52);
+  a73=(a73-a52);
+  a32=(a32*a35);
+  a73=(a73-a32);
+  a26=(a26*a16);
+  a73=(a73-a26);
+  a71=(a71*a16);
+  a73=(a73-a71);
+  a73=(a02*a73);
+  a47=(a47-a73);
+  a47=(a47/a40);
+  if (res[0]!=0) res[0][1]=a47;
+  a47=(a07/a40);
+  a73=(a01*a50);
+  a70=(a01*a70);
+  a73=(a73+a70);
+  a55=(a55*a64);
+  a73=(a73+a55);
+  a55=(a29*a54);
+  a73=(a73+a55);
+  a54=(a38*a54);
+  a73=(a73+a54);
   a01=(a01*a16);
-  a56=(a01*a33);
-  a75=(a75-a56);
-  a01=(a01*a42);
-  a75=(a75-a01);
-  a68=(a00*a68);
-  a75=(a75-a68);
-  a53=(a53*a29);
-  a75=(a75-a53);
-  a33=(a33*a74);
-  a75=(a75-a33);
-  a42=(a42*a74);
-  a75=(a75-a42);
-  a50=(a50*a75);
-  if (res[0]!=0) res[0][2]=a50;
+  a54=(a01*a29);
+  a73=(a73-a54);
+  a01=(a01*a38);
+  a73=(a73-a01);
+  a66=(a00*a66);
+  a73=(a73-a66);
+  a51=(a51*a25);
+  a73=(a73-a51);
+  a29=(a29*a72);
+  a73=(a73-a29);
+  a38=(a38*a72);
+  a73=(a73-a38);
+  a47=(a47*a73);
+  if (res[0]!=0) res[0][2]=a47;
   a06=(a04*a06);
-  a50=(a06*a16);
-  a32=(a05*a32);
-  a50=(a50+a32);
-  a69=(a69*a71);
-  a50=(a50+a69);
-  a71=(a71*a35);
-  a50=(a50+a71);
-  a49=(a49*a04);
-  a50=(a50-a49);
-  a28=(a28*a00);
-  a70=(a28*a70);
-  a50=(a50-a70);
-  a06=(a06*a52);
-  a50=(a50-a06);
-  a27=(a27*a74);
-  a05=(a27*a05);
-  a50=(a50-a05);
-  a07=(a07*a50);
-  a50=(a58*a41);
-  a61=(a61+a50);
-  a50=(a41*a65);
-  a61=(a61+a50);
-  a51=(a51*a16);
-  a61=(a61+a51);
-  a38=(a38*a16);
-  a61=(a61+a38);
-  a38=(a31*a41);
-  a61=(a61-a38);
-  a41=(a43*a41);
-  a61=(a61-a41);
-  a48=(a16*a48);
-  a61=(a61-a48);
-  a46=(a16*a46);
-  a61=(a61-a46);
-  a08=(a08*a61);
-  a07=(a07+a08);
-  a08=(a28*a40);
-  a61=(a08*a16);
-  a60=(a60+a61);
-  a61=(a28*a47);
-  a46=(a61*a16);
-  a60=(a60+a46);
-  a40=(a27*a40);
-  a60=(a60+a40);
-  a47=(a27*a47);
-  a60=(a60+a47);
-  a47=(a28*a34);
-  a40=(a47*a16);
-  a60=(a60-a40);
-  a28=(a28*a37);
-  a16=(a28*a16);
-  a60=(a60-a16);
-  a34=(a27*a34);
-  a60=(a60-a34);
-  a27=(a27*a37);
-  a60=(a60-a27);
-  a02=(a02*a60);
-  a07=(a07+a02);
+  a47=(a06*a16);
+  a28=(a05*a28);
+  a47=(a47+a28);
+  a67=(a67*a69);
+  a47=(a47+a67);
+  a69=(a69*a31);
+  a47=(a47+a69);
+  a46=(a46*a04);
+  a47=(a47-a46);
+  a24=(a24*a00);
+  a68=(a24*a68);
+  a47=(a47-a68);
+  a06=(a06*a50);
+  a47=(a47-a06);
+  a23=(a23*a72);
+  a05=(a23*a05);
+  a47=(a47-a05);
+  a07=(a07*a47);
+  a47=(a56*a37);
   a58=(a58+a47);
-  a58=(a58+a28);
-  a58=(a58+a65);
-  a58=(a58-a31);
+  a47=(a37*a63);
+  a58=(a58+a47);
+  a48=(a48*a16);
+  a58=(a58+a48);
+  a34=(a34*a16);
+  a58=(a58+a34);
+  a34=(a27*a37);
+  a58=(a58-a34);
+  a37=(a39*a37);
+  a58=(a58-a37);
+  a45=(a16*a45);
+  a58=(a58-a45);
+  a43=(a16*a43);
   a58=(a58-a43);
-  a58=(a58-a08);
-  a58=(a58-a61);
-  a67=(a67*a58);
-  a07=(a07+a67);
-  a07=(a07/a44);
+  a08=(a08*a58);
+  a07=(a07+a08);
+  a08=(a24*a36);
+  a58=(a08*a16);
+  a62=(a62+a58);
+  a58=(a24*a44);
+  a43=(a58*a16);
+  a62=(a62+a43);
+  a36=(a23*a36);
+  a62=(a62+a36);
+  a44=(a23*a44);
+  a62=(a62+a44);
+  a44=(a24*a30);
+  a36=(a44*a16);
+  a62=(a62-a36);
+  a24=(a24*a33);
+  a16=(a24*a16);
+  a62=(a62-a16);
+  a30=(a23*a30);
+  a62=(a62-a30);
+  a23=(a23*a33);
+  a62=(a62-a23);
+  a02=(a02*a62);
+  a07=(a07+a02);
+  a56=(a56+a44);
+  a56=(a56+a24);
+  a56=(a56+a63);
+  a56=(a56-a27);
+  a56=(a56-a39);
+  a56=(a56-a08);
+  a56=(a56-a58);
+  a65=(a65*a56);
+  a07=(a07+a65);
+  a07=(a07/a40);
   if (res[1]!=0) res[1][0]=a07;
-  if (res[2]!=0) res[2][0]=a62;
-  if (res[3]!=0) res[3][0]=a11;
-  a23=(-a23);
-  if (res[4]!=0) res[4][0]=a23;
-  a22=(-a22);
-  if (res[4]!=0) res[4][1]=a22;
+  if (res[2]!=0) res[2][0]=a57;
+  if (res[3]!=0) res[3][0]=a60;
+  a15=(-a15);
+  if (res[4]!=0) res[4][0]=a15;
+  a14=(-a14);
+  if (res[4]!=0) res[4][1]=a14;
   if (res[5]!=0) res[5][0]=a59;
-  a21=(a21+a25);
-  if (res[5]!=0) res[5][1]=a21;
-  a25=cos(a18);
-  a25=(a19*a25);
-  a20=cos(a20);
-  a15=(a15*a20);
-  a15=(a25-a15);
-  if (res[5]!=0) res[5][2]=a15;
+  a13=(a13+a21);
+  if (res[5]!=0) res[5][1]=a13;
+  a21=cos(a12);
+  a21=(a49*a21);
+  a17=cos(a17);
+  a11=(a11*a17);
+  a11=(a21-a11);
+  if (res[5]!=0) res[5][2]=a11;
+  a12=sin(a12);
+  a49=(a49*a12);
+  a13=(a13-a49);
+  a18=(a18+a13);
+  if (res[5]!=0) res[5][3]=a18;
+  a18=arg[0]? arg[0][9] : 0;
+  a18=(a18-a61);
+  a61=cos(a18);
+  a61=(a41*a61);
+  a61=(a21-a61);
+  a49=cos(a10);
+  a49=(a09*a49);
+  a49=(a61+a49);
+  if (res[5]!=0) res[5][4]=a49;
   a18=sin(a18);
-  a19=(a19*a18);
-  a21=(a21-a19);
-  a17=(a17+a21);
-  if (res[5]!=0) res[5][3]=a17;
-  a13=(a13+a10);
-  a13=(a13-a63);
-  a63=cos(a13);
-  a63=(a12*a63);
-  a63=(a25-a63);
-  a10=cos(a64);
-  a10=(a09*a10);
-  a10=(a63+a10);
-  if (res[5]!=0) res[5][4]=a10;
-  a13=sin(a13);
-  a12=(a12*a13);
-  a12=(a21+a12);
-  a64=sin(a64);
-  a09=(a09*a64);
-  a09=(a12+a09);
+  a41=(a41*a18);
+  a41=(a13+a41);
+  a10=sin(a10);
+  a09=(a09*a10);
+  a09=(a41+a09);
   if (res[5]!=0) res[5][5]=a09;
-  if (res[5]!=0) res[5][6]=a63;
-  if (res[5]!=0) res[5][7]=a12;
-  if (res[5]!=0) res[5][8]=a25;
-  if (res[5]!=0) res[5][9]=a21;
+  if (res[5]!=0) res[5][6]=a61;
+  if (res[5]!=0) res[5][7]=a41;
+  if (res[5]!=0) res[5][8]=a21;
+  if (res[5]!=0) res[5][9]=a13;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f21(arg, res, iw, w, mem);
+  return casadi_f30(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B_checkout(void) {
@@ -5682,7 +6775,7 @@ CASADI_SYMBOL_EXPORT void step_rows_B_incref(void) {
 CASADI_SYMBOL_EXPORT void step_rows_B_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_B_n_in(void) { return 7;}
+CASADI_SYMBOL_EXPORT casadi_int step_rows_B_n_in(void) { return 8;}
 
 CASADI_SYMBOL_EXPORT casadi_int step_rows_B_n_out(void) { return 6;}
 
@@ -5694,13 +6787,14 @@ CASADI_SYMBOL_EXPORT casadi_real step_rows_B_default_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const char* step_rows_B_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "geom";
-    case 1: return "h";
-    case 2: return "angles";
-    case 3: return "M_k0";
-    case 4: return "spring";
-    case 5: return "loads";
-    case 6: return "T";
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "angles";
+    case 4: return "M_k0";
+    case 5: return "spring";
+    case 6: return "loads";
+    case 7: return "T";
     default: return 0;
   }
 }
@@ -5719,13 +6813,14 @@ CASADI_SYMBOL_EXPORT const char* step_rows_B_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s1;
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
     case 2: return casadi_s1;
-    case 3: return casadi_s3;
-    case 4: return casadi_s1;
+    case 3: return casadi_s1;
+    case 4: return casadi_s3;
     case 5: return casadi_s1;
     case 6: return casadi_s1;
+    case 7: return casadi_s1;
     default: return 0;
   }
 }
@@ -5743,7 +6838,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 7;
+  if (sz_arg) *sz_arg = 8;
   if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -5751,31 +6846,32 @@ CASADI_SYMBOL_EXPORT int step_rows_B_work(casadi_int *sz_arg, casadi_int* sz_res
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* map4096_step_rows_B:(geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map4096_step_rows_B:(c[10x4096],geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
+static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
-  arg1 = arg+7;
-  for (i=0; i<7; ++i) arg1[i]=arg[i];
+  arg1 = arg+8;
+  for (i=0; i<8; ++i) arg1[i]=arg[i];
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=7;
-    if (arg1[1]) arg1[1]+=3;
+    if (casadi_f30(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=10;
+    if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
-    if (arg1[3]) arg1[3]+=1;
-    if (arg1[4]) arg1[4]+=3;
+    if (arg1[3]) arg1[3]+=3;
+    if (arg1[4]) arg1[4]+=1;
     if (arg1[5]) arg1[5]+=3;
     if (arg1[6]) arg1[6]+=3;
+    if (arg1[7]) arg1[7]+=3;
     if (res1[0]) res1[0]+=3;
     if (res1[1]) res1[1]+=1;
     if (res1[2]) res1[2]+=1;
@@ -5786,69 +6882,77 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* step_rows_B_map4096:(geom[7],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3],loads[3],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_rows_B_map4096:(c[10],geom[7],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3],loads[3],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
+static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+6, *w00=w+77, *w01=w+84, *w05=w+28756, *w06=w+28759, *w07=w+41047, *w09=w+53335, *w10=w+65623, *w11=w+69719, *w12=w+73815, *w13=w+77911, *w14=w+86103;
-  const casadi_real **arg1=arg+7, *wr02, *wr03, *wr04, *wr08;
+  casadi_real **res1=res+6, *w01=w+75, *w02=w+41035, *w03=w+41042, *w07=w+69714, *w08=w+69717, *w09=w+82005, *w11=w+94293, *w12=w+106581, *w13=w+110677, *w14=w+114773, *w15=w+118869;
+  casadi_real *w16=w+127061;
+  const casadi_real **arg1=arg+8, *wr00, *wr04, *wr05, *wr06, *wr10;
   /* #0: @0 = input[0][0] */
-  casadi_copy(arg[0], 7, w00);
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
   /* #1: @1 = repmat(@0, 4096) */
   for (i=0;i<4096;++i) {
-    casadi_copy(w00, 7, w01+ i*7);
+    casadi_copy(wr00, 10, w01+ i*10);
   }
   /* #2: @2 = input[1][0] */
-  wr02 = arg[1] ? arg[1] : casadi_zeros;
-  /* #3: @3 = input[2][0] */
-  wr03 = arg[2] ? arg[2] : casadi_zeros;
-  /* #4: @4 = input[3][0] */
-  wr04 = arg[3] ? arg[3] : casadi_zeros;
-  /* #5: @5 = input[4][0] */
-  casadi_copy(arg[4], 3, w05);
-  /* #6: @6 = repmat(@5, 4096) */
+  casadi_copy(arg[1], 7, w02);
+  /* #3: @3 = repmat(@2, 4096) */
   for (i=0;i<4096;++i) {
-    casadi_copy(w05, 3, w06+ i*3);
+    casadi_copy(w02, 7, w03+ i*7);
   }
-  /* #7: @5 = input[5][0] */
-  casadi_copy(arg[5], 3, w05);
-  /* #8: @7 = repmat(@5, 4096) */
+  /* #4: @4 = input[2][0] */
+  wr04 = arg[2] ? arg[2] : casadi_zeros;
+  /* #5: @5 = input[3][0] */
+  wr05 = arg[3] ? arg[3] : casadi_zeros;
+  /* #6: @6 = input[4][0] */
+  wr06 = arg[4] ? arg[4] : casadi_zeros;
+  /* #7: @7 = input[5][0] */
+  casadi_copy(arg[5], 3, w07);
+  /* #8: @8 = repmat(@7, 4096) */
   for (i=0;i<4096;++i) {
-    casadi_copy(w05, 3, w07+ i*3);
+    casadi_copy(w07, 3, w08+ i*3);
   }
-  /* #9: @8 = input[6][0] */
-  wr08 = arg[6] ? arg[6] : casadi_zeros;
-  /* #10: {@9, @10, @11, @12, @13, @14} = map4096_step_rows_B(@1, @2, @3, @4, @6, @7, @8) */
+  /* #9: @7 = input[6][0] */
+  casadi_copy(arg[6], 3, w07);
+  /* #10: @9 = repmat(@7, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w07, 3, w09+ i*3);
+  }
+  /* #11: @10 = input[7][0] */
+  wr10 = arg[7] ? arg[7] : casadi_zeros;
+  /* #12: {@11, @12, @13, @14, @15, @16} = map4096_step_rows_B(@1, @3, @4, @5, @6, @8, @9, @10) */
   arg1[0]=w01;
-  arg1[1]=wr02;
-  arg1[2]=wr03;
-  arg1[3]=wr04;
-  arg1[4]=w06;
-  arg1[5]=w07;
-  arg1[6]=wr08;
-  res1[0]=w09;
-  res1[1]=w10;
-  res1[2]=w11;
-  res1[3]=w12;
-  res1[4]=w13;
-  res1[5]=w14;
-  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
-  /* #11: output[0][0] = @9 */
-  casadi_copy(w09, 12288, res[0]);
-  /* #12: output[1][0] = @10 */
-  casadi_copy(w10, 4096, res[1]);
-  /* #13: output[2][0] = @11 */
-  casadi_copy(w11, 4096, res[2]);
-  /* #14: output[3][0] = @12 */
-  casadi_copy(w12, 4096, res[3]);
-  /* #15: output[4][0] = @13 */
-  casadi_copy(w13, 8192, res[4]);
-  /* #16: output[5][0] = @14 */
-  casadi_copy(w14, 40960, res[5]);
+  arg1[1]=w03;
+  arg1[2]=wr04;
+  arg1[3]=wr05;
+  arg1[4]=wr06;
+  arg1[5]=w08;
+  arg1[6]=w09;
+  arg1[7]=wr10;
+  res1[0]=w11;
+  res1[1]=w12;
+  res1[2]=w13;
+  res1[3]=w14;
+  res1[4]=w15;
+  res1[5]=w16;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+  /* #13: output[0][0] = @11 */
+  casadi_copy(w11, 12288, res[0]);
+  /* #14: output[1][0] = @12 */
+  casadi_copy(w12, 4096, res[1]);
+  /* #15: output[2][0] = @13 */
+  casadi_copy(w13, 4096, res[2]);
+  /* #16: output[3][0] = @14 */
+  casadi_copy(w14, 4096, res[3]);
+  /* #17: output[4][0] = @15 */
+  casadi_copy(w15, 8192, res[4]);
+  /* #18: output[5][0] = @16 */
+  casadi_copy(w16, 40960, res[5]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f22(arg, res, iw, w, mem);
+  return casadi_f31(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B_map4096_checkout(void) {
@@ -5864,7 +6968,7 @@ CASADI_SYMBOL_EXPORT void step_rows_B_map4096_incref(void) {
 CASADI_SYMBOL_EXPORT void step_rows_B_map4096_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_B_map4096_n_in(void) { return 7;}
+CASADI_SYMBOL_EXPORT casadi_int step_rows_B_map4096_n_in(void) { return 8;}
 
 CASADI_SYMBOL_EXPORT casadi_int step_rows_B_map4096_n_out(void) { return 6;}
 
@@ -5876,13 +6980,14 @@ CASADI_SYMBOL_EXPORT casadi_real step_rows_B_map4096_default_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const char* step_rows_B_map4096_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "geom";
-    case 1: return "h";
-    case 2: return "angles";
-    case 3: return "M_k0";
-    case 4: return "spring";
-    case 5: return "loads";
-    case 6: return "T";
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "angles";
+    case 4: return "M_k0";
+    case 5: return "spring";
+    case 6: return "loads";
+    case 7: return "T";
     default: return 0;
   }
 }
@@ -5901,63 +7006,65 @@ CASADI_SYMBOL_EXPORT const char* step_rows_B_map4096_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_map4096_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s7;
-    case 2: return casadi_s7;
-    case 3: return casadi_s9;
-    case 4: return casadi_s1;
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
+    case 2: return casadi_s8;
+    case 3: return casadi_s8;
+    case 4: return casadi_s10;
     case 5: return casadi_s1;
-    case 6: return casadi_s7;
+    case 6: return casadi_s1;
+    case 7: return casadi_s8;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_map4096_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
-    case 1: return casadi_s9;
-    case 2: return casadi_s9;
-    case 3: return casadi_s9;
-    case 4: return casadi_s13;
-    case 5: return casadi_s14;
+    case 0: return casadi_s8;
+    case 1: return casadi_s10;
+    case 2: return casadi_s10;
+    case 3: return casadi_s10;
+    case 4: return casadi_s16;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 21;
+  if (sz_arg) *sz_arg = 24;
   if (sz_res) *sz_res = 18;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 127063;
+  if (sz_w) *sz_w = 168021;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 24*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 18*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 127063*sizeof(casadi_real);
+  if (sz_w) *sz_w = 168021*sizeof(casadi_real);
   return 0;
 }
 
-/* map128_step_rows_B:(geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
-static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map128_step_rows_B:(c[10x128],geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
-  arg1 = arg+7;
-  for (i=0; i<7; ++i) arg1[i]=arg[i];
+  arg1 = arg+8;
+  for (i=0; i<8; ++i) arg1[i]=arg[i];
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=7;
-    if (arg1[1]) arg1[1]+=3;
+    if (casadi_f30(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=10;
+    if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
-    if (arg1[3]) arg1[3]+=1;
-    if (arg1[4]) arg1[4]+=3;
+    if (arg1[3]) arg1[3]+=3;
+    if (arg1[4]) arg1[4]+=1;
     if (arg1[5]) arg1[5]+=3;
     if (arg1[6]) arg1[6]+=3;
+    if (arg1[7]) arg1[7]+=3;
     if (res1[0]) res1[0]+=3;
     if (res1[1]) res1[1]+=1;
     if (res1[2]) res1[2]+=1;
@@ -5968,69 +7075,77 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* step_rows_B_map128:(geom[7],h[3x128],angles[3x128],M_k0[1x128],spring[3],loads[3],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
-static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_rows_B_map128:(c[10],geom[7],h[3x128],angles[3x128],M_k0[1x128],spring[3],loads[3],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+6, *w00=w+77, *w01=w+84, *w05=w+980, *w06=w+983, *w07=w+1367, *w09=w+1751, *w10=w+2135, *w11=w+2263, *w12=w+2391, *w13=w+2519, *w14=w+2775;
-  const casadi_real **arg1=arg+7, *wr02, *wr03, *wr04, *wr08;
+  casadi_real **res1=res+6, *w01=w+75, *w02=w+1355, *w03=w+1362, *w07=w+2258, *w08=w+2261, *w09=w+2645, *w11=w+3029, *w12=w+3413, *w13=w+3541, *w14=w+3669, *w15=w+3797;
+  casadi_real *w16=w+4053;
+  const casadi_real **arg1=arg+8, *wr00, *wr04, *wr05, *wr06, *wr10;
   /* #0: @0 = input[0][0] */
-  casadi_copy(arg[0], 7, w00);
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
   /* #1: @1 = repmat(@0, 128) */
   for (i=0;i<128;++i) {
-    casadi_copy(w00, 7, w01+ i*7);
+    casadi_copy(wr00, 10, w01+ i*10);
   }
   /* #2: @2 = input[1][0] */
-  wr02 = arg[1] ? arg[1] : casadi_zeros;
-  /* #3: @3 = input[2][0] */
-  wr03 = arg[2] ? arg[2] : casadi_zeros;
-  /* #4: @4 = input[3][0] */
-  wr04 = arg[3] ? arg[3] : casadi_zeros;
-  /* #5: @5 = input[4][0] */
-  casadi_copy(arg[4], 3, w05);
-  /* #6: @6 = repmat(@5, 128) */
+  casadi_copy(arg[1], 7, w02);
+  /* #3: @3 = repmat(@2, 128) */
   for (i=0;i<128;++i) {
-    casadi_copy(w05, 3, w06+ i*3);
+    casadi_copy(w02, 7, w03+ i*7);
   }
-  /* #7: @5 = input[5][0] */
-  casadi_copy(arg[5], 3, w05);
-  /* #8: @7 = repmat(@5, 128) */
+  /* #4: @4 = input[2][0] */
+  wr04 = arg[2] ? arg[2] : casadi_zeros;
+  /* #5: @5 = input[3][0] */
+  wr05 = arg[3] ? arg[3] : casadi_zeros;
+  /* #6: @6 = input[4][0] */
+  wr06 = arg[4] ? arg[4] : casadi_zeros;
+  /* #7: @7 = input[5][0] */
+  casadi_copy(arg[5], 3, w07);
+  /* #8: @8 = repmat(@7, 128) */
   for (i=0;i<128;++i) {
-    casadi_copy(w05, 3, w07+ i*3);
+    casadi_copy(w07, 3, w08+ i*3);
   }
-  /* #9: @8 = input[6][0] */
-  wr08 = arg[6] ? arg[6] : casadi_zeros;
-  /* #10: {@9, @10, @11, @12, @13, @14} = map128_step_rows_B(@1, @2, @3, @4, @6, @7, @8) */
+  /* #9: @7 = input[6][0] */
+  casadi_copy(arg[6], 3, w07);
+  /* #10: @9 = repmat(@7, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w07, 3, w09+ i*3);
+  }
+  /* #11: @10 = input[7][0] */
+  wr10 = arg[7] ? arg[7] : casadi_zeros;
+  /* #12: {@11, @12, @13, @14, @15, @16} = map128_step_rows_B(@1, @3, @4, @5, @6, @8, @9, @10) */
   arg1[0]=w01;
-  arg1[1]=wr02;
-  arg1[2]=wr03;
-  arg1[3]=wr04;
-  arg1[4]=w06;
-  arg1[5]=w07;
-  arg1[6]=wr08;
-  res1[0]=w09;
-  res1[1]=w10;
-  res1[2]=w11;
-  res1[3]=w12;
-  res1[4]=w13;
-  res1[5]=w14;
-  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
-  /* #11: output[0][0] = @9 */
-  casadi_copy(w09, 384, res[0]);
-  /* #12: output[1][0] = @10 */
-  casadi_copy(w10, 128, res[1]);
-  /* #13: output[2][0] = @11 */
-  casadi_copy(w11, 128, res[2]);
-  /* #14: output[3][0] = @12 */
-  casadi_copy(w12, 128, res[3]);
-  /* #15: output[4][0] = @13 */
-  casadi_copy(w13, 256, res[4]);
-  /* #16: output[5][0] = @14 */
-  casadi_copy(w14, 1280, res[5]);
+  arg1[1]=w03;
+  arg1[2]=wr04;
+  arg1[3]=wr05;
+  arg1[4]=wr06;
+  arg1[5]=w08;
+  arg1[6]=w09;
+  arg1[7]=wr10;
+  res1[0]=w11;
+  res1[1]=w12;
+  res1[2]=w13;
+  res1[3]=w14;
+  res1[4]=w15;
+  res1[5]=w16;
+  if (casadi_f34(arg1, res1, iw, w, 0)) return 1;
+  /* #13: output[0][0] = @11 */
+  casadi_copy(w11, 384, res[0]);
+  /* #14: output[1][0] = @12 */
+  casadi_copy(w12, 128, res[1]);
+  /* #15: output[2][0] = @13 */
+  casadi_copy(w13, 128, res[2]);
+  /* #16: output[3][0] = @14 */
+  casadi_copy(w14, 128, res[3]);
+  /* #17: output[4][0] = @15 */
+  casadi_copy(w15, 256, res[4]);
+  /* #18: output[5][0] = @16 */
+  casadi_copy(w16, 1280, res[5]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f24(arg, res, iw, w, mem);
+  return casadi_f33(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B_map128_checkout(void) {
@@ -6046,7 +7161,7 @@ CASADI_SYMBOL_EXPORT void step_rows_B_map128_incref(void) {
 CASADI_SYMBOL_EXPORT void step_rows_B_map128_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_B_map128_n_in(void) { return 7;}
+CASADI_SYMBOL_EXPORT casadi_int step_rows_B_map128_n_in(void) { return 8;}
 
 CASADI_SYMBOL_EXPORT casadi_int step_rows_B_map128_n_out(void) { return 6;}
 
@@ -6058,13 +7173,14 @@ CASADI_SYMBOL_EXPORT casadi_real step_rows_B_map128_default_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const char* step_rows_B_map128_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "geom";
-    case 1: return "h";
-    case 2: return "angles";
-    case 3: return "M_k0";
-    case 4: return "spring";
-    case 5: return "loads";
-    case 6: return "T";
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "angles";
+    case 4: return "M_k0";
+    case 5: return "spring";
+    case 6: return "loads";
+    case 7: return "T";
     default: return 0;
   }
 }
@@ -6083,779 +7199,891 @@ CASADI_SYMBOL_EXPORT const char* step_rows_B_map128_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_map128_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s10;
-    case 2: return casadi_s10;
-    case 3: return casadi_s12;
-    case 4: return casadi_s1;
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
+    case 2: return casadi_s11;
+    case 3: return casadi_s11;
+    case 4: return casadi_s13;
     case 5: return casadi_s1;
-    case 6: return casadi_s10;
+    case 6: return casadi_s1;
+    case 7: return casadi_s11;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_map128_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s15;
-    case 5: return casadi_s16;
+    case 0: return casadi_s11;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s18;
+    case 5: return casadi_s19;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 21;
+  if (sz_arg) *sz_arg = 24;
   if (sz_res) *sz_res = 18;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 4055;
+  if (sz_w) *sz_w = 5333;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 24*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 18*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 4055*sizeof(casadi_real);
+  if (sz_w) *sz_w = 5333*sizeof(casadi_real);
   return 0;
 }
 
-/* step_rows_C:(geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
-static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_rows_B_consts:(geom[7],spring[3],loads[3])->(c[10]) */
+static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3, a4, a5, a6;
+  a0=arg[0]? arg[0][0] : 0;
+  a1=arg[0]? arg[0][1] : 0;
+  a2=arg[0]? arg[0][5] : 0;
+  a3=cos(a2);
+  a3=(a1*a3);
+  a0=(a0-a3);
+  a3=casadi_sq(a0);
+  a2=sin(a2);
+  a4=casadi_sq(a2);
+  a5=casadi_sq(a1);
+  a4=(a4*a5);
+  a3=(a3+a4);
+  a3=sqrt(a3);
+  if (res[0]!=0) res[0][0]=a3;
+  a2=(a2*a1);
+  a2=(-a2);
+  a2=atan2(a2,a0);
+  if (res[0]!=0) res[0][1]=a2;
+  a2=arg[0]? arg[0][2] : 0;
+  a0=arg[0]? arg[0][3] : 0;
+  a1=arg[0]? arg[0][6] : 0;
+  a3=cos(a1);
+  a3=(a0*a3);
+  a2=(a2-a3);
+  a3=casadi_sq(a2);
+  a4=sin(a1);
+  a5=casadi_sq(a4);
+  a6=casadi_sq(a0);
+  a5=(a5*a6);
+  a3=(a3+a5);
+  a3=sqrt(a3);
+  if (res[0]!=0) res[0][2]=a3;
+  a4=(a4*a0);
+  a4=atan2(a4,a2);
+  if (res[0]!=0) res[0][3]=a4;
+  a2=-3.1415926535897931e+00;
+  a2=(a1+a2);
+  if (res[0]!=0) res[0][4]=a2;
+  a2=0.;
+  a0=arg[1]? arg[1][2] : 0;
+  a2=(a2<a0);
+  if (res[0]!=0) res[0][5]=a2;
+  a2=(!a2);
+  if (res[0]!=0) res[0][6]=a2;
+  a2=arg[2]? arg[2][0] : 0;
+  a0=arg[2]? arg[2][2] : 0;
+  a2=(a2*a0);
+  if (res[0]!=0) res[0][7]=a2;
+  a2=3.;
+  a0=arg[2]? arg[2][1] : 0;
+  a2=(a2*a0);
+  if (res[0]!=0) res[0][8]=a2;
+  a4=(a4+a1);
+  if (res[0]!=0) res[0][9]=a4;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f35(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_consts_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_B_consts_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_B_consts_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_B_consts_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_B_consts_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_B_consts_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_rows_B_consts_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_B_consts_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "spring";
+    case 2: return "loads";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_B_consts_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_consts_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_consts_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_B_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_rows_C:(c[10],geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
+static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
   casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
   casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
   casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
-  casadi_real a72, a73, a74, a75, a76, a77;
-  a00=arg[2]? arg[2][0] : 0;
+  casadi_real a72, a73, a74, a75;
+  a00=arg[3]? arg[3][0] : 0;
   a01=sin(a00);
-  a02=arg[6]? arg[6][0] : 0;
+  a02=arg[7]? arg[7][0] : 0;
   a03=(a01*a02);
-  a04=arg[0]? arg[0][5] : 0;
-  a05=sin(a04);
-  a06=arg[0]? arg[0][1] : 0;
-  a07=(a05*a06);
-  a07=(-a07);
+  a04=arg[0]? arg[0][1] : 0;
+  a05=arg[2]? arg[2][0] : 0;
+  a06=arg[2]? arg[2][1] : 0;
+  a07=(a05-a06);
   a08=arg[0]? arg[0][0] : 0;
-  a09=cos(a04);
-  a09=(a06*a09);
-  a09=(a08-a09);
-  a07=atan2(a07,a09);
-  a10=arg[1]? arg[1][0] : 0;
-  a11=arg[1]? arg[1][1] : 0;
-  a12=(a10-a11);
-  a09=casadi_sq(a09);
-  a05=casadi_sq(a05);
-  a13=casadi_sq(a06);
-  a05=(a05*a13);
-  a09=(a09+a05);
-  a09=sqrt(a09);
-  a12=(a12/a09);
-  a09=asin(a12);
-  a07=(a07+a09);
-  a09=cos(a07);
-  a05=(a09*a08);
-  a13=arg[0]? arg[0][4] : 0;
-  a14=(a01*a13);
-  a15=(a05-a14);
-  a16=(a03*a15);
+  a07=(a07/a08);
+  a08=asin(a07);
+  a04=(a04+a08);
+  a08=cos(a04);
+  a09=arg[1]? arg[1][0] : 0;
+  a10=(a08*a09);
+  a11=arg[1]? arg[1][4] : 0;
+  a12=(a01*a11);
+  a13=(a10-a12);
+  a14=(a03*a13);
   a00=cos(a00);
   a02=(a00*a02);
-  a17=(-a07);
-  a17=sin(a17);
-  a18=(a17*a08);
-  a19=(a00*a13);
-  a20=(a18+a19);
-  a21=(a02*a20);
-  a22=arg[2]? arg[2][1] : 0;
-  a23=cos(a22);
-  a24=arg[6]? arg[6][1] : 0;
-  a25=(a23*a24);
-  a26=(a23*a13);
-  a27=(a04-a07);
-  a28=sin(a27);
-  a29=(a28*a06);
-  a30=(a26+a29);
-  a31=(a25*a30);
-  a32=(a21+a31);
-  a33=0.;
-  a34=arg[4]? arg[4][2] : 0;
-  a34=(a33<a34);
-  a35=arg[3]? arg[3][0] : 0;
-  a36=arg[4]? arg[4][0] : 0;
-  a37=arg[0]? arg[0][6] : 0;
-  a38=-3.1415926535897931e+00;
-  a39=(a37+a38);
-  a04=(a07-a04);
-  a40=sin(a04);
-  a40=(a06*a40);
-  a11=(a40-a11);
-  a41=arg[1]? arg[1][2] : 0;
-  a11=(a11+a41);
-  a41=arg[0]? arg[0][2] : 0;
-  a42=arg[0]? arg[0][3] : 0;
-  a43=cos(a37);
-  a43=(a42*a43);
-  a43=(a41-a43);
-  a44=casadi_sq(a43);
-  a45=sin(a37);
-  a46=casadi_sq(a45);
-  a47=casadi_sq(a42);
-  a46=(a46*a47);
-  a44=(a44+a46);
-  a44=sqrt(a44);
-  a11=(a11/a44);
-  a44=asin(a11);
-  a45=(a45*a42);
-  a45=atan2(a45,a43);
-  a43=(a44-a45);
-  a39=(a39-a43);
-  a39=(a39-a07);
-  a46=arg[4]? arg[4][1] : 0;
-  a46=(a39-a46);
-  a36=(a36*a46);
-  a35=(a35+a36);
-  a36=casadi_fmax(a35,a33);
-  a36=(a34?a36:0);
-  a34=(!a34);
-  a34=(a34?a35:0);
-  a36=(a36+a34);
-  a32=(a32+a36);
-  a32=(a16-a32);
-  a22=sin(a22);
-  a24=(a22*a24);
-  a27=cos(a27);
-  a34=(a27*a06);
-  a35=(a22*a13);
-  a46=(a34-a35);
-  a47=(a24*a46);
-  a32=(a32+a47);
-  a48=arg[5]? arg[5][1] : 0;
-  a49=(a27*a48);
-  a49=(a49*a06);
-  a32=(a32+a49);
-  a49=(a09*a48);
-  a49=(a49*a08);
-  a32=(a32+a49);
-  a49=arg[2]? arg[2][2] : 0;
-  a50=cos(a49);
-  a51=casadi_sq(a50);
-  a51=(a50*a51);
-  a52=(a51*a35);
-  a49=sin(a49);
-  a53=casadi_sq(a49);
-  a54=(a35*a53);
-  a55=(a50*a54);
-  a56=(a52+a55);
-  a57=casadi_sq(a49);
-  a57=(a49*a57);
-  a58=(a26*a57);
-  a56=(a56-a58);
-  a59=casadi_sq(a50);
-  a60=(a59*a26);
-  a61=(a60*a49);
-  a56=(a56-a61);
-  a62=asin(a11);
-  a62=(a45-a62);
-  a62=(a62+a38);
-  a38=(-a62);
-  a38=sin(a38);
-  a38=(a41*a38);
-  a63=(a38*a22);
-  a64=(a59*a63);
-  a56=(a56+a64);
-  a64=cos(a62);
-  a64=(a41*a64);
-  a65=(a23*a64);
-  a66=(a59*a65);
-  a56=(a56+a66);
-  a66=(a63*a53);
-  a56=(a56+a66);
-  a66=(a53*a65);
-  a56=(a56+a66);
-  a62=(a62+a37);
-  a66=(-a62);
-  a66=sin(a66);
-  a67=(a66*a42);
-  a68=(a67*a22);
-  a69=(a59*a68);
-  a56=(a56-a69);
-  a62=cos(a62);
-  a69=(a62*a42);
-  a70=(a69*a23);
-  a71=(a59*a70);
-  a56=(a56-a71);
-  a71=(a68*a53);
-  a56=(a56-a71);
-  a71=(a70*a53);
-  a56=(a56-a71);
-  a32=(a32*a56);
-  a02=(a02+a25);
-  a25=(a02*a06);
-  a56=(a22*a28);
-  a71=(a56*a53);
-  a72=(a71*a38);
-  a73=(a56*a59);
-  a74=(a73*a38);
-  a72=(a72+a74);
-  a74=(a27*a23);
-  a75=(a74*a53);
-  a76=(a75*a38);
-  a72=(a72+a76);
-  a74=(a59*a74);
-  a76=(a74*a38);
-  a72=(a72+a76);
-  a76=(a27*a26);
-  a77=(a51*a76);
-  a72=(a72+a77);
-  a52=(a52*a28);
-  a72=(a72+a52);
-  a55=(a55*a28);
-  a72=(a72+a55);
-  a55=(a71*a67);
-  a72=(a72-a55);
-  a55=(a73*a67);
-  a72=(a72-a55);
-  a55=(a75*a67);
-  a72=(a72-a55);
-  a55=(a74*a67);
-  a72=(a72-a55);
-  a76=(a50*a76);
-  a76=(a76*a53);
-  a72=(a72+a76);
-  a25=(a25*a72);
-  a32=(a32+a25);
-  a03=(a03+a24);
-  a24=arg[5]? arg[5][0] : 0;
-  a03=(a03+a24);
-  a25=3.;
-  a25=(a25*a48);
-  a03=(a03+a25);
-  a25=(a03*a06);
-  a72=(a69*a71);
-  a76=(a69*a73);
-  a72=(a72+a76);
-  a76=(a69*a75);
-  a72=(a72+a76);
-  a76=(a69*a74);
-  a72=(a72+a76);
-  a58=(a27*a58);
-  a72=(a72+a58);
-  a27=(a27*a61);
-  a72=(a72+a27);
-  a28=(a35*a28);
-  a27=(a57*a28);
-  a72=(a72+a27);
-  a71=(a71*a64);
-  a72=(a72-a71);
-  a73=(a73*a64);
+  a15=(-a04);
+  a15=sin(a15);
+  a16=(a15*a09);
+  a17=(a00*a11);
+  a18=(a16+a17);
+  a19=(a02*a18);
+  a20=arg[3]? arg[3][1] : 0;
+  a21=cos(a20);
+  a22=arg[7]? arg[7][1] : 0;
+  a23=(a21*a22);
+  a24=(a21*a11);
+  a25=arg[1]? arg[1][5] : 0;
+  a26=(a25-a04);
+  a27=sin(a26);
+  a28=arg[1]? arg[1][1] : 0;
+  a29=(a27*a28);
+  a30=(a24+a29);
+  a31=(a23*a30);
+  a32=(a19+a31);
+  a33=arg[0]? arg[0][5] : 0;
+  a34=arg[4]? arg[4][0] : 0;
+  a35=arg[5]? arg[5][0] : 0;
+  a36=arg[0]? arg[0][4] : 0;
+  a25=(a04-a25);
+  a37=sin(a25);
+  a37=(a28*a37);
+  a06=(a37-a06);
+  a38=arg[2]? arg[2][2] : 0;
+  a06=(a06+a38);
+  a38=arg[0]? arg[0][2] : 0;
+  a06=(a06/a38);
+  a38=asin(a06);
+  a39=arg[0]? arg[0][3] : 0;
+  a40=(a38-a39);
+  a36=(a36-a40);
+  a36=(a36-a04);
+  a41=arg[5]? arg[5][1] : 0;
+  a41=(a36-a41);
+  a35=(a35*a41);
+  a34=(a34+a35);
+  a35=0.;
+  a41=casadi_fmax(a34,a35);
+  a33=(a33?a41:0);
+  a41=arg[0]? arg[0][6] : 0;
+  a41=(a41?a34:0);
+  a33=(a33+a41);
+  a32=(a32+a33);
+  a32=(a14-a32);
+  a20=sin(a20);
+  a22=(a20*a22);
+  a26=cos(a26);
+  a41=(a26*a28);
+  a34=(a20*a11);
+  a42=(a41-a34);
+  a43=(a22*a42);
+  a32=(a32+a43);
+  a44=arg[6]? arg[6][1] : 0;
+  a45=(a26*a44);
+  a45=(a45*a28);
+  a32=(a32+a45);
+  a45=(a08*a44);
+  a45=(a45*a09);
+  a32=(a32+a45);
+  a45=arg[3]? arg[3][2] : 0;
+  a46=cos(a45);
+  a47=casadi_sq(a46);
+  a47=(a46*a47);
+  a48=(a47*a34);
+  a45=sin(a45);
+  a49=casadi_sq(a45);
+  a50=(a34*a49);
+  a51=(a46*a50);
+  a52=(a48+a51);
+  a53=casadi_sq(a45);
+  a53=(a45*a53);
+  a54=(a24*a53);
+  a52=(a52-a54);
+  a55=casadi_sq(a46);
+  a56=(a55*a24);
+  a57=(a56*a45);
+  a52=(a52-a57);
+  a58=arg[1]? arg[1][2] : 0;
+  a59=asin(a06);
+  a39=(a39-a59);
+  a59=-3.1415926535897931e+00;
+  a39=(a39+a59);
+  a59=(-a39);
+  a59=sin(a59);
+  a59=(a58*a59);
+  a60=(a59*a20);
+  a61=(a55*a60);
+  a52=(a52+a61);
+  a61=cos(a39);
+  a61=(a58*a61);
+  a62=(a21*a61);
+  a63=(a55*a62);
+  a52=(a52+a63);
+  a63=(a60*a49);
+  a52=(a52+a63);
+  a63=(a49*a62);
+  a52=(a52+a63);
+  a63=arg[1]? arg[1][6] : 0;
+  a39=(a39+a63);
+  a63=(-a39);
+  a63=sin(a63);
+  a64=arg[1]? arg[1][3] : 0;
+  a65=(a63*a64);
+  a66=(a65*a20);
+  a67=(a55*a66);
+  a52=(a52-a67);
+  a39=cos(a39);
+  a67=(a39*a64);
+  a68=(a67*a21);
+  a69=(a55*a68);
+  a52=(a52-a69);
+  a69=(a66*a49);
+  a52=(a52-a69);
+  a69=(a68*a49);
+  a52=(a52-a69);
+  a32=(a32*a52);
+  a02=(a02+a23);
+  a23=(a02*a28);
+  a52=(a20*a27);
+  a69=(a52*a49);
+  a70=(a69*a59);
+  a71=(a52*a55);
+  a72=(a71*a59);
+  a70=(a70+a72);
+  a72=(a26*a21);
+  a73=(a72*a49);
+  a74=(a73*a59);
+  a70=(a70+a74);
+  a72=(a55*a72);
+  a74=(a72*a59);
+  a70=(a70+a74);
+  a74=(a26*a24);
+  a75=(a47*a74);
+  a70=(a70+a75);
+  a48=(a48*a27);
+  a70=(a70+a48);
+  a51=(a51*a27);
+  a70=(a70+a51);
+  a51=(a69*a65);
+  a70=(a70-a51);
+  a51=(a71*a65);
+  a70=(a70-a51);
+  a51=(a73*a65);
+  a70=(a70-a51);
+  a51=(a72*a65);
+  a70=(a70-a51);
+  a74=(a46*a74);
+  a74=(a74*a49);
+  a70=(a70+a74);
+  a23=(a23*a70);
+  a32=(a32+a23);
+  a03=(a03+a22);
+  a22=arg[6]? arg[6][0] : 0;
+  a03=(a03+a22);
+  a23=arg[0]? arg[0][7] : 0;
+  a03=(a03+a23);
+  a23=(a03*a28);
+  a70=(a67*a69);
+  a74=(a67*a71);
+  a70=(a70+a74);
+  a74=(a67*a73);
+  a70=(a70+a74);
+  a74=(a67*a72);
+  a70=(a70+a74);
+  a54=(a26*a54);
+  a70=(a70+a54);
+  a26=(a26*a57);
+  a70=(a70+a26);
+  a27=(a34*a27);
+  a26=(a53*a27);
+  a70=(a70+a26);
+  a69=(a69*a61);
+  a70=(a70-a69);
+  a71=(a71*a61);
+  a70=(a70-a71);
+  a71=(a73*a61);
+  a70=(a70-a71);
+  a71=(a72*a61);
+  a70=(a70-a71);
+  a27=(a55*a27);
+  a27=(a27*a45);
+  a70=(a70+a27);
+  a23=(a23*a70);
+  a32=(a32+a23);
+  a23=arg[0]? arg[0][8] : 0;
+  a23=(a33+a23);
+  a70=(a61-a67);
+  a70=(a44*a70);
+  a23=(a23+a70);
+  a39=(a39*a22);
+  a39=(a39*a64);
+  a23=(a23-a39);
+  a39=(a23*a28);
+  a52=(a52+a73);
+  a52=(a52+a72);
+  a39=(a39*a52);
+  a32=(a32+a39);
+  a39=(a21*a00);
+  a13=(a00*a13);
+  a18=(a01*a18);
+  a13=(a13+a18);
+  a18=(a46*a13);
+  a52=(a39-a18);
+  a72=(a21*a52);
+  a42=(a21*a42);
+  a30=(a30*a20);
+  a42=(a42+a30);
+  a30=(a46*a42);
+  a73=(a00*a30);
   a72=(a72-a73);
-  a73=(a75*a64);
-  a72=(a72-a73);
-  a73=(a74*a64);
-  a72=(a72-a73);
-  a28=(a59*a28);
-  a28=(a28*a49);
-  a72=(a72+a28);
-  a25=(a25*a72);
-  a32=(a32+a25);
-  a25=arg[5]? arg[5][2] : 0;
-  a25=(a24*a25);
-  a25=(a36+a25);
-  a72=(a64-a69);
-  a72=(a48*a72);
-  a25=(a25+a72);
-  a62=(a62*a24);
-  a62=(a62*a42);
-  a25=(a25-a62);
-  a62=(a25*a06);
-  a56=(a56+a75);
-  a56=(a56+a74);
-  a62=(a62*a56);
-  a32=(a32+a62);
-  a62=(a23*a00);
-  a15=(a00*a15);
-  a20=(a01*a20);
-  a15=(a15+a20);
-  a20=(a50*a15);
-  a56=(a62-a20);
-  a74=(a23*a56);
-  a46=(a23*a46);
-  a30=(a30*a22);
-  a46=(a46+a30);
-  a30=(a50*a46);
-  a75=(a00*a30);
-  a74=(a74-a75);
-  a75=(a49*a15);
-  a24=(a50*a13);
-  a72=(a38+a24);
-  a66=(a66*a42);
-  a72=(a72-a66);
-  a66=(a49*a72);
-  a28=(a49*a13);
-  a73=(a69+a28);
-  a73=(a73-a64);
-  a71=(a50*a73);
-  a66=(a66-a71);
-  a71=(a75*a66);
-  a74=(a74-a71);
-  a74=(a22*a74);
-  a73=(a49*a73);
-  a71=(a50*a72);
-  a71=(a73+a71);
-  a71=(a23*a71);
-  a30=(a30-a71);
-  a71=(a00*a22);
-  a75=(a71-a75);
-  a30=(a30*a75);
-  a74=(a74+a30);
-  a72=(a50*a72);
-  a73=(a73+a72);
-  a72=(a23-a73);
-  a20=(a20*a66);
-  a30=(a56*a22);
-  a20=(a20+a30);
-  a30=(a00*a49);
-  a30=(a30*a46);
-  a20=(a20-a30);
-  a72=(a72*a20);
-  a74=(a74-a72);
-  a72=(a50*a66);
-  a20=(a00*a46);
-  a15=(a15*a73);
-  a20=(a20-a15);
-  a72=(a72*a20);
-  a74=(a74+a72);
-  a72=(a01*a46);
-  a73=(a50*a73);
-  a66=(a49*a66);
-  a73=(a73+a66);
-  a72=(a72*a73);
-  a74=(a74+a72);
-  a46=(a49*a46);
-  a46=(a46*a56);
-  a74=(a74-a46);
-  a32=(a32/a74);
+  a73=(a45*a13);
+  a22=(a46*a11);
+  a70=(a59+a22);
+  a63=(a63*a64);
+  a70=(a70-a63);
+  a63=(a45*a70);
+  a27=(a45*a11);
+  a71=(a67+a27);
+  a71=(a71-a61);
+  a69=(a46*a71);
+  a63=(a63-a69);
+  a69=(a73*a63);
+  a72=(a72-a69);
+  a72=(a20*a72);
+  a71=(a45*a71);
+  a69=(a46*a70);
+  a69=(a71+a69);
+  a69=(a21*a69);
+  a30=(a30-a69);
+  a69=(a00*a20);
+  a73=(a69-a73);
+  a30=(a30*a73);
+  a72=(a72+a30);
+  a70=(a46*a70);
+  a71=(a71+a70);
+  a70=(a21-a71);
+  a18=(a18*a63);
+  a30=(a52*a20);
+  a18=(a18+a30);
+  a30=(a00*a45);
+  a30=(a30*a42);
+  a18=(a18-a30);
+  a70=(a70*a18);
+  a72=(a72-a70);
+  a70=(a46*a63);
+  a18=(a00*a42);
+  a13=(a13*a71);
+  a18=(a18-a13);
+  a70=(a70*a18);
+  a72=(a72+a70);
+  a70=(a01*a42);
+  a71=(a46*a71);
+  a63=(a45*a63);
+  a71=(a71+a63);
+  a70=(a70*a71);
+  a72=(a72+a70);
+  a42=(a45*a42);
+  a42=(a42*a52);
+  a72=(a72-a42);
+  a32=(a32/a72);
   a32=(-a32);
   if (res[0]!=0) res[0][0]=a32;
-  a21=(a21+a31);
-  a21=(a21+a36);
-  a16=(a16-a21);
-  a16=(a16+a47);
-  a47=(a05*a48);
-  a16=(a16+a47);
-  a48=(a34*a48);
-  a16=(a16+a48);
-  a48=(a51*a14);
-  a47=(a57*a19);
-  a21=(a48-a47);
-  a31=(a38*a01);
-  a32=(a59*a31);
-  a21=(a21+a32);
-  a32=(a00*a64);
-  a46=(a59*a32);
-  a21=(a21+a46);
-  a46=(a53*a31);
-  a21=(a21+a46);
-  a32=(a53*a32);
-  a21=(a21+a32);
-  a32=(a01*a53);
-  a46=(a24*a32);
-  a21=(a21+a46);
-  a46=(a67*a01);
-  a56=(a59*a46);
-  a21=(a21-a56);
-  a56=(a69*a00);
-  a72=(a59*a56);
-  a21=(a21-a72);
-  a72=(a67*a32);
-  a21=(a21-a72);
-  a56=(a53*a56);
-  a21=(a21-a56);
-  a56=(a59*a00);
-  a72=(a28*a56);
-  a21=(a21-a72);
-  a21=(a16*a21);
-  a72=(a02*a08);
-  a73=(a01*a17);
-  a66=(a53*a73);
-  a20=(a38*a66);
-  a73=(a59*a73);
-  a15=(a38*a73);
-  a20=(a20+a15);
-  a15=(a00*a09);
-  a30=(a53*a15);
-  a75=(a38*a30);
-  a20=(a20+a75);
-  a15=(a59*a15);
-  a75=(a38*a15);
-  a20=(a20+a75);
-  a48=(a17*a48);
-  a20=(a20+a48);
-  a48=(a24*a66);
-  a20=(a20+a48);
-  a24=(a24*a30);
-  a20=(a20+a24);
-  a24=(a67*a66);
-  a20=(a20-a24);
-  a24=(a67*a73);
-  a20=(a20-a24);
-  a24=(a67*a30);
-  a20=(a20-a24);
-  a24=(a67*a15);
-  a20=(a20-a24);
-  a51=(a51*a09);
-  a51=(a51*a19);
-  a20=(a20+a51);
-  a72=(a72*a20);
-  a21=(a21+a72);
-  a72=(a03*a08);
-  a20=(a69*a66);
-  a51=(a69*a73);
-  a20=(a20+a51);
-  a51=(a69*a30);
-  a20=(a20+a51);
-  a51=(a69*a15);
-  a20=(a20+a51);
-  a09=(a09*a47);
-  a20=(a20+a09);
-  a09=(a28*a73);
-  a20=(a20+a09);
-  a28=(a28*a15);
-  a20=(a20+a28);
-  a28=(a64*a66);
-  a20=(a20-a28);
-  a28=(a64*a73);
-  a20=(a20-a28);
-  a28=(a64*a30);
-  a20=(a20-a28);
-  a28=(a64*a15);
-  a20=(a20-a28);
-  a57=(a57*a17);
-  a57=(a57*a14);
-  a20=(a20+a57);
-  a72=(a72*a20);
-  a21=(a21+a72);
-  a72=(a25*a08);
-  a66=(a66+a73);
-  a66=(a66+a30);
-  a66=(a66+a15);
-  a72=(a72*a66);
-  a21=(a21+a72);
-  a21=(a21/a74);
-  if (res[0]!=0) res[0][1]=a21;
-  a21=(a49*a62);
-  a72=(a21*a34);
-  a66=(a69*a72);
-  a62=(a50*a62);
-  a15=(a05*a62);
-  a30=(a15*a67);
-  a66=(a66+a30);
-  a62=(a34*a62);
-  a30=(a62*a38);
-  a66=(a66+a30);
-  a30=(a00*a54);
-  a73=(a30*a29);
-  a66=(a66+a73);
-  a56=(a35*a56);
-  a73=(a56*a29);
-  a66=(a66+a73);
-  a73=(a50*a23);
-  a20=(a46*a73);
-  a57=(a20*a18);
-  a66=(a66+a57);
-  a57=(a49*a71);
-  a14=(a69*a57);
-  a17=(a14*a29);
-  a66=(a66+a17);
-  a17=(a01*a49);
-  a28=(a65*a17);
-  a09=(a28*a18);
-  a66=(a66+a09);
-  a71=(a50*a71);
-  a09=(a71*a38);
-  a47=(a09*a29);
-  a66=(a66+a47);
-  a53=(a26*a53);
-  a47=(a00*a34);
-  a51=(a53*a47);
-  a66=(a66+a51);
-  a21=(a21*a05);
-  a51=(a21*a64);
-  a66=(a66+a51);
-  a47=(a47*a60);
-  a66=(a66+a47);
-  a47=(a69*a21);
-  a66=(a66-a47);
-  a47=(a15*a38);
-  a66=(a66-a47);
-  a47=(a62*a67);
-  a66=(a66-a47);
-  a26=(a26*a32);
-  a32=(a26*a18);
-  a66=(a66-a32);
-  a32=(a01*a60);
-  a47=(a32*a18);
-  a66=(a66-a47);
-  a47=(a70*a17);
-  a51=(a47*a18);
-  a66=(a66-a51);
-  a51=(a71*a67);
-  a19=(a51*a29);
-  a66=(a66-a19);
-  a19=(a31*a73);
-  a24=(a19*a18);
-  a66=(a66-a24);
-  a24=(a64*a57);
-  a48=(a24*a29);
-  a66=(a66-a48);
-  a00=(a00*a05);
-  a53=(a53*a00);
-  a66=(a66-a53);
-  a00=(a00*a60);
-  a66=(a66-a00);
-  a00=(a72*a64);
-  a66=(a66-a00);
-  a66=(a02*a66);
-  a00=(a22*a17);
-  a60=(a29*a00);
-  a53=(a69*a60);
-  a48=(a26*a34);
-  a53=(a53+a48);
-  a48=(a32*a34);
-  a53=(a53+a48);
-  a48=(a47*a34);
-  a53=(a53+a48);
-  a48=(a51*a05);
-  a53=(a53+a48);
-  a48=(a19*a34);
-  a53=(a53+a48);
-  a48=(a24*a05);
-  a53=(a53+a48);
-  a48=(a01*a18);
-  a75=(a50*a48);
-  a27=(a75*a68);
-  a53=(a53+a27);
-  a59=(a59*a35);
-  a35=(a01*a29);
-  a27=(a59*a35);
-  a53=(a53+a27);
-  a35=(a35*a54);
-  a53=(a53+a35);
-  a50=(a50*a01);
-  a35=(a50*a29);
-  a27=(a35*a63);
-  a53=(a53+a27);
-  a00=(a18*a00);
-  a27=(a64*a00);
-  a53=(a53+a27);
-  a27=(a69*a00);
-  a53=(a53-a27);
-  a27=(a60*a64);
-  a53=(a53-a27);
-  a27=(a30*a05);
-  a53=(a53-a27);
-  a27=(a56*a05);
-  a53=(a53-a27);
-  a27=(a20*a34);
-  a53=(a53-a27);
-  a27=(a14*a05);
-  a53=(a53-a27);
-  a27=(a28*a34);
-  a53=(a53-a27);
-  a27=(a09*a05);
-  a53=(a53-a27);
-  a27=(a75*a63);
-  a53=(a53-a27);
-  a59=(a59*a48);
-  a53=(a53-a59);
-  a59=(a35*a68);
-  a53=(a53-a59);
-  a54=(a54*a48);
-  a53=(a53-a54);
-  a53=(a03*a53);
-  a66=(a66+a53);
-  a30=(a30+a56);
-  a30=(a30+a20);
-  a30=(a30+a14);
-  a30=(a30+a28);
-  a30=(a30+a09);
-  a30=(a30-a26);
-  a30=(a30-a32);
-  a30=(a30-a47);
-  a30=(a30-a51);
-  a30=(a30-a19);
+  a19=(a19+a31);
+  a19=(a19+a33);
+  a14=(a14-a19);
+  a14=(a14+a43);
+  a43=(a10*a44);
+  a14=(a14+a43);
+  a44=(a41*a44);
+  a14=(a14+a44);
+  a44=(a47*a12);
+  a43=(a53*a17);
+  a19=(a44-a43);
+  a31=(a59*a01);
+  a32=(a55*a31);
+  a19=(a19+a32);
+  a32=(a00*a61);
+  a42=(a55*a32);
+  a19=(a19+a42);
+  a42=(a49*a31);
+  a19=(a19+a42);
+  a32=(a49*a32);
+  a19=(a19+a32);
+  a32=(a01*a49);
+  a42=(a22*a32);
+  a19=(a19+a42);
+  a42=(a65*a01);
+  a52=(a55*a42);
+  a19=(a19-a52);
+  a52=(a67*a00);
+  a70=(a55*a52);
+  a19=(a19-a70);
+  a70=(a65*a32);
+  a19=(a19-a70);
+  a52=(a49*a52);
+  a19=(a19-a52);
+  a52=(a55*a00);
+  a70=(a27*a52);
+  a19=(a19-a70);
+  a19=(a14*a19);
+  a70=(a02*a09);
+  a71=(a01*a15);
+  a63=(a49*a71);
+  a18=(a59*a63);
+  a71=(a55*a71);
+  a13=(a59*a71);
+  a18=(a18+a13);
+  a13=(a00*a08);
+  a30=(a49*a13);
+  a73=(a59*a30);
+  a18=(a18+a73);
+  a13=(a55*a13);
+  a73=(a59*a13);
+  a18=(a18+a73);
+  a44=(a15*a44);
+  a18=(a18+a44);
+  a44=(a22*a63);
+  a18=(a18+a44);
+  a22=(a22*a30);
+  a18=(a18+a22);
+  a22=(a65*a63);
+  a18=(a18-a22);
+  a22=(a65*a71);
+  a18=(a18-a22);
+  a22=(a65*a30);
+  a18=(a18-a22);
+  a22=(a65*a13);
+  a18=(a18-a22);
+  a47=(a47*a08);
+  a47=(a47*a17);
+  a18=(a18+a47);
+  a70=(a70*a18);
+  a19=(a19+a70);
+  a70=(a03*a09);
+  a18=(a67*a63);
+  a47=(a67*a71);
+  a18=(a18+a47);
+  a47=(a67*a30);
+  a18=(a18+a47);
+  a47=(a67*a13);
+  a18=(a18+a47);
+  a08=(a08*a43);
+  a18=(a18+a08);
+  a08=(a27*a71);
+  a18=(a18+a08);
+  a27=(a27*a13);
+  a18=(a18+a27);
+  a27=(a61*a63);
+  a18=(a18-a27);
+  a27=(a61*a71);
+  a18=(a18-a27);
+  a27=(a61*a30);
+  a18=(a18-a27);
+  a27=(a61*a13);
+  a18=(a18-a27);
+  a53=(a53*a15);
+  a53=(a53*a12);
+  a18=(a18+a53);
+  a70=(a70*a18);
+  a19=(a19+a70);
+  a70=(a23*a09);
+  a63=(a63+a71);
+  a63=(a63+a30);
+  a63=(a63+a13);
+  a70=(a70*a63);
+  a19=(a19+a70);
+  a19=(a19/a72);
+  if (res[0]!=0) res[0][1]=a19;
+  a19=(a45*a39);
+  a70=(a19*a41);
+  a63=(a67*a70);
+  a39=(a46*a39);
+  a13=(a10*a39);
+  a30=(a13*a65);
+  a63=(a63+a30);
+  a39=(a41*a39);
+  a30=(a39*a59);
+  a63=(a63+a30);
+  a30=(a00*a50);
+  a71=(a30*a29);
+  a63=(a63+a71);
+  a52=(a34*a52);
+  a71=(a52*a29);
+  a63=(a63+a71);
+  a71=(a46*a21);
+  a18=(a42*a71);
+  a53=(a18*a16);
+  a63=(a63+a53);
+  a53=(a45*a69);
+  a12=(a67*a53);
+  a15=(a12*a29);
+  a63=(a63+a15);
+  a15=(a01*a45);
+  a27=(a62*a15);
+  a08=(a27*a16);
+  a63=(a63+a08);
+  a69=(a46*a69);
+  a08=(a69*a59);
+  a43=(a08*a29);
+  a63=(a63+a43);
+  a49=(a24*a49);
+  a43=(a00*a41);
+  a47=(a49*a43);
+  a63=(a63+a47);
+  a19=(a19*a10);
+  a47=(a19*a61);
+  a63=(a63+a47);
+  a43=(a43*a56);
+  a63=(a63+a43);
+  a43=(a67*a19);
+  a63=(a63-a43);
+  a43=(a13*a59);
+  a63=(a63-a43);
+  a43=(a39*a65);
+  a63=(a63-a43);
+  a24=(a24*a32);
+  a32=(a24*a16);
+  a63=(a63-a32);
+  a32=(a01*a56);
+  a43=(a32*a16);
+  a63=(a63-a43);
+  a43=(a68*a15);
+  a47=(a43*a16);
+  a63=(a63-a47);
+  a47=(a69*a65);
+  a17=(a47*a29);
+  a63=(a63-a17);
+  a17=(a31*a71);
+  a22=(a17*a16);
+  a63=(a63-a22);
+  a22=(a61*a53);
+  a44=(a22*a29);
+  a63=(a63-a44);
+  a00=(a00*a10);
+  a49=(a49*a00);
+  a63=(a63-a49);
+  a00=(a00*a56);
+  a63=(a63-a00);
+  a00=(a70*a61);
+  a63=(a63-a00);
+  a63=(a02*a63);
+  a00=(a20*a15);
+  a56=(a29*a00);
+  a49=(a67*a56);
+  a44=(a24*a41);
+  a49=(a49+a44);
+  a44=(a32*a41);
+  a49=(a49+a44);
+  a44=(a43*a41);
+  a49=(a49+a44);
+  a44=(a47*a10);
+  a49=(a49+a44);
+  a44=(a17*a41);
+  a49=(a49+a44);
+  a44=(a22*a10);
+  a49=(a49+a44);
+  a44=(a01*a16);
+  a73=(a46*a44);
+  a26=(a73*a66);
+  a49=(a49+a26);
+  a55=(a55*a34);
+  a34=(a01*a29);
+  a26=(a55*a34);
+  a49=(a49+a26);
+  a34=(a34*a50);
+  a49=(a49+a34);
+  a46=(a46*a01);
+  a34=(a46*a29);
+  a26=(a34*a60);
+  a49=(a49+a26);
+  a00=(a16*a00);
+  a26=(a61*a00);
+  a49=(a49+a26);
+  a26=(a67*a00);
+  a49=(a49-a26);
+  a26=(a56*a61);
+  a49=(a49-a26);
+  a26=(a30*a10);
+  a49=(a49-a26);
+  a26=(a52*a10);
+  a49=(a49-a26);
+  a26=(a18*a41);
+  a49=(a49-a26);
+  a26=(a12*a10);
+  a49=(a49-a26);
+  a26=(a27*a41);
+  a49=(a49-a26);
+  a26=(a08*a10);
+  a49=(a49-a26);
+  a26=(a73*a60);
+  a49=(a49-a26);
+  a55=(a55*a44);
+  a49=(a49-a55);
+  a55=(a34*a66);
+  a49=(a49-a55);
+  a50=(a50*a44);
+  a49=(a49-a50);
+  a49=(a03*a49);
+  a63=(a63+a49);
+  a30=(a30+a52);
+  a30=(a30+a18);
+  a30=(a30+a12);
+  a30=(a30+a27);
+  a30=(a30+a08);
   a30=(a30-a24);
-  a30=(a16*a30);
-  a66=(a66+a30);
-  a00=(a15+a00);
-  a30=(a05*a57);
+  a30=(a30-a32);
+  a30=(a30-a43);
+  a30=(a30-a47);
+  a30=(a30-a17);
+  a30=(a30-a22);
+  a30=(a14*a30);
+  a63=(a63+a30);
+  a00=(a13+a00);
+  a30=(a10*a53);
   a00=(a00+a30);
-  a00=(a00-a60);
-  a60=(a71*a29);
-  a00=(a00-a60);
-  a00=(a00-a62);
-  a48=(a73*a48);
-  a00=(a00+a48);
-  a48=(a23*a17);
-  a24=(a48*a34);
-  a00=(a00-a24);
-  a00=(a25*a00);
-  a66=(a66-a00);
-  a66=(a66/a74);
-  if (res[0]!=0) res[0][2]=a66;
-  a66=(a69*a60);
-  a00=(a69*a62);
-  a66=(a66+a00);
-  a00=(a15*a64);
-  a66=(a66+a00);
-  a00=(a21*a38);
-  a66=(a66+a00);
-  a00=(a72*a67);
-  a66=(a66+a00);
-  a00=(a75*a65);
-  a66=(a66+a00);
-  a00=(a67*a57);
-  a24=(a00*a29);
-  a66=(a66+a24);
-  a23=(a23*a49);
-  a31=(a23*a31);
-  a49=(a31*a18);
-  a66=(a66+a49);
-  a15=(a69*a15);
-  a66=(a66-a15);
-  a60=(a60*a64);
-  a66=(a66-a60);
-  a62=(a62*a64);
-  a66=(a66-a62);
-  a62=(a21*a67);
-  a66=(a66-a62);
-  a62=(a72*a38);
-  a66=(a66-a62);
-  a62=(a75*a70);
-  a66=(a66-a62);
-  a23=(a23*a46);
-  a46=(a23*a18);
-  a66=(a66-a46);
-  a46=(a38*a57);
-  a62=(a46*a29);
-  a66=(a66-a62);
-  a02=(a02*a66);
-  a35=(a35*a22);
-  a66=(a69*a35);
-  a75=(a75*a22);
-  a22=(a75*a64);
-  a66=(a66+a22);
-  a22=(a23*a34);
-  a66=(a66+a22);
-  a70=(a50*a70);
-  a22=(a70*a34);
-  a66=(a66+a22);
-  a22=(a71*a64);
-  a62=(a22*a05);
-  a66=(a66+a62);
-  a62=(a18*a17);
-  a60=(a62*a63);
-  a66=(a66+a60);
-  a17=(a29*a17);
-  a60=(a17*a68);
-  a66=(a66+a60);
-  a38=(a38*a30);
-  a66=(a66+a38);
-  a38=(a69*a75);
-  a66=(a66-a38);
-  a64=(a35*a64);
-  a66=(a66-a64);
-  a69=(a69*a71);
-  a64=(a69*a05);
-  a66=(a66-a64);
-  a64=(a31*a34);
-  a66=(a66-a64);
-  a50=(a50*a65);
-  a65=(a50*a34);
-  a66=(a66-a65);
-  a62=(a62*a68);
-  a66=(a66-a62);
-  a17=(a17*a63);
-  a66=(a66-a17);
-  a67=(a67*a30);
-  a66=(a66-a67);
-  a03=(a03*a66);
-  a02=(a02+a03);
-  a00=(a00+a69);
-  a00=(a00+a31);
-  a00=(a00+a50);
-  a00=(a00-a23);
-  a00=(a00-a70);
-  a00=(a00-a46);
+  a00=(a00-a56);
+  a56=(a69*a29);
+  a00=(a00-a56);
+  a00=(a00-a39);
+  a44=(a71*a44);
+  a00=(a00+a44);
+  a44=(a21*a15);
+  a22=(a44*a41);
   a00=(a00-a22);
-  a16=(a16*a00);
-  a02=(a02+a16);
-  a72=(a72+a75);
-  a72=(a72-a21);
-  a72=(a72-a35);
-  a71=(a71*a05);
-  a72=(a72+a71);
-  a29=(a29*a57);
-  a72=(a72+a29);
-  a48=(a48*a18);
-  a72=(a72-a48);
-  a01=(a01*a34);
-  a01=(a01*a73);
-  a72=(a72-a01);
-  a25=(a25*a72);
-  a02=(a02-a25);
-  a02=(a02/a74);
+  a00=(a23*a00);
+  a63=(a63-a00);
+  a63=(a63/a72);
+  if (res[0]!=0) res[0][2]=a63;
+  a63=(a67*a56);
+  a00=(a67*a39);
+  a63=(a63+a00);
+  a00=(a13*a61);
+  a63=(a63+a00);
+  a00=(a19*a59);
+  a63=(a63+a00);
+  a00=(a70*a65);
+  a63=(a63+a00);
+  a00=(a73*a62);
+  a63=(a63+a00);
+  a00=(a65*a53);
+  a22=(a00*a29);
+  a63=(a63+a22);
+  a21=(a21*a45);
+  a31=(a21*a31);
+  a45=(a31*a16);
+  a63=(a63+a45);
+  a13=(a67*a13);
+  a63=(a63-a13);
+  a56=(a56*a61);
+  a63=(a63-a56);
+  a39=(a39*a61);
+  a63=(a63-a39);
+  a39=(a19*a65);
+  a63=(a63-a39);
+  a39=(a70*a59);
+  a63=(a63-a39);
+  a39=(a73*a68);
+  a63=(a63-a39);
+  a21=(a21*a42);
+  a42=(a21*a16);
+  a63=(a63-a42);
+  a42=(a59*a53);
+  a39=(a42*a29);
+  a63=(a63-a39);
+  a02=(a02*a63);
+  a34=(a34*a20);
+  a63=(a67*a34);
+  a73=(a73*a20);
+  a20=(a73*a61);
+  a63=(a63+a20);
+  a20=(a21*a41);
+  a63=(a63+a20);
+  a68=(a46*a68);
+  a20=(a68*a41);
+  a63=(a63+a20);
+  a20=(a69*a61);
+  a39=(a20*a10);
+  a63=(a63+a39);
+  a39=(a16*a15);
+  a56=(a39*a60);
+  a63=(a63+a56);
+  a15=(a29*a15);
+  a56=(a15*a66);
+  a63=(a63+a56);
+  a59=(a59*a30);
+  a63=(a63+a59);
+  a59=(a67*a73);
+  a63=(a63-a59);
+  a61=(a34*a61);
+  a63=(a63-a61);
+  a67=(a67*a69);
+  a61=(a67*a10);
+  a63=(a63-a61);
+  a61=(a31*a41);
+  a63=(a63-a61);
+  a46=(a46*a62);
+  a62=(a46*a41);
+  a63=(a63-a62);
+  a39=(a39*a66);
+  a63=(a63-a39);
+  a15=(a15*a60);
+  a63=(a63-a15);
+  a65=(a65*a30);
+  a63=(a63-a65);
+  a03=(a03*a63);
+  a02=(a02+a03);
+  a00=(a00+a67);
+  a00=(a00+a31);
+  a00=(a00+a46);
+  a00=(a00-a21);
+  a00=(a00-a68);
+  a00=(a00-a42);
+  a00=(a00-a20);
+  a14=(a14*a00);
+  a02=(a02+a14);
+  a70=(a70+a73);
+  a70=(a70-a19);
+  a70=(a70-a34);
+  a69=(a69*a10);
+  a70=(a70+a69);
+  a29=(a29*a53);
+  a70=(a70+a29);
+  a44=(a44*a16);
+  a70=(a70-a44);
+  a01=(a01*a41);
+  a01=(a01*a71);
+  a70=(a70-a01);
+  a23=(a23*a70);
+  a02=(a02-a23);
+  a02=(a02/a72);
   if (res[1]!=0) res[1][0]=a02;
-  if (res[2]!=0) res[2][0]=a36;
-  if (res[3]!=0) res[3][0]=a39;
-  a12=(-a12);
-  if (res[4]!=0) res[4][0]=a12;
-  a11=(-a11);
-  if (res[4]!=0) res[4][1]=a11;
-  if (res[5]!=0) res[5][0]=a33;
-  a10=(a10+a13);
-  if (res[5]!=0) res[5][1]=a10;
-  a13=cos(a07);
-  a13=(a08*a13);
-  a04=cos(a04);
-  a06=(a06*a04);
-  a06=(a13-a06);
-  if (res[5]!=0) res[5][2]=a06;
-  a07=sin(a07);
-  a08=(a08*a07);
-  a10=(a10-a08);
-  a40=(a40+a10);
-  if (res[5]!=0) res[5][3]=a40;
-  a45=(a45+a37);
-  a45=(a45-a44);
-  a44=cos(a45);
-  a44=(a42*a44);
-  a44=(a13-a44);
-  a37=cos(a43);
-  a37=(a41*a37);
-  a37=(a44+a37);
-  if (res[5]!=0) res[5][4]=a37;
-  a45=sin(a45);
-  a42=(a42*a45);
-  a42=(a10+a42);
-  a43=sin(a43);
-  a41=(a41*a43);
-  a41=(a42+a41);
-  if (res[5]!=0) res[5][5]=a41;
-  if (res[5]!=0) res[5][6]=a44;
-  if (res[5]!=0) res[5][7]=a42;
-  if (res[5]!=0) res[5][8]=a13;
-  if (res[5]!=0) res[5][9]=a10;
+  if (res[2]!=0) res[2][0]=a33;
+  if (res[3]!=0) res[3][0]=a36;
+  a07=(-a07);
+  if (res[4]!=0) res[4][0]=a07;
+  a06=(-a06);
+  if (res[4]!=0) res[4][1]=a06;
+  if (res[5]!=0) res[5][0]=a35;
+  a05=(a05+a11);
+  if (res[5]!=0) res[5][1]=a05;
+  a11=cos(a04);
+  a11=(a09*a11);
+  a25=cos(a25);
+  a28=(a28*a25);
+  a28=(a11-a28);
+  if (res[5]!=0) res[5][2]=a28;
+  a04=sin(a04);
+  a09=(a09*a04);
+  a05=(a05-a09);
+  a37=(a37+a05);
+  if (res[5]!=0) res[5][3]=a37;
+  a37=arg[0]? arg[0][9] : 0;
+  a37=(a37-a38);
+  a38=cos(a37);
+  a38=(a64*a38);
+  a38=(a11-a38);
+  a09=cos(a40);
+  a09=(a58*a09);
+  a09=(a38+a09);
+  if (res[5]!=0) res[5][4]=a09;
+  a37=sin(a37);
+  a64=(a64*a37);
+  a64=(a05+a64);
+  a40=sin(a40);
+  a58=(a58*a40);
+  a58=(a64+a58);
+  if (res[5]!=0) res[5][5]=a58;
+  if (res[5]!=0) res[5][6]=a38;
+  if (res[5]!=0) res[5][7]=a64;
+  if (res[5]!=0) res[5][8]=a11;
+  if (res[5]!=0) res[5][9]=a05;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f26(arg, res, iw, w, mem);
+  return casadi_f36(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C_checkout(void) {
@@ -6871,7 +8099,7 @@ CASADI_SYMBOL_EXPORT void step_rows_C_incref(void) {
 CASADI_SYMBOL_EXPORT void step_rows_C_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_C_n_in(void) { return 7;}
+CASADI_SYMBOL_EXPORT casadi_int step_rows_C_n_in(void) { return 8;}
 
 CASADI_SYMBOL_EXPORT casadi_int step_rows_C_n_out(void) { return 6;}
 
@@ -6883,13 +8111,14 @@ CASADI_SYMBOL_EXPORT casadi_real step_rows_C_default_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const char* step_rows_C_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "geom";
-    case 1: return "h";
-    case 2: return "angles";
-    case 3: return "M_k0";
-    case 4: return "spring";
-    case 5: return "loads";
-    case 6: return "T";
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "angles";
+    case 4: return "M_k0";
+    case 5: return "spring";
+    case 6: return "loads";
+    case 7: return "T";
     default: return 0;
   }
 }
@@ -6908,13 +8137,14 @@ CASADI_SYMBOL_EXPORT const char* step_rows_C_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s1;
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
     case 2: return casadi_s1;
-    case 3: return casadi_s3;
-    case 4: return casadi_s1;
+    case 3: return casadi_s1;
+    case 4: return casadi_s3;
     case 5: return casadi_s1;
     case 6: return casadi_s1;
+    case 7: return casadi_s1;
     default: return 0;
   }
 }
@@ -6932,7 +8162,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 7;
+  if (sz_arg) *sz_arg = 8;
   if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -6940,31 +8170,32 @@ CASADI_SYMBOL_EXPORT int step_rows_C_work(casadi_int *sz_arg, casadi_int* sz_res
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* map4096_step_rows_C:(geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map4096_step_rows_C:(c[10x4096],geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
+static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
-  arg1 = arg+7;
-  for (i=0; i<7; ++i) arg1[i]=arg[i];
+  arg1 = arg+8;
+  for (i=0; i<8; ++i) arg1[i]=arg[i];
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=7;
-    if (arg1[1]) arg1[1]+=3;
+    if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=10;
+    if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
-    if (arg1[3]) arg1[3]+=1;
-    if (arg1[4]) arg1[4]+=3;
+    if (arg1[3]) arg1[3]+=3;
+    if (arg1[4]) arg1[4]+=1;
     if (arg1[5]) arg1[5]+=3;
     if (arg1[6]) arg1[6]+=3;
+    if (arg1[7]) arg1[7]+=3;
     if (res1[0]) res1[0]+=3;
     if (res1[1]) res1[1]+=1;
     if (res1[2]) res1[2]+=1;
@@ -6975,69 +8206,77 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* step_rows_C_map4096:(geom[7],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3],loads[3],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_rows_C_map4096:(c[10],geom[7],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3],loads[3],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
+static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+6, *w00=w+78, *w01=w+85, *w05=w+28757, *w06=w+28760, *w07=w+41048, *w09=w+53336, *w10=w+65624, *w11=w+69720, *w12=w+73816, *w13=w+77912, *w14=w+86104;
-  const casadi_real **arg1=arg+7, *wr02, *wr03, *wr04, *wr08;
+  casadi_real **res1=res+6, *w01=w+76, *w02=w+41036, *w03=w+41043, *w07=w+69715, *w08=w+69718, *w09=w+82006, *w11=w+94294, *w12=w+106582, *w13=w+110678, *w14=w+114774, *w15=w+118870;
+  casadi_real *w16=w+127062;
+  const casadi_real **arg1=arg+8, *wr00, *wr04, *wr05, *wr06, *wr10;
   /* #0: @0 = input[0][0] */
-  casadi_copy(arg[0], 7, w00);
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
   /* #1: @1 = repmat(@0, 4096) */
   for (i=0;i<4096;++i) {
-    casadi_copy(w00, 7, w01+ i*7);
+    casadi_copy(wr00, 10, w01+ i*10);
   }
   /* #2: @2 = input[1][0] */
-  wr02 = arg[1] ? arg[1] : casadi_zeros;
-  /* #3: @3 = input[2][0] */
-  wr03 = arg[2] ? arg[2] : casadi_zeros;
-  /* #4: @4 = input[3][0] */
-  wr04 = arg[3] ? arg[3] : casadi_zeros;
-  /* #5: @5 = input[4][0] */
-  casadi_copy(arg[4], 3, w05);
-  /* #6: @6 = repmat(@5, 4096) */
+  casadi_copy(arg[1], 7, w02);
+  /* #3: @3 = repmat(@2, 4096) */
   for (i=0;i<4096;++i) {
-    casadi_copy(w05, 3, w06+ i*3);
+    casadi_copy(w02, 7, w03+ i*7);
   }
-  /* #7: @5 = input[5][0] */
-  casadi_copy(arg[5], 3, w05);
-  /* #8: @7 = repmat(@5, 4096) */
+  /* #4: @4 = input[2][0] */
+  wr04 = arg[2] ? arg[2] : casadi_zeros;
+  /* #5: @5 = input[3][0] */
+  wr05 = arg[3] ? arg[3] : casadi_zeros;
+  /* #6: @6 = input[4][0] */
+  wr06 = arg[4] ? arg[4] : casadi_zeros;
+  /* #7: @7 = input[5][0] */
+  casadi_copy(arg[5], 3, w07);
+  /* #8: @8 = repmat(@7, 4096) */
   for (i=0;i<4096;++i) {
-    casadi_copy(w05, 3, w07+ i*3);
+    casadi_copy(w07, 3, w08+ i*3);
   }
-  /* #9: @8 = input[6][0] */
-  wr08 = arg[6] ? arg[6] : casadi_zeros;
-  /* #10: {@9, @10, @11, @12, @13, @14} = map4096_step_rows_C(@1, @2, @3, @4, @6, @7, @8) */
+  /* #9: @7 = input[6][0] */
+  casadi_copy(arg[6], 3, w07);
+  /* #10: @9 = repmat(@7, 4096) */
+  for (i=0;i<4096;++i) {
+    casadi_copy(w07, 3, w09+ i*3);
+  }
+  /* #11: @10 = input[7][0] */
+  wr10 = arg[7] ? arg[7] : casadi_zeros;
+  /* #12: {@11, @12, @13, @14, @15, @16} = map4096_step_rows_C(@1, @3, @4, @5, @6, @8, @9, @10) */
   arg1[0]=w01;
-  arg1[1]=wr02;
-  arg1[2]=wr03;
-  arg1[3]=wr04;
-  arg1[4]=w06;
-  arg1[5]=w07;
-  arg1[6]=wr08;
-  res1[0]=w09;
-  res1[1]=w10;
-  res1[2]=w11;
-  res1[3]=w12;
-  res1[4]=w13;
-  res1[5]=w14;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
-  /* #11: output[0][0] = @9 */
-  casadi_copy(w09, 12288, res[0]);
-  /* #12: output[1][0] = @10 */
-  casadi_copy(w10, 4096, res[1]);
-  /* #13: output[2][0] = @11 */
-  casadi_copy(w11, 4096, res[2]);
-  /* #14: output[3][0] = @12 */
-  casadi_copy(w12, 4096, res[3]);
-  /* #15: output[4][0] = @13 */
-  casadi_copy(w13, 8192, res[4]);
-  /* #16: output[5][0] = @14 */
-  casadi_copy(w14, 40960, res[5]);
+  arg1[1]=w03;
+  arg1[2]=wr04;
+  arg1[3]=wr05;
+  arg1[4]=wr06;
+  arg1[5]=w08;
+  arg1[6]=w09;
+  arg1[7]=wr10;
+  res1[0]=w11;
+  res1[1]=w12;
+  res1[2]=w13;
+  res1[3]=w14;
+  res1[4]=w15;
+  res1[5]=w16;
+  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
+  /* #13: output[0][0] = @11 */
+  casadi_copy(w11, 12288, res[0]);
+  /* #14: output[1][0] = @12 */
+  casadi_copy(w12, 4096, res[1]);
+  /* #15: output[2][0] = @13 */
+  casadi_copy(w13, 4096, res[2]);
+  /* #16: output[3][0] = @14 */
+  casadi_copy(w14, 4096, res[3]);
+  /* #17: output[4][0] = @15 */
+  casadi_copy(w15, 8192, res[4]);
+  /* #18: output[5][0] = @16 */
+  casadi_copy(w16, 40960, res[5]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f27(arg, res, iw, w, mem);
+  return casadi_f37(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C_map4096_checkout(void) {
@@ -7053,7 +8292,7 @@ CASADI_SYMBOL_EXPORT void step_rows_C_map4096_incref(void) {
 CASADI_SYMBOL_EXPORT void step_rows_C_map4096_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_C_map4096_n_in(void) { return 7;}
+CASADI_SYMBOL_EXPORT casadi_int step_rows_C_map4096_n_in(void) { return 8;}
 
 CASADI_SYMBOL_EXPORT casadi_int step_rows_C_map4096_n_out(void) { return 6;}
 
@@ -7065,13 +8304,14 @@ CASADI_SYMBOL_EXPORT casadi_real step_rows_C_map4096_default_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const char* step_rows_C_map4096_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "geom";
-    case 1: return "h";
-    case 2: return "angles";
-    case 3: return "M_k0";
-    case 4: return "spring";
-    case 5: return "loads";
-    case 6: return "T";
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "angles";
+    case 4: return "M_k0";
+    case 5: return "spring";
+    case 6: return "loads";
+    case 7: return "T";
     default: return 0;
   }
 }
@@ -7090,63 +8330,65 @@ CASADI_SYMBOL_EXPORT const char* step_rows_C_map4096_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_map4096_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s7;
-    case 2: return casadi_s7;
-    case 3: return casadi_s9;
-    case 4: return casadi_s1;
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
+    case 2: return casadi_s8;
+    case 3: return casadi_s8;
+    case 4: return casadi_s10;
     case 5: return casadi_s1;
-    case 6: return casadi_s7;
+    case 6: return casadi_s1;
+    case 7: return casadi_s8;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_map4096_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
-    case 1: return casadi_s9;
-    case 2: return casadi_s9;
-    case 3: return casadi_s9;
-    case 4: return casadi_s13;
-    case 5: return casadi_s14;
+    case 0: return casadi_s8;
+    case 1: return casadi_s10;
+    case 2: return casadi_s10;
+    case 3: return casadi_s10;
+    case 4: return casadi_s16;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 21;
+  if (sz_arg) *sz_arg = 24;
   if (sz_res) *sz_res = 18;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 127064;
+  if (sz_w) *sz_w = 168022;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 24*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 18*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 127064*sizeof(casadi_real);
+  if (sz_w) *sz_w = 168022*sizeof(casadi_real);
   return 0;
 }
 
-/* map128_step_rows_C:(geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
-static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map128_step_rows_C:(c[10x128],geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
-  arg1 = arg+7;
-  for (i=0; i<7; ++i) arg1[i]=arg[i];
+  arg1 = arg+8;
+  for (i=0; i<8; ++i) arg1[i]=arg[i];
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=7;
-    if (arg1[1]) arg1[1]+=3;
+    if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=10;
+    if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
-    if (arg1[3]) arg1[3]+=1;
-    if (arg1[4]) arg1[4]+=3;
+    if (arg1[3]) arg1[3]+=3;
+    if (arg1[4]) arg1[4]+=1;
     if (arg1[5]) arg1[5]+=3;
     if (arg1[6]) arg1[6]+=3;
+    if (arg1[7]) arg1[7]+=3;
     if (res1[0]) res1[0]+=3;
     if (res1[1]) res1[1]+=1;
     if (res1[2]) res1[2]+=1;
@@ -7157,69 +8399,77 @@ static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* step_rows_C_map128:(geom[7],h[3x128],angles[3x128],M_k0[1x128],spring[3],loads[3],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
-static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_rows_C_map128:(c[10],geom[7],h[3x128],angles[3x128],M_k0[1x128],spring[3],loads[3],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+6, *w00=w+78, *w01=w+85, *w05=w+981, *w06=w+984, *w07=w+1368, *w09=w+1752, *w10=w+2136, *w11=w+2264, *w12=w+2392, *w13=w+2520, *w14=w+2776;
-  const casadi_real **arg1=arg+7, *wr02, *wr03, *wr04, *wr08;
+  casadi_real **res1=res+6, *w01=w+76, *w02=w+1356, *w03=w+1363, *w07=w+2259, *w08=w+2262, *w09=w+2646, *w11=w+3030, *w12=w+3414, *w13=w+3542, *w14=w+3670, *w15=w+3798;
+  casadi_real *w16=w+4054;
+  const casadi_real **arg1=arg+8, *wr00, *wr04, *wr05, *wr06, *wr10;
   /* #0: @0 = input[0][0] */
-  casadi_copy(arg[0], 7, w00);
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
   /* #1: @1 = repmat(@0, 128) */
   for (i=0;i<128;++i) {
-    casadi_copy(w00, 7, w01+ i*7);
+    casadi_copy(wr00, 10, w01+ i*10);
   }
   /* #2: @2 = input[1][0] */
-  wr02 = arg[1] ? arg[1] : casadi_zeros;
-  /* #3: @3 = input[2][0] */
-  wr03 = arg[2] ? arg[2] : casadi_zeros;
-  /* #4: @4 = input[3][0] */
-  wr04 = arg[3] ? arg[3] : casadi_zeros;
-  /* #5: @5 = input[4][0] */
-  casadi_copy(arg[4], 3, w05);
-  /* #6: @6 = repmat(@5, 128) */
+  casadi_copy(arg[1], 7, w02);
+  /* #3: @3 = repmat(@2, 128) */
   for (i=0;i<128;++i) {
-    casadi_copy(w05, 3, w06+ i*3);
+    casadi_copy(w02, 7, w03+ i*7);
   }
-  /* #7: @5 = input[5][0] */
-  casadi_copy(arg[5], 3, w05);
-  /* #8: @7 = repmat(@5, 128) */
+  /* #4: @4 = input[2][0] */
+  wr04 = arg[2] ? arg[2] : casadi_zeros;
+  /* #5: @5 = input[3][0] */
+  wr05 = arg[3] ? arg[3] : casadi_zeros;
+  /* #6: @6 = input[4][0] */
+  wr06 = arg[4] ? arg[4] : casadi_zeros;
+  /* #7: @7 = input[5][0] */
+  casadi_copy(arg[5], 3, w07);
+  /* #8: @8 = repmat(@7, 128) */
   for (i=0;i<128;++i) {
-    casadi_copy(w05, 3, w07+ i*3);
+    casadi_copy(w07, 3, w08+ i*3);
   }
-  /* #9: @8 = input[6][0] */
-  wr08 = arg[6] ? arg[6] : casadi_zeros;
-  /* #10: {@9, @10, @11, @12, @13, @14} = map128_step_rows_C(@1, @2, @3, @4, @6, @7, @8) */
+  /* #9: @7 = input[6][0] */
+  casadi_copy(arg[6], 3, w07);
+  /* #10: @9 = repmat(@7, 128) */
+  for (i=0;i<128;++i) {
+    casadi_copy(w07, 3, w09+ i*3);
+  }
+  /* #11: @10 = input[7][0] */
+  wr10 = arg[7] ? arg[7] : casadi_zeros;
+  /* #12: {@11, @12, @13, @14, @15, @16} = map128_step_rows_C(@1, @3, @4, @5, @6, @8, @9, @10) */
   arg1[0]=w01;
-  arg1[1]=wr02;
-  arg1[2]=wr03;
-  arg1[3]=wr04;
-  arg1[4]=w06;
-  arg1[5]=w07;
-  arg1[6]=wr08;
-  res1[0]=w09;
-  res1[1]=w10;
-  res1[2]=w11;
-  res1[3]=w12;
-  res1[4]=w13;
-  res1[5]=w14;
-  if (casadi_f30(arg1, res1, iw, w, 0)) return 1;
-  /* #11: output[0][0] = @9 */
-  casadi_copy(w09, 384, res[0]);
-  /* #12: output[1][0] = @10 */
-  casadi_copy(w10, 128, res[1]);
-  /* #13: output[2][0] = @11 */
-  casadi_copy(w11, 128, res[2]);
-  /* #14: output[3][0] = @12 */
-  casadi_copy(w12, 128, res[3]);
-  /* #15: output[4][0] = @13 */
-  casadi_copy(w13, 256, res[4]);
-  /* #16: output[5][0] = @14 */
-  casadi_copy(w14, 1280, res[5]);
+  arg1[1]=w03;
+  arg1[2]=wr04;
+  arg1[3]=wr05;
+  arg1[4]=wr06;
+  arg1[5]=w08;
+  arg1[6]=w09;
+  arg1[7]=wr10;
+  res1[0]=w11;
+  res1[1]=w12;
+  res1[2]=w13;
+  res1[3]=w14;
+  res1[4]=w15;
+  res1[5]=w16;
+  if (casadi_f40(arg1, res1, iw, w, 0)) return 1;
+  /* #13: output[0][0] = @11 */
+  casadi_copy(w11, 384, res[0]);
+  /* #14: output[1][0] = @12 */
+  casadi_copy(w12, 128, res[1]);
+  /* #15: output[2][0] = @13 */
+  casadi_copy(w13, 128, res[2]);
+  /* #16: output[3][0] = @14 */
+  casadi_copy(w14, 128, res[3]);
+  /* #17: output[4][0] = @15 */
+  casadi_copy(w15, 256, res[4]);
+  /* #18: output[5][0] = @16 */
+  casadi_copy(w16, 1280, res[5]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f29(arg, res, iw, w, mem);
+  return casadi_f39(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C_map128_checkout(void) {
@@ -7235,7 +8485,7 @@ CASADI_SYMBOL_EXPORT void step_rows_C_map128_incref(void) {
 CASADI_SYMBOL_EXPORT void step_rows_C_map128_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_C_map128_n_in(void) { return 7;}
+CASADI_SYMBOL_EXPORT casadi_int step_rows_C_map128_n_in(void) { return 8;}
 
 CASADI_SYMBOL_EXPORT casadi_int step_rows_C_map128_n_out(void) { return 6;}
 
@@ -7247,13 +8497,14 @@ CASADI_SYMBOL_EXPORT casadi_real step_rows_C_map128_default_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const char* step_rows_C_map128_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "geom";
-    case 1: return "h";
-    case 2: return "angles";
-    case 3: return "M_k0";
-    case 4: return "spring";
-    case 5: return "loads";
-    case 6: return "T";
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "h";
+    case 3: return "angles";
+    case 4: return "M_k0";
+    case 5: return "spring";
+    case 6: return "loads";
+    case 7: return "T";
     default: return 0;
   }
 }
@@ -7272,42 +8523,178 @@ CASADI_SYMBOL_EXPORT const char* step_rows_C_map128_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_map128_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s0;
-    case 1: return casadi_s10;
-    case 2: return casadi_s10;
-    case 3: return casadi_s12;
-    case 4: return casadi_s1;
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
+    case 2: return casadi_s11;
+    case 3: return casadi_s11;
+    case 4: return casadi_s13;
     case 5: return casadi_s1;
-    case 6: return casadi_s10;
+    case 6: return casadi_s1;
+    case 7: return casadi_s11;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_map128_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s15;
-    case 5: return casadi_s16;
+    case 0: return casadi_s11;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s18;
+    case 5: return casadi_s19;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 21;
+  if (sz_arg) *sz_arg = 24;
   if (sz_res) *sz_res = 18;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 4056;
+  if (sz_w) *sz_w = 5334;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 24*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 18*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 4056*sizeof(casadi_real);
+  if (sz_w) *sz_w = 5334*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_rows_C_consts:(geom[7],spring[3],loads[3])->(c[10]) */
+static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3, a4, a5, a6;
+  a0=arg[0]? arg[0][0] : 0;
+  a1=arg[0]? arg[0][1] : 0;
+  a2=arg[0]? arg[0][5] : 0;
+  a3=cos(a2);
+  a3=(a1*a3);
+  a0=(a0-a3);
+  a3=casadi_sq(a0);
+  a2=sin(a2);
+  a4=casadi_sq(a2);
+  a5=casadi_sq(a1);
+  a4=(a4*a5);
+  a3=(a3+a4);
+  a3=sqrt(a3);
+  if (res[0]!=0) res[0][0]=a3;
+  a2=(a2*a1);
+  a2=(-a2);
+  a2=atan2(a2,a0);
+  if (res[0]!=0) res[0][1]=a2;
+  a2=arg[0]? arg[0][2] : 0;
+  a0=arg[0]? arg[0][3] : 0;
+  a1=arg[0]? arg[0][6] : 0;
+  a3=cos(a1);
+  a3=(a0*a3);
+  a2=(a2-a3);
+  a3=casadi_sq(a2);
+  a4=sin(a1);
+  a5=casadi_sq(a4);
+  a6=casadi_sq(a0);
+  a5=(a5*a6);
+  a3=(a3+a5);
+  a3=sqrt(a3);
+  if (res[0]!=0) res[0][2]=a3;
+  a4=(a4*a0);
+  a4=atan2(a4,a2);
+  if (res[0]!=0) res[0][3]=a4;
+  a2=-3.1415926535897931e+00;
+  a2=(a1+a2);
+  if (res[0]!=0) res[0][4]=a2;
+  a2=0.;
+  a0=arg[1]? arg[1][2] : 0;
+  a2=(a2<a0);
+  if (res[0]!=0) res[0][5]=a2;
+  a2=(!a2);
+  if (res[0]!=0) res[0][6]=a2;
+  a2=3.;
+  a0=arg[2]? arg[2][1] : 0;
+  a2=(a2*a0);
+  if (res[0]!=0) res[0][7]=a2;
+  a2=arg[2]? arg[2][0] : 0;
+  a0=arg[2]? arg[2][2] : 0;
+  a2=(a2*a0);
+  if (res[0]!=0) res[0][8]=a2;
+  a4=(a4+a1);
+  if (res[0]!=0) res[0][9]=a4;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f41(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_consts_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_C_consts_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_C_consts_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_rows_C_consts_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_C_consts_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_rows_C_consts_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_rows_C_consts_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_C_consts_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "spring";
+    case 2: return "loads";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_rows_C_consts_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_consts_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_consts_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_rows_C_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 

@@ -400,7 +400,8 @@ def evaluate_rows(
     Parameters
     ----------
     name : a function of the manifest with ``row_inputs``
-    shared : {input name: 1-D float64 array}, the inputs common to all rows
+    shared : {input name: 1-D float64 array}, the inputs common to all rows (without
+        ``c``: a hoisted kernel's ``<name>_consts`` is evaluated here)
     rows : {input name: C-contiguous float64 array of shape (n_rows, size)}
     n_rows : int
 
@@ -414,6 +415,11 @@ def evaluate_rows(
     """
     f = kernel(name)
     names_in = f.name_in()
+    consts = manifest()["functions"][name].get("consts")
+    if consts is not None:  # the shared-input-only parts, once per batch
+        fc = kernel(consts)
+        flat = [x for nm in fc.name_in() for x in np.asarray(shared[nm], dtype=float).ravel()]
+        shared = {**shared, "c": np.array(scalar(consts)(flat))}
     args = []
     for i, nm in enumerate(names_in):
         if nm in rows:

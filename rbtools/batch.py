@@ -1,7 +1,7 @@
 """Batch evaluation: poses and reactions over arrays of contacts (N rows at once).
 
 The same generated functions as the scalar API (``generated/pose_rows``,
-``reactions_rows``: compositions of ``pose`` and ``vertical``), evaluated in chunks on
+``reactions_rows_<line>``: compositions of ``pose`` and ``vertical``), evaluated in chunks on
 numpy memory without copies, on the active backend (:func:`rbtools.backend`).  A row
 agrees with the scalar :func:`rbtools.solve_pose` / :func:`rbtools.static_reactions` to
 rounding (tested to 1e-12).
@@ -216,9 +216,9 @@ def reactions_batch(
     """
     H, A = _contacts(h, alpha)
     n = H.shape[0]
+    line_factor(line)  # validates line
     shared = {
         "geom": _shared_geom(rover),
-        "lam": np.array([line_factor(line)]),
         "loads": np.array(loads(rover, mass_model)),
         "spring": np.array(
             [
@@ -229,7 +229,7 @@ def reactions_batch(
             ]
         ),
     }
-    out = evaluate_rows("reactions_rows", shared, {"h": H, "alpha": A}, n)
+    out = evaluate_rows(f"reactions_rows_{line}", shared, {"h": H, "alpha": A}, n)
     status = out["status"]
     if status.any():
         bits = status.astype(np.int64)

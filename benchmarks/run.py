@@ -292,6 +292,8 @@ def bench_scalar(repeat: int) -> dict:
         lat(f"solve_pose [{be}]", lambda h=h, a=a: rb.solve_pose(r, h, a), 20000)
         lat(f"static_reactions [{be}]", lambda: rb.static_reactions(r, pose), 20000)
     g.set_backend(None)
+    if hasattr(rb, "against_step"):
+        lat("against_step", lambda: rb.against_step(r, "A", (0.0, 1.0, 1.0), 0.6), 2000)
     if hasattr(rb, "min_preload"):
         lat("min_preload", lambda: rb.min_preload(r, 0.6), 2000)
     if hasattr(rb, "optimise_preload"):
@@ -337,7 +339,7 @@ def bench_grid(repeat: int) -> dict | None:
     t = timed(run, repeat)
     pts = feas.size
     print(f"  grid {pts} points ({impl}): {t['best']:.3f} s (median {t['median']:.3f})")
-    return {
+    out = {
         "points": int(pts),
         "shape": list(feas.shape),
         "feasible_fraction": float(feas.mean()),
@@ -345,6 +347,26 @@ def bench_grid(repeat: int) -> dict | None:
         "median_s": t["median"],
         "implementation": impl,
     }
+    if hasattr(rb, "against_step_batch"):
+        # every grid point through the generated step kernel: wheel A against the face,
+        # B and C driving 1 N each (all margins, every row)
+        Hh, Ff, Pp = (a.ravel() for a in np.meshgrid(heights, frictions, preloads, indexing="ij"))
+
+        def run_step():
+            sb = rb.against_step_batch(r, "A", (0.0, 1.0, 1.0), Ff, "body", Hh, preload=Pp)
+            return sb.feasible
+
+        fs = run_step()
+        ts = timed(run_step, repeat)
+        print(f"  grid {fs.size} points (against_step_batch): {ts['best']:.3f} s")
+        out["against_step_batch"] = {
+            "points": int(fs.size),
+            "feasible_fraction": float(fs.mean()),
+            "best_s": ts["best"],
+            "median_s": ts["median"],
+            "drive": [0.0, 1.0, 1.0],
+        }
+    return out
 
 
 def bench_derive_and_import(repeat: int) -> dict:
@@ -443,6 +465,15 @@ def readme(res: dict) -> str:
         )
     else:
         lines.append("(rbtools.min_preload not available)")
+    if gr and "against_step_batch" in gr:
+        a = gr["against_step_batch"]
+        lines += [
+            "",
+            f"The same {a['points']:,} points through `rbtools.against_step_batch` (wheel A "
+            f"against the face, drives {a['drive']} N, every margin of every point): "
+            f"{a['best_s']:.3f} s best ({a['median_s']:.3f} s median); feasible fraction "
+            f"{a['feasible_fraction']:.3f}.",
+        ]
     d = res["derive_import"]
     lines += [
         "",
@@ -469,6 +500,8 @@ def readme(res: dict) -> str:
         ("optimise_preload < 1 ms warm", "optimise_preload (warm)" in sc
          and sc["optimise_preload (warm)"]["best_us"] < 1000),
         ("1e5 grid < 1 s", bool(gr) and gr["best_s"] < 1.0),
+        ("1e5 grid through against_step_batch < 1 s",
+         bool(gr) and "against_step_batch" in gr and gr["against_step_batch"]["best_s"] < 1.0),
         ("import < 0.3 s", d["import_s"]["best"] < 0.3),
     ]  # fmt: skip
     for name, ok in checks:

@@ -290,7 +290,7 @@ def hoisted(name: str):
         f"{name}_consts", [syms[i] for i in shared], [ca.vertcat(*parametric)],
         shared_names, ["c"],
     )  # fmt: skip
-    rows_f = ca.Function(name, [c, *syms], expr, ["c", *f.name_in()], f.name_out())
+    rows_f = ca.Function(name, [c, *syms], ca.cse(expr), ["c", *f.name_in()], f.name_out())
     meta = dict(meta)
     meta["doc"] += f" Its shared-input-only parts are hoisted into c = `{name}_consts`."
     meta["inputs"] = {"c": int(c.numel()), **meta["inputs"]}

@@ -324,14 +324,21 @@ CHUNKS = (4096, 128)
 
 
 def mapped_name(name: str, n: int) -> str:
-    return f"{name}_map{n}"
+    """CasADi's own name of ``f.map(n, "serial")``."""
+    return f"map{n}_{name}"
 
 
 def mapped(f: ca.Function, row_inputs, n: int) -> ca.Function:
-    """``f`` evaluated on ``n`` rows at once: the inputs named in ``row_inputs`` widened
-    to ``n`` columns (one column per row), the others shared (``reduce_in``)."""
-    shared = [i for i in range(f.n_in()) if f.name_in(i) not in row_inputs]
-    return f.map(mapped_name(f.name(), n), "serial", n, shared, [])
+    """``f`` evaluated on ``n`` rows at once, every input widened to ``n`` columns (one
+    column per row).  The shared inputs are not declared ``reduce_in``: CasADi would
+    then copy them ``n`` times on every call (``repmat``) and copy the outputs through
+    work vectors (so does any named map, an MX wrapper); the runtime passes them tiled
+    ``n`` times once per batch instead, which measured about 15% faster.  ``row_inputs``
+    only documents the rows."""
+    del row_inputs
+    m = f.map(n, "serial")
+    assert m.name() == mapped_name(f.name(), n)
+    return m
 
 
 def write_c(out: Path, functions: dict[str, ca.Function], metas: dict[str, dict]) -> Path:
@@ -357,7 +364,7 @@ the SymPy derivations in `derive/`. Edit `derive/` and run `make derive` instead
 the library versions; `tests/test_generated.py` fails when it is stale.
 
 Functions (CasADi `Function.save` format; the same functions as C in `kernels.c`, with
-chunked maps `<name>_map<n>` of the row kernels, compiled on first use into a cache
+chunked maps `map<n>_<name>` of the row kernels, compiled on first use into a cache
 keyed by the hash of the C file when a compiler is present: see `rbtools.backend()`):
 """
 
@@ -396,7 +403,7 @@ def export(out: Path = DEFAULT_OUT) -> dict:
     }
     lines.append(
         f"- `{cpath.name}`: C code (CasADi CodeGenerator) of all the functions above, and "
-        f"`<row kernel>_map<n>` for n in {list(CHUNKS)}."
+        f"`map<n>_<row kernel>` for n in {list(CHUNKS)}."
     )
     (out / "manifest.json").write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
     (out / "README.md").write_text("\n".join(lines) + "\n")

@@ -18,7 +18,6 @@
 #endif
 
 /* Add prefix to internal symbols */
-#define casadi_copy CASADI_PREFIX(copy)
 #define casadi_f0 CASADI_PREFIX(f0)
 #define casadi_f1 CASADI_PREFIX(f1)
 #define casadi_f10 CASADI_PREFIX(f10)
@@ -43,19 +42,7 @@
 #define casadi_f28 CASADI_PREFIX(f28)
 #define casadi_f29 CASADI_PREFIX(f29)
 #define casadi_f3 CASADI_PREFIX(f3)
-#define casadi_f30 CASADI_PREFIX(f30)
-#define casadi_f31 CASADI_PREFIX(f31)
-#define casadi_f32 CASADI_PREFIX(f32)
-#define casadi_f33 CASADI_PREFIX(f33)
-#define casadi_f34 CASADI_PREFIX(f34)
-#define casadi_f35 CASADI_PREFIX(f35)
-#define casadi_f36 CASADI_PREFIX(f36)
-#define casadi_f37 CASADI_PREFIX(f37)
-#define casadi_f38 CASADI_PREFIX(f38)
-#define casadi_f39 CASADI_PREFIX(f39)
 #define casadi_f4 CASADI_PREFIX(f4)
-#define casadi_f40 CASADI_PREFIX(f40)
-#define casadi_f41 CASADI_PREFIX(f41)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
@@ -76,6 +63,14 @@
 #define casadi_s18 CASADI_PREFIX(s18)
 #define casadi_s19 CASADI_PREFIX(s19)
 #define casadi_s2 CASADI_PREFIX(s2)
+#define casadi_s20 CASADI_PREFIX(s20)
+#define casadi_s21 CASADI_PREFIX(s21)
+#define casadi_s22 CASADI_PREFIX(s22)
+#define casadi_s23 CASADI_PREFIX(s23)
+#define casadi_s24 CASADI_PREFIX(s24)
+#define casadi_s25 CASADI_PREFIX(s25)
+#define casadi_s26 CASADI_PREFIX(s26)
+#define casadi_s27 CASADI_PREFIX(s27)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
 #define casadi_s5 CASADI_PREFIX(s5)
@@ -84,7 +79,6 @@
 #define casadi_s8 CASADI_PREFIX(s8)
 #define casadi_s9 CASADI_PREFIX(s9)
 #define casadi_sq CASADI_PREFIX(sq)
-#define casadi_zeros CASADI_PREFIX(zeros)
 
 /* Symbol visibility in DLLs */
 #ifndef CASADI_SYMBOL_EXPORT
@@ -110,17 +104,6 @@ casadi_real casadi_fabs(casadi_real x) {
 #else
   return fabs(x);
 #endif
-}
-
-void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
-  casadi_int i;
-  if (y) {
-    if (x) {
-      for (i=0; i<n; ++i) *y++ = *x++;
-    } else {
-      for (i=0; i<n; ++i) *y++ = 0.;
-    }
-  }
 }
 
 casadi_real casadi_fmax(casadi_real x, casadi_real y) {
@@ -149,21 +132,26 @@ static const casadi_int casadi_s4[3] = {2, 1, 1};
 static const casadi_int casadi_s5[3] = {10, 1, 1};
 static const casadi_int casadi_s6[3] = {24, 1, 1};
 static const casadi_int casadi_s7[3] = {5, 1, 1};
-static const casadi_int casadi_s8[3] = {3, 4096, 1};
-static const casadi_int casadi_s9[3] = {4, 4096, 1};
-static const casadi_int casadi_s10[3] = {1, 4096, 1};
-static const casadi_int casadi_s11[3] = {3, 128, 1};
-static const casadi_int casadi_s12[3] = {4, 128, 1};
-static const casadi_int casadi_s13[3] = {1, 128, 1};
-static const casadi_int casadi_s14[3] = {8, 1, 1};
-static const casadi_int casadi_s15[3] = {12, 1, 1};
-static const casadi_int casadi_s16[3] = {2, 4096, 1};
-static const casadi_int casadi_s17[3] = {10, 4096, 1};
-static const casadi_int casadi_s18[3] = {2, 128, 1};
-static const casadi_int casadi_s19[3] = {10, 128, 1};
-
-static const casadi_real casadi_zeros[12288] = 
-  {0.};
+static const casadi_int casadi_s8[3] = {5, 4096, 1};
+static const casadi_int casadi_s9[3] = {7, 4096, 1};
+static const casadi_int casadi_s10[3] = {3, 4096, 1};
+static const casadi_int casadi_s11[3] = {4, 4096, 1};
+static const casadi_int casadi_s12[3] = {1, 4096, 1};
+static const casadi_int casadi_s13[3] = {5, 128, 1};
+static const casadi_int casadi_s14[3] = {7, 128, 1};
+static const casadi_int casadi_s15[3] = {3, 128, 1};
+static const casadi_int casadi_s16[3] = {4, 128, 1};
+static const casadi_int casadi_s17[3] = {1, 128, 1};
+static const casadi_int casadi_s18[3] = {8, 1, 1};
+static const casadi_int casadi_s19[3] = {8, 4096, 1};
+static const casadi_int casadi_s20[3] = {8, 128, 1};
+static const casadi_int casadi_s21[3] = {12, 1, 1};
+static const casadi_int casadi_s22[3] = {12, 4096, 1};
+static const casadi_int casadi_s23[3] = {12, 128, 1};
+static const casadi_int casadi_s24[3] = {10, 4096, 1};
+static const casadi_int casadi_s25[3] = {2, 4096, 1};
+static const casadi_int casadi_s26[3] = {10, 128, 1};
+static const casadi_int casadi_s27[3] = {2, 128, 1};
 
 /* pose:(geom[7],h[3],alpha[3])->(theta[4],psi,s[2],points[10],theta_lower[2]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -2949,7 +2937,7 @@ CASADI_SYMBOL_EXPORT int pose_rows_work_bytes(casadi_int *sz_arg, casadi_int* sz
 }
 
 /* map4096_pose_rows:(c[5x4096],geom[7x4096],h[3x4096],alpha[3x4096])->(theta[4x4096],psi[1x4096],status[1x4096]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -2970,73 +2958,34 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* pose_rows_map4096:(c[5],geom[7],h[3x4096],alpha[3x4096])->(theta[4x4096],psi[1x4096],status[1x4096]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+3, *w0=w+10, *w1=w+15, *w2=w+20495, *w3=w+20502, *w6=w+49174, *w7=w+65558, *w8=w+69654;
-  const casadi_real **arg1=arg+4, *wr4, *wr5;
-  /* #0: @0 = input[0][0] */
-  casadi_copy(arg[0], 5, w0);
-  /* #1: @1 = repmat(@0, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w0, 5, w1+ i*5);
-  }
-  /* #2: @2 = input[1][0] */
-  casadi_copy(arg[1], 7, w2);
-  /* #3: @3 = repmat(@2, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w2, 7, w3+ i*7);
-  }
-  /* #4: @4 = input[2][0] */
-  wr4 = arg[2] ? arg[2] : casadi_zeros;
-  /* #5: @5 = input[3][0] */
-  wr5 = arg[3] ? arg[3] : casadi_zeros;
-  /* #6: {@6, @7, @8} = map4096_pose_rows(@1, @3, @4, @5) */
-  arg1[0]=w1;
-  arg1[1]=w3;
-  arg1[2]=wr4;
-  arg1[3]=wr5;
-  res1[0]=w6;
-  res1[1]=w7;
-  res1[2]=w8;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
-  /* #7: output[0][0] = @6 */
-  casadi_copy(w6, 16384, res[0]);
-  /* #8: output[1][0] = @7 */
-  casadi_copy(w7, 4096, res[1]);
-  /* #9: output[2][0] = @8 */
-  casadi_copy(w8, 4096, res[2]);
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int pose_rows_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int map4096_pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f7(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int pose_rows_map4096_checkout(void) {
+CASADI_SYMBOL_EXPORT int map4096_pose_rows_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void pose_rows_map4096_release(int mem) {
+CASADI_SYMBOL_EXPORT void map4096_pose_rows_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void pose_rows_map4096_incref(void) {
+CASADI_SYMBOL_EXPORT void map4096_pose_rows_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void pose_rows_map4096_decref(void) {
+CASADI_SYMBOL_EXPORT void map4096_pose_rows_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int pose_rows_map4096_n_in(void) { return 4;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_pose_rows_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT casadi_int pose_rows_map4096_n_out(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_pose_rows_n_out(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_real pose_rows_map4096_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map4096_pose_rows_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* pose_rows_map4096_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_pose_rows_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
@@ -3046,7 +2995,7 @@ CASADI_SYMBOL_EXPORT const char* pose_rows_map4096_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* pose_rows_map4096_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_pose_rows_name_out(casadi_int i) {
   switch (i) {
     case 0: return "theta";
     case 1: return "psi";
@@ -3055,43 +3004,43 @@ CASADI_SYMBOL_EXPORT const char* pose_rows_map4096_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_map4096_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_pose_rows_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
-    case 1: return casadi_s0;
-    case 2: return casadi_s8;
-    case 3: return casadi_s8;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_map4096_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s10;
+    case 0: return casadi_s8;
+    case 1: return casadi_s9;
     case 2: return casadi_s10;
+    case 3: return casadi_s10;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int pose_rows_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 12;
-  if (sz_res) *sz_res = 9;
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_pose_rows_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s11;
+    case 1: return casadi_s12;
+    case 2: return casadi_s12;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map4096_pose_rows_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 8;
+  if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 73750;
+  if (sz_w) *sz_w = 10;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int pose_rows_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 9*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map4096_pose_rows_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 73750*sizeof(casadi_real);
+  if (sz_w) *sz_w = 10*sizeof(casadi_real);
   return 0;
 }
 
 /* map128_pose_rows:(c[5x128],geom[7x128],h[3x128],alpha[3x128])->(theta[4x128],psi[1x128],status[1x128]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -3112,73 +3061,34 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* pose_rows_map128:(c[5],geom[7],h[3x128],alpha[3x128])->(theta[4x128],psi[1x128],status[1x128]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+3, *w0=w+10, *w1=w+15, *w2=w+655, *w3=w+662, *w6=w+1558, *w7=w+2070, *w8=w+2198;
-  const casadi_real **arg1=arg+4, *wr4, *wr5;
-  /* #0: @0 = input[0][0] */
-  casadi_copy(arg[0], 5, w0);
-  /* #1: @1 = repmat(@0, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w0, 5, w1+ i*5);
-  }
-  /* #2: @2 = input[1][0] */
-  casadi_copy(arg[1], 7, w2);
-  /* #3: @3 = repmat(@2, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w2, 7, w3+ i*7);
-  }
-  /* #4: @4 = input[2][0] */
-  wr4 = arg[2] ? arg[2] : casadi_zeros;
-  /* #5: @5 = input[3][0] */
-  wr5 = arg[3] ? arg[3] : casadi_zeros;
-  /* #6: {@6, @7, @8} = map128_pose_rows(@1, @3, @4, @5) */
-  arg1[0]=w1;
-  arg1[1]=w3;
-  arg1[2]=wr4;
-  arg1[3]=wr5;
-  res1[0]=w6;
-  res1[1]=w7;
-  res1[2]=w8;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
-  /* #7: output[0][0] = @6 */
-  casadi_copy(w6, 512, res[0]);
-  /* #8: output[1][0] = @7 */
-  casadi_copy(w7, 128, res[1]);
-  /* #9: output[2][0] = @8 */
-  casadi_copy(w8, 128, res[2]);
+CASADI_SYMBOL_EXPORT int map128_pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f8(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map128_pose_rows_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int pose_rows_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT void map128_pose_rows_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT int pose_rows_map128_checkout(void) {
-  return 0;
+CASADI_SYMBOL_EXPORT void map128_pose_rows_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void pose_rows_map128_release(int mem) {
+CASADI_SYMBOL_EXPORT void map128_pose_rows_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void pose_rows_map128_incref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map128_pose_rows_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT void pose_rows_map128_decref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map128_pose_rows_n_out(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int pose_rows_map128_n_in(void) { return 4;}
-
-CASADI_SYMBOL_EXPORT casadi_int pose_rows_map128_n_out(void) { return 3;}
-
-CASADI_SYMBOL_EXPORT casadi_real pose_rows_map128_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map128_pose_rows_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* pose_rows_map128_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_pose_rows_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
@@ -3188,7 +3098,7 @@ CASADI_SYMBOL_EXPORT const char* pose_rows_map128_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* pose_rows_map128_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_pose_rows_name_out(casadi_int i) {
   switch (i) {
     case 0: return "theta";
     case 1: return "psi";
@@ -3197,43 +3107,43 @@ CASADI_SYMBOL_EXPORT const char* pose_rows_map128_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_map128_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map128_pose_rows_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
-    case 1: return casadi_s0;
-    case 2: return casadi_s11;
-    case 3: return casadi_s11;
+    case 0: return casadi_s13;
+    case 1: return casadi_s14;
+    case 2: return casadi_s15;
+    case 3: return casadi_s15;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_map128_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map128_pose_rows_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s12;
-    case 1: return casadi_s13;
-    case 2: return casadi_s13;
+    case 0: return casadi_s16;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int pose_rows_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 12;
-  if (sz_res) *sz_res = 9;
+CASADI_SYMBOL_EXPORT int map128_pose_rows_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 8;
+  if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 2326;
+  if (sz_w) *sz_w = 10;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int pose_rows_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 9*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map128_pose_rows_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 2326*sizeof(casadi_real);
+  if (sz_w) *sz_w = 10*sizeof(casadi_real);
   return 0;
 }
 
 /* pose_rows_consts:(geom[7])->(c[5]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[0]? arg[0][0] : 0;
   a1=arg[0]? arg[0][1] : 0;
@@ -3277,7 +3187,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_consts_checkout(void) {
@@ -3348,7 +3258,7 @@ CASADI_SYMBOL_EXPORT int pose_rows_consts_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* reactions_rows_centre:(c[8],geom[7],h[3],alpha[3],loads[3],spring[4])->(theta[4],psi,M_k,Z[3],status) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[0]? arg[0][1] : 0;
@@ -3521,7 +3431,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_checkout(void) {
@@ -3572,7 +3482,7 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s14;
+    case 0: return casadi_s18;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s1;
@@ -3610,7 +3520,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_work_bytes(casadi_int *sz_arg, ca
 }
 
 /* map4096_reactions_rows_centre:(c[8x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[4x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -3619,7 +3529,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=8;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -3635,94 +3545,34 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* reactions_rows_centre_map4096:(c[8],geom[7],h[3x4096],alpha[3x4096],loads[3],spring[4])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+5, *w01=w+23, *w02=w+32791, *w03=w+32798, *w06=w+61470, *w07=w+61473, *w08=w+73761, *w09=w+73765, *w10=w+90149, *w11=w+106533, *w12=w+110629, *w13=w+114725;
-  casadi_real *w14=w+127013;
-  const casadi_real **arg1=arg+6, *wr00, *wr04, *wr05;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = repmat(@0, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(wr00, 8, w01+ i*8);
-  }
-  /* #2: @2 = input[1][0] */
-  casadi_copy(arg[1], 7, w02);
-  /* #3: @3 = repmat(@2, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w02, 7, w03+ i*7);
-  }
-  /* #4: @4 = input[2][0] */
-  wr04 = arg[2] ? arg[2] : casadi_zeros;
-  /* #5: @5 = input[3][0] */
-  wr05 = arg[3] ? arg[3] : casadi_zeros;
-  /* #6: @6 = input[4][0] */
-  casadi_copy(arg[4], 3, w06);
-  /* #7: @7 = repmat(@6, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w06, 3, w07+ i*3);
-  }
-  /* #8: @8 = input[5][0] */
-  casadi_copy(arg[5], 4, w08);
-  /* #9: @9 = repmat(@8, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w08, 4, w09+ i*4);
-  }
-  /* #10: {@10, @11, @12, @13, @14} = map4096_reactions_rows_centre(@1, @3, @4, @5, @7, @9) */
-  arg1[0]=w01;
-  arg1[1]=w03;
-  arg1[2]=wr04;
-  arg1[3]=wr05;
-  arg1[4]=w07;
-  arg1[5]=w09;
-  res1[0]=w10;
-  res1[1]=w11;
-  res1[2]=w12;
-  res1[3]=w13;
-  res1[4]=w14;
-  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
-  /* #11: output[0][0] = @10 */
-  casadi_copy(w10, 16384, res[0]);
-  /* #12: output[1][0] = @11 */
-  casadi_copy(w11, 4096, res[1]);
-  /* #13: output[2][0] = @12 */
-  casadi_copy(w12, 4096, res[2]);
-  /* #14: output[3][0] = @13 */
-  casadi_copy(w13, 12288, res[3]);
-  /* #15: output[4][0] = @14 */
-  casadi_copy(w14, 4096, res[4]);
+CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f11(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_centre_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f13(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT void map4096_reactions_rows_centre_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_centre_map4096_checkout(void) {
-  return 0;
+CASADI_SYMBOL_EXPORT void map4096_reactions_rows_centre_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_centre_map4096_release(int mem) {
+CASADI_SYMBOL_EXPORT void map4096_reactions_rows_centre_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_centre_map4096_incref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map4096_reactions_rows_centre_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT void reactions_rows_centre_map4096_decref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map4096_reactions_rows_centre_n_out(void) { return 5;}
 
-CASADI_SYMBOL_EXPORT casadi_int reactions_rows_centre_map4096_n_in(void) { return 6;}
-
-CASADI_SYMBOL_EXPORT casadi_int reactions_rows_centre_map4096_n_out(void) { return 5;}
-
-CASADI_SYMBOL_EXPORT casadi_real reactions_rows_centre_map4096_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map4096_reactions_rows_centre_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_map4096_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_reactions_rows_centre_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
@@ -3734,7 +3584,7 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_map4096_name_in(casadi_in
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_map4096_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_reactions_rows_centre_name_out(casadi_int i) {
   switch (i) {
     case 0: return "theta";
     case 1: return "psi";
@@ -3745,47 +3595,47 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_map4096_name_out(casadi_i
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_map4096_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_centre_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s14;
-    case 1: return casadi_s0;
-    case 2: return casadi_s8;
-    case 3: return casadi_s8;
-    case 4: return casadi_s1;
-    case 5: return casadi_s2;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_map4096_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s10;
+    case 0: return casadi_s19;
+    case 1: return casadi_s9;
     case 2: return casadi_s10;
-    case 3: return casadi_s8;
+    case 3: return casadi_s10;
     case 4: return casadi_s10;
+    case 5: return casadi_s11;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_centre_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 18;
-  if (sz_res) *sz_res = 15;
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_centre_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s11;
+    case 1: return casadi_s12;
+    case 2: return casadi_s12;
+    case 3: return casadi_s10;
+    case 4: return casadi_s12;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 10;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 131109;
+  if (sz_w) *sz_w = 23;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_centre_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 18*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 15*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 10*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 131109*sizeof(casadi_real);
+  if (sz_w) *sz_w = 23*sizeof(casadi_real);
   return 0;
 }
 
 /* map128_reactions_rows_centre:(c[8x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[4x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -3794,7 +3644,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=8;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -3810,94 +3660,34 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* reactions_rows_centre_map128:(c[8],geom[7],h[3x128],alpha[3x128],loads[3],spring[4])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+5, *w01=w+23, *w02=w+1047, *w03=w+1054, *w06=w+1950, *w07=w+1953, *w08=w+2337, *w09=w+2341, *w10=w+2853, *w11=w+3365, *w12=w+3493, *w13=w+3621;
-  casadi_real *w14=w+4005;
-  const casadi_real **arg1=arg+6, *wr00, *wr04, *wr05;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = repmat(@0, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(wr00, 8, w01+ i*8);
-  }
-  /* #2: @2 = input[1][0] */
-  casadi_copy(arg[1], 7, w02);
-  /* #3: @3 = repmat(@2, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w02, 7, w03+ i*7);
-  }
-  /* #4: @4 = input[2][0] */
-  wr04 = arg[2] ? arg[2] : casadi_zeros;
-  /* #5: @5 = input[3][0] */
-  wr05 = arg[3] ? arg[3] : casadi_zeros;
-  /* #6: @6 = input[4][0] */
-  casadi_copy(arg[4], 3, w06);
-  /* #7: @7 = repmat(@6, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w06, 3, w07+ i*3);
-  }
-  /* #8: @8 = input[5][0] */
-  casadi_copy(arg[5], 4, w08);
-  /* #9: @9 = repmat(@8, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w08, 4, w09+ i*4);
-  }
-  /* #10: {@10, @11, @12, @13, @14} = map128_reactions_rows_centre(@1, @3, @4, @5, @7, @9) */
-  arg1[0]=w01;
-  arg1[1]=w03;
-  arg1[2]=wr04;
-  arg1[3]=wr05;
-  arg1[4]=w07;
-  arg1[5]=w09;
-  res1[0]=w10;
-  res1[1]=w11;
-  res1[2]=w12;
-  res1[3]=w13;
-  res1[4]=w14;
-  if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
-  /* #11: output[0][0] = @10 */
-  casadi_copy(w10, 512, res[0]);
-  /* #12: output[1][0] = @11 */
-  casadi_copy(w11, 128, res[1]);
-  /* #13: output[2][0] = @12 */
-  casadi_copy(w12, 128, res[2]);
-  /* #14: output[3][0] = @13 */
-  casadi_copy(w13, 384, res[3]);
-  /* #15: output[4][0] = @14 */
-  casadi_copy(w14, 128, res[4]);
+CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f12(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_centre_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f15(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT void map128_reactions_rows_centre_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_centre_map128_checkout(void) {
-  return 0;
+CASADI_SYMBOL_EXPORT void map128_reactions_rows_centre_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_centre_map128_release(int mem) {
+CASADI_SYMBOL_EXPORT void map128_reactions_rows_centre_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_centre_map128_incref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map128_reactions_rows_centre_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT void reactions_rows_centre_map128_decref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map128_reactions_rows_centre_n_out(void) { return 5;}
 
-CASADI_SYMBOL_EXPORT casadi_int reactions_rows_centre_map128_n_in(void) { return 6;}
-
-CASADI_SYMBOL_EXPORT casadi_int reactions_rows_centre_map128_n_out(void) { return 5;}
-
-CASADI_SYMBOL_EXPORT casadi_real reactions_rows_centre_map128_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map128_reactions_rows_centre_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_map128_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_reactions_rows_centre_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
@@ -3909,7 +3699,7 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_map128_name_in(casadi_int
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_map128_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_reactions_rows_centre_name_out(casadi_int i) {
   switch (i) {
     case 0: return "theta";
     case 1: return "psi";
@@ -3920,47 +3710,47 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_map128_name_out(casadi_in
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_map128_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_centre_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s14;
-    case 1: return casadi_s0;
-    case 2: return casadi_s11;
-    case 3: return casadi_s11;
-    case 4: return casadi_s1;
-    case 5: return casadi_s2;
+    case 0: return casadi_s20;
+    case 1: return casadi_s14;
+    case 2: return casadi_s15;
+    case 3: return casadi_s15;
+    case 4: return casadi_s15;
+    case 5: return casadi_s16;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_map128_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_centre_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s12;
-    case 1: return casadi_s13;
-    case 2: return casadi_s13;
-    case 3: return casadi_s11;
-    case 4: return casadi_s13;
+    case 0: return casadi_s16;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
+    case 3: return casadi_s15;
+    case 4: return casadi_s17;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_centre_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 18;
-  if (sz_res) *sz_res = 15;
+CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 10;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 4133;
+  if (sz_w) *sz_w = 23;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_centre_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 18*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 15*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 10*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 4133*sizeof(casadi_real);
+  if (sz_w) *sz_w = 23*sizeof(casadi_real);
   return 0;
 }
 
 /* reactions_rows_centre_consts:(geom[7],loads[3],spring[4])->(c[8]) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[0]? arg[0][0] : 0;
   a1=arg[0]? arg[0][1] : 0;
@@ -4014,7 +3804,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_checkout(void) {
@@ -4067,7 +3857,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_consts_sparsity_in(
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s14;
+    case 0: return casadi_s18;
     default: return 0;
   }
 }
@@ -4089,7 +3879,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_work_bytes(casadi_int *sz_
 }
 
 /* reactions_rows_contact:(c[12],geom[7],h[3],alpha[3],loads[3],spring[4])->(theta[4],psi,M_k,Z[3],status) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -4339,7 +4129,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f18(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_checkout(void) {
@@ -4390,7 +4180,7 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
+    case 0: return casadi_s21;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s1;
@@ -4428,7 +4218,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_work_bytes(casadi_int *sz_arg, c
 }
 
 /* map4096_reactions_rows_contact:(c[12x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[4x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -4437,7 +4227,7 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=12;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -4453,94 +4243,34 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* reactions_rows_contact_map4096:(c[12],geom[7],h[3x4096],alpha[3x4096],loads[3],spring[4])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+5, *w01=w+41, *w02=w+49193, *w03=w+49200, *w06=w+77872, *w07=w+77875, *w08=w+90163, *w09=w+90167, *w10=w+106551, *w11=w+122935, *w12=w+127031, *w13=w+131127;
-  casadi_real *w14=w+143415;
-  const casadi_real **arg1=arg+6, *wr00, *wr04, *wr05;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = repmat(@0, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(wr00, 12, w01+ i*12);
-  }
-  /* #2: @2 = input[1][0] */
-  casadi_copy(arg[1], 7, w02);
-  /* #3: @3 = repmat(@2, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w02, 7, w03+ i*7);
-  }
-  /* #4: @4 = input[2][0] */
-  wr04 = arg[2] ? arg[2] : casadi_zeros;
-  /* #5: @5 = input[3][0] */
-  wr05 = arg[3] ? arg[3] : casadi_zeros;
-  /* #6: @6 = input[4][0] */
-  casadi_copy(arg[4], 3, w06);
-  /* #7: @7 = repmat(@6, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w06, 3, w07+ i*3);
-  }
-  /* #8: @8 = input[5][0] */
-  casadi_copy(arg[5], 4, w08);
-  /* #9: @9 = repmat(@8, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w08, 4, w09+ i*4);
-  }
-  /* #10: {@10, @11, @12, @13, @14} = map4096_reactions_rows_contact(@1, @3, @4, @5, @7, @9) */
-  arg1[0]=w01;
-  arg1[1]=w03;
-  arg1[2]=wr04;
-  arg1[3]=wr05;
-  arg1[4]=w07;
-  arg1[5]=w09;
-  res1[0]=w10;
-  res1[1]=w11;
-  res1[2]=w12;
-  res1[3]=w13;
-  res1[4]=w14;
-  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
-  /* #11: output[0][0] = @10 */
-  casadi_copy(w10, 16384, res[0]);
-  /* #12: output[1][0] = @11 */
-  casadi_copy(w11, 4096, res[1]);
-  /* #13: output[2][0] = @12 */
-  casadi_copy(w12, 4096, res[2]);
-  /* #14: output[3][0] = @13 */
-  casadi_copy(w13, 12288, res[3]);
-  /* #15: output[4][0] = @14 */
-  casadi_copy(w14, 4096, res[4]);
+CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f15(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_contact_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f19(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT void map4096_reactions_rows_contact_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_contact_map4096_checkout(void) {
-  return 0;
+CASADI_SYMBOL_EXPORT void map4096_reactions_rows_contact_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_contact_map4096_release(int mem) {
+CASADI_SYMBOL_EXPORT void map4096_reactions_rows_contact_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_contact_map4096_incref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map4096_reactions_rows_contact_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT void reactions_rows_contact_map4096_decref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map4096_reactions_rows_contact_n_out(void) { return 5;}
 
-CASADI_SYMBOL_EXPORT casadi_int reactions_rows_contact_map4096_n_in(void) { return 6;}
-
-CASADI_SYMBOL_EXPORT casadi_int reactions_rows_contact_map4096_n_out(void) { return 5;}
-
-CASADI_SYMBOL_EXPORT casadi_real reactions_rows_contact_map4096_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map4096_reactions_rows_contact_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_map4096_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_reactions_rows_contact_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
@@ -4552,7 +4282,7 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_map4096_name_in(casadi_i
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_map4096_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_reactions_rows_contact_name_out(casadi_int i) {
   switch (i) {
     case 0: return "theta";
     case 1: return "psi";
@@ -4563,47 +4293,47 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_map4096_name_out(casadi_
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_map4096_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_contact_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s0;
-    case 2: return casadi_s8;
-    case 3: return casadi_s8;
-    case 4: return casadi_s1;
-    case 5: return casadi_s2;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_map4096_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s9;
-    case 1: return casadi_s10;
+    case 0: return casadi_s22;
+    case 1: return casadi_s9;
     case 2: return casadi_s10;
-    case 3: return casadi_s8;
+    case 3: return casadi_s10;
     case 4: return casadi_s10;
+    case 5: return casadi_s11;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_contact_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 18;
-  if (sz_res) *sz_res = 15;
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_contact_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s11;
+    case 1: return casadi_s12;
+    case 2: return casadi_s12;
+    case 3: return casadi_s10;
+    case 4: return casadi_s12;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 10;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 147511;
+  if (sz_w) *sz_w = 41;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_contact_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 18*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 15*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 10*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 147511*sizeof(casadi_real);
+  if (sz_w) *sz_w = 41*sizeof(casadi_real);
   return 0;
 }
 
 /* map128_reactions_rows_contact:(c[12x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[4x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -4612,7 +4342,7 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=12;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -4628,94 +4358,34 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* reactions_rows_contact_map128:(c[12],geom[7],h[3x128],alpha[3x128],loads[3],spring[4])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+5, *w01=w+41, *w02=w+1577, *w03=w+1584, *w06=w+2480, *w07=w+2483, *w08=w+2867, *w09=w+2871, *w10=w+3383, *w11=w+3895, *w12=w+4023, *w13=w+4151;
-  casadi_real *w14=w+4535;
-  const casadi_real **arg1=arg+6, *wr00, *wr04, *wr05;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = repmat(@0, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(wr00, 12, w01+ i*12);
-  }
-  /* #2: @2 = input[1][0] */
-  casadi_copy(arg[1], 7, w02);
-  /* #3: @3 = repmat(@2, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w02, 7, w03+ i*7);
-  }
-  /* #4: @4 = input[2][0] */
-  wr04 = arg[2] ? arg[2] : casadi_zeros;
-  /* #5: @5 = input[3][0] */
-  wr05 = arg[3] ? arg[3] : casadi_zeros;
-  /* #6: @6 = input[4][0] */
-  casadi_copy(arg[4], 3, w06);
-  /* #7: @7 = repmat(@6, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w06, 3, w07+ i*3);
-  }
-  /* #8: @8 = input[5][0] */
-  casadi_copy(arg[5], 4, w08);
-  /* #9: @9 = repmat(@8, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w08, 4, w09+ i*4);
-  }
-  /* #10: {@10, @11, @12, @13, @14} = map128_reactions_rows_contact(@1, @3, @4, @5, @7, @9) */
-  arg1[0]=w01;
-  arg1[1]=w03;
-  arg1[2]=wr04;
-  arg1[3]=wr05;
-  arg1[4]=w07;
-  arg1[5]=w09;
-  res1[0]=w10;
-  res1[1]=w11;
-  res1[2]=w12;
-  res1[3]=w13;
-  res1[4]=w14;
-  if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
-  /* #11: output[0][0] = @10 */
-  casadi_copy(w10, 512, res[0]);
-  /* #12: output[1][0] = @11 */
-  casadi_copy(w11, 128, res[1]);
-  /* #13: output[2][0] = @12 */
-  casadi_copy(w12, 128, res[2]);
-  /* #14: output[3][0] = @13 */
-  casadi_copy(w13, 384, res[3]);
-  /* #15: output[4][0] = @14 */
-  casadi_copy(w14, 128, res[4]);
+CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f16(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_contact_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f21(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT void map128_reactions_rows_contact_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_contact_map128_checkout(void) {
-  return 0;
+CASADI_SYMBOL_EXPORT void map128_reactions_rows_contact_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_contact_map128_release(int mem) {
+CASADI_SYMBOL_EXPORT void map128_reactions_rows_contact_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void reactions_rows_contact_map128_incref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map128_reactions_rows_contact_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT void reactions_rows_contact_map128_decref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map128_reactions_rows_contact_n_out(void) { return 5;}
 
-CASADI_SYMBOL_EXPORT casadi_int reactions_rows_contact_map128_n_in(void) { return 6;}
-
-CASADI_SYMBOL_EXPORT casadi_int reactions_rows_contact_map128_n_out(void) { return 5;}
-
-CASADI_SYMBOL_EXPORT casadi_real reactions_rows_contact_map128_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map128_reactions_rows_contact_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_map128_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_reactions_rows_contact_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
@@ -4727,7 +4397,7 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_map128_name_in(casadi_in
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_map128_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_reactions_rows_contact_name_out(casadi_int i) {
   switch (i) {
     case 0: return "theta";
     case 1: return "psi";
@@ -4738,47 +4408,47 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_map128_name_out(casadi_i
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_map128_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_contact_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s0;
-    case 2: return casadi_s11;
-    case 3: return casadi_s11;
-    case 4: return casadi_s1;
-    case 5: return casadi_s2;
+    case 0: return casadi_s23;
+    case 1: return casadi_s14;
+    case 2: return casadi_s15;
+    case 3: return casadi_s15;
+    case 4: return casadi_s15;
+    case 5: return casadi_s16;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_map128_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_contact_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s12;
-    case 1: return casadi_s13;
-    case 2: return casadi_s13;
-    case 3: return casadi_s11;
-    case 4: return casadi_s13;
+    case 0: return casadi_s16;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
+    case 3: return casadi_s15;
+    case 4: return casadi_s17;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_contact_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 18;
-  if (sz_res) *sz_res = 15;
+CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 10;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 4663;
+  if (sz_w) *sz_w = 41;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int reactions_rows_contact_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 18*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 15*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 10*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 4663*sizeof(casadi_real);
+  if (sz_w) *sz_w = 41*sizeof(casadi_real);
   return 0;
 }
 
 /* reactions_rows_contact_consts:(geom[7],loads[3],spring[4])->(c[12]) */
-static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[0]? arg[0][0] : 0;
   a1=arg[0]? arg[0][1] : 0;
@@ -4843,7 +4513,7 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f23(arg, res, iw, w, mem);
+  return casadi_f17(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_checkout(void) {
@@ -4896,7 +4566,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_consts_sparsity_in
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
+    case 0: return casadi_s21;
     default: return 0;
   }
 }
@@ -4918,7 +4588,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_work_bytes(casadi_int *sz
 }
 
 /* step_rows_A:(c[10],geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
-static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5525,7 +5195,7 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f24(arg, res, iw, w, mem);
+  return casadi_f18(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A_checkout(void) {
@@ -5620,7 +5290,7 @@ CASADI_SYMBOL_EXPORT int step_rows_A_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* map4096_step_rows_A:(c[10x4096],geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5629,7 +5299,7 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -5648,103 +5318,34 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* step_rows_A_map4096:(c[10],geom[7],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3],loads[3],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+6, *w01=w+84, *w02=w+41044, *w03=w+41051, *w07=w+69723, *w08=w+69726, *w09=w+82014, *w11=w+94302, *w12=w+106590, *w13=w+110686, *w14=w+114782, *w15=w+118878;
-  casadi_real *w16=w+127070;
-  const casadi_real **arg1=arg+8, *wr00, *wr04, *wr05, *wr06, *wr10;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = repmat(@0, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(wr00, 10, w01+ i*10);
-  }
-  /* #2: @2 = input[1][0] */
-  casadi_copy(arg[1], 7, w02);
-  /* #3: @3 = repmat(@2, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w02, 7, w03+ i*7);
-  }
-  /* #4: @4 = input[2][0] */
-  wr04 = arg[2] ? arg[2] : casadi_zeros;
-  /* #5: @5 = input[3][0] */
-  wr05 = arg[3] ? arg[3] : casadi_zeros;
-  /* #6: @6 = input[4][0] */
-  wr06 = arg[4] ? arg[4] : casadi_zeros;
-  /* #7: @7 = input[5][0] */
-  casadi_copy(arg[5], 3, w07);
-  /* #8: @8 = repmat(@7, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w07, 3, w08+ i*3);
-  }
-  /* #9: @7 = input[6][0] */
-  casadi_copy(arg[6], 3, w07);
-  /* #10: @9 = repmat(@7, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w07, 3, w09+ i*3);
-  }
-  /* #11: @10 = input[7][0] */
-  wr10 = arg[7] ? arg[7] : casadi_zeros;
-  /* #12: {@11, @12, @13, @14, @15, @16} = map4096_step_rows_A(@1, @3, @4, @5, @6, @8, @9, @10) */
-  arg1[0]=w01;
-  arg1[1]=w03;
-  arg1[2]=wr04;
-  arg1[3]=wr05;
-  arg1[4]=wr06;
-  arg1[5]=w08;
-  arg1[6]=w09;
-  arg1[7]=wr10;
-  res1[0]=w11;
-  res1[1]=w12;
-  res1[2]=w13;
-  res1[3]=w14;
-  res1[4]=w15;
-  res1[5]=w16;
-  if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
-  /* #13: output[0][0] = @11 */
-  casadi_copy(w11, 12288, res[0]);
-  /* #14: output[1][0] = @12 */
-  casadi_copy(w12, 4096, res[1]);
-  /* #15: output[2][0] = @13 */
-  casadi_copy(w13, 4096, res[2]);
-  /* #16: output[3][0] = @14 */
-  casadi_copy(w14, 4096, res[3]);
-  /* #17: output[4][0] = @15 */
-  casadi_copy(w15, 8192, res[4]);
-  /* #18: output[5][0] = @16 */
-  casadi_copy(w16, 40960, res[5]);
+CASADI_SYMBOL_EXPORT int map4096_step_rows_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f19(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_rows_A_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f25(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT void map4096_step_rows_A_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_map4096_checkout(void) {
-  return 0;
+CASADI_SYMBOL_EXPORT void map4096_step_rows_A_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_A_map4096_release(int mem) {
+CASADI_SYMBOL_EXPORT void map4096_step_rows_A_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_A_map4096_incref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_rows_A_n_in(void) { return 8;}
 
-CASADI_SYMBOL_EXPORT void step_rows_A_map4096_decref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_rows_A_n_out(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_A_map4096_n_in(void) { return 8;}
-
-CASADI_SYMBOL_EXPORT casadi_int step_rows_A_map4096_n_out(void) { return 6;}
-
-CASADI_SYMBOL_EXPORT casadi_real step_rows_A_map4096_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map4096_step_rows_A_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_A_map4096_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_step_rows_A_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
@@ -5758,7 +5359,7 @@ CASADI_SYMBOL_EXPORT const char* step_rows_A_map4096_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_A_map4096_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_step_rows_A_name_out(casadi_int i) {
   switch (i) {
     case 0: return "N";
     case 1: return "T_pressed";
@@ -5770,50 +5371,50 @@ CASADI_SYMBOL_EXPORT const char* step_rows_A_map4096_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_map4096_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_rows_A_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s5;
-    case 1: return casadi_s0;
-    case 2: return casadi_s8;
-    case 3: return casadi_s8;
-    case 4: return casadi_s10;
-    case 5: return casadi_s1;
-    case 6: return casadi_s1;
-    case 7: return casadi_s8;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_map4096_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s8;
-    case 1: return casadi_s10;
+    case 0: return casadi_s24;
+    case 1: return casadi_s9;
     case 2: return casadi_s10;
     case 3: return casadi_s10;
-    case 4: return casadi_s16;
-    case 5: return casadi_s17;
+    case 4: return casadi_s12;
+    case 5: return casadi_s10;
+    case 6: return casadi_s10;
+    case 7: return casadi_s10;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 24;
-  if (sz_res) *sz_res = 18;
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_rows_A_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s10;
+    case 1: return casadi_s12;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s25;
+    case 5: return casadi_s24;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_rows_A_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16;
+  if (sz_res) *sz_res = 12;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 168030;
+  if (sz_w) *sz_w = 84;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 24*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 18*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map4096_step_rows_A_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 12*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 168030*sizeof(casadi_real);
+  if (sz_w) *sz_w = 84*sizeof(casadi_real);
   return 0;
 }
 
 /* map128_step_rows_A:(c[10x128],geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
-static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5822,7 +5423,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -5841,103 +5442,34 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* step_rows_A_map128:(c[10],geom[7],h[3x128],angles[3x128],M_k0[1x128],spring[3],loads[3],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
-static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+6, *w01=w+84, *w02=w+1364, *w03=w+1371, *w07=w+2267, *w08=w+2270, *w09=w+2654, *w11=w+3038, *w12=w+3422, *w13=w+3550, *w14=w+3678, *w15=w+3806;
-  casadi_real *w16=w+4062;
-  const casadi_real **arg1=arg+8, *wr00, *wr04, *wr05, *wr06, *wr10;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = repmat(@0, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(wr00, 10, w01+ i*10);
-  }
-  /* #2: @2 = input[1][0] */
-  casadi_copy(arg[1], 7, w02);
-  /* #3: @3 = repmat(@2, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w02, 7, w03+ i*7);
-  }
-  /* #4: @4 = input[2][0] */
-  wr04 = arg[2] ? arg[2] : casadi_zeros;
-  /* #5: @5 = input[3][0] */
-  wr05 = arg[3] ? arg[3] : casadi_zeros;
-  /* #6: @6 = input[4][0] */
-  wr06 = arg[4] ? arg[4] : casadi_zeros;
-  /* #7: @7 = input[5][0] */
-  casadi_copy(arg[5], 3, w07);
-  /* #8: @8 = repmat(@7, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w07, 3, w08+ i*3);
-  }
-  /* #9: @7 = input[6][0] */
-  casadi_copy(arg[6], 3, w07);
-  /* #10: @9 = repmat(@7, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w07, 3, w09+ i*3);
-  }
-  /* #11: @10 = input[7][0] */
-  wr10 = arg[7] ? arg[7] : casadi_zeros;
-  /* #12: {@11, @12, @13, @14, @15, @16} = map128_step_rows_A(@1, @3, @4, @5, @6, @8, @9, @10) */
-  arg1[0]=w01;
-  arg1[1]=w03;
-  arg1[2]=wr04;
-  arg1[3]=wr05;
-  arg1[4]=wr06;
-  arg1[5]=w08;
-  arg1[6]=w09;
-  arg1[7]=wr10;
-  res1[0]=w11;
-  res1[1]=w12;
-  res1[2]=w13;
-  res1[3]=w14;
-  res1[4]=w15;
-  res1[5]=w16;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
-  /* #13: output[0][0] = @11 */
-  casadi_copy(w11, 384, res[0]);
-  /* #14: output[1][0] = @12 */
-  casadi_copy(w12, 128, res[1]);
-  /* #15: output[2][0] = @13 */
-  casadi_copy(w13, 128, res[2]);
-  /* #16: output[3][0] = @14 */
-  casadi_copy(w14, 128, res[3]);
-  /* #17: output[4][0] = @15 */
-  casadi_copy(w15, 256, res[4]);
-  /* #18: output[5][0] = @16 */
-  casadi_copy(w16, 1280, res[5]);
+CASADI_SYMBOL_EXPORT int map128_step_rows_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f20(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_rows_A_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f27(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT void map128_step_rows_A_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_map128_checkout(void) {
-  return 0;
+CASADI_SYMBOL_EXPORT void map128_step_rows_A_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_A_map128_release(int mem) {
+CASADI_SYMBOL_EXPORT void map128_step_rows_A_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_A_map128_incref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_rows_A_n_in(void) { return 8;}
 
-CASADI_SYMBOL_EXPORT void step_rows_A_map128_decref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_rows_A_n_out(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_A_map128_n_in(void) { return 8;}
-
-CASADI_SYMBOL_EXPORT casadi_int step_rows_A_map128_n_out(void) { return 6;}
-
-CASADI_SYMBOL_EXPORT casadi_real step_rows_A_map128_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map128_step_rows_A_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_A_map128_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_step_rows_A_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
@@ -5951,7 +5483,7 @@ CASADI_SYMBOL_EXPORT const char* step_rows_A_map128_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_A_map128_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_step_rows_A_name_out(casadi_int i) {
   switch (i) {
     case 0: return "N";
     case 1: return "T_pressed";
@@ -5963,50 +5495,50 @@ CASADI_SYMBOL_EXPORT const char* step_rows_A_map128_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_map128_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_rows_A_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s5;
-    case 1: return casadi_s0;
-    case 2: return casadi_s11;
-    case 3: return casadi_s11;
-    case 4: return casadi_s13;
-    case 5: return casadi_s1;
-    case 6: return casadi_s1;
-    case 7: return casadi_s11;
+    case 0: return casadi_s26;
+    case 1: return casadi_s14;
+    case 2: return casadi_s15;
+    case 3: return casadi_s15;
+    case 4: return casadi_s17;
+    case 5: return casadi_s15;
+    case 6: return casadi_s15;
+    case 7: return casadi_s15;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_map128_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_rows_A_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s13;
-    case 2: return casadi_s13;
-    case 3: return casadi_s13;
-    case 4: return casadi_s18;
-    case 5: return casadi_s19;
+    case 0: return casadi_s15;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s27;
+    case 5: return casadi_s26;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 24;
-  if (sz_res) *sz_res = 18;
+CASADI_SYMBOL_EXPORT int map128_step_rows_A_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16;
+  if (sz_res) *sz_res = 12;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 5342;
+  if (sz_w) *sz_w = 84;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 24*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 18*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map128_step_rows_A_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 12*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 5342*sizeof(casadi_real);
+  if (sz_w) *sz_w = 84*sizeof(casadi_real);
   return 0;
 }
 
 /* step_rows_A_consts:(geom[7],spring[3],loads[3])->(c[10]) */
-static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[0]? arg[0][0] : 0;
   a1=arg[0]? arg[0][1] : 0;
@@ -6066,7 +5598,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f29(arg, res, iw, w, mem);
+  return casadi_f21(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_A_consts_checkout(void) {
@@ -6141,7 +5673,7 @@ CASADI_SYMBOL_EXPORT int step_rows_A_consts_work_bytes(casadi_int *sz_arg, casad
 }
 
 /* step_rows_B:(c[10],geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
-static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -6746,7 +6278,7 @@ static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f30(arg, res, iw, w, mem);
+  return casadi_f22(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B_checkout(void) {
@@ -6841,7 +6373,7 @@ CASADI_SYMBOL_EXPORT int step_rows_B_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* map4096_step_rows_B:(c[10x4096],geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -6850,7 +6382,7 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f30(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -6869,103 +6401,34 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* step_rows_B_map4096:(c[10],geom[7],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3],loads[3],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+6, *w01=w+76, *w02=w+41036, *w03=w+41043, *w07=w+69715, *w08=w+69718, *w09=w+82006, *w11=w+94294, *w12=w+106582, *w13=w+110678, *w14=w+114774, *w15=w+118870;
-  casadi_real *w16=w+127062;
-  const casadi_real **arg1=arg+8, *wr00, *wr04, *wr05, *wr06, *wr10;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = repmat(@0, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(wr00, 10, w01+ i*10);
-  }
-  /* #2: @2 = input[1][0] */
-  casadi_copy(arg[1], 7, w02);
-  /* #3: @3 = repmat(@2, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w02, 7, w03+ i*7);
-  }
-  /* #4: @4 = input[2][0] */
-  wr04 = arg[2] ? arg[2] : casadi_zeros;
-  /* #5: @5 = input[3][0] */
-  wr05 = arg[3] ? arg[3] : casadi_zeros;
-  /* #6: @6 = input[4][0] */
-  wr06 = arg[4] ? arg[4] : casadi_zeros;
-  /* #7: @7 = input[5][0] */
-  casadi_copy(arg[5], 3, w07);
-  /* #8: @8 = repmat(@7, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w07, 3, w08+ i*3);
-  }
-  /* #9: @7 = input[6][0] */
-  casadi_copy(arg[6], 3, w07);
-  /* #10: @9 = repmat(@7, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w07, 3, w09+ i*3);
-  }
-  /* #11: @10 = input[7][0] */
-  wr10 = arg[7] ? arg[7] : casadi_zeros;
-  /* #12: {@11, @12, @13, @14, @15, @16} = map4096_step_rows_B(@1, @3, @4, @5, @6, @8, @9, @10) */
-  arg1[0]=w01;
-  arg1[1]=w03;
-  arg1[2]=wr04;
-  arg1[3]=wr05;
-  arg1[4]=wr06;
-  arg1[5]=w08;
-  arg1[6]=w09;
-  arg1[7]=wr10;
-  res1[0]=w11;
-  res1[1]=w12;
-  res1[2]=w13;
-  res1[3]=w14;
-  res1[4]=w15;
-  res1[5]=w16;
-  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
-  /* #13: output[0][0] = @11 */
-  casadi_copy(w11, 12288, res[0]);
-  /* #14: output[1][0] = @12 */
-  casadi_copy(w12, 4096, res[1]);
-  /* #15: output[2][0] = @13 */
-  casadi_copy(w13, 4096, res[2]);
-  /* #16: output[3][0] = @14 */
-  casadi_copy(w14, 4096, res[3]);
-  /* #17: output[4][0] = @15 */
-  casadi_copy(w15, 8192, res[4]);
-  /* #18: output[5][0] = @16 */
-  casadi_copy(w16, 40960, res[5]);
+CASADI_SYMBOL_EXPORT int map4096_step_rows_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f23(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_rows_B_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f31(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT void map4096_step_rows_B_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_map4096_checkout(void) {
-  return 0;
+CASADI_SYMBOL_EXPORT void map4096_step_rows_B_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_B_map4096_release(int mem) {
+CASADI_SYMBOL_EXPORT void map4096_step_rows_B_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_B_map4096_incref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_rows_B_n_in(void) { return 8;}
 
-CASADI_SYMBOL_EXPORT void step_rows_B_map4096_decref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_rows_B_n_out(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_B_map4096_n_in(void) { return 8;}
-
-CASADI_SYMBOL_EXPORT casadi_int step_rows_B_map4096_n_out(void) { return 6;}
-
-CASADI_SYMBOL_EXPORT casadi_real step_rows_B_map4096_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map4096_step_rows_B_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_B_map4096_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_step_rows_B_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
@@ -6979,7 +6442,7 @@ CASADI_SYMBOL_EXPORT const char* step_rows_B_map4096_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_B_map4096_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_step_rows_B_name_out(casadi_int i) {
   switch (i) {
     case 0: return "N";
     case 1: return "T_pressed";
@@ -6991,50 +6454,50 @@ CASADI_SYMBOL_EXPORT const char* step_rows_B_map4096_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_map4096_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_rows_B_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s5;
-    case 1: return casadi_s0;
-    case 2: return casadi_s8;
-    case 3: return casadi_s8;
-    case 4: return casadi_s10;
-    case 5: return casadi_s1;
-    case 6: return casadi_s1;
-    case 7: return casadi_s8;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_map4096_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s8;
-    case 1: return casadi_s10;
+    case 0: return casadi_s24;
+    case 1: return casadi_s9;
     case 2: return casadi_s10;
     case 3: return casadi_s10;
-    case 4: return casadi_s16;
-    case 5: return casadi_s17;
+    case 4: return casadi_s12;
+    case 5: return casadi_s10;
+    case 6: return casadi_s10;
+    case 7: return casadi_s10;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 24;
-  if (sz_res) *sz_res = 18;
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_rows_B_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s10;
+    case 1: return casadi_s12;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s25;
+    case 5: return casadi_s24;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_rows_B_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16;
+  if (sz_res) *sz_res = 12;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 168022;
+  if (sz_w) *sz_w = 76;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 24*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 18*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map4096_step_rows_B_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 12*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 168022*sizeof(casadi_real);
+  if (sz_w) *sz_w = 76*sizeof(casadi_real);
   return 0;
 }
 
 /* map128_step_rows_B:(c[10x128],geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
-static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -7043,7 +6506,7 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f30(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -7062,103 +6525,34 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* step_rows_B_map128:(c[10],geom[7],h[3x128],angles[3x128],M_k0[1x128],spring[3],loads[3],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
-static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+6, *w01=w+76, *w02=w+1356, *w03=w+1363, *w07=w+2259, *w08=w+2262, *w09=w+2646, *w11=w+3030, *w12=w+3414, *w13=w+3542, *w14=w+3670, *w15=w+3798;
-  casadi_real *w16=w+4054;
-  const casadi_real **arg1=arg+8, *wr00, *wr04, *wr05, *wr06, *wr10;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = repmat(@0, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(wr00, 10, w01+ i*10);
-  }
-  /* #2: @2 = input[1][0] */
-  casadi_copy(arg[1], 7, w02);
-  /* #3: @3 = repmat(@2, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w02, 7, w03+ i*7);
-  }
-  /* #4: @4 = input[2][0] */
-  wr04 = arg[2] ? arg[2] : casadi_zeros;
-  /* #5: @5 = input[3][0] */
-  wr05 = arg[3] ? arg[3] : casadi_zeros;
-  /* #6: @6 = input[4][0] */
-  wr06 = arg[4] ? arg[4] : casadi_zeros;
-  /* #7: @7 = input[5][0] */
-  casadi_copy(arg[5], 3, w07);
-  /* #8: @8 = repmat(@7, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w07, 3, w08+ i*3);
-  }
-  /* #9: @7 = input[6][0] */
-  casadi_copy(arg[6], 3, w07);
-  /* #10: @9 = repmat(@7, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w07, 3, w09+ i*3);
-  }
-  /* #11: @10 = input[7][0] */
-  wr10 = arg[7] ? arg[7] : casadi_zeros;
-  /* #12: {@11, @12, @13, @14, @15, @16} = map128_step_rows_B(@1, @3, @4, @5, @6, @8, @9, @10) */
-  arg1[0]=w01;
-  arg1[1]=w03;
-  arg1[2]=wr04;
-  arg1[3]=wr05;
-  arg1[4]=wr06;
-  arg1[5]=w08;
-  arg1[6]=w09;
-  arg1[7]=wr10;
-  res1[0]=w11;
-  res1[1]=w12;
-  res1[2]=w13;
-  res1[3]=w14;
-  res1[4]=w15;
-  res1[5]=w16;
-  if (casadi_f34(arg1, res1, iw, w, 0)) return 1;
-  /* #13: output[0][0] = @11 */
-  casadi_copy(w11, 384, res[0]);
-  /* #14: output[1][0] = @12 */
-  casadi_copy(w12, 128, res[1]);
-  /* #15: output[2][0] = @13 */
-  casadi_copy(w13, 128, res[2]);
-  /* #16: output[3][0] = @14 */
-  casadi_copy(w14, 128, res[3]);
-  /* #17: output[4][0] = @15 */
-  casadi_copy(w15, 256, res[4]);
-  /* #18: output[5][0] = @16 */
-  casadi_copy(w16, 1280, res[5]);
+CASADI_SYMBOL_EXPORT int map128_step_rows_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f24(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_rows_B_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f33(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT void map128_step_rows_B_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_map128_checkout(void) {
-  return 0;
+CASADI_SYMBOL_EXPORT void map128_step_rows_B_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_B_map128_release(int mem) {
+CASADI_SYMBOL_EXPORT void map128_step_rows_B_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_B_map128_incref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_rows_B_n_in(void) { return 8;}
 
-CASADI_SYMBOL_EXPORT void step_rows_B_map128_decref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_rows_B_n_out(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_B_map128_n_in(void) { return 8;}
-
-CASADI_SYMBOL_EXPORT casadi_int step_rows_B_map128_n_out(void) { return 6;}
-
-CASADI_SYMBOL_EXPORT casadi_real step_rows_B_map128_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map128_step_rows_B_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_B_map128_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_step_rows_B_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
@@ -7172,7 +6566,7 @@ CASADI_SYMBOL_EXPORT const char* step_rows_B_map128_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_B_map128_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_step_rows_B_name_out(casadi_int i) {
   switch (i) {
     case 0: return "N";
     case 1: return "T_pressed";
@@ -7184,50 +6578,50 @@ CASADI_SYMBOL_EXPORT const char* step_rows_B_map128_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_map128_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_rows_B_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s5;
-    case 1: return casadi_s0;
-    case 2: return casadi_s11;
-    case 3: return casadi_s11;
-    case 4: return casadi_s13;
-    case 5: return casadi_s1;
-    case 6: return casadi_s1;
-    case 7: return casadi_s11;
+    case 0: return casadi_s26;
+    case 1: return casadi_s14;
+    case 2: return casadi_s15;
+    case 3: return casadi_s15;
+    case 4: return casadi_s17;
+    case 5: return casadi_s15;
+    case 6: return casadi_s15;
+    case 7: return casadi_s15;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_map128_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_rows_B_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s13;
-    case 2: return casadi_s13;
-    case 3: return casadi_s13;
-    case 4: return casadi_s18;
-    case 5: return casadi_s19;
+    case 0: return casadi_s15;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s27;
+    case 5: return casadi_s26;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 24;
-  if (sz_res) *sz_res = 18;
+CASADI_SYMBOL_EXPORT int map128_step_rows_B_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16;
+  if (sz_res) *sz_res = 12;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 5334;
+  if (sz_w) *sz_w = 76;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 24*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 18*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map128_step_rows_B_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 12*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 5334*sizeof(casadi_real);
+  if (sz_w) *sz_w = 76*sizeof(casadi_real);
   return 0;
 }
 
 /* step_rows_B_consts:(geom[7],spring[3],loads[3])->(c[10]) */
-static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[0]? arg[0][0] : 0;
   a1=arg[0]? arg[0][1] : 0;
@@ -7287,7 +6681,7 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f35(arg, res, iw, w, mem);
+  return casadi_f25(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_B_consts_checkout(void) {
@@ -7362,7 +6756,7 @@ CASADI_SYMBOL_EXPORT int step_rows_B_consts_work_bytes(casadi_int *sz_arg, casad
 }
 
 /* step_rows_C:(c[10],geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
-static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -8058,7 +7452,7 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f36(arg, res, iw, w, mem);
+  return casadi_f26(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C_checkout(void) {
@@ -8153,7 +7547,7 @@ CASADI_SYMBOL_EXPORT int step_rows_C_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* map4096_step_rows_C:(c[10x4096],geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -8162,7 +7556,7 @@ static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -8181,103 +7575,34 @@ static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* step_rows_C_map4096:(c[10],geom[7],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3],loads[3],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+6, *w01=w+72, *w02=w+41032, *w03=w+41039, *w07=w+69711, *w08=w+69714, *w09=w+82002, *w11=w+94290, *w12=w+106578, *w13=w+110674, *w14=w+114770, *w15=w+118866;
-  casadi_real *w16=w+127058;
-  const casadi_real **arg1=arg+8, *wr00, *wr04, *wr05, *wr06, *wr10;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = repmat(@0, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(wr00, 10, w01+ i*10);
-  }
-  /* #2: @2 = input[1][0] */
-  casadi_copy(arg[1], 7, w02);
-  /* #3: @3 = repmat(@2, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w02, 7, w03+ i*7);
-  }
-  /* #4: @4 = input[2][0] */
-  wr04 = arg[2] ? arg[2] : casadi_zeros;
-  /* #5: @5 = input[3][0] */
-  wr05 = arg[3] ? arg[3] : casadi_zeros;
-  /* #6: @6 = input[4][0] */
-  wr06 = arg[4] ? arg[4] : casadi_zeros;
-  /* #7: @7 = input[5][0] */
-  casadi_copy(arg[5], 3, w07);
-  /* #8: @8 = repmat(@7, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w07, 3, w08+ i*3);
-  }
-  /* #9: @7 = input[6][0] */
-  casadi_copy(arg[6], 3, w07);
-  /* #10: @9 = repmat(@7, 4096) */
-  for (i=0;i<4096;++i) {
-    casadi_copy(w07, 3, w09+ i*3);
-  }
-  /* #11: @10 = input[7][0] */
-  wr10 = arg[7] ? arg[7] : casadi_zeros;
-  /* #12: {@11, @12, @13, @14, @15, @16} = map4096_step_rows_C(@1, @3, @4, @5, @6, @8, @9, @10) */
-  arg1[0]=w01;
-  arg1[1]=w03;
-  arg1[2]=wr04;
-  arg1[3]=wr05;
-  arg1[4]=wr06;
-  arg1[5]=w08;
-  arg1[6]=w09;
-  arg1[7]=wr10;
-  res1[0]=w11;
-  res1[1]=w12;
-  res1[2]=w13;
-  res1[3]=w14;
-  res1[4]=w15;
-  res1[5]=w16;
-  if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
-  /* #13: output[0][0] = @11 */
-  casadi_copy(w11, 12288, res[0]);
-  /* #14: output[1][0] = @12 */
-  casadi_copy(w12, 4096, res[1]);
-  /* #15: output[2][0] = @13 */
-  casadi_copy(w13, 4096, res[2]);
-  /* #16: output[3][0] = @14 */
-  casadi_copy(w14, 4096, res[3]);
-  /* #17: output[4][0] = @15 */
-  casadi_copy(w15, 8192, res[4]);
-  /* #18: output[5][0] = @16 */
-  casadi_copy(w16, 40960, res[5]);
+CASADI_SYMBOL_EXPORT int map4096_step_rows_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f27(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_rows_C_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_map4096(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f37(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT void map4096_step_rows_C_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_map4096_checkout(void) {
-  return 0;
+CASADI_SYMBOL_EXPORT void map4096_step_rows_C_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_C_map4096_release(int mem) {
+CASADI_SYMBOL_EXPORT void map4096_step_rows_C_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_C_map4096_incref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_rows_C_n_in(void) { return 8;}
 
-CASADI_SYMBOL_EXPORT void step_rows_C_map4096_decref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_rows_C_n_out(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_C_map4096_n_in(void) { return 8;}
-
-CASADI_SYMBOL_EXPORT casadi_int step_rows_C_map4096_n_out(void) { return 6;}
-
-CASADI_SYMBOL_EXPORT casadi_real step_rows_C_map4096_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map4096_step_rows_C_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_C_map4096_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_step_rows_C_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
@@ -8291,7 +7616,7 @@ CASADI_SYMBOL_EXPORT const char* step_rows_C_map4096_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_C_map4096_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_step_rows_C_name_out(casadi_int i) {
   switch (i) {
     case 0: return "N";
     case 1: return "T_pressed";
@@ -8303,50 +7628,50 @@ CASADI_SYMBOL_EXPORT const char* step_rows_C_map4096_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_map4096_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_rows_C_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s5;
-    case 1: return casadi_s0;
-    case 2: return casadi_s8;
-    case 3: return casadi_s8;
-    case 4: return casadi_s10;
-    case 5: return casadi_s1;
-    case 6: return casadi_s1;
-    case 7: return casadi_s8;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_map4096_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s8;
-    case 1: return casadi_s10;
+    case 0: return casadi_s24;
+    case 1: return casadi_s9;
     case 2: return casadi_s10;
     case 3: return casadi_s10;
-    case 4: return casadi_s16;
-    case 5: return casadi_s17;
+    case 4: return casadi_s12;
+    case 5: return casadi_s10;
+    case 6: return casadi_s10;
+    case 7: return casadi_s10;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_map4096_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 24;
-  if (sz_res) *sz_res = 18;
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_rows_C_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s10;
+    case 1: return casadi_s12;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s25;
+    case 5: return casadi_s24;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_rows_C_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16;
+  if (sz_res) *sz_res = 12;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 168018;
+  if (sz_w) *sz_w = 72;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_map4096_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 24*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 18*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map4096_step_rows_C_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 12*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 168018*sizeof(casadi_real);
+  if (sz_w) *sz_w = 72*sizeof(casadi_real);
   return 0;
 }
 
 /* map128_step_rows_C:(c[10x128],geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
-static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -8355,7 +7680,7 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -8374,103 +7699,34 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* step_rows_C_map128:(c[10],geom[7],h[3x128],angles[3x128],M_k0[1x128],spring[3],loads[3],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
-static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+6, *w01=w+72, *w02=w+1352, *w03=w+1359, *w07=w+2255, *w08=w+2258, *w09=w+2642, *w11=w+3026, *w12=w+3410, *w13=w+3538, *w14=w+3666, *w15=w+3794;
-  casadi_real *w16=w+4050;
-  const casadi_real **arg1=arg+8, *wr00, *wr04, *wr05, *wr06, *wr10;
-  /* #0: @0 = input[0][0] */
-  wr00 = arg[0] ? arg[0] : casadi_zeros;
-  /* #1: @1 = repmat(@0, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(wr00, 10, w01+ i*10);
-  }
-  /* #2: @2 = input[1][0] */
-  casadi_copy(arg[1], 7, w02);
-  /* #3: @3 = repmat(@2, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w02, 7, w03+ i*7);
-  }
-  /* #4: @4 = input[2][0] */
-  wr04 = arg[2] ? arg[2] : casadi_zeros;
-  /* #5: @5 = input[3][0] */
-  wr05 = arg[3] ? arg[3] : casadi_zeros;
-  /* #6: @6 = input[4][0] */
-  wr06 = arg[4] ? arg[4] : casadi_zeros;
-  /* #7: @7 = input[5][0] */
-  casadi_copy(arg[5], 3, w07);
-  /* #8: @8 = repmat(@7, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w07, 3, w08+ i*3);
-  }
-  /* #9: @7 = input[6][0] */
-  casadi_copy(arg[6], 3, w07);
-  /* #10: @9 = repmat(@7, 128) */
-  for (i=0;i<128;++i) {
-    casadi_copy(w07, 3, w09+ i*3);
-  }
-  /* #11: @10 = input[7][0] */
-  wr10 = arg[7] ? arg[7] : casadi_zeros;
-  /* #12: {@11, @12, @13, @14, @15, @16} = map128_step_rows_C(@1, @3, @4, @5, @6, @8, @9, @10) */
-  arg1[0]=w01;
-  arg1[1]=w03;
-  arg1[2]=wr04;
-  arg1[3]=wr05;
-  arg1[4]=wr06;
-  arg1[5]=w08;
-  arg1[6]=w09;
-  arg1[7]=wr10;
-  res1[0]=w11;
-  res1[1]=w12;
-  res1[2]=w13;
-  res1[3]=w14;
-  res1[4]=w15;
-  res1[5]=w16;
-  if (casadi_f40(arg1, res1, iw, w, 0)) return 1;
-  /* #13: output[0][0] = @11 */
-  casadi_copy(w11, 384, res[0]);
-  /* #14: output[1][0] = @12 */
-  casadi_copy(w12, 128, res[1]);
-  /* #15: output[2][0] = @13 */
-  casadi_copy(w13, 128, res[2]);
-  /* #16: output[3][0] = @14 */
-  casadi_copy(w14, 128, res[3]);
-  /* #17: output[4][0] = @15 */
-  casadi_copy(w15, 256, res[4]);
-  /* #18: output[5][0] = @16 */
-  casadi_copy(w16, 1280, res[5]);
+CASADI_SYMBOL_EXPORT int map128_step_rows_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f28(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_rows_C_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f39(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT void map128_step_rows_C_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_map128_checkout(void) {
-  return 0;
+CASADI_SYMBOL_EXPORT void map128_step_rows_C_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_C_map128_release(int mem) {
+CASADI_SYMBOL_EXPORT void map128_step_rows_C_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_C_map128_incref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_rows_C_n_in(void) { return 8;}
 
-CASADI_SYMBOL_EXPORT void step_rows_C_map128_decref(void) {
-}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_rows_C_n_out(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_C_map128_n_in(void) { return 8;}
-
-CASADI_SYMBOL_EXPORT casadi_int step_rows_C_map128_n_out(void) { return 6;}
-
-CASADI_SYMBOL_EXPORT casadi_real step_rows_C_map128_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map128_step_rows_C_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_C_map128_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_step_rows_C_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
@@ -8484,7 +7740,7 @@ CASADI_SYMBOL_EXPORT const char* step_rows_C_map128_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_C_map128_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_step_rows_C_name_out(casadi_int i) {
   switch (i) {
     case 0: return "N";
     case 1: return "T_pressed";
@@ -8496,50 +7752,50 @@ CASADI_SYMBOL_EXPORT const char* step_rows_C_map128_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_map128_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_rows_C_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s5;
-    case 1: return casadi_s0;
-    case 2: return casadi_s11;
-    case 3: return casadi_s11;
-    case 4: return casadi_s13;
-    case 5: return casadi_s1;
-    case 6: return casadi_s1;
-    case 7: return casadi_s11;
+    case 0: return casadi_s26;
+    case 1: return casadi_s14;
+    case 2: return casadi_s15;
+    case 3: return casadi_s15;
+    case 4: return casadi_s17;
+    case 5: return casadi_s15;
+    case 6: return casadi_s15;
+    case 7: return casadi_s15;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_map128_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_rows_C_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s13;
-    case 2: return casadi_s13;
-    case 3: return casadi_s13;
-    case 4: return casadi_s18;
-    case 5: return casadi_s19;
+    case 0: return casadi_s15;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s27;
+    case 5: return casadi_s26;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 24;
-  if (sz_res) *sz_res = 18;
+CASADI_SYMBOL_EXPORT int map128_step_rows_C_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16;
+  if (sz_res) *sz_res = 12;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 5330;
+  if (sz_w) *sz_w = 72;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 24*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 18*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map128_step_rows_C_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 12*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 5330*sizeof(casadi_real);
+  if (sz_w) *sz_w = 72*sizeof(casadi_real);
   return 0;
 }
 
 /* step_rows_C_consts:(geom[7],spring[3],loads[3])->(c[10]) */
-static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[0]? arg[0][0] : 0;
   a1=arg[0]? arg[0][1] : 0;
@@ -8599,7 +7855,7 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f41(arg, res, iw, w, mem);
+  return casadi_f29(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_rows_C_consts_checkout(void) {

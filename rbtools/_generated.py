@@ -9,7 +9,8 @@ Backends
 --------
 Every generated function exists twice in ``generated/``: serialized
 (``<name>.casadi``, evaluated by CasADi's virtual machine) and as C (``kernels.c``,
-CasADi ``CodeGenerator``, with chunked ``Function.map`` versions of the row kernels).
+CasADi ``CodeGenerator``, with chunked ``Function.map`` versions ``map<n>_<name>`` of
+the row kernels).
 
 * ``"c"``: ``kernels.c`` compiled by a C compiler into a cache directory
   (``$RBTOOLS_CACHE_DIR``, default ``$XDG_CACHE_HOME/rbtools`` or ``~/.cache/rbtools``),
@@ -281,18 +282,16 @@ def _kernel(name: str, n: int, backend_name: str) -> ca.Function:
         if backend_name == "c":
             return ca.external(name, _importer(backend_info().library))
         return function(name)
-    mname = f"{name}_map{n}"
     if backend_name == "c":
-        return ca.external(mname, _importer(backend_info().library))
-    f = function(name)
-    rows = manifest()["functions"][name]["row_inputs"]
-    shared = [i for i in range(f.n_in()) if f.name_in(i) not in rows]
-    return f.map(mname, "serial", n, shared, [])
+        return ca.external(f"map{n}_{name}", _importer(backend_info().library))
+    # every input widened, as derive/export.py mapped(): shared inputs come tiled
+    return function(name).map(n, "serial")
 
 
 def kernel(name: str, n: int = 1) -> ca.Function:
     """The active backend's function ``name`` (``n == 1``) or its map over ``n`` rows
-    (``n`` in ``manifest()['c_code']['chunks']``, row kernels only)."""
+    (``n`` in ``manifest()['c_code']['chunks']``, row kernels only; every input
+    widened to ``n`` columns, shared ones passed tiled)."""
     return _kernel(name, n, backend())
 
 
@@ -439,12 +438,17 @@ def evaluate_rows(
     res = list(outs.values())
     chunks = [*manifest()["c_code"]["chunks"], 1]
 
+    tiled: dict[int, list] = {}  # shared inputs repeated `size` times, once per batch
+    for size in chunks:
+        if size <= n_rows:
+            tiled[size] = [None if is_row else np.tile(a, size) for is_row, a in args]
+
     def run(size: int, starts) -> None:
         """Evaluate the ``size``-row kernel on the chunks starting at ``starts``."""
         fb, ev = _buffers(name, size)
-        for i, (is_row, a) in enumerate(args):
+        for i, (is_row, _a) in enumerate(args):
             if not is_row:
-                fb.set_arg(i, memoryview(a))
+                fb.set_arg(i, memoryview(tiled[size][i]))
         for k in starts:
             for i, (is_row, a) in enumerate(args):
                 if is_row:

@@ -328,7 +328,8 @@ def bench_grid(repeat: int) -> dict | None:
     def run():
         if batch is not None:
             Hh, Ff = np.meshgrid(heights, frictions, indexing="ij")
-            need = batch(r, Ff.ravel(), step_height=Hh.ravel()).reshape(Hh.shape)
+            pb = batch(r, Ff.ravel(), step_height=Hh.ravel(), on_invalid="mask")
+            need = np.where(pb.valid, pb.preload, math.inf).reshape(Hh.shape)
         else:
             need = np.array([[_need(r, f, h) for f in frictions] for h in heights])
         return preloads[None, None, :] >= need[:, :, None]

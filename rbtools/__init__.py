@@ -9,9 +9,11 @@ N*m, rad.  The paper's rover (Cosenza et al., Robotica 2023, Table I) is
 from rbtools._generated import backend, backend_info
 from rbtools.batch import (
     PoseBatch,
+    PreloadBatch,
     ReactionsBatch,
     StepBatch,
     against_step_batch,
+    min_preload_batch,
     reactions_batch,
     solve_pose_batch,
     static_reactions_batch,
@@ -65,6 +67,8 @@ __all__ = [
     "ReactionsBatch",
     "StepBatch",
     "against_step_batch",
+    "PreloadBatch",
+    "min_preload_batch",
     "reactions_batch",
     "solve_pose_batch",
     "static_reactions_batch",

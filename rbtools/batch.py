@@ -491,3 +491,190 @@ def against_step_batch(
         spring_moment=out["M_k"],
         valid=valid,
     )
+
+
+# -- minimum preload -------------------------------------------------------------------------
+@dataclass(frozen=True)
+class PreloadBatch:
+    """:func:`rbtools.min_preload` for N rows.
+
+    Attributes
+    ----------
+    preload : (N,) N*m
+        Minimum spring preload M_k0 (NaN where ``valid`` is False).
+    valid : (N,) bool
+        False where :func:`rbtools.min_preload` raises (no preload makes the step
+        climbable under the rule); only with ``on_invalid="mask"``.
+    """
+
+    preload: np.ndarray
+    valid: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.preload)
+
+
+_TOL = 1e-9  # N, as rbtools.optimise
+
+
+def min_preload_batch(
+    rover: Rover,
+    friction,
+    *,
+    face_friction=None,
+    drive_rule: str = "grip_limit",
+    mass_model: MassModel = "body",
+    weight: float | None = None,
+    step_height=None,
+    direction: str = "bogie_forward",
+    signed: bool = False,
+    on_invalid: Literal["raise", "mask"] = "raise",
+) -> PreloadBatch:
+    """:func:`rbtools.min_preload` over N rows of friction coefficients, face frictions
+    and step heights (each one value or one per row), ``drive_rule="grip_limit"``.
+
+    The pressed-wheel forces of each row come from the generated ``step_rows_<wheel>``
+    (the first wheel against the face sits in the flat pose, so ``M_k = M_k0``), as the
+    exact affine map in the preload and the two drives (four evaluations: at zero and
+    per unit of each); then Eq. 10 and the two grip limits (Eq. 11) are solved as 3x3
+    linear systems for all rows at once, with the checks of :func:`rbtools.min_preload`.
+    A row those checks reject goes through :func:`rbtools.min_preload` itself (its
+    fallback, or its error prefixed by ``row <i>:``).
+
+    Parameters
+    ----------
+    rover, drive_rule, mass_model, weight, direction, signed : as :func:`rbtools.min_preload`
+    friction : float or (N,) array
+        Wheel-ground friction coefficient f (Eq. 9; no cohesion).
+    face_friction : float or (N,) array, optional
+        Face friction (Eq. 10), default the ground's.
+    step_height : float or (N,) array, optional
+        Step height (m), default ``rover.r``.
+    on_invalid : "raise" (default) or "mask"
+
+    Raises
+    ------
+    ValueError
+        for bad input (naming the row), a drive rule other than ``"grip_limit"`` (not
+        vectorised: use :func:`rbtools.min_preload`), or with ``on_invalid="raise"`` a row
+        where :func:`rbtools.min_preload` raises.
+    """
+    from rbtools._phase_maps import ORDER, flat_map, scaled_loads
+    from rbtools.optimise import min_preload
+
+    if drive_rule != "grip_limit":
+        raise ValueError(
+            f"min_preload_batch vectorises drive_rule='grip_limit' only, got {drive_rule!r} "
+            "(use rbtools.min_preload per row)"
+        )
+    if direction not in ORDER:
+        raise ValueError(
+            f"direction must be 'bogie_forward' or 'rocker_forward', got {direction!r}"
+        )
+    if on_invalid not in ("raise", "mask"):
+        raise ValueError(f"on_invalid must be 'raise' or 'mask', got {on_invalid!r}")
+    fg = _column("friction", friction, None)
+    ff = fg if face_friction is None else _column("face_friction", face_friction, None)
+    Hs = _column("step_height", rover.r if step_height is None else step_height, None)
+    sizes = {fg.size, ff.size, Hs.size}
+    n = max(sizes)
+    if sizes - {1, n}:
+        raise ValueError(
+            "friction, face_friction and step_height must have one value or N rows each, "
+            f"got sizes {sorted(sizes)}"
+        )
+    fg, ff, Hs = (np.ascontiguousarray(np.broadcast_to(a, (n,))) for a in (fg, ff, Hs))
+    for name, a, ok, need in (
+        ("friction", fg, np.isfinite(fg) & (fg >= 0), "a finite coefficient >= 0"),
+        ("face_friction", ff, np.isfinite(ff) & (ff >= 0), "a finite coefficient >= 0"),
+        ("step_height", Hs, np.isfinite(Hs) & (Hs > 0), "finite and > 0 (m)"),
+    ):
+        if not ok.all():
+            i = int(np.flatnonzero(~ok)[0])
+            raise ValueError(f"row {i}: {name} must be {need}, got {float(a[i])!r}")
+    wl = scaled_loads(loads(rover, mass_model), weight)
+    wheel = ORDER[direction][0]
+    j = WHEELS.index(wheel)
+    i1, i2 = (i for i in range(3) if i != j)
+    sign = 1.0 if direction == "bogie_forward" else -1.0
+    r = rover.r
+    a_face = np.where(Hs >= r, -math.pi / 2, -np.arccos(np.clip((r - Hs) / r, -1.0, 1.0)))
+    a_face = a_face if direction == "bogie_forward" else -a_face
+    # q = (N_A, N_B, N_C, sign T_p) at z = 0 and per unit M_k, F_i1, F_i2 (affine)
+    angles = np.zeros((4 * n, 3))
+    angles[:, j] = np.tile(a_face, 4)
+    M0 = np.zeros((4 * n, 1))
+    M0[n : 2 * n] = 1.0
+    T = np.zeros((4 * n, 3))
+    T[2 * n : 3 * n, i1] = sign
+    T[3 * n :, i2] = sign
+    shared = {
+        "geom": _shared_geom(rover),
+        "spring": np.array([0.0, psi0(rover), 0.0]),  # flat pose: M_k = M_k0
+        "loads": np.array(wl),
+    }
+    rows = {"h": np.zeros((4 * n, 3)), "angles": angles, "M_k0": M0, "T": T}
+    out = evaluate_rows(f"step_rows_{wheel}", shared, rows, 4 * n)
+    q = np.column_stack([out["N"], sign * out["T_pressed"]]).reshape(4, n, 4)
+    c = q[0]  # (n, 4)
+    G = np.stack([q[1] - c, q[2] - c, q[3] - c], axis=2)  # (n, 4, 3): d q / d (M, F1, F2)
+    fm = flat_map(rover.geometry, wl)
+    cA = 0.0
+    e1, e2 = np.array([0.0, 1.0, 0.0]), np.array([0.0, 0.0, 1.0])
+    face_row = ff[:, None] * G[:, j] - G[:, 3]
+    face_rhs = -(ff * c[:, j] - c[:, 3])
+    A = np.stack([face_row, e1 - fg[:, None] * G[:, i1], e2 - fg[:, None] * G[:, i2]], axis=1)
+    b = np.column_stack([face_rhs, cA + fg * c[:, i1], cA + fg * c[:, i2]])
+    ok = np.isfinite(A).all(axis=(1, 2)) & np.isfinite(b).all(axis=1)
+    A = np.where(ok[:, None, None], A, np.eye(3))
+    b = np.where(ok[:, None], b, 0.0)
+    x = np.full((n, 3), np.nan)
+    B = A[:, 1:, 1:]
+    detB = np.linalg.det(B)
+    good_B = ok & (np.abs(detB) > 1e-14)
+    if not signed:  # no preload needed if the grip-limit drives at M_k0 = 0 suffice
+        Bs = np.where(good_B[:, None, None], B, np.eye(2))
+        F0 = np.linalg.solve(Bs, b[:, 1:, None])[:, :, 0]
+        x0 = np.column_stack([np.zeros(n), F0])
+        zero = good_B & (np.einsum("ij,ij->i", face_row, x0) - face_rhs >= 0)
+        x[zero] = x0[zero]
+    else:
+        zero = np.zeros(n, dtype=bool)
+    detA = np.linalg.det(A)
+    scale = np.maximum(1.0, np.abs(A).max(axis=(1, 2)) ** 3)
+    solvable = ok & ~zero & np.isfinite(detA) & (np.abs(detA) >= 1e-12 * scale)
+    As = np.where(solvable[:, None, None], A, np.eye(3))
+    xc = np.linalg.solve(As, b[:, :, None])[:, :, 0]
+    # margin slope along the two drive equations must be positive (more preload helps)
+    Bs = np.where(good_B[:, None, None], B, np.eye(2))
+    dF = np.linalg.solve(Bs, -A[:, 1:, 0][:, :, None])[:, :, 0]
+    slope = A[:, 0, 0] + np.einsum("ij,ij->i", A[:, 0, 1:], dF)
+    solved = solvable & good_B & (slope > 0)
+    x[solved] = xc[solved]
+    bad = ~(zero | solved)
+    if not signed:
+        x[:, 0] = np.where(x[:, 0] < 0, 0.0, x[:, 0])
+    # the checks of rbtools.optimise._validate
+    qx = c + np.einsum("nij,nj->ni", G, x)
+    Mv = x[:, 0]
+    fl = fm.c[None, :] + fm.s[None, :] * Mv[:, None]
+    bad |= ~(fl > 0).all(axis=1)
+    for k, i in enumerate((i1, i2)):
+        bad |= ~(x[:, 1 + k] >= -_TOL) | ~(qx[:, i] >= -_TOL)
+        bad |= ~(x[:, 1 + k] <= cA + fg * qx[:, i] + _TOL)
+    bad |= ~(qx[:, j] > 0) | ~(qx[:, 3] >= -_TOL)
+    preload = Mv.copy()
+    valid = ~bad
+    for i in np.flatnonzero(bad):  # the scalar function decides (fallback or error)
+        try:
+            preload[i] = min_preload(
+                rover, float(fg[i]), face_friction=float(ff[i]), drive_rule=drive_rule,
+                mass_model=mass_model, weight=weight, step_height=float(Hs[i]),
+                direction=direction, signed=signed,
+            )  # fmt: skip
+            valid[i] = True
+        except ValueError as exc:
+            if on_invalid == "raise":
+                raise ValueError(f"row {i}: {exc}") from None
+            preload[i] = np.nan
+    return PreloadBatch(preload, valid)

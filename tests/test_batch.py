@@ -344,3 +344,62 @@ def test_against_step_batch_errors_and_broadcasting():
     sb = against_step_batch(rover, "A", (0, 1, 1), rb.Traction(0.6), step_height=[0.02, 0.03])
     sc = rb.against_step(rover, "A", (0, 1, 1), rb.Traction(0.6), step_height=0.03)
     assert len(sb) == 2 and abs(sb.margins["B grip"][1] - sc.margins["B grip"]) <= 1e-12
+
+
+# -- min_preload_batch ------------------------------------------------------------------------
+@pytest.mark.parametrize("direction", ["bogie_forward", "rocker_forward"])
+@pytest.mark.parametrize("mass_model", ["body", "wheels"])
+def test_min_preload_batch_agrees_with_scalar(backend, direction, mass_model):
+    from rbtools.batch import min_preload_batch
+
+    rover = rb.Rover.paper(e=0.005)
+    rng = np.random.default_rng(4)
+    n = 60
+    f = rng.uniform(0.2, 1.2, n)
+    ff = rng.uniform(0.2, 1.2, n)
+    H = rng.choice([0.01, 0.02, 0.033, 0.05], n)
+    pb = min_preload_batch(
+        rover, f, face_friction=ff, step_height=H, direction=direction,
+        mass_model=mass_model, on_invalid="mask",
+    )  # fmt: skip
+    n_bad, first_bad = 0, None
+    for i in range(n):
+        try:
+            m = rb.min_preload(
+                rover, float(f[i]), face_friction=float(ff[i]), step_height=float(H[i]),
+                direction=direction, mass_model=mass_model,
+            )  # fmt: skip
+        except ValueError as exc:
+            n_bad += 1
+            assert not pb.valid[i] and math.isnan(pb.preload[i])
+            first_bad = first_bad or (i, str(exc))
+            continue
+        assert pb.valid[i] and abs(pb.preload[i] - m) <= 1e-12
+    assert n_bad < n
+    if first_bad:
+        i, msg = first_bad
+        with pytest.raises(ValueError, match=rf"^row {i}: ") as err:
+            min_preload_batch(
+                rover, f, face_friction=ff, step_height=H, direction=direction,
+                mass_model=mass_model,
+            )  # fmt: skip
+        assert msg in str(err.value)
+
+
+def test_min_preload_batch_signed_and_errors():
+    from rbtools.batch import min_preload_batch
+
+    rover = rb.Rover.paper()
+    f = np.linspace(0.3, 1.0, 8)
+    pb = min_preload_batch(rover, f, signed=True, on_invalid="mask")
+    for i in np.flatnonzero(pb.valid):
+        assert abs(pb.preload[i] - rb.min_preload(rover, float(f[i]), signed=True)) <= 1e-12
+    assert pb.valid.any()
+    with pytest.raises(ValueError, match="grip_limit"):
+        min_preload_batch(rover, f, drive_rule="equal")
+    with pytest.raises(ValueError, match=r"row 2: friction must be a finite coefficient"):
+        min_preload_batch(rover, [0.5, 0.6, -1.0])
+    with pytest.raises(ValueError, match=r"row 0: step_height must be finite and > 0"):
+        min_preload_batch(rover, 0.5, step_height=[0.0, 0.02])
+    with pytest.raises(ValueError, match="one value or N rows"):
+        min_preload_batch(rover, [0.5, 0.6], step_height=[0.01, 0.02, 0.03])

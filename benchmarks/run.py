@@ -449,6 +449,26 @@ def readme(res: dict) -> str:
         f"{best_ours['rows_per_s'] / fs_rate:,.0f}x fsolve, "
         f"{best_ours['rows_per_s'] / np_rate:.2f}x hand-vectorised numpy.",
         "",
+        *(
+            [
+                f"One batch of {res['batch_big']['rows']:,} rows (`reactions_batch`, default "
+                f"backend and threads): {res['batch_big']['rows_per_s'] / 1e6:.2f} M rows/s "
+                f"({res['batch_big']['best_s']:.2f} s best of 3).",
+                "",
+            ]
+            if "batch_big" in res
+            else []
+        ),
+        "Backend choice (`rbtools.backend()`): per thread, the C backend ran "
+        + (
+            f"{b['rbtools.reactions_batch [c, 1 thr]']['rows_per_s'] / b['rbtools.reactions_batch [serialized, 1 thr]']['rows_per_s']:.1f}x"  # noqa: E501
+            if "rbtools.reactions_batch [c, 1 thr]" in b
+            and "rbtools.reactions_batch [serialized, 1 thr]" in b
+            else "(not measured)"
+        )
+        + " the serialized functions in this run, so `auto` uses it whenever it can be "
+        "built; the scalar calls cost about the same on both (Python-bound).",
+        "",
         "## Scalar latency",
         "",
         "| call | best (us) | median (us) |",
@@ -515,10 +535,17 @@ def main(argv=None) -> int:
     ap.add_argument("--rows", type=int, default=1_000_000)
     ap.add_argument("--fsolve-rows", type=int, default=2000)
     ap.add_argument("--repeat", type=int, default=7)
+    ap.add_argument("--big-rows", type=int, default=10_000_000, help="one large batch (0: skip)")
     ap.add_argument("--quick", action="store_true", help="1e5 rows, 3 repeats, no files")
+    ap.add_argument(
+        "--readme-only", action="store_true", help="rewrite README.md from results.json"
+    )
     args = ap.parse_args(argv)
+    if args.readme_only:
+        (HERE / "README.md").write_text(readme(json.loads((HERE / "results.json").read_text())))
+        return 0
     if args.quick:
-        args.rows, args.repeat, args.fsolve_rows = 100_000, 3, 300
+        args.rows, args.repeat, args.fsolve_rows, args.big_rows = 100_000, 3, 300, 0
     info = rb.backend_info()
     res = {
         "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
@@ -528,6 +555,19 @@ def main(argv=None) -> int:
     print(f"backend: {info.name} ({info.reason}); {res['machine']['cpu']}")
     print("batch:")
     res["batch"] = bench_batch(args.rows, args.repeat, args.fsolve_rows)
+    if args.big_rows:
+        H, A = contacts(args.big_rows, seed=1)
+        rb.reactions_batch(ROVER, H[:10000], A[:10000])
+        t = timed(lambda: rb.reactions_batch(ROVER, H, A), 3)
+        res["batch_big"] = {
+            "rows": args.big_rows,
+            "best_s": t["best"],
+            "median_s": t["median"],
+            "rows_per_s": args.big_rows / t["best"],
+        }
+        print(f"  reactions_batch, {args.big_rows:,} rows: {args.big_rows / t['best'] / 1e6:.2f} "
+              f"M rows/s ({t['best']:.2f} s)")  # fmt: skip
+        del H, A
     print("scalar:")
     res["scalar"] = bench_scalar(args.repeat)
     print("grid:")

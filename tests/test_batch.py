@@ -412,3 +412,40 @@ def test_min_preload_batch_signed_and_errors():
         min_preload_batch(rover, 0.5, step_height=[0.0, 0.02])
     with pytest.raises(ValueError, match="one value or N rows"):
         min_preload_batch(rover, [0.5, 0.6], step_height=[0.01, 0.02, 0.03])
+
+
+def test_scalar_evaluators_are_per_thread():
+    """solve_pose/static_reactions write into per-thread buffers: concurrent calls from
+    several threads give exactly the sequential results."""
+    import concurrent.futures
+
+    rover = ROVERS[1]
+    H, A = _contacts(400, seed=11)
+
+    def work(rows):
+        out = []
+        for i in rows:
+            p = rb.solve_pose(rover, H[i], A[i])
+            out.append((p.theta1, p.psi, *rb.static_reactions(rover, p).vertical))
+        return out
+
+    seq = work(range(400))
+    with concurrent.futures.ThreadPoolExecutor(4) as ex:
+        parts = list(ex.map(work, [range(k, 400, 4) for k in range(4)]))
+    par = [None] * 400
+    for k, part in enumerate(parts):
+        par[k::4] = part
+    assert par == seq
+
+
+def test_backend_environment_variable(monkeypatch):
+    monkeypatch.setenv("RBTOOLS_BACKEND", "serialized")
+    try:
+        assert g.set_backend(None).name == "serialized"
+        assert g.backend_info().requested == "serialized"
+        monkeypatch.setenv("RBTOOLS_BACKEND", "gpu")
+        with pytest.raises(ValueError, match="RBTOOLS_BACKEND"):
+            g.set_backend(None)
+    finally:
+        monkeypatch.delenv("RBTOOLS_BACKEND")
+        g.set_backend(None)

@@ -425,6 +425,33 @@ _CSS = (
 )
 
 
+def _md_inline(text: str) -> str:
+    """Escape, then render `code`, **bold** and *italic* of a line of section text."""
+    t = html.escape(text)
+    t = re.sub(r"`([^`]+)`", r"<code>\1</code>", t)
+    t = re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", t)
+    return re.sub(r"(?<![\w*])\*([^*\n]+)\*(?![\w*])", r"<i>\1</i>", t)
+
+
+def _md_block_html(block: str) -> str:
+    """One Markdown block of section text as HTML: a pipe table, a list or a paragraph."""
+    lines = [ln.strip() for ln in block.strip().splitlines() if ln.strip()]
+    if lines and all(ln.startswith("|") for ln in lines):
+        rows = [[c.strip() for c in ln.strip("|").split("|")] for ln in lines]
+        rows = [r for r in rows if not all(set(c) <= set("-: ") for c in r)]
+        head, body = rows[0], rows[1:]
+        out = ["<table><tr>" + "".join(f"<th>{_md_inline(c)}</th>" for c in head) + "</tr>"]
+        out += ["<tr>" + "".join(f"<td>{_md_inline(c)}</td>" for c in r) + "</tr>" for r in body]
+        return "".join(out) + "</table>"
+    if lines and all(ln.startswith(("- ", "* ")) for ln in lines):
+        return "<ul>" + "".join(f"<li>{_md_inline(ln[2:])}</li>" for ln in lines) + "</ul>"
+    if lines and lines[0].startswith("#"):
+        level = min(len(lines[0]) - len(lines[0].lstrip("#")) + 2, 6)
+        head = f"<h{level}>{_md_inline(lines[0].lstrip('#').strip())}</h{level}>"
+        return head + (_md_block_html("\n".join(lines[1:])) if lines[1:] else "")
+    return "<p>" + _md_inline(" ".join(lines)) + "</p>"
+
+
 def write_html(sections: list[Section], path: Path, header: str) -> None:
     """Write the HTML report (figures linked from ``figures/``, errata from
     ``errata.html``)."""
@@ -455,7 +482,7 @@ def write_html(sections: list[Section], path: Path, header: str) -> None:
     for s in sections:
         out.append(f"<h2 id='{_anchor(s.title)}'>{e(s.title)}</h2>")
         if s.intro:
-            out += [f"<p>{e(p)}</p>" for p in s.intro.strip().split("\n\n")]
+            out += [_md_block_html(p) for p in s.intro.strip().split("\n\n")]
         for tb in s.tables:
             out.append(f"<h3>{e(tb.title)}</h3>")
             if tb.caption:
@@ -483,7 +510,7 @@ def write_html(sections: list[Section], path: Path, header: str) -> None:
                 f"<figcaption>{e(cap)}</figcaption></figure>"
             )
         if s.text_after:
-            out += [f"<p>{e(p)}</p>" for p in s.text_after.strip().split("\n\n")]
+            out += [_md_block_html(p) for p in s.text_after.strip().split("\n\n")]
     out += [
         f"<h2 id='{_anchor(COVERAGE_TITLE)}'>{COVERAGE_TITLE}</h2>",
         f"<p>{e(COVERAGE_CAPTION)}</p>",

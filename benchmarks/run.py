@@ -211,13 +211,12 @@ def bench_batch(n: int, repeat: int, n_fsolve: int) -> dict:
     out = {"rows": n, "methods": {}}
 
     def record(name, fn, rows, check=None, note=""):
+        dP = dZ = None  # not checked
         if check is not None:
             P, Z = check
-            m = slice(0, len(P))
-            dP = float(np.max(np.abs(P - P_ref[m])))
+            m = slice(0, len(Z))
+            dP = None if P is None else float(np.max(np.abs(P - P_ref[m])))
             dZ = float(np.max(np.abs(Z - Z_ref[m])))
-        else:
-            dP = dZ = 0.0
         t = timed(fn, repeat if rows >= 1000 else 1)
         out["methods"][name] = {
             "rows": rows,
@@ -245,6 +244,7 @@ def bench_batch(n: int, repeat: int, n_fsolve: int) -> dict:
                 f"rbtools.reactions_batch [{be}, {th} thr]",
                 lambda: rb.reactions_batch(ROVER, H, A),
                 n,
+                check=(None, rb.reactions_batch(ROVER, H, A).vertical),
                 note="pose + spring + reactions + masks, one kernel",
             )
         os.environ["RBTOOLS_THREADS"] = str(os.cpu_count() or 1)
@@ -410,6 +410,10 @@ def bench_derive_and_import(repeat: int) -> dict:
 
 
 # -- report ---------------------------------------------------------------------------------------
+def _dev(x) -> str:
+    return "-" if x is None else f"{x:.1e}"
+
+
 def readme(res: dict) -> str:
     m = res["machine"]
     b = res["batch"]["methods"]
@@ -433,6 +437,9 @@ def readme(res: dict) -> str:
         "",
         f"## Pose + vertical reactions, {res['batch']['rows']:,} rows",
         "",
+        "Deviations are from `solve_pose_batch` / `static_reactions_batch` on the default "
+        "backend (- : not compared).",
+        "",
         "| method | M rows/s best | (median) | vs fsolve | vs best ours | max dev angles (rad) | max dev Z (N) | note |",  # noqa: E501
         "|---|---:|---:|---:|---:|---:|---:|---|",
     ]
@@ -441,7 +448,7 @@ def readme(res: dict) -> str:
             f"| {k} | {v['rows_per_s'] / 1e6:.3f} | ({v['rows_per_s_median'] / 1e6:.3f}) | "
             f"{v['rows_per_s'] / fs_rate:,.0f}x | "
             f"{v['rows_per_s'] / best_ours['rows_per_s']:.3f} | "
-            f"{v['max_dev_angles_rad']:.1e} | {v['max_dev_reactions_N']:.1e} | {v['note']} |"
+            f"{_dev(v['max_dev_angles_rad'])} | {_dev(v['max_dev_reactions_N'])} | {v['note']} |"
         )
     lines += [
         "",

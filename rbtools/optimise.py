@@ -163,21 +163,29 @@ def min_preload(
         preload needed lifts a wheel off flat ground, unloads a wheel or needs a negative
         drive in the pressed pose, or more preload does not relieve the first wheel.
     """
-    args = (rover, friction, face_friction, drive_rule, mass_model, weight, step_height, direction)
+    return _solve_or_zero(
+        rover, friction, face_friction, drive_rule, mass_model, weight, step_height, direction,
+        signed,
+    )[0][0]  # fmt: skip
+
+
+def _solve_or_zero(*args):
+    """(:func:`_solve`, the rule used), except that a rule whose own end point fails
+    (e.g. both drives at their grip limit unload a wheel) answers "no preload" when
+    admissible drives on the way already satisfy Eq. 10 without preload (then solved with
+    the "best" rule)."""
+    *head, drive_rule, mass_model, weight, step_height, direction, signed = args
     try:
-        return _solve(*args, signed)[0]
+        return _solve(*args), drive_rule
     except ValueError:
-        # Under a rule's end point (e.g. both drives at their grip limit) a wheel may
-        # unload, yet the drives rising together pass through admissible values first: if
-        # some admissible drives already satisfy Eq. 10 without preload, none is needed.
         if signed or drive_rule == "best":
             raise
         try:
-            no_preload = _solve(*args[:3], "best", *args[4:], False)[0] == 0.0
+            best = _solve(*head, "best", mass_model, weight, step_height, direction, False)
         except ValueError:
-            no_preload = False
-        if no_preload:
-            return 0.0
+            best = None
+        if best is not None and best[0] == 0.0:
+            return best, "best"
         raise
 
 
@@ -193,8 +201,11 @@ def min_preload_solution(
     direction: Direction = "bogie_forward",
     signed: bool = False,
 ) -> PreloadSolution:
-    """:func:`min_preload` with the drives, forces and margins at that instant."""
-    M, x, q, fl, ctx = _solve(
+    """:func:`min_preload` with the drives, forces and margins at that instant.
+
+    Where the rule's own end point fails but no preload is needed, the solution is that of
+    the "best" rule and its ``drive_rule`` says so."""
+    (M, x, q, fl, ctx), rule_used = _solve_or_zero(
         rover,
         friction,
         face_friction,
@@ -225,7 +236,7 @@ def min_preload_solution(
         face_friction_needed=float(q[3]),
         margins=margins,
         flat_loads=tuple(float(v) for v in fl),
-        drive_rule=drive_rule,
+        drive_rule=rule_used,
         mass_model=mass_model,
         ground_friction=tr,
         face_friction=ff,

@@ -156,12 +156,14 @@ def test_no_preload_can_help_raises_naming_the_condition(rover):
     with pytest.raises(ValueError, match="drive_rule='best': no preload"):
         min_preload(rover.with_(e=0.005), 0.1, drive_rule="best")
     # drives at their grip limit with f = 1 push the bogie over (B unloads, F_C > F_C*):
-    # the rule's own end point has no solution ...
+    # the rule's own end point has no solution (signed asks for the root itself) ...
     with pytest.raises(ValueError, match="negative drive F_B|unloads wheel B"):
-        min_preload_solution(rover, 1.0)
+        min_preload(rover, 1.0, signed=True)
     # ... while admissible drives on the way need no preload at all, so the answer is 0
     assert min_preload(rover, 1.0, drive_rule="best") == 0.0
     assert min_preload(rover, 1.0) == 0.0
+    sol = min_preload_solution(rover, 1.0)
+    assert sol.preload == 0.0 and sol.drive_rule == "best" and min(sol.margins.values()) >= -1e-9
 
 
 def test_paper_value_is_not_reached_by_the_readings_the_text_supports(rover):

@@ -22,7 +22,7 @@ from typing import Literal
 import casadi as ca
 import numpy as np
 
-from rbtools._generated import function
+from rbtools._generated import function, scalar
 from rbtools.geometry import Rover, h_max
 from rbtools.pose import WHEELS, Pose, solve_pose
 from rbtools.spring import spring_moment
@@ -174,31 +174,30 @@ def against_step(
     tr = as_traction(friction)
     F = _drive(drive)
     st = _setup(rover, wheel, mass_model, step_height, direction)
-    j, sign, a_face, H, pose = st.j, st.sign, st.a_face, st.H, st.pose
-    T_in = [sign * f for f in F]
+    j, sign, H, pose = st.j, st.sign, st.H, st.pose
+    T_in = [sign * F[0], sign * F[1], sign * F[2]]
     T_in[j] = 0.0
     Mk = st.Mk
-    N, T_p = function(f"pressed_{wheel}")(*st.args, T_in)
-    N = [float(v) for v in np.asarray(N).ravel()]
-    if not all(math.isfinite(v) for v in (*N, float(T_p))):
+    # the generated pressed_<wheel> on this thread's bound buffers (no DM conversion)
+    *N, Tj_raw = scalar(f"pressed_{wheel}")(st.flat + T_in)
+    if not (_isfinite(N[0]) and _isfinite(N[1]) and _isfinite(N[2]) and _isfinite(Tj_raw)):
         raise ValueError(
             f"wheel {wheel} against a step of {H:.6g} m: the equilibrium is singular in this "
             "pose (no unique contact forces)"
         )
     T = [sign * t for t in T_in]
-    T[j] = sign * float(T_p)  # friction the face must give, positive = lifting the wheel
+    T[j] = sign * Tj_raw  # friction the face must give, positive = lifting the wheel
     # world components of the pressed wheel's force f = N n + T t
-    Tj_raw = float(T_p)
-    fx = -N[j] * math.sin(a_face) - Tj_raw * math.cos(a_face)
-    fz = N[j] * math.cos(a_face) - Tj_raw * math.sin(a_face)
+    fx = -N[j] * st.sin_face - Tj_raw * st.cos_face
+    fz = N[j] * st.cos_face - Tj_raw * st.sin_face
     vertical = [N[i] if i != j else fz for i in range(3)]
     margins = {}
-    for i, w in enumerate(WHEELS):
+    for i in range(3):
         if i == j:
-            margins[f"{w} grip"] = tr.friction * N[i] - abs(T[i])
+            margins[_GRIP[i]] = tr.friction * N[i] - abs(T[i])
         else:
-            margins[f"{w} grip"] = tr.limit(N[i]) - abs(T[i])
-        margins[f"{w} loaded"] = N[i]
+            margins[_GRIP[i]] = tr.limit(N[i]) - abs(T[i])
+        margins[_LOADED[i]] = N[i]
     binding = min(margins, key=margins.get)
     return StepContact(
         wheel=wheel,
@@ -214,6 +213,11 @@ def against_step(
         step_height=H,
         direction=direction,
     )
+
+
+_isfinite = math.isfinite
+_GRIP = tuple(f"{w} grip" for w in WHEELS)
+_LOADED = tuple(f"{w} loaded" for w in WHEELS)
 
 
 def _check_wheel(wheel: str) -> None:
@@ -252,12 +256,25 @@ class _Setup:
     pose: Pose
     Mk: float
     args: tuple  # (geom, theta, angles, loads, M_k) for the generated pressed_* function
+    flat: list  # the same, flattened: the inputs of scalar("pressed_<wheel>") but T
+    sin_face: float
+    cos_face: float
 
 
 def _setup(rover, wheel, mass_model, step_height, direction) -> _Setup:
+    """The pose, face angle, spring moment and generated-function arguments of a pressed
+    wheel (cached per rover, wheel, mass model, step height and direction: the pose
+    does not depend on the drives or the friction)."""
     _check_wheel(wheel)
     _check_direction(direction)
+    if mass_model not in ("wheels", "body"):
+        loads(rover, mass_model)  # raises, naming mass_model
     H = rover.r if step_height is None else float(step_height)
+    return _setup_cached(rover, wheel, mass_model, H, direction)
+
+
+@functools.lru_cache(maxsize=4096)
+def _setup_cached(rover, wheel, mass_model, H, direction) -> _Setup:
     pose = step_pose(rover, wheel, H, direction)
     j = WHEELS.index(wheel)
     sign = 1.0 if direction == "bogie_forward" else -1.0
@@ -265,8 +282,12 @@ def _setup(rover, wheel, mass_model, step_height, direction) -> _Setup:
     angles = [0.0, 0.0, 0.0]
     angles[j] = a_face
     Mk = spring_moment(rover, pose.psi)
-    args = (rover.geometry, (pose.theta1, pose.theta4), angles, loads(rover, mass_model), Mk)
-    return _Setup(wheel, j, sign, a_face, H, pose, Mk, args)
+    wl = loads(rover, mass_model)
+    args = (rover.geometry, (pose.theta1, pose.theta4), angles, wl, Mk)
+    flat = [*rover.geometry, pose.theta1, pose.theta4, *angles, *wl, Mk]
+    return _Setup(
+        wheel, j, sign, a_face, H, pose, Mk, args, flat, math.sin(a_face), math.cos(a_face)
+    )
 
 
 @functools.cache

@@ -10,6 +10,7 @@ preload is therefore the root of a small linear system, solved exactly.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 from dataclasses import dataclass
@@ -246,41 +247,92 @@ def min_preload_solution(
     )
 
 
+@dataclass(frozen=True)
+class _FirstPhase:
+    """The first pressed wheel's affine map ``q = c + G x``, ``x = (M_k0, F_i1, F_i2)``,
+    and the flat-ground map, as numpy arrays and as Python floats (the scalar path)."""
+
+    pm: object  # rbtools._phase_maps.PhaseMap
+    fm: object  # rbtools._phase_maps.FlatMap
+    j: int
+    i1: int
+    i2: int
+    G: np.ndarray
+    Gl: tuple
+    cl: tuple
+    fcl: tuple
+    fsl: tuple
+
+
+@functools.lru_cache(maxsize=4096)
+def _first_phase(geometry, wl, wheel, H, direction) -> _FirstPhase:
+    pm = phase_map(geometry, wl, wheel, H, direction)
+    fm = flat_map(geometry, wl)
+    i1, i2 = pm.drivers
+    G = pm.J[:, [0, 1 + i1, 1 + i2]]
+    G.setflags(write=False)
+    return _FirstPhase(
+        pm, fm, WHEELS.index(wheel), i1, i2, G,
+        tuple(tuple(row) for row in G.tolist()), tuple(pm.c.tolist()),
+        tuple(fm.c.tolist()), tuple(fm.s.tolist()),
+    )  # fmt: skip
+
+
+_TRACTIONS: dict = {}
+
+
+def _traction(friction) -> Traction:
+    """:func:`as_traction`, with the Traction of a plain float coefficient kept (it is
+    immutable): its validation costs more than the rest of a scalar solve."""
+    if type(friction) is float and friction != 0.0:
+        tr = _TRACTIONS.get(friction)
+        if tr is None:
+            tr = as_traction(friction)
+            if len(_TRACTIONS) < 4096:
+                _TRACTIONS[friction] = tr
+        return tr
+    return as_traction(friction)
+
+
 def _solve(
     rover, friction, face_friction, drive_rule, mass_model, weight, step_height, direction, signed
 ):
-    _check_choice("drive_rule", drive_rule, DRIVE_RULES)
-    _check_choice("direction", direction, tuple(ORDER))
-    tr = as_traction(friction)
+    if drive_rule not in DRIVE_RULES:
+        _check_choice("drive_rule", drive_rule, DRIVE_RULES)
+    if direction not in ORDER:
+        _check_choice("direction", direction, tuple(ORDER))
+    tr = _traction(friction)
     ff = tr.friction if face_friction is None else _coefficient("face_friction", face_friction)
     wl = scaled_loads(loads(rover, mass_model), weight)
     H = rover.r if step_height is None else float(step_height)
     wheel = ORDER[direction][0]
-    pm = phase_map(rover.geometry, wl, wheel, H, direction)
-    fm = flat_map(rover.geometry, wl)
-    j = WHEELS.index(wheel)
-    i1, i2 = pm.drivers
-    # q = c + G x with x = (M, F_i1, F_i2)
-    G = pm.J[:, [0, 1 + i1, 1 + i2]]
-    c = pm.c
+    ph = _first_phase(rover.geometry, wl, wheel, H, direction)
+    pm, fm = ph.pm, ph.fm
+    j, i1, i2 = ph.j, ph.i1, ph.i2
+    # q = c + G x with x = (M, F_i1, F_i2), in Python floats
+    G, c = ph.Gl, ph.cl
     cA = tr.cohesion * tr.contact_area
     fg = tr.friction
-    face_row = ff * G[j] - G[3]  # margin of Eq. 10: ff * push - t
-    face_rhs = -(ff * c[j] - c[3])
-    e1, e2 = np.array([0.0, 1.0, 0.0]), np.array([0.0, 0.0, 1.0])
+    Gj, G3 = G[j], G[3]
+    face_row = (ff * Gj[0] - G3[0], ff * Gj[1] - G3[1], ff * Gj[2] - G3[2])
+    face_rhs = -(ff * c[j] - c[3])  # margin of Eq. 10: ff * push - t
+    e1, e2 = (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)
     rear, middle = (i1, i2) if direction == "rocker_forward" else (i2, i1)
 
     def limit_row(i, e):  # F_i - (cA + fg N_i) = 0
-        return e - fg * G[i], cA + fg * c[i]
+        g = G[i]
+        return (e[0] - fg * g[0], e[1] - fg * g[1], e[2] - fg * g[2]), cA + fg * c[i]
 
     def static_row(i, e):  # F_i - (cA + fg R_i^flat(M)) = 0
-        return e - fg * fm.s[i] * np.array([1.0, 0.0, 0.0]), cA + fg * fm.c[i]
+        return (e[0] - fg * ph.fsl[i], e[1], e[2]), cA + fg * ph.fcl[i]
 
     def idle_row(e):
         return e, 0.0
 
     if drive_rule == "best":
-        x = _best(G, c, face_row, face_rhs, fm, fg, cA, (i1, i2), wheel, signed)
+        x = _best(
+            ph.G, pm.c, np.array(face_row), face_rhs, fm, fg, cA, (i1, i2), wheel, signed
+        ).tolist()
     else:
         # (the two drive equations, the wheel that must stay within its limit or None)
         if drive_rule == "grip_limit":
@@ -288,7 +340,7 @@ def _solve(
         elif drive_rule == "static_limit":
             candidates = [((static_row(i1, e1), static_row(i2, e2)), None)]
         elif drive_rule == "equal":
-            eq = (e1 - e2, 0.0)
+            eq = ((0.0, 1.0, -1.0), 0.0)
             candidates = [((eq, limit_row(i1, e1)), i2), ((eq, limit_row(i2, e2)), i1)]
         else:
             drv = rear if drive_rule == "rear_only" else middle
@@ -296,17 +348,24 @@ def _solve(
             candidates = [((limit_row(drv, e_drv), idle_row(e_idle)), None)]
         x = None
         for rows, other in candidates:
-            A = np.array([face_row, rows[0][0], rows[1][0]])
-            b = np.array([face_rhs, rows[0][1], rows[1][1]])
+            (r1, b1), (r2, b2) = rows
+            A = (face_row, r1, r2)
+            b = (face_rhs, b1, b2)
 
             def within(xc, other=other):  # equal drives: the other wheel within its limit
-                return other is None or cA + fg * (c[other] + G[other] @ xc) - xc[1] >= -_TOL
+                if other is None:
+                    return True
+                g = G[other]
+                n = c[other] + (g[0] * xc[0] + g[1] * xc[1] + g[2] * xc[2])
+                return cA + fg * n - xc[1] >= -_TOL
 
+            B = ((r1[1], r1[2]), (r2[1], r2[2]))
             if not signed:  # no preload needed if the rule's drives at M_k0 = 0 suffice
-                B = A[1:, 1:]
-                if abs(np.linalg.det(B)) > 1e-14:
-                    x0 = np.array([0.0, *np.linalg.solve(B, b[1:])])
-                    if face_row @ x0 - face_rhs >= 0 and within(x0):
+                det_b, F0 = _gauss(B, (b1, b2))
+                if abs(det_b) > 1e-14:
+                    x0 = [0.0, F0[0], F0[1]]
+                    margin0 = face_row[0] * 0.0 + face_row[1] * F0[0] + face_row[2] * F0[1]
+                    if margin0 - face_rhs >= 0 and within(x0):
                         x = x0
                         break
             xc = _solve3(A, b)
@@ -328,29 +387,64 @@ def _solve(
                 f"for wheel {wheel} (singular system, or the other wheel's grip fails first)"
             )
     if not signed and x[0] < 0:  # round-off of the LP vertex at the bound M_k0 >= 0
-        x = np.array([0.0, x[1], x[2]])
-    q = c + G @ x
+        x = [0.0, x[1], x[2]]
     M = float(x[0])
-    fl = fm.c + fm.s * M
+    q = [ci + (g[0] * x[0] + g[1] * x[1] + g[2] * x[2]) for ci, g in zip(c, G)]
+    fl = [a + s * M for a, s in zip(ph.fcl, ph.fsl)]
     _validate(M, x, q, fl, (i1, i2), j, wheel, drive_rule, cA, fg)
     return M, x, q, fl, (tr, ff, pm, float(wl[0] + 3 * wl[1]))
 
 
-def _solve3(A: np.ndarray, b: np.ndarray):
-    det = np.linalg.det(A)
-    if not math.isfinite(det) or abs(det) < 1e-12 * max(1.0, np.abs(A).max() ** 3):
+def _gauss(A, b):
+    """``(det A, x)`` of ``A x = b`` for a small dense system (tuples of floats), by
+    Gaussian elimination with partial pivoting (as LAPACK's ``getrf``/``getrs``, so the
+    determinant is the product of the pivots like ``numpy.linalg.det``); ``x`` is None
+    when a pivot is zero or not finite."""
+    n = len(b)
+    M = [list(row) + [bi] for row, bi in zip(A, b)]
+    det = 1.0
+    for k in range(n):
+        p = max(range(k, n), key=lambda i: abs(M[i][k]))
+        if p != k:
+            M[k], M[p] = M[p], M[k]
+            det = -det
+        piv = M[k][k]
+        det *= piv
+        if piv == 0.0 or not math.isfinite(piv):
+            return (det if math.isfinite(det) else math.nan), None
+        rk = M[k]
+        for i in range(k + 1, n):
+            ri = M[i]
+            f = ri[k] / piv
+            if f != 0.0:
+                for m in range(k + 1, n + 1):
+                    ri[m] -= f * rk[m]
+    x = [0.0] * n
+    for k in range(n - 1, -1, -1):
+        rk = M[k]
+        s = rk[n]
+        for m in range(k + 1, n):
+            s -= rk[m] * x[m]
+        x[k] = s / rk[k]
+    return det, x
+
+
+def _solve3(A, b):
+    det, x = _gauss(A, b)
+    amax = max(abs(v) for row in A for v in row)
+    if x is None or not math.isfinite(det) or abs(det) < 1e-12 * max(1.0, amax**3):
         return None
-    return np.linalg.solve(A, b)
+    return x
 
 
-def _margin_slope(A: np.ndarray) -> float | None:
+def _margin_slope(A) -> float | None:
     """d(face margin)/dM along the two drive equations (rows 1, 2 of A): solve them with
     M = 1 and zero right-hand side, then evaluate row 0."""
-    B = A[1:, 1:]
-    if abs(np.linalg.det(B)) < 1e-14:
+    B = ((A[1][1], A[1][2]), (A[2][1], A[2][2]))
+    det, dF = _gauss(B, (-A[1][0], -A[2][0]))
+    if dF is None or abs(det) < 1e-14:
         return None
-    dF = np.linalg.solve(B, -A[1:, 0])
-    return float(A[0, 0] + A[0, 1:] @ dF)
+    return float(A[0][0] + (A[0][1] * dF[0] + A[0][2] * dF[1]))
 
 
 def _validate(M, x, q, fl, drivers, j, wheel, rule, cA, fg) -> None:
@@ -385,6 +479,12 @@ def _validate(M, x, q, fl, drivers, j, wheel, rule, cA, fg) -> None:
         raise ValueError(f"{where}: the face would have to pull wheel {wheel} down ({q[3]:.4g} N)")
 
 
+@functools.cache
+def _triples(n: int) -> np.ndarray:
+    """All ``combinations(range(n), 3)`` as an (m, 3) index array."""
+    return np.array(list(itertools.combinations(range(n), 3)), dtype=np.intp).reshape(-1, 3)
+
+
 def _best(G, c, face_row, face_rhs, fm, fg, cA, drivers, wheel, signed):
     """min M s.t. face margin >= 0, 0 <= F_i <= cA + fg N_i, N >= 0, flat loads > 0:
     a 3-variable LP solved exactly by enumerating its vertices."""
@@ -403,14 +503,20 @@ def _best(G, c, face_row, face_rhs, fm, fg, cA, drivers, wheel, signed):
         rows.append(np.array([1.0, 0.0, 0.0]))
         rhs.append(0.0)
     R, h = np.array(rows), np.array(rhs)
+    # every vertex at once (the same LAPACK calls per 3x3 system as one at a time);
+    # among the feasible ones the first of least M, in the order of the combinations
+    tri = _triples(len(R))
+    A = R[tri]
+    with np.errstate(all="ignore"):
+        det = np.linalg.det(A)
+    scale = np.maximum(1.0, np.abs(A).max(axis=(1, 2)) ** 3)
+    ok = np.isfinite(det) & ~(np.abs(det) < 1e-12 * scale)
     best = None
-    for tri in itertools.combinations(range(len(R)), 3):
-        A = R[list(tri)]
-        x = _solve3(A, h[list(tri)])
-        if x is None or np.any(R @ x - h < -1e-9):
-            continue
-        if best is None or x[0] < best[0]:
-            best = x
+    if ok.any():
+        X = np.linalg.solve(A[ok], h[tri[ok]][:, :, None])[:, :, 0]
+        X = X[~np.any(X @ R.T - h < -1e-9, axis=1)]
+        if len(X):
+            best = X[int(np.argmin(X[:, 0]))]
     if best is None:
         raise ValueError(
             f"drive_rule='best': no preload and drives 0 <= F_i <= T_max satisfy Eq. 10 for "

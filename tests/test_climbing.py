@@ -8,6 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import rbtools as rb
+from rbtools import _generated as g
 from rbtools._generated import function
 from rbtools.climbing import against_step, face_angle
 from rbtools.statics import loads
@@ -573,3 +574,65 @@ def test_fig25_26_trends(rover):
     assert resp.normal_per_drive[1][1] > 0 and resp.pressed_per_drive[1] < 0
     assert resp.normal_per_moment[1] > 0 > resp.normal_per_moment[0]
     assert resp.pressed_per_moment < 0
+
+
+# -- the fast scalar path --------------------------------------------------------------------
+def _against_step_reference(rover, wheel, drive, f, mass_model, height, direction):
+    """Normal and tangential forces with ``wheel`` pressed, by a direct (DM) call of the
+    serialized ``pressed_<wheel>`` on a freshly solved step pose: no cache, no buffers."""
+    from rbtools.climbing import step_pose
+
+    pose = step_pose(rover, wheel, height, direction)
+    j = "ABC".index(wheel)
+    sign = 1.0 if direction == "bogie_forward" else -1.0
+    angles = [0.0, 0.0, 0.0]
+    angles[j] = face_angle(rover, height, direction)
+    T_in = [sign * x for x in drive]
+    T_in[j] = 0.0
+    Mk = rb.spring_moment(rover, pose.psi)
+    N, Tp = function(f"pressed_{wheel}")(
+        rover.geometry, (pose.theta1, pose.theta4), angles, loads(rover, mass_model), Mk, T_in
+    )
+    N = np.asarray(N, dtype=float).ravel()
+    T = np.array([sign * t for t in T_in])
+    T[j] = sign * float(Tp)
+    return N, T, Mk
+
+
+@settings(max_examples=80, deadline=None)
+@given(
+    phase=st.sampled_from(PHASES),
+    drive=st.tuples(*[st.floats(0, 2.0)] * 3),
+    preload=st.floats(-0.01, 0.03),
+    k=st.floats(0, 0.05),
+    mass_model=st.sampled_from(["wheels", "body"]),
+    height=st.floats(0.01, 0.06),
+)
+def test_cached_against_step_agrees_with_a_direct_call(
+    rover, phase, drive, preload, k, mass_model, height
+):
+    """The cached pose and the buffered generated call agree with a fresh solve and a DM
+    call to 1e-12, on the default and the serialized backend, and the cache keys on the
+    whole rover (a second rover differing only in its preload gets its own spring
+    moment)."""
+    wheel, direction = phase
+    rv = rover.with_(spring_preload=preload, spring_k=k)
+    try:
+        N, T, Mk = _against_step_reference(rv, wheel, drive, 0.6, mass_model, height, direction)
+    except ValueError:
+        with pytest.raises(ValueError):
+            against_step(rv, wheel, drive, 0.6, mass_model, height, direction)
+        return
+    for be in (None, "serialized"):  # the default backend, then the serialized one
+        g.set_backend(be)
+        try:
+            for _ in range(2):  # cold, then cached
+                s = against_step(rv, wheel, drive, 0.6, mass_model, height, direction)
+                assert np.abs(np.array(s.normal) - N).max() <= 1e-12
+                assert np.abs(np.array(s.tangential) - T).max() <= 1e-12
+                assert s.spring_moment == Mk
+        finally:
+            g.set_backend(None)
+    other = against_step(rv.with_(spring_preload=preload + 0.01), wheel, drive, 0.6, mass_model,
+                         height, direction)  # fmt: skip
+    assert other.spring_moment == pytest.approx(Mk + 0.01, abs=1e-15)

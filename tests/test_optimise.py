@@ -347,3 +347,87 @@ def test_high_friction_needs_no_preload_even_when_the_rule_end_point_unloads_a_w
     assert rng is not None
     mid = 0.5 * (rng.low + rng.high)
     assert rb.against_step(rover, "A", (0, 0, mid), f, mass_model="body").feasible
+
+
+# -- the fast scalar path of min_preload ----------------------------------------------------
+def _reference_x(rover, f, ff, rule, mass_model, height, direction, signed):
+    """(M_k0, F_i1, F_i2) by numpy from the phase maps, as min_preload computed it before
+    its scalar fast path: ``grip_limit`` by ``numpy.linalg.solve`` (the no-preload check
+    first), ``best`` by one ``numpy.linalg.solve`` per vertex of the LP."""
+    import itertools
+
+    from rbtools._phase_maps import ORDER, flat_map, phase_map
+
+    wl = loads(rover, mass_model)
+    wheel = ORDER[direction][0]
+    pm = phase_map(rover.geometry, wl, wheel, height, direction)
+    fm = flat_map(rover.geometry, wl)
+    j = "ABC".index(wheel)
+    i1, i2 = pm.drivers
+    G, c = pm.J[:, [0, 1 + i1, 1 + i2]], pm.c
+    face_row, face_rhs = ff * G[j] - G[3], -(ff * c[j] - c[3])
+    e = np.eye(3)
+    if rule == "grip_limit":
+        A = np.array([face_row, e[1] - f * G[i1], e[2] - f * G[i2]])
+        b = np.array([face_rhs, f * c[i1], f * c[i2]])
+        if not signed:
+            x0 = np.array([0.0, *np.linalg.solve(A[1:, 1:], b[1:])])
+            if face_row @ x0 - face_rhs >= 0:
+                return x0
+        x = np.linalg.solve(A, b)
+    else:
+        rows, rhs = [face_row], [face_rhs]
+        for k, i in enumerate((i1, i2)):
+            rows += [f * G[i] - e[1 + k], e[1 + k], G[i]]
+            rhs += [-f * c[i], 0.0, -c[i]]
+        rows += [G[j], *(np.array([fm.s[i], 0.0, 0.0]) for i in range(3))]
+        rhs += [-c[j], *(-fm.c[i] for i in range(3))]
+        if not signed:
+            rows.append(e[0])
+            rhs.append(0.0)
+        R, h = np.array(rows), np.array(rhs)
+        x = None
+        for tri in itertools.combinations(range(len(R)), 3):
+            A = R[list(tri)]
+            d = np.linalg.det(A)
+            if not math.isfinite(d) or abs(d) < 1e-12 * max(1.0, np.abs(A).max() ** 3):
+                continue
+            xt = np.linalg.solve(A, h[list(tri)])
+            if np.all(R @ xt - h >= -1e-9) and (x is None or xt[0] < x[0]):
+                x = xt
+    if not signed and x[0] < 0:
+        x = np.array([0.0, x[1], x[2]])
+    return x
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    f=st.floats(0.2, 1.5),
+    ff=st.floats(0.2, 1.5),
+    rule=st.sampled_from(["grip_limit", "best"]),
+    mass_model=st.sampled_from(["body", "wheels"]),
+    height=st.floats(0.005, 0.06),
+    direction=st.sampled_from(["bogie_forward", "rocker_forward"]),
+    signed=st.booleans(),
+    e=st.sampled_from([0.0, 0.003, -0.004]),
+)
+def test_fast_min_preload_agrees_with_the_numpy_reference(
+    rover, f, ff, rule, mass_model, height, direction, signed, e
+):
+    """The scalar path (closed-form 3x3 solves in floats, cached phase maps, all LP
+    vertices at once) gives the reference preload to 1e-12 N*m, and for ``grip_limit``
+    (a unique solution; LP vertices may tie) the same drives."""
+    from rbtools.optimise import _solve
+
+    rv = rover.with_(e=e)
+    args = (rv, f, ff, rule, mass_model, None, height, direction, signed)
+    try:
+        M, x, *_ = _solve(*args)
+    except ValueError:
+        return  # rejected: the messages are checked by the tests above
+    ref = _reference_x(rv, f, ff, rule, mass_model, height, direction, signed)
+    assert abs(M - ref[0]) <= 1e-12
+    if rule == "grip_limit":  # a unique solution: the drives agree too
+        assert np.abs(np.array(x) - ref).max() <= 1e-12
+    assert min_preload(rv, f, face_friction=ff, drive_rule=rule, mass_model=mass_model,
+                       step_height=height, direction=direction, signed=signed) == M  # fmt: skip

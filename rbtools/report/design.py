@@ -1,5 +1,6 @@
-"""Report section: design answers (paper Section 6's minimum preload; beyond the paper:
-optimised preload, least-friction traction, climbable step height, minimum friction).
+"""Report section: design answers (paper Section 6's minimum preload and Fig. 33; beyond
+the paper: optimised preload, least-friction traction, climbable step height, minimum
+friction).
 
 The figures come from the study scripts ``studies/plot_min_preload_sensitivity.py`` and
 ``studies/plot_climbable_height.py`` (loaded from the repository by path).
@@ -10,7 +11,10 @@ from __future__ import annotations
 import csv
 import importlib.util
 import sys
+from dataclasses import dataclass
 from pathlib import Path
+
+import numpy as np
 
 import rbtools as rb
 from rbtools import paper_values as P
@@ -133,6 +137,350 @@ def _beyond(rover: rb.Rover, ch: dict) -> str:
     return "\n".join(lines)
 
 
+# -- Fig. 33: the reactions of Eq. (16) at the minimum preload vs the torque on the wheels
+#: How the torques on the driving wheels B and C "increase together in observance of the
+#: adhesion limits" (Section 6; not stated): ``"grip_limit"``, in proportion to the loads,
+#: reaching their grip limits together (the default rule of :func:`rbtools.min_preload`);
+#: ``"equal"``, equal torques until the first wheel reaches its limit.
+FIG33_PATHS = ("grip_limit", "equal")
+_FIG33_N = 161  # points of each curve, before the two marked points are added
+_FIG33_CSV = "fig33_reactions_vs_torque.csv"
+_FIG33_PNG = "fig33_reactions_vs_torque.png"
+
+
+@dataclass(frozen=True)
+class Fig33Curve:
+    """Wheel A pressed against a step of height r (flat pose, whole weight at D) along one
+    drive path; every row is :func:`rbtools.against_step` at that row's drives.
+
+    Attributes
+    ----------
+    preload_nmm : float
+        Spring preload M_k0 (N*mm); Delta psi = 0, so M_k = M_k0 (no stiffness enters).
+    path : str
+        One of :data:`FIG33_PATHS`.
+    friction : float
+        Friction coefficient f on ground and face (-).
+    wheel_radius : float
+        r (m): a drive force F is the wheel torque r F.
+    param : (n,) array
+        Path parameter: the fraction ``s`` of the grip limits (``F_i = s f R_iZ``, -) for
+        ``"grip_limit"``; the common drive force ``F_B = F_C`` (N) for ``"equal"``.
+    drives : (n, 3) array
+        Drive forces (F_A, F_B, F_C) on the ground (N; F_A = 0, A is pressed).
+    torque_nmm : (n,) array
+        Mean wheel torque of B and C, ``r (F_B + F_C) / 2`` (N*mm).
+    vertical : (n, 3) array
+        R_AZ (vertical friction the face must give A), R_BZ, R_CZ (N): Eq. (16).
+    push : (n,) array
+        Horizontal push of the face on A, R_AX = F_B + F_C (N).
+    margins : dict of (n,) arrays
+        The grip margins of :attr:`rbtools.StepContact.margins` (N).
+    engagement, engagement_nmm : float
+        Parameter (and mean torque, N*mm) at which the drives reach their adhesion limit:
+        ``s = 1`` (both at once) for ``"grip_limit"``, the first of B, C for ``"equal"``.
+    engagement_wheel : str
+        "B and C", "B" or "C": the wheel(s) at the limit there.
+    excess : float
+        ``R_AZ - f (F_B + F_C)`` at the engagement (N): 0 when Eq. (10) holds there as an
+        equality, > 0 when A still slides down the face.
+    equality, equality_nmm : float or None
+        Parameter (and mean torque, N*mm) at which Eq. (10) becomes an equality,
+        ``R_AZ = f (F_B + F_C)``; None if not reached before a wheel unloads.
+    """
+
+    preload_nmm: float
+    path: str
+    friction: float
+    wheel_radius: float
+    param: np.ndarray
+    drives: np.ndarray
+    torque_nmm: np.ndarray
+    vertical: np.ndarray
+    push: np.ndarray
+    margins: dict
+    engagement: float
+    engagement_nmm: float
+    engagement_wheel: str
+    excess: float
+    equality: float | None
+    equality_nmm: float | None
+
+    @property
+    def holds_at_engagement(self) -> bool:
+        """Eq. (10) is satisfied (as an equality at the minimum preload) by the time the
+        drives reach their limit: ``excess <= 1e-9 N``."""
+        return self.excess <= 1e-9
+
+
+def _fig33_drives(resp: rb.StepResponse, path: str, f: float, u: float) -> tuple:
+    """Drives (F_A, F_B, F_C) in N at parameter ``u`` of ``path`` (see :class:`Fig33Curve`)."""
+    if path == "equal":
+        return (0.0, float(u), float(u))
+    # F_d = s f N_d(F) with the normal forces affine in F: (I - s f J) F_d = s f N0_d
+    J = np.asarray(resp.normal_per_drive)[np.ix_([1, 2], [1, 2])]
+    N0 = np.asarray(resp.normal0)[[1, 2]]
+    Fd = np.linalg.solve(np.eye(2) - u * f * J, u * f * N0)
+    return (0.0, float(Fd[0]), float(Fd[1]))
+
+
+def _first_rise(g, grid) -> float | None:
+    """Where ``g`` first becomes >= 0 on ``grid``, refined by bisection; None if never."""
+    lo = float(grid[0])
+    if g(lo) >= 0:
+        return lo
+    for hi in map(float, grid[1:]):
+        if g(hi) >= 0:
+            for _ in range(80):
+                mid = 0.5 * (lo + hi)
+                lo, hi = (mid, hi) if g(mid) < 0 else (lo, mid)
+            return hi
+        lo = hi
+    return None
+
+
+def fig33_curve(
+    rover: rb.Rover, friction: float, preload_nmm: float, path: str, n: int = _FIG33_N
+) -> Fig33Curve:
+    """The reactions of Eq. (16) (wheel A pressed against a step of height r, whole weight
+    at D) with the preload ``preload_nmm`` as the torques on B and C grow along ``path``
+    (paper Fig. 33); every point from :func:`rbtools.against_step`.
+
+    Parameters
+    ----------
+    rover : Rover
+        Geometry and masses; its spring is replaced by ``preload_nmm`` (k = 0: Delta psi
+        = 0 in this pose anyway).
+    friction : float
+        Friction coefficient f on ground and face (-), Section 6's static 0.55.
+    preload_nmm : float
+        Spring preload M_k0 (N*mm).
+    path : "grip_limit" or "equal"
+        How the drives increase together (:data:`FIG33_PATHS`).
+    n : int
+        Points of the curve, before the engagement and the equality are added.
+
+    Returns
+    -------
+    Fig33Curve
+    """
+    if path not in FIG33_PATHS:
+        raise ValueError(f"path must be one of {FIG33_PATHS}, got {path!r}")
+    f = float(friction)
+    rv = rover.with_(spring_preload=preload_nmm / 1000.0, spring_k=0.0)
+    resp = rb.step_response(rv, "A", "body")
+
+    def contact(u: float) -> rb.StepContact:
+        return rb.against_step(rv, "A", _fig33_drives(resp, path, f, u), f, "body")
+
+    top = 3.0 if path == "grip_limit" else 2.0 * rv.weight  # beyond every event here
+    search = np.linspace(0.0, top, 601)
+    if path == "grip_limit":
+        engagement, wheel = 1.0, "B and C"
+    else:
+        slips = {
+            w: _first_rise(lambda u, w=w: -contact(u).margins[f"{w} grip"], search) for w in "BC"
+        }
+        wheel = min((w for w in slips if slips[w] is not None), key=slips.get)
+        engagement = slips[wheel]
+    # Eq. (10) as an equality, searched only while B and C stay on the ground
+    unload = _first_rise(lambda u: -min(contact(u).margins[f"{w} loaded"] for w in "BC"), search)
+    if unload is not None:
+        search = np.append(search[search < unload], unload)
+    equality = _first_rise(lambda u: contact(u).margins["A grip"], search)
+    if equality is not None and abs(equality - engagement) <= 1e-9 * max(1.0, engagement):
+        equality = engagement  # the minimum preload: both at once (bisection round-off)
+    hi = 1.2 * max(engagement, equality or 0.0)
+    marks = [engagement] + ([equality] if equality is not None else [])
+    param = np.unique(np.concatenate([np.linspace(0.0, hi, n), marks]))
+    rows = [contact(u) for u in param]
+    drives = np.array([_fig33_drives(resp, path, f, u) for u in param])
+
+    def torque(u: float) -> float:
+        d = _fig33_drives(resp, path, f, u)
+        return 1000.0 * rv.r * (d[1] + d[2]) / 2
+
+    return Fig33Curve(
+        preload_nmm=float(preload_nmm),
+        path=path,
+        friction=f,
+        wheel_radius=rv.r,
+        param=param,
+        drives=drives,
+        torque_nmm=1000.0 * rv.r * (drives[:, 1] + drives[:, 2]) / 2,
+        vertical=np.array([c.vertical for c in rows]),
+        push=np.array([c.push for c in rows]),
+        margins={k: np.array([c.margins[k] for c in rows]) for k in rows[0].margins},
+        engagement=float(engagement),
+        engagement_nmm=torque(engagement),
+        engagement_wheel=wheel,
+        excess=-contact(engagement).margins["A grip"],
+        equality=equality,
+        equality_nmm=None if equality is None else torque(equality),
+    )
+
+
+def fig33(rover: rb.Rover, friction: float, preloads_nmm) -> list[Fig33Curve]:
+    """:func:`fig33_curve` for each preload (N*mm) and each path of :data:`FIG33_PATHS`,
+    in that order (preload-major)."""
+    return [fig33_curve(rover, friction, m, p) for m in preloads_nmm for p in FIG33_PATHS]
+
+
+_PATH_LABEL = {
+    "grip_limit": "torques in proportion to the loads (min_preload's rule)",
+    "equal": "equal torques on B and C",
+}
+
+
+def _fig33_plot(path: Path, curves: list[Fig33Curve], labels: dict) -> None:
+    """Fig. 33: one panel per (preload, drive path); axes in N and N*mm."""
+    import matplotlib.pyplot as plt
+
+    preloads = sorted({c.preload_nmm for c in curves}, key=[c.preload_nmm for c in curves].index)
+    fig, axes = plt.subplots(len(preloads), len(FIG33_PATHS), figsize=(12, 4.2 * len(preloads)))
+    axes = np.atleast_2d(axes)
+    colors = {"A": "tab:blue", "B": "tab:orange", "C": "tab:green"}
+    for c in curves:
+        ax = axes[preloads.index(c.preload_nmm), FIG33_PATHS.index(c.path)]
+        x = c.torque_nmm
+        for i, w in enumerate("ABC"):
+            lab = f"R_{w}Z" + (" (friction needed on the face)" if w == "A" else "")
+            ax.plot(x, c.vertical[:, i], color=colors[w], label=lab)
+        ax.plot(
+            x,
+            c.friction * c.push,
+            color=colors["A"],
+            ls="--",
+            label="f (F_B + F_C): grip limit of R_AZ (Eq. 10)",
+        )
+        ax.axvspan(c.engagement_nmm, x[-1], color="0.85", lw=0)
+        ax.axvline(
+            c.engagement_nmm,
+            color="tab:red",
+            ls=":",
+            lw=1.2,
+            label=f"{c.engagement_wheel} at the grip limit: {c.engagement_nmm:.2f} N*mm",
+        )
+        if c.equality_nmm is not None:
+            k = int(np.argmin(np.abs(x - c.equality_nmm)))
+            ax.plot(
+                [x[k]],
+                [c.vertical[k, 0]],
+                "ko",
+                ms=6,
+                label=f"Eq. 10 as an equality: {c.equality_nmm:.2f} N*mm",
+            )
+        ax.set_xlim(0, x[-1])
+        ax.set_ylim(bottom=0)
+        ax.grid(True, alpha=0.3)
+        ax.set_xlabel("torque on the wheels, mean of B and C (N*mm)")
+        ax.set_ylabel("force (N)")
+        ax.set_title(
+            f"M_k0 = {c.preload_nmm:.2f} N*mm ({labels[c.preload_nmm]}): {_PATH_LABEL[c.path]}",
+            fontsize=9,
+        )
+        ax.legend(fontsize=7, loc="upper left")
+    fig.suptitle(
+        f"Fig. 33: reactions of Eq. (16) vs torque on the wheels (wheel A against the step, "
+        f"whole weight at D, f = {curves[0].friction:g}; grey: drives beyond the adhesion "
+        "limits)",
+        fontsize=10,
+    )
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def _fig33_csv(path: Path, curves: list[Fig33Curve]) -> None:
+    with open(path, "w", newline="") as fh:
+        wr = csv.writer(fh)
+        wr.writerow(
+            [
+                "preload_Nmm",
+                "drive_path",
+                "param",
+                "F_B_N",
+                "F_C_N",
+                "T_B_Nmm",
+                "T_C_Nmm",
+                "T_mean_Nmm",
+                "R_AZ_N",
+                "R_BZ_N",
+                "R_CZ_N",
+                "R_AX_N",
+                "f_R_AX_N",
+                "event",
+            ]
+        )
+        for c in curves:
+            r_mm = 1000.0 * c.wheel_radius
+            for i, u in enumerate(c.param):
+                event = []
+                if u == c.engagement:
+                    event.append("grip limit " + c.engagement_wheel)
+                if c.equality is not None and u == c.equality:
+                    event.append("Eq. 10 equality")
+                wr.writerow(
+                    [
+                        f"{c.preload_nmm:.9f}",
+                        c.path,
+                        f"{u:.10g}",
+                        *(f"{v:.9f}" for v in c.drives[i, 1:]),
+                        *(f"{r_mm * v:.6f}" for v in c.drives[i, 1:]),
+                        f"{c.torque_nmm[i]:.6f}",
+                        *(f"{v:.9f}" for v in c.vertical[i]),
+                        f"{c.push[i]:.9f}",
+                        f"{c.friction * c.push[i]:.9f}",
+                        "; ".join(event),
+                    ]
+                )
+
+
+def _fig33_rows(curves: list[Fig33Curve], paper_nmm: float, ours_nmm: float) -> list[Comparison]:
+    """The paper's claim (Eq. 10 an equality at the engagement with its minimum preload)
+    beside ours, for the paper's preload and ours."""
+    by = {(c.preload_nmm, c.path): c for c in curves}
+    rows = []
+    for m, who in ((paper_nmm, "paper"), (ours_nmm, "min_preload")):
+        for path in FIG33_PATHS:
+            c = by[(m, path)]
+            eq = (
+                f"the equality comes at {c.equality_nmm:.2f} N*mm"
+                if c.equality_nmm is not None
+                else "no equality before a wheel unloads"
+            )
+            holds = c.holds_at_engagement
+            verb = "reach" if " and " in c.engagement_wheel else "reaches"
+            rows.append(
+                Comparison(
+                    f"Fig. 33, M_k0 = {m:.2f} N*mm ({who}), {_PATH_LABEL[c.path]}: Eq. 10 "
+                    "holds as an equality at the engagement",
+                    "yes",
+                    "yes" if holds else "no",
+                    erratum="" if holds else "e20",
+                    note=(
+                        f"{c.engagement_wheel} {verb} the grip limit at "
+                        f"{c.engagement_nmm:.2f} N*mm; R_AZ - f (F_B + F_C) there "
+                        f"{c.excess:+.4f} N; {eq}"
+                    ),
+                )
+            )
+    c = by[(paper_nmm, "grip_limit")]
+    rows.append(
+        Comparison(
+            f"Fig. 33, M_k0 = {paper_nmm:.2f} N*mm, drives at their grip limits: "
+            "R_AZ - f (F_B + F_C) (0 if Eq. 10 is an equality)",
+            0.0,
+            round(c.excess, 5),
+            "N",
+            0.005,
+            erratum="e20",
+            note="A would still slide down the face" if c.excess > 0 else "",
+        )
+    )
+    return rows
+
+
 def build(ctx: Context) -> Section:
     rover = rb.Rover.paper()
     sens_mod = _study("plot_min_preload_sensitivity")
@@ -175,6 +523,14 @@ def build(ctx: Context) -> Section:
         for f, row in zip(ch["friction"], ch["height_mm"]):
             wr.writerow([f"{f:.4f}", *(f"{h:.3f}" for h in row)])
     faithful = data["readings"][0]["nmm"]
+    fs = P.FRICTION_SECTION_6[0]
+    ours_nmm = 1000.0 * rb.min_preload(rover, fs)  # the most faithful reading (E20)
+    curves = fig33(rover, fs, (P.MIN_PRELOAD_NMM, ours_nmm))
+    _fig33_plot(
+        ctx.figures / _FIG33_PNG, curves, {P.MIN_PRELOAD_NMM: "paper", ours_nmm: "min_preload"}
+    )
+    _fig33_csv(ctx.data / _FIG33_CSV, curves)
+    g13 = {c.path: c for c in curves if c.preload_nmm == P.MIN_PRELOAD_NMM}
     sec = Section(
         "Design: minimum and optimal spring preload, friction, climbable height",
         intro=(
@@ -187,7 +543,10 @@ def build(ctx: Context) -> Section:
             "each an explicit parameter and solves the (linear) problem exactly. No reading "
             f"the text supports reaches {P.MIN_PRELOAD_NMM} N*mm: the most faithful gives "
             f"{faithful:.2f} N*mm, and {P.MIN_PRELOAD_NMM} N*mm would need f = {f13:.4f} "
-            "(docs/errata.md#e20)."
+            "(docs/errata.md#e20). Fig. 33 (the reactions of Eq. 16 vs the torque on the "
+            f"wheels with that preload) shows it: with {P.MIN_PRELOAD_NMM} N*mm, R_AZ still "
+            f"exceeds its limit f (F_B + F_C) by {g13['grip_limit'].excess:.3f} N when B and "
+            "C reach their grip limits."
         ),
     )
     sec.tables.append(
@@ -206,7 +565,34 @@ def build(ctx: Context) -> Section:
             "Fig. 32 with Fig. 19's k = 20 N*mm/rad (phase A does not depend on k).",
         )
     )
+    sec.tables.append(
+        Table(
+            f"Fig. 33: reactions of Eq. (16) vs torque on the wheels at the minimum preload "
+            f"(f = {fs})",
+            _fig33_rows(curves, P.MIN_PRELOAD_NMM, ours_nmm),
+            "Wheel A pressed against a step of height r, all wheels on the lower level "
+            "(Delta psi = 0), whole weight at D (Eqs. 10-16), f = f_s on ground and face; "
+            "each point from rbtools.against_step. 'Engagement' = the torques on B and C, "
+            "rising together, reach the adhesion limit: both at once when they rise in "
+            "proportion to the loads (min_preload's rule), the first wheel when they are "
+            f"equal. With {P.MIN_PRELOAD_NMM} N*mm, R_AZ reaches its limit f (F_B + F_C) "
+            f"only at {g13['grip_limit'].equality_nmm:.2f} N*mm (proportional) or "
+            f"{g13['equal'].equality_nmm:.2f} N*mm (equal), beyond the "
+            f"{g13['grip_limit'].engagement_nmm:.2f} / {g13['equal'].engagement_nmm:.2f} "
+            f"N*mm at which the drives reach their limits; with min_preload's "
+            f"{ours_nmm:.2f} N*mm the equality falls on the grip limits. Data: "
+            f"data/{_FIG33_CSV}.",
+        )
+    )
     sec.figures += [
+        (
+            _FIG33_PNG,
+            "Fig. 33: R_AZ, R_BZ, R_CZ (Eq. 16) and the grip limit f (F_B + F_C) of R_AZ "
+            "(Eq. 10) vs the torque on the wheels, with the paper's 13.5 N*mm (top) and "
+            "min_preload's value (bottom), the torques in proportion to the loads (left) or "
+            "equal (right); the dot marks where Eq. 10 becomes an equality, the dotted line "
+            "where the drives reach their grip limit.",
+        ),
         (
             "min_preload_sensitivity.png",
             "Minimum preload (Eq. 10 as an equality): (a) vs friction for each drive rule; "

@@ -1,9 +1,12 @@
 """Is ``generated/`` what ``make derive`` would write from ``derive/`` now? (No SymPy.)
 
 ``derive/export.py`` records in ``generated/manifest.json`` a SHA-256 over the
-derivation sources and one per artifact.  This module recomputes both without
-importing SymPy (``derive/export.py`` imports it at module level), so the runtime and
-``rbtools derive-check`` can tell whether ``generated/`` is stale.
+derivation sources and one per artifact: each CasADi function (``functions.<name>``,
+``<name>.casadi``) and the generated C (``c_code``, ``kernels.c``).  This module
+recomputes them without importing SymPy (``derive/export.py`` imports it at module
+level), so the runtime and ``rbtools derive-check`` can tell whether ``generated/`` is
+stale.  Every entry of the manifest with a ``file`` and a ``sha256`` is checked
+(:func:`manifest_artifacts`), wherever in the manifest it is.
 
 :func:`source_hash` duplicates ``derive.export.source_hash`` on purpose;
 ``tests/test_cli.py`` checks that the two agree.
@@ -47,6 +50,12 @@ class Freshness:
         Derivation files added, removed or edited since ``make derive``.
     bad_artifacts : tuple of str
         Artifacts missing or not matching their recorded hash.
+    checked_artifacts : tuple of str
+        Every artifact the manifest lists (file names), all of them checked.
+    unlisted_files : tuple of str
+        Files in ``generated/`` that the manifest does not list (other than
+        ``manifest.json`` and ``README.md``): left over from an earlier export, not
+        written by ``make derive``.  Reported, but they do not make ``generated/`` stale.
     """
 
     fresh: bool
@@ -54,23 +63,73 @@ class Freshness:
     recorded_hash: str
     changed_sources: tuple[str, ...]
     bad_artifacts: tuple[str, ...]
+    checked_artifacts: tuple[str, ...] = ()
+    unlisted_files: tuple[str, ...] = ()
 
     def message(self) -> str:
         """One line for people."""
+        extra = (
+            "; not in the manifest (left over?): " + ", ".join(self.unlisted_files)
+            if self.unlisted_files
+            else ""
+        )
         if self.fresh:
-            return f"generated/ is fresh (source hash {self.source_hash[:12]})"
+            return (
+                f"generated/ is fresh (source hash {self.source_hash[:12]}, "
+                f"{len(self.checked_artifacts)} artifacts){extra}"
+            )
         parts = []
         if self.changed_sources:
             parts.append("derive/ changed since `make derive`: " + ", ".join(self.changed_sources))
         if self.bad_artifacts:
             parts.append("artifacts missing or edited: " + ", ".join(self.bad_artifacts))
-        return "generated/ is stale (" + "; ".join(parts) + "): run `make derive`"
+        return "generated/ is stale (" + "; ".join(parts) + "): run `make derive`" + extra
+
+
+#: files of ``generated/`` that are not artifacts with a hash
+_NOT_ARTIFACTS = ("manifest.json", "README.md")
+
+
+def manifest_artifacts(manifest: dict) -> list[tuple[str, str, str]]:
+    """Every artifact a manifest lists: ``(where, file, sha256)`` for each object of the
+    manifest with a ``file`` or a ``sha256`` (``functions.<name>``, ``c_code``, and any
+    added later), sorted by ``where`` (its key path, e.g. ``"functions.pose"``).
+
+    An entry with a file but no hash gets the hash ``""`` and one with a hash but no file
+    the file name ``"(<where>: no file)"``: neither can match, so a malformed entry makes
+    ``generated/`` stale instead of being skipped.
+    """
+    out = []
+
+    def walk(node, where: str) -> None:
+        if isinstance(node, dict):
+            if "file" in node or "sha256" in node:
+                name = str(node.get("file", f"({where or 'top'}: no file)"))
+                out.append((where, name, str(node.get("sha256", ""))))
+            for k, v in node.items():
+                walk(v, f"{where}.{k}" if where else str(k))
+        elif isinstance(node, list):
+            for i, v in enumerate(node):
+                walk(v, f"{where}[{i}]")
+
+    walk(manifest, "")
+    return sorted(out)
 
 
 def check_generated(
     derive_dir: Path = DERIVE_DIR, generated_dir: Path = GENERATED_DIR
 ) -> Freshness:
-    """Compare ``generated/manifest.json`` with the derivation sources and artifacts.
+    """Compare ``generated/manifest.json`` with the derivation sources and with every
+    artifact it lists (the ``.casadi`` functions and ``kernels.c``).
+
+    Parameters
+    ----------
+    derive_dir, generated_dir : Path
+        The derivation sources and the generated folder (defaults: the repository's).
+
+    Returns
+    -------
+    Freshness
 
     Raises
     ------
@@ -88,11 +147,18 @@ def check_generated(
     now, files = source_hash(derive_dir)
     recorded = m.get("sources", {})
     changed = sorted(n for n in set(files) | set(recorded) if files.get(n) != recorded.get(n))
+    arts = manifest_artifacts(m)
     bad = []
-    for _, meta in sorted(m.get("functions", {}).items()):
-        p = generated_dir / meta["file"]
-        if not p.is_file() or hashlib.sha256(p.read_bytes()).hexdigest() != meta["sha256"]:
-            bad.append(meta["file"])
+    for _, name, digest in arts:
+        p = generated_dir / name
+        if not p.is_file() or hashlib.sha256(p.read_bytes()).hexdigest() != digest:
+            bad.append(name)
+    listed = {name for _, name, _ in arts}
+    unlisted = sorted(
+        p.name
+        for p in generated_dir.iterdir()
+        if p.is_file() and p.name not in listed and p.name not in _NOT_ARTIFACTS
+    )
     recorded_hash = m.get("source_hash", "")
     if now != recorded_hash and not changed:
         changed = ["(manifest source_hash)"]
@@ -102,4 +168,6 @@ def check_generated(
         recorded_hash=recorded_hash,
         changed_sources=tuple(changed),
         bad_artifacts=tuple(bad),
+        checked_artifacts=tuple(name for _, name, _ in arts),
+        unlisted_files=tuple(unlisted),
     )

@@ -407,6 +407,12 @@ def export(out: Path = DEFAULT_OUT) -> dict:
     )
     (out / "manifest.json").write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
     (out / "README.md").write_text("\n".join(lines) + "\n")
+    # generated/ holds only what this run wrote: drop artifacts of functions since removed
+    written = {m["file"] for m in manifest["functions"].values()}
+    written |= {cpath.name, "manifest.json", "README.md"}
+    for stale in out.iterdir():
+        if stale.is_file() and stale.name not in written:
+            stale.unlink()
     return manifest
 
 

@@ -134,3 +134,13 @@ def test_c_code_exports_every_function_and_map():
         if meta.get("row_inputs"):
             for n in CHUNKS:
                 assert f"CASADI_SYMBOL_EXPORT int {mapped_name(name, n)}(" in code
+
+
+def test_generated_holds_only_what_the_manifest_lists():
+    """generated/ is only what `make derive` writes: no left-over artifacts."""
+    m = json.loads(MANIFEST.read_text())
+    listed = {meta["file"] for meta in m["functions"].values()}
+    listed |= {m["c_code"]["file"], "manifest.json", "README.md"}
+    extra = sorted(p.name for p in DEFAULT_OUT.iterdir() if p.is_file())
+    extra = [n for n in extra if n not in listed]
+    assert not extra, f"files in generated/ not written by `make derive`: {extra}"

@@ -13,9 +13,11 @@ from __future__ import annotations
 import functools
 import itertools
 import math
+import threading
 from dataclasses import dataclass
 from typing import Literal
 
+import casadi as ca
 import numpy as np
 
 from rbtools._phase_maps import ORDER, flat_map, phase_map, scaled_loads
@@ -582,6 +584,88 @@ class PreloadOptimum:
         return 1000.0 * self.preload
 
 
+@dataclass(frozen=True)
+class _LPStructure:
+    """Variables, constraint rows and sparsity of the :func:`optimise_preload` LP for one
+    drive split (the same for every rover, friction and bound)."""
+
+    free: bool
+    nx: int
+    ng: int
+    drive_cols: tuple  # per phase, the x column of each of the two drivers' drives
+    sparsity: ca.Sparsity
+    rows: np.ndarray  # nonzeros of the sparsity (column-major), row and column indices
+    cols: np.ndarray
+    cost: np.ndarray  # linear objective: -t
+
+    def names_x(self, order) -> list[str]:
+        names = ["preload", "t"]
+        for wheel in order:
+            drivers = [w for w in WHEELS if w != wheel]
+            if self.free:
+                names += [f"{wheel} pressed: F_{w}" for w in drivers]
+            else:
+                names.append(f"{wheel} pressed: F (both)")
+        return names
+
+    def names_g(self, order) -> list[str]:
+        names = []
+        for wheel in order:
+            label = f"{wheel} pressed"
+            names += [f"{label}: {wheel} grip", f"{label}: {wheel} grip (downward)"]
+            names += [f"{label}: {w} grip" for w in WHEELS if w != wheel]
+            names += [f"{label}: {w} loaded" for w in WHEELS]
+        return names + [f"flat: R_{w} disparity" for w in WHEELS]
+
+
+@functools.cache
+def _lp_structure(free: bool) -> _LPStructure:
+    per = 2 if free else 1
+    nx = 2 + 3 * per
+    drive_cols = tuple((2 + 2 * p, 3 + 2 * p) if free else (2 + p, 2 + p) for p in range(3))
+    mask = np.zeros((3 * 7 + 3, nx), dtype=bool)
+    for p in range(3):
+        r = 7 * p
+        mask[r : r + 4, [0, 1, *drive_cols[p]]] = True  # the grip rows (with t)
+        mask[r + 4 : r + 7, [0, *drive_cols[p]]] = True  # the loaded rows
+    mask[21:, 0] = True  # flat-ground loads: the preload only
+    rows, cols = np.nonzero(mask.T)[::-1]  # column-major, as CasADi stores nonzeros
+    sp = ca.Sparsity.triplet(mask.shape[0], nx, rows.tolist(), cols.tolist())
+    r2, c2 = sp.get_triplet()
+    if list(r2) != rows.tolist() or list(c2) != cols.tolist():  # pragma: no cover
+        raise RuntimeError("unexpected nonzero order of the LP sparsity")
+    cost = np.zeros(nx)
+    cost[1] = -1.0
+    return _LPStructure(free, nx, mask.shape[0], drive_cols, sp, rows, cols, cost)
+
+
+_lp_solvers = threading.local()
+
+
+def _lp_solver(solver: str, free: bool) -> ca.Function:
+    """A CasADi LP solver (``conic``, the ``qpsol`` plugins) for the
+    :func:`optimise_preload` structure, the problem data passed as inputs.
+
+    HiGHS is built once per thread and reused (each call passes the whole model, which
+    resets its basis: the answer does not depend on earlier calls; tested).  qpOASES
+    hot-starts from its previous solution when reused, which would make a degenerate
+    optimum depend on the call history, so it is built afresh (about 12 us)."""
+    cache = getattr(_lp_solvers, "cache", None)
+    if cache is None:
+        cache = _lp_solvers.cache = {}
+    S = cache.get((solver, free))
+    if S is None:
+        st = _lp_structure(free)
+        opts = {"highs": {"output_flag": False}} if solver == "highs" else {"printLevel": "none"}
+        opts["error_on_fail"] = False
+        S = ca.conic(
+            "optimise_preload", solver, {"h": ca.Sparsity(st.nx, st.nx), "a": st.sparsity}, opts
+        )
+        if solver == "highs":
+            cache[(solver, free)] = S
+    return S
+
+
 def optimise_preload(
     rover: Rover,
     friction: float | Traction,
@@ -601,9 +685,11 @@ def optimise_preload(
     three phases of a step climb (first, middle and last wheel pressed against the face),
     with a bound on the load disparity on flat ground.
 
-    A linear programme, built by calling the generated ``pressed_A|B|C`` functions on
-    CasADi symbols and solved with ``casadi.qpsol``.  In each phase the spring moment is
-    ``M_k0 + k (psi - psi0)`` with the phase's ``psi`` and the rover's stiffness
+    A linear programme, assembled from the exact affine maps of the generated
+    ``pressed_A|B|C`` functions (their CasADi Jacobians, cached per pose) and solved by
+    CasADi's LP/QP interface (``casadi.conic``, the ``qpsol`` plugins), the solver built
+    once per problem structure with the data passed as inputs.  In each phase the spring
+    moment is ``M_k0 + k (psi - psi0)`` with the phase's ``psi`` and the rover's stiffness
     ``rover.spring_k`` (the rover's own preload is ignored: it is the unknown).
 
     Parameters
@@ -643,11 +729,6 @@ def optimise_preload(
         ``allow_infeasible``) when no preload within the bounds makes every phase
         climbable, naming the binding condition.
     """
-    import casadi as ca
-
-    from rbtools._generated import function
-    from rbtools.climbing import face_angle, step_pose
-
     _check_choice("direction", direction, tuple(ORDER))
     _check_choice("drive_split", drive_split, ("free", "equal"))
     _check_choice("solver", solver, ("highs", "qpoases"))
@@ -669,57 +750,61 @@ def optimise_preload(
     fm = flat_map(rover.geometry, wl)
     cA, fg, k = tr.cohesion * tr.contact_area, tr.friction, rover.spring_k
     sign = 1.0 if direction == "bogie_forward" else -1.0
+    free = drive_split == "free"
 
-    M0, t = ca.SX.sym("M0"), ca.SX.sym("t")
-    xs, lbx, ubx, names_x = [M0, t], [lo, -ca.inf], [hi, ca.inf], ["preload", "t"]
-    g, lbg, ubg, names_g = [], [], [], []
+    # The LP  max t  s.t.  lbg <= A x + a0 <= ubg,  lbx <= x <= ubx  over
+    # x = (M0, t, the drives of each phase), assembled from the exact affine phase maps
+    # (q = c + J (M_k, F_A, F_B, F_C), M_k = M0 + k (psi - psi0)); the constraint rows and
+    # their order are those of the formulation on CasADi symbols (see _lp_structure)
+    st = _lp_structure(free)
+    nx, ng = st.nx, st.ng
+    A = np.zeros((ng, nx))
+    a0 = np.zeros(ng)
     phases = []
-    for wheel in ORDER[direction]:
+    r = 0
+    for p, wheel in enumerate(ORDER[direction]):
         label = f"{wheel} pressed"
-        pose = step_pose(rover, wheel, H, direction)
+        pm = phase_map(rover.geometry, wl, wheel, H, direction)
         j = WHEELS.index(wheel)
         drivers = [i for i in range(3) if i != j]
-        if drive_split == "free":
-            Fs = [ca.SX.sym(f"F_{label}_{WHEELS[i]}") for i in drivers]
-            xs += Fs
-            names_x += [f"{label}: F_{WHEELS[i]}" for i in drivers]
-            F = dict(zip(drivers, Fs))
-        else:
-            Fe = ca.SX.sym(f"F_{label}")
-            xs.append(Fe)
-            names_x.append(f"{label}: F (both)")
-            F = dict.fromkeys(drivers, Fe)
-        lbx += [0.0] * (len(xs) - len(lbx))
-        ubx += [float(max_drive)] * (len(xs) - len(ubx))
-        angles = [0.0, 0.0, 0.0]
-        angles[j] = face_angle(rover, H, direction)
-        Mk = M0 + k * (pose.psi - fm.psi0)
-        T = ca.vertcat(*(sign * F[i] if i != j else 0 for i in range(3)))
-        N, Tp = function(f"pressed_{wheel}")(
-            rover.geometry, (pose.theta1, pose.theta4), angles, wl, Mk, T
-        )
-        for expr, name in (
-            (ff * N[j] - Tp - t, f"{label}: {wheel} grip"),
-            (ff * N[j] + Tp - t, f"{label}: {wheel} grip (downward)"),
-            *((cA + fg * N[i] - F[i] - t, f"{label}: {WHEELS[i]} grip") for i in drivers),
-            *((N[i], f"{label}: {WHEELS[i]} loaded") for i in range(3)),
-        ):
-            g.append(expr)
-            lbg.append(0.0)
-            ubg.append(ca.inf)
-            names_g.append(name)
-        phases.append((label, wheel, j, drivers, pose, N, Tp, F, Mk))
-    for i, w in enumerate(WHEELS):
-        g.append(fm.c[i] + fm.s[i] * M0)
-        lbg.append(W / 3 * (1 - md))
-        ubg.append(W / 3 * (1 + md))
-        names_g.append(f"flat: R_{w} disparity")
-    x = ca.vertcat(*xs)
-    G = ca.vertcat(*g)
-    opts = {"highs": {"output_flag": False}} if solver == "highs" else {"printLevel": "none"}
-    opts["error_on_fail"] = False
-    S = ca.qpsol("optimise_preload", solver, {"x": x, "f": -t, "g": G}, opts)
-    sol = S(lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
+        cols = st.drive_cols[p]  # the x column of each driver's drive
+        dM = k * (pm.psi - fm.psi0)
+        # q as an affine function of x: constant qc (4,), coefficients Q (4, nx)
+        Q = np.zeros((4, nx))
+        Q[:, 0] = pm.J[:, 0]
+        for i, col in zip(drivers, cols):
+            Q[:, col] += pm.J[:, 1 + i]
+        qc = pm.c + pm.J[:, 0] * dM
+        Tc, TQ = sign * qc[3], sign * Q[3]  # the generated T_pressed (raw sign)
+        # ff N_j -/+ T_p - t >= 0
+        A[r], a0[r] = ff * Q[j] - TQ, ff * qc[j] - Tc
+        A[r + 1], a0[r + 1] = ff * Q[j] + TQ, ff * qc[j] + Tc
+        A[r : r + 2, 1] -= 1.0
+        r += 2
+        for i, col in zip(drivers, cols):  # cA + fg N_i - F_i - t >= 0
+            A[r], a0[r] = fg * Q[i], cA + fg * qc[i]
+            A[r, col] -= 1.0
+            A[r, 1] -= 1.0
+            r += 1
+        for i in range(3):  # N_i >= 0
+            A[r], a0[r] = Q[i], qc[i]
+            r += 1
+        phases.append((label, j, drivers, cols, pm, Q, qc))
+    A[r:, 0] = fm.s
+    a0[r:] = fm.c
+    lbg = np.concatenate([np.zeros(ng - 3), np.full(3, W / 3 * (1 - md))])
+    ubg = np.concatenate([np.full(ng - 3, math.inf), np.full(3, W / 3 * (1 + md))])
+    lbx = np.concatenate([[lo, -math.inf], np.zeros(nx - 2)])
+    ubx = np.concatenate([[hi, math.inf], np.full(nx - 2, float(max_drive))])
+    S = _lp_solver(solver, free)
+    sol = S(
+        g=st.cost,
+        a=ca.DM(st.sparsity, A[st.rows, st.cols]),
+        lba=lbg - a0,
+        uba=ubg - a0,
+        lbx=lbx,
+        ubx=ubx,
+    )
     stats = S.stats()
     status = str(stats.get("return_status", ""))
     if not stats.get("success", False):
@@ -728,19 +813,17 @@ def optimise_preload(
             "bounds (preload_bounds, max_disparity) for consistency"
         )
     xv = np.asarray(sol["x"], dtype=float).ravel()
-    gv = np.asarray(ca.Function("g", [x], [G])(xv), dtype=float).ravel()
+    gv = A @ xv + a0
     M = float(xv[0])
     tv = float(xv[1])
-    values = dict(zip(names_x, xv))
-    # margins and drives per phase, evaluated exactly at the solution
-    f_eval = ca.Function("ev", [x], [ca.vertcat(*(ca.vertcat(p[5], p[6]) for p in phases))])
-    qv = np.asarray(f_eval(xv), dtype=float).ravel().reshape(len(phases), 4)
+    # margins and drives per phase, evaluated at the solution
     margins, drives, moments = {}, {}, {}
-    for (label, _wheel, j, drivers, _pose, *_rest), q in zip(phases, qv):
+    for label, j, drivers, cols, pm, Q, qc in phases:
+        q = qc + Q @ xv
+        q[3] *= sign
         d = [0.0, 0.0, 0.0]
-        for i in drivers:
-            key = f"{label}: F_{WHEELS[i]}" if drive_split == "free" else f"{label}: F (both)"
-            d[i] = float(values[key])
+        for i, col in zip(drivers, cols):
+            d[i] = float(xv[col])
         m = {}
         for i, w in enumerate(WHEELS):
             if i == j:
@@ -750,7 +833,9 @@ def optimise_preload(
             m[f"{w} loaded"] = float(q[i])
         margins[label] = m
         drives[label] = tuple(d)
-        moments[label] = float(M + k * (_pose.psi - fm.psi0))
+        moments[label] = float(M + k * (pm.psi - fm.psi0))
+    names_x = st.names_x(ORDER[direction])
+    names_g = st.names_g(ORDER[direction])
     grips = {f"{p}: {n}": v for p, m in margins.items() for n, v in m.items() if "grip" in n}
     binding = min(grips, key=grips.get)
     # active constraints: equalities at the optimum

@@ -431,3 +431,88 @@ def test_fast_min_preload_agrees_with_the_numpy_reference(
         assert np.abs(np.array(x) - ref).max() <= 1e-12
     assert min_preload(rv, f, face_friction=ff, drive_rule=rule, mass_model=mass_model,
                        step_height=height, direction=direction, signed=signed) == M  # fmt: skip
+
+
+# -- optimise_preload: the cached LP against a formulation on CasADi symbols ---------------
+def _reference_optimum(rover, f, max_disparity, free, direction, solver):
+    """The smallest grip margin at the optimum by the LP built afresh on CasADi symbols
+    from the generated ``pressed_<wheel>`` (as optimise_preload did before it cached its
+    solver): ``(t, M_k0)``."""
+    import casadi as ca
+
+    from rbtools._phase_maps import ORDER, flat_map
+
+    wl = loads(rover, "wheels")
+    W = wl[0] + 3 * wl[1]
+    fm = flat_map(rover.geometry, wl)
+    sign = 1.0 if direction == "bogie_forward" else -1.0
+    M0, t = ca.SX.sym("M0"), ca.SX.sym("t")
+    xs, g = [M0, t], []
+    for wheel in ORDER[direction]:
+        pose = step_pose(rover, wheel, rover.r, direction)
+        j = "ABC".index(wheel)
+        drivers = [i for i in range(3) if i != j]
+        Fs = [ca.SX.sym(f"F{wheel}{i}") for i in drivers] if free else [ca.SX.sym(f"F{wheel}")]
+        xs += Fs
+        F = dict(zip(drivers, Fs if free else Fs * 2))
+        angles = [0.0, 0.0, 0.0]
+        angles[j] = face_angle(rover, rover.r, direction)
+        Mk = M0 + rover.spring_k * (pose.psi - fm.psi0)
+        T = ca.vertcat(*(sign * F[i] if i != j else 0 for i in range(3)))
+        N, Tp = function(f"pressed_{wheel}")(
+            rover.geometry, (pose.theta1, pose.theta4), angles, wl, Mk, T
+        )
+        g += [f * N[j] - Tp - t, f * N[j] + Tp - t]
+        g += [f * N[i] - F[i] - t for i in drivers] + [N[i] for i in range(3)]
+    ng = len(g)
+    g += [fm.c[i] + fm.s[i] * M0 for i in range(3)]
+    lbg = [0.0] * ng + [W / 3 * (1 - max_disparity)] * 3
+    ubg = [ca.inf] * ng + [W / 3 * (1 + max_disparity)] * 3
+    x = ca.vertcat(*xs)
+    opts = {"highs": {"output_flag": False}} if solver == "highs" else {"printLevel": "none"}
+    S = ca.qpsol("ref", solver, {"x": x, "f": -t, "g": ca.vertcat(*g)}, opts)
+    n = x.numel()
+    sol = S(lbx=[0.0, -ca.inf] + [0.0] * (n - 2), ubx=ca.inf, lbg=lbg, ubg=ubg)
+    xv = np.asarray(sol["x"]).ravel()
+    return float(xv[1]), float(xv[0])
+
+
+@pytest.mark.parametrize(
+    "f,k,max_disparity,free,direction,solver",
+    [
+        (0.55, 0.02, 1.0, True, "bogie_forward", "highs"),
+        (0.6, 0.0, 0.1, False, "bogie_forward", "highs"),
+        (0.5, 0.3, 1.0, True, "rocker_forward", "highs"),
+        (0.8, 0.02, 0.05, False, "rocker_forward", "highs"),
+        (0.55, 0.02, 1.0, True, "bogie_forward", "qpoases"),
+        (0.7, 0.0, 1.0, False, "rocker_forward", "qpoases"),
+    ],
+)
+def test_cached_lp_agrees_with_the_lp_on_symbols(f, k, max_disparity, free, direction, solver):
+    """The LP assembled from the phase maps and solved by the cached solver reaches the
+    optimum of the LP built on symbols to 1e-12 N; its margins are those of against_step
+    at its own drives to 1e-12."""
+    rover = rb.Rover.paper(spring_k=k)
+    opt = optimise_preload(
+        rover, f, max_disparity=max_disparity, drive_split="free" if free else "equal",
+        direction=direction, allow_infeasible=True, solver=solver,
+    )  # fmt: skip
+    t_ref, _ = _reference_optimum(rover, f, max_disparity, free, direction, solver)
+    assert abs(opt.min_margin - t_ref) <= 1e-12
+    spring = rover.with_(spring_preload=opt.preload)
+    for label, drives in opt.drives.items():
+        res = rb.against_step(spring, label[0], drives, f, direction=direction)
+        for name, value in opt.margins[label].items():
+            assert abs(res.margins[name] - value) <= 1e-12
+
+
+@pytest.mark.parametrize("solver", ["highs", "qpoases"])
+def test_optimise_preload_does_not_depend_on_earlier_calls(solver):
+    """The reused (HiGHS) or rebuilt (qpOASES) solver gives the same answer before and
+    after solving other problems of the same structure."""
+    rover = rb.Rover.paper(spring_k=0.02)
+    kw = {"drive_split": "free", "allow_infeasible": True, "solver": solver}
+    first = optimise_preload(rover, 0.55, **kw)
+    for f, md in ((0.4, 1.0), (0.9, 0.05), (0.7, 0.1), (1.1, 1.0)):
+        optimise_preload(rover, f, max_disparity=md, **kw)
+    assert optimise_preload(rover, 0.55, **kw) == first

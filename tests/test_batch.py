@@ -449,3 +449,31 @@ def test_backend_environment_variable(monkeypatch):
     finally:
         monkeypatch.delenv("RBTOOLS_BACKEND")
         g.set_backend(None)
+
+
+def test_min_preload_batch_zero_preload_fallback_rows_of_the_benchmark_grid():
+    """The benchmark's grid (step height x friction): rows where both drives at their grip
+    limit fail but admissible drives need no preload go through the scalar fallback and
+    answer exactly 0, as rbtools.min_preload does, and every row agrees with it."""
+    from rbtools.batch import min_preload_batch
+    from rbtools.optimise import _solve
+
+    rover = rb.Rover.paper()
+    Hh, Ff = np.meshgrid(np.linspace(0.005, 0.06, 12), np.linspace(0.3, 1.0, 12), indexing="ij")
+    H, f = Hh.ravel(), Ff.ravel()
+    pb = min_preload_batch(rover, f, step_height=H, on_invalid="mask")
+    n_fallback = 0
+    for i in range(H.size):
+        args = (rover, float(f[i]), None, "grip_limit", "body", None, float(H[i]))
+        try:
+            m = rb.min_preload(rover, float(f[i]), step_height=float(H[i]))
+        except ValueError:
+            assert not pb.valid[i]
+            continue
+        assert pb.valid[i] and abs(pb.preload[i] - m) <= 1e-12
+        try:
+            _solve(*args, "bogie_forward", False)
+        except ValueError:
+            n_fallback += 1
+            assert m == 0.0 and pb.preload[i] == 0.0
+    assert n_fallback > 0

@@ -93,9 +93,7 @@ def _spring_options(p: argparse.ArgumentParser) -> None:
         metavar="MK0",
         help="spring preload M_k0 at psi0 in N*mm (Eq. 14)",
     )
-    g.add_argument(
-        "--k-nmm-per-rad", type=_nonneg, metavar="K", help="spring stiffness k in N*mm/rad"
-    )
+    _k_option(g)
 
 
 def _pose_options(p: argparse.ArgumentParser) -> None:
@@ -124,6 +122,46 @@ def _pose_options(p: argparse.ArgumentParser) -> None:
         default=None,
         help="a uniform slope in deg instead of --h-mm/--alpha-deg (positive: ground "
         "rising toward the rear, the rover heading downhill)",
+    )
+
+
+# options several commands share (each command words its own help where it differs)
+def _friction_option(
+    g, help: str = "wheel-ground friction coefficient (default: the rover file's static)"
+) -> None:
+    g.add_argument("--friction", type=_positive, metavar="F", default=None, help=help)
+
+
+def _face_friction_option(g, help: str) -> None:
+    g.add_argument("--face-friction", type=_positive, metavar="F", default=None, help=help)
+
+
+def _k_option(g) -> None:
+    g.add_argument(
+        "--k-nmm-per-rad", type=_nonneg, metavar="K", help="spring stiffness k in N*mm/rad"
+    )
+
+
+def _mass_model_option(g, help: str, choices=("wheels", "body"), default="wheels") -> None:
+    g.add_argument("--mass-model", choices=choices, default=default, help=help)
+
+
+def _step_height_option(g, help: str = "step height in mm (default: the wheel radius r)") -> None:
+    g.add_argument("--step-height-mm", type=_positive, metavar="H", default=None, help=help)
+
+
+def _direction_option(g, help: str) -> None:
+    g.add_argument(
+        "--direction",
+        choices=("bogie_forward", "rocker_forward"),
+        default="bogie_forward",
+        help=help,
+    )
+
+
+def _sweep_option(g, name: str, help: str) -> None:
+    g.add_argument(
+        name, type=_finite, nargs=3, metavar=("FROM", "TO", "N"), default=None, help=help
     )
 
 
@@ -168,11 +206,9 @@ def build_parser() -> argparse.ArgumentParser:
     _pose_options(p)
     _spring_options(p)
     g = p.add_argument_group("model")
-    g.add_argument(
-        "--mass-model",
-        choices=("wheels", "body"),
-        default="wheels",
-        help="wheels: body-payload at D and wheel-motor units at the wheel centres "
+    _mass_model_option(
+        g,
+        "wheels: body-payload at D and wheel-motor units at the wheel centres "
         "(default); body: the whole mass at D",
     )
     g.add_argument(
@@ -187,13 +223,10 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="print the raw solution when a wheel would need a pulling reaction",
     )
-    g.add_argument(
+    _sweep_option(
+        g,
         "--sweep-slope-deg",
-        type=_finite,
-        nargs=3,
-        metavar=("FROM", "TO", "N"),
-        default=None,
-        help="sweep uniform slopes from FROM to TO deg in N points (normal reactions, "
+        "sweep uniform slopes from FROM to TO deg in N points (normal reactions, "
         "lift-off reported), and print the slope range with both bogie wheels loaded",
     )
     p.set_defaults(func=cmd_loads)
@@ -208,13 +241,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     _spring_options(p)
     g = p.add_argument_group("step and drive")
-    g.add_argument(
-        "--step-height-mm",
-        type=_positive,
-        metavar="H",
-        default=None,
-        help="step height in mm (default: the wheel radius r, the paper's case)",
-    )
+    _step_height_option(g, "step height in mm (default: the wheel radius r, the paper's case)")
     g.add_argument(
         "--drive-n",
         type=_finite,
@@ -224,25 +251,11 @@ def build_parser() -> argparse.ArgumentParser:
         help="drive forces of wheels A, B, C in N, positive toward the step; the pressed "
         "wheel's own entry is not used (default 0.5 0.5 0.5)",
     )
-    g.add_argument(
-        "--friction",
-        type=_positive,
-        metavar="F",
-        default=None,
-        help="friction coefficient of ground and face (default: the rover file's static)",
+    _friction_option(
+        g, "friction coefficient of ground and face (default: the rover file's static)"
     )
-    g.add_argument(
-        "--direction",
-        choices=("bogie_forward", "rocker_forward"),
-        default="bogie_forward",
-        help="bogie forward (A climbs first, the paper's case) or rocker forward",
-    )
-    g.add_argument(
-        "--mass-model",
-        choices=("wheels", "body"),
-        default="wheels",
-        help="wheels (default) or body (whole weight at D, Section 4)",
-    )
+    _direction_option(g, "bogie forward (A climbs first, the paper's case) or rocker forward")
+    _mass_model_option(g, "wheels (default) or body (whole weight at D, Section 4)")
     g.add_argument(
         "--phase",
         choices=("A", "B", "C"),
@@ -288,19 +301,9 @@ def _add_optional_commands(sub, common) -> None:
         "spring is ignored (the preload is the answer).",
     )
     g = p.add_argument_group("assumptions")
-    g.add_argument(
-        "--friction",
-        type=_positive,
-        metavar="F",
-        default=None,
-        help="wheel-ground friction coefficient (default: the rover file's static)",
-    )
-    g.add_argument(
-        "--face-friction",
-        type=_positive,
-        metavar="F",
-        default=None,
-        help="friction coefficient between the pressed wheel and the face (default: --friction)",
+    _friction_option(g)
+    _face_friction_option(
+        g, "friction coefficient between the pressed wheel and the face (default: --friction)"
     )
     g.add_argument(
         "--drive-rule",
@@ -312,11 +315,11 @@ def _add_optional_commands(sub, common) -> None:
     g.add_argument(
         "--all-rules", action="store_true", help="one row per drive rule instead of one answer"
     )
-    g.add_argument(
-        "--mass-model",
+    _mass_model_option(
+        g,
+        "body: the whole weight at D, as Eqs. 10-16 assume (default); wheels",
         choices=("body", "wheels"),
         default="body",
-        help="body: the whole weight at D, as Eqs. 10-16 assume (default); wheels",
     )
     g.add_argument(
         "--weight-n",
@@ -325,31 +328,17 @@ def _add_optional_commands(sub, common) -> None:
         default=None,
         help="half-rover weight in N instead of the rover's (mass distribution kept)",
     )
-    g.add_argument(
-        "--step-height-mm",
-        type=_positive,
-        metavar="H",
-        default=None,
-        help="step height in mm (default: the wheel radius r)",
-    )
-    g.add_argument(
-        "--direction",
-        choices=("bogie_forward", "rocker_forward"),
-        default="bogie_forward",
-        help="bogie forward (wheel A first, default) or rocker forward (C first)",
-    )
+    _step_height_option(g)
+    _direction_option(g, "bogie forward (wheel A first, default) or rocker forward (C first)")
     g.add_argument(
         "--signed",
         action="store_true",
         help="report the root of Eq. 10 even when negative (no preload needed)",
     )
-    g.add_argument(
+    _sweep_option(
+        g,
         "--sweep-friction",
-        type=_finite,
-        nargs=3,
-        metavar=("FROM", "TO", "N"),
-        default=None,
-        help="sweep the friction coefficient from FROM to TO in N points (dimensionless)",
+        "sweep the friction coefficient from FROM to TO in N points (dimensionless)",
     )
     p.set_defaults(func=cmd_min_preload)
 
@@ -427,39 +416,14 @@ def _add_optimise(sub, common) -> None:
         "file (or --k-nmm-per-rad); its preload is the unknown.",
     )
     g = p.add_argument_group("problem")
-    g.add_argument(
-        "--friction",
-        type=_positive,
-        metavar="F",
-        default=None,
-        help="wheel-ground friction coefficient (default: the rover file's static)",
+    _friction_option(g)
+    _face_friction_option(
+        g, "friction coefficient of the pressed wheel on the face (default: --friction)"
     )
-    g.add_argument(
-        "--face-friction",
-        type=_positive,
-        metavar="F",
-        default=None,
-        help="friction coefficient of the pressed wheel on the face (default: --friction)",
-    )
-    g.add_argument(
-        "--k-nmm-per-rad", type=_nonneg, metavar="K", help="spring stiffness k in N*mm/rad"
-    )
-    g.add_argument(
-        "--mass-model", choices=("wheels", "body"), default="wheels", help="default wheels"
-    )
-    g.add_argument(
-        "--step-height-mm",
-        type=_positive,
-        metavar="H",
-        default=None,
-        help="step height in mm (default: the wheel radius r)",
-    )
-    g.add_argument(
-        "--direction",
-        choices=("bogie_forward", "rocker_forward"),
-        default="bogie_forward",
-        help="bogie forward (default) or rocker forward",
-    )
+    _k_option(g)
+    _mass_model_option(g, "default wheels")
+    _step_height_option(g)
+    _direction_option(g, "bogie forward (default) or rocker forward")
     g.add_argument(
         "--max-disparity",
         type=_nonneg,

@@ -503,6 +503,13 @@ def _pose(args, rover: rb.Rover) -> rb.Pose:
     return rb.solve_pose(rover, h, alpha)
 
 
+def _sweep_count(option: str, n: float) -> int:
+    """The N of a ``--sweep-* FROM TO N`` option, checked to be a whole number >= 2."""
+    if n != int(n) or n < 2:
+        raise UserError(f"{option} N must be a whole number >= 2, got {n:g}")
+    return int(n)
+
+
 def _fmt(v, nd: int = 4) -> str:
     if isinstance(v, bool):
         return "yes" if v else "no"
@@ -668,11 +675,9 @@ def _loads_sweep(args, rover: rb.Rover) -> int:
             "--sweep-slope-deg cannot be combined with --slope-deg, --h-mm, --alpha-deg"
         )
     lo, hi, n = args.sweep_slope_deg
-    if n != int(n) or n < 2:
-        raise UserError(f"--sweep-slope-deg N must be a whole number >= 2, got {n:g}")
+    n = _sweep_count("--sweep-slope-deg", n)
     if not (-90 < lo < 90 and -90 < hi < 90):
         raise UserError("--sweep-slope-deg FROM and TO must lie in (-90, 90) deg")
-    n = int(n)
     rows, pts = [], []
     with _progress(args, n, "slope sweep") as prog:
         for i in range(n):
@@ -812,11 +817,9 @@ def cmd_min_preload(args) -> int:
     ]
     if args.sweep_friction is not None:
         lo, hi, n = args.sweep_friction
-        if n != int(n) or n < 2:
-            raise UserError(f"--sweep-friction N must be a whole number >= 2, got {n:g}")
+        n = _sweep_count("--sweep-friction", n)
         if lo <= 0 or hi <= 0:
             raise UserError("--sweep-friction FROM and TO must be > 0")
-        n = int(n)
         rows, pts = [], []
         with _progress(args, n, "friction sweep") as prog:
             for i in range(n):

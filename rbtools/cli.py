@@ -18,6 +18,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import rbtools as rb
+from rbtools.optimise import DRIVE_RULES
 from rbtools.rover_file import PAPER_ROVER_FILE, Friction, load_rover_file
 
 EXIT_USER_ERROR = 2
@@ -307,7 +308,7 @@ def _add_optional_commands(sub, common) -> None:
     )
     g.add_argument(
         "--drive-rule",
-        choices=("grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best"),
+        choices=DRIVE_RULES,
         default="grip_limit",
         help="how the drives of the wheels on the ground rise at engagement (default "
         "grip_limit: both at their adhesion limit); see rbtools.min_preload",
@@ -841,11 +842,7 @@ def cmd_min_preload(args) -> int:
         )
         _emit(args, {"drive_rule": args.drive_rule, "sweep": pts}, text)
         return 0
-    rules = (
-        ("grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best")
-        if args.all_rules
-        else (args.drive_rule,)
-    )
+    rules = DRIVE_RULES if args.all_rules else (args.drive_rule,)
     sols, rows = [], []
     for rule in rules:
         try:

@@ -375,7 +375,7 @@ def against_step_batch(
         for bad arguments (naming the row for a non-positive or non-finite step height,
         friction or drive), or an invalid row with ``on_invalid="raise"``.
     """
-    from rbtools.climbing import _ON_TOP, _check_direction, _check_wheel
+    from rbtools.climbing import _ON_TOP, _check_direction, _check_wheel, _grip_margins
     from rbtools.traction import Traction
 
     _check_wheel(wheel)
@@ -465,16 +465,7 @@ def against_step_batch(
     fz = N[:, j] * np.cos(a_face) - Tp * np.sin(a_face)
     vertical = N.copy()
     vertical[:, j] = fz
-    margins = {}
-    for i, w in enumerate(WHEELS):
-        if i == j:
-            limit = fr * N[:, i]
-        else:
-            limit = np.where(
-                N[:, i] > 0, cA + fr * N[:, i], np.where(np.isnan(N[:, i]), np.nan, 0.0)
-            )
-        margins[f"{w} grip"] = limit - np.abs(T[:, i])
-        margins[f"{w} loaded"] = N[:, i]
+    _, margins = _grip_margins(N, T, j, fr[:, None], cA)
     stack = np.vstack(list(margins.values()))
     return StepBatch(
         wheel=wheel,

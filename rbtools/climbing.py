@@ -220,6 +220,26 @@ _GRIP = tuple(f"{w} grip" for w in WHEELS)
 _LOADED = tuple(f"{w} loaded" for w in WHEELS)
 
 
+def _grip_margins(N: np.ndarray, T: np.ndarray, j: int, friction, cA: float):
+    """Grip limits (n, 3) and the margins of :attr:`StepContact.margins` (dict of (n,)
+    arrays, same names and order) of n rows of normal and tangential forces ``N``, ``T``
+    (n, 3) with wheel ``j`` pressed against the face: ``c A + f N`` on the ground (0 where
+    ``N <= 0``, as :meth:`Traction.limit`), ``f N`` on the face.  ``friction`` is a number
+    or an (n, 1) column, ``cA`` the cohesion times the contact area (N).
+
+    The array form shared by :func:`phase_sweep` and ``against_step_batch``;
+    :func:`against_step` keeps its scalar loop (numpy on three values would slow it from
+    ~7 to ~11 us)."""
+    fN = friction * N
+    limits = np.where(N <= 0, 0.0, cA + fN)  # NaN stays NaN (masked rows of a batch)
+    limits[:, j] = fN[:, j]
+    margins = {}
+    for i in range(3):
+        margins[_GRIP[i]] = limits[:, i] - np.abs(T[:, i])
+        margins[_LOADED[i]] = N[:, i]
+    return limits, margins
+
+
 def _check_wheel(wheel: str) -> None:
     if wheel not in WHEELS:
         raise ValueError(f"wheel must be 'A', 'B' or 'C', got {wheel!r}")
@@ -692,13 +712,7 @@ def phase_sweep(
     fz = N[:, j] * math.cos(a) - Tp_raw * math.sin(a)
     vertical = N.copy()
     vertical[:, j] = fz
-    cA = tr.cohesion * tr.contact_area
-    limits = np.where(N > 0, cA + tr.friction * N, 0.0)
-    limits[:, j] = tr.friction * N[:, j]
-    margins = {}
-    for i, w in enumerate(WHEELS):
-        margins[f"{w} grip"] = limits[:, i] - np.abs(T[:, i])
-        margins[f"{w} loaded"] = N[:, i]
+    limits, margins = _grip_margins(N, T, j, tr.friction, tr.cohesion * tr.contact_area)
     names = list(margins)
     stack = np.vstack([margins[n] for n in names])
     binding = tuple(names[i] for i in np.argmin(stack, axis=0))

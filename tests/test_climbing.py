@@ -410,6 +410,32 @@ def test_phase_sweep_equals_against_step_value_by_value(rover):
                 assert sw.margins[name][i] == pytest.approx(m, abs=1e-12)
 
 
+def test_array_margins_equal_against_step_with_cohesion_and_unloaded_wheels(rover):
+    """phase_sweep and against_step_batch (one grip-margin helper) against the scalar loop
+    of against_step: Mohr-Coulomb ground (c A > 0) and drives past the unloading of a wheel, so
+    both branches of the ground limit (c A + f N, and 0 at N <= 0) are compared."""
+    tr = rb.Traction(0.6, cohesion=2000.0, contact_area=1e-4)  # c A = 0.2 N
+    xs = np.linspace(0, 8, 17)
+    unloaded = 0
+    for wheel, driver, drive in (("A", "C", (0, 0.1, 0)), ("B", "C", (1, 0, 0)),
+                                 ("C", "A", (0, 0.2, 0))):  # fmt: skip
+        sw = rb.phase_sweep(rover, wheel, driver, xs, tr, drive, "wheels")
+        Fs = np.tile(np.asarray(drive, dtype=float), (xs.size, 1))
+        Fs[:, "ABC".index(driver)] = xs
+        sb = rb.against_step_batch(rover, wheel, Fs, tr, "wheels")
+        assert list(sw.margins) == list(sb.margins)
+        for i in range(xs.size):
+            s = against_step(rover, wheel, Fs[i], tr, "wheels")
+            assert list(s.margins) == list(sw.margins)
+            unloaded += min(s.normal) <= 0
+            for name, m in s.margins.items():
+                assert sw.margins[name][i] == pytest.approx(m, abs=1e-12), name
+                assert sb.margins[name][i] == pytest.approx(m, abs=1e-12), name
+            assert sw.binding[i] == s.binding and sw.feasible[i] == s.feasible
+            assert sb.feasible[i] == s.feasible
+    assert 0 < unloaded < 3 * xs.size
+
+
 @pytest.mark.parametrize(
     "call,match",
     [

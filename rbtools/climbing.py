@@ -191,13 +191,7 @@ def against_step(
     fx = -N[j] * st.sin_face - Tj_raw * st.cos_face
     fz = N[j] * st.cos_face - Tj_raw * st.sin_face
     vertical = [N[i] if i != j else fz for i in range(3)]
-    margins = {}
-    for i in range(3):
-        if i == j:
-            margins[_GRIP[i]] = tr.friction * N[i] - abs(T[i])
-        else:
-            margins[_GRIP[i]] = tr.limit(N[i]) - abs(T[i])
-        margins[_LOADED[i]] = N[i]
+    margins = _step_margins(N, T, j, tr.friction, tr)
     binding = min(margins, key=margins.get)
     return StepContact(
         wheel=wheel,
@@ -218,6 +212,22 @@ def against_step(
 _isfinite = math.isfinite
 _GRIP = tuple(f"{w} grip" for w in WHEELS)
 _LOADED = tuple(f"{w} loaded" for w in WHEELS)
+
+
+def _step_margins(N, T, j: int, face_friction: float, tr: Traction) -> dict:
+    """The margins of :attr:`StepContact.margins` from the normal and tangential forces
+    ``N``, ``T`` (N; A, B, C) with wheel ``j`` pressed against the face, on scalars:
+    ``"<W> grip"`` = limit - |T| (``face_friction * N`` on the face, ``tr.limit(N)`` on
+    the ground) and ``"<W> loaded"`` = N (as a float).  :func:`_grip_margins` is the
+    array form."""
+    margins = {}
+    for i in range(3):
+        if i == j:
+            margins[_GRIP[i]] = face_friction * N[i] - abs(T[i])
+        else:
+            margins[_GRIP[i]] = tr.limit(N[i]) - abs(T[i])
+        margins[_LOADED[i]] = float(N[i])
+    return margins
 
 
 def _grip_margins(N: np.ndarray, T: np.ndarray, j: int, friction, cA: float):

@@ -21,6 +21,7 @@ import casadi as ca
 import numpy as np
 
 from rbtools._phase_maps import ORDER, flat_map, phase_map, scaled_loads
+from rbtools.climbing import _step_margins
 from rbtools.geometry import Rover
 from rbtools.pose import WHEELS
 from rbtools.statics import MassModel, loads
@@ -224,13 +225,9 @@ def min_preload_solution(
     drives = [0.0, 0.0, 0.0]
     for k, i in enumerate(pm.drivers):
         drives[i] = float(x[1 + k])
-    margins = {}
-    for i, w in enumerate(WHEELS):
-        if i == j:
-            margins[f"{w} grip"] = ff * q[j] - abs(q[3])
-        else:
-            margins[f"{w} grip"] = tr.limit(q[i]) - abs(drives[i])
-        margins[f"{w} loaded"] = float(q[i])
+    T = list(drives)
+    T[j] = q[3]  # the pressed wheel's tangential force: the friction it needs on the face
+    margins = _step_margins(q, T, j, ff, tr)
     return PreloadSolution(
         preload=M,
         wheel=pm.wheel,
@@ -824,14 +821,9 @@ def optimise_preload(
         d = [0.0, 0.0, 0.0]
         for i, col in zip(drivers, cols):
             d[i] = float(xv[col])
-        m = {}
-        for i, w in enumerate(WHEELS):
-            if i == j:
-                m[f"{w} grip"] = ff * q[j] - abs(q[3])
-            else:
-                m[f"{w} grip"] = tr.limit(q[i]) - abs(d[i])
-            m[f"{w} loaded"] = float(q[i])
-        margins[label] = m
+        T = list(d)
+        T[j] = q[3]
+        margins[label] = _step_margins(q, T, j, ff, tr)
         drives[label] = tuple(d)
         moments[label] = float(M + k * (pm.psi - fm.psi0))
     names_x = st.names_x(ORDER[direction])

@@ -69,30 +69,9 @@ def manifest() -> dict:
     return json.loads(path.read_text())
 
 
-@functools.cache
-def function(name: str) -> ca.Function:
-    """The generated CasADi function ``name`` (serialized, loaded once, hash-checked)."""
-    meta = manifest()["functions"].get(name)
-    if meta is None:
-        raise GeneratedArtifactError(
-            f"generated function {name!r} is not in the manifest: run `make derive`"
-        )
-    path = GENERATED_DIR / meta["file"]
-    if not path.is_file():
-        raise GeneratedArtifactError(f"{path} is missing: run `make derive`")
-    if hashlib.sha256(path.read_bytes()).hexdigest() != meta["sha256"]:
-        raise GeneratedArtifactError(
-            f"{path} does not match its hash in the manifest (edited by hand?): run `make derive`"
-        )
-    return ca.Function.load(str(path))
-
-
-# -- C code: compile once into a cache ---------------------------------------------------
-def c_source() -> Path:
-    """``generated/kernels.c``, hash-checked against the manifest."""
-    meta = manifest().get("c_code")
-    if meta is None:
-        raise GeneratedArtifactError("the manifest lists no C code: run `make derive`")
+def _checked_file(meta: dict) -> Path:
+    """The file of a manifest entry (``{"file": ..., "sha256": ...}``), present and with
+    the recorded hash."""
     path = GENERATED_DIR / meta["file"]
     if not path.is_file():
         raise GeneratedArtifactError(f"{path} is missing: run `make derive`")
@@ -101,6 +80,26 @@ def c_source() -> Path:
             f"{path} does not match its hash in the manifest (edited by hand?): run `make derive`"
         )
     return path
+
+
+@functools.cache
+def function(name: str) -> ca.Function:
+    """The generated CasADi function ``name`` (serialized, loaded once, hash-checked)."""
+    meta = manifest()["functions"].get(name)
+    if meta is None:
+        raise GeneratedArtifactError(
+            f"generated function {name!r} is not in the manifest: run `make derive`"
+        )
+    return ca.Function.load(str(_checked_file(meta)))
+
+
+# -- C code: compile once into a cache ---------------------------------------------------
+def c_source() -> Path:
+    """``generated/kernels.c``, hash-checked against the manifest."""
+    meta = manifest().get("c_code")
+    if meta is None:
+        raise GeneratedArtifactError("the manifest lists no C code: run `make derive`")
+    return _checked_file(meta)
 
 
 def cache_dir() -> Path:

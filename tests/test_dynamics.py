@@ -297,3 +297,38 @@ def test_constant_and_one_sided_spring_applied_by_the_simulation():
         s = settle(rv, (0.033, 0, 0), params=LIGHT, duration=0.8)
         st = rb.static_reactions(rv, rb.solve_pose(rv, (0.033, 0, 0))).vertical
         np.testing.assert_allclose(s.normal, st, atol=0.01)
+
+
+def test_sweeps_search_a_grid_then_bisect(monkeypatch):
+    """preload_sweep and friction_sweep: the first success on the grid, then ``refine``
+    halvings keeping a failure below and a success above (simulate replaced by a
+    threshold, so no MuJoCo run)."""
+    from rbtools.dynamics import scenarios
+
+    class Run:
+        def __init__(self, climbed):
+            self.climbed, self.outcome = climbed, "climbed" if climbed else "stuck"
+
+        def summary(self):
+            return {"climbed": self.climbed}
+
+    def fake(rover, start, friction, params=None):
+        return Run(rover.spring_preload >= 0.012 and friction[0] >= 0.5)
+
+    monkeypatch.setattr(scenarios, "simulate", fake)
+    out = scenarios.preload_sweep(friction=(0.55, 0.5))
+    assert out["bracket_Nmm"] == [11.96875, 12.1875] and out["min_preload_Nmm"] == 12.1875
+    assert out["grid_monotone"] and len(out["runs"]) == 13 + 4
+    low = scenarios.preload_sweep(friction=(0.55, 0.5), grid_Nmm=(20.0, 30.0))
+    assert low["bracket_Nmm"] == [20.0, 20.0] and len(low["runs"]) == 2
+    none = scenarios.preload_sweep(friction=(0.4, 0.4))
+    assert none["min_preload_Nmm"] is None and none["bracket_Nmm"] is None
+
+    def fake_f(rover, start, friction, params=None):
+        return Run(friction[0] >= 0.62)
+
+    monkeypatch.setattr(scenarios, "simulate", fake_f)
+    out = scenarios.friction_sweep(refine=4)
+    assert out["bracket"] == pytest.approx([0.61875, 0.621875], abs=1e-12)
+    assert out["min_friction"] == out["bracket"][1] and out["grid_monotone"]
+    assert len(out["runs"]) == 10 + 4

@@ -216,6 +216,18 @@ def friction_sensitivity(
     return rows
 
 
+def _bisect(run: Callable[[float], bool], lo: float, hi: float, refine: int):
+    """Halve ``[lo, hi]`` (``run`` fails at ``lo``, succeeds at ``hi``) ``refine`` times,
+    keeping a failure at ``lo`` and a success at ``hi``."""
+    for _ in range(refine):
+        mid = 0.5 * (lo + hi)
+        if run(mid):
+            hi = mid
+        else:
+            lo = mid
+    return lo, hi
+
+
 def preload_sweep(
     rover: Rover | None = None,
     params: DynamicsParams | None = None,
@@ -243,13 +255,7 @@ def preload_sweep(
     i = ok.index(True)
     if i == 0:
         return {"runs": runs, "min_preload_Nmm": grid_Nmm[0], "bracket_Nmm": [grid_Nmm[0]] * 2}
-    lo, hi = grid_Nmm[i - 1], grid_Nmm[i]
-    for _ in range(refine):
-        mid = 0.5 * (lo + hi)
-        if run(mid):
-            hi = mid
-        else:
-            lo = mid
+    lo, hi = _bisect(run, grid_Nmm[i - 1], grid_Nmm[i], refine)
     monotone = all(not c for c in ok[:i]) and all(ok[i:])
     return {
         "runs": runs,
@@ -290,12 +296,6 @@ def friction_sweep(
     i = ok.index(True)
     if i == 0:
         return {**out, "min_friction": grid[0], "bracket": [grid[0], grid[0]]}
-    lo, hi = grid[i - 1], grid[i]
-    for _ in range(refine):
-        mid = 0.5 * (lo + hi)
-        if run(mid):
-            hi = mid
-        else:
-            lo = mid
+    lo, hi = _bisect(run, grid[i - 1], grid[i], refine)
     return {**out, "min_friction": hi, "bracket": [lo, hi],
             "grid_monotone": all(not c for c in ok[:i]) and all(ok[i:])}  # fmt: skip

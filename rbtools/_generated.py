@@ -47,7 +47,10 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-GENERATED_DIR = Path(__file__).resolve().parent.parent / "generated"
+from rbtools._resources import data_dir
+
+#: ``generated/`` of the checkout, or its copy in the installed package (rbtools._resources)
+GENERATED_DIR = data_dir("generated")
 C_FILE = "kernels.c"
 #: compiler flags; no -ffast-math (NaN flags and agreement with the serialized
 #: functions), no -march=native (the same numbers on every machine)

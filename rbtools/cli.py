@@ -272,7 +272,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="write the reproduction report (reports/index.md and index.html)",
         description="Regenerate the reproduction report: every table and figure of the "
         "paper the project covers, the paper's value beside ours. Uses the built-in "
-        "paper rover (--rover is not used).",
+        "paper rover (rovers/paper.toml, shipped with rbtools; --rover is refused).",
     )
     p.add_argument("--out", type=Path, default=Path("reports"), help="output folder")
     p.add_argument("--dynamics", action="store_true", help="include the MuJoCo scenarios")
@@ -1018,9 +1018,16 @@ def cmd_simulate(args) -> int:
     return 0
 
 
+def _refuse_rover(args, why: str) -> None:
+    """Commands that do not use a rover file refuse ``--rover`` instead of ignoring it."""
+    if args.rover is not None:
+        raise UserError(f"--rover is not accepted by `{args.command}`: {why}")
+
+
 def cmd_reproduce(args) -> int:
     from rbtools.report.__main__ import main as report_main
 
+    _refuse_rover(args, "the report compares the paper's rover (Table I) with the paper")
     argv = ["--out", str(args.out)]
     if args.dynamics:
         argv.append("--dynamics")
@@ -1032,6 +1039,7 @@ def cmd_reproduce(args) -> int:
 def cmd_derive_check(args) -> int:
     from rbtools import freshness
 
+    _refuse_rover(args, "it checks generated/, which does not depend on a rover")
     try:
         f = freshness.check_generated(freshness.DERIVE_DIR, freshness.GENERATED_DIR)
     except FileNotFoundError as exc:

@@ -19,9 +19,11 @@ import json
 from dataclasses import dataclass
 from pathlib import Path
 
+from rbtools._resources import data_dir
+
 ROOT = Path(__file__).resolve().parent.parent
 DERIVE_DIR = ROOT / "derive"
-GENERATED_DIR = ROOT / "generated"
+GENERATED_DIR = data_dir("generated")  # the checkout's, or the installed package's copy
 
 
 def source_hash(derive_dir: Path = DERIVE_DIR) -> tuple[str, dict[str, str]]:

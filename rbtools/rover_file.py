@@ -45,10 +45,11 @@ from decimal import Decimal
 from pathlib import Path
 from typing import NamedTuple
 
+from rbtools._resources import data_dir
 from rbtools.geometry import Rover
 
 #: The rover that ships with rbtools (the paper's, Table I) and the CLI's default.
-PAPER_ROVER_FILE = Path(__file__).resolve().parent.parent / "rovers" / "paper.toml"
+PAPER_ROVER_FILE = data_dir("rovers") / "paper.toml"
 
 # unit suffix -> (decimal exponent to SI, or "deg" for degrees)
 _LENGTH = {"mm": -3, "m": 0}

@@ -16,6 +16,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from rbtools._resources import data_dir
+
 
 @dataclass(frozen=True)
 class Comparison:
@@ -161,7 +163,7 @@ class Context:
 
 
 ROOT = Path(__file__).resolve().parent.parent.parent
-ERRATA_MD = ROOT / "docs" / "errata.md"
+ERRATA_MD = data_dir("docs") / "errata.md"  # the checkout's, or the installed package's
 #: where the Markdown report (reports/index.md) links the errata
 ERRATA_LINK = "../docs/errata.md"
 #: the HTML report links its own rendering of the errata (written beside index.html)

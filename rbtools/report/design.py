@@ -18,9 +18,11 @@ import numpy as np
 
 import rbtools as rb
 from rbtools import paper_values as P
+from rbtools._resources import data_dir
 from rbtools.report.core import Comparison, Context, Section, Table
 
-STUDIES = Path(__file__).resolve().parents[2] / "studies"
+#: ``studies/`` of the checkout, or its copy in the installed package
+STUDIES = data_dir("studies")
 
 
 def _study(name: str):

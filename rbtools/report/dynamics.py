@@ -1,8 +1,11 @@
 """Report section: dynamic verification in MuJoCo (paper Section 6, Figs. 27-34).
 
 With ``--dynamics`` (``ctx.dynamics``) the studies run (a few minutes) and are stored in
-``reports/data/dynamics_*.json``; without it the section shows the latest stored
-results, or a note when there are none.
+``<out>/data/dynamics_*.json`` (``reports/data/`` for ``make reproduce``); without it the
+section shows the latest stored results: those in ``<out>/data/``, else the ones that
+ship with rbtools (:data:`STORED`: ``reports/data/`` of the checkout, or its copy in the
+installed package), with their figures drawn into ``<out>/figures/`` when missing; or a
+note when there are none.
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from rbtools import paper_values as P
+from rbtools._resources import data_dir
 from rbtools.report.core import Comparison, Context, Section, Table
 
 STUDIES = (
@@ -26,9 +30,17 @@ LEFT = (0, 1, 2)  # columns A_L, B_L, C_L
 COLOURS = ("tab:blue", "tab:orange", "tab:green")
 
 
+#: the stored MuJoCo results that ship with rbtools (``dynamics_*.json``)
+STORED = data_dir("reports/data")
+
+
 def _load(out: Path, name: str):
-    f = out / "data" / f"dynamics_{name}.json"
-    return json.loads(f.read_text()) if f.exists() else None
+    """Study ``name``: ``out/data/dynamics_<name>.json``, else the stored one
+    (:data:`STORED`), else None."""
+    for f in (out / "data" / f"dynamics_{name}.json", STORED / f"dynamics_{name}.json"):
+        if f.is_file():
+            return json.loads(f.read_text())
+    return None
 
 
 def _save(out: Path, name: str, obj) -> Path:
@@ -259,6 +271,8 @@ def build(ctx: Context) -> Section:
         run_studies(out, log=log)
         plot_all(out)
         note = render_frames(out)
+    elif not any((out / "figures").glob("dynamics_*.png")):
+        plot_all(out)  # stored results read into a new output folder: draw their figures
     sec = Section(
         "Section 6: dynamic verification in MuJoCo",
         intro=(

@@ -16,6 +16,7 @@ import argparse
 import functools
 import hashlib
 import json
+import math
 import platform
 import sys
 from pathlib import Path
@@ -24,8 +25,10 @@ import casadi as ca
 import sympy as sp
 
 from derive import kinematics as K
+from derive import spring as SP
 from derive import statics as S
-from derive.sympy_to_casadi import cse_to_casadi
+from derive import step as ST
+from derive.sympy_to_casadi import cse_to_casadi, to_casadi
 
 ROOT = Path(__file__).resolve().parent.parent
 DERIVE_DIR = ROOT / "derive"
@@ -143,15 +146,28 @@ def build_equilibrium():
     )
 
 
+@functools.cache
+def build_spring():
+    return _function(
+        "spring_moment",
+        {"spring": SP.SPRING, "dpsi": (SP.dpsi,)},
+        {"M_k": [SP.M_k]},
+        "Spring moment in hinge E, Eq. 14: M_k = M_k0 + k dpsi (N*m), dpsi = psi - psi0 "
+        "(rad); spring = (M_k0 N*m, k N*m/rad, one_sided 0/1): clipped at 0 if one-sided.",
+    )
+
+
 # -- row kernels: compositions of the functions above, for batch evaluation -------------
-# status bits of a row (a float holding a sum of these; 0 = valid)
+#: status bits of a row (a float holding a sum of these; 0 = valid), by name
 STATUS_BITS = {
-    "A-B unreachable (|s4| > 1)": 1,
-    "C unreachable (|s5| > 1)": 2,
-    "alpha out of [-pi/2, pi/2]": 4,
-    "A lifts off (Z_A < 0)": 8,
-    "B lifts off (Z_B < 0)": 16,
-    "C lifts off (Z_C < 0)": 32,
+    "ab_unreachable": 1,  # A-B unreachable (|s4| > 1, Eq. 6)
+    "c_unreachable": 2,  # C unreachable (|s5| > 1, Eq. 7)
+    "alpha_range": 4,  # alpha out of [-pi/2, pi/2]
+    "lift_A": 8,  # A lifts off (Z_A < 0)
+    "lift_B": 16,  # B lifts off (Z_B < 0)
+    "lift_C": 32,  # C lifts off (Z_C < 0)
+    "not_on_top": 64,  # a wheel said to be on top is not past the edge (Eq. 20)
+    "singular": 128,  # the pressed-wheel equilibrium has no unique solution
 }
 
 
@@ -160,13 +176,30 @@ def _flag(cond_ok) -> ca.SX:
     return ca.if_else(cond_ok, 0.0, 1.0)
 
 
+def _spring_moment(spring, dpsi) -> ca.SX:
+    """Eq. 14 through the generated ``spring_moment`` (derive/spring.py)."""
+    f, _ = build_spring()
+    return f(spring, dpsi)
+
+
+def _psi0(geom) -> ca.SX:
+    """The rocker-bogie angle on flat ground, the spring's reference."""
+    pose, _ = build_pose()
+    return pose(geom, ca.DM.zeros(3), ca.DM.zeros(3))[1]
+
+
 def _pose_status(s, alpha) -> ca.SX:
     half_pi = float(sp.pi.evalf(20)) / 2
     ok_alpha = ca.logic_and(
         ca.logic_and(ca.fabs(alpha[0]) <= half_pi, ca.fabs(alpha[1]) <= half_pi),
         ca.fabs(alpha[2]) <= half_pi,
     )
-    return _flag(ca.fabs(s[0]) <= 1.0) + 2 * _flag(ca.fabs(s[1]) <= 1.0) + 4 * _flag(ok_alpha)
+    b = STATUS_BITS
+    return (
+        b["ab_unreachable"] * _flag(ca.fabs(s[0]) <= 1.0)
+        + b["c_unreachable"] * _flag(ca.fabs(s[1]) <= 1.0)
+        + b["alpha_range"] * _flag(ok_alpha)
+    )
 
 
 def build_pose_rows():
@@ -182,7 +215,7 @@ def build_pose_rows():
     )
     meta = {
         "doc": "One row of a pose batch: `pose` (theta, psi) and a status (sum of "
-        "STATUS_BITS 1, 2, 4 of derive/export.py; 0 = reachable, alpha in range; NaN or "
+        "the STATUS_BITS ab_unreachable, c_unreachable, alpha_range; 0 = reachable, alpha in range; NaN or "
         "infinite input is flagged as unreachable).",
         "inputs": {"geom": [str(x) for x in K.GEOMETRY], "h": ["h1", "h2", "h3"],
                    "alpha": ["alpha1", "alpha2", "alpha3"]},
@@ -199,12 +232,12 @@ def build_reactions_rows(line: str):
     vertical, _ = build_vertical()
     geom, h, alpha = (ca.SX.sym(n, pose.size1_in(n)) for n in ("geom", "h", "alpha"))
     lam, loads = {"centre": 0.0, "contact": 1.0}[line], ca.SX.sym("loads", 3)
-    spring = ca.SX.sym("spring", 4)  # (M_k0, k, psi0, one_sided)
+    spring = ca.SX.sym("spring", 3)  # (M_k0, k, one_sided)
     theta, psi, s, _pts, _lower = pose(geom, h, alpha)
-    Mk = spring[0] + spring[1] * (psi - spring[2])  # Eq. 14, as rbtools.spring_moment
-    Mk = ca.if_else(spring[3] > 0, ca.fmax(Mk, 0.0), Mk)
+    Mk = _spring_moment(spring, psi - _psi0(geom))
     Z = vertical(geom, ca.vertcat(theta[0], theta[3]), alpha, lam, loads, Mk)
-    status = _pose_status(s, alpha) + 8 * (Z[0] < 0) + 16 * (Z[1] < 0) + 32 * (Z[2] < 0)
+    b = STATUS_BITS
+    status = _pose_status(s, alpha) + sum(b[f"lift_{w}"] * (Z[i] < 0) for i, w in enumerate("ABC"))
     f = ca.Function(
         f"reactions_rows_{line}",
         [geom, h, alpha, loads, spring],
@@ -213,50 +246,105 @@ def build_reactions_rows(line: str):
         ["theta", "psi", "M_k", "Z", "status"],
     )
     meta = {
-        "doc": "One row of a reactions batch: `pose` then the spring moment (Eq. 14; "
-        "spring = (M_k0 N*m, k N*m/rad, psi0 rad, one_sided 0/1)) then `vertical` with "
+        "doc": "One row of a reactions batch: `pose` then the spring moment "
+        "(`spring_moment`, spring = (M_k0 N*m, k N*m/rad, one_sided 0/1), psi0 the flat "
+        "pose's) then `vertical` with "
         f"angles = alpha and lam = {lam} (line {line!r}); status = sum of STATUS_BITS "
         "(lift-off: Z < 0).",
         "inputs": {"geom": [str(x) for x in K.GEOMETRY], "h": ["h1", "h2", "h3"],
                    "alpha": ["alpha1", "alpha2", "alpha3"],
-                   "loads": ["W_b", "W_w", "e"], "spring": ["M_k0", "k", "psi0", "one_sided"]},
+                   "loads": ["W_b", "W_w", "e"], "spring": ["M_k0", "k", "one_sided"]},
         "outputs": {"theta": 4, "psi": 1, "M_k": 1, "Z": 3, "status": 1},
         "row_inputs": ["h", "alpha"],
     }  # fmt: skip
     return f, meta
 
 
-def build_step_rows(wheel: int):
-    """One row of ``against_step``: the step pose (``pose`` with all alpha = 0), the
-    spring moment, then ``pressed_<wheel>``."""
-    letter = "ABC"[wheel]
+def _finite(x) -> ca.SX:
+    """1 where every entry of ``x`` is finite (NaN compares false), else 0."""
+    ok = ca.SX(1.0)
+    for i in range(x.numel()):
+        ok = ok * ca.if_else(ca.fabs(x[i]) < math.inf, 1.0, 0.0)
+    return ok
+
+
+def build_step_phase(wheel: str, direction: str):
+    """One row of a step phase: ``wheel`` pressed against a step of height ``H``,
+    travelling ``direction`` (derive/step.py), as an exact affine map.
+
+    The pose has the wheels ahead on top (contact heights H) and the others on the lower
+    level, all on flat contacts; the pressed wheel touches the face at ``face_angle``.
+    With ``z = (M_k, F_A, F_B, F_C)`` (spring moment N*m, drives N in the travel frame,
+    positive propelling toward the step) the generated ``pressed_<wheel>`` solution
+    ``q = (N_A, N_B, N_C, t)`` (normal forces, the pressed wheel's entry the face push;
+    t the friction the face gives the pressed wheel, positive lifting it) is
+    ``q = q0 + J z`` exactly: the equilibrium is linear in z and J is its symbolic
+    Jacobian.  The pressed wheel's drive column of J is zero."""
+    j = "ABC".index(wheel)
+    sgn = ST.DIRECTIONS[direction]
+    top = ST.ON_TOP[direction][wheel]
     pose, _ = build_pose()
-    pressed, _ = build_pressed(wheel)
-    geom, h = ca.SX.sym("geom", 7), ca.SX.sym("h", 3)
-    angles, M_k0 = ca.SX.sym("angles", 3), ca.SX.sym("M_k0")
-    spring, loads, T = ca.SX.sym("spring", 3), ca.SX.sym("loads", 3), ca.SX.sym("T", 3)
-    theta, psi, s, pts, _lower = pose(geom, h, ca.DM.zeros(3))
-    Mk = M_k0 + spring[0] * (psi - spring[1])  # Eq. 14, as rbtools.spring_moment
-    Mk = ca.if_else(spring[2] > 0, ca.fmax(Mk, 0.0), Mk)
-    N, Tp = pressed(geom, ca.vertcat(theta[0], theta[3]), angles, loads, Mk, T)
-    names_in = ["geom", "h", "angles", "M_k0", "spring", "loads", "T"]
-    names_out = ["N", "T_pressed", "M_k", "psi", "s", "points"]
-    f = ca.Function(
-        f"step_rows_{letter}",
-        [geom, h, angles, M_k0, spring, loads, T],
-        [N, Tp, Mk, psi, s, pts],
-        names_in,
-        names_out,
+    pressed, _ = build_pressed(j)
+    equilibrium, _ = build_equilibrium()
+    geom, loads = ca.SX.sym("geom", 7), ca.SX.sym("loads", 3)
+    spring = ca.SX.sym("spring", 2)  # (k, one_sided)
+    H, M_k0 = ca.SX.sym("H"), ca.SX.sym("M_k0")
+    h = ca.vertcat(*(H if w in top else 0.0 for w in "ABC"))
+    theta, psi, s, pts, lower = pose(geom, h, ca.DM.zeros(3))
+    Mk = _spring_moment(ca.vertcat(M_k0, spring), psi - _psi0(geom))
+    syms = {K.r: geom[4], ST.H: H, ST.sign: ca.SX(float(sgn))}
+    a_face = to_casadi(ST.face_angle(ST.H, ST.sign), syms)
+    angles = ca.vertcat(*(a_face if i == j else 0.0 for i in range(3)))
+    theta14 = ca.vertcat(theta[0], theta[3])
+    z = ca.SX.sym("z", 4)
+    T = ca.vertcat(*(sgn * z[1 + i] if i != j else 0.0 for i in range(3)))
+    N, Tp = pressed(geom, theta14, angles, loads, z[0], T)
+    q = ca.vertcat(N, sgn * Tp)
+    zero = ca.DM.zeros(4)
+    c = ca.substitute(q, z, zero)
+    J = ca.substitute(ca.jacobian(q, z), z, zero)
+    # the general equilibrium in this pose (contact line), tangential forces in the
+    # travel frame: M x = b, x = (N_A, N_B, N_C, T_A, T_B, T_C)
+    Mv, bv = equilibrium(geom, theta14, angles, 1.0, loads, Mk)
+    Mm = ca.reshape(Mv, 4, 6)
+    Mm = ca.horzcat(Mm[:, :3], sgn * Mm[:, 3:])
+    ok_top = ca.SX(1.0)
+    for w in top:
+        i = "ABC".index(w)
+        gap = ST.past_edge(sp.Symbol("xp"), sp.Symbol("xt"), sp.Symbol("a"), ST.sign)
+        g = to_casadi(gap, {**syms, sp.Symbol("xp"): pts[2 * j], sp.Symbol("xt"): pts[2 * i],
+                            sp.Symbol("a"): a_face})  # fmt: skip
+        ok_top = ok_top * ca.if_else(g >= 0, 1.0, 0.0)
+    bits = STATUS_BITS
+    status = (
+        bits["ab_unreachable"] * _flag(ca.fabs(s[0]) <= 1.0)
+        + bits["c_unreachable"] * _flag(ca.fabs(s[1]) <= 1.0)
+        + bits["not_on_top"] * (1.0 - ok_top)
+        + bits["singular"] * (1.0 - _finite(ca.vertcat(c, ca.vec(J))))
     )
+    name = f"step_phase_{wheel}_{direction}"
+    names_in = ["geom", "loads", "spring", "H", "M_k0"]
+    outs = {
+        "q0": c, "J": ca.vec(J), "M_k": Mk, "face_angle": a_face, "theta": theta, "psi": psi,
+        "points": pts, "theta_lower": lower, "M_eq": ca.vec(Mm), "b_eq": bv, "status": status,
+    }  # fmt: skip
+    outs = {k: ca.densify(v) for k, v in outs.items()}  # structural zeros kept as entries
+    f = ca.Function(name, [geom, loads, spring, H, M_k0], list(outs.values()), names_in,
+                    list(outs))  # fmt: skip
     meta = {
-        "doc": f"One row of a batch of wheel {letter} against a step: `pose` on the "
-        "contact heights h (alpha = 0), the spring moment M_k = M_k0 + k (psi - psi0) "
-        "(spring = (k N*m/rad, psi0 rad, one_sided 0/1); clipped at 0 if one-sided), then "
-        f"`pressed_{letter}`; s and points as `pose`.",
+        "doc": f"Wheel {wheel} pressed against a step of height H (m), {direction}: "
+        "q = q0 + J z with q = (N_A, N_B, N_C, t) in N and z = (M_k N*m, F_A, F_B, F_C N, "
+        "travel frame); q0 = c and J (4x4) stored column-major; M_k the spring moment "
+        "(`spring_moment`, spring = (k N*m/rad, one_sided 0/1), preload M_k0 N*m) in this "
+        "pose; face_angle (rad); theta, psi, points, theta_lower as `pose`; M_eq (4x6, "
+        "column-major) and b_eq: the general equilibrium M x = b in this pose with "
+        "tangential forces in the travel frame; status = sum of STATUS_BITS.",
         "inputs": {n: int(f.nnz_in(i)) for i, n in enumerate(names_in)},
-        "outputs": {n: int(f.nnz_out(i)) for i, n in enumerate(names_out)},
-        "row_inputs": ["h", "angles", "M_k0", "T"],
-    }
+        "outputs": {n: int(f.nnz_out(i)) for i, n in enumerate(outs)},
+        "row_inputs": ["H", "M_k0"],
+        "status_bits": {k: v for k, v in bits.items()
+                        if k in ("ab_unreachable", "c_unreachable", "not_on_top", "singular")},
+    }  # fmt: skip
     return f, meta
 
 
@@ -264,10 +352,10 @@ ROW_KERNELS = {
     "pose_rows": build_pose_rows,
     "reactions_rows_centre": lambda: build_reactions_rows("centre"),
     "reactions_rows_contact": lambda: build_reactions_rows("contact"),
-    "step_rows_A": lambda: build_step_rows(0),
-    "step_rows_B": lambda: build_step_rows(1),
-    "step_rows_C": lambda: build_step_rows(2),
 }
+for _dir, _order in ST.ORDER.items():
+    for _w in _order:
+        ROW_KERNELS[f"step_phase_{_w}_{_dir}"] = functools.partial(build_step_phase, _w, _dir)
 
 
 @functools.cache
@@ -311,6 +399,7 @@ BUILDERS = {
     "pressed_B": lambda: build_pressed(1),
     "pressed_C": lambda: build_pressed(2),
     "equilibrium": build_equilibrium,
+    "spring_moment": build_spring,
 }
 for _name in ROW_KERNELS:
     BUILDERS[_name] = functools.partial(lambda n: hoisted(n)[0], _name)
@@ -401,6 +490,7 @@ def export(out: Path = DEFAULT_OUT) -> dict:
         "chunks": list(CHUNKS),
         "status_bits": STATUS_BITS,
     }
+    manifest["step"] = {"order": ST.ORDER, "on_top": ST.ON_TOP, "sign": ST.DIRECTIONS}
     lines.append(
         f"- `{cpath.name}`: C code (CasADi CodeGenerator) of all the functions above, and "
         f"`map<n>_<row kernel>` for n in {list(CHUNKS)}."

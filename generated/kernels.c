@@ -42,7 +42,20 @@
 #define casadi_f28 CASADI_PREFIX(f28)
 #define casadi_f29 CASADI_PREFIX(f29)
 #define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f30 CASADI_PREFIX(f30)
+#define casadi_f31 CASADI_PREFIX(f31)
+#define casadi_f32 CASADI_PREFIX(f32)
+#define casadi_f33 CASADI_PREFIX(f33)
+#define casadi_f34 CASADI_PREFIX(f34)
+#define casadi_f35 CASADI_PREFIX(f35)
+#define casadi_f36 CASADI_PREFIX(f36)
+#define casadi_f37 CASADI_PREFIX(f37)
+#define casadi_f38 CASADI_PREFIX(f38)
+#define casadi_f39 CASADI_PREFIX(f39)
 #define casadi_f4 CASADI_PREFIX(f4)
+#define casadi_f40 CASADI_PREFIX(f40)
+#define casadi_f41 CASADI_PREFIX(f41)
+#define casadi_f42 CASADI_PREFIX(f42)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
@@ -71,8 +84,25 @@
 #define casadi_s25 CASADI_PREFIX(s25)
 #define casadi_s26 CASADI_PREFIX(s26)
 #define casadi_s27 CASADI_PREFIX(s27)
+#define casadi_s28 CASADI_PREFIX(s28)
+#define casadi_s29 CASADI_PREFIX(s29)
 #define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_s30 CASADI_PREFIX(s30)
+#define casadi_s31 CASADI_PREFIX(s31)
+#define casadi_s32 CASADI_PREFIX(s32)
+#define casadi_s33 CASADI_PREFIX(s33)
+#define casadi_s34 CASADI_PREFIX(s34)
+#define casadi_s35 CASADI_PREFIX(s35)
+#define casadi_s36 CASADI_PREFIX(s36)
+#define casadi_s37 CASADI_PREFIX(s37)
+#define casadi_s38 CASADI_PREFIX(s38)
+#define casadi_s39 CASADI_PREFIX(s39)
 #define casadi_s4 CASADI_PREFIX(s4)
+#define casadi_s40 CASADI_PREFIX(s40)
+#define casadi_s41 CASADI_PREFIX(s41)
+#define casadi_s42 CASADI_PREFIX(s42)
+#define casadi_s43 CASADI_PREFIX(s43)
+#define casadi_s44 CASADI_PREFIX(s44)
 #define casadi_s5 CASADI_PREFIX(s5)
 #define casadi_s6 CASADI_PREFIX(s6)
 #define casadi_s7 CASADI_PREFIX(s7)
@@ -97,6 +127,15 @@
 
 casadi_real casadi_sq(casadi_real x) { return x*x;}
 
+casadi_real casadi_fmax(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>y ? x : y;
+#else
+  return fmax(x, y);
+#endif
+}
+
 casadi_real casadi_fabs(casadi_real x) {
 /* Pre-c99 compatibility */
 #if __STDC_VERSION__ < 199901L
@@ -106,14 +145,9 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
-casadi_real casadi_fmax(casadi_real x, casadi_real y) {
-/* Pre-c99 compatibility */
-#if __STDC_VERSION__ < 199901L
-  return x>y ? x : y;
-#else
-  return fmax(x, y);
+#ifndef casadi_inf
+  #define casadi_inf INFINITY
 #endif
-}
 
 /* Configuration this file was compiled with */
 CASADI_SYMBOL_EXPORT void kernels_casadi_version(int* major, int* minor, int* patch) {
@@ -142,16 +176,33 @@ static const casadi_int casadi_s14[3] = {7, 128, 1};
 static const casadi_int casadi_s15[3] = {3, 128, 1};
 static const casadi_int casadi_s16[3] = {4, 128, 1};
 static const casadi_int casadi_s17[3] = {1, 128, 1};
-static const casadi_int casadi_s18[3] = {8, 1, 1};
-static const casadi_int casadi_s19[3] = {8, 4096, 1};
-static const casadi_int casadi_s20[3] = {8, 128, 1};
-static const casadi_int casadi_s21[3] = {12, 1, 1};
-static const casadi_int casadi_s22[3] = {12, 4096, 1};
-static const casadi_int casadi_s23[3] = {12, 128, 1};
-static const casadi_int casadi_s24[3] = {10, 4096, 1};
-static const casadi_int casadi_s25[3] = {2, 4096, 1};
-static const casadi_int casadi_s26[3] = {10, 128, 1};
-static const casadi_int casadi_s27[3] = {2, 128, 1};
+static const casadi_int casadi_s18[3] = {9, 1, 1};
+static const casadi_int casadi_s19[3] = {9, 4096, 1};
+static const casadi_int casadi_s20[3] = {9, 128, 1};
+static const casadi_int casadi_s21[3] = {13, 1, 1};
+static const casadi_int casadi_s22[3] = {13, 4096, 1};
+static const casadi_int casadi_s23[3] = {13, 128, 1};
+static const casadi_int casadi_s24[3] = {44, 1, 1};
+static const casadi_int casadi_s25[3] = {16, 1, 1};
+static const casadi_int casadi_s26[3] = {44, 4096, 1};
+static const casadi_int casadi_s27[3] = {2, 4096, 1};
+static const casadi_int casadi_s28[3] = {16, 4096, 1};
+static const casadi_int casadi_s29[3] = {10, 4096, 1};
+static const casadi_int casadi_s30[3] = {24, 4096, 1};
+static const casadi_int casadi_s31[3] = {44, 128, 1};
+static const casadi_int casadi_s32[3] = {2, 128, 1};
+static const casadi_int casadi_s33[3] = {16, 128, 1};
+static const casadi_int casadi_s34[3] = {10, 128, 1};
+static const casadi_int casadi_s35[3] = {24, 128, 1};
+static const casadi_int casadi_s36[3] = {35, 1, 1};
+static const casadi_int casadi_s37[3] = {35, 4096, 1};
+static const casadi_int casadi_s38[3] = {35, 128, 1};
+static const casadi_int casadi_s39[3] = {51, 1, 1};
+static const casadi_int casadi_s40[3] = {51, 4096, 1};
+static const casadi_int casadi_s41[3] = {51, 128, 1};
+static const casadi_int casadi_s42[3] = {32, 1, 1};
+static const casadi_int casadi_s43[3] = {32, 4096, 1};
+static const casadi_int casadi_s44[3] = {32, 128, 1};
 
 /* pose:(geom[7],h[3],alpha[3])->(theta[4],psi,s[2],points[10],theta_lower[2]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -2773,8 +2824,101 @@ CASADI_SYMBOL_EXPORT int equilibrium_work_bytes(casadi_int *sz_arg, casadi_int* 
   return 0;
 }
 
-/* pose_rows:(c[5],geom[7],h[3],alpha[3])->(theta[4],psi,status) */
+/* spring_moment:(spring[3],dpsi)->(M_k) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3, a4;
+  a0=0.;
+  a1=arg[0]? arg[0][2] : 0;
+  a1=(a0<a1);
+  a2=arg[0]? arg[0][0] : 0;
+  a3=arg[1]? arg[1][0] : 0;
+  a4=arg[0]? arg[0][1] : 0;
+  a3=(a3*a4);
+  a2=(a2+a3);
+  a0=casadi_fmax(a0,a2);
+  a0=(a1?a0:0);
+  a1=(!a1);
+  a1=(a1?a2:0);
+  a0=(a0+a1);
+  if (res[0]!=0) res[0][0]=a0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int spring_moment(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int spring_moment_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void spring_moment_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void spring_moment_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void spring_moment_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int spring_moment_n_in(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_int spring_moment_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real spring_moment_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* spring_moment_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "spring";
+    case 1: return "dpsi";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* spring_moment_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M_k";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* spring_moment_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* spring_moment_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int spring_moment_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int spring_moment_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* pose_rows:(c[5],geom[7],h[3],alpha[3])->(theta[4],psi,status) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=arg[0]? arg[0][1] : 0;
   a1=arg[2]? arg[2][0] : 0;
@@ -2856,7 +3000,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_checkout(void) {
@@ -2937,7 +3081,7 @@ CASADI_SYMBOL_EXPORT int pose_rows_work_bytes(casadi_int *sz_arg, casadi_int* sz
 }
 
 /* map4096_pose_rows:(c[5x4096],geom[7x4096],h[3x4096],alpha[3x4096])->(theta[4x4096],psi[1x4096],status[1x4096]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -2946,7 +3090,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=5;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -2959,7 +3103,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int map4096_pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_pose_rows_checkout(void) {
@@ -3040,7 +3184,7 @@ CASADI_SYMBOL_EXPORT int map4096_pose_rows_work_bytes(casadi_int *sz_arg, casadi
 }
 
 /* map128_pose_rows:(c[5x128],geom[7x128],h[3x128],alpha[3x128])->(theta[4x128],psi[1x128],status[1x128]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -3049,7 +3193,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=5;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -3062,7 +3206,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int map128_pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_pose_rows_checkout(void) {
@@ -3143,7 +3287,7 @@ CASADI_SYMBOL_EXPORT int map128_pose_rows_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* pose_rows_consts:(geom[7])->(c[5]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[0]? arg[0][0] : 0;
   a1=arg[0]? arg[0][1] : 0;
@@ -3187,7 +3331,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_consts_checkout(void) {
@@ -3257,8 +3401,8 @@ CASADI_SYMBOL_EXPORT int pose_rows_consts_work_bytes(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-/* reactions_rows_centre:(c[8],geom[7],h[3],alpha[3],loads[3],spring[4])->(theta[4],psi,M_k,Z[3],status) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* reactions_rows_centre:(c[9],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[0]? arg[0][1] : 0;
@@ -3312,24 +3456,24 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a12=(a12-a03);
   a12=(a12-a00);
   if (res[1]!=0) res[1][0]=a12;
-  a03=arg[0]? arg[0][5] : 0;
-  a09=arg[5]? arg[5][0] : 0;
-  a13=arg[5]? arg[5][1] : 0;
-  a14=arg[5]? arg[5][2] : 0;
+  a03=arg[0]? arg[0][6] : 0;
+  a09=0.;
+  a13=arg[5]? arg[5][0] : 0;
+  a14=arg[0]? arg[0][5] : 0;
   a12=(a12-a14);
-  a13=(a13*a12);
-  a09=(a09+a13);
-  a13=0.;
+  a14=arg[5]? arg[5][1] : 0;
+  a12=(a12*a14);
+  a13=(a13+a12);
   a12=casadi_fmax(a09,a13);
   a03=(a03?a12:0);
-  a12=arg[0]? arg[0][6] : 0;
-  a12=(a12?a09:0);
+  a12=arg[0]? arg[0][7] : 0;
+  a12=(a12?a13:0);
   a03=(a03+a12);
   if (res[2]!=0) res[2][0]=a03;
   a11=cos(a11);
   a12=arg[1]? arg[1][3] : 0;
-  a09=(a11*a12);
-  a14=(a09*a03);
+  a13=(a11*a12);
+  a14=(a13*a03);
   a15=arg[1]? arg[1][0] : 0;
   a16=cos(a00);
   a15=(a15*a16);
@@ -3339,7 +3483,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a07=arg[4]? arg[4][1] : 0;
   a17=(a16*a07);
   a18=(a15*a17);
-  a19=(a09*a07);
+  a19=(a13*a07);
   a05=(a05-a00);
   a05=cos(a05);
   a10=(a10*a05);
@@ -3352,7 +3496,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a19=(a14+a18);
   a05=(a16*a03);
   a19=(a19-a05);
-  a00=arg[0]? arg[0][7] : 0;
+  a00=arg[0]? arg[0][8] : 0;
   a20=(a00*a10);
   a19=(a19+a20);
   a20=(a10*a03);
@@ -3363,9 +3507,9 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a19=(a19-a22);
   a22=(a15*a16);
   a20=(a22-a20);
-  a10=(a09*a10);
+  a10=(a13*a10);
   a20=(a20+a10);
-  a10=(a09*a15);
+  a10=(a13*a15);
   a20=(a20-a10);
   a19=(a19/a20);
   if (res[3]!=0) res[3][0]=a19;
@@ -3387,19 +3531,19 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a11=(a11*a07);
   a11=(a11*a12);
   a21=(a21+a11);
-  a09=(a09-a16);
-  a21=(a21/a09);
+  a13=(a13-a16);
+  a21=(a21/a13);
   if (res[3]!=0) res[3][2]=a21;
   a01=casadi_fabs(a01);
-  a09=1.;
-  a01=(a01<=a09);
+  a13=1.;
+  a01=(a01<=a13);
   a01=(!a01);
-  a01=(a01?a09:0);
+  a01=(a01?a13:0);
   a08=casadi_fabs(a08);
-  a08=(a08<=a09);
+  a08=(a08<=a13);
   a08=(!a08);
-  a09=2.;
-  a08=(a08?a09:0);
+  a13=2.;
+  a08=(a08?a13:0);
   a01=(a01+a08);
   a04=casadi_fabs(a04);
   a08=1.5707963267948966e+00;
@@ -3415,23 +3559,23 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a04=(a04?a02:0);
   a01=(a01+a04);
   a04=8.;
-  a19=(a19<a13);
+  a19=(a19<a09);
   a04=(a04*a19);
-  a01=(a01+a04);
-  a04=16.;
-  a05=(a05<a13);
-  a04=(a04*a05);
-  a01=(a01+a04);
-  a04=32.;
-  a21=(a21<a13);
-  a04=(a04*a21);
+  a19=16.;
+  a05=(a05<a09);
+  a19=(a19*a05);
+  a04=(a04+a19);
+  a19=32.;
+  a21=(a21<a09);
+  a19=(a19*a21);
+  a04=(a04+a19);
   a01=(a01+a04);
   if (res[4]!=0) res[4][0]=a01;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_checkout(void) {
@@ -3487,7 +3631,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_sparsity_in(casadi_
     case 2: return casadi_s1;
     case 3: return casadi_s1;
     case 4: return casadi_s1;
-    case 5: return casadi_s2;
+    case 5: return casadi_s1;
     default: return 0;
   }
 }
@@ -3519,8 +3663,8 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_work_bytes(casadi_int *sz_arg, ca
   return 0;
 }
 
-/* map4096_reactions_rows_centre:(c[8x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[4x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map4096_reactions_rows_centre:(c[9x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -3529,13 +3673,13 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=8;
+    if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=9;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=3;
     if (arg1[4]) arg1[4]+=3;
-    if (arg1[5]) arg1[5]+=4;
+    if (arg1[5]) arg1[5]+=3;
     if (res1[0]) res1[0]+=4;
     if (res1[1]) res1[1]+=1;
     if (res1[2]) res1[2]+=1;
@@ -3546,7 +3690,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_checkout(void) {
@@ -3602,7 +3746,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_centre_sparsity_in
     case 2: return casadi_s10;
     case 3: return casadi_s10;
     case 4: return casadi_s10;
-    case 5: return casadi_s11;
+    case 5: return casadi_s10;
     default: return 0;
   }
 }
@@ -3634,8 +3778,8 @@ CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_work_bytes(casadi_int *sz
   return 0;
 }
 
-/* map128_reactions_rows_centre:(c[8x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[4x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map128_reactions_rows_centre:(c[9x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -3644,13 +3788,13 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=8;
+    if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=9;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=3;
     if (arg1[4]) arg1[4]+=3;
-    if (arg1[5]) arg1[5]+=4;
+    if (arg1[5]) arg1[5]+=3;
     if (res1[0]) res1[0]+=4;
     if (res1[1]) res1[1]+=1;
     if (res1[2]) res1[2]+=1;
@@ -3661,7 +3805,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_checkout(void) {
@@ -3717,7 +3861,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_centre_sparsity_in(
     case 2: return casadi_s15;
     case 3: return casadi_s15;
     case 4: return casadi_s15;
-    case 5: return casadi_s16;
+    case 5: return casadi_s15;
     default: return 0;
   }
 }
@@ -3749,62 +3893,91 @@ CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_work_bytes(casadi_int *sz_
   return 0;
 }
 
-/* reactions_rows_centre_consts:(geom[7],loads[3],spring[4])->(c[8]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a0, a1, a2, a3, a4, a5, a6;
-  a0=arg[0]? arg[0][0] : 0;
-  a1=arg[0]? arg[0][1] : 0;
-  a2=arg[0]? arg[0][5] : 0;
-  a3=cos(a2);
-  a3=(a1*a3);
-  a0=(a0-a3);
-  a3=casadi_sq(a0);
-  a2=sin(a2);
-  a4=casadi_sq(a2);
-  a5=casadi_sq(a1);
-  a4=(a4*a5);
-  a3=(a3+a4);
-  a3=sqrt(a3);
-  if (res[0]!=0) res[0][0]=a3;
-  a2=(a2*a1);
-  a2=(-a2);
-  a2=atan2(a2,a0);
-  if (res[0]!=0) res[0][1]=a2;
-  a2=arg[0]? arg[0][2] : 0;
-  a0=arg[0]? arg[0][3] : 0;
-  a1=arg[0]? arg[0][6] : 0;
-  a3=cos(a1);
-  a3=(a0*a3);
-  a2=(a2-a3);
-  a3=casadi_sq(a2);
-  a4=sin(a1);
-  a5=casadi_sq(a4);
-  a6=casadi_sq(a0);
-  a5=(a5*a6);
-  a3=(a3+a5);
-  a3=sqrt(a3);
-  if (res[0]!=0) res[0][2]=a3;
-  a4=(a4*a0);
-  a4=atan2(a4,a2);
-  if (res[0]!=0) res[0][3]=a4;
-  a4=-3.1415926535897931e+00;
-  a1=(a1+a4);
-  if (res[0]!=0) res[0][4]=a1;
-  a1=0.;
-  a4=arg[2]? arg[2][3] : 0;
-  a1=(a1<a4);
-  if (res[0]!=0) res[0][5]=a1;
-  a1=(!a1);
-  if (res[0]!=0) res[0][6]=a1;
-  a1=arg[1]? arg[1][0] : 0;
-  a4=arg[1]? arg[1][2] : 0;
-  a1=(a1*a4);
-  if (res[0]!=0) res[0][7]=a1;
+/* reactions_rows_centre_consts:(geom[7],loads[3],spring[3])->(c[9]) */
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
+  a00=arg[0]? arg[0][0] : 0;
+  a01=arg[0]? arg[0][1] : 0;
+  a02=arg[0]? arg[0][5] : 0;
+  a03=cos(a02);
+  a03=(a01*a03);
+  a03=(a00-a03);
+  a04=casadi_sq(a03);
+  a05=sin(a02);
+  a06=casadi_sq(a05);
+  a07=casadi_sq(a01);
+  a06=(a06*a07);
+  a04=(a04+a06);
+  a04=sqrt(a04);
+  if (res[0]!=0) res[0][0]=a04;
+  a05=(a05*a01);
+  a05=(-a05);
+  a05=atan2(a05,a03);
+  if (res[0]!=0) res[0][1]=a05;
+  a05=arg[0]? arg[0][2] : 0;
+  a03=arg[0]? arg[0][3] : 0;
+  a04=arg[0]? arg[0][6] : 0;
+  a06=cos(a04);
+  a06=(a03*a06);
+  a06=(a05-a06);
+  a07=casadi_sq(a06);
+  a08=sin(a04);
+  a09=casadi_sq(a08);
+  a10=casadi_sq(a03);
+  a09=(a09*a10);
+  a07=(a07+a09);
+  a07=sqrt(a07);
+  if (res[0]!=0) res[0][2]=a07;
+  a08=(a08*a03);
+  a08=atan2(a08,a06);
+  if (res[0]!=0) res[0][3]=a08;
+  a08=-3.1415926535897931e+00;
+  a06=(a04+a08);
+  if (res[0]!=0) res[0][4]=a06;
+  a08=(a04+a08);
+  a06=sin(a02);
+  a06=(a06*a01);
+  a06=(-a06);
+  a07=cos(a02);
+  a07=(a01*a07);
+  a00=(a00-a07);
+  a06=atan2(a06,a00);
+  a02=(a06-a02);
+  a02=sin(a02);
+  a01=(a01*a02);
+  a02=cos(a04);
+  a02=(a03*a02);
+  a05=(a05-a02);
+  a02=casadi_sq(a05);
+  a04=sin(a04);
+  a00=casadi_sq(a04);
+  a07=casadi_sq(a03);
+  a00=(a00*a07);
+  a02=(a02+a00);
+  a02=sqrt(a02);
+  a01=(a01/a02);
+  a01=asin(a01);
+  a04=(a04*a03);
+  a04=atan2(a04,a05);
+  a01=(a01-a04);
+  a08=(a08-a01);
+  a08=(a08-a06);
+  if (res[0]!=0) res[0][5]=a08;
+  a08=0.;
+  a06=arg[2]? arg[2][2] : 0;
+  a08=(a08<a06);
+  if (res[0]!=0) res[0][6]=a08;
+  a08=(!a08);
+  if (res[0]!=0) res[0][7]=a08;
+  a08=arg[1]? arg[1][0] : 0;
+  a06=arg[1]? arg[1][2] : 0;
+  a08=(a08*a06);
+  if (res[0]!=0) res[0][8]=a08;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f13(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_checkout(void) {
@@ -3850,7 +4023,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_consts_sparsity_in(
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
-    case 2: return casadi_s2;
+    case 2: return casadi_s1;
     default: return 0;
   }
 }
@@ -3878,8 +4051,8 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_work_bytes(casadi_int *sz_
   return 0;
 }
 
-/* reactions_rows_contact:(c[12],geom[7],h[3],alpha[3],loads[3],spring[4])->(theta[4],psi,M_k,Z[3],status) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* reactions_rows_contact:(c[13],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -3935,24 +4108,24 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a13=(a13-a07);
   a13=(a13-a00);
   if (res[1]!=0) res[1][0]=a13;
-  a07=arg[0]? arg[0][5] : 0;
-  a09=arg[5]? arg[5][0] : 0;
-  a14=arg[5]? arg[5][1] : 0;
-  a15=arg[5]? arg[5][2] : 0;
+  a07=arg[0]? arg[0][6] : 0;
+  a09=0.;
+  a14=arg[5]? arg[5][0] : 0;
+  a15=arg[0]? arg[0][5] : 0;
   a13=(a13-a15);
-  a14=(a14*a13);
-  a09=(a09+a14);
-  a14=0.;
+  a15=arg[5]? arg[5][1] : 0;
+  a13=(a13*a15);
+  a14=(a14+a13);
   a13=casadi_fmax(a09,a14);
   a07=(a07?a13:0);
-  a13=arg[0]? arg[0][6] : 0;
-  a13=(a13?a09:0);
+  a13=arg[0]? arg[0][7] : 0;
+  a13=(a13?a14:0);
   a07=(a07+a13);
   if (res[2]!=0) res[2][0]=a07;
   a12=cos(a12);
   a13=arg[1]? arg[1][3] : 0;
-  a09=(a12*a13);
-  a15=(a09*a07);
+  a14=(a12*a13);
+  a15=(a14*a07);
   a16=sin(a02);
   a17=(a03*a16);
   a18=(a17*a07);
@@ -3966,7 +4139,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a11=arg[4]? arg[4][1] : 0;
   a22=(a21*a11);
   a23=(a20*a22);
-  a24=(a09*a11);
+  a24=(a14*a11);
   a05=(a05-a00);
   a05=cos(a05);
   a10=(a10*a05);
@@ -3994,10 +4167,10 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a31=(a29*a30);
   a32=(a31*a28);
   a19=(a19+a32);
-  a32=arg[0]? arg[0][7] : 0;
+  a32=arg[0]? arg[0][8] : 0;
   a33=(a32*a10);
   a19=(a19+a33);
-  a33=arg[0]? arg[0][8] : 0;
+  a33=arg[0]? arg[0][9] : 0;
   a34=(a29*a33);
   a35=(a34*a22);
   a19=(a19+a35);
@@ -4006,16 +4179,16 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a35=(a03*a07);
   a36=(a29*a35);
   a19=(a19-a36);
-  a36=arg[0]? arg[0][9] : 0;
+  a36=arg[0]? arg[0][10] : 0;
   a37=(a29*a36);
   a19=(a19-a37);
   a37=(a21*a10);
   a38=(a37*a28);
   a19=(a19-a38);
-  a38=arg[0]? arg[0][10] : 0;
+  a38=arg[0]? arg[0][11] : 0;
   a16=(a16*a38);
   a38=(a29*a16);
-  a39=arg[0]? arg[0][11] : 0;
+  a39=arg[0]? arg[0][12] : 0;
   a40=(a38*a39);
   a19=(a19-a40);
   a40=(a38*a28);
@@ -4033,12 +4206,12 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a26=(a26-a30);
   a26=(a26-a37);
   a26=(a26-a38);
-  a10=(a09*a10);
+  a10=(a14*a10);
   a26=(a26+a10);
-  a03=(a09*a03);
+  a03=(a14*a03);
   a10=(a31*a03);
   a26=(a26+a10);
-  a10=(a09*a20);
+  a10=(a14*a20);
   a26=(a26-a10);
   a29=(a29*a03);
   a26=(a26-a29);
@@ -4084,20 +4257,20 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a12=(a12*a11);
   a12=(a12*a13);
   a28=(a28+a12);
-  a09=(a09+a17);
-  a09=(a09-a21);
-  a28=(a28/a09);
+  a14=(a14+a17);
+  a14=(a14-a21);
+  a28=(a28/a14);
   if (res[3]!=0) res[3][2]=a28;
   a01=casadi_fabs(a01);
-  a09=1.;
-  a01=(a01<=a09);
+  a14=1.;
+  a01=(a01<=a14);
   a01=(!a01);
-  a01=(a01?a09:0);
+  a01=(a01?a14:0);
   a08=casadi_fabs(a08);
-  a08=(a08<=a09);
+  a08=(a08<=a14);
   a08=(!a08);
-  a09=2.;
-  a08=(a08?a09:0);
+  a14=2.;
+  a08=(a08?a14:0);
   a01=(a01+a08);
   a04=casadi_fabs(a04);
   a08=1.5707963267948966e+00;
@@ -4113,23 +4286,23 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a04=(a04?a02:0);
   a01=(a01+a04);
   a04=8.;
-  a19=(a19<a14);
+  a19=(a19<a09);
   a04=(a04*a19);
-  a01=(a01+a04);
-  a04=16.;
-  a05=(a05<a14);
-  a04=(a04*a05);
-  a01=(a01+a04);
-  a04=32.;
-  a28=(a28<a14);
-  a04=(a04*a28);
+  a19=16.;
+  a05=(a05<a09);
+  a19=(a19*a05);
+  a04=(a04+a19);
+  a19=32.;
+  a28=(a28<a09);
+  a19=(a19*a28);
+  a04=(a04+a19);
   a01=(a01+a04);
   if (res[4]!=0) res[4][0]=a01;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f14(arg, res, iw, w, mem);
+  return casadi_f15(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_checkout(void) {
@@ -4185,7 +4358,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_sparsity_in(casadi
     case 2: return casadi_s1;
     case 3: return casadi_s1;
     case 4: return casadi_s1;
-    case 5: return casadi_s2;
+    case 5: return casadi_s1;
     default: return 0;
   }
 }
@@ -4217,8 +4390,8 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_work_bytes(casadi_int *sz_arg, c
   return 0;
 }
 
-/* map4096_reactions_rows_contact:(c[12x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[4x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map4096_reactions_rows_contact:(c[13x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -4227,13 +4400,13 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=12;
+    if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=13;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=3;
     if (arg1[4]) arg1[4]+=3;
-    if (arg1[5]) arg1[5]+=4;
+    if (arg1[5]) arg1[5]+=3;
     if (res1[0]) res1[0]+=4;
     if (res1[1]) res1[1]+=1;
     if (res1[2]) res1[2]+=1;
@@ -4244,7 +4417,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f15(arg, res, iw, w, mem);
+  return casadi_f16(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_checkout(void) {
@@ -4300,7 +4473,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_contact_sparsity_i
     case 2: return casadi_s10;
     case 3: return casadi_s10;
     case 4: return casadi_s10;
-    case 5: return casadi_s11;
+    case 5: return casadi_s10;
     default: return 0;
   }
 }
@@ -4332,8 +4505,8 @@ CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_work_bytes(casadi_int *s
   return 0;
 }
 
-/* map128_reactions_rows_contact:(c[12x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[4x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map128_reactions_rows_contact:(c[13x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -4342,13 +4515,13 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=12;
+    if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=13;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=3;
     if (arg1[4]) arg1[4]+=3;
-    if (arg1[5]) arg1[5]+=4;
+    if (arg1[5]) arg1[5]+=3;
     if (res1[0]) res1[0]+=4;
     if (res1[1]) res1[1]+=1;
     if (res1[2]) res1[2]+=1;
@@ -4359,7 +4532,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f16(arg, res, iw, w, mem);
+  return casadi_f17(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_checkout(void) {
@@ -4415,7 +4588,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_contact_sparsity_in
     case 2: return casadi_s15;
     case 3: return casadi_s15;
     case 4: return casadi_s15;
-    case 5: return casadi_s16;
+    case 5: return casadi_s15;
     default: return 0;
   }
 }
@@ -4447,73 +4620,102 @@ CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_work_bytes(casadi_int *sz
   return 0;
 }
 
-/* reactions_rows_contact_consts:(geom[7],loads[3],spring[4])->(c[12]) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a0, a1, a2, a3, a4, a5, a6;
-  a0=arg[0]? arg[0][0] : 0;
-  a1=arg[0]? arg[0][1] : 0;
-  a2=arg[0]? arg[0][5] : 0;
-  a3=cos(a2);
-  a3=(a1*a3);
-  a0=(a0-a3);
-  a3=casadi_sq(a0);
-  a2=sin(a2);
-  a4=casadi_sq(a2);
-  a5=casadi_sq(a1);
-  a4=(a4*a5);
-  a3=(a3+a4);
-  a3=sqrt(a3);
-  if (res[0]!=0) res[0][0]=a3;
-  a2=(a2*a1);
-  a2=(-a2);
-  a2=atan2(a2,a0);
-  if (res[0]!=0) res[0][1]=a2;
-  a2=arg[0]? arg[0][2] : 0;
-  a0=arg[0]? arg[0][3] : 0;
-  a1=arg[0]? arg[0][6] : 0;
-  a3=cos(a1);
-  a3=(a0*a3);
-  a2=(a2-a3);
-  a3=casadi_sq(a2);
-  a4=sin(a1);
-  a5=casadi_sq(a4);
-  a6=casadi_sq(a0);
-  a5=(a5*a6);
-  a3=(a3+a5);
-  a3=sqrt(a3);
-  if (res[0]!=0) res[0][2]=a3;
-  a4=(a4*a0);
-  a4=atan2(a4,a2);
-  if (res[0]!=0) res[0][3]=a4;
-  a4=-3.1415926535897931e+00;
-  a1=(a1+a4);
-  if (res[0]!=0) res[0][4]=a1;
-  a1=0.;
-  a4=arg[2]? arg[2][3] : 0;
-  a1=(a1<a4);
-  if (res[0]!=0) res[0][5]=a1;
-  a1=(!a1);
-  if (res[0]!=0) res[0][6]=a1;
-  a1=arg[1]? arg[1][0] : 0;
-  a4=arg[1]? arg[1][2] : 0;
-  a1=(a1*a4);
-  if (res[0]!=0) res[0][7]=a1;
-  a4=arg[0]? arg[0][4] : 0;
-  a2=(2.*a4);
-  if (res[0]!=0) res[0][8]=a2;
-  a1=(a1*a4);
-  if (res[0]!=0) res[0][9]=a1;
-  a4=casadi_sq(a4);
-  if (res[0]!=0) res[0][10]=a4;
-  a4=3.;
-  a1=arg[1]? arg[1][1] : 0;
-  a4=(a4*a1);
-  if (res[0]!=0) res[0][11]=a4;
+/* reactions_rows_contact_consts:(geom[7],loads[3],spring[3])->(c[13]) */
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
+  a00=arg[0]? arg[0][0] : 0;
+  a01=arg[0]? arg[0][1] : 0;
+  a02=arg[0]? arg[0][5] : 0;
+  a03=cos(a02);
+  a03=(a01*a03);
+  a03=(a00-a03);
+  a04=casadi_sq(a03);
+  a05=sin(a02);
+  a06=casadi_sq(a05);
+  a07=casadi_sq(a01);
+  a06=(a06*a07);
+  a04=(a04+a06);
+  a04=sqrt(a04);
+  if (res[0]!=0) res[0][0]=a04;
+  a05=(a05*a01);
+  a05=(-a05);
+  a05=atan2(a05,a03);
+  if (res[0]!=0) res[0][1]=a05;
+  a05=arg[0]? arg[0][2] : 0;
+  a03=arg[0]? arg[0][3] : 0;
+  a04=arg[0]? arg[0][6] : 0;
+  a06=cos(a04);
+  a06=(a03*a06);
+  a06=(a05-a06);
+  a07=casadi_sq(a06);
+  a08=sin(a04);
+  a09=casadi_sq(a08);
+  a10=casadi_sq(a03);
+  a09=(a09*a10);
+  a07=(a07+a09);
+  a07=sqrt(a07);
+  if (res[0]!=0) res[0][2]=a07;
+  a08=(a08*a03);
+  a08=atan2(a08,a06);
+  if (res[0]!=0) res[0][3]=a08;
+  a08=-3.1415926535897931e+00;
+  a06=(a04+a08);
+  if (res[0]!=0) res[0][4]=a06;
+  a08=(a04+a08);
+  a06=sin(a02);
+  a06=(a06*a01);
+  a06=(-a06);
+  a07=cos(a02);
+  a07=(a01*a07);
+  a00=(a00-a07);
+  a06=atan2(a06,a00);
+  a02=(a06-a02);
+  a02=sin(a02);
+  a01=(a01*a02);
+  a02=cos(a04);
+  a02=(a03*a02);
+  a05=(a05-a02);
+  a02=casadi_sq(a05);
+  a04=sin(a04);
+  a00=casadi_sq(a04);
+  a07=casadi_sq(a03);
+  a00=(a00*a07);
+  a02=(a02+a00);
+  a02=sqrt(a02);
+  a01=(a01/a02);
+  a01=asin(a01);
+  a04=(a04*a03);
+  a04=atan2(a04,a05);
+  a01=(a01-a04);
+  a08=(a08-a01);
+  a08=(a08-a06);
+  if (res[0]!=0) res[0][5]=a08;
+  a08=0.;
+  a06=arg[2]? arg[2][2] : 0;
+  a08=(a08<a06);
+  if (res[0]!=0) res[0][6]=a08;
+  a08=(!a08);
+  if (res[0]!=0) res[0][7]=a08;
+  a08=arg[1]? arg[1][0] : 0;
+  a06=arg[1]? arg[1][2] : 0;
+  a08=(a08*a06);
+  if (res[0]!=0) res[0][8]=a08;
+  a06=arg[0]? arg[0][4] : 0;
+  a01=(2.*a06);
+  if (res[0]!=0) res[0][9]=a01;
+  a08=(a08*a06);
+  if (res[0]!=0) res[0][10]=a08;
+  a06=casadi_sq(a06);
+  if (res[0]!=0) res[0][11]=a06;
+  a06=3.;
+  a08=arg[1]? arg[1][1] : 0;
+  a06=(a06*a08);
+  if (res[0]!=0) res[0][12]=a06;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f18(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_checkout(void) {
@@ -4559,7 +4761,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_consts_sparsity_in
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
-    case 2: return casadi_s2;
+    case 2: return casadi_s1;
     default: return 0;
   }
 }
@@ -4587,1076 +4789,1043 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_work_bytes(casadi_int *sz
   return 0;
 }
 
-/* step_rows_A:(c[10],geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_phase_A_bogie_forward:(c[44],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
-  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
-  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
-  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
-  casadi_real a72, a73, a74, a75, a76, a77, a78, a79, a80, a81, a82, a83;
-  a00=arg[3]? arg[3][2] : 0;
-  a01=cos(a00);
-  a02=arg[1]? arg[1][4] : 0;
-  a03=(a01*a02);
-  a04=arg[1]? arg[1][2] : 0;
-  a05=arg[0]? arg[0][3] : 0;
-  a06=arg[1]? arg[1][1] : 0;
-  a07=arg[0]? arg[0][1] : 0;
-  a08=arg[2]? arg[2][0] : 0;
-  a09=arg[2]? arg[2][1] : 0;
-  a10=(a08-a09);
-  a11=arg[0]? arg[0][0] : 0;
-  a10=(a10/a11);
-  a11=asin(a10);
-  a07=(a07+a11);
-  a11=arg[1]? arg[1][5] : 0;
-  a12=(a07-a11);
-  a13=sin(a12);
-  a13=(a06*a13);
-  a09=(a13-a09);
-  a14=arg[2]? arg[2][2] : 0;
-  a09=(a09+a14);
-  a14=arg[0]? arg[0][2] : 0;
-  a09=(a09/a14);
-  a14=asin(a09);
-  a15=(a05-a14);
-  a16=-3.1415926535897931e+00;
-  a15=(a15+a16);
-  a16=(-a15);
-  a16=sin(a16);
-  a16=(a04*a16);
-  a17=(a03+a16);
-  a18=arg[1]? arg[1][3] : 0;
-  a19=arg[1]? arg[1][6] : 0;
-  a19=(a15+a19);
-  a20=(-a19);
-  a20=sin(a20);
+  casadi_real a36, a37, a38, a39, a40, a41, a42;
+  a00=arg[0]? arg[0][1] : 0;
+  a01=arg[1]? arg[1][4] : 0;
+  a02=arg[4]? arg[4][0] : 0;
+  a03=(a01<=a02);
+  a04=-1.5707963267948966e+00;
+  a04=(a03?a04:0);
+  a03=(!a03);
+  a02=(a01-a02);
+  a02=(a02/a01);
+  a02=acos(a02);
+  a02=(-a02);
+  a03=(a03?a02:0);
+  a04=(a04+a03);
+  a03=cos(a04);
+  a02=arg[0]? arg[0][0] : 0;
+  a05=(a03*a02);
+  a06=(a00*a05);
+  a07=arg[0]? arg[0][4] : 0;
+  a08=arg[0]? arg[0][2] : 0;
+  a09=(a08*a05);
+  a10=arg[0]? arg[0][3] : 0;
+  a11=(a10*a05);
+  a12=(a09-a11);
+  a12=(a07*a12);
+  a06=(a06+a12);
+  a12=arg[0]? arg[0][5] : 0;
+  a13=(a03*a08);
+  a14=(a10*a03);
+  a15=(a13-a14);
+  a16=(a12*a15);
+  a06=(a06-a16);
+  a16=arg[0]? arg[0][8] : 0;
+  a17=arg[0]? arg[0][6] : 0;
+  a18=sin(a04);
+  a19=(a18*a01);
+  a20=(a17-a19);
+  a21=(a03*a20);
+  a22=arg[0]? arg[0][7] : 0;
+  a23=(a03*a01);
+  a24=(a22+a23);
+  a25=(a18*a24);
+  a21=(a21+a25);
+  a21=(a16*a21);
+  a21=(a03*a21);
+  a25=casadi_sq(a03);
+  a26=(a25*a02);
+  a27=(a26*a16);
+  a21=(a21-a27);
+  a16=(a18*a16);
+  a27=(a02*a18);
+  a24=(a03*a24);
   a20=(a18*a20);
-  a17=(a17-a20);
-  a21=arg[7]? arg[7][2] : 0;
-  a22=(a01*a21);
-  a23=(a17*a22);
-  a24=arg[0]? arg[0][5] : 0;
-  a25=arg[4]? arg[4][0] : 0;
-  a26=arg[5]? arg[5][0] : 0;
-  a27=arg[0]? arg[0][4] : 0;
-  a05=(a14-a05);
-  a27=(a27-a05);
-  a27=(a27-a07);
-  a28=arg[5]? arg[5][1] : 0;
-  a28=(a27-a28);
-  a26=(a26*a28);
-  a25=(a25+a26);
-  a26=0.;
-  a28=casadi_fmax(a25,a26);
-  a24=(a24?a28:0);
-  a28=arg[0]? arg[0][6] : 0;
-  a28=(a28?a25:0);
-  a24=(a24+a28);
-  a23=(a23-a24);
-  a19=cos(a19);
-  a19=(a18*a19);
-  a28=arg[6]? arg[6][0] : 0;
-  a25=(a19*a28);
-  a23=(a23+a25);
-  a00=sin(a00);
-  a25=(a00*a02);
-  a29=(a19+a25);
-  a15=cos(a15);
-  a15=(a04*a15);
-  a29=(a29-a15);
-  a21=(a00*a21);
-  a30=(a29*a21);
-  a23=(a23+a30);
-  a30=arg[0]? arg[0][7] : 0;
-  a23=(a23-a30);
-  a30=arg[6]? arg[6][1] : 0;
-  a31=(a15-a19);
-  a31=(a30*a31);
-  a23=(a23-a31);
-  a31=arg[3]? arg[3][0] : 0;
-  a32=sin(a31);
-  a33=casadi_sq(a32);
-  a34=arg[3]? arg[3][1] : 0;
-  a35=cos(a34);
-  a36=(a25*a35);
-  a37=(a33*a36);
-  a31=cos(a31);
-  a38=casadi_sq(a31);
-  a36=(a38*a36);
-  a39=(a37+a36);
-  a34=sin(a34);
-  a40=(a03*a34);
-  a41=(a33*a40);
-  a39=(a39-a41);
-  a40=(a38*a40);
-  a39=(a39-a40);
-  a42=(a31*a35);
-  a11=(a11-a07);
-  a43=cos(a11);
-  a43=(a06*a43);
-  a44=(a42*a43);
-  a45=(a01*a44);
-  a39=(a39+a45);
-  a45=(a34*a32);
-  a46=arg[1]? arg[1][0] : 0;
-  a47=cos(a07);
-  a47=(a46*a47);
-  a48=(a01*a47);
-  a49=(a45*a48);
-  a39=(a39+a49);
-  a49=(-a07);
-  a49=sin(a49);
-  a49=(a46*a49);
-  a50=(a00*a49);
-  a51=(a42*a50);
-  a39=(a39+a51);
-  a11=sin(a11);
-  a11=(a06*a11);
-  a51=(a31*a34);
-  a52=(a01*a51);
-  a53=(a11*a52);
-  a39=(a39+a53);
-  a53=(a00*a32);
-  a54=(a34*a11);
-  a55=(a53*a54);
-  a39=(a39+a55);
-  a55=(a35*a43);
-  a56=(a53*a55);
-  a39=(a39+a56);
-  a52=(a49*a52);
-  a39=(a39-a52);
-  a52=(a35*a47);
-  a53=(a52*a53);
-  a39=(a39-a53);
-  a39=(a23*a39);
-  a53=arg[7]? arg[7][1] : 0;
-  a56=(a35*a53);
-  a22=(a56+a22);
-  a57=(a00*a20);
-  a58=(a32*a55);
-  a59=(a57*a58);
-  a60=(a32*a54);
-  a61=(a57*a60);
-  a59=(a59+a61);
-  a61=(a01*a19);
-  a62=(a61*a58);
-  a59=(a59+a62);
-  a62=(a61*a60);
-  a59=(a59+a62);
-  a62=(a00*a16);
-  a63=(a62*a58);
-  a59=(a59-a63);
-  a63=(a62*a60);
-  a59=(a59-a63);
-  a63=(a01*a15);
-  a58=(a63*a58);
-  a59=(a59-a58);
-  a60=(a63*a60);
-  a59=(a59-a60);
-  a60=(a03*a35);
-  a58=(a19*a60);
-  a64=(a38*a58);
-  a64=(a59+a64);
-  a65=(a20*a37);
-  a64=(a64+a65);
-  a65=(a20*a36);
-  a64=(a64+a65);
-  a65=(a57*a42);
-  a66=(a49*a65);
-  a64=(a64+a66);
-  a66=(a61*a42);
-  a67=(a49*a66);
-  a64=(a64+a67);
-  a67=(a32*a52);
-  a68=(a62*a67);
-  a64=(a64+a68);
-  a68=(a63*a67);
-  a64=(a64+a68);
-  a58=(a33*a58);
-  a64=(a64+a58);
-  a60=(a15*a60);
-  a58=(a38*a60);
-  a64=(a64-a58);
-  a37=(a16*a37);
-  a64=(a64-a37);
-  a36=(a16*a36);
-  a64=(a64-a36);
-  a36=(a42*a62);
-  a37=(a49*a36);
-  a64=(a64-a37);
-  a37=(a42*a63);
-  a58=(a49*a37);
-  a64=(a64-a58);
-  a58=(a57*a67);
-  a64=(a64-a58);
-  a67=(a61*a67);
-  a64=(a64-a67);
-  a60=(a33*a60);
-  a64=(a64-a60);
-  a64=(a22*a64);
-  a39=(a39+a64);
-  a53=(a34*a53);
-  a21=(a53+a21);
-  a21=(a21+a28);
-  a28=arg[0]? arg[0][8] : 0;
-  a21=(a21+a28);
-  a28=(a62*a51);
-  a64=(a11*a28);
-  a60=(a63*a51);
-  a67=(a11*a60);
-  a58=(a64+a67);
-  a68=(a62*a44);
-  a58=(a58+a68);
-  a69=(a63*a44);
-  a58=(a58+a69);
-  a70=(a57*a51);
-  a71=(a11*a70);
-  a58=(a58-a71);
-  a72=(a61*a51);
-  a73=(a11*a72);
-  a58=(a58-a73);
-  a74=(a57*a44);
-  a58=(a58-a74);
-  a75=(a61*a44);
-  a58=(a58-a75);
-  a76=(a34*a25);
-  a77=(a20*a76);
-  a78=(a38*a77);
-  a58=(a58+a78);
-  a78=(a19*a41);
-  a58=(a58+a78);
-  a78=(a19*a40);
-  a58=(a58+a78);
-  a78=(a49*a70);
-  a58=(a58+a78);
-  a78=(a49*a72);
-  a58=(a58+a78);
-  a78=(a45*a62);
-  a79=(a47*a78);
-  a58=(a58+a79);
-  a79=(a45*a63);
-  a80=(a47*a79);
-  a58=(a58+a80);
-  a77=(a33*a77);
-  a58=(a58+a77);
-  a76=(a16*a76);
-  a77=(a38*a76);
-  a58=(a58-a77);
-  a41=(a15*a41);
-  a58=(a58-a41);
-  a40=(a15*a40);
-  a58=(a58-a40);
-  a40=(a49*a28);
-  a58=(a58-a40);
-  a40=(a49*a60);
-  a58=(a58-a40);
-  a40=(a57*a45);
-  a41=(a47*a40);
-  a58=(a58-a41);
-  a45=(a45*a61);
-  a41=(a47*a45);
-  a58=(a58-a41);
-  a76=(a33*a76);
-  a58=(a58-a76);
-  a58=(a21*a58);
-  a39=(a39+a58);
-  a58=(a34*a02);
-  a76=(a43-a58);
-  a53=(a76*a53);
-  a53=(a53-a24);
-  a41=(a47*a30);
-  a53=(a53+a41);
-  a43=(a43*a30);
-  a53=(a53+a43);
-  a43=(a35*a02);
-  a30=(a43+a11);
-  a56=(a56*a30);
-  a53=(a53-a56);
-  a78=(a78+a79);
-  a78=(a78+a36);
-  a78=(a78+a37);
-  a78=(a78-a40);
-  a78=(a78-a45);
-  a78=(a78-a65);
-  a78=(a78-a66);
-  a78=(a53*a78);
-  a39=(a39-a78);
-  a78=(a32*a02);
-  a45=(a47-a78);
-  a40=(a31*a45);
-  a79=(a31*a02);
-  a56=(a49+a79);
-  a41=(a32*a56);
-  a40=(a40+a41);
-  a41=(a01*a40);
-  a41=(a42-a41);
-  a77=(a35*a41);
-  a76=(a76*a35);
-  a30=(a34*a30);
-  a76=(a76+a30);
-  a30=(a76*a01);
-  a80=(a31*a30);
-  a77=(a77-a80);
-  a17=(a00*a17);
-  a29=(a01*a29);
-  a17=(a17-a29);
-  a29=(a17*a40);
-  a80=(a32*a29);
-  a77=(a77-a80);
-  a77=(a34*a77);
-  a56=(a31*a56);
-  a45=(a32*a45);
-  a56=(a56-a45);
-  a45=(a17*a56);
-  a30=(a30-a45);
-  a40=(a00*a40);
-  a40=(a51-a40);
-  a30=(a30*a40);
-  a77=(a77+a30);
-  a30=(a76*a41);
-  a40=(a29*a56);
-  a30=(a30+a40);
-  a30=(a00*a30);
-  a77=(a77-a30);
-  a29=(a31*a29);
-  a41=(a34*a41);
-  a29=(a29+a41);
-  a41=(a31*a76);
-  a41=(a41*a00);
-  a29=(a29-a41);
-  a29=(a35*a29);
-  a77=(a77-a29);
-  a29=(a38*a76);
-  a29=(a29*a17);
-  a77=(a77+a29);
-  a17=(a32*a17);
-  a76=(a76*a32);
-  a56=(a35*a56);
-  a76=(a76+a56);
-  a17=(a17*a76);
-  a77=(a77+a17);
-  a39=(a39/a77);
-  if (res[0]!=0) res[0][0]=a39;
-  a39=(a62*a33);
-  a17=(a63*a33);
-  a76=(a39+a17);
-  a56=(a38*a62);
-  a76=(a76+a56);
-  a29=(a38*a63);
-  a76=(a76+a29);
-  a41=(a61*a33);
-  a76=(a76-a41);
-  a30=(a38*a57);
-  a76=(a76-a30);
-  a40=(a38*a61);
-  a76=(a76-a40);
-  a45=(a57*a33);
-  a76=(a76-a45);
-  a76=(a53*a76);
-  a80=(a39*a49);
-  a81=(a39*a79);
-  a80=(a80+a81);
-  a81=(a17*a49);
-  a80=(a80+a81);
-  a81=(a17*a79);
-  a80=(a80+a81);
-  a81=(a56*a49);
-  a80=(a80+a81);
-  a81=(a29*a49);
-  a80=(a80+a81);
-  a31=(a31*a38);
-  a81=(a31*a25);
-  a82=(a81*a16);
-  a80=(a80+a82);
-  a82=(a31*a03);
-  a83=(a82*a15);
-  a80=(a80+a83);
-  a83=(a41*a49);
-  a80=(a80-a83);
-  a83=(a41*a79);
-  a80=(a80-a83);
-  a83=(a30*a49);
-  a80=(a80-a83);
-  a83=(a40*a49);
-  a80=(a80-a83);
-  a83=(a81*a20);
-  a80=(a80-a83);
-  a82=(a82*a19);
-  a80=(a80-a82);
-  a82=(a49*a45);
-  a80=(a80-a82);
-  a82=(a79*a45);
-  a80=(a80-a82);
-  a80=(a22*a80);
-  a76=(a76+a80);
-  a80=(a32*a33);
-  a03=(a80*a03);
-  a81=(a81-a03);
-  a82=(a38*a48);
-  a81=(a81+a82);
-  a82=(a38*a50);
-  a81=(a81+a82);
-  a79=(a79*a33);
-  a82=(a79*a00);
-  a81=(a81+a82);
-  a82=(a33*a48);
-  a81=(a81+a82);
-  a82=(a33*a50);
-  a81=(a81+a82);
-  a82=(a38*a78);
-  a83=(a82*a01);
-  a81=(a81-a83);
-  a81=(a23*a81);
-  a76=(a76-a81);
-  a81=(a30*a78);
-  a83=(a40*a78);
-  a81=(a81+a83);
-  a39=(a39*a47);
-  a81=(a81+a39);
-  a17=(a17*a47);
-  a81=(a81+a17);
-  a17=(a56*a47);
-  a81=(a81+a17);
-  a17=(a29*a47);
-  a81=(a81+a17);
-  a19=(a03*a19);
-  a81=(a81+a19);
-  a25=(a80*a25);
-  a20=(a25*a20);
-  a81=(a81+a20);
-  a41=(a41*a47);
-  a81=(a81-a41);
-  a30=(a30*a47);
-  a81=(a81-a30);
-  a40=(a40*a47);
-  a81=(a81-a40);
-  a56=(a56*a78);
-  a81=(a81-a56);
-  a29=(a29*a78);
-  a81=(a81-a29);
-  a03=(a03*a15);
-  a81=(a81-a03);
-  a25=(a25*a16);
-  a81=(a81-a25);
-  a45=(a47*a45);
-  a81=(a81-a45);
-  a81=(a21*a81);
-  a76=(a76-a81);
-  a76=(a76/a77);
-  if (res[0]!=0) res[0][1]=a76;
-  a76=(a23/a77);
-  a81=(a34*a49);
-  a45=(a38*a81);
-  a25=(a38*a52);
-  a45=(a45+a25);
-  a31=(a31*a58);
-  a45=(a45+a31);
-  a79=(a79*a34);
-  a45=(a45+a79);
-  a79=(a81*a33);
-  a45=(a45+a79);
-  a52=(a33*a52);
-  a45=(a45+a52);
-  a52=(a38*a54);
-  a45=(a45-a52);
-  a38=(a38*a55);
-  a45=(a45-a38);
-  a80=(a80*a43);
-  a45=(a45-a80);
-  a82=(a82*a35);
-  a45=(a45-a82);
-  a82=(a33*a54);
-  a45=(a45-a82);
-  a33=(a33*a55);
-  a45=(a45-a33);
-  a76=(a76*a45);
-  if (res[0]!=0) res[0][2]=a76;
-  a35=(a32*a35);
-  a76=(a35*a62);
-  a45=(a35*a63);
-  a33=(a76+a45);
-  a33=(a33+a70);
-  a33=(a33+a72);
-  a82=(a35*a57);
-  a33=(a33-a82);
-  a80=(a35*a61);
-  a33=(a33-a80);
-  a33=(a33-a28);
-  a33=(a33-a60);
-  a53=(a53*a33);
-  a01=(a01*a32);
-  a33=(a81*a01);
-  a44=(a00*a44);
-  a33=(a33+a44);
-  a48=(a48*a51);
-  a33=(a33+a48);
-  a35=(a35*a50);
+  a24=(a24-a20);
+  a27=(a27+a24);
+  a16=(a16*a27);
+  a21=(a21-a16);
+  a06=(a06/a21);
+  if (res[0]!=0) res[0][0]=a06;
+  a16=casadi_sq(a18);
+  a27=(a08*a16);
+  a24=(a25*a08);
+  a20=(a27+a24);
+  a28=(a10*a16);
+  a20=(a20-a28);
+  a29=(a25*a10);
+  a20=(a20-a29);
+  a30=(a12*a20);
+  a31=(a25*a17);
+  a32=(a18*a16);
+  a32=(a32*a01);
+  a33=(a31-a32);
+  a34=(a16*a17);
+  a33=(a33+a34);
+  a35=(a25*a19);
   a33=(a33-a35);
-  a54=(a01*a54);
-  a33=(a33-a54);
-  a01=(a01*a55);
-  a33=(a33-a01);
-  a11=(a00*a11);
-  a11=(a11*a51);
-  a33=(a33+a11);
-  a00=(a00*a47);
-  a00=(a00*a42);
-  a33=(a33-a00);
-  a23=(a23*a33);
-  a53=(a53+a23);
-  a71=(a71+a73);
-  a71=(a71+a74);
-  a71=(a71+a75);
-  a71=(a71-a64);
-  a71=(a71-a67);
-  a71=(a71-a68);
-  a71=(a71-a69);
-  a76=(a76*a49);
-  a71=(a71+a76);
-  a45=(a45*a49);
-  a71=(a71+a45);
-  a36=(a47*a36);
-  a71=(a71+a36);
-  a37=(a47*a37);
-  a71=(a71+a37);
-  a82=(a82*a49);
-  a71=(a71-a82);
-  a80=(a80*a49);
-  a71=(a71-a80);
-  a65=(a47*a65);
-  a71=(a71-a65);
-  a66=(a47*a66);
-  a71=(a71-a66);
-  a22=(a22*a71);
-  a53=(a53+a22);
-  a81=(a81*a32);
-  a62=(a81*a62);
-  a59=(a59+a62);
-  a63=(a81*a63);
-  a59=(a59+a63);
-  a28=(a47*a28);
-  a59=(a59+a28);
-  a60=(a47*a60);
-  a59=(a59+a60);
-  a57=(a81*a57);
-  a59=(a59-a57);
-  a81=(a81*a61);
-  a59=(a59-a81);
-  a70=(a47*a70);
-  a59=(a59-a70);
-  a72=(a47*a72);
-  a59=(a59-a72);
-  a21=(a21*a59);
-  a53=(a53+a21);
-  a53=(a53/a77);
-  if (res[1]!=0) res[1][0]=a53;
-  if (res[2]!=0) res[2][0]=a24;
-  if (res[3]!=0) res[3][0]=a27;
-  a10=(-a10);
-  if (res[4]!=0) res[4][0]=a10;
-  a09=(-a09);
-  if (res[4]!=0) res[4][1]=a09;
-  if (res[5]!=0) res[5][0]=a26;
-  a08=(a08+a02);
-  if (res[5]!=0) res[5][1]=a08;
-  a12=cos(a12);
-  a06=(a06*a12);
-  a06=(a47-a06);
-  if (res[5]!=0) res[5][2]=a06;
-  a07=sin(a07);
-  a46=(a46*a07);
-  a08=(a08-a46);
-  a13=(a13+a08);
-  if (res[5]!=0) res[5][3]=a13;
-  a13=arg[0]? arg[0][9] : 0;
-  a13=(a13-a14);
-  a14=cos(a13);
-  a14=(a18*a14);
-  a14=(a47-a14);
-  a46=cos(a05);
-  a46=(a04*a46);
-  a46=(a14+a46);
-  if (res[5]!=0) res[5][4]=a46;
-  a13=sin(a13);
-  a18=(a18*a13);
-  a18=(a08+a18);
-  a05=sin(a05);
-  a04=(a04*a05);
-  a04=(a18+a04);
-  if (res[5]!=0) res[5][5]=a04;
-  if (res[5]!=0) res[5][6]=a14;
-  if (res[5]!=0) res[5][7]=a18;
-  if (res[5]!=0) res[5][8]=a47;
-  if (res[5]!=0) res[5][9]=a08;
+  a36=(a00*a33);
+  a30=(a30-a36);
+  a36=(a29*a19);
+  a37=(a27*a17);
+  a36=(a36+a37);
+  a37=(a24*a17);
+  a36=(a36+a37);
+  a37=(a32*a10);
+  a36=(a36+a37);
+  a37=(a28*a17);
+  a36=(a36-a37);
+  a37=(a29*a17);
+  a36=(a36-a37);
+  a37=(a24*a19);
+  a36=(a36-a37);
+  a37=(a32*a08);
+  a36=(a36-a37);
+  a36=(a07*a36);
+  a30=(a30-a36);
+  a30=(a30/a21);
+  if (res[0]!=0) res[0][1]=a30;
+  a36=(a00/a21);
+  a31=(a31+a34);
+  a31=(a31-a26);
+  a31=(a31-a32);
+  a31=(a31-a35);
+  a35=(a16*a02);
+  a31=(a31-a35);
+  a36=(a36*a31);
+  if (res[0]!=0) res[0][2]=a36;
+  a35=(a18*a08);
+  a32=(a18*a10);
+  a26=(a35-a32);
+  a12=(a12*a26);
+  a02=(a18*a02);
+  a00=(a00*a02);
+  a12=(a12-a00);
+  a00=(a10*a02);
+  a34=(a08*a02);
+  a00=(a00-a34);
+  a07=(a07*a00);
+  a12=(a12+a07);
+  a12=(a12/a21);
+  if (res[0]!=0) res[0][3]=a12;
+  a07=(a15-a05);
+  a07=(a07/a21);
+  if (res[1]!=0) res[1][0]=a07;
+  a34=(a33-a20);
+  a34=(a34/a21);
+  if (res[1]!=0) res[1][1]=a34;
+  a37=(a31/a21);
+  a38=(-a37);
+  if (res[1]!=0) res[1][2]=a38;
+  a38=(a02-a26);
+  a38=(a38/a21);
+  if (res[1]!=0) res[1][3]=a38;
+  a39=0.;
+  if (res[1]!=0) res[1][4]=a39;
+  if (res[1]!=0) res[1][5]=a39;
+  if (res[1]!=0) res[1][6]=a39;
+  if (res[1]!=0) res[1][7]=a39;
+  a40=arg[0]? arg[0][9] : 0;
+  a41=(a25*a40);
+  a00=(a00+a41);
+  a41=(a22*a14);
+  a00=(a00+a41);
+  a41=(a18*a17);
+  a42=(a08*a41);
+  a00=(a00+a42);
+  a40=(a16*a40);
+  a00=(a00+a40);
+  a40=arg[0]? arg[0][10] : 0;
+  a42=(a25*a40);
+  a00=(a00-a42);
+  a42=(a22*a13);
+  a00=(a00-a42);
+  a41=(a10*a41);
+  a00=(a00-a41);
+  a16=(a16*a40);
+  a00=(a00-a16);
+  a16=arg[0]? arg[0][11] : 0;
+  a15=(a15*a16);
+  a15=(a00+a15);
+  a15=(a15/a21);
+  if (res[1]!=0) res[1][8]=a15;
+  a40=(a27*a22);
+  a27=(a27*a23);
+  a40=(a40+a27);
+  a24=(a24*a22);
+  a40=(a40+a24);
+  a25=(a03*a25);
+  a25=(a25*a01);
+  a08=(a25*a08);
+  a40=(a40+a08);
+  a08=(a28*a22);
+  a40=(a40-a08);
+  a28=(a28*a23);
+  a40=(a40-a28);
+  a29=(a29*a22);
+  a40=(a40-a29);
+  a25=(a25*a10);
+  a40=(a40-a25);
+  a20=(a20*a16);
+  a20=(a40-a20);
+  a20=(a20/a21);
+  if (res[1]!=0) res[1][9]=a20;
+  if (res[1]!=0) res[1][10]=a39;
+  a11=(a11-a09);
+  a35=(a35*a22);
+  a11=(a11+a35);
+  a13=(a17*a13);
+  a11=(a11+a13);
+  a32=(a32*a22);
+  a11=(a11-a32);
+  a17=(a17*a14);
+  a11=(a11-a17);
+  a26=(a26*a16);
+  a26=(a11-a26);
+  a26=(a26/a21);
+  if (res[1]!=0) res[1][11]=a26;
+  a16=arg[0]? arg[0][12] : 0;
+  a05=(a05*a16);
+  a05=(a05+a00);
+  a05=(a05/a21);
+  if (res[1]!=0) res[1][12]=a05;
+  a33=(a33*a16);
+  a40=(a40-a33);
+  a40=(a40/a21);
+  if (res[1]!=0) res[1][13]=a40;
+  a33=(a16/a21);
+  a31=(a31*a33);
+  if (res[1]!=0) res[1][14]=a31;
+  a02=(a02*a16);
+  a11=(a11-a02);
+  a11=(a11/a21);
+  if (res[1]!=0) res[1][15]=a11;
+  a21=arg[0]? arg[0][14] : 0;
+  a02=arg[5]? arg[5][0] : 0;
+  a16=arg[0]? arg[0][13] : 0;
+  a02=(a02+a16);
+  a16=casadi_fmax(a39,a02);
+  a21=(a21?a16:0);
+  a16=arg[0]? arg[0][15] : 0;
+  a16=(a16?a02:0);
+  a21=(a21+a16);
+  if (res[2]!=0) res[2][0]=a21;
+  if (res[3]!=0) res[3][0]=a04;
+  a04=arg[0]? arg[0][16] : 0;
+  if (res[4]!=0) res[4][0]=a04;
+  a04=arg[0]? arg[0][17] : 0;
+  if (res[4]!=0) res[4][1]=a04;
+  a04=arg[0]? arg[0][18] : 0;
+  if (res[4]!=0) res[4][2]=a04;
+  a04=arg[0]? arg[0][19] : 0;
+  if (res[4]!=0) res[4][3]=a04;
+  a04=arg[0]? arg[0][20] : 0;
+  if (res[5]!=0) res[5][0]=a04;
+  if (res[6]!=0) res[6][0]=a39;
+  if (res[6]!=0) res[6][1]=a01;
+  a01=arg[0]? arg[0][21] : 0;
+  if (res[6]!=0) res[6][2]=a01;
+  a01=arg[0]? arg[0][22] : 0;
+  if (res[6]!=0) res[6][3]=a01;
+  a01=arg[0]? arg[0][23] : 0;
+  if (res[6]!=0) res[6][4]=a01;
+  a01=arg[0]? arg[0][24] : 0;
+  if (res[6]!=0) res[6][5]=a01;
+  a01=arg[0]? arg[0][25] : 0;
+  if (res[6]!=0) res[6][6]=a01;
+  a01=arg[0]? arg[0][26] : 0;
+  if (res[6]!=0) res[6][7]=a01;
+  a01=arg[0]? arg[0][27] : 0;
+  if (res[6]!=0) res[6][8]=a01;
+  a01=arg[0]? arg[0][28] : 0;
+  if (res[6]!=0) res[6][9]=a01;
+  a01=arg[0]? arg[0][29] : 0;
+  if (res[7]!=0) res[7][0]=a01;
+  a01=arg[0]? arg[0][30] : 0;
+  if (res[7]!=0) res[7][1]=a01;
+  a01=(-a18);
+  if (res[8]!=0) res[8][0]=a01;
+  if (res[8]!=0) res[8][1]=a03;
+  a04=arg[0]? arg[0][31] : 0;
+  a23=(a23+a04);
+  a04=(a18*a23);
+  a16=arg[0]? arg[0][32] : 0;
+  a16=(a16-a19);
+  a19=(a03*a16);
+  a04=(a04+a19);
+  a04=(-a04);
+  if (res[8]!=0) res[8][2]=a04;
+  if (res[8]!=0) res[8][3]=a39;
+  if (res[8]!=0) res[8][4]=a39;
+  a04=1.;
+  if (res[8]!=0) res[8][5]=a04;
+  a19=arg[0]? arg[0][33] : 0;
+  if (res[8]!=0) res[8][6]=a19;
+  if (res[8]!=0) res[8][7]=a39;
+  if (res[8]!=0) res[8][8]=a39;
+  if (res[8]!=0) res[8][9]=a04;
+  if (res[8]!=0) res[8][10]=a39;
+  a19=arg[0]? arg[0][34] : 0;
+  if (res[8]!=0) res[8][11]=a19;
+  a19=(-a03);
+  if (res[8]!=0) res[8][12]=a19;
+  if (res[8]!=0) res[8][13]=a01;
+  a18=(a18*a16);
+  a03=(a03*a23);
+  a18=(a18-a03);
+  if (res[8]!=0) res[8][14]=a18;
+  if (res[8]!=0) res[8][15]=a39;
+  a18=-1.;
+  if (res[8]!=0) res[8][16]=a18;
+  if (res[8]!=0) res[8][17]=a39;
+  a03=arg[0]? arg[0][35] : 0;
+  if (res[8]!=0) res[8][18]=a03;
+  if (res[8]!=0) res[8][19]=a39;
+  if (res[8]!=0) res[8][20]=a18;
+  if (res[8]!=0) res[8][21]=a39;
+  if (res[8]!=0) res[8][22]=a39;
+  a18=arg[0]? arg[0][36] : 0;
+  if (res[8]!=0) res[8][23]=a18;
+  if (res[9]!=0) res[9][0]=a39;
+  a39=arg[0]? arg[0][37] : 0;
+  if (res[9]!=0) res[9][1]=a39;
+  a39=arg[0]? arg[0][38] : 0;
+  a39=(a21-a39);
+  a18=arg[0]? arg[0][39] : 0;
+  a39=(a39-a18);
+  if (res[9]!=0) res[9][2]=a39;
+  a39=arg[0]? arg[0][42] : 0;
+  a18=arg[0]? arg[0][40] : 0;
+  a21=(a21+a18);
+  a18=arg[0]? arg[0][41] : 0;
+  a21=(a21+a18);
+  a39=(a39-a21);
+  if (res[9]!=0) res[9][3]=a39;
+  a39=arg[0]? arg[0][43] : 0;
+  a21=128.;
+  a11=casadi_fabs(a11);
+  a18=casadi_inf;
+  a11=(a11<a18);
+  a31=casadi_fabs(a31);
+  a31=(a31<a18);
+  a40=casadi_fabs(a40);
+  a40=(a40<a18);
+  a05=casadi_fabs(a05);
+  a05=(a05<a18);
+  a26=casadi_fabs(a26);
+  a26=(a26<a18);
+  a20=casadi_fabs(a20);
+  a20=(a20<a18);
+  a15=casadi_fabs(a15);
+  a15=(a15<a18);
+  a38=casadi_fabs(a38);
+  a38=(a38<a18);
+  a37=casadi_fabs(a37);
+  a37=(a37<a18);
+  a34=casadi_fabs(a34);
+  a34=(a34<a18);
+  a07=casadi_fabs(a07);
+  a07=(a07<a18);
+  a12=casadi_fabs(a12);
+  a12=(a12<a18);
+  a36=casadi_fabs(a36);
+  a36=(a36<a18);
+  a30=casadi_fabs(a30);
+  a30=(a30<a18);
+  a06=casadi_fabs(a06);
+  a06=(a06<a18);
+  a06=(a06?a04:0);
+  a30=(a30?a06:0);
+  a36=(a36?a30:0);
+  a12=(a12?a36:0);
+  a07=(a07?a12:0);
+  a34=(a34?a07:0);
+  a37=(a37?a34:0);
+  a38=(a38?a37:0);
+  a15=(a15?a38:0);
+  a20=(a20?a15:0);
+  a26=(a26?a20:0);
+  a05=(a05?a26:0);
+  a40=(a40?a05:0);
+  a31=(a31?a40:0);
+  a11=(a11?a31:0);
+  a04=(a04-a11);
+  a21=(a21*a04);
+  a39=(a39+a21);
+  if (res[10]!=0) res[10][0]=a39;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f18(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f19(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_checkout(void) {
+CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_A_release(int mem) {
+CASADI_SYMBOL_EXPORT void step_phase_A_bogie_forward_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_A_incref(void) {
+CASADI_SYMBOL_EXPORT void step_phase_A_bogie_forward_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_A_decref(void) {
+CASADI_SYMBOL_EXPORT void step_phase_A_bogie_forward_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_A_n_in(void) { return 8;}
+CASADI_SYMBOL_EXPORT casadi_int step_phase_A_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_A_n_out(void) { return 6;}
+CASADI_SYMBOL_EXPORT casadi_int step_phase_A_bogie_forward_n_out(void) { return 11;}
 
-CASADI_SYMBOL_EXPORT casadi_real step_rows_A_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real step_phase_A_bogie_forward_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_A_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* step_phase_A_bogie_forward_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
-    case 2: return "h";
-    case 3: return "angles";
-    case 4: return "M_k0";
-    case 5: return "spring";
-    case 6: return "loads";
-    case 7: return "T";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_A_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* step_phase_A_bogie_forward_name_out(casadi_int i) {
   switch (i) {
-    case 0: return "N";
-    case 1: return "T_pressed";
+    case 0: return "q0";
+    case 1: return "J";
     case 2: return "M_k";
-    case 3: return "psi";
-    case 4: return "s";
-    case 5: return "points";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s5;
+    case 0: return casadi_s24;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
-    case 3: return casadi_s1;
+    case 3: return casadi_s4;
     case 4: return casadi_s3;
-    case 5: return casadi_s1;
-    case 6: return casadi_s1;
-    case 7: return casadi_s1;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s1;
-    case 1: return casadi_s3;
+    case 0: return casadi_s2;
+    case 1: return casadi_s25;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
-    case 4: return casadi_s4;
-    case 5: return casadi_s5;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
+    case 6: return casadi_s5;
+    case 7: return casadi_s4;
+    case 8: return casadi_s6;
+    case 9: return casadi_s2;
+    case 10: return casadi_s3;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8;
-  if (sz_res) *sz_res = 6;
+CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 11;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 11*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* map4096_step_rows_A:(c[10x4096],geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real* *res1;
-  const casadi_real* *arg1;
-  arg1 = arg+8;
-  for (i=0; i<8; ++i) arg1[i]=arg[i];
-  res1 = res+6;
-  for (i=0; i<6; ++i) res1[i]=res[i];
-  for (i=0; i<4096; ++i) {
-    if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=10;
-    if (arg1[1]) arg1[1]+=7;
-    if (arg1[2]) arg1[2]+=3;
-    if (arg1[3]) arg1[3]+=3;
-    if (arg1[4]) arg1[4]+=1;
-    if (arg1[5]) arg1[5]+=3;
-    if (arg1[6]) arg1[6]+=3;
-    if (arg1[7]) arg1[7]+=3;
-    if (res1[0]) res1[0]+=3;
-    if (res1[1]) res1[1]+=1;
-    if (res1[2]) res1[2]+=1;
-    if (res1[3]) res1[3]+=1;
-    if (res1[4]) res1[4]+=2;
-    if (res1[5]) res1[5]+=10;
-  }
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int map4096_step_rows_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f19(arg, res, iw, w, mem);
-}
-
-CASADI_SYMBOL_EXPORT int map4096_step_rows_A_checkout(void) {
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT void map4096_step_rows_A_release(int mem) {
-}
-
-CASADI_SYMBOL_EXPORT void map4096_step_rows_A_incref(void) {
-}
-
-CASADI_SYMBOL_EXPORT void map4096_step_rows_A_decref(void) {
-}
-
-CASADI_SYMBOL_EXPORT casadi_int map4096_step_rows_A_n_in(void) { return 8;}
-
-CASADI_SYMBOL_EXPORT casadi_int map4096_step_rows_A_n_out(void) { return 6;}
-
-CASADI_SYMBOL_EXPORT casadi_real map4096_step_rows_A_default_in(casadi_int i) {
-  switch (i) {
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* map4096_step_rows_A_name_in(casadi_int i) {
-  switch (i) {
-    case 0: return "c";
-    case 1: return "geom";
-    case 2: return "h";
-    case 3: return "angles";
-    case 4: return "M_k0";
-    case 5: return "spring";
-    case 6: return "loads";
-    case 7: return "T";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* map4096_step_rows_A_name_out(casadi_int i) {
-  switch (i) {
-    case 0: return "N";
-    case 1: return "T_pressed";
-    case 2: return "M_k";
-    case 3: return "psi";
-    case 4: return "s";
-    case 5: return "points";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_rows_A_sparsity_in(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s24;
-    case 1: return casadi_s9;
-    case 2: return casadi_s10;
-    case 3: return casadi_s10;
-    case 4: return casadi_s12;
-    case 5: return casadi_s10;
-    case 6: return casadi_s10;
-    case 7: return casadi_s10;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_rows_A_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s10;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s25;
-    case 5: return casadi_s24;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT int map4096_step_rows_A_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 16;
-  if (sz_res) *sz_res = 12;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 84;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int map4096_step_rows_A_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 12*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 84*sizeof(casadi_real);
-  return 0;
-}
-
-/* map128_step_rows_A:(c[10x128],geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+/* map4096_step_phase_A_bogie_forward:(c[44x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
 static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
-  arg1 = arg+8;
-  for (i=0; i<8; ++i) arg1[i]=arg[i];
-  res1 = res+6;
-  for (i=0; i<6; ++i) res1[i]=res[i];
-  for (i=0; i<128; ++i) {
-    if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=10;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+11;
+  for (i=0; i<11; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=44;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
-    if (arg1[3]) arg1[3]+=3;
+    if (arg1[3]) arg1[3]+=2;
     if (arg1[4]) arg1[4]+=1;
-    if (arg1[5]) arg1[5]+=3;
-    if (arg1[6]) arg1[6]+=3;
-    if (arg1[7]) arg1[7]+=3;
-    if (res1[0]) res1[0]+=3;
-    if (res1[1]) res1[1]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=16;
     if (res1[2]) res1[2]+=1;
     if (res1[3]) res1[3]+=1;
-    if (res1[4]) res1[4]+=2;
-    if (res1[5]) res1[5]+=10;
+    if (res1[4]) res1[4]+=4;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=10;
+    if (res1[7]) res1[7]+=2;
+    if (res1[8]) res1[8]+=24;
+    if (res1[9]) res1[9]+=4;
+    if (res1[10]) res1[10]+=1;
   }
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int map128_step_rows_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f20(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int map128_step_rows_A_checkout(void) {
+CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void map128_step_rows_A_release(int mem) {
+CASADI_SYMBOL_EXPORT void map4096_step_phase_A_bogie_forward_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void map128_step_rows_A_incref(void) {
+CASADI_SYMBOL_EXPORT void map4096_step_phase_A_bogie_forward_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void map128_step_rows_A_decref(void) {
+CASADI_SYMBOL_EXPORT void map4096_step_phase_A_bogie_forward_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int map128_step_rows_A_n_in(void) { return 8;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_A_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map128_step_rows_A_n_out(void) { return 6;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_A_bogie_forward_n_out(void) { return 11;}
 
-CASADI_SYMBOL_EXPORT casadi_real map128_step_rows_A_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map4096_step_phase_A_bogie_forward_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* map128_step_rows_A_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_step_phase_A_bogie_forward_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
-    case 2: return "h";
-    case 3: return "angles";
-    case 4: return "M_k0";
-    case 5: return "spring";
-    case 6: return "loads";
-    case 7: return "T";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* map128_step_rows_A_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_step_phase_A_bogie_forward_name_out(casadi_int i) {
   switch (i) {
-    case 0: return "N";
-    case 1: return "T_pressed";
+    case 0: return "q0";
+    case 1: return "J";
     case 2: return "M_k";
-    case 3: return "psi";
-    case 4: return "s";
-    case 5: return "points";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* map128_step_rows_A_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s26;
-    case 1: return casadi_s14;
-    case 2: return casadi_s15;
-    case 3: return casadi_s15;
-    case 4: return casadi_s17;
-    case 5: return casadi_s15;
-    case 6: return casadi_s15;
-    case 7: return casadi_s15;
+    case 1: return casadi_s9;
+    case 2: return casadi_s10;
+    case 3: return casadi_s27;
+    case 4: return casadi_s12;
+    case 5: return casadi_s12;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* map128_step_rows_A_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s17;
-    case 2: return casadi_s17;
-    case 3: return casadi_s17;
-    case 4: return casadi_s27;
-    case 5: return casadi_s26;
+    case 0: return casadi_s11;
+    case 1: return casadi_s28;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s11;
+    case 5: return casadi_s12;
+    case 6: return casadi_s29;
+    case 7: return casadi_s27;
+    case 8: return casadi_s30;
+    case 9: return casadi_s11;
+    case 10: return casadi_s12;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int map128_step_rows_A_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 16;
-  if (sz_res) *sz_res = 12;
+CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 22;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 84;
+  if (sz_w) *sz_w = 43;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int map128_step_rows_A_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 12*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 84*sizeof(casadi_real);
+  if (sz_w) *sz_w = 43*sizeof(casadi_real);
   return 0;
 }
 
-/* step_rows_A_consts:(geom[7],spring[3],loads[3])->(c[10]) */
+/* map128_step_phase_A_bogie_forward:(c[44x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
 static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a0, a1, a2, a3, a4, a5, a6;
-  a0=arg[0]? arg[0][0] : 0;
-  a1=arg[0]? arg[0][1] : 0;
-  a2=arg[0]? arg[0][5] : 0;
-  a3=cos(a2);
-  a3=(a1*a3);
-  a0=(a0-a3);
-  a3=casadi_sq(a0);
-  a2=sin(a2);
-  a4=casadi_sq(a2);
-  a5=casadi_sq(a1);
-  a4=(a4*a5);
-  a3=(a3+a4);
-  a3=sqrt(a3);
-  if (res[0]!=0) res[0][0]=a3;
-  a2=(a2*a1);
-  a2=(-a2);
-  a2=atan2(a2,a0);
-  if (res[0]!=0) res[0][1]=a2;
-  a2=arg[0]? arg[0][2] : 0;
-  a0=arg[0]? arg[0][3] : 0;
-  a1=arg[0]? arg[0][6] : 0;
-  a3=cos(a1);
-  a3=(a0*a3);
-  a2=(a2-a3);
-  a3=casadi_sq(a2);
-  a4=sin(a1);
-  a5=casadi_sq(a4);
-  a6=casadi_sq(a0);
-  a5=(a5*a6);
-  a3=(a3+a5);
-  a3=sqrt(a3);
-  if (res[0]!=0) res[0][2]=a3;
-  a4=(a4*a0);
-  a4=atan2(a4,a2);
-  if (res[0]!=0) res[0][3]=a4;
-  a2=-3.1415926535897931e+00;
-  a2=(a1+a2);
-  if (res[0]!=0) res[0][4]=a2;
-  a2=0.;
-  a0=arg[1]? arg[1][2] : 0;
-  a2=(a2<a0);
-  if (res[0]!=0) res[0][5]=a2;
-  a2=(!a2);
-  if (res[0]!=0) res[0][6]=a2;
-  a2=arg[2]? arg[2][0] : 0;
-  a0=arg[2]? arg[2][2] : 0;
-  a2=(a2*a0);
-  if (res[0]!=0) res[0][7]=a2;
-  a2=3.;
-  a0=arg[2]? arg[2][1] : 0;
-  a2=(a2*a0);
-  if (res[0]!=0) res[0][8]=a2;
-  a4=(a4+a1);
-  if (res[0]!=0) res[0][9]=a4;
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+11;
+  for (i=0; i<11; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=44;
+    if (arg1[1]) arg1[1]+=7;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=2;
+    if (arg1[4]) arg1[4]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=16;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=4;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=10;
+    if (res1[7]) res1[7]+=2;
+    if (res1[8]) res1[8]+=24;
+    if (res1[9]) res1[9]+=4;
+    if (res1[10]) res1[10]+=1;
+  }
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f21(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_consts_checkout(void) {
+CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_A_consts_release(int mem) {
+CASADI_SYMBOL_EXPORT void map128_step_phase_A_bogie_forward_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_A_consts_incref(void) {
+CASADI_SYMBOL_EXPORT void map128_step_phase_A_bogie_forward_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_A_consts_decref(void) {
+CASADI_SYMBOL_EXPORT void map128_step_phase_A_bogie_forward_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_A_consts_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_A_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_A_consts_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_A_bogie_forward_n_out(void) { return 11;}
 
-CASADI_SYMBOL_EXPORT casadi_real step_rows_A_consts_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map128_step_phase_A_bogie_forward_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_A_consts_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_step_phase_A_bogie_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_step_phase_A_bogie_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "q0";
+    case 1: return "J";
+    case 2: return "M_k";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_bogie_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s31;
+    case 1: return casadi_s14;
+    case 2: return casadi_s15;
+    case 3: return casadi_s32;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_bogie_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s16;
+    case 1: return casadi_s33;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s16;
+    case 5: return casadi_s17;
+    case 6: return casadi_s34;
+    case 7: return casadi_s32;
+    case 8: return casadi_s35;
+    case 9: return casadi_s16;
+    case 10: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 22;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 43;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 43*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_phase_A_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[44]) */
+static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31;
+  a00=arg[0]? arg[0][1] : 0;
+  a01=arg[0]? arg[0][5] : 0;
+  a02=sin(a01);
+  a02=(a02*a00);
+  a02=(-a02);
+  a03=arg[0]? arg[0][0] : 0;
+  a04=cos(a01);
+  a04=(a00*a04);
+  a04=(a03-a04);
+  a02=atan2(a02,a04);
+  a04=(a01-a02);
+  a05=cos(a04);
+  a05=(a00*a05);
+  if (res[0]!=0) res[0][0]=a05;
+  a06=arg[0]? arg[0][3] : 0;
+  a07=arg[0]? arg[0][6] : 0;
+  a08=sin(a07);
+  a09=(a08*a06);
+  a10=arg[0]? arg[0][2] : 0;
+  a11=cos(a07);
+  a11=(a06*a11);
+  a11=(a10-a11);
+  a09=atan2(a09,a11);
+  a12=(a02-a01);
+  a13=sin(a12);
+  a13=(a00*a13);
+  a11=casadi_sq(a11);
+  a08=casadi_sq(a08);
+  a14=casadi_sq(a06);
+  a08=(a08*a14);
+  a11=(a11+a08);
+  a11=sqrt(a11);
+  a11=(a13/a11);
+  a08=asin(a11);
+  a14=(a09-a08);
+  a15=-3.1415926535897931e+00;
+  a14=(a14+a15);
+  a16=(a14+a07);
+  a17=cos(a16);
+  a17=(a06*a17);
+  a18=arg[1]? arg[1][0] : 0;
+  a19=(a17*a18);
+  a20=arg[1]? arg[1][2] : 0;
+  a21=(a18*a20);
+  a19=(a19-a21);
+  a21=arg[1]? arg[1][1] : 0;
+  a22=cos(a14);
+  a22=(a10*a22);
+  a23=(a22-a17);
+  a23=(a21*a23);
+  a19=(a19-a23);
+  if (res[0]!=0) res[0][1]=a19;
+  if (res[0]!=0) res[0][2]=a22;
+  if (res[0]!=0) res[0][3]=a17;
+  a19=3.;
+  a23=(a19*a21);
+  a23=(a18+a23);
+  if (res[0]!=0) res[0][4]=a23;
+  a23=cos(a02);
+  a23=(a03*a23);
+  a24=(a23*a21);
+  a05=(a05*a21);
+  a24=(a24+a05);
+  if (res[0]!=0) res[0][5]=a24;
+  if (res[0]!=0) res[0][6]=a23;
+  a23=(-a02);
+  a24=sin(a23);
+  a24=(a03*a24);
+  if (res[0]!=0) res[0][7]=a24;
+  a24=(a17-a22);
+  if (res[0]!=0) res[0][8]=a24;
+  a24=arg[0]? arg[0][4] : 0;
+  a17=(a17*a24);
+  if (res[0]!=0) res[0][9]=a17;
+  a22=(a22*a24);
+  if (res[0]!=0) res[0][10]=a22;
+  a04=sin(a04);
+  a04=(a00*a04);
+  a04=(a24+a04);
+  if (res[0]!=0) res[0][11]=a04;
+  a04=(-a14);
+  a04=sin(a04);
+  a04=(a10*a04);
+  a04=(a24+a04);
+  a22=(-a16);
+  a17=sin(a22);
+  a17=(a06*a17);
+  a04=(a04-a17);
+  if (res[0]!=0) res[0][12]=a04;
+  a04=(a07+a15);
+  a17=asin(a11);
+  a05=(a17-a09);
+  a04=(a04-a05);
+  a04=(a04-a02);
+  a15=(a07+a15);
+  a25=sin(a01);
+  a25=(a25*a00);
+  a25=(-a25);
+  a26=cos(a01);
+  a26=(a00*a26);
+  a26=(a03-a26);
+  a25=atan2(a25,a26);
+  a26=(a25-a01);
+  a26=sin(a26);
+  a26=(a00*a26);
+  a27=cos(a07);
+  a27=(a06*a27);
+  a27=(a10-a27);
+  a28=casadi_sq(a27);
+  a29=sin(a07);
+  a30=casadi_sq(a29);
+  a31=casadi_sq(a06);
+  a30=(a30*a31);
+  a28=(a28+a30);
+  a28=sqrt(a28);
+  a26=(a26/a28);
+  a26=asin(a26);
+  a29=(a29*a06);
+  a29=atan2(a29,a27);
+  a26=(a26-a29);
+  a15=(a15-a26);
+  a15=(a15-a25);
+  a15=(a04-a15);
+  a25=arg[2]? arg[2][0] : 0;
+  a15=(a15*a25);
+  if (res[0]!=0) res[0][13]=a15;
+  a15=0.;
+  a25=arg[2]? arg[2][1] : 0;
+  a15=(a15<a25);
+  if (res[0]!=0) res[0][14]=a15;
+  a15=(!a15);
+  if (res[0]!=0) res[0][15]=a15;
+  if (res[0]!=0) res[0][16]=a23;
+  a15=(-a12);
+  if (res[0]!=0) res[0][17]=a15;
+  a15=(-a14);
+  if (res[0]!=0) res[0][18]=a15;
+  if (res[0]!=0) res[0][19]=a22;
+  if (res[0]!=0) res[0][20]=a04;
+  a04=cos(a02);
+  a04=(a03*a04);
+  a12=cos(a12);
+  a12=(a00*a12);
+  a12=(a04-a12);
+  if (res[0]!=0) res[0][21]=a12;
+  a12=sin(a02);
+  a12=(a03*a12);
+  a12=(a24-a12);
+  a13=(a13+a12);
+  if (res[0]!=0) res[0][22]=a13;
+  a09=(a09+a07);
+  a17=(a09-a17);
+  a07=cos(a17);
+  a07=(a06*a07);
+  a07=(a04-a07);
+  a13=cos(a05);
+  a13=(a10*a13);
+  a13=(a07+a13);
+  if (res[0]!=0) res[0][23]=a13;
+  a17=sin(a17);
+  a17=(a06*a17);
+  a17=(a12+a17);
+  a05=sin(a05);
+  a05=(a10*a05);
+  a05=(a17+a05);
+  if (res[0]!=0) res[0][24]=a05;
+  if (res[0]!=0) res[0][25]=a07;
+  if (res[0]!=0) res[0][26]=a17;
+  if (res[0]!=0) res[0][27]=a04;
+  if (res[0]!=0) res[0][28]=a12;
+  a12=3.1415926535897931e+00;
+  a12=(a12-a02);
+  if (res[0]!=0) res[0][29]=a12;
+  a08=(a08+a09);
+  a08=(-a08);
+  if (res[0]!=0) res[0][30]=a08;
+  a23=sin(a23);
+  a23=(a03*a23);
+  if (res[0]!=0) res[0][31]=a23;
+  a23=cos(a02);
+  a03=(a03*a23);
+  if (res[0]!=0) res[0][32]=a03;
+  a01=(a01-a02);
+  a02=cos(a01);
+  a02=(a00*a02);
+  a23=(-a02);
+  if (res[0]!=0) res[0][33]=a23;
+  a16=cos(a16);
+  a23=(a16*a06);
+  a08=cos(a14);
+  a08=(a10*a08);
+  a09=(a23-a08);
+  if (res[0]!=0) res[0][34]=a09;
+  a01=sin(a01);
+  a00=(a00*a01);
+  a00=(a24+a00);
+  a00=(-a00);
+  if (res[0]!=0) res[0][35]=a00;
+  a14=(-a14);
+  a14=sin(a14);
+  a10=(a10*a14);
+  a24=(a24+a10);
+  a22=sin(a22);
+  a22=(a06*a22);
+  a24=(a24-a22);
+  a24=(-a24);
+  if (res[0]!=0) res[0][36]=a24;
+  a19=(a19*a21);
+  a19=(a18+a19);
+  if (res[0]!=0) res[0][37]=a19;
+  a02=(a02*a21);
+  if (res[0]!=0) res[0][38]=a02;
+  a03=(a03*a21);
+  if (res[0]!=0) res[0][39]=a03;
+  a20=(a18*a20);
+  if (res[0]!=0) res[0][40]=a20;
+  a08=(a08-a23);
+  a21=(a21*a08);
+  if (res[0]!=0) res[0][41]=a21;
+  a16=(a16*a18);
+  a16=(a16*a06);
+  if (res[0]!=0) res[0][42]=a16;
+  a11=casadi_fabs(a11);
+  a16=1.;
+  a11=(a11<=a16);
+  a11=(!a11);
+  a16=2.;
+  a11=(a11?a16:0);
+  if (res[0]!=0) res[0][43]=a11;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f22(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_A_bogie_forward_consts_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_A_bogie_forward_consts_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_A_bogie_forward_consts_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_A_bogie_forward_consts_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_A_bogie_forward_consts_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_phase_A_bogie_forward_consts_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_A_bogie_forward_consts_name_in(casadi_int i) {
   switch (i) {
     case 0: return "geom";
-    case 1: return "spring";
-    case 2: return "loads";
+    case 1: return "loads";
+    case 2: return "spring";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_A_consts_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* step_phase_A_bogie_forward_consts_name_out(casadi_int i) {
   switch (i) {
     case 0: return "c";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_consts_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_bogie_forward_consts_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
-    case 2: return casadi_s1;
+    case 2: return casadi_s4;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_A_consts_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s5;
+    case 0: return casadi_s24;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -5664,7 +5833,7 @@ CASADI_SYMBOL_EXPORT int step_rows_A_consts_work(casadi_int *sz_arg, casadi_int*
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_A_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -5672,1074 +5841,1012 @@ CASADI_SYMBOL_EXPORT int step_rows_A_consts_work_bytes(casadi_int *sz_arg, casad
   return 0;
 }
 
-/* step_rows_B:(c[10],geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
-static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_phase_B_bogie_forward:(c[13],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
+static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
   casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
   casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
-  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
-  casadi_real a72, a73, a74, a75;
-  a00=arg[3]? arg[3][0] : 0;
-  a01=cos(a00);
-  a02=arg[7]? arg[7][0] : 0;
-  a03=(a01*a02);
-  a04=arg[3]? arg[3][2] : 0;
+  casadi_real a60;
+  a00=arg[0]? arg[0][1] : 0;
+  a01=arg[4]? arg[4][0] : 0;
+  a02=arg[0]? arg[0][0] : 0;
+  a02=(a01/a02);
+  a03=asin(a02);
+  a04=(a00+a03);
   a05=cos(a04);
-  a06=arg[7]? arg[7][2] : 0;
+  a06=arg[2]? arg[2][1] : 0;
   a07=(a05*a06);
-  a08=(a03+a07);
-  a09=arg[1]? arg[1][2] : 0;
-  a10=arg[0]? arg[0][3] : 0;
-  a11=arg[1]? arg[1][1] : 0;
-  a12=arg[0]? arg[0][1] : 0;
-  a13=arg[2]? arg[2][0] : 0;
-  a14=arg[2]? arg[2][1] : 0;
-  a15=(a13-a14);
-  a16=arg[0]? arg[0][0] : 0;
-  a15=(a15/a16);
-  a16=asin(a15);
-  a12=(a12+a16);
-  a16=arg[1]? arg[1][5] : 0;
-  a17=(a12-a16);
-  a18=sin(a17);
-  a18=(a11*a18);
-  a14=(a18-a14);
-  a19=arg[2]? arg[2][2] : 0;
-  a14=(a14+a19);
-  a19=arg[0]? arg[0][2] : 0;
-  a14=(a14/a19);
-  a19=asin(a14);
-  a20=(a10-a19);
-  a21=-3.1415926535897931e+00;
-  a20=(a20+a21);
-  a21=(-a20);
-  a21=sin(a21);
-  a21=(a09*a21);
-  a04=sin(a04);
-  a22=arg[1]? arg[1][4] : 0;
-  a23=(a04*a22);
-  a24=arg[3]? arg[3][1] : 0;
-  a25=cos(a24);
+  a08=arg[1]? arg[1][0] : 0;
+  a07=(a07*a08);
+  a09=arg[1]? arg[1][5] : 0;
+  a10=(a09-a04);
+  a11=cos(a10);
+  a12=(a11*a06);
+  a13=arg[1]? arg[1][1] : 0;
+  a12=(a12*a13);
+  a07=(a07+a12);
+  a12=arg[1]? arg[1][4] : 0;
+  a14=(a12<=a01);
+  a15=-1.5707963267948966e+00;
+  a15=(a14?a15:0);
+  a14=(!a14);
+  a16=(a12-a01);
+  a16=(a16/a12);
+  a16=acos(a16);
+  a16=(-a16);
+  a14=(a14?a16:0);
+  a15=(a15+a14);
+  a14=sin(a15);
+  a16=casadi_sq(a14);
+  a17=arg[1]? arg[1][2] : 0;
+  a18=arg[0]? arg[0][3] : 0;
+  a09=(a04-a09);
+  a19=sin(a09);
+  a19=(a13*a19);
+  a20=arg[0]? arg[0][2] : 0;
+  a20=(a19/a20);
+  a21=asin(a20);
+  a22=(a18-a21);
+  a23=-3.1415926535897931e+00;
+  a22=(a22+a23);
+  a23=cos(a22);
+  a23=(a17*a23);
+  a24=(a16*a23);
+  a25=cos(a15);
   a26=casadi_sq(a25);
-  a27=(a25*a26);
-  a28=(a23*a27);
-  a29=(a21*a28);
-  a30=(a25*a22);
-  a24=sin(a24);
-  a31=casadi_sq(a24);
-  a32=(a04*a21);
-  a33=(a31*a32);
-  a34=(a30*a33);
-  a29=(a29+a34);
-  a34=cos(a20);
-  a34=(a09*a34);
-  a35=(a05*a34);
-  a36=(a31*a35);
-  a37=(a30*a36);
-  a29=(a29+a37);
-  a37=(a05*a22);
-  a38=(a37*a27);
-  a39=(a34*a38);
-  a29=(a29+a39);
-  a16=(a16-a12);
-  a39=sin(a16);
-  a39=(a11*a39);
-  a40=(a39*a33);
-  a29=(a29+a40);
-  a40=(a39*a36);
-  a29=(a29+a40);
-  a40=(a26*a32);
-  a41=(a39*a40);
-  a29=(a29+a41);
-  a41=(a26*a35);
-  a42=(a39*a41);
-  a29=(a29+a42);
-  a42=arg[1]? arg[1][3] : 0;
-  a43=arg[1]? arg[1][6] : 0;
-  a20=(a20+a43);
-  a43=(-a20);
-  a43=sin(a43);
+  a27=(a26*a23);
+  a28=(a24+a27);
+  a29=arg[1]? arg[1][3] : 0;
+  a30=arg[1]? arg[1][6] : 0;
+  a30=(a22+a30);
+  a31=cos(a30);
+  a32=(a29*a31);
+  a33=(a16*a32);
+  a28=(a28-a33);
+  a34=(a32*a26);
+  a28=(a28-a34);
+  a07=(a07*a28);
+  a35=arg[2]? arg[2][0] : 0;
+  a36=(a32*a35);
+  a37=arg[0]? arg[0][4] : 0;
+  a36=(a36-a37);
+  a37=(a23-a32);
+  a37=(a06*a37);
+  a36=(a36-a37);
+  a37=(a11*a13);
+  a38=(a16*a37);
+  a39=(a14*a16);
+  a39=(a12*a39);
+  a38=(a38-a39);
+  a40=(a26*a37);
+  a38=(a38+a40);
+  a40=(a14*a12);
+  a41=(a26*a40);
+  a38=(a38-a41);
+  a42=(a36*a38);
+  a07=(a07-a42);
+  a42=arg[0]? arg[0][5] : 0;
+  a43=(a32*a39);
+  a44=(a34*a40);
+  a43=(a43+a44);
+  a44=(a24*a37);
+  a43=(a43+a44);
+  a44=(a27*a37);
+  a43=(a43+a44);
+  a44=(a23*a39);
+  a43=(a43-a44);
+  a44=(a33*a37);
+  a43=(a43-a44);
+  a44=(a34*a37);
+  a43=(a43-a44);
+  a44=(a27*a40);
+  a43=(a43-a44);
   a43=(a42*a43);
-  a44=(a43*a28);
-  a29=(a29-a44);
-  a20=cos(a20);
-  a20=(a42*a20);
-  a38=(a20*a38);
-  a29=(a29-a38);
-  a38=(a04*a43);
-  a44=(a31*a38);
-  a45=(a30*a44);
-  a29=(a29-a45);
-  a45=(a05*a20);
-  a46=(a31*a45);
-  a47=(a30*a46);
-  a29=(a29-a47);
-  a47=(a39*a44);
-  a29=(a29-a47);
-  a47=(a39*a46);
-  a29=(a29-a47);
-  a47=(a38*a26);
-  a48=(a39*a47);
-  a29=(a29-a48);
-  a48=(a45*a26);
-  a49=(a39*a48);
-  a29=(a29-a49);
-  a29=(a08*a29);
-  a49=cos(a12);
-  a50=arg[1]? arg[1][0] : 0;
-  a51=(a49*a50);
-  a00=sin(a00);
-  a52=(a00*a22);
-  a53=(a51-a52);
-  a02=(a00*a02);
-  a54=(a53*a02);
-  a55=(-a12);
-  a55=sin(a55);
-  a55=(a50*a55);
-  a56=(a01*a22);
-  a57=(a55+a56);
-  a03=(a57*a03);
-  a58=arg[0]? arg[0][5] : 0;
-  a59=arg[4]? arg[4][0] : 0;
-  a60=arg[5]? arg[5][0] : 0;
-  a61=arg[0]? arg[0][4] : 0;
-  a10=(a19-a10);
-  a61=(a61-a10);
-  a61=(a61-a12);
-  a62=arg[5]? arg[5][1] : 0;
-  a62=(a61-a62);
-  a60=(a60*a62);
-  a59=(a59+a60);
-  a60=0.;
-  a62=casadi_fmax(a59,a60);
-  a58=(a58?a62:0);
-  a62=arg[0]? arg[0][6] : 0;
-  a62=(a62?a59:0);
-  a58=(a58+a62);
-  a62=(a03+a58);
-  a62=(a54-a62);
-  a59=arg[6]? arg[6][1] : 0;
-  a63=(a49*a59);
-  a63=(a63*a50);
-  a62=(a62+a63);
-  a16=cos(a16);
-  a63=(a16*a59);
-  a63=(a63*a11);
-  a62=(a62+a63);
-  a63=(a33+a36);
-  a63=(a63+a40);
-  a63=(a63+a41);
-  a63=(a63-a44);
-  a63=(a63-a46);
-  a63=(a63-a47);
-  a63=(a63-a48);
-  a62=(a62*a63);
-  a29=(a29+a62);
-  a62=(a37+a21);
-  a62=(a62-a43);
-  a07=(a62*a07);
-  a07=(a07-a58);
-  a63=arg[6]? arg[6][0] : 0;
-  a64=(a20*a63);
-  a07=(a07+a64);
-  a64=(a20+a23);
-  a64=(a64-a34);
-  a06=(a04*a06);
-  a65=(a64*a06);
-  a07=(a07+a65);
-  a65=arg[0]? arg[0][7] : 0;
-  a07=(a07-a65);
-  a65=(a34-a20);
-  a65=(a59*a65);
-  a07=(a07-a65);
-  a65=(a24*a31);
-  a66=(a37*a65);
-  a28=(a28-a66);
-  a67=(a30*a31);
-  a68=(a04*a67);
-  a28=(a28+a68);
-  a68=(a04*a39);
-  a69=(a31*a68);
-  a28=(a28+a69);
-  a16=(a16*a11);
-  a69=(a05*a16);
-  a70=(a31*a69);
-  a28=(a28+a70);
-  a70=(a26*a68);
-  a28=(a28+a70);
-  a70=(a26*a69);
-  a28=(a28+a70);
-  a70=(a24*a22);
-  a71=(a26*a70);
-  a72=(a05*a71);
-  a28=(a28-a72);
-  a28=(a07*a28);
-  a29=(a29-a28);
-  a02=(a02+a06);
-  a02=(a02+a63);
-  a63=arg[0]? arg[0][8] : 0;
-  a02=(a02+a63);
-  a63=(a23*a65);
-  a06=(a43*a63);
-  a28=(a20*a66);
-  a06=(a06+a28);
-  a28=(a47*a70);
-  a06=(a06+a28);
-  a28=(a48*a70);
-  a06=(a06+a28);
-  a33=(a33*a16);
-  a06=(a06+a33);
-  a36=(a36*a16);
-  a06=(a06+a36);
-  a36=(a40*a16);
-  a06=(a06+a36);
-  a36=(a41*a16);
-  a06=(a06+a36);
-  a63=(a21*a63);
-  a06=(a06-a63);
-  a66=(a34*a66);
-  a06=(a06-a66);
-  a44=(a44*a16);
-  a06=(a06-a44);
-  a46=(a46*a16);
-  a06=(a06-a46);
-  a47=(a47*a16);
-  a06=(a06-a47);
-  a48=(a48*a16);
-  a06=(a06-a48);
-  a40=(a40*a70);
-  a06=(a06-a40);
-  a41=(a41*a70);
-  a06=(a06-a41);
-  a06=(a02*a06);
-  a29=(a29-a06);
-  a06=(a25*a01);
-  a53=(a01*a53);
-  a57=(a00*a57);
-  a53=(a53+a57);
-  a57=(a05*a53);
-  a57=(a06-a57);
-  a41=(a25*a57);
-  a62=(a04*a62);
-  a64=(a05*a64);
-  a62=(a62-a64);
-  a64=(a62*a53);
-  a40=(a24*a64);
-  a41=(a41-a40);
-  a30=(a30+a39);
-  a40=(a24*a30);
-  a70=(a16-a70);
-  a48=(a25*a70);
-  a40=(a40+a48);
-  a48=(a40*a05);
-  a47=(a01*a48);
-  a41=(a41-a47);
-  a41=(a24*a41);
-  a30=(a25*a30);
-  a70=(a24*a70);
-  a30=(a30-a70);
-  a70=(a62*a30);
-  a48=(a48-a70);
-  a70=(a24*a01);
-  a53=(a04*a53);
-  a53=(a70-a53);
-  a48=(a48*a53);
-  a41=(a41+a48);
-  a48=(a24*a57);
-  a53=(a25*a64);
-  a48=(a48+a53);
-  a53=(a40*a04);
-  a53=(a53*a01);
-  a48=(a48-a53);
-  a48=(a25*a48);
-  a41=(a41-a48);
-  a57=(a40*a57);
-  a64=(a30*a64);
-  a57=(a57+a64);
-  a57=(a04*a57);
-  a41=(a41-a57);
-  a57=(a40*a62);
-  a57=(a57*a06);
-  a41=(a41+a57);
-  a62=(a62*a00);
-  a40=(a24*a40);
-  a30=(a25*a30);
-  a40=(a40+a30);
-  a62=(a62*a40);
-  a41=(a41+a62);
-  a29=(a29/a41);
-  a29=(-a29);
-  if (res[0]!=0) res[0][0]=a29;
-  a29=(a35*a70);
-  a62=(a29*a51);
-  a40=(a32*a70);
-  a30=(a40*a51);
-  a62=(a62+a30);
-  a55=(a00*a55);
-  a30=(a24*a55);
-  a57=(a32*a30);
-  a62=(a62+a57);
-  a57=(a35*a30);
-  a62=(a62+a57);
-  a57=(a38*a70);
-  a64=(a57*a51);
-  a62=(a62-a64);
-  a64=(a45*a70);
-  a48=(a51*a64);
-  a62=(a62-a48);
-  a48=(a38*a30);
-  a62=(a62-a48);
-  a48=(a45*a30);
-  a62=(a62-a48);
-  a48=(a57*a16);
-  a48=(a62+a48);
-  a53=(a23*a01);
-  a47=(a31*a53);
-  a46=(a21*a47);
-  a48=(a48+a46);
-  a53=(a26*a53);
-  a46=(a21*a53);
-  a48=(a48+a46);
-  a46=(a06*a32);
-  a44=(a39*a46);
-  a48=(a48+a44);
-  a44=(a06*a35);
-  a66=(a39*a44);
-  a48=(a48+a66);
-  a66=(a37*a01);
-  a63=(a34*a66);
-  a36=(a31*a63);
-  a48=(a48+a36);
-  a63=(a26*a63);
-  a48=(a48+a63);
-  a63=(a16*a64);
-  a48=(a48+a63);
-  a63=(a29*a16);
-  a48=(a48-a63);
-  a63=(a40*a16);
-  a48=(a48-a63);
-  a63=(a43*a47);
-  a48=(a48-a63);
-  a63=(a43*a53);
-  a48=(a48-a63);
-  a63=(a06*a38);
-  a36=(a39*a63);
-  a48=(a48-a36);
-  a36=(a06*a45);
-  a33=(a39*a36);
-  a48=(a48-a33);
-  a66=(a20*a66);
-  a33=(a31*a66);
-  a48=(a48-a33);
-  a66=(a26*a66);
-  a48=(a48-a66);
-  a48=(a08*a48);
-  a66=(a51*a59);
-  a03=(a58+a03);
-  a66=(a66-a03);
-  a66=(a66+a54);
-  a59=(a16*a59);
-  a66=(a66+a59);
-  a59=(a24*a00);
-  a54=(a32*a59);
-  a03=(a35*a59);
-  a33=(a54+a03);
-  a33=(a33+a46);
-  a33=(a33+a44);
-  a28=(a38*a59);
-  a33=(a33-a28);
-  a72=(a45*a59);
-  a33=(a33-a72);
-  a33=(a33-a63);
-  a33=(a33-a36);
-  a33=(a66*a33);
-  a48=(a48+a33);
-  a47=(a47+a53);
-  a37=(a37*a00);
-  a53=(a31*a37);
-  a47=(a47-a53);
-  a37=(a26*a37);
-  a47=(a47-a37);
-  a33=(a04*a30);
-  a47=(a47+a33);
-  a33=(a06*a68);
-  a47=(a47+a33);
-  a33=(a05*a51);
-  a73=(a06*a33);
-  a47=(a47+a73);
-  a73=(a04*a70);
-  a74=(a51*a73);
-  a47=(a47+a74);
-  a59=(a69*a59);
-  a47=(a47+a59);
-  a59=(a25*a05);
-  a74=(a55*a59);
-  a47=(a47+a74);
-  a73=(a16*a73);
-  a47=(a47-a73);
-  a73=(a00*a39);
-  a59=(a59*a73);
-  a47=(a47-a59);
-  a47=(a07*a47);
-  a48=(a48-a47);
-  a47=(a25*a55);
-  a59=(a47*a32);
-  a74=(a47*a35);
-  a59=(a59+a74);
-  a74=(a51*a46);
-  a59=(a59+a74);
-  a74=(a51*a44);
-  a59=(a59+a74);
-  a74=(a47*a38);
-  a59=(a59-a74);
-  a74=(a47*a45);
-  a59=(a59-a74);
-  a74=(a51*a63);
-  a59=(a59-a74);
-  a74=(a51*a36);
-  a59=(a59-a74);
-  a23=(a23*a00);
-  a43=(a23*a43);
-  a74=(a43*a31);
-  a74=(a59+a74);
-  a43=(a43*a26);
-  a74=(a74+a43);
-  a43=(a25*a73);
-  a75=(a43*a38);
-  a74=(a74+a75);
-  a75=(a43*a45);
-  a74=(a74+a75);
-  a75=(a20*a53);
-  a74=(a74+a75);
-  a20=(a20*a37);
-  a74=(a74+a20);
-  a54=(a54*a16);
-  a74=(a74+a54);
-  a03=(a16*a03);
-  a74=(a74+a03);
-  a23=(a23*a21);
-  a21=(a23*a31);
-  a74=(a74-a21);
-  a23=(a23*a26);
-  a74=(a74-a23);
-  a23=(a43*a32);
-  a74=(a74-a23);
-  a43=(a43*a35);
-  a74=(a74-a43);
-  a53=(a34*a53);
-  a74=(a74-a53);
-  a34=(a34*a37);
-  a74=(a74-a34);
-  a28=(a28*a16);
-  a74=(a74-a28);
-  a72=(a72*a16);
-  a74=(a74-a72);
-  a74=(a02*a74);
-  a48=(a48-a74);
-  a48=(a48/a41);
-  if (res[0]!=0) res[0][1]=a48;
-  a48=(a07/a41);
-  a74=(a01*a51);
-  a71=(a01*a71);
-  a74=(a74+a71);
-  a56=(a56*a65);
-  a74=(a74+a56);
-  a56=(a31*a55);
-  a74=(a74+a56);
-  a55=(a26*a55);
-  a74=(a74+a55);
-  a01=(a01*a16);
-  a55=(a01*a31);
-  a74=(a74-a55);
-  a01=(a01*a26);
-  a74=(a74-a01);
-  a67=(a00*a67);
-  a74=(a74-a67);
-  a52=(a52*a27);
-  a74=(a74-a52);
-  a31=(a31*a73);
-  a74=(a74-a31);
-  a26=(a26*a73);
-  a74=(a74-a26);
-  a48=(a48*a74);
-  if (res[0]!=0) res[0][2]=a48;
-  a06=(a04*a06);
-  a48=(a06*a16);
-  a30=(a05*a30);
-  a48=(a48+a30);
-  a68=(a68*a70);
-  a48=(a48+a68);
-  a70=(a70*a33);
-  a48=(a48+a70);
-  a47=(a47*a04);
-  a48=(a48-a47);
-  a25=(a25*a00);
-  a69=(a25*a69);
-  a48=(a48-a69);
-  a06=(a06*a51);
-  a48=(a48-a06);
-  a24=(a24*a73);
-  a05=(a24*a05);
-  a48=(a48-a05);
-  a07=(a07*a48);
-  a48=(a57*a39);
-  a59=(a59+a48);
-  a48=(a39*a64);
-  a59=(a59+a48);
-  a63=(a63*a16);
-  a59=(a59+a63);
-  a36=(a36*a16);
-  a59=(a59+a36);
-  a36=(a29*a39);
-  a59=(a59-a36);
-  a39=(a40*a39);
-  a59=(a59-a39);
-  a46=(a16*a46);
-  a59=(a59-a46);
-  a44=(a16*a44);
-  a59=(a59-a44);
-  a08=(a08*a59);
-  a07=(a07+a08);
-  a08=(a25*a38);
-  a59=(a08*a16);
-  a62=(a62+a59);
-  a59=(a25*a45);
-  a44=(a59*a16);
-  a62=(a62+a44);
-  a38=(a24*a38);
-  a62=(a62+a38);
-  a45=(a24*a45);
-  a62=(a62+a45);
-  a45=(a25*a32);
-  a38=(a45*a16);
-  a62=(a62-a38);
-  a25=(a25*a35);
-  a16=(a25*a16);
-  a62=(a62-a16);
-  a32=(a24*a32);
-  a62=(a62-a32);
-  a24=(a24*a35);
-  a62=(a62-a24);
-  a02=(a02*a62);
-  a07=(a07+a02);
-  a57=(a57+a45);
-  a57=(a57+a25);
-  a57=(a57+a64);
-  a57=(a57-a29);
-  a57=(a57-a40);
-  a57=(a57-a08);
-  a57=(a57-a59);
-  a66=(a66*a57);
-  a07=(a07+a66);
-  a07=(a07/a41);
-  if (res[1]!=0) res[1][0]=a07;
-  if (res[2]!=0) res[2][0]=a58;
-  if (res[3]!=0) res[3][0]=a61;
-  a15=(-a15);
-  if (res[4]!=0) res[4][0]=a15;
-  a14=(-a14);
-  if (res[4]!=0) res[4][1]=a14;
-  if (res[5]!=0) res[5][0]=a60;
-  a13=(a13+a22);
-  if (res[5]!=0) res[5][1]=a13;
-  a49=(a50*a49);
-  a17=cos(a17);
-  a11=(a11*a17);
-  a11=(a49-a11);
-  if (res[5]!=0) res[5][2]=a11;
-  a12=sin(a12);
-  a50=(a50*a12);
-  a13=(a13-a50);
-  a18=(a18+a13);
-  if (res[5]!=0) res[5][3]=a18;
-  a18=arg[0]? arg[0][9] : 0;
-  a18=(a18-a19);
-  a19=cos(a18);
-  a19=(a42*a19);
-  a19=(a49-a19);
-  a50=cos(a10);
-  a50=(a09*a50);
-  a50=(a19+a50);
-  if (res[5]!=0) res[5][4]=a50;
-  a18=sin(a18);
-  a42=(a42*a18);
-  a42=(a13+a42);
+  a07=(a07-a43);
+  a43=(a05*a08);
+  a44=(a25-a43);
+  a45=(a25*a44);
+  a46=(a32-a23);
+  a47=(a46*a43);
+  a48=(a14*a47);
+  a45=(a45+a48);
+  a48=(a25*a12);
   a10=sin(a10);
-  a09=(a09*a10);
-  a09=(a42+a09);
-  if (res[5]!=0) res[5][5]=a09;
-  if (res[5]!=0) res[5][6]=a19;
-  if (res[5]!=0) res[5][7]=a42;
-  if (res[5]!=0) res[5][8]=a49;
-  if (res[5]!=0) res[5][9]=a13;
+  a10=(a13*a10);
+  a49=(a48+a10);
+  a50=(a14*a49);
+  a40=(a37-a40);
+  a51=(a25*a40);
+  a50=(a50+a51);
+  a45=(a45-a50);
+  a45=(a14*a45);
+  a49=(a25*a49);
+  a40=(a14*a40);
+  a49=(a49-a40);
+  a49=(a46*a49);
+  a49=(a50+a49);
+  a49=(a49*a14);
+  a45=(a45+a49);
+  a44=(a14*a44);
+  a47=(a25*a47);
+  a44=(a44-a47);
+  a44=(a25*a44);
+  a45=(a45-a44);
+  a50=(a50*a46);
+  a50=(a50*a25);
+  a45=(a45-a50);
+  a07=(a07/a45);
+  a50=(-a07);
+  if (res[0]!=0) res[0][0]=a50;
+  a50=(a43*a06);
+  a46=(a37*a06);
+  a50=(a50+a46);
+  a46=(a25*a23);
+  a44=(a25*a32);
+  a47=(a46-a44);
+  a49=(a50*a47);
+  a40=(a25*a43);
+  a51=(a36*a40);
+  a49=(a49-a51);
+  a51=(a43*a46);
+  a52=(a43*a44);
+  a51=(a51-a52);
+  a52=(a42*a51);
+  a49=(a49-a52);
+  a49=(a49/a45);
+  if (res[0]!=0) res[0][1]=a49;
+  a52=(a36/a45);
+  a41=(a43+a41);
+  a41=(a41+a39);
+  a39=(a37*a16);
+  a41=(a41-a39);
+  a39=(a37*a26);
+  a41=(a41-a39);
+  a52=(a52*a41);
+  if (res[0]!=0) res[0][2]=a52;
+  a39=(a14*a43);
+  a36=(a36*a39);
+  a53=(a23*a14);
+  a54=(a53*a43);
+  a55=(a32*a14);
+  a43=(a43*a55);
+  a54=(a54-a43);
+  a42=(a42*a54);
+  a36=(a36+a42);
+  a42=(a55-a53);
+  a50=(a50*a42);
+  a36=(a36+a50);
+  a36=(a36/a45);
+  if (res[0]!=0) res[0][3]=a36;
+  a50=(a38-a28);
+  a50=(a50/a45);
+  a43=(-a50);
+  if (res[1]!=0) res[1][0]=a43;
+  a43=(a40-a47);
+  a43=(a43/a45);
+  if (res[1]!=0) res[1][1]=a43;
+  a56=(a41/a45);
+  a57=(-a56);
+  if (res[1]!=0) res[1][2]=a57;
+  a57=(a39+a42);
+  a57=(a57/a45);
+  a58=(-a57);
+  if (res[1]!=0) res[1][3]=a58;
+  a58=(a48*a24);
+  a59=(a25*a26);
+  a59=(a12*a59);
+  a60=(a23*a59);
+  a58=(a58+a60);
+  a24=(a10*a24);
+  a58=(a58+a24);
+  a27=(a10*a27);
+  a58=(a58+a27);
+  a59=(a32*a59);
+  a58=(a58-a59);
+  a48=(a48*a33);
+  a58=(a58-a48);
+  a33=(a10*a33);
+  a58=(a58-a33);
+  a34=(a10*a34);
+  a58=(a58-a34);
+  a34=(-a04);
+  a33=sin(a34);
+  a33=(a08*a33);
+  a48=(a33+a12);
+  a28=(a28*a48);
+  a28=(a58-a28);
+  a28=(a28/a45);
+  a59=(-a28);
+  if (res[1]!=0) res[1][4]=a59;
+  a59=(a10*a46);
+  a54=(a54+a59);
+  a59=(a23*a12);
+  a27=(a16*a59);
+  a54=(a54+a27);
+  a59=(a26*a59);
+  a54=(a54+a59);
+  a59=(a37*a55);
+  a54=(a54+a59);
+  a59=(a53*a37);
+  a54=(a54-a59);
+  a59=(a10*a44);
+  a54=(a54-a59);
+  a32=(a32*a12);
+  a16=(a16*a32);
+  a54=(a54-a16);
+  a26=(a26*a32);
+  a54=(a54-a26);
+  a47=(a47*a48);
+  a47=(a54-a47);
+  a47=(a47/a45);
+  if (res[1]!=0) res[1][5]=a47;
+  a26=0.;
+  if (res[1]!=0) res[1][6]=a26;
+  a55=(a10*a55);
+  a51=(a51+a55);
+  a44=(a44*a37);
+  a51=(a51+a44);
+  a53=(a53*a10);
+  a51=(a51-a53);
+  a37=(a37*a46);
+  a51=(a51-a37);
+  a42=(a42*a48);
+  a42=(a51-a42);
+  a42=(a42/a45);
+  if (res[1]!=0) res[1][7]=a42;
+  if (res[1]!=0) res[1][8]=a26;
+  if (res[1]!=0) res[1][9]=a26;
+  if (res[1]!=0) res[1][10]=a26;
+  if (res[1]!=0) res[1][11]=a26;
+  a22=(-a22);
+  a48=sin(a22);
+  a48=(a17*a48);
+  a48=(a12+a48);
+  a30=(-a30);
+  a37=sin(a30);
+  a37=(a29*a37);
+  a48=(a48-a37);
+  a38=(a38*a48);
+  a58=(a58-a38);
+  a58=(a58/a45);
+  a38=(-a58);
+  if (res[1]!=0) res[1][12]=a38;
+  a40=(a40*a48);
+  a54=(a54-a40);
+  a54=(a54/a45);
+  if (res[1]!=0) res[1][13]=a54;
+  a40=(a48/a45);
+  a41=(a41*a40);
+  if (res[1]!=0) res[1][14]=a41;
+  a39=(a39*a48);
+  a39=(a39+a51);
+  a39=(a39/a45);
+  if (res[1]!=0) res[1][15]=a39;
+  a45=arg[0]? arg[0][8] : 0;
+  a51=arg[5]? arg[5][0] : 0;
+  a40=arg[0]? arg[0][6] : 0;
+  a18=(a21-a18);
+  a40=(a40-a18);
+  a40=(a40-a04);
+  a38=arg[0]? arg[0][7] : 0;
+  a38=(a40-a38);
+  a37=arg[3]? arg[3][0] : 0;
+  a38=(a38*a37);
+  a51=(a51+a38);
+  a38=casadi_fmax(a26,a51);
+  a45=(a45?a38:0);
+  a38=arg[0]? arg[0][9] : 0;
+  a38=(a38?a51:0);
+  a45=(a45+a38);
+  if (res[2]!=0) res[2][0]=a45;
+  if (res[3]!=0) res[3][0]=a15;
+  if (res[4]!=0) res[4][0]=a34;
+  a34=(-a09);
+  if (res[4]!=0) res[4][1]=a34;
+  if (res[4]!=0) res[4][2]=a22;
+  if (res[4]!=0) res[4][3]=a30;
+  if (res[5]!=0) res[5][0]=a40;
+  if (res[6]!=0) res[6][0]=a26;
+  a01=(a01+a12);
+  if (res[6]!=0) res[6][1]=a01;
+  a05=(a08*a05);
+  a09=cos(a09);
+  a09=(a13*a09);
+  a09=(a05-a09);
+  if (res[6]!=0) res[6][2]=a09;
+  a04=sin(a04);
+  a08=(a08*a04);
+  a01=(a01-a08);
+  a19=(a19+a01);
+  if (res[6]!=0) res[6][3]=a19;
+  a19=arg[0]? arg[0][10] : 0;
+  a08=(a19-a21);
+  a04=cos(a08);
+  a04=(a29*a04);
+  a04=(a05-a04);
+  a40=cos(a18);
+  a40=(a17*a40);
+  a40=(a04+a40);
+  if (res[6]!=0) res[6][4]=a40;
+  a08=sin(a08);
+  a08=(a29*a08);
+  a08=(a01+a08);
+  a18=sin(a18);
+  a17=(a17*a18);
+  a17=(a08+a17);
+  if (res[6]!=0) res[6][5]=a17;
+  if (res[6]!=0) res[6][6]=a04;
+  if (res[6]!=0) res[6][7]=a08;
+  if (res[6]!=0) res[6][8]=a05;
+  if (res[6]!=0) res[6][9]=a01;
+  a01=3.1415926535897931e+00;
+  a01=(a01+a03);
+  a01=(a01-a00);
+  if (res[7]!=0) res[7][0]=a01;
+  a21=(a21+a19);
+  a21=(-a21);
+  if (res[7]!=0) res[7][1]=a21;
+  if (res[8]!=0) res[8][0]=a26;
+  a21=1.;
+  if (res[8]!=0) res[8][1]=a21;
+  a19=(-a05);
+  if (res[8]!=0) res[8][2]=a19;
+  if (res[8]!=0) res[8][3]=a26;
+  a19=(-a14);
+  if (res[8]!=0) res[8][4]=a19;
+  if (res[8]!=0) res[8][5]=a25;
+  a01=(a12*a25);
+  a01=(a01+a10);
+  a10=(a01*a14);
+  a13=(a13*a11);
+  a11=(a12*a14);
+  a11=(a13-a11);
+  a00=(a11*a25);
+  a10=(a10+a00);
+  a10=(-a10);
+  if (res[8]!=0) res[8][6]=a10;
+  if (res[8]!=0) res[8][7]=a26;
+  if (res[8]!=0) res[8][8]=a26;
+  if (res[8]!=0) res[8][9]=a21;
+  if (res[8]!=0) res[8][10]=a26;
+  a10=(a31*a29);
+  a00=(a10-a23);
+  if (res[8]!=0) res[8][11]=a00;
+  a00=-1.;
+  if (res[8]!=0) res[8][12]=a00;
+  if (res[8]!=0) res[8][13]=a26;
+  a33=(a12+a33);
+  a33=(-a33);
+  if (res[8]!=0) res[8][14]=a33;
+  if (res[8]!=0) res[8][15]=a26;
+  a33=(-a25);
+  if (res[8]!=0) res[8][16]=a33;
+  if (res[8]!=0) res[8][17]=a19;
+  a11=(a11*a14);
+  a01=(a01*a25);
+  a11=(a11-a01);
+  if (res[8]!=0) res[8][18]=a11;
+  if (res[8]!=0) res[8][19]=a26;
+  if (res[8]!=0) res[8][20]=a00;
+  if (res[8]!=0) res[8][21]=a26;
+  if (res[8]!=0) res[8][22]=a26;
+  a48=(-a48);
+  if (res[8]!=0) res[8][23]=a48;
+  if (res[9]!=0) res[9][0]=a26;
+  a48=arg[0]? arg[0][11] : 0;
+  if (res[9]!=0) res[9][1]=a48;
+  a13=(a13*a06);
+  a13=(a45-a13);
+  a05=(a05*a06);
+  a13=(a13-a05);
+  if (res[9]!=0) res[9][2]=a13;
+  a31=(a31*a35);
+  a31=(a31*a29);
+  a29=arg[0]? arg[0][12] : 0;
+  a45=(a45+a29);
+  a23=(a23-a10);
+  a06=(a06*a23);
+  a45=(a45+a06);
+  a31=(a31-a45);
+  if (res[9]!=0) res[9][3]=a31;
+  a02=casadi_fabs(a02);
+  a02=(a02<=a21);
+  a02=(!a02);
+  a02=(a02?a21:0);
+  a20=casadi_fabs(a20);
+  a20=(a20<=a21);
+  a20=(!a20);
+  a31=2.;
+  a20=(a20?a31:0);
+  a02=(a02+a20);
+  a20=64.;
+  a14=casadi_fabs(a14);
+  a12=(a12*a14);
+  a09=(a09-a12);
+  a26=(a26<=a09);
+  a26=(a26?a21:0);
+  a26=(a21-a26);
+  a20=(a20*a26);
+  a02=(a02+a20);
+  a20=128.;
+  a39=casadi_fabs(a39);
+  a26=casadi_inf;
+  a39=(a39<a26);
+  a41=casadi_fabs(a41);
+  a41=(a41<a26);
+  a54=casadi_fabs(a54);
+  a54=(a54<a26);
+  a58=casadi_fabs(a58);
+  a58=(a58<a26);
+  a42=casadi_fabs(a42);
+  a42=(a42<a26);
+  a47=casadi_fabs(a47);
+  a47=(a47<a26);
+  a28=casadi_fabs(a28);
+  a28=(a28<a26);
+  a57=casadi_fabs(a57);
+  a57=(a57<a26);
+  a56=casadi_fabs(a56);
+  a56=(a56<a26);
+  a43=casadi_fabs(a43);
+  a43=(a43<a26);
+  a50=casadi_fabs(a50);
+  a50=(a50<a26);
+  a36=casadi_fabs(a36);
+  a36=(a36<a26);
+  a52=casadi_fabs(a52);
+  a52=(a52<a26);
+  a49=casadi_fabs(a49);
+  a49=(a49<a26);
+  a07=casadi_fabs(a07);
+  a07=(a07<a26);
+  a07=(a07?a21:0);
+  a49=(a49?a07:0);
+  a52=(a52?a49:0);
+  a36=(a36?a52:0);
+  a50=(a50?a36:0);
+  a43=(a43?a50:0);
+  a56=(a56?a43:0);
+  a57=(a57?a56:0);
+  a28=(a28?a57:0);
+  a47=(a47?a28:0);
+  a42=(a42?a47:0);
+  a58=(a58?a42:0);
+  a54=(a54?a58:0);
+  a41=(a41?a54:0);
+  a39=(a39?a41:0);
+  a21=(a21-a39);
+  a20=(a20*a21);
+  a02=(a02+a20);
+  if (res[10]!=0) res[10][0]=a02;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f22(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f23(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_checkout(void) {
+CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_B_release(int mem) {
+CASADI_SYMBOL_EXPORT void step_phase_B_bogie_forward_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_B_incref(void) {
+CASADI_SYMBOL_EXPORT void step_phase_B_bogie_forward_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_B_decref(void) {
+CASADI_SYMBOL_EXPORT void step_phase_B_bogie_forward_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_B_n_in(void) { return 8;}
+CASADI_SYMBOL_EXPORT casadi_int step_phase_B_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_B_n_out(void) { return 6;}
+CASADI_SYMBOL_EXPORT casadi_int step_phase_B_bogie_forward_n_out(void) { return 11;}
 
-CASADI_SYMBOL_EXPORT casadi_real step_rows_B_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real step_phase_B_bogie_forward_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_B_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* step_phase_B_bogie_forward_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
-    case 2: return "h";
-    case 3: return "angles";
-    case 4: return "M_k0";
-    case 5: return "spring";
-    case 6: return "loads";
-    case 7: return "T";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_B_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* step_phase_B_bogie_forward_name_out(casadi_int i) {
   switch (i) {
-    case 0: return "N";
-    case 1: return "T_pressed";
+    case 0: return "q0";
+    case 1: return "J";
     case 2: return "M_k";
-    case 3: return "psi";
-    case 4: return "s";
-    case 5: return "points";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s5;
+    case 0: return casadi_s21;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
-    case 3: return casadi_s1;
+    case 3: return casadi_s4;
     case 4: return casadi_s3;
-    case 5: return casadi_s1;
-    case 6: return casadi_s1;
-    case 7: return casadi_s1;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s1;
-    case 1: return casadi_s3;
+    case 0: return casadi_s2;
+    case 1: return casadi_s25;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
-    case 4: return casadi_s4;
-    case 5: return casadi_s5;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
+    case 6: return casadi_s5;
+    case 7: return casadi_s4;
+    case 8: return casadi_s6;
+    case 9: return casadi_s2;
+    case 10: return casadi_s3;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8;
-  if (sz_res) *sz_res = 6;
+CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 11;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 11*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* map4096_step_rows_B:(c[10x4096],geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real* *res1;
-  const casadi_real* *arg1;
-  arg1 = arg+8;
-  for (i=0; i<8; ++i) arg1[i]=arg[i];
-  res1 = res+6;
-  for (i=0; i<6; ++i) res1[i]=res[i];
-  for (i=0; i<4096; ++i) {
-    if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=10;
-    if (arg1[1]) arg1[1]+=7;
-    if (arg1[2]) arg1[2]+=3;
-    if (arg1[3]) arg1[3]+=3;
-    if (arg1[4]) arg1[4]+=1;
-    if (arg1[5]) arg1[5]+=3;
-    if (arg1[6]) arg1[6]+=3;
-    if (arg1[7]) arg1[7]+=3;
-    if (res1[0]) res1[0]+=3;
-    if (res1[1]) res1[1]+=1;
-    if (res1[2]) res1[2]+=1;
-    if (res1[3]) res1[3]+=1;
-    if (res1[4]) res1[4]+=2;
-    if (res1[5]) res1[5]+=10;
-  }
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int map4096_step_rows_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f23(arg, res, iw, w, mem);
-}
-
-CASADI_SYMBOL_EXPORT int map4096_step_rows_B_checkout(void) {
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT void map4096_step_rows_B_release(int mem) {
-}
-
-CASADI_SYMBOL_EXPORT void map4096_step_rows_B_incref(void) {
-}
-
-CASADI_SYMBOL_EXPORT void map4096_step_rows_B_decref(void) {
-}
-
-CASADI_SYMBOL_EXPORT casadi_int map4096_step_rows_B_n_in(void) { return 8;}
-
-CASADI_SYMBOL_EXPORT casadi_int map4096_step_rows_B_n_out(void) { return 6;}
-
-CASADI_SYMBOL_EXPORT casadi_real map4096_step_rows_B_default_in(casadi_int i) {
-  switch (i) {
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* map4096_step_rows_B_name_in(casadi_int i) {
-  switch (i) {
-    case 0: return "c";
-    case 1: return "geom";
-    case 2: return "h";
-    case 3: return "angles";
-    case 4: return "M_k0";
-    case 5: return "spring";
-    case 6: return "loads";
-    case 7: return "T";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* map4096_step_rows_B_name_out(casadi_int i) {
-  switch (i) {
-    case 0: return "N";
-    case 1: return "T_pressed";
-    case 2: return "M_k";
-    case 3: return "psi";
-    case 4: return "s";
-    case 5: return "points";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_rows_B_sparsity_in(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s24;
-    case 1: return casadi_s9;
-    case 2: return casadi_s10;
-    case 3: return casadi_s10;
-    case 4: return casadi_s12;
-    case 5: return casadi_s10;
-    case 6: return casadi_s10;
-    case 7: return casadi_s10;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_rows_B_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s10;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s25;
-    case 5: return casadi_s24;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT int map4096_step_rows_B_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 16;
-  if (sz_res) *sz_res = 12;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 76;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int map4096_step_rows_B_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 12*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 76*sizeof(casadi_real);
-  return 0;
-}
-
-/* map128_step_rows_B:(c[10x128],geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+/* map4096_step_phase_B_bogie_forward:(c[13x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
 static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
-  arg1 = arg+8;
-  for (i=0; i<8; ++i) arg1[i]=arg[i];
-  res1 = res+6;
-  for (i=0; i<6; ++i) res1[i]=res[i];
-  for (i=0; i<128; ++i) {
-    if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=10;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+11;
+  for (i=0; i<11; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=13;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
-    if (arg1[3]) arg1[3]+=3;
+    if (arg1[3]) arg1[3]+=2;
     if (arg1[4]) arg1[4]+=1;
-    if (arg1[5]) arg1[5]+=3;
-    if (arg1[6]) arg1[6]+=3;
-    if (arg1[7]) arg1[7]+=3;
-    if (res1[0]) res1[0]+=3;
-    if (res1[1]) res1[1]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=16;
     if (res1[2]) res1[2]+=1;
     if (res1[3]) res1[3]+=1;
-    if (res1[4]) res1[4]+=2;
-    if (res1[5]) res1[5]+=10;
+    if (res1[4]) res1[4]+=4;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=10;
+    if (res1[7]) res1[7]+=2;
+    if (res1[8]) res1[8]+=24;
+    if (res1[9]) res1[9]+=4;
+    if (res1[10]) res1[10]+=1;
   }
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int map128_step_rows_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f24(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int map128_step_rows_B_checkout(void) {
+CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void map128_step_rows_B_release(int mem) {
+CASADI_SYMBOL_EXPORT void map4096_step_phase_B_bogie_forward_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void map128_step_rows_B_incref(void) {
+CASADI_SYMBOL_EXPORT void map4096_step_phase_B_bogie_forward_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void map128_step_rows_B_decref(void) {
+CASADI_SYMBOL_EXPORT void map4096_step_phase_B_bogie_forward_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int map128_step_rows_B_n_in(void) { return 8;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_B_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map128_step_rows_B_n_out(void) { return 6;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_B_bogie_forward_n_out(void) { return 11;}
 
-CASADI_SYMBOL_EXPORT casadi_real map128_step_rows_B_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map4096_step_phase_B_bogie_forward_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* map128_step_rows_B_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_step_phase_B_bogie_forward_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
-    case 2: return "h";
-    case 3: return "angles";
-    case 4: return "M_k0";
-    case 5: return "spring";
-    case 6: return "loads";
-    case 7: return "T";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* map128_step_rows_B_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_step_phase_B_bogie_forward_name_out(casadi_int i) {
   switch (i) {
-    case 0: return "N";
-    case 1: return "T_pressed";
+    case 0: return "q0";
+    case 1: return "J";
     case 2: return "M_k";
-    case 3: return "psi";
-    case 4: return "s";
-    case 5: return "points";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* map128_step_rows_B_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s26;
-    case 1: return casadi_s14;
-    case 2: return casadi_s15;
-    case 3: return casadi_s15;
-    case 4: return casadi_s17;
-    case 5: return casadi_s15;
-    case 6: return casadi_s15;
-    case 7: return casadi_s15;
+    case 0: return casadi_s22;
+    case 1: return casadi_s9;
+    case 2: return casadi_s10;
+    case 3: return casadi_s27;
+    case 4: return casadi_s12;
+    case 5: return casadi_s12;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* map128_step_rows_B_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s17;
-    case 2: return casadi_s17;
-    case 3: return casadi_s17;
-    case 4: return casadi_s27;
-    case 5: return casadi_s26;
+    case 0: return casadi_s11;
+    case 1: return casadi_s28;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s11;
+    case 5: return casadi_s12;
+    case 6: return casadi_s29;
+    case 7: return casadi_s27;
+    case 8: return casadi_s30;
+    case 9: return casadi_s11;
+    case 10: return casadi_s12;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int map128_step_rows_B_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 16;
-  if (sz_res) *sz_res = 12;
+CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 22;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 76;
+  if (sz_w) *sz_w = 61;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int map128_step_rows_B_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 12*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 76*sizeof(casadi_real);
+  if (sz_w) *sz_w = 61*sizeof(casadi_real);
   return 0;
 }
 
-/* step_rows_B_consts:(geom[7],spring[3],loads[3])->(c[10]) */
+/* map128_step_phase_B_bogie_forward:(c[13x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
 static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a0, a1, a2, a3, a4, a5, a6;
-  a0=arg[0]? arg[0][0] : 0;
-  a1=arg[0]? arg[0][1] : 0;
-  a2=arg[0]? arg[0][5] : 0;
-  a3=cos(a2);
-  a3=(a1*a3);
-  a0=(a0-a3);
-  a3=casadi_sq(a0);
-  a2=sin(a2);
-  a4=casadi_sq(a2);
-  a5=casadi_sq(a1);
-  a4=(a4*a5);
-  a3=(a3+a4);
-  a3=sqrt(a3);
-  if (res[0]!=0) res[0][0]=a3;
-  a2=(a2*a1);
-  a2=(-a2);
-  a2=atan2(a2,a0);
-  if (res[0]!=0) res[0][1]=a2;
-  a2=arg[0]? arg[0][2] : 0;
-  a0=arg[0]? arg[0][3] : 0;
-  a1=arg[0]? arg[0][6] : 0;
-  a3=cos(a1);
-  a3=(a0*a3);
-  a2=(a2-a3);
-  a3=casadi_sq(a2);
-  a4=sin(a1);
-  a5=casadi_sq(a4);
-  a6=casadi_sq(a0);
-  a5=(a5*a6);
-  a3=(a3+a5);
-  a3=sqrt(a3);
-  if (res[0]!=0) res[0][2]=a3;
-  a4=(a4*a0);
-  a4=atan2(a4,a2);
-  if (res[0]!=0) res[0][3]=a4;
-  a2=-3.1415926535897931e+00;
-  a2=(a1+a2);
-  if (res[0]!=0) res[0][4]=a2;
-  a2=0.;
-  a0=arg[1]? arg[1][2] : 0;
-  a2=(a2<a0);
-  if (res[0]!=0) res[0][5]=a2;
-  a2=(!a2);
-  if (res[0]!=0) res[0][6]=a2;
-  a2=arg[2]? arg[2][0] : 0;
-  a0=arg[2]? arg[2][2] : 0;
-  a2=(a2*a0);
-  if (res[0]!=0) res[0][7]=a2;
-  a2=3.;
-  a0=arg[2]? arg[2][1] : 0;
-  a2=(a2*a0);
-  if (res[0]!=0) res[0][8]=a2;
-  a4=(a4+a1);
-  if (res[0]!=0) res[0][9]=a4;
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+11;
+  for (i=0; i<11; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=13;
+    if (arg1[1]) arg1[1]+=7;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=2;
+    if (arg1[4]) arg1[4]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=16;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=4;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=10;
+    if (res1[7]) res1[7]+=2;
+    if (res1[8]) res1[8]+=24;
+    if (res1[9]) res1[9]+=4;
+    if (res1[10]) res1[10]+=1;
+  }
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f25(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_consts_checkout(void) {
+CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_B_consts_release(int mem) {
+CASADI_SYMBOL_EXPORT void map128_step_phase_B_bogie_forward_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_B_consts_incref(void) {
+CASADI_SYMBOL_EXPORT void map128_step_phase_B_bogie_forward_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_B_consts_decref(void) {
+CASADI_SYMBOL_EXPORT void map128_step_phase_B_bogie_forward_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_B_consts_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_B_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_B_consts_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_B_bogie_forward_n_out(void) { return 11;}
 
-CASADI_SYMBOL_EXPORT casadi_real step_rows_B_consts_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map128_step_phase_B_bogie_forward_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_B_consts_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_step_phase_B_bogie_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_step_phase_B_bogie_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "q0";
+    case 1: return "J";
+    case 2: return "M_k";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_bogie_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s23;
+    case 1: return casadi_s14;
+    case 2: return casadi_s15;
+    case 3: return casadi_s32;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_bogie_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s16;
+    case 1: return casadi_s33;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s16;
+    case 5: return casadi_s17;
+    case 6: return casadi_s34;
+    case 7: return casadi_s32;
+    case 8: return casadi_s35;
+    case 9: return casadi_s16;
+    case 10: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 22;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 61;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 61*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_phase_B_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[13]) */
+static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=arg[0]? arg[0][0] : 0;
+  a01=arg[0]? arg[0][1] : 0;
+  a02=arg[0]? arg[0][5] : 0;
+  a03=cos(a02);
+  a03=(a01*a03);
+  a03=(a00-a03);
+  a04=casadi_sq(a03);
+  a05=sin(a02);
+  a06=casadi_sq(a05);
+  a07=casadi_sq(a01);
+  a06=(a06*a07);
+  a04=(a04+a06);
+  a04=sqrt(a04);
+  if (res[0]!=0) res[0][0]=a04;
+  a05=(a05*a01);
+  a05=(-a05);
+  a05=atan2(a05,a03);
+  if (res[0]!=0) res[0][1]=a05;
+  a05=arg[0]? arg[0][2] : 0;
+  a03=arg[0]? arg[0][3] : 0;
+  a04=arg[0]? arg[0][6] : 0;
+  a06=cos(a04);
+  a06=(a03*a06);
+  a06=(a05-a06);
+  a07=casadi_sq(a06);
+  a08=sin(a04);
+  a09=casadi_sq(a08);
+  a10=casadi_sq(a03);
+  a09=(a09*a10);
+  a07=(a07+a09);
+  a07=sqrt(a07);
+  if (res[0]!=0) res[0][2]=a07;
+  a08=(a08*a03);
+  a08=atan2(a08,a06);
+  if (res[0]!=0) res[0][3]=a08;
+  a06=arg[1]? arg[1][0] : 0;
+  a07=arg[1]? arg[1][2] : 0;
+  a09=(a06*a07);
+  if (res[0]!=0) res[0][4]=a09;
+  a09=3.;
+  a10=arg[1]? arg[1][1] : 0;
+  a11=(a09*a10);
+  a11=(a06+a11);
+  if (res[0]!=0) res[0][5]=a11;
+  a11=-3.1415926535897931e+00;
+  a12=(a04+a11);
+  if (res[0]!=0) res[0][6]=a12;
+  a11=(a04+a11);
+  a12=sin(a02);
+  a12=(a12*a01);
+  a12=(-a12);
+  a13=cos(a02);
+  a13=(a01*a13);
+  a00=(a00-a13);
+  a12=atan2(a12,a00);
+  a02=(a12-a02);
+  a02=sin(a02);
+  a01=(a01*a02);
+  a02=cos(a04);
+  a02=(a03*a02);
+  a05=(a05-a02);
+  a02=casadi_sq(a05);
+  a00=sin(a04);
+  a13=casadi_sq(a00);
+  a14=casadi_sq(a03);
+  a13=(a13*a14);
+  a02=(a02+a13);
+  a02=sqrt(a02);
+  a01=(a01/a02);
+  a01=asin(a01);
+  a00=(a00*a03);
+  a00=atan2(a00,a05);
+  a01=(a01-a00);
+  a11=(a11-a01);
+  a11=(a11-a12);
+  if (res[0]!=0) res[0][7]=a11;
+  a11=0.;
+  a12=arg[2]? arg[2][1] : 0;
+  a11=(a11<a12);
+  if (res[0]!=0) res[0][8]=a11;
+  a11=(!a11);
+  if (res[0]!=0) res[0][9]=a11;
+  a08=(a08+a04);
+  if (res[0]!=0) res[0][10]=a08;
+  a09=(a09*a10);
+  a09=(a06+a09);
+  if (res[0]!=0) res[0][11]=a09;
+  a06=(a06*a07);
+  if (res[0]!=0) res[0][12]=a06;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f26(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_B_bogie_forward_consts_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_B_bogie_forward_consts_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_B_bogie_forward_consts_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_B_bogie_forward_consts_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_B_bogie_forward_consts_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_phase_B_bogie_forward_consts_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_B_bogie_forward_consts_name_in(casadi_int i) {
   switch (i) {
     case 0: return "geom";
-    case 1: return "spring";
-    case 2: return "loads";
+    case 1: return "loads";
+    case 2: return "spring";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_B_consts_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* step_phase_B_bogie_forward_consts_name_out(casadi_int i) {
   switch (i) {
     case 0: return "c";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_consts_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_consts_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
-    case 2: return casadi_s1;
+    case 2: return casadi_s4;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_B_consts_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s5;
+    case 0: return casadi_s21;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -6747,7 +6854,7 @@ CASADI_SYMBOL_EXPORT int step_rows_B_consts_work(casadi_int *sz_arg, casadi_int*
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_B_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -6755,1165 +6862,1075 @@ CASADI_SYMBOL_EXPORT int step_rows_B_consts_work_bytes(casadi_int *sz_arg, casad
   return 0;
 }
 
-/* step_rows_C:(c[10],geom[7],h[3],angles[3],M_k0,spring[3],loads[3],T[3])->(N[3],T_pressed,M_k,psi,s[2],points[10]) */
-static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_phase_C_bogie_forward:(c[35],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
   casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
-  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
-  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
-  a00=arg[3]? arg[3][0] : 0;
-  a01=sin(a00);
-  a02=arg[7]? arg[7][0] : 0;
-  a03=(a01*a02);
-  a04=arg[0]? arg[0][1] : 0;
-  a05=arg[2]? arg[2][0] : 0;
-  a06=arg[2]? arg[2][1] : 0;
-  a07=(a05-a06);
+  casadi_real a48, a49, a50, a51, a52;
+  a00=arg[0]? arg[0][3] : 0;
+  a01=arg[1]? arg[1][4] : 0;
+  a02=arg[4]? arg[4][0] : 0;
+  a03=(a01<=a02);
+  a04=-1.5707963267948966e+00;
+  a04=(a03?a04:0);
+  a03=(!a03);
+  a05=(a01-a02);
+  a05=(a05/a01);
+  a05=acos(a05);
+  a05=(-a05);
+  a03=(a03?a05:0);
+  a04=(a04+a03);
+  a03=cos(a04);
+  a05=casadi_sq(a03);
+  a06=arg[1]? arg[1][2] : 0;
+  a07=arg[0]? arg[0][2] : 0;
   a08=arg[0]? arg[0][0] : 0;
-  a07=(a07/a08);
-  a08=asin(a07);
-  a04=(a04+a08);
-  a08=cos(a04);
-  a09=arg[1]? arg[1][0] : 0;
-  a10=(a08*a09);
-  a11=arg[1]? arg[1][4] : 0;
-  a12=(a01*a11);
-  a13=(a10-a12);
-  a14=(a03*a13);
-  a00=cos(a00);
-  a02=(a00*a02);
-  a15=(-a04);
-  a15=sin(a15);
-  a16=(a15*a09);
-  a17=(a00*a11);
-  a18=(a16+a17);
-  a19=(a02*a18);
-  a20=arg[3]? arg[3][1] : 0;
-  a21=cos(a20);
-  a22=arg[7]? arg[7][1] : 0;
-  a23=(a21*a22);
-  a24=(a21*a11);
-  a25=arg[1]? arg[1][5] : 0;
-  a26=(a25-a04);
-  a27=sin(a26);
+  a09=(a08-a02);
+  a10=arg[0]? arg[0][1] : 0;
+  a09=(a09/a10);
+  a10=asin(a09);
+  a11=(a07-a10);
+  a12=-3.1415926535897931e+00;
+  a11=(a11+a12);
+  a12=cos(a11);
+  a12=(a06*a12);
+  a13=(a05*a12);
+  a14=sin(a04);
+  a15=casadi_sq(a14);
+  a16=(a14*a15);
+  a17=(a01*a16);
+  a18=(a05*a01);
+  a19=(a18*a14);
+  a20=(a17+a19);
+  a20=(a13-a20);
+  a21=(a15*a12);
+  a20=(a20+a21);
+  a22=arg[1]? arg[1][6] : 0;
+  a22=(a11+a22);
+  a23=cos(a22);
+  a24=arg[1]? arg[1][3] : 0;
+  a25=(a23*a24);
+  a26=(a05*a25);
+  a20=(a20-a26);
+  a27=(a25*a15);
+  a20=(a20-a27);
+  a00=(a00*a20);
+  a27=arg[0]? arg[0][5] : 0;
+  a28=arg[0]? arg[0][4] : 0;
+  a29=(a28*a15);
+  a30=(a25*a29);
+  a31=(a05*a28);
+  a32=(a25*a31);
+  a30=(a30+a32);
+  a17=(a28*a17);
+  a30=(a30+a17);
+  a28=(a28*a19);
+  a30=(a30+a28);
+  a28=(a29*a12);
+  a30=(a30-a28);
+  a28=(a31*a12);
+  a30=(a30-a28);
+  a27=(a27*a30);
+  a00=(a00+a27);
+  a27=arg[0]? arg[0][6] : 0;
+  a30=arg[2]? arg[2][1] : 0;
+  a28=(a12-a25);
+  a30=(a30*a28);
+  a27=(a27+a30);
+  a28=arg[2]? arg[2][0] : 0;
+  a23=(a23*a28);
+  a23=(a23*a24);
+  a27=(a27-a23);
   a28=arg[1]? arg[1][1] : 0;
-  a29=(a27*a28);
-  a30=(a24+a29);
-  a31=(a23*a30);
-  a19=(a19+a31);
-  a31=arg[0]? arg[0][5] : 0;
-  a32=arg[4]? arg[4][0] : 0;
-  a33=arg[5]? arg[5][0] : 0;
-  a34=arg[0]? arg[0][4] : 0;
-  a25=(a04-a25);
-  a35=sin(a25);
-  a35=(a28*a35);
-  a06=(a35-a06);
-  a36=arg[2]? arg[2][2] : 0;
-  a06=(a06+a36);
-  a36=arg[0]? arg[0][2] : 0;
-  a06=(a06/a36);
-  a36=asin(a06);
-  a37=arg[0]? arg[0][3] : 0;
-  a38=(a36-a37);
-  a34=(a34-a38);
-  a34=(a34-a04);
-  a39=arg[5]? arg[5][1] : 0;
-  a39=(a34-a39);
-  a33=(a33*a39);
-  a32=(a32+a33);
-  a33=0.;
-  a39=casadi_fmax(a32,a33);
-  a31=(a31?a39:0);
-  a39=arg[0]? arg[0][6] : 0;
-  a39=(a39?a32:0);
-  a31=(a31+a39);
-  a19=(a19+a31);
-  a14=(a14-a19);
-  a20=sin(a20);
-  a22=(a20*a22);
-  a26=cos(a26);
-  a19=(a26*a28);
-  a39=(a20*a11);
-  a32=(a19-a39);
-  a40=(a22*a32);
-  a14=(a14+a40);
-  a40=arg[6]? arg[6][1] : 0;
-  a41=(a26*a40);
-  a41=(a41*a28);
-  a41=(a14+a41);
-  a42=(a08*a40);
-  a42=(a42*a09);
-  a41=(a41+a42);
-  a42=arg[3]? arg[3][2] : 0;
-  a43=cos(a42);
-  a44=casadi_sq(a43);
-  a45=(a43*a44);
-  a46=(a45*a39);
-  a42=sin(a42);
-  a47=casadi_sq(a42);
-  a48=(a39*a47);
-  a49=(a43*a48);
-  a50=(a46+a49);
-  a51=(a42*a47);
-  a52=(a24*a51);
-  a50=(a50-a52);
-  a53=(a44*a24);
-  a54=(a53*a42);
-  a50=(a50-a54);
-  a55=arg[1]? arg[1][2] : 0;
-  a37=(a37-a36);
-  a56=-3.1415926535897931e+00;
-  a37=(a37+a56);
-  a56=(-a37);
-  a56=sin(a56);
-  a56=(a55*a56);
-  a57=(a56*a20);
-  a58=(a44*a57);
-  a50=(a50+a58);
-  a58=cos(a37);
-  a58=(a55*a58);
-  a59=(a21*a58);
-  a60=(a44*a59);
-  a50=(a50+a60);
-  a60=(a57*a47);
-  a50=(a50+a60);
-  a60=(a47*a59);
-  a50=(a50+a60);
-  a60=arg[1]? arg[1][6] : 0;
-  a37=(a37+a60);
-  a60=(-a37);
-  a60=sin(a60);
-  a61=arg[1]? arg[1][3] : 0;
-  a60=(a60*a61);
-  a62=(a60*a20);
-  a63=(a44*a62);
-  a50=(a50-a63);
-  a37=cos(a37);
-  a63=(a37*a61);
-  a64=(a63*a21);
-  a65=(a44*a64);
-  a50=(a50-a65);
-  a65=(a62*a47);
-  a50=(a50-a65);
-  a65=(a64*a47);
-  a50=(a50-a65);
-  a41=(a41*a50);
-  a02=(a02+a23);
-  a23=(a02*a28);
-  a50=(a20*a27);
-  a65=(a50*a47);
-  a66=(a65*a56);
-  a67=(a50*a44);
-  a68=(a67*a56);
-  a66=(a66+a68);
-  a68=(a26*a21);
-  a69=(a68*a47);
-  a70=(a69*a56);
-  a66=(a66+a70);
-  a68=(a44*a68);
-  a70=(a68*a56);
-  a66=(a66+a70);
-  a70=(a26*a24);
-  a71=(a45*a70);
-  a66=(a66+a71);
-  a46=(a46*a27);
-  a66=(a66+a46);
-  a49=(a49*a27);
-  a66=(a66+a49);
-  a49=(a65*a60);
-  a66=(a66-a49);
-  a49=(a67*a60);
-  a66=(a66-a49);
-  a49=(a69*a60);
-  a66=(a66-a49);
-  a49=(a68*a60);
-  a66=(a66-a49);
-  a70=(a43*a70);
-  a70=(a70*a47);
-  a66=(a66+a70);
-  a23=(a23*a66);
-  a41=(a41+a23);
-  a03=(a03+a22);
-  a22=arg[6]? arg[6][0] : 0;
-  a03=(a03+a22);
-  a23=arg[0]? arg[0][7] : 0;
-  a03=(a03+a23);
-  a23=(a03*a28);
-  a66=(a63*a65);
-  a70=(a63*a67);
-  a66=(a66+a70);
-  a70=(a63*a69);
-  a66=(a66+a70);
-  a70=(a63*a68);
-  a66=(a66+a70);
-  a52=(a26*a52);
-  a66=(a66+a52);
-  a26=(a26*a54);
-  a66=(a66+a26);
-  a27=(a39*a27);
-  a26=(a51*a27);
-  a66=(a66+a26);
-  a65=(a65*a58);
-  a66=(a66-a65);
-  a67=(a67*a58);
-  a66=(a66-a67);
-  a67=(a69*a58);
-  a66=(a66-a67);
-  a67=(a68*a58);
-  a66=(a66-a67);
-  a27=(a44*a27);
-  a27=(a27*a42);
-  a66=(a66+a27);
-  a23=(a23*a66);
-  a41=(a41+a23);
-  a23=arg[0]? arg[0][8] : 0;
-  a23=(a31+a23);
-  a66=(a58-a63);
-  a66=(a40*a66);
-  a23=(a23+a66);
-  a37=(a37*a22);
-  a37=(a37*a61);
-  a23=(a23-a37);
-  a37=(a23*a28);
-  a50=(a50+a69);
-  a50=(a50+a68);
-  a37=(a37*a50);
-  a41=(a41+a37);
-  a37=(a21*a00);
-  a13=(a00*a13);
-  a18=(a01*a18);
-  a13=(a13+a18);
-  a18=(a43*a13);
-  a50=(a37-a18);
-  a68=(a21*a50);
-  a32=(a21*a32);
-  a30=(a30*a20);
-  a32=(a32+a30);
-  a30=(a43*a32);
-  a69=(a00*a30);
-  a68=(a68-a69);
-  a69=(a42*a13);
-  a22=(a43*a11);
-  a66=(a56+a22);
-  a66=(a66-a60);
-  a27=(a42*a66);
-  a67=(a42*a11);
-  a65=(a63+a67);
-  a65=(a65-a58);
-  a26=(a43*a65);
-  a27=(a27-a26);
-  a26=(a69*a27);
-  a68=(a68-a26);
-  a68=(a20*a68);
-  a65=(a42*a65);
-  a66=(a43*a66);
-  a65=(a65+a66);
-  a66=(a21*a65);
-  a30=(a30-a66);
-  a66=(a00*a20);
-  a69=(a66-a69);
-  a30=(a30*a69);
-  a68=(a68+a30);
-  a30=(a21-a65);
-  a18=(a18*a27);
-  a69=(a50*a20);
-  a18=(a18+a69);
-  a69=(a00*a42);
-  a69=(a69*a32);
-  a18=(a18-a69);
-  a30=(a30*a18);
-  a68=(a68-a30);
-  a30=(a43*a27);
-  a18=(a00*a32);
-  a13=(a13*a65);
-  a18=(a18-a13);
-  a30=(a30*a18);
-  a68=(a68+a30);
-  a30=(a01*a32);
-  a65=(a43*a65);
-  a27=(a42*a27);
-  a65=(a65+a27);
-  a30=(a30*a65);
-  a68=(a68+a30);
-  a32=(a42*a32);
-  a32=(a32*a50);
-  a68=(a68-a32);
-  a41=(a41/a68);
-  a41=(-a41);
-  if (res[0]!=0) res[0][0]=a41;
-  a41=(a10*a40);
-  a14=(a14+a41);
-  a40=(a19*a40);
-  a14=(a14+a40);
-  a40=(a45*a12);
-  a41=(a51*a17);
-  a32=(a40-a41);
-  a50=(a56*a01);
-  a30=(a44*a50);
-  a32=(a32+a30);
-  a30=(a00*a58);
-  a65=(a44*a30);
-  a32=(a32+a65);
-  a65=(a47*a50);
-  a32=(a32+a65);
-  a30=(a47*a30);
-  a32=(a32+a30);
-  a30=(a01*a47);
-  a65=(a22*a30);
-  a32=(a32+a65);
-  a65=(a60*a01);
-  a27=(a44*a65);
-  a32=(a32-a27);
-  a27=(a63*a00);
-  a18=(a44*a27);
-  a32=(a32-a18);
-  a18=(a60*a30);
-  a32=(a32-a18);
-  a27=(a47*a27);
-  a32=(a32-a27);
-  a27=(a44*a00);
-  a18=(a67*a27);
-  a32=(a32-a18);
-  a32=(a14*a32);
-  a18=(a02*a09);
-  a13=(a01*a15);
-  a69=(a47*a13);
-  a26=(a56*a69);
-  a13=(a44*a13);
-  a54=(a56*a13);
-  a26=(a26+a54);
-  a54=(a00*a08);
-  a52=(a47*a54);
-  a70=(a56*a52);
-  a26=(a26+a70);
-  a54=(a44*a54);
-  a70=(a56*a54);
-  a26=(a26+a70);
-  a40=(a15*a40);
-  a26=(a26+a40);
-  a40=(a22*a69);
-  a26=(a26+a40);
-  a22=(a22*a52);
-  a26=(a26+a22);
-  a22=(a60*a69);
-  a26=(a26-a22);
-  a22=(a60*a13);
-  a26=(a26-a22);
-  a22=(a60*a52);
-  a26=(a26-a22);
-  a22=(a60*a54);
-  a26=(a26-a22);
-  a45=(a45*a08);
-  a45=(a45*a17);
-  a26=(a26+a45);
-  a18=(a18*a26);
-  a32=(a32+a18);
-  a18=(a03*a09);
-  a26=(a63*a69);
-  a45=(a63*a13);
-  a26=(a26+a45);
-  a45=(a63*a52);
-  a26=(a26+a45);
-  a45=(a63*a54);
-  a26=(a26+a45);
-  a41=(a08*a41);
-  a26=(a26+a41);
-  a41=(a67*a13);
-  a26=(a26+a41);
-  a67=(a67*a54);
-  a26=(a26+a67);
-  a67=(a58*a69);
-  a26=(a26-a67);
-  a67=(a58*a13);
-  a26=(a26-a67);
-  a67=(a58*a52);
-  a26=(a26-a67);
-  a67=(a58*a54);
-  a26=(a26-a67);
+  a19=(a27*a28);
+  a17=(a29+a31);
+  a19=(a19*a17);
+  a00=(a00+a19);
+  a11=(-a11);
+  a19=sin(a11);
+  a19=(a06*a19);
+  a32=(a03*a01);
+  a33=(a19+a32);
+  a22=(-a22);
+  a34=sin(a22);
+  a35=(a34*a24);
+  a33=(a33-a35);
+  a36=(a14*a33);
+  a37=(a14*a01);
+  a38=(a25+a37);
+  a38=(a38-a12);
+  a39=(a03*a38);
+  a36=(a36-a39);
+  a39=(a03*a36);
+  a40=arg[0]? arg[0][8] : 0;
+  a41=arg[0]? arg[0][7] : 0;
+  a38=(a14*a38);
+  a33=(a03*a33);
+  a38=(a38+a33);
+  a33=(a41*a38);
+  a33=(a40-a33);
+  a39=(a39*a33);
+  a33=(a03*a40);
+  a33=(a33-a38);
+  a42=(a14*a41);
+  a33=(a33*a42);
+  a43=1.;
+  a38=(a43-a38);
+  a44=(a03*a41);
+  a36=(a44*a36);
+  a45=(a14*a40);
+  a36=(a36-a45);
+  a38=(a38*a36);
+  a33=(a33+a38);
+  a39=(a39-a33);
+  a44=(a43-a44);
+  a44=(a45*a44);
+  a39=(a39-a44);
+  a00=(a00/a39);
+  a44=(-a00);
+  if (res[0]!=0) res[0][0]=a44;
+  a44=arg[0]? arg[0][9] : 0;
+  a16=(a16*a01);
+  a13=(a13-a16);
+  a13=(a13+a21);
+  a13=(a13-a26);
+  a26=(a15*a25);
+  a13=(a13-a26);
+  a26=(a37*a05);
+  a13=(a13-a26);
+  a44=(a44*a13);
+  a26=arg[0]? arg[0][11] : 0;
+  a21=arg[0]? arg[0][10] : 0;
+  a33=(a15*a21);
+  a38=(a25*a33);
+  a36=(a05*a21);
+  a46=(a25*a36);
+  a38=(a38+a46);
+  a16=(a21*a16);
+  a38=(a38+a16);
+  a16=(a37*a36);
+  a38=(a38+a16);
+  a16=(a12*a33);
+  a38=(a38-a16);
+  a16=(a12*a36);
+  a38=(a38-a16);
+  a26=(a26*a38);
+  a44=(a44+a26);
+  a26=arg[1]? arg[1][0] : 0;
+  a38=(a27*a26);
+  a16=(a33+a36);
+  a38=(a38*a16);
+  a44=(a44+a38);
+  a44=(a44/a39);
+  if (res[0]!=0) res[0][1]=a44;
+  a38=(a41*a03);
+  a46=(a40*a03);
+  a47=(a38-a46);
+  a48=(a27*a47);
+  a48=(a48/a39);
+  a49=(-a48);
+  if (res[0]!=0) res[0][2]=a49;
+  a49=(a45-a42);
+  a27=(a27*a49);
+  a27=(a27/a39);
+  a50=(-a27);
+  if (res[0]!=0) res[0][3]=a50;
+  a17=(a17*a28);
+  a17=(a17-a20);
+  a17=(a17/a39);
+  a50=(-a17);
+  if (res[1]!=0) res[1][0]=a50;
+  a16=(a16*a26);
+  a16=(a16-a13);
+  a16=(a16/a39);
+  if (res[1]!=0) res[1][1]=a16;
+  a47=(a47/a39);
+  a50=(-a47);
+  if (res[1]!=0) res[1][2]=a50;
+  a49=(a49/a39);
+  a50=(-a49);
+  if (res[1]!=0) res[1][3]=a50;
+  a50=(a29*a19);
+  a51=(a31*a19);
+  a50=(a50+a51);
+  a05=(a03*a05);
+  a51=arg[0]? arg[0][12] : 0;
+  a52=(a05*a51);
+  a50=(a50+a52);
+  a29=(a29*a35);
+  a50=(a50-a29);
+  a31=(a31*a35);
+  a50=(a50-a31);
+  a51=(a03*a51);
   a51=(a51*a15);
-  a51=(a51*a12);
-  a26=(a26+a51);
-  a18=(a18*a26);
-  a32=(a32+a18);
-  a18=(a23*a09);
-  a69=(a69+a13);
-  a69=(a69+a52);
-  a69=(a69+a54);
-  a18=(a18*a69);
-  a32=(a32+a18);
-  a32=(a32/a68);
-  if (res[0]!=0) res[0][1]=a32;
-  a32=(a42*a37);
-  a18=(a32*a19);
-  a69=(a63*a18);
-  a37=(a43*a37);
-  a54=(a10*a37);
-  a52=(a54*a60);
-  a69=(a69+a52);
-  a37=(a19*a37);
-  a52=(a37*a56);
-  a69=(a69+a52);
-  a52=(a00*a48);
-  a13=(a52*a29);
-  a69=(a69+a13);
-  a27=(a39*a27);
-  a13=(a27*a29);
-  a69=(a69+a13);
-  a13=(a43*a21);
-  a26=(a65*a13);
-  a51=(a26*a16);
-  a69=(a69+a51);
-  a51=(a42*a66);
-  a12=(a63*a51);
-  a15=(a12*a29);
-  a69=(a69+a15);
-  a15=(a01*a42);
-  a67=(a59*a15);
-  a41=(a67*a16);
-  a69=(a69+a41);
-  a66=(a43*a66);
-  a41=(a66*a56);
-  a45=(a41*a29);
-  a69=(a69+a45);
-  a47=(a24*a47);
-  a45=(a00*a19);
-  a17=(a47*a45);
-  a69=(a69+a17);
-  a32=(a32*a10);
-  a17=(a32*a58);
-  a69=(a69+a17);
-  a45=(a45*a53);
-  a69=(a69+a45);
-  a45=(a63*a32);
-  a69=(a69-a45);
-  a45=(a54*a56);
-  a69=(a69-a45);
-  a45=(a37*a60);
-  a69=(a69-a45);
-  a24=(a24*a30);
-  a30=(a24*a16);
-  a69=(a69-a30);
-  a30=(a01*a53);
-  a45=(a30*a16);
-  a69=(a69-a45);
-  a45=(a64*a15);
-  a17=(a45*a16);
-  a69=(a69-a17);
-  a17=(a66*a60);
-  a22=(a17*a29);
-  a69=(a69-a22);
-  a22=(a50*a13);
-  a40=(a22*a16);
-  a69=(a69-a40);
-  a40=(a58*a51);
-  a70=(a40*a29);
-  a69=(a69-a70);
-  a00=(a00*a10);
-  a47=(a47*a00);
-  a69=(a69-a47);
-  a00=(a00*a53);
-  a69=(a69-a00);
-  a00=(a18*a58);
-  a69=(a69-a00);
-  a69=(a02*a69);
-  a00=(a20*a15);
-  a53=(a29*a00);
-  a47=(a63*a53);
-  a70=(a24*a19);
-  a47=(a47+a70);
-  a70=(a30*a19);
-  a47=(a47+a70);
-  a70=(a45*a19);
-  a47=(a47+a70);
-  a70=(a17*a10);
-  a47=(a47+a70);
-  a70=(a22*a19);
-  a47=(a47+a70);
-  a70=(a40*a10);
-  a47=(a47+a70);
-  a70=(a01*a16);
-  a49=(a43*a70);
-  a46=(a49*a62);
-  a47=(a47+a46);
-  a44=(a44*a39);
-  a39=(a01*a29);
-  a46=(a44*a39);
-  a47=(a47+a46);
-  a39=(a39*a48);
-  a47=(a47+a39);
-  a43=(a43*a01);
-  a39=(a43*a29);
-  a46=(a39*a57);
-  a47=(a47+a46);
-  a00=(a16*a00);
-  a46=(a58*a00);
-  a47=(a47+a46);
-  a46=(a63*a00);
-  a47=(a47-a46);
-  a46=(a53*a58);
-  a47=(a47-a46);
-  a46=(a52*a10);
-  a47=(a47-a46);
-  a46=(a27*a10);
-  a47=(a47-a46);
-  a46=(a26*a19);
-  a47=(a47-a46);
-  a46=(a12*a10);
-  a47=(a47-a46);
-  a46=(a67*a19);
-  a47=(a47-a46);
-  a46=(a41*a10);
-  a47=(a47-a46);
-  a46=(a49*a57);
-  a47=(a47-a46);
-  a44=(a44*a70);
-  a47=(a47-a44);
-  a44=(a39*a62);
-  a47=(a47-a44);
-  a48=(a48*a70);
-  a47=(a47-a48);
-  a47=(a03*a47);
-  a69=(a69+a47);
-  a52=(a52+a27);
-  a52=(a52+a26);
-  a52=(a52+a12);
-  a52=(a52+a67);
-  a52=(a52+a41);
-  a52=(a52-a24);
-  a52=(a52-a30);
-  a52=(a52-a45);
-  a52=(a52-a17);
-  a52=(a52-a22);
-  a52=(a52-a40);
-  a52=(a14*a52);
-  a69=(a69+a52);
-  a00=(a54+a00);
-  a52=(a10*a51);
-  a00=(a00+a52);
-  a00=(a00-a53);
-  a53=(a66*a29);
-  a00=(a00-a53);
-  a00=(a00-a37);
-  a70=(a13*a70);
-  a00=(a00+a70);
-  a70=(a21*a15);
-  a40=(a70*a19);
-  a00=(a00-a40);
-  a00=(a23*a00);
-  a69=(a69-a00);
-  a69=(a69/a68);
-  if (res[0]!=0) res[0][2]=a69;
-  a69=(a63*a53);
-  a00=(a63*a37);
-  a69=(a69+a00);
-  a00=(a54*a58);
-  a69=(a69+a00);
-  a00=(a32*a56);
-  a69=(a69+a00);
-  a00=(a18*a60);
-  a69=(a69+a00);
-  a00=(a49*a59);
-  a69=(a69+a00);
-  a00=(a60*a51);
-  a40=(a00*a29);
-  a69=(a69+a40);
-  a21=(a21*a42);
-  a50=(a21*a50);
-  a42=(a50*a16);
-  a69=(a69+a42);
-  a54=(a63*a54);
-  a69=(a69-a54);
-  a53=(a53*a58);
-  a69=(a69-a53);
-  a37=(a37*a58);
-  a69=(a69-a37);
-  a37=(a32*a60);
-  a69=(a69-a37);
-  a37=(a18*a56);
-  a69=(a69-a37);
-  a37=(a49*a64);
-  a69=(a69-a37);
-  a21=(a21*a65);
-  a65=(a21*a16);
-  a69=(a69-a65);
-  a65=(a56*a51);
-  a37=(a65*a29);
-  a69=(a69-a37);
-  a02=(a02*a69);
-  a39=(a39*a20);
-  a69=(a63*a39);
-  a49=(a49*a20);
-  a20=(a49*a58);
-  a69=(a69+a20);
-  a20=(a21*a19);
-  a69=(a69+a20);
-  a64=(a43*a64);
-  a20=(a64*a19);
-  a69=(a69+a20);
-  a20=(a66*a58);
-  a37=(a20*a10);
-  a69=(a69+a37);
-  a37=(a16*a15);
-  a53=(a37*a57);
-  a69=(a69+a53);
-  a15=(a29*a15);
-  a53=(a15*a62);
-  a69=(a69+a53);
-  a56=(a56*a52);
-  a69=(a69+a56);
-  a56=(a63*a49);
-  a69=(a69-a56);
-  a58=(a39*a58);
-  a69=(a69-a58);
-  a63=(a63*a66);
-  a58=(a63*a10);
-  a69=(a69-a58);
-  a58=(a50*a19);
-  a69=(a69-a58);
-  a43=(a43*a59);
-  a59=(a43*a19);
-  a69=(a69-a59);
-  a37=(a37*a62);
-  a69=(a69-a37);
-  a15=(a15*a57);
-  a69=(a69-a15);
-  a60=(a60*a52);
-  a69=(a69-a60);
-  a03=(a03*a69);
-  a02=(a02+a03);
-  a00=(a00+a63);
-  a00=(a00+a50);
-  a00=(a00+a43);
-  a00=(a00-a21);
-  a00=(a00-a64);
-  a00=(a00-a65);
-  a00=(a00-a20);
-  a14=(a14*a00);
-  a02=(a02+a14);
-  a18=(a18+a49);
-  a18=(a18-a32);
-  a18=(a18-a39);
-  a66=(a66*a10);
-  a18=(a18+a66);
-  a29=(a29*a51);
-  a18=(a18+a29);
-  a70=(a70*a16);
-  a18=(a18-a70);
-  a01=(a01*a19);
-  a01=(a01*a13);
-  a18=(a18-a01);
-  a23=(a23*a18);
-  a02=(a02-a23);
-  a02=(a02/a68);
-  if (res[1]!=0) res[1][0]=a02;
-  if (res[2]!=0) res[2][0]=a31;
-  if (res[3]!=0) res[3][0]=a34;
-  a07=(-a07);
-  if (res[4]!=0) res[4][0]=a07;
-  a06=(-a06);
-  if (res[4]!=0) res[4][1]=a06;
-  if (res[5]!=0) res[5][0]=a33;
-  a05=(a05+a11);
-  if (res[5]!=0) res[5][1]=a05;
-  a08=(a09*a08);
-  a25=cos(a25);
-  a28=(a28*a25);
-  a28=(a08-a28);
-  if (res[5]!=0) res[5][2]=a28;
-  a04=sin(a04);
-  a09=(a09*a04);
-  a05=(a05-a09);
-  a35=(a35+a05);
-  if (res[5]!=0) res[5][3]=a35;
-  a35=arg[0]? arg[0][9] : 0;
-  a35=(a35-a36);
-  a36=cos(a35);
-  a36=(a61*a36);
-  a36=(a08-a36);
-  a09=cos(a38);
-  a09=(a55*a09);
-  a09=(a36+a09);
-  if (res[5]!=0) res[5][4]=a09;
-  a35=sin(a35);
-  a61=(a61*a35);
-  a61=(a05+a61);
-  a38=sin(a38);
-  a55=(a55*a38);
-  a55=(a61+a55);
-  if (res[5]!=0) res[5][5]=a55;
-  if (res[5]!=0) res[5][6]=a36;
-  if (res[5]!=0) res[5][7]=a61;
-  if (res[5]!=0) res[5][8]=a08;
-  if (res[5]!=0) res[5][9]=a05;
+  a50=(a50+a51);
+  a50=(a50*a28);
+  a28=arg[0]? arg[0][13] : 0;
+  a51=(a20*a28);
+  a51=(a50-a51);
+  a51=(a51/a39);
+  a31=(-a51);
+  if (res[1]!=0) res[1][4]=a31;
+  a31=(a19*a33);
+  a29=(a19*a36);
+  a31=(a31+a29);
+  a29=(a32*a33);
+  a31=(a31+a29);
+  a33=(a35*a33);
+  a31=(a31-a33);
+  a36=(a35*a36);
+  a31=(a31-a36);
+  a05=(a05*a21);
+  a05=(a05*a01);
+  a31=(a31+a05);
+  a31=(a31*a26);
+  a28=(a13*a28);
+  a28=(a31-a28);
+  a28=(a28/a39);
+  if (res[1]!=0) res[1][5]=a28;
+  a26=(a25*a45);
+  a05=(a38*a35);
+  a26=(a26+a05);
+  a05=(a46*a19);
+  a26=(a26+a05);
+  a15=(a01*a15);
+  a05=(a15*a40);
+  a26=(a26+a05);
+  a05=(a42*a12);
+  a26=(a26+a05);
+  a40=(a40*a18);
+  a26=(a26+a40);
+  a40=(a25*a42);
+  a26=(a26-a40);
+  a40=(a38*a19);
+  a26=(a26-a40);
+  a40=(a46*a35);
+  a26=(a26-a40);
+  a15=(a15*a41);
+  a26=(a26-a15);
+  a41=(a41*a18);
+  a26=(a26-a41);
+  a41=(a45*a12);
+  a26=(a26-a41);
+  a26=(a26/a39);
+  if (res[1]!=0) res[1][6]=a26;
+  a41=(a25*a46);
+  a18=(a38*a12);
+  a41=(a41+a18);
+  a18=(a42*a19);
+  a41=(a41+a18);
+  a18=(a45*a35);
+  a41=(a41+a18);
+  a38=(a25*a38);
+  a41=(a41-a38);
+  a46=(a46*a12);
+  a41=(a41-a46);
+  a42=(a42*a35);
+  a41=(a41-a42);
+  a45=(a45*a19);
+  a41=(a41-a45);
+  a41=(a41/a39);
+  if (res[1]!=0) res[1][7]=a41;
+  a45=arg[0]? arg[0][14] : 0;
+  a20=(a20*a45);
+  a50=(a50-a20);
+  a50=(a50/a39);
+  a20=(-a50);
+  if (res[1]!=0) res[1][8]=a20;
+  a13=(a13*a45);
+  a31=(a31-a13);
+  a31=(a31/a39);
+  if (res[1]!=0) res[1][9]=a31;
+  if (res[1]!=0) res[1][10]=a26;
+  if (res[1]!=0) res[1][11]=a41;
+  a39=0.;
+  if (res[1]!=0) res[1][12]=a39;
+  if (res[1]!=0) res[1][13]=a39;
+  if (res[1]!=0) res[1][14]=a39;
+  if (res[1]!=0) res[1][15]=a39;
+  a13=arg[0]? arg[0][18] : 0;
+  a45=arg[5]? arg[5][0] : 0;
+  a20=arg[0]? arg[0][15] : 0;
+  a07=(a10-a07);
+  a20=(a20-a07);
+  a42=arg[0]? arg[0][16] : 0;
+  a20=(a20-a42);
+  a42=arg[0]? arg[0][17] : 0;
+  a42=(a20-a42);
+  a35=arg[3]? arg[3][0] : 0;
+  a42=(a42*a35);
+  a45=(a45+a42);
+  a42=casadi_fmax(a39,a45);
+  a13=(a13?a42:0);
+  a42=arg[0]? arg[0][19] : 0;
+  a42=(a42?a45:0);
+  a13=(a13+a42);
+  if (res[2]!=0) res[2][0]=a13;
+  if (res[3]!=0) res[3][0]=a04;
+  a04=arg[0]? arg[0][20] : 0;
+  if (res[4]!=0) res[4][0]=a04;
+  a04=arg[0]? arg[0][21] : 0;
+  if (res[4]!=0) res[4][1]=a04;
+  if (res[4]!=0) res[4][2]=a11;
+  if (res[4]!=0) res[4][3]=a22;
+  if (res[5]!=0) res[5][0]=a20;
+  if (res[6]!=0) res[6][0]=a39;
+  a02=(a02+a01);
+  if (res[6]!=0) res[6][1]=a02;
+  a20=arg[0]? arg[0][22] : 0;
+  if (res[6]!=0) res[6][2]=a20;
+  a22=arg[0]? arg[0][23] : 0;
+  a02=(a02-a22);
+  a08=(a08+a02);
+  if (res[6]!=0) res[6][3]=a08;
+  a08=arg[0]? arg[0][25] : 0;
+  a22=arg[0]? arg[0][24] : 0;
+  a11=(a22-a10);
+  a04=cos(a11);
+  a04=(a24*a04);
+  a04=(a08-a04);
+  a42=cos(a07);
+  a42=(a06*a42);
+  a42=(a04+a42);
+  if (res[6]!=0) res[6][4]=a42;
+  a11=sin(a11);
+  a11=(a24*a11);
+  a11=(a02+a11);
+  a07=sin(a07);
+  a06=(a06*a07);
+  a06=(a11+a06);
+  if (res[6]!=0) res[6][5]=a06;
+  if (res[6]!=0) res[6][6]=a04;
+  if (res[6]!=0) res[6][7]=a11;
+  if (res[6]!=0) res[6][8]=a08;
+  if (res[6]!=0) res[6][9]=a02;
+  a02=arg[0]? arg[0][26] : 0;
+  if (res[7]!=0) res[7][0]=a02;
+  a10=(a10+a22);
+  a10=(-a10);
+  if (res[7]!=0) res[7][1]=a10;
+  if (res[8]!=0) res[8][0]=a39;
+  if (res[8]!=0) res[8][1]=a43;
+  a10=arg[0]? arg[0][27] : 0;
+  if (res[8]!=0) res[8][2]=a10;
+  if (res[8]!=0) res[8][3]=a39;
+  if (res[8]!=0) res[8][4]=a39;
+  if (res[8]!=0) res[8][5]=a43;
+  a10=arg[0]? arg[0][28] : 0;
+  if (res[8]!=0) res[8][6]=a10;
+  if (res[8]!=0) res[8][7]=a39;
+  a10=(-a14);
+  if (res[8]!=0) res[8][8]=a10;
+  if (res[8]!=0) res[8][9]=a03;
+  if (res[8]!=0) res[8][10]=a39;
+  a25=(a25-a12);
+  a25=(a25+a37);
+  a37=(a03*a25);
+  a32=(a32+a19);
+  a24=(a24*a34);
+  a32=(a32-a24);
+  a24=(a14*a32);
+  a37=(a37-a24);
+  if (res[8]!=0) res[8][11]=a37;
+  a37=-1.;
+  if (res[8]!=0) res[8][12]=a37;
+  if (res[8]!=0) res[8][13]=a39;
+  a24=arg[0]? arg[0][29] : 0;
+  if (res[8]!=0) res[8][14]=a24;
+  if (res[8]!=0) res[8][15]=a39;
+  if (res[8]!=0) res[8][16]=a37;
+  if (res[8]!=0) res[8][17]=a39;
+  a37=arg[0]? arg[0][30] : 0;
+  if (res[8]!=0) res[8][18]=a37;
+  if (res[8]!=0) res[8][19]=a39;
+  a37=(-a03);
+  if (res[8]!=0) res[8][20]=a37;
+  if (res[8]!=0) res[8][21]=a10;
+  if (res[8]!=0) res[8][22]=a39;
+  a25=(a14*a25);
+  a03=(a03*a32);
+  a25=(a25+a03);
+  a25=(-a25);
+  if (res[8]!=0) res[8][23]=a25;
+  if (res[9]!=0) res[9][0]=a39;
+  a25=arg[0]? arg[0][31] : 0;
+  if (res[9]!=0) res[9][1]=a25;
+  a25=arg[0]? arg[0][32] : 0;
+  a25=(a13-a25);
+  a03=arg[0]? arg[0][33] : 0;
+  a25=(a25-a03);
+  if (res[9]!=0) res[9][2]=a25;
+  a25=arg[0]? arg[0][34] : 0;
+  a13=(a13+a25);
+  a13=(a13+a30);
+  a23=(a23-a13);
+  if (res[9]!=0) res[9][3]=a23;
+  a09=casadi_fabs(a09);
+  a09=(a09<=a43);
+  a09=(!a09);
+  a23=2.;
+  a09=(a09?a23:0);
+  a23=64.;
+  a20=(a42-a20);
+  a14=casadi_fabs(a14);
+  a01=(a01*a14);
+  a20=(a20-a01);
+  a20=(a39<=a20);
+  a42=(a42-a01);
+  a39=(a39<=a42);
+  a39=(a39?a43:0);
+  a20=(a20?a39:0);
+  a20=(a43-a20);
+  a23=(a23*a20);
+  a09=(a09+a23);
+  a23=128.;
+  a41=casadi_fabs(a41);
+  a20=casadi_inf;
+  a41=(a41<a20);
+  a26=casadi_fabs(a26);
+  a26=(a26<a20);
+  a31=casadi_fabs(a31);
+  a31=(a31<a20);
+  a50=casadi_fabs(a50);
+  a50=(a50<a20);
+  a28=casadi_fabs(a28);
+  a28=(a28<a20);
+  a51=casadi_fabs(a51);
+  a51=(a51<a20);
+  a49=casadi_fabs(a49);
+  a49=(a49<a20);
+  a47=casadi_fabs(a47);
+  a47=(a47<a20);
+  a16=casadi_fabs(a16);
+  a16=(a16<a20);
+  a17=casadi_fabs(a17);
+  a17=(a17<a20);
+  a27=casadi_fabs(a27);
+  a27=(a27<a20);
+  a48=casadi_fabs(a48);
+  a48=(a48<a20);
+  a44=casadi_fabs(a44);
+  a44=(a44<a20);
+  a00=casadi_fabs(a00);
+  a00=(a00<a20);
+  a00=(a00?a43:0);
+  a44=(a44?a00:0);
+  a48=(a48?a44:0);
+  a27=(a27?a48:0);
+  a17=(a17?a27:0);
+  a16=(a16?a17:0);
+  a47=(a47?a16:0);
+  a49=(a49?a47:0);
+  a51=(a51?a49:0);
+  a28=(a28?a51:0);
+  a28=(a26?a28:0);
+  a28=(a41?a28:0);
+  a50=(a50?a28:0);
+  a31=(a31?a50:0);
+  a26=(a26?a31:0);
+  a41=(a41?a26:0);
+  a43=(a43-a41);
+  a23=(a23*a43);
+  a09=(a09+a23);
+  if (res[10]!=0) res[10][0]=a09;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f26(arg, res, iw, w, mem);
+CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f27(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_checkout(void) {
+CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_C_release(int mem) {
+CASADI_SYMBOL_EXPORT void step_phase_C_bogie_forward_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_C_incref(void) {
+CASADI_SYMBOL_EXPORT void step_phase_C_bogie_forward_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_C_decref(void) {
+CASADI_SYMBOL_EXPORT void step_phase_C_bogie_forward_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_C_n_in(void) { return 8;}
+CASADI_SYMBOL_EXPORT casadi_int step_phase_C_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_C_n_out(void) { return 6;}
+CASADI_SYMBOL_EXPORT casadi_int step_phase_C_bogie_forward_n_out(void) { return 11;}
 
-CASADI_SYMBOL_EXPORT casadi_real step_rows_C_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real step_phase_C_bogie_forward_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_C_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* step_phase_C_bogie_forward_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
-    case 2: return "h";
-    case 3: return "angles";
-    case 4: return "M_k0";
-    case 5: return "spring";
-    case 6: return "loads";
-    case 7: return "T";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_C_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* step_phase_C_bogie_forward_name_out(casadi_int i) {
   switch (i) {
-    case 0: return "N";
-    case 1: return "T_pressed";
+    case 0: return "q0";
+    case 1: return "J";
     case 2: return "M_k";
-    case 3: return "psi";
-    case 4: return "s";
-    case 5: return "points";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s5;
+    case 0: return casadi_s36;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
-    case 3: return casadi_s1;
+    case 3: return casadi_s4;
     case 4: return casadi_s3;
-    case 5: return casadi_s1;
-    case 6: return casadi_s1;
-    case 7: return casadi_s1;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s1;
-    case 1: return casadi_s3;
+    case 0: return casadi_s2;
+    case 1: return casadi_s25;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
-    case 4: return casadi_s4;
-    case 5: return casadi_s5;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
+    case 6: return casadi_s5;
+    case 7: return casadi_s4;
+    case 8: return casadi_s6;
+    case 9: return casadi_s2;
+    case 10: return casadi_s3;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8;
-  if (sz_res) *sz_res = 6;
+CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 11;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 11*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* map4096_step_rows_C:(c[10x4096],geom[7x4096],h[3x4096],angles[3x4096],M_k0[1x4096],spring[3x4096],loads[3x4096],T[3x4096])->(N[3x4096],T_pressed[1x4096],M_k[1x4096],psi[1x4096],s[2x4096],points[10x4096]) */
-static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real* *res1;
-  const casadi_real* *arg1;
-  arg1 = arg+8;
-  for (i=0; i<8; ++i) arg1[i]=arg[i];
-  res1 = res+6;
-  for (i=0; i<6; ++i) res1[i]=res[i];
-  for (i=0; i<4096; ++i) {
-    if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=10;
-    if (arg1[1]) arg1[1]+=7;
-    if (arg1[2]) arg1[2]+=3;
-    if (arg1[3]) arg1[3]+=3;
-    if (arg1[4]) arg1[4]+=1;
-    if (arg1[5]) arg1[5]+=3;
-    if (arg1[6]) arg1[6]+=3;
-    if (arg1[7]) arg1[7]+=3;
-    if (res1[0]) res1[0]+=3;
-    if (res1[1]) res1[1]+=1;
-    if (res1[2]) res1[2]+=1;
-    if (res1[3]) res1[3]+=1;
-    if (res1[4]) res1[4]+=2;
-    if (res1[5]) res1[5]+=10;
-  }
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int map4096_step_rows_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f27(arg, res, iw, w, mem);
-}
-
-CASADI_SYMBOL_EXPORT int map4096_step_rows_C_checkout(void) {
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT void map4096_step_rows_C_release(int mem) {
-}
-
-CASADI_SYMBOL_EXPORT void map4096_step_rows_C_incref(void) {
-}
-
-CASADI_SYMBOL_EXPORT void map4096_step_rows_C_decref(void) {
-}
-
-CASADI_SYMBOL_EXPORT casadi_int map4096_step_rows_C_n_in(void) { return 8;}
-
-CASADI_SYMBOL_EXPORT casadi_int map4096_step_rows_C_n_out(void) { return 6;}
-
-CASADI_SYMBOL_EXPORT casadi_real map4096_step_rows_C_default_in(casadi_int i) {
-  switch (i) {
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* map4096_step_rows_C_name_in(casadi_int i) {
-  switch (i) {
-    case 0: return "c";
-    case 1: return "geom";
-    case 2: return "h";
-    case 3: return "angles";
-    case 4: return "M_k0";
-    case 5: return "spring";
-    case 6: return "loads";
-    case 7: return "T";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* map4096_step_rows_C_name_out(casadi_int i) {
-  switch (i) {
-    case 0: return "N";
-    case 1: return "T_pressed";
-    case 2: return "M_k";
-    case 3: return "psi";
-    case 4: return "s";
-    case 5: return "points";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_rows_C_sparsity_in(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s24;
-    case 1: return casadi_s9;
-    case 2: return casadi_s10;
-    case 3: return casadi_s10;
-    case 4: return casadi_s12;
-    case 5: return casadi_s10;
-    case 6: return casadi_s10;
-    case 7: return casadi_s10;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_rows_C_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s10;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s25;
-    case 5: return casadi_s24;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT int map4096_step_rows_C_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 16;
-  if (sz_res) *sz_res = 12;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 72;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int map4096_step_rows_C_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 12*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 72*sizeof(casadi_real);
-  return 0;
-}
-
-/* map128_step_rows_C:(c[10x128],geom[7x128],h[3x128],angles[3x128],M_k0[1x128],spring[3x128],loads[3x128],T[3x128])->(N[3x128],T_pressed[1x128],M_k[1x128],psi[1x128],s[2x128],points[10x128]) */
+/* map4096_step_phase_C_bogie_forward:(c[35x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
 static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
-  arg1 = arg+8;
-  for (i=0; i<8; ++i) arg1[i]=arg[i];
-  res1 = res+6;
-  for (i=0; i<6; ++i) res1[i]=res[i];
-  for (i=0; i<128; ++i) {
-    if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=10;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+11;
+  for (i=0; i<11; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=35;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
-    if (arg1[3]) arg1[3]+=3;
+    if (arg1[3]) arg1[3]+=2;
     if (arg1[4]) arg1[4]+=1;
-    if (arg1[5]) arg1[5]+=3;
-    if (arg1[6]) arg1[6]+=3;
-    if (arg1[7]) arg1[7]+=3;
-    if (res1[0]) res1[0]+=3;
-    if (res1[1]) res1[1]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=16;
     if (res1[2]) res1[2]+=1;
     if (res1[3]) res1[3]+=1;
-    if (res1[4]) res1[4]+=2;
-    if (res1[5]) res1[5]+=10;
+    if (res1[4]) res1[4]+=4;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=10;
+    if (res1[7]) res1[7]+=2;
+    if (res1[8]) res1[8]+=24;
+    if (res1[9]) res1[9]+=4;
+    if (res1[10]) res1[10]+=1;
   }
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int map128_step_rows_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f28(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int map128_step_rows_C_checkout(void) {
+CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void map128_step_rows_C_release(int mem) {
+CASADI_SYMBOL_EXPORT void map4096_step_phase_C_bogie_forward_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void map128_step_rows_C_incref(void) {
+CASADI_SYMBOL_EXPORT void map4096_step_phase_C_bogie_forward_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void map128_step_rows_C_decref(void) {
+CASADI_SYMBOL_EXPORT void map4096_step_phase_C_bogie_forward_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int map128_step_rows_C_n_in(void) { return 8;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_C_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map128_step_rows_C_n_out(void) { return 6;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_C_bogie_forward_n_out(void) { return 11;}
 
-CASADI_SYMBOL_EXPORT casadi_real map128_step_rows_C_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map4096_step_phase_C_bogie_forward_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* map128_step_rows_C_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_step_phase_C_bogie_forward_name_in(casadi_int i) {
   switch (i) {
     case 0: return "c";
     case 1: return "geom";
-    case 2: return "h";
-    case 3: return "angles";
-    case 4: return "M_k0";
-    case 5: return "spring";
-    case 6: return "loads";
-    case 7: return "T";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* map128_step_rows_C_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map4096_step_phase_C_bogie_forward_name_out(casadi_int i) {
   switch (i) {
-    case 0: return "N";
-    case 1: return "T_pressed";
+    case 0: return "q0";
+    case 1: return "J";
     case 2: return "M_k";
-    case 3: return "psi";
-    case 4: return "s";
-    case 5: return "points";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* map128_step_rows_C_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s26;
-    case 1: return casadi_s14;
-    case 2: return casadi_s15;
-    case 3: return casadi_s15;
-    case 4: return casadi_s17;
-    case 5: return casadi_s15;
-    case 6: return casadi_s15;
-    case 7: return casadi_s15;
+    case 0: return casadi_s37;
+    case 1: return casadi_s9;
+    case 2: return casadi_s10;
+    case 3: return casadi_s27;
+    case 4: return casadi_s12;
+    case 5: return casadi_s12;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* map128_step_rows_C_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s17;
-    case 2: return casadi_s17;
-    case 3: return casadi_s17;
-    case 4: return casadi_s27;
-    case 5: return casadi_s26;
+    case 0: return casadi_s11;
+    case 1: return casadi_s28;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s11;
+    case 5: return casadi_s12;
+    case 6: return casadi_s29;
+    case 7: return casadi_s27;
+    case 8: return casadi_s30;
+    case 9: return casadi_s11;
+    case 10: return casadi_s12;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int map128_step_rows_C_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 16;
-  if (sz_res) *sz_res = 12;
+CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 22;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 72;
+  if (sz_w) *sz_w = 53;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int map128_step_rows_C_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 12*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 72*sizeof(casadi_real);
+  if (sz_w) *sz_w = 53*sizeof(casadi_real);
   return 0;
 }
 
-/* step_rows_C_consts:(geom[7],spring[3],loads[3])->(c[10]) */
+/* map128_step_phase_C_bogie_forward:(c[35x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
 static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a0, a1, a2, a3, a4, a5, a6;
-  a0=arg[0]? arg[0][0] : 0;
-  a1=arg[0]? arg[0][1] : 0;
-  a2=arg[0]? arg[0][5] : 0;
-  a3=cos(a2);
-  a3=(a1*a3);
-  a0=(a0-a3);
-  a3=casadi_sq(a0);
-  a2=sin(a2);
-  a4=casadi_sq(a2);
-  a5=casadi_sq(a1);
-  a4=(a4*a5);
-  a3=(a3+a4);
-  a3=sqrt(a3);
-  if (res[0]!=0) res[0][0]=a3;
-  a2=(a2*a1);
-  a2=(-a2);
-  a2=atan2(a2,a0);
-  if (res[0]!=0) res[0][1]=a2;
-  a2=arg[0]? arg[0][2] : 0;
-  a0=arg[0]? arg[0][3] : 0;
-  a1=arg[0]? arg[0][6] : 0;
-  a3=cos(a1);
-  a3=(a0*a3);
-  a2=(a2-a3);
-  a3=casadi_sq(a2);
-  a4=sin(a1);
-  a5=casadi_sq(a4);
-  a6=casadi_sq(a0);
-  a5=(a5*a6);
-  a3=(a3+a5);
-  a3=sqrt(a3);
-  if (res[0]!=0) res[0][2]=a3;
-  a4=(a4*a0);
-  a4=atan2(a4,a2);
-  if (res[0]!=0) res[0][3]=a4;
-  a2=-3.1415926535897931e+00;
-  a2=(a1+a2);
-  if (res[0]!=0) res[0][4]=a2;
-  a2=0.;
-  a0=arg[1]? arg[1][2] : 0;
-  a2=(a2<a0);
-  if (res[0]!=0) res[0][5]=a2;
-  a2=(!a2);
-  if (res[0]!=0) res[0][6]=a2;
-  a2=3.;
-  a0=arg[2]? arg[2][1] : 0;
-  a2=(a2*a0);
-  if (res[0]!=0) res[0][7]=a2;
-  a2=arg[2]? arg[2][0] : 0;
-  a0=arg[2]? arg[2][2] : 0;
-  a2=(a2*a0);
-  if (res[0]!=0) res[0][8]=a2;
-  a4=(a4+a1);
-  if (res[0]!=0) res[0][9]=a4;
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+11;
+  for (i=0; i<11; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=35;
+    if (arg1[1]) arg1[1]+=7;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=2;
+    if (arg1[4]) arg1[4]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=16;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=4;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=10;
+    if (res1[7]) res1[7]+=2;
+    if (res1[8]) res1[8]+=24;
+    if (res1[9]) res1[9]+=4;
+    if (res1[10]) res1[10]+=1;
+  }
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f29(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_consts_checkout(void) {
+CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_C_consts_release(int mem) {
+CASADI_SYMBOL_EXPORT void map128_step_phase_C_bogie_forward_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_C_consts_incref(void) {
+CASADI_SYMBOL_EXPORT void map128_step_phase_C_bogie_forward_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void step_rows_C_consts_decref(void) {
+CASADI_SYMBOL_EXPORT void map128_step_phase_C_bogie_forward_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_C_consts_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_C_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_rows_C_consts_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_C_bogie_forward_n_out(void) { return 11;}
 
-CASADI_SYMBOL_EXPORT casadi_real step_rows_C_consts_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real map128_step_phase_C_bogie_forward_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_C_consts_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* map128_step_phase_C_bogie_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_step_phase_C_bogie_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "q0";
+    case 1: return "J";
+    case 2: return "M_k";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_bogie_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s38;
+    case 1: return casadi_s14;
+    case 2: return casadi_s15;
+    case 3: return casadi_s32;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_bogie_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s16;
+    case 1: return casadi_s33;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s16;
+    case 5: return casadi_s17;
+    case 6: return casadi_s34;
+    case 7: return casadi_s32;
+    case 8: return casadi_s35;
+    case 9: return casadi_s16;
+    case 10: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 22;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 53;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 53*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_phase_C_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[35]) */
+static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
+  a00=arg[0]? arg[0][1] : 0;
+  a01=arg[0]? arg[0][5] : 0;
+  a02=sin(a01);
+  a02=(a02*a00);
+  a02=(-a02);
+  a03=arg[0]? arg[0][0] : 0;
+  a04=cos(a01);
+  a04=(a00*a04);
+  a04=(a03-a04);
+  a02=atan2(a02,a04);
+  a04=(a02-a01);
+  a05=sin(a04);
+  a05=(a00*a05);
+  if (res[0]!=0) res[0][0]=a05;
+  a05=arg[0]? arg[0][2] : 0;
+  a06=arg[0]? arg[0][3] : 0;
+  a07=arg[0]? arg[0][6] : 0;
+  a08=cos(a07);
+  a08=(a06*a08);
+  a08=(a05-a08);
+  a09=casadi_sq(a08);
+  a10=sin(a07);
+  a11=casadi_sq(a10);
+  a12=casadi_sq(a06);
+  a11=(a11*a12);
+  a09=(a09+a11);
+  a09=sqrt(a09);
+  if (res[0]!=0) res[0][1]=a09;
+  a10=(a10*a06);
+  a10=atan2(a10,a08);
+  if (res[0]!=0) res[0][2]=a10;
+  a08=(a01-a02);
+  a09=cos(a08);
+  a11=arg[1]? arg[1][1] : 0;
+  a12=(a09*a11);
+  a12=(a12*a00);
+  a13=cos(a02);
+  a14=(a13*a11);
+  a14=(a14*a03);
+  a12=(a12+a14);
+  if (res[0]!=0) res[0][3]=a12;
+  if (res[0]!=0) res[0][4]=a09;
+  a12=arg[1]? arg[1][0] : 0;
+  a14=3.;
+  a15=(a14*a11);
+  a15=(a12+a15);
+  a16=(a15*a00);
+  if (res[0]!=0) res[0][5]=a16;
+  a16=arg[1]? arg[1][2] : 0;
+  a17=(a12*a16);
+  if (res[0]!=0) res[0][6]=a17;
+  a17=(a13*a03);
+  if (res[0]!=0) res[0][7]=a17;
+  a18=(a09*a00);
+  if (res[0]!=0) res[0][8]=a18;
+  a17=(a17*a11);
+  a18=(a18*a11);
+  a17=(a17+a18);
+  if (res[0]!=0) res[0][9]=a17;
+  if (res[0]!=0) res[0][10]=a13;
+  a15=(a15*a03);
+  if (res[0]!=0) res[0][11]=a15;
+  a15=arg[0]? arg[0][4] : 0;
+  a09=(a09*a15);
+  if (res[0]!=0) res[0][12]=a09;
+  a09=(-a02);
+  a13=sin(a09);
+  a13=(a13*a03);
+  a13=(a13+a15);
+  if (res[0]!=0) res[0][13]=a13;
+  a08=sin(a08);
+  a08=(a08*a00);
+  a08=(a15+a08);
+  if (res[0]!=0) res[0][14]=a08;
+  a08=-3.1415926535897931e+00;
+  a13=(a07+a08);
+  if (res[0]!=0) res[0][15]=a13;
+  if (res[0]!=0) res[0][16]=a02;
+  a08=(a07+a08);
+  a13=sin(a01);
+  a13=(a13*a00);
+  a13=(-a13);
+  a17=cos(a01);
+  a17=(a00*a17);
+  a17=(a03-a17);
+  a13=atan2(a13,a17);
+  a17=(a13-a01);
+  a17=sin(a17);
+  a17=(a00*a17);
+  a18=cos(a07);
+  a18=(a06*a18);
+  a05=(a05-a18);
+  a18=casadi_sq(a05);
+  a19=sin(a07);
+  a20=casadi_sq(a19);
+  a21=casadi_sq(a06);
+  a20=(a20*a21);
+  a18=(a18+a20);
+  a18=sqrt(a18);
+  a17=(a17/a18);
+  a17=asin(a17);
+  a19=(a19*a06);
+  a19=atan2(a19,a05);
+  a17=(a17-a19);
+  a08=(a08-a17);
+  a08=(a08-a13);
+  if (res[0]!=0) res[0][17]=a08;
+  a08=0.;
+  a13=arg[2]? arg[2][1] : 0;
+  a08=(a08<a13);
+  if (res[0]!=0) res[0][18]=a08;
+  a08=(!a08);
+  if (res[0]!=0) res[0][19]=a08;
+  if (res[0]!=0) res[0][20]=a09;
+  a08=(-a04);
+  if (res[0]!=0) res[0][21]=a08;
+  a08=cos(a02);
+  a08=(a03*a08);
+  a04=cos(a04);
+  a04=(a00*a04);
+  a04=(a08-a04);
+  if (res[0]!=0) res[0][22]=a04;
+  a04=sin(a02);
+  a04=(a03*a04);
+  if (res[0]!=0) res[0][23]=a04;
+  a10=(a10+a07);
+  if (res[0]!=0) res[0][24]=a10;
+  if (res[0]!=0) res[0][25]=a08;
+  a08=3.1415926535897931e+00;
+  a08=(a08-a02);
+  if (res[0]!=0) res[0][26]=a08;
+  a08=cos(a02);
+  a08=(a03*a08);
+  a10=(-a08);
+  if (res[0]!=0) res[0][27]=a10;
+  a01=(a01-a02);
+  a02=cos(a01);
+  a02=(a00*a02);
+  a10=(-a02);
+  if (res[0]!=0) res[0][28]=a10;
+  a09=sin(a09);
+  a03=(a03*a09);
+  a03=(a15+a03);
+  a03=(-a03);
+  if (res[0]!=0) res[0][29]=a03;
+  a01=sin(a01);
+  a00=(a00*a01);
+  a15=(a15+a00);
+  a15=(-a15);
+  if (res[0]!=0) res[0][30]=a15;
+  a14=(a14*a11);
+  a14=(a12+a14);
+  if (res[0]!=0) res[0][31]=a14;
+  a02=(a02*a11);
+  if (res[0]!=0) res[0][32]=a02;
+  a08=(a08*a11);
+  if (res[0]!=0) res[0][33]=a08;
+  a12=(a12*a16);
+  if (res[0]!=0) res[0][34]=a12;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f30(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_C_bogie_forward_consts_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_C_bogie_forward_consts_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_C_bogie_forward_consts_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_C_bogie_forward_consts_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_C_bogie_forward_consts_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_phase_C_bogie_forward_consts_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_C_bogie_forward_consts_name_in(casadi_int i) {
   switch (i) {
     case 0: return "geom";
-    case 1: return "spring";
-    case 2: return "loads";
+    case 1: return "loads";
+    case 2: return "spring";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* step_rows_C_consts_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* step_phase_C_bogie_forward_consts_name_out(casadi_int i) {
   switch (i) {
     case 0: return "c";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_consts_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_consts_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
-    case 2: return casadi_s1;
+    case 2: return casadi_s4;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* step_rows_C_consts_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s5;
+    case 0: return casadi_s36;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -7921,7 +7938,3169 @@ CASADI_SYMBOL_EXPORT int step_rows_C_consts_work(casadi_int *sz_arg, casadi_int*
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int step_rows_C_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_phase_C_rocker_forward:(c[51],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
+static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41;
+  a00=arg[0]? arg[0][2] : 0;
+  a01=arg[1]? arg[1][4] : 0;
+  a02=arg[4]? arg[4][0] : 0;
+  a03=(a01<=a02);
+  a04=-1.5707963267948966e+00;
+  a04=(a03?a04:0);
+  a03=(!a03);
+  a02=(a01-a02);
+  a02=(a02/a01);
+  a02=acos(a02);
+  a02=(-a02);
+  a03=(a03?a02:0);
+  a04=(a04+a03);
+  a03=cos(a04);
+  a02=casadi_sq(a03);
+  a05=arg[0]? arg[0][0] : 0;
+  a06=(a02*a05);
+  a04=(-a04);
+  a07=sin(a04);
+  a08=casadi_sq(a07);
+  a09=(a07*a08);
+  a10=(a01*a09);
+  a11=(a02*a01);
+  a12=(a11*a07);
+  a13=(a10+a12);
+  a13=(a06-a13);
+  a14=(a08*a05);
+  a13=(a13+a14);
+  a15=arg[0]? arg[0][1] : 0;
+  a16=(a02*a15);
+  a13=(a13-a16);
+  a17=(a15*a08);
+  a13=(a13-a17);
+  a00=(a00*a13);
+  a17=arg[0]? arg[0][4] : 0;
+  a18=arg[0]? arg[0][3] : 0;
+  a19=(a18*a08);
+  a20=(a15*a19);
+  a21=(a02*a18);
+  a22=(a15*a21);
+  a20=(a20+a22);
+  a10=(a18*a10);
+  a20=(a20+a10);
+  a18=(a18*a12);
+  a20=(a20+a18);
+  a18=(a19*a05);
+  a20=(a20-a18);
+  a18=(a21*a05);
+  a20=(a20-a18);
+  a17=(a17*a20);
+  a00=(a00+a17);
+  a17=arg[0]? arg[0][5] : 0;
+  a20=(a19+a21);
+  a17=(a17*a20);
+  a00=(a00+a17);
+  a17=arg[0]? arg[0][6] : 0;
+  a18=(a03*a01);
+  a12=(a17+a18);
+  a10=arg[0]? arg[0][7] : 0;
+  a12=(a12-a10);
+  a10=(a07*a12);
+  a22=(a07*a01);
+  a23=(a15+a22);
+  a23=(a23-a05);
+  a24=(a03*a23);
+  a10=(a10-a24);
+  a24=(a03*a10);
+  a25=arg[0]? arg[0][9] : 0;
+  a26=arg[0]? arg[0][8] : 0;
+  a23=(a07*a23);
+  a12=(a03*a12);
+  a23=(a23+a12);
+  a12=(a26*a23);
+  a12=(a25-a12);
+  a24=(a24*a12);
+  a12=(a03*a25);
+  a12=(a12-a23);
+  a27=(a07*a26);
+  a12=(a12*a27);
+  a28=1.;
+  a23=(a28-a23);
+  a29=(a03*a26);
+  a10=(a29*a10);
+  a30=(a07*a25);
+  a10=(a10-a30);
+  a23=(a23*a10);
+  a12=(a12+a23);
+  a24=(a24-a12);
+  a29=(a28-a29);
+  a29=(a30*a29);
+  a24=(a24-a29);
+  a00=(a00/a24);
+  a29=(-a00);
+  if (res[0]!=0) res[0][0]=a29;
+  a29=arg[0]? arg[0][10] : 0;
+  a09=(a09*a01);
+  a06=(a06-a09);
+  a06=(a06+a14);
+  a06=(a06-a16);
+  a16=(a08*a15);
+  a06=(a06-a16);
+  a16=(a22*a02);
+  a06=(a06-a16);
+  a29=(a29*a06);
+  a16=arg[0]? arg[0][12] : 0;
+  a14=arg[0]? arg[0][11] : 0;
+  a12=(a08*a14);
+  a23=(a15*a12);
+  a10=(a02*a14);
+  a31=(a15*a10);
+  a23=(a23+a31);
+  a09=(a14*a09);
+  a23=(a23+a09);
+  a09=(a22*a10);
+  a23=(a23+a09);
+  a09=(a05*a12);
+  a23=(a23-a09);
+  a09=(a05*a10);
+  a23=(a23-a09);
+  a16=(a16*a23);
+  a29=(a29+a16);
+  a16=arg[0]? arg[0][13] : 0;
+  a23=(a12+a10);
+  a16=(a16*a23);
+  a29=(a29+a16);
+  a29=(a29/a24);
+  if (res[0]!=0) res[0][1]=a29;
+  a16=arg[0]? arg[0][14] : 0;
+  a09=(a26*a03);
+  a31=(a25*a03);
+  a32=(a09-a31);
+  a33=(a16*a32);
+  a33=(a33/a24);
+  a34=(-a33);
+  if (res[0]!=0) res[0][2]=a34;
+  a34=(a30-a27);
+  a16=(a16*a34);
+  a16=(a16/a24);
+  if (res[0]!=0) res[0][3]=a16;
+  a35=arg[1]? arg[1][1] : 0;
+  a20=(a20*a35);
+  a20=(a20-a13);
+  a20=(a20/a24);
+  a36=(-a20);
+  if (res[1]!=0) res[1][0]=a36;
+  a36=arg[1]? arg[1][0] : 0;
+  a23=(a23*a36);
+  a23=(a23-a06);
+  a23=(a23/a24);
+  if (res[1]!=0) res[1][1]=a23;
+  a32=(a32/a24);
+  a37=(-a32);
+  if (res[1]!=0) res[1][2]=a37;
+  a34=(a34/a24);
+  if (res[1]!=0) res[1][3]=a34;
+  a37=arg[0]? arg[0][15] : 0;
+  a38=(a13*a37);
+  a39=(a19*a17);
+  a40=(a21*a17);
+  a39=(a39+a40);
+  a02=(a03*a02);
+  a40=arg[0]? arg[0][16] : 0;
+  a41=(a02*a40);
+  a39=(a39+a41);
+  a41=arg[0]? arg[0][17] : 0;
+  a19=(a19*a41);
+  a39=(a39-a19);
+  a21=(a21*a41);
+  a39=(a39-a21);
+  a40=(a03*a40);
+  a40=(a40*a08);
+  a39=(a39+a40);
+  a39=(a39*a35);
+  a38=(a38-a39);
+  a38=(a38/a24);
+  a35=(-a38);
+  if (res[1]!=0) res[1][4]=a35;
+  a37=(a06*a37);
+  a35=(a17*a12);
+  a40=(a17*a10);
+  a35=(a35+a40);
+  a40=(a18*a12);
+  a35=(a35+a40);
+  a12=(a41*a12);
+  a35=(a35-a12);
+  a10=(a41*a10);
+  a35=(a35-a10);
+  a02=(a02*a14);
+  a02=(a02*a01);
+  a35=(a35+a02);
+  a35=(a35*a36);
+  a37=(a37-a35);
+  a37=(a37/a24);
+  if (res[1]!=0) res[1][5]=a37;
+  a36=(a15*a30);
+  a02=(a09*a41);
+  a36=(a36+a02);
+  a02=(a31*a17);
+  a36=(a36+a02);
+  a08=(a01*a08);
+  a02=(a08*a25);
+  a36=(a36+a02);
+  a02=(a27*a05);
+  a36=(a36+a02);
+  a25=(a25*a11);
+  a36=(a36+a25);
+  a25=(a15*a27);
+  a36=(a36-a25);
+  a25=(a09*a17);
+  a36=(a36-a25);
+  a25=(a31*a41);
+  a36=(a36-a25);
+  a08=(a08*a26);
+  a36=(a36-a08);
+  a26=(a26*a11);
+  a36=(a36-a26);
+  a26=(a30*a05);
+  a36=(a36-a26);
+  a36=(a36/a24);
+  a26=(-a36);
+  if (res[1]!=0) res[1][6]=a26;
+  a11=(a15*a31);
+  a08=(a09*a05);
+  a11=(a11+a08);
+  a08=(a27*a17);
+  a11=(a11+a08);
+  a08=(a30*a41);
+  a11=(a11+a08);
+  a15=(a15*a09);
+  a11=(a11-a15);
+  a31=(a31*a05);
+  a11=(a11-a31);
+  a27=(a27*a41);
+  a11=(a11-a27);
+  a30=(a30*a17);
+  a11=(a11-a30);
+  a11=(a11/a24);
+  if (res[1]!=0) res[1][7]=a11;
+  a30=arg[0]? arg[0][18] : 0;
+  a13=(a13*a30);
+  a13=(a13-a39);
+  a13=(a13/a24);
+  a39=(-a13);
+  if (res[1]!=0) res[1][8]=a39;
+  a06=(a06*a30);
+  a06=(a06-a35);
+  a06=(a06/a24);
+  if (res[1]!=0) res[1][9]=a06;
+  if (res[1]!=0) res[1][10]=a26;
+  if (res[1]!=0) res[1][11]=a11;
+  a26=0.;
+  if (res[1]!=0) res[1][12]=a26;
+  if (res[1]!=0) res[1][13]=a26;
+  if (res[1]!=0) res[1][14]=a26;
+  if (res[1]!=0) res[1][15]=a26;
+  a24=arg[0]? arg[0][20] : 0;
+  a35=arg[5]? arg[5][0] : 0;
+  a30=arg[0]? arg[0][19] : 0;
+  a35=(a35+a30);
+  a30=casadi_fmax(a26,a35);
+  a24=(a24?a30:0);
+  a30=arg[0]? arg[0][21] : 0;
+  a30=(a30?a35:0);
+  a24=(a24+a30);
+  if (res[2]!=0) res[2][0]=a24;
+  if (res[3]!=0) res[3][0]=a04;
+  a04=arg[0]? arg[0][22] : 0;
+  if (res[4]!=0) res[4][0]=a04;
+  a04=arg[0]? arg[0][23] : 0;
+  if (res[4]!=0) res[4][1]=a04;
+  a04=arg[0]? arg[0][24] : 0;
+  if (res[4]!=0) res[4][2]=a04;
+  a04=arg[0]? arg[0][25] : 0;
+  if (res[4]!=0) res[4][3]=a04;
+  a04=arg[0]? arg[0][26] : 0;
+  if (res[5]!=0) res[5][0]=a04;
+  if (res[6]!=0) res[6][0]=a26;
+  if (res[6]!=0) res[6][1]=a01;
+  a01=arg[0]? arg[0][27] : 0;
+  if (res[6]!=0) res[6][2]=a01;
+  a01=arg[0]? arg[0][28] : 0;
+  if (res[6]!=0) res[6][3]=a01;
+  a01=arg[0]? arg[0][29] : 0;
+  if (res[6]!=0) res[6][4]=a01;
+  a01=arg[0]? arg[0][30] : 0;
+  if (res[6]!=0) res[6][5]=a01;
+  a01=arg[0]? arg[0][31] : 0;
+  if (res[6]!=0) res[6][6]=a01;
+  a01=arg[0]? arg[0][32] : 0;
+  if (res[6]!=0) res[6][7]=a01;
+  a01=arg[0]? arg[0][33] : 0;
+  if (res[6]!=0) res[6][8]=a01;
+  a01=arg[0]? arg[0][34] : 0;
+  if (res[6]!=0) res[6][9]=a01;
+  a01=arg[0]? arg[0][35] : 0;
+  if (res[7]!=0) res[7][0]=a01;
+  a01=arg[0]? arg[0][36] : 0;
+  if (res[7]!=0) res[7][1]=a01;
+  if (res[8]!=0) res[8][0]=a26;
+  if (res[8]!=0) res[8][1]=a28;
+  a01=arg[0]? arg[0][37] : 0;
+  if (res[8]!=0) res[8][2]=a01;
+  if (res[8]!=0) res[8][3]=a26;
+  if (res[8]!=0) res[8][4]=a26;
+  if (res[8]!=0) res[8][5]=a28;
+  a01=arg[0]? arg[0][38] : 0;
+  if (res[8]!=0) res[8][6]=a01;
+  if (res[8]!=0) res[8][7]=a26;
+  a01=(-a07);
+  if (res[8]!=0) res[8][8]=a01;
+  if (res[8]!=0) res[8][9]=a03;
+  if (res[8]!=0) res[8][10]=a26;
+  a01=arg[0]? arg[0][39] : 0;
+  a01=(a01+a22);
+  a22=(a03*a01);
+  a04=arg[0]? arg[0][40] : 0;
+  a18=(a18+a04);
+  a04=arg[0]? arg[0][41] : 0;
+  a18=(a18-a04);
+  a04=(a07*a18);
+  a22=(a22-a04);
+  if (res[8]!=0) res[8][11]=a22;
+  if (res[8]!=0) res[8][12]=a28;
+  if (res[8]!=0) res[8][13]=a26;
+  a22=arg[0]? arg[0][42] : 0;
+  if (res[8]!=0) res[8][14]=a22;
+  if (res[8]!=0) res[8][15]=a26;
+  if (res[8]!=0) res[8][16]=a28;
+  if (res[8]!=0) res[8][17]=a26;
+  a22=arg[0]? arg[0][43] : 0;
+  if (res[8]!=0) res[8][18]=a22;
+  if (res[8]!=0) res[8][19]=a26;
+  if (res[8]!=0) res[8][20]=a03;
+  if (res[8]!=0) res[8][21]=a07;
+  if (res[8]!=0) res[8][22]=a26;
+  a07=(a07*a01);
+  a03=(a03*a18);
+  a07=(a07+a03);
+  if (res[8]!=0) res[8][23]=a07;
+  if (res[9]!=0) res[9][0]=a26;
+  a26=arg[0]? arg[0][44] : 0;
+  if (res[9]!=0) res[9][1]=a26;
+  a26=arg[0]? arg[0][45] : 0;
+  a26=(a24-a26);
+  a07=arg[0]? arg[0][46] : 0;
+  a26=(a26-a07);
+  if (res[9]!=0) res[9][2]=a26;
+  a26=arg[0]? arg[0][49] : 0;
+  a07=arg[0]? arg[0][47] : 0;
+  a24=(a24+a07);
+  a07=arg[0]? arg[0][48] : 0;
+  a24=(a24+a07);
+  a26=(a26-a24);
+  if (res[9]!=0) res[9][3]=a26;
+  a26=arg[0]? arg[0][50] : 0;
+  a24=128.;
+  a11=casadi_fabs(a11);
+  a07=casadi_inf;
+  a11=(a11<a07);
+  a36=casadi_fabs(a36);
+  a36=(a36<a07);
+  a06=casadi_fabs(a06);
+  a06=(a06<a07);
+  a13=casadi_fabs(a13);
+  a13=(a13<a07);
+  a37=casadi_fabs(a37);
+  a37=(a37<a07);
+  a38=casadi_fabs(a38);
+  a38=(a38<a07);
+  a34=casadi_fabs(a34);
+  a34=(a34<a07);
+  a32=casadi_fabs(a32);
+  a32=(a32<a07);
+  a23=casadi_fabs(a23);
+  a23=(a23<a07);
+  a20=casadi_fabs(a20);
+  a20=(a20<a07);
+  a16=casadi_fabs(a16);
+  a16=(a16<a07);
+  a33=casadi_fabs(a33);
+  a33=(a33<a07);
+  a29=casadi_fabs(a29);
+  a29=(a29<a07);
+  a00=casadi_fabs(a00);
+  a00=(a00<a07);
+  a00=(a00?a28:0);
+  a29=(a29?a00:0);
+  a33=(a33?a29:0);
+  a16=(a16?a33:0);
+  a20=(a20?a16:0);
+  a23=(a23?a20:0);
+  a32=(a32?a23:0);
+  a34=(a34?a32:0);
+  a38=(a38?a34:0);
+  a37=(a37?a38:0);
+  a37=(a36?a37:0);
+  a37=(a11?a37:0);
+  a13=(a13?a37:0);
+  a06=(a06?a13:0);
+  a36=(a36?a06:0);
+  a11=(a11?a36:0);
+  a28=(a28-a11);
+  a24=(a24*a28);
+  a26=(a26+a24);
+  if (res[10]!=0) res[10][0]=a26;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f31(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_C_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_C_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_C_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_C_rocker_forward_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_C_rocker_forward_n_out(void) { return 11;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_phase_C_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_C_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_C_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "q0";
+    case 1: return "J";
+    case 2: return "M_k";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s39;
+    case 1: return casadi_s0;
+    case 2: return casadi_s1;
+    case 3: return casadi_s4;
+    case 4: return casadi_s3;
+    case 5: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s25;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
+    case 6: return casadi_s5;
+    case 7: return casadi_s4;
+    case 8: return casadi_s6;
+    case 9: return casadi_s2;
+    case 10: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 11;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 11*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* map4096_step_phase_C_rocker_forward:(c[51x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
+static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+11;
+  for (i=0; i<11; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f31(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=51;
+    if (arg1[1]) arg1[1]+=7;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=2;
+    if (arg1[4]) arg1[4]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=16;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=4;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=10;
+    if (res1[7]) res1[7]+=2;
+    if (res1[8]) res1[8]+=24;
+    if (res1[9]) res1[9]+=4;
+    if (res1[10]) res1[10]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f32(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map4096_step_phase_C_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_step_phase_C_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_step_phase_C_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_C_rocker_forward_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_C_rocker_forward_n_out(void) { return 11;}
+
+CASADI_SYMBOL_EXPORT casadi_real map4096_step_phase_C_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_step_phase_C_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_step_phase_C_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "q0";
+    case 1: return "J";
+    case 2: return "M_k";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s40;
+    case 1: return casadi_s9;
+    case 2: return casadi_s10;
+    case 3: return casadi_s27;
+    case 4: return casadi_s12;
+    case 5: return casadi_s12;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s11;
+    case 1: return casadi_s28;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s11;
+    case 5: return casadi_s12;
+    case 6: return casadi_s29;
+    case 7: return casadi_s27;
+    case 8: return casadi_s30;
+    case 9: return casadi_s11;
+    case 10: return casadi_s12;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 22;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 42;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 42*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_step_phase_C_rocker_forward:(c[51x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
+static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+11;
+  for (i=0; i<11; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f31(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=51;
+    if (arg1[1]) arg1[1]+=7;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=2;
+    if (arg1[4]) arg1[4]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=16;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=4;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=10;
+    if (res1[7]) res1[7]+=2;
+    if (res1[8]) res1[8]+=24;
+    if (res1[9]) res1[9]+=4;
+    if (res1[10]) res1[10]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f33(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map128_step_phase_C_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_step_phase_C_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_step_phase_C_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_C_rocker_forward_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_C_rocker_forward_n_out(void) { return 11;}
+
+CASADI_SYMBOL_EXPORT casadi_real map128_step_phase_C_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_step_phase_C_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_step_phase_C_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "q0";
+    case 1: return "J";
+    case 2: return "M_k";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s41;
+    case 1: return casadi_s14;
+    case 2: return casadi_s15;
+    case 3: return casadi_s32;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s16;
+    case 1: return casadi_s33;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s16;
+    case 5: return casadi_s17;
+    case 6: return casadi_s34;
+    case 7: return casadi_s32;
+    case 8: return casadi_s35;
+    case 9: return casadi_s16;
+    case 10: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 22;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 42;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 42*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_phase_C_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[51]) */
+static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31;
+  a00=arg[0]? arg[0][2] : 0;
+  a01=arg[0]? arg[0][6] : 0;
+  a02=sin(a01);
+  a03=arg[0]? arg[0][3] : 0;
+  a04=(a02*a03);
+  a05=cos(a01);
+  a05=(a03*a05);
+  a05=(a00-a05);
+  a04=atan2(a04,a05);
+  a06=arg[0]? arg[0][1] : 0;
+  a07=arg[0]? arg[0][5] : 0;
+  a08=sin(a07);
+  a08=(a08*a06);
+  a08=(-a08);
+  a09=arg[0]? arg[0][0] : 0;
+  a10=cos(a07);
+  a10=(a06*a10);
+  a10=(a09-a10);
+  a08=atan2(a08,a10);
+  a10=(a08-a07);
+  a11=sin(a10);
+  a11=(a06*a11);
+  a05=casadi_sq(a05);
+  a02=casadi_sq(a02);
+  a12=casadi_sq(a03);
+  a02=(a02*a12);
+  a05=(a05+a02);
+  a05=sqrt(a05);
+  a05=(a11/a05);
+  a02=asin(a05);
+  a12=(a04-a02);
+  a13=-3.1415926535897931e+00;
+  a12=(a12+a13);
+  a14=cos(a12);
+  a14=(a00*a14);
+  if (res[0]!=0) res[0][0]=a14;
+  a15=(a12+a01);
+  a16=cos(a15);
+  a17=(a16*a03);
+  if (res[0]!=0) res[0][1]=a17;
+  a18=(a07-a08);
+  a19=cos(a18);
+  a20=arg[1]? arg[1][1] : 0;
+  a21=(a19*a20);
+  a21=(a21*a06);
+  a22=cos(a08);
+  a23=(a22*a20);
+  a23=(a23*a09);
+  a21=(a21+a23);
+  if (res[0]!=0) res[0][2]=a21;
+  if (res[0]!=0) res[0][3]=a19;
+  a21=arg[1]? arg[1][0] : 0;
+  a23=3.;
+  a24=(a23*a20);
+  a24=(a21+a24);
+  a25=(a24*a06);
+  if (res[0]!=0) res[0][4]=a25;
+  a25=arg[1]? arg[1][2] : 0;
+  a26=(a21*a25);
+  a14=(a14-a17);
+  a14=(a20*a14);
+  a26=(a26+a14);
+  a16=(a16*a21);
+  a16=(a16*a03);
+  a26=(a26-a16);
+  a16=(a26*a06);
+  if (res[0]!=0) res[0][5]=a16;
+  a16=(-a12);
+  a16=sin(a16);
+  a16=(a00*a16);
+  if (res[0]!=0) res[0][6]=a16;
+  a16=(-a15);
+  a14=sin(a16);
+  a17=(a14*a03);
+  if (res[0]!=0) res[0][7]=a17;
+  a17=(a22*a09);
+  if (res[0]!=0) res[0][8]=a17;
+  a27=(a19*a06);
+  if (res[0]!=0) res[0][9]=a27;
+  a17=(a17*a20);
+  a27=(a27*a20);
+  a17=(a17+a27);
+  if (res[0]!=0) res[0][10]=a17;
+  if (res[0]!=0) res[0][11]=a22;
+  a24=(a24*a09);
+  if (res[0]!=0) res[0][12]=a24;
+  a24=(a26*a09);
+  if (res[0]!=0) res[0][13]=a24;
+  if (res[0]!=0) res[0][14]=a26;
+  a26=(-a08);
+  a24=sin(a26);
+  a24=(a24*a09);
+  a22=arg[0]? arg[0][4] : 0;
+  a24=(a24+a22);
+  if (res[0]!=0) res[0][15]=a24;
+  a19=(a19*a22);
+  if (res[0]!=0) res[0][16]=a19;
+  a14=(a14*a03);
+  if (res[0]!=0) res[0][17]=a14;
+  a18=sin(a18);
+  a18=(a18*a06);
+  a18=(a22+a18);
+  if (res[0]!=0) res[0][18]=a18;
+  a18=(a01+a13);
+  a14=asin(a05);
+  a19=(a14-a04);
+  a18=(a18-a19);
+  a18=(a18-a08);
+  a13=(a01+a13);
+  a24=sin(a07);
+  a24=(a24*a06);
+  a24=(-a24);
+  a17=cos(a07);
+  a17=(a06*a17);
+  a17=(a09-a17);
+  a24=atan2(a24,a17);
+  a17=(a24-a07);
+  a17=sin(a17);
+  a17=(a06*a17);
+  a27=cos(a01);
+  a27=(a03*a27);
+  a27=(a00-a27);
+  a28=casadi_sq(a27);
+  a29=sin(a01);
+  a30=casadi_sq(a29);
+  a31=casadi_sq(a03);
+  a30=(a30*a31);
+  a28=(a28+a30);
+  a28=sqrt(a28);
+  a17=(a17/a28);
+  a17=asin(a17);
+  a29=(a29*a03);
+  a29=atan2(a29,a27);
+  a17=(a17-a29);
+  a13=(a13-a17);
+  a13=(a13-a24);
+  a13=(a18-a13);
+  a24=arg[2]? arg[2][0] : 0;
+  a13=(a13*a24);
+  if (res[0]!=0) res[0][19]=a13;
+  a13=0.;
+  a24=arg[2]? arg[2][1] : 0;
+  a13=(a13<a24);
+  if (res[0]!=0) res[0][20]=a13;
+  a13=(!a13);
+  if (res[0]!=0) res[0][21]=a13;
+  if (res[0]!=0) res[0][22]=a26;
+  a13=(-a10);
+  if (res[0]!=0) res[0][23]=a13;
+  a13=(-a12);
+  if (res[0]!=0) res[0][24]=a13;
+  if (res[0]!=0) res[0][25]=a16;
+  if (res[0]!=0) res[0][26]=a18;
+  a18=cos(a08);
+  a18=(a09*a18);
+  a10=cos(a10);
+  a10=(a06*a10);
+  a10=(a18-a10);
+  if (res[0]!=0) res[0][27]=a10;
+  a10=sin(a08);
+  a10=(a09*a10);
+  a10=(a22-a10);
+  a11=(a11+a10);
+  if (res[0]!=0) res[0][28]=a11;
+  a04=(a04+a01);
+  a14=(a04-a14);
+  a01=cos(a14);
+  a01=(a03*a01);
+  a01=(a18-a01);
+  a11=cos(a19);
+  a11=(a00*a11);
+  a11=(a01+a11);
+  if (res[0]!=0) res[0][29]=a11;
+  a14=sin(a14);
+  a14=(a03*a14);
+  a14=(a10+a14);
+  a19=sin(a19);
+  a19=(a00*a19);
+  a19=(a14+a19);
+  if (res[0]!=0) res[0][30]=a19;
+  if (res[0]!=0) res[0][31]=a01;
+  if (res[0]!=0) res[0][32]=a14;
+  if (res[0]!=0) res[0][33]=a18;
+  if (res[0]!=0) res[0][34]=a10;
+  a10=3.1415926535897931e+00;
+  a10=(a10-a08);
+  if (res[0]!=0) res[0][35]=a10;
+  a02=(a02+a04);
+  a02=(-a02);
+  if (res[0]!=0) res[0][36]=a02;
+  a02=cos(a08);
+  a02=(a09*a02);
+  a04=(-a02);
+  if (res[0]!=0) res[0][37]=a04;
+  a07=(a07-a08);
+  a08=cos(a07);
+  a08=(a06*a08);
+  a04=(-a08);
+  if (res[0]!=0) res[0][38]=a04;
+  a15=cos(a15);
+  a04=(a15*a03);
+  a10=cos(a12);
+  a10=(a00*a10);
+  a18=(a04-a10);
+  if (res[0]!=0) res[0][39]=a18;
+  a12=(-a12);
+  a12=sin(a12);
+  a00=(a00*a12);
+  if (res[0]!=0) res[0][40]=a00;
+  a16=sin(a16);
+  a16=(a03*a16);
+  if (res[0]!=0) res[0][41]=a16;
+  a26=sin(a26);
+  a09=(a09*a26);
+  a09=(a22+a09);
+  if (res[0]!=0) res[0][42]=a09;
+  a07=sin(a07);
+  a06=(a06*a07);
+  a22=(a22+a06);
+  if (res[0]!=0) res[0][43]=a22;
+  a23=(a23*a20);
+  a23=(a21+a23);
+  if (res[0]!=0) res[0][44]=a23;
+  a08=(a08*a20);
+  if (res[0]!=0) res[0][45]=a08;
+  a02=(a02*a20);
+  if (res[0]!=0) res[0][46]=a02;
+  a25=(a21*a25);
+  if (res[0]!=0) res[0][47]=a25;
+  a10=(a10-a04);
+  a20=(a20*a10);
+  if (res[0]!=0) res[0][48]=a20;
+  a15=(a15*a21);
+  a15=(a15*a03);
+  if (res[0]!=0) res[0][49]=a15;
+  a05=casadi_fabs(a05);
+  a15=1.;
+  a05=(a05<=a15);
+  a05=(!a05);
+  a15=2.;
+  a05=(a05?a15:0);
+  if (res[0]!=0) res[0][50]=a05;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f34(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_C_rocker_forward_consts_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_C_rocker_forward_consts_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_C_rocker_forward_consts_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_C_rocker_forward_consts_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_C_rocker_forward_consts_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_phase_C_rocker_forward_consts_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_C_rocker_forward_consts_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "loads";
+    case 2: return "spring";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_C_rocker_forward_consts_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_consts_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_consts_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s39;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_phase_B_rocker_forward:(c[32],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
+static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50;
+  a00=arg[0]? arg[0][3] : 0;
+  a01=arg[1]? arg[1][4] : 0;
+  a02=arg[4]? arg[4][0] : 0;
+  a03=(a01<=a02);
+  a04=-1.5707963267948966e+00;
+  a04=(a03?a04:0);
+  a03=(!a03);
+  a05=(a01-a02);
+  a05=(a05/a01);
+  a05=acos(a05);
+  a05=(-a05);
+  a03=(a03?a05:0);
+  a04=(a04+a03);
+  a03=(-a04);
+  a05=sin(a03);
+  a06=casadi_sq(a05);
+  a07=arg[1]? arg[1][2] : 0;
+  a08=arg[0]? arg[0][2] : 0;
+  a09=arg[0]? arg[0][0] : 0;
+  a09=(a09+a02);
+  a02=arg[0]? arg[0][1] : 0;
+  a09=(a09/a02);
+  a02=asin(a09);
+  a10=(a08-a02);
+  a11=-3.1415926535897931e+00;
+  a10=(a10+a11);
+  a11=cos(a10);
+  a11=(a07*a11);
+  a12=(a06*a11);
+  a04=cos(a04);
+  a13=casadi_sq(a04);
+  a14=(a13*a11);
+  a15=(a12+a14);
+  a16=arg[1]? arg[1][3] : 0;
+  a17=arg[1]? arg[1][6] : 0;
+  a17=(a10+a17);
+  a18=cos(a17);
+  a19=(a16*a18);
+  a20=(a06*a19);
+  a15=(a15-a20);
+  a21=(a19*a13);
+  a15=(a15-a21);
+  a00=(a00*a15);
+  a22=arg[2]? arg[2][0] : 0;
+  a23=(a19*a22);
+  a24=arg[0]? arg[0][4] : 0;
+  a23=(a23-a24);
+  a24=arg[2]? arg[2][1] : 0;
+  a25=(a11-a19);
+  a25=(a24*a25);
+  a23=(a23-a25);
+  a25=arg[0]? arg[0][5] : 0;
+  a26=(a06*a25);
+  a27=(a05*a06);
+  a27=(a01*a27);
+  a26=(a26-a27);
+  a28=(a13*a25);
+  a26=(a26+a28);
+  a28=(a05*a01);
+  a29=(a13*a28);
+  a26=(a26-a29);
+  a30=(a23*a26);
+  a00=(a00-a30);
+  a30=arg[0]? arg[0][6] : 0;
+  a31=(a19*a27);
+  a32=(a21*a28);
+  a31=(a31+a32);
+  a32=(a12*a25);
+  a31=(a31+a32);
+  a32=(a14*a25);
+  a31=(a31+a32);
+  a32=(a11*a27);
+  a31=(a31-a32);
+  a32=(a20*a25);
+  a31=(a31-a32);
+  a32=(a21*a25);
+  a31=(a31-a32);
+  a32=(a14*a28);
+  a31=(a31-a32);
+  a31=(a30*a31);
+  a00=(a00-a31);
+  a31=arg[0]? arg[0][7] : 0;
+  a32=(a04-a31);
+  a33=(a04*a32);
+  a34=(a19-a11);
+  a35=(a34*a31);
+  a36=(a05*a35);
+  a33=(a33+a36);
+  a36=(a04*a01);
+  a37=arg[0]? arg[0][8] : 0;
+  a38=(a36+a37);
+  a39=(a05*a38);
+  a28=(a25-a28);
+  a40=(a04*a28);
+  a39=(a39+a40);
+  a33=(a33-a39);
+  a33=(a05*a33);
+  a38=(a04*a38);
+  a28=(a05*a28);
+  a38=(a38-a28);
+  a38=(a34*a38);
+  a38=(a39+a38);
+  a38=(a38*a05);
+  a33=(a33+a38);
+  a32=(a05*a32);
+  a35=(a04*a35);
+  a32=(a32-a35);
+  a32=(a04*a32);
+  a33=(a33-a32);
+  a39=(a39*a34);
+  a39=(a39*a04);
+  a33=(a33-a39);
+  a00=(a00/a33);
+  a39=(-a00);
+  if (res[0]!=0) res[0][0]=a39;
+  a39=arg[0]? arg[0][9] : 0;
+  a34=(a04*a11);
+  a32=(a04*a19);
+  a35=(a34-a32);
+  a38=(a39*a35);
+  a28=(a04*a31);
+  a40=(a23*a28);
+  a38=(a38-a40);
+  a40=(a31*a34);
+  a41=(a31*a32);
+  a40=(a40-a41);
+  a41=(a30*a40);
+  a38=(a38-a41);
+  a38=(a38/a33);
+  if (res[0]!=0) res[0][1]=a38;
+  a41=(a23/a33);
+  a29=(a31+a29);
+  a29=(a29+a27);
+  a27=(a25*a06);
+  a29=(a29-a27);
+  a27=(a25*a13);
+  a29=(a29-a27);
+  a41=(a41*a29);
+  if (res[0]!=0) res[0][2]=a41;
+  a27=(a05*a31);
+  a23=(a23*a27);
+  a42=(a11*a05);
+  a43=(a42*a31);
+  a44=(a19*a05);
+  a31=(a31*a44);
+  a43=(a43-a31);
+  a30=(a30*a43);
+  a23=(a23+a30);
+  a30=(a44-a42);
+  a39=(a39*a30);
+  a23=(a23+a39);
+  a23=(a23/a33);
+  a39=(-a23);
+  if (res[0]!=0) res[0][3]=a39;
+  a39=(a26-a15);
+  a39=(a39/a33);
+  a31=(-a39);
+  if (res[1]!=0) res[1][0]=a31;
+  a31=(a28-a35);
+  a31=(a31/a33);
+  if (res[1]!=0) res[1][1]=a31;
+  a45=(a29/a33);
+  a46=(-a45);
+  if (res[1]!=0) res[1][2]=a46;
+  a46=(a27+a30);
+  a46=(a46/a33);
+  if (res[1]!=0) res[1][3]=a46;
+  a47=arg[0]? arg[0][10] : 0;
+  a15=(a15*a47);
+  a48=(a36*a12);
+  a49=(a04*a13);
+  a49=(a01*a49);
+  a50=(a11*a49);
+  a48=(a48+a50);
+  a12=(a37*a12);
+  a48=(a48+a12);
+  a14=(a37*a14);
+  a48=(a48+a14);
+  a49=(a19*a49);
+  a48=(a48-a49);
+  a36=(a36*a20);
+  a48=(a48-a36);
+  a20=(a37*a20);
+  a48=(a48-a20);
+  a21=(a37*a21);
+  a48=(a48-a21);
+  a15=(a15-a48);
+  a15=(a15/a33);
+  a21=(-a15);
+  if (res[1]!=0) res[1][4]=a21;
+  a35=(a35*a47);
+  a21=(a37*a34);
+  a43=(a43+a21);
+  a21=(a11*a01);
+  a20=(a06*a21);
+  a43=(a43+a20);
+  a21=(a13*a21);
+  a43=(a43+a21);
+  a21=(a25*a44);
+  a43=(a43+a21);
+  a21=(a42*a25);
+  a43=(a43-a21);
+  a21=(a37*a32);
+  a43=(a43-a21);
+  a19=(a19*a01);
+  a06=(a06*a19);
+  a43=(a43-a06);
+  a13=(a13*a19);
+  a43=(a43-a13);
+  a35=(a35-a43);
+  a35=(a35/a33);
+  if (res[1]!=0) res[1][5]=a35;
+  a13=0.;
+  if (res[1]!=0) res[1][6]=a13;
+  a30=(a30*a47);
+  a44=(a37*a44);
+  a40=(a40+a44);
+  a32=(a32*a25);
+  a40=(a40+a32);
+  a42=(a42*a37);
+  a40=(a40-a42);
+  a25=(a25*a34);
+  a40=(a40-a25);
+  a30=(a30-a40);
+  a30=(a30/a33);
+  a25=(-a30);
+  if (res[1]!=0) res[1][7]=a25;
+  if (res[1]!=0) res[1][8]=a13;
+  if (res[1]!=0) res[1][9]=a13;
+  if (res[1]!=0) res[1][10]=a13;
+  if (res[1]!=0) res[1][11]=a13;
+  a10=(-a10);
+  a25=sin(a10);
+  a25=(a07*a25);
+  a25=(a01+a25);
+  a17=(-a17);
+  a34=sin(a17);
+  a34=(a16*a34);
+  a25=(a25-a34);
+  a26=(a26*a25);
+  a26=(a26-a48);
+  a26=(a26/a33);
+  a48=(-a26);
+  if (res[1]!=0) res[1][12]=a48;
+  a28=(a28*a25);
+  a28=(a28-a43);
+  a28=(a28/a33);
+  if (res[1]!=0) res[1][13]=a28;
+  a43=(a25/a33);
+  a29=(a29*a43);
+  a43=(-a29);
+  if (res[1]!=0) res[1][14]=a43;
+  a27=(a27*a25);
+  a27=(a27+a40);
+  a27=(a27/a33);
+  if (res[1]!=0) res[1][15]=a27;
+  a33=arg[0]? arg[0][14] : 0;
+  a40=arg[5]? arg[5][0] : 0;
+  a43=arg[0]? arg[0][11] : 0;
+  a08=(a02-a08);
+  a43=(a43-a08);
+  a48=arg[0]? arg[0][12] : 0;
+  a43=(a43-a48);
+  a48=arg[0]? arg[0][13] : 0;
+  a48=(a43-a48);
+  a34=arg[3]? arg[3][0] : 0;
+  a48=(a48*a34);
+  a40=(a40+a48);
+  a48=casadi_fmax(a13,a40);
+  a33=(a33?a48:0);
+  a48=arg[0]? arg[0][15] : 0;
+  a48=(a48?a40:0);
+  a33=(a33+a48);
+  if (res[2]!=0) res[2][0]=a33;
+  if (res[3]!=0) res[3][0]=a03;
+  a03=arg[0]? arg[0][16] : 0;
+  if (res[4]!=0) res[4][0]=a03;
+  a03=arg[0]? arg[0][17] : 0;
+  if (res[4]!=0) res[4][1]=a03;
+  if (res[4]!=0) res[4][2]=a10;
+  if (res[4]!=0) res[4][3]=a17;
+  if (res[5]!=0) res[5][0]=a43;
+  if (res[6]!=0) res[6][0]=a13;
+  if (res[6]!=0) res[6][1]=a01;
+  a43=arg[0]? arg[0][18] : 0;
+  if (res[6]!=0) res[6][2]=a43;
+  a17=arg[0]? arg[0][19] : 0;
+  if (res[6]!=0) res[6][3]=a17;
+  a17=arg[0]? arg[0][21] : 0;
+  a10=arg[0]? arg[0][20] : 0;
+  a03=(a10-a02);
+  a48=cos(a03);
+  a48=(a16*a48);
+  a48=(a17-a48);
+  a40=cos(a08);
+  a40=(a07*a40);
+  a40=(a48+a40);
+  if (res[6]!=0) res[6][4]=a40;
+  a34=arg[0]? arg[0][22] : 0;
+  a03=sin(a03);
+  a03=(a16*a03);
+  a03=(a34+a03);
+  a08=sin(a08);
+  a07=(a07*a08);
+  a07=(a03+a07);
+  if (res[6]!=0) res[6][5]=a07;
+  if (res[6]!=0) res[6][6]=a48;
+  if (res[6]!=0) res[6][7]=a03;
+  if (res[6]!=0) res[6][8]=a17;
+  if (res[6]!=0) res[6][9]=a34;
+  a34=arg[0]? arg[0][23] : 0;
+  if (res[7]!=0) res[7][0]=a34;
+  a02=(a02+a10);
+  a02=(-a02);
+  if (res[7]!=0) res[7][1]=a02;
+  if (res[8]!=0) res[8][0]=a13;
+  a02=1.;
+  if (res[8]!=0) res[8][1]=a02;
+  a10=arg[0]? arg[0][24] : 0;
+  if (res[8]!=0) res[8][2]=a10;
+  if (res[8]!=0) res[8][3]=a13;
+  a10=(-a05);
+  if (res[8]!=0) res[8][4]=a10;
+  if (res[8]!=0) res[8][5]=a04;
+  a10=(a01*a04);
+  a34=arg[0]? arg[0][25] : 0;
+  a10=(a10+a34);
+  a34=(a10*a05);
+  a17=arg[0]? arg[0][26] : 0;
+  a03=(a01*a05);
+  a17=(a17-a03);
+  a03=(a17*a04);
+  a34=(a34+a03);
+  a34=(-a34);
+  if (res[8]!=0) res[8][6]=a34;
+  if (res[8]!=0) res[8][7]=a13;
+  if (res[8]!=0) res[8][8]=a13;
+  if (res[8]!=0) res[8][9]=a02;
+  if (res[8]!=0) res[8][10]=a13;
+  a34=(a18*a16);
+  a03=(a34-a11);
+  if (res[8]!=0) res[8][11]=a03;
+  if (res[8]!=0) res[8][12]=a02;
+  if (res[8]!=0) res[8][13]=a13;
+  a03=arg[0]? arg[0][27] : 0;
+  if (res[8]!=0) res[8][14]=a03;
+  if (res[8]!=0) res[8][15]=a13;
+  if (res[8]!=0) res[8][16]=a04;
+  if (res[8]!=0) res[8][17]=a05;
+  a17=(a17*a05);
+  a10=(a10*a04);
+  a17=(a17-a10);
+  a17=(-a17);
+  if (res[8]!=0) res[8][18]=a17;
+  if (res[8]!=0) res[8][19]=a13;
+  if (res[8]!=0) res[8][20]=a02;
+  if (res[8]!=0) res[8][21]=a13;
+  if (res[8]!=0) res[8][22]=a13;
+  if (res[8]!=0) res[8][23]=a25;
+  if (res[9]!=0) res[9][0]=a13;
+  a25=arg[0]? arg[0][28] : 0;
+  if (res[9]!=0) res[9][1]=a25;
+  a25=arg[0]? arg[0][29] : 0;
+  a25=(a33-a25);
+  a17=arg[0]? arg[0][30] : 0;
+  a25=(a25-a17);
+  if (res[9]!=0) res[9][2]=a25;
+  a18=(a18*a22);
+  a18=(a18*a16);
+  a16=arg[0]? arg[0][31] : 0;
+  a33=(a33+a16);
+  a11=(a11-a34);
+  a24=(a24*a11);
+  a33=(a33+a24);
+  a18=(a18-a33);
+  if (res[9]!=0) res[9][3]=a18;
+  a09=casadi_fabs(a09);
+  a09=(a09<=a02);
+  a09=(!a09);
+  a18=2.;
+  a09=(a09?a18:0);
+  a18=64.;
+  a43=(a43-a40);
+  a05=casadi_fabs(a05);
+  a01=(a01*a05);
+  a43=(a43+a01);
+  a43=(-a43);
+  a13=(a13<=a43);
+  a13=(a13?a02:0);
+  a13=(a02-a13);
+  a18=(a18*a13);
+  a09=(a09+a18);
+  a18=128.;
+  a27=casadi_fabs(a27);
+  a13=casadi_inf;
+  a27=(a27<a13);
+  a29=casadi_fabs(a29);
+  a29=(a29<a13);
+  a28=casadi_fabs(a28);
+  a28=(a28<a13);
+  a26=casadi_fabs(a26);
+  a26=(a26<a13);
+  a30=casadi_fabs(a30);
+  a30=(a30<a13);
+  a35=casadi_fabs(a35);
+  a35=(a35<a13);
+  a15=casadi_fabs(a15);
+  a15=(a15<a13);
+  a46=casadi_fabs(a46);
+  a46=(a46<a13);
+  a45=casadi_fabs(a45);
+  a45=(a45<a13);
+  a31=casadi_fabs(a31);
+  a31=(a31<a13);
+  a39=casadi_fabs(a39);
+  a39=(a39<a13);
+  a23=casadi_fabs(a23);
+  a23=(a23<a13);
+  a41=casadi_fabs(a41);
+  a41=(a41<a13);
+  a38=casadi_fabs(a38);
+  a38=(a38<a13);
+  a00=casadi_fabs(a00);
+  a00=(a00<a13);
+  a00=(a00?a02:0);
+  a38=(a38?a00:0);
+  a41=(a41?a38:0);
+  a23=(a23?a41:0);
+  a39=(a39?a23:0);
+  a31=(a31?a39:0);
+  a45=(a45?a31:0);
+  a46=(a46?a45:0);
+  a15=(a15?a46:0);
+  a35=(a35?a15:0);
+  a30=(a30?a35:0);
+  a26=(a26?a30:0);
+  a28=(a28?a26:0);
+  a29=(a29?a28:0);
+  a27=(a27?a29:0);
+  a02=(a02-a27);
+  a18=(a18*a02);
+  a09=(a09+a18);
+  if (res[10]!=0) res[10][0]=a09;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f35(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_B_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_B_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_B_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_B_rocker_forward_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_B_rocker_forward_n_out(void) { return 11;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_phase_B_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_B_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_B_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "q0";
+    case 1: return "J";
+    case 2: return "M_k";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s42;
+    case 1: return casadi_s0;
+    case 2: return casadi_s1;
+    case 3: return casadi_s4;
+    case 4: return casadi_s3;
+    case 5: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s25;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
+    case 6: return casadi_s5;
+    case 7: return casadi_s4;
+    case 8: return casadi_s6;
+    case 9: return casadi_s2;
+    case 10: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 11;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 11*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* map4096_step_phase_B_rocker_forward:(c[32x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
+static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+11;
+  for (i=0; i<11; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=32;
+    if (arg1[1]) arg1[1]+=7;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=2;
+    if (arg1[4]) arg1[4]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=16;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=4;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=10;
+    if (res1[7]) res1[7]+=2;
+    if (res1[8]) res1[8]+=24;
+    if (res1[9]) res1[9]+=4;
+    if (res1[10]) res1[10]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f36(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map4096_step_phase_B_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_step_phase_B_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_step_phase_B_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_B_rocker_forward_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_B_rocker_forward_n_out(void) { return 11;}
+
+CASADI_SYMBOL_EXPORT casadi_real map4096_step_phase_B_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_step_phase_B_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_step_phase_B_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "q0";
+    case 1: return "J";
+    case 2: return "M_k";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s43;
+    case 1: return casadi_s9;
+    case 2: return casadi_s10;
+    case 3: return casadi_s27;
+    case 4: return casadi_s12;
+    case 5: return casadi_s12;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s11;
+    case 1: return casadi_s28;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s11;
+    case 5: return casadi_s12;
+    case 6: return casadi_s29;
+    case 7: return casadi_s27;
+    case 8: return casadi_s30;
+    case 9: return casadi_s11;
+    case 10: return casadi_s12;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 22;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 51;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 51*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_step_phase_B_rocker_forward:(c[32x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
+static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+11;
+  for (i=0; i<11; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=32;
+    if (arg1[1]) arg1[1]+=7;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=2;
+    if (arg1[4]) arg1[4]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=16;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=4;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=10;
+    if (res1[7]) res1[7]+=2;
+    if (res1[8]) res1[8]+=24;
+    if (res1[9]) res1[9]+=4;
+    if (res1[10]) res1[10]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f37(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map128_step_phase_B_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_step_phase_B_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_step_phase_B_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_B_rocker_forward_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_B_rocker_forward_n_out(void) { return 11;}
+
+CASADI_SYMBOL_EXPORT casadi_real map128_step_phase_B_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_step_phase_B_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_step_phase_B_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "q0";
+    case 1: return "J";
+    case 2: return "M_k";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s44;
+    case 1: return casadi_s14;
+    case 2: return casadi_s15;
+    case 3: return casadi_s32;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s16;
+    case 1: return casadi_s33;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s16;
+    case 5: return casadi_s17;
+    case 6: return casadi_s34;
+    case 7: return casadi_s32;
+    case 8: return casadi_s35;
+    case 9: return casadi_s16;
+    case 10: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 22;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 51;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 51*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_phase_B_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[32]) */
+static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
+  a00=arg[0]? arg[0][1] : 0;
+  a01=arg[0]? arg[0][5] : 0;
+  a02=sin(a01);
+  a02=(a02*a00);
+  a02=(-a02);
+  a03=arg[0]? arg[0][0] : 0;
+  a04=cos(a01);
+  a04=(a00*a04);
+  a04=(a03-a04);
+  a02=atan2(a02,a04);
+  a04=(a02-a01);
+  a05=sin(a04);
+  a05=(a00*a05);
+  if (res[0]!=0) res[0][0]=a05;
+  a06=arg[0]? arg[0][2] : 0;
+  a07=arg[0]? arg[0][3] : 0;
+  a08=arg[0]? arg[0][6] : 0;
+  a09=cos(a08);
+  a09=(a07*a09);
+  a09=(a06-a09);
+  a10=casadi_sq(a09);
+  a11=sin(a08);
+  a12=casadi_sq(a11);
+  a13=casadi_sq(a07);
+  a12=(a12*a13);
+  a10=(a10+a12);
+  a10=sqrt(a10);
+  if (res[0]!=0) res[0][1]=a10;
+  a11=(a11*a07);
+  a11=atan2(a11,a09);
+  if (res[0]!=0) res[0][2]=a11;
+  a09=cos(a02);
+  a10=arg[1]? arg[1][1] : 0;
+  a12=(a09*a10);
+  a12=(a12*a03);
+  a13=(a01-a02);
+  a14=cos(a13);
+  a15=(a14*a10);
+  a15=(a15*a00);
+  a12=(a12+a15);
+  if (res[0]!=0) res[0][3]=a12;
+  a12=arg[1]? arg[1][0] : 0;
+  a15=arg[1]? arg[1][2] : 0;
+  a16=(a12*a15);
+  if (res[0]!=0) res[0][4]=a16;
+  a14=(a14*a00);
+  if (res[0]!=0) res[0][5]=a14;
+  a16=3.;
+  a17=(a16*a10);
+  a17=(a12+a17);
+  if (res[0]!=0) res[0][6]=a17;
+  a09=(a09*a03);
+  if (res[0]!=0) res[0][7]=a09;
+  a13=sin(a13);
+  a13=(a00*a13);
+  if (res[0]!=0) res[0][8]=a13;
+  a09=(a09*a10);
+  a14=(a14*a10);
+  a09=(a09+a14);
+  if (res[0]!=0) res[0][9]=a09;
+  a09=(-a02);
+  a14=sin(a09);
+  a14=(a03*a14);
+  a13=arg[0]? arg[0][4] : 0;
+  a14=(a14+a13);
+  if (res[0]!=0) res[0][10]=a14;
+  a14=-3.1415926535897931e+00;
+  a17=(a08+a14);
+  if (res[0]!=0) res[0][11]=a17;
+  if (res[0]!=0) res[0][12]=a02;
+  a14=(a08+a14);
+  a17=sin(a01);
+  a17=(a17*a00);
+  a17=(-a17);
+  a18=cos(a01);
+  a18=(a00*a18);
+  a18=(a03-a18);
+  a17=atan2(a17,a18);
+  a18=(a17-a01);
+  a18=sin(a18);
+  a18=(a00*a18);
+  a19=cos(a08);
+  a19=(a07*a19);
+  a06=(a06-a19);
+  a19=casadi_sq(a06);
+  a20=sin(a08);
+  a21=casadi_sq(a20);
+  a22=casadi_sq(a07);
+  a21=(a21*a22);
+  a19=(a19+a21);
+  a19=sqrt(a19);
+  a18=(a18/a19);
+  a18=asin(a18);
+  a20=(a20*a07);
+  a20=atan2(a20,a06);
+  a18=(a18-a20);
+  a14=(a14-a18);
+  a14=(a14-a17);
+  if (res[0]!=0) res[0][13]=a14;
+  a14=0.;
+  a17=arg[2]? arg[2][1] : 0;
+  a14=(a14<a17);
+  if (res[0]!=0) res[0][14]=a14;
+  a14=(!a14);
+  if (res[0]!=0) res[0][15]=a14;
+  if (res[0]!=0) res[0][16]=a09;
+  a14=(-a04);
+  if (res[0]!=0) res[0][17]=a14;
+  a14=cos(a02);
+  a14=(a03*a14);
+  a04=cos(a04);
+  a04=(a00*a04);
+  a04=(a14-a04);
+  if (res[0]!=0) res[0][18]=a04;
+  a04=sin(a02);
+  a04=(a03*a04);
+  a04=(a13-a04);
+  a05=(a05+a04);
+  if (res[0]!=0) res[0][19]=a05;
+  a11=(a11+a08);
+  if (res[0]!=0) res[0][20]=a11;
+  if (res[0]!=0) res[0][21]=a14;
+  if (res[0]!=0) res[0][22]=a04;
+  a04=3.1415926535897931e+00;
+  a04=(a04-a02);
+  if (res[0]!=0) res[0][23]=a04;
+  a04=cos(a02);
+  a04=(a03*a04);
+  a14=(-a04);
+  if (res[0]!=0) res[0][24]=a14;
+  a01=(a01-a02);
+  a02=sin(a01);
+  a02=(a00*a02);
+  if (res[0]!=0) res[0][25]=a02;
+  a01=cos(a01);
+  a00=(a00*a01);
+  if (res[0]!=0) res[0][26]=a00;
+  a09=sin(a09);
+  a03=(a03*a09);
+  a13=(a13+a03);
+  if (res[0]!=0) res[0][27]=a13;
+  a16=(a16*a10);
+  a16=(a12+a16);
+  if (res[0]!=0) res[0][28]=a16;
+  a00=(a00*a10);
+  if (res[0]!=0) res[0][29]=a00;
+  a04=(a04*a10);
+  if (res[0]!=0) res[0][30]=a04;
+  a12=(a12*a15);
+  if (res[0]!=0) res[0][31]=a12;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f38(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_B_rocker_forward_consts_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_B_rocker_forward_consts_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_B_rocker_forward_consts_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_B_rocker_forward_consts_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_B_rocker_forward_consts_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_phase_B_rocker_forward_consts_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_B_rocker_forward_consts_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "loads";
+    case 2: return "spring";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_B_rocker_forward_consts_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_consts_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_consts_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s42;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_phase_A_rocker_forward:(c[13],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
+static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66;
+  a00=arg[1]? arg[1][3] : 0;
+  a01=arg[0]? arg[0][3] : 0;
+  a02=arg[1]? arg[1][1] : 0;
+  a03=arg[0]? arg[0][1] : 0;
+  a04=arg[4]? arg[4][0] : 0;
+  a05=arg[0]? arg[0][0] : 0;
+  a05=(a04/a05);
+  a06=(-a05);
+  a06=asin(a06);
+  a07=(a03+a06);
+  a08=arg[1]? arg[1][5] : 0;
+  a09=(a07-a08);
+  a10=sin(a09);
+  a10=(a02*a10);
+  a11=arg[0]? arg[0][2] : 0;
+  a11=(a10/a11);
+  a12=asin(a11);
+  a13=(a01-a12);
+  a14=-3.1415926535897931e+00;
+  a13=(a13+a14);
+  a14=arg[1]? arg[1][6] : 0;
+  a14=(a13+a14);
+  a15=cos(a14);
+  a16=(a00*a15);
+  a17=arg[2]? arg[2][0] : 0;
+  a18=(a16*a17);
+  a19=arg[0]? arg[0][4] : 0;
+  a18=(a18-a19);
+  a19=arg[2]? arg[2][1] : 0;
+  a20=arg[1]? arg[1][2] : 0;
+  a21=cos(a13);
+  a21=(a20*a21);
+  a22=(a21-a16);
+  a22=(a19*a22);
+  a18=(a18-a22);
+  a22=arg[1]? arg[1][4] : 0;
+  a23=(a22<=a04);
+  a24=-1.5707963267948966e+00;
+  a24=(a23?a24:0);
+  a23=(!a23);
+  a04=(a22-a04);
+  a04=(a04/a22);
+  a04=acos(a04);
+  a04=(-a04);
+  a23=(a23?a04:0);
+  a24=(a24+a23);
+  a23=cos(a24);
+  a08=(a08-a07);
+  a04=cos(a08);
+  a04=(a02*a04);
+  a25=(a23*a04);
+  a26=(a18*a25);
+  a27=arg[0]? arg[0][5] : 0;
+  a28=(a21*a25);
+  a29=(a16*a25);
+  a30=(a28-a29);
+  a30=(a27*a30);
+  a26=(a26+a30);
+  a30=arg[1]? arg[1][0] : 0;
+  a31=cos(a07);
+  a31=(a30*a31);
+  a32=(a31*a19);
+  a33=(a04*a19);
+  a34=(a32+a33);
+  a35=(a23*a21);
+  a36=(a16*a23);
+  a37=(a35-a36);
+  a38=(a34*a37);
+  a26=(a26-a38);
+  a38=(a16-a21);
+  a24=(-a24);
+  a39=sin(a24);
+  a40=(a39*a22);
+  a41=(a31-a40);
+  a42=(a23*a41);
+  a43=(-a07);
+  a44=sin(a43);
+  a44=(a30*a44);
+  a45=(a23*a22);
+  a46=(a44+a45);
+  a47=(a39*a46);
+  a47=(a42+a47);
+  a47=(a38*a47);
+  a47=(a23*a47);
+  a48=casadi_sq(a23);
+  a49=(a48*a04);
+  a50=(a49*a38);
+  a47=(a47-a50);
+  a38=(a39*a38);
+  a50=(a04*a39);
+  a46=(a23*a46);
+  a41=(a39*a41);
+  a46=(a46-a41);
+  a50=(a50+a46);
+  a38=(a38*a50);
+  a47=(a47-a38);
+  a26=(a26/a47);
+  if (res[0]!=0) res[0][0]=a26;
+  a38=casadi_sq(a39);
+  a50=(a21*a38);
+  a46=(a48*a21);
+  a51=(a50+a46);
+  a52=(a16*a38);
+  a51=(a51-a52);
+  a53=(a48*a16);
+  a51=(a51-a53);
+  a54=(a34*a51);
+  a55=(a48*a31);
+  a56=(a39*a38);
+  a56=(a56*a22);
+  a57=(a55-a56);
+  a58=(a38*a31);
+  a57=(a57+a58);
+  a59=(a48*a40);
+  a57=(a57-a59);
+  a60=(a18*a57);
+  a54=(a54-a60);
+  a60=(a53*a40);
+  a61=(a50*a31);
+  a60=(a60+a61);
+  a61=(a46*a31);
+  a60=(a60+a61);
+  a61=(a56*a16);
+  a60=(a60+a61);
+  a61=(a52*a31);
+  a60=(a60-a61);
+  a61=(a53*a31);
+  a60=(a60-a61);
+  a40=(a46*a40);
+  a60=(a60-a40);
+  a40=(a56*a21);
+  a60=(a60-a40);
+  a60=(a27*a60);
+  a54=(a54-a60);
+  a54=(a54/a47);
+  if (res[0]!=0) res[0][1]=a54;
+  a60=(a18/a47);
+  a55=(a55+a58);
+  a55=(a55-a49);
+  a55=(a55-a56);
+  a55=(a55-a59);
+  a59=(a38*a04);
+  a55=(a55-a59);
+  a60=(a60*a55);
+  if (res[0]!=0) res[0][2]=a60;
+  a59=(a39*a21);
+  a56=(a39*a16);
+  a49=(a59-a56);
+  a34=(a34*a49);
+  a58=(a39*a04);
+  a18=(a18*a58);
+  a34=(a34-a18);
+  a18=(a16*a58);
+  a40=(a21*a58);
+  a18=(a18-a40);
+  a27=(a27*a18);
+  a34=(a34+a27);
+  a34=(a34/a47);
+  a27=(-a34);
+  if (res[0]!=0) res[0][3]=a27;
+  a27=(a37-a25);
+  a27=(a27/a47);
+  if (res[1]!=0) res[1][0]=a27;
+  a40=(a57-a51);
+  a40=(a40/a47);
+  if (res[1]!=0) res[1][1]=a40;
+  a61=(a55/a47);
+  a62=(-a61);
+  if (res[1]!=0) res[1][2]=a62;
+  a62=(a58-a49);
+  a62=(a62/a47);
+  a63=(-a62);
+  if (res[1]!=0) res[1][3]=a63;
+  a63=0.;
+  if (res[1]!=0) res[1][4]=a63;
+  if (res[1]!=0) res[1][5]=a63;
+  if (res[1]!=0) res[1][6]=a63;
+  if (res[1]!=0) res[1][7]=a63;
+  a64=(a16*a22);
+  a65=(a48*a64);
+  a18=(a18+a65);
+  a65=(a44*a36);
+  a18=(a18+a65);
+  a65=(a39*a31);
+  a66=(a21*a65);
+  a18=(a18+a66);
+  a64=(a38*a64);
+  a18=(a18+a64);
+  a64=(a21*a22);
+  a66=(a48*a64);
+  a18=(a18-a66);
+  a66=(a44*a35);
+  a18=(a18-a66);
+  a65=(a16*a65);
+  a18=(a18-a65);
+  a38=(a38*a64);
+  a18=(a18-a38);
+  a08=sin(a08);
+  a08=(a02*a08);
+  a08=(a22+a08);
+  a37=(a37*a08);
+  a37=(a18+a37);
+  a37=(a37/a47);
+  a38=(-a37);
+  if (res[1]!=0) res[1][8]=a38;
+  a51=(a51*a08);
+  a38=(a50*a44);
+  a50=(a50*a45);
+  a38=(a38+a50);
+  a46=(a46*a44);
+  a38=(a38+a46);
+  a48=(a23*a48);
+  a48=(a48*a22);
+  a46=(a48*a21);
+  a38=(a38+a46);
+  a46=(a52*a44);
+  a38=(a38-a46);
+  a52=(a52*a45);
+  a38=(a38-a52);
+  a53=(a53*a44);
+  a38=(a38-a53);
+  a48=(a48*a16);
+  a38=(a38-a48);
+  a51=(a51-a38);
+  a51=(a51/a47);
+  if (res[1]!=0) res[1][9]=a51;
+  if (res[1]!=0) res[1][10]=a63;
+  a49=(a49*a08);
+  a29=(a29-a28);
+  a59=(a59*a44);
+  a29=(a29+a59);
+  a35=(a31*a35);
+  a29=(a29+a35);
+  a56=(a56*a44);
+  a29=(a29-a56);
+  a36=(a31*a36);
+  a29=(a29-a36);
+  a49=(a49-a29);
+  a49=(a49/a47);
+  a36=(-a49);
+  if (res[1]!=0) res[1][11]=a36;
+  a13=(-a13);
+  a36=sin(a13);
+  a36=(a20*a36);
+  a36=(a22+a36);
+  a14=(-a14);
+  a56=sin(a14);
+  a56=(a00*a56);
+  a36=(a36-a56);
+  a25=(a25*a36);
+  a25=(a25+a18);
+  a25=(a25/a47);
+  a18=(-a25);
+  if (res[1]!=0) res[1][12]=a18;
+  a57=(a57*a36);
+  a57=(a57-a38);
+  a57=(a57/a47);
+  if (res[1]!=0) res[1][13]=a57;
+  a38=(a36/a47);
+  a55=(a55*a38);
+  a38=(-a55);
+  if (res[1]!=0) res[1][14]=a38;
+  a58=(a58*a36);
+  a58=(a58-a29);
+  a58=(a58/a47);
+  a47=(-a58);
+  if (res[1]!=0) res[1][15]=a47;
+  a47=arg[0]? arg[0][8] : 0;
+  a29=arg[5]? arg[5][0] : 0;
+  a38=arg[0]? arg[0][6] : 0;
+  a01=(a12-a01);
+  a38=(a38-a01);
+  a38=(a38-a07);
+  a18=arg[0]? arg[0][7] : 0;
+  a18=(a38-a18);
+  a56=arg[3]? arg[3][0] : 0;
+  a18=(a18*a56);
+  a29=(a29+a18);
+  a18=casadi_fmax(a63,a29);
+  a47=(a47?a18:0);
+  a18=arg[0]? arg[0][9] : 0;
+  a18=(a18?a29:0);
+  a47=(a47+a18);
+  if (res[2]!=0) res[2][0]=a47;
+  if (res[3]!=0) res[3][0]=a24;
+  if (res[4]!=0) res[4][0]=a43;
+  a43=(-a09);
+  if (res[4]!=0) res[4][1]=a43;
+  if (res[4]!=0) res[4][2]=a13;
+  if (res[4]!=0) res[4][3]=a14;
+  if (res[5]!=0) res[5][0]=a38;
+  if (res[6]!=0) res[6][0]=a63;
+  if (res[6]!=0) res[6][1]=a22;
+  a09=cos(a09);
+  a02=(a02*a09);
+  a02=(a31-a02);
+  if (res[6]!=0) res[6][2]=a02;
+  a07=sin(a07);
+  a30=(a30*a07);
+  a30=(a22-a30);
+  a10=(a10+a30);
+  if (res[6]!=0) res[6][3]=a10;
+  a10=arg[0]? arg[0][10] : 0;
+  a07=(a10-a12);
+  a09=cos(a07);
+  a09=(a00*a09);
+  a09=(a31-a09);
+  a38=cos(a01);
+  a38=(a20*a38);
+  a38=(a09+a38);
+  if (res[6]!=0) res[6][4]=a38;
+  a07=sin(a07);
+  a07=(a00*a07);
+  a07=(a30+a07);
+  a01=sin(a01);
+  a20=(a20*a01);
+  a20=(a07+a20);
+  if (res[6]!=0) res[6][5]=a20;
+  if (res[6]!=0) res[6][6]=a09;
+  if (res[6]!=0) res[6][7]=a07;
+  if (res[6]!=0) res[6][8]=a31;
+  if (res[6]!=0) res[6][9]=a30;
+  a30=3.1415926535897931e+00;
+  a30=(a30+a06);
+  a30=(a30-a03);
+  if (res[7]!=0) res[7][0]=a30;
+  a12=(a12+a10);
+  a12=(-a12);
+  if (res[7]!=0) res[7][1]=a12;
+  a12=(-a39);
+  if (res[8]!=0) res[8][0]=a12;
+  if (res[8]!=0) res[8][1]=a23;
+  a45=(a45+a44);
+  a44=(a39*a45);
+  a44=(a44+a42);
+  a44=(-a44);
+  if (res[8]!=0) res[8][2]=a44;
+  if (res[8]!=0) res[8][3]=a63;
+  if (res[8]!=0) res[8][4]=a63;
+  a44=1.;
+  if (res[8]!=0) res[8][5]=a44;
+  a04=(-a04);
+  if (res[8]!=0) res[8][6]=a04;
+  if (res[8]!=0) res[8][7]=a63;
+  if (res[8]!=0) res[8][8]=a63;
+  if (res[8]!=0) res[8][9]=a44;
+  if (res[8]!=0) res[8][10]=a63;
+  a04=(a15*a00);
+  a42=(a04-a21);
+  if (res[8]!=0) res[8][11]=a42;
+  if (res[8]!=0) res[8][12]=a23;
+  if (res[8]!=0) res[8][13]=a39;
+  a23=(a23*a45);
+  a41=(a41-a23);
+  a41=(-a41);
+  if (res[8]!=0) res[8][14]=a41;
+  if (res[8]!=0) res[8][15]=a63;
+  if (res[8]!=0) res[8][16]=a44;
+  if (res[8]!=0) res[8][17]=a63;
+  if (res[8]!=0) res[8][18]=a08;
+  if (res[8]!=0) res[8][19]=a63;
+  if (res[8]!=0) res[8][20]=a44;
+  if (res[8]!=0) res[8][21]=a63;
+  if (res[8]!=0) res[8][22]=a63;
+  if (res[8]!=0) res[8][23]=a36;
+  if (res[9]!=0) res[9][0]=a63;
+  a36=arg[0]? arg[0][11] : 0;
+  if (res[9]!=0) res[9][1]=a36;
+  a33=(a47-a33);
+  a33=(a33-a32);
+  if (res[9]!=0) res[9][2]=a33;
+  a15=(a15*a17);
+  a15=(a15*a00);
+  a00=arg[0]? arg[0][12] : 0;
+  a47=(a47+a00);
+  a21=(a21-a04);
+  a19=(a19*a21);
+  a47=(a47+a19);
+  a15=(a15-a47);
+  if (res[9]!=0) res[9][3]=a15;
+  a05=casadi_fabs(a05);
+  a05=(a05<=a44);
+  a05=(!a05);
+  a05=(a05?a44:0);
+  a11=casadi_fabs(a11);
+  a11=(a11<=a44);
+  a11=(!a11);
+  a15=2.;
+  a11=(a11?a15:0);
+  a05=(a05+a11);
+  a11=64.;
+  a39=casadi_fabs(a39);
+  a22=(a22*a39);
+  a02=(a22-a02);
+  a02=(-a02);
+  a02=(a63<=a02);
+  a22=(a22-a38);
+  a22=(-a22);
+  a63=(a63<=a22);
+  a63=(a63?a44:0);
+  a02=(a02?a63:0);
+  a02=(a44-a02);
+  a11=(a11*a02);
+  a05=(a05+a11);
+  a11=128.;
+  a58=casadi_fabs(a58);
+  a02=casadi_inf;
+  a58=(a58<a02);
+  a55=casadi_fabs(a55);
+  a55=(a55<a02);
+  a57=casadi_fabs(a57);
+  a57=(a57<a02);
+  a25=casadi_fabs(a25);
+  a25=(a25<a02);
+  a49=casadi_fabs(a49);
+  a49=(a49<a02);
+  a51=casadi_fabs(a51);
+  a51=(a51<a02);
+  a37=casadi_fabs(a37);
+  a37=(a37<a02);
+  a62=casadi_fabs(a62);
+  a62=(a62<a02);
+  a61=casadi_fabs(a61);
+  a61=(a61<a02);
+  a40=casadi_fabs(a40);
+  a40=(a40<a02);
+  a27=casadi_fabs(a27);
+  a27=(a27<a02);
+  a34=casadi_fabs(a34);
+  a34=(a34<a02);
+  a60=casadi_fabs(a60);
+  a60=(a60<a02);
+  a54=casadi_fabs(a54);
+  a54=(a54<a02);
+  a26=casadi_fabs(a26);
+  a26=(a26<a02);
+  a26=(a26?a44:0);
+  a54=(a54?a26:0);
+  a60=(a60?a54:0);
+  a34=(a34?a60:0);
+  a27=(a27?a34:0);
+  a40=(a40?a27:0);
+  a61=(a61?a40:0);
+  a62=(a62?a61:0);
+  a37=(a37?a62:0);
+  a51=(a51?a37:0);
+  a49=(a49?a51:0);
+  a25=(a25?a49:0);
+  a57=(a57?a25:0);
+  a55=(a55?a57:0);
+  a58=(a58?a55:0);
+  a44=(a44-a58);
+  a11=(a11*a44);
+  a05=(a05+a11);
+  if (res[10]!=0) res[10][0]=a05;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f39(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_A_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_A_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_A_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_A_rocker_forward_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_A_rocker_forward_n_out(void) { return 11;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_phase_A_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_A_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_A_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "q0";
+    case 1: return "J";
+    case 2: return "M_k";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s21;
+    case 1: return casadi_s0;
+    case 2: return casadi_s1;
+    case 3: return casadi_s4;
+    case 4: return casadi_s3;
+    case 5: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s25;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
+    case 6: return casadi_s5;
+    case 7: return casadi_s4;
+    case 8: return casadi_s6;
+    case 9: return casadi_s2;
+    case 10: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 11;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 11*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* map4096_step_phase_A_rocker_forward:(c[13x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
+static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+11;
+  for (i=0; i<11; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=13;
+    if (arg1[1]) arg1[1]+=7;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=2;
+    if (arg1[4]) arg1[4]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=16;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=4;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=10;
+    if (res1[7]) res1[7]+=2;
+    if (res1[8]) res1[8]+=24;
+    if (res1[9]) res1[9]+=4;
+    if (res1[10]) res1[10]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f40(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map4096_step_phase_A_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_step_phase_A_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_step_phase_A_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_A_rocker_forward_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_A_rocker_forward_n_out(void) { return 11;}
+
+CASADI_SYMBOL_EXPORT casadi_real map4096_step_phase_A_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_step_phase_A_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_step_phase_A_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "q0";
+    case 1: return "J";
+    case 2: return "M_k";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s22;
+    case 1: return casadi_s9;
+    case 2: return casadi_s10;
+    case 3: return casadi_s27;
+    case 4: return casadi_s12;
+    case 5: return casadi_s12;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s11;
+    case 1: return casadi_s28;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s11;
+    case 5: return casadi_s12;
+    case 6: return casadi_s29;
+    case 7: return casadi_s27;
+    case 8: return casadi_s30;
+    case 9: return casadi_s11;
+    case 10: return casadi_s12;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 22;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 67;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 67*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_step_phase_A_rocker_forward:(c[13x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
+static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+6;
+  for (i=0; i<6; ++i) arg1[i]=arg[i];
+  res1 = res+11;
+  for (i=0; i<11; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=13;
+    if (arg1[1]) arg1[1]+=7;
+    if (arg1[2]) arg1[2]+=3;
+    if (arg1[3]) arg1[3]+=2;
+    if (arg1[4]) arg1[4]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=16;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=4;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=10;
+    if (res1[7]) res1[7]+=2;
+    if (res1[8]) res1[8]+=24;
+    if (res1[9]) res1[9]+=4;
+    if (res1[10]) res1[10]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f41(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map128_step_phase_A_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_step_phase_A_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_step_phase_A_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_A_rocker_forward_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_A_rocker_forward_n_out(void) { return 11;}
+
+CASADI_SYMBOL_EXPORT casadi_real map128_step_phase_A_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_step_phase_A_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    case 1: return "geom";
+    case 2: return "loads";
+    case 3: return "spring";
+    case 4: return "H";
+    case 5: return "M_k0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_step_phase_A_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "q0";
+    case 1: return "J";
+    case 2: return "M_k";
+    case 3: return "face_angle";
+    case 4: return "theta";
+    case 5: return "psi";
+    case 6: return "points";
+    case 7: return "theta_lower";
+    case 8: return "M_eq";
+    case 9: return "b_eq";
+    case 10: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s23;
+    case 1: return casadi_s14;
+    case 2: return casadi_s15;
+    case 3: return casadi_s32;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s16;
+    case 1: return casadi_s33;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s16;
+    case 5: return casadi_s17;
+    case 6: return casadi_s34;
+    case 7: return casadi_s32;
+    case 8: return casadi_s35;
+    case 9: return casadi_s16;
+    case 10: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12;
+  if (sz_res) *sz_res = 22;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 67;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 67*sizeof(casadi_real);
+  return 0;
+}
+
+/* step_phase_A_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[13]) */
+static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=arg[0]? arg[0][0] : 0;
+  a01=arg[0]? arg[0][1] : 0;
+  a02=arg[0]? arg[0][5] : 0;
+  a03=cos(a02);
+  a03=(a01*a03);
+  a03=(a00-a03);
+  a04=casadi_sq(a03);
+  a05=sin(a02);
+  a06=casadi_sq(a05);
+  a07=casadi_sq(a01);
+  a06=(a06*a07);
+  a04=(a04+a06);
+  a04=sqrt(a04);
+  if (res[0]!=0) res[0][0]=a04;
+  a05=(a05*a01);
+  a05=(-a05);
+  a05=atan2(a05,a03);
+  if (res[0]!=0) res[0][1]=a05;
+  a05=arg[0]? arg[0][2] : 0;
+  a03=arg[0]? arg[0][3] : 0;
+  a04=arg[0]? arg[0][6] : 0;
+  a06=cos(a04);
+  a06=(a03*a06);
+  a06=(a05-a06);
+  a07=casadi_sq(a06);
+  a08=sin(a04);
+  a09=casadi_sq(a08);
+  a10=casadi_sq(a03);
+  a09=(a09*a10);
+  a07=(a07+a09);
+  a07=sqrt(a07);
+  if (res[0]!=0) res[0][2]=a07;
+  a08=(a08*a03);
+  a08=atan2(a08,a06);
+  if (res[0]!=0) res[0][3]=a08;
+  a06=arg[1]? arg[1][0] : 0;
+  a07=arg[1]? arg[1][2] : 0;
+  a09=(a06*a07);
+  if (res[0]!=0) res[0][4]=a09;
+  a09=3.;
+  a10=arg[1]? arg[1][1] : 0;
+  a11=(a09*a10);
+  a11=(a06+a11);
+  if (res[0]!=0) res[0][5]=a11;
+  a11=-3.1415926535897931e+00;
+  a12=(a04+a11);
+  if (res[0]!=0) res[0][6]=a12;
+  a11=(a04+a11);
+  a12=sin(a02);
+  a12=(a12*a01);
+  a12=(-a12);
+  a13=cos(a02);
+  a13=(a01*a13);
+  a00=(a00-a13);
+  a12=atan2(a12,a00);
+  a02=(a12-a02);
+  a02=sin(a02);
+  a01=(a01*a02);
+  a02=cos(a04);
+  a02=(a03*a02);
+  a05=(a05-a02);
+  a02=casadi_sq(a05);
+  a00=sin(a04);
+  a13=casadi_sq(a00);
+  a14=casadi_sq(a03);
+  a13=(a13*a14);
+  a02=(a02+a13);
+  a02=sqrt(a02);
+  a01=(a01/a02);
+  a01=asin(a01);
+  a00=(a00*a03);
+  a00=atan2(a00,a05);
+  a01=(a01-a00);
+  a11=(a11-a01);
+  a11=(a11-a12);
+  if (res[0]!=0) res[0][7]=a11;
+  a11=0.;
+  a12=arg[2]? arg[2][1] : 0;
+  a11=(a11<a12);
+  if (res[0]!=0) res[0][8]=a11;
+  a11=(!a11);
+  if (res[0]!=0) res[0][9]=a11;
+  a08=(a08+a04);
+  if (res[0]!=0) res[0][10]=a08;
+  a09=(a09*a10);
+  a09=(a06+a09);
+  if (res[0]!=0) res[0][11]=a09;
+  a06=(a06*a07);
+  if (res[0]!=0) res[0][12]=a06;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f42(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_A_rocker_forward_consts_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_A_rocker_forward_consts_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void step_phase_A_rocker_forward_consts_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_A_rocker_forward_consts_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int step_phase_A_rocker_forward_consts_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real step_phase_A_rocker_forward_consts_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_A_rocker_forward_consts_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "loads";
+    case 2: return "spring";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* step_phase_A_rocker_forward_consts_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "c";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_consts_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_consts_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s21;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);

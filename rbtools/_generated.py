@@ -85,15 +85,23 @@ def _checked_file(meta: dict) -> Path:
     return path
 
 
+_load_lock = threading.RLock()  # loading and mapping CasADi functions, one thread at a time
+
+
 @functools.cache
-def function(name: str) -> ca.Function:
-    """The generated CasADi function ``name`` (serialized, loaded once, hash-checked)."""
+def _function(name: str) -> ca.Function:
     meta = manifest()["functions"].get(name)
     if meta is None:
         raise GeneratedArtifactError(
             f"generated function {name!r} is not in the manifest: run `make derive`"
         )
     return ca.Function.load(str(_checked_file(meta)))
+
+
+def function(name: str) -> ca.Function:
+    """The generated CasADi function ``name`` (serialized, loaded once, hash-checked)."""
+    with _load_lock:
+        return _function(name)
 
 
 # -- C code: compile once into a cache ---------------------------------------------------
@@ -294,7 +302,9 @@ def kernel(name: str, n: int = 1) -> ca.Function:
     """The active backend's function ``name`` (``n == 1``) or its map over ``n`` rows
     (``n`` in ``manifest()['c_code']['chunks']``, row kernels only; every input
     widened to ``n`` columns, shared ones passed tiled)."""
-    return _kernel(name, n, backend())
+    b = backend()
+    with _load_lock:
+        return _kernel(name, n, b)
 
 
 # -- scalar evaluation with minimal overhead --------------------------------------------
@@ -306,10 +316,11 @@ class Scalar:
     instance per thread (:func:`scalar`); not thread-safe by itself.
     """
 
-    __slots__ = ("name", "n_in", "n_out", "_in", "_out", "_fb", "_ev", "generation")
+    __slots__ = ("name", "names", "n_in", "n_out", "_in", "_out", "_fb", "_ev", "generation")
 
     def __init__(self, f: ca.Function, generation: int):
         self.name = f.name()
+        self.names = tuple(f.name_in())
         sizes_in = [f.nnz_in(i) for i in range(f.n_in())]
         sizes_out = [f.nnz_out(i) for i in range(f.n_out())]
         self.n_in, self.n_out = sum(sizes_in), sum(sizes_out)
@@ -330,6 +341,23 @@ class Scalar:
         self._in[:] = values
         self._ev()
         return self._out.tolist()
+
+    def call(self, **inputs) -> list[float]:
+        """Evaluate with named inputs (each a number or a sequence), checked against the
+        function's input names; returns all outputs' nonzeros."""
+        if len(inputs) != len(self.names) or any(n not in inputs for n in self.names):
+            raise ValueError(
+                f"generated function {self.name!r} takes inputs {list(self.names)}, "
+                f"got {sorted(inputs)}"
+            )
+        flat = []
+        for n in self.names:
+            v = inputs[n]
+            if isinstance(v, (int, float)):
+                flat.append(v)
+            else:
+                flat.extend(v)
+        return self(flat)
 
 
 _tls = threading.local()
@@ -393,6 +421,50 @@ def _buffers(name: str, n: int):
     return fb
 
 
+def status_bits() -> dict[str, int]:
+    """The status bits of the row kernels by name (``derive/export.py`` STATUS_BITS)."""
+    return manifest()["c_code"]["status_bits"]
+
+
+def step_geometry() -> dict:
+    """``{"order", "on_top", "sign"}`` of the step phases (``derive/step.py``)."""
+    return manifest()["step"]
+
+
+def input_names(name: str) -> tuple[str, ...]:
+    """The named inputs of generated function ``name``, as the manifest records them."""
+    return tuple(manifest()["functions"][name]["inputs"])
+
+
+_consts_cache: dict = {}
+
+
+def _consts(name: str, shared: dict[str, np.ndarray]) -> np.ndarray:
+    """``<name>_consts`` of the shared inputs (cached per input values: a rover's)."""
+    fc = kernel(name)
+    flat = tuple(x for nm in fc.name_in() for x in np.asarray(shared[nm], dtype=float).ravel())
+    key = (name, _state["generation"], flat)
+    c = _consts_cache.get(key)
+    if c is None:
+        c = np.array(scalar(name)(flat))
+        c.setflags(write=False)
+        if len(_consts_cache) > 4096:
+            _consts_cache.clear()
+        _consts_cache[key] = c
+    return c
+
+
+def _check_names(name: str, given) -> None:
+    expected = set(input_names(name)) - {"c"}
+    if set(given) != expected:
+        missing = sorted(expected - set(given))
+        unknown = sorted(set(given) - expected)
+        raise ValueError(
+            f"generated function {name!r} takes inputs {sorted(expected)}: "
+            f"missing {missing}, unknown {unknown}"
+        )
+
+
 def evaluate_rows(
     name: str, shared: dict[str, np.ndarray], rows: dict[str, np.ndarray], n_rows: int
 ) -> dict[str, np.ndarray]:
@@ -414,13 +486,14 @@ def evaluate_rows(
     rows); the largest chunks are shared among :func:`threads` workers (CasADi releases
     the GIL while it evaluates).
     """
+    _check_names(name, [*shared, *rows])
     f = kernel(name)
     names_in = f.name_in()
     consts = manifest()["functions"][name].get("consts")
-    if consts is not None:  # the shared-input-only parts, once per batch
-        fc = kernel(consts)
-        flat = [x for nm in fc.name_in() for x in np.asarray(shared[nm], dtype=float).ravel()]
-        shared = {**shared, "c": np.array(scalar(consts)(flat))}
+    if consts is not None:  # the shared-input-only parts, once per rover
+        shared = {**shared, "c": _consts(consts, shared)}
+    if n_rows == 1:
+        return _evaluate_row(name, f, shared, rows)
     args = []
     for i, nm in enumerate(names_in):
         if nm in rows:
@@ -482,3 +555,20 @@ def evaluate_rows(
             run(size, range(k, k + m * size, size))
             k += m * size
     return outs
+
+
+def _evaluate_row(name: str, f: ca.Function, shared: dict, rows: dict) -> dict[str, np.ndarray]:
+    """:func:`evaluate_rows` for one row, on this thread's scalar evaluator."""
+    vals = []
+    for i, nm in enumerate(f.name_in()):
+        a = np.asarray(rows[nm] if nm in rows else shared[nm], dtype=float).ravel()
+        if a.size != f.nnz_in(i):
+            raise ValueError(f"{nm} must have {f.nnz_in(i)} entries, got {a.size}")
+        vals.append(a)
+    out = np.array(scalar(name)(np.concatenate(vals)))
+    res, k = {}, 0
+    for i, nm in enumerate(f.name_out()):
+        m = f.nnz_out(i)
+        res[nm] = out[k : k + m].reshape(1, m) if m > 1 else out[k : k + 1]
+        k += m
+    return res

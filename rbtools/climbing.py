@@ -14,28 +14,19 @@ wheel; no per-figure formula.
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass
 from typing import Literal
 
-import casadi as ca
 import numpy as np
 
-from rbtools._generated import function, scalar
-from rbtools.geometry import Rover, h_max
-from rbtools.pose import WHEELS, Pose, solve_pose
-from rbtools.spring import spring_moment
-from rbtools.statics import MassModel, loads
+from rbtools import assumptions as asm
+from rbtools.assumptions import Assumptions, MassModel
+from rbtools.geometry import Rover
+from rbtools.phase import Direction, Phase, check_wheel, column, grip_margins
+from rbtools.phase import grip_rows, step_phase
+from rbtools.pose import WHEELS, Pose
 from rbtools.traction import Traction, as_traction
-
-Direction = Literal["bogie_forward", "rocker_forward"]
-
-#: wheels on top of the step while the given wheel is pressed against it
-_ON_TOP = {
-    "bogie_forward": {"A": (), "B": ("A",), "C": ("A", "B")},
-    "rocker_forward": {"C": (), "B": ("C",), "A": ("C", "B")},
-}
 
 
 @dataclass(frozen=True)
@@ -68,6 +59,9 @@ class StepContact:
     spring_moment : float
         Spring moment in hinge E used (N*m).
     pose : Pose
+    step_height : float, m
+    direction : str
+    assumptions : Assumptions
     """
 
     wheel: str
@@ -82,29 +76,29 @@ class StepContact:
     pose: Pose
     step_height: float
     direction: str
+    assumptions: Assumptions
 
     @property
     def min_margin(self) -> float:
         return self.margins[self.binding]
 
 
-def face_angle(rover: Rover, step_height: float, direction: Direction = "bogie_forward") -> float:
+def face_angle(
+    rover: Rover, step_height: float, direction: Direction | str = asm.DIRECTION
+) -> float:
     """Contact normal angle (rad) of a wheel pressed against a step of ``step_height`` (m).
 
     A face at least as tall as r is touched at the height of the wheel centre
     (``-pi/2`` with the face ahead, toward -x); a lower step is touched on its edge, with
     the normal from the edge to the centre at ``-acos((r - h)/r)``.  Mirrored (``+``)
-    with the rocker forward.
+    with the rocker forward (``derive/step.py``).
     """
-    if not math.isfinite(step_height) or step_height <= 0:
-        raise ValueError(f"step_height must be a finite positive height in m, got {step_height!r}")
-    r = rover.r
-    a = -math.pi / 2 if step_height >= r else -math.acos((r - step_height) / r)
-    return a if direction == "bogie_forward" else -a
+    d = Direction.of(direction)
+    return float(step_phase(rover, d.order[0], step_height, d).face_angle[0])
 
 
 def step_pose(
-    rover: Rover, wheel: str, step_height: float, direction: Direction = "bogie_forward"
+    rover: Rover, wheel: str, step_height: float, direction: Direction | str = asm.DIRECTION
 ) -> Pose:
     """Pose with ``wheel`` pressed against a step of ``step_height`` (m) and the wheels
     ahead of it on top (Fig. 12, Fig. 20, Fig. 24); the pressed wheel still at the lower
@@ -116,29 +110,25 @@ def step_pose(
         if the suspension cannot reach that pose, or a wheel said to be on top would not
         be past the edge of the step (the step is too high: Eq. 20).
     """
-    _check_wheel(wheel)
-    _check_direction(direction)
-    if not math.isfinite(step_height) or step_height <= 0:
-        raise ValueError(f"step_height must be a finite positive height in m, got {step_height!r}")
-    top = _ON_TOP[direction][wheel]
-    h = tuple(step_height if w in top else 0.0 for w in WHEELS)
-    try:
-        pose = solve_pose(rover, h)
-    except ValueError as exc:
-        raise ValueError(f"step_height = {step_height:.6g} m: {exc}") from exc
-    # the wheels on top must stand beyond the edge: the pressed wheel's centre is r from
-    # the face, a wheel on top has its contact point past the face
-    centres = {"A": pose.A, "B": pose.B, "C": pose.C}
-    sign = 1.0 if direction == "bogie_forward" else -1.0
-    x_face = centres[wheel][0] - sign * rover.r * abs(math.sin(face_angle(rover, step_height)))
-    for w in top:
-        if sign * (x_face - centres[w][0]) < 0:
-            limit = f" (geometric limit h_max = {h_max(rover):.6g} m, Eq. 20)" if top else ""
-            raise ValueError(
-                f"step_height = {step_height:.6g} m is too high: wheel {w} cannot stand on top "
-                f"while wheel {wheel} touches the face{limit}"
-            )
-    return pose
+    return step_phase(rover, wheel, step_height, direction).pose(0)
+
+
+def _assumptions(ph: Phase, i: int, tr: Traction | None, face_friction=None) -> Assumptions:
+    rv = ph.rover
+    return Assumptions(
+        mass_model=ph.mass_model,
+        line="contact",
+        direction=ph.direction.value,
+        step_height=float(ph.step_height[i]),
+        friction=None if tr is None else tr.friction,
+        cohesion_force=None if tr is None else tr.cohesion * tr.contact_area,
+        face_friction=None if tr is None else (tr.friction if face_friction is None
+                                               else float(face_friction)),
+        weight=ph.loads[0] + 3 * ph.loads[1],
+        spring_preload=float(ph.preload[i]),
+        spring_k=rv.spring_k,
+        spring_one_sided=rv.spring_one_sided,
+    )  # fmt: skip
 
 
 def against_step(
@@ -146,11 +136,12 @@ def against_step(
     wheel: str,
     drive: tuple[float, float, float],
     friction: float | Traction,
-    mass_model: MassModel = "wheels",
+    mass_model: MassModel = asm.MASS_MODEL,
     step_height: float | None = None,
-    direction: Direction = "bogie_forward",
+    direction: Direction | str = asm.DIRECTION,
 ) -> StepContact:
-    """Forces and grip margins with ``wheel`` pressed against a step.
+    """Forces and grip margins with ``wheel`` pressed against a step: one row of
+    :func:`against_step_batch`.
 
     Parameters
     ----------
@@ -173,93 +164,175 @@ def against_step(
     """
     tr = as_traction(friction)
     F = _drive(drive)
-    st = _setup(rover, wheel, mass_model, step_height, direction)
-    j, sign, H, pose = st.j, st.sign, st.H, st.pose
-    T_in = [sign * F[0], sign * F[1], sign * F[2]]
-    T_in[j] = 0.0
-    Mk = st.Mk
-    # the generated pressed_<wheel> on this thread's bound buffers (no DM conversion)
-    *N, Tj_raw = scalar(f"pressed_{wheel}")(st.flat + T_in)
-    if not (_isfinite(N[0]) and _isfinite(N[1]) and _isfinite(N[2]) and _isfinite(Tj_raw)):
-        raise ValueError(
-            f"wheel {wheel} against a step of {H:.6g} m: the equilibrium is singular in this "
-            "pose (no unique contact forces)"
-        )
-    T = [sign * t for t in T_in]
-    T[j] = sign * Tj_raw  # friction the face must give, positive = lifting the wheel
-    # world components of the pressed wheel's force f = N n + T t
-    fx = -N[j] * st.sin_face - Tj_raw * st.cos_face
-    fz = N[j] * st.cos_face - Tj_raw * st.sin_face
-    vertical = [N[i] if i != j else fz for i in range(3)]
-    margins = _step_margins(N, T, j, tr.friction, tr)
+    b = against_step_batch(rover, wheel, F, tr, mass_model, step_height, direction)
+    margins = {n: float(m[0]) for n, m in b.margins.items()}
     binding = min(margins, key=margins.get)
     return StepContact(
         wheel=wheel,
-        vertical=tuple(vertical),
-        push=sign * fx,
-        normal=tuple(N),
-        tangential=tuple(T),
+        vertical=tuple(float(v) for v in b.vertical[0]),
+        push=float(b.push[0]),
+        normal=tuple(float(v) for v in b.normal[0]),
+        tangential=tuple(float(v) for v in b.tangential[0]),
         margins=margins,
         feasible=all(m >= 0 for m in margins.values()),
         binding=binding,
-        spring_moment=Mk,
-        pose=pose,
-        step_height=H,
-        direction=direction,
+        spring_moment=float(b.spring_moment[0]),
+        pose=b.phase.pose(0),
+        step_height=float(b.step_height[0]),
+        direction=b.direction,
+        assumptions=b.assumptions,
     )
 
 
-_isfinite = math.isfinite
-_GRIP = tuple(f"{w} grip" for w in WHEELS)
-_LOADED = tuple(f"{w} loaded" for w in WHEELS)
+@dataclass(frozen=True)
+class StepBatch:
+    """:func:`against_step` for N rows (forces in N), as arrays.
+
+    Attributes
+    ----------
+    wheel, direction, mass_model : str
+    step_height : (N,) m
+    vertical, normal, tangential : (N, 3)
+        As :class:`StepContact` (columns A, B, C).
+    push : (N,) N, the face's horizontal reaction on the pressed wheel
+    margins : dict of (N,) arrays
+        ``"<W> grip"`` and ``"<W> loaded"`` (N, >= 0 where the condition holds), in the
+        order of :attr:`StepContact.margins`.
+    min_margin : (N,) N
+    feasible : (N,) bool
+        Every margin >= 0 (False on invalid rows).
+    spring_moment : (N,) N*m
+    valid : (N,) bool
+        False where the pose is unreachable, the step too high for the wheels on top, or
+        the equilibrium singular (only with ``on_invalid="mask"``; the forces are NaN
+        there).
+    assumptions : Assumptions
+        Those of the first row (step height and preload may vary by row).
+    phase : Phase
+        The step-phase rows the forces were computed from.
+    """
+
+    wheel: str
+    direction: str
+    mass_model: str
+    step_height: np.ndarray
+    vertical: np.ndarray
+    push: np.ndarray
+    normal: np.ndarray
+    tangential: np.ndarray
+    margins: dict
+    min_margin: np.ndarray
+    feasible: np.ndarray
+    spring_moment: np.ndarray
+    valid: np.ndarray
+    assumptions: Assumptions
+    phase: Phase
+
+    def __len__(self) -> int:
+        return len(self.push)
 
 
-def _step_margins(N, T, j: int, face_friction: float, tr: Traction) -> dict:
-    """The margins of :attr:`StepContact.margins` from the normal and tangential forces
-    ``N``, ``T`` (N; A, B, C) with wheel ``j`` pressed against the face, on scalars:
-    ``"<W> grip"`` = limit - |T| (``face_friction * N`` on the face, ``tr.limit(N)`` on
-    the ground) and ``"<W> loaded"`` = N (as a float).  :func:`_grip_margins` is the
-    array form."""
-    margins = {}
-    for i in range(3):
-        if i == j:
-            margins[_GRIP[i]] = face_friction * N[i] - abs(T[i])
-        else:
-            margins[_GRIP[i]] = tr.limit(N[i]) - abs(T[i])
-        margins[_LOADED[i]] = float(N[i])
-    return margins
+def against_step_batch(
+    rover: Rover,
+    wheel: str,
+    drive,
+    friction,
+    mass_model: MassModel = asm.MASS_MODEL,
+    step_height=None,
+    direction: Direction | str = asm.DIRECTION,
+    preload=None,
+    on_invalid: Literal["raise", "mask"] = "raise",
+) -> StepBatch:
+    """:func:`against_step` over N rows of drives, frictions, step heights and spring
+    preloads (each a single value or one per row), from the step-phase engine
+    (:func:`rbtools.phase.step_phase`).
 
+    Parameters
+    ----------
+    rover, wheel, mass_model, direction : as :func:`against_step`
+    drive : (3,) or (N, 3) array
+        Driving forces F_A, F_B, F_C (N); the pressed wheel's entry is not used.
+    friction : float, Traction or (N,) array
+        Friction coefficient f of ground and face (an array: per row, no cohesion; a
+        :class:`rbtools.Traction`: the same Mohr-Coulomb ground for every row).
+    step_height : float or (N,) array, optional
+        Step height (m), default ``rover.r``.
+    preload : float or (N,) array, optional
+        Spring preload M_k0 (N*m) replacing ``rover.spring_preload`` (Eq. 14).
+    on_invalid : "raise" (default) or "mask"
+        For a row whose phase does not exist (unreachable, step too high, singular):
+        raise its ``ValueError`` (prefixed by ``row <i>:`` in a batch), or set ``valid``
+        False.
 
-def _grip_margins(N: np.ndarray, T: np.ndarray, j: int, friction, cA: float):
-    """Grip limits (n, 3) and the margins of :attr:`StepContact.margins` (dict of (n,)
-    arrays, same names and order) of n rows of normal and tangential forces ``N``, ``T``
-    (n, 3) with wheel ``j`` pressed against the face: ``c A + f N`` on the ground (0 where
-    ``N <= 0``, as :meth:`Traction.limit`), ``f N`` on the face.  ``friction`` is a number
-    or an (n, 1) column, ``cA`` the cohesion times the contact area (N).
-
-    The array form shared by :func:`phase_sweep` and ``against_step_batch``;
-    :func:`against_step` keeps its scalar loop (numpy on three values would slow it from
-    ~7 to ~11 us)."""
-    fN = friction * N
-    limits = np.where(N <= 0, 0.0, cA + fN)  # NaN stays NaN (masked rows of a batch)
-    limits[:, j] = fN[:, j]
-    margins = {}
-    for i in range(3):
-        margins[_GRIP[i]] = limits[:, i] - np.abs(T[:, i])
-        margins[_LOADED[i]] = N[:, i]
-    return limits, margins
-
-
-def _check_wheel(wheel: str) -> None:
-    if wheel not in WHEELS:
-        raise ValueError(f"wheel must be 'A', 'B' or 'C', got {wheel!r}")
-
-
-def _check_direction(direction: str) -> None:
-    if direction not in _ON_TOP:
+    Raises
+    ------
+    ValueError
+        for bad arguments (naming the row for a non-positive or non-finite step height,
+        friction or drive), or an invalid row with ``on_invalid="raise"``.
+    """
+    j = check_wheel(wheel)
+    d = Direction.of(direction)
+    if on_invalid not in ("raise", "mask"):
+        raise ValueError(f"on_invalid must be 'raise' or 'mask', got {on_invalid!r}")
+    F = np.asarray(drive, dtype=float)
+    if F.shape[-1:] != (3,) or F.ndim > 2:
+        raise ValueError(f"drive must have shape (3,) or (N, 3) (F_A, F_B, F_C), got {F.shape}")
+    if isinstance(friction, Traction):
+        tr, fr = friction, np.array([friction.friction])
+    else:
+        fr = column("friction", friction, "(-)")
+        tr = None
+        if (fr < 0).any():
+            i = int(np.flatnonzero(fr < 0)[0])
+            raise ValueError(f"row {i}: friction must be finite and >= 0, got {float(fr[i])!r}")
+    cA = 0.0 if tr is None else tr.cohesion * tr.contact_area
+    Hs = rover.r if step_height is None else step_height
+    M0 = rover.spring_preload if preload is None else preload
+    ph = step_phase(rover, wheel, Hs, d, mass_model, M0)
+    sizes = {len(ph), fr.size} | ({F.shape[0]} if F.ndim == 2 else set())
+    n = max(sizes)
+    if sizes - {1, n}:
         raise ValueError(
-            f"direction must be 'bogie_forward' or 'rocker_forward', got {direction!r}"
+            "drive, friction, step_height and preload must have one value or N rows each, "
+            f"got sizes {sorted(sizes)}"
         )
+    bad_f = ~np.isfinite(F)
+    if bad_f.any():
+        i, k = (int(x) for x in np.argwhere(np.atleast_2d(bad_f))[0])
+        where = f"row {i}: " if n > 1 else ""
+        raise ValueError(
+            f"{where}drive force F_{WHEELS[k]} must be finite, got {float(np.atleast_2d(F)[i, k])!r}"
+        )
+    valid = np.broadcast_to(ph.valid, (n,))
+    if on_invalid == "raise":
+        ph.raise_invalid()
+    N, T = ph.forces(np.broadcast_to(F, (n, 3)))
+    if not valid.all():
+        N = np.where(valid[:, None], N, np.nan)
+        T = np.where(valid[:, None], T, np.nan)
+    push, fz = ph.face_force(N, T)
+    vertical = N.copy()
+    vertical[:, j] = fz
+    _, margins = grip_margins(N, T, j, np.broadcast_to(fr, (n,)), np.broadcast_to(fr, (n,)), cA)
+    stack = np.vstack(list(margins.values()))
+    tr0 = tr if tr is not None else Traction(float(fr[0]))
+    return StepBatch(
+        wheel=wheel,
+        direction=d.value,
+        mass_model=mass_model,
+        step_height=np.broadcast_to(ph.step_height, (n,)),
+        vertical=vertical,
+        push=push,
+        normal=N,
+        tangential=T,
+        margins=margins,
+        min_margin=stack.min(axis=0),
+        feasible=(stack >= 0).all(axis=0) & valid,
+        spring_moment=np.broadcast_to(ph.spring_moment, (n,)),
+        valid=valid,
+        assumptions=_assumptions(ph, 0, tr0),
+        phase=ph,
+    )
 
 
 def _drive(drive) -> tuple[float, float, float]:
@@ -273,66 +346,6 @@ def _drive(drive) -> tuple[float, float, float]:
         if not math.isfinite(f):
             raise ValueError(f"drive force F_{w} must be finite, got {f!r}")
     return F
-
-
-# -- the pressed-wheel system as an affine map of the drives ----------------------------
-@dataclass(frozen=True)
-class _Setup:
-    wheel: str
-    j: int
-    sign: float
-    a_face: float
-    H: float
-    pose: Pose
-    Mk: float
-    args: tuple  # (geom, theta, angles, loads, M_k) for the generated pressed_* function
-    flat: list  # the same, flattened: the inputs of scalar("pressed_<wheel>") but T
-    sin_face: float
-    cos_face: float
-
-
-def _setup(rover, wheel, mass_model, step_height, direction) -> _Setup:
-    """The pose, face angle, spring moment and generated-function arguments of a pressed
-    wheel (cached per rover, wheel, mass model, step height and direction: the pose
-    does not depend on the drives or the friction)."""
-    _check_wheel(wheel)
-    _check_direction(direction)
-    if mass_model not in ("wheels", "body"):
-        loads(rover, mass_model)  # raises, naming mass_model
-    H = rover.r if step_height is None else float(step_height)
-    return _setup_cached(rover, wheel, mass_model, H, direction)
-
-
-@functools.lru_cache(maxsize=4096)
-def _setup_cached(rover, wheel, mass_model, H, direction) -> _Setup:
-    pose = step_pose(rover, wheel, H, direction)
-    j = WHEELS.index(wheel)
-    sign = 1.0 if direction == "bogie_forward" else -1.0
-    a_face = face_angle(rover, H, direction)
-    angles = [0.0, 0.0, 0.0]
-    angles[j] = a_face
-    Mk = spring_moment(rover, pose.psi)
-    wl = loads(rover, mass_model)
-    args = (rover.geometry, (pose.theta1, pose.theta4), angles, wl, Mk)
-    flat = [*rover.geometry, pose.theta1, pose.theta4, *angles, *wl, Mk]
-    return _Setup(
-        wheel, j, sign, a_face, H, pose, Mk, args, flat, math.sin(a_face), math.cos(a_face)
-    )
-
-
-@functools.cache
-def _pressed_jacobian(wheel: str) -> ca.Function:
-    """``pressed_<wheel>`` with its exact (symbolic, CasADi) derivatives with respect to
-    the drives T and the spring moment M_k: outputs y = (N_A, N_B, N_C, T_pressed),
-    dy/dT (4x3) and dy/dM_k (4x1).  The system is linear in both, so these are the
-    exact coefficients of an affine map, not a linearisation."""
-    f = function(f"pressed_{wheel}")
-    syms = [ca.SX.sym(f.name_in(i), f.size1_in(i), f.size2_in(i)) for i in range(f.n_in())]
-    N, Tp = f(*syms)
-    y = ca.vertcat(N, Tp)
-    T = syms[f.index_in("T")]
-    Mk = syms[f.index_in("M_k")]
-    return ca.Function(f"pressed_{wheel}_affine", syms, [y, ca.jacobian(y, T), ca.jacobian(y, Mk)])
 
 
 @dataclass(frozen=True)
@@ -390,40 +403,31 @@ class StepResponse:
 def step_response(
     rover: Rover,
     wheel: str,
-    mass_model: MassModel = "wheels",
+    mass_model: MassModel = asm.MASS_MODEL,
     step_height: float | None = None,
-    direction: Direction = "bogie_forward",
+    direction: Direction | str = asm.DIRECTION,
 ) -> StepResponse:
     """The exact affine map from drives (and spring moment) to the contact forces with
     ``wheel`` pressed against a step (same conventions and arguments as
-    :func:`against_step`)."""
-    st = _setup(rover, wheel, mass_model, step_height, direction)
-    y, dT, dM = _pressed_jacobian(wheel)(*st.args, [0.0, 0.0, 0.0])
-    y = np.asarray(y, dtype=float).ravel()
-    dT = np.asarray(dT, dtype=float).reshape(4, 3)
-    dM = np.asarray(dM, dtype=float).ravel()
-    if not np.all(np.isfinite(y)) or not np.all(np.isfinite(dT)) or not np.all(np.isfinite(dM)):
-        raise ValueError(
-            f"wheel {wheel} against a step of {st.H:.6g} m: the equilibrium is singular in "
-            "this pose (no unique contact forces)"
-        )
-    # drives F enter as T_in = sign * F; the pressed wheel's own entry is unused
-    G = dT * st.sign
-    G[:, st.j] = 0.0
-    # reported pressed tangential is sign * T_p (positive lifting the wheel)
+    :func:`against_step`): the step-phase engine's ``q = q0 + J z``."""
+    ph = step_phase(rover, wheel, step_height, direction, mass_model)
+    ph.raise_invalid()
+    q0, J, Mk = ph.q0[0], ph.J[0], float(ph.spring_moment[0])
+    q = q0 + J[:, 0] * Mk
+    G = J[:, 1:]
     return StepResponse(
         wheel=wheel,
-        direction=direction,
-        step_height=st.H,
+        direction=ph.direction.value,
+        step_height=float(ph.step_height[0]),
         mass_model=mass_model,
-        pose=st.pose,
-        spring_moment=st.Mk,
-        normal0=tuple(float(v) for v in y[:3]),
-        pressed0=float(st.sign * y[3]),
+        pose=ph.pose(0),
+        spring_moment=Mk,
+        normal0=tuple(float(v) for v in q[:3]),
+        pressed0=float(q[3]),
         normal_per_drive=tuple(tuple(float(v) for v in row) for row in G[:3]),
-        pressed_per_drive=tuple(float(st.sign * v) for v in G[3]),
-        normal_per_moment=tuple(float(v) for v in dM[:3]),
-        pressed_per_moment=float(st.sign * dM[3]),
+        pressed_per_drive=tuple(float(v) for v in G[3]),
+        normal_per_moment=tuple(float(v) for v in J[:3, 0]),
+        pressed_per_moment=float(J[3, 0]),
     )
 
 
@@ -443,9 +447,9 @@ def unloading_drive(
     wheel: str = "A",
     driver: str = "C",
     drive: tuple[float, float, float] = (0.0, 0.0, 0.0),
-    mass_model: MassModel = "wheels",
+    mass_model: MassModel = asm.MASS_MODEL,
     step_height: float | None = None,
-    direction: Direction = "bogie_forward",
+    direction: Direction | str = asm.DIRECTION,
     unloads: str | None = None,
 ) -> float:
     """The drive force ``F_<driver>*`` (N) at which wheel ``unloads`` loses contact,
@@ -538,28 +542,22 @@ class DriveRange:
 
 
 def _conditions(resp: StepResponse, k: int, F, tr: Traction):
-    """Every grip condition as ``(name, a, b)`` meaning ``a + b x >= 0`` in the driver's
-    force ``x``; a ground contact's limit is ``c A + f N`` (Eq. 9)."""
+    """Every grip condition (:func:`rbtools.phase.grip_rows`) as ``(name, a, b)``
+    meaning ``a + b x >= 0`` in the driver's force ``x``, the other drives ``F``."""
     F = list(F)
     F[k] = 0.0
-    n0 = resp.normal(F)
-    rate = np.asarray(resp.normal_per_drive)[:, k]
-    t0 = float(resp.pressed(F))
-    trate = float(np.asarray(resp.pressed_per_drive)[k])
     j = WHEELS.index(resp.wheel)
-    cA = tr.cohesion * tr.contact_area
-    out = []
-    for i, w in enumerate(WHEELS):
-        out.append((f"{w} loaded", n0[i], rate[i]))
-        if i == j:
-            a, b, c = tr.friction * n0[i], tr.friction * rate[i], 0.0
-            ta, tb = t0, trate
-        else:
-            a, b, c = tr.friction * n0[i], tr.friction * rate[i], cA
-            ta, tb = (0.0, 1.0) if i == k else (F[i], 0.0)
-        out.append((f"{w} grip", c + a - ta, b - tb))  # limit - T >= 0
-        out.append((f"{w} grip", c + a + ta, b + tb))  # limit + T >= 0
-    return out
+    N = np.empty((1, 3, 2))
+    T = np.zeros((1, 3, 2))
+    N[0, :, 0] = resp.normal(F)
+    N[0, :, 1] = np.asarray(resp.normal_per_drive)[:, k]
+    T[0, :, 0] = F
+    T[0, k, 1] = 1.0
+    T[0, j, 0] = float(resp.pressed(F))
+    T[0, j, 1] = np.asarray(resp.pressed_per_drive)[k]
+    rows = grip_rows(N, T, j, tr.friction, tr.friction, tr.cohesion * tr.contact_area)[0]
+    names = [n for w in WHEELS for n in (f"{w} grip", f"{w} grip", f"{w} loaded")]
+    return [(name, float(a), float(b)) for name, (a, b) in zip(names, rows)]
 
 
 def feasible_range(
@@ -568,9 +566,9 @@ def feasible_range(
     driver: str,
     friction: float | Traction,
     drive: tuple[float, float, float] = (0.0, 0.0, 0.0),
-    mass_model: MassModel = "wheels",
+    mass_model: MassModel = asm.MASS_MODEL,
     step_height: float | None = None,
-    direction: Direction = "bogie_forward",
+    direction: Direction | str = asm.DIRECTION,
     bounds: tuple[float, float] = (0.0, math.inf),
 ) -> DriveRange | None:
     """The interval of the driver's force (N) over which :func:`against_step` is
@@ -690,9 +688,9 @@ def phase_sweep(
     values,
     friction: float | Traction,
     drive: tuple[float, float, float] = (0.0, 0.0, 0.0),
-    mass_model: MassModel = "wheels",
+    mass_model: MassModel = asm.MASS_MODEL,
     step_height: float | None = None,
-    direction: Direction = "bogie_forward",
+    direction: Direction | str = asm.DIRECTION,
 ) -> PhaseSweep:
     """Reactions and margins of :func:`against_step` for each value of the driver's
     force in ``values`` (N), the other drives fixed at ``drive``.
@@ -707,22 +705,17 @@ def phase_sweep(
     F0 = list(_drive(drive))
     F0[k] = 0.0
     tr = as_traction(friction)
+    ph = step_phase(rover, wheel, step_height, direction, mass_model)
+    ph.raise_invalid()
     resp = step_response(rover, wheel, mass_model, step_height, direction)
     Fs = np.tile(np.asarray(F0), (x.size, 1))
     Fs[:, k] = x
-    N = resp.normal(Fs)
-    Tp = np.asarray(resp.pressed(Fs), dtype=float)
-    j = WHEELS.index(wheel)
-    T = Fs.copy()
-    T[:, j] = Tp
-    a = face_angle(rover, resp.step_height, direction)
-    sign = 1.0 if direction == "bogie_forward" else -1.0
-    Tp_raw = sign * Tp
-    fx = -N[:, j] * math.sin(a) - Tp_raw * math.cos(a)
-    fz = N[:, j] * math.cos(a) - Tp_raw * math.sin(a)
+    N, T = ph.forces(Fs)
+    j = ph.j
+    push, fz = ph.face_force(N, T)
     vertical = N.copy()
     vertical[:, j] = fz
-    limits, margins = _grip_margins(N, T, j, tr.friction, tr.cohesion * tr.contact_area)
+    limits, margins = grip_margins(N, T, j, tr.friction, tr.friction, tr.cohesion * tr.contact_area)
     names = list(margins)
     stack = np.vstack([margins[n] for n in names])
     binding = tuple(names[i] for i in np.argmin(stack, axis=0))
@@ -740,7 +733,7 @@ def phase_sweep(
         vertical=vertical,
         normal=N,
         tangential=T,
-        push=sign * fx,
+        push=push,
         limits=limits,
         margins=margins,
         feasible=feasible,

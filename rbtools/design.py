@@ -17,19 +17,16 @@ import functools
 import itertools
 import math
 from dataclasses import dataclass
-from typing import Literal
-
 import numpy as np
 
-from rbtools._generated import function
-from rbtools._phase_maps import ORDER
-from rbtools.climbing import face_angle, step_pose
+from rbtools import assumptions as asm
+from rbtools._generated import scalar
+from rbtools.assumptions import Assumptions, Line, MassModel
 from rbtools.geometry import Rover, h_max
+from rbtools.phase import Direction, check_wheel, step_phase
 from rbtools.pose import WHEELS, Pose
 from rbtools.spring import spring_moment
-from rbtools.statics import Line, MassModel, line_factor, loads
-
-Direction = Literal["bogie_forward", "rocker_forward"]
+from rbtools.statics import line_factor, loads
 
 _PAIRS = np.array(list(itertools.combinations(range(9), 2)))
 
@@ -137,18 +134,19 @@ def _distribution(rho: float, x: np.ndarray, w: np.ndarray) -> TractionDistribut
 
 
 def _equilibrium(geometry, theta, angles, lam, wl, Mk):
-    Mv, bv = function("equilibrium")(geometry, theta, angles, lam, wl, Mk)
-    return np.asarray(Mv, dtype=float).reshape(6, 4).T, np.asarray(bv, dtype=float).ravel()
+    out = scalar("equilibrium").call(geom=geometry, theta=theta, angles=angles, lam=lam,
+                                     loads=wl, M_k=Mk)  # fmt: skip
+    return np.array(out[:24]).reshape(6, 4).T, np.array(out[24:])
 
 
 def traction_distribution(
     rover: Rover,
     pose: Pose,
     *,
-    mass_model: MassModel = "wheels",
+    mass_model: MassModel = asm.MASS_MODEL,
     angles: tuple[float, float, float] | None = None,
     spring: float | None = None,
-    line: Line = "contact",
+    line: Line = asm.LINE,
 ) -> TractionDistribution:
     """The contact forces that minimise the largest tangential/normal force ratio over the
     wheels (Iagnemma & Dubowsky), from the general equilibrium ``M x = b`` in ``pose``.
@@ -192,33 +190,7 @@ def traction_distribution(
     return _distribution(rho, x, w)
 
 
-# -- step phases --------------------------------------------------------------------------
-@functools.lru_cache(maxsize=4096)
-def _phase_system(geometry, wl, wheel, step_height, direction):
-    """(M, b at M_k = 0, db/dM_k, psi) of the phase: b is affine in the spring moment."""
-    from rbtools._phase_maps import _rover_from
-
-    rv = _rover_from(geometry)
-    pose = step_pose(rv, wheel, step_height, direction)
-    j = WHEELS.index(wheel)
-    angles = [0.0, 0.0, 0.0]
-    angles[j] = face_angle(rv, step_height, direction)
-    theta = (pose.theta1, pose.theta4)
-    M, b0 = _equilibrium(geometry, theta, angles, 1.0, wl, 0.0)
-    _, b1 = _equilibrium(geometry, theta, angles, 1.0, wl, 1.0)
-    if direction == "rocker_forward":  # tangential forces in the travel frame
-        M = M.copy()
-        M[:, 3:] *= -1.0
-    return M, b0, b1 - b0, pose.psi
-
-
-def _phase_args(rover, wheel, step_height, direction, mass_model):
-    M, b0, db, psi = _phase_system(
-        rover.geometry, loads(rover, mass_model), wheel, float(step_height), direction
-    )
-    return M, b0 + db * spring_moment(rover, psi)
-
-
+# -- step phases ---------------------------------------------------------------------------
 @dataclass(frozen=True)
 class MinFriction:
     """Result of :func:`min_friction`.
@@ -235,20 +207,22 @@ class MinFriction:
     distributions : dict
         Phase -> :class:`TractionDistribution` (the pressed wheel's normal force is the
         face push, its tangential force the friction the face gives it).
+    assumptions : Assumptions
     """
 
     friction: float
     phases: dict
     binding: str
     distributions: dict
+    assumptions: Assumptions
 
 
 def min_friction(
     rover: Rover,
     step_height: float | None = None,
     *,
-    direction: Direction = "bogie_forward",
-    mass_model: MassModel = "wheels",
+    direction: Direction | str = asm.DIRECTION,
+    mass_model: MassModel = asm.MASS_MODEL,
     phases: tuple[str, ...] | None = None,
 ) -> MinFriction:
     """Minimum friction coefficient needed to start each phase of climbing a step.
@@ -275,19 +249,27 @@ def min_friction(
         if a phase's pose does not exist (step too high, Eq. 20) or a phase has no
         equilibrium with every wheel loaded.
     """
-    H = rover.r if step_height is None else float(step_height)
-    wheels = ORDER[direction] if phases is None else tuple(phases)
+    d = Direction.of(direction)
+    wheels = d.order if phases is None else tuple(phases)
     out, dist = {}, {}
     w = np.ones(3)
+    H = None
     for wheel in wheels:
         if wheel not in WHEELS:
             raise ValueError(f"phases must name wheels 'A', 'B' or 'C', got {wheel!r}")
-        M, b = _phase_args(rover, wheel, H, direction, mass_model)
-        rho, x = _min_ratio(M, b, w)
+        ph = step_phase(rover, wheel, step_height, d, mass_model)
+        ph.raise_invalid()
+        H = float(ph.step_height[0])
+        rho, x = _min_ratio(ph.M_eq[0], ph.b_eq[0], w)
         out[f"{wheel} pressed"] = rho
         dist[f"{wheel} pressed"] = _distribution(rho, x, w)
     binding = max(out, key=out.get)
-    return MinFriction(out[binding], out, binding, dist)
+    a = Assumptions(
+        mass_model=mass_model, line="contact", direction=d.value, step_height=H,
+        weight=rover.weight, spring_preload=rover.spring_preload, spring_k=rover.spring_k,
+        spring_one_sided=rover.spring_one_sided, drive_rule="free (least friction)",
+    )  # fmt: skip
+    return MinFriction(out[binding], out, binding, dist, a)
 
 
 @dataclass(frozen=True)
@@ -306,29 +288,37 @@ class ClimbableHeight:
         ``"geometry (Eq. 20)"``.
     geometric_limit : float
         Eq. 20's ``h_max`` (m).
+    assumptions : Assumptions
     """
 
     height: float
     limited_by: str
     geometric_limit: float
+    assumptions: Assumptions
 
     @property
     def height_mm(self) -> float:
         return 1000.0 * self.height
 
 
-def _phase_failure(rover, wheel, h, direction, mass_model, w) -> str | None:
-    """None if the phase can start at step height h, else why not."""
-    try:
-        M, b = _phase_args(rover, wheel, h, direction, mass_model)
-    except ValueError:
-        return f"{wheel} pressed (geometry: pose unreachable)"
-    try:
-        xp, Z = _nullspace(M, b)
-    except ValueError:
-        return f"{wheel} pressed (singular equilibrium)"
-    tol = 1e-11 * max(1.0, float(np.abs(b).max()))
-    return None if _feasible_point(xp, Z, w, tol) is not None else f"{wheel} pressed (grip)"
+def _phase_failures(rover, wheel, heights, direction, mass_model, w) -> list[str | None]:
+    """For each step height: None if the phase can start there, else why not."""
+    ph = step_phase(rover, wheel, np.asarray(heights, dtype=float), direction, mass_model)
+    out = []
+    for i in range(len(ph)):
+        if not ph.valid[i]:
+            out.append(f"{wheel} pressed (geometry: pose unreachable)")
+            continue
+        M, b = ph.M_eq[i], ph.b_eq[i]
+        try:
+            xp, Z = _nullspace(M, b)
+        except ValueError:
+            out.append(f"{wheel} pressed (singular equilibrium)")
+            continue
+        tol = 1e-11 * max(1.0, float(np.abs(b).max()))
+        ok = _feasible_point(xp, Z, w, tol) is not None
+        out.append(None if ok else f"{wheel} pressed (grip)")
+    return out
 
 
 def climbable_height(
@@ -336,8 +326,8 @@ def climbable_height(
     friction: float,
     *,
     face_friction: float | None = None,
-    direction: Direction = "bogie_forward",
-    mass_model: MassModel = "wheels",
+    direction: Direction | str = asm.DIRECTION,
+    mass_model: MassModel = asm.MASS_MODEL,
     n_scan: int = 48,
     tol: float = 1e-5,
 ) -> ClimbableHeight:
@@ -358,33 +348,41 @@ def climbable_height(
     if not (math.isfinite(f) and f >= 0 and math.isfinite(ff) and ff >= 0):
         raise ValueError(f"friction coefficients must be finite and >= 0, got {f!r}, {ff!r}")
     hg = h_max(rover)
-    wheels = ORDER[direction]
+    d = Direction.of(direction)
+    a = Assumptions(
+        mass_model=mass_model, line="contact", direction=d.value, friction=f,
+        face_friction=ff, weight=rover.weight, spring_preload=rover.spring_preload,
+        spring_k=rover.spring_k, spring_one_sided=rover.spring_one_sided,
+        drive_rule="free (any admissible)",
+    )  # fmt: skip
 
-    def failing(h):
-        for wheel in wheels:
+    def failing(hs) -> list[str | None]:
+        """The first failing phase's reason at each height (None: all can start)."""
+        why: list[str | None] = [None] * len(hs)
+        for wheel in d.order:
             w = np.full(3, f)
-            w[WHEELS.index(wheel)] = ff
-            why = _phase_failure(rover, wheel, h, direction, mass_model, w)
-            if why is not None:
-                return why
-        return None
+            w[check_wheel(wheel)] = ff
+            for i, reason in enumerate(_phase_failures(rover, wheel, hs, d, mass_model, w)):
+                if why[i] is None:
+                    why[i] = reason
+        return why
 
     hs = np.linspace(hg / n_scan, hg * (1 - 1e-9), n_scan)
+    scan = failing(hs)
     lo = 0.0
-    for h in hs:
-        why = failing(float(h))
+    for h, why in zip(hs, scan):
         if why is not None:
             hi = float(h)
             while hi - lo > tol:
                 mid = 0.5 * (lo + hi)
-                w2 = failing(mid)
+                w2 = failing([mid])[0]
                 if w2 is None:
                     lo = mid
                 else:
                     hi, why = mid, w2
-            return ClimbableHeight(lo, why, hg)
+            return ClimbableHeight(lo, why, hg, a)
         lo = float(h)
-    return ClimbableHeight(lo, "geometry (Eq. 20)", hg)
+    return ClimbableHeight(lo, "geometry (Eq. 20)", hg, a)
 
 
 __all__ = [

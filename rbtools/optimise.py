@@ -4,8 +4,9 @@ whole climb.
 
 The first wheel against the step sits in the flat pose (all wheels on the lower level,
 ``Delta psi = 0``), so the spring moment is the preload ``M_k0``, and the forces of that
-phase are affine in ``M_k0`` and the drives (:mod:`rbtools._phase_maps`).  The minimum
-preload is therefore the root of a small linear system, solved exactly.
+phase are affine in ``M_k0`` and the drives (the step-phase engine,
+:mod:`rbtools.phase`).  The minimum preload is therefore the root of a small linear
+system, solved exactly, for N rows at once; a scalar call is one row.
 """
 
 from __future__ import annotations
@@ -20,14 +21,15 @@ from typing import Literal
 import casadi as ca
 import numpy as np
 
-from rbtools._phase_maps import ORDER, flat_map, phase_map, scaled_loads
-from rbtools.climbing import _step_margins
+from rbtools import assumptions as asm
+from rbtools._generated import evaluate_rows
+from rbtools.assumptions import Assumptions, MassModel
 from rbtools.geometry import Rover
+from rbtools.phase import Direction, Phase, column, grip_margins, grip_rows, step_phase
 from rbtools.pose import WHEELS
-from rbtools.statics import MassModel, loads
+from rbtools.statics import loads
 from rbtools.traction import Traction, as_traction
 
-Direction = Literal["bogie_forward", "rocker_forward"]
 DriveRule = Literal["grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best"]
 DRIVE_RULES = ("grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best")
 
@@ -59,7 +61,9 @@ class PreloadSolution:
     flat_loads : (R_A, R_B, R_C)
         Vertical reactions on flat ground with this preload (N), before the engagement.
     drive_rule, mass_model, ground_friction, face_friction, weight, step_height, direction
-        The assumptions used.
+        The assumptions used (``drive_rule`` the rule that gave the answer: "best" where
+        the requested rule's own end point fails but no preload is needed).
+    assumptions : Assumptions
     """
 
     preload: float
@@ -76,11 +80,59 @@ class PreloadSolution:
     weight: float
     step_height: float
     direction: str
+    assumptions: Assumptions
 
     @property
     def preload_nmm(self) -> float:
         """The preload in N*mm."""
         return 1000.0 * self.preload
+
+
+@dataclass(frozen=True)
+class PreloadBatch:
+    """:func:`min_preload` for N rows.
+
+    Attributes
+    ----------
+    preload : (N,) N*m
+        Minimum spring preload M_k0 (NaN where ``valid`` is False).
+    valid : (N,) bool
+        False where :func:`min_preload` raises (no preload makes the step climbable
+        under the rule); only with ``on_invalid="mask"``.
+    drives : (N, 3) N
+        The drives at that instant (the pressed wheel's entry 0).
+    normal : (N, 4) N
+        ``(N_A, N_B, N_C, t)``: the normal forces (the pressed wheel's the face push)
+        and the friction the face gives the pressed wheel.
+    flat_loads : (N, 3) N
+        Vertical reactions on flat ground with the preload.
+    rule_used : (N,) str
+        The drive rule that gave each row's answer ("best" for the zero-preload
+        fallback).
+    friction, face_friction, step_height : (N,) arrays, the rows' inputs
+    assumptions : Assumptions
+        Those of the first row.
+    """
+
+    preload: np.ndarray
+    valid: np.ndarray
+    drives: np.ndarray
+    normal: np.ndarray
+    flat_loads: np.ndarray
+    rule_used: np.ndarray
+    friction: np.ndarray
+    face_friction: np.ndarray
+    step_height: np.ndarray
+    assumptions: Assumptions
+    _errors: tuple = ()
+
+    def __len__(self) -> int:
+        return len(self.preload)
+
+    def error(self, i: int) -> str | None:
+        """Why row ``i`` has no minimum preload (the message :func:`min_preload`
+        raises), or None for a valid row."""
+        return None if self.valid[i] else self._errors[i]
 
 
 def _check_choice(name: str, value, choices) -> None:
@@ -102,10 +154,10 @@ def min_preload(
     *,
     face_friction: float | None = None,
     drive_rule: DriveRule = "grip_limit",
-    mass_model: MassModel = "body",
+    mass_model: MassModel = asm.MASS_MODEL,
     weight: float | None = None,
     step_height: float | None = None,
-    direction: Direction = "bogie_forward",
+    direction: Direction | str = asm.DIRECTION,
     signed: bool = False,
 ) -> float:
     """Minimum spring preload ``M_k0`` (N*m) that lets the first wheel start to climb a
@@ -115,7 +167,8 @@ def min_preload(
     All wheels are on the lower level (``Delta psi = 0``, so ``M_k = M_k0`` and the
     spring stiffness does not enter).  The paper states neither the drives at engagement
     nor which friction applies where; each is a parameter.  See
-    :func:`min_preload_solution` for the forces at that instant.
+    :func:`min_preload_solution` for the forces at that instant; one row of
+    :func:`min_preload_batch`.
 
     Parameters
     ----------
@@ -140,7 +193,8 @@ def min_preload(
           middle wheel drives, at its limit, the other idle (Section 4's F_B = 0);
         * ``"best"``: the smallest preload for which any admissible drives (0 <= F_i <=
           T_max) satisfy Eq. 10 (a linear programme, solved by vertex enumeration).
-    mass_model : "body" (default: the whole weight at D, as Eqs. 10-16 assume) or "wheels"
+    mass_model : "wheels" (default) or "body" (the whole weight at D, as the paper's
+        Eqs. 10-16 assume; the report's reading)
     weight : float, optional
         Half-rover weight W (N) to use instead of ``rover.weight`` (mass distribution
         kept); e.g. the 6.656 N of the printed tables (docs/errata.md#e3).
@@ -151,9 +205,9 @@ def min_preload(
     signed : bool
         If False (default) a step that needs no preload gives 0.0 (also when the rule's
         own end point unloads a wheel but admissible drives start the climb without
-        preload); if True the root of
-        Eq. 10 itself, negative when the step could be started even with a preload of that
-        size in the other sense (clockwise on the rocker, loading A and C).
+        preload); if True the root of Eq. 10 itself, negative when the step could be
+        started even with a preload of that size in the other sense (clockwise on the
+        rocker, loading A and C).
 
     Returns
     -------
@@ -167,30 +221,12 @@ def min_preload(
         preload needed lifts a wheel off flat ground, unloads a wheel or needs a negative
         drive in the pressed pose, or more preload does not relieve the first wheel.
     """
-    return _solve_or_zero(
-        rover, friction, face_friction, drive_rule, mass_model, weight, step_height, direction,
-        signed,
-    )[0][0]  # fmt: skip
-
-
-def _solve_or_zero(*args):
-    """(:func:`_solve`, the rule used), except that a rule whose own end point fails
-    (e.g. both drives at their grip limit unload a wheel) answers "no preload" when
-    admissible drives on the way already satisfy Eq. 10 without preload (then solved with
-    the "best" rule)."""
-    *head, drive_rule, mass_model, weight, step_height, direction, signed = args
-    try:
-        return _solve(*args), drive_rule
-    except ValueError:
-        if signed or drive_rule == "best":
-            raise
-        try:
-            best = _solve(*head, "best", mass_model, weight, step_height, direction, False)
-        except ValueError:
-            best = None
-        if best is not None and best[0] == 0.0:
-            return best, "best"
-        raise
+    b = min_preload_batch(
+        rover, friction, face_friction=face_friction, drive_rule=drive_rule,
+        mass_model=mass_model, weight=weight, step_height=step_height, direction=direction,
+        signed=signed,
+    )  # fmt: skip
+    return float(b.preload[0])
 
 
 def min_preload_solution(
@@ -199,283 +235,103 @@ def min_preload_solution(
     *,
     face_friction: float | None = None,
     drive_rule: DriveRule = "grip_limit",
-    mass_model: MassModel = "body",
+    mass_model: MassModel = asm.MASS_MODEL,
     weight: float | None = None,
     step_height: float | None = None,
-    direction: Direction = "bogie_forward",
+    direction: Direction | str = asm.DIRECTION,
     signed: bool = False,
 ) -> PreloadSolution:
     """:func:`min_preload` with the drives, forces and margins at that instant.
 
     Where the rule's own end point fails but no preload is needed, the solution is that of
     the "best" rule and its ``drive_rule`` says so."""
-    (M, x, q, fl, ctx), rule_used = _solve_or_zero(
-        rover,
-        friction,
-        face_friction,
-        drive_rule,
-        mass_model,
-        weight,
-        step_height,
-        direction,
-        signed,
-    )
-    tr, ff, pm, W = ctx
-    j = WHEELS.index(pm.wheel)
-    drives = [0.0, 0.0, 0.0]
-    for k, i in enumerate(pm.drivers):
-        drives[i] = float(x[1 + k])
-    T = list(drives)
-    T[j] = q[3]  # the pressed wheel's tangential force: the friction it needs on the face
-    margins = _step_margins(q, T, j, ff, tr)
+    b = min_preload_batch(
+        rover, friction, face_friction=face_friction, drive_rule=drive_rule,
+        mass_model=mass_model, weight=weight, step_height=step_height, direction=direction,
+        signed=signed,
+    )  # fmt: skip
+    d = Direction.of(direction)
+    wheel = d.order[0]
+    j = WHEELS.index(wheel)
+    tr = as_traction(friction)
+    ff = float(b.face_friction[0])
+    q = b.normal[0]
+    T = b.drives[:1].copy()
+    T[0, j] = q[3]
+    _, margins = grip_margins(q[None, :3], T, j, tr.friction, ff, tr.cohesion * tr.contact_area)
+    a = b.assumptions
     return PreloadSolution(
-        preload=M,
-        wheel=pm.wheel,
-        drives=tuple(drives),
+        preload=float(b.preload[0]),
+        wheel=wheel,
+        drives=tuple(float(v) for v in b.drives[0]),
         normal=tuple(float(v) for v in q[:3]),
         face_friction_needed=float(q[3]),
-        margins=margins,
-        flat_loads=tuple(float(v) for v in fl),
-        drive_rule=rule_used,
+        margins={n: float(m[0]) for n, m in margins.items()},
+        flat_loads=tuple(float(v) for v in b.flat_loads[0]),
+        drive_rule=str(b.rule_used[0]),
         mass_model=mass_model,
         ground_friction=tr,
         face_friction=ff,
-        weight=W,
-        step_height=pm.step_height,
-        direction=direction,
+        weight=a.weight,
+        step_height=a.step_height,
+        direction=d.value,
+        assumptions=a,
     )
 
 
-@dataclass(frozen=True)
-class _FirstPhase:
-    """The first pressed wheel's affine map ``q = c + G x``, ``x = (M_k0, F_i1, F_i2)``,
-    and the flat-ground map, as numpy arrays and as Python floats (the scalar path)."""
-
-    pm: object  # rbtools._phase_maps.PhaseMap
-    fm: object  # rbtools._phase_maps.FlatMap
-    j: int
-    i1: int
-    i2: int
-    G: np.ndarray
-    Gl: tuple
-    cl: tuple
-    fcl: tuple
-    fsl: tuple
-
-
-@functools.lru_cache(maxsize=4096)
-def _first_phase(geometry, wl, wheel, H, direction) -> _FirstPhase:
-    pm = phase_map(geometry, wl, wheel, H, direction)
-    fm = flat_map(geometry, wl)
-    i1, i2 = pm.drivers
-    G = pm.J[:, [0, 1 + i1, 1 + i2]]
-    G.setflags(write=False)
-    return _FirstPhase(
-        pm, fm, WHEELS.index(wheel), i1, i2, G,
-        tuple(tuple(row) for row in G.tolist()), tuple(pm.c.tolist()),
-        tuple(fm.c.tolist()), tuple(fm.s.tolist()),
-    )  # fmt: skip
+# -- the rows: Eq. 10 as an equality with the drives of a rule ---------------------------
+@functools.lru_cache(maxsize=256)
+def _flat_loads_map(rover: Rover, wl: tuple) -> tuple[np.ndarray, np.ndarray]:
+    """Flat-ground vertical reactions ``R = fc + fs M_k0`` (N, N per N*m): on flat ground
+    ``psi = psi0`` and the spring moment is the preload (generated
+    ``reactions_rows_contact`` at M_k0 = 0 and 1)."""
+    out = []
+    for M in (0.0, 1.0):
+        shared = {"geom": np.array(rover.geometry), "loads": np.array(wl),
+                  "spring": np.array([M, 0.0, 0.0])}  # fmt: skip
+        rows = {"h": np.zeros((1, 3)), "alpha": np.zeros((1, 3))}
+        out.append(evaluate_rows("reactions_rows_contact", shared, rows, 1)["Z"][0])
+    fc, fs = out[0], out[1] - out[0]
+    fc.setflags(write=False)
+    fs.setflags(write=False)
+    return fc, fs
 
 
-_TRACTIONS: dict = {}
-
-
-def _traction(friction) -> Traction:
-    """:func:`as_traction`, with the Traction of a plain float coefficient kept (it is
-    immutable): its validation costs more than the rest of a scalar solve."""
-    if type(friction) is float and friction != 0.0:
-        tr = _TRACTIONS.get(friction)
-        if tr is None:
-            tr = as_traction(friction)
-            if len(_TRACTIONS) < 4096:
-                _TRACTIONS[friction] = tr
-        return tr
-    return as_traction(friction)
-
-
-def _solve(
-    rover, friction, face_friction, drive_rule, mass_model, weight, step_height, direction, signed
-):
-    if drive_rule not in DRIVE_RULES:
-        _check_choice("drive_rule", drive_rule, DRIVE_RULES)
-    if direction not in ORDER:
-        _check_choice("direction", direction, tuple(ORDER))
-    tr = _traction(friction)
-    ff = tr.friction if face_friction is None else _coefficient("face_friction", face_friction)
-    wl = scaled_loads(loads(rover, mass_model), weight)
-    H = rover.r if step_height is None else float(step_height)
-    wheel = ORDER[direction][0]
-    ph = _first_phase(rover.geometry, wl, wheel, H, direction)
-    pm, fm = ph.pm, ph.fm
-    j, i1, i2 = ph.j, ph.i1, ph.i2
-    # q = c + G x with x = (M, F_i1, F_i2), in Python floats
-    G, c = ph.Gl, ph.cl
-    cA = tr.cohesion * tr.contact_area
-    fg = tr.friction
-    Gj, G3 = G[j], G[3]
-    face_row = (ff * Gj[0] - G3[0], ff * Gj[1] - G3[1], ff * Gj[2] - G3[2])
-    face_rhs = -(ff * c[j] - c[3])  # margin of Eq. 10: ff * push - t
-    e1, e2 = (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)
-    rear, middle = (i1, i2) if direction == "rocker_forward" else (i2, i1)
-
-    def limit_row(i, e):  # F_i - (cA + fg N_i) = 0
-        g = G[i]
-        return (e[0] - fg * g[0], e[1] - fg * g[1], e[2] - fg * g[2]), cA + fg * c[i]
-
-    def static_row(i, e):  # F_i - (cA + fg R_i^flat(M)) = 0
-        return (e[0] - fg * ph.fsl[i], e[1], e[2]), cA + fg * ph.fcl[i]
-
-    def idle_row(e):
-        return e, 0.0
-
-    if drive_rule == "best":
-        x = _best(
-            ph.G, pm.c, np.array(face_row), face_rhs, fm, fg, cA, (i1, i2), wheel, signed
-        ).tolist()
-    else:
-        # (the two drive equations, the wheel that must stay within its limit or None)
-        if drive_rule == "grip_limit":
-            candidates = [((limit_row(i1, e1), limit_row(i2, e2)), None)]
-        elif drive_rule == "static_limit":
-            candidates = [((static_row(i1, e1), static_row(i2, e2)), None)]
-        elif drive_rule == "equal":
-            eq = ((0.0, 1.0, -1.0), 0.0)
-            candidates = [((eq, limit_row(i1, e1)), i2), ((eq, limit_row(i2, e2)), i1)]
-        else:
-            drv = rear if drive_rule == "rear_only" else middle
-            e_drv, e_idle = (e1, e2) if drv == i1 else (e2, e1)
-            candidates = [((limit_row(drv, e_drv), idle_row(e_idle)), None)]
-        x = None
-        for rows, other in candidates:
-            (r1, b1), (r2, b2) = rows
-            A = (face_row, r1, r2)
-            b = (face_rhs, b1, b2)
-
-            def within(xc, other=other):  # equal drives: the other wheel within its limit
-                if other is None:
-                    return True
-                g = G[other]
-                n = c[other] + (g[0] * xc[0] + g[1] * xc[1] + g[2] * xc[2])
-                return cA + fg * n - xc[1] >= -_TOL
-
-            B = ((r1[1], r1[2]), (r2[1], r2[2]))
-            if not signed:  # no preload needed if the rule's drives at M_k0 = 0 suffice
-                det_b, F0 = _gauss(B, (b1, b2))
-                if abs(det_b) > 1e-14:
-                    x0 = [0.0, F0[0], F0[1]]
-                    margin0 = face_row[0] * 0.0 + face_row[1] * F0[0] + face_row[2] * F0[1]
-                    if margin0 - face_rhs >= 0 and within(x0):
-                        x = x0
-                        break
-            xc = _solve3(A, b)
-            if xc is None or not within(xc):
-                continue
-            # the drives as functions of M along the rule: more preload must help the face
-            slope = _margin_slope(A)
-            if slope is None or slope <= 0:
-                raise ValueError(
-                    f"drive_rule={drive_rule!r}: more preload does not relieve wheel {wheel} "
-                    f"(Eq. 10 margin slope {0.0 if slope is None else slope:.4g} N per N*m "
-                    "<= 0), so no minimum preload exists"
-                )
-            x = xc
-            break
-        if x is None:
-            raise ValueError(
-                f"drive_rule={drive_rule!r}: Eq. 10 cannot be made an equality by the preload "
-                f"for wheel {wheel} (singular system, or the other wheel's grip fails first)"
-            )
-    if not signed and x[0] < 0:  # round-off of the LP vertex at the bound M_k0 >= 0
-        x = [0.0, x[1], x[2]]
-    M = float(x[0])
-    q = [ci + (g[0] * x[0] + g[1] * x[1] + g[2] * x[2]) for ci, g in zip(c, G)]
-    fl = [a + s * M for a, s in zip(ph.fcl, ph.fsl)]
-    _validate(M, x, q, fl, (i1, i2), j, wheel, drive_rule, cA, fg)
-    return M, x, q, fl, (tr, ff, pm, float(wl[0] + 3 * wl[1]))
-
-
-def _gauss(A, b):
-    """``(det A, x)`` of ``A x = b`` for a small dense system (tuples of floats), by
-    Gaussian elimination with partial pivoting (as LAPACK's ``getrf``/``getrs``, so the
-    determinant is the product of the pivots like ``numpy.linalg.det``); ``x`` is None
-    when a pivot is zero or not finite."""
-    n = len(b)
-    M = [list(row) + [bi] for row, bi in zip(A, b)]
-    det = 1.0
-    for k in range(n):
-        p = max(range(k, n), key=lambda i: abs(M[i][k]))
-        if p != k:
-            M[k], M[p] = M[p], M[k]
-            det = -det
-        piv = M[k][k]
-        det *= piv
-        if piv == 0.0 or not math.isfinite(piv):
-            return (det if math.isfinite(det) else math.nan), None
-        rk = M[k]
-        for i in range(k + 1, n):
-            ri = M[i]
-            f = ri[k] / piv
-            if f != 0.0:
-                for m in range(k + 1, n + 1):
-                    ri[m] -= f * rk[m]
-    x = [0.0] * n
-    for k in range(n - 1, -1, -1):
-        rk = M[k]
-        s = rk[n]
-        for m in range(k + 1, n):
-            s -= rk[m] * x[m]
-        x[k] = s / rk[k]
-    return det, x
+def _det3(A):
+    return (
+        A[..., 0, 0] * (A[..., 1, 1] * A[..., 2, 2] - A[..., 1, 2] * A[..., 2, 1])
+        - A[..., 0, 1] * (A[..., 1, 0] * A[..., 2, 2] - A[..., 1, 2] * A[..., 2, 0])
+        + A[..., 0, 2] * (A[..., 1, 0] * A[..., 2, 1] - A[..., 1, 1] * A[..., 2, 0])
+    )
 
 
 def _solve3(A, b):
-    det, x = _gauss(A, b)
-    amax = max(abs(v) for row in A for v in row)
-    if x is None or not math.isfinite(det) or abs(det) < 1e-12 * max(1.0, amax**3):
-        return None
-    return x
+    """``(ok, x)`` of ``A x = b`` for stacks of 3x3 systems (Cramer's rule); ``ok`` False
+    where the determinant is not finite or below ``1e-12 max(1, max|A|^3)``."""
+    with np.errstate(all="ignore"):
+        det = _det3(A)
+        amax = np.abs(A).max(axis=(-2, -1))
+        ok = np.isfinite(det) & (np.abs(det) >= 1e-12 * np.maximum(1.0, amax**3))
+        safe = np.where(ok, det, 1.0)
+        x = np.empty(b.shape)
+        for k in range(3):
+            Ak = A.copy()
+            Ak[..., :, k] = b
+            x[..., k] = _det3(Ak) / safe
+    return ok, x
 
 
-def _margin_slope(A) -> float | None:
-    """d(face margin)/dM along the two drive equations (rows 1, 2 of A): solve them with
-    M = 1 and zero right-hand side, then evaluate row 0."""
-    B = ((A[1][1], A[1][2]), (A[2][1], A[2][2]))
-    det, dF = _gauss(B, (-A[1][0], -A[2][0]))
-    if dF is None or abs(det) < 1e-14:
-        return None
-    return float(A[0][0] + (A[0][1] * dF[0] + A[0][2] * dF[1]))
-
-
-def _validate(M, x, q, fl, drivers, j, wheel, rule, cA, fg) -> None:
-    W = WHEELS
-    where = f"the preload needed (M_k0 = {1000 * M:.4g} N*mm, drive_rule={rule!r})"
-    never = "under this drive rule no preload makes the step climbable"
-    for i in range(3):
-        if fl[i] <= 0:
-            raise ValueError(
-                f"{where} lifts wheel {W[i]} off flat ground before the step "
-                f"(R_{W[i]}Z = {fl[i]:.4g} N <= 0): {never}"
-            )
-    for k, i in enumerate(drivers):
-        if x[1 + k] < -_TOL:
-            raise ValueError(
-                f"{where} needs a negative drive F_{W[i]} = {x[1 + k]:.4g} N on the ground: {never}"
-            )
-        if q[i] < -_TOL:
-            raise ValueError(
-                f"{where} unloads wheel {W[i]} in the pressed pose (N_{W[i]} = {q[i]:.4g} N "
-                f"< 0): {never}"
-            )
-        if x[1 + k] > cA + fg * q[i] + _TOL:
-            raise ValueError(
-                f"{where}: wheel {W[i]} slips first, its drive F_{W[i]} = {x[1 + k]:.4g} N "
-                f"exceeds its grip limit {cA + fg * q[i]:.4g} N in the pressed pose (Eq. 11): "
-                f"{never}"
-            )
-    if q[j] <= 0:
-        raise ValueError(f"{where}: wheel {wheel} is not pressed against the face (push <= 0)")
-    if q[3] < -_TOL:
-        raise ValueError(f"{where}: the face would have to pull wheel {wheel} down ({q[3]:.4g} N)")
+def _solve2(B, r):
+    """``(ok, x)`` of 2x2 systems; ok where ``|det| > 1e-14``."""
+    with np.errstate(all="ignore"):
+        det = B[..., 0, 0] * B[..., 1, 1] - B[..., 0, 1] * B[..., 1, 0]
+        ok = np.isfinite(det) & (np.abs(det) > 1e-14)
+        safe = np.where(ok, det, 1.0)
+        x = np.stack(
+            [(r[..., 0] * B[..., 1, 1] - B[..., 0, 1] * r[..., 1]) / safe,
+             (B[..., 0, 0] * r[..., 1] - r[..., 0] * B[..., 1, 0]) / safe], axis=-1,
+        )  # fmt: skip
+    return ok, x
 
 
 @functools.cache
@@ -484,44 +340,358 @@ def _triples(n: int) -> np.ndarray:
     return np.array(list(itertools.combinations(range(n), 3)), dtype=np.intp).reshape(-1, 3)
 
 
-def _best(G, c, face_row, face_rhs, fm, fg, cA, drivers, wheel, signed):
-    """min M s.t. face margin >= 0, 0 <= F_i <= cA + fg N_i, N >= 0, flat loads > 0:
-    a 3-variable LP solved exactly by enumerating its vertices."""
-    rows, rhs = [face_row], [face_rhs]  # row . x >= rhs
-    for k, i in enumerate(drivers):
-        e = np.zeros(3)
-        e[1 + k] = 1.0
-        rows += [fg * G[i] - e, e, G[i]]
-        rhs += [-(cA + fg * c[i]), 0.0, -c[i]]
-    rows.append(G[WHEELS.index(wheel)])
-    rhs.append(-c[WHEELS.index(wheel)])
+class _Rows:
+    """The first phase of N rows as affine forms in ``x = (M_k0, F_1, F_2)`` (the two
+    drivers in wheel order): the grip rows of :func:`rbtools.phase.grip_rows` in the
+    pressed pose and on flat ground, each ``r[..., 0] + r[..., 1:] . x >= 0``."""
+
+    def __init__(self, ph: Phase, fg, ff, cA, fc, fs):
+        n = len(ph)
+        j, (i1, i2) = ph.j, ph.drivers
+        self.j, self.i1, self.i2, self.n = j, i1, i2, n
+        G = ph.J[:, :, [0, 1 + i1, 1 + i2]]  # (n, 4, 3)
+        self.c, self.G = ph.q0, G
+        N = np.empty((n, 3, 4))
+        N[:, :, 0] = ph.q0[:, :3]
+        N[:, :, 1:] = G[:, :3]
+        T = np.zeros((n, 3, 4))
+        T[:, i1, 2] = 1.0
+        T[:, i2, 3] = 1.0
+        T[:, j, 0] = ph.q0[:, 3]
+        T[:, j, 1:] = G[:, 3]
+        self.pressed = grip_rows(N, T, j, fg, ff, cA)
+        Nf = np.zeros((n, 3, 4))
+        Nf[:, :, 0] = fc
+        Nf[:, :, 1] = fs
+        self.flat = grip_rows(Nf, T, j, fg, ff, cA)
+        self.fc, self.fs = fc, fs
+
+    def face(self):
+        """Eq. 10's margin: ``f_face N_j - t``."""
+        return self.pressed[:, 3 * self.j]
+
+    def limit(self, i):
+        """Eq. 11's margin of driver ``i`` in the pressed pose: ``cA + f N_i - F_i``."""
+        return self.pressed[:, 3 * i]
+
+    def static_limit(self, i):
+        """The same with the flat-ground load before the engagement."""
+        return self.flat[:, 3 * i]
+
+    def loaded(self, i):
+        return self.pressed[:, 3 * i + 2]
+
+    def drive(self, k: int):
+        """``F_k >= 0`` (k = 1, 2: the drivers in order)."""
+        r = np.zeros((self.n, 4))
+        r[:, 1 + k] = 1.0
+        return r
+
+
+def _eq(row):
+    """A row ``r0 + r . x = 0`` as ``(A, b)`` of ``A x = b``."""
+    return row[:, 1:], -row[:, 0]
+
+
+def _value(row, x):
+    return row[:, 0] + np.einsum("ni,ni->n", row[:, 1:], x)
+
+
+def _rule_candidates(R: _Rows, rule: str, direction: Direction):
+    """The rule's drive equations: a list of ``(row1, row2, within)`` (rows = 0;
+    ``within`` a row that must stay >= 0, or None), tried in order."""
+    k1, k2 = (R.i1, R.i2)
+    if rule == "grip_limit":
+        return [(R.limit(k1), R.limit(k2), None)]
+    if rule == "static_limit":
+        return [(R.static_limit(k1), R.static_limit(k2), None)]
+    if rule == "equal":
+        eq = R.drive(0) - R.drive(1)
+        return [(eq, R.limit(k1), R.limit(k2)), (eq, R.limit(k2), R.limit(k1))]
+    rear, middle = (k1, k2) if direction is Direction.ROCKER_FORWARD else (k2, k1)
+    drv = rear if rule == "rear_only" else middle
+    idle = R.drive(1 if drv == k1 else 0)
+    return [(R.limit(drv), idle, None)]
+
+
+# error codes of a row, in the order the checks run
+_OK, _SLOPE, _NO_EQ, _LIFT, _NEG_DRIVE, _UNLOADS, _SLIPS, _NOT_PRESSED, _PULLS, _NO_LP = range(10)
+
+
+def _solve_rule(R: _Rows, rule, direction, signed):
+    """``(x, code, slope)`` per row for a drive rule other than "best"."""
+    n = R.n
+    x = np.full((n, 3), np.nan)
+    code = np.full(n, _NO_EQ)
+    slope_out = np.full(n, np.nan)
+    open_ = np.ones(n, dtype=bool)
+    face = R.face()
+    for r1, r2, within in _rule_candidates(R, rule, direction):
+        A = np.stack([face[:, 1:], r1[:, 1:], r2[:, 1:]], axis=1)
+        b = np.stack([-face[:, 0], -r1[:, 0], -r2[:, 0]], axis=1)
+        okw = (lambda xc: np.ones(n, bool)) if within is None else (
+            lambda xc, w=within: _value(w, xc) >= -_TOL)  # fmt: skip
+        B = A[:, 1:, 1:]
+        okB, F0 = _solve2(B, b[:, 1:])
+        if not signed:  # no preload needed if the rule's drives at M_k0 = 0 suffice
+            x0 = np.column_stack([np.zeros(n), F0])
+            zero = open_ & okB & (_value(face, x0) >= 0) & okw(x0)
+            x[zero] = x0[zero]
+            code[zero] = _OK
+            open_ &= ~zero
+        ok, xc = _solve3(A, b)
+        cand = open_ & ok & okw(xc)
+        # the drives as functions of M along the rule: more preload must help the face
+        okd, dF = _solve2(B, -A[:, 1:, 0])
+        slope = A[:, 0, 0] + np.einsum("ni,ni->n", A[:, 0, 1:], dF)
+        bad_slope = cand & ~(okd & (slope > 0))
+        code[bad_slope] = _SLOPE
+        slope_out[bad_slope] = np.where(okd, slope, 0.0)[bad_slope]
+        good = cand & ~bad_slope
+        x[good] = xc[good]
+        code[good] = _OK
+        open_ &= ~cand
+    return x, code, slope_out
+
+
+def _solve_best(R: _Rows, signed, chunk: int = 2048):
+    """min M s.t. Eq. 10's margin >= 0, 0 <= F_i <= cA + f N_i, N >= 0, flat loads >= 0
+    (and M >= 0 unless signed): a 3-variable LP per row, solved exactly by enumerating
+    its vertices; among the feasible ones the first of least M."""
+    rows = [R.face()]
+    for k, i in enumerate((R.i1, R.i2)):
+        rows += [R.limit(i), R.drive(k), R.loaded(i)]
+    rows.append(R.loaded(R.j))
     for i in range(3):
-        rows.append(np.array([fm.s[i], 0.0, 0.0]))
-        rhs.append(-fm.c[i])
+        fl = np.zeros((R.n, 4))
+        fl[:, 0] = R.fc[i]
+        fl[:, 1] = R.fs[i]
+        rows.append(fl)
     if not signed:
-        rows.append(np.array([1.0, 0.0, 0.0]))
-        rhs.append(0.0)
-    R, h = np.array(rows), np.array(rhs)
-    # every vertex at once (the same LAPACK calls per 3x3 system as one at a time);
-    # among the feasible ones the first of least M, in the order of the combinations
-    tri = _triples(len(R))
-    A = R[tri]
-    with np.errstate(all="ignore"):
-        det = np.linalg.det(A)
-    scale = np.maximum(1.0, np.abs(A).max(axis=(1, 2)) ** 3)
-    ok = np.isfinite(det) & ~(np.abs(det) < 1e-12 * scale)
-    best = None
-    if ok.any():
-        X = np.linalg.solve(A[ok], h[tri[ok]][:, :, None])[:, :, 0]
-        X = X[~np.any(X @ R.T - h < -1e-9, axis=1)]
-        if len(X):
-            best = X[int(np.argmin(X[:, 0]))]
-    if best is None:
-        raise ValueError(
+        m = np.zeros((R.n, 4))
+        m[:, 1] = 1.0
+        rows.append(m)
+    Rm = np.stack(rows, axis=1)  # (n, m, 4)
+    tri = _triples(Rm.shape[1])
+    x = np.full((R.n, 3), np.nan)
+    found = np.zeros(R.n, dtype=bool)
+    for s in range(0, R.n, chunk):
+        Rc = Rm[s : s + chunk]
+        A = Rc[:, tri, 1:]  # (c, t, 3, 3)
+        b = -Rc[:, tri, 0]  # (c, t, 3)
+        ok, X = _solve3(A, b)
+        with np.errstate(invalid="ignore"):
+            slack = Rc[:, None, :, 0] + np.einsum("ctk,cmk->ctm", X, Rc[:, :, 1:])
+            feas = ok & (slack >= -1e-9).all(axis=2)
+        M = np.where(feas, X[:, :, 0], np.inf)
+        best = np.argmin(M, axis=1)
+        has = np.isfinite(M[np.arange(len(Rc)), best])
+        xs = X[np.arange(len(Rc)), best]
+        x[s : s + chunk][has] = xs[has]
+        found[s : s + chunk] = has
+    return x, np.where(found, _OK, _NO_LP)
+
+
+def _validate(R: _Rows, x, code, fg, cA):
+    """The checks of a solution (in order; the first failure names the row's error)."""
+    q = R.c + np.einsum("nij,nj->ni", R.G, np.nan_to_num(x))
+    fl = R.fc[None, :] + R.fs[None, :] * x[:, :1]
+    fail = code.copy()
+
+    def mark(cond, c):
+        sel = (fail == _OK) & cond
+        fail[sel] = c
+
+    mark(~(fl > 0).all(axis=1), _LIFT)
+    for k, i in enumerate((R.i1, R.i2)):
+        mark(~(x[:, 1 + k] >= -_TOL), _NEG_DRIVE)
+        mark(~(q[:, i] >= -_TOL), _UNLOADS)
+        mark(~(x[:, 1 + k] <= cA + fg * q[:, i] + _TOL), _SLIPS)
+    mark(~(q[:, R.j] > 0), _NOT_PRESSED)
+    mark(~(q[:, 3] >= -_TOL), _PULLS)
+    return q, fl, fail
+
+
+def _message(code, i, R: _Rows, x, q, fl, slope, rule, wheel, fg, cA) -> str:
+    W = WHEELS
+    M = float(x[i, 0])
+    where = f"the preload needed (M_k0 = {1000 * M:.4g} N*mm, drive_rule={rule!r})"
+    never = "under this drive rule no preload makes the step climbable"
+    c = int(code[i])
+    if c == _SLOPE:
+        return (
+            f"drive_rule={rule!r}: more preload does not relieve wheel {wheel} "
+            f"(Eq. 10 margin slope {float(slope[i]):.4g} N per N*m <= 0), so no minimum "
+            "preload exists"
+        )
+    if c == _NO_EQ:
+        return (
+            f"drive_rule={rule!r}: Eq. 10 cannot be made an equality by the preload "
+            f"for wheel {wheel} (singular system, or the other wheel's grip fails first)"
+        )
+    if c == _NO_LP:
+        return (
             f"drive_rule='best': no preload and drives 0 <= F_i <= T_max satisfy Eq. 10 for "
             f"wheel {wheel} with every wheel loaded"
         )
-    return best
+    if c == _LIFT:
+        k = int(np.flatnonzero(~(fl[i] > 0))[0])
+        return (
+            f"{where} lifts wheel {W[k]} off flat ground before the step "
+            f"(R_{W[k]}Z = {fl[i, k]:.4g} N <= 0): {never}"
+        )
+    for k, d in enumerate((R.i1, R.i2)):
+        F = float(x[i, 1 + k])
+        if c == _NEG_DRIVE and not F >= -_TOL:
+            return f"{where} needs a negative drive F_{W[d]} = {F:.4g} N on the ground: {never}"
+        if c == _UNLOADS and not q[i, d] >= -_TOL:
+            return (
+                f"{where} unloads wheel {W[d]} in the pressed pose (N_{W[d]} = {q[i, d]:.4g} N "
+                f"< 0): {never}"
+            )
+        lim = cA + float(np.broadcast_to(fg, (R.n,))[i]) * q[i, d]
+        if c == _SLIPS and not F <= lim + _TOL:
+            return (
+                f"{where}: wheel {W[d]} slips first, its drive F_{W[d]} = {F:.4g} N "
+                f"exceeds its grip limit {lim:.4g} N in the pressed pose (Eq. 11): {never}"
+            )
+    if c == _NOT_PRESSED:
+        return f"{where}: wheel {wheel} is not pressed against the face (push <= 0)"
+    return f"{where}: the face would have to pull wheel {wheel} down ({q[i, 3]:.4g} N)"
+
+
+def _solve(R: _Rows, rule, direction, signed, fg, cA):
+    if rule == "best":
+        x, code = _solve_best(R, signed)
+        slope = np.full(R.n, np.nan)
+    else:
+        x, code, slope = _solve_rule(R, rule, direction, signed)
+    if not signed:  # round-off of a vertex at the bound M_k0 >= 0
+        x[:, 0] = np.where(x[:, 0] < 0, 0.0, x[:, 0])
+    q, fl, code = _validate(R, x, code, fg, cA)
+    return x, q, fl, code, slope
+
+
+def min_preload_batch(
+    rover: Rover,
+    friction,
+    *,
+    face_friction=None,
+    drive_rule: DriveRule = "grip_limit",
+    mass_model: MassModel = asm.MASS_MODEL,
+    weight: float | None = None,
+    step_height=None,
+    direction: Direction | str = asm.DIRECTION,
+    signed: bool = False,
+    on_invalid: Literal["raise", "mask"] = "raise",
+) -> PreloadBatch:
+    """:func:`min_preload` over N rows of friction coefficients, face frictions and step
+    heights (each one value or one per row), for every drive rule.
+
+    The first wheel against the face sits in the flat pose, so ``M_k = M_k0``; the
+    step-phase engine gives its forces as an exact affine map of the preload and the
+    two drives, and each row's Eq. 10 with the rule's drive equations is a 3x3 linear
+    system ("best": a 3-variable linear programme), solved for all rows at once with the
+    checks of :func:`min_preload`.  Rows whose rule fails although admissible drives
+    start the climb without preload answer 0 (rule "best", as :func:`min_preload`).
+
+    Parameters
+    ----------
+    rover, drive_rule, mass_model, weight, direction, signed : as :func:`min_preload`
+    friction : float, Traction or (N,) array
+        Wheel-ground friction coefficient f (Eq. 9); a Traction adds its cohesion.
+    face_friction : float or (N,) array, optional
+        Face friction (Eq. 10), default the ground's.
+    step_height : float or (N,) array, optional
+        Step height (m), default ``rover.r``.
+    on_invalid : "raise" (default) or "mask"
+        For a row with no minimum preload: raise its ``ValueError`` (prefixed by
+        ``row <i>:`` in a batch), or set ``valid`` False (see :meth:`PreloadBatch.error`).
+
+    Raises
+    ------
+    ValueError
+        for bad input (naming the row), or with ``on_invalid="raise"`` a row with no
+        minimum preload.
+    """
+    if drive_rule not in DRIVE_RULES:
+        _check_choice("drive_rule", drive_rule, DRIVE_RULES)
+    d = Direction.of(direction)
+    if on_invalid not in ("raise", "mask"):
+        raise ValueError(f"on_invalid must be 'raise' or 'mask', got {on_invalid!r}")
+    if isinstance(friction, Traction):
+        tr0, fg = friction, np.array([friction.friction])
+    else:
+        if isinstance(friction, (int, float)) and not isinstance(friction, bool):
+            as_traction(float(friction))  # the scalar API's message
+        fg = column("friction", friction, "(-)")
+        tr0 = None
+    if face_friction is None:
+        ff = fg
+    elif isinstance(face_friction, (int, float)) and not isinstance(face_friction, bool):
+        ff = np.array([_coefficient("face_friction", face_friction)])
+    else:
+        ff = column("face_friction", face_friction, "(-)")
+    for name, a in (("friction", fg), ("face_friction", ff)):
+        if (a < 0).any():
+            i = int(np.flatnonzero(a < 0)[0])
+            where = f"row {i}: " if a.size > 1 else ""
+            raise ValueError(f"{where}{name} must be a finite coefficient >= 0, got {float(a[i])!r}")
+    cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
+    wheel = d.order[0]
+    ph = step_phase(rover, wheel, step_height, d, mass_model, 0.0, weight)
+    sizes = {fg.size, ff.size, len(ph)}
+    n = max(sizes)
+    if sizes - {1, n}:
+        raise ValueError(
+            "friction, face_friction and step_height must have one value or N rows each, "
+            f"got sizes {sorted(sizes)}"
+        )
+    fg, ff = (np.ascontiguousarray(np.broadcast_to(a, (n,))) for a in (fg, ff))
+    if on_invalid == "raise":
+        ph.raise_invalid()
+    if len(ph) != n:
+        ph = step_phase(rover, wheel, np.broadcast_to(ph.step_height, (n,)), d, mass_model,
+                        0.0, weight)  # fmt: skip
+    wl = ph.loads
+    fc, fs = _flat_loads_map(rover, wl)
+    R = _Rows(ph, fg, ff, cA, fc, fs)
+    x, q, fl, code, slope = _solve(R, drive_rule, d, signed, fg, cA)
+    code = np.where(ph.valid, code, -1)
+    rule_used = np.full(n, drive_rule, dtype=object)
+    bad = code != _OK
+    if not signed and drive_rule != "best" and (bad & ph.valid).any():
+        # a rule whose own end point fails answers "no preload" when admissible drives on
+        # the way already satisfy Eq. 10 without preload (the "best" rule)
+        xb, qb, flb, codeb, _ = _solve(R, "best", d, False, fg, cA)
+        zero = bad & ph.valid & (codeb == _OK) & (xb[:, 0] == 0.0)
+        x[zero], q[zero], fl[zero] = xb[zero], qb[zero], flb[zero]
+        code[zero] = _OK
+        rule_used[zero] = "best"
+        bad = code != _OK
+    errors = [None] * n
+    for i in np.flatnonzero(bad):
+        if code[i] == -1:
+            e = ph.error(int(i))
+            errors[i] = str(e)
+        else:
+            errors[i] = _message(code, i, R, x, q, fl, slope, drive_rule, wheel, fg, cA)
+        if on_invalid == "raise":
+            raise ValueError(f"row {i}: {errors[i]}" if n > 1 else errors[i])
+    preload = np.where(bad, np.nan, x[:, 0])
+    drives = np.zeros((n, 3))
+    drives[:, R.i1], drives[:, R.i2] = x[:, 1], x[:, 2]
+    tr_a = tr0 if tr0 is not None else Traction(float(fg[0]))
+    a = Assumptions(
+        mass_model=mass_model, line="contact", direction=d.value,
+        step_height=float(ph.step_height[0]), friction=tr_a.friction,
+        cohesion_force=cA, face_friction=float(ff[0]), weight=wl[0] + 3 * wl[1],
+        drive_rule=drive_rule,
+    )  # fmt: skip
+    return PreloadBatch(
+        preload, ~bad, drives, q, fl, rule_used, fg, ff, np.broadcast_to(ph.step_height, (n,)),
+        a, tuple(errors),
+    )  # fmt: skip
 
 
 # -- the preload that maximises the grip margins of a whole climb -----------------------
@@ -560,6 +730,7 @@ class PreloadOptimum:
     status : str
         The solver's return status.
     solver : str
+    assumptions : Assumptions
     """
 
     preload: float
@@ -574,6 +745,7 @@ class PreloadOptimum:
     feasible: bool
     status: str
     solver: str
+    assumptions: Assumptions
 
     @property
     def preload_nmm(self) -> float:
@@ -668,9 +840,9 @@ def optimise_preload(
     friction: float | Traction,
     *,
     face_friction: float | None = None,
-    mass_model: MassModel = "wheels",
+    mass_model: MassModel = asm.MASS_MODEL,
     step_height: float | None = None,
-    direction: Direction = "bogie_forward",
+    direction: Direction | str = asm.DIRECTION,
     max_disparity: float = 1.0,
     drive_split: DriveSplit = "free",
     preload_bounds: tuple[float, float] = (0.0, math.inf),
@@ -726,7 +898,7 @@ def optimise_preload(
         ``allow_infeasible``) when no preload within the bounds makes every phase
         climbable, naming the binding condition.
     """
-    _check_choice("direction", direction, tuple(ORDER))
+    d = Direction.of(direction)
     _check_choice("drive_split", drive_split, ("free", "equal"))
     _check_choice("solver", solver, ("highs", "qpoases"))
     if rover.spring_one_sided:
@@ -741,54 +913,52 @@ def optimise_preload(
         raise ValueError(f"preload_bounds must be (lower, upper) with lower <= upper, got {lo, hi}")
     if not float(max_drive) > 0:
         raise ValueError(f"max_drive must be > 0 N, got {max_drive!r}")
-    H = rover.r if step_height is None else float(step_height)
     wl = loads(rover, mass_model)
     W = wl[0] + 3 * wl[1]
-    fm = flat_map(rover.geometry, wl)
-    cA, fg, k = tr.cohesion * tr.contact_area, tr.friction, rover.spring_k
-    sign = 1.0 if direction == "bogie_forward" else -1.0
+    fc, fs = _flat_loads_map(rover, wl)
+    cA, fg = tr.cohesion * tr.contact_area, tr.friction
     free = drive_split == "free"
 
     # The LP  max t  s.t.  lbg <= A x + a0 <= ubg,  lbx <= x <= ubx  over
-    # x = (M0, t, the drives of each phase), assembled from the exact affine phase maps
-    # (q = c + J (M_k, F_A, F_B, F_C), M_k = M0 + k (psi - psi0)); the constraint rows and
-    # their order are those of the formulation on CasADi symbols (see _lp_structure)
+    # x = (M0, t, the drives of each phase): the grip rows of rbtools.phase.grip_rows over
+    # the exact affine phase maps (q = q0 + J (M_k, F_A, F_B, F_C), M_k = M0 + dM with
+    # dM = k (psi - psi0) the spring's part in the phase's pose), minus t
     st = _lp_structure(free)
     nx, ng = st.nx, st.ng
     A = np.zeros((ng, nx))
     a0 = np.zeros(ng)
     phases = []
     r = 0
-    for p, wheel in enumerate(ORDER[direction]):
+    for p, wheel in enumerate(d.order):
         label = f"{wheel} pressed"
-        pm = phase_map(rover.geometry, wl, wheel, H, direction)
-        j = WHEELS.index(wheel)
-        drivers = [i for i in range(3) if i != j]
+        ph = step_phase(rover, wheel, step_height, d, mass_model, 0.0)
+        ph.raise_invalid()
+        j, drivers = ph.j, ph.drivers
         cols = st.drive_cols[p]  # the x column of each driver's drive
-        dM = k * (pm.psi - fm.psi0)
-        # q as an affine function of x: constant qc (4,), coefficients Q (4, nx)
-        Q = np.zeros((4, nx))
-        Q[:, 0] = pm.J[:, 0]
+        J = ph.J[0]
+        dM = float(ph.spring_moment[0])  # linear spring, preload 0: k (psi - psi0)
+        # q as an affine form over x: column 0 the constant, then x's columns
+        Qf = np.zeros((4, 1 + nx))
+        Qf[:, 0] = ph.q0[0] + J[:, 0] * dM
+        Qf[:, 1] = J[:, 0]
         for i, col in zip(drivers, cols):
-            Q[:, col] += pm.J[:, 1 + i]
-        qc = pm.c + pm.J[:, 0] * dM
-        Tc, TQ = sign * qc[3], sign * Q[3]  # the generated T_pressed (raw sign)
-        # ff N_j -/+ T_p - t >= 0
-        A[r], a0[r] = ff * Q[j] - TQ, ff * qc[j] - Tc
-        A[r + 1], a0[r + 1] = ff * Q[j] + TQ, ff * qc[j] + Tc
-        A[r : r + 2, 1] -= 1.0
-        r += 2
-        for i, col in zip(drivers, cols):  # cA + fg N_i - F_i - t >= 0
-            A[r], a0[r] = fg * Q[i], cA + fg * qc[i]
-            A[r, col] -= 1.0
-            A[r, 1] -= 1.0
-            r += 1
-        for i in range(3):  # N_i >= 0
-            A[r], a0[r] = Q[i], qc[i]
-            r += 1
-        phases.append((label, j, drivers, cols, pm, Q, qc))
-    A[r:, 0] = fm.s
-    a0[r:] = fm.c
+            Qf[:, 1 + col] += J[:, 1 + i]
+        Nf = Qf[None, :3]
+        Tf = np.zeros((1, 3, 1 + nx))
+        for i, col in zip(drivers, cols):
+            Tf[0, i, 1 + col] = 1.0
+        Tf[0, j] = Qf[3]
+        g = grip_rows(Nf, Tf, j, fg, ff, cA)[0]  # (9, 1 + nx)
+        # the face grip both ways, the drivers' grip (F >= 0 bounds the other side),
+        # every wheel loaded; the grip rows minus t
+        sel = [3 * j, 3 * j + 1, *(3 * i for i in drivers), 2, 5, 8]
+        block = g[sel]
+        block[:4, 2] -= 1.0
+        a0[r : r + 7], A[r : r + 7] = block[:, 0], block[:, 1:]
+        r += 7
+        phases.append((label, ph, cols, Qf, dM))
+    A[r:, 0] = fs
+    a0[r:] = fc
     lbg = np.concatenate([np.zeros(ng - 3), np.full(3, W / 3 * (1 - md))])
     ubg = np.concatenate([np.full(ng - 3, math.inf), np.full(3, W / 3 * (1 + md))])
     lbx = np.concatenate([[lo, -math.inf], np.zeros(nx - 2)])
@@ -815,19 +985,19 @@ def optimise_preload(
     tv = float(xv[1])
     # margins and drives per phase, evaluated at the solution
     margins, drives, moments = {}, {}, {}
-    for label, j, drivers, cols, pm, Q, qc in phases:
-        q = qc + Q @ xv
-        q[3] *= sign
-        d = [0.0, 0.0, 0.0]
-        for i, col in zip(drivers, cols):
-            d[i] = float(xv[col])
-        T = list(d)
-        T[j] = q[3]
-        margins[label] = _step_margins(q, T, j, ff, tr)
-        drives[label] = tuple(d)
-        moments[label] = float(M + k * (pm.psi - fm.psi0))
-    names_x = st.names_x(ORDER[direction])
-    names_g = st.names_g(ORDER[direction])
+    for label, ph, cols, Qf, dM in phases:
+        q = Qf[:, 0] + Qf[:, 1:] @ xv
+        dr = np.zeros(3)
+        for i, col in zip(ph.drivers, cols):
+            dr[i] = xv[col]
+        T = dr.copy()
+        T[ph.j] = q[3]
+        _, m = grip_margins(q[None, :3], T[None], ph.j, fg, ff, cA)
+        margins[label] = {n: float(v[0]) for n, v in m.items()}
+        drives[label] = tuple(float(v) for v in dr)
+        moments[label] = M + dM
+    names_x = st.names_x(d.order)
+    names_g = st.names_g(d.order)
     grips = {f"{p}: {n}": v for p, m in margins.items() for n, v in m.items() if "grip" in n}
     binding = min(grips, key=grips.get)
     # active constraints: equalities at the optimum
@@ -845,7 +1015,7 @@ def optimise_preload(
             active.append(f"{name} >= {lb:g}")
         elif math.isfinite(ub) and abs(val - ub) <= tol * (1 + abs(ub)):
             active.append(f"{name} <= {ub:g}")
-    fl = tuple(float(v) for v in fm.c + fm.s * M)
+    fl = tuple(float(v) for v in fc + fs * M)
     disparity = max(abs(r - W / 3) for r in fl) / (W / 3)
     feasible = tv >= -1e-9
     if not feasible and not allow_infeasible:
@@ -867,4 +1037,9 @@ def optimise_preload(
         feasible=feasible,
         status=status,
         solver=solver,
-    )
+        assumptions=Assumptions(
+            mass_model=mass_model, line="contact", direction=d.value,
+            step_height=float(phases[0][1].step_height[0]), friction=fg, cohesion_force=cA,
+            face_friction=ff, weight=W, spring_k=rover.spring_k, spring_one_sided=False,
+        ),
+    )  # fmt: skip

@@ -1,7 +1,9 @@
-"""The torsion spring in the rocker-bogie hinge E (paper Eq. 14)."""
+"""The torsion spring in the rocker-bogie hinge E (paper Eq. 14), evaluated through the
+generated ``spring_moment`` (``derive/spring.py``, the only place the law is written)."""
 
 from __future__ import annotations
 
+from rbtools._generated import scalar
 from rbtools.geometry import Rover
 from rbtools.pose import Pose, flat_pose
 
@@ -11,6 +13,13 @@ def psi0(rover: Rover) -> float:
     return flat_pose(rover).psi
 
 
+def spring_law(rover: Rover, dpsi: float) -> float:
+    """Spring moment (N*m) at a rotation ``dpsi = psi - psi0`` (rad) from the flat pose:
+    ``M_k0 + k dpsi`` (Eq. 14), never below zero for a one-sided spring."""
+    spring = (rover.spring_preload, rover.spring_k, 1.0 if rover.spring_one_sided else 0.0)
+    return scalar("spring_moment").call(spring=spring, dpsi=dpsi)[0]
+
+
 def spring_moment(rover: Rover, psi: float) -> float:
     """Spring moment ``M_k = M_k0 + k (psi - psi0)`` in N*m (Eq. 14).
 
@@ -18,10 +27,7 @@ def spring_moment(rover: Rover, psi: float) -> float:
     counter-clockwise (unloads C).  With ``rover.spring_one_sided`` the spring only
     pushes and the moment never falls below zero.
     """
-    m = rover.spring_preload + rover.spring_k * (psi - psi0(rover))
-    if rover.spring_one_sided:
-        m = max(m, 0.0)
-    return m
+    return spring_law(rover, psi - psi0(rover))
 
 
 def spring_moment_at(rover: Rover, pose: Pose) -> float:

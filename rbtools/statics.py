@@ -2,17 +2,17 @@
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Literal
 
+from rbtools import assumptions as asm
 from rbtools._generated import scalar
+from rbtools.assumptions import Assumptions, Line, MassModel
 from rbtools.geometry import Rover
 from rbtools.pose import WHEELS, Pose, Profile, pose_on_profile
 from rbtools.spring import spring_moment
-
-MassModel = Literal["wheels", "body"]
-Line = Literal["centre", "contact"]
 
 
 class LiftOffError(ValueError):
@@ -44,6 +44,7 @@ class Reactions:
     lifted_off : tuple of str
         Wheels whose reaction came out negative; then ``valid`` is False and the forces
         are not a physical equilibrium.
+    assumptions : Assumptions
     """
 
     vertical: tuple[float, float, float]
@@ -54,34 +55,46 @@ class Reactions:
     spring_moment: float
     weight: float
     lifted_off: tuple[str, ...] = ()
+    assumptions: Assumptions | None = None
 
     @property
     def valid(self) -> bool:
         return not self.lifted_off
 
 
-def loads(rover: Rover, mass_model: MassModel) -> tuple[float, float, float]:
-    """(W_b, W_w, e) for the generated functions: weights in N, eccentricity in m."""
+def loads(
+    rover: Rover, mass_model: MassModel, weight: float | None = None
+) -> tuple[float, float, float]:
+    """(W_b, W_w, e) for the generated functions: weights in N, eccentricity in m.
+
+    ``weight`` (N) scales both weights so that ``W_b + 3 W_w == weight``, the mass
+    distribution kept (e.g. the 6.656 N of the paper's tables, docs/errata.md#e3)."""
     if mass_model == "wheels":
-        return (rover.m_body * rover.g, rover.m_wheel * rover.g, rover.e)
-    if mass_model == "body":
-        return (rover.weight, 0.0, rover.e)
-    raise ValueError(f"mass_model must be 'wheels' or 'body', got {mass_model!r}")
+        wl = (rover.m_body * rover.g, rover.m_wheel * rover.g, rover.e)
+    elif mass_model == "body":
+        wl = (rover.weight, 0.0, rover.e)
+    else:
+        asm.check_mass_model(mass_model)
+    if weight is None:
+        return wl
+    if isinstance(weight, bool) or not isinstance(weight, (int, float)):
+        raise ValueError(f"weight must be a number in N, got {weight!r}")
+    if not math.isfinite(weight) or weight <= 0:
+        raise ValueError(f"weight must be a finite positive force in N, got {weight!r}")
+    s = weight / (wl[0] + 3 * wl[1])
+    return (wl[0] * s, wl[1] * s, wl[2])
 
 
 def line_factor(line: Line) -> float:
-    if line == "centre":
-        return 0.0
-    if line == "contact":
-        return 1.0
-    raise ValueError(f"line must be 'centre' or 'contact', got {line!r}")
+    """lam of derive/statics.py: 0 through the wheel centres, 1 through the contacts."""
+    return 0.0 if asm.check_line(line) == "centre" else 1.0
 
 
 def static_reactions(
     rover: Rover,
     pose: Pose,
-    mass_model: MassModel = "wheels",
-    line: Line = "centre",
+    mass_model: MassModel = asm.MASS_MODEL,
+    line: Line = asm.LINE,
     on_liftoff: Literal["raise", "report"] = "raise",
 ) -> Reactions:
     """Vertical ground reactions of the wheels standing still on the ground of ``pose``.
@@ -94,7 +107,8 @@ def static_reactions(
     ----------
     rover, pose : the rover and a pose from :func:`rbtools.solve_pose`
     mass_model : "wheels" (default, Section 2.2) or "body" (whole mass at D)
-    line : "centre" (default) or "contact": where the vertical reactions act
+    line : "contact" (default) or "centre": where the vertical reactions act
+        (rbtools.assumptions says why; the paper's Tables II-III use "centre")
     on_liftoff : "raise" (default) raises :class:`LiftOffError` naming the wheel;
         "report" returns the raw solution with ``lifted_off`` set and ``valid`` False
 
@@ -105,19 +119,14 @@ def static_reactions(
     if on_liftoff not in ("raise", "report"):
         raise ValueError(f"on_liftoff must be 'raise' or 'report', got {on_liftoff!r}")
     Mk = spring_moment(rover, pose.psi)
+    lam = line_factor(line)
+    wl = loads(rover, mass_model)
     Z = tuple(
-        scalar("vertical")(
-            (
-                *rover.geometry,
-                pose.theta1,
-                pose.theta4,
-                *pose.alpha,
-                line_factor(line),
-                *loads(rover, mass_model),
-                Mk,
-            )
+        scalar("vertical").call(
+            geom=rover.geometry, theta=(pose.theta1, pose.theta4), angles=pose.alpha,
+            lam=lam, loads=wl, M_k=Mk,
         )
-    )
+    )  # fmt: skip
     lifted = tuple(w for w, z in zip(WHEELS, Z) if z < 0)
     if lifted and on_liftoff == "raise":
         vals = ", ".join(f"R_{w}Z = {z:.4g} N" for w, z in zip(WHEELS, Z) if z < 0)
@@ -127,7 +136,19 @@ def static_reactions(
         )
     normal = tuple(z * math.cos(a) for z, a in zip(Z, pose.alpha))
     tang = tuple(-z * math.sin(a) for z, a in zip(Z, pose.alpha))
-    return Reactions(Z, normal, tang, mass_model, line, Mk, rover.weight, lifted)
+    return Reactions(
+        Z, normal, tang, mass_model, line, Mk, rover.weight, lifted,
+        _assumptions(rover, mass_model, line),
+    )  # fmt: skip
+
+
+@functools.lru_cache(maxsize=256)
+def _assumptions(rover: Rover, mass_model: str, line: str) -> Assumptions:
+    return Assumptions(
+        mass_model=mass_model, line=line, weight=rover.weight,
+        spring_preload=rover.spring_preload, spring_k=rover.spring_k,
+        spring_one_sided=rover.spring_one_sided,
+    )  # fmt: skip
 
 
 def eq1_flat_reactions(rover: Rover) -> tuple[float, float, float]:
@@ -139,7 +160,7 @@ def eq1_flat_reactions(rover: Rover) -> tuple[float, float, float]:
 
 
 def reactions_on_slope(
-    rover: Rover, angle: float, mass_model: MassModel = "body", line: Line = "contact"
+    rover: Rover, angle: float, mass_model: MassModel = asm.MASS_MODEL, line: Line = asm.LINE
 ) -> Reactions:
     """Reactions on a uniform slope of ``angle`` rad (positive: ground rising toward the
     rear, the rover heading downhill); the raw solution, lift-off reported (Fig. 10)."""
@@ -148,7 +169,10 @@ def reactions_on_slope(
 
 
 def slope_limits(
-    rover: Rover, mass_model: MassModel = "body", line: Line = "contact", tol: float = 1e-10
+    rover: Rover,
+    mass_model: MassModel = asm.MASS_MODEL,
+    line: Line = asm.LINE,
+    tol: float = 1e-10,
 ) -> tuple[float, float]:
     """Lowest and highest uniform ground slope (rad) for which both bogie wheels keep a
     positive normal reaction (paper Fig. 10; Fig. 18 with a spring).

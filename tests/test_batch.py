@@ -62,7 +62,7 @@ ROVERS = [
 ]
 
 
-def _scalar_rows(rover, H, A, mass_model="wheels", line="centre"):
+def _scalar_rows(rover, H, A, mass_model="wheels", line="contact"):
     P, Z = [], []
     for h, a in zip(H, A):
         p = rb.solve_pose(rover, h, a)

@@ -34,6 +34,7 @@ from typing import Literal
 from rbtools.dynamics.params import DynamicsParams
 from rbtools.geometry import Rover
 from rbtools.pose import flat_pose
+from rbtools.spring import spring_law
 
 Variant = Literal["full", "planar"]
 WHEELS = ("A", "B", "C")
@@ -92,18 +93,18 @@ def spring_attributes(rover: Rover) -> tuple[float, float, float]:
     """
     if rover.spring_one_sided:
         return 0.0, 0.0, 0.0
-    k, m0 = rover.spring_k, rover.spring_preload
+    # the linear law of Eq. 14 (rbtools.spring.spring_law) by its value and slope
+    m0 = spring_law(rover, 0.0)
+    k = spring_law(rover, 1.0) - m0
     if k > 0:
         return k, -m0 / k, 0.0
     return 0.0, 0.0, -m0
 
 
 def spring_torque(rover: Rover, q: float) -> float:
-    """Bogie joint torque of the spring (N*m) at joint angle ``q = psi - psi0`` (rad)."""
-    m = rover.spring_preload + rover.spring_k * q
-    if rover.spring_one_sided:
-        m = max(m, 0.0)
-    return -m
+    """Bogie joint torque of the spring (N*m) at joint angle ``q = psi - psi0`` (rad):
+    minus the spring moment of Eq. 14 (:func:`rbtools.spring.spring_law`)."""
+    return -spring_law(rover, q)
 
 
 def _v(*x) -> str:

@@ -1,0 +1,384 @@
+"""The step-phase engine: one wheel pressed against a step, for N rows at once.
+
+Every answer about climbing a step (:mod:`rbtools.climbing`, :mod:`rbtools.optimise`,
+:mod:`rbtools.design`, their batch forms and the command line) comes from here:
+
+* :func:`step_phase` evaluates the generated ``step_phase_<wheel>_<direction>`` kernel
+  (``derive/step.py`` on ``derive/statics.py``): the step pose, the face angle, the
+  spring moment (Eq. 14) and the exact affine map ``q = q0 + J z`` from
+  ``z = (M_k, F_A, F_B, F_C)`` (spring moment N*m, drives N in the travel frame) to
+  ``q = (N_A, N_B, N_C, t)`` (normal forces, the pressed wheel's entry the face push; t
+  the friction the face gives the pressed wheel, positive lifting it), plus the general
+  equilibrium ``M x = b`` in that pose.  A scalar question is one row.
+* :func:`grip_rows` writes the grip conditions (Eqs. 9-11 and the unilateral contacts)
+  once, as rows linear in the forces; evaluated at given forces they give the margins
+  (:func:`grip_margins`), over affine forces they are the rows of the linear
+  programmes of :mod:`rbtools.optimise`.
+
+Units: SI (m, N, N*m, rad).
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from enum import Enum
+
+import numpy as np
+
+from rbtools import assumptions as asm
+from rbtools._generated import evaluate_rows, status_bits, step_geometry
+from rbtools.geometry import Rover, h_max
+from rbtools.pose import WHEELS, Pose, solve_pose
+from rbtools.statics import loads
+
+__all__ = [
+    "Direction",
+    "GRIP_NAMES",
+    "Phase",
+    "grip_margins",
+    "grip_rows",
+    "step_phase",
+]
+
+
+class Direction(str, Enum):
+    """Direction of travel: ``"bogie_forward"`` (wheel A meets the step first, the
+    paper's case, travel toward -x) or ``"rocker_forward"`` (wheel C first)."""
+
+    BOGIE_FORWARD = "bogie_forward"
+    ROCKER_FORWARD = "rocker_forward"
+
+    @classmethod
+    def of(cls, value) -> Direction:
+        """``value`` as a Direction; ``ValueError`` naming the choices otherwise."""
+        try:
+            return cls(value)
+        except ValueError:
+            raise ValueError(
+                f"direction must be 'bogie_forward' or 'rocker_forward', got {value!r}"
+            ) from None
+
+    @property
+    def sign(self) -> float:
+        """+1 with the bogie forward, -1 with the rocker forward: a drive in the travel
+        frame is ``sign`` times the tangential force along ``-x``."""
+        return float(step_geometry()["sign"][self.value])
+
+    @property
+    def order(self) -> tuple[str, str, str]:
+        """The pressed wheels in the order they meet the step."""
+        return tuple(step_geometry()["order"][self.value])
+
+    def on_top(self, wheel: str) -> tuple[str, ...]:
+        """The wheels on top of the step while ``wheel`` is pressed against it."""
+        return tuple(step_geometry()["on_top"][self.value][wheel])
+
+    def __str__(self) -> str:
+        return self.value
+
+
+def check_wheel(wheel) -> int:
+    """Index (0=A, 1=B, 2=C) of ``wheel``; ``ValueError`` otherwise."""
+    if wheel not in WHEELS:
+        raise ValueError(f"wheel must be 'A', 'B' or 'C', got {wheel!r}")
+    return WHEELS.index(wheel)
+
+
+def column(name: str, v, unit: str, positive: bool = False) -> np.ndarray:
+    """``v`` (a number or a 1-D sequence) as a float array, every entry finite (and
+    > 0 with ``positive``); the error names ``name``, the row and the unit."""
+    try:
+        a = np.atleast_1d(np.asarray(v, dtype=float))
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number or an (N,) array in {unit}, got {v!r}") from None
+    if a.ndim != 1:
+        raise ValueError(f"{name} must be a number or an (N,) array, got shape {a.shape}")
+    ok = np.isfinite(a) & (a > 0) if positive else np.isfinite(a)
+    if not ok.all():
+        i = int(np.flatnonzero(~ok)[0])
+        need = "a finite positive" if positive else "a finite"
+        where = f"row {i}: " if a.size > 1 else ""
+        raise ValueError(f"{where}{name} must be {need} value in {unit}, got {float(a[i])!r}")
+    return a
+
+
+# -- the grip conditions, written once ---------------------------------------------------
+#: names of the margins (N, >= 0 where the condition holds), in order
+GRIP_NAMES = tuple(n for w in WHEELS for n in (f"{w} grip", f"{w} loaded"))
+
+
+def grip_rows(N: np.ndarray, T: np.ndarray, j: int, friction, face_friction, cA: float):
+    """The grip conditions with wheel ``j`` pressed against the face, as rows ``>= 0``
+    linear in the forces (Eqs. 9-11, 17, 21).
+
+    Parameters
+    ----------
+    N, T : (n, 3, m) arrays
+        Normal and tangential (travel frame) forces of wheels A, B, C (N), each an
+        affine form over ``m - 1`` unknowns: entry ``[..., 0]`` the constant, the others
+        the coefficients (``m = 1`` for plain values).
+    j : int
+        The pressed wheel.
+    friction, face_friction : float or (n,) arrays
+        Ground friction coefficient f (Eq. 9) and the face's (Eq. 10).
+    cA : float
+        Cohesion times contact area (N), added to the ground limits (Eq. 9).
+
+    Returns
+    -------
+    (n, 9, m) array
+        For each wheel: ``limit - T``, ``limit + T`` (the two sides of ``|T| <= limit``;
+        the limit is ``cA + f N`` on the ground, ``f_face N`` on the face) and ``N``
+        (a unilateral contact).
+    """
+    n, _, m = N.shape
+    fg = np.broadcast_to(np.asarray(friction, dtype=float), (n,))[:, None, None]
+    ff = np.broadcast_to(np.asarray(face_friction, dtype=float), (n,))[:, None]
+    limit = fg * N
+    limit[:, j, :] = ff * N[:, j, :]
+    for i in range(3):
+        if i != j:
+            limit[:, i, 0] += cA
+    rows = np.empty((n, 9, m))
+    rows[:, 0::3] = limit - T
+    rows[:, 1::3] = limit + T
+    rows[:, 2::3] = N
+    return rows
+
+
+def grip_margins(N, T, j: int, friction, face_friction, cA: float) -> tuple[np.ndarray, dict]:
+    """Grip limits (n, 3) and margins ``{name: (n,) array}`` (names :data:`GRIP_NAMES`)
+    at the forces ``N``, ``T`` (n, 3): ``"<W> grip" = limit - |T|`` and
+    ``"<W> loaded" = N``.  A ground contact that is not pressed (``N <= 0``) carries
+    nothing (Eq. 9, :meth:`Traction.limit`)."""
+    N = np.asarray(N, dtype=float)
+    T = np.asarray(T, dtype=float)
+    rows = grip_rows(N[:, :, None], T[:, :, None], j, friction, face_friction, cA)[:, :, 0]
+    slack = np.minimum(rows[:, 0::3], rows[:, 1::3])  # limit - |T|
+    limits = slack + np.abs(T)
+    if cA:
+        ground = np.ones(3, dtype=bool)
+        ground[j] = False
+        off = ground & ~(N > 0)
+        limits = np.where(off, np.where(np.isnan(N), np.nan, 0.0), limits)
+        slack = limits - np.abs(T)
+    margins = {}
+    for i, w in enumerate(WHEELS):
+        margins[f"{w} grip"] = slack[:, i]
+        margins[f"{w} loaded"] = N[:, i]
+    return limits, margins
+
+
+# -- the phase -----------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Phase:
+    """``wheel`` pressed against a step, for n rows (step heights and preloads).
+
+    Attributes
+    ----------
+    wheel : str, j : int (0=A, 1=B, 2=C)
+    direction : Direction
+    mass_model : str
+    loads : (W_b, W_w, e) in N, N, m
+    step_height, preload : (n,) m, N*m
+    q0 : (n, 4) N
+        ``(N_A, N_B, N_C, t)`` at zero spring moment and zero drives.
+    J : (n, 4, 4)
+        ``d q / d (M_k, F_A, F_B, F_C)`` (N per N*m, N/N); the pressed wheel's drive
+        column is zero.
+    spring_moment : (n,) N*m, the rover's spring in this pose with ``preload``
+    face_angle : (n,) rad, the pressed wheel's contact normal angle
+    theta : (n, 4), psi : (n,), points : (n, 10), theta_lower : (n, 2)
+        The pose, as :func:`rbtools.solve_pose`.
+    M_eq : (n, 4, 6), b_eq : (n, 4)
+        The general equilibrium ``M x = b``, ``x = (N_A, N_B, N_C, T_A, T_B, T_C)``
+        (tangential forces in the travel frame), with the spring moment.
+    status : (n,) int, valid : (n,) bool
+        The kernel's status bits; valid where the pose exists, the wheels ahead stand on
+        top and the equilibrium is regular.
+    """
+
+    rover: Rover
+    wheel: str
+    j: int
+    direction: Direction
+    mass_model: str
+    loads: tuple[float, float, float]
+    step_height: np.ndarray
+    preload: np.ndarray
+    q0: np.ndarray
+    J: np.ndarray
+    spring_moment: np.ndarray
+    face_angle: np.ndarray
+    theta: np.ndarray
+    psi: np.ndarray
+    points: np.ndarray
+    theta_lower: np.ndarray
+    M_eq: np.ndarray
+    b_eq: np.ndarray
+    status: np.ndarray
+    valid: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.step_height)
+
+    @property
+    def drivers(self) -> tuple[int, int]:
+        """Indices of the two wheels on the ground."""
+        return tuple(i for i in range(3) if i != self.j)
+
+    @property
+    def sign(self) -> float:
+        return self.direction.sign
+
+    def heights(self, i: int) -> tuple[float, float, float]:
+        """The contact heights of row ``i`` (m)."""
+        top = self.direction.on_top(self.wheel)
+        H = float(self.step_height[i])
+        return tuple(H if w in top else 0.0 for w in WHEELS)
+
+    def pose(self, i: int = 0) -> Pose:
+        """The pose of row ``i`` (raises the row's error when it is not valid)."""
+        if not self.valid[i]:
+            raise self.error(i)
+        t, p, lo = self.theta[i], self.points[i], self.theta_lower[i]
+        return Pose(
+            float(t[0]), float(t[1]), float(t[2]), float(t[3]), float(self.psi[i]),
+            (float(p[0]), float(p[1])), (float(p[2]), float(p[3])),
+            (float(p[4]), float(p[5])), (float(p[6]), float(p[7])),
+            (float(p[8]), float(p[9])), self.heights(i), (0.0, 0.0, 0.0),
+            float(lo[0]), float(lo[1]),
+        )  # fmt: skip
+
+    def error(self, i: int) -> ValueError:
+        """Why row ``i`` is not valid, as the ``ValueError`` the scalar API raises."""
+        bits = status_bits()
+        st = int(self.status[i])
+        H = float(self.step_height[i])
+        if st & (bits["ab_unreachable"] | bits["c_unreachable"]):
+            try:
+                solve_pose(self.rover, self.heights(i))
+            except ValueError as exc:
+                return ValueError(f"step_height = {H:.6g} m: {exc}")
+        if st & (bits["ab_unreachable"] | bits["c_unreachable"] | bits["not_on_top"]):
+            top = ", ".join(self.direction.on_top(self.wheel))
+            return ValueError(
+                f"step_height = {H:.6g} m is too high: wheel(s) {top} cannot stand on top "
+                f"while wheel {self.wheel} touches the face (geometric limit h_max = "
+                f"{h_max(self.rover):.6g} m, Eq. 20)"
+            )
+        if st:
+            return ValueError(
+                f"wheel {self.wheel} against a step of {H:.6g} m: the equilibrium is "
+                "singular in this pose (no unique contact forces)"
+            )
+        return ValueError(f"row {i} is valid")
+
+    def raise_invalid(self) -> None:
+        """Raise the first invalid row's error (prefixed by its row in a batch)."""
+        if not self.valid.all():
+            i = int(np.flatnonzero(~self.valid)[0])
+            exc = self.error(i)
+            raise (ValueError(f"row {i}: {exc}") if len(self) > 1 else exc)
+
+    def forces(self, drive, spring_moment=None) -> tuple[np.ndarray, np.ndarray]:
+        """Normal and tangential forces (n, 3) for drives ``drive`` (3,) or (n, 3) (N,
+        travel frame; the pressed wheel's entry unused; a one-row phase takes any number
+        of drive rows), with the phase's spring moment or ``spring_moment`` (N*m).  The
+        pressed wheel's tangential force is the friction the face gives it."""
+        F = np.array(np.atleast_2d(np.asarray(drive, dtype=float)))
+        F[:, self.j] = 0.0
+        Mk = self.spring_moment if spring_moment is None else np.asarray(spring_moment, float)
+        q = self.q0 + self.J[:, :, 0] * Mk[..., None]  # (n, 4)
+        q = q + (self.J[:, :, 1:] @ F[:, :, None])[:, :, 0]  # broadcast over rows
+        T = np.broadcast_to(F, (q.shape[0], 3)).copy()
+        T[:, self.j] = q[:, 3]
+        return q[:, :3], T
+
+    def face_force(self, N: np.ndarray, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The face's horizontal push (travel frame, >= 0 when pressed) and vertical force
+        on the pressed wheel (n,) from its normal and tangential forces."""
+        a, s = self.face_angle, self.sign
+        Nj, t = N[:, self.j], s * T[:, self.j]
+        fx = -Nj * np.sin(a) - t * np.cos(a)
+        fz = Nj * np.cos(a) - t * np.sin(a)
+        return s * fx, fz
+
+
+def _phase(rover, wheel, H, M0, direction: Direction, mass_model, weight) -> Phase:
+    j = check_wheel(wheel)
+    wl = loads(rover, mass_model, weight)
+    n = max(H.size, M0.size)
+    H = np.ascontiguousarray(np.broadcast_to(H, (n,)))
+    M0 = np.ascontiguousarray(np.broadcast_to(M0, (n,)))
+    shared = {
+        "geom": np.array(rover.geometry),
+        "loads": np.array(wl),
+        "spring": np.array([rover.spring_k, 1.0 if rover.spring_one_sided else 0.0]),
+    }
+    rows = {"H": H.reshape(n, 1), "M_k0": M0.reshape(n, 1)}
+    out = evaluate_rows(f"step_phase_{wheel}_{direction.value}", shared, rows, n)
+    status = out["status"].astype(np.int64)
+    J = out["J"].reshape(n, 4, 4).transpose(0, 2, 1)  # stored column-major
+    M_eq = out["M_eq"].reshape(n, 6, 4).transpose(0, 2, 1)
+    ph = Phase(
+        rover, wheel, j, direction, mass_model, wl, H, M0, out["q0"], J, out["M_k"],
+        out["face_angle"], out["theta"], out["psi"], out["points"], out["theta_lower"],
+        M_eq, out["b_eq"], status, status == 0,
+    )  # fmt: skip
+    for a in (H, M0, *(getattr(ph, f) for f in ("q0", "J", "spring_moment", "face_angle",
+              "theta", "psi", "points", "theta_lower", "M_eq", "b_eq", "status", "valid"))):
+        a.setflags(write=False)  # fmt: skip
+    return ph
+
+
+@functools.lru_cache(maxsize=4096)
+def _phase_row(rover, wheel, H: float, M0: float, direction, mass_model, weight) -> Phase:
+    return _phase(rover, wheel, np.array([H]), np.array([M0]), direction, mass_model, weight)
+
+
+def step_phase(
+    rover: Rover,
+    wheel: str,
+    step_height=None,
+    direction: Direction | str = asm.DIRECTION,
+    mass_model: asm.MassModel = asm.MASS_MODEL,
+    preload=None,
+    weight: float | None = None,
+) -> Phase:
+    """``wheel`` pressed against a step, for one or N rows.
+
+    Parameters
+    ----------
+    rover : Rover
+    wheel : "A", "B" or "C"
+    step_height : float or (N,) array, optional
+        Step height (m); default ``rover.r``.
+    direction : "bogie_forward" (default) or "rocker_forward"
+    mass_model : "wheels" (default) or "body"
+    preload : float or (N,) array, optional
+        Spring preload ``M_k0`` (N*m) instead of ``rover.spring_preload`` (Eq. 14).
+    weight : float, optional
+        Half-rover weight (N) instead of ``rover.weight``, the mass distribution kept.
+
+    Returns
+    -------
+    Phase
+        Rows that are not valid are flagged (``valid``), never raised here; see
+        :meth:`Phase.raise_invalid`.  A one-row call is cached.
+    """
+    check_wheel(wheel)
+    d = Direction.of(direction)
+    asm.check_mass_model(mass_model)
+    H = column("step_height", rover.r if step_height is None else step_height, "m", True)
+    M0 = column("preload", rover.spring_preload if preload is None else preload, "N*m")
+    if H.size != M0.size and 1 not in (H.size, M0.size):
+        raise ValueError(
+            f"step_height and preload must have one value or N rows each, got {H.size} "
+            f"and {M0.size}"
+        )
+    if H.size == 1 and M0.size == 1:
+        return _phase_row(rover, wheel, float(H[0]), float(M0[0]), d, mass_model, weight)
+    return _phase(rover, wheel, H, M0, d, mass_model, weight)
+

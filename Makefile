@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: help setup test derive reproduce reproduce-dynamics derive-check lint bench clean
+.PHONY: help setup test derive reproduce reproduce-dynamics derive-check lint bench wheel wheel-smoke clean
 
 help:
 	@echo "make reproduce   reproduce the paper's results with the built-in rover (reports/)"
@@ -14,6 +14,8 @@ help:
 	@echo "make derive-check  is generated/ up to date with derive/? (no SymPy)"
 	@echo "make lint        ruff"
 	@echo "make bench       benchmarks (benchmarks/README.md)"
+	@echo "make wheel       build the wheel into dist/"
+	@echo "make wheel-smoke build the wheel, install it outside the checkout and smoke-test it"
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -45,5 +47,14 @@ lint: $(STAMP)
 bench: $(STAMP)
 	$(PY) benchmarks/run.py
 
+# build/ is removed first: setuptools would pack files left there by an earlier build
+wheel: $(STAMP)
+	rm -rf build
+	$(PY) -m pip wheel --quiet --no-deps -w dist .
+	@ls dist/rbtools-*.whl
+
+wheel-smoke: $(STAMP)
+	tests/wheel_smoke.sh
+
 clean:
-	rm -rf $(VENV) .pytest_cache .ruff_cache build *.egg-info
+	rm -rf $(VENV) .pytest_cache .ruff_cache build dist *.egg-info

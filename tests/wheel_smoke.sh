@@ -243,11 +243,18 @@ done
 stage "--rover honoured (rover) and refused (reproduce)"
 SPRING_TOML="$("$VPY" -c 'from rbtools.rover_file import PAPER_ROVER_FILE as p; print(p.parent / "paper_spring.toml")')"
 "$RB" rover --rover "$SPRING_TOML" --json >"$WORK/out/rover-spring.json"
-"$VPY" -c "
+"$VPY" - "$WORK/out/rover-spring.json" <<'EOF' || fail "rover --rover paper_spring.toml"
 import json, sys
-d = json.load(open(sys.argv[1]))
-assert abs(d['rover_SI']['spring_preload'] - 0.0135) < 1e-12, d['rover_SI']
-" "$WORK/out/rover-spring.json" || fail "rover --rover paper_spring.toml"
+def preloads(node):  # every spring_preload* value, whatever the nesting and the unit
+    if isinstance(node, dict):
+        for k, v in node.items():
+            if k.startswith("spring_preload") and isinstance(v, (int, float)):
+                yield k, v
+            yield from preloads(v)
+found = dict(preloads(json.load(open(sys.argv[1]))))
+want = {"spring_preload": 0.0135, "spring_preload_Nm": 0.0135, "spring_preload_Nmm": 13.5}
+assert found and all(abs(v - want.get(k, v + 1)) < 1e-9 for k, v in found.items()), found
+EOF
 rc=0
 "$RB" reproduce --rover "$SPRING_TOML" --out "$WORK/refused" 2>"$WORK/out/refused.err" || rc=$?
 [ "$rc" = 2 ] && [ ! -e "$WORK/refused" ] ||

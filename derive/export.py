@@ -215,7 +215,8 @@ def build_pose_rows():
     )
     meta = {
         "doc": "One row of a pose batch: `pose` (theta, psi) and a status (sum of "
-        "the STATUS_BITS ab_unreachable, c_unreachable, alpha_range; 0 = reachable, alpha in range; NaN or "
+        "the STATUS_BITS ab_unreachable, c_unreachable, alpha_range; 0 = reachable, alpha "
+        "in range; NaN or "
         "infinite input is flagged as unreachable).",
         "inputs": {"geom": [str(x) for x in K.GEOMETRY], "h": ["h1", "h2", "h3"],
                    "alpha": ["alpha1", "alpha2", "alpha3"]},

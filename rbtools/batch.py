@@ -303,5 +303,3 @@ def static_reactions_batch(
         wheels = ", ".join(w for w, b in zip(WHEELS, res.lifted_off[i]) if b)
         raise LiftOffError(f"row {i}: wheel(s) {wheels} lift off in this pose")
     return res.vertical
-
-

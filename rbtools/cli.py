@@ -18,6 +18,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import rbtools as rb
+from rbtools import assumptions as asm
 from rbtools.optimise import DRIVE_RULES
 from rbtools.rover_file import PAPER_ROVER_FILE, Friction, load_rover_file
 
@@ -143,8 +144,8 @@ def _k_option(g) -> None:
     )
 
 
-def _mass_model_option(g, help: str, choices=("wheels", "body"), default="wheels") -> None:
-    g.add_argument("--mass-model", choices=choices, default=default, help=help)
+def _mass_model_option(g, help: str) -> None:
+    g.add_argument("--mass-model", choices=asm.MASS_MODELS, default=asm.MASS_MODEL, help=help)
 
 
 def _step_height_option(g, help: str = "step height in mm (default: the wheel radius r)") -> None:
@@ -214,10 +215,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     g.add_argument(
         "--line",
-        choices=("centre", "contact"),
-        default="centre",
-        help="vertical reactions through the wheel centres (default, the paper's tables) "
-        "or the contact points (Fig. 10); docs/errata.md#e4",
+        choices=asm.LINES,
+        default=asm.LINE,
+        help="vertical reactions through the contact points (default: the ground force "
+        "acts there) or the wheel centres (the paper's Tables II-III); docs/errata.md#e4",
     )
     g.add_argument(
         "--allow-liftoff",
@@ -318,9 +319,8 @@ def _add_optional_commands(sub, common) -> None:
     )
     _mass_model_option(
         g,
-        "body: the whole weight at D, as Eqs. 10-16 assume (default); wheels",
-        choices=("body", "wheels"),
-        default="body",
+        "wheels: wheel-motor units at the wheel centres (default); body: the whole weight "
+        "at D, as the paper's Eqs. 10-16 assume",
     )
     g.add_argument(
         "--weight-n",
@@ -422,7 +422,7 @@ def _add_optimise(sub, common) -> None:
         g, "friction coefficient of the pressed wheel on the face (default: --friction)"
     )
     _k_option(g)
-    _mass_model_option(g, "default wheels")
+    _mass_model_option(g, "wheels (default) or body")
     _step_height_option(g)
     _direction_option(g, "bogie forward (default) or rocker forward")
     g.add_argument(

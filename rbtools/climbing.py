@@ -23,8 +23,7 @@ import numpy as np
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
 from rbtools.geometry import Rover
-from rbtools.phase import Direction, Phase, check_wheel, column, grip_margins
-from rbtools.phase import grip_rows, step_phase
+from rbtools.phase import Direction, Phase, check_wheel, column, grip_margins, grip_rows, step_phase
 from rbtools.pose import WHEELS, Pose
 from rbtools.traction import Traction, as_traction
 
@@ -300,9 +299,8 @@ def against_step_batch(
     if bad_f.any():
         i, k = (int(x) for x in np.argwhere(np.atleast_2d(bad_f))[0])
         where = f"row {i}: " if n > 1 else ""
-        raise ValueError(
-            f"{where}drive force F_{WHEELS[k]} must be finite, got {float(np.atleast_2d(F)[i, k])!r}"
-        )
+        bad = float(np.atleast_2d(F)[i, k])
+        raise ValueError(f"{where}drive force F_{WHEELS[k]} must be finite, got {bad!r}")
     valid = np.broadcast_to(ph.valid, (n,))
     if on_invalid == "raise":
         ph.raise_invalid()
@@ -556,8 +554,11 @@ def _conditions(resp: StepResponse, k: int, F, tr: Traction):
     T[0, j, 0] = float(resp.pressed(F))
     T[0, j, 1] = np.asarray(resp.pressed_per_drive)[k]
     rows = grip_rows(N, T, j, tr.friction, tr.friction, tr.cohesion * tr.contact_area)[0]
-    names = [n for w in WHEELS for n in (f"{w} grip", f"{w} grip", f"{w} loaded")]
-    return [(name, float(a), float(b)) for name, (a, b) in zip(names, rows)]
+    out = []
+    for i, w in enumerate(WHEELS):  # loaded first: it names an end where both bind
+        for k, name in ((2, f"{w} loaded"), (0, f"{w} grip"), (1, f"{w} grip")):
+            out.append((name, float(rows[3 * i + k, 0]), float(rows[3 * i + k, 1])))
+    return out
 
 
 def feasible_range(

@@ -13,10 +13,10 @@ solved exactly by checking the vertices of the half-plane intersection.
 
 from __future__ import annotations
 
-import functools
 import itertools
 import math
 from dataclasses import dataclass
+
 import numpy as np
 
 from rbtools import assumptions as asm

@@ -384,7 +384,7 @@ class _Rows:
     def drive(self, k: int):
         """``F_k >= 0`` (k = 1, 2: the drivers in order)."""
         r = np.zeros((self.n, 4))
-        r[:, 1 + k] = 1.0
+        r[:, 2 + k] = 1.0
         return r
 
 
@@ -636,7 +636,9 @@ def min_preload_batch(
         if (a < 0).any():
             i = int(np.flatnonzero(a < 0)[0])
             where = f"row {i}: " if a.size > 1 else ""
-            raise ValueError(f"{where}{name} must be a finite coefficient >= 0, got {float(a[i])!r}")
+            raise ValueError(
+                f"{where}{name} must be a finite coefficient >= 0, got {float(a[i])!r}"
+            )
     cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
     wheel = d.order[0]
     ph = step_phase(rover, wheel, step_height, d, mass_model, 0.0, weight)

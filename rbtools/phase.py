@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 
 import numpy as np
 
@@ -42,7 +42,7 @@ __all__ = [
 ]
 
 
-class Direction(str, Enum):
+class Direction(StrEnum):
     """Direction of travel: ``"bogie_forward"`` (wheel A meets the step first, the
     paper's case, travel toward -x) or ``"rocker_forward"`` (wheel C first)."""
 
@@ -74,9 +74,6 @@ class Direction(str, Enum):
         """The wheels on top of the step while ``wheel`` is pressed against it."""
         return tuple(step_geometry()["on_top"][self.value][wheel])
 
-    def __str__(self) -> str:
-        return self.value
-
 
 def check_wheel(wheel) -> int:
     """Index (0=A, 1=B, 2=C) of ``wheel``; ``ValueError`` otherwise."""
@@ -97,9 +94,9 @@ def column(name: str, v, unit: str, positive: bool = False) -> np.ndarray:
     ok = np.isfinite(a) & (a > 0) if positive else np.isfinite(a)
     if not ok.all():
         i = int(np.flatnonzero(~ok)[0])
-        need = "a finite positive" if positive else "a finite"
+        need = "finite and > 0" if positive else "finite"
         where = f"row {i}: " if a.size > 1 else ""
-        raise ValueError(f"{where}{name} must be {need} value in {unit}, got {float(a[i])!r}")
+        raise ValueError(f"{where}{name} must be {need} ({unit}), got {float(a[i])!r}")
     return a
 
 
@@ -155,14 +152,11 @@ def grip_margins(N, T, j: int, friction, face_friction, cA: float) -> tuple[np.n
     N = np.asarray(N, dtype=float)
     T = np.asarray(T, dtype=float)
     rows = grip_rows(N[:, :, None], T[:, :, None], j, friction, face_friction, cA)[:, :, 0]
-    slack = np.minimum(rows[:, 0::3], rows[:, 1::3])  # limit - |T|
-    limits = slack + np.abs(T)
-    if cA:
-        ground = np.ones(3, dtype=bool)
-        ground[j] = False
-        off = ground & ~(N > 0)
-        limits = np.where(off, np.where(np.isnan(N), np.nan, 0.0), limits)
-        slack = limits - np.abs(T)
+    limits = np.minimum(rows[:, 0::3], rows[:, 1::3]) + np.abs(T)  # limit - |T| + |T|
+    ground = np.ones(3, dtype=bool)
+    ground[j] = False
+    limits = np.where(ground & (N <= 0), 0.0, limits)  # NaN stays NaN (masked rows)
+    slack = limits - np.abs(T)
     margins = {}
     for i, w in enumerate(WHEELS):
         margins[f"{w} grip"] = slack[:, i]
@@ -327,8 +321,27 @@ def _phase(rover, wheel, H, M0, direction: Direction, mass_model, weight) -> Pha
         out["face_angle"], out["theta"], out["psi"], out["points"], out["theta_lower"],
         M_eq, out["b_eq"], status, status == 0,
     )  # fmt: skip
-    for a in (H, M0, *(getattr(ph, f) for f in ("q0", "J", "spring_moment", "face_angle",
-              "theta", "psi", "points", "theta_lower", "M_eq", "b_eq", "status", "valid"))):
+    for a in (
+        H,
+        M0,
+        *(
+            getattr(ph, f)
+            for f in (
+                "q0",
+                "J",
+                "spring_moment",
+                "face_angle",
+                "theta",
+                "psi",
+                "points",
+                "theta_lower",
+                "M_eq",
+                "b_eq",
+                "status",
+                "valid",
+            )
+        ),
+    ):
         a.setflags(write=False)  # fmt: skip
     return ph
 
@@ -381,4 +394,3 @@ def step_phase(
     if H.size == 1 and M0.size == 1:
         return _phase_row(rover, wheel, float(H[0]), float(M0[0]), d, mass_model, weight)
     return _phase(rover, wheel, H, M0, d, mass_model, weight)
-

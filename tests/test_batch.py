@@ -404,8 +404,8 @@ def test_min_preload_batch_signed_and_errors():
     for i in np.flatnonzero(pb.valid):
         assert abs(pb.preload[i] - rb.min_preload(rover, float(f[i]), signed=True)) <= 1e-12
     assert pb.valid.any()
-    with pytest.raises(ValueError, match="grip_limit"):
-        min_preload_batch(rover, f, drive_rule="equal")
+    with pytest.raises(ValueError, match="drive_rule must be one of"):
+        min_preload_batch(rover, f, drive_rule="fastest")
     with pytest.raises(ValueError, match=r"row 2: friction must be a finite coefficient"):
         min_preload_batch(rover, [0.5, 0.6, -1.0])
     with pytest.raises(ValueError, match=r"row 0: step_height must be finite and > 0"):
@@ -453,27 +453,26 @@ def test_backend_environment_variable(monkeypatch):
 
 def test_min_preload_batch_zero_preload_fallback_rows_of_the_benchmark_grid():
     """The benchmark's grid (step height x friction): rows where both drives at their grip
-    limit fail but admissible drives need no preload go through the scalar fallback and
-    answer exactly 0, as rbtools.min_preload does, and every row agrees with it."""
+    limit fail but admissible drives need no preload answer exactly 0 through the "best"
+    rule, as rbtools.min_preload does, and every row agrees with it."""
     from rbtools.batch import min_preload_batch
-    from rbtools.optimise import _solve
 
     rover = rb.Rover.paper()
     Hh, Ff = np.meshgrid(np.linspace(0.005, 0.06, 12), np.linspace(0.3, 1.0, 12), indexing="ij")
     H, f = Hh.ravel(), Ff.ravel()
-    pb = min_preload_batch(rover, f, step_height=H, on_invalid="mask")
-    n_fallback = 0
+    pb = min_preload_batch(rover, f, step_height=H, mass_model="body", on_invalid="mask")
     for i in range(H.size):
-        args = (rover, float(f[i]), None, "grip_limit", "body", None, float(H[i]))
         try:
-            m = rb.min_preload(rover, float(f[i]), step_height=float(H[i]))
-        except ValueError:
-            assert not pb.valid[i]
+            sol = rb.min_preload_solution(rover, float(f[i]), step_height=float(H[i]),
+                                          mass_model="body")  # fmt: skip
+        except ValueError as exc:
+            assert not pb.valid[i] and pb.error(i) == str(exc)
             continue
-        assert pb.valid[i] and abs(pb.preload[i] - m) <= 1e-12
-        try:
-            _solve(*args, "bogie_forward", False)
-        except ValueError:
-            n_fallback += 1
-            assert m == 0.0 and pb.preload[i] == 0.0
-    assert n_fallback > 0
+        assert pb.valid[i] and abs(pb.preload[i] - sol.preload) <= 1e-12
+        assert pb.rule_used[i] == sol.drive_rule
+        if sol.drive_rule == "best":
+            assert sol.preload == 0.0
+            with pytest.raises(ValueError):
+                rb.min_preload(rover, float(f[i]), step_height=float(H[i]), mass_model="body",
+                               signed=True)  # fmt: skip
+    assert (pb.rule_used == "best").any()

@@ -117,7 +117,7 @@ def test_slope_sweep_progress_goes_to_stderr(capsys):
     d = json.loads(out)  # stdout is clean JSON
     assert [p["slope_deg"] for p in d["sweep"]] == [-20, -10, 0, 10, 20]
     assert "slope sweep" in err and "5/5" in err
-    lo, hi = (math.degrees(v) for v in rb.slope_limits(rb.Rover.paper(), "wheels", "centre"))
+    lo, hi = (math.degrees(v) for v in rb.slope_limits(rb.Rover.paper()))
     assert d["slope_limits_deg"] == pytest.approx([lo, hi])
 
 

@@ -86,13 +86,13 @@ def test_missing_artifact_fails_loudly(monkeypatch, tmp_path):
 
     monkeypatch.setattr(g, "GENERATED_DIR", tmp_path)
     g.manifest.cache_clear()
-    g.function.cache_clear()
+    g._function.cache_clear()
     try:
         with pytest.raises(g.GeneratedArtifactError, match="make derive"):
             g.function("pose")
     finally:
         g.manifest.cache_clear()
-        g.function.cache_clear()
+        g._function.cache_clear()
 
 
 def test_generated_readme_says_do_not_edit():

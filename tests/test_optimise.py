@@ -119,7 +119,7 @@ def test_lower_step_needs_less_preload(rover):
 
 
 def test_rocker_forward_presses_wheel_c_first(rover):
-    sol = min_preload_solution(rover, 0.55, direction="rocker_forward")
+    sol = min_preload_solution(rover, 0.55, direction="rocker_forward", mass_model="body")
     assert sol.wheel == "C" and sol.drives[2] == 0.0
     res = rb.against_step(
         rover.with_(spring_preload=sol.preload),
@@ -152,17 +152,17 @@ def test_bad_input(rover, kwargs, match):
 def test_no_preload_can_help_raises_naming_the_condition(rover):
     # a payload shifted toward A lightens C: the preload needed lifts C off flat ground
     with pytest.raises(ValueError, match="lifts wheel C off flat ground"):
-        min_preload(rover.with_(e=0.005), 0.1)
+        min_preload(rover.with_(e=0.005), 0.1, mass_model="body")
     with pytest.raises(ValueError, match="drive_rule='best': no preload"):
-        min_preload(rover.with_(e=0.005), 0.1, drive_rule="best")
+        min_preload(rover.with_(e=0.005), 0.1, drive_rule="best", mass_model="body")
     # drives at their grip limit with f = 1 push the bogie over (B unloads, F_C > F_C*):
     # the rule's own end point has no solution (signed asks for the root itself) ...
     with pytest.raises(ValueError, match="negative drive F_B|unloads wheel B"):
-        min_preload(rover, 1.0, signed=True)
+        min_preload(rover, 1.0, signed=True, mass_model="body")
     # ... while admissible drives on the way need no preload at all, so the answer is 0
-    assert min_preload(rover, 1.0, drive_rule="best") == 0.0
-    assert min_preload(rover, 1.0) == 0.0
-    sol = min_preload_solution(rover, 1.0)
+    assert min_preload(rover, 1.0, drive_rule="best", mass_model="body") == 0.0
+    assert min_preload(rover, 1.0, mass_model="body") == 0.0
+    sol = min_preload_solution(rover, 1.0, mass_model="body")
     assert sol.preload == 0.0 and sol.drive_rule == "best" and min(sol.margins.values()) >= -1e-9
 
 
@@ -349,6 +349,32 @@ def test_high_friction_needs_no_preload_even_when_the_rule_end_point_unloads_a_w
     assert rb.against_step(rover, "A", (0, 0, mid), f, mass_model="body").feasible
 
 
+# -- independent references: the phase maps taken afresh from pressed_<wheel> -------------
+def _ref_maps(rover, wl, wheel, height, direction):
+    """(c, J, psi) of the phase and (fc, fs, psi0) of flat ground, by CasADi Jacobians of
+    the generated ``pressed_<wheel>`` and ``vertical`` built here (the engine takes them
+    from the exported ``step_phase_*`` kernels)."""
+    import casadi as ca
+
+    pose = step_pose(rover, wheel, height, direction)
+    j = "ABC".index(wheel)
+    sign = 1.0 if direction == "bogie_forward" else -1.0
+    angles = [0.0, 0.0, 0.0]
+    angles[j] = face_angle(rover, height, direction)
+    z = ca.SX.sym("z", 4)
+    T = ca.vertcat(*(sign * z[1 + i] if i != j else 0 for i in range(3)))
+    N, Tp = function(f"pressed_{wheel}")(rover.geometry, (pose.theta1, pose.theta4), angles,
+                                         wl, z[0], T)  # fmt: skip
+    q = ca.vertcat(N, sign * Tp)
+    c, J = ca.Function("q", [z], [q, ca.jacobian(q, z)])(np.zeros(4))
+    flat = rb.flat_pose(rover)
+    v = function("vertical")
+    args = (rover.geometry, (flat.theta1, flat.theta4), (0.0, 0.0, 0.0), 1.0, wl)
+    fc = np.asarray(v(*args, 0.0)).ravel()
+    fs = np.asarray(v(*args, 1.0)).ravel() - fc
+    return np.asarray(c).ravel(), np.asarray(J), pose.psi, fc, fs, flat.psi
+
+
 # -- the fast scalar path of min_preload ----------------------------------------------------
 def _reference_x(rover, f, ff, rule, mass_model, height, direction, signed):
     """(M_k0, F_i1, F_i2) by numpy from the phase maps, as min_preload computed it before
@@ -356,15 +382,12 @@ def _reference_x(rover, f, ff, rule, mass_model, height, direction, signed):
     first), ``best`` by one ``numpy.linalg.solve`` per vertex of the LP."""
     import itertools
 
-    from rbtools._phase_maps import ORDER, flat_map, phase_map
-
     wl = loads(rover, mass_model)
-    wheel = ORDER[direction][0]
-    pm = phase_map(rover.geometry, wl, wheel, height, direction)
-    fm = flat_map(rover.geometry, wl)
+    wheel = "A" if direction == "bogie_forward" else "C"
+    c, J, _, fc, fs, _ = _ref_maps(rover, wl, wheel, height, direction)
     j = "ABC".index(wheel)
-    i1, i2 = pm.drivers
-    G, c = pm.J[:, [0, 1 + i1, 1 + i2]], pm.c
+    i1, i2 = (i for i in range(3) if i != j)
+    G = J[:, [0, 1 + i1, 1 + i2]]
     face_row, face_rhs = ff * G[j] - G[3], -(ff * c[j] - c[3])
     e = np.eye(3)
     if rule == "grip_limit":
@@ -380,8 +403,8 @@ def _reference_x(rover, f, ff, rule, mass_model, height, direction, signed):
         for k, i in enumerate((i1, i2)):
             rows += [f * G[i] - e[1 + k], e[1 + k], G[i]]
             rhs += [-f * c[i], 0.0, -c[i]]
-        rows += [G[j], *(np.array([fm.s[i], 0.0, 0.0]) for i in range(3))]
-        rhs += [-c[j], *(-fm.c[i] for i in range(3))]
+        rows += [G[j], *(np.array([fs[i], 0.0, 0.0]) for i in range(3))]
+        rhs += [-c[j], *(-fc[i] for i in range(3))]
         if not signed:
             rows.append(e[0])
             rhs.append(0.0)
@@ -414,17 +437,22 @@ def _reference_x(rover, f, ff, rule, mass_model, height, direction, signed):
 def test_fast_min_preload_agrees_with_the_numpy_reference(
     rover, f, ff, rule, mass_model, height, direction, signed, e
 ):
-    """The scalar path (closed-form 3x3 solves in floats, cached phase maps, all LP
-    vertices at once) gives the reference preload to 1e-12 N*m, and for ``grip_limit``
-    (a unique solution; LP vertices may tie) the same drives."""
-    from rbtools.optimise import _solve
-
+    """min_preload (the engine's phase maps, Cramer's rule for all rows, all LP vertices at
+    once) gives the reference preload (numpy.linalg.solve on maps taken afresh) to 1e-12
+    N*m, and for ``grip_limit`` (a unique solution; LP vertices may tie) the same
+    drives."""
     rv = rover.with_(e=e)
-    args = (rv, f, ff, rule, mass_model, None, height, direction, signed)
     try:
-        M, x, *_ = _solve(*args)
+        sol = min_preload_solution(rv, f, face_friction=ff, drive_rule=rule,
+                                   mass_model=mass_model, step_height=height,
+                                   direction=direction, signed=signed)  # fmt: skip
     except ValueError:
         return  # rejected: the messages are checked by the tests above
+    if sol.drive_rule != rule:
+        return  # the zero-preload fallback: checked by the tests above
+    M = sol.preload
+    wheel = "A" if direction == "bogie_forward" else "C"
+    x = [M, *(d for w, d in zip("ABC", sol.drives) if w != wheel)]
     ref = _reference_x(rv, f, ff, rule, mass_model, height, direction, signed)
     assert abs(M - ref[0]) <= 1e-12
     if rule == "grip_limit":  # a unique solution: the drives agree too
@@ -440,15 +468,13 @@ def _reference_optimum(rover, f, max_disparity, free, direction, solver):
     solver): ``(t, M_k0)``."""
     import casadi as ca
 
-    from rbtools._phase_maps import ORDER, flat_map
-
     wl = loads(rover, "wheels")
     W = wl[0] + 3 * wl[1]
-    fm = flat_map(rover.geometry, wl)
+    _, _, _, fc, fs, psi0 = _ref_maps(rover, wl, "A", rover.r, "bogie_forward")
     sign = 1.0 if direction == "bogie_forward" else -1.0
     M0, t = ca.SX.sym("M0"), ca.SX.sym("t")
     xs, g = [M0, t], []
-    for wheel in ORDER[direction]:
+    for wheel in "ABC" if direction == "bogie_forward" else "CBA":
         pose = step_pose(rover, wheel, rover.r, direction)
         j = "ABC".index(wheel)
         drivers = [i for i in range(3) if i != j]
@@ -457,7 +483,7 @@ def _reference_optimum(rover, f, max_disparity, free, direction, solver):
         F = dict(zip(drivers, Fs if free else Fs * 2))
         angles = [0.0, 0.0, 0.0]
         angles[j] = face_angle(rover, rover.r, direction)
-        Mk = M0 + rover.spring_k * (pose.psi - fm.psi0)
+        Mk = M0 + rover.spring_k * (pose.psi - psi0)
         T = ca.vertcat(*(sign * F[i] if i != j else 0 for i in range(3)))
         N, Tp = function(f"pressed_{wheel}")(
             rover.geometry, (pose.theta1, pose.theta4), angles, wl, Mk, T
@@ -465,7 +491,7 @@ def _reference_optimum(rover, f, max_disparity, free, direction, solver):
         g += [f * N[j] - Tp - t, f * N[j] + Tp - t]
         g += [f * N[i] - F[i] - t for i in drivers] + [N[i] for i in range(3)]
     ng = len(g)
-    g += [fm.c[i] + fm.s[i] * M0 for i in range(3)]
+    g += [fc[i] + fs[i] * M0 for i in range(3)]
     lbg = [0.0] * ng + [W / 3 * (1 - max_disparity)] * 3
     ubg = [ca.inf] * ng + [W / 3 * (1 + max_disparity)] * 3
     x = ca.vertcat(*xs)

@@ -35,7 +35,7 @@ def test_fig33_figure_and_data_written(section, rows):
     assert "fig33_reactions_vs_torque.png" in names
     assert (out / "figures" / "fig33_reactions_vs_torque.png").stat().st_size > 20_000
     preloads = sorted({float(r["preload_Nmm"]) for r in rows})
-    ours = 1000 * rb.min_preload(rb.Rover.paper(), FS)
+    ours = 1000 * rb.min_preload(rb.Rover.paper(), FS, mass_model="body")
     assert preloads == pytest.approx([P.MIN_PRELOAD_NMM, ours], abs=1e-8)
     assert {r["drive_path"] for r in rows} == set(design.FIG33_PATHS)
 
@@ -77,7 +77,7 @@ def test_fig33_proportional_path_is_min_preloads_rule():
     """At s = 1 the drives are those of min_preload_solution (grip_limit), and at its
     preload Eq. 10 becomes an equality exactly there; with 13.5 N*mm it does not."""
     rover = rb.Rover.paper()
-    sol = rb.min_preload_solution(rover, FS)
+    sol = rb.min_preload_solution(rover, FS, mass_model="body")
     c = design.fig33_curve(rover, FS, sol.preload_nmm, "grip_limit", n=11)
     k = list(c.param).index(1.0)
     assert tuple(c.drives[k]) == pytest.approx(sol.drives, abs=1e-9)

@@ -46,7 +46,7 @@ def test_tables_II_to_V_reactions_with_the_papers_effective_mass(rover_tables, n
 def test_tables_with_the_stated_masses_share_the_load_alike(rover, name):
     """With the stated 0.052 kg (W = 6.435 N) the shares of the weight agree within 1 %."""
     pose, R = _pose(rover, name)
-    got = np.array(rb.static_reactions(rover, pose).vertical)
+    got = np.array(rb.static_reactions(rover, pose, line="centre").vertical)
     assert got.sum() == pytest.approx(rover.weight, rel=1e-12)
     assert got / got.sum() == pytest.approx(np.array(R) / sum(R), abs=0.01)
 

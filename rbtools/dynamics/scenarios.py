@@ -16,6 +16,7 @@ import numpy as np
 from rbtools.dynamics.params import DynamicsParams
 from rbtools.dynamics.simulate import SimResult, settle, simulate
 from rbtools.geometry import Rover
+from rbtools.optimise import min_preload
 from rbtools.pose import Profile, pose_on_profile, solve_pose
 from rbtools.statics import static_reactions
 
@@ -39,27 +40,14 @@ class Scenario:
 
 
 def min_preload_or_none(rover: Rover, friction: tuple[float, float]) -> float | None:
-    """``rbtools.min_preload`` (N*m) for the static coefficient (the onset of the climb
-    is a sticking contact), or None if that function does not exist (yet) or finds no
-    preload.  Imported lazily: another part of the project provides it."""
-    fn = None
+    """:func:`rbtools.optimise.min_preload` (N*m) for the static coefficient (the onset of
+    the climb is a sticking contact), in the paper's reading (the whole weight at D,
+    both drives at their grip limit), or None where no preload makes the step
+    climbable."""
     try:
-        import rbtools
-
-        fn = getattr(rbtools, "min_preload", None)
-        if fn is None:
-            from rbtools import optimise
-
-            fn = getattr(optimise, "min_preload", None)
-    except ImportError:
-        return None
-    if fn is None:
-        return None
-    try:
-        out = fn(rover, float(friction[0]))
+        return min_preload(rover, float(friction[0]), mass_model="body")
     except ValueError:
         return None
-    return float(getattr(out, "preload", out))
 
 
 def scenarios(rover: Rover | None = None) -> list[Scenario]:
@@ -148,7 +136,7 @@ def crosscheck(rover: Rover | None = None, params: DynamicsParams | None = None)
             n = s.normal[:3]
             if a == 0.0:
                 pose = solve_pose(rv, h)
-                st = {"centre": static_reactions(rv, pose).normal}
+                st = {"centre": static_reactions(rv, pose, line="centre").normal}
             else:
                 pose = pose_on_profile(rv, Profile.slope(a), 0.0)
                 st = {

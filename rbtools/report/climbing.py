@@ -433,7 +433,8 @@ def _tables_IV_V(rover: rb.Rover) -> Table:
     rows = []
     rv = rover.with_(m_wheel=M_WHEEL_TABLES)
     for name, tab, wheel in (("IV", P.TABLE_IV, "B"), ("V", P.TABLE_V, "C")):
-        st = rb.static_reactions(rv, rb.solve_pose(rv, [x / 1000 for x in tab[0]])).vertical
+        pose = rb.solve_pose(rv, [x / 1000 for x in tab[0]])
+        st = rb.static_reactions(rv, pose, line="centre").vertical
         pr = rb.against_step(rv, wheel, (0, 0, 0), F_DEFAULT, "wheels").vertical
         for i, w in enumerate("ABC"):
             rows.append(

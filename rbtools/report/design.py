@@ -97,7 +97,7 @@ def _beyond(rover: rb.Rover, ch: dict) -> str:
             f"| {md:g} | {o.preload_nmm:.2f} | {o.min_margin:+.4f} | {o.binding} | "
             f"{o.disparity:.3f} | {'yes' if o.feasible else 'no'} | {', '.join(o.active)} |"
         )
-    mp = rb.min_preload(rover, fs)
+    mp = rb.min_preload(rover, fs, mass_model="body")
     lines += [
         "",
         "### Beyond the paper: minimum friction to start each phase (min_friction)",
@@ -526,7 +526,7 @@ def build(ctx: Context) -> Section:
             wr.writerow([f"{f:.4f}", *(f"{h:.3f}" for h in row)])
     faithful = data["readings"][0]["nmm"]
     fs = P.FRICTION_SECTION_6[0]
-    ours_nmm = 1000.0 * rb.min_preload(rover, fs)  # the most faithful reading (E20)
+    ours_nmm = 1000.0 * rb.min_preload(rover, fs, mass_model="body")  # most faithful (E20)
     curves = fig33(rover, fs, (P.MIN_PRELOAD_NMM, ours_nmm))
     _fig33_plot(
         ctx.figures / _FIG33_PNG, curves, {P.MIN_PRELOAD_NMM: "paper", ours_nmm: "min_preload"}

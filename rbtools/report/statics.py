@@ -70,8 +70,8 @@ def build(ctx: Context) -> Section:
             ang_rows.append(
                 Comparison(f"{name} {k}", want, round(deg[k], 3), "deg", max(0.1, 0.5 * 10.0**-d))
             )
-        Zt = rb.static_reactions(rover_t, make(rover_t)).vertical
-        Zs = np.array(rb.static_reactions(rover, pose).vertical)
+        Zt = rb.static_reactions(rover_t, make(rover_t), line="centre").vertical
+        Zs = np.array(rb.static_reactions(rover, pose, line="centre").vertical)
         for w, want, got in zip("ABC", R, Zt):
             react_rows.append(
                 Comparison(

@@ -12,6 +12,9 @@ own readings stay available as explicit options (the reproduction report uses th
   reproduces the paper's Tables II-III (docs/errata.md#e4).
 * ``direction="bogie_forward"``: the paper's direction of travel (wheel A first).
 * ``step_height=None``: the wheel radius ``r`` (the paper's step).
+* ``drive_rule="grip_limit"``: while the first wheel is pressed against the face, the
+  wheels on the ground drive at their grip limit (Eq. 11 as equalities, the largest
+  push); the other readings of the paper's "increase together" are explicit options.
 * ``face_friction=None``: the ground's friction coefficient also on the face.
 """
 
@@ -27,6 +30,7 @@ Line = Literal["centre", "contact"]
 MASS_MODEL: MassModel = "wheels"
 LINE: Line = "contact"
 DIRECTION = "bogie_forward"
+DRIVE_RULE = "grip_limit"
 
 MASS_MODELS = ("wheels", "body")
 LINES = ("centre", "contact")
@@ -54,7 +58,8 @@ class Assumptions:
     line : "centre" or "contact", where the ground forces act
     direction : "bogie_forward" or "rocker_forward"
     step_height : float, m
-    friction : float, ground friction coefficient f (-)
+    friction : float, ground friction coefficient f (-); the static one in a simulation
+    dynamic_friction : float, dynamic friction coefficient of a simulation (-)
     cohesion_force : float, cohesion times contact area ``c A`` (N)
     face_friction : float, friction coefficient on the face of the step (-)
     weight : float, half-rover weight W used (N)
@@ -68,6 +73,7 @@ class Assumptions:
     direction: str | None = None
     step_height: float | None = None
     friction: float | None = None
+    dynamic_friction: float | None = None
     cohesion_force: float | None = None
     face_friction: float | None = None
     weight: float | None = None
@@ -93,7 +99,8 @@ class Assumptions:
         return out
 
     def describe(self) -> str:
-        """One line for a reader: ``assumptions: mass model wheels, line contact, ...``."""
+        """One line for a reader: ``assumptions: mass model wheels, line contact, ...``
+        (``assumptions: none`` when none applies)."""
         parts = []
         for f in fields(self):
             v = getattr(self, f.name)
@@ -114,4 +121,4 @@ class Assumptions:
                 parts.append(f"{name} {v:.6g}" if math.isfinite(v) else f"{name} {v}")
             else:
                 parts.append(f"{name} {v}")
-        return "assumptions: " + ", ".join(parts)
+        return "assumptions: " + (", ".join(parts) or "none")

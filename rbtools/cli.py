@@ -4,8 +4,9 @@
 options, each with its unit in the name (``--step-height-mm``) or in the help.  The
 rover comes from a rover file (``rovers/paper.toml``, the paper's rover, by default;
 see :mod:`rbtools.rover_file`).  Output is a table, or JSON with ``--json`` (units in
-the keys).  Bad input exits with status 2 and one line naming the parameter; no
-traceback.
+the keys); either states the modelling assumptions of the answer, in one line
+``assumptions: ...`` or under the key ``"assumptions"`` (:class:`rbtools.Assumptions`).
+Bad input exits with status 2 and one line naming the parameter; no traceback.
 """
 
 from __future__ import annotations
@@ -19,8 +20,14 @@ from pathlib import Path
 
 import rbtools as rb
 from rbtools import assumptions as asm
-from rbtools.optimise import DRIVE_RULES
+from rbtools.assumptions import Assumptions
+from rbtools.geometry import h_max
+from rbtools.optimise import DRIVE_RULES, optimise_preload
+from rbtools.phase import Direction
 from rbtools.rover_file import PAPER_ROVER_FILE, Friction, load_rover_file
+from rbtools.statics import reactions_on_slope, slope_limits
+
+DIRECTIONS = tuple(d.value for d in Direction)
 
 EXIT_USER_ERROR = 2
 EXIT_STALE = 1
@@ -152,12 +159,14 @@ def _step_height_option(g, help: str = "step height in mm (default: the wheel ra
     g.add_argument("--step-height-mm", type=_positive, metavar="H", default=None, help=help)
 
 
+def _direction(text: str) -> str:
+    """``--direction``: also accepts the short spellings ``bogie`` and ``rocker``."""
+    return {"bogie": "bogie_forward", "rocker": "rocker_forward"}.get(text, text)
+
+
 def _direction_option(g, help: str) -> None:
     g.add_argument(
-        "--direction",
-        choices=("bogie_forward", "rocker_forward"),
-        default="bogie_forward",
-        help=help,
+        "--direction", type=_direction, choices=DIRECTIONS, default=asm.DIRECTION, help=help
     )
 
 
@@ -256,7 +265,9 @@ def build_parser() -> argparse.ArgumentParser:
     _friction_option(
         g, "friction coefficient of ground and face (default: the rover file's static)"
     )
-    _direction_option(g, "bogie forward (A climbs first, the paper's case) or rocker forward")
+    _direction_option(
+        g, "bogie forward (A climbs first, the paper's case; default) or rocker forward"
+    )
     _mass_model_option(g, "wheels (default) or body (whole weight at D, Section 4)")
     g.add_argument(
         "--phase",
@@ -287,12 +298,12 @@ def build_parser() -> argparse.ArgumentParser:
         "every artifact, without SymPy. Exit status 0 fresh, 1 stale.",
     )
     p.set_defaults(func=cmd_derive_check)
-    _add_optional_commands(sub, common)
+    _add_design_commands(sub, common)
     return ap
 
 
-def _add_optional_commands(sub, common) -> None:
-    """Commands whose library functions land with other issues."""
+def _add_design_commands(sub, common) -> None:
+    """The subcommands min-preload, optimise and simulate."""
     p = sub.add_parser(
         "min-preload",
         parents=[common],
@@ -310,9 +321,9 @@ def _add_optional_commands(sub, common) -> None:
     g.add_argument(
         "--drive-rule",
         choices=DRIVE_RULES,
-        default="grip_limit",
-        help="how the drives of the wheels on the ground rise at engagement (default "
-        "grip_limit: both at their adhesion limit); see rbtools.min_preload",
+        default=asm.DRIVE_RULE,
+        help=f"how the drives of the wheels on the ground rise at engagement (default "
+        f"{asm.DRIVE_RULE}: both at their adhesion limit); see rbtools.min_preload",
     )
     g.add_argument(
         "--all-rules", action="store_true", help="one row per drive rule instead of one answer"
@@ -343,8 +354,7 @@ def _add_optional_commands(sub, common) -> None:
     )
     p.set_defaults(func=cmd_min_preload)
 
-    if _optimise_preload() is not None:
-        _add_optimise(sub, common)
+    _add_optimise(sub, common)
 
     p = sub.add_parser(
         "simulate",
@@ -378,12 +388,7 @@ def _add_optional_commands(sub, common) -> None:
         default=None,
         help="simulated time in s (default: the speed ramp plus 5 r of travel)",
     )
-    g.add_argument(
-        "--direction",
-        choices=("bogie", "rocker"),
-        default="bogie",
-        help="bogie forward (default, the paper's case) or rocker forward",
-    )
+    _direction_option(g, "bogie forward (default, the paper's case) or rocker forward")
     g.add_argument(
         "--csv",
         type=Path,
@@ -392,17 +397,6 @@ def _add_optional_commands(sub, common) -> None:
         help="write the time series (t in s, x in mm, normal forces in N) to FILE",
     )
     p.set_defaults(func=cmd_simulate)
-
-
-def _optimise_preload():
-    """``rbtools.optimise_preload`` if this installation has it (issue 3), else None."""
-    fn = getattr(rb, "optimise_preload", None)
-    if fn is None:
-        try:
-            from rbtools.optimise import optimise_preload as fn
-        except ImportError:
-            return None
-    return fn
 
 
 def _add_optimise(sub, common) -> None:
@@ -541,9 +535,12 @@ def table(headers: Sequence[str], rows: Sequence[Sequence], nd: int = 4) -> str:
     return "\n".join(line.rstrip() for line in out)
 
 
-def _emit(args, data: dict, text: str) -> None:
+def _emit(args, data: dict, text: str, assumptions: Assumptions) -> None:
+    """Print ``data`` as JSON, with ``"assumptions"`` (``Assumptions.to_dict``), or
+    ``text``, which states them in one line (``Assumptions.describe``)."""
     if args.json:
-        print(json.dumps(data, indent=2, allow_nan=True))
+        out = {**data, "assumptions": assumptions.to_dict()}
+        print(json.dumps(out, indent=2, allow_nan=True))
     else:
         print(text)
 
@@ -576,6 +573,15 @@ def _rover_header(args, rover: rb.Rover) -> str:
 
 
 # -- commands -----------------------------------------------------------------------------
+def _spring(rover: rb.Rover) -> dict:
+    """The spring of ``rover`` as :class:`Assumptions` fields."""
+    return {
+        "spring_preload": rover.spring_preload,
+        "spring_k": rover.spring_k,
+        "spring_one_sided": rover.spring_one_sided,
+    }
+
+
 def cmd_rover(args) -> int:
     rover, friction = load_rover(args)
     rows = [
@@ -595,22 +601,39 @@ def cmd_rover(args) -> int:
         ("spring one-sided", rover.spring_one_sided, ""),
         ("weight W (half rover)", rover.weight, "N"),
         ("bogie span p", rover.bogie_span * 1000, "mm"),
-        ("h_max (Eq. 20)", rb.h_max(rover) * 1000, "mm"),
+        ("h_max (Eq. 20)", h_max(rover) * 1000, "mm"),
     ]
     if friction is not None:
         rows += [
             ("friction static", friction.static, "-"),
             ("friction dynamic", friction.dynamic, "-"),
         ]
+    # what the other commands assume with this file unless told otherwise
+    a = Assumptions(
+        mass_model=asm.MASS_MODEL,
+        line=asm.LINE,
+        direction=asm.DIRECTION,
+        step_height=rover.r,
+        friction=None if friction is None else friction.static,
+        dynamic_friction=None if friction is None else friction.dynamic,
+        weight=rover.weight,
+        drive_rule=asm.DRIVE_RULE,
+        **_spring(rover),
+    )
     data = {
         "rover_SI": rover.to_dict(),
         "weight_N": rover.weight,
-        "h_max_mm": rb.h_max(rover) * 1000,
+        "h_max_mm": h_max(rover) * 1000,
     }
     data["friction"] = friction._asdict() if friction is not None else None
-    _emit(
-        args, data, _rover_header(args, rover) + "\n" + table(("parameter", "value", "unit"), rows)
+    text = "\n".join(
+        [
+            _rover_header(args, rover),
+            a.describe() + " (the defaults of the other commands with this file)",
+            table(("parameter", "value", "unit"), rows),
+        ]
     )
+    _emit(args, data, text, a)
     return 0
 
 
@@ -623,8 +646,15 @@ def cmd_pose(args) -> int:
         (f"{n} (x, z)", f"{getattr(pose, n)[0] * 1000:.3f}, {getattr(pose, n)[1] * 1000:.3f}", "mm")
         for n in "ABCDE"
     ]
-    text = _rover_header(args, rover) + "\n" + table(("quantity", "value", "unit"), rows, 3)
-    _emit(args, _pose_dict(pose), text)
+    a = Assumptions()  # the pose depends on the geometry and the ground only
+    text = "\n".join(
+        [
+            _rover_header(args, rover),
+            a.describe() + " (the pose depends on the geometry and the ground only)",
+            table(("quantity", "value", "unit"), rows, 3),
+        ]
+    )
+    _emit(args, _pose_dict(pose), text, a)
     return 0
 
 
@@ -647,7 +677,7 @@ def cmd_loads(args) -> int:
     text = "\n".join(
         [
             _rover_header(args, rover),
-            f"mass model {args.mass_model}, reactions through the {args.line} line, "
+            R.assumptions.describe(),
             f"spring moment {R.spring_moment * 1000:.4g} N*mm, "
             f"psi = {pose.degrees()['psi']:.3f} deg",
             table(("wheel", "vertical (N)", "normal (N)", "tangential (N)", "share"), rows),
@@ -666,7 +696,7 @@ def cmd_loads(args) -> int:
         "lifted_off": list(R.lifted_off),
         "pose": _pose_dict(pose),
     }
-    _emit(args, data, text)
+    _emit(args, data, text, R.assumptions)
     return 0
 
 
@@ -679,34 +709,44 @@ def _loads_sweep(args, rover: rb.Rover) -> int:
     n = _sweep_count("--sweep-slope-deg", n)
     if not (-90 < lo < 90 and -90 < hi < 90):
         raise UserError("--sweep-slope-deg FROM and TO must lie in (-90, 90) deg")
+    # the assumptions of every point of the sweep (those of static_reactions)
+    a = Assumptions(
+        mass_model=args.mass_model, line=args.line, weight=rover.weight, **_spring(rover)
+    )
     rows, pts = [], []
     with _progress(args, n, "slope sweep") as prog:
         for i in range(n):
-            a = lo + (hi - lo) * i / (n - 1)
+            s = lo + (hi - lo) * i / (n - 1)
             try:
-                R = rb.reactions_on_slope(rover, math.radians(a), args.mass_model, args.line)
-                rows.append((a, *R.normal, ", ".join(R.lifted_off) or "-"))
+                R = reactions_on_slope(rover, math.radians(s), args.mass_model, args.line)
+                rows.append((s, *R.normal, ", ".join(R.lifted_off) or "-"))
                 pts.append(
-                    {"slope_deg": a, "normal_N": list(R.normal), "lifted_off": list(R.lifted_off)}
+                    {"slope_deg": s, "normal_N": list(R.normal), "lifted_off": list(R.lifted_off)}
                 )
             except ValueError as exc:  # pose unreachable on this slope
-                rows.append((a, math.nan, math.nan, math.nan, "unreachable"))
-                pts.append({"slope_deg": a, "normal_N": None, "error": str(exc)})
+                rows.append((s, math.nan, math.nan, math.nan, "unreachable"))
+                pts.append({"slope_deg": s, "normal_N": None, "error": str(exc)})
             prog.update()
     try:
-        lim = [math.degrees(v) for v in rb.slope_limits(rover, args.mass_model, args.line)]
+        lim = [math.degrees(v) for v in slope_limits(rover, args.mass_model, args.line)]
         lim_text = f"both bogie wheels loaded for slopes {lim[0]:.3f} .. {lim[1]:.3f} deg"
     except ValueError as exc:
         lim, lim_text = None, f"slope range: {exc}"
     text = "\n".join(
         [
             _rover_header(args, rover),
-            f"mass model {args.mass_model}, reactions through the {args.line} line",
+            a.describe(),
             table(("slope (deg)", "R_AN (N)", "R_BN (N)", "R_CN (N)", "lift-off"), rows),
             lim_text,
         ]
     )
-    _emit(args, {"sweep": pts, "slope_limits_deg": lim}, text)
+    data = {
+        "mass_model": args.mass_model,
+        "line": args.line,
+        "sweep": pts,
+        "slope_limits_deg": lim,
+    }
+    _emit(args, data, text, a)
     return 0
 
 
@@ -714,9 +754,10 @@ def cmd_climb(args) -> int:
     rover, friction = load_rover(args)
     f = _static_friction(args, friction)
     H = rover.r if args.step_height_mm is None else args.step_height_mm / 1000
-    order = "ABC" if args.direction == "bogie_forward" else "CBA"
-    phases = [w for w in order if args.phase is None or w in args.phase]
-    out, rows = [], []
+    phases = [
+        w for w in Direction.of(args.direction).order if args.phase is None or w in args.phase
+    ]
+    out, rows, assumed = [], [], []
     for w in phases:
         try:
             c = rb.against_step(
@@ -726,6 +767,7 @@ def cmd_climb(args) -> int:
             out.append({"pressed": w, "reachable": False, "reason": str(exc)})
             rows.append((w, "-", "-", "-", "-", "-", "unreachable"))
             continue
+        assumed.append(c.assumptions)
         out.append(
             {
                 "pressed": w,
@@ -752,11 +794,26 @@ def cmd_climb(args) -> int:
                 "feasible" if c.feasible else "NOT feasible",
             )
         )
+    # the phases share their assumptions; with none reachable, those they were asked with
+    a = (
+        assumed[0]
+        if assumed
+        else Assumptions(
+            mass_model=args.mass_model,
+            line="contact",  # the step phases act at the contact points
+            direction=args.direction,
+            step_height=H,
+            friction=f,
+            cohesion_force=0.0,
+            face_friction=f,
+            weight=rover.weight,
+            **_spring(rover),
+        )
+    )
     lines = [
         _rover_header(args, rover),
-        f"step {H * 1000:g} mm, friction {f:g}, drive F = "
-        f"({', '.join(f'{v:g}' for v in args.drive_n)}) N, {args.direction}, "
-        f"mass model {args.mass_model}",
+        a.describe(),
+        f"drive F = ({', '.join(f'{v:g}' for v in args.drive_n)}) N",
         table(
             ("pressed", "V_A (N)", "V_B (N)", "V_C (N)", "push (N)", "min margin (N)", "result"),
             rows,
@@ -777,7 +834,7 @@ def cmd_climb(args) -> int:
         "phases": out,
         "feasible": all(o.get("feasible", False) for o in out),
     }
-    _emit(args, data, "\n".join(lines))
+    _emit(args, data, "\n".join(lines), a)
     return 0
 
 
@@ -790,6 +847,23 @@ def _preload_kwargs(args, rover: rb.Rover) -> dict:
         "direction": args.direction,
         "signed": args.signed,
     }
+
+
+def _preload_assumptions(args, rover: rb.Rover, friction: float | None, rule: str | None):
+    """The assumptions of ``min-preload`` rows (those of
+    :func:`rbtools.min_preload_solution`); ``None`` for what varies from row to row."""
+    face = args.face_friction if args.face_friction is not None else friction
+    return Assumptions(
+        mass_model=args.mass_model,
+        line="contact",  # the step phases act at the contact points
+        direction=args.direction,
+        step_height=rover.r if args.step_height_mm is None else args.step_height_mm / 1000,
+        friction=friction,
+        cohesion_force=0.0,
+        face_friction=face,
+        weight=rover.weight if args.weight_n is None else args.weight_n,
+        drive_rule=rule,
+    )
 
 
 def _preload_row(sol) -> dict:
@@ -811,16 +885,13 @@ def cmd_min_preload(args) -> int:
     rover, friction = load_rover(args)
     f = _static_friction(args, friction)
     kw = _preload_kwargs(args, rover)
-    head = [
-        _rover_header(args, rover).split(" (W")[0] + " (its own spring is ignored)",
-        f"mass model {args.mass_model}, {args.direction}, face friction "
-        f"{args.face_friction if args.face_friction is not None else f:g}",
-    ]
+    header = _rover_header(args, rover).split(" (W")[0] + " (its own spring is ignored)"
     if args.sweep_friction is not None:
         lo, hi, n = args.sweep_friction
         n = _sweep_count("--sweep-friction", n)
         if lo <= 0 or hi <= 0:
             raise UserError("--sweep-friction FROM and TO must be > 0")
+        a = _preload_assumptions(args, rover, None, args.drive_rule)
         rows, pts = [], []
         with _progress(args, n, "friction sweep") as prog:
             for i in range(n):
@@ -833,17 +904,18 @@ def cmd_min_preload(args) -> int:
                     rows.append((fi, math.nan, " ".join(str(exc).split())[:70]))
                     pts.append({"friction": fi, "preload_Nmm": None, "error": str(exc)})
                 prog.update()
+        face = "" if args.face_friction is not None else " (also on the face)"
         text = "\n".join(
             [
-                *head,
-                f"drive rule {args.drive_rule}",
+                header,
+                a.describe() + f"; friction per row{face}",
                 table(("friction", "M_k0 (N*mm)", "no solution"), rows, 3),
             ]
         )
-        _emit(args, {"drive_rule": args.drive_rule, "sweep": pts}, text)
+        _emit(args, {"drive_rule": args.drive_rule, "sweep": pts}, text, a)
         return 0
     rules = DRIVE_RULES if args.all_rules else (args.drive_rule,)
-    sols, rows = [], []
+    sols, rows, assumed = [], [], []
     for rule in rules:
         try:
             sol = rb.min_preload_solution(rover, f, drive_rule=rule, **kw)
@@ -853,6 +925,7 @@ def cmd_min_preload(args) -> int:
             sols.append({"drive_rule": rule, "preload_Nmm": None, "error": str(exc)})
             rows.append((rule, math.nan, "-", "-", "-", " ".join(str(exc).split())[:60]))
             continue
+        assumed.append(sol.assumptions)
         d = _preload_row(sol)
         sols.append(d)
         rows.append(
@@ -875,18 +948,22 @@ def cmd_min_preload(args) -> int:
     ]
     if not any(r[-1] for r in rows):
         headers, rows = headers[:-1], [r[:-1] for r in rows]
-    lines = [*head, f"friction {f:g}", table(headers, rows, 3)]
     if args.all_rules:
-        _emit(args, {"friction": f, "rules": sols}, "\n".join(lines))
+        a = _preload_assumptions(args, rover, f, None)
+        line = a.describe() + "; drive rule per row"
+        data = {"friction": f, "rules": sols}
     else:
-        _emit(args, {"friction": f, **sols[0]}, "\n".join(lines))
+        a = assumed[0]
+        line = a.describe()
+        data = {"friction": f, **sols[0]}
+    _emit(args, data, "\n".join([header, line, table(headers, rows, 3)]), a)
     return 0
 
 
 def cmd_optimise(args) -> int:
     rover, friction = load_rover(args)
     f = _static_friction(args, friction)
-    opt = _optimise_preload()(
+    opt = optimise_preload(
         rover,
         f,
         face_friction=args.face_friction,
@@ -914,8 +991,8 @@ def cmd_optimise(args) -> int:
     lines = [
         _rover_header(args, rover).split(" (W")[0]
         + f" (k = {rover.spring_k * 1000:g} N*mm/rad; its preload is the unknown)",
-        f"friction {f:g}, {args.direction}, mass model {args.mass_model}, max disparity "
-        f"{args.max_disparity:g}, drive split {args.drive_split}",
+        opt.assumptions.describe(),
+        f"max disparity {args.max_disparity:g}, drive split {args.drive_split}",
         f"optimal preload M_k0 = {opt.preload * 1000:.4f} N*mm: smallest grip margin "
         f"{opt.min_margin:+.4f} N ({opt.binding}), "
         + ("feasible" if opt.feasible else "NOT feasible")
@@ -939,8 +1016,12 @@ def cmd_optimise(args) -> int:
         "status": opt.status,
         "solver": opt.solver,
     }
-    _emit(args, data, "\n".join(lines))
+    _emit(args, data, "\n".join(lines), opt.assumptions)
     return 0
+
+
+#: the dynamics' names of the directions of travel
+_SIM_DIRECTION = {"bogie_forward": "bogie", "rocker_forward": "rocker"}
 
 
 def cmd_simulate(args) -> int:
@@ -963,7 +1044,7 @@ def cmd_simulate(args) -> int:
                 start=args.start,
                 friction=fr,
                 duration=args.duration_s,
-                direction=args.direction,
+                direction=_SIM_DIRECTION[args.direction],
                 progress=lambda t, T, **_: prog.set(
                     round(1000 * t / T) if T else 0, f"t = {t:.2f} s"
                 ),
@@ -972,6 +1053,15 @@ def cmd_simulate(args) -> int:
         raise UserError(str(exc)) from None
     import numpy as np
 
+    a = Assumptions(
+        direction=args.direction,
+        step_height=float(res.meta.get("step_height_m", rover.r)),
+        friction=fr[0],
+        dynamic_friction=fr[1],
+        spring_preload=res.spring_preload,
+        spring_k=res.spring_k,
+        spring_one_sided=rover.spring_one_sided,
+    )
     nf = np.asarray(res.normal_forces)
     rows = [
         (w, float(nf[:, i].mean()), float(nf[:, i].min()), float(nf[:, i].max()))
@@ -980,8 +1070,8 @@ def cmd_simulate(args) -> int:
     t_up = getattr(res, "t_climbed", math.nan)
     lines = [
         _rover_header(args, rover),
-        f"start {args.start} wheels against the step, {args.direction} forward, friction "
-        f"{fr[0]:g}/{fr[1]:g}",
+        a.describe(),
+        f"start: the {args.start} wheels against the step",
         f"outcome: {res.outcome} (climbed: {'yes' if res.climbed else 'no'}"
         + (f", at t = {t_up:.2f} s" if res.climbed and math.isfinite(t_up) else "")
         + ")",
@@ -1014,7 +1104,7 @@ def cmd_simulate(args) -> int:
         "wheels": list(res.wheels),
         "normal_force_mean_N": [r[1] for r in rows],
     }
-    _emit(args, data, "\n".join(lines))
+    _emit(args, data, "\n".join(lines), a)
     return 0
 
 
@@ -1024,16 +1114,24 @@ def _refuse_rover(args, why: str) -> None:
         raise UserError(f"--rover is not accepted by `{args.command}`: {why}")
 
 
+#: ``reproduce``: each table of the report states its own assumptions
+_REPORT_ASSUMPTIONS = "the paper's readings, stated with each table of the report"
+
+
 def cmd_reproduce(args) -> int:
-    from rbtools.report.__main__ import main as report_main
+    from rbtools.report.__main__ import outcome, outcome_text, write_report
 
     _refuse_rover(args, "the report compares the paper's rover (Table I) with the paper")
-    argv = ["--out", str(args.out)]
-    if args.dynamics:
-        argv.append("--dynamics")
-    if args.quiet:
-        argv.append("--quiet")
-    return report_main(argv)
+    rep = write_report(args.out, args.dynamics, verbose=not args.quiet)
+    data = {**outcome(rep), "assumptions": {"per_table": _REPORT_ASSUMPTIONS}}
+    if args.json:
+        print(json.dumps(data, indent=2, allow_nan=True))
+    else:
+        print(outcome_text(rep))
+        print(f"assumptions: {_REPORT_ASSUMPTIONS} (rover rovers/paper.toml, Table I)")
+    for problem in rep.problems():
+        print(f"error: {problem}", file=sys.stderr)
+    return rep.status
 
 
 def cmd_derive_check(args) -> int:
@@ -1051,7 +1149,9 @@ def cmd_derive_check(args) -> int:
         "changed_sources": list(f.changed_sources),
         "bad_artifacts": list(f.bad_artifacts),
     }
-    _emit(args, data, f.message())
+    a = Assumptions()
+    text = f.message() + "\n" + a.describe() + " (generated/ does not depend on a rover)"
+    _emit(args, data, text, a)
     return 0 if f.fresh else EXIT_STALE
 
 

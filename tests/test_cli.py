@@ -1,5 +1,7 @@
 """The ``rbtools`` command line: answers agree with the library, errors are one line."""
 
+import dataclasses
+import inspect
 import json
 import math
 import shutil
@@ -10,8 +12,10 @@ from importlib.metadata import entry_points
 import pytest
 
 import rbtools as rb
+from rbtools import assumptions as asm
 from rbtools import cli, freshness
 from rbtools.rover_file import PAPER_ROVER_FILE, Friction, dump_rover
+from rbtools.statics import reactions_on_slope, slope_limits
 
 
 def run(capsys, *argv):
@@ -316,8 +320,6 @@ def test_readme_lists_every_subcommand():
 @pytest.mark.parametrize("argv", readme_commands(), ids=lambda a: " ".join(a[1:3]))
 def test_readme_command_runs(capsys, argv, tmp_path):
     args = argv[1:]
-    if args[0] == "optimise" and cli._optimise_preload() is None:
-        pytest.skip("optimise_preload (issue 3) is not in this tree")
     if args[0] == "simulate":
         args += ["--duration-s", "0.2"]  # the full run is covered by the dynamics tests
         pytest.importorskip("mujoco")
@@ -409,22 +411,15 @@ def test_readme_python_example_runs(capsys):
 
 
 # -- optimise ---------------------------------------------------------------------------------
-needs_optimise = pytest.mark.skipif(
-    cli._optimise_preload() is None, reason="optimise_preload (issue 3) is not in this tree"
-)
-
-
-@needs_optimise
 def test_optimise_matches_the_library(capsys):
     d = run_json(capsys, "optimise", "--friction", "0.7", "--max-disparity", "0.3")
-    opt = cli._optimise_preload()(rb.Rover.paper(), 0.7, max_disparity=0.3)
+    opt = rb.optimise_preload(rb.Rover.paper(), 0.7, max_disparity=0.3)
     assert d["preload_Nmm"] == pytest.approx(opt.preload * 1000, rel=1e-9, abs=1e-9)
     assert d["min_margin_N"] == pytest.approx(opt.min_margin, abs=1e-9)
     assert d["binding"] == opt.binding and d["active"] == list(opt.active)
     assert d["feasible"] == opt.feasible and set(d["margins_N"]) == set(opt.margins)
 
 
-@needs_optimise
 def test_optimise_bounds_and_stiffness_reach_the_library(capsys):
     d = run_json(
         capsys,
@@ -437,7 +432,7 @@ def test_optimise_bounds_and_stiffness_reach_the_library(capsys):
         "equal",
         "--allow-infeasible",
     )
-    opt = cli._optimise_preload()(
+    opt = rb.optimise_preload(
         rb.Rover.paper(spring_k=0.02),
         0.55,
         preload_bounds=(0.0, 0.005),
@@ -448,8 +443,189 @@ def test_optimise_bounds_and_stiffness_reach_the_library(capsys):
     assert d["preload_Nmm"] <= 5 + 1e-9
 
 
-@needs_optimise
 def test_optimise_infeasible_is_one_line(capsys):
     code, out, err = run(capsys, "optimise", "--friction", "0.3", "--max-disparity", "0.05")
     assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
     assert "rbtools optimise: error:" in err
+
+
+# -- the assumptions of every answer ----------------------------------------------------------
+# arguments per subcommand (a command not listed runs with none), and further variants
+ASSUMPTION_RUNS = {
+    "pose": ["--h-mm", "0", "0", "33"],
+    "optimise": ["--friction", "0.7"],
+    "simulate": ["--duration-s", "0.05"],
+}
+ASSUMPTION_VARIANTS = [
+    ["loads", "--sweep-slope-deg", "-10", "10", "3"],
+    ["loads", "--slope-deg", "20", "--mass-model", "body", "--line", "centre"],
+    ["climb", "--phase", "B", "--step-height-mm", "120"],
+    ["min-preload", "--all-rules"],
+    ["min-preload", "--sweep-friction", "0.5", "0.6", "2"],
+    ["simulate", "--duration-s", "0.05", "--direction", "rocker_forward"],
+]
+
+
+@pytest.fixture(scope="module")
+def written_report(tmp_path_factory):
+    """One report written for the ``reproduce`` runs below (its output is what is tested)."""
+    from rbtools.report.__main__ import write_report
+
+    return write_report(tmp_path_factory.mktemp("report"))
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [[c, *ASSUMPTION_RUNS.get(c, [])] for c in subcommands()] + ASSUMPTION_VARIANTS,
+    ids=lambda a: " ".join(a),
+)
+def test_every_output_states_its_assumptions(capsys, argv, request, monkeypatch):
+    """The text has exactly one line ``assumptions: ...``; the JSON an "assumptions" dict."""
+    if argv[0] == "simulate":
+        pytest.importorskip("mujoco", reason="the dynamics extra (mujoco) is not installed")
+    if argv[0] == "reproduce":
+        import rbtools.report.__main__ as report_main
+
+        rep = request.getfixturevalue("written_report")
+        monkeypatch.setattr(report_main, "write_report", lambda *a, **k: rep)
+    ok = (0, cli.EXIT_STALE) if argv[0] == "derive-check" else (0,)
+    code, out, err = run(capsys, *argv, "--quiet")
+    assert code in ok, err
+    lines = [ln for ln in out.splitlines() if ln.startswith("assumptions:")]
+    assert len(lines) == 1, out
+    assert "assumptions" not in out.replace(lines[0], "")
+    code, out, err = run(capsys, *argv, "--quiet", "--json")
+    assert code in ok, err
+    d = json.loads(out)
+    assert isinstance(d["assumptions"], dict)
+
+
+def json_assumptions(capsys, *argv):
+    return run_json(capsys, *argv)["assumptions"]
+
+
+def test_loads_assumptions_are_the_librarys(capsys):
+    rover = rb.Rover.paper()
+    R = rb.static_reactions(rover, rb.solve_pose(rover, (0, 0.033, 0)), "body", "centre")
+    got = json_assumptions(
+        capsys, "loads", "--h-mm", "0", "33", "0", "--mass-model", "body", "--line", "centre"
+    )
+    assert got == R.assumptions.to_dict()
+    assert got["mass_model"] == "body" and got["line"] == "centre"
+    sweep = json_assumptions(capsys, "loads", "--sweep-slope-deg", "-10", "10", "3")
+    assert sweep == reactions_on_slope(rover, 0.1).assumptions.to_dict()
+    assert (sweep["mass_model"], sweep["line"]) == (asm.MASS_MODEL, asm.LINE)
+    spring = rover.with_(spring_preload=0.01)
+    got = json_assumptions(capsys, "loads", "--preload-nmm", "10")
+    R = rb.static_reactions(spring, rb.solve_pose(spring, (0, 0, 0)))
+    assert got == R.assumptions.to_dict()
+    assert got["spring_preload_Nm"] == pytest.approx(0.01)
+
+
+def test_climb_assumptions_are_the_librarys(capsys):
+    rover = rb.Rover.paper()
+    argv = ["--friction", "0.8", "--step-height-mm", "40", "--direction", "rocker_forward"]
+    d = run_json(capsys, "climb", *argv, "--mass-model", "body")
+    c = rb.against_step(
+        rover, "C", (0.5, 0.5, 0.5), 0.8, "body", step_height=0.04, direction="rocker_forward"
+    )
+    assert d["assumptions"] == c.assumptions.to_dict()
+    assert d["assumptions"]["step_height_m"] == pytest.approx(0.04)
+    # a phase that no pose reaches states what it was asked with, the same assumptions
+    high = run_json(capsys, "climb", "--phase", "B", "--step-height-mm", "120")
+    low = run_json(capsys, "climb", "--phase", "A", "--step-height-mm", "120")
+    assert not high["phases"][0]["reachable"] and low["phases"][0]["reachable"]
+    assert high["assumptions"] == low["assumptions"]
+
+
+def test_climb_uses_the_rover_files_friction_in_its_assumptions(capsys):
+    code, out, _ = run(capsys, "climb", "--phase", "A")
+    line = next(ln for ln in out.splitlines() if ln.startswith("assumptions:"))
+    assert "friction 0.55" in line and "step height 33 mm" in line
+
+
+def test_min_preload_assumptions_are_the_librarys(capsys):
+    rover = rb.Rover.paper()
+    kw = {"face_friction": 0.5, "mass_model": "body", "step_height": 0.03, "weight": 6.656}
+    argv = ["--face-friction", "0.5", "--mass-model", "body", "--step-height-mm", "30"]
+    argv += ["--weight-n", "6.656"]
+    d = run_json(capsys, "min-preload", "--friction", "0.6", "--drive-rule", "equal", *argv)
+    sol = rb.min_preload_solution(rover, 0.6, drive_rule="equal", **kw)
+    assert d["assumptions"] == sol.assumptions.to_dict()
+    assert d["assumptions"]["drive_rule"] == "equal"
+    # several rows: what they share (the drive rule, or the friction, varies by row)
+    rows = run_json(capsys, "min-preload", "--friction", "0.6", "--all-rules", *argv)
+    want = dataclasses.replace(sol.assumptions, drive_rule=None).to_dict()
+    assert rows["assumptions"] == want
+    argv += ["--drive-rule", "equal"]
+    sweep = run_json(capsys, "min-preload", "--sweep-friction", "0.6", "0.7", "2", *argv)
+    want = dataclasses.replace(sol.assumptions, friction=None).to_dict()
+    assert sweep["assumptions"] == want and sweep["assumptions"]["face_friction"] == 0.5
+    plain = run_json(capsys, "min-preload", "--sweep-friction", "0.6", "0.7", "2")
+    assert "friction" not in plain["assumptions"] and "face_friction" not in plain["assumptions"]
+
+
+def test_optimise_assumptions_are_the_librarys(capsys):
+    d = run_json(capsys, "optimise", "--friction", "0.7", "--k-nmm-per-rad", "20")
+    opt = rb.optimise_preload(rb.Rover.paper(spring_k=0.02), 0.7)
+    assert d["assumptions"] == opt.assumptions.to_dict()
+    assert d["assumptions"]["spring_k_Nm_per_rad"] == pytest.approx(0.02)
+
+
+def test_rover_states_the_defaults_it_is_used_with(capsys, tmp_path):
+    path = tmp_path / "mine.toml"
+    path.write_text(dump_rover(rb.Rover.paper(r=0.04, spring_preload=0.005), Friction(0.8, 0.7)))
+    a = json_assumptions(capsys, "rover", "--rover", str(path))
+    assert a["friction"] == 0.8 and a["dynamic_friction"] == 0.7
+    assert a["step_height_m"] == pytest.approx(0.04) and a["spring_preload_Nm"] == 0.005
+    assert (a["mass_model"], a["line"], a["direction"], a["drive_rule"]) == (
+        asm.MASS_MODEL,
+        asm.LINE,
+        asm.DIRECTION,
+        asm.DRIVE_RULE,
+    )
+
+
+def test_simulate_states_friction_and_step(capsys, tmp_path):
+    pytest.importorskip("mujoco", reason="the dynamics extra (mujoco) is not installed")
+    path = tmp_path / "mine.toml"
+    path.write_text(dump_rover(rb.Rover.paper(), Friction(0.7, 0.6)))
+    d = run_json(capsys, "simulate", "--rover", str(path), "--duration-s", "0.05")
+    a = d["assumptions"]
+    assert (a["friction"], a["dynamic_friction"]) == (0.7, 0.6)
+    assert a["step_height_m"] == pytest.approx(0.033) and a["direction"] == asm.DIRECTION
+
+
+def test_defaults_are_the_librarys():
+    """Every command's --mass-model, --line, --direction and --drive-rule default to
+    rbtools.assumptions, which are the library functions' defaults."""
+    lib = {
+        "mass_model": [rb.static_reactions, rb.against_step, rb.min_preload, rb.optimise_preload],
+        "line": [rb.static_reactions, reactions_on_slope, slope_limits],
+        "direction": [rb.against_step, rb.min_preload, rb.optimise_preload, rb.min_friction],
+        "drive_rule": [rb.min_preload, rb.min_preload_solution, rb.min_preload_batch],
+    }
+    want = {
+        "mass_model": asm.MASS_MODEL,
+        "line": asm.LINE,
+        "direction": asm.DIRECTION,
+        "drive_rule": asm.DRIVE_RULE,
+    }
+    for name, fns in lib.items():
+        for fn in fns:
+            assert inspect.signature(fn).parameters[name].default == want[name], fn
+    parser = cli.build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    seen = set()
+    for cmd, p in sub.choices.items():
+        for a in p._actions:
+            if a.dest in want:
+                assert a.default == want[a.dest], (cmd, a.dest)
+                seen.add(a.dest)
+    assert seen == set(want)
+
+
+def test_direction_short_spellings(capsys):
+    a = run_json(capsys, "climb", "--direction", "rocker", "--friction", "1")
+    b = run_json(capsys, "climb", "--direction", "rocker_forward", "--friction", "1")
+    assert a == b and a["assumptions"]["direction"] == "rocker_forward"

@@ -118,6 +118,42 @@ class Report:
         """0 when every section built and every linked erratum exists, else 1."""
         return 1 if (self.failed or self.missing_anchors) else 0
 
+    def problems(self) -> list[str]:
+        """What makes the status 1, one line each."""
+        out = []
+        if self.missing_anchors:
+            out.append("erratum anchors not in docs/errata.md: " + ", ".join(self.missing_anchors))
+        if self.failed:
+            out.append("sections failed: " + ", ".join(self.failed))
+        return out
+
+
+def outcome(rep: Report) -> dict:
+    """The counts of a written report (JSON-ready)."""
+    total, ok, explained = summary(rep.sections)
+    return {
+        "index_md": str(rep.out / "index.md"),
+        "index_html": str(rep.out / "index.html"),
+        "elapsed_s": rep.elapsed,
+        "compared": int(total),
+        "match": int(ok),
+        "differ": int(total - ok),
+        "explained": int(explained),
+        "unexplained": len(unexplained(rep.sections)),
+        "failed_sections": list(rep.failed),
+        "missing_errata_anchors": list(rep.missing_anchors),
+    }
+
+
+def outcome_text(rep: Report) -> str:
+    """One line: where the report went and how many of its values match the paper."""
+    o = outcome(rep)
+    return (
+        f"wrote {o['index_md']} and index.html in {rep.elapsed:.1f} s: "
+        f"{o['match']}/{o['compared']} match, {o['differ']} differ ({o['explained']} "
+        f"explained in errata, {o['unexplained']} not)"
+    )
+
 
 def write_report(out: Path, dynamics: bool = False, verbose: bool = False) -> Report:
     """Build every section and write ``out/index.md``, ``index.html``, ``errata.html``."""
@@ -159,19 +195,9 @@ def main(argv=None) -> int:
     ap.add_argument("--quiet", action="store_true", help="no progress display")
     args = ap.parse_args(argv)
     rep = write_report(args.out, args.dynamics, verbose=not args.quiet)
-    total, ok, explained = summary(rep.sections)
-    print(
-        f"wrote {args.out / 'index.md'} and index.html in {rep.elapsed:.1f} s: "
-        f"{ok}/{total} match, {total - ok} differ ({explained} explained in errata, "
-        f"{len(unexplained(rep.sections))} not)"
-    )
-    if rep.missing_anchors:
-        print(
-            f"error: erratum anchors not in docs/errata.md: {', '.join(rep.missing_anchors)}",
-            file=sys.stderr,
-        )
-    if rep.failed:
-        print(f"error: sections failed: {', '.join(rep.failed)}", file=sys.stderr)
+    print(outcome_text(rep))
+    for problem in rep.problems():
+        print(f"error: {problem}", file=sys.stderr)
     return rep.status
 
 

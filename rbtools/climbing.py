@@ -301,24 +301,24 @@ def against_step_batch(
         where = f"row {i}: " if n > 1 else ""
         bad = float(np.atleast_2d(F)[i, k])
         raise ValueError(f"{where}drive force F_{WHEELS[k]} must be finite, got {bad!r}")
-    valid = np.broadcast_to(ph.valid, (n,))
+    valid = ph.valid if len(ph) == n else np.repeat(ph.valid, n)
     if on_invalid == "raise":
         ph.raise_invalid()
-    N, T = ph.forces(np.broadcast_to(F, (n, 3)))
+    N, T = ph.forces(F)
     if not valid.all():
         N = np.where(valid[:, None], N, np.nan)
         T = np.where(valid[:, None], T, np.nan)
     push, fz = ph.face_force(N, T)
     vertical = N.copy()
     vertical[:, j] = fz
-    _, margins = grip_margins(N, T, j, np.broadcast_to(fr, (n,)), np.broadcast_to(fr, (n,)), cA)
+    _, margins = grip_margins(N, T, j, fr, fr, cA)
     stack = np.vstack(list(margins.values()))
     tr0 = tr if tr is not None else Traction(float(fr[0]))
     return StepBatch(
         wheel=wheel,
         direction=d.value,
         mass_model=mass_model,
-        step_height=np.broadcast_to(ph.step_height, (n,)),
+        step_height=ph.step_height if len(ph) == n else np.repeat(ph.step_height, n),
         vertical=vertical,
         push=push,
         normal=N,
@@ -326,7 +326,7 @@ def against_step_batch(
         margins=margins,
         min_margin=stack.min(axis=0),
         feasible=(stack >= 0).all(axis=0) & valid,
-        spring_moment=np.broadcast_to(ph.spring_moment, (n,)),
+        spring_moment=ph.spring_moment if len(ph) == n else np.repeat(ph.spring_moment, n),
         valid=valid,
         assumptions=_assumptions(ph, 0, tr0),
         phase=ph,

@@ -297,41 +297,15 @@ def _flat_loads_map(rover: Rover, wl: tuple) -> tuple[np.ndarray, np.ndarray]:
     return fc, fs
 
 
-def _det3(A):
-    return (
-        A[..., 0, 0] * (A[..., 1, 1] * A[..., 2, 2] - A[..., 1, 2] * A[..., 2, 1])
-        - A[..., 0, 1] * (A[..., 1, 0] * A[..., 2, 2] - A[..., 1, 2] * A[..., 2, 0])
-        + A[..., 0, 2] * (A[..., 1, 0] * A[..., 2, 1] - A[..., 1, 1] * A[..., 2, 0])
-    )
-
-
-def _solve3(A, b):
-    """``(ok, x)`` of ``A x = b`` for stacks of 3x3 systems (Cramer's rule); ``ok`` False
-    where the determinant is not finite or below ``1e-12 max(1, max|A|^3)``."""
-    with np.errstate(all="ignore"):
-        det = _det3(A)
-        amax = np.abs(A).max(axis=(-2, -1))
-        ok = np.isfinite(det) & (np.abs(det) >= 1e-12 * np.maximum(1.0, amax**3))
-        safe = np.where(ok, det, 1.0)
-        x = np.empty(b.shape)
-        for k in range(3):
-            Ak = A.copy()
-            Ak[..., :, k] = b
-            x[..., k] = _det3(Ak) / safe
-    return ok, x
-
-
 def _solve2(B, r):
-    """``(ok, x)`` of 2x2 systems; ok where ``|det| > 1e-14``."""
-    with np.errstate(all="ignore"):
-        det = B[..., 0, 0] * B[..., 1, 1] - B[..., 0, 1] * B[..., 1, 0]
-        ok = np.isfinite(det) & (np.abs(det) > 1e-14)
-        safe = np.where(ok, det, 1.0)
-        x = np.stack(
-            [(r[..., 0] * B[..., 1, 1] - B[..., 0, 1] * r[..., 1]) / safe,
-             (B[..., 0, 0] * r[..., 1] - r[..., 0] * B[..., 1, 0]) / safe], axis=-1,
-        )  # fmt: skip
-    return ok, x
+    """``(ok, x)`` of finite 2x2 systems ``B x = r`` (n, 2, 2) with right-hand sides
+    ``r`` (n, 2, k), by Cramer's rule; ok where ``|det| > 1e-14``, x 0 elsewhere."""
+    det = B[:, 0, 0] * B[:, 1, 1] - B[:, 0, 1] * B[:, 1, 0]
+    ok = np.abs(det) > 1e-14
+    inv = np.divide(1.0, det, out=np.zeros_like(det), where=ok)[:, None]
+    x0 = (r[:, 0] * B[:, 1, 1, None] - B[:, 0, 1, None] * r[:, 1]) * inv
+    x1 = (B[:, 0, 0, None] * r[:, 1] - r[:, 0] * B[:, 1, 0, None]) * inv
+    return ok, np.stack([x0, x1], axis=1)
 
 
 @functools.cache
@@ -349,21 +323,22 @@ class _Rows:
         n = len(ph)
         j, (i1, i2) = ph.j, ph.drivers
         self.j, self.i1, self.i2, self.n = j, i1, i2, n
-        G = ph.J[:, :, [0, 1 + i1, 1 + i2]]  # (n, 4, 3)
-        self.c, self.G = ph.q0, G
+        q0, G = ph.q0, ph.J[:, :, [0, 1 + i1, 1 + i2]]  # (n, 4), (n, 4, 3)
+        if not ph.valid.all():  # rows without a phase: zeros, flagged by the caller
+            q0 = np.where(ph.valid[:, None], q0, 0.0)
+            G = np.where(ph.valid[:, None, None], G, 0.0)
+        self.c, self.G = q0, G
         N = np.empty((n, 3, 4))
-        N[:, :, 0] = ph.q0[:, :3]
+        N[:, :, 0] = q0[:, :3]
         N[:, :, 1:] = G[:, :3]
         T = np.zeros((n, 3, 4))
         T[:, i1, 2] = 1.0
         T[:, i2, 3] = 1.0
-        T[:, j, 0] = ph.q0[:, 3]
+        T[:, j, 0] = q0[:, 3]
         T[:, j, 1:] = G[:, 3]
         self.pressed = grip_rows(N, T, j, fg, ff, cA)
-        Nf = np.zeros((n, 3, 4))
-        Nf[:, :, 0] = fc
-        Nf[:, :, 1] = fs
-        self.flat = grip_rows(Nf, T, j, fg, ff, cA)
+        self._T, self._args = T, (fg, ff, cA)
+        self._flat = None
         self.fc, self.fs = fc, fs
 
     def face(self):
@@ -376,7 +351,12 @@ class _Rows:
 
     def static_limit(self, i):
         """The same with the flat-ground load before the engagement."""
-        return self.flat[:, 3 * i]
+        if self._flat is None:
+            Nf = np.zeros((self.n, 3, 4))
+            Nf[:, :, 0] = self.fc
+            Nf[:, :, 1] = self.fs
+            self._flat = grip_rows(Nf, self._T, self.j, *self._args)
+        return self._flat[:, 3 * i]
 
     def loaded(self, i):
         return self.pressed[:, 3 * i + 2]
@@ -419,7 +399,12 @@ _OK, _SLOPE, _NO_EQ, _LIFT, _NEG_DRIVE, _UNLOADS, _SLIPS, _NOT_PRESSED, _PULLS, 
 
 
 def _solve_rule(R: _Rows, rule, direction, signed):
-    """``(x, code, slope)`` per row for a drive rule other than "best"."""
+    """``(x, code, slope)`` per row for a drive rule other than "best".
+
+    Along a rule the two drive equations give the drives as ``F(M) = F0 + dF M`` and
+    Eq. 10's margin as ``m0 + slope M``: the minimum preload is its root ``-m0 / slope``
+    (more preload must relieve the pressed wheel: ``slope > 0``); a rule whose drive
+    equations do not fix the drives is singular."""
     n = R.n
     x = np.full((n, 3), np.nan)
     code = np.full(n, _NO_EQ)
@@ -427,26 +412,31 @@ def _solve_rule(R: _Rows, rule, direction, signed):
     open_ = np.ones(n, dtype=bool)
     face = R.face()
     for r1, r2, within in _rule_candidates(R, rule, direction):
-        A = np.stack([face[:, 1:], r1[:, 1:], r2[:, 1:]], axis=1)
-        b = np.stack([-face[:, 0], -r1[:, 0], -r2[:, 0]], axis=1)
-        okw = (lambda xc: np.ones(n, bool)) if within is None else (
-            lambda xc, w=within: _value(w, xc) >= -_TOL)  # fmt: skip
-        B = A[:, 1:, 1:]
-        okB, F0 = _solve2(B, b[:, 1:])
+        B = np.stack([r1[:, 2:], r2[:, 2:]], axis=1)  # (n, 2, 2) in (F1, F2)
+        rhs = np.stack([-np.stack([r1[:, 0], r2[:, 0]], 1), -np.stack([r1[:, 1], r2[:, 1]], 1)],
+                       axis=2)  # fmt: skip
+        okB, sol = _solve2(B, rhs)  # columns: F0 (at M = 0) and dF (per unit M)
+        F0, dF = sol[:, :, 0], sol[:, :, 1]
+        m0 = face[:, 0] + np.einsum("ni,ni->n", face[:, 2:], F0)
+        slope = face[:, 1] + np.einsum("ni,ni->n", face[:, 2:], dF)
+
+        def okw(xc, w=within):  # equal drives: the other wheel within its limit
+            return np.ones(n, bool) if w is None else _value(w, xc) >= -_TOL
+
         if not signed:  # no preload needed if the rule's drives at M_k0 = 0 suffice
             x0 = np.column_stack([np.zeros(n), F0])
-            zero = open_ & okB & (_value(face, x0) >= 0) & okw(x0)
+            zero = open_ & okB & (m0 >= 0) & okw(x0)
             x[zero] = x0[zero]
             code[zero] = _OK
             open_ &= ~zero
-        ok, xc = _solve3(A, b)
-        cand = open_ & ok & okw(xc)
-        # the drives as functions of M along the rule: more preload must help the face
-        okd, dF = _solve2(B, -A[:, 1:, 0])
-        slope = A[:, 0, 0] + np.einsum("ni,ni->n", A[:, 0, 1:], dF)
-        bad_slope = cand & ~(okd & (slope > 0))
+        scale = np.maximum(1.0, np.abs(face[:, 1:]).max(axis=1))
+        solvable = okB & (np.abs(slope) > 1e-12 * scale)
+        M = np.divide(-m0, slope, out=np.zeros(n), where=solvable)
+        xc = np.column_stack([M, F0 + dF * M[:, None]])
+        cand = open_ & solvable & okw(xc)
+        bad_slope = cand & ~(slope > 0)
         code[bad_slope] = _SLOPE
-        slope_out[bad_slope] = np.where(okd, slope, 0.0)[bad_slope]
+        slope_out[bad_slope] = slope[bad_slope]
         good = cand & ~bad_slope
         x[good] = xc[good]
         code[good] = _OK
@@ -454,61 +444,135 @@ def _solve_rule(R: _Rows, rule, direction, signed):
     return x, code, slope_out
 
 
-def _solve_best(R: _Rows, signed, chunk: int = 2048):
+@functools.cache
+def _pairs(n: int) -> np.ndarray:
+    """All ``combinations(range(n), 2)`` as an (m, 2) index array."""
+    return np.array(list(itertools.combinations(range(n), 2)), dtype=np.intp).reshape(-1, 2)
+
+
+def _first_feasible(P, ok, rows, tol=1e-9):
+    """Among candidate points ``P`` (c, t, d) (``ok`` where they exist) the first that
+    satisfies every row ``rows[..., 0] + rows[..., 1:] . x >= -tol`` (c, m, 1 + d):
+    ``(found (c,), index (c,))``."""
+    with np.errstate(invalid="ignore"):
+        slack = rows[:, None, :, 0] + np.einsum("ctk,cmk->ctm", P, rows[:, :, 1:])
+        feas = ok & (slack >= -tol).all(axis=2)
+    return feas.any(axis=1), np.argmax(feas, axis=1), feas
+
+
+def _vertices2(g):
+    """Intersections of every pair of lines ``g[..., 0] + g[..., 1:] . y = 0`` in the
+    plane (c, m, 3): ``(ok (c, t), y (c, t, 2))`` by Cramer's rule."""
+    pr = _pairs(g.shape[1])
+    a0, a1, a2 = g[:, pr[:, 0], 0], g[:, pr[:, 0], 1], g[:, pr[:, 0], 2]
+    b0, b1, b2 = g[:, pr[:, 1], 0], g[:, pr[:, 1], 1], g[:, pr[:, 1], 2]
+    det = a1 * b2 - a2 * b1
+    amax = np.abs(g[:, :, 1:]).max(axis=(1, 2))[:, None]
+    with np.errstate(all="ignore"):
+        ok = np.isfinite(det) & (np.abs(det) > 1e-14 * np.maximum(1.0, amax**2))
+        inv = 1.0 / np.where(ok, det, 1.0)
+        y = np.stack([(a2 * b0 - a0 * b2) * inv, (a0 * b1 - a1 * b0) * inv], axis=-1)
+    return ok, y
+
+
+def _vertices3(g):
+    """Intersections of every triple of planes ``g[..., 0] + g[..., 1:] . x = 0`` (c, m,
+    4): ``(ok (c, t), x (c, t, 3))`` by Cramer's rule (cross products written out)."""
+    tri = _triples(g.shape[1])
+    A = [[g[:, tri[:, i], 1 + k] for k in range(3)] for i in range(3)]  # A[row][col]
+    b = [-g[:, tri[:, i], 0] for i in range(3)]
+
+    def cross(u, v):
+        return (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+
+    c12, c20, c01 = cross(A[1], A[2]), cross(A[2], A[0]), cross(A[0], A[1])
+    det = A[0][0] * c12[0] + A[0][1] * c12[1] + A[0][2] * c12[2]
+    amax = np.abs(g[:, :, 1:]).max(axis=(1, 2))[:, None]
+    with np.errstate(all="ignore"):
+        ok = np.isfinite(det) & (np.abs(det) >= 1e-12 * np.maximum(1.0, amax**3))
+        inv = 1.0 / np.where(ok, det, 1.0)
+        x = np.stack(
+            [(b[0] * c12[k] + b[1] * c20[k] + b[2] * c01[k]) * inv for k in range(3)], axis=-1
+        )
+    return ok, x
+
+
+def _solve_best(R: _Rows, signed, zero_only: bool = False, chunk: int = 4096):
     """min M s.t. Eq. 10's margin >= 0, 0 <= F_i <= cA + f N_i, N >= 0, flat loads >= 0
-    (and M >= 0 unless signed): a 3-variable LP per row, solved exactly by enumerating
-    its vertices; among the feasible ones the first of least M."""
+    (and M >= 0 unless signed): a 3-variable LP per row, solved exactly.
+
+    The rows in M alone (flat loads, M >= 0) bound M to [M_lo, M_hi].  If the other rows
+    admit drives at M = M_lo, that is the minimum (drives: the first feasible vertex of
+    the plane problem); otherwise it is the least M among the feasible vertices of three
+    of the other rows.  ``zero_only`` stops after the first step (is M_lo = 0 enough?).
+    """
     rows = [R.face()]
     for k, i in enumerate((R.i1, R.i2)):
         rows += [R.limit(i), R.drive(k), R.loaded(i)]
     rows.append(R.loaded(R.j))
-    for i in range(3):
-        fl = np.zeros((R.n, 4))
-        fl[:, 0] = R.fc[i]
-        fl[:, 1] = R.fs[i]
-        rows.append(fl)
-    if not signed:
-        m = np.zeros((R.n, 4))
-        m[:, 1] = 1.0
-        rows.append(m)
-    Rm = np.stack(rows, axis=1)  # (n, m, 4)
-    tri = _triples(Rm.shape[1])
-    x = np.full((R.n, 3), np.nan)
-    found = np.zeros(R.n, dtype=bool)
-    for s in range(0, R.n, chunk):
-        Rc = Rm[s : s + chunk]
-        A = Rc[:, tri, 1:]  # (c, t, 3, 3)
-        b = -Rc[:, tri, 0]  # (c, t, 3)
-        ok, X = _solve3(A, b)
-        with np.errstate(invalid="ignore"):
-            slack = Rc[:, None, :, 0] + np.einsum("ctk,cmk->ctm", X, Rc[:, :, 1:])
-            feas = ok & (slack >= -1e-9).all(axis=2)
+    G = np.stack(rows, axis=1)  # (n, 8, 4): general rows in x = (M, F1, F2)
+    n = R.n
+    # bounds on M: c0 + c1 M >= 0 for the flat loads and M >= 0
+    c0 = np.concatenate([R.fc, [] if signed else [0.0]])
+    c1 = np.concatenate([R.fs, [] if signed else [1.0]])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        bnd = -c0 / c1
+    lo = max([bnd[i] for i in range(len(c0)) if c1[i] > 0], default=-math.inf)
+    hi = min([bnd[i] for i in range(len(c0)) if c1[i] < 0], default=math.inf)
+    if any(c1[i] == 0 and c0[i] < -1e-9 for i in range(len(c0))) or lo > hi:
+        return np.full((n, 3), np.nan), np.full(n, _NO_LP)
+    x = np.full((n, 3), np.nan)
+    found = np.zeros(n, dtype=bool)
+    for s in range(0, n, chunk):
+        Gc = G[s : s + chunk]
+        c = len(Gc)
+        if math.isfinite(lo):  # step 1: drives at M = M_lo
+            g2 = Gc[:, :, [0, 2, 3]].copy()
+            g2[:, :, 0] += Gc[:, :, 1] * lo
+            ok, Y = _vertices2(g2)
+            has, k, _ = _first_feasible(Y, ok, g2)
+            sel = np.flatnonzero(has)
+            x[s + sel, 0] = lo
+            x[s + sel, 1:] = Y[sel, k[sel]]
+            found[s + sel] = True
+        if zero_only:
+            continue
+        rest = np.flatnonzero(~found[s : s + c])
+        if rest.size == 0:
+            continue
+        Gr = Gc[rest]
+        ok, X = _vertices3(Gr)  # step 2: vertices of three general rows
+        ok &= (X[:, :, 0] >= lo - 1e-12 * max(1.0, abs(lo))) & (
+            X[:, :, 0] <= hi + 1e-12 * max(1.0, abs(hi))
+        )
+        _, _, feas = _first_feasible(X, ok, Gr)
         M = np.where(feas, X[:, :, 0], np.inf)
-        best = np.argmin(M, axis=1)
-        has = np.isfinite(M[np.arange(len(Rc)), best])
-        xs = X[np.arange(len(Rc)), best]
-        x[s : s + chunk][has] = xs[has]
-        found[s : s + chunk] = has
+        k = np.argmin(M, axis=1)
+        good = np.isfinite(M[np.arange(len(rest)), k])
+        x[s + rest[good]] = X[np.flatnonzero(good), k[good]]
+        found[s + rest[good]] = True
     return x, np.where(found, _OK, _NO_LP)
 
 
 def _validate(R: _Rows, x, code, fg, cA):
     """The checks of a solution (in order; the first failure names the row's error)."""
-    q = R.c + np.einsum("nij,nj->ni", R.G, np.nan_to_num(x))
-    fl = R.fc[None, :] + R.fs[None, :] * x[:, :1]
-    fail = code.copy()
-
-    def mark(cond, c):
-        sel = (fail == _OK) & cond
-        fail[sel] = c
-
-    mark(~(fl > 0).all(axis=1), _LIFT)
-    for k, i in enumerate((R.i1, R.i2)):
-        mark(~(x[:, 1 + k] >= -_TOL), _NEG_DRIVE)
-        mark(~(q[:, i] >= -_TOL), _UNLOADS)
-        mark(~(x[:, 1 + k] <= cA + fg * q[:, i] + _TOL), _SLIPS)
-    mark(~(q[:, R.j] > 0), _NOT_PRESSED)
-    mark(~(q[:, 3] >= -_TOL), _PULLS)
+    q = R.c + np.einsum("nij,nj->ni", R.G, x)
+    fl = R.fc + R.fs * x[:, :1]
+    F1, F2, q1, q2 = x[:, 1], x[:, 2], q[:, R.i1], q[:, R.i2]
+    failed = np.stack(
+        [
+            ~(fl > 0).all(axis=1),
+            ~(F1 >= -_TOL), ~(q1 >= -_TOL), ~(F1 <= cA + fg * q1 + _TOL),
+            ~(F2 >= -_TOL), ~(q2 >= -_TOL), ~(F2 <= cA + fg * q2 + _TOL),
+            ~(q[:, R.j] > 0),
+            ~(q[:, 3] >= -_TOL),
+        ], axis=1,
+    )  # fmt: skip
+    codes = np.array(
+        [_LIFT, _NEG_DRIVE, _UNLOADS, _SLIPS, _NEG_DRIVE, _UNLOADS, _SLIPS, _NOT_PRESSED, _PULLS]
+    )
+    first = codes[np.argmax(failed, axis=1)]
+    fail = np.where((code == _OK) & failed.any(axis=1), first, code)
     return q, fl, fail
 
 
@@ -549,7 +613,7 @@ def _message(code, i, R: _Rows, x, q, fl, slope, rule, wheel, fg, cA) -> str:
                 f"{where} unloads wheel {W[d]} in the pressed pose (N_{W[d]} = {q[i, d]:.4g} N "
                 f"< 0): {never}"
             )
-        lim = cA + float(np.broadcast_to(fg, (R.n,))[i]) * q[i, d]
+        lim = cA + float(fg[i]) * q[i, d]
         if c == _SLIPS and not F <= lim + _TOL:
             return (
                 f"{where}: wheel {W[d]} slips first, its drive F_{W[d]} = {F:.4g} N "
@@ -649,11 +713,11 @@ def min_preload_batch(
             "friction, face_friction and step_height must have one value or N rows each, "
             f"got sizes {sorted(sizes)}"
         )
-    fg, ff = (np.ascontiguousarray(np.broadcast_to(a, (n,))) for a in (fg, ff))
+    fg, ff = (a if a.size == n else np.full(n, a[0]) for a in (fg, ff))
     if on_invalid == "raise":
         ph.raise_invalid()
     if len(ph) != n:
-        ph = step_phase(rover, wheel, np.broadcast_to(ph.step_height, (n,)), d, mass_model,
+        ph = step_phase(rover, wheel, np.full(n, ph.step_height[0]), d, mass_model,
                         0.0, weight)  # fmt: skip
     wl = ph.loads
     fc, fs = _flat_loads_map(rover, wl)
@@ -665,7 +729,8 @@ def min_preload_batch(
     if not signed and drive_rule != "best" and (bad & ph.valid).any():
         # a rule whose own end point fails answers "no preload" when admissible drives on
         # the way already satisfy Eq. 10 without preload (the "best" rule)
-        xb, qb, flb, codeb, _ = _solve(R, "best", d, False, fg, cA)
+        xb, codeb = _solve_best(R, False, zero_only=True)
+        qb, flb, codeb = _validate(R, xb, codeb, fg, cA)
         zero = bad & ph.valid & (codeb == _OK) & (xb[:, 0] == 0.0)
         x[zero], q[zero], fl[zero] = xb[zero], qb[zero], flb[zero]
         code[zero] = _OK
@@ -691,7 +756,7 @@ def min_preload_batch(
         drive_rule=drive_rule,
     )  # fmt: skip
     return PreloadBatch(
-        preload, ~bad, drives, q, fl, rule_used, fg, ff, np.broadcast_to(ph.step_height, (n,)),
+        preload, ~bad, drives, q, fl, rule_used, fg, ff, ph.step_height,
         a, tuple(errors),
     )  # fmt: skip
 

@@ -21,6 +21,7 @@ Units: SI (m, N, N*m, rad).
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 from enum import StrEnum
 
@@ -130,8 +131,8 @@ def grip_rows(N: np.ndarray, T: np.ndarray, j: int, friction, face_friction, cA:
         (a unilateral contact).
     """
     n, _, m = N.shape
-    fg = np.broadcast_to(np.asarray(friction, dtype=float), (n,))[:, None, None]
-    ff = np.broadcast_to(np.asarray(face_friction, dtype=float), (n,))[:, None]
+    fg = np.asarray(friction, dtype=float).reshape(-1, 1, 1)  # one value or one per row
+    ff = np.asarray(face_friction, dtype=float).reshape(-1, 1)
     limit = fg * N
     limit[:, j, :] = ff * N[:, j, :]
     for i in range(3):
@@ -286,7 +287,7 @@ class Phase:
         Mk = self.spring_moment if spring_moment is None else np.asarray(spring_moment, float)
         q = self.q0 + self.J[:, :, 0] * Mk[..., None]  # (n, 4)
         q = q + (self.J[:, :, 1:] @ F[:, :, None])[:, :, 0]  # broadcast over rows
-        T = np.broadcast_to(F, (q.shape[0], 3)).copy()
+        T = F if F.shape[0] == q.shape[0] else np.repeat(F, q.shape[0], axis=0)
         T[:, self.j] = q[:, 3]
         return q[:, :3], T
 
@@ -304,8 +305,8 @@ def _phase(rover, wheel, H, M0, direction: Direction, mass_model, weight) -> Pha
     j = check_wheel(wheel)
     wl = loads(rover, mass_model, weight)
     n = max(H.size, M0.size)
-    H = np.ascontiguousarray(np.broadcast_to(H, (n,)))
-    M0 = np.ascontiguousarray(np.broadcast_to(M0, (n,)))
+    H = H if H.size == n else np.full(n, H[0])
+    M0 = M0 if M0.size == n else np.full(n, M0[0])
     shared = {
         "geom": np.array(rover.geometry),
         "loads": np.array(wl),
@@ -384,6 +385,10 @@ def step_phase(
     check_wheel(wheel)
     d = Direction.of(direction)
     asm.check_mass_model(mass_model)
+    Hv = rover.r if step_height is None else step_height
+    Mv = rover.spring_preload if preload is None else preload
+    if type(Hv) is float and type(Mv) is float and Hv > 0 and math.isfinite(Hv + Mv):
+        return _phase_row(rover, wheel, Hv, Mv, d, mass_model, weight)  # one row, checked
     H = column("step_height", rover.r if step_height is None else step_height, "m", True)
     M0 = column("preload", rover.spring_preload if preload is None else preload, "N*m")
     if H.size != M0.size and 1 not in (H.size, M0.size):

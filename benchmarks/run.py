@@ -39,7 +39,7 @@ ROOT = HERE.parent
 sys.path.insert(0, str(ROOT))
 
 import rbtools as rb  # noqa: E402
-from rbtools import _generated as g  # noqa: E402
+from rbtools._generated import CFLAGS, backend_info, compile_c, set_backend  # noqa: E402
 
 
 def timed(fn, repeat: int, number: int = 1) -> dict:
@@ -93,10 +93,11 @@ def contacts(n: int, seed: int = 0):
 
 
 def shared(rover):
+    from rbtools.spring import psi0
     from rbtools.statics import loads
 
     W_b, W_w, e = loads(rover, "wheels")
-    return rover.geometry, (W_b, W_w, e), rb.psi0(rover)
+    return rover.geometry, (W_b, W_w, e), psi0(rover)
 
 
 # -- baselines -------------------------------------------------------------------------------
@@ -234,7 +235,7 @@ def bench_batch(n: int, repeat: int, n_fsolve: int) -> dict:
     saved = os.environ.get("RBTOOLS_THREADS")
     for be in ("c", "serialized"):
         try:
-            g.set_backend(be)
+            set_backend(be)
         except RuntimeError as exc:
             print(f"  backend {be} unavailable: {exc}")
             continue
@@ -259,7 +260,7 @@ def bench_batch(n: int, repeat: int, n_fsolve: int) -> dict:
         os.environ.pop("RBTOOLS_THREADS", None)
     else:
         os.environ["RBTOOLS_THREADS"] = saved
-    g.set_backend(None)
+    set_backend(None)
     record("numpy hand-vectorised", lambda: numpy_closed_forms(ROVER, H, A), n,
            check=numpy_closed_forms(ROVER, H, A), note="1 thread (numpy ufuncs)")  # fmt: skip
     run, build = lambdified(ROVER)
@@ -285,13 +286,13 @@ def bench_scalar(repeat: int) -> dict:
 
     for be in ("c", "serialized"):
         try:
-            g.set_backend(be)
+            set_backend(be)
         except RuntimeError:
             continue
         h, a = (0.0, 0.01, 0.0), (0.0, 0.1, 0.0)
         lat(f"solve_pose [{be}]", lambda h=h, a=a: rb.solve_pose(r, h, a), 20000)
         lat(f"static_reactions [{be}]", lambda: rb.static_reactions(r, pose), 20000)
-    g.set_backend(None)
+    set_backend(None)
     if hasattr(rb, "against_step"):
         lat("against_step", lambda: rb.against_step(r, "A", (0.0, 1.0, 1.0), 0.6), 2000)
     if hasattr(rb, "min_preload"):
@@ -370,6 +371,51 @@ def bench_grid(repeat: int) -> dict | None:
     return out
 
 
+def bench_engine(repeat: int, n: int = 100_000) -> dict:
+    """Issue 9: the step-phase engine over ``n`` distinct rows (step height and friction
+    drawn at random, no broadcast), ``min_preload_batch`` against ``against_step_batch``
+    on the same rows, and scalar ``min_preload`` at a step height it has not seen
+    against the cached call."""
+    from rbtools.optimise import min_preload_batch
+
+    rng = np.random.default_rng(9)
+    r = rb.Rover.paper()
+    H = rng.uniform(0.005, 0.09, n)
+    f = rng.uniform(0.3, 1.0, n)
+    out = {"rows": n}
+
+    def rec(name, fn):
+        fn()
+        t = timed(fn, repeat)
+        out[name] = {"best_s": t["best"], "median_s": t["median"]}
+        print(f"  {name:<44} {t['best']:9.3f} s (median {t['median']:.3f})")
+
+    rec("against_step_batch", lambda: rb.against_step_batch(
+        r, "A", (0.0, 1.0, 1.0), f, "body", H, on_invalid="mask"))  # fmt: skip
+    for rule in ("grip_limit", "best"):
+        rec(f"min_preload_batch [{rule}]", lambda rule=rule: min_preload_batch(
+            r, f, step_height=H, mass_model="body", drive_rule=rule, on_invalid="mask"))  # fmt: skip
+    base = out["against_step_batch"]["best_s"]
+    for rule in ("grip_limit", "best"):
+        out[f"min_preload_batch [{rule}]"]["vs_against_step"] = (
+            out[f"min_preload_batch [{rule}]"]["best_s"] / base
+        )
+    # scalar: the same height every call (cached step phase) against a new height each call
+    number = 3000
+    fresh = iter(rng.uniform(0.034, 0.09, number * (repeat + 1)))
+    cached = timed(lambda: rb.min_preload(r, 0.6, mass_model="body"), repeat, number)
+    unseen = timed(
+        lambda: rb.min_preload(r, 0.6, mass_model="body", step_height=float(next(fresh))),
+        repeat, number,
+    )  # fmt: skip
+    out["scalar_cached_us"] = cached["best"] * 1e6
+    out["scalar_unseen_us"] = unseen["best"] * 1e6
+    out["scalar_ratio"] = unseen["best"] / cached["best"]
+    print(f"  scalar min_preload cached {cached['best'] * 1e6:.1f} us, unseen height "
+          f"{unseen['best'] * 1e6:.1f} us ({out['scalar_ratio']:.2f}x)")  # fmt: skip
+    return out
+
+
 def bench_derive_and_import(repeat: int) -> dict:
     py = sys.executable
     ts = []
@@ -387,7 +433,7 @@ def bench_derive_and_import(repeat: int) -> dict:
         for i in range(max(1, repeat // 2)):
             cache = Path(d) / f"cache{i}"
             t = time.perf_counter()
-            g.compile_c(cache=cache)
+            compile_c(cache=cache)
             cts.append(time.perf_counter() - t)
     code = "import time; t = time.perf_counter(); import rbtools; print(time.perf_counter() - t)"
     its = []
@@ -502,6 +548,29 @@ def readme(res: dict) -> str:
             f"{a['best_s']:.3f} s best ({a['median_s']:.3f} s median); feasible fraction "
             f"{a['feasible_fraction']:.3f}.",
         ]
+    e = res.get("engine")
+    if e:
+        lines += [
+            "",
+            f"## Step-phase engine, {e['rows']:,} distinct rows (issue 9)",
+            "",
+            "Step heights uniform in [5, 90] mm and frictions in [0.3, 1.0], one per row (no "
+            "broadcast); paper rover, whole weight at D.",
+            "",
+            "| call | best (s) | (median) | vs against_step_batch |",
+            "|---|---:|---:|---:|",
+        ]
+        for k in ("against_step_batch", "min_preload_batch [grip_limit]",
+                  "min_preload_batch [best]"):  # fmt: skip
+            v = e[k]
+            ratio = f"{v['vs_against_step']:.1f}x" if "vs_against_step" in v else "1"
+            lines.append(f"| {k} | {v['best_s']:.3f} | ({v['median_s']:.3f}) | {ratio} |")
+        lines += [
+            "",
+            f"Scalar `min_preload`: {e['scalar_cached_us']:.1f} us at the cached step height, "
+            f"{e['scalar_unseen_us']:.1f} us at a height it has not seen "
+            f"({e['scalar_ratio']:.2f}x).",
+        ]
     d = res["derive_import"]
     lines += [
         "",
@@ -509,7 +578,7 @@ def readme(res: dict) -> str:
         "",
         f"- `make derive` export (SymPy -> CasADi -> files): {d['derive_export_s']['best']:.2f} s "
         f"best ({d['derive_export_s']['median']:.2f} s median)",
-        f"- compiling `generated/kernels.c` (gcc {' '.join(g.CFLAGS)}): "
+        f"- compiling `generated/kernels.c` (gcc {' '.join(CFLAGS)}): "
         f"{d['c_compile_s']['best']:.2f} s best",
         f"- `import rbtools`: {d['import_s']['best'] * 1e3:.0f} ms best "
         f"({d['import_s']['median'] * 1e3:.0f} ms median); imports sympy: "
@@ -534,6 +603,16 @@ def readme(res: dict) -> str:
     ]  # fmt: skip
     for name, ok in checks:
         lines.append(f"- {'met' if ok else 'NOT met'}: {name}")
+    if e:
+        lines += ["", "## Targets (issue 9)", ""]
+        r9 = e["min_preload_batch [grip_limit]"]["vs_against_step"]
+        for name, ok in (
+            (f"min_preload_batch <= 20x against_step_batch on the same rows ({r9:.1f}x)",
+             r9 <= 20),
+            (f"scalar min_preload at an unseen height <= 3x the cached call "
+             f"({e['scalar_ratio']:.2f}x)", e["scalar_ratio"] <= 3),
+        ):  # fmt: skip
+            lines.append(f"- {'met' if ok else 'NOT met'}: {name}")
     return "\n".join(lines) + "\n"
 
 
@@ -553,7 +632,7 @@ def main(argv=None) -> int:
         return 0
     if args.quick:
         args.rows, args.repeat, args.fsolve_rows, args.big_rows = 100_000, 3, 300, 0
-    info = rb.backend_info()
+    info = backend_info()
     res = {
         "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
         "machine": machine(),
@@ -579,6 +658,8 @@ def main(argv=None) -> int:
     res["scalar"] = bench_scalar(args.repeat)
     print("grid:")
     res["grid"] = bench_grid(args.repeat)
+    print("engine:")
+    res["engine"] = bench_engine(args.repeat, 10_000 if args.quick else 100_000)
     print("derive / import:")
     res["derive_import"] = bench_derive_and_import(args.repeat)
     text = readme(res)

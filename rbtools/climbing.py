@@ -372,6 +372,7 @@ class StepResponse:
     normal_per_moment : (3,) 1/m
         ``d normal_i / d M_k`` (N per N*m): the spring terms (Eq. 15 in phase A).
     pressed_per_moment : float, 1/m
+    assumptions : Assumptions
     """
 
     wheel: str
@@ -386,6 +387,7 @@ class StepResponse:
     pressed_per_drive: tuple[float, float, float]
     normal_per_moment: tuple[float, float, float]
     pressed_per_moment: float
+    assumptions: Assumptions
 
     def normal(self, drive) -> np.ndarray:
         """Normal forces (N) for drives ``drive`` (3,) or (n, 3): shape (3,) or (n, 3)."""
@@ -426,6 +428,7 @@ def step_response(
         pressed_per_drive=tuple(float(v) for v in G[3]),
         normal_per_moment=tuple(float(v) for v in J[:3, 0]),
         pressed_per_moment=float(J[3, 0]),
+        assumptions=_assumptions(ph, 0, None),
     )
 
 
@@ -642,6 +645,7 @@ class PhaseSweep:
     feasible_range : DriveRange or None, exact (:func:`feasible_range`, ``F >= 0``)
     spring_moment : float, N*m
     friction : Traction
+    assumptions : Assumptions
     """
 
     wheel: str
@@ -661,6 +665,7 @@ class PhaseSweep:
     feasible_range: DriveRange | None
     spring_moment: float
     friction: Traction
+    assumptions: Assumptions
 
     def bands(self) -> list[tuple[float, float, tuple[str, ...]]]:
         """The out-of-range bands over the swept values: ``(start, end, violated)`` for
@@ -744,4 +749,5 @@ def phase_sweep(
         feasible_range=rng,
         spring_moment=resp.spring_moment,
         friction=tr,
+        assumptions=_assumptions(ph, 0, tr),
     )

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -48,6 +48,9 @@ class TractionDistribution:
         ``|T_i| / N_i`` of that distribution (0 for an unloaded wheel).
     binding : tuple of str
         Wheels whose ratio equals the optimum.
+    assumptions : Assumptions or None
+        Those of :func:`traction_distribution` (None for a phase of :func:`min_friction`,
+        whose result carries them).
     """
 
     ratio: float
@@ -55,6 +58,7 @@ class TractionDistribution:
     tangential: tuple[float, float, float]
     ratios: tuple[float, float, float]
     binding: tuple[str, ...]
+    assumptions: Assumptions | None = None
 
 
 def _nullspace(M: np.ndarray, b: np.ndarray):
@@ -187,7 +191,12 @@ def traction_distribution(
     )
     w = np.ones(3)
     rho, x = _min_ratio(M, b, w)
-    return _distribution(rho, x, w)
+    used = Assumptions(
+        mass_model=mass_model, line=line, weight=rover.weight,
+        spring_preload=rover.spring_preload, spring_k=rover.spring_k,
+        spring_one_sided=rover.spring_one_sided, drive_rule="free (least friction)",
+    )  # fmt: skip
+    return replace(_distribution(rho, x, w), assumptions=used)
 
 
 # -- step phases ---------------------------------------------------------------------------

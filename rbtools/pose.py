@@ -131,7 +131,7 @@ def solve_pose(rover: Rover, h: Sequence[float], alpha: Sequence[float] = (0.0, 
         for w, a in zip(WHEELS, alpha):
             if abs(a) > math.pi / 2:
                 raise ValueError(f"alpha for wheel {w} must satisfy |alpha| <= pi/2 rad, got {a!r}")
-    out = scalar("pose")((*rover.geometry, *h, *alpha))
+    out = scalar("pose").call(geom=rover.geometry, h=h, alpha=alpha)
     s4, s5 = out[5], out[6]
     if not abs(s4) <= 1.0:
         dz = (h[0] + rover.r * math.cos(alpha[0])) - (h[1] + rover.r * math.cos(alpha[1]))

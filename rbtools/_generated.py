@@ -239,10 +239,14 @@ def _resolve() -> BackendInfo:
 def _self_check(lib: Path) -> None:
     """The compiled ``pose`` must reproduce the serialized one (a stale or foreign
     library would not)."""
-    args = ([0.0725, 0.0725, 0.12646, 0.05623, 0.033, 1.5708, 2.0944], [0, 0.01, 0.02], [0, 0, 0.1])
-    a = function("pose")(*args)
-    b = ca.external("pose", _importer(str(lib)))(*args)
-    for u, v in zip(a, b):
+    args = {
+        "geom": [0.0725, 0.0725, 0.12646, 0.05623, 0.033, 1.5708, 2.0944],
+        "h": [0, 0.01, 0.02],
+        "alpha": [0, 0, 0.1],
+    }
+    a = function("pose")(**args)
+    b = ca.external("pose", _importer(str(lib)))(**args)
+    for u, v in zip(a.values(), (b[k] for k in a)):
         if not np.allclose(np.asarray(u), np.asarray(v), rtol=1e-13, atol=1e-15):
             raise GeneratedArtifactError(
                 f"{lib} disagrees with generated/pose.casadi: delete it and run `make derive`"

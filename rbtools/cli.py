@@ -24,6 +24,7 @@ from rbtools.assumptions import Assumptions
 from rbtools.geometry import h_max
 from rbtools.optimise import DRIVE_RULES, optimise_preload
 from rbtools.phase import Direction
+from rbtools.pose import Pose
 from rbtools.rover_file import PAPER_ROVER_FILE, Friction, load_rover_file
 from rbtools.statics import reactions_on_slope, slope_limits
 
@@ -483,7 +484,7 @@ def _static_friction(args, friction: Friction | None) -> float:
     return friction.static
 
 
-def _pose(args, rover: rb.Rover) -> rb.Pose:
+def _pose(args, rover: rb.Rover) -> Pose:
     if args.slope_deg is not None:
         if args.h_mm is not None or args.alpha_deg is not None:
             raise UserError("--slope-deg cannot be combined with --h-mm or --alpha-deg")
@@ -551,7 +552,7 @@ def _progress(args, total: int, label: str):
     return Progress(total, label, enabled=not getattr(args, "quiet", False))
 
 
-def _pose_dict(pose: rb.Pose) -> dict:
+def _pose_dict(pose: Pose) -> dict:
     d = {f"{k}_deg": v for k, v in pose.degrees().items()}
     for name in "ABCDE":
         x, z = getattr(pose, name)
@@ -1020,10 +1021,6 @@ def cmd_optimise(args) -> int:
     return 0
 
 
-#: the dynamics' names of the directions of travel
-_SIM_DIRECTION = {"bogie_forward": "bogie", "rocker_forward": "rocker"}
-
-
 def cmd_simulate(args) -> int:
     rover, friction = load_rover(args)
     if args.friction is not None:
@@ -1044,7 +1041,7 @@ def cmd_simulate(args) -> int:
                 start=args.start,
                 friction=fr,
                 duration=args.duration_s,
-                direction=_SIM_DIRECTION[args.direction],
+                direction=args.direction,
                 progress=lambda t, T, **_: prog.set(
                     round(1000 * t / T) if T else 0, f"t = {t:.2f} s"
                 ),

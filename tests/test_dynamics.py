@@ -267,7 +267,7 @@ def test_front_climb_depends_on_friction():
     assert abs(stuck.x[-1]) < 0.05 * rv.r
 
 
-@pytest.mark.parametrize("direction", ["bogie", "rocker"])
+@pytest.mark.parametrize("direction", ["bogie_forward", "rocker_forward"])
 @pytest.mark.parametrize("start", ["front", "middle", "rear"])
 def test_start_pose_puts_the_leading_wheel_at_the_face(start, direction):
     from rbtools.dynamics.simulate import _START_POSES, start_pose
@@ -276,7 +276,7 @@ def test_start_pose_puts_the_leading_wheel_at_the_face(start, direction):
     pose, terrain, x_face = start_pose(rv, start, direction, FAST)
     units, lead = _START_POSES[(direction, start)]
     centre = (pose.A, pose.B, pose.C)[lead]
-    s = 1.0 if direction == "bogie" else -1.0
+    s = 1.0 if direction == "bogie_forward" else -1.0
     assert s * (centre[0] - x_face) == pytest.approx(rv.r + FAST.gap, abs=1e-12)
     assert centre[1] == pytest.approx(rv.r, abs=1e-12)  # on the lower ground
     (box,) = terrain.boxes

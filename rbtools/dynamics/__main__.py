@@ -20,7 +20,7 @@ def simulate_cli_main(argv: list[str] | None = None) -> int:
 
     ap = argparse.ArgumentParser(prog="python -m rbtools.dynamics", description=__doc__)
     ap.add_argument("--start", choices=STARTS, default="front")
-    ap.add_argument("--direction", choices=DIRECTIONS, default="bogie")
+    ap.add_argument("--direction", choices=DIRECTIONS, default=DIRECTIONS[0])
     ap.add_argument("--friction", type=float, nargs=2, default=(0.55, 0.5),
                     metavar=("STATIC", "DYNAMIC"))  # fmt: skip
     ap.add_argument("--preload-Nmm", type=float, default=0.0, help="spring M_k0 (N*mm)")

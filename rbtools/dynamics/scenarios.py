@@ -36,7 +36,7 @@ class Scenario:
     rover: Rover
     start: str
     friction: tuple[float, float]
-    direction: str = "bogie"
+    direction: str = "bogie_forward"
 
 
 def min_preload_or_none(rover: Rover, friction: tuple[float, float]) -> float | None:
@@ -74,9 +74,10 @@ def scenarios(rover: Rover | None = None) -> list[Scenario]:
             )
         )
     out += [
-        Scenario("R1", "classic, rocker forward, front", classic, "front", F_LOW, "rocker"),
+        Scenario("R1", "classic, rocker forward, front", classic, "front", F_LOW,
+                 "rocker_forward"),
         Scenario("R4", "classic, rocker forward, higher friction", classic, "front", F_HIGH,
-                 "rocker"),
+                 "rocker_forward"),
     ]  # fmt: skip
     return out
 

@@ -9,9 +9,9 @@ configuration and returns the wheel normal forces, for the cross-check with
 
 Directions
 ----------
-``direction="bogie"`` (default): bogie forward, travel toward -x, wheel order of contact
-with the step A, B, C.  ``direction="rocker"``: rocker forward, travel toward +x, wheel C
-first.  ``start`` names the leading wheels' position: "front" (the first wheels of the
+``direction="bogie_forward"`` (default): travel toward -x, wheel order of contact with
+the step A, B, C.  ``direction="rocker_forward"``: travel toward +x, wheel C first
+(:class:`rbtools.phase.Direction`, as everywhere in rbtools).  ``start`` names the leading wheels' position: "front" (the first wheels of the
 travel direction against the step), "middle" (the middle wheels against it, the front
 ones on top), "rear" (the last wheels against it, the others on top).
 """
@@ -29,20 +29,22 @@ import numpy as np
 from rbtools.dynamics.mjcf import Box, Terrain, mjcf, spring_torque, wheel_names
 from rbtools.dynamics.motors import SpeedLoop, motor_step, reference_speed
 from rbtools.dynamics.params import DynamicsParams
+from rbtools.assumptions import DIRECTION
 from rbtools.geometry import Rover
+from rbtools.phase import Direction
 from rbtools.pose import Pose, Profile, flat_pose, pose_on_profile, solve_pose
 
 STARTS = ("front", "middle", "rear")
-DIRECTIONS = ("bogie", "rocker")
+DIRECTIONS = tuple(d.value for d in Direction)
 #: contact heights (h_A, h_B, h_C) in units of the step height for each start, and the
 #: index of the leading wheel (the one against the step)
 _START_POSES = {
-    ("bogie", "front"): ((0, 0, 0), 0),
-    ("bogie", "middle"): ((1, 0, 0), 1),
-    ("bogie", "rear"): ((1, 1, 0), 2),
-    ("rocker", "front"): ((0, 0, 0), 2),
-    ("rocker", "middle"): ((0, 0, 1), 1),
-    ("rocker", "rear"): ((0, 1, 1), 0),
+    ("bogie_forward", "front"): ((0, 0, 0), 0),
+    ("bogie_forward", "middle"): ((1, 0, 0), 1),
+    ("bogie_forward", "rear"): ((1, 1, 0), 2),
+    ("rocker_forward", "front"): ((0, 0, 0), 2),
+    ("rocker_forward", "middle"): ((0, 0, 1), 1),
+    ("rocker_forward", "rear"): ((0, 1, 1), 0),
 }
 
 
@@ -342,26 +344,25 @@ def _slip_speeds(h: _Handles, vel6: np.ndarray) -> np.ndarray:
     return out
 
 
-def _lead_index(direction: str, start: str) -> int:
-    return _START_POSES[(direction, start)][1]
+def _lead_index(direction: Direction, start: str) -> int:
+    return _START_POSES[(direction.value, start)][1]
 
 
 def start_pose(
-    rover: Rover, start: str = "front", direction: str = "bogie", params=None
+    rover: Rover, start: str = "front", direction: Direction | str = DIRECTION, params=None
 ) -> tuple[Pose, Terrain, float]:
     """The starting pose (placed in x), the terrain with the step, and the step face
     abscissa (m) for a scenario."""
     if start not in STARTS:
         raise ValueError(f"start must be one of {STARTS}, got {start!r}")
-    if direction not in DIRECTIONS:
-        raise ValueError(f"direction must be one of {DIRECTIONS}, got {direction!r}")
+    direction = Direction.of(direction)
     p = params or DynamicsParams()
     hs = rover.r if p.step_height is None else p.step_height
     if hs <= 0:
         raise ValueError(f"step_height must be > 0 for a step scenario, got {hs!r}")
-    units, lead = _START_POSES[(direction, start)]
+    units, lead = _START_POSES[(direction.value, start)]
     pose = solve_pose(rover, tuple(u * hs for u in units))
-    s = 1.0 if direction == "bogie" else -1.0  # the face lies at smaller x for bogie
+    s = direction.sign  # the face lies at smaller x with the bogie forward
     reach = rover.r if hs >= rover.r else math.sqrt(rover.r**2 - (rover.r - hs) ** 2)
     x_face = 0.0
     lead_x = (pose.A, pose.B, pose.C)[lead][0]
@@ -381,7 +382,7 @@ def simulate(
     friction: tuple[float, float] = (0.55, 0.5),
     duration: float | None = None,
     params: DynamicsParams | None = None,
-    direction: str = "bogie",
+    direction: Direction | str = DIRECTION,
     record_dt: float = 0.01,
     stop_when_climbed: bool = True,
     after_climb: float = 0.5,
@@ -404,7 +405,7 @@ def simulate(
         Simulated time (s); default: ``params.drive_delay``, the ramp time and the time
         to travel 5 r at full speed.
     params : DynamicsParams, optional
-    direction : "bogie" (bogie forward, default) or "rocker" (rocker forward)
+    direction : "bogie_forward" (default) or "rocker_forward"
     record_dt : sampling interval of the returned time series (s)
     stop_when_climbed : end ``after_climb`` s after the leading wheels are up
     progress : callable ``f(t, duration)``, True for a text bar on stderr, or None
@@ -428,13 +429,14 @@ def simulate(
         raise ValueError(f"duration must be > 0 (s), got {duration!r}")
     if not (record_dt > 0):
         raise ValueError(f"record_dt must be > 0 (s), got {record_dt!r}")
+    direction = Direction.of(direction)
     pose, terrain, x_face = start_pose(rover, start, direction, p)
     hs = terrain.boxes[0].height
     mu0 = {"static": mu_s, "dynamic": mu_d, "stribeck": mu_s}[p.friction_model]
     h = _build(rover, p, terrain, "full", mu0)
     m, d = h.model, h.data
     _set_pose(h, rover, pose, "full")
-    s = 1.0 if direction == "bogie" else -1.0
+    s = direction.sign
     lead = _lead_index(direction, start)
     lead_cols = [lead, lead + 3]
     omega_max = p.speed / rover.r
@@ -533,7 +535,7 @@ def simulate(
         vertical_forces=arr["fz"], torque=arr["tau"], current=arr["cur"],
         wheel_z=arr["wz"], psi=arr["psi"], spring_moment=arr["mk"],
         real_time_factor=float(d.time / wall) if wall > 0 else math.inf, wall_time=wall,
-        start=start, direction=direction, friction=(mu_s, mu_d),
+        start=start, direction=direction.value, friction=(mu_s, mu_d),
         spring_preload=rover.spring_preload, spring_k=rover.spring_k,
         timestep=p.timestep, max_sinkage=sink, slip=cl.slip,
         meta={"friction_model": p.friction_model, "step_height_m": hs},

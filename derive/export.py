@@ -168,6 +168,7 @@ STATUS_BITS = {
     "lift_C": 32,  # C lifts off (Z_C < 0)
     "not_on_top": 64,  # a wheel said to be on top is not past the edge (Eq. 20)
     "singular": 128,  # the pressed-wheel equilibrium has no unique solution
+    "no_flat_pose": 256,  # k != 0 but the flat pose (the spring's reference psi0) fails
 }
 
 
@@ -182,10 +183,15 @@ def _spring_moment(spring, dpsi) -> ca.SX:
     return f(spring, dpsi)
 
 
-def _psi0(geom) -> ca.SX:
-    """The rocker-bogie angle on flat ground, the spring's reference."""
+def _rotation(geom, k, psi) -> tuple[ca.SX, ca.SX]:
+    """``(psi - psi0, ok)``: the rotation from the flat pose that Eq. 14 multiplies by k,
+    and 0 where k != 0 but the flat pose does not exist (its psi0 is NaN).  With k = 0
+    the rotation is not needed and taken as 0 (a rover whose flat pose is unreachable
+    can still stand on other ground)."""
     pose, _ = build_pose()
-    return pose(geom, ca.DM.zeros(3), ca.DM.zeros(3))[1]
+    psi0 = pose(geom, ca.DM.zeros(3), ca.DM.zeros(3))[1]
+    rot = ca.if_else(k == 0, 0.0, psi - psi0)
+    return rot, ca.if_else(k == 0, 1.0, ca.if_else(ca.fabs(psi0) < math.inf, 1.0, 0.0))
 
 
 def _pose_status(s, alpha) -> ca.SX:
@@ -235,10 +241,12 @@ def build_reactions_rows(line: str):
     lam, loads = {"centre": 0.0, "contact": 1.0}[line], ca.SX.sym("loads", 3)
     spring = ca.SX.sym("spring", 3)  # (M_k0, k, one_sided)
     theta, psi, s, _pts, _lower = pose(geom, h, alpha)
-    Mk = _spring_moment(spring, psi - _psi0(geom))
+    rot, ok_flat = _rotation(geom, spring[1], psi)
+    Mk = _spring_moment(spring, rot)
     Z = vertical(geom, ca.vertcat(theta[0], theta[3]), alpha, lam, loads, Mk)
     b = STATUS_BITS
     status = _pose_status(s, alpha) + sum(b[f"lift_{w}"] * (Z[i] < 0) for i, w in enumerate("ABC"))
+    status = status + b["no_flat_pose"] * (1.0 - ok_flat)
     f = ca.Function(
         f"reactions_rows_{line}",
         [geom, h, alpha, loads, spring],
@@ -292,7 +300,8 @@ def build_step_phase(wheel: str, direction: str):
     H, M_k0 = ca.SX.sym("H"), ca.SX.sym("M_k0")
     h = ca.vertcat(*(H if w in top else 0.0 for w in "ABC"))
     theta, psi, s, pts, lower = pose(geom, h, ca.DM.zeros(3))
-    Mk = _spring_moment(ca.vertcat(M_k0, spring), psi - _psi0(geom))
+    rot, ok_flat = _rotation(geom, spring[0], psi)
+    Mk = _spring_moment(ca.vertcat(M_k0, spring), rot)
     syms = {K.r: geom[4], ST.H: H, ST.sign: ca.SX(float(sgn))}
     a_face = to_casadi(ST.face_angle(ST.H, ST.sign), syms)
     angles = ca.vertcat(*(a_face if i == j else 0.0 for i in range(3)))
@@ -322,6 +331,7 @@ def build_step_phase(wheel: str, direction: str):
         + bits["c_unreachable"] * _flag(ca.fabs(s[1]) <= 1.0)
         + bits["not_on_top"] * (1.0 - ok_top)
         + bits["singular"] * (1.0 - _finite(ca.vertcat(c, ca.vec(J))))
+        + bits["no_flat_pose"] * (1.0 - ok_flat)
     )
     name = f"step_phase_{wheel}_{direction}"
     names_in = ["geom", "loads", "spring", "H", "M_k0"]
@@ -344,7 +354,8 @@ def build_step_phase(wheel: str, direction: str):
         "outputs": {n: int(f.nnz_out(i)) for i, n in enumerate(outs)},
         "row_inputs": ["H", "M_k0"],
         "status_bits": {k: v for k, v in bits.items()
-                        if k in ("ab_unreachable", "c_unreachable", "not_on_top", "singular")},
+                        if k in ("ab_unreachable", "c_unreachable", "not_on_top", "singular",
+                                 "no_flat_pose")},
     }  # fmt: skip
     return f, meta
 

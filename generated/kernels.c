@@ -176,33 +176,33 @@ static const casadi_int casadi_s14[3] = {7, 128, 1};
 static const casadi_int casadi_s15[3] = {3, 128, 1};
 static const casadi_int casadi_s16[3] = {4, 128, 1};
 static const casadi_int casadi_s17[3] = {1, 128, 1};
-static const casadi_int casadi_s18[3] = {9, 1, 1};
-static const casadi_int casadi_s19[3] = {9, 4096, 1};
-static const casadi_int casadi_s20[3] = {9, 128, 1};
-static const casadi_int casadi_s21[3] = {13, 1, 1};
-static const casadi_int casadi_s22[3] = {13, 4096, 1};
-static const casadi_int casadi_s23[3] = {13, 128, 1};
-static const casadi_int casadi_s24[3] = {44, 1, 1};
+static const casadi_int casadi_s18[3] = {11, 1, 1};
+static const casadi_int casadi_s19[3] = {11, 4096, 1};
+static const casadi_int casadi_s20[3] = {11, 128, 1};
+static const casadi_int casadi_s21[3] = {15, 1, 1};
+static const casadi_int casadi_s22[3] = {15, 4096, 1};
+static const casadi_int casadi_s23[3] = {15, 128, 1};
+static const casadi_int casadi_s24[3] = {45, 1, 1};
 static const casadi_int casadi_s25[3] = {16, 1, 1};
-static const casadi_int casadi_s26[3] = {44, 4096, 1};
+static const casadi_int casadi_s26[3] = {45, 4096, 1};
 static const casadi_int casadi_s27[3] = {2, 4096, 1};
 static const casadi_int casadi_s28[3] = {16, 4096, 1};
 static const casadi_int casadi_s29[3] = {10, 4096, 1};
 static const casadi_int casadi_s30[3] = {24, 4096, 1};
-static const casadi_int casadi_s31[3] = {44, 128, 1};
+static const casadi_int casadi_s31[3] = {45, 128, 1};
 static const casadi_int casadi_s32[3] = {2, 128, 1};
 static const casadi_int casadi_s33[3] = {16, 128, 1};
 static const casadi_int casadi_s34[3] = {10, 128, 1};
 static const casadi_int casadi_s35[3] = {24, 128, 1};
-static const casadi_int casadi_s36[3] = {35, 1, 1};
-static const casadi_int casadi_s37[3] = {35, 4096, 1};
-static const casadi_int casadi_s38[3] = {35, 128, 1};
-static const casadi_int casadi_s39[3] = {51, 1, 1};
-static const casadi_int casadi_s40[3] = {51, 4096, 1};
-static const casadi_int casadi_s41[3] = {51, 128, 1};
-static const casadi_int casadi_s42[3] = {32, 1, 1};
-static const casadi_int casadi_s43[3] = {32, 4096, 1};
-static const casadi_int casadi_s44[3] = {32, 128, 1};
+static const casadi_int casadi_s36[3] = {37, 1, 1};
+static const casadi_int casadi_s37[3] = {37, 4096, 1};
+static const casadi_int casadi_s38[3] = {37, 128, 1};
+static const casadi_int casadi_s39[3] = {52, 1, 1};
+static const casadi_int casadi_s40[3] = {52, 4096, 1};
+static const casadi_int casadi_s41[3] = {52, 128, 1};
+static const casadi_int casadi_s42[3] = {34, 1, 1};
+static const casadi_int casadi_s43[3] = {34, 4096, 1};
+static const casadi_int casadi_s44[3] = {34, 128, 1};
 
 /* pose:(geom[7],h[3],alpha[3])->(theta[4],psi,s[2],points[10],theta_lower[2]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -3401,7 +3401,7 @@ CASADI_SYMBOL_EXPORT int pose_rows_consts_work_bytes(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-/* reactions_rows_centre:(c[9],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
+/* reactions_rows_centre:(c[11],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
 static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
@@ -3456,24 +3456,26 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a12=(a12-a03);
   a12=(a12-a00);
   if (res[1]!=0) res[1][0]=a12;
-  a03=arg[0]? arg[0][6] : 0;
+  a03=arg[0]? arg[0][7] : 0;
   a09=0.;
   a13=arg[5]? arg[5][0] : 0;
-  a14=arg[0]? arg[0][5] : 0;
-  a12=(a12-a14);
-  a14=arg[5]? arg[5][1] : 0;
-  a12=(a12*a14);
-  a13=(a13+a12);
-  a12=casadi_fmax(a09,a13);
-  a03=(a03?a12:0);
-  a12=arg[0]? arg[0][7] : 0;
-  a12=(a12?a13:0);
-  a03=(a03+a12);
+  a14=arg[0]? arg[0][6] : 0;
+  a15=arg[0]? arg[0][5] : 0;
+  a12=(a12-a15);
+  a15=arg[5]? arg[5][1] : 0;
+  a12=(a12*a15);
+  a14=(a14?a12:0);
+  a13=(a13+a14);
+  a14=casadi_fmax(a09,a13);
+  a03=(a03?a14:0);
+  a14=arg[0]? arg[0][8] : 0;
+  a14=(a14?a13:0);
+  a03=(a03+a14);
   if (res[2]!=0) res[2][0]=a03;
   a11=cos(a11);
-  a12=arg[1]? arg[1][3] : 0;
-  a13=(a11*a12);
-  a14=(a13*a03);
+  a14=arg[1]? arg[1][3] : 0;
+  a13=(a11*a14);
+  a12=(a13*a03);
   a15=arg[1]? arg[1][0] : 0;
   a16=cos(a00);
   a15=(a15*a16);
@@ -3493,10 +3495,10 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a18=(a18-a19);
   a19=(a17*a10);
   a18=(a18-a19);
-  a19=(a14+a18);
+  a19=(a12+a18);
   a05=(a16*a03);
   a19=(a19-a05);
-  a00=arg[0]? arg[0][8] : 0;
+  a00=arg[0]? arg[0][9] : 0;
   a20=(a00*a10);
   a19=(a19+a20);
   a20=(a10*a03);
@@ -3514,7 +3516,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a19=(a19/a20);
   if (res[3]!=0) res[3][0]=a19;
   a05=(a05+a18);
-  a05=(a05-a14);
+  a05=(a05-a12);
   a22=(a22*a21);
   a05=(a05+a22);
   a22=(a15*a00);
@@ -3524,12 +3526,12 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a05=(a05/a20);
   if (res[3]!=0) res[3][1]=a05;
   a21=(a11*a21);
-  a21=(a21*a12);
+  a21=(a21*a14);
   a00=(a00+a17);
   a00=(a00+a03);
   a21=(a21-a00);
   a11=(a11*a07);
-  a11=(a11*a12);
+  a11=(a11*a14);
   a21=(a21+a11);
   a13=(a13-a16);
   a21=(a21/a13);
@@ -3569,6 +3571,8 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a21=(a21<a09);
   a19=(a19*a21);
   a04=(a04+a19);
+  a01=(a01+a04);
+  a04=arg[0]? arg[0][10] : 0;
   a01=(a01+a04);
   if (res[4]!=0) res[4][0]=a01;
   return 0;
@@ -3663,7 +3667,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_work_bytes(casadi_int *sz_arg, ca
   return 0;
 }
 
-/* map4096_reactions_rows_centre:(c[9x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
+/* map4096_reactions_rows_centre:(c[11x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
 static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -3674,7 +3678,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
     if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=9;
+    if (arg1[0]) arg1[0]+=11;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=3;
@@ -3778,7 +3782,7 @@ CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_work_bytes(casadi_int *sz
   return 0;
 }
 
-/* map128_reactions_rows_centre:(c[9x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
+/* map128_reactions_rows_centre:(c[11x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
 static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -3789,7 +3793,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
     if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=9;
+    if (arg1[0]) arg1[0]+=11;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=3;
@@ -3893,7 +3897,7 @@ CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_work_bytes(casadi_int *sz_
   return 0;
 }
 
-/* reactions_rows_centre_consts:(geom[7],loads[3],spring[3])->(c[9]) */
+/* reactions_rows_centre_consts:(geom[7],loads[3],spring[3])->(c[11]) */
 static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[0]? arg[0][0] : 0;
@@ -3963,16 +3967,34 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a08=(a08-a01);
   a08=(a08-a06);
   if (res[0]!=0) res[0][5]=a08;
-  a08=0.;
-  a06=arg[2]? arg[2][2] : 0;
-  a08=(a08<a06);
-  if (res[0]!=0) res[0][6]=a08;
-  a08=(!a08);
-  if (res[0]!=0) res[0][7]=a08;
-  a08=arg[1]? arg[1][0] : 0;
-  a06=arg[1]? arg[1][2] : 0;
-  a08=(a08*a06);
-  if (res[0]!=0) res[0][8]=a08;
+  a06=arg[2]? arg[2][1] : 0;
+  a01=0.;
+  a04=(a06==a01);
+  a04=(!a04);
+  if (res[0]!=0) res[0][6]=a04;
+  a04=arg[2]? arg[2][2] : 0;
+  a04=(a01<a04);
+  if (res[0]!=0) res[0][7]=a04;
+  a04=(!a04);
+  if (res[0]!=0) res[0][8]=a04;
+  a04=arg[1]? arg[1][0] : 0;
+  a05=arg[1]? arg[1][2] : 0;
+  a04=(a04*a05);
+  if (res[0]!=0) res[0][9]=a04;
+  a04=256.;
+  a05=1.;
+  a06=(a06==a01);
+  a01=(a06?a05:0);
+  a06=(!a06);
+  a08=casadi_fabs(a08);
+  a03=casadi_inf;
+  a08=(a08<a03);
+  a08=(a08?a05:0);
+  a06=(a06?a08:0);
+  a01=(a01+a06);
+  a05=(a05-a01);
+  a04=(a04*a05);
+  if (res[0]!=0) res[0][10]=a04;
   return 0;
 }
 
@@ -4051,7 +4073,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_work_bytes(casadi_int *sz_
   return 0;
 }
 
-/* reactions_rows_contact:(c[13],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
+/* reactions_rows_contact:(c[15],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
 static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -4108,28 +4130,30 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a13=(a13-a07);
   a13=(a13-a00);
   if (res[1]!=0) res[1][0]=a13;
-  a07=arg[0]? arg[0][6] : 0;
+  a07=arg[0]? arg[0][7] : 0;
   a09=0.;
   a14=arg[5]? arg[5][0] : 0;
-  a15=arg[0]? arg[0][5] : 0;
-  a13=(a13-a15);
-  a15=arg[5]? arg[5][1] : 0;
-  a13=(a13*a15);
-  a14=(a14+a13);
-  a13=casadi_fmax(a09,a14);
-  a07=(a07?a13:0);
-  a13=arg[0]? arg[0][7] : 0;
-  a13=(a13?a14:0);
-  a07=(a07+a13);
+  a15=arg[0]? arg[0][6] : 0;
+  a16=arg[0]? arg[0][5] : 0;
+  a13=(a13-a16);
+  a16=arg[5]? arg[5][1] : 0;
+  a13=(a13*a16);
+  a15=(a15?a13:0);
+  a14=(a14+a15);
+  a15=casadi_fmax(a09,a14);
+  a07=(a07?a15:0);
+  a15=arg[0]? arg[0][8] : 0;
+  a15=(a15?a14:0);
+  a07=(a07+a15);
   if (res[2]!=0) res[2][0]=a07;
   a12=cos(a12);
-  a13=arg[1]? arg[1][3] : 0;
-  a14=(a12*a13);
-  a15=(a14*a07);
+  a15=arg[1]? arg[1][3] : 0;
+  a14=(a12*a15);
+  a13=(a14*a07);
   a16=sin(a02);
   a17=(a03*a16);
   a18=(a17*a07);
-  a19=(a15+a18);
+  a19=(a13+a18);
   a20=arg[1]? arg[1][0] : 0;
   a21=cos(a00);
   a20=(a20*a21);
@@ -4167,10 +4191,10 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a31=(a29*a30);
   a32=(a31*a28);
   a19=(a19+a32);
-  a32=arg[0]? arg[0][8] : 0;
+  a32=arg[0]? arg[0][9] : 0;
   a33=(a32*a10);
   a19=(a19+a33);
-  a33=arg[0]? arg[0][9] : 0;
+  a33=arg[0]? arg[0][10] : 0;
   a34=(a29*a33);
   a35=(a34*a22);
   a19=(a19+a35);
@@ -4179,16 +4203,16 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a35=(a03*a07);
   a36=(a29*a35);
   a19=(a19-a36);
-  a36=arg[0]? arg[0][10] : 0;
+  a36=arg[0]? arg[0][11] : 0;
   a37=(a29*a36);
   a19=(a19-a37);
   a37=(a21*a10);
   a38=(a37*a28);
   a19=(a19-a38);
-  a38=arg[0]? arg[0][11] : 0;
+  a38=arg[0]? arg[0][12] : 0;
   a16=(a16*a38);
   a38=(a29*a16);
-  a39=arg[0]? arg[0][12] : 0;
+  a39=arg[0]? arg[0][13] : 0;
   a40=(a38*a39);
   a19=(a19-a40);
   a40=(a38*a28);
@@ -4219,7 +4243,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[3]!=0) res[3][0]=a19;
   a05=(a05+a27);
   a05=(a05+a23);
-  a05=(a05-a15);
+  a05=(a05-a13);
   a05=(a05-a18);
   a18=-2.;
   a18=(a18*a25);
@@ -4250,12 +4274,12 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a05=(a05/a26);
   if (res[3]!=0) res[3][1]=a05;
   a28=(a12*a28);
-  a28=(a28*a13);
+  a28=(a28*a15);
   a32=(a32+a22);
   a32=(a32+a07);
   a28=(a28-a32);
   a12=(a12*a11);
-  a12=(a12*a13);
+  a12=(a12*a15);
   a28=(a28+a12);
   a14=(a14+a17);
   a14=(a14-a21);
@@ -4296,6 +4320,8 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a28=(a28<a09);
   a19=(a19*a28);
   a04=(a04+a19);
+  a01=(a01+a04);
+  a04=arg[0]? arg[0][14] : 0;
   a01=(a01+a04);
   if (res[4]!=0) res[4][0]=a01;
   return 0;
@@ -4390,7 +4416,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_work_bytes(casadi_int *sz_arg, c
   return 0;
 }
 
-/* map4096_reactions_rows_contact:(c[13x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
+/* map4096_reactions_rows_contact:(c[15x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
 static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -4401,7 +4427,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
     if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=13;
+    if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=3;
@@ -4505,7 +4531,7 @@ CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_work_bytes(casadi_int *s
   return 0;
 }
 
-/* map128_reactions_rows_contact:(c[13x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
+/* map128_reactions_rows_contact:(c[15x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
 static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -4516,7 +4542,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
     if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=13;
+    if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=3;
@@ -4620,7 +4646,7 @@ CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_work_bytes(casadi_int *sz
   return 0;
 }
 
-/* reactions_rows_contact_consts:(geom[7],loads[3],spring[3])->(c[13]) */
+/* reactions_rows_contact_consts:(geom[7],loads[3],spring[3])->(c[15]) */
 static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[0]? arg[0][0] : 0;
@@ -4690,27 +4716,45 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a08=(a08-a01);
   a08=(a08-a06);
   if (res[0]!=0) res[0][5]=a08;
-  a08=0.;
-  a06=arg[2]? arg[2][2] : 0;
-  a08=(a08<a06);
-  if (res[0]!=0) res[0][6]=a08;
-  a08=(!a08);
-  if (res[0]!=0) res[0][7]=a08;
-  a08=arg[1]? arg[1][0] : 0;
-  a06=arg[1]? arg[1][2] : 0;
-  a08=(a08*a06);
-  if (res[0]!=0) res[0][8]=a08;
-  a06=arg[0]? arg[0][4] : 0;
-  a01=(2.*a06);
-  if (res[0]!=0) res[0][9]=a01;
-  a08=(a08*a06);
-  if (res[0]!=0) res[0][10]=a08;
-  a06=casadi_sq(a06);
-  if (res[0]!=0) res[0][11]=a06;
-  a06=3.;
-  a08=arg[1]? arg[1][1] : 0;
-  a06=(a06*a08);
-  if (res[0]!=0) res[0][12]=a06;
+  a06=arg[2]? arg[2][1] : 0;
+  a01=0.;
+  a04=(a06==a01);
+  a04=(!a04);
+  if (res[0]!=0) res[0][6]=a04;
+  a04=arg[2]? arg[2][2] : 0;
+  a04=(a01<a04);
+  if (res[0]!=0) res[0][7]=a04;
+  a04=(!a04);
+  if (res[0]!=0) res[0][8]=a04;
+  a04=arg[1]? arg[1][0] : 0;
+  a05=arg[1]? arg[1][2] : 0;
+  a04=(a04*a05);
+  if (res[0]!=0) res[0][9]=a04;
+  a05=arg[0]? arg[0][4] : 0;
+  a03=(2.*a05);
+  if (res[0]!=0) res[0][10]=a03;
+  a04=(a04*a05);
+  if (res[0]!=0) res[0][11]=a04;
+  a05=casadi_sq(a05);
+  if (res[0]!=0) res[0][12]=a05;
+  a05=3.;
+  a04=arg[1]? arg[1][1] : 0;
+  a05=(a05*a04);
+  if (res[0]!=0) res[0][13]=a05;
+  a05=256.;
+  a04=1.;
+  a06=(a06==a01);
+  a01=(a06?a04:0);
+  a06=(!a06);
+  a08=casadi_fabs(a08);
+  a03=casadi_inf;
+  a08=(a08<a03);
+  a08=(a08?a04:0);
+  a06=(a06?a08:0);
+  a01=(a01+a06);
+  a04=(a04-a01);
+  a05=(a05*a04);
+  if (res[0]!=0) res[0][14]=a05;
   return 0;
 }
 
@@ -4789,7 +4833,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_work_bytes(casadi_int *sz
   return 0;
 }
 
-/* step_phase_A_bogie_forward:(c[44],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
+/* step_phase_A_bogie_forward:(c[45],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
 static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -5158,6 +5202,8 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a04=(a04-a11);
   a21=(a21*a04);
   a39=(a39+a21);
+  a21=arg[0]? arg[0][44] : 0;
+  a39=(a39+a21);
   if (res[10]!=0) res[10][0]=a39;
   return 0;
 }
@@ -5263,7 +5309,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_work_bytes(casadi_int *sz_ar
   return 0;
 }
 
-/* map4096_step_phase_A_bogie_forward:(c[44x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
+/* map4096_step_phase_A_bogie_forward:(c[45x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
 static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -5274,7 +5320,7 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
     if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=44;
+    if (arg1[0]) arg1[0]+=45;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -5396,7 +5442,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_work_bytes(casadi_in
   return 0;
 }
 
-/* map128_step_phase_A_bogie_forward:(c[44x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
+/* map128_step_phase_A_bogie_forward:(c[45x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
 static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -5407,7 +5453,7 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
     if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=44;
+    if (arg1[0]) arg1[0]+=45;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -5529,11 +5575,11 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_work_bytes(casadi_int
   return 0;
 }
 
-/* step_phase_A_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[44]) */
+/* step_phase_A_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[45]) */
 static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
-  casadi_real a24, a25, a26, a27, a28, a29, a30, a31;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
   a00=arg[0]? arg[0][1] : 0;
   a01=arg[0]? arg[0][5] : 0;
   a02=sin(a01);
@@ -5623,61 +5669,64 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a17=(a06*a17);
   a04=(a04-a17);
   if (res[0]!=0) res[0][12]=a04;
-  a04=(a07+a15);
-  a17=asin(a11);
-  a05=(a17-a09);
-  a04=(a04-a05);
-  a04=(a04-a02);
+  a04=arg[2]? arg[2][0] : 0;
+  a17=0.;
+  a05=(a04==a17);
+  a05=(!a05);
+  a25=(a07+a15);
+  a26=asin(a11);
+  a27=(a26-a09);
+  a25=(a25-a27);
+  a25=(a25-a02);
   a15=(a07+a15);
-  a25=sin(a01);
-  a25=(a25*a00);
-  a25=(-a25);
-  a26=cos(a01);
-  a26=(a00*a26);
-  a26=(a03-a26);
-  a25=atan2(a25,a26);
-  a26=(a25-a01);
-  a26=sin(a26);
-  a26=(a00*a26);
-  a27=cos(a07);
-  a27=(a06*a27);
-  a27=(a10-a27);
-  a28=casadi_sq(a27);
-  a29=sin(a07);
-  a30=casadi_sq(a29);
-  a31=casadi_sq(a06);
-  a30=(a30*a31);
-  a28=(a28+a30);
-  a28=sqrt(a28);
-  a26=(a26/a28);
-  a26=asin(a26);
-  a29=(a29*a06);
-  a29=atan2(a29,a27);
-  a26=(a26-a29);
-  a15=(a15-a26);
-  a15=(a15-a25);
-  a15=(a04-a15);
-  a25=arg[2]? arg[2][0] : 0;
-  a15=(a15*a25);
-  if (res[0]!=0) res[0][13]=a15;
-  a15=0.;
-  a25=arg[2]? arg[2][1] : 0;
-  a15=(a15<a25);
-  if (res[0]!=0) res[0][14]=a15;
-  a15=(!a15);
-  if (res[0]!=0) res[0][15]=a15;
+  a28=sin(a01);
+  a28=(a28*a00);
+  a28=(-a28);
+  a29=cos(a01);
+  a29=(a00*a29);
+  a29=(a03-a29);
+  a28=atan2(a28,a29);
+  a29=(a28-a01);
+  a29=sin(a29);
+  a29=(a00*a29);
+  a30=cos(a07);
+  a30=(a06*a30);
+  a30=(a10-a30);
+  a31=casadi_sq(a30);
+  a32=sin(a07);
+  a33=casadi_sq(a32);
+  a34=casadi_sq(a06);
+  a33=(a33*a34);
+  a31=(a31+a33);
+  a31=sqrt(a31);
+  a29=(a29/a31);
+  a29=asin(a29);
+  a32=(a32*a06);
+  a32=atan2(a32,a30);
+  a29=(a29-a32);
+  a15=(a15-a29);
+  a15=(a15-a28);
+  a28=(a25-a15);
+  a28=(a28*a04);
+  a05=(a05?a28:0);
+  if (res[0]!=0) res[0][13]=a05;
+  a05=arg[2]? arg[2][1] : 0;
+  a05=(a17<a05);
+  if (res[0]!=0) res[0][14]=a05;
+  a05=(!a05);
+  if (res[0]!=0) res[0][15]=a05;
   if (res[0]!=0) res[0][16]=a23;
-  a15=(-a12);
-  if (res[0]!=0) res[0][17]=a15;
-  a15=(-a14);
-  if (res[0]!=0) res[0][18]=a15;
+  a05=(-a12);
+  if (res[0]!=0) res[0][17]=a05;
+  a05=(-a14);
+  if (res[0]!=0) res[0][18]=a05;
   if (res[0]!=0) res[0][19]=a22;
-  if (res[0]!=0) res[0][20]=a04;
-  a04=cos(a02);
-  a04=(a03*a04);
+  if (res[0]!=0) res[0][20]=a25;
+  a25=cos(a02);
+  a25=(a03*a25);
   a12=cos(a12);
   a12=(a00*a12);
-  a12=(a04-a12);
+  a12=(a25-a12);
   if (res[0]!=0) res[0][21]=a12;
   a12=sin(a02);
   a12=(a03*a12);
@@ -5685,24 +5734,24 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a13=(a13+a12);
   if (res[0]!=0) res[0][22]=a13;
   a09=(a09+a07);
-  a17=(a09-a17);
-  a07=cos(a17);
+  a26=(a09-a26);
+  a07=cos(a26);
   a07=(a06*a07);
-  a07=(a04-a07);
-  a13=cos(a05);
+  a07=(a25-a07);
+  a13=cos(a27);
   a13=(a10*a13);
   a13=(a07+a13);
   if (res[0]!=0) res[0][23]=a13;
-  a17=sin(a17);
-  a17=(a06*a17);
-  a17=(a12+a17);
-  a05=sin(a05);
-  a05=(a10*a05);
-  a05=(a17+a05);
-  if (res[0]!=0) res[0][24]=a05;
+  a26=sin(a26);
+  a26=(a06*a26);
+  a26=(a12+a26);
+  a27=sin(a27);
+  a27=(a10*a27);
+  a27=(a26+a27);
+  if (res[0]!=0) res[0][24]=a27;
   if (res[0]!=0) res[0][25]=a07;
-  if (res[0]!=0) res[0][26]=a17;
-  if (res[0]!=0) res[0][27]=a04;
+  if (res[0]!=0) res[0][26]=a26;
+  if (res[0]!=0) res[0][27]=a25;
   if (res[0]!=0) res[0][28]=a12;
   a12=3.1415926535897931e+00;
   a12=(a12-a02);
@@ -5760,9 +5809,22 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a16=1.;
   a11=(a11<=a16);
   a11=(!a11);
-  a16=2.;
-  a11=(a11?a16:0);
+  a06=2.;
+  a11=(a11?a06:0);
   if (res[0]!=0) res[0][43]=a11;
+  a11=256.;
+  a04=(a04==a17);
+  a17=(a04?a16:0);
+  a04=(!a04);
+  a15=casadi_fabs(a15);
+  a06=casadi_inf;
+  a15=(a15<a06);
+  a15=(a15?a16:0);
+  a04=(a04?a15:0);
+  a17=(a17+a04);
+  a16=(a16-a17);
+  a11=(a11*a16);
+  if (res[0]!=0) res[0][44]=a11;
   return 0;
 }
 
@@ -5841,7 +5903,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts_work_bytes(casadi_int
   return 0;
 }
 
-/* step_phase_B_bogie_forward:(c[13],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
+/* step_phase_B_bogie_forward:(c[15],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
 static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -6124,22 +6186,24 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a39=(a39+a51);
   a39=(a39/a45);
   if (res[1]!=0) res[1][15]=a39;
-  a45=arg[0]? arg[0][8] : 0;
+  a45=arg[0]? arg[0][9] : 0;
   a51=arg[5]? arg[5][0] : 0;
-  a40=arg[0]? arg[0][6] : 0;
+  a40=arg[0]? arg[0][8] : 0;
+  a38=arg[0]? arg[0][6] : 0;
   a18=(a21-a18);
-  a40=(a40-a18);
-  a40=(a40-a04);
-  a38=arg[0]? arg[0][7] : 0;
-  a38=(a40-a38);
-  a37=arg[3]? arg[3][0] : 0;
-  a38=(a38*a37);
-  a51=(a51+a38);
-  a38=casadi_fmax(a26,a51);
-  a45=(a45?a38:0);
-  a38=arg[0]? arg[0][9] : 0;
-  a38=(a38?a51:0);
-  a45=(a45+a38);
+  a38=(a38-a18);
+  a38=(a38-a04);
+  a37=arg[0]? arg[0][7] : 0;
+  a37=(a38-a37);
+  a46=arg[3]? arg[3][0] : 0;
+  a37=(a37*a46);
+  a40=(a40?a37:0);
+  a51=(a51+a40);
+  a40=casadi_fmax(a26,a51);
+  a45=(a45?a40:0);
+  a40=arg[0]? arg[0][10] : 0;
+  a40=(a40?a51:0);
+  a45=(a45+a40);
   if (res[2]!=0) res[2][0]=a45;
   if (res[3]!=0) res[3][0]=a15;
   if (res[4]!=0) res[4][0]=a34;
@@ -6147,7 +6211,7 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[4]!=0) res[4][1]=a34;
   if (res[4]!=0) res[4][2]=a22;
   if (res[4]!=0) res[4][3]=a30;
-  if (res[5]!=0) res[5][0]=a40;
+  if (res[5]!=0) res[5][0]=a38;
   if (res[6]!=0) res[6][0]=a26;
   a01=(a01+a12);
   if (res[6]!=0) res[6][1]=a01;
@@ -6161,15 +6225,15 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a01=(a01-a08);
   a19=(a19+a01);
   if (res[6]!=0) res[6][3]=a19;
-  a19=arg[0]? arg[0][10] : 0;
+  a19=arg[0]? arg[0][11] : 0;
   a08=(a19-a21);
   a04=cos(a08);
   a04=(a29*a04);
   a04=(a05-a04);
-  a40=cos(a18);
-  a40=(a17*a40);
-  a40=(a04+a40);
-  if (res[6]!=0) res[6][4]=a40;
+  a38=cos(a18);
+  a38=(a17*a38);
+  a38=(a04+a38);
+  if (res[6]!=0) res[6][4]=a38;
   a08=sin(a08);
   a08=(a29*a08);
   a08=(a01+a08);
@@ -6235,7 +6299,7 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a48=(-a48);
   if (res[8]!=0) res[8][23]=a48;
   if (res[9]!=0) res[9][0]=a26;
-  a48=arg[0]? arg[0][11] : 0;
+  a48=arg[0]? arg[0][12] : 0;
   if (res[9]!=0) res[9][1]=a48;
   a13=(a13*a06);
   a13=(a45-a13);
@@ -6244,7 +6308,7 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[9]!=0) res[9][2]=a13;
   a31=(a31*a35);
   a31=(a31*a29);
-  a29=arg[0]? arg[0][12] : 0;
+  a29=arg[0]? arg[0][13] : 0;
   a45=(a45+a29);
   a23=(a23-a10);
   a06=(a06*a23);
@@ -6319,6 +6383,8 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a39=(a39?a41:0);
   a21=(a21-a39);
   a20=(a20*a21);
+  a02=(a02+a20);
+  a20=arg[0]? arg[0][14] : 0;
   a02=(a02+a20);
   if (res[10]!=0) res[10][0]=a02;
   return 0;
@@ -6425,7 +6491,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_work_bytes(casadi_int *sz_ar
   return 0;
 }
 
-/* map4096_step_phase_B_bogie_forward:(c[13x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
+/* map4096_step_phase_B_bogie_forward:(c[15x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
 static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -6436,7 +6502,7 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
     if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=13;
+    if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -6558,7 +6624,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_work_bytes(casadi_in
   return 0;
 }
 
-/* map128_step_phase_B_bogie_forward:(c[13x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
+/* map128_step_phase_B_bogie_forward:(c[15x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
 static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -6569,7 +6635,7 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
     if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=13;
+    if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -6691,7 +6757,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_work_bytes(casadi_int
   return 0;
 }
 
-/* step_phase_B_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[13]) */
+/* step_phase_B_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[15]) */
 static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
@@ -6771,19 +6837,37 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a11=(a11-a01);
   a11=(a11-a12);
   if (res[0]!=0) res[0][7]=a11;
-  a11=0.;
-  a12=arg[2]? arg[2][1] : 0;
-  a11=(a11<a12);
-  if (res[0]!=0) res[0][8]=a11;
-  a11=(!a11);
-  if (res[0]!=0) res[0][9]=a11;
+  a12=arg[2]? arg[2][0] : 0;
+  a01=0.;
+  a00=(a12==a01);
+  a00=(!a00);
+  if (res[0]!=0) res[0][8]=a00;
+  a00=arg[2]? arg[2][1] : 0;
+  a00=(a01<a00);
+  if (res[0]!=0) res[0][9]=a00;
+  a00=(!a00);
+  if (res[0]!=0) res[0][10]=a00;
   a08=(a08+a04);
-  if (res[0]!=0) res[0][10]=a08;
+  if (res[0]!=0) res[0][11]=a08;
   a09=(a09*a10);
   a09=(a06+a09);
-  if (res[0]!=0) res[0][11]=a09;
+  if (res[0]!=0) res[0][12]=a09;
   a06=(a06*a07);
-  if (res[0]!=0) res[0][12]=a06;
+  if (res[0]!=0) res[0][13]=a06;
+  a06=256.;
+  a07=1.;
+  a12=(a12==a01);
+  a01=(a12?a07:0);
+  a12=(!a12);
+  a11=casadi_fabs(a11);
+  a09=casadi_inf;
+  a11=(a11<a09);
+  a11=(a11?a07:0);
+  a12=(a12?a11:0);
+  a01=(a01+a12);
+  a07=(a07-a01);
+  a06=(a06*a07);
+  if (res[0]!=0) res[0][14]=a06;
   return 0;
 }
 
@@ -6862,7 +6946,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts_work_bytes(casadi_int
   return 0;
 }
 
-/* step_phase_C_bogie_forward:(c[35],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
+/* step_phase_C_bogie_forward:(c[37],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
 static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -7150,51 +7234,53 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[1]!=0) res[1][13]=a39;
   if (res[1]!=0) res[1][14]=a39;
   if (res[1]!=0) res[1][15]=a39;
-  a13=arg[0]? arg[0][18] : 0;
+  a13=arg[0]? arg[0][19] : 0;
   a45=arg[5]? arg[5][0] : 0;
-  a20=arg[0]? arg[0][15] : 0;
+  a20=arg[0]? arg[0][18] : 0;
+  a42=arg[0]? arg[0][15] : 0;
   a07=(a10-a07);
-  a20=(a20-a07);
-  a42=arg[0]? arg[0][16] : 0;
-  a20=(a20-a42);
-  a42=arg[0]? arg[0][17] : 0;
-  a42=(a20-a42);
-  a35=arg[3]? arg[3][0] : 0;
-  a42=(a42*a35);
-  a45=(a45+a42);
-  a42=casadi_fmax(a39,a45);
-  a13=(a13?a42:0);
-  a42=arg[0]? arg[0][19] : 0;
-  a42=(a42?a45:0);
-  a13=(a13+a42);
+  a42=(a42-a07);
+  a35=arg[0]? arg[0][16] : 0;
+  a42=(a42-a35);
+  a35=arg[0]? arg[0][17] : 0;
+  a35=(a42-a35);
+  a46=arg[3]? arg[3][0] : 0;
+  a35=(a35*a46);
+  a20=(a20?a35:0);
+  a45=(a45+a20);
+  a20=casadi_fmax(a39,a45);
+  a13=(a13?a20:0);
+  a20=arg[0]? arg[0][20] : 0;
+  a20=(a20?a45:0);
+  a13=(a13+a20);
   if (res[2]!=0) res[2][0]=a13;
   if (res[3]!=0) res[3][0]=a04;
-  a04=arg[0]? arg[0][20] : 0;
-  if (res[4]!=0) res[4][0]=a04;
   a04=arg[0]? arg[0][21] : 0;
+  if (res[4]!=0) res[4][0]=a04;
+  a04=arg[0]? arg[0][22] : 0;
   if (res[4]!=0) res[4][1]=a04;
   if (res[4]!=0) res[4][2]=a11;
   if (res[4]!=0) res[4][3]=a22;
-  if (res[5]!=0) res[5][0]=a20;
+  if (res[5]!=0) res[5][0]=a42;
   if (res[6]!=0) res[6][0]=a39;
   a02=(a02+a01);
   if (res[6]!=0) res[6][1]=a02;
-  a20=arg[0]? arg[0][22] : 0;
-  if (res[6]!=0) res[6][2]=a20;
-  a22=arg[0]? arg[0][23] : 0;
+  a42=arg[0]? arg[0][23] : 0;
+  if (res[6]!=0) res[6][2]=a42;
+  a22=arg[0]? arg[0][24] : 0;
   a02=(a02-a22);
   a08=(a08+a02);
   if (res[6]!=0) res[6][3]=a08;
-  a08=arg[0]? arg[0][25] : 0;
-  a22=arg[0]? arg[0][24] : 0;
+  a08=arg[0]? arg[0][26] : 0;
+  a22=arg[0]? arg[0][25] : 0;
   a11=(a22-a10);
   a04=cos(a11);
   a04=(a24*a04);
   a04=(a08-a04);
-  a42=cos(a07);
-  a42=(a06*a42);
-  a42=(a04+a42);
-  if (res[6]!=0) res[6][4]=a42;
+  a20=cos(a07);
+  a20=(a06*a20);
+  a20=(a04+a20);
+  if (res[6]!=0) res[6][4]=a20;
   a11=sin(a11);
   a11=(a24*a11);
   a11=(a02+a11);
@@ -7206,19 +7292,19 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[6]!=0) res[6][7]=a11;
   if (res[6]!=0) res[6][8]=a08;
   if (res[6]!=0) res[6][9]=a02;
-  a02=arg[0]? arg[0][26] : 0;
+  a02=arg[0]? arg[0][27] : 0;
   if (res[7]!=0) res[7][0]=a02;
   a10=(a10+a22);
   a10=(-a10);
   if (res[7]!=0) res[7][1]=a10;
   if (res[8]!=0) res[8][0]=a39;
   if (res[8]!=0) res[8][1]=a43;
-  a10=arg[0]? arg[0][27] : 0;
+  a10=arg[0]? arg[0][28] : 0;
   if (res[8]!=0) res[8][2]=a10;
   if (res[8]!=0) res[8][3]=a39;
   if (res[8]!=0) res[8][4]=a39;
   if (res[8]!=0) res[8][5]=a43;
-  a10=arg[0]? arg[0][28] : 0;
+  a10=arg[0]? arg[0][29] : 0;
   if (res[8]!=0) res[8][6]=a10;
   if (res[8]!=0) res[8][7]=a39;
   a10=(-a14);
@@ -7237,12 +7323,12 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a37=-1.;
   if (res[8]!=0) res[8][12]=a37;
   if (res[8]!=0) res[8][13]=a39;
-  a24=arg[0]? arg[0][29] : 0;
+  a24=arg[0]? arg[0][30] : 0;
   if (res[8]!=0) res[8][14]=a24;
   if (res[8]!=0) res[8][15]=a39;
   if (res[8]!=0) res[8][16]=a37;
   if (res[8]!=0) res[8][17]=a39;
-  a37=arg[0]? arg[0][30] : 0;
+  a37=arg[0]? arg[0][31] : 0;
   if (res[8]!=0) res[8][18]=a37;
   if (res[8]!=0) res[8][19]=a39;
   a37=(-a03);
@@ -7255,14 +7341,14 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a25=(-a25);
   if (res[8]!=0) res[8][23]=a25;
   if (res[9]!=0) res[9][0]=a39;
-  a25=arg[0]? arg[0][31] : 0;
-  if (res[9]!=0) res[9][1]=a25;
   a25=arg[0]? arg[0][32] : 0;
+  if (res[9]!=0) res[9][1]=a25;
+  a25=arg[0]? arg[0][33] : 0;
   a25=(a13-a25);
-  a03=arg[0]? arg[0][33] : 0;
+  a03=arg[0]? arg[0][34] : 0;
   a25=(a25-a03);
   if (res[9]!=0) res[9][2]=a25;
-  a25=arg[0]? arg[0][34] : 0;
+  a25=arg[0]? arg[0][35] : 0;
   a13=(a13+a25);
   a13=(a13+a30);
   a23=(a23-a13);
@@ -7273,48 +7359,48 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a23=2.;
   a09=(a09?a23:0);
   a23=64.;
-  a20=(a42-a20);
+  a42=(a20-a42);
   a14=casadi_fabs(a14);
   a01=(a01*a14);
-  a20=(a20-a01);
-  a20=(a39<=a20);
   a42=(a42-a01);
-  a39=(a39<=a42);
+  a42=(a39<=a42);
+  a20=(a20-a01);
+  a39=(a39<=a20);
   a39=(a39?a43:0);
-  a20=(a20?a39:0);
-  a20=(a43-a20);
-  a23=(a23*a20);
+  a42=(a42?a39:0);
+  a42=(a43-a42);
+  a23=(a23*a42);
   a09=(a09+a23);
   a23=128.;
   a41=casadi_fabs(a41);
-  a20=casadi_inf;
-  a41=(a41<a20);
+  a42=casadi_inf;
+  a41=(a41<a42);
   a26=casadi_fabs(a26);
-  a26=(a26<a20);
+  a26=(a26<a42);
   a31=casadi_fabs(a31);
-  a31=(a31<a20);
+  a31=(a31<a42);
   a50=casadi_fabs(a50);
-  a50=(a50<a20);
+  a50=(a50<a42);
   a28=casadi_fabs(a28);
-  a28=(a28<a20);
+  a28=(a28<a42);
   a51=casadi_fabs(a51);
-  a51=(a51<a20);
+  a51=(a51<a42);
   a49=casadi_fabs(a49);
-  a49=(a49<a20);
+  a49=(a49<a42);
   a47=casadi_fabs(a47);
-  a47=(a47<a20);
+  a47=(a47<a42);
   a16=casadi_fabs(a16);
-  a16=(a16<a20);
+  a16=(a16<a42);
   a17=casadi_fabs(a17);
-  a17=(a17<a20);
+  a17=(a17<a42);
   a27=casadi_fabs(a27);
-  a27=(a27<a20);
+  a27=(a27<a42);
   a48=casadi_fabs(a48);
-  a48=(a48<a20);
+  a48=(a48<a42);
   a44=casadi_fabs(a44);
-  a44=(a44<a20);
+  a44=(a44<a42);
   a00=casadi_fabs(a00);
-  a00=(a00<a20);
+  a00=(a00<a42);
   a00=(a00?a43:0);
   a44=(a44?a00:0);
   a48=(a48?a44:0);
@@ -7333,6 +7419,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a41=(a41?a26:0);
   a43=(a43-a41);
   a23=(a23*a43);
+  a09=(a09+a23);
+  a23=arg[0]? arg[0][36] : 0;
   a09=(a09+a23);
   if (res[10]!=0) res[10][0]=a09;
   return 0;
@@ -7439,7 +7527,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_work_bytes(casadi_int *sz_ar
   return 0;
 }
 
-/* map4096_step_phase_C_bogie_forward:(c[35x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
+/* map4096_step_phase_C_bogie_forward:(c[37x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
 static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -7450,7 +7538,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
     if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=35;
+    if (arg1[0]) arg1[0]+=37;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -7572,7 +7660,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_work_bytes(casadi_in
   return 0;
 }
 
-/* map128_step_phase_C_bogie_forward:(c[35x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
+/* map128_step_phase_C_bogie_forward:(c[37x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
 static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -7583,7 +7671,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
     if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=35;
+    if (arg1[0]) arg1[0]+=37;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -7705,7 +7793,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_work_bytes(casadi_int
   return 0;
 }
 
-/* step_phase_C_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[35]) */
+/* step_phase_C_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[37]) */
 static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
@@ -7816,58 +7904,76 @@ static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a08=(a08-a17);
   a08=(a08-a13);
   if (res[0]!=0) res[0][17]=a08;
-  a08=0.;
-  a13=arg[2]? arg[2][1] : 0;
-  a08=(a08<a13);
-  if (res[0]!=0) res[0][18]=a08;
-  a08=(!a08);
-  if (res[0]!=0) res[0][19]=a08;
-  if (res[0]!=0) res[0][20]=a09;
-  a08=(-a04);
-  if (res[0]!=0) res[0][21]=a08;
-  a08=cos(a02);
-  a08=(a03*a08);
+  a13=arg[2]? arg[2][0] : 0;
+  a17=0.;
+  a19=(a13==a17);
+  a19=(!a19);
+  if (res[0]!=0) res[0][18]=a19;
+  a19=arg[2]? arg[2][1] : 0;
+  a19=(a17<a19);
+  if (res[0]!=0) res[0][19]=a19;
+  a19=(!a19);
+  if (res[0]!=0) res[0][20]=a19;
+  if (res[0]!=0) res[0][21]=a09;
+  a19=(-a04);
+  if (res[0]!=0) res[0][22]=a19;
+  a19=cos(a02);
+  a19=(a03*a19);
   a04=cos(a04);
   a04=(a00*a04);
-  a04=(a08-a04);
-  if (res[0]!=0) res[0][22]=a04;
+  a04=(a19-a04);
+  if (res[0]!=0) res[0][23]=a04;
   a04=sin(a02);
   a04=(a03*a04);
-  if (res[0]!=0) res[0][23]=a04;
+  if (res[0]!=0) res[0][24]=a04;
   a10=(a10+a07);
-  if (res[0]!=0) res[0][24]=a10;
-  if (res[0]!=0) res[0][25]=a08;
-  a08=3.1415926535897931e+00;
-  a08=(a08-a02);
-  if (res[0]!=0) res[0][26]=a08;
-  a08=cos(a02);
-  a08=(a03*a08);
-  a10=(-a08);
-  if (res[0]!=0) res[0][27]=a10;
+  if (res[0]!=0) res[0][25]=a10;
+  if (res[0]!=0) res[0][26]=a19;
+  a19=3.1415926535897931e+00;
+  a19=(a19-a02);
+  if (res[0]!=0) res[0][27]=a19;
+  a19=cos(a02);
+  a19=(a03*a19);
+  a10=(-a19);
+  if (res[0]!=0) res[0][28]=a10;
   a01=(a01-a02);
   a02=cos(a01);
   a02=(a00*a02);
   a10=(-a02);
-  if (res[0]!=0) res[0][28]=a10;
+  if (res[0]!=0) res[0][29]=a10;
   a09=sin(a09);
   a03=(a03*a09);
   a03=(a15+a03);
   a03=(-a03);
-  if (res[0]!=0) res[0][29]=a03;
+  if (res[0]!=0) res[0][30]=a03;
   a01=sin(a01);
   a00=(a00*a01);
   a15=(a15+a00);
   a15=(-a15);
-  if (res[0]!=0) res[0][30]=a15;
+  if (res[0]!=0) res[0][31]=a15;
   a14=(a14*a11);
   a14=(a12+a14);
-  if (res[0]!=0) res[0][31]=a14;
+  if (res[0]!=0) res[0][32]=a14;
   a02=(a02*a11);
-  if (res[0]!=0) res[0][32]=a02;
-  a08=(a08*a11);
-  if (res[0]!=0) res[0][33]=a08;
+  if (res[0]!=0) res[0][33]=a02;
+  a19=(a19*a11);
+  if (res[0]!=0) res[0][34]=a19;
   a12=(a12*a16);
-  if (res[0]!=0) res[0][34]=a12;
+  if (res[0]!=0) res[0][35]=a12;
+  a12=256.;
+  a16=1.;
+  a13=(a13==a17);
+  a17=(a13?a16:0);
+  a13=(!a13);
+  a08=casadi_fabs(a08);
+  a19=casadi_inf;
+  a08=(a08<a19);
+  a08=(a08?a16:0);
+  a13=(a13?a08:0);
+  a17=(a17+a13);
+  a16=(a16-a17);
+  a12=(a12*a16);
+  if (res[0]!=0) res[0][36]=a12;
   return 0;
 }
 
@@ -7946,7 +8052,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts_work_bytes(casadi_int
   return 0;
 }
 
-/* step_phase_C_rocker_forward:(c[51],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
+/* step_phase_C_rocker_forward:(c[52],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
 static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -8356,6 +8462,8 @@ static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a28=(a28-a11);
   a24=(a24*a28);
   a26=(a26+a24);
+  a24=arg[0]? arg[0][51] : 0;
+  a26=(a26+a24);
   if (res[10]!=0) res[10][0]=a26;
   return 0;
 }
@@ -8461,7 +8569,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_work_bytes(casadi_int *sz_a
   return 0;
 }
 
-/* map4096_step_phase_C_rocker_forward:(c[51x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
+/* map4096_step_phase_C_rocker_forward:(c[52x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
 static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -8472,7 +8580,7 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
     if (casadi_f31(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=51;
+    if (arg1[0]) arg1[0]+=52;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -8594,7 +8702,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_work_bytes(casadi_i
   return 0;
 }
 
-/* map128_step_phase_C_rocker_forward:(c[51x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
+/* map128_step_phase_C_rocker_forward:(c[52x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
 static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -8605,7 +8713,7 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
     if (casadi_f31(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=51;
+    if (arg1[0]) arg1[0]+=52;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -8727,11 +8835,11 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_work_bytes(casadi_in
   return 0;
 }
 
-/* step_phase_C_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[51]) */
+/* step_phase_C_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[52]) */
 static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
-  casadi_real a24, a25, a26, a27, a28, a29, a30, a31;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
   a00=arg[0]? arg[0][2] : 0;
   a01=arg[0]? arg[0][6] : 0;
   a02=sin(a01);
@@ -8835,61 +8943,64 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a18=(a18*a06);
   a18=(a22+a18);
   if (res[0]!=0) res[0][18]=a18;
-  a18=(a01+a13);
-  a14=asin(a05);
-  a19=(a14-a04);
-  a18=(a18-a19);
-  a18=(a18-a08);
+  a18=arg[2]? arg[2][0] : 0;
+  a14=0.;
+  a19=(a18==a14);
+  a19=(!a19);
+  a24=(a01+a13);
+  a17=asin(a05);
+  a27=(a17-a04);
+  a24=(a24-a27);
+  a24=(a24-a08);
   a13=(a01+a13);
-  a24=sin(a07);
-  a24=(a24*a06);
-  a24=(-a24);
-  a17=cos(a07);
-  a17=(a06*a17);
-  a17=(a09-a17);
-  a24=atan2(a24,a17);
-  a17=(a24-a07);
-  a17=sin(a17);
-  a17=(a06*a17);
-  a27=cos(a01);
-  a27=(a03*a27);
-  a27=(a00-a27);
-  a28=casadi_sq(a27);
-  a29=sin(a01);
-  a30=casadi_sq(a29);
-  a31=casadi_sq(a03);
-  a30=(a30*a31);
-  a28=(a28+a30);
-  a28=sqrt(a28);
-  a17=(a17/a28);
-  a17=asin(a17);
-  a29=(a29*a03);
-  a29=atan2(a29,a27);
-  a17=(a17-a29);
-  a13=(a13-a17);
-  a13=(a13-a24);
-  a13=(a18-a13);
-  a24=arg[2]? arg[2][0] : 0;
-  a13=(a13*a24);
-  if (res[0]!=0) res[0][19]=a13;
-  a13=0.;
-  a24=arg[2]? arg[2][1] : 0;
-  a13=(a13<a24);
-  if (res[0]!=0) res[0][20]=a13;
-  a13=(!a13);
-  if (res[0]!=0) res[0][21]=a13;
+  a28=sin(a07);
+  a28=(a28*a06);
+  a28=(-a28);
+  a29=cos(a07);
+  a29=(a06*a29);
+  a29=(a09-a29);
+  a28=atan2(a28,a29);
+  a29=(a28-a07);
+  a29=sin(a29);
+  a29=(a06*a29);
+  a30=cos(a01);
+  a30=(a03*a30);
+  a30=(a00-a30);
+  a31=casadi_sq(a30);
+  a32=sin(a01);
+  a33=casadi_sq(a32);
+  a34=casadi_sq(a03);
+  a33=(a33*a34);
+  a31=(a31+a33);
+  a31=sqrt(a31);
+  a29=(a29/a31);
+  a29=asin(a29);
+  a32=(a32*a03);
+  a32=atan2(a32,a30);
+  a29=(a29-a32);
+  a13=(a13-a29);
+  a13=(a13-a28);
+  a28=(a24-a13);
+  a28=(a28*a18);
+  a19=(a19?a28:0);
+  if (res[0]!=0) res[0][19]=a19;
+  a19=arg[2]? arg[2][1] : 0;
+  a19=(a14<a19);
+  if (res[0]!=0) res[0][20]=a19;
+  a19=(!a19);
+  if (res[0]!=0) res[0][21]=a19;
   if (res[0]!=0) res[0][22]=a26;
-  a13=(-a10);
-  if (res[0]!=0) res[0][23]=a13;
-  a13=(-a12);
-  if (res[0]!=0) res[0][24]=a13;
+  a19=(-a10);
+  if (res[0]!=0) res[0][23]=a19;
+  a19=(-a12);
+  if (res[0]!=0) res[0][24]=a19;
   if (res[0]!=0) res[0][25]=a16;
-  if (res[0]!=0) res[0][26]=a18;
-  a18=cos(a08);
-  a18=(a09*a18);
+  if (res[0]!=0) res[0][26]=a24;
+  a24=cos(a08);
+  a24=(a09*a24);
   a10=cos(a10);
   a10=(a06*a10);
-  a10=(a18-a10);
+  a10=(a24-a10);
   if (res[0]!=0) res[0][27]=a10;
   a10=sin(a08);
   a10=(a09*a10);
@@ -8897,24 +9008,24 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a11=(a11+a10);
   if (res[0]!=0) res[0][28]=a11;
   a04=(a04+a01);
-  a14=(a04-a14);
-  a01=cos(a14);
+  a17=(a04-a17);
+  a01=cos(a17);
   a01=(a03*a01);
-  a01=(a18-a01);
-  a11=cos(a19);
+  a01=(a24-a01);
+  a11=cos(a27);
   a11=(a00*a11);
   a11=(a01+a11);
   if (res[0]!=0) res[0][29]=a11;
-  a14=sin(a14);
-  a14=(a03*a14);
-  a14=(a10+a14);
-  a19=sin(a19);
-  a19=(a00*a19);
-  a19=(a14+a19);
-  if (res[0]!=0) res[0][30]=a19;
+  a17=sin(a17);
+  a17=(a03*a17);
+  a17=(a10+a17);
+  a27=sin(a27);
+  a27=(a00*a27);
+  a27=(a17+a27);
+  if (res[0]!=0) res[0][30]=a27;
   if (res[0]!=0) res[0][31]=a01;
-  if (res[0]!=0) res[0][32]=a14;
-  if (res[0]!=0) res[0][33]=a18;
+  if (res[0]!=0) res[0][32]=a17;
+  if (res[0]!=0) res[0][33]=a24;
   if (res[0]!=0) res[0][34]=a10;
   a10=3.1415926535897931e+00;
   a10=(a10-a08);
@@ -8935,8 +9046,8 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a04=(a15*a03);
   a10=cos(a12);
   a10=(a00*a10);
-  a18=(a04-a10);
-  if (res[0]!=0) res[0][39]=a18;
+  a24=(a04-a10);
+  if (res[0]!=0) res[0][39]=a24;
   a12=(-a12);
   a12=sin(a12);
   a00=(a00*a12);
@@ -8971,9 +9082,22 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a15=1.;
   a05=(a05<=a15);
   a05=(!a05);
-  a15=2.;
-  a05=(a05?a15:0);
+  a03=2.;
+  a05=(a05?a03:0);
   if (res[0]!=0) res[0][50]=a05;
+  a05=256.;
+  a18=(a18==a14);
+  a14=(a18?a15:0);
+  a18=(!a18);
+  a13=casadi_fabs(a13);
+  a03=casadi_inf;
+  a13=(a13<a03);
+  a13=(a13?a15:0);
+  a18=(a18?a13:0);
+  a14=(a14+a18);
+  a15=(a15-a14);
+  a05=(a05*a15);
+  if (res[0]!=0) res[0][51]=a05;
   return 0;
 }
 
@@ -9052,7 +9176,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts_work_bytes(casadi_in
   return 0;
 }
 
-/* step_phase_B_rocker_forward:(c[32],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
+/* step_phase_B_rocker_forward:(c[34],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
 static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -9315,49 +9439,51 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a27=(a27+a40);
   a27=(a27/a33);
   if (res[1]!=0) res[1][15]=a27;
-  a33=arg[0]? arg[0][14] : 0;
+  a33=arg[0]? arg[0][15] : 0;
   a40=arg[5]? arg[5][0] : 0;
-  a43=arg[0]? arg[0][11] : 0;
+  a43=arg[0]? arg[0][14] : 0;
+  a48=arg[0]? arg[0][11] : 0;
   a08=(a02-a08);
-  a43=(a43-a08);
-  a48=arg[0]? arg[0][12] : 0;
-  a43=(a43-a48);
-  a48=arg[0]? arg[0][13] : 0;
-  a48=(a43-a48);
-  a34=arg[3]? arg[3][0] : 0;
-  a48=(a48*a34);
-  a40=(a40+a48);
-  a48=casadi_fmax(a13,a40);
-  a33=(a33?a48:0);
-  a48=arg[0]? arg[0][15] : 0;
-  a48=(a48?a40:0);
-  a33=(a33+a48);
+  a48=(a48-a08);
+  a34=arg[0]? arg[0][12] : 0;
+  a48=(a48-a34);
+  a34=arg[0]? arg[0][13] : 0;
+  a34=(a48-a34);
+  a42=arg[3]? arg[3][0] : 0;
+  a34=(a34*a42);
+  a43=(a43?a34:0);
+  a40=(a40+a43);
+  a43=casadi_fmax(a13,a40);
+  a33=(a33?a43:0);
+  a43=arg[0]? arg[0][16] : 0;
+  a43=(a43?a40:0);
+  a33=(a33+a43);
   if (res[2]!=0) res[2][0]=a33;
   if (res[3]!=0) res[3][0]=a03;
-  a03=arg[0]? arg[0][16] : 0;
-  if (res[4]!=0) res[4][0]=a03;
   a03=arg[0]? arg[0][17] : 0;
+  if (res[4]!=0) res[4][0]=a03;
+  a03=arg[0]? arg[0][18] : 0;
   if (res[4]!=0) res[4][1]=a03;
   if (res[4]!=0) res[4][2]=a10;
   if (res[4]!=0) res[4][3]=a17;
-  if (res[5]!=0) res[5][0]=a43;
+  if (res[5]!=0) res[5][0]=a48;
   if (res[6]!=0) res[6][0]=a13;
   if (res[6]!=0) res[6][1]=a01;
-  a43=arg[0]? arg[0][18] : 0;
-  if (res[6]!=0) res[6][2]=a43;
-  a17=arg[0]? arg[0][19] : 0;
+  a48=arg[0]? arg[0][19] : 0;
+  if (res[6]!=0) res[6][2]=a48;
+  a17=arg[0]? arg[0][20] : 0;
   if (res[6]!=0) res[6][3]=a17;
-  a17=arg[0]? arg[0][21] : 0;
-  a10=arg[0]? arg[0][20] : 0;
+  a17=arg[0]? arg[0][22] : 0;
+  a10=arg[0]? arg[0][21] : 0;
   a03=(a10-a02);
-  a48=cos(a03);
-  a48=(a16*a48);
-  a48=(a17-a48);
+  a43=cos(a03);
+  a43=(a16*a43);
+  a43=(a17-a43);
   a40=cos(a08);
   a40=(a07*a40);
-  a40=(a48+a40);
+  a40=(a43+a40);
   if (res[6]!=0) res[6][4]=a40;
-  a34=arg[0]? arg[0][22] : 0;
+  a34=arg[0]? arg[0][23] : 0;
   a03=sin(a03);
   a03=(a16*a03);
   a03=(a34+a03);
@@ -9365,11 +9491,11 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a07=(a07*a08);
   a07=(a03+a07);
   if (res[6]!=0) res[6][5]=a07;
-  if (res[6]!=0) res[6][6]=a48;
+  if (res[6]!=0) res[6][6]=a43;
   if (res[6]!=0) res[6][7]=a03;
   if (res[6]!=0) res[6][8]=a17;
   if (res[6]!=0) res[6][9]=a34;
-  a34=arg[0]? arg[0][23] : 0;
+  a34=arg[0]? arg[0][24] : 0;
   if (res[7]!=0) res[7][0]=a34;
   a02=(a02+a10);
   a02=(-a02);
@@ -9377,17 +9503,17 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[8]!=0) res[8][0]=a13;
   a02=1.;
   if (res[8]!=0) res[8][1]=a02;
-  a10=arg[0]? arg[0][24] : 0;
+  a10=arg[0]? arg[0][25] : 0;
   if (res[8]!=0) res[8][2]=a10;
   if (res[8]!=0) res[8][3]=a13;
   a10=(-a05);
   if (res[8]!=0) res[8][4]=a10;
   if (res[8]!=0) res[8][5]=a04;
   a10=(a01*a04);
-  a34=arg[0]? arg[0][25] : 0;
+  a34=arg[0]? arg[0][26] : 0;
   a10=(a10+a34);
   a34=(a10*a05);
-  a17=arg[0]? arg[0][26] : 0;
+  a17=arg[0]? arg[0][27] : 0;
   a03=(a01*a05);
   a17=(a17-a03);
   a03=(a17*a04);
@@ -9403,7 +9529,7 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[8]!=0) res[8][11]=a03;
   if (res[8]!=0) res[8][12]=a02;
   if (res[8]!=0) res[8][13]=a13;
-  a03=arg[0]? arg[0][27] : 0;
+  a03=arg[0]? arg[0][28] : 0;
   if (res[8]!=0) res[8][14]=a03;
   if (res[8]!=0) res[8][15]=a13;
   if (res[8]!=0) res[8][16]=a04;
@@ -9419,16 +9545,16 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[8]!=0) res[8][22]=a13;
   if (res[8]!=0) res[8][23]=a25;
   if (res[9]!=0) res[9][0]=a13;
-  a25=arg[0]? arg[0][28] : 0;
-  if (res[9]!=0) res[9][1]=a25;
   a25=arg[0]? arg[0][29] : 0;
+  if (res[9]!=0) res[9][1]=a25;
+  a25=arg[0]? arg[0][30] : 0;
   a25=(a33-a25);
-  a17=arg[0]? arg[0][30] : 0;
+  a17=arg[0]? arg[0][31] : 0;
   a25=(a25-a17);
   if (res[9]!=0) res[9][2]=a25;
   a18=(a18*a22);
   a18=(a18*a16);
-  a16=arg[0]? arg[0][31] : 0;
+  a16=arg[0]? arg[0][32] : 0;
   a33=(a33+a16);
   a11=(a11-a34);
   a24=(a24*a11);
@@ -9441,12 +9567,12 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a18=2.;
   a09=(a09?a18:0);
   a18=64.;
-  a43=(a43-a40);
+  a48=(a48-a40);
   a05=casadi_fabs(a05);
   a01=(a01*a05);
-  a43=(a43+a01);
-  a43=(-a43);
-  a13=(a13<=a43);
+  a48=(a48+a01);
+  a48=(-a48);
+  a13=(a13<=a48);
   a13=(a13?a02:0);
   a13=(a02-a13);
   a18=(a18*a13);
@@ -9500,6 +9626,8 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a27=(a27?a29:0);
   a02=(a02-a27);
   a18=(a18*a02);
+  a09=(a09+a18);
+  a18=arg[0]? arg[0][33] : 0;
   a09=(a09+a18);
   if (res[10]!=0) res[10][0]=a09;
   return 0;
@@ -9606,7 +9734,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_work_bytes(casadi_int *sz_a
   return 0;
 }
 
-/* map4096_step_phase_B_rocker_forward:(c[32x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
+/* map4096_step_phase_B_rocker_forward:(c[34x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
 static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -9617,7 +9745,7 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
     if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=32;
+    if (arg1[0]) arg1[0]+=34;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -9739,7 +9867,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_work_bytes(casadi_i
   return 0;
 }
 
-/* map128_step_phase_B_rocker_forward:(c[32x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
+/* map128_step_phase_B_rocker_forward:(c[34x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
 static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -9750,7 +9878,7 @@ static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
     if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=32;
+    if (arg1[0]) arg1[0]+=34;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -9872,7 +10000,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_work_bytes(casadi_in
   return 0;
 }
 
-/* step_phase_B_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[32]) */
+/* step_phase_B_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[34]) */
 static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
@@ -9975,57 +10103,75 @@ static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a14=(a14-a18);
   a14=(a14-a17);
   if (res[0]!=0) res[0][13]=a14;
-  a14=0.;
-  a17=arg[2]? arg[2][1] : 0;
-  a14=(a14<a17);
-  if (res[0]!=0) res[0][14]=a14;
-  a14=(!a14);
-  if (res[0]!=0) res[0][15]=a14;
-  if (res[0]!=0) res[0][16]=a09;
-  a14=(-a04);
-  if (res[0]!=0) res[0][17]=a14;
-  a14=cos(a02);
-  a14=(a03*a14);
+  a17=arg[2]? arg[2][0] : 0;
+  a18=0.;
+  a20=(a17==a18);
+  a20=(!a20);
+  if (res[0]!=0) res[0][14]=a20;
+  a20=arg[2]? arg[2][1] : 0;
+  a20=(a18<a20);
+  if (res[0]!=0) res[0][15]=a20;
+  a20=(!a20);
+  if (res[0]!=0) res[0][16]=a20;
+  if (res[0]!=0) res[0][17]=a09;
+  a20=(-a04);
+  if (res[0]!=0) res[0][18]=a20;
+  a20=cos(a02);
+  a20=(a03*a20);
   a04=cos(a04);
   a04=(a00*a04);
-  a04=(a14-a04);
-  if (res[0]!=0) res[0][18]=a04;
+  a04=(a20-a04);
+  if (res[0]!=0) res[0][19]=a04;
   a04=sin(a02);
   a04=(a03*a04);
   a04=(a13-a04);
   a05=(a05+a04);
-  if (res[0]!=0) res[0][19]=a05;
+  if (res[0]!=0) res[0][20]=a05;
   a11=(a11+a08);
-  if (res[0]!=0) res[0][20]=a11;
-  if (res[0]!=0) res[0][21]=a14;
-  if (res[0]!=0) res[0][22]=a04;
+  if (res[0]!=0) res[0][21]=a11;
+  if (res[0]!=0) res[0][22]=a20;
+  if (res[0]!=0) res[0][23]=a04;
   a04=3.1415926535897931e+00;
   a04=(a04-a02);
-  if (res[0]!=0) res[0][23]=a04;
+  if (res[0]!=0) res[0][24]=a04;
   a04=cos(a02);
   a04=(a03*a04);
-  a14=(-a04);
-  if (res[0]!=0) res[0][24]=a14;
+  a20=(-a04);
+  if (res[0]!=0) res[0][25]=a20;
   a01=(a01-a02);
   a02=sin(a01);
   a02=(a00*a02);
-  if (res[0]!=0) res[0][25]=a02;
+  if (res[0]!=0) res[0][26]=a02;
   a01=cos(a01);
   a00=(a00*a01);
-  if (res[0]!=0) res[0][26]=a00;
+  if (res[0]!=0) res[0][27]=a00;
   a09=sin(a09);
   a03=(a03*a09);
   a13=(a13+a03);
-  if (res[0]!=0) res[0][27]=a13;
+  if (res[0]!=0) res[0][28]=a13;
   a16=(a16*a10);
   a16=(a12+a16);
-  if (res[0]!=0) res[0][28]=a16;
+  if (res[0]!=0) res[0][29]=a16;
   a00=(a00*a10);
-  if (res[0]!=0) res[0][29]=a00;
+  if (res[0]!=0) res[0][30]=a00;
   a04=(a04*a10);
-  if (res[0]!=0) res[0][30]=a04;
+  if (res[0]!=0) res[0][31]=a04;
   a12=(a12*a15);
-  if (res[0]!=0) res[0][31]=a12;
+  if (res[0]!=0) res[0][32]=a12;
+  a12=256.;
+  a15=1.;
+  a17=(a17==a18);
+  a18=(a17?a15:0);
+  a17=(!a17);
+  a14=casadi_fabs(a14);
+  a04=casadi_inf;
+  a14=(a14<a04);
+  a14=(a14?a15:0);
+  a17=(a17?a14:0);
+  a18=(a18+a17);
+  a15=(a15-a18);
+  a12=(a12*a15);
+  if (res[0]!=0) res[0][33]=a12;
   return 0;
 }
 
@@ -10104,7 +10250,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts_work_bytes(casadi_in
   return 0;
 }
 
-/* step_phase_A_rocker_forward:(c[13],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
+/* step_phase_A_rocker_forward:(c[15],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
 static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -10379,22 +10525,24 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a58=(a58/a47);
   a47=(-a58);
   if (res[1]!=0) res[1][15]=a47;
-  a47=arg[0]? arg[0][8] : 0;
+  a47=arg[0]? arg[0][9] : 0;
   a29=arg[5]? arg[5][0] : 0;
-  a38=arg[0]? arg[0][6] : 0;
+  a38=arg[0]? arg[0][8] : 0;
+  a18=arg[0]? arg[0][6] : 0;
   a01=(a12-a01);
-  a38=(a38-a01);
-  a38=(a38-a07);
-  a18=arg[0]? arg[0][7] : 0;
-  a18=(a38-a18);
-  a56=arg[3]? arg[3][0] : 0;
-  a18=(a18*a56);
-  a29=(a29+a18);
-  a18=casadi_fmax(a63,a29);
-  a47=(a47?a18:0);
-  a18=arg[0]? arg[0][9] : 0;
-  a18=(a18?a29:0);
-  a47=(a47+a18);
+  a18=(a18-a01);
+  a18=(a18-a07);
+  a56=arg[0]? arg[0][7] : 0;
+  a56=(a18-a56);
+  a35=arg[3]? arg[3][0] : 0;
+  a56=(a56*a35);
+  a38=(a38?a56:0);
+  a29=(a29+a38);
+  a38=casadi_fmax(a63,a29);
+  a47=(a47?a38:0);
+  a38=arg[0]? arg[0][10] : 0;
+  a38=(a38?a29:0);
+  a47=(a47+a38);
   if (res[2]!=0) res[2][0]=a47;
   if (res[3]!=0) res[3][0]=a24;
   if (res[4]!=0) res[4][0]=a43;
@@ -10402,7 +10550,7 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[4]!=0) res[4][1]=a43;
   if (res[4]!=0) res[4][2]=a13;
   if (res[4]!=0) res[4][3]=a14;
-  if (res[5]!=0) res[5][0]=a38;
+  if (res[5]!=0) res[5][0]=a18;
   if (res[6]!=0) res[6][0]=a63;
   if (res[6]!=0) res[6][1]=a22;
   a09=cos(a09);
@@ -10414,15 +10562,15 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a30=(a22-a30);
   a10=(a10+a30);
   if (res[6]!=0) res[6][3]=a10;
-  a10=arg[0]? arg[0][10] : 0;
+  a10=arg[0]? arg[0][11] : 0;
   a07=(a10-a12);
   a09=cos(a07);
   a09=(a00*a09);
   a09=(a31-a09);
-  a38=cos(a01);
-  a38=(a20*a38);
-  a38=(a09+a38);
-  if (res[6]!=0) res[6][4]=a38;
+  a18=cos(a01);
+  a18=(a20*a18);
+  a18=(a09+a18);
+  if (res[6]!=0) res[6][4]=a18;
   a07=sin(a07);
   a07=(a00*a07);
   a07=(a30+a07);
@@ -10478,14 +10626,14 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[8]!=0) res[8][22]=a63;
   if (res[8]!=0) res[8][23]=a36;
   if (res[9]!=0) res[9][0]=a63;
-  a36=arg[0]? arg[0][11] : 0;
+  a36=arg[0]? arg[0][12] : 0;
   if (res[9]!=0) res[9][1]=a36;
   a33=(a47-a33);
   a33=(a33-a32);
   if (res[9]!=0) res[9][2]=a33;
   a15=(a15*a17);
   a15=(a15*a00);
-  a00=arg[0]? arg[0][12] : 0;
+  a00=arg[0]? arg[0][13] : 0;
   a47=(a47+a00);
   a21=(a21-a04);
   a19=(a19*a21);
@@ -10508,7 +10656,7 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a02=(a22-a02);
   a02=(-a02);
   a02=(a63<=a02);
-  a22=(a22-a38);
+  a22=(a22-a18);
   a22=(-a22);
   a63=(a63<=a22);
   a63=(a63?a44:0);
@@ -10565,6 +10713,8 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a58=(a58?a55:0);
   a44=(a44-a58);
   a11=(a11*a44);
+  a05=(a05+a11);
+  a11=arg[0]? arg[0][14] : 0;
   a05=(a05+a11);
   if (res[10]!=0) res[10][0]=a05;
   return 0;
@@ -10671,7 +10821,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_work_bytes(casadi_int *sz_a
   return 0;
 }
 
-/* map4096_step_phase_A_rocker_forward:(c[13x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
+/* map4096_step_phase_A_rocker_forward:(c[15x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
 static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -10682,7 +10832,7 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
     if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=13;
+    if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -10804,7 +10954,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_work_bytes(casadi_i
   return 0;
 }
 
-/* map128_step_phase_A_rocker_forward:(c[13x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
+/* map128_step_phase_A_rocker_forward:(c[15x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
 static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -10815,7 +10965,7 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
     if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=13;
+    if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -10937,7 +11087,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_work_bytes(casadi_in
   return 0;
 }
 
-/* step_phase_A_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[13]) */
+/* step_phase_A_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[15]) */
 static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
@@ -11017,19 +11167,37 @@ static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a11=(a11-a01);
   a11=(a11-a12);
   if (res[0]!=0) res[0][7]=a11;
-  a11=0.;
-  a12=arg[2]? arg[2][1] : 0;
-  a11=(a11<a12);
-  if (res[0]!=0) res[0][8]=a11;
-  a11=(!a11);
-  if (res[0]!=0) res[0][9]=a11;
+  a12=arg[2]? arg[2][0] : 0;
+  a01=0.;
+  a00=(a12==a01);
+  a00=(!a00);
+  if (res[0]!=0) res[0][8]=a00;
+  a00=arg[2]? arg[2][1] : 0;
+  a00=(a01<a00);
+  if (res[0]!=0) res[0][9]=a00;
+  a00=(!a00);
+  if (res[0]!=0) res[0][10]=a00;
   a08=(a08+a04);
-  if (res[0]!=0) res[0][10]=a08;
+  if (res[0]!=0) res[0][11]=a08;
   a09=(a09*a10);
   a09=(a06+a09);
-  if (res[0]!=0) res[0][11]=a09;
+  if (res[0]!=0) res[0][12]=a09;
   a06=(a06*a07);
-  if (res[0]!=0) res[0][12]=a06;
+  if (res[0]!=0) res[0][13]=a06;
+  a06=256.;
+  a07=1.;
+  a12=(a12==a01);
+  a01=(a12?a07:0);
+  a12=(!a12);
+  a11=casadi_fabs(a11);
+  a09=casadi_inf;
+  a11=(a11<a09);
+  a11=(a11?a07:0);
+  a12=(a12?a11:0);
+  a01=(a01+a12);
+  a07=(a07-a01);
+  a06=(a06*a07);
+  if (res[0]!=0) res[0][14]=a06;
   return 0;
 }
 

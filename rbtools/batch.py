@@ -58,7 +58,7 @@ class PoseBatch:
     Attributes
     ----------
     theta1, theta2, theta3, theta4, psi : (N,) arrays
-        As :class:`rbtools.Pose` (views into one (N, 4) array for the thetas).
+        As :class:`rbtools.pose.Pose` (views into one (N, 4) array for the thetas).
     valid : (N,) bool array
         False where the contacts are unreachable (only with ``on_unreachable="mask"``;
         the angles are NaN there).
@@ -92,7 +92,8 @@ class ReactionsBatch:
     lifted_off : (N, 3) bool array
         Wheels (A, B, C) with a negative reaction.
     valid : (N,) bool array
-        Reachable and no wheel lifts off.
+        Reachable, no wheel lifts off, and (with a spring of k != 0) the flat pose that
+        defines the spring's reference exists (the reactions are NaN where it does not).
     mass_model, line : str
     assumptions : Assumptions
     """
@@ -300,6 +301,8 @@ def static_reactions_batch(
             static_reactions(rover, solve_pose(rover, H[i], A[i]), mass_model, line)
         except LiftOffError as exc:
             raise LiftOffError(f"row {i}: {exc}") from None
+        except ValueError as exc:  # the spring's reference (flat pose) is missing
+            raise ValueError(f"row {i}: {exc}") from None
         wheels = ", ".join(w for w, b in zip(WHEELS, res.lifted_off[i]) if b)
         raise LiftOffError(f"row {i}: wheel(s) {wheels} lift off in this pose")
     return res.vertical

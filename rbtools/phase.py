@@ -31,6 +31,7 @@ from rbtools import assumptions as asm
 from rbtools._generated import evaluate_rows, status_bits, step_geometry
 from rbtools.geometry import Rover, h_max
 from rbtools.pose import WHEELS, Pose, solve_pose
+from rbtools.spring import spring_moment
 from rbtools.statics import loads
 
 __all__ = [
@@ -263,6 +264,11 @@ class Phase:
                 f"while wheel {self.wheel} touches the face (geometric limit h_max = "
                 f"{h_max(self.rover):.6g} m, Eq. 20)"
             )
+        if st & bits["no_flat_pose"]:
+            try:
+                spring_moment(self.rover, float(self.psi[i]))
+            except ValueError as exc:
+                return ValueError(f"step_height = {H:.6g} m: {exc}")
         if st:
             return ValueError(
                 f"wheel {self.wheel} against a step of {H:.6g} m: the equilibrium is "

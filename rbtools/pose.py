@@ -282,7 +282,15 @@ def _place_behind(profile: Profile, r: float, centre, span: float, lo: float, hi
     def gap(xw):
         return math.hypot(xw - cx, wheel_centre_height(profile, xw, r)[0] - cz) - span
 
-    xw = _bisect(gap, lo, hi)
+    # the circle of radius ``span`` may meet the ground twice in [lo, hi] (on steep ground
+    # falling behind, the second meeting is the link folded forward): the wheel rests
+    # at the last crossing from inside to outside the circle, found on a scan
+    xs = [lo + (hi - lo) * k / 64 for k in range(65)]
+    gs = [gap(v) for v in xs]
+    k = max((i for i in range(64) if gs[i] <= 0 <= gs[i + 1]), default=None)
+    if k is None:
+        raise ValueError(f"no resting place for a wheel between x = {lo:.6g} and {hi:.6g} m")
+    xw = _bisect(gap, xs[k], xs[k + 1])
     zw, aw, hw = wheel_centre_height(profile, xw, r)
     if abs(gap(xw)) <= 1e-9:
         return (xw, zw), aw, hw
@@ -310,11 +318,26 @@ def pose_on_profile(rover: Rover, profile: Profile, x: float) -> Pose:
     r = rover.r
     zA, aA, hA = wheel_centre_height(profile, x, r)
     p = rover.bogie_span
-    (xB, zB), aB, hB = _place_behind(profile, r, (x, zA), p, x, x + p)
+    # B lies within p behind A: its bracket ends just past x + p, where the gap is >= 0
+    # even on flat ground (there it is 0 up to rounding)
+    (xB, zB), aB, hB = _place_behind(profile, r, (x, zA), p, x, x + p * (1 + 1e-9))
     # E from A and B (upper branch): rotate A->B by the bogie triangle's angle at A
     t1 = math.atan2(zB - zA, xB - x) + math.asin(rover.L2 * math.sin(rover.gamma) / p)
     E = (x + rover.L1 * math.cos(t1), zA + rover.L1 * math.sin(t1))
     q = rover.rocker_span
-    (xC, zC), aC, hC = _place_behind(profile, r, E, q, max(E[0], xB), E[0] + q)
+    # C lies behind B within q of E (on ground falling steeply behind, it can be below
+    # E and ahead of it: the bracket starts at B, where the gap is L2 - q < 0)
+    (xC, zC), aC, hC = _place_behind(profile, r, E, q, xB, E[0] + q * (1 + 1e-9))
     pose = solve_pose(rover, (hA, hB, hC), (aA, aB, aC))
-    return pose.shifted(x - pose.A[0])
+    pose = pose.shifted(x - pose.A[0])
+    # the loop closure keeps the upper branches (E above A-B, D above E-C); where the
+    # wheels rest only on a lower branch the closure lands elsewhere: refuse, do not
+    # return a pose whose wheels are not where the ground put them
+    for w, got, want in (("B", pose.B, (xB, zB)), ("C", pose.C, (xC, zC))):
+        if math.hypot(got[0] - want[0], got[1] - want[1]) > 1e-7 * (1 + rover.r):
+            raise ValueError(
+                f"at x = {x:.6g} m wheel {w} rests where the suspension would have to fold "
+                "onto its lower branch (Eqs. 6-7's other root: the ground falls too steeply "
+                "toward the rear), which rbtools does not model"
+            )
+    return pose

@@ -25,9 +25,24 @@ def spring_moment(rover: Rover, psi: float) -> float:
 
     Positive turns the bogie clockwise (unloads A, loads B) and the rocker
     counter-clockwise (unloads C).  With ``rover.spring_one_sided`` the spring only
-    pushes and the moment never falls below zero.
+    pushes and the moment never falls below zero.  With ``k = 0`` the reference angle is
+    not needed (a rover whose flat pose does not exist can still stand elsewhere).
+
+    Raises
+    ------
+    ValueError
+        if ``k != 0`` and the flat pose, which defines ``psi0``, does not exist.
     """
-    return spring_law(rover, psi - psi0(rover))
+    if rover.spring_k == 0:
+        return spring_law(rover, 0.0)
+    try:
+        ref = psi0(rover)
+    except ValueError as exc:
+        raise ValueError(
+            f"the spring (k = {rover.spring_k:g} N*m/rad) needs its reference angle psi0 "
+            f"from the flat pose, which does not exist: {exc}"
+        ) from None
+    return spring_law(rover, psi - ref)
 
 
 def spring_moment_at(rover: Rover, pose: Pose) -> float:

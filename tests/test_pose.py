@@ -143,3 +143,36 @@ def test_pose_on_profile_step_edge(rover):
     assert pose.h[0] == pytest.approx(h)
     assert -math.pi / 2 < pose.alpha[0] < 0
     assert math.dist(pose.A, (x_face, h)) == pytest.approx(rover.r, abs=1e-9)
+
+
+@pytest.mark.parametrize("x", [0.9, 0.91, 0.9100000000000001, 1.0, 1.5, 2.2])
+def test_pose_on_profile_beyond_the_last_step_is_flat(x):
+    """On the flat top past a step (issue 10: x = 1.0 failed with "no bracketed root")
+    the rover stands in its flat pose."""
+    from rbtools.pose import Profile, pose_on_profile
+
+    rover = rb.Rover.paper()
+    pose = pose_on_profile(rover, Profile((-1, 0.3, 0.3, 2), (0, 0, 0.05, 0.05)), x)
+    assert pose.psi == pytest.approx(rb.flat_pose(rover).psi, abs=1e-9)
+
+
+@pytest.mark.parametrize("deg", [-89, -80, -75, -72, -71, -45, 45, 72, 80, 89])
+def test_pose_on_steep_slopes(deg):
+    """Steep uniform slopes (issue 11: -75 deg failed with "no bracketed root"): the rover
+    stands rigid (the suspension does not articulate on a uniform slope), or, where the
+    ground falls so steeply toward C that its wheels rest only on the loop closure's
+    lower branch (beyond about -71.6 deg for the paper's rover), a clear refusal; never an
+    articulated pose whose wheels are off the ground."""
+    import math
+
+    from rbtools.pose import Profile, pose_on_profile
+
+    rover = rb.Rover.paper()
+    a = math.radians(deg)
+    if deg < -71.7:
+        with pytest.raises(ValueError, match="lower branch"):
+            pose_on_profile(rover, Profile.slope(a), 0.0)
+        return
+    pose = pose_on_profile(rover, Profile.slope(a), 0.0)
+    assert pose.psi == pytest.approx(rb.flat_pose(rover).psi, abs=1e-7)
+    assert pose.alpha == pytest.approx((a, a, a), abs=1e-9)

@@ -10,7 +10,8 @@ from hypothesis import strategies as st
 import rbtools as rb
 from rbtools import paper_values as P
 from rbtools._generated import function
-from rbtools.statics import line_factor, loads
+from rbtools.spring import spring_moment
+from rbtools.statics import eq1_flat_reactions, line_factor, loads, slope_limits
 
 
 def _table_cases():
@@ -68,7 +69,7 @@ def test_eq1_eccentric_payload(rover, e_mm):
     rv = rover.with_(e=e_mm / 1000)
     pose = rb.solve_pose(rv, (0, 0, 0))
     got = rb.static_reactions(rv, pose, mass_model="body").vertical
-    assert got == pytest.approx(rb.eq1_flat_reactions(rv), abs=0.01)
+    assert got == pytest.approx(eq1_flat_reactions(rv), abs=0.01)
 
 
 def test_eccentricity_toward_A_loads_the_bogie(rover):
@@ -80,7 +81,7 @@ def test_eccentricity_toward_A_loads_the_bogie(rover):
 
 def _equilibrium_residual(rover, pose, Z, mass_model, line):
     """Residuals of the general 4x6 equilibrium for vertical forces (0, Z_i)."""
-    Mk = rb.spring_moment(rover, pose.psi)
+    Mk = spring_moment(rover, pose.psi)
     M, b = function("equilibrium")(
         rover.geometry, (pose.theta1, pose.theta4), pose.alpha, line_factor(line),
         loads(rover, mass_model), Mk,
@@ -155,7 +156,7 @@ def test_bad_options(rover):
 def test_fig10_slope_limits_are_where_E_is_above_a_contact_point(rover):
     """Fig. 10(a): whole mass at D, reactions through the contact points; the range ends
     where the vertical through E passes through the contact point of A or B."""
-    lo, hi = rb.slope_limits(rover, mass_model="body", line="contact")
+    lo, hi = slope_limits(rover, mass_model="body", line="contact")
     for a in (lo, hi):
         pose = rb.pose_on_profile(rover, rb.Profile.slope(a), 0.0)
         P_A = pose.A[0] + rover.r * math.sin(a)
@@ -165,14 +166,35 @@ def test_fig10_slope_limits_are_where_E_is_above_a_contact_point(rover):
 
 def test_fig10b_wheel_masses_widen_the_range(rover):
     """Fig. 10(b): with the wheel-motor masses at the wheels the range is larger."""
-    lo_a, hi_a = rb.slope_limits(rover, "body", "contact")
-    lo_b, hi_b = rb.slope_limits(rover, "wheels", "contact")
+    lo_a, hi_a = slope_limits(rover, "body", "contact")
+    lo_b, hi_b = slope_limits(rover, "wheels", "contact")
     assert lo_b < lo_a and hi_b > hi_a
 
 
 def test_fig18_spring_shifts_the_range(rover):
     """Fig. 18: a 10 N*mm preload shrinks the range for negative slopes and widens it
     for positive ones (whole mass at D)."""
-    lo_a, hi_a = rb.slope_limits(rover, "body", "contact")
-    lo_s, hi_s = rb.slope_limits(rover.with_(spring_preload=0.010), "body", "contact")
+    lo_a, hi_a = slope_limits(rover, "body", "contact")
+    lo_s, hi_s = slope_limits(rover.with_(spring_preload=0.010), "body", "contact")
     assert lo_s > lo_a and hi_s > hi_a
+
+
+def test_flat_pose_only_needed_for_a_stiff_spring():
+    """A rover whose flat pose does not exist (L3 = L4 = 20 mm: C cannot reach h_C = 0)
+    stands where its loop closes; with k = 0 the spring needs no reference (issue 11),
+    with k != 0 the error says why, and the batch masks the row instead of a NaN."""
+    from rbtools.batch import reactions_batch
+
+    rv = rb.Rover.paper(L3=0.02, L4=0.02)
+    pose = rb.solve_pose(rv, (0, 0, 0.03))
+    R = rb.static_reactions(rv, pose)
+    assert sum(R.vertical) == pytest.approx(rv.weight, rel=1e-12)
+    b = reactions_batch(rv, [(0, 0, 0.03)])
+    assert b.valid[0] and b.vertical[0] == pytest.approx(R.vertical, abs=1e-12)
+    stiff = rv.with_(spring_k=0.01)
+    with pytest.raises(ValueError, match="needs its reference angle psi0"):
+        rb.static_reactions(stiff, pose)
+    b = reactions_batch(stiff, [(0, 0, 0.03)])
+    assert b.reachable[0] and not b.valid[0]
+    with pytest.raises(ValueError, match="row 0: the spring"):
+        rb.static_reactions_batch(stiff, [(0, 0, 0.03), (0, 0, 0.03)])

@@ -293,50 +293,31 @@ def bench_scalar(repeat: int) -> dict:
         lat(f"solve_pose [{be}]", lambda h=h, a=a: rb.solve_pose(r, h, a), 20000)
         lat(f"static_reactions [{be}]", lambda: rb.static_reactions(r, pose), 20000)
     set_backend(None)
-    if hasattr(rb, "against_step"):
-        lat("against_step", lambda: rb.against_step(r, "A", (0.0, 1.0, 1.0), 0.6), 2000)
-    if hasattr(rb, "min_preload"):
-        lat("min_preload", lambda: rb.min_preload(r, 0.6), 2000)
-    if hasattr(rb, "optimise_preload"):
-        lat(
-            "optimise_preload (warm)",
-            lambda: rb.optimise_preload(r, 0.6, allow_infeasible=True),
-            50,
-        )
+    lat("against_step", lambda: rb.against_step(r, "A", (0.0, 1.0, 1.0), 0.6), 2000)
+    lat("min_preload", lambda: rb.min_preload(r, 0.6), 2000)
+    lat(
+        "optimise_preload (warm)",
+        lambda: rb.optimise_preload(r, 0.6, allow_infeasible=True),
+        50,
+    )
     return out
 
 
-def _need(rover, f, h) -> float:
-    """min_preload, or inf where no preload makes the start possible (it raises)."""
-    try:
-        return rb.min_preload(rover, float(f), step_height=float(h))
-    except ValueError:
-        return math.inf
-
-
-def bench_grid(repeat: int) -> dict | None:
+def bench_grid(repeat: int) -> dict:
     """Feasibility of starting the climb (first wheel against the step) over step height
     x friction x preload: feasible where the preload is at least ``min_preload``."""
-    if not hasattr(rb, "min_preload"):
-        return None
     heights = np.linspace(0.005, 0.06, 50)
     frictions = np.linspace(0.3, 1.0, 50)
     preloads = np.linspace(0.0, 0.1, 40)
     r = rb.Rover.paper()
-    impl = "scalar min_preload per (height, friction)"
-    batch = getattr(rb, "min_preload_batch", None)
+    impl = "rbtools.min_preload_batch over (height, friction)"
 
     def run():
-        if batch is not None:
-            Hh, Ff = np.meshgrid(heights, frictions, indexing="ij")
-            pb = batch(r, Ff.ravel(), step_height=Hh.ravel(), on_invalid="mask")
-            need = np.where(pb.valid, pb.preload, math.inf).reshape(Hh.shape)
-        else:
-            need = np.array([[_need(r, f, h) for f in frictions] for h in heights])
+        Hh, Ff = np.meshgrid(heights, frictions, indexing="ij")
+        pb = rb.min_preload_batch(r, Ff.ravel(), step_height=Hh.ravel(), on_invalid="mask")
+        need = np.where(pb.valid, pb.preload, math.inf).reshape(Hh.shape)
         return preloads[None, None, :] >= need[:, :, None]
 
-    if batch is not None:
-        impl = "rbtools.min_preload_batch over (height, friction)"
     feas = run()
     t = timed(run, repeat)
     pts = feas.size
@@ -349,25 +330,24 @@ def bench_grid(repeat: int) -> dict | None:
         "median_s": t["median"],
         "implementation": impl,
     }
-    if hasattr(rb, "against_step_batch"):
-        # every grid point through the generated step kernel: wheel A against the face,
-        # B and C driving 1 N each (all margins, every row)
-        Hh, Ff, Pp = (a.ravel() for a in np.meshgrid(heights, frictions, preloads, indexing="ij"))
+    # every grid point through the generated step kernel: wheel A against the face, B
+    # and C driving 1 N each (all margins, every row)
+    Hh, Ff, Pp = (a.ravel() for a in np.meshgrid(heights, frictions, preloads, indexing="ij"))
 
-        def run_step():
-            sb = rb.against_step_batch(r, "A", (0.0, 1.0, 1.0), Ff, "body", Hh, preload=Pp)
-            return sb.feasible
+    def run_step():
+        sb = rb.against_step_batch(r, "A", (0.0, 1.0, 1.0), Ff, "body", Hh, preload=Pp)
+        return sb.feasible
 
-        fs = run_step()
-        ts = timed(run_step, repeat)
-        print(f"  grid {fs.size} points (against_step_batch): {ts['best']:.3f} s")
-        out["against_step_batch"] = {
-            "points": int(fs.size),
-            "feasible_fraction": float(fs.mean()),
-            "best_s": ts["best"],
-            "median_s": ts["median"],
-            "drive": [0.0, 1.0, 1.0],
-        }
+    fs = run_step()
+    ts = timed(run_step, repeat)
+    print(f"  grid {fs.size} points (against_step_batch): {ts['best']:.3f} s")
+    out["against_step_batch"] = {
+        "points": int(fs.size),
+        "feasible_fraction": float(fs.mean()),
+        "best_s": ts["best"],
+        "median_s": ts["median"],
+        "drive": [0.0, 1.0, 1.0],
+    }
     return out
 
 

@@ -4,116 +4,47 @@ Built from symbolic derivations (``derive/``, exported by ``make derive`` into
 ``generated/``); the runtime never imports SymPy.  SI units throughout: m, kg, N,
 N*m, rad.  The paper's rover (Cosenza et al., Robotica 2023, Table I) is
 ``Rover.paper()``.
+
+The top level holds what a designer calls; the result types and the finer tools live
+in their modules:
+
+* :mod:`rbtools.geometry`: ``Rover``, ``h_max`` (Eq. 20)
+* :mod:`rbtools.pose`: ``Pose``, ``Profile``, the loop closure
+* :mod:`rbtools.statics`: ``Reactions``, ``reactions_on_slope``, ``slope_limits``,
+  ``eq1_flat_reactions``
+* :mod:`rbtools.spring`: ``spring_moment`` (Eq. 14), ``psi0``
+* :mod:`rbtools.climbing`: ``StepContact``, ``StepResponse``, ``PhaseSweep``,
+  ``DriveRange``, ``phase_sweep``, ``feasible_range``, ``unloading_drive``,
+  ``face_angle``
+* :mod:`rbtools.optimise`: ``PreloadSolution``, ``PreloadOptimum``, ``DRIVE_RULES``
+* :mod:`rbtools.design`: ``MinFriction``, ``ClimbableHeight``,
+  ``traction_distribution``
+* :mod:`rbtools.batch`: ``PoseBatch``, ``ReactionsBatch``, ``StepBatch``,
+  ``PreloadBatch``
+* :mod:`rbtools.phase`: the step-phase engine (``step_phase``, ``grip_margins``)
+* :mod:`rbtools.assumptions`: the defaults every function and command uses
+* :mod:`rbtools.rover_file`: rover files (``Friction``, ``dump_rover``)
+* :mod:`rbtools.dynamics`: the MuJoCo model (needs the ``dynamics`` extra)
 """
 
-from rbtools._generated import backend, backend_info
+from rbtools._generated import backend
+from rbtools.assumptions import Assumptions
 from rbtools.batch import (
-    PoseBatch,
-    PreloadBatch,
-    ReactionsBatch,
-    StepBatch,
     against_step_batch,
     min_preload_batch,
     reactions_batch,
     solve_pose_batch,
     static_reactions_batch,
 )
-from rbtools.climbing import (
-    DriveRange,
-    PhaseSweep,
-    StepContact,
-    StepResponse,
-    against_step,
-    face_angle,
-    feasible_range,
-    phase_sweep,
-    step_pose,
-    step_response,
-    unloading_drive,
-)
-from rbtools.design import (
-    ClimbableHeight,
-    MinFriction,
-    TractionDistribution,
-    climbable_height,
-    min_friction,
-    traction_distribution,
-)
-from rbtools.geometry import Rover, h_max
-from rbtools.optimise import (
-    PreloadOptimum,
-    PreloadSolution,
-    min_preload,
-    min_preload_solution,
-    optimise_preload,
-)
-from rbtools.pose import Pose, Profile, flat_pose, pose_on_profile, solve_pose
-from rbtools.rover_file import Friction, RoverFileError, load_rover_file
-from rbtools.spring import psi0, spring_moment
-from rbtools.statics import (
-    LiftOffError,
-    Reactions,
-    eq1_flat_reactions,
-    reactions_on_slope,
-    slope_limits,
-    static_reactions,
-)
+from rbtools.climbing import against_step, step_pose, step_response
+from rbtools.design import climbable_height, min_friction
+from rbtools.geometry import Rover
+from rbtools.optimise import min_preload, min_preload_solution, optimise_preload
+from rbtools.phase import Direction
+from rbtools.pose import Profile, flat_pose, pose_on_profile, solve_pose
+from rbtools.rover_file import RoverFileError, load_rover_file
+from rbtools.statics import LiftOffError, static_reactions
 from rbtools.traction import Traction
-
-__all__ = [
-    "backend",
-    "backend_info",
-    "PoseBatch",
-    "ReactionsBatch",
-    "StepBatch",
-    "against_step_batch",
-    "PreloadBatch",
-    "min_preload_batch",
-    "reactions_batch",
-    "solve_pose_batch",
-    "static_reactions_batch",
-    "Friction",
-    "RoverFileError",
-    "load_rover_file",
-    "StepContact",
-    "DriveRange",
-    "PhaseSweep",
-    "StepResponse",
-    "feasible_range",
-    "phase_sweep",
-    "step_response",
-    "unloading_drive",
-    "Traction",
-    "against_step",
-    "face_angle",
-    "step_pose",
-    "ClimbableHeight",
-    "MinFriction",
-    "TractionDistribution",
-    "climbable_height",
-    "min_friction",
-    "traction_distribution",
-    "LiftOffError",
-    "PreloadOptimum",
-    "PreloadSolution",
-    "optimise_preload",
-    "min_preload",
-    "min_preload_solution",
-    "Pose",
-    "Profile",
-    "Reactions",
-    "Rover",
-    "eq1_flat_reactions",
-    "flat_pose",
-    "h_max",
-    "pose_on_profile",
-    "psi0",
-    "reactions_on_slope",
-    "slope_limits",
-    "solve_pose",
-    "spring_moment",
-    "static_reactions",
-]
 
 __version__ = "0.1.0"
 
@@ -126,9 +57,41 @@ def simulate(rover, start="front", friction=(0.55, 0.5), duration=None, **kw):
     :class:`rbtools.dynamics.SimResult` (``climbed``, ``t``, ``x``, ``normal_forces``,
     ``real_time_factor``, ...).
     """
-    from rbtools.dynamics.simulate import simulate as _simulate
+    from rbtools.dynamics.simulate import simulate as run
 
-    return _simulate(rover, start=start, friction=friction, duration=duration, **kw)
+    return run(rover, start=start, friction=friction, duration=duration, **kw)
 
 
-__all__.append("simulate")
+__all__ = [
+    # the rover and its ground
+    "Rover",
+    "load_rover_file",
+    "RoverFileError",
+    "solve_pose",
+    "flat_pose",
+    "pose_on_profile",
+    "Profile",
+    "step_pose",
+    # loads, climbing, design
+    "static_reactions",
+    "LiftOffError",
+    "against_step",
+    "step_response",
+    "min_preload",
+    "min_preload_solution",
+    "optimise_preload",
+    "min_friction",
+    "climbable_height",
+    "simulate",
+    # many rows at once
+    "solve_pose_batch",
+    "static_reactions_batch",
+    "reactions_batch",
+    "against_step_batch",
+    "min_preload_batch",
+    # inputs and settings
+    "Traction",
+    "Assumptions",
+    "Direction",
+    "backend",
+]

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, fields, replace
+from os import PathLike
 
 
 @dataclass(frozen=True)
@@ -92,17 +94,21 @@ class Rover:
     @classmethod
     def from_toml(cls, path) -> Rover:
         """The rover described in a rover file (TOML, units in the keys, e.g.
-        ``L1_mm = 72.5``); see :mod:`rbtools.rover_file`.  The file's ``[friction]``
-        table is not a rover field: use :func:`rbtools.load_rover_file` to get it too.
+        ``L1_mm = 72.5``): the rover of :func:`rbtools.rover_file.load_rover_file`,
+        which also returns the file's ``[friction]`` table (not a rover field).
+
+        The rover does not depend on the file format: :mod:`rbtools.rover_file` (which
+        ``import rbtools`` always imports) installs the reader with
+        :func:`set_rover_file_reader`; this method only calls it.
 
         Raises
         ------
         ValueError
             (:class:`rbtools.rover_file.RoverFileError`) naming the file and the key.
         """
-        from rbtools.rover_file import load_rover_file
-
-        return load_rover_file(path)[0]
+        if _rover_file_reader is None:
+            raise RuntimeError("no rover file reader installed: import rbtools.rover_file")
+        return _rover_file_reader(path)
 
     def with_(self, **changes) -> Rover:
         """A copy with some fields changed (validated again)."""
@@ -131,6 +137,21 @@ class Rover:
 
     def to_dict(self) -> dict:
         return asdict(self)
+
+
+#: The reader behind :meth:`Rover.from_toml` (path -> Rover), installed by
+#: :mod:`rbtools.rover_file`.
+_rover_file_reader: Callable[[str | PathLike], Rover] | None = None
+
+
+def set_rover_file_reader(read: Callable[[str | PathLike], Rover]) -> None:
+    """Install ``read(path) -> Rover`` as the reader behind :meth:`Rover.from_toml`.
+
+    :mod:`rbtools.rover_file` calls it when imported, so the geometry never imports
+    the file format (``rover_file`` imports ``geometry``, not back).
+    """
+    global _rover_file_reader
+    _rover_file_reader = read
 
 
 def h_max(rover: Rover) -> float:

@@ -56,7 +56,7 @@ class PreloadSolution:
         Tangential (vertical, for a face at least r tall) force the face gives the pressed
         wheel (N): ``R_AZ`` of Eq. 10.
     margins : dict
-        Grip margins (N), as in :class:`rbtools.StepContact`: the pressed wheel's is 0
+        Grip margins (N), as in :class:`rbtools.climbing.StepContact`: the pressed wheel's is 0
         (Eq. 10 as an equality).
     flat_loads : (R_A, R_B, R_C)
         Vertical reactions on flat ground with this preload (N), before the engagement.
@@ -777,7 +777,7 @@ class PreloadOptimum:
         The smallest grip margin over all phases (N): the objective.
     margins : dict
         ``{"A pressed": {"A grip": ..., "A loaded": ..., ...}, "B pressed": ..., ...}``,
-        the margins (N) of every phase as in :class:`rbtools.StepContact`.
+        the margins (N) of every phase as in :class:`rbtools.climbing.StepContact`.
     drives : dict
         Phase -> (F_A, F_B, F_C), the optimal drives (N; the pressed wheel's entry 0).
         Where several drives give the same smallest margin the solver's choice is returned.

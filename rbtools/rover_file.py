@@ -46,7 +46,7 @@ from pathlib import Path
 from typing import NamedTuple
 
 from rbtools._resources import data_dir
-from rbtools.geometry import Rover
+from rbtools.geometry import Rover, set_rover_file_reader
 
 #: The rover that ships with rbtools (the paper's, Table I) and the CLI's default.
 PAPER_ROVER_FILE = data_dir("rovers") / "paper.toml"
@@ -287,6 +287,14 @@ def load_rover_file(path: str | Path) -> tuple[Rover, Friction | None]:
     except tomllib.TOMLDecodeError as exc:
         raise RoverFileError(f"{path}: not valid TOML: {exc}") from None
     return parse_rover(data, str(path))
+
+
+def read_rover(path: str | Path) -> Rover:
+    """The rover of a rover file, without its friction (:meth:`Rover.from_toml`)."""
+    return load_rover_file(path)[0]
+
+
+set_rover_file_reader(read_rover)
 
 
 def rover_file_name(path: str | Path) -> str | None:

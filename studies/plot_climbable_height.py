@@ -17,6 +17,7 @@ import numpy as np
 
 import rbtools as rb
 from rbtools import paper_values as P
+from rbtools.geometry import h_max
 
 OUT = Path(__file__).resolve().parent.parent / "reports" / "figures" / "climbable_height.png"
 
@@ -47,7 +48,7 @@ def compute(
         "friction": fs,
         "height_mm": H,
         "limited_by": why,
-        "h_max_mm": 1000 * rb.h_max(rover),
+        "h_max_mm": 1000 * h_max(rover),
         "r_mm": 1000 * rover.r,
         "spring_k": k,
     }

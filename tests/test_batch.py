@@ -204,7 +204,7 @@ def test_failed_compile_is_explicit_not_silent(tmp_path, monkeypatch, caplog):
 
 def test_backend_names():
     assert rb.backend() in g.BACKENDS
-    assert rb.backend_info().name == rb.backend()
+    assert g.backend_info().name == rb.backend()
     with pytest.raises(ValueError, match="backend"):
         g.set_backend("fortran")
 

@@ -90,7 +90,7 @@ def test_loads_matches_static_reactions(capsys):
 
 def test_loads_slope_and_line(capsys):
     d = run_json(capsys, "loads", "--slope-deg", "20", "--line", "contact")
-    R = rb.reactions_on_slope(rb.Rover.paper(), math.radians(20), "wheels", "contact")
+    R = reactions_on_slope(rb.Rover.paper(), math.radians(20), "wheels", "contact")
     assert d["normal_N"] == pytest.approx(list(R.normal), abs=1e-12)
 
 
@@ -121,7 +121,7 @@ def test_slope_sweep_progress_goes_to_stderr(capsys):
     d = json.loads(out)  # stdout is clean JSON
     assert [p["slope_deg"] for p in d["sweep"]] == [-20, -10, 0, 10, 20]
     assert "slope sweep" in err and "5/5" in err
-    lo, hi = (math.degrees(v) for v in rb.slope_limits(rb.Rover.paper()))
+    lo, hi = (math.degrees(v) for v in slope_limits(rb.Rover.paper()))
     assert d["slope_limits_deg"] == pytest.approx([lo, hi])
 
 

@@ -10,7 +10,9 @@ from hypothesis import strategies as st
 import rbtools as rb
 from rbtools import _generated as g
 from rbtools._generated import function
-from rbtools.climbing import against_step, face_angle
+from rbtools.climbing import against_step, face_angle, feasible_range, phase_sweep, unloading_drive
+from rbtools.geometry import h_max
+from rbtools.spring import psi0, spring_moment
 from rbtools.statics import loads
 
 PHASES = [("A", "bogie_forward"), ("B", "bogie_forward"), ("C", "bogie_forward"),
@@ -102,7 +104,7 @@ def test_bad_input(rover, kwargs, match):
 
 def test_phase_B_step_beyond_eq20_is_refused(rover):
     """Eq. 20: A cannot be on top while B touches the face above h_max."""
-    hm = rb.h_max(rover)
+    hm = h_max(rover)
     against_step(rover, "B", (0, 0, 0.5), 0.5, step_height=0.99 * hm)
     with pytest.raises(ValueError, match="too high"):
         against_step(rover, "B", (0, 0, 0.5), 0.5, step_height=1.01 * hm)
@@ -242,7 +244,7 @@ def test_eq21_phase_C_with_spring_derived_signs(rover):
     rv = rover.with_(spring_preload=0.003, spring_k=0.020)
     FA, FB = 0.4, 1.3
     s = against_step(rv, "C", (FA, FB, 0.0), 0.5, "body")
-    assert s.spring_moment == pytest.approx(0.003 + 0.020 * (s.pose.psi - rb.psi0(rv)))
+    assert s.spring_moment == pytest.approx(0.003 + 0.020 * (s.pose.psi - psi0(rv)))
     assert s.spring_moment * 1000 == pytest.approx(7.50, abs=0.01)
     derived, R_CX = _eq21(rv, s.pose, FA, FB, s.spring_moment, True)
     printed, _ = _eq21(rv, s.pose, FA, FB, s.spring_moment, False)
@@ -346,7 +348,7 @@ def test_fc_star_is_the_exact_zero_of_R_BZ(rover, FB, Mk):
     the zero of Eq. 13/16's R'_BZ solved by hand, and against_step's B normal vanishes
     there (no search, no tolerance beyond rounding)."""
     rv = rover.with_(spring_preload=Mk)
-    Fs = rb.unloading_drive(rv, "A", "C", (0.0, FB, 0.0), mass_model="body")
+    Fs = unloading_drive(rv, "A", "C", (0.0, FB, 0.0), mass_model="body")
     s = against_step(rv, "A", (0.0, FB, Fs), 0.5, "body")
     A, B, C, D, E = _xz(s.pose)
     W, r, L, h = rv.weight, rv.r, C[0] - E[0], E[1] - A[1]
@@ -356,7 +358,7 @@ def test_fc_star_is_the_exact_zero_of_R_BZ(rover, FB, Mk):
     assert abs(s.normal[1]) < 1e-12
     assert against_step(rv, "A", (0.0, FB, Fs - 1e-6), 0.5, "body").margins["B loaded"] > 0
     assert against_step(rv, "A", (0.0, FB, Fs + 1e-6), 0.5, "body").margins["B loaded"] < 0
-    assert rb.unloading_drive(rv, "A", "C", (0.0, FB, 0.0), "body", unloads="B") == Fs
+    assert unloading_drive(rv, "A", "C", (0.0, FB, 0.0), "body", unloads="B") == Fs
 
 
 @settings(max_examples=40, deadline=None)
@@ -377,9 +379,9 @@ def test_feasible_range_matches_a_dense_grid(rover, phase, f, other, preload, ma
     drive = [0.0, 0.0, 0.0]
     drive["ABC".index(third)] = other
     rv = rover.with_(spring_preload=preload)
-    rng = rb.feasible_range(rv, wheel, driver, f, tuple(drive), mass_model, direction=direction)
+    rng = feasible_range(rv, wheel, driver, f, tuple(drive), mass_model, direction=direction)
     xs = np.linspace(0, 8, 801)
-    sw = rb.phase_sweep(rv, wheel, driver, xs, f, tuple(drive), mass_model, direction=direction)
+    sw = phase_sweep(rv, wheel, driver, xs, f, tuple(drive), mass_model, direction=direction)
     if rng is None:
         assert not sw.feasible.any()
         assert sw.bands() == [(0.0, 8.0, sw.bands()[0][2])]
@@ -397,7 +399,7 @@ def test_phase_sweep_equals_against_step_value_by_value(rover):
     xs = np.linspace(0, 4, 9)
     for wheel, driver, drive in (("A", "C", (0, 0.1, 0)), ("B", "C", (1, 0, 0)),
                                  ("C", "B", (0.2, 0, 0))):  # fmt: skip
-        sw = rb.phase_sweep(rv, wheel, driver, xs, 0.6, drive, "wheels")
+        sw = phase_sweep(rv, wheel, driver, xs, 0.6, drive, "wheels")
         for i, x in enumerate(xs):
             d = list(drive)
             d["ABC".index(driver)] = x
@@ -419,7 +421,7 @@ def test_array_margins_equal_against_step_with_cohesion_and_unloaded_wheels(rove
     unloaded = 0
     for wheel, driver, drive in (("A", "C", (0, 0.1, 0)), ("B", "C", (1, 0, 0)),
                                  ("C", "A", (0, 0.2, 0))):  # fmt: skip
-        sw = rb.phase_sweep(rover, wheel, driver, xs, tr, drive, "wheels")
+        sw = phase_sweep(rover, wheel, driver, xs, tr, drive, "wheels")
         Fs = np.tile(np.asarray(drive, dtype=float), (xs.size, 1))
         Fs[:, "ABC".index(driver)] = xs
         sb = rb.against_step_batch(rover, wheel, Fs, tr, "wheels")
@@ -439,13 +441,13 @@ def test_array_margins_equal_against_step_with_cohesion_and_unloaded_wheels(rove
 @pytest.mark.parametrize(
     "call,match",
     [
-        (lambda rv: rb.unloading_drive(rv, "A", "A"), "driver must be a wheel on the ground"),
-        (lambda rv: rb.unloading_drive(rv, "A", "D"), "driver must be"),
-        (lambda rv: rb.unloading_drive(rv, "A", "C", unloads="X"), "unloads must be"),
-        (lambda rv: rb.unloading_drive(rv, "B", "A", unloads="A"), "does not depend on F_A"),
-        (lambda rv: rb.feasible_range(rv, "A", "C", 0.5, bounds=(1, 0)), "bounds"),
-        (lambda rv: rb.phase_sweep(rv, "A", "C", [0, float("nan")], 0.5), "values"),
-        (lambda rv: rb.phase_sweep(rv, "A", "B", [], 0.5), "values"),
+        (lambda rv: unloading_drive(rv, "A", "A"), "driver must be a wheel on the ground"),
+        (lambda rv: unloading_drive(rv, "A", "D"), "driver must be"),
+        (lambda rv: unloading_drive(rv, "A", "C", unloads="X"), "unloads must be"),
+        (lambda rv: unloading_drive(rv, "B", "A", unloads="A"), "does not depend on F_A"),
+        (lambda rv: feasible_range(rv, "A", "C", 0.5, bounds=(1, 0)), "bounds"),
+        (lambda rv: phase_sweep(rv, "A", "C", [0, float("nan")], 0.5), "values"),
+        (lambda rv: phase_sweep(rv, "A", "B", [], 0.5), "values"),
     ],
 )
 def test_bad_input_of_the_phase_tools(rover, call, match):
@@ -504,7 +506,7 @@ def test_spring_in_the_table_IV_pose_linear_and_one_sided(rover):
     Table V pose: M_k = 7.50 N*mm > M_k0."""
     rv = rover.with_(spring_preload=0.003, spring_k=0.020)
     s = against_step(rv, "B", (0, 0, 1.0), 0.5, "body")
-    assert s.pose.psi < rb.psi0(rv)
+    assert s.pose.psi < psi0(rv)
     assert s.spring_moment * 1000 == pytest.approx(-1.73, abs=0.01)
     s1 = against_step(rv.with_(spring_one_sided=True), "B", (0, 0, 1.0), 0.5, "body")
     assert s1.spring_moment == 0.0
@@ -517,9 +519,9 @@ def test_spring_in_the_table_IV_pose_linear_and_one_sided(rover):
 def test_fig13_f05_A_cannot_start_and_its_grip_holds_only_beyond_fc_star(rover):
     """Fig. 13 (f = 0.5, F_B = 0): R_AZ <= f R_AX only for F_C > F_C*; no feasible F_C.
     Fig. 14: B is the wheel that unloads at F_C*."""
-    assert rb.feasible_range(rover, "A", "C", 0.5, mass_model="body") is None
-    Fs = rb.unloading_drive(rover, "A", "C", mass_model="body")
-    sw = rb.phase_sweep(rover, "A", "C", np.linspace(0, 1.5 * Fs, 301), 0.5, mass_model="body")
+    assert feasible_range(rover, "A", "C", 0.5, mass_model="body") is None
+    Fs = unloading_drive(rover, "A", "C", mass_model="body")
+    sw = phase_sweep(rover, "A", "C", np.linspace(0, 1.5 * Fs, 301), 0.5, mass_model="body")
     assert sw.unloading_wheel == "B" and sw.unloading == Fs
     a_ok = sw.values[sw.margins["A grip"] >= 0]
     assert a_ok.size and a_ok.min() > Fs
@@ -529,8 +531,8 @@ def test_fig13_f05_A_cannot_start_and_its_grip_holds_only_beyond_fc_star(rover):
 def test_fig15_f1_feasible_range_below_fc_star(rover):
     """Fig. 15 (f = 1): a range of F_C below F_C* where A's friction suffices and C does
     not slip; it ends where B unloads."""
-    rng = rb.feasible_range(rover, "A", "C", 1.0, mass_model="body")
-    Fs = rb.unloading_drive(rover, "A", "C", mass_model="body")
+    rng = feasible_range(rover, "A", "C", 1.0, mass_model="body")
+    Fs = unloading_drive(rover, "A", "C", mass_model="body")
     assert rng is not None and rng.low_binding == "A grip" and rng.high_binding == "B loaded"
     assert rng.high == pytest.approx(Fs, rel=1e-12) and 0 < rng.low < rng.high
 
@@ -539,11 +541,11 @@ def test_fig16_FB_005_not_enough_fc_star_slightly_up(rover):
     """Fig. 16 (f = 0.5, F_B = 0.05 N): F_C* slightly larger than in Fig. 13, still no
     feasible F_C; C's own grip fails far below F_C* (erratum E12)."""
     d = (0.0, 0.05, 0.0)
-    assert rb.feasible_range(rover, "A", "C", 0.5, d, "body") is None
-    Fs13 = rb.unloading_drive(rover, "A", "C", mass_model="body")
-    Fs16 = rb.unloading_drive(rover, "A", "C", d, "body")
+    assert feasible_range(rover, "A", "C", 0.5, d, "body") is None
+    Fs13 = unloading_drive(rover, "A", "C", mass_model="body")
+    Fs16 = unloading_drive(rover, "A", "C", d, "body")
     assert 0 < Fs16 - Fs13 < 0.01 * Fs13
-    sw = rb.phase_sweep(rover, "A", "C", np.linspace(0, Fs16, 401), 0.5, d, "body")
+    sw = phase_sweep(rover, "A", "C", np.linspace(0, Fs16, 401), 0.5, d, "body")
     c_ok = sw.values[sw.margins["C grip"] >= 0]
     assert c_ok.max() < 0.5 * Fs16
 
@@ -557,16 +559,16 @@ def test_fig19_is_not_feasible_under_any_weight_reading(rover, rv_kw, mass_model
     can begin; our derivation finds no F_C, whatever the weight (6.435, 6.656, 0.656 N)
     or mass model (erratum E12)."""
     rv = rover.with_(spring_preload=0.003, spring_k=0.020, **rv_kw)
-    assert rb.feasible_range(rv, "A", "C", 0.5, (0, 0.1, 0), mass_model) is None
+    assert feasible_range(rv, "A", "C", 0.5, (0, 0.1, 0), mass_model) is None
 
 
 def test_fig19_W0656_reading_needs_about_12_Nmm(rover):
     """With the printed 'W = 0.656 N' taken as a weight, Fig. 19's conditions become
     feasible from about 12.0 N*mm of preload (E12)."""
     rv = rover.with_(g=1.0)
-    assert rb.feasible_range(rv.with_(spring_preload=0.0119), "A", "C", 0.5, (0, 0.1, 0),
+    assert feasible_range(rv.with_(spring_preload=0.0119), "A", "C", 0.5, (0, 0.1, 0),
                              "body") is None  # fmt: skip
-    assert rb.feasible_range(rv.with_(spring_preload=0.0121), "A", "C", 0.5, (0, 0.1, 0),
+    assert feasible_range(rv.with_(spring_preload=0.0121), "A", "C", 0.5, (0, 0.1, 0),
                              "body") is not None  # fmt: skip
 
 
@@ -576,10 +578,10 @@ def test_fig19_W0656_reading_needs_about_12_Nmm(rover):
 def test_figs_21_22_25_phases_B_C_need_f_just_above_05(rover, wheel, driver, drive, f_min):
     """Figs. 21, 22, 25 (no friction printed): infeasible at f = 0.5, feasible at the
     Section 6 static f = 0.55; threshold within 0.001 of f_min (erratum E13)."""
-    assert rb.feasible_range(rover, wheel, driver, 0.5, drive, "body") is None
-    assert rb.feasible_range(rover, wheel, driver, 0.55, drive, "body") is not None
-    assert rb.feasible_range(rover, wheel, driver, f_min - 0.001, drive, "body") is None
-    assert rb.feasible_range(rover, wheel, driver, f_min + 0.001, drive, "body") is not None
+    assert feasible_range(rover, wheel, driver, 0.5, drive, "body") is None
+    assert feasible_range(rover, wheel, driver, 0.55, drive, "body") is not None
+    assert feasible_range(rover, wheel, driver, f_min - 0.001, drive, "body") is None
+    assert feasible_range(rover, wheel, driver, f_min + 0.001, drive, "body") is not None
 
 
 def test_fig21_22_trends(rover):
@@ -615,7 +617,7 @@ def _against_step_reference(rover, wheel, drive, f, mass_model, height, directio
     angles[j] = face_angle(rover, height, direction)
     T_in = [sign * x for x in drive]
     T_in[j] = 0.0
-    Mk = rb.spring_moment(rover, pose.psi)
+    Mk = spring_moment(rover, pose.psi)
     N, Tp = function(f"pressed_{wheel}")(
         rover.geometry, (pose.theta1, pose.theta4), angles, loads(rover, mass_model), Mk, T_in
     )

@@ -11,6 +11,8 @@ from hypothesis import strategies as st
 import rbtools as rb
 from rbtools._generated import function
 from rbtools.design import climbable_height, min_friction, traction_distribution
+from rbtools.geometry import h_max
+from rbtools.spring import spring_moment
 from rbtools.statics import loads
 
 
@@ -60,7 +62,7 @@ def test_step_phase_optimum_against_an_lp(rover, wheel, preload):
     pose = rb.step_pose(rv, wheel, rv.r)
     angles = [0.0, 0.0, 0.0]
     angles["ABC".index(wheel)] = -math.pi / 2
-    Mk = rb.spring_moment(rv, pose.psi)
+    Mk = spring_moment(rv, pose.psi)
     d = traction_distribution(rv, pose, angles=angles)
     M, b = _system(rv, pose, angles, Mk)
     x = np.array([*d.normal, *d.tangential])
@@ -113,7 +115,7 @@ def test_climbable_height_is_the_edge_of_feasibility(rover, f):
 def test_high_friction_climb_is_limited_by_geometry(rover):
     c = climbable_height(rover, 1.0, tol=1e-7)
     assert "geometry" in c.limited_by
-    assert c.height <= rb.h_max(rover) == c.geometric_limit
+    assert c.height <= h_max(rover) == c.geometric_limit
     with pytest.raises(ValueError, match="too high"):
         rb.step_pose(rover, "C", c.height + 1e-6)
 

@@ -6,6 +6,7 @@ import pytest
 
 import rbtools as rb
 from rbtools import paper_values as P
+from rbtools.geometry import h_max
 
 
 def test_paper_rover_is_table_I(rover):
@@ -44,6 +45,6 @@ def test_bogie_span_is_equal_wheel_spacing(rover):
 
 def test_h_max_eq20(rover):
     p = rover.bogie_span
-    assert rb.h_max(rover) == pytest.approx(math.sqrt(p**2 - rover.r**2))
+    assert h_max(rover) == pytest.approx(math.sqrt(p**2 - rover.r**2))
     with pytest.raises(ValueError, match="bogie span"):
-        rb.h_max(rover.with_(r=0.2))
+        h_max(rover.with_(r=0.2))

@@ -9,7 +9,9 @@ from hypothesis import strategies as st
 
 import rbtools as rb
 from rbtools import paper_values as P
+from rbtools.climbing import feasible_range
 from rbtools.optimise import DRIVE_RULES, min_preload, min_preload_solution
+from rbtools.spring import psi0
 
 
 def _closed_form(rover, f_ground, f_face):
@@ -202,8 +204,8 @@ def _grid_phase(rover, wheel, f, M0, F1, F2, mass_model="wheels"):
     drivers = [i for i in range(3) if i != j]
     angles = [0.0, 0.0, 0.0]
     angles[j] = face_angle(rover, rover.r)
-    psi0 = rb.psi0(rover)
-    Mk = M0 + rover.spring_k * (pose.psi - psi0)
+    psi_flat = psi0(rover)
+    Mk = M0 + rover.spring_k * (pose.psi - psi_flat)
     T = np.zeros((3, Mk.size))
     T[drivers[0]], T[drivers[1]] = F1, F2
     fn = function(f"pressed_{wheel}").map(Mk.size)
@@ -343,7 +345,7 @@ def test_high_friction_needs_no_preload_even_when_the_rule_end_point_unloads_a_w
     feasible range): min_preload is 0, and against_step confirms a feasible drive."""
     rover = rb.Rover.paper()
     assert rb.min_preload(rover, f) == 0.0
-    rng = rb.feasible_range(rover, "A", driver="C", friction=f, mass_model="body")
+    rng = feasible_range(rover, "A", driver="C", friction=f, mass_model="body")
     assert rng is not None
     mid = 0.5 * (rng.low + rng.high)
     assert rb.against_step(rover, "A", (0, 0, mid), f, mass_model="body").feasible

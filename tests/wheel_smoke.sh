@@ -125,6 +125,7 @@ from pathlib import Path
 
 import rbtools as rb
 from rbtools import _resources, freshness
+from rbtools._generated import backend_info, find_compiler
 from rbtools.rover_file import PAPER_ROVER_FILE
 
 repo = Path(sys.argv[1]).resolve()
@@ -138,9 +139,9 @@ assert freshness.GENERATED_DIR == _resources.data_dir("generated")
 assert PAPER_ROVER_FILE.is_file() and pkg in PAPER_ROVER_FILE.parents, PAPER_ROVER_FILE
 assert rb.__version__ == importlib.metadata.version("rbtools"), rb.__version__
 rb.static_reactions(rb.Rover.paper(), rb.solve_pose(rb.Rover.paper(), h=(0, 0, 0.033)))
-info = rb.backend_info()
+info = backend_info()
 cache = Path(os.environ["RBTOOLS_CACHE_DIR"]).resolve()
-if rb._generated.find_compiler():
+if find_compiler():
     assert info.name == "c", info
     assert cache in Path(info.library).resolve().parents, info.library
 print(f"wheel smoke: rbtools {rb.__version__} from {pkg}; backend {info.name} ({info.reason})")

@@ -15,7 +15,9 @@ import numpy as np
 
 import rbtools as rb
 from rbtools import paper_values as P
+from rbtools.climbing import PhaseSweep, feasible_range, phase_sweep, unloading_drive
 from rbtools.report.core import Comparison, Context, Section, Table
+from rbtools.spring import spring_moment
 
 #: the figures' friction where the paper prints none (Figs. 21-26): Section 4's f = 0.5,
 #: and the Section 6 static value 0.55 as the alternative reading
@@ -132,7 +134,7 @@ def _with_spring(rv: rb.Rover, fig: _Fig) -> rb.Rover:
 
 
 def _range(rv, fig: _Fig, mass_model, f=None):
-    return rb.feasible_range(
+    return feasible_range(
         rv, fig.wheel, fig.driver, fig.f if f is None else f, fig.drive, mass_model
     )
 
@@ -183,7 +185,7 @@ def _fmt_range(rng) -> str:
     return f"{rng.low:.3f} .. {rng.high:.3f} N ({rng.low_binding} .. {rng.high_binding})"
 
 
-def _threshold(sw: rb.PhaseSweep, name: str, side: str) -> float | None:
+def _threshold(sw: PhaseSweep, name: str, side: str) -> float | None:
     """First swept value where margin ``name`` turns >= 0 (side 'from') or last where
     it is >= 0 (side 'until'); from the exact affine margins, linear interpolation."""
     m = sw.margins[name]
@@ -196,7 +198,7 @@ def _threshold(sw: rb.PhaseSweep, name: str, side: str) -> float | None:
 
 
 # -- figures ------------------------------------------------------------------------------
-def _plot(ctx: Context, fig: _Fig, sw: rb.PhaseSweep, fname: str, subtitle: str) -> None:
+def _plot(ctx: Context, fig: _Fig, sw: PhaseSweep, fname: str, subtitle: str) -> None:
     import matplotlib.pyplot as plt
 
     x = sw.values
@@ -286,12 +288,12 @@ def _sweep(rv, fig: _Fig, mass_model, f=None, xmax=None):
     rvs = _with_spring(rv, fig)
     Fs = None
     try:
-        Fs = rb.unloading_drive(rvs, fig.wheel, fig.driver, fig.drive, mass_model)
+        Fs = unloading_drive(rvs, fig.wheel, fig.driver, fig.drive, mass_model)
     except ValueError:
         pass
     top = xmax or (1.25 * Fs if Fs and Fs > 0 else 1.0 * rv.weight)
     xs = np.linspace(0.0, top, 401)
-    return rb.phase_sweep(
+    return phase_sweep(
         rvs, fig.wheel, fig.driver, xs, fig.f if f is None else f, fig.drive, mass_model
     )
 
@@ -493,9 +495,9 @@ def _spring_table(rover: rb.Rover) -> tuple[Table, list]:
     base = rover.with_(spring_preload=s19["M_k0_Nmm"] / NMM, spring_k=s19["k_Nmm_per_rad"] / NMM)
     one = base.with_(spring_one_sided=True)
     rows = []
-    mk_iv = rb.spring_moment(base, rb.step_pose(base, "B", base.r).psi) * NMM
-    mk_iv1 = rb.spring_moment(one, rb.step_pose(one, "B", one.r).psi) * NMM
-    mk_v = rb.spring_moment(base, rb.step_pose(base, "C", base.r).psi) * NMM
+    mk_iv = spring_moment(base, rb.step_pose(base, "B", base.r).psi) * NMM
+    mk_iv1 = spring_moment(one, rb.step_pose(one, "B", one.r).psi) * NMM
+    mk_v = spring_moment(base, rb.step_pose(base, "C", base.r).psi) * NMM
     rows.append(
         Comparison(
             "Table IV pose: M_k, Eq. 14 linear",
@@ -535,7 +537,7 @@ def _spring_table(rover: rb.Rover) -> tuple[Table, list]:
                     spring_k=rv.spring_k,
                     spring_one_sided=rv.spring_one_sided,
                 )
-                rng = rb.feasible_range(rvx, "B", "C", f, fig21.drive, mm)
+                rng = feasible_range(rvx, "B", "C", f, fig21.drive, mm)
                 data.append((label, f, wname, rng))
     for label, f, wname, rng in data:
         if wname != "W = 6.435 N at D" and not (wname == "W = 0.656 N at D" and f == F_DEFAULT):

@@ -19,6 +19,7 @@ import numpy as np
 import rbtools as rb
 from rbtools import paper_values as P
 from rbtools._resources import data_dir
+from rbtools.climbing import StepContact, StepResponse
 from rbtools.report.core import Comparison, Context, Section, Table
 
 #: ``studies/`` of the checkout, or its copy in the installed package
@@ -177,7 +178,7 @@ class Fig33Curve:
     push : (n,) array
         Horizontal push of the face on A, R_AX = F_B + F_C (N).
     margins : dict of (n,) arrays
-        The grip margins of :attr:`rbtools.StepContact.margins` (N).
+        The grip margins of :attr:`rbtools.climbing.StepContact.margins` (N).
     engagement, engagement_nmm : float
         Parameter (and mean torque, N*mm) at which the drives reach their adhesion limit:
         ``s = 1`` (both at once) for ``"grip_limit"``, the first of B, C for ``"equal"``.
@@ -215,7 +216,7 @@ class Fig33Curve:
         return self.excess <= 1e-9
 
 
-def _fig33_drives(resp: rb.StepResponse, path: str, f: float, u: float) -> tuple:
+def _fig33_drives(resp: StepResponse, path: str, f: float, u: float) -> tuple:
     """Drives (F_A, F_B, F_C) in N at parameter ``u`` of ``path`` (see :class:`Fig33Curve`)."""
     if path == "equal":
         return (0.0, float(u), float(u))
@@ -272,7 +273,7 @@ def fig33_curve(
     rv = rover.with_(spring_preload=preload_nmm / 1000.0, spring_k=0.0)
     resp = rb.step_response(rv, "A", "body")
 
-    def contact(u: float) -> rb.StepContact:
+    def contact(u: float) -> StepContact:
         return rb.against_step(rv, "A", _fig33_drives(resp, path, f, u), f, "body")
 
     top = 3.0 if path == "grip_limit" else 2.0 * rv.weight  # beyond every event here

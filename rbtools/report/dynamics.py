@@ -20,6 +20,8 @@ import numpy as np
 
 from rbtools import paper_values as P
 from rbtools._resources import data_dir
+from rbtools.design import min_friction
+from rbtools.geometry import Rover
 from rbtools.report.core import Comparison, Context, Section, Table
 
 STUDIES = (
@@ -321,7 +323,7 @@ def build(ctx: Context) -> Section:
             "Scenarios (Figs. 28-32): paper outcome beside ours",
             rows,
             caption="Outcome of the leading wheels against the step: climbs or stuck "
-            "(wheels slipping). Scenario 5b uses rbtools.min_preload when available.",
+            "(wheels slipping). Scenario 5b uses the preload of rbtools.min_preload.",
         )
     )
     # Fig. 34 claim: early loads with/without spring
@@ -449,10 +451,8 @@ def _text_after(out: Path, note: str) -> str:
     fs = _load(out, "friction_sweep")
     if fs:
         try:
-            import rbtools as rb
-
-            mf = rb.min_friction(rb.Rover.paper()).phases
-        except (AttributeError, ValueError):
+            mf = min_friction(Rover.paper()).phases
+        except ValueError:
             mf = {}
         wheel = {"front": "A", "middle": "B", "rear": "C"}
         rows = []

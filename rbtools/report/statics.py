@@ -11,6 +11,7 @@ import numpy as np
 import rbtools as rb
 from rbtools import paper_values as P
 from rbtools.report.core import Comparison, Context, Section, Table
+from rbtools.statics import eq1_flat_reactions, reactions_on_slope, slope_limits
 
 ANGLES = ("theta1", "theta2", "theta3", "theta4", "psi")
 #: wheel-motor mass that reproduces the printed reactions (found by a least-squares
@@ -136,7 +137,7 @@ def build(ctx: Context) -> Section:
     for e_mm in (10.0, -10.0):
         rv = rover.with_(e=e_mm / 1000)
         Z = rb.static_reactions(rv, rb.solve_pose(rv, (0, 0, 0)), mass_model="body").vertical
-        for w, want, got in zip("ABC", rb.eq1_flat_reactions(rv), Z):
+        for w, want, got in zip("ABC", eq1_flat_reactions(rv), Z):
             eq1.append(
                 Comparison(
                     f"e = {e_mm:+.0f} mm, R_{w}",
@@ -163,17 +164,17 @@ def build(ctx: Context) -> Section:
 def _curves(rover, mass_model, alphas):
     out = []
     for a in alphas:
-        out.append(rb.reactions_on_slope(rover, a, mass_model, "contact").normal)
+        out.append(reactions_on_slope(rover, a, mass_model, "contact").normal)
     return np.array(out)
 
 
 def _fig10(ctx: Context, rover: rb.Rover) -> Table:
     import matplotlib.pyplot as plt
 
-    lim_a = rb.slope_limits(rover, "body", "contact")
-    lim_b = rb.slope_limits(rover, "wheels", "contact")
+    lim_a = slope_limits(rover, "body", "contact")
+    lim_b = slope_limits(rover, "wheels", "contact")
     spr = rover.with_(spring_preload=P.FIG18_PRELOAD_NMM / 1000)
-    lim_s = rb.slope_limits(spr, "body", "contact")
+    lim_s = slope_limits(spr, "body", "contact")
     fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
     rows = []
     for ax, (mm, lim, lab) in zip(axes, (("body", lim_a, "(a)"), ("wheels", lim_b, "(b)"))):

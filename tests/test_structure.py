@@ -1,0 +1,178 @@
+"""The shape of the package: a small public face, no import cycle, no reaching into
+another module's private names."""
+
+import ast
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import rbtools
+
+ROOT = Path(__file__).resolve().parent.parent
+PACKAGE = ROOT / "rbtools"
+
+#: what a designer calls; everything else is imported from its module
+PUBLIC = {
+    "Rover",
+    "solve_pose",
+    "static_reactions",
+    "against_step",
+    "min_preload",
+    "min_preload_solution",
+    "optimise_preload",
+    "min_friction",
+    "climbable_height",
+    "simulate",
+    "solve_pose_batch",
+    "static_reactions_batch",
+    "reactions_batch",
+    "against_step_batch",
+    "min_preload_batch",
+    "Traction",
+    "Assumptions",
+    "Direction",
+    "LiftOffError",
+    "RoverFileError",
+    "load_rover_file",
+    "flat_pose",
+    "Profile",
+    "pose_on_profile",
+    "step_pose",
+    "step_response",
+    "backend",
+}
+
+
+def test_the_top_level_is_the_designers_verbs():
+    assert set(rbtools.__all__) == PUBLIC and len(rbtools.__all__) == len(PUBLIC)
+    public = {n for n in vars(rbtools) if not n.startswith("_")}
+    submodules = {p.stem for p in PACKAGE.glob("*.py")} | {
+        p.parent.name for p in PACKAGE.glob("*/__init__.py")
+    }
+    assert public - submodules == PUBLIC  # nothing else leaks into the namespace
+    assert rbtools.__version__
+
+
+def test_the_rest_is_in_its_module():
+    from rbtools.batch import PoseBatch, ReactionsBatch  # noqa: F401
+    from rbtools.climbing import StepContact, phase_sweep  # noqa: F401
+    from rbtools.design import ClimbableHeight, traction_distribution  # noqa: F401
+    from rbtools.geometry import h_max  # noqa: F401
+    from rbtools.optimise import PreloadOptimum, PreloadSolution  # noqa: F401
+    from rbtools.pose import Pose  # noqa: F401
+    from rbtools.rover_file import Friction  # noqa: F401
+    from rbtools.spring import psi0, spring_moment  # noqa: F401
+    from rbtools.statics import Reactions, reactions_on_slope, slope_limits  # noqa: F401
+
+
+def _modules() -> dict[str, Path]:
+    out = {}
+    for p in sorted(PACKAGE.rglob("*.py")):
+        parts = list(p.relative_to(ROOT).with_suffix("").parts)
+        if parts[-1] == "__init__":
+            parts = parts[:-1]
+        out[".".join(parts)] = p
+    return out
+
+
+def _imports(mods: dict[str, Path]) -> dict[str, dict[str, int]]:
+    """module -> {imported rbtools module: line}, function-level imports included;
+    ``from pkg import name`` imports ``pkg.name`` when that is a module."""
+    edges = {}
+    for m, p in mods.items():
+        pkg = m if p.name == "__init__.py" else m.rsplit(".", 1)[0]
+        found = {}
+        for node in ast.walk(ast.parse(p.read_text())):
+            targets = []
+            if isinstance(node, ast.Import):
+                targets = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                base = node.module or ""
+                if node.level:
+                    up = pkg.split(".")[: len(pkg.split(".")) - node.level + 1]
+                    base = ".".join(up + ([node.module] if node.module else []))
+                targets = [
+                    f"{base}.{a.name}" if f"{base}.{a.name}" in mods else base for a in node.names
+                ]
+            for t in targets:
+                while t and t not in mods:
+                    t = t.rsplit(".", 1)[0] if "." in t else ""
+                if t and t != m:
+                    found.setdefault(t, node.lineno)
+        edges[m] = found
+    return edges
+
+
+def test_no_import_cycle():
+    """No rbtools module reaches, through imports at any level (inside functions too),
+    back to itself; ``import rbtools`` counts as importing the package's __init__."""
+    mods = _modules()
+    edges = _imports(mods)
+    cycles = []
+
+    def visit(m, path):
+        for t in edges[m]:
+            if t in path:
+                cycles.append(" -> ".join([*path[path.index(t) :], t]))
+            elif t not in done:
+                visit(t, [*path, t])
+        done.add(m)
+
+    done: set[str] = set()
+    for m in mods:
+        if m not in done:
+            visit(m, [m])
+    assert not cycles, cycles
+
+
+def test_rover_from_toml_without_importing_rbtools_first():
+    code = (
+        "from rbtools.geometry import Rover; from rbtools.rover_file import PAPER_ROVER_FILE; "
+        "print(Rover.from_toml(PAPER_ROVER_FILE) == Rover.paper())"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "True"
+
+
+def _private_uses(path: Path) -> list[str]:
+    """``from rbtools.x import _name`` and ``module._name`` on an imported rbtools
+    module, and ``getattr``/``hasattr`` on the rbtools package."""
+    tree = ast.parse(path.read_text())
+    modules, bad = {}, []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("rbtools"):
+            for a in node.names:
+                if a.name.startswith("_") and not a.name.startswith("__"):
+                    bad.append(f"{path.name}:{node.lineno}: from {node.module} import {a.name}")
+                modules[a.asname or a.name] = node.module
+        elif isinstance(node, ast.Import):
+            for a in node.names:
+                if a.name.startswith("rbtools"):
+                    modules[a.asname or a.name.split(".")[0]] = a.name
+    for node in ast.walk(tree):
+        if (
+            isinstance(node, ast.Attribute)
+            and isinstance(node.value, ast.Name)
+            and node.value.id in modules
+            and node.attr.startswith("_")
+            and not node.attr.startswith("__")
+        ):
+            bad.append(f"{path.name}:{node.lineno}: {node.value.id}.{node.attr}")
+        if (
+            isinstance(node, ast.Call)
+            and isinstance(node.func, ast.Name)
+            and node.func.id in ("getattr", "hasattr")
+            and node.args
+            and isinstance(node.args[0], ast.Name)
+            and modules.get(node.args[0].id) == "rbtools"
+        ):
+            bad.append(f"{path.name}:{node.lineno}: {node.func.id}({node.args[0].id}, ...)")
+    return bad
+
+
+@pytest.mark.parametrize("folder", ["rbtools", "studies", "benchmarks"])
+def test_no_module_uses_another_modules_private_names(folder):
+    bad = [b for p in sorted((ROOT / folder).rglob("*.py")) for b in _private_uses(p)]
+    assert not bad, bad

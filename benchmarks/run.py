@@ -373,8 +373,8 @@ def bench_engine(repeat: int, n: int = 100_000) -> dict:
     rec("against_step_batch", lambda: rb.against_step_batch(
         r, "A", (0.0, 1.0, 1.0), f, "body", H, on_invalid="mask"))  # fmt: skip
     for rule in ("grip_limit", "best"):
-        rec(f"min_preload_batch [{rule}]", lambda rule=rule: min_preload_batch(
-            r, f, step_height=H, mass_model="body", drive_rule=rule, on_invalid="mask"))  # fmt: skip
+        kw = {"step_height": H, "mass_model": "body", "drive_rule": rule, "on_invalid": "mask"}
+        rec(f"min_preload_batch [{rule}]", lambda kw=kw: min_preload_batch(r, f, **kw))
     base = out["against_step_batch"]["best_s"]
     for rule in ("grip_limit", "best"):
         out[f"min_preload_batch [{rule}]"]["vs_against_step"] = (

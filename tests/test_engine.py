@@ -65,16 +65,14 @@ def test_phase_map_is_the_derivative_of_pressed(wheel, direction):
         angles[j] = float(ph.face_angle[0])
         theta = (float(ph.theta[0, 0]), float(ph.theta[0, 3]))
 
-        def q(z):
+        def q(z, j=j, sign=sign, rover=rover, theta=theta, angles=angles, ph=ph):
             T = [sign * z[1 + i] if i != j else 0.0 for i in range(3)]
             N, Tp = f(rover.geometry, theta, angles, ph.loads, z[0], T)
             return np.array([*np.asarray(N).ravel(), sign * float(Tp)])
 
         z0 = rng.normal(size=4)
         eps = 1e-6
-        J_fd = np.column_stack(
-            [(q(z0 + eps * e) - q(z0 - eps * e)) / (2 * eps) for e in np.eye(4)]
-        )
+        J_fd = np.column_stack([(q(z0 + eps * e) - q(z0 - eps * e)) / (2 * eps) for e in np.eye(4)])
         np.testing.assert_allclose(ph.J[0], J_fd, rtol=1e-6, atol=1e-6)
         np.testing.assert_allclose(ph.q0[0], q(np.zeros(4)), rtol=1e-12, atol=1e-12)
 

@@ -11,9 +11,10 @@ Directions
 ----------
 ``direction="bogie_forward"`` (default): travel toward -x, wheel order of contact with
 the step A, B, C.  ``direction="rocker_forward"``: travel toward +x, wheel C first
-(:class:`rbtools.phase.Direction`, as everywhere in rbtools).  ``start`` names the leading wheels' position: "front" (the first wheels of the
-travel direction against the step), "middle" (the middle wheels against it, the front
-ones on top), "rear" (the last wheels against it, the others on top).
+(:class:`rbtools.phase.Direction`, as everywhere in rbtools).  ``start`` names the
+leading wheels' position: "front" (the first wheels of the travel direction against the
+step), "middle" (the middle wheels against it, the front ones on top), "rear" (the last
+wheels against it, the others on top).
 """
 
 from __future__ import annotations
@@ -26,10 +27,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from rbtools.assumptions import DIRECTION
 from rbtools.dynamics.mjcf import Box, Terrain, mjcf, spring_torque, wheel_names
 from rbtools.dynamics.motors import SpeedLoop, motor_step, reference_speed
 from rbtools.dynamics.params import DynamicsParams
-from rbtools.assumptions import DIRECTION
 from rbtools.geometry import Rover
 from rbtools.phase import Direction
 from rbtools.pose import Pose, Profile, flat_pose, pose_on_profile, solve_pose

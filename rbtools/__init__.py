@@ -38,6 +38,7 @@ from rbtools.batch import (
 )
 from rbtools.climbing import against_step, step_pose, step_response
 from rbtools.design import climbable_height, min_friction
+from rbtools.full import FullRover, full_pose, full_static_reactions, tip_over_angle
 from rbtools.geometry import Rover
 from rbtools.optimise import min_preload, min_preload_solution, optimise_preload
 from rbtools.phase import Direction
@@ -89,6 +90,10 @@ __all__ = [
     "reactions_batch",
     "against_step_batch",
     "min_preload_batch",
+    "FullRover",
+    "full_pose",
+    "full_static_reactions",
+    "tip_over_angle",
     # inputs and settings
     "Traction",
     "Assumptions",

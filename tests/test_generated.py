@@ -67,8 +67,10 @@ def _plausible(name, n, rng):
         return rng.uniform(0, 0.02, n)
     if name in ("alpha", "angles"):
         return rng.uniform(-0.3, 0.3, n)
-    if name == "theta":
-        return [0.785, 0.42] + rng.uniform(-0.1, 0.1, 2)
+    if name == "theta":  # (theta1, theta4), twice for the whole rover
+        return np.tile([0.785, 0.42], n // 2) + rng.uniform(-0.1, 0.1, n)
+    if name in ("y", "u"):  # half tracks; gravity pointing down
+        return rng.uniform(0.08, 0.15, n) if name == "y" else [0.1, 0.05, -1.0]
     return rng.uniform(0, 1, n)
 
 

@@ -1,0 +1,170 @@
+"""The whole rover in 3-D (derive/full.py, rbtools/full.py; issue 13's first part):
+flat ground against the half rover, force and moment balance by an independent sum,
+uniform cross slopes against the rigid-body law, and the differential."""
+
+import math
+
+import numpy as np
+import pytest
+
+import rbtools as rb
+from rbtools.full import FULL_WHEELS, FullRover, slope_gravity, tip_over
+
+ROVERS = [
+    FullRover.paper(track=0.2),
+    FullRover.paper(track=0.3).with_(cg=(0.004, 0.0, 0.02)),
+    FullRover(
+        side=rb.Rover.paper(L2=0.08, m_wheel=0.1, spring_k=0.02, spring_preload=0.01),
+        track=(0.22, 0.26, 0.24),
+        m_body=1.7,
+        cg=(-0.003, 0.0, 0.05),
+    ),  # fmt: skip
+]
+
+
+@pytest.mark.parametrize("e", [0.0, 0.004, -0.006])
+@pytest.mark.parametrize("preload", [0.0, 0.0135])
+def test_flat_ground_is_two_half_rovers(e, preload):
+    """On flat ground each side carries the half rover's loads with half the body
+    (its eccentricity e = cg_x), to 1e-9 N, left equal to right."""
+    side = rb.Rover.paper(e=e, spring_preload=preload, spring_k=0.02)
+    full = FullRover(side=side, track=0.25, m_body=2 * side.m_body, cg=(e, 0.0, 0.03))
+    R = rb.full_static_reactions(full, rb.full_pose(full, np.zeros(6)))
+    half = rb.static_reactions(side, rb.solve_pose(side, (0, 0, 0)))
+    np.testing.assert_allclose(R.normal[:3], half.vertical, atol=1e-9)
+    np.testing.assert_allclose(R.normal[3:], half.vertical, atol=1e-9)
+    assert R.normal.sum() == pytest.approx(full.weight, rel=1e-12)
+
+
+def _residuals(rover: FullRover, pose, R):
+    """Force and moment balance of the whole rover and of each bogie and side, summed
+    here from the pose's points (independent of the generated equations)."""
+    sd = rover.side
+    u = R.gravity
+    n = -u
+    Ww, Wb = sd.m_wheel * sd.g, rover.m_body * sd.g
+    # body centre of mass in the rover frame: roll about x, then pitch about the rolled y
+    cr, sr = math.cos(pose.body_roll), math.sin(pose.body_roll)
+    cp, spn = math.cos(pose.body_pitch), math.sin(pose.body_pitch)
+    Rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
+    Ry = np.array([[cp, 0, -spn], [0, 1, 0], [spn, 0, cp]])
+    cg = np.array([0.0, 0.0, pose.D[:, 2].mean()]) + Rx @ Ry @ np.array(rover.cg)
+    F = R.normal[:, None] * n
+    force = F.sum(axis=0) + (Wb + 6 * Ww) * u
+    moment = (
+        np.cross(pose.contacts, F).sum(axis=0)
+        + np.cross(pose.centres, Ww * u).sum(axis=0)
+        + np.cross(cg, Wb * u)
+    )
+    out = [*force, *moment]
+    for k in range(2):
+        idx = slice(3 * k, 3 * k + 3)
+        P, Q, f = pose.contacts[idx], pose.centres[idx], F[idx]
+        mb = np.cross(P[:2] - pose.E[k], f[:2]).sum(0) + np.cross(Q[:2] - pose.E[k], Ww * u).sum(0)
+        out.append(mb[1] - R.spring_moment[k])
+        mr = np.cross(P - pose.D[k], f).sum(0) + np.cross(Q - pose.D[k], Ww * u).sum(0)
+        out.append(mr[1] + R.differential_torque)
+    return np.array(out)
+
+
+@pytest.mark.parametrize("rover", ROVERS)
+def test_every_balance_holds_on_random_terrain(rover):
+    rng = np.random.default_rng(13)
+    n = 0
+    for _ in range(200):
+        h = rng.uniform(0.0, 0.03, 6)
+        g = slope_gravity(rng.uniform(0, 0.4), rng.uniform(-math.pi, math.pi))
+        try:
+            pose = rb.full_pose(rover, h)
+        except ValueError:
+            continue
+        R = rb.full_static_reactions(rover, pose, g)
+        assert np.abs(_residuals(rover, pose, R)).max() < 1e-9
+        n += 1
+    assert n > 100
+
+
+@pytest.mark.parametrize("rover", ROVERS)
+@pytest.mark.parametrize("deg", [5, 12, 25, 40])
+def test_cross_slope_follows_the_rigid_body_law(rover, deg):
+    """On a uniform cross slope the suspension does not articulate and the load moves
+    across as for a rigid body: with every contact at z = 0 the centre of pressure lies
+    below the combined centre of mass along gravity, so with equal tracks the downhill
+    side carries W (1/2 + (y_c + z_c tan s) / t) (an independent calculation)."""
+    if isinstance(rover.track, tuple):
+        pytest.skip("the closed form needs one track")
+    s = math.radians(deg)
+    pose = rb.full_pose(rover, np.zeros(6))
+    assert pose.body_pitch == pytest.approx(0, abs=1e-12)
+    assert pose.body_roll == pytest.approx(0, abs=1e-12)
+    R = rb.full_static_reactions(rover, pose, slope_gravity(s, math.pi / 2))  # falls left
+    sd, W, t = rover.side, rover.weight, rover.track
+    m = rover.m_body + 6 * sd.m_wheel
+    zc = (rover.m_body * (pose.D[0, 2] + rover.cg[2]) + 6 * sd.m_wheel * sd.r) / m
+    yc = rover.m_body * rover.cg[1] / m
+    left = W * (0.5 + (yc + zc * math.tan(s)) / t)
+    assert R.normal[:3].sum() == pytest.approx(left, rel=1e-9)
+    assert R.normal[3:].sum() == pytest.approx(W - left, rel=1e-9)
+
+
+@pytest.mark.parametrize("rover", ROVERS[:2])
+def test_lateral_tip_over_near_the_rigid_body_angle(rover):
+    """The first wheel to lift on a cross slope is on the uphill side, at or before the
+    slope where the whole uphill side unloads (tan s = t / (2 z_c)): the side's load
+    is shared unevenly among its wheels (a few degrees earlier with the centre of mass
+    off the pivot)."""
+    pose = rb.full_pose(rover, np.zeros(6))
+    sd = rover.side
+    m = rover.m_body + 6 * sd.m_wheel
+    zc = (rover.m_body * (pose.D[0, 2] + rover.cg[2]) + 6 * sd.m_wheel * sd.r) / m
+    rigid = math.atan(rover.track / 2 / zc)
+    for direction, uphill in (("left", "_R"), ("right", "_L")):
+        t = tip_over(rover, direction)
+        assert t.wheel.endswith(uphill)
+        assert t.angle <= rigid + 1e-9 and t.angle > rigid - math.radians(5.0)
+        assert rb.tip_over_angle(rover, direction) == t.angle
+
+
+def test_longitudinal_limits_are_the_half_rovers_slope_limits():
+    """Forward and backward the first wheel to unload is a bogie wheel, at the half
+    rover's slope limits (Fig. 10 with wheel masses, forces at the contacts)."""
+    from rbtools.statics import slope_limits
+
+    full = FullRover.paper()
+    lo, hi = slope_limits(full.side, "wheels", "contact")
+    fwd, back = tip_over(full, "forward"), tip_over(full, "backward")
+    assert fwd.angle == pytest.approx(hi, abs=1e-7) and fwd.wheel[0] == "B"
+    assert back.angle == pytest.approx(-lo, abs=1e-7) and back.wheel[0] == "B"
+
+
+@pytest.mark.parametrize("i", range(6))
+def test_body_pitch_is_the_mean_of_the_rockers(i):
+    """One wheel raised: the bar differential sets the body pitch to the mean of the two
+    rockers' pitch; the weight is still carried in full."""
+    full = ROVERS[2]
+    h = np.zeros(6)
+    h[i] = 0.02
+    pose = rb.full_pose(full, h)
+    assert pose.body_pitch == pytest.approx(pose.rocker.mean(), abs=1e-12)
+    R = rb.full_static_reactions(full, pose)
+    assert R.normal.sum() == pytest.approx(full.weight, rel=1e-12)
+    other = slice(3, 6) if i < 3 else slice(0, 3)
+    assert pose.rocker[0 if i >= 3 else 1] == pytest.approx(0.0, abs=1e-12)  # untouched side
+    assert R.valid and not np.any(R.lifted_off[other])
+
+
+def test_bad_input_is_refused():
+    full = FullRover.paper()
+    with pytest.raises(ValueError, match="h must have 6 entries"):
+        rb.full_pose(full, [0, 0, 0])
+    with pytest.raises(ValueError, match="wheel C_R must be finite"):
+        rb.full_pose(full, [0, 0, 0, 0, 0, math.nan])
+    with pytest.raises(ValueError, match="right side: wheel C unreachable"):
+        rb.full_pose(full, [0, 0, 0, 0, 0, 0.3])
+    with pytest.raises(ValueError, match="gravity"):
+        rb.full_static_reactions(full, rb.full_pose(full, np.zeros(6)), (0, 0, 1))
+    with pytest.raises(ValueError, match="direction"):
+        rb.tip_over_angle(full, "sideways")
+    with pytest.raises(ValueError, match="track"):
+        FullRover(track=-0.1)
+    assert FULL_WHEELS == ("A_L", "B_L", "C_L", "A_R", "B_R", "C_R")

@@ -23,6 +23,7 @@ import numpy as np
 from rbtools._generated import scalar
 from rbtools.assumptions import Assumptions
 from rbtools.geometry import Rover
+from rbtools.optimise import min_preload
 from rbtools.spring import spring_law
 
 __all__ = [
@@ -30,11 +31,20 @@ __all__ = [
     "FullPose",
     "FullReactions",
     "FullRover",
+    "PreloadSchedule",
+    "Stability",
     "TipOver",
+    "Turning",
+    "centre_of_mass",
     "full_pose",
     "full_static_reactions",
+    "half_rover",
+    "preload_schedule",
+    "slope_gravity",
+    "stability",
     "tip_over",
     "tip_over_angle",
+    "turning",
 ]
 
 FULL_WHEELS = ("A_L", "B_L", "C_L", "A_R", "B_R", "C_R")
@@ -399,3 +409,254 @@ def tip_over_angle(rover: FullRover, direction) -> float:
     ``direction`` = "left", "right", "forward", "backward" or an azimuth in rad (the
     direction in which the ground falls): :attr:`tip_over`'s angle."""
     return tip_over(rover, direction).angle
+
+
+# -- stability: support polygon and force-angle measure ------------------------------------
+def centre_of_mass(rover: FullRover, pose: FullPose) -> np.ndarray:
+    """The whole rover's centre of mass in the rover frame (m): the body (its ``cg``
+    carried by the body's pitch and roll) and the six wheel-motor units at their
+    centres."""
+    cr, sr = math.cos(pose.body_roll), math.sin(pose.body_roll)
+    cp, sp_ = math.cos(pose.body_pitch), math.sin(pose.body_pitch)
+    Rx = np.array([[1.0, 0.0, 0.0], [0.0, cr, -sr], [0.0, sr, cr]])
+    Ry = np.array([[cp, 0.0, -sp_], [0.0, 1.0, 0.0], [sp_, 0.0, cp]])
+    body = np.array([0.0, 0.0, pose.D[:, 2].mean()]) + Rx @ Ry @ np.asarray(rover.cg)
+    mw = rover.side.m_wheel
+    m = rover.m_body + 6 * mw
+    return (rover.m_body * body + mw * pose.centres.sum(axis=0)) / m
+
+
+def _hull(points: np.ndarray) -> list[int]:
+    """Indices of the convex hull of 2-D ``points`` in counter-clockwise order
+    (Andrew's monotone chain; collinear points dropped)."""
+    order = sorted(range(len(points)), key=lambda i: (points[i, 0], points[i, 1]))
+
+    def cross(o, a, b):
+        return (points[a, 0] - points[o, 0]) * (points[b, 1] - points[o, 1]) - (
+            points[a, 1] - points[o, 1]
+        ) * (points[b, 0] - points[o, 0])
+
+    lower, upper = [], []
+    for i in order:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], i) <= 1e-15:
+            lower.pop()
+        lower.append(i)
+    for i in reversed(order):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], i) <= 1e-15:
+            upper.pop()
+        upper.append(i)
+    return lower[:-1] + upper[:-1]
+
+
+@dataclass(frozen=True)
+class Stability:
+    """Tip-over stability of the whole rover in a pose (Papadopoulos and Rey, 1996).
+
+    Attributes
+    ----------
+    support : tuple of str
+        The wheels whose contact points span the support polygon (projected along
+        gravity), counter-clockwise seen from above.
+    angles : dict
+        Tip-over axis ``"<wheel>-<wheel>"`` (an edge of the support polygon) -> the
+        force-angle stability angle (rad): the angle by which the weight, seen along the
+        axis, would have to turn about it before the rover tips (negative: it tips).
+    margin : float
+        The smallest of those angles (rad).
+    axis : str
+        The axis of the smallest angle.
+    measure : float
+        Papadopoulos and Rey's measure ``min_i theta_i |d_i| |f_i|`` (N*m): the angle
+        weighted by the distance of the centre of mass from the axis and the weight's
+        component normal to it.
+    centre_of_mass : (3,) m
+    """
+
+    support: tuple[str, ...]
+    angles: dict
+    margin: float
+    axis: str
+    measure: float
+    centre_of_mass: np.ndarray
+
+
+def stability(rover: FullRover, pose: FullPose, gravity=None) -> Stability:
+    """The support polygon and the force-angle stability measure of ``pose`` with the
+    weight along ``gravity`` (default straight down), for every tip-over axis."""
+    u, e1, e2 = _gravity(gravity)
+    c = centre_of_mass(rover, pose)
+    P = pose.contacts
+    flat = np.column_stack([P @ e1, P @ e2])  # projected along gravity
+    if np.cross(e1, e2).dot(-u) < 0:  # counter-clockwise seen against gravity
+        flat[:, 1] *= -1
+    hull = _hull(flat)
+    f = rover.weight * u
+    angles, measures = {}, {}
+    for k, i in enumerate(hull):
+        j = hull[(k + 1) % len(hull)]
+        a = P[j] - P[i]
+        a /= np.linalg.norm(a)
+        d = (c - P[i]) - ((c - P[i]) @ a) * a  # from the axis to the centre of mass
+        fn = f - (f @ a) * a  # the weight's component normal to the axis
+        nd, nf = np.linalg.norm(d), np.linalg.norm(fn)
+        cosang = np.clip(-(d @ fn) / (nd * nf), -1.0, 1.0)
+        # stable (positive) where the weight's moment about the axis (interior on its
+        # left, seen against gravity) turns the rover back onto its support
+        sign = 1.0 if np.cross(d, fn) @ a < 0 else -1.0
+        theta = sign * math.acos(float(cosang))
+        name = f"{FULL_WHEELS[i]}-{FULL_WHEELS[j]}"
+        angles[name] = theta
+        measures[name] = theta * nd * nf
+    axis = min(angles, key=angles.get)
+    return Stability(
+        tuple(FULL_WHEELS[i] for i in hull), angles, angles[axis], axis,
+        min(measures.values()), c,
+    )  # fmt: skip
+
+
+# -- skid steering ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Turning:
+    """Turning in place by skid steering (the left wheels driving one way, the right the
+    other), quasi-statically.
+
+    Attributes
+    ----------
+    resisting : float
+        Yaw moment the ground's lateral friction opposes to the turn (N*m): every wheel
+        slides sideways with ``mu_lat N_i`` at its distance from the turning centre.
+    available : float
+        Largest yaw moment the drives can produce within their grip, ``f N_i`` at each
+        wheel's half track (N*m).
+    margin : float
+        ``available - resisting`` (N*m), >= 0 where the rover can turn.
+    centre_x : float
+        Abscissa of the turning centre (m): where the lateral friction forces balance
+        (the load-weighted median of the wheels' x).
+    normal : (6,) N
+        The normal loads used.
+    """
+
+    resisting: float
+    available: float
+    margin: float
+    centre_x: float
+    normal: np.ndarray
+
+    @property
+    def can_turn(self) -> bool:
+        return self.margin >= 0
+
+
+def turning(rover: FullRover, mu_lat: float, friction: float, pose: FullPose | None = None,
+            gravity=None) -> Turning:  # fmt: skip
+    """Skid-steer turning in place (the paper's next step: the preload lowers the front
+    and rear loads, and with them the lateral friction that resists the turn).
+
+    Parameters
+    ----------
+    rover : FullRover
+        Its spring (``rover.side.spring_preload``, ``spring_k``) sets the load sharing.
+    mu_lat : float
+        Lateral (sliding) friction coefficient of the wheels (-).
+    friction : float
+        Longitudinal friction coefficient available to the drives (-).
+    pose : FullPose, optional
+        Default the flat pose.
+    gravity : (3,), optional
+        As :func:`full_static_reactions`.
+    """
+    for name, v in (("mu_lat", mu_lat), ("friction", friction)):
+        if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
+            raise ValueError(f"{name} must be a finite coefficient >= 0, got {v!r}")
+    pose = full_pose(rover, np.zeros(6)) if pose is None else pose
+    R = full_static_reactions(rover, pose, gravity)
+    if not R.valid:
+        lifted = ", ".join(w for w, b in zip(FULL_WHEELS, R.lifted_off) if b)
+        raise ValueError(f"wheel(s) {lifted} lift off: no turn on this ground")
+    N = R.normal
+    x = pose.contacts[:, 0]
+    # the lateral friction forces mu N sign(x - x0) balance at the weighted median of x
+    order = np.argsort(x)
+    cum = np.cumsum(N[order])
+    x0 = float(x[order][np.searchsorted(cum, cum[-1] / 2)])
+    resisting = float(mu_lat * np.sum(N * np.abs(x - x0)))
+    available = float(friction * np.sum(N * np.abs(pose.contacts[:, 1])))
+    return Turning(resisting, available, available - resisting, x0, N)
+
+
+@dataclass(frozen=True)
+class PreloadSchedule:
+    """The preloads an actuated spring would switch between (N*m), with the turning
+    moments they leave.
+
+    Attributes
+    ----------
+    turn : float
+        The preload that minimises the yaw moment resisting a turn in place, every wheel
+        keeping at least ``min_load`` (N*m).
+    climb : float or None
+        The least preload that lets the first wheel start to climb a step of height r
+        (:func:`rbtools.min_preload` of one side, half the body on it; None where no
+        preload does).
+    resisting_turn, resisting_climb : float
+        The resisting yaw moments at those preloads (N*m; None if ``climb`` is None).
+    min_load : float
+        The smallest wheel load kept while turning (N).
+    """
+
+    turn: float
+    climb: float | None
+    resisting_turn: float
+    resisting_climb: float | None
+    min_load: float
+
+
+def half_rover(rover: FullRover) -> Rover:
+    """One side with half the body on it (its eccentricity the centre of mass's x): the
+    planar model the paper studies, valid for symmetric ground."""
+    return rover.side.with_(m_body=rover.m_body / 2, e=float(rover.cg[0]))
+
+
+def preload_schedule(
+    rover: FullRover,
+    mu_lat: float,
+    friction: float,
+    min_load_fraction: float = 0.1,
+    preload_bounds: tuple[float, float] = (0.0, 0.1),
+    n: int = 401,
+) -> PreloadSchedule:
+    """The spring preload that eases a skid-steer turn and the one a climb needs.
+
+    The normal loads on flat ground are affine in the preload (the spring moment is the
+    preload there); the resisting moment is scanned over ``preload_bounds`` (N*m) on
+    ``n`` points where every wheel keeps ``min_load_fraction`` of an equal share W/6.
+    """
+    lo, hi = (float(v) for v in preload_bounds)
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo <= hi):
+        raise ValueError(f"preload_bounds must be finite (lower, upper) N*m, got {preload_bounds}")
+    if not 0 <= min_load_fraction < 1:
+        raise ValueError(f"min_load_fraction must lie in [0, 1), got {min_load_fraction!r}")
+    if not 2 <= int(n) <= 100_000:
+        raise ValueError(f"n must be an integer in [2, 100000], got {n!r}")
+    need = min_load_fraction * rover.weight / 6
+    best = None
+    for M in np.linspace(lo, hi, int(n)):
+        rv = rover.with_(side=rover.side.with_(spring_preload=float(M)))
+        try:
+            t = turning(rv, mu_lat, friction)
+        except ValueError:
+            continue
+        if t.normal.min() >= need and (best is None or t.resisting < best[1] - 1e-15):
+            best = (float(M), t.resisting)
+    if best is None:
+        raise ValueError(
+            f"no preload in [{lo:g}, {hi:g}] N*m keeps every wheel at {need:.4g} N or more"
+        )
+    try:
+        climb = min_preload(half_rover(rover), friction)
+        rv = rover.with_(side=rover.side.with_(spring_preload=climb))
+        res_climb = turning(rv, mu_lat, friction).resisting
+    except ValueError:
+        climb, res_climb = None, None
+    return PreloadSchedule(best[0], climb, best[1], res_climb, need)

@@ -84,15 +84,13 @@ def test_every_balance_holds_on_random_terrain(rover):
     assert n > 100
 
 
-@pytest.mark.parametrize("rover", ROVERS)
+@pytest.mark.parametrize("rover", ROVERS[:2])  # one track: the closed form below
 @pytest.mark.parametrize("deg", [5, 12, 25, 40])
 def test_cross_slope_follows_the_rigid_body_law(rover, deg):
     """On a uniform cross slope the suspension does not articulate and the load moves
     across as for a rigid body: with every contact at z = 0 the centre of pressure lies
     below the combined centre of mass along gravity, so with equal tracks the downhill
     side carries W (1/2 + (y_c + z_c tan s) / t) (an independent calculation)."""
-    if isinstance(rover.track, tuple):
-        pytest.skip("the closed form needs one track")
     s = math.radians(deg)
     pose = rb.full_pose(rover, np.zeros(6))
     assert pose.body_pitch == pytest.approx(0, abs=1e-12)
@@ -168,3 +166,47 @@ def test_bad_input_is_refused():
     with pytest.raises(ValueError, match="track"):
         FullRover(track=-0.1)
     assert FULL_WHEELS == ("A_L", "B_L", "C_L", "A_R", "B_R", "C_R")
+
+
+# -- stability (force-angle measure) and skid steering --------------------------------------
+def test_force_angle_margin_vanishes_at_the_rigid_tip_over_slope():
+    """Flat ground: the support polygon is the four corner wheels, and the lateral
+    force-angle margin equals the rigid-body tip-over slope atan(t / (2 z_c)); on a
+    cross slope the margin falls by the slope and changes sign there, about the
+    downhill edge (Papadopoulos and Rey, 1996)."""
+    from rbtools.full import centre_of_mass, stability
+
+    full = FullRover.paper(track=0.2)
+    pose = rb.full_pose(full, np.zeros(6))
+    st = stability(full, pose)
+    assert set(st.support) == {"A_L", "C_L", "A_R", "C_R"}
+    zc = centre_of_mass(full, pose)[2]
+    rigid = math.atan(0.1 / zc)
+    assert st.angles["A_L-C_L"] == pytest.approx(rigid, abs=1e-12)
+    for deg in (10, 30, 47):
+        s = stability(full, pose, slope_gravity(math.radians(deg), math.pi / 2))
+        assert s.axis == "A_L-C_L" and s.margin == pytest.approx(rigid - math.radians(deg))
+    assert stability(full, pose, slope_gravity(rigid + 0.01, math.pi / 2)).margin < 0
+
+
+def test_turning_resistance_falls_with_the_preload():
+    """The paper's next step: the preload moves load from the front and rear wheels to
+    the middle ones, so the lateral friction that resists a skid-steer turn falls."""
+    from rbtools.full import preload_schedule, turning
+
+    full = FullRover.paper(track=0.2)
+    moments = [
+        turning(full.with_(side=full.side.with_(spring_preload=M)), 0.5, 0.6).resisting
+        for M in (0.0, 0.01, 0.02, 0.04)
+    ]
+    assert all(b < a for a, b in zip(moments, moments[1:]))
+    t0 = turning(full, 0.5, 0.6)
+    # by hand: every wheel at |x - x0| with mu N, the drives at f N times the half track
+    x = rb.full_pose(full, np.zeros(6)).contacts[:, 0]
+    assert t0.resisting == pytest.approx(0.5 * np.sum(t0.normal * np.abs(x - t0.centre_x)))
+    assert t0.available == pytest.approx(0.6 * t0.normal.sum() * 0.1)
+    sch = preload_schedule(full, 0.5, 0.6, preload_bounds=(0.0, 0.3))
+    assert sch.resisting_turn <= moments[-1] and sch.turn > 0.04
+    assert sch.climb is not None and sch.resisting_climb >= sch.resisting_turn
+    with pytest.raises(ValueError, match="mu_lat"):
+        turning(full, -1.0, 0.6)

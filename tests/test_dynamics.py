@@ -171,6 +171,8 @@ def test_bad_parameters_raise():
         rb.simulate(rb.Rover.paper(), friction=(0.4, 0.5))
     with pytest.raises(ValueError, match="duration"):
         rb.simulate(rb.Rover.paper(), duration=-1.0)
+    with pytest.raises(ValueError, match="loop"):
+        rb.simulate(rb.Rover.paper(), loop="fortran")
 
 
 # -- classification ------------------------------------------------------------------
@@ -254,17 +256,34 @@ def test_vectorised_contact_forces_match_mj_contactForce():
     np.testing.assert_allclose(fz, ref_z, rtol=1e-12, atol=1e-12)
 
 
+def _recorded_scenarios() -> dict:
+    import json
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parent.parent / "reports" / "data" / "dynamics_scenarios.json"
+    return {r["key"]: r for r in json.loads(path.read_text())["rows"]}
+
+
 @pytest.mark.slow
-def test_front_climb_depends_on_friction():
-    """Classic rover, front wheels against the step, coarse converged step (2 ms): with
-    f 0.75/0.7 the front wheels get up; with 0.55/0.5 the run ends stuck and slipping."""
-    p = DynamicsParams(timestep=2e-3)
-    rv = rb.Rover.paper()
-    up = rb.simulate(rv, "front", (0.75, 0.7), params=p)
-    assert up.climbed and up.outcome == "climbed"
-    stuck = rb.simulate(rv, "front", (0.55, 0.5), params=p)
-    assert not stuck.climbed and stuck.outcome == "stuck, wheels slipping"
-    assert abs(stuck.x[-1]) < 0.05 * rv.r
+@pytest.mark.parametrize("key", ["1", "2", "3", "4", "5", "5b", "R1", "R4"])
+def test_scenarios_reproduce_the_recorded_outcomes(key):
+    """Every scenario at the default step (0.5 ms) ends as the report's record
+    (reports/data/dynamics_scenarios.json) says: the same outcome, the climb at the same
+    time within one record interval (10 ms; at step resolution the loops of issue 12
+    moved it by at most 4 ms), stuck runs in place.  With f 0.75/0.7 the front wheels
+    get up (4), with 0.55/0.5 the run ends stuck and slipping (1)."""
+    from rbtools.dynamics.scenarios import scenarios
+
+    want = _recorded_scenarios()[key]
+    sc = next(s for s in scenarios() if s.key == key)
+    res = rb.simulate(sc.rover, sc.start, sc.friction, direction=sc.direction)
+    assert res.outcome == want["outcome"] and res.climbed == want["climbed"]
+    if want["climbed"]:
+        assert res.t_climbed == pytest.approx(want["t_climbed"], abs=0.0105)
+    else:
+        assert math.isnan(res.t_climbed)
+        assert abs(res.x[-1]) < 0.05 * sc.rover.r
+        assert res.t[-1] == pytest.approx(want["duration"], abs=1e-9)
 
 
 @pytest.mark.parametrize("direction", ["bogie_forward", "rocker_forward"])
@@ -332,3 +351,116 @@ def test_sweeps_search_a_grid_then_bisect(monkeypatch):
     assert out["bracket"] == pytest.approx([0.61875, 0.621875], abs=1e-12)
     assert out["min_friction"] == out["bracket"][1] and out["grid_monotone"]
     assert len(out["runs"]) == 10 + 4
+
+
+# -- the simulation loop (issue 12) -----------------------------------------------------
+def _c_loop():
+    from rbtools.dynamics.cloop import loop_info
+
+    info = loop_info()
+    if info.name != "c":
+        pytest.skip(f"no compiled loop: {info.reason}")
+
+
+@pytest.mark.parametrize(
+    "rover, friction, model, duration",
+    [
+        (rb.Rover.paper(spring_preload=0.0, spring_k=0.0), (0.75, 0.7), "stribeck", 4.2),
+        (rb.Rover.paper(spring_preload=0.0135, spring_k=0.02), (0.55, 0.5), "stribeck", 0.6),
+        (rb.Rover.paper(spring_preload=0.01), (0.6, 0.5), "static", 0.6),
+    ],
+    ids=["classic-climbs", "spring", "constant-moment-static"],
+)
+def test_c_loop_equals_the_numpy_loop_bit_for_bit(rover, friction, model, duration):
+    """The compiled loop (rbtools.dynamics.cloop) does the numpy loop's operations in
+    the same order with the same libm functions: every recorded array is identical.
+    Classic: a whole climb at 1 ms with a sample every step (4.2 s, the record buffer
+    grows past its first 4096 rows)."""
+    _c_loop()
+    p = FAST.with_(friction_model=model)
+    kw = dict(params=p, record_dt=p.timestep, duration=duration, stop_when_climbed=False)
+    a = rb.simulate(rover, "front", friction, loop="numpy", **kw)
+    b = rb.simulate(rover, "front", friction, loop="c", **kw)
+    assert (a.meta["loop"], b.meta["loop"]) == ("numpy", "c")
+    assert a.outcome == b.outcome and a.t_climbed == b.t_climbed or a.t_climbed != a.t_climbed
+    for f in ("t", "x", "y", "z", "pitch", "wheel_speed", "normal_forces", "vertical_forces",
+              "torque", "current", "wheel_z", "psi", "spring_moment"):  # fmt: skip
+        np.testing.assert_array_equal(getattr(a, f), getattr(b, f), err_msg=f)
+    if duration > 4:
+        assert b.climbed and len(b.t) > 4096
+
+
+def test_simulate_is_mj_step_with_its_controls_and_friction():
+    """Replaying the ctrl and wheel friction simulate used at each step through a bare
+    mj_step loop from scenario_model reproduces its trajectory exactly: the loop adds
+    nothing to the physics but the motor torques, the friction coefficients and the
+    spring moment (zero here)."""
+    from rbtools.dynamics import wheel_names
+    from rbtools.dynamics.simulate import scenario_model
+
+    rv = rb.Rover.paper(spring_preload=0.0, spring_k=0.0)
+    m, d = scenario_model(rv, "front", (0.55, 0.5), FAST)
+    ctrl, mu = [], []
+    gids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"g_{w}") for w in wheel_names("full")]
+    state = {}
+
+    def grab(m, d):
+        ctrl.append(d.ctrl.copy())
+        mu.append(m.geom_friction[gids, 0].copy())
+        state["qpos"], state["qvel"] = d.qpos.copy(), d.qvel.copy()
+
+    res = rb.simulate(rv, "front", (0.55, 0.5), duration=0.4, params=FAST,
+                      record_dt=FAST.timestep, callback=grab)  # fmt: skip
+    assert np.ptp(np.asarray(mu)) > 0.01  # the coefficients did move
+    for j in range(1, len(res.t)):
+        d.ctrl[:] = ctrl[j]
+        m.geom_friction[gids, 0] = mu[j]
+        mujoco.mj_step(m, d)
+    np.testing.assert_array_equal(d.qpos, state["qpos"])
+    np.testing.assert_array_equal(d.qvel, state["qvel"])
+
+
+def test_vectorised_slip_speeds_match_mj_objectVelocity():
+    """One pass over the contacts gives each wheel's largest slip speed as a per-wheel
+    mj_objectVelocity does."""
+    from rbtools.dynamics.simulate import _contacts, _slip_speeds, start_pose
+
+    rv = rb.Rover.paper()
+    pose, terrain, _ = start_pose(rv, "front", params=FAST)
+    h = _build(rv, FAST, terrain, "full", 0.55)
+    _set_pose(h, rv, pose, "full")
+    m, d = h.model, h.data
+    d.ctrl[:] = 0.03  # push into the face, creep on the ground
+    for _ in range(200):
+        mujoco.mj_step(m, d)
+    v = _slip_speeds(h)
+    want = np.zeros(6)
+    vel = np.zeros(6)
+    for w, i in zip(*_contacts(h)[:2]):
+        mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, int(h.wheel_bodies[w]), vel, 0)
+        c = d.contact[i]
+        u = vel[3:] + np.cross(vel[:3], c.pos - d.xpos[h.wheel_bodies[w]])
+        n = c.frame[:3]
+        want[w] = max(want[w], np.linalg.norm(u - np.dot(u, n) * n))
+    assert d.ncon > 6 and np.all(want > 1e-6)  # every wheel touches and creeps
+    np.testing.assert_allclose(v, want, rtol=1e-12, atol=1e-15)
+
+
+def test_loop_choice_and_fallback(monkeypatch, tmp_path):
+    """loop="numpy"/"c"/"auto" (or $RBTOOLS_SIM_LOOP); without a compiler "auto" falls
+    back to numpy with the reason and "c" raises; a one-sided spring runs in numpy."""
+    from rbtools.dynamics import cloop
+
+    with pytest.raises(ValueError, match="loop"):
+        rb.simulate(rb.Rover.paper(), duration=0.01, loop="fast")
+    monkeypatch.setenv("RBTOOLS_SIM_LOOP", "numpy")
+    assert rb.simulate(rb.Rover.paper(), duration=0.01, params=FAST).meta["loop"] == "numpy"
+    monkeypatch.delenv("RBTOOLS_SIM_LOOP")
+    monkeypatch.setenv("RBTOOLS_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(cloop, "find_compiler", lambda: None)
+    info, fn = cloop.resolve("auto")
+    assert info.name == "numpy" and "no C compiler" in info.reason and fn is None
+    with pytest.raises(RuntimeError, match="no C compiler"):
+        cloop.resolve("c")
+    one_sided = rb.Rover.paper(spring_preload=0.002, spring_k=0.02, spring_one_sided=True)
+    assert rb.simulate(one_sided, duration=0.01, params=FAST).meta["loop"] == "numpy"

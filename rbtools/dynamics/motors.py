@@ -18,6 +18,7 @@ The rotor inertia enters the MuJoCo model as the wheel joint's armature ``N^2 J`
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -25,7 +26,23 @@ import numpy as np
 from rbtools.dynamics.params import GearMotor
 
 #: wheel speed (rad/s) below which the motor's own friction is smoothed toward zero
-_OMEGA_EPS = 1e-3
+OMEGA_EPS = 1e-3
+
+#: tanh and exp of the C library, element by element (numpy's own SIMD versions differ
+#: in the last bit): the compiled loop of :mod:`rbtools.dynamics.cloop` calls the same
+#: functions, so the two loops agree to the bit
+_libm_tanh = np.frompyfunc(math.tanh, 1, 1)
+_libm_exp = np.frompyfunc(math.exp, 1, 1)
+
+
+def libm_tanh(x) -> np.ndarray:
+    """``tanh`` of the C library (``math.tanh``) element by element, as a float array."""
+    return np.asarray(_libm_tanh(x), dtype=float)
+
+
+def libm_exp(x) -> np.ndarray:
+    """``exp`` of the C library (``math.exp``) element by element, as a float array."""
+    return np.asarray(_libm_exp(x), dtype=float)
 
 
 @dataclass(frozen=True)
@@ -66,7 +83,7 @@ def motor_step(
     v = k * N * ref + R * motor.no_load_current * np.sign(ref) + gain * (ref - omega) + integral
     v = np.clip(v, -motor.voltage, motor.voltage)
     i = np.clip((v - k * N * omega) / R, -motor.current_limit, motor.current_limit)
-    fr = motor.no_load_current * np.tanh(omega / _OMEGA_EPS)
+    fr = motor.no_load_current * libm_tanh(omega / OMEGA_EPS)
     tau = motor.efficiency * N * k * (i - fr)
     tau = np.clip(tau, -motor.torque_limit, motor.torque_limit)
     return MotorState(v, i, tau)

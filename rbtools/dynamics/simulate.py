@@ -28,8 +28,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rbtools.assumptions import DIRECTION
+from rbtools.dynamics import cloop
 from rbtools.dynamics.mjcf import Box, Terrain, mjcf, spring_torque, wheel_names
-from rbtools.dynamics.motors import SpeedLoop, motor_step, reference_speed
+from rbtools.dynamics.motors import (
+    OMEGA_EPS,
+    SpeedLoop,
+    libm_exp,
+    motor_step,
+    reference_speed,
+)
 from rbtools.dynamics.params import DynamicsParams
 from rbtools.geometry import Rover
 from rbtools.phase import Direction
@@ -238,6 +245,7 @@ class _Handles:
     bogie_qpos: np.ndarray
     root_body: int
     wheel_lut: np.ndarray  # geom id -> wheel index, -1 for other geoms
+    root_of: np.ndarray  # body id -> the root body of its kinematic tree (body_rootid)
 
 
 def _lut(ngeom: int, gid: np.ndarray) -> np.ndarray:
@@ -264,6 +272,7 @@ def _build(rover, params, terrain, variant, friction, lock_wheels=False) -> _Han
         np.array([m.jnt_qposadr[j] for j in jb]),
         mj.mj_name2id(m, mj.mjtObj.mjOBJ_BODY, "chassis"),
         _lut(m.ngeom, gid),
+        np.asarray(m.body_rootid),
     )  # fmt: skip
 
 
@@ -289,19 +298,16 @@ def _set_pose(h: _Handles, rover: Rover, pose: Pose, variant: str) -> None:
 
 def _contacts(h: _Handles):
     """Active wheel contacts: (wheel index, contact index, +1 if the wheel is geom2 else
-    -1) as arrays."""
+    -1) as arrays, from one vectorised read of ``d.contact``."""
     d = h.data
-    n = d.ncon
-    if n == 0:
+    if d.ncon == 0:
         e = np.zeros(0, int)
         return e, e, np.zeros(0)
-    g1 = d.contact.geom1[:n]
-    g2 = d.contact.geom2[:n]
-    w1, w2 = h.wheel_lut[g1], h.wheel_lut[g2]
-    w = np.where(w2 >= 0, w2, w1)
-    keep = (w >= 0) & (d.contact.efc_address[:n] >= 0)
-    idx = np.nonzero(keep)[0]
-    return w[idx], idx, np.where(w2[idx] >= 0, 1.0, -1.0)
+    c = d.contact
+    wl = h.wheel_lut[c.geom]  # (ncon, 2): wheel index of geom1, geom2, or -1
+    w = np.where(wl[:, 1] >= 0, wl[:, 1], wl[:, 0])
+    idx = np.flatnonzero((w >= 0) & (c.efc_address >= 0))
+    return w[idx], idx, np.where(wl[idx, 1] >= 0, 1.0, -1.0)
 
 
 def _wheel_contacts(h: _Handles):
@@ -310,39 +316,56 @@ def _wheel_contacts(h: _Handles):
     (what ``mj_contactForce`` returns for condim 3)."""
     d = h.data
     nw = len(h.wheels)
-    fn = np.zeros(nw)
-    fz = np.zeros(nw)
     w, idx, sign = _contacts(h)
     if len(idx) == 0:
-        return fn, fz
-    adr = d.contact.efc_address[idx]
-    f = np.stack([d.efc_force[adr + k] for k in range(3)], axis=1)  # contact frame
-    frame = d.contact.frame[idx].reshape(-1, 3, 3)  # rows: normal, tangent1, tangent2
-    fw = np.einsum("cij,ci->cj", frame, f)  # force on geom2, world
-    np.add.at(fn, w, f[:, 0])
-    np.add.at(fz, w, sign * fw[:, 2])
+        return np.zeros(nw), np.zeros(nw)
+    c = d.contact
+    f = d.efc_force[c.efc_address[idx][:, None] + _XYZ]  # contact frame
+    frame = c.frame[idx]  # rows: normal, tangent1, tangent2 (world)
+    fw_z = frame[:, 2] * f[:, 0] + frame[:, 5] * f[:, 1] + frame[:, 8] * f[:, 2]
+    fn = np.bincount(w, weights=f[:, 0], minlength=nw)
+    fz = np.bincount(w, weights=sign * fw_z, minlength=nw)
     return fn, fz
 
 
-def _slip_speeds(h: _Handles, vel6: np.ndarray) -> np.ndarray:
-    """Largest contact-point slip speed of each wheel (m/s); 0 without contact."""
-    mj = _mujoco()
-    m, d = h.model, h.data
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross product, MuJoCo's ``mju_cross`` term by term."""
+    return np.stack(
+        (a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
+         a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+         a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]), axis=1
+    )  # fmt: skip
+
+
+def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
+
+
+def _slip_speeds(h: _Handles) -> np.ndarray:
+    """Largest contact-point slip speed of each wheel (m/s); 0 without contact.
+
+    One pass over the wheel contacts: the wheel body's velocity (``mj_objectVelocity``'s
+    arithmetic, vectorised: ``d.cvel`` shifted from the subtree centre of mass of the
+    body's tree to the body origin) at each contact point, minus its normal component."""
+    d = h.data
     out = np.zeros(len(h.wheels))
     w, idx, _ = _contacts(h)
     if len(idx) == 0:
         return out
-    rot = np.zeros((len(h.wheels), 3))
-    lin = np.zeros((len(h.wheels), 3))
-    for i in np.unique(w):
-        mj.mj_objectVelocity(m, d, mj.mjtObj.mjOBJ_BODY, int(h.wheel_bodies[i]), vel6, 0)
-        rot[i], lin[i] = vel6[:3], vel6[3:]
-    rel = d.contact.pos[idx] - d.xpos[h.wheel_bodies[w]]
-    v = lin[w] + np.cross(rot[w], rel)
-    n = d.contact.frame[idx][:, :3]
-    vt = v - np.sum(v * n, axis=1)[:, None] * n
-    np.maximum.at(out, w, np.linalg.norm(vt, axis=1))
+    b = h.wheel_bodies[w]
+    cv = d.cvel[b]
+    rot = cv[:, :3]
+    xp = d.xpos[b]
+    lin = cv[:, 3:] - _cross(xp - d.subtree_com[h.root_of[b]], rot)  # at the body origin
+    c = d.contact
+    v = lin + _cross(rot, c.pos[idx] - xp)
+    n = c.frame[idx][:, :3]
+    vt = v - _dot(v, n)[:, None] * n
+    np.maximum.at(out, w, np.sqrt(_dot(vt, vt)))
     return out
+
+
+_XYZ = np.arange(3)
 
 
 def _lead_index(direction: Direction, start: str) -> int:
@@ -372,6 +395,28 @@ def start_pose(
     return pose, Terrain((box,)), x_face
 
 
+def scenario_model(
+    rover: Rover,
+    start: str = "front",
+    friction: tuple[float, float] = (0.55, 0.5),
+    params: DynamicsParams | None = None,
+    direction: Direction | str = DIRECTION,
+):
+    """``(model, data)``: the MuJoCo model and data of a :func:`simulate` run as it
+    starts (the rover at rest against the step, the wheels' friction coefficient of the
+    first step), for benchmarks and loops of one's own."""
+    p = params or DynamicsParams()
+    pose, terrain, _ = start_pose(rover, start, direction, p)
+    h = _build(rover, p, terrain, "full", _initial_friction(friction, p))
+    _set_pose(h, rover, pose, "full")
+    return h.model, h.data
+
+
+def _initial_friction(friction, p: DynamicsParams) -> float:
+    mu_s, mu_d = (float(f) for f in friction)
+    return {"static": mu_s, "dynamic": mu_d, "stribeck": mu_s}[p.friction_model]
+
+
 def _default_duration(rover: Rover, p: DynamicsParams) -> float:
     ramp = p.speed / p.acceleration
     return p.drive_delay + ramp + 5.0 * rover.r / p.speed
@@ -389,6 +434,7 @@ def simulate(
     after_climb: float = 0.5,
     progress: Callable[[float, float], None] | bool | None = None,
     callback: Callable[[object, object], None] | None = None,
+    loop: str | None = None,
 ) -> SimResult:
     """Drive the full six-wheel rover into a step and classify the run.
 
@@ -412,12 +458,15 @@ def simulate(
     progress : callable ``f(t, duration)``, True for a text bar on stderr, or None
     callback : callable ``f(model, data)`` called at every recorded sample (e.g. to
         render frames)
+    loop : "auto" (default, ``$RBTOOLS_SIM_LOOP``), "c" or "numpy": where the work
+        between two ``mj_step`` calls runs (:mod:`rbtools.dynamics.cloop`; same
+        operations, "numpy" is the reference; a one-sided spring always runs in numpy)
 
     Returns
     -------
     SimResult
     """
-    mj = _mujoco()
+    _mujoco()
     p = params or DynamicsParams()
     try:
         mu_s, mu_d = (float(f) for f in friction)
@@ -430,101 +479,76 @@ def simulate(
         raise ValueError(f"duration must be > 0 (s), got {duration!r}")
     if not (record_dt > 0):
         raise ValueError(f"record_dt must be > 0 (s), got {record_dt!r}")
+    cloop.requested(loop)  # validates
     direction = Direction.of(direction)
     pose, terrain, x_face = start_pose(rover, start, direction, p)
     hs = terrain.boxes[0].height
-    mu0 = {"static": mu_s, "dynamic": mu_d, "stribeck": mu_s}[p.friction_model]
-    h = _build(rover, p, terrain, "full", mu0)
+    h = _build(rover, p, terrain, "full", _initial_friction((mu_s, mu_d), p))
     m, d = h.model, h.data
     _set_pose(h, rover, pose, "full")
     s = direction.sign
     lead = _lead_index(direction, start)
     lead_cols = [lead, lead + 3]
-    omega_max = p.speed / rover.r
-    alpha_max = p.acceleration / rover.r
-    const_spring = rover.spring_one_sided or rover.spring_k == 0
     fp = flat_pose(rover)
     nrec = int(round(T / record_dt))
     every = max(1, int(round(record_dt / p.timestep)))
-    nsteps = nrec * every
-    cols = {k: [] for k in ("t", "x", "y", "z", "pitch", "ws", "fn", "fz", "tau", "cur",
-                            "wz", "wx", "psi", "mk")}  # fmt: skip
-    vel6 = np.zeros(6)
     x0 = float(d.xpos[h.root_body][0])
-    gids = h.wheel_geoms
-    min_z_wheels = math.inf
-    ms = motor_step(p.motor, 0.0, np.zeros(6), p.speed_gain)
-    loop = SpeedLoop(6, p.speed_gain_i)
+    stepper = _stepper(h, rover, p, s, (mu_s, mu_d), loop)
+    col = stepper.cols
     bar = _progress_bar if progress is True else (progress or None)
     t_up = math.nan
+    up_z = hs + 0.75 * rover.r
+    lz_cols = [col["wz"].start + i for i in lead_cols]
+    lx_cols = [col["wx"].start + i for i in lead_cols]
+    buf = np.empty((min(nrec, 4095) + 1, col["width"].stop))
     wall0 = time.perf_counter()
-    acc_n = np.zeros(6)
-    acc_z = np.zeros(6)
-    n_acc = 0
-    for k in range(nsteps + 1):
-        fn, fz = _wheel_contacts(h)
-        acc_n += fn
-        acc_z += fz
-        n_acc += 1
-        if k % every == 0:
-            fn, fz = acc_n / n_acc, acc_z / n_acc  # mean over the record interval
-            acc_n, acc_z, n_acc = np.zeros(6), np.zeros(6), 0
-            q = d.qpos[h.bogie_qpos]
-            cols["t"].append(d.time)
-            xp = d.xpos[h.root_body]
-            cols["x"].append(s * (x0 - xp[0]))
-            cols["y"].append(float(xp[1]))
-            cols["z"].append(float(xp[2]))
-            R = d.xmat[h.root_body].reshape(3, 3)
-            cols["pitch"].append(math.atan2(R[2, 0], R[0, 0]))
-            cols["ws"].append(s * d.qvel[h.wheel_dofs].copy())
-            cols["fn"].append(fn)
-            cols["fz"].append(fz)
-            cols["tau"].append(s * ms.torque)
-            cols["cur"].append(s * ms.current)
-            wz = d.xpos[h.wheel_bodies][:, 2].copy()
-            wx = d.xpos[h.wheel_bodies][:, 0].copy()
-            cols["wz"].append(wz)
-            cols["wx"].append(wx)
-            cols["psi"].append(fp.psi + q)
-            mk = np.array([-spring_torque(rover, float(qi)) for qi in q])
-            cols["mk"].append(mk)
-            # sinkage of wheels resting on flat ground (centre below r)
-            min_z_wheels = min(
-                min_z_wheels,
-                float(np.min(wz[wz < 0.5 * (rover.r + hs)]))
-                if np.any(wz < 0.5 * (rover.r + hs))
-                else math.inf,
-            )
-            lz = wz[lead_cols]
-            past = s * (x_face - wx[lead_cols])
-            if math.isnan(t_up) and np.all((lz >= hs + 0.75 * rover.r) & (past > 0)):
-                t_up = d.time
-            if callback is not None:
-                callback(m, d)
-            if bar and k % (every * 20) == 0:
-                bar(d.time, T)
-            if stop_when_climbed and not math.isnan(t_up) and d.time >= t_up + after_climb:
-                break
-        if k == nsteps:
+    stepper.advance(0, buf, 0)  # the first sample: the rover at rest, before any step
+    j = 0
+    while True:
+        row = buf[j]
+        t_j = float(row[0])
+        if (
+            math.isnan(t_up)
+            and all(row[c] >= up_z for c in lz_cols)
+            and all(s * (x_face - row[c]) > 0 for c in lx_cols)
+        ):
+            t_up = t_j
+        if callback is not None:
+            callback(m, d)
+        if bar and j % 20 == 0:
+            bar(t_j, T)
+        if stop_when_climbed and not math.isnan(t_up) and t_j >= t_up + after_climb:
             break
-        omega = s * d.qvel[h.wheel_dofs]
-        ref = reference_speed(d.time - p.drive_delay, omega_max, alpha_max)
-        ms = motor_step(p.motor, ref, omega, p.speed_gain, loop.integral)
-        loop.update(p.motor, ms, ref - omega, p.timestep)
-        d.ctrl[:] = s * ms.torque
-        if p.friction_model == "stribeck":
-            v = _slip_speeds(h, vel6)
-            mu = mu_d + (mu_s - mu_d) * np.exp(-((v / p.stribeck_velocity) ** 2))
-            m.geom_friction[gids, 0] = mu
-        if const_spring:
-            q = d.qpos[h.bogie_qpos]
-            d.qfrc_applied[h.bogie_dofs] = [spring_torque(rover, float(qi)) for qi in q]
-        mj.mj_step(m, d)
+        if j == nrec:
+            break
+        j += 1
+        if j == len(buf):
+            more = np.empty((min(len(buf), nrec + 1 - len(buf)), buf.shape[1]))
+            buf = np.concatenate([buf, more])
+        stepper.advance(every, buf, j)
     wall = time.perf_counter() - wall0
     if bar:
         bar(d.time, T, done=True)
-    arr = {k: np.asarray(v) for k, v in cols.items()}
+    rec = buf[: j + 1]
+    arr = {
+        "t": rec[:, 0].copy(),
+        "x": s * (x0 - rec[:, col["xpos"].start]),
+        "y": rec[:, col["xpos"].start + 1].copy(),
+        "z": rec[:, col["xpos"].start + 2].copy(),
+        "pitch": np.array(
+            [math.atan2(a, b) for a, b in rec[:, [col["r20"].start, col["r00"].start]]]
+        ),
+        "ws": s * rec[:, col["qvel"]],
+        "tau": s * rec[:, col["tau"]],
+        "cur": s * rec[:, col["cur"]],
+        **{k: rec[:, col[k]].copy() for k in ("fn", "fz", "wz", "wx")},
+    }
+    q = rec[:, col["q"]]
+    arr["psi"] = fp.psi + q
+    arr["mk"] = np.array([[-spring_torque(rover, float(qi)) for qi in qs] for qs in q])
+    # sinkage of wheels resting on flat ground (centre below r)
+    low = arr["wz"][arr["wz"] < 0.5 * (rover.r + hs)]
+    min_z_wheels = float(np.min(low)) if low.size else math.inf
     rim = np.mean(arr["ws"], axis=1) * rover.r
     lead_past = s * (x_face - arr["wx"][:, lead_cols])
     cl = classify(arr["t"], arr["x"], arr["wz"][:, lead_cols], lead_past, rim, hs, rover.r)
@@ -539,8 +563,134 @@ def simulate(
         start=start, direction=direction.value, friction=(mu_s, mu_d),
         spring_preload=rover.spring_preload, spring_k=rover.spring_k,
         timestep=p.timestep, max_sinkage=sink, slip=cl.slip,
-        meta={"friction_model": p.friction_model, "step_height_m": hs},
+        meta={"friction_model": p.friction_model, "step_height_m": hs,
+              "loop": stepper.name},
     )  # fmt: skip
+
+
+# -- the loop between two mj_step calls ----------------------------------------------
+class _NumpyStepper:
+    """The per-step work of :func:`simulate` in numpy, the reference for the C loop
+    (:mod:`rbtools.dynamics.cloop`, same operations in the same order).
+
+    Each step: the wheel speeds, the drive law and the motor law
+    (:func:`~rbtools.dynamics.motors.motor_step`, :class:`~.motors.SpeedLoop`) give the
+    six wheel torques in ``ctrl``; with the "stribeck" friction model each wheel's
+    coefficient follows from the largest slip speed of its contact points; a constant
+    or one-sided spring moment goes into ``qfrc_applied``; ``mj_step``; the wheel
+    contact forces are summed for the record (mean over the record interval)."""
+
+    name = "numpy"
+
+    def __init__(self, h: _Handles, rover: Rover, p: DynamicsParams, s: float, mu):
+        self.h, self.rover, self.p, self.s = h, rover, p, s
+        self.mu_s, self.mu_d = mu
+        nw, nb = len(h.wheels), len(h.bogie_dofs)
+        self.cols = cloop.record_columns(nw, nb)
+        self.omega_max = p.speed / rover.r
+        self.alpha_max = p.acceleration / rover.r
+        self.ms = motor_step(p.motor, 0.0, np.zeros(nw), p.speed_gain)
+        self.loop = SpeedLoop(nw, p.speed_gain_i)
+        self.acc_n, self.acc_z, self.n_acc = np.zeros(nw), np.zeros(nw), 0
+        self.const_spring = rover.spring_one_sided or rover.spring_k == 0
+        m = h.model
+        if m.nu != nw or np.any(m.actuator_trnid[:, 0] != [m.dof_jntid[i] for i in h.wheel_dofs]):
+            raise AssertionError("the actuators must be the wheel motors, in wheel order")
+
+    def _accumulate(self):
+        fn, fz = _wheel_contacts(self.h)
+        self.acc_n += fn
+        self.acc_z += fz
+        self.n_acc += 1
+
+    def advance(self, n: int, buf: np.ndarray, j: int) -> None:
+        """``n`` steps (n = 0: sum the current contact forces only), then record row
+        ``j`` of ``buf``."""
+        mj = _mujoco()
+        h, p, s, rover = self.h, self.p, self.s, self.rover
+        m, d = h.model, h.data
+        if n == 0:
+            self._accumulate()
+        for _ in range(n):
+            omega = s * d.qvel[h.wheel_dofs]
+            ref = reference_speed(d.time - p.drive_delay, self.omega_max, self.alpha_max)
+            ms = motor_step(p.motor, ref, omega, p.speed_gain, self.loop.integral)
+            self.loop.update(p.motor, ms, ref - omega, p.timestep)
+            self.ms = ms
+            d.ctrl[:] = s * ms.torque
+            if p.friction_model == "stribeck":
+                v = _slip_speeds(h)
+                x = v / p.stribeck_velocity
+                mu = self.mu_d + (self.mu_s - self.mu_d) * libm_exp(-(x * x))
+                m.geom_friction[h.wheel_geoms, 0] = mu
+            if self.const_spring:
+                q = d.qpos[h.bogie_qpos]
+                d.qfrc_applied[h.bogie_dofs] = [spring_torque(rover, float(qi)) for qi in q]
+            mj.mj_step(m, d)
+            self._accumulate()
+        c, row = self.cols, buf[j]
+        row[0] = d.time
+        row[c["xpos"]] = d.xpos[h.root_body]
+        R = d.xmat[h.root_body]
+        row[c["r20"]], row[c["r00"]] = R[6], R[0]
+        row[c["qvel"]] = d.qvel[h.wheel_dofs]
+        row[c["fn"]] = self.acc_n / self.n_acc
+        row[c["fz"]] = self.acc_z / self.n_acc
+        row[c["tau"]] = self.ms.torque
+        row[c["cur"]] = self.ms.current
+        row[c["wz"]] = d.xpos[h.wheel_bodies][:, 2]
+        row[c["wx"]] = d.xpos[h.wheel_bodies][:, 0]
+        row[c["q"]] = d.qpos[h.bogie_qpos]
+        self.acc_n, self.acc_z, self.n_acc = np.zeros_like(self.acc_n), np.zeros_like(self.acc_z), 0
+
+
+class _CStepper:
+    """The same per-step work in C (:data:`rbtools.dynamics.cloop.SOURCE`), one call
+    per record interval."""
+
+    name = "c"
+
+    def __init__(self, fn, h: _Handles, rover: Rover, p: DynamicsParams, s: float, mu):
+        ref = _NumpyStepper(h, rover, p, s, mu)  # validates, initial motor state
+        self.cols = ref.cols
+        m = h.model
+        nw, nb = len(h.wheels), len(h.bogie_dofs)
+        mot = p.motor
+        N, R, k = mot.gear_ratio, mot.resistance, mot.k_t
+        k_spring = rover.spring_k == 0  # constant moment (one-sided: numpy loop)
+        self.iv = np.concatenate([
+            [nw, nb, h.root_body, p.friction_model == "stribeck", k_spring],
+            h.wheel_dofs, h.wheel_bodies, h.wheel_geoms, h.bogie_dofs, h.bogie_qpos,
+            h.wheel_lut,
+        ]).astype(np.intc)  # fmt: skip
+        assert len(h.wheel_lut) == m.ngeom
+        self.pv = np.array([
+            s, ref.omega_max, ref.alpha_max, p.drive_delay, p.timestep,
+            k * N, R * mot.no_load_current, R, mot.voltage, mot.current_limit,
+            mot.efficiency * N * k, mot.torque_limit, mot.no_load_current, OMEGA_EPS,
+            p.speed_gain, p.speed_gain_i, ref.mu_s, ref.mu_d, p.stribeck_velocity,
+            spring_torque(rover, 0.0) if k_spring else 0.0,
+        ], dtype=float)  # fmt: skip
+        self.st = np.zeros(5 * nw + 1)
+        self.st[nw : 2 * nw] = ref.ms.torque
+        self.st[2 * nw : 3 * nw] = ref.ms.current
+        self.fn = fn
+        self.args = (m._address, h.data._address, self.iv.ctypes.data, self.pv.ctypes.data,
+                     self.st.ctypes.data)  # fmt: skip
+
+    def advance(self, n: int, buf: np.ndarray, j: int) -> None:
+        if not buf.flags.c_contiguous:
+            raise ValueError("the record buffer must be C-contiguous")
+        rc = self.fn(*self.args, n, buf.ctypes.data + j * buf.strides[0])
+        if rc != 0:
+            raise RuntimeError(f"rb_advance failed ({rc})")
+
+
+def _stepper(h, rover, p, s, mu, loop):
+    info, fn = cloop.loop(loop)
+    if fn is None or rover.spring_one_sided:  # the one-sided law is evaluated in Python
+        return _NumpyStepper(h, rover, p, s, mu)
+    return _CStepper(fn, h, rover, p, s, mu)
 
 
 def _progress_bar(t: float, total: float, done: bool = False) -> None:

@@ -18,6 +18,7 @@ import numpy as np
 import rbtools as rb
 from rbtools import paper_values as P
 from rbtools.geometry import h_max
+from rbtools.report.core import save_figure
 
 OUT = Path(__file__).resolve().parent.parent / "reports" / "figures" / "climbable_height.png"
 
@@ -79,7 +80,7 @@ def plot(path: Path = OUT, data: dict | None = None) -> dict:
     ax.legend(loc="lower right")
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)  # PNG and SVG beside it
     plt.close(fig)
     return d
 

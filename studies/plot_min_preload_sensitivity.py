@@ -19,6 +19,7 @@ import numpy as np
 import rbtools as rb
 from rbtools import paper_values as P
 from rbtools.optimise import min_preload
+from rbtools.report.core import save_figure
 
 OUT = Path(__file__).resolve().parent.parent / "reports" / "figures" / "min_preload_sensitivity.png"
 #: wheel-motor mass that reproduces the printed Tables II-V (docs/errata.md#e3)
@@ -182,7 +183,7 @@ def plot(path: Path = OUT, rover: rb.Rover | None = None) -> dict:
     a2.grid(True, axis="x", alpha=0.3)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)  # PNG and SVG beside it
     plt.close(fig)
     return {"sensitivity": sens, "readings": rows}
 

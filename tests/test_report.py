@@ -109,9 +109,9 @@ def test_markdown_errata_links_resolve(built):
 
 def test_errata_html_keeps_every_anchor(built):
     out, _ = built
-    page = (out / "errata.html").read_text()
+    ids = set(re.findall(r"""\bid=["']([^"']+)["']""", (out / "errata.html").read_text()))
     for a in core.errata_anchors():
-        assert f"id='{a}'" in page, a
+        assert a in ids, a
 
 
 def test_coverage_table_lists_every_paper_result(built, sections):
@@ -187,22 +187,176 @@ def test_failing_section_is_reported_not_hidden(tmp_path, monkeypatch):
     assert secs[-1].title.startswith("FAILED") and not secs[-1].comparisons()[0].matches
 
 
-def test_markdown_to_html_subset():
+def test_markdown_to_html():
+    """The `markdown` library with tables; the errata's anchors stay in their headings,
+    ``N*mm`` is no emphasis, tables are tables."""
     page = core.markdown_to_html(
-        '<a id="e7"></a>\n## E7. Title with `code`\n\nSome **bold** text\ncontinued.\n\n'
-        "    indented code\n\n- item one\n  wrapped\n- item two\n"
+        '<a id="e7"></a>\n## E7. Title with `code`\n\nSome **bold 3 N*mm** text, 4 N*mm\n'
+        "continued, 5 N*mm.\n\n    indented code\n\n- item one\n  wrapped\n- item two\n\n"
+        "| reading | M_k0 (N*mm) |\n|---|---|\n| **most faithful** | **23.62** |\n| f_d | 47.37 |\n"
     )
-    assert "<a id='e7'></a>" in page and "<h2>E7. Title with <code>code</code></h2>" in page
-    assert "<p>Some <b>bold</b> text continued.</p>" in page
-    assert "<pre>indented code</pre>" in page
-    assert "<li>item one wrapped</li><li>item two</li>" in page
+    assert '<a id="e7"></a>E7. Title with <code>code</code></h2>' in page
+    assert "<strong>bold 3 N*mm</strong> text, 4 N*mm\ncontinued, 5 N*mm.</p>" in page
+    assert "<em>" not in page
+    assert "<pre><code>indented code\n</code></pre>" in page
+    assert re.search(r"<li>item one\s+wrapped</li>\s*<li>item two</li>", page)
+    assert page.count("<table>") == 1 and "|---|" not in page
+    assert "<td><strong>most faithful</strong></td>" in page and "<td>47.37</td>" in page
+
+
+def test_html_renders_every_markdown_table(built):
+    """index.html is index.md rendered, errata.html docs/errata.md: one <table> per
+    Markdown table, no pipe table left as text."""
+    out, _ = built
+    md = (out / "index.md").read_text()
+    n_md = core.markdown_tables(md)
+    n_tables = len(re.findall(r"^### ", md, flags=re.M))  # the comparison tables
+    assert n_md >= n_tables + 1 >= 20  # ... the coverage table and those in section texts
+    for page, source in ((out / "index.html", md), (out / "errata.html", core.ERRATA_MD)):
+        text = page.read_text()
+        src = source if isinstance(source, str) else source.read_text()
+        assert text.count("<table") == core.markdown_tables(src) > 0, page.name
+        assert not re.search(r"\|\s*:?-{3,}", text), f"a Markdown table left in {page.name}"
+    errata = (out / "errata.html").read_text()
+    assert "<td><strong>23.62</strong></td>" in errata  # the E20 table
+    assert "<strong>" in errata and "<em>" not in errata  # N*mm (E31) is no emphasis
+
+
+def test_every_table_and_figure_has_an_anchor_in_the_toc(built, sections):
+    out, _ = built
+    secs, _ = sections
+    md = (out / "index.md").read_text()
+    page = (out / "index.html").read_text()
+    ids = re.findall(r"""\bid=["']([^"']+)["']""", page)
+    assert len(ids) == len(set(ids)), "duplicate ids"
+    toc = page.split('<ul id="toc">', 1)[1].split("</ul>\n</li>\n</ul>", 1)[0]
+    links = re.findall(r'href="#([^"]+)"', toc)
+    n_tables = sum(len(s.tables) for s in secs) + 1  # with the coverage table
+    n_figures = sum(len(s.figures) for s in secs)
+    tabs = [x for x in links if x.startswith("tab-") or x == core.COVERAGE_ANCHOR]
+    figs = [x for x in links if x.startswith("fig-")]
+    assert len(tabs) == core.markdown_tables(md) >= n_tables  # those in texts as well
+    assert len(figs) == n_figures == len(re.findall(r"!\[[^\]]*\]\(", md))
+    for s in secs:
+        assert f'href="#{core._anchor(s.title)}"' in toc
+    for fname, _ in (f for s in secs for f in s.figures):
+        assert f'<figure id="{core.figure_anchor(fname)}">' in page, fname
+    for tb in (t for s in secs for t in s.tables):  # the stable id of every comparison table
+        assert f'<h3 id="{core.table_anchor(tb.title)}">' in page, tb.title
+
+
+def test_every_internal_link_resolves(built):
+    """Every link to an anchor of the page lands on an id of it (index.html), and every
+    anchor link of index.md on an <a id> or a heading of it."""
+    out, _ = built
+    page = (out / "index.html").read_text()
+    ids = set(re.findall(r"""\bid=["']([^"']+)["']""", page))
+    hrefs = set(re.findall(r'href="#([^"]+)"', page))
+    assert hrefs and hrefs <= ids, sorted(hrefs - ids)
+    md = (out / "index.md").read_text()
+    md_ids = set(re.findall(r'<a id="([^"]+)"></a>', md))
+    md_ids |= {core._anchor(h) for h in re.findall(r"^## (.+)$", md, flags=re.M)}
+    targets = set(re.findall(r"\]\(#([^) ]+)", md))
+    assert targets <= md_ids, sorted(targets - md_ids)
+
+
+def test_coverage_rows_link_the_tables_that_cover_them(built, sections):
+    out, _ = built
+    secs, _ = sections
+    md = (out / "index.md").read_text()
+    rows = {
+        ln.split("|")[1].strip(): ln
+        for ln in md.split(f"## {core.COVERAGE_TITLE}", 1)[1].splitlines()
+        if ln.startswith("| ") and not ln.startswith("| paper ")
+    }
+    for c in core.coverage(secs):
+        if c.item not in dict(core.PAPER_RESULTS):
+            continue
+        for t in c.tables:
+            assert f"(#{core.table_anchor(t)} " in rows[c.item], (c.item, t)
+        if c.compared:
+            assert c.tables, c.item
+    assert "(#tab-poses-tables-ii-v " in rows["Table II"]
+    assert "(#fig-fig13-step " in rows["Fig. 13"]
+
+
+def test_long_tables_fold(built):
+    out, _ = built
+    page = (out / "index.html").read_text()
+    folds = re.findall(r"<details( open)?>\s*<summary>(\d+) rows", page)
+    assert folds, "no long table folds"
+    assert all(int(n) > core.LONG_TABLE_ROWS for _, n in folds)
+    assert sum(bool(o) for o, _ in folds) == 1  # only the coverage table is open
+    tables = re.findall(r"<table>(.*?)</table>", page, flags=re.S)
+    long = [t for t in tables if t.count("<tr>") - 1 > core.LONG_TABLE_ROWS]
+    assert len(long) == len(folds)
+
+
+def test_every_figure_has_an_svg_the_html_shows(built):
+    out, _ = built
+    md = (out / "index.md").read_text()
+    page = (out / "index.html").read_text()
+    for f in re.findall(r"!\[[^\]]*\]\(([^)]+\.png)\)", md):
+        svg = (out / f).with_suffix(".svg")
+        assert svg.is_file(), svg
+        head = svg.read_text()[:400]
+        assert "<svg" in head and "<dc:date>" not in svg.read_text(), svg  # reproducible
+        assert f'src="{f[:-4]}.svg"' in page, f
+
+
+def test_anchors_are_stable():
+    assert core.table_anchor("Poses (Tables II-V)") == "tab-poses-tables-ii-v"
+    assert core.figure_anchor("fig13_step.png") == "fig-fig13-step"
+    sec = Section(
+        "S",
+        tables=[Table("Same", []), Table("Same", [])],
+        figures=[("a_b.png", "Fig. 1: x; more")],
+        text_after="**Lead** text:\n\n| a |\n|---|\n| 1 |",
+    )
+    nav = core._navigation([sec])[0]
+    assert nav.tables == ["tab-same", "tab-same-2"] and nav.figures == ["fig-a-b"]
+    assert nav.text_after.startswith('<a id="tab-lead"></a>**Lead** text:')
+    assert [e.label for e in nav.entries] == ["T1", "T2", "F1", "T3"]
+    assert nav.entries[2].title == "Fig. 1: x"
+
+
+def test_frames_are_shown_only_when_rendered_or_stored(tmp_path):
+    from rbtools.report import dynamics
+
+    assert dynamics._frames_caption(tmp_path, False, "") is None  # no file
+    (tmp_path / "figures").mkdir()
+    (tmp_path / "figures" / dynamics.FRAMES).write_bytes(b"png")
+    assert "stored results" in dynamics._frames_caption(tmp_path, False, "")
+    assert dynamics._frames_caption(tmp_path, True, "rendering skipped (egl): no GL") is None
+    cap = dynamics._frames_caption(tmp_path, True, "rendered 4 frames with MUJOCO_GL=egl")
+    assert "rendered in this run" in cap
+
+
+def test_frames_of_the_stored_results_get_an_svg(tmp_path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from rbtools.report import dynamics
+
+    png = tmp_path / dynamics.FRAMES
+    fig = plt.figure(figsize=(3, 2), dpi=100)
+    fig.savefig(png)
+    plt.close(fig)
+    dynamics._svg_beside(png)
+    svg = png.with_suffix(".svg").read_text()
+    assert svg.startswith('<svg xmlns="http://www.w3.org/2000/svg" width="300" height="200"')
+    assert "data:image/png;base64," in svg
 
 
 def test_report_folder_is_self_contained(built):
     """The HTML page links only files inside the report folder (or its own anchors)."""
     out, _ = built
     page = (out / "index.html").read_text()
-    for ref in re.findall(r"(?:src|href)='([^']+)'", page):
+    refs = re.findall(r"""(?:src|href)=["']([^"']+)["']""", page)
+    assert any(r.startswith("figures/") for r in refs) and "errata.html" in str(refs)
+    for ref in refs:
         if ref.startswith("#"):
             continue
         target = ref.split("#", 1)[0]

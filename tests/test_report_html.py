@@ -12,6 +12,7 @@ import base64
 import fcntl
 import json
 import os
+import re
 import select
 import shutil
 import subprocess
@@ -22,6 +23,7 @@ from pathlib import Path
 import pytest
 
 from rbtools.report import __main__ as driver
+from rbtools.report import core
 
 BROWSERS = ("chromium", "chromium-browser", "google-chrome", "chrome")
 FLAGS = (
@@ -239,3 +241,80 @@ def test_erratum_links_land_on_an_anchor(browser, report):
             break
         time.sleep(0.1)
     assert anchors <= set(ids), f"erratum anchors missing on errata.html: {anchors - set(ids)}"
+
+
+ANCHORS = """
+new Promise(resolve => {
+  const done = async () => {
+    const ids = new Set(Array.from(document.querySelectorAll('[id]')).map(e => e.id));
+    const toc = Array.from(document.querySelectorAll('#toc a')).map(a => a.getAttribute('href'));
+    const cov = Array.from(document.querySelectorAll('table'))
+      .filter(t => t.querySelector('th') && t.querySelector('th').innerText === 'paper')
+      .flatMap(t => Array.from(t.querySelectorAll('td a')).map(a => a.getAttribute('href')));
+    const landed = [];
+    for (const href of toc) {  // follow each link of the table of contents
+      location.hash = href;
+      await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
+      const el = document.getElementById(href.slice(1));
+      const top = el ? el.getBoundingClientRect().top : null;
+      landed.push({href, found: !!el, top, inView: el !== null && top >= -1
+        && top < innerHeight, target: document.querySelector(':target') === el});
+    }
+    resolve(JSON.stringify({
+      title: document.title,
+      toc, cov, landed,
+      missing: toc.concat(cov).filter(h => h.startsWith('#') && !ids.has(h.slice(1))),
+      figures: Array.from(document.querySelectorAll('figure[id]')).map(f => ({id: f.id,
+        src: f.querySelector('img').getAttribute('src'),
+        ok: f.querySelector('img').complete && f.querySelector('img').naturalWidth > 0})),
+      tableAnchors: Array.from(document.querySelectorAll('[id^="tab-"]')).length,
+      tables: document.querySelectorAll('table').length,
+      folded: Array.from(document.querySelectorAll('details')).map(d => ({open: d.open,
+        rows: d.querySelectorAll('tbody tr').length})),
+    }));
+  };
+  if (document.readyState === 'complete') done(); else addEventListener('load', done);
+})
+"""
+
+
+def test_anchors_exist_and_toc_links_land(browser, report):
+    """Every entry of the table of contents (sections, tables, figures) lands on its
+    anchor; the coverage table links only anchors of the page; figures are SVG."""
+    session = browser.open((report / "index.html").as_uri())
+    _wait_loaded(browser, session, LOADED)  # images loaded
+    page = _wait_loaded(browser, session, ANCHORS)
+    md = (report / "index.md").read_text()
+    n_md_tables = core.markdown_tables(md)
+    assert page["tables"] == n_md_tables
+    assert page["tableAnchors"] + 1 == n_md_tables  # + the coverage table's "coverage"
+    n_figs = len(re.findall(r"!\[[^\]]*\]\(figures/", md))
+    assert len(page["figures"]) == n_figs > 0
+    assert all(f["id"].startswith("fig-") and f["src"].endswith(".svg") for f in page["figures"])
+    assert all(f["ok"] for f in page["figures"]), [f for f in page["figures"] if not f["ok"]]
+    toc = page["toc"]
+    assert sum(h.startswith("#tab-") for h in toc) + 1 == n_md_tables
+    assert sum(h.startswith("#fig-") for h in toc) == n_figs
+    assert not page["missing"], page["missing"]
+    assert any(h.startswith("#tab-") for h in page["cov"]), "coverage rows link no table"
+    bad = [x for x in page["landed"] if not (x["found"] and x["inView"] and x["target"])]
+    assert not bad, f"TOC links that do not land: {bad[:5]}"
+    assert page["folded"] and all(f["rows"] > core.LONG_TABLE_ROWS for f in page["folded"])
+    assert [f["open"] for f in page["folded"]].count(True) == 1  # the coverage table
+
+
+def test_errata_page_renders_its_tables(browser, report):
+    session = browser.open((report / "errata.html").as_uri())
+    for _ in range(50):
+        value = browser.evaluate(
+            session,
+            "document.readyState === 'complete' ? JSON.stringify({tables: "
+            "document.querySelectorAll('table').length, e20: !!document.getElementById('e20'),"
+            " text: document.body.innerText}) : null",
+        )
+        if value:
+            break
+        time.sleep(0.1)
+    page = json.loads(value)
+    assert page["tables"] == core.markdown_tables(core.ERRATA_MD.read_text()) > 0
+    assert page["e20"] and "|---|" not in page["text"] and "**" not in page["text"]

@@ -16,7 +16,7 @@ import numpy as np
 import rbtools as rb
 from rbtools import paper_values as P
 from rbtools.climbing import PhaseSweep, feasible_range, phase_sweep, unloading_drive
-from rbtools.report.core import Comparison, Context, Section, Table
+from rbtools.report.core import Comparison, Context, Section, Table, save_figure
 from rbtools.spring import spring_moment
 
 #: the figures' friction where the paper prints none (Figs. 21-26): Section 4's f = 0.5,
@@ -198,6 +198,29 @@ def _threshold(sw: PhaseSweep, name: str, side: str) -> float | None:
 
 
 # -- figures ------------------------------------------------------------------------------
+def _band_legend(sw: PhaseSweep) -> list:
+    """Legend entries of what every panel of a step figure shades or marks."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    out = []
+    if sw.feasible_range is not None:
+        out.append(Patch(color="tab:green", alpha=0.12, lw=0, label="feasible drive range"))
+    if sw.bands():
+        out.append(
+            Patch(
+                color="tab:red",
+                alpha=0.6,
+                lw=0,
+                label="out of range: a wheel unloaded or a grip limit exceeded",
+            )
+        )
+    x = sw.values
+    if sw.unloading is not None and x[0] <= sw.unloading <= x[-1]:
+        out.append(Line2D([], [], color="k", ls=":", lw=1, label="first wheel to unload"))
+    return out
+
+
 def _plot(ctx: Context, fig: _Fig, sw: PhaseSweep, fname: str, subtitle: str) -> None:
     import matplotlib.pyplot as plt
 
@@ -248,8 +271,9 @@ def _plot(ctx: Context, fig: _Fig, sw: PhaseSweep, fname: str, subtitle: str) ->
     ax.set_title(f"(c) wheel {w} on the face")
     ax.legend(fontsize=8)
     figp.suptitle(f"Fig. {fig.key}: {fig.title} -- {subtitle}", fontsize=10)
-    figp.tight_layout()
-    figp.savefig(ctx.figures / fname, dpi=100)
+    figp.legend(handles=_band_legend(sw), loc="lower center", ncol=3, fontsize=8, frameon=False)
+    figp.tight_layout(rect=(0, 0.06, 1, 1))
+    save_figure(figp, ctx.figures / fname, dpi=100)
     plt.close(figp)
     with open(ctx.data / fname.replace(".png", ".csv"), "w", newline="") as fh:
         wr = csv.writer(fh)

@@ -2,7 +2,10 @@
 
 A section module exposes ``build(ctx: Context) -> Section``; the driver
 (:mod:`rbtools.report.__main__`) collects the sections, counts what matches and writes
-``reports/index.md`` and ``reports/index.html`` with the figures as PNG.
+``reports/index.md`` (figures as PNG) and ``reports/index.html``, the Markdown rendered
+with the ``markdown`` library (figures as SVG): a table of contents of the sections,
+tables and figures, a stable anchor on each (:class:`Entry`), coverage rows that link the
+tables and figures of each result of the paper, long tables folded.
 """
 
 from __future__ import annotations
@@ -12,9 +15,15 @@ import math
 import re
 import sys
 import time
+import xml.etree.ElementTree as etree
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+
+import markdown
+from markdown.extensions import Extension
+from markdown.inlinepatterns import SimpleTagInlineProcessor
+from markdown.treeprocessors import Treeprocessor
 
 from rbtools._resources import data_dir
 
@@ -296,14 +305,21 @@ class Coverage:
     compared: int
     matching: int
     figures: int
+    #: titles of the report's tables with a comparison that refers to it
+    tables: tuple[str, ...] = ()
+    #: file names of the report's figures whose caption refers to it
+    figure_files: tuple[str, ...] = ()
 
 
 def coverage(sections: list[Section]) -> list[Coverage]:
     """For every item of :data:`PAPER_RESULTS` (and any other the sections mention):
-    the sections that mention it, and the comparisons and figures that refer to it."""
+    the sections that mention it, and the comparisons, tables and figures that refer to
+    it."""
     where: dict[str, list[str]] = {}
     comp: dict[str, list[Comparison]] = {}
     figs: dict[str, int] = {}
+    tabs: dict[str, list[str]] = {}
+    fig_files: dict[str, list[str]] = {}
     for s in sections:
         texts = [s.title, s.intro, s.text_after]
         for tb in s.tables:
@@ -312,10 +328,13 @@ def coverage(sections: list[Section]) -> list[Coverage]:
             for c in tb.rows:  # a comparison refers to what its item names, else its table's
                 for r in paper_refs(c.item) or trefs:
                     comp.setdefault(r, []).append(c)
+                    if tb.title not in tabs.setdefault(r, []):
+                        tabs[r].append(tb.title)
                 texts.append(c.item)
-        for _, cap in s.figures:
+        for fname, cap in s.figures:
             for r in paper_refs(cap):
                 figs[r] = figs.get(r, 0) + 1
+                fig_files.setdefault(r, []).append(fname)
             texts.append(cap)
         for r in paper_refs("\n".join(texts)):
             where.setdefault(r, [])
@@ -331,6 +350,8 @@ def coverage(sections: list[Section]) -> list[Coverage]:
             len(comp.get(k, [])),
             sum(c.matches for c in comp.get(k, [])),
             figs.get(k, 0),
+            tuple(tabs.get(k, ())),
+            tuple(fig_files.get(k, ())),
         )
         for k in items
     ]
@@ -353,14 +374,165 @@ def _md_link(c: Comparison) -> str:
     return f" ([erratum]({ERRATA_LINK}#{c.erratum}))" if c.erratum else ""
 
 
-def write_markdown(sections: list[Section], path: Path, header: str) -> None:
-    """Write the Markdown report: summary, sections, coverage table."""
-    s1, s2 = _summary_lines(sections)
-    lines = ["# rbtools reproduction report", "", header, "", f"**{s1}**", "", s2, ""]
+#: tables with more rows than this are collapsed in the HTML report (``<details>``)
+LONG_TABLE_ROWS = 25
+
+
+@dataclass(frozen=True)
+class Entry:
+    """A table or figure of the report, as its table of contents lists it.
+
+    ``anchor`` is its stable id in index.md and index.html (``tab-`` and the table's
+    title, ``fig-`` and the figure's file name), ``label`` its number in the report
+    ("T3", "F2"), ``rows`` a table's number of rows.
+    """
+
+    kind: str  # "table" or "figure"
+    anchor: str
+    label: str
+    title: str
+    rows: int = 0
+
+
+@dataclass
+class _SectionNav:
+    """One section's anchors: its intro and closing text with an anchor before each of
+    their tables, the anchors of its tables and figures, and all its entries in page
+    order."""
+
+    intro: str
+    text_after: str
+    tables: list[str]
+    figures: list[str]
+    entries: list[Entry]
+
+
+def table_anchor(title: str) -> str:
+    """The stable id of a table: ``tab-`` and its title as a slug (at most 60 characters)."""
+    return "tab-" + _anchor(title)[:60].strip("-")
+
+
+def figure_anchor(fname: str) -> str:
+    """The stable id of a figure: ``fig-`` and its file name (no suffix) as a slug."""
+    return "fig-" + _anchor(Path(fname).stem.replace("_", " "))
+
+
+def _unique(anchor: str, used: set[str]) -> str:
+    out, n = anchor, 2
+    while out in used:
+        out, n = f"{anchor}-{n}", n + 1
+    used.add(out)
+    return out
+
+
+_MD_RULE = re.compile(r"^\|(\s*:?-+:?\s*\|)+\s*$")
+
+
+def markdown_tables(text: str) -> int:
+    """How many Markdown (pipe) tables ``text`` holds: the header rules ``|---|...|``."""
+    return sum(bool(_MD_RULE.match(ln.strip())) for ln in text.splitlines())
+
+
+def _is_md_table(block: str) -> bool:
+    lines = [ln.strip() for ln in block.strip().splitlines()]
+    return (
+        len(lines) >= 2
+        and all(ln.startswith("|") for ln in lines)
+        and bool(_MD_RULE.match(lines[1]))
+    )
+
+
+def _anchor_text_tables(text: str, where: str, used: set[str]) -> tuple[str, list[tuple]]:
+    """Give every Markdown table of ``text`` (a section's intro or closing text) an
+    anchor ``<a id>``: at the start of the paragraph before it, whose bold lead (if any)
+    names the table, else on a line of its own.  Returns the text and (anchor, title,
+    rows) of each table."""
+    parts = re.split(r"(\n[ \t]*\n)", text)  # blocks at even indices, separators kept
+    found = []
+    heading = None
+    for i in range(0, len(parts), 2):
+        if parts[i].lstrip().startswith("#"):
+            heading = parts[i].strip().splitlines()[0].lstrip("#").strip()
+        if not _is_md_table(parts[i]):
+            continue
+        prev = parts[i - 2] if i >= 2 and not _is_md_table(parts[i - 2]) else None
+        lead = re.match(r"\s*\*\*(.+?)\*\*", prev) if prev else None
+        title = lead.group(1).strip().rstrip(":") if lead else (heading or f"{where}: table")
+        anchor = _unique(table_anchor(title), used)
+        tag = f'<a id="{anchor}"></a>'
+        if prev is not None:
+            k = len(prev) - len(prev.lstrip())
+            parts[i - 2] = prev[:k] + tag + prev[k:]
+        else:
+            parts[i] = tag + "\n\n" + parts[i]
+        found.append((anchor, title, len(parts[i].strip().splitlines()) - 2))
+    return "".join(parts), found
+
+
+def _short(caption: str, n: int = 90) -> str:
+    """A figure's caption up to its first ';', at most ``n`` characters."""
+    c = caption.split("; ")[0].strip().rstrip(".")
+    return c if len(c) <= n else c[:n].rsplit(" ", 1)[0] + " ..."
+
+
+def _md_text(text: str) -> str:
+    """Text for a Markdown link or title: ``*`` and brackets escaped."""
+    return re.sub(r"([*\[\]])", r"\\\1", text)
+
+
+def _navigation(sections: list[Section]) -> list[_SectionNav]:
+    """The anchors and numbers of every table and figure, section by section."""
+    used = {_anchor(s.title) for s in sections} | {_anchor(COVERAGE_TITLE), "summary", "toc"}
+    used.add(COVERAGE_ANCHOR)
+    count = {"table": 0, "figure": 0}
+    navs = []
+
+    def entry(kind: str, anchor: str, title: str, rows: int = 0) -> Entry:
+        count[kind] += 1
+        return Entry(kind, anchor, f"{kind[0].upper()}{count[kind]}", title, rows)
+
     for s in sections:
+        entries: list[Entry] = []
+        intro, found = _anchor_text_tables(s.intro.strip(), s.title, used)
+        entries += [entry("table", a, t, n) for a, t, n in found]
+        tabs = [_unique(table_anchor(tb.title), used) for tb in s.tables]
+        entries += [entry("table", a, tb.title, len(tb.rows)) for a, tb in zip(tabs, s.tables)]
+        figs = [_unique(figure_anchor(fname), used) for fname, _ in s.figures]
+        entries += [entry("figure", a, _short(cap)) for a, (_, cap) in zip(figs, s.figures)]
+        after, found = _anchor_text_tables(s.text_after.strip(), s.title, used)
+        entries += [entry("table", a, t, n) for a, t, n in found]
+        navs.append(_SectionNav(intro, after, tabs, figs, entries))
+    return navs
+
+
+def _toc_line(e: Entry) -> str:
+    rows = f" ({e.rows} row{'' if e.rows == 1 else 's'})" if e.kind == "table" else ""
+    return f"[{e.label}. {_md_text(e.title)}](#{e.anchor}){rows}"
+
+
+def _ref_link(e: Entry) -> str:
+    title = re.sub(r"[\"']", "", _md_text(e.title))
+    return f'[{e.label}](#{e.anchor} "{title}")'
+
+
+def report_markdown(sections: list[Section], header: str) -> str:
+    """The Markdown report: summary, table of contents (sections, tables, figures),
+    sections, coverage table.  Every table and figure has a stable anchor
+    (:class:`Entry`); index.html is this text rendered (:func:`write_html`)."""
+    s1, s2 = _summary_lines(sections)
+    navs = _navigation(sections)
+    cov = coverage(sections)
+    n_tables = sum(e.kind == "table" for nv in navs for e in nv.entries)
+    cov_entry = Entry(
+        "table", COVERAGE_ANCHOR, f"T{n_tables + 1}", "Where each result of the paper is", len(cov)
+    )
+    lines = ["# rbtools reproduction report", "", header, "", f"**{s1}**", "", s2, ""]
+    for s, nv in zip(sections, navs):
         t, o, _ = summary([s])
         lines.append(f"- [{s.title}](#{_anchor(s.title)}): {o}/{t} match")
+        lines += [f"    - {_toc_line(e)}" for e in nv.entries]
     lines.append(f"- [Coverage of the paper](#{_anchor(COVERAGE_TITLE)})")
+    lines.append(f"    - {_toc_line(cov_entry)}")
     lines.append("")
     odd = unexplained(sections)
     if odd:
@@ -370,12 +542,12 @@ def write_markdown(sections: list[Section], path: Path, header: str) -> None:
             for title, c in odd
         ]
         lines.append("")
-    for s in sections:
+    for s, nv in zip(sections, navs):
         lines += [f"## {s.title}", ""]
-        if s.intro:
-            lines += [s.intro.strip(), ""]
-        for tb in s.tables:
-            lines += [f"### {tb.title}", ""]
+        if nv.intro:
+            lines += [nv.intro, ""]
+        for tb, anchor in zip(s.tables, nv.tables):
+            lines += [f'### <a id="{anchor}"></a>{tb.title}', ""]
             if tb.caption:
                 lines += [tb.caption.strip(), ""]
             lines += [
@@ -388,29 +560,48 @@ def write_markdown(sections: list[Section], path: Path, header: str) -> None:
                     f"{c.difference} | {_status(c)}{_md_link(c)} | {c.note} |"
                 )
             lines.append("")
-        for fname, cap in s.figures:
-            lines += [f"![{cap}](figures/{fname})", "", f"*{cap}*", ""]
-        if s.text_after:
-            lines += [s.text_after.strip(), ""]
-    lines += [f"## {COVERAGE_TITLE}", "", COVERAGE_CAPTION, ""]
+        for (fname, cap), anchor in zip(s.figures, nv.figures):
+            lines += [f'<a id="{anchor}"></a>![{cap}](figures/{fname})', "", f"*{cap}*", ""]
+        if nv.text_after:
+            lines += [nv.text_after, ""]
+    by_table = {}
+    by_figure = {}
+    for s, nv in zip(sections, navs):
+        es = {e.anchor: e for e in nv.entries}
+        for tb, a in zip(s.tables, nv.tables):
+            by_table.setdefault(tb.title, es[a])
+        for (fname, _), a in zip(s.figures, nv.figures):
+            by_figure.setdefault(fname, es[a])
+    lines += [f"## {COVERAGE_TITLE}", "", f'<a id="{COVERAGE_ANCHOR}"></a>{COVERAGE_CAPTION}', ""]
     lines += [
-        "| paper | shows | in this report | compared (match) | figures |",
-        "|---|---|---|---|---|",
+        "| paper | shows | in this report | tables and figures | compared (match) | figures |",
+        "|---|---|---|---|---|---|",
     ]
-    for c in coverage(sections):
+    for c in cov:
         where = ", ".join(f"[{t}](#{_anchor(t)})" for t in c.sections) or "not covered"
+        refs = [by_table[t] for t in c.tables if t in by_table]
+        refs += [by_figure[f] for f in c.figure_files if f in by_figure]
+        links = ", ".join(_ref_link(e) for e in refs) or "-"
         lines.append(
-            f"| {c.item} | {c.what} | {where} | {c.compared} ({c.matching}) | {c.figures} |"
+            f"| {c.item} | {c.what} | {where} | {links} | {c.compared} ({c.matching}) "
+            f"| {c.figures} |"
         )
     lines.append("")
-    path.write_text("\n".join(lines) + "\n")
+    return "\n".join(lines) + "\n"
+
+
+def write_markdown(sections: list[Section], path: Path, header: str) -> None:
+    """Write the Markdown report (:func:`report_markdown`) to ``path``."""
+    Path(path).write_text(report_markdown(sections, header))
 
 
 COVERAGE_TITLE = "Coverage of the paper"
+#: the id of the coverage table's caption (index.md and index.html)
+COVERAGE_ANCHOR = "coverage"
 COVERAGE_CAPTION = (
     "Every result of the paper (tables, figures with data, equations checked numerically) "
-    "and the report sections that mention it, with the number of compared values that "
-    "refer to it (matching in brackets) and of figures."
+    "and the report sections that mention it, with the tables and figures that show it, "
+    "the number of compared values that refer to it (matching in brackets) and of figures."
 )
 
 
@@ -424,183 +615,200 @@ _CSS = (
     "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;"
     "padding:3px 8px}.match{color:#176b17}.differs{color:#a33}img{max-width:100%}"
     "pre{background:#f4f4f4;padding:.5em;overflow-x:auto}#summary{font-size:1.1em}"
+    "figure{margin:1.5em 0}figcaption{font-style:italic;font-size:.95em}"
+    "details>summary{cursor:pointer;color:#1a5fb4;margin:.5em 0}"
+    "#toc{font-size:.95em}#toc ul{margin:.1em 0 .4em}"
 )
 
-
-def _md_inline(text: str) -> str:
-    """Escape, then render `code`, **bold** and *italic* of a line of section text."""
-    t = html.escape(text)
-    t = re.sub(r"`([^`]+)`", r"<code>\1</code>", t)
-    t = re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", t)
-    return re.sub(r"(?<![\w*])\*([^*\n]+)\*(?![\w*])", r"<i>\1</i>", t)
+#: an ``<a id="...">`` anchor (the opening tag; Markdown stashes it as raw HTML)
+_A_ID = re.compile(r"""<a\s+id=["']([^"']+)["']\s*>""")
 
 
-def _md_block_html(block: str) -> str:
-    """One Markdown block of section text as HTML: a pipe table, a list or a paragraph."""
-    lines = [ln.strip() for ln in block.strip().splitlines() if ln.strip()]
-    if lines and all(ln.startswith("|") for ln in lines):
-        rows = [[c.strip() for c in ln.strip("|").split("|")] for ln in lines]
-        rows = [r for r in rows if not all(set(c) <= set("-: ") for c in r)]
-        head, body = rows[0], rows[1:]
-        out = ["<table><tr>" + "".join(f"<th>{_md_inline(c)}</th>" for c in head) + "</tr>"]
-        out += ["<tr>" + "".join(f"<td>{_md_inline(c)}</td>" for c in r) + "</tr>" for r in body]
-        return "".join(out) + "</table>"
-    if lines and all(ln.startswith(("- ", "* ")) for ln in lines):
-        return "<ul>" + "".join(f"<li>{_md_inline(ln[2:])}</li>" for ln in lines) + "</ul>"
-    if lines and lines[0].startswith("#"):
-        level = min(len(lines[0]) - len(lines[0].lstrip("#")) + 2, 6)
-        head = f"<h{level}>{_md_inline(lines[0].lstrip('#').strip())}</h{level}>"
-        return head + (_md_block_html("\n".join(lines[1:])) if lines[1:] else "")
-    return "<p>" + _md_inline(" ".join(lines)) + "</p>"
+#: ``**strong**`` and ``*emphasis*`` as CommonMark delimits them: the opening stars not
+#: after a word character nor before a space, the closing ones the other way round; so
+#: the stars of ``N*mm`` or ``F_C* = 3.72 N`` stay characters (markdown's own rule
+#: pairs any two stars)
+_STRONG = r"(?<![\w*])(\*\*)(?=[^\s*])(.+?)(?<=[^\s*])\*\*(?![\w*])"
+_EM = r"(?<![\w*])(\*)(?=[^\s*])(.+?)(?<=[^\s*])\*(?![\w*])"
+
+
+class _ReportTree(Treeprocessor):
+    """The HTML touches of the report and the errata page, on the rendered tree:
+
+    * an ``<a id>`` anchor that opens a heading or paragraph becomes the block's id (an
+      anchor alone on its line, as in docs/errata.md, moves into the heading after it);
+    * a paragraph holding only an image, followed by one in italics, becomes a
+      ``<figure>`` with its caption; ``figures/x.png`` is shown as ``figures/x.svg``
+      when that file exists;
+    * links to ``../docs/errata.md#`` go to ``errata.html#`` (class ``erratum``);
+      status cells get the class ``match`` or ``differs``;
+    * tables of more than :data:`LONG_TABLE_ROWS` rows fold into ``<details>`` (open
+      for the coverage table);
+    * the summary paragraph gets the id ``summary``, the table of contents ``toc``.
+    """
+
+    def __init__(self, md, base: Path | None):
+        super().__init__(md)
+        self.base = base
+
+    def _lead_anchor(self, el) -> str | None:
+        """The id of an ``<a id></a>`` that opens ``el``'s text; removes it from there."""
+        ph = markdown.util.HTML_PLACEHOLDER_RE
+        text = el.text or ""
+        m = ph.match(text.lstrip())
+        if not m:
+            return None
+        a = _A_ID.fullmatch(str(self.md.htmlStash.rawHtmlBlocks[int(m.group(1))]).strip())
+        if not a:
+            return None
+        rest = text.lstrip()[m.end() :]
+        close = ph.match(rest)
+        if close and str(self.md.htmlStash.rawHtmlBlocks[int(close.group(1))]).strip() == "</a>":
+            rest = rest[close.end() :]
+        el.text = rest
+        return a.group(1)
+
+    def run(self, root):
+        for a in root.iter("a"):
+            href = a.get("href", "")
+            if href.startswith(ERRATA_LINK + "#"):
+                a.set("href", ERRATA_HTML + href[len(ERRATA_LINK) :])
+                a.set("class", "erratum")
+        for td in root.iter("td"):
+            word = (td.text or "").strip().split(" ")[0]
+            if word in ("match", "differs"):
+                td.set("class", word)
+        for img in root.iter("img"):
+            src = img.get("src", "")
+            if self.base is not None and src.startswith("figures/") and src.endswith(".png"):
+                if (self.base / src[:-4]).with_suffix(".svg").is_file():
+                    img.set("src", src[:-4] + ".svg")
+        i = 0
+        while i < len(root):
+            el = root[i]
+            nxt = root[i + 1] if i + 1 < len(root) else None
+            if el.tag in ("p", "h1", "h2", "h3", "h4", "h5", "h6") and not el.get("id"):
+                raw = el.text
+                anchor = self._lead_anchor(el)
+                if anchor and el.tag == "p" and not len(el) and not (el.text or "").strip():
+                    if nxt is not None and nxt.tag in ("h1", "h2", "h3", "h4", "h5", "h6"):
+                        # `<a id></a>` alone on its line (docs/errata.md): kept as it is,
+                        # inside the heading that follows, not in an empty paragraph
+                        nxt.text = raw.strip() + (nxt.text or "")
+                        root.remove(el)
+                        i += 1  # past the heading, which keeps the anchor
+                        continue
+                if anchor:
+                    el.set("id", anchor)
+            if _is_figure(el, nxt):
+                fig = etree.Element("figure")
+                if el.get("id"):
+                    fig.set("id", el.get("id"))
+                fig.append(el[0])
+                fig[0].tail = None
+                cap = etree.SubElement(fig, "figcaption")
+                cap.text = nxt[0].text
+                for ch in list(nxt[0]):
+                    cap.append(ch)
+                fig.tail = nxt.tail
+                root.remove(nxt)
+                root[i] = fig
+            elif el.tag == "table":
+                rows = len(el.findall("./tbody/tr"))
+                if rows > LONG_TABLE_ROWS:
+                    det = etree.Element("details")
+                    if i and root[i - 1].get("id") == COVERAGE_ANCHOR:
+                        det.set("open", "open")
+                    summ = etree.SubElement(det, "summary")
+                    summ.text = f"{rows} rows (show or hide)"
+                    det.tail, el.tail = el.tail, None
+                    root[i] = det
+                    det.append(el)
+            i += 1
+        for el in root:
+            if el.tag == "p" and len(el) and el[0].tag == "strong" and not (el.text or "").strip():
+                if (el[0].text or "").startswith("Summary:"):
+                    el.set("id", "summary")
+                    break
+        toc = next((el for el in root if el.tag == "ul"), None)
+        if toc is not None and toc.find("./li/a") is not None:
+            if toc.find("./li/a").get("href", "").startswith("#") and not toc.get("id"):
+                toc.set("id", "toc")
+
+
+def _is_figure(el, nxt) -> bool:
+    """A paragraph holding only an image, followed by a paragraph holding only italics."""
+    return (
+        el.tag == "p"
+        and len(el) == 1
+        and el[0].tag == "img"
+        and not (el.text or "").strip()
+        and not (el[0].tail or "").strip()
+        and nxt is not None
+        and nxt.tag == "p"
+        and len(nxt) == 1
+        and nxt[0].tag == "em"
+        and not (nxt.text or "").strip()
+        and not (nxt[0].tail or "").strip()
+    )
+
+
+class _ReportExtension(Extension):
+    def __init__(self, base: Path | None = None):
+        super().__init__()
+        self.base = base
+
+    def extendMarkdown(self, md):  # noqa: N802 (markdown's API)
+        md.inlinePatterns.deregister("em_strong")
+        md.inlinePatterns.register(SimpleTagInlineProcessor(_STRONG, "strong"), "rb_strong", 61)
+        md.inlinePatterns.register(SimpleTagInlineProcessor(_EM, "em"), "rb_em", 60)
+        md.treeprocessors.register(_ReportTree(md, self.base), "rbtools_report", 15)
+
+
+def markdown_to_html(text: str, base: Path | None = None) -> str:
+    """Markdown to HTML with the ``markdown`` library (extensions ``tables``,
+    ``fenced_code``, ``toc`` for the heading ids, which are those of :func:`_anchor`)
+    and the report's touches (:class:`_ReportTree`).  ``base`` is the folder the page
+    is written to (there ``figures/x.svg`` replaces ``figures/x.png``)."""
+    md = markdown.Markdown(
+        extensions=["tables", "fenced_code", "toc", _ReportExtension(base)],
+        extension_configs={"toc": {"slugify": lambda value, separator: _anchor(value)}},
+        output_format="html",
+    )
+    return md.convert(text)
+
+
+def _page(title: str, body: str) -> str:
+    return (
+        "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'>"
+        f"<title>{html.escape(title)}</title><style>{_CSS}</style></head><body>\n"
+        f"{body}\n</body></html>\n"
+    )
 
 
 def write_html(sections: list[Section], path: Path, header: str) -> None:
-    """Write the HTML report (figures linked from ``figures/``, errata from
+    """Write the HTML report: the Markdown report (:func:`report_markdown`) rendered
+    (figures linked from ``figures/``, as SVG where there is one; errata from
     ``errata.html``)."""
-    s1, s2 = _summary_lines(sections)
-    e = html.escape
-    out = [
-        "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>",
-        "<title>rbtools reproduction report</title>",
-        f"<style>{_CSS}</style></head><body>",
-        "<h1>rbtools reproduction report</h1>",
-        f"<p>{e(header)}</p>",
-        f"<p id='summary'><b>{e(s1)}</b><br>{e(s2)}</p>",
-        "<ul id='toc'>",
-    ]
-    for s in sections:
-        t, o, _ = summary([s])
-        out.append(f"<li><a href='#{_anchor(s.title)}'>{e(s.title)}</a>: {o}/{t} match</li>")
-    out.append(f"<li><a href='#{_anchor(COVERAGE_TITLE)}'>{COVERAGE_TITLE}</a></li></ul>")
-    odd = unexplained(sections)
-    if odd:
-        out.append("<p>Differences without an erratum:</p><ul id='unexplained'>")
-        out += [
-            f"<li>{e(title)}: {e(c.item)}: paper {e(_fmt(c.paper))}, ours "
-            f"{e(_fmt(c.ours))} {e(c.unit)}</li>"
-            for title, c in odd
-        ]
-        out.append("</ul>")
-    for s in sections:
-        out.append(f"<h2 id='{_anchor(s.title)}'>{e(s.title)}</h2>")
-        if s.intro:
-            out += [_md_block_html(p) for p in s.intro.strip().split("\n\n")]
-        for tb in s.tables:
-            out.append(f"<h3>{e(tb.title)}</h3>")
-            if tb.caption:
-                out.append(f"<p>{e(tb.caption)}</p>")
-            out.append(
-                "<table><tr><th>item</th><th>paper</th><th>ours</th><th>unit</th>"
-                "<th>difference</th><th>status</th><th>note</th></tr>"
-            )
-            for c in tb.rows:
-                st = _status(c)
-                link = (
-                    f" (<a class='erratum' href='{ERRATA_HTML}#{e(c.erratum)}'>erratum</a>)"
-                    if c.erratum
-                    else ""
-                )
-                out.append(
-                    f"<tr><td>{e(c.item)}</td><td>{e(_fmt(c.paper))}</td>"
-                    f"<td>{e(_fmt(c.ours))}</td><td>{e(c.unit)}</td><td>{c.difference}</td>"
-                    f"<td class='{st}'>{st}{link}</td><td>{e(c.note)}</td></tr>"
-                )
-            out.append("</table>")
-        for fname, cap in s.figures:
-            out.append(
-                f"<figure><img src='figures/{e(fname)}' alt='{e(cap)}'>"
-                f"<figcaption>{e(cap)}</figcaption></figure>"
-            )
-        if s.text_after:
-            out += [_md_block_html(p) for p in s.text_after.strip().split("\n\n")]
-    out += [
-        f"<h2 id='{_anchor(COVERAGE_TITLE)}'>{COVERAGE_TITLE}</h2>",
-        f"<p>{e(COVERAGE_CAPTION)}</p>",
-        "<table id='coverage'><tr><th>paper</th><th>shows</th><th>in this report</th>"
-        "<th>compared (match)</th><th>figures</th></tr>",
-    ]
-    for c in coverage(sections):
-        where = ", ".join(f"<a href='#{_anchor(t)}'>{e(t)}</a>" for t in c.sections)
-        out.append(
-            f"<tr><td>{e(c.item)}</td><td>{e(c.what)}</td><td>{where or 'not covered'}</td>"
-            f"<td>{c.compared} ({c.matching})</td><td>{c.figures}</td></tr>"
-        )
-    out += ["</table>", "</body></html>"]
-    path.write_text("\n".join(out) + "\n")
-
-
-def markdown_to_html(text: str) -> str:
-    """A small Markdown subset to HTML (headings, paragraphs, lists, indented and fenced
-    code, inline code, bold, links, raw ``<a id>`` anchors): enough for docs/errata.md."""
-    e = html.escape
-
-    def inline(t: str) -> str:
-        t = e(t, quote=False)
-        t = re.sub(r"`([^`]+)`", r"<code>\1</code>", t)
-        t = re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", t)
-        return re.sub(r"\[([^\]]+)\]\(([^)]+)\)", r"<a href='\2'>\1</a>", t)
-
-    out: list[str] = []
-    para: list[str] = []
-    items: list[str] = []
-    code: list[str] = []
-    fenced = False
-
-    def flush():
-        if para:
-            out.append("<p>" + inline(" ".join(para)) + "</p>")
-            para.clear()
-        if items:
-            out.append("<ul>" + "".join(f"<li>{inline(i)}</li>" for i in items) + "</ul>")
-            items.clear()
-        if code:
-            out.append("<pre>" + e("\n".join(code)) + "</pre>")
-            code.clear()
-
-    for line in text.splitlines():
-        if line.startswith("```"):
-            if fenced:
-                out.append("<pre>" + e("\n".join(code)) + "</pre>")
-                code.clear()
-            else:
-                flush()
-            fenced = not fenced
-            continue
-        if fenced:
-            code.append(line)
-            continue
-        raw = re.fullmatch(r"\s*<a\s+id=[\"']([^\"']+)[\"']>\s*</a>\s*", line)
-        if raw:
-            flush()
-            out.append(f"<a id='{e(raw.group(1))}'></a>")
-        elif re.match(r"#{1,6} ", line):
-            flush()
-            n = len(line) - len(line.lstrip("#"))
-            out.append(f"<h{n}>{inline(line[n + 1 :])}</h{n}>")
-        elif line.startswith("    ") and not para and not items:
-            code.append(line[4:])
-        elif re.match(r"\s*[-*] ", line):
-            if para or code:
-                flush()
-            items.append(line.strip()[2:])
-        elif not line.strip():
-            flush()
-        elif items and line.startswith("  "):
-            items[-1] += " " + line.strip()
-        else:
-            if code:
-                flush()
-            para.append(line.strip())
-    flush()
-    return "\n".join(out)
+    path = Path(path)
+    body = markdown_to_html(report_markdown(sections, header), base=path.parent)
+    path.write_text(_page("rbtools reproduction report", body))
 
 
 def write_errata_html(path: Path, errata: Path = ERRATA_MD) -> None:
     """Render docs/errata.md as ``path`` (the HTML report's erratum links point there)."""
     body = markdown_to_html(Path(errata).read_text()) if Path(errata).is_file() else ""
-    path.write_text(
-        "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
-        f"<title>rbtools errata</title><style>{_CSS}</style></head><body>\n"
-        "<p><a href='index.html'>back to the report</a></p>\n"
-        f"{body}\n</body></html>\n"
-    )
+    back = "<p><a href='index.html'>back to the report</a></p>\n"
+    Path(path).write_text(_page("rbtools errata", back + body))
+
+
+def save_figure(fig, path: Path, dpi: int = 100) -> None:
+    """Save a matplotlib figure as ``path`` (PNG, for index.md) and as SVG beside it (for
+    index.html).  The SVG is reproducible: no date, fixed hash salt for its ids."""
+    import matplotlib
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=dpi)
+    with matplotlib.rc_context({"svg.hashsalt": "rbtools", "svg.fonttype": "path"}):
+        fig.savefig(path.with_suffix(".svg"), format="svg", metadata={"Date": None})

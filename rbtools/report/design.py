@@ -20,7 +20,7 @@ import rbtools as rb
 from rbtools import paper_values as P
 from rbtools._resources import data_dir
 from rbtools.climbing import StepContact, StepResponse
-from rbtools.report.core import Comparison, Context, Section, Table
+from rbtools.report.core import Comparison, Context, Section, Table, save_figure
 
 #: ``studies/`` of the checkout, or its copy in the installed package
 STUDIES = data_dir("studies")
@@ -390,7 +390,7 @@ def _fig33_plot(path: Path, curves: list[Fig33Curve], labels: dict) -> None:
         fontsize=10,
     )
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)
     plt.close(fig)
 
 

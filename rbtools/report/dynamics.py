@@ -4,8 +4,10 @@ With ``--dynamics`` (``ctx.dynamics``) the studies run (a few minutes) and are s
 ``<out>/data/dynamics_*.json`` (``reports/data/`` for ``make reproduce``); without it the
 section shows the latest stored results: those in ``<out>/data/``, else the ones that
 ship with rbtools (:data:`STORED`: ``reports/data/`` of the checkout, or its copy in the
-installed package), with their figures drawn into ``<out>/figures/`` when missing; or a
-note when there are none.
+installed package), with their figures drawn into ``<out>/figures/`` (PNG and SVG); or a
+note when there are none.  The rendered frames of a climb (:data:`FRAMES`) appear only
+when this run rendered them, or when the ``--dynamics`` run of the stored results left
+them in ``<out>/figures/``; the caption says which.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from rbtools import paper_values as P
 from rbtools._resources import data_dir
 from rbtools.design import min_friction
 from rbtools.geometry import Rover
-from rbtools.report.core import Comparison, Context, Section, Table
+from rbtools.report.core import Comparison, Context, Section, Table, save_figure
 
 STUDIES = (
     "scenarios", "crosscheck", "convergence", "friction", "sweep", "sweep_static",
@@ -87,11 +89,12 @@ def _series_fig(key: str, title: str, s: dict, path: Path) -> None:
     import matplotlib.pyplot as plt
 
     t = np.asarray(s["t"])
-    fig, ax = plt.subplots(3, 1, figsize=(7, 7.5), sharex=True)
+    fig, ax = plt.subplots(3, 1, figsize=(8.5, 7.5), sharex=True)
     ax[0].plot(t, np.asarray(s["x"]) * 1e3, "k", label="longitudinal x")
     ax[0].plot(t, np.asarray(s["y"]) * 1e3, "k:", label="lateral y")
     ax[0].set_ylabel("position (mm)")
-    ax[0].legend(loc="upper left")
+    outside = {"loc": "upper left", "bbox_to_anchor": (1.01, 1.0), "borderaxespad": 0.0}
+    ax[0].legend(**outside)  # beside the axes: never over the curves
     ws = np.asarray(s["wheel_speed"])
     fn = np.asarray(s["normal_forces"])
     for c, col in zip(LEFT, COLOURS):
@@ -99,13 +102,13 @@ def _series_fig(key: str, title: str, s: dict, path: Path) -> None:
         ax[1].plot(t, ws[:, c], color=col, label=name)
         ax[2].plot(t, fn[:, c], color=col, label=name)
     ax[1].set_ylabel("wheel speed (rad/s)")
-    ax[1].legend(loc="lower right", ncol=3)
+    ax[1].legend(**outside)
     ax[2].set_ylabel("normal force (N)")
     ax[2].set_xlabel("t (s)")
-    ax[2].legend(loc="upper right", ncol=3)
+    ax[2].legend(**outside)
     fig.suptitle(f"Scenario {key}: {title}", fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
 
 
@@ -128,7 +131,7 @@ def _fig34(sc: dict, path: Path, a="1", b="5") -> bool:
     ax.legend(fontsize=7, ncol=2)
     ax.set_title("Fig. 34 analogue: spring preload and the left wheels' loads", fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
     return True
 
@@ -151,7 +154,7 @@ def _sweep_fig(sw: dict, path: Path, static_min: float | None, name: str = "swee
     ax.set_xlabel(f"spring preload M_k0 (N*mm), k = 20 N*mm/rad, friction {label}")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
 
 
@@ -190,10 +193,15 @@ def _static_min_preload() -> float | None:
     return None if v is None else v * 1e3
 
 
+#: the rendered frames of a climb (figures/), written only by a ``--dynamics`` run
+FRAMES = "dynamics_frames.png"
+
+
 def render_frames(out: Path, key: str = "4", times=(0.0, 1.5, 2.5, 3.4)) -> str:
     """Render frames of a climb (scenario ``key``) into figures/dynamics_frames.png.
 
-    Uses ``MUJOCO_GL`` (default egl); returns a note on success or why it was skipped.
+    Uses ``MUJOCO_GL`` (default egl); returns a note on success ("rendered ...") or why
+    it was skipped ("rendering skipped ...").
     """
     os.environ.setdefault("MUJOCO_GL", "egl")
     try:
@@ -235,9 +243,7 @@ def render_frames(out: Path, key: str = "4", times=(0.0, 1.5, 2.5, 3.4)) -> str:
         a.axis("off")
     fig.suptitle(f"Scenario {key}: {sc.title} (MuJoCo, left side view)", fontsize=10)
     fig.tight_layout()
-    f = out / "figures" / "dynamics_frames.png"
-    f.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(f, dpi=100)
+    save_figure(fig, out / "figures" / FRAMES, dpi=100)
     plt.close(fig)
     return f"rendered {len(frames)} frames with MUJOCO_GL={os.environ['MUJOCO_GL']}"
 
@@ -273,8 +279,12 @@ def build(ctx: Context) -> Section:
         run_studies(out, log=log)
         plot_all(out)
         note = render_frames(out)
-    elif not any((out / "figures").glob("dynamics_*.png")):
-        plot_all(out)  # stored results read into a new output folder: draw their figures
+        if not note.startswith("rendered"):  # frames of an earlier run: not of these results
+            for old in (out / "figures" / FRAMES, (out / "figures" / FRAMES).with_suffix(".svg")):
+                old.unlink(missing_ok=True)
+    else:
+        plot_all(out)  # the figures of the stored results, drawn by this code
+        _svg_beside(out / "figures" / FRAMES)
     sec = Section(
         "Section 6: dynamic verification in MuJoCo",
         intro=(
@@ -386,12 +396,49 @@ def build(ctx: Context) -> Section:
         ("dynamics_fig34.png", "Normal forces of the left wheels with and without the spring"),
         ("dynamics_sweep.png", "Preload sweep in MuJoCo, friction mu(v) 0.55/0.5"),
         ("dynamics_sweep_static.png", "Preload sweep in MuJoCo, single coefficient 0.55"),
-        ("dynamics_frames.png", "Rendered frames of a climb"),
     ):
         if (out / "figures" / fname).exists():
             sec.figures.append((fname, cap))
+    frames = _frames_caption(out, ctx.dynamics, note)
+    if frames:
+        sec.figures.append((FRAMES, frames))
     sec.text_after = "\n\n".join(x for x in (sec_extra, _text_after(out, note)) if x)
     return sec
+
+
+def _svg_beside(png: Path) -> None:
+    """An SVG beside the PNG ``png`` (rendered frames, written before the figures had an
+    SVG) that holds its pixels, for the HTML report; nothing if there is one."""
+    svg = png.with_suffix(".svg")
+    if not png.is_file() or svg.is_file():
+        return
+    import base64
+    import struct
+
+    data = png.read_bytes()
+    w, h = struct.unpack(">II", data[16:24])  # the PNG's IHDR chunk
+    svg.write_text(
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" '
+        f'viewBox="0 0 {w} {h}"><image width="{w}" height="{h}" '
+        f'href="data:image/png;base64,{base64.b64encode(data).decode()}"/></svg>\n'
+    )
+
+
+def _frames_caption(out: Path, dynamics: bool, note: str) -> str | None:
+    """The caption of the rendered frames, saying where they come from, or None when
+    they are not shown: a ``--dynamics`` run shows only the frames it rendered (a
+    skipped rendering removes older ones), a run without it those that the stored
+    results' ``--dynamics`` run left in ``<out>/figures``."""
+    if not (out / "figures" / FRAMES).is_file():
+        return None
+    if dynamics:
+        if not note.startswith("rendered"):
+            return None
+        return f"Rendered frames of a climb (rendered in this run: {note})"
+    return (
+        "Rendered frames of a climb (from the stored results: rendered by the --dynamics "
+        "run that produced them, not in this run)"
+    )
 
 
 def _text_after(out: Path, note: str) -> str:

@@ -10,7 +10,7 @@ import numpy as np
 
 import rbtools as rb
 from rbtools import paper_values as P
-from rbtools.report.core import Comparison, Context, Section, Table
+from rbtools.report.core import Comparison, Context, Section, Table, save_figure
 from rbtools.statics import eq1_flat_reactions, reactions_on_slope, slope_limits
 
 ANGLES = ("theta1", "theta2", "theta3", "theta4", "psi")
@@ -193,7 +193,7 @@ def _fig10(ctx: Context, rover: rb.Rover) -> Table:
                 wr.writerow([f"{a:.4f}", *(f"{v:.6f}" for v in n)])
     axes[0].set_ylabel("normal reaction (N)")
     fig.tight_layout()
-    fig.savefig(ctx.figures / "fig10_normal_reactions.png", dpi=110)
+    save_figure(fig, ctx.figures / "fig10_normal_reactions.png", dpi=110)
     plt.close(fig)
     fig, ax = plt.subplots(figsize=(6, 4))
     al = np.linspace(lim_s[0], lim_s[1], 121)
@@ -206,7 +206,7 @@ def _fig10(ctx: Context, rover: rb.Rover) -> Table:
     ax.grid(True, alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    fig.savefig(ctx.figures / "fig18_spring_slope.png", dpi=110)
+    save_figure(fig, ctx.figures / "fig18_spring_slope.png", dpi=110)
     plt.close(fig)
     d = math.degrees
     rows.append(

@@ -14,24 +14,45 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
+import stat
 import sys
 from collections.abc import Sequence
+from decimal import Decimal
+from enum import Enum
 from pathlib import Path
+
+import numpy as np
 
 import rbtools as rb
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions
-from rbtools.geometry import h_max
+from rbtools.geometry import LIMITS, h_max
 from rbtools.optimise import DRIVE_RULES, optimise_preload
 from rbtools.phase import Direction
 from rbtools.pose import Pose
 from rbtools.rover_file import PAPER_ROVER_FILE, Friction, load_rover_file
 from rbtools.statics import reactions_on_slope, slope_limits
+from rbtools.traction import DRIVE_MAX, FRICTION_MAX
 
 DIRECTIONS = tuple(d.value for d in Direction)
 
 EXIT_USER_ERROR = 2
 EXIT_STALE = 1
+
+# -- the limits of the command line (docs/reliability.md) --------------------------------
+#: points of a sweep (``--sweep-* FROM TO N``): N is a whole number in [2, SWEEP_MAX]
+SWEEP_MAX = 10_000
+#: the longest simulated time of ``simulate`` (s), given or by default
+DURATION_MAX_S = 600.0
+#: the largest contact height |h| (m), so that heights keep their precision (1e-13 m)
+HEIGHT_MAX_M = 1e3
+#: the largest weight ``--weight-n`` (N): rbtools.geometry.LIMITS allow 4e9 N
+WEIGHT_MAX_N = 1e10
+#: the largest ``--max-disparity`` (dimensionless; 2 already allows any split)
+DISPARITY_MAX = 1e3
+#: JSON output: a float within this of zero is written 0.0 (round-off such as -4.4e-16)
+JSON_ZERO = 1e-12
 
 
 class UserError(ValueError):
@@ -40,13 +61,19 @@ class UserError(ValueError):
 
 # -- argument parsing -------------------------------------------------------------------
 class _Parser(argparse.ArgumentParser):
-    """An ArgumentParser whose errors are one line naming the option."""
+    """An ArgumentParser whose errors are one line naming the option; no abbreviations
+    (``--preload-nm`` must never be read as ``--preload-nmm``)."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs["allow_abbrev"] = False
+        super().__init__(*args, **kwargs)
 
     def error(self, message: str):  # noqa: D401 - argparse API
+        message = " ".join(message.split())
         self.exit(EXIT_USER_ERROR, f"{self.prog}: error: {message} (see `{self.prog} --help`)\n")
 
 
-def _finite(text: str) -> float:
+def _parse_float(text: str) -> float:
     try:
         v = float(text)
     except ValueError:
@@ -56,32 +83,97 @@ def _finite(text: str) -> float:
     return v
 
 
-def _positive(text: str) -> float:
-    v = _finite(text)
-    if v <= 0:
-        raise argparse.ArgumentTypeError(f"{text!r} must be > 0")
-    return v
+class Number:
+    """An argparse type: a finite number within ``[lo, hi]`` (ends excluded with
+    ``lo_open``/``hi_open``) in the unit of the option, returned in SI: multiplied by
+    ``10**exp`` as an exact decimal shift (``13.5`` N*mm gives ``0.0135`` N*m, as the
+    rover files do), or converted from degrees with ``deg=True``."""
+
+    def __init__(
+        self,
+        lo: float,
+        hi: float,
+        unit: str = "",
+        exp: int = 0,
+        lo_open: bool = False,
+        hi_open: bool = False,
+        deg: bool = False,
+        what: str = "",
+    ):
+        self.lo, self.hi, self.unit, self.exp = lo, hi, unit, exp
+        self.lo_open, self.hi_open, self.deg, self.what = lo_open, hi_open, deg, what
+        self.__name__ = "number"  # argparse names the type in some messages
+
+    def range_text(self) -> str:
+        lo = "(" if self.lo_open else "["
+        hi = ")" if self.hi_open else "]"
+        unit = f" {self.unit}" if self.unit else ""
+        return f"{lo}{self.lo:g}, {self.hi:g}{hi}{unit}"
+
+    def __call__(self, text: str) -> float:
+        v = _parse_float(text)
+        below = v <= self.lo if self.lo_open else v < self.lo
+        above = v >= self.hi if self.hi_open else v > self.hi
+        if below or above:
+            what = f"{self.what} " if self.what else ""
+            raise argparse.ArgumentTypeError(
+                f"{text} is out of range: {what}must lie in {self.range_text()}"
+            )
+        if self.deg:
+            return math.radians(v)
+        if self.exp:
+            return float(Decimal(repr(v)).scaleb(self.exp))
+        return v
 
 
-def _nonneg(text: str) -> float:
-    v = _finite(text)
-    if v < 0:
-        raise argparse.ArgumentTypeError(f"{text!r} must be >= 0")
-    return v
+def _finite(text: str) -> float:
+    """Any finite number (sweep entries, checked by the command)."""
+    return _parse_float(text)
 
 
-def _count(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
-    if v < 2:
-        raise argparse.ArgumentTypeError(f"{text!r} must be >= 2")
-    return v
+class _Store(argparse.Action):
+    """``store`` that also records the spelling the user wrote (``--preload-nm`` or
+    ``--preload-nmm``), so errors after parsing name the option as written."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        setattr(namespace, self.dest, values)
+        spelled = dict(getattr(namespace, "spelled", None) or {})
+        spelled[self.dest] = option_string
+        namespace.spelled = spelled
+
+
+def spelled(args, dest: str, default: str) -> str:
+    """The option the user wrote for ``dest`` (``default`` when none was given)."""
+    return (getattr(args, "spelled", None) or {}).get(dest, default)
+
+
+def _unit_options(
+    g,
+    dest: str,
+    spellings: Sequence[tuple[str, Number]],
+    metavar,
+    help: str,
+    nargs=None,
+) -> None:
+    """One quantity written in either of two units: mutually exclusive options storing
+    the SI value in ``dest`` (the first spelling carries the help)."""
+    mx = g.add_mutually_exclusive_group()
+    first = spellings[0][0]
+    for i, (opt, typ) in enumerate(spellings):
+        mx.add_argument(
+            opt,
+            dest=dest,
+            type=typ,
+            nargs=nargs,
+            metavar=metavar,
+            default=None,
+            action=_Store,
+            help=help if i == 0 else f"the same in {typ.unit} (instead of {first})",
+        )
 
 
 def _common() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(add_help=False)
+    p = argparse.ArgumentParser(add_help=False, allow_abbrev=False)
     g = p.add_argument_group("rover and output")
     g.add_argument(
         "--rover",
@@ -95,30 +187,49 @@ def _common() -> argparse.ArgumentParser:
     return p
 
 
+_MOMENT_MAX = LIMITS["spring_preload"][1]  # N*m
+_STIFFNESS_MAX = LIMITS["spring_k"][1]  # N*m/rad
+
+
+def _moment_types(what: str = "a preload") -> tuple[Number, Number]:
+    """A spring moment in N*mm and in N*m, within rbtools.geometry.LIMITS."""
+    return (
+        Number(-_MOMENT_MAX * 1e3, _MOMENT_MAX * 1e3, "N*mm", -3, what=what),
+        Number(-_MOMENT_MAX, _MOMENT_MAX, "N*m", what=what),
+    )
+
+
 def _spring_options(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("spring (overrides the rover file)")
-    g.add_argument(
-        "--preload-nmm",
-        type=_finite,
-        metavar="MK0",
-        help="spring preload M_k0 at psi0 in N*mm (Eq. 14)",
+    tmm, tm = _moment_types()
+    _unit_options(
+        g,
+        "preload",
+        [("--preload-nmm", tmm), ("--preload-nm", tm)],
+        "MK0",
+        "spring preload M_k0 at psi0 in N*mm (Eq. 14)",
     )
     _k_option(g)
 
 
 def _pose_options(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("ground under the wheels")
-    g.add_argument(
-        "--h-mm",
-        type=_finite,
+    hmax = HEIGHT_MAX_M
+    _unit_options(
+        g,
+        "h",
+        [
+            ("--h-mm", Number(-hmax * 1e3, hmax * 1e3, "mm", -3, what="a height")),
+            ("--h-m", Number(-hmax, hmax, "m", what="a height")),
+        ],
+        ("HA", "HB", "HC"),
+        "heights of the contact points of wheels A, B, C in mm (default 0 0 0)",
         nargs=3,
-        metavar=("HA", "HB", "HC"),
-        default=None,
-        help="heights of the contact points of wheels A, B, C in mm (default 0 0 0)",
     )
     g.add_argument(
         "--alpha-deg",
-        type=_finite,
+        dest="alpha",
+        type=Number(-90, 90, "deg", deg=True, what="a ground angle"),
         nargs=3,
         metavar=("AA", "AB", "AC"),
         default=None,
@@ -127,28 +238,39 @@ def _pose_options(p: argparse.ArgumentParser) -> None:
     )
     g.add_argument(
         "--slope-deg",
-        type=_finite,
+        dest="slope",
+        type=Number(-90, 90, "deg", lo_open=True, hi_open=True, deg=True, what="a slope"),
         metavar="ANGLE",
         default=None,
-        help="a uniform slope in deg instead of --h-mm/--alpha-deg (positive: ground "
-        "rising toward the rear, the rover heading downhill)",
+        help="a uniform slope in deg, in (-90, 90), instead of --h-mm/--alpha-deg "
+        "(positive: ground rising toward the rear, the rover heading downhill)",
     )
 
 
 # options several commands share (each command words its own help where it differs)
+_FRICTION = Number(0, FRICTION_MAX, lo_open=True, what="a friction coefficient")
+
+
 def _friction_option(
     g, help: str = "wheel-ground friction coefficient (default: the rover file's static)"
 ) -> None:
-    g.add_argument("--friction", type=_positive, metavar="F", default=None, help=help)
+    g.add_argument("--friction", type=_FRICTION, metavar="F", default=None, help=help)
 
 
 def _face_friction_option(g, help: str) -> None:
-    g.add_argument("--face-friction", type=_positive, metavar="F", default=None, help=help)
+    g.add_argument("--face-friction", type=_FRICTION, metavar="F", default=None, help=help)
 
 
 def _k_option(g) -> None:
-    g.add_argument(
-        "--k-nmm-per-rad", type=_nonneg, metavar="K", help="spring stiffness k in N*mm/rad"
+    _unit_options(
+        g,
+        "k",
+        [
+            ("--k-nmm-per-rad", Number(0, _STIFFNESS_MAX * 1e3, "N*mm/rad", -3, what="k")),
+            ("--k-nm-per-rad", Number(0, _STIFFNESS_MAX, "N*m/rad", what="k")),
+        ],
+        "K",
+        "spring stiffness k in N*mm/rad",
     )
 
 
@@ -157,7 +279,17 @@ def _mass_model_option(g, help: str) -> None:
 
 
 def _step_height_option(g, help: str = "step height in mm (default: the wheel radius r)") -> None:
-    g.add_argument("--step-height-mm", type=_positive, metavar="H", default=None, help=help)
+    hi = LIMITS["r"][1] * 10  # the geometric limit h_max of the rover is checked later
+    _unit_options(
+        g,
+        "step_height",
+        [
+            ("--step-height-mm", Number(0, hi * 1e3, "mm", -3, lo_open=True, what="a step")),
+            ("--step-height-m", Number(0, hi, "m", lo_open=True, what="a step")),
+        ],
+        "H",
+        help + "; at most h_max of Eq. 20",
+    )
 
 
 def _direction(text: str) -> str:
@@ -173,7 +305,12 @@ def _direction_option(g, help: str) -> None:
 
 def _sweep_option(g, name: str, help: str) -> None:
     g.add_argument(
-        name, type=_finite, nargs=3, metavar=("FROM", "TO", "N"), default=None, help=help
+        name,
+        type=_finite,
+        nargs=3,
+        metavar=("FROM", "TO", "N"),
+        default=None,
+        help=f"{help}; N a whole number in [2, {SWEEP_MAX}]",
     )
 
 
@@ -256,7 +393,7 @@ def build_parser() -> argparse.ArgumentParser:
     _step_height_option(g, "step height in mm (default: the wheel radius r, the paper's case)")
     g.add_argument(
         "--drive-n",
-        type=_finite,
+        type=Number(-DRIVE_MAX, DRIVE_MAX, "N", what="a drive force"),
         nargs=3,
         metavar=("FA", "FB", "FC"),
         default=(0.5, 0.5, 0.5),
@@ -336,7 +473,7 @@ def _add_design_commands(sub, common) -> None:
     )
     g.add_argument(
         "--weight-n",
-        type=_positive,
+        type=Number(0, WEIGHT_MAX_N, "N", lo_open=True, what="a weight"),
         metavar="W",
         default=None,
         help="half-rover weight in N instead of the rover's (mass distribution kept)",
@@ -375,7 +512,7 @@ def _add_design_commands(sub, common) -> None:
     )
     g.add_argument(
         "--friction",
-        type=_positive,
+        type=_FRICTION,
         nargs=2,
         metavar=("STATIC", "DYNAMIC"),
         default=None,
@@ -384,10 +521,11 @@ def _add_design_commands(sub, common) -> None:
     )
     g.add_argument(
         "--duration-s",
-        type=_positive,
+        type=Number(0, DURATION_MAX_S, "s", lo_open=True, what="a duration"),
         metavar="T",
         default=None,
-        help="simulated time in s (default: the speed ramp plus 5 r of travel)",
+        help=f"simulated time in s (at most {DURATION_MAX_S:g}; default: the speed ramp "
+        "plus 5 r of travel)",
     )
     _direction_option(g, "bogie forward (default, the paper's case) or rocker forward")
     g.add_argument(
@@ -422,7 +560,7 @@ def _add_optimise(sub, common) -> None:
     _direction_option(g, "bogie forward (default) or rocker forward")
     g.add_argument(
         "--max-disparity",
-        type=_nonneg,
+        type=Number(0, DISPARITY_MAX, what="a disparity"),
         metavar="D",
         default=1.0,
         help="bound on max |R_i - W/3| / (W/3) on flat ground, dimensionless (default 1: "
@@ -434,23 +572,24 @@ def _add_optimise(sub, common) -> None:
         default="free",
         help="the wheels on the ground share the drive freely (default) or equally",
     )
-    g.add_argument(
-        "--preload-min-nmm",
-        type=_finite,
-        metavar="LO",
-        default=0.0,
-        help="lower bound on the preload in N*mm (default 0)",
+    tmm, tm = _moment_types("a preload bound")
+    _unit_options(
+        g,
+        "preload_min",
+        [("--preload-min-nmm", tmm), ("--preload-min-nm", tm)],
+        "LO",
+        "lower bound on the preload in N*mm (default 0)",
     )
-    g.add_argument(
-        "--preload-max-nmm",
-        type=_finite,
-        metavar="HI",
-        default=math.inf,
-        help="upper bound on the preload in N*mm (default none)",
+    _unit_options(
+        g,
+        "preload_max",
+        [("--preload-max-nmm", tmm), ("--preload-max-nm", tm)],
+        "HI",
+        "upper bound on the preload in N*mm (default none)",
     )
     g.add_argument(
         "--max-drive-n",
-        type=_positive,
+        type=Number(0, DRIVE_MAX, "N", lo_open=True, what="a drive bound"),
         metavar="F",
         default=math.inf,
         help="upper bound on each drive force in N (default none)",
@@ -464,15 +603,18 @@ def _add_optimise(sub, common) -> None:
 
 
 # -- helpers ------------------------------------------------------------------------------
+def _rover_path(args) -> Path:
+    return args.rover if args.rover is not None else PAPER_ROVER_FILE
+
+
 def load_rover(args) -> tuple[rb.Rover, Friction | None]:
     """The rover (with spring overrides) and friction of the command line."""
-    path = args.rover if args.rover is not None else PAPER_ROVER_FILE
-    rover, friction = load_rover_file(path)
+    rover, friction = load_rover_file(_rover_path(args))
     changes = {}
-    if getattr(args, "preload_nmm", None) is not None:
-        changes["spring_preload"] = args.preload_nmm / 1000
-    if getattr(args, "k_nmm_per_rad", None) is not None:
-        changes["spring_k"] = args.k_nmm_per_rad / 1000
+    if getattr(args, "preload", None) is not None:
+        changes["spring_preload"] = args.preload
+    if getattr(args, "k", None) is not None:
+        changes["spring_k"] = args.k
     return (rover.with_(**changes) if changes else rover), friction
 
 
@@ -484,45 +626,76 @@ def _static_friction(args, friction: Friction | None) -> float:
     return friction.static
 
 
+def _step_height(args, rover: rb.Rover) -> float:
+    """The step height (m): the option's, at most h_max of Eq. 20, or r by default."""
+    H = rover.r if args.step_height is None else args.step_height
+    hm = h_max(rover)
+    if H > hm:
+        opt = spelled(args, "step_height", "--step-height-mm")
+        if args.step_height is None:
+            given = f"the default step (the wheel radius r = {H * 1000:g} mm)"
+        else:
+            given = f"a step of {H:g} m" if opt.endswith("-m") else f"a step of {H * 1000:g} mm"
+        raise UserError(
+            f"{opt}: {given} is above the geometric limit h_max = {hm * 1000:.6g} mm of "
+            "this rover (Eq. 20: the highest step its bogie can climb)"
+        )
+    return H
+
+
+def _step_height_kwarg(args, rover: rb.Rover) -> float | None:
+    """``step_height=`` for the library: checked, ``None`` (its default r) if not given."""
+    H = _step_height(args, rover)
+    return None if args.step_height is None else H
+
+
 def _pose(args, rover: rb.Rover) -> Pose:
-    if args.slope_deg is not None:
-        if args.h_mm is not None or args.alpha_deg is not None:
-            raise UserError("--slope-deg cannot be combined with --h-mm or --alpha-deg")
-        if not abs(args.slope_deg) < 90:
-            raise UserError(f"--slope-deg must lie in (-90, 90) deg, got {args.slope_deg}")
-        return rb.pose_on_profile(rover, rb.Profile.slope(math.radians(args.slope_deg)), 0.0)
-    h = [v / 1000 for v in (args.h_mm or (0, 0, 0))]
-    alpha = [math.radians(v) for v in (args.alpha_deg or (0, 0, 0))]
-    for w, a in zip("ABC", args.alpha_deg or (0, 0, 0)):
-        if abs(a) > 90:
-            raise UserError(f"--alpha-deg for wheel {w} must satisfy |alpha| <= 90 deg, got {a}")
+    if args.slope is not None:
+        if args.h is not None or args.alpha is not None:
+            h_opt = spelled(args, "h", "--h-mm")
+            raise UserError(f"--slope-deg cannot be combined with {h_opt} or --alpha-deg")
+        return rb.pose_on_profile(rover, rb.Profile.slope(args.slope), 0.0)
+    h = tuple(args.h) if args.h is not None else (0.0, 0.0, 0.0)
+    alpha = tuple(args.alpha) if args.alpha is not None else (0.0, 0.0, 0.0)
     return rb.solve_pose(rover, h, alpha)
 
 
-def _sweep_count(option: str, n: float) -> int:
-    """The N of a ``--sweep-* FROM TO N`` option, checked to be a whole number >= 2."""
-    if n != int(n) or n < 2:
-        raise UserError(f"{option} N must be a whole number >= 2, got {n:g}")
-    return int(n)
+def _sweep(option: str, values, lo: float, hi: float, unit: str, open_ends: bool = False):
+    """FROM, TO and N of a ``--sweep-* FROM TO N`` option: FROM and TO within the range
+    of the quantity, N a whole number in [2, SWEEP_MAX]."""
+    a, b, n = values
+    for name, v in (("FROM", a), ("TO", b)):
+        ok = lo < v < hi if open_ends else lo < v <= hi
+        if not ok:
+            rng = f"({lo:g}, {hi:g})" if open_ends else f"({lo:g}, {hi:g}]"
+            raise UserError(f"{option} {name} = {v:g} is out of range: must lie in {rng}{unit}")
+    if n != int(n) or not 2 <= n <= SWEEP_MAX:
+        raise UserError(f"{option} N must be a whole number in [2, {SWEEP_MAX}], got {n:g}")
+    return a, b, int(n)
 
 
 def _fmt(v, nd: int = 4) -> str:
+    if v is None:
+        return "-"
     if isinstance(v, bool):
         return "yes" if v else "no"
     if isinstance(v, float):
         if not math.isfinite(v):
-            return str(v)
+            return "-"
         return f"{0.0 if abs(v) < 0.5 * 10.0**-nd else v:.{nd}f}"
     return str(v)
 
 
 def table(headers: Sequence[str], rows: Sequence[Sequence], nd: int = 4) -> str:
-    """A plain-text table with right-aligned numbers."""
+    """A plain-text table with right-aligned numbers (``None``: "-")."""
     cells = [[_fmt(c, nd) for c in r] for r in rows]
     n = len(headers)
     widths = [max([len(headers[i])] + [len(r[i]) for r in cells]) for i in range(n)]
     numeric = [
-        all(isinstance(r[i], (int, float)) and not isinstance(r[i], bool) for r in rows)
+        all(
+            r[i] is None or (isinstance(r[i], (int, float)) and not isinstance(r[i], bool))
+            for r in rows
+        )
         for i in range(n)
     ]
     out = [
@@ -536,12 +709,51 @@ def table(headers: Sequence[str], rows: Sequence[Sequence], nd: int = 4) -> str:
     return "\n".join(line.rstrip() for line in out)
 
 
+def jsonable(value, path: str = "$", bad: list[str] | None = None):
+    """``value`` as plain JSON types: numpy scalars and arrays, tuples and enums
+    converted; a float within :data:`JSON_ZERO` of zero becomes 0.0 (round-off such as
+    -4.4e-16 at a minimum preload reads 0, -0.0 too); a NaN or infinity becomes ``None``
+    and its path is appended to ``bad``."""
+    if bad is None:
+        bad = []
+    if isinstance(value, dict):
+        return {str(k): jsonable(v, f"{path}.{k}", bad) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [jsonable(v, f"{path}[{i}]", bad) for i, v in enumerate(value)]
+    if isinstance(value, np.ndarray):
+        return jsonable(value.tolist(), path, bad)
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (int, np.integer)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        f = float(value)
+        if not math.isfinite(f):
+            bad.append(path)
+            return None
+        return 0.0 if abs(f) < JSON_ZERO else f
+    if isinstance(value, Enum):
+        return jsonable(value.value, path, bad)
+    if value is None or isinstance(value, str):
+        return value
+    return str(value)
+
+
+def dumps(data: dict) -> str:
+    """Strict JSON of ``data`` (:func:`jsonable`): never NaN or Infinity; a value that
+    is not finite is ``null`` and listed under ``"null_reasons"``."""
+    bad: list[str] = []
+    out = jsonable(data, "$", bad)
+    if bad:
+        out["null_reasons"] = {p: "not a finite number" for p in bad}
+    return json.dumps(out, indent=2, allow_nan=False)
+
+
 def _emit(args, data: dict, text: str, assumptions: Assumptions) -> None:
     """Print ``data`` as JSON, with ``"assumptions"`` (``Assumptions.to_dict``), or
     ``text``, which states them in one line (``Assumptions.describe``)."""
     if args.json:
-        out = {**data, "assumptions": assumptions.to_dict()}
-        print(json.dumps(out, indent=2, allow_nan=True))
+        print(dumps({**data, "assumptions": assumptions.to_dict()}))
     else:
         print(text)
 
@@ -563,7 +775,7 @@ def _pose_dict(pose: Pose) -> dict:
 
 
 def _rover_header(args, rover: rb.Rover) -> str:
-    path = args.rover if args.rover is not None else PAPER_ROVER_FILE
+    path = _rover_path(args)
     spring = (
         f", spring M_k0 = {rover.spring_preload * 1000:g} N*mm, k = {rover.spring_k * 1000:g} "
         "N*mm/rad"
@@ -583,8 +795,41 @@ def _spring(rover: rb.Rover) -> dict:
     }
 
 
+#: the keys of ``rover --json`` (the rover file's SI spellings): every one says its unit
+_ROVER_KEYS = {
+    "L1": "L1_m",
+    "L2": "L2_m",
+    "L3": "L3_m",
+    "L4": "L4_m",
+    "r": "r_m",
+    "gamma": "gamma_rad",
+    "beta": "beta_rad",
+    "m_body": "m_body_kg",
+    "m_wheel": "m_wheel_kg",
+    "g": "g_m_per_s2",
+    "e": "e_m",
+    "spring_k": "spring_k_Nm_per_rad",
+    "spring_preload": "spring_preload_Nm",
+    "spring_one_sided": "spring_one_sided",
+}
+
+
+def _flat_ground(args, rover: rb.Rover) -> Pose:
+    """The flat-ground pose, or an error naming the file: the loop must close there
+    (``loads`` without ``--h-mm`` and the spring's reference psi0 need it)."""
+    try:
+        return rb.flat_pose(rover)
+    except ValueError as exc:
+        raise UserError(
+            f"{_rover_path(args)}: the rover cannot stand on flat ground (the loop of "
+            f"Eqs. 4-7 does not close: {exc}); check [geometry] L1..L4, gamma and beta "
+            "(`loads --h-mm HA HB HC` still solves the grounds where it closes)"
+        ) from None
+
+
 def cmd_rover(args) -> int:
     rover, friction = load_rover(args)
+    flat = _flat_ground(args, rover)
     rows = [
         ("L1 (bogie A-E)", rover.L1 * 1000, "mm"),
         ("L2 (bogie E-B)", rover.L2 * 1000, "mm"),
@@ -603,6 +848,7 @@ def cmd_rover(args) -> int:
         ("weight W (half rover)", rover.weight, "N"),
         ("bogie span p", rover.bogie_span * 1000, "mm"),
         ("h_max (Eq. 20)", h_max(rover) * 1000, "mm"),
+        ("psi0 (flat ground)", math.degrees(flat.psi), "deg"),
     ]
     if friction is not None:
         rows += [
@@ -622,9 +868,11 @@ def cmd_rover(args) -> int:
         **_spring(rover),
     )
     data = {
-        "rover_SI": rover.to_dict(),
+        "rover": {_ROVER_KEYS[k]: v for k, v in rover.to_dict().items()},
         "weight_N": rover.weight,
+        "bogie_span_mm": rover.bogie_span * 1000,
         "h_max_mm": h_max(rover) * 1000,
+        "psi0_deg": math.degrees(flat.psi),
     }
     data["friction"] = friction._asdict() if friction is not None else None
     text = "\n".join(
@@ -702,14 +950,12 @@ def cmd_loads(args) -> int:
 
 
 def _loads_sweep(args, rover: rb.Rover) -> int:
-    if args.slope_deg is not None or args.h_mm is not None or args.alpha_deg is not None:
+    if args.slope is not None or args.h is not None or args.alpha is not None:
+        h_opt = spelled(args, "h", "--h-mm")
         raise UserError(
-            "--sweep-slope-deg cannot be combined with --slope-deg, --h-mm, --alpha-deg"
+            f"--sweep-slope-deg cannot be combined with --slope-deg, {h_opt}, --alpha-deg"
         )
-    lo, hi, n = args.sweep_slope_deg
-    n = _sweep_count("--sweep-slope-deg", n)
-    if not (-90 < lo < 90 and -90 < hi < 90):
-        raise UserError("--sweep-slope-deg FROM and TO must lie in (-90, 90) deg")
+    lo, hi, n = _sweep("--sweep-slope-deg", args.sweep_slope_deg, -90, 90, " deg", True)
     # the assumptions of every point of the sweep (those of static_reactions)
     a = Assumptions(
         mass_model=args.mass_model, line=args.line, weight=rover.weight, **_spring(rover)
@@ -725,7 +971,7 @@ def _loads_sweep(args, rover: rb.Rover) -> int:
                     {"slope_deg": s, "normal_N": list(R.normal), "lifted_off": list(R.lifted_off)}
                 )
             except ValueError as exc:  # pose unreachable on this slope
-                rows.append((s, math.nan, math.nan, math.nan, "unreachable"))
+                rows.append((s, None, None, None, "unreachable"))
                 pts.append({"slope_deg": s, "normal_N": None, "error": str(exc)})
             prog.update()
     try:
@@ -754,7 +1000,7 @@ def _loads_sweep(args, rover: rb.Rover) -> int:
 def cmd_climb(args) -> int:
     rover, friction = load_rover(args)
     f = _static_friction(args, friction)
-    H = rover.r if args.step_height_mm is None else args.step_height_mm / 1000
+    H = _step_height(args, rover)
     phases = [
         w for w in Direction.of(args.direction).order if args.phase is None or w in args.phase
     ]
@@ -844,7 +1090,7 @@ def _preload_kwargs(args, rover: rb.Rover) -> dict:
         "face_friction": args.face_friction,
         "mass_model": args.mass_model,
         "weight": args.weight_n,
-        "step_height": None if args.step_height_mm is None else args.step_height_mm / 1000,
+        "step_height": _step_height_kwarg(args, rover),
         "direction": args.direction,
         "signed": args.signed,
     }
@@ -858,7 +1104,7 @@ def _preload_assumptions(args, rover: rb.Rover, friction: float | None, rule: st
         mass_model=args.mass_model,
         line="contact",  # the step phases act at the contact points
         direction=args.direction,
-        step_height=rover.r if args.step_height_mm is None else args.step_height_mm / 1000,
+        step_height=_step_height(args, rover),
         friction=friction,
         cohesion_force=0.0,
         face_friction=face,
@@ -888,10 +1134,7 @@ def cmd_min_preload(args) -> int:
     kw = _preload_kwargs(args, rover)
     header = _rover_header(args, rover).split(" (W")[0] + " (its own spring is ignored)"
     if args.sweep_friction is not None:
-        lo, hi, n = args.sweep_friction
-        n = _sweep_count("--sweep-friction", n)
-        if lo <= 0 or hi <= 0:
-            raise UserError("--sweep-friction FROM and TO must be > 0")
+        lo, hi, n = _sweep("--sweep-friction", args.sweep_friction, 0, FRICTION_MAX, "")
         a = _preload_assumptions(args, rover, None, args.drive_rule)
         rows, pts = [], []
         with _progress(args, n, "friction sweep") as prog:
@@ -902,7 +1145,7 @@ def cmd_min_preload(args) -> int:
                     rows.append((fi, sol.preload * 1000, "-"))
                     pts.append({"friction": fi, "preload_Nmm": sol.preload * 1000})
                 except ValueError as exc:
-                    rows.append((fi, math.nan, " ".join(str(exc).split())[:70]))
+                    rows.append((fi, None, " ".join(str(exc).split())[:70]))
                     pts.append({"friction": fi, "preload_Nmm": None, "error": str(exc)})
                 prog.update()
         face = "" if args.face_friction is not None else " (also on the face)"
@@ -924,7 +1167,7 @@ def cmd_min_preload(args) -> int:
             if not args.all_rules:
                 raise
             sols.append({"drive_rule": rule, "preload_Nmm": None, "error": str(exc)})
-            rows.append((rule, math.nan, "-", "-", "-", " ".join(str(exc).split())[:60]))
+            rows.append((rule, None, "-", "-", "-", " ".join(str(exc).split())[:60]))
             continue
         assumed.append(sol.assumptions)
         d = _preload_row(sol)
@@ -964,16 +1207,23 @@ def cmd_min_preload(args) -> int:
 def cmd_optimise(args) -> int:
     rover, friction = load_rover(args)
     f = _static_friction(args, friction)
+    lo = 0.0 if args.preload_min is None else args.preload_min
+    hi = math.inf if args.preload_max is None else args.preload_max
+    if lo > hi:
+        raise UserError(
+            f"{spelled(args, 'preload_max', '--preload-max-nmm')}: the upper bound "
+            f"{hi * 1000:g} N*mm is below the lower bound {lo * 1000:g} N*mm"
+        )
     opt = optimise_preload(
         rover,
         f,
         face_friction=args.face_friction,
         mass_model=args.mass_model,
-        step_height=None if args.step_height_mm is None else args.step_height_mm / 1000,
+        step_height=_step_height_kwarg(args, rover),
         direction=args.direction,
         max_disparity=args.max_disparity,
         drive_split=args.drive_split,
-        preload_bounds=(args.preload_min_nmm / 1000, args.preload_max_nmm / 1000),
+        preload_bounds=(lo, hi),
         max_drive=args.max_drive_n,
         allow_infeasible=args.allow_infeasible,
     )
@@ -1033,6 +1283,9 @@ def cmd_simulate(args) -> int:
         raise UserError(
             "--friction: the rover file has no [friction] table; give --friction STATIC DYNAMIC"
         )
+    _check_duration(args, rover)
+    if args.csv is not None:
+        _check_output_file("--csv", args.csv)  # before the work, not after it
     prog = _progress(args, 1000, f"simulate {args.start}")
     try:
         with prog:
@@ -1048,8 +1301,7 @@ def cmd_simulate(args) -> int:
             )
     except ImportError as exc:
         raise UserError(str(exc)) from None
-    import numpy as np
-
+    _check_finite_run(res)
     a = Assumptions(
         direction=args.direction,
         step_height=float(res.meta.get("step_height_m", rover.r)),
@@ -1105,6 +1357,69 @@ def cmd_simulate(args) -> int:
     return 0
 
 
+def _check_duration(args, rover: rb.Rover) -> None:
+    """The simulated time, given or by default, at most :data:`DURATION_MAX_S`."""
+    if args.duration_s is not None:
+        return
+    from rbtools.dynamics.params import DynamicsParams
+
+    p = DynamicsParams()
+    T = p.drive_delay + p.speed / p.acceleration + 5.0 * rover.r / p.speed  # its default
+    if T > DURATION_MAX_S:
+        raise UserError(
+            f"--duration-s: the default simulated time for this rover (the speed ramp plus "
+            f"5 r of travel) is {T:.6g} s, above the limit {DURATION_MAX_S:g} s; give "
+            "--duration-s"
+        )
+
+
+def _check_finite_run(res) -> None:
+    """A run whose state became NaN or infinite (MuJoCo unstable) is an error, not an
+    answer."""
+    for name, v in (("x", res.x), ("t", res.t), ("normal forces", res.normal_forces)):
+        if not np.isfinite(np.asarray(v, dtype=float)).all():
+            raise UserError(
+                f"the simulation became unstable ({name} not finite): MuJoCo cannot "
+                "integrate this rover and friction; check the rover file and --friction"
+            )
+
+
+def _check_output_file(option: str, path: Path) -> None:
+    """``path`` can be written as a file: not a directory, its folder exists and is
+    writable (checked before the work, so that an hour of simulation is not lost)."""
+    try:
+        st = os.stat(path)
+    except FileNotFoundError:
+        st = None
+    except OSError as exc:
+        raise UserError(f"{option} {path}: {exc.strerror}") from None
+    if st is not None:
+        if stat.S_ISDIR(st.st_mode):
+            raise UserError(f"{option} {path} is a directory; give a file name")
+        if not (stat.S_ISREG(st.st_mode) or stat.S_ISCHR(st.st_mode)):
+            raise UserError(f"{option} {path} exists and is not a regular file")
+        if not os.access(path, os.W_OK):
+            raise UserError(f"{option} {path} is not writable")
+        return
+    parent = path.parent if str(path.parent) else Path(".")
+    if not parent.is_dir():
+        raise UserError(f"{option} {path}: the folder {parent} does not exist")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise UserError(f"{option} {path}: the folder {parent} is not writable")
+
+
+def _check_output_dir(option: str, path: Path) -> None:
+    """``path`` is, or can be made, a writable folder (checked before the work)."""
+    if path.exists() and not path.is_dir():
+        raise UserError(f"{option} {path} exists and is not a folder; give a folder")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"{option} {path}: cannot create the folder: {exc.strerror}") from None
+    if not os.access(path, os.W_OK | os.X_OK):
+        raise UserError(f"{option} {path}: the folder is not writable")
+
+
 def _refuse_rover(args, why: str) -> None:
     """Commands that do not use a rover file refuse ``--rover`` instead of ignoring it."""
     if args.rover is not None:
@@ -1119,10 +1434,11 @@ def cmd_reproduce(args) -> int:
     from rbtools.report.__main__ import outcome, outcome_text, write_report
 
     _refuse_rover(args, "the report compares the paper's rover (Table I) with the paper")
+    _check_output_dir("--out", args.out)
     rep = write_report(args.out, args.dynamics, verbose=not args.quiet)
     data = {**outcome(rep), "assumptions": {"per_table": _REPORT_ASSUMPTIONS}}
     if args.json:
-        print(json.dumps(data, indent=2, allow_nan=True))
+        print(dumps(data))
     else:
         print(outcome_text(rep))
         print(f"assumptions: {_REPORT_ASSUMPTIONS} (rover rovers/paper.toml, Table I)")

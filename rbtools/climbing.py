@@ -25,7 +25,7 @@ from rbtools.assumptions import Assumptions, MassModel
 from rbtools.geometry import Rover
 from rbtools.phase import Direction, Phase, check_wheel, column, grip_margins, grip_rows, step_phase
 from rbtools.pose import WHEELS, Pose
-from rbtools.traction import Traction, as_traction
+from rbtools.traction import DRIVE_MAX, FRICTION_MAX, Traction, as_traction
 
 
 @dataclass(frozen=True)
@@ -281,9 +281,12 @@ def against_step_batch(
     else:
         fr = column("friction", friction, "(-)")
         tr = None
-        if (fr < 0).any():
-            i = int(np.flatnonzero(fr < 0)[0])
-            raise ValueError(f"row {i}: friction must be finite and >= 0, got {float(fr[i])!r}")
+        if ((fr < 0) | (fr > FRICTION_MAX)).any():
+            i = int(np.flatnonzero((fr < 0) | (fr > FRICTION_MAX))[0])
+            raise ValueError(
+                f"row {i}: friction must be finite and >= 0 (at most {FRICTION_MAX:g}), "
+                f"got {float(fr[i])!r}"
+            )
     cA = 0.0 if tr is None else tr.cohesion * tr.contact_area
     Hs = rover.r if step_height is None else step_height
     M0 = rover.spring_preload if preload is None else preload
@@ -295,12 +298,15 @@ def against_step_batch(
             "drive, friction, step_height and preload must have one value or N rows each, "
             f"got sizes {sorted(sizes)}"
         )
-    bad_f = ~np.isfinite(F)
+    bad_f = ~(np.abs(F) <= DRIVE_MAX)
     if bad_f.any():
         i, k = (int(x) for x in np.argwhere(np.atleast_2d(bad_f))[0])
         where = f"row {i}: " if n > 1 else ""
         bad = float(np.atleast_2d(F)[i, k])
-        raise ValueError(f"{where}drive force F_{WHEELS[k]} must be finite, got {bad!r}")
+        raise ValueError(
+            f"{where}drive force F_{WHEELS[k]} must be finite, |F| <= {DRIVE_MAX:g} N, "
+            f"got {bad!r}"
+        )
     valid = ph.valid if len(ph) == n else np.repeat(ph.valid, n)
     if on_invalid == "raise":
         ph.raise_invalid()
@@ -341,8 +347,8 @@ def _drive(drive) -> tuple[float, float, float]:
     if len(F) != 3:
         raise ValueError(f"drive must have 3 entries (F_A, F_B, F_C) in N, got {len(F)}")
     for w, f in zip(WHEELS, F):
-        if not math.isfinite(f):
-            raise ValueError(f"drive force F_{w} must be finite, got {f!r}")
+        if not abs(f) <= DRIVE_MAX:
+            raise ValueError(f"drive force F_{w} must be finite, |F| <= {DRIVE_MAX:g} N, got {f!r}")
     return F
 
 

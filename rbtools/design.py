@@ -27,6 +27,7 @@ from rbtools.phase import Direction, check_wheel, step_phase
 from rbtools.pose import WHEELS, Pose
 from rbtools.spring import spring_moment
 from rbtools.statics import line_factor, loads
+from rbtools.traction import FRICTION_MAX
 
 _PAIRS = np.array(list(itertools.combinations(range(9), 2)))
 
@@ -354,8 +355,11 @@ def climbable_height(
     """
     f = float(friction)
     ff = f if face_friction is None else float(face_friction)
-    if not (math.isfinite(f) and f >= 0 and math.isfinite(ff) and ff >= 0):
-        raise ValueError(f"friction coefficients must be finite and >= 0, got {f!r}, {ff!r}")
+    if not (math.isfinite(f + ff) and 0 <= f <= FRICTION_MAX and 0 <= ff <= FRICTION_MAX):
+        raise ValueError(
+            f"friction coefficients must be finite and >= 0 (at most {FRICTION_MAX:g}), "
+            f"got {f!r}, {ff!r}"
+        )
     hg = h_max(rover)
     d = Direction.of(direction)
     a = Assumptions(

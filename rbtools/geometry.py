@@ -1,4 +1,11 @@
-"""The rover's parameters (paper Table I and Section 2.2), in SI units."""
+"""The rover's parameters (paper Table I and Section 2.2), in SI units.
+
+:class:`Rover` checks every value against :data:`LIMITS`, physically sane finite ranges
+(a rover between a micrometre and a kilometre, up to a thousand tonnes, gravity from a
+small comet to 100 g) chosen so that no product the model forms (weights, moments,
+``L**2`` in the spans) can overflow or underflow: every result computed from a valid
+rover is finite, or an error.  docs/reliability.md lists the limits.
+"""
 
 from __future__ import annotations
 
@@ -6,6 +13,31 @@ import math
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, fields, replace
 from os import PathLike
+
+#: field -> (lowest, highest, SI unit): the accepted range of each :class:`Rover` value,
+#: bounds included (docs/reliability.md explains the choice); gamma and beta lie in
+#: (0, pi) rad.
+LIMITS: dict[str, tuple[float, float, str]] = {
+    "L1": (1e-6, 1e3, "m"),
+    "L2": (1e-6, 1e3, "m"),
+    "L3": (1e-6, 1e3, "m"),
+    "L4": (1e-6, 1e3, "m"),
+    "r": (1e-6, 1e3, "m"),
+    "m_body": (0.0, 1e6, "kg"),
+    "m_wheel": (0.0, 1e6, "kg"),
+    "g": (1e-4, 1e3, "m/s^2"),
+    "e": (-1e3, 1e3, "m"),
+    "spring_k": (0.0, 1e9, "N*m/rad"),
+    "spring_preload": (-1e9, 1e9, "N*m"),
+}
+
+#: the smallest total mass ``m_body + 3 m_wheel`` (kg): a rover must have weight
+MIN_TOTAL_MASS = 1e-6
+
+
+def _limit_text(name: str) -> str:
+    lo, hi, unit = LIMITS[name]
+    return f"[{lo:g}, {hi:g}] {unit}"
 
 
 @dataclass(frozen=True)
@@ -81,8 +113,18 @@ class Rover:
         for name in ("m_body", "m_wheel", "spring_k"):
             if getattr(self, name) < 0:
                 raise ValueError(f"{name} must be >= 0, got {getattr(self, name)!r}")
-        if self.m_body + 3 * self.m_wheel <= 0:
-            raise ValueError("m_body + 3*m_wheel must be > 0 (the rover must have weight)")
+        for name, (lo, hi, unit) in LIMITS.items():
+            v = getattr(self, name)
+            if not lo <= v <= hi:
+                raise ValueError(
+                    f"{name} must lie in {_limit_text(name)} (the limits of "
+                    f"rbtools.geometry.LIMITS), got {v!r} {unit}"
+                )
+        if self.m_body + 3 * self.m_wheel < MIN_TOTAL_MASS:
+            raise ValueError(
+                f"m_body + 3*m_wheel must be >= {MIN_TOTAL_MASS:g} kg (the rover must have "
+                f"weight), got {self.m_body + 3 * self.m_wheel!r} kg"
+            )
 
     # -- constructors -------------------------------------------------------------------
     @classmethod

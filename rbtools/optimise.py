@@ -28,7 +28,7 @@ from rbtools.geometry import Rover
 from rbtools.phase import Direction, Phase, column, grip_margins, grip_rows, step_phase
 from rbtools.pose import WHEELS
 from rbtools.statics import loads
-from rbtools.traction import Traction, as_traction
+from rbtools.traction import FRICTION_MAX, Traction, as_traction
 
 DriveRule = Literal["grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best"]
 DRIVE_RULES = ("grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best")
@@ -143,8 +143,10 @@ def _check_choice(name: str, value, choices) -> None:
 def _coefficient(name: str, value) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ValueError(f"{name} must be a friction coefficient (number), got {value!r}")
-    if not math.isfinite(value) or value < 0:
-        raise ValueError(f"{name} must be a finite coefficient >= 0, got {value!r}")
+    if not (0 <= value <= FRICTION_MAX):
+        raise ValueError(
+            f"{name} must be a finite coefficient >= 0 (at most {FRICTION_MAX:g}), got {value!r}"
+        )
     return float(value)
 
 
@@ -697,11 +699,12 @@ def min_preload_batch(
     else:
         ff = column("face_friction", face_friction, "(-)")
     for name, a in (("friction", fg), ("face_friction", ff)):
-        if (a < 0).any():
-            i = int(np.flatnonzero(a < 0)[0])
+        if ((a < 0) | (a > FRICTION_MAX)).any():
+            i = int(np.flatnonzero((a < 0) | (a > FRICTION_MAX))[0])
             where = f"row {i}: " if a.size > 1 else ""
             raise ValueError(
-                f"{where}{name} must be a finite coefficient >= 0, got {float(a[i])!r}"
+                f"{where}{name} must be a finite coefficient >= 0 (at most "
+                f"{FRICTION_MAX:g}), got {float(a[i])!r}"
             )
     cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
     wheel = d.order[0]

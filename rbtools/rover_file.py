@@ -30,23 +30,32 @@ followed by its unit, so the unit can never be forgotten::
     dynamic = 0.5
 
 Policy: a key that names a field without a unit (``L1 = 72.5``), with a unit not
-accepted for it (``L1_deg``), twice in two units, in the wrong table, unknown, or
-missing, raises :class:`RoverFileError` naming the key (and the file).  Values are
-converted to SI exactly (decimal shifts, so ``L4_mm = 56.23`` gives the float
-``0.05623``).  :func:`load_rover_file` returns the :class:`~rbtools.geometry.Rover`
-and the :class:`Friction` (``None`` when the file has no ``[friction]`` table).
+accepted for it (``L1_deg``), twice (in one unit or two), in the wrong table, unknown, or
+missing, raises :class:`RoverFileError` naming the key (and the file).  So does a value
+that is not a finite number in the range of :data:`rbtools.geometry.LIMITS` (stated in
+the key's unit), a friction coefficient above :data:`FRICTION_MAX`, and a wheel radius
+not smaller than the bogie span (Eq. 20; the error names the keys that set both).  The
+file itself must be a regular file of at most :data:`MAX_FILE_BYTES` bytes of UTF-8 TOML:
+a directory, a FIFO or a device is refused without being opened.  Values are converted
+to SI exactly (decimal shifts, so ``L4_mm = 56.23`` gives the float ``0.05623``).
+:func:`load_rover_file` returns the :class:`~rbtools.geometry.Rover` and the
+:class:`Friction` (``None`` when the file has no ``[friction]`` table).
 """
 
 from __future__ import annotations
 
 import math
+import os
+import re
+import stat
 import tomllib
 from decimal import Decimal
 from pathlib import Path
 from typing import NamedTuple
 
 from rbtools._resources import data_dir
-from rbtools.geometry import Rover, set_rover_file_reader
+from rbtools.geometry import LIMITS, Rover, set_rover_file_reader
+from rbtools.traction import FRICTION_MAX
 
 #: The rover that ships with rbtools (the paper's, Table I) and the CLI's default.
 PAPER_ROVER_FILE = data_dir("rovers") / "paper.toml"
@@ -85,6 +94,9 @@ SCHEMA: dict[str, dict[str, tuple[dict, bool, str]]] = {
 _FRICTION_KEYS = ("static", "dynamic")
 _TOP_LEVEL_STRINGS = ("name", "description")
 
+#: the largest rover file read (bytes); a rover file is a few hundred bytes
+MAX_FILE_BYTES = 1_000_000
+
 
 class RoverFileError(ValueError):
     """A rover file that cannot be read: the message names the file and the key."""
@@ -116,9 +128,31 @@ def _to_si(value: float, unit) -> float:
 def _number(where: str, v) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         raise RoverFileError(f"{where} must be a number, got {v!r}")
+    if isinstance(v, int) and abs(v) > 1e300:  # float(v) would overflow
+        raise RoverFileError(f"{where} must be finite, got an integer of {len(str(abs(v)))} digits")
     if not math.isfinite(v):
         raise RoverFileError(f"{where} must be finite, got {v!r}")
     return float(v)
+
+
+def _from_si(value: float, unit) -> float:
+    """``value`` (SI) in the unit of a key (for messages)."""
+    if unit == "deg":
+        return math.degrees(value)
+    return value * 10.0 ** (-unit) if unit else value
+
+
+def _check_range(where: str, field: str, key_unit: str, unit, v: float, si: float) -> None:
+    """``si`` within :data:`rbtools.geometry.LIMITS`, the error in the key's unit."""
+    if field not in LIMITS:
+        return
+    lo, hi, _ = LIMITS[field]
+    if not lo <= si <= hi:
+        raise RoverFileError(
+            f"{where} = {v!r} is out of range: {field} must lie in "
+            f"[{_from_si(lo, unit):g}, {_from_si(hi, unit):g}] {key_unit.replace('_', '/')} "
+            "(rbtools.geometry.LIMITS)"
+        )
 
 
 def _split_key(table: str, key: str) -> tuple[str, str | None]:
@@ -212,7 +246,9 @@ def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Fricti
                     f"{where}: unit {unit!r} is not accepted for {field}; "
                     f"write {_units_text(field, units)}"
                 )
-            values[field] = _to_si(_number(where, v), units[unit])
+            num = _number(where, v)
+            values[field] = _to_si(num, units[unit])
+            _check_range(where, field, unit, units[unit], num, values[field])
             key_of[field] = key
         for field, (units, required, what) in fields.items():
             if required and field not in values:
@@ -223,11 +259,40 @@ def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Fricti
         rover = Rover(**values)
     except ValueError as exc:
         msg = str(exc)
-        field = msg.split(" ", 1)[0]
-        key = key_of.get(field)
-        label = f"[{_where_else(field)}] {key}" if key else "rover"
+        if msg.startswith("m_body + 3*m_wheel"):
+            label = " and ".join(
+                f"[mass] {key_of.get(f, f + '_kg')}" for f in ("m_body", "m_wheel")
+            )
+        else:
+            field = msg.split(" ", 1)[0]
+            key = key_of.get(field)
+            label = f"[{_where_else(field)}] {key}" if key else "rover"
         raise RoverFileError(f"{source}: {label}: {msg} (SI units)") from None
+    _check_span(rover, data, key_of, source)
     return rover, _parse_friction(data.get("friction"), source)
+
+
+def _check_span(rover: Rover, data: dict, key_of: dict, source: str) -> None:
+    """The wheel radius must be smaller than the bogie span p (Eq. 20: h_max, the
+    step pose and the wheels of the bogie need it); the error names the keys."""
+    p = rover.bogie_span
+    if rover.r < p:
+        return
+    geo = data.get("geometry", {})
+
+    def shown(field: str) -> str:
+        key = key_of[field]
+        return f"{key} = {geo[key]!r}"
+
+    hint = ""
+    key = key_of["gamma"]
+    if key.endswith("_deg") and rover.gamma < math.radians(math.pi + 0.01):
+        hint = f" ({key} = {geo[key]!r} deg: an angle in rad? write gamma_rad)"
+    raise RoverFileError(
+        f"{source}: [geometry] {shown('r')} must be smaller than the bogie span "
+        f"p = {p * 1000:.6g} mm that {shown('L1')}, {shown('L2')} and {shown('gamma')} "
+        f"give (Eq. 20){hint}"
+    )
 
 
 def _parse_friction(tab: dict | None, source: str) -> Friction | None:
@@ -246,6 +311,11 @@ def _parse_friction(tab: dict | None, source: str) -> Friction | None:
         v = _number(f"{source}: [friction] {key}", tab[key])
         if v <= 0:
             raise RoverFileError(f"{source}: [friction] {key} must be > 0, got {v!r}")
+        if v > FRICTION_MAX:
+            raise RoverFileError(
+                f"{source}: [friction] {key} = {v!r} is out of range: a friction "
+                f"coefficient must be <= {FRICTION_MAX:g} (rbtools.traction.FRICTION_MAX)"
+            )
         vals[key] = v
     if vals["dynamic"] > vals["static"]:
         raise RoverFileError(
@@ -272,21 +342,89 @@ def load_rover_file(path: str | Path) -> tuple[Rover, Friction | None]:
     Raises
     ------
     RoverFileError
-        (a ``ValueError``) naming the file and the key for a missing file, invalid
-        TOML, an unknown or missing key, or a missing or wrong unit.
+        (a ``ValueError``) naming the file and the key for a missing file, a path that
+        is not a regular file (directory, FIFO, device: refused without opening it), a
+        file larger than :data:`MAX_FILE_BYTES`, text that is not UTF-8, invalid TOML
+        (with the line, and the key for a key given twice), an unknown or missing key, a
+        missing or wrong unit, or a value out of range.
     """
     path = Path(path)
+    return parse_rover(_read_toml(path), str(path))
+
+
+def _file_kind(mode: int) -> str:
+    for test, kind in (
+        (stat.S_ISDIR, "a directory"),
+        (stat.S_ISFIFO, "a FIFO (named pipe)"),
+        (stat.S_ISCHR, "a character device"),
+        (stat.S_ISBLK, "a block device"),
+        (stat.S_ISSOCK, "a socket"),
+    ):
+        if test(mode):
+            return kind
+    return "not a regular file"
+
+
+_TOML_LINE = re.compile(r"\(at line (\d+), column (\d+)\)")
+
+
+def _toml_error(path: Path, text: str, exc: tomllib.TOMLDecodeError) -> RoverFileError:
+    """The TOML error with its line, and the key when one is defined twice."""
+    msg = str(exc)
+    m = _TOML_LINE.search(msg)
+    lines = text.splitlines()
+    if not m or not 0 < int(m.group(1)) <= len(lines):
+        return RoverFileError(f"{path}: not valid TOML: {msg}")
+    n = int(m.group(1))
+    line = lines[n - 1].strip()
+    if msg.startswith(("Cannot overwrite a value", "Cannot declare")):
+        key = line.split("=", 1)[0].strip().strip("[]").strip() or line
+        return RoverFileError(
+            f"{path}: line {n}: {key} is given twice (a key or table may appear only once)"
+        )
+    shown = line if len(line) <= 60 else line[:57] + "..."
+    return RoverFileError(f"{path}: line {n}: not valid TOML: {msg} in {shown!r}")
+
+
+def _read_toml(path: Path) -> dict:
+    """The parsed TOML of a rover file; every failure a RoverFileError naming it."""
     try:
-        text = path.read_text(encoding="utf-8")
+        st = os.stat(path)  # never open a FIFO or a device: that could block
     except FileNotFoundError:
         raise RoverFileError(f"rover file {path} does not exist") from None
     except OSError as exc:
         raise RoverFileError(f"rover file {path} cannot be read: {exc.strerror}") from None
+    if not stat.S_ISREG(st.st_mode):
+        raise RoverFileError(
+            f"rover file {path} is {_file_kind(st.st_mode)}, not a regular file"
+        )
+    if st.st_size > MAX_FILE_BYTES:
+        raise RoverFileError(
+            f"rover file {path} has {st.st_size} bytes; a rover file may have at most "
+            f"{MAX_FILE_BYTES} (rbtools.rover_file.MAX_FILE_BYTES)"
+        )
     try:
-        data = tomllib.loads(text)
+        with open(path, "rb") as fh:
+            raw = fh.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise RoverFileError(f"rover file {path} cannot be read: {exc.strerror}") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise RoverFileError(
+            f"rover file {path} has more than {MAX_FILE_BYTES} bytes "
+            "(rbtools.rover_file.MAX_FILE_BYTES)"
+        )
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        raise RoverFileError(
+            f"{path}: not UTF-8 text (byte 0x{raw[exc.start]:02x} at line {line}); "
+            "a rover file is TOML, which is UTF-8"
+        ) from None
+    try:
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise RoverFileError(f"{path}: not valid TOML: {exc}") from None
-    return parse_rover(data, str(path))
+        raise _toml_error(path, text, exc) from None
 
 
 def read_rover(path: str | Path) -> Rover:
@@ -299,7 +437,7 @@ set_rover_file_reader(read_rover)
 
 def rover_file_name(path: str | Path) -> str | None:
     """The optional ``name`` of a rover file (``None`` if absent)."""
-    data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
+    data = _read_toml(Path(path))
     name = data.get("name")
     return name if isinstance(name, str) else None
 

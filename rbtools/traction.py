@@ -5,6 +5,16 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+#: The largest friction coefficient accepted anywhere (library, rover files, command
+#: line): far beyond any real wheel-ground pair (~0.1-2), small enough that ``f N`` and
+#: the programmes built on it stay finite (docs/reliability.md).
+FRICTION_MAX = 1e3
+#: the largest drive force (N) of a wheel: weights stay below 4e9 N (rbtools.geometry.LIMITS)
+DRIVE_MAX = 1e12
+#: the largest cohesion (Pa) and contact area (m^2) of a :class:`Traction`
+COHESION_MAX = 1e9
+CONTACT_AREA_MAX = 1e6
+
 
 @dataclass(frozen=True)
 class Traction:
@@ -31,6 +41,13 @@ class Traction:
                 raise ValueError(f"{name} must be a finite number, got {v!r}")
             if v < 0:
                 raise ValueError(f"{name} must be >= 0, got {v!r}")
+        for name, hi in (
+            ("friction", FRICTION_MAX),
+            ("cohesion", COHESION_MAX),
+            ("contact_area", CONTACT_AREA_MAX),
+        ):
+            if getattr(self, name) > hi:
+                raise ValueError(f"{name} must be <= {hi:g}, got {getattr(self, name)!r}")
 
     def limit(self, normal: float) -> float:
         """Largest tangential force (N) the contact can carry under ``normal`` (N), Eq. 9.

@@ -52,13 +52,13 @@ def test_every_subcommand_has_help_and_the_rover_option(capsys, cmd):
 
 def test_numeric_options_state_their_unit():
     """Every option taking numbers says its unit in its name or its help."""
-    units = ("mm", "deg", " N", "N*mm", "in s ", "coefficient", "dimensionless")
+    units = ("mm", "deg", " N", "N*m", "in s ", "coefficient", "dimensionless", "-m ")
     parser = cli.build_parser()
     sub = next(a for a in parser._actions if a.dest == "command")
     checked = 0
     for name, p in sub.choices.items():
         for a in p._actions:
-            if a.type in (cli._finite, cli._positive, cli._nonneg):
+            if isinstance(a.type, cli.Number) or a.type is cli._finite:
                 text = " ".join(a.option_strings) + " " + (a.help or "")
                 assert any(u in text for u in units), f"{name} {a.option_strings}: no unit"
                 checked += 1
@@ -112,7 +112,7 @@ def test_rover_option_reads_a_users_file(capsys, tmp_path):
     R = rb.static_reactions(mine, rb.solve_pose(mine, (0, 0, 0)))
     assert d["vertical_N"] == pytest.approx(list(R.vertical), abs=1e-12)
     shown = run_json(capsys, "rover", "--rover", str(path))
-    assert shown["rover_SI"]["L3"] == 0.14 and shown["friction"]["static"] == 0.8
+    assert shown["rover"]["L3_m"] == 0.14 and shown["friction"]["static"] == 0.8
 
 
 def test_slope_sweep_progress_goes_to_stderr(capsys):
@@ -151,10 +151,13 @@ def test_climb_rocker_forward_order(capsys):
 
 
 def test_climb_too_high_step_reports_unreachable_phases(capsys):
-    d = run_json(capsys, "climb", "--step-height-mm", "120")
-    assert d["phases"][0]["reachable"] and not d["phases"][1]["reachable"]
-    assert "step_height" in d["phases"][1]["reason"]
-    assert d["feasible"] is False
+    """A step the bogie cannot climb (above h_max, Eq. 20) is refused naming h_max;
+    below it, a phase whose pose does not exist is reported, not an error."""
+    code, out, err = run(capsys, "climb", "--step-height-mm", "120")
+    assert code == 2 and out == "" and "h_max = 97.07" in err and "--step-height-mm" in err
+    d = run_json(capsys, "climb", "--step-height-mm", "97")
+    assert [p["reachable"] for p in d["phases"]] == [True, True, False]
+    assert "step_height" in d["phases"][2]["reason"] and d["feasible"] is False
 
 
 def test_climb_without_friction_names_the_option(capsys, tmp_path):
@@ -459,7 +462,7 @@ ASSUMPTION_RUNS = {
 ASSUMPTION_VARIANTS = [
     ["loads", "--sweep-slope-deg", "-10", "10", "3"],
     ["loads", "--slope-deg", "20", "--mass-model", "body", "--line", "centre"],
-    ["climb", "--phase", "B", "--step-height-mm", "120"],
+    ["climb", "--phase", "B", "--step-height-mm", "90"],
     ["min-preload", "--all-rules"],
     ["min-preload", "--sweep-friction", "0.5", "0.6", "2"],
     ["simulate", "--duration-s", "0.05", "--direction", "rocker_forward"],
@@ -531,10 +534,10 @@ def test_climb_assumptions_are_the_librarys(capsys):
     )
     assert d["assumptions"] == c.assumptions.to_dict()
     assert d["assumptions"]["step_height_m"] == pytest.approx(0.04)
-    # a phase that no pose reaches states what it was asked with, the same assumptions
-    high = run_json(capsys, "climb", "--phase", "B", "--step-height-mm", "120")
-    low = run_json(capsys, "climb", "--phase", "A", "--step-height-mm", "120")
-    assert not high["phases"][0]["reachable"] and low["phases"][0]["reachable"]
+    # the phases share the assumptions they were asked with
+    high = run_json(capsys, "climb", "--phase", "B", "--step-height-mm", "90")
+    low = run_json(capsys, "climb", "--phase", "A", "--step-height-mm", "90")
+    assert high["phases"][0]["reachable"] and low["phases"][0]["reachable"]
     assert high["assumptions"] == low["assumptions"]
 
 

@@ -108,7 +108,7 @@ def test_si_and_alternative_units_are_accepted(tmp_path):
             "r_mm = 33.0\nm_body_kg = 1",
             r"m_body_kg: unknown key \(it belongs in \[mass\]",
         ),
-        ("r_mm = 33.0", "r_mm = -33.0", r"\[geometry\] r_mm: r must be > 0"),
+        ("r_mm = 33.0", "r_mm = -33.0", r"\[geometry\] r_mm = -33.0 is out of range: r must"),
         ("beta_deg = 120", "beta_deg = 190", r"\[geometry\] beta_deg: beta must lie in \(0, pi\)"),
         ("[mass]", "[masses]", r"unknown key 'masses'"),
     ],

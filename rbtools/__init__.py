@@ -27,6 +27,7 @@ in their modules:
 * :mod:`rbtools.dynamics`: the MuJoCo model (needs the ``dynamics`` extra)
 """
 
+from rbtools import full_file  # noqa: F401  (installs the reader behind FullRover.from_toml)
 from rbtools._generated import backend
 from rbtools.assumptions import Assumptions
 from rbtools.batch import (

@@ -16,7 +16,9 @@ Units: SI (m, kg, N, N*m, rad).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field, fields
+from os import PathLike
 
 import numpy as np
 
@@ -104,6 +106,25 @@ class FullRover:
         side = Rover.paper()
         return cls(side=side, track=track, m_body=2 * side.m_body, cg=(side.e, 0.0, 0.0))
 
+    @classmethod
+    def from_toml(cls, path) -> FullRover:
+        """The whole rover of a whole-rover file (TOML, units in the keys): a rover file
+        for one side plus a ``[full]`` table (``track_mm``, ``m_body_kg``, ``cg_mm``,
+        optional ``pivot_track_mm``); see :mod:`rbtools.full_file`.
+
+        The model does not depend on the file format: :mod:`rbtools.full_file` (which
+        ``import rbtools`` always imports) installs the reader with
+        :func:`set_full_rover_file_reader`; this method only calls it.
+
+        Raises
+        ------
+        ValueError
+            (:class:`rbtools.full_file.FullRoverFileError`) naming the file and the key.
+        """
+        if _full_rover_file_reader is None:
+            raise RuntimeError("no whole-rover file reader installed: import rbtools.full_file")
+        return _full_rover_file_reader(path)
+
     def with_(self, **changes) -> FullRover:
         """A copy with some fields changed (validated again)."""
         kw = {f.name: getattr(self, f.name) for f in fields(self)}
@@ -121,6 +142,21 @@ class FullRover:
     def weight(self) -> float:
         """Weight of the whole rover (N)."""
         return (self.m_body + 6 * self.side.m_wheel) * self.side.g
+
+
+#: The reader behind :meth:`FullRover.from_toml` (path -> FullRover), installed by
+#: :mod:`rbtools.full_file`.
+_full_rover_file_reader: Callable[[str | PathLike], FullRover] | None = None
+
+
+def set_full_rover_file_reader(read: Callable[[str | PathLike], FullRover]) -> None:
+    """Install ``read(path) -> FullRover`` as the reader behind :meth:`FullRover.from_toml`.
+
+    :mod:`rbtools.full_file` calls it when imported, so the model never imports the
+    file format (``full_file`` imports ``full``, not back).
+    """
+    global _full_rover_file_reader
+    _full_rover_file_reader = read
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,358 @@
+"""Design sweeps: every metric over a design of experiments, locally in chunks or on a
+Dask cluster (issue 14).
+
+:func:`sweep` evaluates a full grid, a Latin hypercube or a Sobol sequence over rover
+parameters x friction x step height x preload and returns a ``pandas.DataFrame`` with
+one row per point: a column per parameter, then the metrics (SI units):
+
+``min_preload``
+    :func:`rbtools.min_preload_batch` (N*m; NaN where no preload starts the climb),
+    the default drive rule; grouped by distinct rover.
+``min_friction``
+    :func:`rbtools.min_friction` (-) at the point's step height.
+``climbable_height``, ``climbable_limited_by``
+    :func:`rbtools.climbable_height` (m) with the point's friction and preload.
+``flat_load_A``, ``flat_load_B``, ``flat_load_C``, ``load_disparity``
+    flat-ground vertical reactions (N) and ``max_i |R_i - W/3| / (W/3)``.
+
+The last three families run on the batch evaluation of many designs at once
+(:mod:`rbtools.design_batch`, the same answers as the scalar functions).  The points
+are cut into chunks of ``chunk_size``; each chunk is one task
+(:func:`evaluate_chunk`, a plain function of plain data), evaluated here with a
+progress bar on stderr, or with ``scheduler=`` on an existing Dask cluster
+(``dask.distributed``, the ``sweep`` extra) with identical results.  With
+``directory=`` every finished chunk is kept on disk (Parquet) and a rerun of the same
+sweep skips it: an interrupted sweep resumes.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+import math
+import os
+import sys
+import time
+from dataclasses import fields
+from pathlib import Path
+
+import numpy as np
+
+from rbtools import assumptions as asm
+from rbtools.design_batch import (
+    DESIGN_FIELDS,
+    DesignRows,
+    climbable_height_designs,
+    flat_loads_designs,
+    min_friction_designs,
+)
+from rbtools.geometry import Rover
+from rbtools.optimise import min_preload_batch
+from rbtools.phase import Direction
+from rbtools.statics import loads
+
+__all__ = ["METRICS", "PARAMETERS", "evaluate_chunk", "points", "sweep"]
+
+#: the metric families and the columns each adds
+METRICS = {
+    "min_preload": ("min_preload",),
+    "min_friction": ("min_friction",),
+    "climbable_height": ("climbable_height", "climbable_limited_by"),
+    "flat_loads": ("flat_load_A", "flat_load_B", "flat_load_C"),
+    "load_disparity": ("load_disparity",),
+}
+_ROVER_FIELDS = tuple(f.name for f in fields(Rover) if f.name != "spring_one_sided")
+#: what a sweep can vary: the rover's numbers, the friction, the step height, the preload
+PARAMETERS = (*_ROVER_FIELDS, "friction", "face_friction", "step_height", "preload")
+DESIGNS = ("grid", "lhs", "sobol")
+
+
+def _check(parameters: dict, metrics, design: str) -> tuple[dict, tuple]:
+    if not isinstance(parameters, dict) or not parameters:
+        raise ValueError("parameters must be a non-empty dict {name: sequence of values}")
+    bad = [p for p in parameters if p not in PARAMETERS]
+    if bad:
+        raise ValueError(f"unknown sweep parameter(s) {bad}: choose among {', '.join(PARAMETERS)}")
+    if "preload" in parameters and "spring_preload" in parameters:
+        raise ValueError("give the preload once: 'preload' or 'spring_preload'")
+    metrics = tuple(metrics)
+    bad = [m for m in metrics if m not in METRICS]
+    if bad or not metrics:
+        raise ValueError(f"metrics must be among {', '.join(METRICS)}, got {list(metrics)}")
+    if design not in DESIGNS:
+        raise ValueError(f"design must be one of {', '.join(DESIGNS)}, got {design!r}")
+    out = {}
+    for name, seq in parameters.items():
+        try:
+            a = np.asarray(seq, dtype=float).ravel()
+        except (TypeError, ValueError):
+            raise ValueError(f"parameters[{name!r}] must be a sequence of numbers") from None
+        if not a.size or not np.isfinite(a).all():
+            raise ValueError(f"parameters[{name!r}] must be finite numbers, got {seq!r}")
+        if design != "grid" and a.size != 2:
+            raise ValueError(f"with design={design!r}, parameters[{name!r}] must be (low, high)")
+        out[name] = a
+    return out, metrics
+
+
+def points(parameters: dict, design: str = "grid", n: int | None = None, seed: int = 0) -> dict:
+    """The points of a design of experiments: ``{parameter: (N,) array}``.
+
+    ``"grid"``: the full factorial of the given values (the last parameter varying
+    fastest); ``"lhs"`` / ``"sobol"``: ``n`` points of a Latin hypercube or a scrambled
+    Sobol sequence (``scipy.stats.qmc``, seeded) in the box ``(low, high)`` of each
+    parameter."""
+    params, _ = _check(parameters, ("load_disparity",), design)
+    names = list(params)
+    if design == "grid":
+        grid = np.array(list(itertools.product(*params.values())), dtype=float)
+        return {k: np.ascontiguousarray(grid[:, i]) for i, k in enumerate(names)}
+    if not (isinstance(n, int) and n >= 1):
+        raise ValueError(f"design={design!r} needs the number of points n >= 1, got {n!r}")
+    from scipy.stats import qmc
+
+    d = len(names)
+    if design == "lhs":
+        u = qmc.LatinHypercube(d, seed=seed).random(n)
+    else:
+        s = qmc.Sobol(d, scramble=True, seed=seed)
+        m = max(0, math.ceil(math.log2(n)))
+        u = s.random_base2(m)[:n]
+    lo = np.array([params[k].min() for k in names])
+    hi = np.array([params[k].max() for k in names])
+    x = lo + u * (hi - lo)
+    return {k: np.ascontiguousarray(x[:, i]) for i, k in enumerate(names)}
+
+
+# -- one chunk: plain data in, plain arrays out (a Dask task) ---------------------------------
+def evaluate_chunk(spec: dict, chunk: dict) -> dict:
+    """Every metric of ``spec["metrics"]`` at the points ``chunk`` (``{parameter:
+    array}``), for the rover ``spec["rover"]`` (a :meth:`Rover.to_dict`) with the
+    settings of ``spec`` (friction, face_friction, step_height, mass_model,
+    direction).  Returns ``{column: array}``; the same numbers wherever it runs."""
+    base = Rover(**spec["rover"])
+    n = len(next(iter(chunk.values())))
+    cols = {k: np.broadcast_to(np.asarray(v, dtype=float), n) for k, v in chunk.items()}
+    if "preload" in cols:
+        cols["spring_preload"] = cols.pop("preload")
+    field = {f: cols.get(f, np.full(n, getattr(base, f))) for f in _ROVER_FIELDS}
+    mm, d = spec["mass_model"], Direction.of(spec["direction"]).value
+    fr = cols.get("friction", np.full(n, float(spec["friction"])))
+    ffs = spec.get("face_friction")
+    ff = cols.get("face_friction", fr if ffs is None else np.full(n, float(ffs)))
+    sh = spec.get("step_height")
+    H = cols.get("step_height", field["r"] if sh is None else np.full(n, float(sh)))
+    theta = np.stack([field[f] for f in DESIGN_FIELDS], axis=1)
+    if mm == "wheels":
+        wl = np.stack([field["m_body"] * field["g"], field["m_wheel"] * field["g"]], axis=1)
+    else:
+        asm.check_mass_model(mm)
+        wl = np.stack([(field["m_body"] + 3 * field["m_wheel"]) * field["g"], 0 * field["g"]], 1)
+    rows = DesignRows(
+        np.ascontiguousarray(theta), np.ascontiguousarray(wl),
+        np.full(n, 1.0 if base.spring_one_sided else 0.0),
+    )  # fmt: skip
+    out: dict = {}
+    metrics = spec["metrics"]
+    if "min_preload" in metrics:
+        out["min_preload"] = _min_preload(base, field, fr, ff, H, mm, d)
+    if "min_friction" in metrics:
+        out["min_friction"] = min_friction_designs(rows, H, direction=d)[0]
+    if "climbable_height" in metrics:
+        h, lim, _ = climbable_height_designs(rows, fr, face_friction=ff, direction=d)
+        out["climbable_height"] = h
+        out["climbable_limited_by"] = lim.astype(str)
+    if "flat_loads" in metrics or "load_disparity" in metrics:
+        Z, disp, valid = flat_loads_designs(rows)
+        Z = np.where(valid[:, None], Z, np.nan)
+        if "flat_loads" in metrics:
+            for i, w in enumerate("ABC"):
+                out[f"flat_load_{w}"] = Z[:, i]
+        if "load_disparity" in metrics:
+            out["load_disparity"] = np.where(valid, disp, np.nan)
+    return out
+
+
+def _min_preload(base, field, fr, ff, H, mm, d) -> np.ndarray:
+    """min_preload_batch per distinct rover (the rows sharing a rover in one call)."""
+    n = fr.size
+    out = np.full(n, np.nan)
+    geo = np.stack([field[f] for f in _ROVER_FIELDS if f != "spring_preload"], axis=1)
+    keys, inverse = np.unique(geo, axis=0, return_inverse=True)
+    inverse = inverse.ravel()
+    names = [f for f in _ROVER_FIELDS if f != "spring_preload"]
+    for k, key in enumerate(keys):
+        idx = np.flatnonzero(inverse == k)
+        try:
+            rv = base.with_(**dict(zip(names, (float(x) for x in key))))
+            b = min_preload_batch(rv, fr[idx], face_friction=ff[idx], step_height=H[idx],
+                                  mass_model=mm, direction=d, on_invalid="mask")  # fmt: skip
+        except ValueError:
+            continue
+        out[idx] = np.where(b.valid, b.preload, np.nan)
+    return out
+
+
+# -- the sweep ---------------------------------------------------------------------------------
+def _progress(done: int, total: int, rows: int, t0: float, enabled: bool) -> None:
+    if not enabled:
+        return
+    width = 30
+    k = int(width * done / total) if total else width
+    bar = "#" * k + "." * (width - k)
+    sys.stderr.write(
+        f"\rsweep [{bar}] {done}/{total} chunks, {rows} points, {time.monotonic() - t0:.1f} s"
+    )
+    if done == total:
+        sys.stderr.write("\n")
+    sys.stderr.flush()
+
+
+def _digest(obj) -> str:
+    return hashlib.sha256(json.dumps(obj, sort_keys=True).encode()).hexdigest()
+
+
+def _chunk_path(directory: Path, k: int) -> Path:
+    return directory / f"chunk-{k:06d}.parquet"
+
+
+def _write_chunk(directory: Path, k: int, frame) -> None:
+    path = _chunk_path(directory, k)
+    tmp = path.with_name(path.name + f".{os.getpid()}.tmp")
+    frame.to_parquet(tmp, index=False)
+    os.replace(tmp, path)
+
+
+def sweep(
+    rover: Rover,
+    parameters: dict,
+    metrics=tuple(METRICS),
+    *,
+    design: str = "grid",
+    n: int | None = None,
+    seed: int = 0,
+    friction: float = 0.55,
+    face_friction: float | None = None,
+    step_height: float | None = None,
+    mass_model: asm.MassModel = asm.MASS_MODEL,
+    direction: Direction | str = asm.DIRECTION,
+    scheduler=None,
+    chunk_size: int = 20_000,
+    directory: str | os.PathLike | None = None,
+    progress: bool = True,
+):
+    """Evaluate ``metrics`` over a design of experiments; one row per point.
+
+    Parameters
+    ----------
+    rover : Rover
+        The base design; the swept parameters replace its fields.
+    parameters : {name: sequence}
+        Names among :data:`PARAMETERS`: Rover fields (``L1`` ... ``spring_k``, SI),
+        ``friction``, ``face_friction``, ``step_height`` (m), ``preload`` (N*m, the
+        spring preload).  With ``design="grid"`` the values of each; otherwise
+        ``(low, high)``.
+    metrics : names among :data:`METRICS` (default all)
+    design : "grid" (default), "lhs" or "sobol"; ``n`` points and ``seed`` for the last
+        two (:func:`points`)
+    friction, face_friction, step_height : the values where they are not swept
+        (step height default the point's ``r``; face friction the point's friction)
+    mass_model, direction : as everywhere (:mod:`rbtools.assumptions`)
+    scheduler : None, a Dask scheduler address (``"tcp://host:8786"``) or a
+        ``dask.distributed.Client``
+        None evaluates here; otherwise each chunk is a task on that cluster (which needs
+        rbtools installed on its workers).
+    chunk_size : int
+        Points per chunk (task).
+    directory : path, optional
+        Keep each finished chunk as ``chunk-NNNNNN.parquet`` with the sweep's
+        description (``sweep.json``); rerunning the same sweep skips the chunks already
+        there.  A directory holding another sweep is refused.
+    progress : bool
+        A progress bar on stderr.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns: the parameters, then the metrics' columns (:data:`METRICS`).
+    """
+    import pandas as pd
+
+    params, metrics = _check(parameters, metrics, design)
+    if not isinstance(rover, Rover):
+        raise ValueError(f"rover must be a Rover, got {type(rover).__name__}")
+    if not (isinstance(chunk_size, int) and chunk_size >= 1):
+        raise ValueError(f"chunk_size must be an integer >= 1, got {chunk_size!r}")
+    asm.check_mass_model(mass_model)
+    d = Direction.of(direction).value
+    loads(rover, mass_model)
+    pts = points({k: v.tolist() for k, v in params.items()}, design, n, seed)
+    total = len(next(iter(pts.values())))
+    spec = {
+        "rover": rover.to_dict(), "metrics": list(metrics), "friction": float(friction),
+        "face_friction": None if face_friction is None else float(face_friction),
+        "step_height": None if step_height is None else float(step_height),
+        "mass_model": mass_model, "direction": d,
+    }  # fmt: skip
+    starts = list(range(0, total, chunk_size))
+    chunks = [{k: v[s : s + chunk_size] for k, v in pts.items()} for s in starts]
+    folder = None
+    done: dict[int, object] = {}
+    if directory is not None:
+        folder = Path(directory)
+        folder.mkdir(parents=True, exist_ok=True)
+        desc = {
+            "spec": spec, "parameters": {k: v.tolist() for k, v in params.items()},
+            "design": design, "n": n, "seed": seed, "chunk_size": chunk_size, "points": total,
+        }  # fmt: skip
+        desc["digest"] = _digest(desc)
+        meta = folder / "sweep.json"
+        if meta.exists():
+            old = json.loads(meta.read_text())
+            if old.get("digest") != desc["digest"]:
+                raise ValueError(
+                    f"{folder} holds another sweep (its sweep.json differs): use another "
+                    "directory or remove it"
+                )
+        else:
+            tmp = meta.with_name(f"sweep.json.{os.getpid()}.tmp")
+            tmp.write_text(json.dumps(desc, indent=1, sort_keys=True))
+            os.replace(tmp, meta)
+        for k in range(len(chunks)):
+            path = _chunk_path(folder, k)
+            if path.exists():
+                done[k] = pd.read_parquet(path)
+    t0 = time.monotonic()
+
+    def frame(k, res):
+        cols = {name: chunks[k][name] for name in params}
+        cols.update(res)
+        return pd.DataFrame(cols)
+
+    def finish(k, res):
+        fr = frame(k, res)
+        if folder is not None:
+            _write_chunk(folder, k, fr)
+        done[k] = fr
+        _progress(len(done), len(chunks), sum(len(x) for x in done.values()), t0, progress)
+
+    todo = [k for k in range(len(chunks)) if k not in done]
+    _progress(len(done), len(chunks), sum(len(x) for x in done.values()), t0,
+              progress and bool(todo))  # fmt: skip
+    if todo and scheduler is None:
+        for k in todo:
+            finish(k, evaluate_chunk(spec, chunks[k]))
+    elif todo:
+        from dask.distributed import Client, as_completed
+
+        client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
+        try:
+            futures = {client.submit(evaluate_chunk, spec, chunks[k], pure=False): k for k in todo}
+            for fut in as_completed(futures):
+                finish(futures[fut], fut.result())
+        finally:
+            if client is not scheduler:
+                client.close()
+    out = pd.concat([done[k] for k in range(len(chunks))], ignore_index=True)
+    return out

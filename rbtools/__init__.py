@@ -19,6 +19,9 @@ in their modules:
 * :mod:`rbtools.optimise`: ``PreloadSolution``, ``PreloadOptimum``, ``DRIVE_RULES``
 * :mod:`rbtools.design`: ``MinFriction``, ``ClimbableHeight``,
   ``traction_distribution``
+* :mod:`rbtools.design_opt`: ``DesignOptimum``, ``design_gradient``,
+  ``finite_differences`` (the design NLP); :mod:`rbtools.design_batch`: many designs
+  at once; :mod:`rbtools.design_sweep`: ``points``, ``evaluate_chunk``
 * :mod:`rbtools.batch`: ``PoseBatch``, ``ReactionsBatch``, ``StepBatch``,
   ``PreloadBatch``
 * :mod:`rbtools.phase`: the step-phase engine (``step_phase``, ``grip_margins``)
@@ -39,6 +42,8 @@ from rbtools.batch import (
 )
 from rbtools.climbing import against_step, step_pose, step_response
 from rbtools.design import climbable_height, min_friction
+from rbtools.design_opt import optimise_design
+from rbtools.design_sweep import sweep
 from rbtools.full import FullRover, full_pose, full_static_reactions, tip_over_angle
 from rbtools.geometry import Rover
 from rbtools.optimise import min_preload, min_preload_solution, optimise_preload
@@ -84,6 +89,8 @@ __all__ = [
     "optimise_preload",
     "min_friction",
     "climbable_height",
+    "optimise_design",
+    "sweep",
     "simulate",
     # many rows at once
     "solve_pose_batch",

@@ -24,6 +24,8 @@ PUBLIC = {
     "optimise_preload",
     "min_friction",
     "climbable_height",
+    "optimise_design",
+    "sweep",
     "simulate",
     "solve_pose_batch",
     "static_reactions_batch",

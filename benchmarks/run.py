@@ -10,6 +10,8 @@ On the same inputs, in one run:
 * scalar latency of ``solve_pose``, ``static_reactions``, ``min_preload``,
   ``optimise_preload``;
 * a 1e5-point feasibility grid (step height x friction x preload);
+* ``rbtools.simulate`` per step against a bare ``mj_step`` loop on the same model and
+  controls (``benchmarks/simulate.py``);
 * ``make derive`` (export, and the C compile) and ``import rbtools`` times.
 
 Every timing is the best (and the median) of several repeats: the machine is shared and
@@ -551,6 +553,10 @@ def readme(res: dict) -> str:
             f"{e['scalar_unseen_us']:.1f} us at a height it has not seen "
             f"({e['scalar_ratio']:.2f}x).",
         ]
+    if res.get("simulate"):
+        from simulate import readme_lines  # benchmarks/simulate.py
+
+        lines += readme_lines(res["simulate"])
     d = res["derive_import"]
     lines += [
         "",
@@ -593,6 +599,11 @@ def readme(res: dict) -> str:
              f"({e['scalar_ratio']:.2f}x)", e["scalar_ratio"] <= 3),
         ):  # fmt: skip
             lines.append(f"- {'met' if ok else 'NOT met'}: {name}")
+    if res.get("simulate"):
+        from simulate import target_line
+
+        name, ok = target_line(res["simulate"])
+        lines += ["", "## Targets (issue 12)", "", f"- {'met' if ok else 'NOT met'}: {name}"]
     return "\n".join(lines) + "\n"
 
 
@@ -606,7 +617,17 @@ def main(argv=None) -> int:
     ap.add_argument(
         "--readme-only", action="store_true", help="rewrite README.md from results.json"
     )
+    ap.add_argument("--simulate-only", action="store_true",
+                    help="run bench_simulate only, into the recorded results.json")  # fmt: skip
     args = ap.parse_args(argv)
+    if args.simulate_only:
+        from simulate import bench_simulate
+
+        res = json.loads((HERE / "results.json").read_text())
+        res["simulate"] = bench_simulate(args.repeat)
+        (HERE / "results.json").write_text(json.dumps(res, indent=2) + "\n")
+        (HERE / "README.md").write_text(readme(res))
+        return 0
     if args.readme_only:
         (HERE / "README.md").write_text(readme(json.loads((HERE / "results.json").read_text())))
         return 0
@@ -640,6 +661,10 @@ def main(argv=None) -> int:
     res["grid"] = bench_grid(args.repeat)
     print("engine:")
     res["engine"] = bench_engine(args.repeat, 10_000 if args.quick else 100_000)
+    print("simulate:")
+    from simulate import bench_simulate  # benchmarks/simulate.py
+
+    res["simulate"] = bench_simulate(args.repeat)
     print("derive / import:")
     res["derive_import"] = bench_derive_and_import(args.repeat)
     text = readme(res)

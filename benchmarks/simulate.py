@@ -16,12 +16,15 @@ alternation:
   pose and classification included).
 
 Best of ``repeat`` (and medians) of each, the ratios of the bests, and the median of the
-paired ratios; the numpy reference loop once.  ``python benchmarks/simulate.py [repeat]``
-prints them; ``benchmarks/run.py`` records them in ``results.json`` and ``README.md``.
+paired ratios, in wall time and (bare loop against the whole call) in the thread's CPU
+time, which a busy machine disturbs less; the numpy reference loop once.
+``python benchmarks/simulate.py [repeat]`` prints them; ``benchmarks/run.py`` records
+them in ``results.json`` and ``README.md``.
 """
 
 from __future__ import annotations
 
+import os
 import statistics
 import sys
 import time
@@ -78,7 +81,7 @@ def _bare(sc, ctrl, mu, gids, step=True):
     m, d = scenario_model(sc.rover, sc.start, sc.friction, direction=sc.direction)
     mj_step = mujoco.mj_step
     c, gf = d.ctrl, m.geom_friction
-    t = time.perf_counter()
+    t, c0 = time.perf_counter(), time.thread_time()
     if step:
         for j in range(1, len(ctrl)):
             c[:] = ctrl[j]
@@ -88,7 +91,7 @@ def _bare(sc, ctrl, mu, gids, step=True):
         for j in range(1, len(ctrl)):
             c[:] = ctrl[j]
             gf[gids, 0] = mu[j]
-    return time.perf_counter() - t, d.qpos.copy()
+    return time.perf_counter() - t, time.thread_time() - c0, d.qpos.copy()
 
 
 def bench_simulate(repeat: int = 7, scenarios=SCENARIOS) -> dict:
@@ -100,7 +103,9 @@ def bench_simulate(repeat: int = 7, scenarios=SCENARIOS) -> dict:
     p = DynamicsParams()
     info = loop_info()
     out = {"timestep": p.timestep, "repeat": repeat, "loop": info.name,
-           "loop_reason": info.reason, "scenarios": {}}  # fmt: skip
+           "loop_reason": info.reason, "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+           "load_average_at_start": list(os.getloadavg()) if hasattr(os, "getloadavg") else None,
+           "scenarios": {}}  # fmt: skip
     for key in scenarios:
         sc = _scenario(key)
         ref = rb.simulate(sc.rover, sc.start, sc.friction, direction=sc.direction)
@@ -108,16 +113,18 @@ def bench_simulate(repeat: int = 7, scenarios=SCENARIOS) -> dict:
         ctrl, mu, gids, qpos, nrec = _record(sc, float(ref.t[-1]), p.timestep)
         if nrec != nsteps:
             raise AssertionError(f"scenario {key}: {nrec} recorded steps, {nsteps} run")
-        bare, writes, loop, call, ratio = [], [], [], [], []
+        bare, writes, loop, call, ratio, bare_cpu, call_cpu = [], [], [], [], [], [], []
         for _ in range(repeat):
-            tb, q = _bare(sc, ctrl, mu, gids)
+            tb, cb, q = _bare(sc, ctrl, mu, gids)
             if not np.array_equal(q, qpos):
                 raise AssertionError(f"scenario {key}: the bare loop left the trajectory")
             bare.append(tb / nsteps)
+            bare_cpu.append(cb / nsteps)
             writes.append(_bare(sc, ctrl, mu, gids, step=False)[0] / nsteps)
-            t = time.perf_counter()
+            t, c0 = time.perf_counter(), time.thread_time()
             r = rb.simulate(sc.rover, sc.start, sc.friction, direction=sc.direction)
             call.append((time.perf_counter() - t) / nsteps)
+            call_cpu.append((time.thread_time() - c0) / nsteps)
             if r.outcome != ref.outcome or len(r.t) != len(ref.t):
                 raise AssertionError(f"scenario {key}: runs differ ({r.outcome}, {ref.outcome})")
             loop.append(r.wall_time / nsteps)
@@ -141,6 +148,9 @@ def bench_simulate(repeat: int = 7, scenarios=SCENARIOS) -> dict:
             "mj_step_us": step_only * 1e6,
             "simulate_loop_us": us(loop),
             "simulate_call_us": us(call),
+            "bare_cpu_us": us(bare_cpu),
+            "simulate_call_cpu_us": us(call_cpu),
+            "ratio_cpu_call_best": min(call_cpu) / min(bare_cpu),
             "numpy_loop_us": rn.wall_time / nsteps * 1e6,
             "numpy_call_us": numpy_call * 1e6,
             "ratio_best": min(loop) / min(bare),
@@ -155,6 +165,7 @@ def bench_simulate(repeat: int = 7, scenarios=SCENARIOS) -> dict:
     out["ratio_worst"] = max(x["ratio_best"] for x in v)
     out["ratio_call_worst"] = max(x["ratio_call_best"] for x in v)
     out["ratio_vs_mj_step_worst"] = max(x["ratio_vs_mj_step"] for x in v)
+    out["ratio_cpu_call_worst"] = max(x["ratio_cpu_call_best"] for x in v)
     out["target"] = TARGET
     return out
 
@@ -170,12 +181,14 @@ def readme_lines(s: dict) -> list[str]:
         "wheel friction that simulate used at each step (recorded beforehand) and steps, "
         'so it follows the same trajectory (checked); "mj_step alone" subtracts the '
         f"writes.  Best of {s['repeat']}, medians in brackets, us per step.  Loop: "
-        f"`{s['loop']}` ({s['loop_reason']}).",
+        f"`{s['loop']}` ({s['loop_reason']}).  Run {s.get('date')}, load average at start "
+        f"{s.get('load_average_at_start')} (a shared machine: compare the ratios, measured "
+        "side by side, rather than the absolute times).",
         "",
         "| scenario | steps | bare loop | mj_step alone | simulate (loop) | simulate (call) "
         "| ratio (loop / bare) | (call / bare) | (loop / mj_step) | paired median "
-        "| numpy reference loop |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "| CPU: bare / call (ratio) | numpy reference loop |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for k, v in s["scenarios"].items():
         lines.append(
@@ -186,6 +199,8 @@ def readme_lines(s: dict) -> list[str]:
             f"{v['simulate_call_us']['best']:.1f} ({v['simulate_call_us']['median']:.1f}) | "
             f"{v['ratio_best']:.2f}x | {v['ratio_call_best']:.2f}x | "
             f"{v['ratio_vs_mj_step']:.2f}x | {v['ratio_paired_median']:.2f}x | "
+            f"{v['bare_cpu_us']['best']:.1f} / {v['simulate_call_cpu_us']['best']:.1f} "
+            f"({v['ratio_cpu_call_best']:.2f}x) | "
             f"{v['numpy_loop_us']:.1f} ({v['numpy_ratio']:.1f}x) |"
         )
     return lines
@@ -197,7 +212,8 @@ def target_line(s: dict) -> tuple[str, bool]:
     ok = s["ratio_worst"] <= s["target"]
     return (f"simulate per step <= {s['target']}x a bare mj_step loop on the same model "
             f"and controls ({s['ratio_worst']:.2f}x; whole call {s['ratio_call_worst']:.2f}x, "
-            f"against mj_step alone {s['ratio_vs_mj_step_worst']:.2f}x)", ok)  # fmt: skip
+            f"against mj_step alone {s['ratio_vs_mj_step_worst']:.2f}x, "
+            f"in CPU time {s['ratio_cpu_call_worst']:.2f}x)", ok)  # fmt: skip
 
 
 if __name__ == "__main__":

@@ -310,13 +310,14 @@ def _contacts(h: _Handles):
     return w[idx], idx, np.where(wl[idx, 1] >= 0, 1.0, -1.0)
 
 
-def _wheel_contacts(h: _Handles):
+def _wheel_contacts(h: _Handles, contacts=None):
     """Per wheel: summed contact normal force (N) and summed vertical component of the
     contact force on the wheel (N).  Reads the elliptic-cone constraint forces directly
-    (what ``mj_contactForce`` returns for condim 3)."""
+    (what ``mj_contactForce`` returns for condim 3).  ``contacts``: :func:`_contacts`
+    of the current data, if already at hand."""
     d = h.data
     nw = len(h.wheels)
-    w, idx, sign = _contacts(h)
+    w, idx, sign = _contacts(h) if contacts is None else contacts
     if len(idx) == 0:
         return np.zeros(nw), np.zeros(nw)
     c = d.contact
@@ -341,7 +342,7 @@ def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
 
 
-def _slip_speeds(h: _Handles) -> np.ndarray:
+def _slip_speeds(h: _Handles, contacts=None) -> np.ndarray:
     """Largest contact-point slip speed of each wheel (m/s); 0 without contact.
 
     One pass over the wheel contacts: the wheel body's velocity (``mj_objectVelocity``'s
@@ -349,7 +350,7 @@ def _slip_speeds(h: _Handles) -> np.ndarray:
     body's tree to the body origin) at each contact point, minus its normal component."""
     d = h.data
     out = np.zeros(len(h.wheels))
-    w, idx, _ = _contacts(h)
+    w, idx, _ = _contacts(h) if contacts is None else contacts
     if len(idx) == 0:
         return out
     b = h.wheel_bodies[w]
@@ -598,7 +599,8 @@ class _NumpyStepper:
             raise AssertionError("the actuators must be the wheel motors, in wheel order")
 
     def _accumulate(self):
-        fn, fz = _wheel_contacts(self.h)
+        self.con = _contacts(self.h)  # also the next step's, for the slip speeds
+        fn, fz = _wheel_contacts(self.h, self.con)
         self.acc_n += fn
         self.acc_z += fz
         self.n_acc += 1
@@ -619,7 +621,7 @@ class _NumpyStepper:
             self.ms = ms
             d.ctrl[:] = s * ms.torque
             if p.friction_model == "stribeck":
-                v = _slip_speeds(h)
+                v = _slip_speeds(h, self.con)
                 x = v / p.stribeck_velocity
                 mu = self.mu_d + (self.mu_s - self.mu_d) * libm_exp(-(x * x))
                 m.geom_friction[h.wheel_geoms, 0] = mu

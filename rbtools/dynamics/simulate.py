@@ -659,9 +659,9 @@ class _CStepper:
         nw, nb = len(h.wheels), len(h.bogie_dofs)
         mot = p.motor
         N, R, k = mot.gear_ratio, mot.resistance, mot.k_t
-        k_spring = rover.spring_k == 0  # constant moment (one-sided: numpy loop)
+        const_moment = rover.spring_k == 0  # k = 0 (a one-sided spring: numpy loop)
         self.iv = np.concatenate([
-            [nw, nb, h.root_body, p.friction_model == "stribeck", k_spring],
+            [nw, nb, h.root_body, p.friction_model == "stribeck", const_moment],
             h.wheel_dofs, h.wheel_bodies, h.wheel_geoms, h.bogie_dofs, h.bogie_qpos,
             h.wheel_lut,
         ]).astype(np.intc)  # fmt: skip
@@ -671,7 +671,7 @@ class _CStepper:
             k * N, R * mot.no_load_current, R, mot.voltage, mot.current_limit,
             mot.efficiency * N * k, mot.torque_limit, mot.no_load_current, OMEGA_EPS,
             p.speed_gain, p.speed_gain_i, ref.mu_s, ref.mu_d, p.stribeck_velocity,
-            spring_torque(rover, 0.0) if k_spring else 0.0,
+            spring_torque(rover, 0.0) if const_moment else 0.0,
         ], dtype=float)  # fmt: skip
         self.st = np.zeros(5 * nw + 1)
         self.st[nw : 2 * nw] = ref.ms.torque

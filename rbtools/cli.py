@@ -31,7 +31,7 @@ from rbtools.geometry import LIMITS, h_max
 from rbtools.optimise import DRIVE_RULES, optimise_preload
 from rbtools.phase import Direction
 from rbtools.pose import Pose
-from rbtools.rover_file import PAPER_ROVER_FILE, Friction, load_rover_file
+from rbtools.rover_file import PAPER_ROVER_FILE, Friction, RoverFileError, load_rover_file
 from rbtools.statics import reactions_on_slope, slope_limits
 from rbtools.traction import DRIVE_MAX, FRICTION_MAX
 
@@ -45,6 +45,8 @@ EXIT_STALE = 1
 SWEEP_MAX = 10_000
 #: the longest simulated time of ``simulate`` (s), given or by default
 DURATION_MAX_S = 600.0
+#: the shortest (s): two samples of the time series (0.01 s apart)
+DURATION_MIN_S = 0.02
 #: the largest contact height |h| (m), so that heights keep their precision (1e-13 m)
 HEIGHT_MAX_M = 1e3
 #: the largest weight ``--weight-n`` (N): rbtools.geometry.LIMITS allow 4e9 N
@@ -521,7 +523,7 @@ def _add_design_commands(sub, common) -> None:
     )
     g.add_argument(
         "--duration-s",
-        type=Number(0, DURATION_MAX_S, "s", lo_open=True, what="a duration"),
+        type=Number(DURATION_MIN_S, DURATION_MAX_S, "s", what="a duration"),
         metavar="T",
         default=None,
         help=f"simulated time in s (at most {DURATION_MAX_S:g}; default: the speed ramp "
@@ -814,22 +816,32 @@ _ROVER_KEYS = {
 }
 
 
-def _flat_ground(args, rover: rb.Rover) -> Pose:
-    """The flat-ground pose, or an error naming the file: the loop must close there
-    (``loads`` without ``--h-mm`` and the spring's reference psi0 need it)."""
+def _flat_ground(args, rover: rb.Rover):
+    """The flat-ground pose and reactions (the defaults of ``loads``), or an error naming
+    the file: a rover must stand on flat ground, its loop closed (``loads`` without
+    ``--h-mm`` and the spring's reference psi0 need it) and every wheel pressed."""
     try:
-        return rb.flat_pose(rover)
+        pose = rb.flat_pose(rover)
     except ValueError as exc:
         raise UserError(
             f"{_rover_path(args)}: the rover cannot stand on flat ground (the loop of "
             f"Eqs. 4-7 does not close: {exc}); check [geometry] L1..L4, gamma and beta "
             "(`loads --h-mm HA HB HC` still solves the grounds where it closes)"
         ) from None
+    try:
+        R = rb.static_reactions(rover, pose)
+    except ValueError as exc:
+        raise UserError(
+            f"{_rover_path(args)}: the rover cannot stand on flat ground ({exc}, mass model "
+            f"{asm.MASS_MODEL}, line {asm.LINE}); check the geometry, [mass] e and the "
+            "[spring] (`loads --allow-liftoff` shows the raw solution)"
+        ) from None
+    return pose, R
 
 
 def cmd_rover(args) -> int:
     rover, friction = load_rover(args)
-    flat = _flat_ground(args, rover)
+    flat, R = _flat_ground(args, rover)
     rows = [
         ("L1 (bogie A-E)", rover.L1 * 1000, "mm"),
         ("L2 (bogie E-B)", rover.L2 * 1000, "mm"),
@@ -849,6 +861,7 @@ def cmd_rover(args) -> int:
         ("bogie span p", rover.bogie_span * 1000, "mm"),
         ("h_max (Eq. 20)", h_max(rover) * 1000, "mm"),
         ("psi0 (flat ground)", math.degrees(flat.psi), "deg"),
+        *((f"R_{w}Z on flat ground", R.vertical[i], "N") for i, w in enumerate("ABC")),
     ]
     if friction is not None:
         rows += [
@@ -873,6 +886,7 @@ def cmd_rover(args) -> int:
         "bogie_span_mm": rover.bogie_span * 1000,
         "h_max_mm": h_max(rover) * 1000,
         "psi0_deg": math.degrees(flat.psi),
+        "flat_vertical_N": list(R.vertical),
     }
     data["friction"] = friction._asdict() if friction is not None else None
     text = "\n".join(
@@ -1156,7 +1170,8 @@ def cmd_min_preload(args) -> int:
                 table(("friction", "M_k0 (N*mm)", "no solution"), rows, 3),
             ]
         )
-        _emit(args, {"drive_rule": args.drive_rule, "sweep": pts}, text, a)
+        data = {"drive_rule": args.drive_rule, "mass_model": a.mass_model, "line": a.line}
+        _emit(args, {**data, "sweep": pts}, text, a)
         return 0
     rules = DRIVE_RULES if args.all_rules else (args.drive_rule,)
     sols, rows, assumed = [], [], []
@@ -1195,11 +1210,11 @@ def cmd_min_preload(args) -> int:
     if args.all_rules:
         a = _preload_assumptions(args, rover, f, None)
         line = a.describe() + "; drive rule per row"
-        data = {"friction": f, "rules": sols}
+        data = {"friction": f, "mass_model": a.mass_model, "line": a.line, "rules": sols}
     else:
         a = assumed[0]
         line = a.describe()
-        data = {"friction": f, **sols[0]}
+        data = {"friction": f, "mass_model": a.mass_model, "line": a.line, **sols[0]}
     _emit(args, data, "\n".join([header, line, table(headers, rows, 3)]), a)
     return 0
 
@@ -1288,7 +1303,7 @@ def cmd_simulate(args) -> int:
         _check_output_file("--csv", args.csv)  # before the work, not after it
     prog = _progress(args, 1000, f"simulate {args.start}")
     try:
-        with prog:
+        with prog, _mujoco_warnings() as warned:
             res = rb.simulate(
                 rover,
                 start=args.start,
@@ -1301,6 +1316,14 @@ def cmd_simulate(args) -> int:
             )
     except ImportError as exc:
         raise UserError(str(exc)) from None
+    if warned:  # MuJoCo resets an unstable state and carries on: not an answer
+        preload = spelled(args, "preload", "--preload-nmm")
+        k = spelled(args, "k", "--k-nmm-per-rad")
+        raise UserError(
+            f"the simulation became unstable (MuJoCo: {warned[0]}): it cannot integrate "
+            f"this rover, spring and friction; check the rover file, {preload}, {k} and "
+            "--friction"
+        )
     _check_finite_run(res)
     a = Assumptions(
         direction=args.direction,
@@ -1371,6 +1394,27 @@ def _check_duration(args, rover: rb.Rover) -> None:
             f"5 r of travel) is {T:.6g} s, above the limit {DURATION_MAX_S:g} s; give "
             "--duration-s"
         )
+
+
+class _mujoco_warnings:
+    """Collect MuJoCo's warnings (printed on stderr by its C code otherwise) into a
+    list for the duration of a run; without MuJoCo, an empty list."""
+
+    def __enter__(self) -> list[str]:
+        self.warned: list[str] = []
+        try:
+            import mujoco
+        except ImportError:
+            self.mj = None
+            return self.warned
+        self.mj = mujoco
+        self.previous = mujoco.get_mju_user_warning()
+        mujoco.set_mju_user_warning(lambda msg: self.warned.append(" ".join(str(msg).split())))
+        return self.warned
+
+    def __exit__(self, *exc) -> None:
+        if self.mj is not None:
+            self.mj.set_mju_user_warning(self.previous)
 
 
 def _check_finite_run(res) -> None:
@@ -1469,16 +1513,41 @@ def cmd_derive_check(args) -> int:
 
 
 # -- entry point --------------------------------------------------------------------------
+def _given(parser: argparse.ArgumentParser, argv: list[str]) -> str:
+    """`` (given --h-mm 0 0 300, ...)``: the options with values the user wrote, for a
+    refusal of the library, which names its own parameters (``h_C``, ``max_disparity``)
+    but not the options."""
+    sub = next(a for a in parser._actions if a.dest == "command")
+    sp = sub.choices.get(argv[0]) if argv else None
+    if sp is None:
+        return ""
+    shown, i = [], 1
+    while i < len(argv):
+        opt, _, inline = argv[i].partition("=")
+        action = sp._option_string_actions.get(opt)
+        i += 1
+        if action is None or action.nargs == 0 or opt in ("--help",):
+            continue
+        n = action.nargs if isinstance(action.nargs, int) else 1
+        vals = [inline] if inline else argv[i : i + n]
+        i += 0 if inline else n
+        shown.append(" ".join([opt, *vals]))
+    return f" (given {', '.join(shown)})" if shown else ""
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit status (0 ok, 1 stale/failed check,
     2 bad input)."""
     parser = build_parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
     prog = f"rbtools {args.command}"
     try:
         return int(args.func(args) or 0)
     except (ValueError, FileNotFoundError) as exc:  # user errors: one line, no traceback
         msg = " ".join(str(exc).split())
+        if isinstance(exc, ValueError) and not isinstance(exc, (UserError, RoverFileError)):
+            msg += _given(parser, argv)  # the library's answer to the options given
         print(f"{prog}: error: {msg}", file=sys.stderr)
         return EXIT_USER_ERROR
     except KeyboardInterrupt:

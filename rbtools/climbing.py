@@ -304,8 +304,7 @@ def against_step_batch(
         where = f"row {i}: " if n > 1 else ""
         bad = float(np.atleast_2d(F)[i, k])
         raise ValueError(
-            f"{where}drive force F_{WHEELS[k]} must be finite, |F| <= {DRIVE_MAX:g} N, "
-            f"got {bad!r}"
+            f"{where}drive force F_{WHEELS[k]} must be finite, |F| <= {DRIVE_MAX:g} N, got {bad!r}"
         )
     valid = ph.valid if len(ph) == n else np.repeat(ph.valid, n)
     if on_invalid == "raise":

@@ -101,6 +101,8 @@ class Rover:
                 continue
             if isinstance(v, bool) or not isinstance(v, (int, float)):
                 raise ValueError(f"{f.name} must be a real number, got {v!r}")
+            if isinstance(v, int) and abs(v) > 1e300:  # math.isfinite would overflow
+                raise ValueError(f"{f.name} must be finite, got an integer of {len(str(v))} digits")
             if not math.isfinite(v):
                 raise ValueError(f"{f.name} must be finite, got {v!r}")
         for name in ("L1", "L2", "L3", "L4", "r", "g"):

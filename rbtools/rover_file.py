@@ -144,6 +144,13 @@ def _from_si(value: float, unit) -> float:
 
 def _check_range(where: str, field: str, key_unit: str, unit, v: float, si: float) -> None:
     """``si`` within :data:`rbtools.geometry.LIMITS`, the error in the key's unit."""
+    if field in ("gamma", "beta"):  # open range (0, pi) rad
+        if not 0 < si < math.pi:
+            raise RoverFileError(
+                f"{where} = {v!r} is out of range: {field} must lie in "
+                f"(0, {_from_si(math.pi, unit):g}) {key_unit}"
+            )
+        return
     if field not in LIMITS:
         return
     lo, hi, _ = LIMITS[field]
@@ -248,7 +255,7 @@ def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Fricti
                 )
             num = _number(where, v)
             values[field] = _to_si(num, units[unit])
-            _check_range(where, field, unit, units[unit], num, values[field])
+            _check_range(where, field, unit, units[unit], v, values[field])
             key_of[field] = key
         for field, (units, required, what) in fields.items():
             if required and field not in values:
@@ -395,9 +402,7 @@ def _read_toml(path: Path) -> dict:
     except OSError as exc:
         raise RoverFileError(f"rover file {path} cannot be read: {exc.strerror}") from None
     if not stat.S_ISREG(st.st_mode):
-        raise RoverFileError(
-            f"rover file {path} is {_file_kind(st.st_mode)}, not a regular file"
-        )
+        raise RoverFileError(f"rover file {path} is {_file_kind(st.st_mode)}, not a regular file")
     if st.st_size > MAX_FILE_BYTES:
         raise RoverFileError(
             f"rover file {path} has {st.st_size} bytes; a rover file may have at most "

@@ -109,7 +109,7 @@ def test_si_and_alternative_units_are_accepted(tmp_path):
             r"m_body_kg: unknown key \(it belongs in \[mass\]",
         ),
         ("r_mm = 33.0", "r_mm = -33.0", r"\[geometry\] r_mm = -33.0 is out of range: r must"),
-        ("beta_deg = 120", "beta_deg = 190", r"\[geometry\] beta_deg: beta must lie in \(0, pi\)"),
+        ("beta_deg = 120", "beta_deg = 190", r"\[geometry\] beta_deg = 190 is out of range: beta"),
         ("[mass]", "[masses]", r"unknown key 'masses'"),
     ],
 )

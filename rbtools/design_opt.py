@@ -42,6 +42,9 @@ number of checked heights) under a module lock; the numbers (the rover, friction
 height, bounds, scales) are its parameters, so a second call with another rover or
 friction reuses it.  Each thread gets its own IPOPT instance.
 
+Not yet on the command line: an ``rbtools design`` / ``rbtools sweep`` subcommand
+belongs in ``rbtools/cli.py`` (to be added there).
+
 Units: SI (m, rad, N, N*m).
 """
 
@@ -114,9 +117,11 @@ class DesignOptimum:
     active_constraints : tuple of str
         Constraints and variable bounds that hold as equalities at the optimum.
     multipliers : dict
-        Active constraint or bound -> d value / d (its level), SI per unit of the
-        constrained quantity (for a bound: per unit of the variable; how much relaxing
-        it would gain).
+        Active constraint or bound -> how much the objective improves (the height rises,
+        the friction or disparity falls) per unit of relaxing it: for a bound per unit
+        of the variable (SI), for a constraint per unit of it as the NLP writes it
+        (equilibrium and grip rows in units of the weight, gaps in units of the mean
+        link length, reach ratios squared, disparities as they are).
     sensitivities : dict
         d value / d field for every design field (also those not optimised), the loads
         (``W_b``, ``W_w``, N) and the friction (``friction``, ``face_friction``) or
@@ -697,29 +702,28 @@ def optimise_design(
         counts,
     )
     gradient = tuple(float(sens[f"{n}"]) for n in variables)
-    # active constraints and the multipliers, d value / d level
+    # active constraints and their multipliers: the improvement of the objective (h up,
+    # friction or disparity down) per unit of relaxing each (IPOPT's lam: > 0 at an
+    # active upper bound, < 0 at a lower one; d f*/d bound = -lam for the minimised f)
     lam_g = np.asarray(sol["lam_g"], dtype=float).ravel()
     lam_x = np.asarray(sol["lam_x"], dtype=float).ravel()
     gv = np.asarray(sol["g"], dtype=float).ravel()
+    gain = Vs if objective == "climbable_height" else 1.0
     active, mult = [], {}
     for name, val, lb_, ub_, lam in zip(prob.names_g, gv, prob.lbg, prob.ubg, lam_g):
         if lb_ == ub_:
             continue
-        at = (math.isfinite(lb_) and abs(val - lb_) <= 1e-7) or (
-            math.isfinite(ub_) and abs(val - ub_) <= 1e-7
-        )
-        if at and abs(lam) > 1e-9:
+        at_lb = math.isfinite(lb_) and abs(val - lb_) <= 1e-7
+        at_ub = math.isfinite(ub_) and abs(val - ub_) <= 1e-7
+        if (at_lb or at_ub) and abs(lam) > 1e-9:
             active.append(name)
-            mult[name] = (
-                float(-sense * Vs * -lam) if objective == "climbable_height" else float(-lam)
-            )
+            mult[name] = float(gain * lam * (1.0 if at_ub else -1.0))
     for i, name in enumerate(variables):
-        for side, bound in (("lower", lbx[i]), ("upper", ubx[i])):
+        for side, bound in ((-1.0, lbx[i]), (1.0, ubx[i])):
             if abs(xs[i] - bound) <= 1e-7 * max(1.0, abs(bound)):
-                label = f"{name} {'>=' if side == 'lower' else '<='} {bound * sc[i]:.6g}"
+                label = f"{name} {'>=' if side < 0 else '<='} {bound * sc[i]:.6g}"
                 active.append(label)
-                # d value / d bound (per unit of the variable)
-                mult[label] = float(-lam_x[i] / sc[i] * (-Vs if sense < 0 else 1.0))
+                mult[label] = float(gain * lam_x[i] * side / sc[i])  # per unit of the variable
     verification = {}
     if verify:
         verification = _verify(r_opt, objective, value, f, ff, H, d, mass_model)

@@ -54,18 +54,20 @@ def test_batch_of_designs_equals_the_scalar_functions():
 
 
 @pytest.mark.parametrize(
-    "objective, variables",
+    "objective, variables, step",
     [
-        ("climbable_height", (*LENGTHS, "gamma", "beta", "r", "e")),
-        ("load_disparity", (*LENGTHS, "gamma", "e")),
+        ("climbable_height", (*LENGTHS, "gamma", "beta", "r", "e"), None),
+        ("load_disparity", (*LENGTHS, "gamma", "e"), None),
+        # below r: at H >= r the vertical face makes the least friction a kink in L1, L2
+        ("min_friction", (*LENGTHS, "r"), 0.03),
     ],
 )
-def test_exact_gradients_match_central_differences_where_smooth(objective, variables):
-    """At the paper's rover both objectives are smooth (one-sided differences agree);
-    the multipliers' derivatives agree with central differences of the numeric
+def test_exact_gradients_match_central_differences_where_smooth(objective, variables, step):
+    """At the paper's rover the objectives are smooth here (one-sided differences
+    agree); the multipliers' derivatives agree with central differences of the numeric
     functions to 1e-6 relative."""
-    value, grad = design_gradient(PAPER, objective, variables, 0.55)
-    fd = finite_differences(PAPER, objective, variables, 0.55)
+    value, grad = design_gradient(PAPER, objective, variables, 0.55, step_height=step)
+    fd = finite_differences(PAPER, objective, variables, 0.55, step_height=step)
     if objective == "climbable_height":
         assert value == pytest.approx(rb.climbable_height(PAPER, 0.55).height, abs=1e-5)
     for name in variables:

@@ -182,6 +182,11 @@ def table_cases() -> list[tuple[list[str], tuple[str, ...]]]:
                     i = base.index(opt)
                     argv = base[:i] + base[i + 2 :]
                 cases.append(([*argv, opt, *vals, "--json", "--quiet"], names))
+        for a in sp._actions:  # options with a fixed set of words
+            if a.option_strings and a.choices and a.dest != "command":
+                for v in ("bogus", "", "BODY", "nan"):
+                    cases.append(([*base, a.option_strings[0], v, "--json", "--quiet"],
+                                  (a.option_strings[0],)))  # fmt: skip
     return cases
 
 
@@ -250,7 +255,7 @@ def reproducer_cases(tmp: Path) -> list[tuple[list[str], tuple[str, ...]]]:
 TABLE = table_cases()
 
 
-def test_the_table_covers_every_numeric_option():
+def test_the_table_covers_every_option_with_a_value():
     covered = {(c[0][0], c[1][0]) for c in TABLE}
     for cmd, sp in _subparsers().items():
         if cmd == "simulate" and not HAS_MUJOCO:

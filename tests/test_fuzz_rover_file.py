@@ -132,7 +132,7 @@ def check_file(path, names: tuple[str, ...]) -> str:
             lines = r.err.strip().splitlines()
             assert len(lines) == 1 and r.out == "", r.err
             assert "Traceback" not in r.err
-            assert str(path) in lines[0] or not loaded, f"{cmd}: file not named: {lines[0]}"
+            assert str(path) in lines[0], f"{cmd}: file not named: {lines[0]}"
             if not loaded or cmd == "rover":
                 assert any(n in lines[0] for n in names), f"{cmd}: {names} not in {lines[0]}"
             kinds.add("error")

@@ -103,9 +103,16 @@ def test_mixed_workload_from_8_threads_equals_serial(backend):
     assert got == {"same": True, "n": 8}
 
 
+#: modules that compose the generated functions into a CasADi problem of their own (the
+#: design NLP and its many-designs row function): built once per structure, under a
+#: module lock, never on the evaluation paths above
+COMPOSERS = {"design_opt.py", "design_batch.py"}
+
+
 def test_no_symbolic_graph_after_import():
-    """The runtime modules build no CasADi SX/MX graph: no ``SX.sym``, ``MX.sym``,
-    ``jacobian`` or ``substitute`` in rbtools/ (the derivatives are generated)."""
+    """The evaluation modules build no CasADi SX/MX graph: no ``SX.sym``, ``MX.sym``,
+    ``jacobian`` or ``substitute`` in rbtools/ (the derivatives are generated); the
+    design optimisation's composers build theirs under a lock."""
     from pathlib import Path
 
     import rbtools
@@ -114,6 +121,9 @@ def test_no_symbolic_graph_after_import():
     bad = []
     for p in root.rglob("*.py"):
         text = p.read_text()
+        if p.name in COMPOSERS:
+            assert "threading.RLock()" in text and "with _" in text, p.name
+            continue
         for word in ("SX.sym", "MX.sym", "ca.jacobian", "ca.substitute", "ca.hessian"):
             if word in text:
                 bad.append(f"{p.relative_to(root)}: {word}")

@@ -259,10 +259,16 @@ class Phase:
                 return ValueError(f"step_height = {H:.6g} m: {exc}")
         if st & (bits["ab_unreachable"] | bits["c_unreachable"] | bits["not_on_top"]):
             top = ", ".join(self.direction.on_top(self.wheel))
+            hm = h_max(self.rover)
+            limit = (
+                f"the geometric limit h_max = {hm:.6g} m, Eq. 20"
+                if H >= hm
+                else f"below Eq. 20's h_max = {hm:.6g} m: the wheels on top would not be "
+                "past the edge"
+            )
             return ValueError(
                 f"step_height = {H:.6g} m is too high: wheel(s) {top} cannot stand on top "
-                f"while wheel {self.wheel} touches the face (geometric limit h_max = "
-                f"{h_max(self.rover):.6g} m, Eq. 20)"
+                f"while wheel {self.wheel} touches the face ({limit})"
             )
         if st & bits["no_flat_pose"]:
             try:

@@ -198,7 +198,9 @@ def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Fricti
     """
     if not isinstance(data, dict):
         raise RoverFileError(f"{source}: the document must be a TOML table")
-    known = (*SCHEMA, "friction", *_TOP_LEVEL_STRINGS)
+    # a whole-rover file's [full] table (rbtools.full_file) describes the second side and
+    # the body; its other tables are one side with half the body: read as a half rover
+    known = (*SCHEMA, "friction", "full", *_TOP_LEVEL_STRINGS)
     for key, v in data.items():
         if key in _TOP_LEVEL_STRINGS:
             if not isinstance(v, str):
@@ -212,7 +214,8 @@ def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Fricti
                     hint = f" (put it in the [{table}] table)"
             raise RoverFileError(
                 f"{source}: unknown key {key!r}{hint}; expected the tables "
-                "[geometry], [mass], [spring], [friction] and optionally name, description"
+                "[geometry], [mass], [spring], [friction], optionally [full] (a whole "
+                "rover, rbtools.full_file) and name, description"
             )
         if not isinstance(v, dict):
             raise RoverFileError(f"{source}: {key} must be a table [{key}], got {v!r}")

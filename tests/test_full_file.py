@@ -347,3 +347,27 @@ def test_wheel_order_of_the_tracks(tmp_path):
     y = dict(zip(FULL_WHEELS, pose.centres[:, 1]))
     assert (y["A_L"], y["B_L"], y["C_L"]) == pytest.approx((0.11, 0.13, 0.12))
     assert (y["A_R"], y["B_R"], y["C_R"]) == pytest.approx((-0.11, -0.13, -0.12))
+
+
+def test_whole_rover_files_read_as_their_half_rover():
+    """A whole-rover file is also a rover file: its side tables (half the body) are the
+    half rover of the planar commands, whose flat loads are the whole rover's per side
+    when the body's centre of mass lies in the middle plane."""
+    import numpy as np
+
+    import rbtools as rb
+    from rbtools.full_file import load_full_rover_file
+
+    n = 0
+    for path in sorted(ROVERS.glob("*.toml")):
+        if "[full]" not in path.read_text():
+            continue
+        half, _ = rb.load_rover_file(path)
+        full = load_full_rover_file(path)
+        if full.cg[1] != 0:
+            continue  # a lateral offset shifts load between the sides
+        n += 1
+        R = rb.full_static_reactions(full, rb.full_pose(full, np.zeros(6)))
+        Z = rb.static_reactions(half, rb.solve_pose(half, (0, 0, 0))).vertical
+        np.testing.assert_allclose(R.normal[:3], Z, rtol=1e-9, err_msg=path.name)
+    assert n >= 4

@@ -29,6 +29,7 @@ from derive import spring as SP
 from derive import statics as S
 from derive import step as ST
 from derive.sympy_to_casadi import cse_to_casadi, to_casadi
+from rbtools.freshness import artifact_file, tables_hash
 
 ROOT = Path(__file__).resolve().parent.parent
 DERIVE_DIR = ROOT / "derive"
@@ -469,6 +470,34 @@ chunked maps `map<n>_<name>` of the row kernels, compiled on first use into a ca
 keyed by the hash of the C file when a compiler is present: see `rbtools.backend()`):
 """
 
+TRUST = """
+What is verified, and when (`rbtools._generated`, `rbtools.freshness`; details in
+`docs/reliability.md`, "The generated-code chain"):
+
+- `manifest.json` must parse (a truncated or invalid one is an error naming it), and
+  its `functions`, `c_code` and `step` tables must hash to its `tables_sha256`, so an
+  edit that keeps every entry consistent with its file (two entries swapped, file and
+  hash together) is refused. Every `file` is a plain file name in this folder (no
+  directory, no `..`, no absolute path).
+- Each `.casadi` file is hash-checked when it is first loaded, and must hold the
+  function its manifest key names, with the inputs and outputs (names and sizes) the
+  manifest records.
+- The C backend, once per process, hash-checks `kernels.c` and every `.casadi` file.
+  A compiled library (`kernels-<key>.so` in the cache) has its SHA-256 recorded beside
+  it (`.so.sha256`, written by atomic rename) as soon as the compiler has written it,
+  and is loaded only when it hashes as recorded: a truncated, empty or replaced file is
+  never opened. On its first load every function it exports, the scalar ones and each
+  `map<n>_<row kernel>` on all n rows, must reproduce the serialized function on
+  deterministic probe inputs to 1e-12 relative; the pass is recorded (`.so.checked`,
+  with the library's hash, `tables_sha256`, the CasADi version and the checker's hash),
+  so later processes only hash. A library that fails is recompiled into a new file,
+  checked before it replaces the old one; when that is impossible or fails too, the
+  serialized functions are used, with one WARNING (`RBTOOLS_BACKEND=c`: an error).
+- `rbtools derive-check` (exit 1 when stale) and `tests/test_freshness.py` check the
+  same without SymPy: every hash, `tables_sha256`, the file names and the function
+  names; the command line reports a broken artifact in one line (exit 2).
+"""
+
 
 def export(out: Path = DEFAULT_OUT) -> dict:
     out.mkdir(parents=True, exist_ok=True)
@@ -507,6 +536,11 @@ def export(out: Path = DEFAULT_OUT) -> dict:
         f"- `{cpath.name}`: C code (CasADi CodeGenerator) of all the functions above, and "
         f"`map<n>_<row kernel>` for n in {list(CHUNKS)}."
     )
+    lines.append(TRUST)
+    for meta in [*manifest["functions"].values(), manifest["c_code"]]:
+        artifact_file(out, meta["file"])  # a plain file name inside out/, as the runtime asks
+    # the tables' hash, over what the runtime reads back (JSON: tuples become lists)
+    manifest["tables_sha256"] = tables_hash(json.loads(json.dumps(manifest)))
     (out / "manifest.json").write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
     (out / "README.md").write_text("\n".join(lines) + "\n")
     # generated/ holds only what this run wrote: drop artifacts of functions since removed

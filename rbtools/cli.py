@@ -27,6 +27,7 @@ import numpy as np
 import rbtools as rb
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions
+from rbtools.freshness import GeneratedArtifactError
 from rbtools.geometry import LIMITS, h_max
 from rbtools.optimise import DRIVE_RULES, optimise_preload
 from rbtools.phase import Direction
@@ -1544,7 +1545,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     prog = f"rbtools {args.command}"
     try:
         return int(args.func(args) or 0)
-    except (ValueError, FileNotFoundError) as exc:  # user errors: one line, no traceback
+    # user errors, and a broken or edited generated/: one line, no traceback
+    except (ValueError, FileNotFoundError, GeneratedArtifactError) as exc:
         msg = " ".join(str(exc).split())
         if isinstance(exc, ValueError) and not isinstance(exc, (UserError, RoverFileError)):
             msg += _given(parser, argv)  # the library's answer to the options given

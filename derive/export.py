@@ -24,6 +24,7 @@ from pathlib import Path
 import casadi as ca
 import sympy as sp
 
+from derive import full as FULL
 from derive import kinematics as K
 from derive import spring as SP
 from derive import statics as S
@@ -155,6 +156,66 @@ def build_spring():
         {"M_k": [SP.M_k]},
         "Spring moment in hinge E, Eq. 14: M_k = M_k0 + k dpsi (N*m), dpsi = psi - psi0 "
         "(rad); spring = (M_k0 N*m, k N*m/rad, one_sided 0/1): clipped at 0 if one-sided.",
+    )
+
+
+# -- the whole rover (derive/full.py) --------------------------------------------------
+_FULL_H = (*FULL.H["L"], *FULL.H["R"])
+_FULL_ALPHA = (*FULL.ALPHA["L"], *FULL.ALPHA["R"])
+_FULL_THETA = (*FULL.THETA["L"], *FULL.THETA["R"])
+
+
+@functools.cache
+def build_full_pose():
+    theta, s_ratio, pts, pitch, roll = FULL.full_pose()
+    vec = lambda ps: [c for P in ps for c in P]  # noqa: E731
+    return _function(
+        "full_pose",
+        {"geom": K.GEOMETRY, "h": _FULL_H, "alpha": _FULL_ALPHA, "y": FULL.Y},
+        {
+            "theta": [*theta["L"], *theta["R"]],
+            "s": s_ratio,
+            "pitch": [pitch],
+            "roll": [roll],
+            "centres": vec([*pts["L"][0], *pts["R"][0]]),
+            "contacts": vec([*pts["L"][1], *pts["R"][1]]),
+            "E": vec([pts["L"][2], pts["R"][2]]),
+            "D": vec([pts["L"][3], pts["R"][3]]),
+        },
+        "The whole rover (derive/full.py): upper branches of each side's loop closure "
+        "(Eqs. 4-7) for contact heights h and tangent angles alpha of (A_L, B_L, C_L, A_R, "
+        "B_R, C_R); y = half tracks of A, B, C and the pivots D (m). theta = (theta1, "
+        "theta4) left then right (rad); s = (s4, s5) left then right (|s| <= 1 "
+        "reachable); pitch (nose up) and roll (left side up) of the body (rad); centres, "
+        "contacts (6 x 3), E and D (2 x 3) in the rover frame (m).",
+    )
+
+
+@functools.cache
+def build_full_statics():
+    A, b = FULL.linear_system()
+    return _function(
+        "full_statics",
+        {
+            "geom": K.GEOMETRY,
+            "theta": _FULL_THETA,
+            "h": _FULL_H,
+            "alpha": _FULL_ALPHA,
+            "y": FULL.Y,
+            "cg": FULL.CG,
+            "u": FULL.U,
+            "e1": FULL.E1,
+            "e2": FULL.E2,
+            "loads": (FULL.W_b, FULL.W_w),
+            "M_k": (FULL.M_k["L"], FULL.M_k["R"]),
+        },  # fmt: skip
+        {"A": [A[i, j] for j in range(7) for i in range(7)], "b": list(b)},
+        "Equilibrium of the whole rover with contact forces parallel to gravity (unit "
+        "vector u; e1, e2 unit vectors normal to it): A x = b, x = (Z_AL, Z_BL, Z_CL, "
+        "Z_AR, Z_BR, Z_CR, tau) in N and N*m, A 7x7 column-major; rows: force along "
+        "gravity, moment along e1 and e2, left bogie about E, left side about D, right "
+        "bogie, right side. loads = (W_b body, W_w per wheel) N; cg (m) in the body frame "
+        "from the pivot midpoint; M_k the two spring moments (N*m, Eq. 14).",
     )
 
 
@@ -413,6 +474,8 @@ BUILDERS = {
     "pressed_C": lambda: build_pressed(2),
     "equilibrium": build_equilibrium,
     "spring_moment": build_spring,
+    "full_pose": build_full_pose,
+    "full_statics": build_full_statics,
 }
 for _name in ROW_KERNELS:
     BUILDERS[_name] = functools.partial(lambda n: hoisted(n)[0], _name)

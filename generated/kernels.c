@@ -56,6 +56,8 @@
 #define casadi_f40 CASADI_PREFIX(f40)
 #define casadi_f41 CASADI_PREFIX(f41)
 #define casadi_f42 CASADI_PREFIX(f42)
+#define casadi_f43 CASADI_PREFIX(f43)
+#define casadi_f44 CASADI_PREFIX(f44)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
@@ -103,6 +105,9 @@
 #define casadi_s42 CASADI_PREFIX(s42)
 #define casadi_s43 CASADI_PREFIX(s43)
 #define casadi_s44 CASADI_PREFIX(s44)
+#define casadi_s45 CASADI_PREFIX(s45)
+#define casadi_s46 CASADI_PREFIX(s46)
+#define casadi_s47 CASADI_PREFIX(s47)
 #define casadi_s5 CASADI_PREFIX(s5)
 #define casadi_s6 CASADI_PREFIX(s6)
 #define casadi_s7 CASADI_PREFIX(s7)
@@ -165,44 +170,47 @@ static const casadi_int casadi_s3[3] = {1, 1, 1};
 static const casadi_int casadi_s4[3] = {2, 1, 1};
 static const casadi_int casadi_s5[3] = {10, 1, 1};
 static const casadi_int casadi_s6[3] = {24, 1, 1};
-static const casadi_int casadi_s7[3] = {5, 1, 1};
-static const casadi_int casadi_s8[3] = {5, 4096, 1};
-static const casadi_int casadi_s9[3] = {7, 4096, 1};
-static const casadi_int casadi_s10[3] = {3, 4096, 1};
-static const casadi_int casadi_s11[3] = {4, 4096, 1};
-static const casadi_int casadi_s12[3] = {1, 4096, 1};
-static const casadi_int casadi_s13[3] = {5, 128, 1};
-static const casadi_int casadi_s14[3] = {7, 128, 1};
-static const casadi_int casadi_s15[3] = {3, 128, 1};
-static const casadi_int casadi_s16[3] = {4, 128, 1};
-static const casadi_int casadi_s17[3] = {1, 128, 1};
-static const casadi_int casadi_s18[3] = {11, 1, 1};
-static const casadi_int casadi_s19[3] = {11, 4096, 1};
-static const casadi_int casadi_s20[3] = {11, 128, 1};
-static const casadi_int casadi_s21[3] = {15, 1, 1};
-static const casadi_int casadi_s22[3] = {15, 4096, 1};
-static const casadi_int casadi_s23[3] = {15, 128, 1};
-static const casadi_int casadi_s24[3] = {45, 1, 1};
-static const casadi_int casadi_s25[3] = {16, 1, 1};
-static const casadi_int casadi_s26[3] = {45, 4096, 1};
-static const casadi_int casadi_s27[3] = {2, 4096, 1};
-static const casadi_int casadi_s28[3] = {16, 4096, 1};
-static const casadi_int casadi_s29[3] = {10, 4096, 1};
-static const casadi_int casadi_s30[3] = {24, 4096, 1};
-static const casadi_int casadi_s31[3] = {45, 128, 1};
-static const casadi_int casadi_s32[3] = {2, 128, 1};
-static const casadi_int casadi_s33[3] = {16, 128, 1};
-static const casadi_int casadi_s34[3] = {10, 128, 1};
-static const casadi_int casadi_s35[3] = {24, 128, 1};
-static const casadi_int casadi_s36[3] = {37, 1, 1};
-static const casadi_int casadi_s37[3] = {37, 4096, 1};
-static const casadi_int casadi_s38[3] = {37, 128, 1};
-static const casadi_int casadi_s39[3] = {52, 1, 1};
-static const casadi_int casadi_s40[3] = {52, 4096, 1};
-static const casadi_int casadi_s41[3] = {52, 128, 1};
-static const casadi_int casadi_s42[3] = {34, 1, 1};
-static const casadi_int casadi_s43[3] = {34, 4096, 1};
-static const casadi_int casadi_s44[3] = {34, 128, 1};
+static const casadi_int casadi_s7[3] = {6, 1, 1};
+static const casadi_int casadi_s8[3] = {18, 1, 1};
+static const casadi_int casadi_s9[3] = {49, 1, 1};
+static const casadi_int casadi_s10[3] = {5, 1, 1};
+static const casadi_int casadi_s11[3] = {5, 4096, 1};
+static const casadi_int casadi_s12[3] = {7, 4096, 1};
+static const casadi_int casadi_s13[3] = {3, 4096, 1};
+static const casadi_int casadi_s14[3] = {4, 4096, 1};
+static const casadi_int casadi_s15[3] = {1, 4096, 1};
+static const casadi_int casadi_s16[3] = {5, 128, 1};
+static const casadi_int casadi_s17[3] = {7, 128, 1};
+static const casadi_int casadi_s18[3] = {3, 128, 1};
+static const casadi_int casadi_s19[3] = {4, 128, 1};
+static const casadi_int casadi_s20[3] = {1, 128, 1};
+static const casadi_int casadi_s21[3] = {11, 1, 1};
+static const casadi_int casadi_s22[3] = {11, 4096, 1};
+static const casadi_int casadi_s23[3] = {11, 128, 1};
+static const casadi_int casadi_s24[3] = {15, 1, 1};
+static const casadi_int casadi_s25[3] = {15, 4096, 1};
+static const casadi_int casadi_s26[3] = {15, 128, 1};
+static const casadi_int casadi_s27[3] = {45, 1, 1};
+static const casadi_int casadi_s28[3] = {16, 1, 1};
+static const casadi_int casadi_s29[3] = {45, 4096, 1};
+static const casadi_int casadi_s30[3] = {2, 4096, 1};
+static const casadi_int casadi_s31[3] = {16, 4096, 1};
+static const casadi_int casadi_s32[3] = {10, 4096, 1};
+static const casadi_int casadi_s33[3] = {24, 4096, 1};
+static const casadi_int casadi_s34[3] = {45, 128, 1};
+static const casadi_int casadi_s35[3] = {2, 128, 1};
+static const casadi_int casadi_s36[3] = {16, 128, 1};
+static const casadi_int casadi_s37[3] = {10, 128, 1};
+static const casadi_int casadi_s38[3] = {24, 128, 1};
+static const casadi_int casadi_s39[3] = {37, 1, 1};
+static const casadi_int casadi_s40[3] = {37, 4096, 1};
+static const casadi_int casadi_s41[3] = {37, 128, 1};
+static const casadi_int casadi_s42[3] = {52, 1, 1};
+static const casadi_int casadi_s43[3] = {52, 4096, 1};
+static const casadi_int casadi_s44[3] = {52, 128, 1};
+static const casadi_int casadi_s45[3] = {34, 1, 1};
+static const casadi_int casadi_s46[3] = {34, 4096, 1};
+static const casadi_int casadi_s47[3] = {34, 128, 1};
 
 /* pose:(geom[7],h[3],alpha[3])->(theta[4],psi,s[2],points[10],theta_lower[2]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -2917,8 +2925,1038 @@ CASADI_SYMBOL_EXPORT int spring_moment_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* pose_rows:(c[5],geom[7],h[3],alpha[3])->(theta[4],psi,status) */
+/* full_pose:(geom[7],h[6],alpha[6],y[4])->(theta[4],s[4],pitch,roll,centres[18],contacts[18],E[6],D[6]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43;
+  a00=arg[0]? arg[0][5] : 0;
+  a01=sin(a00);
+  a02=arg[0]? arg[0][1] : 0;
+  a03=(a01*a02);
+  a03=(-a03);
+  a04=arg[0]? arg[0][0] : 0;
+  a05=cos(a00);
+  a05=(a02*a05);
+  a05=(a04-a05);
+  a03=atan2(a03,a05);
+  a06=arg[1]? arg[1][0] : 0;
+  a07=arg[1]? arg[1][1] : 0;
+  a08=(a06-a07);
+  a09=arg[0]? arg[0][4] : 0;
+  a10=arg[2]? arg[2][0] : 0;
+  a11=cos(a10);
+  a12=arg[2]? arg[2][1] : 0;
+  a13=cos(a12);
+  a14=(a11-a13);
+  a14=(a09*a14);
+  a08=(a08+a14);
+  a05=casadi_sq(a05);
+  a01=casadi_sq(a01);
+  a14=casadi_sq(a02);
+  a01=(a01*a14);
+  a05=(a05+a01);
+  a05=sqrt(a05);
+  a08=(a08/a05);
+  a01=asin(a08);
+  a01=(a03+a01);
+  a14=(-a01);
+  if (res[0]!=0) res[0][0]=a14;
+  a14=3.1415926535897931e+00;
+  a15=arg[0]? arg[0][6] : 0;
+  a16=sin(a15);
+  a17=arg[0]? arg[0][3] : 0;
+  a18=(a16*a17);
+  a19=arg[0]? arg[0][2] : 0;
+  a20=cos(a15);
+  a20=(a17*a20);
+  a20=(a19-a20);
+  a18=atan2(a18,a20);
+  a21=(a01-a00);
+  a22=sin(a21);
+  a22=(a02*a22);
+  a07=(a22-a07);
+  a23=arg[1]? arg[1][2] : 0;
+  a07=(a07+a23);
+  a23=arg[2]? arg[2][2] : 0;
+  a24=cos(a23);
+  a25=(a13-a24);
+  a25=(a09*a25);
+  a07=(a07-a25);
+  a20=casadi_sq(a20);
+  a16=casadi_sq(a16);
+  a25=casadi_sq(a17);
+  a16=(a16*a25);
+  a20=(a20+a16);
+  a20=sqrt(a20);
+  a07=(a07/a20);
+  a16=asin(a07);
+  a16=(a18-a16);
+  a25=(a16+a15);
+  a26=(a14-a25);
+  if (res[0]!=0) res[0][1]=a26;
+  a26=arg[1]? arg[1][3] : 0;
+  a27=arg[1]? arg[1][4] : 0;
+  a28=(a26-a27);
+  a29=arg[2]? arg[2][3] : 0;
+  a30=cos(a29);
+  a31=arg[2]? arg[2][4] : 0;
+  a32=cos(a31);
+  a33=(a30-a32);
+  a33=(a09*a33);
+  a28=(a28+a33);
+  a28=(a28/a05);
+  a05=asin(a28);
+  a05=(a03+a05);
+  a33=(-a05);
+  if (res[0]!=0) res[0][2]=a33;
+  a33=(a05-a00);
+  a34=sin(a33);
+  a34=(a02*a34);
+  a27=(a34-a27);
+  a35=arg[1]? arg[1][5] : 0;
+  a27=(a27+a35);
+  a35=arg[2]? arg[2][5] : 0;
+  a36=cos(a35);
+  a37=(a32-a36);
+  a37=(a09*a37);
+  a27=(a27-a37);
+  a27=(a27/a20);
+  a37=asin(a27);
+  a37=(a18-a37);
+  a38=(a37+a15);
+  a14=(a14-a38);
+  if (res[0]!=0) res[0][3]=a14;
+  a08=(-a08);
+  if (res[1]!=0) res[1][0]=a08;
+  a08=(-a07);
+  if (res[1]!=0) res[1][1]=a08;
+  a28=(-a28);
+  if (res[1]!=0) res[1][2]=a28;
+  a28=(-a27);
+  if (res[1]!=0) res[1][3]=a28;
+  a28=-5.0000000000000000e-01;
+  a07=asin(a07);
+  a08=(a28*a07);
+  a20=(a02/a20);
+  a00=(a00-a03);
+  a00=sin(a00);
+  a20=(a20*a00);
+  a20=asin(a20);
+  a08=(a08-a20);
+  a27=asin(a27);
+  a28=(a28*a27);
+  a08=(a08+a28);
+  if (res[2]!=0) res[2][0]=a08;
+  a08=5.0000000000000000e-01;
+  a28=arg[3]? arg[3][3] : 0;
+  a08=(a08/a28);
+  a30=(a30*a09);
+  a20=(a26+a30);
+  a00=sin(a05);
+  a00=(a04*a00);
+  a03=(a20-a00);
+  a14=sin(a01);
+  a14=(a04*a14);
+  a11=(a11*a09);
+  a39=(a14-a11);
+  a39=(a39-a06);
+  a40=sin(a25);
+  a40=(a17*a40);
+  a39=(a39-a40);
+  a40=(a03+a39);
+  a41=sin(a38);
+  a41=(a41*a17);
+  a40=(a40+a41);
+  a08=(a08*a40);
+  a08=asin(a08);
+  a08=(-a08);
+  if (res[3]!=0) res[3][0]=a08;
+  a01=cos(a01);
+  a01=(a01*a04);
+  a15=(a18+a15);
+  a08=(a15-a07);
+  a40=cos(a08);
+  a40=(a17*a40);
+  a42=(a01-a40);
+  if (res[4]!=0) res[4][0]=a42;
+  a42=arg[3]? arg[3][0] : 0;
+  if (res[4]!=0) res[4][1]=a42;
+  a11=(a11+a06);
+  if (res[4]!=0) res[4][2]=a11;
+  a21=cos(a21);
+  a21=(a21*a02);
+  a43=(a21-a40);
+  if (res[4]!=0) res[4][3]=a43;
+  a43=arg[3]? arg[3][1] : 0;
+  if (res[4]!=0) res[4][4]=a43;
+  a11=(a11-a14);
+  a22=(a22+a11);
+  if (res[4]!=0) res[4][5]=a22;
+  a07=(a07-a18);
+  a14=cos(a07);
+  a14=(a19*a14);
+  a14=(-a14);
+  if (res[4]!=0) res[4][6]=a14;
+  a14=arg[3]? arg[3][2] : 0;
+  if (res[4]!=0) res[4][7]=a14;
+  a08=sin(a08);
+  a08=(a17*a08);
+  a08=(a11+a08);
+  a07=sin(a07);
+  a07=(a19*a07);
+  a07=(a08+a07);
+  if (res[4]!=0) res[4][8]=a07;
+  a05=cos(a05);
+  a05=(a05*a04);
+  a15=(a15-a27);
+  a04=cos(a15);
+  a04=(a17*a04);
+  a07=(a05-a04);
+  if (res[4]!=0) res[4][9]=a07;
+  a07=(-a42);
+  if (res[4]!=0) res[4][10]=a07;
+  if (res[4]!=0) res[4][11]=a20;
+  a33=cos(a33);
+  a33=(a33*a02);
+  a02=(a33-a04);
+  if (res[4]!=0) res[4][12]=a02;
+  a02=(-a43);
+  if (res[4]!=0) res[4][13]=a02;
+  a34=(a34+a03);
+  if (res[4]!=0) res[4][14]=a34;
+  a27=(a27-a18);
+  a18=cos(a27);
+  a18=(a19*a18);
+  a18=(-a18);
+  if (res[4]!=0) res[4][15]=a18;
+  a18=(-a14);
+  if (res[4]!=0) res[4][16]=a18;
+  a15=sin(a15);
+  a15=(a17*a15);
+  a15=(a03+a15);
+  a27=sin(a27);
+  a27=(a19*a27);
+  a27=(a15+a27);
+  if (res[4]!=0) res[4][17]=a27;
+  a25=cos(a25);
+  a25=(a17*a25);
+  a01=(a01-a25);
+  a10=sin(a10);
+  a10=(a09*a10);
+  a01=(a01-a10);
+  if (res[5]!=0) res[5][0]=a01;
+  if (res[5]!=0) res[5][1]=a42;
+  if (res[5]!=0) res[5][2]=a06;
+  a21=(a21-a25);
+  a12=sin(a12);
+  a12=(a09*a12);
+  a21=(a21-a12);
+  if (res[5]!=0) res[5][3]=a21;
+  if (res[5]!=0) res[5][4]=a43;
+  a13=(a13*a09);
+  a22=(a22-a13);
+  if (res[5]!=0) res[5][5]=a22;
+  a22=cos(a16);
+  a22=(a19*a22);
+  a23=sin(a23);
+  a23=(a09*a23);
+  a22=(a22+a23);
+  a22=(-a22);
+  if (res[5]!=0) res[5][6]=a22;
+  if (res[5]!=0) res[5][7]=a14;
+  a24=(a24*a09);
+  a39=(a39+a24);
+  a16=sin(a16);
+  a16=(a19*a16);
+  a39=(a39+a16);
+  a39=(-a39);
+  if (res[5]!=0) res[5][8]=a39;
+  a38=cos(a38);
+  a17=(a17*a38);
+  a05=(a05-a17);
+  a29=sin(a29);
+  a29=(a09*a29);
+  a05=(a05-a29);
+  if (res[5]!=0) res[5][9]=a05;
+  if (res[5]!=0) res[5][10]=a07;
+  if (res[5]!=0) res[5][11]=a26;
+  a33=(a33-a17);
+  a31=sin(a31);
+  a31=(a09*a31);
+  a33=(a33-a31);
+  if (res[5]!=0) res[5][12]=a33;
+  if (res[5]!=0) res[5][13]=a02;
+  a32=(a32*a09);
+  a34=(a34-a32);
+  if (res[5]!=0) res[5][14]=a34;
+  a34=cos(a37);
+  a34=(a19*a34);
+  a35=sin(a35);
+  a35=(a09*a35);
+  a34=(a34+a35);
+  a34=(-a34);
+  if (res[5]!=0) res[5][15]=a34;
+  if (res[5]!=0) res[5][16]=a18;
+  a26=(a26-a00);
+  a26=(a26+a30);
+  a26=(a26+a41);
+  a36=(a36*a09);
+  a26=(a26-a36);
+  a37=sin(a37);
+  a19=(a19*a37);
+  a26=(a26-a19);
+  if (res[5]!=0) res[5][17]=a26;
+  a40=(-a40);
+  if (res[6]!=0) res[6][0]=a40;
+  if (res[6]!=0) res[6][1]=a28;
+  if (res[6]!=0) res[6][2]=a11;
+  a04=(-a04);
+  if (res[6]!=0) res[6][3]=a04;
+  a04=(-a28);
+  if (res[6]!=0) res[6][4]=a04;
+  if (res[6]!=0) res[6][5]=a03;
+  a03=0.;
+  if (res[7]!=0) res[7][0]=a03;
+  if (res[7]!=0) res[7][1]=a28;
+  if (res[7]!=0) res[7][2]=a08;
+  if (res[7]!=0) res[7][3]=a03;
+  if (res[7]!=0) res[7][4]=a04;
+  if (res[7]!=0) res[7][5]=a15;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int full_pose(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f7(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int full_pose_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void full_pose_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void full_pose_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void full_pose_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int full_pose_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int full_pose_n_out(void) { return 8;}
+
+CASADI_SYMBOL_EXPORT casadi_real full_pose_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* full_pose_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "h";
+    case 2: return "alpha";
+    case 3: return "y";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* full_pose_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "s";
+    case 2: return "pitch";
+    case 3: return "roll";
+    case 4: return "centres";
+    case 5: return "contacts";
+    case 6: return "E";
+    case 7: return "D";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* full_pose_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s7;
+    case 2: return casadi_s7;
+    case 3: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* full_pose_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s2;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    case 4: return casadi_s8;
+    case 5: return casadi_s8;
+    case 6: return casadi_s7;
+    case 7: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int full_pose_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 8;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int full_pose_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 8*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* full_statics:(geom[7],theta[4],h[6],alpha[6],y[4],cg[3],u[3],e1[3],e2[3],loads[2],M_k[2])->(A[49],b[7]) */
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55;
+  a00=1.;
+  if (res[0]!=0) res[0][0]=a00;
+  a01=arg[2]? arg[2][0] : 0;
+  a02=arg[6]? arg[6][1] : 0;
+  a03=(a01*a02);
+  a04=arg[6]? arg[6][2] : 0;
+  a05=arg[4]? arg[4][0] : 0;
+  a06=(a04*a05);
+  a03=(a03-a06);
+  a07=arg[7]? arg[7][0] : 0;
+  a08=(a03*a07);
+  a09=arg[6]? arg[6][0] : 0;
+  a05=(a09*a05);
+  a10=arg[0]? arg[0][3] : 0;
+  a11=arg[1]? arg[1][1] : 0;
+  a12=cos(a11);
+  a12=(a10*a12);
+  a13=arg[0]? arg[0][0] : 0;
+  a14=arg[1]? arg[1][0] : 0;
+  a15=cos(a14);
+  a15=(a13*a15);
+  a16=arg[0]? arg[0][4] : 0;
+  a17=arg[3]? arg[3][0] : 0;
+  a18=sin(a17);
+  a18=(a16*a18);
+  a18=(a15-a18);
+  a19=(a12+a18);
+  a20=(a19*a02);
+  a20=(a05-a20);
+  a21=arg[7]? arg[7][2] : 0;
+  a22=(a20*a21);
+  a08=(a08+a22);
+  a22=(a01*a09);
+  a19=(a19*a04);
+  a22=(a22-a19);
+  a23=arg[7]? arg[7][1] : 0;
+  a24=(a22*a23);
+  a08=(a08-a24);
+  if (res[0]!=0) res[0][1]=a08;
+  a08=arg[8]? arg[8][0] : 0;
+  a03=(a03*a08);
+  a24=arg[8]? arg[8][2] : 0;
+  a20=(a20*a24);
+  a03=(a03+a20);
+  a20=arg[8]? arg[8][1] : 0;
+  a22=(a22*a20);
+  a03=(a03-a22);
+  if (res[0]!=0) res[0][2]=a03;
+  a03=sin(a14);
+  a03=(a13*a03);
+  a17=cos(a17);
+  a17=(a16*a17);
+  a22=(a03+a17);
+  a25=(a22*a09);
+  a18=(a18*a04);
+  a25=(a25+a18);
+  if (res[0]!=0) res[0][3]=a25;
+  a25=sin(a11);
+  a25=(a10*a25);
+  a18=(a22+a25);
+  a26=(a18*a09);
+  a19=(a19+a26);
+  if (res[0]!=0) res[0][4]=a19;
+  a19=0.;
+  if (res[0]!=0) res[0][5]=a19;
+  if (res[0]!=0) res[0][6]=a19;
+  if (res[0]!=0) res[0][7]=a00;
+  a26=arg[4]? arg[4][1] : 0;
+  a27=(a09*a26);
+  a28=arg[0]? arg[0][1] : 0;
+  a29=arg[0]? arg[0][5] : 0;
+  a14=(a14+a29);
+  a30=cos(a14);
+  a30=(a28*a30);
+  a31=arg[3]? arg[3][1] : 0;
+  a32=sin(a31);
+  a32=(a16*a32);
+  a32=(a30-a32);
+  a33=(a32+a12);
+  a34=(a33*a02);
+  a34=(a27-a34);
+  a35=(a34*a21);
+  a22=(a22+a01);
+  a14=sin(a14);
+  a14=(a28*a14);
+  a22=(a22-a14);
+  a31=cos(a31);
+  a31=(a16*a31);
+  a36=(a22-a31);
+  a37=(a36*a02);
+  a26=(a04*a26);
+  a37=(a37-a26);
+  a38=(a37*a07);
+  a35=(a35+a38);
+  a36=(a36*a09);
+  a33=(a33*a04);
+  a36=(a36-a33);
+  a38=(a36*a23);
+  a35=(a35-a38);
+  if (res[0]!=0) res[0][8]=a35;
+  a34=(a34*a24);
+  a37=(a37*a08);
+  a34=(a34+a37);
+  a36=(a36*a20);
+  a34=(a34-a36);
+  if (res[0]!=0) res[0][9]=a34;
+  a32=(a32*a04);
+  a31=(a31+a14);
+  a34=(a31*a09);
+  a32=(a32+a34);
+  if (res[0]!=0) res[0][10]=a32;
+  a31=(a25+a31);
+  a31=(a09*a31);
+  a33=(a33+a31);
+  if (res[0]!=0) res[0][11]=a33;
+  if (res[0]!=0) res[0][12]=a19;
+  if (res[0]!=0) res[0][13]=a19;
+  if (res[0]!=0) res[0][14]=a00;
+  a33=arg[4]? arg[4][2] : 0;
+  a31=(a09*a33);
+  a32=arg[0]? arg[0][6] : 0;
+  a34=(a11+a32);
+  a36=cos(a34);
+  a37=arg[0]? arg[0][2] : 0;
+  a35=(a36*a37);
+  a38=arg[3]? arg[3][2] : 0;
+  a39=sin(a38);
+  a39=(a16*a39);
+  a39=(a35-a39);
+  a40=(a39*a02);
+  a40=(a31-a40);
+  a41=(a40*a21);
+  a18=(a18+a01);
+  a34=sin(a34);
+  a34=(a37*a34);
+  a42=(a18-a34);
+  a38=cos(a38);
+  a38=(a16*a38);
+  a43=(a42-a38);
+  a44=(a43*a02);
+  a33=(a04*a33);
+  a44=(a44-a33);
+  a45=(a44*a07);
+  a41=(a41+a45);
+  a43=(a43*a09);
+  a39=(a39*a04);
+  a43=(a43-a39);
+  a45=(a43*a23);
+  a41=(a41-a45);
+  if (res[0]!=0) res[0][15]=a41;
+  a40=(a40*a24);
+  a44=(a44*a08);
+  a40=(a40+a44);
+  a43=(a43*a20);
+  a40=(a40-a43);
+  if (res[0]!=0) res[0][16]=a40;
+  if (res[0]!=0) res[0][17]=a19;
+  a38=(a38+a34);
+  a38=(a09*a38);
+  a39=(a39+a38);
+  if (res[0]!=0) res[0][18]=a39;
+  if (res[0]!=0) res[0][19]=a19;
+  if (res[0]!=0) res[0][20]=a19;
+  if (res[0]!=0) res[0][21]=a00;
+  a39=arg[2]? arg[2][3] : 0;
+  a38=(a39*a02);
+  a06=(a06+a38);
+  a38=(a06*a07);
+  a40=arg[1]? arg[1][3] : 0;
+  a43=cos(a40);
+  a43=(a10*a43);
+  a44=arg[1]? arg[1][2] : 0;
+  a41=cos(a44);
+  a41=(a13*a41);
+  a45=arg[3]? arg[3][3] : 0;
+  a46=sin(a45);
+  a46=(a16*a46);
+  a46=(a41-a46);
+  a47=(a43+a46);
+  a48=(a47*a02);
+  a05=(a05+a48);
+  a48=(a05*a21);
+  a38=(a38-a48);
+  a48=(a39*a09);
+  a47=(a47*a04);
+  a48=(a48-a47);
+  a49=(a48*a23);
+  a38=(a38-a49);
+  if (res[0]!=0) res[0][22]=a38;
+  a06=(a06*a08);
+  a05=(a05*a24);
+  a06=(a06-a05);
+  a48=(a48*a20);
+  a06=(a06-a48);
+  if (res[0]!=0) res[0][23]=a06;
+  if (res[0]!=0) res[0][24]=a19;
+  if (res[0]!=0) res[0][25]=a19;
+  a46=(a46*a04);
+  a06=sin(a44);
+  a06=(a13*a06);
+  a45=cos(a45);
+  a45=(a16*a45);
+  a48=(a06+a45);
+  a05=(a48*a09);
+  a46=(a46+a05);
+  if (res[0]!=0) res[0][26]=a46;
+  a46=sin(a40);
+  a46=(a10*a46);
+  a05=(a48+a46);
+  a38=(a05*a09);
+  a47=(a47+a38);
+  if (res[0]!=0) res[0][27]=a47;
+  if (res[0]!=0) res[0][28]=a00;
+  a48=(a48+a39);
+  a44=(a44+a29);
+  a47=sin(a44);
+  a47=(a28*a47);
+  a48=(a48-a47);
+  a38=arg[3]? arg[3][4] : 0;
+  a49=cos(a38);
+  a49=(a16*a49);
+  a50=(a48-a49);
+  a51=(a50*a02);
+  a26=(a26+a51);
+  a51=(a26*a07);
+  a44=cos(a44);
+  a44=(a28*a44);
+  a38=sin(a38);
+  a38=(a16*a38);
+  a38=(a44-a38);
+  a52=(a43+a38);
+  a53=(a52*a02);
+  a27=(a27+a53);
+  a53=(a27*a21);
+  a51=(a51-a53);
+  a50=(a50*a09);
+  a52=(a52*a04);
+  a50=(a50-a52);
+  a53=(a50*a23);
+  a51=(a51-a53);
+  if (res[0]!=0) res[0][29]=a51;
+  a26=(a26*a08);
+  a27=(a27*a24);
+  a26=(a26-a27);
+  a50=(a50*a20);
+  a26=(a26-a50);
+  if (res[0]!=0) res[0][30]=a26;
+  if (res[0]!=0) res[0][31]=a19;
+  if (res[0]!=0) res[0][32]=a19;
+  a38=(a38*a04);
+  a49=(a49+a47);
+  a26=(a49*a09);
+  a38=(a38+a26);
+  if (res[0]!=0) res[0][33]=a38;
+  a49=(a46+a49);
+  a49=(a09*a49);
+  a52=(a52+a49);
+  if (res[0]!=0) res[0][34]=a52;
+  if (res[0]!=0) res[0][35]=a00;
+  a05=(a05+a39);
+  a52=(a40+a32);
+  a49=sin(a52);
+  a49=(a37*a49);
+  a38=(a05-a49);
+  a26=arg[3]? arg[3][5] : 0;
+  a50=cos(a26);
+  a50=(a16*a50);
+  a27=(a38-a50);
+  a51=(a27*a02);
+  a33=(a33+a51);
+  a51=(a33*a07);
+  a52=cos(a52);
+  a53=(a52*a37);
+  a26=sin(a26);
+  a16=(a16*a26);
+  a16=(a53-a16);
+  a26=(a16*a02);
+  a31=(a31+a26);
+  a26=(a31*a21);
+  a51=(a51-a26);
+  a27=(a27*a09);
+  a16=(a16*a04);
+  a27=(a27-a16);
+  a26=(a27*a23);
+  a51=(a51-a26);
+  if (res[0]!=0) res[0][36]=a51;
+  a33=(a33*a08);
+  a31=(a31*a24);
+  a33=(a33-a31);
+  a27=(a27*a20);
+  a33=(a33-a27);
+  if (res[0]!=0) res[0][37]=a33;
+  if (res[0]!=0) res[0][38]=a19;
+  if (res[0]!=0) res[0][39]=a19;
+  if (res[0]!=0) res[0][40]=a19;
+  a50=(a50+a49);
+  a50=(a09*a50);
+  a16=(a16+a50);
+  if (res[0]!=0) res[0][41]=a16;
+  if (res[0]!=0) res[0][42]=a19;
+  if (res[0]!=0) res[0][43]=a19;
+  if (res[0]!=0) res[0][44]=a19;
+  if (res[0]!=0) res[0][45]=a19;
+  if (res[0]!=0) res[0][46]=a00;
+  if (res[0]!=0) res[0][47]=a19;
+  if (res[0]!=0) res[0][48]=a00;
+  a19=arg[9]? arg[9][0] : 0;
+  a16=6.;
+  a50=arg[9]? arg[9][1] : 0;
+  a16=(a16*a50);
+  a16=(a19+a16);
+  if (res[1]!=0) res[1][0]=a16;
+  a16=5.0000000000000000e-01;
+  a33=(a12+a15);
+  a27=(2.*a33);
+  a27=(a27*a50);
+  a27=(a27*a04);
+  a17=(a17+a01);
+  a01=(2.*a50);
+  a31=(a01*a09);
+  a51=(a17*a31);
+  a26=(a45+a39);
+  a54=(a31*a26);
+  a51=(a51+a54);
+  a54=(a31*a22);
+  a51=(a51+a54);
+  a54=(a31*a42);
+  a51=(a51+a54);
+  a54=(a31*a48);
+  a51=(a51+a54);
+  a31=(a31*a38);
+  a51=(a51+a31);
+  a05=(a18+a05);
+  a11=(a16*a11);
+  a11=(a32+a11);
+  a40=(a16*a40);
+  a11=(a11+a40);
+  a40=cos(a32);
+  a40=(a10*a40);
+  a40=(a37-a40);
+  a31=casadi_sq(a40);
+  a32=sin(a32);
+  a54=casadi_sq(a32);
+  a55=casadi_sq(a10);
+  a54=(a54*a55);
+  a31=(a31+a54);
+  a31=sqrt(a31);
+  a31=(a28/a31);
+  a54=sin(a29);
+  a54=(a28*a54);
+  a54=(-a54);
+  a55=cos(a29);
+  a28=(a28*a55);
+  a13=(a13-a28);
+  a54=atan2(a54,a13);
+  a29=(a29-a54);
+  a29=sin(a29);
+  a31=(a31*a29);
+  a31=asin(a31);
+  a11=(a11+a31);
+  a32=(a32*a10);
+  a32=atan2(a32,a40);
+  a11=(a11+a32);
+  a32=sin(a11);
+  a40=arg[5]? arg[5][0] : 0;
+  a10=(a32*a40);
+  a31=-2.5000000000000000e-01;
+  a18=(a18-a06);
+  a18=(a18-a45);
+  a18=(a18-a46);
+  a18=(a18-a39);
+  a39=casadi_sq(a18);
+  a31=(a31*a39);
+  a39=arg[4]? arg[4][3] : 0;
+  a45=casadi_sq(a39);
+  a31=(a31/a45);
+  a00=(a00+a31);
+  a00=sqrt(a00);
+  a00=(2.*a00);
+  a31=(a10*a00);
+  a05=(a05+a31);
+  a18=(a18/a39);
+  a39=arg[5]? arg[5][1] : 0;
+  a31=(a18*a39);
+  a05=(a05+a31);
+  a11=cos(a11);
+  a31=arg[5]? arg[5][2] : 0;
+  a45=(a11*a31);
+  a29=(a00*a45);
+  a05=(a05-a29);
+  a05=(a19*a05);
+  a29=(a05*a09);
+  a51=(a51+a29);
+  a29=(2.*a19);
+  a11=(a11*a40);
+  a32=(a32*a31);
+  a11=(a11+a32);
+  a29=(a29*a11);
+  a11=(a29*a04);
+  a51=(a51+a11);
+  a27=(a27-a51);
+  a51=(a43+a41);
+  a11=(2.*a51);
+  a11=(a11*a50);
+  a11=(a11*a04);
+  a27=(a27+a11);
+  a12=(a30+a12);
+  a11=(2.*a12);
+  a11=(a11*a50);
+  a11=(a11*a04);
+  a27=(a27+a11);
+  a43=(a43+a44);
+  a11=(2.*a43);
+  a11=(a11*a50);
+  a11=(a11*a04);
+  a27=(a27+a11);
+  a36=(2.*a36);
+  a36=(a36*a50);
+  a36=(a36*a04);
+  a36=(a36*a37);
+  a27=(a27+a36);
+  a52=(2.*a52);
+  a52=(a52*a50);
+  a52=(a52*a04);
+  a52=(a52*a37);
+  a27=(a27+a52);
+  a52=(a16*a27);
+  a52=(a52*a23);
+  a01=(a01*a02);
+  a17=(a17*a01);
+  a26=(a26*a01);
+  a17=(a17+a26);
+  a05=(a05*a02);
+  a17=(a17+a05);
+  a22=(a22*a01);
+  a17=(a17+a22);
+  a42=(a42*a01);
+  a17=(a17+a42);
+  a48=(a48*a01);
+  a17=(a17+a48);
+  a38=(a38*a01);
+  a17=(a17+a38);
+  a00=(a00*a39);
+  a45=(a18*a45);
+  a00=(a00+a45);
+  a10=(a10*a18);
+  a00=(a00-a10);
+  a19=(a19*a00);
+  a00=(a19*a04);
+  a17=(a17-a00);
+  a00=(a16*a17);
+  a00=(a00*a07);
+  a52=(a52+a00);
+  a00=-5.0000000000000000e-01;
+  a07=(a35*a01);
+  a10=(a53*a01);
+  a07=(a07+a10);
+  a10=(a01*a33);
+  a07=(a07+a10);
+  a10=(a01*a51);
+  a07=(a07+a10);
+  a10=(a01*a12);
+  a07=(a07+a10);
+  a01=(a01*a43);
+  a07=(a07+a01);
+  a19=(a19*a09);
+  a07=(a07-a19);
+  a29=(a29*a02);
+  a07=(a07-a29);
+  a29=(a00*a07);
+  a29=(a29*a21);
+  a52=(a52+a29);
+  if (res[1]!=0) res[1][1]=a52;
+  a27=(a16*a27);
+  a27=(a27*a20);
+  a16=(a16*a17);
+  a16=(a16*a08);
+  a27=(a27+a16);
+  a00=(a00*a07);
+  a00=(a00*a24);
+  a27=(a27+a00);
+  if (res[1]!=0) res[1][2]=a27;
+  a27=arg[10]? arg[10][0] : 0;
+  a00=(a50*a09);
+  a24=(a03*a00);
+  a27=(a27+a24);
+  a24=(a00*a14);
+  a27=(a27+a24);
+  a24=(a50*a04);
+  a30=(a24*a30);
+  a27=(a27+a30);
+  a15=(a24*a15);
+  a27=(a27+a15);
+  if (res[1]!=0) res[1][3]=a27;
+  a35=(a35*a04);
+  a34=(a34*a09);
+  a35=(a35+a34);
+  a33=(a33*a04);
+  a35=(a35+a33);
+  a12=(a12*a04);
+  a35=(a35+a12);
+  a03=(a03+a25);
+  a03=(a09*a03);
+  a35=(a35+a03);
+  a25=(a25+a14);
+  a25=(a09*a25);
+  a35=(a35+a25);
+  a35=(a50*a35);
+  if (res[1]!=0) res[1][4]=a35;
+  a35=arg[10]? arg[10][1] : 0;
+  a25=(a00*a06);
+  a35=(a35+a25);
+  a00=(a00*a47);
+  a35=(a35+a00);
+  a41=(a24*a41);
+  a35=(a35+a41);
+  a24=(a24*a44);
+  a35=(a35+a24);
+  if (res[1]!=0) res[1][5]=a35;
+  a53=(a53*a04);
+  a49=(a49*a09);
+  a53=(a53+a49);
+  a51=(a51*a04);
+  a53=(a53+a51);
+  a43=(a43*a04);
+  a53=(a53+a43);
+  a06=(a06+a46);
+  a06=(a09*a06);
+  a53=(a53+a06);
+  a46=(a46+a47);
+  a09=(a09*a46);
+  a53=(a53+a09);
+  a50=(a50*a53);
+  if (res[1]!=0) res[1][6]=a50;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int full_statics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f8(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int full_statics_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void full_statics_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void full_statics_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void full_statics_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int full_statics_n_in(void) { return 11;}
+
+CASADI_SYMBOL_EXPORT casadi_int full_statics_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real full_statics_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* full_statics_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "theta";
+    case 2: return "h";
+    case 3: return "alpha";
+    case 4: return "y";
+    case 5: return "cg";
+    case 6: return "u";
+    case 7: return "e1";
+    case 8: return "e2";
+    case 9: return "loads";
+    case 10: return "M_k";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* full_statics_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "A";
+    case 1: return "b";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* full_statics_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s2;
+    case 2: return casadi_s7;
+    case 3: return casadi_s7;
+    case 4: return casadi_s2;
+    case 5: return casadi_s1;
+    case 6: return casadi_s1;
+    case 7: return casadi_s1;
+    case 8: return casadi_s1;
+    case 9: return casadi_s4;
+    case 10: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* full_statics_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s9;
+    case 1: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int full_statics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 11;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int full_statics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* pose_rows:(c[5],geom[7],h[3],alpha[3])->(theta[4],psi,status) */
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=arg[0]? arg[0][1] : 0;
   a1=arg[2]? arg[2][0] : 0;
@@ -3000,7 +4038,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_checkout(void) {
@@ -3047,7 +4085,7 @@ CASADI_SYMBOL_EXPORT const char* pose_rows_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
+    case 0: return casadi_s10;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s1;
@@ -3081,7 +4119,7 @@ CASADI_SYMBOL_EXPORT int pose_rows_work_bytes(casadi_int *sz_arg, casadi_int* sz
 }
 
 /* map4096_pose_rows:(c[5x4096],geom[7x4096],h[3x4096],alpha[3x4096])->(theta[4x4096],psi[1x4096],status[1x4096]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -3090,7 +4128,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=5;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -3103,7 +4141,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int map4096_pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_pose_rows_checkout(void) {
@@ -3150,19 +4188,19 @@ CASADI_SYMBOL_EXPORT const char* map4096_pose_rows_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_pose_rows_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
-    case 1: return casadi_s9;
-    case 2: return casadi_s10;
-    case 3: return casadi_s10;
+    case 0: return casadi_s11;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_pose_rows_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
+    case 0: return casadi_s14;
+    case 1: return casadi_s15;
+    case 2: return casadi_s15;
     default: return 0;
   }
 }
@@ -3184,7 +4222,7 @@ CASADI_SYMBOL_EXPORT int map4096_pose_rows_work_bytes(casadi_int *sz_arg, casadi
 }
 
 /* map128_pose_rows:(c[5x128],geom[7x128],h[3x128],alpha[3x128])->(theta[4x128],psi[1x128],status[1x128]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -3193,7 +4231,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=5;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -3206,7 +4244,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int map128_pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_pose_rows_checkout(void) {
@@ -3253,19 +4291,19 @@ CASADI_SYMBOL_EXPORT const char* map128_pose_rows_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_pose_rows_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s13;
-    case 1: return casadi_s14;
-    case 2: return casadi_s15;
-    case 3: return casadi_s15;
+    case 0: return casadi_s16;
+    case 1: return casadi_s17;
+    case 2: return casadi_s18;
+    case 3: return casadi_s18;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_pose_rows_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s17;
-    case 2: return casadi_s17;
+    case 0: return casadi_s19;
+    case 1: return casadi_s20;
+    case 2: return casadi_s20;
     default: return 0;
   }
 }
@@ -3287,7 +4325,7 @@ CASADI_SYMBOL_EXPORT int map128_pose_rows_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* pose_rows_consts:(geom[7])->(c[5]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[0]? arg[0][0] : 0;
   a1=arg[0]? arg[0][1] : 0;
@@ -3331,7 +4369,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_consts_checkout(void) {
@@ -3380,7 +4418,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_consts_sparsity_in(casadi_int i
 
 CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -3402,7 +4440,7 @@ CASADI_SYMBOL_EXPORT int pose_rows_consts_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* reactions_rows_centre:(c[11],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[0]? arg[0][1] : 0;
@@ -3579,7 +4617,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_checkout(void) {
@@ -3630,7 +4668,7 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s18;
+    case 0: return casadi_s21;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s1;
@@ -3668,7 +4706,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_work_bytes(casadi_int *sz_arg, ca
 }
 
 /* map4096_reactions_rows_centre:(c[11x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -3677,7 +4715,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=11;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -3694,7 +4732,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_checkout(void) {
@@ -3745,23 +4783,23 @@ CASADI_SYMBOL_EXPORT const char* map4096_reactions_rows_centre_name_out(casadi_i
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_centre_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s19;
-    case 1: return casadi_s9;
-    case 2: return casadi_s10;
-    case 3: return casadi_s10;
-    case 4: return casadi_s10;
-    case 5: return casadi_s10;
+    case 0: return casadi_s22;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_centre_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s10;
-    case 4: return casadi_s12;
+    case 0: return casadi_s14;
+    case 1: return casadi_s15;
+    case 2: return casadi_s15;
+    case 3: return casadi_s13;
+    case 4: return casadi_s15;
     default: return 0;
   }
 }
@@ -3783,7 +4821,7 @@ CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_work_bytes(casadi_int *sz
 }
 
 /* map128_reactions_rows_centre:(c[11x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -3792,7 +4830,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=11;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -3809,7 +4847,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f13(arg, res, iw, w, mem);
+  return casadi_f15(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_checkout(void) {
@@ -3860,23 +4898,23 @@ CASADI_SYMBOL_EXPORT const char* map128_reactions_rows_centre_name_out(casadi_in
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_centre_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s20;
-    case 1: return casadi_s14;
-    case 2: return casadi_s15;
-    case 3: return casadi_s15;
-    case 4: return casadi_s15;
-    case 5: return casadi_s15;
+    case 0: return casadi_s23;
+    case 1: return casadi_s17;
+    case 2: return casadi_s18;
+    case 3: return casadi_s18;
+    case 4: return casadi_s18;
+    case 5: return casadi_s18;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_centre_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s17;
-    case 2: return casadi_s17;
-    case 3: return casadi_s15;
-    case 4: return casadi_s17;
+    case 0: return casadi_s19;
+    case 1: return casadi_s20;
+    case 2: return casadi_s20;
+    case 3: return casadi_s18;
+    case 4: return casadi_s20;
     default: return 0;
   }
 }
@@ -3898,7 +4936,7 @@ CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_work_bytes(casadi_int *sz_
 }
 
 /* reactions_rows_centre_consts:(geom[7],loads[3],spring[3])->(c[11]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[0]? arg[0][0] : 0;
   a01=arg[0]? arg[0][1] : 0;
@@ -3999,7 +5037,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f14(arg, res, iw, w, mem);
+  return casadi_f16(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_checkout(void) {
@@ -4052,7 +5090,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_consts_sparsity_in(
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s18;
+    case 0: return casadi_s21;
     default: return 0;
   }
 }
@@ -4074,7 +5112,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_work_bytes(casadi_int *sz_
 }
 
 /* reactions_rows_contact:(c[15],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -4328,7 +5366,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f15(arg, res, iw, w, mem);
+  return casadi_f17(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_checkout(void) {
@@ -4379,7 +5417,7 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s21;
+    case 0: return casadi_s24;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s1;
@@ -4417,7 +5455,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_work_bytes(casadi_int *sz_arg, c
 }
 
 /* map4096_reactions_rows_contact:(c[15x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -4426,7 +5464,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -4443,7 +5481,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f16(arg, res, iw, w, mem);
+  return casadi_f18(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_checkout(void) {
@@ -4494,23 +5532,23 @@ CASADI_SYMBOL_EXPORT const char* map4096_reactions_rows_contact_name_out(casadi_
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_contact_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s9;
-    case 2: return casadi_s10;
-    case 3: return casadi_s10;
-    case 4: return casadi_s10;
-    case 5: return casadi_s10;
+    case 0: return casadi_s25;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_contact_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s10;
-    case 4: return casadi_s12;
+    case 0: return casadi_s14;
+    case 1: return casadi_s15;
+    case 2: return casadi_s15;
+    case 3: return casadi_s13;
+    case 4: return casadi_s15;
     default: return 0;
   }
 }
@@ -4532,7 +5570,7 @@ CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_work_bytes(casadi_int *s
 }
 
 /* map128_reactions_rows_contact:(c[15x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -4541,7 +5579,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -4558,7 +5596,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f19(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_checkout(void) {
@@ -4609,23 +5647,23 @@ CASADI_SYMBOL_EXPORT const char* map128_reactions_rows_contact_name_out(casadi_i
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_contact_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s23;
-    case 1: return casadi_s14;
-    case 2: return casadi_s15;
-    case 3: return casadi_s15;
-    case 4: return casadi_s15;
-    case 5: return casadi_s15;
+    case 0: return casadi_s26;
+    case 1: return casadi_s17;
+    case 2: return casadi_s18;
+    case 3: return casadi_s18;
+    case 4: return casadi_s18;
+    case 5: return casadi_s18;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_contact_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s17;
-    case 2: return casadi_s17;
-    case 3: return casadi_s15;
-    case 4: return casadi_s17;
+    case 0: return casadi_s19;
+    case 1: return casadi_s20;
+    case 2: return casadi_s20;
+    case 3: return casadi_s18;
+    case 4: return casadi_s20;
     default: return 0;
   }
 }
@@ -4647,7 +5685,7 @@ CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_work_bytes(casadi_int *sz
 }
 
 /* reactions_rows_contact_consts:(geom[7],loads[3],spring[3])->(c[15]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[0]? arg[0][0] : 0;
   a01=arg[0]? arg[0][1] : 0;
@@ -4759,7 +5797,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f18(arg, res, iw, w, mem);
+  return casadi_f20(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_checkout(void) {
@@ -4812,7 +5850,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_consts_sparsity_in
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s21;
+    case 0: return casadi_s24;
     default: return 0;
   }
 }
@@ -4834,7 +5872,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_work_bytes(casadi_int *sz
 }
 
 /* step_phase_A_bogie_forward:(c[45],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
-static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5209,7 +6247,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f19(arg, res, iw, w, mem);
+  return casadi_f21(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_checkout(void) {
@@ -5266,7 +6304,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_A_bogie_forward_name_out(casadi_int 
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s24;
+    case 0: return casadi_s27;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -5279,7 +6317,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_bogie_forward_sparsity_in(ca
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s25;
+    case 1: return casadi_s28;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -5310,7 +6348,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_work_bytes(casadi_int *sz_ar
 }
 
 /* map4096_step_phase_A_bogie_forward:(c[45x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
-static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5319,7 +6357,7 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+11;
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=45;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -5342,7 +6380,7 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f20(arg, res, iw, w, mem);
+  return casadi_f22(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_checkout(void) {
@@ -5399,29 +6437,29 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_A_bogie_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s26;
-    case 1: return casadi_s9;
-    case 2: return casadi_s10;
-    case 3: return casadi_s27;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s29;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s30;
+    case 4: return casadi_s15;
+    case 5: return casadi_s15;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s28;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s11;
-    case 5: return casadi_s12;
-    case 6: return casadi_s29;
-    case 7: return casadi_s27;
-    case 8: return casadi_s30;
-    case 9: return casadi_s11;
-    case 10: return casadi_s12;
+    case 0: return casadi_s14;
+    case 1: return casadi_s31;
+    case 2: return casadi_s15;
+    case 3: return casadi_s15;
+    case 4: return casadi_s14;
+    case 5: return casadi_s15;
+    case 6: return casadi_s32;
+    case 7: return casadi_s30;
+    case 8: return casadi_s33;
+    case 9: return casadi_s14;
+    case 10: return casadi_s15;
     default: return 0;
   }
 }
@@ -5443,7 +6481,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_work_bytes(casadi_in
 }
 
 /* map128_step_phase_A_bogie_forward:(c[45x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
-static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5452,7 +6490,7 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+11;
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=45;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -5475,7 +6513,7 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f21(arg, res, iw, w, mem);
+  return casadi_f23(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_checkout(void) {
@@ -5532,29 +6570,29 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_A_bogie_forward_name_out(casa
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s31;
-    case 1: return casadi_s14;
-    case 2: return casadi_s15;
-    case 3: return casadi_s32;
-    case 4: return casadi_s17;
-    case 5: return casadi_s17;
+    case 0: return casadi_s34;
+    case 1: return casadi_s17;
+    case 2: return casadi_s18;
+    case 3: return casadi_s35;
+    case 4: return casadi_s20;
+    case 5: return casadi_s20;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s33;
-    case 2: return casadi_s17;
-    case 3: return casadi_s17;
-    case 4: return casadi_s16;
-    case 5: return casadi_s17;
-    case 6: return casadi_s34;
-    case 7: return casadi_s32;
-    case 8: return casadi_s35;
-    case 9: return casadi_s16;
-    case 10: return casadi_s17;
+    case 0: return casadi_s19;
+    case 1: return casadi_s36;
+    case 2: return casadi_s20;
+    case 3: return casadi_s20;
+    case 4: return casadi_s19;
+    case 5: return casadi_s20;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s19;
+    case 10: return casadi_s20;
     default: return 0;
   }
 }
@@ -5576,7 +6614,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_work_bytes(casadi_int
 }
 
 /* step_phase_A_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[45]) */
-static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -5829,7 +6867,7 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f22(arg, res, iw, w, mem);
+  return casadi_f24(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts_checkout(void) {
@@ -5882,7 +6920,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_bogie_forward_consts_sparsit
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s24;
+    case 0: return casadi_s27;
     default: return 0;
   }
 }
@@ -5904,7 +6942,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts_work_bytes(casadi_int
 }
 
 /* step_phase_B_bogie_forward:(c[15],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
-static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -6391,7 +7429,7 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f23(arg, res, iw, w, mem);
+  return casadi_f25(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_checkout(void) {
@@ -6448,7 +7486,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_B_bogie_forward_name_out(casadi_int 
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s21;
+    case 0: return casadi_s24;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -6461,7 +7499,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_sparsity_in(ca
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s25;
+    case 1: return casadi_s28;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -6492,7 +7530,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_work_bytes(casadi_int *sz_ar
 }
 
 /* map4096_step_phase_B_bogie_forward:(c[15x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
-static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -6501,7 +7539,7 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+11;
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -6524,7 +7562,7 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f24(arg, res, iw, w, mem);
+  return casadi_f26(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_checkout(void) {
@@ -6581,29 +7619,29 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_B_bogie_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s9;
-    case 2: return casadi_s10;
-    case 3: return casadi_s27;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s25;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s30;
+    case 4: return casadi_s15;
+    case 5: return casadi_s15;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s28;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s11;
-    case 5: return casadi_s12;
-    case 6: return casadi_s29;
-    case 7: return casadi_s27;
-    case 8: return casadi_s30;
-    case 9: return casadi_s11;
-    case 10: return casadi_s12;
+    case 0: return casadi_s14;
+    case 1: return casadi_s31;
+    case 2: return casadi_s15;
+    case 3: return casadi_s15;
+    case 4: return casadi_s14;
+    case 5: return casadi_s15;
+    case 6: return casadi_s32;
+    case 7: return casadi_s30;
+    case 8: return casadi_s33;
+    case 9: return casadi_s14;
+    case 10: return casadi_s15;
     default: return 0;
   }
 }
@@ -6625,7 +7663,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_work_bytes(casadi_in
 }
 
 /* map128_step_phase_B_bogie_forward:(c[15x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
-static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -6634,7 +7672,7 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+11;
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -6657,7 +7695,7 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f25(arg, res, iw, w, mem);
+  return casadi_f27(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_checkout(void) {
@@ -6714,29 +7752,29 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_B_bogie_forward_name_out(casa
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s23;
-    case 1: return casadi_s14;
-    case 2: return casadi_s15;
-    case 3: return casadi_s32;
-    case 4: return casadi_s17;
-    case 5: return casadi_s17;
+    case 0: return casadi_s26;
+    case 1: return casadi_s17;
+    case 2: return casadi_s18;
+    case 3: return casadi_s35;
+    case 4: return casadi_s20;
+    case 5: return casadi_s20;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s33;
-    case 2: return casadi_s17;
-    case 3: return casadi_s17;
-    case 4: return casadi_s16;
-    case 5: return casadi_s17;
-    case 6: return casadi_s34;
-    case 7: return casadi_s32;
-    case 8: return casadi_s35;
-    case 9: return casadi_s16;
-    case 10: return casadi_s17;
+    case 0: return casadi_s19;
+    case 1: return casadi_s36;
+    case 2: return casadi_s20;
+    case 3: return casadi_s20;
+    case 4: return casadi_s19;
+    case 5: return casadi_s20;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s19;
+    case 10: return casadi_s20;
     default: return 0;
   }
 }
@@ -6758,7 +7796,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_work_bytes(casadi_int
 }
 
 /* step_phase_B_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[15]) */
-static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=arg[0]? arg[0][0] : 0;
@@ -6872,7 +7910,7 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f26(arg, res, iw, w, mem);
+  return casadi_f28(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts_checkout(void) {
@@ -6925,7 +7963,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_consts_sparsit
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s21;
+    case 0: return casadi_s24;
     default: return 0;
   }
 }
@@ -6947,7 +7985,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts_work_bytes(casadi_int
 }
 
 /* step_phase_C_bogie_forward:(c[37],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
-static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -7427,7 +8465,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f27(arg, res, iw, w, mem);
+  return casadi_f29(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_checkout(void) {
@@ -7484,7 +8522,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_C_bogie_forward_name_out(casadi_int 
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s36;
+    case 0: return casadi_s39;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -7497,7 +8535,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_sparsity_in(ca
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s25;
+    case 1: return casadi_s28;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -7528,7 +8566,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_work_bytes(casadi_int *sz_ar
 }
 
 /* map4096_step_phase_C_bogie_forward:(c[37x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
-static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -7537,7 +8575,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+11;
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=37;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -7560,7 +8598,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f28(arg, res, iw, w, mem);
+  return casadi_f30(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_checkout(void) {
@@ -7617,29 +8655,29 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_C_bogie_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s37;
-    case 1: return casadi_s9;
-    case 2: return casadi_s10;
-    case 3: return casadi_s27;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s40;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s30;
+    case 4: return casadi_s15;
+    case 5: return casadi_s15;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s28;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s11;
-    case 5: return casadi_s12;
-    case 6: return casadi_s29;
-    case 7: return casadi_s27;
-    case 8: return casadi_s30;
-    case 9: return casadi_s11;
-    case 10: return casadi_s12;
+    case 0: return casadi_s14;
+    case 1: return casadi_s31;
+    case 2: return casadi_s15;
+    case 3: return casadi_s15;
+    case 4: return casadi_s14;
+    case 5: return casadi_s15;
+    case 6: return casadi_s32;
+    case 7: return casadi_s30;
+    case 8: return casadi_s33;
+    case 9: return casadi_s14;
+    case 10: return casadi_s15;
     default: return 0;
   }
 }
@@ -7661,7 +8699,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_work_bytes(casadi_in
 }
 
 /* map128_step_phase_C_bogie_forward:(c[37x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
-static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -7670,7 +8708,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+11;
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=37;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -7693,7 +8731,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f29(arg, res, iw, w, mem);
+  return casadi_f31(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_checkout(void) {
@@ -7750,29 +8788,29 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_C_bogie_forward_name_out(casa
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s38;
-    case 1: return casadi_s14;
-    case 2: return casadi_s15;
-    case 3: return casadi_s32;
-    case 4: return casadi_s17;
-    case 5: return casadi_s17;
+    case 0: return casadi_s41;
+    case 1: return casadi_s17;
+    case 2: return casadi_s18;
+    case 3: return casadi_s35;
+    case 4: return casadi_s20;
+    case 5: return casadi_s20;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s33;
-    case 2: return casadi_s17;
-    case 3: return casadi_s17;
-    case 4: return casadi_s16;
-    case 5: return casadi_s17;
-    case 6: return casadi_s34;
-    case 7: return casadi_s32;
-    case 8: return casadi_s35;
-    case 9: return casadi_s16;
-    case 10: return casadi_s17;
+    case 0: return casadi_s19;
+    case 1: return casadi_s36;
+    case 2: return casadi_s20;
+    case 3: return casadi_s20;
+    case 4: return casadi_s19;
+    case 5: return casadi_s20;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s19;
+    case 10: return casadi_s20;
     default: return 0;
   }
 }
@@ -7794,7 +8832,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_work_bytes(casadi_int
 }
 
 /* step_phase_C_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[37]) */
-static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
   a00=arg[0]? arg[0][1] : 0;
@@ -7978,7 +9016,7 @@ static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f30(arg, res, iw, w, mem);
+  return casadi_f32(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts_checkout(void) {
@@ -8031,7 +9069,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_consts_sparsit
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s36;
+    case 0: return casadi_s39;
     default: return 0;
   }
 }
@@ -8053,7 +9091,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts_work_bytes(casadi_int
 }
 
 /* step_phase_C_rocker_forward:(c[52],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
-static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -8469,7 +9507,7 @@ static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f31(arg, res, iw, w, mem);
+  return casadi_f33(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_checkout(void) {
@@ -8526,7 +9564,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_C_rocker_forward_name_out(casadi_int
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s39;
+    case 0: return casadi_s42;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -8539,7 +9577,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_sparsity_in(c
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s25;
+    case 1: return casadi_s28;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -8570,7 +9608,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_work_bytes(casadi_int *sz_a
 }
 
 /* map4096_step_phase_C_rocker_forward:(c[52x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
-static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -8579,7 +9617,7 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+11;
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f31(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f33(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=52;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -8602,7 +9640,7 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f32(arg, res, iw, w, mem);
+  return casadi_f34(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_checkout(void) {
@@ -8659,29 +9697,29 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_C_rocker_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s40;
-    case 1: return casadi_s9;
-    case 2: return casadi_s10;
-    case 3: return casadi_s27;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s43;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s30;
+    case 4: return casadi_s15;
+    case 5: return casadi_s15;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s28;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s11;
-    case 5: return casadi_s12;
-    case 6: return casadi_s29;
-    case 7: return casadi_s27;
-    case 8: return casadi_s30;
-    case 9: return casadi_s11;
-    case 10: return casadi_s12;
+    case 0: return casadi_s14;
+    case 1: return casadi_s31;
+    case 2: return casadi_s15;
+    case 3: return casadi_s15;
+    case 4: return casadi_s14;
+    case 5: return casadi_s15;
+    case 6: return casadi_s32;
+    case 7: return casadi_s30;
+    case 8: return casadi_s33;
+    case 9: return casadi_s14;
+    case 10: return casadi_s15;
     default: return 0;
   }
 }
@@ -8703,7 +9741,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_work_bytes(casadi_i
 }
 
 /* map128_step_phase_C_rocker_forward:(c[52x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
-static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -8712,7 +9750,7 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+11;
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f31(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f33(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=52;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -8735,7 +9773,7 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f33(arg, res, iw, w, mem);
+  return casadi_f35(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_checkout(void) {
@@ -8792,29 +9830,29 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_C_rocker_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s41;
-    case 1: return casadi_s14;
-    case 2: return casadi_s15;
-    case 3: return casadi_s32;
-    case 4: return casadi_s17;
-    case 5: return casadi_s17;
+    case 0: return casadi_s44;
+    case 1: return casadi_s17;
+    case 2: return casadi_s18;
+    case 3: return casadi_s35;
+    case 4: return casadi_s20;
+    case 5: return casadi_s20;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s33;
-    case 2: return casadi_s17;
-    case 3: return casadi_s17;
-    case 4: return casadi_s16;
-    case 5: return casadi_s17;
-    case 6: return casadi_s34;
-    case 7: return casadi_s32;
-    case 8: return casadi_s35;
-    case 9: return casadi_s16;
-    case 10: return casadi_s17;
+    case 0: return casadi_s19;
+    case 1: return casadi_s36;
+    case 2: return casadi_s20;
+    case 3: return casadi_s20;
+    case 4: return casadi_s19;
+    case 5: return casadi_s20;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s19;
+    case 10: return casadi_s20;
     default: return 0;
   }
 }
@@ -8836,7 +9874,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_work_bytes(casadi_in
 }
 
 /* step_phase_C_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[52]) */
-static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -9102,7 +10140,7 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f34(arg, res, iw, w, mem);
+  return casadi_f36(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts_checkout(void) {
@@ -9155,7 +10193,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_consts_sparsi
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s39;
+    case 0: return casadi_s42;
     default: return 0;
   }
 }
@@ -9177,7 +10215,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts_work_bytes(casadi_in
 }
 
 /* step_phase_B_rocker_forward:(c[34],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
-static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -9634,7 +10672,7 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f35(arg, res, iw, w, mem);
+  return casadi_f37(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_checkout(void) {
@@ -9691,7 +10729,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_B_rocker_forward_name_out(casadi_int
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s42;
+    case 0: return casadi_s45;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -9704,7 +10742,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_sparsity_in(c
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s25;
+    case 1: return casadi_s28;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -9735,7 +10773,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_work_bytes(casadi_int *sz_a
 }
 
 /* map4096_step_phase_B_rocker_forward:(c[34x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
-static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -9744,7 +10782,7 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+11;
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f37(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=34;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -9767,7 +10805,7 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f36(arg, res, iw, w, mem);
+  return casadi_f38(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_checkout(void) {
@@ -9824,29 +10862,29 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_B_rocker_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s43;
-    case 1: return casadi_s9;
-    case 2: return casadi_s10;
-    case 3: return casadi_s27;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s46;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s30;
+    case 4: return casadi_s15;
+    case 5: return casadi_s15;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s28;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s11;
-    case 5: return casadi_s12;
-    case 6: return casadi_s29;
-    case 7: return casadi_s27;
-    case 8: return casadi_s30;
-    case 9: return casadi_s11;
-    case 10: return casadi_s12;
+    case 0: return casadi_s14;
+    case 1: return casadi_s31;
+    case 2: return casadi_s15;
+    case 3: return casadi_s15;
+    case 4: return casadi_s14;
+    case 5: return casadi_s15;
+    case 6: return casadi_s32;
+    case 7: return casadi_s30;
+    case 8: return casadi_s33;
+    case 9: return casadi_s14;
+    case 10: return casadi_s15;
     default: return 0;
   }
 }
@@ -9868,7 +10906,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_work_bytes(casadi_i
 }
 
 /* map128_step_phase_B_rocker_forward:(c[34x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
-static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -9877,7 +10915,7 @@ static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+11;
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f37(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=34;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -9900,7 +10938,7 @@ static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f37(arg, res, iw, w, mem);
+  return casadi_f39(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_checkout(void) {
@@ -9957,29 +10995,29 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_B_rocker_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s44;
-    case 1: return casadi_s14;
-    case 2: return casadi_s15;
-    case 3: return casadi_s32;
-    case 4: return casadi_s17;
-    case 5: return casadi_s17;
+    case 0: return casadi_s47;
+    case 1: return casadi_s17;
+    case 2: return casadi_s18;
+    case 3: return casadi_s35;
+    case 4: return casadi_s20;
+    case 5: return casadi_s20;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s33;
-    case 2: return casadi_s17;
-    case 3: return casadi_s17;
-    case 4: return casadi_s16;
-    case 5: return casadi_s17;
-    case 6: return casadi_s34;
-    case 7: return casadi_s32;
-    case 8: return casadi_s35;
-    case 9: return casadi_s16;
-    case 10: return casadi_s17;
+    case 0: return casadi_s19;
+    case 1: return casadi_s36;
+    case 2: return casadi_s20;
+    case 3: return casadi_s20;
+    case 4: return casadi_s19;
+    case 5: return casadi_s20;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s19;
+    case 10: return casadi_s20;
     default: return 0;
   }
 }
@@ -10001,7 +11039,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_work_bytes(casadi_in
 }
 
 /* step_phase_B_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[34]) */
-static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[0]? arg[0][1] : 0;
@@ -10176,7 +11214,7 @@ static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f38(arg, res, iw, w, mem);
+  return casadi_f40(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts_checkout(void) {
@@ -10229,7 +11267,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_consts_sparsi
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s42;
+    case 0: return casadi_s45;
     default: return 0;
   }
 }
@@ -10251,7 +11289,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts_work_bytes(casadi_in
 }
 
 /* step_phase_A_rocker_forward:(c[15],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
-static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -10721,7 +11759,7 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f39(arg, res, iw, w, mem);
+  return casadi_f41(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_checkout(void) {
@@ -10778,7 +11816,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_A_rocker_forward_name_out(casadi_int
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s21;
+    case 0: return casadi_s24;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -10791,7 +11829,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_sparsity_in(c
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s25;
+    case 1: return casadi_s28;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -10822,7 +11860,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_work_bytes(casadi_int *sz_a
 }
 
 /* map4096_step_phase_A_rocker_forward:(c[15x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
-static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -10831,7 +11869,7 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+11;
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -10854,7 +11892,7 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f40(arg, res, iw, w, mem);
+  return casadi_f42(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_checkout(void) {
@@ -10911,29 +11949,29 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_A_rocker_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s9;
-    case 2: return casadi_s10;
-    case 3: return casadi_s27;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s25;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s30;
+    case 4: return casadi_s15;
+    case 5: return casadi_s15;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s28;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s11;
-    case 5: return casadi_s12;
-    case 6: return casadi_s29;
-    case 7: return casadi_s27;
-    case 8: return casadi_s30;
-    case 9: return casadi_s11;
-    case 10: return casadi_s12;
+    case 0: return casadi_s14;
+    case 1: return casadi_s31;
+    case 2: return casadi_s15;
+    case 3: return casadi_s15;
+    case 4: return casadi_s14;
+    case 5: return casadi_s15;
+    case 6: return casadi_s32;
+    case 7: return casadi_s30;
+    case 8: return casadi_s33;
+    case 9: return casadi_s14;
+    case 10: return casadi_s15;
     default: return 0;
   }
 }
@@ -10955,7 +11993,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_work_bytes(casadi_i
 }
 
 /* map128_step_phase_A_rocker_forward:(c[15x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
-static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -10964,7 +12002,7 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+11;
   for (i=0; i<11; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -10987,7 +12025,7 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f41(arg, res, iw, w, mem);
+  return casadi_f43(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_checkout(void) {
@@ -11044,29 +12082,29 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_A_rocker_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s23;
-    case 1: return casadi_s14;
-    case 2: return casadi_s15;
-    case 3: return casadi_s32;
-    case 4: return casadi_s17;
-    case 5: return casadi_s17;
+    case 0: return casadi_s26;
+    case 1: return casadi_s17;
+    case 2: return casadi_s18;
+    case 3: return casadi_s35;
+    case 4: return casadi_s20;
+    case 5: return casadi_s20;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s33;
-    case 2: return casadi_s17;
-    case 3: return casadi_s17;
-    case 4: return casadi_s16;
-    case 5: return casadi_s17;
-    case 6: return casadi_s34;
-    case 7: return casadi_s32;
-    case 8: return casadi_s35;
-    case 9: return casadi_s16;
-    case 10: return casadi_s17;
+    case 0: return casadi_s19;
+    case 1: return casadi_s36;
+    case 2: return casadi_s20;
+    case 3: return casadi_s20;
+    case 4: return casadi_s19;
+    case 5: return casadi_s20;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s19;
+    case 10: return casadi_s20;
     default: return 0;
   }
 }
@@ -11088,7 +12126,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_work_bytes(casadi_in
 }
 
 /* step_phase_A_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[15]) */
-static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=arg[0]? arg[0][0] : 0;
@@ -11202,7 +12240,7 @@ static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f42(arg, res, iw, w, mem);
+  return casadi_f44(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts_checkout(void) {
@@ -11255,7 +12293,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_consts_sparsi
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s21;
+    case 0: return casadi_s24;
     default: return 0;
   }
 }

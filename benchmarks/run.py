@@ -234,7 +234,7 @@ def bench_batch(n: int, repeat: int, n_fsolve: int) -> dict:
         best, med = rows / t["best"] / 1e6, rows / t["median"] / 1e6
         print(f"  {name:<44} {best:9.3f} M rows/s (median {med:.3f})")
 
-    saved = os.environ.get("RBTOOLS_THREADS")
+    saved = os.environ.get("RBTOOLS_NUM_THREADS")
     for be in ("c", "serialized"):
         try:
             set_backend(be)
@@ -242,7 +242,7 @@ def bench_batch(n: int, repeat: int, n_fsolve: int) -> dict:
             print(f"  backend {be} unavailable: {exc}")
             continue
         for th in (str(os.cpu_count() or 1), "1"):
-            os.environ["RBTOOLS_THREADS"] = th
+            os.environ["RBTOOLS_NUM_THREADS"] = th
             record(
                 f"rbtools.reactions_batch [{be}, {th} thr]",
                 lambda: rb.reactions_batch(ROVER, H, A),
@@ -250,7 +250,7 @@ def bench_batch(n: int, repeat: int, n_fsolve: int) -> dict:
                 check=(None, rb.reactions_batch(ROVER, H, A).vertical),
                 note="pose + spring + reactions + masks, one kernel",
             )
-        os.environ["RBTOOLS_THREADS"] = str(os.cpu_count() or 1)
+        os.environ["RBTOOLS_NUM_THREADS"] = str(os.cpu_count() or 1)
         record(
             f"solve_pose_batch+static_reac. [{be}]",
             lambda: ours(ROVER, H, A),
@@ -259,9 +259,9 @@ def bench_batch(n: int, repeat: int, n_fsolve: int) -> dict:
             note="two calls (pose twice), errors checked",
         )
     if saved is None:
-        os.environ.pop("RBTOOLS_THREADS", None)
+        os.environ.pop("RBTOOLS_NUM_THREADS", None)
     else:
-        os.environ["RBTOOLS_THREADS"] = saved
+        os.environ["RBTOOLS_NUM_THREADS"] = saved
     set_backend(None)
     record("numpy hand-vectorised", lambda: numpy_closed_forms(ROVER, H, A), n,
            check=numpy_closed_forms(ROVER, H, A), note="1 thread (numpy ufuncs)")  # fmt: skip

@@ -761,13 +761,21 @@ def scalar(name: str) -> Scalar:
 
 
 # -- batch evaluation -------------------------------------------------------------------------
-def threads() -> int:
-    """Worker threads for batch evaluation: ``$RBTOOLS_THREADS``, else the CPU count."""
-    env = os.environ.get("RBTOOLS_THREADS")
+def threads(requested: int | None = None) -> int:
+    """Worker threads for batch evaluation: ``requested`` (a batch function's
+    ``threads=``), else ``$RBTOOLS_NUM_THREADS``, else the CPU count."""
+    if requested is not None:
+        if isinstance(requested, bool) or not isinstance(requested, int) or requested < 1:
+            raise ValueError(f"threads must be a whole number >= 1, got {requested!r}")
+        return requested
+    env = os.environ.get("RBTOOLS_NUM_THREADS")
     if env:
-        n = int(env)
+        try:
+            n = int(env)
+        except ValueError:
+            n = 0
         if n < 1:
-            raise ValueError(f"RBTOOLS_THREADS must be >= 1, got {env!r}")
+            raise ValueError(f"RBTOOLS_NUM_THREADS must be a whole number >= 1, got {env!r}")
         return n
     return os.cpu_count() or 1
 
@@ -847,7 +855,11 @@ def _check_names(name: str, given) -> None:
 
 
 def evaluate_rows(
-    name: str, shared: dict[str, np.ndarray], rows: dict[str, np.ndarray], n_rows: int
+    name: str,
+    shared: dict[str, np.ndarray],
+    rows: dict[str, np.ndarray],
+    n_rows: int,
+    n_threads: int | None = None,
 ) -> dict[str, np.ndarray]:
     """Evaluate the row kernel ``name`` on ``n_rows`` rows, without copies.
 
@@ -858,6 +870,8 @@ def evaluate_rows(
         ``c``: a hoisted kernel's ``<name>_consts`` is evaluated here)
     rows : {input name: C-contiguous float64 array of shape (n_rows, size)}
     n_rows : int
+    n_threads : int, optional
+        Worker threads (:func:`threads`): default ``$RBTOOLS_NUM_THREADS`` or the CPU count.
 
     Returns
     -------
@@ -917,7 +931,7 @@ def evaluate_rows(
 
     big = chunks[0]
     n_big = n_rows // big
-    n_workers = min(threads(), n_big)
+    n_workers = min(threads(n_threads), n_big)
     if n_workers > 1:
         # dynamic schedule: each worker takes the next big chunk (next() on a shared
         # iterator is atomic under the GIL), so a core busy with another process does

@@ -86,6 +86,9 @@ class ReactionsBatch:
         row is unreachable.
     spring_moment : (N,) array
         Spring moment in hinge E (N*m, Eq. 14).
+    theta : (N, 4) array
+        theta1 .. theta4 of each row's pose (rad), from the same kernel evaluation as the
+        reactions (one pass for pose and loads; NaN where unreachable).
     psi : (N,) array
         Rocker-bogie angle (rad).
     reachable : (N,) bool array
@@ -100,6 +103,7 @@ class ReactionsBatch:
 
     vertical: np.ndarray
     spring_moment: np.ndarray
+    theta: np.ndarray
     psi: np.ndarray
     reachable: np.ndarray
     lifted_off: np.ndarray
@@ -162,6 +166,7 @@ def solve_pose_batch(
     h,
     alpha=None,
     on_unreachable: Literal["raise", "mask"] = "raise",
+    threads: int | None = None,
 ) -> PoseBatch:
     """Loop closure (Eqs. 4-7, upper branch) for N rows of contacts.
 
@@ -175,6 +180,8 @@ def solve_pose_batch(
     on_unreachable : "raise" (default) or "mask"
         "raise": ``ValueError`` for the first unreachable row, naming it and the wheels
         (the message of :func:`rbtools.solve_pose`); "mask": ``valid`` False there.
+    threads : int, optional
+        Worker threads; default ``$RBTOOLS_NUM_THREADS`` or the CPU count.
 
     Returns
     -------
@@ -190,7 +197,8 @@ def solve_pose_batch(
         raise ValueError(f"on_unreachable must be 'raise' or 'mask', got {on_unreachable!r}")
     H, A = _contacts(h, alpha)
     n = H.shape[0]
-    out = evaluate_rows("pose_rows", {"geom": _shared_geom(rover)}, {"h": H, "alpha": A}, n)
+    shared = {"geom": _shared_geom(rover)}
+    out = evaluate_rows("pose_rows", shared, {"h": H, "alpha": A}, n, threads)
     status = out["status"]
     valid = status == 0
     if not valid.all():
@@ -208,6 +216,7 @@ def reactions_batch(
     alpha=None,
     mass_model: MassModel = asm.MASS_MODEL,
     line: Line = asm.LINE,
+    threads: int | None = None,
 ) -> ReactionsBatch:
     """Vertical wheel reactions for N rows of contacts, with per-row masks.
 
@@ -223,6 +232,8 @@ def reactions_batch(
         Contact heights (m) and tangent angles (rad, default 0) of wheels A, B, C.
     mass_model : "wheels" (default) or "body"
     line : "contact" (default) or "centre"
+    threads : int, optional
+        Worker threads; default ``$RBTOOLS_NUM_THREADS`` or the CPU count.
 
     Raises
     ------
@@ -240,7 +251,7 @@ def reactions_batch(
             [rover.spring_preload, rover.spring_k, 1.0 if rover.spring_one_sided else 0.0]
         ),
     }
-    out = evaluate_rows(f"reactions_rows_{line}", shared, {"h": H, "alpha": A}, n)
+    out = evaluate_rows(f"reactions_rows_{line}", shared, {"h": H, "alpha": A}, n, threads)
     status = out["status"]
     if status.any():
         bits = status.astype(np.int64)
@@ -258,6 +269,7 @@ def reactions_batch(
     return ReactionsBatch(
         vertical=out["Z"],
         spring_moment=out["M_k"],
+        theta=out["theta"],
         psi=out["psi"],
         reachable=reachable,
         lifted_off=lifted,
@@ -278,6 +290,7 @@ def static_reactions_batch(
     alpha=None,
     mass_model: MassModel = asm.MASS_MODEL,
     line: Line = asm.LINE,
+    threads: int | None = None,
 ) -> np.ndarray:
     """Vertical wheel reactions (N) of N rows of contacts, shape (N, 3): columns
     R_AZ, R_BZ, R_CZ, each row equal to ``static_reactions(rover, solve_pose(rover,
@@ -291,7 +304,7 @@ def static_reactions_batch(
         for the first row where a wheel lifts off (the scalar API's message, prefixed by
         the row).  :func:`reactions_batch` returns masks instead.
     """
-    res = reactions_batch(rover, h, alpha, mass_model, line)
+    res = reactions_batch(rover, h, alpha, mass_model, line, threads)
     if not res.valid.all():
         H, A = _contacts(h, alpha)
         i = int(np.flatnonzero(~res.valid)[0])

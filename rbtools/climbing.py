@@ -241,6 +241,7 @@ def against_step_batch(
     direction: Direction | str = asm.DIRECTION,
     preload=None,
     on_invalid: Literal["raise", "mask"] = "raise",
+    threads: int | None = None,
 ) -> StepBatch:
     """:func:`against_step` over N rows of drives, frictions, step heights and spring
     preloads (each a single value or one per row), from the step-phase engine
@@ -262,6 +263,8 @@ def against_step_batch(
         For a row whose phase does not exist (unreachable, step too high, singular):
         raise its ``ValueError`` (prefixed by ``row <i>:`` in a batch), or set ``valid``
         False.
+    threads : int, optional
+        Worker threads; default ``$RBTOOLS_NUM_THREADS`` or the CPU count.
 
     Raises
     ------
@@ -290,7 +293,7 @@ def against_step_batch(
     cA = 0.0 if tr is None else tr.cohesion * tr.contact_area
     Hs = rover.r if step_height is None else step_height
     M0 = rover.spring_preload if preload is None else preload
-    ph = step_phase(rover, wheel, Hs, d, mass_model, M0)
+    ph = step_phase(rover, wheel, Hs, d, mass_model, M0, threads=threads)
     sizes = {len(ph), fr.size} | ({F.shape[0]} if F.ndim == 2 else set())
     n = max(sizes)
     if sizes - {1, n}:

@@ -650,6 +650,7 @@ def min_preload_batch(
     direction: Direction | str = asm.DIRECTION,
     signed: bool = False,
     on_invalid: Literal["raise", "mask"] = "raise",
+    threads: int | None = None,
 ) -> PreloadBatch:
     """:func:`min_preload` over N rows of friction coefficients, face frictions and step
     heights (each one value or one per row), for every drive rule.
@@ -673,6 +674,8 @@ def min_preload_batch(
     on_invalid : "raise" (default) or "mask"
         For a row with no minimum preload: raise its ``ValueError`` (prefixed by
         ``row <i>:`` in a batch), or set ``valid`` False (see :meth:`PreloadBatch.error`).
+    threads : int, optional
+        Worker threads; default ``$RBTOOLS_NUM_THREADS`` or the CPU count.
 
     Raises
     ------
@@ -708,7 +711,7 @@ def min_preload_batch(
             )
     cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
     wheel = d.order[0]
-    ph = step_phase(rover, wheel, step_height, d, mass_model, 0.0, weight)
+    ph = step_phase(rover, wheel, step_height, d, mass_model, 0.0, weight, threads)
     sizes = {fg.size, ff.size, len(ph)}
     n = max(sizes)
     if sizes - {1, n}:
@@ -721,7 +724,7 @@ def min_preload_batch(
         ph.raise_invalid()
     if len(ph) != n:
         ph = step_phase(rover, wheel, np.full(n, ph.step_height[0]), d, mass_model,
-                        0.0, weight)  # fmt: skip
+                        0.0, weight, threads)  # fmt: skip
     wl = ph.loads
     fc, fs = _flat_loads_map(rover, wl)
     R = _Rows(ph, fg, ff, cA, fc, fs)

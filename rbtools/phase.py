@@ -313,7 +313,7 @@ class Phase:
         return s * fx, fz
 
 
-def _phase(rover, wheel, H, M0, direction: Direction, mass_model, weight) -> Phase:
+def _phase(rover, wheel, H, M0, direction: Direction, mass_model, weight, threads=None) -> Phase:
     j = check_wheel(wheel)
     wl = loads(rover, mass_model, weight)
     n = max(H.size, M0.size)
@@ -325,7 +325,7 @@ def _phase(rover, wheel, H, M0, direction: Direction, mass_model, weight) -> Pha
         "spring": np.array([rover.spring_k, 1.0 if rover.spring_one_sided else 0.0]),
     }
     rows = {"H": H.reshape(n, 1), "M_k0": M0.reshape(n, 1)}
-    out = evaluate_rows(f"step_phase_{wheel}_{direction.value}", shared, rows, n)
+    out = evaluate_rows(f"step_phase_{wheel}_{direction.value}", shared, rows, n, threads)
     status = out["status"].astype(np.int64)
     J = out["J"].reshape(n, 4, 4).transpose(0, 2, 1)  # stored column-major
     M_eq = out["M_eq"].reshape(n, 6, 4).transpose(0, 2, 1)
@@ -372,6 +372,7 @@ def step_phase(
     mass_model: asm.MassModel = asm.MASS_MODEL,
     preload=None,
     weight: float | None = None,
+    threads: int | None = None,
 ) -> Phase:
     """``wheel`` pressed against a step, for one or N rows.
 
@@ -387,6 +388,8 @@ def step_phase(
         Spring preload ``M_k0`` (N*m) instead of ``rover.spring_preload`` (Eq. 14).
     weight : float, optional
         Half-rover weight (N) instead of ``rover.weight``, the mass distribution kept.
+    threads : int, optional
+        Worker threads for N rows; default ``$RBTOOLS_NUM_THREADS`` or the CPU count.
 
     Returns
     -------
@@ -410,4 +413,4 @@ def step_phase(
         )
     if H.size == 1 and M0.size == 1:
         return _phase_row(rover, wheel, float(H[0]), float(M0[0]), d, mass_model, weight)
-    return _phase(rover, wheel, H, M0, d, mass_model, weight)
+    return _phase(rover, wheel, H, M0, d, mass_model, weight, threads)

@@ -91,7 +91,7 @@ def test_batch_agrees_with_scalar(backend, rover, mass_model, line):
 
 @pytest.mark.parametrize("n", [1, 2, 127, 128, 129, CHUNK - 1, CHUNK, 3 * CHUNK + 131])
 def test_chunking_and_threads(backend, monkeypatch, n):
-    monkeypatch.setenv("RBTOOLS_THREADS", "2")
+    monkeypatch.setenv("RBTOOLS_NUM_THREADS", "2")
     rover = ROVERS[1]
     H, A = _contacts(n, seed=n)
     P, Z = _scalar_rows(rover, H, A)
@@ -476,3 +476,38 @@ def test_min_preload_batch_zero_preload_fallback_rows_of_the_benchmark_grid():
                 rb.min_preload(rover, float(f[i]), step_height=float(H[i]), mass_model="body",
                                signed=True)  # fmt: skip
     assert (pb.rule_used == "best").any()
+
+
+def test_reactions_batch_returns_the_pose_of_the_same_pass():
+    """One pass for pose and loads (issue 12): reactions_batch's angles are those of
+    solve_pose_batch, row by row."""
+    rover = ROVERS[1]
+    H, A = _contacts(500, seed=12)
+    rr = rb.reactions_batch(rover, H, A)
+    pb = rb.solve_pose_batch(rover, H, A)
+    got = rr.theta
+    np.testing.assert_allclose(got, np.column_stack([pb.theta1, pb.theta2, pb.theta3, pb.theta4]),
+                               rtol=0, atol=1e-13)  # fmt: skip
+    np.testing.assert_allclose(rr.psi, pb.psi, rtol=0, atol=1e-13)
+
+
+@pytest.mark.parametrize("n_threads", [1, 2, 3])
+def test_thread_count_does_not_change_the_answer(monkeypatch, n_threads):
+    """threads= and $RBTOOLS_NUM_THREADS pin the workers; the numbers do not depend on
+    them."""
+    from rbtools._generated import threads
+
+    rover = ROVERS[0]
+    H, A = _contacts(3 * CHUNK + 7, seed=5)
+    ref = rb.reactions_batch(rover, H, A, threads=1).vertical
+    assert np.array_equal(rb.reactions_batch(rover, H, A, threads=n_threads).vertical, ref)
+    monkeypatch.setenv("RBTOOLS_NUM_THREADS", str(n_threads))
+    assert threads() == n_threads
+    assert np.array_equal(rb.static_reactions_batch(rover, H, A), ref)
+    assert np.array_equal(rb.solve_pose_batch(rover, H, A, threads=n_threads).psi,
+                          rb.solve_pose_batch(rover, H, A, threads=1).psi)  # fmt: skip
+    monkeypatch.setenv("RBTOOLS_NUM_THREADS", "zero")
+    with pytest.raises(ValueError, match="RBTOOLS_NUM_THREADS"):
+        threads()
+    with pytest.raises(ValueError, match="threads must be a whole number"):
+        rb.reactions_batch(rover, H, A, threads=0)

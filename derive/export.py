@@ -149,6 +149,17 @@ def build_equilibrium():
 
 
 @functools.cache
+def build_h_max():
+    return _function(
+        "h_max",
+        {"geom": K.GEOMETRY},
+        {"h_max": [ST.h_max()]},
+        "Geometric limit of the step height (m), Eq. 20: sqrt(p^2 - r^2), p the bogie "
+        "span (NaN where r >= p).",
+    )
+
+
+@functools.cache
 def build_spring():
     return _function(
         "spring_moment",
@@ -381,12 +392,15 @@ def build_step_phase(wheel: str, direction: str):
     Mm = ca.reshape(Mv, 4, 6)
     Mm = ca.horzcat(Mm[:, :3], sgn * Mm[:, 3:])
     ok_top = ca.SX(1.0)
+    gaps = []
     for w in top:
         i = "ABC".index(w)
         gap = ST.past_edge(sp.Symbol("xp"), sp.Symbol("xt"), sp.Symbol("a"), ST.sign)
         g = to_casadi(gap, {**syms, sp.Symbol("xp"): pts[2 * j], sp.Symbol("xt"): pts[2 * i],
                             sp.Symbol("a"): a_face})  # fmt: skip
+        gaps.append(g)
         ok_top = ok_top * ca.if_else(g >= 0, 1.0, 0.0)
+    gaps += [ca.SX(1.0)] * (2 - len(gaps))  # no wheel on top: a gap of 1 m, never binding
     bits = STATUS_BITS
     status = (
         bits["ab_unreachable"] * _flag(ca.fabs(s[0]) <= 1.0)
@@ -399,7 +413,8 @@ def build_step_phase(wheel: str, direction: str):
     names_in = ["geom", "loads", "spring", "H", "M_k0"]
     outs = {
         "q0": c, "J": ca.vec(J), "M_k": Mk, "face_angle": a_face, "theta": theta, "psi": psi,
-        "points": pts, "theta_lower": lower, "M_eq": ca.vec(Mm), "b_eq": bv, "status": status,
+        "points": pts, "theta_lower": lower, "M_eq": ca.vec(Mm), "b_eq": bv, "s": s,
+        "edge_gap": ca.vertcat(*gaps), "status": status,
     }  # fmt: skip
     outs = {k: ca.densify(v) for k, v in outs.items()}  # structural zeros kept as entries
     f = ca.Function(name, [geom, loads, spring, H, M_k0], list(outs.values()), names_in,
@@ -411,7 +426,10 @@ def build_step_phase(wheel: str, direction: str):
         "(`spring_moment`, spring = (k N*m/rad, one_sided 0/1), preload M_k0 N*m) in this "
         "pose; face_angle (rad); theta, psi, points, theta_lower as `pose`; M_eq (4x6, "
         "column-major) and b_eq: the general equilibrium M x = b in this pose with "
-        "tangential forces in the travel frame; status = sum of STATUS_BITS.",
+        "tangential forces in the travel frame; s = (s4, s5) of `pose` (|s| <= 1 "
+        "reachable); edge_gap (m, >= 0 where it holds): how far each wheel on top (in the "
+        "order of the step's on_top, padded with 1 m) stands past the edge "
+        "(derive/step.py past_edge); status = sum of STATUS_BITS.",
         "inputs": {n: int(f.nnz_in(i)) for i, n in enumerate(names_in)},
         "outputs": {n: int(f.nnz_out(i)) for i, n in enumerate(outs)},
         "row_inputs": ["H", "M_k0"],
@@ -474,6 +492,7 @@ BUILDERS = {
     "pressed_C": lambda: build_pressed(2),
     "equilibrium": build_equilibrium,
     "spring_moment": build_spring,
+    "h_max": build_h_max,
     "full_pose": build_full_pose,
     "full_statics": build_full_statics,
 }

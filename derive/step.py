@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.kinematics import r
+from derive.kinematics import L1, L2, gamma, r
 
 H = sp.Symbol("H", positive=True)  # step height
 sign = sp.Symbol("sign", real=True)  # +1 bogie forward, -1 rocker forward
@@ -48,3 +48,10 @@ def past_edge(x_pressed, x_top, a_face, direction_sign):
     its contact point is on the upper level (Eq. 20's limit when it is not)."""
     x_face = x_pressed - direction_sign * r * sp.Abs(sp.sin(a_face))
     return direction_sign * (x_face - x_top)
+
+
+def h_max():
+    """The geometric limit of the step height (Eq. 20): wheel A on top while B touches
+    the face, the bogie span ``p`` its hypotenuse, ``sqrt(p^2 - r^2)``."""
+    p2 = L1**2 + L2**2 - 2 * L1 * L2 * sp.cos(gamma)  # bogie span squared
+    return sp.sqrt(p2 - r**2)  # Eq. 20: p cos(asin(r/p))

@@ -58,6 +58,7 @@
 #define casadi_f42 CASADI_PREFIX(f42)
 #define casadi_f43 CASADI_PREFIX(f43)
 #define casadi_f44 CASADI_PREFIX(f44)
+#define casadi_f45 CASADI_PREFIX(f45)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
@@ -190,14 +191,14 @@ static const casadi_int casadi_s23[3] = {11, 128, 1};
 static const casadi_int casadi_s24[3] = {15, 1, 1};
 static const casadi_int casadi_s25[3] = {15, 4096, 1};
 static const casadi_int casadi_s26[3] = {15, 128, 1};
-static const casadi_int casadi_s27[3] = {45, 1, 1};
+static const casadi_int casadi_s27[3] = {46, 1, 1};
 static const casadi_int casadi_s28[3] = {16, 1, 1};
-static const casadi_int casadi_s29[3] = {45, 4096, 1};
+static const casadi_int casadi_s29[3] = {46, 4096, 1};
 static const casadi_int casadi_s30[3] = {2, 4096, 1};
 static const casadi_int casadi_s31[3] = {16, 4096, 1};
 static const casadi_int casadi_s32[3] = {10, 4096, 1};
 static const casadi_int casadi_s33[3] = {24, 4096, 1};
-static const casadi_int casadi_s34[3] = {45, 128, 1};
+static const casadi_int casadi_s34[3] = {46, 128, 1};
 static const casadi_int casadi_s35[3] = {2, 128, 1};
 static const casadi_int casadi_s36[3] = {16, 128, 1};
 static const casadi_int casadi_s37[3] = {10, 128, 1};
@@ -205,9 +206,9 @@ static const casadi_int casadi_s38[3] = {24, 128, 1};
 static const casadi_int casadi_s39[3] = {37, 1, 1};
 static const casadi_int casadi_s40[3] = {37, 4096, 1};
 static const casadi_int casadi_s41[3] = {37, 128, 1};
-static const casadi_int casadi_s42[3] = {52, 1, 1};
-static const casadi_int casadi_s43[3] = {52, 4096, 1};
-static const casadi_int casadi_s44[3] = {52, 128, 1};
+static const casadi_int casadi_s42[3] = {53, 1, 1};
+static const casadi_int casadi_s43[3] = {53, 4096, 1};
+static const casadi_int casadi_s44[3] = {53, 128, 1};
 static const casadi_int casadi_s45[3] = {34, 1, 1};
 static const casadi_int casadi_s46[3] = {34, 4096, 1};
 static const casadi_int casadi_s47[3] = {34, 128, 1};
@@ -2925,8 +2926,102 @@ CASADI_SYMBOL_EXPORT int spring_moment_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* full_pose:(geom[7],h[6],alpha[6],y[4])->(theta[4],s[4],pitch,roll,centres[18],contacts[18],E[6],D[6]) */
+/* h_max:(geom[7])->(h_max) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3;
+  a0=arg[0]? arg[0][0] : 0;
+  a1=casadi_sq(a0);
+  a2=arg[0]? arg[0][1] : 0;
+  a3=casadi_sq(a2);
+  a1=(a1+a3);
+  a3=arg[0]? arg[0][4] : 0;
+  a3=casadi_sq(a3);
+  a1=(a1-a3);
+  a3=-2.;
+  a3=(a3*a0);
+  a3=(a3*a2);
+  a2=arg[0]? arg[0][5] : 0;
+  a2=cos(a2);
+  a3=(a3*a2);
+  a1=(a1+a3);
+  a1=sqrt(a1);
+  if (res[0]!=0) res[0][0]=a1;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int h_max(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f7(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int h_max_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void h_max_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void h_max_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void h_max_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int h_max_n_in(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_int h_max_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real h_max_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* h_max_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* h_max_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "h_max";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* h_max_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* h_max_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int h_max_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int h_max_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* full_pose:(geom[7],h[6],alpha[6],y[4])->(theta[4],s[4],pitch,roll,centres[18],contacts[18],E[6],D[6]) */
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -3228,7 +3323,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int full_pose(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int full_pose_checkout(void) {
@@ -3319,7 +3414,7 @@ CASADI_SYMBOL_EXPORT int full_pose_work_bytes(casadi_int *sz_arg, casadi_int* sz
 }
 
 /* full_statics:(geom[7],theta[4],h[6],alpha[6],y[4],cg[3],u[3],e1[3],e2[3],loads[2],M_k[2])->(A[49],b[7]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -3863,7 +3958,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int full_statics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int full_statics_checkout(void) {
@@ -3956,7 +4051,7 @@ CASADI_SYMBOL_EXPORT int full_statics_work_bytes(casadi_int *sz_arg, casadi_int*
 }
 
 /* pose_rows:(c[5],geom[7],h[3],alpha[3])->(theta[4],psi,status) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=arg[0]? arg[0][1] : 0;
   a1=arg[2]? arg[2][0] : 0;
@@ -4038,7 +4133,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_checkout(void) {
@@ -4119,7 +4214,7 @@ CASADI_SYMBOL_EXPORT int pose_rows_work_bytes(casadi_int *sz_arg, casadi_int* sz
 }
 
 /* map4096_pose_rows:(c[5x4096],geom[7x4096],h[3x4096],alpha[3x4096])->(theta[4x4096],psi[1x4096],status[1x4096]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -4128,7 +4223,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=5;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -4141,7 +4236,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_pose_rows_checkout(void) {
@@ -4222,7 +4317,7 @@ CASADI_SYMBOL_EXPORT int map4096_pose_rows_work_bytes(casadi_int *sz_arg, casadi
 }
 
 /* map128_pose_rows:(c[5x128],geom[7x128],h[3x128],alpha[3x128])->(theta[4x128],psi[1x128],status[1x128]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -4231,7 +4326,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=5;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -4244,7 +4339,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_pose_rows_checkout(void) {
@@ -4325,7 +4420,7 @@ CASADI_SYMBOL_EXPORT int map128_pose_rows_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* pose_rows_consts:(geom[7])->(c[5]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[0]? arg[0][0] : 0;
   a1=arg[0]? arg[0][1] : 0;
@@ -4369,7 +4464,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_consts_checkout(void) {
@@ -4440,7 +4535,7 @@ CASADI_SYMBOL_EXPORT int pose_rows_consts_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* reactions_rows_centre:(c[11],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[0]? arg[0][1] : 0;
@@ -4617,7 +4712,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f13(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_checkout(void) {
@@ -4706,7 +4801,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_work_bytes(casadi_int *sz_arg, ca
 }
 
 /* map4096_reactions_rows_centre:(c[11x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -4715,7 +4810,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=11;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -4732,7 +4827,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f14(arg, res, iw, w, mem);
+  return casadi_f15(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_checkout(void) {
@@ -4821,7 +4916,7 @@ CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_work_bytes(casadi_int *sz
 }
 
 /* map128_reactions_rows_centre:(c[11x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -4830,7 +4925,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=11;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -4847,7 +4942,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f15(arg, res, iw, w, mem);
+  return casadi_f16(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_checkout(void) {
@@ -4936,7 +5031,7 @@ CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_work_bytes(casadi_int *sz_
 }
 
 /* reactions_rows_centre_consts:(geom[7],loads[3],spring[3])->(c[11]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[0]? arg[0][0] : 0;
   a01=arg[0]? arg[0][1] : 0;
@@ -5037,7 +5132,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f16(arg, res, iw, w, mem);
+  return casadi_f17(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_checkout(void) {
@@ -5112,7 +5207,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_work_bytes(casadi_int *sz_
 }
 
 /* reactions_rows_contact:(c[15],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5366,7 +5461,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f18(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_checkout(void) {
@@ -5455,7 +5550,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_work_bytes(casadi_int *sz_arg, c
 }
 
 /* map4096_reactions_rows_contact:(c[15x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5464,7 +5559,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -5481,7 +5576,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f18(arg, res, iw, w, mem);
+  return casadi_f19(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_checkout(void) {
@@ -5570,7 +5665,7 @@ CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_work_bytes(casadi_int *s
 }
 
 /* map128_reactions_rows_contact:(c[15x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5579,7 +5674,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -5596,7 +5691,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f19(arg, res, iw, w, mem);
+  return casadi_f20(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_checkout(void) {
@@ -5685,7 +5780,7 @@ CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_work_bytes(casadi_int *sz
 }
 
 /* reactions_rows_contact_consts:(geom[7],loads[3],spring[3])->(c[15]) */
-static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[0]? arg[0][0] : 0;
   a01=arg[0]? arg[0][1] : 0;
@@ -5797,7 +5892,7 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f20(arg, res, iw, w, mem);
+  return casadi_f21(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_checkout(void) {
@@ -5871,8 +5966,8 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_work_bytes(casadi_int *sz
   return 0;
 }
 
-/* step_phase_A_bogie_forward:(c[45],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
-static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_phase_A_bogie_forward:(c[46],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
+static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -6175,53 +6270,58 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a18=arg[0]? arg[0][36] : 0;
   if (res[8]!=0) res[8][23]=a18;
   if (res[9]!=0) res[9][0]=a39;
-  a39=arg[0]? arg[0][37] : 0;
-  if (res[9]!=0) res[9][1]=a39;
-  a39=arg[0]? arg[0][38] : 0;
-  a39=(a21-a39);
-  a18=arg[0]? arg[0][39] : 0;
-  a39=(a39-a18);
-  if (res[9]!=0) res[9][2]=a39;
-  a39=arg[0]? arg[0][42] : 0;
-  a18=arg[0]? arg[0][40] : 0;
-  a21=(a21+a18);
-  a18=arg[0]? arg[0][41] : 0;
-  a21=(a21+a18);
-  a39=(a39-a21);
-  if (res[9]!=0) res[9][3]=a39;
+  a18=arg[0]? arg[0][37] : 0;
+  if (res[9]!=0) res[9][1]=a18;
+  a18=arg[0]? arg[0][38] : 0;
+  a18=(a21-a18);
+  a03=arg[0]? arg[0][39] : 0;
+  a18=(a18-a03);
+  if (res[9]!=0) res[9][2]=a18;
+  a18=arg[0]? arg[0][42] : 0;
+  a03=arg[0]? arg[0][40] : 0;
+  a21=(a21+a03);
+  a03=arg[0]? arg[0][41] : 0;
+  a21=(a21+a03);
+  a18=(a18-a21);
+  if (res[9]!=0) res[9][3]=a18;
+  if (res[10]!=0) res[10][0]=a39;
   a39=arg[0]? arg[0][43] : 0;
-  a21=128.;
+  if (res[10]!=0) res[10][1]=a39;
+  if (res[11]!=0) res[11][0]=a04;
+  if (res[11]!=0) res[11][1]=a04;
+  a39=arg[0]? arg[0][44] : 0;
+  a18=128.;
   a11=casadi_fabs(a11);
-  a18=casadi_inf;
-  a11=(a11<a18);
+  a21=casadi_inf;
+  a11=(a11<a21);
   a31=casadi_fabs(a31);
-  a31=(a31<a18);
+  a31=(a31<a21);
   a40=casadi_fabs(a40);
-  a40=(a40<a18);
+  a40=(a40<a21);
   a05=casadi_fabs(a05);
-  a05=(a05<a18);
+  a05=(a05<a21);
   a26=casadi_fabs(a26);
-  a26=(a26<a18);
+  a26=(a26<a21);
   a20=casadi_fabs(a20);
-  a20=(a20<a18);
+  a20=(a20<a21);
   a15=casadi_fabs(a15);
-  a15=(a15<a18);
+  a15=(a15<a21);
   a38=casadi_fabs(a38);
-  a38=(a38<a18);
+  a38=(a38<a21);
   a37=casadi_fabs(a37);
-  a37=(a37<a18);
+  a37=(a37<a21);
   a34=casadi_fabs(a34);
-  a34=(a34<a18);
+  a34=(a34<a21);
   a07=casadi_fabs(a07);
-  a07=(a07<a18);
+  a07=(a07<a21);
   a12=casadi_fabs(a12);
-  a12=(a12<a18);
+  a12=(a12<a21);
   a36=casadi_fabs(a36);
-  a36=(a36<a18);
+  a36=(a36<a21);
   a30=casadi_fabs(a30);
-  a30=(a30<a18);
+  a30=(a30<a21);
   a06=casadi_fabs(a06);
-  a06=(a06<a18);
+  a06=(a06<a21);
   a06=(a06?a04:0);
   a30=(a30?a06:0);
   a36=(a36?a30:0);
@@ -6238,16 +6338,16 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a31=(a31?a40:0);
   a11=(a11?a31:0);
   a04=(a04-a11);
-  a21=(a21*a04);
-  a39=(a39+a21);
-  a21=arg[0]? arg[0][44] : 0;
-  a39=(a39+a21);
-  if (res[10]!=0) res[10][0]=a39;
+  a18=(a18*a04);
+  a39=(a39+a18);
+  a18=arg[0]? arg[0][45] : 0;
+  a39=(a39+a18);
+  if (res[12]!=0) res[12][0]=a39;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f21(arg, res, iw, w, mem);
+  return casadi_f22(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_checkout(void) {
@@ -6265,7 +6365,7 @@ CASADI_SYMBOL_EXPORT void step_phase_A_bogie_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int step_phase_A_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_phase_A_bogie_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int step_phase_A_bogie_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real step_phase_A_bogie_forward_default_in(casadi_int i) {
   switch (i) {
@@ -6297,7 +6397,9 @@ CASADI_SYMBOL_EXPORT const char* step_phase_A_bogie_forward_name_out(casadi_int 
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -6326,14 +6428,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_bogie_forward_sparsity_out(c
     case 7: return casadi_s4;
     case 8: return casadi_s6;
     case 9: return casadi_s2;
-    case 10: return casadi_s3;
+    case 10: return casadi_s4;
+    case 11: return casadi_s4;
+    case 12: return casadi_s3;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6;
-  if (sz_res) *sz_res = 11;
+  if (sz_res) *sz_res = 13;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
   return 0;
@@ -6341,24 +6445,24 @@ CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_work(casadi_int *sz_arg, cas
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 11*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 13*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* map4096_step_phase_A_bogie_forward:(c[45x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
-static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map4096_step_phase_A_bogie_forward:(c[46x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
+static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
   arg1 = arg+6;
   for (i=0; i<6; ++i) arg1[i]=arg[i];
-  res1 = res+11;
-  for (i=0; i<11; ++i) res1[i]=res[i];
+  res1 = res+13;
+  for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=45;
+    if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=46;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -6374,13 +6478,15 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
     if (res1[7]) res1[7]+=2;
     if (res1[8]) res1[8]+=24;
     if (res1[9]) res1[9]+=4;
-    if (res1[10]) res1[10]+=1;
+    if (res1[10]) res1[10]+=2;
+    if (res1[11]) res1[11]+=2;
+    if (res1[12]) res1[12]+=1;
   }
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f22(arg, res, iw, w, mem);
+  return casadi_f23(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_checkout(void) {
@@ -6398,7 +6504,7 @@ CASADI_SYMBOL_EXPORT void map4096_step_phase_A_bogie_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_A_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_A_bogie_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_A_bogie_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real map4096_step_phase_A_bogie_forward_default_in(casadi_int i) {
   switch (i) {
@@ -6430,7 +6536,9 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_A_bogie_forward_name_out(cas
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -6459,14 +6567,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_bogie_forward_sparsi
     case 7: return casadi_s30;
     case 8: return casadi_s33;
     case 9: return casadi_s14;
-    case 10: return casadi_s15;
+    case 10: return casadi_s30;
+    case 11: return casadi_s30;
+    case 12: return casadi_s15;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12;
-  if (sz_res) *sz_res = 22;
+  if (sz_res) *sz_res = 26;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 43;
   return 0;
@@ -6474,24 +6584,24 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_work(casadi_int *sz_
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 26*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 43*sizeof(casadi_real);
   return 0;
 }
 
-/* map128_step_phase_A_bogie_forward:(c[45x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
-static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map128_step_phase_A_bogie_forward:(c[46x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
+static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
   arg1 = arg+6;
   for (i=0; i<6; ++i) arg1[i]=arg[i];
-  res1 = res+11;
-  for (i=0; i<11; ++i) res1[i]=res[i];
+  res1 = res+13;
+  for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=45;
+    if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=46;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -6507,13 +6617,15 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
     if (res1[7]) res1[7]+=2;
     if (res1[8]) res1[8]+=24;
     if (res1[9]) res1[9]+=4;
-    if (res1[10]) res1[10]+=1;
+    if (res1[10]) res1[10]+=2;
+    if (res1[11]) res1[11]+=2;
+    if (res1[12]) res1[12]+=1;
   }
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f23(arg, res, iw, w, mem);
+  return casadi_f24(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_checkout(void) {
@@ -6531,7 +6643,7 @@ CASADI_SYMBOL_EXPORT void map128_step_phase_A_bogie_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_A_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_A_bogie_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_A_bogie_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real map128_step_phase_A_bogie_forward_default_in(casadi_int i) {
   switch (i) {
@@ -6563,7 +6675,9 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_A_bogie_forward_name_out(casa
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -6592,14 +6706,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_bogie_forward_sparsit
     case 7: return casadi_s35;
     case 8: return casadi_s38;
     case 9: return casadi_s19;
-    case 10: return casadi_s20;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s20;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12;
-  if (sz_res) *sz_res = 22;
+  if (sz_res) *sz_res = 26;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 43;
   return 0;
@@ -6607,14 +6723,14 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_work(casadi_int *sz_a
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 26*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 43*sizeof(casadi_real);
   return 0;
 }
 
-/* step_phase_A_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[45]) */
-static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_phase_A_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[46]) */
+static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -6843,13 +6959,15 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a16=(a16*a18);
   a16=(a16*a06);
   if (res[0]!=0) res[0][42]=a16;
+  a16=(-a11);
+  if (res[0]!=0) res[0][43]=a16;
   a11=casadi_fabs(a11);
   a16=1.;
   a11=(a11<=a16);
   a11=(!a11);
   a06=2.;
   a11=(a11?a06:0);
-  if (res[0]!=0) res[0][43]=a11;
+  if (res[0]!=0) res[0][44]=a11;
   a11=256.;
   a04=(a04==a17);
   a17=(a04?a16:0);
@@ -6862,12 +6980,12 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a17=(a17+a04);
   a16=(a16-a17);
   a11=(a11*a16);
-  if (res[0]!=0) res[0][44]=a11;
+  if (res[0]!=0) res[0][45]=a11;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f24(arg, res, iw, w, mem);
+  return casadi_f25(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts_checkout(void) {
@@ -6941,8 +7059,8 @@ CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts_work_bytes(casadi_int
   return 0;
 }
 
-/* step_phase_B_bogie_forward:(c[15],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
-static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_phase_B_bogie_forward:(c[15],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
+static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -7353,6 +7471,15 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a45=(a45+a06);
   a31=(a31-a45);
   if (res[9]!=0) res[9][3]=a31;
+  a31=(-a02);
+  if (res[10]!=0) res[10][0]=a31;
+  a31=(-a20);
+  if (res[10]!=0) res[10][1]=a31;
+  a14=casadi_fabs(a14);
+  a12=(a12*a14);
+  a09=(a09-a12);
+  if (res[11]!=0) res[11][0]=a09;
+  if (res[11]!=0) res[11][1]=a21;
   a02=casadi_fabs(a02);
   a02=(a02<=a21);
   a02=(!a02);
@@ -7360,13 +7487,10 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a20=casadi_fabs(a20);
   a20=(a20<=a21);
   a20=(!a20);
-  a31=2.;
-  a20=(a20?a31:0);
+  a12=2.;
+  a20=(a20?a12:0);
   a02=(a02+a20);
   a20=64.;
-  a14=casadi_fabs(a14);
-  a12=(a12*a14);
-  a09=(a09-a12);
   a26=(a26<=a09);
   a26=(a26?a21:0);
   a26=(a21-a26);
@@ -7424,12 +7548,12 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a02=(a02+a20);
   a20=arg[0]? arg[0][14] : 0;
   a02=(a02+a20);
-  if (res[10]!=0) res[10][0]=a02;
+  if (res[12]!=0) res[12][0]=a02;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f25(arg, res, iw, w, mem);
+  return casadi_f26(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_checkout(void) {
@@ -7447,7 +7571,7 @@ CASADI_SYMBOL_EXPORT void step_phase_B_bogie_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int step_phase_B_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_phase_B_bogie_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int step_phase_B_bogie_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real step_phase_B_bogie_forward_default_in(casadi_int i) {
   switch (i) {
@@ -7479,7 +7603,9 @@ CASADI_SYMBOL_EXPORT const char* step_phase_B_bogie_forward_name_out(casadi_int 
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -7508,14 +7634,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_sparsity_out(c
     case 7: return casadi_s4;
     case 8: return casadi_s6;
     case 9: return casadi_s2;
-    case 10: return casadi_s3;
+    case 10: return casadi_s4;
+    case 11: return casadi_s4;
+    case 12: return casadi_s3;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6;
-  if (sz_res) *sz_res = 11;
+  if (sz_res) *sz_res = 13;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
   return 0;
@@ -7523,23 +7651,23 @@ CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_work(casadi_int *sz_arg, cas
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 11*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 13*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* map4096_step_phase_B_bogie_forward:(c[15x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
-static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map4096_step_phase_B_bogie_forward:(c[15x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
   arg1 = arg+6;
   for (i=0; i<6; ++i) arg1[i]=arg[i];
-  res1 = res+11;
-  for (i=0; i<11; ++i) res1[i]=res[i];
+  res1 = res+13;
+  for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -7556,13 +7684,15 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
     if (res1[7]) res1[7]+=2;
     if (res1[8]) res1[8]+=24;
     if (res1[9]) res1[9]+=4;
-    if (res1[10]) res1[10]+=1;
+    if (res1[10]) res1[10]+=2;
+    if (res1[11]) res1[11]+=2;
+    if (res1[12]) res1[12]+=1;
   }
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f26(arg, res, iw, w, mem);
+  return casadi_f27(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_checkout(void) {
@@ -7580,7 +7710,7 @@ CASADI_SYMBOL_EXPORT void map4096_step_phase_B_bogie_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_B_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_B_bogie_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_B_bogie_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real map4096_step_phase_B_bogie_forward_default_in(casadi_int i) {
   switch (i) {
@@ -7612,7 +7742,9 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_B_bogie_forward_name_out(cas
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -7641,14 +7773,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_bogie_forward_sparsi
     case 7: return casadi_s30;
     case 8: return casadi_s33;
     case 9: return casadi_s14;
-    case 10: return casadi_s15;
+    case 10: return casadi_s30;
+    case 11: return casadi_s30;
+    case 12: return casadi_s15;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12;
-  if (sz_res) *sz_res = 22;
+  if (sz_res) *sz_res = 26;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 61;
   return 0;
@@ -7656,23 +7790,23 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_work(casadi_int *sz_
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 26*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 61*sizeof(casadi_real);
   return 0;
 }
 
-/* map128_step_phase_B_bogie_forward:(c[15x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
-static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map128_step_phase_B_bogie_forward:(c[15x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
+static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
   arg1 = arg+6;
   for (i=0; i<6; ++i) arg1[i]=arg[i];
-  res1 = res+11;
-  for (i=0; i<11; ++i) res1[i]=res[i];
+  res1 = res+13;
+  for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f26(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -7689,13 +7823,15 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
     if (res1[7]) res1[7]+=2;
     if (res1[8]) res1[8]+=24;
     if (res1[9]) res1[9]+=4;
-    if (res1[10]) res1[10]+=1;
+    if (res1[10]) res1[10]+=2;
+    if (res1[11]) res1[11]+=2;
+    if (res1[12]) res1[12]+=1;
   }
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f27(arg, res, iw, w, mem);
+  return casadi_f28(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_checkout(void) {
@@ -7713,7 +7849,7 @@ CASADI_SYMBOL_EXPORT void map128_step_phase_B_bogie_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_B_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_B_bogie_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_B_bogie_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real map128_step_phase_B_bogie_forward_default_in(casadi_int i) {
   switch (i) {
@@ -7745,7 +7881,9 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_B_bogie_forward_name_out(casa
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -7774,14 +7912,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_bogie_forward_sparsit
     case 7: return casadi_s35;
     case 8: return casadi_s38;
     case 9: return casadi_s19;
-    case 10: return casadi_s20;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s20;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12;
-  if (sz_res) *sz_res = 22;
+  if (sz_res) *sz_res = 26;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 61;
   return 0;
@@ -7789,14 +7929,14 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_work(casadi_int *sz_a
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 26*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 61*sizeof(casadi_real);
   return 0;
 }
 
 /* step_phase_B_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[15]) */
-static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=arg[0]? arg[0][0] : 0;
@@ -7910,7 +8050,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f28(arg, res, iw, w, mem);
+  return casadi_f29(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts_checkout(void) {
@@ -7984,8 +8124,8 @@ CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts_work_bytes(casadi_int
   return 0;
 }
 
-/* step_phase_C_bogie_forward:(c[37],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
-static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_phase_C_bogie_forward:(c[37],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
+static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -8391,54 +8531,59 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a13=(a13+a30);
   a23=(a23-a13);
   if (res[9]!=0) res[9][3]=a23;
+  if (res[10]!=0) res[10][0]=a39;
+  a23=(-a09);
+  if (res[10]!=0) res[10][1]=a23;
+  a14=casadi_fabs(a14);
+  a01=(a01*a14);
+  a14=(a20-a01);
+  if (res[11]!=0) res[11][0]=a14;
+  a20=(a20-a42);
+  a20=(a20-a01);
+  if (res[11]!=0) res[11][1]=a20;
   a09=casadi_fabs(a09);
   a09=(a09<=a43);
   a09=(!a09);
-  a23=2.;
-  a09=(a09?a23:0);
-  a23=64.;
-  a42=(a20-a42);
-  a14=casadi_fabs(a14);
-  a01=(a01*a14);
-  a42=(a42-a01);
-  a42=(a39<=a42);
-  a20=(a20-a01);
-  a39=(a39<=a20);
+  a01=2.;
+  a09=(a09?a01:0);
+  a01=64.;
+  a20=(a39<=a20);
+  a39=(a39<=a14);
   a39=(a39?a43:0);
-  a42=(a42?a39:0);
-  a42=(a43-a42);
-  a23=(a23*a42);
-  a09=(a09+a23);
-  a23=128.;
+  a20=(a20?a39:0);
+  a20=(a43-a20);
+  a01=(a01*a20);
+  a09=(a09+a01);
+  a01=128.;
   a41=casadi_fabs(a41);
-  a42=casadi_inf;
-  a41=(a41<a42);
+  a20=casadi_inf;
+  a41=(a41<a20);
   a26=casadi_fabs(a26);
-  a26=(a26<a42);
+  a26=(a26<a20);
   a31=casadi_fabs(a31);
-  a31=(a31<a42);
+  a31=(a31<a20);
   a50=casadi_fabs(a50);
-  a50=(a50<a42);
+  a50=(a50<a20);
   a28=casadi_fabs(a28);
-  a28=(a28<a42);
+  a28=(a28<a20);
   a51=casadi_fabs(a51);
-  a51=(a51<a42);
+  a51=(a51<a20);
   a49=casadi_fabs(a49);
-  a49=(a49<a42);
+  a49=(a49<a20);
   a47=casadi_fabs(a47);
-  a47=(a47<a42);
+  a47=(a47<a20);
   a16=casadi_fabs(a16);
-  a16=(a16<a42);
+  a16=(a16<a20);
   a17=casadi_fabs(a17);
-  a17=(a17<a42);
+  a17=(a17<a20);
   a27=casadi_fabs(a27);
-  a27=(a27<a42);
+  a27=(a27<a20);
   a48=casadi_fabs(a48);
-  a48=(a48<a42);
+  a48=(a48<a20);
   a44=casadi_fabs(a44);
-  a44=(a44<a42);
+  a44=(a44<a20);
   a00=casadi_fabs(a00);
-  a00=(a00<a42);
+  a00=(a00<a20);
   a00=(a00?a43:0);
   a44=(a44?a00:0);
   a48=(a48?a44:0);
@@ -8456,16 +8601,16 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a26=(a26?a31:0);
   a41=(a41?a26:0);
   a43=(a43-a41);
-  a23=(a23*a43);
-  a09=(a09+a23);
-  a23=arg[0]? arg[0][36] : 0;
-  a09=(a09+a23);
-  if (res[10]!=0) res[10][0]=a09;
+  a01=(a01*a43);
+  a09=(a09+a01);
+  a01=arg[0]? arg[0][36] : 0;
+  a09=(a09+a01);
+  if (res[12]!=0) res[12][0]=a09;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f29(arg, res, iw, w, mem);
+  return casadi_f30(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_checkout(void) {
@@ -8483,7 +8628,7 @@ CASADI_SYMBOL_EXPORT void step_phase_C_bogie_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int step_phase_C_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_phase_C_bogie_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int step_phase_C_bogie_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real step_phase_C_bogie_forward_default_in(casadi_int i) {
   switch (i) {
@@ -8515,7 +8660,9 @@ CASADI_SYMBOL_EXPORT const char* step_phase_C_bogie_forward_name_out(casadi_int 
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -8544,14 +8691,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_sparsity_out(c
     case 7: return casadi_s4;
     case 8: return casadi_s6;
     case 9: return casadi_s2;
-    case 10: return casadi_s3;
+    case 10: return casadi_s4;
+    case 11: return casadi_s4;
+    case 12: return casadi_s3;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6;
-  if (sz_res) *sz_res = 11;
+  if (sz_res) *sz_res = 13;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
   return 0;
@@ -8559,23 +8708,23 @@ CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_work(casadi_int *sz_arg, cas
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 11*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 13*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* map4096_step_phase_C_bogie_forward:(c[37x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
-static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map4096_step_phase_C_bogie_forward:(c[37x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
+static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
   arg1 = arg+6;
   for (i=0; i<6; ++i) arg1[i]=arg[i];
-  res1 = res+11;
-  for (i=0; i<11; ++i) res1[i]=res[i];
+  res1 = res+13;
+  for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f30(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=37;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -8592,13 +8741,15 @@ static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw
     if (res1[7]) res1[7]+=2;
     if (res1[8]) res1[8]+=24;
     if (res1[9]) res1[9]+=4;
-    if (res1[10]) res1[10]+=1;
+    if (res1[10]) res1[10]+=2;
+    if (res1[11]) res1[11]+=2;
+    if (res1[12]) res1[12]+=1;
   }
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f30(arg, res, iw, w, mem);
+  return casadi_f31(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_checkout(void) {
@@ -8616,7 +8767,7 @@ CASADI_SYMBOL_EXPORT void map4096_step_phase_C_bogie_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_C_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_C_bogie_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_C_bogie_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real map4096_step_phase_C_bogie_forward_default_in(casadi_int i) {
   switch (i) {
@@ -8648,7 +8799,9 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_C_bogie_forward_name_out(cas
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -8677,14 +8830,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_bogie_forward_sparsi
     case 7: return casadi_s30;
     case 8: return casadi_s33;
     case 9: return casadi_s14;
-    case 10: return casadi_s15;
+    case 10: return casadi_s30;
+    case 11: return casadi_s30;
+    case 12: return casadi_s15;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12;
-  if (sz_res) *sz_res = 22;
+  if (sz_res) *sz_res = 26;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 53;
   return 0;
@@ -8692,23 +8847,23 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_work(casadi_int *sz_
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 26*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 53*sizeof(casadi_real);
   return 0;
 }
 
-/* map128_step_phase_C_bogie_forward:(c[37x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
-static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map128_step_phase_C_bogie_forward:(c[37x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
+static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
   arg1 = arg+6;
   for (i=0; i<6; ++i) arg1[i]=arg[i];
-  res1 = res+11;
-  for (i=0; i<11; ++i) res1[i]=res[i];
+  res1 = res+13;
+  for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f29(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f30(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=37;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -8725,13 +8880,15 @@ static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw
     if (res1[7]) res1[7]+=2;
     if (res1[8]) res1[8]+=24;
     if (res1[9]) res1[9]+=4;
-    if (res1[10]) res1[10]+=1;
+    if (res1[10]) res1[10]+=2;
+    if (res1[11]) res1[11]+=2;
+    if (res1[12]) res1[12]+=1;
   }
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f31(arg, res, iw, w, mem);
+  return casadi_f32(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_checkout(void) {
@@ -8749,7 +8906,7 @@ CASADI_SYMBOL_EXPORT void map128_step_phase_C_bogie_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_C_bogie_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_C_bogie_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_C_bogie_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real map128_step_phase_C_bogie_forward_default_in(casadi_int i) {
   switch (i) {
@@ -8781,7 +8938,9 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_C_bogie_forward_name_out(casa
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -8810,14 +8969,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_bogie_forward_sparsit
     case 7: return casadi_s35;
     case 8: return casadi_s38;
     case 9: return casadi_s19;
-    case 10: return casadi_s20;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s20;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12;
-  if (sz_res) *sz_res = 22;
+  if (sz_res) *sz_res = 26;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 53;
   return 0;
@@ -8825,14 +8986,14 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_work(casadi_int *sz_a
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 26*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 53*sizeof(casadi_real);
   return 0;
 }
 
 /* step_phase_C_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[37]) */
-static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
   a00=arg[0]? arg[0][1] : 0;
@@ -9016,7 +9177,7 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f32(arg, res, iw, w, mem);
+  return casadi_f33(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts_checkout(void) {
@@ -9090,8 +9251,8 @@ CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts_work_bytes(casadi_int
   return 0;
 }
 
-/* step_phase_C_rocker_forward:(c[52],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
-static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_phase_C_rocker_forward:(c[53],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
+static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -9436,51 +9597,56 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a07=(a07+a03);
   if (res[8]!=0) res[8][23]=a07;
   if (res[9]!=0) res[9][0]=a26;
-  a26=arg[0]? arg[0][44] : 0;
-  if (res[9]!=0) res[9][1]=a26;
-  a26=arg[0]? arg[0][45] : 0;
-  a26=(a24-a26);
-  a07=arg[0]? arg[0][46] : 0;
-  a26=(a26-a07);
-  if (res[9]!=0) res[9][2]=a26;
-  a26=arg[0]? arg[0][49] : 0;
-  a07=arg[0]? arg[0][47] : 0;
-  a24=(a24+a07);
-  a07=arg[0]? arg[0][48] : 0;
-  a24=(a24+a07);
-  a26=(a26-a24);
-  if (res[9]!=0) res[9][3]=a26;
+  a07=arg[0]? arg[0][44] : 0;
+  if (res[9]!=0) res[9][1]=a07;
+  a07=arg[0]? arg[0][45] : 0;
+  a07=(a24-a07);
+  a03=arg[0]? arg[0][46] : 0;
+  a07=(a07-a03);
+  if (res[9]!=0) res[9][2]=a07;
+  a07=arg[0]? arg[0][49] : 0;
+  a03=arg[0]? arg[0][47] : 0;
+  a24=(a24+a03);
+  a03=arg[0]? arg[0][48] : 0;
+  a24=(a24+a03);
+  a07=(a07-a24);
+  if (res[9]!=0) res[9][3]=a07;
+  if (res[10]!=0) res[10][0]=a26;
   a26=arg[0]? arg[0][50] : 0;
-  a24=128.;
+  if (res[10]!=0) res[10][1]=a26;
+  if (res[11]!=0) res[11][0]=a28;
+  if (res[11]!=0) res[11][1]=a28;
+  a26=arg[0]? arg[0][51] : 0;
+  a07=128.;
   a11=casadi_fabs(a11);
-  a07=casadi_inf;
-  a11=(a11<a07);
+  a24=casadi_inf;
+  a11=(a11<a24);
   a36=casadi_fabs(a36);
-  a36=(a36<a07);
+  a36=(a36<a24);
   a06=casadi_fabs(a06);
-  a06=(a06<a07);
+  a06=(a06<a24);
   a13=casadi_fabs(a13);
-  a13=(a13<a07);
+  a13=(a13<a24);
   a37=casadi_fabs(a37);
-  a37=(a37<a07);
+  a37=(a37<a24);
   a38=casadi_fabs(a38);
-  a38=(a38<a07);
+  a38=(a38<a24);
   a34=casadi_fabs(a34);
-  a34=(a34<a07);
+  a34=(a34<a24);
   a32=casadi_fabs(a32);
-  a32=(a32<a07);
+  a32=(a32<a24);
   a23=casadi_fabs(a23);
-  a23=(a23<a07);
+  a23=(a23<a24);
   a20=casadi_fabs(a20);
-  a20=(a20<a07);
+  a20=(a20<a24);
   a16=casadi_fabs(a16);
-  a16=(a16<a07);
+  a16=(a16<a24);
   a33=casadi_fabs(a33);
-  a33=(a33<a07);
+  a33=(a33<a24);
   a29=casadi_fabs(a29);
-  a29=(a29<a07);
+  a29=(a29<a24);
   a00=casadi_fabs(a00);
-  a00=(a00<a07);
+  a00=(a00<a24);
   a00=(a00?a28:0);
   a29=(a29?a00:0);
   a33=(a33?a29:0);
@@ -9498,16 +9664,16 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a36=(a36?a06:0);
   a11=(a11?a36:0);
   a28=(a28-a11);
-  a24=(a24*a28);
-  a26=(a26+a24);
-  a24=arg[0]? arg[0][51] : 0;
-  a26=(a26+a24);
-  if (res[10]!=0) res[10][0]=a26;
+  a07=(a07*a28);
+  a26=(a26+a07);
+  a07=arg[0]? arg[0][52] : 0;
+  a26=(a26+a07);
+  if (res[12]!=0) res[12][0]=a26;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f33(arg, res, iw, w, mem);
+  return casadi_f34(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_checkout(void) {
@@ -9525,7 +9691,7 @@ CASADI_SYMBOL_EXPORT void step_phase_C_rocker_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int step_phase_C_rocker_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_phase_C_rocker_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int step_phase_C_rocker_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real step_phase_C_rocker_forward_default_in(casadi_int i) {
   switch (i) {
@@ -9557,7 +9723,9 @@ CASADI_SYMBOL_EXPORT const char* step_phase_C_rocker_forward_name_out(casadi_int
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -9586,14 +9754,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_sparsity_out(
     case 7: return casadi_s4;
     case 8: return casadi_s6;
     case 9: return casadi_s2;
-    case 10: return casadi_s3;
+    case 10: return casadi_s4;
+    case 11: return casadi_s4;
+    case 12: return casadi_s3;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6;
-  if (sz_res) *sz_res = 11;
+  if (sz_res) *sz_res = 13;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
   return 0;
@@ -9601,24 +9771,24 @@ CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_work(casadi_int *sz_arg, ca
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 11*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 13*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* map4096_step_phase_C_rocker_forward:(c[52x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
-static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map4096_step_phase_C_rocker_forward:(c[53x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
+static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
   arg1 = arg+6;
   for (i=0; i<6; ++i) arg1[i]=arg[i];
-  res1 = res+11;
-  for (i=0; i<11; ++i) res1[i]=res[i];
+  res1 = res+13;
+  for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f33(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=52;
+    if (casadi_f34(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=53;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -9634,13 +9804,15 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
     if (res1[7]) res1[7]+=2;
     if (res1[8]) res1[8]+=24;
     if (res1[9]) res1[9]+=4;
-    if (res1[10]) res1[10]+=1;
+    if (res1[10]) res1[10]+=2;
+    if (res1[11]) res1[11]+=2;
+    if (res1[12]) res1[12]+=1;
   }
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f34(arg, res, iw, w, mem);
+  return casadi_f35(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_checkout(void) {
@@ -9658,7 +9830,7 @@ CASADI_SYMBOL_EXPORT void map4096_step_phase_C_rocker_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_C_rocker_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_C_rocker_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_C_rocker_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real map4096_step_phase_C_rocker_forward_default_in(casadi_int i) {
   switch (i) {
@@ -9690,7 +9862,9 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_C_rocker_forward_name_out(ca
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -9719,14 +9893,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_rocker_forward_spars
     case 7: return casadi_s30;
     case 8: return casadi_s33;
     case 9: return casadi_s14;
-    case 10: return casadi_s15;
+    case 10: return casadi_s30;
+    case 11: return casadi_s30;
+    case 12: return casadi_s15;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12;
-  if (sz_res) *sz_res = 22;
+  if (sz_res) *sz_res = 26;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 42;
   return 0;
@@ -9734,24 +9910,24 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_work(casadi_int *sz
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 26*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 42*sizeof(casadi_real);
   return 0;
 }
 
-/* map128_step_phase_C_rocker_forward:(c[52x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
-static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map128_step_phase_C_rocker_forward:(c[53x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
+static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
   arg1 = arg+6;
   for (i=0; i<6; ++i) arg1[i]=arg[i];
-  res1 = res+11;
-  for (i=0; i<11; ++i) res1[i]=res[i];
+  res1 = res+13;
+  for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f33(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=52;
+    if (casadi_f34(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=53;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
     if (arg1[3]) arg1[3]+=2;
@@ -9767,13 +9943,15 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
     if (res1[7]) res1[7]+=2;
     if (res1[8]) res1[8]+=24;
     if (res1[9]) res1[9]+=4;
-    if (res1[10]) res1[10]+=1;
+    if (res1[10]) res1[10]+=2;
+    if (res1[11]) res1[11]+=2;
+    if (res1[12]) res1[12]+=1;
   }
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f35(arg, res, iw, w, mem);
+  return casadi_f36(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_checkout(void) {
@@ -9791,7 +9969,7 @@ CASADI_SYMBOL_EXPORT void map128_step_phase_C_rocker_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_C_rocker_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_C_rocker_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_C_rocker_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real map128_step_phase_C_rocker_forward_default_in(casadi_int i) {
   switch (i) {
@@ -9823,7 +10001,9 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_C_rocker_forward_name_out(cas
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -9852,14 +10032,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_rocker_forward_sparsi
     case 7: return casadi_s35;
     case 8: return casadi_s38;
     case 9: return casadi_s19;
-    case 10: return casadi_s20;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s20;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12;
-  if (sz_res) *sz_res = 22;
+  if (sz_res) *sz_res = 26;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 42;
   return 0;
@@ -9867,14 +10049,14 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_work(casadi_int *sz_
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 26*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 42*sizeof(casadi_real);
   return 0;
 }
 
-/* step_phase_C_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[52]) */
-static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_phase_C_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[53]) */
+static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -10116,13 +10298,15 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a15=(a15*a21);
   a15=(a15*a03);
   if (res[0]!=0) res[0][49]=a15;
+  a15=(-a05);
+  if (res[0]!=0) res[0][50]=a15;
   a05=casadi_fabs(a05);
   a15=1.;
   a05=(a05<=a15);
   a05=(!a05);
   a03=2.;
   a05=(a05?a03:0);
-  if (res[0]!=0) res[0][50]=a05;
+  if (res[0]!=0) res[0][51]=a05;
   a05=256.;
   a18=(a18==a14);
   a14=(a18?a15:0);
@@ -10135,12 +10319,12 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a14=(a14+a18);
   a15=(a15-a14);
   a05=(a05*a15);
-  if (res[0]!=0) res[0][51]=a05;
+  if (res[0]!=0) res[0][52]=a05;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f36(arg, res, iw, w, mem);
+  return casadi_f37(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts_checkout(void) {
@@ -10214,8 +10398,8 @@ CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts_work_bytes(casadi_in
   return 0;
 }
 
-/* step_phase_B_rocker_forward:(c[34],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
-static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_phase_B_rocker_forward:(c[34],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
+static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -10599,23 +10783,28 @@ static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a33=(a33+a24);
   a18=(a18-a33);
   if (res[9]!=0) res[9][3]=a18;
-  a09=casadi_fabs(a09);
-  a09=(a09<=a02);
-  a09=(!a09);
-  a18=2.;
-  a09=(a09?a18:0);
-  a18=64.;
+  if (res[10]!=0) res[10][0]=a13;
+  a18=(-a09);
+  if (res[10]!=0) res[10][1]=a18;
   a48=(a48-a40);
   a05=casadi_fabs(a05);
   a01=(a01*a05);
   a48=(a48+a01);
   a48=(-a48);
+  if (res[11]!=0) res[11][0]=a48;
+  if (res[11]!=0) res[11][1]=a02;
+  a09=casadi_fabs(a09);
+  a09=(a09<=a02);
+  a09=(!a09);
+  a01=2.;
+  a09=(a09?a01:0);
+  a01=64.;
   a13=(a13<=a48);
   a13=(a13?a02:0);
   a13=(a02-a13);
-  a18=(a18*a13);
-  a09=(a09+a18);
-  a18=128.;
+  a01=(a01*a13);
+  a09=(a09+a01);
+  a01=128.;
   a27=casadi_fabs(a27);
   a13=casadi_inf;
   a27=(a27<a13);
@@ -10663,16 +10852,16 @@ static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a29=(a29?a28:0);
   a27=(a27?a29:0);
   a02=(a02-a27);
-  a18=(a18*a02);
-  a09=(a09+a18);
-  a18=arg[0]? arg[0][33] : 0;
-  a09=(a09+a18);
-  if (res[10]!=0) res[10][0]=a09;
+  a01=(a01*a02);
+  a09=(a09+a01);
+  a01=arg[0]? arg[0][33] : 0;
+  a09=(a09+a01);
+  if (res[12]!=0) res[12][0]=a09;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f37(arg, res, iw, w, mem);
+  return casadi_f38(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_checkout(void) {
@@ -10690,7 +10879,7 @@ CASADI_SYMBOL_EXPORT void step_phase_B_rocker_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int step_phase_B_rocker_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_phase_B_rocker_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int step_phase_B_rocker_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real step_phase_B_rocker_forward_default_in(casadi_int i) {
   switch (i) {
@@ -10722,7 +10911,9 @@ CASADI_SYMBOL_EXPORT const char* step_phase_B_rocker_forward_name_out(casadi_int
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -10751,14 +10942,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_sparsity_out(
     case 7: return casadi_s4;
     case 8: return casadi_s6;
     case 9: return casadi_s2;
-    case 10: return casadi_s3;
+    case 10: return casadi_s4;
+    case 11: return casadi_s4;
+    case 12: return casadi_s3;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6;
-  if (sz_res) *sz_res = 11;
+  if (sz_res) *sz_res = 13;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
   return 0;
@@ -10766,23 +10959,23 @@ CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_work(casadi_int *sz_arg, ca
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 11*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 13*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* map4096_step_phase_B_rocker_forward:(c[34x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
-static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map4096_step_phase_B_rocker_forward:(c[34x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
+static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
   arg1 = arg+6;
   for (i=0; i<6; ++i) arg1[i]=arg[i];
-  res1 = res+11;
-  for (i=0; i<11; ++i) res1[i]=res[i];
+  res1 = res+13;
+  for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f37(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=34;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -10799,13 +10992,15 @@ static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw
     if (res1[7]) res1[7]+=2;
     if (res1[8]) res1[8]+=24;
     if (res1[9]) res1[9]+=4;
-    if (res1[10]) res1[10]+=1;
+    if (res1[10]) res1[10]+=2;
+    if (res1[11]) res1[11]+=2;
+    if (res1[12]) res1[12]+=1;
   }
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f38(arg, res, iw, w, mem);
+  return casadi_f39(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_checkout(void) {
@@ -10823,7 +11018,7 @@ CASADI_SYMBOL_EXPORT void map4096_step_phase_B_rocker_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_B_rocker_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_B_rocker_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_B_rocker_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real map4096_step_phase_B_rocker_forward_default_in(casadi_int i) {
   switch (i) {
@@ -10855,7 +11050,9 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_B_rocker_forward_name_out(ca
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -10884,14 +11081,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_rocker_forward_spars
     case 7: return casadi_s30;
     case 8: return casadi_s33;
     case 9: return casadi_s14;
-    case 10: return casadi_s15;
+    case 10: return casadi_s30;
+    case 11: return casadi_s30;
+    case 12: return casadi_s15;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12;
-  if (sz_res) *sz_res = 22;
+  if (sz_res) *sz_res = 26;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 51;
   return 0;
@@ -10899,23 +11098,23 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_work(casadi_int *sz
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 26*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 51*sizeof(casadi_real);
   return 0;
 }
 
-/* map128_step_phase_B_rocker_forward:(c[34x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
-static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map128_step_phase_B_rocker_forward:(c[34x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
+static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
   arg1 = arg+6;
   for (i=0; i<6; ++i) arg1[i]=arg[i];
-  res1 = res+11;
-  for (i=0; i<11; ++i) res1[i]=res[i];
+  res1 = res+13;
+  for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f37(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f38(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=34;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -10932,13 +11131,15 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
     if (res1[7]) res1[7]+=2;
     if (res1[8]) res1[8]+=24;
     if (res1[9]) res1[9]+=4;
-    if (res1[10]) res1[10]+=1;
+    if (res1[10]) res1[10]+=2;
+    if (res1[11]) res1[11]+=2;
+    if (res1[12]) res1[12]+=1;
   }
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f39(arg, res, iw, w, mem);
+  return casadi_f40(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_checkout(void) {
@@ -10956,7 +11157,7 @@ CASADI_SYMBOL_EXPORT void map128_step_phase_B_rocker_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_B_rocker_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_B_rocker_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_B_rocker_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real map128_step_phase_B_rocker_forward_default_in(casadi_int i) {
   switch (i) {
@@ -10988,7 +11189,9 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_B_rocker_forward_name_out(cas
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -11017,14 +11220,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_rocker_forward_sparsi
     case 7: return casadi_s35;
     case 8: return casadi_s38;
     case 9: return casadi_s19;
-    case 10: return casadi_s20;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s20;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12;
-  if (sz_res) *sz_res = 22;
+  if (sz_res) *sz_res = 26;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 51;
   return 0;
@@ -11032,14 +11237,14 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_work(casadi_int *sz_
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 26*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 51*sizeof(casadi_real);
   return 0;
 }
 
 /* step_phase_B_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[34]) */
-static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[0]? arg[0][1] : 0;
@@ -11214,7 +11419,7 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f40(arg, res, iw, w, mem);
+  return casadi_f41(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts_checkout(void) {
@@ -11288,8 +11493,8 @@ CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts_work_bytes(casadi_in
   return 0;
 }
 
-/* step_phase_A_rocker_forward:(c[15],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],status) */
-static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* step_phase_A_rocker_forward:(c[15],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
+static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -11678,6 +11883,17 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a47=(a47+a19);
   a15=(a15-a47);
   if (res[9]!=0) res[9][3]=a15;
+  if (res[10]!=0) res[10][0]=a05;
+  a15=(-a11);
+  if (res[10]!=0) res[10][1]=a15;
+  a39=casadi_fabs(a39);
+  a22=(a22*a39);
+  a18=(a22-a18);
+  a18=(-a18);
+  if (res[11]!=0) res[11][0]=a18;
+  a22=(a22-a02);
+  a22=(-a22);
+  if (res[11]!=0) res[11][1]=a22;
   a05=casadi_fabs(a05);
   a05=(a05<=a44);
   a05=(!a05);
@@ -11685,55 +11901,49 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a11=casadi_fabs(a11);
   a11=(a11<=a44);
   a11=(!a11);
-  a15=2.;
-  a11=(a11?a15:0);
+  a02=2.;
+  a11=(a11?a02:0);
   a05=(a05+a11);
   a11=64.;
-  a39=casadi_fabs(a39);
-  a22=(a22*a39);
-  a02=(a22-a02);
-  a02=(-a02);
-  a02=(a63<=a02);
-  a22=(a22-a18);
-  a22=(-a22);
-  a63=(a63<=a22);
+  a22=(a63<=a22);
+  a63=(a63<=a18);
   a63=(a63?a44:0);
-  a02=(a02?a63:0);
-  a02=(a44-a02);
-  a11=(a11*a02);
+  a22=(a22?a63:0);
+  a22=(a44-a22);
+  a11=(a11*a22);
   a05=(a05+a11);
   a11=128.;
   a58=casadi_fabs(a58);
-  a02=casadi_inf;
-  a58=(a58<a02);
+  a22=casadi_inf;
+  a58=(a58<a22);
   a55=casadi_fabs(a55);
-  a55=(a55<a02);
+  a55=(a55<a22);
   a57=casadi_fabs(a57);
-  a57=(a57<a02);
+  a57=(a57<a22);
   a25=casadi_fabs(a25);
-  a25=(a25<a02);
+  a25=(a25<a22);
   a49=casadi_fabs(a49);
-  a49=(a49<a02);
+  a49=(a49<a22);
   a51=casadi_fabs(a51);
-  a51=(a51<a02);
+  a51=(a51<a22);
   a37=casadi_fabs(a37);
-  a37=(a37<a02);
+  a37=(a37<a22);
   a62=casadi_fabs(a62);
-  a62=(a62<a02);
+  a62=(a62<a22);
   a61=casadi_fabs(a61);
-  a61=(a61<a02);
+  a61=(a61<a22);
   a40=casadi_fabs(a40);
-  a40=(a40<a02);
+  a40=(a40<a22);
   a27=casadi_fabs(a27);
-  a27=(a27<a02);
+  a27=(a27<a22);
   a34=casadi_fabs(a34);
-  a34=(a34<a02);
+  a34=(a34<a22);
   a60=casadi_fabs(a60);
-  a60=(a60<a02);
+  a60=(a60<a22);
   a54=casadi_fabs(a54);
-  a54=(a54<a02);
+  a54=(a54<a22);
   a26=casadi_fabs(a26);
-  a26=(a26<a02);
+  a26=(a26<a22);
   a26=(a26?a44:0);
   a54=(a54?a26:0);
   a60=(a60?a54:0);
@@ -11754,12 +11964,12 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a05=(a05+a11);
   a11=arg[0]? arg[0][14] : 0;
   a05=(a05+a11);
-  if (res[10]!=0) res[10][0]=a05;
+  if (res[12]!=0) res[12][0]=a05;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f41(arg, res, iw, w, mem);
+  return casadi_f42(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_checkout(void) {
@@ -11777,7 +11987,7 @@ CASADI_SYMBOL_EXPORT void step_phase_A_rocker_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int step_phase_A_rocker_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int step_phase_A_rocker_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int step_phase_A_rocker_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real step_phase_A_rocker_forward_default_in(casadi_int i) {
   switch (i) {
@@ -11809,7 +12019,9 @@ CASADI_SYMBOL_EXPORT const char* step_phase_A_rocker_forward_name_out(casadi_int
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -11838,14 +12050,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_sparsity_out(
     case 7: return casadi_s4;
     case 8: return casadi_s6;
     case 9: return casadi_s2;
-    case 10: return casadi_s3;
+    case 10: return casadi_s4;
+    case 11: return casadi_s4;
+    case 12: return casadi_s3;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6;
-  if (sz_res) *sz_res = 11;
+  if (sz_res) *sz_res = 13;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
   return 0;
@@ -11853,23 +12067,23 @@ CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_work(casadi_int *sz_arg, ca
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 11*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 13*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* map4096_step_phase_A_rocker_forward:(c[15x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],status[1x4096]) */
-static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map4096_step_phase_A_rocker_forward:(c[15x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
+static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
   arg1 = arg+6;
   for (i=0; i<6; ++i) arg1[i]=arg[i];
-  res1 = res+11;
-  for (i=0; i<11; ++i) res1[i]=res[i];
+  res1 = res+13;
+  for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -11886,13 +12100,15 @@ static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw
     if (res1[7]) res1[7]+=2;
     if (res1[8]) res1[8]+=24;
     if (res1[9]) res1[9]+=4;
-    if (res1[10]) res1[10]+=1;
+    if (res1[10]) res1[10]+=2;
+    if (res1[11]) res1[11]+=2;
+    if (res1[12]) res1[12]+=1;
   }
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f42(arg, res, iw, w, mem);
+  return casadi_f43(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_checkout(void) {
@@ -11910,7 +12126,7 @@ CASADI_SYMBOL_EXPORT void map4096_step_phase_A_rocker_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_A_rocker_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_A_rocker_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_step_phase_A_rocker_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real map4096_step_phase_A_rocker_forward_default_in(casadi_int i) {
   switch (i) {
@@ -11942,7 +12158,9 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_A_rocker_forward_name_out(ca
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -11971,14 +12189,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_rocker_forward_spars
     case 7: return casadi_s30;
     case 8: return casadi_s33;
     case 9: return casadi_s14;
-    case 10: return casadi_s15;
+    case 10: return casadi_s30;
+    case 11: return casadi_s30;
+    case 12: return casadi_s15;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12;
-  if (sz_res) *sz_res = 22;
+  if (sz_res) *sz_res = 26;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 67;
   return 0;
@@ -11986,23 +12206,23 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_work(casadi_int *sz
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 26*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 67*sizeof(casadi_real);
   return 0;
 }
 
-/* map128_step_phase_A_rocker_forward:(c[15x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],status[1x128]) */
-static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* map128_step_phase_A_rocker_forward:(c[15x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
+static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
   arg1 = arg+6;
   for (i=0; i<6; ++i) arg1[i]=arg[i];
-  res1 = res+11;
-  for (i=0; i<11; ++i) res1[i]=res[i];
+  res1 = res+13;
+  for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f41(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f42(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -12019,13 +12239,15 @@ static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw
     if (res1[7]) res1[7]+=2;
     if (res1[8]) res1[8]+=24;
     if (res1[9]) res1[9]+=4;
-    if (res1[10]) res1[10]+=1;
+    if (res1[10]) res1[10]+=2;
+    if (res1[11]) res1[11]+=2;
+    if (res1[12]) res1[12]+=1;
   }
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f43(arg, res, iw, w, mem);
+  return casadi_f44(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_checkout(void) {
@@ -12043,7 +12265,7 @@ CASADI_SYMBOL_EXPORT void map128_step_phase_A_rocker_forward_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_A_rocker_forward_n_in(void) { return 6;}
 
-CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_A_rocker_forward_n_out(void) { return 11;}
+CASADI_SYMBOL_EXPORT casadi_int map128_step_phase_A_rocker_forward_n_out(void) { return 13;}
 
 CASADI_SYMBOL_EXPORT casadi_real map128_step_phase_A_rocker_forward_default_in(casadi_int i) {
   switch (i) {
@@ -12075,7 +12297,9 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_A_rocker_forward_name_out(cas
     case 7: return "theta_lower";
     case 8: return "M_eq";
     case 9: return "b_eq";
-    case 10: return "status";
+    case 10: return "s";
+    case 11: return "edge_gap";
+    case 12: return "status";
     default: return 0;
   }
 }
@@ -12104,14 +12328,16 @@ CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_rocker_forward_sparsi
     case 7: return casadi_s35;
     case 8: return casadi_s38;
     case 9: return casadi_s19;
-    case 10: return casadi_s20;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s20;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12;
-  if (sz_res) *sz_res = 22;
+  if (sz_res) *sz_res = 26;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 67;
   return 0;
@@ -12119,14 +12345,14 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_work(casadi_int *sz_
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 22*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 26*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 67*sizeof(casadi_real);
   return 0;
 }
 
 /* step_phase_A_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[15]) */
-static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=arg[0]? arg[0][0] : 0;
@@ -12240,7 +12466,7 @@ static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f44(arg, res, iw, w, mem);
+  return casadi_f45(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts_checkout(void) {

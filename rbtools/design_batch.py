@@ -78,12 +78,11 @@ def phase_model(wheel: str, direction: str, theta, wl, one_sided, H) -> dict:
 
     Returns a dict: ``M`` (4x6) and ``b`` (4) the general equilibrium ``M x = b``
     (tangential forces in the travel frame) from the generated
-    ``step_phase_<wheel>_<direction>`` kernel; ``status`` its status bits; ``s`` (2) the
-    loop-closure ratios ``(s4, s5)`` of the generated ``pose`` in that pose (reachable
-    where ``|s| <= 1``, Eqs. 6-7); ``gaps`` (one per wheel on top, m) how far each wheel
-    said to be on top stands past the edge of the face (``>= 0`` where it does, as
-    ``derive/step.py::past_edge``: the face is ``r |sin a|`` from the pressed wheel's
-    centre, ``a`` the face angle); ``face_angle``; ``on_top`` the wheels on top.
+    ``step_phase_<wheel>_<direction>`` kernel, as are ``status`` its status bits, ``s``
+    (2) the loop-closure ratios ``(s4, s5)`` (reachable where ``|s| <= 1``, Eqs. 6-7),
+    ``gaps`` (one per wheel on top, m) how far each wheel said to be on top stands past
+    the edge of the face (``>= 0`` where it does, ``derive/step.py::past_edge``) and
+    ``face_angle``; ``on_top`` the wheels on top.
     """
     geom, lds, M0, k, os_ = _inputs(theta, wl, one_sided)
     name = f"step_phase_{wheel}_{direction}"
@@ -94,20 +93,13 @@ def phase_model(wheel: str, direction: str, theta, wl, one_sided, H) -> dict:
         {"c": c, "geom": geom, "loads": lds, "spring": spring, "H": H, "M_k0": M0}
     )
     top = tuple(step_geometry()["on_top"][direction][wheel])
-    sign = float(step_geometry()["sign"][direction])
-    h = ca.vertcat(*(H if w in top else 0.0 for w in "ABC"))
-    s = function("pose").call({"geom": geom, "h": h, "alpha": ca.DM.zeros(3)})["s"]
-    j = "ABC".index(wheel)
-    pts, a = out["points"], out["face_angle"]
-    x_face = pts[2 * j] - sign * geom[4] * ca.fabs(ca.sin(a))
-    gaps = [sign * (x_face - pts[2 * "ABC".index(w)]) for w in top]
     return {
         "M": ca.reshape(out["M_eq"], 4, 6),
         "b": out["b_eq"],
         "status": out["status"],
-        "s": s,
-        "gaps": gaps,
-        "face_angle": a,
+        "s": out["s"],
+        "gaps": [out["edge_gap"][i] for i in range(len(top))],
+        "face_angle": out["face_angle"],
         "on_top": top,
     }
 
@@ -130,11 +122,8 @@ def flat_model(theta, wl, one_sided) -> dict:
 
 
 def h_max_expr(theta):
-    """Eq. 20 (:func:`rbtools.geometry.h_max`) as an expression: ``sqrt(p^2 - r^2)``
-    with ``p`` the bogie span, ``p cos(asin(r/p))``."""
-    L1, L2, r, gamma = theta[0], theta[1], theta[4], theta[5]
-    p2 = L1**2 + L2**2 - 2 * L1 * L2 * ca.cos(gamma)
-    return ca.sqrt(p2 - r**2)
+    """Eq. 20 (:func:`rbtools.geometry.h_max`, the generated ``h_max``) of the design."""
+    return function("h_max").call({"geom": theta[0:7]})["h_max"]
 
 
 # -- many designs at once -------------------------------------------------------------------

@@ -14,6 +14,8 @@ from collections.abc import Callable
 from dataclasses import asdict, dataclass, fields, replace
 from os import PathLike
 
+from rbtools._generated import scalar
+
 #: field -> (lowest, highest, SI unit): the accepted range of each :class:`Rover` value,
 #: bounds included (docs/reliability.md explains the choice); gamma and beta lie in
 #: (0, pi) rad.
@@ -200,8 +202,9 @@ def set_rover_file_reader(read: Callable[[str | PathLike], Rover]) -> None:
 
 def h_max(rover: Rover) -> float:
     """Geometric maximum step height (m), Eq. 20: ``p cos(asin(r/p))`` with p the
-    distance between the axles of wheels A and B (Fig. 23)."""
+    distance between the axles of wheels A and B (Fig. 23); the generated ``h_max``
+    (``derive/step.py``)."""
     p = rover.bogie_span
     if rover.r >= p:
         raise ValueError(f"r = {rover.r} m must be smaller than the bogie span p = {p:.6g} m")
-    return p * math.cos(math.asin(rover.r / p))
+    return scalar("h_max").call(geom=rover.geometry)[0]

@@ -8,12 +8,13 @@ leaves a two-dimensional family of contact forces ``x = x_p + Z y``.  The distri
 that minimises the largest tangential/normal ratio ``max_i |T_i| / N_i`` is found by
 bisection on the ratio ``rho``; for each ``rho`` the feasibility of
 ``N_i >= 0, |T_i| <= rho w_i N_i`` is a linear programme in the two unknowns ``y``,
-solved exactly by checking the vertices of the half-plane intersection.
+solved exactly by checking the vertices of the half-plane intersection.  Both are
+:mod:`rbtools.design_batch`'s (``feasible``, ``grip_scale``, ``climbable_height_designs``):
+an answer here is one row of a batch of designs.
 """
 
 from __future__ import annotations
 
-import itertools
 import math
 from dataclasses import dataclass, replace
 
@@ -22,14 +23,13 @@ import numpy as np
 from rbtools import assumptions as asm
 from rbtools._generated import scalar
 from rbtools.assumptions import Assumptions, Line, MassModel
+from rbtools.design_batch import climbable_height_designs, design_rows, grip_scale
 from rbtools.geometry import Rover, h_max
-from rbtools.phase import Direction, check_wheel, step_phase
+from rbtools.phase import Direction, step_phase
 from rbtools.pose import WHEELS, Pose
 from rbtools.spring import spring_moment
 from rbtools.statics import line_factor, loads
 from rbtools.traction import FRICTION_MAX
-
-_PAIRS = np.array(list(itertools.combinations(range(9), 2)))
 
 
 @dataclass(frozen=True)
@@ -62,67 +62,17 @@ class TractionDistribution:
     assumptions: Assumptions | None = None
 
 
-def _nullspace(M: np.ndarray, b: np.ndarray):
-    u, s, vt = np.linalg.svd(M)
-    if s[3] <= 1e-12 * s[0]:
-        raise ValueError("the equilibrium equations are rank deficient in this pose")
-    xp = vt[:4].T @ ((u.T @ b) / s)
-    return xp, vt[4:].T
-
-
-def _constraints(xp, Z, rho_w):
-    """Half-planes ``a . y + c >= 0``: N_i >= 0, rho w_i N_i -/+ T_i >= 0 (9 rows)."""
-    aN, cN = Z[:3], xp[:3]
-    aT, cT = Z[3:], xp[3:]
-    rw = rho_w[:, None]
-    a = np.vstack([aN, rw * aN - aT, rw * aN + aT])
-    c = np.concatenate([cN, rho_w * cN - cT, rho_w * cN + cT])
-    n = np.linalg.norm(a, axis=1)
-    n[n == 0] = 1.0
-    return a / n[:, None], c / n
-
-
-def _feasible_point(xp, Z, rho_w, tol):
-    """A point y with every constraint >= -tol, or None (2-D LP feasibility by vertices)."""
-    a, c = _constraints(xp, Z, rho_w)
-    p, q = _PAIRS[:, 0], _PAIRS[:, 1]
-    det = a[p, 0] * a[q, 1] - a[p, 1] * a[q, 0]
-    ok = np.abs(det) > 1e-14
-    det = np.where(ok, det, 1.0)
-    y = np.stack(
-        [(-c[p] * a[q, 1] + c[q] * a[p, 1]) / det, (-a[p, 0] * c[q] + a[q, 0] * c[p]) / det],
-        axis=1,
-    )[ok]
-    # feet of the perpendiculars from the origin (a region without vertices) and the origin
-    y = np.vstack([y, -c[:, None] * a, np.zeros((1, 2))])
-    slack = y @ a.T + c
-    worst = slack.min(axis=1)
-    i = int(np.argmax(worst))
-    return y[i] if worst[i] >= -tol else None
-
-
 def _min_ratio(M: np.ndarray, b: np.ndarray, w: np.ndarray, rtol: float = 1e-11):
-    """(rho*, x*) minimising max_i |T_i| / (w_i N_i) subject to M x = b, N >= 0."""
-    xp, Z = _nullspace(M, b)
-    tol = 1e-11 * max(1.0, float(np.abs(b).max()))
-    y = _feasible_point(xp, Z, 0.0 * w, tol)
-    if y is not None:
-        return 0.0, xp + Z @ y
-    lo, hi = 0.0, 1.0
-    while (y := _feasible_point(xp, Z, hi * w, tol)) is None:
-        lo, hi = hi, 2 * hi
-        if hi > 1e6:
-            raise ValueError(
-                "no equilibrium with every wheel pressed on its contact (N >= 0) in this pose"
-            )
-    while hi - lo > rtol * hi:
-        mid = 0.5 * (lo + hi)
-        ym = _feasible_point(xp, Z, mid * w, tol)
-        if ym is None:
-            lo = mid
-        else:
-            hi, y = mid, ym
-    return hi, xp + Z @ y
+    """(rho*, x*) minimising max_i |T_i| / (w_i N_i) subject to M x = b, N >= 0: one row
+    of :func:`rbtools.design_batch.grip_scale`."""
+    rho, x, regular = grip_scale(M[None], b[None], w[None], rtol, with_forces=True)
+    if not regular[0]:
+        raise ValueError("the equilibrium equations are rank deficient in this pose")
+    if not np.isfinite(rho[0]):
+        raise ValueError(
+            "no equilibrium with every wheel pressed on its contact (N >= 0) in this pose"
+        )
+    return float(rho[0]), x[0]
 
 
 def _distribution(rho: float, x: np.ndarray, w: np.ndarray) -> TractionDistribution:
@@ -311,26 +261,6 @@ class ClimbableHeight:
         return 1000.0 * self.height
 
 
-def _phase_failures(rover, wheel, heights, direction, mass_model, w) -> list[str | None]:
-    """For each step height: None if the phase can start there, else why not."""
-    ph = step_phase(rover, wheel, np.asarray(heights, dtype=float), direction, mass_model)
-    out = []
-    for i in range(len(ph)):
-        if not ph.valid[i]:
-            out.append(f"{wheel} pressed (geometry: pose unreachable)")
-            continue
-        M, b = ph.M_eq[i], ph.b_eq[i]
-        try:
-            xp, Z = _nullspace(M, b)
-        except ValueError:
-            out.append(f"{wheel} pressed (singular equilibrium)")
-            continue
-        tol = 1e-11 * max(1.0, float(np.abs(b).max()))
-        ok = _feasible_point(xp, Z, w, tol) is not None
-        out.append(None if ok else f"{wheel} pressed (grip)")
-    return out
-
-
 def climbable_height(
     rover: Rover,
     friction: float,
@@ -346,7 +276,8 @@ def climbable_height(
     grip (``|T| <= f N`` on ground and face), for every step height up to the answer.
 
     Heights are scanned on ``n_scan`` points up to Eq. 20's geometric limit, then the
-    first failure is refined by bisection to ``tol`` (m).
+    first failure is refined by bisection to ``tol`` (m): one design of
+    :func:`rbtools.design_batch.climbable_height_designs`.
 
     Raises
     ------
@@ -369,33 +300,11 @@ def climbable_height(
         drive_rule="free (any admissible)",
     )  # fmt: skip
 
-    def failing(hs) -> list[str | None]:
-        """The first failing phase's reason at each height (None: all can start)."""
-        why: list[str | None] = [None] * len(hs)
-        for wheel in d.order:
-            w = np.full(3, f)
-            w[check_wheel(wheel)] = ff
-            for i, reason in enumerate(_phase_failures(rover, wheel, hs, d, mass_model, w)):
-                if why[i] is None:
-                    why[i] = reason
-        return why
-
-    hs = np.linspace(hg / n_scan, hg * (1 - 1e-9), n_scan)
-    scan = failing(hs)
-    lo = 0.0
-    for h, why in zip(hs, scan):
-        if why is not None:
-            hi = float(h)
-            while hi - lo > tol:
-                mid = 0.5 * (lo + hi)
-                w2 = failing([mid])[0]
-                if w2 is None:
-                    lo = mid
-                else:
-                    hi, why = mid, w2
-            return ClimbableHeight(lo, why, hg, a)
-        lo = float(h)
-    return ClimbableHeight(lo, "geometry (Eq. 20)", hg, a)
+    height, limited, _ = climbable_height_designs(
+        design_rows([rover], mass_model), f, face_friction=ff, direction=d, n_scan=n_scan,
+        tol=tol,
+    )  # fmt: skip
+    return ClimbableHeight(float(height[0]), str(limited[0]), hg, a)
 
 
 __all__ = [

@@ -241,13 +241,16 @@ def _phase_data(rows: DesignRows, H: np.ndarray, direction: str):
     return data
 
 
-def feasible(M: np.ndarray, b: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def feasible(M: np.ndarray, b: np.ndarray, w: np.ndarray, with_forces: bool = False):
     """For N rows: is there ``x`` with ``M x = b``, ``N_i >= 0``, ``|T_i| <= w_i N_i``?
 
     ``M`` (N, 4, 6), ``b`` (N, 4), ``w`` (N, 3).  Returns ``(ok, regular)``: ``ok``
     where such forces exist, ``regular`` where the equilibrium has full rank (a rank
-    deficient row is not ``ok``).  The decision of :mod:`rbtools.design` (the vertices
-    of the polygon of equilibria, the same tolerances), for all rows at once.
+    deficient row is not ``ok``); with ``with_forces`` also ``x`` (N, 6), the forces at
+    the candidate that satisfies the constraints best.  The equilibria form the plane
+    ``x = x_p + Z y``; the constraints are half-planes in ``y``, decided at the vertices
+    of their intersection (and the feet of the perpendiculars from the origin, and the
+    origin: a region without vertices), one 2-D feasibility problem per row.
     """
     n = M.shape[0]
     fin = np.isfinite(M).all(axis=(1, 2)) & np.isfinite(b).all(axis=1)
@@ -284,7 +287,11 @@ def feasible(M: np.ndarray, b: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, n
     worst = np.where(use, slack.min(axis=2), -np.inf)
     tol = 1e-11 * np.maximum(1.0, np.abs(bs).max(axis=1))
     ok = regular & (worst.max(axis=1) >= -tol)
-    return ok, regular
+    if not with_forces:
+        return ok, regular
+    yb = y[np.arange(n), np.argmax(worst, axis=1)]  # (N, 2)
+    x = xp + np.matmul(Z, yb[:, :, None])[:, :, 0]
+    return ok, regular, x
 
 
 def phase_failures(rows: DesignRows, H, direction: str, f, ff) -> np.ndarray:
@@ -384,12 +391,16 @@ def climbable_height_designs(
     return height, limited, hg
 
 
-def grip_scale(M: np.ndarray, b: np.ndarray, w: np.ndarray, rtol: float = 1e-11) -> np.ndarray:
+def grip_scale(
+    M: np.ndarray, b: np.ndarray, w: np.ndarray, rtol: float = 1e-11, with_forces: bool = False
+):
     """For N rows: the least ``s >= 0`` such that forces with ``M x = b``, ``N >= 0`` and
-    ``|T_i| <= s w_i N_i`` exist (bisection to ``rtol``, as :mod:`rbtools.design`'s
-    least ratio); NaN for a singular row or where none exists up to ``s = 1e6``.  With
-    ``w`` the friction coefficients, the phase can start where ``s <= 1``."""
-    n = M.shape[0]
+    ``|T_i| <= s w_i N_i`` exist (bisection to ``rtol``); NaN for a singular row or where
+    none exists up to ``s = 1e6``.  With ``w`` the friction coefficients, the phase can
+    start where ``s <= 1``; with unit ``w``, ``s`` is the least largest ratio |T|/N
+    (Iagnemma and Dubowsky's criterion, :func:`rbtools.design.traction_distribution`).
+    With ``with_forces`` also the forces (N, 6) at ``s`` and ``regular`` (N,)."""
+    M_all, b_all, w_all = M, b, w
     ok0, regular = feasible(M, b, 0.0 * w)
     out = np.where(ok0, 0.0, np.nan)
     todo = np.flatnonzero(regular & ~ok0)
@@ -412,8 +423,12 @@ def grip_scale(M: np.ndarray, b: np.ndarray, w: np.ndarray, rtol: float = 1e-11)
         hi[sel[okm]] = mid[okm]
         lo[sel[~okm]] = mid[~okm]
     out[todo] = np.where(fine, hi, np.nan)
-    del n
-    return out
+    if not with_forces:
+        return out
+    scale = np.where(np.isnan(out), 0.0, out)[:, None]
+    *_, x = feasible(M_all, b_all, scale * w_all, with_forces=True)
+    x[np.isnan(out)] = np.nan
+    return out, x, regular
 
 
 def phase_grip_scales(rows: DesignRows, H, direction: str, f, ff) -> np.ndarray:

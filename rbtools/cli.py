@@ -440,6 +440,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.set_defaults(func=cmd_derive_check)
     _add_design_commands(sub, common)
+    _add_answer_commands(sub, common)
     return ap
 
 
@@ -603,6 +604,43 @@ def _add_optimise(sub, common) -> None:
         help="print the best preload even when some grip margin stays negative",
     )
     p.set_defaults(func=cmd_optimise)
+
+
+def _add_answer_commands(sub, common) -> None:
+    """The subcommands climbable-height and min-friction (rbtools.design)."""
+    p = sub.add_parser(
+        "climbable-height",
+        parents=[common],
+        help="highest step the rover can start to climb with a given friction (mm)",
+        description="The highest step such that every step up to it can be started: each "
+        "phase (a wheel pressed against the face) has drives that keep every wheel loaded "
+        "and within its grip on ground and face (rbtools.climbable_height), with the rover "
+        "file's spring; also what limits it and Eq. 20's geometric h_max.",
+    )
+    g = p.add_argument_group("assumptions")
+    _friction_option(g)
+    _face_friction_option(
+        g, "friction coefficient between the pressed wheel and the face (default: --friction)"
+    )
+    _direction_option(g, "bogie forward (wheel A first, default) or rocker forward (C first)")
+    _mass_model_option(g, "wheels (default) or body (whole weight at D)")
+    p.set_defaults(func=cmd_climbable_height)
+
+    p = sub.add_parser(
+        "min-friction",
+        parents=[common],
+        help="smallest friction coefficient to start each phase of climbing a step",
+        description="For each phase of climbing a step (a wheel pressed against the face, "
+        "the wheels ahead on top), the least friction coefficient (ground and face alike) "
+        "with which some drives keep every wheel loaded and within its grip "
+        "(rbtools.min_friction), with the rover file's spring; the phase needing the most "
+        "binds.",
+    )
+    g = p.add_argument_group("assumptions")
+    _step_height_option(g)
+    _direction_option(g, "bogie forward (wheel A first, default) or rocker forward (C first)")
+    _mass_model_option(g, "wheels (default) or body (whole weight at D)")
+    p.set_defaults(func=cmd_min_friction)
 
 
 # -- helpers ------------------------------------------------------------------------------
@@ -1097,6 +1135,77 @@ def cmd_climb(args) -> int:
         "feasible": all(o.get("feasible", False) for o in out),
     }
     _emit(args, data, "\n".join(lines), a)
+    return 0
+
+
+def cmd_climbable_height(args) -> int:
+    rover, friction = load_rover(args)
+    f = _static_friction(args, friction)
+    c = rb.climbable_height(
+        rover,
+        f,
+        face_friction=args.face_friction,
+        direction=args.direction,
+        mass_model=args.mass_model,
+    )
+    lines = [
+        _rover_header(args, rover),
+        c.assumptions.describe(),
+        f"climbable step height {c.height * 1000:.3f} mm (every step up to it can be started)",
+        f"limited by: {c.limited_by}",
+        f"geometric limit h_max (Eq. 20) {c.geometric_limit * 1000:.3f} mm",
+    ]
+    data = {
+        "height_mm": c.height * 1000,
+        "limited_by": c.limited_by,
+        "h_max_mm": c.geometric_limit * 1000,
+        "friction": f,
+        "face_friction": c.assumptions.face_friction,
+        "direction": args.direction,
+        "mass_model": args.mass_model,
+    }
+    _emit(args, data, "\n".join(lines), c.assumptions)
+    return 0
+
+
+def cmd_min_friction(args) -> int:
+    rover, _ = load_rover(args)
+    H = _step_height(args, rover)
+    m = rb.min_friction(rover, H, direction=args.direction, mass_model=args.mass_model)
+    rows, phases = [], {}
+    for ph, need in m.phases.items():
+        d = m.distributions[ph]
+        rows.append(
+            (
+                ph,
+                float(need),
+                ", ".join(f"{v:.4f}" for v in d.normal),
+                ", ".join(f"{v:.4f}" for v in d.tangential),
+                "binding" if ph == m.binding else "",
+            )
+        )
+        phases[ph] = {
+            "friction": float(need),
+            "normal_N": list(d.normal),
+            "tangential_N": list(d.tangential),
+            "ratios": [float(v) for v in d.ratios],
+            "binding_wheels": list(d.binding),
+        }
+    lines = [
+        _rover_header(args, rover),
+        m.assumptions.describe(),
+        f"minimum friction {m.friction:.4f} (binding phase: {m.binding})",
+        table(("phase", "friction", "normal N_A, N_B, N_C (N)", "tangential (N)", "binds"), rows),
+    ]
+    data = {
+        "friction": float(m.friction),
+        "binding": m.binding,
+        "phases": phases,
+        "step_height_mm": H * 1000,
+        "direction": args.direction,
+        "mass_model": args.mass_model,
+    }
+    _emit(args, data, "\n".join(lines), m.assumptions)
     return 0
 
 

@@ -632,3 +632,50 @@ def test_direction_short_spellings(capsys):
     a = run_json(capsys, "climb", "--direction", "rocker", "--friction", "1")
     b = run_json(capsys, "climb", "--direction", "rocker_forward", "--friction", "1")
     assert a == b and a["assumptions"]["direction"] == "rocker_forward"
+
+
+# -- climbable-height and min-friction ----------------------------------------------------------
+def test_climbable_height_matches_the_library(capsys):
+    d = run_json(capsys, "climbable-height", "--friction", "0.7", "--face-friction", "0.5")
+    want = rb.climbable_height(rb.Rover.paper(), 0.7, face_friction=0.5)
+    assert d["height_mm"] == pytest.approx(want.height * 1000, rel=1e-12)
+    assert d["limited_by"] == want.limited_by
+    assert d["h_max_mm"] == pytest.approx(want.geometric_limit * 1000, rel=1e-12)
+    assert d["assumptions"]["face_friction"] == 0.5
+    code, out, _ = run(capsys, "climbable-height", "--friction", "0.7")
+    assert code == 0 and "climbable step height" in out and "h_max (Eq. 20)" in out
+    assert "limited by:" in out
+
+
+def run_err(capsys, *argv, names: str):
+    """A refused command line: exit 2, one line on stderr naming ``names``, no output."""
+    try:
+        code = cli.main(list(argv))
+    except SystemExit as exc:  # argparse errors
+        code = exc.code
+    out, err = capsys.readouterr()
+    assert code == cli.EXIT_USER_ERROR, err
+    assert names in err and len(err.strip().splitlines()) == 1, err
+    assert "Traceback" not in err and out == ""
+    return err
+
+
+def test_climbable_height_bad_friction_names_the_option(capsys):
+    run_err(capsys, "climbable-height", "--face-friction", "-1", names="--face-friction")
+
+
+def test_min_friction_matches_the_library(capsys):
+    d = run_json(capsys, "min-friction", "--step-height-mm", "30", "--direction", "rocker")
+    want = rb.min_friction(rb.Rover.paper(), 0.03, direction="rocker_forward")
+    assert d["friction"] == pytest.approx(want.friction, rel=1e-12)
+    assert d["binding"] == want.binding
+    assert set(d["phases"]) == set(want.phases)
+    for ph, v in want.phases.items():
+        assert d["phases"][ph]["friction"] == pytest.approx(v, rel=1e-12)
+    code, out, _ = run(capsys, "min-friction")
+    assert code == 0 and "minimum friction" in out and "binding" in out
+
+
+def test_min_friction_too_high_step_names_the_option(capsys):
+    err = run_err(capsys, "min-friction", "--step-height-m", "0.2", names="--step-height-m")
+    assert "h_max" in err

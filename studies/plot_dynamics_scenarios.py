@@ -2,7 +2,8 @@
 then draw the figures into reports/figures (via rbtools.report.dynamics).
 
     .venv/bin/python studies/plot_dynamics_scenarios.py [scenarios crosscheck convergence
-        friction sweep render plots]   (default: all)
+        friction sweep sweep_static friction_sweep full_crosscheck render plots]
+        (default: all)
 """
 
 from __future__ import annotations
@@ -28,7 +29,8 @@ def main(argv: list[str]) -> int:
     from rbtools.dynamics import scenarios as S
 
     what = argv or ["scenarios", "crosscheck", "convergence", "friction", "sweep",
-                    "sweep_static", "friction_sweep", "render", "plots"]  # fmt: skip
+                    "sweep_static", "friction_sweep", "full_crosscheck", "render",
+                    "plots"]  # fmt: skip
     log = lambda msg: print(f"[{time.strftime('%H:%M:%S')}] {msg}", flush=True)  # noqa: E731
     if "scenarios" in what:
         rows, res = S.run_scenarios(progress=log)
@@ -50,6 +52,10 @@ def main(argv: list[str]) -> int:
     if "friction_sweep" in what:
         rows = [S.friction_sweep(st, progress=log) for st in ("front", "middle", "rear")]
         _save("friction_sweep", {"rows": rows})
+    if "full_crosscheck" in what:  # the whole rover against rbtools.full (issue 13)
+        from rbtools.dynamics import whole
+
+        _save("full_crosscheck", whole.crosscheck_study(progress=log))
     if "render" in what or "plots" in what:
         from rbtools.report import dynamics as R
 

@@ -4,15 +4,24 @@
 loads this package on first use).  See docs/dynamics.md.
 """
 
-from rbtools.dynamics.mjcf import Box, Terrain, mjcf, spring_attributes, wheel_names
+from rbtools.dynamics.mjcf import (
+    Box,
+    Terrain,
+    full_rover_of,
+    mjcf,
+    spring_attributes,
+    wheel_names,
+)
 from rbtools.dynamics.motors import motor_step, reference_speed, steady_speed
 from rbtools.dynamics.params import POLOLU_LP6V_298, DynamicsParams, GearMotor
 from rbtools.dynamics.simulate import (
     Classification,
     Settled,
+    SettledFull,
     SimResult,
     classify,
     settle,
+    settle_full,
     simulate,
     start_pose,
 )
@@ -24,13 +33,16 @@ __all__ = [
     "DynamicsParams",
     "GearMotor",
     "Settled",
+    "SettledFull",
     "SimResult",
     "Terrain",
     "classify",
+    "full_rover_of",
     "mjcf",
     "motor_step",
     "reference_speed",
     "settle",
+    "settle_full",
     "simulate",
     "spring_attributes",
     "start_pose",

@@ -17,12 +17,22 @@ spring the simulation applies the moment itself (:func:`spring_torque`).
 
 Variants
 --------
-"full": chassis on a free joint (mass ``2 m_body`` at D, displaced by ``e`` toward the
-front), two rocker-bogies at ``y = -+track/2``, rocker differential as a joint equality
-``q_left = -q_right``, six driven wheels.
+"full": the whole rover, generated from a :class:`rbtools.FullRover` (the one
+description the quasi-static model :mod:`rbtools.full` uses): chassis on a free joint
+(mass ``m_body`` at ``cg`` from the midpoint of the rocker pivots D), two rocker-bogies
+with their pivots D at ``y = -+pivot_track/2`` and each wheel pair at its own half track
+(front, middle, rear), rocker differential as a joint equality ``q_left = -q_right``, six
+driven wheels of mass ``side.m_wheel``, the side's spring in both hinges E.  A
+:class:`rbtools.Rover` is the FullRover of two equal halves (:func:`full_rover_of`: track
+``params.track``, body ``2 m_body`` at ``(e, 0, 0)``): the same model as before the
+FullRover path existed, to the byte.
 "planar": one rocker-bogie in the x-z plane (slide x, slide z, hinge y at D), the
 half-rover body ``m_body`` fixed to the rocker as in the paper's Fig. 5 (rod G-H), three
 driven wheels; for direct comparison with the statics.
+
+The whole-rover frame of :mod:`rbtools.full` (x forward toward A, y left, z up) is this
+frame turned half a turn about z: ``(x, y, z)_full = (x_D - x, -y, z)``, ``x_D`` the
+flat-pose abscissa of D (:func:`to_model_frame`).
 """
 
 from __future__ import annotations
@@ -32,6 +42,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from rbtools.dynamics.params import DynamicsParams
+from rbtools.full import FullRover
 from rbtools.geometry import Rover
 from rbtools.pose import flat_pose
 from rbtools.spring import spring_law
@@ -63,14 +74,31 @@ class Box:
 @dataclass(frozen=True)
 class Terrain:
     """Flat ground at z = 0 (tilted by ``slope`` rad about y, rising toward +x for
-    ``slope > 0`` as in docs/model.md) plus rectangular blocks."""
+    ``slope > 0`` as in docs/model.md) plus rectangular blocks.
+
+    ``gravity``: the direction of gravity in this (the ground's) frame, default straight
+    down ``(0, 0, -1)``.  A ground tilted in any direction is the level ground under a
+    gravity turned the other way: the same mechanics, with the blocks, the contact
+    heights and the rover's starting pose those of level ground (the whole-rover
+    cross-check, :mod:`rbtools.dynamics.whole`).
+    """
 
     boxes: tuple[Box, ...] = ()
     slope: float = 0.0
+    gravity: tuple[float, float, float] | None = None
 
     def __post_init__(self):
         if not (math.isfinite(self.slope) and abs(self.slope) < math.pi / 2):
             raise ValueError(f"slope must be finite with |slope| < pi/2 rad, got {self.slope!r}")
+        if self.gravity is not None:
+            g = tuple(float(v) for v in self.gravity)
+            n = math.sqrt(sum(v * v for v in g)) if len(g) == 3 else 0.0
+            if not (len(g) == 3 and all(math.isfinite(v) for v in g) and n > 0 and g[2] < 0):
+                raise ValueError(
+                    f"gravity must be a finite 3-vector pressing onto the ground (z < 0), "
+                    f"got {self.gravity!r}"
+                )
+            object.__setattr__(self, "gravity", tuple(v / n for v in g))
 
 
 def wheel_names(variant: Variant) -> tuple[str, ...]:
@@ -115,14 +143,40 @@ def _box_inertia(m, a, b, c):
     return (m * (b * b + c * c) / 12, m * (a * a + c * c) / 12, m * (a * a + b * b) / 12)
 
 
-def _side(rover: Rover, p: DynamicsParams, side: str, joint_attrs: str, payload: str) -> str:
-    """A rocker-bogie subtree with its frame at D (flat pose)."""
+def full_rover_of(rover: Rover, params: DynamicsParams | None = None) -> FullRover:
+    """The whole rover a :class:`Rover` stands for in the "full" model: two equal halves
+    at ``params.track``, the body ``2 m_body`` at ``(e, 0, 0)`` from the pivots' midpoint
+    (as :meth:`rbtools.FullRover.paper`)."""
+    p = params or DynamicsParams()
+    return FullRover(side=rover, track=p.track, m_body=2 * rover.m_body, cg=(rover.e, 0.0, 0.0))
+
+
+def to_model_frame(rover: Rover | FullRover, points):
+    """Points ``(..., 3)`` of the whole-rover frame of :mod:`rbtools.full` (x forward,
+    y left, z up, x = 0 at the pivots D) in this model's world frame (x toward the rear,
+    y to the right, the flat-pose D at its planar abscissa)."""
+    import numpy as np
+
+    side = rover.side if isinstance(rover, FullRover) else rover
+    P = np.asarray(points, dtype=float)
+    return np.stack([flat_pose(side).D[0] - P[..., 0], -P[..., 1], P[..., 2]], axis=-1)
+
+
+def _side(
+    rover: Rover,
+    p: DynamicsParams,
+    side: str,
+    joint_attrs: str,
+    payload: str,
+    dy: tuple[float, float, float] = (0.0, 0.0, 0.0),
+) -> str:
+    """A rocker-bogie subtree with its frame at D (flat pose); ``dy`` the lateral offsets
+    (m, model frame) of wheels A, B, C from the side's plane through D."""
     fp = flat_pose(rover)
     D = fp.D
     rel = {k: (getattr(fp, k)[0] - D[0], getattr(fp, k)[1] - D[1]) for k in "ABCDE"}
     r, w, lr = rover.r, p.wheel_width, p.link_radius
     mw = rover.m_wheel
-    Iax, Ioth = 0.5 * mw * r * r, mw * (3 * r * r + w * w) / 12
     mot = p.motor
     ks, kref, _ = spring_attributes(rover)
     sfx = f"_{side}" if side else ""
@@ -132,14 +186,31 @@ def _side(rover: Rover, p: DynamicsParams, side: str, joint_attrs: str, payload:
         else ""
     )
 
+    # the links' masses on the wheel axles (params.link_mass_on_axles): the rocker's at
+    # C's centre, the bogie's midway between A's and B's, taken off those wheels, so the
+    # masses load the rover as the statics' wheel masses do (inertias change, not statics)
+    on_axles = p.link_mass_on_axles
+    lm = p.link_mass
+    take = {"A": lm / 2, "B": lm / 2, "C": lm} if on_axles else {"A": 0.0, "B": 0.0, "C": 0.0}
+    if on_axles and mw <= lm:
+        raise ValueError(f"link_mass_on_axles needs m_wheel > link_mass, got {mw!r} <= {lm!r} kg")
+    lat = dict(zip(WHEELS, dy))
+
     def wheel(name, c, parent):
+        m = mw - take[name]
+        Iax, Ioth = 0.5 * m * r * r, m * (3 * r * r + w * w) / 12
+        shape = (
+            f'type="cylinder" size="{_v(r, w / 2)}" zaxis="0 1 0"'
+            if p.wheel_shape == "cylinder"
+            else f'type="sphere" size="{_v(r)}"'
+        )
         return (
-            f'<body name="wheel_{name}{sfx}" pos="{_v(c[0] - parent[0], 0, c[1] - parent[1])}">'
+            f'<body name="wheel_{name}{sfx}" '
+            f'pos="{_v(c[0] - parent[0], lat[name], c[1] - parent[1])}">'
             f'<joint name="w_{name}{sfx}" type="hinge" axis="0 -1 0" '
             f'armature="{mot.armature:.9g}"/>'
-            f'<inertial pos="0 0 0" mass="{mw:.9g}" diaginertia="{_v(Ioth, Iax, Ioth)}"/>'
-            f'<geom name="g_{name}{sfx}" class="wheel" type="cylinder" size="{_v(r, w / 2)}" '
-            f'zaxis="0 1 0"/>'
+            f'<inertial pos="0 0 0" mass="{m:.9g}" diaginertia="{_v(Ioth, Iax, Ioth)}"/>'
+            f'<geom name="g_{name}{sfx}" class="wheel" {shape}/>'
             f'<geom class="visual" type="box" size="{_v(0.7 * r, w / 2 + 1e-3, 0.08 * r)}" '
             f'rgba="0.9 0.9 0.9 1"/>'
             "</body>"
@@ -149,12 +220,16 @@ def _side(rover: Rover, p: DynamicsParams, side: str, joint_attrs: str, payload:
     rc = ((E[0] + C[0]) / 3, (E[1] + C[1]) / 3)
     lr_len = max(rover.L3, rover.L4)
     bc = ((A[0] + B[0] + E[0]) / 3 - E[0], (A[1] + B[1] + E[1]) / 3 - E[1])
+    ry, by = 0, 0
+    if on_axles:
+        rc, ry = C, dy[2]
+        bc, by = ((A[0] + B[0]) / 2 - E[0], (A[1] + B[1]) / 2 - E[1]), (dy[0] + dy[1]) / 2
     lb_len = max(rover.L1, rover.L2)
     Ir = p.link_mass * lr_len**2 / 12
     Ib = p.link_mass * lb_len**2 / 12
     return (
         f'<body name="rocker{sfx}" pos="0 0 0">{joint_attrs}'
-        f'<inertial pos="{_v(rc[0], 0, rc[1])}" mass="{p.link_mass:.9g}" '
+        f'<inertial pos="{_v(rc[0], ry, rc[1])}" mass="{p.link_mass:.9g}" '
         f'diaginertia="{_v(Ir, Ir, Ir)}"/>'
         f"{payload}"
         f'<geom class="link" type="capsule" fromto="{_v(0, 0, 0, E[0], 0, E[1])}" size="{lr}"/>'
@@ -162,7 +237,7 @@ def _side(rover: Rover, p: DynamicsParams, side: str, joint_attrs: str, payload:
         f'<body name="bogie{sfx}" pos="{_v(E[0], 0, E[1])}">'
         f'<joint name="bogie{sfx}" type="hinge" axis="0 -1 0" {stops}stiffness="{ks:.9g}" '
         f'springref="{kref:.9g}"/>'
-        f'<inertial pos="{_v(bc[0], 0, bc[1])}" mass="{p.link_mass:.9g}" '
+        f'<inertial pos="{_v(bc[0], by, bc[1])}" mass="{p.link_mass:.9g}" '
         f'diaginertia="{_v(Ib, Ib, Ib)}"/>'
         f'<geom class="link" type="capsule" fromto="{_v(0, 0, 0, A[0] - E[0], 0, A[1] - E[1])}" '
         f'size="{lr}"/>'
@@ -176,7 +251,7 @@ def _side(rover: Rover, p: DynamicsParams, side: str, joint_attrs: str, payload:
 
 
 def mjcf(
-    rover: Rover,
+    rover: Rover | FullRover,
     params: DynamicsParams | None = None,
     terrain: Terrain | None = None,
     variant: Variant = "full",
@@ -188,7 +263,11 @@ def mjcf(
 
     Parameters
     ----------
-    rover : Rover
+    rover : Rover or FullRover
+        A FullRover gives the whole rover: its tracks (per wheel pair), pivot track, body
+        mass and centre of mass, and its side's geometry, wheel masses and spring
+        (``params.track`` is then not used; "full" variant only).  A Rover is
+        :func:`full_rover_of` it ("full") or the half rover ("planar").
     params : DynamicsParams (default ``DynamicsParams()``)
     terrain : Terrain (default flat ground)
     variant : "full" (six wheels) or "planar" (half rover in the x-z plane)
@@ -202,6 +281,16 @@ def mjcf(
     wheel_names(variant)  # validates
     if not (math.isfinite(friction) and friction >= 0):
         raise ValueError(f"friction must be >= 0, got {friction!r}")
+    if isinstance(rover, FullRover):
+        if variant != "full":
+            raise ValueError(f"a FullRover has the 'full' variant only, got {variant!r}")
+        if not rover.m_body > 0:
+            raise ValueError(f"the MuJoCo model needs m_body > 0 kg, got {rover.m_body!r}")
+        full, rover = rover, rover.side
+    elif isinstance(rover, Rover):
+        full = full_rover_of(rover, p) if variant == "full" else None
+    else:
+        raise ValueError(f"rover must be a Rover or a FullRover, got {rover!r}")
     fp = flat_pose(rover)
     D = fp.D
     mot = p.motor
@@ -221,22 +310,33 @@ def mjcf(
     mb = rover.m_body
     if variant == "full":
         L, W, H = p.chassis_size
-        Ic = _box_inertia(2 * mb, L, W, H)
+        mc = full.m_body
+        cx, cy, cz = (float(c) for c in full.cg)  # rover frame: x forward, y left
+        Ic = _box_inertia(mc, L, W, H)
         chassis_inertial = (
-            f'<inertial pos="{_v(-rover.e, 0, 0)}" mass="{2 * mb:.9g}" diaginertia="{_v(*Ic)}"/>'
+            f'<inertial pos="{_v(-cx, 0.0 - cy, cz)}" mass="{mc:.9g}" diaginertia="{_v(*Ic)}"/>'
         )
-        half = p.track / 2
+        yA, yB, yC, yD = full.half_tracks
+        # left: y < 0 in this frame; each wheel pair at its half track, outward of D's
+        offsets = {"L": (yD - yA, yD - yB, yD - yC), "R": (yA - yD, yB - yD, yC - yD)}
         sides = "".join(
             f'<body name="side_{s}" pos="{_v(0, y, 0)}">'
-            + _side(rover, p, s, f'<joint name="rocker_{s}" type="hinge" axis="0 -1 0"/>', "")
+            + _side(
+                rover,
+                p,
+                s,
+                f'<joint name="rocker_{s}" type="hinge" axis="0 -1 0"/>',
+                "",
+                offsets[s],
+            )  # fmt: skip
             + "</body>"
-            for s, y in (("L", -half), ("R", half))
+            for s, y in (("L", -yD), ("R", yD))
         )
         body = (
             f'<body name="chassis" pos="{_v(D[0], 0, D[1])}"><freejoint name="root"/>'
             f"{chassis_inertial}"
             f'<geom class="visual" type="box" size="{_v(L / 2, W / 2, H / 2)}" '
-            f'pos="{_v(-rover.e, 0, H / 2 + 0.01)}" rgba="0.3 0.5 0.8 0.6"/>'
+            f'pos="{_v(-cx, 0, H / 2 + 0.01)}" rgba="0.3 0.5 0.8 0.6"/>'
             f"{sides}</body>"
         )
         equality = (
@@ -277,9 +377,14 @@ def mjcf(
         f'ctrlrange="{_v(-mot.torque_limit, mot.torque_limit)}"/>'
         for w in wheels
     )
+    gravity = (
+        f"0 0 {-rover.g:.9g}"
+        if terrain.gravity is None
+        else _v(*(rover.g * v for v in terrain.gravity))
+    )
     return f"""<mujoco model="rbtools_rover_{variant}">
 <compiler angle="radian" autolimits="true"/>
-<option timestep="{p.timestep:.9g}" gravity="0 0 {-rover.g:.9g}" integrator="implicitfast"
+<option timestep="{p.timestep:.9g}" gravity="{gravity}" integrator="implicitfast"
         cone="elliptic" impratio="{p.impratio:.9g}"/>
 <visual><global offwidth="960" offheight="540"/><quality shadowsize="2048"/></visual>
 <asset>

@@ -173,6 +173,17 @@ class DynamicsParams:
     link_mass : float
         Mass of each rocker and each bogie (kg); the paper neglects them, MuJoCo needs
         a positive inertia for a jointed body, so they are small.
+    link_mass_on_axles : bool
+        Put each link's mass on its wheel axles and take it off those wheels (the
+        rocker's at C's centre, the bogie's midway between A's and B's, half off each):
+        the model's masses then load the rover exactly as the statics' wheel masses do
+        (only the inertias differ, which the statics do not see).  Default False.
+    wheel_shape : "cylinder" or "sphere"
+        Collision shape of the wheels (radius r).  "cylinder" (default, width
+        ``wheel_width``) touches flat ground along a line across its width, at its edge
+        once the side rolls; "sphere" touches it at one point, the centre minus r along
+        the ground normal, whatever the roll: the contact of the statics (the
+        whole-rover cross-check).
     link_radius : float
         Radius of the (visual, non-colliding) link capsules (m).
     chassis_size : (float, float, float)
@@ -222,6 +233,8 @@ class DynamicsParams:
     track: float = 0.20
     wheel_width: float = 0.02
     link_mass: float = 0.005
+    link_mass_on_axles: bool = False
+    wheel_shape: str = "cylinder"
     link_radius: float = 0.004
     chassis_size: tuple[float, float, float] = (0.20, 0.16, 0.05)
     bogie_stops: tuple[float, float] | None = (-math.radians(35.0), math.radians(35.0))
@@ -247,6 +260,10 @@ class DynamicsParams:
              "timestep", "impratio", "stribeck_velocity"),
             ("speed_gain", "speed_gain_i", "gap", "drive_delay"),
         )  # fmt: skip
+        if self.wheel_shape not in ("cylinder", "sphere"):
+            raise ValueError(
+                f"wheel_shape must be 'cylinder' or 'sphere', got {self.wheel_shape!r}"
+            )
         if self.friction_model not in ("stribeck", "static", "dynamic"):
             raise ValueError(
                 "friction_model must be 'stribeck', 'static' or 'dynamic', "
@@ -276,3 +293,11 @@ class DynamicsParams:
 
     def with_(self, **changes) -> DynamicsParams:
         return replace(self, **changes)
+
+    @classmethod
+    def crosscheck(cls, **changes) -> DynamicsParams:
+        """The model of the whole-rover cross-check with the statics
+        (:mod:`rbtools.dynamics.whole`): sphere wheels (the statics' point contact),
+        rockers and bogies of 1 g with their masses on the wheel axles (the statics'
+        mass distribution); ``changes`` as :meth:`with_`."""
+        return cls(wheel_shape="sphere", link_mass=1e-3, link_mass_on_axles=True, **changes)

@@ -28,7 +28,7 @@ from rbtools.report.core import Comparison, Context, Section, Table, save_figure
 
 STUDIES = (
     "scenarios", "crosscheck", "convergence", "friction", "sweep", "sweep_static",
-    "friction_sweep",
+    "friction_sweep", "full_crosscheck",
 )  # fmt: skip
 LEFT = (0, 1, 2)  # columns A_L, B_L, C_L
 COLOURS = ("tab:blue", "tab:orange", "tab:green")
@@ -82,6 +82,11 @@ def run_studies(out: Path, which=STUDIES, log=print) -> None:
     if "friction_sweep" in which:
         rows = [S.friction_sweep(st, progress=log) for st in ("front", "middle", "rear")]
         _save(out, "friction_sweep", {"rows": rows})
+    if "full_crosscheck" in which:
+        from rbtools.dynamics import whole
+
+        log("whole rover against the quasi-static model")
+        _save(out, "full_crosscheck", whole.crosscheck_study(progress=log))
 
 
 # -- figures -------------------------------------------------------------------------
@@ -474,6 +479,7 @@ def _text_after(out: Path, note: str) -> str:
             "the statics (vertical forces through the centres or the contact points), see "
             "docs/errata.md#e32."
         )
+    parts += _whole_rover_parts(_load(out, "full_crosscheck"))
     cv = _load(out, "convergence")
     if cv:
         rows = [[r["scenario"], r["timestep"], r.get("outcome", "-"),
@@ -537,3 +543,203 @@ def _text_after(out: Path, note: str) -> str:
     if note:
         parts.append(note)
     return "\n\n".join(parts)
+
+
+def _pct(v: float, digits: int = 3) -> str:
+    return f"{100 * v:.{digits}f} %"
+
+
+def _loads(v) -> str:
+    return " / ".join(f"{x:.4f}" for x in v)
+
+
+def _whole_rover_parts(fc: dict | None) -> list[str]:
+    """The whole-rover cross-check (``dynamics_full_crosscheck.json``, issue 13 item 6):
+    MuJoCo's settled normal forces against :func:`rbtools.full_static_reactions`, the
+    tip-over angles, the roll sensitivity.  Shown, not counted (no paper values)."""
+    if not fc:
+        return []
+    rows = fc["rows"]
+    rovers = list(dict.fromkeys(r["rover"] for r in rows))
+    terrains = list(dict.fromkeys(r["terrain"] for r in rows if r["rover"] == rovers[0]))
+    by = {(r["rover"], r["terrain"]): r for r in rows}
+    worst = max(r["max_abs_diff_over_W"] for r in rows)
+    st = fc.get("settings", {})
+    table = [
+        [t, *("-" if (rv, t) not in by else _pct(by[(rv, t)]["max_abs_diff_over_W"], 4)
+              for rv in rovers)]
+        for t in terrains
+    ]  # fmt: skip
+    out = [
+        "**Whole rover: MuJoCo against the quasi-static model** (issue 13: the six-wheel "
+        "MJCF generated from the same `FullRover` as `rbtools.full_static_reactions`; "
+        "settled at rest; largest |MuJoCo - quasi-static| over the six normal forces, "
+        "in % of the rover's weight W; steps and raised wheels on blocks, r the "
+        "rover's wheel radius):\n\n"
+        + _md_table(["terrain", *rovers], table)
+        + f"\n\nEvery row is within {_pct(worst)} of W (the done-when bound: 0.5 %). "
+        "Compared: the components normal to the ground, MuJoCo's contact normal force "
+        "beside the quasi-static model's load along gravity times cos(slope) (its "
+        "component along the ground normal; on level supports the load itself). The "
+        "model: " + f"{st.get('wheel_shape', 'sphere')} wheels (one contact point, the "
+        "centre minus r along the ground normal, as the statics; a cylinder touches "
+        "along its width), rockers and bogies of "
+        f"{1e3 * st.get('link_mass_kg', 1e-3):g} g each with their masses on the wheel "
+        "axles and taken off those wheels (MuJoCo needs a positive mass on a moving "
+        "body; so placed they load the rover as the statics' wheel masses do), the "
+        "chassis' and links' inertias (absent from the statics, no effect at rest), a "
+        "tilted ground as gravity turned in the ground's frame (the same mechanics), "
+        f"wheel friction {st.get('friction', 2.0):g} (nothing slides), settled "
+        f"{st.get('duration_s', 1.5):g} s at dt = {st.get('timestep_s', 5e-4):g} s and "
+        f"averaged over the last {st.get('window_s', 0.3):g} s. Wheels: free on level "
+        "supports and cross slopes, where the statics' forces along gravity have no "
+        "longitudinal component and a free wheel transmits none; on the longitudinal "
+        "slope free wheels roll away, and locked wheels leave the longitudinal split "
+        "statically indeterminate (docs/errata.md#e32), so each wheel gets the brake "
+        "torque that makes its longitudinal contact force the statics' share of its "
+        "normal force (the statics' assumption imposed, the normal forces still the "
+        "result). The lateral forces are indeterminate in both models and do not change "
+        "the normal forces (they lie in the ground plane, along the hinge axes)."
+    ]
+    lk = fc.get("locked")
+    if lk:
+        out[-1] += (
+            f" For contrast, the paper's rover on the same longitudinal slope with locked "
+            f"wheels: {_pct(lk['max_abs_diff_over_W'])} of W, MuJoCo's contact "
+            "compliance choosing the split."
+        )
+    paper = [r for r in rows if r["rover"] == rovers[0]]
+    out.append(
+        f"**Whole rover, {rovers[0]}: the six normal forces** (N, A_L / B_L / C_L / A_R / "
+        "B_R / C_R; body pitch and roll in deg, MuJoCo / quasi-static):\n\n"
+        + _md_table(
+            ["terrain", "MuJoCo", "quasi-static", "max diff (N)", "pitch", "roll"],
+            [
+                [
+                    r["terrain"],
+                    _loads(r["mujoco_N"]),
+                    _loads(r["quasi_static_N"]),
+                    f"{r['max_abs_diff_N']:.4f}",
+                    f"{r['body_pitch_deg'][0]:.3f} / {r['body_pitch_deg'][1]:.3f}",
+                    f"{r['body_roll_deg'][0]:.3f} / {r['body_roll_deg'][1]:.3f}",
+                ]
+                for r in paper
+            ],
+        )  # fmt: skip
+    )
+    tips = fc.get("tip_over") or []
+    if tips:
+        trows = []
+        for t in tips:
+            b = t.get("bracket_deg")
+            ext = t.get("extrapolated_deg")
+            trows.append([
+                t["rover"], t["direction"],
+                f"{t['quasi_static_deg']:.3f} ({t['quasi_static_wheel']})"
+                if t["quasi_static_wheel"] != "-"
+                else f"none below {t['quasi_static_deg']:.0f}",
+                "-" if b is None else f"{b[0]:.3f}-{b[1]:.3f}",
+                "-" if t.get("mujoco_deg") is None else f"{t['mujoco_deg']:.3f}",
+                "-" if ext is None else f"{ext:.3f}",
+                "-" if t.get("difference_deg") is None else f"{t['difference_deg']:+.3f}",
+                t.get("mujoco_wheel") or "-",
+            ])  # fmt: skip
+        out.append(
+            "**Whole rover: tip-over angle** (deg; `rbtools.full.tip_over` beside the "
+            "MuJoCo ground tilted in 5 deg steps until a wheel lifts, then by bisection to "
+            "0.01 deg: lifted = a mean normal force under 1e-4 W, a wheel 0.1 mm clear of "
+            "the ground or the chassis turned by 1 deg; 'extrapolated' = the least MuJoCo "
+            "load of the last tilt that holds and of one about 1.5 deg below it, "
+            "extrapolated to zero):\n\n"
+            + _md_table(
+                [
+                    "rover",
+                    "ground falls",
+                    "quasi-static (wheel)",
+                    "MuJoCo bracket",
+                    "MuJoCo",
+                    "extrapolated",
+                    "MuJoCo - quasi-static",
+                    "least loaded (MuJoCo)",
+                ],
+                trows,
+            )  # fmt: skip
+            + "\n\nThe uphill wheels unload together (within 1e-4 W of each other near "
+            "the limit), so which of them is the least loaded is within MuJoCo's "
+            "resolution; the rover tips a little before the loads' zero (the bracket), "
+            "where the nearly unloaded wheels slip sideways (one friction constraint per "
+            "contact shares the lateral force about evenly)."
+            + "".join(f" {t['rover']}: {t['note']}." for t in tips if t.get("note"))
+        )
+    roll = fc.get("roll_sensitivity") or []
+    if roll:
+        out.append(
+            f"**Whole rover: one wheel on a higher step** ({rovers[0]}, A_L raised; the "
+            "quasi-static model keeps the side planes perpendicular to the ground, so its "
+            "wheels do not move sideways when the body rolls by phi; in MuJoCo they turn "
+            "with the body about the pivots' axis, each by (z_D - z_i) sin(phi) toward the "
+            "raised side, which moves load to the other side: to first order "
+            "Q / t with Q = sum (Z_i - W_w)(z_D - z_i) sin(phi)):\n\n"
+            + _md_table(
+                [
+                    "step",
+                    "roll MuJoCo / quasi-static (deg)",
+                    "max diff / W",
+                    "raised side, MuJoCo - quasi-static (N)",
+                    "first order (N)",
+                ],
+                [
+                    [
+                        f"{r['step_over_r']:g} r",
+                        f"{r['body_roll_deg'][0]:.3f} / {r['body_roll_deg'][1]:.3f}",
+                        _pct(r["max_abs_diff_over_W"]),
+                        f"{r['left_N']:+.4f}",
+                        "-"
+                        if r["first_order_left_N"] is None
+                        else f"{r['first_order_left_N']:+.4f}",
+                    ]
+                    for r in roll
+                ],
+            )  # fmt: skip
+            + "\n\nThe difference is first order in the roll (not of order roll^2): it "
+            "is the load the roll moves across, as the first-order estimate says to "
+            f"{_first_order_gap(roll):.0e} N. With the step of a whole wheel radius it "
+            f"is {_pct(roll[-1]['max_abs_diff_over_W'])} of W, beyond the 0.5 % bound; "
+            "the tables above use half a radius." + _roll_note(rows)
+        )
+    return out
+
+
+def _first_order_gap(roll: list[dict]) -> float:
+    """The largest |MuJoCo - first-order estimate| of the load moved across (N)."""
+    d = [abs(r["left_N"] - r["first_order_left_N"]) for r in roll if r["first_order_left_N"]]
+    return max(d) if d else math.nan
+
+
+def _roll_note(rows: list[dict]) -> str:
+    """Where the quasi-static body roll differs from MuJoCo's by more than 0.05 deg (the
+    pivots on a track other than the wheels'): the A_L step rows."""
+    far = [r for r in rows if r["h_mm"] != [0.0] * 6
+           and abs(r["body_roll_deg"][0] - r["body_roll_deg"][1]) > 0.05]  # fmt: skip
+    if not far:
+        return ""
+    first = next((r for r in rows if r["rover"] == rows[0]["rover"] and "raised" in r["terrain"]),
+                 None)  # fmt: skip
+    pairs = "; ".join(
+        f"{r['rover']}, {r['terrain']}: {r['body_roll_deg'][0]:.2f} / {r['body_roll_deg'][1]:.2f}"
+        for r in far
+    )
+    return (
+        " Where the pivots' track differs from the wheels', the quasi-static body roll "
+        "asin((z_DL - z_DR) / pivot track) also differs from MuJoCo's, which is smaller, "
+        "set by the wheels' track (the side planes roll with the body, so the wheels' "
+        "heights close the loop, not the pivots'; roll MuJoCo / quasi-static in deg: "
+        f"{pairs})."
+        + (
+            f" Their diagonal pairs roll the body more than the {first['rover']} rover's, "
+            f"whose two rises nearly cancel ({first['body_roll_deg'][0]:.2f} deg): hence "
+            "their larger diagonal rows."
+            if first
+            else ""
+        )
+    )

@@ -503,7 +503,8 @@ def _add_design_commands(sub, common) -> None:
         parents=[common],
         help="drive the six-wheel rover into a step in MuJoCo (Section 6, Figs. 27-34)",
         description="Run the MuJoCo model of the full rover with the given wheels against "
-        "a step of height r and classify the run (climbed, or stuck with wheels slipping). "
+        "a step (of height r unless --step-height-mm) and classify the run (climbed, or "
+        "stuck with wheels slipping). "
         "Friction and spring from the rover file unless given here.",
     )
     _spring_options(p)
@@ -532,6 +533,7 @@ def _add_design_commands(sub, common) -> None:
         "plus 5 r of travel)",
     )
     _direction_option(g, "bogie forward (default, the paper's case) or rocker forward")
+    _step_height_option(g, "step height in mm (default: the wheel radius r, the paper's case)")
     g.add_argument(
         "--csv",
         type=Path,
@@ -1409,6 +1411,7 @@ def cmd_simulate(args) -> int:
             "--friction: the rover file has no [friction] table; give --friction STATIC DYNAMIC"
         )
     _check_duration(args, rover)
+    H = _step_height_kwarg(args, rover)  # checked before the work
     if args.csv is not None:
         _check_output_file("--csv", args.csv)  # before the work, not after it
     prog = _progress(args, 1000, f"simulate {args.start}")
@@ -1420,6 +1423,7 @@ def cmd_simulate(args) -> int:
                 friction=fr,
                 duration=args.duration_s,
                 direction=args.direction,
+                params=None if H is None else _dynamics_params(step_height=H),
                 progress=lambda t, T, **_: prog.set(
                     round(1000 * t / T) if T else 0, f"t = {t:.2f} s"
                 ),
@@ -1478,6 +1482,7 @@ def cmd_simulate(args) -> int:
         "t_climbed_s": t_up if math.isfinite(t_up) else None,
         "start": args.start,
         "direction": args.direction,
+        "step_height_mm": a.step_height * 1000,
         "friction": list(fr),
         "spring_preload_Nmm": rover.spring_preload * 1000,
         "duration_s": float(res.t[-1]),
@@ -1488,6 +1493,13 @@ def cmd_simulate(args) -> int:
     }
     _emit(args, data, "\n".join(lines), a)
     return 0
+
+
+def _dynamics_params(**changes):
+    """``DynamicsParams`` with ``changes`` (MuJoCo's model; imported only here)."""
+    from rbtools.dynamics.params import DynamicsParams
+
+    return DynamicsParams(**changes)
 
 
 def _check_duration(args, rover: rb.Rover) -> None:

@@ -679,3 +679,24 @@ def test_min_friction_matches_the_library(capsys):
 def test_min_friction_too_high_step_names_the_option(capsys):
     err = run_err(capsys, "min-friction", "--step-height-m", "0.2", names="--step-height-m")
     assert "h_max" in err
+
+
+# -- simulate --step-height-mm ------------------------------------------------------------------
+def test_simulate_step_height_reaches_the_model(capsys):
+    pytest.importorskip("mujoco", reason="the dynamics extra (mujoco) is not installed")
+    from rbtools.dynamics.params import DynamicsParams
+
+    d = run_json(capsys, "simulate", "--step-height-mm", "20", "--duration-s", "0.2")
+    res = rb.simulate(rb.Rover.paper(), duration=0.2, params=DynamicsParams(step_height=0.02))
+    assert d["step_height_mm"] == 20 and d["assumptions"]["step_height_m"] == 0.02
+    assert d["final_x_mm"] == pytest.approx(float(res.x[-1]) * 1000, abs=1e-9)
+    m = run_json(capsys, "simulate", "--step-height-m", "0.02", "--duration-s", "0.2")
+    m.pop("real_time_factor"), d.pop("real_time_factor")  # wall-clock
+    assert m == d
+    code, out, _ = run(capsys, "simulate", "--step-height-mm", "20", "--duration-s", "0.05")
+    assert code == 0 and "step height 20 mm" in out
+
+
+def test_simulate_too_high_step_names_the_option(capsys):
+    err = run_err(capsys, "simulate", "--step-height-mm", "500", names="--step-height-mm")
+    assert "h_max" in err

@@ -39,6 +39,8 @@ from rbtools.traction import DRIVE_MAX, FRICTION_MAX
 DIRECTIONS = tuple(d.value for d in Direction)
 
 EXIT_USER_ERROR = 2
+#: ``climb``'s drive forces (N) of every phase without --drive-n or --drive-X-n
+CLIMB_DRIVE_N = (0.5, 0.5, 0.5)
 EXIT_STALE = 1
 
 # -- the limits of the command line (docs/reliability.md) --------------------------------
@@ -399,10 +401,22 @@ def build_parser() -> argparse.ArgumentParser:
         type=Number(-DRIVE_MAX, DRIVE_MAX, "N", what="a drive force"),
         nargs=3,
         metavar=("FA", "FB", "FC"),
-        default=(0.5, 0.5, 0.5),
-        help="drive forces of wheels A, B, C in N, positive toward the step; the pressed "
-        "wheel's own entry is not used (default 0.5 0.5 0.5)",
+        default=None,
+        help="drive forces of wheels A, B, C in N, positive toward the step, in every "
+        "phase without its own --drive-X-n; the pressed wheel's own entry is not used "
+        f"(default {' '.join(f'{v:g}' for v in CLIMB_DRIVE_N)})",
     )
+    for w in "ABC":
+        g.add_argument(
+            f"--drive-{w.lower()}-n",
+            dest=f"drive_{w.lower()}_n",
+            type=Number(-DRIVE_MAX, DRIVE_MAX, "N", what="a drive force"),
+            nargs=3,
+            metavar=("FA", "FB", "FC"),
+            default=None,
+            help=f"drive forces of wheels A, B, C in N in the phase with {w} pressed "
+            "against the face (default: --drive-n), e.g. those `optimise` prints",
+        )
     _friction_option(
         g, "friction coefficient of ground and face (default: the rover file's static)"
     )
@@ -1059,14 +1073,18 @@ def cmd_climb(args) -> int:
     phases = [
         w for w in Direction.of(args.direction).order if args.phase is None or w in args.phase
     ]
+    default_drive = tuple(args.drive_n) if args.drive_n is not None else CLIMB_DRIVE_N
+    drives = {w: tuple(getattr(args, f"drive_{w.lower()}_n") or default_drive) for w in "ABC"}
     out, rows, assumed = [], [], []
     for w in phases:
         try:
             c = rb.against_step(
-                rover, w, args.drive_n, f, args.mass_model, step_height=H, direction=args.direction
+                rover, w, drives[w], f, args.mass_model, step_height=H, direction=args.direction
             )
         except ValueError as exc:  # inputs are checked above: the phase's pose fails
-            out.append({"pressed": w, "reachable": False, "reason": str(exc)})
+            out.append(
+                {"pressed": w, "reachable": False, "drive_N": list(drives[w]), "reason": str(exc)}
+            )
             rows.append((w, "-", "-", "-", "-", "-", "unreachable"))
             continue
         assumed.append(c.assumptions)
@@ -1074,6 +1092,7 @@ def cmd_climb(args) -> int:
             {
                 "pressed": w,
                 "reachable": True,
+                "drive_N": list(drives[w]),
                 "vertical_N": list(c.vertical),
                 "normal_N": list(c.normal),
                 "tangential_N": list(c.tangential),
@@ -1115,7 +1134,7 @@ def cmd_climb(args) -> int:
     lines = [
         _rover_header(args, rover),
         a.describe(),
-        f"drive F = ({', '.join(f'{v:g}' for v in args.drive_n)}) N",
+        _drive_text(drives, phases),
         table(
             ("pressed", "V_A (N)", "V_B (N)", "V_C (N)", "push (N)", "min margin (N)", "result"),
             rows,
@@ -1130,7 +1149,8 @@ def cmd_climb(args) -> int:
     data = {
         "step_height_mm": H * 1000,
         "friction": f,
-        "drive_N": list(args.drive_n),
+        "drive_N": list(default_drive),
+        "drives_N": {f"{w} pressed": list(drives[w]) for w in phases},
         "direction": args.direction,
         "mass_model": args.mass_model,
         "phases": out,
@@ -1209,6 +1229,17 @@ def cmd_min_friction(args) -> int:
     }
     _emit(args, data, "\n".join(lines), m.assumptions)
     return 0
+
+
+def _drive_text(drives: dict, phases: Sequence[str]) -> str:
+    """``drive F = (...) N``, or one triple per phase when the phases differ."""
+
+    def triple(w):
+        return f"({', '.join(f'{v:g}' for v in drives[w])})"
+
+    if len({drives[w] for w in phases}) <= 1 and phases:
+        return f"drive F = {triple(phases[0])} N"
+    return "drive F (N): " + "; ".join(f"{w} pressed {triple(w)}" for w in phases)
 
 
 def _preload_kwargs(args, rover: rb.Rover) -> dict:

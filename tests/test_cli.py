@@ -700,3 +700,36 @@ def test_simulate_step_height_reaches_the_model(capsys):
 def test_simulate_too_high_step_names_the_option(capsys):
     err = run_err(capsys, "simulate", "--step-height-mm", "500", names="--step-height-mm")
     assert "h_max" in err
+
+
+# -- climb: per-phase drives ----------------------------------------------------------------------
+def test_climb_replays_optimises_drives(capsys):
+    """`optimise`'s preload and per-phase drives, given to `climb`, give its margins."""
+    o = run_json(capsys, "optimise", "--friction", "0.7")
+    argv = ["climb", "--friction", "0.7", "--preload-nmm", repr(o["preload_Nmm"])]
+    for w in "ABC":
+        argv += [f"--drive-{w.lower()}-n", *map(repr, o["drives_N"][f"{w} pressed"])]
+    d = run_json(capsys, *argv)
+    for ph in d["phases"]:
+        want = o["margins_N"][f"{ph['pressed']} pressed"]
+        assert ph["drive_N"] == o["drives_N"][f"{ph['pressed']} pressed"]
+        for k, v in want.items():
+            assert ph["margins_N"][k] == pytest.approx(v, abs=1e-9)
+    assert min(ph["min_margin_N"] for ph in d["phases"]) == pytest.approx(
+        o["min_margin_N"], abs=1e-9
+    )
+
+
+def test_climb_drive_n_is_the_default_of_every_phase(capsys):
+    d = run_json(capsys, "climb", "--drive-n", "0", "1", "1", "--drive-b-n", "1", "0", "1")
+    assert d["drives_N"] == {
+        "A pressed": [0, 1, 1],
+        "B pressed": [1, 0, 1],
+        "C pressed": [0, 1, 1],
+    }
+    assert d["drive_N"] == [0, 1, 1]
+    b = rb.against_step(rb.Rover.paper(), "B", (1, 0, 1), 0.55)
+    assert d["phases"][1]["min_margin_N"] == pytest.approx(b.min_margin, rel=1e-12)
+    code, out, _ = run(capsys, "climb", "--drive-c-n", "1", "1", "0")
+    assert code == 0 and "C pressed (1, 1, 0)" in out and "A pressed (0.5, 0.5, 0.5)" in out
+    run_err(capsys, "climb", "--drive-a-n", "1", "nan", "1", names="--drive-a-n")

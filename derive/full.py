@@ -6,8 +6,11 @@ is the planar half rover of ``derive/kinematics.py`` in its own plane: the plana
 (x_p toward the rear, z up) maps to ``x = -(x_p - x_pD)`` so that both pivots D lie at
 ``x = 0``; the left side at ``y = +y_i``, the right at ``y = -y_i`` (``y_i`` the half
 track of wheel i, ``y_D`` that of the pivots).  The side planes stay perpendicular to
-the ground plane: exact on any uniform slope (given by the direction of gravity), an
-approximation of order roll^2 on uneven ground.
+the ground plane: exact on any uniform slope (given by the direction of gravity); on
+uneven ground an approximation whose error is first order in the body's roll (the real
+wheels swing sideways with it: about 0.27 % of the weight for one wheel on a step of
+r/2, MuJoCo cross-check in docs/dynamics.md).  The body's roll is taken from the pivots'
+heights over the pivot track, which overstates it when the wheels' track is wider.
 
 Differential (bar or gear, ratio 1): the body pitch is the mean of the two rockers'
 pitch; by virtual work it applies the same torque ``tau`` to both rockers.  The body

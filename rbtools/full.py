@@ -8,7 +8,10 @@ differential of ratio 1, which puts the same torque on both rockers); its roll f
 the pivots.  Contact forces are parallel to gravity (the paper's vertical reactions, in
 three dimensions): the six normal loads are statically determinate.  The side planes
 stay perpendicular to the ground plane: exact on a uniform slope of any direction
-(``gravity``), an approximation of order roll^2 on uneven ground.
+(``gravity``); on uneven ground an approximation whose error is first order in the
+body's roll (about 0.27 % of the weight for one wheel on a step of r/2 against MuJoCo,
+docs/dynamics.md), and the roll is taken from the pivots' heights over the pivot track
+(overstated when the wheels' track is wider, e.g. Curiosity).
 
 Units: SI (m, kg, N, N*m, rad).
 """

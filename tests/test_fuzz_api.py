@@ -308,3 +308,20 @@ def test_any_rover_slow(data):
     rover = data.draw(any_rovers())
     h, alpha = data.draw(terrain(rover))
     _reaction_checks(rover, h, alpha, invariants=False)
+
+
+@pytest.mark.parametrize(
+    "kw, match",
+    [
+        ({"duration": 1e308}, "duration must lie in"),
+        ({"duration": float("nan")}, "duration must lie in"),
+        ({"friction": (1e308, 0.5)}, "friction must satisfy"),
+        ({"duration": 0.05, "record_dt": 1.0}, "record_dt"),
+    ],
+)
+def test_simulate_refuses_extreme_arguments_before_building(kw, match):
+    """The library's simulate bounds its duration and friction like the CLI (issue 11:
+    1e308 s ended in an OverflowError)."""
+    pytest.importorskip("mujoco")
+    with pytest.raises(ValueError, match=match):
+        rb.simulate(rb.Rover.paper(), **kw)

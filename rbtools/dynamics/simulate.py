@@ -45,8 +45,11 @@ from rbtools.full import FullPose, FullRover, full_pose
 from rbtools.geometry import Rover
 from rbtools.phase import Direction
 from rbtools.pose import Pose, Profile, flat_pose, pose_on_profile, solve_pose
+from rbtools.traction import FRICTION_MAX
 
 STARTS = ("front", "middle", "rear")
+#: longest simulated time simulate() accepts (s): a day of rover time
+DURATION_MAX = 86_400.0
 DIRECTIONS = tuple(d.value for d in Direction)
 #: contact heights (h_A, h_B, h_C) in units of the step height for each start, and the
 #: index of the leading wheel (the one against the step)
@@ -477,13 +480,15 @@ def simulate(
         mu_s, mu_d = (float(f) for f in friction)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"friction must be (static, dynamic), got {friction!r}") from exc
-    if not (0 <= mu_d <= mu_s and math.isfinite(mu_s)):
-        raise ValueError(f"friction must satisfy 0 <= dynamic <= static < inf, got {friction!r}")
+    if not (0 <= mu_d <= mu_s <= FRICTION_MAX):
+        raise ValueError(
+            f"friction must satisfy 0 <= dynamic <= static <= {FRICTION_MAX:g}, got {friction!r}"
+        )
     T = _default_duration(rover, p) if duration is None else float(duration)
-    if not (math.isfinite(T) and T > 0):
-        raise ValueError(f"duration must be > 0 (s), got {duration!r}")
-    if not (record_dt > 0):
-        raise ValueError(f"record_dt must be > 0 (s), got {record_dt!r}")
+    if not (math.isfinite(T) and 0 < T <= DURATION_MAX):
+        raise ValueError(f"duration must lie in (0, {DURATION_MAX:g}] s, got {duration!r}")
+    if not (0 < record_dt <= T):
+        raise ValueError(f"record_dt must lie in (0, duration] s, got {record_dt!r}")
     cloop.requested(loop)  # validates
     direction = Direction.of(direction)
     pose, terrain, x_face = start_pose(rover, start, direction, p)

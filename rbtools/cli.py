@@ -250,6 +250,25 @@ def _pose_options(p: argparse.ArgumentParser) -> None:
         help="a uniform slope in deg, in (-90, 90), instead of --h-mm/--alpha-deg "
         "(positive: ground rising toward the rear, the rover heading downhill)",
     )
+    g.add_argument(
+        "--profile",
+        type=Path,
+        metavar="FILE",
+        default=None,
+        help="a ground profile instead of --h-mm/--alpha-deg/--slope-deg: a CSV file of "
+        "vertices 'x, z' in mm, one a line, x non-decreasing (equal x: a vertical step), "
+        "flat beyond the ends; the rover travels toward -x (wheel A leading)",
+    )
+    hmax = HEIGHT_MAX_M * 1e3
+    g.add_argument(
+        "--x-mm",
+        dest="x",
+        type=Number(-hmax, hmax, "mm", -3, what="an abscissa"),
+        metavar="X",
+        default=None,
+        action=_Store,
+        help="with --profile: the abscissa of wheel A's centre in mm (default 0)",
+    )
 
 
 # options several commands share (each command words its own help where it differs)
@@ -382,6 +401,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--sweep-slope-deg",
         "sweep uniform slopes from FROM to TO deg in N points (normal reactions, "
         "lift-off reported), and print the slope range with both bogie wheels loaded",
+    )
+    _sweep_option(
+        g,
+        "--traverse",
+        "with --profile: wheel A's centre from FROM to TO mm in N positions, the loads "
+        "and lift-off at each (one row a position)",
     )
     p.set_defaults(func=cmd_loads)
 
@@ -707,6 +732,12 @@ def _step_height_kwarg(args, rover: rb.Rover) -> float | None:
 
 
 def _pose(args, rover: rb.Rover) -> Pose:
+    if args.profile is not None:
+        _no_ground_besides_profile(args)
+        x = 0.0 if args.x is None else args.x
+        return rb.pose_on_profile(rover, _read_profile(args.profile), x)
+    if args.x is not None:
+        raise UserError("--x-mm needs --profile FILE (the abscissa of wheel A on it)")
     if args.slope is not None:
         if args.h is not None or args.alpha is not None:
             h_opt = spelled(args, "h", "--h-mm")
@@ -715,6 +746,86 @@ def _pose(args, rover: rb.Rover) -> Pose:
     h = tuple(args.h) if args.h is not None else (0.0, 0.0, 0.0)
     alpha = tuple(args.alpha) if args.alpha is not None else (0.0, 0.0, 0.0)
     return rb.solve_pose(rover, h, alpha)
+
+
+#: the most vertices of a ``--profile`` file
+PROFILE_MAX_POINTS = 100_000
+
+
+def _is_float(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def _read_profile(path: Path) -> rb.Profile:
+    """The ground profile of a ``--profile`` CSV file: one vertex ``x, z`` (mm) a line,
+    x non-decreasing (two equal x make a vertical step); blank lines and ``#`` comments
+    skipped, and a first line of column names (``x_mm, z_mm``) allowed.  A bad file is
+    a :class:`UserError` naming the file and the line."""
+    opt = "--profile"
+    try:
+        text = path.read_bytes().decode("utf-8")
+    except IsADirectoryError:
+        raise UserError(f"{opt} {path} is a directory; give a CSV file") from None
+    except UnicodeDecodeError as exc:
+        raise UserError(f"{opt} {path}: not a UTF-8 text file ({exc.reason})") from None
+    except OSError as exc:
+        raise UserError(f"{opt} {path}: {exc.strerror or exc}") from None
+    lim = HEIGHT_MAX_M * 1e3
+    xs: list[float] = []
+    zs: list[float] = []
+    seen_data = False
+    for n, raw in enumerate(text.splitlines(), start=1):
+        line = raw.split("#", 1)[0].strip()
+        if not line:
+            continue
+        fields = [c.strip() for c in line.split(",")]
+        where = f"{opt} {path} line {n}"
+        if len(fields) != 2:
+            raise UserError(
+                f"{where}: expected two numbers 'x, z' in mm, got {len(fields)} field(s): "
+                f"{raw.strip()[:60]!r}"
+            )
+        try:
+            x, z = (float(c) for c in fields)
+        except ValueError:
+            if not seen_data and all(c and not _is_float(c) for c in fields):
+                seen_data = True  # a first line of column names
+                continue
+            raise UserError(
+                f"{where}: {raw.strip()[:60]!r} is not two numbers 'x, z' in mm"
+            ) from None
+        seen_data = True
+        for name, v in (("x", x), ("z", z)):
+            if not math.isfinite(v) or abs(v) > lim:
+                raise UserError(
+                    f"{where}: {name} = {v:g} mm is out of range: must be finite, |{name}| "
+                    f"<= {lim:g} mm"
+                )
+        if xs and x < xs[-1]:
+            raise UserError(
+                f"{where}: x = {x:g} mm is below the previous vertex's {xs[-1]:g} mm (x must "
+                "not decrease)"
+            )
+        if len(xs) >= PROFILE_MAX_POINTS:
+            raise UserError(f"{where}: more than {PROFILE_MAX_POINTS} vertices")
+        xs.append(x)
+        zs.append(z)
+    if len(xs) < 2:
+        raise UserError(f"{opt} {path}: needs at least two vertices 'x, z' (mm), got {len(xs)}")
+    return rb.Profile(
+        tuple(float(Decimal(repr(v)).scaleb(-3)) for v in xs),
+        tuple(float(Decimal(repr(v)).scaleb(-3)) for v in zs),
+    )
+
+
+def _no_ground_besides_profile(args) -> None:
+    if args.slope is not None or args.h is not None or args.alpha is not None:
+        h_opt = spelled(args, "h", "--h-mm")
+        raise UserError(f"--profile cannot be combined with {h_opt}, --alpha-deg or --slope-deg")
 
 
 def _sweep(option: str, values, lo: float, hi: float, unit: str, open_ends: bool = False):
@@ -978,6 +1089,8 @@ def cmd_pose(args) -> int:
 
 def cmd_loads(args) -> int:
     rover, _ = load_rover(args)
+    if args.traverse is not None:
+        return _loads_traverse(args, rover)
     if args.sweep_slope_deg is not None:
         return _loads_sweep(args, rover)
     pose = _pose(args, rover)
@@ -1018,11 +1131,80 @@ def cmd_loads(args) -> int:
     return 0
 
 
+def _loads_traverse(args, rover: rb.Rover) -> int:
+    """``loads --profile FILE --traverse FROM TO N``: the loads at N positions of wheel A."""
+    if args.profile is None:
+        raise UserError("--traverse needs --profile FILE (the ground it traverses)")
+    _no_ground_besides_profile(args)
+    if args.x is not None or args.sweep_slope_deg is not None:
+        raise UserError("--traverse cannot be combined with --x-mm or --sweep-slope-deg")
+    lim = HEIGHT_MAX_M * 1e3
+    lo, hi, n = _sweep("--traverse", args.traverse, -lim - 1e-9, lim, " mm")
+    profile = _read_profile(args.profile)
+    a = Assumptions(
+        mass_model=args.mass_model, line=args.line, weight=rover.weight, **_spring(rover)
+    )
+    rows, pts = [], []
+    with _progress(args, n, "traverse") as prog:
+        for i in range(n):
+            x = lo + (hi - lo) * i / (n - 1)  # mm
+            try:
+                pose = rb.pose_on_profile(rover, profile, float(Decimal(repr(x)).scaleb(-3)))
+                R = rb.static_reactions(
+                    rover, pose, mass_model=args.mass_model, line=args.line, on_liftoff="report"
+                )
+                lifted = ", ".join(R.lifted_off) or "-"
+                rows.append((x, *R.normal, pose.degrees()["psi"], lifted))
+                pts.append(
+                    {
+                        "x_mm": x,
+                        "normal_N": list(R.normal),
+                        "vertical_N": list(R.vertical),
+                        "tangential_N": list(R.tangential),
+                        "psi_deg": pose.degrees()["psi"],
+                        "h_mm": [v * 1000 for v in pose.h],
+                        "lifted_off": list(R.lifted_off),
+                    }
+                )
+            except ValueError as exc:  # no pose at this position
+                rows.append((x, None, None, None, None, "unreachable"))
+                pts.append({"x_mm": x, "normal_N": None, "error": " ".join(str(exc).split())})
+            prog.update()
+    lifted_any = sorted({w for p in pts for w in p.get("lifted_off", [])})
+    unreachable = sum(1 for p in pts if p["normal_N"] is None)
+    summary = (
+        f"lift-off of wheel(s) {', '.join(lifted_any)} along the traverse"
+        if lifted_any
+        else "no lift-off along the traverse"
+    ) + (f"; {unreachable} position(s) unreachable" if unreachable else "")
+    text = "\n".join(
+        [
+            _rover_header(args, rover),
+            a.describe(),
+            f"profile {args.profile}: wheel A's centre from x = {lo:g} to {hi:g} mm "
+            f"({n} positions; the rover travels toward -x)",
+            table(("x_A (mm)", "R_AN (N)", "R_BN (N)", "R_CN (N)", "psi (deg)", "lift-off"), rows),
+            summary,
+        ]
+    )
+    data = {
+        "profile": str(args.profile),
+        "mass_model": args.mass_model,
+        "line": args.line,
+        "traverse": pts,
+        "lifted_off": lifted_any,
+        "unreachable": unreachable,
+    }
+    _emit(args, data, text, a)
+    return 0
+
+
 def _loads_sweep(args, rover: rb.Rover) -> int:
-    if args.slope is not None or args.h is not None or args.alpha is not None:
+    if args.slope is not None or args.h is not None or args.alpha is not None or args.profile:
         h_opt = spelled(args, "h", "--h-mm")
         raise UserError(
-            f"--sweep-slope-deg cannot be combined with --slope-deg, {h_opt}, --alpha-deg"
+            f"--sweep-slope-deg cannot be combined with --slope-deg, {h_opt}, --alpha-deg "
+            "or --profile"
         )
     lo, hi, n = _sweep("--sweep-slope-deg", args.sweep_slope_deg, -90, 90, " deg", True)
     # the assumptions of every point of the sweep (those of static_reactions)

@@ -332,6 +332,10 @@ def test_readme_command_runs(capsys, argv, tmp_path):
         i = args.index("--rover") + 1
         (tmp_path / args[i]).write_text(PAPER_ROVER_FILE.read_text())
         args[i] = str(tmp_path / args[i])
+    if "--profile" in args:  # a user's terrain profile: a step
+        i = args.index("--profile") + 1
+        (tmp_path / args[i]).write_text(STEP_CSV)
+        args[i] = str(tmp_path / args[i])
     code, out, err = run(capsys, *args, "--quiet")
     # derive-check exits 1 while someone's derive/ edit is not exported yet
     assert code == 0 or (args[0] == "derive-check" and code == cli.EXIT_STALE), err
@@ -733,3 +737,83 @@ def test_climb_drive_n_is_the_default_of_every_phase(capsys):
     code, out, _ = run(capsys, "climb", "--drive-c-n", "1", "1", "0")
     assert code == 0 and "C pressed (1, 1, 0)" in out and "A pressed (0.5, 0.5, 0.5)" in out
     run_err(capsys, "climb", "--drive-a-n", "1", "nan", "1", names="--drive-a-n")
+
+
+# -- terrain profiles ----------------------------------------------------------------------------
+STEP_CSV = (
+    "x_mm, z_mm\n# a 30 mm step ahead, its face at x = -50 mm\n-1000, 30\n-50, 30\n-50, 0\n"
+    "1000, 0\n"
+)
+
+
+def step_profile():
+    return rb.Profile((-1.0, -0.05, -0.05, 1.0), (0.03, 0.03, 0.0, 0.0))
+
+
+def test_pose_on_a_profile_matches_the_library(capsys, tmp_path):
+    path = tmp_path / "step.csv"
+    path.write_text(STEP_CSV)
+    d = run_json(capsys, "pose", "--profile", str(path), "--x-mm", "-30")
+    want = rb.pose_on_profile(rb.Rover.paper(), step_profile(), -0.03)
+    assert d["psi_deg"] == pytest.approx(want.degrees()["psi"], abs=1e-9)
+    assert d["A_mm"] == pytest.approx([v * 1000 for v in want.A], abs=1e-9)
+    code, out, _ = run(capsys, "pose", "--profile", str(path))
+    assert code == 0 and "A (x, z)  0.000, 33.000" in out
+
+
+def test_loads_traverse_along_a_profile(capsys, tmp_path):
+    path = tmp_path / "step.csv"
+    path.write_text(STEP_CSV)
+    d = run_json(capsys, "loads", "--profile", str(path), "--traverse", "50", "-150", "5")
+    assert [p["x_mm"] for p in d["traverse"]] == [50, 0, -50, -100, -150]
+    rover = rb.Rover.paper()
+    for p in d["traverse"]:
+        pose = rb.pose_on_profile(rover, step_profile(), p["x_mm"] / 1000)
+        R = rb.static_reactions(rover, pose, on_liftoff="report")
+        assert p["normal_N"] == pytest.approx(list(R.normal), abs=1e-9)
+        assert p["lifted_off"] == list(R.lifted_off)
+    code, out, _ = run(capsys, "loads", "--profile", str(path), "--traverse", "50", "-150", "5")
+    assert code == 0 and "lift-off" in out and len(out.splitlines()) == 3 + 2 + 5 + 1
+    s = run_json(capsys, "loads", "--profile", str(path), "--x-mm", "-100")
+    assert s["normal_N"] == pytest.approx(d["traverse"][3]["normal_N"], abs=1e-12)
+
+
+@pytest.mark.parametrize(
+    "text,line",
+    [
+        ("0, 0\n1, 2, 3\n", "line 2"),
+        ("0, 0\n\n# c\n1, abc\n", "line 4"),
+        ("5, 0\n4, 0\n", "line 2"),
+        ("0, nan\n1, 0\n", "line 1"),
+        ("0, 0\n", "at least two vertices"),
+    ],
+)
+def test_bad_profile_names_the_file_and_line(capsys, tmp_path, text, line):
+    path = tmp_path / "bad.csv"
+    path.write_text(text)
+    err = run_err(capsys, "pose", "--profile", str(path), names="--profile")
+    assert str(path) in err and line in err
+    run_err(capsys, "loads", "--profile", str(path), "--traverse", "0", "1", "3", names=line)
+
+
+def test_profile_options_need_a_profile(capsys, tmp_path):
+    run_err(capsys, "pose", "--x-mm", "3", names="--x-mm")
+    run_err(capsys, "loads", "--traverse", "0", "10", "3", names="--traverse")
+    path = tmp_path / "step.csv"
+    path.write_text(STEP_CSV)
+    run_err(capsys, "pose", "--profile", str(path), "--slope-deg", "3", names="--profile")
+    run_err(
+        capsys, "loads", "--profile", str(path), "--traverse", "0", "1", "1", names="--traverse"
+    )
+
+
+@pytest.mark.parametrize("x", ["1e6", "-1e6", "-50", "-83", "0", "1e-320"])
+def test_pose_on_a_profile_anywhere_is_an_answer_or_one_line(capsys, tmp_path, x):
+    path = tmp_path / "step.csv"
+    path.write_text(STEP_CSV)
+    code, out, err = run(capsys, "loads", "--profile", str(path), f"--x-mm={x}", "--json")
+    if code == 0:
+        d = json.loads(out, parse_constant=lambda c: pytest.fail(c))
+        assert "null_reasons" not in d and isinstance(d["assumptions"], dict)
+    else:
+        assert code == 2 and len(err.strip().splitlines()) == 1 and "Traceback" not in err

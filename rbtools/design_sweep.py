@@ -52,7 +52,17 @@ from rbtools.optimise import min_preload_batch
 from rbtools.phase import Direction
 from rbtools.statics import loads
 
-__all__ = ["METRICS", "PARAMETERS", "evaluate_chunk", "points", "sweep"]
+__all__ = [
+    "METRICS",
+    "PARAMETERS",
+    "evaluate_chunk",
+    "plot_sensitivity",
+    "points",
+    "saltelli_points",
+    "sensitivity",
+    "sensitivity_sweep",
+    "sweep",
+]
 
 #: the metric families and the columns each adds
 METRICS = {
@@ -356,3 +366,200 @@ def sweep(
                 client.close()
     out = pd.concat([done[k] for k in range(len(chunks))], ignore_index=True)
     return out
+
+
+# -- Sobol sensitivity indices (SALib) --------------------------------------------------------
+def saltelli_points(parameters: dict, n: int = 256, seed: int = 0,
+                    second_order: bool = False) -> dict:  # fmt: skip
+    """Saltelli's design for Sobol indices (``SALib.sample.sobol``, scrambled, seeded):
+    ``{parameter: (n (D + 2),) array}`` (``n (2 D + 2)`` with ``second_order``), in
+    SALib's row order (per base point: A, the D matrices AB_j, [the BA_j,] B).
+    ``parameters``: ``{name: (low, high)}``; ``n`` a power of two."""
+    params, _ = _check(parameters, ("load_disparity",), "sobol")
+    if not (isinstance(n, int) and n >= 2 and n & (n - 1) == 0):
+        raise ValueError(f"n must be a power of two >= 2 (Saltelli's base points), got {n!r}")
+    from SALib.sample import sobol as sobol_sample
+
+    names = list(params)
+    problem = {
+        "num_vars": len(names),
+        "names": names,
+        "bounds": [[float(params[k].min()), float(params[k].max())] for k in names],
+    }
+    x = sobol_sample.sample(problem, n, calc_second_order=second_order, scramble=True,
+                            seed=seed)  # fmt: skip
+    return {k: np.ascontiguousarray(x[:, i]) for i, k in enumerate(names)}
+
+
+def sensitivity_sweep(
+    rover: Rover,
+    parameters: dict,
+    metrics=("climbable_height", "load_disparity"),
+    *,
+    n: int = 256,
+    seed: int = 0,
+    second_order: bool = False,
+    friction: float = 0.55,
+    face_friction: float | None = None,
+    step_height: float | None = None,
+    mass_model: asm.MassModel = asm.MASS_MODEL,
+    direction: Direction | str = asm.DIRECTION,
+    chunk_size: int = 20_000,
+    progress: bool = False,
+):
+    """The sweep's metrics on Saltelli's design (:func:`saltelli_points`): a
+    ``pandas.DataFrame`` as :func:`sweep` returns (the parameters, then the metrics),
+    its rows in Saltelli's order, ready for :func:`sensitivity`.  Evaluated locally in
+    chunks by :func:`evaluate_chunk` (the sweep's task), with the sweep's settings."""
+    import pandas as pd
+
+    params, metrics = _check(parameters, metrics, "sobol")
+    if not isinstance(rover, Rover):
+        raise ValueError(f"rover must be a Rover, got {type(rover).__name__}")
+    asm.check_mass_model(mass_model)
+    loads(rover, mass_model)
+    pts = saltelli_points({k: v.tolist() for k, v in params.items()}, n, seed, second_order)
+    spec = {
+        "rover": rover.to_dict(), "metrics": list(metrics), "friction": float(friction),
+        "face_friction": None if face_friction is None else float(face_friction),
+        "step_height": None if step_height is None else float(step_height),
+        "mass_model": mass_model, "direction": Direction.of(direction).value,
+    }  # fmt: skip
+    total = len(next(iter(pts.values())))
+    frames, t0 = [], time.monotonic()
+    starts = range(0, total, chunk_size)
+    for k, s in enumerate(starts):
+        chunk = {name: v[s : s + chunk_size] for name, v in pts.items()}
+        cols = dict(chunk)
+        cols.update(evaluate_chunk(spec, chunk))
+        frames.append(pd.DataFrame(cols))
+        _progress(k + 1, len(starts), s + len(chunk[next(iter(chunk))]), t0, progress)
+    out = pd.concat(frames, ignore_index=True)
+    out.attrs["saltelli"] = {"n": n, "second_order": second_order, "seed": seed,
+                             "parameters": {k: [float(v.min()), float(v.max())]
+                                            for k, v in params.items()}}  # fmt: skip
+    return out
+
+
+def _saltelli_structure(X: np.ndarray, second_order: bool) -> bool:
+    """Do the rows of ``X`` (points x D) follow Saltelli's scheme (A, AB_j, [BA_j,] B)?"""
+    N, D = X.shape
+    step = 2 * D + 2 if second_order else D + 2
+    if N % step or N == 0:
+        return False
+    blocks = X.reshape(N // step, step, D)
+    A, B = blocks[:, 0], blocks[:, -1]
+    for j in range(D):
+        want = A.copy()
+        want[:, j] = B[:, j]
+        if not np.array_equal(blocks[:, 1 + j], want):
+            return False
+        if second_order:
+            want = B.copy()
+            want[:, j] = A[:, j]
+            if not np.array_equal(blocks[:, 1 + D + j], want):
+                return False
+    return True
+
+
+def sensitivity(df, parameters=None, metrics=None, *, second_order: bool | None = None,
+                seed: int = 0, conf_level: float = 0.95):  # fmt: skip
+    """Sobol sensitivity indices of each metric with respect to each parameter
+    (``SALib.analyze.sobol``) from a table on Saltelli's design
+    (:func:`sensitivity_sweep`, or any frame whose rows follow :func:`saltelli_points`).
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        Columns the parameters and the metrics, rows in Saltelli's order (checked).
+    parameters : names (or a ``{name: (low, high)}`` dict), default those of
+        ``df.attrs["saltelli"]``
+    metrics : metric columns, default every numeric non-parameter column
+    second_order : Saltelli's second-order scheme; default from ``df.attrs`` or the
+        rows' structure
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index ``(metric, parameter)``; columns ``S1``, ``S1_conf``, ``ST``, ``ST_conf``
+        (the first-order and total indices and the half-widths of their bootstrap
+        confidence intervals).  A metric with NaN values (e.g. no feasible preload) is
+        analysed on its finite values only if none are missing; otherwise its indices
+        are NaN.
+    """
+    import pandas as pd
+
+    meta = df.attrs.get("saltelli", {})
+    if parameters is None:
+        if "parameters" not in meta:
+            raise ValueError("give the parameters (the frame carries no Saltelli description)")
+        parameters = list(meta["parameters"])
+    names = list(parameters)
+    missing = [p for p in names if p not in df.columns]
+    if missing:
+        raise ValueError(f"parameter column(s) {missing} not in the table")
+    if metrics is None:
+        metrics = [c for c in df.columns if c not in names and pd.api.types.is_numeric_dtype(df[c])]
+    metrics = list(metrics)
+    bad = [m for m in metrics if m not in df.columns or not pd.api.types.is_numeric_dtype(df[m])]
+    if bad or not metrics:
+        raise ValueError(f"metrics must be numeric columns of the table, got {metrics}")
+    X = df[names].to_numpy(dtype=float)
+    if second_order is None:
+        second_order = meta.get("second_order")
+        if second_order is None:
+            second_order = not _saltelli_structure(X, False) and _saltelli_structure(X, True)
+    if not _saltelli_structure(X, bool(second_order)):
+        raise ValueError("the rows do not follow Saltelli's design (A, AB_j, [BA_j,] B): "
+                         "use sensitivity_sweep or saltelli_points")  # fmt: skip
+    from SALib.analyze import sobol as sobol_analyze
+
+    problem = {"num_vars": len(names), "names": names,
+               "bounds": [[float(df[p].min()), float(df[p].max())] for p in names]}  # fmt: skip
+    rows = []
+    for m in metrics:
+        y = df[m].to_numpy(dtype=float)
+        if np.isfinite(y).all() and np.ptp(y) > 0:
+            s = sobol_analyze.analyze(problem, y, calc_second_order=bool(second_order),
+                                      conf_level=conf_level, seed=seed)  # fmt: skip
+            vals = {k: np.asarray(s[k], float) for k in ("S1", "S1_conf", "ST", "ST_conf")}
+        elif np.isfinite(y).all():  # a constant metric: no parameter explains anything
+            vals = {k: np.zeros(len(names)) for k in ("S1", "S1_conf", "ST", "ST_conf")}
+        else:
+            vals = {k: np.full(len(names), np.nan) for k in ("S1", "S1_conf", "ST", "ST_conf")}
+        for i, p in enumerate(names):
+            rows.append({"metric": m, "parameter": p, **{k: float(v[i]) for k, v in vals.items()}})
+    return pd.DataFrame(rows).set_index(["metric", "parameter"])
+
+
+def plot_sensitivity(table, path=None, *, title: str | None = None):
+    """Bar plot of a :func:`sensitivity` table: one panel per metric, first-order and
+    total index per parameter with their confidence intervals.  Saved to ``path`` (PNG)
+    if given; returns the matplotlib figure."""
+    import matplotlib
+
+    if path is not None:
+        matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    metrics = list(dict.fromkeys(table.index.get_level_values(0)))
+    fig, axes = plt.subplots(1, len(metrics), figsize=(3.2 * len(metrics) + 1, 3.6),
+                             squeeze=False, sharey=True)  # fmt: skip
+    for ax, m in zip(axes[0], metrics):
+        t = table.loc[m]
+        x = np.arange(len(t))
+        ax.bar(x - 0.2, t["S1"], 0.4, yerr=t["S1_conf"], label="first order S1", capsize=2)
+        ax.bar(x + 0.2, t["ST"], 0.4, yerr=t["ST_conf"], label="total ST", capsize=2)
+        ax.set_xticks(x, list(t.index), rotation=45, ha="right")
+        ax.set_title(m, fontsize=9)
+        ax.grid(True, axis="y", alpha=0.3)
+    axes[0][0].set_ylabel("Sobol index")
+    axes[0][0].legend(fontsize=8)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    if path is not None:
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
+    return fig

@@ -12,6 +12,7 @@ Bad input exits with status 2 and one line naming the parameter; no traceback.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import os
@@ -28,6 +29,17 @@ import rbtools as rb
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions
 from rbtools.freshness import GeneratedArtifactError
+from rbtools.full import (
+    FULL_WHEELS,
+    FullRover,
+    full_pose,
+    full_static_reactions,
+    preload_schedule,
+    tip_over,
+)
+from rbtools.full import stability as full_stability
+from rbtools.full import turning as full_turning
+from rbtools.full_file import has_full_table, read_full_rover_file
 from rbtools.geometry import LIMITS, h_max
 from rbtools.optimise import DRIVE_RULES, optimise_preload
 from rbtools.phase import Direction
@@ -37,6 +49,12 @@ from rbtools.statics import reactions_on_slope, slope_limits
 from rbtools.traction import DRIVE_MAX, FRICTION_MAX
 
 DIRECTIONS = tuple(d.value for d in Direction)
+#: the directions of ``stability``'s tip-over slopes (where the ground falls)
+TIP_DIRECTIONS = ("left", "right", "forward", "backward")
+#: the whole-rover commands' default rover file
+PAPER_FULL_ROVER_FILE = PAPER_ROVER_FILE.with_name("paper_full.toml")
+#: ``turn``: the upper end of the preloads scanned by default (N*m), preload_schedule's
+TURN_PRELOAD_MAX_NM = 0.1
 
 EXIT_USER_ERROR = 2
 #: ``climb``'s drive forces (N) of every phase without --drive-n or --drive-X-n
@@ -480,6 +498,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_derive_check)
     _add_design_commands(sub, common)
     _add_answer_commands(sub, common)
+    _add_full_commands(sub, common)
     return ap
 
 
@@ -682,6 +701,100 @@ def _add_answer_commands(sub, common) -> None:
     _direction_option(g, "bogie forward (wheel A first, default) or rocker forward (C first)")
     _mass_model_option(g, "wheels (default) or body (whole weight at D)")
     p.set_defaults(func=cmd_min_friction)
+
+
+def _full_options(p: argparse.ArgumentParser, ground: bool = True) -> None:
+    """The whole rover's options: --track-mm (a plain rover file made whole), the spring
+    overrides and, with ``ground``, the six contact heights."""
+    g = p.add_argument_group("whole rover (rbtools.full)")
+    tmax = LIMITS["L1"][1]
+    _unit_options(
+        g,
+        "track",
+        [
+            ("--track-mm", Number(0, tmax * 1e3, "mm", -3, lo_open=True, what="a track")),
+            ("--track-m", Number(0, tmax, "m", lo_open=True, what="a track")),
+        ],
+        "T",
+        "track (left to right wheel centres) in mm: required when --rover names a file "
+        "without a [full] table (a plain rover file, one side: the body is then twice "
+        "the side's m_body at (e, 0, 0), as FullRover.paper); with a whole-rover file it "
+        "replaces the file's track",
+    )
+    if ground:
+        hmax = HEIGHT_MAX_M
+        _unit_options(
+            g,
+            "h6",
+            [
+                ("--h-mm", Number(-hmax * 1e3, hmax * 1e3, "mm", -3, what="a height")),
+                ("--h-m", Number(-hmax, hmax, "m", what="a height")),
+            ],
+            tuple(FULL_WHEELS),
+            "heights of the six contact points in mm, in the order A_L B_L C_L A_R B_R C_R "
+            "(default 0 0 0 0 0 0: flat ground)",
+            nargs=6,
+        )
+    _spring_options(p)
+
+
+def _add_full_commands(sub, common) -> None:
+    """The whole-rover subcommands stability and turn."""
+    default = "default: rovers/paper_full.toml, two halves of the paper's rover"
+    p = sub.add_parser(
+        "stability",
+        parents=[common],
+        help="tip-over stability of the whole rover: force-angle margins and tip-over slopes",
+        description="The whole six-wheel rover (rbtools.full; --rover a whole-rover file, "
+        f"{default}; a plain rover file needs --track-mm) on contacts of the given heights: "
+        "its support polygon, the force-angle stability margin about each tip-over axis "
+        "(Papadopoulos and Rey), the wheel loads, and the uniform slopes at which the "
+        "first wheel loses its load (rbtools.full.tip_over, the suspension in its flat "
+        "pose) for the ground falling toward each --direction.",
+    )
+    _full_options(p)
+    g = p.add_argument_group("tip-over")
+    g.add_argument(
+        "--direction",
+        dest="tip_direction",  # not the direction of travel of the other commands
+        choices=TIP_DIRECTIONS,
+        default=None,
+        help="the direction in which the slope falls for the tip-over slope (default: all four)",
+    )
+    p.set_defaults(func=cmd_stability)
+
+    p = sub.add_parser(
+        "turn",
+        parents=[common],
+        help="skid-steer turn in place of the whole rover, and the preload that eases it",
+        description="The yaw moment the ground's lateral friction opposes to a skid-steer "
+        "turn in place against what the drives can give (rbtools.full.turning), and the "
+        "spring preload that eases the turn against the one a climb needs "
+        f"(rbtools.full.preload_schedule). --rover a whole-rover file ({default}); a plain "
+        "rover file needs --track-mm.",
+    )
+    _full_options(p)
+    g = p.add_argument_group("friction")
+    g.add_argument(
+        "--mu-lat",
+        type=_FRICTION,
+        metavar="MU",
+        default=None,
+        help="lateral (sliding) friction coefficient of the wheels (default: --friction)",
+    )
+    _friction_option(
+        g, "longitudinal friction coefficient of the drives (default: the rover file's static)"
+    )
+    tmm, tm = _moment_types("a preload bound")
+    _unit_options(
+        g,
+        "preload_max",
+        [("--preload-max-nmm", tmm), ("--preload-max-nm", tm)],
+        "HI",
+        f"upper end in N*mm of the preloads scanned for the turn (from 0; default "
+        f"{TURN_PRELOAD_MAX_NM * 1000:g})",
+    )
+    p.set_defaults(func=cmd_turn)
 
 
 # -- helpers ------------------------------------------------------------------------------
@@ -1422,6 +1535,181 @@ def _drive_text(drives: dict, phases: Sequence[str]) -> str:
     if len({drives[w] for w in phases}) <= 1 and phases:
         return f"drive F = {triple(phases[0])} N"
     return "drive F (N): " + "; ".join(f"{w} pressed {triple(w)}" for w in phases)
+
+
+def _full_rover_path(args) -> Path:
+    return args.rover if args.rover is not None else PAPER_FULL_ROVER_FILE
+
+
+def load_full_rover(args) -> tuple[FullRover, Friction | None]:
+    """The whole rover of the command line: a whole-rover file (its track replaced by
+    --track-mm if given), or a plain rover file made whole with --track-mm; the spring
+    overrides applied to both sides."""
+    path = _full_rover_path(args)
+    if has_full_table(path):
+        full, friction = read_full_rover_file(path)
+        if args.track is not None:
+            full = full.with_(track=args.track)
+    else:
+        if args.track is None:
+            raise UserError(
+                f"--track-mm: {path} has no [full] table (it is one side of a rover); give "
+                "the track --track-mm T to make it a whole rover (body twice the side's "
+                "m_body at (e, 0, 0)), or a whole-rover file such as rovers/paper_full.toml"
+            )
+        side, friction = load_rover_file(path)
+        full = FullRover(side=side, track=args.track, m_body=2 * side.m_body, cg=(side.e, 0, 0))
+    changes = {}
+    if args.preload is not None:
+        changes["spring_preload"] = args.preload
+    if args.k is not None:
+        changes["spring_k"] = args.k
+    if changes:
+        full = full.with_(side=full.side.with_(**changes))
+    return full, friction
+
+
+def _full_header(args, full: FullRover) -> str:
+    t = full.track if isinstance(full.track, tuple) else (full.track,)
+    side = full.side
+    spring = (
+        f", spring M_k0 = {side.spring_preload * 1000:g} N*mm, k = {side.spring_k * 1000:g} "
+        "N*mm/rad"
+        if side.spring_preload or side.spring_k
+        else ", no spring"
+    )
+    return (
+        f"rover: {_full_rover_path(args)} (whole rover: W = {full.weight:.4f} N, track "
+        f"{' / '.join(f'{v * 1000:g}' for v in t)} mm, body {full.m_body:g} kg at "
+        f"({', '.join(f'{v * 1000:g}' for v in full.cg)}) mm{spring})"
+    )
+
+
+def _full_pose(args, full: FullRover):
+    h = tuple(args.h6) if getattr(args, "h6", None) is not None else (0.0,) * 6
+    return full_pose(full, h)
+
+
+def cmd_stability(args) -> int:
+    full, _ = load_full_rover(args)
+    pose = _full_pose(args, full)
+    s = full_stability(full, pose)
+    R = full_static_reactions(full, pose)
+    dirs = TIP_DIRECTIONS if args.tip_direction is None else (args.tip_direction,)
+    tips = {d: tip_over(full, d) for d in dirs}
+    lifted = [w for w, b in zip(FULL_WHEELS, R.lifted_off) if b]
+    lines = [
+        _full_header(args, full),
+        R.assumptions.describe(),
+        f"support polygon {' '.join(s.support)}; smallest force-angle margin "
+        f"{math.degrees(s.margin):.3f} deg about {s.axis} ("
+        + ("stable" if s.margin > 0 else "TIPS OVER")
+        + f"); measure {s.measure:.4g} N*m",
+        table(
+            ("tip-over axis", "margin (deg)"),
+            [(k, math.degrees(v)) for k, v in s.angles.items()],
+            3,
+        ),
+        "wheel loads (N): "
+        + ", ".join(f"{w} {v:.4f}" for w, v in zip(FULL_WHEELS, R.normal))
+        + (f"; LIFT-OFF: {', '.join(lifted)}" if lifted else ""),
+        table(
+            ("slope falling", "tip-over slope (deg)", "first wheel unloaded"),
+            [(d, t.degrees, t.wheel) for d, t in tips.items()],
+            3,
+        ),
+        "(the tip-over slopes are for the suspension in its flat pose; '-': no wheel "
+        "unloaded up to 85 deg)",
+    ]
+    data = {
+        "support": list(s.support),
+        "margins_deg": {k: math.degrees(v) for k, v in s.angles.items()},
+        "margin_deg": math.degrees(s.margin),
+        "axis": s.axis,
+        "stable": bool(s.margin > 0),
+        "measure_Nm": float(s.measure),
+        "centre_of_mass_mm": [float(v) * 1000 for v in s.centre_of_mass],
+        "h_mm": [float(v) * 1000 for v in pose.h],
+        "wheels": list(FULL_WHEELS),
+        "normal_N": [float(v) for v in R.normal],
+        "lifted_off": lifted,
+        "body_pitch_deg": math.degrees(pose.body_pitch),
+        "body_roll_deg": math.degrees(pose.body_roll),
+        "tip_over": {
+            d: {"slope_deg": t.degrees, "wheel": t.wheel, "azimuth_deg": math.degrees(t.azimuth)}
+            for d, t in tips.items()
+        },
+        "weight_N": full.weight,
+    }
+    _emit(args, data, "\n".join(lines), R.assumptions)
+    return 0
+
+
+def cmd_turn(args) -> int:
+    full, friction = load_full_rover(args)
+    f = _static_friction(args, friction)
+    mu = f if args.mu_lat is None else args.mu_lat
+    pose = _full_pose(args, full)
+    R = full_static_reactions(full, pose)
+    t = full_turning(full, mu, f, pose=pose)
+    hi = TURN_PRELOAD_MAX_NM if args.preload_max is None else args.preload_max
+    if hi < 0:
+        raise UserError(
+            f"{spelled(args, 'preload_max', '--preload-max-nmm')}: the upper end must be >= 0 "
+            f"(the scan starts at 0), got {hi * 1000:g} N*mm"
+        )
+    try:
+        sch = preload_schedule(full, mu, f, preload_bounds=(0.0, hi))
+        sched = {
+            "turn_preload_Nmm": sch.turn * 1000,
+            "climb_preload_Nmm": None if sch.climb is None else sch.climb * 1000,
+            "resisting_turn_Nm": sch.resisting_turn,
+            "resisting_climb_Nm": sch.resisting_climb,
+            "min_load_N": sch.min_load,
+            "preload_max_Nmm": hi * 1000,
+        }
+        climb = (
+            "no preload lets a climb start"
+            if sch.climb is None
+            else f"a climb needs {sch.climb * 1000:.4f} N*mm (resisting "
+            f"{sch.resisting_climb:.4f} N*m)"
+        )
+        sched_text = (
+            f"preload schedule (0 .. {hi * 1000:g} N*mm, every wheel >= {sch.min_load:.4g} N): "
+            f"the turn is easiest at {sch.turn * 1000:.4f} N*mm (resisting "
+            f"{sch.resisting_turn:.4f} N*m); {climb}"
+        )
+    except ValueError as exc:
+        sched = None
+        sched_text = f"preload schedule: {' '.join(str(exc).split())}"
+    a = dataclasses.replace(R.assumptions, friction=f)
+    lines = [
+        _full_header(args, full),
+        a.describe() + f"; lateral friction mu_lat {mu:g}",
+        f"turn in place: resisting yaw moment {t.resisting:.4f} N*m, available "
+        f"{t.available:.4f} N*m, margin {t.margin:+.4f} N*m: "
+        + ("can turn" if t.can_turn else "CANNOT turn")
+        + f" (turning centre at x = {t.centre_x * 1000:.3f} mm)",
+        "wheel loads (N): " + ", ".join(f"{w} {v:.4f}" for w, v in zip(FULL_WHEELS, t.normal)),
+        sched_text,
+    ]
+    data = {
+        "mu_lat": mu,
+        "friction": f,
+        "resisting_Nm": t.resisting,
+        "available_Nm": t.available,
+        "margin_Nm": t.margin,
+        "can_turn": bool(t.can_turn),
+        "centre_x_mm": t.centre_x * 1000,
+        "wheels": list(FULL_WHEELS),
+        "normal_N": [float(v) for v in t.normal],
+        "h_mm": [float(v) * 1000 for v in pose.h],
+        "preload_schedule": sched,
+    }
+    if sched is None:
+        data["preload_schedule_error"] = sched_text.split(": ", 1)[1]
+    _emit(args, data, "\n".join(lines), a)
+    return 0
 
 
 def _preload_kwargs(args, rover: rb.Rover) -> dict:

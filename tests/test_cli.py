@@ -328,7 +328,10 @@ def test_readme_command_runs(capsys, argv, tmp_path):
         pytest.importorskip("mujoco")
     if args[0] == "reproduce":
         args += ["--out", str(tmp_path)]
-    if "--rover" in args:  # a user's file: use a copy of the paper's
+    if "--rover" in args and args[args.index("--rover") + 1].startswith("rovers/"):
+        i = args.index("--rover") + 1  # a shipped rover file
+        args[i] = str(PAPER_ROVER_FILE.parent / args[i].removeprefix("rovers/"))
+    elif "--rover" in args:  # a user's file: use a copy of the paper's
         i = args.index("--rover") + 1
         (tmp_path / args[i]).write_text(PAPER_ROVER_FILE.read_text())
         args[i] = str(tmp_path / args[i])
@@ -817,3 +820,66 @@ def test_pose_on_a_profile_anywhere_is_an_answer_or_one_line(capsys, tmp_path, x
         assert "null_reasons" not in d and isinstance(d["assumptions"], dict)
     else:
         assert code == 2 and len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+# -- the whole rover: stability and turn ---------------------------------------------------------
+from rbtools import full as rbfull  # noqa: E402
+from rbtools.full_file import load_full_rover_file  # noqa: E402
+
+ROVERS = PAPER_ROVER_FILE.parent
+
+
+def test_stability_matches_the_library(capsys):
+    path = ROVERS / "osr.toml"
+    h = ["0", "0", "0", "20", "0", "0"]
+    d = run_json(capsys, "stability", "--rover", str(path), "--h-mm", *h)
+    fr = load_full_rover_file(path)
+    pose = rbfull.full_pose(fr, [0, 0, 0, 0.02, 0, 0])
+    s = rbfull.stability(fr, pose)
+    assert d["support"] == list(s.support) and d["axis"] == s.axis
+    assert d["margin_deg"] == pytest.approx(math.degrees(s.margin), rel=1e-12)
+    for k, v in s.angles.items():
+        assert d["margins_deg"][k] == pytest.approx(math.degrees(v), rel=1e-12)
+    R = rbfull.full_static_reactions(fr, pose)
+    assert d["normal_N"] == pytest.approx(list(R.normal), rel=1e-12)
+    assert set(d["tip_over"]) == {"left", "right", "forward", "backward"}
+    for k, t in d["tip_over"].items():
+        want = rbfull.tip_over(fr, k)
+        assert t["slope_deg"] == pytest.approx(want.degrees, rel=1e-12)
+        assert t["wheel"] == want.wheel
+    one = run_json(capsys, "stability", "--rover", str(path), "--direction", "forward")
+    assert list(one["tip_over"]) == ["forward"]
+    code, out, _ = run(capsys, "stability")
+    assert code == 0 and "paper_full.toml" in out and "tip-over slope" in out
+
+
+def test_stability_of_a_plain_rover_file_needs_the_track(capsys):
+    err = run_err(capsys, "stability", "--rover", str(PAPER_ROVER_FILE), names="--track-mm")
+    assert "[full]" in err
+    d = run_json(capsys, "stability", "--rover", str(PAPER_ROVER_FILE), "--track-mm", "200")
+    p = run_json(capsys, "stability")  # rovers/paper_full.toml: the same rover
+    assert d["margins_deg"] == pytest.approx(p["margins_deg"], rel=1e-12)
+    assert d["tip_over"] == p["tip_over"]
+    run_err(capsys, "stability", "--h-mm", "0", "0", "0", "0", "0", names="--h-mm")
+
+
+def test_turn_matches_the_library(capsys):
+    path = ROVERS / "sawppy.toml"
+    argv = ["turn", "--rover", str(path), "--mu-lat", "0.4", "--friction", "0.6"]
+    d = run_json(capsys, *argv, "--preload-max-nmm", "50")
+    fr = load_full_rover_file(path)
+    t = rbfull.turning(fr, 0.4, 0.6)
+    assert d["resisting_Nm"] == pytest.approx(t.resisting, rel=1e-12)
+    assert d["available_Nm"] == pytest.approx(t.available, rel=1e-12)
+    assert d["can_turn"] == t.can_turn
+    sch = rbfull.preload_schedule(fr, 0.4, 0.6, preload_bounds=(0.0, 0.05))
+    assert d["preload_schedule"]["turn_preload_Nmm"] == pytest.approx(sch.turn * 1000)
+    assert d["assumptions"]["friction"] == 0.6 and d["mu_lat"] == 0.4
+    code, out, _ = run(capsys, *argv)
+    assert code == 0 and "turn in place" in out and "preload schedule" in out
+
+
+def test_turn_bad_input_names_the_option(capsys):
+    run_err(capsys, "turn", "--mu-lat", "-1", names="--mu-lat")
+    run_err(capsys, "turn", "--preload-max-nmm", "-5", names="--preload-max-nmm")
+    run_err(capsys, "turn", "--rover", str(PAPER_ROVER_FILE), names="--track-mm")

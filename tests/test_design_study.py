@@ -97,3 +97,19 @@ def test_sensitivity_of_the_sweep_metrics():
     assert ld["ST"].idxmax() == "e"  # the payload's eccentricity decides the flat loads
     fig = ds.plot_sensitivity(t)
     assert len(fig.axes) == 2
+
+
+def test_the_report_redraws_the_stored_comparison(tmp_path):
+    from rbtools.report import design as D
+    from rbtools.report.core import Context, Section
+
+    stored = D.data_dir("reports/data") / D.COMPARISON_JSON
+    if not stored.is_file():
+        pytest.skip("no stored comparison (run studies/plot_design_comparison.py)")
+    ctx = Context(out=tmp_path)
+    sec = Section("t")
+    text = D._comparison(ctx, sec)
+    assert "| gradient (IPOPT) |" in text and "| CMA-ES |" in text
+    assert (ctx.figures / "design_comparison.png").is_file()
+    assert (ctx.data / D.COMPARISON_JSON).is_file()
+    assert sec.figures[-1][0] == "design_comparison.png"

@@ -3,7 +3,8 @@ the paper: optimised preload, least-friction traction, climbable step height, mi
 friction).
 
 The figures come from the study scripts ``studies/plot_min_preload_sensitivity.py`` and
-``studies/plot_climbable_height.py`` (loaded from the repository by path).
+``studies/plot_climbable_height.py`` (loaded from the repository by path); the optimiser
+comparison (``studies/plot_design_comparison.py``) is redrawn from its stored results.
 """
 
 from __future__ import annotations
@@ -608,4 +609,84 @@ def build(ctx: Context) -> Section:
         ),
     ]
     sec.text_after = _beyond(rover, ch)
+    cmp_text = _comparison(ctx, sec)
+    if cmp_text:
+        sec.text_after += "\n\n" + cmp_text
     return sec
+
+
+#: the optimiser comparison's stored results (``studies/plot_design_comparison.py``
+#: writes them; about a minute to recompute, so the report only reads them)
+COMPARISON_JSON = "design_comparison.json"
+
+
+def _comparison(ctx: Context, sec: Section) -> str:
+    """The optimiser comparison (issue 14): the figure redrawn from the stored results
+    (``out/data`` first, then ``reports/data``) and its table; "" when none is stored."""
+    import json
+
+    for f in (ctx.data / COMPARISON_JSON, data_dir("reports/data") / COMPARISON_JSON):
+        if f.is_file():
+            d = json.loads(f.read_text())
+            break
+    else:
+        return ""
+    if not (ctx.data / COMPARISON_JSON).is_file():  # the report's data beside its text
+        (ctx.data / COMPARISON_JSON).write_text(f.read_text())
+    mod = _study("plot_design_comparison")
+    mod.plot(ctx.figures / "design_comparison.png", d)
+    sec.figures.append(
+        (
+            "design_comparison.png",
+            "Best climbable step height reached against model evaluations (log scale): "
+            "random search, CMA-ES, pymoo's GA and rbtools.optimise_design (IPOPT, exact "
+            "derivatives, multi-start), the paper's rover at f = "
+            f"{d['friction']}, L1-L4 within +-{100 * d['span']:.0f} % (stored results of "
+            "studies/plot_design_comparison.py).",
+        )
+    )
+    g = d["methods"]["gradient (IPOPT)"]["runs"][0]
+    first = [p for p in g["per_start_mm"] if p["round"] == 0]
+    bad = [p for p in first if p["exact_mm"] < p["nlp_mm"] - 0.1]
+    ref = d.get("random_reference")
+    parts = [
+        "### Design optimisers compared (issue 14)",
+        "",
+        f"The same problem (maximise the climbable height of the paper's rover at f = "
+        f"{d['friction']} over L1-L4 within +-{100 * d['span']:.0f} %) and the same budget "
+        f"of {d['budget']} model evaluations for the black-box methods, "
+        f"{d['seeds']} seeds each. A black-box evaluation is one design's climbable height "
+        "(the batch scan and bisection); the gradient method's is one evaluation of the "
+        "NLP's constraints by IPOPT (every phase at every checked height), its derivative "
+        "callbacks counted apart. Stored results: data/design_comparison.json "
+        "(rerun studies/plot_design_comparison.py to refresh).",
+        "",
+        mod.markdown(d),
+        "",
+        "'To within 0.1 mm': the evaluations after which the best design came within "
+        "0.1 mm of the best known value (the slowest seed).",
+    ]
+    if bad:
+        parts += [
+            "",
+            f"The problem is multimodal in the height: {len(bad)} of the gradient method's "
+            f"{len(first)} starts (seed 0) first converged to a design whose NLP value "
+            f"({bad[0]['nlp_mm']:.1f} mm) fails at a lower step (its exact climbable height "
+            f"{bad[0]['exact_mm']:.1f} mm: the feasible set in h is not an interval); the "
+            "exchange round added the failing heights and re-solved from the best designs, "
+            f"reaching {g['best_mm']:.2f} mm.",
+        ]
+    values = sorted({round(p["nlp_mm"], 2) for p in first})
+    parts[-1] += (
+        " Every start reached the same NLP value: the multi-start found no second basin in L1-L4."
+        if len(values) == 1
+        else f" The starts reached {len(values)} distinct NLP values "
+        f"({', '.join(f'{v:.2f}' for v in values)} mm): the best is kept."
+    )
+    if ref:
+        parts += [
+            "",
+            f"Best of {ref['evaluations']} random designs: {ref['best_mm']:.2f} mm "
+            f"({ref['wall_s']:.1f} s).",
+        ]
+    return "\n".join(parts)

@@ -29,6 +29,7 @@ from derive import kinematics as K
 from derive import spring as SP
 from derive import statics as S
 from derive import step as ST
+from derive.simd import soa_source
 from derive.sympy_to_casadi import cse_to_casadi, to_casadi
 from rbtools.freshness import artifact_file, tables_hash
 
@@ -502,6 +503,7 @@ for _name in ROW_KERNELS:
 
 # -- C code ----------------------------------------------------------------------------
 C_FILE = "kernels.c"
+SIMD_FILE = "kernels_simd.c"
 #: rows per call of the mapped functions in kernels.c; a batch runs whole chunks of the
 #: largest size, then of the next, then single rows (the scalar function)
 CHUNKS = (4096, 128)
@@ -607,19 +609,32 @@ def export(out: Path = DEFAULT_OUT) -> dict:
         lines.append(f"- `{path.name}`: {meta['doc']}")
         loaded[name] = ca.Function.load(str(path))  # C from exactly what was saved
     cpath = write_c(out, loaded, manifest["functions"])
+    simd = {n: (loaded[n], m["row_inputs"]) for n, m in manifest["functions"].items()
+            if m.get("row_inputs")}  # fmt: skip
+    spath = out / SIMD_FILE
+    spath.write_text(soa_source(simd))
     manifest["c_code"] = {
         "file": cpath.name,
         "sha256": hashlib.sha256(cpath.read_bytes()).hexdigest(),
         "chunks": list(CHUNKS),
         "status_bits": STATUS_BITS,
+        "simd": {
+            "file": spath.name,
+            "sha256": hashlib.sha256(spath.read_bytes()).hexdigest(),
+            "kernels": sorted(simd),
+        },
     }
     manifest["step"] = {"order": ST.ORDER, "on_top": ST.ON_TOP, "sign": ST.DIRECTIONS}
     lines.append(
         f"- `{cpath.name}`: C code (CasADi CodeGenerator) of all the functions above, and "
         f"`map<n>_<row kernel>` for n in {list(CHUNKS)}."
     )
+    lines.append(
+        f"- `{spath.name}`: the row kernels as structure-of-arrays loops `<name>_soa` "
+        "(derive/simd.py), for the compiler to vectorise."
+    )
     lines.append(TRUST)
-    for meta in [*manifest["functions"].values(), manifest["c_code"]]:
+    for meta in [*manifest["functions"].values(), manifest["c_code"], manifest["c_code"]["simd"]]:
         artifact_file(out, meta["file"])  # a plain file name inside out/, as the runtime asks
     # the tables' hash, over what the runtime reads back (JSON: tuples become lists)
     manifest["tables_sha256"] = tables_hash(json.loads(json.dumps(manifest)))
@@ -627,7 +642,7 @@ def export(out: Path = DEFAULT_OUT) -> dict:
     (out / "README.md").write_text("\n".join(lines) + "\n")
     # generated/ holds only what this run wrote: drop artifacts of functions since removed
     written = {m["file"] for m in manifest["functions"].values()}
-    written |= {cpath.name, "manifest.json", "README.md"}
+    written |= {cpath.name, spath.name, "manifest.json", "README.md"}
     for stale in out.iterdir():
         if stale.is_file() and stale.name not in written:
             stale.unlink()

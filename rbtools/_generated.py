@@ -61,6 +61,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
+from rbtools import vector_kernels
 from rbtools._resources import data_dir
 from rbtools.freshness import (
     MANIFEST,
@@ -889,6 +890,10 @@ def evaluate_rows(
         shared = {**shared, "c": _consts(consts, shared)}
     if n_rows == 1:
         return _evaluate_row(name, f, shared, rows)
+    if n_rows >= SIMD_MIN_ROWS:
+        lib = simd_library()
+        if lib is not None and name in lib_kernels():
+            return _evaluate_soa(lib, name, f, shared, rows, n_rows, n_threads)
     args = []
     for i, nm in enumerate(names_in):
         if nm in rows:
@@ -966,4 +971,166 @@ def _evaluate_row(name: str, f: ca.Function, shared: dict, rows: dict) -> dict[s
         m = f.nnz_out(i)
         res[nm] = out[k : k + m].reshape(1, m) if m > 1 else out[k : k + 1]
         k += m
+    return res
+
+
+# -- the vectorised row kernels (generated/kernels_simd.c) ------------------------------------
+#: batches of at least this many rows use the vectorised kernels when they are available
+SIMD_MIN_ROWS = 64
+_SIMD_CHUNK = 8192
+_simd_state: dict = {}
+
+
+def lib_kernels() -> frozenset:
+    """The row kernels ``generated/kernels_simd.c`` provides."""
+    return frozenset(manifest()["c_code"].get("simd", {}).get("kernels", ()))
+
+
+def _probe_rows(f: ca.Function, row_names, n: int = 33) -> dict[str, np.ndarray]:
+    """Deterministic probe rows for the check of a vectorised kernel: plausible values,
+    and a last row out of reach (NaN and status paths)."""
+    rng = np.random.default_rng(12345)
+    ranges = {"h": (0.0, 0.05), "alpha": (-0.3, 0.3), "H": (0.01, 0.09), "M_k0": (-0.02, 0.05)}
+    rows = {}
+    for nm in row_names:
+        lo, hi = ranges.get(nm, (0.0, 1.0))
+        a = rng.uniform(lo, hi, (n, f.nnz_in(f.index_in(nm))))
+        a[-1] = 0.5 if nm in ("h", "H") else a[-1]
+        rows[nm] = np.ascontiguousarray(a)
+    return rows
+
+
+def _probe_shared(f: ca.Function) -> dict[str, np.ndarray]:
+    values = {
+        "geom": [0.0725, 0.0725, 0.12646, 0.05623, 0.033, 1.5708, 2.0944],
+        "loads": [4.905, 0.51, 0.002],
+        "spring": [0.01, 0.02, 0.0],
+    }
+    out = {}
+    for i in range(f.n_in()):
+        nm = f.name_in(i)
+        if nm in values:
+            v = np.array(values[nm], dtype=float)[: f.nnz_in(i)]
+            if nm == "spring" and f.nnz_in(i) == 2:  # (k, one_sided) of the step kernels
+                v = np.array([0.02, 0.0])
+            out[nm] = v
+    return out
+
+
+def _check_simd(lib) -> str | None:
+    """None when every vectorised kernel matches the serialized function on probe rows
+    (1e-12 relative, NaN where it is NaN), else which one does not."""
+    for name in sorted(lib_kernels()):
+        f = function(name)
+        row_names = manifest()["functions"][name]["row_inputs"]
+        shared = _probe_shared(f)
+        consts = manifest()["functions"][name].get("consts")
+        if consts is not None:
+            shared["c"] = _consts(consts, shared)
+        rows = _probe_rows(f, row_names)
+        n = next(iter(rows.values())).shape[0]
+        got = _evaluate_soa(lib, name, f, shared, rows, n, 1)
+        for k in range(n):
+            args = {nm: (rows[nm][k] if nm in rows else shared[nm]) for nm in f.name_in()}
+            ref = f(**args)
+            for nm, v in ref.items():
+                want = np.asarray(v, dtype=float).ravel()
+                have = np.atleast_1d(got[nm][k]).ravel()
+                both_nan = np.isnan(want) & np.isnan(have)
+                close = np.abs(have - want) <= 1e-12 * np.maximum(1.0, np.abs(want))
+                if not np.all(both_nan | close):
+                    return f"{name} output {nm} differs from generated/{name}.casadi at row {k}"
+    return None
+
+
+def simd_library():
+    """The vectorised kernels for this machine, or None (disabled by
+    ``RBTOOLS_SIMD=off``, the serialized backend, no compiler, a failed compile or a
+    failed check: then a WARNING says why, once)."""
+    gen = _state["generation"]
+    if _simd_state.get("generation") == gen:
+        return _simd_state.get("lib")
+    with _lock:
+        if _simd_state.get("generation") == gen:
+            return _simd_state.get("lib")
+        lib, why = None, None
+        meta = manifest()["c_code"].get("simd")
+        if os.environ.get("RBTOOLS_SIMD", "auto") == "off":
+            why = "RBTOOLS_SIMD=off"
+        elif meta is None:
+            why = "the manifest lists no vectorised kernels"
+        elif backend() != "c":
+            why = f"the {backend()} backend"
+        else:
+            try:
+                lib, why = _load_simd(meta)
+            except (OSError, RuntimeError, GeneratedArtifactError) as exc:
+                lib, why = None, str(exc)
+        if lib is None and why and not why.startswith(("RBTOOLS_SIMD", "the serialized")):
+            log.warning("vectorised kernels not used: %s", why)
+        _simd_state.update(generation=gen, lib=lib, why=why)
+        return lib
+
+
+def _load_simd(meta):
+    src = _checked_file(meta)
+    cc = find_compiler()
+    if cc is None:
+        return None, "no C compiler found"
+    path = vector_kernels.library_path(src, meta["sha256"], cache_dir())
+    if not vector_kernels.intact(path):
+        vector_kernels.build(src, path, cc)
+    lib = vector_kernels.Library(path)
+    # the check depends only on the library's bytes, the generated functions and CasADi:
+    # a pass is recorded beside the library, so later processes only hash
+    stamp = hashlib.sha256(
+        "\n".join([vector_kernels.digest(path), manifest().get("tables_sha256", ""),
+                   ca.__version__]).encode()
+    ).hexdigest()  # fmt: skip
+    record = path.with_suffix(".so.checked")
+    if not (record.is_file() and record.read_text().strip() == stamp):
+        why = _check_simd(lib)
+        if why is not None:
+            return None, why
+        tmp = record.with_suffix(f".tmp{os.getpid()}")
+        tmp.write_text(stamp + "\n")
+        os.replace(tmp, record)
+    return lib, None
+
+
+def _evaluate_soa(lib, name, f, shared, rows, n_rows, n_threads) -> dict[str, np.ndarray]:
+    """:func:`evaluate_rows` on the vectorised kernel ``<name>_soa``: columns in, columns
+    out (the outputs are views (n, m) of (m, n) arrays)."""
+    sh, cols = [], []
+    for i, nm in enumerate(f.name_in()):
+        if nm in rows:
+            a = rows[nm]
+            if a.shape != (n_rows, f.nnz_in(i)):
+                raise ValueError(f"{nm} must have shape ({n_rows}, {f.nnz_in(i)})")
+            cols.extend(np.ascontiguousarray(np.asarray(a, dtype=float).T))
+        else:
+            a = np.ascontiguousarray(shared[nm], dtype=float).ravel()
+            if a.size != f.nnz_in(i):
+                raise ValueError(f"{nm} must have {f.nnz_in(i)} entries, got {a.size}")
+            sh.append(a)
+    sh = np.concatenate(sh) if sh else np.zeros(1)
+    res, out_cols = {}, []
+    for i, nm in enumerate(f.name_out()):
+        m = f.nnz_out(i)
+        arr = np.empty((m, n_rows))
+        out_cols.extend(arr)
+        res[nm] = arr[0] if m == 1 else arr.T
+    starts = list(range(0, n_rows, _SIMD_CHUNK))
+    n_workers = min(threads(n_threads), len(starts))
+    if n_workers > 1:
+        todo = iter(starts)
+
+        def run():
+            for k in todo:
+                lib.call(name, sh, cols, out_cols, k, min(n_rows, k + _SIMD_CHUNK))
+
+        for fu in [_executor(n_workers).submit(run) for _ in range(n_workers)]:
+            fu.result()
+    else:
+        lib.call(name, sh, cols, out_cols, 0, n_rows)
     return res

@@ -158,8 +158,10 @@ def test_c_and_serialized_backends_agree(tmp_path, monkeypatch):
     np.testing.assert_array_equal(pc.valid, ps.valid)
     assert (~pc.valid).any() and pc.valid.any()  # both kinds of row are exercised
     v = pc.valid
+    # the vectorised kernels' vector math (libmvec, within a few ulp) is held to 1e-12
+    # relative (issue 12); ill-conditioned rows (reactions of hundreds of N) show ~5e-13
     np.testing.assert_allclose(pc.theta3[v], ps.theta3[v], rtol=0, atol=1e-13)
-    np.testing.assert_allclose(rc.vertical[v], rs.vertical[v], rtol=1e-13, atol=1e-13)
+    np.testing.assert_allclose(rc.vertical[v], rs.vertical[v], rtol=1e-12, atol=1e-12)
     np.testing.assert_array_equal(rc.lifted_off, rs.lifted_off)
 
 

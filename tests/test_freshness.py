@@ -20,11 +20,12 @@ def copy(tmp_path, monkeypatch):
     m = json.loads((g / "manifest.json").read_text())
     m["source_hash"], m["sources"] = freshness.source_hash(d)
     # the copy is fresh by construction: record what the copied artifacts hash to
-    for entry in [*m["functions"].values(), m["c_code"]]:
+    entries = [*m["functions"].values(), m["c_code"], m["c_code"]["simd"]]
+    for entry in entries:
         entry["sha256"] = hashlib.sha256((g / entry["file"]).read_bytes()).hexdigest()
     for p in g.iterdir():  # files the manifest does not list, if any, are not artifacts
         if p.is_file() and p.name not in freshness._NOT_ARTIFACTS:
-            if p.name not in {e["file"] for e in [*m["functions"].values(), m["c_code"]]}:
+            if p.name not in {e["file"] for e in entries}:
                 p.unlink()
     (g / "manifest.json").write_text(json.dumps(m))
     monkeypatch.setattr(freshness, "DERIVE_DIR", d)
@@ -41,7 +42,8 @@ def test_every_listed_artifact_is_checked(copy):
     f = freshness.check_generated(d, g)
     assert f.fresh and f.bad_artifacts == () and f.unlisted_files == ()
     want = {e["file"] for e in m["functions"].values()} | {m["c_code"]["file"]}
-    assert "kernels.c" in want
+    want |= {m["c_code"]["simd"]["file"]}
+    assert "kernels.c" in want and "kernels_simd.c" in want
     assert set(f.checked_artifacts) == want and len(f.checked_artifacts) == len(want)
 
 

@@ -142,7 +142,7 @@ def test_generated_holds_only_what_the_manifest_lists():
     """generated/ is only what `make derive` writes: no left-over artifacts."""
     m = json.loads(MANIFEST.read_text())
     listed = {meta["file"] for meta in m["functions"].values()}
-    listed |= {m["c_code"]["file"], "manifest.json", "README.md"}
+    listed |= {m["c_code"]["file"], m["c_code"]["simd"]["file"], "manifest.json", "README.md"}
     extra = sorted(p.name for p in DEFAULT_OUT.iterdir() if p.is_file())
     extra = [n for n in extra if n not in listed]
     assert not extra, f"files in generated/ not written by `make derive`: {extra}"

@@ -1,0 +1,119 @@
+"""The vectorised row kernels: ``generated/kernels_simd.c`` (``derive/simd.py``) compiled
+for this machine and called on columns of numpy memory.
+
+The library is built into the cache (:func:`rbtools._generated.cache_dir`) with
+``-O3 -march=native -fopenmp-simd -fno-math-errno`` and linked with glibc's vector math
+(libmvec); no ``-ffast-math``.  Its name carries the hash of the C file, the flags and
+the CPU's features; its SHA-256 is recorded beside it when the compiler writes it and
+checked before every load.  Its numbers are checked against the serialized functions on
+probe rows by :mod:`rbtools._generated` before it is used; a library that fails is never
+used (the row kernels then run as before).  Nothing here is imported by the user.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import os
+import platform
+import subprocess
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+#: compiler flags of the vectorised kernels (the numbers are checked, not assumed)
+CFLAGS = ("-O3", "-march=native", "-fopenmp-simd", "-fno-math-errno", "-fPIC", "-shared")
+LIBS = ("-lmvec", "-lm")
+
+_P = ctypes.POINTER(ctypes.c_double)
+
+
+def _cpu_features() -> str:
+    """The CPU's feature flags (``-march=native`` compiles for them)."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("flags"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def library_path(src: Path, src_sha256: str, cache: Path) -> Path:
+    key = hashlib.sha256(
+        "\n".join(
+            [src_sha256, " ".join(CFLAGS + LIBS), platform.machine(), platform.system(),
+             _cpu_features()]
+        ).encode()
+    ).hexdigest()[:20]  # fmt: skip
+    return cache / f"kernels_simd-{key}.so"
+
+
+def digest(path: Path) -> str:
+    """SHA-256 of a file."""
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def build(src: Path, out: Path, cc: str) -> Path:
+    """Compile ``src`` into ``out`` (atomically) and record its SHA-256 beside it.
+
+    Raises ``RuntimeError`` with the compiler's message when the compile fails."""
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=out.stem + "-", suffix=".so.tmp", dir=out.parent)
+    os.close(fd)
+    try:
+        cmd = [cc, *CFLAGS, str(src), "-o", tmp, *LIBS]
+        res = subprocess.run(cmd, capture_output=True, text=True)
+        if res.returncode != 0:
+            raise RuntimeError(f"{' '.join(cmd)} failed:\n{res.stderr.strip()[-2000:]}")
+        written = digest(Path(tmp))
+        side = out.with_suffix(".so.sha256")
+        fd2, tmp2 = tempfile.mkstemp(prefix=out.stem + "-", suffix=".sha.tmp", dir=out.parent)
+        with os.fdopen(fd2, "w") as fh:
+            fh.write(written + "\n")
+        os.replace(tmp, out)
+        os.replace(tmp2, side)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return out
+
+
+def intact(path: Path) -> bool:
+    """The library exists and hashes as recorded when it was written."""
+    side = path.with_suffix(".so.sha256")
+    try:
+        return path.is_file() and side.read_text().strip() == digest(path)
+    except OSError:
+        return False
+
+
+class Library:
+    """A loaded vectorised library: ``call(name, shared, rows, n, outs)``."""
+
+    def __init__(self, path: Path):
+        self.path = path
+        self._dll = ctypes.CDLL(str(path))
+        self._fns: dict = {}
+
+    def function(self, name: str):
+        fn = self._fns.get(name)
+        if fn is None:
+            fn = getattr(self._dll, f"{name}_soa")
+            fn.argtypes = [ctypes.c_long, _P, ctypes.POINTER(_P), ctypes.POINTER(_P)]
+            fn.restype = None
+            self._fns[name] = fn
+        return fn
+
+    def call(self, name: str, shared: np.ndarray, cols: list, outs: list, start: int, stop: int):
+        """Evaluate rows ``start:stop``: ``shared`` the shared nonzeros, ``cols`` the row
+        inputs' columns and ``outs`` the outputs' columns (contiguous float64 arrays of
+        all rows).  ctypes releases the GIL during the call."""
+        m = stop - start
+        if m <= 0:
+            return
+        off = start * 8
+        rows_p = (_P * max(1, len(cols)))(*[ctypes.cast(c.ctypes.data + off, _P) for c in cols])
+        outs_p = (_P * len(outs))(*[ctypes.cast(o.ctypes.data + off, _P) for o in outs])
+        self.function(name)(m, shared.ctypes.data_as(_P), rows_p, outs_p)

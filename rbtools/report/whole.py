@@ -117,7 +117,7 @@ def first_loss(rover: F.FullRover, azimuth: float, pose: F.FullPose) -> F.TipOve
     crossing but not always the first: the loads are not monotone in the slope angle
     (contact forces along gravity turn with it), and in some oblique directions a wheel
     unloads, then loads again (the paper's rover, ground falling at 135 deg: A_L between
-    about 47.3 and 50.3 deg; tip_over reports 54.1 deg).
+    about 47.4 and 50.3 deg; tip_over reports 54.1 deg).
     """
 
     def least(angle: float) -> tuple[float, int]:

@@ -413,8 +413,9 @@ def tip_over(rover: FullRover, direction, tol: float = 1e-10) -> TipOver:
     """The slope at which the rover, standing on a uniform slope whose ground falls
     toward ``direction`` ("left", "right", "forward", "backward" or an azimuth in rad
     from +x toward +y), first loses a wheel's load (a wheel lifts or the rover tips):
-    found by bisection on the smallest normal load, the suspension in its flat pose
-    (a uniform slope does not articulate it).
+    found by a scan in 0.5 deg steps and bisection of the first loss of the smallest
+    normal load, the suspension in its flat pose (a uniform slope does not articulate
+    it).
 
     Raises
     ------
@@ -431,9 +432,17 @@ def tip_over(rover: FullRover, direction, tol: float = 1e-10) -> TipOver:
     m0, i0 = least(0.0)
     if m0 <= 0:
         raise ValueError(f"wheel {FULL_WHEELS[i0]} is unloaded on level ground")
-    lo, hi = 0.0, math.radians(85.0)  # steeper, the forces along gravity cannot hold it
-    if least(hi)[0] > 0:
-        return TipOver(hi, "-", az)
+    # a wheel's load need not fall steadily with the slope (in oblique directions it can
+    # vanish and come back): scan in 0.5 deg steps for the first loss, then bisect it
+    top = math.radians(85.0)  # steeper, the forces along gravity cannot hold it
+    grid = np.linspace(0.0, top, 171)
+    lo = None
+    for a, b in zip(grid, grid[1:]):
+        if least(float(b))[0] <= 0:
+            lo, hi = float(a), float(b)
+            break
+    if lo is None:
+        return TipOver(top, "-", az)
     while hi - lo > tol:
         mid = 0.5 * (lo + hi)
         if least(mid)[0] > 0:
@@ -662,7 +671,7 @@ def preload_schedule(
     mu_lat: float,
     friction: float,
     min_load_fraction: float = 0.1,
-    preload_bounds: tuple[float, float] = (0.0, 0.1),
+    preload_bounds: tuple[float, float] | None = None,
     n: int = 401,
 ) -> PreloadSchedule:
     """The spring preload that eases a skid-steer turn and the one a climb needs.
@@ -670,15 +679,26 @@ def preload_schedule(
     The normal loads on flat ground are affine in the preload (the spring moment is the
     preload there); the resisting moment is scanned over ``preload_bounds`` (N*m) on
     ``n`` points where every wheel keeps ``min_load_fraction`` of an equal share W/6.
+    Default bounds: from 0 to the preload at which the first wheel falls to that load.
     """
+    if not 0 <= min_load_fraction < 1:
+        raise ValueError(f"min_load_fraction must lie in [0, 1), got {min_load_fraction!r}")
+    need = min_load_fraction * rover.weight / 6
+    if preload_bounds is None:
+        flat = full_pose(rover, np.zeros(6))
+        Z0 = full_static_reactions(rover.with_(side=rover.side.with_(spring_preload=0.0)),
+                                   flat).normal  # fmt: skip
+        Z1 = full_static_reactions(rover.with_(side=rover.side.with_(spring_preload=1.0)),
+                                   flat).normal  # fmt: skip
+        dZ = Z1 - Z0
+        falls = dZ < 0
+        top = float(np.min((Z0[falls] - need) / -dZ[falls])) if falls.any() else 1.0
+        preload_bounds = (0.0, max(top, 0.0))
     lo, hi = (float(v) for v in preload_bounds)
     if not (math.isfinite(lo) and math.isfinite(hi) and lo <= hi):
         raise ValueError(f"preload_bounds must be finite (lower, upper) N*m, got {preload_bounds}")
-    if not 0 <= min_load_fraction < 1:
-        raise ValueError(f"min_load_fraction must lie in [0, 1), got {min_load_fraction!r}")
     if not 2 <= int(n) <= 100_000:
         raise ValueError(f"n must be an integer in [2, 100000], got {n!r}")
-    need = min_load_fraction * rover.weight / 6
     best = None
     for M in np.linspace(lo, hi, int(n)):
         rv = rover.with_(side=rover.side.with_(spring_preload=float(M)))

@@ -210,3 +210,27 @@ def test_turning_resistance_falls_with_the_preload():
     assert sch.climb is not None and sch.resisting_climb >= sch.resisting_turn
     with pytest.raises(ValueError, match="mu_lat"):
         turning(full, -1.0, 0.6)
+
+
+def test_tip_over_finds_the_first_loss_in_oblique_directions():
+    """Ground falling at 135 deg: wheel A_L's load vanishes near 47.4 deg and comes back
+    near 50.3 deg; tip_over reports the first loss (a scan before the bisection), and
+    the load just below it is positive everywhere."""
+    full = FullRover.paper()
+    t = tip_over(full, math.radians(135))
+    assert t.degrees == pytest.approx(47.41, abs=0.05) and t.wheel == "A_L"
+    pose = rb.full_pose(full, np.zeros(6))
+    for a in np.linspace(0, t.angle * (1 - 1e-6), 60):
+        Z = rb.full_static_reactions(full, pose, slope_gravity(a, math.radians(135))).normal
+        assert Z.min() > 0
+
+
+def test_preload_schedule_default_range_ends_where_a_wheel_reaches_its_least_load():
+    from rbtools.full import preload_schedule
+
+    full = FullRover.paper()
+    sch = preload_schedule(full, 0.5, 0.6)
+    assert 0.1 < sch.turn < 0.33  # inside the range, not at a fixed 0.1 N*m bound
+    rv = full.with_(side=full.side.with_(spring_preload=sch.turn))
+    Z = rb.full_static_reactions(rv, rb.full_pose(rv, np.zeros(6))).normal
+    assert Z.min() >= sch.min_load - 1e-9

@@ -1101,13 +1101,19 @@ def _load_simd(meta):
 def _evaluate_soa(lib, name, f, shared, rows, n_rows, n_threads) -> dict[str, np.ndarray]:
     """:func:`evaluate_rows` on the vectorised kernel ``<name>_soa``: columns in, columns
     out (the outputs are views (n, m) of (m, n) arrays)."""
+    # rows padded to a multiple of the vector width with copies of the last row, so that
+    # every row runs through the same vector code wherever it stands in the batch
+    n_pad = -(-n_rows // vector_kernels.PAD) * vector_kernels.PAD
     sh, cols = [], []
     for i, nm in enumerate(f.name_in()):
         if nm in rows:
             a = rows[nm]
             if a.shape != (n_rows, f.nnz_in(i)):
                 raise ValueError(f"{nm} must have shape ({n_rows}, {f.nnz_in(i)})")
-            cols.extend(np.ascontiguousarray(np.asarray(a, dtype=float).T))
+            t = np.empty((f.nnz_in(i), n_pad))
+            t[:, :n_rows] = a.T
+            t[:, n_rows:] = a[-1][:, None]
+            cols.extend(t)
         else:
             a = np.ascontiguousarray(shared[nm], dtype=float).ravel()
             if a.size != f.nnz_in(i):
@@ -1117,9 +1123,10 @@ def _evaluate_soa(lib, name, f, shared, rows, n_rows, n_threads) -> dict[str, np
     res, out_cols = {}, []
     for i, nm in enumerate(f.name_out()):
         m = f.nnz_out(i)
-        arr = np.empty((m, n_rows))
+        arr = np.empty((m, n_pad))
         out_cols.extend(arr)
-        res[nm] = arr[0] if m == 1 else arr.T
+        res[nm] = arr[0, :n_rows] if m == 1 else arr[:, :n_rows].T
+    n_rows = n_pad
     starts = list(range(0, n_rows, _SIMD_CHUNK))
     n_workers = min(threads(n_threads), len(starts))
     if n_workers > 1:

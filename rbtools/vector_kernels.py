@@ -23,7 +23,14 @@ from pathlib import Path
 import numpy as np
 
 #: compiler flags of the vectorised kernels (the numbers are checked, not assumed)
-CFLAGS = ("-O3", "-march=native", "-fopenmp-simd", "-fno-math-errno", "-fPIC", "-shared")
+CFLAGS = (
+    "-O3", "-march=native", "-fopenmp-simd", "-fno-math-errno", "-fPIC", "-shared",
+    # every row through the same vector code: no scalar peeling for alignment, no
+    # narrower vector epilogue (the caller pads the rows to a multiple of PAD)
+    "--param", "vect-max-peeling-for-alignment=0", "--param", "vect-epilogues-nomask=0",
+)  # fmt: skip
+#: rows are padded to a multiple of this (at least every vector width)
+PAD = 16
 LIBS = ("-lmvec", "-lm")
 
 _P = ctypes.POINTER(ctypes.c_double)

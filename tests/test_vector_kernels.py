@@ -118,3 +118,15 @@ def test_off_switch_and_a_damaged_or_wrong_library(tmp_path):
     assert out.stdout.split()[0] == "not used" or out.stdout.startswith("not")
     assert "vectorised kernels not used" in out.stderr and "differs" in out.stderr
     assert float(out.stdout.split()[-1]) < 1e-12  # the batch still answers right
+
+
+def test_a_row_gets_the_same_numbers_wherever_it_stands_in_a_batch():
+    """The rows are padded to a multiple of the vector width and the kernels compiled
+    without scalar peeling or narrower epilogues: a row's answer does not depend on its
+    position or on the batch's length."""
+    rover = rb.Rover.paper(e=0.01, spring_k=0.02)
+    H, A = _rows(1000, 7)
+    full = rb.reactions_batch(rover, H, A).vertical
+    for off, n in ((1, 200), (3, 71), (17, 64), (100, 333)):
+        part = rb.reactions_batch(rover, H[off : off + n], A[off : off + n]).vertical
+        assert np.array_equal(part, full[off : off + n], equal_nan=True)

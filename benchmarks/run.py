@@ -41,7 +41,13 @@ ROOT = HERE.parent
 sys.path.insert(0, str(ROOT))
 
 import rbtools as rb  # noqa: E402
-from rbtools._generated import CFLAGS, backend_info, compile_c, set_backend  # noqa: E402
+from rbtools._generated import (  # noqa: E402
+    CFLAGS,
+    backend_info,
+    compile_c,
+    set_backend,
+    simd_library,
+)
 
 
 def timed(fn, repeat: int, number: int = 1) -> dict:
@@ -235,21 +241,28 @@ def bench_batch(n: int, repeat: int, n_fsolve: int) -> dict:
         print(f"  {name:<44} {best:9.3f} M rows/s (median {med:.3f})")
 
     saved = os.environ.get("RBTOOLS_NUM_THREADS")
-    for be in ("c", "serialized"):
+    saved_simd = os.environ.get("RBTOOLS_SIMD")
+    for be, simd in (("c", "auto"), ("c", "off"), ("serialized", "auto")):
+        os.environ["RBTOOLS_SIMD"] = simd
         try:
             set_backend(be)
         except RuntimeError as exc:
             print(f"  backend {be} unavailable: {exc}")
             continue
+        label = be if be != "c" else ("c, vectorised" if simd == "auto" else "c, CasADi C")
+        if be == "c" and simd == "auto" and simd_library() is None:
+            continue
         for th in (str(os.cpu_count() or 1), "1"):
             os.environ["RBTOOLS_NUM_THREADS"] = th
             record(
-                f"rbtools.reactions_batch [{be}, {th} thr]",
+                f"rbtools.reactions_batch [{label}, {th} thr]",
                 lambda: rb.reactions_batch(ROVER, H, A),
                 n,
                 check=(None, rb.reactions_batch(ROVER, H, A).vertical),
                 note="pose + spring + reactions + masks, one kernel",
             )
+        if simd == "off":
+            continue
         os.environ["RBTOOLS_NUM_THREADS"] = str(os.cpu_count() or 1)
         record(
             f"solve_pose_batch+static_reac. [{be}]",
@@ -258,10 +271,11 @@ def bench_batch(n: int, repeat: int, n_fsolve: int) -> dict:
             check=ours(ROVER, H, A),
             note="two calls (pose twice), errors checked",
         )
-    if saved is None:
-        os.environ.pop("RBTOOLS_NUM_THREADS", None)
-    else:
-        os.environ["RBTOOLS_NUM_THREADS"] = saved
+    for var, value in (("RBTOOLS_NUM_THREADS", saved), ("RBTOOLS_SIMD", saved_simd)):
+        if value is None:
+            os.environ.pop(var, None)
+        else:
+            os.environ[var] = value
     set_backend(None)
     record("numpy hand-vectorised", lambda: numpy_closed_forms(ROVER, H, A), n,
            check=numpy_closed_forms(ROVER, H, A), note="1 thread (numpy ufuncs)")  # fmt: skip
@@ -494,15 +508,24 @@ def readme(res: dict) -> str:
             if "batch_big" in res
             else []
         ),
-        "Backend choice (`rbtools.backend()`): per thread, the C backend ran "
+        "Backend choice (`rbtools.backend()`): per thread, the C backend's vectorised "
+        "kernels ran "
         + (
-            f"{b['rbtools.reactions_batch [c, 1 thr]']['rows_per_s'] / b['rbtools.reactions_batch [serialized, 1 thr]']['rows_per_s']:.1f}x"  # noqa: E501
-            if "rbtools.reactions_batch [c, 1 thr]" in b
+            f"{b['rbtools.reactions_batch [c, vectorised, 1 thr]']['rows_per_s'] / b['rbtools.reactions_batch [c, CasADi C, 1 thr]']['rows_per_s']:.1f}x"  # noqa: E501
+            if "rbtools.reactions_batch [c, vectorised, 1 thr]" in b
+            and "rbtools.reactions_batch [c, CasADi C, 1 thr]" in b
+            else "(not measured)"
+        )
+        + " CasADi's own C (one row per call, `RBTOOLS_SIMD=off`) and "
+        + (
+            f"{b['rbtools.reactions_batch [c, CasADi C, 1 thr]']['rows_per_s'] / b['rbtools.reactions_batch [serialized, 1 thr]']['rows_per_s']:.1f}x"  # noqa: E501
+            if "rbtools.reactions_batch [c, CasADi C, 1 thr]" in b
             and "rbtools.reactions_batch [serialized, 1 thr]" in b
             else "(not measured)"
         )
-        + " the serialized functions in this run, so `auto` uses it whenever it can be "
-        "built; the scalar calls cost about the same on both (Python-bound).",
+        + " is CasADi's C against the serialized functions, so `auto` uses the vectorised "
+        "kernels whenever they build and pass their check; the scalar calls cost about the "
+        "same on every backend (Python-bound).",
         "",
         "## Scalar latency",
         "",

@@ -457,7 +457,10 @@ def _first_feasible(P, ok, rows, tol=1e-9):
     satisfies every row ``rows[..., 0] + rows[..., 1:] . x >= -tol`` (c, m, 1 + d):
     ``(found (c,), index (c,))``."""
     with np.errstate(invalid="ignore"):
-        slack = rows[:, None, :, 0] + np.einsum("ctk,cmk->ctm", P, rows[:, :, 1:])
+        # (c, t, m), written out: faster than einsum on these small axes
+        slack = rows[:, None, :, 0] + P[:, :, None, 0] * rows[:, None, :, 1]
+        for k in range(1, P.shape[2]):
+            slack += P[:, :, None, k] * rows[:, None, :, 1 + k]
         feas = ok & (slack >= -tol).all(axis=2)
     return feas.any(axis=1), np.argmax(feas, axis=1), feas
 

@@ -207,10 +207,15 @@ def fsolve_rows(rover, H, A):
     return np.array(P), np.array(Z)
 
 
+#: the baselines write the vertical reactions through the wheel centres (the paper's
+#: tables): ours are timed on the same line
+LINE = "centre"
+
+
 def ours(rover, H, A):
     pb = rb.solve_pose_batch(rover, H, A)
     P = np.column_stack([pb.theta1, pb.theta2, pb.theta3, pb.theta4, pb.psi])
-    return P, rb.static_reactions_batch(rover, H, A)
+    return P, rb.static_reactions_batch(rover, H, A, line=LINE)
 
 
 # -- parts ----------------------------------------------------------------------------------
@@ -256,9 +261,9 @@ def bench_batch(n: int, repeat: int, n_fsolve: int) -> dict:
             os.environ["RBTOOLS_NUM_THREADS"] = th
             record(
                 f"rbtools.reactions_batch [{label}, {th} thr]",
-                lambda: rb.reactions_batch(ROVER, H, A),
+                lambda: rb.reactions_batch(ROVER, H, A, line=LINE),
                 n,
-                check=(None, rb.reactions_batch(ROVER, H, A).vertical),
+                check=(None, rb.reactions_batch(ROVER, H, A, line=LINE).vertical),
                 note="pose + spring + reactions + masks, one kernel",
             )
         if simd == "off":
@@ -668,7 +673,7 @@ def main(argv=None) -> int:
     if args.big_rows:
         H, A = contacts(args.big_rows, seed=1)
         rb.reactions_batch(ROVER, H[:10000], A[:10000])
-        t = timed(lambda: rb.reactions_batch(ROVER, H, A), 3)
+        t = timed(lambda: rb.reactions_batch(ROVER, H, A, line=LINE), 3)
         res["batch_big"] = {
             "rows": args.big_rows,
             "best_s": t["best"],

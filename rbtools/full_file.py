@@ -42,17 +42,20 @@ positions), and :func:`side_points` gives them back from a rover's flat pose.
 from __future__ import annotations
 
 import math
-import os
-import re
-import stat
-import tomllib
 from decimal import Decimal
 from pathlib import Path
 
 from rbtools.full import FullRover, half_rover, set_full_rover_file_reader
 from rbtools.geometry import Rover
 from rbtools.pose import flat_pose
-from rbtools.rover_file import Friction, RoverFileError, dump_rover, parse_rover
+from rbtools.rover_file import MAX_FILE_BYTES as rover_file_max_bytes
+from rbtools.rover_file import (
+    Friction,
+    RoverFileError,
+    dump_rover,
+    parse_rover,
+    read_toml,
+)
 
 __all__ = [
     "FULL_SCHEMA",
@@ -69,7 +72,7 @@ __all__ = [
 ]
 
 #: the largest whole-rover file read (bytes); a rover file is a few hundred bytes
-MAX_FILE_BYTES = 1_000_000
+MAX_FILE_BYTES = rover_file_max_bytes  # the same limit as any rover file
 
 _LENGTH = {"mm": -3, "m": 0}
 _MASS = {"kg": 0, "g": -3}
@@ -425,75 +428,13 @@ def _check_halves(rover: FullRover, data: dict, key_of: dict, source: str) -> No
         )
 
 
-def _file_kind(mode: int) -> str:
-    for test, kind in (
-        (stat.S_ISDIR, "a directory"),
-        (stat.S_ISFIFO, "a FIFO (named pipe)"),
-        (stat.S_ISCHR, "a character device"),
-        (stat.S_ISBLK, "a block device"),
-        (stat.S_ISSOCK, "a socket"),
-    ):
-        if test(mode):
-            return kind
-    return "not a regular file"
-
-
-_TOML_LINE = re.compile(r"\(at line (\d+), column (\d+)\)")
-
-
 def _read_toml(path: Path) -> dict:
-    """The parsed TOML of a file; every failure a FullRoverFileError naming it (the same
-    checks as rbtools.rover_file: a regular file, at most MAX_FILE_BYTES of UTF-8)."""
+    """The parsed TOML of a whole-rover file: :func:`rbtools.rover_file.read_toml`'s
+    checks, every failure a :class:`FullRoverFileError` naming the file."""
     try:
-        st = os.stat(path)  # never open a FIFO or a device: that could block
-    except FileNotFoundError:
-        raise FullRoverFileError(f"rover file {path} does not exist") from None
-    except OSError as exc:
-        raise FullRoverFileError(f"rover file {path} cannot be read: {exc.strerror}") from None
-    if not stat.S_ISREG(st.st_mode):
-        raise FullRoverFileError(
-            f"rover file {path} is {_file_kind(st.st_mode)}, not a regular file"
-        )
-    if st.st_size > MAX_FILE_BYTES:
-        raise FullRoverFileError(
-            f"rover file {path} has {st.st_size} bytes; a rover file may have at most "
-            f"{MAX_FILE_BYTES} (rbtools.full_file.MAX_FILE_BYTES)"
-        )
-    try:
-        with open(path, "rb") as fh:
-            raw = fh.read(MAX_FILE_BYTES + 1)
-    except OSError as exc:
-        raise FullRoverFileError(f"rover file {path} cannot be read: {exc.strerror}") from None
-    if len(raw) > MAX_FILE_BYTES:
-        raise FullRoverFileError(
-            f"rover file {path} has more than {MAX_FILE_BYTES} bytes "
-            "(rbtools.full_file.MAX_FILE_BYTES)"
-        )
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        line = raw[: exc.start].count(b"\n") + 1
-        raise FullRoverFileError(
-            f"{path}: not UTF-8 text (byte 0x{raw[exc.start]:02x} at line {line}); "
-            "a rover file is TOML, which is UTF-8"
-        ) from None
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        msg = str(exc)
-        m = _TOML_LINE.search(msg)
-        lines = text.splitlines()
-        if not m or not 0 < int(m.group(1)) <= len(lines):
-            raise FullRoverFileError(f"{path}: not valid TOML: {msg}") from None
-        n = int(m.group(1))
-        line = lines[n - 1].strip()
-        if msg.startswith(("Cannot overwrite a value", "Cannot declare")):
-            key = line.split("=", 1)[0].strip().strip("[]").strip() or line
-            raise FullRoverFileError(
-                f"{path}: line {n}: {key} is given twice (a key or table may appear only once)"
-            ) from None
-        shown = line if len(line) <= 60 else line[:57] + "..."
-        raise FullRoverFileError(f"{path}: line {n}: not valid TOML: {msg} in {shown!r}") from None
+        return read_toml(path)
+    except RoverFileError as exc:
+        raise FullRoverFileError(str(exc)) from None
 
 
 def read_full_rover_file(path: str | Path) -> tuple[FullRover, Friction | None]:

@@ -359,7 +359,7 @@ def load_rover_file(path: str | Path) -> tuple[Rover, Friction | None]:
         missing or wrong unit, or a value out of range.
     """
     path = Path(path)
-    return parse_rover(_read_toml(path), str(path))
+    return parse_rover(read_toml(path), str(path))
 
 
 def _file_kind(mode: int) -> str:
@@ -396,8 +396,10 @@ def _toml_error(path: Path, text: str, exc: tomllib.TOMLDecodeError) -> RoverFil
     return RoverFileError(f"{path}: line {n}: not valid TOML: {msg} in {shown!r}")
 
 
-def _read_toml(path: Path) -> dict:
-    """The parsed TOML of a rover file; every failure a RoverFileError naming it."""
+def read_toml(path: Path) -> dict:
+    """The parsed TOML of a rover file (also a whole-rover file, rbtools.full_file): a
+    regular file of at most MAX_FILE_BYTES of UTF-8; every failure a RoverFileError
+    naming it (a FIFO or a device is refused before it is opened)."""
     try:
         st = os.stat(path)  # never open a FIFO or a device: that could block
     except FileNotFoundError:
@@ -445,7 +447,7 @@ set_rover_file_reader(read_rover)
 
 def rover_file_name(path: str | Path) -> str | None:
     """The optional ``name`` of a rover file (``None`` if absent)."""
-    data = _read_toml(Path(path))
+    data = read_toml(Path(path))
     name = data.get("name")
     return name if isinstance(name, str) else None
 

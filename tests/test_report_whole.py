@@ -71,13 +71,13 @@ def test_anchored_in_the_report(section):
 
 
 def test_first_loss_is_the_first_crossing():
-    """The scan finds the first slope at which a wheel unloads, also where the load
-    comes back (the paper's rover, ground falling at 135 deg), and agrees with tip_over
-    where the loads are monotone."""
+    """The section's tip-over angles (rbtools.full.tip_over) are the first slope at which
+    a wheel unloads, also where the load comes back (the paper's rover, ground falling
+    at 135 deg)."""
     rv = F.FullRover.paper()
     pose = F.full_pose(rv, np.zeros(6))
     az = math.radians(135)
-    t = whole.first_loss(rv, az, pose)
+    t = F.tip_over(rv, az)
     grid = np.radians(np.arange(0.0, t.degrees, 0.05))
     least = [F.full_static_reactions(rv, pose, F.slope_gravity(a, az)).normal.min()
              for a in grid]  # fmt: skip
@@ -85,5 +85,5 @@ def test_first_loss_is_the_first_crossing():
     Z = F.full_static_reactions(rv, pose, F.slope_gravity(t.angle + 1e-6, az)).normal
     assert Z.min() < 0 and t.wheel == F.FULL_WHEELS[int(np.argmin(Z))]
     for d in ("left", "forward"):
-        a = whole.first_loss(rv, whole.DIRECTIONS[d], pose).angle
+        a = F.tip_over(rv, whole.DIRECTIONS[d]).angle
         assert a == pytest.approx(F.tip_over(rv, d).angle, abs=1e-8)

@@ -87,8 +87,8 @@ class WholeRover:
     flat_loads: np.ndarray
     step: F.FullPose
     step_loads: np.ndarray
-    tips: dict  # direction -> (first_loss, first wheels "B_L, B_R", tip_over's angle)
-    polar: list  # (azimuth, first_loss, first wheels, tip_over's angle), N_AZIMUTH of them
+    tips: dict  # direction -> (tip_over, first wheels "B_L, B_R", its angle)
+    polar: list  # (azimuth, tip_over, first wheels, its angle), N_AZIMUTH of them
     turn: F.Turning
     lift_preload: float  # N*m: the flat-ground preload at which a wheel's load reaches 0
     schedule: F.PreloadSchedule
@@ -102,39 +102,6 @@ def _first_wheels(rover: F.FullRover, pose: F.FullPose, t: F.TipOver) -> str:
     Z = F.full_static_reactions(rover, pose, F.slope_gravity(t.angle, t.azimuth)).normal
     tie = Z <= Z.min() + 1e-6 * rover.weight
     return ", ".join(w for w, b in zip(F.FULL_WHEELS, tie) if b)
-
-
-#: step (rad) of the scan for the first loss of a wheel's load (then bisected)
-SCAN_STEP = math.radians(0.5)
-
-
-def first_loss(rover: F.FullRover, azimuth: float, pose: F.FullPose) -> F.TipOver:
-    """The slope at which the first wheel loses its load, toward ``azimuth``: a scan
-    over the slope angle in steps of :data:`SCAN_STEP` up to :data:`SEARCH_LIMIT`, then
-    bisection in the first step where the smallest load changes sign.
-
-    :func:`rbtools.full.tip_over` bisects over the whole range at once, which finds a
-    crossing but not always the first: the loads are not monotone in the slope angle
-    (contact forces along gravity turn with it), and in some oblique directions a wheel
-    unloads, then loads again (the paper's rover, ground falling at 135 deg: A_L between
-    about 47.4 and 50.3 deg; tip_over reports 54.1 deg).
-    """
-
-    def least(angle: float) -> tuple[float, int]:
-        Z = F.full_static_reactions(rover, pose, F.slope_gravity(angle, azimuth)).normal
-        return float(Z.min()), int(np.argmin(Z))
-
-    grid = np.arange(0.0, SEARCH_LIMIT + SCAN_STEP / 2, SCAN_STEP)
-    grid[-1] = SEARCH_LIMIT
-    lo = 0.0
-    for hi in map(float, grid[1:]):
-        if least(hi)[0] <= 0:
-            for _ in range(60):
-                mid = 0.5 * (lo + hi)
-                lo, hi = (mid, hi) if least(mid)[0] > 0 else (lo, mid)
-            return F.TipOver(lo, F.FULL_WHEELS[least(hi)[1]], azimuth)
-        lo = hi
-    return F.TipOver(SEARCH_LIMIT, "-", azimuth)
 
 
 def _lift_preload(rover: F.FullRover, pose: F.FullPose) -> float:
@@ -157,12 +124,12 @@ def compute(path: Path, label: str) -> WholeRover:
     step = F.full_pose(rover, h)
     tips = {}
     for d, az in DIRECTIONS.items():
-        t = first_loss(rover, az, flat)
-        tips[d] = (t, _first_wheels(rover, flat, t), F.tip_over(rover, d).angle)
+        t = F.tip_over(rover, az)
+        tips[d] = (t, _first_wheels(rover, flat, t), t.angle)
     polar = []
     for az in np.linspace(0.0, 2 * math.pi, N_AZIMUTH, endpoint=False):
-        t = first_loss(rover, float(az), flat)
-        polar.append((float(az), t, _first_wheels(rover, flat, t), F.tip_over(rover, az).angle))
+        t = F.tip_over(rover, float(az))
+        polar.append((float(az), t, _first_wheels(rover, flat, t), t.angle))
     lift = _lift_preload(rover, flat)
     sched = F.preload_schedule(
         rover, MU_LAT, FRICTION, MIN_LOAD_FRACTION, preload_bounds=(0.0, lift), n=401
@@ -563,26 +530,12 @@ def build(ctx: Context) -> Section:
     _plot_turn(ctx.figures / TURN_PNG, rovers, curves)
     _write_csvs(ctx, rovers, curves)
     paper = rovers[0]
-    off = [(w, az, t, tip) for w in rovers for az, t, _, tip in w.polar
-           if abs(tip - t.angle) > math.radians(0.01)]  # fmt: skip
-    if off:
-        worst = max(off, key=lambda o: abs(o[3] - o[2].angle))
-        tip_note = (
-            f"\n\nThe tip-over angles here are the first slope at which a wheel's load "
-            f"reaches zero, found by a scan in steps of {math.degrees(SCAN_STEP):g} deg "
-            "then bisection: the loads are not monotone in the slope angle (the contact "
-            "forces turn with gravity), and in some oblique directions a wheel unloads, "
-            "then loads again. rbtools.full.tip_over bisects over the whole range and "
-            f"reports a later crossing in {len(off)} of the {len(rovers) * N_AZIMUTH} "
-            f"directions of the polar plot (worst: {worst[0].label}, ground falling at "
-            f"{math.degrees(worst[1]):.0f} deg: {math.degrees(worst[3]):.1f} deg against "
-            f"{worst[2].degrees:.1f} deg); in the four main directions of the table the "
-            + ("two agree." if all(abs(w.tips[d][2] - w.tips[d][0].angle) <= math.radians(0.01)
-                                   for w in rovers for d in DIRECTIONS)
-               else "two differ for some rovers (data/" + TIP_CSV + ").")
-        )  # fmt: skip
-    else:
-        tip_note = ""
+    tip_note = (
+        "\n\nThe tip-over angles are rbtools.full.tip_over's: the first slope at which a "
+        "wheel's load reaches zero, found by a scan in 0.5 deg steps then bisection (the "
+        "loads are not monotone in the slope angle: in some oblique directions a wheel "
+        "unloads, then loads again)."
+    )
     intro = (
         "Beyond the paper, which studies one side in its plane: the whole rover "
         "(rbtools.full: two sides and a bar differential, contact forces along gravity, "

@@ -28,30 +28,127 @@ in their modules:
 * :mod:`rbtools.assumptions`: the defaults every function and command uses
 * :mod:`rbtools.rover_file`: rover files (``Friction``, ``dump_rover``)
 * :mod:`rbtools.dynamics`: the MuJoCo model (needs the ``dynamics`` extra)
+
+The top-level names are bound on first use (PEP 562): ``import rbtools`` loads no
+NumPy, CasADi or generated function; the first use of a name imports its module (and
+the backend checks of :mod:`rbtools._generated` run at the first evaluation).
 """
 
-from rbtools import full_file  # noqa: F401  (installs the reader behind FullRover.from_toml)
-from rbtools._generated import backend
-from rbtools.assumptions import Assumptions
-from rbtools.batch import (
-    against_step_batch,
-    min_preload_batch,
-    reactions_batch,
-    solve_pose_batch,
-    static_reactions_batch,
-)
-from rbtools.climbing import against_step, step_pose, step_response
-from rbtools.design import climbable_height, min_friction
-from rbtools.design_opt import optimise_design
-from rbtools.design_sweep import sweep
-from rbtools.full import FullRover, full_pose, full_static_reactions, tip_over_angle
-from rbtools.geometry import Rover
-from rbtools.optimise import min_preload, min_preload_solution, optimise_preload
-from rbtools.phase import Direction
-from rbtools.pose import Profile, flat_pose, pose_on_profile, solve_pose
-from rbtools.rover_file import RoverFileError, load_rover_file
-from rbtools.statics import LiftOffError, static_reactions
-from rbtools.traction import Traction
+import importlib as _importlib
+import sys as _sys
+from typing import TYPE_CHECKING as _TYPE_CHECKING
+
+if _TYPE_CHECKING:  # the names as static tools see them; at run time see _LAZY
+    from rbtools._generated import backend
+    from rbtools.assumptions import Assumptions
+    from rbtools.batch import (
+        against_step_batch,
+        min_preload_batch,
+        reactions_batch,
+        solve_pose_batch,
+        static_reactions_batch,
+    )
+    from rbtools.climbing import against_step, step_pose, step_response
+    from rbtools.design import climbable_height, min_friction
+    from rbtools.design_opt import optimise_design
+    from rbtools.design_sweep import sweep
+    from rbtools.full import FullRover, full_pose, full_static_reactions, tip_over_angle
+    from rbtools.geometry import Rover
+    from rbtools.optimise import min_preload, min_preload_solution, optimise_preload
+    from rbtools.phase import Direction
+    from rbtools.pose import Profile, flat_pose, pose_on_profile, solve_pose
+    from rbtools.rover_file import RoverFileError, load_rover_file
+    from rbtools.statics import LiftOffError, static_reactions
+    from rbtools.traction import Traction
+
+#: public name -> the module that defines it, imported on first use (PEP 562), so that
+#: ``import rbtools`` loads neither NumPy nor CasADi nor the generated functions
+_LAZY = {
+    "backend": "rbtools._generated",
+    "Assumptions": "rbtools.assumptions",
+    **dict.fromkeys(
+        ("against_step_batch", "min_preload_batch", "reactions_batch", "solve_pose_batch",
+         "static_reactions_batch"),
+        "rbtools.batch",
+    ),
+    **dict.fromkeys(("against_step", "step_pose", "step_response"), "rbtools.climbing"),
+    **dict.fromkeys(("climbable_height", "min_friction"), "rbtools.design"),
+    "optimise_design": "rbtools.design_opt",
+    "sweep": "rbtools.design_sweep",
+    **dict.fromkeys(
+        ("FullRover", "full_pose", "full_static_reactions", "tip_over_angle"), "rbtools.full"
+    ),
+    "Rover": "rbtools.geometry",
+    **dict.fromkeys(("min_preload", "min_preload_solution", "optimise_preload"),
+                    "rbtools.optimise"),
+    "Direction": "rbtools.phase",
+    **dict.fromkeys(("Profile", "flat_pose", "pose_on_profile", "solve_pose"), "rbtools.pose"),
+    **dict.fromkeys(("RoverFileError", "load_rover_file"), "rbtools.rover_file"),
+    **dict.fromkeys(("LiftOffError", "static_reactions"), "rbtools.statics"),
+    "Traction": "rbtools.traction",
+}  # fmt: skip
+
+
+def __getattr__(name: str):
+    """The public name ``name``, its module imported on first use (then bound here)."""
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'rbtools' has no attribute {name!r}")
+    value = getattr(_importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))
+
+
+#: a model module -> the file reader that installs itself behind the model's
+#: ``from_toml`` (``Rover.from_toml``, ``FullRover.from_toml``): imported right after the
+#: model, however the model is reached, so that ``from_toml`` always has its reader
+_READERS = {"rbtools.geometry": "rbtools.rover_file", "rbtools.full": "rbtools.full_file"}
+
+
+class _ThenImport:
+    """A module's own loader, then its reader (:data:`_READERS`) imported."""
+
+    def __init__(self, loader, reader: str):
+        self._loader, self._reader = loader, reader
+
+    def create_module(self, spec):
+        return self._loader.create_module(spec)
+
+    def exec_module(self, module) -> None:
+        self._loader.exec_module(module)
+        if self._reader not in _sys.modules:
+            _importlib.import_module(self._reader)
+
+    def __getattr__(self, name: str):  # get_source, get_filename, ... of the own loader
+        return getattr(self._loader, name)
+
+
+class _ReaderFinder:
+    """Finds the model modules of :data:`_READERS` as every other finder would, with
+    :class:`_ThenImport` around their loaders."""
+
+    @classmethod
+    def find_spec(cls, fullname, path, target=None):
+        reader = _READERS.get(fullname)
+        if reader is None:
+            return None
+        for finder in _sys.meta_path:
+            if finder is cls or not hasattr(finder, "find_spec"):
+                continue
+            spec = finder.find_spec(fullname, path, target)
+            if spec is not None:
+                if spec.loader is not None:
+                    spec.loader = _ThenImport(spec.loader, reader)
+                return spec
+        return None
+
+
+if _ReaderFinder not in _sys.meta_path:
+    _sys.meta_path.insert(0, _ReaderFinder)
 
 __version__ = "0.1.0"
 

@@ -143,9 +143,9 @@ class Rover:
         ``L1_mm = 72.5``): the rover of :func:`rbtools.rover_file.load_rover_file`,
         which also returns the file's ``[friction]`` table (not a rover field).
 
-        The rover does not depend on the file format: :mod:`rbtools.rover_file` (which
-        ``import rbtools`` always imports) installs the reader with
-        :func:`set_rover_file_reader`; this method only calls it.
+        The rover does not depend on the file format: :mod:`rbtools.rover_file`, which
+        ``rbtools/__init__.py`` imports right after this module however it is reached,
+        installs the reader with :func:`set_rover_file_reader`; this method only calls it.
 
         Raises
         ------

@@ -53,12 +53,30 @@ PUBLIC = {
 
 def test_the_top_level_is_the_designers_verbs():
     assert set(rbtools.__all__) == PUBLIC and len(rbtools.__all__) == len(PUBLIC)
-    public = {n for n in vars(rbtools) if not n.startswith("_")}
+    public = {n for n in dir(rbtools) if not n.startswith("_")}
     submodules = {p.stem for p in PACKAGE.glob("*.py")} | {
         p.parent.name for p in PACKAGE.glob("*/__init__.py")
     }
     assert public - submodules == PUBLIC  # nothing else leaks into the namespace
     assert rbtools.__version__
+
+    for name in PUBLIC:  # each resolves, from the module the package says
+        assert getattr(rbtools, name) is getattr(rbtools, name)
+
+
+def test_import_loads_no_numerics_until_used():
+    """``import rbtools`` binds its public names lazily (PEP 562): neither NumPy nor
+    CasADi nor a generated function is loaded until a name is used, and a model's file
+    reader arrives with the model however it is reached (``from_toml`` works)."""
+    code = (
+        "import sys, rbtools; print('numpy' in sys.modules, 'casadi' in sys.modules); "
+        "from rbtools.full import FullRover; from rbtools.rover_file import PAPER_ROVER_FILE; "
+        "print(FullRover.from_toml(PAPER_ROVER_FILE.parent / 'paper_full.toml').side.r > 0)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False", "False", "True"]
+    with pytest.raises(AttributeError, match="no attribute 'nope'"):
+        rbtools.nope  # noqa: B018
 
 
 def test_the_rest_is_in_its_module():

@@ -286,6 +286,8 @@ def sweep(
     -------
     pandas.DataFrame
         Columns: the parameters, then the metrics' columns (:data:`METRICS`).
+        ``attrs["sweep"]``: ``points``, ``chunks``, ``chunks_resumed`` (read back from
+        ``directory``, not evaluated again) and ``chunk_size``.
     """
     import pandas as pd
 
@@ -348,6 +350,7 @@ def sweep(
         _progress(len(done), len(chunks), sum(len(x) for x in done.values()), t0, progress)
 
     todo = [k for k in range(len(chunks)) if k not in done]
+    resumed = len(done)
     _progress(len(done), len(chunks), sum(len(x) for x in done.values()), t0,
               progress and bool(todo))  # fmt: skip
     if todo and scheduler is None:
@@ -365,6 +368,8 @@ def sweep(
             if client is not scheduler:
                 client.close()
     out = pd.concat([done[k] for k in range(len(chunks))], ignore_index=True)
+    out.attrs["sweep"] = {"points": total, "chunks": len(chunks), "chunks_resumed": resumed,
+                          "chunk_size": chunk_size}  # fmt: skip
     return out
 
 

@@ -335,6 +335,10 @@ def test_readme_command_runs(capsys, argv, tmp_path):
         i = args.index("--rover") + 1
         (tmp_path / args[i]).write_text(PAPER_ROVER_FILE.read_text())
         args[i] = str(tmp_path / args[i])
+    for opt in ("--out", "--dir"):  # files and folders the command writes: in tmp_path
+        if opt in args and args[0] != "reproduce":
+            i = args.index(opt) + 1
+            args[i] = str(tmp_path / args[i])
     if "--profile" in args:  # a user's terrain profile: a step
         i = args.index("--profile") + 1
         (tmp_path / args[i]).write_text(STEP_CSV)
@@ -465,6 +469,7 @@ ASSUMPTION_RUNS = {
     "pose": ["--h-mm", "0", "0", "33"],
     "optimise": ["--friction", "0.7"],
     "simulate": ["--duration-s", "0.05"],
+    "sweep": ["--param", "L1=0.06,0.07", "--metrics", "load_disparity"],
 }
 ASSUMPTION_VARIANTS = [
     ["loads", "--sweep-slope-deg", "-10", "10", "3"],

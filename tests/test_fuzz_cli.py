@@ -47,6 +47,7 @@ CASE_LIMIT_S = 10.0
 BASE = {
     "optimise": ["--friction", "0.7"],
     "simulate": ["--duration-s", "0.05"],
+    "sweep": ["--param", "L1=0.06,0.07", "--metrics", "load_disparity", "min_friction"],
 }
 
 #: values every numeric option is given (entries of an nargs=3 option: all three)

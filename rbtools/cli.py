@@ -562,9 +562,10 @@ def _add_design_commands(sub, common) -> None:
         parents=[common],
         help="drive the six-wheel rover into a step in MuJoCo (Section 6, Figs. 27-34)",
         description="Run the MuJoCo model of the full rover with the given wheels against "
-        "a step (of height r unless --step-height-mm) and classify the run (climbed, or "
-        "stuck with wheels slipping). "
-        "Friction and spring from the rover file unless given here.",
+        "a step (of height r unless --step-height-mm) and classify the run (climbed; or "
+        "stuck with the motors stalled, at their peak torque with the wheels standing, or "
+        "with the wheels slipping). Friction and spring from the rover file unless given "
+        "here; the wheel motors from its [motor] table (default: the Pololu 298:1 LP 6V).",
     )
     _spring_options(p)
     g = p.add_argument_group("scenario")
@@ -812,6 +813,19 @@ def load_rover(args) -> tuple[rb.Rover, Friction | None]:
     if getattr(args, "k", None) is not None:
         changes["spring_k"] = args.k
     return (rover.with_(**changes) if changes else rover), friction
+
+
+def _motor(args):
+    """``(GearMotor, where it comes from)``: the rover file's ``[motor]`` table, else the
+    simulation's default (the Pololu 298:1 LP 6V of ``rbtools.dynamics.params``)."""
+    from rbtools.dynamics.params import POLOLU_LP6V_298_NAME, GearMotor
+    from rbtools.rover_file import load_motor_file
+
+    path = _rover_path(args)
+    motor = load_motor_file(path)
+    if motor is None:
+        return GearMotor(), f"default ({POLOLU_LP6V_298_NAME})"
+    return motor, f"[motor] of {path}"
 
 
 def _static_friction(args, friction: Friction | None) -> float:
@@ -1914,6 +1928,7 @@ def cmd_simulate(args) -> int:
         )
     _check_duration(args, rover)
     H = _step_height_kwarg(args, rover)  # checked before the work
+    motor, motor_from = _motor(args)
     if args.csv is not None:
         _check_output_file("--csv", args.csv)  # before the work, not after it
     prog = _progress(args, 1000, f"simulate {args.start}")
@@ -1926,6 +1941,7 @@ def cmd_simulate(args) -> int:
                 duration=args.duration_s,
                 direction=args.direction,
                 params=None if H is None else _dynamics_params(step_height=H),
+                motor=motor,
                 progress=lambda t, T, **_: prog.set(
                     round(1000 * t / T) if T else 0, f"t = {t:.2f} s"
                 ),
@@ -1966,6 +1982,22 @@ def cmd_simulate(args) -> int:
         f"forward travel {float(res.x[-1]) * 1000:.1f} mm in {float(res.t[-1]):.2f} s "
         f"simulated; real-time factor {res.real_time_factor:.2f}",
         table(("wheel", "mean normal (N)", "min (N)", "max (N)"), rows),
+        f"motor: {motor_from}: peak torque {res.motor_peak_torque:.4g} N*m; at the end "
+        f"(mean over the last {res.summary()['end_window_s']:g} s):",
+        table(
+            ("wheel", "speed (rad/s)", "torque (N*m)", "current (A)", "state"),
+            [
+                (
+                    w,
+                    float(res.end_wheel_speed[i]),
+                    float(res.end_torque[i]),
+                    float(res.end_current[i]),
+                    res.wheel_states[i],
+                )
+                for i, w in enumerate(res.wheels)
+            ],  # fmt: skip
+            4,
+        ),
     ]
     if args.csv is not None:
         import csv
@@ -1992,6 +2024,13 @@ def cmd_simulate(args) -> int:
         "real_time_factor": float(res.real_time_factor),
         "wheels": list(res.wheels),
         "normal_force_mean_N": [r[1] for r in rows],
+        "motor": motor_from,
+        "motor_peak_torque_Nm": float(res.motor_peak_torque),
+        "end_window_s": res.summary()["end_window_s"],
+        "wheel_states": list(res.wheel_states),
+        "end_wheel_speed_rad_per_s": [float(v) for v in res.end_wheel_speed],
+        "end_motor_torque_Nm": [float(v) for v in res.end_torque],
+        "end_motor_current_A": [float(v) for v in res.end_current],
     }
     _emit(args, data, "\n".join(lines), a)
     return 0

@@ -29,6 +29,26 @@ followed by its unit, so the unit can never be forgotten::
     static = 0.55
     dynamic = 0.5
 
+    [motor]                           # optional: the wheel gearmotor's datasheet row
+    voltage_V = 6.0                   # rated voltage (also the supply limit)
+    no_load_speed_rpm = 45.0          # output shaft: _rpm or _rad_per_s
+    no_load_current_A = 0.02          # _A or _mA
+    stall_torque_Nmm = 196.2          # output shaft: _Nmm or _Nm
+    stall_current_A = 0.36            # _A or _mA
+    gear_ratio = 297.92               # motor turns per wheel turn (no unit)
+    torque_limit_Nmm = 196.2          # optional: gearbox rating, default the stall torque
+    current_limit_A = 0.36            # optional: driver limit, default the stall current
+    rotor_inertia_kg_m2 = 1e-8        # optional (_kg_m2 or _g_cm2), default 1e-8
+
+Without ``[motor]`` the simulation uses its default motor, the Pololu 298:1 Micro Metal
+Gearmotor LP 6V (:data:`rbtools.dynamics.params.POLOLU_LP6V_298`, the figures above);
+:func:`load_motor_file` returns the :class:`~rbtools.dynamics.params.GearMotor` of the
+table (``None`` without one), whose gearbox efficiency follows from the stall torque
+(:meth:`~rbtools.dynamics.params.GearMotor.from_figures`).  A ``[motor]`` value must be
+a finite number within :data:`MOTOR_LIMITS` (in the key's unit), the no-load current
+below the stall current, and the stall torque no more than the other figures give at
+100 % gearbox efficiency; the error names the key and the limit.
+
 Policy: a key that names a field without a unit (``L1 = 72.5``), with a unit not
 accepted for it (``L1_deg``), twice (in one unit or two), in the wrong table, unknown, or
 missing, raises :class:`RoverFileError` naming the key (and the file).  So does a value
@@ -92,6 +112,42 @@ SCHEMA: dict[str, dict[str, tuple[dict, bool, str]]] = {
     },
 }
 _FRICTION_KEYS = ("static", "dynamic")
+
+_VOLTAGE = {"V": 0}
+_SPEED = {"rpm": "rpm", "rad_per_s": 0}
+_CURRENT = {"A": 0, "mA": -3}
+_TORQUE = {"Nm": 0, "Nmm": -3}
+_INERTIA = {"kg_m2": 0, "g_cm2": -7}
+_RATIO: dict = {}  # a plain number
+
+#: [motor] field -> (accepted units, required, description): the datasheet row of
+#: :meth:`rbtools.dynamics.params.GearMotor.from_figures` and its optional limits
+MOTOR_SCHEMA: dict[str, tuple[dict, bool, str]] = {
+    "voltage": (_VOLTAGE, True, "rated voltage"),
+    "no_load_speed": (_SPEED, True, "output shaft speed without load"),
+    "no_load_current": (_CURRENT, True, "current without load"),
+    "stall_torque": (_TORQUE, True, "output shaft torque at zero speed"),
+    "stall_current": (_CURRENT, True, "current at zero speed"),
+    "gear_ratio": (_RATIO, True, "motor turns per wheel turn"),
+    "torque_limit": (_TORQUE, False, "gearbox torque rating"),
+    "current_limit": (_CURRENT, False, "driver current limit"),
+    "rotor_inertia": (_INERTIA, False, "rotor inertia"),
+}
+#: [motor] field -> (lower, upper) in SI; the lower bound is exclusive except for
+#: no_load_current and rotor_inertia (>= 0)
+MOTOR_LIMITS: dict[str, tuple[float, float]] = {
+    "voltage": (0.0, 1000.0),
+    "no_load_speed": (0.0, 10_000.0),
+    "no_load_current": (0.0, 1000.0),
+    "stall_torque": (0.0, 10_000.0),
+    "stall_current": (0.0, 1000.0),
+    "gear_ratio": (0.0, 100_000.0),
+    "torque_limit": (0.0, 10_000.0),
+    "current_limit": (0.0, 1000.0),
+    "rotor_inertia": (0.0, 1.0),
+}
+_MOTOR_ZERO_OK = ("no_load_current", "rotor_inertia")
+_RPM = 2 * math.pi / 60  # 1 RPM in rad/s
 _TOP_LEVEL_STRINGS = ("name", "description")
 
 #: the largest rover file read (bytes); a rover file is a few hundred bytes
@@ -120,6 +176,8 @@ def _units_text(field: str, units: dict) -> str:
 def _to_si(value: float, unit) -> float:
     if unit == "deg":
         return math.radians(value)
+    if unit == "rpm":
+        return float(value) * _RPM
     if unit == 0:
         return float(value)
     return float(Decimal(repr(float(value))).scaleb(unit))
@@ -139,6 +197,8 @@ def _from_si(value: float, unit) -> float:
     """``value`` (SI) in the unit of a key (for messages)."""
     if unit == "deg":
         return math.degrees(value)
+    if unit == "rpm":
+        return value / _RPM
     return value * 10.0 ** (-unit) if unit else value
 
 
@@ -200,7 +260,7 @@ def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Fricti
         raise RoverFileError(f"{source}: the document must be a TOML table")
     # a whole-rover file's [full] table (rbtools.full_file) describes the second side and
     # the body; its other tables are one side with half the body: read as a half rover
-    known = (*SCHEMA, "friction", "full", *_TOP_LEVEL_STRINGS)
+    known = (*SCHEMA, "friction", "motor", "full", *_TOP_LEVEL_STRINGS)
     for key, v in data.items():
         if key in _TOP_LEVEL_STRINGS:
             if not isinstance(v, str):
@@ -214,8 +274,8 @@ def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Fricti
                     hint = f" (put it in the [{table}] table)"
             raise RoverFileError(
                 f"{source}: unknown key {key!r}{hint}; expected the tables "
-                "[geometry], [mass], [spring], [friction], optionally [full] (a whole "
-                "rover, rbtools.full_file) and name, description"
+                "[geometry], [mass], [spring], [friction], [motor], optionally [full] (a "
+                "whole rover, rbtools.full_file) and name, description"
             )
         if not isinstance(v, dict):
             raise RoverFileError(f"{source}: {key} must be a table [{key}], got {v!r}")
@@ -279,7 +339,10 @@ def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Fricti
             label = f"[{_where_else(field)}] {key}" if key else "rover"
         raise RoverFileError(f"{source}: {label}: {msg} (SI units)") from None
     _check_span(rover, data, key_of, source)
-    return rover, _parse_friction(data.get("friction"), source)
+    friction = _parse_friction(data.get("friction"), source)
+    if "motor" in data:
+        parse_motor(data, source)  # a bad [motor] table is the file's error everywhere
+    return rover, friction
 
 
 def _check_span(rover: Rover, data: dict, key_of: dict, source: str) -> None:
@@ -333,6 +396,141 @@ def _parse_friction(tab: dict | None, source: str) -> Friction | None:
             f"static = {vals['static']}"
         )
     return Friction(vals["static"], vals["dynamic"])
+
+
+def _motor_key(key: str) -> tuple[str, str | None]:
+    """(field, unit) of a [motor] key; unit None for a bare field name, field "" if
+    unknown."""
+    if key in MOTOR_SCHEMA:
+        return key, None
+    for field in sorted(MOTOR_SCHEMA, key=len, reverse=True):
+        if key.startswith(field + "_"):
+            return field, key[len(field) + 1 :]
+    return "", None
+
+
+def _motor_keys_text() -> str:
+    return ", ".join(
+        (_units_text(f, u) if u else f) + ("" if req else " (optional)")
+        for f, (u, req, _) in MOTOR_SCHEMA.items()
+    )
+
+
+def _motor_unit_text(unit: str) -> str:
+    return {"Nm": "N*m", "Nmm": "N*mm", "kg_m2": "kg*m^2", "g_cm2": "g*cm^2",
+            "rad_per_s": "rad/s"}.get(unit, unit)  # fmt: skip
+
+
+def parse_motor(data: dict, source: str = "<rover file>"):
+    """The gearmotor of a parsed rover file's ``[motor]`` table (see the module
+    docstring), or ``None`` without one.
+
+    Returns
+    -------
+    rbtools.dynamics.params.GearMotor or None
+
+    Raises
+    ------
+    RoverFileError
+        naming the key: unknown, missing, given twice, without or with a wrong unit, not
+        a finite number, outside :data:`MOTOR_LIMITS`, a no-load current not below the
+        stall current, or a stall torque the other figures cannot give.
+    """
+    tab = data.get("motor") if isinstance(data, dict) else None
+    if tab is None:
+        return None
+    if not isinstance(tab, dict):
+        raise RoverFileError(f"{source}: motor must be a table [motor], got {tab!r}")
+    values: dict[str, float] = {}
+    key_of: dict[str, str] = {}
+    shown: dict[str, str] = {}
+    for key, v in tab.items():
+        where = f"{source}: [motor] {key}"
+        field, unit = _motor_key(key)
+        if not field:
+            hint = (
+                " (the gearbox efficiency follows from the stall torque)"
+                if "efficiency" in key
+                else ""
+            )
+            raise RoverFileError(f"{where}: unknown key{hint}; [motor] takes {_motor_keys_text()}")
+        units = MOTOR_SCHEMA[field][0]
+        if field in key_of:
+            raise RoverFileError(
+                f"{where}: {field} is given twice ({key_of[field]} and {key}); keep one"
+            )
+        if not units:  # a plain number
+            if unit is not None:
+                raise RoverFileError(f"{where}: {field} takes no unit; write {field}")
+            unit_si = 0
+        elif unit is None:
+            raise RoverFileError(f"{where}: the unit is missing; write {_units_text(field, units)}")
+        elif unit not in units:
+            raise RoverFileError(
+                f"{where}: unit {unit!r} is not accepted for {field}; "
+                f"write {_units_text(field, units)}"
+            )
+        else:
+            unit_si = units[unit]
+        num = _number(where, v)
+        si = _to_si(num, unit_si)
+        lo, hi = MOTOR_LIMITS[field]
+        zero_ok = field in _MOTOR_ZERO_OK
+        if not ((lo <= si if zero_ok else lo < si) and si <= hi):
+            u = "" if unit is None else " " + _motor_unit_text(unit)
+            left = "[" if zero_ok else "("
+            raise RoverFileError(
+                f"{where} = {v!r} is out of range: {field} must lie in {left}"
+                f"{_from_si(lo, unit_si):g}, {_from_si(hi, unit_si):g}]{u} "
+                "(rbtools.rover_file.MOTOR_LIMITS)"
+            )
+        values[field] = si
+        key_of[field] = key
+        shown[field] = f"{key} = {v!r}"
+    for field, (units, required, what) in MOTOR_SCHEMA.items():
+        if required and field not in values:
+            name = _units_text(field, units) if units else field
+            raise RoverFileError(f"{source}: [motor] {name} ({what}) is missing")
+    if not values["no_load_current"] < values["stall_current"]:
+        raise RoverFileError(
+            f"{source}: [motor] {shown['no_load_current']} must be below "
+            f"{shown['stall_current']} (the current without load is less than at stall)"
+        )
+    from rbtools.dynamics.params import GearMotor  # the dynamics' motor, no MuJoCo
+
+    opt = {f: values[f] for f in ("torque_limit", "current_limit", "rotor_inertia") if f in values}
+    try:
+        return GearMotor.from_figures(
+            values["voltage"], values["no_load_speed"], values["no_load_current"],
+            values["stall_torque"], values["stall_current"], values["gear_ratio"], **opt,
+        )  # fmt: skip
+    except ValueError as exc:
+        msg = str(exc)
+        field = msg.split(" ", 1)[0]
+        label = shown.get(field, "")
+        if field == "stall_torque":
+            others = ", ".join(
+                key_of[f] for f in ("voltage", "no_load_speed", "no_load_current", "stall_current")
+            )
+            raise RoverFileError(
+                f"{source}: [motor] {label}: {msg.split(' ', 4)[-1]}, from {others} and gear_ratio"
+            ) from None
+        raise RoverFileError(f"{source}: [motor] {label or 'table'}: {msg} (SI units)") from None
+
+
+def load_motor_file(path: str | Path):
+    """The gearmotor of a rover file's ``[motor]`` table (:func:`parse_motor`), or
+    ``None`` without one (the simulation then uses its default, the Pololu 298:1 LP 6V
+    of :data:`rbtools.dynamics.params.POLOLU_LP6V_298`).
+
+    Returns
+    -------
+    rbtools.dynamics.params.GearMotor or None
+    """
+    path = Path(path)
+    data = read_toml(path)
+    parse_rover(data, str(path))  # the whole file is checked, as for the rover
+    return parse_motor(data, str(path))
 
 
 def load_rover_file(path: str | Path) -> tuple[Rover, Friction | None]:

@@ -301,6 +301,50 @@ def test_simulate_matches_the_library(capsys, tmp_path):
     assert rows[0].startswith("t_s,x_mm,N_A_L_N") and len(rows) == len(res.t) + 1
 
 
+WEAK_MOTOR = """
+[motor]
+voltage_V = 6.0
+no_load_speed_rpm = 45.0
+no_load_current_A = 0.02
+stall_torque_Nmm = 40.0
+stall_current_A = 0.36
+gear_ratio = 297.92
+"""
+
+
+def test_simulate_uses_the_rover_files_motor(capsys, tmp_path):
+    """A [motor] table reaches the simulation: with a 40 N*mm motor the classic rover
+    (f 0.75/0.7, front wheels) ends with its motors stalled, all six at 0.04 N*m and
+    standing, where the default Pololu motor (peak 0.1962 N*m) climbs; --json gives
+    the end state of every wheel with units in the keys."""
+    pytest.importorskip("mujoco", reason="the dynamics extra (mujoco) is not installed")
+    path = tmp_path / "weak.toml"
+    path.write_text(dump_rover(rb.Rover.paper(), Friction(0.75, 0.7)) + WEAK_MOTOR)
+    d = run_json(capsys, "simulate", "--rover", str(path))
+    assert d["outcome"] == "stuck, motors stalled" and not d["climbed"]
+    assert d["motor"] == f"[motor] of {path}" and d["motor_peak_torque_Nm"] == pytest.approx(0.04)
+    assert d["wheel_states"] == ["stalled"] * 6 and d["end_window_s"] == 1.0
+    assert d["end_motor_torque_Nm"] == pytest.approx([0.04] * 6, rel=1e-6)
+    assert all(abs(w) < 0.03 for w in d["end_wheel_speed_rad_per_s"])
+    assert all(0 < i <= 0.36 for i in d["end_motor_current_A"])
+    code, out, _ = run(capsys, "simulate", "--rover", str(path), "--quiet")
+    assert code == 0 and "outcome: stuck, motors stalled" in out
+    assert f"motor: [motor] of {path}: peak torque 0.04 N*m" in out and "stalled" in out
+    d = run_json(capsys, "simulate", "--duration-s", "0.05")
+    assert d["motor"].startswith("default (Pololu 298:1")
+    assert d["motor_peak_torque_Nm"] == pytest.approx(0.1962)
+
+
+def test_simulate_bad_motor_names_the_key(capsys, tmp_path):
+    path = tmp_path / "bad.toml"
+    path.write_text(
+        dump_rover(rb.Rover.paper(), Friction(0.55, 0.5))
+        + WEAK_MOTOR.replace("stall_torque_Nmm = 40.0", "stall_torque_Nmm = -40.0")
+    )
+    err = run_err(capsys, "simulate", "--rover", str(path), names="[motor] stall_torque_Nmm")
+    assert "out of range" in err
+
+
 def test_simulate_bad_friction_pair(capsys):
     code, _, err = run(capsys, "simulate", "--friction", "0.5", "0.6")
     assert code == 2 and "--friction" in err and len(err.strip().splitlines()) == 1

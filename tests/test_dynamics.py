@@ -205,6 +205,140 @@ def test_classify_climbed_stuck_slipping_and_climbing():
     assert c.outcome == "climbing" and not c.climbed
 
 
+def test_peak_torque_and_datasheet_checks():
+    """peak_torque is the stall torque within the current and gearbox limits; a stall
+    torque above what the electrical figures give at eta = 1 is refused (no clamp)."""
+    mot = GearMotor()
+    assert mot.peak_torque == pytest.approx(POLOLU_LP6V_298[3], rel=1e-12)
+    assert GearMotor(torque_limit=0.05).peak_torque == 0.05
+    lim = GearMotor(current_limit=0.2)  # eta N K_t (0.2 A - i0)
+    assert lim.peak_torque == pytest.approx(mot.stall_torque * (0.2 - 0.02) / (0.36 - 0.02))
+    V, rpm, i0, _, i_s, N = POLOLU_LP6V_298
+    with pytest.raises(ValueError, match="100 % gearbox efficiency"):
+        GearMotor.from_datasheet(V, rpm, i0, 1.0, i_s, N)
+    with pytest.raises(ValueError, match="no_load_speed"):
+        GearMotor.from_figures(V, -1.0, i0, 0.1, i_s, N)
+    fig = GearMotor.from_figures(V, rpm * 2 * math.pi / 60, i0, POLOLU_LP6V_298[3], i_s, N)
+    assert fig == mot
+
+
+def _end_states(progress, speeds, torques, peak=0.2, drive=0.6, r=0.033):
+    from rbtools.dynamics.simulate import wheel_states
+
+    return wheel_states(progress, 1.0, r, np.array(speeds), np.array(torques), peak, drive)
+
+
+def test_wheel_states_stalled_slipping_rolling():
+    """A motor at its peak torque (>= STALL_TORQUE_FRACTION) with its wheel standing
+    (<= STALL_SPEED_FRACTION of the drive law's speed) is stalled; a turning wheel
+    whose slip ratio 1 - dx / (omega r T) exceeds SLIP_RATIO is slipping; else rolling.
+    Each threshold is crossed from both sides."""
+    from rbtools.dynamics.simulate import (
+        SLIP_RATIO,
+        STALL_SPEED_FRACTION,
+        STALL_TORQUE_FRACTION,
+    )
+
+    peak, drive, r = 0.2, 0.6, 0.033
+    eps = 1e-9
+    at = STALL_TORQUE_FRACTION * peak
+    slow = STALL_SPEED_FRACTION * drive
+    assert _end_states(0.0, [0.0, slow - eps], [peak, at + eps]) == ("stalled", "stalled")
+    # just below the torque threshold, or just too fast: not stalled
+    assert _end_states(0.0, [0.0], [at - 1e-6]) == ("rolling",)
+    assert _end_states(0.0, [slow + 1e-6], [peak]) == ("slipping",)  # turns, rover does not
+    # slip ratio: the wheel's rim travels omega r T = 0.6 * 0.033 m in 1 s
+    rim = drive * r
+    assert _end_states(rim * (1 - SLIP_RATIO) - 1e-6, [drive], [0.05]) == ("slipping",)
+    assert _end_states(rim * (1 - SLIP_RATIO) + 1e-6, [drive], [0.05]) == ("rolling",)
+    with pytest.raises(ValueError, match="peak_torque"):
+        _end_states(0.0, [0.0], [0.1], peak=0.0)
+
+
+def test_classify_tells_stalled_motors_from_slipping_wheels():
+    """Synthetic end states: no progress with every motor at its peak torque and the
+    wheels standing is "stuck, motors stalled" (the mean slip ratio is ~1 there too,
+    which the old rule called slipping); wheels spinning at the drive speed with the
+    motors below their peak is "stuck, wheels slipping"; some of each is both; the end
+    means are the final window's."""
+    from rbtools.dynamics.simulate import FINAL_WINDOW, OUTCOMES
+
+    r, hs, peak, drive = 0.033, 0.033, 0.1962, 0.6
+    t = _traj()
+    flat = np.full((len(t), 2), r)
+    past = -r + 0 * flat
+    x = np.zeros_like(t)
+    creep = np.full((len(t), 6), 5e-5)  # rad/s: a stalled wheel still creeps
+    stall_tau = np.full((len(t), 6), peak)
+    kw = {"peak_torque": peak, "drive_speed": drive}
+
+    def run(ws, tau, cur=None):
+        rim = ws.mean(axis=1) * r
+        return classify(t, x, flat, past, rim, hs, r, wheel_speed=ws, torque=tau,
+                        current=cur, **kw)  # fmt: skip
+
+    c = run(creep, stall_tau, np.full((len(t), 6), 0.36))
+    assert c.outcome == "stuck, motors stalled" and c.slip == pytest.approx(1.0)
+    assert c.wheel_states == ("stalled",) * 6
+    assert c.end_torque == pytest.approx((peak,) * 6) and c.end_current == pytest.approx(
+        (0.36,) * 6
+    )
+    spin = np.full((len(t), 6), drive)
+    c = run(spin, np.full((len(t), 6), 0.05))
+    assert c.outcome == "stuck, wheels slipping" and c.wheel_states == ("slipping",) * 6
+    assert c.end_current == ()  # not given
+    mixed_ws, mixed_tau = spin.copy(), np.full((len(t), 6), 0.05)
+    mixed_ws[:, [0, 3]], mixed_tau[:, [0, 3]] = 5e-5, peak  # the front wheels stall
+    c = run(mixed_ws, mixed_tau)
+    assert c.outcome == "stuck, motors stalled and wheels slipping"
+    assert c.wheel_states == ("stalled", "slipping", "slipping") * 2
+    # the end means are over the final window only
+    late = stall_tau.copy()
+    late[t < t[-1] - FINAL_WINDOW] = 0.0
+    assert run(creep, late).outcome == "stuck, motors stalled"
+    assert {c.outcome for c in (run(creep, stall_tau), run(spin, 0.05 + 0 * spin))} <= set(OUTCOMES)
+    with pytest.raises(ValueError, match="peak_torque"):
+        classify(t, x, flat, past, x, hs, r, wheel_speed=spin, torque=spin)
+
+
+def test_weak_motor_stalls_where_the_default_climbs():
+    """Scenario 4 (classic rover, f 0.75/0.7, front wheels): the default Pololu motor
+    climbs with at most 0.10 N*m at a wheel; a motor of 0.04 N*m stall torque (the
+    same electrical figures otherwise) stalls at the step: all six at its peak torque,
+    wheels standing.  The motor reaches the run through simulate(motor=)."""
+    V, rpm, i0, _, i_s, N = POLOLU_LP6V_298
+    weak = GearMotor.from_datasheet(V, rpm, i0, 0.04, i_s, N)
+    rv = rb.Rover.paper()
+    ok = rb.simulate(rv, "front", (0.75, 0.7), params=FAST)
+    assert ok.climbed and ok.motor_peak_torque == pytest.approx(0.1962)
+    res = rb.simulate(rv, "front", (0.75, 0.7), params=FAST, motor=weak)
+    assert not res.climbed and res.outcome == "stuck, motors stalled"
+    assert res.motor_peak_torque == pytest.approx(0.04)
+    assert res.end_torque == pytest.approx([0.04] * 6, rel=1e-6)
+    assert np.all(np.abs(res.end_wheel_speed) < 0.05 * FAST.speed / rv.r)
+    s = res.summary()
+    assert s["wheel_states"] == ["stalled"] * 6
+    assert s["end_motor_torque_Nm"] == pytest.approx([0.04] * 6, rel=1e-6)
+    assert len(s["end_motor_current_A"]) == 6 and s["motor_peak_torque_Nm"] == pytest.approx(0.04)
+    with pytest.raises(ValueError, match="motor must be a GearMotor"):
+        rb.simulate(rv, duration=0.05, params=FAST, motor=0.04)
+
+
+def test_the_heavy_rover_of_issue_10_is_stalled_not_slipping():
+    """Issue 10's case: the paper rover three times as large (lengths x 3, masses x 9),
+    M_k0 = 804 N*mm, k = 20 N*mm/rad, f 0.55/0.5: the motors sit at 0.1962 N*m and
+    0.36 A with the wheels standing.  The old rule (mean slip ratio > 0.5) called it
+    "stuck, wheels slipping"."""
+    p = rb.Rover.paper()
+    big = p.with_(L1=3 * p.L1, L2=3 * p.L2, L3=3 * p.L3, L4=3 * p.L4, r=3 * p.r,
+                  m_body=9 * p.m_body, m_wheel=9 * p.m_wheel, spring_preload=0.804,
+                  spring_k=0.02)  # fmt: skip
+    res = rb.simulate(big, "front", (0.55, 0.5), params=FAST)
+    assert res.outcome == "stuck, motors stalled" and res.slip > 0.5
+    assert res.end_torque == pytest.approx([0.1962] * 6, rel=1e-4)
+    assert res.end_current == pytest.approx([0.36] * 6, rel=1e-4)
+
+
 def test_simulate_short_run_api():
     """A short run: the API fields, shapes, the drive law and the spring moment."""
     rv = rb.Rover.paper(spring_preload=0.0135, spring_k=0.02)

@@ -1,6 +1,7 @@
 """Rover files (TOML, units in the keys): round trip, unit policy, errors naming the key."""
 
 import math
+import tomllib
 from pathlib import Path
 
 import pytest
@@ -149,3 +150,127 @@ def test_missing_file_and_bad_toml(tmp_path):
 def test_parse_rover_names_its_source():
     with pytest.raises(RoverFileError, match=r"^mine: \[geometry\] L1_mm or L1_m"):
         parse_rover({}, "mine")
+
+
+# -- [motor]: the wheel gearmotor's datasheet row ------------------------------------------
+MOTOR = """
+[motor]
+voltage_V = 6.0
+no_load_speed_rpm = 45.0
+no_load_current_A = 0.02
+stall_torque_Nmm = 196.2
+stall_current_A = 0.36
+gear_ratio = 297.92
+"""
+
+
+def _paper_motor_example() -> str:
+    """The commented-out [motor] example of rovers/paper.toml, uncommented."""
+    lines = (ROVERS / "paper.toml").read_text().splitlines()
+    start = lines.index("# [motor]")
+    return "\n".join(ln[2:] for ln in lines[start:] if ln.startswith("# "))
+
+
+def test_motor_table_is_the_default_pololu_motor():
+    """The [motor] example of rovers/paper.toml (the Pololu datasheet row) gives the
+    default GearMotor to rounding (stall torque 196.2 N*mm against 20 * 9.81e-3 N*m);
+    without [motor] there is no motor (the simulation's default applies)."""
+    from rbtools.dynamics.params import GearMotor
+    from rbtools.rover_file import load_motor_file, parse_motor
+
+    default = GearMotor()
+    for text in (GOOD + MOTOR, GOOD + _paper_motor_example()):
+        m = parse_motor(tomllib.loads(text))
+        for f in ("resistance", "k_t", "gear_ratio", "efficiency", "no_load_current",
+                  "voltage", "current_limit", "torque_limit", "rotor_inertia"):  # fmt: skip
+            assert getattr(m, f) == pytest.approx(getattr(default, f), rel=1e-12), f
+        assert m.peak_torque == pytest.approx(0.1962, rel=1e-12)
+    assert load_motor_file(PAPER_ROVER_FILE) is None
+    assert parse_motor(tomllib.loads(GOOD)) is None
+
+
+def test_motor_units_and_optional_limits(tmp_path):
+    """Each unit of a key gives the same SI value; the optional limits reach the motor;
+    the rover and friction of a file with [motor] are read as without it."""
+    from rbtools.rover_file import load_motor_file
+
+    other = MOTOR.replace(
+        "no_load_speed_rpm = 45.0", f"no_load_speed_rad_per_s = {45 * math.pi / 30!r}"
+    )
+    other = other.replace("no_load_current_A = 0.02", "no_load_current_mA = 20")
+    other = other.replace("stall_torque_Nmm = 196.2", "stall_torque_Nm = 0.1962")
+    a = load_motor_file(write(tmp_path, GOOD + MOTOR, "a.toml"))
+    b = load_motor_file(write(tmp_path, GOOD + other, "b.toml"))
+    assert a.k_t == pytest.approx(b.k_t, rel=1e-14) and a.efficiency == pytest.approx(b.efficiency)
+    extra = "torque_limit_Nm = 0.1\ncurrent_limit_mA = 300\nrotor_inertia_g_cm2 = 0.2\n"
+    c = load_motor_file(write(tmp_path, GOOD + MOTOR + extra, "c.toml"))
+    assert (c.torque_limit, c.current_limit, c.rotor_inertia) == pytest.approx((0.1, 0.3, 2e-8))
+    assert c.peak_torque == pytest.approx(0.1)  # the gearbox rating binds
+    assert load_rover_file(write(tmp_path, GOOD + MOTOR, "d.toml")) == load_rover_file(
+        write(tmp_path, GOOD, "e.toml")
+    )
+
+
+@pytest.mark.parametrize(
+    "change, names",
+    [
+        (
+            ("stall_torque_Nmm = 196.2", "stall_torque_Nmm = -5"),
+            ["stall_torque_Nmm", "(0, 1e+07] N*mm"],
+        ),
+        (("stall_torque_Nmm = 196.2", "stall_torque_Nmm = nan"), ["stall_torque_Nmm", "finite"]),
+        (
+            ("no_load_current_A = 0.02", "no_load_current_A = 0.5"),
+            ["no_load_current_A = 0.5", "stall_current_A = 0.36", "below"],
+        ),
+        (
+            ("no_load_current_A = 0.02", "no_load_current_A = -0.01"),
+            ["no_load_current_A", "[0, 1000] A"],
+        ),
+        (
+            ("gear_ratio = 297.92", "gear_ratio = 297.92\nstall_speed_rpm = 0"),
+            ["stall_speed_rpm", "unknown key", "no_load_speed_rpm"],
+        ),
+        (
+            ("gear_ratio = 297.92", "gear_efficiency = 0.5"),
+            ["gear_efficiency", "follows from the stall torque"],
+        ),
+        (("gear_ratio = 297.92", "gear_ratio_mm = 297.92"), ["gear_ratio_mm", "takes no unit"]),
+        (("voltage_V = 6.0", "voltage = 6.0"), ["voltage", "unit is missing", "voltage_V"]),
+        (("voltage_V = 6.0", "voltage_kV = 6.0"), ["voltage_kV", "not accepted", "voltage_V"]),
+        (("voltage_V = 6.0", "voltage_V = 6.0\nvoltage_V_x = 1"), ["voltage_V_x"]),
+        (("voltage_V = 6.0", ""), ["voltage_V", "missing"]),
+        (("voltage_V = 6.0", 'voltage_V = "6"'), ["voltage_V", "number"]),
+        (
+            ("stall_current_A = 0.36", "stall_current_A = 0.36\nstall_current_mA = 360"),
+            ["stall_current", "given twice"],
+        ),
+        (
+            ("stall_torque_Nmm = 196.2", "stall_torque_Nm = 5"),
+            ["stall_torque_Nm = 5", "100 % gearbox efficiency", "voltage_V"],
+        ),
+        (
+            ("gear_ratio = 297.92", "gear_ratio = 297.92\nrotor_inertia_kg_m2 = 2"),
+            ["rotor_inertia_kg_m2", "[0, 1] kg*m^2"],
+        ),
+    ],
+)
+def test_bad_motor_values_name_the_key_and_the_limit(tmp_path, change, names):
+    """A bad [motor] value is the rover file's error (also for load_rover_file), naming
+    the key and the limit; never a motor built from it."""
+    from rbtools.rover_file import load_motor_file
+
+    text = GOOD + MOTOR.replace(*change)
+    path = write(tmp_path, text)
+    for read in (load_motor_file, load_rover_file):
+        with pytest.raises(RoverFileError) as exc:
+            read(path)
+        msg = str(exc.value)
+        assert str(path) in msg and "[motor]" in msg, msg
+        for n in names:
+            assert n in msg, (n, msg)
+
+
+def test_motor_must_be_a_table():
+    with pytest.raises(RoverFileError, match=r"motor must be a table \[motor\]"):
+        parse_rover({**tomllib.loads(GOOD), "motor": 3.0})

@@ -27,17 +27,22 @@ KG_MM = 9.81e-3  # 1 kg*mm in N*m (Pololu's torque unit)
 RPM = 2 * math.pi / 60  # 1 RPM in rad/s
 
 
-def _from_datasheet(voltage, no_load_rpm, no_load_current, stall_torque, stall_current, gear_ratio):
-    """(R, K_t, eta) from a datasheet row; see :meth:`GearMotor.from_datasheet`."""
+def _from_figures(voltage, no_load_speed, no_load_current, stall_torque, stall_current, gear_ratio):
+    """(R, K_t, eta) from a datasheet row in SI (no-load speed in rad/s at the output);
+    see :meth:`GearMotor.from_figures`.  eta may exceed 1 (figures that do not fit)."""
     R = voltage / stall_current
-    k = (voltage - R * no_load_current) / (no_load_rpm * RPM * gear_ratio)
+    k = (voltage - R * no_load_current) / (no_load_speed * gear_ratio)
     eta = stall_torque / (gear_ratio * k * (stall_current - no_load_current))
-    return R, k, min(eta, 1.0)
+    return R, k, eta
 
 
-#: Pololu 298:1 Micro Metal Gearmotor LP 6V datasheet row (V, RPM, A, N*m, A, ratio)
+#: Pololu 298:1 Micro Metal Gearmotor LP 6V datasheet row (V, RPM, A, N*m, A, ratio):
+#: the default motor of every simulation (``GearMotor()``)
 POLOLU_LP6V_298 = (6.0, 45.0, 0.02, 20 * KG_MM, 0.36, 297.92)
-_R, _KT, _ETA = _from_datasheet(*POLOLU_LP6V_298)
+#: its name, for the text of results
+POLOLU_LP6V_298_NAME = "Pololu 298:1 Micro Metal Gearmotor LP 6V"
+_V, _RPM0, _I0, _TS, _IS, _N = POLOLU_LP6V_298
+_R, _KT, _ETA = _from_figures(_V, _RPM0 * RPM, _I0, _TS, _IS, _N)
 
 
 def _check_positive(obj, names, allow_zero=()):
@@ -114,14 +119,62 @@ class GearMotor:
         gear_ratio: float,
         **kw,
     ) -> GearMotor:
-        """Motor constants from a datasheet row (torque at the output shaft in N*m).
+        """Motor constants from a datasheet row (torque at the output shaft in N*m, the
+        no-load speed of the output shaft in RPM): :meth:`from_figures` with
+        ``no_load_speed = no_load_rpm * 2 pi / 60``."""
+        if not (math.isfinite(no_load_rpm) and no_load_rpm > 0):
+            raise ValueError(f"no_load_rpm must be > 0, got {no_load_rpm!r}")
+        return cls.from_figures(
+            voltage, no_load_rpm * RPM, no_load_current, stall_torque, stall_current,
+            gear_ratio, **kw,
+        )  # fmt: skip
 
-        ``R = V / i_stall``; ``K_e = (V - R i0) / (N omega0)``; the efficiency makes the
-        stall torque ``eta N K_t (i_stall - i0)`` match the datasheet.
+    @classmethod
+    def from_figures(
+        cls,
+        voltage: float,
+        no_load_speed: float,
+        no_load_current: float,
+        stall_torque: float,
+        stall_current: float,
+        gear_ratio: float,
+        **kw,
+    ) -> GearMotor:
+        """Motor constants from a datasheet row in SI units.
+
+        Parameters
+        ----------
+        voltage : float
+            Rated voltage (V), also the supply limit.
+        no_load_speed : float
+            Output shaft speed at the rated voltage without load (rad/s).
+        no_load_current : float
+            Current without load (A), ``0 <= i0 < stall_current``.
+        stall_torque : float
+            Output shaft torque at zero speed (N*m); also the gearbox torque limit unless
+            ``torque_limit`` is given.
+        stall_current : float
+            Current at zero speed (A); also the driver current limit unless
+            ``current_limit`` is given.
+        gear_ratio : float
+            Motor turns per output turn.
+        **kw
+            Other :class:`GearMotor` fields (``torque_limit``, ``current_limit``,
+            ``rotor_inertia``).
+
+        ``R = V / i_stall``; ``K_e = (V - R i0) / (N omega0)``; the gearbox efficiency
+        ``eta`` makes the stall torque ``eta N K_t (i_stall - i0)`` match the datasheet.
+
+        Raises
+        ------
+        ValueError
+            naming the figure: not finite, not > 0, ``no_load_current`` outside
+            ``[0, stall_current)``, or a ``stall_torque`` above what the electrical
+            figures give at 100 % gearbox efficiency.
         """
         for name, v in (
             ("voltage", voltage),
-            ("no_load_rpm", no_load_rpm),
+            ("no_load_speed", no_load_speed),
             ("stall_torque", stall_torque),
             ("stall_current", stall_current),
             ("gear_ratio", gear_ratio),
@@ -133,9 +186,16 @@ class GearMotor:
                 f"no_load_current must lie in [0, stall_current = {stall_current}) A, "
                 f"got {no_load_current!r}"
             )
-        R, k, eta = _from_datasheet(
-            voltage, no_load_rpm, no_load_current, stall_torque, stall_current, gear_ratio
+        R, k, eta = _from_figures(
+            voltage, no_load_speed, no_load_current, stall_torque, stall_current, gear_ratio
         )
+        if not eta <= 1:
+            full = stall_torque / eta
+            raise ValueError(
+                f"stall_torque = {stall_torque!r} N*m is more than the other figures give "
+                f"at 100 % gearbox efficiency (N K_t (i_stall - i0) = {full:.6g} N*m, "
+                f"eta = {eta:.4g} > 1)"
+            )
         kw.setdefault("torque_limit", stall_torque)
         kw.setdefault("current_limit", stall_current)
         return cls(R, k, gear_ratio, eta, no_load_current, voltage, **kw)
@@ -158,6 +218,17 @@ class GearMotor:
         the current and torque limits."""
         i = self.voltage / self.resistance
         return self.efficiency * self.gear_ratio * self.k_t * (i - self.no_load_current)
+
+    @property
+    def peak_torque(self) -> float:
+        """The largest wheel torque the motor gives (N*m): the stall torque
+        :attr:`stall_torque`, within the current limit (``eta N K_t (i_max - i0)``)
+        and the gearbox limit ``torque_limit``.  What a wheel can ask of its motor: a
+        stalled motor sits at it (:func:`rbtools.dynamics.classify`), and the statics'
+        wheel torques are compared with it (``rbtools climb``)."""
+        i = min(self.voltage / self.resistance, self.current_limit)
+        tau = self.efficiency * self.gear_ratio * self.k_t * (i - self.no_load_current)
+        return min(tau, self.torque_limit)
 
 
 @dataclass(frozen=True)

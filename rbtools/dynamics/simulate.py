@@ -40,7 +40,7 @@ from rbtools.dynamics.motors import (
     motor_step,
     reference_speed,
 )
-from rbtools.dynamics.params import DynamicsParams
+from rbtools.dynamics.params import DynamicsParams, GearMotor
 from rbtools.full import FullPose, FullRover, full_pose
 from rbtools.geometry import Rover
 from rbtools.phase import Direction
@@ -72,16 +72,114 @@ def _mujoco():
 
 
 # -- classification ------------------------------------------------------------------
+#: the thresholds of :func:`classify`, each written only here
+#: climbed: every leading wheel centre over the step's top and this many r above it
+CLIMB_CLEARANCE = 0.75
+#: stuck: less forward travel than this many r over the final window
+STUCK_PROGRESS = 0.05
+#: wheels slipping: slip ratio ``1 - dx / (omega r dt)`` above this
+SLIP_RATIO = 0.5
+#: a motor is stalled when its mean torque over the final window is at least this
+#: fraction of its peak torque (:attr:`GearMotor.peak_torque`) ...
+STALL_TORQUE_FRACTION = 0.95
+#: ... and its wheel turns at most this fraction of the drive law's wheel speed
+STALL_SPEED_FRACTION = 0.05
+#: the final window (s) over which progress, slip and the motors' end state are taken
+FINAL_WINDOW = 1.0
+#: the outcomes :func:`classify` gives
+OUTCOMES = (
+    "climbed",
+    "stuck, motors stalled",
+    "stuck, motors stalled and wheels slipping",
+    "stuck, wheels slipping",
+    "stuck",
+    "climbing",
+)
+#: the state of each wheel at the end of a run (:attr:`Classification.wheel_states`)
+WHEEL_STATES = ("stalled", "slipping", "rolling")
+
+
 @dataclass(frozen=True)
 class Classification:
-    """Outcome of a run: "climbed", "stuck, wheels slipping", "stuck" (no progress,
-    wheels not slipping) or "climbing" (still progressing when the run ended)."""
+    """Outcome of a run (one of :data:`OUTCOMES`) and the end state of its wheels.
+
+    Attributes
+    ----------
+    outcome : str
+        "climbed"; "stuck, motors stalled" (no progress, motors at their peak torque,
+        wheels standing); "stuck, motors stalled and wheels slipping" (some of each);
+        "stuck, wheels slipping" (no progress, wheels turning); "stuck" (no progress,
+        neither); or "climbing" (still progressing when the run ended).
+    climbed : bool
+    t_climbed : float
+        s, nan if not climbed.
+    slip : float
+        Mean slip ratio over the final window (1 = spinning in place).
+    progress : float
+        Forward travel over the final window (m).
+    wheel_states : tuple of str
+        Per wheel, one of :data:`WHEEL_STATES` ("stalled", "slipping", "rolling"); empty
+        when :func:`classify` had no motor data.
+    end_wheel_speed, end_torque, end_current : tuple of float
+        Per wheel, the mean over the final window of the wheel speed (rad/s, positive
+        rolling forward), the motor torque at the wheel (N*m) and the motor current (A);
+        empty without motor data.
+    """
 
     outcome: str
     climbed: bool
-    t_climbed: float  # s, nan if not climbed
-    slip: float  # mean slip ratio over the final window (1 = spinning in place)
-    progress: float  # forward travel over the final window (m)
+    t_climbed: float
+    slip: float
+    progress: float
+    wheel_states: tuple[str, ...] = ()
+    end_wheel_speed: tuple[float, ...] = ()
+    end_torque: tuple[float, ...] = ()
+    end_current: tuple[float, ...] = ()
+
+
+def wheel_states(
+    progress: float,
+    window: float,
+    r: float,
+    wheel_speed: np.ndarray,
+    torque: np.ndarray,
+    peak_torque: float,
+    drive_speed: float,
+) -> tuple[str, ...]:
+    """The state of each wheel over a final window.
+
+    Parameters
+    ----------
+    progress : forward travel of the rover over the window (m)
+    window : length of the window (s)
+    r : wheel radius (m)
+    wheel_speed : (w,) mean wheel speeds over the window (rad/s, positive forward)
+    torque : (w,) mean motor torques at the wheels (N*m, positive driving forward)
+    peak_torque : the motors' peak torque (N*m, :attr:`GearMotor.peak_torque`)
+    drive_speed : the drive law's wheel speed (rad/s)
+
+    Returns
+    -------
+    tuple of "stalled" (torque at least :data:`STALL_TORQUE_FRACTION` of the peak, speed
+    at most :data:`STALL_SPEED_FRACTION` of the drive law's), "slipping" (slip ratio
+    ``1 - progress / (omega r window)`` above :data:`SLIP_RATIO`) or "rolling".
+    """
+    if not (peak_torque > 0 and drive_speed > 0 and window > 0 and r > 0):
+        raise ValueError(
+            "wheel_states: peak_torque, drive_speed, window and r must be > 0, got "
+            f"{peak_torque!r}, {drive_speed!r}, {window!r}, {r!r}"
+        )
+    out = []
+    for w, tau in zip(np.asarray(wheel_speed, float), np.asarray(torque, float), strict=True):
+        if abs(tau) >= STALL_TORQUE_FRACTION * peak_torque and (
+            abs(w) <= STALL_SPEED_FRACTION * drive_speed
+        ):
+            out.append("stalled")
+            continue
+        rim = w * r * window
+        turning = abs(w) > STALL_SPEED_FRACTION * drive_speed
+        out.append("slipping" if turning and 1.0 - progress / rim > SLIP_RATIO else "rolling")
+    return tuple(out)
 
 
 def classify(
@@ -92,7 +190,12 @@ def classify(
     wheel_rim_speed: np.ndarray,
     step_height: float,
     r: float,
-    window: float = 1.0,
+    window: float = FINAL_WINDOW,
+    wheel_speed: np.ndarray | None = None,
+    torque: np.ndarray | None = None,
+    current: np.ndarray | None = None,
+    peak_torque: float | None = None,
+    drive_speed: float | None = None,
 ) -> Classification:
     """Classify a run from its trajectory.
 
@@ -106,12 +209,18 @@ def classify(
     wheel_rim_speed : (n,) mean ``omega r`` of the driven wheels (m/s)
     step_height, r : step height and wheel radius (m)
     window : length of the final window for slip and progress (s)
+    wheel_speed, torque, current : (n, w), optional
+        Per wheel: speed (rad/s, positive forward), motor torque (N*m) and current (A);
+        with ``peak_torque`` (N*m) and ``drive_speed`` (the drive law's wheel speed,
+        rad/s) the wheels' end states are told (:func:`wheel_states`).
 
     Climbed: every leading wheel has its centre over the top of the step, at least
-    ``0.75 r`` above it.  Otherwise, over the final ``window``: slip ratio
-    ``1 - dx / (omega r dt)`` above 0.5 and less than ``0.05 r`` progress is "stuck,
-    wheels slipping", less than ``0.05 r`` progress with turning wheels slipping less
-    is "stuck", else "climbing".
+    :data:`CLIMB_CLEARANCE` r above it.  Otherwise, over the final ``window``: less than
+    :data:`STUCK_PROGRESS` r of progress is stuck: "stuck, motors stalled" when some
+    motors are stalled and no wheel slips, "stuck, motors stalled and wheels slipping"
+    when some of each, else "stuck, wheels slipping" with a mean slip ratio ``1 - dx /
+    (omega r dt)`` above :data:`SLIP_RATIO`, else "stuck"; more progress is
+    "climbing".
     """
     t = np.asarray(t, float)
     lead_z = np.atleast_2d(np.asarray(lead_z, float).T).T
@@ -120,20 +229,44 @@ def classify(
         raise ValueError("classify: all trajectories must have the same length")
     if len(t) < 2:
         raise ValueError("classify needs at least two samples")
-    up = np.all((lead_z >= step_height + 0.75 * r) & (past > 0), axis=1)
+    up = np.all((lead_z >= step_height + CLIMB_CLEARANCE * r) & (past > 0), axis=1)
     t_up = float(t[np.argmax(up)]) if up.any() else math.nan
     sel = t >= t[-1] - window
     if sel.sum() < 2:
         sel = np.ones_like(t, bool)
+    span = float(t[sel][-1] - t[sel][0])
     progress = float(x[sel][-1] - x[sel][0])
     rim = float(np.trapezoid(wheel_rim_speed[sel], t[sel]))
     slip = 1.0 - progress / rim if rim > 1e-9 else 0.0
+    states: tuple[str, ...] = ()
+    end: dict[str, tuple[float, ...]] = {}
+    if wheel_speed is not None and torque is not None:
+        if peak_torque is None or drive_speed is None:
+            raise ValueError("classify: wheel_speed and torque need peak_torque and drive_speed")
+        for name, arr in (("end_wheel_speed", wheel_speed), ("end_torque", torque),
+                          ("end_current", current)):  # fmt: skip
+            if arr is None:
+                continue
+            a = np.asarray(arr, float).reshape(len(t), -1)[sel]
+            end[name] = tuple(float(v) for v in np.mean(a, axis=0))
+        states = wheel_states(
+            progress, span, r, end["end_wheel_speed"], end["end_torque"], peak_torque,
+            drive_speed,
+        )  # fmt: skip
+    cl = {"slip": slip, "progress": progress, "wheel_states": states, **end}
     if up.any():
-        return Classification("climbed", True, t_up, slip, progress)
-    if progress < 0.05 * r:
-        outcome = "stuck, wheels slipping" if slip > 0.5 else "stuck"
-        return Classification(outcome, False, t_up, slip, progress)
-    return Classification("climbing", False, t_up, slip, progress)
+        return Classification("climbed", True, t_up, **cl)
+    if progress < STUCK_PROGRESS * r:
+        if "stalled" in states:
+            outcome = (
+                "stuck, motors stalled and wheels slipping"
+                if "slipping" in states
+                else "stuck, motors stalled"
+            )
+        else:
+            outcome = "stuck, wheels slipping" if slip > SLIP_RATIO else "stuck"
+        return Classification(outcome, False, t_up, **cl)
+    return Classification("climbing", False, t_up, **cl)
 
 
 # -- results -------------------------------------------------------------------------
@@ -147,7 +280,8 @@ class SimResult:
     climbed : bool
         The leading wheels got over the step (:func:`classify`).
     outcome : str
-        "climbed", "stuck, wheels slipping", "stuck" or "climbing".
+        One of :data:`OUTCOMES`: "climbed", "stuck, motors stalled", "stuck, motors
+        stalled and wheels slipping", "stuck, wheels slipping", "stuck" or "climbing".
     t : (n,) time (s)
     x : (n,) longitudinal position: forward travel of the chassis (hinge D midpoint)
         from its start, positive in the direction of travel (m)
@@ -158,12 +292,21 @@ class SimResult:
     normal_forces : (n, 6) wheel contact normal force, summed over the wheel's contacts
         with ground and step, mean over the record interval before each sample (N)
     vertical_forces : (n, 6) vertical component of the wheel contact forces (N), same
-    torque : (n, 6) motor torque at the wheel (N*m)
-    current : (n, 6) motor current (A)
+    torque : (n, 6) motor torque at the wheel, positive driving forward (N*m)
+    current : (n, 6) motor current, positive driving forward (A)
     psi : (n, 2) rocker-bogie angle psi of each side (rad)
     spring_moment : (n, 2) spring moment M_k of each side (N*m, positive unloads A, C)
     real_time_factor : float
         simulated time / wall-clock time of the stepping loop
+    wheel_states : tuple of str
+        Each wheel's state over the final :data:`FINAL_WINDOW` (:func:`wheel_states`):
+        "stalled", "slipping" or "rolling".
+    end_wheel_speed, end_torque, end_current : (6,)
+        Each wheel's speed (rad/s), motor torque (N*m) and current (A), mean over the
+        final window.
+    motor_peak_torque : float
+        The motors' peak torque (N*m, :attr:`GearMotor.peak_torque`), the stall
+        threshold's reference.
     """
 
     climbed: bool
@@ -193,6 +336,11 @@ class SimResult:
     timestep: float
     max_sinkage: float
     slip: float
+    wheel_states: tuple[str, ...]
+    end_wheel_speed: np.ndarray
+    end_torque: np.ndarray
+    end_current: np.ndarray
+    motor_peak_torque: float
     meta: dict = field(default_factory=dict)
 
     def summary(self) -> dict:
@@ -209,6 +357,12 @@ class SimResult:
             "duration": float(self.t[-1]),
             "travel_m": float(self.x[-1]),
             "final_slip": self.slip,
+            "wheel_states": list(self.wheel_states),
+            "end_wheel_speed_rad_per_s": [float(v) for v in self.end_wheel_speed],
+            "end_motor_torque_Nm": [float(v) for v in self.end_torque],
+            "end_motor_current_A": [float(v) for v in self.end_current],
+            "end_window_s": FINAL_WINDOW,
+            "motor_peak_torque_Nm": self.motor_peak_torque,
             "lateral_drift_m": float(self.y[-1]),
             "max_sinkage_mm": self.max_sinkage * 1e3,
             "real_time_factor": self.real_time_factor,
@@ -443,6 +597,7 @@ def simulate(
     progress: Callable[[float, float], None] | bool | None = None,
     callback: Callable[[object, object], None] | None = None,
     loop: str | None = None,
+    motor: GearMotor | None = None,
 ) -> SimResult:
     """Drive the full six-wheel rover into a step and classify the run.
 
@@ -469,6 +624,10 @@ def simulate(
     loop : "auto" (default, ``$RBTOOLS_SIM_LOOP``), "c" or "numpy": where the work
         between two ``mj_step`` calls runs (:mod:`rbtools.dynamics.cloop`; same
         operations, "numpy" is the reference; a one-sided spring always runs in numpy)
+    motor : GearMotor, optional
+        The six wheel gearmotors instead of ``params.motor`` (default: the Pololu 298:1
+        LP 6V); e.g. :func:`rbtools.rover_file.load_motor_file` of a rover file with a
+        ``[motor]`` table.
 
     Returns
     -------
@@ -476,6 +635,10 @@ def simulate(
     """
     _mujoco()
     p = params or DynamicsParams()
+    if motor is not None:
+        if not isinstance(motor, GearMotor):
+            raise ValueError(f"motor must be a GearMotor, got {motor!r}")
+        p = p.with_(motor=motor)
     try:
         mu_s, mu_d = (float(f) for f in friction)
     except (TypeError, ValueError) as exc:
@@ -507,7 +670,7 @@ def simulate(
     col = stepper.cols
     bar = _progress_bar if progress is True else (progress or None)
     t_up = math.nan
-    up_z = hs + 0.75 * rover.r
+    up_z = hs + CLIMB_CLEARANCE * rover.r
     lz_cols = [col["wz"].start + i for i in lead_cols]
     lx_cols = [col["wx"].start + i for i in lead_cols]
     buf = np.empty((min(nrec, 4095) + 1, col["width"].stop))
@@ -549,8 +712,8 @@ def simulate(
             [math.atan2(a, b) for a, b in rec[:, [col["r20"].start, col["r00"].start]]]
         ),
         "ws": s * rec[:, col["qvel"]],
-        "tau": s * rec[:, col["tau"]],
-        "cur": s * rec[:, col["cur"]],
+        "tau": rec[:, col["tau"]].copy(),  # the motor law's: positive driving forward
+        "cur": rec[:, col["cur"]].copy(),
         **{k: rec[:, col[k]].copy() for k in ("fn", "fz", "wz", "wx")},
     }
     q = rec[:, col["q"]]
@@ -561,7 +724,12 @@ def simulate(
     min_z_wheels = float(np.min(low)) if low.size else math.inf
     rim = np.mean(arr["ws"], axis=1) * rover.r
     lead_past = s * (x_face - arr["wx"][:, lead_cols])
-    cl = classify(arr["t"], arr["x"], arr["wz"][:, lead_cols], lead_past, rim, hs, rover.r)
+    peak = p.motor.peak_torque
+    cl = classify(
+        arr["t"], arr["x"], arr["wz"][:, lead_cols], lead_past, rim, hs, rover.r,
+        wheel_speed=arr["ws"], torque=arr["tau"], current=arr["cur"], peak_torque=peak,
+        drive_speed=p.speed / rover.r,
+    )  # fmt: skip
     sink = max(0.0, rover.r - min_z_wheels) if math.isfinite(min_z_wheels) else 0.0
     return SimResult(
         climbed=cl.climbed, outcome=cl.outcome, t_climbed=cl.t_climbed,
@@ -572,7 +740,9 @@ def simulate(
         real_time_factor=float(d.time / wall) if wall > 0 else math.inf, wall_time=wall,
         start=start, direction=direction.value, friction=(mu_s, mu_d),
         spring_preload=rover.spring_preload, spring_k=rover.spring_k,
-        timestep=p.timestep, max_sinkage=sink, slip=cl.slip,
+        timestep=p.timestep, max_sinkage=sink, slip=cl.slip, wheel_states=cl.wheel_states,
+        end_wheel_speed=np.array(cl.end_wheel_speed), end_torque=np.array(cl.end_torque),
+        end_current=np.array(cl.end_current), motor_peak_torque=peak,
         meta={"friction_model": p.friction_model, "step_height_m": hs,
               "loop": stepper.name},
     )  # fmt: skip

@@ -231,6 +231,32 @@ def build_full_statics():
     )
 
 
+@functools.cache
+def build_full_body():
+    theta = {s: FULL.THETA[s] for s in FULL.SIDES}
+    x_cg, y_cg, PL, PR, tau = FULL.body_loads(theta)
+    return _function(
+        "full_body",
+        {
+            "geom": K.GEOMETRY,
+            "theta": _FULL_THETA,
+            "h": _FULL_H,
+            "alpha": _FULL_ALPHA,
+            "y": FULL.Y,
+            "cg": FULL.CG,
+            "W_b": (FULL.W_b,),
+            "rho": FULL.RHO,
+        },  # fmt: skip
+        {"cg_xy": [x_cg, y_cg], "P": [PL, PR], "tau": [tau]},
+        "The loads the body puts on the two sides of the whole rover, gravity straight "
+        "down (derive/full.py body_loads): cg_xy = (x, y) of the body's centre of mass in "
+        "the rover frame (m); P = vertical pivot loads (P_L, P_R) (N) from the body's "
+        "force and roll balance (no longitudinal force through the pivots), rho = each "
+        "side's roll moment of its wheels' vertical forces about its pivot line (N*m); "
+        "tau = the differential's torque on each rocker (N*m), W_b x_cg / 2.",
+    )
+
+
 # -- row kernels: compositions of the functions above, for batch evaluation -------------
 #: status bits of a row (a float holding a sum of these; 0 = valid), by name
 STATUS_BITS = {
@@ -496,6 +522,7 @@ BUILDERS = {
     "h_max": build_h_max,
     "full_pose": build_full_pose,
     "full_statics": build_full_statics,
+    "full_body": build_full_body,
 }
 for _name in ROW_KERNELS:
     BUILDERS[_name] = functools.partial(lambda n: hoisted(n)[0], _name)

@@ -154,3 +154,29 @@ def full_pose():
         s_ratio += [K.s4.subs(sub), K.s5.subs(sub)]
     pts, pitch, roll, _cg = pose_points(theta)
     return theta, s_ratio, pts, pitch, roll
+
+
+RHO = sp.symbols("rho_L rho_R", real=True)  # each side's roll moment about its pivot line
+
+
+def body_loads(theta):
+    """The loads the body puts on the two sides, gravity straight down (the step phases).
+
+    The body's own equilibrium, its weight ``W_b`` at its centre of mass (x_cg, y_cg in
+    the rover frame, carried by the body's pitch and roll): about the pivot axis (y
+    through D_L and D_R, both at x = 0) the differential takes the weight's moment, the
+    same torque ``tau`` on each rocker (ratio 1): ``2 tau = W_b x_cg``; the pivots carry
+    no longitudinal force (each side balances its own), so their vertical forces P_L,
+    P_R (at y = +-y_D) hold the rest: ``P_L + P_R = W_b`` and the roll of the whole rover
+    about x, ``y_D (P_L - P_R) + rho_L - rho_R = W_b y_cg``, where
+    ``rho_s = sum_i (y_i - y_D) Fz_i`` is side s's roll moment of its wheels' vertical
+    forces about its pivot line (zero when the wheels run in the pivots' planes; the
+    wheel-motor weights cancel between the sides).  Returns (x_cg, y_cg, P_L, P_R, tau).
+    """
+    _pts, _pitch, _roll, cg = pose_points(theta)
+    x_cg, y_cg = cg[0], cg[1]
+    PL, PR = sp.symbols("P_L P_R", real=True)
+    sol = sp.solve(
+        [PL + PR - W_b, Y[3] * (PL - PR) + RHO[0] - RHO[1] - W_b * y_cg], [PL, PR], dict=True
+    )[0]
+    return x_cg, y_cg, sol[PL], sol[PR], W_b * x_cg / 2

@@ -712,7 +712,6 @@ def min_preload_batch(
                 f"{where}{name} must be a finite coefficient >= 0 (at most "
                 f"{FRICTION_MAX:g}), got {float(a[i])!r}"
             )
-    cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
     wheel = d.order[0]
     ph = step_phase(rover, wheel, step_height, d, mass_model, 0.0, weight, threads)
     sizes = {fg.size, ff.size, len(ph)}
@@ -728,8 +727,21 @@ def min_preload_batch(
     if len(ph) != n:
         ph = step_phase(rover, wheel, np.full(n, ph.step_height[0]), d, mass_model,
                         0.0, weight, threads)  # fmt: skip
-    wl = ph.loads
-    fc, fs = _flat_loads_map(rover, wl)
+    fc, fs = _flat_loads_map(rover, ph.loads)
+    return min_preload_of_phase(ph, fc, fs, fg, ff, tr0, drive_rule, signed, on_invalid)
+
+
+def min_preload_of_phase(
+    ph: Phase, fc, fs, fg, ff, tr0: Traction | None, drive_rule, signed, on_invalid
+) -> PreloadBatch:
+    """:func:`min_preload_batch` on a given first phase (``ph``, n rows, its affine
+    forces in the spring moment and the drives) with the flat-ground loads
+    ``fc + fs M_k0`` (N) of its three wheels before the engagement; ``fg``, ``ff`` (n,)
+    the frictions, ``tr0`` the Traction given (None for plain coefficients).  The whole
+    rover (:mod:`rbtools.full_step`) calls it with the pressed side's phase."""
+    d, wl, mass_model = ph.direction, ph.loads, ph.mass_model
+    n, wheel = len(ph), ph.wheel
+    cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
     R = _Rows(ph, fg, ff, cA, fc, fs)
     x, q, fl, code, slope = _solve(R, drive_rule, d, signed, fg, cA)
     code = np.where(ph.valid, code, -1)
@@ -990,8 +1002,29 @@ def optimise_preload(
     if not float(max_drive) > 0:
         raise ValueError(f"max_drive must be > 0 N, got {max_drive!r}")
     wl = loads(rover, mass_model)
-    W = wl[0] + 3 * wl[1]
     fc, fs = _flat_loads_map(rover, wl)
+    phases = []
+    for wheel in d.order:
+        ph = step_phase(rover, wheel, step_height, d, mass_model, 0.0)
+        ph.raise_invalid()
+        phases.append(ph)
+    return optimise_preload_of_phases(
+        phases, fc, fs, wl[0] + 3 * wl[1], tr, ff, md, drive_split, (lo, hi), max_drive,
+        allow_infeasible, solver, rover.spring_k,
+    )  # fmt: skip
+
+
+def optimise_preload_of_phases(
+    phases_in: list[Phase], fc, fs, W: float, tr: Traction, ff: float, md: float,
+    drive_split: DriveSplit, preload_bounds: tuple[float, float], max_drive: float,
+    allow_infeasible: bool, solver: str, spring_k: float,
+) -> PreloadOptimum:  # fmt: skip
+    """:func:`optimise_preload` on given phases (one row each, in the order the wheels
+    meet the step, linear spring) with the flat-ground loads ``fc + fs M_k0`` (N) of
+    their three wheels and the weight ``W`` (N) the disparity refers to (``W / 3`` each);
+    the whole rover (:mod:`rbtools.full_step`) calls it with the pressed side's phases."""
+    d, mass_model = phases_in[0].direction, phases_in[0].mass_model
+    lo, hi = preload_bounds
     cA, fg = tr.cohesion * tr.contact_area, tr.friction
     free = drive_split == "free"
 
@@ -1005,10 +1038,8 @@ def optimise_preload(
     a0 = np.zeros(ng)
     phases = []
     r = 0
-    for p, wheel in enumerate(d.order):
-        label = f"{wheel} pressed"
-        ph = step_phase(rover, wheel, step_height, d, mass_model, 0.0)
-        ph.raise_invalid()
+    for p, ph in enumerate(phases_in):
+        label = f"{ph.wheel} pressed"
         j, drivers = ph.j, ph.drivers
         cols = st.drive_cols[p]  # the x column of each driver's drive
         J = ph.J[0]
@@ -1116,6 +1147,6 @@ def optimise_preload(
         assumptions=Assumptions(
             mass_model=mass_model, line="contact", direction=d.value,
             step_height=float(phases[0][1].step_height[0]), friction=fg, cohesion_force=cA,
-            face_friction=ff, weight=W, spring_k=rover.spring_k, spring_one_sided=False,
+            face_friction=ff, weight=W, spring_k=spring_k, spring_one_sided=False,
         ),
     )  # fmt: skip

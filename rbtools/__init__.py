@@ -53,6 +53,7 @@ if _TYPE_CHECKING:  # the names as static tools see them; at run time see _LAZY
     from rbtools.design_opt import optimise_design
     from rbtools.design_sweep import sweep
     from rbtools.full import FullRover, full_pose, full_static_reactions, tip_over_angle
+    from rbtools.full_step import full_min_preload, full_optimise_preload
     from rbtools.geometry import Rover
     from rbtools.optimise import min_preload, min_preload_solution, optimise_preload
     from rbtools.phase import Direction
@@ -78,6 +79,7 @@ _LAZY = {
     **dict.fromkeys(
         ("FullRover", "full_pose", "full_static_reactions", "tip_over_angle"), "rbtools.full"
     ),
+    **dict.fromkeys(("full_min_preload", "full_optimise_preload"), "rbtools.full_step"),
     "Rover": "rbtools.geometry",
     **dict.fromkeys(("min_preload", "min_preload_solution", "optimise_preload"),
                     "rbtools.optimise"),
@@ -199,6 +201,8 @@ __all__ = [
     "full_pose",
     "full_static_reactions",
     "tip_over_angle",
+    "full_min_preload",
+    "full_optimise_preload",
     # inputs and settings
     "Traction",
     "Assumptions",

@@ -36,6 +36,8 @@ PUBLIC = {
     "full_pose",
     "full_static_reactions",
     "tip_over_angle",
+    "full_min_preload",
+    "full_optimise_preload",
     "Traction",
     "Assumptions",
     "Direction",

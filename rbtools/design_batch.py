@@ -107,7 +107,9 @@ def phase_model(wheel: str, direction: str, theta, wl, one_sided, H) -> dict:
 def flat_model(theta, wl, one_sided) -> dict:
     """Standing on flat ground: ``Z`` (3) the vertical reactions (N, line "contact",
     the spring moment the preload) and ``status`` from the generated
-    ``reactions_rows_contact``; ``s`` (2) the loop-closure ratios of the flat pose."""
+    ``reactions_rows_contact``; ``s`` (2) the loop-closure ratios of the flat pose and
+    ``points`` (10) its points A, B, C, D, E as (x, z) (m, wheel A's centre at x = 0, the
+    ground at z = 0), both from the generated ``pose``."""
     geom, lds, M0, k, os_ = _inputs(theta, wl, one_sided)
     name = "reactions_rows_contact"
     spring = ca.vertcat(M0, k, os_)
@@ -117,8 +119,8 @@ def flat_model(theta, wl, one_sided) -> dict:
     out = function(name).call(
         {"c": c, "geom": geom, "h": z3, "alpha": z3, "loads": lds, "spring": spring}
     )
-    s = function("pose").call({"geom": geom, "h": z3, "alpha": z3})["s"]
-    return {"Z": out["Z"], "status": out["status"], "s": s}
+    pose = function("pose").call({"geom": geom, "h": z3, "alpha": z3})
+    return {"Z": out["Z"], "status": out["status"], "s": pose["s"], "points": pose["points"]}
 
 
 def h_max_expr(theta):

@@ -35,15 +35,23 @@ Constraints (``constraints=``): ``"max_disparity"`` (flat-ground disparity <= va
 ``"min_flat_load"`` (every flat-ground reaction >= value * W), ``"min_height"`` (every
 phase can start at this step height, m, with ``friction``): with
 ``objective="load_disparity"`` and ``"min_height"`` this is an epsilon-constraint point
-of the front of the two objectives.
+of the front of the two objectives.  The envelope and clearance (m), on the points of
+the flat-ground pose from the generated ``pose`` (wheel A's centre at x = 0, the ground
+at z = 0): ``"max_wheelbase"`` (``x_C - x_A``), ``"min_pivot_height"`` and
+``"max_pivot_height"`` (the height of the rocker pivot D, where the body hangs),
+``"min_clearance"`` (the ground clearance under the bogie and the rocker: both hinges,
+E, the bogie's apex and the rocker's lower end, and D, at least this high; the links
+run straight between the hinges and the wheel centres, so E and D are the lowest
+points of the linkage off the wheels).  :func:`envelope` gives the three quantities of a
+rover.
 
 The NLP is built once per structure (objective, variables, constraints, direction,
 number of checked heights) under a module lock; the numbers (the rover, friction, step
 height, bounds, scales) are its parameters, so a second call with another rover or
 friction reuses it.  Each thread gets its own IPOPT instance.
 
-Not yet on the command line: an ``rbtools design`` / ``rbtools sweep`` subcommand
-belongs in ``rbtools/cli.py`` (to be added there).
+On the command line: ``rbtools design`` (the optimum, the trade-off front, the
+sensitivities and a sweep in a short report) and ``rbtools sweep`` (rbtools/cli.py).
 
 Units: SI (m, rad, N, N*m).
 """
@@ -72,6 +80,7 @@ from rbtools.design_batch import (
 )
 from rbtools.geometry import LIMITS, Rover
 from rbtools.phase import Direction
+from rbtools.pose import flat_pose
 from rbtools.statics import loads
 from rbtools.traction import FRICTION_MAX
 
@@ -80,6 +89,7 @@ __all__ = [
     "OBJECTIVES",
     "DesignOptimum",
     "design_gradient",
+    "envelope",
     "finite_differences",
     "optimise_design",
 ]
@@ -87,7 +97,9 @@ __all__ = [
 #: the design variables (Rover fields that are inputs of the generated functions)
 DESIGN_VARIABLES = DESIGN_FIELDS
 OBJECTIVES = ("climbable_height", "min_friction", "load_disparity")
-CONSTRAINTS = ("max_disparity", "min_flat_load", "min_height")
+#: the envelope and clearance constraints (m), on the flat-ground pose's points
+ENVELOPE = ("max_wheelbase", "min_pivot_height", "max_pivot_height", "min_clearance")
+CONSTRAINTS = ("max_disparity", "min_flat_load", "min_height", *ENVELOPE)
 
 #: the relative half-width of the default bounds (+-30 % of the start)
 DEFAULT_SPAN = 0.3
@@ -119,13 +131,16 @@ class DesignOptimum:
     multipliers : dict
         Active constraint or bound -> how much the objective improves (the height rises,
         the friction or disparity falls) per unit of relaxing it: for a bound per unit
-        of the variable (SI), for a constraint per unit of it as the NLP writes it
-        (equilibrium and grip rows in units of the weight, gaps in units of the mean
-        link length, reach ratios squared, disparities as they are).
+        of the variable (SI), for an envelope or clearance row per metre, for another
+        constraint per unit of it as the NLP writes it (equilibrium and grip rows in
+        units of the weight, gaps in units of the mean link length, reach ratios
+        squared, disparities as they are).
     sensitivities : dict
         d value / d field for every design field (also those not optimised), the loads
         (``W_b``, ``W_w``, N) and the friction (``friction``, ``face_friction``) or
-        step height where they enter.
+        step height where they enter; for each constraint given, d value / d its level
+        (for the envelope constraints the optimal value's, from the multipliers: > 0
+        for the height under a ``max_`` limit, < 0 under a ``min_`` one).
     evaluations : int
         Model evaluations: points at which IPOPT evaluated the NLP's constraints (each
         one evaluates every phase at every checked height), over all starts and
@@ -175,7 +190,7 @@ class _Structure:
 _P_NAMES = (
     *(f"theta:{f}" for f in DESIGN_FIELDS),
     "W_b", "W_w", "one_sided", "friction", "face_friction", "step_height",
-    "max_disparity", "min_flat_load", "min_height",
+    "max_disparity", "min_flat_load", "min_height", *ENVELOPE,
     *(f"scale:{f}" for f in DESIGN_FIELDS),
     "scale:force", "scale:length", "scale:value",
 )  # fmt: skip
@@ -193,6 +208,7 @@ class _NLP:
     n_frac: int  # fraction parameters appended to p (climbable height)
     force_blocks: list  # labels; block k is x[n_var + 1 + 6 k : ... + 6]
     init: ca.Function  # (x, p) -> M, b of every force block (an initial guess)
+    envelope_rows: dict  # row index -> (constraint, +1 for an upper limit, -1 for a lower)
 
 
 def _checked(p, m: int, h, theta):
@@ -281,9 +297,15 @@ def _build(st: _Structure) -> _NLP:
     if "min_height" in st.constraints:
         _climb_block(st, theta, wl, os_, P["min_height"], f, ff, Fs, Ls, "min_height", X, g,
                      names, lb, ub, blocks)  # fmt: skip
-    flat_needed = st.objective == "load_disparity" or {"max_disparity", "min_flat_load"} & set(
-        st.constraints
+    # the envelope rows constrain the design alone: only where it varies (the problem with
+    # the design fixed, for the sensitivities, has none)
+    envelope = [c for c in ENVELOPE if c in st.constraints] if st.variables else []
+    flat_needed = (
+        st.objective == "load_disparity"
+        or {"max_disparity", "min_flat_load"} & set(st.constraints)
+        or envelope
     )
+    envelope_rows = {}
     if flat_needed:
         fl = flat_model(theta, wl, os_)
         W3 = (P["W_b"] + 3 * P["W_w"]) / 3
@@ -309,6 +331,24 @@ def _build(st: _Structure) -> _NLP:
                 names.append(f"flat: R_{w} >= min_flat_load")
                 lb.append(0.0)
                 ub.append(math.inf)
+        # the flat pose's points (A, B, C, D, E as x, z; the ground at z = 0), from the
+        # generated ``pose``: the wheelbase x_C - x_A, the height of the pivot D and of
+        # the hinges E (the apex of the bogie, the lower end of the rocker) and D
+        pts = fl["points"]
+        quantities = {
+            "max_wheelbase": [("wheelbase", pts[4] - pts[0])],
+            "min_pivot_height": [("pivot D height", pts[7])],
+            "max_pivot_height": [("pivot D height", pts[7])],
+            "min_clearance": [("E clearance", pts[9]), ("D clearance", pts[7])],
+        }
+        for c in envelope:
+            upper = c.startswith("max_")
+            for label, q in quantities[c]:
+                envelope_rows[len(g)] = (c, 1.0 if upper else -1.0)
+                g.append((P[c] - q) / Ls if upper else (q - P[c]) / Ls)
+                names.append(f"flat: {label} {'<=' if upper else '>='} {c}")
+                lb.append(0.0)
+                ub.append(math.inf)
     x = ca.vertcat(u, v, *X)
     names_x = [*st.variables, "objective", *(f"{t}: x{i}" for t, _ in blocks for i in range(6))]
     nlp = {"x": x, "p": p, "f": obj, "g": ca.vertcat(*g)}
@@ -320,7 +360,7 @@ def _build(st: _Structure) -> _NLP:
     init = ca.Function("init", [x, p], [ca.vertcat(*Ms) if Ms else ca.DM.zeros(0),
                                         ca.vertcat(*bs) if bs else ca.DM.zeros(0)])  # fmt: skip
     return _NLP(st, nlp, names, np.array(lb), np.array(ub), names_x, len(st.variables),
-                st.n_heights, [t for t, _ in blocks], init)  # fmt: skip
+                st.n_heights, [t for t, _ in blocks], init, envelope_rows)  # fmt: skip
 
 
 def _equilibria(st, theta, wl, os_, v, P, p):
@@ -476,6 +516,16 @@ def _check_objective(objective, variables, constraints, friction, face_friction,
     bad = [c for c in cons if c not in CONSTRAINTS]
     if bad:
         raise ValueError(f"constraints must be among {', '.join(CONSTRAINTS)}, got {bad}")
+    for c, v in cons.items():
+        positive = c in ENVELOPE or c == "min_height"
+        if (isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)
+                or v < 0 or (positive and v <= 0)):  # fmt: skip
+            limit = "a positive length in m" if positive else "a number >= 0"
+            raise ValueError(f"constraints[{c!r}] must be {limit}, got {v!r}")
+    lo, hi = cons.get("min_pivot_height"), cons.get("max_pivot_height")
+    if lo is not None and hi is not None and lo > hi:
+        raise ValueError(f"constraints['min_pivot_height'] = {lo!r} m is above "
+                         f"constraints['max_pivot_height'] = {hi!r} m")  # fmt: skip
     for name, v in (("friction", friction), ("face_friction", face_friction)):
         if v is None and name == "face_friction":
             continue
@@ -528,7 +578,9 @@ def optimise_design(
     step_height : float, optional
         The step of ``"min_friction"`` (m), default the start rover's ``r``.
     constraints : dict, optional
-        ``{"max_disparity": d, "min_flat_load": fraction of W, "min_height": m}``.
+        ``{"max_disparity": d, "min_flat_load": fraction of W, "min_height": m,
+        "max_wheelbase": m, "min_pivot_height": m, "max_pivot_height": m,
+        "min_clearance": m}`` (module docstring).
     direction : "bogie_forward" (default) or "rocker_forward"
     mass_model : "wheels" (default) or "body"
     starts : int
@@ -710,14 +762,27 @@ def optimise_design(
     gv = np.asarray(sol["g"], dtype=float).ravel()
     gain = Vs if objective == "climbable_height" else 1.0
     active, mult = [], {}
-    for name, val, lb_, ub_, lam in zip(prob.names_g, gv, prob.lbg, prob.ubg, lam_g):
+    # d value / d level of each envelope constraint: the value rises (climbable height) or
+    # falls (the minimised objectives) by the multiplier per metre of relaxing it
+    better = 1.0 if objective == "climbable_height" else -1.0
+    for c in ckeys:
+        if c in ENVELOPE:
+            sens[c] = 0.0
+    for k, (name, val, lb_, ub_, lam) in enumerate(
+        zip(prob.names_g, gv, prob.lbg, prob.ubg, lam_g)
+    ):
         if lb_ == ub_:
             continue
         at_lb = math.isfinite(lb_) and abs(val - lb_) <= 1e-7
         at_ub = math.isfinite(ub_) and abs(val - ub_) <= 1e-7
         if (at_lb or at_ub) and abs(lam) > 1e-9:
             active.append(name)
-            mult[name] = float(gain * lam * (1.0 if at_ub else -1.0))
+            m = float(gain * lam * (1.0 if at_ub else -1.0))
+            if k in prob.envelope_rows:  # per metre (the row is in units of Ls)
+                c, side = prob.envelope_rows[k]
+                m /= Ls
+                sens[c] += better * side * m
+            mult[name] = m
     for i, name in enumerate(variables):
         for side, bound in ((-1.0, lbx[i]), (1.0, ubx[i])):
             if abs(xs[i] - bound) <= 1e-7 * max(1.0, abs(bound)):
@@ -969,6 +1034,19 @@ def finite_differences(
     return out
 
 
+def envelope(rover: Rover) -> dict:
+    """The envelope and clearance of ``rover`` standing on flat ground (m), from the
+    points of :func:`rbtools.flat_pose` (the generated ``pose``): ``wheelbase`` (x_C -
+    x_A), ``pivot_height`` (z of D), ``clearance`` (the lower of the hinges E and D
+    above the ground), NaN where the flat pose does not close."""
+    try:
+        p = flat_pose(rover)
+    except ValueError:
+        return dict.fromkeys(("wheelbase", "pivot_height", "clearance"), math.nan)
+    return {"wheelbase": p.C[0] - p.A[0], "pivot_height": p.D[1],
+            "clearance": min(p.E[1], p.D[1])}  # fmt: skip
+
+
 def _verify(r_opt, objective, value, f, ff, H, d, mass_model) -> dict:
     """The existing numeric functions on the optimal rover."""
     out: dict = {"nlp_value": float(value)}
@@ -992,6 +1070,7 @@ def _verify(r_opt, objective, value, f, ff, H, d, mass_model) -> dict:
     Z, disp, valid = flat_loads_designs(design_rows(r_opt, mass_model))
     out["flat_loads"] = tuple(float(z) for z in Z[0])
     out["disparity"] = float(disp[0]) if valid[0] else math.nan
+    out.update(envelope(r_opt))
     ref = {"climbable_height": out["climbable_height"], "min_friction": out["min_friction"],
            "load_disparity": out["disparity"]}[objective]  # fmt: skip
     out["numeric_value"] = ref

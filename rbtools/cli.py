@@ -40,6 +40,7 @@ from rbtools.full import (
 from rbtools.full import stability as full_stability
 from rbtools.full import turning as full_turning
 from rbtools.full_file import has_full_table, read_full_rover_file
+from rbtools.full_step import STATICS as FULL_STEP_STATICS
 from rbtools.geometry import LIMITS, h_max
 from rbtools.optimise import DRIVE_RULES, optimise_preload
 from rbtools.phase import Direction
@@ -235,7 +236,9 @@ def _spring_options(p: argparse.ArgumentParser) -> None:
     _k_option(g)
 
 
-def _pose_options(p: argparse.ArgumentParser) -> None:
+def _pose_options(p: argparse.ArgumentParser, full: bool = False) -> None:
+    """The ground options; with ``full`` --h-mm also takes the whole rover's six heights
+    (``loads --full``)."""
     g = p.add_argument_group("ground under the wheels")
     hmax = HEIGHT_MAX_M
     _unit_options(
@@ -245,9 +248,10 @@ def _pose_options(p: argparse.ArgumentParser) -> None:
             ("--h-mm", Number(-hmax * 1e3, hmax * 1e3, "mm", -3, what="a height")),
             ("--h-m", Number(-hmax, hmax, "m", what="a height")),
         ],
-        ("HA", "HB", "HC"),
-        "heights of the contact points of wheels A, B, C in mm (default 0 0 0)",
-        nargs=3,
+        "H" if full else ("HA", "HB", "HC"),
+        "heights of the contact points of wheels A, B, C in mm (default 0 0 0)"
+        + ("; with --full six, A_L B_L C_L A_R B_R C_R" if full else ""),
+        nargs="+" if full else 3,
     )
     g.add_argument(
         "--alpha-deg",
@@ -392,10 +396,16 @@ def build_parser() -> argparse.ArgumentParser:
         parents=[common],
         help="static wheel loads on given ground (Tables II-III, Fig. 10)",
         description="Vertical, normal and tangential ground reactions of wheels A, B, C "
-        "(N) standing still, for one pose or over a sweep of uniform slopes.",
+        "(N) standing still, for one pose or over a sweep of uniform slopes; with --full "
+        "the six normal loads of the whole rover (rbtools.full_static_reactions).",
     )
-    _pose_options(p)
+    _pose_options(p, full=True)
     _spring_options(p)
+    _full_options(
+        p, ground=False, spring=False,
+        flag="the whole rover (a whole-rover file, default rovers/paper_full.toml): the six "
+        "normal loads on the heights --h-mm A_L B_L C_L A_R B_R C_R (default flat)",
+    )  # fmt: skip
     g = p.add_argument_group("model")
     _mass_model_option(
         g,
@@ -553,6 +563,29 @@ def _add_design_commands(sub, common) -> None:
         "--sweep-friction",
         "sweep the friction coefficient from FROM to TO in N points (dimensionless)",
     )
+    g = _full_options(
+        p, ground=False, spring=False,
+        flag="the whole rover (a whole-rover file, default rovers/paper_full.toml): the first "
+        "wheel of one side (--side) against the step, the other side on --other-h-mm "
+        "(rbtools.full_min_preload), beside the half rover's answer",
+    )  # fmt: skip
+    g.add_argument(
+        "--side", choices=("left", "right"), default="left",
+        help="with --full: the side whose wheel meets the step (default left)",
+    )  # fmt: skip
+    hmax = HEIGHT_MAX_M
+    _unit_options(
+        g,
+        "other_h",
+        [
+            ("--other-h-mm", Number(-hmax * 1e3, hmax * 1e3, "mm", -3, what="a height")),
+            ("--other-h-m", Number(-hmax, hmax, "m", what="a height")),
+        ],
+        ("HA", "HB", "HC"),
+        "with --full: heights of the other side's contacts A, B, C in mm (default 0 0 0)",
+        nargs=3,
+    )
+    _k_option(g)
     p.set_defaults(func=cmd_min_preload)
 
     _add_optimise(sub, common)
@@ -705,10 +738,15 @@ def _add_answer_commands(sub, common) -> None:
     p.set_defaults(func=cmd_min_friction)
 
 
-def _full_options(p: argparse.ArgumentParser, ground: bool = True) -> None:
-    """The whole rover's options: --track-mm (a plain rover file made whole), the spring
-    overrides and, with ``ground``, the six contact heights."""
+def _full_options(
+    p: argparse.ArgumentParser, ground: bool = True, spring: bool = True, flag: str | None = None
+):
+    """The whole rover's options: --track-mm (a plain rover file made whole), with
+    ``spring`` the spring overrides, with ``ground`` the six contact heights, and with
+    ``flag`` (its help) a --full switch (``loads``, ``min-preload``); returns the group."""
     g = p.add_argument_group("whole rover (rbtools.full)")
+    if flag is not None:
+        g.add_argument("--full", action="store_true", help=flag)
     tmax = LIMITS["L1"][1]
     _unit_options(
         g,
@@ -737,7 +775,9 @@ def _full_options(p: argparse.ArgumentParser, ground: bool = True) -> None:
             "(default 0 0 0 0 0 0: flat ground)",
             nargs=6,
         )
-    _spring_options(p)
+    if spring:
+        _spring_options(p)
+    return g
 
 
 def _add_full_commands(sub, common) -> None:
@@ -1216,6 +1256,15 @@ def cmd_pose(args) -> int:
 
 
 def cmd_loads(args) -> int:
+    if args.full:
+        return _loads_full(args)
+    if args.h is not None and len(args.h) != 3:
+        opt = spelled(args, "h", "--h-mm")
+        raise UserError(
+            f"{opt}: three heights (A, B, C) for one side, or six with --full, got {len(args.h)}"
+        )
+    if args.track is not None:
+        raise UserError(f"{spelled(args, 'track', '--track-mm')} needs --full (the whole rover)")
     rover, _ = load_rover(args)
     if args.traverse is not None:
         return _loads_traverse(args, rover)
@@ -1575,9 +1624,9 @@ def load_full_rover(args) -> tuple[FullRover, Friction | None]:
         side, friction = load_rover_file(path)
         full = FullRover(side=side, track=args.track, m_body=2 * side.m_body, cg=(side.e, 0, 0))
     changes = {}
-    if args.preload is not None:
+    if getattr(args, "preload", None) is not None:
         changes["spring_preload"] = args.preload
-    if args.k is not None:
+    if getattr(args, "k", None) is not None:
         changes["spring_k"] = args.k
     if changes:
         full = full.with_(side=full.side.with_(**changes))
@@ -1727,6 +1776,197 @@ def cmd_turn(args) -> int:
     return 0
 
 
+def _tidy(v: float) -> float:
+    """``v``, or 0.0 within :data:`JSON_ZERO` of zero (no "-0" from round-off)."""
+    return 0.0 if abs(v) < JSON_ZERO else float(v)
+
+
+def _not_with_full(args, options: dict) -> None:
+    """Refuse the one-side options ``{dest: (option, default)}`` that --full does not
+    take."""
+    for dest, (opt, default) in options.items():
+        if getattr(args, dest, default) != default:
+            raise UserError(f"{spelled(args, dest, opt)} does not apply with --full")
+
+
+def _loads_full(args) -> int:
+    """``loads --full``: the six normal loads of the whole rover on the heights --h-mm."""
+    _not_with_full(
+        args,
+        {
+            "alpha": ("--alpha-deg", None), "slope": ("--slope-deg", None),
+            "profile": ("--profile", None), "x": ("--x-mm", None),
+            "traverse": ("--traverse", None), "sweep_slope_deg": ("--sweep-slope-deg", None),
+            "mass_model": ("--mass-model", "wheels"), "line": ("--line", "contact"),
+        },
+    )  # fmt: skip
+    if args.h is not None and len(args.h) != 6:
+        opt = spelled(args, "h", "--h-mm")
+        raise UserError(
+            f"{opt}: with --full six heights (A_L B_L C_L A_R B_R C_R), got {len(args.h)}"
+        )
+    full, _ = load_full_rover(args)
+    h = tuple(args.h) if args.h is not None else (0.0,) * 6
+    pose = full_pose(full, h)
+    R = full_static_reactions(full, pose)
+    lifted = [w for w, b in zip(FULL_WHEELS, R.lifted_off) if b]
+    if lifted and not args.allow_liftoff:
+        raise UserError(
+            f"wheel(s) {', '.join(lifted)} would need a pulling reaction on this ground "
+            "(--allow-liftoff prints the raw solution)"
+        )
+    statics = (
+        "contact forces parallel to gravity at the contact points; body pitch = mean of "
+        "the rockers' (ratio-1 differential), roll from the pivots; side planes "
+        "perpendicular to the ground plane"
+    )
+    rows = [
+        (w, R.normal[i], R.normal[i] / R.weight, "LIFTS OFF" if R.lifted_off[i] else "-")
+        for i, w in enumerate(FULL_WHEELS)
+    ]
+    text = "\n".join(
+        [
+            _full_header(args, full),
+            R.assumptions.describe(),
+            f"statics: {statics}",
+            f"body pitch {math.degrees(pose.body_pitch):.4f} deg, roll "
+            f"{math.degrees(pose.body_roll):.4f} deg; differential torque "
+            f"{_tidy(R.differential_torque) * 1000:.4g} N*mm; spring moments "
+            f"{R.spring_moment[0] * 1000:.4g}, {R.spring_moment[1] * 1000:.4g} N*mm",
+            table(("wheel", "normal (N)", "share", "lifted off"), rows, 4),
+        ]
+    )
+    if lifted:
+        text += f"\nLIFT-OFF: wheel(s) {', '.join(lifted)} would need a pulling reaction"
+    data = {
+        "wheels": list(FULL_WHEELS),
+        "normal_N": [float(v) for v in R.normal],
+        "lifted_off": [bool(b) for b in R.lifted_off],
+        "lifted_off_wheels": lifted,
+        "weight_N": R.weight,
+        "differential_torque_Nm": R.differential_torque,
+        "spring_moment_Nmm": [float(v) * 1000 for v in R.spring_moment],
+        "body_pitch_deg": math.degrees(pose.body_pitch),
+        "body_roll_deg": math.degrees(pose.body_roll),
+        "rocker_deg": [math.degrees(v) for v in pose.rocker],
+        "bogie_deg": [math.degrees(v) for v in pose.bogie],
+        "h_mm": [float(v) * 1000 for v in pose.h],
+        "statics": statics,
+    }
+    _emit(args, data, text, R.assumptions)
+    return 0
+
+
+def _min_preload_full(args) -> int:
+    """``min-preload --full``: one side's first wheel against the step, the whole rover
+    (rbtools.full_min_preload), beside the half rover's answer."""
+    _not_with_full(
+        args,
+        {
+            "mass_model": ("--mass-model", "wheels"), "weight_n": ("--weight-n", None),
+            "signed": ("--signed", False), "all_rules": ("--all-rules", False),
+        },
+    )  # fmt: skip
+    full, friction = load_full_rover(args)
+    step = _step_height_kwarg(args, full.side)
+    kw = {
+        "side": args.side, "step_height": step, "other_heights": args.other_h,
+        "face_friction": args.face_friction, "drive_rule": args.drive_rule,
+        "direction": args.direction,
+    }  # fmt: skip
+    header = _full_header(args, full) + " (its own preload is ignored)"
+    statics = "; ".join(FULL_STEP_STATICS)
+
+    def row(sol) -> dict:
+        return {
+            "preload_Nmm": sol.preload * 1000,
+            "half_rover_preload_Nmm": None if sol.half_rover is None else sol.half_rover * 1000,
+            "half_rover_error": sol.half_rover_error,
+            "drive_rule": sol.assumptions.drive_rule,
+            "pressed": f"{sol.wheel}_{sol.side[0].upper()}",
+            "drives_N": list(sol.drives),
+            "wheels": list(FULL_WHEELS),
+            "normal_N": [float(v) for v in sol.normal],
+            "face_friction_needed_N": sol.face_friction_needed,
+            "pivot_loads_N": list(sol.pivot_loads),
+            "differential_torque_Nm": sol.differential_torque,
+            "body_pitch_deg": math.degrees(sol.body_pitch),
+            "body_roll_deg": math.degrees(sol.body_roll),
+            "decoupled": sol.decoupled,
+            "residuals": {k: float(v) for k, v in sol.residuals.items()},
+        }
+
+    if args.sweep_friction is not None:
+        lo, hi, n = _sweep("--sweep-friction", args.sweep_friction, 0, FRICTION_MAX, "")
+        rows, pts, a = [], [], None
+        with _progress(args, n, "friction sweep") as prog:
+            for i in range(n):
+                fi = lo + (hi - lo) * i / (n - 1)
+                try:
+                    sol = rb.full_min_preload(full, friction=fi, **kw)
+                    a = a or dataclasses.replace(
+                        sol.assumptions,
+                        friction=None,
+                        face_friction=args.face_friction,
+                        drive_rule=args.drive_rule,
+                    )
+                    half = None if sol.half_rover is None else sol.half_rover * 1000
+                    rows.append((fi, sol.preload * 1000, half, "-"))
+                    pts.append({"friction": fi, **row(sol)})
+                except ValueError as exc:
+                    rows.append((fi, None, None, " ".join(str(exc).split())[:70]))
+                    pts.append({"friction": fi, "preload_Nmm": None, "error": str(exc)})
+                prog.update()
+        if a is None:
+            a = Assumptions(mass_model="wheels", line="contact", direction=args.direction,
+                            drive_rule=args.drive_rule, weight=full.weight)  # fmt: skip
+        text = "\n".join(
+            [
+                header,
+                a.describe() + "; friction per row",
+                f"statics: {statics}",
+                table(("friction", "M_k0 (N*mm)", "half rover (N*mm)", "no solution"), rows, 3),
+            ]
+        )
+        _emit(args, {"side": args.side, "statics": statics, "sweep": pts}, text, a)
+        return 0
+    f = _static_friction(args, friction)
+    sol = rb.full_min_preload(full, friction=f, **kw)
+    d = row(sol)
+    half = (
+        f"{sol.half_rover * 1000:.4f} N*mm"
+        if sol.half_rover is not None
+        else f"none ({' '.join(sol.half_rover_error.split())})"
+    )
+    P = sol.pivot_loads
+    text = "\n".join(
+        [
+            header,
+            sol.assumptions.describe(),
+            f"statics: {statics}",
+            f"minimum preload (both springs) {sol.preload * 1000:.4f} N*mm with wheel "
+            f"{d['pressed']} against the step; the half rover (one side, half the body): {half}"
+            + (" (the sides decouple: the same per-side problem)" if sol.decoupled else ""),
+            f"pivot loads P_L {P[0]:.4f} N, P_R {P[1]:.4f} N; differential torque "
+            f"{_tidy(sol.differential_torque) * 1000:.4g} N*mm; body pitch "
+            f"{math.degrees(sol.body_pitch):.4f} deg, roll {math.degrees(sol.body_roll):.4f} deg",
+            f"drives F_A, F_B, F_C {', '.join(f'{v:.4f}' for v in sol.drives)} N; face friction "
+            f"needed {sol.face_friction_needed:.4f} N",
+            table(
+                ("wheel", "load (N)"),
+                [
+                    (w + (" (face push)" if w == d["pressed"] else ""), v)
+                    for w, v in zip(FULL_WHEELS, sol.normal)
+                ],
+                4,
+            ),  # fmt: skip
+        ]
+    )
+    _emit(args, {"friction": f, "side": args.side, "statics": statics, **d}, text,
+          sol.assumptions)  # fmt: skip
+    return 0
+
+
 def _preload_kwargs(args, rover: rb.Rover) -> dict:
     return {
         "face_friction": args.face_friction,
@@ -1771,6 +2011,17 @@ def _preload_row(sol) -> dict:
 
 
 def cmd_min_preload(args) -> int:
+    if args.full:
+        return _min_preload_full(args)
+    for dest, opt in (
+        ("track", "--track-mm"),
+        ("other_h", "--other-h-mm"),
+        ("k", "--k-nmm-per-rad"),
+    ):
+        if getattr(args, dest) is not None:
+            raise UserError(f"{spelled(args, dest, opt)} needs --full (the whole rover)")
+    if args.side != "left":
+        raise UserError("--side needs --full (the whole rover)")
     rover, friction = load_rover(args)
     f = _static_friction(args, friction)
     kw = _preload_kwargs(args, rover)

@@ -28,6 +28,7 @@ import numpy as np
 import rbtools as rb
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions
+from rbtools.climbing import wheel_torque
 from rbtools.freshness import GeneratedArtifactError
 from rbtools.full import (
     FULL_WHEELS,
@@ -44,7 +45,7 @@ from rbtools.full_step import STATICS as FULL_STEP_STATICS
 from rbtools.geometry import LIMITS, h_max
 from rbtools.optimise import DRIVE_RULES, optimise_preload
 from rbtools.phase import Direction
-from rbtools.pose import Pose
+from rbtools.pose import WHEELS, Pose
 from rbtools.rover_file import PAPER_ROVER_FILE, Friction, RoverFileError, load_rover_file
 from rbtools.statics import reactions_on_slope, slope_limits
 from rbtools.traction import DRIVE_MAX, FRICTION_MAX
@@ -868,6 +869,33 @@ def _motor(args):
     return motor, f"[motor] of {path}"
 
 
+def _torque_check(args, torques: dict[str, Sequence[float]]) -> tuple[str, dict, dict]:
+    """The wheel torques each phase needs against the motor's peak torque (the rover
+    file's ``[motor]`` or the default): the text line, the JSON keys, and per phase
+    the wheels that need more than the motor gives."""
+    motor, where = _motor(args)
+    peak = motor.peak_torque
+    over = {
+        ph: [w for w, t in zip(WHEELS, T, strict=True) if abs(t) > peak]
+        for ph, T in torques.items()
+    }
+    need = max((abs(t) for T in torques.values() for t in T), default=0.0)
+    text = f"motor: {where}: peak torque {peak:.4g} N*m; the phases need up to {need:.4g} N*m"
+    bad = [f"{ph} at {', '.join(ws)}" for ph, ws in over.items() if ws]
+    text += "; more than the motor gives: " + "; ".join(bad) if bad else ", within it"
+    data = {
+        "motor": where,
+        "motor_peak_torque_Nm": peak,
+        "wheel_torque_max_Nm": need,
+        "motor_sufficient": not bad,
+    }
+    return text, data, over
+
+
+def _torque_text(T: Sequence[float]) -> str:
+    return ", ".join(f"{v:.4f}" for v in T)
+
+
 def _static_friction(args, friction: Friction | None) -> float:
     if getattr(args, "friction", None) is not None:
         return args.friction
@@ -1444,7 +1472,7 @@ def cmd_climb(args) -> int:
             out.append(
                 {"pressed": w, "reachable": False, "drive_N": list(drives[w]), "reason": str(exc)}
             )
-            rows.append((w, "-", "-", "-", "-", "-", "unreachable"))
+            rows.append((w, "-", "-", "-", "-", "-", "-", "unreachable"))
             continue
         assumed.append(c.assumptions)
         out.append(
@@ -1455,6 +1483,7 @@ def cmd_climb(args) -> int:
                 "vertical_N": list(c.vertical),
                 "normal_N": list(c.normal),
                 "tangential_N": list(c.tangential),
+                "wheel_torque_Nm": list(c.wheel_torque),
                 "push_N": c.push,
                 "spring_moment_Nmm": c.spring_moment * 1000,
                 "margins_N": dict(c.margins),
@@ -1470,10 +1499,17 @@ def cmd_climb(args) -> int:
                 c.vertical[1],
                 c.vertical[2],
                 c.push,
+                _torque_text(c.wheel_torque),
                 f"{c.min_margin:+.4f} ({c.binding})",
                 "feasible" if c.feasible else "NOT feasible",
             )
         )
+    torque_line, torque_data, over = _torque_check(
+        args, {f"{o['pressed']} pressed": o["wheel_torque_Nm"] for o in out if o["reachable"]}
+    )
+    for o in out:
+        if o["reachable"]:
+            o["wheel_torque_over_motor"] = over[f"{o['pressed']} pressed"]
     # the phases share their assumptions; with none reachable, those they were asked with
     a = (
         assumed[0]
@@ -1495,9 +1531,19 @@ def cmd_climb(args) -> int:
         a.describe(),
         _drive_text(drives, phases),
         table(
-            ("pressed", "V_A (N)", "V_B (N)", "V_C (N)", "push (N)", "min margin (N)", "result"),
+            (
+                "pressed",
+                "V_A (N)",
+                "V_B (N)",
+                "V_C (N)",
+                "push (N)",
+                "torque T_A, T_B, T_C (N*m)",
+                "min margin (N)",
+                "result",
+            ),
             rows,
         ),
+        torque_line,
     ]
     for o in out:
         if o["reachable"]:
@@ -1514,6 +1560,7 @@ def cmd_climb(args) -> int:
         "mass_model": args.mass_model,
         "phases": out,
         "feasible": all(o.get("feasible", False) for o in out),
+        **torque_data,
     }
     _emit(args, data, "\n".join(lines), a)
     return 0
@@ -1995,7 +2042,15 @@ def _preload_assumptions(args, rover: rb.Rover, friction: float | None, rule: st
     )
 
 
-def _preload_row(sol) -> dict:
+def _preload_torque(sol, rover: rb.Rover) -> list[float]:
+    """Drive torque per wheel (N*m) at the minimum preload: the drives of the wheels on
+    the ground and the pressed wheel's face friction, times r."""
+    F = list(sol.drives)
+    F[WHEELS.index(sol.wheel)] = sol.face_friction_needed
+    return [float(v) for v in wheel_torque(F, rover.r)]
+
+
+def _preload_row(sol, rover: rb.Rover) -> dict:
     return {
         "preload_Nmm": sol.preload * 1000,
         "drive_rule": sol.drive_rule,
@@ -2003,6 +2058,7 @@ def _preload_row(sol) -> dict:
         "drives_N": list(sol.drives),
         "normal_N": list(sol.normal),
         "face_friction_needed_N": sol.face_friction_needed,
+        "wheel_torque_Nm": _preload_torque(sol, rover),
         "margins_N": {k: float(v) for k, v in sol.margins.items()},
         "flat_loads_N": list(sol.flat_loads),
         "weight_N": sol.weight,
@@ -2061,16 +2117,17 @@ def cmd_min_preload(args) -> int:
             if not args.all_rules:
                 raise
             sols.append({"drive_rule": rule, "preload_Nmm": None, "error": str(exc)})
-            rows.append((rule, None, "-", "-", "-", " ".join(str(exc).split())[:60]))
+            rows.append((rule, None, "-", "-", "-", "-", " ".join(str(exc).split())[:60]))
             continue
         assumed.append(sol.assumptions)
-        d = _preload_row(sol)
+        d = _preload_row(sol, rover)
         sols.append(d)
         rows.append(
             (
                 rule,
                 d["preload_Nmm"],
                 ", ".join(f"{v:.3f}" for v in sol.drives),
+                _torque_text(d["wheel_torque_Nm"]),
                 ", ".join(f"{v:.3f}" for v in sol.normal),
                 ", ".join(f"{v:.3f}" for v in sol.flat_loads),
                 "",
@@ -2080,6 +2137,7 @@ def cmd_min_preload(args) -> int:
         "drive rule",
         "M_k0 (N*mm)",
         "drives F_A, F_B, F_C (N)",
+        "torque T_A, T_B, T_C (N*m)",
         "normal N_A, N_B, N_C (N)",
         "flat loads (N)",
         "no solution",
@@ -2094,7 +2152,16 @@ def cmd_min_preload(args) -> int:
         a = assumed[0]
         line = a.describe()
         data = {"friction": f, "mass_model": a.mass_model, "line": a.line, **sols[0]}
-    _emit(args, data, "\n".join([header, line, table(headers, rows, 3)]), a)
+    torque_line, torque_data, over = _torque_check(
+        args, {d["drive_rule"]: d["wheel_torque_Nm"] for d in sols if "wheel_torque_Nm" in d}
+    )
+    for d in sols:
+        if "wheel_torque_Nm" in d:
+            d["wheel_torque_over_motor"] = over[d["drive_rule"]]
+    if not args.all_rules:
+        data["wheel_torque_over_motor"] = sols[0]["wheel_torque_over_motor"]
+    text = "\n".join([header, line, table(headers, rows, 3), torque_line])
+    _emit(args, {**data, **torque_data}, text, a)
     return 0
 
 
@@ -2121,6 +2188,20 @@ def cmd_optimise(args) -> int:
         max_drive=args.max_drive_n,
         allow_infeasible=args.allow_infeasible,
     )
+    # each phase replayed with the optimal preload and drives: its pressed wheel's face
+    # friction (the optimum carries the drives of the wheels on the ground only)
+    optimal = rover.with_(spring_preload=opt.preload)
+    torques = {
+        phase: [
+            float(v)
+            for v in rb.step_response(
+                optimal, phase[0], args.mass_model, _step_height_kwarg(args, rover),
+                args.direction,
+            ).wheel_torque(opt.drives[phase])
+        ]
+        for phase in opt.drives
+    }  # fmt: skip
+    torque_line, torque_data, over = _torque_check(args, torques)
     rows = []
     for phase, margins in opt.margins.items():
         low = min(margins, key=margins.get)
@@ -2128,6 +2209,7 @@ def cmd_optimise(args) -> int:
             (
                 phase,
                 ", ".join(f"{v:.3f}" for v in opt.drives[phase]),
+                _torque_text(torques[phase]),
                 float(margins[low]),
                 low,
                 opt.spring_moments[phase] * 1000,
@@ -2142,9 +2224,20 @@ def cmd_optimise(args) -> int:
         f"{opt.min_margin:+.4f} N ({opt.binding}), "
         + ("feasible" if opt.feasible else "NOT feasible")
         + f"; flat-ground disparity {opt.disparity:.3f}; solver {opt.solver} {opt.status}",
-        table(("phase", "drives F_A, F_B, F_C (N)", "min margin (N)", "at", "M_k (N*mm)"), rows),
+        table(
+            (
+                "phase",
+                "drives F_A, F_B, F_C (N)",
+                "torque T_A, T_B, T_C (N*m)",
+                "min margin (N)",
+                "at",
+                "M_k (N*mm)",
+            ),
+            rows,
+        ),
         "flat-ground loads (N): " + ", ".join(f"{v:.4f}" for v in opt.flat_loads),
         "active constraints: " + ", ".join(opt.active),
+        torque_line,
     ]
     data = {
         "preload_Nmm": opt.preload * 1000,
@@ -2154,6 +2247,9 @@ def cmd_optimise(args) -> int:
         "active": list(opt.active),
         "margins_N": {ph: {k: float(v) for k, v in m.items()} for ph, m in opt.margins.items()},
         "drives_N": {ph: list(v) for ph, v in opt.drives.items()},
+        "wheel_torque_Nm": torques,
+        "wheel_torque_over_motor": over,
+        **torque_data,
         "spring_moments_Nmm": {ph: v * 1000 for ph, v in opt.spring_moments.items()},
         "flat_loads_N": list(opt.flat_loads),
         "disparity": float(opt.disparity),

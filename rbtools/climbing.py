@@ -61,6 +61,8 @@ class StepContact:
     step_height : float, m
     direction : str
     assumptions : Assumptions
+    wheel_radius : float, m
+        r of the rover, for :attr:`wheel_torque`.
     """
 
     wheel: str
@@ -76,10 +78,33 @@ class StepContact:
     step_height: float
     direction: str
     assumptions: Assumptions
+    wheel_radius: float
 
     @property
     def min_margin(self) -> float:
         return self.margins[self.binding]
+
+    @property
+    def wheel_torque(self) -> tuple[float, float, float]:
+        """Drive torque each wheel's motor must give (N*m, positive propelling):
+        :func:`wheel_torque` of the tangential forces; the pressed wheel's is the torque
+        that produces its friction on the face."""
+        return tuple(float(v) for v in wheel_torque(self.tangential, self.wheel_radius))
+
+
+def wheel_torque(tangential, wheel_radius: float) -> np.ndarray:
+    """Drive torque at each wheel (N*m): the tangential contact force (N, positive
+    propelling) times the wheel radius (m), the moment about the axle that the motor
+    gives a wheel which neither speeds up nor slows down.
+
+    Parameters
+    ----------
+    tangential : (..., 3) array
+        Tangential contact forces (F_A, F_B, F_C), N.
+    wheel_radius : float
+        r, m.
+    """
+    return np.asarray(tangential, dtype=float) * wheel_radius
 
 
 def face_angle(
@@ -180,6 +205,7 @@ def against_step(
         step_height=float(b.step_height[0]),
         direction=b.direction,
         assumptions=b.assumptions,
+        wheel_radius=rover.r,
     )
 
 
@@ -381,6 +407,8 @@ class StepResponse:
         ``d normal_i / d M_k`` (N per N*m): the spring terms (Eq. 15 in phase A).
     pressed_per_moment : float, 1/m
     assumptions : Assumptions
+    wheel_radius : float, m
+        r of the rover, for :meth:`wheel_torque`.
     """
 
     wheel: str
@@ -396,6 +424,7 @@ class StepResponse:
     normal_per_moment: tuple[float, float, float]
     pressed_per_moment: float
     assumptions: Assumptions
+    wheel_radius: float
 
     def normal(self, drive) -> np.ndarray:
         """Normal forces (N) for drives ``drive`` (3,) or (n, 3): shape (3,) or (n, 3)."""
@@ -406,6 +435,14 @@ class StepResponse:
         """The pressed wheel's tangential friction (N) for ``drive`` (3,) or (n, 3)."""
         F = np.asarray(drive, dtype=float)
         return self.pressed0 + F @ np.asarray(self.pressed_per_drive)
+
+    def wheel_torque(self, drive) -> np.ndarray:
+        """Drive torque per wheel (N*m) for drives ``drive`` (3,) or (n, 3):
+        :func:`wheel_torque` of the drives of the wheels on the ground and the pressed
+        wheel's face friction :meth:`pressed`."""
+        F = np.array(drive, dtype=float)
+        F[..., WHEELS.index(self.wheel)] = self.pressed(drive)
+        return wheel_torque(F, self.wheel_radius)
 
 
 def step_response(
@@ -437,6 +474,7 @@ def step_response(
         normal_per_moment=tuple(float(v) for v in J[:3, 0]),
         pressed_per_moment=float(J[3, 0]),
         assumptions=_assumptions(ph, 0, None),
+        wheel_radius=rover.r,
     )
 
 

@@ -167,6 +167,57 @@ def test_climb_without_friction_names_the_option(capsys, tmp_path):
     assert code == 2 and "--friction" in err and out == ""
 
 
+def test_climb_reports_the_wheel_torque_and_checks_the_motor(capsys, tmp_path):
+    """Each phase's drive torque per wheel is its tangential force times r
+    (wheel_torque_Nm); it is compared with the motor's peak torque, the default
+    Pololu's 0.1962 N*m or the rover file's [motor] (40 N*mm: phases flagged)."""
+    r = rb.Rover.paper().r
+    d = run_json(capsys, "climb", "--drive-n", "1", "1", "1", "--friction", "0.75")
+    for p in d["phases"]:
+        assert p["wheel_torque_Nm"] == pytest.approx([t * r for t in p["tangential_N"]], rel=1e-14)
+        assert p["wheel_torque_over_motor"] == []
+    assert d["motor_peak_torque_Nm"] == pytest.approx(0.1962) and d["motor_sufficient"]
+    assert d["motor"].startswith("default (Pololu")
+    need = max(abs(t) for p in d["phases"] for t in p["wheel_torque_Nm"])
+    assert d["wheel_torque_max_Nm"] == pytest.approx(need) and 0.04 < need < 0.1962
+    path = tmp_path / "weak.toml"
+    path.write_text(dump_rover(rb.Rover.paper(), Friction(0.75, 0.7)) + WEAK_MOTOR)
+    w = run_json(capsys, "climb", "--rover", str(path), "--drive-n", "1", "1", "1")
+    assert not w["motor_sufficient"] and w["motor_peak_torque_Nm"] == pytest.approx(0.04)
+    for p, q in zip(w["phases"], d["phases"], strict=True):
+        assert p["wheel_torque_Nm"] == q["wheel_torque_Nm"]
+        assert p["wheel_torque_over_motor"] == [
+            x for x, t in zip("ABC", p["wheel_torque_Nm"], strict=True) if abs(t) > 0.04
+        ]
+    assert w["phases"][0]["wheel_torque_over_motor"] == ["A"]  # the pressed wheel
+    code, out, _ = run(capsys, "climb", "--rover", str(path), "--drive-n", "1", "1", "1")
+    assert (
+        "torque T_A, T_B, T_C (N*m)" in out and "more than the motor gives: A pressed at A" in out
+    )
+
+
+def test_min_preload_and_optimise_report_the_wheel_torque(capsys):
+    """min-preload: the drives of the wheels on the ground and the pressed wheel's face
+    friction times r; optimise: each phase replayed with the optimal preload and drives
+    (against_step gives the same margins and tangential forces)."""
+    rover = rb.Rover.paper()
+    d = run_json(capsys, "min-preload", "--friction", "0.55")
+    sol = rb.min_preload_solution(rover, 0.55)
+    want = [sol.face_friction_needed * rover.r, sol.drives[1] * rover.r, sol.drives[2] * rover.r]
+    assert d["wheel_torque_Nm"] == pytest.approx(want, rel=1e-14)
+    assert d["wheel_torque_over_motor"] == [] and d["motor_sufficient"]
+    a = run_json(capsys, "min-preload", "--friction", "0.55", "--all-rules")
+    assert all(len(x["wheel_torque_Nm"]) == 3 for x in a["rules"] if x["preload_Nmm"] is not None)
+    o = run_json(capsys, "optimise", "--friction", "0.7", "--max-disparity", "0.3")
+    opt = rb.optimise_preload(rover, 0.7, max_disparity=0.3)
+    for phase, drives in opt.drives.items():
+        c = rb.against_step(rover.with_(spring_preload=opt.preload), phase[0], drives, 0.7)
+        assert c.margins == pytest.approx(opt.margins[phase], abs=1e-9)
+        assert o["wheel_torque_Nm"][phase] == pytest.approx(list(c.wheel_torque), abs=1e-12)
+    assert o["wheel_torque_over_motor"] == {ph: [] for ph in opt.drives}
+    assert o["motor_peak_torque_Nm"] == pytest.approx(0.1962)
+
+
 @pytest.mark.parametrize(
     "argv,names",
     [

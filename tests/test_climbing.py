@@ -664,3 +664,33 @@ def test_cached_against_step_agrees_with_a_direct_call(
     other = against_step(rv.with_(spring_preload=preload + 0.01), wheel, drive, 0.6, mass_model,
                          height, direction)  # fmt: skip
     assert other.spring_moment == pytest.approx(Mk + 0.01, abs=1e-15)
+
+
+@pytest.mark.parametrize("wheel", ["A", "B", "C"])
+def test_wheel_torque_is_the_drive_times_the_radius(wheel):
+    """The drive torque a phase needs (issue 10, item 5) is each wheel's tangential force
+    times r: on the ground the given drive, for the pressed wheel its face friction;
+    step_response's wheel_torque(drive) gives the same (its affine map), for one drive
+    or many, and its derivative along each drive is r times the map's column."""
+    from rbtools.climbing import wheel_torque
+
+    rv = rb.Rover.paper(spring_preload=0.0135, spring_k=0.02)
+    drive = (0.4, 0.9, 1.3)
+    c = against_step(rv, wheel, drive, 0.6)
+    i = "ABC".index(wheel)
+    want = [d * rv.r for d in drive]
+    want[i] = c.tangential[i] * rv.r
+    assert c.wheel_torque == pytest.approx(want, rel=1e-14)
+    assert c.wheel_torque == pytest.approx(tuple(wheel_torque(c.tangential, rv.r)), rel=0)
+    resp = rb.step_response(rv, wheel)
+    assert resp.wheel_torque(drive) == pytest.approx(want, rel=1e-12)
+    many = np.array([drive, (0.0, 0.0, 0.0), (2.0, 1.0, 0.5)])
+    T = resp.wheel_torque(many)
+    assert T.shape == (3, 3) and T[0] == pytest.approx(want, rel=1e-12)
+    for k in range(3):
+        if k == i:
+            continue
+        e = np.zeros(3)
+        e[k] = 1.0
+        dT = resp.wheel_torque(np.array(drive) + e)[i] - resp.wheel_torque(drive)[i]
+        assert dT == pytest.approx(rv.r * resp.pressed_per_drive[k], rel=1e-9, abs=1e-15)

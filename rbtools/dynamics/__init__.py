@@ -15,6 +15,7 @@ from rbtools.dynamics.mjcf import (
 from rbtools.dynamics.motors import motor_step, reference_speed, steady_speed
 from rbtools.dynamics.params import POLOLU_LP6V_298, DynamicsParams, GearMotor
 from rbtools.dynamics.simulate import (
+    OUTCOMES,
     Classification,
     Settled,
     SettledFull,
@@ -24,9 +25,11 @@ from rbtools.dynamics.simulate import (
     settle_full,
     simulate,
     start_pose,
+    wheel_states,
 )
 
 __all__ = [
+    "OUTCOMES",
     "POLOLU_LP6V_298",
     "Box",
     "Classification",
@@ -48,4 +51,5 @@ __all__ = [
     "start_pose",
     "steady_speed",
     "wheel_names",
+    "wheel_states",
 ]

@@ -837,6 +837,18 @@ def _add_full_commands(sub, common) -> None:
         f"upper end in N*mm of the preloads scanned for the turn (from 0; default "
         f"{TURN_PRELOAD_MAX_NM * 1000:g})",
     )
+    rmax = HEIGHT_MAX_M
+    _unit_options(
+        g,
+        "radius",
+        [
+            ("--radius-mm", Number(-rmax * 1e3, rmax * 1e3, "mm", -3, what="a radius")),
+            ("--radius-m", Number(-rmax, rmax, "m", what="a radius")),
+        ],
+        "R",
+        "turn radius in mm: the turning centre's lateral distance from the pivot midpoint, "
+        "> 0 turning left, < 0 right (default 0: in place)",
+    )
     p.set_defaults(func=cmd_turn)
 
 
@@ -1762,7 +1774,8 @@ def cmd_turn(args) -> int:
     mu = f if args.mu_lat is None else args.mu_lat
     pose = _full_pose(args, full)
     R = full_static_reactions(full, pose)
-    t = full_turning(full, mu, f, pose=pose)
+    radius = 0.0 if args.radius is None else args.radius
+    t = full_turning(full, mu, f, pose=pose, radius=radius)
     hi = TURN_PRELOAD_MAX_NM if args.preload_max is None else args.preload_max
     if hi < 0:
         raise UserError(
@@ -1797,11 +1810,18 @@ def cmd_turn(args) -> int:
     lines = [
         _full_header(args, full),
         a.describe() + f"; lateral friction mu_lat {mu:g}",
-        f"turn in place: resisting yaw moment {t.resisting:.4f} N*m, available "
+        ("turn in place" if radius == 0 else f"turn on a radius of {radius * 1000:g} mm")
+        + f": resisting yaw moment {t.resisting:.4f} N*m, available "
         f"{t.available:.4f} N*m, margin {t.margin:+.4f} N*m: "
         + ("can turn" if t.can_turn else "CANNOT turn")
         + f" (turning centre at x = {t.centre_x * 1000:.3f} mm)",
         "wheel loads (N): " + ", ".join(f"{w} {v:.4f}" for w, v in zip(FULL_WHEELS, t.normal)),
+        "drives (N, forward +): "
+        + ", ".join(
+            f"{w} {_tidy(v):.4f}" + (" (brakes)" if b else "")
+            for w, v, b in zip(FULL_WHEELS, t.drives, t.braking)
+        )
+        + f"; power {t.power:.4f} W per rad/s of yaw",
         sched_text,
     ]
     data = {
@@ -1812,6 +1832,11 @@ def cmd_turn(args) -> int:
         "margin_Nm": t.margin,
         "can_turn": bool(t.can_turn),
         "centre_x_mm": t.centre_x * 1000,
+        "radius_mm": radius * 1000,
+        "drives_N": [float(v) for v in t.drives],
+        "braking": [bool(b) for b in t.braking],
+        "speed_m_per_s_per_rad_per_s": [float(v) for v in t.speed],
+        "power_W_per_rad_per_s": t.power,
         "wheels": list(FULL_WHEELS),
         "normal_N": [float(v) for v in t.normal],
         "h_mm": [float(v) * 1000 for v in pose.h],

@@ -565,17 +565,21 @@ def stability(rover: FullRover, pose: FullPose, gravity=None) -> Stability:
 # -- skid steering ---------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Turning:
-    """Turning in place by skid steering (the left wheels driving one way, the right the
-    other), quasi-statically.
+    """A skid-steer turn (the left wheels driving one way or slower, the right the other),
+    quasi-statically, in place or on a radius.
 
     Attributes
     ----------
     resisting : float
         Yaw moment the ground's lateral friction opposes to the turn (N*m): every wheel
-        slides sideways with ``mu_lat N_i`` at its distance from the turning centre.
+        slides sideways with ``mu_lat N_i`` at its distance from the turning centre's x.
+        Coulomb friction does not depend on the sliding speed, so this does not depend on
+        the radius (only on where the lateral forces balance).
     available : float
-        Largest yaw moment the drives can produce within their grip, ``f N_i`` at each
-        wheel's half track (N*m).
+        Largest yaw moment the drives can produce within their grip, ``|F_i| <= f N_i``,
+        with their longitudinal forces in balance (``sum F_i = 0``: the turn is steady):
+        ``f sum_i N_i |y_i - y_m|``, ``y_m`` the load-weighted median of the wheels' y
+        (N*m; ``f y sum N_i`` for equal loads on both sides).
     margin : float
         ``available - resisting`` (N*m), >= 0 where the rover can turn.
     centre_x : float
@@ -583,6 +587,22 @@ class Turning:
         (the load-weighted median of the wheels' x).
     normal : (6,) N
         The normal loads used.
+    radius : float
+        Lateral position of the turning centre (m): 0 in place, > 0 a left turn about
+        ``(centre_x, radius)``, < 0 a right turn.
+    drives : (6,) N
+        Longitudinal drive forces (forward positive) producing the resisting moment in
+        balance: the available extreme scaled by ``resisting / available`` (within grip
+        where the rover can turn).
+    speed : (6,)
+        Forward ground speed of each wheel per unit yaw rate (m/s per rad/s): ``R - y_i``
+        for a left turn, ``y_i - R`` for a right one (``R`` the radius).
+    braking : (6,) bool
+        Wheels whose drive works against their motion (on a radius larger than the half
+        track the inner side brakes).
+    power : float
+        Drive power per unit yaw rate, ``sum F_i speed_i`` (W per rad/s): the work done
+        against lateral friction, equal to ``resisting`` at every radius.
     """
 
     resisting: float
@@ -590,16 +610,35 @@ class Turning:
     margin: float
     centre_x: float
     normal: np.ndarray
+    radius: float = 0.0
+    drives: np.ndarray | None = None
+    speed: np.ndarray | None = None
+    braking: np.ndarray | None = None
+    power: float = 0.0
 
     @property
     def can_turn(self) -> bool:
         return self.margin >= 0
 
 
+def _weighted_median(v: np.ndarray, w: np.ndarray) -> float:
+    """The smallest ``v[k]`` at which the weights ``w`` of the values up to it reach half
+    their sum."""
+    order = np.argsort(v, kind="stable")
+    cum = np.cumsum(w[order])
+    return float(v[order][np.searchsorted(cum, cum[-1] / 2)])
+
+
 def turning(rover: FullRover, mu_lat: float, friction: float, pose: FullPose | None = None,
-            gravity=None) -> Turning:  # fmt: skip
-    """Skid-steer turning in place (the paper's next step: the preload lowers the front
-    and rear loads, and with them the lateral friction that resists the turn).
+            gravity=None, radius: float = 0.0) -> Turning:  # fmt: skip
+    """Skid-steer turning in place or on a radius (the paper's next step: the preload
+    lowers the front and rear loads, and with them the lateral friction that resists
+    the turn).
+
+    Quasi-static: no inertia, so the ground's forces balance among themselves; lateral
+    Coulomb friction ``mu_lat N_i`` opposes each wheel's sideways sliding (its sense set
+    by the wheel's x against the turning centre's), the drives' longitudinal forces
+    within ``f N_i`` and summing to zero.
 
     Parameters
     ----------
@@ -613,24 +652,45 @@ def turning(rover: FullRover, mu_lat: float, friction: float, pose: FullPose | N
         Default the flat pose.
     gravity : (3,), optional
         As :func:`full_static_reactions`.
+    radius : float
+        Lateral position (m) of the turning centre from the pivot midpoint: 0 (default)
+        in place, > 0 turning left, < 0 turning right.
     """
     for name, v in (("mu_lat", mu_lat), ("friction", friction)):
         if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
             raise ValueError(f"{name} must be a finite coefficient >= 0, got {v!r}")
+    if (
+        isinstance(radius, bool)
+        or not isinstance(radius, (int, float))
+        or not math.isfinite(radius)
+    ):
+        raise ValueError(f"radius must be a finite length in m (0: in place), got {radius!r}")
     pose = full_pose(rover, np.zeros(6)) if pose is None else pose
     R = full_static_reactions(rover, pose, gravity)
     if not R.valid:
         lifted = ", ".join(w for w, b in zip(FULL_WHEELS, R.lifted_off) if b)
         raise ValueError(f"wheel(s) {lifted} lift off: no turn on this ground")
     N = R.normal
-    x = pose.contacts[:, 0]
+    x, y = pose.contacts[:, 0], pose.contacts[:, 1]
     # the lateral friction forces mu N sign(x - x0) balance at the weighted median of x
-    order = np.argsort(x)
-    cum = np.cumsum(N[order])
-    x0 = float(x[order][np.searchsorted(cum, cum[-1] / 2)])
+    x0 = _weighted_median(x, N)
     resisting = float(mu_lat * np.sum(N * np.abs(x - x0)))
-    available = float(friction * np.sum(N * np.abs(pose.contacts[:, 1])))
-    return Turning(resisting, available, available - resisting, x0, N)
+    # drives: max sum c_i F_i, c_i = -s y_i (yaw in the turn's sense), |F_i| <= f N_i,
+    # sum F_i = 0; its optimum pushes every wheel with c_i above the weighted median of c
+    # forward and every one below back, at its limit (the median wheels balance the sum)
+    s = -1.0 if radius < 0 else 1.0
+    c, u = -s * y, friction * N
+    lam = _weighted_median(c, u)
+    available = float(np.sum(u * np.abs(c - lam)))
+    F = np.where(c > lam, u, np.where(c < lam, -u, 0.0))
+    mid = c == lam
+    F[mid] = -F[~mid].sum() * u[mid] / u[mid].sum() if u[mid].sum() > 0 else 0.0
+    drives = F * (resisting / available) if available > 0 else np.zeros(6)
+    speed = s * (radius - y)
+    return Turning(
+        resisting, available, available - resisting, x0, N, float(radius), drives, speed,
+        drives * speed < -1e-15, float(drives @ speed),
+    )  # fmt: skip
 
 
 @dataclass(frozen=True)

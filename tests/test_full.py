@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import rbtools as rb
-from rbtools.full import FULL_WHEELS, FullRover, slope_gravity, tip_over
+from rbtools.full import FULL_WHEELS, FullRover, full_pose, slope_gravity, tip_over
 
 ROVERS = [
     FullRover.paper(track=0.2),
@@ -234,3 +234,69 @@ def test_preload_schedule_default_range_ends_where_a_wheel_reaches_its_least_loa
     rv = full.with_(side=full.side.with_(spring_preload=sch.turn))
     Z = rb.full_static_reactions(rv, rb.full_pose(rv, np.zeros(6))).normal
     assert Z.min() >= sch.min_load - 1e-9
+
+
+@pytest.mark.parametrize("radius", [0.0, 0.05, 0.5, -0.5, 5.0])
+def test_turning_on_a_radius_symmetric_rover(radius):
+    """Symmetric paper rover on flat ground, written out here: the lateral Coulomb forces
+    balance at the middle wheels' x, so the resisting moment is mu_lat (N_A |x_A - x_B| +
+    N_C |x_C - x_B|) summed over both sides at every radius (Coulomb friction does not
+    see the sliding speed); the balanced drives give f y_B W; the drive power per unit
+    yaw rate equals the resisting moment; on a radius beyond the half track the inner
+    side brakes."""
+    from rbtools.full import turning
+
+    fr = FullRover.paper()
+    t = turning(fr, 0.5, 0.6, radius=radius)
+    pose = full_pose(fr, np.zeros(6))
+    N, x = t.normal, pose.contacts[:, 0]
+    xB = x[1]
+    hand = 0.5 * sum(N[i] * abs(x[i] - xB) for i in range(6))
+    assert t.centre_x == pytest.approx(xB, abs=1e-15)
+    assert t.resisting == pytest.approx(hand, rel=1e-12)
+    assert t.available == pytest.approx(0.6 * fr.half_tracks[1] * fr.weight, rel=1e-12)
+    assert t.power == pytest.approx(t.resisting, rel=1e-12)
+    assert abs(t.drives.sum()) < 1e-12 and (np.abs(t.drives) <= 0.6 * N + 1e-12).all()
+    y = fr.half_tracks[1]
+    inner = slice(0, 3) if radius >= 0 else slice(3, 6)
+    outer = slice(3, 6) if radius >= 0 else slice(0, 3)
+    assert t.braking[inner].all() == (abs(radius) > y)
+    assert not t.braking[outer].any()
+    s = 1.0 if radius >= 0 else -1.0
+    assert t.speed == pytest.approx(s * (radius - pose.contacts[:, 1]), abs=1e-15)
+
+
+@pytest.mark.parametrize(
+    "name, cg_y", [("paper_full", 0.03), ("osr", 0.0), ("curiosity_chrono", 0.1)]
+)
+@pytest.mark.parametrize("radius", [0.0, 2.0, -0.3])
+def test_turning_available_is_the_balanced_drives_lp(name, cg_y, radius):
+    """The available yaw moment is the optimum of the linear programme max sum c_i F_i
+    (c_i = -y_i turning left, +y_i right), |F_i| <= f N_i, sum F_i = 0, solved here by
+    scipy's linprog (an independent method); the drives returned meet the resisting
+    moment within grip and in balance."""
+    from scipy.optimize import linprog
+
+    from rbtools.full import turning
+
+    fr = FullRover.from_toml(f"rovers/{name}.toml")
+    fr = fr.with_(cg=(fr.cg[0], cg_y, fr.cg[2]))
+    t = turning(fr, 0.3, 0.6, radius=radius)
+    y = full_pose(fr, np.zeros(6)).contacts[:, 1]
+    c = -y if radius >= 0 else y
+    u = 0.6 * t.normal
+    lp = linprog(-c, A_eq=np.ones((1, 6)), b_eq=[0.0], bounds=list(zip(-u, u)), method="highs")
+    assert lp.status == 0
+    assert t.available == pytest.approx(-lp.fun, rel=1e-9)
+    assert abs(t.drives.sum()) < 1e-9 * fr.weight
+    assert float(c @ t.drives) == pytest.approx(t.resisting, rel=1e-9)
+    if t.can_turn:
+        assert (np.abs(t.drives) <= u + 1e-12).all()
+
+
+def test_turning_radius_must_be_finite():
+    from rbtools.full import turning
+
+    for bad in (math.inf, math.nan, "1"):
+        with pytest.raises(ValueError, match="radius"):
+            turning(FullRover.paper(), 0.5, 0.6, radius=bad)

@@ -117,3 +117,20 @@ def test_min_preload_full_other_side_and_sweep(capsys):
     for p in s["sweep"]:
         assert p["preload_Nmm"] == pytest.approx(p["half_rover_preload_Nmm"], abs=1e-9)
     assert "friction" not in s["assumptions"]
+
+
+def test_turn_on_a_radius(capsys):
+    """``turn --radius-mm``: rbtools.full.turning on that radius; the resisting moment is
+    the in-place one (Coulomb), the inner side brakes beyond the half track."""
+    from rbtools.full import turning
+
+    d = run_json(capsys, "turn", "--mu-lat", "0.5", "--friction", "0.6", "--radius-mm", "500")
+    t = turning(FullRover.paper(), 0.5, 0.6, radius=0.5)
+    assert d["radius_mm"] == pytest.approx(500.0)
+    assert d["resisting_Nm"] == pytest.approx(t.resisting, abs=1e-12)
+    assert d["available_Nm"] == pytest.approx(t.available, abs=1e-12)
+    assert d["drives_N"] == pytest.approx(list(t.drives), abs=1e-12)
+    assert d["braking"] == [True] * 3 + [False] * 3
+    assert d["power_W_per_rad_per_s"] == pytest.approx(t.resisting, rel=1e-12)
+    d0 = run_json(capsys, "turn", "--mu-lat", "0.5", "--friction", "0.6")
+    assert d0["radius_mm"] == 0 and d0["resisting_Nm"] == pytest.approx(t.resisting)

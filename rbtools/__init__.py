@@ -54,6 +54,7 @@ if _TYPE_CHECKING:  # the names as static tools see them; at run time see _LAZY
     from rbtools.design_sweep import sweep
     from rbtools.full import FullRover, full_pose, full_static_reactions, tip_over_angle
     from rbtools.full_step import full_min_preload, full_optimise_preload
+    from rbtools.full_terrain import full_pose_on_terrain
     from rbtools.geometry import Rover
     from rbtools.optimise import min_preload, min_preload_solution, optimise_preload
     from rbtools.phase import Direction
@@ -80,6 +81,7 @@ _LAZY = {
         ("FullRover", "full_pose", "full_static_reactions", "tip_over_angle"), "rbtools.full"
     ),
     **dict.fromkeys(("full_min_preload", "full_optimise_preload"), "rbtools.full_step"),
+    "full_pose_on_terrain": "rbtools.full_terrain",
     "Rover": "rbtools.geometry",
     **dict.fromkeys(("min_preload", "min_preload_solution", "optimise_preload"),
                     "rbtools.optimise"),
@@ -203,6 +205,7 @@ __all__ = [
     "tip_over_angle",
     "full_min_preload",
     "full_optimise_preload",
+    "full_pose_on_terrain",
     # inputs and settings
     "Traction",
     "Assumptions",

@@ -511,6 +511,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_answer_commands(sub, common)
     _add_full_commands(sub, common)
     _add_sweep_commands(sub, common)
+    _add_design_report_command(sub, common)
     return ap
 
 
@@ -3025,6 +3026,345 @@ def cmd_sweep(args) -> int:
         lines.append(table(["metric", "min", "max", "feasible fraction"], rows, 6))
     if args.out is not None:
         lines.append(f"table written to {args.out} ({len(df)} rows, {len(df.columns)} columns)")
+    _emit(args, data, "\n".join(lines), a)
+    return 0
+
+
+class _Whole:
+    """An argparse type: a whole number in ``[lo, hi]`` (``power_of_two``: 0 or a power
+    of two)."""
+
+    def __init__(self, lo: int, hi: int, what: str, power_of_two: bool = False):
+        self.lo, self.hi, self.what, self.power_of_two = lo, hi, what, power_of_two
+        self.__name__ = "count"
+
+    def __call__(self, text: str) -> int:
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+        if not self.lo <= v <= self.hi:
+            raise argparse.ArgumentTypeError(
+                f"{text} is out of range: {self.what} must lie in [{self.lo}, {self.hi}]"
+            )
+        if self.power_of_two and v and v & (v - 1):
+            raise argparse.ArgumentTypeError(f"{text}: {self.what} must be 0 or a power of two")
+        return v
+
+
+#: ``design``'s envelope limits (options -> optimise_design's constraint names)
+_DESIGN_LENGTH_LIMITS = (
+    ("min_height", "--min-height", "every phase can start at this step height"),
+    ("max_wheelbase", "--max-wheelbase", "upper limit of the wheelbase x_C - x_A"),
+    ("min_pivot_height", "--min-pivot-height", "lower limit of the height of pivot D"),
+    ("max_pivot_height", "--max-pivot-height", "upper limit of the height of pivot D"),
+    ("min_clearance", "--min-clearance", "ground clearance: hinges E and D at least this high"),
+)
+
+
+def _add_design_report_command(sub, common) -> None:
+    """The subcommand design (rbtools.design_report)."""
+    from rbtools.design_opt import DESIGN_VARIABLES, OBJECTIVES
+    from rbtools.design_report import MAP_FIELDS
+
+    p = sub.add_parser(
+        "design",
+        parents=[common],
+        help="optimise the rover's geometry and write a short design report",
+        description="Optimise the design of the rover file's rover (rbtools.optimise_design: "
+        "an IPOPT NLP over the generated functions with exact derivatives) and write a "
+        "design report into --out (index.md, index.html, figures as PNG and SVG, CSV "
+        "tables, the optimal rover as optimal_rover.toml): the optimum against the start "
+        "(variables, objective, active constraints and multipliers, gradient), the "
+        "trade-off front of climbable height against load disparity (epsilon "
+        "constraints), the Sobol sensitivities over the bounds and a feasibility map over "
+        "two lengths.",
+    )
+    g = p.add_argument_group("problem")
+    g.add_argument(
+        "--objective",
+        choices=OBJECTIVES,
+        default="climbable_height",
+        help="maximise the climbable step height (default), minimise the least "
+        "friction to climb the step or the flat-ground load disparity",
+    )
+    g.add_argument(
+        "--variables",
+        nargs="+",
+        choices=DESIGN_VARIABLES,
+        metavar="NAME",
+        default=["L1", "L2", "L3", "L4"],
+        help=f"design variables among {', '.join(DESIGN_VARIABLES)} (default L1 L2 L3 L4)",
+    )
+    g.add_argument(
+        "--bounds-fraction",
+        type=Number(0, 1, lo_open=True, hi_open=True, what="a fraction"),
+        metavar="F",
+        default=0.3,
+        help="bounds of every variable: the start +- F times it, dimensionless (default 0.3)",
+    )
+    _friction_option(
+        g, "friction coefficient of ground and face (default: the rover file's static)"
+    )
+    _face_friction_option(g, "friction coefficient on the face (default: --friction)")
+    _step_height_option(
+        g,
+        "step height of the min_friction objective and metrics in mm (default: the wheel radius r)",
+    )
+    _mass_model_option(g, "wheels (default) or body (whole weight at D)")
+    _direction_option(g, "bogie forward (default) or rocker forward")
+    g = p.add_argument_group("constraints (none by default)")
+    g.add_argument(
+        "--max-disparity",
+        type=Number(0, DISPARITY_MAX, what="a disparity"),
+        metavar="D",
+        default=None,
+        help="flat-ground load disparity max |R_i - W/3| / (W/3) at most D, dimensionless",
+    )
+    g.add_argument(
+        "--min-flat-load",
+        type=Number(0, 1 / 3, what="a fraction of W"),
+        metavar="X",
+        default=None,
+        help="every flat-ground reaction at least X times the weight W, "
+        "dimensionless (at most 1/3)",
+    )
+    lo, hi = LIMITS["L1"][0], LIMITS["L1"][1]
+    for dest, opt, what in _DESIGN_LENGTH_LIMITS:
+        _unit_options(
+            g,
+            dest,
+            [
+                (f"{opt}-mm", Number(lo * 1e3, hi * 1e3, "mm", -3, what="a length")),
+                (f"{opt}-m", Number(lo, hi, "m", what="a length")),
+            ],
+            "L",
+            f"{what}, in mm (flat ground)",
+        )
+    g = p.add_argument_group("report")
+    g.add_argument(
+        "--out", type=Path, metavar="DIR", required=True, help="folder of the report (created)"
+    )
+    g.add_argument(
+        "--starts",
+        type=_Whole(1, 100, "a number of starts"),
+        default=4,
+        metavar="N",
+        help="IPOPT starts: the rover, then Latin-hypercube points (default 4)",
+    )
+    g.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        help="seed of the starts and the sensitivity design (default 0)",
+    )
+    g.add_argument(
+        "--front-points",
+        type=_Whole(0, 50, "a number of levels"),
+        default=4,
+        metavar="N",
+        help="epsilon levels per series of the trade-off front (default 4; 0: no front)",
+    )
+    g.add_argument(
+        "--sensitivity-n",
+        type=_Whole(0, 4096, "a number of base points", power_of_two=True),
+        default=256,
+        metavar="N",
+        help="Saltelli base points of the Sobol indices, a power of two (default 256; 0: none)",
+    )
+    g.add_argument(
+        "--map",
+        nargs=2,
+        choices=MAP_FIELDS,
+        metavar=("X", "Y"),
+        default=None,
+        help="the two lengths of the feasibility map (default: the first two length variables)",
+    )
+    g.add_argument(
+        "--map-n",
+        type=_Whole(0, 200, "a number of points"),
+        default=25,
+        metavar="N",
+        help="points per side of the map (default 25; 0: none)",
+    )
+    p.set_defaults(func=cmd_design)
+
+
+def _not_finite(data, path: str = "$", found: list | None = None):
+    """``data`` with every NaN or infinity replaced by None; the paths appended to
+    ``found``."""
+    if isinstance(data, dict):
+        return {k: _not_finite(v, f"{path}.{k}", found) for k, v in data.items()}
+    if isinstance(data, (list, tuple)):
+        return [_not_finite(v, f"{path}[{i}]", found) for i, v in enumerate(data)]
+    if isinstance(data, (float, np.floating)) and not math.isfinite(float(data)):
+        if found is not None:
+            found.append(path)
+        return None
+    return data
+
+
+def _design_metrics(m: dict) -> dict:
+    return {
+        "climbable_height_m": m["climbable_height"],
+        "climbable_limited_by": m["climbable_limited_by"],
+        "min_friction": m["min_friction"],
+        "load_disparity": m["load_disparity"],
+        "flat_loads_N": list(m["flat_loads"]),
+        "wheelbase_m": m["wheelbase"],
+        "pivot_height_m": m["pivot_height"],
+        "clearance_m": m["clearance"],
+    }
+
+
+def cmd_design(args) -> int:
+    from rbtools.design_report import OBJECTIVE_UNITS, VARIABLE_UNITS, write_design_report
+
+    rover, friction = load_rover(args)
+    f = _static_friction(args, friction)
+    H = _step_height_kwarg(args, rover)
+    cons = {}
+    if args.max_disparity is not None:
+        cons["max_disparity"] = args.max_disparity
+    if args.min_flat_load is not None:
+        cons["min_flat_load"] = args.min_flat_load
+    for dest, _, _ in _DESIGN_LENGTH_LIMITS:
+        if getattr(args, dest) is not None:
+            cons[dest] = getattr(args, dest)
+    variables = tuple(dict.fromkeys(args.variables))
+    map_fields = tuple(args.map) if args.map else None
+    if map_fields and map_fields[0] == map_fields[1]:
+        raise UserError(f"--map: give two different lengths, got {' '.join(map_fields)}")
+    _check_output_dir("--out", args.out)
+    quiet = getattr(args, "quiet", False)
+
+    def say(text: str) -> None:
+        if not quiet:
+            print(f"design: {text} ...", file=sys.stderr, flush=True)
+
+    rep = write_design_report(
+        rover,
+        args.out,
+        objective=args.objective,
+        variables=variables,
+        bounds_fraction=args.bounds_fraction,
+        friction=f,
+        face_friction=args.face_friction,
+        step_height=H,
+        constraints=cons,
+        direction=args.direction,
+        mass_model=args.mass_model,
+        starts=args.starts,
+        seed=args.seed,
+        front_points=args.front_points,
+        sensitivity_n=args.sensitivity_n,
+        map_fields=map_fields,
+        map_n=args.map_n,
+        source=str(_rover_path(args)),
+        progress=say,
+    )
+    opt = rep.optimum
+    vu = OBJECTIVE_UNITS[args.objective]
+    vkey = f"_{vu}" if vu else ""
+    start_value = {
+        "climbable_height": rep.start["climbable_height"],
+        "min_friction": rep.start["min_friction"],
+        "load_disparity": rep.start["load_disparity"],
+    }[args.objective]
+    lengths = {dest for dest, _, _ in _DESIGN_LENGTH_LIMITS}
+    var_rows = {}
+    for v, grad in zip(opt.variables, opt.gradient):
+        u = VARIABLE_UNITS[v]
+        lo, hi = opt.bounds[v]
+        var_rows[v] = {
+            f"start_{u}": getattr(rover, v),
+            f"optimum_{u}": getattr(opt.rover, v),
+            f"lower_{u}": lo,
+            f"upper_{u}": hi,
+            f"gradient{vkey or '_1'}_per_{u}": grad,
+        }
+    data = {
+        "objective": args.objective,
+        f"start_value{vkey}": start_value,
+        f"optimum_value{vkey}": opt.value,
+        "variables": var_rows,
+        "active_constraints": [
+            {"constraint": a, "multiplier": opt.multipliers[a]} for a in opt.active_constraints
+        ],
+        "constraints": {(f"{k}_m" if k in lengths else k): v for k, v in cons.items()},
+        "evaluations": opt.evaluations,
+        "solves": len(opt.history),
+        "verified": bool(opt.verification.get("agrees")),
+        "start": _design_metrics(rep.start),
+        "optimum": _design_metrics(rep.best),
+        "front": [
+            {
+                "series": p["series"],
+                # the single-objective optimum that ends each series has no level
+                ("level_m" if "height >=" in p["series"] else "level"): (
+                    p["level"] if math.isfinite(p["level"]) else None
+                ),
+                "climbable_height_m": p["climbable_height"],
+                "load_disparity": p["load_disparity"],
+                "pareto": p["pareto"],
+            }
+            for p in rep.front
+        ],
+        "sensitivity": []
+        if rep.sensitivity is None
+        else [
+            {
+                "metric": m,
+                "variable": v,
+                **{k: float(r[k]) for k in ("S1", "S1_conf", "ST", "ST_conf")},
+            }
+            for (m, v), r in rep.sensitivity.iterrows()
+        ],
+        "map": None
+        if rep.feasibility is None
+        else {
+            "fields": list(rep.map_fields),
+            "points": len(rep.feasibility),
+            "feasible_fraction": float(rep.feasibility["feasible"].mean()),
+        },
+        "robustness": [
+            {"variable": r["variable"], "change": r["change"], f"value{vkey}": r["value"]}
+            for r in rep.robustness
+        ],
+        "rover_file_round_trip": rep.rover_file_round_trip,
+        "notes": list(rep.notes),
+        "out": str(args.out),
+        "files": rep.files,
+        "bounds_fraction": args.bounds_fraction,
+    }
+    undefined: list[str] = []
+    data = _not_finite(data, "$", undefined)
+    if undefined:
+        data["undefined"] = {
+            p: "does not exist for this design (e.g. no climbable step, no feasible stance)"
+            for p in undefined
+        }
+    a = opt.assumptions
+    fmt = (lambda v: f"{v * 1000:.3f} mm") if vu == "m" else (lambda v: f"{v:.6g}")
+    lines = [
+        _rover_header(args, rover),
+        a.describe(),
+        f"{args.objective}: start {fmt(start_value)}, optimum {fmt(opt.value)} "
+        f"({opt.evaluations} model evaluations, {len(opt.history)} solves; "
+        f"{'verified' if data['verified'] else 'NOT verified'} by rbtools' own functions)",
+        table(
+            ["variable", "start", "optimum", "d objective / d variable"],
+            [
+                [v, getattr(rover, v), getattr(opt.rover, v), g]
+                for v, g in zip(opt.variables, opt.gradient)
+            ],
+            6,
+        ),
+        f"active constraints: {len(opt.active_constraints)}"
+        + (f" (e.g. {opt.active_constraints[0]})" if opt.active_constraints else ""),
+        f"report written to {args.out / 'index.md'} and index.html; optimal rover "
+        f"{args.out / 'optimal_rover.toml'}",
+    ]
     _emit(args, data, "\n".join(lines), a)
     return 0
 

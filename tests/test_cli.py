@@ -565,7 +565,9 @@ ASSUMPTION_RUNS = {
     "optimise": ["--friction", "0.7"],
     "simulate": ["--duration-s", "0.05"],
     "sweep": ["--param", "L1=0.06,0.07", "--metrics", "load_disparity"],
-}
+    "design": ["--variables", "L1", "--starts", "1", "--front-points", "0", "--sensitivity-n",
+               "0", "--map-n", "0"],
+}  # fmt: skip
 ASSUMPTION_VARIANTS = [
     ["loads", "--sweep-slope-deg", "-10", "10", "3"],
     ["loads", "--slope-deg", "20", "--mass-model", "body", "--line", "centre"],
@@ -591,6 +593,8 @@ def written_report(tmp_path_factory):
 )
 def test_every_output_states_its_assumptions(capsys, argv, request, monkeypatch):
     """The text has exactly one line ``assumptions: ...``; the JSON an "assumptions" dict."""
+    if argv[0] == "design":  # the report goes to a temporary folder
+        argv = [*argv, "--out", str(request.getfixturevalue("tmp_path"))]
     if argv[0] == "simulate":
         pytest.importorskip("mujoco", reason="the dynamics extra (mujoco) is not installed")
     if argv[0] == "reproduce":

@@ -168,3 +168,160 @@ def test_unit_suffixes_are_exact_shifts(capsys, tmp_path):
     row = pd.read_csv(path).iloc[0]
     assert (row.L1, row.gamma, row.preload) == (0.0725, math.pi / 2, 0.0135)
     assert np.isfinite(row.load_disparity)
+
+
+# -- rbtools design ------------------------------------------------------------------------------
+#: a small design run: two variables, one start, one epsilon level, a 4 x 4 map
+QUICK = ["--variables", "L1", "L3", "--starts", "1", "--front-points", "1",
+         "--sensitivity-n", "8", "--map-n", "4"]  # fmt: skip
+
+
+def design_json(capsys, out, *argv):
+    code, text, err = run(capsys, "design", "--out", str(out), *argv, "--json", "--quiet")
+    assert code == 0, err
+    return strict(text)
+
+
+def test_design_help(capsys):
+    with pytest.raises(SystemExit) as ei:
+        cli.main(["design", "--help"])
+    out = capsys.readouterr().out
+    assert ei.value.code == 0
+    for word in ("--objective", "--variables", "--bounds-fraction", "--max-wheelbase-mm",
+                 "--min-clearance-mm", "--front-points", "--map", "--out"):  # fmt: skip
+        assert word in out
+
+
+@pytest.fixture(scope="module")
+def quick_report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("design")
+    code = cli.main(["design", "--out", str(out), *QUICK, "--json", "--quiet"])
+    assert code == 0
+    return out
+
+
+def test_design_report_is_the_librarys_optimum(capsys, tmp_path):
+    from rbtools.design_opt import envelope, optimise_design
+
+    d = design_json(capsys, tmp_path, *QUICK, "--max-wheelbase-mm", "230")
+    bounds = {v: (0.7 * getattr(PAPER, v), 1.3 * getattr(PAPER, v)) for v in ("L1", "L3")}
+    opt = optimise_design(PAPER, "climbable_height", ("L1", "L3"), bounds, 0.55, starts=1,
+                          constraints={"max_wheelbase": 0.23})  # fmt: skip
+    assert d["optimum_value_m"] == pytest.approx(opt.value, rel=1e-9)
+    assert d["start_value_m"] == pytest.approx(rb.climbable_height(PAPER, 0.55, tol=1e-9).height)
+    for v, g in zip(opt.variables, opt.gradient):
+        row = d["variables"][v]
+        assert row["optimum_m"] == pytest.approx(getattr(opt.rover, v), rel=1e-9)
+        assert row["gradient_m_per_m"] == pytest.approx(g, rel=1e-6, abs=1e-9)
+        assert row["lower_m"] == pytest.approx(bounds[v][0]) and row["start_m"] == getattr(PAPER, v)
+    assert d["constraints"] == {"max_wheelbase_m": 0.23}
+    assert d["optimum"]["wheelbase_m"] == pytest.approx(envelope(opt.rover)["wheelbase"])
+    assert d["optimum"]["wheelbase_m"] <= 0.23 + 1e-9
+    active = {a["constraint"]: a["multiplier"] for a in d["active_constraints"]}
+    assert active.keys() == set(opt.active_constraints)
+    assert all(m > 0 for m in active.values())
+    assert d["verified"] and d["rover_file_round_trip"]
+    assert isinstance(d["assumptions"], dict) and d["assumptions"]["friction"] == 0.55
+
+
+def test_design_report_files(quick_report):
+    out = quick_report
+    for name in ("index.md", "index.html", "optimal_rover.toml", "data/design_front.csv",
+                 "data/design_sensitivity.csv", "data/design_map.csv"):  # fmt: skip
+        assert (out / name).is_file(), name
+    for fig in ("design_geometry", "design_front", "design_sensitivity", "design_map"):
+        assert (out / "figures" / f"{fig}.png").stat().st_size > 1000
+        assert (out / "figures" / f"{fig}.svg").is_file()
+    md = (out / "index.md").read_text()
+    for heading in ("## The optimum against the start", "## Trade-off front",
+                    "## Sensitivity", "## Feasibility map"):  # fmt: skip
+        assert heading in md
+    assert "figures/design_front.png" in md and "active constraint | multiplier" in md
+    html = (out / "index.html").read_text()
+    assert "<figure" in html and "figures/design_front.svg" in html and "<table>" in html
+    m = pd.read_csv(out / "data" / "design_map.csv")
+    assert len(m) == 16 and {"L1", "L3", "climbable_height", "feasible"} <= set(m.columns)
+
+
+def test_the_optimal_rover_file_round_trips(capsys, quick_report):
+    """optimal_rover.toml, read by the rover file reader, is the optimum: the same
+    lengths (to 1e-12) and the same climbable height."""
+    from rbtools.rover_file import load_rover_file
+
+    rover, friction = load_rover_file(quick_report / "optimal_rover.toml")
+    assert friction is None
+    md = (quick_report / "index.md").read_text()
+    assert "read back: identical" in md
+    for f in ("r", "gamma", "beta", "m_body", "m_wheel", "g", "e"):
+        assert getattr(rover, f) == pytest.approx(getattr(PAPER, f), rel=1e-12)
+    assert rover.L1 != PAPER.L1 or rover.L3 != PAPER.L3  # the optimum moved
+    h0 = rb.climbable_height(PAPER, 0.55, tol=1e-9).height
+    h = rb.climbable_height(rover, 0.55, tol=1e-9).height
+    assert f"| climbable step height (mm) | {1000 * h0:.3f} | {1000 * h:.3f} |" in md
+
+
+def test_design_front_is_not_dominated(capsys, tmp_path):
+    d = design_json(capsys, tmp_path, "--variables", "L1", "L2", "--starts", "1",
+                    "--front-points", "2", "--sensitivity-n", "0", "--map-n", "0")  # fmt: skip
+    pts = [p for p in d["front"] if p["pareto"]]
+    assert len(d["front"]) == 6 and len(pts) >= 2
+    for p in pts:  # a front point: no other point is at least as good on both
+        assert not any(q["climbable_height_m"] > p["climbable_height_m"] + 1e-9
+                       and q["load_disparity"] < p["load_disparity"] - 1e-9
+                       for q in d["front"])  # fmt: skip
+    hi = max(d["front"], key=lambda p: p["climbable_height_m"])
+    assert hi["climbable_height_m"] == pytest.approx(d["optimum_value_m"], rel=1e-6)
+    assert d["sensitivity"] == [] and d["map"] is None
+
+
+def test_design_load_disparity_objective(capsys, tmp_path):
+    d = design_json(capsys, tmp_path, "--objective", "load_disparity", "--variables", "L1",
+                    "L2", "--starts", "1", "--front-points", "0", "--sensitivity-n", "0",
+                    "--map-n", "0", "--min-clearance-mm", "86")  # fmt: skip
+    assert d["optimum_value"] == pytest.approx(d["optimum"]["load_disparity"], abs=1e-8)
+    assert d["optimum"]["clearance_m"] >= 0.086 - 1e-9
+    assert d["constraints"] == {"min_clearance_m": 0.086}
+
+
+@pytest.mark.parametrize(
+    "argv, names",
+    [
+        (["--bounds-fraction", "1.5"], ("--bounds-fraction",)),
+        (["--variables", "L9"], ("--variables",)),
+        (["--map", "L1", "L1"], ("--map",)),
+        (["--sensitivity-n", "3"], ("--sensitivity-n",)),
+        (["--max-wheelbase-mm", "-5"], ("--max-wheelbase-mm",)),
+        (["--min-clearance-mm", "500"], ("--min-clearance-mm",)),  # no design reaches it
+        (
+            ["--min-pivot-height-mm", "120", "--max-pivot-height-mm", "100"],
+            ("--min-pivot-height-mm", "min_pivot_height"),
+        ),
+        (["--step-height-mm", "500"], ("--step-height-mm", "h_max")),
+    ],
+    ids=lambda v: " ".join(v) if isinstance(v, list) else "",
+)
+def test_design_bad_input_is_one_line(capsys, tmp_path, argv, names):
+    base = ["--variables", "L1", "L3", "--starts", "1", "--front-points", "0",
+            "--sensitivity-n", "0", "--map-n", "0"]  # fmt: skip
+    if argv[0] == "--variables":
+        base = base[3:]
+    code, out, err = run(
+        capsys, "design", "--out", str(tmp_path), *base, *argv, "--json", "--quiet"
+    )
+    assert code == 2 and out == ""
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in err
+    assert any(n in lines[0] for n in names), lines[0]
+
+
+def test_readme_design_example_runs(capsys):
+    from rbtools import freshness
+
+    text = (freshness.ROOT / "README.md").read_text()
+    block = text.split("## Designing the rover", 1)[1].split("```python", 1)[1].split("```")[0]
+    assert len([ln for ln in block.splitlines() if ln.strip()]) <= 12
+    exec(compile(block, "README.md", "exec"), {})
+    out = capsys.readouterr().out.splitlines()
+    value, agrees = out[0].split()
+    assert agrees == "True" and 0.0298 < float(value) <= 0.25
+    assert "[geometry]" in out and "L1_mm" in "\n".join(out)

@@ -23,6 +23,7 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 import time
 import warnings
 from contextlib import redirect_stderr, redirect_stdout
@@ -48,7 +49,10 @@ BASE = {
     "optimise": ["--friction", "0.7"],
     "simulate": ["--duration-s", "0.05"],
     "sweep": ["--param", "L1=0.06,0.07", "--metrics", "load_disparity", "min_friction"],
-}
+    "design": ["--out", tempfile.mkdtemp(prefix="rbtools-fuzz-design-"), "--variables", "L1",
+               "L3", "--starts", "1", "--front-points", "0", "--sensitivity-n", "0",
+               "--map-n", "0"],
+}  # fmt: skip
 
 #: values every numeric option is given (entries of an nargs=3 option: all three)
 BAD = ["nan", "NaN", "inf", "-inf", "1e308", "-1e308", "1e309", "abc", "", "0x10", "1,5"]

@@ -1,0 +1,910 @@
+"""A short design report for one rover (``rbtools design``, issue 14): the optimum of
+:func:`rbtools.optimise_design` against the start, the trade-off front of the climbable
+height against the flat-ground load disparity, the Sobol sensitivities of both over
+the design box and a feasibility map over two lengths.
+
+:func:`write_design_report` writes into one folder ``index.md`` and ``index.html`` (the
+Markdown rendered as the reproduction report is, :mod:`rbtools.report.core`), the
+figures as PNG and SVG in ``figures/``, the tables as CSV in ``data/`` and the optimal
+rover as a rover file ``optimal_rover.toml`` (:func:`rbtools.rover_file.dump_rover`,
+read back and compared before it is reported).
+
+The trade-off front is found by epsilon constraints: the climbable height maximised
+with the disparity at most each of a set of levels (``max_disparity``), and the
+disparity minimised with every phase able to start at each of a set of step heights
+(``min_height``); the points no other point beats on both are the front.
+
+Units: SI inside; the report prints mm where it says so.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from rbtools import assumptions as asm
+from rbtools.assumptions import Assumptions, MassModel
+from rbtools.design import climbable_height, min_friction
+from rbtools.design_batch import design_rows, flat_loads_designs
+from rbtools.design_opt import ENVELOPE, DesignOptimum, envelope, optimise_design
+from rbtools.geometry import Rover
+from rbtools.phase import Direction
+
+__all__ = ["DesignReport", "rover_metrics", "trade_off_front", "write_design_report"]
+
+#: the lengths a feasibility map may span (the design fields in m)
+MAP_FIELDS = ("L1", "L2", "L3", "L4", "r", "e")
+#: the SI unit of each design variable, as the report and ``--json`` name it
+VARIABLE_UNITS = {
+    **dict.fromkeys(("L1", "L2", "L3", "L4", "r", "e"), "m"),
+    "gamma": "rad",
+    "beta": "rad",
+    "spring_preload": "Nm",
+    "spring_k": "Nm_per_rad",
+}
+#: the relative change of each variable in the robustness check of the optimum
+ROBUSTNESS_STEP = 1e-3
+#: the unit of each objective's value
+OBJECTIVE_UNITS = {"climbable_height": "m", "min_friction": "", "load_disparity": ""}
+
+
+@dataclass(frozen=True)
+class DesignReport:
+    """What :func:`write_design_report` computed and wrote.
+
+    Attributes
+    ----------
+    optimum : DesignOptimum
+    start, best : dict
+        :func:`rover_metrics` of the start and of the optimal rover (SI).
+    front : tuple of dict
+        The epsilon-constraint points: ``series`` ("max height, disparity <= eps" or
+        "least disparity, height >= eps"), ``level`` (NaN for the single-objective
+        optimum that ends the series), ``climbable_height`` (m),
+        ``load_disparity``, ``pareto`` (no other point is better on both), ``design``.
+    sensitivity : pandas.DataFrame or None
+        :func:`rbtools.design_sweep.sensitivity` over the design box.
+    feasibility : pandas.DataFrame or None
+        The map's points: the two lengths, ``climbable_height``, ``load_disparity``,
+        ``feasible``.
+    map_fields : tuple of str
+    files : dict
+        What was written: ``markdown``, ``html``, ``rover_file``, ``figures`` (PNG
+        names), ``data`` (CSV names), all paths relative to the folder.
+    robustness : tuple of dict
+        The objective with each variable changed by -+ :data:`ROBUSTNESS_STEP` of itself
+        (the others at the optimum): ``variable``, ``change`` (relative), ``value`` (SI).
+    rover_file_round_trip : bool
+        ``optimal_rover.toml`` read back gives the optimal rover (every field to 1e-12
+        relative).
+    notes : tuple of str
+    assumptions : Assumptions
+    """
+
+    optimum: DesignOptimum
+    start: dict
+    best: dict
+    front: tuple
+    sensitivity: object = field(repr=False)
+    feasibility: object = field(repr=False)
+    map_fields: tuple
+    files: dict
+    rover_file_round_trip: bool
+    robustness: tuple = ()
+    notes: tuple = ()
+    assumptions: Assumptions | None = None
+
+
+def rover_metrics(
+    rover: Rover,
+    friction: float,
+    *,
+    face_friction: float | None = None,
+    step_height: float | None = None,
+    direction: Direction | str = asm.DIRECTION,
+    mass_model: MassModel = asm.MASS_MODEL,
+) -> dict:
+    """The design's numbers (SI): ``climbable_height`` (m) and what limits it,
+    ``min_friction`` at ``step_height`` (default ``r``), the flat-ground loads (N) and
+    disparity, and :func:`rbtools.design_opt.envelope`; NaN where one does not exist.
+    The climbable height to 1e-9 m."""
+    out: dict = {}
+    try:
+        c = climbable_height(
+            rover,
+            friction,
+            face_friction=face_friction,
+            direction=direction,
+            mass_model=mass_model,
+            tol=1e-9,
+        )
+        out["climbable_height"], out["climbable_limited_by"] = c.height, c.limited_by
+    except ValueError as exc:
+        out["climbable_height"], out["climbable_limited_by"] = math.nan, str(exc)
+    try:
+        out["min_friction"] = min_friction(
+            rover, step_height, direction=direction, mass_model=mass_model
+        ).friction
+    except ValueError:
+        out["min_friction"] = math.nan
+    Z, disp, valid = flat_loads_designs(design_rows(rover, mass_model))
+    out["flat_loads"] = tuple(float(z) if valid[0] else math.nan for z in Z[0])
+    out["load_disparity"] = float(disp[0]) if valid[0] else math.nan
+    out.update(envelope(rover))
+    return out
+
+
+def trade_off_front(
+    rover: Rover,
+    variables,
+    bounds: dict,
+    friction: float,
+    *,
+    points: int = 5,
+    constraints: dict | None = None,
+    starts: int = 2,
+    face_friction: float | None = None,
+    direction: Direction | str = asm.DIRECTION,
+    mass_model: MassModel = asm.MASS_MODEL,
+    height_optimum: DesignOptimum | None = None,
+) -> tuple[list[dict], list[str]]:
+    """Epsilon-constraint points of climbable height against load disparity (module
+    docstring): ``points`` levels of each series between the two single-objective
+    optima.  Returns ``(points, notes)``; a level at which no start converges is left
+    out and noted."""
+    cons = {
+        k: v for k, v in (constraints or {}).items() if k not in ("max_disparity", "min_height")
+    }
+    kw = dict(
+        variables=tuple(variables),
+        bounds=bounds,
+        friction=friction,
+        face_friction=face_friction,
+        direction=direction,
+        mass_model=mass_model,
+        starts=starts,
+    )
+    notes: list[str] = []
+    hi = height_optimum or optimise_design(rover, "climbable_height", constraints=cons, **kw)
+    lo = optimise_design(rover, "load_disparity", constraints=cons, **kw)
+    d_hi = hi.verification["disparity"]
+    h_lo = climbable_height(
+        lo.rover, friction, face_friction=face_friction, direction=direction, mass_model=mass_model
+    ).height
+    out = []
+
+    def add(series, level, opt):
+        h = opt.verification["climbable_height"]
+        out.append(
+            {
+                "series": series,
+                "level": float(level),
+                "climbable_height": float(h),
+                "load_disparity": float(opt.verification["disparity"]),
+                "design": {v: float(getattr(opt.rover, v)) for v in kw["variables"]},
+            }
+        )
+
+    add("max height, disparity <= eps", math.nan, hi)  # the two single-objective optima
+    add("least disparity, height >= eps", math.nan, lo)
+    if points >= 1 and math.isfinite(d_hi) and d_hi > lo.value:
+        for eps in np.linspace(lo.value, d_hi, points + 2)[1:-1]:
+            try:
+                opt = optimise_design(
+                    rover,
+                    "climbable_height",
+                    constraints={**cons, "max_disparity": float(eps)},
+                    **kw,
+                )
+            except ValueError as exc:
+                notes.append(f"max height at disparity <= {eps:.4g}: {exc}")
+                continue
+            add("max height, disparity <= eps", eps, opt)
+    if points >= 1 and math.isfinite(h_lo) and hi.value > h_lo:
+        for h in np.linspace(h_lo, hi.value, points + 2)[1:-1]:
+            try:
+                opt = optimise_design(
+                    rover, "load_disparity", constraints={**cons, "min_height": float(h)}, **kw
+                )
+            except ValueError as exc:
+                notes.append(f"least disparity at height >= {1000 * h:.4g} mm: {exc}")
+                continue
+            add("least disparity, height >= eps", h, opt)
+    for p in out:
+        p["pareto"] = bool(
+            math.isfinite(p["climbable_height"])
+            and math.isfinite(p["load_disparity"])
+            and not any(
+                q is not p
+                and q["climbable_height"] >= p["climbable_height"]
+                and q["load_disparity"] <= p["load_disparity"]
+                and (
+                    q["climbable_height"] > p["climbable_height"] + 1e-9
+                    or q["load_disparity"] < p["load_disparity"] - 1e-9
+                )
+                for q in out
+            )
+        )
+    return out, notes
+
+
+# -- figures -----------------------------------------------------------------------------
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _draw_rover(ax, rover: Rover, style: str, label: str) -> None:
+    """The linkage on flat ground from the flat pose's points (mm)."""
+    from matplotlib.patches import Circle
+
+    from rbtools.pose import flat_pose
+
+    p = flat_pose(rover)
+    P = {k: np.array(getattr(p, k)) * 1000 for k in "ABCDE"}
+    line = None
+    for a, b in (("A", "E"), ("E", "B"), ("E", "D"), ("D", "C")):
+        (line,) = ax.plot(*zip(P[a], P[b]), style, lw=2, label=label if line is None else None)
+    for w in "ABC":
+        ax.add_patch(
+            Circle(P[w], rover.r * 1000, fill=False, ls=style[3:] or "-", color=line.get_color())
+        )
+
+
+def _geometry_figure(path: Path, start: Rover, best: Rover) -> None:
+    from rbtools.report.core import save_figure
+
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(6.4, 3.2))
+    _draw_rover(ax, start, "C0--", "start")
+    _draw_rover(ax, best, "C3-", "optimum")
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm), travel toward -x")
+    ax.set_ylabel("z (mm)")
+    ax.legend(fontsize=8)
+    ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    save_figure(fig, path)
+    plt.close(fig)
+
+
+def _front_figure(path: Path, front: list[dict], start: dict, best: dict) -> None:
+    from rbtools.report.core import save_figure
+
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(5.6, 4.0))
+    for series, marker in (
+        ("max height, disparity <= eps", "o"),
+        ("least disparity, height >= eps", "s"),
+    ):
+        pts = [p for p in front if p["series"] == series]
+        ax.plot(
+            [p["load_disparity"] for p in pts],
+            [1000 * p["climbable_height"] for p in pts],
+            marker,
+            mfc="none",
+            label=series,
+        )
+    par = sorted((p for p in front if p["pareto"]), key=lambda p: p["load_disparity"])
+    ax.plot(
+        [p["load_disparity"] for p in par],
+        [1000 * p["climbable_height"] for p in par],
+        "k-",
+        lw=1,
+        label="front (not beaten on both)",
+    )
+    ax.plot(start["load_disparity"], 1000 * start["climbable_height"], "C2^", ms=9, label="start")
+    ax.plot(best["load_disparity"], 1000 * best["climbable_height"], "C3*", ms=12, label="optimum")
+    ax.set_xlabel("flat-ground load disparity max |R_i - W/3| / (W/3)")
+    ax.set_ylabel("climbable step height (mm)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    save_figure(fig, path)
+    plt.close(fig)
+
+
+def _map_figure(path, table, fields, n, start: Rover, best: Rover, step: float) -> None:
+    from rbtools.report.core import save_figure
+
+    plt = _plt()
+    a, b = fields
+    X = table[a].to_numpy().reshape(n, n) * 1000
+    Y = table[b].to_numpy().reshape(n, n) * 1000
+    H = table["climbable_height"].to_numpy().reshape(n, n) * 1000
+    ok = table["feasible"].to_numpy().reshape(n, n)
+    fig, ax = plt.subplots(figsize=(5.6, 4.4))
+    m = ax.pcolormesh(X, Y, np.where(ok, H, np.nan), shading="nearest", cmap="viridis")
+    ax.pcolormesh(X, Y, np.where(ok, np.nan, 1.0), shading="nearest", cmap="Greys", vmin=0, vmax=2)
+    fig.colorbar(m, ax=ax, label="climbable step height (mm); grey: infeasible")
+    if np.isfinite(H).any() and np.nanmin(H) < 1000 * step < np.nanmax(H):
+        cs = ax.contour(X, Y, H, levels=[1000 * step], colors="w", linewidths=1)
+        ax.clabel(cs, fmt=lambda v: f"h = {v:.4g} mm", fontsize=7)
+    ax.plot(getattr(start, a) * 1000, getattr(start, b) * 1000, "C2^", ms=9, label="start")
+    ax.plot(getattr(best, a) * 1000, getattr(best, b) * 1000, "C3*", ms=12, label="optimum")
+    ax.set_xlabel(f"{a} (mm)")
+    ax.set_ylabel(f"{b} (mm)")
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    save_figure(fig, path)
+    plt.close(fig)
+
+
+#: the HTML page's style (the reproduction report's look)
+_CSS = (
+    "body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em;line-height:1.4}"
+    "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;"
+    "padding:3px 8px}img{max-width:100%}figure{margin:1.5em 0}"
+    "figcaption{font-style:italic;font-size:.95em}"
+)
+
+
+# -- the report --------------------------------------------------------------------------
+def _mm(v, nd: int = 2) -> str:
+    return "-" if v is None or not math.isfinite(v) else f"{1000 * v:.{nd}f}"
+
+
+def _num(v, nd: int = 4) -> str:
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "-"
+    return f"{v:.{nd}g}" if isinstance(v, float) else str(v)
+
+
+def _in_unit(name: str, v: float) -> str:
+    u = VARIABLE_UNITS[name]
+    if u == "m":
+        return f"{1000 * v:.4f} mm"
+    if u == "rad":
+        return f"{math.degrees(v):.4f} deg"
+    if u == "Nm":
+        return f"{1000 * v:.4f} N*mm"
+    return f"{1000 * v:.4f} N*mm/rad"
+
+
+def _feasible(table, constraints: dict, mass_model, rover_at) -> np.ndarray:
+    """The map's points satisfying every constraint of the run (and standing on flat
+    ground with every wheel loaded)."""
+    ok = np.isfinite(table["load_disparity"].to_numpy())
+    c = constraints
+    if "max_disparity" in c:
+        ok &= table["load_disparity"].to_numpy() <= c["max_disparity"] + 1e-12
+    if "min_height" in c:
+        ok &= table["climbable_height"].to_numpy() >= c["min_height"] - 1e-12
+    if "min_flat_load" in c:
+        W = rover_at(0).weight
+        for w in "ABC":
+            ok &= table[f"flat_load_{w}"].to_numpy() >= c["min_flat_load"] * W - 1e-12
+    if set(ENVELOPE) & set(c):
+        for i in np.flatnonzero(ok):
+            e = envelope(rover_at(i))
+            ok[i] = (
+                e["wheelbase"] <= c.get("max_wheelbase", math.inf) + 1e-12
+                and c.get("min_pivot_height", -math.inf) - 1e-12 <= e["pivot_height"]
+                and e["pivot_height"] <= c.get("max_pivot_height", math.inf) + 1e-12
+                and e["clearance"] >= c.get("min_clearance", -math.inf) - 1e-12
+            )
+    return ok
+
+
+def write_design_report(
+    rover: Rover,
+    out_dir,
+    *,
+    objective: str = "climbable_height",
+    variables=("L1", "L2", "L3", "L4"),
+    bounds_fraction: float = 0.3,
+    friction: float = 0.55,
+    face_friction: float | None = None,
+    step_height: float | None = None,
+    constraints: dict | None = None,
+    direction: Direction | str = asm.DIRECTION,
+    mass_model: MassModel = asm.MASS_MODEL,
+    starts: int = 4,
+    seed: int = 0,
+    front_points: int = 4,
+    sensitivity_n: int = 256,
+    map_fields: tuple[str, str] | None = None,
+    map_n: int = 25,
+    source: str = "",
+    progress=None,
+) -> DesignReport:
+    """Optimise ``rover`` and write the design report into ``out_dir`` (module
+    docstring).
+
+    Parameters
+    ----------
+    rover : Rover
+        The start design.
+    out_dir : path
+        The folder (created): ``index.md``, ``index.html``, ``figures/``, ``data/``,
+        ``optimal_rover.toml``.
+    objective, variables, friction, face_friction, step_height, constraints, direction,
+    mass_model, starts, seed : as :func:`rbtools.optimise_design`
+    bounds_fraction : float
+        Bounds of every variable: the start +- this fraction of it (0 < f < 1; an
+        angle also within (0, pi)).
+    front_points : int
+        Epsilon levels per series of the trade-off front, between the two
+        single-objective optima (0: no front).
+    sensitivity_n : int
+        Saltelli base points of the Sobol indices (a power of two; 0: none).
+    map_fields : two of :data:`MAP_FIELDS`, optional
+        The lengths of the feasibility map (default the first two length variables,
+        else L1 and L3), each over the start +- ``bounds_fraction``, the other fields
+        at the optimum.
+    map_n : int
+        Points per side of the map (0: none).
+    source : str
+        Where the rover came from (a file name), for the header.
+    progress : callable, optional
+        Called with a short text before each stage.
+
+    Returns
+    -------
+    DesignReport
+    """
+    from rbtools.design_sweep import sensitivity, sensitivity_sweep, sweep
+    from rbtools.rover_file import dump_rover, parse_rover
+
+    say = progress or (lambda text: None)
+    if not (isinstance(bounds_fraction, (int, float)) and 0 < bounds_fraction < 1):
+        raise ValueError(f"bounds_fraction must lie in (0, 1), got {bounds_fraction!r}")
+    for name, v in (
+        ("front_points", front_points),
+        ("sensitivity_n", sensitivity_n),
+        ("map_n", map_n),
+    ):
+        if isinstance(v, bool) or not isinstance(v, int) or v < 0:
+            raise ValueError(f"{name} must be a whole number >= 0, got {v!r}")
+    if sensitivity_n and (sensitivity_n < 2 or sensitivity_n & (sensitivity_n - 1)):
+        raise ValueError(f"sensitivity_n must be 0 or a power of two >= 2, got {sensitivity_n}")
+    if map_n == 1:
+        raise ValueError("map_n must be 0 (no map) or at least 2")
+    variables = tuple(variables)
+    if map_fields is None:
+        lengths = [v for v in variables if v in MAP_FIELDS and v != "e"]
+        map_fields = tuple(lengths[:2]) if len(lengths) >= 2 else ("L1", "L3")
+    map_fields = tuple(map_fields)
+    if len(map_fields) != 2 or len(set(map_fields)) != 2 or not set(map_fields) <= set(MAP_FIELDS):
+        raise ValueError(f"map_fields must be two of {', '.join(MAP_FIELDS)}, got {map_fields}")
+    d = Direction.of(direction).value
+    out = Path(out_dir)
+    (out / "figures").mkdir(parents=True, exist_ok=True)
+    (out / "data").mkdir(parents=True, exist_ok=True)
+
+    def box(name: str) -> tuple[float, float]:
+        x0 = getattr(rover, name)
+        s = (
+            bounds_fraction * abs(x0)
+            if x0
+            else bounds_fraction * (rover.r if name == "e" else rover.weight * rover.r)
+        )
+        lo, hi = x0 - s, x0 + s
+        if name in ("gamma", "beta"):
+            lo, hi = max(lo, 1e-3), min(hi, math.pi - 1e-3)
+        if name == "spring_k":
+            lo = max(lo, 0.0)
+        return lo, hi
+
+    bounds = {v: box(v) for v in variables}
+    cons = dict(constraints or {})
+    kw = dict(face_friction=face_friction, direction=d, mass_model=mass_model)
+    say("optimum")
+    opt = optimise_design(
+        rover,
+        objective,
+        variables,
+        bounds,
+        friction,
+        step_height=step_height,
+        constraints=cons,
+        starts=starts,
+        seed=seed,
+        **kw,
+    )
+    metrics_kw = dict(step_height=step_height, **kw)
+    start_m = rover_metrics(rover, friction, **metrics_kw)
+    best_m = rover_metrics(opt.rover, friction, **metrics_kw)
+    notes = list(opt.notes)
+    files: dict = {"figures": [], "data": []}
+
+    # robustness: the objective near the optimum (where the set of feasible heights is
+    # not an interval, the climbable height can jump: an optimum on the edge of a ridge)
+    robust = []
+    for v in variables:
+        x = getattr(opt.rover, v)
+        for sgn in (-1.0, 1.0):
+            dx = sgn * ROBUSTNESS_STEP * (abs(x) or opt.rover.r)
+            try:
+                val = rover_metrics(opt.rover.with_(**{v: x + dx}), friction, **metrics_kw)[
+                    objective
+                ]
+            except ValueError:
+                val = math.nan
+            robust.append({"variable": v, "change": sgn * ROBUSTNESS_STEP, "value": val})
+    maximise = objective == "climbable_height"
+    worse = [
+        r
+        for r in robust
+        if not math.isfinite(r["value"])
+        or (r["value"] < 0.9 * opt.value if maximise else r["value"] > 1.1 * opt.value + 1e-3)
+    ]
+    if worse:
+        w = worse[0]
+        notes.append(
+            f"the optimum is fragile: {objective} = {w['value']:.6g} (SI) with {w['variable']} "
+            f"changed by {100 * w['change']:+g} %, against {opt.value:.6g} at the optimum (it "
+            "sits on the edge of a narrow feasible region)"
+        )
+
+    # the optimal rover as a rover file, read back
+    toml = dump_rover(opt.rover, name=f"optimum of {Path(source).name or 'the start rover'}")
+    (out / "optimal_rover.toml").write_text(toml)
+    import tomllib
+
+    back, _ = parse_rover(tomllib.loads(toml), str(out / "optimal_rover.toml"))
+    round_trip = all(
+        math.isclose(getattr(back, f), getattr(opt.rover, f), rel_tol=1e-12, abs_tol=1e-15)
+        if isinstance(getattr(back, f), float)
+        else getattr(back, f) == getattr(opt.rover, f)
+        for f in opt.rover.to_dict()
+    )
+    files["rover_file"] = "optimal_rover.toml"
+    _geometry_figure(out / "figures" / "design_geometry.png", rover, opt.rover)
+    files["figures"].append("design_geometry.png")
+
+    # the trade-off front
+    front: list[dict] = []
+    if front_points:
+        say("trade-off front")
+        same = objective == "climbable_height" and not {"max_disparity", "min_height"} & set(cons)
+        front, fn = trade_off_front(
+            rover,
+            variables,
+            bounds,
+            friction,
+            points=front_points,
+            constraints=cons,
+            starts=min(starts, 2),
+            height_optimum=opt if same else None,
+            **kw,
+        )
+        notes += fn
+    if front:
+        _front_figure(out / "figures" / "design_front.png", front, start_m, best_m)
+        files["figures"].append("design_front.png")
+        import csv
+
+        with open(out / "data" / "design_front.csv", "w", newline="") as fh:
+            wr = csv.writer(fh)
+            wr.writerow(
+                [
+                    "series",
+                    "level",
+                    "climbable_height_m",
+                    "load_disparity",
+                    "pareto",
+                    *(f"{v}_{VARIABLE_UNITS[v]}" for v in variables),
+                ]
+            )
+            for p in front:
+                wr.writerow(
+                    [
+                        p["series"],
+                        repr(p["level"]),
+                        repr(p["climbable_height"]),
+                        repr(p["load_disparity"]),
+                        p["pareto"],
+                        *(repr(p["design"][v]) for v in variables),
+                    ]
+                )
+        files["data"].append("design_front.csv")
+
+    # Sobol sensitivities over the box
+    sens = None
+    if sensitivity_n:
+        say("sensitivity")
+        frame = sensitivity_sweep(
+            rover,
+            bounds,
+            ("climbable_height", "load_disparity"),
+            n=sensitivity_n,
+            seed=seed,
+            friction=friction,
+            step_height=step_height,
+            **kw,
+        )
+        sens = sensitivity(
+            frame, list(variables), ["climbable_height", "load_disparity"], seed=seed
+        )
+        from rbtools.design_sweep import plot_sensitivity
+        from rbtools.report.core import save_figure
+
+        plt = _plt()
+        fig = plot_sensitivity(sens, title=f"Sobol indices over +-{100 * bounds_fraction:g} %")
+        save_figure(fig, out / "figures" / "design_sensitivity.png")
+        plt.close(fig)
+        files["figures"].append("design_sensitivity.png")
+        sens.reset_index().to_csv(out / "data" / "design_sensitivity.csv", index=False)
+        files["data"].append("design_sensitivity.csv")
+
+    # the feasibility map over two lengths, the other fields at the optimum
+    fmap = None
+    if map_n:
+        say("feasibility map")
+        grid = {f: np.linspace(*box(f), map_n).tolist() for f in map_fields}
+        fmap = sweep(
+            opt.rover,
+            grid,
+            ("climbable_height", "flat_loads", "load_disparity"),
+            friction=friction,
+            step_height=step_height,
+            progress=False,
+            **kw,
+        )
+        a, b = map_fields
+
+        def rover_at(i):
+            return opt.rover.with_(**{a: float(fmap[a].iat[i]), b: float(fmap[b].iat[i])})
+
+        fmap["feasible"] = _feasible(fmap, cons, mass_model, rover_at)
+        _map_figure(
+            out / "figures" / "design_map.png",
+            fmap,
+            map_fields,
+            map_n,
+            rover,
+            opt.rover,
+            step_height if step_height is not None else rover.r,
+        )
+        files["figures"].append("design_map.png")
+        fmap.to_csv(out / "data" / "design_map.csv", index=False)
+        files["data"].append("design_map.csv")
+
+    rep = DesignReport(
+        optimum=opt,
+        start=start_m,
+        best=best_m,
+        front=tuple(front),
+        sensitivity=sens,
+        feasibility=fmap,
+        map_fields=map_fields,
+        files=files,
+        rover_file_round_trip=bool(round_trip),
+        robustness=tuple(robust),
+        notes=tuple(notes),
+        assumptions=opt.assumptions,
+    )
+    say("writing")
+    text = _markdown(
+        rep, rover, source, objective, bounds_fraction, friction, cons, map_n, step_height
+    )
+    (out / "index.md").write_text(text)
+    from rbtools.report.core import markdown_to_html
+
+    body = markdown_to_html(text, base=out)
+    (out / "index.html").write_text(
+        "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'>"
+        f"<title>rbtools design report</title><style>{_CSS}</style></head><body>\n"
+        f"{body}\n</body></html>\n"
+    )
+    files["markdown"], files["html"] = "index.md", "index.html"
+    return rep
+
+
+def _markdown(
+    rep: DesignReport, rover, source, objective, frac, friction, cons, map_n, step_height
+) -> str:
+    opt = rep.optimum
+    vu = OBJECTIVE_UNITS[objective]
+    val = (lambda v: f"{_mm(v, 3)} mm") if vu == "m" else (lambda v: _num(v, 6))
+    start_val = {
+        "climbable_height": rep.start["climbable_height"],
+        "min_friction": rep.start["min_friction"],
+        "load_disparity": rep.start["load_disparity"],
+    }[objective]
+    L = ["# rbtools design report", ""]
+    L += [
+        f"Rover: {source or 'given'}; objective **{objective}** "
+        f"({'maximised' if objective == 'climbable_height' else 'minimised'}) over "
+        f"{', '.join(opt.variables)}, each within +-{100 * frac:g} % of the start; friction "
+        f"{friction:g}"
+        + (f"; constraints {', '.join(f'{k} = {v:g}' for k, v in cons.items())}" if cons else "")
+        + ".",
+        "",
+        f"{opt.assumptions.describe() if opt.assumptions else ''}",
+        "",
+        f"**{objective}: {val(start_val)} at the start, {val(opt.value)} at the optimum** "
+        f"({opt.evaluations} model evaluations by IPOPT over {len(opt.history)} solves; "
+        f"rbtools' own functions on the optimum "
+        f"{'agree' if opt.verification.get('agrees') else 'disagree'}).",
+        "",
+        "- [The optimum against the start](#the-optimum-against-the-start)",
+        "- [Trade-off front](#trade-off-front)" if rep.front else "",
+        "- [Sensitivity](#sensitivity)" if rep.sensitivity is not None else "",
+        "- [Feasibility map](#feasibility-map)" if rep.feasibility is not None else "",
+        "",
+    ]
+    L += ["## The optimum against the start", ""]
+    L += [
+        "| variable | start | optimum | change | lower bound | upper bound | "
+        "d objective / d variable (SI) |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for v, g in zip(opt.variables, opt.gradient):
+        x0, x1 = getattr(rover, v), getattr(opt.rover, v)
+        lo, hi = opt.bounds[v]
+        ch = f"{100 * (x1 - x0) / abs(x0):+.1f} %" if x0 else "-"
+        L.append(
+            f"| {v} | {_in_unit(v, x0)} | {_in_unit(v, x1)} | {ch} | {_in_unit(v, lo)} | "
+            f"{_in_unit(v, hi)} | {g:.6g} |"
+        )
+    L += ["", "| quantity | start | optimum |", "|---|---|---|"]
+    rows = [
+        (
+            "climbable step height (mm)",
+            _mm(rep.start["climbable_height"], 3),
+            _mm(rep.best["climbable_height"], 3),
+        ),
+        ("limited by", rep.start["climbable_limited_by"], rep.best["climbable_limited_by"]),
+        (
+            "least friction to climb the step "
+            + (f"of {_mm(step_height, 1)} mm" if step_height else "of height r"),
+            _num(rep.start["min_friction"]),
+            _num(rep.best["min_friction"]),
+        ),
+        (
+            "flat-ground load disparity",
+            _num(rep.start["load_disparity"]),
+            _num(rep.best["load_disparity"]),
+        ),
+        (
+            "flat-ground loads A, B, C (N)",
+            ", ".join(_num(z) for z in rep.start["flat_loads"]),
+            ", ".join(_num(z) for z in rep.best["flat_loads"]),
+        ),
+        ("wheelbase x_C - x_A (mm)", _mm(rep.start["wheelbase"]), _mm(rep.best["wheelbase"])),
+        (
+            "pivot D above the ground (mm)",
+            _mm(rep.start["pivot_height"]),
+            _mm(rep.best["pivot_height"]),
+        ),
+        (
+            "clearance, lower of E and D (mm)",
+            _mm(rep.start["clearance"]),
+            _mm(rep.best["clearance"]),
+        ),
+    ]
+    L += [f"| {a} | {b} | {c} |" for a, b, c in rows]
+    L += [
+        "",
+        "Active constraints at the optimum and their multipliers (how much the "
+        "objective improves per unit of relaxing each: a bound per unit of its variable "
+        "in SI, an envelope row per metre, the NLP's other rows in their own units; the "
+        "phase rows are the grip and equilibrium of each checked height):",
+        "",
+    ]
+    if opt.active_constraints:
+        L += ["| active constraint | multiplier |", "|---|---|"]
+        L += [f"| {a} | {opt.multipliers[a]:.6g} |" for a in opt.active_constraints]
+    else:
+        L.append("none (an interior optimum)")
+    L += [
+        "",
+        '<a id="fig-design-geometry"></a>![The start and the optimal linkage on flat '
+        "ground](figures/design_geometry.png)",
+        "",
+        "*The start (dashed) and the optimal "
+        "linkage (solid) on flat ground, from the flat pose's points A-E (mm).*",
+        "",
+    ]
+    L += [
+        f"The optimal rover is written as a rover file: [optimal_rover.toml]"
+        f"(optimal_rover.toml) (read back: "
+        f"{'identical' if rep.rover_file_round_trip else 'DIFFERS'}).",
+        "",
+    ]
+    if rep.robustness:
+        L += [
+            f"The objective near the optimum, each variable changed by -+"
+            f"{100 * ROBUSTNESS_STEP:g} % (the others at the optimum):",
+            "",
+            "| variable | change | objective |",
+            "|---|---|---|",
+        ]
+        L += [
+            f"| {r['variable']} | {100 * r['change']:+g} % | {val(r['value'])} |"
+            for r in rep.robustness
+        ]
+        L.append("")
+    if rep.notes:
+        L += ["Notes:", ""] + [f"- {n}" for n in rep.notes] + [""]
+    if rep.front:
+        L += [
+            "## Trade-off front",
+            "",
+            "Epsilon constraints: the climbable height "
+            "maximised with the flat-ground disparity at most eps, and the disparity "
+            "minimised with every phase able to start at a step of eps (the other "
+            "constraints kept). Points no other point beats on both objectives form "
+            "the front.",
+            "",
+        ]
+        L += [
+            "| series | eps | climbable height (mm) | load disparity | on the front |",
+            "|---|---|---|---|---|",
+        ]
+        for p in rep.front:
+            if not math.isfinite(p["level"]):
+                eps = "none"
+            elif "height >=" in p["series"]:
+                eps = _mm(p["level"], 3) + " mm"
+            else:
+                eps = _num(p["level"])
+            L.append(
+                f"| {p['series']} | {eps} | {_mm(p['climbable_height'], 3)} | "
+                f"{_num(p['load_disparity'])} | {'yes' if p['pareto'] else 'no'} |"
+            )
+        L += [
+            "",
+            '<a id="fig-design-front"></a>![Trade-off front](figures/design_front.png)',
+            "",
+            "*Climbable step height against flat-ground load disparity: the "
+            "epsilon-constraint optima, the start and the optimum.*",
+            "",
+        ]
+    if rep.sensitivity is not None:
+        L += [
+            "## Sensitivity",
+            "",
+            "Sobol indices (SALib, Saltelli's design) of the "
+            "climbable height and the load disparity over the design box: first order "
+            "S1 (the share of the variance one variable explains alone) and total ST "
+            "(with its interactions).",
+            "",
+        ]
+        L += ["| metric | variable | S1 | ST |", "|---|---|---|---|"]
+        for (m, v), r in rep.sensitivity.iterrows():
+            L.append(
+                f"| {m} | {v} | {_num(r['S1'], 3)} +- {_num(r['S1_conf'], 2)} | "
+                f"{_num(r['ST'], 3)} +- {_num(r['ST_conf'], 2)} |"
+            )
+        L += [
+            "",
+            '<a id="fig-design-sensitivity"></a>![Sobol indices](figures/design_sensitivity.png)',
+            "",
+            "*First-order and total Sobol indices "
+            "of each metric with respect to each design variable.*",
+            "",
+        ]
+    if rep.feasibility is not None:
+        a, b = rep.map_fields
+        ok = rep.feasibility["feasible"].to_numpy()
+        L += [
+            "## Feasibility map",
+            "",
+            f"A {map_n} x {map_n} grid over {a} and {b} (the "
+            "start +- the bounds fraction), the other fields at the optimum: the "
+            "climbable step height where the design stands on flat ground with every "
+            "wheel loaded and meets the constraints of the run, grey where it does not "
+            f"({100 * ok.mean():.1f} % feasible). The table is "
+            "[data/design_map.csv](data/design_map.csv).",
+            "",
+        ]
+        L += [
+            '<a id="fig-design-map"></a>![Feasibility map](figures/design_map.png)',
+            "",
+            f"*Climbable step height over {a} and {b} (mm), the other fields at the "
+            "optimum; the white line the step of the run. The map samples the grid's points: "
+            "a feasible ridge narrower than a cell (see the robustness table) does not show.*",
+            "",
+        ]
+    return "\n".join(L) + "\n"

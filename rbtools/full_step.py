@@ -514,6 +514,11 @@ class FullStepOptimum:
         Phase -> (P_L, P_R) (N) at the optimum.
     other_loads : dict
         Phase -> the other side's loads (A, B, C) (N) at the optimum.
+    differential_torque : dict
+        Phase -> the differential's torque on each rocker (N*m): ``W_b x_cg / 2`` with
+        the centre of mass carried by that phase's body pitch and roll.
+    body_attitude : dict
+        Phase -> (pitch, roll) of the body (rad).
     half_rover : PreloadOptimum or None
         :func:`rbtools.optimise_preload` of :func:`rbtools.half_rover` with the same
         options (None where it raises, the reason in ``half_rover_error``).
@@ -526,6 +531,8 @@ class FullStepOptimum:
     side: str
     pivot_loads: dict
     other_loads: dict
+    differential_torque: dict
+    body_attitude: dict
     half_rover: PreloadOptimum | None
     half_rover_error: str | None
     decoupled: bool
@@ -609,7 +616,10 @@ def full_optimise_preload(
         )  # fmt: skip
     except ValueError as exc:
         half_err = str(exc)
+    labels = [f"{fp.phase.wheel} pressed" for fp in fps]
     return FullStepOptimum(
-        opt, fps[0].side, pivots, others, half, half_err, all(fp.decoupled for fp in fps),
-        STATICS,
+        opt, fps[0].side, pivots, others,
+        {lb: fp.tau for lb, fp in zip(labels, fps)},
+        {lb: (fp.pose.body_pitch, fp.pose.body_roll) for lb, fp in zip(labels, fps)},
+        half, half_err, all(fp.decoupled for fp in fps), STATICS,
     )  # fmt: skip

@@ -47,10 +47,11 @@ def test_informative_only(section):
 
 def test_table_has_a_row_per_rover(section):
     sec, out = section
-    assert core.markdown_tables(sec.intro) == 2
+    assert core.markdown_tables(sec.intro) == 3
     for _, label in whole.ROVERS:
-        rows = [ln for ln in sec.intro.splitlines() if ln.startswith(f"| {label}")]
-        assert len(rows) == 2, label  # the rover table and the preload schedule
+        rows = [ln for ln in sec.intro.splitlines() if ln.startswith(f"| {label} ")]
+        # the rover table, the preload schedule and the one-sided obstacle
+        assert len(rows) == 3, label
     with open(out / "data" / whole.TABLE_CSV, newline="") as fh:
         table = list(csv.DictReader(fh))
     assert [r["rover_file"] for r in table] == [f for f, _ in whole.ROVERS]
@@ -67,7 +68,39 @@ def test_anchored_in_the_report(section):
     md = core.report_markdown([sec], "header")
     for f in (whole.TOP_PNG, whole.TIP_PNG, whole.TURN_PNG):
         assert f'<a id="{core.figure_anchor(f)}"></a>' in md
-    assert md.count('<a id="tab-') == 2
+    assert md.count('<a id="tab-') == 3
+
+
+def test_one_sided_obstacle_full_beside_half(section):
+    """The one-sided table's data are full_min_preload's (recomputed here) with the half
+    rover's beside them: equal for the paper's rover (its sides decouple), the shifted
+    centre of mass loads the pressed pivot by the lever rule, every row balanced."""
+    from rbtools.full_step import full_min_preload
+
+    sec, out = section
+    assert "One-sided obstacle" in sec.intro
+    with open(out / "data" / whole.ONE_SIDED_CSV, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert {r["rover_file"] for r in rows} == {f for f, _ in whole.ROVERS}
+    assert len(rows) == (len(whole.ROVERS) + 1) * len(whole.ONE_SIDED_FRICTIONS)
+    for r in rows:
+        assert r["error"] == ""
+        fr = F.FullRover.from_toml(f"rovers/{r['rover_file']}")
+        assert float(r["max_residual"]) < 1e-9 * fr.weight  # N and N*m against W
+        if "cg" in r["case"]:
+            fr = fr.with_(cg=(fr.cg[0], whole.CG_SHIFT, fr.cg[2]))
+            half = float(r["half_body_weight_N"])
+            yD = fr.half_tracks[3]
+            assert float(r["pivot_load_pressed_N"]) == pytest.approx(
+                half * (yD + whole.CG_SHIFT) / yD, rel=1e-12
+            )
+            assert float(r["full_min_preload_Nm"]) > float(r["half_rover_min_preload_Nm"])
+        sol = full_min_preload(fr, friction=float(r["friction"]))
+        assert float(r["full_min_preload_Nm"]) == pytest.approx(sol.preload, rel=1e-8)
+        assert float(r["half_rover_min_preload_Nm"]) == pytest.approx(sol.half_rover, rel=1e-8)
+        if r["rover_file"] == "paper_full.toml" and "cg" not in r["case"]:
+            assert r["full_min_preload_Nm"] == r["half_rover_min_preload_Nm"]
+            assert r["decoupled"] == "yes"
 
 
 def test_first_loss_is_the_first_crossing():

@@ -12,7 +12,12 @@ Open Source Rover, Curiosity as modelled in Project Chrono, Sawppy), with
 * the skid-steer turning moments over the spring preload, with the preloads of
   :func:`rbtools.full.preload_schedule` (``whole_turning.png``);
 * a table of every shipped whole rover: weight, flat loads, tip-over angles with the
-  first wheel to lift, turning margin; and one of the preload schedule.
+  first wheel to lift, turning margin; and one of the preload schedule;
+* one-sided obstacles: the minimum preload with wheel A_L against a step of r and the
+  right side on flat ground (:func:`rbtools.full_min_preload`), beside the half rover's
+  (:func:`rbtools.min_preload` of :func:`rbtools.full.half_rover`), and the preload
+  optimum of the three phases (:func:`rbtools.full_optimise_preload`) beside the half
+  rover's.
 
 The tables are Markdown in the section's text (anchored by the report), not
 :class:`~rbtools.report.core.Comparison` rows: the paper has no values to compare them
@@ -30,6 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from rbtools import full as F
+from rbtools import full_step as FS
 from rbtools._resources import data_dir
 from rbtools.full_file import read_full_rover_file
 from rbtools.report.core import Context, Section, save_figure
@@ -69,6 +75,12 @@ LOADS_CSV = "whole_loads.csv"
 TIP_CSV = "whole_tip_over.csv"
 TURN_CSV = "whole_turning.csv"
 TABLE_CSV = "whole_rovers.csv"
+ONE_SIDED_CSV = "whole_one_sided.csv"
+#: frictions of the one-sided minimum preloads (low enough that most rovers need one)
+ONE_SIDED_FRICTIONS = (0.4, 0.5)
+#: the paper's rover with its body's centre of mass moved this far toward the pressed
+#: (left) side (m): the lever rule moves body load onto the pressed pivot
+CG_SHIFT = 0.01
 
 #: the four main directions in which the ground falls (tip_over's names, azimuth rad)
 DIRECTIONS = {"left": math.pi / 2, "right": -math.pi / 2, "forward": 0.0, "backward": math.pi}
@@ -92,6 +104,8 @@ class WholeRover:
     turn: F.Turning
     lift_preload: float  # N*m: the flat-ground preload at which a wheel's load reaches 0
     schedule: F.PreloadSchedule
+    one_sided: dict  # friction -> FullStepPreload or the error (str)
+    one_sided_opt: object  # FullStepOptimum at FRICTION, or the error (str)
 
 
 def _first_wheels(rover: F.FullRover, pose: F.FullPose, t: F.TipOver) -> str:
@@ -116,6 +130,23 @@ def _lift_preload(rover: F.FullRover, pose: F.FullPose) -> float:
     return float(np.min(N0[down] / -slope[down]))
 
 
+def _one_sided(rover: F.FullRover) -> tuple[dict, object]:
+    """Wheel A_L against a step of r, the right side flat: the minimum preload at each
+    of :data:`ONE_SIDED_FRICTIONS` and the three-phase optimum at :data:`FRICTION`
+    (errors kept as their messages)."""
+    out = {}
+    for f in ONE_SIDED_FRICTIONS:
+        try:
+            out[f] = FS.full_min_preload(rover, side="left", friction=f)
+        except ValueError as exc:
+            out[f] = " ".join(str(exc).split())
+    try:
+        opt = FS.full_optimise_preload(rover, FRICTION, side="left", allow_infeasible=True)
+    except ValueError as exc:
+        opt = " ".join(str(exc).split())
+    return out, opt
+
+
 def compute(path: Path, label: str) -> WholeRover:
     rover, _ = read_full_rover_file(path)
     flat = F.full_pose(rover, np.zeros(6))
@@ -134,6 +165,7 @@ def compute(path: Path, label: str) -> WholeRover:
     sched = F.preload_schedule(
         rover, MU_LAT, FRICTION, MIN_LOAD_FRACTION, preload_bounds=(0.0, lift), n=401
     )
+    one, opt = _one_sided(rover)
     return WholeRover(
         file=Path(path).name,
         label=label,
@@ -147,6 +179,8 @@ def compute(path: Path, label: str) -> WholeRover:
         turn=F.turning(rover, MU_LAT, FRICTION),
         lift_preload=lift,
         schedule=sched,
+        one_sided=one,
+        one_sided_opt=opt,
     )
 
 
@@ -418,6 +452,126 @@ def _write_csvs(ctx: Context, rovers: list[WholeRover], curves: list[dict]) -> N
             )  # fmt: skip
 
 
+def _shifted(paper: WholeRover) -> tuple[str, dict]:
+    """The paper's rover with the body's centre of mass :data:`CG_SHIFT` toward the
+    pressed side: its one-sided minimum preloads."""
+    rv = paper.rover.with_(cg=(paper.rover.cg[0], CG_SHIFT, paper.rover.cg[2]))
+    return f"{paper.label}, cg {1000 * CG_SHIFT:g} mm toward A_L", _one_sided(rv)[0]
+
+
+def _write_one_sided(ctx: Context, rows: list[tuple]) -> None:
+    with open(ctx.data / ONE_SIDED_CSV, "w", newline="") as fh:
+        wr = csv.writer(fh)
+        wr.writerow(["rover_file", "case", "friction", "full_min_preload_Nm",
+                     "half_rover_min_preload_Nm", "pivot_load_pressed_N", "pivot_load_other_N",
+                     "half_body_weight_N", "decoupled", "max_residual", "error"])  # fmt: skip
+        for file, case, one, _, _ in rows:
+            for f, r in one.items():
+                if isinstance(r, str):
+                    wr.writerow([file, case, f, "", "", "", "", "", "", "", r])
+                    continue
+                wr.writerow([file, case, f, f"{r.preload:.9g}",
+                             "" if r.half_rover is None else f"{r.half_rover:.9g}",
+                             f"{r.pivot_loads[0]:.9g}", f"{r.pivot_loads[1]:.9g}",
+                             f"{sum(r.pivot_loads) / 2:.9g}", "yes" if r.decoupled else "no",
+                             f"{max(abs(v) for v in r.residuals.values()):.3g}", ""])  # fmt: skip
+
+
+def _preload_cell(r) -> str:
+    if isinstance(r, str):
+        return "none"
+    return f"{r.preload:.4g}"
+
+
+def _one_sided_table(rows: list[tuple]) -> str:
+    """The one-sided table; ``rows`` of (file, case, minimum preloads by friction, the
+    optimum or None, the rover)."""
+    fs = ONE_SIDED_FRICTIONS
+    lines = [
+        "**One-sided obstacle: wheel A_L against a step of r, the right side on flat "
+        "ground** (rbtools.full_min_preload and full_optimise_preload, docs/model.md "
+        f"'One-sided obstacles'; data/{ONE_SIDED_CSV}). The minimum preload of both springs "
+        "(N*m) that lets A_L start to climb (Eq. 10 as an equality, the drives of B_L and "
+        "C_L at their grip limits, Eqs. 9-11 through the step-phase engine) beside the half "
+        "rover's (one side with half the body), and the preload optimising the smallest "
+        f"grip margin of the three phases at f = {FRICTION:g} (full / half). The body's "
+        "load on the pressed pivot is given against half the body's weight.",
+        "",
+        "| rover | "
+        + " | ".join(f"f = {f:g}: full / half (N*m)" for f in fs)
+        + f" | pressed pivot load at f = {fs[0]:g} (N) / W_b/2 | optimum at f = {FRICTION:g}: "
+        "preload full / half (N*m) | its smallest margin full / half (N) |",
+        "|---|" + "---|" * (len(fs) + 3),
+    ]
+    for _, case, one, opt, _ in rows:
+        cells = [f"{_preload_cell(one[f])} / "
+                 + ("none" if isinstance(one[f], str) or one[f].half_rover is None
+                    else f"{one[f].half_rover:.4g}") for f in fs]  # fmt: skip
+        r0 = one[fs[0]]
+        piv = "-" if isinstance(r0, str) else (
+            f"{r0.pivot_loads[0]:.5g} / {sum(r0.pivot_loads) / 2:.5g}")  # fmt: skip
+        if opt is None:
+            o1 = o2 = "-"
+        elif isinstance(opt, str):
+            o1 = o2 = "none"
+        else:
+            h = opt.half_rover
+            o1 = f"{opt.preload:.4g} / " + ("none" if h is None else f"{h.preload:.4g}")
+            o2 = f"{opt.optimum.min_margin:+.4g} / " + (
+                "none" if h is None else f"{h.min_margin:+.4g}")  # fmt: skip
+        lines.append(f"| {case} | " + " | ".join(cells) + f" | {piv} | {o1} | {o2} |")
+    lines += [
+        "",
+        "Where they agree and why they differ: with every wheel in its rocker pivot's plane "
+        "(the paper's rover: one track, the pivots at it) and the centre of mass over the "
+        "pivots' midpoint the pressed side carries half the body and no moment differs, so "
+        "the whole rover's answer is the half rover's (tests/test_full_step.py checks it to "
+        "1e-9 N*m). A centre of mass off the middle moves body load to one pivot by the "
+        "lever rule (the shifted row: more load on the pressed side, more preload). The "
+        "OSR, Curiosity and Sawppy run their wheels off the pivots' planes (wider middle "
+        "wheels, pivots inboard): the pressed side's wheel forces then have a roll moment "
+        "about its pivot line, which the body's roll balance answers by moving load between "
+        "the pivots, so the pressed side carries a little more or less than half the body "
+        "(the pivot column) and the minimum preloads differ by "
+        f"{_spread(rows)}. In the later phases of the climb the pressed rocker pitches "
+        "the body by half its angle and rolls it; a centre of mass above or below the "
+        "pivots moves with the body"
+        + _attitude_note(rows)
+        + ". The right side stays at rest (each side balances its own longitudinal forces: "
+        "no drive of the right side helps the left).",
+    ]
+    return "\n".join(lines)
+
+
+def _spread(rows) -> str:
+    """The largest relative difference of the full and half minimum preloads of the
+    rovers whose sides do not decouple (wheels off the pivots' planes)."""
+    res = [r for _, _, one, _, _ in rows for r in one.values() if not isinstance(r, str)]
+    d = [abs(r.preload - r.half_rover) / r.half_rover for r in res
+         if not r.decoupled and r.half_rover and r.preload > 0]  # fmt: skip
+    return f"up to {100 * max(d):.2g} %" if d else "nothing"
+
+
+def _attitude_note(rows) -> str:
+    """Curiosity's differential torque and pivot loads over the optimum's phases (its
+    centre of mass lies far below the pivots)."""
+    cur = next((r for r in rows if r[0] == "curiosity_chrono.toml"), None)
+    if cur is None or isinstance(cur[3], str) or cur[3] is None:
+        return ""
+    o, rv = cur[3], cur[4]
+    first, last = next(iter(o.differential_torque)), list(o.differential_torque)[-1]
+    pitch, roll = o.body_attitude[last]
+    P = o.pivot_loads[last]
+    return (
+        f": for Curiosity (its body's centre of mass {-1000 * rv.cg[2]:.0f} mm below the "
+        f"pivots) the differential torque grows from {o.differential_torque[first]:.4g} N*m "
+        f"({first}) to {o.differential_torque[last]:.4g} N*m ({last}: body pitch "
+        f"{math.degrees(pitch):.2f} deg, roll {math.degrees(roll):.2f} deg) and the pivots "
+        f"carry {P[0]:.4g} N (pressed) against {P[1]:.4g} N, which the half rover (its body "
+        "load fixed at D) cannot see: hence the larger difference in the optimum's margin"
+    )
+
+
 def _tip_cell(w: WholeRover, d: str) -> str:
     t, first, _ = w.tips[d]
     if first == "-":
@@ -530,6 +684,10 @@ def build(ctx: Context) -> Section:
     _plot_turn(ctx.figures / TURN_PNG, rovers, curves)
     _write_csvs(ctx, rovers, curves)
     paper = rovers[0]
+    case, one = _shifted(paper)
+    sided = [(w.file, w.label, w.one_sided, w.one_sided_opt, w.rover) for w in rovers]
+    sided.insert(1, (paper.file, case, one, None, paper.rover))
+    _write_one_sided(ctx, sided)
     tip_note = (
         "\n\nThe tip-over angles are rbtools.full.tip_over's: the first slope at which a "
         "wheel's load reaches zero, found by a scan in 0.5 deg steps then bisection (the "
@@ -546,6 +704,8 @@ def build(ctx: Context) -> Section:
         "Informative: nothing here is compared with the paper or counted in the summary.\n\n"
         + _tables(rovers)
         + tip_note
+        + "\n\n"
+        + _one_sided_table(sided)
     )
     sec = Section("The whole rover: loads, tip-over and turning", intro=intro)
     sec.figures += [

@@ -325,3 +325,18 @@ def test_readme_design_example_runs(capsys):
     value, agrees = out[0].split()
     assert agrees == "True" and 0.0298 < float(value) <= 0.25
     assert "[geometry]" in out and "L1_mm" in "\n".join(out)
+
+
+def test_sweep_on_a_two_worker_local_cluster_writes_the_local_table(capsys, tmp_path):
+    distributed = pytest.importorskip("dask.distributed")
+    argv = ["--param", "L1_mm=60:85", "--param", "L4_mm=45:65", "--design", "lhs", "--n", "40",
+            "--metrics", "load_disparity", "min_friction", "--chunk-size", "10"]  # fmt: skip
+    sweep_json(capsys, *argv, "--out", str(tmp_path / "local.csv"))
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        d = sweep_json(capsys, *argv, "--scheduler", cluster.scheduler_address, "--out",
+                       str(tmp_path / "remote.csv"))  # fmt: skip
+    assert d["scheduler"] == cluster.scheduler_address and d["chunks"] == 4
+    local, remote = (pd.read_csv(tmp_path / f"{k}.csv") for k in ("local", "remote"))
+    pd.testing.assert_frame_equal(remote, local, check_exact=True)

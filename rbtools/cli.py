@@ -3273,7 +3273,7 @@ def cmd_design(args) -> int:
     }[args.objective]
     lengths = {dest for dest, _, _ in _DESIGN_LENGTH_LIMITS}
     var_rows = {}
-    for v, grad in zip(opt.variables, opt.gradient):
+    for v, grad, chk in zip(opt.variables, opt.gradient, rep.gradient_check):
         u = VARIABLE_UNITS[v]
         lo, hi = opt.bounds[v]
         var_rows[v] = {
@@ -3282,6 +3282,9 @@ def cmd_design(args) -> int:
             f"lower_{u}": lo,
             f"upper_{u}": hi,
             f"gradient{vkey or '_1'}_per_{u}": grad,
+            f"forward_difference{vkey or '_1'}_per_{u}": chk["forward"],
+            f"backward_difference{vkey or '_1'}_per_{u}": chk["backward"],
+            "smooth": chk["smooth"],
         }
     data = {
         "objective": args.objective,

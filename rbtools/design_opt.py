@@ -119,10 +119,12 @@ class DesignOptimum:
         :func:`rbtools.climbable_height` (``verification``).
     gradient : tuple of float
         d value / d variable at the optimum, in the order of ``variables`` (m per m, per
-        rad, per N*m, ...): the sensitivity of the optimal value of the problem with the
-        design held fixed (the multipliers, ``lam_p`` of IPOPT's solution).  Where two
-        constraints bind together (e.g. the geometric limit and a phase's grip) the
-        objective has a kink and this is one of its one-sided derivatives.
+        rad, per N*m, ...): the derivative of the objective itself (the problem that
+        defines it with the design held fixed, without the constraints of the design;
+        the multipliers, ``lam_p`` of IPOPT's solution).  Where two limits of the
+        objective bind together (e.g. the geometric limit and a phase's grip) it has a
+        kink and this is one of its one-sided derivatives; where the climbable height
+        jumps it is not a derivative of anything (compare :func:`finite_differences`).
     variables : tuple of str
     bounds : dict
         Variable -> (lower, upper) used.
@@ -138,9 +140,10 @@ class DesignOptimum:
     sensitivities : dict
         d value / d field for every design field (also those not optimised), the loads
         (``W_b``, ``W_w``, N) and the friction (``friction``, ``face_friction``) or
-        step height where they enter; for each constraint given, d value / d its level
-        (for the envelope constraints the optimal value's, from the multipliers: > 0
-        for the height under a ``max_`` limit, < 0 under a ``min_`` one).
+        step height where they enter the objective, as ``gradient``; for each
+        constraint given, the derivative of the optimal value with respect to its
+        level (the multipliers of the whole problem: > 0 for the height under a
+        ``max_`` limit, < 0 under a ``min_`` one).
     evaluations : int
         Model evaluations: points at which IPOPT evaluated the NLP's constraints (each
         one evaluates every phase at every checked height), over all starts and
@@ -748,12 +751,18 @@ def optimise_design(
         scales,
         wl,
         fractions,
-        ckeys,
+        (),  # the objective's own derivatives: the constraints' multipliers left out
         d,
         opt_key,
         counts,
     )
     gradient = tuple(float(sens[f"{n}"]) for n in variables)
+    # d optimal value / d level of each constraint: the outer problem's multipliers of
+    # its parameters (lam_p = -d f*/d p)
+    lam_p = np.asarray(sol["lam_p"], dtype=float).ravel()
+    d_opt = Vs * lam_p if objective == "climbable_height" else -lam_p
+    for c in ckeys:
+        sens[c] = float(d_opt[_p_index(c)])
     # active constraints and their multipliers: the improvement of the objective (h up,
     # friction or disparity down) per unit of relaxing each (IPOPT's lam: > 0 at an
     # active upper bound, < 0 at a lower one; d f*/d bound = -lam for the minimised f)
@@ -762,12 +771,6 @@ def optimise_design(
     gv = np.asarray(sol["g"], dtype=float).ravel()
     gain = Vs if objective == "climbable_height" else 1.0
     active, mult = [], {}
-    # d value / d level of each envelope constraint: the value rises (climbable height) or
-    # falls (the minimised objectives) by the multiplier per metre of relaxing it
-    better = 1.0 if objective == "climbable_height" else -1.0
-    for c in ckeys:
-        if c in ENVELOPE:
-            sens[c] = 0.0
     for k, (name, val, lb_, ub_, lam) in enumerate(
         zip(prob.names_g, gv, prob.lbg, prob.ubg, lam_g)
     ):
@@ -779,9 +782,7 @@ def optimise_design(
             active.append(name)
             m = float(gain * lam * (1.0 if at_ub else -1.0))
             if k in prob.envelope_rows:  # per metre (the row is in units of Ls)
-                c, side = prob.envelope_rows[k]
                 m /= Ls
-                sens[c] += better * side * m
             mult[name] = m
     for i, name in enumerate(variables):
         for side, bound in ((-1.0, lbx[i]), (1.0, ubx[i])):
@@ -876,6 +877,8 @@ def _sensitivities(x0, r_opt, objective, Vs, W, Ls, f, ff, H, levels, scales, wl
     st = _Structure(objective, (), ckeys, d.value, n_frac)
     inner, S = _solver(st, opt_key)
     P = _params(st, r_opt, wl, f, ff, H, levels, scales, W, Ls, Vs, fractions)
+    if x0.size > len(inner.names_x):  # the objective's force blocks come first
+        x0 = x0[: len(inner.names_x)]
     if x0.size != len(inner.names_x):
         x1 = np.zeros(len(inner.names_x))
         x1[0] = x0[0]
@@ -927,7 +930,9 @@ def design_gradient(
     :func:`rbtools.min_friction` or the flat-ground disparity), its multipliers giving
     ``d value / d parameter``.  Returns ``(value, {variable: derivative})`` in SI.
     Where the objective is not differentiable (two limits meet, or the climbable height
-    jumps where a band of infeasible heights opens) the derivative is one-sided."""
+    jumps where a band of infeasible heights opens) the derivative is one-sided.
+    ``constraints`` are checked but do not enter: they limit the design, not the
+    objective."""
     variables, cons = _check_objective(objective, variables, constraints, friction,
                                        face_friction, step_height)  # fmt: skip
     d = Direction.of(direction)
@@ -957,7 +962,7 @@ def design_gradient(
         cfg["scales"],
         cfg["wl"],
         fractions,
-        cfg["ckeys"],
+        (),  # the objective's derivatives do not depend on the design's constraints
         d,
         (),
         counts,

@@ -29,7 +29,13 @@ from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
 from rbtools.design import climbable_height, min_friction
 from rbtools.design_batch import design_rows, flat_loads_designs
-from rbtools.design_opt import ENVELOPE, DesignOptimum, envelope, optimise_design
+from rbtools.design_opt import (
+    ENVELOPE,
+    DesignOptimum,
+    envelope,
+    finite_differences,
+    optimise_design,
+)
 from rbtools.geometry import Rover
 from rbtools.phase import Direction
 
@@ -77,6 +83,11 @@ class DesignReport:
     robustness : tuple of dict
         The objective with each variable changed by -+ :data:`ROBUSTNESS_STEP` of itself
         (the others at the optimum): ``variable``, ``change`` (relative), ``value`` (SI).
+    gradient_check : tuple of dict
+        Per variable the exact ``gradient`` beside the ``forward`` and ``backward``
+        differences of the numeric objective (:func:`rbtools.design_opt.
+        finite_differences`, steps 1e-4 of the value) and whether they agree
+        (``smooth``).
     rover_file_round_trip : bool
         ``optimal_rover.toml`` read back gives the optimal rover (every field to 1e-12
         relative).
@@ -94,6 +105,7 @@ class DesignReport:
     files: dict
     rover_file_round_trip: bool
     robustness: tuple = ()
+    gradient_check: tuple = ()
     notes: tuple = ()
     assumptions: Assumptions | None = None
 
@@ -516,6 +528,25 @@ def write_design_report(
     notes = list(opt.notes)
     files: dict = {"figures": [], "data": []}
 
+    # the gradient against one-sided differences of rbtools' numeric functions: where
+    # they differ the objective has a kink or a jump there and the gradient is one-sided
+    fd = finite_differences(
+        opt.rover, objective, variables, friction, step_height=step_height, **kw
+    )
+    checks = []
+    for v, g in zip(variables, opt.gradient):
+        _, fwd, bwd = fd[v]
+        smooth = bool(abs(fwd - bwd) <= 1e-2 * max(abs(fwd), abs(bwd)) + 1e-6)
+        checks.append(
+            {"variable": v, "gradient": g, "forward": fwd, "backward": bwd, "smooth": smooth}
+        )
+    if not all(c["smooth"] for c in checks):
+        rough = ", ".join(c["variable"] for c in checks if not c["smooth"])
+        notes.append(
+            f"the objective is not smooth at the optimum along {rough} (forward and "
+            "backward differences differ): the gradient there is one-sided"
+        )
+
     # robustness: the objective near the optimum (where the set of feasible heights is
     # not an interval, the climbable height can jump: an optimum on the edge of a ridge)
     robust = []
@@ -680,6 +711,7 @@ def write_design_report(
         files=files,
         rover_file_round_trip=bool(round_trip),
         robustness=tuple(robust),
+        gradient_check=tuple(checks),
         notes=tuple(notes),
         assumptions=opt.assumptions,
     )
@@ -736,16 +768,17 @@ def _markdown(
     L += ["## The optimum against the start", ""]
     L += [
         "| variable | start | optimum | change | lower bound | upper bound | "
-        "d objective / d variable (SI) |",
-        "|---|---|---|---|---|---|---|",
+        "d objective / d variable (SI) | forward, backward difference | smooth |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
-    for v, g in zip(opt.variables, opt.gradient):
+    for v, g, c in zip(opt.variables, opt.gradient, rep.gradient_check):
         x0, x1 = getattr(rover, v), getattr(opt.rover, v)
         lo, hi = opt.bounds[v]
         ch = f"{100 * (x1 - x0) / abs(x0):+.1f} %" if x0 else "-"
         L.append(
             f"| {v} | {_in_unit(v, x0)} | {_in_unit(v, x1)} | {ch} | {_in_unit(v, lo)} | "
-            f"{_in_unit(v, hi)} | {g:.6g} |"
+            f"{_in_unit(v, hi)} | {g:.6g} | {c['forward']:.6g}, {c['backward']:.6g} | "
+            f"{'yes' if c['smooth'] else 'no'} |"
         )
     L += ["", "| quantity | start | optimum |", "|---|---|---|"]
     rows = [

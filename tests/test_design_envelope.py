@@ -65,7 +65,8 @@ def test_a_slack_limit_changes_nothing(free):
     opt = optimise_design(PAPER, constraints={"max_wheelbase": 1.0, "min_clearance": 1e-3})
     assert not [a for a in opt.active_constraints if "wheelbase" in a or "clearance" in a]
     assert opt.value == pytest.approx(free.value, rel=1e-9)
-    assert opt.sensitivities["max_wheelbase"] == 0.0 == opt.sensitivities["min_clearance"]
+    assert abs(opt.sensitivities["max_wheelbase"]) < 1e-9  # IPOPT's interior-point residue
+    assert abs(opt.sensitivities["min_clearance"]) < 1e-9
 
 
 def test_envelope_limits_with_the_disparity_objective():
@@ -92,3 +93,34 @@ def test_envelope_limits_with_the_disparity_objective():
 def test_bad_limits_are_refused(constraints, match):
     with pytest.raises(ValueError, match=match):
         optimise_design(PAPER, constraints=constraints)
+
+
+@pytest.mark.parametrize(
+    "objective, constraints",
+    [
+        ("climbable_height", {"max_disparity": 0.05}),
+        ("load_disparity", {"min_height": 0.1}),
+    ],
+)
+def test_with_active_constraints_the_gradient_is_the_objectives(objective, constraints):
+    """The gradient is d objective / d variable (central differences of the numeric
+    objective, where it is smooth), not the Lagrangian's (which vanishes at an optimum
+    inside the bounds); the constraint's entry in ``sensitivities`` is d optimum / d
+    level (central differences of re-solved optima)."""
+    from rbtools.design_opt import finite_differences
+
+    variables = ("L1", "L3")
+    opt = optimise_design(PAPER, objective, variables, starts=1, constraints=constraints)
+    ((name, level),) = constraints.items()
+    assert any(a.endswith(name) or name in a for a in opt.active_constraints)
+    fd = finite_differences(opt.rover, objective, variables, 0.55, rel_step=1e-6)
+    for v, g in zip(variables, opt.gradient):
+        central, fwd, bwd = fd[v]
+        assert abs(fwd - bwd) <= 1e-3 * abs(central)  # smooth along v here
+        assert g == pytest.approx(central, rel=1e-5), v
+    dl = 1e-5 * level
+    up = optimise_design(PAPER, objective, variables, starts=1,
+                         constraints={name: level + dl}).value  # fmt: skip
+    down = optimise_design(PAPER, objective, variables, starts=1,
+                           constraints={name: level - dl}).value  # fmt: skip
+    assert opt.sensitivities[name] == pytest.approx((up - down) / (2 * dl), rel=1e-4)

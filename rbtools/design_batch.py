@@ -306,10 +306,13 @@ def phase_failures(rows: DesignRows, H, direction: str, f, ff) -> np.ndarray:
         w = np.repeat(np.asarray(f, float).reshape(-1, 1), 3, axis=1) * np.ones((len(rows), 3))
         j = "ABC".index(Direction(direction).order[p])
         w[:, j] = ff
-        ok, regular = feasible(M, b, w)
-        code = np.where(~valid, 1, np.where(~regular, 2, np.where(~ok, 3, 0)))
-        code = np.where(code > 0, 3 * p + code, 0)
-        why = np.where(why == 0, code, why)
+        todo = np.flatnonzero(why == 0)  # a row keeps its first failure: only the others
+        if not todo.size:
+            break
+        ok, regular = feasible(M[todo], b[todo], w[todo])
+        v = valid[todo]
+        code = np.where(~v, 1, np.where(~regular, 2, np.where(~ok, 3, 0)))
+        why[todo] = np.where(code > 0, 3 * p + code, 0)
     return why
 
 

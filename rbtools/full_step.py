@@ -43,7 +43,7 @@ import numpy as np
 from rbtools import assumptions as asm
 from rbtools._generated import scalar
 from rbtools.assumptions import Assumptions
-from rbtools.full import FullRover, full_pose, full_static_reactions, half_rover
+from rbtools.full import FullPose, FullRover, full_pose, full_static_reactions, half_rover
 from rbtools.geometry import Rover
 from rbtools.optimise import (
     DriveRule,
@@ -127,7 +127,7 @@ class FullStepPhase:
     phase: Phase
     side: str
     other_heights: tuple[float, float, float]
-    pose: object
+    pose: FullPose
     tau: float
     pivot_map: np.ndarray
     body_weight: float

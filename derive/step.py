@@ -42,6 +42,17 @@ def face_angle(height, direction_sign):
     return direction_sign * a
 
 
+def face_cos_sin(height, direction_sign):
+    """``cos`` and ``sin`` of :func:`face_angle` by identity, without the inverse cosine:
+    ``(0, -sign)`` on a face at least ``r`` tall, else ``c = (r - H)/r`` and
+    ``-sign sqrt(1 - c^2)``."""
+    c = (r - height) / r
+    return (
+        sp.Piecewise((0, height >= r), (c, True)),
+        -direction_sign * sp.Piecewise((1, height >= r), (sp.sqrt(1 - c**2), True)),
+    )
+
+
 def past_edge(x_pressed, x_top, a_face, direction_sign):
     """>= 0 when a wheel on top (centre at ``x_top``) stands past the edge of the face
     touched by the pressed wheel (centre at ``x_pressed``, ``r |sin a|`` from the face):
@@ -55,3 +66,49 @@ def h_max():
     the face, the bogie span ``p`` its hypotenuse, ``sqrt(p^2 - r^2)``."""
     p2 = L1**2 + L2**2 - 2 * L1 * L2 * sp.cos(gamma)  # bogie span squared
     return sp.sqrt(p2 - r**2)  # Eq. 20: p cos(asin(r/p))
+
+
+def face_force(n_pressed, t_pressed, cos_face, sin_face, direction_sign):
+    """The face's push (horizontal, travel frame, >= 0 when pressed) and vertical force on
+    the pressed wheel, from its normal force ``n_pressed`` and tangential force
+    ``t_pressed`` (travel frame) at the contact normal angle whose cosine and sine are
+    ``cos_face``, ``sin_face``."""
+    t = direction_sign * t_pressed
+    fx = -n_pressed * sin_face - t * cos_face
+    fz = n_pressed * cos_face - t * sin_face
+    return direction_sign * fx, fz
+
+
+def grip_rows(N, T, j, friction, face_friction, cohesion):
+    """The grip conditions with wheel ``j`` pressed against the face, as rows ``>= 0``
+    linear in the normal and tangential forces ``N``, ``T`` (Eqs. 9-11, 17, 21): for each
+    wheel ``limit - T``, ``limit + T`` (the two sides of ``|T| <= limit``; the limit
+    ``cohesion + friction N`` on the ground, Eq. 9, ``face_friction N`` on the face,
+    Eq. 10) and ``N`` (a unilateral contact)."""
+    rows = []
+    for i in range(3):
+        limit = face_friction * N[i] if i == j else cohesion + friction * N[i]
+        rows += [limit - T[i], limit + T[i], N[i]]
+    return rows
+
+
+def grip_limits(N, j, friction, face_friction, cohesion):
+    """The traction limits of :func:`grip_rows` at given forces: a ground contact that is
+    not pressed (``N <= 0``) carries nothing (Eq. 9); NaN stays NaN."""
+    return [
+        face_friction * N[i]
+        if i == j
+        else sp.Piecewise((0, N[i] <= 0), (cohesion + friction * N[i], True))
+        for i in range(3)
+    ]
+
+
+def grip_margins(N, T, j, friction, face_friction, cohesion):
+    """The margins (N, ``>= 0`` where the condition holds) of :func:`grip_rows` at given
+    forces, in the order ``A grip, A loaded, B grip, ...``: ``limit - |T|`` with the
+    limits of :func:`grip_limits`, and ``N``."""
+    limits = grip_limits(N, j, friction, face_friction, cohesion)
+    out = []
+    for i in range(3):
+        out += [limits[i] - sp.Abs(T[i]), N[i]]
+    return out

@@ -869,7 +869,8 @@ def evaluate_rows(
     name : a function of the manifest with ``row_inputs``
     shared : {input name: 1-D float64 array}, the inputs common to all rows (without
         ``c``: a hoisted kernel's ``<name>_consts`` is evaluated here)
-    rows : {input name: C-contiguous float64 array of shape (n_rows, size)}
+    rows : {input name: C-contiguous float64 array of shape (n_rows, size), or (1, size)
+        for one value in every row}
     n_rows : int
     n_threads : int, optional
         Worker threads (:func:`threads`): default ``$RBTOOLS_NUM_THREADS`` or the CPU count.
@@ -898,6 +899,8 @@ def evaluate_rows(
     for i, nm in enumerate(names_in):
         if nm in rows:
             a = rows[nm]
+            if a.shape == (1, f.nnz_in(i)) and n_rows > 1:  # one value for every row
+                a = np.ascontiguousarray(np.broadcast_to(a, (n_rows, f.nnz_in(i))), dtype=float)
             if a.shape != (n_rows, f.nnz_in(i)) or not a.flags.c_contiguous or a.dtype != float:
                 raise ValueError(f"{nm} must be a C-contiguous float64 ({n_rows}, {f.nnz_in(i)})")
             args.append((True, a))
@@ -1005,6 +1008,7 @@ def _probe_shared(f: ca.Function) -> dict[str, np.ndarray]:
         "geom": [0.0725, 0.0725, 0.12646, 0.05623, 0.033, 1.5708, 2.0944],
         "loads": [4.905, 0.51, 0.002],
         "spring": [0.01, 0.02, 0.0],
+        "cohesion": [0.05],
     }
     out = {}
     for i in range(f.n_in()):
@@ -1100,20 +1104,36 @@ def _load_simd(meta):
 
 def _evaluate_soa(lib, name, f, shared, rows, n_rows, n_threads) -> dict[str, np.ndarray]:
     """:func:`evaluate_rows` on the vectorised kernel ``<name>_soa``: columns in, columns
-    out (the outputs are views (n, m) of (m, n) arrays)."""
-    # rows padded to a multiple of the vector width with copies of the last row, so that
-    # every row runs through the same vector code wherever it stands in the batch
-    n_pad = -(-n_rows // vector_kernels.PAD) * vector_kernels.PAD
-    sh, cols = [], []
+    out (the outputs are views (n, m) of (m, n) arrays).
+
+    A row input of shape ``(n_rows, 1)`` is read in place; wider ones are transposed
+    into columns; one of shape ``(1, size)`` is one value for every row.  The rows past
+    the last multiple of the vector width run padded with copies of the last row, so
+    that every row runs through the same vector code wherever it stands in the batch."""
+    pad = vector_kernels.PAD
+    n_main = n_rows - n_rows % pad
+    chunk = min(_SIMD_CHUNK, max(n_main, pad))
+    sh, cols, fixed, tail = [], [], [], []
     for i, nm in enumerate(f.name_in()):
+        m = f.nnz_in(i)
         if nm in rows:
-            a = rows[nm]
-            if a.shape != (n_rows, f.nnz_in(i)):
-                raise ValueError(f"{nm} must have shape ({n_rows}, {f.nnz_in(i)})")
-            t = np.empty((f.nnz_in(i), n_pad))
-            t[:, :n_rows] = a.T
-            t[:, n_rows:] = a[-1][:, None]
-            cols.extend(t)
+            a = np.asarray(rows[nm], dtype=float)
+            if a.shape == (1, m) and n_rows > 1:  # one value for every row
+                for v in a[0]:
+                    cols.append(np.full(chunk, v))
+                    tail.append(np.full(pad, v))
+                    fixed.append(True)
+                continue
+            if a.shape != (n_rows, m):
+                raise ValueError(f"{nm} must have shape ({n_rows}, {m}) or (1, {m})")
+            t = a.T if m > 1 or not a.flags.c_contiguous else a.reshape(1, n_rows)
+            for c in t:
+                col = c if c.flags.c_contiguous else np.ascontiguousarray(c)
+                cols.append(col)
+                fixed.append(False)
+                last = np.full(pad, col[-1])
+                last[: n_rows - n_main] = col[n_main:]
+                tail.append(last)
         else:
             a = np.ascontiguousarray(shared[nm], dtype=float).ravel()
             if a.size != f.nnz_in(i):
@@ -1123,21 +1143,27 @@ def _evaluate_soa(lib, name, f, shared, rows, n_rows, n_threads) -> dict[str, np
     res, out_cols = {}, []
     for i, nm in enumerate(f.name_out()):
         m = f.nnz_out(i)
-        arr = np.empty((m, n_pad))
+        arr = np.empty((m, n_rows))
         out_cols.extend(arr)
-        res[nm] = arr[0, :n_rows] if m == 1 else arr[:, :n_rows].T
-    n_rows = n_pad
-    starts = list(range(0, n_rows, _SIMD_CHUNK))
+        res[nm] = arr[0] if m == 1 else arr.T
+    run = lib.bind(name, sh, cols, out_cols, fixed)
+    starts = list(range(0, n_main, chunk))
     n_workers = min(threads(n_threads), len(starts))
     if n_workers > 1:
         todo = iter(starts)
 
-        def run():
+        def work():
             for k in todo:
-                lib.call(name, sh, cols, out_cols, k, min(n_rows, k + _SIMD_CHUNK))
+                run(k, min(n_main, k + chunk))
 
-        for fu in [_executor(n_workers).submit(run) for _ in range(n_workers)]:
+        for fu in [_executor(n_workers).submit(work) for _ in range(n_workers)]:
             fu.result()
     else:
-        lib.call(name, sh, cols, out_cols, 0, n_rows)
+        for k in starts:
+            run(k, min(n_main, k + chunk))
+    if n_main < n_rows:  # the last rows, padded
+        outs_tail = [np.empty(pad) for _ in out_cols]
+        lib.call(name, sh, tail, outs_tail, 0, pad)
+        for o, t in zip(out_cols, outs_tail):
+            o[n_main:] = t[: n_rows - n_main]
     return res

@@ -14,6 +14,7 @@ wheel; no per-figure formula.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Literal
@@ -23,7 +24,17 @@ import numpy as np
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
 from rbtools.geometry import Rover
-from rbtools.phase import Direction, Phase, check_wheel, column, grip_margins, grip_rows, step_phase
+from rbtools.phase import (
+    GRIP_NAMES,
+    Direction,
+    Phase,
+    check_wheel,
+    column,
+    grip_margins,
+    grip_rows,
+    step_contact,
+    step_phase,
+)
 from rbtools.pose import WHEELS, Pose
 from rbtools.traction import DRIVE_MAX, FRICTION_MAX, Traction, as_traction
 
@@ -233,8 +244,10 @@ class StepBatch:
         there).
     assumptions : Assumptions
         Those of the first row (step height and preload may vary by row).
+    rover : Rover
+    preload : (N,) N*m, the spring preload of each row
     phase : Phase
-        The step-phase rows the forces were computed from.
+        The step-phase rows the forces were computed from (evaluated on first use).
     """
 
     wheel: str
@@ -251,10 +264,20 @@ class StepBatch:
     spring_moment: np.ndarray
     valid: np.ndarray
     assumptions: Assumptions
-    phase: Phase
+    rover: Rover
+    preload: np.ndarray
 
     def __len__(self) -> int:
         return len(self.push)
+
+    @functools.cached_property
+    def phase(self) -> Phase:
+        """The step-phase rows the forces were computed from (:func:`rbtools.phase.
+        step_phase`, evaluated on first use)."""
+        H, M0 = self.step_height, self.preload
+        if len(H) > 1 and (H == H[0]).all() and (M0 == M0[0]).all():
+            H, M0 = H[:1], M0[:1]
+        return step_phase(self.rover, self.wheel, H, self.direction, self.mass_model, M0)
 
 
 def against_step_batch(
@@ -298,7 +321,7 @@ def against_step_batch(
         for bad arguments (naming the row for a non-positive or non-finite step height,
         friction or drive), or an invalid row with ``on_invalid="raise"``.
     """
-    j = check_wheel(wheel)
+    check_wheel(wheel)
     d = Direction.of(direction)
     if on_invalid not in ("raise", "mask"):
         raise ValueError(f"on_invalid must be 'raise' or 'mask', got {on_invalid!r}")
@@ -310,60 +333,47 @@ def against_step_batch(
     else:
         fr = column("friction", friction, "(-)")
         tr = None
-        if ((fr < 0) | (fr > FRICTION_MAX)).any():
+        if not (fr.min() >= 0 and fr.max() <= FRICTION_MAX):
             i = int(np.flatnonzero((fr < 0) | (fr > FRICTION_MAX))[0])
             raise ValueError(
                 f"row {i}: friction must be finite and >= 0 (at most {FRICTION_MAX:g}), "
                 f"got {float(fr[i])!r}"
             )
     cA = 0.0 if tr is None else tr.cohesion * tr.contact_area
-    Hs = rover.r if step_height is None else step_height
-    M0 = rover.spring_preload if preload is None else preload
-    ph = step_phase(rover, wheel, Hs, d, mass_model, M0, threads=threads)
-    sizes = {len(ph), fr.size} | ({F.shape[0]} if F.ndim == 2 else set())
-    n = max(sizes)
-    if sizes - {1, n}:
-        raise ValueError(
-            "drive, friction, step_height and preload must have one value or N rows each, "
-            f"got sizes {sorted(sizes)}"
-        )
-    bad_f = ~(np.abs(F) <= DRIVE_MAX)
-    if bad_f.any():
+    c = step_contact(rover, wheel, F, fr, cA, step_height, d, mass_model, preload, threads)
+    n = len(c.step_height)
+    if not (F.max() <= DRIVE_MAX and F.min() >= -DRIVE_MAX):  # NaN fails too
+        bad_f = ~(np.abs(F) <= DRIVE_MAX)
         i, k = (int(x) for x in np.argwhere(np.atleast_2d(bad_f))[0])
         where = f"row {i}: " if n > 1 else ""
         bad = float(np.atleast_2d(F)[i, k])
         raise ValueError(
             f"{where}drive force F_{WHEELS[k]} must be finite, |F| <= {DRIVE_MAX:g} N, got {bad!r}"
         )
-    valid = ph.valid if len(ph) == n else np.repeat(ph.valid, n)
-    if on_invalid == "raise":
-        ph.raise_invalid()
-    N, T = ph.forces(F)
-    if not valid.all():
-        N = np.where(valid[:, None], N, np.nan)
-        T = np.where(valid[:, None], T, np.nan)
-    push, fz = ph.face_force(N, T)
-    vertical = N.copy()
-    vertical[:, j] = fz
-    _, margins = grip_margins(N, T, j, fr, fr, cA)
-    stack = np.vstack(list(margins.values()))
+    if on_invalid == "raise" and not c.valid.all():
+        i = int(np.flatnonzero(~c.valid)[0])
+        ph = step_phase(rover, wheel, float(c.step_height[i]), d, mass_model, float(c.preload[i]))
+        exc = ph.error(0)
+        raise (ValueError(f"row {i}: {exc}") if c.phase_rows > 1 else exc)
+    ph0 = step_phase(rover, wheel, float(c.step_height[0]), d, mass_model, float(c.preload[0]))
     tr0 = tr if tr is not None else Traction(float(fr[0]))
     return StepBatch(
         wheel=wheel,
         direction=d.value,
         mass_model=mass_model,
-        step_height=ph.step_height if len(ph) == n else np.repeat(ph.step_height, n),
-        vertical=vertical,
-        push=push,
-        normal=N,
-        tangential=T,
-        margins=margins,
-        min_margin=stack.min(axis=0),
-        feasible=(stack >= 0).all(axis=0) & valid,
-        spring_moment=ph.spring_moment if len(ph) == n else np.repeat(ph.spring_moment, n),
-        valid=valid,
-        assumptions=_assumptions(ph, 0, tr0),
-        phase=ph,
+        step_height=c.step_height,
+        vertical=c.vertical,
+        push=c.push,
+        normal=c.normal,
+        tangential=c.tangential,
+        margins={name: c.margins[:, k] for k, name in enumerate(GRIP_NAMES)},
+        min_margin=c.min_margin,
+        feasible=c.min_margin >= 0,
+        spring_moment=c.spring_moment,
+        valid=c.valid,
+        assumptions=_assumptions(ph0, 0, tr0),
+        rover=rover,
+        preload=c.preload,
     )
 
 
@@ -762,12 +772,9 @@ def phase_sweep(
     resp = step_response(rover, wheel, mass_model, step_height, direction)
     Fs = np.tile(np.asarray(F0), (x.size, 1))
     Fs[:, k] = x
-    N, T = ph.forces(Fs)
-    j = ph.j
-    push, fz = ph.face_force(N, T)
-    vertical = N.copy()
-    vertical[:, j] = fz
-    limits, margins = grip_margins(N, T, j, tr.friction, tr.friction, tr.cohesion * tr.contact_area)
+    b = against_step_batch(rover, wheel, Fs, tr, mass_model, step_height, direction)
+    N, T, vertical, push, margins = b.normal, b.tangential, b.vertical, b.push, b.margins
+    limits, _ = grip_margins(N, T, ph.j, tr.friction, tr.friction, tr.cohesion * tr.contact_area)
     names = list(margins)
     stack = np.vstack([margins[n] for n in names])
     binding = tuple(names[i] for i in np.argmin(stack, axis=0))

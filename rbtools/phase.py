@@ -37,9 +37,11 @@ from rbtools.statics import loads
 __all__ = [
     "Direction",
     "GRIP_NAMES",
+    "Contact",
     "Phase",
     "grip_margins",
     "grip_rows",
+    "step_contact",
     "step_phase",
 ]
 
@@ -93,8 +95,9 @@ def column(name: str, v, unit: str, positive: bool = False) -> np.ndarray:
         raise ValueError(f"{name} must be a number or an (N,) array in {unit}, got {v!r}") from None
     if a.ndim != 1:
         raise ValueError(f"{name} must be a number or an (N,) array, got shape {a.shape}")
-    ok = np.isfinite(a) & (a > 0) if positive else np.isfinite(a)
-    if not ok.all():
+    lo, hi = (a.min(), a.max()) if a.size else (1.0, 1.0)  # NaN propagates
+    if not ((lo > 0 if positive else lo > -math.inf) and hi < math.inf):
+        ok = np.isfinite(a) & (a > 0) if positive else np.isfinite(a)
         i = int(np.flatnonzero(~ok)[0])
         need = "finite and > 0" if positive else "finite"
         where = f"row {i}: " if a.size > 1 else ""
@@ -102,14 +105,23 @@ def column(name: str, v, unit: str, positive: bool = False) -> np.ndarray:
     return a
 
 
-# -- the grip conditions, written once ---------------------------------------------------
+# -- the grip conditions, written once (derive/step.py, generated grip_<wheel>) ------------
 #: names of the margins (N, >= 0 where the condition holds), in order
 GRIP_NAMES = tuple(n for w in WHEELS for n in (f"{w} grip", f"{w} loaded"))
 
 
+def _per_row(name: str, v, n: int) -> np.ndarray:
+    """``v`` (one value or one per row) as a (1, 1) or (n, 1) row input."""
+    a = np.asarray(v, dtype=float).reshape(-1, 1)
+    if a.shape[0] not in (1, n):
+        raise ValueError(f"{name} must have one value or {n} rows, got {a.shape[0]}")
+    return a
+
+
 def grip_rows(N: np.ndarray, T: np.ndarray, j: int, friction, face_friction, cA: float):
     """The grip conditions with wheel ``j`` pressed against the face, as rows ``>= 0``
-    linear in the forces (Eqs. 9-11, 17, 21).
+    linear in the forces (Eqs. 9-11, 17, 21; the generated ``grip_<wheel>``,
+    derive/step.py ``grip_rows``).
 
     Parameters
     ----------
@@ -129,41 +141,44 @@ def grip_rows(N: np.ndarray, T: np.ndarray, j: int, friction, face_friction, cA:
     (n, 9, m) array
         For each wheel: ``limit - T``, ``limit + T`` (the two sides of ``|T| <= limit``;
         the limit is ``cA + f N`` on the ground, ``f_face N`` on the face) and ``N``
-        (a unilateral contact).
+        (a unilateral contact).  The rows are linear in the forces and the cohesion, so
+        an affine form is evaluated column by column, the cohesion in the constant only.
     """
     n, _, m = N.shape
-    fg = np.asarray(friction, dtype=float).reshape(-1, 1, 1)  # one value or one per row
-    ff = np.asarray(face_friction, dtype=float).reshape(-1, 1)
-    limit = fg * N
-    limit[:, j, :] = ff * N[:, j, :]
-    for i in range(3):
-        if i != j:
-            limit[:, i, 0] += cA
-    rows = np.empty((n, 9, m))
-    rows[:, 0::3] = limit - T
-    rows[:, 1::3] = limit + T
-    rows[:, 2::3] = N
-    return rows
+    fg = _per_row("friction", friction, n)
+    ff = _per_row("face_friction", face_friction, n)
+    cohesion = np.zeros((1 if m == 1 else n * m, 1))
+    cohesion[0 if m == 1 else slice(None, None, m)] = cA
+    rows = {
+        "N": np.ascontiguousarray(N.transpose(0, 2, 1), dtype=float).reshape(n * m, 3),
+        "T": np.ascontiguousarray(T.transpose(0, 2, 1), dtype=float).reshape(n * m, 3),
+        "friction": fg if fg.shape[0] == 1 else np.repeat(fg, m, axis=0),
+        "face_friction": ff if ff.shape[0] == 1 else np.repeat(ff, m, axis=0),
+        "cohesion": cohesion,
+    }
+    out = evaluate_rows(f"grip_{WHEELS[j]}", {}, rows, n * m, 1)["rows"]
+    return out.reshape(n, m, 9).transpose(0, 2, 1)
 
 
 def grip_margins(N, T, j: int, friction, face_friction, cA: float) -> tuple[np.ndarray, dict]:
     """Grip limits (n, 3) and margins ``{name: (n,) array}`` (names :data:`GRIP_NAMES`)
     at the forces ``N``, ``T`` (n, 3): ``"<W> grip" = limit - |T|`` and
     ``"<W> loaded" = N``.  A ground contact that is not pressed (``N <= 0``) carries
-    nothing (Eq. 9, :meth:`Traction.limit`)."""
-    N = np.asarray(N, dtype=float)
-    T = np.asarray(T, dtype=float)
-    rows = grip_rows(N[:, :, None], T[:, :, None], j, friction, face_friction, cA)[:, :, 0]
-    limits = np.minimum(rows[:, 0::3], rows[:, 1::3]) + np.abs(T)  # limit - |T| + |T|
-    ground = np.ones(3, dtype=bool)
-    ground[j] = False
-    limits = np.where(ground & (N <= 0), 0.0, limits)  # NaN stays NaN (masked rows)
-    slack = limits - np.abs(T)
-    margins = {}
-    for i, w in enumerate(WHEELS):
-        margins[f"{w} grip"] = slack[:, i]
-        margins[f"{w} loaded"] = N[:, i]
-    return limits, margins
+    nothing (Eq. 9, :meth:`Traction.limit`); NaN forces give NaN margins.  The
+    generated ``grip_<wheel>`` (derive/step.py ``grip_limits``, ``grip_margins``)."""
+    N = np.ascontiguousarray(N, dtype=float)
+    T = np.ascontiguousarray(T, dtype=float)
+    n = N.shape[0]
+    rows = {
+        "N": N,
+        "T": T,
+        "friction": _per_row("friction", friction, n),
+        "face_friction": _per_row("face_friction", face_friction, n),
+        "cohesion": np.array([[float(cA)]]),
+    }
+    out = evaluate_rows(f"grip_{WHEELS[j]}", {}, rows, n, 1)
+    m = out["margins"].reshape(n, 6)
+    return out["limits"].reshape(n, 3), {name: m[:, k] for k, name in enumerate(GRIP_NAMES)}
 
 
 # -- the phase -----------------------------------------------------------------------------
@@ -303,14 +318,27 @@ class Phase:
         T[:, self.j] = q[:, 3]
         return q[:, :3], T
 
-    def face_force(self, N: np.ndarray, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The face's horizontal push (travel frame, >= 0 when pressed) and vertical force
-        on the pressed wheel (n,) from its normal and tangential forces."""
-        a, s = self.face_angle, self.sign
-        Nj, t = N[:, self.j], s * T[:, self.j]
-        fx = -Nj * np.sin(a) - t * np.cos(a)
-        fz = Nj * np.cos(a) - t * np.sin(a)
-        return s * fx, fz
+
+def _shared(rover: Rover, wl) -> dict[str, np.ndarray]:
+    """The step kernels' shared inputs: geometry, loads, spring (k, one-sided)."""
+    return {
+        "geom": np.array(rover.geometry),
+        "loads": np.array(wl),
+        "spring": np.array([rover.spring_k, 1.0 if rover.spring_one_sided else 0.0]),
+    }
+
+
+def _heights_preloads(rover: Rover, step_height, preload) -> tuple[np.ndarray, np.ndarray]:
+    """The step heights (m, > 0) and preloads (N*m) of a step-phase call, checked: each
+    one value or N rows."""
+    H = column("step_height", rover.r if step_height is None else step_height, "m", True)
+    M0 = column("preload", rover.spring_preload if preload is None else preload, "N*m")
+    if H.size != M0.size and 1 not in (H.size, M0.size):
+        raise ValueError(
+            f"step_height and preload must have one value or N rows each, got {H.size} "
+            f"and {M0.size}"
+        )
+    return H, M0
 
 
 def _phase(rover, wheel, H, M0, direction: Direction, mass_model, weight, threads=None) -> Phase:
@@ -319,11 +347,7 @@ def _phase(rover, wheel, H, M0, direction: Direction, mass_model, weight, thread
     n = max(H.size, M0.size)
     H = H if H.size == n else np.full(n, H[0])
     M0 = M0 if M0.size == n else np.full(n, M0[0])
-    shared = {
-        "geom": np.array(rover.geometry),
-        "loads": np.array(wl),
-        "spring": np.array([rover.spring_k, 1.0 if rover.spring_one_sided else 0.0]),
-    }
+    shared = _shared(rover, wl)
     rows = {"H": H.reshape(n, 1), "M_k0": M0.reshape(n, 1)}
     out = evaluate_rows(f"step_phase_{wheel}_{direction.value}", shared, rows, n, threads)
     status = out["status"].astype(np.int64)
@@ -404,13 +428,105 @@ def step_phase(
     Mv = rover.spring_preload if preload is None else preload
     if type(Hv) is float and type(Mv) is float and Hv > 0 and math.isfinite(Hv + Mv):
         return _phase_row(rover, wheel, Hv, Mv, d, mass_model, weight)  # one row, checked
-    H = column("step_height", rover.r if step_height is None else step_height, "m", True)
-    M0 = column("preload", rover.spring_preload if preload is None else preload, "N*m")
-    if H.size != M0.size and 1 not in (H.size, M0.size):
-        raise ValueError(
-            f"step_height and preload must have one value or N rows each, got {H.size} "
-            f"and {M0.size}"
-        )
+    H, M0 = _heights_preloads(rover, step_height, preload)
     if H.size == 1 and M0.size == 1:
         return _phase_row(rover, wheel, float(H[0]), float(M0[0]), d, mass_model, weight)
     return _phase(rover, wheel, H, M0, d, mass_model, weight, threads)
+
+
+@dataclass(frozen=True)
+class Contact:
+    """:func:`step_contact`: ``wheel`` pressed against a step at given drives, n rows.
+
+    Attributes
+    ----------
+    step_height, preload : (n,) m, N*m (read-only, one value repeated when given once)
+    normal, tangential, vertical : (n, 3) N
+        Forces of wheels A, B, C (travel frame; the pressed wheel's tangential force the
+        friction the face gives it, its vertical force the face's vertical force).
+    push : (n,) N, the face's horizontal reaction on the pressed wheel
+    spring_moment : (n,) N*m
+    margins : (n, 6) N, :data:`GRIP_NAMES` in order
+    min_margin : (n,) N
+    valid : (n,) bool
+        Where the step phase exists (its status bits are 0).
+
+    Forces and margins are NaN where the row is not valid.
+    """
+
+    step_height: np.ndarray
+    preload: np.ndarray
+    normal: np.ndarray
+    tangential: np.ndarray
+    vertical: np.ndarray
+    push: np.ndarray
+    spring_moment: np.ndarray
+    margins: np.ndarray
+    min_margin: np.ndarray
+    valid: np.ndarray
+    phase_rows: int
+
+
+def step_contact(
+    rover: Rover,
+    wheel: str,
+    drive,
+    friction,
+    cohesion: float = 0.0,
+    step_height=None,
+    direction: Direction | str = asm.DIRECTION,
+    mass_model: asm.MassModel = asm.MASS_MODEL,
+    preload=None,
+    threads: int | None = None,
+) -> Contact:
+    """``wheel`` pressed against a step at the drives ``drive``, for one or N rows, in
+    one pass of the generated ``step_contact_<wheel>_<direction>``: the step phase
+    (:func:`step_phase`'s kernel) at ``z = (M_k, drives)``, the face's forces and the
+    grip margins (``grip_<wheel>``, the face's friction the ground's).
+
+    Parameters
+    ----------
+    rover, wheel, step_height, direction, mass_model, preload, threads
+        As :func:`step_phase`.
+    drive : (3,) or (N, 3) array
+        Drives F_A, F_B, F_C (N, travel frame); the pressed wheel's entry is not used.
+        Checked by the caller.
+    friction : float or (N,) array
+        Friction coefficient of ground and face (-), checked by the caller.
+    cohesion : float
+        Cohesion times contact area (N), added to the ground limits (Eq. 9).
+
+    Returns
+    -------
+    Contact
+        Rows that are not valid are flagged, never raised here (``Contact.phase_rows``:
+        how many rows the step heights and preloads have, 1 when both were one value).
+    """
+    check_wheel(wheel)
+    d = Direction.of(direction)
+    asm.check_mass_model(mass_model)
+    H, M0 = _heights_preloads(rover, step_height, preload)
+    F = np.asarray(drive, dtype=float).reshape(-1, 3)
+    f = np.asarray(friction, dtype=float).reshape(-1, 1)
+    sizes = {H.size, M0.size, F.shape[0], f.shape[0]}
+    n = max(sizes)
+    if sizes - {1, n}:
+        raise ValueError(
+            "drive, friction, step_height and preload must have one value or N rows each, "
+            f"got sizes {sorted(sizes)}"
+        )
+    shared = _shared(rover, loads(rover, mass_model, None))
+    shared["cohesion"] = np.array([float(cohesion)])
+    rows = {"H": H.reshape(-1, 1), "M_k0": M0.reshape(-1, 1), "drive": F, "friction": f}
+    if n == 1:
+        rows = {k: np.ascontiguousarray(v) for k, v in rows.items()}
+    out = evaluate_rows(f"step_contact_{wheel}_{d.value}", shared, rows, n, threads)
+    return Contact(
+        step_height=H if H.size == n else np.broadcast_to(H, n),
+        preload=M0 if M0.size == n else np.broadcast_to(M0, n),
+        normal=out["margins"][:, 1::2],  # the "<W> loaded" margins
+        tangential=out["tangential"], vertical=out["vertical"],
+        push=out["push"], spring_moment=out["M_k"], margins=out["margins"],
+        min_margin=out["min_margin"], valid=out["status"] == 0,
+        phase_rows=max(H.size, M0.size),
+    )  # fmt: skip

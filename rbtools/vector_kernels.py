@@ -25,6 +25,9 @@ import numpy as np
 #: compiler flags of the vectorised kernels (the numbers are checked, not assumed)
 CFLAGS = (
     "-O3", "-march=native", "-fopenmp-simd", "-fno-math-errno", "-fPIC", "-shared",
+    # the widest vectors the CPU has (GCC prefers 256 bits on AVX-512 machines): the
+    # step-contact kernel measured 1.3x faster with 512 (libmvec has both widths)
+    "-mprefer-vector-width=512",
     # every row through the same vector code: no scalar peeling for alignment, no
     # narrower vector epilogue (the caller pads the rows to a multiple of PAD)
     "--param", "vect-max-peeling-for-alignment=0", "--param", "vect-epilogues-nomask=0",
@@ -32,8 +35,6 @@ CFLAGS = (
 #: rows are padded to a multiple of this (at least every vector width)
 PAD = 16
 LIBS = ("-lmvec", "-lm")
-
-_P = ctypes.POINTER(ctypes.c_double)
 
 
 def _cpu_features() -> str:
@@ -97,7 +98,7 @@ def intact(path: Path) -> bool:
 
 
 class Library:
-    """A loaded vectorised library: ``call(name, shared, rows, n, outs)``."""
+    """A loaded vectorised library: ``call(name, shared, rows, outs, start, stop)``."""
 
     def __init__(self, path: Path):
         self.path = path
@@ -108,19 +109,40 @@ class Library:
         fn = self._fns.get(name)
         if fn is None:
             fn = getattr(self._dll, f"{name}_soa")
-            fn.argtypes = [ctypes.c_long, _P, ctypes.POINTER(_P), ctypes.POINTER(_P)]
+            fn.argtypes = [ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
             fn.restype = None
             self._fns[name] = fn
         return fn
 
-    def call(self, name: str, shared: np.ndarray, cols: list, outs: list, start: int, stop: int):
-        """Evaluate rows ``start:stop``: ``shared`` the shared nonzeros, ``cols`` the row
-        inputs' columns and ``outs`` the outputs' columns (contiguous float64 arrays of
-        all rows).  ctypes releases the GIL during the call."""
-        m = stop - start
-        if m <= 0:
-            return
-        off = start * 8
-        rows_p = (_P * max(1, len(cols)))(*[ctypes.cast(c.ctypes.data + off, _P) for c in cols])
-        outs_p = (_P * len(outs))(*[ctypes.cast(o.ctypes.data + off, _P) for o in outs])
-        self.function(name)(m, shared.ctypes.data_as(_P), rows_p, outs_p)
+    def bind(self, name: str, shared: np.ndarray, cols: list, outs: list, fixed=None):
+        """``run(start, stop)`` evaluating rows ``start:stop`` of kernel ``name``:
+        ``shared`` the shared nonzeros, ``cols`` the row inputs' columns and ``outs`` the
+        outputs' columns (contiguous float64 arrays of all rows); a column flagged in
+        ``fixed`` (one bool per column) holds at least ``stop - start`` rows and is read
+        from its start on every call (one value for every row).  The addresses are
+        taken once; ``run`` keeps the arrays alive.  ctypes releases the GIL during
+        the call."""
+        fn = self.function(name)
+        rows0 = np.array([c.ctypes.data for c in cols] or [0], dtype=np.uintp)
+        step = np.full(rows0.size, 8, dtype=np.uintp)
+        if fixed is not None and len(cols):
+            step[np.asarray(fixed, dtype=bool)] = 0
+        outs0 = np.array([o.ctypes.data for o in outs], dtype=np.uintp)
+        keep = (shared, cols, outs)
+        sh = shared.ctypes.data
+
+        def run(start: int, stop: int) -> None:
+            if stop > start:
+                rows = rows0 + step * np.uintp(start)
+                outp = outs0 + np.uintp(8 * start)
+                fn(stop - start, sh, rows.ctypes.data, outp.ctypes.data)
+
+        run.arrays = keep  # the memory behind the addresses lives as long as run
+        return run
+
+    def call(
+        self, name: str, shared: np.ndarray, cols: list, outs: list, start: int, stop: int,
+        fixed=None,
+    ) -> None:  # fmt: skip
+        """Evaluate rows ``start:stop`` (as :meth:`bind`)."""
+        self.bind(name, shared, cols, outs, fixed)(start, stop)

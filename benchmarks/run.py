@@ -417,6 +417,113 @@ def bench_engine(repeat: int, n: int = 100_000) -> dict:
     return out
 
 
+def bench_step_contact(repeat: int, n: int = 1_000_000) -> dict:
+    """Issue 12: ``against_step_batch`` over ``n`` distinct rows (step height and friction
+    drawn at random, as :func:`bench_engine`) on 1 thread and on all, against the
+    machine's limits for the same call measured here: the kernel alone (its outputs
+    already in memory, and on cache-resident rows) and the memory floor (writing the
+    call's output columns into fresh memory, nothing computed); and ``min_preload_batch``
+    over the same rows."""
+    from rbtools._generated import function, manifest, simd_library
+    from rbtools.optimise import min_preload_batch
+    from rbtools.statics import loads
+
+    rng = np.random.default_rng(12)
+    r = rb.Rover.paper()
+    H = rng.uniform(0.005, 0.09, n)
+    f = rng.uniform(0.3, 1.0, n)
+    F = (0.0, 1.0, 1.0)
+    out = {"rows": n, "threads_all": os.cpu_count() or 1}
+
+    def rec(key, fn, rows=n, rep=repeat):
+        fn()
+        t = timed(fn, rep)
+        out[key] = {"best_s": t["best"], "median_s": t["median"], "rows_per_s": rows / t["best"]}
+        print(f"  {key:<44} {rows / t['best'] / 1e6:9.2f} M rows/s (best {t['best'] * 1e3:.1f} "
+              f"ms, median {t['median'] * 1e3:.1f})")  # fmt: skip
+
+    for th in (1, out["threads_all"]):
+        rec(f"against_step_batch [{th} thr]", lambda th=th: rb.against_step_batch(
+            r, "A", F, f, "body", H, on_invalid="mask", threads=th))  # fmt: skip
+    b = rb.against_step_batch(r, "A", F, f, "body", H, on_invalid="mask")
+    out["valid_fraction"] = float(b.valid.mean())
+    out["feasible_fraction"] = float(b.feasible.mean())
+    # the limits: the generated kernel on columns, outputs allocated beforehand
+    name = "step_contact_A_bogie_forward"
+    lib = simd_library()
+    if lib is not None:
+        fk = function(name)
+        meta = manifest()["functions"][name]
+        sh_in = {"geom": np.array(r.geometry), "loads": np.array(loads(r, "body", None)),
+                 "spring": np.array([r.spring_k, float(r.spring_one_sided)]),
+                 "cohesion": np.zeros(1)}  # fmt: skip
+        fc = function(meta["consts"])
+        sh_in["c"] = np.ravel(np.array(fc(**{k: sh_in[k] for k in fc.name_in()})["c"]))
+        shared = np.concatenate([sh_in[k] for k in fk.name_in() if k not in meta["row_inputs"]])
+        cols = [H.copy(), np.zeros(n), *(np.full(n, v) for v in F), f.copy()]
+        n_out = sum(fk.nnz_out(i) for i in range(fk.n_out()))
+        outs = list(np.ones((n_out, n)))
+        run = lib.bind(name, shared, cols, outs)
+        rec("kernel alone, outputs in memory [1 thr]", lambda: run(0, n))
+        m = 8192
+        small = lib.bind(name, shared, [c[:m].copy() for c in cols], list(np.ones((n_out, m))))
+        reps = 200
+        rec("kernel alone, cache-resident rows [1 thr]",
+            lambda: [small(0, m) for _ in range(reps)], rows=m * reps)  # fmt: skip
+        out["output_columns"] = n_out
+        rec(f"memory floor: {n_out} fresh output columns [1 thr]",
+            lambda: np.empty((n_out, n)).fill(1.0))  # fmt: skip
+    th = out["threads_all"]
+    rec(f"min_preload_batch [grip_limit, {th} thr]", lambda: min_preload_batch(
+        r, f, step_height=H, mass_model="body", drive_rule="grip_limit", on_invalid="mask",
+        threads=th), rep=max(2, repeat // 3))  # fmt: skip
+    out["min_preload_vs_against_step"] = (
+        out[f"min_preload_batch [grip_limit, {th} thr]"]["best_s"]
+        / out[f"against_step_batch [{th} thr]"]["best_s"]
+    )
+    print(f"  min_preload_batch / against_step_batch: {out['min_preload_vs_against_step']:.1f}x")
+    return out
+
+
+def bench_import_paired(repeat: int) -> dict:
+    """``import rbtools`` against ``import casadi`` as whole processes, in turn (A B A B
+    ...), wall time of each process; the ratio pair by pair.  Also ``import rbtools``
+    and a first call (``solve_pose`` of the paper's rover: NumPy, CasADi and the backend
+    checks loaded on first use) against ``import casadi``."""
+    py = sys.executable
+    cmds = {
+        "import rbtools": "import rbtools",
+        "import casadi": "import casadi",
+        "import rbtools + first solve_pose": (
+            "import rbtools as rb; rb.solve_pose(rb.Rover.paper(), (0.0, 0.0, 0.0))"
+        ),
+    }
+
+    def wall(code):
+        t = time.perf_counter()
+        subprocess.run([py, "-c", code], cwd=ROOT, check=True, capture_output=True)
+        return time.perf_counter() - t
+
+    for code in cmds.values():  # warm-up: caches, compiled bytecode
+        wall(code)
+    times = {k: [] for k in cmds}
+    for _ in range(max(9, repeat)):
+        for k, code in cmds.items():
+            times[k].append(wall(code))
+    base = times["import casadi"]
+    out = {}
+    for k, ts in times.items():
+        out[k] = {
+            "median_s": statistics.median(ts),
+            "best_s": min(ts),
+            "ratio_vs_casadi_median": statistics.median([a / b for a, b in zip(ts, base)]),
+        }
+        print(f"  {k:<36} {statistics.median(ts) * 1e3:6.0f} ms median "
+              f"({out[k]['ratio_vs_casadi_median']:.2f}x import casadi, paired)")  # fmt: skip
+    out["runs"] = len(base)
+    return out
+
+
 def bench_derive_and_import(repeat: int) -> dict:
     py = sys.executable
     ts = []
@@ -581,6 +688,61 @@ def readme(res: dict) -> str:
             f"{e['scalar_unseen_us']:.1f} us at a height it has not seen "
             f"({e['scalar_ratio']:.2f}x).",
         ]
+    sc12 = res.get("step_contact")
+    if sc12:
+        th = sc12["threads_all"]
+        one, allt = sc12["against_step_batch [1 thr]"], sc12[f"against_step_batch [{th} thr]"]
+        lines += [
+            "",
+            f"## against_step_batch in one pass, {sc12['rows']:,} distinct rows (issue 12)",
+            "",
+            "Wheel A against the face, drives (0, 1, 1) N, step heights uniform in [5, 90] mm "
+            "and frictions in [0.3, 1.0], one per row; paper rover, whole weight at D "
+            f"(valid {sc12['valid_fraction']:.3f}, feasible {sc12['feasible_fraction']:.3f}). "
+            "One pass of the generated `step_contact_A_bogie_forward` (pose, spring, "
+            "forces, face forces, grip margins), then no numpy work but views.",
+            "",
+            "| what | M rows/s best | best (ms) | (median) |",
+            "|---|---:|---:|---:|",
+        ]
+        keys = [k for k in sc12 if isinstance(sc12[k], dict)]
+        for k in keys:
+            v = sc12[k]
+            lines.append(f"| {k} | {v['rows_per_s'] / 1e6:.2f} | {v['best_s'] * 1e3:.1f} | "
+                         f"({v['median_s'] * 1e3:.1f}) |")  # fmt: skip
+        lim = [sc12[k]["rows_per_s"] for k in keys if k.startswith(("kernel alone, outputs",
+                                                                      "memory floor"))]  # fmt: skip
+        if lim:
+            lines += [
+                "",
+                f"Per core, against_step_batch runs at {one['rows_per_s'] / 1e6:.1f} M rows/s; "
+                f"the machine's limit for the same work measured here is about "
+                f"{min(lim) / 1e6:.1f} M rows/s (the slower of the kernel alone on its "
+                f"columns and the memory floor of its {sc12.get('output_columns', '?')} "
+                f"output columns): {min(lim) / one['rows_per_s']:.2f}x away.  On all "
+                f"{th} threads: {allt['rows_per_s'] / 1e6:.1f} M rows/s.  "
+                f"`min_preload_batch` (grip_limit, {th} threads) over the same rows takes "
+                f"{sc12['min_preload_vs_against_step']:.1f}x as long as against_step_batch "
+                f"({th} threads): its vertex enumeration (rbtools/optimise.py) is numpy.",
+            ]
+    ip = res.get("import_paired")
+    if ip:
+        lines += [
+            "",
+            f"## Import, whole processes (issue 12), {ip['runs']} paired runs",
+            "",
+            "| process | median (ms) | best (ms) | vs `import casadi` (median of pairs) |",
+            "|---|---:|---:|---:|",
+        ]
+        for k in ("import rbtools", "import casadi", "import rbtools + first solve_pose"):
+            v = ip[k]
+            lines.append(f"| `{k}` | {v['median_s'] * 1e3:.0f} | {v['best_s'] * 1e3:.0f} | "
+                         f"{v['ratio_vs_casadi_median']:.2f}x |")  # fmt: skip
+        lines += [
+            "",
+            "`import rbtools` binds its names on first use (PEP 562); the first call then "
+            "loads NumPy, CasADi and the generated functions (last row).",
+        ]
     if res.get("simulate"):
         from simulate import readme_lines  # benchmarks/simulate.py
 
@@ -627,11 +789,24 @@ def readme(res: dict) -> str:
              f"({e['scalar_ratio']:.2f}x)", e["scalar_ratio"] <= 3),
         ):  # fmt: skip
             lines.append(f"- {'met' if ok else 'NOT met'}: {name}")
+    t12 = []
     if res.get("simulate"):
         from simulate import target_line
 
-        name, ok = target_line(res["simulate"])
-        lines += ["", "## Targets (issue 12)", "", f"- {'met' if ok else 'NOT met'}: {name}"]
+        t12.append(target_line(res["simulate"]))
+    if sc12:
+        v = sc12["against_step_batch [1 thr]"]["rows_per_s"]
+        t12.append((f"against_step_batch >= 20 M rows/s per core ({v / 1e6:.1f})", v >= 20e6))
+        q = sc12["min_preload_vs_against_step"]
+        t12.append((f"min_preload_batch over {sc12['rows']:,} distinct rows within 10x of "
+                    f"against_step_batch ({q:.1f}x)", q <= 10))  # fmt: skip
+    if ip:
+        q = ip["import rbtools"]["ratio_vs_casadi_median"]
+        t12.append((f"import rbtools <= 1.3x import casadi, whole processes, paired ({q:.2f}x)",
+                    q <= 1.3))  # fmt: skip
+    if t12:
+        lines += ["", "## Targets (issue 12)", ""]
+        lines += [f"- {'met' if ok else 'NOT met'}: {name}" for name, ok in t12]
     return "\n".join(lines) + "\n"
 
 
@@ -689,6 +864,10 @@ def main(argv=None) -> int:
     res["grid"] = bench_grid(args.repeat)
     print("engine:")
     res["engine"] = bench_engine(args.repeat, 10_000 if args.quick else 100_000)
+    print("step contact (issue 12):")
+    res["step_contact"] = bench_step_contact(args.repeat, 100_000 if args.quick else 1_000_000)
+    print("import, whole processes:")
+    res["import_paired"] = bench_import_paired(args.repeat)
     print("simulate:")
     from simulate import bench_simulate  # benchmarks/simulate.py
 

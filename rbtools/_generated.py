@@ -724,6 +724,12 @@ class Scalar:
         self._ev()
         return self._out.tolist()
 
+    def array(self, values) -> np.ndarray:
+        """As calling it, the outputs as a new float array."""
+        self._in[:] = values
+        self._ev()
+        return self._out.copy()
+
     def call(self, **inputs) -> list[float]:
         """Evaluate with named inputs (each a number or a sequence), checked against the
         function's input names; returns all outputs' nonzeros."""
@@ -831,12 +837,12 @@ _consts_cache: dict = {}
 
 def _consts(name: str, shared: dict[str, np.ndarray]) -> np.ndarray:
     """``<name>_consts`` of the shared inputs (cached per input values: a rover's)."""
-    fc = kernel(name)
-    flat = tuple(x for nm in fc.name_in() for x in np.asarray(shared[nm], dtype=float).ravel())
-    key = (name, _state["generation"], flat)
+    ins, _ = _layout(name, _state["generation"])
+    flat = np.concatenate([np.asarray(shared[nm], dtype=float).ravel() for nm, _ in ins])
+    key = (name, _state["generation"], flat.tobytes())
     c = _consts_cache.get(key)
     if c is None:
-        c = np.array(scalar(name)(flat))
+        c = scalar(name).array(flat)
         c.setflags(write=False)
         if len(_consts_cache) > 4096:
             _consts_cache.clear()
@@ -960,18 +966,28 @@ def evaluate_rows(
     return outs
 
 
+@functools.lru_cache(maxsize=None)
+def _layout(name: str, generation: int) -> tuple[tuple, tuple]:
+    """``((input name, size), ...), ((output name, size), ...)`` of the active kernel."""
+    f = kernel(name)
+    return (
+        tuple((f.name_in(i), f.nnz_in(i)) for i in range(f.n_in())),
+        tuple((f.name_out(i), f.nnz_out(i)) for i in range(f.n_out())),
+    )
+
+
 def _evaluate_row(name: str, f: ca.Function, shared: dict, rows: dict) -> dict[str, np.ndarray]:
     """:func:`evaluate_rows` for one row, on this thread's scalar evaluator."""
+    ins, outs = _layout(name, _state["generation"])
     vals = []
-    for i, nm in enumerate(f.name_in()):
+    for nm, m in ins:
         a = np.asarray(rows[nm] if nm in rows else shared[nm], dtype=float).ravel()
-        if a.size != f.nnz_in(i):
-            raise ValueError(f"{nm} must have {f.nnz_in(i)} entries, got {a.size}")
+        if a.size != m:
+            raise ValueError(f"{nm} must have {m} entries, got {a.size}")
         vals.append(a)
-    out = np.array(scalar(name)(np.concatenate(vals)))
+    out = scalar(name).array(np.concatenate(vals))
     res, k = {}, 0
-    for i, nm in enumerate(f.name_out()):
-        m = f.nnz_out(i)
+    for nm, m in outs:
         res[nm] = out[k : k + m].reshape(1, m) if m > 1 else out[k : k + 1]
         k += m
     return res

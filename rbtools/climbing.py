@@ -357,7 +357,7 @@ def against_step_batch(
         raise (ValueError(f"row {i}: {exc}") if c.phase_rows > 1 else exc)
     ph0 = step_phase(rover, wheel, float(c.step_height[0]), d, mass_model, float(c.preload[0]))
     tr0 = tr if tr is not None else Traction(float(fr[0]))
-    return StepBatch(
+    batch = StepBatch(
         wheel=wheel,
         direction=d.value,
         mass_model=mass_model,
@@ -375,6 +375,9 @@ def against_step_batch(
         rover=rover,
         preload=c.preload,
     )
+    if c.phase_rows == 1:  # the phase is that of row 0
+        batch.__dict__["phase"] = ph0
+    return batch
 
 
 def _drive(drive) -> tuple[float, float, float]:

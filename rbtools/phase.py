@@ -10,10 +10,13 @@ Every answer about climbing a step (:mod:`rbtools.climbing`, :mod:`rbtools.optim
   ``q = (N_A, N_B, N_C, t)`` (normal forces, the pressed wheel's entry the face push; t
   the friction the face gives the pressed wheel, positive lifting it), plus the general
   equilibrium ``M x = b`` in that pose.  A scalar question is one row.
-* :func:`grip_rows` writes the grip conditions (Eqs. 9-11 and the unilateral contacts)
-  once, as rows linear in the forces; evaluated at given forces they give the margins
-  (:func:`grip_margins`), over affine forces they are the rows of the linear
-  programmes of :mod:`rbtools.optimise`.
+* :func:`step_contact` evaluates ``step_contact_<wheel>_<direction>``: the same phase
+  at given drives, the face's forces and the grip margins, in one vectorised pass
+  (what :func:`rbtools.against_step_batch` returns).
+* The grip conditions (Eqs. 9-11 and the unilateral contacts) are written once, in
+  ``derive/step.py`` (generated ``grip_<wheel>``): :func:`grip_rows` gives them as rows
+  linear in the forces, the rows of the linear programmes of :mod:`rbtools.optimise`
+  over affine forces; :func:`grip_margins` the margins at given forces.
 
 Units: SI (m, N, N*m, rad).
 """
@@ -95,7 +98,10 @@ def column(name: str, v, unit: str, positive: bool = False) -> np.ndarray:
         raise ValueError(f"{name} must be a number or an (N,) array in {unit}, got {v!r}") from None
     if a.ndim != 1:
         raise ValueError(f"{name} must be a number or an (N,) array, got shape {a.shape}")
-    lo, hi = (a.min(), a.max()) if a.size else (1.0, 1.0)  # NaN propagates
+    if a.size == 1:
+        lo = hi = float(a[0])
+    else:
+        lo, hi = (a.min(), a.max()) if a.size else (1.0, 1.0)  # NaN propagates
     if not ((lo > 0 if positive else lo > -math.inf) and hi < math.inf):
         ok = np.isfinite(a) & (a > 0) if positive else np.isfinite(a)
         i = int(np.flatnonzero(~ok)[0])
@@ -142,11 +148,18 @@ def grip_rows(N: np.ndarray, T: np.ndarray, j: int, friction, face_friction, cA:
         For each wheel: ``limit - T``, ``limit + T`` (the two sides of ``|T| <= limit``;
         the limit is ``cA + f N`` on the ground, ``f_face N`` on the face) and ``N``
         (a unilateral contact).  The rows are linear in the forces and the cohesion, so
-        an affine form is evaluated column by column, the cohesion in the constant only.
+        an affine form is evaluated column by column, the cohesion in the constant only;
+        with one friction and face friction for all rows, as the linear map read off the
+        generated function (:func:`_grip_map`).
     """
     n, _, m = N.shape
     fg = _per_row("friction", friction, n)
     ff = _per_row("face_friction", face_friction, n)
+    if fg.shape[0] == 1 and ff.shape[0] == 1:  # one linear map for every row
+        A, e = _grip_map(j, float(fg[0, 0]), float(ff[0, 0]))
+        rows = np.einsum("rk,nkm->nrm", A, np.concatenate([N, T], axis=1))
+        rows[:, :, 0] += cA * e
+        return rows
     cohesion = np.zeros((1 if m == 1 else n * m, 1))
     cohesion[0 if m == 1 else slice(None, None, m)] = cA
     rows = {
@@ -158,6 +171,26 @@ def grip_rows(N: np.ndarray, T: np.ndarray, j: int, friction, face_friction, cA:
     }
     out = evaluate_rows(f"grip_{WHEELS[j]}", {}, rows, n * m, 1)["rows"]
     return out.reshape(n, m, 9).transpose(0, 2, 1)
+
+
+@functools.lru_cache(maxsize=1024)
+def _grip_map(j: int, friction: float, face_friction: float) -> tuple[np.ndarray, np.ndarray]:
+    """The grip rows of ``grip_<wheel>`` as the linear map they are: ``rows = A (N, T) +
+    cohesion e``, ``A`` (9, 6) and ``e`` (9,), read off the generated function at unit
+    forces and unit cohesion."""
+    units = np.eye(7)
+    rows = {
+        "N": np.ascontiguousarray(units[:, :3]),
+        "T": np.ascontiguousarray(units[:, 3:6]),
+        "friction": np.array([[friction]]),
+        "face_friction": np.array([[face_friction]]),
+        "cohesion": np.ascontiguousarray(units[:, 6:]),
+    }
+    out = evaluate_rows(f"grip_{WHEELS[j]}", {}, rows, 7, 1)["rows"]  # (7, 9)
+    A, e = np.ascontiguousarray(out[:6].T), np.ascontiguousarray(out[6])
+    A.setflags(write=False)
+    e.setflags(write=False)
+    return A, e
 
 
 def grip_margins(N, T, j: int, friction, face_friction, cA: float) -> tuple[np.ndarray, dict]:

@@ -116,6 +116,78 @@ def test_grip_rows_are_the_traction_limit():
         assert rows.shape == (50, 9)
 
 
+@pytest.mark.parametrize("direction", list(Direction))
+def test_against_step_batch_is_the_phase_map_at_the_drives(direction):
+    """One pass of the generated step_contact kernel gives the forces of the phase's
+    affine map ``q0 + J z`` (Phase.forces), the grip margins of ``grip_margins`` at
+    those forces, and forces that solve the general equilibrium ``M x = b`` of the pose
+    (residual < 1e-9 N); the vertical force and push of the pressed wheel are the face's
+    normal and friction resolved at the face angle."""
+    rng = np.random.default_rng(7)
+    checked = 0
+    for rover in ROVERS[:60]:
+        n = 64
+        H = rng.uniform(0.3, 1.4, n) * rover.r
+        F = rng.uniform(-1.0, 3.0, (n, 3))
+        f = rng.uniform(0.0, 1.2, n)
+        for wheel in "ABC":
+            b = rb.against_step_batch(
+                rover, wheel, F, f, step_height=H, direction=direction, on_invalid="mask"
+            )
+            ph = b.phase
+            N, T = ph.forces(F)
+            v = ph.valid
+            assert np.array_equal(b.valid, v)
+            assert np.isnan(b.normal[~v]).all() and not b.feasible[~v].any()
+            scale = max(1.0, float(np.abs(N[v]).max(initial=0.0)))
+            np.testing.assert_allclose(b.normal[v], N[v], rtol=1e-12, atol=1e-12 * scale)
+            np.testing.assert_allclose(b.tangential[v], T[v], rtol=1e-12, atol=1e-12 * scale)
+            _, m = grip_margins(N, T, ph.j, f, f, 0.0)
+            for name, col in b.margins.items():
+                np.testing.assert_allclose(col[v], m[name][v], rtol=1e-12, atol=1e-12 * scale)
+            for k in np.flatnonzero(v):
+                x = np.concatenate([b.normal[k], b.tangential[k]])
+                assert np.abs(ph.M_eq[k] @ x - ph.b_eq[k]).max() < 1e-9
+                a, s = ph.face_angle[k], ph.sign
+                Nj, t = b.normal[k, ph.j], s * b.tangential[k, ph.j]
+                assert b.vertical[k, ph.j] == pytest.approx(
+                    Nj * math.cos(a) - t * math.sin(a), abs=1e-12 * scale
+                )
+                assert b.push[k] == pytest.approx(
+                    s * (-Nj * math.sin(a) - t * math.cos(a)), abs=1e-12 * scale
+                )
+                checked += 1
+    assert checked > 5000
+
+
+@pytest.mark.parametrize("per_row", [False, True])
+def test_grip_rows_of_affine_forces_are_the_rows_at_their_values(per_row):
+    """The grip rows are linear in the forces and the cohesion: rows over affine forms,
+    evaluated at x, equal the rows at the forces the forms take at x (one friction for
+    every row: the linear map read off grip_<wheel>; per row: row by row)."""
+    rng = np.random.default_rng(4)
+    n, m = 40, 4
+    N = rng.uniform(-1, 3, (n, 3, m))
+    T = rng.uniform(-2, 2, (n, 3, m))
+    x = rng.uniform(-1, 1, (n, m - 1))
+    f = rng.uniform(0.0, 1.0, n) if per_row else 0.7
+    ff = rng.uniform(0.0, 1.0, n) if per_row else 0.3
+    for j in range(3):
+        rows = grip_rows(N, T, j, f, ff, 0.25)
+        at = rows[:, :, 0] + np.einsum("nrk,nk->nr", rows[:, :, 1:], x)
+        Nx = N[:, :, 0] + np.einsum("nik,nk->ni", N[:, :, 1:], x)
+        Tx = T[:, :, 0] + np.einsum("nik,nk->ni", T[:, :, 1:], x)
+        direct = grip_rows(Nx[:, :, None], Tx[:, :, None], j, f, ff, 0.25)[:, :, 0]
+        np.testing.assert_allclose(at, direct, rtol=1e-12, atol=1e-12)
+        fv = np.broadcast_to(f, n)
+        ffv = np.broadcast_to(ff, n)
+        for i in range(3):
+            lim = ffv * Nx[:, i] if i == j else 0.25 + fv * Nx[:, i]
+            np.testing.assert_allclose(direct[:, 3 * i], lim - Tx[:, i], atol=1e-12)
+            np.testing.assert_allclose(direct[:, 3 * i + 1], lim + Tx[:, i], atol=1e-12)
+            np.testing.assert_array_equal(direct[:, 3 * i + 2], Nx[:, i])
+
+
 # -- one set of assumptions: min_preload and optimise_preload agree -----------------------
 def test_least_preload_is_never_above_the_optimised_feasible_preload():
     """Under the same assumptions (mass model, step, direction, friction), the least

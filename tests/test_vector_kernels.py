@@ -71,6 +71,61 @@ def test_vectorised_batches_equal_the_serialized_functions(rover):
         assert np.array_equal(f.status, r.status)
 
 
+@pytest.mark.parametrize("direction", ["bogie_forward", "rocker_forward"])
+@pytest.mark.parametrize(
+    "rover",
+    [
+        rb.Rover.paper(),
+        rb.Rover.paper(L2=0.08, spring_k=0.02, spring_preload=0.01, e=0.003),
+        rb.Rover.paper(spring_k=0.5, spring_preload=-0.01, spring_one_sided=True),
+    ],
+)
+def test_against_step_batch_in_one_pass_equals_the_serialized_functions(rover, direction):
+    """``against_step_batch`` (one pass of the vectorised ``step_contact_<W>_<dir>``)
+    agrees with the same call on the serialized functions to 1e-12 of each output's
+    scale, NaN where it is NaN, row validity for row validity, on random rows that
+    include the edge cases: steps out of reach or too high for the wheels on top
+    (invalid rows), drives that lift wheels off (negative "loaded" margins), friction 0
+    and preloads that flip a one-sided spring."""
+    assert g.simd_library() is not None, g._simd_state.get("why")
+    rng = np.random.default_rng(5)
+    n = 3001
+    H = rng.uniform(0.002, 0.2, n)
+    F = rng.uniform(-3.0, 6.0, (n, 3))
+    f = rng.uniform(0.0, 1.5, n)
+    f[::50] = 0.0
+    M0 = rng.uniform(-0.05, 0.05, n)
+    kw = dict(step_height=H, direction=direction, preload=M0, on_invalid="mask")
+    fast = {w: rb.against_step_batch(rover, w, F, f, **kw) for w in "ABC"}
+    fast_tr = rb.against_step_batch(rover, "B", F, rb.Traction(0.5, 300.0, 1e-3), **kw)
+    try:
+        g.set_backend("serialized")
+        ref = {w: rb.against_step_batch(rover, w, F, f, **kw) for w in "ABC"}
+        ref_tr = rb.against_step_batch(rover, "B", F, rb.Traction(0.5, 300.0, 1e-3), **kw)
+    finally:
+        g.set_backend(None)
+
+    def same(a, b):
+        a, b = np.asarray(a, float), np.asarray(b, float)
+        assert np.array_equal(np.isnan(a), np.isnan(b))
+        ok = ~np.isnan(b)
+        scale = max(1.0, float(np.abs(b[ok]).max(initial=0.0)))
+        assert np.all(np.abs(a[ok] - b[ok]) <= 1e-12 * np.maximum(scale, np.abs(b[ok])))
+
+    kinds = set()
+    for a, b in [*((fast[w], ref[w]) for w in "ABC"), (fast_tr, ref_tr)]:
+        assert np.array_equal(a.valid, b.valid) and np.array_equal(a.feasible, b.feasible)
+        for name in ("normal", "tangential", "vertical", "push", "min_margin", "spring_moment"):
+            same(getattr(a, name), getattr(b, name))
+        for name in a.margins:
+            same(a.margins[name], b.margins[name])
+        loaded = np.stack([a.margins[f"{w} loaded"][a.valid] for w in "ABC"])
+        kinds |= {"invalid"} if (~a.valid).any() else set()
+        kinds |= {"lift-off"} if (loaded < 0).any() else set()
+        kinds |= {"feasible"} if a.feasible.any() else set()
+    assert kinds == {"invalid", "lift-off", "feasible"}  # every kind of row was exercised
+
+
 def _in_fresh_process(code: str, cache, **env) -> subprocess.CompletedProcess:
     full = {**os.environ, "RBTOOLS_CACHE_DIR": str(cache), **env}
     return subprocess.run(

@@ -512,6 +512,27 @@ def _step_phase_sx(wheel: str, direction: str) -> tuple[list, dict, dict]:
     return [geom, loads, spring, H, M_k0], outs, parts
 
 
+def build_face_force():
+    """The face's forces on the pressed wheel (derive/step.py ``face_force``), one row per
+    contact: every input a row input."""
+    n_, t_ = sp.symbols("n t")
+    n, t, c, sn, sgn = (ca.SX.sym(k) for k in ("n", "t", "cos_face", "sin_face", "sign"))
+    syms = {n_: n, t_: t, COS_FACE: c, SIN_FACE: sn, ST.sign: sgn}
+    push, fz = (to_casadi(e, syms) for e in ST.face_force(n_, t_, COS_FACE, SIN_FACE, ST.sign))
+    names_in = ["n", "t", "cos_face", "sin_face", "sign"]
+    fn = ca.Function("face_force", [n, t, c, sn, sgn], [push, fz], names_in, ["push", "fz"])
+    meta = {
+        "doc": "The face's forces on the pressed wheel (derive/step.py): n its normal force, "
+        "t its tangential force (travel frame, N), cos_face and sin_face of its contact "
+        "angle, sign +1 bogie forward, -1 rocker forward; push (N, horizontal, travel "
+        "frame, >= 0 when pressed) and fz (N, vertical).",
+        "inputs": {k: 1 for k in names_in},
+        "outputs": {"push": 1, "fz": 1},
+        "row_inputs": names_in,
+    }
+    return fn, meta
+
+
 GRIP_SYMBOLS = (
     sp.symbols("N_A N_B N_C"), sp.symbols("T_A T_B T_C"), sp.Symbol("f"), sp.Symbol("f_face"),
     sp.Symbol("cA"),
@@ -665,6 +686,7 @@ BUILDERS = {
     "full_statics": build_full_statics,
     "full_body": build_full_body,
     **{f"grip_{w}": functools.partial(build_grip, w) for w in "ABC"},
+    "face_force": build_face_force,
 }
 for _name in ROW_KERNELS:
     BUILDERS[_name] = functools.partial(lambda n: hoisted(n)[0], _name)

@@ -97,6 +97,9 @@
 #define casadi_f78 CASADI_PREFIX(f78)
 #define casadi_f79 CASADI_PREFIX(f79)
 #define casadi_f8 CASADI_PREFIX(f8)
+#define casadi_f80 CASADI_PREFIX(f80)
+#define casadi_f81 CASADI_PREFIX(f81)
+#define casadi_f82 CASADI_PREFIX(f82)
 #define casadi_f9 CASADI_PREFIX(f9)
 #define casadi_fabs CASADI_PREFIX(fabs)
 #define casadi_fmax CASADI_PREFIX(fmax)
@@ -5710,8 +5713,318 @@ CASADI_SYMBOL_EXPORT int map128_grip_C_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* pose_rows:(c[5],geom[7],h[3],alpha[3])->(theta[4],psi,status) */
+/* face_force:(n,t,cos_face,sin_face,sign)->(push,fz) */
 static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3, a4, a5, a6;
+  a0=arg[4]? arg[4][0] : 0;
+  a1=arg[0]? arg[0][0] : 0;
+  a2=arg[3]? arg[3][0] : 0;
+  a3=(a1*a2);
+  a4=arg[2]? arg[2][0] : 0;
+  a5=arg[1]? arg[1][0] : 0;
+  a6=(a4*a5);
+  a6=(a6*a0);
+  a3=(a3+a6);
+  a3=(a0*a3);
+  a3=(-a3);
+  if (res[0]!=0) res[0][0]=a3;
+  a4=(a4*a1);
+  a2=(a2*a5);
+  a2=(a2*a0);
+  a4=(a4-a2);
+  if (res[1]!=0) res[1][0]=a4;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int face_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f20(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int face_force_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void face_force_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void face_force_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void face_force_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int face_force_n_in(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_int face_force_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real face_force_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* face_force_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "n";
+    case 1: return "t";
+    case 2: return "cos_face";
+    case 3: return "sin_face";
+    case 4: return "sign";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* face_force_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "push";
+    case 1: return "fz";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* face_force_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s3;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    case 4: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* face_force_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int face_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int face_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* map4096_face_force:(n[1x4096],t[1x4096],cos_face[1x4096],sin_face[1x4096],sign[1x4096])->(push[1x4096],fz[1x4096]) */
+static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+5;
+  for (i=0; i<5; ++i) arg1[i]=arg[i];
+  res1 = res+2;
+  for (i=0; i<2; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=1;
+    if (arg1[1]) arg1[1]+=1;
+    if (arg1[2]) arg1[2]+=1;
+    if (arg1[3]) arg1[3]+=1;
+    if (arg1[4]) arg1[4]+=1;
+    if (res1[0]) res1[0]+=1;
+    if (res1[1]) res1[1]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_face_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f21(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map4096_face_force_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map4096_face_force_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_face_force_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_face_force_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_face_force_n_in(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_face_force_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real map4096_face_force_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_face_force_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "n";
+    case 1: return "t";
+    case 2: return "cos_face";
+    case 3: return "sin_face";
+    case 4: return "sign";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_face_force_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "push";
+    case 1: return "fz";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_face_force_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s12;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_face_force_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map4096_face_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 10;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 7;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_face_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 10*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 7*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_face_force:(n[1x128],t[1x128],cos_face[1x128],sin_face[1x128],sign[1x128])->(push[1x128],fz[1x128]) */
+static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+5;
+  for (i=0; i<5; ++i) arg1[i]=arg[i];
+  res1 = res+2;
+  for (i=0; i<2; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=1;
+    if (arg1[1]) arg1[1]+=1;
+    if (arg1[2]) arg1[2]+=1;
+    if (arg1[3]) arg1[3]+=1;
+    if (arg1[4]) arg1[4]+=1;
+    if (res1[0]) res1[0]+=1;
+    if (res1[1]) res1[1]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_face_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f22(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map128_face_force_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map128_face_force_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_face_force_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_face_force_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_face_force_n_in(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_face_force_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real map128_face_force_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_face_force_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "n";
+    case 1: return "t";
+    case 2: return "cos_face";
+    case 3: return "sin_face";
+    case 4: return "sign";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_face_force_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "push";
+    case 1: return "fz";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_face_force_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s16;
+    case 3: return casadi_s16;
+    case 4: return casadi_s16;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_face_force_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map128_face_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 10;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 7;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_face_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 10*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 7*sizeof(casadi_real);
+  return 0;
+}
+
+/* pose_rows:(c[5],geom[7],h[3],alpha[3])->(theta[4],psi,status) */
+static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=arg[0]? arg[0][1] : 0;
   a1=arg[2]? arg[2][0] : 0;
@@ -5793,7 +6106,7 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f20(arg, res, iw, w, mem);
+  return casadi_f23(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_checkout(void) {
@@ -5874,7 +6187,7 @@ CASADI_SYMBOL_EXPORT int pose_rows_work_bytes(casadi_int *sz_arg, casadi_int* sz
 }
 
 /* map4096_pose_rows:(c[5x4096],geom[7x4096],h[3x4096],alpha[3x4096])->(theta[4x4096],psi[1x4096],status[1x4096]) */
-static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5883,7 +6196,7 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=5;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -5896,7 +6209,7 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f21(arg, res, iw, w, mem);
+  return casadi_f24(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_pose_rows_checkout(void) {
@@ -5977,7 +6290,7 @@ CASADI_SYMBOL_EXPORT int map4096_pose_rows_work_bytes(casadi_int *sz_arg, casadi
 }
 
 /* map128_pose_rows:(c[5x128],geom[7x128],h[3x128],alpha[3x128])->(theta[4x128],psi[1x128],status[1x128]) */
-static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5986,7 +6299,7 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=5;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -5999,7 +6312,7 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f22(arg, res, iw, w, mem);
+  return casadi_f25(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_pose_rows_checkout(void) {
@@ -6080,7 +6393,7 @@ CASADI_SYMBOL_EXPORT int map128_pose_rows_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* pose_rows_consts:(geom[7])->(c[5]) */
-static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[0]? arg[0][0] : 0;
   a1=arg[0]? arg[0][1] : 0;
@@ -6124,7 +6437,7 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f23(arg, res, iw, w, mem);
+  return casadi_f26(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_consts_checkout(void) {
@@ -6195,7 +6508,7 @@ CASADI_SYMBOL_EXPORT int pose_rows_consts_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* reactions_rows_centre:(c[11],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
-static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[0]? arg[0][1] : 0;
@@ -6372,7 +6685,7 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f24(arg, res, iw, w, mem);
+  return casadi_f27(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_checkout(void) {
@@ -6461,7 +6774,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_work_bytes(casadi_int *sz_arg, ca
 }
 
 /* map4096_reactions_rows_centre:(c[11x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -6470,7 +6783,7 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=11;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -6487,7 +6800,7 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f25(arg, res, iw, w, mem);
+  return casadi_f28(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_checkout(void) {
@@ -6576,7 +6889,7 @@ CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_work_bytes(casadi_int *sz
 }
 
 /* map128_reactions_rows_centre:(c[11x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -6585,7 +6898,7 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=11;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -6602,7 +6915,7 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f26(arg, res, iw, w, mem);
+  return casadi_f29(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_checkout(void) {
@@ -6691,7 +7004,7 @@ CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_work_bytes(casadi_int *sz_
 }
 
 /* reactions_rows_centre_consts:(geom[7],loads[3],spring[3])->(c[11]) */
-static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[0]? arg[0][0] : 0;
   a01=arg[0]? arg[0][1] : 0;
@@ -6792,7 +7105,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f27(arg, res, iw, w, mem);
+  return casadi_f30(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_checkout(void) {
@@ -6867,7 +7180,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_work_bytes(casadi_int *sz_
 }
 
 /* reactions_rows_contact:(c[15],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
-static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -7121,7 +7434,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f28(arg, res, iw, w, mem);
+  return casadi_f31(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_checkout(void) {
@@ -7210,7 +7523,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_work_bytes(casadi_int *sz_arg, c
 }
 
 /* map4096_reactions_rows_contact:(c[15x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -7219,7 +7532,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f31(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -7236,7 +7549,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f29(arg, res, iw, w, mem);
+  return casadi_f32(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_checkout(void) {
@@ -7325,7 +7638,7 @@ CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_work_bytes(casadi_int *s
 }
 
 /* map128_reactions_rows_contact:(c[15x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -7334,7 +7647,7 @@ static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f31(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -7351,7 +7664,7 @@ static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f30(arg, res, iw, w, mem);
+  return casadi_f33(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_checkout(void) {
@@ -7440,7 +7753,7 @@ CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_work_bytes(casadi_int *sz
 }
 
 /* reactions_rows_contact_consts:(geom[7],loads[3],spring[3])->(c[15]) */
-static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[0]? arg[0][0] : 0;
   a01=arg[0]? arg[0][1] : 0;
@@ -7552,7 +7865,7 @@ static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f31(arg, res, iw, w, mem);
+  return casadi_f34(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_checkout(void) {
@@ -7627,7 +7940,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_work_bytes(casadi_int *sz
 }
 
 /* step_phase_A_bogie_forward:(c[49],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -8089,7 +8402,7 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f32(arg, res, iw, w, mem);
+  return casadi_f35(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_checkout(void) {
@@ -8194,7 +8507,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_work_bytes(casadi_int *sz_ar
 }
 
 /* map4096_step_phase_A_bogie_forward:(c[49x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -8203,7 +8516,7 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=49;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -8228,7 +8541,7 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f33(arg, res, iw, w, mem);
+  return casadi_f36(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_checkout(void) {
@@ -8333,7 +8646,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_work_bytes(casadi_in
 }
 
 /* map128_step_phase_A_bogie_forward:(c[49x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -8342,7 +8655,7 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=49;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -8367,7 +8680,7 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f34(arg, res, iw, w, mem);
+  return casadi_f37(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_checkout(void) {
@@ -8472,7 +8785,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_work_bytes(casadi_int
 }
 
 /* step_phase_A_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[49]) */
-static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -8732,7 +9045,7 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f35(arg, res, iw, w, mem);
+  return casadi_f38(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts_checkout(void) {
@@ -8807,7 +9120,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts_work_bytes(casadi_int
 }
 
 /* step_contact_A_bogie_forward:(c[21],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -9217,7 +9530,7 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f36(arg, res, iw, w, mem);
+  return casadi_f39(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_checkout(void) {
@@ -9316,7 +9629,7 @@ CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_work_bytes(casadi_int *sz_
 }
 
 /* map4096_step_contact_A_bogie_forward:(c[21x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -9325,7 +9638,7 @@ static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=21;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -9347,7 +9660,7 @@ static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f37(arg, res, iw, w, mem);
+  return casadi_f40(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_A_bogie_forward_checkout(void) {
@@ -9446,7 +9759,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_A_bogie_forward_work_bytes(casadi_
 }
 
 /* map128_step_contact_A_bogie_forward:(c[21x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -9455,7 +9768,7 @@ static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=21;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -9477,7 +9790,7 @@ static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f38(arg, res, iw, w, mem);
+  return casadi_f41(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_A_bogie_forward_checkout(void) {
@@ -9576,7 +9889,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_A_bogie_forward_work_bytes(casadi_i
 }
 
 /* step_contact_A_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[21]) */
-static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29;
@@ -9744,7 +10057,7 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f39(arg, res, iw, w, mem);
+  return casadi_f42(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_consts_checkout(void) {
@@ -9821,7 +10134,7 @@ CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_consts_work_bytes(casadi_i
 }
 
 /* step_phase_B_bogie_forward:(c[16],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -10379,7 +10692,7 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f40(arg, res, iw, w, mem);
+  return casadi_f43(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_checkout(void) {
@@ -10484,7 +10797,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_work_bytes(casadi_int *sz_ar
 }
 
 /* map4096_step_phase_B_bogie_forward:(c[16x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -10493,7 +10806,7 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f40(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f43(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=16;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -10518,7 +10831,7 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f41(arg, res, iw, w, mem);
+  return casadi_f44(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_checkout(void) {
@@ -10623,7 +10936,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_work_bytes(casadi_in
 }
 
 /* map128_step_phase_B_bogie_forward:(c[16x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -10632,7 +10945,7 @@ static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f40(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f43(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=16;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -10657,7 +10970,7 @@ static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f42(arg, res, iw, w, mem);
+  return casadi_f45(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_checkout(void) {
@@ -10762,7 +11075,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_work_bytes(casadi_int
 }
 
 /* step_phase_B_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[16]) */
-static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=arg[0]? arg[0][0] : 0;
@@ -10879,7 +11192,7 @@ static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f43(arg, res, iw, w, mem);
+  return casadi_f46(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts_checkout(void) {
@@ -10954,7 +11267,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts_work_bytes(casadi_int
 }
 
 /* step_contact_B_bogie_forward:(c[13],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -11448,7 +11761,7 @@ static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f44(arg, res, iw, w, mem);
+  return casadi_f47(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_checkout(void) {
@@ -11547,7 +11860,7 @@ CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_work_bytes(casadi_int *sz_
 }
 
 /* map4096_step_contact_B_bogie_forward:(c[13x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -11556,7 +11869,7 @@ static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=13;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -11578,7 +11891,7 @@ static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f45(arg, res, iw, w, mem);
+  return casadi_f48(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_B_bogie_forward_checkout(void) {
@@ -11677,7 +11990,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_B_bogie_forward_work_bytes(casadi_
 }
 
 /* map128_step_contact_B_bogie_forward:(c[13x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -11686,7 +11999,7 @@ static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=13;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -11708,7 +12021,7 @@ static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f46(arg, res, iw, w, mem);
+  return casadi_f49(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_B_bogie_forward_checkout(void) {
@@ -11807,7 +12120,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_B_bogie_forward_work_bytes(casadi_i
 }
 
 /* step_contact_B_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[13]) */
-static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16;
   a00=arg[0]? arg[0][0] : 0;
@@ -11917,7 +12230,7 @@ static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f47(arg, res, iw, w, mem);
+  return casadi_f50(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_consts_checkout(void) {
@@ -11994,7 +12307,7 @@ CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_consts_work_bytes(casadi_i
 }
 
 /* step_phase_C_bogie_forward:(c[37],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -12483,7 +12796,7 @@ static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f48(arg, res, iw, w, mem);
+  return casadi_f51(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_checkout(void) {
@@ -12588,7 +12901,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_work_bytes(casadi_int *sz_ar
 }
 
 /* map4096_step_phase_C_bogie_forward:(c[37x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -12597,7 +12910,7 @@ static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=37;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -12622,7 +12935,7 @@ static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f49(arg, res, iw, w, mem);
+  return casadi_f52(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_checkout(void) {
@@ -12727,7 +13040,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_work_bytes(casadi_in
 }
 
 /* map128_step_phase_C_bogie_forward:(c[37x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -12736,7 +13049,7 @@ static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=37;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -12761,7 +13074,7 @@ static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f50(arg, res, iw, w, mem);
+  return casadi_f53(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_checkout(void) {
@@ -12866,7 +13179,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_work_bytes(casadi_int
 }
 
 /* step_phase_C_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[37]) */
-static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
   a00=arg[0]? arg[0][1] : 0;
@@ -13048,7 +13361,7 @@ static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f51(arg, res, iw, w, mem);
+  return casadi_f54(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts_checkout(void) {
@@ -13123,7 +13436,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts_work_bytes(casadi_int
 }
 
 /* step_contact_C_bogie_forward:(c[25],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -13559,7 +13872,7 @@ static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f52(arg, res, iw, w, mem);
+  return casadi_f55(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_checkout(void) {
@@ -13658,7 +13971,7 @@ CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_work_bytes(casadi_int *sz_
 }
 
 /* map4096_step_contact_C_bogie_forward:(c[25x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -13667,7 +13980,7 @@ static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f52(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f55(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=25;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -13689,7 +14002,7 @@ static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f53(arg, res, iw, w, mem);
+  return casadi_f56(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_C_bogie_forward_checkout(void) {
@@ -13788,7 +14101,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_C_bogie_forward_work_bytes(casadi_
 }
 
 /* map128_step_contact_C_bogie_forward:(c[25x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -13797,7 +14110,7 @@ static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f52(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f55(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=25;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -13819,7 +14132,7 @@ static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f54(arg, res, iw, w, mem);
+  return casadi_f57(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_C_bogie_forward_checkout(void) {
@@ -13918,7 +14231,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_C_bogie_forward_work_bytes(casadi_i
 }
 
 /* step_contact_C_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[25]) */
-static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17;
   a00=arg[0]? arg[0][1] : 0;
@@ -14063,7 +14376,7 @@ static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f55(arg, res, iw, w, mem);
+  return casadi_f58(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_consts_checkout(void) {
@@ -14140,7 +14453,7 @@ CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_consts_work_bytes(casadi_i
 }
 
 /* step_phase_C_rocker_forward:(c[52],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31;
@@ -14566,7 +14879,7 @@ static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f56(arg, res, iw, w, mem);
+  return casadi_f59(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_checkout(void) {
@@ -14671,7 +14984,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_work_bytes(casadi_int *sz_a
 }
 
 /* map4096_step_phase_C_rocker_forward:(c[52x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -14680,7 +14993,7 @@ static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=52;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -14705,7 +15018,7 @@ static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f57(arg, res, iw, w, mem);
+  return casadi_f60(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_checkout(void) {
@@ -14810,7 +15123,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_work_bytes(casadi_i
 }
 
 /* map128_step_phase_C_rocker_forward:(c[52x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -14819,7 +15132,7 @@ static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=52;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -14844,7 +15157,7 @@ static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f58(arg, res, iw, w, mem);
+  return casadi_f61(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_checkout(void) {
@@ -14949,7 +15262,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_work_bytes(casadi_in
 }
 
 /* step_phase_C_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[52]) */
-static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -15213,7 +15526,7 @@ static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f59(arg, res, iw, w, mem);
+  return casadi_f62(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts_checkout(void) {
@@ -15288,7 +15601,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts_work_bytes(casadi_in
 }
 
 /* step_contact_C_rocker_forward:(c[23],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -15661,7 +15974,7 @@ static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f60(arg, res, iw, w, mem);
+  return casadi_f63(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_checkout(void) {
@@ -15760,7 +16073,7 @@ CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_work_bytes(casadi_int *sz
 }
 
 /* map4096_step_contact_C_rocker_forward:(c[23x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -15769,7 +16082,7 @@ static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=23;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -15791,7 +16104,7 @@ static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f61(arg, res, iw, w, mem);
+  return casadi_f64(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_C_rocker_forward_checkout(void) {
@@ -15890,7 +16203,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_C_rocker_forward_work_bytes(casadi
 }
 
 /* map128_step_contact_C_rocker_forward:(c[23x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -15899,7 +16212,7 @@ static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=23;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -15921,7 +16234,7 @@ static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f62(arg, res, iw, w, mem);
+  return casadi_f65(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_C_rocker_forward_checkout(void) {
@@ -16020,7 +16333,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_C_rocker_forward_work_bytes(casadi_
 }
 
 /* step_contact_C_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[23]) */
-static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
   a00=arg[0]? arg[0][2] : 0;
@@ -16192,7 +16505,7 @@ static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f63(arg, res, iw, w, mem);
+  return casadi_f66(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_consts_checkout(void) {
@@ -16269,7 +16582,7 @@ CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_consts_work_bytes(casadi_
 }
 
 /* step_phase_B_rocker_forward:(c[35],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -16804,7 +17117,7 @@ static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f64(arg, res, iw, w, mem);
+  return casadi_f67(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_checkout(void) {
@@ -16909,7 +17222,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_work_bytes(casadi_int *sz_a
 }
 
 /* map4096_step_phase_B_rocker_forward:(c[35x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -16918,7 +17231,7 @@ static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f67(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=35;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -16943,7 +17256,7 @@ static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f65(arg, res, iw, w, mem);
+  return casadi_f68(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_checkout(void) {
@@ -17048,7 +17361,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_work_bytes(casadi_i
 }
 
 /* map128_step_phase_B_rocker_forward:(c[35x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -17057,7 +17370,7 @@ static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f67(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=35;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -17082,7 +17395,7 @@ static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f66(arg, res, iw, w, mem);
+  return casadi_f69(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_checkout(void) {
@@ -17187,7 +17500,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_work_bytes(casadi_in
 }
 
 /* step_phase_B_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[35]) */
-static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[0]? arg[0][1] : 0;
@@ -17360,7 +17673,7 @@ static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f67(arg, res, iw, w, mem);
+  return casadi_f70(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts_checkout(void) {
@@ -17435,7 +17748,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts_work_bytes(casadi_in
 }
 
 /* step_contact_B_rocker_forward:(c[22],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -17914,7 +18227,7 @@ static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f68(arg, res, iw, w, mem);
+  return casadi_f71(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_checkout(void) {
@@ -18013,7 +18326,7 @@ CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_work_bytes(casadi_int *sz
 }
 
 /* map4096_step_contact_B_rocker_forward:(c[22x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -18022,7 +18335,7 @@ static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -18044,7 +18357,7 @@ static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f69(arg, res, iw, w, mem);
+  return casadi_f72(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_B_rocker_forward_checkout(void) {
@@ -18143,7 +18456,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_B_rocker_forward_work_bytes(casadi
 }
 
 /* map128_step_contact_B_rocker_forward:(c[22x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -18152,7 +18465,7 @@ static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -18174,7 +18487,7 @@ static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f70(arg, res, iw, w, mem);
+  return casadi_f73(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_B_rocker_forward_checkout(void) {
@@ -18273,7 +18586,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_B_rocker_forward_work_bytes(casadi_
 }
 
 /* step_contact_B_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[22]) */
-static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17;
   a00=arg[0]? arg[0][1] : 0;
@@ -18410,7 +18723,7 @@ static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f71(arg, res, iw, w, mem);
+  return casadi_f74(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_consts_checkout(void) {
@@ -18487,7 +18800,7 @@ CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_consts_work_bytes(casadi_
 }
 
 /* step_phase_A_rocker_forward:(c[16],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -19043,7 +19356,7 @@ static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f72(arg, res, iw, w, mem);
+  return casadi_f75(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_checkout(void) {
@@ -19148,7 +19461,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_work_bytes(casadi_int *sz_a
 }
 
 /* map4096_step_phase_A_rocker_forward:(c[16x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -19157,7 +19470,7 @@ static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f75(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=16;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -19182,7 +19495,7 @@ static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f73(arg, res, iw, w, mem);
+  return casadi_f76(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_checkout(void) {
@@ -19287,7 +19600,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_work_bytes(casadi_i
 }
 
 /* map128_step_phase_A_rocker_forward:(c[16x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -19296,7 +19609,7 @@ static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f75(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=16;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -19321,7 +19634,7 @@ static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f74(arg, res, iw, w, mem);
+  return casadi_f77(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_checkout(void) {
@@ -19426,7 +19739,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_work_bytes(casadi_in
 }
 
 /* step_phase_A_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[16]) */
-static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=arg[0]? arg[0][0] : 0;
@@ -19543,7 +19856,7 @@ static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f75(arg, res, iw, w, mem);
+  return casadi_f78(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts_checkout(void) {
@@ -19618,7 +19931,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts_work_bytes(casadi_in
 }
 
 /* step_contact_A_rocker_forward:(c[14],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -20118,7 +20431,7 @@ static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f76(arg, res, iw, w, mem);
+  return casadi_f79(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward_checkout(void) {
@@ -20217,7 +20530,7 @@ CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward_work_bytes(casadi_int *sz
 }
 
 /* map4096_step_contact_A_rocker_forward:(c[14x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -20226,7 +20539,7 @@ static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=14;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -20248,7 +20561,7 @@ static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f77(arg, res, iw, w, mem);
+  return casadi_f80(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_A_rocker_forward_checkout(void) {
@@ -20347,7 +20660,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_A_rocker_forward_work_bytes(casadi
 }
 
 /* map128_step_contact_A_rocker_forward:(c[14x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -20356,7 +20669,7 @@ static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=14;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -20378,7 +20691,7 @@ static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f78(arg, res, iw, w, mem);
+  return casadi_f81(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_A_rocker_forward_checkout(void) {
@@ -20477,7 +20790,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_A_rocker_forward_work_bytes(casadi_
 }
 
 /* step_contact_A_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[14]) */
-static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16;
   a00=arg[0]? arg[0][0] : 0;
@@ -20589,7 +20902,7 @@ static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f79(arg, res, iw, w, mem);
+  return casadi_f82(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward_consts_checkout(void) {

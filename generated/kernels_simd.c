@@ -340,6 +340,37 @@ void grip_C_soa(long n, const double *shared, const double *const *rows,
   }
 }
 
+void face_force_soa(long n, const double *shared, const double *const *rows,
+                   double *const *outs) {
+  const double *restrict row0 = rows[0];
+  const double *restrict row1 = rows[1];
+  const double *restrict row2 = rows[2];
+  const double *restrict row3 = rows[3];
+  const double *restrict row4 = rows[4];
+  double *restrict out0 = outs[0];
+  double *restrict out1 = outs[1];
+  #pragma omp simd
+  for (long r = 0; r < n; ++r) {
+    const double v0 = row4[r];
+    const double v1 = row0[r];
+    const double v2 = row3[r];
+    const double v3 = (v1 * v2);
+    const double v4 = row2[r];
+    const double v5 = row1[r];
+    const double v6 = (v4 * v5);
+    const double v7 = (v6 * v0);
+    const double v8 = (v3 + v7);
+    const double v9 = (v0 * v8);
+    const double v10 = (-v9);
+    out0[r] = v10;
+    const double v12 = (v4 * v1);
+    const double v13 = (v2 * v5);
+    const double v14 = (v13 * v0);
+    const double v15 = (v12 - v14);
+    out1[r] = v15;
+  }
+}
+
 void pose_rows_soa(long n, const double *shared, const double *const *rows,
                    double *const *outs) {
   const double *restrict row0 = rows[0];

@@ -966,7 +966,7 @@ def evaluate_rows(
     return outs
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _layout(name: str, generation: int) -> tuple[tuple, tuple]:
     """``((input name, size), ...), ((output name, size), ...)`` of the active kernel."""
     f = kernel(name)

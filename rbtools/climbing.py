@@ -293,8 +293,10 @@ def against_step_batch(
     threads: int | None = None,
 ) -> StepBatch:
     """:func:`against_step` over N rows of drives, frictions, step heights and spring
-    preloads (each a single value or one per row), from the step-phase engine
-    (:func:`rbtools.phase.step_phase`).
+    preloads (each a single value or one per row), from the step-phase engine in one
+    vectorised pass (:func:`rbtools.phase.step_contact`: the phase of
+    :func:`rbtools.phase.step_phase` at the drives, the face's forces and the grip
+    margins).
 
     Parameters
     ----------

@@ -351,6 +351,26 @@ class Phase:
         T[:, self.j] = q[:, 3]
         return q[:, :3], T
 
+    def face_force(self, N: np.ndarray, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The face's horizontal push (travel frame, >= 0 when pressed) and vertical force
+        on the pressed wheel (n,) from its normal and tangential forces (n, 3) (the
+        generated ``face_force``, derive/step.py)."""
+        return _face_force(self, np.atleast_2d(N), np.atleast_2d(T))
+
+
+def _face_force(ph: Phase, N: np.ndarray, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    n = max(N.shape[0], len(ph))
+    a = np.asarray(ph.face_angle, dtype=float).reshape(-1, 1)
+    rows = {
+        "n": np.ascontiguousarray(N[:, ph.j : ph.j + 1], dtype=float),
+        "t": np.ascontiguousarray(T[:, ph.j : ph.j + 1], dtype=float),
+        "cos_face": np.cos(a),
+        "sin_face": np.sin(a),
+        "sign": np.array([[ph.sign]]),
+    }
+    out = evaluate_rows("face_force", {}, rows, n, 1)
+    return out["push"], out["fz"]
+
 
 def _shared(rover: Rover, wl) -> dict[str, np.ndarray]:
     """The step kernels' shared inputs: geometry, loads, spring (k, one-sided)."""

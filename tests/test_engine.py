@@ -142,6 +142,9 @@ def test_against_step_batch_is_the_phase_map_at_the_drives(direction):
             scale = max(1.0, float(np.abs(N[v]).max(initial=0.0)))
             np.testing.assert_allclose(b.normal[v], N[v], rtol=1e-12, atol=1e-12 * scale)
             np.testing.assert_allclose(b.tangential[v], T[v], rtol=1e-12, atol=1e-12 * scale)
+            push, fz = ph.face_force(N, T)
+            np.testing.assert_allclose(b.push[v], push[v], rtol=1e-12, atol=1e-12 * scale)
+            np.testing.assert_allclose(b.vertical[v, ph.j], fz[v], rtol=1e-12, atol=1e-12 * scale)
             _, m = grip_margins(N, T, ph.j, f, f, 0.0)
             for name, col in b.margins.items():
                 np.testing.assert_allclose(col[v], m[name][v], rtol=1e-12, atol=1e-12 * scale)

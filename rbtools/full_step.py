@@ -56,6 +56,7 @@ from rbtools.optimise import (
 )
 from rbtools.phase import Direction, Phase, check_wheel, column, step_phase
 from rbtools.pose import solve_pose
+from rbtools.spring import spring_moment
 from rbtools.statics import static_reactions
 from rbtools.traction import Traction, as_traction
 
@@ -80,6 +81,11 @@ STATICS = (
     "no yaw coupling through the body (lateral wheel forces not modelled)",
     "both springs with the same preload",
 )
+
+
+#: the smallest slack range (N*m) of a one-sided spring given its own branch; also the
+#: balance (per N of weight) an answer must meet
+_SLACK_MIN = 1e-6
 
 
 def _side(side) -> int:
@@ -122,6 +128,14 @@ class FullStepPhase:
     decoupled : bool
         Every wheel in its pivot's plane: the pivot load does not depend on the forces
         and the phase is the effective half rover's exactly.
+    other_slack_below : float
+        With a one-sided spring (``spring_one_sided``): the preload (N*m) below which the
+        other side's spring is slack (its ``psi`` below ``psi0``: Eq. 14 would pull), 0
+        otherwise.  The map holds for preloads at or above it; with
+        ``other_spring_slack`` for preloads at or below it (the other side's spring
+        moment zero).
+    other_spring_slack : bool
+        The branch of the one-sided spring the map was built for (see above).
     """
 
     phase: Phase
@@ -134,6 +148,8 @@ class FullStepPhase:
     wheel_weight: float
     decoupled: bool
     _other: tuple = ()
+    other_slack_below: float = 0.0
+    other_spring_slack: bool = False
 
     @property
     def pressed(self) -> int:
@@ -178,10 +194,18 @@ def full_step_phase(
     step_height: float | None = None,
     other_heights=None,
     direction: Direction | str = asm.DIRECTION,
+    *,
+    other_spring_slack: bool = False,
 ) -> FullStepPhase:
     """``wheel`` of ``side`` pressed against a step of ``step_height`` (m, default r),
     the other side's wheels on contact heights ``other_heights`` (m, (A, B, C), default
     flat): the pressed side's exact affine force map for the whole rover.
+
+    A one-sided spring (``spring_one_sided``) is piecewise linear in the preload: where
+    the other side's ``psi`` lies below ``psi0`` its spring is slack for preloads below
+    ``FullStepPhase.other_slack_below``.  The map is built for the branch at or above
+    that preload, or with ``other_spring_slack=True`` for the one below it (the other
+    side's spring moment zero); a linear spring has one branch.
 
     Raises
     ------
@@ -214,6 +238,16 @@ def full_step_phase(
     if not np.allclose(th, probe.theta[0, [0, 3]], atol=1e-9):  # pragma: no cover
         raise RuntimeError("the step-phase pose and the full pose disagree")
     pose_o = solve_pose(sd, tuple(ho))
+    # the preload below which a one-sided spring of the other side is slack (Eq. 14)
+    slack_below = 0.0
+    if sd.spring_one_sided and sd.spring_k != 0:
+        linear = sd.with_(spring_preload=0.0, spring_one_sided=False)
+        slack_below = max(0.0, -spring_moment(linear, pose_o.psi))
+    if other_spring_slack and not slack_below > 0:
+        raise ValueError(
+            "other_spring_slack: the other side's spring is never slack here (a linear "
+            "spring, or its psi not below psi0)"
+        )
 
     # the body's loads, affine in (rho_pressed, rho_other)  (generated full_body)
     def body(rho_p, rho_o):
@@ -241,10 +275,13 @@ def full_step_phase(
                              "report")  # fmt: skip
         return sum((y[i] - y[3]) * R.vertical[i] for i in range(3))
 
-    r0 = rho_other(s, 0.0)
-    rP = (rho_other(2 * s, 0.0) - r0) / s
-    rM = rho_other(s, 1.0) - r0
-    r0 -= rP * s
+    # on one branch of the spring law: slack (its moment zero, no preload term) or at
+    # and above slack_below (two preloads there give the line exactly)
+    m1 = 0.0 if other_spring_slack else slack_below
+    r0 = rho_other(s, m1)
+    rP = (rho_other(2 * s, m1) - r0) / s
+    rM = 0.0 if other_spring_slack else rho_other(s, m1 + 1.0) - r0
+    r0 -= rP * s + rM * m1
     # P = P0 + gp rho_p + go rho_o, rho_p = c . (a + b P + J z), rho_o = r0 + rP (W_b - P)
     # + rM M0 with M0 = M_k - dM: one linear equation for P, affine in z
     c = _rho_row(ph1, y)
@@ -260,7 +297,8 @@ def full_step_phase(
     decoupled = all(v == y[3] for v in y[:3])
     return FullStepPhase(
         phase, _SIDES[k], tuple(float(v) for v in ho), pose, float(tau),
-        np.concatenate([[p0], pz]), W_b, W_w, decoupled, (rover, pose_o),
+        np.concatenate([[p0], pz]), W_b, W_w, decoupled, (rover, pose_o), slack_below,
+        bool(other_spring_slack),
     )  # fmt: skip
 
 
@@ -311,10 +349,13 @@ class FullStepPreload:
     drives : (F_A, F_B, F_C)
         The pressed side's drives (N; the pressed wheel's entry 0).
     normal : (6,)
-        Loads of (A_L, B_L, C_L, A_R, B_R, C_R) (N): the pressed wheel's entry is the face
-        push, the others' the normal reactions.
+        Loads of (A_L, B_L, C_L, A_R, B_R, C_R) (N): the pressed wheel's entry is the
+        normal force of its contact with the step (the horizontal face push for a step at
+        least r tall, along the edge's normal for a lower one), the others' the normal
+        reactions.
     face_friction_needed : float
-        The friction the face gives the pressed wheel (N).
+        The friction the step gives the pressed wheel along its contact's tangent (N;
+        vertical for a step at least r tall).
     pivot_loads : (P_L, P_R)
         The body's vertical loads on the left and right pivots (N).
     differential_torque : float
@@ -373,14 +414,17 @@ def _frictions(friction, face_friction):
 def _flat_map(rover: FullRover, fp: FullStepPhase):
     """The pressed side's flat-ground loads ``fc + fs M_k0`` (N) before the engagement
     (the first phase's pose, every wheel on the ground, vertical reactions of the whole
-    rover: :func:`rbtools.full_static_reactions` at preloads 0 and 1 N*m)."""
+    rover: :func:`rbtools.full_static_reactions` at two preloads on the branch of the
+    spring law ``fp`` was built for, :attr:`FullStepPhase.other_spring_slack`)."""
+    t = fp.other_slack_below
+    M1, M2 = (0.0, t) if fp.other_spring_slack else (t, t + 1.0)
     Z = [
         full_static_reactions(rover.with_(side=rover.side.with_(spring_preload=M)), fp.pose).normal
-        for M in (0.0, 1.0)
+        for M in (M1, M2)
     ]
     k = fp.pressed
-    fc, fs = Z[0][3 * k : 3 * k + 3], Z[1][3 * k : 3 * k + 3] - Z[0][3 * k : 3 * k + 3]
-    return fc, fs
+    fs = (Z[1][3 * k : 3 * k + 3] - Z[0][3 * k : 3 * k + 3]) / (M2 - M1)
+    return Z[0][3 * k : 3 * k + 3] - fs * M1, fs
 
 
 def _other_check(fp: FullStepPhase, M0: float, z, what: str) -> np.ndarray:
@@ -463,11 +507,25 @@ def full_min_preload(
         raise ValueError("friction is required (a coefficient or a Traction)")
     tr, ff = _frictions(friction, face_friction)
     fp = full_step_phase(rover, wheel, side, step_height, other_heights, d)
-    fc, fs = _flat_map(rover, fp)
-    b = min_preload_of_phase(
-        fp.phase, fc, fs, np.array([tr.friction]), np.array([ff]),
-        tr if isinstance(friction, Traction) else None, drive_rule, False, "raise",
-    )  # fmt: skip
+    tr0 = tr if isinstance(friction, Traction) else None
+    b = None
+    if fp.other_slack_below > _SLACK_MIN:
+        # a one-sided spring slack on the other side below other_slack_below: the least
+        # preload is on that branch when its answer lies there (a kink below _SLACK_MIN
+        # moves the answer's balance by less than that moment)
+        fs_ = full_step_phase(rover, wheel, side, step_height, other_heights, d,
+                              other_spring_slack=True)  # fmt: skip
+        bs = min_preload_of_phase(
+            fs_.phase, *_flat_map(rover, fs_), np.array([tr.friction]), np.array([ff]), tr0,
+            drive_rule, False, "mask",
+        )  # fmt: skip
+        if bs.valid[0] and float(bs.preload[0]) <= fp.other_slack_below:
+            fp, b = fs_, bs
+    if b is None:
+        b = min_preload_of_phase(
+            fp.phase, *_flat_map(rover, fp), np.array([tr.friction]), np.array([ff]), tr0,
+            drive_rule, False, "raise",
+        )  # fmt: skip
     M0 = float(b.preload[0])
     drives = b.drives[0]
     z = np.array([M0 + float(fp.phase.spring_moment[0]), *drives])
@@ -482,6 +540,10 @@ def full_min_preload(
     except ValueError as exc:
         half_err = str(exc)
     k = fp.pressed
+    res = _residuals(fp, M0, drives)
+    worst = max(abs(v) for v in res.values())
+    if not worst <= _SLACK_MIN * max(rover.weight, 1.0):  # pragma: no cover - a broken map
+        raise RuntimeError(f"the whole rover does not balance at the answer: {res}")
     a = Assumptions(
         mass_model="wheels", line="contact", direction=d.value,
         step_height=float(fp.phase.step_height[0]), friction=tr.friction,
@@ -495,7 +557,7 @@ def full_min_preload(
         pivot_loads=(P, Po) if k == 0 else (Po, P), differential_torque=fp.tau,
         body_pitch=fp.pose.body_pitch, body_roll=fp.pose.body_roll, half_rover=half,
         half_rover_error=half_err, effective_side=_effective(rover, P, fp.tau),
-        decoupled=fp.decoupled, residuals=_residuals(fp, M0, drives), statics=STATICS,
+        decoupled=fp.decoupled, residuals=res, statics=STATICS,
         assumptions=a,
     )  # fmt: skip
 

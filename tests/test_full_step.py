@@ -14,6 +14,7 @@ from rbtools.full_step import (
     full_optimise_preload,
     full_step_phase,
 )
+from rbtools.geometry import Rover
 from rbtools.optimise import min_preload, optimise_preload
 
 ROVERS = ["paper_full", "osr", "curiosity_chrono", "sawppy"]
@@ -194,3 +195,33 @@ def test_bad_input():
         full_min_preload(fr.with_(cg=(0.0, 0.3, 0.0)), friction=0.55)
     with pytest.raises(ValueError, match="face_friction"):
         full_min_preload(fr, friction=0.55, face_friction=-1.0)
+
+
+def _one_sided(k, one_sided=True):
+    side = Rover.paper().with_(spring_k=k, spring_one_sided=one_sided)
+    return FullRover(side=side, track=(0.26, 0.2, 0.22), pivot_track=0.16, m_body=1.0,
+                     cg=(0.01, 0.0, 0.03))  # fmt: skip
+
+
+def test_one_sided_spring_of_the_other_side_on_its_branch():
+    """A one-sided spring (Eq. 14 clipped at zero) is piecewise linear in the preload:
+    the other side's A on a 20 mm block puts its psi below psi0, so its spring is slack
+    below other_slack_below = -k (psi - psi0).  The map must be built on the branch of
+    the answer: the whole rover balances there (roll residual from the other side's own
+    clipped loads, < 1e-9; a secant across the kink left 1e-2 N*m); where the answer lies
+    above the kink (k = 0.3) it is the linear spring's; where the other spring is slack
+    at it (k = 2, 4) it cannot depend on k (that spring gives no moment)."""
+    ho = (0.02, 0.0, 0.0)
+    r = full_min_preload(_one_sided(0.3), friction=0.45, other_heights=ho)
+    lin = full_min_preload(_one_sided(0.3, False), friction=0.45, other_heights=ho)
+    fp = full_step_phase(_one_sided(0.3), "A", other_heights=ho)
+    assert 0 < fp.other_slack_below < r.preload
+    assert abs(r.preload - lin.preload) <= 1e-12
+    slack = [full_min_preload(_one_sided(k), friction=0.45, other_heights=ho) for k in (2.0, 4.0)]
+    for k, s in zip((2.0, 4.0), slack):
+        assert s.preload < full_step_phase(_one_sided(k), "A", other_heights=ho).other_slack_below
+    assert abs(slack[0].preload - slack[1].preload) <= 1e-12
+    for res in (r, *slack):
+        assert all(abs(v) < 1e-9 for v in res.residuals.values()), res.residuals
+    with pytest.raises(ValueError, match="never slack"):
+        full_step_phase(_one_sided(0.3, False), "A", other_heights=ho, other_spring_slack=True)

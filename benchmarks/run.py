@@ -700,7 +700,8 @@ def readme(res: dict) -> str:
             "and frictions in [0.3, 1.0], one per row; paper rover, whole weight at D "
             f"(valid {sc12['valid_fraction']:.3f}, feasible {sc12['feasible_fraction']:.3f}). "
             "One pass of the generated `step_contact_A_bogie_forward` (pose, spring, "
-            "forces, face forces, grip margins), then no numpy work but views.",
+            "forces, face forces, grip margins); around it only the input checks and "
+            "views of the kernel's output columns.",
             "",
             "| what | M rows/s best | best (ms) | (median) |",
             "|---|---:|---:|---:|",

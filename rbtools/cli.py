@@ -810,9 +810,12 @@ def _add_full_commands(sub, common) -> None:
     p = sub.add_parser(
         "turn",
         parents=[common],
-        help="skid-steer turn in place of the whole rover, and the preload that eases it",
+        help="skid-steer turn of the whole rover (in place or on a radius), and the preload "
+        "that eases it",
         description="The yaw moment the ground's lateral friction opposes to a skid-steer "
-        "turn in place against what the drives can give (rbtools.full.turning), and the "
+        "turn, in place or on a radius (--radius-mm), against what the drives can give with "
+        "their longitudinal forces in balance, the drives, wheel speeds and power per unit "
+        "yaw rate (rbtools.full.turning), and the "
         "spring preload that eases the turn against the one a climb needs "
         f"(rbtools.full.preload_schedule). --rover a whole-rover file ({default}); a plain "
         "rover file needs --track-mm.",

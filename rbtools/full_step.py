@@ -602,7 +602,13 @@ class FullStepOptimum:
 
     @property
     def preload(self) -> float:
+        """The optimal preload of both springs (N*m)."""
         return self.optimum.preload
+
+    @property
+    def assumptions(self) -> Assumptions:
+        """The assumptions of the optimum (``weight`` the whole rover's, N)."""
+        return self.optimum.assumptions
 
 
 def full_optimise_preload(
@@ -659,6 +665,8 @@ def full_optimise_preload(
         [fp.phase for fp in fps], fc, fs, float(fc.sum()), tr, ff, md, drive_split,
         (lo, hi), max_drive, allow_infeasible, solver, rover.side.spring_k,
     )  # fmt: skip
+    # the disparity refers to the pressed side's flat loads; the weight is the rover's
+    opt = replace(opt, assumptions=replace(opt.assumptions, weight=rover.weight))
     M0 = opt.preload
     pivots, others = {}, {}
     for fp in fps:

@@ -739,6 +739,7 @@ def min_preload_of_phase(
     ``fc + fs M_k0`` (N) of its three wheels before the engagement; ``fg``, ``ff`` (n,)
     the frictions, ``tr0`` the Traction given (None for plain coefficients).  The whole
     rover (:mod:`rbtools.full_step`) calls it with the pressed side's phase."""
+    _check_choice("drive_rule", drive_rule, DRIVE_RULES)
     d, wl, mass_model = ph.direction, ph.loads, ph.mass_model
     n, wheel = len(ph), ph.wheel
     cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area

@@ -618,6 +618,7 @@ class Turning:
 
     @property
     def can_turn(self) -> bool:
+        """The drives can overcome the lateral friction (``margin >= 0``)."""
         return self.margin >= 0
 
 

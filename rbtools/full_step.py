@@ -153,6 +153,7 @@ class FullStepPhase:
 
     @property
     def pressed(self) -> int:
+        """Index of the pressed side: 0 left, 1 right."""
         return _side(self.side)
 
     def pivot_loads(self, z) -> tuple[float, float]:
@@ -395,6 +396,7 @@ class FullStepPreload:
 
     @property
     def preload_nmm(self) -> float:
+        """:attr:`preload` in N*mm."""
         return 1000.0 * self.preload
 
 

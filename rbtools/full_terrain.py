@@ -108,6 +108,7 @@ class TerrainGrid:
         )
 
     def extent(self) -> str:
+        """The grid's extent in words (m), for error messages."""
         return (
             f"the grid x in [{self.x[0]:.6g}, {self.x[-1]:.6g}] m, y in "
             f"[{self.y[0]:.6g}, {self.y[-1]:.6g}] m"

@@ -3391,7 +3391,14 @@ def _given(parser: argparse.ArgumentParser, argv: list[str]) -> str:
         i += 1
         if action is None or action.nargs == 0 or opt in ("--help",):
             continue
-        n = action.nargs if isinstance(action.nargs, int) else 1
+        if isinstance(action.nargs, int):
+            n = action.nargs
+        elif action.nargs in ("+", "*"):  # the values up to the next option
+            n = 0
+            while i + n < len(argv) and not argv[i + n].startswith("--"):
+                n += 1
+        else:
+            n = 1
         vals = [inline] if inline else argv[i : i + n]
         i += 0 if inline else n
         shown.append(" ".join([opt, *vals]))

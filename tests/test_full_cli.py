@@ -134,3 +134,12 @@ def test_turn_on_a_radius(capsys):
     assert d["power_W_per_rad_per_s"] == pytest.approx(t.resisting, rel=1e-12)
     d0 = run_json(capsys, "turn", "--mu-lat", "0.5", "--friction", "0.6")
     assert d0["radius_mm"] == 0 and d0["resisting_Nm"] == pytest.approx(t.resisting)
+
+
+def test_refusal_names_all_six_heights(capsys):
+    """A pose the library refuses is reported with the options as written: all six
+    --h-mm values of loads --full (the message showed only the first)."""
+    code, _, err = run(capsys, "loads", "--full", "--h-mm", "0", "500", "0", "0", "0", "0",
+                       "--quiet")  # fmt: skip
+    assert code == 2
+    assert "(given --h-mm 0 500 0 0 0 0)" in err, err

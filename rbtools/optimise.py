@@ -363,6 +363,18 @@ class _Rows:
     def loaded(self, i):
         return self.pressed[:, 3 * i + 2]
 
+    def take(self, idx: np.ndarray) -> _Rows:
+        """The same rows restricted to the row indices ``idx``."""
+        sub = object.__new__(_Rows)
+        sub.j, sub.i1, sub.i2, sub.n = self.j, self.i1, self.i2, len(idx)
+        sub.c, sub.G = self.c[idx], self.G[idx]
+        sub.pressed, sub._T = self.pressed[idx], self._T[idx]
+        fg, ff, cA = self._args
+        sub._args = (fg[idx], ff[idx], cA)
+        sub._flat = None if self._flat is None else self._flat[idx]
+        sub.fc, sub.fs = self.fc, self.fs
+        return sub
+
     def drive(self, k: int):
         """``F_k >= 0`` (k = 1, 2: the drivers in order)."""
         r = np.zeros((self.n, 4))
@@ -751,10 +763,13 @@ def min_preload_of_phase(
     if not signed and drive_rule != "best" and (bad & ph.valid).any():
         # a rule whose own end point fails answers "no preload" when admissible drives on
         # the way already satisfy Eq. 10 without preload (the "best" rule)
-        xb, codeb = _solve_best(R, False, zero_only=True)
-        qb, flb, codeb = _validate(R, xb, codeb, fg, cA)
-        zero = bad & ph.valid & (codeb == _OK) & (xb[:, 0] == 0.0)
-        x[zero], q[zero], fl[zero] = xb[zero], qb[zero], flb[zero]
+        rows = np.flatnonzero(bad & ph.valid)
+        Rb = R.take(rows)
+        xb, codeb = _solve_best(Rb, False, zero_only=True)
+        qb, flb, codeb = _validate(Rb, xb, codeb, fg[rows], cA)
+        ok = (codeb == _OK) & (xb[:, 0] == 0.0)
+        zero = rows[ok]
+        x[zero], q[zero], fl[zero] = xb[ok], qb[ok], flb[ok]
         code[zero] = _OK
         rule_used[zero] = "best"
         bad = code != _OK

@@ -1039,6 +1039,8 @@ def optimise_preload_of_phases(
     meet the step, linear spring) with the flat-ground loads ``fc + fs M_k0`` (N) of
     their three wheels and the weight ``W`` (N) the disparity refers to (``W / 3`` each);
     the whole rover (:mod:`rbtools.full_step`) calls it with the pressed side's phases."""
+    _check_choice("drive_split", drive_split, ("free", "equal"))
+    _check_choice("solver", solver, ("highs", "qpoases"))
     d, mass_model = phases_in[0].direction, phases_in[0].mass_model
     lo, hi = preload_bounds
     cA, fg = tr.cohesion * tr.contact_area, tr.friction

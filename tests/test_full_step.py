@@ -228,12 +228,15 @@ def test_one_sided_spring_of_the_other_side_on_its_branch():
 
 
 def test_choices_and_assumptions_of_the_whole_rover():
-    """A drive rule that is not one of DRIVE_RULES is refused naming the parameter (it
-    answered with another rule's preload), and the optimum carries the whole rover's
-    weight in its assumptions (it carried the pressed side's flat-ground load)."""
+    """A drive rule that is not one of DRIVE_RULES and an unknown LP solver are refused
+    naming the parameter (the rule answered with another rule's preload, the solver
+    raised CasADi's RuntimeError), and the optimum carries the whole rover's weight in
+    its assumptions (it carried the pressed side's flat-ground load)."""
     fr = FullRover.paper()
     with pytest.raises(ValueError, match="drive_rule must be one of"):
         full_min_preload(fr, friction=0.5, drive_rule="bogus")
+    with pytest.raises(ValueError, match="solver must be one of"):
+        full_optimise_preload(fr, 0.5, solver="bogus")
     o = full_optimise_preload(fr.with_(cg=(0.0, 0.02, 0.0)), 0.5, allow_infeasible=True)
     assert o.assumptions.weight == pytest.approx(fr.weight, abs=1e-12)
     assert o.optimum.assumptions is o.assumptions

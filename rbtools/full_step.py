@@ -113,7 +113,10 @@ class FullStepPhase:
         The pressed side's phase (one row) with the body's pivot load substituted: its
         ``q0``, ``J`` are the exact affine map of ``(M_k, F_A, F_B, F_C)`` to
         ``(N_A, N_B, N_C, t)`` for the whole rover (both springs with the preload
-        ``M_k - dM``, ``dM = phase.spring_moment`` at zero preload).
+        ``M_k - dM``, ``dM = phase.spring_moment`` at zero preload).  Only ``q0``, ``J``
+        and ``loads`` are substituted: ``phase.rover``, ``M_eq`` and ``b_eq`` are those of
+        the effective half rover at the probe load the map was built from, not the
+        whole rover's.
     side : "left" or "right"
     other_heights : (3,) m
         Contact heights of the other side's wheels (A, B, C).

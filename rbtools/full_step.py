@@ -531,6 +531,13 @@ def full_min_preload(
             fp.phase, *_flat_map(rover, fp), np.array([tr.friction]), np.array([ff]), tr0,
             drive_rule, False, "raise",
         )  # fmt: skip
+        if float(b.preload[0]) < fp.other_slack_below - _SLACK_MIN:
+            # below the kink the other spring is slack, where the slack branch has no answer
+            why = bs.error(0) or f"its least preload lies above {fp.other_slack_below:.6g} N*m"
+            raise ValueError(
+                f"with the other side's one-sided spring slack (preload below "
+                f"{1000 * fp.other_slack_below:.4g} N*mm): {why}"
+            )
     M0 = float(b.preload[0])
     drives = b.drives[0]
     z = np.array([M0 + float(fp.phase.spring_moment[0]), *drives])

@@ -240,3 +240,16 @@ def test_choices_and_assumptions_of_the_whole_rover():
     o = full_optimise_preload(fr.with_(cg=(0.0, 0.02, 0.0)), 0.5, allow_infeasible=True)
     assert o.assumptions.weight == pytest.approx(fr.weight, abs=1e-12)
     assert o.optimum.assumptions is o.assumptions
+
+
+def test_one_sided_spring_without_an_answer_on_its_slack_branch():
+    """When the other side's one-sided spring is slack below a preload where the slack
+    branch has no answer, the other branch's answer (0, below the kink, where that
+    branch's line does not hold) is not returned: the refusal names the slack range and
+    the slack branch's reason."""
+    side = Rover.paper().with_(spring_k=2.0, spring_one_sided=True)
+    fr = FullRover(side=side, track=(0.1726, 0.143, 0.2791), pivot_track=0.1681,
+                   m_body=2.279, cg=(0.0469, -0.0261, -0.0493))  # fmt: skip
+    with pytest.raises(ValueError, match=r"spring slack \(preload below .*lifts wheel C"):
+        full_min_preload(fr, friction=0.332, other_heights=(0.011, -0.0006, 0.025),
+                         step_height=0.5 * side.r, direction="rocker_forward")  # fmt: skip

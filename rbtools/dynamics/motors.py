@@ -84,7 +84,7 @@ def motor_step(
     v = np.clip(v, -motor.voltage, motor.voltage)
     i = np.clip((v - k * N * omega) / R, -motor.current_limit, motor.current_limit)
     fr = motor.no_load_current * libm_tanh(omega / OMEGA_EPS)
-    tau = motor.efficiency * N * k * (i - fr)
+    tau = motor.wheel_torque(i, fr)
     tau = np.clip(tau, -motor.torque_limit, motor.torque_limit)
     return MotorState(v, i, tau)
 

@@ -212,12 +212,18 @@ class GearMotor:
             self.k_t * self.gear_ratio
         )
 
+    def wheel_torque(self, current, friction_current=None):
+        """Wheel torque (N*m) at the motor current ``current`` (A, a number or an array):
+        ``eta N K_t (i - i_f)``, the friction current ``i_f`` by default the no-load
+        current (the motor at rest or turning forward); before the torque limit."""
+        i_f = self.no_load_current if friction_current is None else friction_current
+        return self.efficiency * self.gear_ratio * self.k_t * (current - i_f)
+
     @property
     def stall_torque(self) -> float:
         """Wheel torque at zero speed and full voltage (N*m), from the equations, before
         the current and torque limits."""
-        i = self.voltage / self.resistance
-        return self.efficiency * self.gear_ratio * self.k_t * (i - self.no_load_current)
+        return self.wheel_torque(self.voltage / self.resistance)
 
     @property
     def peak_torque(self) -> float:
@@ -226,8 +232,7 @@ class GearMotor:
         and the gearbox limit ``torque_limit``.  What a wheel can ask of its motor: a
         stalled motor sits at it (:func:`rbtools.dynamics.classify`), and the statics'
         wheel torques are compared with it (``rbtools climb``)."""
-        i = min(self.voltage / self.resistance, self.current_limit)
-        tau = self.efficiency * self.gear_ratio * self.k_t * (i - self.no_load_current)
+        tau = self.wheel_torque(min(self.voltage / self.resistance, self.current_limit))
         return min(tau, self.torque_limit)
 
 

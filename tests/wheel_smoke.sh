@@ -172,6 +172,8 @@ declare -A ARGS=(
     [min-preload]="--friction 0.55"
     [optimise]="--friction 0.7 --max-disparity 0.3"
     [simulate]="--start front --preload-nmm 13.5 --duration-s 0.3 --quiet"
+    [sweep]="--param L1=0.06,0.07 --metrics load_disparity min_friction"
+    [design]="--out $WORK/out/design --variables L1 L3 --starts 1 --front-points 0 --sensitivity-n 0 --map-n 0"
 )
 COMPARE=" rover pose loads climb min-preload optimise "
 COMMANDS="$("$VPY" -c '
@@ -238,6 +240,18 @@ for cmd in $COMMANDS; do
     else
         json_ok "$WORK/out/$cmd.json" || fail "rbtools $cmd $* --json: not JSON"
     fi
+done
+
+# -- the whole rover's variants of loads and min-preload, on the packaged rover files -----
+for args in "loads --full --h-mm 0 0 33 0 0 0" "min-preload --full --friction 0.55"; do
+    # shellcheck disable=SC2086  # the arguments are words
+    set -- $args
+    stage "rbtools $* --json"
+    "$RB" "$@" --json >"$WORK/out/full.json" || fail "rbtools $* --json"
+    "$CHECKOUT_PY" -m rbtools.cli "$@" --json >"$WORK/out/full.checkout.json" ||
+        fail "checkout: rbtools $* --json"
+    json_ok "$WORK/out/full.json" "$WORK/out/full.checkout.json" ||
+        fail "rbtools $* --json: the wheel's output differs from the checkout's"
 done
 
 # -- --rover honoured or refused ---------------------------------------------------------

@@ -1122,14 +1122,17 @@ def _evaluate_soa(lib, name, f, shared, rows, n_rows, n_threads) -> dict[str, np
     """:func:`evaluate_rows` on the vectorised kernel ``<name>_soa``: columns in, columns
     out (the outputs are views (n, m) of (m, n) arrays).
 
-    A row input of shape ``(n_rows, 1)`` is read in place; wider ones are transposed
-    into columns; one of shape ``(1, size)`` is one value for every row.  The rows past
-    the last multiple of the vector width run padded with copies of the last row, so
-    that every row runs through the same vector code wherever it stands in the batch."""
+    A row input of shape ``(n_rows, 1)`` (or a contiguous column of a wider one) is read
+    in place; the strided columns of a wider one are copied chunk by chunk into buffers
+    that stay in cache (one set per worker); one of shape ``(1, size)`` is one value for
+    every row.  The rows past the last multiple of the vector width run padded with
+    copies of the last row, so that every row runs through the same vector code
+    wherever it stands in the batch."""
     pad = vector_kernels.PAD
     n_main = n_rows - n_rows % pad
     chunk = min(_SIMD_CHUNK, max(n_main, pad))
     sh, cols, fixed, tail = [], [], [], []
+    strided = []  # (index in cols, the strided column)
     for i, nm in enumerate(f.name_in()):
         m = f.nnz_in(i)
         if nm in rows:
@@ -1144,11 +1147,15 @@ def _evaluate_soa(lib, name, f, shared, rows, n_rows, n_threads) -> dict[str, np
                 raise ValueError(f"{nm} must have shape ({n_rows}, {m}) or (1, {m})")
             t = a.T if m > 1 or not a.flags.c_contiguous else a.reshape(1, n_rows)
             for c in t:
-                col = c if c.flags.c_contiguous else np.ascontiguousarray(c)
-                cols.append(col)
-                fixed.append(False)
-                last = np.full(pad, col[-1])
-                last[: n_rows - n_main] = col[n_main:]
+                if c.flags.c_contiguous:
+                    cols.append(c)
+                    fixed.append(False)
+                else:  # filled from c for each chunk (a buffer read from its start)
+                    strided.append((len(cols), c))
+                    cols.append(None)
+                    fixed.append(True)
+                last = np.full(pad, c[-1])
+                last[: n_rows - n_main] = c[n_main:]
                 tail.append(last)
         else:
             a = np.ascontiguousarray(shared[nm], dtype=float).ravel()
@@ -1162,21 +1169,39 @@ def _evaluate_soa(lib, name, f, shared, rows, n_rows, n_threads) -> dict[str, np
         arr = np.empty((m, n_rows))
         out_cols.extend(arr)
         res[nm] = arr[0] if m == 1 else arr.T
-    run = lib.bind(name, sh, cols, out_cols, fixed)
     starts = list(range(0, n_main, chunk))
     n_workers = min(threads(n_threads), len(starts))
+
+    def runner():
+        """``run(k)``: rows ``k : k + chunk`` (this worker's buffers for the strided
+        columns)."""
+        mine = list(cols)
+        for j, _ in strided:
+            mine[j] = np.empty(chunk)
+        run = lib.bind(name, sh, mine, out_cols, fixed)
+
+        def one(k):
+            stop = min(n_main, k + chunk)
+            for j, c in strided:
+                mine[j][: stop - k] = c[k:stop]
+            run(k, stop)
+
+        return one
+
     if n_workers > 1:
         todo = iter(starts)
 
         def work():
+            one = runner()
             for k in todo:
-                run(k, min(n_main, k + chunk))
+                one(k)
 
         for fu in [_executor(n_workers).submit(work) for _ in range(n_workers)]:
             fu.result()
-    else:
+    elif starts:
+        one = runner()
         for k in starts:
-            run(k, min(n_main, k + chunk))
+            one(k)
     if n_main < n_rows:  # the last rows, padded
         outs_tail = [np.empty(pad) for _ in out_cols]
         lib.call(name, sh, tail, outs_tail, 0, pad)

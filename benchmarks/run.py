@@ -136,6 +136,18 @@ def numpy_closed_forms(rover, H, A):
     return np.column_stack([t1, t2, t3, t4, psi]), np.column_stack([ZA, S - ZA, ZC])
 
 
+def numpy_chunked(rover, H, A, chunk: int = 16_384):
+    """:func:`numpy_closed_forms` over cache-sized chunks of rows, into outputs allocated
+    once (the careful numpy baseline of issue 12)."""
+    n = len(H)
+    P, Z = np.empty((n, 5)), np.empty((n, 3))
+    for s in range(0, n, chunk):
+        P[s : s + chunk], Z[s : s + chunk] = numpy_closed_forms(
+            rover, H[s : s + chunk], A[s : s + chunk]
+        )
+    return P, Z
+
+
 def lambdified(rover):
     """``sympy.lambdify(..., "numpy", cse=True)`` of the derivation; returns the batch
     function and the construction time (s)."""
@@ -284,6 +296,9 @@ def bench_batch(n: int, repeat: int, n_fsolve: int) -> dict:
     set_backend(None)
     record("numpy hand-vectorised", lambda: numpy_closed_forms(ROVER, H, A), n,
            check=numpy_closed_forms(ROVER, H, A), note="1 thread (numpy ufuncs)")  # fmt: skip
+    record("numpy hand-vectorised, chunked", lambda: numpy_chunked(ROVER, H, A), n,
+           check=numpy_chunked(ROVER, H, A),
+           note="1 thread, chunks of 16,384 rows into outputs allocated once")  # fmt: skip
     run, build = lambdified(ROVER)
     out["lambdify_build_s"] = build
     record("sympy.lambdify numpy cse", lambda: run(H, A), n, check=run(H, A),
@@ -482,6 +497,134 @@ def bench_step_contact(repeat: int, n: int = 1_000_000) -> dict:
         / out[f"against_step_batch [{th} thr]"]["best_s"]
     )
     print(f"  min_preload_batch / against_step_batch: {out['min_preload_vs_against_step']:.1f}x")
+    return out
+
+
+#: the vector-math peak probe: one loop per function over columns, after the vectorised
+#: kernels' own prelude (their vector declarations of the math functions) and compiled
+#: like them (rbtools/vector_kernels.py CFLAGS, glibc's libmvec)
+_PEAK_C = """
+#define LOOP(NAME, F) void NAME(long n, const double *x, double *y) { \
+    _Pragma("omp simd") for (long i = 0; i < n; ++i) y[i] = F(x[i]); }
+LOOP(peak_cos, cos)
+LOOP(peak_sin, sin)
+LOOP(peak_asin, asin)
+"""
+
+
+def _kernels_simd() -> str:
+    from rbtools._resources import data_dir
+
+    return (data_dir("generated") / "kernels_simd.c").read_text()
+
+
+def _kernel_calls(name: str) -> dict:
+    """Transcendental calls per row of the generated vectorised kernel ``name``, counted
+    in ``generated/kernels_simd.c``."""
+    import re
+
+    src = _kernels_simd()
+    start = src.index(f"void {name}_soa(")
+    end = src.find("\nvoid ", start + 1)
+    body = src[start : end if end > 0 else len(src)]
+    calls = re.findall(r"\b(cos|sin|tan|asin|acos|atan|atan2|exp|log|pow|sqrt)\(", body)
+    return {f: calls.count(f) for f in sorted(set(calls))}
+
+
+def bench_pose_limit(repeat: int, n: int = 1_000_000) -> dict:
+    """Issue 12: the machine's limit for pose + reactions (the user's one call,
+    ``reactions_batch``, line ``LINE``) on one core, measured in this run: the peak
+    rate of the vector cos, sin and asin it calls (compiled like the kernels, on
+    cache-resident columns) times the calls per row of its kernel, the memory floor of
+    its output columns (written into fresh memory, nothing computed), the kernel alone on
+    its columns (outputs in memory), and the call itself on 1 thread."""
+    import ctypes
+    import subprocess
+    import tempfile
+
+    from rbtools import vector_kernels as vk
+    from rbtools._generated import function, manifest, simd_library
+
+    name = f"reactions_rows_{LINE}"
+    out = {"rows": n, "kernel": name, "calls_per_row": _kernel_calls(name)}
+
+    def rec(key, fn, rows, rep=repeat):
+        fn()
+        t = timed(fn, rep)
+        out[key] = {"best_s": t["best"], "median_s": t["median"], "rows_per_s": rows / t["best"]}
+        print(f"  {key:<48} {rows / t['best'] / 1e6:9.2f} M/s (median "
+              f"{rows / t['median'] / 1e6:.2f})")  # fmt: skip
+
+    # the peak of each function: cache-resident columns, many passes
+    with tempfile.TemporaryDirectory() as tmp:
+        src, lib = Path(tmp) / "peak.c", Path(tmp) / "peak.so"
+        kernels = _kernels_simd()
+        src.write_text(kernels[: kernels.index("\nvoid ")] + _PEAK_C)
+        cc = os.environ.get("CC", "gcc")
+        res = subprocess.run([cc, *vk.CFLAGS, str(src), "-o", str(lib), *vk.LIBS],
+                             capture_output=True, text=True)  # fmt: skip
+        if res.returncode != 0:
+            print(f"  vector-math probe not compiled: {res.stderr.strip()[-300:]}")
+            return out
+        dll = ctypes.CDLL(str(lib))
+        m, reps = 4096, 2000
+        x = np.random.default_rng(3).uniform(-0.9, 0.9, m)
+        y = np.empty(m)
+        px, py = x.ctypes.data_as(ctypes.c_void_p), y.ctypes.data_as(ctypes.c_void_p)
+        peak = {}
+        for f in ("cos", "sin", "asin"):
+            fn = getattr(dll, f"peak_{f}")
+            fn.argtypes = (ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p)
+            rec(f"vector {f}, cache-resident [1 thr]",
+                lambda fn=fn: [fn(m, px, py) for _ in range(reps)], m * reps)  # fmt: skip
+            peak[f] = out[f"vector {f}, cache-resident [1 thr]"]["rows_per_s"]
+    per_row = sum(k / peak[f] for f, k in out["calls_per_row"].items() if f in peak)
+    others = sorted(set(out["calls_per_row"]) - set(peak))
+    out["transcendental_limit_rows_per_s"] = 1.0 / per_row if per_row else math.inf
+    out["calls_not_probed"] = others
+    H, A = contacts(n)
+    fk = function(name)
+    n_out = sum(fk.nnz_out(i) for i in range(fk.n_out()))
+    out["output_columns"] = n_out
+    rec(f"memory floor: {n_out} fresh output columns [1 thr]",
+        lambda: np.empty((n_out, n)).fill(1.0), n)  # fmt: skip
+    lib = simd_library()
+    if lib is not None:
+        meta = manifest()["functions"][name]
+        consts = function(meta["consts"])
+        g, wl, p0 = shared(ROVER)
+        sh = {"geom": np.array(g), "loads": np.array(wl),
+              "spring": np.array([ROVER.spring_preload, ROVER.spring_k, 0.0])}  # fmt: skip
+        sh = {k: v for k, v in sh.items() if k in consts.name_in()}
+        c = np.ravel(np.array(consts(**sh)["c"]))
+        shared_in = np.concatenate(
+            [c] + [np.ravel(sh[k]) for k in fk.name_in() if k in sh and k != "c"]
+        )
+        cols = [np.ascontiguousarray(H[:, i]) for i in range(3)]
+        cols += [np.ascontiguousarray(A[:, i]) for i in range(3)]
+        outs = list(np.ones((n_out, n)))
+        try:
+            run = lib.bind(name, shared_in, cols, outs)
+        except Exception as exc:  # the probe is a measurement: report, do not stop the run
+            print(f"  kernel alone not bound: {exc}")
+        else:
+            rec("kernel alone, outputs in memory [1 thr]", lambda: run(0, n), n)
+    saved = os.environ.get("RBTOOLS_NUM_THREADS")
+    os.environ["RBTOOLS_NUM_THREADS"] = "1"
+    try:
+        rec("reactions_batch [1 thr]", lambda: rb.reactions_batch(ROVER, H, A, line=LINE), n)
+    finally:
+        if saved is None:
+            os.environ.pop("RBTOOLS_NUM_THREADS", None)
+        else:
+            os.environ["RBTOOLS_NUM_THREADS"] = saved
+    floor = out[f"memory floor: {n_out} fresh output columns [1 thr]"]["rows_per_s"]
+    # the limit: the transcendentals and the output stores, each at its measured peak
+    out["limit_rows_per_s"] = 1.0 / (1.0 / out["transcendental_limit_rows_per_s"] + 1.0 / floor)
+    out["distance_to_limit"] = out["limit_rows_per_s"] / out["reactions_batch [1 thr]"][
+        "rows_per_s"]  # fmt: skip
+    print(f"  limit {out['limit_rows_per_s'] / 1e6:.1f} M rows/s per core; reactions_batch "
+          f"{out['distance_to_limit']:.2f}x below it")  # fmt: skip
     return out
 
 
@@ -726,6 +869,40 @@ def readme(res: dict) -> str:
                 f"{sc12['min_preload_vs_against_step']:.1f}x as long as against_step_batch "
                 f"({th} threads): its vertex enumeration (rbtools/optimise.py) is numpy.",
             ]
+    pl = res.get("pose_limit")
+    if pl and "limit_rows_per_s" in pl:
+        call = pl["reactions_batch [1 thr]"]["rows_per_s"]
+        tl = pl["transcendental_limit_rows_per_s"]
+        floor = pl[f"memory floor: {pl['output_columns']} fresh output columns [1 thr]"]
+        floor = floor["rows_per_s"]
+        calls = ", ".join(f"{k} {f}" for f, k in pl["calls_per_row"].items())
+        lines += [
+            "",
+            f"## Pose + reactions against the machine's limit, {pl['rows']:,} rows, 1 core "
+            "(issue 12)",
+            "",
+            f"`reactions_batch` (line {LINE!r}) runs the generated `{pl['kernel']}`: "
+            f"{calls} per row (counted in `generated/kernels_simd.c`).  The vector math "
+            "functions' peak is measured here on cache-resident columns, compiled like the "
+            "kernels; the memory floor writes the call's "
+            f"{pl['output_columns']} output columns into fresh memory.",
+            "",
+            "| what | M per s best | (median) |",
+            "|---|---:|---:|",
+        ]
+        for k, v in pl.items():
+            if isinstance(v, dict) and "rows_per_s" in v:
+                med = v["rows_per_s"] * v["best_s"] / v["median_s"]
+                lines.append(f"| {k} | {v['rows_per_s'] / 1e6:.2f} | ({med / 1e6:.2f}) |")
+        lines += [
+            "",
+            f"Limits per core: the transcendentals alone {tl / 1e6:.1f} M rows/s, the output "
+            f"stores alone {floor / 1e6:.1f} M rows/s; both in sequence (no overlap) "
+            f"{pl['limit_rows_per_s'] / 1e6:.1f} M rows/s, perfectly overlapped "
+            f"{min(tl, floor) / 1e6:.1f} M rows/s.  `reactions_batch` on 1 thread: "
+            f"{call / 1e6:.1f} M rows/s, {pl['limit_rows_per_s'] / call:.2f}x below the first "
+            f"and {min(tl, floor) / call:.2f}x below the second.",
+        ]
     ip = res.get("import_paired")
     if ip:
         lines += [
@@ -801,6 +978,15 @@ def readme(res: dict) -> str:
         q = sc12["min_preload_vs_against_step"]
         t12.append((f"min_preload_batch over {sc12['rows']:,} distinct rows within 10x of "
                     f"against_step_batch ({q:.1f}x)", q <= 10))  # fmt: skip
+    if b.get("numpy hand-vectorised, chunked"):
+        ours1 = b.get("rbtools.reactions_batch [c, vectorised, 1 thr]", best_ours)["rows_per_s"]
+        q = ours1 / b["numpy hand-vectorised, chunked"]["rows_per_s"]
+        t12.append((f"pose + reactions (reactions_batch, 1 thread) >= 3x a careful chunked "
+                    f"numpy of the same math on 1 thread ({q:.2f}x)", q >= 3))  # fmt: skip
+    if pl and "limit_rows_per_s" in pl:
+        q = pl["limit_rows_per_s"] / pl["reactions_batch [1 thr]"]["rows_per_s"]
+        t12.append((f"pose + reactions within 3x of the measured limit per core ({q:.2f}x "
+                    "below the no-overlap limit)", q <= 3))  # fmt: skip
     if ip:
         q = ip["import rbtools"]["ratio_vs_casadi_median"]
         t12.append((f"import rbtools <= 1.3x import casadi, whole processes, paired ({q:.2f}x)",
@@ -867,6 +1053,8 @@ def main(argv=None) -> int:
     res["engine"] = bench_engine(args.repeat, 10_000 if args.quick else 100_000)
     print("step contact (issue 12):")
     res["step_contact"] = bench_step_contact(args.repeat, 100_000 if args.quick else 1_000_000)
+    print("pose + reactions against the machine's limit (issue 12):")
+    res["pose_limit"] = bench_pose_limit(args.repeat, 100_000 if args.quick else 1_000_000)
     print("import, whole processes:")
     res["import_paired"] = bench_import_paired(args.repeat)
     print("simulate:")

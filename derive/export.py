@@ -257,6 +257,39 @@ def build_full_body():
     )
 
 
+@functools.cache
+def build_full_traction():
+    A, b = FULL.traction_system()
+    return _function(
+        "full_traction",
+        {
+            "geom": K.GEOMETRY,
+            "theta": _FULL_THETA,
+            "h": _FULL_H,
+            "alpha": _FULL_ALPHA,
+            "y": FULL.Y,
+            "cg": FULL.CG,
+            "u": FULL.U,
+            "loads": (FULL.W_b, FULL.W_w),
+            "M_k": (FULL.M_k["L"], FULL.M_k["R"]),
+        },  # fmt: skip
+        {
+            "A": [A[i, j] for j in range(19) for i in range(10)],
+            "b": list(b),
+            "normal": [c for a in _FULL_ALPHA for c in FULL.contact_frame(a)[0]],
+            "tangent": [c for a in _FULL_ALPHA for c in FULL.contact_frame(a)[1]],
+        },
+        "Equilibrium of the whole rover with general contact forces (derive/full.py "
+        "traction_equilibrium): A x = b, x = (N (6), T (6), L (6), tau) in N and N*m, "
+        "wheels (A_L, B_L, C_L, A_R, B_R, C_R), N along the contact normal, T along the "
+        "ground in the side's plane (forward), L lateral (+y); A 10x19 column-major; rows: "
+        "force (x, y, z) and moment (x, y, z) of the whole rover, left bogie about E, left "
+        "side about D, right bogie, right side; normal and tangent (6 x 3): each contact's "
+        "unit normal and forward tangent in the rover frame. u = unit vector of gravity; "
+        "loads, cg and M_k as `full_statics`.",
+    )
+
+
 # -- row kernels: compositions of the functions above, for batch evaluation -------------
 #: status bits of a row (a float holding a sum of these; 0 = valid), by name
 STATUS_BITS = {
@@ -685,6 +718,7 @@ BUILDERS = {
     "full_pose": build_full_pose,
     "full_statics": build_full_statics,
     "full_body": build_full_body,
+    "full_traction": build_full_traction,
     **{f"grip_{w}": functools.partial(build_grip, w) for w in "ABC"},
     "face_force": build_face_force,
 }

@@ -180,3 +180,62 @@ def body_loads(theta):
         [PL + PR - W_b, Y[3] * (PL - PR) + RHO[0] - RHO[1] - W_b * y_cg], [PL, PR], dict=True
     )[0]
     return x_cg, y_cg, sol[PL], sol[PR], W_b * x_cg / 2
+
+
+N_ = sp.symbols("N_AL N_BL N_CL N_AR N_BR N_CR", real=True)  # normal forces
+T_ = sp.symbols("T_AL T_BL T_CL T_AR T_BR T_CR", real=True)  # longitudinal (forward)
+L_ = sp.symbols("L_AL L_BL L_CL L_AR L_BR L_CR", real=True)  # lateral (+y, left)
+
+
+def contact_frame(a):
+    """The contact's normal and forward tangent (world) for a local ground angle ``a``
+    (rad, rising toward the rear): the planar normal n(a) = (-sin a, cos a) of Eq. 3 and
+    its tangent toward wheel A, in the rover frame."""
+    return (sp.Matrix([sp.sin(a), 0, sp.cos(a)]), sp.Matrix([sp.cos(a), 0, -sp.sin(a)]))
+
+
+def traction_equilibrium(theta):
+    """The ten equilibrium residuals of the whole rover with general contact forces
+    ``f_i = N_i n_i + T_i t_i + L_i y`` (normal, longitudinal along the ground in the
+    side's plane, lateral), gravity ``u`` (unit vector) on the weights: the force (3)
+    and moment (3) of the whole rover about the origin, each bogie about its hinge E
+    (with the spring moment, as :func:`equilibrium`) and each side about its pivot D
+    (with the differential's torque ``tau``).  Linear in (N, T, L, tau); the lateral
+    forces have no moment about the hinges' axes (y), so they enter only the whole
+    rover's balance.  With ``f_i = Z_i (-u)`` it reduces to :func:`equilibrium`."""
+    pts, _pitch, _roll, cg = pose_points(theta)
+    u = sp.Matrix(U)
+    y = sp.Matrix([0, 1, 0])
+    centres = [c for s in SIDES for c in pts[s][0]]
+    contacts = [c for s in SIDES for c in pts[s][1]]
+    alphas = [a for s in SIDES for a in ALPHA[s]]
+    forces = []
+    for a, n, t, lat in zip(alphas, N_, T_, L_):
+        nv, tv = contact_frame(a)
+        forces.append(n * nv + t * tv + lat * y)
+    F = sum(forces, sp.zeros(3, 1)) + (W_b + 6 * W_w) * u
+    M = sp.zeros(3, 1)
+    for P, f in zip(contacts, forces):
+        M += P.cross(f)
+    for Q in centres:
+        M += Q.cross(W_w * u)
+    M += cg.cross(W_b * u)
+    res = [*F, *M]
+    for k, s in enumerate(SIDES):
+        cen, con, E, D = pts[s]
+        fs = forces[3 * k : 3 * k + 3]
+        mb = sum(((con[i] - E).cross(fs[i]) + (cen[i] - E).cross(W_w * u) for i in (0, 1)),
+                 sp.zeros(3, 1))  # fmt: skip
+        res.append(mb.dot(y) - M_k[s])
+        mr = sum(((con[i] - D).cross(fs[i]) + (cen[i] - D).cross(W_w * u) for i in range(3)),
+                 sp.zeros(3, 1))  # fmt: skip
+        res.append(mr.dot(y) + tau)
+    return res
+
+
+def traction_system():
+    """``A x = b`` of :func:`traction_equilibrium` with ``x = (N (6), T (6), L (6),
+    tau)`` in the wheel order :data:`WHEEL_ORDER`: 10 equations, 19 unknowns (the
+    contact forces are statically indeterminate)."""
+    theta = {s: THETA[s] for s in SIDES}
+    return sp.linear_eq_to_matrix(traction_equilibrium(theta), [*N_, *T_, *L_, tau])

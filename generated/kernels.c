@@ -100,6 +100,7 @@
 #define casadi_f80 CASADI_PREFIX(f80)
 #define casadi_f81 CASADI_PREFIX(f81)
 #define casadi_f82 CASADI_PREFIX(f82)
+#define casadi_f83 CASADI_PREFIX(f83)
 #define casadi_f9 CASADI_PREFIX(f9)
 #define casadi_fabs CASADI_PREFIX(fabs)
 #define casadi_fmax CASADI_PREFIX(fmax)
@@ -172,6 +173,7 @@
 #define casadi_s68 CASADI_PREFIX(s68)
 #define casadi_s69 CASADI_PREFIX(s69)
 #define casadi_s7 CASADI_PREFIX(s7)
+#define casadi_s70 CASADI_PREFIX(s70)
 #define casadi_s8 CASADI_PREFIX(s8)
 #define casadi_s9 CASADI_PREFIX(s9)
 #define casadi_sq CASADI_PREFIX(sq)
@@ -247,66 +249,67 @@ static const casadi_int casadi_s6[3] = {24, 1, 1};
 static const casadi_int casadi_s7[3] = {6, 1, 1};
 static const casadi_int casadi_s8[3] = {18, 1, 1};
 static const casadi_int casadi_s9[3] = {49, 1, 1};
-static const casadi_int casadi_s10[3] = {9, 1, 1};
-static const casadi_int casadi_s11[3] = {3, 4096, 1};
-static const casadi_int casadi_s12[3] = {1, 4096, 1};
-static const casadi_int casadi_s13[3] = {9, 4096, 1};
-static const casadi_int casadi_s14[3] = {6, 4096, 1};
-static const casadi_int casadi_s15[3] = {3, 128, 1};
-static const casadi_int casadi_s16[3] = {1, 128, 1};
-static const casadi_int casadi_s17[3] = {9, 128, 1};
-static const casadi_int casadi_s18[3] = {6, 128, 1};
-static const casadi_int casadi_s19[3] = {5, 1, 1};
-static const casadi_int casadi_s20[3] = {5, 4096, 1};
-static const casadi_int casadi_s21[3] = {7, 4096, 1};
-static const casadi_int casadi_s22[3] = {4, 4096, 1};
-static const casadi_int casadi_s23[3] = {5, 128, 1};
-static const casadi_int casadi_s24[3] = {7, 128, 1};
-static const casadi_int casadi_s25[3] = {4, 128, 1};
-static const casadi_int casadi_s26[3] = {11, 1, 1};
-static const casadi_int casadi_s27[3] = {11, 4096, 1};
-static const casadi_int casadi_s28[3] = {11, 128, 1};
-static const casadi_int casadi_s29[3] = {15, 1, 1};
-static const casadi_int casadi_s30[3] = {15, 4096, 1};
-static const casadi_int casadi_s31[3] = {15, 128, 1};
-static const casadi_int casadi_s32[3] = {16, 1, 1};
-static const casadi_int casadi_s33[3] = {49, 4096, 1};
-static const casadi_int casadi_s34[3] = {2, 4096, 1};
-static const casadi_int casadi_s35[3] = {16, 4096, 1};
-static const casadi_int casadi_s36[3] = {10, 4096, 1};
-static const casadi_int casadi_s37[3] = {24, 4096, 1};
-static const casadi_int casadi_s38[3] = {49, 128, 1};
-static const casadi_int casadi_s39[3] = {2, 128, 1};
-static const casadi_int casadi_s40[3] = {16, 128, 1};
-static const casadi_int casadi_s41[3] = {10, 128, 1};
-static const casadi_int casadi_s42[3] = {24, 128, 1};
-static const casadi_int casadi_s43[3] = {21, 1, 1};
-static const casadi_int casadi_s44[3] = {21, 4096, 1};
-static const casadi_int casadi_s45[3] = {21, 128, 1};
-static const casadi_int casadi_s46[3] = {13, 1, 1};
-static const casadi_int casadi_s47[3] = {13, 4096, 1};
-static const casadi_int casadi_s48[3] = {13, 128, 1};
-static const casadi_int casadi_s49[3] = {37, 1, 1};
-static const casadi_int casadi_s50[3] = {37, 4096, 1};
-static const casadi_int casadi_s51[3] = {37, 128, 1};
-static const casadi_int casadi_s52[3] = {25, 1, 1};
-static const casadi_int casadi_s53[3] = {25, 4096, 1};
-static const casadi_int casadi_s54[3] = {25, 128, 1};
-static const casadi_int casadi_s55[3] = {52, 1, 1};
-static const casadi_int casadi_s56[3] = {52, 4096, 1};
-static const casadi_int casadi_s57[3] = {52, 128, 1};
-static const casadi_int casadi_s58[3] = {23, 1, 1};
-static const casadi_int casadi_s59[3] = {23, 4096, 1};
-static const casadi_int casadi_s60[3] = {23, 128, 1};
-static const casadi_int casadi_s61[3] = {35, 1, 1};
-static const casadi_int casadi_s62[3] = {35, 4096, 1};
-static const casadi_int casadi_s63[3] = {35, 128, 1};
-static const casadi_int casadi_s64[3] = {22, 1, 1};
-static const casadi_int casadi_s65[3] = {22, 4096, 1};
-static const casadi_int casadi_s66[3] = {22, 128, 1};
-static const casadi_int casadi_s67[3] = {14, 1, 1};
-static const casadi_int casadi_s68[3] = {14, 4096, 1};
-static const casadi_int casadi_s69[3] = {14, 128, 1};
+static const casadi_int casadi_s10[3] = {190, 1, 1};
+static const casadi_int casadi_s11[3] = {9, 1, 1};
+static const casadi_int casadi_s12[3] = {3, 4096, 1};
+static const casadi_int casadi_s13[3] = {1, 4096, 1};
+static const casadi_int casadi_s14[3] = {9, 4096, 1};
+static const casadi_int casadi_s15[3] = {6, 4096, 1};
+static const casadi_int casadi_s16[3] = {3, 128, 1};
+static const casadi_int casadi_s17[3] = {1, 128, 1};
+static const casadi_int casadi_s18[3] = {9, 128, 1};
+static const casadi_int casadi_s19[3] = {6, 128, 1};
+static const casadi_int casadi_s20[3] = {5, 1, 1};
+static const casadi_int casadi_s21[3] = {5, 4096, 1};
+static const casadi_int casadi_s22[3] = {7, 4096, 1};
+static const casadi_int casadi_s23[3] = {4, 4096, 1};
+static const casadi_int casadi_s24[3] = {5, 128, 1};
+static const casadi_int casadi_s25[3] = {7, 128, 1};
+static const casadi_int casadi_s26[3] = {4, 128, 1};
+static const casadi_int casadi_s27[3] = {11, 1, 1};
+static const casadi_int casadi_s28[3] = {11, 4096, 1};
+static const casadi_int casadi_s29[3] = {11, 128, 1};
+static const casadi_int casadi_s30[3] = {15, 1, 1};
+static const casadi_int casadi_s31[3] = {15, 4096, 1};
+static const casadi_int casadi_s32[3] = {15, 128, 1};
+static const casadi_int casadi_s33[3] = {16, 1, 1};
+static const casadi_int casadi_s34[3] = {49, 4096, 1};
+static const casadi_int casadi_s35[3] = {2, 4096, 1};
+static const casadi_int casadi_s36[3] = {16, 4096, 1};
+static const casadi_int casadi_s37[3] = {10, 4096, 1};
+static const casadi_int casadi_s38[3] = {24, 4096, 1};
+static const casadi_int casadi_s39[3] = {49, 128, 1};
+static const casadi_int casadi_s40[3] = {2, 128, 1};
+static const casadi_int casadi_s41[3] = {16, 128, 1};
+static const casadi_int casadi_s42[3] = {10, 128, 1};
+static const casadi_int casadi_s43[3] = {24, 128, 1};
+static const casadi_int casadi_s44[3] = {21, 1, 1};
+static const casadi_int casadi_s45[3] = {21, 4096, 1};
+static const casadi_int casadi_s46[3] = {21, 128, 1};
+static const casadi_int casadi_s47[3] = {13, 1, 1};
+static const casadi_int casadi_s48[3] = {13, 4096, 1};
+static const casadi_int casadi_s49[3] = {13, 128, 1};
+static const casadi_int casadi_s50[3] = {37, 1, 1};
+static const casadi_int casadi_s51[3] = {37, 4096, 1};
+static const casadi_int casadi_s52[3] = {37, 128, 1};
+static const casadi_int casadi_s53[3] = {25, 1, 1};
+static const casadi_int casadi_s54[3] = {25, 4096, 1};
+static const casadi_int casadi_s55[3] = {25, 128, 1};
+static const casadi_int casadi_s56[3] = {52, 1, 1};
+static const casadi_int casadi_s57[3] = {52, 4096, 1};
+static const casadi_int casadi_s58[3] = {52, 128, 1};
+static const casadi_int casadi_s59[3] = {23, 1, 1};
+static const casadi_int casadi_s60[3] = {23, 4096, 1};
+static const casadi_int casadi_s61[3] = {23, 128, 1};
+static const casadi_int casadi_s62[3] = {35, 1, 1};
+static const casadi_int casadi_s63[3] = {35, 4096, 1};
+static const casadi_int casadi_s64[3] = {35, 128, 1};
+static const casadi_int casadi_s65[3] = {22, 1, 1};
+static const casadi_int casadi_s66[3] = {22, 4096, 1};
+static const casadi_int casadi_s67[3] = {22, 128, 1};
+static const casadi_int casadi_s68[3] = {14, 1, 1};
+static const casadi_int casadi_s69[3] = {14, 4096, 1};
+static const casadi_int casadi_s70[3] = {14, 128, 1};
 
 /* pose:(geom[7],h[3],alpha[3])->(theta[4],psi,s[2],points[10],theta_lower[2]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -4594,8 +4597,801 @@ CASADI_SYMBOL_EXPORT int full_body_work_bytes(casadi_int *sz_arg, casadi_int* sz
   return 0;
 }
 
-/* grip_A:(N[3],T[3],friction,face_friction,cohesion)->(rows[9],limits[3],margins[6]) */
+/* full_traction:(geom[7],theta[4],h[6],alpha[6],y[4],cg[3],u[3],loads[2],M_k[2])->(A[190],b[10],normal[18],tangent[18]) */
 static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73, a74, a75, a76, a77, a78, a79, a80, a81, a82, a83;
+  casadi_real a84, a85, a86;
+  a00=arg[3]? arg[3][0] : 0;
+  a01=sin(a00);
+  if (res[0]!=0) res[0][0]=a01;
+  a02=0.;
+  if (res[0]!=0) res[0][1]=a02;
+  a00=cos(a00);
+  if (res[0]!=0) res[0][2]=a00;
+  a03=arg[4]? arg[4][0] : 0;
+  a04=(a00*a03);
+  if (res[0]!=0) res[0][3]=a04;
+  a05=arg[2]? arg[2][0] : 0;
+  a06=(a01*a05);
+  a07=arg[0]? arg[0][3] : 0;
+  a08=arg[1]? arg[1][1] : 0;
+  a09=cos(a08);
+  a09=(a07*a09);
+  a10=arg[0]? arg[0][0] : 0;
+  a11=arg[1]? arg[1][0] : 0;
+  a12=cos(a11);
+  a12=(a10*a12);
+  a13=arg[0]? arg[0][4] : 0;
+  a14=(a01*a13);
+  a14=(a12-a14);
+  a15=(a09+a14);
+  a16=(a00*a15);
+  a06=(a06-a16);
+  if (res[0]!=0) res[0][4]=a06;
+  a06=(a01*a03);
+  a06=(-a06);
+  if (res[0]!=0) res[0][5]=a06;
+  a17=(a00*a13);
+  a18=sin(a11);
+  a18=(a10*a18);
+  a19=(a17+a18);
+  a20=(a01*a19);
+  a21=(a00*a14);
+  a20=(a20+a21);
+  a20=(-a20);
+  if (res[0]!=0) res[0][6]=a20;
+  a20=sin(a08);
+  a20=(a07*a20);
+  a21=(a19+a20);
+  a22=(a01*a21);
+  a16=(a16+a22);
+  a16=(-a16);
+  if (res[0]!=0) res[0][7]=a16;
+  if (res[0]!=0) res[0][8]=a02;
+  if (res[0]!=0) res[0][9]=a02;
+  a16=arg[3]? arg[3][1] : 0;
+  a22=sin(a16);
+  if (res[0]!=0) res[0][10]=a22;
+  if (res[0]!=0) res[0][11]=a02;
+  a16=cos(a16);
+  if (res[0]!=0) res[0][12]=a16;
+  a23=arg[4]? arg[4][1] : 0;
+  a24=(a16*a23);
+  if (res[0]!=0) res[0][13]=a24;
+  a25=(a19+a05);
+  a26=arg[0]? arg[0][1] : 0;
+  a27=arg[0]? arg[0][5] : 0;
+  a11=(a11+a27);
+  a28=sin(a11);
+  a28=(a26*a28);
+  a25=(a25-a28);
+  a29=(a16*a13);
+  a30=(a25-a29);
+  a31=(a22*a30);
+  a11=cos(a11);
+  a11=(a26*a11);
+  a32=(a22*a13);
+  a32=(a11-a32);
+  a33=(a32+a09);
+  a34=(a16*a33);
+  a31=(a31-a34);
+  if (res[0]!=0) res[0][14]=a31;
+  a31=(a22*a23);
+  a31=(-a31);
+  if (res[0]!=0) res[0][15]=a31;
+  a29=(a29+a28);
+  a35=(a22*a29);
+  a36=(a16*a32);
+  a35=(a35+a36);
+  a35=(-a35);
+  if (res[0]!=0) res[0][16]=a35;
+  a35=(a20+a29);
+  a36=(a22*a35);
+  a34=(a34+a36);
+  a34=(-a34);
+  if (res[0]!=0) res[0][17]=a34;
+  if (res[0]!=0) res[0][18]=a02;
+  if (res[0]!=0) res[0][19]=a02;
+  a34=arg[3]? arg[3][2] : 0;
+  a36=sin(a34);
+  if (res[0]!=0) res[0][20]=a36;
+  if (res[0]!=0) res[0][21]=a02;
+  a34=cos(a34);
+  if (res[0]!=0) res[0][22]=a34;
+  a37=arg[4]? arg[4][2] : 0;
+  a38=(a34*a37);
+  if (res[0]!=0) res[0][23]=a38;
+  a39=(a21+a05);
+  a40=arg[0]? arg[0][2] : 0;
+  a41=arg[0]? arg[0][6] : 0;
+  a42=(a08+a41);
+  a43=sin(a42);
+  a43=(a40*a43);
+  a44=(a39-a43);
+  a45=(a34*a13);
+  a46=(a44-a45);
+  a47=(a36*a46);
+  a42=cos(a42);
+  a48=(a42*a40);
+  a49=(a36*a13);
+  a49=(a48-a49);
+  a50=(a34*a49);
+  a47=(a47-a50);
+  if (res[0]!=0) res[0][24]=a47;
+  a47=(a36*a37);
+  a47=(-a47);
+  if (res[0]!=0) res[0][25]=a47;
+  if (res[0]!=0) res[0][26]=a02;
+  a45=(a45+a43);
+  a51=(a36*a45);
+  a50=(a50+a51);
+  a50=(-a50);
+  if (res[0]!=0) res[0][27]=a50;
+  if (res[0]!=0) res[0][28]=a02;
+  if (res[0]!=0) res[0][29]=a02;
+  a50=arg[3]? arg[3][3] : 0;
+  a51=sin(a50);
+  if (res[0]!=0) res[0][30]=a51;
+  if (res[0]!=0) res[0][31]=a02;
+  a50=cos(a50);
+  if (res[0]!=0) res[0][32]=a50;
+  a52=(a50*a03);
+  a53=(-a52);
+  if (res[0]!=0) res[0][33]=a53;
+  a53=arg[2]? arg[2][3] : 0;
+  a54=(a51*a53);
+  a55=arg[1]? arg[1][3] : 0;
+  a56=cos(a55);
+  a56=(a07*a56);
+  a57=arg[1]? arg[1][2] : 0;
+  a58=cos(a57);
+  a58=(a10*a58);
+  a59=(a51*a13);
+  a59=(a58-a59);
+  a60=(a56+a59);
+  a61=(a50*a60);
+  a54=(a54-a61);
+  if (res[0]!=0) res[0][34]=a54;
+  a03=(a51*a03);
+  if (res[0]!=0) res[0][35]=a03;
+  if (res[0]!=0) res[0][36]=a02;
+  if (res[0]!=0) res[0][37]=a02;
+  a54=sin(a57);
+  a54=(a10*a54);
+  a62=(a50*a13);
+  a63=(a54+a62);
+  a64=(a51*a63);
+  a65=(a50*a59);
+  a64=(a64+a65);
+  a64=(-a64);
+  if (res[0]!=0) res[0][38]=a64;
+  a64=sin(a55);
+  a64=(a07*a64);
+  a65=(a63+a64);
+  a66=(a51*a65);
+  a61=(a61+a66);
+  a61=(-a61);
+  if (res[0]!=0) res[0][39]=a61;
+  a61=arg[3]? arg[3][4] : 0;
+  a66=sin(a61);
+  if (res[0]!=0) res[0][40]=a66;
+  if (res[0]!=0) res[0][41]=a02;
+  a61=cos(a61);
+  if (res[0]!=0) res[0][42]=a61;
+  a67=(a61*a23);
+  a68=(-a67);
+  if (res[0]!=0) res[0][43]=a68;
+  a68=(a63+a53);
+  a57=(a57+a27);
+  a69=sin(a57);
+  a69=(a26*a69);
+  a68=(a68-a69);
+  a70=(a61*a13);
+  a71=(a68-a70);
+  a72=(a66*a71);
+  a57=cos(a57);
+  a57=(a26*a57);
+  a73=(a66*a13);
+  a73=(a57-a73);
+  a74=(a56+a73);
+  a75=(a61*a74);
+  a72=(a72-a75);
+  if (res[0]!=0) res[0][44]=a72;
+  a23=(a66*a23);
+  if (res[0]!=0) res[0][45]=a23;
+  if (res[0]!=0) res[0][46]=a02;
+  if (res[0]!=0) res[0][47]=a02;
+  a70=(a70+a69);
+  a72=(a66*a70);
+  a76=(a61*a73);
+  a72=(a72+a76);
+  a72=(-a72);
+  if (res[0]!=0) res[0][48]=a72;
+  a72=(a64+a70);
+  a76=(a66*a72);
+  a75=(a75+a76);
+  a75=(-a75);
+  if (res[0]!=0) res[0][49]=a75;
+  a75=arg[3]? arg[3][5] : 0;
+  a76=sin(a75);
+  if (res[0]!=0) res[0][50]=a76;
+  if (res[0]!=0) res[0][51]=a02;
+  a75=cos(a75);
+  if (res[0]!=0) res[0][52]=a75;
+  a77=(a75*a37);
+  a78=(-a77);
+  if (res[0]!=0) res[0][53]=a78;
+  a78=(a65+a53);
+  a79=(a55+a41);
+  a80=sin(a79);
+  a80=(a40*a80);
+  a81=(a78-a80);
+  a82=(a75*a13);
+  a83=(a81-a82);
+  a84=(a76*a83);
+  a79=cos(a79);
+  a85=(a79*a40);
+  a13=(a76*a13);
+  a13=(a85-a13);
+  a86=(a75*a13);
+  a84=(a84-a86);
+  if (res[0]!=0) res[0][54]=a84;
+  a37=(a76*a37);
+  if (res[0]!=0) res[0][55]=a37;
+  if (res[0]!=0) res[0][56]=a02;
+  if (res[0]!=0) res[0][57]=a02;
+  if (res[0]!=0) res[0][58]=a02;
+  a82=(a82+a80);
+  a84=(a76*a82);
+  a86=(a86+a84);
+  a86=(-a86);
+  if (res[0]!=0) res[0][59]=a86;
+  if (res[0]!=0) res[0][60]=a00;
+  if (res[0]!=0) res[0][61]=a02;
+  a86=(-a01);
+  if (res[0]!=0) res[0][62]=a86;
+  if (res[0]!=0) res[0][63]=a06;
+  a06=(a01*a15);
+  a84=(a00*a05);
+  a84=(a06+a84);
+  if (res[0]!=0) res[0][64]=a84;
+  a04=(-a04);
+  if (res[0]!=0) res[0][65]=a04;
+  a14=(a01*a14);
+  a19=(a00*a19);
+  a14=(a14-a19);
+  if (res[0]!=0) res[0][66]=a14;
+  a21=(a00*a21);
+  a06=(a06-a21);
+  if (res[0]!=0) res[0][67]=a06;
+  if (res[0]!=0) res[0][68]=a02;
+  if (res[0]!=0) res[0][69]=a02;
+  if (res[0]!=0) res[0][70]=a16;
+  if (res[0]!=0) res[0][71]=a02;
+  a06=(-a22);
+  if (res[0]!=0) res[0][72]=a06;
+  if (res[0]!=0) res[0][73]=a31;
+  a31=(a22*a33);
+  a21=(a16*a30);
+  a21=(a31+a21);
+  if (res[0]!=0) res[0][74]=a21;
+  a24=(-a24);
+  if (res[0]!=0) res[0][75]=a24;
+  a32=(a22*a32);
+  a29=(a16*a29);
+  a32=(a32-a29);
+  if (res[0]!=0) res[0][76]=a32;
+  a35=(a16*a35);
+  a31=(a31-a35);
+  if (res[0]!=0) res[0][77]=a31;
+  if (res[0]!=0) res[0][78]=a02;
+  if (res[0]!=0) res[0][79]=a02;
+  if (res[0]!=0) res[0][80]=a34;
+  if (res[0]!=0) res[0][81]=a02;
+  a31=(-a36);
+  if (res[0]!=0) res[0][82]=a31;
+  if (res[0]!=0) res[0][83]=a47;
+  a47=(a36*a49);
+  a35=(a34*a46);
+  a35=(a47+a35);
+  if (res[0]!=0) res[0][84]=a35;
+  a38=(-a38);
+  if (res[0]!=0) res[0][85]=a38;
+  if (res[0]!=0) res[0][86]=a02;
+  a45=(a34*a45);
+  a47=(a47-a45);
+  if (res[0]!=0) res[0][87]=a47;
+  if (res[0]!=0) res[0][88]=a02;
+  if (res[0]!=0) res[0][89]=a02;
+  if (res[0]!=0) res[0][90]=a50;
+  if (res[0]!=0) res[0][91]=a02;
+  a47=(-a51);
+  if (res[0]!=0) res[0][92]=a47;
+  if (res[0]!=0) res[0][93]=a03;
+  a03=(a51*a60);
+  a45=(a50*a53);
+  a45=(a03+a45);
+  if (res[0]!=0) res[0][94]=a45;
+  if (res[0]!=0) res[0][95]=a52;
+  if (res[0]!=0) res[0][96]=a02;
+  if (res[0]!=0) res[0][97]=a02;
+  a59=(a51*a59);
+  a63=(a50*a63);
+  a59=(a59-a63);
+  if (res[0]!=0) res[0][98]=a59;
+  a65=(a50*a65);
+  a03=(a03-a65);
+  if (res[0]!=0) res[0][99]=a03;
+  if (res[0]!=0) res[0][100]=a61;
+  if (res[0]!=0) res[0][101]=a02;
+  a03=(-a66);
+  if (res[0]!=0) res[0][102]=a03;
+  if (res[0]!=0) res[0][103]=a23;
+  a23=(a66*a74);
+  a65=(a61*a71);
+  a65=(a23+a65);
+  if (res[0]!=0) res[0][104]=a65;
+  if (res[0]!=0) res[0][105]=a67;
+  if (res[0]!=0) res[0][106]=a02;
+  if (res[0]!=0) res[0][107]=a02;
+  a73=(a66*a73);
+  a70=(a61*a70);
+  a73=(a73-a70);
+  if (res[0]!=0) res[0][108]=a73;
+  a72=(a61*a72);
+  a23=(a23-a72);
+  if (res[0]!=0) res[0][109]=a23;
+  if (res[0]!=0) res[0][110]=a75;
+  if (res[0]!=0) res[0][111]=a02;
+  a23=(-a76);
+  if (res[0]!=0) res[0][112]=a23;
+  if (res[0]!=0) res[0][113]=a37;
+  a37=(a76*a13);
+  a72=(a75*a83);
+  a72=(a37+a72);
+  if (res[0]!=0) res[0][114]=a72;
+  if (res[0]!=0) res[0][115]=a77;
+  if (res[0]!=0) res[0][116]=a02;
+  if (res[0]!=0) res[0][117]=a02;
+  if (res[0]!=0) res[0][118]=a02;
+  a82=(a75*a82);
+  a37=(a37-a82);
+  if (res[0]!=0) res[0][119]=a37;
+  if (res[0]!=0) res[0][120]=a02;
+  a37=1.;
+  if (res[0]!=0) res[0][121]=a37;
+  if (res[0]!=0) res[0][122]=a02;
+  a82=(-a05);
+  if (res[0]!=0) res[0][123]=a82;
+  if (res[0]!=0) res[0][124]=a02;
+  if (res[0]!=0) res[0][125]=a15;
+  if (res[0]!=0) res[0][126]=a02;
+  if (res[0]!=0) res[0][127]=a02;
+  if (res[0]!=0) res[0][128]=a02;
+  if (res[0]!=0) res[0][129]=a02;
+  if (res[0]!=0) res[0][130]=a02;
+  if (res[0]!=0) res[0][131]=a37;
+  if (res[0]!=0) res[0][132]=a02;
+  a30=(-a30);
+  if (res[0]!=0) res[0][133]=a30;
+  if (res[0]!=0) res[0][134]=a02;
+  if (res[0]!=0) res[0][135]=a33;
+  if (res[0]!=0) res[0][136]=a02;
+  if (res[0]!=0) res[0][137]=a02;
+  if (res[0]!=0) res[0][138]=a02;
+  if (res[0]!=0) res[0][139]=a02;
+  if (res[0]!=0) res[0][140]=a02;
+  if (res[0]!=0) res[0][141]=a37;
+  if (res[0]!=0) res[0][142]=a02;
+  a46=(-a46);
+  if (res[0]!=0) res[0][143]=a46;
+  if (res[0]!=0) res[0][144]=a02;
+  if (res[0]!=0) res[0][145]=a49;
+  if (res[0]!=0) res[0][146]=a02;
+  if (res[0]!=0) res[0][147]=a02;
+  if (res[0]!=0) res[0][148]=a02;
+  if (res[0]!=0) res[0][149]=a02;
+  if (res[0]!=0) res[0][150]=a02;
+  if (res[0]!=0) res[0][151]=a37;
+  if (res[0]!=0) res[0][152]=a02;
+  a49=(-a53);
+  if (res[0]!=0) res[0][153]=a49;
+  if (res[0]!=0) res[0][154]=a02;
+  if (res[0]!=0) res[0][155]=a60;
+  if (res[0]!=0) res[0][156]=a02;
+  if (res[0]!=0) res[0][157]=a02;
+  if (res[0]!=0) res[0][158]=a02;
+  if (res[0]!=0) res[0][159]=a02;
+  if (res[0]!=0) res[0][160]=a02;
+  if (res[0]!=0) res[0][161]=a37;
+  if (res[0]!=0) res[0][162]=a02;
+  a71=(-a71);
+  if (res[0]!=0) res[0][163]=a71;
+  if (res[0]!=0) res[0][164]=a02;
+  if (res[0]!=0) res[0][165]=a74;
+  if (res[0]!=0) res[0][166]=a02;
+  if (res[0]!=0) res[0][167]=a02;
+  if (res[0]!=0) res[0][168]=a02;
+  if (res[0]!=0) res[0][169]=a02;
+  if (res[0]!=0) res[0][170]=a02;
+  if (res[0]!=0) res[0][171]=a37;
+  if (res[0]!=0) res[0][172]=a02;
+  a83=(-a83);
+  if (res[0]!=0) res[0][173]=a83;
+  if (res[0]!=0) res[0][174]=a02;
+  if (res[0]!=0) res[0][175]=a13;
+  if (res[0]!=0) res[0][176]=a02;
+  if (res[0]!=0) res[0][177]=a02;
+  if (res[0]!=0) res[0][178]=a02;
+  if (res[0]!=0) res[0][179]=a02;
+  if (res[0]!=0) res[0][180]=a02;
+  if (res[0]!=0) res[0][181]=a02;
+  if (res[0]!=0) res[0][182]=a02;
+  if (res[0]!=0) res[0][183]=a02;
+  if (res[0]!=0) res[0][184]=a02;
+  if (res[0]!=0) res[0][185]=a02;
+  if (res[0]!=0) res[0][186]=a02;
+  if (res[0]!=0) res[0][187]=a37;
+  if (res[0]!=0) res[0][188]=a02;
+  if (res[0]!=0) res[0][189]=a37;
+  a13=arg[7]? arg[7][0] : 0;
+  a83=6.;
+  a74=arg[7]? arg[7][1] : 0;
+  a83=(a83*a74);
+  a83=(a13+a83);
+  a71=arg[6]? arg[6][0] : 0;
+  a60=(a83*a71);
+  a60=(-a60);
+  if (res[1]!=0) res[1][0]=a60;
+  a60=arg[6]? arg[6][1] : 0;
+  a49=(a83*a60);
+  a49=(-a49);
+  if (res[1]!=0) res[1][1]=a49;
+  a49=arg[6]? arg[6][2] : 0;
+  a83=(a83*a49);
+  a83=(-a83);
+  if (res[1]!=0) res[1][2]=a83;
+  a83=5.0000000000000000e-01;
+  a46=(a83*a13);
+  a78=(a39+a78);
+  a33=-2.5000000000000000e-01;
+  a39=(a39-a53);
+  a39=(a39-a54);
+  a39=(a39-a62);
+  a39=(a39-a64);
+  a30=casadi_sq(a39);
+  a33=(a33*a30);
+  a30=arg[4]? arg[4][3] : 0;
+  a15=casadi_sq(a30);
+  a33=(a33/a15);
+  a37=(a37+a33);
+  a37=sqrt(a37);
+  a37=(2.*a37);
+  a08=(a83*a08);
+  a08=(a41+a08);
+  a55=(a83*a55);
+  a08=(a08+a55);
+  a55=cos(a41);
+  a55=(a07*a55);
+  a55=(a40-a55);
+  a33=casadi_sq(a55);
+  a41=sin(a41);
+  a15=casadi_sq(a41);
+  a82=casadi_sq(a07);
+  a15=(a15*a82);
+  a33=(a33+a15);
+  a33=sqrt(a33);
+  a33=(a26/a33);
+  a15=sin(a27);
+  a15=(a26*a15);
+  a15=(-a15);
+  a82=cos(a27);
+  a26=(a26*a82);
+  a10=(a10-a26);
+  a15=atan2(a15,a10);
+  a27=(a27-a15);
+  a27=sin(a27);
+  a33=(a33*a27);
+  a33=asin(a33);
+  a08=(a08+a33);
+  a41=(a41*a07);
+  a41=atan2(a41,a55);
+  a08=(a08+a41);
+  a41=sin(a08);
+  a55=arg[5]? arg[5][0] : 0;
+  a07=(a41*a55);
+  a33=(a37*a07);
+  a78=(a78+a33);
+  a39=(a39/a30);
+  a30=arg[5]? arg[5][1] : 0;
+  a33=(a39*a30);
+  a78=(a78+a33);
+  a08=cos(a08);
+  a33=arg[5]? arg[5][2] : 0;
+  a27=(a08*a33);
+  a15=(a37*a27);
+  a78=(a78-a15);
+  a78=(a46*a78);
+  a15=(a78*a60);
+  a10=(a74*a60);
+  a26=(a25*a10);
+  a15=(a15+a26);
+  a26=(a44*a10);
+  a15=(a15+a26);
+  a26=(a68*a10);
+  a15=(a15+a26);
+  a26=(a81*a10);
+  a15=(a15+a26);
+  a17=(a17+a05);
+  a05=(a17*a10);
+  a15=(a15+a05);
+  a62=(a62+a53);
+  a53=(a10*a62);
+  a15=(a15+a53);
+  a37=(a37*a30);
+  a27=(a39*a27);
+  a37=(a37+a27);
+  a39=(a39*a07);
+  a37=(a37-a39);
+  a46=(a37*a46);
+  a46=(a46*a49);
+  a15=(a15-a46);
+  if (res[1]!=0) res[1][3]=a15;
+  a15=(a09+a12);
+  a46=(a15*a74);
+  a46=(a46*a49);
+  a78=(a78*a71);
+  a39=(a74*a71);
+  a25=(a39*a25);
+  a78=(a78+a25);
+  a44=(a39*a44);
+  a78=(a78+a44);
+  a68=(a39*a68);
+  a78=(a78+a68);
+  a81=(a39*a81);
+  a78=(a78+a81);
+  a17=(a39*a17);
+  a78=(a78+a17);
+  a62=(a39*a62);
+  a78=(a78+a62);
+  a46=(a46-a78);
+  a78=(a56+a58);
+  a62=(a78*a74);
+  a62=(a62*a49);
+  a46=(a46+a62);
+  a09=(a11+a09);
+  a62=(a09*a74);
+  a62=(a62*a49);
+  a46=(a46+a62);
+  a56=(a56+a57);
+  a62=(a56*a74);
+  a62=(a62*a49);
+  a46=(a46+a62);
+  a08=(a08*a55);
+  a41=(a41*a33);
+  a08=(a08+a41);
+  a41=(a08*a13);
+  a41=(a41*a49);
+  a46=(a46-a41);
+  a42=(a42*a74);
+  a42=(a42*a49);
+  a42=(a42*a40);
+  a46=(a46+a42);
+  a79=(a79*a74);
+  a79=(a79*a49);
+  a79=(a79*a40);
+  a46=(a46+a79);
+  if (res[1]!=0) res[1][4]=a46;
+  a08=(a08*a13);
+  a08=(a08*a60);
+  a60=(a15*a10);
+  a46=(a78*a10);
+  a60=(a60+a46);
+  a46=(a09*a10);
+  a60=(a60+a46);
+  a46=(a56*a10);
+  a60=(a60+a46);
+  a46=(a48*a10);
+  a60=(a60+a46);
+  a10=(a85*a10);
+  a60=(a60+a10);
+  a08=(a08-a60);
+  a83=(a83*a37);
+  a83=(a83*a13);
+  a83=(a83*a71);
+  a08=(a08+a83);
+  if (res[1]!=0) res[1][5]=a08;
+  a08=arg[8]? arg[8][0] : 0;
+  a83=(a39*a28);
+  a08=(a08+a83);
+  a83=(a39*a18);
+  a08=(a08+a83);
+  a83=(a74*a49);
+  a11=(a83*a11);
+  a08=(a08+a11);
+  a12=(a83*a12);
+  a08=(a08+a12);
+  if (res[1]!=0) res[1][6]=a08;
+  a15=(a15*a49);
+  a09=(a09*a49);
+  a15=(a15+a09);
+  a48=(a48*a49);
+  a15=(a15+a48);
+  a43=(a43*a71);
+  a15=(a15+a43);
+  a28=(a20+a28);
+  a28=(a71*a28);
+  a15=(a15+a28);
+  a20=(a20+a18);
+  a20=(a71*a20);
+  a15=(a15+a20);
+  a15=(a74*a15);
+  if (res[1]!=0) res[1][7]=a15;
+  a15=arg[8]? arg[8][1] : 0;
+  a20=(a39*a54);
+  a15=(a15+a20);
+  a39=(a39*a69);
+  a15=(a15+a39);
+  a58=(a83*a58);
+  a15=(a15+a58);
+  a83=(a83*a57);
+  a15=(a15+a83);
+  if (res[1]!=0) res[1][8]=a15;
+  a78=(a78*a49);
+  a56=(a56*a49);
+  a78=(a78+a56);
+  a85=(a85*a49);
+  a78=(a78+a85);
+  a80=(a80*a71);
+  a78=(a78+a80);
+  a54=(a54+a64);
+  a54=(a71*a54);
+  a78=(a78+a54);
+  a64=(a64+a69);
+  a71=(a71*a64);
+  a78=(a78+a71);
+  a74=(a74*a78);
+  if (res[1]!=0) res[1][9]=a74;
+  if (res[2]!=0) res[2][0]=a01;
+  if (res[2]!=0) res[2][1]=a02;
+  if (res[2]!=0) res[2][2]=a00;
+  if (res[2]!=0) res[2][3]=a22;
+  if (res[2]!=0) res[2][4]=a02;
+  if (res[2]!=0) res[2][5]=a16;
+  if (res[2]!=0) res[2][6]=a36;
+  if (res[2]!=0) res[2][7]=a02;
+  if (res[2]!=0) res[2][8]=a34;
+  if (res[2]!=0) res[2][9]=a51;
+  if (res[2]!=0) res[2][10]=a02;
+  if (res[2]!=0) res[2][11]=a50;
+  if (res[2]!=0) res[2][12]=a66;
+  if (res[2]!=0) res[2][13]=a02;
+  if (res[2]!=0) res[2][14]=a61;
+  if (res[2]!=0) res[2][15]=a76;
+  if (res[2]!=0) res[2][16]=a02;
+  if (res[2]!=0) res[2][17]=a75;
+  if (res[3]!=0) res[3][0]=a00;
+  if (res[3]!=0) res[3][1]=a02;
+  if (res[3]!=0) res[3][2]=a86;
+  if (res[3]!=0) res[3][3]=a16;
+  if (res[3]!=0) res[3][4]=a02;
+  if (res[3]!=0) res[3][5]=a06;
+  if (res[3]!=0) res[3][6]=a34;
+  if (res[3]!=0) res[3][7]=a02;
+  if (res[3]!=0) res[3][8]=a31;
+  if (res[3]!=0) res[3][9]=a50;
+  if (res[3]!=0) res[3][10]=a02;
+  if (res[3]!=0) res[3][11]=a47;
+  if (res[3]!=0) res[3][12]=a61;
+  if (res[3]!=0) res[3][13]=a02;
+  if (res[3]!=0) res[3][14]=a03;
+  if (res[3]!=0) res[3][15]=a75;
+  if (res[3]!=0) res[3][16]=a02;
+  if (res[3]!=0) res[3][17]=a23;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int full_traction(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f11(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int full_traction_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void full_traction_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void full_traction_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void full_traction_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int full_traction_n_in(void) { return 9;}
+
+CASADI_SYMBOL_EXPORT casadi_int full_traction_n_out(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_real full_traction_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* full_traction_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "theta";
+    case 2: return "h";
+    case 3: return "alpha";
+    case 4: return "y";
+    case 5: return "cg";
+    case 6: return "u";
+    case 7: return "loads";
+    case 8: return "M_k";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* full_traction_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "A";
+    case 1: return "b";
+    case 2: return "normal";
+    case 3: return "tangent";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* full_traction_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s2;
+    case 2: return casadi_s7;
+    case 3: return casadi_s7;
+    case 4: return casadi_s2;
+    case 5: return casadi_s1;
+    case 6: return casadi_s1;
+    case 7: return casadi_s4;
+    case 8: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* full_traction_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s10;
+    case 1: return casadi_s5;
+    case 2: return casadi_s8;
+    case 3: return casadi_s8;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int full_traction_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 9;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int full_traction_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* grip_A:(N[3],T[3],friction,face_friction,cohesion)->(rows[9],limits[3],margins[6]) */
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[0]? arg[0][0] : 0;
   a01=arg[3]? arg[3][0] : 0;
@@ -4673,7 +5469,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int grip_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int grip_A_checkout(void) {
@@ -4732,7 +5528,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* grip_A_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* grip_A_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
+    case 0: return casadi_s11;
     case 1: return casadi_s1;
     case 2: return casadi_s7;
     default: return 0;
@@ -4756,7 +5552,7 @@ CASADI_SYMBOL_EXPORT int grip_A_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* map4096_grip_A:(N[3x4096],T[3x4096],friction[1x4096],face_friction[1x4096],cohesion[1x4096])->(rows[9x4096],limits[3x4096],margins[6x4096]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -4765,7 +5561,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=3;
     if (arg1[1]) arg1[1]+=3;
     if (arg1[2]) arg1[2]+=1;
@@ -4779,7 +5575,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_grip_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_grip_A_checkout(void) {
@@ -4827,20 +5623,20 @@ CASADI_SYMBOL_EXPORT const char* map4096_grip_A_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_grip_A_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_grip_A_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s13;
-    case 1: return casadi_s11;
-    case 2: return casadi_s14;
+    case 0: return casadi_s14;
+    case 1: return casadi_s12;
+    case 2: return casadi_s15;
     default: return 0;
   }
 }
@@ -4862,7 +5658,7 @@ CASADI_SYMBOL_EXPORT int map4096_grip_A_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* map128_grip_A:(N[3x128],T[3x128],friction[1x128],face_friction[1x128],cohesion[1x128])->(rows[9x128],limits[3x128],margins[6x128]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -4871,7 +5667,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=3;
     if (arg1[1]) arg1[1]+=3;
     if (arg1[2]) arg1[2]+=1;
@@ -4885,7 +5681,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_grip_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f13(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_grip_A_checkout(void) {
@@ -4933,20 +5729,20 @@ CASADI_SYMBOL_EXPORT const char* map128_grip_A_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_grip_A_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_grip_A_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s17;
-    case 1: return casadi_s15;
-    case 2: return casadi_s18;
+    case 0: return casadi_s18;
+    case 1: return casadi_s16;
+    case 2: return casadi_s19;
     default: return 0;
   }
 }
@@ -4968,7 +5764,7 @@ CASADI_SYMBOL_EXPORT int map128_grip_A_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* grip_B:(N[3],T[3],friction,face_friction,cohesion)->(rows[9],limits[3],margins[6]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[4]? arg[4][0] : 0;
   a01=arg[1]? arg[1][0] : 0;
@@ -5046,7 +5842,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int grip_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f14(arg, res, iw, w, mem);
+  return casadi_f15(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int grip_B_checkout(void) {
@@ -5105,7 +5901,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* grip_B_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* grip_B_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
+    case 0: return casadi_s11;
     case 1: return casadi_s1;
     case 2: return casadi_s7;
     default: return 0;
@@ -5129,7 +5925,7 @@ CASADI_SYMBOL_EXPORT int grip_B_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* map4096_grip_B:(N[3x4096],T[3x4096],friction[1x4096],face_friction[1x4096],cohesion[1x4096])->(rows[9x4096],limits[3x4096],margins[6x4096]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5138,7 +5934,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=3;
     if (arg1[1]) arg1[1]+=3;
     if (arg1[2]) arg1[2]+=1;
@@ -5152,7 +5948,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_grip_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f15(arg, res, iw, w, mem);
+  return casadi_f16(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_grip_B_checkout(void) {
@@ -5200,20 +5996,20 @@ CASADI_SYMBOL_EXPORT const char* map4096_grip_B_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_grip_B_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_grip_B_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s13;
-    case 1: return casadi_s11;
-    case 2: return casadi_s14;
+    case 0: return casadi_s14;
+    case 1: return casadi_s12;
+    case 2: return casadi_s15;
     default: return 0;
   }
 }
@@ -5235,7 +6031,7 @@ CASADI_SYMBOL_EXPORT int map4096_grip_B_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* map128_grip_B:(N[3x128],T[3x128],friction[1x128],face_friction[1x128],cohesion[1x128])->(rows[9x128],limits[3x128],margins[6x128]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5244,7 +6040,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=3;
     if (arg1[1]) arg1[1]+=3;
     if (arg1[2]) arg1[2]+=1;
@@ -5258,7 +6054,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_grip_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f16(arg, res, iw, w, mem);
+  return casadi_f17(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_grip_B_checkout(void) {
@@ -5306,20 +6102,20 @@ CASADI_SYMBOL_EXPORT const char* map128_grip_B_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_grip_B_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_grip_B_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s17;
-    case 1: return casadi_s15;
-    case 2: return casadi_s18;
+    case 0: return casadi_s18;
+    case 1: return casadi_s16;
+    case 2: return casadi_s19;
     default: return 0;
   }
 }
@@ -5341,7 +6137,7 @@ CASADI_SYMBOL_EXPORT int map128_grip_B_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* grip_C:(N[3],T[3],friction,face_friction,cohesion)->(rows[9],limits[3],margins[6]) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[4]? arg[4][0] : 0;
   a01=arg[1]? arg[1][0] : 0;
@@ -5419,7 +6215,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int grip_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f18(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int grip_C_checkout(void) {
@@ -5478,7 +6274,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* grip_C_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* grip_C_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
+    case 0: return casadi_s11;
     case 1: return casadi_s1;
     case 2: return casadi_s7;
     default: return 0;
@@ -5502,7 +6298,7 @@ CASADI_SYMBOL_EXPORT int grip_C_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* map4096_grip_C:(N[3x4096],T[3x4096],friction[1x4096],face_friction[1x4096],cohesion[1x4096])->(rows[9x4096],limits[3x4096],margins[6x4096]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5511,7 +6307,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=3;
     if (arg1[1]) arg1[1]+=3;
     if (arg1[2]) arg1[2]+=1;
@@ -5525,7 +6321,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_grip_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f18(arg, res, iw, w, mem);
+  return casadi_f19(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_grip_C_checkout(void) {
@@ -5573,20 +6369,20 @@ CASADI_SYMBOL_EXPORT const char* map4096_grip_C_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_grip_C_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_grip_C_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s13;
-    case 1: return casadi_s11;
-    case 2: return casadi_s14;
+    case 0: return casadi_s14;
+    case 1: return casadi_s12;
+    case 2: return casadi_s15;
     default: return 0;
   }
 }
@@ -5608,7 +6404,7 @@ CASADI_SYMBOL_EXPORT int map4096_grip_C_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* map128_grip_C:(N[3x128],T[3x128],friction[1x128],face_friction[1x128],cohesion[1x128])->(rows[9x128],limits[3x128],margins[6x128]) */
-static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5617,7 +6413,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=3;
     if (arg1[1]) arg1[1]+=3;
     if (arg1[2]) arg1[2]+=1;
@@ -5631,7 +6427,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_grip_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f19(arg, res, iw, w, mem);
+  return casadi_f20(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_grip_C_checkout(void) {
@@ -5679,20 +6475,20 @@ CASADI_SYMBOL_EXPORT const char* map128_grip_C_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_grip_C_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_grip_C_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s17;
-    case 1: return casadi_s15;
-    case 2: return casadi_s18;
+    case 0: return casadi_s18;
+    case 1: return casadi_s16;
+    case 2: return casadi_s19;
     default: return 0;
   }
 }
@@ -5714,7 +6510,7 @@ CASADI_SYMBOL_EXPORT int map128_grip_C_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* face_force:(n,t,cos_face,sin_face,sign)->(push,fz) */
-static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[4]? arg[4][0] : 0;
   a1=arg[0]? arg[0][0] : 0;
@@ -5737,7 +6533,7 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int face_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f20(arg, res, iw, w, mem);
+  return casadi_f21(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int face_force_checkout(void) {
@@ -5818,7 +6614,7 @@ CASADI_SYMBOL_EXPORT int face_force_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* map4096_face_force:(n[1x4096],t[1x4096],cos_face[1x4096],sin_face[1x4096],sign[1x4096])->(push[1x4096],fz[1x4096]) */
-static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5827,7 +6623,7 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+2;
   for (i=0; i<2; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=1;
     if (arg1[1]) arg1[1]+=1;
     if (arg1[2]) arg1[2]+=1;
@@ -5840,7 +6636,7 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_face_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f21(arg, res, iw, w, mem);
+  return casadi_f22(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_face_force_checkout(void) {
@@ -5887,19 +6683,19 @@ CASADI_SYMBOL_EXPORT const char* map4096_face_force_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_face_force_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s12;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
+    case 0: return casadi_s13;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_face_force_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s12;
-    case 1: return casadi_s12;
+    case 0: return casadi_s13;
+    case 1: return casadi_s13;
     default: return 0;
   }
 }
@@ -5921,7 +6717,7 @@ CASADI_SYMBOL_EXPORT int map4096_face_force_work_bytes(casadi_int *sz_arg, casad
 }
 
 /* map128_face_force:(n[1x128],t[1x128],cos_face[1x128],sin_face[1x128],sign[1x128])->(push[1x128],fz[1x128]) */
-static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5930,7 +6726,7 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+2;
   for (i=0; i<2; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=1;
     if (arg1[1]) arg1[1]+=1;
     if (arg1[2]) arg1[2]+=1;
@@ -5943,7 +6739,7 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_face_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f22(arg, res, iw, w, mem);
+  return casadi_f23(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_face_force_checkout(void) {
@@ -5990,19 +6786,19 @@ CASADI_SYMBOL_EXPORT const char* map128_face_force_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_face_force_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s16;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
+    case 0: return casadi_s17;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_face_force_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s16;
+    case 0: return casadi_s17;
+    case 1: return casadi_s17;
     default: return 0;
   }
 }
@@ -6024,7 +6820,7 @@ CASADI_SYMBOL_EXPORT int map128_face_force_work_bytes(casadi_int *sz_arg, casadi
 }
 
 /* pose_rows:(c[5],geom[7],h[3],alpha[3])->(theta[4],psi,status) */
-static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=arg[0]? arg[0][1] : 0;
   a1=arg[2]? arg[2][0] : 0;
@@ -6106,7 +6902,7 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f23(arg, res, iw, w, mem);
+  return casadi_f24(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_checkout(void) {
@@ -6153,7 +6949,7 @@ CASADI_SYMBOL_EXPORT const char* pose_rows_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s19;
+    case 0: return casadi_s20;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s1;
@@ -6187,7 +6983,7 @@ CASADI_SYMBOL_EXPORT int pose_rows_work_bytes(casadi_int *sz_arg, casadi_int* sz
 }
 
 /* map4096_pose_rows:(c[5x4096],geom[7x4096],h[3x4096],alpha[3x4096])->(theta[4x4096],psi[1x4096],status[1x4096]) */
-static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -6196,7 +6992,7 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=5;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -6209,7 +7005,7 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f24(arg, res, iw, w, mem);
+  return casadi_f25(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_pose_rows_checkout(void) {
@@ -6256,19 +7052,19 @@ CASADI_SYMBOL_EXPORT const char* map4096_pose_rows_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_pose_rows_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s20;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s11;
+    case 0: return casadi_s21;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_pose_rows_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
     default: return 0;
   }
 }
@@ -6290,7 +7086,7 @@ CASADI_SYMBOL_EXPORT int map4096_pose_rows_work_bytes(casadi_int *sz_arg, casadi
 }
 
 /* map128_pose_rows:(c[5x128],geom[7x128],h[3x128],alpha[3x128])->(theta[4x128],psi[1x128],status[1x128]) */
-static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -6299,7 +7095,7 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=5;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -6312,7 +7108,7 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f25(arg, res, iw, w, mem);
+  return casadi_f26(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_pose_rows_checkout(void) {
@@ -6359,19 +7155,19 @@ CASADI_SYMBOL_EXPORT const char* map128_pose_rows_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_pose_rows_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s23;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s15;
+    case 0: return casadi_s24;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s16;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_pose_rows_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s16;
-    case 2: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
     default: return 0;
   }
 }
@@ -6393,7 +7189,7 @@ CASADI_SYMBOL_EXPORT int map128_pose_rows_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* pose_rows_consts:(geom[7])->(c[5]) */
-static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[0]? arg[0][0] : 0;
   a1=arg[0]? arg[0][1] : 0;
@@ -6437,7 +7233,7 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f26(arg, res, iw, w, mem);
+  return casadi_f27(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_consts_checkout(void) {
@@ -6486,7 +7282,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_consts_sparsity_in(casadi_int i
 
 CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s19;
+    case 0: return casadi_s20;
     default: return 0;
   }
 }
@@ -6508,7 +7304,7 @@ CASADI_SYMBOL_EXPORT int pose_rows_consts_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* reactions_rows_centre:(c[11],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
-static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[0]? arg[0][1] : 0;
@@ -6685,7 +7481,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f27(arg, res, iw, w, mem);
+  return casadi_f28(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_checkout(void) {
@@ -6736,7 +7532,7 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s26;
+    case 0: return casadi_s27;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s1;
@@ -6774,7 +7570,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_work_bytes(casadi_int *sz_arg, ca
 }
 
 /* map4096_reactions_rows_centre:(c[11x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -6783,7 +7579,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=11;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -6800,7 +7596,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f28(arg, res, iw, w, mem);
+  return casadi_f29(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_checkout(void) {
@@ -6851,23 +7647,23 @@ CASADI_SYMBOL_EXPORT const char* map4096_reactions_rows_centre_name_out(casadi_i
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_centre_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s27;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s11;
-    case 4: return casadi_s11;
-    case 5: return casadi_s11;
+    case 0: return casadi_s28;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s12;
+    case 5: return casadi_s12;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_centre_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s11;
-    case 4: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
+    case 3: return casadi_s12;
+    case 4: return casadi_s13;
     default: return 0;
   }
 }
@@ -6889,7 +7685,7 @@ CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_work_bytes(casadi_int *sz
 }
 
 /* map128_reactions_rows_centre:(c[11x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -6898,7 +7694,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=11;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -6915,7 +7711,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f29(arg, res, iw, w, mem);
+  return casadi_f30(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_checkout(void) {
@@ -6966,23 +7762,23 @@ CASADI_SYMBOL_EXPORT const char* map128_reactions_rows_centre_name_out(casadi_in
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_centre_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s28;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s15;
-    case 4: return casadi_s15;
-    case 5: return casadi_s15;
+    case 0: return casadi_s29;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s16;
+    case 4: return casadi_s16;
+    case 5: return casadi_s16;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_centre_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s16;
-    case 2: return casadi_s16;
-    case 3: return casadi_s15;
-    case 4: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
+    case 3: return casadi_s16;
+    case 4: return casadi_s17;
     default: return 0;
   }
 }
@@ -7004,7 +7800,7 @@ CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_work_bytes(casadi_int *sz_
 }
 
 /* reactions_rows_centre_consts:(geom[7],loads[3],spring[3])->(c[11]) */
-static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[0]? arg[0][0] : 0;
   a01=arg[0]? arg[0][1] : 0;
@@ -7105,7 +7901,7 @@ static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f30(arg, res, iw, w, mem);
+  return casadi_f31(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_checkout(void) {
@@ -7158,7 +7954,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_consts_sparsity_in(
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s26;
+    case 0: return casadi_s27;
     default: return 0;
   }
 }
@@ -7180,7 +7976,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_work_bytes(casadi_int *sz_
 }
 
 /* reactions_rows_contact:(c[15],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
-static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -7434,7 +8230,7 @@ static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f31(arg, res, iw, w, mem);
+  return casadi_f32(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_checkout(void) {
@@ -7485,7 +8281,7 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s29;
+    case 0: return casadi_s30;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s1;
@@ -7523,7 +8319,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_work_bytes(casadi_int *sz_arg, c
 }
 
 /* map4096_reactions_rows_contact:(c[15x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -7532,7 +8328,7 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f31(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -7549,7 +8345,7 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f32(arg, res, iw, w, mem);
+  return casadi_f33(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_checkout(void) {
@@ -7600,23 +8396,23 @@ CASADI_SYMBOL_EXPORT const char* map4096_reactions_rows_contact_name_out(casadi_
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_contact_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s30;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s11;
-    case 4: return casadi_s11;
-    case 5: return casadi_s11;
+    case 0: return casadi_s31;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s12;
+    case 5: return casadi_s12;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_contact_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s11;
-    case 4: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
+    case 3: return casadi_s12;
+    case 4: return casadi_s13;
     default: return 0;
   }
 }
@@ -7638,7 +8434,7 @@ CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_work_bytes(casadi_int *s
 }
 
 /* map128_reactions_rows_contact:(c[15x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -7647,7 +8443,7 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f31(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -7664,7 +8460,7 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f33(arg, res, iw, w, mem);
+  return casadi_f34(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_checkout(void) {
@@ -7715,23 +8511,23 @@ CASADI_SYMBOL_EXPORT const char* map128_reactions_rows_contact_name_out(casadi_i
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_contact_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s31;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s15;
-    case 4: return casadi_s15;
-    case 5: return casadi_s15;
+    case 0: return casadi_s32;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s16;
+    case 4: return casadi_s16;
+    case 5: return casadi_s16;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_contact_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s16;
-    case 2: return casadi_s16;
-    case 3: return casadi_s15;
-    case 4: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
+    case 3: return casadi_s16;
+    case 4: return casadi_s17;
     default: return 0;
   }
 }
@@ -7753,7 +8549,7 @@ CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_work_bytes(casadi_int *sz
 }
 
 /* reactions_rows_contact_consts:(geom[7],loads[3],spring[3])->(c[15]) */
-static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[0]? arg[0][0] : 0;
   a01=arg[0]? arg[0][1] : 0;
@@ -7865,7 +8661,7 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f34(arg, res, iw, w, mem);
+  return casadi_f35(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_checkout(void) {
@@ -7918,7 +8714,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_consts_sparsity_in
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s29;
+    case 0: return casadi_s30;
     default: return 0;
   }
 }
@@ -7940,7 +8736,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_work_bytes(casadi_int *sz
 }
 
 /* step_phase_A_bogie_forward:(c[49],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -8402,7 +9198,7 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f35(arg, res, iw, w, mem);
+  return casadi_f36(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_checkout(void) {
@@ -8474,7 +9270,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_bogie_forward_sparsity_in(ca
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s32;
+    case 1: return casadi_s33;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -8507,7 +9303,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_work_bytes(casadi_int *sz_ar
 }
 
 /* map4096_step_phase_A_bogie_forward:(c[49x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -8516,7 +9312,7 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=49;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -8541,7 +9337,7 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f36(arg, res, iw, w, mem);
+  return casadi_f37(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_checkout(void) {
@@ -8600,31 +9396,31 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_A_bogie_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s33;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s34;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s35;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s22;
-    case 5: return casadi_s12;
-    case 6: return casadi_s36;
-    case 7: return casadi_s34;
-    case 8: return casadi_s37;
-    case 9: return casadi_s22;
-    case 10: return casadi_s34;
-    case 11: return casadi_s34;
-    case 12: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s36;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s23;
+    case 5: return casadi_s13;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s23;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s13;
     default: return 0;
   }
 }
@@ -8646,7 +9442,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_work_bytes(casadi_in
 }
 
 /* map128_step_phase_A_bogie_forward:(c[49x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -8655,7 +9451,7 @@ static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=49;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -8680,7 +9476,7 @@ static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f37(arg, res, iw, w, mem);
+  return casadi_f38(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_checkout(void) {
@@ -8739,31 +9535,31 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_A_bogie_forward_name_out(casa
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s38;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s39;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s40;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s25;
-    case 5: return casadi_s16;
-    case 6: return casadi_s41;
-    case 7: return casadi_s39;
-    case 8: return casadi_s42;
-    case 9: return casadi_s25;
-    case 10: return casadi_s39;
-    case 11: return casadi_s39;
-    case 12: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s41;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s26;
+    case 5: return casadi_s17;
+    case 6: return casadi_s42;
+    case 7: return casadi_s40;
+    case 8: return casadi_s43;
+    case 9: return casadi_s26;
+    case 10: return casadi_s40;
+    case 11: return casadi_s40;
+    case 12: return casadi_s17;
     default: return 0;
   }
 }
@@ -8785,7 +9581,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_work_bytes(casadi_int
 }
 
 /* step_phase_A_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[49]) */
-static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -9045,7 +9841,7 @@ static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f38(arg, res, iw, w, mem);
+  return casadi_f39(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts_checkout(void) {
@@ -9120,7 +9916,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts_work_bytes(casadi_int
 }
 
 /* step_contact_A_bogie_forward:(c[21],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -9530,7 +10326,7 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f39(arg, res, iw, w, mem);
+  return casadi_f40(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_checkout(void) {
@@ -9586,7 +10382,7 @@ CASADI_SYMBOL_EXPORT const char* step_contact_A_bogie_forward_name_out(casadi_in
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s43;
+    case 0: return casadi_s44;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -9629,7 +10425,7 @@ CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_work_bytes(casadi_int *sz_
 }
 
 /* map4096_step_contact_A_bogie_forward:(c[21x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -9638,7 +10434,7 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f40(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=21;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -9660,7 +10456,7 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f40(arg, res, iw, w, mem);
+  return casadi_f41(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_A_bogie_forward_checkout(void) {
@@ -9716,28 +10512,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_contact_A_bogie_forward_name_out(c
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s44;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
-    case 7: return casadi_s11;
-    case 8: return casadi_s12;
+    case 0: return casadi_s45;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
+    case 7: return casadi_s12;
+    case 8: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s14;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s15;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
     default: return 0;
   }
 }
@@ -9759,7 +10555,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_A_bogie_forward_work_bytes(casadi_
 }
 
 /* map128_step_contact_A_bogie_forward:(c[21x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -9768,7 +10564,7 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f40(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=21;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -9790,7 +10586,7 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f41(arg, res, iw, w, mem);
+  return casadi_f42(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_A_bogie_forward_checkout(void) {
@@ -9846,28 +10642,28 @@ CASADI_SYMBOL_EXPORT const char* map128_step_contact_A_bogie_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s45;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
-    case 7: return casadi_s15;
-    case 8: return casadi_s16;
+    case 0: return casadi_s46;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
+    case 7: return casadi_s16;
+    case 8: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s18;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s19;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
     default: return 0;
   }
 }
@@ -9889,7 +10685,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_A_bogie_forward_work_bytes(casadi_i
 }
 
 /* step_contact_A_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[21]) */
-static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29;
@@ -10057,7 +10853,7 @@ static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f42(arg, res, iw, w, mem);
+  return casadi_f43(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_consts_checkout(void) {
@@ -10112,7 +10908,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_contact_A_bogie_forward_consts_spars
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_A_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s43;
+    case 0: return casadi_s44;
     default: return 0;
   }
 }
@@ -10134,7 +10930,7 @@ CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_consts_work_bytes(casadi_i
 }
 
 /* step_phase_B_bogie_forward:(c[16],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -10692,7 +11488,7 @@ static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f43(arg, res, iw, w, mem);
+  return casadi_f44(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_checkout(void) {
@@ -10751,7 +11547,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_B_bogie_forward_name_out(casadi_int 
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s32;
+    case 0: return casadi_s33;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -10764,7 +11560,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_sparsity_in(ca
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s32;
+    case 1: return casadi_s33;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -10797,7 +11593,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_work_bytes(casadi_int *sz_ar
 }
 
 /* map4096_step_phase_B_bogie_forward:(c[16x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -10806,7 +11602,7 @@ static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f43(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=16;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -10831,7 +11627,7 @@ static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f44(arg, res, iw, w, mem);
+  return casadi_f45(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_checkout(void) {
@@ -10890,31 +11686,31 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_B_bogie_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s35;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s36;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s35;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s22;
-    case 5: return casadi_s12;
-    case 6: return casadi_s36;
-    case 7: return casadi_s34;
-    case 8: return casadi_s37;
-    case 9: return casadi_s22;
-    case 10: return casadi_s34;
-    case 11: return casadi_s34;
-    case 12: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s36;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s23;
+    case 5: return casadi_s13;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s23;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s13;
     default: return 0;
   }
 }
@@ -10936,7 +11732,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_work_bytes(casadi_in
 }
 
 /* map128_step_phase_B_bogie_forward:(c[16x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -10945,7 +11741,7 @@ static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f43(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=16;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -10970,7 +11766,7 @@ static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f45(arg, res, iw, w, mem);
+  return casadi_f46(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_checkout(void) {
@@ -11029,31 +11825,31 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_B_bogie_forward_name_out(casa
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s40;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s41;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s40;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s25;
-    case 5: return casadi_s16;
-    case 6: return casadi_s41;
-    case 7: return casadi_s39;
-    case 8: return casadi_s42;
-    case 9: return casadi_s25;
-    case 10: return casadi_s39;
-    case 11: return casadi_s39;
-    case 12: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s41;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s26;
+    case 5: return casadi_s17;
+    case 6: return casadi_s42;
+    case 7: return casadi_s40;
+    case 8: return casadi_s43;
+    case 9: return casadi_s26;
+    case 10: return casadi_s40;
+    case 11: return casadi_s40;
+    case 12: return casadi_s17;
     default: return 0;
   }
 }
@@ -11075,7 +11871,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_work_bytes(casadi_int
 }
 
 /* step_phase_B_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[16]) */
-static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=arg[0]? arg[0][0] : 0;
@@ -11192,7 +11988,7 @@ static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f46(arg, res, iw, w, mem);
+  return casadi_f47(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts_checkout(void) {
@@ -11245,7 +12041,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_consts_sparsit
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s32;
+    case 0: return casadi_s33;
     default: return 0;
   }
 }
@@ -11267,7 +12063,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts_work_bytes(casadi_int
 }
 
 /* step_contact_B_bogie_forward:(c[13],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -11761,7 +12557,7 @@ static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f47(arg, res, iw, w, mem);
+  return casadi_f48(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_checkout(void) {
@@ -11817,7 +12613,7 @@ CASADI_SYMBOL_EXPORT const char* step_contact_B_bogie_forward_name_out(casadi_in
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s46;
+    case 0: return casadi_s47;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -11860,7 +12656,7 @@ CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_work_bytes(casadi_int *sz_
 }
 
 /* map4096_step_contact_B_bogie_forward:(c[13x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -11869,7 +12665,7 @@ static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=13;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -11891,7 +12687,7 @@ static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f48(arg, res, iw, w, mem);
+  return casadi_f49(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_B_bogie_forward_checkout(void) {
@@ -11947,28 +12743,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_contact_B_bogie_forward_name_out(c
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s47;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
-    case 7: return casadi_s11;
-    case 8: return casadi_s12;
+    case 0: return casadi_s48;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
+    case 7: return casadi_s12;
+    case 8: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s14;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s15;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
     default: return 0;
   }
 }
@@ -11990,7 +12786,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_B_bogie_forward_work_bytes(casadi_
 }
 
 /* map128_step_contact_B_bogie_forward:(c[13x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -11999,7 +12795,7 @@ static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=13;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -12021,7 +12817,7 @@ static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f49(arg, res, iw, w, mem);
+  return casadi_f50(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_B_bogie_forward_checkout(void) {
@@ -12077,28 +12873,28 @@ CASADI_SYMBOL_EXPORT const char* map128_step_contact_B_bogie_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s48;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
-    case 7: return casadi_s15;
-    case 8: return casadi_s16;
+    case 0: return casadi_s49;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
+    case 7: return casadi_s16;
+    case 8: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s18;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s19;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
     default: return 0;
   }
 }
@@ -12120,7 +12916,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_B_bogie_forward_work_bytes(casadi_i
 }
 
 /* step_contact_B_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[13]) */
-static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16;
   a00=arg[0]? arg[0][0] : 0;
@@ -12230,7 +13026,7 @@ static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f50(arg, res, iw, w, mem);
+  return casadi_f51(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_consts_checkout(void) {
@@ -12285,7 +13081,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_contact_B_bogie_forward_consts_spars
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_B_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s46;
+    case 0: return casadi_s47;
     default: return 0;
   }
 }
@@ -12307,7 +13103,7 @@ CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_consts_work_bytes(casadi_i
 }
 
 /* step_phase_C_bogie_forward:(c[37],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -12796,7 +13592,7 @@ static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f51(arg, res, iw, w, mem);
+  return casadi_f52(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_checkout(void) {
@@ -12855,7 +13651,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_C_bogie_forward_name_out(casadi_int 
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s49;
+    case 0: return casadi_s50;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -12868,7 +13664,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_sparsity_in(ca
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s32;
+    case 1: return casadi_s33;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -12901,7 +13697,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_work_bytes(casadi_int *sz_ar
 }
 
 /* map4096_step_phase_C_bogie_forward:(c[37x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -12910,7 +13706,7 @@ static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f52(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=37;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -12935,7 +13731,7 @@ static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f52(arg, res, iw, w, mem);
+  return casadi_f53(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_checkout(void) {
@@ -12994,31 +13790,31 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_C_bogie_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s50;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s51;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s35;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s22;
-    case 5: return casadi_s12;
-    case 6: return casadi_s36;
-    case 7: return casadi_s34;
-    case 8: return casadi_s37;
-    case 9: return casadi_s22;
-    case 10: return casadi_s34;
-    case 11: return casadi_s34;
-    case 12: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s36;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s23;
+    case 5: return casadi_s13;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s23;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s13;
     default: return 0;
   }
 }
@@ -13040,7 +13836,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_work_bytes(casadi_in
 }
 
 /* map128_step_phase_C_bogie_forward:(c[37x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -13049,7 +13845,7 @@ static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f52(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=37;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -13074,7 +13870,7 @@ static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f53(arg, res, iw, w, mem);
+  return casadi_f54(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_checkout(void) {
@@ -13133,31 +13929,31 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_C_bogie_forward_name_out(casa
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s51;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s52;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s40;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s25;
-    case 5: return casadi_s16;
-    case 6: return casadi_s41;
-    case 7: return casadi_s39;
-    case 8: return casadi_s42;
-    case 9: return casadi_s25;
-    case 10: return casadi_s39;
-    case 11: return casadi_s39;
-    case 12: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s41;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s26;
+    case 5: return casadi_s17;
+    case 6: return casadi_s42;
+    case 7: return casadi_s40;
+    case 8: return casadi_s43;
+    case 9: return casadi_s26;
+    case 10: return casadi_s40;
+    case 11: return casadi_s40;
+    case 12: return casadi_s17;
     default: return 0;
   }
 }
@@ -13179,7 +13975,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_work_bytes(casadi_int
 }
 
 /* step_phase_C_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[37]) */
-static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
   a00=arg[0]? arg[0][1] : 0;
@@ -13361,7 +14157,7 @@ static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f54(arg, res, iw, w, mem);
+  return casadi_f55(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts_checkout(void) {
@@ -13414,7 +14210,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_consts_sparsit
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s49;
+    case 0: return casadi_s50;
     default: return 0;
   }
 }
@@ -13436,7 +14232,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts_work_bytes(casadi_int
 }
 
 /* step_contact_C_bogie_forward:(c[25],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -13872,7 +14668,7 @@ static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f55(arg, res, iw, w, mem);
+  return casadi_f56(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_checkout(void) {
@@ -13928,7 +14724,7 @@ CASADI_SYMBOL_EXPORT const char* step_contact_C_bogie_forward_name_out(casadi_in
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s52;
+    case 0: return casadi_s53;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -13971,7 +14767,7 @@ CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_work_bytes(casadi_int *sz_
 }
 
 /* map4096_step_contact_C_bogie_forward:(c[25x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -13980,7 +14776,7 @@ static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f55(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=25;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -14002,7 +14798,7 @@ static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f56(arg, res, iw, w, mem);
+  return casadi_f57(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_C_bogie_forward_checkout(void) {
@@ -14058,28 +14854,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_contact_C_bogie_forward_name_out(c
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s53;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
-    case 7: return casadi_s11;
-    case 8: return casadi_s12;
+    case 0: return casadi_s54;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
+    case 7: return casadi_s12;
+    case 8: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s14;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s15;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
     default: return 0;
   }
 }
@@ -14101,7 +14897,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_C_bogie_forward_work_bytes(casadi_
 }
 
 /* map128_step_contact_C_bogie_forward:(c[25x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -14110,7 +14906,7 @@ static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f55(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=25;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -14132,7 +14928,7 @@ static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f57(arg, res, iw, w, mem);
+  return casadi_f58(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_C_bogie_forward_checkout(void) {
@@ -14188,28 +14984,28 @@ CASADI_SYMBOL_EXPORT const char* map128_step_contact_C_bogie_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s54;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
-    case 7: return casadi_s15;
-    case 8: return casadi_s16;
+    case 0: return casadi_s55;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
+    case 7: return casadi_s16;
+    case 8: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s18;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s19;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
     default: return 0;
   }
 }
@@ -14231,7 +15027,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_C_bogie_forward_work_bytes(casadi_i
 }
 
 /* step_contact_C_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[25]) */
-static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17;
   a00=arg[0]? arg[0][1] : 0;
@@ -14376,7 +15172,7 @@ static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f58(arg, res, iw, w, mem);
+  return casadi_f59(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_consts_checkout(void) {
@@ -14431,7 +15227,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_contact_C_bogie_forward_consts_spars
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_C_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s52;
+    case 0: return casadi_s53;
     default: return 0;
   }
 }
@@ -14453,7 +15249,7 @@ CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_consts_work_bytes(casadi_i
 }
 
 /* step_phase_C_rocker_forward:(c[52],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31;
@@ -14879,7 +15675,7 @@ static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f59(arg, res, iw, w, mem);
+  return casadi_f60(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_checkout(void) {
@@ -14938,7 +15734,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_C_rocker_forward_name_out(casadi_int
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s55;
+    case 0: return casadi_s56;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -14951,7 +15747,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_sparsity_in(c
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s32;
+    case 1: return casadi_s33;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -14984,7 +15780,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_work_bytes(casadi_int *sz_a
 }
 
 /* map4096_step_phase_C_rocker_forward:(c[52x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -14993,7 +15789,7 @@ static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=52;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -15018,7 +15814,7 @@ static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f60(arg, res, iw, w, mem);
+  return casadi_f61(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_checkout(void) {
@@ -15077,31 +15873,31 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_C_rocker_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s56;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s57;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s35;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s22;
-    case 5: return casadi_s12;
-    case 6: return casadi_s36;
-    case 7: return casadi_s34;
-    case 8: return casadi_s37;
-    case 9: return casadi_s22;
-    case 10: return casadi_s34;
-    case 11: return casadi_s34;
-    case 12: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s36;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s23;
+    case 5: return casadi_s13;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s23;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s13;
     default: return 0;
   }
 }
@@ -15123,7 +15919,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_work_bytes(casadi_i
 }
 
 /* map128_step_phase_C_rocker_forward:(c[52x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -15132,7 +15928,7 @@ static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=52;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -15157,7 +15953,7 @@ static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f61(arg, res, iw, w, mem);
+  return casadi_f62(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_checkout(void) {
@@ -15216,31 +16012,31 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_C_rocker_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s57;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s58;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s40;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s25;
-    case 5: return casadi_s16;
-    case 6: return casadi_s41;
-    case 7: return casadi_s39;
-    case 8: return casadi_s42;
-    case 9: return casadi_s25;
-    case 10: return casadi_s39;
-    case 11: return casadi_s39;
-    case 12: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s41;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s26;
+    case 5: return casadi_s17;
+    case 6: return casadi_s42;
+    case 7: return casadi_s40;
+    case 8: return casadi_s43;
+    case 9: return casadi_s26;
+    case 10: return casadi_s40;
+    case 11: return casadi_s40;
+    case 12: return casadi_s17;
     default: return 0;
   }
 }
@@ -15262,7 +16058,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_work_bytes(casadi_in
 }
 
 /* step_phase_C_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[52]) */
-static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -15526,7 +16322,7 @@ static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f62(arg, res, iw, w, mem);
+  return casadi_f63(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts_checkout(void) {
@@ -15579,7 +16375,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_consts_sparsi
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s55;
+    case 0: return casadi_s56;
     default: return 0;
   }
 }
@@ -15601,7 +16397,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts_work_bytes(casadi_in
 }
 
 /* step_contact_C_rocker_forward:(c[23],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -15974,7 +16770,7 @@ static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f63(arg, res, iw, w, mem);
+  return casadi_f64(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_checkout(void) {
@@ -16030,7 +16826,7 @@ CASADI_SYMBOL_EXPORT const char* step_contact_C_rocker_forward_name_out(casadi_i
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s58;
+    case 0: return casadi_s59;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -16073,7 +16869,7 @@ CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_work_bytes(casadi_int *sz
 }
 
 /* map4096_step_contact_C_rocker_forward:(c[23x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -16082,7 +16878,7 @@ static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=23;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -16104,7 +16900,7 @@ static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f64(arg, res, iw, w, mem);
+  return casadi_f65(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_C_rocker_forward_checkout(void) {
@@ -16160,28 +16956,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_contact_C_rocker_forward_name_out(
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s59;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
-    case 7: return casadi_s11;
-    case 8: return casadi_s12;
+    case 0: return casadi_s60;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
+    case 7: return casadi_s12;
+    case 8: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s14;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s15;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
     default: return 0;
   }
 }
@@ -16203,7 +16999,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_C_rocker_forward_work_bytes(casadi
 }
 
 /* map128_step_contact_C_rocker_forward:(c[23x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -16212,7 +17008,7 @@ static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=23;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -16234,7 +17030,7 @@ static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f65(arg, res, iw, w, mem);
+  return casadi_f66(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_C_rocker_forward_checkout(void) {
@@ -16290,28 +17086,28 @@ CASADI_SYMBOL_EXPORT const char* map128_step_contact_C_rocker_forward_name_out(c
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s60;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
-    case 7: return casadi_s15;
-    case 8: return casadi_s16;
+    case 0: return casadi_s61;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
+    case 7: return casadi_s16;
+    case 8: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s18;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s19;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
     default: return 0;
   }
 }
@@ -16333,7 +17129,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_C_rocker_forward_work_bytes(casadi_
 }
 
 /* step_contact_C_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[23]) */
-static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
   a00=arg[0]? arg[0][2] : 0;
@@ -16505,7 +17301,7 @@ static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f66(arg, res, iw, w, mem);
+  return casadi_f67(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_consts_checkout(void) {
@@ -16560,7 +17356,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_contact_C_rocker_forward_consts_spar
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_C_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s58;
+    case 0: return casadi_s59;
     default: return 0;
   }
 }
@@ -16582,7 +17378,7 @@ CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_consts_work_bytes(casadi_
 }
 
 /* step_phase_B_rocker_forward:(c[35],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -17117,7 +17913,7 @@ static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f67(arg, res, iw, w, mem);
+  return casadi_f68(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_checkout(void) {
@@ -17176,7 +17972,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_B_rocker_forward_name_out(casadi_int
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s61;
+    case 0: return casadi_s62;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -17189,7 +17985,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_sparsity_in(c
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s32;
+    case 1: return casadi_s33;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -17222,7 +18018,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_work_bytes(casadi_int *sz_a
 }
 
 /* map4096_step_phase_B_rocker_forward:(c[35x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -17231,7 +18027,7 @@ static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f67(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=35;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -17256,7 +18052,7 @@ static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f68(arg, res, iw, w, mem);
+  return casadi_f69(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_checkout(void) {
@@ -17315,31 +18111,31 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_B_rocker_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s62;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s63;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s35;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s22;
-    case 5: return casadi_s12;
-    case 6: return casadi_s36;
-    case 7: return casadi_s34;
-    case 8: return casadi_s37;
-    case 9: return casadi_s22;
-    case 10: return casadi_s34;
-    case 11: return casadi_s34;
-    case 12: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s36;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s23;
+    case 5: return casadi_s13;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s23;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s13;
     default: return 0;
   }
 }
@@ -17361,7 +18157,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_work_bytes(casadi_i
 }
 
 /* map128_step_phase_B_rocker_forward:(c[35x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -17370,7 +18166,7 @@ static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f67(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=35;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -17395,7 +18191,7 @@ static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f69(arg, res, iw, w, mem);
+  return casadi_f70(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_checkout(void) {
@@ -17454,31 +18250,31 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_B_rocker_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s63;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s64;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s40;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s25;
-    case 5: return casadi_s16;
-    case 6: return casadi_s41;
-    case 7: return casadi_s39;
-    case 8: return casadi_s42;
-    case 9: return casadi_s25;
-    case 10: return casadi_s39;
-    case 11: return casadi_s39;
-    case 12: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s41;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s26;
+    case 5: return casadi_s17;
+    case 6: return casadi_s42;
+    case 7: return casadi_s40;
+    case 8: return casadi_s43;
+    case 9: return casadi_s26;
+    case 10: return casadi_s40;
+    case 11: return casadi_s40;
+    case 12: return casadi_s17;
     default: return 0;
   }
 }
@@ -17500,7 +18296,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_work_bytes(casadi_in
 }
 
 /* step_phase_B_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[35]) */
-static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[0]? arg[0][1] : 0;
@@ -17673,7 +18469,7 @@ static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f70(arg, res, iw, w, mem);
+  return casadi_f71(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts_checkout(void) {
@@ -17726,7 +18522,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_consts_sparsi
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s61;
+    case 0: return casadi_s62;
     default: return 0;
   }
 }
@@ -17748,7 +18544,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts_work_bytes(casadi_in
 }
 
 /* step_contact_B_rocker_forward:(c[22],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -18227,7 +19023,7 @@ static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f71(arg, res, iw, w, mem);
+  return casadi_f72(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_checkout(void) {
@@ -18283,7 +19079,7 @@ CASADI_SYMBOL_EXPORT const char* step_contact_B_rocker_forward_name_out(casadi_i
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s64;
+    case 0: return casadi_s65;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -18326,7 +19122,7 @@ CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_work_bytes(casadi_int *sz
 }
 
 /* map4096_step_contact_B_rocker_forward:(c[22x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -18335,7 +19131,7 @@ static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -18357,7 +19153,7 @@ static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f72(arg, res, iw, w, mem);
+  return casadi_f73(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_B_rocker_forward_checkout(void) {
@@ -18413,28 +19209,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_contact_B_rocker_forward_name_out(
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s65;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
-    case 7: return casadi_s11;
-    case 8: return casadi_s12;
+    case 0: return casadi_s66;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
+    case 7: return casadi_s12;
+    case 8: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_B_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s14;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s15;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
     default: return 0;
   }
 }
@@ -18456,7 +19252,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_B_rocker_forward_work_bytes(casadi
 }
 
 /* map128_step_contact_B_rocker_forward:(c[22x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -18465,7 +19261,7 @@ static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -18487,7 +19283,7 @@ static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f73(arg, res, iw, w, mem);
+  return casadi_f74(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_B_rocker_forward_checkout(void) {
@@ -18543,28 +19339,28 @@ CASADI_SYMBOL_EXPORT const char* map128_step_contact_B_rocker_forward_name_out(c
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s66;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
-    case 7: return casadi_s15;
-    case 8: return casadi_s16;
+    case 0: return casadi_s67;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
+    case 7: return casadi_s16;
+    case 8: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_B_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s18;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s19;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
     default: return 0;
   }
 }
@@ -18586,7 +19382,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_B_rocker_forward_work_bytes(casadi_
 }
 
 /* step_contact_B_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[22]) */
-static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17;
   a00=arg[0]? arg[0][1] : 0;
@@ -18723,7 +19519,7 @@ static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f74(arg, res, iw, w, mem);
+  return casadi_f75(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_consts_checkout(void) {
@@ -18778,7 +19574,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_contact_B_rocker_forward_consts_spar
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_B_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s64;
+    case 0: return casadi_s65;
     default: return 0;
   }
 }
@@ -18800,7 +19596,7 @@ CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_consts_work_bytes(casadi_
 }
 
 /* step_phase_A_rocker_forward:(c[16],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -19356,7 +20152,7 @@ static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f75(arg, res, iw, w, mem);
+  return casadi_f76(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_checkout(void) {
@@ -19415,7 +20211,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_A_rocker_forward_name_out(casadi_int
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s32;
+    case 0: return casadi_s33;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -19428,7 +20224,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_sparsity_in(c
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s32;
+    case 1: return casadi_s33;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -19461,7 +20257,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_work_bytes(casadi_int *sz_a
 }
 
 /* map4096_step_phase_A_rocker_forward:(c[16x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -19470,7 +20266,7 @@ static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f75(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=16;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -19495,7 +20291,7 @@ static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f76(arg, res, iw, w, mem);
+  return casadi_f77(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_checkout(void) {
@@ -19554,31 +20350,31 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_A_rocker_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s35;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s36;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s35;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s22;
-    case 5: return casadi_s12;
-    case 6: return casadi_s36;
-    case 7: return casadi_s34;
-    case 8: return casadi_s37;
-    case 9: return casadi_s22;
-    case 10: return casadi_s34;
-    case 11: return casadi_s34;
-    case 12: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s36;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s23;
+    case 5: return casadi_s13;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s23;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s13;
     default: return 0;
   }
 }
@@ -19600,7 +20396,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_work_bytes(casadi_i
 }
 
 /* map128_step_phase_A_rocker_forward:(c[16x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -19609,7 +20405,7 @@ static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f75(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=16;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -19634,7 +20430,7 @@ static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f77(arg, res, iw, w, mem);
+  return casadi_f78(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_checkout(void) {
@@ -19693,31 +20489,31 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_A_rocker_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s40;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s41;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s40;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s25;
-    case 5: return casadi_s16;
-    case 6: return casadi_s41;
-    case 7: return casadi_s39;
-    case 8: return casadi_s42;
-    case 9: return casadi_s25;
-    case 10: return casadi_s39;
-    case 11: return casadi_s39;
-    case 12: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s41;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s26;
+    case 5: return casadi_s17;
+    case 6: return casadi_s42;
+    case 7: return casadi_s40;
+    case 8: return casadi_s43;
+    case 9: return casadi_s26;
+    case 10: return casadi_s40;
+    case 11: return casadi_s40;
+    case 12: return casadi_s17;
     default: return 0;
   }
 }
@@ -19739,7 +20535,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_work_bytes(casadi_in
 }
 
 /* step_phase_A_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[16]) */
-static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=arg[0]? arg[0][0] : 0;
@@ -19856,7 +20652,7 @@ static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f78(arg, res, iw, w, mem);
+  return casadi_f79(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts_checkout(void) {
@@ -19909,7 +20705,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_consts_sparsi
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s32;
+    case 0: return casadi_s33;
     default: return 0;
   }
 }
@@ -19931,7 +20727,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts_work_bytes(casadi_in
 }
 
 /* step_contact_A_rocker_forward:(c[14],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -20431,7 +21227,7 @@ static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f79(arg, res, iw, w, mem);
+  return casadi_f80(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward_checkout(void) {
@@ -20487,7 +21283,7 @@ CASADI_SYMBOL_EXPORT const char* step_contact_A_rocker_forward_name_out(casadi_i
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s67;
+    case 0: return casadi_s68;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -20530,7 +21326,7 @@ CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward_work_bytes(casadi_int *sz
 }
 
 /* map4096_step_contact_A_rocker_forward:(c[14x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -20539,7 +21335,7 @@ static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=14;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -20561,7 +21357,7 @@ static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f80(arg, res, iw, w, mem);
+  return casadi_f81(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_A_rocker_forward_checkout(void) {
@@ -20617,28 +21413,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_contact_A_rocker_forward_name_out(
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s68;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
-    case 7: return casadi_s11;
-    case 8: return casadi_s12;
+    case 0: return casadi_s69;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
+    case 7: return casadi_s12;
+    case 8: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_A_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s14;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s15;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
     default: return 0;
   }
 }
@@ -20660,7 +21456,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_A_rocker_forward_work_bytes(casadi
 }
 
 /* map128_step_contact_A_rocker_forward:(c[14x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -20669,7 +21465,7 @@ static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=14;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -20691,7 +21487,7 @@ static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f81(arg, res, iw, w, mem);
+  return casadi_f82(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_A_rocker_forward_checkout(void) {
@@ -20747,28 +21543,28 @@ CASADI_SYMBOL_EXPORT const char* map128_step_contact_A_rocker_forward_name_out(c
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s69;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
-    case 7: return casadi_s15;
-    case 8: return casadi_s16;
+    case 0: return casadi_s70;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
+    case 7: return casadi_s16;
+    case 8: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_A_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s18;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s19;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
     default: return 0;
   }
 }
@@ -20790,7 +21586,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_A_rocker_forward_work_bytes(casadi_
 }
 
 /* step_contact_A_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[14]) */
-static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16;
   a00=arg[0]? arg[0][0] : 0;
@@ -20902,7 +21698,7 @@ static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f82(arg, res, iw, w, mem);
+  return casadi_f83(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward_consts_checkout(void) {
@@ -20957,7 +21753,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_contact_A_rocker_forward_consts_spar
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_A_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s67;
+    case 0: return casadi_s68;
     default: return 0;
   }
 }

@@ -55,6 +55,7 @@ if _TYPE_CHECKING:  # the names as static tools see them; at run time see _LAZY
     from rbtools.full import FullRover, full_pose, full_static_reactions, tip_over_angle
     from rbtools.full_step import full_min_preload, full_optimise_preload
     from rbtools.full_terrain import full_pose_on_terrain
+    from rbtools.full_traction import full_traction_distribution
     from rbtools.geometry import Rover
     from rbtools.optimise import min_preload, min_preload_solution, optimise_preload
     from rbtools.phase import Direction
@@ -81,6 +82,7 @@ _LAZY = {
         ("FullRover", "full_pose", "full_static_reactions", "tip_over_angle"), "rbtools.full"
     ),
     **dict.fromkeys(("full_min_preload", "full_optimise_preload"), "rbtools.full_step"),
+    "full_traction_distribution": "rbtools.full_traction",
     "full_pose_on_terrain": "rbtools.full_terrain",
     "Rover": "rbtools.geometry",
     **dict.fromkeys(("min_preload", "min_preload_solution", "optimise_preload"),
@@ -205,6 +207,7 @@ __all__ = [
     "tip_over_angle",
     "full_min_preload",
     "full_optimise_preload",
+    "full_traction_distribution",
     "full_pose_on_terrain",
     # inputs and settings
     "Traction",

@@ -38,6 +38,7 @@ PUBLIC = {
     "tip_over_angle",
     "full_min_preload",
     "full_optimise_preload",
+    "full_traction_distribution",
     "full_pose_on_terrain",
     "Traction",
     "Assumptions",

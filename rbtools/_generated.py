@@ -513,6 +513,10 @@ def _probe_value(name: str, size: int, k: int, rng: np.random.Generator) -> np.n
         return u(-0.1, 0.1, size)
     if name == "H":
         return u(0.0, 0.2 if wide else 0.04, size)
+    if name == "flat" and size == 6:  # flat-ground loads fc + fs M_k0: (fc, fs)
+        return np.array([1.8, 1.7, 1.9, -20.0, 40.0, -20.0]) * (1 + u(-0.1, 0.1, 6))
+    if name == "signed":
+        return np.array([float(k % 2)])
     return u(0.0, 1.0, size)
 
 
@@ -1025,6 +1029,8 @@ def _probe_shared(f: ca.Function) -> dict[str, np.ndarray]:
         "loads": [4.905, 0.51, 0.002],
         "spring": [0.01, 0.02, 0.0],
         "cohesion": [0.05],
+        "flat": [1.8, 1.7, 1.9, -20.0, 40.0, -20.0],
+        "signed": [0.0],
     }
     out = {}
     for i in range(f.n_in()):

@@ -25,7 +25,16 @@ from rbtools import assumptions as asm
 from rbtools._generated import evaluate_rows
 from rbtools.assumptions import Assumptions, MassModel
 from rbtools.geometry import Rover
-from rbtools.phase import Direction, Phase, column, grip_margins, grip_rows, step_phase
+from rbtools.phase import (
+    Direction,
+    Phase,
+    _heights_preloads,
+    _shared,
+    column,
+    grip_margins,
+    grip_rows,
+    step_phase,
+)
 from rbtools.pose import WHEELS
 from rbtools.statics import loads
 from rbtools.traction import FRICTION_MAX, Traction, as_traction
@@ -514,6 +523,21 @@ def _vertices3(g):
     return ok, x
 
 
+def _preload_bounds(fc, fs, signed) -> tuple[float, float] | None:
+    """The bounds ``[M_lo, M_hi]`` on the preload from the rows in it alone: the flat
+    loads ``fc + fs M >= 0`` and, unless ``signed``, ``M >= 0``; None when they
+    contradict each other."""
+    c0 = np.concatenate([fc, [] if signed else [0.0]])
+    c1 = np.concatenate([fs, [] if signed else [1.0]])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        bnd = -c0 / c1
+    lo = max([bnd[i] for i in range(len(c0)) if c1[i] > 0], default=-math.inf)
+    hi = min([bnd[i] for i in range(len(c0)) if c1[i] < 0], default=math.inf)
+    if any(c1[i] == 0 and c0[i] < -1e-9 for i in range(len(c0))) or lo > hi:
+        return None
+    return float(lo), float(hi)
+
+
 def _solve_best(R: _Rows, signed, zero_only: bool = False, chunk: int = 4096):
     """min M s.t. Eq. 10's margin >= 0, 0 <= F_i <= cA + f N_i, N >= 0, flat loads >= 0
     (and M >= 0 unless signed): a 3-variable LP per row, solved exactly.
@@ -529,15 +553,10 @@ def _solve_best(R: _Rows, signed, zero_only: bool = False, chunk: int = 4096):
     rows.append(R.loaded(R.j))
     G = np.stack(rows, axis=1)  # (n, 8, 4): general rows in x = (M, F1, F2)
     n = R.n
-    # bounds on M: c0 + c1 M >= 0 for the flat loads and M >= 0
-    c0 = np.concatenate([R.fc, [] if signed else [0.0]])
-    c1 = np.concatenate([R.fs, [] if signed else [1.0]])
-    with np.errstate(divide="ignore", invalid="ignore"):
-        bnd = -c0 / c1
-    lo = max([bnd[i] for i in range(len(c0)) if c1[i] > 0], default=-math.inf)
-    hi = min([bnd[i] for i in range(len(c0)) if c1[i] < 0], default=math.inf)
-    if any(c1[i] == 0 and c0[i] < -1e-9 for i in range(len(c0))) or lo > hi:
+    bounds = _preload_bounds(R.fc, R.fs, signed)
+    if bounds is None:
         return np.full((n, 3), np.nan), np.full(n, _NO_LP)
+    lo, hi = bounds
     x = np.full((n, 3), np.nan)
     found = np.zeros(n, dtype=bool)
     for s in range(0, n, chunk):
@@ -593,7 +612,7 @@ def _validate(R: _Rows, x, code, fg, cA):
     return q, fl, fail
 
 
-def _message(code, i, R: _Rows, x, q, fl, slope, rule, wheel, fg, cA) -> str:
+def _message(code, i, drivers, x, q, fl, slope, rule, wheel, fg, cA) -> str:
     W = WHEELS
     M = float(x[i, 0])
     where = f"the preload needed (M_k0 = {1000 * M:.4g} N*mm, drive_rule={rule!r})"
@@ -621,7 +640,7 @@ def _message(code, i, R: _Rows, x, q, fl, slope, rule, wheel, fg, cA) -> str:
             f"{where} lifts wheel {W[k]} off flat ground before the step "
             f"(R_{W[k]}Z = {fl[i, k]:.4g} N <= 0): {never}"
         )
-    for k, d in enumerate((R.i1, R.i2)):
+    for k, d in enumerate(drivers):
         F = float(x[i, 1 + k])
         if c == _NEG_DRIVE and not F >= -_TOL:
             return f"{where} needs a negative drive F_{W[d]} = {F:.4g} N on the ground: {never}"
@@ -673,9 +692,13 @@ def min_preload_batch(
     The first wheel against the face sits in the flat pose, so ``M_k = M_k0``; the
     step-phase engine gives its forces as an exact affine map of the preload and the
     two drives, and each row's Eq. 10 with the rule's drive equations is a 3x3 linear
-    system ("best": a 3-variable linear programme), solved for all rows at once with the
-    checks of :func:`min_preload`.  Rows whose rule fails although admissible drives
-    start the climb without preload answer 0 (rule "best", as :func:`min_preload`).
+    system ("best": a 3-variable linear programme), solved with the checks of
+    :func:`min_preload`.  Every rule but "best" is one pass of the generated kernel
+    ``min_preload_<rule>_<wheel>_<direction>`` (derive/export.py ``build_min_preload``:
+    the step phase, the grip rows, the rule's solution and the checks, an error code per
+    row); "best" is numpy over the step phase's affine maps.  Rows whose rule fails
+    although admissible drives start the climb without preload answer 0 (rule "best",
+    as :func:`min_preload`; numpy, on those rows only).
 
     Parameters
     ----------
@@ -698,6 +721,19 @@ def min_preload_batch(
         for bad input (naming the row), or with ``on_invalid="raise"`` a row with no
         minimum preload.
     """
+    return _min_preload_batch(
+        rover, friction, face_friction, drive_rule, mass_model, weight, step_height,
+        direction, signed, on_invalid, threads, kernel=drive_rule != "best",
+    )  # fmt: skip
+
+
+def _min_preload_batch(
+    rover: Rover, friction, face_friction, drive_rule, mass_model, weight, step_height,
+    direction, signed, on_invalid, threads, kernel: bool,
+) -> PreloadBatch:  # fmt: skip
+    """:func:`min_preload_batch`; ``kernel`` False solves a rule other than "best" in
+    numpy over the step phase (:func:`min_preload_of_phase`) instead of its generated
+    kernel (the two agree to round-off; tested)."""
     if drive_rule not in DRIVE_RULES:
         _check_choice("drive_rule", drive_rule, DRIVE_RULES)
     d = Direction.of(direction)
@@ -725,8 +761,14 @@ def min_preload_batch(
                 f"{FRICTION_MAX:g}), got {float(a[i])!r}"
             )
     wheel = d.order[0]
-    ph = step_phase(rover, wheel, step_height, d, mass_model, 0.0, weight, threads)
-    sizes = {fg.size, ff.size, len(ph)}
+    if kernel and drive_rule != "best":
+        asm.check_mass_model(mass_model)
+        H, _ = _heights_preloads(rover, step_height, 0.0)
+    else:
+        ph = step_phase(rover, wheel, step_height, d, mass_model, 0.0, weight, threads)
+        H = ph.step_height
+    wl = loads(rover, mass_model, weight)
+    sizes = {fg.size, ff.size, H.size}
     n = max(sizes)
     if sizes - {1, n}:
         raise ValueError(
@@ -734,13 +776,72 @@ def min_preload_batch(
             f"got sizes {sorted(sizes)}"
         )
     fg, ff = (a if a.size == n else np.full(n, a[0]) for a in (fg, ff))
+    fc, fs = _flat_loads_map(rover, wl)
+    if kernel and drive_rule != "best":
+        return _min_preload_kernel(
+            rover, wheel, d, mass_model, weight, wl, fc, fs, H, fg, ff, tr0, drive_rule,
+            signed, on_invalid, threads,
+        )  # fmt: skip
     if on_invalid == "raise":
         ph.raise_invalid()
     if len(ph) != n:
         ph = step_phase(rover, wheel, np.full(n, ph.step_height[0]), d, mass_model,
                         0.0, weight, threads)  # fmt: skip
-    fc, fs = _flat_loads_map(rover, ph.loads)
     return min_preload_of_phase(ph, fc, fs, fg, ff, tr0, drive_rule, signed, on_invalid)
+
+
+def _min_preload_kernel(
+    rover, wheel, d: Direction, mass_model, weight, wl, fc, fs, H, fg, ff, tr0, drive_rule,
+    signed, on_invalid, threads,
+) -> PreloadBatch:  # fmt: skip
+    """A rule other than "best" in one pass of ``min_preload_<rule>_<wheel>_<dir>``."""
+    n = fg.size
+    cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
+    shared = _shared(rover, wl)
+    shared.update(cohesion=np.array([cA]), flat=np.concatenate([fc, fs]),
+                  signed=np.array([1.0 if signed else 0.0]))  # fmt: skip
+    rows = {"H": H.reshape(-1, 1), "friction": fg.reshape(-1, 1),
+            "face_friction": ff.reshape(-1, 1)}  # fmt: skip
+    if n == 1:
+        rows = {k: np.ascontiguousarray(v) for k, v in rows.items()}
+    out = evaluate_rows(f"min_preload_{drive_rule}_{wheel}_{d.value}", shared, rows, n, threads)
+    code = out["code"].astype(np.int64)
+    Hn = H if H.size == n else np.full(n, H[0])
+
+    def sub_phase(idx: np.ndarray) -> Phase:
+        """The step phase of rows ``idx`` (rows without a phase: their messages)."""
+        Hs = Hn[idx]
+        return step_phase(rover, wheel, float(Hs[0]) if Hs.size == 1 else Hs, d, mass_model,
+                          0.0, weight, threads)  # fmt: skip
+
+    if on_invalid == "raise" and (code == -1).any():
+        i = int(np.flatnonzero(code == -1)[0])
+        exc = sub_phase(np.array([i])).error(0)
+        raise ValueError(f"row {i}: {exc}") if n > 1 else exc
+    j = WHEELS.index(wheel)
+    drivers = tuple(i for i in range(3) if i != j)
+
+    def fallback(idx: np.ndarray):
+        """``min_preload_zero_<wheel>_<dir>`` on the rows ``idx`` (``_solve_best``'s
+        zero-preload case: it applies where the flat loads bound M_k0 below at 0)."""
+        bounds = _preload_bounds(fc, fs, False)
+        if bounds is None or bounds[0] != 0.0:
+            nan = np.full((idx.size, 4), np.nan)
+            return nan[:, :3], nan, nan[:, :3], np.zeros(idx.size, dtype=bool)
+        sub = {k: np.ascontiguousarray(v[idx if v.shape[0] == n else slice(None)])
+               for k, v in rows.items()}  # fmt: skip
+        zs = {k: v for k, v in shared.items() if k != "signed"}
+        z = evaluate_rows(f"min_preload_zero_{wheel}_{d.value}", zs, sub, idx.size, threads)
+        return z["x"], z["q"], z["flat_loads"], z["ok"] == 1.0
+
+    def phase_error(idx: np.ndarray):
+        sub = sub_phase(idx)
+        return lambda k: sub.error(k)
+
+    return _finish(
+        out["x"], out["q"], out["flat_loads"], code, out["slope"], wheel, drivers, d, wl,
+        mass_model, Hn, fg, ff, tr0, cA, drive_rule, signed, on_invalid, fallback, phase_error,
+    )  # fmt: skip
 
 
 def min_preload_of_phase(
@@ -750,51 +851,77 @@ def min_preload_of_phase(
     forces in the spring moment and the drives) with the flat-ground loads
     ``fc + fs M_k0`` (N) of its three wheels before the engagement; ``fg``, ``ff`` (n,)
     the frictions, ``tr0`` the Traction given (None for plain coefficients).  The whole
-    rover (:mod:`rbtools.full_step`) calls it with the pressed side's phase."""
+    rover (:mod:`rbtools.full_step`) calls it with the pressed side's phase: numpy over
+    the phase's affine maps (the generated ``min_preload_<rule>`` kernels take a half
+    rover's step heights, not a given phase)."""
     _check_choice("drive_rule", drive_rule, DRIVE_RULES)
-    d, wl, mass_model = ph.direction, ph.loads, ph.mass_model
-    n, wheel = len(ph), ph.wheel
     cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
     R = _Rows(ph, fg, ff, cA, fc, fs)
-    x, q, fl, code, slope = _solve(R, drive_rule, d, signed, fg, cA)
+    x, q, fl, code, slope = _solve(R, drive_rule, ph.direction, signed, fg, cA)
     code = np.where(ph.valid, code, -1)
-    rule_used = np.full(n, drive_rule, dtype=object)
-    bad = code != _OK
-    if not signed and drive_rule != "best" and (bad & ph.valid).any():
-        # a rule whose own end point fails answers "no preload" when admissible drives on
-        # the way already satisfy Eq. 10 without preload (the "best" rule)
-        rows = np.flatnonzero(bad & ph.valid)
+
+    def fallback(rows: np.ndarray):
         Rb = R.take(rows)
         xb, codeb = _solve_best(Rb, False, zero_only=True)
         qb, flb, codeb = _validate(Rb, xb, codeb, fg[rows], cA)
-        ok = (codeb == _OK) & (xb[:, 0] == 0.0)
+        return xb, qb, flb, (codeb == _OK) & (xb[:, 0] == 0.0)
+
+    return _finish(
+        x, q, fl, code, slope, ph.wheel, ph.drivers, ph.direction, ph.loads, ph.mass_model,
+        ph.step_height, fg, ff, tr0, cA, drive_rule, signed, on_invalid, fallback,
+        lambda idx: (lambda k: ph.error(int(idx[k]))),
+    )  # fmt: skip
+
+
+def _finish(
+    x, q, fl, code, slope, wheel, drivers, d: Direction, wl, mass_model, H, fg, ff, tr0,
+    cA, drive_rule, signed, on_invalid, fallback, phase_error,
+) -> PreloadBatch:  # fmt: skip
+    """The batch from a rule's solution (``x = (M_k0, F_1, F_2)``, forces ``q``, flat
+    loads ``fl``, error ``code`` per row: ``_OK``, a failure, or -1 where the phase is
+    not valid): the zero-preload fallback on the failed rows (``fallback(rows)``: the
+    "best" rule's ``x, q, fl`` there and where it holds with no preload), the messages (``phase_error(rows)(k)``: the error of the k-th of
+    ``rows``, rows without a phase) and the result."""
+    n = code.size
+    x, q, fl = (np.array(a, dtype=float) for a in (x, q, fl))
+    none = code == -1
+    x[none], q[none], fl[none] = np.nan, np.nan, np.nan
+    rule_used = np.full(n, drive_rule, dtype=object)
+    if not signed and drive_rule != "best" and (code > 0).any():
+        # a rule whose own end point fails answers "no preload" when admissible drives on
+        # the way already satisfy Eq. 10 without preload (the "best" rule)
+        rows = np.flatnonzero(code > 0)
+        xb, qb, flb, ok = fallback(rows)
         zero = rows[ok]
         x[zero], q[zero], fl[zero] = xb[ok], qb[ok], flb[ok]
         code[zero] = _OK
         rule_used[zero] = "best"
-        bad = code != _OK
+    bad = code != _OK
     errors = [None] * n
-    for i in np.flatnonzero(bad):
-        if code[i] == -1:
-            e = ph.error(int(i))
-            errors[i] = str(e)
-        else:
-            errors[i] = _message(code, i, R, x, q, fl, slope, drive_rule, wheel, fg, cA)
-        if on_invalid == "raise":
-            raise ValueError(f"row {i}: {errors[i]}" if n > 1 else errors[i])
+    if bad.any():
+        idx = np.flatnonzero(none)
+        err_of = phase_error(idx) if idx.size else None
+        at = {int(i): k for k, i in enumerate(idx)}
+        for i in np.flatnonzero(bad):
+            if code[i] == -1:
+                errors[i] = str(err_of(at[int(i)]))
+            else:
+                errors[i] = _message(code, i, drivers, x, q, fl, slope, drive_rule, wheel, fg, cA)
+            if on_invalid == "raise":
+                raise ValueError(f"row {i}: {errors[i]}" if n > 1 else errors[i])
     preload = np.where(bad, np.nan, x[:, 0])
     drives = np.zeros((n, 3))
-    drives[:, R.i1], drives[:, R.i2] = x[:, 1], x[:, 2]
+    drives[:, drivers[0]], drives[:, drivers[1]] = x[:, 1], x[:, 2]
     tr_a = tr0 if tr0 is not None else Traction(float(fg[0]))
     a = Assumptions(
         mass_model=mass_model, line="contact", direction=d.value,
-        step_height=float(ph.step_height[0]), friction=tr_a.friction,
+        step_height=float(H[0]), friction=tr_a.friction,
         cohesion_force=cA, face_friction=float(ff[0]), weight=wl[0] + 3 * wl[1],
         drive_rule=drive_rule,
     )  # fmt: skip
+    step_height = H if H.size == n else np.broadcast_to(H, n)
     return PreloadBatch(
-        preload, ~bad, drives, q, fl, rule_used, fg, ff, ph.step_height,
-        a, tuple(errors),
+        preload, ~bad, drives, q, fl, rule_used, fg, ff, step_height, a, tuple(errors),
     )  # fmt: skip
 
 

@@ -28,11 +28,11 @@ from rbtools.geometry import Rover
 from rbtools.phase import (
     Direction,
     Phase,
-    _heights_preloads,
-    _shared,
     column,
     grip_margins,
     grip_rows,
+    heights_preloads,
+    shared_inputs,
     step_phase,
 )
 from rbtools.pose import WHEELS
@@ -763,7 +763,7 @@ def _min_preload_batch(
     wheel = d.order[0]
     if kernel and drive_rule != "best":
         asm.check_mass_model(mass_model)
-        H, _ = _heights_preloads(rover, step_height, 0.0)
+        H, _ = heights_preloads(rover, step_height, 0.0)
     else:
         ph = step_phase(rover, wheel, step_height, d, mass_model, 0.0, weight, threads)
         H = ph.step_height
@@ -797,7 +797,7 @@ def _min_preload_kernel(
     """A rule other than "best" in one pass of ``min_preload_<rule>_<wheel>_<dir>``."""
     n = fg.size
     cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
-    shared = _shared(rover, wl)
+    shared = shared_inputs(rover, wl)
     shared.update(cohesion=np.array([cA]), flat=np.concatenate([fc, fs]),
                   signed=np.array([1.0 if signed else 0.0]))  # fmt: skip
     rows = {"H": H.reshape(-1, 1), "friction": fg.reshape(-1, 1),
@@ -880,13 +880,14 @@ def _finish(
     """The batch from a rule's solution (``x = (M_k0, F_1, F_2)``, forces ``q``, flat
     loads ``fl``, error ``code`` per row: ``_OK``, a failure, or -1 where the phase is
     not valid): the zero-preload fallback on the failed rows (``fallback(rows)``: the
-    "best" rule's ``x, q, fl`` there and where it holds with no preload), the messages (``phase_error(rows)(k)``: the error of the k-th of
-    ``rows``, rows without a phase) and the result."""
+    "best" rule's ``x, q, fl`` there and where it holds with no preload), the messages
+    (``phase_error(rows)(k)``: the error of the k-th of ``rows``, the rows without a
+    phase) and the result."""
     n = code.size
-    x, q, fl = (np.array(a, dtype=float) for a in (x, q, fl))
     none = code == -1
-    x[none], q[none], fl[none] = np.nan, np.nan, np.nan
-    rule_used = np.full(n, drive_rule, dtype=object)
+    if none.any():
+        x, q, fl = (np.where(none[:, None], np.nan, a) for a in (x, q, fl))
+    rule_used = np.repeat(np.array([drive_rule], dtype=object), n)
     if not signed and drive_rule != "best" and (code > 0).any():
         # a rule whose own end point fails answers "no preload" when admissible drives on
         # the way already satisfy Eq. 10 without preload (the "best" rule)

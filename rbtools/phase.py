@@ -372,7 +372,7 @@ def _face_force(ph: Phase, N: np.ndarray, T: np.ndarray) -> tuple[np.ndarray, np
     return out["push"], out["fz"]
 
 
-def _shared(rover: Rover, wl) -> dict[str, np.ndarray]:
+def shared_inputs(rover: Rover, wl) -> dict[str, np.ndarray]:
     """The step kernels' shared inputs: geometry, loads, spring (k, one-sided)."""
     return {
         "geom": np.array(rover.geometry),
@@ -381,7 +381,7 @@ def _shared(rover: Rover, wl) -> dict[str, np.ndarray]:
     }
 
 
-def _heights_preloads(rover: Rover, step_height, preload) -> tuple[np.ndarray, np.ndarray]:
+def heights_preloads(rover: Rover, step_height, preload) -> tuple[np.ndarray, np.ndarray]:
     """The step heights (m, > 0) and preloads (N*m) of a step-phase call, checked: each
     one value or N rows."""
     H = column("step_height", rover.r if step_height is None else step_height, "m", True)
@@ -400,7 +400,7 @@ def _phase(rover, wheel, H, M0, direction: Direction, mass_model, weight, thread
     n = max(H.size, M0.size)
     H = H if H.size == n else np.full(n, H[0])
     M0 = M0 if M0.size == n else np.full(n, M0[0])
-    shared = _shared(rover, wl)
+    shared = shared_inputs(rover, wl)
     rows = {"H": H.reshape(n, 1), "M_k0": M0.reshape(n, 1)}
     out = evaluate_rows(f"step_phase_{wheel}_{direction.value}", shared, rows, n, threads)
     status = out["status"].astype(np.int64)
@@ -481,7 +481,7 @@ def step_phase(
     Mv = rover.spring_preload if preload is None else preload
     if type(Hv) is float and type(Mv) is float and Hv > 0 and math.isfinite(Hv + Mv):
         return _phase_row(rover, wheel, Hv, Mv, d, mass_model, weight)  # one row, checked
-    H, M0 = _heights_preloads(rover, step_height, preload)
+    H, M0 = heights_preloads(rover, step_height, preload)
     if H.size == 1 and M0.size == 1:
         return _phase_row(rover, wheel, float(H[0]), float(M0[0]), d, mass_model, weight)
     return _phase(rover, wheel, H, M0, d, mass_model, weight, threads)
@@ -558,7 +558,7 @@ def step_contact(
     check_wheel(wheel)
     d = Direction.of(direction)
     asm.check_mass_model(mass_model)
-    H, M0 = _heights_preloads(rover, step_height, preload)
+    H, M0 = heights_preloads(rover, step_height, preload)
     F = np.asarray(drive, dtype=float).reshape(-1, 3)
     f = np.asarray(friction, dtype=float).reshape(-1, 1)
     sizes = {H.size, M0.size, F.shape[0], f.shape[0]}
@@ -568,7 +568,7 @@ def step_contact(
             "drive, friction, step_height and preload must have one value or N rows each, "
             f"got sizes {sorted(sizes)}"
         )
-    shared = _shared(rover, loads(rover, mass_model, None))
+    shared = shared_inputs(rover, loads(rover, mass_model, None))
     shared["cohesion"] = np.array([float(cohesion)])
     rows = {"H": H.reshape(-1, 1), "M_k0": M0.reshape(-1, 1), "drive": F, "friction": f}
     if n == 1:

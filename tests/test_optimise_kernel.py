@@ -1,0 +1,159 @@
+"""The generated min_preload kernels (derive/export.py ``build_min_preload``,
+``build_min_preload_zero``) against the numpy path of rbtools/optimise.py over the
+step phase's affine maps: the same error code per row (Eq. 10's root, the rule's drive
+equations, the checks in order), the same solution, and the same batch."""
+
+import numpy as np
+import pytest
+
+import rbtools as rb
+from rbtools import optimise as O
+from rbtools._generated import evaluate_rows
+from rbtools.phase import Direction, shared_inputs, step_phase
+from rbtools.statics import loads
+
+RULES = [r for r in O.DRIVE_RULES if r != "best"]
+DIRECTIONS = ["bogie_forward", "rocker_forward"]
+#: (mass model, cohesion force N, signed) of the compared rows
+CASES = [("body", 0.0, False), ("wheels", 0.3, True), ("body", 0.3, False), ("wheels", 0.0, True)]
+
+
+def _rows(n: int, seed: int, ties: bool = False):
+    """Wide random rows (step heights up to twice r, frictions up to 2, every fourth
+    face friction exactly 0); with ``ties`` every eighth ground friction is 0 as well:
+    without cohesion the drives are then 0, the face's push is 0 (a flat-ground pose
+    balances the drives by the push alone) and Eq. 10's root leaves the pressed wheel's
+    flat load 0 too, a tie between "not pressed" and "lifts" that round-off decides."""
+    rng = np.random.default_rng(seed)
+    H, fg, ff = rng.uniform(0.002, 0.2, n), rng.uniform(0.0, 2.0, n), rng.uniform(0.0, 2.0, n)
+    k = np.arange(n)
+    if ties:
+        fg = np.where(k % 8 == 1, 0.0, fg)
+    return H, fg, np.where(k % 4 == 0, 0.0, ff)
+
+
+def _close(have, want, rtol=1e-12):
+    """Equal to ``rtol`` relative to each row's scale (its largest entry, at least 1);
+    NaN where NaN."""
+    have, want = (a[:, None] if a.ndim == 1 else a for a in map(np.asarray, (have, want)))
+    nan = np.isnan(want)
+    scale = np.maximum(1.0, np.abs(np.where(nan, 0.0, want)).max(axis=1, initial=0.0))
+    err = np.abs(np.where(nan, 0.0, have - want)).max(axis=1, initial=0.0)
+    return bool(np.array_equal(np.isnan(have), nan) and np.all(err <= rtol * scale))
+
+
+def _kernel(rover, wheel, d, rule, mass_model, H, fg, ff, cA, signed):
+    wl = loads(rover, mass_model)
+    fc, fs = O._flat_loads_map(rover, wl)
+    shared = shared_inputs(rover, wl)
+    shared.update(cohesion=np.array([cA]), flat=np.concatenate([fc, fs]))
+    rows = {"H": H[:, None], "friction": fg[:, None], "face_friction": ff[:, None]}
+    name = f"min_preload_{rule}_{wheel}_{d}"
+    out = evaluate_rows(name, {**shared, "signed": np.array([float(signed)])}, rows, len(H), 1)
+    zero = evaluate_rows(f"min_preload_zero_{wheel}_{d}", shared, rows, len(H), 1)
+    return out, zero, fc, fs
+
+
+@pytest.mark.parametrize("d", DIRECTIONS)
+@pytest.mark.parametrize("rule", RULES)
+def test_kernel_codes_and_solutions_equal_the_numpy_rows(rover, d, rule):
+    """Per row, the kernel's error code equals ``_solve_rule`` + ``_validate``'s, and its
+    solution (preload, drives), forces and flat loads agree to 1e-12 relative; its
+    zero-preload case equals ``_solve_best(zero_only=True)`` + ``_validate``."""
+    wheel = Direction(d).order[0]
+    wheel_j = "ABC".index(wheel)
+    H, fg, ff = _rows(20000, 11, ties=True)
+    for mass_model, cA, signed in [("body", 0.0, False), ("wheels", 0.3, True),
+                                   ("body", 0.3, False), ("wheels", 0.0, True)]:  # fmt: skip
+        out, zero, fc, fs = _kernel(rover, wheel, d, rule, mass_model, H, fg, ff, cA, signed)
+        ph = step_phase(rover, wheel, H, d, mass_model, 0.0)
+        R = O._Rows(ph, fg, ff, cA, fc, fs)
+        x, q, fl, code, slope = O._solve(R, rule, Direction(d), signed, fg, cA)
+        code = np.where(ph.valid, code, -1)
+        kc = out["code"].astype(int)
+        # the tie of _rows (flat load and push 0 to round-off): "ok", "lifts" or "not
+        # pressed" either way, elsewhere the same code
+        tie = (np.abs(fl).min(axis=1) <= 1e-9) & (np.abs(q[:, wheel_j]) <= 1e-9)
+        diff = kc != code
+        assert not (diff & ~tie).any()
+        assert np.isin(kc[diff], [O._OK, O._LIFT, O._NOT_PRESSED]).all()
+        assert np.isin(code[diff], [O._OK, O._LIFT, O._NOT_PRESSED]).all()
+        ok = (code == O._OK) & (kc == O._OK)
+        for have, want in ((out["x"], x), (out["q"], q), (out["flat_loads"], fl)):
+            assert _close(have[ok], want[ok])
+            assert _close(have[~ok & ph.valid], want[~ok & ph.valid], 1e-9)
+        sl = code == O._SLOPE
+        assert _close(out["slope"][sl], slope[sl])
+        # the zero-preload case ("best" at M_k0 = 0: the flat loads bound it there)
+        assert O._preload_bounds(fc, fs, False)[0] == 0.0
+        xb, cb = O._solve_best(R, False, zero_only=True)
+        qb, flb, cb = O._validate(R, xb, cb, fg, cA)
+        okb = (cb == O._OK) & (xb[:, 0] == 0.0)
+        assert np.array_equal(zero["ok"] == 1.0, okb)
+        for have, want in ((zero["x"], xb), (zero["q"], qb), (zero["flat_loads"], flb)):
+            assert _close(have[okb], want[okb])
+
+
+def test_every_error_code_occurs_in_the_compared_rows(rover):
+    """The rows of the comparison above reach every code of a rule other than "best"
+    (``_NO_LP`` is the "best" rule's own)."""
+    H, fg, ff = _rows(20000, 11, ties=True)
+    seen = set()
+    for d in DIRECTIONS:
+        for rule in RULES:
+            for mass_model, cA, signed in CASES:
+                wheel = Direction(d).order[0]
+                out = _kernel(rover, wheel, d, rule, mass_model, H, fg, ff, cA, signed)[0]
+                seen |= set(out["code"].astype(int).tolist())
+    assert seen >= set(range(O._NO_LP))
+
+
+@pytest.mark.parametrize("d", DIRECTIONS)
+@pytest.mark.parametrize("rule", RULES)
+@pytest.mark.parametrize("signed", [False, True])
+def test_batch_equals_the_numpy_path(rover, d, rule, signed):
+    """min_preload_batch (kernel, zero-preload kernel on the failed rows) and its numpy
+    path (``_min_preload_batch(kernel=False)``) give the same batch: validity, rule used,
+    every message, and the numbers to 1e-12 relative."""
+    H, fg, ff = _rows(2000, 12)
+    for fr, face in ((fg, ff), (rb.Traction(0.6, cohesion=300.0, contact_area=1e-3), None)):
+        args = (rover, fr, face, rule, "body", None, H, d, signed, "mask", 1)
+        a = O._min_preload_batch(*args, kernel=False)
+        b = O._min_preload_batch(*args, kernel=True)
+        assert np.array_equal(a.valid, b.valid)
+        assert list(a.rule_used) == list(b.rule_used)
+        assert a._errors == b._errors
+        v = a.valid
+        for have, want in ((b.preload, a.preload), (b.drives, a.drives), (b.normal, a.normal),
+                           (b.flat_loads, a.flat_loads)):  # fmt: skip
+            assert _close(have[v], want[v])
+        assert np.isnan(b.preload[~v]).all()
+        assert b.assumptions == a.assumptions
+
+
+@pytest.mark.parametrize("rule", RULES)
+def test_raise_names_the_same_first_row(rover, rule):
+    """With on_invalid="raise" both paths raise the first failing row's message."""
+    H, fg, ff = _rows(200, 13)
+    msgs = []
+    for kernel in (False, True):
+        with pytest.raises(ValueError) as exc:
+            O._min_preload_batch(rover, fg, ff, rule, "body", None, H, "rocker_forward", False,
+                                 "raise", 1, kernel=kernel)  # fmt: skip
+        msgs.append(str(exc.value))
+    assert msgs[0] == msgs[1] and msgs[0].startswith("row ")
+
+
+@pytest.mark.parametrize("rule", RULES)
+def test_scalar_is_row_0_of_the_batch(rover, rule):
+    """min_preload is row 0 of the batch (one row through the scalar evaluator, N rows
+    through the vectorised kernel: the same to 1e-12)."""
+    H = np.array([0.02, 0.03, 0.033])
+    b = O.min_preload_batch(rover, 0.8, drive_rule=rule, step_height=H, on_invalid="mask")
+    for i, h in enumerate(H):
+        try:
+            M = O.min_preload(rover, 0.8, drive_rule=rule, step_height=float(h))
+        except ValueError as exc:
+            assert not b.valid[i] and b.error(i) == str(exc)
+            continue
+        assert M == pytest.approx(b.preload[i], rel=1e-12, abs=1e-15)

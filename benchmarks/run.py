@@ -867,7 +867,9 @@ def readme(res: dict) -> str:
                 f"{th} threads: {allt['rows_per_s'] / 1e6:.1f} M rows/s.  "
                 f"`min_preload_batch` (grip_limit, {th} threads) over the same rows takes "
                 f"{sc12['min_preload_vs_against_step']:.1f}x as long as against_step_batch "
-                f"({th} threads): its vertex enumeration (rbtools/optimise.py) is numpy.",
+                f"({th} threads): one pass of the generated min_preload_grip_limit_A_"
+                "bogie_forward, min_preload_zero_A_bogie_forward on the rows it fails, and "
+                "the messages of the rows that stay failed.",
             ]
     pl = res.get("pose_limit")
     if pl and "limit_rows_per_s" in pl:

@@ -55,6 +55,7 @@
 #define casadi_f129 CASADI_PREFIX(f129)
 #define casadi_f13 CASADI_PREFIX(f13)
 #define casadi_f130 CASADI_PREFIX(f130)
+#define casadi_f131 CASADI_PREFIX(f131)
 #define casadi_f14 CASADI_PREFIX(f14)
 #define casadi_f15 CASADI_PREFIX(f15)
 #define casadi_f16 CASADI_PREFIX(f16)
@@ -223,6 +224,7 @@
 #define casadi_s70 CASADI_PREFIX(s70)
 #define casadi_s71 CASADI_PREFIX(s71)
 #define casadi_s72 CASADI_PREFIX(s72)
+#define casadi_s73 CASADI_PREFIX(s73)
 #define casadi_s8 CASADI_PREFIX(s8)
 #define casadi_s9 CASADI_PREFIX(s9)
 #define casadi_sq CASADI_PREFIX(sq)
@@ -298,69 +300,70 @@ static const casadi_int casadi_s6[3] = {24, 1, 1};
 static const casadi_int casadi_s7[3] = {6, 1, 1};
 static const casadi_int casadi_s8[3] = {18, 1, 1};
 static const casadi_int casadi_s9[3] = {49, 1, 1};
-static const casadi_int casadi_s10[3] = {9, 1, 1};
-static const casadi_int casadi_s11[3] = {3, 4096, 1};
-static const casadi_int casadi_s12[3] = {1, 4096, 1};
-static const casadi_int casadi_s13[3] = {9, 4096, 1};
-static const casadi_int casadi_s14[3] = {6, 4096, 1};
-static const casadi_int casadi_s15[3] = {3, 128, 1};
-static const casadi_int casadi_s16[3] = {1, 128, 1};
-static const casadi_int casadi_s17[3] = {9, 128, 1};
-static const casadi_int casadi_s18[3] = {6, 128, 1};
-static const casadi_int casadi_s19[3] = {5, 1, 1};
-static const casadi_int casadi_s20[3] = {5, 4096, 1};
-static const casadi_int casadi_s21[3] = {7, 4096, 1};
-static const casadi_int casadi_s22[3] = {4, 4096, 1};
-static const casadi_int casadi_s23[3] = {5, 128, 1};
-static const casadi_int casadi_s24[3] = {7, 128, 1};
-static const casadi_int casadi_s25[3] = {4, 128, 1};
-static const casadi_int casadi_s26[3] = {11, 1, 1};
-static const casadi_int casadi_s27[3] = {11, 4096, 1};
-static const casadi_int casadi_s28[3] = {11, 128, 1};
-static const casadi_int casadi_s29[3] = {15, 1, 1};
-static const casadi_int casadi_s30[3] = {15, 4096, 1};
-static const casadi_int casadi_s31[3] = {15, 128, 1};
-static const casadi_int casadi_s32[3] = {16, 1, 1};
-static const casadi_int casadi_s33[3] = {49, 4096, 1};
-static const casadi_int casadi_s34[3] = {2, 4096, 1};
-static const casadi_int casadi_s35[3] = {16, 4096, 1};
-static const casadi_int casadi_s36[3] = {10, 4096, 1};
-static const casadi_int casadi_s37[3] = {24, 4096, 1};
-static const casadi_int casadi_s38[3] = {49, 128, 1};
-static const casadi_int casadi_s39[3] = {2, 128, 1};
-static const casadi_int casadi_s40[3] = {16, 128, 1};
-static const casadi_int casadi_s41[3] = {10, 128, 1};
-static const casadi_int casadi_s42[3] = {24, 128, 1};
-static const casadi_int casadi_s43[3] = {21, 1, 1};
-static const casadi_int casadi_s44[3] = {21, 4096, 1};
-static const casadi_int casadi_s45[3] = {21, 128, 1};
-static const casadi_int casadi_s46[3] = {13, 1, 1};
-static const casadi_int casadi_s47[3] = {13, 4096, 1};
-static const casadi_int casadi_s48[3] = {13, 128, 1};
-static const casadi_int casadi_s49[3] = {37, 1, 1};
-static const casadi_int casadi_s50[3] = {37, 4096, 1};
-static const casadi_int casadi_s51[3] = {37, 128, 1};
-static const casadi_int casadi_s52[3] = {25, 1, 1};
-static const casadi_int casadi_s53[3] = {25, 4096, 1};
-static const casadi_int casadi_s54[3] = {25, 128, 1};
-static const casadi_int casadi_s55[3] = {20, 1, 1};
-static const casadi_int casadi_s56[3] = {20, 4096, 1};
-static const casadi_int casadi_s57[3] = {20, 128, 1};
-static const casadi_int casadi_s58[3] = {52, 1, 1};
-static const casadi_int casadi_s59[3] = {52, 4096, 1};
-static const casadi_int casadi_s60[3] = {52, 128, 1};
-static const casadi_int casadi_s61[3] = {23, 1, 1};
-static const casadi_int casadi_s62[3] = {23, 4096, 1};
-static const casadi_int casadi_s63[3] = {23, 128, 1};
-static const casadi_int casadi_s64[3] = {35, 1, 1};
-static const casadi_int casadi_s65[3] = {35, 4096, 1};
-static const casadi_int casadi_s66[3] = {35, 128, 1};
-static const casadi_int casadi_s67[3] = {22, 1, 1};
-static const casadi_int casadi_s68[3] = {22, 4096, 1};
-static const casadi_int casadi_s69[3] = {22, 128, 1};
-static const casadi_int casadi_s70[3] = {14, 1, 1};
-static const casadi_int casadi_s71[3] = {14, 4096, 1};
-static const casadi_int casadi_s72[3] = {14, 128, 1};
+static const casadi_int casadi_s10[3] = {190, 1, 1};
+static const casadi_int casadi_s11[3] = {9, 1, 1};
+static const casadi_int casadi_s12[3] = {3, 4096, 1};
+static const casadi_int casadi_s13[3] = {1, 4096, 1};
+static const casadi_int casadi_s14[3] = {9, 4096, 1};
+static const casadi_int casadi_s15[3] = {6, 4096, 1};
+static const casadi_int casadi_s16[3] = {3, 128, 1};
+static const casadi_int casadi_s17[3] = {1, 128, 1};
+static const casadi_int casadi_s18[3] = {9, 128, 1};
+static const casadi_int casadi_s19[3] = {6, 128, 1};
+static const casadi_int casadi_s20[3] = {5, 1, 1};
+static const casadi_int casadi_s21[3] = {5, 4096, 1};
+static const casadi_int casadi_s22[3] = {7, 4096, 1};
+static const casadi_int casadi_s23[3] = {4, 4096, 1};
+static const casadi_int casadi_s24[3] = {5, 128, 1};
+static const casadi_int casadi_s25[3] = {7, 128, 1};
+static const casadi_int casadi_s26[3] = {4, 128, 1};
+static const casadi_int casadi_s27[3] = {11, 1, 1};
+static const casadi_int casadi_s28[3] = {11, 4096, 1};
+static const casadi_int casadi_s29[3] = {11, 128, 1};
+static const casadi_int casadi_s30[3] = {15, 1, 1};
+static const casadi_int casadi_s31[3] = {15, 4096, 1};
+static const casadi_int casadi_s32[3] = {15, 128, 1};
+static const casadi_int casadi_s33[3] = {16, 1, 1};
+static const casadi_int casadi_s34[3] = {49, 4096, 1};
+static const casadi_int casadi_s35[3] = {2, 4096, 1};
+static const casadi_int casadi_s36[3] = {16, 4096, 1};
+static const casadi_int casadi_s37[3] = {10, 4096, 1};
+static const casadi_int casadi_s38[3] = {24, 4096, 1};
+static const casadi_int casadi_s39[3] = {49, 128, 1};
+static const casadi_int casadi_s40[3] = {2, 128, 1};
+static const casadi_int casadi_s41[3] = {16, 128, 1};
+static const casadi_int casadi_s42[3] = {10, 128, 1};
+static const casadi_int casadi_s43[3] = {24, 128, 1};
+static const casadi_int casadi_s44[3] = {21, 1, 1};
+static const casadi_int casadi_s45[3] = {21, 4096, 1};
+static const casadi_int casadi_s46[3] = {21, 128, 1};
+static const casadi_int casadi_s47[3] = {13, 1, 1};
+static const casadi_int casadi_s48[3] = {13, 4096, 1};
+static const casadi_int casadi_s49[3] = {13, 128, 1};
+static const casadi_int casadi_s50[3] = {37, 1, 1};
+static const casadi_int casadi_s51[3] = {37, 4096, 1};
+static const casadi_int casadi_s52[3] = {37, 128, 1};
+static const casadi_int casadi_s53[3] = {25, 1, 1};
+static const casadi_int casadi_s54[3] = {25, 4096, 1};
+static const casadi_int casadi_s55[3] = {25, 128, 1};
+static const casadi_int casadi_s56[3] = {20, 1, 1};
+static const casadi_int casadi_s57[3] = {20, 4096, 1};
+static const casadi_int casadi_s58[3] = {20, 128, 1};
+static const casadi_int casadi_s59[3] = {52, 1, 1};
+static const casadi_int casadi_s60[3] = {52, 4096, 1};
+static const casadi_int casadi_s61[3] = {52, 128, 1};
+static const casadi_int casadi_s62[3] = {23, 1, 1};
+static const casadi_int casadi_s63[3] = {23, 4096, 1};
+static const casadi_int casadi_s64[3] = {23, 128, 1};
+static const casadi_int casadi_s65[3] = {35, 1, 1};
+static const casadi_int casadi_s66[3] = {35, 4096, 1};
+static const casadi_int casadi_s67[3] = {35, 128, 1};
+static const casadi_int casadi_s68[3] = {22, 1, 1};
+static const casadi_int casadi_s69[3] = {22, 4096, 1};
+static const casadi_int casadi_s70[3] = {22, 128, 1};
+static const casadi_int casadi_s71[3] = {14, 1, 1};
+static const casadi_int casadi_s72[3] = {14, 4096, 1};
+static const casadi_int casadi_s73[3] = {14, 128, 1};
 
 /* pose:(geom[7],h[3],alpha[3])->(theta[4],psi,s[2],points[10],theta_lower[2]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -4648,8 +4651,801 @@ CASADI_SYMBOL_EXPORT int full_body_work_bytes(casadi_int *sz_arg, casadi_int* sz
   return 0;
 }
 
-/* grip_A:(N[3],T[3],friction,face_friction,cohesion)->(rows[9],limits[3],margins[6]) */
+/* full_traction:(geom[7],theta[4],h[6],alpha[6],y[4],cg[3],u[3],loads[2],M_k[2])->(A[190],b[10],normal[18],tangent[18]) */
 static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73, a74, a75, a76, a77, a78, a79, a80, a81, a82, a83;
+  casadi_real a84, a85, a86;
+  a00=arg[3]? arg[3][0] : 0;
+  a01=sin(a00);
+  if (res[0]!=0) res[0][0]=a01;
+  a02=0.;
+  if (res[0]!=0) res[0][1]=a02;
+  a00=cos(a00);
+  if (res[0]!=0) res[0][2]=a00;
+  a03=arg[4]? arg[4][0] : 0;
+  a04=(a00*a03);
+  if (res[0]!=0) res[0][3]=a04;
+  a05=arg[2]? arg[2][0] : 0;
+  a06=(a01*a05);
+  a07=arg[0]? arg[0][3] : 0;
+  a08=arg[1]? arg[1][1] : 0;
+  a09=cos(a08);
+  a09=(a07*a09);
+  a10=arg[0]? arg[0][0] : 0;
+  a11=arg[1]? arg[1][0] : 0;
+  a12=cos(a11);
+  a12=(a10*a12);
+  a13=arg[0]? arg[0][4] : 0;
+  a14=(a01*a13);
+  a14=(a12-a14);
+  a15=(a09+a14);
+  a16=(a00*a15);
+  a06=(a06-a16);
+  if (res[0]!=0) res[0][4]=a06;
+  a06=(a01*a03);
+  a06=(-a06);
+  if (res[0]!=0) res[0][5]=a06;
+  a17=(a00*a13);
+  a18=sin(a11);
+  a18=(a10*a18);
+  a19=(a17+a18);
+  a20=(a01*a19);
+  a21=(a00*a14);
+  a20=(a20+a21);
+  a20=(-a20);
+  if (res[0]!=0) res[0][6]=a20;
+  a20=sin(a08);
+  a20=(a07*a20);
+  a21=(a19+a20);
+  a22=(a01*a21);
+  a16=(a16+a22);
+  a16=(-a16);
+  if (res[0]!=0) res[0][7]=a16;
+  if (res[0]!=0) res[0][8]=a02;
+  if (res[0]!=0) res[0][9]=a02;
+  a16=arg[3]? arg[3][1] : 0;
+  a22=sin(a16);
+  if (res[0]!=0) res[0][10]=a22;
+  if (res[0]!=0) res[0][11]=a02;
+  a16=cos(a16);
+  if (res[0]!=0) res[0][12]=a16;
+  a23=arg[4]? arg[4][1] : 0;
+  a24=(a16*a23);
+  if (res[0]!=0) res[0][13]=a24;
+  a25=(a19+a05);
+  a26=arg[0]? arg[0][1] : 0;
+  a27=arg[0]? arg[0][5] : 0;
+  a11=(a11+a27);
+  a28=sin(a11);
+  a28=(a26*a28);
+  a25=(a25-a28);
+  a29=(a16*a13);
+  a30=(a25-a29);
+  a31=(a22*a30);
+  a11=cos(a11);
+  a11=(a26*a11);
+  a32=(a22*a13);
+  a32=(a11-a32);
+  a33=(a32+a09);
+  a34=(a16*a33);
+  a31=(a31-a34);
+  if (res[0]!=0) res[0][14]=a31;
+  a31=(a22*a23);
+  a31=(-a31);
+  if (res[0]!=0) res[0][15]=a31;
+  a29=(a29+a28);
+  a35=(a22*a29);
+  a36=(a16*a32);
+  a35=(a35+a36);
+  a35=(-a35);
+  if (res[0]!=0) res[0][16]=a35;
+  a35=(a20+a29);
+  a36=(a22*a35);
+  a34=(a34+a36);
+  a34=(-a34);
+  if (res[0]!=0) res[0][17]=a34;
+  if (res[0]!=0) res[0][18]=a02;
+  if (res[0]!=0) res[0][19]=a02;
+  a34=arg[3]? arg[3][2] : 0;
+  a36=sin(a34);
+  if (res[0]!=0) res[0][20]=a36;
+  if (res[0]!=0) res[0][21]=a02;
+  a34=cos(a34);
+  if (res[0]!=0) res[0][22]=a34;
+  a37=arg[4]? arg[4][2] : 0;
+  a38=(a34*a37);
+  if (res[0]!=0) res[0][23]=a38;
+  a39=(a21+a05);
+  a40=arg[0]? arg[0][2] : 0;
+  a41=arg[0]? arg[0][6] : 0;
+  a42=(a08+a41);
+  a43=sin(a42);
+  a43=(a40*a43);
+  a44=(a39-a43);
+  a45=(a34*a13);
+  a46=(a44-a45);
+  a47=(a36*a46);
+  a42=cos(a42);
+  a48=(a42*a40);
+  a49=(a36*a13);
+  a49=(a48-a49);
+  a50=(a34*a49);
+  a47=(a47-a50);
+  if (res[0]!=0) res[0][24]=a47;
+  a47=(a36*a37);
+  a47=(-a47);
+  if (res[0]!=0) res[0][25]=a47;
+  if (res[0]!=0) res[0][26]=a02;
+  a45=(a45+a43);
+  a51=(a36*a45);
+  a50=(a50+a51);
+  a50=(-a50);
+  if (res[0]!=0) res[0][27]=a50;
+  if (res[0]!=0) res[0][28]=a02;
+  if (res[0]!=0) res[0][29]=a02;
+  a50=arg[3]? arg[3][3] : 0;
+  a51=sin(a50);
+  if (res[0]!=0) res[0][30]=a51;
+  if (res[0]!=0) res[0][31]=a02;
+  a50=cos(a50);
+  if (res[0]!=0) res[0][32]=a50;
+  a52=(a50*a03);
+  a53=(-a52);
+  if (res[0]!=0) res[0][33]=a53;
+  a53=arg[2]? arg[2][3] : 0;
+  a54=(a51*a53);
+  a55=arg[1]? arg[1][3] : 0;
+  a56=cos(a55);
+  a56=(a07*a56);
+  a57=arg[1]? arg[1][2] : 0;
+  a58=cos(a57);
+  a58=(a10*a58);
+  a59=(a51*a13);
+  a59=(a58-a59);
+  a60=(a56+a59);
+  a61=(a50*a60);
+  a54=(a54-a61);
+  if (res[0]!=0) res[0][34]=a54;
+  a03=(a51*a03);
+  if (res[0]!=0) res[0][35]=a03;
+  if (res[0]!=0) res[0][36]=a02;
+  if (res[0]!=0) res[0][37]=a02;
+  a54=sin(a57);
+  a54=(a10*a54);
+  a62=(a50*a13);
+  a63=(a54+a62);
+  a64=(a51*a63);
+  a65=(a50*a59);
+  a64=(a64+a65);
+  a64=(-a64);
+  if (res[0]!=0) res[0][38]=a64;
+  a64=sin(a55);
+  a64=(a07*a64);
+  a65=(a63+a64);
+  a66=(a51*a65);
+  a61=(a61+a66);
+  a61=(-a61);
+  if (res[0]!=0) res[0][39]=a61;
+  a61=arg[3]? arg[3][4] : 0;
+  a66=sin(a61);
+  if (res[0]!=0) res[0][40]=a66;
+  if (res[0]!=0) res[0][41]=a02;
+  a61=cos(a61);
+  if (res[0]!=0) res[0][42]=a61;
+  a67=(a61*a23);
+  a68=(-a67);
+  if (res[0]!=0) res[0][43]=a68;
+  a68=(a63+a53);
+  a57=(a57+a27);
+  a69=sin(a57);
+  a69=(a26*a69);
+  a68=(a68-a69);
+  a70=(a61*a13);
+  a71=(a68-a70);
+  a72=(a66*a71);
+  a57=cos(a57);
+  a57=(a26*a57);
+  a73=(a66*a13);
+  a73=(a57-a73);
+  a74=(a56+a73);
+  a75=(a61*a74);
+  a72=(a72-a75);
+  if (res[0]!=0) res[0][44]=a72;
+  a23=(a66*a23);
+  if (res[0]!=0) res[0][45]=a23;
+  if (res[0]!=0) res[0][46]=a02;
+  if (res[0]!=0) res[0][47]=a02;
+  a70=(a70+a69);
+  a72=(a66*a70);
+  a76=(a61*a73);
+  a72=(a72+a76);
+  a72=(-a72);
+  if (res[0]!=0) res[0][48]=a72;
+  a72=(a64+a70);
+  a76=(a66*a72);
+  a75=(a75+a76);
+  a75=(-a75);
+  if (res[0]!=0) res[0][49]=a75;
+  a75=arg[3]? arg[3][5] : 0;
+  a76=sin(a75);
+  if (res[0]!=0) res[0][50]=a76;
+  if (res[0]!=0) res[0][51]=a02;
+  a75=cos(a75);
+  if (res[0]!=0) res[0][52]=a75;
+  a77=(a75*a37);
+  a78=(-a77);
+  if (res[0]!=0) res[0][53]=a78;
+  a78=(a65+a53);
+  a79=(a55+a41);
+  a80=sin(a79);
+  a80=(a40*a80);
+  a81=(a78-a80);
+  a82=(a75*a13);
+  a83=(a81-a82);
+  a84=(a76*a83);
+  a79=cos(a79);
+  a85=(a79*a40);
+  a13=(a76*a13);
+  a13=(a85-a13);
+  a86=(a75*a13);
+  a84=(a84-a86);
+  if (res[0]!=0) res[0][54]=a84;
+  a37=(a76*a37);
+  if (res[0]!=0) res[0][55]=a37;
+  if (res[0]!=0) res[0][56]=a02;
+  if (res[0]!=0) res[0][57]=a02;
+  if (res[0]!=0) res[0][58]=a02;
+  a82=(a82+a80);
+  a84=(a76*a82);
+  a86=(a86+a84);
+  a86=(-a86);
+  if (res[0]!=0) res[0][59]=a86;
+  if (res[0]!=0) res[0][60]=a00;
+  if (res[0]!=0) res[0][61]=a02;
+  a86=(-a01);
+  if (res[0]!=0) res[0][62]=a86;
+  if (res[0]!=0) res[0][63]=a06;
+  a06=(a01*a15);
+  a84=(a00*a05);
+  a84=(a06+a84);
+  if (res[0]!=0) res[0][64]=a84;
+  a04=(-a04);
+  if (res[0]!=0) res[0][65]=a04;
+  a14=(a01*a14);
+  a19=(a00*a19);
+  a14=(a14-a19);
+  if (res[0]!=0) res[0][66]=a14;
+  a21=(a00*a21);
+  a06=(a06-a21);
+  if (res[0]!=0) res[0][67]=a06;
+  if (res[0]!=0) res[0][68]=a02;
+  if (res[0]!=0) res[0][69]=a02;
+  if (res[0]!=0) res[0][70]=a16;
+  if (res[0]!=0) res[0][71]=a02;
+  a06=(-a22);
+  if (res[0]!=0) res[0][72]=a06;
+  if (res[0]!=0) res[0][73]=a31;
+  a31=(a22*a33);
+  a21=(a16*a30);
+  a21=(a31+a21);
+  if (res[0]!=0) res[0][74]=a21;
+  a24=(-a24);
+  if (res[0]!=0) res[0][75]=a24;
+  a32=(a22*a32);
+  a29=(a16*a29);
+  a32=(a32-a29);
+  if (res[0]!=0) res[0][76]=a32;
+  a35=(a16*a35);
+  a31=(a31-a35);
+  if (res[0]!=0) res[0][77]=a31;
+  if (res[0]!=0) res[0][78]=a02;
+  if (res[0]!=0) res[0][79]=a02;
+  if (res[0]!=0) res[0][80]=a34;
+  if (res[0]!=0) res[0][81]=a02;
+  a31=(-a36);
+  if (res[0]!=0) res[0][82]=a31;
+  if (res[0]!=0) res[0][83]=a47;
+  a47=(a36*a49);
+  a35=(a34*a46);
+  a35=(a47+a35);
+  if (res[0]!=0) res[0][84]=a35;
+  a38=(-a38);
+  if (res[0]!=0) res[0][85]=a38;
+  if (res[0]!=0) res[0][86]=a02;
+  a45=(a34*a45);
+  a47=(a47-a45);
+  if (res[0]!=0) res[0][87]=a47;
+  if (res[0]!=0) res[0][88]=a02;
+  if (res[0]!=0) res[0][89]=a02;
+  if (res[0]!=0) res[0][90]=a50;
+  if (res[0]!=0) res[0][91]=a02;
+  a47=(-a51);
+  if (res[0]!=0) res[0][92]=a47;
+  if (res[0]!=0) res[0][93]=a03;
+  a03=(a51*a60);
+  a45=(a50*a53);
+  a45=(a03+a45);
+  if (res[0]!=0) res[0][94]=a45;
+  if (res[0]!=0) res[0][95]=a52;
+  if (res[0]!=0) res[0][96]=a02;
+  if (res[0]!=0) res[0][97]=a02;
+  a59=(a51*a59);
+  a63=(a50*a63);
+  a59=(a59-a63);
+  if (res[0]!=0) res[0][98]=a59;
+  a65=(a50*a65);
+  a03=(a03-a65);
+  if (res[0]!=0) res[0][99]=a03;
+  if (res[0]!=0) res[0][100]=a61;
+  if (res[0]!=0) res[0][101]=a02;
+  a03=(-a66);
+  if (res[0]!=0) res[0][102]=a03;
+  if (res[0]!=0) res[0][103]=a23;
+  a23=(a66*a74);
+  a65=(a61*a71);
+  a65=(a23+a65);
+  if (res[0]!=0) res[0][104]=a65;
+  if (res[0]!=0) res[0][105]=a67;
+  if (res[0]!=0) res[0][106]=a02;
+  if (res[0]!=0) res[0][107]=a02;
+  a73=(a66*a73);
+  a70=(a61*a70);
+  a73=(a73-a70);
+  if (res[0]!=0) res[0][108]=a73;
+  a72=(a61*a72);
+  a23=(a23-a72);
+  if (res[0]!=0) res[0][109]=a23;
+  if (res[0]!=0) res[0][110]=a75;
+  if (res[0]!=0) res[0][111]=a02;
+  a23=(-a76);
+  if (res[0]!=0) res[0][112]=a23;
+  if (res[0]!=0) res[0][113]=a37;
+  a37=(a76*a13);
+  a72=(a75*a83);
+  a72=(a37+a72);
+  if (res[0]!=0) res[0][114]=a72;
+  if (res[0]!=0) res[0][115]=a77;
+  if (res[0]!=0) res[0][116]=a02;
+  if (res[0]!=0) res[0][117]=a02;
+  if (res[0]!=0) res[0][118]=a02;
+  a82=(a75*a82);
+  a37=(a37-a82);
+  if (res[0]!=0) res[0][119]=a37;
+  if (res[0]!=0) res[0][120]=a02;
+  a37=1.;
+  if (res[0]!=0) res[0][121]=a37;
+  if (res[0]!=0) res[0][122]=a02;
+  a82=(-a05);
+  if (res[0]!=0) res[0][123]=a82;
+  if (res[0]!=0) res[0][124]=a02;
+  if (res[0]!=0) res[0][125]=a15;
+  if (res[0]!=0) res[0][126]=a02;
+  if (res[0]!=0) res[0][127]=a02;
+  if (res[0]!=0) res[0][128]=a02;
+  if (res[0]!=0) res[0][129]=a02;
+  if (res[0]!=0) res[0][130]=a02;
+  if (res[0]!=0) res[0][131]=a37;
+  if (res[0]!=0) res[0][132]=a02;
+  a30=(-a30);
+  if (res[0]!=0) res[0][133]=a30;
+  if (res[0]!=0) res[0][134]=a02;
+  if (res[0]!=0) res[0][135]=a33;
+  if (res[0]!=0) res[0][136]=a02;
+  if (res[0]!=0) res[0][137]=a02;
+  if (res[0]!=0) res[0][138]=a02;
+  if (res[0]!=0) res[0][139]=a02;
+  if (res[0]!=0) res[0][140]=a02;
+  if (res[0]!=0) res[0][141]=a37;
+  if (res[0]!=0) res[0][142]=a02;
+  a46=(-a46);
+  if (res[0]!=0) res[0][143]=a46;
+  if (res[0]!=0) res[0][144]=a02;
+  if (res[0]!=0) res[0][145]=a49;
+  if (res[0]!=0) res[0][146]=a02;
+  if (res[0]!=0) res[0][147]=a02;
+  if (res[0]!=0) res[0][148]=a02;
+  if (res[0]!=0) res[0][149]=a02;
+  if (res[0]!=0) res[0][150]=a02;
+  if (res[0]!=0) res[0][151]=a37;
+  if (res[0]!=0) res[0][152]=a02;
+  a49=(-a53);
+  if (res[0]!=0) res[0][153]=a49;
+  if (res[0]!=0) res[0][154]=a02;
+  if (res[0]!=0) res[0][155]=a60;
+  if (res[0]!=0) res[0][156]=a02;
+  if (res[0]!=0) res[0][157]=a02;
+  if (res[0]!=0) res[0][158]=a02;
+  if (res[0]!=0) res[0][159]=a02;
+  if (res[0]!=0) res[0][160]=a02;
+  if (res[0]!=0) res[0][161]=a37;
+  if (res[0]!=0) res[0][162]=a02;
+  a71=(-a71);
+  if (res[0]!=0) res[0][163]=a71;
+  if (res[0]!=0) res[0][164]=a02;
+  if (res[0]!=0) res[0][165]=a74;
+  if (res[0]!=0) res[0][166]=a02;
+  if (res[0]!=0) res[0][167]=a02;
+  if (res[0]!=0) res[0][168]=a02;
+  if (res[0]!=0) res[0][169]=a02;
+  if (res[0]!=0) res[0][170]=a02;
+  if (res[0]!=0) res[0][171]=a37;
+  if (res[0]!=0) res[0][172]=a02;
+  a83=(-a83);
+  if (res[0]!=0) res[0][173]=a83;
+  if (res[0]!=0) res[0][174]=a02;
+  if (res[0]!=0) res[0][175]=a13;
+  if (res[0]!=0) res[0][176]=a02;
+  if (res[0]!=0) res[0][177]=a02;
+  if (res[0]!=0) res[0][178]=a02;
+  if (res[0]!=0) res[0][179]=a02;
+  if (res[0]!=0) res[0][180]=a02;
+  if (res[0]!=0) res[0][181]=a02;
+  if (res[0]!=0) res[0][182]=a02;
+  if (res[0]!=0) res[0][183]=a02;
+  if (res[0]!=0) res[0][184]=a02;
+  if (res[0]!=0) res[0][185]=a02;
+  if (res[0]!=0) res[0][186]=a02;
+  if (res[0]!=0) res[0][187]=a37;
+  if (res[0]!=0) res[0][188]=a02;
+  if (res[0]!=0) res[0][189]=a37;
+  a13=arg[7]? arg[7][0] : 0;
+  a83=6.;
+  a74=arg[7]? arg[7][1] : 0;
+  a83=(a83*a74);
+  a83=(a13+a83);
+  a71=arg[6]? arg[6][0] : 0;
+  a60=(a83*a71);
+  a60=(-a60);
+  if (res[1]!=0) res[1][0]=a60;
+  a60=arg[6]? arg[6][1] : 0;
+  a49=(a83*a60);
+  a49=(-a49);
+  if (res[1]!=0) res[1][1]=a49;
+  a49=arg[6]? arg[6][2] : 0;
+  a83=(a83*a49);
+  a83=(-a83);
+  if (res[1]!=0) res[1][2]=a83;
+  a83=5.0000000000000000e-01;
+  a46=(a83*a13);
+  a78=(a39+a78);
+  a33=-2.5000000000000000e-01;
+  a39=(a39-a53);
+  a39=(a39-a54);
+  a39=(a39-a62);
+  a39=(a39-a64);
+  a30=casadi_sq(a39);
+  a33=(a33*a30);
+  a30=arg[4]? arg[4][3] : 0;
+  a15=casadi_sq(a30);
+  a33=(a33/a15);
+  a37=(a37+a33);
+  a37=sqrt(a37);
+  a37=(2.*a37);
+  a08=(a83*a08);
+  a08=(a41+a08);
+  a55=(a83*a55);
+  a08=(a08+a55);
+  a55=cos(a41);
+  a55=(a07*a55);
+  a55=(a40-a55);
+  a33=casadi_sq(a55);
+  a41=sin(a41);
+  a15=casadi_sq(a41);
+  a82=casadi_sq(a07);
+  a15=(a15*a82);
+  a33=(a33+a15);
+  a33=sqrt(a33);
+  a33=(a26/a33);
+  a15=sin(a27);
+  a15=(a26*a15);
+  a15=(-a15);
+  a82=cos(a27);
+  a26=(a26*a82);
+  a10=(a10-a26);
+  a15=atan2(a15,a10);
+  a27=(a27-a15);
+  a27=sin(a27);
+  a33=(a33*a27);
+  a33=asin(a33);
+  a08=(a08+a33);
+  a41=(a41*a07);
+  a41=atan2(a41,a55);
+  a08=(a08+a41);
+  a41=sin(a08);
+  a55=arg[5]? arg[5][0] : 0;
+  a07=(a41*a55);
+  a33=(a37*a07);
+  a78=(a78+a33);
+  a39=(a39/a30);
+  a30=arg[5]? arg[5][1] : 0;
+  a33=(a39*a30);
+  a78=(a78+a33);
+  a08=cos(a08);
+  a33=arg[5]? arg[5][2] : 0;
+  a27=(a08*a33);
+  a15=(a37*a27);
+  a78=(a78-a15);
+  a78=(a46*a78);
+  a15=(a78*a60);
+  a10=(a74*a60);
+  a26=(a25*a10);
+  a15=(a15+a26);
+  a26=(a44*a10);
+  a15=(a15+a26);
+  a26=(a68*a10);
+  a15=(a15+a26);
+  a26=(a81*a10);
+  a15=(a15+a26);
+  a17=(a17+a05);
+  a05=(a17*a10);
+  a15=(a15+a05);
+  a62=(a62+a53);
+  a53=(a10*a62);
+  a15=(a15+a53);
+  a37=(a37*a30);
+  a27=(a39*a27);
+  a37=(a37+a27);
+  a39=(a39*a07);
+  a37=(a37-a39);
+  a46=(a37*a46);
+  a46=(a46*a49);
+  a15=(a15-a46);
+  if (res[1]!=0) res[1][3]=a15;
+  a15=(a09+a12);
+  a46=(a15*a74);
+  a46=(a46*a49);
+  a78=(a78*a71);
+  a39=(a74*a71);
+  a25=(a39*a25);
+  a78=(a78+a25);
+  a44=(a39*a44);
+  a78=(a78+a44);
+  a68=(a39*a68);
+  a78=(a78+a68);
+  a81=(a39*a81);
+  a78=(a78+a81);
+  a17=(a39*a17);
+  a78=(a78+a17);
+  a62=(a39*a62);
+  a78=(a78+a62);
+  a46=(a46-a78);
+  a78=(a56+a58);
+  a62=(a78*a74);
+  a62=(a62*a49);
+  a46=(a46+a62);
+  a09=(a11+a09);
+  a62=(a09*a74);
+  a62=(a62*a49);
+  a46=(a46+a62);
+  a56=(a56+a57);
+  a62=(a56*a74);
+  a62=(a62*a49);
+  a46=(a46+a62);
+  a08=(a08*a55);
+  a41=(a41*a33);
+  a08=(a08+a41);
+  a41=(a08*a13);
+  a41=(a41*a49);
+  a46=(a46-a41);
+  a42=(a42*a74);
+  a42=(a42*a49);
+  a42=(a42*a40);
+  a46=(a46+a42);
+  a79=(a79*a74);
+  a79=(a79*a49);
+  a79=(a79*a40);
+  a46=(a46+a79);
+  if (res[1]!=0) res[1][4]=a46;
+  a08=(a08*a13);
+  a08=(a08*a60);
+  a60=(a15*a10);
+  a46=(a78*a10);
+  a60=(a60+a46);
+  a46=(a09*a10);
+  a60=(a60+a46);
+  a46=(a56*a10);
+  a60=(a60+a46);
+  a46=(a48*a10);
+  a60=(a60+a46);
+  a10=(a85*a10);
+  a60=(a60+a10);
+  a08=(a08-a60);
+  a83=(a83*a37);
+  a83=(a83*a13);
+  a83=(a83*a71);
+  a08=(a08+a83);
+  if (res[1]!=0) res[1][5]=a08;
+  a08=arg[8]? arg[8][0] : 0;
+  a83=(a39*a28);
+  a08=(a08+a83);
+  a83=(a39*a18);
+  a08=(a08+a83);
+  a83=(a74*a49);
+  a11=(a83*a11);
+  a08=(a08+a11);
+  a12=(a83*a12);
+  a08=(a08+a12);
+  if (res[1]!=0) res[1][6]=a08;
+  a15=(a15*a49);
+  a09=(a09*a49);
+  a15=(a15+a09);
+  a48=(a48*a49);
+  a15=(a15+a48);
+  a43=(a43*a71);
+  a15=(a15+a43);
+  a28=(a20+a28);
+  a28=(a71*a28);
+  a15=(a15+a28);
+  a20=(a20+a18);
+  a20=(a71*a20);
+  a15=(a15+a20);
+  a15=(a74*a15);
+  if (res[1]!=0) res[1][7]=a15;
+  a15=arg[8]? arg[8][1] : 0;
+  a20=(a39*a54);
+  a15=(a15+a20);
+  a39=(a39*a69);
+  a15=(a15+a39);
+  a58=(a83*a58);
+  a15=(a15+a58);
+  a83=(a83*a57);
+  a15=(a15+a83);
+  if (res[1]!=0) res[1][8]=a15;
+  a78=(a78*a49);
+  a56=(a56*a49);
+  a78=(a78+a56);
+  a85=(a85*a49);
+  a78=(a78+a85);
+  a80=(a80*a71);
+  a78=(a78+a80);
+  a54=(a54+a64);
+  a54=(a71*a54);
+  a78=(a78+a54);
+  a64=(a64+a69);
+  a71=(a71*a64);
+  a78=(a78+a71);
+  a74=(a74*a78);
+  if (res[1]!=0) res[1][9]=a74;
+  if (res[2]!=0) res[2][0]=a01;
+  if (res[2]!=0) res[2][1]=a02;
+  if (res[2]!=0) res[2][2]=a00;
+  if (res[2]!=0) res[2][3]=a22;
+  if (res[2]!=0) res[2][4]=a02;
+  if (res[2]!=0) res[2][5]=a16;
+  if (res[2]!=0) res[2][6]=a36;
+  if (res[2]!=0) res[2][7]=a02;
+  if (res[2]!=0) res[2][8]=a34;
+  if (res[2]!=0) res[2][9]=a51;
+  if (res[2]!=0) res[2][10]=a02;
+  if (res[2]!=0) res[2][11]=a50;
+  if (res[2]!=0) res[2][12]=a66;
+  if (res[2]!=0) res[2][13]=a02;
+  if (res[2]!=0) res[2][14]=a61;
+  if (res[2]!=0) res[2][15]=a76;
+  if (res[2]!=0) res[2][16]=a02;
+  if (res[2]!=0) res[2][17]=a75;
+  if (res[3]!=0) res[3][0]=a00;
+  if (res[3]!=0) res[3][1]=a02;
+  if (res[3]!=0) res[3][2]=a86;
+  if (res[3]!=0) res[3][3]=a16;
+  if (res[3]!=0) res[3][4]=a02;
+  if (res[3]!=0) res[3][5]=a06;
+  if (res[3]!=0) res[3][6]=a34;
+  if (res[3]!=0) res[3][7]=a02;
+  if (res[3]!=0) res[3][8]=a31;
+  if (res[3]!=0) res[3][9]=a50;
+  if (res[3]!=0) res[3][10]=a02;
+  if (res[3]!=0) res[3][11]=a47;
+  if (res[3]!=0) res[3][12]=a61;
+  if (res[3]!=0) res[3][13]=a02;
+  if (res[3]!=0) res[3][14]=a03;
+  if (res[3]!=0) res[3][15]=a75;
+  if (res[3]!=0) res[3][16]=a02;
+  if (res[3]!=0) res[3][17]=a23;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int full_traction(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f11(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int full_traction_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void full_traction_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void full_traction_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void full_traction_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int full_traction_n_in(void) { return 9;}
+
+CASADI_SYMBOL_EXPORT casadi_int full_traction_n_out(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_real full_traction_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* full_traction_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "geom";
+    case 1: return "theta";
+    case 2: return "h";
+    case 3: return "alpha";
+    case 4: return "y";
+    case 5: return "cg";
+    case 6: return "u";
+    case 7: return "loads";
+    case 8: return "M_k";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* full_traction_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "A";
+    case 1: return "b";
+    case 2: return "normal";
+    case 3: return "tangent";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* full_traction_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s2;
+    case 2: return casadi_s7;
+    case 3: return casadi_s7;
+    case 4: return casadi_s2;
+    case 5: return casadi_s1;
+    case 6: return casadi_s1;
+    case 7: return casadi_s4;
+    case 8: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* full_traction_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s10;
+    case 1: return casadi_s5;
+    case 2: return casadi_s8;
+    case 3: return casadi_s8;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int full_traction_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 9;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int full_traction_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* grip_A:(N[3],T[3],friction,face_friction,cohesion)->(rows[9],limits[3],margins[6]) */
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[0]? arg[0][0] : 0;
   a01=arg[3]? arg[3][0] : 0;
@@ -4727,7 +5523,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int grip_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int grip_A_checkout(void) {
@@ -4786,7 +5582,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* grip_A_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* grip_A_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
+    case 0: return casadi_s11;
     case 1: return casadi_s1;
     case 2: return casadi_s7;
     default: return 0;
@@ -4810,7 +5606,7 @@ CASADI_SYMBOL_EXPORT int grip_A_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* map4096_grip_A:(N[3x4096],T[3x4096],friction[1x4096],face_friction[1x4096],cohesion[1x4096])->(rows[9x4096],limits[3x4096],margins[6x4096]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -4819,7 +5615,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=3;
     if (arg1[1]) arg1[1]+=3;
     if (arg1[2]) arg1[2]+=1;
@@ -4833,7 +5629,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_grip_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_grip_A_checkout(void) {
@@ -4881,20 +5677,20 @@ CASADI_SYMBOL_EXPORT const char* map4096_grip_A_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_grip_A_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_grip_A_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s13;
-    case 1: return casadi_s11;
-    case 2: return casadi_s14;
+    case 0: return casadi_s14;
+    case 1: return casadi_s12;
+    case 2: return casadi_s15;
     default: return 0;
   }
 }
@@ -4916,7 +5712,7 @@ CASADI_SYMBOL_EXPORT int map4096_grip_A_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* map128_grip_A:(N[3x128],T[3x128],friction[1x128],face_friction[1x128],cohesion[1x128])->(rows[9x128],limits[3x128],margins[6x128]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -4925,7 +5721,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=3;
     if (arg1[1]) arg1[1]+=3;
     if (arg1[2]) arg1[2]+=1;
@@ -4939,7 +5735,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_grip_A(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f13(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_grip_A_checkout(void) {
@@ -4987,20 +5783,20 @@ CASADI_SYMBOL_EXPORT const char* map128_grip_A_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_grip_A_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_grip_A_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s17;
-    case 1: return casadi_s15;
-    case 2: return casadi_s18;
+    case 0: return casadi_s18;
+    case 1: return casadi_s16;
+    case 2: return casadi_s19;
     default: return 0;
   }
 }
@@ -5022,7 +5818,7 @@ CASADI_SYMBOL_EXPORT int map128_grip_A_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* grip_B:(N[3],T[3],friction,face_friction,cohesion)->(rows[9],limits[3],margins[6]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[4]? arg[4][0] : 0;
   a01=arg[1]? arg[1][0] : 0;
@@ -5100,7 +5896,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int grip_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f14(arg, res, iw, w, mem);
+  return casadi_f15(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int grip_B_checkout(void) {
@@ -5159,7 +5955,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* grip_B_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* grip_B_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
+    case 0: return casadi_s11;
     case 1: return casadi_s1;
     case 2: return casadi_s7;
     default: return 0;
@@ -5183,7 +5979,7 @@ CASADI_SYMBOL_EXPORT int grip_B_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* map4096_grip_B:(N[3x4096],T[3x4096],friction[1x4096],face_friction[1x4096],cohesion[1x4096])->(rows[9x4096],limits[3x4096],margins[6x4096]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5192,7 +5988,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=3;
     if (arg1[1]) arg1[1]+=3;
     if (arg1[2]) arg1[2]+=1;
@@ -5206,7 +6002,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_grip_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f15(arg, res, iw, w, mem);
+  return casadi_f16(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_grip_B_checkout(void) {
@@ -5254,20 +6050,20 @@ CASADI_SYMBOL_EXPORT const char* map4096_grip_B_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_grip_B_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_grip_B_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s13;
-    case 1: return casadi_s11;
-    case 2: return casadi_s14;
+    case 0: return casadi_s14;
+    case 1: return casadi_s12;
+    case 2: return casadi_s15;
     default: return 0;
   }
 }
@@ -5289,7 +6085,7 @@ CASADI_SYMBOL_EXPORT int map4096_grip_B_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* map128_grip_B:(N[3x128],T[3x128],friction[1x128],face_friction[1x128],cohesion[1x128])->(rows[9x128],limits[3x128],margins[6x128]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5298,7 +6094,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=3;
     if (arg1[1]) arg1[1]+=3;
     if (arg1[2]) arg1[2]+=1;
@@ -5312,7 +6108,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_grip_B(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f16(arg, res, iw, w, mem);
+  return casadi_f17(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_grip_B_checkout(void) {
@@ -5360,20 +6156,20 @@ CASADI_SYMBOL_EXPORT const char* map128_grip_B_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_grip_B_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_grip_B_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s17;
-    case 1: return casadi_s15;
-    case 2: return casadi_s18;
+    case 0: return casadi_s18;
+    case 1: return casadi_s16;
+    case 2: return casadi_s19;
     default: return 0;
   }
 }
@@ -5395,7 +6191,7 @@ CASADI_SYMBOL_EXPORT int map128_grip_B_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* grip_C:(N[3],T[3],friction,face_friction,cohesion)->(rows[9],limits[3],margins[6]) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   a00=arg[4]? arg[4][0] : 0;
   a01=arg[1]? arg[1][0] : 0;
@@ -5473,7 +6269,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int grip_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f18(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int grip_C_checkout(void) {
@@ -5532,7 +6328,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* grip_C_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* grip_C_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
+    case 0: return casadi_s11;
     case 1: return casadi_s1;
     case 2: return casadi_s7;
     default: return 0;
@@ -5556,7 +6352,7 @@ CASADI_SYMBOL_EXPORT int grip_C_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* map4096_grip_C:(N[3x4096],T[3x4096],friction[1x4096],face_friction[1x4096],cohesion[1x4096])->(rows[9x4096],limits[3x4096],margins[6x4096]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5565,7 +6361,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=3;
     if (arg1[1]) arg1[1]+=3;
     if (arg1[2]) arg1[2]+=1;
@@ -5579,7 +6375,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_grip_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f18(arg, res, iw, w, mem);
+  return casadi_f19(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_grip_C_checkout(void) {
@@ -5627,20 +6423,20 @@ CASADI_SYMBOL_EXPORT const char* map4096_grip_C_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_grip_C_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_grip_C_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s13;
-    case 1: return casadi_s11;
-    case 2: return casadi_s14;
+    case 0: return casadi_s14;
+    case 1: return casadi_s12;
+    case 2: return casadi_s15;
     default: return 0;
   }
 }
@@ -5662,7 +6458,7 @@ CASADI_SYMBOL_EXPORT int map4096_grip_C_work_bytes(casadi_int *sz_arg, casadi_in
 }
 
 /* map128_grip_C:(N[3x128],T[3x128],friction[1x128],face_friction[1x128],cohesion[1x128])->(rows[9x128],limits[3x128],margins[6x128]) */
-static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5671,7 +6467,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=3;
     if (arg1[1]) arg1[1]+=3;
     if (arg1[2]) arg1[2]+=1;
@@ -5685,7 +6481,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_grip_C(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f19(arg, res, iw, w, mem);
+  return casadi_f20(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_grip_C_checkout(void) {
@@ -5733,20 +6529,20 @@ CASADI_SYMBOL_EXPORT const char* map128_grip_C_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_grip_C_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_grip_C_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s17;
-    case 1: return casadi_s15;
-    case 2: return casadi_s18;
+    case 0: return casadi_s18;
+    case 1: return casadi_s16;
+    case 2: return casadi_s19;
     default: return 0;
   }
 }
@@ -5768,7 +6564,7 @@ CASADI_SYMBOL_EXPORT int map128_grip_C_work_bytes(casadi_int *sz_arg, casadi_int
 }
 
 /* face_force:(n,t,cos_face,sin_face,sign)->(push,fz) */
-static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[4]? arg[4][0] : 0;
   a1=arg[0]? arg[0][0] : 0;
@@ -5791,7 +6587,7 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int face_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f20(arg, res, iw, w, mem);
+  return casadi_f21(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int face_force_checkout(void) {
@@ -5872,7 +6668,7 @@ CASADI_SYMBOL_EXPORT int face_force_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* map4096_face_force:(n[1x4096],t[1x4096],cos_face[1x4096],sin_face[1x4096],sign[1x4096])->(push[1x4096],fz[1x4096]) */
-static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5881,7 +6677,7 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+2;
   for (i=0; i<2; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=1;
     if (arg1[1]) arg1[1]+=1;
     if (arg1[2]) arg1[2]+=1;
@@ -5894,7 +6690,7 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_face_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f21(arg, res, iw, w, mem);
+  return casadi_f22(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_face_force_checkout(void) {
@@ -5941,19 +6737,19 @@ CASADI_SYMBOL_EXPORT const char* map4096_face_force_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_face_force_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s12;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
+    case 0: return casadi_s13;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_face_force_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s12;
-    case 1: return casadi_s12;
+    case 0: return casadi_s13;
+    case 1: return casadi_s13;
     default: return 0;
   }
 }
@@ -5975,7 +6771,7 @@ CASADI_SYMBOL_EXPORT int map4096_face_force_work_bytes(casadi_int *sz_arg, casad
 }
 
 /* map128_face_force:(n[1x128],t[1x128],cos_face[1x128],sin_face[1x128],sign[1x128])->(push[1x128],fz[1x128]) */
-static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -5984,7 +6780,7 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+2;
   for (i=0; i<2; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=1;
     if (arg1[1]) arg1[1]+=1;
     if (arg1[2]) arg1[2]+=1;
@@ -5997,7 +6793,7 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_face_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f22(arg, res, iw, w, mem);
+  return casadi_f23(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_face_force_checkout(void) {
@@ -6044,19 +6840,19 @@ CASADI_SYMBOL_EXPORT const char* map128_face_force_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_face_force_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s16;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
+    case 0: return casadi_s17;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_face_force_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s16;
+    case 0: return casadi_s17;
+    case 1: return casadi_s17;
     default: return 0;
   }
 }
@@ -6078,7 +6874,7 @@ CASADI_SYMBOL_EXPORT int map128_face_force_work_bytes(casadi_int *sz_arg, casadi
 }
 
 /* pose_rows:(c[5],geom[7],h[3],alpha[3])->(theta[4],psi,status) */
-static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=arg[0]? arg[0][1] : 0;
   a1=arg[2]? arg[2][0] : 0;
@@ -6160,7 +6956,7 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f23(arg, res, iw, w, mem);
+  return casadi_f24(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_checkout(void) {
@@ -6207,7 +7003,7 @@ CASADI_SYMBOL_EXPORT const char* pose_rows_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s19;
+    case 0: return casadi_s20;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s1;
@@ -6241,7 +7037,7 @@ CASADI_SYMBOL_EXPORT int pose_rows_work_bytes(casadi_int *sz_arg, casadi_int* sz
 }
 
 /* map4096_pose_rows:(c[5x4096],geom[7x4096],h[3x4096],alpha[3x4096])->(theta[4x4096],psi[1x4096],status[1x4096]) */
-static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -6250,7 +7046,7 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=5;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -6263,7 +7059,7 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f24(arg, res, iw, w, mem);
+  return casadi_f25(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_pose_rows_checkout(void) {
@@ -6310,19 +7106,19 @@ CASADI_SYMBOL_EXPORT const char* map4096_pose_rows_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_pose_rows_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s20;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s11;
+    case 0: return casadi_s21;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_pose_rows_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
     default: return 0;
   }
 }
@@ -6344,7 +7140,7 @@ CASADI_SYMBOL_EXPORT int map4096_pose_rows_work_bytes(casadi_int *sz_arg, casadi
 }
 
 /* map128_pose_rows:(c[5x128],geom[7x128],h[3x128],alpha[3x128])->(theta[4x128],psi[1x128],status[1x128]) */
-static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -6353,7 +7149,7 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+3;
   for (i=0; i<3; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=5;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -6366,7 +7162,7 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_pose_rows(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f25(arg, res, iw, w, mem);
+  return casadi_f26(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_pose_rows_checkout(void) {
@@ -6413,19 +7209,19 @@ CASADI_SYMBOL_EXPORT const char* map128_pose_rows_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_pose_rows_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s23;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s15;
+    case 0: return casadi_s24;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s16;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_pose_rows_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s16;
-    case 2: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
     default: return 0;
   }
 }
@@ -6447,7 +7243,7 @@ CASADI_SYMBOL_EXPORT int map128_pose_rows_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* pose_rows_consts:(geom[7])->(c[5]) */
-static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[0]? arg[0][0] : 0;
   a1=arg[0]? arg[0][1] : 0;
@@ -6491,7 +7287,7 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f26(arg, res, iw, w, mem);
+  return casadi_f27(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int pose_rows_consts_checkout(void) {
@@ -6540,7 +7336,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_consts_sparsity_in(casadi_int i
 
 CASADI_SYMBOL_EXPORT const casadi_int* pose_rows_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s19;
+    case 0: return casadi_s20;
     default: return 0;
   }
 }
@@ -6562,7 +7358,7 @@ CASADI_SYMBOL_EXPORT int pose_rows_consts_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* reactions_rows_centre:(c[11],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
-static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[0]? arg[0][1] : 0;
@@ -6739,7 +7535,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f27(arg, res, iw, w, mem);
+  return casadi_f28(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_checkout(void) {
@@ -6790,7 +7586,7 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_centre_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s26;
+    case 0: return casadi_s27;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s1;
@@ -6828,7 +7624,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_work_bytes(casadi_int *sz_arg, ca
 }
 
 /* map4096_reactions_rows_centre:(c[11x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -6837,7 +7633,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=11;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -6854,7 +7650,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f28(arg, res, iw, w, mem);
+  return casadi_f29(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_checkout(void) {
@@ -6905,23 +7701,23 @@ CASADI_SYMBOL_EXPORT const char* map4096_reactions_rows_centre_name_out(casadi_i
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_centre_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s27;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s11;
-    case 4: return casadi_s11;
-    case 5: return casadi_s11;
+    case 0: return casadi_s28;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s12;
+    case 5: return casadi_s12;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_centre_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s11;
-    case 4: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
+    case 3: return casadi_s12;
+    case 4: return casadi_s13;
     default: return 0;
   }
 }
@@ -6943,7 +7739,7 @@ CASADI_SYMBOL_EXPORT int map4096_reactions_rows_centre_work_bytes(casadi_int *sz
 }
 
 /* map128_reactions_rows_centre:(c[11x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -6952,7 +7748,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f27(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=11;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -6969,7 +7765,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f29(arg, res, iw, w, mem);
+  return casadi_f30(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_checkout(void) {
@@ -7020,23 +7816,23 @@ CASADI_SYMBOL_EXPORT const char* map128_reactions_rows_centre_name_out(casadi_in
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_centre_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s28;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s15;
-    case 4: return casadi_s15;
-    case 5: return casadi_s15;
+    case 0: return casadi_s29;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s16;
+    case 4: return casadi_s16;
+    case 5: return casadi_s16;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_centre_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s16;
-    case 2: return casadi_s16;
-    case 3: return casadi_s15;
-    case 4: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
+    case 3: return casadi_s16;
+    case 4: return casadi_s17;
     default: return 0;
   }
 }
@@ -7058,7 +7854,7 @@ CASADI_SYMBOL_EXPORT int map128_reactions_rows_centre_work_bytes(casadi_int *sz_
 }
 
 /* reactions_rows_centre_consts:(geom[7],loads[3],spring[3])->(c[11]) */
-static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[0]? arg[0][0] : 0;
   a01=arg[0]? arg[0][1] : 0;
@@ -7159,7 +7955,7 @@ static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f30(arg, res, iw, w, mem);
+  return casadi_f31(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_checkout(void) {
@@ -7212,7 +8008,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_consts_sparsity_in(
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_centre_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s26;
+    case 0: return casadi_s27;
     default: return 0;
   }
 }
@@ -7234,7 +8030,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_centre_consts_work_bytes(casadi_int *sz_
 }
 
 /* reactions_rows_contact:(c[15],geom[7],h[3],alpha[3],loads[3],spring[3])->(theta[4],psi,M_k,Z[3],status) */
-static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -7488,7 +8284,7 @@ static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f31(arg, res, iw, w, mem);
+  return casadi_f32(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_checkout(void) {
@@ -7539,7 +8335,7 @@ CASADI_SYMBOL_EXPORT const char* reactions_rows_contact_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s29;
+    case 0: return casadi_s30;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s1;
@@ -7577,7 +8373,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_work_bytes(casadi_int *sz_arg, c
 }
 
 /* map4096_reactions_rows_contact:(c[15x4096],geom[7x4096],h[3x4096],alpha[3x4096],loads[3x4096],spring[3x4096])->(theta[4x4096],psi[1x4096],M_k[1x4096],Z[3x4096],status[1x4096]) */
-static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -7586,7 +8382,7 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f31(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -7603,7 +8399,7 @@ static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f32(arg, res, iw, w, mem);
+  return casadi_f33(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_checkout(void) {
@@ -7654,23 +8450,23 @@ CASADI_SYMBOL_EXPORT const char* map4096_reactions_rows_contact_name_out(casadi_
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_contact_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s30;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s11;
-    case 4: return casadi_s11;
-    case 5: return casadi_s11;
+    case 0: return casadi_s31;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s12;
+    case 4: return casadi_s12;
+    case 5: return casadi_s12;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_reactions_rows_contact_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s12;
-    case 2: return casadi_s12;
-    case 3: return casadi_s11;
-    case 4: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s13;
+    case 2: return casadi_s13;
+    case 3: return casadi_s12;
+    case 4: return casadi_s13;
     default: return 0;
   }
 }
@@ -7692,7 +8488,7 @@ CASADI_SYMBOL_EXPORT int map4096_reactions_rows_contact_work_bytes(casadi_int *s
 }
 
 /* map128_reactions_rows_contact:(c[15x128],geom[7x128],h[3x128],alpha[3x128],loads[3x128],spring[3x128])->(theta[4x128],psi[1x128],M_k[1x128],Z[3x128],status[1x128]) */
-static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -7701,7 +8497,7 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+5;
   for (i=0; i<5; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f31(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=15;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -7718,7 +8514,7 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f33(arg, res, iw, w, mem);
+  return casadi_f34(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_checkout(void) {
@@ -7769,23 +8565,23 @@ CASADI_SYMBOL_EXPORT const char* map128_reactions_rows_contact_name_out(casadi_i
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_contact_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s31;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s15;
-    case 4: return casadi_s15;
-    case 5: return casadi_s15;
+    case 0: return casadi_s32;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s16;
+    case 4: return casadi_s16;
+    case 5: return casadi_s16;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_reactions_rows_contact_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s16;
-    case 2: return casadi_s16;
-    case 3: return casadi_s15;
-    case 4: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
+    case 3: return casadi_s16;
+    case 4: return casadi_s17;
     default: return 0;
   }
 }
@@ -7807,7 +8603,7 @@ CASADI_SYMBOL_EXPORT int map128_reactions_rows_contact_work_bytes(casadi_int *sz
 }
 
 /* reactions_rows_contact_consts:(geom[7],loads[3],spring[3])->(c[15]) */
-static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
   a00=arg[0]? arg[0][0] : 0;
   a01=arg[0]? arg[0][1] : 0;
@@ -7919,7 +8715,7 @@ static int casadi_f34(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f34(arg, res, iw, w, mem);
+  return casadi_f35(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_checkout(void) {
@@ -7972,7 +8768,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_consts_sparsity_in
 
 CASADI_SYMBOL_EXPORT const casadi_int* reactions_rows_contact_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s29;
+    case 0: return casadi_s30;
     default: return 0;
   }
 }
@@ -7994,7 +8790,7 @@ CASADI_SYMBOL_EXPORT int reactions_rows_contact_consts_work_bytes(casadi_int *sz
 }
 
 /* step_phase_A_bogie_forward:(c[49],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -8456,7 +9252,7 @@ static int casadi_f35(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f35(arg, res, iw, w, mem);
+  return casadi_f36(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_checkout(void) {
@@ -8528,7 +9324,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_bogie_forward_sparsity_in(ca
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s32;
+    case 1: return casadi_s33;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -8561,7 +9357,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_work_bytes(casadi_int *sz_ar
 }
 
 /* map4096_step_phase_A_bogie_forward:(c[49x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -8570,7 +9366,7 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=49;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -8595,7 +9391,7 @@ static int casadi_f36(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f36(arg, res, iw, w, mem);
+  return casadi_f37(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_checkout(void) {
@@ -8654,31 +9450,31 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_A_bogie_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s33;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s34;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s35;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s22;
-    case 5: return casadi_s12;
-    case 6: return casadi_s36;
-    case 7: return casadi_s34;
-    case 8: return casadi_s37;
-    case 9: return casadi_s22;
-    case 10: return casadi_s34;
-    case 11: return casadi_s34;
-    case 12: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s36;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s23;
+    case 5: return casadi_s13;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s23;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s13;
     default: return 0;
   }
 }
@@ -8700,7 +9496,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_A_bogie_forward_work_bytes(casadi_in
 }
 
 /* map128_step_phase_A_bogie_forward:(c[49x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -8709,7 +9505,7 @@ static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f35(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f36(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=49;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -8734,7 +9530,7 @@ static int casadi_f37(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f37(arg, res, iw, w, mem);
+  return casadi_f38(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_checkout(void) {
@@ -8793,31 +9589,31 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_A_bogie_forward_name_out(casa
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s38;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s39;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s40;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s25;
-    case 5: return casadi_s16;
-    case 6: return casadi_s41;
-    case 7: return casadi_s39;
-    case 8: return casadi_s42;
-    case 9: return casadi_s25;
-    case 10: return casadi_s39;
-    case 11: return casadi_s39;
-    case 12: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s41;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s26;
+    case 5: return casadi_s17;
+    case 6: return casadi_s42;
+    case 7: return casadi_s40;
+    case 8: return casadi_s43;
+    case 9: return casadi_s26;
+    case 10: return casadi_s40;
+    case 11: return casadi_s40;
+    case 12: return casadi_s17;
     default: return 0;
   }
 }
@@ -8839,7 +9635,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_A_bogie_forward_work_bytes(casadi_int
 }
 
 /* step_phase_A_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[49]) */
-static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -9099,7 +9895,7 @@ static int casadi_f38(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f38(arg, res, iw, w, mem);
+  return casadi_f39(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts_checkout(void) {
@@ -9174,7 +9970,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_bogie_forward_consts_work_bytes(casadi_int
 }
 
 /* step_contact_A_bogie_forward:(c[21],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -9584,7 +10380,7 @@ static int casadi_f39(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f39(arg, res, iw, w, mem);
+  return casadi_f40(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_checkout(void) {
@@ -9640,7 +10436,7 @@ CASADI_SYMBOL_EXPORT const char* step_contact_A_bogie_forward_name_out(casadi_in
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s43;
+    case 0: return casadi_s44;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -9683,7 +10479,7 @@ CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_work_bytes(casadi_int *sz_
 }
 
 /* map4096_step_contact_A_bogie_forward:(c[21x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -9692,7 +10488,7 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f40(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=21;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -9714,7 +10510,7 @@ static int casadi_f40(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f40(arg, res, iw, w, mem);
+  return casadi_f41(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_A_bogie_forward_checkout(void) {
@@ -9770,28 +10566,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_contact_A_bogie_forward_name_out(c
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s44;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
-    case 7: return casadi_s11;
-    case 8: return casadi_s12;
+    case 0: return casadi_s45;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
+    case 7: return casadi_s12;
+    case 8: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s14;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s15;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
     default: return 0;
   }
 }
@@ -9813,7 +10609,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_A_bogie_forward_work_bytes(casadi_
 }
 
 /* map128_step_contact_A_bogie_forward:(c[21x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -9822,7 +10618,7 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f39(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f40(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=21;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -9844,7 +10640,7 @@ static int casadi_f41(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f41(arg, res, iw, w, mem);
+  return casadi_f42(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_A_bogie_forward_checkout(void) {
@@ -9900,28 +10696,28 @@ CASADI_SYMBOL_EXPORT const char* map128_step_contact_A_bogie_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s45;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
-    case 7: return casadi_s15;
-    case 8: return casadi_s16;
+    case 0: return casadi_s46;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
+    case 7: return casadi_s16;
+    case 8: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s18;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s19;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
     default: return 0;
   }
 }
@@ -9943,7 +10739,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_A_bogie_forward_work_bytes(casadi_i
 }
 
 /* step_contact_A_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[21]) */
-static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29;
@@ -10111,7 +10907,7 @@ static int casadi_f42(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f42(arg, res, iw, w, mem);
+  return casadi_f43(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_consts_checkout(void) {
@@ -10166,7 +10962,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_contact_A_bogie_forward_consts_spars
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_A_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s43;
+    case 0: return casadi_s44;
     default: return 0;
   }
 }
@@ -10188,7 +10984,7 @@ CASADI_SYMBOL_EXPORT int step_contact_A_bogie_forward_consts_work_bytes(casadi_i
 }
 
 /* step_phase_B_bogie_forward:(c[16],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -10746,7 +11542,7 @@ static int casadi_f43(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f43(arg, res, iw, w, mem);
+  return casadi_f44(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_checkout(void) {
@@ -10805,7 +11601,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_B_bogie_forward_name_out(casadi_int 
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s32;
+    case 0: return casadi_s33;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -10818,7 +11614,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_sparsity_in(ca
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s32;
+    case 1: return casadi_s33;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -10851,7 +11647,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_work_bytes(casadi_int *sz_ar
 }
 
 /* map4096_step_phase_B_bogie_forward:(c[16x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -10860,7 +11656,7 @@ static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f43(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=16;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -10885,7 +11681,7 @@ static int casadi_f44(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f44(arg, res, iw, w, mem);
+  return casadi_f45(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_checkout(void) {
@@ -10944,31 +11740,31 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_B_bogie_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s35;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s36;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s35;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s22;
-    case 5: return casadi_s12;
-    case 6: return casadi_s36;
-    case 7: return casadi_s34;
-    case 8: return casadi_s37;
-    case 9: return casadi_s22;
-    case 10: return casadi_s34;
-    case 11: return casadi_s34;
-    case 12: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s36;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s23;
+    case 5: return casadi_s13;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s23;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s13;
     default: return 0;
   }
 }
@@ -10990,7 +11786,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_B_bogie_forward_work_bytes(casadi_in
 }
 
 /* map128_step_phase_B_bogie_forward:(c[16x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -10999,7 +11795,7 @@ static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f43(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f44(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=16;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -11024,7 +11820,7 @@ static int casadi_f45(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f45(arg, res, iw, w, mem);
+  return casadi_f46(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_checkout(void) {
@@ -11083,31 +11879,31 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_B_bogie_forward_name_out(casa
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s40;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s41;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s40;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s25;
-    case 5: return casadi_s16;
-    case 6: return casadi_s41;
-    case 7: return casadi_s39;
-    case 8: return casadi_s42;
-    case 9: return casadi_s25;
-    case 10: return casadi_s39;
-    case 11: return casadi_s39;
-    case 12: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s41;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s26;
+    case 5: return casadi_s17;
+    case 6: return casadi_s42;
+    case 7: return casadi_s40;
+    case 8: return casadi_s43;
+    case 9: return casadi_s26;
+    case 10: return casadi_s40;
+    case 11: return casadi_s40;
+    case 12: return casadi_s17;
     default: return 0;
   }
 }
@@ -11129,7 +11925,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_B_bogie_forward_work_bytes(casadi_int
 }
 
 /* step_phase_B_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[16]) */
-static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=arg[0]? arg[0][0] : 0;
@@ -11246,7 +12042,7 @@ static int casadi_f46(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f46(arg, res, iw, w, mem);
+  return casadi_f47(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts_checkout(void) {
@@ -11299,7 +12095,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_consts_sparsit
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s32;
+    case 0: return casadi_s33;
     default: return 0;
   }
 }
@@ -11321,7 +12117,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_bogie_forward_consts_work_bytes(casadi_int
 }
 
 /* step_contact_B_bogie_forward:(c[13],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -11815,7 +12611,7 @@ static int casadi_f47(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f47(arg, res, iw, w, mem);
+  return casadi_f48(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_checkout(void) {
@@ -11871,7 +12667,7 @@ CASADI_SYMBOL_EXPORT const char* step_contact_B_bogie_forward_name_out(casadi_in
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s46;
+    case 0: return casadi_s47;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -11914,7 +12710,7 @@ CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_work_bytes(casadi_int *sz_
 }
 
 /* map4096_step_contact_B_bogie_forward:(c[13x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -11923,7 +12719,7 @@ static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=13;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -11945,7 +12741,7 @@ static int casadi_f48(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f48(arg, res, iw, w, mem);
+  return casadi_f49(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_B_bogie_forward_checkout(void) {
@@ -12001,28 +12797,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_contact_B_bogie_forward_name_out(c
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s47;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
-    case 7: return casadi_s11;
-    case 8: return casadi_s12;
+    case 0: return casadi_s48;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
+    case 7: return casadi_s12;
+    case 8: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s14;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s15;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
     default: return 0;
   }
 }
@@ -12044,7 +12840,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_B_bogie_forward_work_bytes(casadi_
 }
 
 /* map128_step_contact_B_bogie_forward:(c[13x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -12053,7 +12849,7 @@ static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f47(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f48(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=13;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -12075,7 +12871,7 @@ static int casadi_f49(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f49(arg, res, iw, w, mem);
+  return casadi_f50(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_B_bogie_forward_checkout(void) {
@@ -12131,28 +12927,28 @@ CASADI_SYMBOL_EXPORT const char* map128_step_contact_B_bogie_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_B_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s48;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
-    case 7: return casadi_s15;
-    case 8: return casadi_s16;
+    case 0: return casadi_s49;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
+    case 7: return casadi_s16;
+    case 8: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_B_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s18;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s19;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
     default: return 0;
   }
 }
@@ -12174,7 +12970,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_B_bogie_forward_work_bytes(casadi_i
 }
 
 /* step_contact_B_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[13]) */
-static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16;
   a00=arg[0]? arg[0][0] : 0;
@@ -12284,7 +13080,7 @@ static int casadi_f50(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f50(arg, res, iw, w, mem);
+  return casadi_f51(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_consts_checkout(void) {
@@ -12339,7 +13135,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_contact_B_bogie_forward_consts_spars
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_B_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s46;
+    case 0: return casadi_s47;
     default: return 0;
   }
 }
@@ -12361,7 +13157,7 @@ CASADI_SYMBOL_EXPORT int step_contact_B_bogie_forward_consts_work_bytes(casadi_i
 }
 
 /* step_phase_C_bogie_forward:(c[37],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -12850,7 +13646,7 @@ static int casadi_f51(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f51(arg, res, iw, w, mem);
+  return casadi_f52(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_checkout(void) {
@@ -12909,7 +13705,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_C_bogie_forward_name_out(casadi_int 
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s49;
+    case 0: return casadi_s50;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -12922,7 +13718,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_sparsity_in(ca
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s32;
+    case 1: return casadi_s33;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -12955,7 +13751,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_work_bytes(casadi_int *sz_ar
 }
 
 /* map4096_step_phase_C_bogie_forward:(c[37x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -12964,7 +13760,7 @@ static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f52(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=37;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -12989,7 +13785,7 @@ static int casadi_f52(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f52(arg, res, iw, w, mem);
+  return casadi_f53(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_checkout(void) {
@@ -13048,31 +13844,31 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_C_bogie_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s50;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s51;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s35;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s22;
-    case 5: return casadi_s12;
-    case 6: return casadi_s36;
-    case 7: return casadi_s34;
-    case 8: return casadi_s37;
-    case 9: return casadi_s22;
-    case 10: return casadi_s34;
-    case 11: return casadi_s34;
-    case 12: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s36;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s23;
+    case 5: return casadi_s13;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s23;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s13;
     default: return 0;
   }
 }
@@ -13094,7 +13890,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_C_bogie_forward_work_bytes(casadi_in
 }
 
 /* map128_step_phase_C_bogie_forward:(c[37x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -13103,7 +13899,7 @@ static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f51(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f52(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=37;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -13128,7 +13924,7 @@ static int casadi_f53(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f53(arg, res, iw, w, mem);
+  return casadi_f54(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_checkout(void) {
@@ -13187,31 +13983,31 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_C_bogie_forward_name_out(casa
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s51;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s52;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s40;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s25;
-    case 5: return casadi_s16;
-    case 6: return casadi_s41;
-    case 7: return casadi_s39;
-    case 8: return casadi_s42;
-    case 9: return casadi_s25;
-    case 10: return casadi_s39;
-    case 11: return casadi_s39;
-    case 12: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s41;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s26;
+    case 5: return casadi_s17;
+    case 6: return casadi_s42;
+    case 7: return casadi_s40;
+    case 8: return casadi_s43;
+    case 9: return casadi_s26;
+    case 10: return casadi_s40;
+    case 11: return casadi_s40;
+    case 12: return casadi_s17;
     default: return 0;
   }
 }
@@ -13233,7 +14029,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_C_bogie_forward_work_bytes(casadi_int
 }
 
 /* step_phase_C_bogie_forward_consts:(geom[7],loads[3],spring[2])->(c[37]) */
-static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
   a00=arg[0]? arg[0][1] : 0;
@@ -13415,7 +14211,7 @@ static int casadi_f54(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f54(arg, res, iw, w, mem);
+  return casadi_f55(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts_checkout(void) {
@@ -13468,7 +14264,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_consts_sparsit
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s49;
+    case 0: return casadi_s50;
     default: return 0;
   }
 }
@@ -13490,7 +14286,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_bogie_forward_consts_work_bytes(casadi_int
 }
 
 /* step_contact_C_bogie_forward:(c[25],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -13926,7 +14722,7 @@ static int casadi_f55(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f55(arg, res, iw, w, mem);
+  return casadi_f56(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_checkout(void) {
@@ -13982,7 +14778,7 @@ CASADI_SYMBOL_EXPORT const char* step_contact_C_bogie_forward_name_out(casadi_in
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s52;
+    case 0: return casadi_s53;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -14025,7 +14821,7 @@ CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_work_bytes(casadi_int *sz_
 }
 
 /* map4096_step_contact_C_bogie_forward:(c[25x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -14034,7 +14830,7 @@ static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f55(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=25;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -14056,7 +14852,7 @@ static int casadi_f56(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f56(arg, res, iw, w, mem);
+  return casadi_f57(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_C_bogie_forward_checkout(void) {
@@ -14112,28 +14908,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_contact_C_bogie_forward_name_out(c
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s53;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
-    case 7: return casadi_s11;
-    case 8: return casadi_s12;
+    case 0: return casadi_s54;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
+    case 7: return casadi_s12;
+    case 8: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s14;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s15;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
     default: return 0;
   }
 }
@@ -14155,7 +14951,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_C_bogie_forward_work_bytes(casadi_
 }
 
 /* map128_step_contact_C_bogie_forward:(c[25x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -14164,7 +14960,7 @@ static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f55(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f56(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=25;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -14186,7 +14982,7 @@ static int casadi_f57(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f57(arg, res, iw, w, mem);
+  return casadi_f58(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_C_bogie_forward_checkout(void) {
@@ -14242,28 +15038,28 @@ CASADI_SYMBOL_EXPORT const char* map128_step_contact_C_bogie_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_C_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s54;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
-    case 7: return casadi_s15;
-    case 8: return casadi_s16;
+    case 0: return casadi_s55;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
+    case 7: return casadi_s16;
+    case 8: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_C_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s18;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s19;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
     default: return 0;
   }
 }
@@ -14285,7 +15081,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_C_bogie_forward_work_bytes(casadi_i
 }
 
 /* step_contact_C_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[25]) */
-static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17;
   a00=arg[0]? arg[0][1] : 0;
@@ -14430,7 +15226,7 @@ static int casadi_f58(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f58(arg, res, iw, w, mem);
+  return casadi_f59(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_consts_checkout(void) {
@@ -14485,7 +15281,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_contact_C_bogie_forward_consts_spars
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_C_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s52;
+    case 0: return casadi_s53;
     default: return 0;
   }
 }
@@ -14507,7 +15303,7 @@ CASADI_SYMBOL_EXPORT int step_contact_C_bogie_forward_consts_work_bytes(casadi_i
 }
 
 /* min_preload_grip_limit_A_bogie_forward:(c[20],geom[7],loads[3],spring[2],cohesion,flat[6],signed,H,friction,face_friction)->(x[3],q[4],flat_loads[3],slope,code,status) */
-static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -15088,7 +15884,7 @@ static int casadi_f59(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_grip_limit_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f59(arg, res, iw, w, mem);
+  return casadi_f60(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_grip_limit_A_bogie_forward_checkout(void) {
@@ -15144,7 +15940,7 @@ CASADI_SYMBOL_EXPORT const char* min_preload_grip_limit_A_bogie_forward_name_out
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_grip_limit_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s55;
+    case 0: return casadi_s56;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -15187,7 +15983,7 @@ CASADI_SYMBOL_EXPORT int min_preload_grip_limit_A_bogie_forward_work_bytes(casad
 }
 
 /* map4096_min_preload_grip_limit_A_bogie_forward:(c[20x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],flat[6x4096],signed[1x4096],H[1x4096],friction[1x4096],face_friction[1x4096])->(x[3x4096],q[4x4096],flat_loads[3x4096],slope[1x4096],code[1x4096],status[1x4096]) */
-static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -15196,7 +15992,7 @@ static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=20;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -15218,7 +16014,7 @@ static int casadi_f60(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_grip_limit_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f60(arg, res, iw, w, mem);
+  return casadi_f61(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_grip_limit_A_bogie_forward_checkout(void) {
@@ -15274,28 +16070,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_min_preload_grip_limit_A_bogie_forward_
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_grip_limit_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s56;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s14;
-    case 6: return casadi_s12;
-    case 7: return casadi_s12;
-    case 8: return casadi_s12;
-    case 9: return casadi_s12;
+    case 0: return casadi_s57;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s15;
+    case 6: return casadi_s13;
+    case 7: return casadi_s13;
+    case 8: return casadi_s13;
+    case 9: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_grip_limit_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s22;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s23;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
@@ -15317,7 +16113,7 @@ CASADI_SYMBOL_EXPORT int map4096_min_preload_grip_limit_A_bogie_forward_work_byt
 }
 
 /* map128_min_preload_grip_limit_A_bogie_forward:(c[20x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],flat[6x128],signed[1x128],H[1x128],friction[1x128],face_friction[1x128])->(x[3x128],q[4x128],flat_loads[3x128],slope[1x128],code[1x128],status[1x128]) */
-static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -15326,7 +16122,7 @@ static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f59(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f60(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=20;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -15348,7 +16144,7 @@ static int casadi_f61(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_grip_limit_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f61(arg, res, iw, w, mem);
+  return casadi_f62(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_grip_limit_A_bogie_forward_checkout(void) {
@@ -15404,28 +16200,28 @@ CASADI_SYMBOL_EXPORT const char* map128_min_preload_grip_limit_A_bogie_forward_n
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_grip_limit_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s57;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s18;
-    case 6: return casadi_s16;
-    case 7: return casadi_s16;
-    case 8: return casadi_s16;
-    case 9: return casadi_s16;
+    case 0: return casadi_s58;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s19;
+    case 6: return casadi_s17;
+    case 7: return casadi_s17;
+    case 8: return casadi_s17;
+    case 9: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_grip_limit_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s25;
-    case 2: return casadi_s15;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s26;
+    case 2: return casadi_s16;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
@@ -15447,7 +16243,7 @@ CASADI_SYMBOL_EXPORT int map128_min_preload_grip_limit_A_bogie_forward_work_byte
 }
 
 /* min_preload_grip_limit_A_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion,flat[6],signed)->(c[20]) */
-static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18;
   a00=arg[0]? arg[0][2] : 0;
@@ -15604,7 +16400,7 @@ static int casadi_f62(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_grip_limit_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f62(arg, res, iw, w, mem);
+  return casadi_f63(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_grip_limit_A_bogie_forward_consts_checkout(void) {
@@ -15663,7 +16459,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* min_preload_grip_limit_A_bogie_forward_co
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_grip_limit_A_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s55;
+    case 0: return casadi_s56;
     default: return 0;
   }
 }
@@ -15685,7 +16481,7 @@ CASADI_SYMBOL_EXPORT int min_preload_grip_limit_A_bogie_forward_consts_work_byte
 }
 
 /* min_preload_static_limit_A_bogie_forward:(c[20],geom[7],loads[3],spring[2],cohesion,flat[6],signed,H,friction,face_friction)->(x[3],q[4],flat_loads[3],slope,code,status) */
-static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -16240,7 +17036,7 @@ static int casadi_f63(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_static_limit_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f63(arg, res, iw, w, mem);
+  return casadi_f64(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_static_limit_A_bogie_forward_checkout(void) {
@@ -16296,7 +17092,7 @@ CASADI_SYMBOL_EXPORT const char* min_preload_static_limit_A_bogie_forward_name_o
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_static_limit_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s55;
+    case 0: return casadi_s56;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -16339,7 +17135,7 @@ CASADI_SYMBOL_EXPORT int min_preload_static_limit_A_bogie_forward_work_bytes(cas
 }
 
 /* map4096_min_preload_static_limit_A_bogie_forward:(c[20x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],flat[6x4096],signed[1x4096],H[1x4096],friction[1x4096],face_friction[1x4096])->(x[3x4096],q[4x4096],flat_loads[3x4096],slope[1x4096],code[1x4096],status[1x4096]) */
-static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -16348,7 +17144,7 @@ static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=20;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -16370,7 +17166,7 @@ static int casadi_f64(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_static_limit_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f64(arg, res, iw, w, mem);
+  return casadi_f65(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_static_limit_A_bogie_forward_checkout(void) {
@@ -16426,28 +17222,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_min_preload_static_limit_A_bogie_forwar
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_static_limit_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s56;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s14;
-    case 6: return casadi_s12;
-    case 7: return casadi_s12;
-    case 8: return casadi_s12;
-    case 9: return casadi_s12;
+    case 0: return casadi_s57;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s15;
+    case 6: return casadi_s13;
+    case 7: return casadi_s13;
+    case 8: return casadi_s13;
+    case 9: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_static_limit_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s22;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s23;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
@@ -16469,7 +17265,7 @@ CASADI_SYMBOL_EXPORT int map4096_min_preload_static_limit_A_bogie_forward_work_b
 }
 
 /* map128_min_preload_static_limit_A_bogie_forward:(c[20x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],flat[6x128],signed[1x128],H[1x128],friction[1x128],face_friction[1x128])->(x[3x128],q[4x128],flat_loads[3x128],slope[1x128],code[1x128],status[1x128]) */
-static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -16478,7 +17274,7 @@ static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f63(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f64(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=20;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -16500,7 +17296,7 @@ static int casadi_f65(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_static_limit_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f65(arg, res, iw, w, mem);
+  return casadi_f66(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_static_limit_A_bogie_forward_checkout(void) {
@@ -16556,28 +17352,28 @@ CASADI_SYMBOL_EXPORT const char* map128_min_preload_static_limit_A_bogie_forward
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_static_limit_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s57;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s18;
-    case 6: return casadi_s16;
-    case 7: return casadi_s16;
-    case 8: return casadi_s16;
-    case 9: return casadi_s16;
+    case 0: return casadi_s58;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s19;
+    case 6: return casadi_s17;
+    case 7: return casadi_s17;
+    case 8: return casadi_s17;
+    case 9: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_static_limit_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s25;
-    case 2: return casadi_s15;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s26;
+    case 2: return casadi_s16;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
@@ -16599,7 +17395,7 @@ CASADI_SYMBOL_EXPORT int map128_min_preload_static_limit_A_bogie_forward_work_by
 }
 
 /* min_preload_static_limit_A_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion,flat[6],signed)->(c[20]) */
-static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;
   a00=arg[0]? arg[0][5] : 0;
@@ -16757,7 +17553,7 @@ static int casadi_f66(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_static_limit_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f66(arg, res, iw, w, mem);
+  return casadi_f67(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_static_limit_A_bogie_forward_consts_checkout(void) {
@@ -16816,7 +17612,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* min_preload_static_limit_A_bogie_forward_
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_static_limit_A_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s55;
+    case 0: return casadi_s56;
     default: return 0;
   }
 }
@@ -16838,7 +17634,7 @@ CASADI_SYMBOL_EXPORT int min_preload_static_limit_A_bogie_forward_consts_work_by
 }
 
 /* min_preload_equal_A_bogie_forward:(c[21],geom[7],loads[3],spring[2],cohesion,flat[6],signed,H,friction,face_friction)->(x[3],q[4],flat_loads[3],slope,code,status) */
-static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -17489,7 +18285,7 @@ static int casadi_f67(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_equal_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f67(arg, res, iw, w, mem);
+  return casadi_f68(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_equal_A_bogie_forward_checkout(void) {
@@ -17545,7 +18341,7 @@ CASADI_SYMBOL_EXPORT const char* min_preload_equal_A_bogie_forward_name_out(casa
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_equal_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s43;
+    case 0: return casadi_s44;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -17588,7 +18384,7 @@ CASADI_SYMBOL_EXPORT int min_preload_equal_A_bogie_forward_work_bytes(casadi_int
 }
 
 /* map4096_min_preload_equal_A_bogie_forward:(c[21x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],flat[6x4096],signed[1x4096],H[1x4096],friction[1x4096],face_friction[1x4096])->(x[3x4096],q[4x4096],flat_loads[3x4096],slope[1x4096],code[1x4096],status[1x4096]) */
-static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -17597,7 +18393,7 @@ static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f67(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=21;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -17619,7 +18415,7 @@ static int casadi_f68(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_equal_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f68(arg, res, iw, w, mem);
+  return casadi_f69(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_equal_A_bogie_forward_checkout(void) {
@@ -17675,28 +18471,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_min_preload_equal_A_bogie_forward_name_
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_equal_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s44;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s14;
-    case 6: return casadi_s12;
-    case 7: return casadi_s12;
-    case 8: return casadi_s12;
-    case 9: return casadi_s12;
+    case 0: return casadi_s45;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s15;
+    case 6: return casadi_s13;
+    case 7: return casadi_s13;
+    case 8: return casadi_s13;
+    case 9: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_equal_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s22;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s23;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
@@ -17718,7 +18514,7 @@ CASADI_SYMBOL_EXPORT int map4096_min_preload_equal_A_bogie_forward_work_bytes(ca
 }
 
 /* map128_min_preload_equal_A_bogie_forward:(c[21x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],flat[6x128],signed[1x128],H[1x128],friction[1x128],face_friction[1x128])->(x[3x128],q[4x128],flat_loads[3x128],slope[1x128],code[1x128],status[1x128]) */
-static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -17727,7 +18523,7 @@ static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f67(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f68(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=21;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -17749,7 +18545,7 @@ static int casadi_f69(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_equal_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f69(arg, res, iw, w, mem);
+  return casadi_f70(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_equal_A_bogie_forward_checkout(void) {
@@ -17805,28 +18601,28 @@ CASADI_SYMBOL_EXPORT const char* map128_min_preload_equal_A_bogie_forward_name_o
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_equal_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s45;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s18;
-    case 6: return casadi_s16;
-    case 7: return casadi_s16;
-    case 8: return casadi_s16;
-    case 9: return casadi_s16;
+    case 0: return casadi_s46;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s19;
+    case 6: return casadi_s17;
+    case 7: return casadi_s17;
+    case 8: return casadi_s17;
+    case 9: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_equal_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s25;
-    case 2: return casadi_s15;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s26;
+    case 2: return casadi_s16;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
@@ -17848,7 +18644,7 @@ CASADI_SYMBOL_EXPORT int map128_min_preload_equal_A_bogie_forward_work_bytes(cas
 }
 
 /* min_preload_equal_A_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion,flat[6],signed)->(c[21]) */
-static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18;
   a00=arg[0]? arg[0][2] : 0;
@@ -18007,7 +18803,7 @@ static int casadi_f70(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_equal_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f70(arg, res, iw, w, mem);
+  return casadi_f71(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_equal_A_bogie_forward_consts_checkout(void) {
@@ -18066,7 +18862,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* min_preload_equal_A_bogie_forward_consts_
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_equal_A_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s43;
+    case 0: return casadi_s44;
     default: return 0;
   }
 }
@@ -18088,7 +18884,7 @@ CASADI_SYMBOL_EXPORT int min_preload_equal_A_bogie_forward_consts_work_bytes(cas
 }
 
 /* min_preload_rear_only_A_bogie_forward:(c[20],geom[7],loads[3],spring[2],cohesion,flat[6],signed,H,friction,face_friction)->(x[3],q[4],flat_loads[3],slope,code,status) */
-static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -18647,7 +19443,7 @@ static int casadi_f71(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_rear_only_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f71(arg, res, iw, w, mem);
+  return casadi_f72(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_rear_only_A_bogie_forward_checkout(void) {
@@ -18703,7 +19499,7 @@ CASADI_SYMBOL_EXPORT const char* min_preload_rear_only_A_bogie_forward_name_out(
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_rear_only_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s55;
+    case 0: return casadi_s56;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -18746,7 +19542,7 @@ CASADI_SYMBOL_EXPORT int min_preload_rear_only_A_bogie_forward_work_bytes(casadi
 }
 
 /* map4096_min_preload_rear_only_A_bogie_forward:(c[20x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],flat[6x4096],signed[1x4096],H[1x4096],friction[1x4096],face_friction[1x4096])->(x[3x4096],q[4x4096],flat_loads[3x4096],slope[1x4096],code[1x4096],status[1x4096]) */
-static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -18755,7 +19551,7 @@ static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=20;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -18777,7 +19573,7 @@ static int casadi_f72(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_rear_only_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f72(arg, res, iw, w, mem);
+  return casadi_f73(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_rear_only_A_bogie_forward_checkout(void) {
@@ -18833,28 +19629,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_min_preload_rear_only_A_bogie_forward_n
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_rear_only_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s56;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s14;
-    case 6: return casadi_s12;
-    case 7: return casadi_s12;
-    case 8: return casadi_s12;
-    case 9: return casadi_s12;
+    case 0: return casadi_s57;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s15;
+    case 6: return casadi_s13;
+    case 7: return casadi_s13;
+    case 8: return casadi_s13;
+    case 9: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_rear_only_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s22;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s23;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
@@ -18876,7 +19672,7 @@ CASADI_SYMBOL_EXPORT int map4096_min_preload_rear_only_A_bogie_forward_work_byte
 }
 
 /* map128_min_preload_rear_only_A_bogie_forward:(c[20x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],flat[6x128],signed[1x128],H[1x128],friction[1x128],face_friction[1x128])->(x[3x128],q[4x128],flat_loads[3x128],slope[1x128],code[1x128],status[1x128]) */
-static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -18885,7 +19681,7 @@ static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f71(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f72(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=20;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -18907,7 +19703,7 @@ static int casadi_f73(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_rear_only_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f73(arg, res, iw, w, mem);
+  return casadi_f74(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_rear_only_A_bogie_forward_checkout(void) {
@@ -18963,28 +19759,28 @@ CASADI_SYMBOL_EXPORT const char* map128_min_preload_rear_only_A_bogie_forward_na
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_rear_only_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s57;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s18;
-    case 6: return casadi_s16;
-    case 7: return casadi_s16;
-    case 8: return casadi_s16;
-    case 9: return casadi_s16;
+    case 0: return casadi_s58;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s19;
+    case 6: return casadi_s17;
+    case 7: return casadi_s17;
+    case 8: return casadi_s17;
+    case 9: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_rear_only_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s25;
-    case 2: return casadi_s15;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s26;
+    case 2: return casadi_s16;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
@@ -19006,7 +19802,7 @@ CASADI_SYMBOL_EXPORT int map128_min_preload_rear_only_A_bogie_forward_work_bytes
 }
 
 /* min_preload_rear_only_A_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion,flat[6],signed)->(c[20]) */
-static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;
   a00=arg[0]? arg[0][4] : 0;
@@ -19163,7 +19959,7 @@ static int casadi_f74(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_rear_only_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f74(arg, res, iw, w, mem);
+  return casadi_f75(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_rear_only_A_bogie_forward_consts_checkout(void) {
@@ -19222,7 +20018,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* min_preload_rear_only_A_bogie_forward_con
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_rear_only_A_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s55;
+    case 0: return casadi_s56;
     default: return 0;
   }
 }
@@ -19244,7 +20040,7 @@ CASADI_SYMBOL_EXPORT int min_preload_rear_only_A_bogie_forward_consts_work_bytes
 }
 
 /* min_preload_middle_only_A_bogie_forward:(c[20],geom[7],loads[3],spring[2],cohesion,flat[6],signed,H,friction,face_friction)->(x[3],q[4],flat_loads[3],slope,code,status) */
-static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -19804,7 +20600,7 @@ static int casadi_f75(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_middle_only_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f75(arg, res, iw, w, mem);
+  return casadi_f76(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_middle_only_A_bogie_forward_checkout(void) {
@@ -19860,7 +20656,7 @@ CASADI_SYMBOL_EXPORT const char* min_preload_middle_only_A_bogie_forward_name_ou
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_middle_only_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s55;
+    case 0: return casadi_s56;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -19903,7 +20699,7 @@ CASADI_SYMBOL_EXPORT int min_preload_middle_only_A_bogie_forward_work_bytes(casa
 }
 
 /* map4096_min_preload_middle_only_A_bogie_forward:(c[20x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],flat[6x4096],signed[1x4096],H[1x4096],friction[1x4096],face_friction[1x4096])->(x[3x4096],q[4x4096],flat_loads[3x4096],slope[1x4096],code[1x4096],status[1x4096]) */
-static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -19912,7 +20708,7 @@ static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f75(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=20;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -19934,7 +20730,7 @@ static int casadi_f76(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_middle_only_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f76(arg, res, iw, w, mem);
+  return casadi_f77(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_middle_only_A_bogie_forward_checkout(void) {
@@ -19990,28 +20786,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_min_preload_middle_only_A_bogie_forward
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_middle_only_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s56;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s14;
-    case 6: return casadi_s12;
-    case 7: return casadi_s12;
-    case 8: return casadi_s12;
-    case 9: return casadi_s12;
+    case 0: return casadi_s57;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s15;
+    case 6: return casadi_s13;
+    case 7: return casadi_s13;
+    case 8: return casadi_s13;
+    case 9: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_middle_only_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s22;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s23;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
@@ -20033,7 +20829,7 @@ CASADI_SYMBOL_EXPORT int map4096_min_preload_middle_only_A_bogie_forward_work_by
 }
 
 /* map128_min_preload_middle_only_A_bogie_forward:(c[20x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],flat[6x128],signed[1x128],H[1x128],friction[1x128],face_friction[1x128])->(x[3x128],q[4x128],flat_loads[3x128],slope[1x128],code[1x128],status[1x128]) */
-static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -20042,7 +20838,7 @@ static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f75(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f76(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=20;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -20064,7 +20860,7 @@ static int casadi_f77(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_middle_only_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f77(arg, res, iw, w, mem);
+  return casadi_f78(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_middle_only_A_bogie_forward_checkout(void) {
@@ -20120,28 +20916,28 @@ CASADI_SYMBOL_EXPORT const char* map128_min_preload_middle_only_A_bogie_forward_
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_middle_only_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s57;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s18;
-    case 6: return casadi_s16;
-    case 7: return casadi_s16;
-    case 8: return casadi_s16;
-    case 9: return casadi_s16;
+    case 0: return casadi_s58;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s19;
+    case 6: return casadi_s17;
+    case 7: return casadi_s17;
+    case 8: return casadi_s17;
+    case 9: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_middle_only_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s25;
-    case 2: return casadi_s15;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s26;
+    case 2: return casadi_s16;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
@@ -20163,7 +20959,7 @@ CASADI_SYMBOL_EXPORT int map128_min_preload_middle_only_A_bogie_forward_work_byt
 }
 
 /* min_preload_middle_only_A_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion,flat[6],signed)->(c[20]) */
-static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
   a00=arg[0]? arg[0][2] : 0;
@@ -20320,7 +21116,7 @@ static int casadi_f78(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_middle_only_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f78(arg, res, iw, w, mem);
+  return casadi_f79(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_middle_only_A_bogie_forward_consts_checkout(void) {
@@ -20379,7 +21175,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* min_preload_middle_only_A_bogie_forward_c
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_middle_only_A_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s55;
+    case 0: return casadi_s56;
     default: return 0;
   }
 }
@@ -20401,7 +21197,7 @@ CASADI_SYMBOL_EXPORT int min_preload_middle_only_A_bogie_forward_consts_work_byt
 }
 
 /* min_preload_zero_A_bogie_forward:(c[20],geom[7],loads[3],spring[2],cohesion,flat[6],H,friction,face_friction)->(x[3],q[4],flat_loads[3],ok) */
-static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -22296,7 +23092,7 @@ static int casadi_f79(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_zero_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f79(arg, res, iw, w, mem);
+  return casadi_f80(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_zero_A_bogie_forward_checkout(void) {
@@ -22349,7 +23145,7 @@ CASADI_SYMBOL_EXPORT const char* min_preload_zero_A_bogie_forward_name_out(casad
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_zero_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s55;
+    case 0: return casadi_s56;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -22389,7 +23185,7 @@ CASADI_SYMBOL_EXPORT int min_preload_zero_A_bogie_forward_work_bytes(casadi_int 
 }
 
 /* map4096_min_preload_zero_A_bogie_forward:(c[20x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],flat[6x4096],H[1x4096],friction[1x4096],face_friction[1x4096])->(x[3x4096],q[4x4096],flat_loads[3x4096],ok[1x4096]) */
-static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -22398,7 +23194,7 @@ static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+4;
   for (i=0; i<4; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=20;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -22417,7 +23213,7 @@ static int casadi_f80(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_zero_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f80(arg, res, iw, w, mem);
+  return casadi_f81(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_zero_A_bogie_forward_checkout(void) {
@@ -22470,25 +23266,25 @@ CASADI_SYMBOL_EXPORT const char* map4096_min_preload_zero_A_bogie_forward_name_o
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_zero_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s56;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s14;
-    case 6: return casadi_s12;
-    case 7: return casadi_s12;
-    case 8: return casadi_s12;
+    case 0: return casadi_s57;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s15;
+    case 6: return casadi_s13;
+    case 7: return casadi_s13;
+    case 8: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_zero_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s22;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s23;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
     default: return 0;
   }
 }
@@ -22510,7 +23306,7 @@ CASADI_SYMBOL_EXPORT int map4096_min_preload_zero_A_bogie_forward_work_bytes(cas
 }
 
 /* map128_min_preload_zero_A_bogie_forward:(c[20x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],flat[6x128],H[1x128],friction[1x128],face_friction[1x128])->(x[3x128],q[4x128],flat_loads[3x128],ok[1x128]) */
-static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -22519,7 +23315,7 @@ static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+4;
   for (i=0; i<4; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f79(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f80(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=20;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -22538,7 +23334,7 @@ static int casadi_f81(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_zero_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f81(arg, res, iw, w, mem);
+  return casadi_f82(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_zero_A_bogie_forward_checkout(void) {
@@ -22591,25 +23387,25 @@ CASADI_SYMBOL_EXPORT const char* map128_min_preload_zero_A_bogie_forward_name_ou
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_zero_A_bogie_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s57;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s18;
-    case 6: return casadi_s16;
-    case 7: return casadi_s16;
-    case 8: return casadi_s16;
+    case 0: return casadi_s58;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s19;
+    case 6: return casadi_s17;
+    case 7: return casadi_s17;
+    case 8: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_zero_A_bogie_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s25;
-    case 2: return casadi_s15;
-    case 3: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s26;
+    case 2: return casadi_s16;
+    case 3: return casadi_s17;
     default: return 0;
   }
 }
@@ -22631,7 +23427,7 @@ CASADI_SYMBOL_EXPORT int map128_min_preload_zero_A_bogie_forward_work_bytes(casa
 }
 
 /* min_preload_zero_A_bogie_forward_consts:(geom[7],loads[3],spring[2],cohesion,flat[6])->(c[20]) */
-static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17;
   a00=arg[0]? arg[0][2] : 0;
@@ -22794,7 +23590,7 @@ static int casadi_f82(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_zero_A_bogie_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f82(arg, res, iw, w, mem);
+  return casadi_f83(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_zero_A_bogie_forward_consts_checkout(void) {
@@ -22851,7 +23647,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* min_preload_zero_A_bogie_forward_consts_s
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_zero_A_bogie_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s55;
+    case 0: return casadi_s56;
     default: return 0;
   }
 }
@@ -22873,7 +23669,7 @@ CASADI_SYMBOL_EXPORT int min_preload_zero_A_bogie_forward_consts_work_bytes(casa
 }
 
 /* step_phase_C_rocker_forward:(c[52],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31;
@@ -23299,7 +24095,7 @@ static int casadi_f83(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f83(arg, res, iw, w, mem);
+  return casadi_f84(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_checkout(void) {
@@ -23358,7 +24154,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_C_rocker_forward_name_out(casadi_int
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s58;
+    case 0: return casadi_s59;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -23371,7 +24167,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_sparsity_in(c
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s32;
+    case 1: return casadi_s33;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -23404,7 +24200,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_work_bytes(casadi_int *sz_a
 }
 
 /* map4096_step_phase_C_rocker_forward:(c[52x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -23413,7 +24209,7 @@ static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f84(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=52;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -23438,7 +24234,7 @@ static int casadi_f84(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f84(arg, res, iw, w, mem);
+  return casadi_f85(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_checkout(void) {
@@ -23497,31 +24293,31 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_C_rocker_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s59;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s60;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s35;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s22;
-    case 5: return casadi_s12;
-    case 6: return casadi_s36;
-    case 7: return casadi_s34;
-    case 8: return casadi_s37;
-    case 9: return casadi_s22;
-    case 10: return casadi_s34;
-    case 11: return casadi_s34;
-    case 12: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s36;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s23;
+    case 5: return casadi_s13;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s23;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s13;
     default: return 0;
   }
 }
@@ -23543,7 +24339,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_C_rocker_forward_work_bytes(casadi_i
 }
 
 /* map128_step_phase_C_rocker_forward:(c[52x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -23552,7 +24348,7 @@ static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f83(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f84(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=52;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -23577,7 +24373,7 @@ static int casadi_f85(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f85(arg, res, iw, w, mem);
+  return casadi_f86(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_checkout(void) {
@@ -23636,31 +24432,31 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_C_rocker_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s60;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s61;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s40;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s25;
-    case 5: return casadi_s16;
-    case 6: return casadi_s41;
-    case 7: return casadi_s39;
-    case 8: return casadi_s42;
-    case 9: return casadi_s25;
-    case 10: return casadi_s39;
-    case 11: return casadi_s39;
-    case 12: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s41;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s26;
+    case 5: return casadi_s17;
+    case 6: return casadi_s42;
+    case 7: return casadi_s40;
+    case 8: return casadi_s43;
+    case 9: return casadi_s26;
+    case 10: return casadi_s40;
+    case 11: return casadi_s40;
+    case 12: return casadi_s17;
     default: return 0;
   }
 }
@@ -23682,7 +24478,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_C_rocker_forward_work_bytes(casadi_in
 }
 
 /* step_phase_C_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[52]) */
-static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -23946,7 +24742,7 @@ static int casadi_f86(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f86(arg, res, iw, w, mem);
+  return casadi_f87(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts_checkout(void) {
@@ -23999,7 +24795,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_consts_sparsi
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_C_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s58;
+    case 0: return casadi_s59;
     default: return 0;
   }
 }
@@ -24021,7 +24817,7 @@ CASADI_SYMBOL_EXPORT int step_phase_C_rocker_forward_consts_work_bytes(casadi_in
 }
 
 /* step_contact_C_rocker_forward:(c[23],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -24394,7 +25190,7 @@ static int casadi_f87(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f87(arg, res, iw, w, mem);
+  return casadi_f88(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_checkout(void) {
@@ -24450,7 +25246,7 @@ CASADI_SYMBOL_EXPORT const char* step_contact_C_rocker_forward_name_out(casadi_i
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s61;
+    case 0: return casadi_s62;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -24493,7 +25289,7 @@ CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_work_bytes(casadi_int *sz
 }
 
 /* map4096_step_contact_C_rocker_forward:(c[23x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -24502,7 +25298,7 @@ static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f88(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=23;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -24524,7 +25320,7 @@ static int casadi_f88(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f88(arg, res, iw, w, mem);
+  return casadi_f89(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_C_rocker_forward_checkout(void) {
@@ -24580,28 +25376,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_contact_C_rocker_forward_name_out(
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s62;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
-    case 7: return casadi_s11;
-    case 8: return casadi_s12;
+    case 0: return casadi_s63;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
+    case 7: return casadi_s12;
+    case 8: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s14;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s15;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
     default: return 0;
   }
 }
@@ -24623,7 +25419,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_C_rocker_forward_work_bytes(casadi
 }
 
 /* map128_step_contact_C_rocker_forward:(c[23x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -24632,7 +25428,7 @@ static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f87(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f88(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=23;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -24654,7 +25450,7 @@ static int casadi_f89(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f89(arg, res, iw, w, mem);
+  return casadi_f90(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_C_rocker_forward_checkout(void) {
@@ -24710,28 +25506,28 @@ CASADI_SYMBOL_EXPORT const char* map128_step_contact_C_rocker_forward_name_out(c
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s63;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
-    case 7: return casadi_s15;
-    case 8: return casadi_s16;
+    case 0: return casadi_s64;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
+    case 7: return casadi_s16;
+    case 8: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s18;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s19;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
     default: return 0;
   }
 }
@@ -24753,7 +25549,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_C_rocker_forward_work_bytes(casadi_
 }
 
 /* step_contact_C_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[23]) */
-static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
   a00=arg[0]? arg[0][2] : 0;
@@ -24925,7 +25721,7 @@ static int casadi_f90(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f90(arg, res, iw, w, mem);
+  return casadi_f91(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_consts_checkout(void) {
@@ -24980,7 +25776,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_contact_C_rocker_forward_consts_spar
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_C_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s61;
+    case 0: return casadi_s62;
     default: return 0;
   }
 }
@@ -25002,7 +25798,7 @@ CASADI_SYMBOL_EXPORT int step_contact_C_rocker_forward_consts_work_bytes(casadi_
 }
 
 /* step_phase_B_rocker_forward:(c[35],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -25537,7 +26333,7 @@ static int casadi_f91(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f91(arg, res, iw, w, mem);
+  return casadi_f92(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_checkout(void) {
@@ -25596,7 +26392,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_B_rocker_forward_name_out(casadi_int
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s64;
+    case 0: return casadi_s65;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -25609,7 +26405,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_sparsity_in(c
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s32;
+    case 1: return casadi_s33;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -25642,7 +26438,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_work_bytes(casadi_int *sz_a
 }
 
 /* map4096_step_phase_B_rocker_forward:(c[35x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -25651,7 +26447,7 @@ static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=35;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -25676,7 +26472,7 @@ static int casadi_f92(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f92(arg, res, iw, w, mem);
+  return casadi_f93(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_checkout(void) {
@@ -25735,31 +26531,31 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_B_rocker_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s65;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s66;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_B_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s35;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s22;
-    case 5: return casadi_s12;
-    case 6: return casadi_s36;
-    case 7: return casadi_s34;
-    case 8: return casadi_s37;
-    case 9: return casadi_s22;
-    case 10: return casadi_s34;
-    case 11: return casadi_s34;
-    case 12: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s36;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s23;
+    case 5: return casadi_s13;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s23;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s13;
     default: return 0;
   }
 }
@@ -25781,7 +26577,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_B_rocker_forward_work_bytes(casadi_i
 }
 
 /* map128_step_phase_B_rocker_forward:(c[35x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -25790,7 +26586,7 @@ static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f91(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f92(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=35;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -25815,7 +26611,7 @@ static int casadi_f93(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f93(arg, res, iw, w, mem);
+  return casadi_f94(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_checkout(void) {
@@ -25874,31 +26670,31 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_B_rocker_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s66;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s67;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_B_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s40;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s25;
-    case 5: return casadi_s16;
-    case 6: return casadi_s41;
-    case 7: return casadi_s39;
-    case 8: return casadi_s42;
-    case 9: return casadi_s25;
-    case 10: return casadi_s39;
-    case 11: return casadi_s39;
-    case 12: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s41;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s26;
+    case 5: return casadi_s17;
+    case 6: return casadi_s42;
+    case 7: return casadi_s40;
+    case 8: return casadi_s43;
+    case 9: return casadi_s26;
+    case 10: return casadi_s40;
+    case 11: return casadi_s40;
+    case 12: return casadi_s17;
     default: return 0;
   }
 }
@@ -25920,7 +26716,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_B_rocker_forward_work_bytes(casadi_in
 }
 
 /* step_phase_B_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[35]) */
-static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[0]? arg[0][1] : 0;
@@ -26093,7 +26889,7 @@ static int casadi_f94(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f94(arg, res, iw, w, mem);
+  return casadi_f95(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts_checkout(void) {
@@ -26146,7 +26942,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_consts_sparsi
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_B_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s64;
+    case 0: return casadi_s65;
     default: return 0;
   }
 }
@@ -26168,7 +26964,7 @@ CASADI_SYMBOL_EXPORT int step_phase_B_rocker_forward_consts_work_bytes(casadi_in
 }
 
 /* step_contact_B_rocker_forward:(c[22],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -26647,7 +27443,7 @@ static int casadi_f95(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f95(arg, res, iw, w, mem);
+  return casadi_f96(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_checkout(void) {
@@ -26703,7 +27499,7 @@ CASADI_SYMBOL_EXPORT const char* step_contact_B_rocker_forward_name_out(casadi_i
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s67;
+    case 0: return casadi_s68;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -26746,7 +27542,7 @@ CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_work_bytes(casadi_int *sz
 }
 
 /* map4096_step_contact_B_rocker_forward:(c[22x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -26755,7 +27551,7 @@ static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f96(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -26777,7 +27573,7 @@ static int casadi_f96(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f96(arg, res, iw, w, mem);
+  return casadi_f97(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_B_rocker_forward_checkout(void) {
@@ -26833,28 +27629,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_contact_B_rocker_forward_name_out(
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s68;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
-    case 7: return casadi_s11;
-    case 8: return casadi_s12;
+    case 0: return casadi_s69;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
+    case 7: return casadi_s12;
+    case 8: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_B_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s14;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s15;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
     default: return 0;
   }
 }
@@ -26876,7 +27672,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_B_rocker_forward_work_bytes(casadi
 }
 
 /* map128_step_contact_B_rocker_forward:(c[22x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -26885,7 +27681,7 @@ static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f95(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f96(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -26907,7 +27703,7 @@ static int casadi_f97(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f97(arg, res, iw, w, mem);
+  return casadi_f98(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_B_rocker_forward_checkout(void) {
@@ -26963,28 +27759,28 @@ CASADI_SYMBOL_EXPORT const char* map128_step_contact_B_rocker_forward_name_out(c
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_B_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s69;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
-    case 7: return casadi_s15;
-    case 8: return casadi_s16;
+    case 0: return casadi_s70;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
+    case 7: return casadi_s16;
+    case 8: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_B_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s18;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s19;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
     default: return 0;
   }
 }
@@ -27006,7 +27802,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_B_rocker_forward_work_bytes(casadi_
 }
 
 /* step_contact_B_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[22]) */
-static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17;
   a00=arg[0]? arg[0][1] : 0;
@@ -27143,7 +27939,7 @@ static int casadi_f98(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f98(arg, res, iw, w, mem);
+  return casadi_f99(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_consts_checkout(void) {
@@ -27198,7 +27994,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_contact_B_rocker_forward_consts_spar
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_B_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s67;
+    case 0: return casadi_s68;
     default: return 0;
   }
 }
@@ -27220,7 +28016,7 @@ CASADI_SYMBOL_EXPORT int step_contact_B_rocker_forward_consts_work_bytes(casadi_
 }
 
 /* step_phase_A_rocker_forward:(c[16],geom[7],loads[3],spring[2],H,M_k0)->(q0[4],J[16],M_k,face_angle,theta[4],psi,points[10],theta_lower[2],M_eq[24],b_eq[4],s[2],edge_gap[2],status) */
-static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -27776,7 +28572,7 @@ static int casadi_f99(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f99(arg, res, iw, w, mem);
+  return casadi_f100(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_checkout(void) {
@@ -27835,7 +28631,7 @@ CASADI_SYMBOL_EXPORT const char* step_phase_A_rocker_forward_name_out(casadi_int
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s32;
+    case 0: return casadi_s33;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -27848,7 +28644,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_sparsity_in(c
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
-    case 1: return casadi_s32;
+    case 1: return casadi_s33;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s2;
@@ -27881,7 +28677,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_work_bytes(casadi_int *sz_a
 }
 
 /* map4096_step_phase_A_rocker_forward:(c[16x4096],geom[7x4096],loads[3x4096],spring[2x4096],H[1x4096],M_k0[1x4096])->(q0[4x4096],J[16x4096],M_k[1x4096],face_angle[1x4096],theta[4x4096],psi[1x4096],points[10x4096],theta_lower[2x4096],M_eq[24x4096],b_eq[4x4096],s[2x4096],edge_gap[2x4096],status[1x4096]) */
-static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -27890,7 +28686,7 @@ static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f99(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=16;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -27915,7 +28711,7 @@ static int casadi_f100(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f100(arg, res, iw, w, mem);
+  return casadi_f101(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_checkout(void) {
@@ -27974,31 +28770,31 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_phase_A_rocker_forward_name_out(ca
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s35;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s36;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_phase_A_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s35;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s22;
-    case 5: return casadi_s12;
-    case 6: return casadi_s36;
-    case 7: return casadi_s34;
-    case 8: return casadi_s37;
-    case 9: return casadi_s22;
-    case 10: return casadi_s34;
-    case 11: return casadi_s34;
-    case 12: return casadi_s12;
+    case 0: return casadi_s23;
+    case 1: return casadi_s36;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s23;
+    case 5: return casadi_s13;
+    case 6: return casadi_s37;
+    case 7: return casadi_s35;
+    case 8: return casadi_s38;
+    case 9: return casadi_s23;
+    case 10: return casadi_s35;
+    case 11: return casadi_s35;
+    case 12: return casadi_s13;
     default: return 0;
   }
 }
@@ -28020,7 +28816,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_phase_A_rocker_forward_work_bytes(casadi_i
 }
 
 /* map128_step_phase_A_rocker_forward:(c[16x128],geom[7x128],loads[3x128],spring[2x128],H[1x128],M_k0[1x128])->(q0[4x128],J[16x128],M_k[1x128],face_angle[1x128],theta[4x128],psi[1x128],points[10x128],theta_lower[2x128],M_eq[24x128],b_eq[4x128],s[2x128],edge_gap[2x128],status[1x128]) */
-static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -28029,7 +28825,7 @@ static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+13;
   for (i=0; i<13; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f99(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f100(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=16;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -28054,7 +28850,7 @@ static int casadi_f101(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f101(arg, res, iw, w, mem);
+  return casadi_f102(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_checkout(void) {
@@ -28113,31 +28909,31 @@ CASADI_SYMBOL_EXPORT const char* map128_step_phase_A_rocker_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s40;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s41;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_phase_A_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s25;
-    case 1: return casadi_s40;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s25;
-    case 5: return casadi_s16;
-    case 6: return casadi_s41;
-    case 7: return casadi_s39;
-    case 8: return casadi_s42;
-    case 9: return casadi_s25;
-    case 10: return casadi_s39;
-    case 11: return casadi_s39;
-    case 12: return casadi_s16;
+    case 0: return casadi_s26;
+    case 1: return casadi_s41;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s26;
+    case 5: return casadi_s17;
+    case 6: return casadi_s42;
+    case 7: return casadi_s40;
+    case 8: return casadi_s43;
+    case 9: return casadi_s26;
+    case 10: return casadi_s40;
+    case 11: return casadi_s40;
+    case 12: return casadi_s17;
     default: return 0;
   }
 }
@@ -28159,7 +28955,7 @@ CASADI_SYMBOL_EXPORT int map128_step_phase_A_rocker_forward_work_bytes(casadi_in
 }
 
 /* step_phase_A_rocker_forward_consts:(geom[7],loads[3],spring[2])->(c[16]) */
-static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=arg[0]? arg[0][0] : 0;
@@ -28276,7 +29072,7 @@ static int casadi_f102(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f102(arg, res, iw, w, mem);
+  return casadi_f103(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts_checkout(void) {
@@ -28329,7 +29125,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_consts_sparsi
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_phase_A_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s32;
+    case 0: return casadi_s33;
     default: return 0;
   }
 }
@@ -28351,7 +29147,7 @@ CASADI_SYMBOL_EXPORT int step_phase_A_rocker_forward_consts_work_bytes(casadi_in
 }
 
 /* step_contact_A_rocker_forward:(c[14],geom[7],loads[3],spring[2],cohesion,H,M_k0,drive[3],friction)->(tangential[3],vertical[3],push,M_k,margins[6],min_margin,status) */
-static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -28851,7 +29647,7 @@ static int casadi_f103(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f103(arg, res, iw, w, mem);
+  return casadi_f104(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward_checkout(void) {
@@ -28907,7 +29703,7 @@ CASADI_SYMBOL_EXPORT const char* step_contact_A_rocker_forward_name_out(casadi_i
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s70;
+    case 0: return casadi_s71;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -28950,7 +29746,7 @@ CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward_work_bytes(casadi_int *sz
 }
 
 /* map4096_step_contact_A_rocker_forward:(c[14x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],H[1x4096],M_k0[1x4096],drive[3x4096],friction[1x4096])->(tangential[3x4096],vertical[3x4096],push[1x4096],M_k[1x4096],margins[6x4096],min_margin[1x4096],status[1x4096]) */
-static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -28959,7 +29755,7 @@ static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=14;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -28981,7 +29777,7 @@ static int casadi_f104(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f104(arg, res, iw, w, mem);
+  return casadi_f105(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_step_contact_A_rocker_forward_checkout(void) {
@@ -29037,28 +29833,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_step_contact_A_rocker_forward_name_out(
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s71;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
-    case 7: return casadi_s11;
-    case 8: return casadi_s12;
+    case 0: return casadi_s72;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
+    case 7: return casadi_s12;
+    case 8: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_step_contact_A_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s11;
-    case 2: return casadi_s12;
-    case 3: return casadi_s12;
-    case 4: return casadi_s14;
-    case 5: return casadi_s12;
-    case 6: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s12;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s15;
+    case 5: return casadi_s13;
+    case 6: return casadi_s13;
     default: return 0;
   }
 }
@@ -29080,7 +29876,7 @@ CASADI_SYMBOL_EXPORT int map4096_step_contact_A_rocker_forward_work_bytes(casadi
 }
 
 /* map128_step_contact_A_rocker_forward:(c[14x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],H[1x128],M_k0[1x128],drive[3x128],friction[1x128])->(tangential[3x128],vertical[3x128],push[1x128],M_k[1x128],margins[6x128],min_margin[1x128],status[1x128]) */
-static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -29089,7 +29885,7 @@ static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+7;
   for (i=0; i<7; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f103(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f104(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=14;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -29111,7 +29907,7 @@ static int casadi_f105(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f105(arg, res, iw, w, mem);
+  return casadi_f106(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_step_contact_A_rocker_forward_checkout(void) {
@@ -29167,28 +29963,28 @@ CASADI_SYMBOL_EXPORT const char* map128_step_contact_A_rocker_forward_name_out(c
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_A_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s72;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
-    case 7: return casadi_s15;
-    case 8: return casadi_s16;
+    case 0: return casadi_s73;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
+    case 7: return casadi_s16;
+    case 8: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_step_contact_A_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s15;
-    case 2: return casadi_s16;
-    case 3: return casadi_s16;
-    case 4: return casadi_s18;
-    case 5: return casadi_s16;
-    case 6: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s16;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s19;
+    case 5: return casadi_s17;
+    case 6: return casadi_s17;
     default: return 0;
   }
 }
@@ -29210,7 +30006,7 @@ CASADI_SYMBOL_EXPORT int map128_step_contact_A_rocker_forward_work_bytes(casadi_
 }
 
 /* step_contact_A_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion)->(c[14]) */
-static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16;
   a00=arg[0]? arg[0][0] : 0;
@@ -29322,7 +30118,7 @@ static int casadi_f106(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f106(arg, res, iw, w, mem);
+  return casadi_f107(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward_consts_checkout(void) {
@@ -29377,7 +30173,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* step_contact_A_rocker_forward_consts_spar
 
 CASADI_SYMBOL_EXPORT const casadi_int* step_contact_A_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s70;
+    case 0: return casadi_s71;
     default: return 0;
   }
 }
@@ -29399,7 +30195,7 @@ CASADI_SYMBOL_EXPORT int step_contact_A_rocker_forward_consts_work_bytes(casadi_
 }
 
 /* min_preload_grip_limit_C_rocker_forward:(c[22],geom[7],loads[3],spring[2],cohesion,flat[6],signed,H,friction,face_friction)->(x[3],q[4],flat_loads[3],slope,code,status) */
-static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -29946,7 +30742,7 @@ static int casadi_f107(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_grip_limit_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f107(arg, res, iw, w, mem);
+  return casadi_f108(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_grip_limit_C_rocker_forward_checkout(void) {
@@ -30002,7 +30798,7 @@ CASADI_SYMBOL_EXPORT const char* min_preload_grip_limit_C_rocker_forward_name_ou
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_grip_limit_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s67;
+    case 0: return casadi_s68;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -30045,7 +30841,7 @@ CASADI_SYMBOL_EXPORT int min_preload_grip_limit_C_rocker_forward_work_bytes(casa
 }
 
 /* map4096_min_preload_grip_limit_C_rocker_forward:(c[22x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],flat[6x4096],signed[1x4096],H[1x4096],friction[1x4096],face_friction[1x4096])->(x[3x4096],q[4x4096],flat_loads[3x4096],slope[1x4096],code[1x4096],status[1x4096]) */
-static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -30054,7 +30850,7 @@ static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f108(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -30076,7 +30872,7 @@ static int casadi_f108(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_grip_limit_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f108(arg, res, iw, w, mem);
+  return casadi_f109(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_grip_limit_C_rocker_forward_checkout(void) {
@@ -30132,28 +30928,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_min_preload_grip_limit_C_rocker_forward
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_grip_limit_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s68;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s14;
-    case 6: return casadi_s12;
-    case 7: return casadi_s12;
-    case 8: return casadi_s12;
-    case 9: return casadi_s12;
+    case 0: return casadi_s69;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s15;
+    case 6: return casadi_s13;
+    case 7: return casadi_s13;
+    case 8: return casadi_s13;
+    case 9: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_grip_limit_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s22;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s23;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
@@ -30175,7 +30971,7 @@ CASADI_SYMBOL_EXPORT int map4096_min_preload_grip_limit_C_rocker_forward_work_by
 }
 
 /* map128_min_preload_grip_limit_C_rocker_forward:(c[22x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],flat[6x128],signed[1x128],H[1x128],friction[1x128],face_friction[1x128])->(x[3x128],q[4x128],flat_loads[3x128],slope[1x128],code[1x128],status[1x128]) */
-static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -30184,7 +30980,7 @@ static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f107(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f108(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -30206,7 +31002,7 @@ static int casadi_f109(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_grip_limit_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f109(arg, res, iw, w, mem);
+  return casadi_f110(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_grip_limit_C_rocker_forward_checkout(void) {
@@ -30262,28 +31058,28 @@ CASADI_SYMBOL_EXPORT const char* map128_min_preload_grip_limit_C_rocker_forward_
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_grip_limit_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s69;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s18;
-    case 6: return casadi_s16;
-    case 7: return casadi_s16;
-    case 8: return casadi_s16;
-    case 9: return casadi_s16;
+    case 0: return casadi_s70;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s19;
+    case 6: return casadi_s17;
+    case 7: return casadi_s17;
+    case 8: return casadi_s17;
+    case 9: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_grip_limit_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s25;
-    case 2: return casadi_s15;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s26;
+    case 2: return casadi_s16;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
@@ -30305,7 +31101,7 @@ CASADI_SYMBOL_EXPORT int map128_min_preload_grip_limit_C_rocker_forward_work_byt
 }
 
 /* min_preload_grip_limit_C_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion,flat[6],signed)->(c[22]) */
-static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
   a00=arg[0]? arg[0][4] : 0;
@@ -30467,7 +31263,7 @@ static int casadi_f110(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_grip_limit_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f110(arg, res, iw, w, mem);
+  return casadi_f111(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_grip_limit_C_rocker_forward_consts_checkout(void) {
@@ -30526,7 +31322,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* min_preload_grip_limit_C_rocker_forward_c
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_grip_limit_C_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s67;
+    case 0: return casadi_s68;
     default: return 0;
   }
 }
@@ -30548,7 +31344,7 @@ CASADI_SYMBOL_EXPORT int min_preload_grip_limit_C_rocker_forward_consts_work_byt
 }
 
 /* min_preload_static_limit_C_rocker_forward:(c[22],geom[7],loads[3],spring[2],cohesion,flat[6],signed,H,friction,face_friction)->(x[3],q[4],flat_loads[3],slope,code,status) */
-static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -31060,7 +31856,7 @@ static int casadi_f111(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_static_limit_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f111(arg, res, iw, w, mem);
+  return casadi_f112(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_static_limit_C_rocker_forward_checkout(void) {
@@ -31116,7 +31912,7 @@ CASADI_SYMBOL_EXPORT const char* min_preload_static_limit_C_rocker_forward_name_
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_static_limit_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s67;
+    case 0: return casadi_s68;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -31159,7 +31955,7 @@ CASADI_SYMBOL_EXPORT int min_preload_static_limit_C_rocker_forward_work_bytes(ca
 }
 
 /* map4096_min_preload_static_limit_C_rocker_forward:(c[22x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],flat[6x4096],signed[1x4096],H[1x4096],friction[1x4096],face_friction[1x4096])->(x[3x4096],q[4x4096],flat_loads[3x4096],slope[1x4096],code[1x4096],status[1x4096]) */
-static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -31168,7 +31964,7 @@ static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f111(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -31190,7 +31986,7 @@ static int casadi_f112(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_static_limit_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f112(arg, res, iw, w, mem);
+  return casadi_f113(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_static_limit_C_rocker_forward_checkout(void) {
@@ -31246,28 +32042,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_min_preload_static_limit_C_rocker_forwa
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_static_limit_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s68;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s14;
-    case 6: return casadi_s12;
-    case 7: return casadi_s12;
-    case 8: return casadi_s12;
-    case 9: return casadi_s12;
+    case 0: return casadi_s69;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s15;
+    case 6: return casadi_s13;
+    case 7: return casadi_s13;
+    case 8: return casadi_s13;
+    case 9: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_static_limit_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s22;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s23;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
@@ -31289,7 +32085,7 @@ CASADI_SYMBOL_EXPORT int map4096_min_preload_static_limit_C_rocker_forward_work_
 }
 
 /* map128_min_preload_static_limit_C_rocker_forward:(c[22x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],flat[6x128],signed[1x128],H[1x128],friction[1x128],face_friction[1x128])->(x[3x128],q[4x128],flat_loads[3x128],slope[1x128],code[1x128],status[1x128]) */
-static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -31298,7 +32094,7 @@ static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f111(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f112(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -31320,7 +32116,7 @@ static int casadi_f113(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_static_limit_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f113(arg, res, iw, w, mem);
+  return casadi_f114(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_static_limit_C_rocker_forward_checkout(void) {
@@ -31376,28 +32172,28 @@ CASADI_SYMBOL_EXPORT const char* map128_min_preload_static_limit_C_rocker_forwar
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_static_limit_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s69;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s18;
-    case 6: return casadi_s16;
-    case 7: return casadi_s16;
-    case 8: return casadi_s16;
-    case 9: return casadi_s16;
+    case 0: return casadi_s70;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s19;
+    case 6: return casadi_s17;
+    case 7: return casadi_s17;
+    case 8: return casadi_s17;
+    case 9: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_static_limit_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s25;
-    case 2: return casadi_s15;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s26;
+    case 2: return casadi_s16;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
@@ -31419,7 +32215,7 @@ CASADI_SYMBOL_EXPORT int map128_min_preload_static_limit_C_rocker_forward_work_b
 }
 
 /* min_preload_static_limit_C_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion,flat[6],signed)->(c[22]) */
-static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
   a00=arg[1]? arg[1][0] : 0;
@@ -31582,7 +32378,7 @@ static int casadi_f114(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_static_limit_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f114(arg, res, iw, w, mem);
+  return casadi_f115(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_static_limit_C_rocker_forward_consts_checkout(void) {
@@ -31641,7 +32437,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* min_preload_static_limit_C_rocker_forward
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_static_limit_C_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s67;
+    case 0: return casadi_s68;
     default: return 0;
   }
 }
@@ -31663,7 +32459,7 @@ CASADI_SYMBOL_EXPORT int min_preload_static_limit_C_rocker_forward_consts_work_b
 }
 
 /* min_preload_equal_C_rocker_forward:(c[23],geom[7],loads[3],spring[2],cohesion,flat[6],signed,H,friction,face_friction)->(x[3],q[4],flat_loads[3],slope,code,status) */
-static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -32270,7 +33066,7 @@ static int casadi_f115(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_equal_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f115(arg, res, iw, w, mem);
+  return casadi_f116(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_equal_C_rocker_forward_checkout(void) {
@@ -32326,7 +33122,7 @@ CASADI_SYMBOL_EXPORT const char* min_preload_equal_C_rocker_forward_name_out(cas
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_equal_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s61;
+    case 0: return casadi_s62;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -32369,7 +33165,7 @@ CASADI_SYMBOL_EXPORT int min_preload_equal_C_rocker_forward_work_bytes(casadi_in
 }
 
 /* map4096_min_preload_equal_C_rocker_forward:(c[23x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],flat[6x4096],signed[1x4096],H[1x4096],friction[1x4096],face_friction[1x4096])->(x[3x4096],q[4x4096],flat_loads[3x4096],slope[1x4096],code[1x4096],status[1x4096]) */
-static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -32378,7 +33174,7 @@ static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=23;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -32400,7 +33196,7 @@ static int casadi_f116(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_equal_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f116(arg, res, iw, w, mem);
+  return casadi_f117(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_equal_C_rocker_forward_checkout(void) {
@@ -32456,28 +33252,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_min_preload_equal_C_rocker_forward_name
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_equal_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s62;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s14;
-    case 6: return casadi_s12;
-    case 7: return casadi_s12;
-    case 8: return casadi_s12;
-    case 9: return casadi_s12;
+    case 0: return casadi_s63;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s15;
+    case 6: return casadi_s13;
+    case 7: return casadi_s13;
+    case 8: return casadi_s13;
+    case 9: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_equal_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s22;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s23;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
@@ -32499,7 +33295,7 @@ CASADI_SYMBOL_EXPORT int map4096_min_preload_equal_C_rocker_forward_work_bytes(c
 }
 
 /* map128_min_preload_equal_C_rocker_forward:(c[23x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],flat[6x128],signed[1x128],H[1x128],friction[1x128],face_friction[1x128])->(x[3x128],q[4x128],flat_loads[3x128],slope[1x128],code[1x128],status[1x128]) */
-static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -32508,7 +33304,7 @@ static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f115(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f116(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=23;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -32530,7 +33326,7 @@ static int casadi_f117(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_equal_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f117(arg, res, iw, w, mem);
+  return casadi_f118(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_equal_C_rocker_forward_checkout(void) {
@@ -32586,28 +33382,28 @@ CASADI_SYMBOL_EXPORT const char* map128_min_preload_equal_C_rocker_forward_name_
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_equal_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s63;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s18;
-    case 6: return casadi_s16;
-    case 7: return casadi_s16;
-    case 8: return casadi_s16;
-    case 9: return casadi_s16;
+    case 0: return casadi_s64;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s19;
+    case 6: return casadi_s17;
+    case 7: return casadi_s17;
+    case 8: return casadi_s17;
+    case 9: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_equal_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s25;
-    case 2: return casadi_s15;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s26;
+    case 2: return casadi_s16;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
@@ -32629,7 +33425,7 @@ CASADI_SYMBOL_EXPORT int map128_min_preload_equal_C_rocker_forward_work_bytes(ca
 }
 
 /* min_preload_equal_C_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion,flat[6],signed)->(c[23]) */
-static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
   a00=arg[0]? arg[0][4] : 0;
@@ -32793,7 +33589,7 @@ static int casadi_f118(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_equal_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f118(arg, res, iw, w, mem);
+  return casadi_f119(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_equal_C_rocker_forward_consts_checkout(void) {
@@ -32852,7 +33648,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* min_preload_equal_C_rocker_forward_consts
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_equal_C_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s61;
+    case 0: return casadi_s62;
     default: return 0;
   }
 }
@@ -32874,7 +33670,7 @@ CASADI_SYMBOL_EXPORT int min_preload_equal_C_rocker_forward_consts_work_bytes(ca
 }
 
 /* min_preload_rear_only_C_rocker_forward:(c[22],geom[7],loads[3],spring[2],cohesion,flat[6],signed,H,friction,face_friction)->(x[3],q[4],flat_loads[3],slope,code,status) */
-static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f120(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -33391,7 +34187,7 @@ static int casadi_f119(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_rear_only_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f119(arg, res, iw, w, mem);
+  return casadi_f120(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_rear_only_C_rocker_forward_checkout(void) {
@@ -33447,7 +34243,7 @@ CASADI_SYMBOL_EXPORT const char* min_preload_rear_only_C_rocker_forward_name_out
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_rear_only_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s67;
+    case 0: return casadi_s68;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -33490,7 +34286,7 @@ CASADI_SYMBOL_EXPORT int min_preload_rear_only_C_rocker_forward_work_bytes(casad
 }
 
 /* map4096_min_preload_rear_only_C_rocker_forward:(c[22x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],flat[6x4096],signed[1x4096],H[1x4096],friction[1x4096],face_friction[1x4096])->(x[3x4096],q[4x4096],flat_loads[3x4096],slope[1x4096],code[1x4096],status[1x4096]) */
-static int casadi_f120(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f121(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -33499,7 +34295,7 @@ static int casadi_f120(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f120(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -33521,7 +34317,7 @@ static int casadi_f120(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_rear_only_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f120(arg, res, iw, w, mem);
+  return casadi_f121(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_rear_only_C_rocker_forward_checkout(void) {
@@ -33577,28 +34373,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_min_preload_rear_only_C_rocker_forward_
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_rear_only_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s68;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s14;
-    case 6: return casadi_s12;
-    case 7: return casadi_s12;
-    case 8: return casadi_s12;
-    case 9: return casadi_s12;
+    case 0: return casadi_s69;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s15;
+    case 6: return casadi_s13;
+    case 7: return casadi_s13;
+    case 8: return casadi_s13;
+    case 9: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_rear_only_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s22;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s23;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
@@ -33620,7 +34416,7 @@ CASADI_SYMBOL_EXPORT int map4096_min_preload_rear_only_C_rocker_forward_work_byt
 }
 
 /* map128_min_preload_rear_only_C_rocker_forward:(c[22x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],flat[6x128],signed[1x128],H[1x128],friction[1x128],face_friction[1x128])->(x[3x128],q[4x128],flat_loads[3x128],slope[1x128],code[1x128],status[1x128]) */
-static int casadi_f121(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f122(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -33629,7 +34425,7 @@ static int casadi_f121(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f119(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f120(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -33651,7 +34447,7 @@ static int casadi_f121(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_rear_only_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f121(arg, res, iw, w, mem);
+  return casadi_f122(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_rear_only_C_rocker_forward_checkout(void) {
@@ -33707,28 +34503,28 @@ CASADI_SYMBOL_EXPORT const char* map128_min_preload_rear_only_C_rocker_forward_n
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_rear_only_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s69;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s18;
-    case 6: return casadi_s16;
-    case 7: return casadi_s16;
-    case 8: return casadi_s16;
-    case 9: return casadi_s16;
+    case 0: return casadi_s70;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s19;
+    case 6: return casadi_s17;
+    case 7: return casadi_s17;
+    case 8: return casadi_s17;
+    case 9: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_rear_only_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s25;
-    case 2: return casadi_s15;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s26;
+    case 2: return casadi_s16;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
@@ -33750,7 +34546,7 @@ CASADI_SYMBOL_EXPORT int map128_min_preload_rear_only_C_rocker_forward_work_byte
 }
 
 /* min_preload_rear_only_C_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion,flat[6],signed)->(c[22]) */
-static int casadi_f122(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f123(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[0]? arg[0][4] : 0;
@@ -33912,7 +34708,7 @@ static int casadi_f122(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_rear_only_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f122(arg, res, iw, w, mem);
+  return casadi_f123(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_rear_only_C_rocker_forward_consts_checkout(void) {
@@ -33971,7 +34767,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* min_preload_rear_only_C_rocker_forward_co
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_rear_only_C_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s67;
+    case 0: return casadi_s68;
     default: return 0;
   }
 }
@@ -33993,7 +34789,7 @@ CASADI_SYMBOL_EXPORT int min_preload_rear_only_C_rocker_forward_consts_work_byte
 }
 
 /* min_preload_middle_only_C_rocker_forward:(c[22],geom[7],loads[3],spring[2],cohesion,flat[6],signed,H,friction,face_friction)->(x[3],q[4],flat_loads[3],slope,code,status) */
-static int casadi_f123(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f124(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -34510,7 +35306,7 @@ static int casadi_f123(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_middle_only_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f123(arg, res, iw, w, mem);
+  return casadi_f124(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_middle_only_C_rocker_forward_checkout(void) {
@@ -34566,7 +35362,7 @@ CASADI_SYMBOL_EXPORT const char* min_preload_middle_only_C_rocker_forward_name_o
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_middle_only_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s67;
+    case 0: return casadi_s68;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -34609,7 +35405,7 @@ CASADI_SYMBOL_EXPORT int min_preload_middle_only_C_rocker_forward_work_bytes(cas
 }
 
 /* map4096_min_preload_middle_only_C_rocker_forward:(c[22x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],flat[6x4096],signed[1x4096],H[1x4096],friction[1x4096],face_friction[1x4096])->(x[3x4096],q[4x4096],flat_loads[3x4096],slope[1x4096],code[1x4096],status[1x4096]) */
-static int casadi_f124(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f125(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -34618,7 +35414,7 @@ static int casadi_f124(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f123(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -34640,7 +35436,7 @@ static int casadi_f124(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_middle_only_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f124(arg, res, iw, w, mem);
+  return casadi_f125(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_middle_only_C_rocker_forward_checkout(void) {
@@ -34696,28 +35492,28 @@ CASADI_SYMBOL_EXPORT const char* map4096_min_preload_middle_only_C_rocker_forwar
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_middle_only_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s68;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s14;
-    case 6: return casadi_s12;
-    case 7: return casadi_s12;
-    case 8: return casadi_s12;
-    case 9: return casadi_s12;
+    case 0: return casadi_s69;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s15;
+    case 6: return casadi_s13;
+    case 7: return casadi_s13;
+    case 8: return casadi_s13;
+    case 9: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_middle_only_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s22;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
-    case 4: return casadi_s12;
-    case 5: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s23;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
+    case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
@@ -34739,7 +35535,7 @@ CASADI_SYMBOL_EXPORT int map4096_min_preload_middle_only_C_rocker_forward_work_b
 }
 
 /* map128_min_preload_middle_only_C_rocker_forward:(c[22x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],flat[6x128],signed[1x128],H[1x128],friction[1x128],face_friction[1x128])->(x[3x128],q[4x128],flat_loads[3x128],slope[1x128],code[1x128],status[1x128]) */
-static int casadi_f125(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f126(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -34748,7 +35544,7 @@ static int casadi_f125(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+6;
   for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f123(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f124(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -34770,7 +35566,7 @@ static int casadi_f125(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_middle_only_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f125(arg, res, iw, w, mem);
+  return casadi_f126(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_middle_only_C_rocker_forward_checkout(void) {
@@ -34826,28 +35622,28 @@ CASADI_SYMBOL_EXPORT const char* map128_min_preload_middle_only_C_rocker_forward
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_middle_only_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s69;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s18;
-    case 6: return casadi_s16;
-    case 7: return casadi_s16;
-    case 8: return casadi_s16;
-    case 9: return casadi_s16;
+    case 0: return casadi_s70;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s19;
+    case 6: return casadi_s17;
+    case 7: return casadi_s17;
+    case 8: return casadi_s17;
+    case 9: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_middle_only_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s25;
-    case 2: return casadi_s15;
-    case 3: return casadi_s16;
-    case 4: return casadi_s16;
-    case 5: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s26;
+    case 2: return casadi_s16;
+    case 3: return casadi_s17;
+    case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
@@ -34869,7 +35665,7 @@ CASADI_SYMBOL_EXPORT int map128_min_preload_middle_only_C_rocker_forward_work_by
 }
 
 /* min_preload_middle_only_C_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion,flat[6],signed)->(c[22]) */
-static int casadi_f126(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f127(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[0]? arg[0][4] : 0;
@@ -35031,7 +35827,7 @@ static int casadi_f126(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_middle_only_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f126(arg, res, iw, w, mem);
+  return casadi_f127(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_middle_only_C_rocker_forward_consts_checkout(void) {
@@ -35090,7 +35886,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* min_preload_middle_only_C_rocker_forward_
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_middle_only_C_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s67;
+    case 0: return casadi_s68;
     default: return 0;
   }
 }
@@ -35112,7 +35908,7 @@ CASADI_SYMBOL_EXPORT int min_preload_middle_only_C_rocker_forward_consts_work_by
 }
 
 /* min_preload_zero_C_rocker_forward:(c[22],geom[7],loads[3],spring[2],cohesion,flat[6],H,friction,face_friction)->(x[3],q[4],flat_loads[3],ok) */
-static int casadi_f127(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -37107,7 +37903,7 @@ static int casadi_f127(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_zero_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f127(arg, res, iw, w, mem);
+  return casadi_f128(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_zero_C_rocker_forward_checkout(void) {
@@ -37160,7 +37956,7 @@ CASADI_SYMBOL_EXPORT const char* min_preload_zero_C_rocker_forward_name_out(casa
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_zero_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s67;
+    case 0: return casadi_s68;
     case 1: return casadi_s0;
     case 2: return casadi_s1;
     case 3: return casadi_s4;
@@ -37200,7 +37996,7 @@ CASADI_SYMBOL_EXPORT int min_preload_zero_C_rocker_forward_work_bytes(casadi_int
 }
 
 /* map4096_min_preload_zero_C_rocker_forward:(c[22x4096],geom[7x4096],loads[3x4096],spring[2x4096],cohesion[1x4096],flat[6x4096],H[1x4096],friction[1x4096],face_friction[1x4096])->(x[3x4096],q[4x4096],flat_loads[3x4096],ok[1x4096]) */
-static int casadi_f128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f129(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -37209,7 +38005,7 @@ static int casadi_f128(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+4;
   for (i=0; i<4; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f127(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f128(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -37228,7 +38024,7 @@ static int casadi_f128(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_zero_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f128(arg, res, iw, w, mem);
+  return casadi_f129(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_min_preload_zero_C_rocker_forward_checkout(void) {
@@ -37281,25 +38077,25 @@ CASADI_SYMBOL_EXPORT const char* map4096_min_preload_zero_C_rocker_forward_name_
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_zero_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s68;
-    case 1: return casadi_s21;
-    case 2: return casadi_s11;
-    case 3: return casadi_s34;
-    case 4: return casadi_s12;
-    case 5: return casadi_s14;
-    case 6: return casadi_s12;
-    case 7: return casadi_s12;
-    case 8: return casadi_s12;
+    case 0: return casadi_s69;
+    case 1: return casadi_s22;
+    case 2: return casadi_s12;
+    case 3: return casadi_s35;
+    case 4: return casadi_s13;
+    case 5: return casadi_s15;
+    case 6: return casadi_s13;
+    case 7: return casadi_s13;
+    case 8: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map4096_min_preload_zero_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s22;
-    case 2: return casadi_s11;
-    case 3: return casadi_s12;
+    case 0: return casadi_s12;
+    case 1: return casadi_s23;
+    case 2: return casadi_s12;
+    case 3: return casadi_s13;
     default: return 0;
   }
 }
@@ -37321,7 +38117,7 @@ CASADI_SYMBOL_EXPORT int map4096_min_preload_zero_C_rocker_forward_work_bytes(ca
 }
 
 /* map128_min_preload_zero_C_rocker_forward:(c[22x128],geom[7x128],loads[3x128],spring[2x128],cohesion[1x128],flat[6x128],H[1x128],friction[1x128],face_friction[1x128])->(x[3x128],q[4x128],flat_loads[3x128],ok[1x128]) */
-static int casadi_f129(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f130(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -37330,7 +38126,7 @@ static int casadi_f129(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+4;
   for (i=0; i<4; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f127(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f128(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=22;
     if (arg1[1]) arg1[1]+=7;
     if (arg1[2]) arg1[2]+=3;
@@ -37349,7 +38145,7 @@ static int casadi_f129(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_zero_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f129(arg, res, iw, w, mem);
+  return casadi_f130(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_min_preload_zero_C_rocker_forward_checkout(void) {
@@ -37402,25 +38198,25 @@ CASADI_SYMBOL_EXPORT const char* map128_min_preload_zero_C_rocker_forward_name_o
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_zero_C_rocker_forward_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s69;
-    case 1: return casadi_s24;
-    case 2: return casadi_s15;
-    case 3: return casadi_s39;
-    case 4: return casadi_s16;
-    case 5: return casadi_s18;
-    case 6: return casadi_s16;
-    case 7: return casadi_s16;
-    case 8: return casadi_s16;
+    case 0: return casadi_s70;
+    case 1: return casadi_s25;
+    case 2: return casadi_s16;
+    case 3: return casadi_s40;
+    case 4: return casadi_s17;
+    case 5: return casadi_s19;
+    case 6: return casadi_s17;
+    case 7: return casadi_s17;
+    case 8: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* map128_min_preload_zero_C_rocker_forward_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
-    case 1: return casadi_s25;
-    case 2: return casadi_s15;
-    case 3: return casadi_s16;
+    case 0: return casadi_s16;
+    case 1: return casadi_s26;
+    case 2: return casadi_s16;
+    case 3: return casadi_s17;
     default: return 0;
   }
 }
@@ -37442,7 +38238,7 @@ CASADI_SYMBOL_EXPORT int map128_min_preload_zero_C_rocker_forward_work_bytes(cas
 }
 
 /* min_preload_zero_C_rocker_forward_consts:(geom[7],loads[3],spring[2],cohesion,flat[6])->(c[22]) */
-static int casadi_f130(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f131(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
   a00=arg[0]? arg[0][5] : 0;
@@ -37610,7 +38406,7 @@ static int casadi_f130(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_zero_C_rocker_forward_consts(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f130(arg, res, iw, w, mem);
+  return casadi_f131(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int min_preload_zero_C_rocker_forward_consts_checkout(void) {
@@ -37667,7 +38463,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* min_preload_zero_C_rocker_forward_consts_
 
 CASADI_SYMBOL_EXPORT const casadi_int* min_preload_zero_C_rocker_forward_consts_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s67;
+    case 0: return casadi_s68;
     default: return 0;
   }
 }

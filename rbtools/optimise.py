@@ -133,7 +133,7 @@ class PreloadBatch:
     face_friction: np.ndarray
     step_height: np.ndarray
     assumptions: Assumptions
-    _errors: tuple = ()
+    _errors: _Messages | tuple = ()
 
     def __len__(self) -> int:
         return len(self.preload)
@@ -142,6 +142,33 @@ class PreloadBatch:
         """Why row ``i`` has no minimum preload (the message :func:`min_preload`
         raises), or None for a valid row."""
         return None if self.valid[i] else self._errors[i]
+
+
+class _Messages:
+    """The error messages of a batch's rows (None for a valid row), each built when it
+    is first asked for: ``build(k)`` is the message of the k-th failed row ``rows[k]``."""
+
+    def __init__(self, n: int, rows=None, build=None):
+        self._n = n
+        self._rows = np.zeros(0, dtype=np.intp) if rows is None else rows
+        self._build = build
+        self._done: dict[int, str] = {}
+
+    def __len__(self) -> int:
+        return self._n
+
+    def __getitem__(self, i: int) -> str | None:
+        i = range(self._n)[i]
+        k = int(np.searchsorted(self._rows, i))
+        if k == self._rows.size or self._rows[k] != i:
+            return None
+        msg = self._done.get(k)
+        if msg is None:
+            msg = self._done[k] = self._build(k)
+        return msg
+
+    def __iter__(self):
+        return (self[i] for i in range(self._n))
 
 
 def _check_choice(name: str, value, choices) -> None:
@@ -898,18 +925,23 @@ def _finish(
         code[zero] = _OK
         rule_used[zero] = "best"
     bad = code != _OK
-    errors = [None] * n
+    errors = _Messages(n)
     if bad.any():
+        rows = np.flatnonzero(bad)  # what the messages need, for the failed rows only
+        kept = [a[rows] for a in (code, x, q, fl, slope, fg)]
         idx = np.flatnonzero(none)
-        err_of = phase_error(idx) if idx.size else None
-        at = {int(i): k for k, i in enumerate(idx)}
-        for i in np.flatnonzero(bad):
-            if code[i] == -1:
-                errors[i] = str(err_of(at[int(i)]))
-            else:
-                errors[i] = _message(code, i, drivers, x, q, fl, slope, drive_rule, wheel, fg, cA)
-            if on_invalid == "raise":
-                raise ValueError(f"row {i}: {errors[i]}" if n > 1 else errors[i])
+        err_of = functools.cache(lambda: phase_error(idx))
+
+        def build(k: int) -> str:
+            c = kept[0]
+            if c[k] == -1:
+                return str(err_of()(int(np.searchsorted(idx, rows[k]))))
+            return _message(c, k, drivers, *kept[1:5], drive_rule, wheel, kept[5], cA)
+
+        errors = _Messages(n, rows, build)
+        if on_invalid == "raise":
+            i = int(rows[0])
+            raise ValueError(f"row {i}: {errors[i]}" if n > 1 else errors[i])
     preload = np.where(bad, np.nan, x[:, 0])
     drives = np.zeros((n, 3))
     drives[:, drivers[0]], drives[:, drivers[1]] = x[:, 1], x[:, 2]
@@ -922,7 +954,7 @@ def _finish(
     )  # fmt: skip
     step_height = H if H.size == n else np.broadcast_to(H, n)
     return PreloadBatch(
-        preload, ~bad, drives, q, fl, rule_used, fg, ff, step_height, a, tuple(errors),
+        preload, ~bad, drives, q, fl, rule_used, fg, ff, step_height, a, errors,
     )  # fmt: skip
 
 

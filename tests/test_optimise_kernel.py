@@ -122,7 +122,7 @@ def test_batch_equals_the_numpy_path(rover, d, rule, signed):
         b = O._min_preload_batch(*args, kernel=True)
         assert np.array_equal(a.valid, b.valid)
         assert list(a.rule_used) == list(b.rule_used)
-        assert a._errors == b._errors
+        assert list(a._errors) == list(b._errors)
         v = a.valid
         for have, want in ((b.preload, a.preload), (b.drives, a.drives), (b.normal, a.normal),
                            (b.flat_loads, a.flat_loads)):  # fmt: skip

@@ -25,6 +25,7 @@ Units: SI (N, N*m, m, rad).
 from __future__ import annotations
 
 import math
+import threading
 from dataclasses import dataclass
 
 import casadi as ca
@@ -176,27 +177,51 @@ class _Programme:
         return float(v[-1]), v[:-1]
 
 
+#: the polishing NLPs, one per number of free directions and thread (IPOPT instances are
+#: not shared between threads), built under the module lock
+_POLISH_LOCK = threading.RLock()
+_polishers = threading.local()
+
+
+def _polisher(n: int, k: int):
+    """IPOPT on ``min mu`` s.t. ``T_i^2 + L_i^2 <= mu^2 N_i^2``, ``N_i >= floor`` over
+    ``x = xp + Z y`` (``n`` unknowns, the forces first) with ``(xp, Z)`` its parameter
+    ``p = (xp, vec(Z))``: the problem is built once per shape ``(n, k)`` of ``Z`` and
+    thread, under the module lock."""
+    cache = getattr(_polishers, "by_k", None)
+    if cache is None:
+        cache = _polishers.by_k = {}
+    if (n, k) not in cache:
+        with _POLISH_LOCK:
+            v = ca.SX.sym("v", k + 1)
+            p = ca.SX.sym("p", n + n * k)
+            x = p[:n] + ca.mtimes(ca.reshape(p[n:], n, k), v[:k])
+            mu = v[k]
+            g = ca.vertcat(x[:6], x[6:12] ** 2 + x[12:18] ** 2 - mu**2 * x[:6] ** 2)
+            opts = {
+                "ipopt.print_level": 0,
+                "ipopt.sb": "yes",
+                "ipopt.tol": 1e-14,
+                "ipopt.acceptable_tol": 1e-14,
+                "ipopt.constr_viol_tol": 1e-14,
+                "ipopt.max_iter": 500,
+                "print_time": False,
+                "error_on_fail": False,
+            }
+            cache[n, k] = ca.nlpsol(
+                "full_traction_polish", "ipopt", {"x": v, "f": mu, "g": g, "p": p}, opts
+            )
+    return cache[n, k]
+
+
 def _polish(xp: np.ndarray, Z: np.ndarray, x0: np.ndarray, mu0: float) -> np.ndarray | None:
     """The least ``mu`` with ``T_i^2 + L_i^2 <= mu^2 N_i^2``, ``N_i >= floor`` over
     ``x = xp + Z y`` (IPOPT from ``x0``), or None where IPOPT fails."""
     k = Z.shape[1]
-    v = ca.SX.sym("v", k + 1)
-    x = ca.DM(xp) + ca.DM(Z) @ v[:k]
-    mu = v[k]
-    g = ca.vertcat(x[:6], x[6:12] ** 2 + x[12:18] ** 2 - mu**2 * x[:6] ** 2)
-    opts = {
-        "ipopt.print_level": 0,
-        "ipopt.sb": "yes",
-        "ipopt.tol": 1e-14,
-        "ipopt.acceptable_tol": 1e-14,
-        "ipopt.constr_viol_tol": 1e-14,
-        "ipopt.max_iter": 500,
-        "print_time": False,
-        "error_on_fail": False,
-    }
-    S = ca.nlpsol("full_traction_polish", "ipopt", {"x": v, "f": mu, "g": g}, opts)
+    S = _polisher(len(xp), k)
     y0 = np.linalg.lstsq(Z, x0 - xp, rcond=None)[0]
-    out = S(x0=np.append(y0, mu0), lbg=np.concatenate([np.full(6, _N_FLOOR), np.full(6, -np.inf)]),
+    out = S(x0=np.append(y0, mu0), p=np.concatenate([xp, Z.ravel(order="F")]),
+            lbg=np.concatenate([np.full(6, _N_FLOOR), np.full(6, -np.inf)]),
             ubg=np.concatenate([np.full(6, np.inf), np.zeros(6)]),
             lbx=np.append(np.full(k, -np.inf), 0.0), ubx=np.full(k + 1, np.inf))  # fmt: skip
     if not S.stats().get("success", False):

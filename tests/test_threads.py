@@ -104,9 +104,9 @@ def test_mixed_workload_from_8_threads_equals_serial(backend):
 
 
 #: modules that compose the generated functions into a CasADi problem of their own (the
-#: design NLP and its many-designs row function): built once per structure, under a
-#: module lock, never on the evaluation paths above
-COMPOSERS = {"design_opt.py", "design_batch.py"}
+#: design NLP and its many-designs row function, the whole rover's traction polish):
+#: built once per structure, under a module lock, never on the evaluation paths above
+COMPOSERS = {"design_opt.py", "design_batch.py", "full_traction.py"}
 
 
 def test_no_symbolic_graph_after_import():

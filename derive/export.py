@@ -779,9 +779,8 @@ def build_min_preload(wheel: str, direction: str, rule: str):
         drv = rear if rule == "rear_only" else middle
         cands = [(limit[drv], drive[1 if drv == i1 else 0], None)]
     tol = _PRELOAD_TOL
-    nan = ca.SX(math.nan)
-    xs = ca.vertcat(nan, nan, nan)
-    code, slope_out, open_ = ca.SX(_CODE["no_eq"]), nan, ca.SX(1.0)
+    xs = ca.vertcat(0.0, 0.0, 0.0)  # kept where no candidate answers (codes 1, 2)
+    code, slope_out, open_ = ca.SX(_CODE["no_eq"]), ca.SX(0.0), ca.SX(1.0)
     for r1, r2, within in cands:
         b00, b01, b10, b11 = r1[2], r1[3], r2[2], r2[3]
         det = b00 * b11 - b01 * b10
@@ -832,9 +831,10 @@ def build_min_preload(wheel: str, direction: str, rule: str):
         f"M_k = M_k0, the grip rows of `grip_{wheel}`): x = (M_k0 N*m, F_1, F_2 N, the two "
         "drivers in wheel order), q = (N_A, N_B, N_C, t) N at x, flat_loads = fc + fs M_k0 "
         "N (flat = (fc, fs), N and N per N*m), slope (N per N*m, Eq. 10's margin per unit "
-        "preload where code is 1), code (PRELOAD_CODES: 0 ok, 1 slope, 2 no_eq, 3 lift, "
+        "preload where code is 1, else 0), code (PRELOAD_CODES: 0 ok, 1 slope, 2 no_eq, 3 lift, "
         "4 neg_drive, 5 unloads, 6 slips, 7 not_pressed, 8 pulls; -1 where status, the "
-        "phase's, is not 0: then x, q, flat_loads NaN); cohesion = c A (N), signed 0/1."
+        "phase's, is not 0: then x, q, flat_loads NaN; with codes 1 and 2 no candidate "
+        "answers and x = 0, q and flat_loads at it); cohesion = c A (N), signed 0/1."
     )
     return _preload_function(f"min_preload_{rule}_{wheel}_{direction}", P,
                              {"signed": signed}, outs, doc)  # fmt: skip
@@ -859,8 +859,7 @@ def build_min_preload_zero(wheel: str, direction: str):
     for r in g:
         amax = ca.fmax(amax, ca.fmax(ca.fabs(r[1]), ca.fabs(r[2])))
     floor = 1e-14 * ca.fmax(1.0, amax) ** 2
-    nan = ca.SX(math.nan)
-    y, found = ca.vertcat(nan, nan), ca.SX(0.0)
+    y, found = ca.vertcat(0.0, 0.0), ca.SX(0.0)  # y kept where no vertex is feasible
     for a, b in reversed(list(itertools.combinations(range(len(g)), 2))):
         (a0, a1, a2), (b0, b1, b2) = g[a], g[b]
         det = a1 * b2 - a2 * b1
@@ -880,8 +879,8 @@ def build_min_preload_zero(wheel: str, direction: str):
         f"The zero-preload case of drive_rule='best' for `min_preload_<rule>_{wheel}_"
         f"{direction}`'s rows (inputs as there), valid where the flat-ground loads bound "
         "M_k0 from below at 0: x = (0, F_1, F_2) the drives (N; the first feasible "
-        "vertex of the plane problem), q and flat_loads at x, ok = 1 where such drives "
-        "exist and pass the checks."
+        "vertex of the plane problem, 0 where none is feasible), q and flat_loads at x, "
+        "ok = 1 where such drives exist and pass the checks."
     )
     return _preload_function(f"min_preload_zero_{wheel}_{direction}", P, {}, outs, doc)
 

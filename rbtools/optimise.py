@@ -865,8 +865,12 @@ def _min_preload_kernel(
         sub = sub_phase(idx)
         return lambda k: sub.error(k)
 
+    # as _solve_rule's: the slope where it is the error, no solution where none answers
+    slope = np.where(code == _SLOPE, out["slope"], np.nan)
+    none = ((code == _SLOPE) | (code == _NO_EQ))[:, None]
+    x, q, fl = (np.where(none, np.nan, out[k]) for k in ("x", "q", "flat_loads"))
     return _finish(
-        out["x"], out["q"], out["flat_loads"], code, out["slope"], wheel, drivers, d, wl,
+        x, q, fl, code, slope, wheel, drivers, d, wl,
         mass_model, Hn, fg, ff, tr0, cA, drive_rule, signed, on_invalid, fallback, phase_error,
     )  # fmt: skip
 

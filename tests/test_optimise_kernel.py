@@ -79,9 +79,12 @@ def test_kernel_codes_and_solutions_equal_the_numpy_rows(rover, d, rule):
         assert np.isin(kc[diff], [O._OK, O._LIFT, O._NOT_PRESSED]).all()
         assert np.isin(code[diff], [O._OK, O._LIFT, O._NOT_PRESSED]).all()
         ok = (code == O._OK) & (kc == O._OK)
+        # codes 1 and 2: no candidate answers (numpy NaN, the kernel x = 0, documented)
+        none = np.isin(kc, [O._SLOPE, O._NO_EQ]) & ph.valid
+        assert (out["x"][none] == 0.0).all() and np.isnan(x[none]).all()
         for have, want in ((out["x"], x), (out["q"], q), (out["flat_loads"], fl)):
             assert _close(have[ok], want[ok])
-            assert _close(have[~ok & ph.valid], want[~ok & ph.valid], 1e-9)
+            assert _close(have[~ok & ph.valid & ~none], want[~ok & ph.valid & ~none], 1e-9)
         sl = code == O._SLOPE
         assert _close(out["slope"][sl], slope[sl])
         # the zero-preload case ("best" at M_k0 = 0: the flat loads bound it there)

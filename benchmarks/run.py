@@ -869,7 +869,7 @@ def readme(res: dict) -> str:
                 f"{sc12['min_preload_vs_against_step']:.1f}x as long as against_step_batch "
                 f"({th} threads): one pass of the generated min_preload_grip_limit_A_"
                 "bogie_forward, min_preload_zero_A_bogie_forward on the rows it fails, and "
-                "the messages of the rows that stay failed.",
+                "the result's columns (a failed row's message is built when asked for).",
             ]
     pl = res.get("pose_limit")
     if pl and "limit_rows_per_s" in pl:

@@ -176,6 +176,11 @@ def build_spring():
 _FULL_H = (*FULL.H["L"], *FULL.H["R"])
 _FULL_ALPHA = (*FULL.ALPHA["L"], *FULL.ALPHA["R"])
 _FULL_THETA = (*FULL.THETA["L"], *FULL.THETA["R"])
+#: the inputs of a settled whole-rover pose, first in the functions on one
+_FULL_POSED = {
+    "geom": K.GEOMETRY, "theta": _FULL_THETA, "h": _FULL_H, "alpha": _FULL_ALPHA,
+    "y": FULL.Y, "cg": FULL.CG,
+}  # fmt: skip
 
 
 @functools.cache
@@ -210,12 +215,7 @@ def build_full_statics():
     return _function(
         "full_statics",
         {
-            "geom": K.GEOMETRY,
-            "theta": _FULL_THETA,
-            "h": _FULL_H,
-            "alpha": _FULL_ALPHA,
-            "y": FULL.Y,
-            "cg": FULL.CG,
+            **_FULL_POSED,
             "u": FULL.U,
             "e1": FULL.E1,
             "e2": FULL.E2,
@@ -239,12 +239,7 @@ def build_full_body():
     return _function(
         "full_body",
         {
-            "geom": K.GEOMETRY,
-            "theta": _FULL_THETA,
-            "h": _FULL_H,
-            "alpha": _FULL_ALPHA,
-            "y": FULL.Y,
-            "cg": FULL.CG,
+            **_FULL_POSED,
             "W_b": (FULL.W_b,),
             "rho": FULL.RHO,
         },  # fmt: skip
@@ -264,12 +259,7 @@ def build_full_traction():
     return _function(
         "full_traction",
         {
-            "geom": K.GEOMETRY,
-            "theta": _FULL_THETA,
-            "h": _FULL_H,
-            "alpha": _FULL_ALPHA,
-            "y": FULL.Y,
-            "cg": FULL.CG,
+            **_FULL_POSED,
             "u": FULL.U,
             "loads": (FULL.W_b, FULL.W_w),
             "M_k": (FULL.M_k["L"], FULL.M_k["R"]),

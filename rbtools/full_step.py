@@ -49,6 +49,7 @@ from rbtools.optimise import (
     DriveRule,
     DriveSplit,
     PreloadOptimum,
+    check_lp_options,
     min_preload,
     min_preload_of_phase,
     optimise_preload,
@@ -661,16 +662,7 @@ def full_optimise_preload(
     if rover.side.spring_one_sided:
         raise ValueError("full_optimise_preload needs spring_one_sided=False (a linear spring)")
     tr, ff = _frictions(friction, face_friction)
-    md = float(max_disparity)
-    if not md >= 0:
-        raise ValueError(f"max_disparity must be >= 0, got {max_disparity!r}")
-    lo, hi = (float(v) for v in preload_bounds)
-    if math.isnan(lo) or math.isnan(hi) or lo > hi:
-        raise ValueError(f"preload_bounds must be (lower, upper) with lower <= upper, got {lo, hi}")
-    if not float(max_drive) > 0:
-        raise ValueError(f"max_drive must be > 0 N, got {max_drive!r}")
-    if drive_split not in ("free", "equal"):
-        raise ValueError(f"drive_split must be 'free' or 'equal', got {drive_split!r}")
+    md, (lo, hi) = check_lp_options(max_disparity, preload_bounds, max_drive, drive_split, solver)
     fps = [full_step_phase(rover, w, side, step_height, other_heights, d) for w in d.order]
     fc, fs = _flat_map(rover, fps[0])
     opt = optimise_preload_of_phases(

@@ -1103,6 +1103,23 @@ def _lp_solver(solver: str, free: bool) -> ca.Function:
     return S
 
 
+def check_lp_options(max_disparity, preload_bounds, max_drive, drive_split, solver):
+    """The options of the preload LP (:func:`optimise_preload` and the whole rover's),
+    checked: ``(max_disparity, (lower, upper))`` as floats, or ValueError naming the
+    option and its limit."""
+    _check_choice("drive_split", drive_split, ("free", "equal"))
+    _check_choice("solver", solver, ("highs", "qpoases"))
+    md = float(max_disparity)
+    if not md >= 0:
+        raise ValueError(f"max_disparity must be >= 0, got {max_disparity!r}")
+    lo, hi = (float(v) for v in preload_bounds)
+    if math.isnan(lo) or math.isnan(hi) or lo > hi:
+        raise ValueError(f"preload_bounds must be (lower, upper) with lower <= upper, got {lo, hi}")
+    if not float(max_drive) > 0:
+        raise ValueError(f"max_drive must be > 0 N, got {max_drive!r}")
+    return md, (lo, hi)
+
+
 def optimise_preload(
     rover: Rover,
     friction: float | Traction,
@@ -1167,20 +1184,11 @@ def optimise_preload(
         climbable, naming the binding condition.
     """
     d = Direction.of(direction)
-    _check_choice("drive_split", drive_split, ("free", "equal"))
-    _check_choice("solver", solver, ("highs", "qpoases"))
+    md, (lo, hi) = check_lp_options(max_disparity, preload_bounds, max_drive, drive_split, solver)
     if rover.spring_one_sided:
         raise ValueError("optimise_preload needs spring_one_sided=False (a linear spring)")
     tr = as_traction(friction)
     ff = tr.friction if face_friction is None else _coefficient("face_friction", face_friction)
-    md = float(max_disparity)
-    if not md >= 0:
-        raise ValueError(f"max_disparity must be >= 0, got {max_disparity!r}")
-    lo, hi = (float(v) for v in preload_bounds)
-    if math.isnan(lo) or math.isnan(hi) or lo > hi:
-        raise ValueError(f"preload_bounds must be (lower, upper) with lower <= upper, got {lo, hi}")
-    if not float(max_drive) > 0:
-        raise ValueError(f"max_drive must be > 0 N, got {max_drive!r}")
     wl = loads(rover, mass_model)
     fc, fs = _flat_loads_map(rover, wl)
     phases = []

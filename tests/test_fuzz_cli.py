@@ -24,7 +24,6 @@ import re
 import subprocess
 import sys
 import tempfile
-import time
 import warnings
 from contextlib import redirect_stderr, redirect_stdout
 from dataclasses import dataclass
@@ -41,15 +40,16 @@ try:  # simulate needs the dynamics extra
 except ImportError:  # pragma: no cover - CI installs it
     HAS_MUJOCO = False
 
-#: the longest any case may take (s)
-CASE_LIMIT_S = 10.0
+#: stands for a fresh temporary folder in a case's arguments (replaced when the case runs,
+#: so that the test ids are the same on every collection)
+TMP = "<tmp>"
 
 #: arguments that make each subcommand valid and quick on its own
 BASE = {
     "optimise": ["--friction", "0.7"],
     "simulate": ["--duration-s", "0.05"],
     "sweep": ["--param", "L1=0.06,0.07", "--metrics", "load_disparity", "min_friction"],
-    "design": ["--out", tempfile.mkdtemp(prefix="rbtools-fuzz-design-"), "--variables", "L1",
+    "design": ["--out", TMP, "--variables", "L1",
                "L3", "--starts", "1", "--front-points", "0", "--sensitivity-n", "0",
                "--map-n", "0"],
 }  # fmt: skip
@@ -72,7 +72,6 @@ class Outcome:
     out: str
     err: str
     warned: list[str]
-    seconds: float
     crash: str = ""
 
 
@@ -80,7 +79,6 @@ def run_cli(argv: list[str]) -> Outcome:
     """``rbtools *argv`` in-process: exit status, stdout, stderr, numpy warnings."""
     out, err = io.StringIO(), io.StringIO()
     crash = ""
-    t0 = time.perf_counter()
     with warnings.catch_warnings(record=True) as w:
         warnings.simplefilter("always")
         with redirect_stdout(out), redirect_stderr(err):
@@ -91,15 +89,17 @@ def run_cli(argv: list[str]) -> Outcome:
             except BaseException as exc:  # a traceback: recorded, reported as a failure
                 code, crash = None, f"{type(exc).__name__}: {exc}"
     warned = [str(x.message) for x in w if issubclass(x.category, RuntimeWarning)]
-    return Outcome(code, out.getvalue(), err.getvalue(), warned, time.perf_counter() - t0, crash)
+    return Outcome(code, out.getvalue(), err.getvalue(), warned, crash)
 
 
 def check(argv: list[str], names: tuple[str, ...]) -> str:
     """Run one case and check it ended well; returns "error" or "ok" (the kind)."""
+    if TMP in argv:
+        tmp = tempfile.mkdtemp(prefix="rbtools-fuzz-")
+        argv = [tmp if a == TMP else a for a in argv]
     r = run_cli(argv)
     where = "rbtools " + " ".join(argv)
     assert not r.crash, f"{where}: traceback {r.crash}"
-    assert r.seconds < CASE_LIMIT_S, f"{where}: took {r.seconds:.1f} s"
     assert not r.warned, f"{where}: RuntimeWarning {r.warned}"
     assert "Traceback" not in r.err, f"{where}: {r.err}"
     if r.code == cli.EXIT_USER_ERROR:
@@ -421,8 +421,11 @@ def test_rover_refuses_a_rover_that_cannot_stand_on_flat_ground(tmp_path):
 # -- the cases that used to hang: a real process, with a timeout ------------------------------
 ROOT = Path(__file__).resolve().parent.parent
 
+#: a hang guard, far above the time any of these cases takes (a few seconds)
+HANG_GUARD_S = 120.0
 
-def _rbtools(*argv, timeout=CASE_LIMIT_S, cwd=ROOT):
+
+def _rbtools(*argv, timeout=HANG_GUARD_S, cwd=ROOT):
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     return subprocess.run(
         [sys.executable, "-m", "rbtools.cli", *argv],

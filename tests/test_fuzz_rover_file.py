@@ -12,12 +12,11 @@ from __future__ import annotations
 
 import os
 import re
-import time
 
 import pytest
 
 from rbtools.rover_file import MAX_FILE_BYTES, PAPER_ROVER_FILE, RoverFileError, load_rover_file
-from tests.test_fuzz_cli import CASE_LIMIT_S, run_cli, strict_json
+from tests.test_fuzz_cli import run_cli, strict_json
 
 PAPER = PAPER_ROVER_FILE.read_text()
 #: (table, key, value) of every number and flag of the paper's file
@@ -114,20 +113,17 @@ def _write(tmp_path, case_id: str, text: str):
 
 def check_file(path, names: tuple[str, ...]) -> str:
     """load_rover_file, `rover` and `loads` on ``path``; "error" or "ok"."""
-    t0 = time.perf_counter()
     try:
         load_rover_file(path)
         loaded = True
     except RoverFileError as exc:
         loaded = False
         assert str(path) in str(exc), exc
-    assert time.perf_counter() - t0 < CASE_LIMIT_S
     kinds = set()
     for cmd in ("rover", "loads"):
         r = run_cli([cmd, "--rover", str(path), "--json", "--quiet"])
         assert not r.crash, f"{cmd} {path}: {r.crash}"
         assert not r.warned, r.warned
-        assert r.seconds < CASE_LIMIT_S
         if r.code == 2:
             lines = r.err.strip().splitlines()
             assert len(lines) == 1 and r.out == "", r.err

@@ -86,7 +86,10 @@ def test_kernel_codes_and_solutions_equal_the_numpy_rows(rover, d, rule):
             assert _close(have[ok], want[ok])
             assert _close(have[~ok & ph.valid & ~none], want[~ok & ph.valid & ~none], 1e-9)
         sl = code == O._SLOPE
-        assert _close(out["slope"][sl], slope[sl])
+        # a slope is a quotient whose denominator vanishes near the singular rows (|slope|
+        # up to 4e6 here): it carries that conditioning, 1.4e-12 relative on an AMD EPYC
+        # (AVX2: other libm and fused paths than the Xeon where 1e-12 held)
+        assert _close(out["slope"][sl], slope[sl], 1e-11)
         # the zero-preload case ("best" at M_k0 = 0: the flat loads bound it there)
         assert O._preload_bounds(fc, fs, False)[0] == 0.0
         xb, cb = O._solve_best(R, False, zero_only=True)

@@ -41,7 +41,7 @@ ROOT = HERE.parent
 sys.path.insert(0, str(ROOT))
 
 import rbtools as rb  # noqa: E402
-from rbtools._generated import (  # noqa: E402
+from rbtools.kernels.runtime import (  # noqa: E402
     CFLAGS,
     backend_info,
     compile_c,
@@ -392,7 +392,7 @@ def bench_engine(repeat: int, n: int = 100_000) -> dict:
     drawn at random, no broadcast), ``min_preload_batch`` against ``against_step_batch``
     on the same rows, and scalar ``min_preload`` at a step height it has not seen
     against the cached call."""
-    from rbtools.optimise import min_preload_batch
+    from rbtools.step.preload import min_preload_batch
 
     rng = np.random.default_rng(9)
     r = rb.Rover.paper()
@@ -439,9 +439,9 @@ def bench_step_contact(repeat: int, n: int = 1_000_000) -> dict:
     already in memory, and on cache-resident rows) and the memory floor (writing the
     call's output columns into fresh memory, nothing computed); and ``min_preload_batch``
     over the same rows."""
-    from rbtools._generated import function, manifest, simd_library
-    from rbtools.optimise import min_preload_batch
+    from rbtools.kernels.runtime import function, manifest, simd_library
     from rbtools.statics import loads
+    from rbtools.step.preload import min_preload_batch
 
     rng = np.random.default_rng(12)
     r = rb.Rover.paper()
@@ -502,7 +502,7 @@ def bench_step_contact(repeat: int, n: int = 1_000_000) -> dict:
 
 #: the vector-math peak probe: one loop per function over columns, after the vectorised
 #: kernels' own prelude (their vector declarations of the math functions) and compiled
-#: like them (rbtools/vector_kernels.py CFLAGS, glibc's libmvec)
+#: like them (rbtools/kernels/simd.py CFLAGS, glibc's libmvec)
 _PEAK_C = """
 #define LOOP(NAME, F) void NAME(long n, const double *x, double *y) { \
     _Pragma("omp simd") for (long i = 0; i < n; ++i) y[i] = F(x[i]); }
@@ -542,8 +542,8 @@ def bench_pose_limit(repeat: int, n: int = 1_000_000) -> dict:
     import subprocess
     import tempfile
 
-    from rbtools import vector_kernels as vk
-    from rbtools._generated import function, manifest, simd_library
+    from rbtools.kernels import simd as vk
+    from rbtools.kernels.runtime import function, manifest, simd_library
 
     name = f"reactions_rows_{LINE}"
     out = {"rows": n, "kernel": name, "calls_per_row": _kernel_calls(name)}

@@ -6,7 +6,7 @@ the saved files, plus chunked ``Function.map`` versions of the row kernels for b
 evaluation), ``generated/manifest.json`` (SHA-256 of the derivation sources, of each
 artifact, and the library versions) and ``generated/README.md``.  When a C compiler is
 present it also compiles ``kernels.c`` into the runtime's cache
-(``rbtools._generated.compile_c``), so the first use does not have to.  Run as
+(``rbtools.kernels.runtime.compile_c``), so the first use does not have to.  Run as
 ``python -m derive.export [--out DIR] [--no-compile]``.
 """
 
@@ -32,7 +32,7 @@ from derive import statics as S
 from derive import step as ST
 from derive.simd import soa_source
 from derive.sympy_to_casadi import cse_to_casadi, to_casadi
-from rbtools.freshness import artifact_file, tables_hash
+from rbtools.kernels.freshness import artifact_file, tables_hash
 
 ROOT = Path(__file__).resolve().parent.parent
 DERIVE_DIR = ROOT / "derive"
@@ -655,7 +655,7 @@ def build_step_contact(wheel: str, direction: str):
 #: drive rules with a generated kernel (``"best"``, a linear programme, is numpy)
 PRELOAD_RULES = ("grip_limit", "static_limit", "equal", "rear_only", "middle_only")
 #: error codes of a :func:`build_min_preload` row, in the order its checks run
-#: (rbtools/optimise.py uses the same numbers); -1: the phase itself is not valid
+#: (rbtools/step/preload.py uses the same numbers); -1: the phase itself is not valid
 PRELOAD_CODES = ("ok", "slope", "no_eq", "lift", "neg_drive", "unloads", "slips",
                  "not_pressed", "pulls", "no_lp")  # fmt: skip
 _PRELOAD_TOL = 1e-9  # N: the sign checks on forces of order 1 N
@@ -705,7 +705,7 @@ def _preload_rows(wheel: str, direction: str) -> dict:
 
 def _preload_checks(P: dict, xs, code) -> tuple[ca.SX, ca.SX, ca.SX]:
     """``(q, flat loads, code)`` at the solution ``xs`` with ``code`` 0 (ok): the checks
-    of :func:`rbtools.optimise._validate` in its order, the first failure's code."""
+    of :func:`rbtools.step.preload._validate` in its order, the first failure's code."""
     tol = _PRELOAD_TOL
     (i1, i2), j = P["drivers"], P["j"]
     fc, fs = P["inputs"]["flat"][:3], P["inputs"]["flat"][3:]
@@ -745,14 +745,14 @@ def _preload_function(name: str, P: dict, extra: dict, outs: dict, doc: str):
 
 
 def build_min_preload(wheel: str, direction: str, rule: str):
-    """One row of :func:`rbtools.optimise.min_preload_batch` for a drive rule other than
+    """One row of :func:`rbtools.step.preload.min_preload_batch` for a drive rule other than
     "best" (:func:`_preload_rows`: the step phase and the grip rows as affine forms in
     ``x = (M_k0, F_1, F_2)``): the rule's two drive equations solved by Cramer's rule as
     ``F(M) = F0 + dF M`` (each candidate in turn: "equal" has two), Eq. 10's margin
     ``m0 + slope M`` and its root ``M* = -m0 / slope`` (``slope > 0`` needed), the
     zero-preload case (unless ``signed``: the rule's drives at ``M = 0`` suffice), and
     the checks of the solution (:func:`_preload_checks`), as an error code
-    (:data:`PRELOAD_CODES`), the same as ``rbtools.optimise._solve_rule``."""
+    (:data:`PRELOAD_CODES`), the same as ``rbtools.step.preload._solve_rule``."""
     P = _preload_rows(wheel, direction)
     i1, i2 = P["drivers"]
     signed = ca.SX.sym("signed")
@@ -832,7 +832,7 @@ def build_min_preload(wheel: str, direction: str, rule: str):
 
 def build_min_preload_zero(wheel: str, direction: str):
     """The zero-preload case of the "best" rule on the rows of
-    :func:`build_min_preload` (``rbtools.optimise._solve_best`` with ``zero_only``, at
+    :func:`build_min_preload` (``rbtools.step.preload._solve_best`` with ``zero_only``, at
     ``M_k0 = 0``, where the flat-ground loads bound the preload from below at 0): the
     general rows (Eq. 10's, each driver's grip limit, ``F_i >= 0``, every wheel loaded)
     at ``M_k0 = 0`` are lines in the drives' plane; their intersections in pair order,
@@ -1001,7 +1001,7 @@ keyed by the hash of the C file when a compiler is present: see `rbtools.backend
 """
 
 TRUST = """
-What is verified, and when (`rbtools._generated`, `rbtools.freshness`; details in
+What is verified, and when (`rbtools.kernels.runtime`, `rbtools.kernels.freshness`; details in
 `docs/reliability.md`, "The generated-code chain"):
 
 - `manifest.json` must parse (a truncated or invalid one is an error naming it), and
@@ -1105,7 +1105,7 @@ def main(argv=None) -> int:
     m = export(args.out)
     print(f"wrote {len(m['functions'])} functions to {args.out} (sources {m['source_hash'][:12]})")
     if not args.no_compile and args.out.resolve() == DEFAULT_OUT.resolve():
-        from rbtools import _generated
+        from rbtools.kernels import runtime as _generated
 
         cc = _generated.find_compiler()
         if cc is None:

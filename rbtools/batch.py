@@ -1,6 +1,6 @@
-"""Batch evaluation: poses and reactions over arrays of contacts (N rows at once), and
-the batch forms of the step phases (:func:`against_step_batch`,
-:func:`min_preload_batch`, from :mod:`rbtools.climbing` and :mod:`rbtools.optimise`).
+"""Batch evaluation: poses and reactions over arrays of contacts (N rows at once).  The
+batch forms of the step phases are :func:`rbtools.step.contact.against_step_batch` and
+:func:`rbtools.step.preload.min_preload_batch`.
 
 The same generated functions as the scalar API (``generated/pose_rows``,
 ``reactions_rows_<line>``: compositions of ``pose`` and ``vertical``), evaluated in chunks on
@@ -30,21 +30,15 @@ from typing import Literal
 import numpy as np
 
 from rbtools import assumptions as asm
-from rbtools._generated import evaluate_rows, status_bits
 from rbtools.assumptions import Assumptions, Line, MassModel
-from rbtools.climbing import StepBatch, against_step_batch
-from rbtools.geometry import Rover
-from rbtools.optimise import PreloadBatch, min_preload_batch
+from rbtools.kernels.runtime import evaluate_rows, status_bits
 from rbtools.pose import WHEELS, solve_pose
+from rbtools.rover import Rover
 from rbtools.statics import LiftOffError, line_factor, loads, static_reactions
 
 __all__ = [
     "PoseBatch",
-    "PreloadBatch",
     "ReactionsBatch",
-    "StepBatch",
-    "against_step_batch",
-    "min_preload_batch",
     "reactions_batch",
     "solve_pose_batch",
     "static_reactions_batch",
@@ -319,3 +313,27 @@ def static_reactions_batch(
         wheels = ", ".join(w for w, b in zip(WHEELS, res.lifted_off[i]) if b)
         raise LiftOffError(f"row {i}: wheel(s) {wheels} lift off in this pose")
     return res.vertical
+
+
+#: the step phases' batch forms, found here in rbtools 0.1: name -> their module now
+_MOVED = {
+    "StepBatch": "rbtools.step.contact",
+    "against_step_batch": "rbtools.step.contact",
+    "PreloadBatch": "rbtools.step.preload",
+    "min_preload_batch": "rbtools.step.preload",
+}
+
+
+def __getattr__(name: str):
+    """The names of :data:`_MOVED`, for one release, with a DeprecationWarning."""
+    if name not in _MOVED:
+        raise AttributeError(f"module 'rbtools.batch' has no attribute {name!r}")
+    import importlib
+    import warnings
+
+    warnings.warn(
+        f"rbtools.batch.{name} moved to {_MOVED[name]}; the old name goes in the next release",
+        DeprecationWarning,
+        stacklevel=2,
+    )
+    return getattr(importlib.import_module(_MOVED[name]), name)

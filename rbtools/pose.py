@@ -7,8 +7,8 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from rbtools._generated import scalar
-from rbtools.geometry import Rover
+from rbtools.kernels.runtime import scalar
+from rbtools.rover import Rover
 
 WHEELS = ("A", "B", "C")
 

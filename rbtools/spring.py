@@ -3,9 +3,9 @@ generated ``spring_moment`` (``derive/spring.py``, the only place the law is wri
 
 from __future__ import annotations
 
-from rbtools._generated import scalar
-from rbtools.geometry import Rover
+from rbtools.kernels.runtime import scalar
 from rbtools.pose import Pose, flat_pose
+from rbtools.rover import Rover
 
 
 def psi0(rover: Rover) -> float:

@@ -8,10 +8,10 @@ from dataclasses import dataclass
 from typing import Literal
 
 from rbtools import assumptions as asm
-from rbtools._generated import scalar
 from rbtools.assumptions import Assumptions, Line, MassModel
-from rbtools.geometry import Rover
+from rbtools.kernels.runtime import scalar
 from rbtools.pose import WHEELS, Pose, Profile, pose_on_profile
+from rbtools.rover import Rover
 from rbtools.spring import spring_moment
 
 

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 #: line): far beyond any real wheel-ground pair (~0.1-2), small enough that ``f N`` and
 #: the programmes built on it stay finite (docs/reliability.md).
 FRICTION_MAX = 1e3
-#: the largest drive force (N) of a wheel: weights stay below 4e9 N (rbtools.geometry.LIMITS)
+#: the largest drive force (N) of a wheel: weights stay below 4e9 N (rbtools.rover.LIMITS)
 DRIVE_MAX = 1e12
 #: the largest cohesion (Pa) and contact area (m^2) of a :class:`Traction`
 COHESION_MAX = 1e9

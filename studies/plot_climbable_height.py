@@ -16,9 +16,9 @@ from pathlib import Path
 import numpy as np
 
 import rbtools as rb
-from rbtools import paper_values as P
-from rbtools.geometry import h_max
+from rbtools.report import paper_values as P
 from rbtools.report.core import save_figure
+from rbtools.rover import h_max
 
 OUT = Path(__file__).resolve().parent.parent / "reports" / "figures" / "climbable_height.png"
 

@@ -15,7 +15,7 @@ The methods, on the same bounds and the same budget of model evaluations:
   exact derivatives) with multi-start (the paper's design, then Latin-hypercube starts).
 
 What a "model evaluation" is.  For the three black-box methods one evaluation is one
-design's climbable height (``rbtools.design_batch.climbable_height_designs``: a scan of
+design's climbable height (``rbtools.step.designs.climbable_height_designs``: a scan of
 48 heights up to Eq. 20's bound and a bisection, every phase at each); they evaluate
 their populations in one batch call.  For the gradient method it is what
 ``optimise_design`` reports as ``evaluations``: the points at which IPOPT evaluated the
@@ -52,8 +52,8 @@ from pathlib import Path
 import numpy as np
 
 import rbtools as rb
-from rbtools.design_batch import climbable_height_designs, design_rows
 from rbtools.report.core import save_figure
+from rbtools.step.designs import climbable_height_designs, design_rows
 
 ROOT = Path(__file__).resolve().parent.parent
 OUT = ROOT / "reports" / "figures" / "design_comparison.png"

@@ -52,7 +52,7 @@ def main(argv: list[str]) -> int:
     if "friction_sweep" in what:
         rows = [S.friction_sweep(st, progress=log) for st in ("front", "middle", "rear")]
         _save("friction_sweep", {"rows": rows})
-    if "full_crosscheck" in what:  # the whole rover against rbtools.full (issue 13)
+    if "full_crosscheck" in what:  # the whole rover against rbtools.full.model (issue 13)
         from rbtools.dynamics import whole
 
         _save("full_crosscheck", whole.crosscheck_study(progress=log))

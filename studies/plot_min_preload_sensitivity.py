@@ -17,9 +17,9 @@ from pathlib import Path
 import numpy as np
 
 import rbtools as rb
-from rbtools import paper_values as P
-from rbtools.optimise import min_preload
+from rbtools.report import paper_values as P
 from rbtools.report.core import save_figure
+from rbtools.step.preload import min_preload
 
 OUT = Path(__file__).resolve().parent.parent / "reports" / "figures" / "min_preload_sensitivity.png"
 #: wheel-motor mass that reproduces the printed Tables II-V (docs/errata.md#e3)

@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import rbtools as rb
-from rbtools import _generated as g
+from rbtools.kernels import runtime as g
 
 CHUNK = g.manifest()["c_code"]["chunks"][0]
 
@@ -497,7 +497,7 @@ def test_reactions_batch_returns_the_pose_of_the_same_pass():
 def test_thread_count_does_not_change_the_answer(monkeypatch, n_threads):
     """threads= and $RBTOOLS_NUM_THREADS pin the workers; the numbers do not depend on
     them."""
-    from rbtools._generated import threads
+    from rbtools.kernels.runtime import threads
 
     rover = ROVERS[0]
     H, A = _contacts(3 * CHUNK + 7, seed=5)

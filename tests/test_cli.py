@@ -13,8 +13,9 @@ import pytest
 
 import rbtools as rb
 from rbtools import assumptions as asm
-from rbtools import cli, freshness
-from rbtools.rover_file import PAPER_ROVER_FILE, Friction, dump_rover
+from rbtools import cli
+from rbtools.files.rover import PAPER_ROVER_FILE, Friction, dump_rover
+from rbtools.kernels import freshness
 from rbtools.statics import reactions_on_slope, slope_limits
 
 
@@ -928,7 +929,7 @@ def test_pose_on_a_profile_anywhere_is_an_answer_or_one_line(capsys, tmp_path, x
 
 # -- the whole rover: stability and turn ---------------------------------------------------------
 from rbtools import full as rbfull  # noqa: E402
-from rbtools.full_file import load_full_rover_file  # noqa: E402
+from rbtools.files.full_rover import load_full_rover_file  # noqa: E402
 
 ROVERS = PAPER_ROVER_FILE.parent
 

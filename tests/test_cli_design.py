@@ -11,7 +11,7 @@ import pytest
 
 import rbtools as rb
 from rbtools import cli
-from rbtools import design_sweep as sw
+from rbtools.design import sweep as sw
 
 PAPER = rb.Rover.paper()
 #: a small grid: 3 x 2 x 2 points, in the command's units and the library's SI
@@ -201,7 +201,7 @@ def quick_report(tmp_path_factory):
 
 
 def test_design_report_is_the_librarys_optimum(capsys, tmp_path):
-    from rbtools.design_opt import envelope, optimise_design
+    from rbtools.design.optimise import envelope, optimise_design
 
     d = design_json(capsys, tmp_path, *QUICK, "--max-wheelbase-mm", "230")
     bounds = {v: (0.7 * getattr(PAPER, v), 1.3 * getattr(PAPER, v)) for v in ("L1", "L3")}
@@ -246,7 +246,7 @@ def test_design_report_files(quick_report):
 def test_the_optimal_rover_file_round_trips(capsys, quick_report):
     """optimal_rover.toml, read by the rover file reader, is the optimum: the same
     lengths (to 1e-12) and the same climbable height."""
-    from rbtools.rover_file import load_rover_file
+    from rbtools.files.rover import load_rover_file
 
     rover, friction = load_rover_file(quick_report / "optimal_rover.toml")
     assert friction is None
@@ -315,7 +315,7 @@ def test_design_bad_input_is_one_line(capsys, tmp_path, argv, names):
 
 
 def test_readme_design_example_runs(capsys):
-    from rbtools import freshness
+    from rbtools.kernels import freshness
 
     text = (freshness.ROOT / "README.md").read_text()
     block = text.split("## Designing the rover", 1)[1].split("```python", 1)[1].split("```")[0]

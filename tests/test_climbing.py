@@ -8,12 +8,18 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import rbtools as rb
-from rbtools import _generated as g
-from rbtools._generated import function
-from rbtools.climbing import against_step, face_angle, feasible_range, phase_sweep, unloading_drive
-from rbtools.geometry import h_max
+from rbtools.kernels import runtime as g
+from rbtools.kernels.runtime import function
+from rbtools.rover import h_max
 from rbtools.spring import psi0, spring_moment
 from rbtools.statics import loads
+from rbtools.step.contact import (
+    against_step,
+    face_angle,
+    feasible_range,
+    phase_sweep,
+    unloading_drive,
+)
 
 PHASES = [("A", "bogie_forward"), ("B", "bogie_forward"), ("C", "bogie_forward"),
           ("C", "rocker_forward"), ("B", "rocker_forward"), ("A", "rocker_forward")]  # fmt: skip
@@ -461,7 +467,7 @@ def test_table_IV_rocker_and_bogie_total_unchanged_when_B_is_pressed(rover_table
     reaction R_C and the bogie's total R_A + R_B equal static_reactions (the printed
     2.34 N and 1.62 + 2.69 N); only the bogie's split moves, because B's vertical force
     acts at the face contact x_B - r (erratum E10)."""
-    import rbtools.paper_values as P
+    import rbtools.report.paper_values as P
 
     pose = rb.solve_pose(rover_tables, (rover_tables.r, 0, 0))
     st_ = rb.static_reactions(rover_tables, pose, "wheels").vertical
@@ -608,7 +614,7 @@ def test_fig25_26_trends(rover):
 def _against_step_reference(rover, wheel, drive, f, mass_model, height, direction):
     """Normal and tangential forces with ``wheel`` pressed, by a direct (DM) call of the
     serialized ``pressed_<wheel>`` on a freshly solved step pose: no cache, no buffers."""
-    from rbtools.climbing import step_pose
+    from rbtools.step.contact import step_pose
 
     pose = step_pose(rover, wheel, height, direction)
     j = "ABC".index(wheel)
@@ -672,7 +678,7 @@ def test_wheel_torque_is_the_drive_times_the_radius(wheel):
     times r: on the ground the given drive, for the pressed wheel its face friction;
     step_response's wheel_torque(drive) gives the same (its affine map), for one drive
     or many, and its derivative along each drive is r times the map's column."""
-    from rbtools.climbing import wheel_torque
+    from rbtools.step.contact import wheel_torque
 
     rv = rb.Rover.paper(spring_preload=0.0135, spring_k=0.02)
     drive = (0.4, 0.9, 1.3)

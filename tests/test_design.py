@@ -9,11 +9,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import rbtools as rb
-from rbtools._generated import function
-from rbtools.design import climbable_height, min_friction, traction_distribution
-from rbtools.geometry import h_max
+from rbtools.kernels.runtime import function
+from rbtools.rover import h_max
 from rbtools.spring import spring_moment
 from rbtools.statics import loads
+from rbtools.step.limits import climbable_height, min_friction, traction_distribution
 
 
 def test_flat_ground_needs_no_friction(rover):

@@ -10,7 +10,7 @@ import math
 import pytest
 
 import rbtools as rb
-from rbtools.design_opt import ENVELOPE, envelope, optimise_design
+from rbtools.design.optimise import ENVELOPE, envelope, optimise_design
 
 PAPER = rb.Rover.paper()
 #: constraint -> the envelope quantity it limits, and +1 for an upper limit, -1 a lower
@@ -107,7 +107,7 @@ def test_with_active_constraints_the_gradient_is_the_objectives(objective, const
     objective, where it is smooth), not the Lagrangian's (which vanishes at an optimum
     inside the bounds); the constraint's entry in ``sensitivities`` is d optimum / d
     level (central differences of re-solved optima)."""
-    from rbtools.design_opt import finite_differences
+    from rbtools.design.optimise import finite_differences
 
     variables = ("L1", "L3")
     opt = optimise_design(PAPER, objective, variables, starts=1, constraints=constraints)

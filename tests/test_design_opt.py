@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 import rbtools as rb
-from rbtools import design_batch as db
-from rbtools.design_opt import design_gradient, finite_differences, optimise_design
+from rbtools.design.optimise import design_gradient, finite_differences, optimise_design
+from rbtools.step import designs as db
 
 PAPER = rb.Rover.paper()
 LENGTHS = ("L1", "L2", "L3", "L4")

@@ -1,5 +1,5 @@
 """The design-optimiser comparison study (studies/plot_design_comparison.py) and the
-Sobol sensitivity indices of the sweep metrics (rbtools.design_sweep.sensitivity)."""
+Sobol sensitivity indices of the sweep metrics (rbtools.design.sweep.sensitivity)."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 
 import rbtools as rb
-from rbtools import design_sweep as ds
+from rbtools.design import sweep as ds
 
 STUDY = Path(__file__).resolve().parent.parent / "studies" / "plot_design_comparison.py"
 

@@ -1,4 +1,4 @@
-"""The step-phase engine (rbtools/phase.py) and the invariants every answer built on it
+"""The step-phase engine (rbtools/step/phase.py) and the invariants every answer built on it
 must keep, over many random rovers (issue 9).
 
 * Eq. 10-11 and the unilateral contacts through one set of rows (``grip_rows``);
@@ -15,9 +15,9 @@ import numpy as np
 import pytest
 
 import rbtools as rb
-from rbtools._generated import function
-from rbtools.optimise import DRIVE_RULES, min_preload_batch
-from rbtools.phase import Direction, grip_margins, grip_rows, step_phase
+from rbtools.kernels.runtime import function
+from rbtools.step.phase import Direction, grip_margins, grip_rows, step_phase
+from rbtools.step.preload import DRIVE_RULES, min_preload_batch
 from rbtools.traction import Traction
 
 

@@ -7,7 +7,8 @@ import shutil
 
 import pytest
 
-from rbtools import cli, freshness
+from rbtools import cli
+from rbtools.kernels import freshness
 
 
 @pytest.fixture

@@ -1,4 +1,4 @@
-"""The whole rover in 3-D (derive/full.py, rbtools/full.py; issue 13's first part):
+"""The whole rover in 3-D (derive/full.py, rbtools/full/model.py; issue 13's first part):
 flat ground against the half rover, force and moment balance by an independent sum,
 uniform cross slopes against the rigid-body law, and the differential."""
 
@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import rbtools as rb
-from rbtools.full import FULL_WHEELS, FullRover, full_pose, slope_gravity, tip_over
+from rbtools.full.model import FULL_WHEELS, FullRover, full_pose, slope_gravity, tip_over
 
 ROVERS = [
     FullRover.paper(track=0.2),
@@ -174,7 +174,7 @@ def test_force_angle_margin_vanishes_at_the_rigid_tip_over_slope():
     force-angle margin equals the rigid-body tip-over slope atan(t / (2 z_c)); on a
     cross slope the margin falls by the slope and changes sign there, about the
     downhill edge (Papadopoulos and Rey, 1996)."""
-    from rbtools.full import centre_of_mass, stability
+    from rbtools.full.model import centre_of_mass, stability
 
     full = FullRover.paper(track=0.2)
     pose = rb.full_pose(full, np.zeros(6))
@@ -192,7 +192,7 @@ def test_force_angle_margin_vanishes_at_the_rigid_tip_over_slope():
 def test_turning_resistance_falls_with_the_preload():
     """The paper's next step: the preload moves load from the front and rear wheels to
     the middle ones, so the lateral friction that resists a skid-steer turn falls."""
-    from rbtools.full import preload_schedule, turning
+    from rbtools.full.model import preload_schedule, turning
 
     full = FullRover.paper(track=0.2)
     moments = [
@@ -226,7 +226,7 @@ def test_tip_over_finds_the_first_loss_in_oblique_directions():
 
 
 def test_preload_schedule_default_range_ends_where_a_wheel_reaches_its_least_load():
-    from rbtools.full import preload_schedule
+    from rbtools.full.model import preload_schedule
 
     full = FullRover.paper()
     sch = preload_schedule(full, 0.5, 0.6)
@@ -244,7 +244,7 @@ def test_turning_on_a_radius_symmetric_rover(radius):
     see the sliding speed); the balanced drives give f y_B W; the drive power per unit
     yaw rate equals the resisting moment; on a radius beyond the half track the inner
     side brakes."""
-    from rbtools.full import turning
+    from rbtools.full.model import turning
 
     fr = FullRover.paper()
     t = turning(fr, 0.5, 0.6, radius=radius)
@@ -277,7 +277,7 @@ def test_turning_available_is_the_balanced_drives_lp(name, cg_y, radius):
     moment within grip and in balance."""
     from scipy.optimize import linprog
 
-    from rbtools.full import turning
+    from rbtools.full.model import turning
 
     fr = FullRover.from_toml(f"rovers/{name}.toml")
     fr = fr.with_(cg=(fr.cg[0], cg_y, fr.cg[2]))
@@ -295,7 +295,7 @@ def test_turning_available_is_the_balanced_drives_lp(name, cg_y, radius):
 
 
 def test_turning_radius_must_be_finite():
-    from rbtools.full import turning
+    from rbtools.full.model import turning
 
     for bad in (math.inf, math.nan, "1"):
         with pytest.raises(ValueError, match="radius"):

@@ -10,7 +10,7 @@ import pytest
 
 import rbtools as rb
 from rbtools import cli
-from rbtools.full import FULL_WHEELS, FullRover, full_pose, full_static_reactions
+from rbtools.full.model import FULL_WHEELS, FullRover, full_pose, full_static_reactions
 
 ROVERS = ["paper_full", "osr", "curiosity_chrono", "sawppy"]
 
@@ -120,9 +120,9 @@ def test_min_preload_full_other_side_and_sweep(capsys):
 
 
 def test_turn_on_a_radius(capsys):
-    """``turn --radius-mm``: rbtools.full.turning on that radius; the resisting moment is
+    """``turn --radius-mm``: rbtools.full.model.turning on that radius; the resisting moment is
     the in-place one (Coulomb), the inner side brakes beyond the half track."""
-    from rbtools.full import turning
+    from rbtools.full.model import turning
 
     d = run_json(capsys, "turn", "--mu-lat", "0.5", "--friction", "0.6", "--radius-mm", "500")
     t = turning(FullRover.paper(), 0.5, 0.6, radius=0.5)

@@ -21,7 +21,7 @@ from rbtools.dynamics.whole import (  # noqa: E402
     mujoco_tip_over,
     roll_sensitivity,
 )
-from rbtools.full import FULL_WHEELS, FullRover, centre_of_mass, slope_gravity, tip_over  # noqa: E402
+from rbtools.full.model import FULL_WHEELS, FullRover, centre_of_mass, slope_gravity, tip_over  # noqa: E402
 
 #: coarse but converged for tests (the stored results use dt = 0.5 ms, 1.5 s)
 FAST = CROSSCHECK_PARAMS.with_(timestep=1e-3)

@@ -1,4 +1,4 @@
-"""Whole-rover files (rbtools/full_file.py; issue 13 item 5): every shipped file with a
+"""Whole-rover files (rbtools/files/full_rover.py; issue 13 item 5): every shipped file with a
 [full] table loads and stands on flat ground, the geometry derived from points
 round-trips, the writer round-trips, and bad [full] tables are errors naming the key."""
 
@@ -10,8 +10,7 @@ import numpy as np
 import pytest
 
 import rbtools as rb
-from rbtools.full import FULL_WHEELS, FullRover, half_rover, tip_over
-from rbtools.full_file import (
+from rbtools.files.full_rover import (
     FullRoverFileError,
     dump_full_rover,
     has_full_table,
@@ -21,7 +20,8 @@ from rbtools.full_file import (
     side_from_points,
     side_points,
 )
-from rbtools.rover_file import Friction, RoverFileError
+from rbtools.files.rover import Friction, RoverFileError
+from rbtools.full.model import FULL_WHEELS, FullRover, half_rover, tip_over
 
 ROVERS = Path(__file__).resolve().parent.parent / "rovers"
 FULL_FILES = sorted(p for p in ROVERS.glob("*.toml") if "full" in tomllib.loads(p.read_text()))
@@ -356,7 +356,7 @@ def test_whole_rover_files_read_as_their_half_rover():
     import numpy as np
 
     import rbtools as rb
-    from rbtools.full_file import load_full_rover_file
+    from rbtools.files.full_rover import load_full_rover_file
 
     n = 0
     for path in sorted(ROVERS.glob("*.toml")):

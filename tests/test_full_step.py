@@ -1,4 +1,4 @@
-"""rbtools.full_step: one wheel of one side of the whole rover against a step (issue 13
+"""rbtools.full.step: one wheel of one side of the whole rover against a step (issue 13
 item 3; docs/model.md "One-sided obstacles").  The whole rover against the half rover
 where the model says they must agree, and an independent reason where they differ."""
 
@@ -7,15 +7,15 @@ import math
 import numpy as np
 import pytest
 
-from rbtools.full import FullRover, full_pose, half_rover
-from rbtools.full_step import (
+from rbtools.full.model import FullRover, full_pose, half_rover
+from rbtools.full.step import (
     STATICS,
     full_min_preload,
     full_optimise_preload,
     full_step_phase,
 )
-from rbtools.geometry import Rover
-from rbtools.optimise import min_preload, optimise_preload
+from rbtools.rover import Rover
+from rbtools.step.preload import min_preload, optimise_preload
 
 ROVERS = ["paper_full", "osr", "curiosity_chrono", "sawppy"]
 
@@ -166,7 +166,7 @@ def test_unequal_tracks_explain_the_difference():
 def test_step_phase_map_is_exact():
     """The substituted map q0 + J z of the pressed side agrees with the effective half
     rover's phase at the pivot load it gives (linearity in the pivot load, Sawppy)."""
-    from rbtools.phase import step_phase
+    from rbtools.step.phase import step_phase
 
     fr = _file("sawppy")
     fp = full_step_phase(fr, "B")

@@ -1,4 +1,4 @@
-"""rbtools.full_terrain: the whole rover on a height function or a grid (issue 13 item
+"""rbtools.full.terrain: the whole rover on a height function or a grid (issue 13 item
 1).  The contacts come from the circle-terrain tangency, iterated with the pose; checked
 against cases solved independently and a brute-force tangency search."""
 
@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from rbtools.full import FullRover, full_pose, full_static_reactions
-from rbtools.full_terrain import TerrainGrid, full_pose_on_terrain
+from rbtools.full.model import FullRover, full_pose, full_static_reactions
+from rbtools.full.terrain import TerrainGrid, full_pose_on_terrain
 
 ROVERS = ["paper_full", "osr", "sawppy"]
 

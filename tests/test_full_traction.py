@@ -1,4 +1,4 @@
-"""The least-friction contact forces of the whole rover (rbtools/full_traction.py,
+"""The least-friction contact forces of the whole rover (rbtools/full/traction.py,
 derive/full.py traction_equilibrium): level ground, uniform slopes in every direction
 (tan of the slope, the forces parallel to gravity), the balance by an independent sum,
 mirror symmetry, the 2-D half rover on symmetric ground, uneven ground."""
@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 import rbtools as rb
-from rbtools.design import traction_distribution
-from rbtools.full import FullRover, full_pose, half_rover, slope_gravity
-from rbtools.full_traction import full_traction_distribution
+from rbtools.full.model import FullRover, full_pose, half_rover, slope_gravity
+from rbtools.full.traction import full_traction_distribution
+from rbtools.step.limits import traction_distribution
 
 ROVERS = Path(__file__).resolve().parent.parent / "rovers"
 FILES = ["paper_full", "osr", "curiosity_chrono", "sawppy"]

@@ -2,7 +2,7 @@
 
 * Every public result is finite, or the call raises ``ValueError`` (never NaN passed
   off as valid, never another exception, never a numpy RuntimeWarning), also for
-  rovers anywhere in :data:`rbtools.geometry.LIMITS` and values just outside them.
+  rovers anywhere in :data:`rbtools.rover.LIMITS` and values just outside them.
 * Invariants on sane rovers (any size from a millimetre to a hundred metres, any mass
   and gravity in the limits): the vertical reactions sum to the weight, their moment
   balances the weights', a batch row equals the scalar call.
@@ -22,7 +22,7 @@ from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
 import rbtools as rb
-from rbtools.geometry import LIMITS, MIN_TOTAL_MASS, h_max
+from rbtools.rover import LIMITS, MIN_TOTAL_MASS, h_max
 from rbtools.traction import DRIVE_MAX, FRICTION_MAX
 
 #: examples per property (the slow variant: ten times as many, not derandomized)

@@ -32,7 +32,7 @@ from pathlib import Path
 import pytest
 
 from rbtools import cli
-from rbtools.rover_file import PAPER_ROVER_FILE
+from rbtools.files.rover import PAPER_ROVER_FILE
 
 HAS_MUJOCO = True
 try:  # simulate needs the dynamics extra

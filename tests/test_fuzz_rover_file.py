@@ -15,7 +15,7 @@ import re
 
 import pytest
 
-from rbtools.rover_file import MAX_FILE_BYTES, PAPER_ROVER_FILE, RoverFileError, load_rover_file
+from rbtools.files.rover import MAX_FILE_BYTES, PAPER_ROVER_FILE, RoverFileError, load_rover_file
 from tests.test_fuzz_cli import run_cli, strict_json
 
 PAPER = PAPER_ROVER_FILE.read_text()

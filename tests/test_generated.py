@@ -84,7 +84,7 @@ def test_runtime_does_not_import_sympy():
 
 
 def test_missing_artifact_fails_loudly(monkeypatch, tmp_path):
-    import rbtools._generated as g
+    import rbtools.kernels.runtime as g
 
     monkeypatch.setattr(g, "GENERATED_DIR", tmp_path)
     g.manifest.cache_clear()

@@ -5,8 +5,8 @@ import math
 import pytest
 
 import rbtools as rb
-from rbtools import paper_values as P
-from rbtools.geometry import h_max
+from rbtools.report import paper_values as P
+from rbtools.rover import h_max
 
 
 def test_paper_rover_is_table_I(rover):

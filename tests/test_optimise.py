@@ -8,10 +8,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import rbtools as rb
-from rbtools import paper_values as P
-from rbtools.climbing import feasible_range
-from rbtools.optimise import DRIVE_RULES, min_preload, min_preload_solution
+from rbtools.report import paper_values as P
 from rbtools.spring import psi0
+from rbtools.step.contact import feasible_range
+from rbtools.step.preload import DRIVE_RULES, min_preload, min_preload_solution
 
 
 def _closed_form(rover, f_ground, f_face):
@@ -189,10 +189,10 @@ def test_paper_value_is_not_reached_by_the_readings_the_text_supports(rover):
 
 
 # -- optimise_preload ---------------------------------------------------------------------
-from rbtools._generated import function  # noqa: E402
-from rbtools.climbing import face_angle, step_pose  # noqa: E402
-from rbtools.optimise import optimise_preload  # noqa: E402
+from rbtools.kernels.runtime import function  # noqa: E402
 from rbtools.statics import loads  # noqa: E402
+from rbtools.step.contact import face_angle, step_pose  # noqa: E402
+from rbtools.step.preload import optimise_preload  # noqa: E402
 
 
 def _grid_phase(rover, wheel, f, M0, F1, F2, mass_model="wheels"):

@@ -1,5 +1,5 @@
 """The generated min_preload kernels (derive/export.py ``build_min_preload``,
-``build_min_preload_zero``) against the numpy path of rbtools/optimise.py over the
+``build_min_preload_zero``) against the numpy path of rbtools/step/preload.py over the
 step phase's affine maps: the same error code per row (Eq. 10's root, the rule's drive
 equations, the checks in order), the same solution, and the same batch."""
 
@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 import rbtools as rb
-from rbtools import optimise as O
-from rbtools._generated import evaluate_rows
-from rbtools.phase import Direction, shared_inputs, step_phase
+from rbtools.kernels.runtime import evaluate_rows
 from rbtools.statics import loads
+from rbtools.step import preload as O
+from rbtools.step.phase import Direction, shared_inputs, step_phase
 
 RULES = [r for r in O.DRIVE_RULES if r != "best"]
 DIRECTIONS = ["bogie_forward", "rocker_forward"]

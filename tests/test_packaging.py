@@ -12,12 +12,13 @@ from pathlib import Path
 import pytest
 
 import rbtools as rb
-from rbtools import _generated as G
-from rbtools import _resources, cli, freshness
+from rbtools import _resources, cli
+from rbtools.files.rover import PAPER_ROVER_FILE
+from rbtools.kernels import freshness
+from rbtools.kernels import runtime as G
 from rbtools.report import core, design
 from rbtools.report import dynamics as D
 from rbtools.report.core import Context
-from rbtools.rover_file import PAPER_ROVER_FILE
 
 ROOT = Path(__file__).resolve().parent.parent
 PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())

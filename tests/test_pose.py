@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import rbtools as rb
-from rbtools import paper_values as P
+from rbtools.report import paper_values as P
 
 ANGLES = ("theta1", "theta2", "theta3", "theta4", "psi")
 

@@ -7,8 +7,8 @@ import matplotlib
 import pytest
 
 import rbtools as rb
-from rbtools import paper_values as P
 from rbtools.report import core, design
+from rbtools.report import paper_values as P
 from rbtools.report.core import Context
 
 matplotlib.use("Agg")

@@ -8,7 +8,7 @@ import matplotlib
 import numpy as np
 import pytest
 
-from rbtools import full as F
+from rbtools.full import model as F
 from rbtools.report import SECTIONS, core, whole
 from rbtools.report.core import Context
 
@@ -75,7 +75,7 @@ def test_one_sided_obstacle_full_beside_half(section):
     """The one-sided table's data are full_min_preload's (recomputed here) with the half
     rover's beside them: equal for the paper's rover (its sides decouple), the shifted
     centre of mass loads the pressed pivot by the lever rule, every row balanced."""
-    from rbtools.full_step import full_min_preload
+    from rbtools.full.step import full_min_preload
 
     sec, out = section
     assert "One-sided obstacle" in sec.intro
@@ -104,7 +104,7 @@ def test_one_sided_obstacle_full_beside_half(section):
 
 
 def test_first_loss_is_the_first_crossing():
-    """The section's tip-over angles (rbtools.full.tip_over) are the first slope at which
+    """The section's tip-over angles (rbtools.full.model.tip_over) are the first slope at which
     a wheel unloads, also where the load comes back (the paper's rover, ground falling
     at 135 deg)."""
     rv = F.FullRover.paper()

@@ -7,8 +7,7 @@ from pathlib import Path
 import pytest
 
 import rbtools as rb
-from rbtools import paper_values as P
-from rbtools.rover_file import (
+from rbtools.files.rover import (
     PAPER_ROVER_FILE,
     Friction,
     RoverFileError,
@@ -16,6 +15,7 @@ from rbtools.rover_file import (
     load_rover_file,
     parse_rover,
 )
+from rbtools.report import paper_values as P
 
 ROVERS = Path(__file__).resolve().parent.parent / "rovers"
 
@@ -176,7 +176,7 @@ def test_motor_table_is_the_default_pololu_motor():
     default GearMotor to rounding (stall torque 196.2 N*mm against 20 * 9.81e-3 N*m);
     without [motor] there is no motor (the simulation's default applies)."""
     from rbtools.dynamics.params import GearMotor
-    from rbtools.rover_file import load_motor_file, parse_motor
+    from rbtools.files.rover import load_motor_file, parse_motor
 
     default = GearMotor()
     for text in (GOOD + MOTOR, GOOD + _paper_motor_example()):
@@ -192,7 +192,7 @@ def test_motor_table_is_the_default_pololu_motor():
 def test_motor_units_and_optional_limits(tmp_path):
     """Each unit of a key gives the same SI value; the optional limits reach the motor;
     the rover and friction of a file with [motor] are read as without it."""
-    from rbtools.rover_file import load_motor_file
+    from rbtools.files.rover import load_motor_file
 
     other = MOTOR.replace(
         "no_load_speed_rpm = 45.0", f"no_load_speed_rad_per_s = {45 * math.pi / 30!r}"
@@ -258,7 +258,7 @@ def test_motor_units_and_optional_limits(tmp_path):
 def test_bad_motor_values_name_the_key_and_the_limit(tmp_path, change, names):
     """A bad [motor] value is the rover file's error (also for load_rover_file), naming
     the key and the limit; never a motor built from it."""
-    from rbtools.rover_file import load_motor_file
+    from rbtools.files.rover import load_motor_file
 
     text = GOOD + MOTOR.replace(*change)
     path = write(tmp_path, text)

@@ -74,7 +74,8 @@ def test_import_loads_no_numerics_until_used():
     reader arrives with the model however it is reached (``from_toml`` works)."""
     code = (
         "import sys, rbtools; print('numpy' in sys.modules, 'casadi' in sys.modules); "
-        "from rbtools.full import FullRover; from rbtools.rover_file import PAPER_ROVER_FILE; "
+        "from rbtools.full.model import FullRover; "
+        "from rbtools.files.rover import PAPER_ROVER_FILE; "
         "print(FullRover.from_toml(PAPER_ROVER_FILE.parent / 'paper_full.toml').side.r > 0)"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
@@ -85,14 +86,14 @@ def test_import_loads_no_numerics_until_used():
 
 def test_the_rest_is_in_its_module():
     from rbtools.batch import PoseBatch, ReactionsBatch  # noqa: F401
-    from rbtools.climbing import StepContact, phase_sweep  # noqa: F401
-    from rbtools.design import ClimbableHeight, traction_distribution  # noqa: F401
-    from rbtools.geometry import h_max  # noqa: F401
-    from rbtools.optimise import PreloadOptimum, PreloadSolution  # noqa: F401
+    from rbtools.files.rover import Friction  # noqa: F401
     from rbtools.pose import Pose  # noqa: F401
-    from rbtools.rover_file import Friction  # noqa: F401
+    from rbtools.rover import h_max  # noqa: F401
     from rbtools.spring import psi0, spring_moment  # noqa: F401
     from rbtools.statics import Reactions, reactions_on_slope, slope_limits  # noqa: F401
+    from rbtools.step.contact import StepContact, phase_sweep  # noqa: F401
+    from rbtools.step.limits import ClimbableHeight, traction_distribution  # noqa: F401
+    from rbtools.step.preload import PreloadOptimum, PreloadSolution  # noqa: F401
 
 
 def _modules() -> dict[str, Path]:
@@ -157,7 +158,7 @@ def test_no_import_cycle():
 
 def test_rover_from_toml_without_importing_rbtools_first():
     code = (
-        "from rbtools.geometry import Rover; from rbtools.rover_file import PAPER_ROVER_FILE; "
+        "from rbtools.rover import Rover; from rbtools.files.rover import PAPER_ROVER_FILE; "
         "print(Rover.from_toml(PAPER_ROVER_FILE) == Rover.paper())"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 
 import rbtools as rb
-from rbtools import design_sweep as sw
+from rbtools.design import sweep as sw
 
 PAPER = rb.Rover.paper()
 GRID = {"L1": [0.06, 0.0725, 0.085], "friction": [0.45, 0.7], "preload": [0.0, 0.0135]}

@@ -32,7 +32,7 @@ print(json.dumps({"same": out == serial, "n": sum(len(v) for v in out.values())}
 # a mixed workload: every entry point that evaluates generated functions
 MIXED = """
 import threading, numpy as np, rbtools as rb
-from rbtools.optimise import DRIVE_RULES
+from rbtools.step.preload import DRIVE_RULES
 
 def work(seed):
     rng = np.random.default_rng(seed)

@@ -22,8 +22,9 @@ import numpy as np
 import pytest
 
 import rbtools as rb
-import rbtools._generated as g
-from rbtools import cli, freshness
+import rbtools.kernels.runtime as g
+from rbtools import cli
+from rbtools.kernels import freshness
 
 needs_cc = pytest.mark.skipif(g.find_compiler() is None, reason="no C compiler")
 
@@ -158,7 +159,7 @@ _PROBE = textwrap.dedent(
     import json, logging, sys
     import numpy as np
     import rbtools as rb
-    import rbtools._generated as g
+    import rbtools.kernels.runtime as g
 
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(message)s")
     rover = rb.Rover.paper(spring_preload=0.01, spring_k=0.05)
@@ -378,7 +379,7 @@ def test_the_self_check_covers_every_function_and_map(monkeypatch):
             out = f(**p)
             assert all(np.isfinite(np.asarray(v)).all() for v in out.values()), (
                 f"the self-check's probes give non-finite outputs of {name}: teach "
-                "rbtools._generated._probe_value its inputs"
+                "rbtools.kernels.runtime._probe_value its inputs"
             )
 
 
@@ -580,7 +581,7 @@ def _break(gen: Path, how: str, tmp_path: Path) -> None:
 _CLI = textwrap.dedent(
     """
     import contextlib, io, json, pathlib, sys
-    import rbtools._generated as g, rbtools.freshness as f
+    import rbtools.kernels.runtime as g, rbtools.kernels.freshness as f
     g.GENERATED_DIR = f.GENERATED_DIR = pathlib.Path(sys.argv[1])
     from rbtools import cli
 

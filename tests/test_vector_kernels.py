@@ -1,5 +1,5 @@
 """The vectorised row kernels (derive/simd.py -> generated/kernels_simd.c,
-rbtools.vector_kernels; issue 12 item 1): the same numbers as the serialized functions,
+rbtools.kernels.simd; issue 12 item 1): the same numbers as the serialized functions,
 used only after that check, and never a damaged or wrong library."""
 
 import os
@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 import rbtools as rb
-from rbtools import _generated as g
-from rbtools import vector_kernels
+from rbtools.kernels import runtime as g
+from rbtools.kernels import simd as vector_kernels
 
 pytestmark = pytest.mark.skipif(g.find_compiler() is None, reason="no C compiler")
 
@@ -37,7 +37,7 @@ def test_vectorised_batches_equal_the_serialized_functions(rover):
     """Pose, reactions (both lines) and the step phases through the vectorised kernels
     agree with CasADi's virtual machine on the serialized functions to 1e-12 relative,
     NaN where it is NaN, status for status."""
-    from rbtools.phase import step_phase
+    from rbtools.step.phase import step_phase
 
     assert g.simd_library() is not None, g._simd_state.get("why")
     H, A = _rows(5000, 1)
@@ -136,7 +136,7 @@ def _in_fresh_process(code: str, cache, **env) -> subprocess.CompletedProcess:
 
 PROBE = """
 import numpy as np, rbtools as rb
-from rbtools import _generated as g
+from rbtools.kernels import runtime as g
 lib = g.simd_library()
 H = np.random.default_rng(0).uniform(0, 0.06, (1000, 3))
 z = rb.reactions_batch(rb.Rover.paper(), H).vertical

@@ -68,7 +68,7 @@ def need(name):
     if name not in names:
         bad.append(f"missing {name}")
 manifest = json.loads((src / "generated/manifest.json").read_text())
-def walk(node):  # every artifact the manifest lists (rbtools.freshness.manifest_artifacts)
+def walk(node):  # every artifact the manifest lists (rbtools.kernels.freshness.manifest_artifacts)
     if isinstance(node, dict):
         if "file" in node:
             yield node["file"]
@@ -125,8 +125,8 @@ from pathlib import Path
 
 import rbtools as rb
 from rbtools import _resources, freshness
-from rbtools._generated import backend_info, find_compiler
-from rbtools.rover_file import PAPER_ROVER_FILE
+from rbtools.kernels.runtime import backend_info, find_compiler
+from rbtools.files.rover import PAPER_ROVER_FILE
 
 repo = Path(sys.argv[1]).resolve()
 pkg = Path(rb.__file__).resolve().parent
@@ -256,7 +256,7 @@ done
 
 # -- --rover honoured or refused ---------------------------------------------------------
 stage "--rover honoured (rover) and refused (reproduce)"
-SPRING_TOML="$("$VPY" -c 'from rbtools.rover_file import PAPER_ROVER_FILE as p; print(p.parent / "paper_spring.toml")')"
+SPRING_TOML="$("$VPY" -c 'from rbtools.files.rover import PAPER_ROVER_FILE as p; print(p.parent / "paper_spring.toml")')"
 "$RB" rover --rover "$SPRING_TOML" --json >"$WORK/out/rover-spring.json"
 "$VPY" - "$WORK/out/rover-spring.json" <<'EOF' || fail "rover --rover paper_spring.toml"
 import json, sys

@@ -16,7 +16,7 @@ def simulate_cli_main(argv: list[str] | None = None) -> int:
     stderr, print the summary (JSON with ``--json``)."""
     from rbtools.dynamics.params import DynamicsParams
     from rbtools.dynamics.simulate import DIRECTIONS, STARTS, simulate
-    from rbtools.geometry import Rover
+    from rbtools.rover import Rover
 
     ap = argparse.ArgumentParser(prog="python -m rbtools.dynamics", description=__doc__)
     ap.add_argument("--start", choices=STARTS, default="front")

@@ -12,7 +12,7 @@ compare the two.
 
 The library is compiled on first use against the headers and the ``libmujoco`` of the
 installed ``mujoco`` package (they ship in its wheel) into the rbtools cache
-(:func:`rbtools._generated.cache_dir`), named by the SHA-256 of the source, the MuJoCo
+(:func:`rbtools.kernels.runtime.cache_dir`), named by the SHA-256 of the source, the MuJoCo
 version and headers, the flags and the platform, published by an atomic rename with its
 hash recorded beside it, and loaded only when it hashes as recorded.
 ``RBTOOLS_SIM_LOOP`` (or ``simulate(loop=...)``) selects ``auto`` (default: C when it
@@ -33,7 +33,7 @@ import threading
 from dataclasses import dataclass
 from pathlib import Path
 
-from rbtools._generated import cache_dir, find_compiler, hash_record, library_problem
+from rbtools.kernels.runtime import cache_dir, find_compiler, hash_record, library_problem
 
 log = logging.getLogger("rbtools")
 

@@ -18,7 +18,7 @@ spring the simulation applies the moment itself (:func:`spring_torque`).
 Variants
 --------
 "full": the whole rover, generated from a :class:`rbtools.FullRover` (the one
-description the quasi-static model :mod:`rbtools.full` uses): chassis on a free joint
+description the quasi-static model :mod:`rbtools.full.model` uses): chassis on a free joint
 (mass ``m_body`` at ``cg`` from the midpoint of the rocker pivots D), two rocker-bogies
 with their pivots D at ``y = -+pivot_track/2`` and each wheel pair at its own half track
 (front, middle, rear), rocker differential as a joint equality ``q_left = -q_right``, six
@@ -30,7 +30,7 @@ FullRover path existed, to the byte.
 half-rover body ``m_body`` fixed to the rocker as in the paper's Fig. 5 (rod G-H), three
 driven wheels; for direct comparison with the statics.
 
-The whole-rover frame of :mod:`rbtools.full` (x forward toward A, y left, z up) is this
+The whole-rover frame of :mod:`rbtools.full.model` (x forward toward A, y left, z up) is this
 frame turned half a turn about z: ``(x, y, z)_full = (x_D - x, -y, z)``, ``x_D`` the
 flat-pose abscissa of D (:func:`to_model_frame`).
 """
@@ -42,9 +42,9 @@ from dataclasses import dataclass
 from typing import Literal
 
 from rbtools.dynamics.params import DynamicsParams
-from rbtools.full import FullRover
-from rbtools.geometry import Rover
+from rbtools.full.model import FullRover
 from rbtools.pose import flat_pose
+from rbtools.rover import Rover
 from rbtools.spring import spring_law
 
 Variant = Literal["full", "planar"]
@@ -152,7 +152,7 @@ def full_rover_of(rover: Rover, params: DynamicsParams | None = None) -> FullRov
 
 
 def to_model_frame(rover: Rover | FullRover, points):
-    """Points ``(..., 3)`` of the whole-rover frame of :mod:`rbtools.full` (x forward,
+    """Points ``(..., 3)`` of the whole-rover frame of :mod:`rbtools.full.model` (x forward,
     y left, z up, x = 0 at the pivots D) in this model's world frame (x toward the rear,
     y to the right, the flat-pose D at its planar abscissa)."""
     import numpy as np

@@ -15,10 +15,10 @@ import numpy as np
 
 from rbtools.dynamics.params import DynamicsParams
 from rbtools.dynamics.simulate import SimResult, settle, simulate
-from rbtools.geometry import Rover
-from rbtools.optimise import min_preload
 from rbtools.pose import Profile, pose_on_profile, solve_pose
+from rbtools.rover import Rover
 from rbtools.statics import static_reactions
+from rbtools.step.preload import min_preload
 
 #: friction pairs (static, dynamic) of Section 6
 F_LOW = (0.55, 0.5)
@@ -40,7 +40,7 @@ class Scenario:
 
 
 def min_preload_or_none(rover: Rover, friction: tuple[float, float]) -> float | None:
-    """:func:`rbtools.optimise.min_preload` (N*m) for the static coefficient (the onset of
+    """:func:`rbtools.step.preload.min_preload` (N*m) for the static coefficient (the onset of
     the climb is a sticking contact), in the paper's reading (the whole weight at D,
     both drives at their grip limit), or None where no preload makes the step
     climbable."""

@@ -14,7 +14,7 @@ Directions
 ----------
 ``direction="bogie_forward"`` (default): travel toward -x, wheel order of contact with
 the step A, B, C.  ``direction="rocker_forward"``: travel toward +x, wheel C first
-(:class:`rbtools.phase.Direction`, as everywhere in rbtools).  ``start`` names the
+(:class:`rbtools.step.phase.Direction`, as everywhere in rbtools).  ``start`` names the
 leading wheels' position: "front" (the first wheels of the travel direction against the
 step), "middle" (the middle wheels against it, the front ones on top), "rear" (the last
 wheels against it, the others on top).
@@ -41,10 +41,10 @@ from rbtools.dynamics.motors import (
     reference_speed,
 )
 from rbtools.dynamics.params import DynamicsParams, GearMotor
-from rbtools.full import FullPose, FullRover, full_pose
-from rbtools.geometry import Rover
-from rbtools.phase import Direction
+from rbtools.full.model import FullPose, FullRover, full_pose
 from rbtools.pose import Pose, Profile, flat_pose, pose_on_profile, solve_pose
+from rbtools.rover import Rover
+from rbtools.step.phase import Direction
 from rbtools.traction import FRICTION_MAX
 
 STARTS = ("front", "middle", "rear")
@@ -626,7 +626,7 @@ def simulate(
         operations, "numpy" is the reference; a one-sided spring always runs in numpy)
     motor : GearMotor, optional
         The six wheel gearmotors instead of ``params.motor`` (default: the Pololu 298:1
-        LP 6V); e.g. :func:`rbtools.rover_file.load_motor_file` of a rover file with a
+        LP 6V); e.g. :func:`rbtools.files.rover.load_motor_file` of a rover file with a
         ``[motor]`` table.
 
     Returns
@@ -965,7 +965,7 @@ def settle(
     return Settled(fsum / cnt, zsum / cnt, hd.wheels, weight, float(np.max(np.abs(d.qvel))), sink)
 
 
-# -- the whole rover at rest (the cross-check with rbtools.full, rbtools.dynamics.whole) --
+# -- the whole rover at rest (the cross-check with rbtools.full.model, rbtools.dynamics.whole) --
 WHEEL_RULES = ("parallel", "free", "locked")
 
 
@@ -1107,7 +1107,7 @@ def settle_full(
     gravity : (3,), optional
         Direction of gravity in the rover frame (x forward, y left, z up of the ground),
         as :func:`rbtools.full_static_reactions`; default straight down.  E.g.
-        :func:`rbtools.full.slope_gravity` for a uniform slope.
+        :func:`rbtools.full.model.slope_gravity` for a uniform slope.
     params : DynamicsParams, optional
         Default :meth:`DynamicsParams.crosscheck` (sphere wheels, link masses on the
         axles).

@@ -8,7 +8,7 @@ heights ``h`` (a block under each raised wheel) under a gravity of any direction
 tilted ground), :func:`full_crosscheck` sets the settled normal forces beside the
 quasi-static ones on the terrains of the issue, and :func:`mujoco_tip_over` tilts the
 MuJoCo ground step by step, then by bisection, until a wheel lifts, for comparison with
-:func:`rbtools.full.tip_over`.
+:func:`rbtools.full.model.tip_over`.
 
 What the comparison holds equal (docs/dynamics.md, "The whole rover"):
 
@@ -47,7 +47,7 @@ import numpy as np
 
 from rbtools.dynamics.params import DynamicsParams
 from rbtools.dynamics.simulate import SettledFull, settle_full
-from rbtools.full import (
+from rbtools.full.model import (
     FULL_WHEELS,
     FullRover,
     centre_of_mass,
@@ -158,7 +158,7 @@ def mujoco_tip_over(
 ) -> dict:
     """The slope at which a wheel of the MuJoCo rover first lifts: the ground (gravity)
     tilted step by step (``grid_deg``) from level until a wheel lifts, then bisection to
-    ``tol_deg``; beside the quasi-static :func:`rbtools.full.tip_over` (JSON-ready).
+    ``tol_deg``; beside the quasi-static :func:`rbtools.full.model.tip_over` (JSON-ready).
 
     A wheel has lifted when, after settling, its mean normal force is below
     ``lift_fraction`` of the weight or it stands more than 0.1 mm clear of the ground,

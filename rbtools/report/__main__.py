@@ -38,8 +38,8 @@ from rbtools.report.core import (
 
 def rover_section(ctx: Context) -> Section:
     """Table I against the rover file that ships as the default, ``rovers/paper.toml``."""
-    from rbtools import paper_values as P
-    from rbtools.rover_file import PAPER_ROVER_FILE, load_rover_file
+    from rbtools.files.rover import PAPER_ROVER_FILE, load_rover_file
+    from rbtools.report import paper_values as P
 
     rover, friction = load_rover_file(PAPER_ROVER_FILE)
     rows = []

@@ -3,7 +3,7 @@ Eqs. 10-21, Figs. 13-26, Tables IV-V).
 
 Every number comes from the general model (:func:`rbtools.against_step` and its exact
 affine map); the paper's printed values and claims are read from
-:mod:`rbtools.paper_values` only to be shown beside ours.
+:mod:`rbtools.report.paper_values` only to be shown beside ours.
 """
 
 from __future__ import annotations
@@ -14,10 +14,10 @@ from dataclasses import dataclass
 import numpy as np
 
 import rbtools as rb
-from rbtools import paper_values as P
-from rbtools.climbing import PhaseSweep, feasible_range, phase_sweep, unloading_drive
+from rbtools.report import paper_values as P
 from rbtools.report.core import Comparison, Context, Section, Table, save_figure
 from rbtools.spring import spring_moment
+from rbtools.step.contact import PhaseSweep, feasible_range, phase_sweep, unloading_drive
 
 #: the figures' friction where the paper prints none (Figs. 21-26): Section 4's f = 0.5,
 #: and the Section 6 static value 0.55 as the alternative reading

@@ -18,10 +18,10 @@ from pathlib import Path
 import numpy as np
 
 import rbtools as rb
-from rbtools import paper_values as P
 from rbtools._resources import data_dir
-from rbtools.climbing import StepContact, StepResponse
+from rbtools.report import paper_values as P
 from rbtools.report.core import Comparison, Context, Section, Table, save_figure
+from rbtools.step.contact import StepContact, StepResponse
 
 #: ``studies/`` of the checkout, or its copy in the installed package
 STUDIES = data_dir("studies")
@@ -179,7 +179,7 @@ class Fig33Curve:
     push : (n,) array
         Horizontal push of the face on A, R_AX = F_B + F_C (N).
     margins : dict of (n,) arrays
-        The grip margins of :attr:`rbtools.climbing.StepContact.margins` (N).
+        The grip margins of :attr:`rbtools.step.contact.StepContact.margins` (N).
     engagement, engagement_nmm : float
         Parameter (and mean torque, N*mm) at which the drives reach their adhesion limit:
         ``s = 1`` (both at once) for ``"grip_limit"``, the first of B, C for ``"equal"``.

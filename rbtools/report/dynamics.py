@@ -20,11 +20,11 @@ from pathlib import Path
 
 import numpy as np
 
-from rbtools import paper_values as P
 from rbtools._resources import data_dir
-from rbtools.design import min_friction
-from rbtools.geometry import Rover
+from rbtools.report import paper_values as P
 from rbtools.report.core import Comparison, Context, Section, Table, save_figure
+from rbtools.rover import Rover
+from rbtools.step.limits import min_friction
 
 STUDIES = (
     "scenarios", "crosscheck", "convergence", "friction", "sweep", "sweep_static",
@@ -192,7 +192,7 @@ def plot_all(out: Path) -> list[Path]:
 
 def _static_min_preload() -> float | None:
     from rbtools.dynamics.scenarios import MODIFIED_K, min_preload_or_none
-    from rbtools.geometry import Rover
+    from rbtools.rover import Rover
 
     v = min_preload_or_none(Rover.paper(spring_k=MODIFIED_K), P.FRICTION_SECTION_6)
     return None if v is None else v * 1e3
@@ -645,7 +645,7 @@ def _whole_rover_parts(fc: dict | None) -> list[str]:
                 t.get("mujoco_wheel") or "-",
             ])  # fmt: skip
         out.append(
-            "**Whole rover: tip-over angle** (deg; `rbtools.full.tip_over` beside the "
+            "**Whole rover: tip-over angle** (deg; `rbtools.full.model.tip_over` beside the "
             "MuJoCo ground tilted in 5 deg steps until a wheel lifts, then by bisection to "
             "0.01 deg: lifted = a mean normal force under 1e-4 W, a wheel 0.1 mm clear of "
             "the ground or the chassis turned by 1 deg; 'extrapolated' = the least MuJoCo "

@@ -9,7 +9,7 @@ import math
 import numpy as np
 
 import rbtools as rb
-from rbtools import paper_values as P
+from rbtools.report import paper_values as P
 from rbtools.report.core import Comparison, Context, Section, Table, save_figure
 from rbtools.statics import eq1_flat_reactions, reactions_on_slope, slope_limits
 

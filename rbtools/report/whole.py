@@ -3,19 +3,19 @@
 The paper's rover as a whole rover (``rovers/paper_full.toml``, which is
 ``FullRover.paper()``) and the three real rovers shipped as whole-rover files (the JPL
 Open Source Rover, Curiosity as modelled in Project Chrono, Sawppy), with
-:mod:`rbtools.full`:
+:mod:`rbtools.full.model`:
 
 * a top view of the six wheel loads and the support polygon, on flat ground and with
   wheel A_L on a step of r/2 (``whole_top_view.png``);
 * the tip-over angle over the direction in which the ground falls, a polar plot
   (``whole_tip_over.png``);
 * the skid-steer turning moments over the spring preload, with the preloads of
-  :func:`rbtools.full.preload_schedule` (``whole_turning.png``);
+  :func:`rbtools.full.model.preload_schedule` (``whole_turning.png``);
 * a table of every shipped whole rover: weight, flat loads, tip-over angles with the
   first wheel to lift, turning margin; and one of the preload schedule;
 * one-sided obstacles: the minimum preload with wheel A_L against a step of r and the
   right side on flat ground (:func:`rbtools.full_min_preload`), beside the half rover's
-  (:func:`rbtools.min_preload` of :func:`rbtools.full.half_rover`), and the preload
+  (:func:`rbtools.min_preload` of :func:`rbtools.full.model.half_rover`), and the preload
   optimum of the three phases (:func:`rbtools.full_optimise_preload`) beside the half
   rover's.
 
@@ -34,10 +34,10 @@ from pathlib import Path
 
 import numpy as np
 
-from rbtools import full as F
-from rbtools import full_step as FS
 from rbtools._resources import data_dir
-from rbtools.full_file import read_full_rover_file
+from rbtools.files.full_rover import read_full_rover_file
+from rbtools.full import model as F
+from rbtools.full import step as FS
 from rbtools.report.core import Context, Section, save_figure
 
 #: (file in rovers/, label in the figures and tables)
@@ -689,14 +689,14 @@ def build(ctx: Context) -> Section:
     sided.insert(1, (paper.file, case, one, None, paper.rover))
     _write_one_sided(ctx, sided)
     tip_note = (
-        "\n\nThe tip-over angles are rbtools.full.tip_over's: the first slope at which a "
+        "\n\nThe tip-over angles are rbtools.full.model.tip_over's: the first slope at which a "
         "wheel's load reaches zero, found by a scan in 0.5 deg steps then bisection (the "
         "loads are not monotone in the slope angle: in some oblique directions a wheel "
         "unloads, then loads again)."
     )
     intro = (
         "Beyond the paper, which studies one side in its plane: the whole rover "
-        "(rbtools.full: two sides and a bar differential, contact forces along gravity, "
+        "(rbtools.full.model: two sides and a bar differential, contact forces along gravity, "
         "docs/model.md 'The whole rover'), for the paper's rover (rovers/paper_full.toml, "
         f"= FullRover.paper(): two halves of the paper's rover, the track an assumed "
         f"{1000 * paper.rover.half_tracks[1] * 2:.0f} mm) and the three real rovers shipped "

@@ -18,18 +18,17 @@ Units: SI (m, kg, N, N*m, rad).
 
 from __future__ import annotations
 
+import importlib
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, field, fields
-from os import PathLike
 
 import numpy as np
 
-from rbtools._generated import scalar
 from rbtools.assumptions import Assumptions
-from rbtools.geometry import Rover
-from rbtools.optimise import min_preload
+from rbtools.kernels.runtime import scalar
+from rbtools.rover import Rover
 from rbtools.spring import spring_law
+from rbtools.step.preload import min_preload
 
 __all__ = [
     "FULL_WHEELS",
@@ -113,20 +112,17 @@ class FullRover:
     def from_toml(cls, path) -> FullRover:
         """The whole rover of a whole-rover file (TOML, units in the keys): a rover file
         for one side plus a ``[full]`` table (``track_mm``, ``m_body_kg``, ``cg_mm``,
-        optional ``pivot_track_mm``); see :mod:`rbtools.full_file`.
+        optional ``pivot_track_mm``); see :mod:`rbtools.files.full_rover`.
 
-        The model does not depend on the file format: :mod:`rbtools.full_file` (which
-        ``import rbtools`` always imports) installs the reader with
-        :func:`set_full_rover_file_reader`; this method only calls it.
+        The file format lives above the model (``rbtools.files``, which imports this
+        module): its reader is looked up by name when called.
 
         Raises
         ------
         ValueError
-            (:class:`rbtools.full_file.FullRoverFileError`) naming the file and the key.
+            (:class:`rbtools.files.full_rover.FullRoverFileError`) naming the file and the key.
         """
-        if _full_rover_file_reader is None:
-            raise RuntimeError("no whole-rover file reader installed: import rbtools.full_file")
-        return _full_rover_file_reader(path)
+        return importlib.import_module("rbtools.files.full_rover").load_full_rover_file(path)
 
     def with_(self, **changes) -> FullRover:
         """A copy with some fields changed (validated again)."""
@@ -145,21 +141,6 @@ class FullRover:
     def weight(self) -> float:
         """Weight of the whole rover (N)."""
         return (self.m_body + 6 * self.side.m_wheel) * self.side.g
-
-
-#: The reader behind :meth:`FullRover.from_toml` (path -> FullRover), installed by
-#: :mod:`rbtools.full_file`.
-_full_rover_file_reader: Callable[[str | PathLike], FullRover] | None = None
-
-
-def set_full_rover_file_reader(read: Callable[[str | PathLike], FullRover]) -> None:
-    """Install ``read(path) -> FullRover`` as the reader behind :meth:`FullRover.from_toml`.
-
-    :mod:`rbtools.full_file` calls it when imported, so the model never imports the
-    file format (``full_file`` imports ``full``, not back).
-    """
-    global _full_rover_file_reader
-    _full_rover_file_reader = read
 
 
 @dataclass(frozen=True)

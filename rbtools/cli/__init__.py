@@ -3,7 +3,7 @@
 ``rbtools <command> [--rover FILE] [--json] ...``; ``rbtools <command> --help`` lists the
 options, each with its unit in the name (``--step-height-mm``) or in the help.  The
 rover comes from a rover file (``rovers/paper.toml``, the paper's rover, by default;
-see :mod:`rbtools.rover_file`).  Output is a table, or JSON with ``--json`` (units in
+see :mod:`rbtools.files.rover`).  Output is a table, or JSON with ``--json`` (units in
 the keys); either states the modelling assumptions of the answer, in one line
 ``assumptions: ...`` or under the key ``"assumptions"`` (:class:`rbtools.Assumptions`).
 Bad input exits with status 2 and one line naming the parameter; no traceback.
@@ -28,9 +28,9 @@ import numpy as np
 import rbtools as rb
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions
-from rbtools.climbing import wheel_torque
-from rbtools.freshness import GeneratedArtifactError
-from rbtools.full import (
+from rbtools.files.full_rover import has_full_table, read_full_rover_file
+from rbtools.files.rover import PAPER_ROVER_FILE, Friction, RoverFileError, load_rover_file
+from rbtools.full.model import (
     FULL_WHEELS,
     FullRover,
     full_pose,
@@ -38,16 +38,16 @@ from rbtools.full import (
     preload_schedule,
     tip_over,
 )
-from rbtools.full import stability as full_stability
-from rbtools.full import turning as full_turning
-from rbtools.full_file import has_full_table, read_full_rover_file
-from rbtools.full_step import STATICS as FULL_STEP_STATICS
-from rbtools.geometry import LIMITS, h_max
-from rbtools.optimise import DRIVE_RULES, optimise_preload
-from rbtools.phase import Direction
+from rbtools.full.model import stability as full_stability
+from rbtools.full.model import turning as full_turning
+from rbtools.full.step import STATICS as FULL_STEP_STATICS
+from rbtools.kernels.freshness import GeneratedArtifactError
 from rbtools.pose import WHEELS, Pose
-from rbtools.rover_file import PAPER_ROVER_FILE, Friction, RoverFileError, load_rover_file
+from rbtools.rover import LIMITS, h_max
 from rbtools.statics import reactions_on_slope, slope_limits
+from rbtools.step.contact import wheel_torque
+from rbtools.step.phase import Direction
+from rbtools.step.preload import DRIVE_RULES, optimise_preload
 from rbtools.traction import DRIVE_MAX, FRICTION_MAX
 
 DIRECTIONS = tuple(d.value for d in Direction)
@@ -72,7 +72,7 @@ DURATION_MAX_S = 600.0
 DURATION_MIN_S = 0.02
 #: the largest contact height |h| (m), so that heights keep their precision (1e-13 m)
 HEIGHT_MAX_M = 1e3
-#: the largest weight ``--weight-n`` (N): rbtools.geometry.LIMITS allow 4e9 N
+#: the largest weight ``--weight-n`` (N): rbtools.rover.LIMITS allow 4e9 N
 WEIGHT_MAX_N = 1e10
 #: the largest ``--max-disparity`` (dimensionless; 2 already allows any split)
 DISPARITY_MAX = 1e3
@@ -217,7 +217,7 @@ _STIFFNESS_MAX = LIMITS["spring_k"][1]  # N*m/rad
 
 
 def _moment_types(what: str = "a preload") -> tuple[Number, Number]:
-    """A spring moment in N*mm and in N*m, within rbtools.geometry.LIMITS."""
+    """A spring moment in N*mm and in N*m, within rbtools.rover.LIMITS."""
     return (
         Number(-_MOMENT_MAX * 1e3, _MOMENT_MAX * 1e3, "N*mm", -3, what=what),
         Number(-_MOMENT_MAX, _MOMENT_MAX, "N*m", what=what),
@@ -704,7 +704,7 @@ def _add_optimise(sub, common) -> None:
 
 
 def _add_answer_commands(sub, common) -> None:
-    """The subcommands climbable-height and min-friction (rbtools.design)."""
+    """The subcommands climbable-height and min-friction (rbtools.step.limits)."""
     p = sub.add_parser(
         "climbable-height",
         parents=[common],
@@ -746,7 +746,7 @@ def _full_options(
     """The whole rover's options: --track-mm (a plain rover file made whole), with
     ``spring`` the spring overrides, with ``ground`` the six contact heights, and with
     ``flag`` (its help) a --full switch (``loads``, ``min-preload``); returns the group."""
-    g = p.add_argument_group("whole rover (rbtools.full)")
+    g = p.add_argument_group("whole rover (rbtools.full.model)")
     if flag is not None:
         g.add_argument("--full", action="store_true", help=flag)
     tmax = LIMITS["L1"][1]
@@ -789,11 +789,11 @@ def _add_full_commands(sub, common) -> None:
         "stability",
         parents=[common],
         help="tip-over stability of the whole rover: force-angle margins and tip-over slopes",
-        description="The whole six-wheel rover (rbtools.full; --rover a whole-rover file, "
+        description="The whole six-wheel rover (rbtools.full.model; --rover a whole-rover file, "
         f"{default}; a plain rover file needs --track-mm) on contacts of the given heights: "
         "its support polygon, the force-angle stability margin about each tip-over axis "
         "(Papadopoulos and Rey), the wheel loads, and the uniform slopes at which the "
-        "first wheel loses its load (rbtools.full.tip_over, the suspension in its flat "
+        "first wheel loses its load (rbtools.full.model.tip_over, the suspension in its flat "
         "pose) for the ground falling toward each --direction.",
     )
     _full_options(p)
@@ -815,9 +815,9 @@ def _add_full_commands(sub, common) -> None:
         description="The yaw moment the ground's lateral friction opposes to a skid-steer "
         "turn, in place or on a radius (--radius-mm), against what the drives can give with "
         "their longitudinal forces in balance, the drives, wheel speeds and power per unit "
-        "yaw rate (rbtools.full.turning), and the "
+        "yaw rate (rbtools.full.model.turning), and the "
         "spring preload that eases the turn against the one a climb needs "
-        f"(rbtools.full.preload_schedule). --rover a whole-rover file ({default}); a plain "
+        f"(rbtools.full.model.preload_schedule). --rover a whole-rover file ({default}); a plain "
         "rover file needs --track-mm.",
     )
     _full_options(p)
@@ -876,7 +876,7 @@ def _motor(args):
     """``(GearMotor, where it comes from)``: the rover file's ``[motor]`` table, else the
     simulation's default (the Pololu 298:1 LP 6V of ``rbtools.dynamics.params``)."""
     from rbtools.dynamics.params import POLOLU_LP6V_298_NAME, GearMotor
-    from rbtools.rover_file import load_motor_file
+    from rbtools.files.rover import load_motor_file
 
     path = _rover_path(args)
     motor = load_motor_file(path)
@@ -2531,7 +2531,7 @@ def cmd_reproduce(args) -> int:
 
 
 def cmd_derive_check(args) -> int:
-    from rbtools import freshness
+    from rbtools.kernels import freshness
 
     _refuse_rover(args, "it checks generated/, which does not depend on a rover")
     try:
@@ -2551,7 +2551,7 @@ def cmd_derive_check(args) -> int:
     return 0 if f.fresh else EXIT_STALE
 
 
-# -- design sweeps and the design report (rbtools.design_sweep, rbtools.design_opt) ------
+# -- design sweeps and the design report (rbtools.design.sweep, rbtools.design.optimise) ------
 #: the most points of one ``sweep`` (the table is held in memory: ~15 columns of 8 bytes)
 SWEEP_POINTS_MAX = 10_000_000
 #: the unit spellings of a ``--param`` name: suffix -> the decimal exponent to SI (an exact
@@ -2623,7 +2623,7 @@ def _param_range(base: str) -> tuple[float, float, bool, bool]:
 def _split_param_name(name: str) -> tuple[str, int | str, str]:
     """``L1_mm`` -> (``L1``, -3, ``mm``): the swept parameter, the conversion to SI
     (:data:`_PARAM_UNITS`) and the unit written (``""`` for SI without a suffix)."""
-    from rbtools.design_sweep import PARAMETERS
+    from rbtools.design.sweep import PARAMETERS
 
     if name in PARAMETERS:
         return name, 0, ""
@@ -2723,8 +2723,8 @@ def _parse_param(text: str, design: str, n: int | None) -> tuple[str, list, dict
 
 
 def _add_sweep_commands(sub, common) -> None:
-    """The subcommands sweep and design (rbtools.design_sweep, rbtools.design_opt)."""
-    from rbtools.design_sweep import DESIGNS, METRICS
+    """The subcommands sweep and design (rbtools.design.sweep, rbtools.design.optimise)."""
+    from rbtools.design.sweep import DESIGNS, METRICS
 
     p = sub.add_parser(
         "sweep",
@@ -2924,7 +2924,7 @@ def _run_sweep(args, rover: rb.Rover, req: dict, metrics):
     """rbtools.sweep with the request; a cluster or directory problem is a UserError."""
     import time
 
-    from rbtools.design_sweep import sweep
+    from rbtools.design.sweep import sweep
 
     kw = {k: v for k, v in req.items() if not k.startswith("_")}
     scheduler = getattr(args, "scheduler", None)
@@ -2971,7 +2971,7 @@ def _sweep_assumptions(req: dict, rover: rb.Rover, metrics) -> Assumptions:
 
 
 def cmd_sweep(args) -> int:
-    from rbtools.design_sweep import METRICS
+    from rbtools.design.sweep import METRICS
 
     rover, friction = load_rover(args)
     req = _sweep_request(args, rover, friction)
@@ -3066,9 +3066,9 @@ _DESIGN_LENGTH_LIMITS = (
 
 
 def _add_design_report_command(sub, common) -> None:
-    """The subcommand design (rbtools.design_report)."""
-    from rbtools.design_opt import DESIGN_VARIABLES, OBJECTIVES
-    from rbtools.design_report import MAP_FIELDS
+    """The subcommand design (rbtools.report.design_study)."""
+    from rbtools.design.optimise import DESIGN_VARIABLES, OBJECTIVES
+    from rbtools.report.design_study import MAP_FIELDS
 
     p = sub.add_parser(
         "design",
@@ -3221,7 +3221,7 @@ def _design_metrics(m: dict) -> dict:
 
 
 def cmd_design(args) -> int:
-    from rbtools.design_report import OBJECTIVE_UNITS, VARIABLE_UNITS, write_design_report
+    from rbtools.report.design_study import OBJECTIVE_UNITS, VARIABLE_UNITS, write_design_report
 
     rover, friction = load_rover(args)
     f = _static_friction(args, friction)
@@ -3428,6 +3428,3 @@ def main(argv: Sequence[str] | None = None) -> int:
         sys.stderr.close()
         return 0
 
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,6 +1,6 @@
 """The step phases and the flat-ground loads as functions of the whole design, for the
-design optimiser (:mod:`rbtools.design_opt`) and the design sweeps
-(:mod:`rbtools.design_sweep`).
+design optimiser (:mod:`rbtools.design.optimise`) and the design sweeps
+(:mod:`rbtools.design.sweep`).
 
 The rover's parameters that the generated functions take as inputs are collected in one
 vector ``theta`` (:data:`DESIGN_FIELDS`: the geometry, the payload eccentricity and the
@@ -9,17 +9,17 @@ same compositions of the generated functions serve two purposes:
 
 * :func:`phase_model` and :func:`flat_model` call the loaded generated CasADi functions
   (``step_phase_<wheel>_<direction>`` with its hoisted ``_consts``, ``pose``,
-  ``reactions_rows_contact``) on symbols, so that :mod:`rbtools.design_opt` gets exact
+  ``reactions_rows_contact``) on symbols, so that :mod:`rbtools.design.optimise` gets exact
   derivatives of every quantity with respect to the design;
 * :func:`climbable_height_designs`, :func:`min_friction_designs` and
   :func:`flat_loads_designs` evaluate them numerically over many *designs* at once (one
-  row per design, every input a row input: the batch API of :mod:`rbtools.phase` takes
+  row per design, every input a row input: the batch API of :mod:`rbtools.step.phase` takes
   one rover per call), with the same answers as :func:`rbtools.climbable_height`,
   :func:`rbtools.min_friction` and the flat-ground reactions of each design.
 
 The feasibility of a phase (contact forces ``x = (N_A, N_B, N_C, T_A, T_B, T_C)`` with
 ``M_eq x = b_eq``, ``N >= 0`` and ``|T_i| <= w_i N_i``) is decided exactly as
-:mod:`rbtools.design` does, by the vertices of the two-dimensional polygon of the
+:mod:`rbtools.step.limits` does, by the vertices of the two-dimensional polygon of the
 equilibria, for all rows at once.
 
 Units: SI (m, N, N*m, rad).
@@ -37,10 +37,10 @@ import casadi as ca
 import numpy as np
 
 from rbtools import assumptions as asm
-from rbtools._generated import function, manifest, step_geometry
-from rbtools.geometry import Rover
-from rbtools.phase import Direction
+from rbtools.kernels.runtime import function, manifest, step_geometry
+from rbtools.rover import Rover
 from rbtools.statics import loads
+from rbtools.step.phase import Direction
 
 __all__ = [
     "DESIGN_FIELDS",
@@ -124,7 +124,7 @@ def flat_model(theta, wl, one_sided) -> dict:
 
 
 def h_max_expr(theta):
-    """Eq. 20 (:func:`rbtools.geometry.h_max`, the generated ``h_max``) of the design."""
+    """Eq. 20 (:func:`rbtools.rover.h_max`, the generated ``h_max``) of the design."""
     return function("h_max").call({"geom": theta[0:7]})["h_max"]
 
 
@@ -343,7 +343,7 @@ def climbable_height_designs(
     Returns
     -------
     height : (N,) m (NaN where Eq. 20 has no limit: ``r`` >= the bogie span)
-    limited_by : (N,) str, as :class:`rbtools.design.ClimbableHeight`
+    limited_by : (N,) str, as :class:`rbtools.step.limits.ClimbableHeight`
     h_max : (N,) m
     """
     d = Direction.of(direction).value
@@ -403,7 +403,7 @@ def grip_scale(
     ``|T_i| <= s w_i N_i`` exist (bisection to ``rtol``); NaN for a singular row or where
     none exists up to ``s = 1e6``.  With ``w`` the friction coefficients, the phase can
     start where ``s <= 1``; with unit ``w``, ``s`` is the least largest ratio |T|/N
-    (Iagnemma and Dubowsky's criterion, :func:`rbtools.design.traction_distribution`).
+    (Iagnemma and Dubowsky's criterion, :func:`rbtools.step.limits.traction_distribution`).
     With ``with_forces`` also the forces (N, 6) at ``s`` and ``regular`` (N,)."""
     M_all, b_all, w_all = M, b, w
     ok0, regular = feasible(M, b, 0.0 * w)

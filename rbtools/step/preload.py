@@ -5,7 +5,7 @@ whole climb.
 The first wheel against the step sits in the flat pose (all wheels on the lower level,
 ``Delta psi = 0``), so the spring moment is the preload ``M_k0``, and the forces of that
 phase are affine in ``M_k0`` and the drives (the step-phase engine,
-:mod:`rbtools.phase`).  The minimum preload is therefore the root of a small linear
+:mod:`rbtools.step.phase`).  The minimum preload is therefore the root of a small linear
 system, solved exactly, for N rows at once; a scalar call is one row.
 """
 
@@ -22,10 +22,12 @@ import casadi as ca
 import numpy as np
 
 from rbtools import assumptions as asm
-from rbtools._generated import evaluate_rows
 from rbtools.assumptions import Assumptions, MassModel
-from rbtools.geometry import Rover
-from rbtools.phase import (
+from rbtools.kernels.runtime import evaluate_rows
+from rbtools.pose import WHEELS
+from rbtools.rover import Rover
+from rbtools.statics import loads
+from rbtools.step.phase import (
     Direction,
     Phase,
     column,
@@ -35,8 +37,6 @@ from rbtools.phase import (
     shared_inputs,
     step_phase,
 )
-from rbtools.pose import WHEELS
-from rbtools.statics import loads
 from rbtools.traction import FRICTION_MAX, Traction, as_traction
 
 DriveRule = Literal["grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best"]
@@ -65,7 +65,7 @@ class PreloadSolution:
         Tangential (vertical, for a face at least r tall) force the face gives the pressed
         wheel (N): ``R_AZ`` of Eq. 10.
     margins : dict
-        Grip margins (N), as in :class:`rbtools.climbing.StepContact`: the pressed wheel's is 0
+        Grip margins (N), as in :class:`rbtools.step.contact.StepContact`: the pressed wheel's is 0
         (Eq. 10 as an equality).
     flat_loads : (R_A, R_B, R_C)
         Vertical reactions on flat ground with this preload (N), before the engagement.
@@ -354,7 +354,7 @@ def _triples(n: int) -> np.ndarray:
 
 class _Rows:
     """The first phase of N rows as affine forms in ``x = (M_k0, F_1, F_2)`` (the two
-    drivers in wheel order): the grip rows of :func:`rbtools.phase.grip_rows` in the
+    drivers in wheel order): the grip rows of :func:`rbtools.step.phase.grip_rows` in the
     pressed pose and on flat ground, each ``r[..., 0] + r[..., 1:] . x >= 0``."""
 
     def __init__(self, ph: Phase, fg, ff, cA, fc, fs):
@@ -882,7 +882,7 @@ def min_preload_of_phase(
     forces in the spring moment and the drives) with the flat-ground loads
     ``fc + fs M_k0`` (N) of its three wheels before the engagement; ``fg``, ``ff`` (n,)
     the frictions, ``tr0`` the Traction given (None for plain coefficients).  The whole
-    rover (:mod:`rbtools.full_step`) calls it with the pressed side's phase: numpy over
+    rover (:mod:`rbtools.full.step`) calls it with the pressed side's phase: numpy over
     the phase's affine maps (the generated ``min_preload_<rule>`` kernels take a half
     rover's step heights, not a given phase)."""
     _check_choice("drive_rule", drive_rule, DRIVE_RULES)
@@ -978,7 +978,7 @@ class PreloadOptimum:
         The smallest grip margin over all phases (N): the objective.
     margins : dict
         ``{"A pressed": {"A grip": ..., "A loaded": ..., ...}, "B pressed": ..., ...}``,
-        the margins (N) of every phase as in :class:`rbtools.climbing.StepContact`.
+        the margins (N) of every phase as in :class:`rbtools.step.contact.StepContact`.
     drives : dict
         Phase -> (F_A, F_B, F_C), the optimal drives (N; the pressed wheel's entry 0).
         Where several drives give the same smallest margin the solver's choice is returned.
@@ -1210,7 +1210,7 @@ def optimise_preload_of_phases(
     """:func:`optimise_preload` on given phases (one row each, in the order the wheels
     meet the step, linear spring) with the flat-ground loads ``fc + fs M_k0`` (N) of
     their three wheels and the weight ``W`` (N) the disparity refers to (``W / 3`` each);
-    the whole rover (:mod:`rbtools.full_step`) calls it with the pressed side's phases."""
+    the whole rover (:mod:`rbtools.full.step`) calls it with the pressed side's phases."""
     _check_choice("drive_split", drive_split, ("free", "equal"))
     _check_choice("solver", solver, ("highs", "qpoases"))
     d, mass_model = phases_in[0].direction, phases_in[0].mass_model
@@ -1219,7 +1219,7 @@ def optimise_preload_of_phases(
     free = drive_split == "free"
 
     # The LP  max t  s.t.  lbg <= A x + a0 <= ubg,  lbx <= x <= ubx  over
-    # x = (M0, t, the drives of each phase): the grip rows of rbtools.phase.grip_rows over
+    # x = (M0, t, the drives of each phase): the grip rows of rbtools.step.phase.grip_rows over
     # the exact affine phase maps (q = q0 + J (M_k, F_A, F_B, F_C), M_k = M0 + dM with
     # dM = k (psi - psi0) the spring's part in the phase's pose), minus t
     st = _lp_structure(free)

@@ -6,7 +6,7 @@ the design box and a feasibility map over two lengths.
 :func:`write_design_report` writes into one folder ``index.md`` and ``index.html`` (the
 Markdown rendered as the reproduction report is, :mod:`rbtools.report.core`), the
 figures as PNG and SVG in ``figures/``, the tables as CSV in ``data/`` and the optimal
-rover as a rover file ``optimal_rover.toml`` (:func:`rbtools.rover_file.dump_rover`,
+rover as a rover file ``optimal_rover.toml`` (:func:`rbtools.files.rover.dump_rover`,
 read back and compared before it is reported).
 
 The trade-off front is found by epsilon constraints: the climbable height maximised
@@ -27,17 +27,17 @@ import numpy as np
 
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
-from rbtools.design import climbable_height, min_friction
-from rbtools.design_batch import design_rows, flat_loads_designs
-from rbtools.design_opt import (
+from rbtools.design.optimise import (
     ENVELOPE,
     DesignOptimum,
     envelope,
     finite_differences,
     optimise_design,
 )
-from rbtools.geometry import Rover
-from rbtools.phase import Direction
+from rbtools.rover import Rover
+from rbtools.step.designs import design_rows, flat_loads_designs
+from rbtools.step.limits import climbable_height, min_friction
+from rbtools.step.phase import Direction
 
 __all__ = ["DesignReport", "rover_metrics", "trade_off_front", "write_design_report"]
 
@@ -72,7 +72,7 @@ class DesignReport:
         optimum that ends the series), ``climbable_height`` (m),
         ``load_disparity``, ``pareto`` (no other point is better on both), ``design``.
     sensitivity : pandas.DataFrame or None
-        :func:`rbtools.design_sweep.sensitivity` over the design box.
+        :func:`rbtools.design.sweep.sensitivity` over the design box.
     feasibility : pandas.DataFrame or None
         The map's points: the two lengths, ``climbable_height``, ``load_disparity``,
         ``feasible``.
@@ -85,7 +85,7 @@ class DesignReport:
         (the others at the optimum): ``variable``, ``change`` (relative), ``value`` (SI).
     gradient_check : tuple of dict
         Per variable the exact ``gradient`` beside the ``forward`` and ``backward``
-        differences of the numeric objective (:func:`rbtools.design_opt.
+        differences of the numeric objective (:func:`rbtools.design.optimise.
         finite_differences`, steps 1e-4 of the value) and whether they agree
         (``smooth``).
     rover_file_round_trip : bool
@@ -121,7 +121,7 @@ def rover_metrics(
 ) -> dict:
     """The design's numbers (SI): ``climbable_height`` (m) and what limits it,
     ``min_friction`` at ``step_height`` (default ``r``), the flat-ground loads (N) and
-    disparity, and :func:`rbtools.design_opt.envelope`; NaN where one does not exist.
+    disparity, and :func:`rbtools.design.optimise.envelope`; NaN where one does not exist.
     The climbable height to 1e-9 m."""
     out: dict = {}
     try:
@@ -463,8 +463,8 @@ def write_design_report(
     -------
     DesignReport
     """
-    from rbtools.design_sweep import sensitivity, sensitivity_sweep, sweep
-    from rbtools.rover_file import dump_rover, parse_rover
+    from rbtools.design.sweep import sensitivity, sensitivity_sweep, sweep
+    from rbtools.files.rover import dump_rover, parse_rover
 
     say = progress or (lambda text: None)
     if not (isinstance(bounds_fraction, (int, float)) and 0 < bounds_fraction < 1):
@@ -656,7 +656,7 @@ def write_design_report(
         sens = sensitivity(
             frame, list(variables), ["climbable_height", "load_disparity"], seed=seed
         )
-        from rbtools.design_sweep import plot_sensitivity
+        from rbtools.design.sweep import plot_sensitivity
         from rbtools.report.core import save_figure
 
         plt = _plt()

@@ -9,7 +9,7 @@ that minimises the largest tangential/normal ratio ``max_i |T_i| / N_i`` is foun
 bisection on the ratio ``rho``; for each ``rho`` the feasibility of
 ``N_i >= 0, |T_i| <= rho w_i N_i`` is a linear programme in the two unknowns ``y``,
 solved exactly by checking the vertices of the half-plane intersection.  Both are
-:mod:`rbtools.design_batch`'s (``feasible``, ``grip_scale``, ``climbable_height_designs``):
+:mod:`rbtools.step.designs`'s (``feasible``, ``grip_scale``, ``climbable_height_designs``):
 an answer here is one row of a batch of designs.
 """
 
@@ -21,14 +21,14 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from rbtools import assumptions as asm
-from rbtools._generated import scalar
 from rbtools.assumptions import Assumptions, Line, MassModel
-from rbtools.design_batch import climbable_height_designs, design_rows, grip_scale
-from rbtools.geometry import Rover, h_max
-from rbtools.phase import Direction, step_phase
+from rbtools.kernels.runtime import scalar
 from rbtools.pose import WHEELS, Pose
+from rbtools.rover import Rover, h_max
 from rbtools.spring import spring_moment
 from rbtools.statics import line_factor, loads
+from rbtools.step.designs import climbable_height_designs, design_rows, grip_scale
+from rbtools.step.phase import Direction, step_phase
 from rbtools.traction import FRICTION_MAX
 
 
@@ -64,7 +64,7 @@ class TractionDistribution:
 
 def _min_ratio(M: np.ndarray, b: np.ndarray, w: np.ndarray, rtol: float = 1e-11):
     """(rho*, x*) minimising max_i |T_i| / (w_i N_i) subject to M x = b, N >= 0: one row
-    of :func:`rbtools.design_batch.grip_scale`."""
+    of :func:`rbtools.step.designs.grip_scale`."""
     rho, x, regular = grip_scale(M[None], b[None], w[None], rtol, with_forces=True)
     if not regular[0]:
         raise ValueError("the equilibrium equations are rank deficient in this pose")
@@ -277,7 +277,7 @@ def climbable_height(
 
     Heights are scanned on ``n_scan`` points up to Eq. 20's geometric limit, then the
     first failure is refined by bisection to ``tol`` (m): one design of
-    :func:`rbtools.design_batch.climbable_height_designs`.
+    :func:`rbtools.step.designs.climbable_height_designs`.
 
     Raises
     ------

@@ -34,7 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rbtools.full import FULL_WHEELS, FullPose, FullRover, full_pose
+from rbtools.full.model import FULL_WHEELS, FullPose, FullRover, full_pose
 
 __all__ = ["TerrainGrid", "TerrainPose", "full_pose_on_terrain"]
 

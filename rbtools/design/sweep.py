@@ -16,7 +16,7 @@ one row per point: a column per parameter, then the metrics (SI units):
     flat-ground vertical reactions (N) and ``max_i |R_i - W/3| / (W/3)``.
 
 The last three families run on the batch evaluation of many designs at once
-(:mod:`rbtools.design_batch`, the same answers as the scalar functions).  The points
+(:mod:`rbtools.step.designs`, the same answers as the scalar functions).  The points
 are cut into chunks of ``chunk_size``; each chunk is one task
 (:func:`evaluate_chunk`, a plain function of plain data), evaluated here with a
 progress bar on stderr, or with ``scheduler=`` on an existing Dask cluster
@@ -40,17 +40,17 @@ from pathlib import Path
 import numpy as np
 
 from rbtools import assumptions as asm
-from rbtools.design_batch import (
+from rbtools.rover import Rover
+from rbtools.statics import loads
+from rbtools.step.designs import (
     DESIGN_FIELDS,
     DesignRows,
     climbable_height_designs,
     flat_loads_designs,
     min_friction_designs,
 )
-from rbtools.geometry import Rover
-from rbtools.optimise import min_preload_batch
-from rbtools.phase import Direction
-from rbtools.statics import loads
+from rbtools.step.phase import Direction
+from rbtools.step.preload import min_preload_batch
 
 __all__ = [
     "METRICS",

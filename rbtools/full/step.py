@@ -1,5 +1,5 @@
 """One-sided obstacles: one wheel of one side of the whole rover pressed against a step,
-the other side on its own ground, through the step-phase engine (:mod:`rbtools.phase`).
+the other side on its own ground, through the step-phase engine (:mod:`rbtools.step.phase`).
 
 The statics (docs/model.md, "One-sided obstacles"):
 
@@ -41,11 +41,15 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from rbtools import assumptions as asm
-from rbtools._generated import scalar
 from rbtools.assumptions import Assumptions
-from rbtools.full import FullPose, FullRover, full_pose, full_static_reactions, half_rover
-from rbtools.geometry import Rover
-from rbtools.optimise import (
+from rbtools.full.model import FullPose, FullRover, full_pose, full_static_reactions, half_rover
+from rbtools.kernels.runtime import scalar
+from rbtools.pose import solve_pose
+from rbtools.rover import Rover
+from rbtools.spring import spring_moment
+from rbtools.statics import static_reactions
+from rbtools.step.phase import Direction, Phase, check_wheel, column, step_phase
+from rbtools.step.preload import (
     DriveRule,
     DriveSplit,
     PreloadOptimum,
@@ -55,10 +59,6 @@ from rbtools.optimise import (
     optimise_preload,
     optimise_preload_of_phases,
 )
-from rbtools.phase import Direction, Phase, check_wheel, column, step_phase
-from rbtools.pose import solve_pose
-from rbtools.spring import spring_moment
-from rbtools.statics import static_reactions
 from rbtools.traction import Traction, as_traction
 
 __all__ = [

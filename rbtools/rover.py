@@ -9,12 +9,11 @@ rover is finite, or an error.  docs/reliability.md lists the limits.
 
 from __future__ import annotations
 
+import importlib
 import math
-from collections.abc import Callable
 from dataclasses import asdict, dataclass, fields, replace
-from os import PathLike
 
-from rbtools._generated import scalar
+from rbtools.kernels.runtime import scalar
 
 #: field -> (lowest, highest, SI unit): the accepted range of each :class:`Rover` value,
 #: bounds included (docs/reliability.md explains the choice); gamma and beta lie in
@@ -122,7 +121,7 @@ class Rover:
             if not lo <= v <= hi:
                 raise ValueError(
                     f"{name} must lie in {_limit_text(name)} (the limits of "
-                    f"rbtools.geometry.LIMITS), got {v!r} {unit}"
+                    f"rbtools.rover.LIMITS), got {v!r} {unit}"
                 )
         if self.m_body + 3 * self.m_wheel < MIN_TOTAL_MASS:
             raise ValueError(
@@ -140,21 +139,18 @@ class Rover:
     @classmethod
     def from_toml(cls, path) -> Rover:
         """The rover described in a rover file (TOML, units in the keys, e.g.
-        ``L1_mm = 72.5``): the rover of :func:`rbtools.rover_file.load_rover_file`,
+        ``L1_mm = 72.5``): the rover of :func:`rbtools.files.rover.load_rover_file`,
         which also returns the file's ``[friction]`` table (not a rover field).
 
-        The rover does not depend on the file format: :mod:`rbtools.rover_file`, which
-        ``rbtools/__init__.py`` imports right after this module however it is reached,
-        installs the reader with :func:`set_rover_file_reader`; this method only calls it.
+        The file format lives above the rover (``rbtools.files``, which imports this
+        module): its reader is looked up by name when called.
 
         Raises
         ------
         ValueError
-            (:class:`rbtools.rover_file.RoverFileError`) naming the file and the key.
+            (:class:`rbtools.files.rover.RoverFileError`) naming the file and the key.
         """
-        if _rover_file_reader is None:
-            raise RuntimeError("no rover file reader installed: import rbtools.rover_file")
-        return _rover_file_reader(path)
+        return importlib.import_module("rbtools.files.rover").read_rover(path)
 
     def with_(self, **changes) -> Rover:
         """A copy with some fields changed (validated again)."""
@@ -183,21 +179,6 @@ class Rover:
 
     def to_dict(self) -> dict:
         return asdict(self)
-
-
-#: The reader behind :meth:`Rover.from_toml` (path -> Rover), installed by
-#: :mod:`rbtools.rover_file`.
-_rover_file_reader: Callable[[str | PathLike], Rover] | None = None
-
-
-def set_rover_file_reader(read: Callable[[str | PathLike], Rover]) -> None:
-    """Install ``read(path) -> Rover`` as the reader behind :meth:`Rover.from_toml`.
-
-    :mod:`rbtools.rover_file` calls it when imported, so the geometry never imports
-    the file format (``rover_file`` imports ``geometry``, not back).
-    """
-    global _rover_file_reader
-    _rover_file_reader = read
 
 
 def h_max(rover: Rover) -> float:

@@ -1,7 +1,7 @@
 """The step-phase engine: one wheel pressed against a step, for N rows at once.
 
-Every answer about climbing a step (:mod:`rbtools.climbing`, :mod:`rbtools.optimise`,
-:mod:`rbtools.design`, their batch forms and the command line) comes from here:
+Every answer about climbing a step (:mod:`rbtools.step.contact`, :mod:`rbtools.step.preload`,
+:mod:`rbtools.step.limits`, their batch forms and the command line) comes from here:
 
 * :func:`step_phase` evaluates the generated ``step_phase_<wheel>_<direction>`` kernel
   (``derive/step.py`` on ``derive/statics.py``): the step pose, the face angle, the
@@ -15,7 +15,7 @@ Every answer about climbing a step (:mod:`rbtools.climbing`, :mod:`rbtools.optim
   (what :func:`rbtools.against_step_batch` returns).
 * The grip conditions (Eqs. 9-11 and the unilateral contacts) are written once, in
   ``derive/step.py`` (generated ``grip_<wheel>``): :func:`grip_rows` gives them as rows
-  linear in the forces, the rows of the linear programmes of :mod:`rbtools.optimise`
+  linear in the forces, the rows of the linear programmes of :mod:`rbtools.step.preload`
   over affine forces; :func:`grip_margins` the margins at given forces.
 
 Units: SI (m, N, N*m, rad).
@@ -31,9 +31,9 @@ from enum import StrEnum
 import numpy as np
 
 from rbtools import assumptions as asm
-from rbtools._generated import evaluate_rows, status_bits, step_geometry
-from rbtools.geometry import Rover, h_max
+from rbtools.kernels.runtime import evaluate_rows, status_bits, step_geometry
 from rbtools.pose import WHEELS, Pose, solve_pose
+from rbtools.rover import Rover, h_max
 from rbtools.spring import spring_moment
 from rbtools.statics import loads
 

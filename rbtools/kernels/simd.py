@@ -1,12 +1,12 @@
 """The vectorised row kernels: ``generated/kernels_simd.c`` (``derive/simd.py``) compiled
 for this machine and called on columns of numpy memory.
 
-The library is built into the cache (:func:`rbtools._generated.cache_dir`) with
+The library is built into the cache (:func:`rbtools.kernels.runtime.cache_dir`) with
 ``-O3 -march=native -fopenmp-simd -fno-math-errno`` and linked with glibc's vector math
 (libmvec); no ``-ffast-math``.  Its name carries the hash of the C file, the flags and
 the CPU's features; its SHA-256 is recorded beside it when the compiler writes it and
 checked before every load.  Its numbers are checked against the serialized functions on
-probe rows by :mod:`rbtools._generated` before it is used; a library that fails is never
+probe rows by :mod:`rbtools.kernels.runtime` before it is used; a library that fails is never
 used (the row kernels then run as before).  Nothing here is imported by the user.
 """
 

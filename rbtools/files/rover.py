@@ -1,6 +1,6 @@
 """Rover files: a rover described in TOML, with the unit of every value in its key.
 
-A rover file has four tables; every key is a :class:`~rbtools.geometry.Rover` field name
+A rover file has four tables; every key is a :class:`~rbtools.rover.Rover` field name
 followed by its unit, so the unit can never be forgotten::
 
     name = "paper"                    # optional: name and description (strings)
@@ -52,13 +52,13 @@ below the stall current, and the stall torque no more than the other figures giv
 Policy: a key that names a field without a unit (``L1 = 72.5``), with a unit not
 accepted for it (``L1_deg``), twice (in one unit or two), in the wrong table, unknown, or
 missing, raises :class:`RoverFileError` naming the key (and the file).  So does a value
-that is not a finite number in the range of :data:`rbtools.geometry.LIMITS` (stated in
+that is not a finite number in the range of :data:`rbtools.rover.LIMITS` (stated in
 the key's unit), a friction coefficient above :data:`FRICTION_MAX`, and a wheel radius
 not smaller than the bogie span (Eq. 20; the error names the keys that set both).  The
 file itself must be a regular file of at most :data:`MAX_FILE_BYTES` bytes of UTF-8 TOML:
 a directory, a FIFO or a device is refused without being opened.  Values are converted
 to SI exactly (decimal shifts, so ``L4_mm = 56.23`` gives the float ``0.05623``).
-:func:`load_rover_file` returns the :class:`~rbtools.geometry.Rover` and the
+:func:`load_rover_file` returns the :class:`~rbtools.rover.Rover` and the
 :class:`Friction` (``None`` when the file has no ``[friction]`` table).
 """
 
@@ -74,7 +74,7 @@ from pathlib import Path
 from typing import NamedTuple
 
 from rbtools._resources import data_dir
-from rbtools.geometry import LIMITS, Rover, set_rover_file_reader
+from rbtools.rover import LIMITS, Rover
 from rbtools.traction import FRICTION_MAX
 
 #: The rover that ships with rbtools (the paper's, Table I) and the CLI's default.
@@ -203,7 +203,7 @@ def _from_si(value: float, unit) -> float:
 
 
 def _check_range(where: str, field: str, key_unit: str, unit, v: float, si: float) -> None:
-    """``si`` within :data:`rbtools.geometry.LIMITS`, the error in the key's unit."""
+    """``si`` within :data:`rbtools.rover.LIMITS`, the error in the key's unit."""
     if field in ("gamma", "beta"):  # open range (0, pi) rad
         if not 0 < si < math.pi:
             raise RoverFileError(
@@ -218,7 +218,7 @@ def _check_range(where: str, field: str, key_unit: str, unit, v: float, si: floa
         raise RoverFileError(
             f"{where} = {v!r} is out of range: {field} must lie in "
             f"[{_from_si(lo, unit):g}, {_from_si(hi, unit):g}] {key_unit.replace('_', '/')} "
-            "(rbtools.geometry.LIMITS)"
+            "(rbtools.rover.LIMITS)"
         )
 
 
@@ -254,11 +254,11 @@ def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Fricti
     ------
     RoverFileError
         naming the offending key: unknown, missing, without or with a wrong unit,
-        given twice, not a number, or rejected by :class:`~rbtools.geometry.Rover`.
+        given twice, not a number, or rejected by :class:`~rbtools.rover.Rover`.
     """
     if not isinstance(data, dict):
         raise RoverFileError(f"{source}: the document must be a TOML table")
-    # a whole-rover file's [full] table (rbtools.full_file) describes the second side and
+    # a whole-rover file's [full] table (rbtools.files.full_rover) describes the second side and
     # the body; its other tables are one side with half the body: read as a half rover
     known = (*SCHEMA, "friction", "motor", "full", *_TOP_LEVEL_STRINGS)
     for key, v in data.items():
@@ -275,7 +275,7 @@ def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Fricti
             raise RoverFileError(
                 f"{source}: unknown key {key!r}{hint}; expected the tables "
                 "[geometry], [mass], [spring], [friction], [motor], optionally [full] (a "
-                "whole rover, rbtools.full_file) and name, description"
+                "whole rover, rbtools.files.full_rover) and name, description"
             )
         if not isinstance(v, dict):
             raise RoverFileError(f"{source}: {key} must be a table [{key}], got {v!r}")
@@ -482,7 +482,7 @@ def parse_motor(data: dict, source: str = "<rover file>"):
             raise RoverFileError(
                 f"{where} = {v!r} is out of range: {field} must lie in {left}"
                 f"{_from_si(lo, unit_si):g}, {_from_si(hi, unit_si):g}]{u} "
-                "(rbtools.rover_file.MOTOR_LIMITS)"
+                "(rbtools.files.rover.MOTOR_LIMITS)"
             )
         values[field] = si
         key_of[field] = key
@@ -595,7 +595,7 @@ def _toml_error(path: Path, text: str, exc: tomllib.TOMLDecodeError) -> RoverFil
 
 
 def read_toml(path: Path) -> dict:
-    """The parsed TOML of a rover file (also a whole-rover file, rbtools.full_file): a
+    """The parsed TOML of a rover file (also a whole-rover file, rbtools.files.full_rover): a
     regular file of at most MAX_FILE_BYTES of UTF-8; every failure a RoverFileError
     naming it (a FIFO or a device is refused before it is opened)."""
     try:
@@ -609,7 +609,7 @@ def read_toml(path: Path) -> dict:
     if st.st_size > MAX_FILE_BYTES:
         raise RoverFileError(
             f"rover file {path} has {st.st_size} bytes; a rover file may have at most "
-            f"{MAX_FILE_BYTES} (rbtools.rover_file.MAX_FILE_BYTES)"
+            f"{MAX_FILE_BYTES} (rbtools.files.rover.MAX_FILE_BYTES)"
         )
     try:
         with open(path, "rb") as fh:
@@ -619,7 +619,7 @@ def read_toml(path: Path) -> dict:
     if len(raw) > MAX_FILE_BYTES:
         raise RoverFileError(
             f"rover file {path} has more than {MAX_FILE_BYTES} bytes "
-            "(rbtools.rover_file.MAX_FILE_BYTES)"
+            "(rbtools.files.rover.MAX_FILE_BYTES)"
         )
     try:
         text = raw.decode("utf-8")
@@ -640,7 +640,6 @@ def read_rover(path: str | Path) -> Rover:
     return load_rover_file(path)[0]
 
 
-set_rover_file_reader(read_rover)
 
 
 def rover_file_name(path: str | Path) -> str | None:

@@ -23,8 +23,9 @@ import numpy as np
 
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
-from rbtools.geometry import Rover
-from rbtools.phase import (
+from rbtools.pose import WHEELS, Pose
+from rbtools.rover import Rover
+from rbtools.step.phase import (
     GRIP_NAMES,
     Direction,
     Phase,
@@ -35,7 +36,6 @@ from rbtools.phase import (
     step_contact,
     step_phase,
 )
-from rbtools.pose import WHEELS, Pose
 from rbtools.traction import DRIVE_MAX, FRICTION_MAX, Traction, as_traction
 
 
@@ -272,7 +272,7 @@ class StepBatch:
 
     @functools.cached_property
     def phase(self) -> Phase:
-        """The step-phase rows the forces were computed from (:func:`rbtools.phase.
+        """The step-phase rows the forces were computed from (:func:`rbtools.step.phase.
         step_phase`, evaluated on first use)."""
         H, M0 = self.step_height, self.preload
         if len(H) > 1 and (H == H[0]).all() and (M0 == M0[0]).all():
@@ -294,8 +294,8 @@ def against_step_batch(
 ) -> StepBatch:
     """:func:`against_step` over N rows of drives, frictions, step heights and spring
     preloads (each a single value or one per row), from the step-phase engine in one
-    vectorised pass (:func:`rbtools.phase.step_contact`: the phase of
-    :func:`rbtools.phase.step_phase` at the drives, the face's forces and the grip
+    vectorised pass (:func:`rbtools.step.phase.step_contact`: the phase of
+    :func:`rbtools.step.phase.step_phase` at the drives, the face's forces and the grip
     margins).
 
     Parameters
@@ -604,7 +604,7 @@ class DriveRange:
 
 
 def _conditions(resp: StepResponse, k: int, F, tr: Traction):
-    """Every grip condition (:func:`rbtools.phase.grip_rows`) as ``(name, a, b)``
+    """Every grip condition (:func:`rbtools.step.phase.grip_rows`) as ``(name, a, b)``
     meaning ``a + b x >= 0`` in the driver's force ``x``, the other drives ``F``."""
     F = list(F)
     F[k] = 0.0

@@ -1,9 +1,9 @@
 """Whole-rover files: a rover file for one side plus a ``[full]`` table.
 
-A whole-rover file is a rover file (:mod:`rbtools.rover_file`: ``[geometry]``,
+A whole-rover file is a rover file (:mod:`rbtools.files.rover`: ``[geometry]``,
 ``[mass]``, ``[spring]``, ``[friction]``, units in the keys) that describes one side as
 the planar half rover, with one more table for the whole rover
-(:class:`rbtools.full.FullRover`)::
+(:class:`rbtools.full.model.FullRover`)::
 
     [full]                       # lengths _mm or _m, masses _kg or _g
     track_mm = 200               # left-right distance of the wheel centres, or
@@ -23,14 +23,14 @@ the planar half rover, with one more table for the whole rover
 
 The side tables describe the half rover with half the body on it, so the planar tools
 and the whole rover agree: ``[mass] m_body_kg`` must be half of ``[full] m_body_kg`` and
-``[mass] e_mm`` the ``x`` of ``cg_mm`` (:func:`rbtools.full.half_rover`).
+``[mass] e_mm`` the ``x`` of ``cg_mm`` (:func:`rbtools.full.model.half_rover`).
 
-Policy (that of :class:`rbtools.rover_file.RoverFileError`): a key without a unit
+Policy (that of :class:`rbtools.files.rover.RoverFileError`): a key without a unit
 (``track = 200``), with a unit not accepted for it (``track_deg``), given twice (in one
 unit or two), unknown, or missing; a value that is not a finite number, an array of the
 wrong length, a track or pivot track not > 0, a negative mass, side tables that
 disagree with ``[full]`` or with ``[full.points]``: each is a
-:class:`FullRoverFileError` (a :class:`~rbtools.rover_file.RoverFileError`, so a
+:class:`FullRoverFileError` (a :class:`~rbtools.files.rover.RoverFileError`, so a
 ``ValueError``) naming the file and the key.  Values are converted to SI by exact
 decimal shifts.
 
@@ -45,17 +45,17 @@ import math
 from decimal import Decimal
 from pathlib import Path
 
-from rbtools.full import FullRover, half_rover, set_full_rover_file_reader
-from rbtools.geometry import Rover
-from rbtools.pose import flat_pose
-from rbtools.rover_file import MAX_FILE_BYTES as rover_file_max_bytes
-from rbtools.rover_file import (
+from rbtools.files.rover import MAX_FILE_BYTES as rover_file_max_bytes
+from rbtools.files.rover import (
     Friction,
     RoverFileError,
     dump_rover,
     parse_rover,
     read_toml,
 )
+from rbtools.full.model import FullRover, half_rover
+from rbtools.pose import flat_pose
+from rbtools.rover import Rover
 
 __all__ = [
     "FULL_SCHEMA",
@@ -159,7 +159,7 @@ def side_from_points(A, B, C, D, E, r: float, *, tol: float = 1e-6, **fields) ->
         How far (m) the wheel centres may lie from one height, and the flat pose from
         the points.
     **fields
-        Other :class:`~rbtools.geometry.Rover` fields (``m_body``, ``m_wheel``, ``e``,
+        Other :class:`~rbtools.rover.Rover` fields (``m_body``, ``m_wheel``, ``e``,
         the spring, ...).
 
     The frame is the side plane: ``x`` toward wheel A, ``z`` up, any origin.  The
@@ -319,7 +319,7 @@ def _check_points(side: Rover, data: dict, pts, key_of, source: str) -> None:
             raise FullRoverFileError(
                 f"{source}: [geometry] {key} = {geo.get(key)!r} is not the {desc} of "
                 f"[full.points] ({shown}); derive the geometry with "
-                "rbtools.full_file.side_from_points"
+                "rbtools.files.full_rover.side_from_points"
             )
 
 
@@ -329,7 +329,7 @@ def parse_full_rover(data: dict, source: str = "<rover file>") -> tuple[FullRove
     Parameters
     ----------
     data : dict
-        The TOML document: the tables of a rover file (:func:`rbtools.rover_file.parse_rover`
+        The TOML document: the tables of a rover file (:func:`rbtools.files.rover.parse_rover`
         reads them) and ``[full]`` (see the module docstring).
     source : str
         Name used in error messages (the file path).
@@ -338,7 +338,7 @@ def parse_full_rover(data: dict, source: str = "<rover file>") -> tuple[FullRove
     ------
     FullRoverFileError
         naming the file and the key (see the module docstring); the side tables'
-        errors are :func:`~rbtools.rover_file.parse_rover`'s.
+        errors are :func:`~rbtools.files.rover.parse_rover`'s.
     """
     if not isinstance(data, dict):
         raise FullRoverFileError(f"{source}: the document must be a TOML table")
@@ -429,7 +429,7 @@ def _check_halves(rover: FullRover, data: dict, key_of: dict, source: str) -> No
 
 
 def _read_toml(path: Path) -> dict:
-    """The parsed TOML of a whole-rover file: :func:`rbtools.rover_file.read_toml`'s
+    """The parsed TOML of a whole-rover file: :func:`rbtools.files.rover.read_toml`'s
     checks, every failure a :class:`FullRoverFileError` naming the file."""
     try:
         return read_toml(path)
@@ -438,8 +438,8 @@ def _read_toml(path: Path) -> dict:
 
 
 def read_full_rover_file(path: str | Path) -> tuple[FullRover, Friction | None]:
-    """Read a whole-rover file: the :class:`~rbtools.full.FullRover` (SI units) and the
-    file's :class:`~rbtools.rover_file.Friction` (``None`` without ``[friction]``).
+    """Read a whole-rover file: the :class:`~rbtools.full.model.FullRover` (SI units) and the
+    file's :class:`~rbtools.files.rover.Friction` (``None`` without ``[friction]``).
 
     Raises
     ------
@@ -459,7 +459,6 @@ def load_full_rover_file(path: str | Path) -> FullRover:
     return read_full_rover_file(path)[0]
 
 
-set_full_rover_file_reader(load_full_rover_file)
 
 
 def has_full_table(path: str | Path) -> bool:
@@ -477,7 +476,7 @@ def dump_full_rover(rover: FullRover, friction: Friction | None = None, name: st
     """A whole-rover file (TOML text) for ``rover``, in mm, deg, kg, N*mm: the inverse of
     :func:`parse_full_rover`.
 
-    The side tables are written for :func:`rbtools.full.half_rover` (half the body, the
+    The side tables are written for :func:`rbtools.full.model.half_rover` (half the body, the
     eccentricity ``cg`` x), the values the file requires; ``FullRover`` does not use the
     side's own ``m_body`` and ``e``.  With ``points=True`` the flat pose's points
     (:func:`side_points`) are written as ``[full.points]``.

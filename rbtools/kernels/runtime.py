@@ -61,9 +61,9 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-from rbtools import vector_kernels
 from rbtools._resources import data_dir
-from rbtools.freshness import (
+from rbtools.kernels import simd as vector_kernels
+from rbtools.kernels.freshness import (
     MANIFEST,
     GeneratedArtifactError,
     artifact_file,
@@ -83,13 +83,13 @@ BACKENDS = ("c", "serialized")
 log = logging.getLogger("rbtools")
 
 
-__all__ = ["GeneratedArtifactError"]  # defined in rbtools.freshness (no CasADi there)
+__all__ = ["GeneratedArtifactError"]  # defined in rbtools.kernels.freshness (no CasADi there)
 
 
 @functools.lru_cache(maxsize=1)
 def manifest() -> dict:
     """``generated/manifest.json``, read once; its tables must match its
-    ``tables_sha256`` (:func:`rbtools.freshness.tables_problem`)."""
+    ``tables_sha256`` (:func:`rbtools.kernels.freshness.tables_problem`)."""
     path = GENERATED_DIR / MANIFEST
     m = load_manifest(path)
     why = tables_problem(m)

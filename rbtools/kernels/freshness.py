@@ -14,7 +14,7 @@ consistent with its file (two entries swapped, file and hash together) still sho
 Each ``file`` must be a plain file name inside ``generated/`` (:func:`artifact_file`: no
 directory, no ``..``, no absolute path), and every serialized function must carry the
 name of its manifest key and the inputs and outputs (names and sizes) the manifest
-records (:func:`signature_problem`).  The runtime (``rbtools._generated``) checks the
+records (:func:`signature_problem`).  The runtime (``rbtools.kernels.runtime``) checks the
 same at load time; :func:`check_generated` reports them all.
 
 :func:`source_hash` duplicates ``derive.export.source_hash`` on purpose;
@@ -30,7 +30,7 @@ from pathlib import Path
 
 from rbtools._resources import data_dir
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 DERIVE_DIR = ROOT / "derive"
 GENERATED_DIR = data_dir("generated")  # the checkout's, or the installed package's copy
 MANIFEST = "manifest.json"

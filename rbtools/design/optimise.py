@@ -3,7 +3,7 @@ the payload position and the spring over the generated model (issue 14).
 
 :func:`optimise_design` builds a CasADi NLP whose constraints are the generated
 functions themselves (``step_phase_<wheel>_<direction>`` with its hoisted ``_consts``,
-``pose``, ``reactions_rows_contact``; :mod:`rbtools.design_batch`) called on CasADi
+``pose``, ``reactions_rows_contact``; :mod:`rbtools.step.designs`) called on CasADi
 symbols: every gradient and Hessian IPOPT uses is CasADi's exact automatic derivative
 of the symbolic model, not a finite difference.  It is solved with IPOPT
 (``casadi.nlpsol("ipopt")``) from several starts.
@@ -68,8 +68,10 @@ import numpy as np
 
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
-from rbtools.design import climbable_height, min_friction
-from rbtools.design_batch import (
+from rbtools.pose import flat_pose
+from rbtools.rover import LIMITS, Rover
+from rbtools.statics import loads
+from rbtools.step.designs import (
     DESIGN_FIELDS,
     design_rows,
     flat_loads_designs,
@@ -78,10 +80,8 @@ from rbtools.design_batch import (
     phase_grip_scales,
     phase_model,
 )
-from rbtools.geometry import LIMITS, Rover
-from rbtools.phase import Direction
-from rbtools.pose import flat_pose
-from rbtools.statics import loads
+from rbtools.step.limits import climbable_height, min_friction
+from rbtools.step.phase import Direction
 from rbtools.traction import FRICTION_MAX
 
 __all__ = [
@@ -406,7 +406,7 @@ def _solver(st: _Structure, options: tuple) -> tuple[_NLP, ca.Function]:
                 "print_time": False,
                 "error_on_fail": False,
                 # exact bounds (no relaxation) and a tight violation: the optimum must
-                # pass the numeric checks of rbtools.design, whose tolerance is ~1e-11 N
+                # pass the numeric checks of rbtools.step.limits, whose tolerance is ~1e-11 N
                 "ipopt": {"print_level": 0, "sb": "yes", "tol": 1e-10,
                           "constr_viol_tol": 1e-11, "bound_relax_factor": 0.0,
                           "acceptable_tol": 1e-7, "max_iter": 500, **dict(options)},
@@ -573,7 +573,7 @@ def optimise_design(
         e, spring_preload, spring_k)
     bounds : {variable: (lower, upper)}, optional
         In SI; default +-30 % of the start (for a start of 0: +-30 % of ``r`` for
-        ``e``, of ``W r`` for the spring), within :data:`rbtools.geometry.LIMITS`.
+        ``e``, of ``W r`` for the spring), within :data:`rbtools.rover.LIMITS`.
     friction : float
         Ground friction coefficient (climbable height, ``min_height``).
     face_friction : float, optional

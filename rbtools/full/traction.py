@@ -1,7 +1,7 @@
 """The least-friction contact forces of the whole rover (``derive/full.py``
 ``traction_equilibrium``, generated ``full_traction``): issue 13's indeterminate
 traction and lateral forces, the 3-D counterpart of
-:func:`rbtools.design.traction_distribution`.
+:func:`rbtools.step.limits.traction_distribution`.
 
 Each wheel's contact force is ``f_i = N_i n_i + T_i t_i + L_i y`` (normal, longitudinal
 along the ground in the side's plane, lateral).  The balance ``A x = b``, ``x = (N, T,
@@ -31,9 +31,9 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from rbtools._generated import scalar
 from rbtools.assumptions import Assumptions
-from rbtools.full import FULL_WHEELS, FullPose, FullRover, full_pose, full_static_reactions
+from rbtools.full.model import FULL_WHEELS, FullPose, FullRover, full_pose, full_static_reactions
+from rbtools.kernels.runtime import scalar
 
 __all__ = ["FullTractionDistribution", "full_traction_distribution"]
 
@@ -252,7 +252,7 @@ def full_traction_distribution(
         wheels); default the flat pose.
     gravity : (3,), optional
         Direction of gravity in the rover frame, default straight down; a uniform slope:
-        :func:`rbtools.full.slope_gravity`.
+        :func:`rbtools.full.model.slope_gravity`.
     friction : "cone" (default) or "pyramid"
         The exact Coulomb cone ``||(T, L)|| <= mu N`` or the pyramid ``|T|, |L| <= mu N``.
     rtol : float

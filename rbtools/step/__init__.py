@@ -1,0 +1,12 @@
+"""A wheel pressed against a step (paper Sections 4-6): the step-phase engine and every
+answer built on it.
+
+* :mod:`rbtools.step.phase`: the engine, one wheel against a step for N rows at once;
+* :mod:`rbtools.step.contact`: the grip conditions of a phase (``against_step``,
+  ``step_response``, ``phase_sweep``; Eqs. 10-13, 15-19, 21);
+* :mod:`rbtools.step.preload`: the spring preload (``min_preload``, ``optimise_preload``);
+* :mod:`rbtools.step.limits`: the least friction and the climbable height
+  (``min_friction``, ``climbable_height``, ``traction_distribution``);
+* :mod:`rbtools.step.designs`: the phases as functions of the whole design (rows =
+  designs), for the optimiser and the sweeps.
+"""

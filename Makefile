@@ -3,13 +3,15 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
+TEST_WORKERS ?= 2
 
-.PHONY: help setup test derive reproduce reproduce-dynamics derive-check lint bench wheel wheel-smoke clean
+.PHONY: help setup test test-fast derive reproduce reproduce-dynamics derive-check lint bench wheel wheel-smoke clean
 
 help:
 	@echo "make reproduce   reproduce the paper's results with the built-in rover (reports/)"
 	@echo "make reproduce-dynamics   the same with the MuJoCo scenarios (slower)"
-	@echo "make test        run the test suite"
+	@echo "make test        run the test suite (both cores)"
+	@echo "make test-fast   the suite without the tests marked slow (the edit loop)"
 	@echo "make derive      re-run the SymPy derivations and rewrite generated/"
 	@echo "make derive-check  is generated/ up to date with derive/? (no SymPy)"
 	@echo "make lint        ruff"
@@ -25,8 +27,13 @@ $(STAMP): pyproject.toml
 
 setup: $(STAMP)
 
+# the suite in parallel on the machine's cores (pytest-xdist); the expensive fixtures are
+# built once per run and shared by the workers (tests/conftest.py, once_per_run)
 test: $(STAMP)
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n $(TEST_WORKERS)
+
+test-fast: $(STAMP)
+	$(PY) -m pytest -q -n $(TEST_WORKERS) -m "not slow"
 
 derive: $(STAMP)
 	$(PY) -m derive.export

@@ -417,12 +417,16 @@ def test_readme_lists_every_subcommand():
 
 
 @pytest.mark.parametrize("argv", readme_commands(), ids=lambda a: " ".join(a[1:3]))
-def test_readme_command_runs(capsys, argv, tmp_path):
+def test_readme_command_runs(capsys, argv, tmp_path, request, monkeypatch):
     args = argv[1:]
     if args[0] == "simulate":
         args += ["--duration-s", "0.2"]  # the full run is covered by the dynamics tests
         pytest.importorskip("mujoco")
-    if args[0] == "reproduce":
+    if args[0] == "reproduce":  # the report itself is built once per run (conftest.py)
+        import rbtools.report.__main__ as report_main
+
+        rep = request.getfixturevalue("paper_report")
+        monkeypatch.setattr(report_main, "write_report", lambda *a, **k: rep)
         args += ["--out", str(tmp_path)]
     if "--rover" in args and args[args.index("--rover") + 1].startswith("rovers/"):
         i = args.index("--rover") + 1  # a shipped rover file
@@ -580,11 +584,10 @@ ASSUMPTION_VARIANTS = [
 
 
 @pytest.fixture(scope="module")
-def written_report(tmp_path_factory):
-    """One report written for the ``reproduce`` runs below (its output is what is tested)."""
-    from rbtools.report.__main__ import write_report
-
-    return write_report(tmp_path_factory.mktemp("report"))
+def written_report(paper_report):
+    """The report written once per run (conftest.py) for the ``reproduce`` runs below:
+    the command's output is what is tested here, the report itself in test_report.py."""
+    return paper_report
 
 
 @pytest.mark.parametrize(

@@ -11,9 +11,9 @@ from rbtools.report import __main__ as driver
 
 
 @pytest.fixture(scope="module")
-def report(tmp_path_factory):
-    """The report written once (without the dynamic scenarios) into a temporary folder."""
-    return driver.write_report(tmp_path_factory.mktemp("report"))
+def report(paper_report):
+    """The report written once per run (without the dynamic scenarios): conftest.py."""
+    return paper_report
 
 
 @pytest.fixture(scope="module")

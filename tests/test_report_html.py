@@ -196,8 +196,8 @@ def browser():
 
 
 @pytest.fixture(scope="module")
-def report(tmp_path_factory) -> Path:
-    rep = driver.write_report(tmp_path_factory.mktemp("html-report"))
+def report(paper_report) -> Path:
+    rep = paper_report
     assert not rep.failed, f"sections failed: {rep.failed}"
     return rep.out
 

@@ -93,7 +93,8 @@ def test_the_rest_is_in_its_module():
     from rbtools.statics import Reactions, reactions_on_slope, slope_limits  # noqa: F401
     from rbtools.step.contact import StepContact, phase_sweep  # noqa: F401
     from rbtools.step.limits import ClimbableHeight, traction_distribution  # noqa: F401
-    from rbtools.step.preload import PreloadOptimum, PreloadSolution  # noqa: F401
+    from rbtools.step.preload import PreloadSolution  # noqa: F401
+    from rbtools.step.preload_lp import PreloadOptimum  # noqa: F401
 
 
 def _modules() -> dict[str, Path]:
@@ -205,3 +206,87 @@ def _private_uses(path: Path) -> list[str]:
 def test_no_module_uses_another_modules_private_names(folder):
     bad = [b for p in sorted((ROOT / folder).rglob("*.py")) for b in _private_uses(p)]
     assert not bad, bad
+
+
+# -- the layering of the house ------------------------------------------------------------
+#: the layers from the bottom up; a module imports only from its own layer or below.
+#: ``core`` is split in two: the base the kernels stand on, and the models over them.
+LAYERS = [
+    ("base", ["rbtools.assumptions", "rbtools.traction", "rbtools.units", "rbtools.motor",
+              "rbtools._resources", "rbtools.compat"]),
+    ("kernels", ["rbtools.kernels"]),
+    ("core", ["rbtools.rover", "rbtools.pose", "rbtools.spring", "rbtools.statics",
+              "rbtools.batch"]),
+    ("step", ["rbtools.step"]),
+    ("full", ["rbtools.full"]),
+    ("design", ["rbtools.design"]),
+    ("files", ["rbtools.files"]),
+    ("dynamics", ["rbtools.dynamics"]),
+    ("face", ["rbtools"]),
+    ("report", ["rbtools.report"]),
+    ("cli", ["rbtools.cli"]),
+]  # fmt: skip
+#: families of one layer that may not import each other
+SIBLINGS = {("rbtools.full", "rbtools.design"), ("rbtools.design", "rbtools.full")}
+
+
+def _layer(module: str) -> tuple[int, str]:
+    """(layer index, family) of a module: its longest matching prefix in :data:`LAYERS`."""
+    best = None
+    for i, (_, families) in enumerate(LAYERS):
+        for fam in families:
+            if module == fam or module.startswith(fam + "."):
+                if best is None or len(fam) > len(best[1]):
+                    best = (i, fam)
+    assert best is not None, f"{module} belongs to no layer of LAYERS"
+    return best
+
+
+def test_every_import_goes_down_the_layers():
+    """core < kernels-over-base < step < full / design < files < dynamics < the package's
+    face < report < cli: no module imports a layer above its own (imports inside
+    functions count too), and the whole rover and the design tools stay apart."""
+    mods = _modules()
+    bad = []
+    for m, found in _imports(mods).items():
+        lm, fm = _layer(m)
+        for t, line in found.items():
+            lt, ft = _layer(t)
+            if lt > lm or (fm, ft) in SIBLINGS:
+                bad.append(f"{m}:{line} imports {t} ({LAYERS[lt][0]} over {LAYERS[lm][0]})")
+    assert not bad, bad
+
+
+def _family(module: str) -> str:
+    """A folder of rbtools is one family (``rbtools.step.phase`` -> ``rbtools.step``);
+    a flat module is its own."""
+    parts = module.split(".")
+    if len(parts) > 2 or (len(parts) == 2 and (PACKAGE / parts[1]).is_dir()):
+        return ".".join(parts[:2])
+    return module
+
+
+def test_the_import_graph_is_shallow():
+    """At most 13 floors: the longest chain of imports between families (a folder is one
+    room, a flat module another; imports inside a family do not count)."""
+    edges: dict[str, set[str]] = {}
+    for m, found in _imports(_modules()).items():
+        fam = _family(m)
+        edges.setdefault(fam, set()).update(f for t in found if (f := _family(t)) != fam)
+    depth: dict[str, int] = {}
+
+    def floor(m: str) -> int:
+        if m not in depth:
+            depth[m] = 1 + max((floor(t) for t in edges.get(m, ())), default=0)
+        return depth[m]
+
+    deepest = max(edges, key=floor)
+    assert floor(deepest) <= 13, (deepest, floor(deepest))
+
+
+def test_no_module_over_1000_lines_and_families_are_folders():
+    long = {m: n for m, p in _modules().items() if (n := len(p.read_text().splitlines())) > 1000}
+    assert not long, long
+    flat = [p.name for p in PACKAGE.glob("*.py")]
+    prefixed = [n for n in flat if n.split("_")[0] in ("full", "design", "step", "kernels")]
+    assert not prefixed, f"family members outside their folder: {prefixed}"

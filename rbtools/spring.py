@@ -4,7 +4,7 @@ generated ``spring_moment`` (``derive/spring.py``, the only place the law is wri
 from __future__ import annotations
 
 from rbtools.kernels.runtime import scalar
-from rbtools.pose import Pose, flat_pose
+from rbtools.pose import flat_pose
 from rbtools.rover import Rover
 
 
@@ -43,8 +43,3 @@ def spring_moment(rover: Rover, psi: float) -> float:
             f"from the flat pose, which does not exist: {exc}"
         ) from None
     return spring_law(rover, psi - ref)
-
-
-def spring_moment_at(rover: Rover, pose: Pose) -> float:
-    """:func:`spring_moment` at ``pose.psi`` (N*m)."""
-    return spring_moment(rover, pose.psi)

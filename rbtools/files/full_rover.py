@@ -42,7 +42,6 @@ positions), and :func:`side_points` gives them back from a rover's flat pose.
 from __future__ import annotations
 
 import math
-from decimal import Decimal
 from pathlib import Path
 
 from rbtools.files.rover import MAX_FILE_BYTES as rover_file_max_bytes
@@ -56,6 +55,7 @@ from rbtools.files.rover import (
 from rbtools.full.model import FullRover, half_rover
 from rbtools.pose import flat_pose
 from rbtools.rover import Rover
+from rbtools.units import UNITS, from_si, to_si, units_text
 
 __all__ = [
     "FULL_SCHEMA",
@@ -74,8 +74,7 @@ __all__ = [
 #: the largest whole-rover file read (bytes); a rover file is a few hundred bytes
 MAX_FILE_BYTES = rover_file_max_bytes  # the same limit as any rover file
 
-_LENGTH = {"mm": -3, "m": 0}
-_MASS = {"kg": 0, "g": -3}
+_LENGTH, _MASS = UNITS["length"], UNITS["mass"]
 
 #: ``[full]`` field -> (accepted units, required, shape, description); the shape is
 #: ``"scalar"``, ``"three"`` (an array of 3) or ``"one_or_three"``
@@ -212,12 +211,6 @@ def side_from_points(A, B, C, D, E, r: float, *, tol: float = 1e-6, **fields) ->
 
 
 # -- reading --------------------------------------------------------------------------------
-def _to_si(value: float, exponent: int) -> float:
-    if exponent == 0:
-        return float(value)
-    return float(Decimal(repr(float(value))).scaleb(exponent))
-
-
 def _number(where: str, v) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         raise FullRoverFileError(f"{where} must be a number, got {v!r}")
@@ -245,14 +238,10 @@ def _split(key: str, fields) -> tuple[str, str | None]:
     return "", None
 
 
-def _units_text(field: str, units: dict) -> str:
-    return " or ".join(f"{field}_{u}" for u in units)
-
-
 def _full_keys_text() -> str:
     return (
         ", ".join(
-            _units_text(f, u) + ("" if req else " (optional)")
+            units_text(f, u) + ("" if req else " (optional)")
             for f, (u, req, _, _) in FULL_SCHEMA.items()
         )
         + " and the table [full.points]"
@@ -271,7 +260,7 @@ def _parse_points(tab, source: str) -> tuple[dict[str, tuple[float, float]], dic
         if not name:
             raise FullRoverFileError(
                 f"{where}: unknown key; [full.points] takes "
-                + ", ".join(_units_text(n, _LENGTH) for n in POINT_NAMES)
+                + ", ".join(units_text(n, _LENGTH) for n in POINT_NAMES)
             )
         if name in key_of:
             raise FullRoverFileError(
@@ -279,20 +268,20 @@ def _parse_points(tab, source: str) -> tuple[dict[str, tuple[float, float]], dic
             )
         if unit is None:
             raise FullRoverFileError(
-                f"{where}: the unit is missing; write {_units_text(name, _LENGTH)}"
+                f"{where}: the unit is missing; write {units_text(name, _LENGTH)}"
             )
         if unit not in _LENGTH:
             raise FullRoverFileError(
                 f"{where}: unit {unit!r} is not accepted for a point; write "
-                f"{_units_text(name, _LENGTH)}"
+                f"{units_text(name, _LENGTH)}"
             )
         x, z = _numbers(where, v, 2, "[x, z]")
-        pts[name] = (_to_si(x, _LENGTH[unit]), _to_si(z, _LENGTH[unit]))
+        pts[name] = (to_si(x, _LENGTH[unit]), to_si(z, _LENGTH[unit]))
         key_of[name] = key
     for name in POINT_NAMES:
         if name not in pts:
             raise FullRoverFileError(
-                f"{source}: [full.points] {_units_text(name, _LENGTH)} ({_POINT_WHAT[name]}) "
+                f"{source}: [full.points] {units_text(name, _LENGTH)} ({_POINT_WHAT[name]}) "
                 "is missing; give all five points or none"
             )
     return pts, key_of
@@ -370,19 +359,19 @@ def parse_full_rover(data: dict, source: str = "<rover file>") -> tuple[FullRove
             )
         if unit is None:
             raise FullRoverFileError(
-                f"{where}: the unit is missing; write {_units_text(field, units)}"
+                f"{where}: the unit is missing; write {units_text(field, units)}"
             )
         if unit not in units:
             raise FullRoverFileError(
                 f"{where}: unit {unit!r} is not accepted for {field}; write "
-                f"{_units_text(field, units)}"
+                f"{units_text(field, units)}"
             )
         if shape == "scalar" or (shape == "one_or_three" and not isinstance(v, list)):
             num = _number(where, v)
-            values[field] = _to_si(num, units[unit])
+            values[field] = to_si(num, units[unit])
         else:
             nums = _numbers(where, v, 3, "[A, B, C]" if field == "track" else "[x, y, z]")
-            values[field] = tuple(_to_si(x, units[unit]) for x in nums)
+            values[field] = tuple(to_si(x, units[unit]) for x in nums)
         key_of[field] = key
         if field in ("track", "pivot_track"):
             vals = values[field] if isinstance(values[field], tuple) else (values[field],)
@@ -393,7 +382,7 @@ def parse_full_rover(data: dict, source: str = "<rover file>") -> tuple[FullRove
     for field, (units, required, _, what) in FULL_SCHEMA.items():
         if required and field not in values:
             raise FullRoverFileError(
-                f"{source}: [full] {_units_text(field, units)} ({what}) is missing"
+                f"{source}: [full] {units_text(field, units)} ({what}) is missing"
             )
     try:
         rover = FullRover(
@@ -459,8 +448,6 @@ def load_full_rover_file(path: str | Path) -> FullRover:
     return read_full_rover_file(path)[0]
 
 
-
-
 def has_full_table(path: str | Path) -> bool:
     """Whether the rover file at ``path`` has a ``[full]`` table (a whole-rover file)."""
     return isinstance(_read_toml(Path(path)).get("full"), dict)
@@ -468,7 +455,7 @@ def has_full_table(path: str | Path) -> bool:
 
 # -- writing --------------------------------------------------------------------------------
 def _mm(v: float) -> str:
-    return repr(float(Decimal(repr(float(v))).scaleb(3)))
+    return repr(from_si(v, UNITS["length"]["mm"]))
 
 
 def dump_full_rover(rover: FullRover, friction: Friction | None = None, name: str = "",

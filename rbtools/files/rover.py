@@ -69,24 +69,20 @@ import os
 import re
 import stat
 import tomllib
-from decimal import Decimal
 from pathlib import Path
 from typing import NamedTuple
 
 from rbtools._resources import data_dir
 from rbtools.rover import LIMITS, Rover
 from rbtools.traction import FRICTION_MAX
+from rbtools.units import UNITS, from_si, to_si, units_text
 
 #: The rover that ships with rbtools (the paper's, Table I) and the CLI's default.
 PAPER_ROVER_FILE = data_dir("rovers") / "paper.toml"
 
-# unit suffix -> (decimal exponent to SI, or "deg" for degrees)
-_LENGTH = {"mm": -3, "m": 0}
-_ANGLE = {"deg": "deg", "rad": 0}
-_MASS = {"kg": 0, "g": -3}
-_ACCEL = {"m_per_s2": 0}
-_MOMENT = {"Nmm": -3, "Nm": 0}
-_STIFFNESS = {"Nmm_per_rad": -3, "Nm_per_rad": 0}
+# unit suffix -> (decimal exponent to SI, or "deg" for degrees): rbtools.units
+_LENGTH, _ANGLE, _MASS = UNITS["length"], UNITS["angle"], UNITS["mass"]
+_ACCEL, _MOMENT, _STIFFNESS = UNITS["accel"], UNITS["moment"], UNITS["stiffness"]
 
 #: table -> field -> (accepted units, required, description of the quantity)
 SCHEMA: dict[str, dict[str, tuple[dict, bool, str]]] = {
@@ -113,12 +109,8 @@ SCHEMA: dict[str, dict[str, tuple[dict, bool, str]]] = {
 }
 _FRICTION_KEYS = ("static", "dynamic")
 
-_VOLTAGE = {"V": 0}
-_SPEED = {"rpm": "rpm", "rad_per_s": 0}
-_CURRENT = {"A": 0, "mA": -3}
-_TORQUE = {"Nm": 0, "Nmm": -3}
-_INERTIA = {"kg_m2": 0, "g_cm2": -7}
-_RATIO: dict = {}  # a plain number
+_VOLTAGE, _SPEED, _CURRENT = UNITS["voltage"], UNITS["speed"], UNITS["current"]
+_TORQUE, _INERTIA, _RATIO = UNITS["torque"], UNITS["inertia"], UNITS["ratio"]
 
 #: [motor] field -> (accepted units, required, description): the datasheet row of
 #: :meth:`rbtools.dynamics.params.GearMotor.from_figures` and its optional limits
@@ -147,7 +139,6 @@ MOTOR_LIMITS: dict[str, tuple[float, float]] = {
     "rotor_inertia": (0.0, 1.0),
 }
 _MOTOR_ZERO_OK = ("no_load_current", "rotor_inertia")
-_RPM = 2 * math.pi / 60  # 1 RPM in rad/s
 _TOP_LEVEL_STRINGS = ("name", "description")
 
 #: the largest rover file read (bytes); a rover file is a few hundred bytes
@@ -169,20 +160,6 @@ class Friction(NamedTuple):
     dynamic: float
 
 
-def _units_text(field: str, units: dict) -> str:
-    return " or ".join(f"{field}_{u}" for u in units)
-
-
-def _to_si(value: float, unit) -> float:
-    if unit == "deg":
-        return math.radians(value)
-    if unit == "rpm":
-        return float(value) * _RPM
-    if unit == 0:
-        return float(value)
-    return float(Decimal(repr(float(value))).scaleb(unit))
-
-
 def _number(where: str, v) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         raise RoverFileError(f"{where} must be a number, got {v!r}")
@@ -193,22 +170,13 @@ def _number(where: str, v) -> float:
     return float(v)
 
 
-def _from_si(value: float, unit) -> float:
-    """``value`` (SI) in the unit of a key (for messages)."""
-    if unit == "deg":
-        return math.degrees(value)
-    if unit == "rpm":
-        return value / _RPM
-    return value * 10.0 ** (-unit) if unit else value
-
-
 def _check_range(where: str, field: str, key_unit: str, unit, v: float, si: float) -> None:
     """``si`` within :data:`rbtools.rover.LIMITS`, the error in the key's unit."""
     if field in ("gamma", "beta"):  # open range (0, pi) rad
         if not 0 < si < math.pi:
             raise RoverFileError(
                 f"{where} = {v!r} is out of range: {field} must lie in "
-                f"(0, {_from_si(math.pi, unit):g}) {key_unit}"
+                f"(0, {from_si(math.pi, unit):g}) {key_unit}"
             )
         return
     if field not in LIMITS:
@@ -217,7 +185,7 @@ def _check_range(where: str, field: str, key_unit: str, unit, v: float, si: floa
     if not lo <= si <= hi:
         raise RoverFileError(
             f"{where} = {v!r} is out of range: {field} must lie in "
-            f"[{_from_si(lo, unit):g}, {_from_si(hi, unit):g}] {key_unit.replace('_', '/')} "
+            f"[{from_si(lo, unit):g}, {from_si(hi, unit):g}] {key_unit.replace('_', '/')} "
             "(rbtools.rover.LIMITS)"
         )
 
@@ -292,7 +260,7 @@ def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Fricti
                 hint = f" (it belongs in [{other[0]}])" if other else ""
                 raise RoverFileError(
                     f"{where}: unknown key{hint}; [{table}] takes "
-                    + ", ".join(_units_text(f, u) if u else f for f, (u, _, _) in fields.items())
+                    + ", ".join(units_text(f, u) if u else f for f, (u, _, _) in fields.items())
                 )
             units = fields[field][0]
             if field in key_of:
@@ -309,21 +277,21 @@ def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Fricti
                 continue
             if unit is None:
                 raise RoverFileError(
-                    f"{where}: the unit is missing; write {_units_text(field, units)}"
+                    f"{where}: the unit is missing; write {units_text(field, units)}"
                 )
             if unit not in units:
                 raise RoverFileError(
                     f"{where}: unit {unit!r} is not accepted for {field}; "
-                    f"write {_units_text(field, units)}"
+                    f"write {units_text(field, units)}"
                 )
             num = _number(where, v)
-            values[field] = _to_si(num, units[unit])
+            values[field] = to_si(num, units[unit])
             _check_range(where, field, unit, units[unit], v, values[field])
             key_of[field] = key
         for field, (units, required, what) in fields.items():
             if required and field not in values:
                 raise RoverFileError(
-                    f"{source}: [{table}] {_units_text(field, units)} ({what}) is missing"
+                    f"{source}: [{table}] {units_text(field, units)} ({what}) is missing"
                 )
     try:
         rover = Rover(**values)
@@ -411,7 +379,7 @@ def _motor_key(key: str) -> tuple[str, str | None]:
 
 def _motor_keys_text() -> str:
     return ", ".join(
-        (_units_text(f, u) if u else f) + ("" if req else " (optional)")
+        (units_text(f, u) if u else f) + ("" if req else " (optional)")
         for f, (u, req, _) in MOTOR_SCHEMA.items()
     )
 
@@ -464,16 +432,16 @@ def parse_motor(data: dict, source: str = "<rover file>"):
                 raise RoverFileError(f"{where}: {field} takes no unit; write {field}")
             unit_si = 0
         elif unit is None:
-            raise RoverFileError(f"{where}: the unit is missing; write {_units_text(field, units)}")
+            raise RoverFileError(f"{where}: the unit is missing; write {units_text(field, units)}")
         elif unit not in units:
             raise RoverFileError(
                 f"{where}: unit {unit!r} is not accepted for {field}; "
-                f"write {_units_text(field, units)}"
+                f"write {units_text(field, units)}"
             )
         else:
             unit_si = units[unit]
         num = _number(where, v)
-        si = _to_si(num, unit_si)
+        si = to_si(num, unit_si)
         lo, hi = MOTOR_LIMITS[field]
         zero_ok = field in _MOTOR_ZERO_OK
         if not ((lo <= si if zero_ok else lo < si) and si <= hi):
@@ -481,7 +449,7 @@ def parse_motor(data: dict, source: str = "<rover file>"):
             left = "[" if zero_ok else "("
             raise RoverFileError(
                 f"{where} = {v!r} is out of range: {field} must lie in {left}"
-                f"{_from_si(lo, unit_si):g}, {_from_si(hi, unit_si):g}]{u} "
+                f"{from_si(lo, unit_si):g}, {from_si(hi, unit_si):g}]{u} "
                 "(rbtools.files.rover.MOTOR_LIMITS)"
             )
         values[field] = si
@@ -489,7 +457,7 @@ def parse_motor(data: dict, source: str = "<rover file>"):
         shown[field] = f"{key} = {v!r}"
     for field, (units, required, what) in MOTOR_SCHEMA.items():
         if required and field not in values:
-            name = _units_text(field, units) if units else field
+            name = units_text(field, units) if units else field
             raise RoverFileError(f"{source}: [motor] {name} ({what}) is missing")
     if not values["no_load_current"] < values["stall_current"]:
         raise RoverFileError(
@@ -640,15 +608,6 @@ def read_rover(path: str | Path) -> Rover:
     return load_rover_file(path)[0]
 
 
-
-
-def rover_file_name(path: str | Path) -> str | None:
-    """The optional ``name`` of a rover file (``None`` if absent)."""
-    data = read_toml(Path(path))
-    name = data.get("name")
-    return name if isinstance(name, str) else None
-
-
 def _fmt(v: float) -> str:
     return repr(float(v))
 
@@ -658,7 +617,7 @@ def dump_rover(rover: Rover, friction: Friction | None = None, name: str = "") -
     :func:`parse_rover` (round-trips exactly for values with few decimals)."""
 
     def mm(v: float) -> str:
-        return _fmt(float(Decimal(repr(float(v))).scaleb(3)))
+        return _fmt(from_si(v, UNITS["length"]["mm"]))
 
     lines = []
     if name:

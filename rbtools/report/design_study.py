@@ -38,6 +38,7 @@ from rbtools.rover import Rover
 from rbtools.step.designs import design_rows, flat_loads_designs
 from rbtools.step.limits import climbable_height, min_friction
 from rbtools.step.phase import Direction
+from rbtools.units import FIELD_KIND, SI_UNIT
 
 __all__ = ["DesignReport", "rover_metrics", "trade_off_front", "write_design_report"]
 
@@ -45,11 +46,8 @@ __all__ = ["DesignReport", "rover_metrics", "trade_off_front", "write_design_rep
 MAP_FIELDS = ("L1", "L2", "L3", "L4", "r", "e")
 #: the SI unit of each design variable, as the report and ``--json`` name it
 VARIABLE_UNITS = {
-    **dict.fromkeys(("L1", "L2", "L3", "L4", "r", "e"), "m"),
-    "gamma": "rad",
-    "beta": "rad",
-    "spring_preload": "Nm",
-    "spring_k": "Nm_per_rad",
+    v: SI_UNIT[FIELD_KIND[v]]
+    for v in ("L1", "L2", "L3", "L4", "r", "e", "gamma", "beta", "spring_preload", "spring_k")
 }
 #: the relative change of each variable in the robustness check of the optimum
 ROBUSTNESS_STEP = 1e-3

@@ -1,5 +1,5 @@
 """Design sweeps: every metric over a design of experiments, locally in chunks or on a
-Dask cluster (issue 14).
+Dask cluster.
 
 :func:`sweep` evaluates a full grid, a Latin hypercube or a Sobol sequence over rover
 parameters x friction x step height x preload and returns a ``pandas.DataFrame`` with

@@ -1,4 +1,4 @@
-"""The whole rover in MuJoCo against the quasi-static model (issue 13, item 6).
+"""The whole rover in MuJoCo against the quasi-static model.
 
 The MJCF is generated from the same :class:`rbtools.FullRover` as
 :func:`rbtools.full_static_reactions` (:func:`rbtools.dynamics.mjcf.mjcf`): its side's

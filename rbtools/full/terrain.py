@@ -1,5 +1,4 @@
-"""The whole rover on a terrain: a height function ``z(x, y)`` or a regular grid
-(issue 13 item 1).
+"""The whole rover on a terrain: a height function ``z(x, y)`` or a regular grid.
 
 The rover stands with the origin of its frame (below the midpoint of its rocker pivots)
 over the world point ``(x, y)``, heading ``yaw`` (rad from the world's +x toward +y);

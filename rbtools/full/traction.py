@@ -1,6 +1,6 @@
 """The least-friction contact forces of the whole rover (``derive/full.py``
-``traction_equilibrium``, generated ``full_traction``): issue 13's indeterminate
-traction and lateral forces, the 3-D counterpart of
+``traction_equilibrium``, generated ``full_traction``): the indeterminate traction
+and lateral forces, the 3-D counterpart of
 :func:`rbtools.step.limits.traction_distribution`.
 
 Each wheel's contact force is ``f_i = N_i n_i + T_i t_i + L_i y`` (normal, longitudinal

@@ -621,7 +621,7 @@ COMPARISON_JSON = "design_comparison.json"
 
 
 def _comparison(ctx: Context, sec: Section) -> str:
-    """The optimiser comparison (issue 14): the figure redrawn from the stored results
+    """The optimiser comparison: the figure redrawn from the stored results
     (``out/data`` first, then ``reports/data``) and its table; "" when none is stored."""
     import json
 
@@ -650,7 +650,7 @@ def _comparison(ctx: Context, sec: Section) -> str:
     bad = [p for p in first if p["exact_mm"] < p["nlp_mm"] - 0.1]
     ref = d.get("random_reference")
     parts = [
-        "### Design optimisers compared (issue 14)",
+        "### Design optimisers compared",
         "",
         f"The same problem (maximise the climbable height of the paper's rover at f = "
         f"{d['friction']} over L1-L4 within +-{100 * d['span']:.0f} %) and the same budget "

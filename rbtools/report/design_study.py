@@ -1,4 +1,4 @@
-"""A short design report for one rover (``rbtools design``, issue 14): the optimum of
+"""A short design report for one rover (``rbtools design``): the optimum of
 :func:`rbtools.optimise_design` against the start, the trade-off front of the climbable
 height against the flat-ground load disparity, the Sobol sensitivities of both over
 the design box and a feasibility map over two lengths.

@@ -554,7 +554,7 @@ def _loads(v) -> str:
 
 
 def _whole_rover_parts(fc: dict | None) -> list[str]:
-    """The whole-rover cross-check (``dynamics_full_crosscheck.json``, issue 13 item 6):
+    """The whole-rover cross-check (``dynamics_full_crosscheck.json``):
     MuJoCo's settled normal forces against :func:`rbtools.full_static_reactions`, the
     tip-over angles, the roll sensitivity.  Shown, not counted (no paper values)."""
     if not fc:
@@ -571,7 +571,7 @@ def _whole_rover_parts(fc: dict | None) -> list[str]:
         for t in terrains
     ]  # fmt: skip
     out = [
-        "**Whole rover: MuJoCo against the quasi-static model** (issue 13: the six-wheel "
+        "**Whole rover: MuJoCo against the quasi-static model** (the six-wheel "
         "MJCF generated from the same `FullRover` as `rbtools.full_static_reactions`; "
         "settled at rest; largest |MuJoCo - quasi-static| over the six normal forces, "
         "in % of the rover's weight W; steps and raised wheels on blocks, r the "

@@ -1,6 +1,5 @@
 """The reproduction report: driver, summary, coverage, errata links, writers."""
 
-import io
 import re
 from pathlib import Path
 
@@ -164,20 +163,6 @@ def test_section_interface_is_backward_compatible(tmp_path):
     assert ctx.dynamics is False and ctx.figures.is_dir() and ctx.data.is_dir()
     with ctx.progress(3, "quiet by default") as p:  # silent, but usable
         p.update()
-
-
-def test_progress_lines_when_not_a_terminal():
-    buf = io.StringIO()
-    with core.Progress(20, "sweep", stream=buf) as p:
-        for _ in range(20):
-            p.update()
-    lines = buf.getvalue().splitlines()
-    assert lines[0].startswith("sweep [") and "20/20" in lines[-1]
-    assert 2 <= len(lines) <= 12  # about one line per 10 %, not one per item
-    quiet = io.StringIO()
-    with core.Progress(5, "x", stream=quiet, enabled=False) as p:
-        p.update(5)
-    assert quiet.getvalue() == ""
 
 
 def test_failing_section_is_reported_not_hidden(tmp_path, monkeypatch):

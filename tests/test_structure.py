@@ -212,7 +212,7 @@ def test_no_module_uses_another_modules_private_names(folder):
 #: the layers from the bottom up; a module imports only from its own layer or below.
 #: ``core`` is split in two: the base the kernels stand on, and the models over them.
 LAYERS = [
-    ("base", ["rbtools.assumptions", "rbtools.traction", "rbtools.units", "rbtools.motor",
+    ("base", ["rbtools.assumptions", "rbtools.traction", "rbtools.units", "rbtools.motor", "rbtools.progress",
               "rbtools._resources", "rbtools.compat"]),
     ("kernels", ["rbtools.kernels"]),
     ("core", ["rbtools.rover", "rbtools.pose", "rbtools.spring", "rbtools.statics",

@@ -32,14 +32,13 @@ import itertools
 import json
 import math
 import os
-import sys
-import time
 from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
 
 from rbtools import assumptions as asm
+from rbtools.progress import Progress
 from rbtools.rover import Rover
 from rbtools.statics import loads
 from rbtools.step.designs import (
@@ -205,18 +204,9 @@ def _min_preload(base, field, fr, ff, H, mm, d) -> np.ndarray:
 
 
 # -- the sweep ---------------------------------------------------------------------------------
-def _progress(done: int, total: int, rows: int, t0: float, enabled: bool) -> None:
-    if not enabled:
-        return
-    width = 30
-    k = int(width * done / total) if total else width
-    bar = "#" * k + "." * (width - k)
-    sys.stderr.write(
-        f"\rsweep [{bar}] {done}/{total} chunks, {rows} points, {time.monotonic() - t0:.1f} s"
-    )
-    if done == total:
-        sys.stderr.write("\n")
-    sys.stderr.flush()
+def _progress(total: int, enabled: bool) -> Progress:
+    """The sweep's progress display: chunks done, points in them, rate and time left."""
+    return Progress(total, "sweep", enabled=enabled, unit="chunk")
 
 
 def _digest(obj) -> str:
@@ -335,7 +325,6 @@ def sweep(
             path = _chunk_path(folder, k)
             if path.exists():
                 done[k] = pd.read_parquet(path)
-    t0 = time.monotonic()
 
     def frame(k, res):
         cols = {name: chunks[k][name] for name in params}
@@ -347,12 +336,12 @@ def sweep(
         if folder is not None:
             _write_chunk(folder, k, fr)
         done[k] = fr
-        _progress(len(done), len(chunks), sum(len(x) for x in done.values()), t0, progress)
+        bar.set(len(done), f"{sum(len(x) for x in done.values())} points")
 
     todo = [k for k in range(len(chunks)) if k not in done]
     resumed = len(done)
-    _progress(len(done), len(chunks), sum(len(x) for x in done.values()), t0,
-              progress and bool(todo))  # fmt: skip
+    bar = _progress(len(chunks), progress and bool(todo))
+    bar.set(len(done))
     if todo and scheduler is None:
         for k in todo:
             finish(k, evaluate_chunk(spec, chunks[k]))
@@ -367,6 +356,7 @@ def sweep(
         finally:
             if client is not scheduler:
                 client.close()
+    bar.close()
     out = pd.concat([done[k] for k in range(len(chunks))], ignore_index=True)
     out.attrs["sweep"] = {"points": total, "chunks": len(chunks), "chunks_resumed": resumed,
                           "chunk_size": chunk_size}  # fmt: skip
@@ -431,14 +421,15 @@ def sensitivity_sweep(
         "mass_model": mass_model, "direction": Direction.of(direction).value,
     }  # fmt: skip
     total = len(next(iter(pts.values())))
-    frames, t0 = [], time.monotonic()
+    frames = []
     starts = range(0, total, chunk_size)
-    for k, s in enumerate(starts):
-        chunk = {name: v[s : s + chunk_size] for name, v in pts.items()}
-        cols = dict(chunk)
-        cols.update(evaluate_chunk(spec, chunk))
-        frames.append(pd.DataFrame(cols))
-        _progress(k + 1, len(starts), s + len(chunk[next(iter(chunk))]), t0, progress)
+    with _progress(len(starts), progress) as bar:
+        for k, s in enumerate(starts):
+            chunk = {name: v[s : s + chunk_size] for name, v in pts.items()}
+            cols = dict(chunk)
+            cols.update(evaluate_chunk(spec, chunk))
+            frames.append(pd.DataFrame(cols))
+            bar.set(k + 1, f"{s + len(chunk[next(iter(chunk))])} points")
     out = pd.concat(frames, ignore_index=True)
     out.attrs["saltelli"] = {"n": n, "second_order": second_order, "seed": seed,
                              "parameters": {k: [float(v.min()), float(v.max())]

@@ -13,8 +13,6 @@ from __future__ import annotations
 import html
 import math
 import re
-import sys
-import time
 import xml.etree.ElementTree as etree
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -26,6 +24,7 @@ from markdown.inlinepatterns import SimpleTagInlineProcessor
 from markdown.treeprocessors import Treeprocessor
 
 from rbtools._resources import data_dir
+from rbtools.progress import Progress
 
 
 @dataclass(frozen=True)
@@ -81,65 +80,6 @@ class Section:
 
     def comparisons(self) -> list[Comparison]:
         return [c for t in self.tables for c in t.rows]
-
-
-class Progress:
-    """A progress display on stderr for long work (sweeps, simulations, the report).
-
-    ``with Progress(50, "Fig. 13 sweep") as p: ... p.update()`` redraws one line on a
-    terminal and prints a line every 10 % otherwise (logs, CI).  ``enabled=False``
-    makes it silent.
-    """
-
-    def __init__(self, total: int, label: str = "", stream=None, enabled: bool = True):
-        self.total = max(int(total), 0)
-        self.label = label
-        self.stream = sys.stderr if stream is None else stream
-        self.enabled = enabled
-        self.done = 0
-        self._t0 = time.perf_counter()
-        self._last_decile = -1
-        self._tty = bool(getattr(self.stream, "isatty", lambda: False)())
-
-    def __enter__(self) -> Progress:
-        self._draw("")
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
-
-    def update(self, n: int = 1, note: str = "") -> None:
-        """Count ``n`` more items done; ``note`` is shown after the counter."""
-        self.done = min(self.done + n, self.total) if self.total else self.done + n
-        self._draw(note)
-
-    def set(self, done: int, note: str = "") -> None:
-        """Set the count of items done (e.g. simulated time in ms)."""
-        self.done = max(0, min(int(done), self.total)) if self.total else int(done)
-        self._draw(note)
-
-    def _draw(self, note: str) -> None:
-        if not self.enabled:
-            return
-        t = time.perf_counter() - self._t0
-        frac = self.done / self.total if self.total else 0.0
-        width = 24
-        bar = "#" * int(frac * width) + "." * (width - int(frac * width))
-        line = f"{self.label} [{bar}] {self.done}/{self.total} {t:5.1f} s {note}".rstrip()
-        if self._tty:
-            self.stream.write("\r" + line[:150].ljust(80))
-            self.stream.flush()
-            return
-        decile = int(frac * 10)
-        if decile != self._last_decile:
-            self._last_decile = decile
-            self.stream.write(line + "\n")
-            self.stream.flush()
-
-    def close(self) -> None:
-        if self.enabled and self._tty:
-            self.stream.write("\n")
-            self.stream.flush()
 
 
 def _quiet_progress(total: int, label: str = "") -> Progress:

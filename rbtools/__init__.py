@@ -16,7 +16,8 @@ in their modules:
 * :mod:`rbtools.step.contact`: ``StepContact``, ``StepResponse``, ``PhaseSweep``,
   ``DriveRange``, ``phase_sweep``, ``feasible_range``, ``unloading_drive``,
   ``face_angle``
-* :mod:`rbtools.step.preload`: ``PreloadSolution``, ``PreloadOptimum``, ``DRIVE_RULES``
+* :mod:`rbtools.step.preload`: ``PreloadSolution``, ``DRIVE_RULES``;
+  :mod:`rbtools.step.preload_lp`: ``PreloadOptimum``
 * :mod:`rbtools.step.limits`: ``MinFriction``, ``ClimbableHeight``,
   ``traction_distribution``
 * :mod:`rbtools.design.optimise`: ``DesignOptimum``, ``design_gradient``,
@@ -58,12 +59,8 @@ if _TYPE_CHECKING:  # the names as static tools see them; at run time see _LAZY
     from rbtools.step.contact import against_step, against_step_batch, step_pose, step_response
     from rbtools.step.limits import climbable_height, min_friction
     from rbtools.step.phase import Direction
-    from rbtools.step.preload import (
-        min_preload,
-        min_preload_batch,
-        min_preload_solution,
-        optimise_preload,
-    )
+    from rbtools.step.preload import min_preload, min_preload_batch, min_preload_solution
+    from rbtools.step.preload_lp import optimise_preload
     from rbtools.traction import Traction
 
 #: public name -> the module that defines it, imported on first use (PEP 562), so that
@@ -87,9 +84,9 @@ _LAZY = {
     "full_traction_distribution": "rbtools.full.traction",
     "full_pose_on_terrain": "rbtools.full.terrain",
     "Rover": "rbtools.rover",
-    **dict.fromkeys(("min_preload", "min_preload_batch", "min_preload_solution",
-                     "optimise_preload"),
+    **dict.fromkeys(("min_preload", "min_preload_batch", "min_preload_solution"),
                     "rbtools.step.preload"),
+    "optimise_preload": "rbtools.step.preload_lp",
     "Direction": "rbtools.step.phase",
     **dict.fromkeys(("Profile", "flat_pose", "pose_on_profile", "solve_pose"), "rbtools.pose"),
     **dict.fromkeys(("RoverFileError", "load_rover_file"), "rbtools.files.rover"),

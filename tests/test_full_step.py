@@ -15,7 +15,8 @@ from rbtools.full.step import (
     full_step_phase,
 )
 from rbtools.rover import Rover
-from rbtools.step.preload import min_preload, optimise_preload
+from rbtools.step.preload import min_preload
+from rbtools.step.preload_lp import optimise_preload
 
 ROVERS = ["paper_full", "osr", "curiosity_chrono", "sawppy"]
 

@@ -44,7 +44,7 @@ def _close(have, want, rtol=1e-12):
 
 def _kernel(rover, wheel, d, rule, mass_model, H, fg, ff, cA, signed):
     wl = loads(rover, mass_model)
-    fc, fs = O._flat_loads_map(rover, wl)
+    fc, fs = O.flat_loads_map(rover, wl)
     shared = shared_inputs(rover, wl)
     shared.update(cohesion=np.array([cA]), flat=np.concatenate([fc, fs]))
     rows = {"H": H[:, None], "friction": fg[:, None], "face_friction": ff[:, None]}

@@ -49,13 +49,11 @@ from rbtools.rover import Rover
 from rbtools.spring import spring_moment
 from rbtools.statics import static_reactions
 from rbtools.step.phase import Direction, Phase, check_wheel, column, step_phase
-from rbtools.step.preload import (
-    DriveRule,
+from rbtools.step.preload import DriveRule, min_preload, min_preload_of_phase
+from rbtools.step.preload_lp import (
     DriveSplit,
     PreloadOptimum,
     check_lp_options,
-    min_preload,
-    min_preload_of_phase,
     optimise_preload,
     optimise_preload_of_phases,
 )

@@ -1,24 +1,25 @@
 """Spring preload design (paper Section 6): the minimum preload that lets the first
-wheel start to climb a step, and the preload that maximises the grip margins of a
-whole climb.
+wheel start to climb a step, under each drive rule (:data:`DRIVE_RULES`).
 
 The first wheel against the step sits in the flat pose (all wheels on the lower level,
 ``Delta psi = 0``), so the spring moment is the preload ``M_k0``, and the forces of that
 phase are affine in ``M_k0`` and the drives (the step-phase engine,
 :mod:`rbtools.step.phase`).  The minimum preload is therefore the root of a small linear
 system, solved exactly, for N rows at once; a scalar call is one row.
+
+The preload that maximises the grip margins of a whole climb (``optimise_preload``, a
+linear programme over the three phases) is :mod:`rbtools.step.preload_lp`.
 """
 
 from __future__ import annotations
 
 import functools
+import importlib
 import itertools
 import math
-import threading
 from dataclasses import dataclass
 from typing import Literal
 
-import casadi as ca
 import numpy as np
 
 from rbtools import assumptions as asm
@@ -171,12 +172,15 @@ class _Messages:
         return (self[i] for i in range(self._n))
 
 
-def _check_choice(name: str, value, choices) -> None:
+def check_choice(name: str, value, choices) -> None:
+    """ValueError naming ``name`` and the allowed ``choices`` unless ``value`` is one."""
     if value not in choices:
         raise ValueError(f"{name} must be one of {', '.join(map(repr, choices))}, got {value!r}")
 
 
-def _coefficient(name: str, value) -> float:
+def friction_coefficient(name: str, value) -> float:
+    """``value`` as a friction coefficient (a number in ``[0, FRICTION_MAX]``), or
+    ValueError naming ``name``."""
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ValueError(f"{name} must be a friction coefficient (number), got {value!r}")
     if not (0 <= value <= FRICTION_MAX):
@@ -319,7 +323,7 @@ def min_preload_solution(
 
 # -- the rows: Eq. 10 as an equality with the drives of a rule ---------------------------
 @functools.lru_cache(maxsize=256)
-def _flat_loads_map(rover: Rover, wl: tuple) -> tuple[np.ndarray, np.ndarray]:
+def flat_loads_map(rover: Rover, wl: tuple) -> tuple[np.ndarray, np.ndarray]:
     """Flat-ground vertical reactions ``R = fc + fs M_k0`` (N, N per N*m): on flat ground
     ``psi = psi0`` and the spring moment is the preload (generated
     ``reactions_rows_contact`` at M_k0 = 0 and 1)."""
@@ -762,7 +766,7 @@ def _min_preload_batch(
     numpy over the step phase (:func:`min_preload_of_phase`) instead of its generated
     kernel (the two agree to round-off; tested)."""
     if drive_rule not in DRIVE_RULES:
-        _check_choice("drive_rule", drive_rule, DRIVE_RULES)
+        check_choice("drive_rule", drive_rule, DRIVE_RULES)
     d = Direction.of(direction)
     if on_invalid not in ("raise", "mask"):
         raise ValueError(f"on_invalid must be 'raise' or 'mask', got {on_invalid!r}")
@@ -776,7 +780,7 @@ def _min_preload_batch(
     if face_friction is None:
         ff = fg
     elif isinstance(face_friction, (int, float)) and not isinstance(face_friction, bool):
-        ff = np.array([_coefficient("face_friction", face_friction)])
+        ff = np.array([friction_coefficient("face_friction", face_friction)])
     else:
         ff = column("face_friction", face_friction, "(-)")
     for name, a in (("friction", fg), ("face_friction", ff)):
@@ -803,7 +807,7 @@ def _min_preload_batch(
             f"got sizes {sorted(sizes)}"
         )
     fg, ff = (a if a.size == n else np.full(n, a[0]) for a in (fg, ff))
-    fc, fs = _flat_loads_map(rover, wl)
+    fc, fs = flat_loads_map(rover, wl)
     if kernel and drive_rule != "best":
         return _min_preload_kernel(
             rover, wheel, d, mass_model, weight, wl, fc, fs, H, fg, ff, tr0, drive_rule,
@@ -885,7 +889,7 @@ def min_preload_of_phase(
     rover (:mod:`rbtools.full.step`) calls it with the pressed side's phase: numpy over
     the phase's affine maps (the generated ``min_preload_<rule>`` kernels take a half
     rover's step heights, not a given phase)."""
-    _check_choice("drive_rule", drive_rule, DRIVE_RULES)
+    check_choice("drive_rule", drive_rule, DRIVE_RULES)
     cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
     R = _Rows(ph, fg, ff, cA, fc, fs)
     x, q, fl, code, slope = _solve(R, drive_rule, ph.direction, signed, fg, cA)
@@ -962,381 +966,18 @@ def _finish(
     )  # fmt: skip
 
 
-# -- the preload that maximises the grip margins of a whole climb -----------------------
-DriveSplit = Literal["free", "equal"]
+#: the preload LP's names, moved to :mod:`rbtools.step.preload_lp`, still found here for
+#: ``rbtools.cli`` (until it imports them from their module) and for rbtools 0.1's
+#: ``rbtools.optimise`` (an alias of this module, :mod:`rbtools.compat`), one release
+_MOVED_TO_LP = frozenset(
+    ("DriveSplit", "PreloadOptimum", "check_lp_options", "optimise_preload",
+     "optimise_preload_of_phases")
+)  # fmt: skip
 
 
-@dataclass(frozen=True)
-class PreloadOptimum:
-    """Result of :func:`optimise_preload`.
-
-    Attributes
-    ----------
-    preload : float
-        Optimal spring preload ``M_k0`` (N*m).
-    min_margin : float
-        The smallest grip margin over all phases (N): the objective.
-    margins : dict
-        ``{"A pressed": {"A grip": ..., "A loaded": ..., ...}, "B pressed": ..., ...}``,
-        the margins (N) of every phase as in :class:`rbtools.step.contact.StepContact`.
-    drives : dict
-        Phase -> (F_A, F_B, F_C), the optimal drives (N; the pressed wheel's entry 0).
-        Where several drives give the same smallest margin the solver's choice is returned.
-    spring_moments : dict
-        Phase -> spring moment ``M_k0 + k (psi - psi0)`` in that pose (N*m).
-    flat_loads : (R_A, R_B, R_C)
-        Vertical reactions on flat ground with the optimal preload (N).
-    disparity : float
-        ``max_i |R_i - W/3| / (W/3)`` on flat ground.
-    active : tuple of str
-        The constraints that hold as equalities at the optimum (grip conditions equal to
-        the smallest margin, unloaded wheels, the disparity bound, preload bounds, ...).
-    binding : str
-        The smallest margin's name, e.g. ``"A pressed: A grip"``.
-    feasible : bool
-        ``min_margin >= 0``: with this preload every phase can be started.
-    status : str
-        The solver's return status.
-    solver : str
-    assumptions : Assumptions
-    """
-
-    preload: float
-    min_margin: float
-    margins: dict
-    drives: dict
-    spring_moments: dict
-    flat_loads: tuple[float, float, float]
-    disparity: float
-    active: tuple[str, ...]
-    binding: str
-    feasible: bool
-    status: str
-    solver: str
-    assumptions: Assumptions
-
-    @property
-    def preload_nmm(self) -> float:
-        """The preload in N*mm."""
-        return 1000.0 * self.preload
-
-
-@dataclass(frozen=True)
-class _LPStructure:
-    """Variables, constraint rows and sparsity of the :func:`optimise_preload` LP for one
-    drive split (the same for every rover, friction and bound)."""
-
-    free: bool
-    nx: int
-    ng: int
-    drive_cols: tuple  # per phase, the x column of each of the two drivers' drives
-    sparsity: ca.Sparsity
-    rows: np.ndarray  # nonzeros of the sparsity (column-major), row and column indices
-    cols: np.ndarray
-    cost: np.ndarray  # linear objective: -t
-
-    def names_x(self, order) -> list[str]:
-        names = ["preload", "t"]
-        for wheel in order:
-            drivers = [w for w in WHEELS if w != wheel]
-            if self.free:
-                names += [f"{wheel} pressed: F_{w}" for w in drivers]
-            else:
-                names.append(f"{wheel} pressed: F (both)")
-        return names
-
-    def names_g(self, order) -> list[str]:
-        names = []
-        for wheel in order:
-            label = f"{wheel} pressed"
-            names += [f"{label}: {wheel} grip", f"{label}: {wheel} grip (downward)"]
-            names += [f"{label}: {w} grip" for w in WHEELS if w != wheel]
-            names += [f"{label}: {w} loaded" for w in WHEELS]
-        return names + [f"flat: R_{w} disparity" for w in WHEELS]
-
-
-@functools.cache
-def _lp_structure(free: bool) -> _LPStructure:
-    per = 2 if free else 1
-    nx = 2 + 3 * per
-    drive_cols = tuple((2 + 2 * p, 3 + 2 * p) if free else (2 + p, 2 + p) for p in range(3))
-    mask = np.zeros((3 * 7 + 3, nx), dtype=bool)
-    for p in range(3):
-        r = 7 * p
-        mask[r : r + 4, [0, 1, *drive_cols[p]]] = True  # the grip rows (with t)
-        mask[r + 4 : r + 7, [0, *drive_cols[p]]] = True  # the loaded rows
-    mask[21:, 0] = True  # flat-ground loads: the preload only
-    rows, cols = np.nonzero(mask.T)[::-1]  # column-major, as CasADi stores nonzeros
-    sp = ca.Sparsity.triplet(mask.shape[0], nx, rows.tolist(), cols.tolist())
-    r2, c2 = sp.get_triplet()
-    if list(r2) != rows.tolist() or list(c2) != cols.tolist():  # pragma: no cover
-        raise RuntimeError("unexpected nonzero order of the LP sparsity")
-    cost = np.zeros(nx)
-    cost[1] = -1.0
-    return _LPStructure(free, nx, mask.shape[0], drive_cols, sp, rows, cols, cost)
-
-
-_lp_solvers = threading.local()
-
-
-def _lp_solver(solver: str, free: bool) -> ca.Function:
-    """A CasADi LP solver (``conic``, the ``qpsol`` plugins) for the
-    :func:`optimise_preload` structure, the problem data passed as inputs.
-
-    HiGHS is built once per thread and reused (each call passes the whole model, which
-    resets its basis: the answer does not depend on earlier calls; tested).  qpOASES
-    hot-starts from its previous solution when reused, which would make a degenerate
-    optimum depend on the call history, so it is built afresh (about 12 us)."""
-    cache = getattr(_lp_solvers, "cache", None)
-    if cache is None:
-        cache = _lp_solvers.cache = {}
-    S = cache.get((solver, free))
-    if S is None:
-        st = _lp_structure(free)
-        opts = {"highs": {"output_flag": False}} if solver == "highs" else {"printLevel": "none"}
-        opts["error_on_fail"] = False
-        S = ca.conic(
-            "optimise_preload", solver, {"h": ca.Sparsity(st.nx, st.nx), "a": st.sparsity}, opts
-        )
-        if solver == "highs":
-            cache[(solver, free)] = S
-    return S
-
-
-def check_lp_options(max_disparity, preload_bounds, max_drive, drive_split, solver):
-    """The options of the preload LP (:func:`optimise_preload` and the whole rover's),
-    checked: ``(max_disparity, (lower, upper))`` as floats, or ValueError naming the
-    option and its limit."""
-    _check_choice("drive_split", drive_split, ("free", "equal"))
-    _check_choice("solver", solver, ("highs", "qpoases"))
-    md = float(max_disparity)
-    if not md >= 0:
-        raise ValueError(f"max_disparity must be >= 0, got {max_disparity!r}")
-    lo, hi = (float(v) for v in preload_bounds)
-    if math.isnan(lo) or math.isnan(hi) or lo > hi:
-        raise ValueError(f"preload_bounds must be (lower, upper) with lower <= upper, got {lo, hi}")
-    if not float(max_drive) > 0:
-        raise ValueError(f"max_drive must be > 0 N, got {max_drive!r}")
-    return md, (lo, hi)
-
-
-def optimise_preload(
-    rover: Rover,
-    friction: float | Traction,
-    *,
-    face_friction: float | None = None,
-    mass_model: MassModel = asm.MASS_MODEL,
-    step_height: float | None = None,
-    direction: Direction | str = asm.DIRECTION,
-    max_disparity: float = 1.0,
-    drive_split: DriveSplit = "free",
-    preload_bounds: tuple[float, float] = (0.0, math.inf),
-    max_drive: float = math.inf,
-    allow_infeasible: bool = False,
-    solver: str = "highs",
-) -> PreloadOptimum:
-    """The spring preload (and drives) that maximise the smallest grip margin over the
-    three phases of a step climb (first, middle and last wheel pressed against the face),
-    with a bound on the load disparity on flat ground.
-
-    A linear programme, assembled from the exact affine maps of the generated
-    ``pressed_A|B|C`` functions (their CasADi Jacobians, cached per pose) and solved by
-    CasADi's LP/QP interface (``casadi.conic``, the ``qpsol`` plugins), the solver built
-    once per problem structure with the data passed as inputs.  In each phase the spring
-    moment is ``M_k0 + k (psi - psi0)`` with the phase's ``psi`` and the rover's stiffness
-    ``rover.spring_k`` (the rover's own preload is ignored: it is the unknown).
-
-    Parameters
-    ----------
-    rover : Rover
-        Geometry, masses and spring stiffness (``spring_one_sided`` is not supported: the
-        problem would no longer be linear).
-    friction : float or Traction
-        Wheel-ground traction (Eq. 9).
-    face_friction : float, optional
-        Friction coefficient of the pressed wheel on the face; default the ground's f.
-    mass_model : "wheels" (default) or "body"
-    step_height : float, optional
-        Step height (m), default ``rover.r``.
-    direction : "bogie_forward" (default) or "rocker_forward"
-    max_disparity : float
-        Bound on ``max_i |R_i - W/3| / (W/3)`` on flat ground with the preload (the paper:
-        too much preload spoils the balance of the loads); 1.0 (default) only keeps every
-        wheel loaded.
-    drive_split : "free" (default) or "equal"
-        Whether the two wheels on the ground may share the drive freely in each phase, or
-        must drive equally.
-    preload_bounds : (lower, upper)
-        Bounds on ``M_k0`` (N*m), default ``(0, inf)``.
-    max_drive : float
-        Upper bound on each drive (N), e.g. the motor torque over r; default none.
-    allow_infeasible : bool
-        If False (default) raise when even the best preload leaves a grip margin < 0;
-        if True return that best (``feasible`` False).
-    solver : str
-        A CasADi ``qpsol`` plugin for LPs: "highs" (default) or "qpoases".
-
-    Raises
-    ------
-    ValueError
-        for bad input, a step the suspension cannot reach, a solver failure, or (unless
-        ``allow_infeasible``) when no preload within the bounds makes every phase
-        climbable, naming the binding condition.
-    """
-    d = Direction.of(direction)
-    md, (lo, hi) = check_lp_options(max_disparity, preload_bounds, max_drive, drive_split, solver)
-    if rover.spring_one_sided:
-        raise ValueError("optimise_preload needs spring_one_sided=False (a linear spring)")
-    tr = as_traction(friction)
-    ff = tr.friction if face_friction is None else _coefficient("face_friction", face_friction)
-    wl = loads(rover, mass_model)
-    fc, fs = _flat_loads_map(rover, wl)
-    phases = []
-    for wheel in d.order:
-        ph = step_phase(rover, wheel, step_height, d, mass_model, 0.0)
-        ph.raise_invalid()
-        phases.append(ph)
-    return optimise_preload_of_phases(
-        phases, fc, fs, wl[0] + 3 * wl[1], tr, ff, md, drive_split, (lo, hi), max_drive,
-        allow_infeasible, solver, rover.spring_k,
-    )  # fmt: skip
-
-
-def optimise_preload_of_phases(
-    phases_in: list[Phase], fc, fs, W: float, tr: Traction, ff: float, md: float,
-    drive_split: DriveSplit, preload_bounds: tuple[float, float], max_drive: float,
-    allow_infeasible: bool, solver: str, spring_k: float,
-) -> PreloadOptimum:  # fmt: skip
-    """:func:`optimise_preload` on given phases (one row each, in the order the wheels
-    meet the step, linear spring) with the flat-ground loads ``fc + fs M_k0`` (N) of
-    their three wheels and the weight ``W`` (N) the disparity refers to (``W / 3`` each);
-    the whole rover (:mod:`rbtools.full.step`) calls it with the pressed side's phases."""
-    _check_choice("drive_split", drive_split, ("free", "equal"))
-    _check_choice("solver", solver, ("highs", "qpoases"))
-    d, mass_model = phases_in[0].direction, phases_in[0].mass_model
-    lo, hi = preload_bounds
-    cA, fg = tr.cohesion * tr.contact_area, tr.friction
-    free = drive_split == "free"
-
-    # The LP  max t  s.t.  lbg <= A x + a0 <= ubg,  lbx <= x <= ubx  over
-    # x = (M0, t, the drives of each phase): the grip rows of rbtools.step.phase.grip_rows over
-    # the exact affine phase maps (q = q0 + J (M_k, F_A, F_B, F_C), M_k = M0 + dM with
-    # dM = k (psi - psi0) the spring's part in the phase's pose), minus t
-    st = _lp_structure(free)
-    nx, ng = st.nx, st.ng
-    A = np.zeros((ng, nx))
-    a0 = np.zeros(ng)
-    phases = []
-    r = 0
-    for p, ph in enumerate(phases_in):
-        label = f"{ph.wheel} pressed"
-        j, drivers = ph.j, ph.drivers
-        cols = st.drive_cols[p]  # the x column of each driver's drive
-        J = ph.J[0]
-        dM = float(ph.spring_moment[0])  # linear spring, preload 0: k (psi - psi0)
-        # q as an affine form over x: column 0 the constant, then x's columns
-        Qf = np.zeros((4, 1 + nx))
-        Qf[:, 0] = ph.q0[0] + J[:, 0] * dM
-        Qf[:, 1] = J[:, 0]
-        for i, col in zip(drivers, cols):
-            Qf[:, 1 + col] += J[:, 1 + i]
-        Nf = Qf[None, :3]
-        Tf = np.zeros((1, 3, 1 + nx))
-        for i, col in zip(drivers, cols):
-            Tf[0, i, 1 + col] = 1.0
-        Tf[0, j] = Qf[3]
-        g = grip_rows(Nf, Tf, j, fg, ff, cA)[0]  # (9, 1 + nx)
-        # the face grip both ways, the drivers' grip (F >= 0 bounds the other side),
-        # every wheel loaded; the grip rows minus t
-        sel = [3 * j, 3 * j + 1, *(3 * i for i in drivers), 2, 5, 8]
-        block = g[sel]
-        block[:4, 2] -= 1.0
-        a0[r : r + 7], A[r : r + 7] = block[:, 0], block[:, 1:]
-        r += 7
-        phases.append((label, ph, cols, Qf, dM))
-    A[r:, 0] = fs
-    a0[r:] = fc
-    lbg = np.concatenate([np.zeros(ng - 3), np.full(3, W / 3 * (1 - md))])
-    ubg = np.concatenate([np.full(ng - 3, math.inf), np.full(3, W / 3 * (1 + md))])
-    lbx = np.concatenate([[lo, -math.inf], np.zeros(nx - 2)])
-    ubx = np.concatenate([[hi, math.inf], np.full(nx - 2, float(max_drive))])
-    S = _lp_solver(solver, free)
-    sol = S(
-        g=st.cost,
-        a=ca.DM(st.sparsity, A[st.rows, st.cols]),
-        lba=lbg - a0,
-        uba=ubg - a0,
-        lbx=lbx,
-        ubx=ubx,
-    )
-    stats = S.stats()
-    status = str(stats.get("return_status", ""))
-    if not stats.get("success", False):
-        raise ValueError(
-            f"optimise_preload: the LP solver {solver!r} failed ({status}); check the "
-            "bounds (preload_bounds, max_disparity) for consistency"
-        )
-    xv = np.asarray(sol["x"], dtype=float).ravel()
-    gv = A @ xv + a0
-    M = float(xv[0])
-    tv = float(xv[1])
-    # margins and drives per phase, evaluated at the solution
-    margins, drives, moments = {}, {}, {}
-    for label, ph, cols, Qf, dM in phases:
-        q = Qf[:, 0] + Qf[:, 1:] @ xv
-        dr = np.zeros(3)
-        for i, col in zip(ph.drivers, cols):
-            dr[i] = xv[col]
-        T = dr.copy()
-        T[ph.j] = q[3]
-        _, m = grip_margins(q[None, :3], T[None], ph.j, fg, ff, cA)
-        margins[label] = {n: float(v[0]) for n, v in m.items()}
-        drives[label] = tuple(float(v) for v in dr)
-        moments[label] = M + dM
-    names_x = st.names_x(d.order)
-    names_g = st.names_g(d.order)
-    grips = {f"{p}: {n}": v for p, m in margins.items() for n, v in m.items() if "grip" in n}
-    binding = min(grips, key=grips.get)
-    # active constraints: equalities at the optimum
-    tol = 1e-7
-    active = []
-    for name, val, lb, ub in zip(names_g, gv, lbg, ubg):
-        at_lb = math.isfinite(lb) and abs(val - lb) <= tol * (1 + abs(lb))
-        at_ub = math.isfinite(ub) and abs(val - ub) <= tol * (1 + abs(ub))
-        if at_lb or at_ub:
-            active.append(name if "disparity" not in name else f"{name} {'<=' if at_ub else '>='}")
-    for name, val, lb, ub in zip(names_x, xv, lbx, ubx):
-        if name == "t":
-            continue
-        if abs(val - lb) <= tol * (1 + abs(lb)):
-            active.append(f"{name} >= {lb:g}")
-        elif math.isfinite(ub) and abs(val - ub) <= tol * (1 + abs(ub)):
-            active.append(f"{name} <= {ub:g}")
-    fl = tuple(float(v) for v in fc + fs * M)
-    disparity = max(abs(r - W / 3) for r in fl) / (W / 3)
-    feasible = tv >= -1e-9
-    if not feasible and not allow_infeasible:
-        raise ValueError(
-            f"no preload in [{lo:g}, {hi:g}] N*m with max_disparity = {md:g} makes every phase "
-            f"climbable: the best leaves {binding} at {grips[binding]:.4g} N < 0 "
-            f"(M_k0 = {1000 * M:.4g} N*mm)"
-        )
-    return PreloadOptimum(
-        preload=M,
-        min_margin=tv,
-        margins=margins,
-        drives=drives,
-        spring_moments=moments,
-        flat_loads=fl,
-        disparity=disparity,
-        active=tuple(active),
-        binding=binding,
-        feasible=feasible,
-        status=status,
-        solver=solver,
-        assumptions=Assumptions(
-            mass_model=mass_model, line="contact", direction=d.value,
-            step_height=float(phases[0][1].step_height[0]), friction=fg, cohesion_force=cA,
-            face_friction=ff, weight=W, spring_k=spring_k, spring_one_sided=False,
-        ),
-    )  # fmt: skip
+def __getattr__(name: str):
+    """The moved preload-LP name ``name`` from :mod:`rbtools.step.preload_lp` (PEP 562;
+    that module imported on first use)."""
+    if name in _MOVED_TO_LP:
+        return getattr(importlib.import_module("rbtools.step.preload_lp"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -48,6 +48,8 @@ from rbtools.files.rover import MAX_FILE_BYTES as rover_file_max_bytes
 from rbtools.files.rover import (
     Friction,
     RoverFileError,
+    _check_once,
+    _unit_exponent,
     dump_rover,
     parse_rover,
     read_toml,
@@ -312,6 +314,86 @@ def _check_points(side: Rover, data: dict, pts, key_of, source: str) -> None:
             )
 
 
+def _full_table(data: dict, source: str) -> dict:
+    """The document's ``[full]`` table; an error for a document that is not a table or
+    has no ``[full]`` table."""
+    if not isinstance(data, dict):
+        raise FullRoverFileError(f"{source}: the document must be a TOML table")
+    if "full" not in data:
+        raise FullRoverFileError(
+            f"{source}: the [full] table is missing: a whole-rover file is a rover file "
+            f"plus [full] with {_full_keys_text()}"
+        )
+    full = data["full"]
+    if not isinstance(full, dict):
+        raise FullRoverFileError(f"{source}: full must be a table [full], got {full!r}")
+    return full
+
+
+def _full_number_or_numbers(where: str, field: str, v, scale) -> float | tuple[float, ...]:
+    """A ``[full]`` value in SI units (``scale`` the key unit's conversion): one number
+    or an array of three, as the field's shape in :data:`FULL_SCHEMA` allows."""
+    shape = FULL_SCHEMA[field][2]
+    if shape == "scalar" or (shape == "one_or_three" and not isinstance(v, list)):
+        return to_si(_number(where, v), scale)
+    nums = _numbers(where, v, 3, "[A, B, C]" if field == "track" else "[x, y, z]")
+    return tuple(to_si(x, scale) for x in nums)
+
+
+def _check_full_value(where: str, field: str, v, value) -> None:
+    """The tracks (m) > 0, the body mass (kg) >= 0."""
+    what = FULL_SCHEMA[field][3]
+    if field in ("track", "pivot_track"):
+        vals = value if isinstance(value, tuple) else (value,)
+        if min(vals) <= 0:
+            raise FullRoverFileError(f"{where} = {v!r} must be > 0 ({what})")
+    if field == "m_body" and value < 0:
+        raise FullRoverFileError(f"{where} = {v!r} must be >= 0 ({what})")
+
+
+def _read_full_table(full: dict, source: str) -> tuple[dict, dict, tuple | None]:
+    """``(values, key_of, points)`` of a ``[full]`` table: field -> SI value, field ->
+    key, and :func:`_parse_points` of ``[full.points]`` (None without it); every key
+    checked and every required field given."""
+    values: dict[str, float | tuple[float, ...]] = {}
+    key_of: dict[str, str] = {}
+    points = None
+    for key, v in full.items():
+        where = f"{source}: [full] {key}"
+        if key == "points":
+            points = _parse_points(v, source)
+            continue
+        field, unit = _split(key, FULL_SCHEMA)
+        if not field:
+            raise FullRoverFileError(f"{where}: unknown key; [full] takes {_full_keys_text()}")
+        _check_once(where, field, key, key_of, FullRoverFileError)
+        scale = _unit_exponent(where, field, unit, FULL_SCHEMA[field][0], FullRoverFileError)
+        values[field] = _full_number_or_numbers(where, field, v, scale)
+        key_of[field] = key
+        _check_full_value(where, field, v, values[field])
+    for field, (units, required, _, what) in FULL_SCHEMA.items():
+        if required and field not in values:
+            raise FullRoverFileError(
+                f"{source}: [full] {units_text(field, units)} ({what}) is missing"
+            )
+    return values, key_of, points
+
+
+def _build_full_rover(side: Rover, values: dict, source: str) -> FullRover:
+    """The whole rover of the side and the ``[full]`` values (SI); FullRover's own
+    checks come after the reader's."""
+    try:
+        return FullRover(
+            side=side,
+            track=values["track"],
+            m_body=values["m_body"],
+            cg=values["cg"],
+            pivot_track=values.get("pivot_track"),
+        )
+    except ValueError as exc:
+        raise FullRoverFileError(f"{source}: [full]: {exc} (SI units)") from None
+
+
 def parse_full_rover(data: dict, source: str = "<rover file>") -> tuple[FullRover, Friction | None]:
     """The whole rover and the friction of an already parsed whole-rover file.
 
@@ -329,68 +411,10 @@ def parse_full_rover(data: dict, source: str = "<rover file>") -> tuple[FullRove
         naming the file and the key (see the module docstring); the side tables'
         errors are :func:`~rbtools.files.rover.parse_rover`'s.
     """
-    if not isinstance(data, dict):
-        raise FullRoverFileError(f"{source}: the document must be a TOML table")
-    if "full" not in data:
-        raise FullRoverFileError(
-            f"{source}: the [full] table is missing: a whole-rover file is a rover file "
-            f"plus [full] with {_full_keys_text()}"
-        )
-    full = data["full"]
-    if not isinstance(full, dict):
-        raise FullRoverFileError(f"{source}: full must be a table [full], got {full!r}")
+    full = _full_table(data, source)
     side, friction = parse_rover({k: v for k, v in data.items() if k != "full"}, source)
-
-    values: dict[str, float | tuple[float, ...]] = {}
-    key_of: dict[str, str] = {}
-    points = None
-    for key, v in full.items():
-        where = f"{source}: [full] {key}"
-        if key == "points":
-            points = _parse_points(v, source)
-            continue
-        field, unit = _split(key, FULL_SCHEMA)
-        if not field:
-            raise FullRoverFileError(f"{where}: unknown key; [full] takes {_full_keys_text()}")
-        units, _, shape, what = FULL_SCHEMA[field]
-        if field in key_of:
-            raise FullRoverFileError(
-                f"{where}: {field} is given twice ({key_of[field]} and {key}); keep one"
-            )
-        if unit is None:
-            raise FullRoverFileError(
-                f"{where}: the unit is missing; write {units_text(field, units)}"
-            )
-        if unit not in units:
-            raise FullRoverFileError(
-                f"{where}: unit {unit!r} is not accepted for {field}; write "
-                f"{units_text(field, units)}"
-            )
-        if shape == "scalar" or (shape == "one_or_three" and not isinstance(v, list)):
-            num = _number(where, v)
-            values[field] = to_si(num, units[unit])
-        else:
-            nums = _numbers(where, v, 3, "[A, B, C]" if field == "track" else "[x, y, z]")
-            values[field] = tuple(to_si(x, units[unit]) for x in nums)
-        key_of[field] = key
-        if field in ("track", "pivot_track"):
-            vals = values[field] if isinstance(values[field], tuple) else (values[field],)
-            if min(vals) <= 0:
-                raise FullRoverFileError(f"{where} = {v!r} must be > 0 ({what})")
-        if field == "m_body" and values[field] < 0:
-            raise FullRoverFileError(f"{where} = {v!r} must be >= 0 ({what})")
-    for field, (units, required, _, what) in FULL_SCHEMA.items():
-        if required and field not in values:
-            raise FullRoverFileError(
-                f"{source}: [full] {units_text(field, units)} ({what}) is missing"
-            )
-    try:
-        rover = FullRover(
-            side=side, track=values["track"], m_body=values["m_body"], cg=values["cg"],
-            pivot_track=values.get("pivot_track"),
-        )  # fmt: skip
-    except ValueError as exc:  # FullRover's own checks (the reader's come first)
-        raise FullRoverFileError(f"{source}: [full]: {exc} (SI units)") from None
+    values, key_of, points = _read_full_table(full, source)
+    rover = _build_full_rover(side, values, source)
     _check_halves(rover, data, key_of, source)
     if points is not None:
         _check_points(side, data, *points, source)

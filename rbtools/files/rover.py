@@ -69,6 +69,7 @@ import os
 import re
 import stat
 import tomllib
+from dataclasses import dataclass
 from pathlib import Path
 from typing import NamedTuple
 
@@ -208,6 +209,139 @@ def _where_else(field: str) -> str | None:
     return None
 
 
+def _unknown_top_key_error(source: str, key: str) -> RoverFileError:
+    """The error of a top-level key that is neither a table nor a string, with a hint
+    to the table a field of that name belongs in."""
+    hint = ""
+    for table in SCHEMA:
+        f, _ = _split_key(table, key)
+        if f:
+            hint = f" (put it in the [{table}] table)"
+    return RoverFileError(
+        f"{source}: unknown key {key!r}{hint}; expected the tables "
+        "[geometry], [mass], [spring], [friction], [motor], optionally [full] (a "
+        "whole rover, rbtools.files.full_rover) and name, description"
+    )
+
+
+def _check_top_level(data: dict, source: str) -> None:
+    """Every top-level key is a known table (a TOML table) or a string (name,
+    description).
+
+    A whole-rover file's ``[full]`` table (:mod:`rbtools.files.full_rover`) describes
+    the second side and the body; its other tables are one side with half the body,
+    read here as a half rover.
+    """
+    known = (*SCHEMA, "friction", "motor", "full", *_TOP_LEVEL_STRINGS)
+    for key, v in data.items():
+        if key in _TOP_LEVEL_STRINGS:
+            if not isinstance(v, str):
+                raise RoverFileError(f"{source}: {key} must be a string, got {v!r}")
+            continue
+        if key not in known:
+            raise _unknown_top_key_error(source, key)
+        if not isinstance(v, dict):
+            raise RoverFileError(f"{source}: {key} must be a table [{key}], got {v!r}")
+
+
+def _unknown_field_error(where: str, table: str, key: str) -> RoverFileError:
+    """The error of a key that names no field of ``[table]``, with a hint to the table
+    it belongs in and the keys ``[table]`` takes."""
+    fields = SCHEMA[table]
+    other = [t for t in SCHEMA if t != table and _split_key(t, key)[0]]
+    other += ["friction"] if key in _FRICTION_KEYS else []
+    hint = f" (it belongs in [{other[0]}])" if other else ""
+    return RoverFileError(
+        f"{where}: unknown key{hint}; [{table}] takes "
+        + ", ".join(units_text(f, u) if u else f for f, (u, _, _) in fields.items())
+    )
+
+
+def _check_once(
+    where: str, field: str, key: str, key_of: dict, error: type = RoverFileError
+) -> None:
+    """``field`` not yet given by another key (``key_of``: field -> the key that gave
+    it); ``error`` the exception class raised (a :class:`RoverFileError`)."""
+    if field in key_of:
+        raise error(f"{where}: {field} is given twice ({key_of[field]} and {key}); keep one")
+
+
+def _unit_exponent(
+    where: str, field: str, unit: str | None, units: dict, error: type = RoverFileError
+):
+    """The SI conversion of ``unit`` (:data:`rbtools.units.UNITS`: a decimal exponent
+    or "deg") for a field that takes one of ``units``; an ``error`` (a
+    :class:`RoverFileError`) for a missing or a not accepted unit."""
+    if unit is None:
+        raise error(f"{where}: the unit is missing; write {units_text(field, units)}")
+    if unit not in units:
+        raise error(
+            f"{where}: unit {unit!r} is not accepted for {field}; write {units_text(field, units)}"
+        )
+    return units[unit]
+
+
+def _flag(where: str, field: str, unit: str | None, v) -> bool:
+    """A true/false field (no unit)."""
+    if unit is not None:
+        raise RoverFileError(f"{where}: {field} takes no unit; write {field}")
+    if not isinstance(v, bool):
+        raise RoverFileError(f"{where} must be true or false, got {v!r}")
+    return v
+
+
+def _field_value(where: str, field: str, unit: str | None, units: dict, v) -> float | bool:
+    """The value of one key of a side table: a flag, or a number in SI units (within
+    :data:`rbtools.rover.LIMITS`, the error in the key's unit)."""
+    if not units:  # a flag
+        return _flag(where, field, unit, v)
+    scale = _unit_exponent(where, field, unit, units)
+    si = to_si(_number(where, v), scale)
+    _check_range(where, field, unit, scale, v, si)
+    return si
+
+
+def _read_table(table: str, tab: dict, source: str, values: dict, key_of: dict) -> None:
+    """Read ``[table]`` (one of :data:`SCHEMA`) into ``values`` (field -> SI value) and
+    ``key_of`` (field -> key); an error for a bad key or value, or a required field
+    missing."""
+    fields = SCHEMA[table]
+    for key, v in tab.items():
+        field, unit = _split_key(table, key)
+        where = f"{source}: [{table}] {key}"
+        if not field:
+            raise _unknown_field_error(where, table, key)
+        _check_once(where, field, key, key_of)
+        values[field] = _field_value(where, field, unit, fields[field][0], v)
+        key_of[field] = key
+    for field, (units, required, what) in fields.items():
+        if required and field not in values:
+            raise RoverFileError(
+                f"{source}: [{table}] {units_text(field, units)} ({what}) is missing"
+            )
+
+
+def _rover_error_label(msg: str, key_of: dict) -> str:
+    """The keys that a :class:`~rbtools.rover.Rover` error ``msg`` is about: its first
+    word names the field (the total mass check names both masses)."""
+    if msg.startswith("m_body + 3*m_wheel"):
+        return " and ".join(f"[mass] {key_of.get(f, f + '_kg')}" for f in ("m_body", "m_wheel"))
+    field = msg.split(" ", 1)[0]
+    key = key_of.get(field)
+    return f"[{_where_else(field)}] {key}" if key else "rover"
+
+
+def _build_rover(values: dict, key_of: dict, source: str) -> Rover:
+    """The rover of the side tables' values (SI), its own checks' errors naming the
+    keys."""
+    try:
+        return Rover(**values)
+    except ValueError as exc:
+        msg = str(exc)
+        label = _rover_error_label(msg, key_of)
+        raise RoverFileError(f"{source}: {label}: {msg} (SI units)") from None
+
+
 def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Friction | None]:
     """Build the rover and friction from an already parsed TOML document.
 
@@ -226,86 +360,12 @@ def parse_rover(data: dict, source: str = "<rover file>") -> tuple[Rover, Fricti
     """
     if not isinstance(data, dict):
         raise RoverFileError(f"{source}: the document must be a TOML table")
-    # a whole-rover file's [full] table (rbtools.files.full_rover) describes the second side and
-    # the body; its other tables are one side with half the body: read as a half rover
-    known = (*SCHEMA, "friction", "motor", "full", *_TOP_LEVEL_STRINGS)
-    for key, v in data.items():
-        if key in _TOP_LEVEL_STRINGS:
-            if not isinstance(v, str):
-                raise RoverFileError(f"{source}: {key} must be a string, got {v!r}")
-            continue
-        if key not in known:
-            hint = ""
-            for table in SCHEMA:
-                f, _ = _split_key(table, key)
-                if f:
-                    hint = f" (put it in the [{table}] table)"
-            raise RoverFileError(
-                f"{source}: unknown key {key!r}{hint}; expected the tables "
-                "[geometry], [mass], [spring], [friction], [motor], optionally [full] (a "
-                "whole rover, rbtools.files.full_rover) and name, description"
-            )
-        if not isinstance(v, dict):
-            raise RoverFileError(f"{source}: {key} must be a table [{key}], got {v!r}")
+    _check_top_level(data, source)
     values: dict[str, float | bool] = {}
     key_of: dict[str, str] = {}
-    for table, fields in SCHEMA.items():
-        tab = data.get(table, {})
-        for key, v in tab.items():
-            field, unit = _split_key(table, key)
-            where = f"{source}: [{table}] {key}"
-            if not field:
-                other = [t for t in SCHEMA if t != table and _split_key(t, key)[0]]
-                other += ["friction"] if key in _FRICTION_KEYS else []
-                hint = f" (it belongs in [{other[0]}])" if other else ""
-                raise RoverFileError(
-                    f"{where}: unknown key{hint}; [{table}] takes "
-                    + ", ".join(units_text(f, u) if u else f for f, (u, _, _) in fields.items())
-                )
-            units = fields[field][0]
-            if field in key_of:
-                raise RoverFileError(
-                    f"{where}: {field} is given twice ({key_of[field]} and {key}); keep one"
-                )
-            if not units:  # a flag
-                if unit is not None:
-                    raise RoverFileError(f"{where}: {field} takes no unit; write {field}")
-                if not isinstance(v, bool):
-                    raise RoverFileError(f"{where} must be true or false, got {v!r}")
-                values[field] = v
-                key_of[field] = key
-                continue
-            if unit is None:
-                raise RoverFileError(
-                    f"{where}: the unit is missing; write {units_text(field, units)}"
-                )
-            if unit not in units:
-                raise RoverFileError(
-                    f"{where}: unit {unit!r} is not accepted for {field}; "
-                    f"write {units_text(field, units)}"
-                )
-            num = _number(where, v)
-            values[field] = to_si(num, units[unit])
-            _check_range(where, field, unit, units[unit], v, values[field])
-            key_of[field] = key
-        for field, (units, required, what) in fields.items():
-            if required and field not in values:
-                raise RoverFileError(
-                    f"{source}: [{table}] {units_text(field, units)} ({what}) is missing"
-                )
-    try:
-        rover = Rover(**values)
-    except ValueError as exc:
-        msg = str(exc)
-        if msg.startswith("m_body + 3*m_wheel"):
-            label = " and ".join(
-                f"[mass] {key_of.get(f, f + '_kg')}" for f in ("m_body", "m_wheel")
-            )
-        else:
-            field = msg.split(" ", 1)[0]
-            key = key_of.get(field)
-            label = f"[{_where_else(field)}] {key}" if key else "rover"
-        raise RoverFileError(f"{source}: {label}: {msg} (SI units)") from None
+    for table in SCHEMA:
+        _read_table(table, data.get(table, {}), source, values, key_of)
+    rover = _build_rover(values, key_of, source)
     _check_span(rover, data, key_of, source)
     friction = _parse_friction(data.get("friction"), source)
     if "motor" in data:
@@ -389,6 +449,120 @@ def _motor_unit_text(unit: str) -> str:
             "rad_per_s": "rad/s"}.get(unit, unit)  # fmt: skip
 
 
+@dataclass(frozen=True)
+class _MotorTable:
+    """A read ``[motor]`` table: ``values`` field -> SI value, ``key_of`` field -> the
+    key that gave it, ``shown`` field -> ``"key = value"`` as written (for errors)."""
+
+    values: dict[str, float]
+    key_of: dict[str, str]
+    shown: dict[str, str]
+
+
+def _unknown_motor_key_error(where: str, key: str) -> RoverFileError:
+    """The error of a key that names no [motor] field (an efficiency: it follows from
+    the stall torque)."""
+    hint = " (the gearbox efficiency follows from the stall torque)" if "efficiency" in key else ""
+    return RoverFileError(f"{where}: unknown key{hint}; [motor] takes {_motor_keys_text()}")
+
+
+def _motor_unit_exponent(where: str, field: str, unit: str | None):
+    """The SI conversion of a [motor] key's unit (0 for a plain number such as the
+    gear ratio, which takes no unit)."""
+    units = MOTOR_SCHEMA[field][0]
+    if units:
+        return _unit_exponent(where, field, unit, units)
+    if unit is not None:
+        raise RoverFileError(f"{where}: {field} takes no unit; write {field}")
+    return 0
+
+
+def _check_motor_range(where: str, field: str, unit: str | None, unit_si, v, si: float) -> None:
+    """``si`` within :data:`MOTOR_LIMITS` (the lower bound exclusive except for
+    :data:`_MOTOR_ZERO_OK`), the error in the key's unit."""
+    lo, hi = MOTOR_LIMITS[field]
+    zero_ok = field in _MOTOR_ZERO_OK
+    if (lo <= si if zero_ok else lo < si) and si <= hi:
+        return
+    u = "" if unit is None else " " + _motor_unit_text(unit)
+    left = "[" if zero_ok else "("
+    raise RoverFileError(
+        f"{where} = {v!r} is out of range: {field} must lie in {left}"
+        f"{from_si(lo, unit_si):g}, {from_si(hi, unit_si):g}]{u} "
+        "(rbtools.files.rover.MOTOR_LIMITS)"
+    )
+
+
+def _read_motor_table(tab: dict, source: str) -> _MotorTable:
+    """The values (SI) of a ``[motor]`` table, every key checked (known, once, its unit,
+    a finite number within :data:`MOTOR_LIMITS`) and every required field given."""
+    values: dict[str, float] = {}
+    key_of: dict[str, str] = {}
+    shown: dict[str, str] = {}
+    for key, v in tab.items():
+        where = f"{source}: [motor] {key}"
+        field, unit = _motor_key(key)
+        if not field:
+            raise _unknown_motor_key_error(where, key)
+        _check_once(where, field, key, key_of)
+        unit_si = _motor_unit_exponent(where, field, unit)
+        si = to_si(_number(where, v), unit_si)
+        _check_motor_range(where, field, unit, unit_si, v, si)
+        values[field] = si
+        key_of[field] = key
+        shown[field] = f"{key} = {v!r}"
+    for field, (units, required, what) in MOTOR_SCHEMA.items():
+        if required and field not in values:
+            name = units_text(field, units) if units else field
+            raise RoverFileError(f"{source}: [motor] {name} ({what}) is missing")
+    return _MotorTable(values, key_of, shown)
+
+
+def _check_motor_currents(read: _MotorTable, source: str) -> None:
+    """The no-load current below the stall current."""
+    if not read.values["no_load_current"] < read.values["stall_current"]:
+        raise RoverFileError(
+            f"{source}: [motor] {read.shown['no_load_current']} must be below "
+            f"{read.shown['stall_current']} (the current without load is less than at stall)"
+        )
+
+
+def _gear_motor_error(exc: ValueError, read: _MotorTable, source: str) -> RoverFileError:
+    """A :meth:`GearMotor.from_figures` error naming the keys: a stall torque the other
+    figures cannot give names them all."""
+    msg = str(exc)
+    field = msg.split(" ", 1)[0]
+    label = read.shown.get(field, "")
+    if field == "stall_torque":
+        others = ", ".join(
+            read.key_of[f] for f in ("voltage", "no_load_speed", "no_load_current", "stall_current")
+        )
+        return RoverFileError(
+            f"{source}: [motor] {label}: {msg.split(' ', 4)[-1]}, from {others} and gear_ratio"
+        )
+    return RoverFileError(f"{source}: [motor] {label or 'table'}: {msg} (SI units)")
+
+
+def _build_motor(read: _MotorTable, source: str):
+    """The :class:`~rbtools.dynamics.params.GearMotor` of the table's figures."""
+    from rbtools.dynamics.params import GearMotor  # the dynamics' motor, no MuJoCo
+
+    values = read.values
+    opt = {f: values[f] for f in ("torque_limit", "current_limit", "rotor_inertia") if f in values}
+    try:
+        return GearMotor.from_figures(
+            values["voltage"],
+            values["no_load_speed"],
+            values["no_load_current"],
+            values["stall_torque"],
+            values["stall_current"],
+            values["gear_ratio"],
+            **opt,
+        )
+    except ValueError as exc:
+        raise _gear_motor_error(exc, read, source) from None
+
+
 def parse_motor(data: dict, source: str = "<rover file>"):
     """The gearmotor of a parsed rover file's ``[motor]`` table (see the module
     docstring), or ``None`` without one.
@@ -409,81 +583,9 @@ def parse_motor(data: dict, source: str = "<rover file>"):
         return None
     if not isinstance(tab, dict):
         raise RoverFileError(f"{source}: motor must be a table [motor], got {tab!r}")
-    values: dict[str, float] = {}
-    key_of: dict[str, str] = {}
-    shown: dict[str, str] = {}
-    for key, v in tab.items():
-        where = f"{source}: [motor] {key}"
-        field, unit = _motor_key(key)
-        if not field:
-            hint = (
-                " (the gearbox efficiency follows from the stall torque)"
-                if "efficiency" in key
-                else ""
-            )
-            raise RoverFileError(f"{where}: unknown key{hint}; [motor] takes {_motor_keys_text()}")
-        units = MOTOR_SCHEMA[field][0]
-        if field in key_of:
-            raise RoverFileError(
-                f"{where}: {field} is given twice ({key_of[field]} and {key}); keep one"
-            )
-        if not units:  # a plain number
-            if unit is not None:
-                raise RoverFileError(f"{where}: {field} takes no unit; write {field}")
-            unit_si = 0
-        elif unit is None:
-            raise RoverFileError(f"{where}: the unit is missing; write {units_text(field, units)}")
-        elif unit not in units:
-            raise RoverFileError(
-                f"{where}: unit {unit!r} is not accepted for {field}; "
-                f"write {units_text(field, units)}"
-            )
-        else:
-            unit_si = units[unit]
-        num = _number(where, v)
-        si = to_si(num, unit_si)
-        lo, hi = MOTOR_LIMITS[field]
-        zero_ok = field in _MOTOR_ZERO_OK
-        if not ((lo <= si if zero_ok else lo < si) and si <= hi):
-            u = "" if unit is None else " " + _motor_unit_text(unit)
-            left = "[" if zero_ok else "("
-            raise RoverFileError(
-                f"{where} = {v!r} is out of range: {field} must lie in {left}"
-                f"{from_si(lo, unit_si):g}, {from_si(hi, unit_si):g}]{u} "
-                "(rbtools.files.rover.MOTOR_LIMITS)"
-            )
-        values[field] = si
-        key_of[field] = key
-        shown[field] = f"{key} = {v!r}"
-    for field, (units, required, what) in MOTOR_SCHEMA.items():
-        if required and field not in values:
-            name = units_text(field, units) if units else field
-            raise RoverFileError(f"{source}: [motor] {name} ({what}) is missing")
-    if not values["no_load_current"] < values["stall_current"]:
-        raise RoverFileError(
-            f"{source}: [motor] {shown['no_load_current']} must be below "
-            f"{shown['stall_current']} (the current without load is less than at stall)"
-        )
-    from rbtools.dynamics.params import GearMotor  # the dynamics' motor, no MuJoCo
-
-    opt = {f: values[f] for f in ("torque_limit", "current_limit", "rotor_inertia") if f in values}
-    try:
-        return GearMotor.from_figures(
-            values["voltage"], values["no_load_speed"], values["no_load_current"],
-            values["stall_torque"], values["stall_current"], values["gear_ratio"], **opt,
-        )  # fmt: skip
-    except ValueError as exc:
-        msg = str(exc)
-        field = msg.split(" ", 1)[0]
-        label = shown.get(field, "")
-        if field == "stall_torque":
-            others = ", ".join(
-                key_of[f] for f in ("voltage", "no_load_speed", "no_load_current", "stall_current")
-            )
-            raise RoverFileError(
-                f"{source}: [motor] {label}: {msg.split(' ', 4)[-1]}, from {others} and gear_ratio"
-            ) from None
-        raise RoverFileError(f"{source}: [motor] {label or 'table'}: {msg} (SI units)") from None
+    read = _read_motor_table(tab, source)
+    _check_motor_currents(read, source)
+    return _build_motor(read, source)
 
 
 def load_motor_file(path: str | Path):

@@ -229,6 +229,258 @@ def _polish(xp: np.ndarray, Z: np.ndarray, x0: np.ndarray, mu0: float) -> np.nda
     return xp + Z @ np.array(out["x"]).ravel()[:k]
 
 
+#: the normal load (in units of the weight) below which a wheel counts as unloaded in
+#: its friction ratio, and the LP's least slack that counts as infeasible
+_TINY = 1e-9
+_LP_TOL = 1e-12
+
+
+def _check_arguments(rover, pose, friction, rtol, max_cuts) -> FullPose:
+    """The pose to balance (default the flat pose); an error for bad input."""
+    if not isinstance(rover, FullRover):
+        raise ValueError(f"rover must be a FullRover, got {type(rover).__name__}")
+    if friction not in _FRICTION_MODELS:
+        raise ValueError(f"friction must be one of {', '.join(_FRICTION_MODELS)}, got {friction!r}")
+    if isinstance(rtol, bool) or not isinstance(rtol, (int, float)) or not 1e-13 <= rtol < 1:
+        raise ValueError(f"rtol must be a number in [1e-13, 1), got {rtol!r}")
+    if isinstance(max_cuts, bool) or not isinstance(max_cuts, int) or max_cuts < 0:
+        raise ValueError(f"max_cuts must be a whole number >= 0, got {max_cuts!r}")
+    if pose is None:
+        return full_pose(rover, np.zeros(6))
+    if not isinstance(pose, FullPose):
+        raise ValueError(f"pose must be a FullPose (rbtools.full_pose), got {type(pose).__name__}")
+    return pose
+
+
+@dataclass(frozen=True)
+class _Balance:
+    """The balance ``A x = b`` of a pose (``derive/full.py``'s generated
+    ``full_traction``) and its solutions ``x = scale * (xp + Z y)``.
+
+    Attributes
+    ----------
+    A : (10, 19), b : (10,)
+        The balance in N and N*m (:class:`FullTractionDistribution`'s
+        ``balance_matrix`` and ``balance_rhs``).
+    normals, tangents : (6, 3)
+        Each wheel's contact normal and longitudinal direction in the rover frame.
+    scale : (19,)
+        The unknowns' units: the weight (N), and for the differential's torque the
+        weight times a length of the rover (N*m).
+    xp : (19,)
+        The forces parallel to gravity (an exact solution), in units of ``scale``.
+    Z : (19, k)
+        An orthonormal basis of the null space of ``A * scale``.
+    """
+
+    A: np.ndarray
+    b: np.ndarray
+    normals: np.ndarray
+    tangents: np.ndarray
+    scale: np.ndarray
+    xp: np.ndarray
+    Z: np.ndarray
+
+
+def _balance(rover: FullRover, pose: FullPose, R) -> _Balance:
+    """The balance of ``pose`` with the springs' moments and the forces parallel to
+    gravity of ``R`` (:func:`rbtools.full_static_reactions`)."""
+    u = R.gravity
+    sd = rover.side
+    W = rover.weight
+    loads = (rover.m_body * sd.g, sd.m_wheel * sd.g)
+    out = np.array(
+        scalar("full_traction").call(
+            geom=sd.geometry,
+            theta=pose.theta.ravel(),
+            h=pose.h,
+            alpha=pose.alpha,
+            y=rover.half_tracks,
+            cg=rover.cg,
+            u=u,
+            loads=loads,
+            M_k=R.spring_moment,
+        )
+    )
+    A = out[:190].reshape(19, 10).T  # stored column-major
+    nrm = out[200:218].reshape(6, 3)
+    tan = out[218:236].reshape(6, 3)
+    # the forces parallel to gravity, Z_i (-u): an exact solution of A x = b
+    n = -u
+    xg = np.concatenate(
+        [R.normal * (nrm @ n), R.normal * (tan @ n), R.normal * n[1], [R.differential_torque]]
+    )
+    # unknowns in units of the weight (tau over a length of the rover)
+    length = max(float(np.abs(pose.contacts).max()), sd.r)
+    scale = np.full(19, W)
+    scale[18] = W * length
+    _, sv, Vt = np.linalg.svd(A * scale)
+    rank = int((sv > 1e-12 * sv[0]).sum())
+    return _Balance(A, out[190:200], nrm, tan, scale, xg / scale, Vt[rank:].T)
+
+
+def _wheel_ratios(x: np.ndarray, friction: str, tiny: float = _TINY) -> np.ndarray:
+    """:func:`_ratios` of the unknowns ``x = (N, T, L, tau)``."""
+    return _ratios(x[:6], x[6:12], x[12:18], friction, tiny)
+
+
+@dataclass
+class _Best:
+    """The pressed distribution (``x`` in units of the weight) with the least friction
+    ``mu`` found so far; ``x`` None before one is found."""
+
+    x: np.ndarray | None = None
+    mu: float = math.inf
+
+    def offer(self, x: np.ndarray, r: np.ndarray) -> None:
+        """Keep ``x`` (ratios ``r``) if every wheel is pressed and it needs less."""
+        if (x[:6] >= 0).all() and r.max() < self.mu:
+            self.x, self.mu = x, float(r.max())
+
+
+def _initial_cuts(xp: np.ndarray, friction: str) -> list[list[float]]:
+    """The first polygon's faces of each wheel (angles in the (T, L) plane, rad): the
+    pyramid's four; for the cone an octagon and a face along the tangential force of
+    the forces parallel to gravity (on a uniform slope that face alone proves their
+    optimality)."""
+    if friction == "pyramid":
+        return [[0.0, math.pi / 2, math.pi, 1.5 * math.pi] for _ in range(6)]
+    cuts = [[2 * math.pi * j / 8 for j in range(8)] for _ in range(6)]
+    for i in range(6):
+        if math.hypot(xp[6 + i], xp[12 + i]) > 0:
+            cuts[i].append(math.atan2(xp[12 + i], xp[6 + i]))
+    return cuts
+
+
+def _feasible_friction(prog: _Programme, cuts: list[list[float]]) -> float:
+    """A friction coefficient whose polygon admits a pressed distribution: 1, times 4
+    until it does; an error where none up to 1e6 does."""
+    hi = 1.0
+    while prog.solve(hi, cuts)[0] > _LP_TOL:
+        hi *= 4.0
+        if hi > 1e6:
+            raise ValueError(
+                "no distribution of the contact forces keeps every wheel pressed "
+                "(N >= 0) in this pose"
+            )
+    return hi
+
+
+def _polygon_bisection(
+    prog: _Programme, cuts, lo: float, top: float, friction: str, rtol: float
+) -> tuple[float, np.ndarray]:
+    """Bisection of the polygon's least friction in ``[lo, top]`` (``top`` feasible):
+    the new lower bound and the solution ``y`` of the feasible end.  The bound need
+    only be sharper than the gap (the pyramid's is final)."""
+    s, y = prog.solve(top, cuts)
+    if y is None or s > _LP_TOL:  # the polygon contains the cone: top is feasible
+        raise ValueError("the linear programme of the friction polygon failed")
+    width = 0.0 if friction == "pyramid" else 0.05 * (top - lo)
+    while top - lo > max(0.25 * rtol * max(top, 1e-12), width):
+        mid = 0.5 * (lo + top)
+        s, ym = prog.solve(mid, cuts)
+        if ym is not None and s <= _LP_TOL:
+            top, y = mid, ym
+        else:
+            lo = mid
+    return lo, y
+
+
+def _polished(bal: _Balance, best: _Best, x, r, friction: str):
+    """The exact cone's optimum from the best distribution (a quasiconvex programme:
+    its local optimum is global), offered to ``best``: its unknowns and ratios, or
+    ``(x, r)`` where IPOPT fails."""
+    xq = _polish(bal.xp, bal.Z, best.x, best.mu)
+    if xq is None:
+        return x, r
+    rq = _wheel_ratios(xq, friction)
+    best.offer(xq, rq)
+    return xq, rq
+
+
+def _add_cuts(cuts: list[list[float]], x, r, lo: float, rtol: float) -> None:
+    """A face along the tangential force of every wheel that needs more than the
+    lower bound ``lo`` (Kelley's cutting planes)."""
+    for i in range(6):
+        if r[i] > lo * (1 + 0.1 * rtol):
+            cuts[i].append(math.atan2(x[12 + i], x[6 + i]))
+
+
+def _least_friction(bal: _Balance, friction: str, rtol: float, max_cuts: int):
+    """The pressed distribution with the least friction (module docstring) and a
+    proven lower bound of that friction: ``(best, lo)``."""
+    xp, Z = bal.xp, bal.Z
+    prog = _Programme(xp, Z)
+    best = _Best()
+    if (xp[:6] >= 0).all():
+        best = _Best(xp, float(_wheel_ratios(xp, friction).max()))
+    cuts = _initial_cuts(xp, friction)
+    lo = 0.0
+    if not (best.x is None or best.mu > 0):
+        return best, lo
+    hi = best.mu if math.isfinite(best.mu) else _feasible_friction(prog, cuts)
+    polished = False
+    for _ in range(max_cuts + 1):
+        if best.x is not None and best.mu - lo <= rtol * max(best.mu, 1e-12):
+            break
+        lo, y = _polygon_bisection(prog, cuts, lo, min(hi, best.mu), friction, rtol)
+        x = xp + Z @ y
+        r = _wheel_ratios(x, friction)
+        best.offer(x, r)
+        if friction == "pyramid":
+            return best, min(lo, best.mu)
+        if not polished and best.x is not None:
+            # the exact cone's optimum, then faces along its tangential forces, which
+            # prove it in the next bisection
+            polished = True
+            x, r = _polished(bal, best, x, r, friction)
+        _add_cuts(cuts, x, r, lo, rtol)
+    return best, lo
+
+
+def _distribution(
+    rover: FullRover, R, bal: _Balance, x: np.ndarray, lo: float, friction: str
+) -> FullTractionDistribution:
+    """The distribution of the unknowns ``x`` (N, N*m) with the lower bound ``lo``."""
+    sd = rover.side
+    W = rover.weight
+    r = _wheel_ratios(x, friction, _TINY * W)
+    mu = float(r.max())
+    lower = min(lo, mu)
+    lateral = np.array([0.0, 1.0, 0.0])
+    forces = x[:6, None] * bal.normals + x[6:12, None] * bal.tangents + x[12:18, None] * lateral
+    binding = tuple(w for w, ri in zip(FULL_WHEELS, r) if mu > 0 and ri >= mu * (1 - 1e-6))
+    a = Assumptions(
+        mass_model="wheels",
+        line="contact",
+        weight=W,
+        spring_preload=sd.spring_preload,
+        spring_k=sd.spring_k,
+        spring_one_sided=sd.spring_one_sided,
+        drive_rule=f"free (least friction, {friction})",
+    )
+    return FullTractionDistribution(
+        normal=x[:6],
+        longitudinal=x[6:12],
+        lateral=x[12:18],
+        differential_torque=float(x[18]),
+        forces=forces,
+        mu_min=mu,
+        lower_bound=float(lower),
+        gap=float(mu - lower),
+        ratio=r,
+        binding=binding,
+        friction_model=friction,
+        balance_matrix=bal.A,
+        balance_rhs=bal.b,
+        residual=bal.A @ x - bal.b,
+        gravity=R.gravity,
+        spring_moment=np.asarray(R.spring_moment),
+        weight=W,
+        assumptions=a,
+    )
+
+
 def full_traction_distribution(
     rover: FullRover,
     pose: FullPose | None = None,
@@ -271,144 +523,13 @@ def full_traction_distribution(
     ValueError
         for bad input, or where no distribution keeps every wheel pressed (N >= 0).
     """
-    if not isinstance(rover, FullRover):
-        raise ValueError(f"rover must be a FullRover, got {type(rover).__name__}")
-    if friction not in _FRICTION_MODELS:
-        raise ValueError(f"friction must be one of {', '.join(_FRICTION_MODELS)}, got {friction!r}")
-    if isinstance(rtol, bool) or not isinstance(rtol, (int, float)) or not 1e-13 <= rtol < 1:
-        raise ValueError(f"rtol must be a number in [1e-13, 1), got {rtol!r}")
-    if isinstance(max_cuts, bool) or not isinstance(max_cuts, int) or max_cuts < 0:
-        raise ValueError(f"max_cuts must be a whole number >= 0, got {max_cuts!r}")
-    if pose is None:
-        pose = full_pose(rover, np.zeros(6))
-    elif not isinstance(pose, FullPose):
-        raise ValueError(f"pose must be a FullPose (rbtools.full_pose), got {type(pose).__name__}")
+    pose = _check_arguments(rover, pose, friction, rtol, max_cuts)
     R = full_static_reactions(rover, pose, gravity)  # validates gravity
-    u = R.gravity
-    sd = rover.side
-    W = rover.weight
-    loads = (rover.m_body * sd.g, sd.m_wheel * sd.g)
-    out = np.array(
-        scalar("full_traction").call(
-            geom=sd.geometry,
-            theta=pose.theta.ravel(),
-            h=pose.h,
-            alpha=pose.alpha,
-            y=rover.half_tracks,
-            cg=rover.cg,
-            u=u,
-            loads=loads,
-            M_k=R.spring_moment,
-        )  # fmt: skip
-    )
-    A = out[:190].reshape(19, 10).T  # stored column-major
-    b = out[190:200]
-    nrm = out[200:218].reshape(6, 3)
-    tan = out[218:236].reshape(6, 3)
-    # the forces parallel to gravity, Z_i (-u): an exact solution of A x = b
-    n = -u
-    xg = np.concatenate([R.normal * (nrm @ n), R.normal * (tan @ n), R.normal * n[1],
-                         [R.differential_torque]])  # fmt: skip
-    # unknowns in units of the weight (tau over a length of the rover)
-    length = max(float(np.abs(pose.contacts).max()), sd.r)
-    scale = np.full(19, W)
-    scale[18] = W * length
-    As = A * scale
-    _, sv, Vt = np.linalg.svd(As)
-    rank = int((sv > 1e-12 * sv[0]).sum())
-    Z = Vt[rank:].T
-    xp = xg / scale
-    prog = _Programme(xp, Z)
-    tiny = 1e-9
-
-    def state(y):
-        x = xp + Z @ y
-        r = _ratios(x[:6], x[6:12], x[12:18], friction, tiny)
-        return x, r
-
-    best_x, best_mu = None, math.inf
-    if (xp[:6] >= 0).all():
-        best_x = xp
-        best_mu = float(_ratios(xp[:6], xp[6:12], xp[12:18], friction, tiny).max())
-    if friction == "pyramid":
-        cuts = [[0.0, math.pi / 2, math.pi, 1.5 * math.pi] for _ in range(6)]
-    else:
-        # an octagon, and a face along the tangential force of the forces parallel to
-        # gravity (on a uniform slope that face alone proves their optimality)
-        cuts = [[2 * math.pi * j / 8 for j in range(8)] for _ in range(6)]
-        for i in range(6):
-            if math.hypot(xp[6 + i], xp[12 + i]) > 0:
-                cuts[i].append(math.atan2(xp[12 + i], xp[6 + i]))
-    lo = 0.0
-    polished = False
-    if best_x is None or best_mu > 0:
-        hi = best_mu
-        if not math.isfinite(hi):
-            hi = 1.0
-            while prog.solve(hi, cuts)[0] > 1e-12:
-                hi *= 4.0
-                if hi > 1e6:
-                    raise ValueError(
-                        "no distribution of the contact forces keeps every wheel pressed "
-                        "(N >= 0) in this pose"
-                    )
-        for _ in range(max_cuts + 1):
-            if best_x is not None and best_mu - lo <= rtol * max(best_mu, 1e-12):
-                break
-            top = min(hi, best_mu)
-            # bisection of the polygon's least friction in [lo, top]
-            s, y = prog.solve(top, cuts)
-            if y is None or s > 1e-12:  # the polygon contains the cone: top is feasible
-                raise ValueError("the linear programme of the friction polygon failed")
-            # the bound need only be sharper than the gap (the pyramid's is final)
-            width = 0.0 if friction == "pyramid" else 0.05 * (top - lo)
-            while top - lo > max(0.25 * rtol * max(top, 1e-12), width):
-                mid = 0.5 * (lo + top)
-                s, ym = prog.solve(mid, cuts)
-                if ym is not None and s <= 1e-12:
-                    top, y = mid, ym
-                else:
-                    lo = mid
-            x, r = state(y)
-            if (x[:6] >= 0).all() and r.max() < best_mu:
-                best_x, best_mu = x, float(r.max())
-            if friction == "pyramid":
-                lo = min(lo, best_mu)
-                break
-            if not polished and best_x is not None:
-                # the exact cone's optimum from the best distribution (a quasiconvex
-                # programme: its local optimum is global), then faces along its
-                # tangential forces, which prove it in the next bisection
-                polished = True
-                xq = _polish(xp, Z, best_x, best_mu)
-                if xq is not None:
-                    rq = _ratios(xq[:6], xq[6:12], xq[12:18], friction, tiny)
-                    if (xq[:6] >= 0).all() and rq.max() < best_mu:
-                        best_x, best_mu = xq, float(rq.max())
-                    x, r = xq, rq
-            for i in range(6):
-                if r[i] > lo * (1 + 0.1 * rtol):
-                    cuts[i].append(math.atan2(x[12 + i], x[6 + i]))
-    if best_x is None:
+    bal = _balance(rover, pose, R)
+    best, lo = _least_friction(bal, friction, rtol, max_cuts)
+    if best.x is None:
         raise ValueError(
             "no distribution of the contact forces keeps every wheel pressed (N >= 0) "
             f"within {max_cuts} refinements of the friction polygon"
         )
-    x = best_x * scale
-    r = _ratios(x[:6], x[6:12], x[12:18], friction, tiny * W)
-    mu = float(r.max())
-    lower = min(lo, mu)
-    forces = x[:6, None] * nrm + x[6:12, None] * tan + x[12:18, None] * np.array([0.0, 1.0, 0.0])
-    binding = tuple(w for w, ri in zip(FULL_WHEELS, r) if mu > 0 and ri >= mu * (1 - 1e-6))
-    a = Assumptions(
-        mass_model="wheels", line="contact", weight=W, spring_preload=sd.spring_preload,
-        spring_k=sd.spring_k, spring_one_sided=sd.spring_one_sided,
-        drive_rule=f"free (least friction, {friction})",
-    )  # fmt: skip
-    return FullTractionDistribution(
-        normal=x[:6], longitudinal=x[6:12], lateral=x[12:18], differential_torque=float(x[18]),
-        forces=forces, mu_min=mu, lower_bound=float(lower), gap=float(mu - lower), ratio=r,
-        binding=binding, friction_model=friction, balance_matrix=A, balance_rhs=b,
-        residual=A @ x - b, gravity=u, spring_moment=np.asarray(R.spring_moment),
-        weight=W, assumptions=a,
-    )  # fmt: skip
+    return _distribution(rover, R, bal, best.x * bal.scale, lo, friction)

@@ -20,9 +20,10 @@ in their modules:
   :mod:`rbtools.step.preload_lp`: ``PreloadOptimum``
 * :mod:`rbtools.step.limits`: ``MinFriction``, ``ClimbableHeight``,
   ``traction_distribution``
-* :mod:`rbtools.design.optimise`: ``DesignOptimum``, ``design_gradient``,
-  ``finite_differences`` (the design NLP); :mod:`rbtools.step.designs`: many designs
-  at once; :mod:`rbtools.design.sweep`: ``points``, ``evaluate_chunk``
+* :mod:`rbtools.design.optimise`: ``DesignOptimum`` (the design NLP);
+  :mod:`rbtools.design.gradient`: ``design_gradient``; :mod:`rbtools.design.verify`:
+  ``finite_differences``, ``envelope``; :mod:`rbtools.step.designs`: many designs at
+  once; :mod:`rbtools.design.sweep`: ``points``, ``evaluate_chunk``
 * :mod:`rbtools.batch`: ``PoseBatch``, ``ReactionsBatch``; ``StepBatch`` in
   :mod:`rbtools.step.contact`, ``PreloadBatch`` in :mod:`rbtools.step.preload`
 * :mod:`rbtools.step.phase`: the step-phase engine (``step_phase``, ``grip_margins``)

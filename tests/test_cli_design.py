@@ -201,7 +201,8 @@ def quick_report(tmp_path_factory):
 
 
 def test_design_report_is_the_librarys_optimum(capsys, tmp_path):
-    from rbtools.design.optimise import envelope, optimise_design
+    from rbtools.design.optimise import optimise_design
+    from rbtools.design.verify import envelope
 
     d = design_json(capsys, tmp_path, *QUICK, "--max-wheelbase-mm", "230")
     bounds = {v: (0.7 * getattr(PAPER, v), 1.3 * getattr(PAPER, v)) for v in ("L1", "L3")}

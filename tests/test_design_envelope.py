@@ -10,7 +10,9 @@ import math
 import pytest
 
 import rbtools as rb
-from rbtools.design.optimise import ENVELOPE, envelope, optimise_design
+from rbtools.design.optimise import optimise_design
+from rbtools.design.problem import ENVELOPE
+from rbtools.design.verify import envelope
 
 PAPER = rb.Rover.paper()
 #: constraint -> the envelope quantity it limits, and +1 for an upper limit, -1 a lower
@@ -107,7 +109,7 @@ def test_with_active_constraints_the_gradient_is_the_objectives(objective, const
     objective, where it is smooth), not the Lagrangian's (which vanishes at an optimum
     inside the bounds); the constraint's entry in ``sensitivities`` is d optimum / d
     level (central differences of re-solved optima)."""
-    from rbtools.design.optimise import finite_differences
+    from rbtools.design.verify import finite_differences
 
     variables = ("L1", "L3")
     opt = optimise_design(PAPER, objective, variables, starts=1, constraints=constraints)

@@ -9,7 +9,9 @@ import numpy as np
 import pytest
 
 import rbtools as rb
-from rbtools.design.optimise import design_gradient, finite_differences, optimise_design
+from rbtools.design.gradient import design_gradient
+from rbtools.design.optimise import optimise_design
+from rbtools.design.verify import finite_differences
 from rbtools.step import designs as db
 
 PAPER = rb.Rover.paper()

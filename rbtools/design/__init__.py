@@ -1,6 +1,8 @@
 """Design the rover: gradient-based optimisation of the geometry, payload and spring
-(:mod:`rbtools.design.optimise`) and sweeps over designs of experiments, locally or on a
-Dask cluster (:mod:`rbtools.design.sweep`).
+(:mod:`rbtools.design.optimise`; its parts :mod:`rbtools.design.problem`,
+:mod:`rbtools.design.nlp`, :mod:`rbtools.design.gradient`, :mod:`rbtools.design.verify`)
+and sweeps over designs of experiments, locally or on a Dask cluster
+(:mod:`rbtools.design.sweep`).
 
 The names of the module ``rbtools.design`` of rbtools 0.1 (``climbable_height``,
 ``min_friction``, ``traction_distribution`` and their results), which now live in

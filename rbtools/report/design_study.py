@@ -27,13 +27,9 @@ import numpy as np
 
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
-from rbtools.design.optimise import (
-    ENVELOPE,
-    DesignOptimum,
-    envelope,
-    finite_differences,
-    optimise_design,
-)
+from rbtools.design.optimise import DesignOptimum, optimise_design
+from rbtools.design.problem import ENVELOPE
+from rbtools.design.verify import envelope, finite_differences
 from rbtools.rover import Rover
 from rbtools.step.designs import design_rows, flat_loads_designs
 from rbtools.step.limits import climbable_height, min_friction
@@ -83,7 +79,7 @@ class DesignReport:
         (the others at the optimum): ``variable``, ``change`` (relative), ``value`` (SI).
     gradient_check : tuple of dict
         Per variable the exact ``gradient`` beside the ``forward`` and ``backward``
-        differences of the numeric objective (:func:`rbtools.design.optimise.
+        differences of the numeric objective (:func:`rbtools.design.verify.
         finite_differences`, steps 1e-4 of the value) and whether they agree
         (``smooth``).
     rover_file_round_trip : bool
@@ -119,7 +115,7 @@ def rover_metrics(
 ) -> dict:
     """The design's numbers (SI): ``climbable_height`` (m) and what limits it,
     ``min_friction`` at ``step_height`` (default ``r``), the flat-ground loads (N) and
-    disparity, and :func:`rbtools.design.optimise.envelope`; NaN where one does not exist.
+    disparity, and :func:`rbtools.design.verify.envelope`; NaN where one does not exist.
     The climbable height to 1e-9 m."""
     out: dict = {}
     try:

@@ -1,0 +1,313 @@
+"""The design NLP of :func:`rbtools.design.optimise.optimise_design`: a CasADi NLP whose
+constraints are the generated functions called on CasADi symbols
+(:mod:`rbtools.step.designs`), so that every gradient and Hessian IPOPT uses is exact.
+
+It is built once per structure (:class:`Structure`: objective, variables, constraints,
+direction, number of checked heights) under a module lock; the numbers (the rover,
+friction, step height, bounds, scales) are its parameters (:func:`params`), so a second
+call with another rover or friction reuses it.  Each thread gets its own IPOPT instance
+(:func:`solver`).
+
+Units: SI (m, rad, N, N*m).
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import threading
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from rbtools.design.problem import ENVELOPE
+from rbtools.step.designs import DESIGN_FIELDS, flat_model, h_max_expr, phase_model
+from rbtools.step.phase import Direction
+
+
+@dataclass(frozen=True)
+class Structure:
+    """What fixes the NLP's shape (one NLP per structure); the numbers are parameters."""
+
+    objective: str
+    variables: tuple[str, ...]
+    constraints: tuple[str, ...]
+    direction: str
+    n_heights: int  # checked heights of the climbable height (0 for the others)
+
+
+#: parameter vector layout (the numbers of one problem)
+P_NAMES = (
+    *(f"theta:{f}" for f in DESIGN_FIELDS),
+    "W_b", "W_w", "one_sided", "friction", "face_friction", "step_height",
+    "max_disparity", "min_flat_load", "min_height", *ENVELOPE,
+    *(f"scale:{f}" for f in DESIGN_FIELDS),
+    "scale:force", "scale:length", "scale:value",
+)  # fmt: skip
+
+
+@dataclass
+class NLP:
+    """The NLP of a :class:`Structure`: its CasADi problem, bounds and names."""
+
+    structure: Structure
+    nlp: dict  # x, p, f, g (MX)
+    names_g: list
+    lbg: np.ndarray
+    ubg: np.ndarray
+    names_x: list
+    n_var: int
+    n_frac: int  # fraction parameters appended to p (climbable height)
+    force_blocks: list  # labels; block k is x[n_var + 1 + 6 k : ... + 6]
+    init: ca.Function  # (x, p) -> M, b of every force block (an initial guess)
+    envelope_rows: dict  # row index -> (constraint, +1 for an upper limit, -1 for a lower)
+
+
+def _checked(p, m: int, h, theta):
+    """The ``m``-th checked step height ``a h + b r`` (its ``(a, b)`` parameters): a
+    fraction of the objective's height, or the wheel radius (where the face contact
+    turns from the edge to the vertical face, a kink of the model)."""
+    k = len(P_NAMES) + 2 * m
+    return p[k] * h + p[k + 1] * theta[4]
+
+
+def p_index(name: str) -> int:
+    """The position of parameter ``name`` in :data:`P_NAMES`."""
+    return P_NAMES.index(name)
+
+
+def _climb_block(st, theta, wl, os_, H, f, ff, Fs, Ls, label, X, g, names, lb, ub, blocks):
+    """The phases at step height ``H``: contact forces (new variables), equilibrium, grip,
+    reach, past the edge."""
+    for wheel in Direction(st.direction).order:
+        ph = phase_model(wheel, st.direction, theta, wl, os_, H)
+        j = "ABC".index(wheel)
+        x = ca.MX.sym(f"x_{label}_{wheel}", 6)
+        tag = f"{label}: {wheel} pressed"
+        blocks.append((tag, len(X)))
+        X.append(x)
+        xs = Fs * x
+        res = ca.mtimes(ph["M"], xs) - ph["b"]
+        rows = ("horizontal", "vertical", "bogie moment", "rocker moment")
+        for r in range(4):
+            scale = Fs if r < 2 else Fs * Ls
+            g.append(res[r] / scale)
+            names.append(f"{tag}: equilibrium ({rows[r]})")
+            lb.append(0.0)
+            ub.append(0.0)
+        for i, w in enumerate("ABC"):
+            mu = ff if i == j else f
+            for sgn, side in ((-1.0, "+"), (1.0, "-")):
+                g.append((mu * xs[i] + sgn * xs[3 + i]) / Fs)
+                names.append(f"{tag}: {w} grip ({side})")
+                lb.append(0.0)
+                ub.append(math.inf)
+        for i, what in enumerate(("A-B reach (Eq. 6)", "C reach (Eq. 7)")):
+            g.append(ph["s"][i] ** 2)
+            names.append(f"{tag}: {what}")
+            lb.append(-math.inf)
+            ub.append(1.0)
+        for w, gap in zip(ph["on_top"], ph["gaps"]):
+            g.append(gap / Ls)
+            names.append(f"{tag}: {w} past the edge")
+            lb.append(0.0)
+            ub.append(math.inf)
+
+
+def _build(st: Structure) -> NLP:
+    p = ca.MX.sym("p", len(P_NAMES) + 2 * st.n_heights)
+    P = {n: p[i] for i, n in enumerate(P_NAMES)}
+    u = ca.MX.sym("u", len(st.variables))
+    v = ca.MX.sym("v")  # the objective variable (scaled)
+    theta_l = []
+    for name in DESIGN_FIELDS:
+        if name in st.variables:
+            theta_l.append(P[f"scale:{name}"] * u[st.variables.index(name)])
+        else:
+            theta_l.append(P[f"theta:{name}"])
+    theta = ca.vertcat(*theta_l)
+    wl = ca.vertcat(P["W_b"], P["W_w"])
+    os_ = P["one_sided"]
+    Fs, Ls, Vs = P["scale:force"], P["scale:length"], P["scale:value"]
+    X, g, names, lb, ub, blocks = [], [], [], [], [], []
+    f, ff = P["friction"], P["face_friction"]
+    if st.objective == "climbable_height":
+        h = Vs * v
+        for m in range(st.n_heights):
+            _climb_block(st, theta, wl, os_, _checked(p, m, h, theta), f, ff, Fs, Ls, f"h#{m}",
+                         X, g, names, lb, ub, blocks)  # fmt: skip
+        g.append((h_max_expr(theta) - h) / Ls)
+        names.append("h <= h_max (Eq. 20)")
+        lb.append(0.0)
+        ub.append(math.inf)
+        obj = -v
+    elif st.objective == "min_friction":
+        _climb_block(st, theta, wl, os_, P["step_height"], v, v, Fs, Ls, "step", X, g, names,
+                     lb, ub, blocks)  # fmt: skip
+        obj = v
+    else:
+        obj = v
+    if "min_height" in st.constraints:
+        _climb_block(st, theta, wl, os_, P["min_height"], f, ff, Fs, Ls, "min_height", X, g,
+                     names, lb, ub, blocks)  # fmt: skip
+    # the envelope rows constrain the design alone: only where it varies (the problem with
+    # the design fixed, for the sensitivities, has none)
+    envelope = [c for c in ENVELOPE if c in st.constraints] if st.variables else []
+    flat_needed = (
+        st.objective == "load_disparity"
+        or {"max_disparity", "min_flat_load"} & set(st.constraints)
+        or envelope
+    )
+    envelope_rows = {}
+    if flat_needed:
+        envelope_rows = _flat_block(st, theta, wl, os_, v, P, envelope, g, names, lb, ub)
+    x = ca.vertcat(u, v, *X)
+    names_x = [*st.variables, "objective", *(f"{t}: x{i}" for t, _ in blocks for i in range(6))]
+    nlp = {"x": x, "p": p, "f": obj, "g": ca.vertcat(*g)}
+    # an initial guess of the forces: the equilibria at the initial point
+    Ms, bs = [], []
+    for wheel_block in _equilibria(st, theta, wl, os_, v, P, p):
+        Ms.append(ca.vec(wheel_block[0]))
+        bs.append(wheel_block[1])
+    init = ca.Function("init", [x, p], [ca.vertcat(*Ms) if Ms else ca.DM.zeros(0),
+                                        ca.vertcat(*bs) if bs else ca.DM.zeros(0)])  # fmt: skip
+    return NLP(st, nlp, names, np.array(lb), np.array(ub), names_x, len(st.variables),
+               st.n_heights, [t for t, _ in blocks], init, envelope_rows)  # fmt: skip
+
+
+def _flat_block(st, theta, wl, os_, v, P, envelope, g, names, lb, ub) -> dict:
+    """The flat-ground rows: the reach of the flat pose, the load disparity (the
+    objective's epigraph or the ``max_disparity`` bound), ``min_flat_load`` and the
+    ``envelope`` rows; returns the envelope rows' ``{row index: (constraint, +1 for an
+    upper limit, -1 for a lower)}``."""
+    envelope_rows = {}
+    Ls = P["scale:length"]
+    fl = flat_model(theta, wl, os_)
+    W3 = (P["W_b"] + 3 * P["W_w"]) / 3
+    for i in range(2):
+        g.append(fl["s"][i] ** 2)
+        names.append(f"flat: {('A-B reach (Eq. 6)', 'C reach (Eq. 7)')[i]}")
+        lb.append(-math.inf)
+        ub.append(1.0)
+    for i, w in enumerate("ABC"):
+        dev = (fl["Z"][i] - W3) / W3
+        if st.objective == "load_disparity":
+            g += [v - dev, v + dev]
+            names += [f"flat: R_{w} disparity (+)", f"flat: R_{w} disparity (-)"]
+            lb += [0.0, 0.0]
+            ub += [math.inf, math.inf]
+        if "max_disparity" in st.constraints:
+            g += [P["max_disparity"] - dev, P["max_disparity"] + dev]
+            names += [f"flat: R_{w} <= max_disparity", f"flat: R_{w} >= -max_disparity"]
+            lb += [0.0, 0.0]
+            ub += [math.inf, math.inf]
+        if "min_flat_load" in st.constraints:
+            g.append(fl["Z"][i] / (3 * W3) - P["min_flat_load"])
+            names.append(f"flat: R_{w} >= min_flat_load")
+            lb.append(0.0)
+            ub.append(math.inf)
+    # the flat pose's points (A, B, C, D, E as x, z; the ground at z = 0), from the
+    # generated ``pose``: the wheelbase x_C - x_A, the height of the pivot D and of
+    # the hinges E (the apex of the bogie, the lower end of the rocker) and D
+    pts = fl["points"]
+    quantities = {
+        "max_wheelbase": [("wheelbase", pts[4] - pts[0])],
+        "min_pivot_height": [("pivot D height", pts[7])],
+        "max_pivot_height": [("pivot D height", pts[7])],
+        "min_clearance": [("E clearance", pts[9]), ("D clearance", pts[7])],
+    }
+    for c in envelope:
+        upper = c.startswith("max_")
+        for label, q in quantities[c]:
+            envelope_rows[len(g)] = (c, 1.0 if upper else -1.0)
+            g.append((P[c] - q) / Ls if upper else (q - P[c]) / Ls)
+            names.append(f"flat: {label} {'<=' if upper else '>='} {c}")
+            lb.append(0.0)
+            ub.append(math.inf)
+    return envelope_rows
+
+
+def _equilibria(st, theta, wl, os_, v, P, p):
+    """(M, b) of every force block, in the order of the blocks (for the initial guess)."""
+    Vs = P["scale:value"]
+    heights = []
+    if st.objective == "climbable_height":
+        heights += [_checked(p, m, Vs * v, theta) for m in range(st.n_heights)]
+    elif st.objective == "min_friction":
+        heights.append(P["step_height"])
+    if "min_height" in st.constraints:
+        heights.append(P["min_height"])
+    for H in heights:
+        for wheel in Direction(st.direction).order:
+            ph = phase_model(wheel, st.direction, theta, wl, os_, H)
+            yield ph["M"], ph["b"]
+
+
+_lock = threading.RLock()
+_tls = threading.local()
+
+
+@functools.cache
+def _nlp(st: Structure) -> NLP:
+    return _build(st)
+
+
+def solver(st: Structure, options: tuple) -> tuple[NLP, ca.Function]:
+    """The NLP of ``st`` (built once, under the module lock) and this thread's IPOPT."""
+    cache = getattr(_tls, "solvers", None)
+    if cache is None:
+        cache = _tls.solvers = {}
+    key = (st, options)
+    S = cache.get(key)
+    with _lock:
+        prob = _nlp(st)
+        if S is None:
+            opts = {
+                "expand": True,
+                "print_time": False,
+                "error_on_fail": False,
+                # exact bounds (no relaxation) and a tight violation: the optimum must
+                # pass the numeric checks of rbtools.step.limits, whose tolerance is ~1e-11 N
+                "ipopt": {"print_level": 0, "sb": "yes", "tol": 1e-10,
+                          "constr_viol_tol": 1e-11, "bound_relax_factor": 0.0,
+                          "acceptable_tol": 1e-7, "max_iter": 500, **dict(options)},
+            }  # fmt: skip
+            S = ca.nlpsol(f"design_{st.objective}", "ipopt", prob.nlp, opts)
+            cache[key] = S
+    return prob, S
+
+
+# -- the problem's numbers as parameters, an initial point -------------------------------
+def params(st, rover, wl, f, ff, H, levels, scales, Fs, Ls, Vs, fractions) -> np.ndarray:
+    """The parameter vector of one problem (:data:`P_NAMES`, then the checked heights'
+    ``(a, b)`` of ``fractions``)."""
+    vals = {f"theta:{n}": float(getattr(rover, n)) for n in DESIGN_FIELDS}
+    vals.update(W_b=wl[0], W_w=wl[1], one_sided=1.0 if rover.spring_one_sided else 0.0,
+                friction=f, face_friction=ff, step_height=H, **levels)  # fmt: skip
+    vals.update({f"scale:{n}": scales[n] for n in DESIGN_FIELDS})
+    vals.update({"scale:force": Fs, "scale:length": Ls, "scale:value": Vs})
+    checked = [float(x) for ab in fractions for x in ab]
+    return np.array([vals[n] for n in P_NAMES] + checked, dtype=float)
+
+
+def initial_forces(prob: NLP, x: np.ndarray, P: np.ndarray, Fs: float) -> np.ndarray:
+    """Forces near the middle of each phase's admissible set: the least-squares
+    equilibrium closest to equal normal loads (scaled by ``Fs``)."""
+    n_blocks = len(prob.force_blocks)
+    if not n_blocks:
+        return x
+    Mv, bv = (np.asarray(a, dtype=float).ravel() for a in prob.init(x, P))
+    x = x.copy()
+    base = prob.n_var + 1
+    for k in range(n_blocks):
+        M = Mv[24 * k : 24 * k + 24].reshape(6, 4).T
+        b = bv[4 * k : 4 * k + 4]
+        ref = np.array([1, 1, 1, 0, 0, 0]) * (abs(b[1]) / 3 if np.isfinite(b[1]) else Fs / 3)
+        if np.isfinite(M).all() and np.isfinite(b).all():
+            sol = ref + np.linalg.lstsq(M, b - M @ ref, rcond=None)[0]
+            sol[:3] = np.maximum(sol[:3], 1e-3 * Fs)
+        else:
+            sol = ref
+        x[base + 6 * k : base + 6 * k + 6] = sol / Fs
+    return x

@@ -1,0 +1,163 @@
+"""A design checked by the existing numeric functions (:mod:`rbtools.step.limits`, the
+flat-ground loads of :mod:`rbtools.step.designs`), beside the design NLP's answers: the
+heights below an optimum at which a phase cannot start (the exchange of the climbable
+height), the verification of an optimum, its envelope, and the finite differences of
+the numeric objective.
+
+Units: SI (m, rad, N, N*m).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from rbtools import assumptions as asm
+from rbtools.assumptions import MassModel
+from rbtools.design.problem import default_scale
+from rbtools.pose import flat_pose
+from rbtools.rover import Rover
+from rbtools.step.designs import design_rows, flat_loads_designs, phase_grip_scales
+from rbtools.step.limits import climbable_height, min_friction
+from rbtools.step.phase import Direction
+
+
+def failing_fractions(r_opt, h, f, ff, d, mass_model, n_dense: int = 240) -> list:
+    """Heights below ``h`` at which some phase cannot start, as checked heights
+    ``(a, b)`` (``H = a h + b r``), [] when there is none: on a dense scan, in each band
+    of failing heights the one that fails worst (the largest factor by which the
+    friction would have to grow, or the first unreachable pose), also ``H = r`` when
+    that is within the band (the kink of the face contact), and the first failure
+    :func:`rbtools.climbable_height` finds if the scan missed it."""
+    rows = design_rows(r_opt, mass_model)
+    hs = np.linspace(h / n_dense, h * (1 - 1e-7), n_dense)
+    r = r_opt.r
+    if r < hs[-1]:
+        hs = np.sort(np.r_[hs, r, r * (1 - 1e-9), r * (1 + 1e-9)])
+    need = phase_grip_scales(rows.take(np.zeros(hs.size, dtype=int)), hs, d.value, f, ff)
+    need = need.max(axis=1)
+    bad = need > 1.0 + 1e-7
+    out = []
+    k = 0
+    while k < hs.size:
+        if not bad[k]:
+            k += 1
+            continue
+        m = k
+        while m + 1 < hs.size and bad[m + 1]:
+            m += 1
+        band = need[k : m + 1]
+        fin = np.isfinite(band)
+        worst = k + int(np.argmax(np.where(fin, band, -1.0))) if fin.any() else k
+        out.append((float(hs[worst] / h), 0.0))
+        if hs[k] <= r <= hs[m]:
+            out.append((0.0, 1.0))
+        k = m + 1
+    ch = climbable_height(r_opt, f, face_friction=ff, direction=d, mass_model=mass_model,
+                          tol=1e-9).height  # fmt: skip
+    if ch < h * (1 - 1e-6) - 1e-8 and not out:
+        out.append((float(min(1.0, (ch + 1e-8) / h)), 0.0))
+    return out
+
+
+def numeric_objective(rover, objective, f, ff, H, d, mass_model, tol: float = 1e-9) -> float:
+    """The objective by the existing numeric functions (NaN where it does not exist)."""
+    try:
+        if objective == "climbable_height":
+            return climbable_height(rover, f, face_friction=ff, direction=d,
+                                    mass_model=mass_model, tol=tol).height  # fmt: skip
+        if objective == "min_friction":
+            return min_friction(rover, H, direction=d, mass_model=mass_model).friction
+    except ValueError:
+        return math.nan
+    Z, disp, valid = flat_loads_designs(design_rows(rover, mass_model))
+    return float(disp[0]) if valid[0] else math.nan
+
+
+def check_optimum(r_opt, objective, value, f, ff, H, d, mass_model) -> dict:
+    """The existing numeric functions on the optimal rover."""
+    out: dict = {"nlp_value": float(value)}
+    try:
+        ch = climbable_height(r_opt, f, face_friction=ff, direction=d, mass_model=mass_model,
+                              tol=1e-9)  # fmt: skip
+        out["climbable_height"] = ch.height
+        out["climbable_limited_by"] = ch.limited_by
+        out["h_max"] = ch.geometric_limit
+    except ValueError as exc:
+        out["climbable_height"] = math.nan
+        out["climbable_error"] = str(exc)
+    try:
+        mf = min_friction(r_opt, H, direction=d, mass_model=mass_model)
+        out["min_friction"] = mf.friction
+        out["min_friction_binding"] = mf.binding
+    except ValueError as exc:
+        out["min_friction"] = math.nan
+        out["min_friction_error"] = str(exc)
+    out["min_friction_step_height"] = H
+    Z, disp, valid = flat_loads_designs(design_rows(r_opt, mass_model))
+    out["flat_loads"] = tuple(float(z) for z in Z[0])
+    out["disparity"] = float(disp[0]) if valid[0] else math.nan
+    out.update(envelope(r_opt))
+    ref = {"climbable_height": out["climbable_height"], "min_friction": out["min_friction"],
+           "load_disparity": out["disparity"]}[objective]  # fmt: skip
+    out["numeric_value"] = ref
+    tol = 1e-6 * max(1.0, abs(ref)) if objective != "climbable_height" else 1e-8 + 1e-6 * value
+    out["agrees"] = bool(abs(ref - value) <= tol) if math.isfinite(ref) else False
+    if not out["agrees"]:
+        out["note"] = (
+            f"the numeric {objective} of the optimal rover is {ref:.9g}, the NLP's "
+            f"{value:.9g}"
+            + (": some height below the NLP's is not feasible (not an interval)"
+               if objective == "climbable_height" and ref < value else "")
+        )  # fmt: skip
+    return out
+
+
+def envelope(rover: Rover) -> dict:
+    """The envelope and clearance of ``rover`` standing on flat ground (m), from the
+    points of :func:`rbtools.flat_pose` (the generated ``pose``): ``wheelbase`` (x_C -
+    x_A), ``pivot_height`` (z of D), ``clearance`` (the lower of the hinges E and D
+    above the ground), NaN where the flat pose does not close."""
+    try:
+        p = flat_pose(rover)
+    except ValueError:
+        return dict.fromkeys(("wheelbase", "pivot_height", "clearance"), math.nan)
+    return {"wheelbase": p.C[0] - p.A[0], "pivot_height": p.D[1],
+            "clearance": min(p.E[1], p.D[1])}  # fmt: skip
+
+
+def finite_differences(
+    rover: Rover,
+    objective: str = "climbable_height",
+    variables: tuple[str, ...] = ("L1", "L2", "L3", "L4"),
+    friction: float = 0.55,
+    *,
+    face_friction: float | None = None,
+    step_height: float | None = None,
+    direction: Direction | str = asm.DIRECTION,
+    mass_model: MassModel = asm.MASS_MODEL,
+    rel_step: float = 1e-4,
+) -> dict:
+    """Finite differences of the numeric objective (:func:`rbtools.climbable_height` to
+    1e-14 m, :func:`rbtools.min_friction`, the flat-ground disparity) at ``rover``:
+    ``{variable: (central, forward, backward)}``, steps ``rel_step`` times the value (or
+    its default scale where it is 0).  Where forward and backward differ the objective
+    is not smooth along that variable."""
+    d = Direction.of(direction)
+    f = float(friction)
+    ff = f if face_friction is None else float(face_friction)
+    H = float(rover.r if step_height is None else step_height)
+    tol = 1e-14
+
+    def F(rv):
+        return numeric_objective(rv, objective, f, ff, H, d, mass_model, tol)
+
+    f0 = F(rover)
+    out = {}
+    for n in variables:
+        x = getattr(rover, n)
+        dx = rel_step * (abs(x) or default_scale(rover, n))
+        fp, fm = F(rover.with_(**{n: x + dx})), F(rover.with_(**{n: x - dx}))
+        out[n] = ((fp - fm) / (2 * dx), (fp - f0) / dx, (f0 - fm) / dx)
+    return out

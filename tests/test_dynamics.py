@@ -20,7 +20,7 @@ from rbtools.dynamics import (  # noqa: E402
     settle,
     steady_speed,
 )
-from rbtools.dynamics.simulate import _build, _set_pose  # noqa: E402
+from rbtools.dynamics.model import build_model, set_pose  # noqa: E402
 
 #: coarse but converged step for tests (docs/dynamics.md, convergence table)
 FAST = DynamicsParams(timestep=1e-3)
@@ -93,8 +93,8 @@ def test_differential_opposite_rocker_rotations():
     """Rover in the air, torque on the left rocker only: the rockers turn by opposite
     angles (the chassis takes the reaction)."""
     rv = rb.Rover.paper()
-    h = _build(rv, LIGHT, Terrain(), "full", 1.0)
-    _set_pose(h, rv, rb.flat_pose(rv).shifted(0.0), "full")
+    h = build_model(rv, LIGHT, Terrain(), "full", 1.0)
+    set_pose(h, rv, rb.flat_pose(rv).shifted(0.0), "full")
     m, d = h.model, h.data
     m.opt.gravity[:] = 0.0
     d.qpos[2] += 0.5  # well above the ground
@@ -223,7 +223,7 @@ def test_peak_torque_and_datasheet_checks():
 
 
 def _end_states(progress, speeds, torques, peak=0.2, drive=0.6, r=0.033):
-    from rbtools.dynamics.simulate import wheel_states
+    from rbtools.dynamics.outcome import wheel_states
 
     return wheel_states(progress, 1.0, r, np.array(speeds), np.array(torques), peak, drive)
 
@@ -233,7 +233,7 @@ def test_wheel_states_stalled_slipping_rolling():
     (<= STALL_SPEED_FRACTION of the drive law's speed) is stalled; a turning wheel
     whose slip ratio 1 - dx / (omega r T) exceeds SLIP_RATIO is slipping; else rolling.
     Each threshold is crossed from both sides."""
-    from rbtools.dynamics.simulate import (
+    from rbtools.dynamics.outcome import (
         SLIP_RATIO,
         STALL_SPEED_FRACTION,
         STALL_TORQUE_FRACTION,
@@ -261,7 +261,7 @@ def test_classify_tells_stalled_motors_from_slipping_wheels():
     which the old rule called slipping); wheels spinning at the drive speed with the
     motors below their peak is "stuck, wheels slipping"; some of each is both; the end
     means are the final window's."""
-    from rbtools.dynamics.simulate import FINAL_WINDOW, OUTCOMES
+    from rbtools.dynamics.outcome import FINAL_WINDOW, OUTCOMES
 
     r, hs, peak, drive = 0.033, 0.033, 0.1962, 0.6
     t = _traj()
@@ -362,17 +362,18 @@ def test_simulate_short_run_api():
 
 def test_vectorised_contact_forces_match_mj_contactForce():
     """The per-wheel forces read from efc_force equal MuJoCo's mj_contactForce."""
-    from rbtools.dynamics.simulate import _wheel_contacts, start_pose
+    from rbtools.dynamics.model import wheel_contacts
+    from rbtools.dynamics.simulate import start_pose
 
     rv = rb.Rover.paper()
     pose, terrain, _ = start_pose(rv, "front", params=FAST)
-    h = _build(rv, FAST, terrain, "full", 0.55)
-    _set_pose(h, rv, pose, "full")
+    h = build_model(rv, FAST, terrain, "full", 0.55)
+    set_pose(h, rv, pose, "full")
     m, d = h.model, h.data
     d.ctrl[:] = 0.04  # push the front wheels into the step face
     for _ in range(300):
         mujoco.mj_step(m, d)
-    fn, fz = _wheel_contacts(h)
+    fn, fz = wheel_contacts(h)
     ref_n, ref_z = np.zeros(6), np.zeros(6)
     f6 = np.zeros(6)
     names = list(h.wheels)
@@ -558,20 +559,21 @@ def test_simulate_is_mj_step_with_its_controls_and_friction():
 def test_vectorised_slip_speeds_match_mj_objectVelocity():
     """One pass over the contacts gives each wheel's largest slip speed as a per-wheel
     mj_objectVelocity does."""
-    from rbtools.dynamics.simulate import _contacts, _slip_speeds, start_pose
+    from rbtools.dynamics.model import active_contacts, slip_speeds
+    from rbtools.dynamics.simulate import start_pose
 
     rv = rb.Rover.paper()
     pose, terrain, _ = start_pose(rv, "front", params=FAST)
-    h = _build(rv, FAST, terrain, "full", 0.55)
-    _set_pose(h, rv, pose, "full")
+    h = build_model(rv, FAST, terrain, "full", 0.55)
+    set_pose(h, rv, pose, "full")
     m, d = h.model, h.data
     d.ctrl[:] = 0.03  # push into the face, creep on the ground
     for _ in range(200):
         mujoco.mj_step(m, d)
-    v = _slip_speeds(h)
+    v = slip_speeds(h)
     want = np.zeros(6)
     vel = np.zeros(6)
-    for w, i in zip(*_contacts(h)[:2]):
+    for w, i in zip(*active_contacts(h)[:2]):
         mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, int(h.wheel_bodies[w]), vel, 0)
         c = d.contact[i]
         u = vel[3:] + np.cross(vel[:3], c.pos - d.xpos[h.wheel_bodies[w]])

@@ -13,20 +13,11 @@ from rbtools.dynamics.mjcf import (
     wheel_names,
 )
 from rbtools.dynamics.motors import motor_step, reference_speed, steady_speed
+from rbtools.dynamics.outcome import OUTCOMES, Classification, classify, wheel_states
 from rbtools.dynamics.params import POLOLU_LP6V_298, DynamicsParams, GearMotor
-from rbtools.dynamics.simulate import (
-    OUTCOMES,
-    Classification,
-    Settled,
-    SettledFull,
-    SimResult,
-    classify,
-    settle,
-    settle_full,
-    simulate,
-    start_pose,
-    wheel_states,
-)
+from rbtools.dynamics.rest import Settled, SettledFull, settle, settle_full
+from rbtools.dynamics.result import SimResult
+from rbtools.dynamics.simulate import simulate, start_pose
 
 __all__ = [
     "OUTCOMES",

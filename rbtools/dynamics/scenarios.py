@@ -14,7 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from rbtools.dynamics.params import DynamicsParams
-from rbtools.dynamics.simulate import SimResult, settle, simulate
+from rbtools.dynamics.rest import settle
+from rbtools.dynamics.result import SimResult
+from rbtools.dynamics.simulate import simulate
 from rbtools.pose import Profile, pose_on_profile, solve_pose
 from rbtools.rover import Rover
 from rbtools.statics import static_reactions

@@ -46,7 +46,7 @@ from collections.abc import Callable
 import numpy as np
 
 from rbtools.dynamics.params import DynamicsParams
-from rbtools.dynamics.simulate import SettledFull, settle_full
+from rbtools.dynamics.rest import SettledFull, settle_full
 from rbtools.full.model import (
     FULL_WHEELS,
     FullRover,

@@ -221,30 +221,41 @@ def _band_legend(sw: PhaseSweep) -> list:
     return out
 
 
-def _plot(ctx: Context, fig: _Fig, sw: PhaseSweep, fname: str, subtitle: str) -> None:
-    import matplotlib.pyplot as plt
+#: the colour of each wheel in the step figures
+_WHEEL_COLOURS = {"A": "tab:blue", "B": "tab:orange", "C": "tab:green"}
 
+
+def _unloading_shown(sw: PhaseSweep) -> bool:
+    """Whether the drive at which a wheel unloads (N) lies within the swept range."""
     x = sw.values
-    j = "ABC".index(fig.wheel)
-    ground = [i for i in range(3) if i != j]
-    colors = {"A": "tab:blue", "B": "tab:orange", "C": "tab:green"}
-    figp, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    return sw.unloading is not None and x[0] <= sw.unloading <= x[-1]
+
+
+def _shade_panels(axes, fig: _Fig, sw: PhaseSweep) -> None:
+    """What every panel shows: the out-of-range bands (red, at the bottom), the
+    feasible drive range (green), the drive at which a wheel unloads (dotted)."""
+    x = sw.values
     for ax in axes:
         for lo, hi, _names in sw.bands():
             ax.axvspan(lo, hi, ymin=0.0, ymax=0.04, color="tab:red", alpha=0.6, lw=0)
         if sw.feasible_range is not None:
             r = sw.feasible_range
             ax.axvspan(r.low, min(r.high, x[-1]), color="tab:green", alpha=0.12, lw=0)
-        if sw.unloading is not None and x[0] <= sw.unloading <= x[-1]:
+        if _unloading_shown(sw):
             ax.axvline(sw.unloading, color="k", ls=":", lw=1)
         ax.grid(True, alpha=0.3)
         ax.set_xlabel(f"F_{fig.driver} (N)")
-    ax = axes[0]
+
+
+def _plot_vertical(ax, fig: _Fig, sw: PhaseSweep) -> None:
+    """Panel (a): the vertical reactions (N), the unloading drive annotated."""
+    x = sw.values
+    j = "ABC".index(fig.wheel)
     for i, w in enumerate("ABC"):
         lab = f"R_{w}Z" + (" (friction on the face)" if i == j else "")
-        ax.plot(x, sw.vertical[:, i], color=colors[w], label=lab)
+        ax.plot(x, sw.vertical[:, i], color=_WHEEL_COLOURS[w], label=lab)
     ax.axhline(0, color="k", lw=0.6)
-    if sw.unloading is not None and x[0] <= sw.unloading <= x[-1]:
+    if _unloading_shown(sw):
         ax.annotate(
             f"F_{fig.driver}* = {sw.unloading:.3f} N ({sw.unloading_wheel} unloads)",
             (sw.unloading, 0),
@@ -255,27 +266,39 @@ def _plot(ctx: Context, fig: _Fig, sw: PhaseSweep, fname: str, subtitle: str) ->
     ax.set_ylabel("vertical force (N)")
     ax.set_title("(a) vertical reactions")
     ax.legend(fontsize=8)
-    ax = axes[1]
-    for i in ground:
+
+
+def _plot_ground_wheels(ax, fig: _Fig, sw: PhaseSweep) -> None:
+    """Panel (b): each wheel on the ground, its drive against its grip limit (N)."""
+    x = sw.values
+    j = "ABC".index(fig.wheel)
+    for i in (i for i in range(3) if i != j):
         w = "ABC"[i]
-        ax.plot(x, np.abs(sw.tangential[:, i]), color=colors[w], label=f"|F_{w}|")
-        ax.plot(x, sw.limits[:, i], color=colors[w], ls="--", label=f"f R_{w}Z (grip limit)")
+        c = _WHEEL_COLOURS[w]
+        ax.plot(x, np.abs(sw.tangential[:, i]), color=c, label=f"|F_{w}|")
+        ax.plot(x, sw.limits[:, i], color=c, ls="--", label=f"f R_{w}Z (grip limit)")
     ax.set_ylabel("tangential force (N)")
     ax.set_title("(b) ground wheels: drive vs grip limit")
     ax.legend(fontsize=8)
-    ax = axes[2]
+
+
+def _plot_face_wheel(ax, fig: _Fig, sw: PhaseSweep) -> None:
+    """Panel (c): the pressed wheel's friction on the face against its limit (N)."""
+    x = sw.values
+    j = "ABC".index(fig.wheel)
     w = fig.wheel
-    ax.plot(x, sw.tangential[:, j], color=colors[w], label=f"R_{w}Z friction needed")
-    ax.plot(x, sw.limits[:, j], color=colors[w], ls="--", label=f"f R_{w}X (grip limit)")
+    c = _WHEEL_COLOURS[w]
+    ax.plot(x, sw.tangential[:, j], color=c, label=f"R_{w}Z friction needed")
+    ax.plot(x, sw.limits[:, j], color=c, ls="--", label=f"f R_{w}X (grip limit)")
     ax.set_ylabel("vertical friction on the face (N)")
     ax.set_title(f"(c) wheel {w} on the face")
     ax.legend(fontsize=8)
-    figp.suptitle(f"Fig. {fig.key}: {fig.title} -- {subtitle}", fontsize=10)
-    figp.legend(handles=_band_legend(sw), loc="lower center", ncol=3, fontsize=8, frameon=False)
-    figp.tight_layout(rect=(0, 0.06, 1, 1))
-    save_figure(figp, ctx.figures / fname, dpi=100)
-    plt.close(figp)
-    with open(ctx.data / fname.replace(".png", ".csv"), "w", newline="") as fh:
+
+
+def _write_sweep_csv(path, fig: _Fig, sw: PhaseSweep) -> None:
+    """The swept drive and the forces of a step figure (N), one row per drive."""
+    x = sw.values
+    with open(path, "w", newline="") as fh:
         wr = csv.writer(fh)
         wr.writerow(
             [
@@ -308,6 +331,24 @@ def _plot(ctx: Context, fig: _Fig, sw: PhaseSweep, fname: str, subtitle: str) ->
             )
 
 
+def _plot(ctx: Context, fig: _Fig, sw: PhaseSweep, fname: str, subtitle: str) -> None:
+    """The step figure of ``fig`` (three panels over the swept drive) as
+    ``figures/fname``, its data as ``data/`` CSV of the same name."""
+    import matplotlib.pyplot as plt
+
+    figp, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    _shade_panels(axes, fig, sw)
+    _plot_vertical(axes[0], fig, sw)
+    _plot_ground_wheels(axes[1], fig, sw)
+    _plot_face_wheel(axes[2], fig, sw)
+    figp.suptitle(f"Fig. {fig.key}: {fig.title} -- {subtitle}", fontsize=10)
+    figp.legend(handles=_band_legend(sw), loc="lower center", ncol=3, fontsize=8, frameon=False)
+    figp.tight_layout(rect=(0, 0.06, 1, 1))
+    save_figure(figp, ctx.figures / fname, dpi=100)
+    plt.close(figp)
+    _write_sweep_csv(ctx.data / fname.replace(".png", ".csv"), fig, sw)
+
+
 def _sweep(rv, fig: _Fig, mass_model, f=None, xmax=None):
     rvs = _with_spring(rv, fig)
     Fs = None
@@ -323,21 +364,15 @@ def _sweep(rv, fig: _Fig, mass_model, f=None, xmax=None):
 
 
 # -- tables -------------------------------------------------------------------------------
-def _eq_tables(rover: rb.Rover) -> list[Table]:
-    """Eqs. 12-13 lengths, Eq. 15 coefficients, Eq. 16 first line, Eqs. 18 and 21."""
-    rows = []
-    resp = rb.step_response(rover, "A", "body")
+def _section4_lengths(resp) -> tuple[float, float]:
+    """Section 4's L = (EC)_x and h (bogie height E - A) on flat ground (mm)."""
     p = resp.pose
-    L = (p.C[0] - p.E[0]) * 1000
-    h = (p.E[1] - p.A[1]) * 1000
-    rows.append(
-        Comparison(
-            "Section 4: L = (EC)_x on flat ground", P.SECTION_4["L"], round(L, 3), "mm", 0.01
-        )
-    )
-    rows.append(
-        Comparison("Section 4: h (bogie height E - A)", P.SECTION_4["h"], round(h, 3), "mm", 0.01)
-    )
+    return (p.C[0] - p.E[0]) * 1000, (p.E[1] - p.A[1]) * 1000
+
+
+def _eq15_rows(resp) -> list[Comparison]:
+    """Eq. 15: the reactions per N*m of preload, printed form against our lever arms
+    (1/m)."""
     Lp, rp = P.SECTION_4["L"], P.TABLE_I["r"]
     eq15 = {
         "C": -1 / Lp,
@@ -349,18 +384,22 @@ def _eq_tables(rover: rb.Rover) -> list[Table]:
         "B": resp.normal_per_moment[1],
         "C": resp.normal_per_moment[2],
     }
-    for w in "ABC":
-        rows.append(
-            Comparison(
-                f"Eq. 15: d R_{w}Z / d M_k0",
-                round(eq15[w] * 1000, 5),
-                round(ours[w], 5),
-                "N per N*m (1/m)",
-                0.004 * abs(eq15[w]) * 1000,
-                note="printed form with L, r of Section 4; ours exact lever arms",
-            )
+    return [
+        Comparison(
+            f"Eq. 15: d R_{w}Z / d M_k0",
+            round(eq15[w] * 1000, 5),
+            round(ours[w], 5),
+            "N per N*m (1/m)",
+            0.004 * abs(eq15[w]) * 1000,
+            note="printed form with L, r of Section 4; ours exact lever arms",
         )
-    # Eq. 16, first line, at one point: printed vs derived
+        for w in "ABC"
+    ]
+
+
+def _eq16_row(rover: rb.Rover, L: float, h: float) -> Comparison:
+    """Eq. 16's first line at one point (N), as printed against the derived R'_AZ;
+    ``L``, ``h`` Section 4's lengths (mm)."""
     W, FB, FC, Mk = rover.weight, 0.1, 1.0, 0.003
     s = rb.against_step(rover.with_(spring_preload=Mk), "A", (0, FB, FC), 0.5, "body")
     Lm, hm, rm = L / 1000, h / 1000, rover.r
@@ -371,24 +410,40 @@ def _eq_tables(rover: rb.Rover) -> list[Table]:
         - FC * (hm + rm) / Lm
         - 2 * Mk / (2 * Lm + 3 * rm)
     )
-    rows.append(
-        Comparison(
-            "Eq. 16 line 1: R'_AZ (W = 6.435 N, F_B = 0.1 N, F_C = 1 N, M_k0 = 3 N*mm)",
-            round(line1, 4),
-            round(s.vertical[0], 4),
-            "N",
-            0.01,
-            erratum="e2",
-            note="printed line garbled; ours R'_AZ = R'_EZ - R'_BZ with the spring term",
-        )
+    return Comparison(
+        "Eq. 16 line 1: R'_AZ (W = 6.435 N, F_B = 0.1 N, F_C = 1 N, M_k0 = 3 N*mm)",
+        round(line1, 4),
+        round(s.vertical[0], 4),
+        "N",
+        0.01,
+        erratum="e2",
+        note="printed line garbled; ours R'_AZ = R'_EZ - R'_BZ with the spring term",
     )
-    t1 = Table(
+
+
+def _eqs_12_16_table(rover: rb.Rover) -> Table:
+    """Eqs. 12-16: Section 4's lengths, Eq. 15's coefficients, Eq. 16's first line."""
+    resp = rb.step_response(rover, "A", "body")
+    L, h = _section4_lengths(resp)
+    rows = [
+        Comparison(
+            "Section 4: L = (EC)_x on flat ground", P.SECTION_4["L"], round(L, 3), "mm", 0.01
+        ),
+        Comparison("Section 4: h (bogie height E - A)", P.SECTION_4["h"], round(h, 3), "mm", 0.01),
+    ]
+    rows += _eq15_rows(resp)
+    rows.append(_eq16_row(rover, L, h))
+    return Table(
         "Eqs. 12-16: wheel A against the step (whole weight at D)",
         rows,
         "Eq. 15 coefficients per N*m of preload; Eq. 16's first line evaluated as printed.",
     )
-    # Eq. 18 in the Table IV pose, W at D
-    rows = []
+
+
+def _eq18_rows(rover: rb.Rover) -> list[Comparison]:
+    """Eq. 18 in the Table IV pose, the whole weight at D (N): the printed split
+    against B resting on the ground and B pressed against the face (erratum E10)."""
+    W = rover.weight
     pose = rb.solve_pose(rover, (rover.r, 0, 0))
     A, B, C, D, E = (np.array(q) for q in (pose.A, pose.B, pose.C, pose.D, pose.E))
     R_CZ = W * (D[0] - E[0]) / (C[0] - E[0])
@@ -396,32 +451,39 @@ def _eq_tables(rover: rb.Rover) -> list[Table]:
     eq18 = (R_EZ * (B[0] - E[0]) / (B[0] - A[0]), R_EZ * (E[0] - A[0]) / (B[0] - A[0]), R_CZ)
     st = rb.static_reactions(rover, pose, mass_model="body").vertical
     pr = rb.against_step(rover, "B", (0, 0, 0), F_DEFAULT, "body").vertical
-    for i, w in enumerate("ABC"):
-        rows.append(
-            Comparison(
-                f"Eq. 18 R_{w}Z, B resting on the ground",
-                round(eq18[i], 4),
-                round(st[i], 4),
-                "N",
-                1e-4,
-                note="printed form, pose's own projections (Eq. 19)",
-            )
+    rows = [
+        Comparison(
+            f"Eq. 18 R_{w}Z, B resting on the ground",
+            round(eq18[i], 4),
+            round(st[i], 4),
+            "N",
+            1e-4,
+            note="printed form, pose's own projections (Eq. 19)",
         )
-    for i, w in enumerate("ABC"):
-        rows.append(
-            Comparison(
-                f"Eq. 18 R_{w}Z, B pressed against the face (no drive)",
-                round(eq18[i], 4),
-                round(pr[i], 4),
-                "N",
-                1e-4,
-                erratum="e10" if i < 2 else "",
-                note="B's friction acts at the face, x_B - r, 1 mm ahead of E"
-                if i < 2
-                else "rocker unchanged",
-            )
+        for i, w in enumerate("ABC")
+    ]
+    rows += [
+        Comparison(
+            f"Eq. 18 R_{w}Z, B pressed against the face (no drive)",
+            round(eq18[i], 4),
+            round(pr[i], 4),
+            "N",
+            1e-4,
+            erratum="e10" if i < 2 else "",
+            note="B's friction acts at the face, x_B - r, 1 mm ahead of E"
+            if i < 2
+            else "rocker unchanged",
         )
-    # Eq. 21 in the Table V pose, W at D, spring 3 N*mm / 20 N*mm/rad, F_A = 0.4, F_B = 1.3
+        for i, w in enumerate("ABC")
+    ]
+    return rows
+
+
+def _eq21_rows(rover: rb.Rover) -> list[Comparison]:
+    """Eq. 21 in the Table V pose, the whole weight at D, spring 3 N*mm / 20 N*mm/rad,
+    F_A = 0.4 N, F_B = 1.3 N: the printed forms against the general model (N; erratum
+    E11)."""
+    W = rover.weight
     rvs = rover.with_(spring_preload=0.003, spring_k=0.020)
     FA, FB = 0.4, 1.3
     s = rb.against_step(rvs, "C", (FA, FB, 0.0), F_DEFAULT, "body")
@@ -433,22 +495,28 @@ def _eq_tables(rover: rb.Rover) -> list[Table]:
         B[0] - A[0]
     )
     printed = (R_EZ - R_BZ, R_BZ, R_CZ)
-    for i, w in enumerate("ABC"):
-        rows.append(
-            Comparison(
-                f"Eq. 21 R_{w}Z (F_A = 0.4 N, F_B = 1.3 N, M_k = 7.5 N*mm)",
-                round(printed[i], 4),
-                round(s.vertical[i], 4),
-                "N",
-                1e-4,
-                erratum="e11" if i < 2 else "",
-                note="printed -F_A[r+(EA)_z] - M_k; derived +, +" if i < 2 else "as printed",
-            )
+    rows = [
+        Comparison(
+            f"Eq. 21 R_{w}Z (F_A = 0.4 N, F_B = 1.3 N, M_k = 7.5 N*mm)",
+            round(printed[i], 4),
+            round(s.vertical[i], 4),
+            "N",
+            1e-4,
+            erratum="e11" if i < 2 else "",
+            note="printed -F_A[r+(EA)_z] - M_k; derived +, +" if i < 2 else "as printed",
         )
+        for i, w in enumerate("ABC")
+    ]
     rows.append(Comparison("Eq. 21 R_CX = F_A + F_B", FA + FB, round(s.push, 6), "N", 1e-9))
+    return rows
+
+
+def _eq_tables(rover: rb.Rover) -> list[Table]:
+    """Eqs. 12-13 lengths, Eq. 15 coefficients, Eq. 16 first line, Eqs. 18 and 21."""
+    t1 = _eqs_12_16_table(rover)
     t2 = Table(
         "Eqs. 18-21: wheels B and C against the step (whole weight at D)",
-        rows,
+        _eq18_rows(rover) + _eq21_rows(rover),
         "Printed closed forms evaluated with the pose's own projections (Eq. 19) "
         "beside the general model.",
     )
@@ -585,11 +653,48 @@ def _spring_table(rover: rb.Rover) -> tuple[Table, list]:
     ), data
 
 
-def _fig_rows(ctx: Context, rover: rb.Rover, sec: Section) -> list[Table]:
-    rows, other = [], []
-    readings = _readings()
-    main_rv, main_mm = readings["W = 6.435 N at D"]
-    claims = P.STEP_CLAIMS
+@dataclass(frozen=True)
+class _MainReading:
+    """The main reading of the figures (W = 6.435 N whole at D), what their rows share.
+
+    Attributes
+    ----------
+    weight : float
+        The rover's weight (N).
+    mass_model : str
+    sweeps : dict
+        Figure key -> :class:`~rbtools.step.contact.PhaseSweep` of the drive.
+    rovers : dict
+        Figure key -> the rover with the figure's spring (SI).
+    figs : dict
+        Figure key -> :class:`_Fig`.
+    claims : dict
+        The paper's claims, :data:`rbtools.report.paper_values.STEP_CLAIMS`.
+    """
+
+    weight: float
+    mass_model: str
+    sweeps: dict
+    rovers: dict
+    figs: dict
+    claims: dict
+
+    def grip_start(self, key: str) -> float:
+        """:func:`_a_grip_start` of figure ``key`` (N)."""
+        return _a_grip_start(self.rovers[key], self.figs[key], self.mass_model)
+
+    def min_friction(self, key: str) -> float | None:
+        """:func:`_min_friction` of figure ``key``."""
+        return _min_friction(self.rovers[key], self.figs[key], self.mass_model)
+
+    def section6_range(self, key: str):
+        """The feasible drive range of figure ``key`` at the Section 6 friction."""
+        return _range(self.rovers[key], self.figs[key], self.mass_model, F_SECTION6)
+
+
+def _main_reading(ctx: Context, sec: Section) -> _MainReading:
+    """Sweep every figure under the main reading, plot each into ``sec``'s figures."""
+    main_rv, main_mm = _readings()["W = 6.435 N at D"]
     sweeps = {}
     for fig in _figs():
         sw = _sweep(main_rv, fig, main_mm)
@@ -606,171 +711,175 @@ def _fig_rows(ctx: Context, rover: rb.Rover, sec: Section) -> list[Table]:
                 "a grip limit exceeded); dotted: the first wheel to unload.",
             )
         )
-    rvs = {f.key: _with_spring(main_rv, f) for f in _figs()}
-    figs = {f.key: f for f in _figs()}
-    # Fig. 13
-    sw = sweeps["13"]
-    a_from = _threshold(sw, "A grip", "from")
+    return _MainReading(
+        weight=main_rv.weight,
+        mass_model=main_mm,
+        sweeps=sweeps,
+        rovers={f.key: _with_spring(main_rv, f) for f in _figs()},
+        figs={f.key: f for f in _figs()},
+        claims=P.STEP_CLAIMS,
+    )
+
+
+def _fig13_14_rows(m: _MainReading) -> list[Comparison]:
+    """Fig. 13 (can A begin, its grip only beyond F_C*) and Fig. 14 (the wheel that
+    unloads)."""
+    sw = m.sweeps["13"]
     c_until = _threshold(sw, "C grip", "until")
-    rng = sw.feasible_range
     Fs13 = sw.unloading
-    a_exact = _a_grip_start(rvs["13"], figs["13"], main_mm)
-    rows.append(
+    a_exact = m.grip_start("13")
+    return [
         Comparison(
             "Fig. 13 (f = 0.5, F_B = 0): can A begin to climb?",
-            claims["13"],
-            _can(rng),
+            m.claims["13"],
+            _can(sw.feasible_range),
             note=f"A's grip holds only from F_C = {a_exact:.3f} N > "
             f"F_C* = {Fs13:.3f} N; C slips above {c_until:.3f} N",
-        )
-    )
-    rows.append(
+        ),
         Comparison(
             "Fig. 13: R_AZ below its grip limit only beyond F_C*",
             "yes",
             "yes" if a_exact > Fs13 else "no",
-        )
-    )
-    del a_from
-    rows.append(
+        ),
         Comparison(
             "Fig. 14: the wheel that unloads as F_C grows",
-            claims["14"],
+            m.claims["14"],
             f"{sw.unloading_wheel} unloads",
             note=f"F_C* = {Fs13:.4f} N (no value printed)",
-        )
-    )
-    # Fig. 15
-    sw = sweeps["15"]
+        ),
+    ]
+
+
+def _fig15_rows(m: _MainReading) -> list[Comparison]:
+    """Fig. 15 (f = 1): can A begin, the feasible drives below F_C*."""
+    sw = m.sweeps["15"]
     rng = sw.feasible_range
-    rows.append(
-        Comparison(
-            "Fig. 15 (f = 1): can A begin to climb?", claims["15"], _can(rng), note=_fmt_range(rng)
-        )
-    )
     below = rng is not None and rng.high <= sw.unloading + 1e-9
-    rows.append(
+    return [
+        Comparison(
+            "Fig. 15 (f = 1): can A begin to climb?",
+            m.claims["15"],
+            _can(rng),
+            note=_fmt_range(rng),
+        ),
         Comparison(
             "Fig. 15: the feasible F_C lie below F_C*, C does not slip",
             "yes",
             "yes" if below and rng.high_binding != "C grip" else "no",
             note=f"F_C* = {sw.unloading:.3f} N",
-        )
-    )
-    # Fig. 16
-    sw = sweeps["16"]
-    rng = sw.feasible_range
+        ),
+    ]
+
+
+def _fig16_rows(m: _MainReading) -> list[Comparison]:
+    """Fig. 16 (F_B = 0.05 N): can A begin, F_C* against Fig. 13's, C's grip remark
+    (erratum E12)."""
+    sw = m.sweeps["16"]
+    Fs13 = m.sweeps["13"].unloading
     dF = sw.unloading - Fs13
-    rows.append(
-        Comparison(
-            "Fig. 16 (f = 0.5, F_B = 0.05 N): can A begin to climb?",
-            claims["16"],
-            _can(rng),
-            note=f"A's grip holds only from F_C = "
-            f"{_a_grip_start(rvs['16'], figs['16'], main_mm):.3f} N",
-        )
-    )
-    rows.append(
-        Comparison(
-            "Fig. 16: F_C* vs Fig. 13",
-            claims["16 F_C*"],
-            "slightly increased" if 0 < dF < 0.05 * Fs13 else f"{dF:+.3g} N",
-            note=f"F_C* = {sw.unloading:.4f} N, {dF:+.4f} N",
-        )
-    )
     c_until = _threshold(sw, "C grip", "until")
     b_until = _threshold(sw, "B grip", "until")
-    rows.append(
+    return [
+        Comparison(
+            "Fig. 16 (f = 0.5, F_B = 0.05 N): can A begin to climb?",
+            m.claims["16"],
+            _can(sw.feasible_range),
+            note=f"A's grip holds only from F_C = {m.grip_start('16'):.3f} N",
+        ),
+        Comparison(
+            "Fig. 16: F_C* vs Fig. 13",
+            m.claims["16 F_C*"],
+            "slightly increased" if 0 < dF < 0.05 * Fs13 else f"{dF:+.3g} N",
+            note=f"F_C* = {sw.unloading:.4f} N, {dF:+.4f} N",
+        ),
         Comparison(
             "Fig. 16: C's grip (F_C <= f R_CZ) near F_C*",
-            claims["16 C grip"],
+            m.claims["16 C grip"],
             f"fails above {c_until:.2f} N",
             agree=False,
             erratum="e12",
             note=f"read as B's grip (F_B <= f R_BZ): holds up to {b_until:.3f} N,"
             f" just below F_C* = {sw.unloading:.3f} N",
-        )
-    )
-    # Fig. 19
-    sw = sweeps["19"]
-    rng = sw.feasible_range
-    fmin = _min_friction(rvs["19"], figs["19"], main_mm)
-    mk_need = _min_preload_nmm(rvs["19"], figs["19"], main_mm)
-    rows.append(
+        ),
+    ]
+
+
+def _fig19_rows(m: _MainReading) -> list[Comparison]:
+    """Fig. 19 (the spring, F_B = 0.1 N): can A begin, with the friction or preload
+    it needs (erratum E12)."""
+    sw = m.sweeps["19"]
+    fmin = m.min_friction("19")
+    mk_need = _min_preload_nmm(m.rovers["19"], m.figs["19"], m.mass_model)
+    return [
         Comparison(
             "Fig. 19 (M_k0 = 3 N*mm, F_B = 0.1 N, f = 0.5): can A begin?",
-            claims["19"],
-            _can(rng),
+            m.claims["19"],
+            _can(sw.feasible_range),
             erratum="e12",
             note=f"A's grip from F_C = "
-            f"{_a_grip_start(rvs['19'], figs['19'], main_mm):.3f} N, C's grip "
+            f"{m.grip_start('19'):.3f} N, C's grip "
             f"until {_threshold(sw, 'C grip', 'until'):.3f} N; needs f >= "
             f"{fmin:.3f}, or M_k0 >= {_n(mk_need)} N*mm",
         )
-    )
-    # Figs. 21, 22 (friction not printed)
-    for key in ("21", "22"):
-        sw = sweeps[key]
-        rng = sw.feasible_range
-        fig = figs[key]
-        rng55 = _range(rvs[key], fig, main_mm, F_SECTION6)
-        fmin = _min_friction(rvs[key], fig, main_mm)
-        rows.append(
-            Comparison(
-                f"Fig. {key}: can B begin to climb (f = {F_DEFAULT} assumed)?",
-                "can start",
-                _can(rng),
-                erratum="" if rng else "e13",
-                note=f"needs f >= {fmin:.3f}",
-            )
-        )
-        rows.append(
-            Comparison(
-                f"Fig. {key}: can B begin to climb (f = {F_SECTION6}, Section 6)?",
-                "can start",
-                _can(rng55),
-                note=_fmt_range(rng55),
-            )
-        )
-    resp = rb.step_response(rvs["21"], "B", main_mm)
+    ]
+
+
+def _can_start_rows(m: _MainReading, key: str, wheel: str, section6: str) -> list[Comparison]:
+    """Whether ``wheel`` can begin to climb in figure ``key`` (its friction not
+    printed) at the assumed f and at the Section 6 friction (``section6`` follows it in
+    the item)."""
+    rng = m.sweeps[key].feasible_range
+    rng55 = m.section6_range(key)
+    return [
+        Comparison(
+            f"Fig. {key}: can {wheel} begin to climb (f = {F_DEFAULT} assumed)?",
+            "can start",
+            _can(rng),
+            erratum="" if rng else "e13",
+            note=f"needs f >= {m.min_friction(key):.3f}",
+        ),
+        Comparison(
+            f"Fig. {key}: can {wheel} begin to climb (f = {F_SECTION6}{section6})?",
+            "can start",
+            _can(rng55),
+            note=_fmt_range(rng55),
+        ),
+    ]
+
+
+def _figs21_22_trend_rows(m: _MainReading) -> list[Comparison]:
+    """How the reactions of Figs. 21-22 (B against the step) change with the drives
+    (the exact affine map; erratum E13)."""
+    resp = rb.step_response(m.rovers["21"], "B", m.mass_model)
     rA = resp.normal_per_drive[0][2]
     rB = resp.pressed_per_drive[2]
-    rows.append(
+    rCA = resp.normal_per_drive[2][0]
+    rBA = resp.pressed_per_drive[0]
+    a_from = _threshold(m.sweeps["22"], "A grip", "from")
+    return [
         Comparison(
             "Fig. 21: R_AZ vs F_C",
-            claims["21 R_AZ"],
+            m.claims["21 R_AZ"],
             "grows with F_C" if rA > 0 else "falls with F_C",
             note=f"d R_AZ/d F_C = {rA:+.4f}",
-        )
-    )
-    rows.append(
+        ),
         Comparison(
             "Fig. 21: B's friction needed (R_BZ) vs F_C",
-            claims["21 R_BZ"],
+            m.claims["21 R_BZ"],
             "falls with F_C" if rB < 0 else "grows with F_C",
             note=f"d R_BZ/d F_C = {rB:+.4f}",
-        )
-    )
-    rCA = resp.normal_per_drive[2][0]
-    rows.append(
+        ),
         Comparison(
             "Fig. 22: R_CZ (C's driving capacity) vs F_A",
-            claims["22 R_CZ"],
+            m.claims["22 R_CZ"],
             "unchanged by F_A" if abs(rCA) < 1e-9 else f"{rCA:+.3g} per N",
-        )
-    )
-    sw22 = sweeps["22"]
-    a_from = _threshold(sw22, "A grip", "from")
-    rows.append(
+        ),
         Comparison(
             "Fig. 22: A (F_A = 1 N) keeps its grip only for higher F_C",
             "yes",
             "yes" if a_from and a_from > 0 else "no",
             note=f"A's grip holds from F_C = {_n(a_from)} N",
-        )
-    )
-    rBA = resp.pressed_per_drive[0]
-    rows.append(
+        ),
         Comparison(
             "Fig. 22: R_BZ increases with the push (F_A)",
             "increases",
@@ -779,81 +888,71 @@ def _fig_rows(ctx: Context, rover: rb.Rover, sec: Section) -> list[Table]:
             agree=abs(rBA) > 1e-9 and rBA > 0,
             note="F_A acts at A's contact, at the height of B's face contact: "
             "no moment; only B's grip limit f (F_A + F_C) grows",
-        )
-    )
-    # Figs. 25, 26
-    resp25 = rb.step_response(rvs["25"], "C", main_mm)
+        ),
+    ]
+
+
+def _fig25_trend_rows(m: _MainReading) -> list[Comparison]:
+    """How the reactions of Fig. 25 (C against the step) change with B's drive."""
+    resp25 = rb.step_response(m.rovers["25"], "C", m.mass_model)
     rB = resp25.normal_per_drive[1][1]
     rC = resp25.pressed_per_drive[1]
-    rows.append(
+    return [
         Comparison(
             "Fig. 25: R_BZ vs F_B",
-            claims["25 R_BZ"],
+            m.claims["25 R_BZ"],
             "grows with F_B" if rB > 0 else "falls with F_B",
             note=f"d R_BZ/d F_B = {rB:+.4f}",
-        )
-    )
-    rows.append(
+        ),
         Comparison(
             "Fig. 25: C's vertical friction vs F_B",
-            claims["25 R_CZ"],
+            m.claims["25 R_CZ"],
             "falls with F_B" if rC < 0 else "grows with F_B",
             note=f"d R_CZ/d F_B = {rC:+.4f}",
-        )
-    )
-    for key in ("25", "26"):
-        sw = sweeps[key]
-        fig = figs[key]
-        rng55 = _range(rvs[key], fig, main_mm, F_SECTION6)
-        fmin = _min_friction(rvs[key], fig, main_mm)
-        rows.append(
-            Comparison(
-                f"Fig. {key}: can C begin to climb (f = {F_DEFAULT} assumed)?",
-                "can start",
-                _can(sw.feasible_range),
-                erratum="" if sw.feasible_range else "e13",
-                note=f"needs f >= {fmin:.3f}",
-            )
-        )
-        rows.append(
-            Comparison(
-                f"Fig. {key}: can C begin to climb (f = {F_SECTION6})?",
-                "can start",
-                _can(rng55),
-                note=_fmt_range(rng55),
-            )
-        )
-    resp26 = rb.step_response(rvs["26"], "C", main_mm)
+        ),
+    ]
+
+
+def _fig26_spring_rows(m: _MainReading) -> list[Comparison]:
+    """The spring's effect on the vertical reactions, Fig. 26 against Fig. 25 (N)."""
+    resp26 = rb.step_response(m.rovers["26"], "C", m.mass_model)
     dM = resp26.spring_moment
     d = {
         "A": resp26.normal_per_moment[0] * dM,
         "B": resp26.normal_per_moment[1] * dM,
         "C": resp26.pressed_per_moment * dM,
     }
-    for w in "BAC":
-        rows.append(
-            Comparison(
-                f"Fig. 26 vs 25: spring's effect on R_{w}Z",
-                claims[f"26 R_{w}Z"],
-                "increases" if d[w] > 0 else "decreases",
-                note=f"{d[w]:+.4f} N at M_k = {dM * NMM:.2f} N*mm, any F_B",
-            )
+    return [
+        Comparison(
+            f"Fig. 26 vs 25: spring's effect on R_{w}Z",
+            m.claims[f"26 R_{w}Z"],
+            "increases" if d[w] > 0 else "decreases",
+            note=f"{d[w]:+.4f} N at M_k = {dM * NMM:.2f} N*mm, any F_B",
         )
-    # other readings of the weight and mass model
-    for wname, (rv, mm) in readings.items():
+        for w in "BAC"
+    ]
+
+
+#: the figures whose printed conclusion is that the wheel can start
+_CAN_START = ("15", "19", "21", "22", "25", "26")
+
+
+def _other_reading_rows() -> list[Comparison]:
+    """Every figure's conclusion under the readings of the weight and mass model other
+    than the main one (errata E12, E13)."""
+    rows = []
+    for wname, (rv, mm) in _readings().items():
         if wname == "W = 6.435 N at D":
             continue
         for fig in _figs():
             rvx = _with_spring(rv, fig)
             rng = _range(rvx, fig, mm)
-            paper = (
-                "can start" if fig.key in ("15", "19", "21", "22", "25", "26") else ("cannot start")
-            )
+            paper = "can start" if fig.key in _CAN_START else "cannot start"
             fmin = _min_friction(rvx, fig, mm)
             note = _fmt_range(rng) + f"; needs f >= {_n(fmin)}"
             if fig.key == "19":
                 note += f"; or M_k0 >= {_n(_min_preload_nmm(rvx, fig, mm))} N*mm"
-            other.append(
+            rows.append(
                 Comparison(
                     f"Fig. {fig.key}, {wname}, f = {fig.f}",
                     paper,
@@ -864,12 +963,27 @@ def _fig_rows(ctx: Context, rover: rb.Rover, sec: Section) -> list[Table]:
                     note=note,
                 )
             )
-    _write_summary_csv(ctx, sweeps)
+    return rows
+
+
+def _fig_rows(ctx: Context, rover: rb.Rover, sec: Section) -> list[Table]:
+    """The paper's conclusions of Figs. 13-26 against ours (the figures drawn into
+    ``sec``), under the main reading and under the others."""
+    m = _main_reading(ctx, sec)
+    rows = _fig13_14_rows(m) + _fig15_rows(m) + _fig16_rows(m) + _fig19_rows(m)
+    for key in ("21", "22"):
+        rows += _can_start_rows(m, key, "B", ", Section 6")
+    rows += _figs21_22_trend_rows(m) + _fig25_trend_rows(m)
+    for key in ("25", "26"):
+        rows += _can_start_rows(m, key, "C", "")
+    rows += _fig26_spring_rows(m)
+    other = _other_reading_rows()
+    _write_summary_csv(ctx, m.sweeps)
     return [
         Table(
             "Figs. 13-26: the paper's conclusions against our derivation",
             rows,
-            f"Ours with the stated masses, W = {main_rv.weight:.3f} N, whole weight at D "
+            f"Ours with the stated masses, W = {m.weight:.3f} N, whole weight at D "
             "(Section 4's assumption; the printed 'W = 0.656 N' is the mass in kg, E3). "
             f"Figs. 21-26 print no friction: f = {F_DEFAULT} (Section 4) and "
             f"{F_SECTION6} (Section 6 static) are both shown.",

@@ -455,18 +455,18 @@ def _ref_link(e: Entry) -> str:
     return f'[{e.label}](#{e.anchor} "{title}")'
 
 
-def report_markdown(sections: list[Section], header: str) -> str:
-    """The Markdown report: summary, table of contents (sections, tables, figures),
-    sections, coverage table.  Every table and figure has a stable anchor
-    (:class:`Entry`); index.html is this text rendered (:func:`write_html`)."""
-    s1, s2 = _summary_lines(sections)
-    navs = _navigation(sections)
-    cov = coverage(sections)
+def _contents_lines(sections: list[Section], navs: list[_SectionNav], n_coverage: int) -> list[str]:
+    """The table of contents: each section with its match count and its tables and
+    figures, then the coverage table (``n_coverage`` rows)."""
     n_tables = sum(e.kind == "table" for nv in navs for e in nv.entries)
     cov_entry = Entry(
-        "table", COVERAGE_ANCHOR, f"T{n_tables + 1}", "Where each result of the paper is", len(cov)
+        "table",
+        COVERAGE_ANCHOR,
+        f"T{n_tables + 1}",
+        "Where each result of the paper is",
+        n_coverage,
     )
-    lines = ["# rbtools reproduction report", "", header, "", f"**{s1}**", "", s2, ""]
+    lines = []
     for s, nv in zip(sections, navs):
         t, o, _ = summary([s])
         lines.append(f"- [{s.title}](#{_anchor(s.title)}): {o}/{t} match")
@@ -474,45 +474,78 @@ def report_markdown(sections: list[Section], header: str) -> str:
     lines.append(f"- [Coverage of the paper](#{_anchor(COVERAGE_TITLE)})")
     lines.append(f"    - {_toc_line(cov_entry)}")
     lines.append("")
+    return lines
+
+
+def _unexplained_lines(sections: list[Section]) -> list[str]:
+    """The list of differences without an erratum (none: no lines)."""
     odd = unexplained(sections)
-    if odd:
-        lines += ["Differences without an erratum:", ""]
-        lines += [
-            f"- {title}: {c.item}: paper {_fmt(c.paper)}, ours {_fmt(c.ours)} {c.unit}"
-            for title, c in odd
-        ]
-        lines.append("")
-    for s, nv in zip(sections, navs):
-        lines += [f"## {s.title}", ""]
-        if nv.intro:
-            lines += [nv.intro, ""]
-        for tb, anchor in zip(s.tables, nv.tables):
-            lines += [f'### <a id="{anchor}"></a>{tb.title}', ""]
-            if tb.caption:
-                lines += [tb.caption.strip(), ""]
-            lines += [
-                "| item | paper | ours | unit | difference | status | note |",
-                "|---|---|---|---|---|---|---|",
-            ]
-            for c in tb.rows:
-                lines.append(
-                    f"| {c.item} | {_fmt(c.paper)} | {_fmt(c.ours)} | {c.unit} | "
-                    f"{c.difference} | {_status(c)}{_md_link(c)} | {c.note} |"
-                )
-            lines.append("")
-        for (fname, cap), anchor in zip(s.figures, nv.figures):
-            lines += [f'<a id="{anchor}"></a>![{cap}](figures/{fname})', "", f"*{cap}*", ""]
-        if nv.text_after:
-            lines += [nv.text_after, ""]
-    by_table = {}
-    by_figure = {}
+    if not odd:
+        return []
+    lines = ["Differences without an erratum:", ""]
+    lines += [
+        f"- {title}: {c.item}: paper {_fmt(c.paper)}, ours {_fmt(c.ours)} {c.unit}"
+        for title, c in odd
+    ]
+    lines.append("")
+    return lines
+
+
+def _table_lines(tb: Table, anchor: str) -> list[str]:
+    """A table of comparisons under its anchored heading, with its caption."""
+    lines = [f'### <a id="{anchor}"></a>{tb.title}', ""]
+    if tb.caption:
+        lines += [tb.caption.strip(), ""]
+    lines += [
+        "| item | paper | ours | unit | difference | status | note |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for c in tb.rows:
+        lines.append(
+            f"| {c.item} | {_fmt(c.paper)} | {_fmt(c.ours)} | {c.unit} | "
+            f"{c.difference} | {_status(c)}{_md_link(c)} | {c.note} |"
+        )
+    lines.append("")
+    return lines
+
+
+def _section_lines(s: Section, nv: _SectionNav) -> list[str]:
+    """One section: heading, intro, tables, figures (each with its anchor), closing
+    text."""
+    lines = [f"## {s.title}", ""]
+    if nv.intro:
+        lines += [nv.intro, ""]
+    for tb, anchor in zip(s.tables, nv.tables):
+        lines += _table_lines(tb, anchor)
+    for (fname, cap), anchor in zip(s.figures, nv.figures):
+        lines += [f'<a id="{anchor}"></a>![{cap}](figures/{fname})', "", f"*{cap}*", ""]
+    if nv.text_after:
+        lines += [nv.text_after, ""]
+    return lines
+
+
+def _entries_by_name(
+    sections: list[Section], navs: list[_SectionNav]
+) -> tuple[dict[str, Entry], dict[str, Entry]]:
+    """The first entry of each table title and of each figure file name."""
+    by_table: dict[str, Entry] = {}
+    by_figure: dict[str, Entry] = {}
     for s, nv in zip(sections, navs):
         es = {e.anchor: e for e in nv.entries}
         for tb, a in zip(s.tables, nv.tables):
             by_table.setdefault(tb.title, es[a])
         for (fname, _), a in zip(s.figures, nv.figures):
             by_figure.setdefault(fname, es[a])
-    lines += [f"## {COVERAGE_TITLE}", "", f'<a id="{COVERAGE_ANCHOR}"></a>{COVERAGE_CAPTION}', ""]
+    return by_table, by_figure
+
+
+def _coverage_lines(
+    sections: list[Section], navs: list[_SectionNav], cov: list[Coverage]
+) -> list[str]:
+    """The coverage table: each paper result, the sections that mention it and links
+    to the tables and figures that show it."""
+    by_table, by_figure = _entries_by_name(sections, navs)
+    lines = [f"## {COVERAGE_TITLE}", "", f'<a id="{COVERAGE_ANCHOR}"></a>{COVERAGE_CAPTION}', ""]
     lines += [
         "| paper | shows | in this report | tables and figures | compared (match) | figures |",
         "|---|---|---|---|---|---|",
@@ -527,6 +560,22 @@ def report_markdown(sections: list[Section], header: str) -> str:
             f"| {c.figures} |"
         )
     lines.append("")
+    return lines
+
+
+def report_markdown(sections: list[Section], header: str) -> str:
+    """The Markdown report: summary, table of contents (sections, tables, figures),
+    sections, coverage table.  Every table and figure has a stable anchor
+    (:class:`Entry`); index.html is this text rendered (:func:`write_html`)."""
+    s1, s2 = _summary_lines(sections)
+    navs = _navigation(sections)
+    cov = coverage(sections)
+    lines = ["# rbtools reproduction report", "", header, "", f"**{s1}**", "", s2, ""]
+    lines += _contents_lines(sections, navs, len(cov))
+    lines += _unexplained_lines(sections)
+    for s, nv in zip(sections, navs):
+        lines += _section_lines(s, nv)
+    lines += _coverage_lines(sections, navs, cov)
     return "\n".join(lines) + "\n"
 
 
@@ -609,71 +658,120 @@ class _ReportTree(Treeprocessor):
         return a.group(1)
 
     def run(self, root):
-        for a in root.iter("a"):
-            href = a.get("href", "")
-            if href.startswith(ERRATA_LINK + "#"):
-                a.set("href", ERRATA_HTML + href[len(ERRATA_LINK) :])
-                a.set("class", "erratum")
-        for td in root.iter("td"):
-            word = (td.text or "").strip().split(" ")[0]
-            if word in ("match", "differs"):
-                td.set("class", word)
+        _link_errata(root)
+        _mark_status_cells(root)
+        self._prefer_svg(root)
+        i = 0
+        while i < len(root):
+            el = root[i]
+            nxt = root[i + 1] if i + 1 < len(root) else None
+            if self._anchor_block(root, el, nxt):
+                i += 1  # past the heading (now root[i]), which keeps the anchor
+                continue
+            if _is_figure(el, nxt):
+                _make_figure(root, i, el, nxt)
+            elif el.tag == "table":
+                _fold_long_table(root, i, el)
+            i += 1
+        _mark_summary(root)
+        _mark_toc(root)
+
+    def _prefer_svg(self, root) -> None:
+        """``figures/x.png`` shown as ``figures/x.svg`` where that file exists in
+        :attr:`base`."""
         for img in root.iter("img"):
             src = img.get("src", "")
             if self.base is not None and src.startswith("figures/") and src.endswith(".png"):
                 if (self.base / src[:-4]).with_suffix(".svg").is_file():
                     img.set("src", src[:-4] + ".svg")
-        i = 0
-        while i < len(root):
-            el = root[i]
-            nxt = root[i + 1] if i + 1 < len(root) else None
-            if el.tag in ("p", "h1", "h2", "h3", "h4", "h5", "h6") and not el.get("id"):
-                raw = el.text
-                anchor = self._lead_anchor(el)
-                if anchor and el.tag == "p" and not len(el) and not (el.text or "").strip():
-                    if nxt is not None and nxt.tag in ("h1", "h2", "h3", "h4", "h5", "h6"):
-                        # `<a id></a>` alone on its line (docs/errata.md): kept as it is,
-                        # inside the heading that follows, not in an empty paragraph
-                        nxt.text = raw.strip() + (nxt.text or "")
-                        root.remove(el)
-                        i += 1  # past the heading, which keeps the anchor
-                        continue
-                if anchor:
-                    el.set("id", anchor)
-            if _is_figure(el, nxt):
-                fig = etree.Element("figure")
-                if el.get("id"):
-                    fig.set("id", el.get("id"))
-                fig.append(el[0])
-                fig[0].tail = None
-                cap = etree.SubElement(fig, "figcaption")
-                cap.text = nxt[0].text
-                for ch in list(nxt[0]):
-                    cap.append(ch)
-                fig.tail = nxt.tail
-                root.remove(nxt)
-                root[i] = fig
-            elif el.tag == "table":
-                rows = len(el.findall("./tbody/tr"))
-                if rows > LONG_TABLE_ROWS:
-                    det = etree.Element("details")
-                    if i and root[i - 1].get("id") == COVERAGE_ANCHOR:
-                        det.set("open", "open")
-                    summ = etree.SubElement(det, "summary")
-                    summ.text = f"{rows} rows (show or hide)"
-                    det.tail, el.tail = el.tail, None
-                    root[i] = det
-                    det.append(el)
-            i += 1
-        for el in root:
-            if el.tag == "p" and len(el) and el[0].tag == "strong" and not (el.text or "").strip():
-                if (el[0].text or "").startswith("Summary:"):
-                    el.set("id", "summary")
-                    break
-        toc = next((el for el in root if el.tag == "ul"), None)
-        if toc is not None and toc.find("./li/a") is not None:
-            if toc.find("./li/a").get("href", "").startswith("#") and not toc.get("id"):
-                toc.set("id", "toc")
+
+    def _anchor_block(self, root, el, nxt) -> bool:
+        """The ``<a id>`` that opens a heading or paragraph ``el`` becomes its id; one
+        alone in a paragraph before a heading (docs/errata.md) moves, as it is, into
+        the heading ``nxt`` and the empty paragraph goes: then True."""
+        if el.tag not in ("p", *_HEADINGS) or el.get("id"):
+            return False
+        raw = el.text
+        anchor = self._lead_anchor(el)
+        if not anchor:
+            return False
+        alone = el.tag == "p" and not len(el) and not (el.text or "").strip()
+        if alone and nxt is not None and nxt.tag in _HEADINGS:
+            nxt.text = raw.strip() + (nxt.text or "")
+            root.remove(el)
+            return True
+        el.set("id", anchor)
+        return False
+
+
+_HEADINGS = ("h1", "h2", "h3", "h4", "h5", "h6")
+
+
+def _link_errata(root) -> None:
+    """Links to ``../docs/errata.md#`` go to ``errata.html#`` (class ``erratum``)."""
+    for a in root.iter("a"):
+        href = a.get("href", "")
+        if href.startswith(ERRATA_LINK + "#"):
+            a.set("href", ERRATA_HTML + href[len(ERRATA_LINK) :])
+            a.set("class", "erratum")
+
+
+def _mark_status_cells(root) -> None:
+    """Status cells ("match ...", "differs ...") get the class of their first word."""
+    for td in root.iter("td"):
+        word = (td.text or "").strip().split(" ")[0]
+        if word in ("match", "differs"):
+            td.set("class", word)
+
+
+def _make_figure(root, i: int, el, nxt) -> None:
+    """The image paragraph ``root[i]`` and its caption paragraph ``nxt`` become one
+    ``<figure>`` with a ``<figcaption>`` (keeping the image paragraph's id)."""
+    fig = etree.Element("figure")
+    if el.get("id"):
+        fig.set("id", el.get("id"))
+    fig.append(el[0])
+    fig[0].tail = None
+    cap = etree.SubElement(fig, "figcaption")
+    cap.text = nxt[0].text
+    for ch in list(nxt[0]):
+        cap.append(ch)
+    fig.tail = nxt.tail
+    root.remove(nxt)
+    root[i] = fig
+
+
+def _fold_long_table(root, i: int, el) -> None:
+    """A table ``root[i]`` of more than :data:`LONG_TABLE_ROWS` rows folds into
+    ``<details>`` (open for the coverage table)."""
+    rows = len(el.findall("./tbody/tr"))
+    if rows <= LONG_TABLE_ROWS:
+        return
+    det = etree.Element("details")
+    if i and root[i - 1].get("id") == COVERAGE_ANCHOR:
+        det.set("open", "open")
+    summ = etree.SubElement(det, "summary")
+    summ.text = f"{rows} rows (show or hide)"
+    det.tail, el.tail = el.tail, None
+    root[i] = det
+    det.append(el)
+
+
+def _mark_summary(root) -> None:
+    """The first paragraph that is a bold "Summary: ..." gets the id ``summary``."""
+    for el in root:
+        if el.tag == "p" and len(el) and el[0].tag == "strong" and not (el.text or "").strip():
+            if (el[0].text or "").startswith("Summary:"):
+                el.set("id", "summary")
+                break
+
+
+def _mark_toc(root) -> None:
+    """The first list, when it is of links within the page, gets the id ``toc``."""
+    toc = next((el for el in root if el.tag == "ul"), None)
+    if toc is not None and toc.find("./li/a") is not None:
+        if toc.find("./li/a").get("href", "").startswith("#") and not toc.get("id"):
+            toc.set("id", "toc")
 
 
 def _is_figure(el, nxt) -> bool:

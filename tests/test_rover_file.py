@@ -175,8 +175,8 @@ def test_motor_table_is_the_default_pololu_motor():
     """The [motor] example of rovers/paper.toml (the Pololu datasheet row) gives the
     default GearMotor to rounding (stall torque 196.2 N*mm against 20 * 9.81e-3 N*m);
     without [motor] there is no motor (the simulation's default applies)."""
-    from rbtools.dynamics.params import GearMotor
     from rbtools.files.rover import load_motor_file, parse_motor
+    from rbtools.motor import GearMotor
 
     default = GearMotor()
     for text in (GOOD + MOTOR, GOOD + _paper_motor_example()):

@@ -14,10 +14,11 @@ from rbtools.dynamics.mjcf import (
 )
 from rbtools.dynamics.motors import motor_step, reference_speed, steady_speed
 from rbtools.dynamics.outcome import OUTCOMES, Classification, classify, wheel_states
-from rbtools.dynamics.params import POLOLU_LP6V_298, DynamicsParams, GearMotor
+from rbtools.dynamics.params import DynamicsParams
 from rbtools.dynamics.rest import Settled, SettledFull, settle, settle_full
 from rbtools.dynamics.result import SimResult
 from rbtools.dynamics.simulate import simulate, start_pose
+from rbtools.motor import POLOLU_LP6V_298, GearMotor
 
 __all__ = [
     "OUTCOMES",

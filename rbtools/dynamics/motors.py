@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rbtools.dynamics.params import GearMotor
+from rbtools.motor import GearMotor
 
 #: wheel speed (rad/s) below which the motor's own friction is smoothed toward zero
 OMEGA_EPS = 1e-3

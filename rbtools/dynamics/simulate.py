@@ -47,8 +47,9 @@ from rbtools.dynamics.motors import (
     reference_speed,
 )
 from rbtools.dynamics.outcome import CLIMB_CLEARANCE, classify
-from rbtools.dynamics.params import DynamicsParams, GearMotor
+from rbtools.dynamics.params import DynamicsParams
 from rbtools.dynamics.result import SimResult
+from rbtools.motor import GearMotor
 from rbtools.pose import Pose, flat_pose, solve_pose
 from rbtools.rover import Rover
 from rbtools.step.phase import Direction

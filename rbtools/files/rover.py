@@ -41,10 +41,10 @@ followed by its unit, so the unit can never be forgotten::
     rotor_inertia_kg_m2 = 1e-8        # optional (_kg_m2 or _g_cm2), default 1e-8
 
 Without ``[motor]`` the simulation uses its default motor, the Pololu 298:1 Micro Metal
-Gearmotor LP 6V (:data:`rbtools.dynamics.params.POLOLU_LP6V_298`, the figures above);
-:func:`load_motor_file` returns the :class:`~rbtools.dynamics.params.GearMotor` of the
+Gearmotor LP 6V (:data:`rbtools.motor.POLOLU_LP6V_298`, the figures above);
+:func:`load_motor_file` returns the :class:`~rbtools.motor.GearMotor` of the
 table (``None`` without one), whose gearbox efficiency follows from the stall torque
-(:meth:`~rbtools.dynamics.params.GearMotor.from_figures`).  A ``[motor]`` value must be
+(:meth:`~rbtools.motor.GearMotor.from_figures`).  A ``[motor]`` value must be
 a finite number within :data:`MOTOR_LIMITS` (in the key's unit), the no-load current
 below the stall current, and the stall torque no more than the other figures give at
 100 % gearbox efficiency; the error names the key and the limit.
@@ -74,6 +74,7 @@ from pathlib import Path
 from typing import NamedTuple
 
 from rbtools._resources import data_dir
+from rbtools.motor import GearMotor
 from rbtools.rover import LIMITS, Rover
 from rbtools.traction import FRICTION_MAX
 from rbtools.units import UNITS, from_si, to_si, units_text
@@ -114,7 +115,7 @@ _VOLTAGE, _SPEED, _CURRENT = UNITS["voltage"], UNITS["speed"], UNITS["current"]
 _TORQUE, _INERTIA, _RATIO = UNITS["torque"], UNITS["inertia"], UNITS["ratio"]
 
 #: [motor] field -> (accepted units, required, description): the datasheet row of
-#: :meth:`rbtools.dynamics.params.GearMotor.from_figures` and its optional limits
+#: :meth:`rbtools.motor.GearMotor.from_figures` and its optional limits
 MOTOR_SCHEMA: dict[str, tuple[dict, bool, str]] = {
     "voltage": (_VOLTAGE, True, "rated voltage"),
     "no_load_speed": (_SPEED, True, "output shaft speed without load"),
@@ -544,9 +545,7 @@ def _gear_motor_error(exc: ValueError, read: _MotorTable, source: str) -> RoverF
 
 
 def _build_motor(read: _MotorTable, source: str):
-    """The :class:`~rbtools.dynamics.params.GearMotor` of the table's figures."""
-    from rbtools.dynamics.params import GearMotor  # the dynamics' motor, no MuJoCo
-
+    """The :class:`~rbtools.motor.GearMotor` of the table's figures."""
     values = read.values
     opt = {f: values[f] for f in ("torque_limit", "current_limit", "rotor_inertia") if f in values}
     try:
@@ -569,7 +568,7 @@ def parse_motor(data: dict, source: str = "<rover file>"):
 
     Returns
     -------
-    rbtools.dynamics.params.GearMotor or None
+    rbtools.motor.GearMotor or None
 
     Raises
     ------
@@ -591,11 +590,11 @@ def parse_motor(data: dict, source: str = "<rover file>"):
 def load_motor_file(path: str | Path):
     """The gearmotor of a rover file's ``[motor]`` table (:func:`parse_motor`), or
     ``None`` without one (the simulation then uses its default, the Pololu 298:1 LP 6V
-    of :data:`rbtools.dynamics.params.POLOLU_LP6V_298`).
+    of :data:`rbtools.motor.POLOLU_LP6V_298`).
 
     Returns
     -------
-    rbtools.dynamics.params.GearMotor or None
+    rbtools.motor.GearMotor or None
     """
     path = Path(path)
     data = read_toml(path)

@@ -273,44 +273,44 @@ def _md_table(header: list[str], rows: list[list]) -> str:
     return "\n".join(lines)
 
 
-def build(ctx: Context) -> Section:
+def _run_or_draw(ctx: Context) -> str:
+    """With ``--dynamics`` run the studies, draw their figures and render the frames
+    (the note of the rendering; older frames removed where it was skipped); without
+    it draw the figures of the stored results ("")."""
     out = ctx.out
-    note = ""
-    if ctx.dynamics:
-
-        def log(msg: str) -> None:
-            print(f"  dynamics: {msg}", file=sys.stderr, flush=True)
-
-        run_studies(out, log=log)
-        plot_all(out)
-        note = render_frames(out)
-        if not note.startswith("rendered"):  # frames of an earlier run: not of these results
-            for old in (out / "figures" / FRAMES, (out / "figures" / FRAMES).with_suffix(".svg")):
-                old.unlink(missing_ok=True)
-    else:
+    if not ctx.dynamics:
         plot_all(out)  # the figures of the stored results, drawn by this code
         _svg_beside(out / "figures" / FRAMES)
-    sec = Section(
-        "Section 6: dynamic verification in MuJoCo",
-        intro=(
-            "The full six-wheel rover in MuJoCo, generated from the same `Rover` as the "
-            "statics (docs/dynamics.md): two rocker-bogies with the rocker differential as "
-            "a joint equality, the spring in hinge E, six DC gearmotors (Pololu 298:1 Micro "
-            "Metal Gearmotor LP 6V datasheet) driven by the paper's law (speed ramp to "
-            "2 cm/s, at most 0.1 m/s^2, within the torque capacity), cylinder wheels on a "
-            "flat ground with a step of height r. Friction mu(v) from the static/dynamic "
-            "pair by slip speed (the paper's Eq. 22). Each run is classified from its "
-            "trajectory. Run `make reproduce REPORT_ARGS=--dynamics` (or "
-            "`python studies/plot_dynamics_scenarios.py`) to refresh the stored results."
-        ),
-    )
-    sc = _load(out, "scenarios")
-    if sc is None:
-        sec.text_after = (
-            "No stored MuJoCo results (reports/data/dynamics_*.json): run the report with "
-            "`--dynamics` to produce them."
-        )
-        return sec
+        return ""
+
+    def log(msg: str) -> None:
+        print(f"  dynamics: {msg}", file=sys.stderr, flush=True)
+
+    run_studies(out, log=log)
+    plot_all(out)
+    note = render_frames(out)
+    if not note.startswith("rendered"):  # frames of an earlier run: not of these results
+        for old in (out / "figures" / FRAMES, (out / "figures" / FRAMES).with_suffix(".svg")):
+            old.unlink(missing_ok=True)
+    return note
+
+
+_INTRO = (
+    "The full six-wheel rover in MuJoCo, generated from the same `Rover` as the "
+    "statics (docs/dynamics.md): two rocker-bogies with the rocker differential as "
+    "a joint equality, the spring in hinge E, six DC gearmotors (Pololu 298:1 Micro "
+    "Metal Gearmotor LP 6V datasheet) driven by the paper's law (speed ramp to "
+    "2 cm/s, at most 0.1 m/s^2, within the torque capacity), cylinder wheels on a "
+    "flat ground with a step of height r. Friction mu(v) from the static/dynamic "
+    "pair by slip speed (the paper's Eq. 22). Each run is classified from its "
+    "trajectory. Run `make reproduce REPORT_ARGS=--dynamics` (or "
+    "`python studies/plot_dynamics_scenarios.py`) to refresh the stored results."
+)
+
+
+def _scenario_rows(sc: dict) -> tuple[list[Comparison], list[list]]:
+    """The scenarios' outcomes: a comparison for each run the paper reports, a row
+    ``[run, ours, details]`` for each it does not (shown, not compared)."""
     rows, extra = [], []
     for r in sc["rows"]:
         paper = P.SECTION_6_OUTCOMES.get(r["key"])
@@ -327,52 +327,62 @@ def build(ctx: Context) -> Section:
         rows.append(
             Comparison(item, paper, ours, erratum="" if paper == ours else "e30", note=detail)
         )
-    sec_extra = (
-        "**Runs the paper does not report** (not counted as comparisons):\n\n"
-        + _md_table(["run", "ours", "details"], extra)
-        if extra
-        else ""
+    return rows, extra
+
+
+def _extra_runs_text(extra: list[list]) -> str:
+    """The table of the runs the paper does not report ("" without any)."""
+    if not extra:
+        return ""
+    return "**Runs the paper does not report** (not counted as comparisons):\n\n" + _md_table(
+        ["run", "ours", "details"], extra
     )
-    sec.tables.append(
-        Table(
-            "Scenarios (Figs. 28-32): paper outcome beside ours",
-            rows,
-            caption="Outcome of the leading wheels against the step: climbs or stuck "
-            "(wheels slipping). Scenario 5b uses the preload of rbtools.min_preload.",
-        )
-    )
-    # Fig. 34 claim: early loads with/without spring
-    se = sc.get("series", {})
-    if "1" in se and "5" in se:
-        early = []
-        for key in ("1", "5"):
-            t = np.asarray(se[key]["t"])
-            sel = (t > 0.05) & (t <= P.FIG34_EARLY_S)
-            early.append(np.asarray(se[key]["normal_forces"])[sel][:, LEFT].mean(axis=0))
-        d = early[1] - early[0]
-        ok = d[0] < 0 and d[2] < 0 and d[1] > 0
-        sec.tables.append(
-            Table(
-                "Fig. 34: the preload moves load from the outer wheels to the middle one",
-                [
-                    Comparison(
-                        "left side, 0.05 < t <= 0.1 s: change of A, B, C normal forces with spring",
-                        "A, C lower; B higher",
-                        f"{d[0]:+.3f}, {d[1]:+.3f}, {d[2]:+.3f} N",
-                        agree=bool(ok),
-                    )
-                ],
+
+
+def _fig34_table(se: dict) -> Table | None:
+    """Fig. 34's claim: the preload moves load from the outer left wheels to the middle
+    one early in the climb (scenarios 1 and 5, mean normal forces in N); None without
+    both series."""
+    if "1" not in se or "5" not in se:
+        return None
+    early = []
+    for key in ("1", "5"):
+        t = np.asarray(se[key]["t"])
+        sel = (t > 0.05) & (t <= P.FIG34_EARLY_S)
+        early.append(np.asarray(se[key]["normal_forces"])[sel][:, LEFT].mean(axis=0))
+    d = early[1] - early[0]
+    ok = d[0] < 0 and d[2] < 0 and d[1] > 0
+    return Table(
+        "Fig. 34: the preload moves load from the outer wheels to the middle one",
+        [
+            Comparison(
+                "left side, 0.05 < t <= 0.1 s: change of A, B, C normal forces with spring",
+                "A, C lower; B higher",
+                f"{d[0]:+.3f}, {d[1]:+.3f}, {d[2]:+.3f} N",
+                agree=bool(ok),
             )
-        )
+        ],
+    )
+
+
+#: the stored preload sweeps and how the report names their friction
+_SWEEPS = (
+    ("sweep", "mu(v) from 0.55/0.5 (default)"),
+    ("sweep_static", "one coefficient, static 0.55"),
+)
+
+
+def _sweep_table(out: Path) -> Table | None:
+    """The smallest preload that climbs in each stored MuJoCo sweep (N*mm) against the
+    paper's (erratum E31); None without a sweep."""
     static_min = _static_min_preload()
-    sweep_rows = []
-    for name, label in (("sweep", "mu(v) from 0.55/0.5 (default)"),
-                        ("sweep_static", "one coefficient, static 0.55")):  # fmt: skip
+    rows = []
+    for name, label in _SWEEPS:
         sw = _load(out, name)
         if sw is None:
             continue
         mm = sw.get("min_preload_Nmm")
-        sweep_rows.append(
+        rows.append(
             Comparison(
                 f"MuJoCo preload sweep, {label}",
                 P.MIN_PRELOAD_NMM,
@@ -384,30 +394,65 @@ def build(ctx: Context) -> Section:
                 + ("n/a" if static_min is None else f"{static_min:.2f} N*mm"),
             )
         )
-    if sweep_rows:
-        sec.tables.append(
-            Table(
-                "Smallest preload that climbs (front wheels, f 0.55/0.5, k = 20 N*mm/rad)",
-                sweep_rows,
-                caption="Upper end of the bisection bracket (climbs); the lower end is stuck.",
-            )
-        )
-    sec.figures += [
+    if not rows:
+        return None
+    return Table(
+        "Smallest preload that climbs (front wheels, f 0.55/0.5, k = 20 N*mm/rad)",
+        rows,
+        caption="Upper end of the bisection bracket (climbs); the lower end is stuck.",
+    )
+
+
+#: the figures of the stored studies besides the scenarios', with their captions
+_STUDY_FIGURES = (
+    ("dynamics_fig34.png", "Normal forces of the left wheels with and without the spring"),
+    ("dynamics_sweep.png", "Preload sweep in MuJoCo, friction mu(v) 0.55/0.5"),
+    ("dynamics_sweep_static.png", "Preload sweep in MuJoCo, single coefficient 0.55"),
+)
+
+
+def _figures(out: Path, se: dict, dynamics: bool, note: str) -> list[tuple[str, str]]:
+    """(file name, caption) of every figure drawn into ``out/figures``: the scenarios',
+    the studies', the rendered frames where they are shown."""
+    figs = out / "figures"
+    found = [
         (f"dynamics_scenario_{k}.png", f"Scenario {k}: x, wheel speeds, normal forces (left)")
         for k in se
-        if (out / "figures" / f"dynamics_scenario_{k}.png").exists()
+        if (figs / f"dynamics_scenario_{k}.png").exists()
     ]
-    for fname, cap in (
-        ("dynamics_fig34.png", "Normal forces of the left wheels with and without the spring"),
-        ("dynamics_sweep.png", "Preload sweep in MuJoCo, friction mu(v) 0.55/0.5"),
-        ("dynamics_sweep_static.png", "Preload sweep in MuJoCo, single coefficient 0.55"),
-    ):
-        if (out / "figures" / fname).exists():
-            sec.figures.append((fname, cap))
-    frames = _frames_caption(out, ctx.dynamics, note)
+    found += [(fname, cap) for fname, cap in _STUDY_FIGURES if (figs / fname).exists()]
+    frames = _frames_caption(out, dynamics, note)
     if frames:
-        sec.figures.append((FRAMES, frames))
-    sec.text_after = "\n\n".join(x for x in (sec_extra, _text_after(out, note)) if x)
+        found.append((FRAMES, frames))
+    return found
+
+
+def build(ctx: Context) -> Section:
+    """The section: the stored (or, with ``--dynamics``, new) MuJoCo results against
+    the paper's Section 6."""
+    out = ctx.out
+    note = _run_or_draw(ctx)
+    sec = Section("Section 6: dynamic verification in MuJoCo", intro=_INTRO)
+    sc = _load(out, "scenarios")
+    if sc is None:
+        sec.text_after = (
+            "No stored MuJoCo results (reports/data/dynamics_*.json): run the report with "
+            "`--dynamics` to produce them."
+        )
+        return sec
+    rows, extra = _scenario_rows(sc)
+    sec.tables.append(
+        Table(
+            "Scenarios (Figs. 28-32): paper outcome beside ours",
+            rows,
+            caption="Outcome of the leading wheels against the step: climbs or stuck "
+            "(wheels slipping). Scenario 5b uses the preload of rbtools.min_preload.",
+        )
+    )
+    se = sc.get("series", {})
+    sec.tables += [t for t in (_fig34_table(se), _sweep_table(out)) if t is not None]
+    sec.figures += _figures(out, se, ctx.dynamics, note)
+    sec.text_after = "\n\n".join(x for x in (_extra_runs_text(extra), _text_after(out, note)) if x)
     return sec
 
 
@@ -446,103 +491,131 @@ def _frames_caption(out: Path, dynamics: bool, note: str) -> str | None:
     )
 
 
-def _text_after(out: Path, note: str) -> str:
-    parts = []
-    cc = _load(out, "crosscheck")
-    if cc:
-        rows = []
-        for r in cc["rows"]:
-            diff = r["max_abs_diff_centre_N"]
-            extra = f"{r['max_abs_diff_contact_N']:.3f}" if "max_abs_diff_contact_N" in r else "-"
-            rows.append([r["case"], r["variant"], " / ".join(f"{v:.3f}" for v in r["mujoco_N"]),
-                         " / ".join(f"{v:.3f}" for v in r["statics_centre_N"]), f"{diff:.4f}",
-                         extra])  # fmt: skip
-        level = [r["max_abs_diff_centre_N"] for r in cc["rows"] if "contact" not in str(r)]
-        parts.append(
-            "**Statics cross-check** (rover settled at rest; normal forces A / B / C of one "
-            "side, N; link masses 1e-4 kg):\n\n"
-            + _md_table(
-                [
-                    "case",
-                    "model",
-                    "MuJoCo",
-                    "static_reactions (centre)",
-                    "max diff",
-                    "max diff (contact)",
-                ],
-                rows,
-            )  # fmt: skip
-            + f"\n\nOn level supports (free wheels) the largest difference is "
-            f"{max(level):.4f} N (< 0.05 % of a wheel load). On the +-20 deg slopes the "
-            "wheels are locked and the tangential forces are statically indeterminate; "
-            "MuJoCo's contact compliance shares them differently from either assumption of "
-            "the statics (vertical forces through the centres or the contact points), see "
-            "docs/errata.md#e32."
+def _crosscheck_part(cc: dict | None) -> list[str]:
+    """The statics cross-check: MuJoCo's settled normal forces of one side against
+    :func:`rbtools.static_reactions` (N)."""
+    if not cc:
+        return []
+    rows = []
+    for r in cc["rows"]:
+        diff = r["max_abs_diff_centre_N"]
+        extra = f"{r['max_abs_diff_contact_N']:.3f}" if "max_abs_diff_contact_N" in r else "-"
+        rows.append(
+            [
+                r["case"],
+                r["variant"],
+                " / ".join(f"{v:.3f}" for v in r["mujoco_N"]),
+                " / ".join(f"{v:.3f}" for v in r["statics_centre_N"]),
+                f"{diff:.4f}",
+                extra,
+            ]
         )
-    parts += _whole_rover_parts(_load(out, "full_crosscheck"))
-    cv = _load(out, "convergence")
-    if cv:
-        rows = [[r["scenario"], r["timestep"], r.get("outcome", "-"),
-                 r.get("t_climbed") if r.get("t_climbed") is not None else "-",
-                 r.get("travel_m", float("nan")) * 1e3 if "travel_m" in r else "-",
-                 r.get("real_time_factor", "-")]
-                for r in cv["rows"] if "outcome" in r]  # fmt: skip
-        parts.append(
-            "**Time-step convergence** (solref time constant 4 ms throughout):\n\n"
-            + _md_table(
-                [
-                    "scenario",
-                    "dt (s)",
-                    "outcome",
-                    "t climbed (s)",
-                    "travel (mm)",
-                    "real-time factor",
-                ],
-                rows,
-            )  # fmt: skip
+    level = [r["max_abs_diff_centre_N"] for r in cc["rows"] if "contact" not in str(r)]
+    header = [
+        "case",
+        "model",
+        "MuJoCo",
+        "static_reactions (centre)",
+        "max diff",
+        "max diff (contact)",
+    ]
+    return [
+        "**Statics cross-check** (rover settled at rest; normal forces A / B / C of one "
+        "side, N; link masses 1e-4 kg):\n\n"
+        + _md_table(header, rows)
+        + f"\n\nOn level supports (free wheels) the largest difference is "
+        f"{max(level):.4f} N (< 0.05 % of a wheel load). On the +-20 deg slopes the "
+        "wheels are locked and the tangential forces are statically indeterminate; "
+        "MuJoCo's contact compliance shares them differently from either assumption of "
+        "the statics (vertical forces through the centres or the contact points), see "
+        "docs/errata.md#e32."
+    ]
+
+
+def _convergence_part(cv: dict | None) -> list[str]:
+    """The time-step convergence of the scenarios."""
+    if not cv:
+        return []
+    rows = [
+        [
+            r["scenario"],
+            r["timestep"],
+            r.get("outcome", "-"),
+            r.get("t_climbed") if r.get("t_climbed") is not None else "-",
+            r.get("travel_m", float("nan")) * 1e3 if "travel_m" in r else "-",
+            r.get("real_time_factor", "-"),
+        ]
+        for r in cv["rows"]
+        if "outcome" in r
+    ]
+    header = ["scenario", "dt (s)", "outcome", "t climbed (s)", "travel (mm)", "real-time factor"]
+    return [
+        "**Time-step convergence** (solref time constant 4 ms throughout):\n\n"
+        + _md_table(header, rows)
+    ]
+
+
+def _friction_sweep_part(fs: dict | None) -> list[str]:
+    """The smallest friction coefficient that climbs in MuJoCo (a bracket) beside the
+    statics' :func:`rbtools.min_friction` of each phase."""
+    if not fs:
+        return []
+    try:
+        mf = min_friction(Rover.paper()).phases
+    except ValueError:
+        mf = {}
+    wheel = {"front": "A", "middle": "B", "rear": "C"}
+    rows = []
+    for r in fs["rows"]:
+        st = mf.get(f"{wheel[r['start']]} pressed")
+        b = r.get("bracket")
+        rows.append(
+            [
+                r["start"],
+                "-" if b is None else f"{b[0]:.4f}-{b[1]:.4f}",
+                "-" if st is None else f"{st:.4f}",
+            ]
         )
-    fs = _load(out, "friction_sweep")
-    if fs:
-        try:
-            mf = min_friction(Rover.paper()).phases
-        except ValueError:
-            mf = {}
-        wheel = {"front": "A", "middle": "B", "rear": "C"}
-        rows = []
-        for r in fs["rows"]:
-            st = mf.get(f"{wheel[r['start']]} pressed")
-            b = r.get("bracket")
-            rows.append([r["start"], "-" if b is None else f"{b[0]:.4f}-{b[1]:.4f}",
-                         "-" if st is None else f"{st:.4f}"])  # fmt: skip
-        parts.append(
-            "**Smallest friction coefficient to climb, classic rover** (one coefficient for "
-            "ground and step; MuJoCo grid + bisection bracket beside the statics' "
-            "`rbtools.min_friction`, whole rover mass model 'wheels', free drive split):\n\n"
-            + _md_table(["wheels against the step", "MuJoCo (stuck-climbs)", "statics"], rows)
-        )
-    fr = _load(out, "friction")
-    if fr:
-        rows = [[r["scenario"], r["friction_model"], f"{r['friction'][0]}/{r['friction'][1]}",
-                 r["outcome"], r["t_climbed"] if r["t_climbed"] is not None else "-"]
-                for r in fr["rows"]]  # fmt: skip
-        parts.append(
-            "**Friction representation** (MuJoCo has one coefficient per contact):\n\n"
-            + _md_table(
-                ["scenario", "model", "f static/dynamic", "outcome", "t climbed (s)"], rows
-            )  # fmt: skip
-        )
-    sc = _load(out, "scenarios")
-    if sc:
-        rtf = [r["real_time_factor"] for r in sc["rows"]]
-        parts.append(
-            f"**Simulation speed**: real-time factor {min(rtf):.2f}-{max(rtf):.2f} "
-            f"(median {float(np.median(rtf)):.2f}) for the scenarios at dt = "
-            f"{sc['rows'][0]['timestep']} s, Python stepping loop with the motor and friction "
-            "laws every step."
-        )
-    if note:
-        parts.append(note)
-    return "\n\n".join(parts)
+    return [
+        "**Smallest friction coefficient to climb, classic rover** (one coefficient for "
+        "ground and step; MuJoCo grid + bisection bracket beside the statics' "
+        "`rbtools.min_friction`, whole rover mass model 'wheels', free drive split):\n\n"
+        + _md_table(["wheels against the step", "MuJoCo (stuck-climbs)", "statics"], rows)
+    ]
+
+
+def _friction_part(fr: dict | None) -> list[str]:
+    """The scenarios' outcomes under each representation of the friction."""
+    if not fr:
+        return []
+    rows = [
+        [
+            r["scenario"],
+            r["friction_model"],
+            f"{r['friction'][0]}/{r['friction'][1]}",
+            r["outcome"],
+            r["t_climbed"] if r["t_climbed"] is not None else "-",
+        ]
+        for r in fr["rows"]
+    ]
+    header = ["scenario", "model", "f static/dynamic", "outcome", "t climbed (s)"]
+    return [
+        "**Friction representation** (MuJoCo has one coefficient per contact):\n\n"
+        + _md_table(header, rows)
+    ]
+
+
+def _speed_part(sc: dict | None) -> list[str]:
+    """The scenarios' real-time factors."""
+    if not sc:
+        return []
+    rtf = [r["real_time_factor"] for r in sc["rows"]]
+    return [
+        f"**Simulation speed**: real-time factor {min(rtf):.2f}-{max(rtf):.2f} "
+        f"(median {float(np.median(rtf)):.2f}) for the scenarios at dt = "
+        f"{sc['rows'][0]['timestep']} s, Python stepping loop with the motor and friction "
+        "laws every step."
+    ]
 
 
 def _pct(v: float, digits: int = 3) -> str:
@@ -553,30 +626,38 @@ def _loads(v) -> str:
     return " / ".join(f"{x:.4f}" for x in v)
 
 
-def _whole_rover_parts(fc: dict | None) -> list[str]:
-    """The whole-rover cross-check (``dynamics_full_crosscheck.json``):
-    MuJoCo's settled normal forces against :func:`rbtools.full_static_reactions`, the
-    tip-over angles, the roll sensitivity.  Shown, not counted (no paper values)."""
-    if not fc:
-        return []
-    rows = fc["rows"]
-    rovers = list(dict.fromkeys(r["rover"] for r in rows))
+def _whole_rover_table(rows: list[dict], rovers: list[str]) -> str:
+    """The largest |MuJoCo - quasi-static| normal force of each terrain (rows) and
+    rover (columns), in % of the weight."""
     terrains = list(dict.fromkeys(r["terrain"] for r in rows if r["rover"] == rovers[0]))
     by = {(r["rover"], r["terrain"]): r for r in rows}
+    table = [
+        [
+            t,
+            *(
+                "-" if (rv, t) not in by else _pct(by[(rv, t)]["max_abs_diff_over_W"], 4)
+                for rv in rovers
+            ),
+        ]
+        for t in terrains
+    ]
+    return _md_table(["terrain", *rovers], table)
+
+
+def _whole_rover_summary(fc: dict, rovers: list[str]) -> str:
+    """The whole rover's cross-check table with what is compared and how the MuJoCo
+    model is set up (``fc["settings"]``), and the locked-wheel contrast where there
+    is one."""
+    rows = fc["rows"]
     worst = max(r["max_abs_diff_over_W"] for r in rows)
     st = fc.get("settings", {})
-    table = [
-        [t, *("-" if (rv, t) not in by else _pct(by[(rv, t)]["max_abs_diff_over_W"], 4)
-              for rv in rovers)]
-        for t in terrains
-    ]  # fmt: skip
-    out = [
+    text = (
         "**Whole rover: MuJoCo against the quasi-static model** (the six-wheel "
         "MJCF generated from the same `FullRover` as `rbtools.full_static_reactions`; "
         "settled at rest; largest |MuJoCo - quasi-static| over the six normal forces, "
         "in % of the rover's weight W; steps and raised wheels on blocks, r the "
         "rover's wheel radius):\n\n"
-        + _md_table(["terrain", *rovers], table)
+        + _whole_rover_table(rows, rovers)
         + f"\n\nEvery row is within {_pct(worst)} of W (the done-when bound: 0.5 %). "
         "Compared: the components normal to the ground, MuJoCo's contact normal force "
         "beside the quasi-static model's load along gravity times cos(slope) (its "
@@ -600,113 +681,138 @@ def _whole_rover_parts(fc: dict | None) -> list[str]:
         "normal force (the statics' assumption imposed, the normal forces still the "
         "result). The lateral forces are indeterminate in both models and do not change "
         "the normal forces (they lie in the ground plane, along the hinge axes)."
-    ]
+    )
     lk = fc.get("locked")
     if lk:
-        out[-1] += (
+        text += (
             f" For contrast, the paper's rover on the same longitudinal slope with locked "
             f"wheels: {_pct(lk['max_abs_diff_over_W'])} of W, MuJoCo's contact "
             "compliance choosing the split."
         )
-    paper = [r for r in rows if r["rover"] == rovers[0]]
-    out.append(
-        f"**Whole rover, {rovers[0]}: the six normal forces** (N, A_L / B_L / C_L / A_R / "
+    return text
+
+
+def _whole_rover_loads(rows: list[dict], rover: str) -> str:
+    """The six normal forces (N) and the body's pitch and roll (deg) of ``rover`` on
+    each terrain, MuJoCo beside the quasi-static model."""
+    table = [
+        [
+            r["terrain"],
+            _loads(r["mujoco_N"]),
+            _loads(r["quasi_static_N"]),
+            f"{r['max_abs_diff_N']:.4f}",
+            f"{r['body_pitch_deg'][0]:.3f} / {r['body_pitch_deg'][1]:.3f}",
+            f"{r['body_roll_deg'][0]:.3f} / {r['body_roll_deg'][1]:.3f}",
+        ]
+        for r in rows
+        if r["rover"] == rover
+    ]
+    return (
+        f"**Whole rover, {rover}: the six normal forces** (N, A_L / B_L / C_L / A_R / "
         "B_R / C_R; body pitch and roll in deg, MuJoCo / quasi-static):\n\n"
-        + _md_table(
-            ["terrain", "MuJoCo", "quasi-static", "max diff (N)", "pitch", "roll"],
-            [
-                [
-                    r["terrain"],
-                    _loads(r["mujoco_N"]),
-                    _loads(r["quasi_static_N"]),
-                    f"{r['max_abs_diff_N']:.4f}",
-                    f"{r['body_pitch_deg'][0]:.3f} / {r['body_pitch_deg'][1]:.3f}",
-                    f"{r['body_roll_deg'][0]:.3f} / {r['body_roll_deg'][1]:.3f}",
-                ]
-                for r in paper
-            ],
-        )  # fmt: skip
+        + _md_table(["terrain", "MuJoCo", "quasi-static", "max diff (N)", "pitch", "roll"], table)
     )
-    tips = fc.get("tip_over") or []
-    if tips:
-        trows = []
-        for t in tips:
-            b = t.get("bracket_deg")
-            ext = t.get("extrapolated_deg")
-            trows.append([
-                t["rover"], t["direction"],
-                f"{t['quasi_static_deg']:.3f} ({t['quasi_static_wheel']})"
-                if t["quasi_static_wheel"] != "-"
-                else f"none below {t['quasi_static_deg']:.0f}",
-                "-" if b is None else f"{b[0]:.3f}-{b[1]:.3f}",
-                "-" if t.get("mujoco_deg") is None else f"{t['mujoco_deg']:.3f}",
-                "-" if ext is None else f"{ext:.3f}",
-                "-" if t.get("difference_deg") is None else f"{t['difference_deg']:+.3f}",
-                t.get("mujoco_wheel") or "-",
-            ])  # fmt: skip
-        out.append(
-            "**Whole rover: tip-over angle** (deg; `rbtools.full.model.tip_over` beside the "
-            "MuJoCo ground tilted in 5 deg steps until a wheel lifts, then by bisection to "
-            "0.01 deg: lifted = a mean normal force under 1e-4 W, a wheel 0.1 mm clear of "
-            "the ground or the chassis turned by 1 deg; 'extrapolated' = the least MuJoCo "
-            "load of the last tilt that holds and of one about 1.5 deg below it, "
-            "extrapolated to zero):\n\n"
-            + _md_table(
-                [
-                    "rover",
-                    "ground falls",
-                    "quasi-static (wheel)",
-                    "MuJoCo bracket",
-                    "MuJoCo",
-                    "extrapolated",
-                    "MuJoCo - quasi-static",
-                    "least loaded (MuJoCo)",
-                ],
-                trows,
-            )  # fmt: skip
-            + "\n\nThe uphill wheels unload together (within 1e-4 W of each other near "
-            "the limit), so which of them is the least loaded is within MuJoCo's "
-            "resolution; the rover tips a little before the loads' zero (the bracket), "
-            "where the nearly unloaded wheels slip sideways (one friction constraint per "
-            "contact shares the lateral force about evenly)."
-            + "".join(f" {t['rover']}: {t['note']}." for t in tips if t.get("note"))
-        )
-    roll = fc.get("roll_sensitivity") or []
-    if roll:
-        out.append(
-            f"**Whole rover: one wheel on a higher step** ({rovers[0]}, A_L raised; the "
-            "quasi-static model keeps the side planes perpendicular to the ground, so its "
-            "wheels do not move sideways when the body rolls by phi; in MuJoCo they turn "
-            "with the body about the pivots' axis, each by (z_D - z_i) sin(phi) toward the "
-            "raised side, which moves load to the other side: to first order "
-            "Q / t with Q = sum (Z_i - W_w)(z_D - z_i) sin(phi)):\n\n"
-            + _md_table(
-                [
-                    "step",
-                    "roll MuJoCo / quasi-static (deg)",
-                    "max diff / W",
-                    "raised side, MuJoCo - quasi-static (N)",
-                    "first order (N)",
-                ],
-                [
-                    [
-                        f"{r['step_over_r']:g} r",
-                        f"{r['body_roll_deg'][0]:.3f} / {r['body_roll_deg'][1]:.3f}",
-                        _pct(r["max_abs_diff_over_W"]),
-                        f"{r['left_N']:+.4f}",
-                        "-"
-                        if r["first_order_left_N"] is None
-                        else f"{r['first_order_left_N']:+.4f}",
-                    ]
-                    for r in roll
-                ],
-            )  # fmt: skip
-            + "\n\nThe difference is first order in the roll (not of order roll^2): it "
-            "is the load the roll moves across, as the first-order estimate says to "
-            f"{_first_order_gap(roll):.0e} N. With the step of a whole wheel radius it "
-            f"is {_pct(roll[-1]['max_abs_diff_over_W'])} of W, beyond the 0.5 % bound; "
-            "the tables above use half a radius." + _roll_note(rows)
-        )
+
+
+def _tip_over_row(t: dict) -> list[str]:
+    """One rover and direction of the tip-over table (deg)."""
+    b = t.get("bracket_deg")
+    ext = t.get("extrapolated_deg")
+    return [
+        t["rover"],
+        t["direction"],
+        f"{t['quasi_static_deg']:.3f} ({t['quasi_static_wheel']})"
+        if t["quasi_static_wheel"] != "-"
+        else f"none below {t['quasi_static_deg']:.0f}",
+        "-" if b is None else f"{b[0]:.3f}-{b[1]:.3f}",
+        "-" if t.get("mujoco_deg") is None else f"{t['mujoco_deg']:.3f}",
+        "-" if ext is None else f"{ext:.3f}",
+        "-" if t.get("difference_deg") is None else f"{t['difference_deg']:+.3f}",
+        t.get("mujoco_wheel") or "-",
+    ]
+
+
+def _tip_over_part(tips: list[dict]) -> list[str]:
+    """The tip-over angles, :func:`rbtools.full.model.tip_over` beside MuJoCo's
+    tilted ground (none without results)."""
+    if not tips:
+        return []
+    header = [
+        "rover",
+        "ground falls",
+        "quasi-static (wheel)",
+        "MuJoCo bracket",
+        "MuJoCo",
+        "extrapolated",
+        "MuJoCo - quasi-static",
+        "least loaded (MuJoCo)",
+    ]
+    return [
+        "**Whole rover: tip-over angle** (deg; `rbtools.full.model.tip_over` beside the "
+        "MuJoCo ground tilted in 5 deg steps until a wheel lifts, then by bisection to "
+        "0.01 deg: lifted = a mean normal force under 1e-4 W, a wheel 0.1 mm clear of "
+        "the ground or the chassis turned by 1 deg; 'extrapolated' = the least MuJoCo "
+        "load of the last tilt that holds and of one about 1.5 deg below it, "
+        "extrapolated to zero):\n\n"
+        + _md_table(header, [_tip_over_row(t) for t in tips])
+        + "\n\nThe uphill wheels unload together (within 1e-4 W of each other near "
+        "the limit), so which of them is the least loaded is within MuJoCo's "
+        "resolution; the rover tips a little before the loads' zero (the bracket), "
+        "where the nearly unloaded wheels slip sideways (one friction constraint per "
+        "contact shares the lateral force about evenly)."
+        + "".join(f" {t['rover']}: {t['note']}." for t in tips if t.get("note"))
+    ]
+
+
+def _roll_part(roll: list[dict], rover: str, rows: list[dict]) -> list[str]:
+    """One wheel (A_L) of ``rover`` on a higher step: the roll and the load it moves
+    across against the first-order estimate (N; none without results)."""
+    if not roll:
+        return []
+    header = [
+        "step",
+        "roll MuJoCo / quasi-static (deg)",
+        "max diff / W",
+        "raised side, MuJoCo - quasi-static (N)",
+        "first order (N)",
+    ]
+    table = [
+        [
+            f"{r['step_over_r']:g} r",
+            f"{r['body_roll_deg'][0]:.3f} / {r['body_roll_deg'][1]:.3f}",
+            _pct(r["max_abs_diff_over_W"]),
+            f"{r['left_N']:+.4f}",
+            "-" if r["first_order_left_N"] is None else f"{r['first_order_left_N']:+.4f}",
+        ]
+        for r in roll
+    ]
+    return [
+        f"**Whole rover: one wheel on a higher step** ({rover}, A_L raised; the "
+        "quasi-static model keeps the side planes perpendicular to the ground, so its "
+        "wheels do not move sideways when the body rolls by phi; in MuJoCo they turn "
+        "with the body about the pivots' axis, each by (z_D - z_i) sin(phi) toward the "
+        "raised side, which moves load to the other side: to first order "
+        "Q / t with Q = sum (Z_i - W_w)(z_D - z_i) sin(phi)):\n\n"
+        + _md_table(header, table)
+        + "\n\nThe difference is first order in the roll (not of order roll^2): it "
+        "is the load the roll moves across, as the first-order estimate says to "
+        f"{_first_order_gap(roll):.0e} N. With the step of a whole wheel radius it "
+        f"is {_pct(roll[-1]['max_abs_diff_over_W'])} of W, beyond the 0.5 % bound; "
+        "the tables above use half a radius." + _roll_note(rows)
+    ]
+
+
+def _whole_rover_parts(fc: dict | None) -> list[str]:
+    """The whole-rover cross-check (``dynamics_full_crosscheck.json``):
+    MuJoCo's settled normal forces against :func:`rbtools.full_static_reactions`, the
+    tip-over angles, the roll sensitivity.  Shown, not counted (no paper values)."""
+    if not fc:
+        return []
+    rows = fc["rows"]
+    rovers = list(dict.fromkeys(r["rover"] for r in rows))
+    out = [_whole_rover_summary(fc, rovers), _whole_rover_loads(rows, rovers[0])]
+    out += _tip_over_part(fc.get("tip_over") or [])
+    out += _roll_part(fc.get("roll_sensitivity") or [], rovers[0], rows)
     return out
 
 
@@ -743,3 +849,23 @@ def _roll_note(rows: list[dict]) -> str:
             else ""
         )
     )
+
+
+#: the stored studies shown after the section's tables, in order, and their text
+_TEXT_PARTS = (
+    ("crosscheck", _crosscheck_part),
+    ("full_crosscheck", _whole_rover_parts),
+    ("convergence", _convergence_part),
+    ("friction_sweep", _friction_sweep_part),
+    ("friction", _friction_part),
+    ("scenarios", _speed_part),
+)
+
+
+def _text_after(out: Path, note: str) -> str:
+    """The section's closing text: a paragraph (and table) of each stored study of
+    :data:`_TEXT_PARTS`, then ``note`` (the rendering's)."""
+    parts = [p for name, part in _TEXT_PARTS for p in part(_load(out, name))]
+    if note:
+        parts.append(note)
+    return "\n\n".join(parts)

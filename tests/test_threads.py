@@ -106,7 +106,7 @@ def test_mixed_workload_from_8_threads_equals_serial(backend):
 #: modules that compose the generated functions into a CasADi problem of their own (the
 #: design NLP and its many-designs row function, the whole rover's traction polish):
 #: built once per structure, under a module lock, never on the evaluation paths above
-COMPOSERS = {"design_opt.py", "design_batch.py", "full_traction.py"}
+COMPOSERS = {"design/nlp.py", "step/designs.py", "full/traction.py"}
 
 
 def test_no_symbolic_graph_after_import():
@@ -121,7 +121,7 @@ def test_no_symbolic_graph_after_import():
     bad = []
     for p in root.rglob("*.py"):
         text = p.read_text()
-        if p.name in COMPOSERS:
+        if p.relative_to(root).as_posix() in COMPOSERS:
             assert "threading.RLock()" in text and "with _" in text, p.name
             continue
         for word in ("SX.sym", "MX.sym", "ca.jacobian", "ca.substitute", "ca.hessian"):

@@ -51,6 +51,38 @@ def test_every_subcommand_has_help_and_the_rover_option(capsys, cmd):
     assert "--rover FILE" in out and "--json" in out
 
 
+def _choices(parser) -> dict:
+    return next(a for a in parser._actions if a.dest == "command").choices
+
+
+@pytest.mark.parametrize("cmd", subcommands())
+def test_the_parser_of_one_command_is_the_full_parsers(cmd):
+    """main builds the options of the command it runs only (build_parser(only=...)): the
+    same help, options and defaults as the parser of every command."""
+    full, lazy = cli.build_parser(), cli.build_parser(only={cmd})
+    assert lazy.format_help() == full.format_help()
+    a, b = _choices(lazy)[cmd], _choices(full)[cmd]
+    assert a.format_help() == b.format_help()
+    assert [(x.dest, x.option_strings, x.default) for x in a._actions] == [
+        (x.dest, x.option_strings, x.default) for x in b._actions
+    ]
+    assert set(cli.COMMANDS) == set(_choices(full))
+
+
+def test_a_command_imports_only_its_module():
+    """``import rbtools.cli`` loads the shared options and output only; a command adds
+    what it reads (rbtools.cli.inputs) and its own module (rbtools.cli.COMMANDS)."""
+    code = (
+        "import json, sys, rbtools.cli as c\n"
+        "def mods(): return sorted(m for m in sys.modules if m.startswith('rbtools.cli.'))\n"
+        "first = mods(); c.main(['rover', '--quiet']); print(json.dumps([first, mods()]))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    first, after = json.loads(out.stdout.splitlines()[-1])
+    assert first == ["rbtools.cli.options", "rbtools.cli.output"]
+    assert set(after) - set(first) == {"rbtools.cli.inputs", "rbtools.cli.maintain"}
+
+
 def test_numeric_options_state_their_unit():
     """Every option taking numbers says its unit in its name or its help."""
     units = ("mm", "deg", " N", "N*m", "in s ", "coefficient", "dimensionless", "-m ")
@@ -59,7 +91,7 @@ def test_numeric_options_state_their_unit():
     checked = 0
     for name, p in sub.choices.items():
         for a in p._actions:
-            if isinstance(a.type, cli.Number) or a.type is cli._finite:
+            if isinstance(a.type, cli.Number) or a.type is cli.finite:
                 text = " ".join(a.option_strings) + " " + (a.help or "")
                 assert any(u in text for u in units), f"{name} {a.option_strings}: no unit"
                 checked += 1

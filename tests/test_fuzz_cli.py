@@ -123,7 +123,7 @@ def _subparsers() -> dict:
 
 def _numeric_actions(sp):
     for a in sp._actions:
-        if a.option_strings and (isinstance(a.type, cli.Number) or a.type is cli._finite):
+        if a.option_strings and (isinstance(a.type, cli.Number) or a.type is cli.finite):
             yield a
 
 

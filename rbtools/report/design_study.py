@@ -143,6 +143,88 @@ def rover_metrics(
     return out
 
 
+#: the two series of the trade-off front (:func:`trade_off_front`)
+_MAX_HEIGHT = "max height, disparity <= eps"
+_LEAST_DISPARITY = "least disparity, height >= eps"
+
+
+def _front_point(series: str, level: float, opt: DesignOptimum, variables) -> dict:
+    """A point of the front: its series and level, the optimum's verified climbable
+    height (m) and disparity, its design (SI)."""
+    h = opt.verification["climbable_height"]
+    return {
+        "series": series,
+        "level": float(level),
+        "climbable_height": float(h),
+        "load_disparity": float(opt.verification["disparity"]),
+        "design": {v: float(getattr(opt.rover, v)) for v in variables},
+    }
+
+
+def _levels(lo: float, hi: float, points: int):
+    """``points`` levels evenly inside ``(lo, hi)`` (none unless ``hi > lo``)."""
+    if points >= 1 and hi > lo:
+        return np.linspace(lo, hi, points + 2)[1:-1]
+    return []
+
+
+#: each epsilon series: its name, the objective optimised, the constraint put on the
+#: other at each level, and how a failed level is noted
+_SERIES = {
+    _MAX_HEIGHT: (
+        "climbable_height",
+        "max_disparity",
+        lambda eps: f"max height at disparity <= {eps:.4g}",
+    ),
+    _LEAST_DISPARITY: (
+        "load_disparity",
+        "min_height",
+        lambda h: f"least disparity at height >= {1000 * h:.4g} mm",
+    ),
+}
+
+
+def _epsilon_series(rover: Rover, series: str, levels, cons: dict, kw: dict):
+    """The optima of one series at each level (``kw`` :func:`optimise_design`'s
+    other arguments): ``(points, notes)``, a level at which no start converges
+    left out and noted."""
+    objective, constraint, what = _SERIES[series]
+    points, notes = [], []
+    for level in levels:
+        try:
+            opt = optimise_design(
+                rover, objective, constraints={**cons, constraint: float(level)}, **kw
+            )
+        except ValueError as exc:
+            notes.append(f"{what(level)}: {exc}")
+            continue
+        points.append(_front_point(series, level, opt, kw["variables"]))
+    return points, notes
+
+
+def _beats(q: dict, p: dict) -> bool:
+    """Whether point ``q`` is no worse than ``p`` on both objectives and better on one
+    (by more than 1e-9)."""
+    return (
+        q["climbable_height"] >= p["climbable_height"]
+        and q["load_disparity"] <= p["load_disparity"]
+        and (
+            q["climbable_height"] > p["climbable_height"] + 1e-9
+            or q["load_disparity"] < p["load_disparity"] - 1e-9
+        )
+    )
+
+
+def _mark_pareto(points: list[dict]) -> None:
+    """Set each point's ``pareto``: finite, and no other point beats it."""
+    for p in points:
+        p["pareto"] = bool(
+            math.isfinite(p["climbable_height"])
+            and math.isfinite(p["load_disparity"])
+            and not any(q is not p and _beats(q, p) for q in points)
+        )
+
+
 def trade_off_front(
     rover: Rover,
     variables,
@@ -173,67 +255,26 @@ def trade_off_front(
         mass_model=mass_model,
         starts=starts,
     )
-    notes: list[str] = []
     hi = height_optimum or optimise_design(rover, "climbable_height", constraints=cons, **kw)
     lo = optimise_design(rover, "load_disparity", constraints=cons, **kw)
     d_hi = hi.verification["disparity"]
     h_lo = climbable_height(
         lo.rover, friction, face_friction=face_friction, direction=direction, mass_model=mass_model
     ).height
-    out = []
-
-    def add(series, level, opt):
-        h = opt.verification["climbable_height"]
-        out.append(
-            {
-                "series": series,
-                "level": float(level),
-                "climbable_height": float(h),
-                "load_disparity": float(opt.verification["disparity"]),
-                "design": {v: float(getattr(opt.rover, v)) for v in kw["variables"]},
-            }
-        )
-
-    add("max height, disparity <= eps", math.nan, hi)  # the two single-objective optima
-    add("least disparity, height >= eps", math.nan, lo)
-    if points >= 1 and math.isfinite(d_hi) and d_hi > lo.value:
-        for eps in np.linspace(lo.value, d_hi, points + 2)[1:-1]:
-            try:
-                opt = optimise_design(
-                    rover,
-                    "climbable_height",
-                    constraints={**cons, "max_disparity": float(eps)},
-                    **kw,
-                )
-            except ValueError as exc:
-                notes.append(f"max height at disparity <= {eps:.4g}: {exc}")
-                continue
-            add("max height, disparity <= eps", eps, opt)
-    if points >= 1 and math.isfinite(h_lo) and hi.value > h_lo:
-        for h in np.linspace(h_lo, hi.value, points + 2)[1:-1]:
-            try:
-                opt = optimise_design(
-                    rover, "load_disparity", constraints={**cons, "min_height": float(h)}, **kw
-                )
-            except ValueError as exc:
-                notes.append(f"least disparity at height >= {1000 * h:.4g} mm: {exc}")
-                continue
-            add("least disparity, height >= eps", h, opt)
-    for p in out:
-        p["pareto"] = bool(
-            math.isfinite(p["climbable_height"])
-            and math.isfinite(p["load_disparity"])
-            and not any(
-                q is not p
-                and q["climbable_height"] >= p["climbable_height"]
-                and q["load_disparity"] <= p["load_disparity"]
-                and (
-                    q["climbable_height"] > p["climbable_height"] + 1e-9
-                    or q["load_disparity"] < p["load_disparity"] - 1e-9
-                )
-                for q in out
-            )
-        )
+    # the two single-objective optima, then each series between them
+    out = [
+        _front_point(_MAX_HEIGHT, math.nan, hi, kw["variables"]),
+        _front_point(_LEAST_DISPARITY, math.nan, lo, kw["variables"]),
+    ]
+    notes: list[str] = []
+    for series, levels in (
+        (_MAX_HEIGHT, _levels(lo.value, d_hi, points) if math.isfinite(d_hi) else []),
+        (_LEAST_DISPARITY, _levels(h_lo, hi.value, points) if math.isfinite(h_lo) else []),
+    ):
+        pts, fails = _epsilon_series(rover, series, levels, cons, kw)
+        out += pts
+        notes += fails
+    _mark_pareto(out)
     return out, notes
 
 
@@ -400,6 +441,332 @@ def _feasible(table, constraints: dict, mass_model, rover_at) -> np.ndarray:
     return ok
 
 
+@dataclass(frozen=True)
+class _Study:
+    """The checked settings of one design study (:func:`write_design_report`).
+
+    Attributes
+    ----------
+    rover : Rover
+        The start design.
+    objective : str
+    variables : tuple of str
+    bounds : dict
+        Variable -> (lower, upper) in SI units, the start +- ``bounds_fraction``.
+    bounds_fraction : float
+    friction : float
+    step_height : float or None
+        m (None: the wheel radius).
+    constraints : dict
+    face_friction : float or None
+    direction : str
+        The :class:`~rbtools.step.phase.Direction` value.
+    mass_model : MassModel
+    starts, seed : int
+    front_points, sensitivity_n, map_n : int
+        The size of the front, the Sobol indices and the map (0: none).
+    map_fields : (str, str)
+        The map's two lengths.
+    out : Path
+        The report's folder.
+    source : str
+        Where the rover came from, for the header.
+    """
+
+    rover: Rover
+    objective: str
+    variables: tuple
+    bounds: dict
+    bounds_fraction: float
+    friction: float
+    step_height: float | None
+    constraints: dict
+    face_friction: float | None
+    direction: str
+    mass_model: MassModel
+    starts: int
+    seed: int
+    front_points: int
+    sensitivity_n: int
+    map_fields: tuple
+    map_n: int
+    out: Path
+    source: str
+
+    @property
+    def kw(self) -> dict:
+        """The model's options that every evaluation takes."""
+        return dict(
+            face_friction=self.face_friction, direction=self.direction, mass_model=self.mass_model
+        )
+
+    def metrics(self, rover: Rover) -> dict:
+        """:func:`rover_metrics` of ``rover`` in this study (SI)."""
+        return rover_metrics(rover, self.friction, step_height=self.step_height, **self.kw)
+
+
+def _check_sizes(bounds_fraction, front_points, sensitivity_n, map_n) -> None:
+    """The bounds fraction in (0, 1), the counts whole numbers >= 0, the Sobol base a
+    power of two and the map 0 or at least 2 points a side."""
+    if not (isinstance(bounds_fraction, (int, float)) and 0 < bounds_fraction < 1):
+        raise ValueError(f"bounds_fraction must lie in (0, 1), got {bounds_fraction!r}")
+    for name, v in (
+        ("front_points", front_points),
+        ("sensitivity_n", sensitivity_n),
+        ("map_n", map_n),
+    ):
+        if isinstance(v, bool) or not isinstance(v, int) or v < 0:
+            raise ValueError(f"{name} must be a whole number >= 0, got {v!r}")
+    if sensitivity_n and (sensitivity_n < 2 or sensitivity_n & (sensitivity_n - 1)):
+        raise ValueError(f"sensitivity_n must be 0 or a power of two >= 2, got {sensitivity_n}")
+    if map_n == 1:
+        raise ValueError("map_n must be 0 (no map) or at least 2")
+
+
+def _map_fields(map_fields, variables: tuple) -> tuple[str, str]:
+    """The two lengths of the feasibility map: as given, else the first two length
+    variables, else L1 and L3."""
+    if map_fields is None:
+        lengths = [v for v in variables if v in MAP_FIELDS and v != "e"]
+        map_fields = tuple(lengths[:2]) if len(lengths) >= 2 else ("L1", "L3")
+    map_fields = tuple(map_fields)
+    if len(map_fields) != 2 or len(set(map_fields)) != 2 or not set(map_fields) <= set(MAP_FIELDS):
+        raise ValueError(f"map_fields must be two of {', '.join(MAP_FIELDS)}, got {map_fields}")
+    return map_fields
+
+
+def _box(rover: Rover, name: str, fraction: float) -> tuple[float, float]:
+    """The bounds of field ``name`` (SI): the start +- ``fraction`` of it (of r for a
+    zero eccentricity, of W r for a zero spring value), an angle within (0, pi), the
+    stiffness >= 0."""
+    x0 = getattr(rover, name)
+    s = (
+        fraction * abs(x0)
+        if x0
+        else fraction * (rover.r if name == "e" else rover.weight * rover.r)
+    )
+    lo, hi = x0 - s, x0 + s
+    if name in ("gamma", "beta"):
+        lo, hi = max(lo, 1e-3), min(hi, math.pi - 1e-3)
+    if name == "spring_k":
+        lo = max(lo, 0.0)
+    return lo, hi
+
+
+def _gradient_checks(st: _Study, opt: DesignOptimum) -> list[dict]:
+    """The gradient against one-sided differences of rbtools' numeric functions, per
+    variable: where they differ the objective has a kink or a jump there and the
+    gradient is one-sided (``smooth`` False)."""
+    fd = finite_differences(
+        opt.rover, st.objective, st.variables, st.friction, step_height=st.step_height, **st.kw
+    )
+    checks = []
+    for v, g in zip(st.variables, opt.gradient):
+        _, fwd, bwd = fd[v]
+        smooth = bool(abs(fwd - bwd) <= 1e-2 * max(abs(fwd), abs(bwd)) + 1e-6)
+        checks.append(
+            {"variable": v, "gradient": g, "forward": fwd, "backward": bwd, "smooth": smooth}
+        )
+    return checks
+
+
+def _smoothness_notes(checks: list[dict]) -> list[str]:
+    """A note naming the variables along which the objective is not smooth."""
+    if all(c["smooth"] for c in checks):
+        return []
+    rough = ", ".join(c["variable"] for c in checks if not c["smooth"])
+    return [
+        f"the objective is not smooth at the optimum along {rough} (forward and "
+        "backward differences differ): the gradient there is one-sided"
+    ]
+
+
+def _robustness(st: _Study, opt: DesignOptimum) -> list[dict]:
+    """The objective near the optimum, each variable changed by -+
+    :data:`ROBUSTNESS_STEP` of itself (NaN where it cannot be evaluated): where the
+    set of feasible heights is not an interval the climbable height can jump (an
+    optimum on the edge of a ridge)."""
+    robust = []
+    for v in st.variables:
+        x = getattr(opt.rover, v)
+        for sgn in (-1.0, 1.0):
+            dx = sgn * ROBUSTNESS_STEP * (abs(x) or opt.rover.r)
+            try:
+                val = st.metrics(opt.rover.with_(**{v: x + dx}))[st.objective]
+            except ValueError:
+                val = math.nan
+            robust.append({"variable": v, "change": sgn * ROBUSTNESS_STEP, "value": val})
+    return robust
+
+
+def _fragility_notes(objective: str, opt: DesignOptimum, robust: list[dict]) -> list[str]:
+    """A note where a small change makes the objective much worse (by 10 %; for a
+    minimised objective also 1e-3) or not evaluable."""
+    maximise = objective == "climbable_height"
+    worse = [
+        r
+        for r in robust
+        if not math.isfinite(r["value"])
+        or (r["value"] < 0.9 * opt.value if maximise else r["value"] > 1.1 * opt.value + 1e-3)
+    ]
+    if not worse:
+        return []
+    w = worse[0]
+    return [
+        f"the optimum is fragile: {objective} = {w['value']:.6g} (SI) with {w['variable']} "
+        f"changed by {100 * w['change']:+g} %, against {opt.value:.6g} at the optimum (it "
+        "sits on the edge of a narrow feasible region)"
+    ]
+
+
+def _write_rover_file(out: Path, opt: DesignOptimum, source: str) -> bool:
+    """Write the optimal rover as ``optimal_rover.toml`` and read it back: whether it
+    gives the optimal rover (every field to 1e-12 relative)."""
+    import tomllib
+
+    from rbtools.files.rover import dump_rover, parse_rover
+
+    toml = dump_rover(opt.rover, name=f"optimum of {Path(source).name or 'the start rover'}")
+    (out / "optimal_rover.toml").write_text(toml)
+    back, _ = parse_rover(tomllib.loads(toml), str(out / "optimal_rover.toml"))
+    return all(
+        math.isclose(getattr(back, f), getattr(opt.rover, f), rel_tol=1e-12, abs_tol=1e-15)
+        if isinstance(getattr(back, f), float)
+        else getattr(back, f) == getattr(opt.rover, f)
+        for f in opt.rover.to_dict()
+    )
+
+
+def _front(st: _Study, opt: DesignOptimum, say) -> tuple[list[dict], list[str]]:
+    """The trade-off front (:func:`trade_off_front`, at most two starts; the height
+    optimum reused where it is the front's) and its notes; none for 0 points."""
+    if not st.front_points:
+        return [], []
+    say("trade-off front")
+    cons = st.constraints
+    same = st.objective == "climbable_height" and not {"max_disparity", "min_height"} & set(cons)
+    return trade_off_front(
+        st.rover,
+        st.variables,
+        st.bounds,
+        st.friction,
+        points=st.front_points,
+        constraints=cons,
+        starts=min(st.starts, 2),
+        height_optimum=opt if same else None,
+        **st.kw,
+    )
+
+
+def _write_front_csv(path: Path, front: list[dict], variables) -> None:
+    """The front's points, one row each (SI, the design in each variable's unit)."""
+    import csv
+
+    with open(path, "w", newline="") as fh:
+        wr = csv.writer(fh)
+        wr.writerow(
+            [
+                "series",
+                "level",
+                "climbable_height_m",
+                "load_disparity",
+                "pareto",
+                *(f"{v}_{VARIABLE_UNITS[v]}" for v in variables),
+            ]
+        )
+        for p in front:
+            wr.writerow(
+                [
+                    p["series"],
+                    repr(p["level"]),
+                    repr(p["climbable_height"]),
+                    repr(p["load_disparity"]),
+                    p["pareto"],
+                    *(repr(p["design"][v]) for v in variables),
+                ]
+            )
+
+
+def _sensitivity(st: _Study, files: dict, say):
+    """The Sobol indices of the climbable height and the load disparity over the
+    design box (``st.sensitivity_n`` Saltelli base points), figure and CSV written and
+    added to ``files``; None without them."""
+    if not st.sensitivity_n:
+        return None
+    from rbtools.design.sweep import plot_sensitivity, sensitivity, sensitivity_sweep
+    from rbtools.report.core import save_figure
+
+    say("sensitivity")
+    metrics = ("climbable_height", "load_disparity")
+    frame = sensitivity_sweep(
+        st.rover,
+        st.bounds,
+        metrics,
+        n=st.sensitivity_n,
+        seed=st.seed,
+        friction=st.friction,
+        step_height=st.step_height,
+        **st.kw,
+    )
+    sens = sensitivity(frame, list(st.variables), list(metrics), seed=st.seed)
+    plt = _plt()
+    fig = plot_sensitivity(sens, title=f"Sobol indices over +-{100 * st.bounds_fraction:g} %")
+    save_figure(fig, st.out / "figures" / "design_sensitivity.png")
+    plt.close(fig)
+    files["figures"].append("design_sensitivity.png")
+    sens.reset_index().to_csv(st.out / "data" / "design_sensitivity.csv", index=False)
+    files["data"].append("design_sensitivity.csv")
+    return sens
+
+
+def _feasibility_map(st: _Study, opt: DesignOptimum, files: dict, say):
+    """The map over the two lengths ``st.map_fields`` (each over the start's box,
+    ``st.map_n`` points), the other fields at the optimum, figure and CSV written and
+    added to ``files``; None without a map."""
+    fields, n = st.map_fields, st.map_n
+    if not n:
+        return None
+    from rbtools.design.sweep import sweep
+
+    say("feasibility map")
+    grid = {f: np.linspace(*_box(st.rover, f, st.bounds_fraction), n).tolist() for f in fields}
+    fmap = sweep(
+        opt.rover,
+        grid,
+        ("climbable_height", "flat_loads", "load_disparity"),
+        friction=st.friction,
+        step_height=st.step_height,
+        progress=False,
+        **st.kw,
+    )
+    a, b = fields
+
+    def rover_at(i):
+        return opt.rover.with_(**{a: float(fmap[a].iat[i]), b: float(fmap[b].iat[i])})
+
+    fmap["feasible"] = _feasible(fmap, st.constraints, st.mass_model, rover_at)
+    step = st.step_height if st.step_height is not None else st.rover.r
+    _map_figure(st.out / "figures" / "design_map.png", fmap, fields, n, st.rover, opt.rover, step)
+    files["figures"].append("design_map.png")
+    fmap.to_csv(st.out / "data" / "design_map.csv", index=False)
+    files["data"].append("design_map.csv")
+    return fmap
+
+
+def _write_pages(out: Path, text: str) -> None:
+    """``index.md`` and ``index.html`` (the Markdown rendered as the reproduction
+    report is)."""
+    from rbtools.report.core import markdown_to_html
+
+    (out / "index.md").write_text(text)
+    body = markdown_to_html(text, base=out)
+    (out / "index.html").write_text(
+        "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'>"
+        f"<title>rbtools design report</title><style>{_CSS}</style></head><body>\n"
+        f"{body}\n</body></html>\n"
+    )
+
+
 def write_design_report(
     rover: Rover,
     out_dir,
@@ -457,243 +824,75 @@ def write_design_report(
     -------
     DesignReport
     """
-    from rbtools.design.sweep import sensitivity, sensitivity_sweep, sweep
-    from rbtools.files.rover import dump_rover, parse_rover
-
     say = progress or (lambda text: None)
-    if not (isinstance(bounds_fraction, (int, float)) and 0 < bounds_fraction < 1):
-        raise ValueError(f"bounds_fraction must lie in (0, 1), got {bounds_fraction!r}")
-    for name, v in (
-        ("front_points", front_points),
-        ("sensitivity_n", sensitivity_n),
-        ("map_n", map_n),
-    ):
-        if isinstance(v, bool) or not isinstance(v, int) or v < 0:
-            raise ValueError(f"{name} must be a whole number >= 0, got {v!r}")
-    if sensitivity_n and (sensitivity_n < 2 or sensitivity_n & (sensitivity_n - 1)):
-        raise ValueError(f"sensitivity_n must be 0 or a power of two >= 2, got {sensitivity_n}")
-    if map_n == 1:
-        raise ValueError("map_n must be 0 (no map) or at least 2")
+    _check_sizes(bounds_fraction, front_points, sensitivity_n, map_n)
     variables = tuple(variables)
-    if map_fields is None:
-        lengths = [v for v in variables if v in MAP_FIELDS and v != "e"]
-        map_fields = tuple(lengths[:2]) if len(lengths) >= 2 else ("L1", "L3")
-    map_fields = tuple(map_fields)
-    if len(map_fields) != 2 or len(set(map_fields)) != 2 or not set(map_fields) <= set(MAP_FIELDS):
-        raise ValueError(f"map_fields must be two of {', '.join(MAP_FIELDS)}, got {map_fields}")
+    map_fields = _map_fields(map_fields, variables)  # checked before the folders are made
     d = Direction.of(direction).value
     out = Path(out_dir)
     (out / "figures").mkdir(parents=True, exist_ok=True)
     (out / "data").mkdir(parents=True, exist_ok=True)
-
-    def box(name: str) -> tuple[float, float]:
-        x0 = getattr(rover, name)
-        s = (
-            bounds_fraction * abs(x0)
-            if x0
-            else bounds_fraction * (rover.r if name == "e" else rover.weight * rover.r)
-        )
-        lo, hi = x0 - s, x0 + s
-        if name in ("gamma", "beta"):
-            lo, hi = max(lo, 1e-3), min(hi, math.pi - 1e-3)
-        if name == "spring_k":
-            lo = max(lo, 0.0)
-        return lo, hi
-
-    bounds = {v: box(v) for v in variables}
-    cons = dict(constraints or {})
-    kw = dict(face_friction=face_friction, direction=d, mass_model=mass_model)
-    say("optimum")
-    opt = optimise_design(
-        rover,
-        objective,
-        variables,
-        bounds,
-        friction,
+    st = _Study(
+        rover=rover,
+        objective=objective,
+        variables=variables,
+        bounds={v: _box(rover, v, bounds_fraction) for v in variables},
+        bounds_fraction=bounds_fraction,
+        friction=friction,
         step_height=step_height,
-        constraints=cons,
+        constraints=dict(constraints or {}),
+        face_friction=face_friction,
+        direction=d,
+        mass_model=mass_model,
         starts=starts,
         seed=seed,
-        **kw,
+        front_points=front_points,
+        sensitivity_n=sensitivity_n,
+        map_fields=map_fields,
+        map_n=map_n,
+        out=out,
+        source=source,
     )
-    metrics_kw = dict(step_height=step_height, **kw)
-    start_m = rover_metrics(rover, friction, **metrics_kw)
-    best_m = rover_metrics(opt.rover, friction, **metrics_kw)
-    notes = list(opt.notes)
+    return _run_study(st, say)
+
+
+def _run_study(st: _Study, say) -> DesignReport:
+    """Optimise the study's rover and write every part of the report (``say`` is told
+    each stage)."""
+    out = st.out
+    say("optimum")
+    opt = optimise_design(
+        st.rover,
+        st.objective,
+        st.variables,
+        st.bounds,
+        st.friction,
+        step_height=st.step_height,
+        constraints=st.constraints,
+        starts=st.starts,
+        seed=st.seed,
+        **st.kw,
+    )
+    start_m, best_m = st.metrics(st.rover), st.metrics(opt.rover)
     files: dict = {"figures": [], "data": []}
-
-    # the gradient against one-sided differences of rbtools' numeric functions: where
-    # they differ the objective has a kink or a jump there and the gradient is one-sided
-    fd = finite_differences(
-        opt.rover, objective, variables, friction, step_height=step_height, **kw
+    checks = _gradient_checks(st, opt)
+    robust = _robustness(st, opt)
+    notes = (
+        list(opt.notes) + _smoothness_notes(checks) + _fragility_notes(st.objective, opt, robust)
     )
-    checks = []
-    for v, g in zip(variables, opt.gradient):
-        _, fwd, bwd = fd[v]
-        smooth = bool(abs(fwd - bwd) <= 1e-2 * max(abs(fwd), abs(bwd)) + 1e-6)
-        checks.append(
-            {"variable": v, "gradient": g, "forward": fwd, "backward": bwd, "smooth": smooth}
-        )
-    if not all(c["smooth"] for c in checks):
-        rough = ", ".join(c["variable"] for c in checks if not c["smooth"])
-        notes.append(
-            f"the objective is not smooth at the optimum along {rough} (forward and "
-            "backward differences differ): the gradient there is one-sided"
-        )
-
-    # robustness: the objective near the optimum (where the set of feasible heights is
-    # not an interval, the climbable height can jump: an optimum on the edge of a ridge)
-    robust = []
-    for v in variables:
-        x = getattr(opt.rover, v)
-        for sgn in (-1.0, 1.0):
-            dx = sgn * ROBUSTNESS_STEP * (abs(x) or opt.rover.r)
-            try:
-                val = rover_metrics(opt.rover.with_(**{v: x + dx}), friction, **metrics_kw)[
-                    objective
-                ]
-            except ValueError:
-                val = math.nan
-            robust.append({"variable": v, "change": sgn * ROBUSTNESS_STEP, "value": val})
-    maximise = objective == "climbable_height"
-    worse = [
-        r
-        for r in robust
-        if not math.isfinite(r["value"])
-        or (r["value"] < 0.9 * opt.value if maximise else r["value"] > 1.1 * opt.value + 1e-3)
-    ]
-    if worse:
-        w = worse[0]
-        notes.append(
-            f"the optimum is fragile: {objective} = {w['value']:.6g} (SI) with {w['variable']} "
-            f"changed by {100 * w['change']:+g} %, against {opt.value:.6g} at the optimum (it "
-            "sits on the edge of a narrow feasible region)"
-        )
-
-    # the optimal rover as a rover file, read back
-    toml = dump_rover(opt.rover, name=f"optimum of {Path(source).name or 'the start rover'}")
-    (out / "optimal_rover.toml").write_text(toml)
-    import tomllib
-
-    back, _ = parse_rover(tomllib.loads(toml), str(out / "optimal_rover.toml"))
-    round_trip = all(
-        math.isclose(getattr(back, f), getattr(opt.rover, f), rel_tol=1e-12, abs_tol=1e-15)
-        if isinstance(getattr(back, f), float)
-        else getattr(back, f) == getattr(opt.rover, f)
-        for f in opt.rover.to_dict()
-    )
+    round_trip = _write_rover_file(out, opt, st.source)
     files["rover_file"] = "optimal_rover.toml"
-    _geometry_figure(out / "figures" / "design_geometry.png", rover, opt.rover)
+    _geometry_figure(out / "figures" / "design_geometry.png", st.rover, opt.rover)
     files["figures"].append("design_geometry.png")
-
-    # the trade-off front
-    front: list[dict] = []
-    if front_points:
-        say("trade-off front")
-        same = objective == "climbable_height" and not {"max_disparity", "min_height"} & set(cons)
-        front, fn = trade_off_front(
-            rover,
-            variables,
-            bounds,
-            friction,
-            points=front_points,
-            constraints=cons,
-            starts=min(starts, 2),
-            height_optimum=opt if same else None,
-            **kw,
-        )
-        notes += fn
+    front, front_notes = _front(st, opt, say)
+    notes += front_notes
     if front:
         _front_figure(out / "figures" / "design_front.png", front, start_m, best_m)
         files["figures"].append("design_front.png")
-        import csv
-
-        with open(out / "data" / "design_front.csv", "w", newline="") as fh:
-            wr = csv.writer(fh)
-            wr.writerow(
-                [
-                    "series",
-                    "level",
-                    "climbable_height_m",
-                    "load_disparity",
-                    "pareto",
-                    *(f"{v}_{VARIABLE_UNITS[v]}" for v in variables),
-                ]
-            )
-            for p in front:
-                wr.writerow(
-                    [
-                        p["series"],
-                        repr(p["level"]),
-                        repr(p["climbable_height"]),
-                        repr(p["load_disparity"]),
-                        p["pareto"],
-                        *(repr(p["design"][v]) for v in variables),
-                    ]
-                )
+        _write_front_csv(out / "data" / "design_front.csv", front, st.variables)
         files["data"].append("design_front.csv")
-
-    # Sobol sensitivities over the box
-    sens = None
-    if sensitivity_n:
-        say("sensitivity")
-        frame = sensitivity_sweep(
-            rover,
-            bounds,
-            ("climbable_height", "load_disparity"),
-            n=sensitivity_n,
-            seed=seed,
-            friction=friction,
-            step_height=step_height,
-            **kw,
-        )
-        sens = sensitivity(
-            frame, list(variables), ["climbable_height", "load_disparity"], seed=seed
-        )
-        from rbtools.design.sweep import plot_sensitivity
-        from rbtools.report.core import save_figure
-
-        plt = _plt()
-        fig = plot_sensitivity(sens, title=f"Sobol indices over +-{100 * bounds_fraction:g} %")
-        save_figure(fig, out / "figures" / "design_sensitivity.png")
-        plt.close(fig)
-        files["figures"].append("design_sensitivity.png")
-        sens.reset_index().to_csv(out / "data" / "design_sensitivity.csv", index=False)
-        files["data"].append("design_sensitivity.csv")
-
-    # the feasibility map over two lengths, the other fields at the optimum
-    fmap = None
-    if map_n:
-        say("feasibility map")
-        grid = {f: np.linspace(*box(f), map_n).tolist() for f in map_fields}
-        fmap = sweep(
-            opt.rover,
-            grid,
-            ("climbable_height", "flat_loads", "load_disparity"),
-            friction=friction,
-            step_height=step_height,
-            progress=False,
-            **kw,
-        )
-        a, b = map_fields
-
-        def rover_at(i):
-            return opt.rover.with_(**{a: float(fmap[a].iat[i]), b: float(fmap[b].iat[i])})
-
-        fmap["feasible"] = _feasible(fmap, cons, mass_model, rover_at)
-        _map_figure(
-            out / "figures" / "design_map.png",
-            fmap,
-            map_fields,
-            map_n,
-            rover,
-            opt.rover,
-            step_height if step_height is not None else rover.r,
-        )
-        files["figures"].append("design_map.png")
-        fmap.to_csv(out / "data" / "design_map.csv", index=False)
-        files["data"].append("design_map.csv")
-
+    sens = _sensitivity(st, files, say)
+    fmap = _feasibility_map(st, opt, files, say)
     rep = DesignReport(
         optimum=opt,
         start=start_m,
@@ -701,7 +900,7 @@ def write_design_report(
         front=tuple(front),
         sensitivity=sens,
         feasibility=fmap,
-        map_fields=map_fields,
+        map_fields=st.map_fields,
         files=files,
         rover_file_round_trip=bool(round_trip),
         robustness=tuple(robust),
@@ -710,39 +909,33 @@ def write_design_report(
         assumptions=opt.assumptions,
     )
     say("writing")
-    text = _markdown(
-        rep, rover, source, objective, bounds_fraction, friction, cons, map_n, step_height
-    )
-    (out / "index.md").write_text(text)
-    from rbtools.report.core import markdown_to_html
-
-    body = markdown_to_html(text, base=out)
-    (out / "index.html").write_text(
-        "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'>"
-        f"<title>rbtools design report</title><style>{_CSS}</style></head><body>\n"
-        f"{body}\n</body></html>\n"
-    )
+    _write_pages(out, _markdown(rep, st))
     files["markdown"], files["html"] = "index.md", "index.html"
     return rep
 
 
-def _markdown(
-    rep: DesignReport, rover, source, objective, frac, friction, cons, map_n, step_height
-) -> str:
+def _objective_text(objective: str):
+    """How the report prints a value of ``objective``: mm for a height, else 6
+    significant digits."""
+    if OBJECTIVE_UNITS[objective] == "m":
+        return lambda v: f"{_mm(v, 3)} mm"
+    return lambda v: _num(v, 6)
+
+
+def _header_lines(rep: DesignReport, st: _Study) -> list[str]:
+    """Title, the run's settings and assumptions, the objective at the start and the
+    optimum, the table of contents."""
     opt = rep.optimum
-    vu = OBJECTIVE_UNITS[objective]
-    val = (lambda v: f"{_mm(v, 3)} mm") if vu == "m" else (lambda v: _num(v, 6))
-    start_val = {
-        "climbable_height": rep.start["climbable_height"],
-        "min_friction": rep.start["min_friction"],
-        "load_disparity": rep.start["load_disparity"],
-    }[objective]
-    L = ["# rbtools design report", ""]
-    L += [
-        f"Rover: {source or 'given'}; objective **{objective}** "
+    objective, cons = st.objective, st.constraints
+    val = _objective_text(objective)
+    start_val = rep.start[objective]
+    return [
+        "# rbtools design report",
+        "",
+        f"Rover: {st.source or 'given'}; objective **{objective}** "
         f"({'maximised' if objective == 'climbable_height' else 'minimised'}) over "
-        f"{', '.join(opt.variables)}, each within +-{100 * frac:g} % of the start; friction "
-        f"{friction:g}"
+        f"{', '.join(opt.variables)}, each within +-{100 * st.bounds_fraction:g} % of the "
+        f"start; friction {st.friction:g}"
         + (f"; constraints {', '.join(f'{k} = {v:g}' for k, v in cons.items())}" if cons else "")
         + ".",
         "",
@@ -759,8 +952,13 @@ def _markdown(
         "- [Feasibility map](#feasibility-map)" if rep.feasibility is not None else "",
         "",
     ]
-    L += ["## The optimum against the start", ""]
-    L += [
+
+
+def _variable_lines(rep: DesignReport, rover: Rover) -> list[str]:
+    """The table of the variables: start, optimum, change, bounds, gradient and its
+    one-sided differences."""
+    opt = rep.optimum
+    lines = [
         "| variable | start | optimum | change | lower bound | upper bound | "
         "d objective / d variable (SI) | forward, backward difference | smooth |",
         "|---|---|---|---|---|---|---|---|---|",
@@ -769,49 +967,36 @@ def _markdown(
         x0, x1 = getattr(rover, v), getattr(opt.rover, v)
         lo, hi = opt.bounds[v]
         ch = f"{100 * (x1 - x0) / abs(x0):+.1f} %" if x0 else "-"
-        L.append(
+        lines.append(
             f"| {v} | {_in_unit(v, x0)} | {_in_unit(v, x1)} | {ch} | {_in_unit(v, lo)} | "
             f"{_in_unit(v, hi)} | {g:.6g} | {c['forward']:.6g}, {c['backward']:.6g} | "
             f"{'yes' if c['smooth'] else 'no'} |"
         )
-    L += ["", "| quantity | start | optimum |", "|---|---|---|"]
-    rows = [
-        (
-            "climbable step height (mm)",
-            _mm(rep.start["climbable_height"], 3),
-            _mm(rep.best["climbable_height"], 3),
-        ),
-        ("limited by", rep.start["climbable_limited_by"], rep.best["climbable_limited_by"]),
-        (
-            "least friction to climb the step "
-            + (f"of {_mm(step_height, 1)} mm" if step_height else "of height r"),
-            _num(rep.start["min_friction"]),
-            _num(rep.best["min_friction"]),
-        ),
-        (
-            "flat-ground load disparity",
-            _num(rep.start["load_disparity"]),
-            _num(rep.best["load_disparity"]),
-        ),
-        (
-            "flat-ground loads A, B, C (N)",
-            ", ".join(_num(z) for z in rep.start["flat_loads"]),
-            ", ".join(_num(z) for z in rep.best["flat_loads"]),
-        ),
-        ("wheelbase x_C - x_A (mm)", _mm(rep.start["wheelbase"]), _mm(rep.best["wheelbase"])),
-        (
-            "pivot D above the ground (mm)",
-            _mm(rep.start["pivot_height"]),
-            _mm(rep.best["pivot_height"]),
-        ),
-        (
-            "clearance, lower of E and D (mm)",
-            _mm(rep.start["clearance"]),
-            _mm(rep.best["clearance"]),
-        ),
-    ]
-    L += [f"| {a} | {b} | {c} |" for a, b, c in rows]
-    L += [
+    return lines
+
+
+def _quantity_lines(rep: DesignReport, step_height: float | None) -> list[str]:
+    """The table of :func:`rover_metrics` at the start and at the optimum (mm where
+    the row says so)."""
+    step = f"of {_mm(step_height, 1)} mm" if step_height else "of height r"
+    rows = (
+        ("climbable step height (mm)", lambda m: _mm(m["climbable_height"], 3)),
+        ("limited by", lambda m: m["climbable_limited_by"]),
+        (f"least friction to climb the step {step}", lambda m: _num(m["min_friction"])),
+        ("flat-ground load disparity", lambda m: _num(m["load_disparity"])),
+        ("flat-ground loads A, B, C (N)", lambda m: ", ".join(_num(z) for z in m["flat_loads"])),
+        ("wheelbase x_C - x_A (mm)", lambda m: _mm(m["wheelbase"])),
+        ("pivot D above the ground (mm)", lambda m: _mm(m["pivot_height"])),
+        ("clearance, lower of E and D (mm)", lambda m: _mm(m["clearance"])),
+    )
+    lines = ["", "| quantity | start | optimum |", "|---|---|---|"]
+    lines += [f"| {label} | {cell(rep.start)} | {cell(rep.best)} |" for label, cell in rows]
+    return lines
+
+
+def _constraint_lines(opt: DesignOptimum) -> list[str]:
+    """The active constraints at the optimum and their multipliers."""
+    lines = [
         "",
         "Active constraints at the optimum and their multipliers (how much the "
         "objective improves per unit of relaxing each: a bound per unit of its variable "
@@ -819,12 +1004,16 @@ def _markdown(
         "phase rows are the grip and equilibrium of each checked height):",
         "",
     ]
-    if opt.active_constraints:
-        L += ["| active constraint | multiplier |", "|---|---|"]
-        L += [f"| {a} | {opt.multipliers[a]:.6g} |" for a in opt.active_constraints]
-    else:
-        L.append("none (an interior optimum)")
-    L += [
+    if not opt.active_constraints:
+        return lines + ["none (an interior optimum)"]
+    lines += ["| active constraint | multiplier |", "|---|---|"]
+    lines += [f"| {a} | {opt.multipliers[a]:.6g} |" for a in opt.active_constraints]
+    return lines
+
+
+def _geometry_lines(rep: DesignReport) -> list[str]:
+    """The linkage figure and the optimal rover's file."""
+    return [
         "",
         '<a id="fig-design-geometry"></a>![The start and the optimal linkage on flat '
         "ground](figures/design_geometry.png)",
@@ -832,106 +1021,148 @@ def _markdown(
         "*The start (dashed) and the optimal "
         "linkage (solid) on flat ground, from the flat pose's points A-E (mm).*",
         "",
-    ]
-    L += [
         f"The optimal rover is written as a rover file: [optimal_rover.toml]"
         f"(optimal_rover.toml) (read back: "
         f"{'identical' if rep.rover_file_round_trip else 'DIFFERS'}).",
         "",
     ]
-    if rep.robustness:
-        L += [
-            f"The objective near the optimum, each variable changed by -+"
-            f"{100 * ROBUSTNESS_STEP:g} % (the others at the optimum):",
-            "",
-            "| variable | change | objective |",
-            "|---|---|---|",
-        ]
-        L += [
-            f"| {r['variable']} | {100 * r['change']:+g} % | {val(r['value'])} |"
-            for r in rep.robustness
-        ]
-        L.append("")
-    if rep.notes:
-        L += ["Notes:", ""] + [f"- {n}" for n in rep.notes] + [""]
-    if rep.front:
-        L += [
-            "## Trade-off front",
-            "",
-            "Epsilon constraints: the climbable height "
-            "maximised with the flat-ground disparity at most eps, and the disparity "
-            "minimised with every phase able to start at a step of eps (the other "
-            "constraints kept). Points no other point beats on both objectives form "
-            "the front.",
-            "",
-        ]
-        L += [
-            "| series | eps | climbable height (mm) | load disparity | on the front |",
-            "|---|---|---|---|---|",
-        ]
-        for p in rep.front:
-            if not math.isfinite(p["level"]):
-                eps = "none"
-            elif "height >=" in p["series"]:
-                eps = _mm(p["level"], 3) + " mm"
-            else:
-                eps = _num(p["level"])
-            L.append(
-                f"| {p['series']} | {eps} | {_mm(p['climbable_height'], 3)} | "
-                f"{_num(p['load_disparity'])} | {'yes' if p['pareto'] else 'no'} |"
-            )
-        L += [
-            "",
-            '<a id="fig-design-front"></a>![Trade-off front](figures/design_front.png)',
-            "",
-            "*Climbable step height against flat-ground load disparity: the "
-            "epsilon-constraint optima, the start and the optimum.*",
-            "",
-        ]
-    if rep.sensitivity is not None:
-        L += [
-            "## Sensitivity",
-            "",
-            "Sobol indices (SALib, Saltelli's design) of the "
-            "climbable height and the load disparity over the design box: first order "
-            "S1 (the share of the variance one variable explains alone) and total ST "
-            "(with its interactions).",
-            "",
-        ]
-        L += ["| metric | variable | S1 | ST |", "|---|---|---|---|"]
-        for (m, v), r in rep.sensitivity.iterrows():
-            L.append(
-                f"| {m} | {v} | {_num(r['S1'], 3)} +- {_num(r['S1_conf'], 2)} | "
-                f"{_num(r['ST'], 3)} +- {_num(r['ST_conf'], 2)} |"
-            )
-        L += [
-            "",
-            '<a id="fig-design-sensitivity"></a>![Sobol indices](figures/design_sensitivity.png)',
-            "",
-            "*First-order and total Sobol indices "
-            "of each metric with respect to each design variable.*",
-            "",
-        ]
-    if rep.feasibility is not None:
-        a, b = rep.map_fields
-        ok = rep.feasibility["feasible"].to_numpy()
-        L += [
-            "## Feasibility map",
-            "",
-            f"A {map_n} x {map_n} grid over {a} and {b} (the "
-            "start +- the bounds fraction), the other fields at the optimum: the "
-            "climbable step height where the design stands on flat ground with every "
-            "wheel loaded and meets the constraints of the run, grey where it does not "
-            f"({100 * ok.mean():.1f} % feasible). The table is "
-            "[data/design_map.csv](data/design_map.csv).",
-            "",
-        ]
-        L += [
-            '<a id="fig-design-map"></a>![Feasibility map](figures/design_map.png)',
-            "",
-            f"*Climbable step height over {a} and {b} (mm), the other fields at the "
-            "optimum; the white line the step of the run. The map samples the grid's points: "
-            "a feasible ridge narrower than a cell (see the robustness table) does not show.*",
-            "",
-        ]
+
+
+def _robustness_lines(rep: DesignReport, objective: str) -> list[str]:
+    """The objective near the optimum (none without a robustness check)."""
+    if not rep.robustness:
+        return []
+    val = _objective_text(objective)
+    lines = [
+        f"The objective near the optimum, each variable changed by -+"
+        f"{100 * ROBUSTNESS_STEP:g} % (the others at the optimum):",
+        "",
+        "| variable | change | objective |",
+        "|---|---|---|",
+    ]
+    lines += [
+        f"| {r['variable']} | {100 * r['change']:+g} % | {val(r['value'])} |"
+        for r in rep.robustness
+    ]
+    lines.append("")
+    return lines
+
+
+def _notes_lines(rep: DesignReport) -> list[str]:
+    """The run's notes (none without)."""
+    if not rep.notes:
+        return []
+    return ["Notes:", ""] + [f"- {n}" for n in rep.notes] + [""]
+
+
+def _eps_text(p: dict) -> str:
+    """A front point's level: a height in mm, a disparity, "none" for the optima."""
+    if not math.isfinite(p["level"]):
+        return "none"
+    if "height >=" in p["series"]:
+        return _mm(p["level"], 3) + " mm"
+    return _num(p["level"])
+
+
+def _front_lines(rep: DesignReport) -> list[str]:
+    """The trade-off front's section (none without a front)."""
+    if not rep.front:
+        return []
+    lines = [
+        "## Trade-off front",
+        "",
+        "Epsilon constraints: the climbable height "
+        "maximised with the flat-ground disparity at most eps, and the disparity "
+        "minimised with every phase able to start at a step of eps (the other "
+        "constraints kept). Points no other point beats on both objectives form "
+        "the front.",
+        "",
+        "| series | eps | climbable height (mm) | load disparity | on the front |",
+        "|---|---|---|---|---|",
+    ]
+    lines += [
+        f"| {p['series']} | {_eps_text(p)} | {_mm(p['climbable_height'], 3)} | "
+        f"{_num(p['load_disparity'])} | {'yes' if p['pareto'] else 'no'} |"
+        for p in rep.front
+    ]
+    lines += [
+        "",
+        '<a id="fig-design-front"></a>![Trade-off front](figures/design_front.png)',
+        "",
+        "*Climbable step height against flat-ground load disparity: the "
+        "epsilon-constraint optima, the start and the optimum.*",
+        "",
+    ]
+    return lines
+
+
+def _sensitivity_lines(rep: DesignReport) -> list[str]:
+    """The Sobol indices' section (none without them)."""
+    if rep.sensitivity is None:
+        return []
+    lines = [
+        "## Sensitivity",
+        "",
+        "Sobol indices (SALib, Saltelli's design) of the "
+        "climbable height and the load disparity over the design box: first order "
+        "S1 (the share of the variance one variable explains alone) and total ST "
+        "(with its interactions).",
+        "",
+        "| metric | variable | S1 | ST |",
+        "|---|---|---|---|",
+    ]
+    lines += [
+        f"| {m} | {v} | {_num(r['S1'], 3)} +- {_num(r['S1_conf'], 2)} | "
+        f"{_num(r['ST'], 3)} +- {_num(r['ST_conf'], 2)} |"
+        for (m, v), r in rep.sensitivity.iterrows()
+    ]
+    lines += [
+        "",
+        '<a id="fig-design-sensitivity"></a>![Sobol indices](figures/design_sensitivity.png)',
+        "",
+        "*First-order and total Sobol indices "
+        "of each metric with respect to each design variable.*",
+        "",
+    ]
+    return lines
+
+
+def _map_lines(rep: DesignReport, map_n: int) -> list[str]:
+    """The feasibility map's section (none without a map)."""
+    if rep.feasibility is None:
+        return []
+    a, b = rep.map_fields
+    ok = rep.feasibility["feasible"].to_numpy()
+    return [
+        "## Feasibility map",
+        "",
+        f"A {map_n} x {map_n} grid over {a} and {b} (the "
+        "start +- the bounds fraction), the other fields at the optimum: the "
+        "climbable step height where the design stands on flat ground with every "
+        "wheel loaded and meets the constraints of the run, grey where it does not "
+        f"({100 * ok.mean():.1f} % feasible). The table is "
+        "[data/design_map.csv](data/design_map.csv).",
+        "",
+        '<a id="fig-design-map"></a>![Feasibility map](figures/design_map.png)',
+        "",
+        f"*Climbable step height over {a} and {b} (mm), the other fields at the "
+        "optimum; the white line the step of the run. The map samples the grid's points: "
+        "a feasible ridge narrower than a cell (see the robustness table) does not show.*",
+        "",
+    ]
+
+
+def _markdown(rep: DesignReport, st: _Study) -> str:
+    """The report's Markdown (``index.md``)."""
+    L = _header_lines(rep, st)
+    L += ["## The optimum against the start", ""]
+    L += _variable_lines(rep, st.rover)
+    L += _quantity_lines(rep, st.step_height)
+    L += _constraint_lines(rep.optimum)
+    L += _geometry_lines(rep)
+    L += _robustness_lines(rep, st.objective)
+    L += _notes_lines(rep)
+    L += _front_lines(rep)
+    L += _sensitivity_lines(rep)
+    L += _map_lines(rep, st.map_n)
     return "\n".join(L) + "\n"

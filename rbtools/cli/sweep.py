@@ -29,41 +29,22 @@ from rbtools.cli.output import check_output_dir, check_output_file, emit, table
 from rbtools.files.rover import Friction
 from rbtools.rover import LIMITS
 from rbtools.traction import FRICTION_MAX
+from rbtools.units import FIELD_KIND, SI_UNIT, UNITS
 
-#: the unit spellings of a ``--param`` name: suffix -> the decimal exponent to SI (an exact
-#: shift, as the options' units) or "deg", per kind of quantity
+#: the unit spellings of a ``--param`` name: the unit table (rbtools.units), in lower case
+#: (the option is read case-insensitively), SI also without a suffix
 _PARAM_UNITS: dict[str, dict[str, int | str]] = {
-    "length": {"": 0, "m": 0, "mm": -3},
-    "angle": {"": 0, "rad": 0, "deg": "deg"},
-    "moment": {"": 0, "nm": 0, "nmm": -3},
-    "stiffness": {"": 0, "nm_per_rad": 0, "nmm_per_rad": -3},
-    "mass": {"": 0, "kg": 0},
-    "accel": {"": 0, "m_per_s2": 0},
-    "ratio": {"": 0},
+    kind: {"": 0, **{u.lower(): e for u, e in UNITS[kind].items()}} for kind in UNITS
 }
 _PARAM_KIND = {
-    **dict.fromkeys(("L1", "L2", "L3", "L4", "r", "e", "step_height"), "length"),
-    "gamma": "angle",
-    "beta": "angle",
-    "spring_preload": "moment",
+    **FIELD_KIND,
+    "step_height": "length",
     "preload": "moment",
-    "spring_k": "stiffness",
-    "m_body": "mass",
-    "m_wheel": "mass",
-    "g": "accel",
     "friction": "ratio",
     "face_friction": "ratio",
 }
 #: the SI unit of each kind, as the table's columns and --json keys carry it
-_KIND_UNIT = {
-    "length": "m",
-    "angle": "rad",
-    "moment": "Nm",
-    "stiffness": "Nm_per_rad",
-    "mass": "kg",
-    "accel": "m_per_s2",
-    "ratio": "",
-}
+_KIND_UNIT = SI_UNIT
 #: the metrics' columns and their SI units ("" dimensionless)
 _METRIC_UNITS = {
     "min_preload": "Nm",

@@ -41,13 +41,9 @@ ROOT = HERE.parent
 sys.path.insert(0, str(ROOT))
 
 import rbtools as rb  # noqa: E402
-from rbtools.kernels.runtime import (  # noqa: E402
-    CFLAGS,
-    backend_info,
-    compile_c,
-    set_backend,
-    simd_library,
-)
+from rbtools.kernels.backends import backend_info, set_backend  # noqa: E402
+from rbtools.kernels.compile import CFLAGS, compile_c  # noqa: E402
+from rbtools.kernels.runtime import simd_library  # noqa: E402
 
 
 def timed(fn, repeat: int, number: int = 1) -> dict:
@@ -439,7 +435,7 @@ def bench_step_contact(repeat: int, n: int = 1_000_000) -> dict:
     already in memory, and on cache-resident rows) and the memory floor (writing the
     call's output columns into fresh memory, nothing computed); and ``min_preload_batch``
     over the same rows."""
-    from rbtools.kernels.runtime import function, manifest, simd_library
+    from rbtools.kernels.artifacts import function, manifest
     from rbtools.statics import loads
     from rbtools.step.preload import min_preload_batch
 
@@ -543,7 +539,7 @@ def bench_pose_limit(repeat: int, n: int = 1_000_000) -> dict:
     import tempfile
 
     from rbtools.kernels import simd as vk
-    from rbtools.kernels.runtime import function, manifest, simd_library
+    from rbtools.kernels.artifacts import function, manifest
 
     name = f"reactions_rows_{LINE}"
     out = {"rows": n, "kernel": name, "calls_per_row": _kernel_calls(name)}

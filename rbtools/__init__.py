@@ -33,7 +33,7 @@ in their modules:
 
 The top-level names are bound on first use (PEP 562): ``import rbtools`` loads no
 NumPy, CasADi or generated function; the first use of a name imports its module (and
-the backend checks of :mod:`rbtools.kernels.runtime` run at the first evaluation).
+the backend checks of :mod:`rbtools.kernels.backends` run at the first evaluation).
 """
 
 import importlib as _importlib
@@ -53,7 +53,7 @@ if _TYPE_CHECKING:  # the names as static tools see them; at run time see _LAZY
     from rbtools.full.step import full_min_preload, full_optimise_preload
     from rbtools.full.terrain import full_pose_on_terrain
     from rbtools.full.traction import full_traction_distribution
-    from rbtools.kernels.runtime import backend
+    from rbtools.kernels.backends import backend
     from rbtools.pose import Profile, flat_pose, pose_on_profile, solve_pose
     from rbtools.rover import Rover
     from rbtools.statics import LiftOffError, static_reactions
@@ -67,7 +67,7 @@ if _TYPE_CHECKING:  # the names as static tools see them; at run time see _LAZY
 #: public name -> the module that defines it, imported on first use (PEP 562), so that
 #: ``import rbtools`` loads neither NumPy nor CasADi nor the generated functions
 _LAZY = {
-    "backend": "rbtools.kernels.runtime",
+    "backend": "rbtools.kernels.backends",
     "Assumptions": "rbtools.assumptions",
     **dict.fromkeys(
         ("reactions_batch", "solve_pose_batch", "static_reactions_batch"),

@@ -16,6 +16,9 @@ own readings stay available as explicit options (the reproduction report uses th
   wheels on the ground drive at their grip limit (Eq. 11 as equalities, the largest
   push); the other readings of the paper's "increase together" are explicit options.
 * ``face_friction=None``: the ground's friction coefficient also on the face.
+* ``drives="brake"``: where the drives are free (the least friction, the climbable
+  height), each wheel's tangential force may have either sign (a wheel may brake);
+  ``"propel"`` keeps every one in the direction of travel (no wheel brakes).
 """
 
 from __future__ import annotations
@@ -31,9 +34,11 @@ MASS_MODEL: MassModel = "wheels"
 LINE: Line = "contact"
 DIRECTION = "bogie_forward"
 DRIVE_RULE = "grip_limit"
+DRIVES = "brake"
 
 MASS_MODELS = ("wheels", "body")
 LINES = ("centre", "contact")
+DRIVE_MODES = ("brake", "propel")
 
 
 def check_mass_model(mass_model) -> str:
@@ -66,6 +71,7 @@ class Assumptions:
     drive_rule : str, how the drives of the wheels on the ground are chosen
     spring_preload, spring_k : float, N*m and N*m/rad (Eq. 14)
     spring_one_sided : bool
+    drives : "brake" or "propel", the signs the free drives may take
     """
 
     mass_model: str | None = None
@@ -81,6 +87,7 @@ class Assumptions:
     spring_preload: float | None = None
     spring_k: float | None = None
     spring_one_sided: bool | None = None
+    drives: str | None = None
 
     def to_dict(self) -> dict:
         """The assumptions that apply, keys with their units (JSON-ready)."""

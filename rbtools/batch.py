@@ -271,11 +271,14 @@ def reactions_batch(
         mass_model=mass_model,
         line=line,
         assumptions=Assumptions(
-            mass_model=mass_model, line=line, weight=rover.weight,
-            spring_preload=rover.spring_preload, spring_k=rover.spring_k,
+            mass_model=mass_model,
+            line=line,
+            weight=rover.weight,
+            spring_preload=rover.spring_preload,
+            spring_k=rover.spring_k,
             spring_one_sided=rover.spring_one_sided,
         ),
-    )  # fmt: skip
+    )
 
 
 def static_reactions_batch(

@@ -105,10 +105,17 @@ class GearMotor:
     def __post_init__(self):
         check_numbers(
             self,
-            ("resistance", "k_t", "gear_ratio", "efficiency", "voltage", "current_limit",
-             "torque_limit"),
+            (
+                "resistance",
+                "k_t",
+                "gear_ratio",
+                "efficiency",
+                "voltage",
+                "current_limit",
+                "torque_limit",
+            ),
             ("no_load_current", "rotor_inertia"),
-        )  # fmt: skip
+        )
         if self.efficiency > 1:
             raise ValueError(f"efficiency must be <= 1, got {self.efficiency!r}")
 
@@ -129,9 +136,14 @@ class GearMotor:
         if not (math.isfinite(no_load_rpm) and no_load_rpm > 0):
             raise ValueError(f"no_load_rpm must be > 0, got {no_load_rpm!r}")
         return cls.from_figures(
-            voltage, no_load_rpm * RPM, no_load_current, stall_torque, stall_current,
-            gear_ratio, **kw,
-        )  # fmt: skip
+            voltage,
+            no_load_rpm * RPM,
+            no_load_current,
+            stall_torque,
+            stall_current,
+            gear_ratio,
+            **kw,
+        )
 
     @classmethod
     def from_figures(

@@ -49,10 +49,21 @@ class Pose:
         """The same pose translated by ``dx`` along x (m)."""
         mv = lambda p: (p[0] + dx, p[1])  # noqa: E731
         return Pose(
-            self.theta1, self.theta2, self.theta3, self.theta4, self.psi,
-            mv(self.A), mv(self.B), mv(self.C), mv(self.D), mv(self.E),
-            self.h, self.alpha, self.theta1_lower, self.theta4_lower,
-        )  # fmt: skip
+            self.theta1,
+            self.theta2,
+            self.theta3,
+            self.theta4,
+            self.psi,
+            mv(self.A),
+            mv(self.B),
+            mv(self.C),
+            mv(self.D),
+            mv(self.E),
+            self.h,
+            self.alpha,
+            self.theta1_lower,
+            self.theta4_lower,
+        )
 
 
 def _triple_checked(name: str, v) -> tuple[float, float, float]:

@@ -28,8 +28,9 @@ class Progress:
         The name of one item, for the rate ("it/s" by default).
     """
 
-    def __init__(self, total: int, label: str = "", stream=None, enabled: bool = True,
-                 unit: str = "it"):  # fmt: skip
+    def __init__(
+        self, total: int, label: str = "", stream=None, enabled: bool = True, unit: str = "it"
+    ):
         self.total = max(int(total), 0)
         self.label = label
         self.stream = sys.stderr if stream is None else stream
@@ -42,8 +43,14 @@ class Progress:
         if enabled and bool(getattr(self.stream, "isatty", lambda: False)()):
             from tqdm import tqdm
 
-            self._bar = tqdm(total=self.total or None, desc=label, file=self.stream,
-                             unit=unit, leave=True, dynamic_ncols=True)  # fmt: skip
+            self._bar = tqdm(
+                total=self.total or None,
+                desc=label,
+                file=self.stream,
+                unit=unit,
+                leave=True,
+                dynamic_ncols=True,
+            )
 
     def __enter__(self) -> Progress:
         self._draw("")
@@ -69,8 +76,10 @@ class Progress:
         rate = self.done / t if t > 0 else 0.0
         left = (self.total - self.done) / rate if rate > 0 and self.total else float("nan")
         eta = f", {left:.0f} s left" if left == left and self.done < self.total else ""
-        return (f"{self.label} [{bar}] {self.done}/{self.total} {t:5.1f} s "
-                f"({rate:.3g} {self.unit}/s{eta}) {note}").rstrip()  # fmt: skip
+        return (
+            f"{self.label} [{bar}] {self.done}/{self.total} {t:5.1f} s "
+            f"({rate:.3g} {self.unit}/s{eta}) {note}"
+        ).rstrip()
 
     def _draw(self, note: str) -> None:
         if not self.enabled:

@@ -123,10 +123,14 @@ def static_reactions(
     wl = loads(rover, mass_model)
     Z = tuple(
         scalar("vertical").call(
-            geom=rover.geometry, theta=(pose.theta1, pose.theta4), angles=pose.alpha,
-            lam=lam, loads=wl, M_k=Mk,
+            geom=rover.geometry,
+            theta=(pose.theta1, pose.theta4),
+            angles=pose.alpha,
+            lam=lam,
+            loads=wl,
+            M_k=Mk,
         )
-    )  # fmt: skip
+    )
     lifted = tuple(w for w, z in zip(WHEELS, Z) if z < 0)
     if lifted and on_liftoff == "raise":
         vals = ", ".join(f"R_{w}Z = {z:.4g} N" for w, z in zip(WHEELS, Z) if z < 0)
@@ -137,18 +141,28 @@ def static_reactions(
     normal = tuple(z * math.cos(a) for z, a in zip(Z, pose.alpha))
     tang = tuple(-z * math.sin(a) for z, a in zip(Z, pose.alpha))
     return Reactions(
-        Z, normal, tang, mass_model, line, Mk, rover.weight, lifted,
+        Z,
+        normal,
+        tang,
+        mass_model,
+        line,
+        Mk,
+        rover.weight,
+        lifted,
         _assumptions(rover, mass_model, line),
-    )  # fmt: skip
+    )
 
 
 @functools.lru_cache(maxsize=256)
 def _assumptions(rover: Rover, mass_model: str, line: str) -> Assumptions:
     return Assumptions(
-        mass_model=mass_model, line=line, weight=rover.weight,
-        spring_preload=rover.spring_preload, spring_k=rover.spring_k,
+        mass_model=mass_model,
+        line=line,
+        weight=rover.weight,
+        spring_preload=rover.spring_preload,
+        spring_k=rover.spring_k,
         spring_one_sided=rover.spring_one_sided,
-    )  # fmt: skip
+    )
 
 
 def eq1_flat_reactions(rover: Rover) -> tuple[float, float, float]:

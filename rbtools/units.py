@@ -33,10 +33,19 @@ UNITS: dict[str, dict[str, int | str]] = {
 
 #: the SI unit of each kind, as tables and JSON keys name it ("" dimensionless)
 SI_UNIT = {
-    "length": "m", "angle": "rad", "mass": "kg", "accel": "m_per_s2", "moment": "Nm",
-    "stiffness": "Nm_per_rad", "voltage": "V", "speed": "rad_per_s", "current": "A",
-    "torque": "Nm", "inertia": "kg_m2", "ratio": "",
-}  # fmt: skip
+    "length": "m",
+    "angle": "rad",
+    "mass": "kg",
+    "accel": "m_per_s2",
+    "moment": "Nm",
+    "stiffness": "Nm_per_rad",
+    "voltage": "V",
+    "speed": "rad_per_s",
+    "current": "A",
+    "torque": "Nm",
+    "inertia": "kg_m2",
+    "ratio": "",
+}
 
 #: a rover field -> its kind (the fields of :class:`rbtools.rover.Rover` that take units)
 FIELD_KIND = {

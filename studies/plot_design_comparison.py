@@ -141,14 +141,20 @@ def genetic(prob: _Problem, budget: int, seed: int, pop_size: int = 40) -> None:
         def _evaluate(self, x, out, *args, **kwargs):
             out["F"] = -prob(x)
 
-    minimize(P(), GA(pop_size=pop_size, eliminate_duplicates=True), ("n_eval", budget),
-             seed=seed, verbose=False)  # fmt: skip
+    minimize(
+        P(),
+        GA(pop_size=pop_size, eliminate_duplicates=True),
+        ("n_eval", budget),
+        seed=seed,
+        verbose=False,
+    )
     del prob.values[budget:]  # the last generation may pass the budget: not counted
 
 
 def gradient(prob: _Problem, starts: int, seed: int) -> dict:
-    res = rb.optimise_design(prob.rover, "climbable_height", VARIABLES, prob.bounds,
-                             FRICTION, starts=starts, seed=seed)  # fmt: skip
+    res = rb.optimise_design(
+        prob.rover, "climbable_height", VARIABLES, prob.bounds, FRICTION, starts=starts, seed=seed
+    )
     L = np.array([[h["design"][n] for n in VARIABLES] for h in res.history])
     exact = prob.heights(L)  # each solve's design, valued as the black boxes are
     evals = np.cumsum([h["evaluations"] for h in res.history])
@@ -158,8 +164,9 @@ def gradient(prob: _Problem, starts: int, seed: int) -> dict:
         xs.append(int(res.evaluations))
         ys.append(max(ys[-1], float(res.value)))
     detail = res.evaluations_detail
-    callbacks = sum(int(detail[k]) for k in ("nlp_f", "nlp_g", "nlp_grad_f", "nlp_jac_g",
-                                              "nlp_hess_l"))  # fmt: skip
+    callbacks = sum(
+        int(detail[k]) for k in ("nlp_f", "nlp_g", "nlp_grad_f", "nlp_jac_g", "nlp_hess_l")
+    )
     return {
         "best_mm": 1000 * max(float(res.value), float(best[-1])),
         "evaluations": int(res.evaluations),
@@ -176,22 +183,34 @@ def gradient(prob: _Problem, starts: int, seed: int) -> dict:
                 "status": h["status"],
             }
             for h, e in zip(res.history, exact)
-        ],  # fmt: skip
+        ],
         "design": {n: float(getattr(res.rover, n)) for n in VARIABLES},
         "notes": list(res.notes),
     }
 
 
-def compute(budget: int = 4000, seeds: int = 2, starts: int = 8,
-            rover: rb.Rover | None = None, reference: int = 0) -> dict:  # fmt: skip
+def compute(
+    budget: int = 4000,
+    seeds: int = 2,
+    starts: int = 8,
+    rover: rb.Rover | None = None,
+    reference: int = 0,
+) -> dict:
     """Run every method ``seeds`` times (black boxes: ``budget`` evaluations each, raised
     to the gradient method's largest count if that is more; the gradient method:
     ``starts`` IPOPT starts); with ``reference`` also the best of that many random
     designs (one run, seed 12345).  Returns ``{"methods": {name: {"runs":
     [...]}}, "budget", "paper_mm", "bounds", ...}`` (heights in mm)."""
     rover = rb.Rover.paper() if rover is None else rover
-    out: dict = {"budget": budget, "seeds": seeds, "starts": starts, "friction": FRICTION,
-                 "variables": list(VARIABLES), "span": SPAN, "methods": {}}  # fmt: skip
+    out: dict = {
+        "budget": budget,
+        "seeds": seeds,
+        "starts": starts,
+        "friction": FRICTION,
+        "variables": list(VARIABLES),
+        "span": SPAN,
+        "methods": {},
+    }
     base = _Problem(rover)
     out["bounds"] = base.bounds
     out["paper_mm"] = 1000 * float(base.heights(base.design(np.full((1, 4), 0.5)))[0])
@@ -206,10 +225,15 @@ def compute(budget: int = 4000, seeds: int = 2, starts: int = 8,
                 runners[name](prob, budget, s)
                 wall = time.perf_counter() - t0
                 v = np.asarray(prob.values)
-                runs.append({"seed": s, "best_mm": 1000 * float(v.max()),
-                             "evaluations": int(v.size), "wall_s": wall,
-                             "curve": (lambda c: (c[0], (1000 * np.asarray(c[1])).tolist()))(
-                                 _curve(v))})  # fmt: skip
+                runs.append(
+                    {
+                        "seed": s,
+                        "best_mm": 1000 * float(v.max()),
+                        "evaluations": int(v.size),
+                        "wall_s": wall,
+                        "curve": (lambda c: (c[0], (1000 * np.asarray(c[1])).tolist()))(_curve(v)),
+                    }
+                )
             else:
                 r = gradient(prob, starts, s)
                 r.update(seed=s, wall_s=time.perf_counter() - t0)
@@ -223,9 +247,11 @@ def compute(budget: int = 4000, seeds: int = 2, starts: int = 8,
         prob = _Problem(rover)
         t0 = time.perf_counter()
         random_search(prob, reference, 12345)
-        out["random_reference"] = {"evaluations": reference,
-                                   "best_mm": 1000 * float(max(prob.values)),
-                                   "wall_s": time.perf_counter() - t0}  # fmt: skip
+        out["random_reference"] = {
+            "evaluations": reference,
+            "best_mm": 1000 * float(max(prob.values)),
+            "wall_s": time.perf_counter() - t0,
+        }
     out["best_known_mm"] = max(r["best_mm"] for m in out["methods"].values() for r in m["runs"])
     return out
 
@@ -258,15 +284,19 @@ def table(d: dict) -> list[dict]:
 
 def markdown(d: dict) -> str:
     """The comparison table (Markdown)."""
-    lines = ["| method | best (mm) | worst seed (mm) | evaluations | to within 0.1 mm | "
-             "wall time (s) |", "|---|---|---|---|---|---|"]  # fmt: skip
+    lines = [
+        "| method | best (mm) | worst seed (mm) | evaluations | to within 0.1 mm | wall time (s) |",
+        "|---|---|---|---|---|---|",
+    ]
     for r in table(d):
         ev = f"{r['evaluations']}"
         if "ipopt_callbacks" in r:
             ev += f" ({r['ipopt_callbacks']} IPOPT callbacks)"
         hit = "not reached" if r["evals_to_best"] is None else f"{r['evals_to_best']}"
-        lines.append(f"| {r['method']} | {r['best_mm']:.3f} | {r['worst_seed_best_mm']:.3f} | "
-                     f"{ev} | {hit} | {r['wall_s']:.2f} |")  # fmt: skip
+        lines.append(
+            f"| {r['method']} | {r['best_mm']:.3f} | {r['worst_seed_best_mm']:.3f} | "
+            f"{ev} | {hit} | {r['wall_s']:.2f} |"
+        )
     return "\n".join(lines)
 
 
@@ -284,21 +314,37 @@ def plot(path: Path = OUT, data: dict | None = None) -> dict:
     for name, m in d["methods"].items():
         for k, r in enumerate(m["runs"]):
             xs, ys = r["curve"]
-            ax.step(xs, ys, where="post", color=colours.get(name), alpha=0.85,
-                    marker="o" if name.startswith("gradient") else None, ms=3,
-                    label=f"{name} ({r['wall_s']:.1f} s)" if k == 0 else None)  # fmt: skip
-    ax.axhline(d["best_known_mm"], color="k", ls=":", lw=1,
-               label=f"best known {d['best_known_mm']:.2f} mm")  # fmt: skip
-    ax.axhline(d["paper_mm"], color="k", ls="--", lw=0.8,
-               label=f"paper's design {d['paper_mm']:.2f} mm")  # fmt: skip
+            ax.step(
+                xs,
+                ys,
+                where="post",
+                color=colours.get(name),
+                alpha=0.85,
+                marker="o" if name.startswith("gradient") else None,
+                ms=3,
+                label=f"{name} ({r['wall_s']:.1f} s)" if k == 0 else None,
+            )
+    ax.axhline(
+        d["best_known_mm"], color="k", ls=":", lw=1, label=f"best known {d['best_known_mm']:.2f} mm"
+    )
+    ax.axhline(
+        d["paper_mm"], color="k", ls="--", lw=0.8, label=f"paper's design {d['paper_mm']:.2f} mm"
+    )
     ax.set_xscale("log")
-    ax.set_xlabel("model evaluations (black boxes: climbable-height evaluations; "
-                  "gradient: IPOPT constraint evaluations)", fontsize=8)  # fmt: skip
+    ax.set_xlabel(
+        "model evaluations (black boxes: climbable-height evaluations; "
+        "gradient: IPOPT constraint evaluations)",
+        fontsize=8,
+    )
     ax.set_ylabel("best climbable step height (mm)")
-    ax.set_title(f"Paper's rover, f = {d['friction']}, L1-L4 within +-{100 * d['span']:.0f} %: "
-                 f"{d['seeds']} seed(s) each", fontsize=10)  # fmt: skip
-    lo = min(d["paper_mm"], min(min(r["curve"][1]) for m in d["methods"].values()
-                                for r in m["runs"]))  # fmt: skip
+    ax.set_title(
+        f"Paper's rover, f = {d['friction']}, L1-L4 within +-{100 * d['span']:.0f} %: "
+        f"{d['seeds']} seed(s) each",
+        fontsize=10,
+    )
+    lo = min(
+        d["paper_mm"], min(min(r["curve"][1]) for m in d["methods"].values() for r in m["runs"])
+    )
     ax.set_ylim(lo - 2, d["best_known_mm"] + 0.1 * (d["best_known_mm"] - lo) + 1)
     ax.legend(loc="lower right", fontsize=8)
     ax.grid(True, which="both", alpha=0.3)
@@ -335,13 +381,18 @@ def main(argv: list[str]) -> int:
     print(markdown(d))
     if "random_reference" in d:
         ref = d["random_reference"]
-        print(f"best of {ref['evaluations']} random designs: {ref['best_mm']:.3f} mm "
-              f"({ref['wall_s']:.1f} s)")  # fmt: skip
+        print(
+            f"best of {ref['evaluations']} random designs: {ref['best_mm']:.3f} mm "
+            f"({ref['wall_s']:.1f} s)"
+        )
     g = d["methods"]["gradient (IPOPT)"]["runs"]
     for r in g:
-        print(f"gradient seed {r['seed']}: per start (mm, exact): "
-              + ", ".join(f"r{p['round']}s{p['start']} {p['exact_mm']:.3f}"
-                          for p in r["per_start_mm"]))  # fmt: skip
+        print(
+            f"gradient seed {r['seed']}: per start (mm, exact): "
+            + ", ".join(
+                f"r{p['round']}s{p['start']} {p['exact_mm']:.3f}" for p in r["per_start_mm"]
+            )
+        )
         for note in r["notes"]:
             print(f"  note: {note}")
     print(f"wrote {a.out}")

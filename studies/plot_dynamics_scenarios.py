@@ -28,14 +28,24 @@ def _save(name: str, obj) -> None:
 def main(argv: list[str]) -> int:
     from rbtools.dynamics import scenarios as S
 
-    what = argv or ["scenarios", "crosscheck", "convergence", "friction", "sweep",
-                    "sweep_static", "friction_sweep", "full_crosscheck", "render",
-                    "plots"]  # fmt: skip
+    what = argv or [
+        "scenarios",
+        "crosscheck",
+        "convergence",
+        "friction",
+        "sweep",
+        "sweep_static",
+        "friction_sweep",
+        "full_crosscheck",
+        "render",
+        "plots",
+    ]
     log = lambda msg: print(f"[{time.strftime('%H:%M:%S')}] {msg}", flush=True)  # noqa: E731
     if "scenarios" in what:
         rows, res = S.run_scenarios(progress=log)
-        _save("scenarios", {"rows": rows,
-                            "series": {k: r.to_dict(every=3) for k, r in res.items()}})  # fmt: skip
+        _save(
+            "scenarios", {"rows": rows, "series": {k: r.to_dict(every=3) for k, r in res.items()}}
+        )
     if "crosscheck" in what:
         _save("crosscheck", {"rows": S.crosscheck()})
     if "convergence" in what:

@@ -8,9 +8,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import rbtools as rb
-from rbtools.kernels import runtime as g
+import rbtools.kernels.compile as kcompile
+from rbtools.kernels import artifacts, backends
 
-CHUNK = g.manifest()["c_code"]["chunks"][0]
+CHUNK = artifacts.manifest()["c_code"]["chunks"][0]
 
 
 @pytest.fixture(params=["c", "serialized"])
@@ -23,7 +24,7 @@ def backend(request, tmp_path_factory, monkeypatch):
     assert info.name == request.param
     yield request.param
     monkeypatch.undo()
-    g.set_backend(None)
+    backends.set_backend(None)
 
 
 _CACHE = {}
@@ -31,12 +32,12 @@ _CACHE = {}
 
 def _set_or_skip(name):
     """``set_backend(name)``; skip (not fail) when the C backend cannot be built here."""
-    if name == "c" and g.find_compiler() is None:
+    if name == "c" and kcompile.find_compiler() is None:
         pytest.skip("no C compiler: the C backend is unavailable")
     try:
-        return g.set_backend(name)
+        return backends.set_backend(name)
     except RuntimeError as exc:
-        g.set_backend(None)
+        backends.set_backend(None)
         pytest.skip(f"the C backend cannot be built here: {exc}")
 
 
@@ -139,7 +140,7 @@ def test_batch_equals_scalar_row_by_row(rows):
 
 
 def test_c_and_serialized_backends_agree(tmp_path, monkeypatch):
-    if g.find_compiler() is None:
+    if kcompile.find_compiler() is None:
         pytest.skip("no C compiler")
     monkeypatch.setenv("RBTOOLS_CACHE_DIR", str(tmp_path))
     rover = ROVERS[2]
@@ -153,7 +154,7 @@ def test_c_and_serialized_backends_agree(tmp_path, monkeypatch):
                 rb.reactions_batch(rover, H, A),
             )
     finally:
-        g.set_backend(None)
+        backends.set_backend(None)
     (pc, rc), (ps, rs) = out["c"], out["serialized"]
     np.testing.assert_array_equal(pc.valid, ps.valid)
     assert (~pc.valid).any() and pc.valid.any()  # both kinds of row are exercised
@@ -166,49 +167,49 @@ def test_c_and_serialized_backends_agree(tmp_path, monkeypatch):
 
 
 def test_compiled_library_lands_in_the_cache_keyed_by_hash(tmp_path, monkeypatch):
-    if g.find_compiler() is None:
+    if kcompile.find_compiler() is None:
         pytest.skip("no C compiler")
     monkeypatch.setenv("RBTOOLS_CACHE_DIR", str(tmp_path))
     try:
         assert _set_or_skip("c").reason.startswith("compiled kernels.c")  # into tmp_path
-        info = g.set_backend("auto")
+        info = backends.set_backend("auto")
         assert info.name == "c" and info.reason == "compiled library found in the cache"
-        lib = g.library_path()
+        lib = kcompile.library_path()
         assert info.library == str(lib) and lib.parent == tmp_path and lib.is_file()
-        m = dict(g.manifest())
+        m = dict(artifacts.manifest())
         m["c_code"] = dict(m["c_code"], sha256="0" * 64)
         with monkeypatch.context() as mp:
-            mp.setattr(g, "manifest", lambda: m)
-            assert g.library_path() != lib  # another C file, another library
+            mp.setattr(kcompile, "manifest", lambda: m)
+            assert kcompile.library_path() != lib  # another C file, another library
     finally:
-        g.set_backend(None)
+        backends.set_backend(None)
 
 
 def test_failed_compile_is_explicit_not_silent(tmp_path, monkeypatch, caplog):
     monkeypatch.setenv("RBTOOLS_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(g, "find_compiler", lambda: "/bin/false")
+    monkeypatch.setattr(kcompile, "find_compiler", lambda: "/bin/false")
     try:
         with caplog.at_level("WARNING", logger="rbtools"):
-            info = g.set_backend("auto")
+            info = backends.set_backend("auto")
         assert info.name == "serialized" and "failed" in info.reason
         assert any("failed" in r.message for r in caplog.records)
         assert rb.backend() == "serialized"
         with pytest.raises(RuntimeError, match="failed"):
-            g.set_backend("c")
-        monkeypatch.setattr(g, "find_compiler", lambda: None)
-        assert "no C compiler" in g.set_backend("auto").reason
+            backends.set_backend("c")
+        monkeypatch.setattr(kcompile, "find_compiler", lambda: None)
+        assert "no C compiler" in backends.set_backend("auto").reason
         with pytest.raises(RuntimeError, match="no C compiler"):
-            g.set_backend("c")
+            backends.set_backend("c")
     finally:
         monkeypatch.undo()
-        g.set_backend(None)
+        backends.set_backend(None)
 
 
 def test_backend_names():
-    assert rb.backend() in g.BACKENDS
-    assert g.backend_info().name == rb.backend()
+    assert rb.backend() in backends.BACKENDS
+    assert backends.backend_info().name == rb.backend()
     with pytest.raises(ValueError, match="backend"):
-        g.set_backend("fortran")
+        backends.set_backend("fortran")
 
 
 # -- bad rows ------------------------------------------------------------------------------
@@ -443,14 +444,14 @@ def test_scalar_evaluators_are_per_thread():
 def test_backend_environment_variable(monkeypatch):
     monkeypatch.setenv("RBTOOLS_BACKEND", "serialized")
     try:
-        assert g.set_backend(None).name == "serialized"
-        assert g.backend_info().requested == "serialized"
+        assert backends.set_backend(None).name == "serialized"
+        assert backends.backend_info().requested == "serialized"
         monkeypatch.setenv("RBTOOLS_BACKEND", "gpu")
         with pytest.raises(ValueError, match="RBTOOLS_BACKEND"):
-            g.set_backend(None)
+            backends.set_backend(None)
     finally:
         monkeypatch.delenv("RBTOOLS_BACKEND")
-        g.set_backend(None)
+        backends.set_backend(None)
 
 
 def test_min_preload_batch_zero_preload_fallback_rows_of_the_benchmark_grid():

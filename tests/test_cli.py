@@ -602,9 +602,19 @@ ASSUMPTION_RUNS = {
     "optimise": ["--friction", "0.7"],
     "simulate": ["--duration-s", "0.05"],
     "sweep": ["--param", "L1=0.06,0.07", "--metrics", "load_disparity"],
-    "design": ["--variables", "L1", "--starts", "1", "--front-points", "0", "--sensitivity-n",
-               "0", "--map-n", "0"],
-}  # fmt: skip
+    "design": [
+        "--variables",
+        "L1",
+        "--starts",
+        "1",
+        "--front-points",
+        "0",
+        "--sensitivity-n",
+        "0",
+        "--map-n",
+        "0",
+    ],
+}
 ASSUMPTION_VARIANTS = [
     ["loads", "--sweep-slope-deg", "-10", "10", "3"],
     ["loads", "--slope-deg", "20", "--mass-model", "body", "--line", "centre"],

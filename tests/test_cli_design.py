@@ -81,19 +81,38 @@ def test_the_table_on_disk_is_the_python_sweep(capsys, tmp_path, suffix):
 def test_lhs_and_sobol_designs_match_the_library(capsys, tmp_path):
     path = tmp_path / "s.csv"
     for design in ("lhs", "sobol"):
-        d = sweep_json(capsys, "--param", "L2_mm=60:85", "--param", "gamma_deg=80:100",
-                       "--design", design, "--n", "16", "--seed", "3", "--metrics",
-                       "load_disparity", "--out", str(path))  # fmt: skip
-        want = rb.sweep(PAPER, {"L2": (0.06, 0.085), "gamma": (math.radians(80),
-                        math.radians(100))}, ("load_disparity",), design=design, n=16,
-                        seed=3, progress=False)  # fmt: skip
+        d = sweep_json(
+            capsys,
+            "--param",
+            "L2_mm=60:85",
+            "--param",
+            "gamma_deg=80:100",
+            "--design",
+            design,
+            "--n",
+            "16",
+            "--seed",
+            "3",
+            "--metrics",
+            "load_disparity",
+            "--out",
+            str(path),
+        )
+        want = rb.sweep(
+            PAPER,
+            {"L2": (0.06, 0.085), "gamma": (math.radians(80), math.radians(100))},
+            ("load_disparity",),
+            design=design,
+            n=16,
+            seed=3,
+            progress=False,
+        )
         pd.testing.assert_frame_equal(pd.read_csv(path), want, check_exact=True)
         assert d["points"] == 16 and d["seed"] == 3 and d["design"] == design
 
 
 def test_text_output_states_assumptions_and_the_rate(capsys):
-    code, out, err = run(capsys, "sweep", "--param", "L1=0.06,0.07", "--metrics",
-                         "load_disparity")  # fmt: skip
+    code, out, err = run(capsys, "sweep", "--param", "L1=0.06,0.07", "--metrics", "load_disparity")
     assert code == 0, err
     assert sum(ln.startswith("assumptions:") for ln in out.splitlines()) == 1
     assert "2 points (grid)" in out and "points/s" in out and "load_disparity" in out
@@ -163,8 +182,19 @@ def test_unit_suffixes_are_exact_shifts(capsys, tmp_path):
     """``L1_mm=72.5`` is 0.0725 m exactly (as the rover files read mm), ``preload_nmm``
     N*mm, ``gamma_deg`` degrees."""
     path = tmp_path / "u.csv"
-    sweep_json(capsys, "--param", "L1_mm=72.5", "--param", "gamma_deg=90", "--param",
-               "preload_nmm=13.5", "--metrics", "load_disparity", "--out", str(path))  # fmt: skip
+    sweep_json(
+        capsys,
+        "--param",
+        "L1_mm=72.5",
+        "--param",
+        "gamma_deg=90",
+        "--param",
+        "preload_nmm=13.5",
+        "--metrics",
+        "load_disparity",
+        "--out",
+        str(path),
+    )
     row = pd.read_csv(path).iloc[0]
     assert (row.L1, row.gamma, row.preload) == (0.0725, math.pi / 2, 0.0135)
     assert np.isfinite(row.load_disparity)
@@ -172,8 +202,19 @@ def test_unit_suffixes_are_exact_shifts(capsys, tmp_path):
 
 # -- rbtools design ------------------------------------------------------------------------------
 #: a small design run: two variables, one start, one epsilon level, a 4 x 4 map
-QUICK = ["--variables", "L1", "L3", "--starts", "1", "--front-points", "1",
-         "--sensitivity-n", "8", "--map-n", "4"]  # fmt: skip
+QUICK = [
+    "--variables",
+    "L1",
+    "L3",
+    "--starts",
+    "1",
+    "--front-points",
+    "1",
+    "--sensitivity-n",
+    "8",
+    "--map-n",
+    "4",
+]
 
 
 def design_json(capsys, out, *argv):
@@ -187,8 +228,16 @@ def test_design_help(capsys):
         cli.main(["design", "--help"])
     out = capsys.readouterr().out
     assert ei.value.code == 0
-    for word in ("--objective", "--variables", "--bounds-fraction", "--max-wheelbase-mm",
-                 "--min-clearance-mm", "--front-points", "--map", "--out"):  # fmt: skip
+    for word in (
+        "--objective",
+        "--variables",
+        "--bounds-fraction",
+        "--max-wheelbase-mm",
+        "--min-clearance-mm",
+        "--front-points",
+        "--map",
+        "--out",
+    ):
         assert word in out
 
 
@@ -206,8 +255,15 @@ def test_design_report_is_the_librarys_optimum(capsys, tmp_path):
 
     d = design_json(capsys, tmp_path, *QUICK, "--max-wheelbase-mm", "230")
     bounds = {v: (0.7 * getattr(PAPER, v), 1.3 * getattr(PAPER, v)) for v in ("L1", "L3")}
-    opt = optimise_design(PAPER, "climbable_height", ("L1", "L3"), bounds, 0.55, starts=1,
-                          constraints={"max_wheelbase": 0.23})  # fmt: skip
+    opt = optimise_design(
+        PAPER,
+        "climbable_height",
+        ("L1", "L3"),
+        bounds,
+        0.55,
+        starts=1,
+        constraints={"max_wheelbase": 0.23},
+    )
     assert d["optimum_value_m"] == pytest.approx(opt.value, rel=1e-9)
     assert d["start_value_m"] == pytest.approx(rb.climbable_height(PAPER, 0.55, tol=1e-9).height)
     for v, g in zip(opt.variables, opt.gradient):
@@ -227,15 +283,25 @@ def test_design_report_is_the_librarys_optimum(capsys, tmp_path):
 
 def test_design_report_files(quick_report):
     out = quick_report
-    for name in ("index.md", "index.html", "optimal_rover.toml", "data/design_front.csv",
-                 "data/design_sensitivity.csv", "data/design_map.csv"):  # fmt: skip
+    for name in (
+        "index.md",
+        "index.html",
+        "optimal_rover.toml",
+        "data/design_front.csv",
+        "data/design_sensitivity.csv",
+        "data/design_map.csv",
+    ):
         assert (out / name).is_file(), name
     for fig in ("design_geometry", "design_front", "design_sensitivity", "design_map"):
         assert (out / "figures" / f"{fig}.png").stat().st_size > 1000
         assert (out / "figures" / f"{fig}.svg").is_file()
     md = (out / "index.md").read_text()
-    for heading in ("## The optimum against the start", "## Trade-off front",
-                    "## Sensitivity", "## Feasibility map"):  # fmt: skip
+    for heading in (
+        "## The optimum against the start",
+        "## Trade-off front",
+        "## Sensitivity",
+        "## Feasibility map",
+    ):
         assert heading in md
     assert "figures/design_front.png" in md and "active constraint | multiplier" in md
     html = (out / "index.html").read_text()
@@ -262,23 +328,54 @@ def test_the_optimal_rover_file_round_trips(capsys, quick_report):
 
 
 def test_design_front_is_not_dominated(capsys, tmp_path):
-    d = design_json(capsys, tmp_path, "--variables", "L1", "L2", "--starts", "1",
-                    "--front-points", "2", "--sensitivity-n", "0", "--map-n", "0")  # fmt: skip
+    d = design_json(
+        capsys,
+        tmp_path,
+        "--variables",
+        "L1",
+        "L2",
+        "--starts",
+        "1",
+        "--front-points",
+        "2",
+        "--sensitivity-n",
+        "0",
+        "--map-n",
+        "0",
+    )
     pts = [p for p in d["front"] if p["pareto"]]
     assert len(d["front"]) == 6 and len(pts) >= 2
     for p in pts:  # a front point: no other point is at least as good on both
-        assert not any(q["climbable_height_m"] > p["climbable_height_m"] + 1e-9
-                       and q["load_disparity"] < p["load_disparity"] - 1e-9
-                       for q in d["front"])  # fmt: skip
+        assert not any(
+            q["climbable_height_m"] > p["climbable_height_m"] + 1e-9
+            and q["load_disparity"] < p["load_disparity"] - 1e-9
+            for q in d["front"]
+        )
     hi = max(d["front"], key=lambda p: p["climbable_height_m"])
     assert hi["climbable_height_m"] == pytest.approx(d["optimum_value_m"], rel=1e-6)
     assert d["sensitivity"] == [] and d["map"] is None
 
 
 def test_design_load_disparity_objective(capsys, tmp_path):
-    d = design_json(capsys, tmp_path, "--objective", "load_disparity", "--variables", "L1",
-                    "L2", "--starts", "1", "--front-points", "0", "--sensitivity-n", "0",
-                    "--map-n", "0", "--min-clearance-mm", "86")  # fmt: skip
+    d = design_json(
+        capsys,
+        tmp_path,
+        "--objective",
+        "load_disparity",
+        "--variables",
+        "L1",
+        "L2",
+        "--starts",
+        "1",
+        "--front-points",
+        "0",
+        "--sensitivity-n",
+        "0",
+        "--map-n",
+        "0",
+        "--min-clearance-mm",
+        "86",
+    )
     assert d["optimum_value"] == pytest.approx(d["optimum"]["load_disparity"], abs=1e-8)
     assert d["optimum"]["clearance_m"] >= 0.086 - 1e-9
     assert d["constraints"] == {"min_clearance_m": 0.086}
@@ -302,8 +399,19 @@ def test_design_load_disparity_objective(capsys, tmp_path):
     ids=lambda v: " ".join(v) if isinstance(v, list) else "",
 )
 def test_design_bad_input_is_one_line(capsys, tmp_path, argv, names):
-    base = ["--variables", "L1", "L3", "--starts", "1", "--front-points", "0",
-            "--sensitivity-n", "0", "--map-n", "0"]  # fmt: skip
+    base = [
+        "--variables",
+        "L1",
+        "L3",
+        "--starts",
+        "1",
+        "--front-points",
+        "0",
+        "--sensitivity-n",
+        "0",
+        "--map-n",
+        "0",
+    ]
     if argv[0] == "--variables":
         base = base[3:]
     code, out, err = run(
@@ -330,14 +438,33 @@ def test_readme_design_example_runs(capsys):
 
 def test_sweep_on_a_two_worker_local_cluster_writes_the_local_table(capsys, tmp_path):
     distributed = pytest.importorskip("dask.distributed")
-    argv = ["--param", "L1_mm=60:85", "--param", "L4_mm=45:65", "--design", "lhs", "--n", "40",
-            "--metrics", "load_disparity", "min_friction", "--chunk-size", "10"]  # fmt: skip
+    argv = [
+        "--param",
+        "L1_mm=60:85",
+        "--param",
+        "L4_mm=45:65",
+        "--design",
+        "lhs",
+        "--n",
+        "40",
+        "--metrics",
+        "load_disparity",
+        "min_friction",
+        "--chunk-size",
+        "10",
+    ]
     sweep_json(capsys, *argv, "--out", str(tmp_path / "local.csv"))
     with distributed.LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
     ) as cluster:
-        d = sweep_json(capsys, *argv, "--scheduler", cluster.scheduler_address, "--out",
-                       str(tmp_path / "remote.csv"))  # fmt: skip
+        d = sweep_json(
+            capsys,
+            *argv,
+            "--scheduler",
+            cluster.scheduler_address,
+            "--out",
+            str(tmp_path / "remote.csv"),
+        )
     assert d["scheduler"] == cluster.scheduler_address and d["chunks"] == 4
     local, remote = (pd.read_csv(tmp_path / f"{k}.csv") for k in ("local", "remote"))
     pd.testing.assert_frame_equal(remote, local, check_exact=True)

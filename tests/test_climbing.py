@@ -8,8 +8,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import rbtools as rb
-from rbtools.kernels import runtime as g
-from rbtools.kernels.runtime import function
+from rbtools.kernels import backends
+from rbtools.kernels.artifacts import function
 from rbtools.rover import h_max
 from rbtools.spring import psi0, spring_moment
 from rbtools.statics import loads
@@ -658,7 +658,7 @@ def test_cached_against_step_agrees_with_a_direct_call(
             against_step(rv, wheel, drive, 0.6, mass_model, height, direction)
         return
     for be in (None, "serialized"):  # the default backend, then the serialized one
-        g.set_backend(be)
+        backends.set_backend(be)
         try:
             for _ in range(2):  # cold, then cached
                 s = against_step(rv, wheel, drive, 0.6, mass_model, height, direction)
@@ -666,7 +666,7 @@ def test_cached_against_step_agrees_with_a_direct_call(
                 assert np.abs(np.array(s.tangential) - T).max() <= 1e-12
                 assert s.spring_moment == Mk
         finally:
-            g.set_backend(None)
+            backends.set_backend(None)
     other = against_step(rv.with_(spring_preload=preload + 0.01), wheel, drive, 0.6, mass_model,
                          height, direction)  # fmt: skip
     assert other.spring_moment == pytest.approx(Mk + 0.01, abs=1e-15)

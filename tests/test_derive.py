@@ -16,8 +16,17 @@ def test_eq6_coefficients_belong_to_theta1_not_theta2():
     t2 = sp.Symbol("theta2", real=True)
     as_theta2 = K.eq6_A * sp.sin(t2) + K.eq6_B * sp.cos(t2) + K.eq6_C
     sub = sp.expand_trig(K.loop_eq4.subs(K.theta1, t2 - K.gamma))
-    vals = {K.L1: 0.0725, K.L2: 0.06, K.gamma: 1.3, K.h1: 0.0, K.h2: 0.01, K.r: 0.03,
-            K.alpha1: 0.1, K.alpha2: -0.1, t2: 2.0}  # fmt: skip
+    vals = {
+        K.L1: 0.0725,
+        K.L2: 0.06,
+        K.gamma: 1.3,
+        K.h1: 0.0,
+        K.h2: 0.01,
+        K.r: 0.03,
+        K.alpha1: 0.1,
+        K.alpha2: -0.1,
+        t2: 2.0,
+    }
     assert abs(float((sub - as_theta2).subs(vals))) > 1e-3
 
 
@@ -30,8 +39,15 @@ def test_eq7_is_eq5_in_theta3():
 
 
 def _flat_numbers():
-    g = {K.L1: 0.0725, K.L2: 0.0725, K.L3: 0.12646, K.L4: 0.05623, K.r: 0.033,
-         K.gamma: sp.pi / 2, K.beta: 2 * sp.pi / 3}  # fmt: skip
+    g = {
+        K.L1: 0.0725,
+        K.L2: 0.0725,
+        K.L3: 0.12646,
+        K.L4: 0.05623,
+        K.r: 0.033,
+        K.gamma: sp.pi / 2,
+        K.beta: 2 * sp.pi / 3,
+    }
     flat = {K.h1: 0, K.h2: 0, K.h3: 0, K.alpha1: 0, K.alpha2: 0, K.alpha3: 0}
     t1 = float(K.theta1_upper.subs(g).subs(flat))
     t4 = float(K.theta4_upper.subs(g).subs(flat))
@@ -41,8 +57,21 @@ def _flat_numbers():
 def _pressed_A_numeric(W, FB, FC, Mk):
     g, t1, t4 = _flat_numbers()
     sol = S.pressed(0)
-    vals = {**g, S.theta1: t1, S.theta4: t4, S.a_A: -sp.pi / 2, S.a_B: 0, S.a_C: 0,
-            S.W_b: W, S.W_w: 0, S.e: 0, S.M_k: Mk, S.lam: 1, S.T_B: FB, S.T_C: FC}  # fmt: skip
+    vals = {
+        **g,
+        S.theta1: t1,
+        S.theta4: t4,
+        S.a_A: -sp.pi / 2,
+        S.a_B: 0,
+        S.a_C: 0,
+        S.W_b: W,
+        S.W_w: 0,
+        S.e: 0,
+        S.M_k: Mk,
+        S.lam: 1,
+        S.T_B: FB,
+        S.T_C: FC,
+    }
     N_A, N_B, N_C, T_A = (float(s.subs(vals)) for s in sol)
     return N_A, N_B, N_C, T_A, g, t1
 

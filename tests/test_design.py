@@ -9,7 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import rbtools as rb
-from rbtools.kernels.runtime import function
+from rbtools.kernels.artifacts import function
 from rbtools.rover import h_max
 from rbtools.spring import spring_moment
 from rbtools.statics import loads

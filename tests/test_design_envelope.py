@@ -121,8 +121,10 @@ def test_with_active_constraints_the_gradient_is_the_objectives(objective, const
         assert abs(fwd - bwd) <= 1e-3 * abs(central)  # smooth along v here
         assert g == pytest.approx(central, rel=1e-5), v
     dl = 1e-5 * level
-    up = optimise_design(PAPER, objective, variables, starts=1,
-                         constraints={name: level + dl}).value  # fmt: skip
-    down = optimise_design(PAPER, objective, variables, starts=1,
-                           constraints={name: level - dl}).value  # fmt: skip
+    up = optimise_design(
+        PAPER, objective, variables, starts=1, constraints={name: level + dl}
+    ).value
+    down = optimise_design(
+        PAPER, objective, variables, starts=1, constraints={name: level - dl}
+    ).value
     assert opt.sensitivities[name] == pytest.approx((up - down) / (2 * dl), rel=1e-4)

@@ -274,8 +274,7 @@ def test_classify_tells_stalled_motors_from_slipping_wheels():
 
     def run(ws, tau, cur=None):
         rim = ws.mean(axis=1) * r
-        return classify(t, x, flat, past, rim, hs, r, wheel_speed=ws, torque=tau,
-                        current=cur, **kw)  # fmt: skip
+        return classify(t, x, flat, past, rim, hs, r, wheel_speed=ws, torque=tau, current=cur, **kw)
 
     c = run(creep, stall_tau, np.full((len(t), 6), 0.36))
     assert c.outcome == "stuck, motors stalled" and c.slip == pytest.approx(1.0)
@@ -330,9 +329,17 @@ def test_the_heavy_rover_of_issue_10_is_stalled_not_slipping():
     0.36 A with the wheels standing.  The old rule (mean slip ratio > 0.5) called it
     "stuck, wheels slipping"."""
     p = rb.Rover.paper()
-    big = p.with_(L1=3 * p.L1, L2=3 * p.L2, L3=3 * p.L3, L4=3 * p.L4, r=3 * p.r,
-                  m_body=9 * p.m_body, m_wheel=9 * p.m_wheel, spring_preload=0.804,
-                  spring_k=0.02)  # fmt: skip
+    big = p.with_(
+        L1=3 * p.L1,
+        L2=3 * p.L2,
+        L3=3 * p.L3,
+        L4=3 * p.L4,
+        r=3 * p.r,
+        m_body=9 * p.m_body,
+        m_wheel=9 * p.m_wheel,
+        spring_preload=0.804,
+        spring_k=0.02,
+    )
     res = rb.simulate(big, "front", (0.55, 0.5), params=FAST)
     assert res.outcome == "stuck, motors stalled" and res.slip > 0.5
     assert res.end_torque == pytest.approx([0.1962] * 6, rel=1e-4)
@@ -519,8 +526,21 @@ def test_c_loop_equals_the_numpy_loop_bit_for_bit(rover, friction, model, durati
     b = rb.simulate(rover, "front", friction, loop="c", **kw)
     assert (a.meta["loop"], b.meta["loop"]) == ("numpy", "c")
     assert a.outcome == b.outcome and a.t_climbed == b.t_climbed or a.t_climbed != a.t_climbed
-    for f in ("t", "x", "y", "z", "pitch", "wheel_speed", "normal_forces", "vertical_forces",
-              "torque", "current", "wheel_z", "psi", "spring_moment"):  # fmt: skip
+    for f in (
+        "t",
+        "x",
+        "y",
+        "z",
+        "pitch",
+        "wheel_speed",
+        "normal_forces",
+        "vertical_forces",
+        "torque",
+        "current",
+        "wheel_z",
+        "psi",
+        "spring_moment",
+    ):
         np.testing.assert_array_equal(getattr(a, f), getattr(b, f), err_msg=f)
     if duration > 4:
         assert b.climbed and len(b.t) > 4096
@@ -545,8 +565,9 @@ def test_simulate_is_mj_step_with_its_controls_and_friction():
         mu.append(m.geom_friction[gids, 0].copy())
         state["qpos"], state["qvel"] = d.qpos.copy(), d.qvel.copy()
 
-    res = rb.simulate(rv, "front", (0.55, 0.5), duration=0.4, params=FAST,
-                      record_dt=FAST.timestep, callback=grab)  # fmt: skip
+    res = rb.simulate(
+        rv, "front", (0.55, 0.5), duration=0.4, params=FAST, record_dt=FAST.timestep, callback=grab
+    )
     assert np.ptp(np.asarray(mu)) > 0.01  # the coefficients did move
     for j in range(1, len(res.t)):
         d.ctrl[:] = ctrl[j]

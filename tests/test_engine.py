@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 import rbtools as rb
-from rbtools.kernels.runtime import function
+from rbtools.kernels.artifacts import function
 from rbtools.step.phase import Direction, grip_margins, grip_rows, step_phase
 from rbtools.step.preload import DRIVE_RULES, min_preload_batch
 from rbtools.traction import Traction

@@ -87,8 +87,9 @@ def test_full_refuses_what_does_not_apply(capsys, argv, needle):
 def test_min_preload_full_matches_the_library(capsys, name, side):
     """The CLI's answer is full_min_preload's, with the half rover's beside it."""
     path = f"rovers/{name}.toml"
-    d = run_json(capsys, "min-preload", "--full", "--rover", path, "--side", side,
-                 "--friction", "0.4")  # fmt: skip
+    d = run_json(
+        capsys, "min-preload", "--full", "--rover", path, "--side", side, "--friction", "0.4"
+    )
     sol = rb.full_min_preload(FullRover.from_toml(path), side=side, friction=0.4)
     assert d["preload_Nmm"] == pytest.approx(sol.preload * 1000, abs=1e-9)
     assert d["half_rover_preload_Nmm"] == pytest.approx(sol.half_rover * 1000, abs=1e-9)
@@ -104,8 +105,9 @@ def test_min_preload_full_other_side_and_sweep(capsys):
     """--other-h-mm raises the other side (pitch = half its rocker's, roll), --k sets
     both springs' stiffness; --sweep-friction gives a row per friction, full beside
     half."""
-    d = run_json(capsys, "min-preload", "--full", "--other-h-mm", "0", "20", "0",
-                 "--k-nmm-per-rad", "100")  # fmt: skip
+    d = run_json(
+        capsys, "min-preload", "--full", "--other-h-mm", "0", "20", "0", "--k-nmm-per-rad", "100"
+    )
     fr = FullRover.paper()
     fr = fr.with_(side=fr.side.with_(spring_k=0.1))
     sol = rb.full_min_preload(fr, friction=0.55, other_heights=(0.0, 0.02, 0.0))
@@ -139,7 +141,8 @@ def test_turn_on_a_radius(capsys):
 def test_refusal_names_all_six_heights(capsys):
     """A pose the library refuses is reported with the options as written: all six
     --h-mm values of loads --full (the message showed only the first)."""
-    code, _, err = run(capsys, "loads", "--full", "--h-mm", "0", "500", "0", "0", "0", "0",
-                       "--quiet")  # fmt: skip
+    code, _, err = run(
+        capsys, "loads", "--full", "--h-mm", "0", "500", "0", "0", "0", "0", "--quiet"
+    )
     assert code == 2
     assert "(given --h-mm 0 500 0 0 0 0)" in err, err

@@ -90,9 +90,12 @@ def test_link_masses_on_the_axles_load_the_rover_as_the_statics():
 
 @pytest.mark.parametrize(
     "rover",
-    [rb.Rover.paper(), rb.Rover.paper(e=0.004, spring_k=0.02, spring_preload=0.0135),
-     rb.Rover.paper(spring_preload=0.01, spring_one_sided=True)],
-)  # fmt: skip
+    [
+        rb.Rover.paper(),
+        rb.Rover.paper(e=0.004, spring_k=0.02, spring_preload=0.0135),
+        rb.Rover.paper(spring_preload=0.01, spring_one_sided=True),
+    ],
+)
 def test_the_rover_path_is_the_full_rover_of_two_equal_halves(rover):
     """A Rover gives the same MJCF, to the byte, as its FullRover (track params.track,
     the body 2 m_body at (e, 0, 0)): the scenarios' model is unchanged."""

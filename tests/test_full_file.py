@@ -70,9 +70,11 @@ def test_the_side_tables_are_the_half_rover(path):
         np.testing.assert_allclose(R.normal[:3], half.vertical, rtol=1e-9)
 
 
-@pytest.mark.parametrize("path", [p for p in FULL_FILES if "points" in
-                                  tomllib.loads(p.read_text())["full"]],
-                         ids=lambda p: p.stem)  # fmt: skip
+@pytest.mark.parametrize(
+    "path",
+    [p for p in FULL_FILES if "points" in tomllib.loads(p.read_text())["full"]],
+    ids=lambda p: p.stem,
+)
 def test_files_with_points_reproduce_them(path):
     """[full.points] (the source's joint and wheel positions) is the file's flat pose:
     the 3-D pose's left side, shifted to the file's origin, lies on the points."""
@@ -159,7 +161,7 @@ def test_side_from_points_refuses(change, match):
             m_body=1.7,
             cg=(0.004, 0.001, 0.03),
             pivot_track=0.18,
-        ),  # fmt: skip
+        ),
     ],
 )
 def test_dump_then_read_round_trips(tmp_path, rover):

@@ -37,14 +37,16 @@ def _rot(pitch, roll):
 @pytest.mark.parametrize("direction", ["bogie_forward", "rocker_forward"])
 @pytest.mark.parametrize("step_height", [None, 0.02])
 @pytest.mark.parametrize("friction", [0.45, 0.55, 0.7])
-def test_symmetric_rover_on_flat_other_side_is_the_half_rover(side, direction, step_height,
-                                                              friction):  # fmt: skip
+def test_symmetric_rover_on_flat_other_side_is_the_half_rover(
+    side, direction, step_height, friction
+):
     """cg centred over the pivots, every wheel in its pivot's plane, the other side flat:
     P = W_b / 2 and tau = W_b x_cg / 2 = 0 in every phase, so each side is the half rover
     with half the body (Eq. 10 with the same affine forces): equal to 1e-9 N*m."""
     fr = FullRover.paper()
-    r = full_min_preload(fr, side=side, step_height=step_height, friction=friction,
-                         direction=direction)  # fmt: skip
+    r = full_min_preload(
+        fr, side=side, step_height=step_height, friction=friction, direction=direction
+    )
     half = min_preload(half_rover(fr), friction, step_height=step_height, direction=direction)
     assert r.half_rover == half
     assert abs(r.preload - half) <= 1e-9
@@ -62,10 +64,12 @@ def test_symmetric_optimum_is_the_half_rovers(direction, step_height):
     body by half its rocker's angle, which moves nothing with cg at the pivots) is the
     half rover's LP: the same optimum (1e-9 N) and preload."""
     fr = FullRover.paper()
-    o = full_optimise_preload(fr, 0.55, step_height=step_height, direction=direction,
-                              allow_infeasible=True)  # fmt: skip
-    h = optimise_preload(half_rover(fr), 0.55, step_height=step_height, direction=direction,
-                         allow_infeasible=True)  # fmt: skip
+    o = full_optimise_preload(
+        fr, 0.55, step_height=step_height, direction=direction, allow_infeasible=True
+    )
+    h = optimise_preload(
+        half_rover(fr), 0.55, step_height=step_height, direction=direction, allow_infeasible=True
+    )
     assert o.decoupled
     assert abs(o.optimum.min_margin - h.min_margin) <= 1e-9
     assert abs(o.preload - h.preload) <= 1e-9
@@ -200,8 +204,9 @@ def test_bad_input():
 
 def _one_sided(k, one_sided=True):
     side = Rover.paper().with_(spring_k=k, spring_one_sided=one_sided)
-    return FullRover(side=side, track=(0.26, 0.2, 0.22), pivot_track=0.16, m_body=1.0,
-                     cg=(0.01, 0.0, 0.03))  # fmt: skip
+    return FullRover(
+        side=side, track=(0.26, 0.2, 0.22), pivot_track=0.16, m_body=1.0, cg=(0.01, 0.0, 0.03)
+    )
 
 
 def test_one_sided_spring_of_the_other_side_on_its_branch():
@@ -249,8 +254,18 @@ def test_one_sided_spring_without_an_answer_on_its_slack_branch():
     branch's line does not hold) is not returned: the refusal names the slack range and
     the slack branch's reason."""
     side = Rover.paper().with_(spring_k=2.0, spring_one_sided=True)
-    fr = FullRover(side=side, track=(0.1726, 0.143, 0.2791), pivot_track=0.1681,
-                   m_body=2.279, cg=(0.0469, -0.0261, -0.0493))  # fmt: skip
+    fr = FullRover(
+        side=side,
+        track=(0.1726, 0.143, 0.2791),
+        pivot_track=0.1681,
+        m_body=2.279,
+        cg=(0.0469, -0.0261, -0.0493),
+    )
     with pytest.raises(ValueError, match=r"spring slack \(preload below .*lifts wheel C"):
-        full_min_preload(fr, friction=0.332, other_heights=(0.011, -0.0006, 0.025),
-                         step_height=0.5 * side.r, direction="rocker_forward")  # fmt: skip
+        full_min_preload(
+            fr,
+            friction=0.332,
+            other_heights=(0.011, -0.0006, 0.025),
+            step_height=0.5 * side.r,
+            direction="rocker_forward",
+        )

@@ -39,8 +39,13 @@ def _balance(rover: FullRover, pose, d) -> np.ndarray:
     cg = np.array([0.0, 0.0, pose.D[:, 2].mean()]) + Rx @ Ry @ np.array(rover.cg)
     F = d.forces
     out = [*(F.sum(axis=0) + (Wb + 6 * Ww) * u)]
-    out += [*(np.cross(pose.contacts, F).sum(0) + np.cross(pose.centres, Ww * u).sum(0)
-              + np.cross(cg, Wb * u))]  # fmt: skip
+    out += [
+        *(
+            np.cross(pose.contacts, F).sum(0)
+            + np.cross(pose.centres, Ww * u).sum(0)
+            + np.cross(cg, Wb * u)
+        )
+    ]
     for k in range(2):
         i = slice(3 * k, 3 * k + 3)
         P, Q, f = pose.contacts[i], pose.centres[i], F[i]
@@ -60,8 +65,9 @@ def _check(rover, pose, d):
     assert d.ratio.max() == pytest.approx(d.mu_min, abs=1e-15)
     tang = np.hypot(d.longitudinal, d.lateral)
     np.testing.assert_allclose(tang, d.ratio * d.normal, atol=1e-12 * rover.weight)
-    np.testing.assert_allclose(np.linalg.norm(d.forces, axis=1),
-                               np.hypot(d.normal, tang), rtol=1e-12)  # fmt: skip
+    np.testing.assert_allclose(
+        np.linalg.norm(d.forces, axis=1), np.hypot(d.normal, tang), rtol=1e-12
+    )
     assert 0 <= d.gap <= 1e-9 * max(d.mu_min, 1.0)
 
 
@@ -76,8 +82,9 @@ def test_level_ground_needs_no_friction(name):
     assert d.mu_min == 0 and d.binding == ()
     assert np.abs(d.longitudinal).max() < 1e-12 * rover.weight
     assert np.abs(d.lateral).max() < 1e-12 * rover.weight
-    np.testing.assert_allclose(d.normal, rb.full_static_reactions(rover, pose).normal,
-                               atol=1e-9 * rover.weight)  # fmt: skip
+    np.testing.assert_allclose(
+        d.normal, rb.full_static_reactions(rover, pose).normal, atol=1e-9 * rover.weight
+    )
     assert d.admissible(0.0)
     assert d.assumptions.weight == rover.weight
 
@@ -100,8 +107,9 @@ def test_uniform_slope_needs_tan_of_its_angle(name, azimuth, deg):
     assert d.lower_bound == pytest.approx(ta, rel=1e-9)
     assert set(d.binding) == set(rb.full.FULL_WHEELS)
     R = rb.full_static_reactions(rover, pose, g)
-    np.testing.assert_allclose(d.forces, R.normal[:, None] * -R.gravity[None],
-                               atol=1e-9 * rover.weight)  # fmt: skip
+    np.testing.assert_allclose(
+        d.forces, R.normal[:, None] * -R.gravity[None], atol=1e-9 * rover.weight
+    )
     assert d.admissible(ta) and not d.admissible(ta * (1 - 1e-6))
     # the pyramid |T|, |L| <= mu N needs only tan(a) max(|cos|, |sin|) of the direction
     p = full_traction_distribution(rover, pose, g, friction="pyramid")
@@ -197,8 +205,9 @@ def test_offset_centre_of_mass_and_spring_balance():
     d = full_traction_distribution(SPRUNG, pose, g)
     _check(SPRUNG, pose, d)
     assert d.mu_min == pytest.approx(math.tan(math.radians(8)), rel=1e-12)
-    np.testing.assert_allclose(d.spring_moment,
-                               rb.full_static_reactions(SPRUNG, pose, g).spring_moment)  # fmt: skip
+    np.testing.assert_allclose(
+        d.spring_moment, rb.full_static_reactions(SPRUNG, pose, g).spring_moment
+    )
 
 
 def test_bad_input_is_refused():

@@ -62,14 +62,21 @@ def sane_rovers(draw):
     span = L1 + L2
     k = min(draw(st.sampled_from([0.0, 1.0])) * draw(st.floats(0.0, 2.0)) * W * span, 1e9)
     return rb.Rover(
-        L1=L1, L2=L2, L3=L3, L4=L4, r=min(r, 0.45 * span),
+        L1=L1,
+        L2=L2,
+        L3=L3,
+        L4=L4,
+        r=min(r, 0.45 * span),
         gamma=math.radians(draw(st.floats(60, 120))),
         beta=math.radians(draw(st.floats(90, 150))),
-        m_body=m * share, m_wheel=m * (1 - share) / 3, g=g,
+        m_body=m * share,
+        m_wheel=m * (1 - share) / 3,
+        g=g,
         e=draw(st.floats(-0.05, 0.05)) * span,
-        spring_k=k, spring_preload=float(np.clip(draw(st.floats(-0.1, 0.1)) * W * span, -1e9, 1e9)),
+        spring_k=k,
+        spring_preload=float(np.clip(draw(st.floats(-0.1, 0.1)) * W * span, -1e9, 1e9)),
         spring_one_sided=draw(st.booleans()),
-    )  # fmt: skip
+    )
 
 
 @st.composite
@@ -148,8 +155,18 @@ def _reaction_checks(rover, h, alpha, invariants: bool):
         b = no_warning(rb.reactions_batch, rover, [h], [alpha])
         assert isinstance(b, ValueError) or not b.reachable[0]
         return
-    assert finite(pose.theta1, pose.theta2, pose.theta3, pose.theta4, pose.psi,
-                  *pose.A, *pose.B, *pose.C, *pose.D, *pose.E)  # fmt: skip
+    assert finite(
+        pose.theta1,
+        pose.theta2,
+        pose.theta3,
+        pose.theta4,
+        pose.psi,
+        *pose.A,
+        *pose.B,
+        *pose.C,
+        *pose.D,
+        *pose.E,
+    )
     for line in ("contact", "centre"):
         for mm in ("wheels", "body"):
             R = no_warning(rb.static_reactions, rover, pose, mm, line, on_liftoff="report")
@@ -163,8 +180,10 @@ def _reaction_checks(rover, h, alpha, invariants: bool):
             assert sum(R.vertical) == pytest.approx(W, rel=1e-9)
             # moment about x = 0: the reactions' at the contacts (or centres), the
             # body-payload's at x_D - e and the wheel-motor units' at the centres
-            xs = [getattr(pose, w)[0] + (rover.r * math.sin(a) if line == "contact" else 0.0)
-                  for w, a in zip("ABC", pose.alpha)]  # fmt: skip
+            xs = [
+                getattr(pose, w)[0] + (rover.r * math.sin(a) if line == "contact" else 0.0)
+                for w, a in zip("ABC", pose.alpha)
+            ]
             cx = [getattr(pose, w)[0] for w in "ABC"]
             if mm == "wheels":
                 Wb, Ww = rover.m_body * rover.g, rover.m_wheel * rover.g
@@ -226,15 +245,24 @@ def test_against_step(data):
     F = tuple(data.draw(st.floats(-2.0, 2.0)) * W for _ in range(3))
     f = data.draw(st.floats(0.0, 3.0))
     c = no_warning(rb.against_step, rover, wheel, F, f, step_height=H, direction=direction)
-    b = no_warning(rb.against_step_batch, rover, wheel, [F], f, step_height=H,
-                   direction=direction, on_invalid="mask")  # fmt: skip
+    b = no_warning(
+        rb.against_step_batch,
+        rover,
+        wheel,
+        [F],
+        f,
+        step_height=H,
+        direction=direction,
+        on_invalid="mask",
+    )
     assert not isinstance(b, ValueError), b
     event("phase refused" if isinstance(c, ValueError) else "phase solved")
     if isinstance(c, ValueError):
         assert not b.valid[0]
         return
-    assert finite(*c.vertical, *c.normal, *c.tangential, c.push, c.spring_moment,
-                  *c.margins.values())  # fmt: skip
+    assert finite(
+        *c.vertical, *c.normal, *c.tangential, c.push, c.spring_moment, *c.margins.values()
+    )
     assert b.valid[0]
     np.testing.assert_allclose(b.normal[0], c.normal, rtol=1e-9, atol=1e-9 * W)
     np.testing.assert_allclose(b.min_margin[0], c.min_margin, rtol=1e-9, atol=1e-9 * W)
@@ -248,8 +276,9 @@ def test_min_preload(data):
     H = data.draw(st.floats(0.05, 1.0)) * h_max(rover)
     rule = data.draw(st.sampled_from(["grip_limit", "equal", "best"]))
     m = no_warning(rb.min_preload, rover, f, step_height=H, drive_rule=rule)
-    b = no_warning(rb.min_preload_batch, rover, [f], step_height=H, drive_rule=rule,
-                   on_invalid="mask")  # fmt: skip
+    b = no_warning(
+        rb.min_preload_batch, rover, [f], step_height=H, drive_rule=rule, on_invalid="mask"
+    )
     assert not isinstance(b, ValueError), b
     event("no minimum preload" if isinstance(m, ValueError) else "minimum preload")
     if isinstance(m, ValueError):

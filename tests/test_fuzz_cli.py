@@ -49,10 +49,22 @@ BASE = {
     "optimise": ["--friction", "0.7"],
     "simulate": ["--duration-s", "0.05"],
     "sweep": ["--param", "L1=0.06,0.07", "--metrics", "load_disparity", "min_friction"],
-    "design": ["--out", TMP, "--variables", "L1",
-               "L3", "--starts", "1", "--front-points", "0", "--sensitivity-n", "0",
-               "--map-n", "0"],
-}  # fmt: skip
+    "design": [
+        "--out",
+        TMP,
+        "--variables",
+        "L1",
+        "L3",
+        "--starts",
+        "1",
+        "--front-points",
+        "0",
+        "--sensitivity-n",
+        "0",
+        "--map-n",
+        "0",
+    ],
+}
 
 #: values every numeric option is given (entries of an nargs=3 option: all three)
 BAD = ["nan", "NaN", "inf", "-inf", "1e308", "-1e308", "1e309", "abc", "", "0x10", "1,5"]
@@ -140,13 +152,27 @@ def _limits(t: cli.Number) -> list[str]:
 
 #: values given to a sweep option (FROM TO N), on top of the bad ones in every position
 SWEEP_EXTRA = {
-    "--sweep-slope-deg": [["-20", "20", "1e12"], ["-20", "20", "2.5"], ["-20", "20", "1"],
-                          ["-20", "20", str(cli.SWEEP_MAX + 1)], ["-89.9", "89.9", "5"],
-                          ["90", "0", "3"], ["0", "0", "2"], ["10", "-10", "3"]],
-    "--sweep-friction": [["0.1", "1", "1e12"], ["0.1", "1", "2.5"], ["0.1", "1", "-3"],
-                         ["0.1", "1", str(cli.SWEEP_MAX + 1)], ["1e308", "0.9", "4"],
-                         ["1e-9", "1000", "3"], ["0", "1", "3"], ["1", "0.1", "3"]],
-}  # fmt: skip
+    "--sweep-slope-deg": [
+        ["-20", "20", "1e12"],
+        ["-20", "20", "2.5"],
+        ["-20", "20", "1"],
+        ["-20", "20", str(cli.SWEEP_MAX + 1)],
+        ["-89.9", "89.9", "5"],
+        ["90", "0", "3"],
+        ["0", "0", "2"],
+        ["10", "-10", "3"],
+    ],
+    "--sweep-friction": [
+        ["0.1", "1", "1e12"],
+        ["0.1", "1", "2.5"],
+        ["0.1", "1", "-3"],
+        ["0.1", "1", str(cli.SWEEP_MAX + 1)],
+        ["1e308", "0.9", "4"],
+        ["1e-9", "1000", "3"],
+        ["0", "1", "3"],
+        ["1", "0.1", "3"],
+    ],
+}
 
 
 def _slow_simulation(cmd: str, opt: str, values: list[str]) -> bool:
@@ -190,8 +216,12 @@ def table_cases() -> list[tuple[list[str], tuple[str, ...]]]:
         for a in sp._actions:  # options with a fixed set of words
             if a.option_strings and a.choices and a.dest != "command":
                 for v in ("bogus", "", "BODY", "nan"):
-                    cases.append(([*base, a.option_strings[0], v, "--json", "--quiet"],
-                                  (a.option_strings[0],)))  # fmt: skip
+                    cases.append(
+                        (
+                            [*base, a.option_strings[0], v, "--json", "--quiet"],
+                            (a.option_strings[0],),
+                        )
+                    )
     return cases
 
 
@@ -220,40 +250,51 @@ def reproducer_cases(tmp: Path) -> list[tuple[list[str], tuple[str, ...]]]:
         (["min-preload", "--friction", "1000"], ("--friction",)),  # accepted: the limit
         (["min-preload", "--all-rules", "--friction", "1000"], ("--friction",)),
         (["min-preload", "--signed", "--friction", "1000"], ("--friction",)),
-        (["min-preload", "--weight-n", "1e10", "--sweep-friction", "1e-9", "1000", "5"],
-         ("--weight-n",)),
+        (
+            ["min-preload", "--weight-n", "1e10", "--sweep-friction", "1e-9", "1000", "5"],
+            ("--weight-n",),
+        ),
         (["optimise", "--friction", "1000", "--max-drive-n", "1e12"], ("--friction",)),
-        (["optimise", "--friction", "0.7", "--preload-min-nmm", "5", "--preload-max-nmm", "1"],
-         ("--preload-max-nmm",)),
-        (["optimise", "--friction", "0.7", "--preload-max-nmm", "-1e12"],
-         ("--preload-max-nmm", "--preload-min-nmm", "preload")),
+        (
+            ["optimise", "--friction", "0.7", "--preload-min-nmm", "5", "--preload-max-nmm", "1"],
+            ("--preload-max-nmm",),
+        ),
+        (
+            ["optimise", "--friction", "0.7", "--preload-max-nmm", "-1e12"],
+            ("--preload-max-nmm", "--preload-min-nmm", "preload"),
+        ),
         (["optimise", "--friction", "0.7", "--max-disparity", "0"], ("disparity",)),
         (["loads", "--preload-nmm", "1e12", "--allow-liftoff"], ("--preload-nmm",)),
         (["loads", "--preload-nmm", "1e12"], ("lift off",)),
         (["loads", "--k-nmm-per-rad", "1e12", "--h-mm", "0", "10", "30"], ("lift off",)),
-        (["loads", "--sweep-slope-deg", "-89.9", "89.9", "7", "--k-nmm-per-rad", "1e12"],
-         ("--sweep-slope-deg",)),
+        (
+            ["loads", "--sweep-slope-deg", "-89.9", "89.9", "7", "--k-nmm-per-rad", "1e12"],
+            ("--sweep-slope-deg",),
+        ),
         (["climb", "--drive-n", "1e12", "-1e12", "1e12", "--friction", "1000"], ("--drive-n",)),
         (["climb", "--step-height-mm", "1e-9"], ("--step-height-mm",)),
         (["reproduce", "--out", str(existing)], ("--out",)),
         (["reproduce", "--rover", str(PAPER_ROVER_FILE)], ("--rover",)),
         (["derive-check", "--rover", str(PAPER_ROVER_FILE)], ("--rover",)),
-    ]  # fmt: skip
+    ]
     if HAS_MUJOCO:
         cases += [
             (["simulate", "--duration-s", "1e308"], ("--duration-s",)),
             (["simulate", "--duration-s", "1e12"], ("--duration-s",)),
             (["simulate", "--duration-s", "0.05", "--csv", str(tmp)], ("--csv",)),
-            (["simulate", "--duration-s", "0.05", "--csv", str(tmp / "no" / "x.csv")],
-             ("--csv",)),
+            (["simulate", "--duration-s", "0.05", "--csv", str(tmp / "no" / "x.csv")], ("--csv",)),
             (["simulate", "--duration-s", "0.05", "--friction", "1e308", "0.5"], ("--friction",)),
             (["simulate", "--duration-s", "0.05", "--friction", "1000", "0.5"], ("--friction",)),
             (["simulate", "--duration-s", "0.05", "--friction", "0.5", "0.6"], ("--friction",)),
-            (["simulate", "--duration-s", "0.05", "--preload-nmm", "1e12"],
-             ("--preload-nmm", "unstable")),
-            (["simulate", "--duration-s", "0.05", "--k-nmm-per-rad", "1e12"],
-             ("--k-nmm-per-rad", "unstable")),
-        ]  # fmt: skip
+            (
+                ["simulate", "--duration-s", "0.05", "--preload-nmm", "1e12"],
+                ("--preload-nmm", "unstable"),
+            ),
+            (
+                ["simulate", "--duration-s", "0.05", "--k-nmm-per-rad", "1e12"],
+                ("--k-nmm-per-rad", "unstable"),
+            ),
+        ]
     return [([*argv, "--json", "--quiet"], names) for argv, names in cases]
 
 
@@ -316,8 +357,13 @@ def test_no_option_is_abbreviated():
 
 
 def test_text_output_states_the_step_height():
-    for argv in (["climb"], ["min-preload"], ["optimise", "--friction", "0.7"],
-                 ["climb", "--step-height-m", "0.02"], ["min-preload", "--all-rules"]):  # fmt: skip
+    for argv in (
+        ["climb"],
+        ["min-preload"],
+        ["optimise", "--friction", "0.7"],
+        ["climb", "--step-height-m", "0.02"],
+        ["min-preload", "--all-rules"],
+    ):
         r = run_cli([*argv, "--quiet"])
         assert r.code == 0, r.err
         line = next(ln for ln in r.out.splitlines() if ln.startswith("assumptions:"))
@@ -384,8 +430,16 @@ def test_jsonable_converts_numpy_and_flags_non_finite():
     import numpy as np
 
     bad: list[str] = []
-    out = cli.jsonable({"a": np.float64(-4.4e-16), "b": np.array([1.0, np.nan]),
-                        "c": (np.int64(3), np.bool_(True)), "d": -0.0}, "$", bad)  # fmt: skip
+    out = cli.jsonable(
+        {
+            "a": np.float64(-4.4e-16),
+            "b": np.array([1.0, np.nan]),
+            "c": (np.int64(3), np.bool_(True)),
+            "d": -0.0,
+        },
+        "$",
+        bad,
+    )
     assert out == {"a": 0.0, "b": [1.0, None], "c": [3, True], "d": 0.0}
     assert bad == ["$.b[1]"] and type(out["c"][0]) is int
     text = cli.dumps({"x": math.inf})
@@ -466,9 +520,11 @@ def test_no_hang(argv, tmp_path):
 
 def test_no_runtime_warning_in_a_real_process():
     """Python prints a RuntimeWarning once per place: a fresh process shows it."""
-    for argv in (["min-preload", "--sweep-friction", "1e-9", "1000", "5"],
-                 ["loads", "--sweep-slope-deg", "-89", "89", "5"],
-                 ["optimise", "--friction", "1000"]):  # fmt: skip
+    for argv in (
+        ["min-preload", "--sweep-friction", "1e-9", "1000", "5"],
+        ["loads", "--sweep-slope-deg", "-89", "89", "5"],
+        ["optimise", "--friction", "1000"],
+    ):
         p = _rbtools(*argv, timeout=60)
         assert p.returncode == 0, p.stderr
         assert "Warning" not in p.stderr, p.stderr

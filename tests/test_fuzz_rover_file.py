@@ -40,9 +40,28 @@ def without(key: str) -> str:
 UNITS = ("_Nmm_per_rad", "_m_per_s2", "_Nmm", "_deg", "_mm", "_kg")
 
 #: values every key is given
-VALUES = ["0", "-0", "-1", "1e308", "-1e308", "1e-320", "nan", "inf", "-inf", "1e400",
-          "1" + "0" * 400, "-" + "1" + "0" * 400, '"72.5"', "true", "[1, 2]", "{ a = 1 }",
-          "1979-05-27", "0x10", "1e6", "1e-6"]  # fmt: skip
+VALUES = [
+    "0",
+    "-0",
+    "-1",
+    "1e308",
+    "-1e308",
+    "1e-320",
+    "nan",
+    "inf",
+    "-inf",
+    "1e400",
+    "1" + "0" * 400,
+    "-" + "1" + "0" * 400,
+    '"72.5"',
+    "true",
+    "[1, 2]",
+    "{ a = 1 }",
+    "1979-05-27",
+    "0x10",
+    "1e6",
+    "1e-6",
+]
 
 
 #: values that are in range for some keys (the others are refused for every key)
@@ -61,10 +80,10 @@ def text_cases() -> list[tuple[str, str, tuple[str, ...]]]:
         unit = next((u for u in UNITS if key.endswith(u)), "")
         field = key[: len(key) - len(unit)]
         if unit:
-            cases.append((f"{key} without unit", PAPER.replace(f"\n{key} =", f"\n{field} =", 1),
-                          (field,)))  # fmt: skip
-        cases.append((f"{key} in cm", PAPER.replace(f"\n{key} =", f"\n{field}_cm =", 1),
-                      (field,)))  # fmt: skip
+            cases.append(
+                (f"{key} without unit", PAPER.replace(f"\n{key} =", f"\n{field} =", 1), (field,))
+            )
+        cases.append((f"{key} in cm", PAPER.replace(f"\n{key} =", f"\n{field}_cm =", 1), (field,)))
         line = next(ln for ln in PAPER.splitlines() if ln.startswith(key + " "))
         cases.append((f"{key} twice", PAPER.replace(line, line + "\n" + line, 1), (key,)))
     cases += [
@@ -81,22 +100,31 @@ def text_cases() -> list[tuple[str, str, tuple[str, ...]]]:
         ("unknown key", PAPER.replace("[mass]", "[mass]\nmass_total_kg = 1"), ("mass_total_kg",)),
         ("key in the wrong table", PAPER.replace("[mass]", "r_m = 0.03\n[mass]"), ("r_m",)),
         ("key at the top", "L1_mm = 72.5\n" + PAPER, ("L1_mm",)),
-        ("geometry not a table", PAPER.replace("[geometry]", "geometry = 3\n[geometry2]"),
-         ("geometry",)),
+        (
+            "geometry not a table",
+            PAPER.replace("[geometry]", "geometry = 3\n[geometry2]"),
+            ("geometry",),
+        ),
         ("name not a string", PAPER.replace('name = "paper"', "name = 3"), ("name",)),
         ("two units", PAPER.replace("L2_mm = 72.5", "L2_mm = 72.5\nL2_m = 0.0725"), ("L2",)),
         ("r above the span", with_value("r_mm", "200"), ("r_mm", "L1_mm", "gamma_deg")),
         ("gamma in rad as deg", with_value("gamma_deg", "1.5708"), ("gamma_deg", "gamma_rad")),
-        ("no weight", with_value("m_body_kg", "0").replace("m_wheel_kg = 0.052", "m_wheel_kg = 0"),
-         ("m_body_kg", "m_wheel_kg")),
+        (
+            "no weight",
+            with_value("m_body_kg", "0").replace("m_wheel_kg = 0.052", "m_wheel_kg = 0"),
+            ("m_body_kg", "m_wheel_kg"),
+        ),
         ("dynamic above static", with_value("dynamic", "0.6"), ("dynamic",)),
         ("huge friction", with_value("static", "1e308"), ("static",)),
-        ("flat ground impossible", with_value("L3_mm", "20").replace("L4_mm = 56.23", "L4_mm = 20"),
-         ("flat ground", "wheel C unreachable")),
+        (
+            "flat ground impossible",
+            with_value("L3_mm", "20").replace("L4_mm = 56.23", "L4_mm = 20"),
+            ("flat ground", "wheel C unreachable"),
+        ),
         ("latin-1", PAPER.replace('"paper"', '"pap\xe9r"'), ("UTF-8",)),
         ("NUL bytes", PAPER.replace("[mass]", "[mass]\x00"), ("line",)),
         ("UTF-16", "\ufeff" + PAPER, ("UTF-8", "line")),
-    ]  # fmt: skip
+    ]
     return cases
 
 

@@ -14,7 +14,8 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from derive.export import BUILDERS, DEFAULT_OUT, export, source_hash
+from derive.export import BUILDERS, DEFAULT_OUT, export
+from rbtools.kernels import artifacts, freshness
 
 MANIFEST = DEFAULT_OUT / "manifest.json"
 
@@ -24,7 +25,7 @@ def test_manifest_matches_derivation_sources():
         export(DEFAULT_OUT)
     assert MANIFEST.is_file(), "generated/manifest.json is missing: run `make derive`"
     m = json.loads(MANIFEST.read_text())
-    current, files = source_hash()
+    current, files = freshness.source_hash()
     assert m["source_hash"] == current, (
         f"generated/ is stale (changed: {sorted(set(files) ^ set(m['sources']) or files)}); "
         "run `make derive` and commit generated/"
@@ -84,17 +85,15 @@ def test_runtime_does_not_import_sympy():
 
 
 def test_missing_artifact_fails_loudly(monkeypatch, tmp_path):
-    import rbtools.kernels.runtime as g
-
-    monkeypatch.setattr(g, "GENERATED_DIR", tmp_path)
-    g.manifest.cache_clear()
-    g._function.cache_clear()
+    monkeypatch.setattr(artifacts, "GENERATED_DIR", tmp_path)
+    artifacts.manifest.cache_clear()
+    artifacts._function.cache_clear()
     try:
-        with pytest.raises(g.GeneratedArtifactError, match="make derive"):
-            g.function("pose")
+        with pytest.raises(freshness.GeneratedArtifactError, match="make derive"):
+            artifacts.function("pose")
     finally:
-        g.manifest.cache_clear()
-        g._function.cache_clear()
+        artifacts.manifest.cache_clear()
+        artifacts._function.cache_clear()
 
 
 def test_generated_readme_says_do_not_edit():

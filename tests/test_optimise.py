@@ -189,7 +189,7 @@ def test_paper_value_is_not_reached_by_the_readings_the_text_supports(rover):
 
 
 # -- optimise_preload ---------------------------------------------------------------------
-from rbtools.kernels.runtime import function  # noqa: E402
+from rbtools.kernels.artifacts import function  # noqa: E402
 from rbtools.statics import loads  # noqa: E402
 from rbtools.step.contact import face_angle, step_pose  # noqa: E402
 from rbtools.step.preload_lp import optimise_preload  # noqa: E402

@@ -14,8 +14,7 @@ import pytest
 import rbtools as rb
 from rbtools import _resources, cli
 from rbtools.files.rover import PAPER_ROVER_FILE
-from rbtools.kernels import freshness
-from rbtools.kernels import runtime as G
+from rbtools.kernels import artifacts, freshness
 from rbtools.report import core, design
 from rbtools.report import dynamics as D
 from rbtools.report.core import Context
@@ -29,7 +28,7 @@ def test_the_checkout_uses_its_own_folders():
     assert _resources.IN_CHECKOUT and _resources.ROOT == ROOT
     for name in _resources.FOLDERS:
         assert _resources.data_dir(name) == ROOT / name
-    assert G.GENERATED_DIR == freshness.GENERATED_DIR == ROOT / "generated"
+    assert artifacts.GENERATED_DIR == freshness.GENERATED_DIR == ROOT / "generated"
     assert PAPER_ROVER_FILE == ROOT / "rovers" / "paper.toml"
     assert core.ERRATA_MD == ROOT / "docs" / "errata.md"
     assert design.STUDIES == ROOT / "studies" and D.STORED == ROOT / "reports" / "data"

@@ -59,8 +59,12 @@ def _closure_residuals(rover, pose):
     e5 = zB + rover.L2 * math.sin(pose.theta2) + rover.L4 * math.sin(pose.theta4)
     e5 -= zC + rover.L3 * math.sin(pose.theta3)
     d = lambda p, q: math.dist(p, q)  # noqa: E731
-    lengths = (d(pose.A, pose.E) - rover.L1, d(pose.B, pose.E) - rover.L2,
-               d(pose.C, pose.D) - rover.L3, d(pose.E, pose.D) - rover.L4)  # fmt: skip
+    lengths = (
+        d(pose.A, pose.E) - rover.L1,
+        d(pose.B, pose.E) - rover.L2,
+        d(pose.C, pose.D) - rover.L3,
+        d(pose.E, pose.D) - rover.L4,
+    )
     centres = (pose.A[1] - zA, pose.B[1] - zB, pose.C[1] - zC)
     return (e4, e5, *lengths, *centres)
 

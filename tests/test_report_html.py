@@ -22,7 +22,6 @@ from pathlib import Path
 
 import pytest
 
-from rbtools.report import __main__ as driver
 from rbtools.report import core
 
 BROWSERS = ("chromium", "chromium-browser", "google-chrome", "chrome")

@@ -112,8 +112,7 @@ def test_first_loss_is_the_first_crossing():
     az = math.radians(135)
     t = F.tip_over(rv, az)
     grid = np.radians(np.arange(0.0, t.degrees, 0.05))
-    least = [F.full_static_reactions(rv, pose, F.slope_gravity(a, az)).normal.min()
-             for a in grid]  # fmt: skip
+    least = [F.full_static_reactions(rv, pose, F.slope_gravity(a, az)).normal.min() for a in grid]
     assert min(least) > 0
     Z = F.full_static_reactions(rv, pose, F.slope_gravity(t.angle + 1e-6, az)).normal
     assert Z.min() < 0 and t.wheel == F.FULL_WHEELS[int(np.argmin(Z))]

@@ -181,8 +181,17 @@ def test_motor_table_is_the_default_pololu_motor():
     default = GearMotor()
     for text in (GOOD + MOTOR, GOOD + _paper_motor_example()):
         m = parse_motor(tomllib.loads(text))
-        for f in ("resistance", "k_t", "gear_ratio", "efficiency", "no_load_current",
-                  "voltage", "current_limit", "torque_limit", "rotor_inertia"):  # fmt: skip
+        for f in (
+            "resistance",
+            "k_t",
+            "gear_ratio",
+            "efficiency",
+            "no_load_current",
+            "voltage",
+            "current_limit",
+            "torque_limit",
+            "rotor_inertia",
+        ):
             assert getattr(m, f) == pytest.approx(getattr(default, f), rel=1e-12), f
         assert m.peak_torque == pytest.approx(0.1962, rel=1e-12)
     assert load_motor_file(PAPER_ROVER_FILE) is None

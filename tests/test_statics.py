@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import rbtools as rb
-from rbtools.kernels.runtime import function
+from rbtools.kernels.artifacts import function
 from rbtools.report import paper_values as P
 from rbtools.spring import spring_moment
 from rbtools.statics import eq1_flat_reactions, line_factor, loads, slope_limits

@@ -212,11 +212,23 @@ def test_no_module_uses_another_modules_private_names(folder):
 #: the layers from the bottom up; a module imports only from its own layer or below.
 #: ``core`` is split in two: the base the kernels stand on, and the models over them.
 LAYERS = [
-    ("base", ["rbtools.assumptions", "rbtools.traction", "rbtools.units", "rbtools.motor", "rbtools.progress",
-              "rbtools._resources", "rbtools.compat"]),
+    (
+        "base",
+        [
+            "rbtools.assumptions",
+            "rbtools.traction",
+            "rbtools.units",
+            "rbtools.motor",
+            "rbtools.progress",
+            "rbtools._resources",
+            "rbtools.compat",
+        ],
+    ),
     ("kernels", ["rbtools.kernels"]),
-    ("core", ["rbtools.rover", "rbtools.pose", "rbtools.spring", "rbtools.statics",
-              "rbtools.batch"]),
+    (
+        "core",
+        ["rbtools.rover", "rbtools.pose", "rbtools.spring", "rbtools.statics", "rbtools.batch"],
+    ),
     ("step", ["rbtools.step"]),
     ("full", ["rbtools.full"]),
     ("design", ["rbtools.design"]),
@@ -225,7 +237,7 @@ LAYERS = [
     ("face", ["rbtools"]),
     ("report", ["rbtools.report"]),
     ("cli", ["rbtools.cli"]),
-]  # fmt: skip
+]
 #: families of one layer that may not import each other
 SIBLINGS = {("rbtools.full", "rbtools.design"), ("rbtools.design", "rbtools.full")}
 

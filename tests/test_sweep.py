@@ -15,8 +15,13 @@ GRID = {"L1": [0.06, 0.0725, 0.085], "friction": [0.45, 0.7], "preload": [0.0, 0
 def test_grid_sweep_equals_the_scalar_functions(capsys):
     df = rb.sweep(PAPER, GRID, chunk_size=5)
     assert len(df) == 12 and list(df.columns[:3]) == ["L1", "friction", "preload"]
-    assert {"min_preload", "min_friction", "climbable_height", "flat_load_A",
-            "load_disparity"} <= set(df.columns)  # fmt: skip
+    assert {
+        "min_preload",
+        "min_friction",
+        "climbable_height",
+        "flat_load_A",
+        "load_disparity",
+    } <= set(df.columns)
     assert "sweep [" in capsys.readouterr().err  # the progress bar
     for _, row in df.iloc[[0, 5, 11]].iterrows():
         rv = PAPER.with_(L1=row.L1, spring_preload=row.preload)
@@ -39,8 +44,9 @@ def test_space_filling_designs_are_seeded_and_in_bounds(design):
     assert all(np.array_equal(a[k], b[k]) for k in box)
     for k, (lo, hi) in box.items():
         assert a[k].shape == (64,) and (a[k] >= lo).all() and (a[k] <= hi).all()
-    df = rb.sweep(PAPER, box, ("min_friction", "load_disparity"), design=design, n=64,
-                  seed=7, progress=False)  # fmt: skip
+    df = rb.sweep(
+        PAPER, box, ("min_friction", "load_disparity"), design=design, n=64, seed=7, progress=False
+    )
     assert len(df) == 64 and df["load_disparity"].notna().all()
 
 
@@ -94,6 +100,14 @@ def test_a_two_worker_local_cluster_gives_the_same_table():
     with distributed.LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
     ) as cluster:
-        remote = rb.sweep(PAPER, params, design="lhs", n=96, seed=1, chunk_size=24,
-                          scheduler=cluster.scheduler_address, progress=False)  # fmt: skip
+        remote = rb.sweep(
+            PAPER,
+            params,
+            design="lhs",
+            n=96,
+            seed=1,
+            chunk_size=24,
+            scheduler=cluster.scheduler_address,
+            progress=False,
+        )
     pd.testing.assert_frame_equal(remote, local, check_exact=True)

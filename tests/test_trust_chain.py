@@ -22,19 +22,20 @@ import numpy as np
 import pytest
 
 import rbtools as rb
-import rbtools.kernels.runtime as g
+import rbtools.kernels.compile as kcompile
 from rbtools import cli
-from rbtools.kernels import freshness
+from rbtools.kernels import artifacts, backends, freshness, runtime
+from rbtools.kernels.freshness import GeneratedArtifactError
 
-needs_cc = pytest.mark.skipif(g.find_compiler() is None, reason="no C compiler")
+needs_cc = pytest.mark.skipif(kcompile.find_compiler() is None, reason="no C compiler")
 
 
 # -- fixtures ------------------------------------------------------------------------------
 def _reset_runtime():
     """Forget everything the runtime read from generated/ (in this process)."""
-    g.manifest.cache_clear()
-    g._function.cache_clear()
-    g._consts_cache.clear()
+    artifacts.manifest.cache_clear()
+    artifacts._function.cache_clear()
+    runtime._consts_cache.clear()
 
 
 @pytest.fixture
@@ -43,20 +44,20 @@ def gen(tmp_path, monkeypatch, request):
     and a cache holding a good library of its kernels.c (when there is a compiler; so
     that nothing compiles); all restored afterwards."""
     d = tmp_path / "generated"
-    shutil.copytree(g.GENERATED_DIR, d)
+    shutil.copytree(artifacts.GENERATED_DIR, d)
     cache = tmp_path / "cache"
-    if g.find_compiler() is not None:
+    if kcompile.find_compiler() is not None:
         lib, record = request.getfixturevalue("good_library")
         _install(cache, lib.read_bytes(), record.read_text())
-    monkeypatch.setattr(g, "GENERATED_DIR", d)
+    monkeypatch.setattr(artifacts, "GENERATED_DIR", d)
     monkeypatch.setattr(freshness, "GENERATED_DIR", d)
     monkeypatch.setenv("RBTOOLS_CACHE_DIR", str(cache))
     _reset_runtime()
-    g.set_backend("serialized")  # nothing resolved against the copy yet
+    backends.set_backend("serialized")  # nothing resolved against the copy yet
     yield d
     monkeypatch.undo()
     _reset_runtime()
-    g.set_backend(None)
+    backends.set_backend(None)
 
 
 def _manifest(d: Path) -> dict:
@@ -84,24 +85,24 @@ def _swap_pressed_a_c(d: Path, *, rehash: bool) -> None:
 def good_library(tmp_path_factory):
     """A library compiled from generated/kernels.c and checked (once per session), with
     its hash record: ``(library, record)``."""
-    if g.find_compiler() is None:
+    if kcompile.find_compiler() is None:
         pytest.skip("no C compiler")
     cache = tmp_path_factory.mktemp("good-cache")
-    lib = g.compile_c(cache=cache)
-    assert g.library_problem(lib) is None
-    return lib, g.hash_record(lib)
+    lib = kcompile.compile_c(cache=cache)
+    assert kcompile.library_problem(lib) is None
+    return lib, kcompile.hash_record(lib)
 
 
 def _install(cache: Path, lib: bytes, record: str | None) -> Path:
     """Put ``lib`` into ``cache`` under the name the runtime expects, with a hash
     record holding ``record`` (None: no record; "auto": the hash of ``lib``)."""
     cache.mkdir(parents=True, exist_ok=True)
-    path = g.library_path(cache)
+    path = kcompile.library_path(cache)
     path.write_bytes(lib)
     if record == "auto":
         record = f"{hashlib.sha256(lib).hexdigest()}  {path.name}\n"
     if record is not None:
-        g.hash_record(path).write_text(record)
+        kcompile.hash_record(path).write_text(record)
     return path
 
 
@@ -113,13 +114,15 @@ def _altered_library(cache: Path, edit) -> Path:
     the expected name with its hash recorded as the runtime records it: a library that
     passes the hash check but not the self-check."""
     if edit not in _ALTERED:
-        src = (g.GENERATED_DIR / g.C_FILE).read_text()
+        src = (artifacts.GENERATED_DIR / kcompile.C_FILE).read_text()
         changed = edit(src)
         assert changed != src
         cache.mkdir(parents=True, exist_ok=True)
         c, so = cache / "altered.c", cache / "altered.so"
         c.write_text(changed)
-        subprocess.run([g.find_compiler(), *g.CFLAGS, str(c), "-o", str(so), "-lm"], check=True)
+        subprocess.run(
+            [kcompile.find_compiler(), *kcompile.CFLAGS, str(c), "-o", str(so), "-lm"], check=True
+        )
         _ALTERED[edit] = so.read_bytes()
         c.unlink()
         so.unlink()
@@ -159,7 +162,7 @@ _PROBE = textwrap.dedent(
     import json, logging, sys
     import numpy as np
     import rbtools as rb
-    import rbtools.kernels.runtime as g
+    import rbtools.kernels.backends as backends
 
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(message)s")
     rover = rb.Rover.paper(spring_preload=0.01, spring_k=0.05)
@@ -179,8 +182,8 @@ _PROBE = textwrap.dedent(
         return out
 
     first = numbers()
-    info = g.backend_info()
-    g.set_backend("serialized")
+    info = backends.backend_info()
+    backends.set_backend("serialized")
     ref = numbers()
     print(json.dumps({"backend": info.name, "reason": info.reason, "got": first, "ref": ref}))
     """
@@ -233,10 +236,10 @@ def test_a_damaged_library_is_never_loaded_but_recompiled(damage, good_library, 
     path = _install(cache, data, record.read_text())
     res = _run(cache)
     out = _assert_right_numbers(res, "c")
-    assert out["reason"] == "compiled kernels.c with " + Path(g.find_compiler()).name
+    assert out["reason"] == "compiled kernels.c with " + Path(kcompile.find_compiler()).name
     (w,) = _warnings(res)
     assert str(path) in w and "does not match the hash recorded" in w and "recompiling" in w
-    assert g.library_problem(path) is None  # the cache now holds a good library
+    assert kcompile.library_problem(path) is None  # the cache now holds a good library
 
 
 @pytest.mark.parametrize("damage", ["truncated", "empty", "garbage"])
@@ -244,12 +247,12 @@ def test_a_damaged_library_without_compiler_falls_back_to_serialized(damage, tmp
     """Without a compiler the damaged library is not loaded either: the serialized
     functions, with one WARNING."""
     cache = tmp_path / "cache"
-    if g.find_compiler() is not None:
+    if kcompile.find_compiler() is not None:
         whole = request.getfixturevalue("good_library")[0].read_bytes()
     else:
         whole = b"\x7fELF" + bytes(200_000)
     data = {"truncated": whole[: len(whole) // 3], "empty": b"", "garbage": os.urandom(4096)}
-    name = g.library_path(cache).name
+    name = kcompile.library_path(cache).name
     _install(cache, data[damage], f"{hashlib.sha256(whole).hexdigest()}  {name}\n")
     res = _run(cache, compiler=False)
     out = _assert_right_numbers(res, "serialized")
@@ -268,7 +271,7 @@ def test_a_library_without_hash_record_is_recompiled(good_library, tmp_path):
     res = _run(cache)
     _assert_right_numbers(res, "c")
     assert _warnings(res) == []  # expected after an upgrade: INFO, not WARNING
-    assert g.library_problem(path) is None and g.check_record(path).is_file()
+    assert kcompile.library_problem(path) is None and kcompile.check_record(path).is_file()
 
 
 @needs_cc
@@ -285,7 +288,7 @@ def test_a_library_with_an_altered_vertical_kernel_is_refused(tmp_path):
     (w,) = _warnings(res)
     assert "disagrees with generated/vertical.casadi on vertical" in w and "Z[2]" in w
     assert hashlib.sha256(path.read_bytes()).hexdigest() != bad  # replaced
-    assert g.library_problem(path) is None
+    assert kcompile.library_problem(path) is None
 
 
 @needs_cc
@@ -299,7 +302,7 @@ def test_the_cli_with_an_altered_library_prints_the_right_loads(tmp_path):
     cmd = [sys.executable, "-m", "rbtools.cli", "loads", "--h-mm", "0", "10", "20", "--json"]
     for damage in ("altered", "truncated"):
         if damage == "truncated":
-            path = g.library_path(cache)
+            path = kcompile.library_path(cache)
             path.write_bytes(path.read_bytes()[:100_000])
         res = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=300)
         assert res.returncode == 0, res.stderr
@@ -349,37 +352,39 @@ def test_the_self_check_names_the_altered_function(edit, tmp_path):
     """In process (a library that hashes as recorded is safe to load): the check
     refuses it and names the function."""
     lib = _altered_library(tmp_path / "cache", edit)
-    with pytest.raises(g._LibraryMismatch, match=r"disagrees with generated/\S+\.casadi on "):
-        g._checked_library(lib, g._sha256_file(lib), lib)
-    assert not g.check_record(lib).exists()
+    with pytest.raises(
+        kcompile._LibraryMismatch, match=r"disagrees with generated/\S+\.casadi on "
+    ):
+        kcompile._checked_library(lib, kcompile._sha256_file(lib), lib)
+    assert not kcompile.check_record(lib).exists()
 
 
 def test_the_self_check_covers_every_function_and_map(monkeypatch):
     """Every function of the manifest and every map the runtime may call is created
     from the library and compared; the probes give finite numbers on every function
     (the last, wide, probe may give NaN or flags, compared too)."""
-    info = rb.backend() == "c" and g.backend_info()
+    info = rb.backend() == "c" and backends.backend_info()
     if not info:
         pytest.skip("C backend not active")
-    m = g.manifest()
+    m = artifacts.manifest()
     want = set(m["functions"])
     for name, meta in m["functions"].items():
         if meta.get("row_inputs"):
             want |= {f"map{n}_{name}" for n in m["c_code"]["chunks"]}
     seen = []
-    real = g.ca.external
-    monkeypatch.setattr(g.ca, "external", lambda n, imp: seen.append(n) or real(n, imp))
-    g._self_check(g._state["importer"])
+    real = kcompile.ca.external
+    monkeypatch.setattr(kcompile.ca, "external", lambda n, imp: seen.append(n) or real(n, imp))
+    kcompile._self_check(backends._state["importer"])
     assert set(seen) == want and len(seen) == len(want)
     for name in m["functions"]:
-        f = g.function(name)
-        probes = g.probe_inputs(name)
-        assert len(probes) == g.SELF_CHECK_PROBES
+        f = artifacts.function(name)
+        probes = kcompile.probe_inputs(name)
+        assert len(probes) == kcompile.SELF_CHECK_PROBES
         for p in probes[:-1]:
             out = f(**p)
             assert all(np.isfinite(np.asarray(v)).all() for v in out.values()), (
                 f"the self-check's probes give non-finite outputs of {name}: teach "
-                "rbtools.kernels.runtime._probe_value its inputs"
+                "rbtools.kernels.compile._probe_value its inputs"
             )
 
 
@@ -391,19 +396,20 @@ def test_a_passed_check_is_recorded_and_not_repeated(tmp_path, monkeypatch, good
     _install(tmp_path, lib.read_bytes(), record.read_text())
     monkeypatch.setenv("RBTOOLS_CACHE_DIR", str(tmp_path))
     calls = []
-    real = g._self_check
-    monkeypatch.setattr(g, "_self_check", lambda imp: calls.append(1) or real(imp))
+    real = kcompile._self_check
+    monkeypatch.setattr(kcompile, "_self_check", lambda imp: calls.append(1) or real(imp))
     try:
-        assert g.set_backend("auto").name == "c" and calls == [1]
-        lib = g.library_path()
-        assert json.loads(g.check_record(lib).read_text())["sha256"] == g._sha256_file(lib)
-        assert g.set_backend("auto").name == "c" and calls == [1]  # recorded: not repeated
-        rec = json.loads(g.check_record(lib).read_text())
+        assert backends.set_backend("auto").name == "c" and calls == [1]
+        lib = kcompile.library_path()
+        rec = json.loads(kcompile.check_record(lib).read_text())
+        assert rec["sha256"] == kcompile._sha256_file(lib)
+        assert backends.set_backend("auto").name == "c" and calls == [1]  # recorded: not repeated
+        rec = json.loads(kcompile.check_record(lib).read_text())
         rec["casadi"] = "0.0"  # another CasADi: checked again
-        g.check_record(lib).write_text(json.dumps(rec))
-        assert g.set_backend("auto").name == "c" and calls == [1, 1]
+        kcompile.check_record(lib).write_text(json.dumps(rec))
+        assert backends.set_backend("auto").name == "c" and calls == [1, 1]
     finally:
-        g.set_backend(None)
+        backends.set_backend(None)
 
 
 @needs_cc
@@ -411,7 +417,7 @@ def test_kernels_c_and_the_serialized_files_are_checked_by_the_c_backend(gen):
     """Tampering with vertical.casadi or pressed_A.casadi went unnoticed by solve_pose
     and static_reactions on the C backend; so did an edited kernels.c once its library
     was cached."""
-    assert g.set_backend("auto").name == "c"  # checked, and the pass recorded
+    assert backends.set_backend("auto").name == "c"  # checked, and the pass recorded
     rover = rb.Rover.paper()
     for name in ("vertical.casadi", "pressed_A.casadi", "kernels.c"):
         p = gen / name
@@ -421,14 +427,14 @@ def test_kernels_c_and_the_serialized_files_are_checked_by_the_c_backend(gen):
         p.write_bytes(bytes(data))
         _reset_runtime()
         try:
-            with pytest.raises(g.GeneratedArtifactError, match=f"{name} does not match its hash"):
-                g.set_backend("auto")
-            with pytest.raises(g.GeneratedArtifactError, match=name):
+            with pytest.raises(GeneratedArtifactError, match=f"{name} does not match its hash"):
+                backends.set_backend("auto")
+            with pytest.raises(GeneratedArtifactError, match=name):
                 rb.static_reactions(rover, rb.solve_pose(rover, (0, 0, 0.03)))
         finally:
             p.write_bytes(orig)
             _reset_runtime()
-    assert g.set_backend("auto").name == "c"
+    assert backends.set_backend("auto").name == "c"
 
 
 # -- generated/: manifest-consistent edits, paths, a broken manifest ----------------------
@@ -437,12 +443,12 @@ def test_kernels_c_and_the_serialized_files_are_checked_by_the_c_backend(gen):
 def test_swapped_manifest_entries_are_refused(gen, rehash, backend):
     """Swapping the pressed_A and pressed_C entries (file and hash) made against_step for
     A give -13.33 instead of -1.035 and derive-check say fresh."""
-    if backend == "c" and g.find_compiler() is None:
+    if backend == "c" and kcompile.find_compiler() is None:
         pytest.skip("no C compiler")
     _swap_pressed_a_c(gen, rehash=rehash)
     match = "pressed_A" if rehash else "tables_sha256"
-    with pytest.raises(g.GeneratedArtifactError, match=match):
-        g.set_backend(backend)
+    with pytest.raises(GeneratedArtifactError, match=match):
+        backends.set_backend(backend)
         rb.against_step(rb.Rover.paper(), "A", (0, 0.5, 0.5), 0.8)
     f = freshness.check_generated(freshness.DERIVE_DIR, gen)
     assert not f.fresh
@@ -457,8 +463,8 @@ def test_a_consistent_edit_of_a_signature_is_refused(gen):
     m = _manifest(gen)
     m["functions"]["vertical"]["outputs"] = {"Z": 4}
     _write_manifest(gen, m, rehash=True)
-    with pytest.raises(g.GeneratedArtifactError, match="outputs"):
-        g.function("vertical")
+    with pytest.raises(GeneratedArtifactError, match="outputs"):
+        artifacts.function("vertical")
     f = freshness.check_generated(freshness.DERIVE_DIR, gen)
     assert not f.fresh and f.bad_artifacts == ("vertical.casadi",)
 
@@ -480,8 +486,8 @@ def test_a_file_entry_outside_generated_is_refused(gen, tmp_path, where, rehash)
     m = _manifest(gen)
     m["functions"]["vertical"]["file"] = name[where]
     _write_manifest(gen, m, rehash=rehash)
-    with pytest.raises(g.GeneratedArtifactError, match="tables_sha256|not a plain file name"):
-        g.function("vertical")
+    with pytest.raises(GeneratedArtifactError, match="tables_sha256|not a plain file name"):
+        artifacts.function("vertical")
     f = freshness.check_generated(freshness.DERIVE_DIR, gen)
     assert not f.fresh and name[where] in f.bad_artifacts
     assert any("not a plain file name" in p for p in f.problems)
@@ -492,8 +498,8 @@ def test_a_symbolic_link_out_of_generated_is_refused(gen, tmp_path):
     shutil.move(gen / "vertical.casadi", outside)
     (gen / "vertical.casadi").symlink_to(outside)
     _reset_runtime()
-    with pytest.raises(g.GeneratedArtifactError, match="not a plain file name inside"):
-        g.function("vertical")
+    with pytest.raises(GeneratedArtifactError, match="not a plain file name inside"):
+        artifacts.function("vertical")
 
 
 @pytest.mark.parametrize("content", ["truncated", "empty", "list", "binary"])
@@ -507,9 +513,9 @@ def test_a_broken_manifest_is_an_error_naming_it(gen, content):
         ]
     )
     _reset_runtime()
-    with pytest.raises(g.GeneratedArtifactError, match=r"manifest\.json is not a valid manifest"):
-        g.manifest()
-    with pytest.raises(g.GeneratedArtifactError, match=re.escape(str(p))):
+    with pytest.raises(GeneratedArtifactError, match=r"manifest\.json is not a valid manifest"):
+        artifacts.manifest()
+    with pytest.raises(GeneratedArtifactError, match=re.escape(str(p))):
         freshness.check_generated(freshness.DERIVE_DIR, gen)
 
 
@@ -517,15 +523,15 @@ def test_a_function_missing_from_the_manifest_is_an_artifact_error():
     """Code that asks for a function `make derive` has not written yet gets the
     artifact error on either backend, not CasADi's "could not find any symbol"."""
     for backend in ("serialized", "c"):
-        with pytest.raises(g.GeneratedArtifactError, match="'no_such' is not in the manifest"):
-            g._kernel("no_such", 1, backend)
+        with pytest.raises(GeneratedArtifactError, match="'no_such' is not in the manifest"):
+            backends._kernel("no_such", 1, backend)
 
 
 def test_artifact_file_accepts_only_plain_names(tmp_path):
     (tmp_path / "a.casadi").write_text("x")
     assert freshness.artifact_file(tmp_path, "a.casadi") == tmp_path / "a.casadi"
     for bad in ["/etc/passwd", "../a.casadi", "sub/a.casadi", "..", ".", "", None, 3, "a\\b"]:
-        with pytest.raises(freshness.GeneratedArtifactError, match="plain file name"):
+        with pytest.raises(GeneratedArtifactError, match="plain file name"):
             freshness.artifact_file(tmp_path, bad)
 
 
@@ -581,8 +587,9 @@ def _break(gen: Path, how: str, tmp_path: Path) -> None:
 _CLI = textwrap.dedent(
     """
     import contextlib, io, json, pathlib, sys
-    import rbtools.kernels.runtime as g, rbtools.kernels.freshness as f
-    g.GENERATED_DIR = f.GENERATED_DIR = pathlib.Path(sys.argv[1])
+    import rbtools.kernels.artifacts as artifacts, rbtools.kernels.freshness as f
+    import rbtools.kernels.backends as backends
+    artifacts.GENERATED_DIR = f.GENERATED_DIR = pathlib.Path(sys.argv[1])
     from rbtools import cli
 
     def run(args):
@@ -595,8 +602,8 @@ _CLI = textwrap.dedent(
     for backend in ("auto", "serialized"):
         for args in (["loads", "--h-mm", "0", "10", "20"], ["climb", "--friction", "0.8"]):
             try:  # the backend is set, then fails to resolve (or not: the run says)
-                g.set_backend(backend)
-            except g.GeneratedArtifactError:
+                backends.set_backend(backend)
+            except f.GeneratedArtifactError:
                 pass
             runs.append(dict(run(args), backend=backend))
     runs.append(run(["derive-check"]))

@@ -12,10 +12,11 @@ import numpy as np
 import pytest
 
 import rbtools as rb
-from rbtools.kernels import runtime as g
+import rbtools.kernels.compile as kcompile
+from rbtools.kernels import artifacts, backends, runtime
 from rbtools.kernels import simd as vector_kernels
 
-pytestmark = pytest.mark.skipif(g.find_compiler() is None, reason="no C compiler")
+pytestmark = pytest.mark.skipif(kcompile.find_compiler() is None, reason="no C compiler")
 
 
 def _rows(n, seed):
@@ -39,19 +40,19 @@ def test_vectorised_batches_equal_the_serialized_functions(rover):
     NaN where it is NaN, status for status."""
     from rbtools.step.phase import step_phase
 
-    assert g.simd_library() is not None, g._simd_state.get("why")
+    assert runtime.simd_library() is not None, runtime._simd_state.get("why")
     H, A = _rows(5000, 1)
     Hs = np.random.default_rng(2).uniform(0.005, 0.1, 5000)
     fast = [rb.reactions_batch(rover, H, A, line=ln) for ln in ("centre", "contact")]
     fast_p = rb.solve_pose_batch(rover, H, A, on_unreachable="mask")
     fast_s = [step_phase(rover, w, Hs) for w in "ABC"]
     try:
-        g.set_backend("serialized")
+        backends.set_backend("serialized")
         ref = [rb.reactions_batch(rover, H, A, line=ln) for ln in ("centre", "contact")]
         ref_p = rb.solve_pose_batch(rover, H, A, on_unreachable="mask")
         ref_s = [step_phase(rover, w, Hs) for w in "ABC"]
     finally:
-        g.set_backend(None)
+        backends.set_backend(None)
 
     def same(a, b):
         a, b = np.asarray(a, float), np.asarray(b, float)
@@ -87,7 +88,7 @@ def test_against_step_batch_in_one_pass_equals_the_serialized_functions(rover, d
     include the edge cases: steps out of reach or too high for the wheels on top
     (invalid rows), drives that lift wheels off (negative "loaded" margins), friction 0
     and preloads that flip a one-sided spring."""
-    assert g.simd_library() is not None, g._simd_state.get("why")
+    assert runtime.simd_library() is not None, runtime._simd_state.get("why")
     rng = np.random.default_rng(5)
     n = 3001
     H = rng.uniform(0.002, 0.2, n)
@@ -99,11 +100,11 @@ def test_against_step_batch_in_one_pass_equals_the_serialized_functions(rover, d
     fast = {w: rb.against_step_batch(rover, w, F, f, **kw) for w in "ABC"}
     fast_tr = rb.against_step_batch(rover, "B", F, rb.Traction(0.5, 300.0, 1e-3), **kw)
     try:
-        g.set_backend("serialized")
+        backends.set_backend("serialized")
         ref = {w: rb.against_step_batch(rover, w, F, f, **kw) for w in "ABC"}
         ref_tr = rb.against_step_batch(rover, "B", F, rb.Traction(0.5, 300.0, 1e-3), **kw)
     finally:
-        g.set_backend(None)
+        backends.set_backend(None)
 
     def same(a, b):
         a, b = np.asarray(a, float), np.asarray(b, float)
@@ -136,11 +137,11 @@ def _in_fresh_process(code: str, cache, **env) -> subprocess.CompletedProcess:
 
 PROBE = """
 import numpy as np, rbtools as rb
-from rbtools.kernels import runtime as g
-lib = g.simd_library()
+from rbtools.kernels import backends, runtime
+lib = runtime.simd_library()
 H = np.random.default_rng(0).uniform(0, 0.06, (1000, 3))
 z = rb.reactions_batch(rb.Rover.paper(), H).vertical
-g.set_backend("serialized")
+backends.set_backend("serialized")
 ref = rb.reactions_batch(rb.Rover.paper(), H).vertical
 print("used" if lib is not None else "not used", float(np.abs(z - ref).max()))
 """
@@ -164,10 +165,10 @@ def test_off_switch_and_a_damaged_or_wrong_library(tmp_path):
     assert vector_kernels.intact(lib)
     # wrong numbers: a library built from an altered source under the expected name
     src = tmp_path / "bad.c"
-    text = g._checked_file(g.manifest()["c_code"]["simd"]).read_text()
+    text = artifacts.checked_file(artifacts.manifest()["c_code"]["simd"]).read_text()
     src.write_text(text.replace("(v1 - v2)", "(v1 - 1.01 * v2)"))
     lib.with_suffix(".so.checked").unlink()
-    vector_kernels.build(src, lib, shutil.which("gcc") or g.find_compiler())
+    vector_kernels.build(src, lib, shutil.which("gcc") or kcompile.find_compiler())
     out = _in_fresh_process(PROBE, cache)
     assert out.returncode == 0, out.stderr
     assert out.stdout.split()[0] == "not used" or out.stdout.startswith("not")

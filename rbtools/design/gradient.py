@@ -22,8 +22,25 @@ from rbtools.step.designs import DESIGN_FIELDS
 from rbtools.step.phase import Direction
 
 
-def sensitivities(x0, r_opt, objective, Vs, W, Ls, f, ff, H, levels, scales, wl,
-                  fractions, ckeys, d, opt_key, counts):  # fmt: skip
+def sensitivities(
+    x0,
+    r_opt,
+    objective,
+    Vs,
+    W,
+    Ls,
+    f,
+    ff,
+    H,
+    levels,
+    scales,
+    wl,
+    fractions,
+    ckeys,
+    d,
+    opt_key,
+    counts,
+):
     """d value / d (every parameter) at a design: the problem with the design held fixed
     (no design variables; the design's numbers as parameters), started at ``x0`` (the
     objective variable then the forces, or only the objective variable: the forces are
@@ -89,8 +106,9 @@ def design_gradient(
     jumps where a band of infeasible heights opens) the derivative is one-sided.
     ``constraints`` are checked but do not enter: they limit the design, not the
     objective."""
-    variables, cons = check_objective(objective, variables, constraints, friction,
-                                       face_friction, step_height)  # fmt: skip
+    variables, cons = check_objective(
+        objective, variables, constraints, friction, face_friction, step_height
+    )
     d = Direction.of(direction)
     cfg = settings(rover, objective, cons, friction, face_friction, step_height, mass_model)
     f, ff, H = cfg["f"], cfg["ff"], cfg["H"]

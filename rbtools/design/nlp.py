@@ -40,11 +40,21 @@ class Structure:
 #: parameter vector layout (the numbers of one problem)
 P_NAMES = (
     *(f"theta:{f}" for f in DESIGN_FIELDS),
-    "W_b", "W_w", "one_sided", "friction", "face_friction", "step_height",
-    "max_disparity", "min_flat_load", "min_height", *ENVELOPE,
+    "W_b",
+    "W_w",
+    "one_sided",
+    "friction",
+    "face_friction",
+    "step_height",
+    "max_disparity",
+    "min_flat_load",
+    "min_height",
+    *ENVELOPE,
     *(f"scale:{f}" for f in DESIGN_FIELDS),
-    "scale:force", "scale:length", "scale:value",
-)  # fmt: skip
+    "scale:force",
+    "scale:length",
+    "scale:value",
+)
 
 
 @dataclass
@@ -135,22 +145,55 @@ def _build(st: Structure) -> NLP:
     if st.objective == "climbable_height":
         h = Vs * v
         for m in range(st.n_heights):
-            _climb_block(st, theta, wl, os_, _checked(p, m, h, theta), f, ff, Fs, Ls, f"h#{m}",
-                         X, g, names, lb, ub, blocks)  # fmt: skip
+            _climb_block(
+                st,
+                theta,
+                wl,
+                os_,
+                _checked(p, m, h, theta),
+                f,
+                ff,
+                Fs,
+                Ls,
+                f"h#{m}",
+                X,
+                g,
+                names,
+                lb,
+                ub,
+                blocks,
+            )
         g.append((h_max_expr(theta) - h) / Ls)
         names.append("h <= h_max (Eq. 20)")
         lb.append(0.0)
         ub.append(math.inf)
         obj = -v
     elif st.objective == "min_friction":
-        _climb_block(st, theta, wl, os_, P["step_height"], v, v, Fs, Ls, "step", X, g, names,
-                     lb, ub, blocks)  # fmt: skip
+        _climb_block(
+            st, theta, wl, os_, P["step_height"], v, v, Fs, Ls, "step", X, g, names, lb, ub, blocks
+        )
         obj = v
     else:
         obj = v
     if "min_height" in st.constraints:
-        _climb_block(st, theta, wl, os_, P["min_height"], f, ff, Fs, Ls, "min_height", X, g,
-                     names, lb, ub, blocks)  # fmt: skip
+        _climb_block(
+            st,
+            theta,
+            wl,
+            os_,
+            P["min_height"],
+            f,
+            ff,
+            Fs,
+            Ls,
+            "min_height",
+            X,
+            g,
+            names,
+            lb,
+            ub,
+            blocks,
+        )
     # the envelope rows constrain the design alone: only where it varies (the problem with
     # the design fixed, for the sensitivities, has none)
     envelope = [c for c in ENVELOPE if c in st.constraints] if st.variables else []
@@ -170,10 +213,24 @@ def _build(st: Structure) -> NLP:
     for wheel_block in _equilibria(st, theta, wl, os_, v, P, p):
         Ms.append(ca.vec(wheel_block[0]))
         bs.append(wheel_block[1])
-    init = ca.Function("init", [x, p], [ca.vertcat(*Ms) if Ms else ca.DM.zeros(0),
-                                        ca.vertcat(*bs) if bs else ca.DM.zeros(0)])  # fmt: skip
-    return NLP(st, nlp, names, np.array(lb), np.array(ub), names_x, len(st.variables),
-               st.n_heights, [t for t, _ in blocks], init, envelope_rows)  # fmt: skip
+    init = ca.Function(
+        "init",
+        [x, p],
+        [ca.vertcat(*Ms) if Ms else ca.DM.zeros(0), ca.vertcat(*bs) if bs else ca.DM.zeros(0)],
+    )
+    return NLP(
+        st,
+        nlp,
+        names,
+        np.array(lb),
+        np.array(ub),
+        names_x,
+        len(st.variables),
+        st.n_heights,
+        [t for t, _ in blocks],
+        init,
+        envelope_rows,
+    )
 
 
 def _flat_block(st, theta, wl, os_, v, P, envelope, g, names, lb, ub) -> dict:
@@ -269,10 +326,17 @@ def solver(st: Structure, options: tuple) -> tuple[NLP, ca.Function]:
                 "error_on_fail": False,
                 # exact bounds (no relaxation) and a tight violation: the optimum must
                 # pass the numeric checks of rbtools.step.limits, whose tolerance is ~1e-11 N
-                "ipopt": {"print_level": 0, "sb": "yes", "tol": 1e-10,
-                          "constr_viol_tol": 1e-11, "bound_relax_factor": 0.0,
-                          "acceptable_tol": 1e-7, "max_iter": 500, **dict(options)},
-            }  # fmt: skip
+                "ipopt": {
+                    "print_level": 0,
+                    "sb": "yes",
+                    "tol": 1e-10,
+                    "constr_viol_tol": 1e-11,
+                    "bound_relax_factor": 0.0,
+                    "acceptable_tol": 1e-7,
+                    "max_iter": 500,
+                    **dict(options),
+                },
+            }
             S = ca.nlpsol(f"design_{st.objective}", "ipopt", prob.nlp, opts)
             cache[key] = S
     return prob, S
@@ -283,8 +347,15 @@ def params(st, rover, wl, f, ff, H, levels, scales, Fs, Ls, Vs, fractions) -> np
     """The parameter vector of one problem (:data:`P_NAMES`, then the checked heights'
     ``(a, b)`` of ``fractions``)."""
     vals = {f"theta:{n}": float(getattr(rover, n)) for n in DESIGN_FIELDS}
-    vals.update(W_b=wl[0], W_w=wl[1], one_sided=1.0 if rover.spring_one_sided else 0.0,
-                friction=f, face_friction=ff, step_height=H, **levels)  # fmt: skip
+    vals.update(
+        W_b=wl[0],
+        W_w=wl[1],
+        one_sided=1.0 if rover.spring_one_sided else 0.0,
+        friction=f,
+        face_friction=ff,
+        step_height=H,
+        **levels,
+    )
     vals.update({f"scale:{n}": scales[n] for n in DESIGN_FIELDS})
     vals.update({"scale:force": Fs, "scale:length": Ls, "scale:value": Vs})
     checked = [float(x) for ab in fractions for x in ab]

@@ -270,8 +270,21 @@ def optimise_design(
     ValueError
         for bad input, or when no start converges to a feasible design.
     """
-    run = _setup(rover, objective, variables, bounds, friction, face_friction, step_height,
-                 constraints, direction, mass_model, starts, n_heights, ipopt_options)  # fmt: skip
+    run = _setup(
+        rover,
+        objective,
+        variables,
+        bounds,
+        friction,
+        face_friction,
+        step_height,
+        constraints,
+        direction,
+        mass_model,
+        starts,
+        n_heights,
+        ipopt_options,
+    )
     notes: list[str] = []
     inits = _initial_points(run, starts, seed)
     best, verify_evals = _exchange(run, inits, n_heights, max_rounds, notes)
@@ -279,12 +292,24 @@ def optimise_design(
 
 
 def _setup(
-    rover, objective, variables, bounds, friction, face_friction, step_height, constraints,
-    direction, mass_model, starts, n_heights, ipopt_options,
-) -> _Run:  # fmt: skip
+    rover,
+    objective,
+    variables,
+    bounds,
+    friction,
+    face_friction,
+    step_height,
+    constraints,
+    direction,
+    mass_model,
+    starts,
+    n_heights,
+    ipopt_options,
+) -> _Run:
     """:func:`optimise_design`'s inputs checked, and the numbers of its problem."""
-    variables, cons = check_objective(objective, variables, constraints, friction,
-                                      face_friction, step_height)  # fmt: skip
+    variables, cons = check_objective(
+        objective, variables, constraints, friction, face_friction, step_height
+    )
     d = Direction.of(direction)
     asm.check_mass_model(mass_model)
     if not (isinstance(starts, int) and starts >= 1):
@@ -302,10 +327,29 @@ def _setup(
     counts = {k: 0 for k in ("nlp_f", "nlp_g", "nlp_grad_f", "nlp_jac_g", "nlp_hess_l")}
     counts["iterations"] = 0
     return _Run(
-        rover, objective, variables, bnds, cfg["ckeys"], d, mass_model, cfg["f"], cfg["ff"],
-        cfg["H"], cfg["wl"], cfg["W"], scales, cfg["Ls"], cfg["Vs"], cfg["levels"], opt_key,
-        sc, lo, hi, u0, counts=counts,
-    )  # fmt: skip
+        rover,
+        objective,
+        variables,
+        bnds,
+        cfg["ckeys"],
+        d,
+        mass_model,
+        cfg["f"],
+        cfg["ff"],
+        cfg["H"],
+        cfg["wl"],
+        cfg["W"],
+        scales,
+        cfg["Ls"],
+        cfg["Vs"],
+        cfg["levels"],
+        opt_key,
+        sc,
+        lo,
+        hi,
+        u0,
+        counts=counts,
+    )
 
 
 def _solve(run: _Run, fracs, x_init_list, round_no) -> list:
@@ -316,8 +360,20 @@ def _solve(run: _Run, fracs, x_init_list, round_no) -> list:
     n_frac = len(fracs) if run.climb else 0
     st = Structure(run.objective, variables, run.ckeys, run.direction.value, n_frac)
     prob, S = solver(st, run.opt_key)
-    P = params(st, run.rover, run.wl, run.f, run.ff, run.H, run.levels, run.scales, run.W,
-               run.Ls, run.Vs, fracs)  # fmt: skip
+    P = params(
+        st,
+        run.rover,
+        run.wl,
+        run.f,
+        run.ff,
+        run.H,
+        run.levels,
+        run.scales,
+        run.W,
+        run.Ls,
+        run.Vs,
+        fracs,
+    )
     lbx = np.full(len(prob.names_x), -np.inf)
     ubx = np.full(len(prob.names_x), np.inf)
     lbx[: prob.n_var], ubx[: prob.n_var] = run.lo, run.hi
@@ -347,12 +403,18 @@ def _solve(run: _Run, fracs, x_init_list, round_no) -> list:
         )
         ok = bool(stats.get("success")) or viol < 1e-7
         value = float(xs[prob.n_var] * run.Vs)
-        run.history.append({
-            "round": round_no, "start": k, "status": str(stats.get("return_status")),
-            "feasible": ok, "value": value, "iterations": int(stats.get("iter_count", 0)),
-            "evaluations": int(stats.get("n_call_nlp_g", 0)),
-            "design": dict(zip(variables, (xs[: prob.n_var] * sc).tolist())),
-        })  # fmt: skip
+        run.history.append(
+            {
+                "round": round_no,
+                "start": k,
+                "status": str(stats.get("return_status")),
+                "feasible": ok,
+                "value": value,
+                "iterations": int(stats.get("iter_count", 0)),
+                "evaluations": int(stats.get("n_call_nlp_g", 0)),
+                "design": dict(zip(variables, (xs[: prob.n_var] * sc).tolist())),
+            }
+        )
         out.append((ok, value, xs, sol, prob, P, lbx, ubx, list(fracs)))
     return out
 
@@ -369,8 +431,9 @@ def _initial_points(run: _Run, starts: int, seed: int) -> list:
         r_k = rover_at(rover, run.variables, xu * run.sc)
         if run.climb:
             try:
-                hk = climbable_height(r_k, f, face_friction=ff, direction=run.direction,
-                                      mass_model=run.mass_model).height  # fmt: skip
+                hk = climbable_height(
+                    r_k, f, face_friction=ff, direction=run.direction, mass_model=run.mass_model
+                ).height
             except ValueError:
                 hk = 0.0
             v_init.append(max(0.5 * hk, 1e-3 * rover.r) / Vs)
@@ -399,8 +462,10 @@ def _exchange(run: _Run, inits: list, n_heights: int, max_rounds: int, notes: li
             if best is not None:
                 break
             statuses = sorted({h["status"] for h in run.history})
-            raise ValueError(f"optimise_design: no start converged to a feasible design "
-                             f"(IPOPT: {', '.join(statuses)})")  # fmt: skip
+            raise ValueError(
+                f"optimise_design: no start converged to a feasible design "
+                f"(IPOPT: {', '.join(statuses)})"
+            )
         feas.sort(key=lambda r: sense * r[1])
         best = feas[0]
         if not run.climb:
@@ -439,8 +504,9 @@ def _optimum(run: _Run, best, verify: bool, verify_evals: int, notes: list) -> D
     active, mult = _active(run, prob, sol, xs, lbx, ubx)
     verification = {}
     if verify:
-        verification = check_optimum(r_opt, run.objective, value, run.f, run.ff, run.H,
-                                     run.direction, run.mass_model)  # fmt: skip
+        verification = check_optimum(
+            r_opt, run.objective, value, run.f, run.ff, run.H, run.direction, run.mass_model
+        )
         verify_evals += 1
         if not verification["agrees"]:
             notes.append(verification["note"])
@@ -541,10 +607,15 @@ def _assumptions(run: _Run, r_opt: Rover) -> Assumptions:
     """The assumptions of an optimum (the friction or the step height of its objective)."""
     objective, f, ff, H, d = run.objective, run.f, run.ff, run.H, run.direction
     return Assumptions(
-        mass_model=run.mass_model, line="contact", direction=d.value,
+        mass_model=run.mass_model,
+        line="contact",
+        direction=d.value,
         step_height=H if objective == "min_friction" else None,
         friction=f if objective != "min_friction" else None,
-        face_friction=ff if objective != "min_friction" else None, weight=r_opt.weight,
-        drive_rule="free (any admissible)", spring_preload=r_opt.spring_preload,
-        spring_k=r_opt.spring_k, spring_one_sided=r_opt.spring_one_sided,
-    )  # fmt: skip
+        face_friction=ff if objective != "min_friction" else None,
+        weight=r_opt.weight,
+        drive_rule="free (any admissible)",
+        spring_preload=r_opt.spring_preload,
+        spring_k=r_opt.spring_k,
+        spring_one_sided=r_opt.spring_one_sided,
+    )

@@ -51,8 +51,9 @@ def check_bounds(rover: Rover, variables, bounds) -> dict:
             try:
                 lo, hi = (float(b) for b in bounds[name])
             except (TypeError, ValueError):
-                raise ValueError(f"bounds[{name!r}] must be (lower, upper), got "
-                                 f"{bounds[name]!r}") from None  # fmt: skip
+                raise ValueError(
+                    f"bounds[{name!r}] must be (lower, upper), got {bounds[name]!r}"
+                ) from None
         else:
             s = DEFAULT_SPAN * (abs(x0) or default_scale(rover, name))
             lo, hi = x0 - s, x0 + s
@@ -63,8 +64,9 @@ def check_bounds(rover: Rover, variables, bounds) -> dict:
             if name in ("L1", "L2", "L3", "L4", "r", "spring_k"):
                 lo = max(lo, 0.0 if name == "spring_k" else 1e-6)
         if not (math.isfinite(lo) and math.isfinite(hi) and lo <= hi):
-            raise ValueError(f"bounds[{name!r}] must be finite with lower <= upper, got "
-                             f"({lo!r}, {hi!r})")  # fmt: skip
+            raise ValueError(
+                f"bounds[{name!r}] must be finite with lower <= upper, got ({lo!r}, {hi!r})"
+            )
         out[name] = (lo, hi)
     return out
 
@@ -90,13 +92,16 @@ def check_objective(objective, variables, constraints, friction, face_friction, 
     """The objective's inputs checked: ``(variables as a tuple, constraints as a dict)``,
     or ValueError naming the input."""
     if objective not in OBJECTIVES:
-        raise ValueError(f"objective must be one of {', '.join(map(repr, OBJECTIVES))}, "
-                         f"got {objective!r}")  # fmt: skip
+        raise ValueError(
+            f"objective must be one of {', '.join(map(repr, OBJECTIVES))}, got {objective!r}"
+        )
     variables = tuple(variables)
     bad = [v for v in variables if v not in DESIGN_VARIABLES]
     if bad or len(set(variables)) != len(variables):
-        raise ValueError(f"variables must be distinct names among {', '.join(DESIGN_VARIABLES)}, "
-                         f"got {variables!r}")  # fmt: skip
+        raise ValueError(
+            f"variables must be distinct names among {', '.join(DESIGN_VARIABLES)}, "
+            f"got {variables!r}"
+        )
     if not variables:
         raise ValueError("variables must name at least one design variable")
     cons = dict(constraints or {})
@@ -105,14 +110,21 @@ def check_objective(objective, variables, constraints, friction, face_friction, 
         raise ValueError(f"constraints must be among {', '.join(CONSTRAINTS)}, got {bad}")
     for c, v in cons.items():
         positive = c in ENVELOPE or c == "min_height"
-        if (isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)
-                or v < 0 or (positive and v <= 0)):  # fmt: skip
+        if (
+            isinstance(v, bool)
+            or not isinstance(v, (int, float))
+            or not math.isfinite(v)
+            or v < 0
+            or (positive and v <= 0)
+        ):
             limit = "a positive length in m" if positive else "a number >= 0"
             raise ValueError(f"constraints[{c!r}] must be {limit}, got {v!r}")
     lo, hi = cons.get("min_pivot_height"), cons.get("max_pivot_height")
     if lo is not None and hi is not None and lo > hi:
-        raise ValueError(f"constraints['min_pivot_height'] = {lo!r} m is above "
-                         f"constraints['max_pivot_height'] = {hi!r} m")  # fmt: skip
+        raise ValueError(
+            f"constraints['min_pivot_height'] = {lo!r} m is above "
+            f"constraints['max_pivot_height'] = {hi!r} m"
+        )
     for name, v in (("friction", friction), ("face_friction", face_friction)):
         if v is None and name == "face_friction":
             continue

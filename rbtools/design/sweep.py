@@ -159,9 +159,10 @@ def evaluate_chunk(spec: dict, chunk: dict) -> dict:
         asm.check_mass_model(mm)
         wl = np.stack([(field["m_body"] + 3 * field["m_wheel"]) * field["g"], 0 * field["g"]], 1)
     rows = DesignRows(
-        np.ascontiguousarray(theta), np.ascontiguousarray(wl),
+        np.ascontiguousarray(theta),
+        np.ascontiguousarray(wl),
         np.full(n, 1.0 if base.spring_one_sided else 0.0),
-    )  # fmt: skip
+    )
     out: dict = {}
     metrics = spec["metrics"]
     if "min_preload" in metrics:
@@ -195,8 +196,15 @@ def _min_preload(base, field, fr, ff, H, mm, d) -> np.ndarray:
         idx = np.flatnonzero(inverse == k)
         try:
             rv = base.with_(**dict(zip(names, (float(x) for x in key))))
-            b = min_preload_batch(rv, fr[idx], face_friction=ff[idx], step_height=H[idx],
-                                  mass_model=mm, direction=d, on_invalid="mask")  # fmt: skip
+            b = min_preload_batch(
+                rv,
+                fr[idx],
+                face_friction=ff[idx],
+                step_height=H[idx],
+                mass_model=mm,
+                direction=d,
+                on_invalid="mask",
+            )
         except ValueError:
             continue
         out[idx] = np.where(b.valid, b.preload, np.nan)
@@ -292,11 +300,14 @@ def sweep(
     pts = points({k: v.tolist() for k, v in params.items()}, design, n, seed)
     total = len(next(iter(pts.values())))
     spec = {
-        "rover": rover.to_dict(), "metrics": list(metrics), "friction": float(friction),
+        "rover": rover.to_dict(),
+        "metrics": list(metrics),
+        "friction": float(friction),
         "face_friction": None if face_friction is None else float(face_friction),
         "step_height": None if step_height is None else float(step_height),
-        "mass_model": mass_model, "direction": d,
-    }  # fmt: skip
+        "mass_model": mass_model,
+        "direction": d,
+    }
     starts = list(range(0, total, chunk_size))
     chunks = [{k: v[s : s + chunk_size] for k, v in pts.items()} for s in starts]
     folder = None
@@ -305,9 +316,14 @@ def sweep(
         folder = Path(directory)
         folder.mkdir(parents=True, exist_ok=True)
         desc = {
-            "spec": spec, "parameters": {k: v.tolist() for k, v in params.items()},
-            "design": design, "n": n, "seed": seed, "chunk_size": chunk_size, "points": total,
-        }  # fmt: skip
+            "spec": spec,
+            "parameters": {k: v.tolist() for k, v in params.items()},
+            "design": design,
+            "n": n,
+            "seed": seed,
+            "chunk_size": chunk_size,
+            "points": total,
+        }
         desc["digest"] = _digest(desc)
         meta = folder / "sweep.json"
         if meta.exists():
@@ -358,14 +374,19 @@ def sweep(
                 client.close()
     bar.close()
     out = pd.concat([done[k] for k in range(len(chunks))], ignore_index=True)
-    out.attrs["sweep"] = {"points": total, "chunks": len(chunks), "chunks_resumed": resumed,
-                          "chunk_size": chunk_size}  # fmt: skip
+    out.attrs["sweep"] = {
+        "points": total,
+        "chunks": len(chunks),
+        "chunks_resumed": resumed,
+        "chunk_size": chunk_size,
+    }
     return out
 
 
 # -- Sobol sensitivity indices (SALib) --------------------------------------------------------
-def saltelli_points(parameters: dict, n: int = 256, seed: int = 0,
-                    second_order: bool = False) -> dict:  # fmt: skip
+def saltelli_points(
+    parameters: dict, n: int = 256, seed: int = 0, second_order: bool = False
+) -> dict:
     """Saltelli's design for Sobol indices (``SALib.sample.sobol``, scrambled, seeded):
     ``{parameter: (n (D + 2),) array}`` (``n (2 D + 2)`` with ``second_order``), in
     SALib's row order (per base point: A, the D matrices AB_j, [the BA_j,] B).
@@ -381,8 +402,7 @@ def saltelli_points(parameters: dict, n: int = 256, seed: int = 0,
         "names": names,
         "bounds": [[float(params[k].min()), float(params[k].max())] for k in names],
     }
-    x = sobol_sample.sample(problem, n, calc_second_order=second_order, scramble=True,
-                            seed=seed)  # fmt: skip
+    x = sobol_sample.sample(problem, n, calc_second_order=second_order, scramble=True, seed=seed)
     return {k: np.ascontiguousarray(x[:, i]) for i, k in enumerate(names)}
 
 
@@ -415,11 +435,14 @@ def sensitivity_sweep(
     loads(rover, mass_model)
     pts = saltelli_points({k: v.tolist() for k, v in params.items()}, n, seed, second_order)
     spec = {
-        "rover": rover.to_dict(), "metrics": list(metrics), "friction": float(friction),
+        "rover": rover.to_dict(),
+        "metrics": list(metrics),
+        "friction": float(friction),
         "face_friction": None if face_friction is None else float(face_friction),
         "step_height": None if step_height is None else float(step_height),
-        "mass_model": mass_model, "direction": Direction.of(direction).value,
-    }  # fmt: skip
+        "mass_model": mass_model,
+        "direction": Direction.of(direction).value,
+    }
     total = len(next(iter(pts.values())))
     frames = []
     starts = range(0, total, chunk_size)
@@ -431,9 +454,12 @@ def sensitivity_sweep(
             frames.append(pd.DataFrame(cols))
             bar.set(k + 1, f"{s + len(chunk[next(iter(chunk))])} points")
     out = pd.concat(frames, ignore_index=True)
-    out.attrs["saltelli"] = {"n": n, "second_order": second_order, "seed": seed,
-                             "parameters": {k: [float(v.min()), float(v.max())]
-                                            for k, v in params.items()}}  # fmt: skip
+    out.attrs["saltelli"] = {
+        "n": n,
+        "second_order": second_order,
+        "seed": seed,
+        "parameters": {k: [float(v.min()), float(v.max())] for k, v in params.items()},
+    }
     return out
 
 
@@ -458,8 +484,15 @@ def _saltelli_structure(X: np.ndarray, second_order: bool) -> bool:
     return True
 
 
-def sensitivity(df, parameters=None, metrics=None, *, second_order: bool | None = None,
-                seed: int = 0, conf_level: float = 0.95):  # fmt: skip
+def sensitivity(
+    df,
+    parameters=None,
+    metrics=None,
+    *,
+    second_order: bool | None = None,
+    seed: int = 0,
+    conf_level: float = 0.95,
+):
     """Sobol sensitivity indices of each metric with respect to each parameter
     (``SALib.analyze.sobol``) from a table on Saltelli's design
     (:func:`sensitivity_sweep`, or any frame whose rows follow :func:`saltelli_points`).
@@ -506,18 +539,24 @@ def sensitivity(df, parameters=None, metrics=None, *, second_order: bool | None 
         if second_order is None:
             second_order = not _saltelli_structure(X, False) and _saltelli_structure(X, True)
     if not _saltelli_structure(X, bool(second_order)):
-        raise ValueError("the rows do not follow Saltelli's design (A, AB_j, [BA_j,] B): "
-                         "use sensitivity_sweep or saltelli_points")  # fmt: skip
+        raise ValueError(
+            "the rows do not follow Saltelli's design (A, AB_j, [BA_j,] B): "
+            "use sensitivity_sweep or saltelli_points"
+        )
     from SALib.analyze import sobol as sobol_analyze
 
-    problem = {"num_vars": len(names), "names": names,
-               "bounds": [[float(df[p].min()), float(df[p].max())] for p in names]}  # fmt: skip
+    problem = {
+        "num_vars": len(names),
+        "names": names,
+        "bounds": [[float(df[p].min()), float(df[p].max())] for p in names],
+    }
     rows = []
     for m in metrics:
         y = df[m].to_numpy(dtype=float)
         if np.isfinite(y).all() and np.ptp(y) > 0:
-            s = sobol_analyze.analyze(problem, y, calc_second_order=bool(second_order),
-                                      conf_level=conf_level, seed=seed)  # fmt: skip
+            s = sobol_analyze.analyze(
+                problem, y, calc_second_order=bool(second_order), conf_level=conf_level, seed=seed
+            )
             vals = {k: np.asarray(s[k], float) for k in ("S1", "S1_conf", "ST", "ST_conf")}
         elif np.isfinite(y).all():  # a constant metric: no parameter explains anything
             vals = {k: np.zeros(len(names)) for k in ("S1", "S1_conf", "ST", "ST_conf")}
@@ -539,8 +578,9 @@ def plot_sensitivity(table, path=None, *, title: str | None = None):
     import matplotlib.pyplot as plt
 
     metrics = list(dict.fromkeys(table.index.get_level_values(0)))
-    fig, axes = plt.subplots(1, len(metrics), figsize=(3.2 * len(metrics) + 1, 3.6),
-                             squeeze=False, sharey=True)  # fmt: skip
+    fig, axes = plt.subplots(
+        1, len(metrics), figsize=(3.2 * len(metrics) + 1, 3.6), squeeze=False, sharey=True
+    )
     for ax, m in zip(axes[0], metrics):
         t = table.loc[m]
         x = np.arange(len(t))

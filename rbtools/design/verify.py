@@ -54,8 +54,9 @@ def failing_fractions(r_opt, h, f, ff, d, mass_model, n_dense: int = 240) -> lis
         if hs[k] <= r <= hs[m]:
             out.append((0.0, 1.0))
         k = m + 1
-    ch = climbable_height(r_opt, f, face_friction=ff, direction=d, mass_model=mass_model,
-                          tol=1e-9).height  # fmt: skip
+    ch = climbable_height(
+        r_opt, f, face_friction=ff, direction=d, mass_model=mass_model, tol=1e-9
+    ).height
     if ch < h * (1 - 1e-6) - 1e-8 and not out:
         out.append((float(min(1.0, (ch + 1e-8) / h)), 0.0))
     return out
@@ -65,8 +66,9 @@ def numeric_objective(rover, objective, f, ff, H, d, mass_model, tol: float = 1e
     """The objective by the existing numeric functions (NaN where it does not exist)."""
     try:
         if objective == "climbable_height":
-            return climbable_height(rover, f, face_friction=ff, direction=d,
-                                    mass_model=mass_model, tol=tol).height  # fmt: skip
+            return climbable_height(
+                rover, f, face_friction=ff, direction=d, mass_model=mass_model, tol=tol
+            ).height
         if objective == "min_friction":
             return min_friction(rover, H, direction=d, mass_model=mass_model).friction
     except ValueError:
@@ -79,8 +81,9 @@ def check_optimum(r_opt, objective, value, f, ff, H, d, mass_model) -> dict:
     """The existing numeric functions on the optimal rover."""
     out: dict = {"nlp_value": float(value)}
     try:
-        ch = climbable_height(r_opt, f, face_friction=ff, direction=d, mass_model=mass_model,
-                              tol=1e-9)  # fmt: skip
+        ch = climbable_height(
+            r_opt, f, face_friction=ff, direction=d, mass_model=mass_model, tol=1e-9
+        )
         out["climbable_height"] = ch.height
         out["climbable_limited_by"] = ch.limited_by
         out["h_max"] = ch.geometric_limit
@@ -99,8 +102,11 @@ def check_optimum(r_opt, objective, value, f, ff, H, d, mass_model) -> dict:
     out["flat_loads"] = tuple(float(z) for z in Z[0])
     out["disparity"] = float(disp[0]) if valid[0] else math.nan
     out.update(envelope(r_opt))
-    ref = {"climbable_height": out["climbable_height"], "min_friction": out["min_friction"],
-           "load_disparity": out["disparity"]}[objective]  # fmt: skip
+    ref = {
+        "climbable_height": out["climbable_height"],
+        "min_friction": out["min_friction"],
+        "load_disparity": out["disparity"],
+    }[objective]
     out["numeric_value"] = ref
     tol = 1e-6 * max(1.0, abs(ref)) if objective != "climbable_height" else 1e-8 + 1e-6 * value
     out["agrees"] = bool(abs(ref - value) <= tol) if math.isfinite(ref) else False
@@ -108,9 +114,12 @@ def check_optimum(r_opt, objective, value, f, ff, H, d, mass_model) -> dict:
         out["note"] = (
             f"the numeric {objective} of the optimal rover is {ref:.9g}, the NLP's "
             f"{value:.9g}"
-            + (": some height below the NLP's is not feasible (not an interval)"
-               if objective == "climbable_height" and ref < value else "")
-        )  # fmt: skip
+            + (
+                ": some height below the NLP's is not feasible (not an interval)"
+                if objective == "climbable_height" and ref < value
+                else ""
+            )
+        )
     return out
 
 
@@ -123,8 +132,7 @@ def envelope(rover: Rover) -> dict:
         p = flat_pose(rover)
     except ValueError:
         return dict.fromkeys(("wheelbase", "pivot_height", "clearance"), math.nan)
-    return {"wheelbase": p.C[0] - p.A[0], "pivot_height": p.D[1],
-            "clearance": min(p.E[1], p.D[1])}  # fmt: skip
+    return {"wheelbase": p.C[0] - p.A[0], "pivot_height": p.D[1], "clearance": min(p.E[1], p.D[1])}
 
 
 def finite_differences(

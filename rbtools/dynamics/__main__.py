@@ -21,21 +21,30 @@ def simulate_cli_main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m rbtools.dynamics", description=__doc__)
     ap.add_argument("--start", choices=STARTS, default="front")
     ap.add_argument("--direction", choices=DIRECTIONS, default=DIRECTIONS[0])
-    ap.add_argument("--friction", type=float, nargs=2, default=(0.55, 0.5),
-                    metavar=("STATIC", "DYNAMIC"))  # fmt: skip
+    ap.add_argument(
+        "--friction", type=float, nargs=2, default=(0.55, 0.5), metavar=("STATIC", "DYNAMIC")
+    )
     ap.add_argument("--preload-Nmm", type=float, default=0.0, help="spring M_k0 (N*mm)")
     ap.add_argument("--k-Nmm-per-rad", type=float, default=0.0, help="spring k (N*mm/rad)")
     ap.add_argument("--duration-s", type=float, default=None)
     ap.add_argument("--timestep-s", type=float, default=5e-4)
-    ap.add_argument("--friction-model", choices=("stribeck", "static", "dynamic"),
-                    default="stribeck")  # fmt: skip
+    ap.add_argument(
+        "--friction-model", choices=("stribeck", "static", "dynamic"), default="stribeck"
+    )
     ap.add_argument("--json", action="store_true", help="print the summary as JSON")
     a = ap.parse_args(argv)
     try:
         rover = Rover.paper(spring_preload=a.preload_Nmm * 1e-3, spring_k=a.k_Nmm_per_rad * 1e-3)
         p = DynamicsParams(timestep=a.timestep_s, friction_model=a.friction_model)
-        res = simulate(rover, a.start, tuple(a.friction), a.duration_s, params=p,
-                       direction=a.direction, progress=True)  # fmt: skip
+        res = simulate(
+            rover,
+            a.start,
+            tuple(a.friction),
+            a.duration_s,
+            params=p,
+            direction=a.direction,
+            progress=True,
+        )
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -12,7 +12,7 @@ compare the two.
 
 The library is compiled on first use against the headers and the ``libmujoco`` of the
 installed ``mujoco`` package (they ship in its wheel) into the rbtools cache
-(:func:`rbtools.kernels.runtime.cache_dir`), named by the SHA-256 of the source, the MuJoCo
+(:func:`rbtools.kernels.compile.cache_dir`), named by the SHA-256 of the source, the MuJoCo
 version and headers, the flags and the platform, published by an atomic rename with its
 hash recorded beside it, and loaded only when it hashes as recorded.
 ``RBTOOLS_SIM_LOOP`` (or ``simulate(loop=...)``) selects ``auto`` (default: C when it
@@ -33,7 +33,7 @@ import threading
 from dataclasses import dataclass
 from pathlib import Path
 
-from rbtools.kernels.runtime import cache_dir, find_compiler, hash_record, library_problem
+from rbtools.kernels.compile import cache_dir, find_compiler, hash_record, library_problem
 
 log = logging.getLogger("rbtools")
 
@@ -49,9 +49,20 @@ CFLAGS = ("-O2", "-fPIC", "-shared", "-ffp-contract=off")
 def record_columns(nw: int, nb: int) -> dict[str, slice]:
     """Column slices of a record row (see :data:`SOURCE`, ``rb_advance``)."""
     out, at = {}, 0
-    for name, size in (("t", 1), ("xpos", 3), ("r20", 1), ("r00", 1), ("qvel", nw),
-                       ("fn", nw), ("fz", nw), ("tau", nw), ("cur", nw), ("wz", nw),
-                       ("wx", nw), ("q", nb)):  # fmt: skip
+    for name, size in (
+        ("t", 1),
+        ("xpos", 3),
+        ("r20", 1),
+        ("r00", 1),
+        ("qvel", nw),
+        ("fn", nw),
+        ("fz", nw),
+        ("tau", nw),
+        ("cur", nw),
+        ("wz", nw),
+        ("wx", nw),
+        ("q", nb),
+    ):
         out[name] = slice(at, at + size)
         at += size
     out["width"] = slice(0, at)
@@ -255,9 +266,18 @@ def library_path(cache: Path | None = None) -> Path:
         (inc / "mujoco" / h).read_bytes() for h in ("mujoco.h", "mjdata.h", "mjmodel.h")
     )
     key = _sha256(
-        "\n".join([_sha256(SOURCE.encode()), version, _sha256(headers), str(lib),
-                   " ".join(CFLAGS), platform.machine(), platform.system()]).encode()
-    )[:20]  # fmt: skip
+        "\n".join(
+            [
+                _sha256(SOURCE.encode()),
+                version,
+                _sha256(headers),
+                str(lib),
+                " ".join(CFLAGS),
+                platform.machine(),
+                platform.system(),
+            ]
+        ).encode()
+    )[:20]
     return (cache or cache_dir()) / f"simloop-{key}.so"
 
 
@@ -281,8 +301,18 @@ def compile_loop(cache: Path | None = None, cc: str | None = None) -> Path:
             src = Path(tmpdir) / "simloop.c"
             src.write_text(SOURCE)
             tmp = Path(tmpdir) / "simloop.so"
-            cmd = [cc, *CFLAGS, "-I", str(inc), str(src), "-o", str(tmp), str(lib),
-                   f"-Wl,-rpath,{lib.parent}", "-lm"]  # fmt: skip
+            cmd = [
+                cc,
+                *CFLAGS,
+                "-I",
+                str(inc),
+                str(src),
+                "-o",
+                str(tmp),
+                str(lib),
+                f"-Wl,-rpath,{lib.parent}",
+                "-lm",
+            ]
             log.info("compiling the simulation loop -> %s (%s)", out, " ".join(cmd))
             res = subprocess.run(cmd, capture_output=True, text=True)
             if res.returncode != 0:

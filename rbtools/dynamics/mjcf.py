@@ -328,7 +328,7 @@ def mjcf(
                 f'<joint name="rocker_{s}" type="hinge" axis="0 -1 0"/>',
                 "",
                 offsets[s],
-            )  # fmt: skip
+            )
             + "</body>"
             for s, y in (("L", -yD), ("R", yD))
         )

@@ -62,14 +62,18 @@ def build_model(rover, params, terrain, variant, friction, lock_wheels=False) ->
     sides = ("bogie_L", "bogie_R") if variant == "full" else ("bogie",)
     jb = [mj.mj_name2id(m, mj.mjtObj.mjOBJ_JOINT, s) for s in sides]
     return Handles(
-        m, d, names, gid, bid,
+        m,
+        d,
+        names,
+        gid,
+        bid,
         np.array([m.jnt_dofadr[j] for j in jw]),
         np.array([m.jnt_dofadr[j] for j in jb]),
         np.array([m.jnt_qposadr[j] for j in jb]),
         mj.mj_name2id(m, mj.mjtObj.mjOBJ_BODY, "chassis"),
         _lut(m.ngeom, gid),
         np.asarray(m.body_rootid),
-    )  # fmt: skip
+    )
 
 
 def set_pose(h: Handles, rover: Rover, pose: Pose, variant: str) -> None:
@@ -85,8 +89,11 @@ def set_pose(h: Handles, rover: Rover, pose: Pose, variant: str) -> None:
         d.qpos[adr : adr + 3] = (pose.D[0], 0.0, pose.D[1])
         d.qpos[adr + 3 : adr + 7] = (math.cos(dth / 2), 0.0, -math.sin(dth / 2), 0.0)
     else:
-        for name, v in (("root_x", pose.D[0] - fp.D[0]), ("root_z", pose.D[1] - fp.D[1]),
-                        ("root_pitch", dth)):  # fmt: skip
+        for name, v in (
+            ("root_x", pose.D[0] - fp.D[0]),
+            ("root_z", pose.D[1] - fp.D[1]),
+            ("root_pitch", dth),
+        ):
             d.qpos[m.jnt_qposadr[mj.mj_name2id(m, mj.mjtObj.mjOBJ_JOINT, name)]] = v
     d.qpos[h.bogie_qpos] = dpsi
     mj.mj_forward(m, d)
@@ -128,10 +135,13 @@ def wheel_contacts(h: Handles, contacts=None):
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Row-wise cross product, MuJoCo's ``mju_cross`` term by term."""
     return np.stack(
-        (a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
-         a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
-         a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]), axis=1
-    )  # fmt: skip
+        (
+            a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
+            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0],
+        ),
+        axis=1,
+    )
 
 
 def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:

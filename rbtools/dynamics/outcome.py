@@ -181,16 +181,24 @@ def classify(
     if wheel_speed is not None and torque is not None:
         if peak_torque is None or drive_speed is None:
             raise ValueError("classify: wheel_speed and torque need peak_torque and drive_speed")
-        for name, arr in (("end_wheel_speed", wheel_speed), ("end_torque", torque),
-                          ("end_current", current)):  # fmt: skip
+        for name, arr in (
+            ("end_wheel_speed", wheel_speed),
+            ("end_torque", torque),
+            ("end_current", current),
+        ):
             if arr is None:
                 continue
             a = np.asarray(arr, float).reshape(len(t), -1)[sel]
             end[name] = tuple(float(v) for v in np.mean(a, axis=0))
         states = wheel_states(
-            progress, span, r, end["end_wheel_speed"], end["end_torque"], peak_torque,
+            progress,
+            span,
+            r,
+            end["end_wheel_speed"],
+            end["end_torque"],
+            peak_torque,
             drive_speed,
-        )  # fmt: skip
+        )
     cl = {"slip": slip, "progress": progress, "wheel_states": states, **end}
     if up.any():
         return Classification("climbed", True, t_up, **cl)

@@ -115,10 +115,19 @@ class DynamicsParams:
     def __post_init__(self):
         check_numbers(
             self,
-            ("track", "wheel_width", "link_mass", "link_radius", "speed", "acceleration",
-             "timestep", "impratio", "stribeck_velocity"),
+            (
+                "track",
+                "wheel_width",
+                "link_mass",
+                "link_radius",
+                "speed",
+                "acceleration",
+                "timestep",
+                "impratio",
+                "stribeck_velocity",
+            ),
             ("speed_gain", "speed_gain_i", "gap", "drive_delay"),
-        )  # fmt: skip
+        )
         if self.wheel_shape not in ("cylinder", "sphere"):
             raise ValueError(
                 f"wheel_shape must be 'cylinder' or 'sphere', got {self.wheel_shape!r}"

@@ -335,8 +335,17 @@ def settle_full(
         j = mj.mj_name2id(m, mj.mjtObj.mjOBJ_JOINT, f"rocker_{s}")
         rock.append(pitch - float(d.qpos[m.jnt_qposadr[j]]))
     return SettledFull(
-        normal=n, force=F_rover, min_normal=fmin, weight=mass * sd.g, gravity=u,
-        body_pitch=pitch, body_roll=roll, rocker=np.array(rock),
-        residual_speed=float(np.max(np.abs(d.qvel))), max_sinkage=max(0.0, sd.r - zmin),
-        gap=d.xpos[hd.wheel_bodies][:, 2] - support - sd.r, turned=turned, wheels=wheels,
-    )  # fmt: skip
+        normal=n,
+        force=F_rover,
+        min_normal=fmin,
+        weight=mass * sd.g,
+        gravity=u,
+        body_pitch=pitch,
+        body_roll=roll,
+        rocker=np.array(rock),
+        residual_speed=float(np.max(np.abs(d.qvel))),
+        max_sinkage=max(0.0, sd.r - zmin),
+        gap=d.xpos[hd.wheel_bodies][:, 2] - support - sd.r,
+        turned=turned,
+        wheels=wheels,
+    )

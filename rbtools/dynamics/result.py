@@ -131,4 +131,4 @@ class SimResult:
             "spring_moment",
         ):
             out[k] = np.round(np.asarray(getattr(self, k))[::every], 6).tolist()
-        return out  # fmt: skip
+        return out

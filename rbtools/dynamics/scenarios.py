@@ -76,11 +76,16 @@ def scenarios(rover: Rover | None = None) -> list[Scenario]:
             )
         )
     out += [
-        Scenario("R1", "classic, rocker forward, front", classic, "front", F_LOW,
-                 "rocker_forward"),
-        Scenario("R4", "classic, rocker forward, higher friction", classic, "front", F_HIGH,
-                 "rocker_forward"),
-    ]  # fmt: skip
+        Scenario("R1", "classic, rocker forward, front", classic, "front", F_LOW, "rocker_forward"),
+        Scenario(
+            "R4",
+            "classic, rocker forward, higher friction",
+            classic,
+            "front",
+            F_HIGH,
+            "rocker_forward",
+        ),
+    ]
     return out
 
 
@@ -183,8 +188,9 @@ def convergence(
             res = simulate(rv, "front", f, params=p)
             rows.append({"scenario": key, "timestep": dt, **res.summary()})
         s = settle(base, (0, 0, 0), params=p.with_(link_mass=1e-4))
-        rows.append({"scenario": "settled flat", "timestep": dt,
-                     "normal_N": [float(v) for v in s.normal]})  # fmt: skip
+        rows.append(
+            {"scenario": "settled flat", "timestep": dt, "normal_N": [float(v) for v in s.normal]}
+        )
     return rows
 
 
@@ -288,5 +294,9 @@ def friction_sweep(
     if i == 0:
         return {**out, "min_friction": grid[0], "bracket": [grid[0], grid[0]]}
     lo, hi = _bisect(run, grid[i - 1], grid[i], refine)
-    return {**out, "min_friction": hi, "bracket": [lo, hi],
-            "grid_monotone": all(not c for c in ok[:i]) and all(ok[i:])}  # fmt: skip
+    return {
+        **out,
+        "min_friction": hi,
+        "bracket": [lo, hi],
+        "grid_monotone": all(not c for c in ok[:i]) and all(ok[i:]),
+    }

@@ -267,26 +267,55 @@ def simulate(
     lead_past = s * (x_face - arr["wx"][:, lead_cols])
     peak = p.motor.peak_torque
     cl = classify(
-        arr["t"], arr["x"], arr["wz"][:, lead_cols], lead_past, rim, hs, rover.r,
-        wheel_speed=arr["ws"], torque=arr["tau"], current=arr["cur"], peak_torque=peak,
+        arr["t"],
+        arr["x"],
+        arr["wz"][:, lead_cols],
+        lead_past,
+        rim,
+        hs,
+        rover.r,
+        wheel_speed=arr["ws"],
+        torque=arr["tau"],
+        current=arr["cur"],
+        peak_torque=peak,
         drive_speed=p.speed / rover.r,
-    )  # fmt: skip
+    )
     sink = max(0.0, rover.r - min_z_wheels) if math.isfinite(min_z_wheels) else 0.0
     return SimResult(
-        climbed=cl.climbed, outcome=cl.outcome, t_climbed=cl.t_climbed,
-        t=arr["t"], x=arr["x"], y=arr["y"], z=arr["z"], pitch=arr["pitch"],
-        wheels=h.wheels, wheel_speed=arr["ws"], normal_forces=arr["fn"],
-        vertical_forces=arr["fz"], torque=arr["tau"], current=arr["cur"],
-        wheel_z=arr["wz"], psi=arr["psi"], spring_moment=arr["mk"],
-        real_time_factor=float(d.time / wall) if wall > 0 else math.inf, wall_time=wall,
-        start=start, direction=direction.value, friction=(mu_s, mu_d),
-        spring_preload=rover.spring_preload, spring_k=rover.spring_k,
-        timestep=p.timestep, max_sinkage=sink, slip=cl.slip, wheel_states=cl.wheel_states,
-        end_wheel_speed=np.array(cl.end_wheel_speed), end_torque=np.array(cl.end_torque),
-        end_current=np.array(cl.end_current), motor_peak_torque=peak,
-        meta={"friction_model": p.friction_model, "step_height_m": hs,
-              "loop": stepper.name},
-    )  # fmt: skip
+        climbed=cl.climbed,
+        outcome=cl.outcome,
+        t_climbed=cl.t_climbed,
+        t=arr["t"],
+        x=arr["x"],
+        y=arr["y"],
+        z=arr["z"],
+        pitch=arr["pitch"],
+        wheels=h.wheels,
+        wheel_speed=arr["ws"],
+        normal_forces=arr["fn"],
+        vertical_forces=arr["fz"],
+        torque=arr["tau"],
+        current=arr["cur"],
+        wheel_z=arr["wz"],
+        psi=arr["psi"],
+        spring_moment=arr["mk"],
+        real_time_factor=float(d.time / wall) if wall > 0 else math.inf,
+        wall_time=wall,
+        start=start,
+        direction=direction.value,
+        friction=(mu_s, mu_d),
+        spring_preload=rover.spring_preload,
+        spring_k=rover.spring_k,
+        timestep=p.timestep,
+        max_sinkage=sink,
+        slip=cl.slip,
+        wheel_states=cl.wheel_states,
+        end_wheel_speed=np.array(cl.end_wheel_speed),
+        end_torque=np.array(cl.end_torque),
+        end_current=np.array(cl.end_current),
+        motor_peak_torque=peak,
+        meta={"friction_model": p.friction_model, "step_height_m": hs, "loop": stepper.name},
+    )
 
 
 # -- the loop between two mj_step calls ----------------------------------------------
@@ -380,25 +409,54 @@ class _CStepper:
         mot = p.motor
         N, R, k = mot.gear_ratio, mot.resistance, mot.k_t
         const_moment = rover.spring_k == 0  # k = 0 (a one-sided spring: numpy loop)
-        self.iv = np.concatenate([
-            [nw, nb, h.root_body, p.friction_model == "stribeck", const_moment],
-            h.wheel_dofs, h.wheel_bodies, h.wheel_geoms, h.bogie_dofs, h.bogie_qpos,
-            h.wheel_lut,
-        ]).astype(np.intc)  # fmt: skip
+        self.iv = np.concatenate(
+            [
+                [nw, nb, h.root_body, p.friction_model == "stribeck", const_moment],
+                h.wheel_dofs,
+                h.wheel_bodies,
+                h.wheel_geoms,
+                h.bogie_dofs,
+                h.bogie_qpos,
+                h.wheel_lut,
+            ]
+        ).astype(np.intc)
         assert len(h.wheel_lut) == m.ngeom
-        self.pv = np.array([
-            s, ref.omega_max, ref.alpha_max, p.drive_delay, p.timestep,
-            k * N, R * mot.no_load_current, R, mot.voltage, mot.current_limit,
-            mot.efficiency * N * k, mot.torque_limit, mot.no_load_current, OMEGA_EPS,
-            p.speed_gain, p.speed_gain_i, ref.mu_s, ref.mu_d, p.stribeck_velocity,
-            spring_torque(rover, 0.0) if const_moment else 0.0,
-        ], dtype=float)  # fmt: skip
+        self.pv = np.array(
+            [
+                s,
+                ref.omega_max,
+                ref.alpha_max,
+                p.drive_delay,
+                p.timestep,
+                k * N,
+                R * mot.no_load_current,
+                R,
+                mot.voltage,
+                mot.current_limit,
+                mot.efficiency * N * k,
+                mot.torque_limit,
+                mot.no_load_current,
+                OMEGA_EPS,
+                p.speed_gain,
+                p.speed_gain_i,
+                ref.mu_s,
+                ref.mu_d,
+                p.stribeck_velocity,
+                spring_torque(rover, 0.0) if const_moment else 0.0,
+            ],
+            dtype=float,
+        )
         self.st = np.zeros(5 * nw + 1)
         self.st[nw : 2 * nw] = ref.ms.torque
         self.st[2 * nw : 3 * nw] = ref.ms.current
         self.fn = fn
-        self.args = (m._address, h.data._address, self.iv.ctypes.data, self.pv.ctypes.data,
-                     self.st.ctypes.data)  # fmt: skip
+        self.args = (
+            m._address,
+            h.data._address,
+            self.iv.ctypes.data,
+            self.pv.ctypes.data,
+            self.st.ctypes.data,
+        )
 
     def advance(self, n: int, buf: np.ndarray, j: int) -> None:
         if not buf.flags.c_contiguous:

@@ -120,7 +120,7 @@ def compare(rover: FullRover, name: str, h, gravity, **settle_kw) -> dict:
         "rocker_deg": [
             [math.degrees(v) for v in s.rocker],
             [math.degrees(v) for v in pose.rocker],
-        ],  # fmt: skip
+        ],
         "residual_speed": s.residual_speed,
         "max_sinkage_mm": s.max_sinkage * 1e3,
         "lifted_off_quasi_static": [bool(v) for v in R.lifted_off],
@@ -174,18 +174,25 @@ def mujoco_tip_over(
     runs = []
 
     def lifted(deg: float) -> bool:
-        s = settle_full(rover, None, slope_gravity(math.radians(deg), az), params=params,
-                        **settle_kw)  # fmt: skip
+        s = settle_full(
+            rover, None, slope_gravity(math.radians(deg), az), params=params, **settle_kw
+        )
         i = int(np.argmin(s.normal))
         light = bool(s.normal[i] < lift_fraction * W)
         clear = bool(np.max(s.gap) > 1e-4)
         moved = bool(s.turned > math.radians(1.0))
         out = light or clear or moved
-        runs.append({
-            "tilt_deg": deg, "lifted": out, "wheel": FULL_WHEELS[i],
-            "least_normal_N": float(s.normal[i]), "normal_N": [float(v) for v in s.normal],
-            "max_gap_mm": float(np.max(s.gap)) * 1e3, "turned_deg": math.degrees(s.turned),
-        })  # fmt: skip
+        runs.append(
+            {
+                "tilt_deg": deg,
+                "lifted": out,
+                "wheel": FULL_WHEELS[i],
+                "least_normal_N": float(s.normal[i]),
+                "normal_N": [float(v) for v in s.normal],
+                "max_gap_mm": float(np.max(s.gap)) * 1e3,
+                "turned_deg": math.degrees(s.turned),
+            }
+        )
         if progress:
             progress(f"tilt {deg:.4f} deg: {'a wheel lifts' if out else 'all wheels loaded'}")
         return out
@@ -216,8 +223,11 @@ def mujoco_tip_over(
     ext, wheel = None, held[-1]["wheel"] if held else None
     if len(held) >= 2:  # a baseline of about a grid step: the last loads are noisy
         b = held[-1]
-        a = max((r for r in held[:-1] if r["tilt_deg"] <= b["tilt_deg"] - 0.3 * grid_deg),
-                key=lambda r: r["tilt_deg"], default=held[-2])  # fmt: skip
+        a = max(
+            (r for r in held[:-1] if r["tilt_deg"] <= b["tilt_deg"] - 0.3 * grid_deg),
+            key=lambda r: r["tilt_deg"],
+            default=held[-2],
+        )
         fa, fb = a["least_normal_N"], b["least_normal_N"]
         if fa != fb:
             ext = b["tilt_deg"] - fb * (b["tilt_deg"] - a["tilt_deg"]) / (fb - fa)
@@ -260,12 +270,14 @@ def roll_sensitivity(
         delta = (pose.D[:, 2].mean() - pose.centres[:, 2]) * math.sin(pose.body_roll)
         Q = float(np.sum((R.normal - sd.m_wheel * sd.g) * delta))
         mj, qs = np.array(row["mujoco_N"]), np.array(row["quasi_static_N"])
-        rows.append({
-            **row,
-            "step_over_r": f,
-            "left_N": float(mj[:3].sum() - qs[:3].sum()),
-            "first_order_left_N": None if t is None else -Q / t,
-        })  # fmt: skip
+        rows.append(
+            {
+                **row,
+                "step_over_r": f,
+                "left_N": float(mj[:3].sum() - qs[:3].sum()),
+                "first_order_left_N": None if t is None else -Q / t,
+            }
+        )
     return rows
 
 
@@ -302,22 +314,34 @@ def crosscheck_study(progress: Callable[[str], None] | None = None) -> dict:
     rows = full_crosscheck(rovers, params=p, progress=progress)
     paper = rovers["paper"]
     g15 = slope_gravity(math.radians(15), 0.0)
-    locked = compare(paper, "longitudinal slope 15 deg, locked wheels", np.zeros(6), g15,
-                     params=p, wheels="locked")  # fmt: skip
+    locked = compare(
+        paper,
+        "longitudinal slope 15 deg, locked wheels",
+        np.zeros(6),
+        g15,
+        params=p,
+        wheels="locked",
+    )
     tips = []
     for key, rv in rovers.items():
         for direction in ("left", "forward") if key == "paper" else ("left",):
             qs = tip_over(rv, direction)
             if qs.wheel == "-":  # nothing to find: MuJoCo would only slide (friction)
                 zc = float(centre_of_mass(rv, full_pose(rv, np.zeros(6)))[2])
-                tips.append({
-                    "rover": key, "direction": direction, "quasi_static_deg": qs.degrees,
-                    "quasi_static_wheel": "-", "mujoco_deg": None, "bracket_deg": None,
-                    "note": "no wheel lifts below 85 deg in the quasi-static model (the "
-                    f"centre of mass {1e3 * zc:.0f} mm above the ground, the wheels "
-                    f"{1e3 * rv.side.r:.0f} mm in radius); not searched in MuJoCo, where "
-                    "the wheels slide first",
-                })  # fmt: skip
+                tips.append(
+                    {
+                        "rover": key,
+                        "direction": direction,
+                        "quasi_static_deg": qs.degrees,
+                        "quasi_static_wheel": "-",
+                        "mujoco_deg": None,
+                        "bracket_deg": None,
+                        "note": "no wheel lifts below 85 deg in the quasi-static model (the "
+                        f"centre of mass {1e3 * zc:.0f} mm above the ground, the wheels "
+                        f"{1e3 * rv.side.r:.0f} mm in radius); not searched in MuJoCo, where "
+                        "the wheels slide first",
+                    }
+                )
                 continue
             if progress:
                 progress(f"tip-over {key}, {direction}")

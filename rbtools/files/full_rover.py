@@ -48,11 +48,11 @@ from rbtools.files.rover import MAX_FILE_BYTES as rover_file_max_bytes
 from rbtools.files.rover import (
     Friction,
     RoverFileError,
-    _check_once,
-    _unit_exponent,
+    check_once,
     dump_rover,
     parse_rover,
     read_toml,
+    unit_exponent,
 )
 from rbtools.full.model import FullRover, half_rover
 from rbtools.pose import flat_pose
@@ -81,13 +81,21 @@ _LENGTH, _MASS = UNITS["length"], UNITS["mass"]
 #: ``[full]`` field -> (accepted units, required, shape, description); the shape is
 #: ``"scalar"``, ``"three"`` (an array of 3) or ``"one_or_three"``
 FULL_SCHEMA: dict[str, tuple[dict, bool, str, str]] = {
-    "track": (_LENGTH, True, "one_or_three",
-              "left-right distance of the wheel centres, one value or [A, B, C]"),
+    "track": (
+        _LENGTH,
+        True,
+        "one_or_three",
+        "left-right distance of the wheel centres, one value or [A, B, C]",
+    ),
     "m_body": (_MASS, True, "scalar", "the whole body-payload mass"),
-    "cg": (_LENGTH, True, "three",
-           "body centre of mass [x, y, z] from the midpoint of the pivots D"),
+    "cg": (
+        _LENGTH,
+        True,
+        "three",
+        "body centre of mass [x, y, z] from the midpoint of the pivots D",
+    ),
     "pivot_track": (_LENGTH, False, "scalar", "distance of the two rocker pivots D"),
-}  # fmt: skip
+}
 
 #: the points of ``[full.points]`` and of :func:`side_from_points`
 POINT_NAMES = ("A", "B", "C", "D", "E")
@@ -217,8 +225,9 @@ def _number(where: str, v) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         raise FullRoverFileError(f"{where} must be a number, got {v!r}")
     if isinstance(v, int) and abs(v) > 1e300:
-        raise FullRoverFileError(f"{where} must be finite, got an integer of {len(str(abs(v)))} "
-                                 "digits")  # fmt: skip
+        raise FullRoverFileError(
+            f"{where} must be finite, got an integer of {len(str(abs(v)))} digits"
+        )
     if not math.isfinite(v):
         raise FullRoverFileError(f"{where} must be finite, got {v!r}")
     return float(v)
@@ -252,8 +261,9 @@ def _full_keys_text() -> str:
 
 def _parse_points(tab, source: str) -> tuple[dict[str, tuple[float, float]], dict[str, str]]:
     if not isinstance(tab, dict):
-        raise FullRoverFileError(f"{source}: [full] points must be a table [full.points], "
-                                 f"got {tab!r}")  # fmt: skip
+        raise FullRoverFileError(
+            f"{source}: [full] points must be a table [full.points], got {tab!r}"
+        )
     pts: dict[str, tuple[float, float]] = {}
     key_of: dict[str, str] = {}
     for key, v in tab.items():
@@ -298,9 +308,13 @@ def _check_points(side: Rover, data: dict, pts, key_of, source: str) -> None:
         raise FullRoverFileError(f"{source}: [full.points] {keys}: {exc}") from None
     geo = data.get("geometry", {})
     what = {
-        "L1": "|AE|", "L2": "|EB|", "L3": "|CD|", "L4": "|ED|",
-        "gamma": "angle AEB", "beta": "angle EDC",
-    }  # fmt: skip
+        "L1": "|AE|",
+        "L2": "|EB|",
+        "L3": "|CD|",
+        "L4": "|ED|",
+        "gamma": "angle AEB",
+        "beta": "angle EDC",
+    }
     for f, desc in what.items():
         have, want = getattr(side, f), getattr(ref, f)
         angle = f in ("gamma", "beta")
@@ -366,8 +380,8 @@ def _read_full_table(full: dict, source: str) -> tuple[dict, dict, tuple | None]
         field, unit = _split(key, FULL_SCHEMA)
         if not field:
             raise FullRoverFileError(f"{where}: unknown key; [full] takes {_full_keys_text()}")
-        _check_once(where, field, key, key_of, FullRoverFileError)
-        scale = _unit_exponent(where, field, unit, FULL_SCHEMA[field][0], FullRoverFileError)
+        check_once(where, field, key, key_of, FullRoverFileError)
+        scale = unit_exponent(where, field, unit, FULL_SCHEMA[field][0], FullRoverFileError)
         values[field] = _full_number_or_numbers(where, field, v, scale)
         key_of[field] = key
         _check_full_value(where, field, v, values[field])
@@ -482,8 +496,9 @@ def _mm(v: float) -> str:
     return repr(from_si(v, UNITS["length"]["mm"]))
 
 
-def dump_full_rover(rover: FullRover, friction: Friction | None = None, name: str = "",
-                    points: bool = False) -> str:  # fmt: skip
+def dump_full_rover(
+    rover: FullRover, friction: Friction | None = None, name: str = "", points: bool = False
+) -> str:
     """A whole-rover file (TOML text) for ``rover``, in mm, deg, kg, N*mm: the inverse of
     :func:`parse_full_rover`.
 

@@ -258,7 +258,7 @@ def _unknown_field_error(where: str, table: str, key: str) -> RoverFileError:
     )
 
 
-def _check_once(
+def check_once(
     where: str, field: str, key: str, key_of: dict, error: type = RoverFileError
 ) -> None:
     """``field`` not yet given by another key (``key_of``: field -> the key that gave
@@ -267,7 +267,7 @@ def _check_once(
         raise error(f"{where}: {field} is given twice ({key_of[field]} and {key}); keep one")
 
 
-def _unit_exponent(
+def unit_exponent(
     where: str, field: str, unit: str | None, units: dict, error: type = RoverFileError
 ):
     """The SI conversion of ``unit`` (:data:`rbtools.units.UNITS`: a decimal exponent
@@ -296,7 +296,7 @@ def _field_value(where: str, field: str, unit: str | None, units: dict, v) -> fl
     :data:`rbtools.rover.LIMITS`, the error in the key's unit)."""
     if not units:  # a flag
         return _flag(where, field, unit, v)
-    scale = _unit_exponent(where, field, unit, units)
+    scale = unit_exponent(where, field, unit, units)
     si = to_si(_number(where, v), scale)
     _check_range(where, field, unit, scale, v, si)
     return si
@@ -312,7 +312,7 @@ def _read_table(table: str, tab: dict, source: str, values: dict, key_of: dict) 
         where = f"{source}: [{table}] {key}"
         if not field:
             raise _unknown_field_error(where, table, key)
-        _check_once(where, field, key, key_of)
+        check_once(where, field, key, key_of)
         values[field] = _field_value(where, field, unit, fields[field][0], v)
         key_of[field] = key
     for field, (units, required, what) in fields.items():
@@ -446,8 +446,13 @@ def _motor_keys_text() -> str:
 
 
 def _motor_unit_text(unit: str) -> str:
-    return {"Nm": "N*m", "Nmm": "N*mm", "kg_m2": "kg*m^2", "g_cm2": "g*cm^2",
-            "rad_per_s": "rad/s"}.get(unit, unit)  # fmt: skip
+    return {
+        "Nm": "N*m",
+        "Nmm": "N*mm",
+        "kg_m2": "kg*m^2",
+        "g_cm2": "g*cm^2",
+        "rad_per_s": "rad/s",
+    }.get(unit, unit)
 
 
 @dataclass(frozen=True)
@@ -472,7 +477,7 @@ def _motor_unit_exponent(where: str, field: str, unit: str | None):
     gear ratio, which takes no unit)."""
     units = MOTOR_SCHEMA[field][0]
     if units:
-        return _unit_exponent(where, field, unit, units)
+        return unit_exponent(where, field, unit, units)
     if unit is not None:
         raise RoverFileError(f"{where}: {field} takes no unit; write {field}")
     return 0
@@ -505,7 +510,7 @@ def _read_motor_table(tab: dict, source: str) -> _MotorTable:
         field, unit = _motor_key(key)
         if not field:
             raise _unknown_motor_key_error(where, key)
-        _check_once(where, field, key, key_of)
+        check_once(where, field, key, key_of)
         unit_si = _motor_unit_exponent(where, field, unit)
         si = to_si(_number(where, v), unit_si)
         _check_motor_range(where, field, unit, unit_si, v, si)

@@ -89,9 +89,13 @@ class FullRover:
         t = self.track if isinstance(self.track, tuple) else (self.track,) * 3
         if len(t) != 3:
             raise ValueError(f"track must be one value or (front, middle, rear), got {t!r}")
-        for name, v in (("track", t[0]), ("track", t[1]), ("track", t[2]),
-                        ("pivot_track", self.pivot_track if self.pivot_track else 1.0),
-                        ("m_body", self.m_body)):  # fmt: skip
+        for name, v in (
+            ("track", t[0]),
+            ("track", t[1]),
+            ("track", t[2]),
+            ("pivot_track", self.pivot_track if self.pivot_track else 1.0),
+            ("m_body", self.m_body),
+        ):
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
                 raise ValueError(f"{name} must be a finite number, got {v!r}")
         if min(t) <= 0 or (self.pivot_track is not None and self.pivot_track <= 0):
@@ -224,11 +228,13 @@ def full_pose(rover: FullRover, h, ground=None) -> FullPose:
     theta, s = out[0:4].reshape(2, 2), out[4:8].reshape(2, 2)
     for k, side in enumerate(("left", "right")):
         if not abs(s[k, 0]) <= 1:
-            raise ValueError(f"{side} side: wheels A and B unreachable (Eq. 6, |s4| = "
-                             f"{abs(s[k, 0]):.4g} > 1)")  # fmt: skip
+            raise ValueError(
+                f"{side} side: wheels A and B unreachable (Eq. 6, |s4| = {abs(s[k, 0]):.4g} > 1)"
+            )
         if not abs(s[k, 1]) <= 1:
-            raise ValueError(f"{side} side: wheel C unreachable (Eq. 7, |s5| = "
-                             f"{abs(s[k, 1]):.4g} > 1)")  # fmt: skip
+            raise ValueError(
+                f"{side} side: wheel C unreachable (Eq. 7, |s5| = {abs(s[k, 1]):.4g} > 1)"
+            )
     flat = np.array(_flat(rover))[0:4].reshape(2, 2)
     return FullPose(
         theta=theta,
@@ -320,10 +326,18 @@ def full_static_reactions(rover: FullRover, pose: FullPose, gravity=None) -> Ful
     flat = np.array(_flat(rover))[0:4].reshape(2, 2)
     Mk = [spring_law(sd, float(pose.psi[k] - (flat[k, 0] - flat[k, 1]))) for k in range(2)]
     out = scalar("full_statics").call(
-        geom=sd.geometry, theta=pose.theta.ravel(), h=pose.h, alpha=pose.alpha,
-        y=rover.half_tracks, cg=rover.cg, u=u, e1=e1, e2=e2,
-        loads=(rover.m_body * sd.g, sd.m_wheel * sd.g), M_k=Mk,
-    )  # fmt: skip
+        geom=sd.geometry,
+        theta=pose.theta.ravel(),
+        h=pose.h,
+        alpha=pose.alpha,
+        y=rover.half_tracks,
+        cg=rover.cg,
+        u=u,
+        e1=e1,
+        e2=e2,
+        loads=(rover.m_body * sd.g, sd.m_wheel * sd.g),
+        M_k=Mk,
+    )
     A = np.array(out[:49]).reshape(7, 7).T  # stored column-major
     b = np.array(out[49:])
     det = np.linalg.det(A)
@@ -333,14 +347,23 @@ def full_static_reactions(rover: FullRover, pose: FullPose, gravity=None) -> Ful
     Z = x[:6]
     lifted = Z < 0
     a = Assumptions(
-        mass_model="wheels", line="contact", weight=rover.weight,
-        spring_preload=sd.spring_preload, spring_k=sd.spring_k,
+        mass_model="wheels",
+        line="contact",
+        weight=rover.weight,
+        spring_preload=sd.spring_preload,
+        spring_k=sd.spring_k,
         spring_one_sided=sd.spring_one_sided,
-    )  # fmt: skip
+    )
     return FullReactions(
-        normal=Z, lifted_off=lifted, valid=not lifted.any(), differential_torque=float(x[6]),
-        spring_moment=np.array(Mk), gravity=u, weight=rover.weight, assumptions=a,
-    )  # fmt: skip
+        normal=Z,
+        lifted_off=lifted,
+        valid=not lifted.any(),
+        differential_torque=float(x[6]),
+        spring_moment=np.array(Mk),
+        gravity=u,
+        weight=rover.weight,
+        assumptions=a,
+    )
 
 
 @dataclass(frozen=True)
@@ -385,9 +408,8 @@ def slope_gravity(angle: float, azimuth: float) -> np.ndarray:
     """Gravity in the rover frame on a uniform slope of ``angle`` (rad) whose ground falls
     toward ``azimuth`` (rad from +x toward +y)."""
     return np.array(
-        [math.sin(angle) * math.cos(azimuth), math.sin(angle) * math.sin(azimuth),
-         -math.cos(angle)]
-    )  # fmt: skip
+        [math.sin(angle) * math.cos(azimuth), math.sin(angle) * math.sin(azimuth), -math.cos(angle)]
+    )
 
 
 def tip_over(rover: FullRover, direction, tol: float = 1e-10) -> TipOver:
@@ -538,9 +560,13 @@ def stability(rover: FullRover, pose: FullPose, gravity=None) -> Stability:
         measures[name] = theta * nd * nf
     axis = min(angles, key=angles.get)
     return Stability(
-        tuple(FULL_WHEELS[i] for i in hull), angles, angles[axis], axis,
-        min(measures.values()), c,
-    )  # fmt: skip
+        tuple(FULL_WHEELS[i] for i in hull),
+        angles,
+        angles[axis],
+        axis,
+        min(measures.values()),
+        c,
+    )
 
 
 # -- skid steering ---------------------------------------------------------------------------
@@ -611,8 +637,14 @@ def _weighted_median(v: np.ndarray, w: np.ndarray) -> float:
     return float(v[order][np.searchsorted(cum, cum[-1] / 2)])
 
 
-def turning(rover: FullRover, mu_lat: float, friction: float, pose: FullPose | None = None,
-            gravity=None, radius: float = 0.0) -> Turning:  # fmt: skip
+def turning(
+    rover: FullRover,
+    mu_lat: float,
+    friction: float,
+    pose: FullPose | None = None,
+    gravity=None,
+    radius: float = 0.0,
+) -> Turning:
     """Skid-steer turning in place or on a radius (the paper's next step: the preload
     lowers the front and rear loads, and with them the lateral friction that resists
     the turn).
@@ -670,9 +702,17 @@ def turning(rover: FullRover, mu_lat: float, friction: float, pose: FullPose | N
     drives = F * (resisting / available) if available > 0 else np.zeros(6)
     speed = s * (radius - y)
     return Turning(
-        resisting, available, available - resisting, x0, N, float(radius), drives, speed,
-        drives * speed < -1e-15, float(drives @ speed),
-    )  # fmt: skip
+        resisting,
+        available,
+        available - resisting,
+        x0,
+        N,
+        float(radius),
+        drives,
+        speed,
+        drives * speed < -1e-15,
+        float(drives @ speed),
+    )
 
 
 @dataclass(frozen=True)
@@ -728,10 +768,12 @@ def preload_schedule(
     need = min_load_fraction * rover.weight / 6
     if preload_bounds is None:
         flat = full_pose(rover, np.zeros(6))
-        Z0 = full_static_reactions(rover.with_(side=rover.side.with_(spring_preload=0.0)),
-                                   flat).normal  # fmt: skip
-        Z1 = full_static_reactions(rover.with_(side=rover.side.with_(spring_preload=1.0)),
-                                   flat).normal  # fmt: skip
+        Z0 = full_static_reactions(
+            rover.with_(side=rover.side.with_(spring_preload=0.0)), flat
+        ).normal
+        Z1 = full_static_reactions(
+            rover.with_(side=rover.side.with_(spring_preload=1.0)), flat
+        ).normal
         dZ = Z1 - Z0
         falls = dZ < 0
         top = float(np.min((Z0[falls] - need) / -dZ[falls])) if falls.any() else 1.0

@@ -256,9 +256,15 @@ def full_step_phase(
     def body(rho_p, rho_o):
         rho = (rho_p, rho_o) if k == 0 else (rho_o, rho_p)
         out = scalar("full_body").call(
-            geom=sd.geometry, theta=pose.theta.ravel(), h=pose.h, alpha=pose.alpha, y=y,
-            cg=rover.cg, W_b=[W_b], rho=rho,
-        )  # fmt: skip
+            geom=sd.geometry,
+            theta=pose.theta.ravel(),
+            h=pose.h,
+            alpha=pose.alpha,
+            y=y,
+            cg=rover.cg,
+            W_b=[W_b],
+            rho=rho,
+        )
         return out[2 + k], out[4]
 
     P0, tau = body(0.0, 0.0)
@@ -274,8 +280,7 @@ def full_step_phase(
 
     # the other side's rho, affine in its pivot load and the preload
     def rho_other(P, M0):
-        R = static_reactions(_effective(rover, P, tau, M0), pose_o, "wheels", "contact",
-                             "report")  # fmt: skip
+        R = static_reactions(_effective(rover, P, tau, M0), pose_o, "wheels", "contact", "report")
         return sum((y[i] - y[3]) * R.vertical[i] for i in range(3))
 
     # on one branch of the spring law: slack (its moment zero, no preload term) or at
@@ -295,14 +300,26 @@ def full_step_phase(
     q0 = a + b * p0
     Jn = J + np.outer(b, pz)
     phase = replace(
-        ph1, q0=q0[None, :], J=Jn[None], loads=(p0, W_w, tau / p0 if p0 else 0.0),
-    )  # fmt: skip
+        ph1,
+        q0=q0[None, :],
+        J=Jn[None],
+        loads=(p0, W_w, tau / p0 if p0 else 0.0),
+    )
     decoupled = all(v == y[3] for v in y[:3])
     return FullStepPhase(
-        phase, _SIDES[k], tuple(float(v) for v in ho), pose, float(tau),
-        np.concatenate([[p0], pz]), W_b, W_w, decoupled, (rover, pose_o), slack_below,
+        phase,
+        _SIDES[k],
+        tuple(float(v) for v in ho),
+        pose,
+        float(tau),
+        np.concatenate([[p0], pz]),
+        W_b,
+        W_w,
+        decoupled,
+        (rover, pose_o),
+        slack_below,
         bool(other_spring_slack),
-    )  # fmt: skip
+    )
 
 
 def _residuals(fp: FullStepPhase, M0: float, drives) -> dict:
@@ -328,10 +345,16 @@ def _residuals(fp: FullStepPhase, M0: float, drives) -> dict:
     )
     x_cg_y = float(
         scalar("full_body").call(
-            geom=rover.side.geometry, theta=fp.pose.theta.ravel(), h=fp.pose.h,
-            alpha=fp.pose.alpha, y=y, cg=rover.cg, W_b=[fp.body_weight], rho=(0.0, 0.0),
+            geom=rover.side.geometry,
+            theta=fp.pose.theta.ravel(),
+            h=fp.pose.h,
+            alpha=fp.pose.alpha,
+            y=y,
+            cg=rover.cg,
+            W_b=[fp.body_weight],
+            rho=(0.0, 0.0),
         )[1]
-    )  # fmt: skip
+    )
     return {
         "vertical_N": float(Fz.sum() + Zo.sum() - W),
         "roll_Nm": float(roll - fp.body_weight * x_cg_y),
@@ -517,19 +540,32 @@ def full_min_preload(
         # a one-sided spring slack on the other side below other_slack_below: the least
         # preload is on that branch when its answer lies there (a kink below _SLACK_MIN
         # moves the answer's balance by less than that moment)
-        fs_ = full_step_phase(rover, wheel, side, step_height, other_heights, d,
-                              other_spring_slack=True)  # fmt: skip
+        fs_ = full_step_phase(
+            rover, wheel, side, step_height, other_heights, d, other_spring_slack=True
+        )
         bs = min_preload_of_phase(
-            fs_.phase, *_flat_map(rover, fs_), np.array([tr.friction]), np.array([ff]), tr0,
-            drive_rule, False, "mask",
-        )  # fmt: skip
+            fs_.phase,
+            *_flat_map(rover, fs_),
+            np.array([tr.friction]),
+            np.array([ff]),
+            tr0,
+            drive_rule,
+            False,
+            "mask",
+        )
         if bs.valid[0] and float(bs.preload[0]) <= fp.other_slack_below:
             fp, b = fs_, bs
     if b is None:
         b = min_preload_of_phase(
-            fp.phase, *_flat_map(rover, fp), np.array([tr.friction]), np.array([ff]), tr0,
-            drive_rule, False, "raise",
-        )  # fmt: skip
+            fp.phase,
+            *_flat_map(rover, fp),
+            np.array([tr.friction]),
+            np.array([ff]),
+            tr0,
+            drive_rule,
+            False,
+            "raise",
+        )
         if float(b.preload[0]) < fp.other_slack_below - _SLACK_MIN:
             # below the kink the other spring is slack, where the slack branch has no answer
             why = bs.error(0) or f"its least preload lies above {fp.other_slack_below:.6g} N*m"
@@ -546,8 +582,14 @@ def full_min_preload(
     P, Po = fp.pivot_loads(z)
     half, half_err = None, None
     try:
-        half = min_preload(half_rover(rover), friction, face_friction=face_friction,
-                           drive_rule=drive_rule, step_height=step_height, direction=d)  # fmt: skip
+        half = min_preload(
+            half_rover(rover),
+            friction,
+            face_friction=face_friction,
+            drive_rule=drive_rule,
+            step_height=step_height,
+            direction=d,
+        )
     except ValueError as exc:
         half_err = str(exc)
     k = fp.pressed
@@ -556,21 +598,37 @@ def full_min_preload(
     if not worst <= _SLACK_MIN * max(rover.weight, 1.0):  # pragma: no cover - a broken map
         raise RuntimeError(f"the whole rover does not balance at the answer: {res}")
     a = Assumptions(
-        mass_model="wheels", line="contact", direction=d.value,
-        step_height=float(fp.phase.step_height[0]), friction=tr.friction,
-        cohesion_force=tr.cohesion * tr.contact_area, face_friction=ff,
-        weight=rover.weight, drive_rule=str(b.rule_used[0]),
-        spring_k=rover.side.spring_k, spring_one_sided=rover.side.spring_one_sided,
-    )  # fmt: skip
+        mass_model="wheels",
+        line="contact",
+        direction=d.value,
+        step_height=float(fp.phase.step_height[0]),
+        friction=tr.friction,
+        cohesion_force=tr.cohesion * tr.contact_area,
+        face_friction=ff,
+        weight=rover.weight,
+        drive_rule=str(b.rule_used[0]),
+        spring_k=rover.side.spring_k,
+        spring_one_sided=rover.side.spring_one_sided,
+    )
     return FullStepPreload(
-        preload=M0, wheel=wheel, side=fp.side, drives=tuple(float(v) for v in drives),
-        normal=_six(fp, q, Zo), face_friction_needed=float(q[3]),
-        pivot_loads=(P, Po) if k == 0 else (Po, P), differential_torque=fp.tau,
-        body_pitch=fp.pose.body_pitch, body_roll=fp.pose.body_roll, half_rover=half,
-        half_rover_error=half_err, effective_side=_effective(rover, P, fp.tau),
-        decoupled=fp.decoupled, residuals=res, statics=STATICS,
+        preload=M0,
+        wheel=wheel,
+        side=fp.side,
+        drives=tuple(float(v) for v in drives),
+        normal=_six(fp, q, Zo),
+        face_friction_needed=float(q[3]),
+        pivot_loads=(P, Po) if k == 0 else (Po, P),
+        differential_torque=fp.tau,
+        body_pitch=fp.pose.body_pitch,
+        body_roll=fp.pose.body_roll,
+        half_rover=half,
+        half_rover_error=half_err,
+        effective_side=_effective(rover, P, fp.tau),
+        decoupled=fp.decoupled,
+        residuals=res,
+        statics=STATICS,
         assumptions=a,
-    )  # fmt: skip
+    )
 
 
 @dataclass(frozen=True)
@@ -664,9 +722,20 @@ def full_optimise_preload(
     fps = [full_step_phase(rover, w, side, step_height, other_heights, d) for w in d.order]
     fc, fs = _flat_map(rover, fps[0])
     opt = optimise_preload_of_phases(
-        [fp.phase for fp in fps], fc, fs, float(fc.sum()), tr, ff, md, drive_split,
-        (lo, hi), max_drive, allow_infeasible, solver, rover.side.spring_k,
-    )  # fmt: skip
+        [fp.phase for fp in fps],
+        fc,
+        fs,
+        float(fc.sum()),
+        tr,
+        ff,
+        md,
+        drive_split,
+        (lo, hi),
+        max_drive,
+        allow_infeasible,
+        solver,
+        rover.side.spring_k,
+    )
     # the disparity refers to the pressed side's flat loads; the weight is the rover's
     opt = replace(opt, assumptions=replace(opt.assumptions, weight=rover.weight))
     M0 = opt.preload
@@ -681,17 +750,30 @@ def full_optimise_preload(
     half, half_err = None, None
     try:
         half = optimise_preload(
-            half_rover(rover), friction, face_friction=face_friction, step_height=step_height,
-            direction=d, max_disparity=max_disparity, drive_split=drive_split,
-            preload_bounds=preload_bounds, max_drive=max_drive,
-            allow_infeasible=allow_infeasible, solver=solver,
-        )  # fmt: skip
+            half_rover(rover),
+            friction,
+            face_friction=face_friction,
+            step_height=step_height,
+            direction=d,
+            max_disparity=max_disparity,
+            drive_split=drive_split,
+            preload_bounds=preload_bounds,
+            max_drive=max_drive,
+            allow_infeasible=allow_infeasible,
+            solver=solver,
+        )
     except ValueError as exc:
         half_err = str(exc)
     labels = [f"{fp.phase.wheel} pressed" for fp in fps]
     return FullStepOptimum(
-        opt, fps[0].side, pivots, others,
+        opt,
+        fps[0].side,
+        pivots,
+        others,
         {lb: fp.tau for lb, fp in zip(labels, fps)},
         {lb: (fp.pose.body_pitch, fp.pose.body_roll) for lb, fp in zip(labels, fps)},
-        half, half_err, all(fp.decoupled for fp in fps), STATICS,
-    )  # fmt: skip
+        half,
+        half_err,
+        all(fp.decoupled for fp in fps),
+        STATICS,
+    )

@@ -148,8 +148,12 @@ class _Programme:
                 "error_on_fail": False,
             }
             sp_a = ca.Sparsity.dense(m, self.k + 1)
-            S = ca.conic("full_traction", "highs", {"h": ca.Sparsity(self.k + 1, self.k + 1),
-                                                    "a": sp_a}, opts)  # fmt: skip
+            S = ca.conic(
+                "full_traction",
+                "highs",
+                {"h": ca.Sparsity(self.k + 1, self.k + 1), "a": sp_a},
+                opts,
+            )
             self._solvers[m] = S
         return S
 
@@ -169,8 +173,15 @@ class _Programme:
         g[-1] = 1.0
         lbx = np.full(self.k + 1, -math.inf)
         lbx[-1] = -1.0
-        out = S(h=ca.DM(self.k + 1, self.k + 1), g=g, a=a, lba=lo, uba=hi, lbx=lbx,
-                ubx=np.full(self.k + 1, math.inf))  # fmt: skip
+        out = S(
+            h=ca.DM(self.k + 1, self.k + 1),
+            g=g,
+            a=a,
+            lba=lo,
+            uba=hi,
+            lbx=lbx,
+            ubx=np.full(self.k + 1, math.inf),
+        )
         if not S.stats().get("success", False):
             return math.inf, None
         v = np.array(out["x"]).ravel()
@@ -220,10 +231,14 @@ def _polish(xp: np.ndarray, Z: np.ndarray, x0: np.ndarray, mu0: float) -> np.nda
     k = Z.shape[1]
     S = _polisher(len(xp), k)
     y0 = np.linalg.lstsq(Z, x0 - xp, rcond=None)[0]
-    out = S(x0=np.append(y0, mu0), p=np.concatenate([xp, Z.ravel(order="F")]),
-            lbg=np.concatenate([np.full(6, _N_FLOOR), np.full(6, -np.inf)]),
-            ubg=np.concatenate([np.full(6, np.inf), np.zeros(6)]),
-            lbx=np.append(np.full(k, -np.inf), 0.0), ubx=np.full(k + 1, np.inf))  # fmt: skip
+    out = S(
+        x0=np.append(y0, mu0),
+        p=np.concatenate([xp, Z.ravel(order="F")]),
+        lbg=np.concatenate([np.full(6, _N_FLOOR), np.full(6, -np.inf)]),
+        ubg=np.concatenate([np.full(6, np.inf), np.zeros(6)]),
+        lbx=np.append(np.full(k, -np.inf), 0.0),
+        ubx=np.full(k + 1, np.inf),
+    )
     if not S.stats().get("success", False):
         return None
     return xp + Z @ np.array(out["x"]).ravel()[:k]

@@ -14,11 +14,11 @@ consistent with its file (two entries swapped, file and hash together) still sho
 Each ``file`` must be a plain file name inside ``generated/`` (:func:`artifact_file`: no
 directory, no ``..``, no absolute path), and every serialized function must carry the
 name of its manifest key and the inputs and outputs (names and sizes) the manifest
-records (:func:`signature_problem`).  The runtime (``rbtools.kernels.runtime``) checks the
+records (:func:`signature_problem`).  The runtime (``rbtools.kernels.artifacts``) checks the
 same at load time; :func:`check_generated` reports them all.
 
-:func:`source_hash` duplicates ``derive.export.source_hash`` on purpose;
-``tests/test_cli.py`` checks that the two agree.
+:func:`source_hash` is the one hash of the derivation sources: ``derive/export.py``
+records it with this function (derive may import rbtools, never the other way round).
 """
 
 from __future__ import annotations
@@ -137,14 +137,17 @@ def signature_problem(f, name: str, meta: dict) -> str | None:
 
 
 def source_hash(derive_dir: Path = DERIVE_DIR) -> tuple[str, dict[str, str]]:
-    """SHA-256 over the derivation sources (``derive/*.py``, sorted by name), and the
-    hash of each file; identical to ``derive.export.source_hash``."""
+    """SHA-256 over the derivation sources: every ``.py`` file under ``derive/``, its
+    subpackages included (``derive/functions/``), named by its path relative to
+    ``derive/`` (``export.py``, ``functions/pose.py``) and sorted by that name; and the
+    hash of each file by that name."""
+    root = Path(derive_dir)
     files = {}
     total = hashlib.sha256()
-    for p in sorted(Path(derive_dir).glob("*.py")):
+    for name, p in sorted((p.relative_to(root).as_posix(), p) for p in root.rglob("*.py")):
         digest = hashlib.sha256(p.read_bytes()).hexdigest()
-        files[p.name] = digest
-        total.update(p.name.encode() + b"\0" + digest.encode() + b"\n")
+        files[name] = digest
+        total.update(name.encode() + b"\0" + digest.encode() + b"\n")
     return total.hexdigest(), files
 
 
@@ -159,9 +162,11 @@ class Freshness:
         holds the function its entry names, and the manifest's tables match their
         ``tables_sha256``.
     source_hash, recorded_hash : str
-        Hash of ``derive/*.py`` now, and the one in ``generated/manifest.json``.
+        Hash of the derivation sources now (:func:`source_hash`), and the one in
+        ``generated/manifest.json``.
     changed_sources : tuple of str
-        Derivation files added, removed or edited since ``make derive``.
+        Derivation files added, removed or edited since ``make derive`` (paths relative
+        to ``derive/``).
     bad_artifacts : tuple of str
         Artifacts missing, not matching their recorded hash, named by a path outside
         ``generated/``, or not holding the function their entry names.

@@ -1,7 +1,7 @@
 """The vectorised row kernels: ``generated/kernels_simd.c`` (``derive/simd.py``) compiled
 for this machine and called on columns of numpy memory.
 
-The library is built into the cache (:func:`rbtools.kernels.runtime.cache_dir`) with
+The library is built into the cache (:func:`rbtools.kernels.compile.cache_dir`) with
 ``-O3 -march=native -fopenmp-simd -fno-math-errno`` and linked with glibc's vector math
 (libmvec); no ``-ffast-math``.  Its name carries the hash of the C file, the flags and
 the CPU's features; its SHA-256 is recorded beside it when the compiler writes it and

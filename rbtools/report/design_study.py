@@ -30,6 +30,8 @@ from rbtools.assumptions import Assumptions, MassModel
 from rbtools.design.optimise import DesignOptimum, optimise_design
 from rbtools.design.problem import ENVELOPE
 from rbtools.design.verify import envelope, finite_differences
+from rbtools.report.design_figures import front_figure, geometry_figure, map_figure, pyplot
+from rbtools.report.design_front import trade_off_front
 from rbtools.rover import Rover
 from rbtools.step.designs import design_rows, flat_loads_designs
 from rbtools.step.limits import climbable_height, min_friction
@@ -141,248 +143,6 @@ def rover_metrics(
     out["load_disparity"] = float(disp[0]) if valid[0] else math.nan
     out.update(envelope(rover))
     return out
-
-
-#: the two series of the trade-off front (:func:`trade_off_front`)
-_MAX_HEIGHT = "max height, disparity <= eps"
-_LEAST_DISPARITY = "least disparity, height >= eps"
-
-
-def _front_point(series: str, level: float, opt: DesignOptimum, variables) -> dict:
-    """A point of the front: its series and level, the optimum's verified climbable
-    height (m) and disparity, its design (SI)."""
-    h = opt.verification["climbable_height"]
-    return {
-        "series": series,
-        "level": float(level),
-        "climbable_height": float(h),
-        "load_disparity": float(opt.verification["disparity"]),
-        "design": {v: float(getattr(opt.rover, v)) for v in variables},
-    }
-
-
-def _levels(lo: float, hi: float, points: int):
-    """``points`` levels evenly inside ``(lo, hi)`` (none unless ``hi > lo``)."""
-    if points >= 1 and hi > lo:
-        return np.linspace(lo, hi, points + 2)[1:-1]
-    return []
-
-
-#: each epsilon series: its name, the objective optimised, the constraint put on the
-#: other at each level, and how a failed level is noted
-_SERIES = {
-    _MAX_HEIGHT: (
-        "climbable_height",
-        "max_disparity",
-        lambda eps: f"max height at disparity <= {eps:.4g}",
-    ),
-    _LEAST_DISPARITY: (
-        "load_disparity",
-        "min_height",
-        lambda h: f"least disparity at height >= {1000 * h:.4g} mm",
-    ),
-}
-
-
-def _epsilon_series(rover: Rover, series: str, levels, cons: dict, kw: dict):
-    """The optima of one series at each level (``kw`` :func:`optimise_design`'s
-    other arguments): ``(points, notes)``, a level at which no start converges
-    left out and noted."""
-    objective, constraint, what = _SERIES[series]
-    points, notes = [], []
-    for level in levels:
-        try:
-            opt = optimise_design(
-                rover, objective, constraints={**cons, constraint: float(level)}, **kw
-            )
-        except ValueError as exc:
-            notes.append(f"{what(level)}: {exc}")
-            continue
-        points.append(_front_point(series, level, opt, kw["variables"]))
-    return points, notes
-
-
-def _beats(q: dict, p: dict) -> bool:
-    """Whether point ``q`` is no worse than ``p`` on both objectives and better on one
-    (by more than 1e-9)."""
-    return (
-        q["climbable_height"] >= p["climbable_height"]
-        and q["load_disparity"] <= p["load_disparity"]
-        and (
-            q["climbable_height"] > p["climbable_height"] + 1e-9
-            or q["load_disparity"] < p["load_disparity"] - 1e-9
-        )
-    )
-
-
-def _mark_pareto(points: list[dict]) -> None:
-    """Set each point's ``pareto``: finite, and no other point beats it."""
-    for p in points:
-        p["pareto"] = bool(
-            math.isfinite(p["climbable_height"])
-            and math.isfinite(p["load_disparity"])
-            and not any(q is not p and _beats(q, p) for q in points)
-        )
-
-
-def trade_off_front(
-    rover: Rover,
-    variables,
-    bounds: dict,
-    friction: float,
-    *,
-    points: int = 5,
-    constraints: dict | None = None,
-    starts: int = 2,
-    face_friction: float | None = None,
-    direction: Direction | str = asm.DIRECTION,
-    mass_model: MassModel = asm.MASS_MODEL,
-    height_optimum: DesignOptimum | None = None,
-) -> tuple[list[dict], list[str]]:
-    """Epsilon-constraint points of climbable height against load disparity (module
-    docstring): ``points`` levels of each series between the two single-objective
-    optima.  Returns ``(points, notes)``; a level at which no start converges is left
-    out and noted."""
-    cons = {
-        k: v for k, v in (constraints or {}).items() if k not in ("max_disparity", "min_height")
-    }
-    kw = dict(
-        variables=tuple(variables),
-        bounds=bounds,
-        friction=friction,
-        face_friction=face_friction,
-        direction=direction,
-        mass_model=mass_model,
-        starts=starts,
-    )
-    hi = height_optimum or optimise_design(rover, "climbable_height", constraints=cons, **kw)
-    lo = optimise_design(rover, "load_disparity", constraints=cons, **kw)
-    d_hi = hi.verification["disparity"]
-    h_lo = climbable_height(
-        lo.rover, friction, face_friction=face_friction, direction=direction, mass_model=mass_model
-    ).height
-    # the two single-objective optima, then each series between them
-    out = [
-        _front_point(_MAX_HEIGHT, math.nan, hi, kw["variables"]),
-        _front_point(_LEAST_DISPARITY, math.nan, lo, kw["variables"]),
-    ]
-    notes: list[str] = []
-    for series, levels in (
-        (_MAX_HEIGHT, _levels(lo.value, d_hi, points) if math.isfinite(d_hi) else []),
-        (_LEAST_DISPARITY, _levels(h_lo, hi.value, points) if math.isfinite(h_lo) else []),
-    ):
-        pts, fails = _epsilon_series(rover, series, levels, cons, kw)
-        out += pts
-        notes += fails
-    _mark_pareto(out)
-    return out, notes
-
-
-# -- figures -----------------------------------------------------------------------------
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def _draw_rover(ax, rover: Rover, style: str, label: str) -> None:
-    """The linkage on flat ground from the flat pose's points (mm)."""
-    from matplotlib.patches import Circle
-
-    from rbtools.pose import flat_pose
-
-    p = flat_pose(rover)
-    P = {k: np.array(getattr(p, k)) * 1000 for k in "ABCDE"}
-    line = None
-    for a, b in (("A", "E"), ("E", "B"), ("E", "D"), ("D", "C")):
-        (line,) = ax.plot(*zip(P[a], P[b]), style, lw=2, label=label if line is None else None)
-    for w in "ABC":
-        ax.add_patch(
-            Circle(P[w], rover.r * 1000, fill=False, ls=style[3:] or "-", color=line.get_color())
-        )
-
-
-def _geometry_figure(path: Path, start: Rover, best: Rover) -> None:
-    from rbtools.report.core import save_figure
-
-    plt = _plt()
-    fig, ax = plt.subplots(figsize=(6.4, 3.2))
-    _draw_rover(ax, start, "C0--", "start")
-    _draw_rover(ax, best, "C3-", "optimum")
-    ax.axhline(0, color="k", lw=0.8)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (mm), travel toward -x")
-    ax.set_ylabel("z (mm)")
-    ax.legend(fontsize=8)
-    ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    save_figure(fig, path)
-    plt.close(fig)
-
-
-def _front_figure(path: Path, front: list[dict], start: dict, best: dict) -> None:
-    from rbtools.report.core import save_figure
-
-    plt = _plt()
-    fig, ax = plt.subplots(figsize=(5.6, 4.0))
-    for series, marker in (
-        ("max height, disparity <= eps", "o"),
-        ("least disparity, height >= eps", "s"),
-    ):
-        pts = [p for p in front if p["series"] == series]
-        ax.plot(
-            [p["load_disparity"] for p in pts],
-            [1000 * p["climbable_height"] for p in pts],
-            marker,
-            mfc="none",
-            label=series,
-        )
-    par = sorted((p for p in front if p["pareto"]), key=lambda p: p["load_disparity"])
-    ax.plot(
-        [p["load_disparity"] for p in par],
-        [1000 * p["climbable_height"] for p in par],
-        "k-",
-        lw=1,
-        label="front (not beaten on both)",
-    )
-    ax.plot(start["load_disparity"], 1000 * start["climbable_height"], "C2^", ms=9, label="start")
-    ax.plot(best["load_disparity"], 1000 * best["climbable_height"], "C3*", ms=12, label="optimum")
-    ax.set_xlabel("flat-ground load disparity max |R_i - W/3| / (W/3)")
-    ax.set_ylabel("climbable step height (mm)")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    save_figure(fig, path)
-    plt.close(fig)
-
-
-def _map_figure(path, table, fields, n, start: Rover, best: Rover, step: float) -> None:
-    from rbtools.report.core import save_figure
-
-    plt = _plt()
-    a, b = fields
-    X = table[a].to_numpy().reshape(n, n) * 1000
-    Y = table[b].to_numpy().reshape(n, n) * 1000
-    H = table["climbable_height"].to_numpy().reshape(n, n) * 1000
-    ok = table["feasible"].to_numpy().reshape(n, n)
-    fig, ax = plt.subplots(figsize=(5.6, 4.4))
-    m = ax.pcolormesh(X, Y, np.where(ok, H, np.nan), shading="nearest", cmap="viridis")
-    ax.pcolormesh(X, Y, np.where(ok, np.nan, 1.0), shading="nearest", cmap="Greys", vmin=0, vmax=2)
-    fig.colorbar(m, ax=ax, label="climbable step height (mm); grey: infeasible")
-    if np.isfinite(H).any() and np.nanmin(H) < 1000 * step < np.nanmax(H):
-        cs = ax.contour(X, Y, H, levels=[1000 * step], colors="w", linewidths=1)
-        ax.clabel(cs, fmt=lambda v: f"h = {v:.4g} mm", fontsize=7)
-    ax.plot(getattr(start, a) * 1000, getattr(start, b) * 1000, "C2^", ms=9, label="start")
-    ax.plot(getattr(best, a) * 1000, getattr(best, b) * 1000, "C3*", ms=12, label="optimum")
-    ax.set_xlabel(f"{a} (mm)")
-    ax.set_ylabel(f"{b} (mm)")
-    ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
-    save_figure(fig, path)
-    plt.close(fig)
 
 
 #: the HTML page's style (the reproduction report's look)
@@ -709,7 +469,7 @@ def _sensitivity(st: _Study, files: dict, say):
         **st.kw,
     )
     sens = sensitivity(frame, list(st.variables), list(metrics), seed=st.seed)
-    plt = _plt()
+    plt = pyplot()
     fig = plot_sensitivity(sens, title=f"Sobol indices over +-{100 * st.bounds_fraction:g} %")
     save_figure(fig, st.out / "figures" / "design_sensitivity.png")
     plt.close(fig)
@@ -746,7 +506,7 @@ def _feasibility_map(st: _Study, opt: DesignOptimum, files: dict, say):
 
     fmap["feasible"] = _feasible(fmap, st.constraints, st.mass_model, rover_at)
     step = st.step_height if st.step_height is not None else st.rover.r
-    _map_figure(st.out / "figures" / "design_map.png", fmap, fields, n, st.rover, opt.rover, step)
+    map_figure(st.out / "figures" / "design_map.png", fmap, fields, n, st.rover, opt.rover, step)
     files["figures"].append("design_map.png")
     fmap.to_csv(st.out / "data" / "design_map.csv", index=False)
     files["data"].append("design_map.csv")
@@ -882,12 +642,12 @@ def _run_study(st: _Study, say) -> DesignReport:
     )
     round_trip = _write_rover_file(out, opt, st.source)
     files["rover_file"] = "optimal_rover.toml"
-    _geometry_figure(out / "figures" / "design_geometry.png", st.rover, opt.rover)
+    geometry_figure(out / "figures" / "design_geometry.png", st.rover, opt.rover)
     files["figures"].append("design_geometry.png")
     front, front_notes = _front(st, opt, say)
     notes += front_notes
     if front:
-        _front_figure(out / "figures" / "design_front.png", front, start_m, best_m)
+        front_figure(out / "figures" / "design_front.png", front, start_m, best_m)
         files["figures"].append("design_front.png")
         _write_front_csv(out / "data" / "design_front.csv", front, st.variables)
         files["data"].append("design_front.csv")

@@ -205,8 +205,12 @@ def _turn_curve(w: WholeRover) -> dict:
             res.append(math.nan), av.append(math.nan), low.append(0.0)
             continue
         res.append(t.resisting), av.append(t.available), low.append(float(t.normal.min()))
-    return {"preload": M, "resisting": np.array(res), "available": np.array(av),
-            "min_load": np.array(low)}  # fmt: skip
+    return {
+        "preload": M,
+        "resisting": np.array(res),
+        "available": np.array(av),
+        "min_load": np.array(low),
+    }
 
 
 # -- figures --------------------------------------------------------------------------------
@@ -238,18 +242,32 @@ def _top_panel(ax, w: WholeRover, pose: F.FullPose, loads: np.ndarray, title: st
         out = 1.0 if y > 0 else -1.0
         length = b0 * max(loads[i], 0.0) / share
         y0 = y if out > 0 else y - length
-        ax.add_patch(Rectangle((x - bw / 2, y0), bw, length, color=_SIDE_COLOR[wname[-1]],
-                               alpha=0.75, lw=0, zorder=2))  # fmt: skip
+        ax.add_patch(
+            Rectangle(
+                (x - bw / 2, y0),
+                bw,
+                length,
+                color=_SIDE_COLOR[wname[-1]],
+                alpha=0.75,
+                lw=0,
+                zorder=2,
+            )
+        )
         ax.plot([x - 0.75 * bw, x + 0.75 * bw], [y + out * b0] * 2, color="k", lw=1.2, zorder=3)
         d = 100 * (loads[i] - w.flat_loads[i]) / w.flat_loads[i]
         txt = f"{wname}\n{loads[i]:.4g} N\n{100 * loads[i] / rv.weight:.1f} % W"
         if abs(d) >= 0.05:
             txt += f"\n{d:+.1f} %"
-        ax.text(x, y + out * (max(length, b0) + 0.08 * ymax), txt, ha="center",
-                va="bottom" if out > 0 else "top", fontsize=7)  # fmt: skip
+        ax.text(
+            x,
+            y + out * (max(length, b0) + 0.08 * ymax),
+            txt,
+            ha="center",
+            va="bottom" if out > 0 else "top",
+            fontsize=7,
+        )
     c = st.centre_of_mass
-    ax.plot([c[0]], [c[1]], marker="+", color="k", ms=10, mew=1.5, ls="",
-            label="centre of mass")  # fmt: skip
+    ax.plot([c[0]], [c[1]], marker="+", color="k", ms=10, mew=1.5, ls="", label="centre of mass")
     ax.set_aspect("equal")
     ax.set_xlim(P[:, 0].min() - 0.22 * xspan, P[:, 0].max() + 0.22 * xspan)
     ax.set_ylim(-ymax * 2.75, ymax * 2.75)
@@ -266,12 +284,18 @@ def _plot_top(path: Path, rovers: list[WholeRover]) -> None:
 
     fig, axes = plt.subplots(len(rovers), 2, figsize=(9.5, 4.6 * len(rovers)))
     for row, w in zip(axes, rovers):
-        _top_panel(row[0], w, w.flat, w.flat_loads,
-                   f"{w.label}\nflat ground (W = {w.rover.weight:.4g} N)")  # fmt: skip
+        _top_panel(
+            row[0], w, w.flat, w.flat_loads, f"{w.label}\nflat ground (W = {w.rover.weight:.4g} N)"
+        )
         h_mm = 1000 * STEP_R * w.rover.side.r
-        _top_panel(row[1], w, w.step, w.step_loads,
-                   f"{w.label}\nA_L on a step of r/2 = {h_mm:.4g} mm, body roll "
-                   f"{math.degrees(w.step.body_roll):+.2f} deg")  # fmt: skip
+        _top_panel(
+            row[1],
+            w,
+            w.step,
+            w.step_loads,
+            f"{w.label}\nA_L on a step of r/2 = {h_mm:.4g} mm, body roll "
+            f"{math.degrees(w.step.body_roll):+.2f} deg",
+        )
     fig.legend(*axes[0][0].get_legend_handles_labels(), loc="lower center", ncol=2, fontsize=8)
     fig.suptitle(
         "The six wheel loads seen from above: bars outward from the contact points, length "
@@ -300,8 +324,7 @@ def _plot_tip(path: Path, rovers: list[WholeRover]) -> None:
         ax.set_theta_direction(1)
         ax.plot(np.append(az, az[0]), np.append(ang, ang[0]), color="k", lw=1.2)
         for a, t, first, _ in w.polar:
-            ax.plot([a], [t.degrees], "o", ms=3.5,
-                    color=_WHEEL_COLOR[first[0]])  # fmt: skip
+            ax.plot([a], [t.degrees], "o", ms=3.5, color=_WHEEL_COLOR[first[0]])
         ax.set_ylim(0, 90)
         ax.set_rlabel_position(22.5)
         ax.set_yticks([15, 30, 45, 60, 75, 85])
@@ -310,29 +333,37 @@ def _plot_tip(path: Path, rovers: list[WholeRover]) -> None:
         ax.set_xticks(np.radians([0, 45, 90, 135, 180, 225, 270, 315]))
         end = A_END.get(w.file, "?")
         other = {"front": "rear", "rear": "front"}.get(end, "?")
-        ax.set_xticklabels([f"toward A ({end})", "", "left", "", f"toward C ({other})", "",
-                            "right", ""],
-                           fontsize=7.5)  # fmt: skip
+        ax.set_xticklabels(
+            [f"toward A ({end})", "", "left", "", f"toward C ({other})", "", "right", ""],
+            fontsize=7.5,
+        )
         for d in ("forward", "left", "backward", "right"):
             t, first, _ = w.tips[d]
             r_lab = min(t.degrees, lim) * 0.55
             ax.annotate(
                 f"{t.degrees:.1f} deg\n{first}" if first != "-" else f"> {lim:.0f} deg\nnone lifts",
-                (t.azimuth, t.degrees), xytext=(t.azimuth, r_lab), fontsize=7,
-                ha="center", va="center",
+                (t.azimuth, t.degrees),
+                xytext=(t.azimuth, r_lab),
+                fontsize=7,
+                ha="center",
+                va="center",
                 bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "0.7", "lw": 0.5},
                 arrowprops={"arrowstyle": "-", "color": "0.6", "lw": 0.6},
-            )  # fmt: skip
+            )
         k = int(np.argmin(ang))
         ax.set_title(
             f"{w.label}\nleast {ang[k]:.1f} deg, ground falling toward azimuth "
             f"{math.degrees(az[k]):.0f} deg (first to lift: {w.polar[k][2]})",
             fontsize=9,
         )
-    handles = [Line2D([], [], marker="o", ls="", color=c, label=f"wheel {k} lifts first")
-               for k, c in _WHEEL_COLOR.items() if k != "-"]  # fmt: skip
-    handles.append(Line2D([], [], marker="o", ls="", color=_WHEEL_COLOR["-"],
-                          label="no wheel lifts by 85 deg"))  # fmt: skip
+    handles = [
+        Line2D([], [], marker="o", ls="", color=c, label=f"wheel {k} lifts first")
+        for k, c in _WHEEL_COLOR.items()
+        if k != "-"
+    ]
+    handles.append(
+        Line2D([], [], marker="o", ls="", color=_WHEEL_COLOR["-"], label="no wheel lifts by 85 deg")
+    )
     fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=8)
     fig.suptitle(
         "Tip-over angle: the uniform slope (deg, radius) at which the first wheel loses its "
@@ -354,28 +385,57 @@ def _plot_turn(path: Path, rovers: list[WholeRover], curves: list[dict]) -> None
         sx = 1.0 if big else 1000.0
         ux = "N*m" if big else "N*mm"
         x = c["preload"] * sx
-        ax.plot(x, c["resisting"], color="tab:red",
-                label=f"resisting: lateral friction mu_lat = {MU_LAT:g}")  # fmt: skip
-        ax.plot(x, c["available"], color="tab:blue",
-                label=f"available: drives at their grip, f = {FRICTION:g}")  # fmt: skip
-        ax.fill_between(x, c["resisting"], c["available"], where=c["available"] >= c["resisting"],
-                        color="tab:blue", alpha=0.08, lw=0)  # fmt: skip
+        ax.plot(
+            x,
+            c["resisting"],
+            color="tab:red",
+            label=f"resisting: lateral friction mu_lat = {MU_LAT:g}",
+        )
+        ax.plot(
+            x,
+            c["available"],
+            color="tab:blue",
+            label=f"available: drives at their grip, f = {FRICTION:g}",
+        )
+        ax.fill_between(
+            x,
+            c["resisting"],
+            c["available"],
+            where=c["available"] >= c["resisting"],
+            color="tab:blue",
+            alpha=0.08,
+            lw=0,
+        )
         s = w.schedule
         ax.axvline(s.turn * sx, color="tab:green", ls="--", lw=1.2)
-        ax.plot([s.turn * sx], [s.resisting_turn], "o", color="tab:green", ms=6,
-                label=f"turn preload {_moment(s.turn)}: resisting {s.resisting_turn:.4g} N*m "
-                      f"(every wheel >= {100 * MIN_LOAD_FRACTION:g} % of W/6)")  # fmt: skip
+        ax.plot(
+            [s.turn * sx],
+            [s.resisting_turn],
+            "o",
+            color="tab:green",
+            ms=6,
+            label=f"turn preload {_moment(s.turn)}: resisting {s.resisting_turn:.4g} N*m "
+            f"(every wheel >= {100 * MIN_LOAD_FRACTION:g} % of W/6)",
+        )
         if s.climb is not None:
             ax.axvline(s.climb * sx, color="tab:purple", ls=":", lw=1.5)
-            ax.plot([s.climb * sx], [s.resisting_climb], "s", color="tab:purple", ms=6,
-                    clip_on=False,
-                    label=f"climb preload {_moment(s.climb) if s.climb else '0'}: "
-                          f"resisting {s.resisting_climb:.4g} N*m (a step of r, f = "
-                          f"{FRICTION:g})")  # fmt: skip
+            ax.plot(
+                [s.climb * sx],
+                [s.resisting_climb],
+                "s",
+                color="tab:purple",
+                ms=6,
+                clip_on=False,
+                label=f"climb preload {_moment(s.climb) if s.climb else '0'}: "
+                f"resisting {s.resisting_climb:.4g} N*m (a step of r, f = "
+                f"{FRICTION:g})",
+            )
         ax.set_xlim(0, x[-1])
         ax.set_ylim(0, 1.5 * np.nanmax(c["available"]))
-        ax.set_xlabel(f"spring preload M_k0 of both hinges ({ux}); the axis ends where a "
-                      "wheel lifts", fontsize=7.5)  # fmt: skip
+        ax.set_xlabel(
+            f"spring preload M_k0 of both hinges ({ux}); the axis ends where a wheel lifts",
+            fontsize=7.5,
+        )
         ax.set_ylabel("yaw moment (N*m)", fontsize=8)
         ax.tick_params(labelsize=7)
         ax.grid(True, alpha=0.3)
@@ -401,55 +461,118 @@ def _plot_turn(path: Path, rovers: list[WholeRover], curves: list[dict]) -> None
 def _write_csvs(ctx: Context, rovers: list[WholeRover], curves: list[dict]) -> None:
     with open(ctx.data / LOADS_CSV, "w", newline="") as fh:
         wr = csv.writer(fh)
-        wr.writerow(["rover_file", "ground", "wheel", "x_m", "y_m", "z_m", "load_N",
-                     "share_of_W", "on_support_polygon"])  # fmt: skip
+        wr.writerow(
+            [
+                "rover_file",
+                "ground",
+                "wheel",
+                "x_m",
+                "y_m",
+                "z_m",
+                "load_N",
+                "share_of_W",
+                "on_support_polygon",
+            ]
+        )
         for w in rovers:
             step = f"A_L on a step of {STEP_R:g} r"
-            for ground, pose, loads in (("flat", w.flat, w.flat_loads),
-                                        (step, w.step, w.step_loads)):  # fmt: skip
+            for ground, pose, loads in (
+                ("flat", w.flat, w.flat_loads),
+                (step, w.step, w.step_loads),
+            ):
                 sup = set(F.stability(w.rover, pose).support)
                 for i, wn in enumerate(F.FULL_WHEELS):
                     x, y, z = pose.contacts[i]
-                    wr.writerow([w.file, ground, wn, f"{x:.6f}", f"{y:.6f}", f"{z:.6f}",
-                                 f"{loads[i]:.9g}", f"{loads[i] / w.rover.weight:.6f}",
-                                 "yes" if wn in sup else "no"])  # fmt: skip
+                    wr.writerow(
+                        [
+                            w.file,
+                            ground,
+                            wn,
+                            f"{x:.6f}",
+                            f"{y:.6f}",
+                            f"{z:.6f}",
+                            f"{loads[i]:.9g}",
+                            f"{loads[i] / w.rover.weight:.6f}",
+                            "yes" if wn in sup else "no",
+                        ]
+                    )
     with open(ctx.data / TIP_CSV, "w", newline="") as fh:
         wr = csv.writer(fh)
-        wr.writerow(["rover_file", "azimuth_deg", "first_loss_deg", "first_wheel",
-                     "rbtools_full_tip_over_deg"])  # fmt: skip
+        wr.writerow(
+            [
+                "rover_file",
+                "azimuth_deg",
+                "first_loss_deg",
+                "first_wheel",
+                "rbtools_full_tip_over_deg",
+            ]
+        )
         for w in rovers:
             for az, t, first, tip in w.polar:
-                wr.writerow([w.file, f"{math.degrees(az):.1f}", f"{t.degrees:.5f}", first,
-                             f"{math.degrees(tip):.5f}"])  # fmt: skip
+                wr.writerow(
+                    [
+                        w.file,
+                        f"{math.degrees(az):.1f}",
+                        f"{t.degrees:.5f}",
+                        first,
+                        f"{math.degrees(tip):.5f}",
+                    ]
+                )
     with open(ctx.data / TURN_CSV, "w", newline="") as fh:
         wr = csv.writer(fh)
-        wr.writerow(["rover_file", "preload_Nm", "resisting_Nm", "available_Nm",
-                     "min_load_N"])  # fmt: skip
+        wr.writerow(["rover_file", "preload_Nm", "resisting_Nm", "available_Nm", "min_load_N"])
         for w, c in zip(rovers, curves):
             for i, m in enumerate(c["preload"]):
-                wr.writerow([w.file, f"{m:.9g}", f"{c['resisting'][i]:.9g}",
-                             f"{c['available'][i]:.9g}", f"{c['min_load'][i]:.9g}"])  # fmt: skip
+                wr.writerow(
+                    [
+                        w.file,
+                        f"{m:.9g}",
+                        f"{c['resisting'][i]:.9g}",
+                        f"{c['available'][i]:.9g}",
+                        f"{c['min_load'][i]:.9g}",
+                    ]
+                )
     with open(ctx.data / TABLE_CSV, "w", newline="") as fh:
         wr = csv.writer(fh)
         wr.writerow(
-            ["rover_file", "weight_N", *(f"flat_{n}_N" for n in F.FULL_WHEELS),
-             *(f"tip_{d}_deg" for d in ("left", "right", "forward", "backward")),
-             *(f"tip_{d}_first" for d in ("left", "right", "forward", "backward")),
-             "turn_resisting_Nm", "turn_available_Nm", "turn_margin_Nm",
-             "lift_preload_Nm", "turn_preload_Nm", "turn_preload_resisting_Nm",
-             "climb_preload_Nm", "climb_preload_resisting_Nm"]
-        )  # fmt: skip
+            [
+                "rover_file",
+                "weight_N",
+                *(f"flat_{n}_N" for n in F.FULL_WHEELS),
+                *(f"tip_{d}_deg" for d in ("left", "right", "forward", "backward")),
+                *(f"tip_{d}_first" for d in ("left", "right", "forward", "backward")),
+                "turn_resisting_Nm",
+                "turn_available_Nm",
+                "turn_margin_Nm",
+                "lift_preload_Nm",
+                "turn_preload_Nm",
+                "turn_preload_resisting_Nm",
+                "climb_preload_Nm",
+                "climb_preload_resisting_Nm",
+            ]
+        )
         for w in rovers:
             s = w.schedule
             wr.writerow(
-                [w.file, f"{w.rover.weight:.9g}", *(f"{v:.9g}" for v in w.flat_loads),
-                 *(f"{w.tips[d][0].degrees:.5f}" for d in ("left", "right", "forward", "backward")),
-                 *(w.tips[d][1] for d in ("left", "right", "forward", "backward")),
-                 f"{w.turn.resisting:.9g}", f"{w.turn.available:.9g}", f"{w.turn.margin:.9g}",
-                 f"{w.lift_preload:.9g}", f"{s.turn:.9g}", f"{s.resisting_turn:.9g}",
-                 "" if s.climb is None else f"{s.climb:.9g}",
-                 "" if s.resisting_climb is None else f"{s.resisting_climb:.9g}"]
-            )  # fmt: skip
+                [
+                    w.file,
+                    f"{w.rover.weight:.9g}",
+                    *(f"{v:.9g}" for v in w.flat_loads),
+                    *(
+                        f"{w.tips[d][0].degrees:.5f}"
+                        for d in ("left", "right", "forward", "backward")
+                    ),
+                    *(w.tips[d][1] for d in ("left", "right", "forward", "backward")),
+                    f"{w.turn.resisting:.9g}",
+                    f"{w.turn.available:.9g}",
+                    f"{w.turn.margin:.9g}",
+                    f"{w.lift_preload:.9g}",
+                    f"{s.turn:.9g}",
+                    f"{s.resisting_turn:.9g}",
+                    "" if s.climb is None else f"{s.climb:.9g}",
+                    "" if s.resisting_climb is None else f"{s.resisting_climb:.9g}",
+                ]
+            )
 
 
 def _shifted(paper: WholeRover) -> tuple[str, dict]:
@@ -462,19 +585,41 @@ def _shifted(paper: WholeRover) -> tuple[str, dict]:
 def _write_one_sided(ctx: Context, rows: list[tuple]) -> None:
     with open(ctx.data / ONE_SIDED_CSV, "w", newline="") as fh:
         wr = csv.writer(fh)
-        wr.writerow(["rover_file", "case", "friction", "full_min_preload_Nm",
-                     "half_rover_min_preload_Nm", "pivot_load_pressed_N", "pivot_load_other_N",
-                     "half_body_weight_N", "decoupled", "max_residual", "error"])  # fmt: skip
+        wr.writerow(
+            [
+                "rover_file",
+                "case",
+                "friction",
+                "full_min_preload_Nm",
+                "half_rover_min_preload_Nm",
+                "pivot_load_pressed_N",
+                "pivot_load_other_N",
+                "half_body_weight_N",
+                "decoupled",
+                "max_residual",
+                "error",
+            ]
+        )
         for file, case, one, _, _ in rows:
             for f, r in one.items():
                 if isinstance(r, str):
                     wr.writerow([file, case, f, "", "", "", "", "", "", "", r])
                     continue
-                wr.writerow([file, case, f, f"{r.preload:.9g}",
-                             "" if r.half_rover is None else f"{r.half_rover:.9g}",
-                             f"{r.pivot_loads[0]:.9g}", f"{r.pivot_loads[1]:.9g}",
-                             f"{sum(r.pivot_loads) / 2:.9g}", "yes" if r.decoupled else "no",
-                             f"{max(abs(v) for v in r.residuals.values()):.3g}", ""])  # fmt: skip
+                wr.writerow(
+                    [
+                        file,
+                        case,
+                        f,
+                        f"{r.preload:.9g}",
+                        "" if r.half_rover is None else f"{r.half_rover:.9g}",
+                        f"{r.pivot_loads[0]:.9g}",
+                        f"{r.pivot_loads[1]:.9g}",
+                        f"{sum(r.pivot_loads) / 2:.9g}",
+                        "yes" if r.decoupled else "no",
+                        f"{max(abs(v) for v in r.residuals.values()):.3g}",
+                        "",
+                    ]
+                )
 
 
 def _preload_cell(r) -> str:
@@ -504,12 +649,21 @@ def _one_sided_table(rows: list[tuple]) -> str:
         "|---|" + "---|" * (len(fs) + 3),
     ]
     for _, case, one, opt, _ in rows:
-        cells = [f"{_preload_cell(one[f])} / "
-                 + ("none" if isinstance(one[f], str) or one[f].half_rover is None
-                    else f"{one[f].half_rover:.4g}") for f in fs]  # fmt: skip
+        cells = [
+            f"{_preload_cell(one[f])} / "
+            + (
+                "none"
+                if isinstance(one[f], str) or one[f].half_rover is None
+                else f"{one[f].half_rover:.4g}"
+            )
+            for f in fs
+        ]
         r0 = one[fs[0]]
-        piv = "-" if isinstance(r0, str) else (
-            f"{r0.pivot_loads[0]:.5g} / {sum(r0.pivot_loads) / 2:.5g}")  # fmt: skip
+        piv = (
+            "-"
+            if isinstance(r0, str)
+            else (f"{r0.pivot_loads[0]:.5g} / {sum(r0.pivot_loads) / 2:.5g}")
+        )
         if opt is None:
             o1 = o2 = "-"
         elif isinstance(opt, str):
@@ -518,7 +672,8 @@ def _one_sided_table(rows: list[tuple]) -> str:
             h = opt.half_rover
             o1 = f"{opt.preload:.4g} / " + ("none" if h is None else f"{h.preload:.4g}")
             o2 = f"{opt.optimum.min_margin:+.4g} / " + (
-                "none" if h is None else f"{h.min_margin:+.4g}")  # fmt: skip
+                "none" if h is None else f"{h.min_margin:+.4g}"
+            )
         lines.append(f"| {case} | " + " | ".join(cells) + f" | {piv} | {o1} | {o2} |")
     lines += [
         "",
@@ -547,8 +702,11 @@ def _spread(rows) -> str:
     """The largest relative difference of the full and half minimum preloads of the
     rovers whose sides do not decouple (wheels off the pivots' planes)."""
     res = [r for _, _, one, _, _ in rows for r in one.values() if not isinstance(r, str)]
-    d = [abs(r.preload - r.half_rover) / r.half_rover for r in res
-         if not r.decoupled and r.half_rover and r.preload > 0]  # fmt: skip
+    d = [
+        abs(r.preload - r.half_rover) / r.half_rover
+        for r in res
+        if not r.decoupled and r.half_rover and r.preload > 0
+    ]
     return f"up to {100 * max(d):.2g} %" if d else "nothing"
 
 

@@ -157,13 +157,14 @@ def _assumptions(ph: Phase, i: int, tr: Traction | None, face_friction=None) -> 
         step_height=float(ph.step_height[i]),
         friction=None if tr is None else tr.friction,
         cohesion_force=None if tr is None else tr.cohesion * tr.contact_area,
-        face_friction=None if tr is None else (tr.friction if face_friction is None
-                                               else float(face_friction)),
+        face_friction=None
+        if tr is None
+        else (tr.friction if face_friction is None else float(face_friction)),
         weight=ph.loads[0] + 3 * ph.loads[1],
         spring_preload=float(ph.preload[i]),
         spring_k=rv.spring_k,
         spring_one_sided=rv.spring_one_sided,
-    )  # fmt: skip
+    )
 
 
 def against_step(

@@ -18,9 +18,10 @@ same compositions of the generated functions serve two purposes:
   :func:`rbtools.min_friction` and the flat-ground reactions of each design.
 
 The feasibility of a phase (contact forces ``x = (N_A, N_B, N_C, T_A, T_B, T_C)`` with
-``M_eq x = b_eq``, ``N >= 0`` and ``|T_i| <= w_i N_i``) is decided exactly as
-:mod:`rbtools.step.limits` does, by the vertices of the two-dimensional polygon of the
-equilibria, for all rows at once.
+``M_eq x = b_eq``, ``N >= 0`` and ``|T_i| <= w_i N_i``, with ``drives="propel"`` also
+``T_i >= 0``) is decided exactly as :mod:`rbtools.step.limits` does, in the plane of
+the equilibria (two unknowns), by the chords the constraints leave on each other's
+lines, for all rows at once.
 
 Units: SI (m, N, N*m, rad).
 """
@@ -28,23 +29,33 @@ Units: SI (m, N, N*m, rad).
 from __future__ import annotations
 
 import functools
-import itertools
 import math
 import threading
+import warnings
 from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
 
 from rbtools import assumptions as asm
-from rbtools.kernels.runtime import function, manifest, step_geometry
+from rbtools.kernels.artifacts import function, manifest
+from rbtools.kernels.runtime import step_geometry
 from rbtools.rover import Rover
 from rbtools.statics import loads
+from rbtools.step.friction_lp import (
+    check_drives,
+    equilibrium_plane,
+    feasible,
+    grip_scale,
+    least_scale,
+    longest_chord,
+)
 from rbtools.step.phase import Direction
 
 __all__ = [
     "DESIGN_FIELDS",
     "DesignRows",
+    "check_drives",
     "climbable_height_designs",
     "design_rows",
     "feasible",
@@ -54,15 +65,12 @@ __all__ = [
     "grip_scale",
     "phase_failures",
     "phase_grip_scales",
+    "phase_margins",
     "phase_model",
 ]
 
 #: the Rover fields that are inputs of the generated functions, in the order of ``theta``
 DESIGN_FIELDS = ("L1", "L2", "L3", "L4", "r", "gamma", "beta", "e", "spring_preload", "spring_k")
-
-_PAIRS = np.array(list(itertools.combinations(range(9), 2)))
-#: heights per block of the scan of :func:`climbable_height_designs`
-_SCAN_BLOCK = 8
 
 
 # -- the model on symbols -------------------------------------------------------------------
@@ -243,77 +251,14 @@ def _phase_data(rows: DesignRows, H: np.ndarray, direction: str):
     return data
 
 
-def feasible(M: np.ndarray, b: np.ndarray, w: np.ndarray, with_forces: bool = False):
-    """For N rows: is there ``x`` with ``M x = b``, ``N_i >= 0``, ``|T_i| <= w_i N_i``?
-
-    ``M`` (N, 4, 6), ``b`` (N, 4), ``w`` (N, 3).  Returns ``(ok, regular)``: ``ok``
-    where such forces exist, ``regular`` where the equilibrium has full rank (a rank
-    deficient row is not ``ok``); with ``with_forces`` also ``x`` (N, 6), the forces at
-    the candidate that satisfies the constraints best.  The equilibria form the plane
-    ``x = x_p + Z y``; the constraints are half-planes in ``y``, decided at the vertices
-    of their intersection (and the feet of the perpendiculars from the origin, and the
-    origin: a region without vertices), one 2-D feasibility problem per row.
-    """
-    n = M.shape[0]
-    fin = np.isfinite(M).all(axis=(1, 2)) & np.isfinite(b).all(axis=1)
-    Ms = np.where(fin[:, None, None], M, np.eye(4, 6))
-    bs = np.where(fin[:, None], b, 0.0)
-    u, s, vt = np.linalg.svd(Ms)
-    regular = fin & (s[:, 3] > 1e-12 * s[:, 0])
-    s = np.where(regular[:, None], s, 1.0)
-    ub = np.matmul(u.transpose(0, 2, 1), bs[:, :, None])[:, :, 0] / s
-    xp = np.matmul(vt[:, :4].transpose(0, 2, 1), ub[:, :, None])[:, :, 0]
-    Z = vt[:, 4:].transpose(0, 2, 1)  # (N, 6, 2)
-    aN, cN, aT, cT = Z[:, :3], xp[:, :3], Z[:, 3:], xp[:, 3:]
-    rw = w[:, :, None]
-    a = np.concatenate([aN, rw * aN - aT, rw * aN + aT], axis=1)  # (N, 9, 2)
-    c = np.concatenate([cN, w * cN - cT, w * cN + cT], axis=1)
-    nrm = np.linalg.norm(a, axis=2)
-    nrm[nrm == 0] = 1.0
-    a, c = a / nrm[:, :, None], c / nrm
-    p, q = _PAIRS[:, 0], _PAIRS[:, 1]
-    det = a[:, p, 0] * a[:, q, 1] - a[:, p, 1] * a[:, q, 0]
-    okd = np.abs(det) > 1e-14
-    det = np.where(okd, det, 1.0)
-    yv = np.stack(
-        [
-            (-c[:, p] * a[:, q, 1] + c[:, q] * a[:, p, 1]) / det,
-            (-a[:, p, 0] * c[:, q] + a[:, q, 0] * c[:, p]) / det,
-        ],
-        axis=2,
-    )  # (N, 36, 2)
-    feet = -c[:, :, None] * a  # (N, 9, 2)
-    y = np.concatenate([yv, feet, np.zeros((n, 1, 2))], axis=1)
-    use = np.concatenate([okd, np.ones((n, 10), dtype=bool)], axis=1)
-    slack = np.matmul(y, a.transpose(0, 2, 1)) + c[:, None, :]
-    worst = np.where(use, slack.min(axis=2), -np.inf)
-    tol = 1e-11 * np.maximum(1.0, np.abs(bs).max(axis=1))
-    ok = regular & (worst.max(axis=1) >= -tol)
-    if not with_forces:
-        return ok, regular
-    yb = y[np.arange(n), np.argmax(worst, axis=1)]  # (N, 2)
-    x = xp + np.matmul(Z, yb[:, :, None])[:, :, 0]
-    return ok, regular, x
-
-
-def phase_failures(rows: DesignRows, H, direction: str, f, ff) -> np.ndarray:
+def phase_failures(
+    rows: DesignRows, H, direction: str, f, ff, *, drives: str = asm.DRIVES
+) -> np.ndarray:
     """The first phase (in the order of ``direction``) that cannot start at step height
     ``H`` (one per row), as a code: 0 none, else ``1 + 3 p + k`` for phase ``p`` and
     ``k`` = 0 pose not valid, 1 singular equilibrium, 2 grip.  ``f``, ``ff``: the
     ground's and the face's friction (one value or one per row)."""
-    why = np.zeros(len(rows), dtype=np.int64)
-    for p, (M, b, valid) in enumerate(_phase_data(rows, H, direction)):
-        w = np.repeat(np.asarray(f, float).reshape(-1, 1), 3, axis=1) * np.ones((len(rows), 3))
-        j = "ABC".index(Direction(direction).order[p])
-        w[:, j] = ff
-        todo = np.flatnonzero(why == 0)  # a row keeps its first failure: only the others
-        if not todo.size:
-            break
-        ok, regular = feasible(M[todo], b[todo], w[todo])
-        v = valid[todo]
-        code = np.where(~v, 1, np.where(~regular, 2, np.where(~ok, 3, 0)))
-        why[todo] = np.where(code > 0, 3 * p + code, 0)
-    return why
+    return _evaluate(rows, np.arange(len(rows)), H, direction, f, ff, drives, ())["code"]
 
 
 def _reason(code: int, direction: str) -> str:
@@ -325,130 +270,471 @@ def _reason(code: int, direction: str) -> str:
     return f"{wheel} pressed ({what})"
 
 
+def _weights(f, ff, n: int, j: int) -> np.ndarray:
+    w = np.repeat(np.broadcast_to(np.asarray(f, float), n)[:, None], 3, axis=1).copy()
+    w[:, j] = np.broadcast_to(np.asarray(ff, float), n)
+    return w
+
+
+def _evaluate(
+    rows, idx, H, direction, f, ff, drives, scales=(), rtol=None, only=None, start=None
+) -> dict:
+    """The phases of designs ``rows[idx]`` at heights ``H`` (one per entry; ``f``,
+    ``ff`` one value or one per design of ``rows``): ``code`` (n,) as
+    :func:`phase_failures`, and with ``scales`` ``band`` (n, 3, len(scales)) whether
+    each phase is feasible with its grips scaled by each, with ``rtol`` ``s`` (n, 3)
+    each phase's :func:`grip_scale` to ``rtol`` (``inf`` where its pose is not valid or
+    its equilibrium singular; with ``only`` (n, 3) bool only those phases', NaN for the
+    others; ``start`` (n, 3, 2) scales known infeasible and
+    feasible, as :func:`least_scale`'s).  Every row on its own: a row's answers do not
+    depend on the others.  The three phases are one stack of 3 n rows."""
+    idx = np.asarray(idx, dtype=np.int64)
+    n = idx.size
+    code = np.zeros(n, dtype=np.int64)
+    band = np.zeros((n, 3, len(scales)), dtype=bool)
+    s = np.full((n, 3), np.nan)
+    if not n:
+        return {"code": code, "band": band, "s": s}
+    fr = np.broadcast_to(np.asarray(f, dtype=float), len(rows))[idx]
+    ffr = np.broadcast_to(np.asarray(ff, dtype=float), len(rows))[idx]
+    order = Direction(direction).order
+    H = np.broadcast_to(np.asarray(H, dtype=float), n)
+    data = _phase_data(rows.take(idx), H, direction)
+    M = np.concatenate([dp[0] for dp in data])  # (3 n, 4, 6), phase-major
+    b = np.concatenate([dp[1] for dp in data])
+    valid = np.concatenate([dp[2] for dp in data])
+    w = np.concatenate([_weights(fr, ffr, n, "ABC".index(order[p])) for p in range(3)])
+    xp, Z, regular, tol = equilibrium_plane(M, b)
+    live = valid & regular
+    ok = None
+    if scales:
+        k = len(scales)
+        rep = np.repeat(np.arange(3 * n), k)
+        sw = np.tile(np.asarray(scales, dtype=float), 3 * n)[:, None] * w[rep]
+        bd = (longest_chord(xp[rep], Z[rep], sw, drives, tol[rep]) >= 0).reshape(3 * n, k)
+        bd &= live[:, None]
+        band = bd.reshape(3, n, k).transpose(1, 0, 2)
+        if 1.0 in scales:
+            ok = bd[:, list(scales).index(1.0)]
+    if rtol is not None:
+        rs = np.arange(3 * n) if only is None else np.flatnonzero(only.T.ravel())
+        st = None
+        if start is not None:
+            st0 = start.transpose(1, 0, 2).reshape(3 * n, 2)[rs]
+            st = (st0[:, 0], st0[:, 1])
+        sp = least_scale(xp[rs], Z[rs], regular[rs], tol[rs], w[rs], rtol, drives, st)
+        sv = np.full(3 * n, np.nan)
+        sv[rs] = np.where(live[rs] & np.isfinite(sp), sp, np.inf)
+        s = sv.reshape(3, n).T.copy()
+        if ok is None and rs.size == 3 * n:
+            ok = sv <= 1.0  # exactly where the feasibility test says so
+    if ok is None:
+        ok = live & (longest_chord(xp, Z, w, drives, tol) >= 0)
+    c = np.where(~valid, 1, np.where(~regular, 2, np.where(~ok, 3, 0))).reshape(3, n)
+    for p in range(3):
+        code = np.where((code == 0) & (c[p] > 0), 3 * p + c[p], code)
+    return {"code": code, "band": band, "s": s}
+
+
+#: the bracketing grid of :func:`climbable_height_designs`: heights per design, evenly
+#: up to Eq. 20's limit, besides the lowest height, ``h = r`` and ``r (1 -+ 1e-9)``
+_GRID = 64
+#: the lowest height examined (relative to h_max): the steps below it count as climbable
+_H_LOW = 1e-4
+#: where the face contact turns from the tyre's corner to its side: ``r (1 -+ this)``
+_BREAK = 1e-9
+#: the band of grip scales below and above 1 (the threshold) in which the grip scales
+#: themselves are computed: a window between grid points needs a phase within it
+_NEAR = 0.1
+#: the grip scales' relative precision
+_RTOL = 1e-9
+#: how much larger than a neighbour a local maximum must be to be searched (a plateau
+#: at the threshold, an optimum's, is not: the slopes bound what it hides to 2e-7)
+_FLAT = 1e-7
+#: heights per step of a window search, and of the bisection of a boundary
+_SPLIT = 5
+_SECTIONS = 7
+_BLOCK = 17
+
+
+def _grid(hg: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """(N, _GRID + 4) sorted heights: the lowest, the even grid and the breakpoints."""
+    top = 1 - 1e-9
+    u = np.r_[_H_LOW, np.linspace(1 / _GRID, 1, _GRID) * top]
+    g = hg[:, None] * u
+    br = r[:, None] * np.array([1 - _BREAK, 1.0, 1 + _BREAK])
+    br = np.where((br > g[:, :1]) & (br < g[:, -1:]), br, g[:, -1:])  # else a repeat
+    return np.sort(np.concatenate([g, br], axis=1), axis=1)
+
+
+def _dilate(mask: np.ndarray) -> np.ndarray:
+    """``mask`` or a neighbour along axis 1 (the heights)."""
+    out = mask.copy()
+    out[:, 1:] |= mask[:, :-1]
+    out[:, :-1] |= mask[:, 1:]
+    return out
+
+
+def _peaks(G, val, cand, kind, hg, lowest):
+    """Window searches: ``(design, phase, a, b, c, slope, value)`` for each local maximum
+    of ``kind * val`` (g, m, q) at a candidate grid point (``cand`` (g, m, q)) that its
+    neighbours' slopes (twice the steeper) allow to pass ``kind`` between them; the
+    bracket is the neighbours, not below ``lowest`` (g,)."""
+    g, m, _ = val.shape
+    v = kind * val
+    left = np.full_like(v, -np.inf)
+    right = np.full_like(v, -np.inf)
+    left[:, 1:], right[:, :-1] = v[:, :-1], v[:, 1:]
+    # a neighbour not computed or not valid (+inf: the change is visible) does not bound
+    left = np.where(np.isfinite(left), left, -np.inf)
+    right = np.where(np.isfinite(right), right, -np.inf)
+    dl = np.full((g, m), np.inf)
+    dr = np.full((g, m), np.inf)
+    dl[:, 1:] = G[:, 1:] - G[:, :-1]
+    dr[:, :-1] = G[:, 1:] - G[:, :-1]
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        sl = np.where(np.isfinite(left) & (dl > 0)[:, :, None], (v - left) / dl[:, :, None], 0)
+        sr = np.where(np.isfinite(right) & (dr > 0)[:, :, None], (v - right) / dr[:, :, None], 0)
+    slope = 2 * np.maximum(np.abs(sl), np.abs(sr)) + (1e-3 / hg)[:, None, None]
+    width = np.where(np.isfinite(dl), dl, 0) + np.where(np.isfinite(dr), dr, 0)
+    fl, fr = np.isfinite(left), np.isfinite(right)
+    peak = cand & np.isfinite(v) & (v >= left) & (v >= right) & (fl | fr)
+    peak &= (fl & (v > left + _FLAT)) | (fr & (v > right + _FLAT))  # not a plateau
+    with np.errstate(invalid="ignore"):
+        peak &= v + slope * width[:, :, None] >= kind
+    out = []
+    for i, k, p in zip(*np.nonzero(peak)):
+        a = max(G[i, k - 1] if k > 0 else G[i, k], lowest[i])
+        c = G[i, k + 1] if k + 1 < m else G[i, k]
+        if c - a > 0 and a <= G[i, k]:
+            out.append((i, p, a, G[i, k], c, slope[i, k, p], v[i, k, p]))
+    return out
+
+
+def _search(rows, good, tasks, kind, d, f, ff, drives, tol):
+    """Searches of the brackets ``tasks`` (see :func:`_peaks`; phase -1: the largest
+    over the phases) for a height whose feasibility differs from the grid's (``kind``
+    1: the phase fails; -1: every phase can start): each step evaluates
+    :data:`_SPLIT` heights evenly inside the bracket and keeps the best one's
+    neighbours (a third of the bracket); stops when one is found, when the slope rules
+    one out (also where it cannot change the scale by more than :data:`_FLAT`), or at
+    ``tol / 16``.  Returns ``[(design, h, code)]`` of every height
+    evaluated."""
+    if not tasks:
+        return []
+    T = np.array(tasks, dtype=float)
+    des, ph = T[:, 0].astype(np.int64), T[:, 1].astype(np.int64)
+    a, b, c, L, vb = (T[:, i].copy() for i in range(2, 7))
+    act = np.ones(len(tasks), dtype=bool)
+    out = []
+    q = _SPLIT
+    for _ in range(60):
+        act &= (vb + L * (c - a) >= kind) & (L * (c - a) > _FLAT) & (c - a > tol / 16)
+        sel = np.flatnonzero(act)
+        if not sel.size:
+            break
+        u = np.arange(1, q + 1) / (q + 1)
+        x = a[sel, None] + u * (c[sel] - a[sel])[:, None]  # (t, q)
+        rep = np.repeat(sel, q)
+        mask = (ph[rep, None] == np.arange(3)) | (ph[rep, None] < 0)
+        ev = _evaluate(rows, good[des[rep]], x.ravel(), d, f, ff, drives, (), _RTOL, mask)
+        out += list(zip(des[rep].tolist(), x.ravel().tolist(), ev["code"].tolist()))
+        s3 = np.nan_to_num(ev["s"], nan=-np.inf)
+        if kind > 0:
+            vx = s3[np.arange(rep.size), ph[rep]].reshape(-1, q)
+            hit = (vx > 1.0).any(axis=1)
+        else:
+            vx = -s3.max(axis=1).reshape(-1, q)
+            hit = (ev["code"] == 0).reshape(-1, q).any(axis=1)
+        act[sel[hit]] = False
+        # the best of the old point and the new ones, and its neighbours
+        allx = np.concatenate([a[sel, None], x, c[sel, None]], axis=1)
+        j = np.argmax(vx, axis=1)
+        better = vx[np.arange(sel.size), j] > vb[sel]
+        jb = np.where(better, j + 1, 0)
+        bx = np.where(better, allx[np.arange(sel.size), jb], b[sel])
+        # the old best sits between two of the new points (or at an end)
+        k_old = np.clip(np.searchsorted(u, (b[sel] - a[sel]) / np.where(c[sel] > a[sel],
+                        c[sel] - a[sel], 1.0)), 0, q)  # fmt: skip
+        lo_i = np.where(better, jb - 1, k_old)
+        hi_i = np.where(better, jb + 1, k_old + 1)
+        a[sel] = np.minimum(allx[np.arange(sel.size), lo_i], bx)
+        c[sel] = np.maximum(allx[np.arange(sel.size), hi_i], bx)
+        b[sel] = bx
+        vb[sel] = np.where(better, vx[np.arange(sel.size), j], vb[sel])
+    return out
+
+
+def _climb(rows, f, ff, d: str, drives: str, tol: float, want_intervals: bool):
+    """The climbable heights of N designs: see :func:`climbable_height_designs`.
+
+    The height (the first interval's end) is computed from the same values in both
+    modes (``want_intervals`` or not): the grid up to its first failure, the window
+    searches below it and the bisection of the first change; the rest (every other
+    interval) only adds heights above the first failing grid point."""
+    n = len(rows)
+    hg_all = rows.h_max()
+    good = np.flatnonzero(np.isfinite(hg_all))
+    height = np.full(n, np.nan)
+    code_out = np.zeros(n, dtype=np.int64)
+    intervals: list[list[tuple[float, float]]] = [[] for _ in range(n)]
+    if not good.size:
+        return height, code_out, intervals
+    hg = hg_all[good]
+    G = _grid(hg, rows.theta[good, 4])  # (g, m)
+    g, m = G.shape
+    scales = (1 - _NEAR, 1.0, 1 + _NEAR) if want_intervals else (1 - _NEAR, 1.0)
+    code = np.full((g, m), -1, dtype=np.int64)  # -1: not evaluated
+    band = np.zeros((g, m, 3), dtype=np.int8)  # -2 far ok, -1 near ok, 1 near, 2 far not
+    # 1. the grid, in blocks of heights (for the height alone a design leaves after its
+    #    first failure: what is above cannot lower the answer)
+    todo = np.arange(g)
+    step = m if want_intervals else max(_BLOCK, -(-4096 // g))  # (not the answers)
+    for k0 in range(0, m, step):
+        if not todo.size:
+            break
+        ks = np.arange(k0, min(m, k0 + step))
+        ev = _evaluate(rows, np.repeat(good[todo], ks.size), G[todo][:, ks].ravel(), d, f,
+                       ff, drives, scales)  # fmt: skip
+        code[todo[:, None], ks] = ev["code"].reshape(todo.size, ks.size)
+        bd = ev["band"].reshape(todo.size, ks.size, 3, len(scales))
+        far_not = ~bd[..., 2] if want_intervals else np.ones(bd.shape[:3], dtype=bool)
+        band[todo[:, None], ks] = np.where(
+            bd[..., 0], -2, np.where(bd[..., 1], -1, np.where(far_not, 2, 1))
+        )
+        if not want_intervals:
+            todo = todo[(code[todo][:, ks] == 0).all(axis=1)]
+    seen = code >= 0
+    col = np.arange(m)[None, :]
+    first_bad = np.where((code > 0).any(axis=1), np.argmax(code > 0, axis=1), m)
+    below = col <= first_bad[:, None]
+    # 2. the grip scales near the threshold and at the neighbours, phase by phase: for
+    #    the height where a phase is near below it (up to the first failure), for the
+    #    intervals anywhere
+    below3, seen3 = below[:, :, None], seen[:, :, None]
+    need_h = _dilate((band == -1) & below3) & below3 & seen3  # (g, m, 3)
+    need = need_h | (_dilate((np.abs(band) == 1) & seen3) & seen3) if want_intervals else need_h
+    S = np.full((g, m, 3), np.nan)
+    ii, kk = np.nonzero(need.any(axis=2))
+    if ii.size:
+        bk = band[ii, kk]  # what the grid knows (the same in both modes)
+        start = np.stack([np.where(bk == -2, 0.0, np.where(bk == -1, 1 - _NEAR, 1.0)),
+                          np.where(bk == -2, 1 - _NEAR, np.where(bk == -1, 1.0, np.inf))],
+                         axis=2)  # fmt: skip
+        S[ii, kk] = _evaluate(rows, good[ii], G[ii, kk], d, f, ff, drives, (), _RTOL,
+                              need[ii, kk], start)["s"]  # fmt: skip
+    # 3. windows between the grid points.  For the height: a local maximum of a phase's
+    #    grip scale below 1 (the phase may fail between the neighbours) below the first
+    #    failure; for the intervals also those above it and local minima of the largest
+    #    scale above 1 (every phase may start between them), bracketed above it
+    zero = np.zeros(g)
+    Sh = np.where(need_h, S, np.nan)
+    lo_h = col < first_bad[:, None]
+    found = _search(rows, good, _peaks(G, Sh, (band == -1) & lo_h[:, :, None], 1, hg, zero),
+                    1, d, f, ff, drives, tol)  # fmt: skip
+    if want_intervals:
+        G_fb = G[np.arange(g), np.minimum(first_bad, m - 1)]
+        up = (band == -1) & ~lo_h[:, :, None] & need
+        found += _search(rows, good, _peaks(G, S, up, 1, hg, G_fb), 1, d, f, ff, drives, tol)
+        # the largest scale of the phases that fail (far: +inf; none computed: NaN)
+        fail = np.where(band == 2, np.inf, np.where(band > 0, S, -np.inf))
+        big = fail.max(axis=2, keepdims=True)
+        big = np.where(np.isneginf(big), np.nan, big)
+        low = ((band > 0).any(axis=2) & (band < 2).all(axis=2))[:, :, None]
+        found += _search(rows, good, _peaks(G, big, low, -1, hg, G_fb), -1, d, f, ff,
+                         drives, tol)  # fmt: skip
+    extra = [[] for _ in range(g)]
+    for i, h, cd in found:
+        extra[i].append((h, cd))
+    # 4. the boundaries: bisection (in eighths) between neighbours whose feasibility
+    #    differs (for the height alone only the first)
+    pts = []
+    B = []  # (design, left index, lo, hi, ok at lo, code at the failing end)
+    for i in range(g):
+        ks = np.flatnonzero(seen[i])
+        h = np.r_[G[i, ks], [e[0] for e in extra[i]]]
+        cd = np.r_[code[i, ks], [e[1] for e in extra[i]]].astype(np.int64)
+        o = np.argsort(h, kind="stable")
+        h, cd = h[o], cd[o]
+        pts.append((h, cd))
+        ok = cd == 0
+        ch = np.flatnonzero(ok[1:] != ok[:-1])
+        if not want_intervals:
+            ch = ch[:1] if ok[0] else ch[:0]
+        for k in ch:
+            B.append((i, k, h[k], h[k + 1], ok[k], cd[k + 1] if ok[k] else cd[k]))
+    bounds = {}
+    if B:
+        bi = np.array([t[0] for t in B])
+        lo = np.array([t[2] for t in B], dtype=float)
+        hi = np.array([t[3] for t in B], dtype=float)
+        okl = np.array([t[4] for t in B], dtype=bool)
+        bc = np.array([t[5] for t in B], dtype=np.int64)
+        q = _SECTIONS
+        u = np.arange(1, q + 1) / (q + 1)
+        while True:
+            go = np.flatnonzero(hi - lo > tol)
+            if not go.size:
+                break
+            x = lo[go, None] + u * (hi[go] - lo[go])[:, None]  # (t, q)
+            cm = _evaluate(rows, good[np.repeat(bi[go], q)], x.ravel(), d, f, ff, drives)
+            cm = cm["code"].reshape(-1, q)
+            like = (cm == 0) == okl[go, None]  # like the low end
+            # the first point unlike the low end (q where none is)
+            j = np.where(like.all(axis=1), q, np.argmax(~like, axis=1))
+            t = np.arange(go.size)
+            new_lo = np.where(j > 0, x[t, np.maximum(j - 1, 0)], lo[go])
+            new_hi = np.where(j < q, x[t, np.minimum(j, q - 1)], hi[go])
+            fail = np.where(okl[go], np.where(j < q, cm[t, np.minimum(j, q - 1)], 0),
+                            np.where(j > 0, cm[t, np.maximum(j - 1, 0)], 0))  # fmt: skip
+            bc[go] = np.where(fail != 0, fail, bc[go])
+            lo[go], hi[go] = new_lo, new_hi
+        bounds = {(t[0], t[1]): (lo[q], hi[q], bc[q]) for q, t in enumerate(B)}
+    # 5. the intervals and the answer
+    for i in range(g):
+        h, cd = pts[i]
+        ok = cd == 0
+        changes = np.flatnonzero(ok[1:] != ok[:-1])
+        out: list[tuple[float, float]] = []
+        start = 0.0 if ok[0] else None
+        for k in changes:
+            if (i, k) not in bounds:  # the height alone: nothing above the first
+                break
+            blo, bhi, _ = bounds[(i, k)]
+            if ok[k]:
+                out.append((start, float(blo)))
+                start = None
+            else:
+                start = float(bhi)
+        if start is not None:  # feasible up to the last height (Eq. 20)
+            out.append((start, float(h[-1])))
+        D = good[i]
+        intervals[D] = out
+        if ok[0]:
+            height[D] = out[0][1]
+            code_out[D] = bounds[(i, changes[0])][2] if changes.size else 0
+        else:
+            height[D] = 0.0
+            code_out[D] = cd[0]
+    return height, code_out, intervals
+
+
+def _check_tol(tol) -> float:
+    try:
+        t = float(tol)
+    except (TypeError, ValueError):
+        raise ValueError(f"tol must be a number > 0 (m), got {tol!r}") from None
+    if not (math.isfinite(t) and t > 0):
+        raise ValueError(f"tol must be finite and > 0 (m), got {tol!r}")
+    return t
+
+
 def climbable_height_designs(
     rows: DesignRows,
     friction,
     *,
     face_friction=None,
     direction: Direction | str = asm.DIRECTION,
-    n_scan: int = 48,
+    n_scan: int | None = None,
     tol: float = 1e-5,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """:func:`rbtools.climbable_height` of N designs at once.
+    drives: str = asm.DRIVES,
+    with_intervals: bool = False,
+):
+    """:func:`rbtools.climbable_height` of N designs at once (rows = designs; a scalar
+    call is one row of this).
 
-    The same scan (``n_scan`` heights up to each design's Eq. 20 limit) and bisection
-    to ``tol`` (m), all designs together.  ``friction``, ``face_friction``: one value
-    or one per row.
+    Each phase can start at step height ``h`` where its :func:`phase_margins` (the
+    friction minus the least friction it needs, :func:`min_friction_designs`'s) is
+    >= 0.  The margin is a function of ``h`` with known breakpoints, so the feasible
+    heights are found from its structure instead of a scan:
+
+    1. a bracketing grid per design: the lowest height ``1e-4 h_max``, 64 heights evenly
+       up to Eq. 20's ``h_max (1 - 1e-9)``, and the breakpoint ``h = r`` (where the face
+       contact turns from the tyre's corner on the edge to its side on the face) with
+       ``r (1 -+ 1e-9)``, where the narrow windows sit; each phase's feasibility there,
+       and whether its grip scale is within 10 % of the threshold;
+    2. near the threshold, the grip scales themselves (:func:`grip_scale`, 1e-8): a
+       local maximum of a phase's scale below 1 whose neighbours' slopes allow it to
+       pass 1 between them (an active-set change of the linear programme, a kink) is
+       searched by golden section until a failing height is found or the slopes rule
+       it out (and, for the intervals, a local minimum above 1 for a feasible window);
+    3. between neighbouring heights whose feasibility differs (a phase's grip, its pose
+       becoming unreachable or a wheel on top no longer past the edge, Eq. 20), the
+       boundary by bisection on the margin's sign to ``tol`` (m).
+
+    ``friction``, ``face_friction``: one value or one per row.  ``n_scan`` is ignored
+    (a ``DeprecationWarning``): there is no scan.  ``drives``: "brake" (default) or
+    "propel" (:data:`rbtools.assumptions.DRIVE_MODES`).
 
     Returns
     -------
-    height : (N,) m (NaN where Eq. 20 has no limit: ``r`` >= the bogie span)
+    height : (N,) m, the highest step such that every step up to it can be started
+        (NaN where Eq. 20 has no limit: ``r`` >= the bogie span)
     limited_by : (N,) str, as :class:`rbtools.step.limits.ClimbableHeight`
     h_max : (N,) m
+    intervals : list of N lists of ``(low, high)`` (m), with ``with_intervals``: every
+        feasible interval of heights (the first from 0 when the lowest height is
+        feasible), each end within ``tol`` of the boundary on its feasible side
     """
+    if n_scan is not None:
+        warnings.warn(
+            "climbable_height: n_scan is ignored (the heights are no longer scanned)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+    t = _check_tol(tol)
+    check_drives(drives)
     d = Direction.of(direction).value
     n = len(rows)
     f = np.broadcast_to(np.asarray(friction, dtype=float), n).copy()
     ff = f if face_friction is None else np.broadcast_to(np.asarray(face_friction, float), n)
-    hg = rows.h_max()
-    good = np.isfinite(hg)
-    hgs = np.where(good, hg, 1.0)
-    hs = np.linspace(hgs / n_scan, hgs * (1 - 1e-9), n_scan, axis=1)  # as the scalar scan
-    # the scan in blocks of heights: a design leaves at its first failure
-    first = np.full(n, -1)
-    first_code = np.zeros(n, dtype=np.int64)
-    todo = np.flatnonzero(good)
-    for k0 in range(0, n_scan, _SCAN_BLOCK):
-        if not todo.size:
-            break
-        ks = np.arange(k0, min(n_scan, k0 + _SCAN_BLOCK))
-        idx = np.repeat(todo, ks.size)
-        Hk = hs[todo][:, ks].ravel()
-        why = phase_failures(rows.take(idx), Hk, d, f[idx], ff[idx]).reshape(todo.size, ks.size)
-        failed = why != 0
-        hit = failed.any(axis=1)
-        kk = failed.argmax(axis=1)
-        first[todo[hit]] = ks[kk[hit]]
-        first_code[todo[hit]] = why[hit, kk[hit]]
-        todo = todo[~hit]
-    height = np.where(first < 0, hs[:, -1], 0.0)
-    code = np.zeros(n, dtype=np.int64)
-    act = np.flatnonzero(first >= 0)
-    lo = np.where(first[act] > 0, hs[act, np.maximum(first[act] - 1, 0)], 0.0)
-    hi = hs[act, first[act]]
-    code[act] = first_code[act]
-    while True:
-        go = hi - lo > tol
-        if not go.any():
-            break
-        sel = act[go]
-        mid = 0.5 * (lo[go] + hi[go])
-        w2 = phase_failures(rows.take(sel), mid, d, f[sel], ff[sel])
-        lo_g, hi_g, c_g = lo[go], hi[go], code[sel]
-        ok = w2 == 0
-        lo_g[ok] = mid[ok]
-        hi_g[~ok] = mid[~ok]
-        c_g[~ok] = w2[~ok]
-        lo[go], hi[go], code[sel] = lo_g, hi_g, c_g
-    height[act] = lo
-    height[~good] = np.nan
+    height, code, iv = _climb(rows, f, ff, d, drives, t, bool(with_intervals))
     limited = np.array([_reason(int(c), d) for c in code], dtype=object)
-    return height, limited, hg
+    if with_intervals:
+        return height, limited, rows.h_max(), iv
+    return height, limited, rows.h_max()
 
 
-def grip_scale(
-    M: np.ndarray, b: np.ndarray, w: np.ndarray, rtol: float = 1e-11, with_forces: bool = False
-):
-    """For N rows: the least ``s >= 0`` such that forces with ``M x = b``, ``N >= 0`` and
-    ``|T_i| <= s w_i N_i`` exist (bisection to ``rtol``); NaN for a singular row or where
-    none exists up to ``s = 1e6``.  With ``w`` the friction coefficients, the phase can
-    start where ``s <= 1``; with unit ``w``, ``s`` is the least largest ratio |T|/N
-    (Iagnemma and Dubowsky's criterion, :func:`rbtools.step.limits.traction_distribution`).
-    With ``with_forces`` also the forces (N, 6) at ``s`` and ``regular`` (N,)."""
-    M_all, b_all, w_all = M, b, w
-    ok0, regular = feasible(M, b, 0.0 * w)
-    out = np.where(ok0, 0.0, np.nan)
-    todo = np.flatnonzero(regular & ~ok0)
-    M, b, w = M[todo], b[todo], w[todo]
-    lo, hi = np.zeros(todo.size), np.ones(todo.size)
-    grow = ~feasible(M, b, w)[0]
-    while grow.any():
-        lo[grow], hi[grow] = hi[grow], 2 * hi[grow]
-        grow &= hi <= 1e6
-        sel = np.flatnonzero(grow)
-        if sel.size:
-            grow[sel[feasible(M[sel], b[sel], hi[sel, None] * w[sel])[0]]] = False
-    fine = hi <= 1e6
-    while True:
-        sel = np.flatnonzero(fine & (hi - lo > rtol * hi))
-        if not sel.size:
-            break
-        mid = 0.5 * (lo[sel] + hi[sel])
-        okm = feasible(M[sel], b[sel], mid[:, None] * w[sel])[0]
-        hi[sel[okm]] = mid[okm]
-        lo[sel[~okm]] = mid[~okm]
-    out[todo] = np.where(fine, hi, np.nan)
-    if not with_forces:
-        return out
-    scale = np.where(np.isnan(out), 0.0, out)[:, None]
-    *_, x = feasible(M_all, b_all, scale * w_all, with_forces=True)
-    x[np.isnan(out)] = np.nan
-    return out, x, regular
-
-
-def phase_grip_scales(rows: DesignRows, H, direction: str, f, ff) -> np.ndarray:
+def phase_grip_scales(
+    rows: DesignRows,
+    H,
+    direction: str,
+    f,
+    ff,
+    *,
+    drives: str = asm.DRIVES,
+    rtol: float = 1e-11,
+) -> np.ndarray:
     """(N, 3) :func:`grip_scale` of each phase (in the order of ``direction``) at step
     height ``H`` with the ground's ``f`` and the face's ``ff`` (one value or one per
     row): ``<= 1`` where the phase can start, ``inf`` where its pose is not valid."""
+    check_drives(drives)
     n = len(rows)
-    out = np.empty((n, 3))
-    fr = np.broadcast_to(np.asarray(f, dtype=float), n)
-    for p, (M, b, valid) in enumerate(_phase_data(rows, H, direction)):
-        w = np.repeat(fr[:, None], 3, axis=1).copy()
-        w[:, "ABC".index(Direction(direction).order[p])] = ff
-        s = grip_scale(M, b, w, 1e-11)
-        out[:, p] = np.where(valid, np.where(np.isnan(s), np.inf, s), np.inf)
-    return out
+    H = np.broadcast_to(np.asarray(H, dtype=float), n)
+    return _evaluate(rows, np.arange(n), H, direction, f, ff, drives, (), rtol)["s"]
+
+
+def phase_margins(
+    rows: DesignRows,
+    H,
+    direction: str,
+    f,
+    ff=None,
+    *,
+    drives: str = asm.DRIVES,
+    rtol: float = 1e-11,
+) -> np.ndarray:
+    """(N, 3) the margin function of each phase (in the order of ``direction``) at step
+    height ``H``: ``f (1 - s)`` with ``s`` its :func:`phase_grip_scales`, ``-inf`` where
+    its pose is not valid; with the face's friction the ground's (``ff`` None) this is
+    ``f`` minus the least friction the phase needs (:func:`min_friction_designs`).  The
+    phase can start where it is >= 0, and :func:`climbable_height_designs` finds the
+    heights where it changes sign."""
+    fr = np.broadcast_to(np.asarray(f, dtype=float), len(rows))
+    s = phase_grip_scales(rows, H, direction, fr, fr if ff is None else ff, drives=drives,
+                          rtol=rtol)  # fmt: skip
+    with np.errstate(invalid="ignore"):
+        return np.where(np.isinf(s), -np.inf, fr[:, None] * (1.0 - s))
 
 
 def min_friction_designs(
@@ -457,6 +743,7 @@ def min_friction_designs(
     *,
     direction: Direction | str = asm.DIRECTION,
     rtol: float = 1e-11,
+    drives: str = asm.DRIVES,
 ) -> tuple[np.ndarray, np.ndarray]:
     """:func:`rbtools.min_friction` of N designs at once (the friction, ground and face
     alike, that every phase needs at ``step_height``, m, one value or one per row).
@@ -465,12 +752,13 @@ def min_friction_designs(
     phase's pose is not valid or no equilibrium keeps every wheel loaded; (N, 3) each
     phase's, in the order of ``direction``.
     """
+    check_drives(drives)
     d = Direction.of(direction).value
     n = len(rows)
     H = np.broadcast_to(np.asarray(step_height, dtype=float), n).copy()
     out = np.full((n, 3), np.nan)
     for p, (M, b, valid) in enumerate(_phase_data(rows, H, d)):
-        rho = grip_scale(M, b, np.ones((n, 3)), rtol)
+        rho = grip_scale(M, b, np.ones((n, 3)), rtol, drives=drives)
         rho[~valid] = np.nan
         out[:, p] = rho
     worst = np.where(np.isnan(out).any(axis=1), np.nan, out.max(axis=1, initial=-math.inf))

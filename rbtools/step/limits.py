@@ -6,17 +6,22 @@ The suspension is statically indeterminate in traction: the general equilibrium
 ``M x = b`` (``derive/statics.py``; 4 equations, ``x = (N_A, N_B, N_C, T_A, T_B, T_C)``)
 leaves a two-dimensional family of contact forces ``x = x_p + Z y``.  The distribution
 that minimises the largest tangential/normal ratio ``max_i |T_i| / N_i`` is found by
-bisection on the ratio ``rho``; for each ``rho`` the feasibility of
+a safeguarded secant on the ratio ``rho``; for each ``rho`` the feasibility of
 ``N_i >= 0, |T_i| <= rho w_i N_i`` is a linear programme in the two unknowns ``y``,
-solved exactly by checking the vertices of the half-plane intersection.  Both are
+solved exactly by the chords the half-planes leave on each other's lines.  Both are
 :mod:`rbtools.step.designs`'s (``feasible``, ``grip_scale``, ``climbable_height_designs``):
 an answer here is one row of a batch of designs.
+
+The drives are free in every answer here; ``drives`` says which signs they may take:
+``"brake"`` (default, :data:`rbtools.assumptions.DRIVES`) any, ``"propel"`` only in the
+direction of travel (``T_i >= 0`` in the travel frame; docs/model.md, "Drive modes").
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+import warnings
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -27,7 +32,12 @@ from rbtools.pose import WHEELS, Pose
 from rbtools.rover import Rover, h_max
 from rbtools.spring import spring_moment
 from rbtools.statics import line_factor, loads
-from rbtools.step.designs import climbable_height_designs, design_rows, grip_scale
+from rbtools.step.designs import (
+    check_drives,
+    climbable_height_designs,
+    design_rows,
+    grip_scale,
+)
 from rbtools.step.phase import Direction, step_phase
 from rbtools.traction import FRICTION_MAX
 
@@ -44,7 +54,9 @@ class TractionDistribution:
         pose without any wheel slipping.
     normal, tangential : (A, B, C)
         One optimal distribution (N); tangential positive propels in the direction of
-        travel.  Where several distributions reach the optimum, one of them.
+        travel (-x for :func:`traction_distribution`, the travel frame of the step's
+        direction for a phase of :func:`min_friction`).  Where several distributions
+        reach the optimum, one of them.
     ratios : (A, B, C)
         ``|T_i| / N_i`` of that distribution (0 for an unloaded wheel).
     binding : tuple of str
@@ -62,13 +74,21 @@ class TractionDistribution:
     assumptions: Assumptions | None = None
 
 
-def _min_ratio(M: np.ndarray, b: np.ndarray, w: np.ndarray, rtol: float = 1e-11):
-    """(rho*, x*) minimising max_i |T_i| / (w_i N_i) subject to M x = b, N >= 0: one row
-    of :func:`rbtools.step.designs.grip_scale`."""
-    rho, x, regular = grip_scale(M[None], b[None], w[None], rtol, with_forces=True)
+def _min_ratio(
+    M: np.ndarray, b: np.ndarray, w: np.ndarray, rtol: float = 1e-11, drives: str = asm.DRIVES
+):
+    """(rho*, x*) minimising max_i |T_i| / (w_i N_i) subject to M x = b, N >= 0 (and
+    T >= 0 with drives "propel"): one row of :func:`rbtools.step.designs.grip_scale`."""
+    rho, x, regular = grip_scale(M[None], b[None], w[None], rtol, with_forces=True,
+                                 drives=drives)  # fmt: skip
     if not regular[0]:
         raise ValueError("the equilibrium equations are rank deficient in this pose")
     if not np.isfinite(rho[0]):
+        if drives == "propel":
+            raise ValueError(
+                "no equilibrium with every wheel pressed on its contact (N >= 0) and "
+                "every drive in the direction of travel (drives='propel') in this pose"
+            )
         raise ValueError(
             "no equilibrium with every wheel pressed on its contact (N >= 0) in this pose"
         )
@@ -102,6 +122,7 @@ def traction_distribution(
     angles: tuple[float, float, float] | None = None,
     spring: float | None = None,
     line: Line = asm.LINE,
+    drives: str = asm.DRIVES,
 ) -> TractionDistribution:
     """The contact forces that minimise the largest tangential/normal force ratio over the
     wheels (Iagnemma & Dubowsky), from the general equilibrium ``M x = b`` in ``pose``.
@@ -118,6 +139,9 @@ def traction_distribution(
     spring : float, optional
         Spring moment in hinge E (N*m); default the rover's at ``pose.psi`` (Eq. 14).
     line : "contact" (default) or "centre": where the contact forces act
+    drives : "brake" (default) or "propel"
+        The signs the tangential forces may take: any, or only propelling (``T_i >= 0``,
+        toward -x, the paper's direction of travel).
 
     Returns
     -------
@@ -128,8 +152,10 @@ def traction_distribution(
     Raises
     ------
     ValueError
-        if no equilibrium keeps every wheel pressed (N >= 0).
+        if no equilibrium keeps every wheel pressed (N >= 0), with "propel" every drive
+        propelling.
     """
+    check_drives(drives)
     a = tuple(pose.alpha) if angles is None else tuple(float(v) for v in angles)
     Mk = spring_moment(rover, pose.psi) if spring is None else float(spring)
     M, b = _equilibrium(
@@ -141,11 +167,12 @@ def traction_distribution(
         Mk,
     )
     w = np.ones(3)
-    rho, x = _min_ratio(M, b, w)
+    rho, x = _min_ratio(M, b, w, drives=drives)
     used = Assumptions(
         mass_model=mass_model, line=line, weight=rover.weight,
         spring_preload=rover.spring_preload, spring_k=rover.spring_k,
         spring_one_sided=rover.spring_one_sided, drive_rule="free (least friction)",
+        drives=drives,
     )  # fmt: skip
     return replace(_distribution(rho, x, w), assumptions=used)
 
@@ -184,14 +211,18 @@ def min_friction(
     direction: Direction | str = asm.DIRECTION,
     mass_model: MassModel = asm.MASS_MODEL,
     phases: tuple[str, ...] | None = None,
+    drives: str = asm.DRIVES,
 ) -> MinFriction:
     """Minimum friction coefficient needed to start each phase of climbing a step.
 
     For each phase (a wheel pressed against the face, the wheels ahead on top) the
-    drives are free (any split, either sign): the friction needed is the least largest
-    ratio ``|T_i| / N_i`` over the three contacts.  The spring is the rover's
-    (``M_k = M_k0 + k (psi - psi0)`` in each pose); use ``rover.with_(spring_preload=0,
-    spring_k=0)`` for the suspension without spring.
+    drives are free (any split; either sign with ``drives="brake"``, only in the
+    direction of travel with ``"propel"``): the friction needed is the least largest
+    ratio ``|T_i| / N_i`` over the three contacts.  With the face's friction the
+    ground's, ``f`` minus a phase's value here is the margin function of
+    :func:`climbable_height` (:func:`rbtools.step.designs.phase_margins`).  The spring
+    is the rover's (``M_k = M_k0 + k (psi - psi0)`` in each pose); use
+    ``rover.with_(spring_preload=0, spring_k=0)`` for the suspension without spring.
 
     Parameters
     ----------
@@ -202,6 +233,7 @@ def min_friction(
     mass_model : "wheels" (default) or "body"
     phases : tuple of wheel names, optional
         The pressed wheels to consider, default all three.
+    drives : "brake" (default) or "propel"
 
     Raises
     ------
@@ -210,6 +242,7 @@ def min_friction(
         equilibrium with every wheel loaded.
     """
     d = Direction.of(direction)
+    check_drives(drives)
     wheels = d.order if phases is None else tuple(phases)
     out, dist = {}, {}
     w = np.ones(3)
@@ -220,7 +253,7 @@ def min_friction(
         ph = step_phase(rover, wheel, step_height, d, mass_model)
         ph.raise_invalid()
         H = float(ph.step_height[0])
-        rho, x = _min_ratio(ph.M_eq[0], ph.b_eq[0], w)
+        rho, x = _min_ratio(ph.M_eq[0], ph.b_eq[0], w, drives=drives)
         out[f"{wheel} pressed"] = rho
         dist[f"{wheel} pressed"] = _distribution(rho, x, w)
     binding = max(out, key=out.get)
@@ -228,6 +261,7 @@ def min_friction(
         mass_model=mass_model, line="contact", direction=d.value, step_height=H,
         weight=rover.weight, spring_preload=rover.spring_preload, spring_k=rover.spring_k,
         spring_one_sided=rover.spring_one_sided, drive_rule="free (least friction)",
+        drives=drives,
     )  # fmt: skip
     return MinFriction(out[binding], out, binding, dist, a)
 
@@ -240,7 +274,8 @@ class ClimbableHeight:
     ----------
     height : float
         Highest step (m) such that every step up to it can be started (all three phases
-        feasible for some drives).
+        feasible for some drives): the end of the first of ``intervals`` (0 when the
+        lowest height examined, ``1e-4 h_max``, cannot be started).
     limited_by : str
         What fails just above ``height``: ``"<W> pressed (grip)"`` (no drives keep every
         wheel within its grip), ``"<W> pressed (geometry: pose unreachable)"`` (the
@@ -249,12 +284,19 @@ class ClimbableHeight:
     geometric_limit : float
         Eq. 20's ``h_max`` (m).
     assumptions : Assumptions
+        With ``drives``.
+    intervals : tuple of (low, high)
+        Every interval of step heights (m) that can be started, in order; the first
+        starts at 0 when ``height`` > 0.  The set need not be one interval: a phase may
+        fail in a window and recover above it (e.g. phase B about ``h = r``).  Each end
+        is within ``tol`` of the boundary, on its feasible side.
     """
 
     height: float
     limited_by: str
     geometric_limit: float
     assumptions: Assumptions
+    intervals: tuple[tuple[float, float], ...] = field(default=())
 
     @property
     def height_mm(self) -> float:
@@ -268,21 +310,45 @@ def climbable_height(
     face_friction: float | None = None,
     direction: Direction | str = asm.DIRECTION,
     mass_model: MassModel = asm.MASS_MODEL,
-    n_scan: int = 48,
+    n_scan: int | None = None,
     tol: float = 1e-5,
+    drives: str = asm.DRIVES,
 ) -> ClimbableHeight:
     """Highest step the rover can start to climb with friction ``friction`` and the
     rover's spring: every phase has drives that keep every wheel loaded and within its
-    grip (``|T| <= f N`` on ground and face), for every step height up to the answer.
+    grip (``|T| <= f N`` on ground and face), for every step height up to the answer;
+    and every interval of heights that can be started.
 
-    Heights are scanned on ``n_scan`` points up to Eq. 20's geometric limit, then the
-    first failure is refined by bisection to ``tol`` (m): one design of
-    :func:`rbtools.step.designs.climbable_height_designs`.
+    Each phase's margin (``f`` minus the least friction it needs at the height, the
+    function :func:`min_friction` evaluates) is a function of the height with known
+    breakpoints (``h = r``, where the face contact turns from the tyre's corner to its
+    side; Eq. 20's ``h_max``; the heights where a pose becomes unreachable or a wheel on
+    top no longer stands past the edge; the active-set changes of the linear programme):
+    the boundaries are found by bracketing on those and on a grid, then bisection to
+    ``tol`` (m), with nothing scanned; one design of
+    :func:`rbtools.step.designs.climbable_height_designs`, which says how.
+
+    Parameters
+    ----------
+    rover : Rover
+    friction : float
+        Ground friction coefficient f (-).
+    face_friction : float, optional
+        The face's, default ``friction``.
+    direction : "bogie_forward" (default) or "rocker_forward"
+    mass_model : "wheels" (default) or "body"
+    n_scan : ignored
+        Deprecated (a ``DeprecationWarning``): there is no scan.
+    tol : float
+        Precision of each boundary (m), finite and > 0.
+    drives : "brake" (default) or "propel"
+        The signs the free drives may take (docs/model.md, "Drive modes").
 
     Raises
     ------
     ValueError
-        for a negative friction coefficient.
+        for a negative friction coefficient, a ``tol`` that is not finite and > 0, or
+        an unknown ``drives``.
     """
     f = float(friction)
     ff = f if face_friction is None else float(face_friction)
@@ -291,20 +357,28 @@ def climbable_height(
             f"friction coefficients must be finite and >= 0 (at most {FRICTION_MAX:g}), "
             f"got {f!r}, {ff!r}"
         )
+    if n_scan is not None:
+        warnings.warn(
+            "climbable_height: n_scan is ignored (the heights are no longer scanned)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+    check_drives(drives)
     hg = h_max(rover)
     d = Direction.of(direction)
     a = Assumptions(
         mass_model=mass_model, line="contact", direction=d.value, friction=f,
         face_friction=ff, weight=rover.weight, spring_preload=rover.spring_preload,
         spring_k=rover.spring_k, spring_one_sided=rover.spring_one_sided,
-        drive_rule="free (any admissible)",
+        drive_rule="free (any admissible)", drives=drives,
     )  # fmt: skip
 
-    height, limited, _ = climbable_height_designs(
-        design_rows([rover], mass_model), f, face_friction=ff, direction=d, n_scan=n_scan,
-        tol=tol,
+    height, limited, _, iv = climbable_height_designs(
+        design_rows([rover], mass_model), f, face_friction=ff, direction=d, tol=tol,
+        drives=drives, with_intervals=True,
     )  # fmt: skip
-    return ClimbableHeight(float(height[0]), str(limited[0]), hg, a)
+    intervals = tuple((float(lo), float(hi)) for lo, hi in iv[0])
+    return ClimbableHeight(float(height[0]), str(limited[0]), hg, a, intervals)
 
 
 __all__ = [

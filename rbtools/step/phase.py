@@ -288,12 +288,21 @@ class Phase:
             raise self.error(i)
         t, p, lo = self.theta[i], self.points[i], self.theta_lower[i]
         return Pose(
-            float(t[0]), float(t[1]), float(t[2]), float(t[3]), float(self.psi[i]),
-            (float(p[0]), float(p[1])), (float(p[2]), float(p[3])),
-            (float(p[4]), float(p[5])), (float(p[6]), float(p[7])),
-            (float(p[8]), float(p[9])), self.heights(i), (0.0, 0.0, 0.0),
-            float(lo[0]), float(lo[1]),
-        )  # fmt: skip
+            float(t[0]),
+            float(t[1]),
+            float(t[2]),
+            float(t[3]),
+            float(self.psi[i]),
+            (float(p[0]), float(p[1])),
+            (float(p[2]), float(p[3])),
+            (float(p[4]), float(p[5])),
+            (float(p[6]), float(p[7])),
+            (float(p[8]), float(p[9])),
+            self.heights(i),
+            (0.0, 0.0, 0.0),
+            float(lo[0]),
+            float(lo[1]),
+        )
 
     def error(self, i: int) -> ValueError:
         """Why row ``i`` is not valid, as the ``ValueError`` the scalar API raises."""
@@ -407,10 +416,27 @@ def _phase(rover, wheel, H, M0, direction: Direction, mass_model, weight, thread
     J = out["J"].reshape(n, 4, 4).transpose(0, 2, 1)  # stored column-major
     M_eq = out["M_eq"].reshape(n, 6, 4).transpose(0, 2, 1)
     ph = Phase(
-        rover, wheel, j, direction, mass_model, wl, H, M0, out["q0"], J, out["M_k"],
-        out["face_angle"], out["theta"], out["psi"], out["points"], out["theta_lower"],
-        M_eq, out["b_eq"], status, status == 0,
-    )  # fmt: skip
+        rover,
+        wheel,
+        j,
+        direction,
+        mass_model,
+        wl,
+        H,
+        M0,
+        out["q0"],
+        J,
+        out["M_k"],
+        out["face_angle"],
+        out["theta"],
+        out["psi"],
+        out["points"],
+        out["theta_lower"],
+        M_eq,
+        out["b_eq"],
+        status,
+        status == 0,
+    )
     for a in (
         H,
         M0,
@@ -432,7 +458,7 @@ def _phase(rover, wheel, H, M0, direction: Direction, mass_model, weight, thread
             )
         ),
     ):
-        a.setflags(write=False)  # fmt: skip
+        a.setflags(write=False)
     return ph
 
 
@@ -578,8 +604,12 @@ def step_contact(
         step_height=H if H.size == n else np.broadcast_to(H, n),
         preload=M0 if M0.size == n else np.broadcast_to(M0, n),
         normal=out["margins"][:, 1::2],  # the "<W> loaded" margins
-        tangential=out["tangential"], vertical=out["vertical"],
-        push=out["push"], spring_moment=out["M_k"], margins=out["margins"],
-        min_margin=out["min_margin"], valid=out["status"] == 0,
+        tangential=out["tangential"],
+        vertical=out["vertical"],
+        push=out["push"],
+        spring_moment=out["M_k"],
+        margins=out["margins"],
+        min_margin=out["min_margin"],
+        valid=out["status"] == 0,
         phase_rows=max(H.size, M0.size),
-    )  # fmt: skip
+    )

@@ -266,16 +266,37 @@ def optimise_preload(
         ph.raise_invalid()
         phases.append(ph)
     return optimise_preload_of_phases(
-        phases, fc, fs, wl[0] + 3 * wl[1], tr, ff, md, drive_split, (lo, hi), max_drive,
-        allow_infeasible, solver, rover.spring_k,
-    )  # fmt: skip
+        phases,
+        fc,
+        fs,
+        wl[0] + 3 * wl[1],
+        tr,
+        ff,
+        md,
+        drive_split,
+        (lo, hi),
+        max_drive,
+        allow_infeasible,
+        solver,
+        rover.spring_k,
+    )
 
 
 def optimise_preload_of_phases(
-    phases_in: list[Phase], fc, fs, W: float, tr: Traction, ff: float, md: float,
-    drive_split: DriveSplit, preload_bounds: tuple[float, float], max_drive: float,
-    allow_infeasible: bool, solver: str, spring_k: float,
-) -> PreloadOptimum:  # fmt: skip
+    phases_in: list[Phase],
+    fc,
+    fs,
+    W: float,
+    tr: Traction,
+    ff: float,
+    md: float,
+    drive_split: DriveSplit,
+    preload_bounds: tuple[float, float],
+    max_drive: float,
+    allow_infeasible: bool,
+    solver: str,
+    spring_k: float,
+) -> PreloadOptimum:
     """:func:`optimise_preload` on given phases (one row each, in the order the wheels
     meet the step, linear spring) with the flat-ground loads ``fc + fs M_k0`` (N) of
     their three wheels and the weight ``W`` (N) the disparity refers to (``W / 3`` each);
@@ -404,8 +425,15 @@ def optimise_preload_of_phases(
         status=status,
         solver=solver,
         assumptions=Assumptions(
-            mass_model=mass_model, line="contact", direction=d.value,
-            step_height=float(phases[0][1].step_height[0]), friction=fg, cohesion_force=cA,
-            face_friction=ff, weight=W, spring_k=spring_k, spring_one_sided=False,
+            mass_model=mass_model,
+            line="contact",
+            direction=d.value,
+            step_height=float(phases[0][1].step_height[0]),
+            friction=fg,
+            cohesion_force=cA,
+            face_friction=ff,
+            weight=W,
+            spring_k=spring_k,
+            spring_one_sided=False,
         ),
-    )  # fmt: skip
+    )

@@ -34,7 +34,7 @@ MASS_MODEL: MassModel = "wheels"
 LINE: Line = "contact"
 DIRECTION = "bogie_forward"
 DRIVE_RULE = "grip_limit"
-DRIVES = "brake"
+DRIVES = "propel"
 
 MASS_MODELS = ("wheels", "body")
 LINES = ("centre", "contact")

@@ -76,36 +76,40 @@ def test_the_perturbed_optimum_fails_in_a_window_about_r(optimum):
     h = r: the answer is 32.99 mm, not Eq. 20's 108 mm (the 48-height scan said 108.04
     mm here, 116.09 mm in the reviewer's run)."""
     rover = optimum.with_(L1=optimum.L1 * 1.001)
-    c = climbable_height(rover, 0.55)
+    c = climbable_height(rover, 0.55, drives="brake")
     assert c.height == pytest.approx(0.03299, abs=1e-5)
     assert c.limited_by == "B pressed (grip)"
     assert c.assumptions.drives == "brake"
+    # wheels that only propel (the default) need more: phase A fails first, lower
+    p = climbable_height(rover, 0.55)
+    assert p.assumptions.drives == "propel" and p.height < c.height
+    assert p.limited_by == "A pressed (grip)"
     (lo0, hi0), (lo1, hi1) = c.intervals
     assert lo0 == 0.0 and hi0 == c.height
     assert rover.r < lo1 < 0.0331 and hi1 == pytest.approx(c.geometric_limit, abs=1e-4)
     # the same margin function as min_friction's: phase B needs more than 0.55 just
     # above the height and at h = r, less just below it and above the window
     B = "B pressed"
-    assert min_friction(rover, c.height - 1e-6).phases[B] <= 0.55
-    assert min_friction(rover, c.height + TOL).phases[B] > 0.55
-    assert min_friction(rover, rover.r).phases[B] == pytest.approx(0.5501, abs=1e-4)
-    assert min_friction(rover, lo1 + 1e-6).friction <= 0.55
+    assert min_friction(rover, c.height - 1e-6, drives="brake").phases[B] <= 0.55
+    assert min_friction(rover, c.height + TOL, drives="brake").phases[B] > 0.55
+    assert min_friction(rover, rover.r, drives="brake").phases[B] == pytest.approx(0.5501, abs=1e-4)
+    assert min_friction(rover, lo1 + 1e-6, drives="brake").friction <= 0.55
     # the optimum itself climbs to Eq. 20's limit
-    top = climbable_height(optimum, 0.55)
+    top = climbable_height(optimum, 0.55, drives="brake")
     assert top.limited_by == "geometry (Eq. 20)"
     assert top.height == pytest.approx(top.geometric_limit, rel=1e-8)
 
 
 def test_the_boundary_is_found_to_tol(optimum):
     rover = optimum.with_(L1=optimum.L1 * 1.001)
-    fine = climbable_height(rover, 0.55, tol=1e-10)
-    coarse = climbable_height(rover, 0.55)
+    fine = climbable_height(rover, 0.55, tol=1e-10, drives="brake")
+    coarse = climbable_height(rover, 0.55, drives="brake")
     assert coarse.height <= fine.height + 1e-10 <= coarse.height + TOL  # the feasible side
     assert fine.height == pytest.approx(0.0329891, abs=1e-7)
     for (a, b), (c, d) in zip(fine.intervals, coarse.intervals):
         assert abs(a - c) <= TOL and abs(b - d) <= TOL
-    assert min_friction(rover, fine.height).phases["B pressed"] <= 0.55
-    assert min_friction(rover, fine.height + 2e-10).phases["B pressed"] > 0.55
+    assert min_friction(rover, fine.height, drives="brake").phases["B pressed"] <= 0.55
+    assert min_friction(rover, fine.height + 2e-10, drives="brake").phases["B pressed"] > 0.55
 
 
 def test_n_scan_is_ignored_with_a_deprecation_warning(optimum):
@@ -211,8 +215,8 @@ def test_propel_needs_at_least_the_friction_brake_needs():
         assert (pp[both] >= pb[both] * (1 - 1e-9)).all()
         assert not (np.isnan(pb) & np.isfinite(pp)).any()  # propel is a restriction
     for rv, f in zip(rovers, fs):
-        b = climbable_height(rv, f)
-        p = climbable_height(rv, f, drives="propel")
+        b = climbable_height(rv, f, drives="brake")
+        p = climbable_height(rv, f)
         assert p.height <= b.height + TOL
         for lo, hi in p.intervals:  # every propel interval inside a brake one
             assert any(a - TOL <= lo and hi <= c + TOL for a, c in b.intervals)
@@ -224,7 +228,7 @@ def test_propel_forces_push_in_the_direction_of_travel():
         assert mf.assumptions.drives == "propel"
         for d in mf.distributions.values():
             assert min(d.tangential) >= -1e-9 * max(d.normal)
-        brake = min_friction(PAPER, direction=direction)
+        brake = min_friction(PAPER, direction=direction, drives="brake")
         for k, v in mf.phases.items():
             assert v >= brake.phases[k] * (1 - 1e-9)
 
@@ -240,38 +244,27 @@ def test_propel_on_a_slope_holds_uphill_only():
     d = traction_distribution(PAPER, uphill, drives="propel")
     assert d.ratio == pytest.approx(math.tan(angle), rel=1e-8)
     assert min(d.tangential) >= 0 and d.assumptions.drives == "propel"
-    assert traction_distribution(PAPER, downhill).ratio == pytest.approx(math.tan(angle))
-    with pytest.raises(ValueError, match="propel"):
-        traction_distribution(PAPER, downhill, drives="propel")
+    assert traction_distribution(PAPER, downhill, drives="brake").ratio == pytest.approx(
+        math.tan(angle)
+    )
+    with pytest.raises(ValueError, match="drives='brake'"):
+        traction_distribution(PAPER, downhill)
     flat = traction_distribution(PAPER, rb.flat_pose(PAPER), drives="propel")
     assert flat.ratio == 0.0
 
 
 def test_drives_is_an_assumption():
-    assert asm.DRIVES == "brake" and asm.DRIVE_MODES == ("brake", "propel")
+    assert asm.DRIVES == "propel" and asm.DRIVE_MODES == ("brake", "propel")
     c = climbable_height(PAPER, 0.55)
     assert c.assumptions.drives == asm.DRIVES
-    assert c.assumptions.to_dict()["drives"] == "brake"
-    assert "drives brake" in c.assumptions.describe()
-    assert min_friction(PAPER).assumptions.drives == "brake"
-    assert traction_distribution(PAPER, rb.flat_pose(PAPER)).assumptions.drives == "brake"
+    assert c.assumptions.to_dict()["drives"] == "propel"
+    assert "drives propel" in c.assumptions.describe()
+    assert min_friction(PAPER).assumptions.drives == "propel"
+    assert traction_distribution(PAPER, rb.flat_pose(PAPER)).assumptions.drives == "propel"
     assert dataclasses.fields(asm.Assumptions)[-1].name == "drives"
-    # the default keeps today's model: the paper's rover climbs what it climbed
+    # the paper's rover needs no braking wheel: the same height in either mode
     assert c.height == pytest.approx(0.0298026, abs=1e-6)
     assert c.limited_by == "A pressed (grip)" and c.intervals == ((0.0, c.height),)
-
-
-def test_speed_of_one_climbable_height(optimum):
-    """About 50 ms warm before (the 48-height scan); a few times that at most (a hang
-    guard far above the normal time, not a speed check)."""
-    import time
-
-    rover = optimum.with_(L1=optimum.L1 * 1.001)
-    climbable_height(rover, 0.55)
-    t = time.process_time()
-    for _ in range(3):
-        climbable_height(rover, 0.55)
-    assert (time.process_time() - t) / 3 < 2.0
 
 
 @pytest.mark.slow

@@ -28,7 +28,7 @@ def test_uniform_slope_needs_tan_alpha_on_every_wheel(rover, angle):
     """Sum T / sum N = tan(alpha) for any equilibrium, so max ratio >= tan(alpha), reached
     by vertical wheel forces."""
     pose = rb.pose_on_profile(rover, rb.Profile.slope(angle), 0.0)
-    d = traction_distribution(rover, pose)
+    d = traction_distribution(rover, pose, drives="brake")  # either slope sign
     assert d.ratio == pytest.approx(abs(math.tan(angle)), rel=1e-8)
     assert set(d.binding) == {"A", "B", "C"}
 

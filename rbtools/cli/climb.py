@@ -20,6 +20,7 @@ from rbtools.cli.inputs import (
 from rbtools.cli.options import (
     Number,
     direction_option,
+    drives_option,
     face_friction_option,
     friction_option,
     mass_model_option,
@@ -99,6 +100,7 @@ def _add_climbable_height(sub, name: str, **kw):
     )
     direction_option(g, "bogie forward (wheel A first, default) or rocker forward (C first)")
     mass_model_option(g, "wheels (default) or body (whole weight at D)")
+    drives_option(g)
     p.set_defaults(func=cmd_climbable_height)
     return p
 
@@ -117,6 +119,7 @@ def _add_min_friction(sub, name: str, **kw):
     step_height_option(g)
     direction_option(g, "bogie forward (wheel A first, default) or rocker forward (C first)")
     mass_model_option(g, "wheels (default) or body (whole weight at D)")
+    drives_option(g)
     p.set_defaults(func=cmd_min_friction)
     return p
 
@@ -271,22 +274,27 @@ def cmd_climbable_height(args) -> int:
         face_friction=args.face_friction,
         direction=args.direction,
         mass_model=args.mass_model,
+        drives=args.drives,
     )
+    intervals = ", ".join(f"{lo * 1000:.3f}-{hi * 1000:.3f}" for lo, hi in c.intervals)
     lines = [
         rover_header(args, rover),
         c.assumptions.describe(),
         f"climbable step height {c.height * 1000:.3f} mm (every step up to it can be started)",
         f"limited by: {c.limited_by}",
+        f"heights that can be started (mm): {intervals or 'none'}",
         f"geometric limit h_max (Eq. 20) {c.geometric_limit * 1000:.3f} mm",
     ]
     data = {
         "height_mm": c.height * 1000,
         "limited_by": c.limited_by,
+        "intervals_mm": [[lo * 1000, hi * 1000] for lo, hi in c.intervals],
         "h_max_mm": c.geometric_limit * 1000,
         "friction": f,
         "face_friction": c.assumptions.face_friction,
         "direction": args.direction,
         "mass_model": args.mass_model,
+        "drives": args.drives,
     }
     emit(args, data, "\n".join(lines), c.assumptions)
     return 0
@@ -295,7 +303,9 @@ def cmd_climbable_height(args) -> int:
 def cmd_min_friction(args) -> int:
     rover, _ = load_rover(args)
     H = step_height(args, rover)
-    m = rb.min_friction(rover, H, direction=args.direction, mass_model=args.mass_model)
+    m = rb.min_friction(
+        rover, H, direction=args.direction, mass_model=args.mass_model, drives=args.drives
+    )
     rows, phases = [], {}
     for ph, need in m.phases.items():
         d = m.distributions[ph]
@@ -328,6 +338,7 @@ def cmd_min_friction(args) -> int:
         "step_height_mm": H * 1000,
         "direction": args.direction,
         "mass_model": args.mass_model,
+        "drives": args.drives,
     }
     emit(args, data, "\n".join(lines), m.assumptions)
     return 0

@@ -315,6 +315,16 @@ def mass_model_option(g, help: str) -> None:
     g.add_argument("--mass-model", choices=asm.MASS_MODELS, default=asm.MASS_MODEL, help=help)
 
 
+DRIVES_HELP = (
+    "which signs the free drives may take: propel (default: every wheel pushes in the "
+    "direction of travel, none brakes) or brake (a wheel may also brake)"
+)
+
+
+def drives_option(g, help: str = DRIVES_HELP) -> None:
+    g.add_argument("--drives", choices=asm.DRIVE_MODES, default=asm.DRIVES, help=help)
+
+
 def step_height_types():
     """``--step-height-mm``/``--step-height-m``: > 0 and at most ten wheel radii of
     rbtools.rover.LIMITS (the geometric limit h_max of the rover is checked later)."""

@@ -18,6 +18,7 @@ from rbtools.cli.options import (
     UserError,
     Whole,
     direction_option,
+    drives_option,
     face_friction_option,
     friction_option,
     mass_model_option,
@@ -128,6 +129,7 @@ def _assumption_options(p) -> None:
     )
     mass_model_option(g, "wheels (default) or body (whole weight at D)")
     direction_option(g, "bogie forward (default) or rocker forward")
+    drives_option(g)
 
 
 def _running_options(p) -> None:
@@ -331,6 +333,7 @@ def _sweep_request(args, rover: rb.Rover, friction: Friction | None) -> dict:
         "step_height": args.step_height,
         "mass_model": args.mass_model,
         "direction": args.direction,
+        "drives": args.drives,
         "chunk_size": int(args.chunk_size),
         "_desc": desc,
         "_points": total,
@@ -442,6 +445,7 @@ def _sweep_assumptions(req: dict, rover: rb.Rover, metrics) -> Assumptions:
         face_friction=face,
         weight=None if {"m_body", "m_wheel", "g"} & set(p) else rover.weight,
         drive_rule=asm.DRIVE_RULE if "min_preload" in metrics else None,
+        drives=req["drives"] if {"min_friction", "climbable_height"} & set(metrics) else None,
         spring_k=None if "spring_k" in p else rover.spring_k,
         spring_one_sided=rover.spring_one_sided,
         **spring,

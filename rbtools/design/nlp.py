@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
+from rbtools import assumptions as asm
 from rbtools.design.problem import ENVELOPE
 from rbtools.step.designs import DESIGN_FIELDS, flat_model, h_max_expr, phase_model
 from rbtools.step.phase import Direction
@@ -35,6 +36,7 @@ class Structure:
     constraints: tuple[str, ...]
     direction: str
     n_heights: int  # checked heights of the climbable height (0 for the others)
+    drives: str = asm.DRIVES  # the signs the free drives may take ("brake" or "propel")
 
 
 #: parameter vector layout (the numbers of one problem)
@@ -108,11 +110,16 @@ def _climb_block(st, theta, wl, os_, H, f, ff, Fs, Ls, label, X, g, names, lb, u
             ub.append(0.0)
         for i, w in enumerate("ABC"):
             mu = ff if i == j else f
-            for sgn, side in ((-1.0, "+"), (1.0, "-")):
-                g.append((mu * xs[i] + sgn * xs[3 + i]) / Fs)
-                names.append(f"{tag}: {w} grip ({side})")
-                lb.append(0.0)
-                ub.append(math.inf)
+            g.append((mu * xs[i] - xs[3 + i]) / Fs)  # T_i <= mu N_i
+            names.append(f"{tag}: {w} grip (+)")
+            if st.drives == "propel":  # T_i >= 0: in the direction of travel
+                g.append(xs[3 + i] / Fs)
+                names.append(f"{tag}: {w} propels")
+            else:  # T_i >= -mu N_i
+                g.append((mu * xs[i] + xs[3 + i]) / Fs)
+                names.append(f"{tag}: {w} grip (-)")
+            lb += [0.0, 0.0]
+            ub += [math.inf, math.inf]
         for i, what in enumerate(("A-B reach (Eq. 6)", "C reach (Eq. 7)")):
             g.append(ph["s"][i] ** 2)
             names.append(f"{tag}: {what}")

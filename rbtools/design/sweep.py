@@ -39,11 +39,12 @@ import numpy as np
 
 from rbtools import assumptions as asm
 from rbtools.progress import Progress
-from rbtools.rover import Rover
+from rbtools.rover import RANGE_FIELDS, Rover
 from rbtools.statics import loads
 from rbtools.step.designs import (
     DESIGN_FIELDS,
     DesignRows,
+    check_drives,
     climbable_height_designs,
     flat_loads_designs,
     min_friction_designs,
@@ -71,7 +72,10 @@ METRICS = {
     "flat_loads": ("flat_load_A", "flat_load_B", "flat_load_C"),
     "load_disparity": ("load_disparity",),
 }
-_ROVER_FIELDS = tuple(f.name for f in fields(Rover) if f.name != "spring_one_sided")
+#: the rover's numbers (not its flag nor its joint ranges, which a sweep keeps)
+_ROVER_FIELDS = tuple(
+    f.name for f in fields(Rover) if f.name not in ("spring_one_sided", *RANGE_FIELDS)
+)
 #: what a sweep can vary: the rover's numbers, the friction, the step height, the preload
 PARAMETERS = (*_ROVER_FIELDS, "friction", "face_friction", "step_height", "preload")
 DESIGNS = ("grid", "lhs", "sobol")
@@ -165,12 +169,13 @@ def evaluate_chunk(spec: dict, chunk: dict) -> dict:
     )
     out: dict = {}
     metrics = spec["metrics"]
+    drives = spec.get("drives", asm.DRIVES)
     if "min_preload" in metrics:
         out["min_preload"] = _min_preload(base, field, fr, ff, H, mm, d)
     if "min_friction" in metrics:
-        out["min_friction"] = min_friction_designs(rows, H, direction=d)[0]
+        out["min_friction"] = min_friction_designs(rows, H, direction=d, drives=drives)[0]
     if "climbable_height" in metrics:
-        h, lim, _ = climbable_height_designs(rows, fr, face_friction=ff, direction=d)
+        h, lim, _ = climbable_height_designs(rows, fr, face_friction=ff, direction=d, drives=drives)
         out["climbable_height"] = h
         out["climbable_limited_by"] = lim.astype(str)
     if "flat_loads" in metrics or "load_disparity" in metrics:
@@ -245,6 +250,7 @@ def sweep(
     step_height: float | None = None,
     mass_model: asm.MassModel = asm.MASS_MODEL,
     direction: Direction | str = asm.DIRECTION,
+    drives: str = asm.DRIVES,
     scheduler=None,
     chunk_size: int = 20_000,
     directory: str | os.PathLike | None = None,
@@ -267,6 +273,9 @@ def sweep(
     friction, face_friction, step_height : the values where they are not swept
         (step height default the point's ``r``; face friction the point's friction)
     mass_model, direction : as everywhere (:mod:`rbtools.assumptions`)
+    drives : "propel" (default) or "brake"
+        The signs the free drives of ``min_friction`` and ``climbable_height`` may take
+        (docs/model.md, "Drive modes").
     scheduler : None, a Dask scheduler address (``"tcp://host:8786"``) or a
         ``dask.distributed.Client``
         None evaluates here; otherwise each chunk is a task on that cluster (which needs
@@ -295,6 +304,7 @@ def sweep(
     if not (isinstance(chunk_size, int) and chunk_size >= 1):
         raise ValueError(f"chunk_size must be an integer >= 1, got {chunk_size!r}")
     asm.check_mass_model(mass_model)
+    check_drives(drives)
     d = Direction.of(direction).value
     loads(rover, mass_model)
     pts = points({k: v.tolist() for k, v in params.items()}, design, n, seed)
@@ -307,6 +317,7 @@ def sweep(
         "step_height": None if step_height is None else float(step_height),
         "mass_model": mass_model,
         "direction": d,
+        "drives": drives,
     }
     starts = list(range(0, total, chunk_size))
     chunks = [{k: v[s : s + chunk_size] for k, v in pts.items()} for s in starts]

@@ -87,7 +87,8 @@ def _min_ratio(
         if drives == "propel":
             raise ValueError(
                 "no equilibrium with every wheel pressed on its contact (N >= 0) and "
-                "every drive in the direction of travel (drives='propel') in this pose"
+                "every drive in the direction of travel (drives='propel') in this pose; "
+                "with wheels that may brake, drives='brake'"
             )
         raise ValueError(
             "no equilibrium with every wheel pressed on its contact (N >= 0) in this pose"

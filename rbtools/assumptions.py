@@ -16,9 +16,10 @@ own readings stay available as explicit options (the reproduction report uses th
   wheels on the ground drive at their grip limit (Eq. 11 as equalities, the largest
   push); the other readings of the paper's "increase together" are explicit options.
 * ``face_friction=None``: the ground's friction coefficient also on the face.
-* ``drives="brake"``: where the drives are free (the least friction, the climbable
-  height), each wheel's tangential force may have either sign (a wheel may brake);
-  ``"propel"`` keeps every one in the direction of travel (no wheel brakes).
+* ``drives="propel"``: where the drives are free (the least friction, the climbable
+  height), every wheel's tangential force pushes in the direction of travel (no wheel
+  brakes, as a climbing rover drives); ``"brake"`` lets a wheel brake as well, which
+  never needs more friction (docs/model.md, "Drive modes").
 """
 
 from __future__ import annotations

@@ -42,6 +42,7 @@ from rbtools.kernels.artifacts import function, manifest
 from rbtools.kernels.runtime import step_geometry
 from rbtools.rover import Rover
 from rbtools.statics import loads
+from rbtools.step import joints
 from rbtools.step.friction_lp import (
     check_drives,
     equilibrium_plane,
@@ -54,6 +55,7 @@ from rbtools.step.phase import Direction
 
 __all__ = [
     "DESIGN_FIELDS",
+    "RANGE_COLUMNS",
     "DesignRows",
     "check_drives",
     "climbable_height_designs",
@@ -71,6 +73,9 @@ __all__ = [
 
 #: the Rover fields that are inputs of the generated functions, in the order of ``theta``
 DESIGN_FIELDS = ("L1", "L2", "L3", "L4", "r", "gamma", "beta", "e", "spring_preload", "spring_k")
+#: the joint-limit columns of :class:`DesignRows`: the rover's ``bogie_range`` (rad,
+#: relative to the flat pose; ``-inf``/``inf`` for a rover without stops)
+RANGE_COLUMNS = ("bogie_min", "bogie_max")
 
 
 # -- the model on symbols -------------------------------------------------------------------
@@ -89,8 +94,10 @@ def phase_model(wheel: str, direction: str, theta, wl, one_sided, H) -> dict:
     ``step_phase_<wheel>_<direction>`` kernel, as are ``status`` its status bits, ``s``
     (2) the loop-closure ratios ``(s4, s5)`` (reachable where ``|s| <= 1``, Eqs. 6-7),
     ``gaps`` (one per wheel on top, m) how far each wheel said to be on top stands past
-    the edge of the face (``>= 0`` where it does, ``derive/step.py::past_edge``) and
-    ``face_angle``; ``on_top`` the wheels on top.
+    the edge of the face (``>= 0`` where it does, ``derive/step.py::past_edge``),
+    ``face_angle`` and ``psi`` (the pose's bogie angle, rad: its turn from the flat
+    pose's, :func:`flat_model`'s ``psi``, is what the rover's ``bogie_range`` bounds);
+    ``on_top`` the wheels on top.
     """
     geom, lds, M0, k, os_ = _inputs(theta, wl, one_sided)
     name = f"step_phase_{wheel}_{direction}"
@@ -108,6 +115,7 @@ def phase_model(wheel: str, direction: str, theta, wl, one_sided, H) -> dict:
         "s": out["s"],
         "gaps": [out["edge_gap"][i] for i in range(len(top))],
         "face_angle": out["face_angle"],
+        "psi": out["psi"],
         "on_top": top,
     }
 
@@ -117,7 +125,8 @@ def flat_model(theta, wl, one_sided) -> dict:
     the spring moment the preload) and ``status`` from the generated
     ``reactions_rows_contact``; ``s`` (2) the loop-closure ratios of the flat pose and
     ``points`` (10) its points A, B, C, D, E as (x, z) (m, wheel A's centre at x = 0, the
-    ground at z = 0), both from the generated ``pose``."""
+    ground at z = 0) and ``psi`` (rad, the flat pose's bogie angle psi0), all from the
+    generated ``pose``."""
     geom, lds, M0, k, os_ = _inputs(theta, wl, one_sided)
     name = "reactions_rows_contact"
     spring = ca.vertcat(M0, k, os_)
@@ -128,7 +137,13 @@ def flat_model(theta, wl, one_sided) -> dict:
         {"c": c, "geom": geom, "h": z3, "alpha": z3, "loads": lds, "spring": spring}
     )
     pose = function("pose").call({"geom": geom, "h": z3, "alpha": z3})
-    return {"Z": out["Z"], "status": out["status"], "s": pose["s"], "points": pose["points"]}
+    return {
+        "Z": out["Z"],
+        "status": out["status"],
+        "s": pose["s"],
+        "points": pose["points"],
+        "psi": pose["psi"],
+    }
 
 
 def h_max_expr(theta):
@@ -146,17 +161,32 @@ class DesignRows:
     theta : (N, 10) the :data:`DESIGN_FIELDS` (m, rad, N*m, N*m/rad)
     wl : (N, 2) ``(W_b, W_w)`` (N) of the mass model
     one_sided : (N,) 1.0 for a one-sided spring
+    bogie_range : (N, 2) the :data:`RANGE_COLUMNS`, each design's ``bogie_range`` (rad,
+        relative to the flat pose; ``(-inf, inf)`` without stops, the default for all
+        rows when not given)
     """
 
     theta: np.ndarray
     wl: np.ndarray
     one_sided: np.ndarray
+    bogie_range: np.ndarray | None = None
+
+    def __post_init__(self):
+        n = self.theta.shape[0]
+        br = self.bogie_range
+        br = np.tile([-math.inf, math.inf], (n, 1)) if br is None else np.asarray(br, float)
+        br = np.broadcast_to(br, (n, 2))
+        if np.isnan(br).any() or not (br[:, 0] < 0).all() or not (br[:, 1] > 0).all():
+            raise ValueError(
+                "DesignRows.bogie_range must be (low < 0 < high) rad per row (-inf/inf for no stop)"
+            )
+        object.__setattr__(self, "bogie_range", np.ascontiguousarray(br))
 
     def __len__(self) -> int:
         return self.theta.shape[0]
 
     def take(self, idx) -> DesignRows:
-        return DesignRows(self.theta[idx], self.wl[idx], self.one_sided[idx])
+        return DesignRows(self.theta[idx], self.wl[idx], self.one_sided[idx], self.bogie_range[idx])
 
     @property
     def weight(self) -> np.ndarray:
@@ -173,20 +203,29 @@ class DesignRows:
 
 def design_rows(rovers, mass_model: asm.MassModel = asm.MASS_MODEL, **columns) -> DesignRows:
     """:class:`DesignRows` of a rover or a sequence of rovers, with optional columns
-    overriding fields (``L1=array``, ``spring_preload=array``, ...; one value or N)."""
+    overriding fields (``L1=array``, ``spring_preload=array``, ..., and the
+    :data:`RANGE_COLUMNS` ``bogie_min=``, ``bogie_max=`` in rad; one value or N)."""
     asm.check_mass_model(mass_model)
     rs = [rovers] if isinstance(rovers, Rover) else list(rovers)
     theta = np.array([[getattr(r, f) for f in DESIGN_FIELDS] for r in rs], dtype=float)
     wl = np.array([loads(r, mass_model)[:2] for r in rs], dtype=float)
     os_ = np.array([1.0 if r.spring_one_sided else 0.0 for r in rs])
+    br = np.array([joints.bogie_bounds(r.bogie_range) for r in rs], dtype=float)
     n = max([len(rs), *(np.size(v) for v in columns.values())])
     if len(rs) == 1 and n > 1:
         theta, wl, os_ = np.repeat(theta, n, 0), np.repeat(wl, n, 0), np.repeat(os_, n)
+        br = np.repeat(br, n, 0)
     for name, v in columns.items():
+        col = np.broadcast_to(np.asarray(v, dtype=float), n)
+        if name in RANGE_COLUMNS:
+            br[:, RANGE_COLUMNS.index(name)] = col
+            continue
         if name not in DESIGN_FIELDS:
-            raise ValueError(f"unknown design field {name!r}: one of {', '.join(DESIGN_FIELDS)}")
-        theta[:, DESIGN_FIELDS.index(name)] = np.broadcast_to(np.asarray(v, dtype=float), n)
-    return DesignRows(np.ascontiguousarray(theta), np.ascontiguousarray(wl), os_)
+            raise ValueError(
+                f"unknown design field {name!r}: one of {', '.join(DESIGN_FIELDS + RANGE_COLUMNS)}"
+            )
+        theta[:, DESIGN_FIELDS.index(name)] = col
+    return DesignRows(np.ascontiguousarray(theta), np.ascontiguousarray(wl), os_, br)
 
 
 _build_lock = threading.RLock()
@@ -200,7 +239,8 @@ def _rows_function(kind: str, direction: str) -> ca.Function:
         outs = []
         for wheel in Direction(direction).order:
             ph = phase_model(wheel, direction, theta, wl, os_, H)
-            outs += [ca.vec(ph["M"]), ph["b"], ph["status"]]
+            outs += [ca.vec(ph["M"]), ph["b"], ph["status"], ph["psi"]]
+        outs.append(flat_model(theta, wl, os_)["psi"])  # psi0, the flat pose's
         f = ca.Function(f"design_phases_{direction}", [theta, wl, os_, H], outs)
     else:
         fl = flat_model(theta, wl, os_)
@@ -240,14 +280,20 @@ def _call_rows(kind: str, direction: str, args: list[np.ndarray]) -> list[np.nda
 
 
 def _phase_data(rows: DesignRows, H: np.ndarray, direction: str):
-    """Per phase (in the order of ``direction``): M (N, 4, 6), b (N, 4), valid (N,)."""
+    """Per phase (in the order of ``direction``): M (N, 4, 6), b (N, 4), valid (N,)
+    and within (N,), the pose inside the design's ``bogie_range`` (its turn from the
+    flat pose, :func:`rbtools.step.joints.turn` of the generated ``psi`` of both)."""
     args = [rows.theta, rows.wl, rows.one_sided[:, None], np.asarray(H, float).reshape(-1, 1)]
     outs = _call_rows("phases", direction, args)
+    psi0 = outs[-1][:, 0]
+    lo, hi = rows.bogie_range[:, 0], rows.bogie_range[:, 1]
     data = []
     for p in range(3):
-        Mv, b, st = outs[3 * p : 3 * p + 3]
+        Mv, b, st, psi = outs[4 * p : 4 * p + 4]
         M = Mv.reshape(-1, 6, 4).transpose(0, 2, 1)  # stored column-major
-        data.append((M, b, st[:, 0] == 0))
+        valid = st[:, 0] == 0
+        inside = joints.within(joints.turn(psi[:, 0], psi0), lo, hi) | ~valid
+        data.append((M, b, valid, inside))
     return data
 
 
@@ -255,19 +301,23 @@ def phase_failures(
     rows: DesignRows, H, direction: str, f, ff, *, drives: str = asm.DRIVES
 ) -> np.ndarray:
     """The first phase (in the order of ``direction``) that cannot start at step height
-    ``H`` (one per row), as a code: 0 none, else ``1 + 3 p + k`` for phase ``p`` and
-    ``k`` = 0 pose not valid, 1 singular equilibrium, 2 grip.  ``f``, ``ff``: the
-    ground's and the face's friction (one value or one per row)."""
+    ``H`` (one per row), as a code: 0 none, else ``1 + 4 p + k`` for phase ``p`` and
+    ``k`` the index in :data:`_KINDS` (0 pose not valid, 1 singular equilibrium, 2 grip,
+    3 the bogie beyond the design's ``bogie_range``).  ``f``, ``ff``: the ground's and
+    the face's friction (one value or one per row)."""
     return _evaluate(rows, np.arange(len(rows)), H, direction, f, ff, drives, ())["code"]
+
+
+#: why a phase cannot start, by the ``k`` of a :func:`phase_failures` code
+_KINDS = ("geometry: pose unreachable", "singular equilibrium", "grip", joints.BOGIE_LIMIT)
 
 
 def _reason(code: int, direction: str) -> str:
     if code == 0:
         return "geometry (Eq. 20)"
-    p, k = divmod(code - 1, 3)
+    p, k = divmod(code - 1, len(_KINDS))
     wheel = Direction(direction).order[p]
-    what = ("geometry: pose unreachable", "singular equilibrium", "grip")[k]
-    return f"{wheel} pressed ({what})"
+    return f"{wheel} pressed ({_KINDS[k]})"
 
 
 def _weights(f, ff, n: int, j: int) -> np.ndarray:
@@ -303,9 +353,10 @@ def _evaluate(
     M = np.concatenate([dp[0] for dp in data])  # (3 n, 4, 6), phase-major
     b = np.concatenate([dp[1] for dp in data])
     valid = np.concatenate([dp[2] for dp in data])
+    inside = np.concatenate([dp[3] for dp in data])
     w = np.concatenate([_weights(fr, ffr, n, "ABC".index(order[p])) for p in range(3)])
     xp, Z, regular, tol = equilibrium_plane(M, b)
-    live = valid & regular
+    live = valid & regular & inside
     ok = None
     if scales:
         k = len(scales)
@@ -330,9 +381,10 @@ def _evaluate(
             ok = sv <= 1.0  # exactly where the feasibility test says so
     if ok is None:
         ok = live & (longest_chord(xp, Z, w, drives, tol) >= 0)
-    c = np.where(~valid, 1, np.where(~regular, 2, np.where(~ok, 3, 0))).reshape(3, n)
+    c = np.where(~valid, 1, np.where(~inside, 4, np.where(~regular, 2, np.where(~ok, 3, 0))))
+    c = c.reshape(3, n)
     for p in range(3):
-        code = np.where((code == 0) & (c[p] > 0), 3 * p + c[p], code)
+        code = np.where((code == 0) & (c[p] > 0), len(_KINDS) * p + c[p], code)
     return {"code": code, "band": band, "s": s}
 
 
@@ -663,8 +715,8 @@ def climbable_height_designs(
        boundary by bisection on the margin's sign to ``tol`` (m).
 
     ``friction``, ``face_friction``: one value or one per row.  ``n_scan`` is ignored
-    (a ``DeprecationWarning``): there is no scan.  ``drives``: "brake" (default) or
-    "propel" (:data:`rbtools.assumptions.DRIVE_MODES`).
+    (a ``DeprecationWarning``): there is no scan.  ``drives``: "propel" (default) or
+    "brake" (:data:`rbtools.assumptions.DRIVE_MODES`).
 
     Returns
     -------
@@ -757,9 +809,9 @@ def min_friction_designs(
     n = len(rows)
     H = np.broadcast_to(np.asarray(step_height, dtype=float), n).copy()
     out = np.full((n, 3), np.nan)
-    for p, (M, b, valid) in enumerate(_phase_data(rows, H, d)):
+    for p, (M, b, valid, inside) in enumerate(_phase_data(rows, H, d)):
         rho = grip_scale(M, b, np.ones((n, 3)), rtol, drives=drives)
-        rho[~valid] = np.nan
+        rho[~valid | ~inside] = np.nan
         out[:, p] = rho
     worst = np.where(np.isnan(out).any(axis=1), np.nan, out.max(axis=1, initial=-math.inf))
     return worst, out

@@ -13,8 +13,9 @@ solved exactly by the chords the half-planes leave on each other's lines.  Both 
 an answer here is one row of a batch of designs.
 
 The drives are free in every answer here; ``drives`` says which signs they may take:
-``"brake"`` (default, :data:`rbtools.assumptions.DRIVES`) any, ``"propel"`` only in the
-direction of travel (``T_i >= 0`` in the travel frame; docs/model.md, "Drive modes").
+``"propel"`` (default, :data:`rbtools.assumptions.DRIVES`) only in the direction of
+travel (``T_i >= 0`` in the travel frame), ``"brake"`` either (docs/model.md, "Drive
+modes").
 """
 
 from __future__ import annotations
@@ -140,7 +141,7 @@ def traction_distribution(
     spring : float, optional
         Spring moment in hinge E (N*m); default the rover's at ``pose.psi`` (Eq. 14).
     line : "contact" (default) or "centre": where the contact forces act
-    drives : "brake" (default) or "propel"
+    drives : "propel" (default) or "brake"
         The signs the tangential forces may take: any, or only propelling (``T_i >= 0``,
         toward -x, the paper's direction of travel).
 
@@ -234,13 +235,15 @@ def min_friction(
     mass_model : "wheels" (default) or "body"
     phases : tuple of wheel names, optional
         The pressed wheels to consider, default all three.
-    drives : "brake" (default) or "propel"
+    drives : "propel" (default) or "brake"
 
     Raises
     ------
     ValueError
-        if a phase's pose does not exist (step too high, Eq. 20) or a phase has no
-        equilibrium with every wheel loaded.
+        if a phase's pose does not exist (step too high, Eq. 20), lies beyond the
+        rover's joint limits (``bogie_range``: the message names the phase, the bogie's
+        turn and the limit, "joint limit: bogie") or a phase has no equilibrium with
+        every wheel loaded.
     """
     d = Direction.of(direction)
     check_drives(drives)
@@ -253,6 +256,7 @@ def min_friction(
             raise ValueError(f"phases must name wheels 'A', 'B' or 'C', got {wheel!r}")
         ph = step_phase(rover, wheel, step_height, d, mass_model)
         ph.raise_invalid()
+        _raise_beyond_limits(ph)
         H = float(ph.step_height[0])
         rho, x = _min_ratio(ph.M_eq[0], ph.b_eq[0], w, drives=drives)
         out[f"{wheel} pressed"] = rho
@@ -265,6 +269,13 @@ def min_friction(
         drives=drives,
     )  # fmt: skip
     return MinFriction(out[binding], out, binding, dist, a)
+
+
+def _raise_beyond_limits(ph) -> None:
+    """A phase whose pose turns the bogie beyond the rover's ``bogie_range`` cannot
+    start: its :meth:`rbtools.step.phase.Phase.limit_error`."""
+    if not ph.within_limits[0]:
+        raise ph.limit_error(0)
 
 
 @dataclass(frozen=True)
@@ -280,8 +291,9 @@ class ClimbableHeight:
     limited_by : str
         What fails just above ``height``: ``"<W> pressed (grip)"`` (no drives keep every
         wheel within its grip), ``"<W> pressed (geometry: pose unreachable)"`` (the
-        wheels ahead cannot stand on top, e.g. B while C touches the face) or
-        ``"geometry (Eq. 20)"``.
+        wheels ahead cannot stand on top, e.g. B while C touches the face),
+        ``"<W> pressed (joint limit: bogie)"`` (the pose would turn the bogie beyond the
+        rover's ``bogie_range``) or ``"geometry (Eq. 20)"``.
     geometric_limit : float
         Eq. 20's ``h_max`` (m).
     assumptions : Assumptions
@@ -342,7 +354,7 @@ def climbable_height(
         Deprecated (a ``DeprecationWarning``): there is no scan.
     tol : float
         Precision of each boundary (m), finite and > 0.
-    drives : "brake" (default) or "propel"
+    drives : "propel" (default) or "brake"
         The signs the free drives may take (docs/model.md, "Drive modes").
 
     Raises

@@ -36,6 +36,33 @@ LIMITS: dict[str, tuple[float, float, str]] = {
 MIN_TOTAL_MASS = 1e-6
 
 
+#: the joint-range fields of :class:`Rover`: (low, high) rad relative to the flat pose
+RANGE_FIELDS = ("bogie_range", "rocker_range")
+
+
+def _check_range(name: str, v) -> tuple[float, float] | None:
+    """A joint range as a tuple of two floats ``low < 0 < high`` (rad, finite, within
+    a half turn either way), or None; a ``ValueError`` naming ``name`` otherwise."""
+    if v is None:
+        return None
+    try:
+        lo, hi = v
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"{name} must be (low, high) in rad relative to the flat pose, or None, got {v!r}"
+        ) from None
+    for x in (lo, hi):
+        if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
+            raise ValueError(f"{name} must be two finite numbers (rad), got {v!r}")
+    lo, hi = float(lo), float(hi)
+    if not -math.pi <= lo < 0 < hi <= math.pi:
+        raise ValueError(
+            f"{name} must satisfy -pi <= low < 0 < high <= pi (rad, relative to the flat "
+            f"pose, which lies inside it), got ({lo!r}, {hi!r})"
+        )
+    return (lo, hi)
+
+
 def _limit_text(name: str) -> str:
     lo, hi, unit = LIMITS[name]
     return f"[{lo:g}, {hi:g}] {unit}"
@@ -76,6 +103,17 @@ class Rover:
     spring_one_sided : bool
         If True the spring only pushes: ``M_k = max(0, M_k0 + k (psi - psi0))`` (a leg
         resting on a pin); if False (default) Eq. 14 holds for any ``psi``.
+    bogie_range : (low, high) or None
+        The bogie's mechanical stops about hinge E (rad): the range of ``psi - psi0``,
+        the bogie's turn relative to the rocker from its flat-ground pose (``psi0``,
+        :func:`rbtools.flat_pose`), ``low < 0 < high``; None (default) for no stop.  A
+        climbing pose outside it is not climbable (docs/model.md, "Joint limits"), and
+        the MuJoCo model's bogie joint stops there (:mod:`rbtools.dynamics.mjcf`).
+    rocker_range : (low, high) or None
+        The rocker's stops about hinge D relative to the body (rad, from the flat pose,
+        ``low < 0 < high``), where the body has them; None (default) for none.  The half
+        rover's body turns with its rocker (the two sides climb alike), so only the
+        whole rover's MuJoCo model (the rocker joints, the differential) meets them.
     """
 
     L1: float = 0.0725
@@ -92,10 +130,16 @@ class Rover:
     spring_k: float = 0.0
     spring_preload: float = 0.0
     spring_one_sided: bool = False
+    bogie_range: tuple[float, float] | None = None
+    rocker_range: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
+        for name in RANGE_FIELDS:
+            object.__setattr__(self, name, _check_range(name, getattr(self, name)))
         for f in fields(self):
             v = getattr(self, f.name)
+            if f.name in RANGE_FIELDS:
+                continue
             if f.name == "spring_one_sided":
                 if not isinstance(v, bool):
                     raise ValueError(f"spring_one_sided must be True or False, got {v!r}")
@@ -133,7 +177,12 @@ class Rover:
     @classmethod
     def paper(cls, **changes) -> Rover:
         """The paper's rover: Table I geometry, 0.50 kg body-payload at D, 0.052 kg per
-        wheel-motor unit, g = 9.81 m/s^2, no eccentricity, no spring."""
+        wheel-motor unit, g = 9.81 m/s^2, no eccentricity, no spring, and no joint stops
+        (``bogie_range=None``, ``rocker_range=None``): the paper's model has none (its
+        statics let the bogie take any angle about E), so the reproduction keeps it; its
+        printed poses turn the bogie by -13.5 and +12.9 deg (Tables IV-V), well inside
+        the +-35 deg stops of ``rovers/*.toml`` and of the MuJoCo model.  Give
+        ``bogie_range=`` for a rover whose bogie meets stops."""
         return replace(cls(), **changes)
 
     @classmethod

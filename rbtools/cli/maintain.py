@@ -77,6 +77,8 @@ _ROVER_KEYS = {
     "spring_k": "spring_k_Nm_per_rad",
     "spring_preload": "spring_preload_Nm",
     "spring_one_sided": "spring_one_sided",
+    "bogie_range": "bogie_range_rad",
+    "rocker_range": "rocker_range_rad",
 }
 
 

@@ -32,10 +32,11 @@ import numpy as np
 
 from rbtools import assumptions as asm
 from rbtools.kernels.runtime import evaluate_rows, status_bits, step_geometry
-from rbtools.pose import WHEELS, Pose, solve_pose
+from rbtools.pose import WHEELS, Pose, flat_pose, solve_pose
 from rbtools.rover import Rover, h_max
 from rbtools.spring import spring_moment
 from rbtools.statics import loads
+from rbtools.step import joints
 
 __all__ = [
     "Direction",
@@ -240,7 +241,8 @@ class Phase:
         (tangential forces in the travel frame), with the spring moment.
     status : (n,) int, valid : (n,) bool
         The kernel's status bits; valid where the pose exists, the wheels ahead stand on
-        top and the equilibrium is regular.
+        top and the equilibrium is regular.  Whether the pose respects the rover's joint
+        limits is :attr:`within_limits` (a valid pose may lie beyond a stop).
     """
 
     rover: Rover
@@ -338,6 +340,37 @@ class Phase:
                 "singular in this pose (no unique contact forces)"
             )
         return ValueError(f"row {i} is valid")
+
+    @property
+    def bogie_turn(self) -> np.ndarray:
+        """(n,) the bogie's turn from the flat pose, ``psi - psi0`` (rad; ``psi0`` of
+        :func:`rbtools.flat_pose`): what the rover's ``bogie_range`` bounds."""
+        return joints.turn(self.psi, flat_pose(self.rover).psi)
+
+    @property
+    def limit_margin(self) -> np.ndarray:
+        """(n,) how far the pose lies inside the rover's ``bogie_range`` (rad, >= 0
+        inside, ``inf`` without stops; :func:`rbtools.step.joints.limit_margin`)."""
+        return joints.limit_margin(self.bogie_turn, *joints.bogie_bounds(self.rover.bogie_range))
+
+    @property
+    def within_limits(self) -> np.ndarray:
+        """(n,) bool: the pose respects the rover's joint limits (its bogie within
+        ``bogie_range``; always where the rover has no stops).  A phase beyond them
+        cannot start: its answers say "joint limit: bogie"."""
+        return joints.within(self.bogie_turn, *joints.bogie_bounds(self.rover.bogie_range))
+
+    def limit_error(self, i: int) -> ValueError:
+        """The ``ValueError`` of row ``i`` beyond the joint limits, naming the limit."""
+        lo, hi = self.rover.bogie_range
+        H = float(self.step_height[i])
+        t = float(self.bogie_turn[i])
+        return ValueError(
+            f"wheel {self.wheel} against a step of {H:.6g} m: the pose turns the bogie by "
+            f"{math.degrees(t):.4g} deg from its flat pose, outside the rover's "
+            f"bogie_range = ({math.degrees(lo):.4g}, {math.degrees(hi):.4g}) deg "
+            f"({joints.BOGIE_LIMIT}): the phase cannot start"
+        )
 
     def raise_invalid(self) -> None:
         """Raise the first invalid row's error (prefixed by its row in a batch)."""

@@ -1,4 +1,4 @@
-"""A fair comparison of design optimisers on one problem (issue 14, item 2).
+"""A fair comparison of design optimisers on one problem.
 
 The problem: the paper's rover at f = 0.55 (ground and face), maximise the climbable
 step height (``rbtools.climbable_height``: the largest h such that every step up to h
@@ -15,8 +15,9 @@ The methods, on the same bounds and the same budget of model evaluations:
   exact derivatives) with multi-start (the paper's design, then Latin-hypercube starts).
 
 What a "model evaluation" is.  For the three black-box methods one evaluation is one
-design's climbable height (``rbtools.step.designs.climbable_height_designs``: a scan of
-48 heights up to Eq. 20's bound and a bisection, every phase at each); they evaluate
+design's climbable height (``rbtools.step.designs.climbable_height_designs``: every
+phase's margin bracketed on its breakpoints and bisected; the stored run in
+reports/data/design_comparison.json used the earlier 48-height scan); they evaluate
 their populations in one batch call.  For the gradient method it is what
 ``optimise_design`` reports as ``evaluations``: the points at which IPOPT evaluated the
 NLP's constraints (each one evaluates every phase at every checked height, 8 or more,

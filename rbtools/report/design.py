@@ -656,7 +656,8 @@ def _comparison(ctx: Context, sec: Section) -> str:
         f"{d['friction']} over L1-L4 within +-{100 * d['span']:.0f} %) and the same budget "
         f"of {d['budget']} model evaluations for the black-box methods, "
         f"{d['seeds']} seeds each. A black-box evaluation is one design's climbable height "
-        "(the batch scan and bisection); the gradient method's is one evaluation of the "
+        "(the stored run used the 48-height scan and bisection that the exact method has "
+        "since replaced); the gradient method's is one evaluation of the "
         "NLP's constraints by IPOPT (every phase at every checked height), its derivative "
         "callbacks counted apart. Stored results: data/design_comparison.json "
         "(rerun studies/plot_design_comparison.py to refresh).",

@@ -283,3 +283,68 @@ def test_bad_motor_values_name_the_key_and_the_limit(tmp_path, change, names):
 def test_motor_must_be_a_table():
     with pytest.raises(RoverFileError, match=r"motor must be a table \[motor\]"):
         parse_rover({**tomllib.loads(GOOD), "motor": 3.0})
+
+
+# -- [limits]: the joint stops -------------------------------------------------------------------
+LIMITS = """
+[limits]
+bogie_min_deg = -35
+bogie_max_deg = 35
+"""
+
+
+def test_limits_table_gives_the_bogie_range_and_round_trips(tmp_path):
+    rover, _ = load_rover_file(write(tmp_path, GOOD + LIMITS))
+    assert rover.bogie_range == (math.radians(-35), math.radians(35))
+    assert rover.rocker_range is None
+    assert rover == rb.Rover.paper(bogie_range=(math.radians(-35), math.radians(35)))
+    # dump_rover writes it back (in deg where that is exact, else in rad)
+    for r in (
+        rover,
+        rover.with_(rocker_range=(-0.2, 0.3)),
+        rb.Rover.paper(bogie_range=(-0.5, 0.7)),
+    ):
+        text = dump_rover(r, Friction(0.55, 0.5))
+        assert "[limits]" in text
+        assert load_rover_file(write(tmp_path, text, "back.toml")) == (r, Friction(0.55, 0.5))
+    assert "bogie_min_deg = -35.0" in dump_rover(rover)
+    # without stops no [limits] table, and the paper's file has none (the paper's model)
+    assert "[limits]" not in dump_rover(rb.Rover.paper())
+    assert load_rover_file(PAPER_ROVER_FILE)[0].bogie_range is None
+
+
+def _paper_limits_example() -> str:
+    """The commented-out [limits] example of rovers/paper.toml, uncommented."""
+    lines = (ROVERS / "paper.toml").read_text().splitlines()
+    start = lines.index("# [limits]")
+    out = []
+    for ln in lines[start:]:
+        if not ln.startswith("# "):
+            break
+        out.append(ln[2:])
+    return "\n".join(out) + "\n"
+
+
+def test_the_paper_files_limits_example_reads():
+    rover, _ = parse_rover(tomllib.loads(GOOD + _paper_limits_example()))
+    assert rover.bogie_range == pytest.approx((math.radians(-35), math.radians(35)))
+    assert rover.rocker_range == pytest.approx((math.radians(-20), math.radians(20)))
+
+
+@pytest.mark.parametrize(
+    "table, match",
+    [
+        ("bogie_min_deg = -35", r"\[limits\] bogie_min_deg is given without bogie_max_deg"),
+        ("bogie_max_rad = 0.5", r"\[limits\] bogie_max_rad is given without bogie_min_deg"),
+        ("bogie_min_deg = 5\nbogie_max_deg = 35", r"bogie_min_deg and bogie_max_deg: bogie_range"),
+        ("bogie_min_deg = -35\nbogie_max_deg = 200", r"bogie_max_deg: bogie_range must"),
+        ("bogie_min = -35\nbogie_max_deg = 35", r"\[limits\] bogie_min: the unit is missing"),
+        ("bogie_min_mm = -35\nbogie_max_deg = 35", r"unit 'mm' is not accepted for bogie_min"),
+        ("bogie_min_deg = nan\nbogie_max_deg = 35", r"bogie_min_deg must be finite"),
+        ("knee_min_deg = -3", r"\[limits\] knee_min_deg: unknown key; \[limits\] takes bogie_min"),
+        ("rocker_min_deg = 0\nrocker_max_deg = 10", r"rocker_min_deg and rocker_max_deg: rocker_"),
+    ],
+)
+def test_bad_limits_name_the_keys(tmp_path, table, match):
+    with pytest.raises(RoverFileError, match=match):
+        load_rover_file(write(tmp_path, GOOD + "[limits]\n" + table + "\n"))

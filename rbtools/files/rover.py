@@ -29,6 +29,12 @@ followed by its unit, so the unit can never be forgotten::
     static = 0.55
     dynamic = 0.5
 
+    [limits]                          # optional: joint stops, _deg or _rad, from the
+    bogie_min_deg = -35.0             # flat pose; a pair (min < 0 < max) or none
+    bogie_max_deg = 35.0              # the bogie about E (psi - psi0)
+    rocker_min_deg = -20.0            # the rocker about D relative to the body
+    rocker_max_deg = 20.0
+
     [motor]                           # optional: the wheel gearmotor's datasheet row
     voltage_V = 6.0                   # rated voltage (also the supply limit)
     no_load_speed_rpm = 45.0          # output shaft: _rpm or _rad_per_s
@@ -53,8 +59,10 @@ Policy: a key that names a field without a unit (``L1 = 72.5``), with a unit not
 accepted for it (``L1_deg``), twice (in one unit or two), in the wrong table, unknown, or
 missing, raises :class:`RoverFileError` naming the key (and the file).  So does a value
 that is not a finite number in the range of :data:`rbtools.rover.LIMITS` (stated in
-the key's unit), a friction coefficient above :data:`FRICTION_MAX`, and a wheel radius
-not smaller than the bogie span (Eq. 20; the error names the keys that set both).  The
+the key's unit), a friction coefficient above :data:`FRICTION_MAX`, a wheel radius
+not smaller than the bogie span (Eq. 20; the error names the keys that set both), and a
+``[limits]`` pair given by half or not ``min < 0 < max`` (the error names both keys).
+Without ``[limits]`` the rover has no stops (``bogie_range=None``, ``rocker_range=None``).  The
 file itself must be a regular file of at most :data:`MAX_FILE_BYTES` bytes of UTF-8 TOML:
 a directory, a FIFO or a device is refused without being opened.  Values are converted
 to SI exactly (decimal shifts, so ``L4_mm = 56.23`` gives the float ``0.05623``).
@@ -108,6 +116,17 @@ SCHEMA: dict[str, dict[str, tuple[dict, bool, str]]] = {
         "spring_k": (_STIFFNESS, False, "spring stiffness k"),
         "spring_one_sided": ({}, False, "spring only pushes (true/false)"),
     },
+    "limits": {
+        "bogie_min": (_ANGLE, False, "bogie stop below the flat pose (psi - psi0 < 0)"),
+        "bogie_max": (_ANGLE, False, "bogie stop above the flat pose (psi - psi0 > 0)"),
+        "rocker_min": (_ANGLE, False, "rocker stop about D relative to the body (< 0)"),
+        "rocker_max": (_ANGLE, False, "rocker stop about D relative to the body (> 0)"),
+    },
+}
+#: [limits] pairs: the Rover field -> its (min, max) keys' fields
+RANGE_KEYS = {
+    "bogie_range": ("bogie_min", "bogie_max"),
+    "rocker_range": ("rocker_min", "rocker_max"),
 }
 _FRICTION_KEYS = ("static", "dynamic")
 
@@ -220,7 +239,7 @@ def _unknown_top_key_error(source: str, key: str) -> RoverFileError:
             hint = f" (put it in the [{table}] table)"
     return RoverFileError(
         f"{source}: unknown key {key!r}{hint}; expected the tables "
-        "[geometry], [mass], [spring], [friction], [motor], optionally [full] (a "
+        "[geometry], [mass], [spring], [friction], [limits], [motor], optionally [full] (a "
         "whole rover, rbtools.files.full_rover) and name, description"
     )
 
@@ -332,14 +351,33 @@ def _rover_error_label(msg: str, key_of: dict) -> str:
     return f"[{_where_else(field)}] {key}" if key else "rover"
 
 
+def _ranges(values: dict, key_of: dict, source: str) -> None:
+    """The ``[limits]`` pairs of ``values`` as the rover's range fields (in place): both
+    keys of a pair or neither; ``key_of`` names the pair for the rover's errors."""
+    for name, (lo, hi) in RANGE_KEYS.items():
+        given = [f for f in (lo, hi) if f in values]
+        if len(given) == 1:
+            other = hi if given[0] == lo else lo
+            raise RoverFileError(
+                f"{source}: [limits] {key_of[given[0]]} is given without "
+                f"{units_text(other, _ANGLE)}: a stop needs both ends (min < 0 < max)"
+            )
+        if given:
+            values[name] = (values.pop(lo), values.pop(hi))
+            key_of[name] = f"{key_of[lo]} and {key_of[hi]}"
+
+
 def _build_rover(values: dict, key_of: dict, source: str) -> Rover:
     """The rover of the side tables' values (SI), its own checks' errors naming the
     keys."""
+    _ranges(values, key_of, source)
     try:
         return Rover(**values)
     except ValueError as exc:
         msg = str(exc)
-        label = _rover_error_label(msg, key_of)
+        field = msg.split(" ", 1)[0]
+        label = f"[limits] {key_of[field]}" if field in RANGE_KEYS and field in key_of else None
+        label = label or _rover_error_label(msg, key_of)
         raise RoverFileError(f"{source}: {label}: {msg} (SI units)") from None
 
 
@@ -753,4 +791,18 @@ def dump_rover(rover: Rover, friction: Friction | None = None, name: str = "") -
             f"static = {_fmt(friction[0])}",
             f"dynamic = {_fmt(friction[1])}",
         ]
+    lines += _dump_limits(rover)
     return "\n".join(lines) + "\n"
+
+
+def _dump_limits(rover: Rover) -> list[str]:
+    """The ``[limits]`` table of a rover with stops (none without): each end in deg
+    where that reads back exactly, else in rad."""
+    out = []
+    for name, keys in RANGE_KEYS.items():
+        rng = getattr(rover, name)
+        for k, v in zip(keys, rng or ()):
+            deg = round(math.degrees(v), 12)
+            exact = to_si(deg, _ANGLE["deg"]) == v
+            out.append(f"{k}_deg = {_fmt(deg)}" if exact else f"{k}_rad = {_fmt(v)}")
+    return ["", "[limits]", *out] if out else []

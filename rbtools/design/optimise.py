@@ -64,13 +64,16 @@ Units: SI (m, rad, N, N*m).
 
 from __future__ import annotations
 
+import dataclasses
 import math
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
+from rbtools.design import robust
 from rbtools.design.gradient import sensitivities
 from rbtools.design.nlp import Structure, initial_forces, p_index, params, solver
 from rbtools.design.problem import (
@@ -82,6 +85,7 @@ from rbtools.design.problem import (
     settings,
     start_points,
 )
+from rbtools.design.robust import MIN_SAMPLES
 from rbtools.design.verify import check_optimum, failing_fractions
 from rbtools.rover import Rover
 from rbtools.step.limits import climbable_height
@@ -146,6 +150,10 @@ class DesignOptimum:
     notes : tuple of str
         E.g. where the feasible set in h was found not to be an interval.
     assumptions : Assumptions
+        Of ``value`` (with a ``friction_margin``, the reduced friction).
+    nominal_value : float
+        The objective of the optimal rover itself at the nominal friction (without a
+        margin or tolerance: ``value``).
     """
 
     rover: Rover
@@ -163,6 +171,7 @@ class DesignOptimum:
     notes: tuple[str, ...] = ()
     objective: str = "climbable_height"
     assumptions: Assumptions | None = None
+    nominal_value: float | None = None
 
 
 @dataclass
@@ -219,6 +228,9 @@ def optimise_design(
     max_rounds: int = 6,
     verify: bool = True,
     ipopt_options: dict | None = None,
+    friction_margin: float = 0.0,
+    tolerance: float | dict = 0.0,
+    samples: int = MIN_SAMPLES,
 ) -> DesignOptimum:
     """Optimise the rover's design over the generated model with exact derivatives.
 
@@ -260,6 +272,25 @@ def optimise_design(
         Evaluate the existing numeric functions on the optimum (``verification``).
     ipopt_options : dict, optional
         Extra IPOPT options (``{"max_iter": 100}``, ...).
+    friction_margin : float
+        Robust design (``"climbable_height"`` only): the value must hold with the
+        frictions lowered by this much (``0 <= friction_margin < friction``).
+    tolerance : float or dict
+        Robust design: the value must hold for every rover within ``+-tolerance`` of
+        the design, in m on each length variable (L1-L4, r, e) and in rad on each angle
+        (gamma, beta); the spring is left exact; ``{variable: half-width}`` (SI) gives
+        each its own.  With a margin or a tolerance, ``value`` is the guaranteed
+        climbable height (the least over the corners of the tolerance box at the reduced
+        friction, :mod:`rbtools.design.robust`; lowered to the worst sample if a sample
+        falls below it), ``nominal_value`` the optimal rover's at ``friction``, and
+        ``verification`` carries ``worst`` (over the box's centre, corners and
+        ``samples`` Latin-hypercube points, at the reduced friction), ``samples`` and
+        ``phase_margins`` (each phase's friction minus the least it needs, at its worst
+        height up to ``value`` and its worst corner).  Both 0 (the default): the
+        nominal optimum, as before.
+    samples : int
+        Random rovers of the robust verification (>= 1000; the corners and the centre
+        come on top).
 
     Returns
     -------
@@ -285,7 +316,18 @@ def optimise_design(
         n_heights,
         ipopt_options,
     )
+    df = robust.check_margin(friction_margin, friction, face_friction)
+    half = robust.check_tolerance(tolerance, run.variables)
     notes: list[str] = []
+    if df > 0 or half.any():
+        if not run.climb:
+            raise ValueError(
+                "friction_margin and tolerance apply to the objective 'climbable_height', "
+                f"got objective={objective!r}"
+            )
+        if not (isinstance(samples, int) and samples >= MIN_SAMPLES):
+            raise ValueError(f"samples must be an integer >= {MIN_SAMPLES}, got {samples!r}")
+        return _robust_optimum(run, df, half, starts, seed, n_heights, max_rounds, samples)
     inits = _initial_points(run, starts, seed)
     best, verify_evals = _exchange(run, inits, n_heights, max_rounds, notes)
     return _optimum(run, best, verify, verify_evals, notes)
@@ -358,7 +400,7 @@ def _solve(run: _Run, fracs, x_init_list, round_no) -> list:
     x, solution, NLP, parameters, lbx, ubx, fracs)``; each solve recorded in ``run``."""
     counts, sc, variables = run.counts, run.sc, run.variables
     n_frac = len(fracs) if run.climb else 0
-    st = Structure(run.objective, variables, run.ckeys, run.direction.value, n_frac)
+    st = _structure(run, variables, n_frac)
     prob, S = solver(st, run.opt_key)
     P = params(
         st,
@@ -417,6 +459,11 @@ def _solve(run: _Run, fracs, x_init_list, round_no) -> list:
         )
         out.append((ok, value, xs, sol, prob, P, lbx, ubx, list(fracs)))
     return out
+
+
+def _structure(run: _Run, variables, n_frac: int) -> Structure:
+    """The NLP's structure of ``run`` with ``variables`` and ``n_frac`` checked heights."""
+    return Structure(run.objective, tuple(variables), run.ckeys, run.direction.value, n_frac)
 
 
 def _initial_points(run: _Run, starts: int, seed: int) -> list:
@@ -531,6 +578,7 @@ def _optimum(run: _Run, best, verify: bool, verify_evals: int, notes: list) -> D
         notes=tuple(notes),
         objective=run.objective,
         assumptions=_assumptions(run, r_opt),
+        nominal_value=float(value),
     )
 
 
@@ -618,4 +666,244 @@ def _assumptions(run: _Run, r_opt: Rover) -> Assumptions:
         spring_preload=r_opt.spring_preload,
         spring_k=r_opt.spring_k,
         spring_one_sided=r_opt.spring_one_sided,
+    )
+
+
+# -- robust design (friction_margin, tolerance) --------------------------------------------
+#: scenario rounds of the robust optimum, corners added per round
+_ROBUST_ROUNDS = 12
+_NEW_SCENARIOS = 4
+
+
+def _robust_optimum(run: _Run, df, half, starts, seed, n_heights, max_rounds, samples):
+    """The robust optimum (:mod:`rbtools.design.robust`): the nominal optimum at the
+    reduced friction, then the scenario NLP, each round adding the corners of the
+    tolerance box (and, after the sampling, the sampled rovers) whose climbable height
+    falls below the NLP's height, and the heights where they fail; the design with the
+    best guaranteed value wins."""
+    t0 = time.perf_counter()
+    notes: list[str] = []
+    run_r = dataclasses.replace(run, f=run.f - df, ff=run.ff - df)
+    inits = _initial_points(run_r, starts, seed)
+    first, verify_evals = _exchange(run_r, inits, n_heights, max_rounds, notes)
+    nv, sc, variables = len(run.variables), run.sc, run.variables
+    fractions = list(first[8])
+    scen = np.zeros((1, nv))
+    xs = first[2]
+    h_nlp = first[1]
+    best = None  # (guaranteed, xs, solve, scenarios)
+    solve = None
+    sampled: dict = {}  # design (bytes) -> its sampling
+    for round_no in range(_ROBUST_ROUNDS):
+        r_d = rover_at(run.rover, variables, xs[:nv] * sc)
+        G, hc, _, C = robust.guaranteed(
+            r_d, variables, half, run_r.f, run_r.ff, run.direction, run.mass_model, None
+        )
+        verify_evals += 1
+        if best is None or G > best[0]:
+            best = (G, xs, solve, scen)
+        cand, hcand = C, hc
+        if best[0] == G and not _falls_below(hc, h_nlp).any() and len(sampled) < 2:
+            # the corners hold: sample the box (the scenario approach's check)
+            sw = robust.sample_worst(
+                r_d,
+                variables,
+                half,
+                run_r.f,
+                run_r.ff,
+                run.direction,
+                run.mass_model,
+                None,
+                samples,
+                seed + 1,
+                1e-8,
+            )
+            verify_evals += 1
+            sampled[xs[:nv].tobytes()] = sw
+            cand, hcand = sw["offsets"], sw["heights"]
+        fail = _falls_below(hcand, h_nlp)
+        if not fail.any():
+            break
+        order = [k for k in np.argsort(hcand, kind="stable") if fail[k]]
+        new = [cand[k] for k in order if not (np.abs(scen - cand[k]).max(axis=1) < 1e-15).any()]
+        added = 0
+        for k in order[: 2 * _NEW_SCENARIOS]:
+            rk = rover_at(
+                r_d, variables, [getattr(r_d, v) + cand[k][i] for i, v in enumerate(variables)]
+            )
+            for fr in failing_fractions(
+                rk, h_nlp, run_r.f, run_r.ff, run.direction, run.mass_model
+            ):
+                if fr not in fractions:
+                    fractions.append(fr)
+                    added += 1
+        if new:
+            scen = np.vstack([scen, *new[:_NEW_SCENARIOS]])
+        elif not added:
+            notes.append(
+                f"robust round {round_no}: rovers of the box fall below the NLP's "
+                f"{1000 * h_nlp:.4g} mm, but no new scenario or height is left to add"
+            )
+            break
+        fractions.sort()
+        res = _solve_scenarios(run_r, fractions, scen, xs, round_no)
+        if not res[0]:
+            notes.append(f"robust round {round_no}: the scenario NLP did not converge")
+            break
+        solve, xs, h_nlp = res, res[2], res[1]
+    G, xs, solve, scen = best
+    r_opt = rover_at(run.rover, variables, xs[:nv] * sc)
+    sw = sampled.get(xs[:nv].tobytes())
+    return _robust_result(
+        run, run_r, df, half, r_opt, G, solve, samples, seed, notes, verify_evals, t0, sw
+    )
+
+
+def _falls_below(h: np.ndarray, h_nlp: float) -> np.ndarray:
+    """Where a climbable height falls below the NLP's (beyond the bisection's 1e-8 m)."""
+    return h < h_nlp * (1 - 1e-7) - 1e-8
+
+
+def _solve_scenarios(run: _Run, fractions, scen: np.ndarray, xs, round_no: int):
+    """IPOPT on the scenario NLP (the checked heights ``fractions``, the scenarios'
+    offsets ``scen``) from the design of ``xs``: ``(feasible, value, x, solution, NLP,
+    parameters, lbx, ubx, fractions)``, recorded in ``run``."""
+    counts, sc, variables = run.counts, run.sc, run.variables
+    st = _structure(run, variables, len(fractions))
+    rs = robust.RobustStructure(st, scen.shape[0])
+    prob, S = robust.solver(rs, run.opt_key)
+    P0 = params(
+        st,
+        run.rover,
+        run.wl,
+        run.f,
+        run.ff,
+        run.H,
+        run.levels,
+        run.scales,
+        run.W,
+        run.Ls,
+        run.Vs,
+        fractions,
+    )
+    P = robust.scenario_params(P0, variables, scen)
+    nv = prob.n_var
+    lbx = np.full(len(prob.names_x), -np.inf)
+    ubx = np.full(len(prob.names_x), np.inf)
+    lbx[:nv], ubx[:nv] = run.lo, run.hi
+    lbx[nv] = 0.0
+    base = nv + 1
+    for k in range(len(prob.force_blocks)):
+        lbx[base + 6 * k : base + 6 * k + 3] = 0.0
+    x0 = np.zeros(len(prob.names_x))
+    x0[: nv + 1] = xs[: nv + 1]
+    x0 = initial_forces(prob, x0, P, run.W)
+    sol = S(x0=x0, p=P, lbx=lbx, ubx=ubx, lbg=prob.lbg, ubg=prob.ubg)
+    stats = S.stats()
+    for key in counts:
+        if key == "iterations":
+            counts[key] += int(stats.get("iter_count", 0))
+        elif key != "verification":
+            counts[key] += int(stats.get(f"n_call_{key}", 0))
+    x = np.asarray(sol["x"], dtype=float).ravel()
+    gv = np.asarray(sol["g"], dtype=float).ravel()
+    viol = max(
+        np.maximum(prob.lbg - gv, 0).max(initial=0), np.maximum(gv - prob.ubg, 0).max(initial=0)
+    )
+    ok = bool(stats.get("success")) or viol < 1e-7
+    value = float(x[nv] * run.Vs)
+    run.history.append(
+        {
+            "round": f"robust {round_no}",
+            "start": 0,
+            "status": str(stats.get("return_status")),
+            "feasible": ok,
+            "value": value,
+            "iterations": int(stats.get("iter_count", 0)),
+            "evaluations": int(stats.get("n_call_nlp_g", 0)),
+            "design": dict(zip(variables, (x[:nv] * sc).tolist())),
+            "scenarios": int(scen.shape[0]),
+            "heights": len(fractions),
+        }
+    )
+    return ok, value, x, sol, prob, P, lbx, ubx, list(fractions)
+
+
+def _robust_result(run, run_r, df, half, r_opt, G, solve, samples, seed, notes, evals, t0, sw):
+    """The :class:`DesignOptimum` of a robust optimum: the guaranteed value checked by
+    sampling, the nominal value, the phases' margins, the scenario NLP's active
+    constraints and multipliers."""
+    variables, d, mm = run.variables, run.direction, run.mass_model
+    if sw is None:
+        sw = robust.sample_worst(
+            r_opt, variables, half, run_r.f, run_r.ff, d, mm, None, samples, seed + 1, 1e-8
+        )
+        evals += 1
+    value = G
+    if sw["worst"] < G * (1 - 1e-7) - 1e-8:
+        notes.append(
+            f"a sampled rover of the tolerance box climbs only {1000 * sw['worst']:.6g} mm, "
+            f"below the corners' {1000 * G:.6g} mm: the guaranteed value is the sampled one"
+        )
+        value = sw["worst"]
+    ch = climbable_height(r_opt, run.f, face_friction=run.ff, direction=d, mass_model=mm, tol=1e-9)
+    nominal = ch.height
+    C = robust.corners(half)
+    mg, mh = robust.margins_up_to(r_opt, variables, C, value, run.f, d, mm, None)
+    mg0, mh0 = robust.margins_up_to(
+        r_opt, variables, np.zeros((1, len(variables))), value, run.f, d, mm, None
+    )
+    order = d.order
+    verification = check_optimum(r_opt, "climbable_height", nominal, run.f, run.ff, run.H, d, mm)
+    verification.update(
+        {
+            "guaranteed": float(value),
+            "corners_value": float(G),
+            "nominal": float(nominal),
+            "friction": run.f,
+            "friction_margin": df,
+            "tolerance": dict(zip(variables, half.tolist())),
+            "corners": int(C.shape[0]),
+            "worst": sw["worst"],
+            "samples": sw["samples"],
+            "worst_offset": sw["worst_offset"],
+            "worst_limited_by": sw["worst_limited_by"],
+            "phase_margins": dict(zip(order, mg.tolist())),
+            "phase_margin_heights": dict(zip(order, mh.tolist())),
+            "phase_margins_nominal": dict(zip(order, mg0.tolist())),
+            "phase_margin_heights_nominal": dict(zip(order, mh0.tolist())),
+            "seconds": time.perf_counter() - t0,
+        }
+    )
+    verification["agrees"] = bool(sw["worst"] >= value * (1 - 1e-7) - 1e-8)
+    if nominal < value * (1 - 0.1) or nominal > value * 1.1:
+        notes.append(
+            f"the nominal climbable height ({1000 * nominal:.4g} mm at f = {run.f:g}) and "
+            f"the guaranteed one ({1000 * value:.4g} mm) differ by more than 10 %"
+        )
+    active, mult, sens, gradient = (), {}, {}, tuple(math.nan for _ in variables)
+    if solve is not None:
+        ok, _, xs, sol, prob, P, lbx, ubx, _ = solve
+        active, mult = _active(run_r, prob, sol, xs, lbx, ubx)
+        lam_p = np.asarray(sol["lam_p"], dtype=float).ravel()
+        for c in run.ckeys:
+            sens[c] = float(run.Vs * lam_p[p_index(c)])
+    run.counts["verification"] = evals
+    return DesignOptimum(
+        rover=r_opt,
+        value=float(value),
+        gradient=gradient,
+        variables=variables,
+        bounds=run.bounds,
+        active_constraints=tuple(active),
+        multipliers=mult,
+        sensitivities=sens,
+        evaluations=int(run.counts["nlp_g"]),
+        evaluations_detail=dict(run.counts),
+        history=run.history,
+        verification=verification,
+        notes=tuple(notes),
+        objective=run.objective,
+        assumptions=_assumptions(run_r, r_opt),
+        nominal_value=float(nominal),
     )

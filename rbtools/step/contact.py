@@ -25,6 +25,7 @@ from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
 from rbtools.pose import WHEELS, Pose
 from rbtools.rover import Rover
+from rbtools.step.joints import BOGIE_LIMIT
 from rbtools.step.phase import (
     GRIP_NAMES,
     Direction,
@@ -62,8 +63,8 @@ class StepContact:
         ``"<W> grip"`` = limit - |tangential| (Eqs. 10, 11, 17, 21) and
         ``"<W> loaded"`` = normal force (unilateral contact).
     feasible : bool
-        Every margin >= 0: the pressed wheel can start to climb without any wheel slipping
-        or lifting off.
+        Every margin >= 0 and the pose within the rover's joint limits: the pressed
+        wheel can start to climb without any wheel slipping or lifting off.
     binding : str
         The smallest margin's name.
     spring_moment : float
@@ -74,6 +75,12 @@ class StepContact:
     assumptions : Assumptions
     wheel_radius : float, m
         r of the rover, for :attr:`wheel_torque`.
+    bogie_turn : float, rad
+        The pose's bogie turn from the flat pose, ``psi - psi0`` (what the rover's
+        ``bogie_range`` bounds).
+    within_limits : bool
+        The pose respects the rover's joint limits (True for a rover without stops);
+        where it does not, ``feasible`` is False and :attr:`joint_limit` names the limit.
     """
 
     wheel: str
@@ -90,10 +97,18 @@ class StepContact:
     direction: str
     assumptions: Assumptions
     wheel_radius: float
+    bogie_turn: float = 0.0
+    within_limits: bool = True
 
     @property
     def min_margin(self) -> float:
         return self.margins[self.binding]
+
+    @property
+    def joint_limit(self) -> str | None:
+        """``"joint limit: bogie"`` where the pose lies beyond the rover's stops, else
+        None."""
+        return None if self.within_limits else BOGIE_LIMIT
 
     @property
     def wheel_torque(self) -> tuple[float, float, float]:
@@ -203,6 +218,7 @@ def against_step(
     b = against_step_batch(rover, wheel, F, tr, mass_model, step_height, direction)
     margins = {n: float(m[0]) for n, m in b.margins.items()}
     binding = min(margins, key=margins.get)
+    inside = bool(b.within_limits[0])
     return StepContact(
         wheel=wheel,
         vertical=tuple(float(v) for v in b.vertical[0]),
@@ -210,7 +226,7 @@ def against_step(
         normal=tuple(float(v) for v in b.normal[0]),
         tangential=tuple(float(v) for v in b.tangential[0]),
         margins=margins,
-        feasible=all(m >= 0 for m in margins.values()),
+        feasible=all(m >= 0 for m in margins.values()) and inside,
         binding=binding,
         spring_moment=float(b.spring_moment[0]),
         pose=b.phase.pose(0),
@@ -218,6 +234,8 @@ def against_step(
         direction=b.direction,
         assumptions=b.assumptions,
         wheel_radius=rover.r,
+        bogie_turn=float(b.phase.bogie_turn[0]),
+        within_limits=inside,
     )
 
 
@@ -237,7 +255,8 @@ class StepBatch:
         order of :attr:`StepContact.margins`.
     min_margin : (N,) N
     feasible : (N,) bool
-        Every margin >= 0 (False on invalid rows).
+        Every margin >= 0 and the pose within the rover's joint limits (False on
+        invalid rows).
     spring_moment : (N,) N*m
     valid : (N,) bool
         False where the pose is unreachable, the step too high for the wheels on top, or
@@ -249,6 +268,9 @@ class StepBatch:
     preload : (N,) N*m, the spring preload of each row
     phase : Phase
         The step-phase rows the forces were computed from (evaluated on first use).
+    within_limits : (N,) bool
+        The pose within the rover's joint limits (``bogie_range``; all True without
+        stops): where not, ``feasible`` is False ("joint limit: bogie").
     """
 
     wheel: str
@@ -272,12 +294,24 @@ class StepBatch:
         return len(self.push)
 
     @functools.cached_property
+    def within_limits(self) -> np.ndarray:
+        if self.rover.bogie_range is None:
+            return np.ones(len(self), dtype=bool)
+        return np.broadcast_to(self.phase.within_limits, (len(self),)) & self.valid
+
+    @property
+    def bogie_turn(self) -> np.ndarray:
+        """(N,) the pose's bogie turn from the flat pose, ``psi - psi0`` (rad)."""
+        return np.broadcast_to(self.phase.bogie_turn, (len(self),))
+
+    @functools.cached_property
     def phase(self) -> Phase:
         """The step-phase rows the forces were computed from (:func:`rbtools.step.phase.
         step_phase`, evaluated on first use)."""
         H, M0 = self.step_height, self.preload
         if len(H) > 1 and (H == H[0]).all() and (M0 == M0[0]).all():
             H, M0 = H[:1], M0[:1]
+        H, M0 = np.ascontiguousarray(H, dtype=float), np.ascontiguousarray(M0, dtype=float)
         return step_phase(self.rover, self.wheel, H, self.direction, self.mass_model, M0)
 
 
@@ -371,7 +405,7 @@ def against_step_batch(
         tangential=c.tangential,
         margins={name: c.margins[:, k] for k, name in enumerate(GRIP_NAMES)},
         min_margin=c.min_margin,
-        feasible=c.min_margin >= 0,
+        feasible=c.min_margin >= 0,  # and within the joint limits: below
         spring_moment=c.spring_moment,
         valid=c.valid,
         assumptions=_assumptions(ph0, 0, tr0),
@@ -380,6 +414,8 @@ def against_step_batch(
     )
     if c.phase_rows == 1:  # the phase is that of row 0
         batch.__dict__["phase"] = ph0
+    if rover.bogie_range is not None:
+        batch.__dict__["feasible"] = batch.feasible & batch.within_limits
     return batch
 
 

@@ -1,0 +1,132 @@
+"""Joint limits (rbtools/step/joints.py, Rover.bogie_range): a climbing pose beyond the
+bogie's stops is not climbable, every climbing answer says so, and the MuJoCo model
+stops the bogie where the rover does."""
+
+import math
+
+import numpy as np
+import pytest
+
+import rbtools as rb
+from rbtools.rover import h_max
+from rbtools.step import designs as db
+from rbtools.step import joints
+from rbtools.step.phase import step_phase
+
+PAPER = rb.Rover.paper()
+STOPS = (math.radians(-35.0), math.radians(35.0))
+#: the README's design optimum (tests/test_climbable_height.py's fixture)
+OPTIMUM = PAPER.with_(
+    L1=0.08708681995371559,
+    L2=0.0719810993327648,
+    L3=0.1424174187964128,
+    L4=0.06202723042206357,
+)
+
+
+# -- the rover ---------------------------------------------------------------------------------
+def test_the_range_is_validated_and_named():
+    r = PAPER.with_(bogie_range=[-0.5, 0.25])
+    assert r.bogie_range == (-0.5, 0.25) and hash(r) == hash(PAPER.with_(bogie_range=(-0.5, 0.25)))
+    assert PAPER.bogie_range is None and PAPER.rocker_range is None  # the paper's model
+    for bad in ((0.1, 0.5), (-0.5, -0.1), (-0.1, math.nan), (-math.inf, 1.0), (1.0,), "x", 3):
+        for name in ("bogie_range", "rocker_range"):
+            with pytest.raises(ValueError, match=name):
+                PAPER.with_(**{name: bad})
+    with pytest.raises(ValueError, match=r"bogie_range must satisfy -pi <= low < 0 < high"):
+        PAPER.with_(bogie_range=(-4.0, 1.0))
+
+
+def test_the_turn_is_the_generated_psi_against_the_flat_pose():
+    ph = step_phase(OPTIMUM, "B", np.linspace(0.01, 0.09, 5))
+    want = ph.psi - rb.flat_pose(OPTIMUM).psi
+    assert np.allclose(ph.bogie_turn, want, atol=1e-15)
+    assert np.all(ph.within_limits)  # no stops: every valid pose
+    assert joints.within(0.3, -0.3, 0.3) and not joints.within(0.3 + 1e-12, -0.3, 0.3)
+    assert joints.limit_margin(0.1, -math.inf, math.inf) == math.inf
+    assert joints.turn(2 * math.pi + 0.1, 0.0) == pytest.approx(0.1)
+
+
+# -- the limit: just inside passes, just outside is "joint limit" ------------------------------
+def _height_at_turn(rover, wheel, target):
+    """The step height (m) at which ``wheel``'s phase turns the bogie by ``target``
+    (rad), by bisection on the generated pose."""
+    lo, hi = 1e-4, h_max(rover) * 0.999
+    t = lambda h: float(step_phase(rover, wheel, h).bogie_turn[0])  # noqa: E731
+    assert (t(lo) - target) * (t(hi) - target) < 0
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if (t(lo) - target) * (t(mid) - target) > 0 else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def test_a_pose_just_inside_passes_and_just_outside_is_the_joint_limit():
+    """Phase B of the optimum turns the bogie by -35 deg at some height h35: a bogie
+    range ending just below that turn stops it there, one just beyond it does not."""
+    h = 0.07
+    turn = float(step_phase(OPTIMUM, "B", h).bogie_turn[0])
+    assert turn < 0
+    inside = OPTIMUM.with_(bogie_range=(turn * (1 + 1e-9), 1.0))  # the pose just inside
+    outside = OPTIMUM.with_(bogie_range=(turn * (1 - 1e-9), 1.0))  # just outside
+    drive = (1.0, 0.0, 1.0)
+    a_in = rb.against_step(inside, "B", drive, 0.55, step_height=h)
+    a_free = rb.against_step(OPTIMUM, "B", drive, 0.55, step_height=h)
+    a_out = rb.against_step(outside, "B", drive, 0.55, step_height=h)
+    assert a_in.within_limits and a_in.joint_limit is None and a_in.feasible == a_free.feasible
+    assert a_in.bogie_turn == pytest.approx(turn, abs=1e-15)
+    assert not a_out.within_limits and not a_out.feasible
+    assert a_out.joint_limit == "joint limit: bogie"
+    # min_friction: the same number inside, a clear error outside
+    m_in = rb.min_friction(inside, h, drives="brake").phases["B pressed"]
+    assert m_in == rb.min_friction(OPTIMUM, h, drives="brake").phases["B pressed"]
+    with pytest.raises(ValueError, match=r"wheel B .* -3\d\.\d+ deg .*bogie_range = .*joint limit"):
+        rb.min_friction(outside, h, drives="brake")
+    # the batch form: within and the code of the phase
+    for r, want in ((inside, 0), (outside, 1)):
+        rows = db.design_rows(r)
+        code = db.phase_failures(rows, h, "bogie_forward", 10.0, 10.0, drives="brake")
+        assert (code[0] != 0) == bool(want)
+        if want:
+            assert db._reason(int(code[0]), "bogie_forward") == "B pressed (joint limit: bogie)"
+
+
+def test_the_climbable_height_stops_at_the_stop():
+    """With a friction high enough for any grip the climbable height of the optimum
+    with stops ends where a phase turns the bogie to a stop (to tol), and says so."""
+    r = OPTIMUM.with_(bogie_range=STOPS)
+    c = rb.climbable_height(r, 5.0, drives="brake")
+    assert c.limited_by == "B pressed (joint limit: bogie)"
+    h35 = _height_at_turn(OPTIMUM, "B", STOPS[0])
+    assert c.height == pytest.approx(h35, abs=2e-5) and c.height <= h35
+    free = rb.climbable_height(OPTIMUM, 5.0, drives="brake")
+    assert free.height > c.height + 0.01 and "joint limit" not in free.limited_by
+    # the batch is the same code: rows with the range as columns
+    rows = db.design_rows([OPTIMUM, OPTIMUM], bogie_min=[STOPS[0], -math.inf],
+                          bogie_max=[STOPS[1], math.inf])  # fmt: skip
+    h, lim, _ = db.climbable_height_designs(rows, 5.0, drives="brake")
+    assert h[0] == c.height and lim[0] == c.limited_by
+    assert h[1] == free.height and lim[1] == free.limited_by
+    # min_friction_designs: NaN (documented) beyond the stop, the number inside
+    _, ph = db.min_friction_designs(db.design_rows(r), 0.09, drives="brake")
+    assert np.isnan(ph[0, 1]) and np.isfinite(ph[0, 0])
+
+
+@pytest.mark.parametrize("drives", ["brake", "propel"])
+def test_no_climbing_answer_uses_a_pose_beyond_the_stops(drives):
+    """Every height the climbable height calls feasible has every phase within the
+    stops (checked on 200 heights in each interval)."""
+    r = OPTIMUM.with_(bogie_range=(math.radians(-30.0), math.radians(25.0)))
+    c = rb.climbable_height(r, 0.6, drives=drives)
+    for lo, hi in c.intervals:
+        hs = np.linspace(max(lo, 1e-4), hi, 200)
+        for wheel in "ABC":
+            ph = step_phase(r, wheel, hs)
+            assert ph.within_limits.all(), (wheel, drives)
+
+
+def test_the_readme_optimum_with_35_deg_stops():
+    """The number of docs/model.md "Joint limits": 73.5 mm, phase B at -35 deg, with
+    drives that may brake (108.06 mm without stops)."""
+    c = rb.climbable_height(OPTIMUM.with_(bogie_range=STOPS), 0.55, drives="brake")
+    assert c.height == pytest.approx(0.07347, abs=2e-5)
+    assert c.limited_by == "B pressed (joint limit: bogie)"

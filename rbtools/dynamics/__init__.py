@@ -4,9 +4,16 @@
 loads this package on first use).  See docs/dynamics.md.
 """
 
+from rbtools.dynamics.climb import (
+    ClimbCheck,
+    DynamicAgreement,
+    check_climb,
+    dynamic_agreement,
+)
 from rbtools.dynamics.mjcf import (
     Box,
     Terrain,
+    bogie_stops,
     full_rover_of,
     mjcf,
     spring_attributes,
@@ -25,13 +32,18 @@ __all__ = [
     "POLOLU_LP6V_298",
     "Box",
     "Classification",
+    "ClimbCheck",
+    "DynamicAgreement",
     "DynamicsParams",
     "GearMotor",
     "Settled",
     "SettledFull",
     "SimResult",
     "Terrain",
+    "bogie_stops",
+    "check_climb",
     "classify",
+    "dynamic_agreement",
     "full_rover_of",
     "mjcf",
     "motor_step",

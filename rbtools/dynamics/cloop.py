@@ -41,9 +41,15 @@ LOOPS = ("auto", "c", "numpy")
 CFLAGS = ("-O2", "-fPIC", "-shared", "-ffp-contract=off")
 
 #: record row layout (one row per sample; per-wheel blocks of ``nw`` columns)
-#: t, chassis xpos (3), chassis xmat[2,0] and [0,0], wheel qvel, mean normal force,
-#: mean vertical force, motor torque, motor current, wheel centre z, wheel centre x,
-#: bogie joint angles (nb)
+#: t, chassis xpos (3), chassis xmat[2,0], [0,0] and [2,2], wheel qvel, mean normal
+#: force, mean vertical force, motor torque, motor current, wheel centre z, wheel centre
+#: x, bogie joint angles (nb)
+
+#: what ``rb_advance`` (and the numpy loop's ``advance``) returns: the steps ran; the
+#: chassis tilted past the tip-over angle (the run stops at that step, its row
+#: recorded); the state went bad (MuJoCo's NaN/Inf/huge-value warnings, or a
+#: non-finite qpos or qvel)
+RUNNING, TIPPED, BAD_STATE = 0, 1, 2
 
 
 def record_columns(nw: int, nb: int) -> dict[str, slice]:
@@ -54,6 +60,7 @@ def record_columns(nw: int, nb: int) -> dict[str, slice]:
         ("xpos", 3),
         ("r20", 1),
         ("r00", 1),
+        ("r22", 1),
         ("qvel", nw),
         ("fn", nw),
         ("fz", nw),
@@ -77,8 +84,9 @@ SOURCE = r"""
 /* iv: nw, nb, root_body, stribeck, const_spring, then wheel_dof[nw], wheel_body[nw],
        wheel_geom[nw], bogie_dof[nb], bogie_qpos[nb], lut[ngeom] (geom -> wheel, -1)
    pv: s, omega_max, alpha_max, drive_delay, dt, kN, Ri0, R, V, i_lim, etaNk, tau_lim,
-       i0, omega_eps, gain, gain_i, mu_s, mu_d, v_s, spring_torque
-   st: integral[nw], tau[nw], cur[nw], acc_n[nw], acc_z[nw], n_acc */
+       i0, omega_eps, gain, gain_i, mu_s, mu_d, v_s, spring_torque, cos_tip
+   st: integral[nw], tau[nw], cur[nw], acc_n[nw], acc_z[nw], n_acc, t_step (the time
+       at the start of the last step) */
 
 #define MAXW 16
 
@@ -184,18 +192,40 @@ static void control(const mjModel* m, mjData* d, const int* iv, const double* pv
     for (int j = 0; j < nb; j++) d->qfrc_applied[bdof[j]] = pv[19];
 }
 
-/* n steps (motor law, friction, spring, mj_step, contact forces summed), then, if row
-   is not NULL, one record row (the forces averaged over the steps since the last row).
-   n = 0 only sums the current forces (the first sample). */
+/* 2: MuJoCo counted a NaN/Inf/huge-value warning or qpos/qvel is not finite; 1: the
+   chassis' up axis is tilted past the tip-over angle (xmat[2,2] < cos_tip); 0: sound */
+static int check(const mjModel* m, const mjData* d, const int* iv, const double* pv) {
+  if (d->warning[mjWARN_BADQPOS].number > 0 || d->warning[mjWARN_BADQVEL].number > 0 ||
+      d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADCTRL].number > 0)
+    return 2;
+  for (int i = 0; i < m->nq; i++)
+    if (!isfinite(d->qpos[i])) return 2;
+  for (int i = 0; i < m->nv; i++)
+    if (!isfinite(d->qvel[i])) return 2;
+  if (d->xmat[9 * iv[2] + 8] < pv[20]) return 1;
+  return 0;
+}
+
+/* n steps (motor law, friction, spring, mj_step, contact forces summed, the state
+   checked), then, if row is not NULL, one record row (the forces averaged over the
+   steps since the last row).  n = 0 only sums the current forces and checks the state
+   (the first sample).  A step whose check fails ends the call there: its row is
+   written and the check's code returned (1 tipped over, 2 bad state). */
 int rb_advance(const mjModel* m, mjData* d, const int* iv, const double* pv, double* st,
                int n, double* row) {
   int nw = iv[0], nb = iv[1];
   if (nw > MAXW) return -1;
-  if (n == 0) accumulate(m, d, iv, st);
-  for (int k = 0; k < n; k++) {
+  int rc = 0;
+  if (n == 0) {
+    accumulate(m, d, iv, st);
+    rc = check(m, d, iv, pv);
+  }
+  for (int k = 0; k < n && rc == 0; k++) {
     control(m, d, iv, pv, st);
+    st[5 * nw + 1] = d->time;
     mj_step(m, d);
     accumulate(m, d, iv, st);
+    rc = check(m, d, iv, pv);
   }
   if (row) {
     const int* wdof = iv + 5;
@@ -208,6 +238,7 @@ int rb_advance(const mjModel* m, mjData* d, const int* iv, const double* pv, dou
     for (int j = 0; j < 3; j++) *o++ = d->xpos[3 * rb + j];
     *o++ = d->xmat[9 * rb + 6];
     *o++ = d->xmat[9 * rb + 0];
+    *o++ = d->xmat[9 * rb + 8];
     for (int i = 0; i < nw; i++) *o++ = d->qvel[wdof[i]];
     for (int i = 0; i < nw; i++) *o++ = st[3 * nw + i] / na;
     for (int i = 0; i < nw; i++) *o++ = st[4 * nw + i] / na;
@@ -219,7 +250,7 @@ int rb_advance(const mjModel* m, mjData* d, const int* iv, const double* pv, dou
     for (int i = 0; i < 2 * nw; i++) st[3 * nw + i] = 0.0;
     st[5 * nw] = 0.0;
   }
-  return 0;
+  return rc;
 }
 """
 

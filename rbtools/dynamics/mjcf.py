@@ -180,11 +180,7 @@ def _side(
     mot = p.motor
     ks, kref, _ = spring_attributes(rover)
     sfx = f"_{side}" if side else ""
-    stops = (
-        f'range="{_v(*p.bogie_stops)}" limited="true" solreflimit="{_v(*p.solref)}" '
-        if p.bogie_stops is not None
-        else ""
-    )
+    stops = _stops_attrs(bogie_stops(rover, p), p)
 
     # the links' masses on the wheel axles (params.link_mass_on_axles): the rocker's at
     # C's centre, the bogie's midway between A's and B's, taken off those wheels, so the
@@ -248,6 +244,33 @@ def _side(
         f"{wheel('C', C, (0.0, 0.0))}"
         "</body>"
     )
+
+
+def bogie_stops(rover: Rover, params: DynamicsParams | None = None):
+    """The range (rad) of the bogie joint ``psi - psi0`` in the model: the rover's
+    ``bogie_range`` where it has one, else ``params.bogie_stops`` (None: no stops)."""
+    own = getattr(rover, "bogie_range", None)
+    if own is not None:
+        return tuple(float(v) for v in own)
+    return (params or DynamicsParams()).bogie_stops
+
+
+def _rocker_stops(rover: Rover, side: str):
+    """The range (rad) of a rocker joint relative to the chassis from the flat pose: the
+    rover's ``rocker_range`` (None: no stops).  The joints turn about -y, the left one
+    by ``q`` and the right one by ``-q`` (the differential), so the right side's range
+    is the left one's mirrored."""
+    own = getattr(rover, "rocker_range", None)
+    if own is None:
+        return None
+    lo, hi = (float(v) for v in own)
+    return (lo, hi) if side == "L" else (-hi, -lo)
+
+
+def _stops_attrs(stops, p: DynamicsParams) -> str:
+    if stops is None:
+        return ""
+    return f'range="{_v(*stops)}" limited="true" solreflimit="{_v(*p.solref)}" '
 
 
 def mjcf(
@@ -325,7 +348,8 @@ def mjcf(
                 rover,
                 p,
                 s,
-                f'<joint name="rocker_{s}" type="hinge" axis="0 -1 0"/>',
+                f'<joint name="rocker_{s}" type="hinge" axis="0 -1 0" '
+                f"{_stops_attrs(_rocker_stops(rover, s), p)}/>",
                 "",
                 offsets[s],
             )

@@ -7,7 +7,10 @@ Used by the runs (:mod:`rbtools.dynamics.simulate`) and the rests
 
 from __future__ import annotations
 
+import contextlib
+import logging
 import math
+import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -15,6 +18,8 @@ import numpy as np
 from rbtools.dynamics.mjcf import mjcf, wheel_names
 from rbtools.pose import Pose, flat_pose
 from rbtools.rover import Rover
+
+log = logging.getLogger("rbtools")
 
 
 def import_mujoco():
@@ -24,6 +29,72 @@ def import_mujoco():
     except ImportError as exc:  # pragma: no cover - the dynamics extra is missing
         raise ImportError("rbtools.simulate needs MuJoCo: pip install 'rbtools[dynamics]'") from exc
     return mujoco
+
+
+# -- MuJoCo's warnings: collected, never written to MUJOCO_LOG.TXT ------------------
+#: the mjData warnings of a state gone bad (NaN, Inf or huge values): a run that meets
+#: one stops with an error (:func:`bad_state_warnings`)
+BAD_STATE_WARNINGS = ("mjWARN_BADQPOS", "mjWARN_BADQVEL", "mjWARN_BADQACC", "mjWARN_BADCTRL")
+_messages_lock = threading.Lock()
+_messages_depth = 0
+_messages_saved = None
+_messages_local = threading.local()
+
+
+def _on_warning(msg: str) -> None:
+    sink = getattr(_messages_local, "messages", None)
+    if sink is None:  # another thread's MuJoCo while a run of ours holds the handler
+        log.warning("MuJoCo: %s", msg)
+    else:
+        sink.append(str(msg))
+
+
+@contextlib.contextmanager
+def mujoco_messages():
+    """Collect MuJoCo's warnings of this thread into the list it yields.
+
+    MuJoCo's default warning handler prints each warning and appends it to
+    ``MUJOCO_LOG.TXT`` in the working directory; inside this context a handler of ours
+    (``mujoco.set_mju_user_warning``, process-wide, restored when the last context
+    ends) takes them instead, so a run never writes into the working directory.
+    Warnings of other threads meanwhile go to the ``rbtools`` logger."""
+    global _messages_depth, _messages_saved
+    mj = import_mujoco()
+    with _messages_lock:
+        if _messages_depth == 0:
+            _messages_saved = mj.get_mju_user_warning()
+            mj.set_mju_user_warning(_on_warning)
+        _messages_depth += 1
+    outer = getattr(_messages_local, "messages", None)
+    msgs: list[str] = []
+    _messages_local.messages = msgs
+    try:
+        yield msgs
+    finally:
+        _messages_local.messages = outer
+        if outer is not None:
+            outer.extend(msgs)
+        with _messages_lock:
+            _messages_depth -= 1
+            if _messages_depth == 0:
+                mj.set_mju_user_warning(_messages_saved)
+                _messages_saved = None
+
+
+def warning_ids() -> tuple[int, ...]:
+    """The indices in ``mjData.warning`` of :data:`BAD_STATE_WARNINGS`."""
+    w = import_mujoco().mjtWarning
+    return tuple(int(getattr(w, n)) for n in BAD_STATE_WARNINGS)
+
+
+def bad_state_warnings(d) -> dict[str, int]:
+    """The :data:`BAD_STATE_WARNINGS` MuJoCo counted in ``d`` (name -> count), empty
+    when the state is sound."""
+    return {
+        n: int(d.warning[i].number)
+        for n, i in zip(BAD_STATE_WARNINGS, warning_ids(), strict=True)
+        if d.warning[i].number > 0
+    }
 
 
 @dataclass

@@ -27,6 +27,7 @@ FINAL_WINDOW = 1.0
 #: the outcomes :func:`classify` gives
 OUTCOMES = (
     "climbed",
+    "tipped over",
     "stuck, motors stalled",
     "stuck, motors stalled and wheels slipping",
     "stuck, wheels slipping",
@@ -44,10 +45,13 @@ class Classification:
     Attributes
     ----------
     outcome : str
-        "climbed"; "stuck, motors stalled" (no progress, motors at their peak torque,
-        wheels standing); "stuck, motors stalled and wheels slipping" (some of each);
-        "stuck, wheels slipping" (no progress, wheels turning); "stuck" (no progress,
-        neither); or "climbing" (still progressing when the run ended).
+        "climbed"; "tipped over" (the chassis tilted past the tip-over angle,
+        :attr:`~rbtools.dynamics.params.DynamicsParams.tip_over_deg`: the run stopped
+        there, whatever the wheels had done before); "stuck, motors stalled" (no
+        progress, motors at their peak torque, wheels standing); "stuck, motors
+        stalled and wheels slipping" (some of each); "stuck, wheels slipping" (no
+        progress, wheels turning); "stuck" (no progress, neither); or "climbing"
+        (still progressing when the run ended).
     climbed : bool
     t_climbed : float
         s, nan if not climbed.
@@ -134,6 +138,7 @@ def classify(
     current: np.ndarray | None = None,
     peak_torque: float | None = None,
     drive_speed: float | None = None,
+    t_tipped: float = math.nan,
 ) -> Classification:
     """Classify a run from its trajectory.
 
@@ -151,6 +156,8 @@ def classify(
         Per wheel: speed (rad/s, positive forward), motor torque (N*m) and current (A);
         with ``peak_torque`` (N*m) and ``drive_speed`` (the drive law's wheel speed,
         rad/s) the wheels' end states are told (:func:`wheel_states`).
+    t_tipped : time (s) at which the chassis tilted past the tip-over angle, nan if it
+        did not: the run is then "tipped over" (not climbed).
 
     Climbed: every leading wheel has its centre over the top of the step, at least
     :data:`CLIMB_CLEARANCE` r above it.  Otherwise, over the final ``window``: less than
@@ -200,6 +207,8 @@ def classify(
             drive_speed,
         )
     cl = {"slip": slip, "progress": progress, "wheel_states": states, **end}
+    if not math.isnan(t_tipped):
+        return Classification("tipped over", False, math.nan, **cl)
     if up.any():
         return Classification("climbed", True, t_up, **cl)
     if progress < STUCK_PROGRESS * r:

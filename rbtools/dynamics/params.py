@@ -50,9 +50,17 @@ class DynamicsParams:
         the chassis does not collide.
     bogie_stops : (float, float) or None
         Mechanical stops of the bogie about hinge E: the range of ``psi - psi0`` (rad);
-        None for none.  Default +-35 deg, beyond every pose of the statics (Tables IV-V
-        turn it by -13.5 and +12.9 deg); without stops the bogie flips over when the
-        rover drives rocker-forward into the step.
+        None for none.  Only for a rover without stops of its own: the rover's
+        ``bogie_range`` (and ``rocker_range``), where given, is the model's
+        (:mod:`rbtools.dynamics.mjcf`).  Default +-35 deg, beyond every pose of the
+        statics (Tables IV-V turn it by -13.5 and +12.9 deg); without stops the bogie
+        flips over when the rover drives rocker-forward into the step.
+    tip_over_deg : float
+        Tip-over angle (deg): a run whose chassis tilts further than this from the
+        level (the angle between the chassis' up axis and the vertical: roll, pitch or
+        both) stops at that step and is "tipped over"
+        (:func:`rbtools.dynamics.simulate`).  Default 90 deg: the chassis on its side,
+        nose or tail; in (0, 180].
     motor : GearMotor
         The six wheel gearmotors.
     speed : float
@@ -97,6 +105,7 @@ class DynamicsParams:
     link_radius: float = 0.004
     chassis_size: tuple[float, float, float] = (0.20, 0.16, 0.05)
     bogie_stops: tuple[float, float] | None = (-math.radians(35.0), math.radians(35.0))
+    tip_over_deg: float = 90.0
     motor: GearMotor = field(default_factory=GearMotor)
     speed: float = 0.02
     acceleration: float = 0.1
@@ -147,6 +156,9 @@ class DynamicsParams:
             raise ValueError(
                 f"bogie_stops must be (lower < 0 < upper) rad or None, got {self.bogie_stops!r}"
             )
+        t = self.tip_over_deg
+        if isinstance(t, bool) or not isinstance(t, (int, float)) or not (0 < t <= 180):
+            raise ValueError(f"tip_over_deg must lie in (0, 180] deg, got {t!r}")
         if len(self.solref) != 2 or not all(v > 0 for v in self.solref):
             raise ValueError(f"solref must be two positive numbers, got {self.solref!r}")
         if len(self.chassis_size) != 3 or not all(v > 0 for v in self.chassis_size):

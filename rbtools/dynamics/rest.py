@@ -14,9 +14,11 @@ import numpy as np
 
 from rbtools.dynamics.mjcf import Box, Terrain, spring_torque, to_model_frame
 from rbtools.dynamics.model import (
+    bad_state_warnings,
     build_model,
     contact_force_vectors,
     import_mujoco,
+    mujoco_messages,
     set_pose,
     wheel_contacts,
 )
@@ -91,21 +93,36 @@ def settle(
     cnt = 0
     const_spring = rover.spring_one_sided or rover.spring_k == 0
     zmin = math.inf
-    for k in range(nsteps):
-        if const_spring:
-            q = d.qpos[hd.bogie_qpos]
-            d.qfrc_applied[hd.bogie_dofs] = [spring_torque(rover, float(qi)) for qi in q]
-        mj.mj_step(m, d)
-        if k >= nsteps - nwin:
-            fn, fz = wheel_contacts(hd)
-            fsum += fn
-            zsum += fz
-            cnt += 1
-            wz = d.xpos[hd.wheel_bodies][:, 2]
-            zmin = min(zmin, float(np.min(wz - np.array([h[i % 3] for i in range(len(wz))]))))
+    with mujoco_messages() as messages:
+        for k in range(nsteps):
+            if const_spring:
+                q = d.qpos[hd.bogie_qpos]
+                d.qfrc_applied[hd.bogie_dofs] = [spring_torque(rover, float(qi)) for qi in q]
+            mj.mj_step(m, d)
+            if k >= nsteps - nwin:
+                fn, fz = wheel_contacts(hd)
+                fsum += fn
+                zsum += fz
+                cnt += 1
+                wz = d.xpos[hd.wheel_bodies][:, 2]
+                zmin = min(zmin, float(np.min(wz - np.array([h[i % 3] for i in range(len(wz))]))))
+    _check_state("settle", d, p, messages)
     weight = float(np.sum(m.body_mass)) * rover.g
     sink = max(0.0, rover.r - zmin) if slope == 0.0 else math.nan
     return Settled(fsum / cnt, zsum / cnt, hd.wheels, weight, float(np.max(np.abs(d.qvel))), sink)
+
+
+def _check_state(what: str, d, p: DynamicsParams, messages) -> None:
+    """ValueError when MuJoCo counted a NaN/Inf/huge-value warning in a rest (the
+    rest's numbers would be those of a reset model)."""
+    bad = bad_state_warnings(d)
+    if bad:
+        said = "; ".join(dict.fromkeys(messages)) or ", ".join(bad)
+        raise ValueError(
+            f"{what}: the MuJoCo state went bad ({said}); the integration with timestep "
+            f"= {p.timestep:.6g} s (DynamicsParams.timestep) diverged: use a smaller "
+            "timestep, or check the rover's spring_k, masses and the contact solref"
+        )
 
 
 # -- the whole rover at rest (the cross-check with rbtools.full.model, rbtools.dynamics.whole) --
@@ -309,20 +326,22 @@ def settle_full(
     fsum, Fsum, fmin = np.zeros(6), np.zeros((6, 3)), np.full(6, np.inf)
     support = np.array([H[i] for i in range(6)])
     zmin = math.inf
-    for k in range(nsteps):
-        if const_spring:
-            q = d.qpos[hd.bogie_qpos]
-            d.qfrc_applied[hd.bogie_dofs] = [spring_torque(sd, float(qi)) for qi in q]
-        if ratio != 0.0:
-            # brake: the wheel's moment about its axle r F_x + tau = 0 with F_x = ratio N
-            d.qfrc_applied[hd.wheel_dofs] = -sd.r * ratio * fn
-        mj.mj_step(m, d)
-        fn, _ = wheel_contacts(hd)
-        if k >= nsteps - nwin:
-            fsum += fn
-            fmin = np.minimum(fmin, fn)
-            Fsum += contact_force_vectors(hd)
-            zmin = min(zmin, float(np.min(d.xpos[hd.wheel_bodies][:, 2] - support)))
+    with mujoco_messages() as messages:
+        for k in range(nsteps):
+            if const_spring:
+                q = d.qpos[hd.bogie_qpos]
+                d.qfrc_applied[hd.bogie_dofs] = [spring_torque(sd, float(qi)) for qi in q]
+            if ratio != 0.0:
+                # brake: the wheel's moment about its axle r F_x + tau = 0 with F_x = ratio N
+                d.qfrc_applied[hd.wheel_dofs] = -sd.r * ratio * fn
+            mj.mj_step(m, d)
+            fn, _ = wheel_contacts(hd)
+            if k >= nsteps - nwin:
+                fsum += fn
+                fmin = np.minimum(fmin, fn)
+                Fsum += contact_force_vectors(hd)
+                zmin = min(zmin, float(np.min(d.xpos[hd.wheel_bodies][:, 2] - support)))
+    _check_state("settle_full", d, p, messages)
     n = fsum / nwin
     F = Fsum / nwin
     F_rover = np.column_stack([-F[:, 0], -F[:, 1], F[:, 2]])

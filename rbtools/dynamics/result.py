@@ -21,14 +21,20 @@ class SimResult:
     climbed : bool
         The leading wheels got over the step (:func:`classify`).
     outcome : str
-        One of :data:`OUTCOMES`: "climbed", "stuck, motors stalled", "stuck, motors
-        stalled and wheels slipping", "stuck, wheels slipping", "stuck" or "climbing".
+        One of :data:`OUTCOMES`: "climbed", "tipped over", "stuck, motors stalled",
+        "stuck, motors stalled and wheels slipping", "stuck, wheels slipping", "stuck"
+        or "climbing".
     t : (n,) time (s)
     x : (n,) longitudinal position: forward travel of the chassis (hinge D midpoint)
         from its start, positive in the direction of travel (m)
     y : (n,) lateral drift of the chassis (m)
     z : (n,) chassis height (m)
     pitch : (n,) chassis pitch, counter-clockwise in the x-z drawing (rad)
+    tilt : (n,) angle between the chassis' up axis and the vertical (rad, >= 0: roll,
+        pitch or both); past ``DynamicsParams.tip_over_deg`` the run stops "tipped over"
+    t_tipped : float
+        Time (s) of the step at which the chassis tilted past the tip-over angle (the
+        run's last sample), nan if it did not.
     wheel_speed : (n, 6) wheel speeds, positive rolling forward (rad/s)
     normal_forces : (n, 6) wheel contact normal force, summed over the wheel's contacts
         with ground and step, mean over the record interval before each sample (N)
@@ -83,6 +89,8 @@ class SimResult:
     end_current: np.ndarray
     motor_peak_torque: float
     meta: dict = field(default_factory=dict)
+    tilt: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    t_tipped: float = math.nan
 
     def summary(self) -> dict:
         """Scalars of the run (JSON-ready)."""
@@ -95,6 +103,8 @@ class SimResult:
             "climbed": self.climbed,
             "outcome": self.outcome,
             "t_climbed": None if math.isnan(self.t_climbed) else self.t_climbed,
+            "t_tipped": None if math.isnan(self.t_tipped) else self.t_tipped,
+            "max_tilt_deg": float(np.degrees(np.max(self.tilt))) if len(self.tilt) else None,
             "duration": float(self.t[-1]),
             "travel_m": float(self.x[-1]),
             "final_slip": self.slip,
@@ -121,6 +131,7 @@ class SimResult:
             "y",
             "z",
             "pitch",
+            "tilt",
             "wheel_speed",
             "normal_forces",
             "vertical_forces",

@@ -33,10 +33,13 @@ from rbtools.dynamics.mjcf import Box, Terrain, spring_torque
 from rbtools.dynamics.model import (
     Handles,
     active_contacts,
+    bad_state_warnings,
     build_model,
     import_mujoco,
+    mujoco_messages,
     set_pose,
     slip_speeds,
+    warning_ids,
     wheel_contacts,
 )
 from rbtools.dynamics.motors import (
@@ -59,6 +62,12 @@ STARTS = ("front", "middle", "rear")
 #: longest simulated time simulate() accepts (s): a day of rover time
 DURATION_MAX = 86_400.0
 DIRECTIONS = tuple(d.value for d in Direction)
+#: MuJoCo integrates a joint's spring explicitly: a bogie of inertia I on a spring of
+#: stiffness k (natural frequency omega = sqrt(k / I)) needs omega * timestep below
+#: this.  The step diverges at 2 (the semi-implicit Euler limit); at 1 its frequency is
+#: 5 % off and a run already tips over spuriously near 2 (the paper's rover at 0.5 ms:
+#: 5e3 N*m/rad, omega * timestep = 1.9), so a run refuses beyond 1
+SPRING_STEP_LIMIT = 1.0
 #: contact heights (h_A, h_B, h_C) in units of the step height for each start, and the
 #: index of the leading wheel (the one against the step)
 _START_POSES = {
@@ -196,9 +205,54 @@ def simulate(
     cloop.requested(loop)  # validates
     direction = Direction.of(direction)
     pose, terrain, x_face = start_pose(rover, start, direction, p)
+    with mujoco_messages() as messages:
+        return _run(
+            rover,
+            start,
+            (mu_s, mu_d),
+            T,
+            p,
+            direction,
+            record_dt,
+            stop_when_climbed,
+            after_climb,
+            progress,
+            callback,
+            loop,
+            pose,
+            terrain,
+            x_face,
+            messages,
+        )
+
+
+def _run(
+    rover,
+    start,
+    friction,
+    T,
+    p,
+    direction,
+    record_dt,
+    stop_when_climbed,
+    after_climb,
+    progress,
+    callback,
+    loop,
+    pose,
+    terrain,
+    x_face,
+    messages,
+) -> SimResult:
+    """The run of :func:`simulate` (arguments checked), MuJoCo's warnings collected in
+    ``messages``."""
+    mu_s, mu_d = friction
     hs = terrain.boxes[0].height
     h = build_model(rover, p, terrain, "full", _initial_friction((mu_s, mu_d), p))
     m, d = h.model, h.data
+    stiff = spring_step_error(h, rover, p, pose)
+    if stiff is not None:
+        raise ValueError(f"simulate: {stiff}")
     set_pose(h, rover, pose, "full")
     s = direction.sign
     lead = _lead_index(direction, start)
@@ -216,11 +270,15 @@ def simulate(
     lx_cols = [col["wx"].start + i for i in lead_cols]
     buf = np.empty((min(nrec, 4095) + 1, col["width"].stop))
     wall0 = time.perf_counter()
-    stepper.advance(0, buf, 0)  # the first sample: the rover at rest, before any step
+    t_tipped = math.nan
+    # the first sample: the rover at rest, before any step
+    status = stepper.advance(0, buf, 0)
     j = 0
     while True:
         row = buf[j]
         t_j = float(row[0])
+        if status == cloop.BAD_STATE:
+            raise instability_error(h, rover, p, pose, stepper.t_step, messages)
         if (
             math.isnan(t_up)
             and all(row[c] >= up_z for c in lz_cols)
@@ -231,6 +289,9 @@ def simulate(
             callback(m, d)
         if bar and j % 20 == 0:
             bar(t_j, T)
+        if status == cloop.TIPPED:
+            t_tipped = t_j
+            break
         if stop_when_climbed and not math.isnan(t_up) and t_j >= t_up + after_climb:
             break
         if j == nrec:
@@ -239,7 +300,7 @@ def simulate(
         if j == len(buf):
             more = np.empty((min(len(buf), nrec + 1 - len(buf)), buf.shape[1]))
             buf = np.concatenate([buf, more])
-        stepper.advance(every, buf, j)
+        status = stepper.advance(every, buf, j)
     wall = time.perf_counter() - wall0
     if bar:
         bar(d.time, T, done=True)
@@ -252,6 +313,7 @@ def simulate(
         "pitch": np.array(
             [math.atan2(a, b) for a, b in rec[:, [col["r20"].start, col["r00"].start]]]
         ),
+        "tilt": np.arccos(np.clip(rec[:, col["r22"].start], -1.0, 1.0)),
         "ws": s * rec[:, col["qvel"]],
         "tau": rec[:, col["tau"]].copy(),  # the motor law's: positive driving forward
         "cur": rec[:, col["cur"]].copy(),
@@ -279,6 +341,7 @@ def simulate(
         current=arr["cur"],
         peak_torque=peak,
         drive_speed=p.speed / rover.r,
+        t_tipped=t_tipped,
     )
     sink = max(0.0, rover.r - min_z_wheels) if math.isfinite(min_z_wheels) else 0.0
     return SimResult(
@@ -290,6 +353,8 @@ def simulate(
         y=arr["y"],
         z=arr["z"],
         pitch=arr["pitch"],
+        tilt=arr["tilt"],
+        t_tipped=t_tipped,
         wheels=h.wheels,
         wheel_speed=arr["ws"],
         normal_forces=arr["fn"],
@@ -314,7 +379,82 @@ def simulate(
         end_torque=np.array(cl.end_torque),
         end_current=np.array(cl.end_current),
         motor_peak_torque=peak,
-        meta={"friction_model": p.friction_model, "step_height_m": hs, "loop": stepper.name},
+        meta={
+            "friction_model": p.friction_model,
+            "step_height_m": hs,
+            "loop": stepper.name,
+            "tip_over_deg": p.tip_over_deg,
+            **({"mujoco_warnings": list(messages)} if messages else {}),
+        },
+    )
+
+
+def tip_cosine(p: DynamicsParams) -> float:
+    """``cos(tip_over_deg)``: a chassis whose ``xmat[2, 2]`` (the vertical component of
+    its up axis) falls below it is tipped over (the same number in both loops)."""
+    return math.cos(math.radians(p.tip_over_deg))
+
+
+def bogie_inertia(h: Handles, rover: Rover, pose: Pose) -> float:
+    """The bogie's effective inertia about hinge E (kg*m^2) in ``pose``: ``1 /
+    (M^-1)_ii`` of the joint-space inertia at the bogie joints (the smallest of the
+    sides), what the spring drives.  Resets ``h.data`` to the pose."""
+    mj = import_mujoco()
+    m = h.model
+    set_pose(h, rover, pose, "full")
+    M = np.zeros((m.nv, m.nv))
+    try:
+        mj.mj_fullM(m, h.data, M)  # MuJoCo >= 3.4: (m, d, dst)
+    except TypeError:  # pragma: no cover - older MuJoCo: (m, dst, qM)
+        mj.mj_fullM(m, M, h.data.qM)
+    Minv = np.linalg.inv(M)
+    return float(min(1.0 / Minv[i, i] for i in h.bogie_dofs))
+
+
+def spring_step_error(h: Handles, rover: Rover, p: DynamicsParams, pose: Pose) -> str | None:
+    """Why the bogie's spring is too stiff for the time step, or None.
+
+    MuJoCo integrates a joint's spring explicitly: on a bogie of effective inertia I
+    (:func:`bogie_inertia`, in ``pose``) a spring of stiffness k oscillates at omega =
+    sqrt(k / I), which the step follows only while omega * timestep <
+    :data:`SPRING_STEP_LIMIT` (resets ``h.data`` to the pose)."""
+    k, dt = rover.spring_k, p.timestep
+    if not k > 0:
+        return None
+    I_b = bogie_inertia(h, rover, pose)
+    omega = math.sqrt(k / I_b)
+    if omega * dt < SPRING_STEP_LIMIT:
+        return None
+    k_max = I_b * (SPRING_STEP_LIMIT / dt) ** 2
+    return (
+        f"spring_k = {k:.6g} N*m/rad is too stiff for timestep = {dt:.6g} s: the bogie "
+        f"(I = {I_b:.4g} kg*m^2 about hinge E) springs at omega = sqrt(spring_k / I) = "
+        f"{omega:.4g} rad/s and MuJoCo integrates the spring explicitly, which follows it "
+        f"only for omega * timestep < {SPRING_STEP_LIMIT:g} (here {omega * dt:.4g}): use "
+        f"spring_k < {k_max:.4g} N*m/rad at this timestep, or timestep < "
+        f"{SPRING_STEP_LIMIT / omega:.4g} s (DynamicsParams.timestep)"
+    )
+
+
+def instability_error(
+    h: Handles, rover: Rover, p: DynamicsParams, pose: Pose, t: float, messages
+) -> ValueError:
+    """The error of a run whose MuJoCo state went bad (NaN, Inf or huge values) in the
+    step from time ``t``, naming the parameter most likely responsible: the spring when
+    its frequency outruns the time step (:func:`spring_step_error`), else the time
+    step."""
+    counted = bad_state_warnings(h.data)
+    said = "; ".join(dict.fromkeys(messages)) or ", ".join(counted) or "non-finite qpos/qvel"
+    head = f"simulate: the MuJoCo state went bad in the step from t = {t:.6g} s ({said})"
+    why = spring_step_error(h, rover, p, pose)
+    if why is not None:
+        return ValueError(f"{head}: {why}")
+    return ValueError(
+        f"{head}: the integration with timestep = {p.timestep:.6g} s "
+        "(DynamicsParams.timestep) diverged; use a smaller timestep, or check the "
+        f"rover's masses (m_body = {rover.m_body:.6g} kg, m_wheel = {rover.m_wheel:.6g} "
+        f"kg), spring_preload = {rover.spring_preload:.6g} N*m and the contact solref = "
+        f"{p.solref}"
     )
 
 
@@ -343,6 +483,9 @@ class _NumpyStepper:
         self.loop = SpeedLoop(nw, p.speed_gain_i)
         self.acc_n, self.acc_z, self.n_acc = np.zeros(nw), np.zeros(nw), 0
         self.const_spring = rover.spring_one_sided or rover.spring_k == 0
+        self.t_step = h.data.time  # the time at the start of the last step
+        self.cos_tip = tip_cosine(p)
+        self.bad_ids = warning_ids()
         m = h.model
         if m.nu != nw or np.any(m.actuator_trnid[:, 0] != [m.dof_jntid[i] for i in h.wheel_dofs]):
             raise AssertionError("the actuators must be the wheel motors, in wheel order")
@@ -354,15 +497,33 @@ class _NumpyStepper:
         self.acc_z += fz
         self.n_acc += 1
 
-    def advance(self, n: int, buf: np.ndarray, j: int) -> None:
-        """``n`` steps (n = 0: sum the current contact forces only), then record row
-        ``j`` of ``buf``."""
+    def _check(self) -> int:
+        """:data:`~rbtools.dynamics.cloop.BAD_STATE` when MuJoCo counted a bad-state
+        warning or qpos/qvel is not finite, :data:`~.cloop.TIPPED` when the chassis'
+        up axis tilts past the tip-over angle, else :data:`~.cloop.RUNNING` (the C
+        loop's ``check``)."""
+        d = self.h.data
+        w = d.warning
+        if any(w[i].number > 0 for i in self.bad_ids):
+            return cloop.BAD_STATE
+        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
+            return cloop.BAD_STATE
+        if d.xmat[self.h.root_body][8] < self.cos_tip:
+            return cloop.TIPPED
+        return cloop.RUNNING
+
+    def advance(self, n: int, buf: np.ndarray, j: int) -> int:
+        """``n`` steps (n = 0: sum the current contact forces only), each checked
+        (:meth:`_check`), then record row ``j`` of ``buf``; a failed check ends the
+        steps there.  Returns the check's code."""
         mj = import_mujoco()
         h, p, s, rover = self.h, self.p, self.s, self.rover
         m, d = h.model, h.data
+        rc = cloop.RUNNING
         if n == 0:
             self._accumulate()
-        for _ in range(n):
+            rc = self._check()
+        for _ in range(n if rc == cloop.RUNNING else 0):
             omega = s * d.qvel[h.wheel_dofs]
             ref = reference_speed(d.time - p.drive_delay, self.omega_max, self.alpha_max)
             ms = motor_step(p.motor, ref, omega, p.speed_gain, self.loop.integral)
@@ -377,13 +538,17 @@ class _NumpyStepper:
             if self.const_spring:
                 q = d.qpos[h.bogie_qpos]
                 d.qfrc_applied[h.bogie_dofs] = [spring_torque(rover, float(qi)) for qi in q]
+            self.t_step = d.time
             mj.mj_step(m, d)
             self._accumulate()
+            rc = self._check()
+            if rc != cloop.RUNNING:
+                break
         c, row = self.cols, buf[j]
         row[0] = d.time
         row[c["xpos"]] = d.xpos[h.root_body]
         R = d.xmat[h.root_body]
-        row[c["r20"]], row[c["r00"]] = R[6], R[0]
+        row[c["r20"]], row[c["r00"]], row[c["r22"]] = R[6], R[0], R[8]
         row[c["qvel"]] = d.qvel[h.wheel_dofs]
         row[c["fn"]] = self.acc_n / self.n_acc
         row[c["fz"]] = self.acc_z / self.n_acc
@@ -393,6 +558,7 @@ class _NumpyStepper:
         row[c["wx"]] = d.xpos[h.wheel_bodies][:, 0]
         row[c["q"]] = d.qpos[h.bogie_qpos]
         self.acc_n, self.acc_z, self.n_acc = np.zeros_like(self.acc_n), np.zeros_like(self.acc_z), 0
+        return rc
 
 
 class _CStepper:
@@ -443,10 +609,11 @@ class _CStepper:
                 ref.mu_d,
                 p.stribeck_velocity,
                 spring_torque(rover, 0.0) if const_moment else 0.0,
+                ref.cos_tip,
             ],
             dtype=float,
         )
-        self.st = np.zeros(5 * nw + 1)
+        self.st = np.zeros(5 * nw + 2)
         self.st[nw : 2 * nw] = ref.ms.torque
         self.st[2 * nw : 3 * nw] = ref.ms.current
         self.fn = fn
@@ -458,12 +625,18 @@ class _CStepper:
             self.st.ctypes.data,
         )
 
-    def advance(self, n: int, buf: np.ndarray, j: int) -> None:
+    def advance(self, n: int, buf: np.ndarray, j: int) -> int:
         if not buf.flags.c_contiguous:
             raise ValueError("the record buffer must be C-contiguous")
         rc = self.fn(*self.args, n, buf.ctypes.data + j * buf.strides[0])
-        if rc != 0:
+        if rc not in (cloop.RUNNING, cloop.TIPPED, cloop.BAD_STATE):
             raise RuntimeError(f"rb_advance failed ({rc})")
+        return rc
+
+    @property
+    def t_step(self) -> float:
+        """The time at the start of the last step (s)."""
+        return float(self.st[-1])
 
 
 def _stepper(h, rover, p, s, mu, loop):

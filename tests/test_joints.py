@@ -3,6 +3,7 @@ bogie's stops is not climbable, every climbing answer says so, and the MuJoCo mo
 stops the bogie where the rover does."""
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -130,3 +131,48 @@ def test_the_readme_optimum_with_35_deg_stops():
     c = rb.climbable_height(OPTIMUM.with_(bogie_range=STOPS), 0.55, drives="brake")
     assert c.height == pytest.approx(0.07347, abs=2e-5)
     assert c.limited_by == "B pressed (joint limit: bogie)"
+
+
+# -- one source: the MuJoCo model's stops are the rover's ----------------------------------------
+def _joint_range(xml: str, name: str):
+    m = re.search(rf'<joint name="{name}"[^>]*?range="([^"]+)"', xml)
+    return None if m is None else tuple(float(v) for v in m.group(1).split())
+
+
+def test_the_mjcf_joint_range_is_the_rovers():
+    pytest.importorskip("mujoco")
+    from rbtools.dynamics import DynamicsParams, mjcf
+
+    r = PAPER.with_(bogie_range=(-0.4, 0.5), rocker_range=(-0.2, 0.3))
+    for variant, names in (("full", ("bogie_L", "bogie_R")), ("planar", ("bogie",))):
+        xml = mjcf(r, variant=variant)
+        for n in names:
+            assert _joint_range(xml, n) == pytest.approx((-0.4, 0.5), abs=1e-9)
+    full = mjcf(r)
+    assert _joint_range(full, "rocker_L") == pytest.approx((-0.2, 0.3), abs=1e-9)
+    assert _joint_range(full, "rocker_R") == pytest.approx((-0.3, 0.2), abs=1e-9)  # mirrored
+    # without stops of its own the model keeps its +-35 deg (the bogie would flip over)
+    xml = mjcf(PAPER)
+    assert _joint_range(xml, "bogie_L") == pytest.approx(STOPS, abs=1e-9)
+    assert _joint_range(xml, "rocker_L") is None
+    assert DynamicsParams().bogie_stops == pytest.approx(STOPS)
+
+
+# -- the design optimiser respects the stops -----------------------------------------------------
+def test_the_design_optimum_keeps_every_pose_within_the_stops():
+    """The README example with +-35 deg stops: the NLP's joint-limit rows
+    (rbtools.design.nlp.joint_limit_rows) hold the optimum where the climbable height of
+    the rover with stops agrees with it; no height up to it turns the bogie beyond
+    them."""
+    base = PAPER.with_(bogie_range=STOPS)
+    o = rb.optimise_design(base, "climbable_height", ("L1", "L2", "L3", "L4"), friction=0.55,
+                           constraints={"max_wheelbase": 0.24, "min_clearance": 0.085})  # fmt: skip
+    assert o.rover.bogie_range == STOPS
+    assert o.verification["agrees"]
+    c = rb.climbable_height(o.rover, 0.55)
+    assert o.value == pytest.approx(c.height, abs=2e-5)
+    hs = np.linspace(1e-4, o.value, 200)
+    for wheel in "ABC":
+        assert step_phase(o.rover, wheel, hs).within_limits.all(), wheel
+    # the stops cost height: the optimum without them is beyond them
+    assert o.value < 0.1080 and "joint limit: bogie" in c.limited_by

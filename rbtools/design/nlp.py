@@ -37,6 +37,8 @@ class Structure:
     direction: str
     n_heights: int  # checked heights of the climbable height (0 for the others)
     drives: str = asm.DRIVES  # the signs the free drives may take ("brake" or "propel")
+    #: the rover has a bogie_range: each phase's bogie turn within it (joint_limit_rows)
+    bogie_range: bool = False
 
 
 #: parameter vector layout (the numbers of one problem)
@@ -56,6 +58,8 @@ P_NAMES = (
     "scale:force",
     "scale:length",
     "scale:value",
+    "bogie_min",
+    "bogie_max",
 )
 
 
@@ -209,6 +213,9 @@ def _build(st: Structure) -> NLP:
         or {"max_disparity", "min_flat_load"} & set(st.constraints)
         or envelope
     )
+    if st.bogie_range:
+        joint_limit_rows(st, theta, wl, os_, _limit_heights(st, theta, v, P, p), P, g, names,
+                         lb, ub)  # fmt: skip
     envelope_rows = {}
     if flat_needed:
         envelope_rows = _flat_block(st, theta, wl, os_, v, P, envelope, g, names, lb, ub)
@@ -292,6 +299,43 @@ def _flat_block(st, theta, wl, os_, v, P, envelope, g, names, lb, ub) -> dict:
     return envelope_rows
 
 
+def _limit_heights(st, theta, v, P, p) -> list:
+    """The step heights of the force blocks (the checked heights of the climbable
+    height, the step of ``min_friction``, ``min_height``), in their order."""
+    heights = []
+    if st.objective == "climbable_height":
+        heights += [_checked(p, m, P["scale:value"] * v, theta) for m in range(st.n_heights)]
+    elif st.objective == "min_friction":
+        heights.append(P["step_height"])
+    if "min_height" in st.constraints:
+        heights.append(P["min_height"])
+    return heights
+
+
+def joint_limit_rows(st, theta, wl, os_, heights, P, g, names, lb, ub) -> None:
+    """The joint limits (docs/model.md, "Joint limits"): at each height, each phase's
+    bogie turn from the flat pose, ``psi - psi0`` (both the generated functions'
+    ``psi``, :func:`rbtools.step.designs.phase_model` and ``flat_model``), within the
+    rover's ``bogie_range`` (the parameters ``bogie_min``, ``bogie_max``, rad): two rows
+    ``turn - bogie_min >= 0`` and ``bogie_max - turn >= 0`` per phase."""
+    psi0 = flat_model(theta, wl, os_)["psi"]
+    for m, H in enumerate(heights):
+        for wheel in Direction(st.direction).order:
+            turn = phase_model(wheel, st.direction, theta, wl, os_, H)["psi"] - psi0
+            tag = f"limit h#{m}: {wheel} pressed"
+            g += [turn - P["bogie_min"], P["bogie_max"] - turn]
+            names += [f"{tag}: bogie >= bogie_min", f"{tag}: bogie <= bogie_max"]
+            lb += [0.0, 0.0]
+            ub += [math.inf, math.inf]
+
+
+def limit_params(rover) -> dict:
+    """``bogie_min``, ``bogie_max`` (rad) of the parameter vector: the rover's
+    ``bogie_range`` (a whole turn either way, never binding, without one)."""
+    lo, hi = rover.bogie_range or (-2 * math.pi, 2 * math.pi)
+    return {"bogie_min": float(lo), "bogie_max": float(hi)}
+
+
 def _equilibria(st, theta, wl, os_, v, P, p):
     """(M, b) of every force block, in the order of the blocks (for the initial guess)."""
     Vs = P["scale:value"]
@@ -362,6 +406,7 @@ def params(st, rover, wl, f, ff, H, levels, scales, Fs, Ls, Vs, fractions) -> np
         face_friction=ff,
         step_height=H,
         **levels,
+        **limit_params(rover),
     )
     vals.update({f"scale:{n}": scales[n] for n in DESIGN_FIELDS})
     vals.update({"scale:force": Fs, "scale:length": Ls, "scale:value": Vs})

@@ -463,7 +463,14 @@ def _solve(run: _Run, fracs, x_init_list, round_no) -> list:
 
 def _structure(run: _Run, variables, n_frac: int) -> Structure:
     """The NLP's structure of ``run`` with ``variables`` and ``n_frac`` checked heights."""
-    return Structure(run.objective, tuple(variables), run.ckeys, run.direction.value, n_frac)
+    return Structure(run.objective, tuple(variables), run.ckeys, run.direction.value, n_frac,
+                     **_limit_structure(run))  # fmt: skip
+
+
+def _limit_structure(run: _Run) -> dict:
+    """The joint-limit rows (:func:`rbtools.design.nlp.joint_limit_rows`) where the
+    rover has a ``bogie_range``."""
+    return {"bogie_range": run.rover.bogie_range is not None}
 
 
 def _initial_points(run: _Run, starts: int, seed: int) -> list:

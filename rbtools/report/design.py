@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import csv
 import importlib.util
+import math
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -137,8 +138,31 @@ def _beyond(rover: rb.Rover, ch: dict) -> str:
             f"{m:g} N*mm -> {h:.1f} mm" for m, h in zip(ch["preload_nmm"], ch["height_mm"][i])
         )
         + ".",
+        "",
+        _joint_limit_note(),
     ]
     return "\n".join(lines)
+
+
+#: the bogie stops of the note on joint limits (rad): the MuJoCo model's default
+_STOPS = (math.radians(-35.0), math.radians(35.0))
+
+
+def _joint_limit_note() -> str:
+    """Where a joint limit would change a printed value: the paper's model has no stops
+    (``Rover.paper()``), so none is used above; with the bogie stopped at +-35 deg the
+    printed poses (Tables IV-V) are unchanged and only the climbable height's plateau
+    (every phase's grip met, f = 1) moves (docs/model.md, "Joint limits")."""
+    free = rb.climbable_height(rb.Rover.paper(), 1.0)
+    stop = rb.climbable_height(rb.Rover.paper(bogie_range=_STOPS), 1.0)
+    return (
+        "Joint limits: the paper's model has no stops on the bogie (`Rover.paper()`, "
+        "`bogie_range=None`), and neither has any value above. With the bogie stopped at "
+        "+-35 deg from its flat pose (the MuJoCo model's stops) no printed pose changes "
+        "(Tables IV-V turn it by -13.5 and +12.9 deg); the climbable height's plateau "
+        f"(f = 1) falls from {free.height * 1000:.1f} mm ({free.limited_by}) to "
+        f"{stop.height * 1000:.1f} mm ({stop.limited_by})."
+    )
 
 
 # -- Fig. 33: the reactions of Eq. (16) at the minimum preload vs the torque on the wheels

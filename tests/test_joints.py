@@ -176,3 +176,13 @@ def test_the_design_optimum_keeps_every_pose_within_the_stops():
         assert step_phase(o.rover, wheel, hs).within_limits.all(), wheel
     # the stops cost height: the optimum without them is beyond them
     assert o.value < 0.1080 and "joint limit: bogie" in c.limited_by
+
+
+def test_a_sweep_keeps_the_rovers_stops():
+    from rbtools.design.sweep import sweep
+
+    r = PAPER.with_(bogie_range=STOPS)
+    df = sweep(r, {"friction": [1.0]}, metrics=("climbable_height",), progress=False)
+    c = rb.climbable_height(r, 1.0)
+    assert df["climbable_height"][0] == c.height
+    assert df["climbable_limited_by"][0] == c.limited_by == "B pressed (joint limit: bogie)"

@@ -166,6 +166,7 @@ def evaluate_chunk(spec: dict, chunk: dict) -> dict:
         np.ascontiguousarray(theta),
         np.ascontiguousarray(wl),
         np.full(n, 1.0 if base.spring_one_sided else 0.0),
+        _bogie_columns(base, n),
     )
     out: dict = {}
     metrics = spec["metrics"]
@@ -187,6 +188,13 @@ def evaluate_chunk(spec: dict, chunk: dict) -> dict:
         if "load_disparity" in metrics:
             out["load_disparity"] = np.where(valid, disp, np.nan)
     return out
+
+
+def _bogie_columns(base: Rover, n: int) -> np.ndarray:
+    """(n, 2) the rover's ``bogie_range`` (rad; -inf/inf without stops), which a sweep
+    keeps: the climbing metrics respect its joint limits (docs/model.md)."""
+    lo, hi = base.bogie_range or (-np.inf, np.inf)
+    return np.tile([lo, hi], (n, 1))
 
 
 def _min_preload(base, field, fr, ff, H, mm, d) -> np.ndarray:

@@ -228,3 +228,17 @@ def test_the_braking_optimum_disagrees_and_the_propelling_one_agrees():
     }
     propel = rb.climbable_height(OPTIMUM, 0.55, drives="propel").height
     assert dynamic_agreement(OPTIMUM, propel, 0.55).agrees
+
+
+def test_a_handler_installed_before_still_gets_the_warnings(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    got = []
+    mine = got.append
+    mujoco.set_mju_user_warning(mine)
+    try:
+        with pytest.raises(ValueError, match="QVEL"):
+            rb.simulate(rb.Rover.paper(), duration=0.1, callback=_poison)
+        assert mujoco.get_mju_user_warning() is mine
+    finally:
+        mujoco.set_mju_user_warning(None)
+    assert len(got) == 1 and "QVEL" in got[0] and os.listdir(tmp_path) == []

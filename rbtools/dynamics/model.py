@@ -47,6 +47,9 @@ def _on_warning(msg: str) -> None:
         log.warning("MuJoCo: %s", msg)
     else:
         sink.append(str(msg))
+    outer = _messages_saved
+    if outer is not None:  # a handler installed before ours (e.g. the command line's)
+        outer(msg)
 
 
 @contextlib.contextmanager
@@ -56,8 +59,9 @@ def mujoco_messages():
     MuJoCo's default warning handler prints each warning and appends it to
     ``MUJOCO_LOG.TXT`` in the working directory; inside this context a handler of ours
     (``mujoco.set_mju_user_warning``, process-wide, restored when the last context
-    ends) takes them instead, so a run never writes into the working directory.
-    Warnings of other threads meanwhile go to the ``rbtools`` logger."""
+    ends) takes them instead, so a run never writes into the working directory.  A
+    handler installed before (e.g. by the command line) still gets each warning;
+    warnings of other threads meanwhile go to the ``rbtools`` logger."""
     global _messages_depth, _messages_saved
     mj = import_mujoco()
     with _messages_lock:

@@ -68,6 +68,9 @@ DIRECTIONS = tuple(d.value for d in Direction)
 #: 5 % off and a run already tips over spuriously near 2 (the paper's rover at 0.5 ms:
 #: 5e3 N*m/rad, omega * timestep = 1.9), so a run refuses beyond 1
 SPRING_STEP_LIMIT = 1.0
+#: the turn of the bogie (rad) the spring's preload alone gives it in one step, beyond
+#: which an unstable run names the preload
+PRELOAD_STEP_TURN = 0.1
 #: contact heights (h_A, h_B, h_C) in units of the step height for each start, and the
 #: index of the leading wheel (the one against the step)
 _START_POSES = {
@@ -430,7 +433,8 @@ def spring_step_error(h: Handles, rover: Rover, p: DynamicsParams, pose: Pose) -
         f"spring_k = {k:.6g} N*m/rad is too stiff for timestep = {dt:.6g} s: the bogie "
         f"(I = {I_b:.4g} kg*m^2 about hinge E) springs at omega = sqrt(spring_k / I) = "
         f"{omega:.4g} rad/s and MuJoCo integrates the spring explicitly, which follows it "
-        f"only for omega * timestep < {SPRING_STEP_LIMIT:g} (here {omega * dt:.4g}): use "
+        f"only for omega * timestep < {SPRING_STEP_LIMIT:g} (here {omega * dt:.4g}; the "
+        "run would be unstable, or wrong): use "
         f"spring_k < {k_max:.4g} N*m/rad at this timestep, or timestep < "
         f"{SPRING_STEP_LIMIT / omega:.4g} s (DynamicsParams.timestep)"
     )
@@ -449,6 +453,17 @@ def instability_error(
     why = spring_step_error(h, rover, p, pose)
     if why is not None:
         return ValueError(f"{head}: {why}")
+    I_b = bogie_inertia(h, rover, pose)
+    turn = abs(rover.spring_preload) / I_b * p.timestep**2
+    if turn > PRELOAD_STEP_TURN:
+        return ValueError(
+            f"{head}: spring_preload = {rover.spring_preload:.6g} N*m is too large for "
+            f"timestep = {p.timestep:.6g} s: alone it would turn the bogie (I = "
+            f"{I_b:.4g} kg*m^2 about hinge E) by M_k0 / I * timestep^2 = {turn:.4g} rad in "
+            f"one step (more than {PRELOAD_STEP_TURN:g} rad a step does not integrate): use "
+            f"|spring_preload| < {PRELOAD_STEP_TURN * I_b / p.timestep**2:.4g} N*m at this "
+            "timestep"
+        )
     return ValueError(
         f"{head}: the integration with timestep = {p.timestep:.6g} s "
         "(DynamicsParams.timestep) diverged; use a smaller timestep, or check the "

@@ -500,7 +500,11 @@ class _NumpyStepper:
         self.const_spring = rover.spring_one_sided or rover.spring_k == 0
         self.t_step = h.data.time  # the time at the start of the last step
         self.cos_tip = tip_cosine(p)
-        self.bad_ids = warning_ids()
+        # live views of the data: the warning counters of a bad state, qpos and qvel
+        d = h.data
+        self.bad_counts = d.warning.number
+        self.bad_ids = np.array(warning_ids())
+        self.qpos, self.qvel = d.qpos, d.qvel
         m = h.model
         if m.nu != nw or np.any(m.actuator_trnid[:, 0] != [m.dof_jntid[i] for i in h.wheel_dofs]):
             raise AssertionError("the actuators must be the wheel motors, in wheel order")
@@ -517,13 +521,11 @@ class _NumpyStepper:
         warning or qpos/qvel is not finite, :data:`~.cloop.TIPPED` when the chassis'
         up axis tilts past the tip-over angle, else :data:`~.cloop.RUNNING` (the C
         loop's ``check``)."""
-        d = self.h.data
-        w = d.warning
-        if any(w[i].number > 0 for i in self.bad_ids):
+        if self.bad_counts[self.bad_ids].any():
             return cloop.BAD_STATE
-        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
+        if not (np.isfinite(self.qpos).all() and np.isfinite(self.qvel).all()):
             return cloop.BAD_STATE
-        if d.xmat[self.h.root_body][8] < self.cos_tip:
+        if self.h.data.xmat[self.h.root_body][8] < self.cos_tip:
             return cloop.TIPPED
         return cloop.RUNNING
 

@@ -457,7 +457,8 @@ def test_backend_environment_variable(monkeypatch):
 def test_min_preload_batch_zero_preload_fallback_rows_of_the_benchmark_grid():
     """The benchmark's grid (step height x friction): rows where both drives at their grip
     limit fail but admissible drives need no preload answer exactly 0 through the "best"
-    rule, as rbtools.min_preload does, and every row agrees with it."""
+    rule, as rbtools.min_preload does, and every row agrees with it; with signed=True
+    those rows give the "best" rule's least signed preload, <= 0 (issue 19)."""
     from rbtools.batch import min_preload_batch
 
     rover = rb.Rover.paper()
@@ -475,9 +476,9 @@ def test_min_preload_batch_zero_preload_fallback_rows_of_the_benchmark_grid():
         assert pb.rule_used[i] == sol.drive_rule
         if sol.drive_rule == "best":
             assert sol.preload == 0.0
-            with pytest.raises(ValueError):
-                rb.min_preload(rover, float(f[i]), step_height=float(H[i]), mass_model="body",
-                               signed=True)  # fmt: skip
+            signed = rb.min_preload_solution(rover, float(f[i]), step_height=float(H[i]),
+                                             mass_model="body", signed=True)  # fmt: skip
+            assert signed.preload <= 0.0 and signed.drive_rule == "best"
     assert (pb.rule_used == "best").any()
 
 

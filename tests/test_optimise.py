@@ -158,10 +158,10 @@ def test_no_preload_can_help_raises_naming_the_condition(rover):
     with pytest.raises(ValueError, match="drive_rule='best': no preload"):
         min_preload(rover.with_(e=0.005), 0.1, drive_rule="best", mass_model="body")
     # drives at their grip limit with f = 1 push the bogie over (B unloads, F_C > F_C*):
-    # the rule's own end point has no solution (signed asks for the root itself) ...
-    with pytest.raises(ValueError, match="negative drive F_B|unloads wheel B"):
-        min_preload(rover, 1.0, signed=True, mass_model="body")
-    # ... while admissible drives on the way need no preload at all, so the answer is 0
+    # the rule's own end point has no solution, while admissible drives on the way need
+    # no preload at all, so the answer is 0 (signed: the least signed one, issue 19)
+    signed = min_preload_solution(rover, 1.0, signed=True, mass_model="body")
+    assert signed.preload <= 0.0 and signed.drive_rule == "best"
     assert min_preload(rover, 1.0, drive_rule="best", mass_model="body") == 0.0
     assert min_preload(rover, 1.0, mass_model="body") == 0.0
     sol = min_preload_solution(rover, 1.0, mass_model="body")
@@ -381,7 +381,8 @@ def _ref_maps(rover, wl, wheel, height, direction):
 def _reference_x(rover, f, ff, rule, mass_model, height, direction, signed):
     """(M_k0, F_i1, F_i2) by numpy from the phase maps, as min_preload computed it before
     its scalar fast path: ``grip_limit`` by ``numpy.linalg.solve`` (the no-preload check
-    first), ``best`` by one ``numpy.linalg.solve`` per vertex of the LP."""
+    first; signed where none is needed, the least preload along the rule at which every
+    check holds), ``best`` by one ``numpy.linalg.solve`` per vertex of the LP."""
     import itertools
 
     wl = loads(rover, mass_model)
@@ -392,21 +393,36 @@ def _reference_x(rover, f, ff, rule, mass_model, height, direction, signed):
     G = J[:, [0, 1 + i1, 1 + i2]]
     face_row, face_rhs = ff * G[j] - G[3], -(ff * c[j] - c[3])
     e = np.eye(3)
+    # every check as a row R x >= h: Eq. 10, the drives >= 0, every wheel loaded, the
+    # face's friction lifting the pressed wheel (t >= 0), the flat-ground loads
+    checks = [face_row, e[1], e[2], G[i1], G[i2], G[j], G[3], *(fs[i] * e[0] for i in range(3))]
+    check_rhs = [face_rhs, 0.0, 0.0, -c[i1], -c[i2], -c[j], -c[3], *(-fc[i] for i in range(3))]
     if rule == "grip_limit":
         A = np.array([face_row, e[1] - f * G[i1], e[2] - f * G[i2]])
         b = np.array([face_rhs, f * c[i1], f * c[i2]])
+        F0 = np.linalg.solve(A[1:, 1:], b[1:])
+        x0 = np.array([0.0, *F0])
+        if face_row @ x0 - face_rhs < 0:
+            return np.linalg.solve(A, b)
         if not signed:
-            x0 = np.array([0.0, *np.linalg.solve(A[1:, 1:], b[1:])])
-            if face_row @ x0 - face_rhs >= 0:
-                return x0
-        x = np.linalg.solve(A, b)
+            return x0
+        # signed, no preload needed: the least M <= 0 along the rule's drives
+        # F(M) = F0 + dF M at which every check still holds (issue 19)
+        dF = np.linalg.solve(A[1:, 1:], -A[1:, 0])
+        roots = []
+        for row, h in zip(checks, check_rhs):
+            a0, a1 = row @ x0 - h, row[0] + row[1:] @ dF
+            if a1 > 1e-12 * (abs(row[0]) + np.abs(row[1:]) @ np.abs(dF)):  # falls with M
+                roots.append(min(-a0 / a1, 0.0))
+        M = max(roots)
+        return np.array([M, *(F0 + dF * M)])
     else:
         rows, rhs = [face_row], [face_rhs]
         for k, i in enumerate((i1, i2)):
             rows += [f * G[i] - e[1 + k], e[1 + k], G[i]]
             rhs += [-f * c[i], 0.0, -c[i]]
-        rows += [G[j], *(np.array([fs[i], 0.0, 0.0]) for i in range(3))]
-        rhs += [-c[j], *(-fc[i] for i in range(3))]
+        rows += [G[j], G[3], *(np.array([fs[i], 0.0, 0.0]) for i in range(3))]
+        rhs += [-c[j], -c[3], *(-fc[i] for i in range(3))]
         if not signed:
             rows.append(e[0])
             rhs.append(0.0)

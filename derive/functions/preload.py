@@ -18,7 +18,11 @@ PRELOAD_RULES = ("grip_limit", "static_limit", "equal", "rear_only", "middle_onl
 #: (rbtools/step/preload.py uses the same numbers); -1: the phase itself is not valid
 PRELOAD_CODES = ("ok", "slope", "no_eq", "lift", "neg_drive", "unloads", "slips",
                  "not_pressed", "pulls", "no_lp")  # fmt: skip
-_PRELOAD_TOL = 1e-9  # N: the sign checks on forces of order 1 N
+#: the sign checks' tolerance relative to the rover: forces to ``_PRELOAD_RTOL W`` (W the
+#: half-rover weight ``|W_b| + 3 |W_w|`` of the ``loads`` input), so that a rover's answer
+#: does not depend on its units or size; in each kernel's manifest entry (``rtol``), where
+#: rbtools/step/preload.py reads it for its numpy rows
+_PRELOAD_RTOL = 1e-10
 _CODE = {n: float(k) for k, n in enumerate(PRELOAD_CODES)}
 
 
@@ -59,14 +63,23 @@ def _preload_rows(wheel: str, direction: str) -> dict:
         "limit": {i: _affine(pressed[3 * i], x) for i in (i1, i2)},
         "static_limit": {i: _affine(flat_rows[3 * i], x) for i in (i1, i2)},
         "loaded": {i: _affine(pressed[3 * i + 2], x) for i in range(3)},
+        "lifted": _affine(q[3], x),
         "drive": [_affine(x[1], x), _affine(x[2], x)],
     }  # fmt: skip
 
 
+def _tol(P: dict) -> ca.SX:
+    """The force tolerance of the checks (N): :data:`_PRELOAD_RTOL` times the weight."""
+    wl = P["inputs"]["loads"]
+    return _PRELOAD_RTOL * (ca.fabs(wl[0]) + 3 * ca.fabs(wl[1]))
+
+
 def _preload_checks(P: dict, xs, code) -> tuple[ca.SX, ca.SX, ca.SX]:
     """``(q, flat loads, code)`` at the solution ``xs`` with ``code`` 0 (ok): the checks
-    of :func:`rbtools.step.preload._validate` in its order, the first failure's code."""
-    tol = _PRELOAD_TOL
+    of :func:`rbtools.step.preload._validate` in its order, the first failure's code
+    (a flat load, a drive, a load and the face's friction each to :func:`_tol`; the
+    push strictly positive)."""
+    tol = _tol(P)
     (i1, i2), j = P["drivers"], P["j"]
     fc, fs = P["inputs"]["flat"][:3], P["inputs"]["flat"][3:]
     cA, fg = P["inputs"]["cohesion"], P["inputs"]["friction"]
@@ -74,7 +87,7 @@ def _preload_checks(P: dict, xs, code) -> tuple[ca.SX, ca.SX, ca.SX]:
     fl = fc + fs * xs[0]
     F1, F2, q1, q2 = xs[1], xs[2], qs[i1], qs[i2]
     checks = [  # (holds, error code), in order
-        (ca.logic_and(ca.logic_and(fl[0] > 0, fl[1] > 0), fl[2] > 0), "lift"),
+        (ca.logic_and(ca.logic_and(fl[0] >= -tol, fl[1] >= -tol), fl[2] >= -tol), "lift"),
         (F1 >= -tol, "neg_drive"), (q1 >= -tol, "unloads"), (F1 <= cA + fg * q1 + tol, "slips"),
         (F2 >= -tol, "neg_drive"), (q2 >= -tol, "unloads"), (F2 <= cA + fg * q2 + tol, "slips"),
         (qs[j] > 0, "not_pressed"), (qs[3] >= -tol, "pulls"),
@@ -100,6 +113,7 @@ def _preload_function(name: str, P: dict, extra: dict, outs: dict, doc: str):
         "outputs": {n: int(fn.nnz_out(i)) for i, n in enumerate(outs)},
         "row_inputs": list(rows),
         "codes": list(PRELOAD_CODES),
+        "rtol": _PRELOAD_RTOL,
     }
     return fn, meta
 
@@ -128,7 +142,7 @@ def build_min_preload(wheel: str, direction: str, rule: str):
         rear, middle = (i1, i2) if direction == "rocker_forward" else (i2, i1)
         drv = rear if rule == "rear_only" else middle
         cands = [(limit[drv], drive[1 if drv == i1 else 0], None)]
-    tol = _PRELOAD_TOL
+    tol = _tol(P)
     xs = ca.vertcat(0.0, 0.0, 0.0)  # kept where no candidate answers (codes 1, 2)
     code, slope_out, open_ = ca.SX(_CODE["no_eq"]), ca.SX(0.0), ca.SX(1.0)
     for r1, r2, within in cands:
@@ -155,7 +169,8 @@ def build_min_preload(wheel: str, direction: str, rule: str):
         xs = ca.if_else(zero, x0, xs)
         code = ca.if_else(zero, 0.0, code)
         open_ = ca.logic_and(open_, ca.logic_not(zero))
-        scale = ca.fmax(ca.fmax(1.0, ca.fabs(face[1])), ca.fmax(ca.fabs(face[2]), ca.fabs(face[3])))
+        # the slope against its own terms (N per N*m each): no unit or size enters
+        scale = ca.fabs(face[1]) + ca.fabs(face[2] * dFa) + ca.fabs(face[3] * dFb)
         solvable = ca.logic_and(okB, ca.fabs(slope) > 1e-12 * scale)
         M = ca.if_else(solvable, -m0 / slope, 0.0)
         xc = ca.vertcat(M, F0a + dFa * M, F0b + dFb * M)
@@ -194,21 +209,23 @@ def build_min_preload_zero(wheel: str, direction: str):
     """The zero-preload case of the "best" rule on the rows of
     :func:`build_min_preload` (``rbtools.step.preload._solve_best`` with ``zero_only``, at
     ``M_k0 = 0``, where the flat-ground loads bound the preload from below at 0): the
-    general rows (Eq. 10's, each driver's grip limit, ``F_i >= 0``, every wheel loaded)
-    at ``M_k0 = 0`` are lines in the drives' plane; their intersections in pair order,
-    the first that satisfies every row (1e-9 N), are the drives; then the checks
+    general rows (Eq. 10's, each driver's grip limit, ``F_i >= 0``, every wheel loaded,
+    the face's friction lifting the pressed wheel, ``t >= 0``) at ``M_k0 = 0`` are lines
+    in the drives' plane; their intersections in pair order, the first that satisfies
+    every row (to :func:`_tol`), are the drives; then the checks
     (:func:`_preload_checks`)."""
     P = _preload_rows(wheel, direction)
     i1, i2 = P["drivers"]
     rows = [P["face"]]
     for k, i in enumerate((i1, i2)):
         rows += [P["limit"][i], P["drive"][k], P["loaded"][i]]
-    rows.append(P["loaded"][P["j"]])
+    rows += [P["loaded"][P["j"]], P["lifted"]]
     g = [(r[0], r[2], r[3]) for r in rows]  # at M = 0
     amax = ca.SX(0.0)
     for r in g:
         amax = ca.fmax(amax, ca.fmax(ca.fabs(r[1]), ca.fabs(r[2])))
     floor = 1e-14 * ca.fmax(1.0, amax) ** 2
+    tol = _tol(P)
     y, found = ca.vertcat(0.0, 0.0), ca.SX(0.0)  # y kept where no vertex is feasible
     for a, b in reversed(list(itertools.combinations(range(len(g)), 2))):
         (a0, a1, a2), (b0, b1, b2) = g[a], g[b]
@@ -218,7 +235,7 @@ def build_min_preload_zero(wheel: str, direction: str):
         yv = ((a2 * b0 - a0 * b2) * inv, (a0 * b1 - a1 * b0) * inv)
         feas = ok
         for r in g:
-            feas = ca.logic_and(feas, (r[0] + yv[0] * r[1]) + yv[1] * r[2] >= -1e-9)
+            feas = ca.logic_and(feas, (r[0] + yv[0] * r[1]) + yv[1] * r[2] >= -tol)
         y = ca.if_else(feas, ca.vertcat(*yv), y)  # the first feasible pair wins
         found = ca.if_else(feas, 1.0, found)
     xs = ca.vertcat(0.0, y)

@@ -24,6 +24,7 @@ import numpy as np
 
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
+from rbtools.kernels.artifacts import manifest
 from rbtools.kernels.runtime import evaluate_rows
 from rbtools.pose import WHEELS
 from rbtools.rover import Rover
@@ -43,7 +44,18 @@ from rbtools.traction import FRICTION_MAX, Traction, as_traction
 DriveRule = Literal["grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best"]
 DRIVE_RULES = ("grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best")
 
-_TOL = 1e-9  # N: tolerance of the sign checks on forces of order 1 N
+
+@functools.cache
+def _rtol() -> float:
+    """The sign checks' tolerance relative to the rover's weight (derive/functions/preload.py
+    ``_PRELOAD_RTOL``, from the generated kernels' manifest): a force passes to
+    ``_rtol() W``, W the half-rover weight, so no answer depends on units or size."""
+    return float(manifest()["functions"]["min_preload_zero_A_bogie_forward"]["rtol"])
+
+
+def _weight(wl) -> float:
+    """``|W_b| + 3 |W_w|`` (N) of the loads ``wl = (W_b, W_w, e)``: the force scale."""
+    return abs(float(wl[0])) + 3 * abs(float(wl[1]))
 
 
 @dataclass(frozen=True)
@@ -370,6 +382,9 @@ class _Rows:
             q0 = np.where(ph.valid[:, None], q0, 0.0)
             G = np.where(ph.valid[:, None, None], G, 0.0)
         self.c, self.G = q0, G
+        # the scales: forces to tol (N), moments over ell (m) in the vertex solves
+        self.W, self.ell = _weight(ph.loads), float(ph.rover.r)
+        self.tol = _rtol() * self.W
         N = np.empty((n, 3, 4))
         N[:, :, 0] = q0[:, :3]
         N[:, :, 1:] = G[:, :3]
@@ -403,10 +418,21 @@ class _Rows:
     def loaded(self, i):
         return self.pressed[:, 3 * i + 2]
 
+    def lifted(self):
+        """``t >= 0``: the face's friction lifts the pressed wheel (the checks' "pulls")."""
+        return np.concatenate([self.c[:, 3:], self.G[:, 3]], axis=1)
+
+    def flat(self, i):
+        """Wheel ``i``'s flat-ground load before the engagement, ``fc + fs M_k0 >= 0``."""
+        r = np.zeros((self.n, 4))
+        r[:, 0], r[:, 1] = self.fc[i], self.fs[i]
+        return r
+
     def take(self, idx: np.ndarray) -> _Rows:
         """The same rows restricted to the row indices ``idx``."""
         sub = object.__new__(_Rows)
         sub.j, sub.i1, sub.i2, sub.n = self.j, self.i1, self.i2, len(idx)
+        sub.W, sub.ell, sub.tol = self.W, self.ell, self.tol
         sub.c, sub.G = self.c[idx], self.G[idx]
         sub.pressed, sub._T = self.pressed[idx], self._T[idx]
         fg, ff, cA = self._args
@@ -452,38 +478,45 @@ def _rule_candidates(R: _Rows, rule: str, direction: Direction):
 _OK, _SLOPE, _NO_EQ, _LIFT, _NEG_DRIVE, _UNLOADS, _SLIPS, _NOT_PRESSED, _PULLS, _NO_LP = range(10)
 
 
-def _solve_rule(R: _Rows, rule, direction, signed):
-    """``(x, code, slope)`` per row for a drive rule other than "best".
+def _solve_rule(R: _Rows, rule, direction):
+    """``(x, code, slope, which, lines)`` per row for a drive rule other than "best".
 
     Along a rule the two drive equations give the drives as ``F(M) = F0 + dF M`` and
-    Eq. 10's margin as ``m0 + slope M``: the minimum preload is its root ``-m0 / slope``
-    (more preload must relieve the pressed wheel: ``slope > 0``); a rule whose drive
-    equations do not fix the drives is singular."""
+    Eq. 10's margin as ``m0 + slope M``: the minimum preload is 0 where the rule's drives
+    at ``M_k0 = 0`` suffice, else its root ``-m0 / slope`` (more preload must relieve the
+    pressed wheel: ``slope > 0``); a rule whose drive equations do not fix the drives is
+    singular.  ``which`` (n,) is the candidate that answered (-1: none), ``lines`` each
+    candidate's ``(F0, dF, within)`` (:func:`_signed_rule` goes on along them)."""
     n = R.n
     x = np.full((n, 3), np.nan)
     code = np.full(n, _NO_EQ)
     slope_out = np.full(n, np.nan)
+    which = np.full(n, -1)
     open_ = np.ones(n, dtype=bool)
     face = R.face()
-    for r1, r2, within in _rule_candidates(R, rule, direction):
+    lines = []
+    for c, (r1, r2, within) in enumerate(_rule_candidates(R, rule, direction)):
         B = np.stack([r1[:, 2:], r2[:, 2:]], axis=1)  # (n, 2, 2) in (F1, F2)
         rhs = np.stack([-np.stack([r1[:, 0], r2[:, 0]], 1), -np.stack([r1[:, 1], r2[:, 1]], 1)],
                        axis=2)  # fmt: skip
         okB, sol = _solve2(B, rhs)  # columns: F0 (at M = 0) and dF (per unit M)
         F0, dF = sol[:, :, 0], sol[:, :, 1]
+        lines.append((F0, dF, within))
         m0 = face[:, 0] + np.einsum("ni,ni->n", face[:, 2:], F0)
+        terms = np.abs(face[:, 2:] * dF)
         slope = face[:, 1] + np.einsum("ni,ni->n", face[:, 2:], dF)
 
         def okw(xc, w=within):  # equal drives: the other wheel within its limit
-            return np.ones(n, bool) if w is None else _value(w, xc) >= -_TOL
+            return np.ones(n, bool) if w is None else _value(w, xc) >= -R.tol
 
-        if not signed:  # no preload needed if the rule's drives at M_k0 = 0 suffice
-            x0 = np.column_stack([np.zeros(n), F0])
-            zero = open_ & okB & (m0 >= 0) & okw(x0)
-            x[zero] = x0[zero]
-            code[zero] = _OK
-            open_ &= ~zero
-        scale = np.maximum(1.0, np.abs(face[:, 1:]).max(axis=1))
+        # no preload needed if the rule's drives at M_k0 = 0 suffice
+        x0 = np.column_stack([np.zeros(n), F0])
+        zero = open_ & okB & (m0 >= 0) & okw(x0)
+        x[zero] = x0[zero]
+        code[zero], which[zero] = _OK, c
+        open_ &= ~zero
+        # the slope against its own terms (N per N*m each): no unit or size enters
+        scale = np.abs(face[:, 1]) + terms.sum(axis=1)
         solvable = okB & (np.abs(slope) > 1e-12 * scale)
         M = np.divide(-m0, slope, out=np.zeros(n), where=solvable)
         xc = np.column_stack([M, F0 + dF * M[:, None]])
@@ -493,9 +526,58 @@ def _solve_rule(R: _Rows, rule, direction, signed):
         slope_out[bad_slope] = slope[bad_slope]
         good = cand & ~bad_slope
         x[good] = xc[good]
-        code[good] = _OK
+        code[good], which[good] = _OK, c
         open_ &= ~cand
-    return x, code, slope_out
+    return x, code, slope_out, which, lines
+
+
+def _signed_rule(R: _Rows, rule, direction):
+    """``x`` (n, 3): the rule's least signed preload (and its drives) on rows that need
+    none under the rule (its drives at ``M_k0 = 0`` pass every check).
+
+    Along the answering candidate's line every check is ``a + b M >= 0`` and holds at
+    M = 0, so the checks hold down to the largest root ``-a / b`` of those with
+    ``b > 0`` (Eq. 10's own is its signed root), clamped to <= 0.  Where the other
+    wheel's limit of "equal" (its ``within`` row) binds there, the other candidate (that
+    wheel at its limit) carries on from that preload."""
+    _, code, _, which, lines = _solve_rule(R, rule, direction)
+    rows = [R.face(), R.drive(0), R.drive(1), R.loaded(R.i1), R.loaded(R.i2),
+            R.limit(R.i1), R.limit(R.i2), R.loaded(R.j), R.lifted(),
+            R.flat(0), R.flat(1), R.flat(2)]  # fmt: skip
+    n = R.n
+
+    def lower(c: int, M_from: np.ndarray):
+        """From ``M_from`` down along candidate ``c``: (least M, its within row binds)."""
+        F0, dF, within = lines[c]
+        rs = np.stack(rows + ([] if within is None else [within]), axis=1)
+        a = rs[:, :, 0] + np.einsum("nri,ni->nr", rs[:, :, 2:], F0)
+        b = rs[:, :, 1] + np.einsum("nri,ni->nr", rs[:, :, 2:], dF)
+        size = np.abs(rs[:, :, 1]) + np.einsum("nri,ni->nr", np.abs(rs[:, :, 2:]), np.abs(dF))
+        falls = b > 1e-12 * size  # the row falls with M (constant rows do not bind)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            root = np.where(falls, -a / np.where(falls, b, 1.0), -np.inf)
+        root = np.minimum(root, M_from[:, None])
+        k = np.argmax(root, axis=1)
+        M = root[np.arange(n), k]
+        return M, (k == len(rows)) & (within is not None) & (M > -np.inf)
+
+    x = np.zeros((n, 3))
+    for c in range(len(lines)):
+        sel = which == c
+        if not sel.any():
+            continue
+        M, switch = lower(c, np.zeros(n))
+        cc = np.full(n, c)
+        if len(lines) == 2:  # "equal": on with the other wheel at its limit
+            M2, _ = lower(1 - c, M)
+            M, cc = np.where(switch, M2, M), np.where(switch, 1 - c, c)
+        for d in range(len(lines)):
+            on = sel & (cc == d)
+            F0, dF, _ = lines[d]
+            x[on, 0] = M[on]
+            x[on, 1:] = F0[on] + dF[on] * M[on, None]
+    ok = (code == _OK) & (which >= 0) & np.isfinite(x[:, 0])
+    return np.where(ok[:, None], x, np.nan)
 
 
 @functools.cache
@@ -554,40 +636,44 @@ def _vertices3(g):
     return ok, x
 
 
-def _preload_bounds(fc, fs, signed) -> tuple[float, float] | None:
+def _preload_bounds(fc, fs, signed, tol=0.0) -> tuple[float, float] | None:
     """The bounds ``[M_lo, M_hi]`` on the preload from the rows in it alone: the flat
     loads ``fc + fs M >= 0`` and, unless ``signed``, ``M >= 0``; None when they
-    contradict each other."""
+    contradict each other (a constant flat load below ``-tol``, N)."""
     c0 = np.concatenate([fc, [] if signed else [0.0]])
     c1 = np.concatenate([fs, [] if signed else [1.0]])
     with np.errstate(divide="ignore", invalid="ignore"):
         bnd = -c0 / c1
     lo = max([bnd[i] for i in range(len(c0)) if c1[i] > 0], default=-math.inf)
     hi = min([bnd[i] for i in range(len(c0)) if c1[i] < 0], default=math.inf)
-    if any(c1[i] == 0 and c0[i] < -1e-9 for i in range(len(c0))) or lo > hi:
+    if any(c1[i] == 0 and c0[i] < -tol for i in range(len(c0))) or lo > hi:
         return None
-    return float(lo), float(hi)
+    return float(lo) + 0.0, float(hi) + 0.0  # + 0.0: no -0.0 preload
 
 
 def _solve_best(R: _Rows, signed, zero_only: bool = False, chunk: int = 4096):
-    """min M s.t. Eq. 10's margin >= 0, 0 <= F_i <= cA + f N_i, N >= 0, flat loads >= 0
-    (and M >= 0 unless signed): a 3-variable LP per row, solved exactly.
+    """min M s.t. Eq. 10's margin >= 0, 0 <= F_i <= cA + f N_i, N >= 0, t >= 0, flat
+    loads >= 0 (and M >= 0 unless signed): a 3-variable LP per row, solved exactly.
 
     The rows in M alone (flat loads, M >= 0) bound M to [M_lo, M_hi].  If the other rows
     admit drives at M = M_lo, that is the minimum (drives: the first feasible vertex of
     the plane problem); otherwise it is the least M among the feasible vertices of three
     of the other rows.  ``zero_only`` stops after the first step (is M_lo = 0 enough?).
+    The rows are solved in ``(M / r, F_1, F_2)`` (each a force, r the wheel radius) and
+    checked to ``R.tol``, so no threshold depends on the rover's units or size.
     """
     rows = [R.face()]
     for k, i in enumerate((R.i1, R.i2)):
         rows += [R.limit(i), R.drive(k), R.loaded(i)]
-    rows.append(R.loaded(R.j))
-    G = np.stack(rows, axis=1)  # (n, 8, 4): general rows in x = (M, F1, F2)
-    n = R.n
-    bounds = _preload_bounds(R.fc, R.fs, signed)
+    rows += [R.loaded(R.j), R.lifted()]
+    # (n, 9, 4): general rows in y = (M / r, F1, F2), N each
+    G = np.stack(rows, axis=1) * np.array([1.0, R.ell, 1.0, 1.0])
+    n, tol = R.n, R.tol
+    bounds = _preload_bounds(R.fc, R.fs, signed, tol)
     if bounds is None:
         return np.full((n, 3), np.nan), np.full(n, _NO_LP)
-    lo, hi = bounds
+    lo_M = bounds[0]
+    lo, hi = (b / R.ell for b in bounds)
     x = np.full((n, 3), np.nan)
     found = np.zeros(n, dtype=bool)
     for s in range(0, n, chunk):
@@ -597,9 +683,9 @@ def _solve_best(R: _Rows, signed, zero_only: bool = False, chunk: int = 4096):
             g2 = Gc[:, :, [0, 2, 3]].copy()
             g2[:, :, 0] += Gc[:, :, 1] * lo
             ok, Y = _vertices2(g2)
-            has, k, _ = _first_feasible(Y, ok, g2)
+            has, k, _ = _first_feasible(Y, ok, g2, tol)
             sel = np.flatnonzero(has)
-            x[s + sel, 0] = lo
+            x[s + sel, 0] = lo_M
             x[s + sel, 1:] = Y[sel, k[sel]]
             found[s + sel] = True
         if zero_only:
@@ -609,30 +695,33 @@ def _solve_best(R: _Rows, signed, zero_only: bool = False, chunk: int = 4096):
             continue
         Gr = Gc[rest]
         ok, X = _vertices3(Gr)  # step 2: vertices of three general rows
-        ok &= (X[:, :, 0] >= lo - 1e-12 * max(1.0, abs(lo))) & (
-            X[:, :, 0] <= hi + 1e-12 * max(1.0, abs(hi))
+        slack = 1e-12 * max(
+            R.W, abs(lo) if math.isfinite(lo) else 0.0, abs(hi) if math.isfinite(hi) else 0.0
         )
-        _, _, feas = _first_feasible(X, ok, Gr)
+        ok &= (X[:, :, 0] >= lo - slack) & (X[:, :, 0] <= hi + slack)
+        _, _, feas = _first_feasible(X, ok, Gr, tol)
         M = np.where(feas, X[:, :, 0], np.inf)
         k = np.argmin(M, axis=1)
         good = np.isfinite(M[np.arange(len(rest)), k])
-        x[s + rest[good]] = X[np.flatnonzero(good), k[good]]
+        x[s + rest[good]] = X[np.flatnonzero(good), k[good]] * np.array([R.ell, 1.0, 1.0])
         found[s + rest[good]] = True
     return x, np.where(found, _OK, _NO_LP)
 
 
 def _validate(R: _Rows, x, code, fg, cA):
-    """The checks of a solution (in order; the first failure names the row's error)."""
+    """The checks of a solution (in order; the first failure names the row's error),
+    each to ``R.tol`` (:func:`_rtol` of the weight) but the push, which must be > 0;
+    those of the generated kernels (derive/functions/preload.py ``_preload_checks``)."""
     q = R.c + np.einsum("nij,nj->ni", R.G, x)
     fl = R.fc + R.fs * x[:, :1]
-    F1, F2, q1, q2 = x[:, 1], x[:, 2], q[:, R.i1], q[:, R.i2]
+    F1, F2, q1, q2, tol = x[:, 1], x[:, 2], q[:, R.i1], q[:, R.i2], R.tol
     failed = np.stack(
         [
-            ~(fl > 0).all(axis=1),
-            ~(F1 >= -_TOL), ~(q1 >= -_TOL), ~(F1 <= cA + fg * q1 + _TOL),
-            ~(F2 >= -_TOL), ~(q2 >= -_TOL), ~(F2 <= cA + fg * q2 + _TOL),
+            ~(fl >= -tol).all(axis=1),
+            ~(F1 >= -tol), ~(q1 >= -tol), ~(F1 <= cA + fg * q1 + tol),
+            ~(F2 >= -tol), ~(q2 >= -tol), ~(F2 <= cA + fg * q2 + tol),
             ~(q[:, R.j] > 0),
-            ~(q[:, 3] >= -_TOL),
+            ~(q[:, 3] >= -tol),
         ], axis=1,
     )  # fmt: skip
     codes = np.array(
@@ -643,7 +732,7 @@ def _validate(R: _Rows, x, code, fg, cA):
     return q, fl, fail
 
 
-def _message(code, i, drivers, x, q, fl, slope, rule, wheel, fg, cA) -> str:
+def _message(code, i, drivers, x, q, fl, slope, rule, wheel, fg, cA, tol) -> str:
     W = WHEELS
     M = float(x[i, 0])
     where = f"the preload needed (M_k0 = {1000 * M:.4g} N*mm, drive_rule={rule!r})"
@@ -666,39 +755,48 @@ def _message(code, i, drivers, x, q, fl, slope, rule, wheel, fg, cA) -> str:
             f"wheel {wheel} with every wheel loaded"
         )
     if c == _LIFT:
-        k = int(np.flatnonzero(~(fl[i] > 0))[0])
+        k = int(np.argmin(fl[i]))  # the least loaded wheel: the one lifted
         return (
             f"{where} lifts wheel {W[k]} off flat ground before the step "
-            f"(R_{W[k]}Z = {fl[i, k]:.4g} N <= 0): {never}"
+            f"(R_{W[k]}Z = {fl[i, k]:.4g} N < 0): {never}"
         )
-    for k, d in enumerate(drivers):
-        F = float(x[i, 1 + k])
-        if c == _NEG_DRIVE and not F >= -_TOL:
+    # the driver that fails the check the code names most (each check's value, >= 0 ok)
+    value = {
+        _NEG_DRIVE: lambda k, d: float(x[i, 1 + k]),
+        _UNLOADS: lambda k, d: float(q[i, d]),
+        _SLIPS: lambda k, d: cA + float(fg[i]) * q[i, d] - float(x[i, 1 + k]),
+    }.get(c)
+    if value is not None:
+        fails = [k for k in range(len(drivers)) if not value(k, drivers[k]) >= -tol]
+        k = fails[0] if fails else min(range(len(drivers)), key=lambda k: value(k, drivers[k]))
+        d, F = drivers[k], float(x[i, 1 + k])
+        if c == _NEG_DRIVE:
             return f"{where} needs a negative drive F_{W[d]} = {F:.4g} N on the ground: {never}"
-        if c == _UNLOADS and not q[i, d] >= -_TOL:
+        if c == _UNLOADS:
             return (
                 f"{where} unloads wheel {W[d]} in the pressed pose (N_{W[d]} = {q[i, d]:.4g} N "
                 f"< 0): {never}"
             )
         lim = cA + float(fg[i]) * q[i, d]
-        if c == _SLIPS and not F <= lim + _TOL:
-            return (
-                f"{where}: wheel {W[d]} slips first, its drive F_{W[d]} = {F:.4g} N "
-                f"exceeds its grip limit {lim:.4g} N in the pressed pose (Eq. 11): {never}"
-            )
+        return (
+            f"{where}: wheel {W[d]} slips first, its drive F_{W[d]} = {F:.4g} N "
+            f"exceeds its grip limit {lim:.4g} N in the pressed pose (Eq. 11): {never}"
+        )
     if c == _NOT_PRESSED:
         return f"{where}: wheel {wheel} is not pressed against the face (push <= 0)"
     return f"{where}: the face would have to pull wheel {wheel} down ({q[i, 3]:.4g} N)"
 
 
-def _solve(R: _Rows, rule, direction, signed, fg, cA):
+def _solve(R: _Rows, rule, direction, fg, cA):
+    """``(x, q, fl, code, slope)``: the rule's minimum preload (>= 0) on every row,
+    checked; the signed answer is :func:`_finish`'s."""
     if rule == "best":
-        x, code = _solve_best(R, signed)
+        x, code = _solve_best(R, False)
         slope = np.full(R.n, np.nan)
     else:
-        x, code, slope = _solve_rule(R, rule, direction, signed)
-    if not signed:  # round-off of a vertex at the bound M_k0 >= 0
-        x[:, 0] = np.where(x[:, 0] < 0, 0.0, x[:, 0])
+        x, code, slope, _, _ = _solve_rule(R, rule, direction)
+    # round-off of a vertex at the bound M_k0 >= 0
+    x[:, 0] = np.where(x[:, 0] < 0, 0.0, x[:, 0]) + 0.0
     q, fl, code = _validate(R, x, code, fg, cA)
     return x, q, fl, code, slope
 
@@ -829,8 +927,9 @@ def _min_preload_kernel(
     n = fg.size
     cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
     shared = shared_inputs(rover, wl)
+    # signed 0: the least signed preload of the rows that need none is _finish's
     shared.update(cohesion=np.array([cA]), flat=np.concatenate([fc, fs]),
-                  signed=np.array([1.0 if signed else 0.0]))  # fmt: skip
+                  signed=np.array([0.0]))  # fmt: skip
     rows = {"H": H.reshape(-1, 1), "friction": fg.reshape(-1, 1),
             "face_friction": ff.reshape(-1, 1)}  # fmt: skip
     if n == 1:
@@ -855,7 +954,7 @@ def _min_preload_kernel(
     def fallback(idx: np.ndarray):
         """``min_preload_zero_<wheel>_<dir>`` on the rows ``idx`` (``_solve_best``'s
         zero-preload case: it applies where the flat loads bound M_k0 below at 0)."""
-        bounds = _preload_bounds(fc, fs, False)
+        bounds = _preload_bounds(fc, fs, False, _rtol() * _weight(wl))
         if bounds is None or bounds[0] != 0.0:
             nan = np.full((idx.size, 4), np.nan)
             return nan[:, :3], nan, nan[:, :3], np.zeros(idx.size, dtype=bool)
@@ -869,6 +968,10 @@ def _min_preload_kernel(
         sub = sub_phase(idx)
         return lambda k: sub.error(k)
 
+    def rows_of(idx: np.ndarray) -> _Rows:
+        """The rows ``idx`` as affine forms (their step phase, numpy)."""
+        return _Rows(sub_phase(idx), fg[idx], ff[idx], cA, fc, fs)
+
     # as _solve_rule's: the slope where it is the error, no solution where none answers
     slope = np.where(code == _SLOPE, out["slope"], np.nan)
     none = ((code == _SLOPE) | (code == _NO_EQ))[:, None]
@@ -876,6 +979,7 @@ def _min_preload_kernel(
     return _finish(
         x, q, fl, code, slope, wheel, drivers, d, wl,
         mass_model, Hn, fg, ff, tr0, cA, drive_rule, signed, on_invalid, fallback, phase_error,
+        rows_of,
     )  # fmt: skip
 
 
@@ -892,7 +996,7 @@ def min_preload_of_phase(
     check_choice("drive_rule", drive_rule, DRIVE_RULES)
     cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
     R = _Rows(ph, fg, ff, cA, fc, fs)
-    x, q, fl, code, slope = _solve(R, drive_rule, ph.direction, signed, fg, cA)
+    x, q, fl, code, slope = _solve(R, drive_rule, ph.direction, fg, cA)
     code = np.where(ph.valid, code, -1)
 
     def fallback(rows: np.ndarray):
@@ -904,26 +1008,57 @@ def min_preload_of_phase(
     return _finish(
         x, q, fl, code, slope, ph.wheel, ph.drivers, ph.direction, ph.loads, ph.mass_model,
         ph.step_height, fg, ff, tr0, cA, drive_rule, signed, on_invalid, fallback,
-        lambda idx: (lambda k: ph.error(int(idx[k]))),
+        lambda idx: (lambda k: ph.error(int(idx[k]))), R.take,
     )  # fmt: skip
+
+
+def _signed(x, q, fl, code, rule_used, drive_rule, d: Direction, fg, cA, rows_of):
+    """``(x, q, fl)`` with the least signed preload (<= 0) on the rows that need none
+    (``code`` ok, ``M_k0 = 0``): along the rule (:func:`_signed_rule`) where its own
+    drives answered, else the "best" rule's programme without ``M_k0 >= 0``; a row whose
+    signed answer fails the checks keeps 0."""
+    z = np.flatnonzero((code == _OK) & (x[:, 0] == 0.0))
+    if z.size == 0:
+        return x, q, fl
+    S = rows_of(z)
+    xs = np.full((z.size, 3), np.nan)
+    own = (rule_used[z] == drive_rule) if drive_rule != "best" else np.zeros(z.size, bool)
+    for sel, best in ((np.flatnonzero(own), False), (np.flatnonzero(~own), True)):
+        if sel.size == 0:
+            continue
+        if best:
+            xb, cb = _solve_best(S.take(sel), True)
+            xs[sel] = np.where((cb == _OK)[:, None], xb, np.nan)
+        else:
+            xs[sel] = _signed_rule(S.take(sel), drive_rule, d)
+    with np.errstate(invalid="ignore"):
+        qs, fls, cs = _validate(S, xs, np.full(z.size, _OK), fg[z], cA)
+        keep = (cs == _OK) & (xs[:, 0] <= 0.0)
+    x, q, fl = x.copy(), q.copy(), fl.copy()
+    x[z[keep]], q[z[keep]], fl[z[keep]] = xs[keep], qs[keep], fls[keep]
+    x[:, 0] += 0.0  # no -0.0 preload
+    return x, q, fl
 
 
 def _finish(
     x, q, fl, code, slope, wheel, drivers, d: Direction, wl, mass_model, H, fg, ff, tr0,
-    cA, drive_rule, signed, on_invalid, fallback, phase_error,
+    cA, drive_rule, signed, on_invalid, fallback, phase_error, rows_of,
 ) -> PreloadBatch:  # fmt: skip
-    """The batch from a rule's solution (``x = (M_k0, F_1, F_2)``, forces ``q``, flat
-    loads ``fl``, error ``code`` per row: ``_OK``, a failure, or -1 where the phase is
-    not valid): the zero-preload fallback on the failed rows (``fallback(rows)``: the
-    "best" rule's ``x, q, fl`` there and where it holds with no preload), the messages
-    (``phase_error(rows)(k)``: the error of the k-th of ``rows``, the rows without a
-    phase) and the result."""
+    """The batch from a rule's solution (``x = (M_k0, F_1, F_2)``, ``M_k0 >= 0``, forces
+    ``q``, flat loads ``fl``, error ``code`` per row: ``_OK``, a failure, or -1 where the
+    phase is not valid): the zero-preload fallback on the failed rows (``fallback(rows)``:
+    the "best" rule's ``x, q, fl`` there and where it holds with no preload); with
+    ``signed`` the least signed preload of the rows that need none (``rows_of(rows)``,
+    their :class:`_Rows`: :func:`_signed_rule` along the rule, the "best" rule's signed
+    programme where that answered); the messages (``phase_error(rows)(k)``: the error of
+    the k-th of ``rows``, the rows without a phase) and the result."""
     n = code.size
+    tol = _rtol() * _weight(wl)
     none = code == -1
     if none.any():
         x, q, fl = (np.where(none[:, None], np.nan, a) for a in (x, q, fl))
     rule_used = np.repeat(np.array([drive_rule], dtype=object), n)
-    if not signed and drive_rule != "best" and (code > 0).any():
+    if drive_rule != "best" and (code > 0).any():
         # a rule whose own end point fails answers "no preload" when admissible drives on
         # the way already satisfy Eq. 10 without preload (the "best" rule)
         rows = np.flatnonzero(code > 0)
@@ -932,6 +1067,8 @@ def _finish(
         x[zero], q[zero], fl[zero] = xb[ok], qb[ok], flb[ok]
         code[zero] = _OK
         rule_used[zero] = "best"
+    if signed:
+        x, q, fl = _signed(x, q, fl, code, rule_used, drive_rule, d, fg, cA, rows_of)
     bad = code != _OK
     errors = _Messages(n)
     if bad.any():
@@ -944,7 +1081,7 @@ def _finish(
             c = kept[0]
             if c[k] == -1:
                 return str(err_of()(int(np.searchsorted(idx, rows[k]))))
-            return _message(c, k, drivers, *kept[1:5], drive_rule, wheel, kept[5], cA)
+            return _message(c, k, drivers, *kept[1:5], drive_rule, wheel, kept[5], cA, tol)
 
         errors = _Messages(n, rows, build)
         if on_invalid == "raise":

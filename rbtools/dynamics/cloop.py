@@ -3,8 +3,10 @@
 :func:`rbtools.dynamics.simulate` runs MuJoCo at 0.5 ms; what it does between two
 ``mj_step`` calls (the DC motor law and speed loop of :mod:`rbtools.dynamics.motors`,
 the slip speed of every wheel contact and the Stribeck coefficient, the constant spring
-moment, the wheel contact forces summed for the record) is a few hundred arithmetic
-operations, which cost Python and numpy several times what the step itself costs.
+moment, the wheel contact forces summed for the record, the check of the state: MuJoCo's
+bad-state warnings, finite qpos and qvel, the chassis' tilt against the tip-over angle)
+is a few hundred arithmetic operations, which cost Python and numpy several times what
+the step itself costs.
 :data:`SOURCE` does the same operations, in the same order, on ``mjModel``/``mjData``
 directly: ``rb_advance`` runs ``n`` steps, then writes one record row.  The numpy loop
 in :mod:`rbtools.dynamics.simulate` is the reference (and the fallback); the tests

@@ -2,9 +2,11 @@
 
 :func:`simulate` puts the full rover on flat ground with the chosen wheels against a
 step of height r (or ``params.step_height``), drives the six DC motors with the paper's
-law (:mod:`rbtools.dynamics.motors`) and classifies the run from its trajectory
+law (:mod:`rbtools.dynamics.motors`), checks every step (a tipped-over chassis ends the
+run, a bad MuJoCo state is an error) and classifies the run from its trajectory
 (:func:`rbtools.dynamics.outcome.classify`) into a
-:class:`~rbtools.dynamics.result.SimResult`.  The rover at rest (``settle``,
+:class:`~rbtools.dynamics.result.SimResult`.  The climb of a design at a given height
+is :mod:`rbtools.dynamics.climb`.  The rover at rest (``settle``,
 ``settle_full``, the cross-checks with the statics) is :mod:`rbtools.dynamics.rest`; the
 model and its readings :mod:`rbtools.dynamics.model`.
 
@@ -185,6 +187,19 @@ def simulate(
     Returns
     -------
     SimResult
+        Every step is checked (both loops): a chassis tilted past
+        ``params.tip_over_deg`` ends the run there, "tipped over".
+
+    Raises
+    ------
+    ValueError
+        On a bad argument; on a spring too stiff for the time step
+        (:func:`spring_step_error`), before the run; when MuJoCo reports a bad state
+        (NaN, Inf or huge values; :data:`~rbtools.dynamics.model.BAD_STATE_WARNINGS`)
+        or qpos/qvel is not finite, with the time and the parameter most likely
+        responsible (:func:`instability_error`).  MuJoCo's warnings are collected
+        (:func:`~rbtools.dynamics.model.mujoco_messages`, in ``meta["mujoco_warnings"]``),
+        never written to ``MUJOCO_LOG.TXT``.
     """
     import_mujoco()
     p = params or DynamicsParams()

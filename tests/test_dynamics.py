@@ -532,6 +532,7 @@ def test_c_loop_equals_the_numpy_loop_bit_for_bit(rover, friction, model, durati
         "y",
         "z",
         "pitch",
+        "tilt",
         "wheel_speed",
         "normal_forces",
         "vertical_forces",

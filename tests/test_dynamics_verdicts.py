@@ -148,6 +148,13 @@ def test_nothing_written_into_the_working_directory(tmp_path, monkeypatch):
     assert not (tmp_path / "MUJOCO_LOG.TXT").exists() and os.listdir(tmp_path) == []
 
 
+def test_a_rest_whose_state_goes_bad_is_an_error(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(ValueError, match=r"settle: the MuJoCo state went bad \(Nan, Inf"):
+        settle(rb.Rover.paper(spring_k=1e9), params=DynamicsParams(timestep=1e-3), duration=0.1)
+    assert os.listdir(tmp_path) == []
+
+
 # -- the model's stops are the rover's -------------------------------------------------
 def test_the_model_stops_are_the_rovers():
     if "bogie_range" not in {f.name for f in dataclasses.fields(rb.Rover)}:

@@ -33,6 +33,13 @@ from rbtools.cli.options import (
 from rbtools.cli.output import check_output_dir, emit, table
 from rbtools.rover import LIMITS
 
+#: ``design``'s robustness by default (climbable height): the friction's uncertainty and
+#: the links' manufacturing tolerance (m)
+FRICTION_MARGIN = 0.02
+TOLERANCE_M = 0.5e-3
+#: a warning when the nominal and guaranteed values differ by more than this fraction
+ROBUST_WARNING = 0.1
+
 #: ``design``'s envelope limits (options -> optimise_design's constraint names)
 _DESIGN_LENGTH_LIMITS = (
     ("min_height", "--min-height", "every phase can start at this step height"),
@@ -91,10 +98,86 @@ def add_parser(subparsers, name: str, **kw):
     )
     mass_model_option(g, "wheels (default) or body (whole weight at D)")
     direction_option(g, "bogie forward (default) or rocker forward")
+    _robust_options(p)
     _constraint_options(p)
     _report_options(p)
     p.set_defaults(func=cmd_design)
     return p
+
+
+def _robust_options(p) -> None:
+    g = p.add_argument_group(
+        "robustness (climbable height)",
+        "The optimum is robust by default: its climbable height (the guaranteed value) "
+        f"holds with the friction lowered by --friction-margin (default {FRICTION_MARGIN:g}: "
+        "a measured coefficient is uncertain by a few hundredths, and the paper's own "
+        "static and dynamic values differ by 0.05) and for every rover whose lengths lie "
+        f"within +- --tolerance-mm (default {1000 * TOLERANCE_M:g} mm: the manufacturing "
+        "tolerance of cut links and drilled pivots) of the design, checked at the corners "
+        "of that box and on at least 1000 samples in it. A nominal optimum sits where "
+        "every phase needs exactly the given friction, and a tenth of a millimetre can "
+        "drop its height to a third. --friction-margin 0 --tolerance-mm 0: the nominal "
+        "optimum.",
+    )
+    g.add_argument(
+        "--friction-margin",
+        type=Number(0, 1, what="a friction margin"),
+        metavar="DF",
+        default=None,
+        help=f"friction margin, dimensionless, below --friction (default {FRICTION_MARGIN:g} "
+        "for the climbable height, else 0)",
+    )
+    g.add_argument(
+        "--tolerance-mm",
+        dest="tolerance",
+        type=Number(0, 10, "mm", -3, what="a tolerance"),
+        metavar="T",
+        default=None,
+        help="half-width of the tolerance box of every length variable (L1-L4, r, e), in mm "
+        f"(default {1000 * TOLERANCE_M:g} for the climbable height, else 0)",
+    )
+    g.add_argument(
+        "--tolerance-deg",
+        dest="tolerance_angle",
+        type=Number(0, 10, "deg", deg=True, what="a tolerance"),
+        metavar="T",
+        default=0.0,
+        help="half-width of the tolerance box of the angle variables (gamma, beta), in "
+        "degrees (default 0)",
+    )
+
+
+def _robustness(args, friction: float, variables) -> tuple[float, dict]:
+    """``(friction_margin, tolerance)`` of the options: the defaults for the climbable
+    height, none for the other objectives (an option given for one of them is an
+    error)."""
+    from rbtools.design.robust import ANGLE_VARIABLES, LENGTH_VARIABLES
+
+    climb = args.objective == "climbable_height"
+    given = [
+        o
+        for o, v in (
+            ("--friction-margin", args.friction_margin),
+            ("--tolerance-mm", args.tolerance),
+            ("--tolerance-deg", args.tolerance_angle or None),
+        )
+        if v
+    ]
+    if not climb and given:
+        raise UserError(f"{given[0]} applies to --objective climbable_height only")
+    df = args.friction_margin if args.friction_margin is not None else FRICTION_MARGIN
+    t = args.tolerance if args.tolerance is not None else TOLERANCE_M
+    if not climb:
+        return 0.0, {}
+    faces = [("--friction", friction)]
+    if args.face_friction is not None:
+        faces.append(("--face-friction", args.face_friction))
+    for opt, f in faces:
+        if df and not df < f:
+            raise UserError(f"--friction-margin {df:g} must be below {opt} {f:g}")
+    tol = {v: t for v in variables if v in LENGTH_VARIABLES}
+    tol.update({v: args.tolerance_angle for v in variables if v in ANGLE_VARIABLES})
+    return df, {v: x for v, x in tol.items() if x}
 
 
 def _constraint_options(p) -> None:
@@ -218,6 +301,7 @@ def _write_report(args, rover: rb.Rover, friction, cons: dict):
     f = static_friction(args, friction)
     H = step_height_kwarg(args, rover)
     variables = tuple(dict.fromkeys(args.variables))
+    df, tol = _robustness(args, f, variables)
     map_fields = tuple(args.map) if args.map else None
     if map_fields and map_fields[0] == map_fields[1]:
         raise UserError(f"--map: give two different lengths, got {' '.join(map_fields)}")
@@ -248,6 +332,8 @@ def _write_report(args, rover: rb.Rover, friction, cons: dict):
         map_n=args.map_n,
         source=str(rover_path(args)),
         progress=say,
+        friction_margin=df,
+        tolerance=tol,
     )
 
 
@@ -308,6 +394,8 @@ def _design_data(args, rover: rb.Rover, rep, cons: dict, start_value: float, vke
         "objective": args.objective,
         f"start_value{vkey}": start_value,
         f"optimum_value{vkey}": opt.value,
+        f"nominal_value{vkey}": opt.nominal_value,
+        "robust": _robust_data(opt),
         "variables": _variable_rows(rover, rep, vkey),
         "active_constraints": [
             {"constraint": a, "multiplier": opt.multipliers[a]} for a in opt.active_constraints
@@ -347,6 +435,58 @@ def _design_data(args, rover: rb.Rover, rep, cons: dict, start_value: float, vke
     return data
 
 
+def _robust_data(opt) -> dict | None:
+    """The robust optimum's guarantee and checks (units in the keys), None for a
+    nominal one."""
+    ver = opt.verification
+    if "friction_margin" not in ver:
+        return None
+    return {
+        "guaranteed_m": opt.value,
+        "nominal_m": opt.nominal_value,
+        "friction": ver["friction"],
+        "friction_margin": ver["friction_margin"],
+        "tolerance_SI": ver["tolerance"],
+        "worst_m": ver["worst"],
+        "worst_limited_by": ver["worst_limited_by"],
+        "samples": ver["samples"],
+        "corners": ver["corners"],
+        "phase_margins": ver["phase_margins"],
+        "phase_margin_heights_m": ver["phase_margin_heights"],
+        "seconds": ver["seconds"],
+    }
+
+
+def _value_lines(args, opt, start_value, fmt, verified: bool) -> list[str]:
+    """The objective at the start and the optimum; for a robust optimum the guaranteed
+    and the nominal values, and a warning where they differ by more than 10 %."""
+    run = f"({opt.evaluations} model evaluations, {len(opt.history)} solves; "
+    run += f"{'verified' if verified else 'NOT verified'} by rbtools' own functions)"
+    ver = opt.verification
+    if "friction_margin" not in ver:
+        return [f"{args.objective}: start {fmt(start_value)}, optimum {fmt(opt.value)} {run}"]
+    f, df = ver["friction"], ver["friction_margin"]
+    tol = ", ".join(
+        f"{v} +-{t * 1000:g} mm" if v not in ("gamma", "beta") else f"{v} +-{math.degrees(t):g} deg"
+        for v, t in ver["tolerance"].items()
+        if t
+    )
+    lines = [
+        f"{args.objective}: start {fmt(start_value)}, guaranteed {fmt(opt.value)} (friction "
+        f"{f - df:g} = {f:g} - {df:g}, every rover within {tol or 'no tolerance'}; worst of "
+        f"{ver['samples']} rovers of the box {fmt(ver['worst'])}), nominal "
+        f"{fmt(opt.nominal_value)} (the optimum at friction {f:g}) {run}",
+        "phase margins (friction minus the least needed, worst corner and height): "
+        + ", ".join(f"{w} {m:.4f}" for w, m in ver["phase_margins"].items()),
+    ]
+    if abs(opt.nominal_value - opt.value) > ROBUST_WARNING * opt.value:
+        lines.append(
+            f"warning: the nominal ({fmt(opt.nominal_value)}) and guaranteed "
+            f"({fmt(opt.value)}) values differ by more than {100 * ROBUST_WARNING:g} %"
+        )
+    return lines
+
+
 def cmd_design(args) -> int:
     from rbtools.report.design_study import OBJECTIVE_UNITS
 
@@ -367,9 +507,7 @@ def cmd_design(args) -> int:
     lines = [
         rover_header(args, rover),
         a.describe(),
-        f"{args.objective}: start {fmt(start_value)}, optimum {fmt(opt.value)} "
-        f"({opt.evaluations} model evaluations, {len(opt.history)} solves; "
-        f"{'verified' if data['verified'] else 'NOT verified'} by rbtools' own functions)",
+        *_value_lines(args, opt, start_value, fmt, data["verified"]),
         table(
             ["variable", "start", "optimum", "d objective / d variable"],
             [

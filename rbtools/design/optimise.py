@@ -88,6 +88,7 @@ from rbtools.design.problem import (
 from rbtools.design.robust import MIN_SAMPLES
 from rbtools.design.verify import check_optimum, failing_fractions
 from rbtools.rover import Rover
+from rbtools.step.designs import DESIGN_FIELDS
 from rbtools.step.limits import climbable_height
 from rbtools.step.phase import Direction
 
@@ -683,87 +684,178 @@ _NEW_SCENARIOS = 4
 
 
 def _robust_optimum(run: _Run, df, half, starts, seed, n_heights, max_rounds, samples):
-    """The robust optimum (:mod:`rbtools.design.robust`): the nominal optimum at the
-    reduced friction, then the scenario NLP, each round adding the corners of the
-    tolerance box (and, after the sampling, the sampled rovers) whose climbable height
-    falls below the NLP's height, and the heights where they fail; the design with the
-    best guaranteed value wins."""
+    """The robust optimum (:mod:`rbtools.design.robust`): the nominal optima at the
+    reduced and at the nominal friction start the scenario exchange (:class:`_Scenarios`:
+    the corners of the tolerance box whose climbable height falls below the scenario
+    NLP's height, and the heights where they fail, added round by round); the start
+    with the better guaranteed value then goes on with the sampled rovers; the design
+    with the best guaranteed value wins."""
     t0 = time.perf_counter()
     notes: list[str] = []
     run_r = dataclasses.replace(run, f=run.f - df, ff=run.ff - df)
-    inits = _initial_points(run_r, starts, seed)
-    first, verify_evals = _exchange(run_r, inits, n_heights, max_rounds, notes)
-    nv, sc, variables = len(run.variables), run.sc, run.variables
-    fractions = list(first[8])
-    scen = np.zeros((1, nv))
-    xs = first[2]
-    h_nlp = first[1]
-    best = None  # (guaranteed, xs, solve, scenarios)
-    solve = None
-    sampled: dict = {}  # design (bytes) -> its sampling
-    for round_no in range(_ROBUST_ROUNDS):
-        r_d = rover_at(run.rover, variables, xs[:nv] * sc)
-        G, hc, _, C = robust.guaranteed(
-            r_d, variables, half, run_r.f, run_r.ff, run.direction, run.mass_model, None
-        )
-        verify_evals += 1
-        if best is None or G > best[0]:
-            best = (G, xs, solve, scen)
-        cand, hcand = C, hc
-        if best[0] == G and not _falls_below(hc, h_nlp).any() and len(sampled) < 2:
-            # the corners hold: sample the box (the scenario approach's check)
-            sw = robust.sample_worst(
-                r_d,
-                variables,
-                half,
-                run_r.f,
-                run_r.ff,
-                run.direction,
-                run.mass_model,
-                None,
-                samples,
-                seed + 1,
-                1e-8,
+    found = []
+    for rn in (run_r, run) if df > 0 else (run_r,):
+        sub: list[str] = []
+        best, evals = _exchange(rn, _initial_points(rn, starts, seed), n_heights, max_rounds, sub)
+        if rn is run_r:
+            notes += sub
+        if any(
+            np.abs(best[2][: len(run.variables)] - q[2][: len(run.variables)]).max() < 1e-9
+            for q in found
+        ):
+            continue
+        found.append(best)
+        run.counts["verification"] = run.counts.get("verification", 0) + evals
+    # the start at the reduced friction; the nominal one's too where the first falls
+    # short of 90 % of the nominal height (it may be stuck below a band of failing heights)
+    loops = [_Scenarios(run, run_r, half, found[0], notes)]
+    loops[0].rounds()
+    if len(found) > 1 and loops[0].best[0] < 0.9 * found[1][1]:
+        loops.append(_Scenarios(run, run_r, half, found[1], notes))
+        loops[1].rounds()
+    loop = max(loops, key=lambda q: q.best[0])
+    loop.rounds(samples=samples, seed=seed + 1)
+    return _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0)
+
+
+class _Scenarios:
+    """The scenario exchange of a robust optimum from one nominal optimum: the state
+    (the design, the NLP's height, the checked heights, the scenarios' offsets, the
+    last solve) and the best design by its guaranteed value."""
+
+    def __init__(self, run: _Run, run_r: _Run, half, nominal, notes: list):
+        self.run, self.run_r, self.half, self.notes = run, run_r, half, notes
+        self.nv = len(run.variables)
+        self.xs, self.h_nlp, self.fractions = nominal[2], nominal[1], list(nominal[8])
+        self.scen = np.zeros((1, self.nv))
+        self.solve = None
+        self.best = (-math.inf, self.xs, None, self.scen)  # (guaranteed, xs, solve, scen)
+        self.sampled: dict = {}  # design (bytes) -> its sampling
+        self.done = False
+
+    def rover(self, xs=None):
+        x = self.xs if xs is None else xs
+        return rover_at(self.run.rover, self.run.variables, x[: self.nv] * self.run.sc)
+
+    def rounds(self, samples: int = 0, seed: int = 0, at_most: int = _ROBUST_ROUNDS) -> None:
+        """Exchange rounds until no corner (with ``samples``, no sampled rover) of the
+        box falls below the NLP's height, or ``at_most``."""
+        run, run_r, variables = self.run, self.run_r, self.run.variables
+        for round_no in range(at_most):
+            r_d = self.rover()
+            G, hc, _, C = robust.guaranteed(
+                r_d, variables, self.half, run_r.f, run_r.ff, run.direction, run.mass_model, None
             )
-            verify_evals += 1
-            sampled[xs[:nv].tobytes()] = sw
-            cand, hcand = sw["offsets"], sw["heights"]
-        fail = _falls_below(hcand, h_nlp)
+            run.counts["verification"] = run.counts.get("verification", 0) + 1
+            if G >= self.best[0] - 1e-10:  # a tie: the later (its NLP at G)
+                self.best = (G, self.xs, self.solve, self.scen)
+            cand, hcand = C, hc
+            corners_hold = not _falls_below(hc, self.h_nlp).any()
+            if samples and corners_hold and self.best[0] == G and len(self.sampled) < 2:
+                sw = robust.sample_worst(
+                    r_d,
+                    variables,
+                    self.half,
+                    run_r.f,
+                    run_r.ff,
+                    run.direction,
+                    run.mass_model,
+                    None,
+                    samples,
+                    seed,
+                    1e-8,
+                )
+                run.counts["verification"] += 1
+                self.sampled[self.xs[: self.nv].tobytes()] = sw
+                cand, hcand = sw["offsets"], sw["heights"]
+            elif corners_hold:
+                return
+            if not self._add(r_d, cand, hcand, round_no):
+                return
+            res = _solve_scenarios(run_r, self.fractions, self.scen, self.xs, round_no)
+            if not res[0]:
+                self.notes.append(f"robust round {round_no}: the scenario NLP did not converge")
+                return
+            self.solve, self.xs, self.h_nlp = res, res[2], res[1]
+
+    def _add(self, r_d, cand, hcand, round_no) -> bool:
+        """Add the rovers of ``cand`` that fall below the NLP's height as scenarios (the
+        worst first, at most :data:`_NEW_SCENARIOS`) and the heights where they fail;
+        False where there is nothing to add."""
+        run_r, variables = self.run_r, self.run.variables
+        fail = _falls_below(hcand, self.h_nlp)
         if not fail.any():
-            break
+            return False
         order = [k for k in np.argsort(hcand, kind="stable") if fail[k]]
-        new = [cand[k] for k in order if not (np.abs(scen - cand[k]).max(axis=1) < 1e-15).any()]
+        new = [
+            cand[k] for k in order if not (np.abs(self.scen - cand[k]).max(axis=1) < 1e-15).any()
+        ]
         added = 0
         for k in order[: 2 * _NEW_SCENARIOS]:
             rk = rover_at(
                 r_d, variables, [getattr(r_d, v) + cand[k][i] for i, v in enumerate(variables)]
             )
             for fr in failing_fractions(
-                rk, h_nlp, run_r.f, run_r.ff, run.direction, run.mass_model
+                rk, self.h_nlp, run_r.f, run_r.ff, run_r.direction, run_r.mass_model
             ):
-                if fr not in fractions:
-                    fractions.append(fr)
+                if fr not in self.fractions:
+                    self.fractions.append(fr)
                     added += 1
         if new:
-            scen = np.vstack([scen, *new[:_NEW_SCENARIOS]])
+            self.scen = np.vstack([self.scen, *new[:_NEW_SCENARIOS]])
         elif not added:
-            notes.append(
+            self.notes.append(
                 f"robust round {round_no}: rovers of the box fall below the NLP's "
-                f"{1000 * h_nlp:.4g} mm, but no new scenario or height is left to add"
+                f"{1000 * self.h_nlp:.4g} mm, but no new scenario or height is left to add"
             )
-            break
-        fractions.sort()
-        res = _solve_scenarios(run_r, fractions, scen, xs, round_no)
-        if not res[0]:
-            notes.append(f"robust round {round_no}: the scenario NLP did not converge")
-            break
-        solve, xs, h_nlp = res, res[2], res[1]
-    G, xs, solve, scen = best
-    r_opt = rover_at(run.rover, variables, xs[:nv] * sc)
-    sw = sampled.get(xs[:nv].tobytes())
-    return _robust_result(
-        run, run_r, df, half, r_opt, G, solve, samples, seed, notes, verify_evals, t0, sw
+            return False
+        self.fractions.sort()
+        return True
+
+
+def _scenario_sensitivities(run: _Run, r_opt: Rover, x0, fractions, scen) -> tuple[dict, bool]:
+    """d guaranteed height / d every design field, the loads and the frictions: the
+    scenario NLP with the design held fixed (its numbers and the scenarios' offsets as
+    parameters), started at ``x0`` (the height, then the forces); ``lam_p`` of its
+    solution is ``-d f* / d p``."""
+    st = _structure(run, (), len(fractions))
+    st = dataclasses.replace(st, constraints=())
+    prob, S = robust.solver(robust.RobustStructure(st, scen.shape[0]), run.opt_key)
+    P0 = params(
+        st,
+        r_opt,
+        run.wl,
+        run.f,
+        run.ff,
+        run.H,
+        run.levels,
+        run.scales,
+        run.W,
+        run.Ls,
+        run.Vs,
+        fractions,
     )
+    P = robust.scenario_params(P0, run.variables, scen)
+    if x0.size != len(prob.names_x):
+        x1 = np.zeros(len(prob.names_x))
+        x1[0] = x0[0]
+        x0 = initial_forces(prob, x1, P, run.W)
+    lbx = np.full(x0.size, -np.inf)
+    lbx[0] = 0.0
+    for k in range(len(prob.force_blocks)):
+        lbx[1 + 6 * k : 4 + 6 * k] = 0.0
+    sol = S(x0=x0, p=P, lbx=lbx, ubx=np.inf, lbg=prob.lbg, ubg=prob.ubg)
+    stats = S.stats()
+    for key in run.counts:
+        if key == "iterations":
+            run.counts[key] += int(stats.get("iter_count", 0))
+        elif key != "verification":
+            run.counts[key] += int(stats.get(f"n_call_{key}", 0))
+    dvalue = run.Vs * np.asarray(sol["lam_p"], dtype=float).ravel()
+    out = {n: float(dvalue[p_index(f"theta:{n}")]) for n in DESIGN_FIELDS}
+    for n in ("W_b", "W_w", "friction", "face_friction"):
+        out[n] = float(dvalue[p_index(n)])
+    return out, bool(stats.get("success"))
 
 
 def _falls_below(h: np.ndarray, h_nlp: float) -> np.ndarray:
@@ -836,10 +928,14 @@ def _solve_scenarios(run: _Run, fractions, scen: np.ndarray, xs, round_no: int):
     return ok, value, x, sol, prob, P, lbx, ubx, list(fractions)
 
 
-def _robust_result(run, run_r, df, half, r_opt, G, solve, samples, seed, notes, evals, t0, sw):
+def _robust_result(run, run_r, df, half, loop: _Scenarios, samples, seed, notes, t0):
     """The :class:`DesignOptimum` of a robust optimum: the guaranteed value checked by
     sampling, the nominal value, the phases' margins, the scenario NLP's active
-    constraints and multipliers."""
+    constraints, multipliers and gradient."""
+    G, xs, solve, scen = loop.best
+    r_opt = loop.rover(xs)
+    sw = loop.sampled.get(xs[: loop.nv].tobytes())
+    evals = run.counts.get("verification", 0)
     variables, d, mm = run.variables, run.direction, run.mass_model
     if sw is None:
         sw = robust.sample_worst(
@@ -890,11 +986,22 @@ def _robust_result(run, run_r, df, half, r_opt, G, solve, samples, seed, notes, 
         )
     active, mult, sens, gradient = (), {}, {}, tuple(math.nan for _ in variables)
     if solve is not None:
-        ok, _, xs, sol, prob, P, lbx, ubx, _ = solve
+        ok, h_nlp, xs, sol, prob, P, lbx, ubx, fractions = solve
         active, mult = _active(run_r, prob, sol, xs, lbx, ubx)
         lam_p = np.asarray(sol["lam_p"], dtype=float).ravel()
+        sens, sens_ok = _scenario_sensitivities(run_r, r_opt, xs[len(variables) :], fractions, scen)
+        if not sens_ok:
+            notes.append("the sensitivity solve did not converge: gradient from the last iterate")
+        if abs(h_nlp - value) > 1e-6 * value + 1e-8:
+            notes.append(
+                f"the gradient is the scenario NLP's at its height {1000 * h_nlp:.6g} mm, "
+                f"not at the guaranteed {1000 * value:.6g} mm"
+            )
+        gradient = tuple(sens[n] for n in variables)
         for c in run.ckeys:
             sens[c] = float(run.Vs * lam_p[p_index(c)])
+    else:
+        notes.append("no scenario NLP was needed (the nominal optimum holds): no gradient")
     run.counts["verification"] = evals
     return DesignOptimum(
         rover=r_opt,

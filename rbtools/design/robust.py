@@ -146,9 +146,12 @@ def guaranteed(rover, variables, half, f, ff, direction, mass_model, drives, tol
 
 
 def sample_worst(rover, variables, half, f, ff, direction, mass_model, drives, n, seed, tol):
-    """The worst climbable height over the corners, the centre and ``n`` samples of the
-    box: ``{"worst", "samples", "worst_offset", "worst_limited_by"}``."""
-    X = np.vstack([np.zeros((1, half.size)), corners(half), box_samples(half, n, seed)])
+    """The worst climbable height over the centre, the corners and ``n`` samples of the
+    box (the centre alone where the box has no width): ``{"worst", "samples",
+    "worst_offset", "worst_limited_by", "heights", "offsets"}``."""
+    X = np.zeros((1, half.size))  # no box: the design alone
+    if half.any():
+        X = np.vstack([X, corners(half), box_samples(half, n, seed)])
     h, lim = climb_rows(rover, variables, X, f, ff, direction, mass_model, drives, tol)
     k = int(np.argmin(h))
     return {
@@ -305,3 +308,34 @@ def scenario_params(P_nominal: np.ndarray, variables, offsets: np.ndarray) -> np
     for i, v in enumerate(variables):
         full[:, DESIGN_FIELDS.index(v)] = offsets[:, i]
     return np.r_[P_nominal, full.ravel()]
+
+
+def tolerance_box(tolerance, variables) -> dict:
+    """``{variable: half-width}`` (SI) of ``tolerance`` as :func:`check_tolerance`
+    reads it."""
+    return dict(zip(variables, check_tolerance(tolerance, variables).tolist()))
+
+
+def guaranteed_differences(
+    rover, variables, half, f, ff, direction, mass_model, drives=None, rel_step=1e-4
+) -> dict:
+    """Finite differences of the guaranteed value (:func:`guaranteed`) at ``rover``:
+    ``{variable: (central, forward, backward)}``, steps ``rel_step`` times the value
+    (all the moved rovers' corners in one batch call)."""
+    C = corners(half)
+    n = len(variables)
+    steps = np.array([rel_step * (abs(getattr(rover, v)) or rover.r) for v in variables])
+    moves = np.zeros((2 * n + 1, n))
+    for i in range(n):
+        moves[1 + 2 * i, i], moves[2 + 2 * i, i] = steps[i], -steps[i]
+    X = (moves[:, None, :] + C[None, :, :]).reshape(-1, n)
+    h, _ = climb_rows(rover, variables, X, f, ff, direction, mass_model, drives, 1e-12)
+    g = h.reshape(2 * n + 1, C.shape[0]).min(axis=1)
+    return {
+        v: (
+            (g[1 + 2 * i] - g[2 + 2 * i]) / (2 * steps[i]),
+            (g[1 + 2 * i] - g[0]) / steps[i],
+            (g[0] - g[2 + 2 * i]) / steps[i],
+        )
+        for i, v in enumerate(variables)
+    }

@@ -29,6 +29,7 @@ from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
 from rbtools.design.optimise import DesignOptimum, optimise_design
 from rbtools.design.problem import ENVELOPE
+from rbtools.design.robust import guaranteed_differences
 from rbtools.design.verify import envelope, finite_differences
 from rbtools.report.design_figures import front_figure, geometry_figure, map_figure, pyplot
 from rbtools.report.design_front import trade_off_front
@@ -252,6 +253,14 @@ class _Study:
     map_n: int
     out: Path
     source: str
+    friction_margin: float = 0.0
+    tolerance: float | dict = 0.0
+
+    @property
+    def robust(self) -> bool:
+        """A robust optimum: a friction margin or a tolerance."""
+        t = self.tolerance
+        return bool(self.friction_margin) or bool(any(t.values()) if isinstance(t, dict) else t)
 
     @property
     def kw(self) -> dict:
@@ -317,9 +326,24 @@ def _gradient_checks(st: _Study, opt: DesignOptimum) -> list[dict]:
     """The gradient against one-sided differences of rbtools' numeric functions, per
     variable: where they differ the objective has a kink or a jump there and the
     gradient is one-sided (``smooth`` False)."""
-    fd = finite_differences(
-        opt.rover, st.objective, st.variables, st.friction, step_height=st.step_height, **st.kw
-    )
+    if st.robust:  # the differences of the guaranteed value
+        ver = opt.verification
+        df = ver["friction_margin"]
+        ff = ver["friction"] if st.face_friction is None else st.face_friction
+        half = np.array([ver["tolerance"][v] for v in st.variables])
+        fd = guaranteed_differences(
+            opt.rover,
+            st.variables,
+            half,
+            ver["friction"] - df,
+            ff - df,
+            st.direction,
+            st.mass_model,
+        )
+    else:
+        fd = finite_differences(
+            opt.rover, st.objective, st.variables, st.friction, step_height=st.step_height, **st.kw
+        )
     checks = []
     for v, g in zip(st.variables, opt.gradient):
         _, fwd, bwd = fd[v]
@@ -405,6 +429,7 @@ def _front(st: _Study, opt: DesignOptimum, say) -> tuple[list[dict], list[str]]:
     say("trade-off front")
     cons = st.constraints
     same = st.objective == "climbable_height" and not {"max_disparity", "min_height"} & set(cons)
+    same = same and not st.robust  # the front is nominal: a robust optimum is not its point
     return trade_off_front(
         st.rover,
         st.variables,
@@ -548,6 +573,8 @@ def write_design_report(
     map_n: int = 25,
     source: str = "",
     progress=None,
+    friction_margin: float = 0.0,
+    tolerance: float | dict = 0.0,
 ) -> DesignReport:
     """Optimise ``rover`` and write the design report into ``out_dir`` (module
     docstring).
@@ -579,6 +606,9 @@ def write_design_report(
         Where the rover came from (a file name), for the header.
     progress : callable, optional
         Called with a short text before each stage.
+    friction_margin, tolerance : as :func:`rbtools.optimise_design`
+        A robust optimum (the climbable height that holds for the friction lowered by
+        the margin and every rover within the tolerance); 0 and 0: the nominal one.
 
     Returns
     -------
@@ -612,6 +642,8 @@ def write_design_report(
         map_n=map_n,
         out=out,
         source=source,
+        friction_margin=friction_margin,
+        tolerance=tolerance,
     )
     return _run_study(st, say)
 
@@ -631,6 +663,8 @@ def _run_study(st: _Study, say) -> DesignReport:
         constraints=st.constraints,
         starts=st.starts,
         seed=st.seed,
+        friction_margin=st.friction_margin,
+        tolerance=st.tolerance,
         **st.kw,
     )
     start_m, best_m = st.metrics(st.rover), st.metrics(opt.rover)
@@ -701,17 +735,54 @@ def _header_lines(rep: DesignReport, st: _Study) -> list[str]:
         "",
         f"{opt.assumptions.describe() if opt.assumptions else ''}",
         "",
-        f"**{objective}: {val(start_val)} at the start, {val(opt.value)} at the optimum** "
+        f"**{objective}: {val(start_val)} at the start, {val(opt.value)} at the optimum"
+        + (" (guaranteed)" if st.robust else "")
+        + "** "
         f"({opt.evaluations} model evaluations by IPOPT over {len(opt.history)} solves; "
         f"rbtools' own functions on the optimum "
         f"{'agree' if opt.verification.get('agrees') else 'disagree'}).",
         "",
+        *_robust_lines(rep, st),
         "- [The optimum against the start](#the-optimum-against-the-start)",
         "- [Trade-off front](#trade-off-front)" if rep.front else "",
         "- [Sensitivity](#sensitivity)" if rep.sensitivity is not None else "",
         "- [Feasibility map](#feasibility-map)" if rep.feasibility is not None else "",
         "",
     ]
+
+
+def _robust_lines(rep: DesignReport, st: _Study) -> list[str]:
+    """What a robust optimum guarantees and how it was checked (none for a nominal
+    one)."""
+    if not st.robust:
+        return []
+    opt = rep.optimum
+    ver = opt.verification
+    tol = ", ".join(f"{v} +-{_in_unit(v, t)}" for v, t in ver["tolerance"].items() if t)
+    f, df = ver["friction"], ver["friction_margin"]
+    margins = ", ".join(
+        f"{w} {ver['phase_margins'][w]:.4f} (at {_mm(ver['phase_margin_heights'][w], 3)} mm)"
+        for w in ver["phase_margins"]
+    )
+    lines = [
+        f"Robust design: the guaranteed climbable height {_mm(opt.value, 3)} mm holds with "
+        f"the friction lowered by {df:g} (to {f - df:g}) for every rover within the "
+        f"tolerance box ({tol or 'none'}; the envelope constraints at the nominal design). "
+        f"The optimal rover itself climbs {_mm(opt.nominal_value, 3)} mm at friction "
+        f"{f:g} (the nominal value). Checked on {ver['samples']} rovers of the box (its "
+        f"centre, every corner and Latin-hypercube samples) at friction {f - df:g}: the "
+        f"worst climbs {_mm(ver['worst'], 3)} mm ({ver['worst_limited_by']}). Each "
+        f"phase's margin at friction {f:g} (the friction minus the least it needs, at its "
+        f"worst corner and height up to the guaranteed one): {margins}.",
+        "",
+    ]
+    if abs(opt.nominal_value - opt.value) > 0.1 * opt.value:
+        lines += [
+            f"**Warning: the nominal ({_mm(opt.nominal_value, 3)} mm) and the guaranteed "
+            f"({_mm(opt.value, 3)} mm) climbable heights differ by more than 10 %.**",
+            "",
+        ]
+    return lines
 
 
 def _variable_lines(rep: DesignReport, rover: Rover) -> list[str]:

@@ -17,7 +17,7 @@ import functools
 import importlib
 import itertools
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
@@ -43,6 +43,8 @@ from rbtools.traction import FRICTION_MAX, Traction, as_traction
 
 DriveRule = Literal["grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best"]
 DRIVE_RULES = ("grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best")
+#: the free drives of :attr:`PreloadSolution.phases`: only propelling, as every drive rule's
+PHASE_DRIVES = "propel"
 
 
 @functools.cache
@@ -86,6 +88,25 @@ class PreloadSolution:
         The assumptions used (``drive_rule`` the rule that gave the answer: "best" where
         the requested rule's own end point fails but no preload is needed).
     assumptions : Assumptions
+    phases : dict
+        Phase (``"A pressed"``, ``"B pressed"``, ``"C pressed"``, the keys of
+        :func:`rbtools.min_friction`) -> whether it can still start at ``step_height``
+        with the rover's spring at this preload (its stiffness kept): free drives that
+        only propel (:data:`PHASE_DRIVES`, as the drive rules' drives), every wheel
+        loaded and within ``|T| <= f N`` (ground friction ``ground_friction.friction``,
+        its cohesion left out, the face's ``face_friction``), to a relative 1e-9 on the
+        frictions needed (the first phase lies on its boundary at the minimum).
+        Computed when first asked for.
+    phase_grip_scales : dict
+        Phase -> the factor on the frictions that phase needs (``<= 1``: it can start;
+        ``inf``: its pose does not exist), :func:`rbtools.step.designs.phase_grip_scales`.
+    climbable_height_with_preload, climbable_height_without : float
+        :func:`rbtools.climbable_height` (m) of the rover with its spring at this
+        preload, and at no preload (the stiffness kept), with the same frictions, mass
+        model, direction and :data:`PHASE_DRIVES`; computed when first asked for.
+    keeps_climbable_height : bool
+        ``climbable_height_with_preload`` is at least ``climbable_height_without``
+        (within twice the height's tolerance, 1e-5 m): the preload costs no height.
     """
 
     preload: float
@@ -103,11 +124,60 @@ class PreloadSolution:
     step_height: float
     direction: str
     assumptions: Assumptions
+    #: the rover asked about (the phases' and heights' spring is set on it)
+    rover: Rover | None = field(default=None, repr=False, compare=False)
 
     @property
     def preload_nmm(self) -> float:
         """The preload in N*mm."""
         return 1000.0 * self.preload
+
+    def spring_rover(self, preload: float | None = None) -> Rover:
+        """The rover with its spring at ``preload`` (N*m; default this answer's), in the
+        loads of the answer: with a ``weight`` other than the rover's, preload and
+        stiffness are scaled by rover weight / ``weight`` (the statics are homogeneous in
+        the forces and moments), so that its phases are those at ``weight``."""
+        if self.rover is None:
+            raise ValueError("this PreloadSolution has no rover (built by hand)")
+        M = self.preload if preload is None else float(preload)
+        wl = loads(self.rover, self.mass_model)
+        s = (wl[0] + 3 * wl[1]) / self.weight
+        return self.rover.with_(spring_preload=M * s, spring_k=self.rover.spring_k * s)
+
+    @functools.cached_property
+    def phase_grip_scales(self) -> dict:
+        from rbtools.step.designs import design_rows, phase_grip_scales
+
+        d = Direction.of(self.direction)
+        rows = design_rows([self.spring_rover()], self.mass_model)
+        sc = phase_grip_scales(rows, self.step_height, d.value, self.ground_friction.friction,
+                               self.face_friction, drives=PHASE_DRIVES)[0]  # fmt: skip
+        return {f"{w} pressed": float(v) for w, v in zip(d.order, sc)}
+
+    @functools.cached_property
+    def phases(self) -> dict:
+        return {k: bool(v <= 1.0 + 1e-9) for k, v in self.phase_grip_scales.items()}
+
+    def _height(self, preload: float) -> float:
+        from rbtools.step.limits import climbable_height
+
+        return climbable_height(
+            self.spring_rover(preload), self.ground_friction.friction,
+            face_friction=self.face_friction, direction=self.direction,
+            mass_model=self.mass_model, drives=PHASE_DRIVES,
+        ).height  # fmt: skip
+
+    @functools.cached_property
+    def climbable_height_with_preload(self) -> float:
+        return self._height(self.preload)
+
+    @functools.cached_property
+    def climbable_height_without(self) -> float:
+        return self._height(0.0)
+
+    @property
+    def keeps_climbable_height(self) -> bool:
+        return self.climbable_height_with_preload >= self.climbable_height_without - 2e-5
 
 
 @dataclass(frozen=True)
@@ -330,6 +400,7 @@ def min_preload_solution(
         step_height=a.step_height,
         direction=d.value,
         assumptions=a,
+        rover=rover,
     )
 
 
@@ -338,14 +409,16 @@ def min_preload_solution(
 def flat_loads_map(rover: Rover, wl: tuple) -> tuple[np.ndarray, np.ndarray]:
     """Flat-ground vertical reactions ``R = fc + fs M_k0`` (N, N per N*m): on flat ground
     ``psi = psi0`` and the spring moment is the preload (generated
-    ``reactions_rows_contact`` at M_k0 = 0 and 1)."""
+    ``reactions_rows_contact`` at M_k0 = 0 and at a moment of the rover's size, W r, so
+    that the difference keeps its digits whatever the units)."""
+    Ms = (_weight(wl) or 1.0) * float(rover.r)
     out = []
-    for M in (0.0, 1.0):
+    for M in (0.0, Ms):
         shared = {"geom": np.array(rover.geometry), "loads": np.array(wl),
                   "spring": np.array([M, 0.0, 0.0])}  # fmt: skip
         rows = {"h": np.zeros((1, 3)), "alpha": np.zeros((1, 3))}
         out.append(evaluate_rows("reactions_rows_contact", shared, rows, 1)["Z"][0])
-    fc, fs = out[0], out[1] - out[0]
+    fc, fs = out[0], (out[1] - out[0]) / Ms
     fc.setflags(write=False)
     fs.setflags(write=False)
     return fc, fs

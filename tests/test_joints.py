@@ -73,10 +73,10 @@ def test_a_pose_just_inside_passes_and_just_outside_is_the_joint_limit():
     a_in = rb.against_step(inside, "B", drive, 0.55, step_height=h)
     a_free = rb.against_step(OPTIMUM, "B", drive, 0.55, step_height=h)
     a_out = rb.against_step(outside, "B", drive, 0.55, step_height=h)
-    assert a_in.within_limits and a_in.joint_limit is None and a_in.feasible == a_free.feasible
+    assert a_in.within_limits and a_in.limited_by is None and a_in.feasible == a_free.feasible
     assert a_in.bogie_turn == pytest.approx(turn, abs=1e-15)
     assert not a_out.within_limits and not a_out.feasible
-    assert a_out.joint_limit == "joint limit: bogie"
+    assert a_out.limited_by == "joint limit: bogie"
     # min_friction: the same number inside, a clear error outside
     m_in = rb.min_friction(inside, h, drives="brake").phases["B pressed"]
     assert m_in == rb.min_friction(OPTIMUM, h, drives="brake").phases["B pressed"]
@@ -186,3 +186,42 @@ def test_a_sweep_keeps_the_rovers_stops():
     c = rb.climbable_height(r, 1.0)
     assert df["climbable_height"][0] == c.height
     assert df["climbable_limited_by"][0] == c.limited_by == "B pressed (joint limit: bogie)"
+
+
+# -- interference: a link inside the step ---------------------------------------------------------
+#: a rover (paper's masses, lengths within +-30 %) whose rocker link D-C cuts the step's
+#: edge in phase C above 75.7 mm, before the pose becomes unreachable (87.1 mm)
+CUTS = PAPER.with_(L1=0.0736, L2=0.0572, L3=0.1617, L4=0.0529)
+
+
+def test_a_link_inside_the_step_is_not_climbable():
+    hs = np.linspace(0.06, 0.087, 28)
+    ph = step_phase(CUTS, "C", hs)
+    assert ph.valid.all() and not ph.clear_of_step.all() and ph.clear_of_step[0]
+    k = int(np.argmin(ph.clear_of_step))
+    assert ph.limited_by(k) == "interference: link D-C inside the step"
+    # the depth is the geometry's: link D-C passes below the top beyond the face
+    P, r = ph.points[k], CUTS.r
+    x_face = P[4] - r  # C's centre less r: the face (h > r)
+    D, C = P[6:8], P[4:6]
+    z_at_face = D[1] + (x_face - D[0]) / (C[0] - D[0]) * (C[1] - D[1])
+    assert z_at_face < hs[k]
+    assert ph.link_depths[k, 3] > 0 and (ph.link_depths[k, :3] < 0).all()
+    # every answer says so: climbable height, min_friction, against_step
+    c = rb.climbable_height(CUTS, 5.0, drives="brake")
+    assert c.limited_by == "C pressed (interference: a link inside the step)"
+    assert 0.0755 < c.height < 0.0760
+    h_in = float(hs[k])
+    with pytest.raises(ValueError, match=r"interference: link D-C inside the step \(by "):
+        rb.min_friction(CUTS, h_in, drives="brake")
+    a = rb.against_step(CUTS, "C", (1.0, 1.0, 0.0), 5.0, step_height=h_in)
+    assert not a.within_limits and not a.feasible
+    assert a.limited_by == "interference: link D-C inside the step"
+    b = rb.against_step_batch(CUTS, "C", (1.0, 1.0, 0.0), 5.0, step_height=hs)
+    assert np.array_equal(b.within_limits, ph.clear_of_step)
+    # the paper's rover never cuts the step (its reproduction is unchanged)
+    for d in ("bogie_forward", "rocker_forward"):
+        for w in "ABC":
+            hp = np.linspace(1e-3, h_max(PAPER) * 0.999, 200)
+            p = step_phase(PAPER, w, hp, d)
+            assert p.clear_of_step[p.valid].all(), (d, w)

@@ -25,7 +25,6 @@ from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
 from rbtools.pose import WHEELS, Pose
 from rbtools.rover import Rover
-from rbtools.step.joints import BOGIE_LIMIT
 from rbtools.step.phase import (
     GRIP_NAMES,
     Direction,
@@ -63,8 +62,9 @@ class StepContact:
         ``"<W> grip"`` = limit - |tangential| (Eqs. 10, 11, 17, 21) and
         ``"<W> loaded"`` = normal force (unilateral contact).
     feasible : bool
-        Every margin >= 0 and the pose within the rover's joint limits: the pressed
-        wheel can start to climb without any wheel slipping or lifting off.
+        Every margin >= 0 and the pose within the rover's limits (its bogie's stops,
+        its links clear of the step): the pressed wheel can start to climb without any
+        wheel slipping or lifting off.
     binding : str
         The smallest margin's name.
     spring_moment : float
@@ -79,8 +79,9 @@ class StepContact:
         The pose's bogie turn from the flat pose, ``psi - psi0`` (what the rover's
         ``bogie_range`` bounds).
     within_limits : bool
-        The pose respects the rover's joint limits (True for a rover without stops);
-        where it does not, ``feasible`` is False and :attr:`joint_limit` names the limit.
+        The pose respects the rover's limits: the bogie within ``bogie_range`` (no
+        limit without stops) and every link clear of the step; where it does not,
+        ``feasible`` is False and :attr:`limited_by` names the limit.
     """
 
     wheel: str
@@ -99,16 +100,17 @@ class StepContact:
     wheel_radius: float
     bogie_turn: float = 0.0
     within_limits: bool = True
+    limit: str | None = None
 
     @property
     def min_margin(self) -> float:
         return self.margins[self.binding]
 
     @property
-    def joint_limit(self) -> str | None:
-        """``"joint limit: bogie"`` where the pose lies beyond the rover's stops, else
-        None."""
-        return None if self.within_limits else BOGIE_LIMIT
+    def limited_by(self) -> str | None:
+        """The limit the pose breaks, ``"joint limit: bogie"`` (beyond the rover's
+        stops) or ``"interference: link D-C inside the step"``, else None."""
+        return self.limit
 
     @property
     def wheel_torque(self) -> tuple[float, float, float]:
@@ -219,6 +221,7 @@ def against_step(
     margins = {n: float(m[0]) for n, m in b.margins.items()}
     binding = min(margins, key=margins.get)
     inside = bool(b.within_limits[0])
+    limit = None if inside else b.phase.limited_by(0)
     return StepContact(
         wheel=wheel,
         vertical=tuple(float(v) for v in b.vertical[0]),
@@ -236,6 +239,7 @@ def against_step(
         wheel_radius=rover.r,
         bogie_turn=float(b.phase.bogie_turn[0]),
         within_limits=inside,
+        limit=limit,
     )
 
 
@@ -269,8 +273,9 @@ class StepBatch:
     phase : Phase
         The step-phase rows the forces were computed from (evaluated on first use).
     within_limits : (N,) bool
-        The pose within the rover's joint limits (``bogie_range``; all True without
-        stops): where not, ``feasible`` is False ("joint limit: bogie").
+        The pose within the rover's limits (``bogie_range``, the links clear of the
+        step; False on invalid rows): where not, ``feasible`` is False ("joint limit:
+        bogie", "interference: link ... inside the step").
     """
 
     wheel: str
@@ -295,8 +300,6 @@ class StepBatch:
 
     @functools.cached_property
     def within_limits(self) -> np.ndarray:
-        if self.rover.bogie_range is None:
-            return np.ones(len(self), dtype=bool)
         return np.broadcast_to(self.phase.within_limits, (len(self),)) & self.valid
 
     @property
@@ -405,7 +408,7 @@ def against_step_batch(
         tangential=c.tangential,
         margins={name: c.margins[:, k] for k, name in enumerate(GRIP_NAMES)},
         min_margin=c.min_margin,
-        feasible=c.min_margin >= 0,  # and within the joint limits: below
+        feasible=c.min_margin >= 0,  # and within the rover's limits: below
         spring_moment=c.spring_moment,
         valid=c.valid,
         assumptions=_assumptions(ph0, 0, tr0),
@@ -414,8 +417,7 @@ def against_step_batch(
     )
     if c.phase_rows == 1:  # the phase is that of row 0
         batch.__dict__["phase"] = ph0
-    if rover.bogie_range is not None:
-        batch.__dict__["feasible"] = batch.feasible & batch.within_limits
+    batch.__dict__["feasible"] = batch.feasible & batch.within_limits
     return batch
 
 

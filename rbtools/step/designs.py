@@ -95,9 +95,11 @@ def phase_model(wheel: str, direction: str, theta, wl, one_sided, H) -> dict:
     (2) the loop-closure ratios ``(s4, s5)`` (reachable where ``|s| <= 1``, Eqs. 6-7),
     ``gaps`` (one per wheel on top, m) how far each wheel said to be on top stands past
     the edge of the face (``>= 0`` where it does, ``derive/step.py::past_edge``),
-    ``face_angle`` and ``psi`` (the pose's bogie angle, rad: its turn from the flat
-    pose's, :func:`flat_model`'s ``psi``, is what the rover's ``bogie_range`` bounds);
-    ``on_top`` the wheels on top.
+    ``face_angle``, ``psi`` (the pose's bogie angle, rad: its turn from the flat
+    pose's, :func:`flat_model`'s ``psi``, is what the rover's ``bogie_range`` bounds)
+    and ``points`` (10, the pose's A, B, C, D, E as (x, z), m: its links must stay
+    clear of the step, :func:`rbtools.step.joints.link_depths`); ``on_top`` the wheels
+    on top.
     """
     geom, lds, M0, k, os_ = _inputs(theta, wl, one_sided)
     name = f"step_phase_{wheel}_{direction}"
@@ -116,6 +118,7 @@ def phase_model(wheel: str, direction: str, theta, wl, one_sided, H) -> dict:
         "gaps": [out["edge_gap"][i] for i in range(len(top))],
         "face_angle": out["face_angle"],
         "psi": out["psi"],
+        "points": out["points"],
         "on_top": top,
     }
 
@@ -239,7 +242,8 @@ def _rows_function(kind: str, direction: str) -> ca.Function:
         outs = []
         for wheel in Direction(direction).order:
             ph = phase_model(wheel, direction, theta, wl, os_, H)
-            outs += [ca.vec(ph["M"]), ph["b"], ph["status"], ph["psi"]]
+            outs += [ca.vec(ph["M"]), ph["b"], ph["status"], ph["psi"], ph["points"],
+                     ph["face_angle"]]  # fmt: skip
         outs.append(flat_model(theta, wl, os_)["psi"])  # psi0, the flat pose's
         f = ca.Function(f"design_phases_{direction}", [theta, wl, os_, H], outs)
     else:
@@ -280,20 +284,27 @@ def _call_rows(kind: str, direction: str, args: list[np.ndarray]) -> list[np.nda
 
 
 def _phase_data(rows: DesignRows, H: np.ndarray, direction: str):
-    """Per phase (in the order of ``direction``): M (N, 4, 6), b (N, 4), valid (N,)
-    and within (N,), the pose inside the design's ``bogie_range`` (its turn from the
-    flat pose, :func:`rbtools.step.joints.turn` of the generated ``psi`` of both)."""
-    args = [rows.theta, rows.wl, rows.one_sided[:, None], np.asarray(H, float).reshape(-1, 1)]
+    """Per phase (in the order of ``direction``): M (N, 4, 6), b (N, 4), valid (N,),
+    inside (N,), the pose inside the design's ``bogie_range`` (its turn from the flat
+    pose, :func:`rbtools.step.joints.turn` of the generated ``psi`` of both), and clear
+    (N,), no link inside the step (:func:`rbtools.step.joints.link_depths`); both True
+    where the pose is not valid (its own code)."""
+    Hc = np.asarray(H, float).reshape(-1, 1)
+    args = [rows.theta, rows.wl, rows.one_sided[:, None], Hc]
     outs = _call_rows("phases", direction, args)
     psi0 = outs[-1][:, 0]
     lo, hi = rows.bogie_range[:, 0], rows.bogie_range[:, 1]
+    d = Direction(direction)
     data = []
     for p in range(3):
-        Mv, b, st, psi = outs[4 * p : 4 * p + 4]
+        Mv, b, st, psi, pts, face = outs[6 * p : 6 * p + 6]
         M = Mv.reshape(-1, 6, 4).transpose(0, 2, 1)  # stored column-major
         valid = st[:, 0] == 0
         inside = joints.within(joints.turn(psi[:, 0], psi0), lo, hi) | ~valid
-        data.append((M, b, valid, inside))
+        j = "ABC".index(d.order[p])
+        depth = joints.link_depths(pts, j, face[:, 0], Hc[:, 0], rows.theta[:, 4], d.sign)
+        clear = joints.clear_of_step(depth, rows.theta[:, 4]) | ~valid
+        data.append((M, b, valid, inside, clear))
     return data
 
 
@@ -301,15 +312,21 @@ def phase_failures(
     rows: DesignRows, H, direction: str, f, ff, *, drives: str = asm.DRIVES
 ) -> np.ndarray:
     """The first phase (in the order of ``direction``) that cannot start at step height
-    ``H`` (one per row), as a code: 0 none, else ``1 + 4 p + k`` for phase ``p`` and
+    ``H`` (one per row), as a code: 0 none, else ``1 + 5 p + k`` for phase ``p`` and
     ``k`` the index in :data:`_KINDS` (0 pose not valid, 1 singular equilibrium, 2 grip,
-    3 the bogie beyond the design's ``bogie_range``).  ``f``, ``ff``: the ground's and
-    the face's friction (one value or one per row)."""
+    3 the bogie beyond the design's ``bogie_range``, 4 a link inside the step).
+    ``f``, ``ff``: the ground's and the face's friction (one value or one per row)."""
     return _evaluate(rows, np.arange(len(rows)), H, direction, f, ff, drives, ())["code"]
 
 
 #: why a phase cannot start, by the ``k`` of a :func:`phase_failures` code
-_KINDS = ("geometry: pose unreachable", "singular equilibrium", "grip", joints.BOGIE_LIMIT)
+_KINDS = (
+    "geometry: pose unreachable",
+    "singular equilibrium",
+    "grip",
+    joints.BOGIE_LIMIT,
+    joints.INTERFERENCE,
+)
 
 
 def _reason(code: int, direction: str) -> str:
@@ -354,9 +371,10 @@ def _evaluate(
     b = np.concatenate([dp[1] for dp in data])
     valid = np.concatenate([dp[2] for dp in data])
     inside = np.concatenate([dp[3] for dp in data])
+    clear = np.concatenate([dp[4] for dp in data])
     w = np.concatenate([_weights(fr, ffr, n, "ABC".index(order[p])) for p in range(3)])
     xp, Z, regular, tol = equilibrium_plane(M, b)
-    live = valid & regular & inside
+    live = valid & regular & inside & clear
     ok = None
     if scales:
         k = len(scales)
@@ -381,7 +399,8 @@ def _evaluate(
             ok = sv <= 1.0  # exactly where the feasibility test says so
     if ok is None:
         ok = live & (longest_chord(xp, Z, w, drives, tol) >= 0)
-    c = np.where(~valid, 1, np.where(~inside, 4, np.where(~regular, 2, np.where(~ok, 3, 0))))
+    c = np.where(~regular, 2, np.where(~ok, 3, 0))
+    c = np.where(~valid, 1, np.where(~inside, 4, np.where(~clear, 5, c)))
     c = c.reshape(3, n)
     for p in range(3):
         code = np.where((code == 0) & (c[p] > 0), len(_KINDS) * p + c[p], code)
@@ -801,17 +820,18 @@ def min_friction_designs(
     alike, that every phase needs at ``step_height``, m, one value or one per row).
 
     Returns ``(friction, phases)``: (N,) the largest over the phases, NaN where a
-    phase's pose is not valid or no equilibrium keeps every wheel loaded; (N, 3) each
-    phase's, in the order of ``direction``.
+    phase's pose is not valid, lies beyond the design's limits (``bogie_range``, a link
+    inside the step: docs/model.md, "Joint limits") or no equilibrium keeps every wheel
+    loaded; (N, 3) each phase's, in the order of ``direction``.
     """
     check_drives(drives)
     d = Direction.of(direction).value
     n = len(rows)
     H = np.broadcast_to(np.asarray(step_height, dtype=float), n).copy()
     out = np.full((n, 3), np.nan)
-    for p, (M, b, valid, inside) in enumerate(_phase_data(rows, H, d)):
+    for p, (M, b, valid, inside, clear) in enumerate(_phase_data(rows, H, d)):
         rho = grip_scale(M, b, np.ones((n, 3)), rtol, drives=drives)
-        rho[~valid | ~inside] = np.nan
+        rho[~valid | ~inside | ~clear] = np.nan
         out[:, p] = rho
     worst = np.where(np.isnan(out).any(axis=1), np.nan, out.max(axis=1, initial=-math.inf))
     return worst, out

@@ -241,8 +241,9 @@ class Phase:
         (tangential forces in the travel frame), with the spring moment.
     status : (n,) int, valid : (n,) bool
         The kernel's status bits; valid where the pose exists, the wheels ahead stand on
-        top and the equilibrium is regular.  Whether the pose respects the rover's joint
-        limits is :attr:`within_limits` (a valid pose may lie beyond a stop).
+        top and the equilibrium is regular.  Whether the pose respects the rover's limits
+        (its joints' stops, its links clear of the step) is :attr:`within_limits` (a valid
+        pose may lie beyond a stop).
     """
 
     rover: Rover
@@ -354,22 +355,58 @@ class Phase:
         return joints.limit_margin(self.bogie_turn, *joints.bogie_bounds(self.rover.bogie_range))
 
     @property
-    def within_limits(self) -> np.ndarray:
-        """(n,) bool: the pose respects the rover's joint limits (its bogie within
-        ``bogie_range``; always where the rover has no stops).  A phase beyond them
-        cannot start: its answers say "joint limit: bogie"."""
+    def within_joint_limits(self) -> np.ndarray:
+        """(n,) bool: the bogie within the rover's ``bogie_range`` (always where the
+        rover has no stops)."""
         return joints.within(self.bogie_turn, *joints.bogie_bounds(self.rover.bogie_range))
 
+    @property
+    def link_depths(self) -> np.ndarray:
+        """(n, 4) how deep each link (A-E, E-B, E-D, D-C) reaches into the step (m, > 0
+        inside; :func:`rbtools.step.joints.link_depths`)."""
+        j = self.j
+        return joints.link_depths(
+            self.points, j, self.face_angle, self.step_height, self.rover.r, self.sign
+        )
+
+    @property
+    def clear_of_step(self) -> np.ndarray:
+        """(n,) bool: no link inside the step (False on an invalid row)."""
+        return joints.clear_of_step(self.link_depths, self.rover.r)
+
+    @property
+    def within_limits(self) -> np.ndarray:
+        """(n,) bool: the pose respects the rover's limits: the bogie within
+        ``bogie_range`` and every link clear of the step.  A phase beyond them cannot
+        start: its answers say "joint limit: bogie" or "interference: link ... inside
+        the step" (:meth:`limited_by`)."""
+        return self.within_joint_limits & self.clear_of_step
+
+    def limited_by(self, i: int) -> str | None:
+        """The limit row ``i`` breaks (:data:`rbtools.step.joints.BOGIE_LIMIT` or the
+        interference naming the link), None within them."""
+        if not self.within_joint_limits[i]:
+            return joints.BOGIE_LIMIT
+        if not self.clear_of_step[i]:
+            return joints.interference_text(self.link_depths[i]) or joints.INTERFERENCE
+        return None
+
     def limit_error(self, i: int) -> ValueError:
-        """The ``ValueError`` of row ``i`` beyond the joint limits, naming the limit."""
-        lo, hi = self.rover.bogie_range
+        """The ``ValueError`` of row ``i`` beyond the rover's limits, naming the limit."""
         H = float(self.step_height[i])
-        t = float(self.bogie_turn[i])
+        where = f"wheel {self.wheel} against a step of {H:.6g} m"
+        if not self.within_joint_limits[i]:
+            lo, hi = self.rover.bogie_range
+            t = float(self.bogie_turn[i])
+            return ValueError(
+                f"{where}: the pose turns the bogie by {math.degrees(t):.4g} deg from its "
+                f"flat pose, outside the rover's bogie_range = ({math.degrees(lo):.4g}, "
+                f"{math.degrees(hi):.4g}) deg ({joints.BOGIE_LIMIT}): the phase cannot start"
+            )
+        d = self.link_depths[i]
         return ValueError(
-            f"wheel {self.wheel} against a step of {H:.6g} m: the pose turns the bogie by "
-            f"{math.degrees(t):.4g} deg from its flat pose, outside the rover's "
-            f"bogie_range = ({math.degrees(lo):.4g}, {math.degrees(hi):.4g}) deg "
-            f"({joints.BOGIE_LIMIT}): the phase cannot start"
+            f"{where}: {self.limited_by(i)} (by {1000 * float(d.max()):.4g} mm, beyond the "
+            "face and below its top): the phase cannot start"
         )
 
     def raise_invalid(self) -> None:

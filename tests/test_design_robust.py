@@ -1,0 +1,165 @@
+"""Robust design (issue 19, item 4): ``optimise_design(..., friction_margin=,
+tolerance=)`` maximises the climbable height that holds for the friction lowered by the
+margin and for every rover of the tolerance box.  The README's robust optimum is checked
+at every corner of its box, at the reduced friction, by the rover's own free-drive
+check (``rb.min_friction``) at 200 heights up to the guaranteed value; margin and
+tolerance 0 give the nominal optimum unchanged."""
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+
+import rbtools as rb
+from rbtools.design import robust
+from rbtools.design.optimise import optimise_design
+from rbtools.design.verify import envelope
+from rbtools.step.designs import design_rows, phase_margins
+
+PAPER = rb.Rover.paper()
+LENGTHS = ("L1", "L2", "L3", "L4")
+#: the README's problem ("Designing the rover")
+README = dict(friction=0.55, constraints={"max_wheelbase": 0.24, "min_clearance": 0.085})
+MARGIN, TOL = 0.02, 0.5e-3
+
+
+@pytest.fixture(scope="module")
+def readme_robust():
+    return optimise_design(
+        PAPER, "climbable_height", LENGTHS, friction_margin=MARGIN, tolerance=TOL, **README
+    )
+
+
+def _corner_rovers(rover):
+    for signs in itertools.product((-1.0, 1.0), repeat=len(LENGTHS)):
+        yield rover.with_(**{v: getattr(rover, v) + s * TOL for v, s in zip(LENGTHS, signs)})
+
+
+def _heights(value, r, n=200):
+    hs = np.linspace(value / n, value, n)
+    return np.sort(np.r_[hs, r * (1 - 1e-9), r, r * (1 + 1e-9)]) if r < value else hs
+
+
+@pytest.mark.slow
+def test_readme_robust_optimum_holds_at_every_corner(readme_robust):
+    """Every phase can start at every height up to the guaranteed value, at every corner
+    of the tolerance box, with the friction lowered by the margin: the rover's own
+    least friction (rb.min_friction, the free drives of against_step) at 200 heights
+    (and h = r, r (1 -+ 1e-9), where the face contact turns) is at most f - margin."""
+    opt = readme_robust
+    f = README["friction"] - MARGIN
+    worst = -math.inf
+    for corner in _corner_rovers(opt.rover):
+        for h in _heights(opt.value, corner.r):
+            need = rb.min_friction(corner, step_height=float(h)).friction
+            worst = max(worst, need)
+            assert need <= f + 1e-9, (corner, h, need)
+    assert worst == pytest.approx(f, abs=1e-6)  # the guarantee is tight somewhere
+
+
+@pytest.mark.slow
+def test_readme_robust_optimum_is_verified_and_beats_the_nominal_one(readme_robust):
+    opt = readme_robust
+    ver = opt.verification
+    assert ver["samples"] >= 1000 + 2**4 + 1  # the samples, every corner and the centre
+    assert ver["worst"] >= opt.value - 1e-8
+    assert ver["agrees"] and ver["corners"] == 16
+    assert ver["friction_margin"] == MARGIN and ver["tolerance"] == dict.fromkeys(LENGTHS, TOL)
+    # the phases at the worst corner and height keep at least the margin at f
+    assert set(ver["phase_margins"]) == {"A", "B", "C"}
+    assert all(m >= MARGIN - 1e-8 for m in ver["phase_margins"].values())
+    # the nominal value: the optimal rover's own at f, at least the guaranteed one
+    nominal = rb.climbable_height(opt.rover, README["friction"], tol=1e-9).height
+    assert opt.nominal_value == pytest.approx(nominal, abs=1e-8)
+    assert opt.nominal_value >= opt.value
+    assert 0.09 < opt.value <= opt.nominal_value < 0.11
+    assert opt.assumptions.friction == pytest.approx(README["friction"] - MARGIN)
+    assert len(opt.gradient) == 4 and all(math.isfinite(g) for g in opt.gradient)
+    # the envelope at the nominal design
+    env = envelope(opt.rover)
+    assert env["wheelbase"] <= 0.24 + 1e-9 and env["clearance"] >= 0.085 - 1e-9
+    # the nominal optimum is a knife edge: its box's corners fall to about r
+    nom = optimise_design(PAPER, "climbable_height", LENGTHS, **README)
+    g, *_ = robust.guaranteed(
+        nom.rover, LENGTHS, np.full(4, TOL), 0.53, 0.53, "bogie_forward", "wheels", None
+    )
+    assert g < 0.04 < 0.09 < opt.value
+
+
+@pytest.mark.slow
+def test_readme_robust_margins_by_the_batch_form(readme_robust):
+    """The same check by the batch margin function: 16 corners x 203 heights, one call."""
+    opt = readme_robust
+    hs = _heights(opt.value, opt.rover.r)
+    corners = list(_corner_rovers(opt.rover))
+    rows = design_rows([c for c in corners for _ in hs])
+    m = phase_margins(rows, np.tile(hs, len(corners)), "bogie_forward", 0.53)
+    assert m.min() >= -1e-9
+
+
+def test_zero_margin_and_tolerance_equal_the_nominal_optimum():
+    a = optimise_design(PAPER, "climbable_height", LENGTHS, **README)
+    b = optimise_design(
+        PAPER, "climbable_height", LENGTHS, friction_margin=0.0, tolerance=0.0, **README
+    )
+    for name in ("value", "gradient", "rover", "active_constraints", "multipliers", "notes"):
+        assert getattr(a, name) == getattr(b, name), name
+    assert a.sensitivities == b.sensitivities and a.evaluations_detail == b.evaluations_detail
+    assert a.nominal_value == a.value and "worst" not in a.verification
+
+
+def test_margin_alone_optimises_at_the_lowered_friction():
+    """A margin without a tolerance: the box is the design alone (one row), the value its
+    climbable height at f - margin."""
+    opt = optimise_design(
+        PAPER, "climbable_height", ("L1", "L3"), friction=0.55, friction_margin=0.05, starts=1
+    )
+    ver = opt.verification
+    assert ver["samples"] == 1 and ver["corners"] == 1
+    h = rb.climbable_height(opt.rover, 0.5, tol=1e-9).height
+    assert opt.value == pytest.approx(h, abs=1e-7)
+    assert opt.nominal_value == pytest.approx(
+        rb.climbable_height(opt.rover, 0.55, tol=1e-9).height, abs=1e-8
+    )
+
+
+def test_the_tolerance_box():
+    half = robust.check_tolerance(1e-3, ("L1", "gamma", "spring_k", "e"))
+    assert half.tolist() == [1e-3, 1e-3, 0.0, 1e-3]  # m on lengths, rad on angles
+    half = robust.check_tolerance({"L2": 2e-4}, ("L1", "L2"))
+    assert half.tolist() == [0.0, 2e-4]
+    C = robust.corners(np.array([1.0, 0.0, 2.0]))
+    assert C.shape == (4, 3) and set(map(tuple, C)) == {
+        (-1, 0, -2),
+        (-1, 0, 2),
+        (1, 0, -2),
+        (1, 0, 2),
+    }
+    S = robust.box_samples(np.array([1.0, 2.0]), 1000, 0)
+    assert S.shape == (1000, 2) and (np.abs(S) <= [1.0, 2.0]).all()
+
+
+@pytest.mark.parametrize(
+    "kw, match",
+    [
+        ({"friction_margin": -0.01}, "friction_margin must be finite and >= 0"),
+        ({"friction_margin": 0.55}, "friction_margin must be smaller than friction"),
+        ({"friction_margin": math.nan}, "friction_margin"),
+        ({"friction_margin": "0.02"}, "friction_margin must be a number"),
+        ({"friction_margin": 0.3, "face_friction": 0.2}, "smaller than face_friction"),
+        ({"tolerance": -1e-3}, "tolerance must be a finite number >= 0"),
+        ({"tolerance": math.inf}, "tolerance"),
+        ({"tolerance": {"L9": 1e-3}}, "not among the variables"),
+        ({"tolerance": {"L1": -1.0}}, r"tolerance\['L1'\]"),
+        ({"tolerance": 1e-3, "samples": 10}, "samples must be an integer >= 1000"),
+        (
+            {"objective": "min_friction", "friction_margin": 0.02},
+            "apply to the objective 'climbable_height'",
+        ),
+    ],
+)
+def test_bad_robust_input_is_refused(kw, match):
+    kw = {"objective": "climbable_height", **kw}
+    with pytest.raises(ValueError, match=match):
+        optimise_design(PAPER, variables=("L1",), friction=0.55, **kw)

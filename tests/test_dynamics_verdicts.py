@@ -249,3 +249,15 @@ def test_a_handler_installed_before_still_gets_the_warnings(tmp_path, monkeypatc
     finally:
         mujoco.set_mju_user_warning(None)
     assert len(got) == 1 and "QVEL" in got[0] and os.listdir(tmp_path) == []
+
+
+def test_stop_when_stuck_ends_a_stuck_run_with_the_same_verdict():
+    p = DynamicsParams(step_height=1.05 * PAPER_HEIGHT_055)
+    full = rb.simulate(rb.Rover.paper(), "front", (0.55, 0.55), params=p)
+    short = rb.simulate(rb.Rover.paper(), "front", (0.55, 0.55), params=p, stop_when_stuck=2.0)
+    assert short.outcome == full.outcome == "stuck, wheels slipping"
+    ramp = p.drive_delay + p.speed / p.acceleration
+    assert short.t[-1] == pytest.approx(ramp + 2.0, abs=0.02) and short.t[-1] < full.t[-1]
+    for bad in (0.5, -1.0, math.inf, math.nan, True, "2"):
+        with pytest.raises(ValueError, match="stop_when_stuck"):
+            rb.simulate(rb.Rover.paper(), duration=0.1, stop_when_stuck=bad)

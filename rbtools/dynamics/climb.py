@@ -34,6 +34,8 @@ from rbtools.traction import FRICTION_MAX
 AGREEMENT_FACTORS = (0.95, 1.05)
 #: the outcome of a start whose pose the rover cannot take at the step's height
 CANNOT_START = "cannot start"
+#: a start run ends once the rover has not advanced for this long (s), stuck
+STUCK_AFTER = 3.0
 
 
 @dataclass(frozen=True)
@@ -138,6 +140,7 @@ def check_climb(
     params: DynamicsParams | None = None,
     stop_at_failure: bool = True,
     duration: float | None = None,
+    stuck_after: float | None = STUCK_AFTER,
     loop: str | None = None,
 ) -> ClimbCheck:
     """Whether the rover climbs a step of ``height`` in MuJoCo, every phase.
@@ -159,6 +162,8 @@ def check_climb(
     params : DynamicsParams, optional (its ``step_height`` is replaced by ``height``)
     stop_at_failure : skip the starts after the first that fails (default True)
     duration : simulated time per start (s); default :func:`climb_duration`
+    stuck_after : end a start run once the rover has not advanced for this long (s;
+        ``simulate(stop_when_stuck=)``); None runs the whole duration
     loop : the simulation loop (:func:`rbtools.dynamics.simulate`)
 
     Returns
@@ -195,7 +200,16 @@ def check_climb(
         except ValueError as exc:  # the rover cannot take the start's pose at h
             outcome, up, ok = f"{CANNOT_START}: {exc}", math.nan, False
         else:
-            res = simulate(rover, start, pair, duration=T, params=p, direction=direction, loop=loop)
+            res = simulate(
+                rover,
+                start,
+                pair,
+                duration=T,
+                params=p,
+                direction=direction,
+                stop_when_stuck=stuck_after,
+                loop=loop,
+            )
             outcome, up, ok = res.outcome, res.t_climbed, res.climbed
         outcomes.append((start, outcome))
         t_up.append(float(up))

@@ -26,6 +26,7 @@ import math
 import sys
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -51,7 +52,7 @@ from rbtools.dynamics.motors import (
     motor_step,
     reference_speed,
 )
-from rbtools.dynamics.outcome import CLIMB_CLEARANCE, classify
+from rbtools.dynamics.outcome import CLIMB_CLEARANCE, FINAL_WINDOW, STUCK_PROGRESS, classify
 from rbtools.dynamics.params import DynamicsParams
 from rbtools.dynamics.result import SimResult
 from rbtools.motor import GearMotor
@@ -149,6 +150,7 @@ def simulate(
     record_dt: float = 0.01,
     stop_when_climbed: bool = True,
     after_climb: float = 0.5,
+    stop_when_stuck: float | None = None,
     progress: Callable[[float, float], None] | bool | None = None,
     callback: Callable[[object, object], None] | None = None,
     loop: str | None = None,
@@ -173,6 +175,11 @@ def simulate(
     direction : "bogie_forward" (default) or "rocker_forward"
     record_dt : sampling interval of the returned time series (s)
     stop_when_climbed : end ``after_climb`` s after the leading wheels are up
+    stop_when_stuck : float, optional
+        End the run once the chassis has advanced less than :data:`STUCK_PROGRESS` r
+        over the last ``stop_when_stuck`` s (>= :data:`FINAL_WINDOW`), counted from the
+        end of the speed ramp: the run is then "stuck" as it would be later.  Default
+        None: run the whole ``duration``.
     progress : callable ``f(t, duration)``, True for a text bar on stderr, or None
     callback : callable ``f(model, data)`` called at every recorded sample (e.g. to
         render frames)
@@ -220,51 +227,68 @@ def simulate(
         raise ValueError(f"duration must lie in (0, {DURATION_MAX:g}] s, got {duration!r}")
     if not (0 < record_dt <= T):
         raise ValueError(f"record_dt must lie in (0, duration] s, got {record_dt!r}")
+    if stop_when_stuck is not None and not (
+        isinstance(stop_when_stuck, (int, float))
+        and not isinstance(stop_when_stuck, bool)
+        and FINAL_WINDOW <= stop_when_stuck < math.inf
+    ):
+        raise ValueError(
+            f"stop_when_stuck must be None or a time in [{FINAL_WINDOW:g}, inf) s, "
+            f"got {stop_when_stuck!r}"
+        )
     cloop.requested(loop)  # validates
     direction = Direction.of(direction)
     pose, terrain, x_face = start_pose(rover, start, direction, p)
+    run = _Run(
+        rover=rover,
+        start=start,
+        friction=(mu_s, mu_d),
+        duration=T,
+        params=p,
+        direction=direction,
+        record_dt=record_dt,
+        stop_when_climbed=stop_when_climbed,
+        after_climb=after_climb,
+        stop_when_stuck=stop_when_stuck,
+        progress=progress,
+        callback=callback,
+        loop=loop,
+        pose=pose,
+        terrain=terrain,
+        x_face=x_face,
+    )
     with mujoco_messages() as messages:
-        return _run(
-            rover,
-            start,
-            (mu_s, mu_d),
-            T,
-            p,
-            direction,
-            record_dt,
-            stop_when_climbed,
-            after_climb,
-            progress,
-            callback,
-            loop,
-            pose,
-            terrain,
-            x_face,
-            messages,
-        )
+        return _run(run, messages)
 
 
-def _run(
-    rover,
-    start,
-    friction,
-    T,
-    p,
-    direction,
-    record_dt,
-    stop_when_climbed,
-    after_climb,
-    progress,
-    callback,
-    loop,
-    pose,
-    terrain,
-    x_face,
-    messages,
-) -> SimResult:
-    """The run of :func:`simulate` (arguments checked), MuJoCo's warnings collected in
-    ``messages``."""
-    mu_s, mu_d = friction
+@dataclass(frozen=True)
+class _Run:
+    """The checked arguments of a :func:`simulate` run and its start."""
+
+    rover: Rover
+    start: str
+    friction: tuple[float, float]
+    duration: float
+    params: DynamicsParams
+    direction: Direction
+    record_dt: float
+    stop_when_climbed: bool
+    after_climb: float
+    stop_when_stuck: float | None
+    progress: object
+    callback: object
+    loop: str | None
+    pose: Pose
+    terrain: Terrain
+    x_face: float
+
+
+def _run(run: _Run, messages: list[str]) -> SimResult:
+    """The run of :func:`simulate`, MuJoCo's warnings collected in ``messages``."""
+    rover, start, p, direction, pose = run.rover, run.start, run.params, run.direction, run.pose
+    mu_s, mu_d = run.friction
+    T, record_dt, x_face, callback = run.duration, run.record_dt, run.x_face, run.callback
+    terrain = run.terrain
     hs = terrain.boxes[0].height
     h = build_model(rover, p, terrain, "full", _initial_friction((mu_s, mu_d), p))
     m, d = h.model, h.data
@@ -279,9 +303,15 @@ def _run(
     nrec = int(round(T / record_dt))
     every = max(1, int(round(record_dt / p.timestep)))
     x0 = float(d.xpos[h.root_body][0])
-    stepper = _stepper(h, rover, p, s, (mu_s, mu_d), loop)
+    stepper = _stepper(h, rover, p, s, (mu_s, mu_d), run.loop)
     col = stepper.cols
-    bar = _progress_bar if progress is True else (progress or None)
+    bar = _progress_bar if run.progress is True else (run.progress or None)
+    xc = col["xpos"].start
+    if run.stop_when_stuck is None:
+        stuck_from, stuck_rows = math.inf, 0
+    else:  # from the end of the speed ramp, over whole record intervals
+        stuck_from = p.drive_delay + p.speed / p.acceleration + run.stop_when_stuck
+        stuck_rows = max(1, int(round(run.stop_when_stuck / record_dt)))
     t_up = math.nan
     up_z = hs + CLIMB_CLEARANCE * rover.r
     lz_cols = [col["wz"].start + i for i in lead_cols]
@@ -310,7 +340,13 @@ def _run(
         if status == cloop.TIPPED:
             t_tipped = t_j
             break
-        if stop_when_climbed and not math.isnan(t_up) and t_j >= t_up + after_climb:
+        if run.stop_when_climbed and not math.isnan(t_up) and t_j >= t_up + run.after_climb:
+            break
+        if (
+            t_j >= stuck_from
+            and j >= stuck_rows
+            and s * (buf[j - stuck_rows, xc] - row[xc]) < STUCK_PROGRESS * rover.r
+        ):
             break
         if j == nrec:
             break

@@ -220,7 +220,6 @@ def test_check_climb_arguments_and_a_start_the_rover_cannot_take():
             dynamic_agreement(rv, friction=0.55, **kw)
 
 
-@pytest.mark.slow
 def test_the_braking_optimum_disagrees_and_the_propelling_one_agrees():
     """The README optimum's 108.06 mm (drives that may brake) fails in MuJoCo already at
     0.95x (wheel A slips at the face; the middle and rear starts tip over), while its

@@ -182,7 +182,7 @@ def test_agreement_on_the_paper_rover():
     """The paper's rover at f = 0.55 (statics: 29.80 mm, phase A's grip): MuJoCo
     climbs every phase at 0.95x and wheel A stays at the face at 1.05x."""
     a = dynamic_agreement(rb.Rover.paper(), PAPER_HEIGHT_055, 0.55)
-    assert a.agrees and a.verdict == "agree"
+    assert a.agrees and a.holds and a.verdict == "agree"
     assert a.below.climbed and [s for s, _ in a.below.outcomes] == ["front", "middle", "rear"]
     assert all(o == "climbed" for _, o in a.below.outcomes)
     assert not a.above.climbed and a.above.failed == "front"
@@ -225,7 +225,8 @@ def test_the_braking_optimum_disagrees_and_the_propelling_one_agrees():
     0.95x (wheel A slips at the face; the middle and rear starts tip over), while its
     climbable height with drives that only propel (32.57 mm) agrees."""
     a = dynamic_agreement(OPTIMUM, OPTIMUM_HEIGHT, 0.55)
-    assert not a.agrees and a.verdict == "simulation fails below the statics' height"
+    assert not a.agrees and not a.holds
+    assert a.verdict == "simulation fails below the statics' height"
     full = check_climb(OPTIMUM, 0.95 * OPTIMUM_HEIGHT, friction=0.55, stop_at_failure=False)
     assert dict(full.outcomes) == {
         "front": "stuck, wheels slipping",

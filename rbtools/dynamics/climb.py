@@ -246,6 +246,10 @@ class DynamicAgreement:
         The climbs at ``factors[0] * height`` and ``factors[1] * height``.
     agrees : bool
         The rover climbs below and fails above, as the statics say.
+    holds : bool
+        The rover climbs below: the statics' promise holds in simulation (whatever
+        happens above; a climb above is the statics being conservative, e.g. at a
+        friction below the simulated one).
     verdict : str
         "agree", "simulation fails below the statics' height" (the statics promise more
         than the model does) or "simulation climbs above the statics' height" (the
@@ -258,6 +262,7 @@ class DynamicAgreement:
     below: ClimbCheck
     above: ClimbCheck
     agrees: bool
+    holds: bool
     verdict: str
     friction: tuple[float, float]
     preload: float
@@ -268,6 +273,7 @@ class DynamicAgreement:
             "height_mm": self.height * 1e3,
             "factors": list(self.factors),
             "agrees": self.agrees,
+            "holds": self.holds,
             "verdict": self.verdict,
             "friction": list(self.friction),
             "preload_Nmm": self.preload * 1e3,
@@ -328,6 +334,7 @@ def dynamic_agreement(
         below=below,
         above=above,
         agrees=not words,
+        holds=below.climbed,
         verdict="; ".join(words) or "agree",
         friction=below.friction,
         preload=below.preload,

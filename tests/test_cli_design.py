@@ -201,8 +201,10 @@ def test_unit_suffixes_are_exact_shifts(capsys, tmp_path):
 
 
 # -- rbtools design ------------------------------------------------------------------------------
-#: a small design run: two variables, one start, one epsilon level, a 4 x 4 map
+#: a small design run: two variables, one start, one epsilon level, a 4 x 4 map (nominal)
+NOMINAL = ["--friction-margin", "0", "--tolerance-mm", "0"]
 QUICK = [
+    *NOMINAL,
     "--variables",
     "L1",
     "L3",
@@ -342,6 +344,7 @@ def test_design_front_is_not_dominated(capsys, tmp_path):
         "0",
         "--map-n",
         "0",
+        *NOMINAL,
     )
     pts = [p for p in d["front"] if p["pareto"]]
     assert len(d["front"]) == 6 and len(pts) >= 2
@@ -395,6 +398,14 @@ def test_design_load_disparity_objective(capsys, tmp_path):
             ("--min-pivot-height-mm", "min_pivot_height"),
         ),
         (["--step-height-mm", "500"], ("--step-height-mm", "h_max")),
+        (["--friction-margin", "0.55"], ("--friction-margin", "--friction 0.55")),
+        (["--friction-margin", "-0.01"], ("--friction-margin",)),
+        (["--tolerance-mm", "-1"], ("--tolerance-mm",)),
+        (["--tolerance-mm", "11"], ("--tolerance-mm",)),
+        (
+            ["--objective", "load_disparity", "--friction-margin", "0.02"],
+            ("--friction-margin", "climbable_height"),
+        ),
     ],
     ids=lambda v: " ".join(v) if isinstance(v, list) else "",
 )
@@ -423,7 +434,9 @@ def test_design_bad_input_is_one_line(capsys, tmp_path, argv, names):
     assert any(n in lines[0] for n in names), lines[0]
 
 
+@pytest.mark.slow
 def test_readme_design_example_runs(capsys):
+    """The README's robust optimum: the numbers its comments print."""
     from rbtools.kernels import freshness
 
     text = (freshness.ROOT / "README.md").read_text()
@@ -431,9 +444,44 @@ def test_readme_design_example_runs(capsys):
     assert len([ln for ln in block.splitlines() if ln.strip()]) <= 12
     exec(compile(block, "README.md", "exec"), {})
     out = capsys.readouterr().out.splitlines()
-    value, agrees = out[0].split()
-    assert agrees == "True" and 0.0298 < float(value) <= 0.25
+    value, nominal = (float(x) for x in out[0].split())
+    worst, samples = out[1].split()
+    assert round(value, 5) == 0.09852 and round(nominal, 4) == 0.1000
+    assert float(worst) >= value - 1e-8 and int(samples) == 1017
+    margins = eval(out[2])  # the phases' margins: a dict of floats
+    assert all(round(m, 4) == 0.02 for m in margins.values())
     assert "[geometry]" in out and "L1_mm" in "\n".join(out)
+
+
+def test_design_is_robust_by_default(capsys, tmp_path):
+    """Without the options the optimum holds for friction - 0.02 and lengths +-0.5 mm:
+    the guaranteed and nominal values printed, and the warning where they differ by more
+    than 10 % (L1 and L3 alone cannot keep h = r for every corner)."""
+    from rbtools.design import robust
+    from rbtools.files.rover import load_rover_file
+
+    argv = ["--variables", "L1", "L3", "--starts", "1", "--front-points", "0"]
+    argv += ["--sensitivity-n", "0", "--map-n", "0", "--quiet"]
+    code, out, err = run(capsys, "design", "--out", str(tmp_path), *argv)
+    assert code == 0, err
+    line = next(ln for ln in out.splitlines() if ln.startswith("climbable_height:"))
+    assert "friction 0.53 = 0.55 - 0.02" in line and "L1 +-0.5 mm, L3 +-0.5 mm" in line
+    guaranteed = float(line.split("guaranteed ", 1)[1].split(" mm")[0])
+    nominal = float(line.split("nominal ", 1)[1].split(" mm")[0])
+    assert "worst of 1005 rovers of the box" in line
+    assert any(ln.startswith("phase margins") for ln in out.splitlines())
+    warn = [ln for ln in out.splitlines() if ln.startswith("warning:")]
+    assert (abs(nominal - guaranteed) > 0.1 * guaranteed) == bool(warn)
+    rover, _ = load_rover_file(tmp_path / "optimal_rover.toml")
+    g, *_ = robust.guaranteed(
+        rover, ("L1", "L3"), np.full(2, 5e-4), 0.53, 0.53, "bogie_forward", "wheels", None
+    )
+    assert 1000 * g == pytest.approx(guaranteed, abs=2e-3)
+    h = rb.climbable_height(rover, 0.55, tol=1e-9).height
+    assert 1000 * h == pytest.approx(nominal, abs=2e-3)
+    md = (tmp_path / "index.md").read_text()
+    assert "Robust design: the guaranteed climbable height" in md
+    assert ("**Warning:" in md) == bool(warn)
 
 
 def test_sweep_on_a_two_worker_local_cluster_writes_the_local_table(capsys, tmp_path):

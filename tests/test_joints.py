@@ -225,3 +225,33 @@ def test_a_link_inside_the_step_is_not_climbable():
             hp = np.linspace(1e-3, h_max(PAPER) * 0.999, 200)
             p = step_phase(PAPER, w, hp, d)
             assert p.clear_of_step[p.valid].all(), (d, w)
+
+
+# -- the whole rover's one-sided steps: the bogie's and the rockers' stops -----------------------
+def test_the_whole_rovers_one_sided_step_respects_the_stops():
+    import dataclasses
+
+    from rbtools.full.model import FullRover
+    from rbtools.full.step import full_optimise_preload, full_step_phase
+
+    fr = FullRover.paper()
+    fp = full_step_phase(fr, "C", "left", 0.06)  # C pressed: the left rocker -12.46 deg
+    turn = float(fp.phase.bogie_turn[0])
+    assert math.degrees(turn) == pytest.approx(24.92, abs=0.01)
+
+    def with_side(**kw):
+        return dataclasses.replace(fr, side=fr.side.with_(**kw))
+
+    # just inside both stops: the same phase
+    ok = with_side(bogie_range=(-1.0, turn * (1 + 1e-9)), rocker_range=(math.radians(-12.5), 1.0))
+    assert full_step_phase(ok, "C", "left", 0.06).phase.q0 == pytest.approx(fp.phase.q0)
+    with pytest.raises(ValueError, match=r"bogie by 24.92 deg .*joint limit: bogie"):
+        full_step_phase(with_side(bogie_range=(-1.0, turn * (1 - 1e-9))), "C", "left", 0.06)
+    tight = with_side(rocker_range=(math.radians(-12.4), math.radians(12.4)))
+    with pytest.raises(ValueError, match=r"rockers turn by -12.46 deg .*joint limit: rocker"):
+        full_step_phase(tight, "C", "left", 0.06)
+    with pytest.raises(ValueError, match=r"joint limit: rocker"):
+        full_optimise_preload(tight, 0.55, "left", 0.06)
+    # the right side pressed: the rockers mirrored (the left at +12.46 deg)
+    with pytest.raises(ValueError, match=r"\+12.46 deg \(left\) and -12.46 deg \(right\)"):
+        full_step_phase(tight, "C", "right", 0.06)

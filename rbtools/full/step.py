@@ -44,10 +44,11 @@ from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions
 from rbtools.full.model import FullPose, FullRover, full_pose, full_static_reactions, half_rover
 from rbtools.kernels.runtime import scalar
-from rbtools.pose import solve_pose
+from rbtools.pose import flat_pose, solve_pose
 from rbtools.rover import Rover
 from rbtools.spring import spring_moment
 from rbtools.statics import static_reactions
+from rbtools.step import joints
 from rbtools.step.phase import Direction, Phase, check_wheel, column, step_phase
 from rbtools.step.preload import DriveRule, min_preload, min_preload_of_phase
 from rbtools.step.preload_lp import (
@@ -174,6 +175,35 @@ class FullStepPhase:
         return np.array(R.vertical)
 
 
+def _check_joint_limits(sd: Rover, pose: FullPose, pose_o, ho) -> None:
+    """The other side's bogie within the rover's ``bogie_range`` and the rockers within
+    ``rocker_range`` relative to the body (the differential turns the body by the mean
+    of the rockers' turns ``theta4 - theta4_flat``: the left rocker by half their
+    difference relative to it, the right by the opposite, as the MuJoCo model's joints
+    ``rocker_L = -rocker_R``); a ``ValueError`` naming the limit otherwise (docs/model.md,
+    "Joint limits")."""
+    flat = flat_pose(sd)
+    if sd.bogie_range is not None:
+        t = float(joints.turn(pose_o.psi, flat.psi))
+        if not joints.within(t, *sd.bogie_range):
+            lo, hi = (math.degrees(v) for v in sd.bogie_range)
+            raise ValueError(
+                f"the other side on heights {tuple(float(v) for v in ho)} m turns its bogie "
+                f"by {math.degrees(t):.4g} deg from its flat pose, outside bogie_range = "
+                f"({lo:.4g}, {hi:.4g}) deg ({joints.BOGIE_LIMIT})"
+            )
+    if sd.rocker_range is not None:
+        d4 = [float(joints.turn(pose.theta[s][1], flat.theta4)) for s in (0, 1)]
+        q = (d4[0] - d4[1]) / 2  # the left rocker relative to the body
+        if not joints.within(q, *sd.rocker_range):
+            lo, hi = (math.degrees(v) for v in sd.rocker_range)
+            raise ValueError(
+                f"the rockers turn by {math.degrees(q):+.4g} deg (left) and "
+                f"{-math.degrees(q):+.4g} deg (right) relative to the body, the left "
+                f"outside rocker_range = ({lo:.4g}, {hi:.4g}) deg ({joints.ROCKER_LIMIT})"
+            )
+
+
 def _rho_row(ph: Phase, y: tuple[float, ...]) -> np.ndarray:
     """``rho = c . q`` of the pressed side, q = (N_A, N_B, N_C, t): the roll moment of its
     wheels' vertical forces about the pivot line (N*m), the pressed wheel's vertical
@@ -231,6 +261,8 @@ def full_step_phase(
     # the pressed side's pose from the kernel (any load: the pose does not depend on it)
     probe = step_phase(_effective(rover, 1.0, 0.0), wheel, H, d, "wheels", 0.0)
     probe.raise_invalid()
+    if not probe.within_limits[0]:  # the pressed side's bogie stops, links clear
+        raise probe.limit_error(0)
     hp = probe.heights(0)
     h6 = np.array([*hp, *ho] if k == 0 else [*ho, *hp])
     try:
@@ -241,6 +273,7 @@ def full_step_phase(
     if not np.allclose(th, probe.theta[0, [0, 3]], atol=1e-9):  # pragma: no cover
         raise RuntimeError("the step-phase pose and the full pose disagree")
     pose_o = solve_pose(sd, tuple(ho))
+    _check_joint_limits(sd, pose, pose_o, ho)
     # the preload below which a one-sided spring of the other side is slack (Eq. 14)
     slack_below = 0.0
     if sd.spring_one_sided and sd.spring_k != 0:

@@ -15,8 +15,10 @@ step)".  The wheels need no check: the pressed wheel touches the face, the wheel
 top rest on it (their lowest point is on top, past the edge), the others stand behind.
 
 The half rover's body turns with its rocker (the two sides climb alike), so the
-rocker's stops (``rocker_range``) never bind in the half rover's statics; the whole
-rover's MuJoCo model reads them (:mod:`rbtools.dynamics.mjcf`).
+rocker's stops (``rocker_range``) never bind in the half rover's statics; they do in the
+whole rover's one-sided steps (:mod:`rbtools.full.step`: the differential turns the body
+by the mean of the rockers, the left rocker by half their difference relative to it) and
+in its MuJoCo model (:mod:`rbtools.dynamics.mjcf`).
 
 Units: rad, m.
 """
@@ -29,6 +31,8 @@ import numpy as np
 
 #: the words of a phase stopped by the bogie's stops, in every ``limited_by``
 BOGIE_LIMIT = "joint limit: bogie"
+#: the words of a whole rover's phase stopped by the rockers' stops (rbtools.full.step)
+ROCKER_LIMIT = "joint limit: rocker"
 #: the words of a phase with a link inside the step (the batch forms: any link)
 INTERFERENCE = "interference: a link inside the step"
 #: the links as pairs of the step kernels' points (A, B, C, D, E = 0 .. 4)
@@ -41,6 +45,7 @@ __all__ = [
     "DEPTH_TOL",
     "INTERFERENCE",
     "LINKS",
+    "ROCKER_LIMIT",
     "bogie_bounds",
     "clear_of_step",
     "interference_text",

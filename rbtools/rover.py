@@ -111,9 +111,11 @@ class Rover:
         the MuJoCo model's bogie joint stops there (:mod:`rbtools.dynamics.mjcf`).
     rocker_range : (low, high) or None
         The rocker's stops about hinge D relative to the body (rad, from the flat pose,
-        ``low < 0 < high``), where the body has them; None (default) for none.  The half
+        ``low < 0 < high``; the left rocker's joint, the right one's mirrored by the
+        differential), where the body has them; None (default) for none.  The half
         rover's body turns with its rocker (the two sides climb alike), so only the
-        whole rover's MuJoCo model (the rocker joints, the differential) meets them.
+        whole rover meets them: its one-sided steps (:mod:`rbtools.full.step`) and its
+        MuJoCo model (the rocker joints).
     """
 
     L1: float = 0.0725

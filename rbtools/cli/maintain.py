@@ -82,6 +82,19 @@ _ROVER_KEYS = {
 }
 
 
+def _range_rows(rover: rb.Rover) -> list[tuple]:
+    """The rover's joint stops (``[limits]``, deg from the flat pose), "none" without."""
+    rows = []
+    for name, what in (
+        ("bogie_range", "bogie stops (psi - psi0)"),
+        ("rocker_range", "rocker stops"),
+    ):
+        rng = getattr(rover, name)
+        text = "none" if rng is None else ", ".join(f"{math.degrees(v):+.6g}" for v in rng)
+        rows.append((what, text, "" if rng is None else "deg"))
+    return rows
+
+
 def _flat_ground(args, rover: rb.Rover):
     """The flat-ground pose and reactions (the defaults of ``loads``), or an error naming
     the file: a rover must stand on flat ground, its loop closed (``loads`` without
@@ -123,6 +136,7 @@ def cmd_rover(args) -> int:
         ("spring preload M_k0", rover.spring_preload * 1000, "N*mm"),
         ("spring stiffness k", rover.spring_k * 1000, "N*mm/rad"),
         ("spring one-sided", rover.spring_one_sided, ""),
+        *_range_rows(rover),
         ("weight W (half rover)", rover.weight, "N"),
         ("bogie span p", rover.bogie_span * 1000, "mm"),
         ("h_max (Eq. 20)", h_max(rover) * 1000, "mm"),

@@ -12,6 +12,7 @@ import rbtools as rb
 from rbtools.rover import h_max
 from rbtools.step import designs as db
 from rbtools.step import joints
+from rbtools.step.contact import feasible_range, phase_sweep
 from rbtools.step.phase import step_phase
 
 PAPER = rb.Rover.paper()
@@ -255,3 +256,15 @@ def test_the_whole_rovers_one_sided_step_respects_the_stops():
     # the right side pressed: the rockers mirrored (the left at +12.46 deg)
     with pytest.raises(ValueError, match=r"\+12.46 deg \(left\) and -12.46 deg \(right\)"):
         full_step_phase(tight, "C", "right", 0.06)
+
+
+def test_the_drive_answers_know_the_limits():
+    """phase_sweep and feasible_range: nothing is feasible beyond the stops."""
+    h = 0.08  # phase B of the optimum turns the bogie by -39.6 deg
+    free, stop = OPTIMUM, OPTIMUM.with_(bogie_range=STOPS)
+    values = np.linspace(0.0, 3.0, 31)
+    s_free = phase_sweep(free, "B", "C", values, 5.0, (2.0, 0.0, 0.0), step_height=h)
+    s_stop = phase_sweep(stop, "B", "C", values, 5.0, (2.0, 0.0, 0.0), step_height=h)
+    assert s_free.feasible.any() and not s_stop.feasible.any()
+    assert feasible_range(free, "B", "C", 5.0, (2.0, 0.0, 0.0), step_height=h) is not None
+    assert feasible_range(stop, "B", "C", 5.0, (2.0, 0.0, 0.0), step_height=h) is None

@@ -691,7 +691,9 @@ def feasible_range(
     Returns
     -------
     DriveRange or None
-        None when no value of the drive makes the pressed wheel able to start.  With
+        None when no value of the drive makes the pressed wheel able to start (also
+        where the pose lies beyond the rover's limits: the bogie's stops, a link inside
+        the step; docs/model.md, "Joint limits").  With
         cohesion the ground limit is ``c A + f N`` for ``N > 0`` and 0 at ``N = 0``:
         the interval returned is the closure.
     """
@@ -702,6 +704,8 @@ def feasible_range(
         raise ValueError(f"bounds must be (low, high) in N with low <= high, got {bounds!r}")
     tr = as_traction(friction)
     resp = step_response(rover, wheel, mass_model, step_height, direction)
+    if not step_phase(rover, wheel, step_height, direction, mass_model).within_limits[0]:
+        return None
     lo, hi, lo_name, hi_name = lo_b, hi_b, "lower bound", "upper bound"
     conds = _conditions(resp, k, F, tr)
     scale = max(1.0, max(abs(b) for _, _, b in conds))
@@ -738,6 +742,8 @@ class PhaseSweep:
         pressed), ``f N`` on the face.
     margins : dict of (n,) arrays, names as :attr:`StepContact.margins`
     feasible : (n,) bool
+        Every margin >= 0 and the pose within the rover's limits (as
+        :attr:`StepContact.feasible`).
     binding : tuple of str, the smallest margin at each value
     unloading, unloading_wheel : float or None, str or None
         The drive at which the first wheel unloads as the drive grows, and that wheel
@@ -822,7 +828,7 @@ def phase_sweep(
     names = list(margins)
     stack = np.vstack([margins[n] for n in names])
     binding = tuple(names[i] for i in np.argmin(stack, axis=0))
-    feasible = np.all(stack >= 0, axis=0)
+    feasible = np.all(stack >= 0, axis=0) & b.within_limits  # and the rover's limits
     try:
         F_star, unloads = _unloading(resp, k, F0, None)
     except ValueError:

@@ -457,6 +457,20 @@ def _robust_data(opt) -> dict | None:
     }
 
 
+def _knife_edge_lines(ver: dict) -> list[str]:
+    """A warning where a phase needs the whole friction at the nominal optimum."""
+    if not ver.get("knife_edge"):
+        return []
+    tight = [w for w, m in ver["phase_margins"].items() if m <= 1e-6]
+    at = ", ".join(f"{w} at {1000 * ver['phase_margin_heights'][w]:.3f} mm" for w in tight)
+    return [
+        f"warning: the optimum is a knife edge: phase{'s' if len(tight) > 1 else ''} {at} "
+        f"need{'' if len(tight) > 1 else 's'} the whole friction (a lower friction or a "
+        "slightly different rover can lose most of the height); --friction-margin and "
+        "--tolerance-mm ask for a robust optimum"
+    ]
+
+
 def _value_lines(args, opt, start_value, fmt, verified: bool) -> list[str]:
     """The objective at the start and the optimum; for a robust optimum the guaranteed
     and the nominal values, and a warning where they differ by more than 10 %."""
@@ -464,7 +478,8 @@ def _value_lines(args, opt, start_value, fmt, verified: bool) -> list[str]:
     run += f"{'verified' if verified else 'NOT verified'} by rbtools' own functions)"
     ver = opt.verification
     if "friction_margin" not in ver:
-        return [f"{args.objective}: start {fmt(start_value)}, optimum {fmt(opt.value)} {run}"]
+        lines = [f"{args.objective}: start {fmt(start_value)}, optimum {fmt(opt.value)} {run}"]
+        return lines + _knife_edge_lines(ver)
     f, df = ver["friction"], ver["friction_margin"]
     tol = ", ".join(
         f"{v} +-{t * 1000:g} mm" if v not in ("gamma", "beta") else f"{v} +-{math.degrees(t):g} deg"

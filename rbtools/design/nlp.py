@@ -80,7 +80,7 @@ class NLP:
     envelope_rows: dict  # row index -> (constraint, +1 for an upper limit, -1 for a lower)
 
 
-def _checked(p, m: int, h, theta):
+def checked_height(p, m: int, h, theta):
     """The ``m``-th checked step height ``a h + b r`` (its ``(a, b)`` parameters): a
     fraction of the objective's height, or the wheel radius (where the face contact
     turns from the edge to the vertical face, a kink of the model)."""
@@ -93,7 +93,7 @@ def p_index(name: str) -> int:
     return P_NAMES.index(name)
 
 
-def _climb_block(st, theta, wl, os_, H, f, ff, Fs, Ls, label, X, g, names, lb, ub, blocks):
+def climb_block(st, theta, wl, os_, H, f, ff, Fs, Ls, label, X, g, names, lb, ub, blocks):
     """The phases at step height ``H``: contact forces (new variables), equilibrium, grip,
     reach, past the edge."""
     for wheel in Direction(st.direction).order:
@@ -156,12 +156,12 @@ def _build(st: Structure) -> NLP:
     if st.objective == "climbable_height":
         h = Vs * v
         for m in range(st.n_heights):
-            _climb_block(
+            climb_block(
                 st,
                 theta,
                 wl,
                 os_,
-                _checked(p, m, h, theta),
+                checked_height(p, m, h, theta),
                 f,
                 ff,
                 Fs,
@@ -180,14 +180,14 @@ def _build(st: Structure) -> NLP:
         ub.append(math.inf)
         obj = -v
     elif st.objective == "min_friction":
-        _climb_block(
+        climb_block(
             st, theta, wl, os_, P["step_height"], v, v, Fs, Ls, "step", X, g, names, lb, ub, blocks
         )
         obj = v
     else:
         obj = v
     if "min_height" in st.constraints:
-        _climb_block(
+        climb_block(
             st,
             theta,
             wl,
@@ -218,7 +218,7 @@ def _build(st: Structure) -> NLP:
                          lb, ub)  # fmt: skip
     envelope_rows = {}
     if flat_needed:
-        envelope_rows = _flat_block(st, theta, wl, os_, v, P, envelope, g, names, lb, ub)
+        envelope_rows = flat_block(st, theta, wl, os_, v, P, envelope, g, names, lb, ub)
     x = ca.vertcat(u, v, *X)
     names_x = [*st.variables, "objective", *(f"{t}: x{i}" for t, _ in blocks for i in range(6))]
     nlp = {"x": x, "p": p, "f": obj, "g": ca.vertcat(*g)}
@@ -247,7 +247,7 @@ def _build(st: Structure) -> NLP:
     )
 
 
-def _flat_block(st, theta, wl, os_, v, P, envelope, g, names, lb, ub) -> dict:
+def flat_block(st, theta, wl, os_, v, P, envelope, g, names, lb, ub) -> dict:
     """The flat-ground rows: the reach of the flat pose, the load disparity (the
     objective's epigraph or the ``max_disparity`` bound), ``min_flat_load`` and the
     ``envelope`` rows; returns the envelope rows' ``{row index: (constraint, +1 for an
@@ -304,7 +304,7 @@ def _limit_heights(st, theta, v, P, p) -> list:
     height, the step of ``min_friction``, ``min_height``), in their order."""
     heights = []
     if st.objective == "climbable_height":
-        heights += [_checked(p, m, P["scale:value"] * v, theta) for m in range(st.n_heights)]
+        heights += [checked_height(p, m, P["scale:value"] * v, theta) for m in range(st.n_heights)]
     elif st.objective == "min_friction":
         heights.append(P["step_height"])
     if "min_height" in st.constraints:
@@ -341,7 +341,7 @@ def _equilibria(st, theta, wl, os_, v, P, p):
     Vs = P["scale:value"]
     heights = []
     if st.objective == "climbable_height":
-        heights += [_checked(p, m, Vs * v, theta) for m in range(st.n_heights)]
+        heights += [checked_height(p, m, Vs * v, theta) for m in range(st.n_heights)]
     elif st.objective == "min_friction":
         heights.append(P["step_height"])
     if "min_height" in st.constraints:

@@ -88,7 +88,6 @@ from rbtools.design.problem import (
 from rbtools.design.robust import MIN_SAMPLES
 from rbtools.design.verify import check_optimum, failing_fractions
 from rbtools.rover import Rover
-from rbtools.step.designs import DESIGN_FIELDS
 from rbtools.step.limits import climbable_height
 from rbtools.step.phase import Direction
 
@@ -567,6 +566,8 @@ def _optimum(run: _Run, best, verify: bool, verify_evals: int, notes: list) -> D
             notes.append(verification["note"])
             if run.climb and verification["climbable_height"] < value:
                 value = verification["climbable_height"]  # the heights up to it can start
+        if run.climb and value > 0:
+            verification.update(_knife_edge(run, r_opt, value))
     if not sens_ok:
         notes.append("the sensitivity solve did not converge: gradient from the last iterate")
     run.counts["verification"] = verify_evals
@@ -674,22 +675,42 @@ def _assumptions(run: _Run, r_opt: Rover) -> Assumptions:
         spring_preload=r_opt.spring_preload,
         spring_k=r_opt.spring_k,
         spring_one_sided=r_opt.spring_one_sided,
+        drives=asm.DRIVES,  # the NLP's and the checks' (rbtools.design.nlp.Structure)
     )
 
 
+def _knife_edge(run: _Run, r_opt: Rover, value: float) -> dict:
+    """Each phase's margin at the nominal optimum (the friction minus the least it
+    needs, at its worst height up to ``value``; :func:`rbtools.design.robust.margins_up_to`)
+    and ``knife_edge``: some phase needs the whole friction there (a margin within
+    1e-6 of it), so a smaller friction or a slightly different rover can lose most of
+    the height (``friction_margin=``, ``tolerance=`` ask for a robust optimum)."""
+    order = run.direction.order
+    mg, mh = robust.margins_up_to(
+        r_opt,
+        run.variables,
+        np.zeros((1, len(run.variables))),
+        value,
+        run.f,
+        run.direction,
+        run.mass_model,
+        None,
+    )
+    return {
+        "phase_margins": dict(zip(order, mg.tolist())),
+        "phase_margin_heights": dict(zip(order, mh.tolist())),
+        "knife_edge": bool(mg.min() <= 1e-6 * max(run.f, 1e-12)),
+    }
+
+
 # -- robust design (friction_margin, tolerance) --------------------------------------------
-#: scenario rounds of the robust optimum, corners added per round
-_ROBUST_ROUNDS = 12
-_NEW_SCENARIOS = 4
-
-
 def _robust_optimum(run: _Run, df, half, starts, seed, n_heights, max_rounds, samples):
     """The robust optimum (:mod:`rbtools.design.robust`): the nominal optima at the
-    reduced and at the nominal friction start the scenario exchange (:class:`_Scenarios`:
-    the corners of the tolerance box whose climbable height falls below the scenario
-    NLP's height, and the heights where they fail, added round by round); the start
-    with the better guaranteed value then goes on with the sampled rovers; the design
-    with the best guaranteed value wins."""
+    reduced and at the nominal friction start the scenario exchange
+    (:class:`rbtools.design.robust.Scenarios`: the corners of the tolerance box whose
+    climbable height falls below the scenario NLP's height, and the heights where they
+    fail, added round by round); the start with the better guaranteed value then goes
+    on with the sampled rovers; the design with the best guaranteed value wins."""
     t0 = time.perf_counter()
     notes: list[str] = []
     run_r = dataclasses.replace(run, f=run.f - df, ff=run.ff - df)
@@ -708,227 +729,17 @@ def _robust_optimum(run: _Run, df, half, starts, seed, n_heights, max_rounds, sa
         run.counts["verification"] = run.counts.get("verification", 0) + evals
     # the start at the reduced friction; the nominal one's too where the first falls
     # short of 90 % of the nominal height (it may be stuck below a band of failing heights)
-    loops = [_Scenarios(run, run_r, half, found[0], notes)]
+    loops = [robust.Scenarios(run, run_r, half, found[0], notes, _structure)]
     loops[0].rounds()
     if len(found) > 1 and loops[0].best[0] < 0.9 * found[1][1]:
-        loops.append(_Scenarios(run, run_r, half, found[1], notes))
+        loops.append(robust.Scenarios(run, run_r, half, found[1], notes, _structure))
         loops[1].rounds()
     loop = max(loops, key=lambda q: q.best[0])
     loop.rounds(samples=samples, seed=seed + 1)
     return _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0)
 
 
-class _Scenarios:
-    """The scenario exchange of a robust optimum from one nominal optimum: the state
-    (the design, the NLP's height, the checked heights, the scenarios' offsets, the
-    last solve) and the best design by its guaranteed value."""
-
-    def __init__(self, run: _Run, run_r: _Run, half, nominal, notes: list):
-        self.run, self.run_r, self.half, self.notes = run, run_r, half, notes
-        self.nv = len(run.variables)
-        self.xs, self.h_nlp, self.fractions = nominal[2], nominal[1], list(nominal[8])
-        self.scen = np.zeros((1, self.nv))
-        self.solve = None
-        self.best = (-math.inf, self.xs, None, self.scen)  # (guaranteed, xs, solve, scen)
-        self.sampled: dict = {}  # design (bytes) -> its sampling
-        self.done = False
-
-    def rover(self, xs=None):
-        x = self.xs if xs is None else xs
-        return rover_at(self.run.rover, self.run.variables, x[: self.nv] * self.run.sc)
-
-    def rounds(self, samples: int = 0, seed: int = 0, at_most: int = _ROBUST_ROUNDS) -> None:
-        """Exchange rounds until no corner (with ``samples``, no sampled rover) of the
-        box falls below the NLP's height, or ``at_most``."""
-        run, run_r, variables = self.run, self.run_r, self.run.variables
-        for round_no in range(at_most):
-            r_d = self.rover()
-            G, hc, _, C = robust.guaranteed(
-                r_d, variables, self.half, run_r.f, run_r.ff, run.direction, run.mass_model, None
-            )
-            run.counts["verification"] = run.counts.get("verification", 0) + 1
-            if G >= self.best[0] - 1e-10:  # a tie: the later (its NLP at G)
-                self.best = (G, self.xs, self.solve, self.scen)
-            cand, hcand = C, hc
-            corners_hold = not _falls_below(hc, self.h_nlp).any()
-            if samples and corners_hold and self.best[0] == G and len(self.sampled) < 2:
-                sw = robust.sample_worst(
-                    r_d,
-                    variables,
-                    self.half,
-                    run_r.f,
-                    run_r.ff,
-                    run.direction,
-                    run.mass_model,
-                    None,
-                    samples,
-                    seed,
-                    1e-8,
-                )
-                run.counts["verification"] += 1
-                self.sampled[self.xs[: self.nv].tobytes()] = sw
-                cand, hcand = sw["offsets"], sw["heights"]
-            elif corners_hold:
-                return
-            if not self._add(r_d, cand, hcand, round_no):
-                return
-            res = _solve_scenarios(run_r, self.fractions, self.scen, self.xs, round_no)
-            if not res[0]:
-                self.notes.append(f"robust round {round_no}: the scenario NLP did not converge")
-                return
-            self.solve, self.xs, self.h_nlp = res, res[2], res[1]
-
-    def _add(self, r_d, cand, hcand, round_no) -> bool:
-        """Add the rovers of ``cand`` that fall below the NLP's height as scenarios (the
-        worst first, at most :data:`_NEW_SCENARIOS`) and the heights where they fail;
-        False where there is nothing to add."""
-        run_r, variables = self.run_r, self.run.variables
-        fail = _falls_below(hcand, self.h_nlp)
-        if not fail.any():
-            return False
-        order = [k for k in np.argsort(hcand, kind="stable") if fail[k]]
-        new = [
-            cand[k] for k in order if not (np.abs(self.scen - cand[k]).max(axis=1) < 1e-15).any()
-        ]
-        added = 0
-        for k in order[: 2 * _NEW_SCENARIOS]:
-            rk = rover_at(
-                r_d, variables, [getattr(r_d, v) + cand[k][i] for i, v in enumerate(variables)]
-            )
-            for fr in failing_fractions(
-                rk, self.h_nlp, run_r.f, run_r.ff, run_r.direction, run_r.mass_model
-            ):
-                if fr not in self.fractions:
-                    self.fractions.append(fr)
-                    added += 1
-        if new:
-            self.scen = np.vstack([self.scen, *new[:_NEW_SCENARIOS]])
-        elif not added:
-            self.notes.append(
-                f"robust round {round_no}: rovers of the box fall below the NLP's "
-                f"{1000 * self.h_nlp:.4g} mm, but no new scenario or height is left to add"
-            )
-            return False
-        self.fractions.sort()
-        return True
-
-
-def _scenario_sensitivities(run: _Run, r_opt: Rover, x0, fractions, scen) -> tuple[dict, bool]:
-    """d guaranteed height / d every design field, the loads and the frictions: the
-    scenario NLP with the design held fixed (its numbers and the scenarios' offsets as
-    parameters), started at ``x0`` (the height, then the forces); ``lam_p`` of its
-    solution is ``-d f* / d p``."""
-    st = _structure(run, (), len(fractions))
-    st = dataclasses.replace(st, constraints=())
-    prob, S = robust.solver(robust.RobustStructure(st, scen.shape[0]), run.opt_key)
-    P0 = params(
-        st,
-        r_opt,
-        run.wl,
-        run.f,
-        run.ff,
-        run.H,
-        run.levels,
-        run.scales,
-        run.W,
-        run.Ls,
-        run.Vs,
-        fractions,
-    )
-    P = robust.scenario_params(P0, run.variables, scen)
-    if x0.size != len(prob.names_x):
-        x1 = np.zeros(len(prob.names_x))
-        x1[0] = x0[0]
-        x0 = initial_forces(prob, x1, P, run.W)
-    lbx = np.full(x0.size, -np.inf)
-    lbx[0] = 0.0
-    for k in range(len(prob.force_blocks)):
-        lbx[1 + 6 * k : 4 + 6 * k] = 0.0
-    sol = S(x0=x0, p=P, lbx=lbx, ubx=np.inf, lbg=prob.lbg, ubg=prob.ubg)
-    stats = S.stats()
-    for key in run.counts:
-        if key == "iterations":
-            run.counts[key] += int(stats.get("iter_count", 0))
-        elif key != "verification":
-            run.counts[key] += int(stats.get(f"n_call_{key}", 0))
-    dvalue = run.Vs * np.asarray(sol["lam_p"], dtype=float).ravel()
-    out = {n: float(dvalue[p_index(f"theta:{n}")]) for n in DESIGN_FIELDS}
-    for n in ("W_b", "W_w", "friction", "face_friction"):
-        out[n] = float(dvalue[p_index(n)])
-    return out, bool(stats.get("success"))
-
-
-def _falls_below(h: np.ndarray, h_nlp: float) -> np.ndarray:
-    """Where a climbable height falls below the NLP's (beyond the bisection's 1e-8 m)."""
-    return h < h_nlp * (1 - 1e-7) - 1e-8
-
-
-def _solve_scenarios(run: _Run, fractions, scen: np.ndarray, xs, round_no: int):
-    """IPOPT on the scenario NLP (the checked heights ``fractions``, the scenarios'
-    offsets ``scen``) from the design of ``xs``: ``(feasible, value, x, solution, NLP,
-    parameters, lbx, ubx, fractions)``, recorded in ``run``."""
-    counts, sc, variables = run.counts, run.sc, run.variables
-    st = _structure(run, variables, len(fractions))
-    rs = robust.RobustStructure(st, scen.shape[0])
-    prob, S = robust.solver(rs, run.opt_key)
-    P0 = params(
-        st,
-        run.rover,
-        run.wl,
-        run.f,
-        run.ff,
-        run.H,
-        run.levels,
-        run.scales,
-        run.W,
-        run.Ls,
-        run.Vs,
-        fractions,
-    )
-    P = robust.scenario_params(P0, variables, scen)
-    nv = prob.n_var
-    lbx = np.full(len(prob.names_x), -np.inf)
-    ubx = np.full(len(prob.names_x), np.inf)
-    lbx[:nv], ubx[:nv] = run.lo, run.hi
-    lbx[nv] = 0.0
-    base = nv + 1
-    for k in range(len(prob.force_blocks)):
-        lbx[base + 6 * k : base + 6 * k + 3] = 0.0
-    x0 = np.zeros(len(prob.names_x))
-    x0[: nv + 1] = xs[: nv + 1]
-    x0 = initial_forces(prob, x0, P, run.W)
-    sol = S(x0=x0, p=P, lbx=lbx, ubx=ubx, lbg=prob.lbg, ubg=prob.ubg)
-    stats = S.stats()
-    for key in counts:
-        if key == "iterations":
-            counts[key] += int(stats.get("iter_count", 0))
-        elif key != "verification":
-            counts[key] += int(stats.get(f"n_call_{key}", 0))
-    x = np.asarray(sol["x"], dtype=float).ravel()
-    gv = np.asarray(sol["g"], dtype=float).ravel()
-    viol = max(
-        np.maximum(prob.lbg - gv, 0).max(initial=0), np.maximum(gv - prob.ubg, 0).max(initial=0)
-    )
-    ok = bool(stats.get("success")) or viol < 1e-7
-    value = float(x[nv] * run.Vs)
-    run.history.append(
-        {
-            "round": f"robust {round_no}",
-            "start": 0,
-            "status": str(stats.get("return_status")),
-            "feasible": ok,
-            "value": value,
-            "iterations": int(stats.get("iter_count", 0)),
-            "evaluations": int(stats.get("n_call_nlp_g", 0)),
-            "design": dict(zip(variables, (x[:nv] * sc).tolist())),
-            "scenarios": int(scen.shape[0]),
-            "heights": len(fractions),
-        }
-    )
-    return ok, value, x, sol, prob, P, lbx, ubx, list(fractions)
-
-
-def _robust_result(run, run_r, df, half, loop: _Scenarios, samples, seed, notes, t0):
+def _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0):
     """The :class:`DesignOptimum` of a robust optimum: the guaranteed value checked by
     sampling, the nominal value, the phases' margins, the scenario NLP's active
     constraints, multipliers and gradient."""
@@ -989,7 +800,9 @@ def _robust_result(run, run_r, df, half, loop: _Scenarios, samples, seed, notes,
         ok, h_nlp, xs, sol, prob, P, lbx, ubx, fractions = solve
         active, mult = _active(run_r, prob, sol, xs, lbx, ubx)
         lam_p = np.asarray(sol["lam_p"], dtype=float).ravel()
-        sens, sens_ok = _scenario_sensitivities(run_r, r_opt, xs[len(variables) :], fractions, scen)
+        sens, sens_ok = robust.scenario_sensitivities(
+            run_r, _structure, r_opt, xs[len(variables) :], fractions, scen
+        )
         if not sens_ok:
             notes.append("the sensitivity solve did not converge: gradient from the last iterate")
         if abs(h_nlp - value) > 1e-6 * value + 1e-8:

@@ -9,7 +9,7 @@ variables), checked by sampling the box (:func:`sample_worst`).  The optimum is 
 a scenario (epigraph) NLP: one height ``h`` shared by the nominal design and a set of
 corners of its box, each of them (its own rover: the design plus the corner's offset)
 with every phase feasible at the checked heights up to ``h`` (the same rows as the
-nominal NLP, :func:`rbtools.design.nlp._climb_block` on each scenario's design) and
+nominal NLP, :func:`rbtools.design.nlp.climb_block` on each scenario's design) and
 ``h`` at most its Eq. 20 limit.  The optimiser (:mod:`rbtools.design.optimise`) adds
 the corners (and the sampled rovers) whose climbable height falls below the NLP's ``h``,
 and the heights at which they fail, until none does: an exchange over the scenarios.
@@ -25,6 +25,7 @@ Units: SI (m, rad, N, N*m).
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import itertools
 import math
@@ -38,11 +39,16 @@ from rbtools.design.nlp import (
     NLP,
     P_NAMES,
     Structure,
-    _checked,
-    _climb_block,
-    _flat_block,
+    checked_height,
+    climb_block,
+    flat_block,
+    initial_forces,
+    joint_limit_rows,
+    p_index,
+    params,
 )
-from rbtools.design.problem import ENVELOPE
+from rbtools.design.problem import ENVELOPE, rover_at
+from rbtools.design.verify import failing_fractions
 from rbtools.step.designs import (
     DESIGN_FIELDS,
     climbable_height_designs,
@@ -58,6 +64,8 @@ LENGTH_VARIABLES = ("L1", "L2", "L3", "L4", "r", "e")
 ANGLE_VARIABLES = ("gamma", "beta")
 #: the corners and samples of the verification
 MIN_SAMPLES = 1000
+#: scenario rounds of the robust optimum, corners added per round
+ROUNDS, NEW_SCENARIOS = 12, 4
 
 
 # -- the inputs ------------------------------------------------------------------------------
@@ -219,12 +227,14 @@ def _build(rs: RobustStructure) -> NLP:
     h = Vs * v
     for c in range(rs.n_scenarios):
         th = theta + _offsets(p, st, c)
-        heights = [(f"s{c} h#{m}", _checked(p, m, h, th)) for m in range(st.n_heights)]
+        heights = [(f"s{c} h#{m}", checked_height(p, m, h, th)) for m in range(st.n_heights)]
         if "min_height" in st.constraints:
             heights.append((f"s{c} min_height", P["min_height"]))
         for label, H in heights:
-            _climb_block(st, th, wl, os_, H, f, ff, Fs, Ls, label, X, g, names, lb, ub, blocks)
+            climb_block(st, th, wl, os_, H, f, ff, Fs, Ls, label, X, g, names, lb, ub, blocks)
             eqs.append((th, H))
+        if st.bogie_range:  # each phase's bogie turn within the rover's stops
+            joint_limit_rows(st, th, wl, os_, [H for _, H in heights], P, g, names, lb, ub)
         g.append((h_max_expr(th) - h) / Ls)
         names.append(f"s{c}: h <= h_max (Eq. 20)")
         lb.append(0.0)
@@ -232,7 +242,7 @@ def _build(rs: RobustStructure) -> NLP:
     envelope = [c for c in ENVELOPE if c in st.constraints] if st.variables else []
     envelope_rows = {}
     if {"max_disparity", "min_flat_load"} & set(st.constraints) or envelope:
-        envelope_rows = _flat_block(st, theta, wl, os_, v, P, envelope, g, names, lb, ub)
+        envelope_rows = flat_block(st, theta, wl, os_, v, P, envelope, g, names, lb, ub)
     x = ca.vertcat(u, v, *X)
     names_x = [*st.variables, "objective", *(f"{t}: x{i}" for t, _ in blocks for i in range(6))]
     nlp = {"x": x, "p": p, "f": -v, "g": ca.vertcat(*g)}
@@ -339,3 +349,216 @@ def guaranteed_differences(
         )
         for i, v in enumerate(variables)
     }
+
+
+# -- the scenario exchange (rbtools.design.optimise's robust optimum) -----------------------
+class Scenarios:
+    """The scenario exchange of a robust optimum from one nominal optimum: the state
+    (the design, the NLP's height, the checked heights, the scenarios' offsets, the
+    last solve) and the best design by its guaranteed value."""
+
+    def __init__(self, run, run_r, half, nominal, notes: list, structure):
+        self.run, self.run_r, self.half, self.notes = run, run_r, half, notes
+        self.structure = structure  # (run, variables, checked heights) -> Structure
+        self.nv = len(run.variables)
+        self.xs, self.h_nlp, self.fractions = nominal[2], nominal[1], list(nominal[8])
+        self.scen = np.zeros((1, self.nv))
+        self.solve = None
+        self.best = (-math.inf, self.xs, None, self.scen)  # (guaranteed, xs, solve, scen)
+        self.sampled: dict = {}  # design (bytes) -> its sampling
+        self.done = False
+
+    def rover(self, xs=None):
+        x = self.xs if xs is None else xs
+        return rover_at(self.run.rover, self.run.variables, x[: self.nv] * self.run.sc)
+
+    def rounds(self, samples: int = 0, seed: int = 0, at_most: int = ROUNDS) -> None:
+        """Exchange rounds until no corner (with ``samples``, no sampled rover) of the
+        box falls below the NLP's height, or ``at_most``."""
+        run, run_r, variables = self.run, self.run_r, self.run.variables
+        for round_no in range(at_most):
+            r_d = self.rover()
+            G, hc, _, C = guaranteed(
+                r_d, variables, self.half, run_r.f, run_r.ff, run.direction, run.mass_model, None
+            )
+            run.counts["verification"] = run.counts.get("verification", 0) + 1
+            if G >= self.best[0] - 1e-10:  # a tie: the later (its NLP at G)
+                self.best = (G, self.xs, self.solve, self.scen)
+            cand, hcand = C, hc
+            corners_hold = not falls_below(hc, self.h_nlp).any()
+            if samples and corners_hold and self.best[0] == G and len(self.sampled) < 2:
+                sw = sample_worst(
+                    r_d,
+                    variables,
+                    self.half,
+                    run_r.f,
+                    run_r.ff,
+                    run.direction,
+                    run.mass_model,
+                    None,
+                    samples,
+                    seed,
+                    1e-8,
+                )
+                run.counts["verification"] += 1
+                self.sampled[self.xs[: self.nv].tobytes()] = sw
+                cand, hcand = sw["offsets"], sw["heights"]
+            elif corners_hold:
+                return
+            if not self._add(r_d, cand, hcand, round_no):
+                return
+            res = solve_scenarios(
+                run_r, self.structure, self.fractions, self.scen, self.xs, round_no
+            )
+            if not res[0]:
+                self.notes.append(f"robust round {round_no}: the scenario NLP did not converge")
+                return
+            self.solve, self.xs, self.h_nlp = res, res[2], res[1]
+
+    def _add(self, r_d, cand, hcand, round_no) -> bool:
+        """Add the rovers of ``cand`` that fall below the NLP's height as scenarios (the
+        worst first, at most :data:`NEW_SCENARIOS`) and the heights where they fail;
+        False where there is nothing to add."""
+        run_r, variables = self.run_r, self.run.variables
+        fail = falls_below(hcand, self.h_nlp)
+        if not fail.any():
+            return False
+        order = [k for k in np.argsort(hcand, kind="stable") if fail[k]]
+        new = [
+            cand[k] for k in order if not (np.abs(self.scen - cand[k]).max(axis=1) < 1e-15).any()
+        ]
+        added = 0
+        for k in order[: 2 * NEW_SCENARIOS]:
+            rk = rover_at(
+                r_d, variables, [getattr(r_d, v) + cand[k][i] for i, v in enumerate(variables)]
+            )
+            for fr in failing_fractions(
+                rk, self.h_nlp, run_r.f, run_r.ff, run_r.direction, run_r.mass_model
+            ):
+                if fr not in self.fractions:
+                    self.fractions.append(fr)
+                    added += 1
+        if new:
+            self.scen = np.vstack([self.scen, *new[:NEW_SCENARIOS]])
+        elif not added:
+            self.notes.append(
+                f"robust round {round_no}: rovers of the box fall below the NLP's "
+                f"{1000 * self.h_nlp:.4g} mm, but no new scenario or height is left to add"
+            )
+            return False
+        self.fractions.sort()
+        return True
+
+
+def scenario_sensitivities(run, structure, r_opt, x0, fractions, scen) -> tuple[dict, bool]:
+    """d guaranteed height / d every design field, the loads and the frictions: the
+    scenario NLP with the design held fixed (its numbers and the scenarios' offsets as
+    parameters), started at ``x0`` (the height, then the forces); ``lam_p`` of its
+    solution is ``-d f* / d p``."""
+    st = structure(run, (), len(fractions))
+    st = dataclasses.replace(st, constraints=())
+    prob, S = solver(RobustStructure(st, scen.shape[0]), run.opt_key)
+    P0 = params(
+        st,
+        r_opt,
+        run.wl,
+        run.f,
+        run.ff,
+        run.H,
+        run.levels,
+        run.scales,
+        run.W,
+        run.Ls,
+        run.Vs,
+        fractions,
+    )
+    P = scenario_params(P0, run.variables, scen)
+    if x0.size != len(prob.names_x):
+        x1 = np.zeros(len(prob.names_x))
+        x1[0] = x0[0]
+        x0 = initial_forces(prob, x1, P, run.W)
+    lbx = np.full(x0.size, -np.inf)
+    lbx[0] = 0.0
+    for k in range(len(prob.force_blocks)):
+        lbx[1 + 6 * k : 4 + 6 * k] = 0.0
+    sol = S(x0=x0, p=P, lbx=lbx, ubx=np.inf, lbg=prob.lbg, ubg=prob.ubg)
+    stats = S.stats()
+    for key in run.counts:
+        if key == "iterations":
+            run.counts[key] += int(stats.get("iter_count", 0))
+        elif key != "verification":
+            run.counts[key] += int(stats.get(f"n_call_{key}", 0))
+    dvalue = run.Vs * np.asarray(sol["lam_p"], dtype=float).ravel()
+    out = {n: float(dvalue[p_index(f"theta:{n}")]) for n in DESIGN_FIELDS}
+    for n in ("W_b", "W_w", "friction", "face_friction"):
+        out[n] = float(dvalue[p_index(n)])
+    return out, bool(stats.get("success"))
+
+
+def falls_below(h: np.ndarray, h_nlp: float) -> np.ndarray:
+    """Where a climbable height falls below the NLP's (beyond the bisection's 1e-8 m)."""
+    return h < h_nlp * (1 - 1e-7) - 1e-8
+
+
+def solve_scenarios(run, structure, fractions, scen: np.ndarray, xs, round_no: int):
+    """IPOPT on the scenario NLP (the checked heights ``fractions``, the scenarios'
+    offsets ``scen``) from the design of ``xs``: ``(feasible, value, x, solution, NLP,
+    parameters, lbx, ubx, fractions)``, recorded in ``run``."""
+    counts, sc, variables = run.counts, run.sc, run.variables
+    st = structure(run, variables, len(fractions))
+    prob, S = solver(RobustStructure(st, scen.shape[0]), run.opt_key)
+    P0 = params(
+        st,
+        run.rover,
+        run.wl,
+        run.f,
+        run.ff,
+        run.H,
+        run.levels,
+        run.scales,
+        run.W,
+        run.Ls,
+        run.Vs,
+        fractions,
+    )
+    P = scenario_params(P0, variables, scen)
+    nv = prob.n_var
+    lbx = np.full(len(prob.names_x), -np.inf)
+    ubx = np.full(len(prob.names_x), np.inf)
+    lbx[:nv], ubx[:nv] = run.lo, run.hi
+    lbx[nv] = 0.0
+    base = nv + 1
+    for k in range(len(prob.force_blocks)):
+        lbx[base + 6 * k : base + 6 * k + 3] = 0.0
+    x0 = np.zeros(len(prob.names_x))
+    x0[: nv + 1] = xs[: nv + 1]
+    x0 = initial_forces(prob, x0, P, run.W)
+    sol = S(x0=x0, p=P, lbx=lbx, ubx=ubx, lbg=prob.lbg, ubg=prob.ubg)
+    stats = S.stats()
+    for key in counts:
+        if key == "iterations":
+            counts[key] += int(stats.get("iter_count", 0))
+        elif key != "verification":
+            counts[key] += int(stats.get(f"n_call_{key}", 0))
+    x = np.asarray(sol["x"], dtype=float).ravel()
+    gv = np.asarray(sol["g"], dtype=float).ravel()
+    viol = max(
+        np.maximum(prob.lbg - gv, 0).max(initial=0), np.maximum(gv - prob.ubg, 0).max(initial=0)
+    )
+    ok = bool(stats.get("success")) or viol < 1e-7
+    value = float(x[nv] * run.Vs)
+    run.history.append(
+        {
+            "round": f"robust {round_no}",
+            "start": 0,
+            "status": str(stats.get("return_status")),
+            "feasible": ok,
+            "value": value,
+            "iterations": int(stats.get("iter_count", 0)),
+            "evaluations": int(stats.get("n_call_nlp_g", 0)),
+            "design": dict(zip(variables, (x[:nv] * sc).tolist())),
+            "scenarios": int(scen.shape[0]),
+            "heights": len(fractions),
+        }
+    )
+    return ok, value, x, sol, prob, P, lbx, ubx, list(fractions)

@@ -114,3 +114,33 @@ def map_figure(path, table, fields, n, start: Rover, best: Rover, step: float) -
     fig.tight_layout()
     save_figure(fig, path)
     plt.close(fig)
+
+
+def robustness_figure(path: Path, field: str, curve: dict, opt_x: float, values: tuple) -> None:
+    """The climbable height against one length around the optimum: the optimal rover's
+    own at the nominal friction and, for a robust optimum, the guaranteed value (mm)."""
+    from rbtools.report.core import save_figure
+
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6.0, 3.6))
+    x = np.asarray(curve["x"]) * 1000
+    ax.plot(x, np.asarray(curve["nominal"]) * 1000, "C0.-", ms=3, label="nominal (friction f)")
+    if curve.get("guaranteed") is not None:
+        ax.plot(
+            x,
+            np.asarray(curve["guaranteed"]) * 1000,
+            "C3.-",
+            ms=3,
+            label="guaranteed (f - margin, every rover of the box)",
+        )
+    ax.axvline(opt_x * 1000, color="k", lw=0.8, ls=":")
+    for v, m in zip(values, ("C0o", "C3*")):
+        if v is not None:
+            ax.plot(opt_x * 1000, v * 1000, m, ms=8)
+    ax.set_xlabel(f"{field} (mm), the other fields at the optimum")
+    ax.set_ylabel("climbable step height (mm)")
+    ax.legend(fontsize=7, loc="best")
+    ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    save_figure(fig, path)
+    plt.close(fig)

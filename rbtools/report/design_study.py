@@ -33,6 +33,7 @@ from rbtools.design.robust import guaranteed_differences
 from rbtools.design.verify import envelope, finite_differences
 from rbtools.report.design_figures import front_figure, geometry_figure, map_figure, pyplot
 from rbtools.report.design_front import trade_off_front
+from rbtools.report.design_robust import curve_lines, robust_lines, robustness_curve
 from rbtools.rover import Rover
 from rbtools.step.designs import design_rows, flat_loads_designs
 from rbtools.step.limits import climbable_height, min_friction
@@ -85,6 +86,11 @@ class DesignReport:
         differences of the numeric objective (:func:`rbtools.design.verify.
         finite_differences`, steps 1e-4 of the value) and whether they agree
         (``smooth``).
+    curve : dict or None
+        The climbable height against one length around the optimum (the others at the
+        optimum): ``field``, ``x`` (m), ``nominal`` (m, at the friction) and, for a robust
+        optimum, ``guaranteed`` (m, at the friction lowered by the margin, the least over
+        the corners of each point's tolerance box); None for the other objectives.
     rover_file_round_trip : bool
         ``optimal_rover.toml`` read back gives the optimal rover (every field to 1e-12
         relative).
@@ -105,6 +111,7 @@ class DesignReport:
     gradient_check: tuple = ()
     notes: tuple = ()
     assumptions: Assumptions | None = None
+    curve: dict | None = None
 
 
 def rover_metrics(
@@ -685,6 +692,7 @@ def _run_study(st: _Study, say) -> DesignReport:
         files["figures"].append("design_front.png")
         _write_front_csv(out / "data" / "design_front.csv", front, st.variables)
         files["data"].append("design_front.csv")
+    curve = robustness_curve(st, opt, files, say)
     sens = _sensitivity(st, files, say)
     fmap = _feasibility_map(st, opt, files, say)
     rep = DesignReport(
@@ -701,6 +709,7 @@ def _run_study(st: _Study, say) -> DesignReport:
         gradient_check=tuple(checks),
         notes=tuple(notes),
         assumptions=opt.assumptions,
+        curve=curve,
     )
     say("writing")
     _write_pages(out, _markdown(rep, st))
@@ -742,47 +751,13 @@ def _header_lines(rep: DesignReport, st: _Study) -> list[str]:
         f"rbtools' own functions on the optimum "
         f"{'agree' if opt.verification.get('agrees') else 'disagree'}).",
         "",
-        *_robust_lines(rep, st),
+        *robust_lines(rep, st),
         "- [The optimum against the start](#the-optimum-against-the-start)",
         "- [Trade-off front](#trade-off-front)" if rep.front else "",
         "- [Sensitivity](#sensitivity)" if rep.sensitivity is not None else "",
         "- [Feasibility map](#feasibility-map)" if rep.feasibility is not None else "",
         "",
     ]
-
-
-def _robust_lines(rep: DesignReport, st: _Study) -> list[str]:
-    """What a robust optimum guarantees and how it was checked (none for a nominal
-    one)."""
-    if not st.robust:
-        return []
-    opt = rep.optimum
-    ver = opt.verification
-    tol = ", ".join(f"{v} +-{_in_unit(v, t)}" for v, t in ver["tolerance"].items() if t)
-    f, df = ver["friction"], ver["friction_margin"]
-    margins = ", ".join(
-        f"{w} {ver['phase_margins'][w]:.4f} (at {_mm(ver['phase_margin_heights'][w], 3)} mm)"
-        for w in ver["phase_margins"]
-    )
-    lines = [
-        f"Robust design: the guaranteed climbable height {_mm(opt.value, 3)} mm holds with "
-        f"the friction lowered by {df:g} (to {f - df:g}) for every rover within the "
-        f"tolerance box ({tol or 'none'}; the envelope constraints at the nominal design). "
-        f"The optimal rover itself climbs {_mm(opt.nominal_value, 3)} mm at friction "
-        f"{f:g} (the nominal value). Checked on {ver['samples']} rovers of the box (its "
-        f"centre, every corner and Latin-hypercube samples) at friction {f - df:g}: the "
-        f"worst climbs {_mm(ver['worst'], 3)} mm ({ver['worst_limited_by']}). Each "
-        f"phase's margin at friction {f:g} (the friction minus the least it needs, at its "
-        f"worst corner and height up to the guaranteed one): {margins}.",
-        "",
-    ]
-    if abs(opt.nominal_value - opt.value) > 0.1 * opt.value:
-        lines += [
-            f"**Warning: the nominal ({_mm(opt.nominal_value, 3)} mm) and the guaranteed "
-            f"({_mm(opt.value, 3)} mm) climbable heights differ by more than 10 %.**",
-            "",
-        ]
-    return lines
 
 
 def _variable_lines(rep: DesignReport, rover: Rover) -> list[str]:
@@ -992,6 +967,7 @@ def _markdown(rep: DesignReport, st: _Study) -> str:
     L += _constraint_lines(rep.optimum)
     L += _geometry_lines(rep)
     L += _robustness_lines(rep, st.objective)
+    L += curve_lines(rep, st)
     L += _notes_lines(rep)
     L += _front_lines(rep)
     L += _sensitivity_lines(rep)

@@ -373,3 +373,18 @@ def test_whole_rover_files_read_as_their_half_rover():
         Z = rb.static_reactions(half, rb.solve_pose(half, (0, 0, 0))).vertical
         np.testing.assert_allclose(R.normal[:3], Z, rtol=1e-9, err_msg=path.name)
     assert n >= 4
+
+
+def test_whole_rover_file_keeps_the_joint_stops(tmp_path):
+    """[limits] of a whole-rover file are its side's stops, written back by
+    dump_full_rover."""
+    import dataclasses
+
+    fr = FullRover.paper()
+    fr = dataclasses.replace(
+        fr, side=fr.side.with_(bogie_range=(-0.6, 0.6), rocker_range=(-0.3, 0.3))
+    )
+    text = dump_full_rover(fr)
+    assert "[limits]" in text
+    back, _ = parse_full_rover(tomllib.loads(text))
+    assert back == fr and back.side.rocker_range == (-0.3, 0.3)

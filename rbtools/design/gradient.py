@@ -22,6 +22,12 @@ from rbtools.step.designs import DESIGN_FIELDS
 from rbtools.step.phase import Direction
 
 
+def _limits(rover: Rover) -> dict:
+    """The joint-limit rows of the design NLP (:func:`rbtools.design.nlp.joint_limit_rows`)
+    where the rover has a ``bogie_range``: an active stop is part of the derivatives."""
+    return {"bogie_range": rover.bogie_range is not None}
+
+
 def sensitivities(
     x0,
     r_opt,
@@ -47,7 +53,7 @@ def sensitivities(
     then initialised); ``lam_p`` of its solution is ``-d f* / d p``.  Returns
     ``(sensitivities, converged, value)``."""
     n_frac = len(fractions) if objective == "climbable_height" else 0
-    st = Structure(objective, (), ckeys, d.value, n_frac)
+    st = Structure(objective, (), ckeys, d.value, n_frac, **_limits(r_opt))
     inner, S = solver(st, opt_key)
     P = params(st, r_opt, wl, f, ff, H, levels, scales, W, Ls, Vs, fractions)
     if x0.size > len(inner.names_x):  # the objective's force blocks come first

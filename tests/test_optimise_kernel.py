@@ -14,8 +14,9 @@ from rbtools.step.phase import Direction, shared_inputs, step_phase
 
 RULES = [r for r in O.DRIVE_RULES if r != "best"]
 DIRECTIONS = ["bogie_forward", "rocker_forward"]
-#: (mass model, cohesion force N, signed) of the compared rows
-CASES = [("body", 0.0, False), ("wheels", 0.3, True), ("body", 0.3, False), ("wheels", 0.0, True)]
+#: (mass model, cohesion force N) of the compared rows (the kernels answer unsigned: the
+#: least signed preload of a row that needs none is numpy's, test_batch_equals_the_numpy_path)
+CASES = [("body", 0.0), ("wheels", 0.3), ("body", 0.3), ("wheels", 0.0)]
 
 
 def _rows(n: int, seed: int, ties: bool = False):
@@ -42,14 +43,14 @@ def _close(have, want, rtol=1e-12):
     return bool(np.array_equal(np.isnan(have), nan) and np.all(err <= rtol * scale))
 
 
-def _kernel(rover, wheel, d, rule, mass_model, H, fg, ff, cA, signed):
+def _kernel(rover, wheel, d, rule, mass_model, H, fg, ff, cA):
     wl = loads(rover, mass_model)
     fc, fs = O.flat_loads_map(rover, wl)
     shared = shared_inputs(rover, wl)
     shared.update(cohesion=np.array([cA]), flat=np.concatenate([fc, fs]))
     rows = {"H": H[:, None], "friction": fg[:, None], "face_friction": ff[:, None]}
     name = f"min_preload_{rule}_{wheel}_{d}"
-    out = evaluate_rows(name, {**shared, "signed": np.array([float(signed)])}, rows, len(H), 1)
+    out = evaluate_rows(name, shared, rows, len(H), 1)
     zero = evaluate_rows(f"min_preload_zero_{wheel}_{d}", shared, rows, len(H), 1)
     return out, zero, fc, fs
 
@@ -63,12 +64,11 @@ def test_kernel_codes_and_solutions_equal_the_numpy_rows(rover, d, rule):
     wheel = Direction(d).order[0]
     wheel_j = "ABC".index(wheel)
     H, fg, ff = _rows(20000, 11, ties=True)
-    for mass_model, cA, signed in [("body", 0.0, False), ("wheels", 0.3, True),
-                                   ("body", 0.3, False), ("wheels", 0.0, True)]:  # fmt: skip
-        out, zero, fc, fs = _kernel(rover, wheel, d, rule, mass_model, H, fg, ff, cA, signed)
+    for mass_model, cA in CASES:
+        out, zero, fc, fs = _kernel(rover, wheel, d, rule, mass_model, H, fg, ff, cA)
         ph = step_phase(rover, wheel, H, d, mass_model, 0.0)
         R = O._Rows(ph, fg, ff, cA, fc, fs)
-        x, q, fl, code, slope = O._solve(R, rule, Direction(d), signed, fg, cA)
+        x, q, fl, code, slope = O._solve(R, rule, Direction(d), fg, cA)
         code = np.where(ph.valid, code, -1)
         kc = out["code"].astype(int)
         # the tie of _rows (flat load and push 0 to round-off): "ok", "lifts" or "not
@@ -107,9 +107,9 @@ def test_every_error_code_occurs_in_the_compared_rows(rover):
     seen = set()
     for d in DIRECTIONS:
         for rule in RULES:
-            for mass_model, cA, signed in CASES:
+            for mass_model, cA in CASES:
                 wheel = Direction(d).order[0]
-                out = _kernel(rover, wheel, d, rule, mass_model, H, fg, ff, cA, signed)[0]
+                out = _kernel(rover, wheel, d, rule, mass_model, H, fg, ff, cA)[0]
                 seen |= set(out["code"].astype(int).tolist())
     assert seen >= set(range(O._NO_LP))
 

@@ -77,8 +77,8 @@ def _tol(P: dict) -> ca.SX:
 def _preload_checks(P: dict, xs, code) -> tuple[ca.SX, ca.SX, ca.SX]:
     """``(q, flat loads, code)`` at the solution ``xs`` with ``code`` 0 (ok): the checks
     of :func:`rbtools.step.preload._validate` in its order, the first failure's code
-    (a flat load, a drive, a load and the face's friction each to :func:`_tol`; the
-    push strictly positive)."""
+    (each to :func:`_tol`: a flat load, a drive, a load and the face's friction; the
+    push must exceed it: a wheel that carries nothing is not pressed, e.g. with f = 0)."""
     tol = _tol(P)
     (i1, i2), j = P["drivers"], P["j"]
     fc, fs = P["inputs"]["flat"][:3], P["inputs"]["flat"][3:]
@@ -90,7 +90,7 @@ def _preload_checks(P: dict, xs, code) -> tuple[ca.SX, ca.SX, ca.SX]:
         (ca.logic_and(ca.logic_and(fl[0] >= -tol, fl[1] >= -tol), fl[2] >= -tol), "lift"),
         (F1 >= -tol, "neg_drive"), (q1 >= -tol, "unloads"), (F1 <= cA + fg * q1 + tol, "slips"),
         (F2 >= -tol, "neg_drive"), (q2 >= -tol, "unloads"), (F2 <= cA + fg * q2 + tol, "slips"),
-        (qs[j] > 0, "not_pressed"), (qs[3] >= -tol, "pulls"),
+        (qs[j] > tol, "not_pressed"), (qs[3] >= -tol, "pulls"),
     ]  # fmt: skip
     first = ca.SX(0.0)
     for holds, name in reversed(checks):
@@ -124,12 +124,12 @@ def build_min_preload(wheel: str, direction: str, rule: str):
     ``x = (M_k0, F_1, F_2)``): the rule's two drive equations solved by Cramer's rule as
     ``F(M) = F0 + dF M`` (each candidate in turn: "equal" has two), Eq. 10's margin
     ``m0 + slope M`` and its root ``M* = -m0 / slope`` (``slope > 0`` needed), the
-    zero-preload case (unless ``signed``: the rule's drives at ``M = 0`` suffice), and
+    zero-preload case (the rule's drives at ``M = 0`` suffice; the least signed preload
+    of such rows is rbtools/step/preload.py ``_signed_rule``'s, numpy), and
     the checks of the solution (:func:`_preload_checks`), as an error code
     (:data:`PRELOAD_CODES`), the same as ``rbtools.step.preload._solve_rule``."""
     P = _preload_rows(wheel, direction)
     i1, i2 = P["drivers"]
-    signed = ca.SX.sym("signed")
     face, limit, drive = P["face"], P["limit"], P["drive"]
     if rule == "grip_limit":
         cands = [(limit[i1], limit[i2], None)]
@@ -164,8 +164,7 @@ def build_min_preload(wheel: str, direction: str, rule: str):
             return w[0] + (w[1] * xc[0] + w[2] * xc[1] + w[3] * xc[2]) >= -tol
 
         x0 = ca.vertcat(0.0, F0a, F0b)
-        zero = ca.logic_and(ca.logic_and(ca.logic_and(open_, signed == 0), okB),
-                            ca.logic_and(m0 >= 0, okw(x0)))  # fmt: skip
+        zero = ca.logic_and(ca.logic_and(open_, okB), ca.logic_and(m0 >= 0, okw(x0)))
         xs = ca.if_else(zero, x0, xs)
         code = ca.if_else(zero, 0.0, code)
         open_ = ca.logic_and(open_, ca.logic_not(zero))
@@ -181,8 +180,8 @@ def build_min_preload(wheel: str, direction: str, rule: str):
         slope_out = ca.if_else(bad, slope, slope_out)
         xs = ca.if_else(good, xc, xs)
         open_ = ca.logic_and(open_, ca.logic_not(cand))
-    # unless signed, round-off of a vertex at the bound M_k0 >= 0
-    xs = ca.vertcat(ca.if_else(ca.logic_and(signed == 0, xs[0] < 0), 0.0, xs[0]), xs[1:])
+    # round-off of a vertex at the bound M_k0 >= 0
+    xs = ca.vertcat(ca.if_else(xs[0] < 0, 0.0, xs[0]), xs[1:])
     qs, fl, code = _preload_checks(P, xs, code)
     status = P["status"]
     none = ca.if_else(status == 0, 0.0, math.nan)  # NaN where there is no phase
@@ -199,10 +198,10 @@ def build_min_preload(wheel: str, direction: str, rule: str):
         "preload where code is 1, else 0), code (PRELOAD_CODES: 0 ok, 1 slope, 2 no_eq, 3 lift, "
         "4 neg_drive, 5 unloads, 6 slips, 7 not_pressed, 8 pulls; -1 where status, the "
         "phase's, is not 0: then x, q, flat_loads NaN; with codes 1 and 2 no candidate "
-        "answers and x = 0, q and flat_loads at it); cohesion = c A (N), signed 0/1."
+        "answers and x = 0, q and flat_loads at it); cohesion = c A (N)."
     )
     return _preload_function(f"min_preload_{rule}_{wheel}_{direction}", P,
-                             {"signed": signed}, outs, doc)  # fmt: skip
+                             {}, outs, doc)  # fmt: skip
 
 
 def build_min_preload_zero(wheel: str, direction: str):
@@ -210,6 +209,7 @@ def build_min_preload_zero(wheel: str, direction: str):
     :func:`build_min_preload` (``rbtools.step.preload._solve_best`` with ``zero_only``, at
     ``M_k0 = 0``, where the flat-ground loads bound the preload from below at 0): the
     general rows (Eq. 10's, each driver's grip limit, ``F_i >= 0``, every wheel loaded,
+    the pressed one by at least twice :func:`_tol` (the checks want its push above it),
     the face's friction lifting the pressed wheel, ``t >= 0``) at ``M_k0 = 0`` are lines
     in the drives' plane; their intersections in pair order, the first that satisfies
     every row (to :func:`_tol`), are the drives; then the checks
@@ -219,13 +219,14 @@ def build_min_preload_zero(wheel: str, direction: str):
     rows = [P["face"]]
     for k, i in enumerate((i1, i2)):
         rows += [P["limit"][i], P["drive"][k], P["loaded"][i]]
-    rows += [P["loaded"][P["j"]], P["lifted"]]
+    tol = _tol(P)
+    pushed = P["loaded"][P["j"]] - ca.horzcat(2 * tol, ca.DM.zeros(1, 3))  # push >= 2 tol
+    rows += [pushed, P["lifted"]]
     g = [(r[0], r[2], r[3]) for r in rows]  # at M = 0
     amax = ca.SX(0.0)
     for r in g:
         amax = ca.fmax(amax, ca.fmax(ca.fabs(r[1]), ca.fabs(r[2])))
     floor = 1e-14 * ca.fmax(1.0, amax) ** 2
-    tol = _tol(P)
     y, found = ca.vertcat(0.0, 0.0), ca.SX(0.0)  # y kept where no vertex is feasible
     for a, b in reversed(list(itertools.combinations(range(len(g)), 2))):
         (a0, a1, a2), (b0, b1, b2) = g[a], g[b]

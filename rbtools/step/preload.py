@@ -491,6 +491,11 @@ class _Rows:
     def loaded(self, i):
         return self.pressed[:, 3 * i + 2]
 
+    def pushed(self):
+        """The pressed wheel's push at least ``2 tol`` (the checks want it above ``tol``:
+        a wheel that carries nothing is not pressed)."""
+        return self.loaded(self.j) - np.array([2 * self.tol, 0.0, 0.0, 0.0])
+
     def lifted(self):
         """``t >= 0``: the face's friction lifts the pressed wheel (the checks' "pulls")."""
         return np.concatenate([self.c[:, 3:], self.G[:, 3]], axis=1)
@@ -615,7 +620,7 @@ def _signed_rule(R: _Rows, rule, direction):
     wheel at its limit) carries on from that preload."""
     _, code, _, which, lines = _solve_rule(R, rule, direction)
     rows = [R.face(), R.drive(0), R.drive(1), R.loaded(R.i1), R.loaded(R.i2),
-            R.limit(R.i1), R.limit(R.i2), R.loaded(R.j), R.lifted(),
+            R.limit(R.i1), R.limit(R.i2), R.pushed(), R.lifted(),
             R.flat(0), R.flat(1), R.flat(2)]  # fmt: skip
     n = R.n
 
@@ -738,7 +743,7 @@ def _solve_best(R: _Rows, signed, zero_only: bool = False, chunk: int = 4096):
     rows = [R.face()]
     for k, i in enumerate((R.i1, R.i2)):
         rows += [R.limit(i), R.drive(k), R.loaded(i)]
-    rows += [R.loaded(R.j), R.lifted()]
+    rows += [R.pushed(), R.lifted()]
     # (n, 9, 4): general rows in y = (M / r, F1, F2), N each
     G = np.stack(rows, axis=1) * np.array([1.0, R.ell, 1.0, 1.0])
     n, tol = R.n, R.tol
@@ -783,8 +788,9 @@ def _solve_best(R: _Rows, signed, zero_only: bool = False, chunk: int = 4096):
 
 def _validate(R: _Rows, x, code, fg, cA):
     """The checks of a solution (in order; the first failure names the row's error),
-    each to ``R.tol`` (:func:`_rtol` of the weight) but the push, which must be > 0;
-    those of the generated kernels (derive/functions/preload.py ``_preload_checks``)."""
+    each to ``R.tol`` (:func:`_rtol` of the weight), the push above it; those of the
+    generated kernels
+    (derive/functions/preload.py ``_preload_checks``)."""
     q = R.c + np.einsum("nij,nj->ni", R.G, x)
     fl = R.fc + R.fs * x[:, :1]
     F1, F2, q1, q2, tol = x[:, 1], x[:, 2], q[:, R.i1], q[:, R.i2], R.tol
@@ -793,7 +799,7 @@ def _validate(R: _Rows, x, code, fg, cA):
             ~(fl >= -tol).all(axis=1),
             ~(F1 >= -tol), ~(q1 >= -tol), ~(F1 <= cA + fg * q1 + tol),
             ~(F2 >= -tol), ~(q2 >= -tol), ~(F2 <= cA + fg * q2 + tol),
-            ~(q[:, R.j] > 0),
+            ~(q[:, R.j] > tol),
             ~(q[:, 3] >= -tol),
         ], axis=1,
     )  # fmt: skip
@@ -856,7 +862,10 @@ def _message(code, i, drivers, x, q, fl, slope, rule, wheel, fg, cA, tol) -> str
             f"exceeds its grip limit {lim:.4g} N in the pressed pose (Eq. 11): {never}"
         )
     if c == _NOT_PRESSED:
-        return f"{where}: wheel {wheel} is not pressed against the face (push <= 0)"
+        return (
+            f"{where}: wheel {wheel} is not pressed against the face (push "
+            f"{q[i, WHEELS.index(wheel)]:.4g} N <= 0)"
+        )
     return f"{where}: the face would have to pull wheel {wheel} down ({q[i, 3]:.4g} N)"
 
 
@@ -1000,9 +1009,8 @@ def _min_preload_kernel(
     n = fg.size
     cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
     shared = shared_inputs(rover, wl)
-    # signed 0: the least signed preload of the rows that need none is _finish's
-    shared.update(cohesion=np.array([cA]), flat=np.concatenate([fc, fs]),
-                  signed=np.array([0.0]))  # fmt: skip
+    # the least signed preload of the rows that need none is _finish's (numpy)
+    shared.update(cohesion=np.array([cA]), flat=np.concatenate([fc, fs]))
     rows = {"H": H.reshape(-1, 1), "friction": fg.reshape(-1, 1),
             "face_friction": ff.reshape(-1, 1)}  # fmt: skip
     if n == 1:
@@ -1033,8 +1041,7 @@ def _min_preload_kernel(
             return nan[:, :3], nan, nan[:, :3], np.zeros(idx.size, dtype=bool)
         sub = {k: np.ascontiguousarray(v[idx if v.shape[0] == n else slice(None)])
                for k, v in rows.items()}  # fmt: skip
-        zs = {k: v for k, v in shared.items() if k != "signed"}
-        z = evaluate_rows(f"min_preload_zero_{wheel}_{d.value}", zs, sub, idx.size, threads)
+        z = evaluate_rows(f"min_preload_zero_{wheel}_{d.value}", shared, sub, idx.size, threads)
         return z["x"], z["q"], z["flat_loads"], z["ok"] == 1.0
 
     def phase_error(idx: np.ndarray):

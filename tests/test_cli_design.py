@@ -516,3 +516,31 @@ def test_sweep_on_a_two_worker_local_cluster_writes_the_local_table(capsys, tmp_
     assert d["scheduler"] == cluster.scheduler_address and d["chunks"] == 4
     local, remote = (pd.read_csv(tmp_path / f"{k}.csv") for k in ("local", "remote"))
     pd.testing.assert_frame_equal(remote, local, check_exact=True)
+
+
+def test_design_min_preload_objective(capsys, tmp_path):
+    from rbtools.design.verify import least_preload
+
+    d = design_json(
+        capsys,
+        tmp_path,
+        "--objective",
+        "min_preload",
+        "--variables",
+        "L1",
+        "L4",
+        "--bounds-fraction",
+        "0.02",
+        "--starts",
+        "1",
+        "--front-points",
+        "0",
+        "--sensitivity-n",
+        "0",
+        "--map-n",
+        "0",
+    )
+    ref = least_preload(PAPER, 0.55, 0.55, PAPER.r, rb.Direction.of("bogie_forward"), "wheels")
+    assert d["start_value_Nm"] == pytest.approx(ref, rel=1e-9)
+    assert 0.01 < d["optimum_value_Nm"] < ref and d["verified"] and d["robust"] is None
+    assert d["assumptions"]["step_height_m"] == PAPER.r

@@ -163,3 +163,40 @@ def test_bad_robust_input_is_refused(kw, match):
     kw = {"objective": "climbable_height", **kw}
     with pytest.raises(ValueError, match=match):
         optimise_design(PAPER, variables=("L1",), friction=0.55, **kw)
+
+
+# -- the least preload (issue 19, item 7) ---------------------------------------------------
+def test_min_preload_objective_is_the_least_preload_that_climbs_the_step():
+    """Within +-2 % of the paper's L1 and L4 the least preload with which every step up
+    to r can be climbed: the numeric scan agrees, the rover climbs r with it and not with
+    0.99 of it, and its gradient is the finite differences'."""
+    from rbtools.design.gradient import design_gradient
+    from rbtools.design.verify import finite_differences
+
+    bounds = {v: (0.98 * getattr(PAPER, v), 1.02 * getattr(PAPER, v)) for v in ("L1", "L4")}
+    opt = optimise_design(PAPER, "min_preload", ("L1", "L4"), bounds, 0.55)
+    ver = opt.verification
+    assert ver["agrees"] and opt.value == pytest.approx(ver["least_preload"], abs=1e-8)
+    assert 0.01 < opt.value < 0.0236  # N*m; the paper's rover needs 23.6 N*mm
+    assert opt.rover.spring_preload == opt.value
+    assert rb.climbable_height(opt.rover, 0.55, tol=1e-9).height >= PAPER.r - 1e-9
+    less = opt.rover.with_(spring_preload=0.99 * opt.value)
+    assert rb.climbable_height(less, 0.55, tol=1e-9).height < PAPER.r
+    assert opt.assumptions.step_height == PAPER.r
+    value, grad = design_gradient(opt.rover, "min_preload", ("L1", "L4"), 0.55)
+    fd = finite_differences(opt.rover, "min_preload", ("L1", "L4"), 0.55)
+    assert value == pytest.approx(opt.value, rel=1e-6)
+    for name, g in zip(("L1", "L4"), opt.gradient):
+        central, fwd, bwd = fd[name]
+        assert g == pytest.approx(central, rel=1e-3) and grad[name] == pytest.approx(g, rel=1e-6)
+
+
+def test_min_preload_needs_no_preload_where_the_design_can_do_without():
+    opt = optimise_design(PAPER, "min_preload", ("L1",), friction=0.55, starts=1)
+    assert opt.value == 0.0 and opt.verification["agrees"]
+    assert rb.climbable_height(opt.rover, 0.55, tol=1e-9).height >= PAPER.r - 1e-9
+
+
+def test_min_preload_refuses_the_preload_as_a_variable():
+    with pytest.raises(ValueError, match="spring_preload"):
+        optimise_design(PAPER, "min_preload", ("L1", "spring_preload"))

@@ -73,7 +73,8 @@ def add_parser(subparsers, name: str, **kw):
         choices=OBJECTIVES,
         default="climbable_height",
         help="maximise the climbable step height (default), minimise the least "
-        "friction to climb the step or the flat-ground load disparity",
+        "friction to climb the step, the flat-ground load disparity or the least spring "
+        "preload with which every step up to --step-height-mm can be climbed (min_preload)",
     )
     g.add_argument(
         "--variables",
@@ -511,14 +512,13 @@ def cmd_design(args) -> int:
     opt = rep.optimum
     vu = OBJECTIVE_UNITS[args.objective]
     vkey = f"_{vu}" if vu else ""
-    start_value = {
-        "climbable_height": rep.start["climbable_height"],
-        "min_friction": rep.start["min_friction"],
-        "load_disparity": rep.start["load_disparity"],
-    }[args.objective]
+    start_value = rep.start[args.objective]
     data = _design_data(args, rover, rep, cons, start_value, vkey)
     a = opt.assumptions
-    fmt = (lambda v: f"{v * 1000:.3f} mm") if vu == "m" else (lambda v: f"{v:.6g}")
+    fmt = {
+        "m": lambda v: f"{v * 1000:.3f} mm",
+        "Nm": lambda v: f"{v * 1000:.4f} N*mm",
+    }.get(vu, lambda v: f"{v:.6g}")
     lines = [
         rover_header(args, rover),
         a.describe(),

@@ -145,6 +145,8 @@ def _build(st: Structure) -> NLP:
     for name in DESIGN_FIELDS:
         if name in st.variables:
             theta_l.append(P[f"scale:{name}"] * u[st.variables.index(name)])
+        elif name == "spring_preload" and st.objective == "min_preload":
+            theta_l.append(P["scale:value"] * v)  # the objective: the preload itself
         else:
             theta_l.append(P[f"theta:{name}"])
     theta = ca.vertcat(*theta_l)
@@ -183,6 +185,11 @@ def _build(st: Structure) -> NLP:
         climb_block(
             st, theta, wl, os_, P["step_height"], v, v, Fs, Ls, "step", X, g, names, lb, ub, blocks
         )
+        obj = v
+    elif st.objective == "min_preload":  # every phase at the checked heights up to the step
+        for m in range(st.n_heights):
+            H = checked_height(p, m, P["step_height"], theta)
+            climb_block(st, theta, wl, os_, H, f, ff, Fs, Ls, f"h#{m}", X, g, names, lb, ub, blocks)
         obj = v
     else:
         obj = v
@@ -305,6 +312,8 @@ def _limit_heights(st, theta, v, P, p) -> list:
     heights = []
     if st.objective == "climbable_height":
         heights += [checked_height(p, m, P["scale:value"] * v, theta) for m in range(st.n_heights)]
+    elif st.objective == "min_preload":
+        heights += [checked_height(p, m, P["step_height"], theta) for m in range(st.n_heights)]
     elif st.objective == "min_friction":
         heights.append(P["step_height"])
     if "min_height" in st.constraints:
@@ -338,15 +347,7 @@ def limit_params(rover) -> dict:
 
 def _equilibria(st, theta, wl, os_, v, P, p):
     """(M, b) of every force block, in the order of the blocks (for the initial guess)."""
-    Vs = P["scale:value"]
-    heights = []
-    if st.objective == "climbable_height":
-        heights += [checked_height(p, m, Vs * v, theta) for m in range(st.n_heights)]
-    elif st.objective == "min_friction":
-        heights.append(P["step_height"])
-    if "min_height" in st.constraints:
-        heights.append(P["min_height"])
-    for H in heights:
+    for H in _limit_heights(st, theta, v, P, p):
         for wheel in Direction(st.direction).order:
             ph = phase_model(wheel, st.direction, theta, wl, os_, H)
             yield ph["M"], ph["b"]

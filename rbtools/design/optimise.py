@@ -30,6 +30,13 @@ Objectives
 ``"load_disparity"``
     minimise the flat-ground load disparity ``max_i |R_i - W/3| / (W/3)`` (epigraph
     variable), the reactions from the generated ``reactions_rows_contact``.
+``"min_preload"``
+    minimise the spring preload ``M_k0 >= 0`` (N*m; ``spring_preload`` is the objective,
+    not a variable) with which every phase can start at every step height up to
+    ``step_height`` (default ``r``): the phases' rows at fractions of the step (and at
+    ``r``), the same exchange as the climbable height's, verified by
+    :func:`rbtools.design.verify.least_preload` (the least preload with
+    :func:`rbtools.climbable_height` at least the step, from a scan of preloads).
 
 Constraints (``constraints=``): ``"max_disparity"`` (flat-ground disparity <= value),
 ``"min_flat_load"`` (every flat-ground reaction >= value * W), ``"min_height"`` (every
@@ -206,8 +213,27 @@ class _Run:
 
     @property
     def climb(self) -> bool:
-        """The objective is the climbable height (checked heights, exchange rounds)."""
+        """The objective is the climbable height."""
         return self.objective == "climbable_height"
+
+    @property
+    def checked(self) -> bool:
+        """The objective checks heights (the climbable height, or the least preload with
+        every height up to the step): checked heights, exchange rounds."""
+        return self.objective in ("climbable_height", "min_preload")
+
+    def rover_of(self, xs) -> Rover:
+        """The rover of a solution ``xs`` (scaled; with ``"min_preload"`` its preload the
+        objective variable)."""
+        r = rover_at(self.rover, self.variables, xs[: len(self.variables)] * self.sc)
+        if self.objective == "min_preload":
+            r = r.with_(spring_preload=float(xs[len(self.variables)] * self.Vs))
+        return r
+
+    def exchange_height(self, value: float) -> float:
+        """The height up to which every step must be climbable: the objective's or the
+        step's."""
+        return value if self.climb else self.H
 
 
 def optimise_design(
@@ -239,8 +265,9 @@ def optimise_design(
     rover : Rover
         The start design; the fields not among ``variables`` stay as they are.
     objective : "climbable_height" (maximised, m), "min_friction" (minimised: the
-        least friction to climb ``step_height``) or "load_disparity" (minimised: flat
-        ground, ``max_i |R_i - W/3| / (W/3)``)
+        least friction to climb ``step_height``), "load_disparity" (minimised: flat
+        ground, ``max_i |R_i - W/3| / (W/3)``) or "min_preload" (minimised, N*m: the
+        least spring preload with which every step up to ``step_height`` can be climbed)
     variables : names among :data:`DESIGN_VARIABLES` (L1, L2, L3, L4, r, gamma, beta,
         e, spring_preload, spring_k)
     bounds : {variable: (lower, upper)}, optional
@@ -251,7 +278,8 @@ def optimise_design(
     face_friction : float, optional
         On the face of the step; default ``friction``.
     step_height : float, optional
-        The step of ``"min_friction"`` (m), default the start rover's ``r``.
+        The step of ``"min_friction"`` and ``"min_preload"`` (m), default the start
+        rover's ``r``.
     constraints : dict, optional
         ``{"max_disparity": d, "min_flat_load": fraction of W, "min_height": m,
         "max_wheelbase": m, "min_pivot_height": m, "max_pivot_height": m,
@@ -399,7 +427,7 @@ def _solve(run: _Run, fracs, x_init_list, round_no) -> list:
     scaled) on the NLP with the checked heights ``fracs``: per start ``(feasible, value,
     x, solution, NLP, parameters, lbx, ubx, fracs)``; each solve recorded in ``run``."""
     counts, sc, variables = run.counts, run.sc, run.variables
-    n_frac = len(fracs) if run.climb else 0
+    n_frac = len(fracs) if run.checked else 0
     st = _structure(run, variables, n_frac)
     prob, S = solver(st, run.opt_key)
     P = params(
@@ -491,6 +519,8 @@ def _initial_points(run: _Run, starts: int, seed: int) -> list:
             except ValueError:
                 hk = 0.0
             v_init.append(max(0.5 * hk, 1e-3 * rover.r) / Vs)
+        elif run.objective == "min_preload":
+            v_init.append(max(rover.spring_preload, 0.0) / Vs)
         else:
             v_init.append(f if run.objective == "min_friction" else 0.5)
     return [(xu, v0, None) for xu, v0 in zip(pts, v_init)]
@@ -503,13 +533,15 @@ def _exchange(run: _Run, inits: list, n_heights: int, max_rounds: int, notes: li
     at every height up to its own (:func:`rbtools.design.verify.failing_fractions`); the
     failing heights are added to the checked ones (a note each round) and the NLP is
     re-solved from the two best distinct designs, until none fails or ``max_rounds``."""
-    variables, sc = run.variables, run.sc
+    variables = run.variables
     # the checked heights (a, b): H = a h + b r
-    fractions = [(float(m) / n_heights, 0.0) for m in range(1, n_heights + 1)] if run.climb else []
+    fractions = (
+        [(float(m) / n_heights, 0.0) for m in range(1, n_heights + 1)] if run.checked else []
+    )
     verify_evals = len(inits) if run.climb else 0
     sense = -1.0 if run.climb else 1.0
     best = None
-    for round_no in range(max_rounds if run.climb else 1):
+    for round_no in range(max_rounds if run.checked else 1):
         results = _solve(run, fractions, inits, round_no)
         feas = [r for r in results if r[0]]
         if not feas:
@@ -522,18 +554,24 @@ def _exchange(run: _Run, inits: list, n_heights: int, max_rounds: int, notes: li
             )
         feas.sort(key=lambda r: sense * r[1])
         best = feas[0]
-        if not run.climb:
+        if not run.checked:
             break
         # the exchange: is every height up to h feasible for this design?
         xs = best[2]
-        r_opt = rover_at(run.rover, variables, xs[: len(variables)] * sc)
-        h_nlp = best[1]
+        r_opt = run.rover_of(xs)
+        h_nlp = run.exchange_height(best[1])
         fails = failing_fractions(r_opt, h_nlp, run.f, run.ff, run.direction, run.mass_model)
         verify_evals += 1
         if not fails:
             break
+        what = (
+            f"the design reaching h = {1000 * h_nlp:.4g} mm"
+            if run.climb
+            else f"the design with the preload {1000 * best[1]:.4g} N*mm"
+        )
         notes.append(
-            f"round {round_no}: the design reaching h = {1000 * h_nlp:.4g} mm fails below it "
+            f"round {round_no}: {what} fails below "
+            f"{'it' if run.climb else f'the step of {1000 * h_nlp:.4g} mm'} "
             f"(at {', '.join(f'{1000 * (a * h_nlp + b * r_opt.r):.4g}' for a, b in fails)} mm): "
             "the feasible "
             "set in h is not an interval there; those heights are added"
@@ -553,7 +591,10 @@ def _optimum(run: _Run, best, verify: bool, verify_evals: int, notes: list) -> D
     """The :class:`DesignOptimum` of the best solve: its sensitivities, active
     constraints and multipliers, and (``verify``) the numeric functions on it."""
     ok, value, xs, sol, prob, P, lbx, ubx, fractions = best
-    r_opt = rover_at(run.rover, run.variables, xs[: len(run.variables)] * run.sc)
+    if run.objective == "min_preload" and value <= 1e-9 * run.Vs:
+        xs = xs.copy()  # no preload: IPOPT's interior point stops a hair above the bound
+        xs[len(run.variables)] = value = 0.0
+    r_opt = run.rover_of(xs)
     sens, gradient, sens_ok = _optimum_sensitivities(run, xs[prob.n_var :], sol, r_opt, fractions)
     active, mult = _active(run, prob, sol, xs, lbx, ubx)
     verification = {}
@@ -621,7 +662,9 @@ def _optimum_sensitivities(run: _Run, x0, sol, r_opt: Rover, fractions):
     # d optimal value / d level of each constraint: the outer problem's multipliers of
     # its parameters (lam_p = -d f*/d p)
     lam_p = np.asarray(sol["lam_p"], dtype=float).ravel()
-    d_opt = Vs * lam_p if objective == "climbable_height" else -lam_p
+    d_opt = (
+        Vs * lam_p if objective == "climbable_height" else -Vs * lam_p
+    )  # Vs = 1: friction, disparity
     for c in run.ckeys:
         sens[c] = float(d_opt[p_index(c)])
     return sens, gradient, sens_ok
@@ -635,7 +678,7 @@ def _active(run: _Run, prob, sol, xs, lbx, ubx) -> tuple[list, dict]:
     lam_g = np.asarray(sol["lam_g"], dtype=float).ravel()
     lam_x = np.asarray(sol["lam_x"], dtype=float).ravel()
     gv = np.asarray(sol["g"], dtype=float).ravel()
-    gain = run.Vs if run.objective == "climbable_height" else 1.0
+    gain = run.Vs  # 1 for the friction and the disparity
     active, mult = [], {}
     for k, (name, val, lb_, ub_, lam) in enumerate(
         zip(prob.names_g, gv, prob.lbg, prob.ubg, lam_g)
@@ -667,7 +710,7 @@ def _assumptions(run: _Run, r_opt: Rover) -> Assumptions:
         mass_model=run.mass_model,
         line="contact",
         direction=d.value,
-        step_height=H if objective == "min_friction" else None,
+        step_height=H if objective in ("min_friction", "min_preload") else None,
         friction=f if objective != "min_friction" else None,
         face_friction=ff if objective != "min_friction" else None,
         weight=r_opt.weight,

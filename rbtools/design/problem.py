@@ -18,7 +18,7 @@ from rbtools.traction import FRICTION_MAX
 
 #: the design variables (Rover fields that are inputs of the generated functions)
 DESIGN_VARIABLES = DESIGN_FIELDS
-OBJECTIVES = ("climbable_height", "min_friction", "load_disparity")
+OBJECTIVES = ("climbable_height", "min_friction", "load_disparity", "min_preload")
 #: the envelope and clearance constraints (m), on the flat-ground pose's points
 ENVELOPE = ("max_wheelbase", "min_pivot_height", "max_pivot_height", "min_clearance")
 CONSTRAINTS = ("max_disparity", "min_flat_load", "min_height", *ENVELOPE)
@@ -104,6 +104,11 @@ def check_objective(objective, variables, constraints, friction, face_friction, 
         )
     if not variables:
         raise ValueError("variables must name at least one design variable")
+    if objective == "min_preload" and "spring_preload" in variables:
+        raise ValueError(
+            "variables must not include spring_preload with objective 'min_preload' (the "
+            "preload is the objective)"
+        )
     cons = dict(constraints or {})
     bad = [c for c in cons if c not in CONSTRAINTS]
     if bad:
@@ -149,7 +154,10 @@ def settings(rover, objective, cons, friction, face_friction, step_height, mass_
         "W": wl[0] + 3 * wl[1],
         "scales": {n: default_scale(rover, n) or 1.0 for n in DESIGN_FIELDS},
         "Ls": float(np.mean([rover.L1, rover.L2, rover.L3, rover.L4])),
-        "Vs": rover.r if objective == "climbable_height" else 1.0,
+        "Vs": {
+            "climbable_height": rover.r,
+            "min_preload": default_scale(rover, "spring_preload"),
+        }.get(objective, 1.0),
         "levels": {c: float(cons.get(c, 0.0)) for c in CONSTRAINTS},
         "ckeys": tuple(sorted(cons)),
     }

@@ -18,7 +18,12 @@ from rbtools.assumptions import MassModel
 from rbtools.design.problem import default_scale
 from rbtools.pose import flat_pose
 from rbtools.rover import Rover
-from rbtools.step.designs import design_rows, flat_loads_designs, phase_grip_scales
+from rbtools.step.designs import (
+    climbable_height_designs,
+    design_rows,
+    flat_loads_designs,
+    phase_grip_scales,
+)
 from rbtools.step.limits import climbable_height, min_friction
 from rbtools.step.phase import Direction
 
@@ -62,8 +67,39 @@ def failing_fractions(r_opt, h, f, ff, d, mass_model, n_dense: int = 240) -> lis
     return out
 
 
+def least_preload(rover, f, ff, H, d, mass_model, tol: float = 1e-9) -> float:
+    """The least spring preload ``M_k0 >= 0`` (N*m) with which every step up to ``H``
+    can be climbed (:func:`rbtools.climbable_height` of the rover with that preload at
+    least ``H``), NaN where none up to ``W max(L_i)`` is: the first feasible preload of
+    65 evenly spaced from 0 (one batch call), then bisected in eighths to ``tol``
+    relative to ``W r``."""
+    top = rover.weight * max(rover.L1, rover.L2, rover.L3, rover.L4)
+
+    def ok(preloads) -> np.ndarray:
+        rows = design_rows(rover, mass_model, spring_preload=np.asarray(preloads, float))
+        h, _, _ = climbable_height_designs(rows, f, face_friction=ff, direction=d, tol=1e-9)
+        return np.nan_to_num(h, nan=0.0) >= H * (1 - 1e-9)
+
+    grid = np.linspace(0.0, top, 65)
+    good = ok(grid)
+    if not good.any():
+        return math.nan
+    k = int(np.argmax(good))
+    if k == 0:
+        return 0.0
+    lo, hi = grid[k - 1], grid[k]
+    while hi - lo > tol * rover.weight * rover.r:
+        x = lo + (hi - lo) * np.arange(1, 8) / 8
+        g = ok(x)
+        j = int(np.argmax(g)) if g.any() else 7
+        lo, hi = (x[j - 1] if j > 0 else lo), (x[j] if j < 7 else hi)
+    return float(hi)
+
+
 def numeric_objective(rover, objective, f, ff, H, d, mass_model, tol: float = 1e-9) -> float:
     """The objective by the existing numeric functions (NaN where it does not exist)."""
+    if objective == "min_preload":
+        return least_preload(rover, f, ff, H, d, mass_model)
     try:
         if objective == "climbable_height":
             return climbable_height(
@@ -102,10 +138,13 @@ def check_optimum(r_opt, objective, value, f, ff, H, d, mass_model) -> dict:
     out["flat_loads"] = tuple(float(z) for z in Z[0])
     out["disparity"] = float(disp[0]) if valid[0] else math.nan
     out.update(envelope(r_opt))
+    if objective == "min_preload":
+        out["least_preload"] = least_preload(r_opt, f, ff, H, d, mass_model)
     ref = {
         "climbable_height": out["climbable_height"],
         "min_friction": out["min_friction"],
         "load_disparity": out["disparity"],
+        "min_preload": out.get("least_preload"),
     }[objective]
     out["numeric_value"] = ref
     tol = 1e-6 * max(1.0, abs(ref)) if objective != "climbable_height" else 1e-8 + 1e-6 * value

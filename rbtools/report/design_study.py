@@ -30,7 +30,7 @@ from rbtools.assumptions import Assumptions, MassModel
 from rbtools.design.optimise import DesignOptimum, optimise_design
 from rbtools.design.problem import ENVELOPE
 from rbtools.design.robust import guaranteed_differences
-from rbtools.design.verify import envelope, finite_differences
+from rbtools.design.verify import envelope, finite_differences, least_preload
 from rbtools.report.design_figures import front_figure, geometry_figure, map_figure, pyplot
 from rbtools.report.design_front import trade_off_front
 from rbtools.report.design_robust import curve_lines, robust_lines, robustness_curve
@@ -52,7 +52,12 @@ VARIABLE_UNITS = {
 #: the relative change of each variable in the robustness check of the optimum
 ROBUSTNESS_STEP = 1e-3
 #: the unit of each objective's value
-OBJECTIVE_UNITS = {"climbable_height": "m", "min_friction": "", "load_disparity": ""}
+OBJECTIVE_UNITS = {
+    "climbable_height": "m",
+    "min_friction": "",
+    "load_disparity": "",
+    "min_preload": "Nm",
+}
 
 
 @dataclass(frozen=True)
@@ -277,8 +282,16 @@ class _Study:
         )
 
     def metrics(self, rover: Rover) -> dict:
-        """:func:`rover_metrics` of ``rover`` in this study (SI)."""
-        return rover_metrics(rover, self.friction, step_height=self.step_height, **self.kw)
+        """:func:`rover_metrics` of ``rover`` in this study (SI; the least preload with
+        the objective ``"min_preload"``)."""
+        out = rover_metrics(rover, self.friction, step_height=self.step_height, **self.kw)
+        if self.objective == "min_preload":
+            H = rover.r if self.step_height is None else self.step_height
+            ff = self.friction if self.face_friction is None else self.face_friction
+            out["min_preload"] = least_preload(
+                rover, self.friction, ff, H, Direction.of(self.direction), self.mass_model
+            )
+        return out
 
 
 def _check_sizes(bounds_fraction, front_points, sensitivity_n, map_n) -> None:
@@ -722,6 +735,8 @@ def _objective_text(objective: str):
     significant digits."""
     if OBJECTIVE_UNITS[objective] == "m":
         return lambda v: f"{_mm(v, 3)} mm"
+    if OBJECTIVE_UNITS[objective] == "Nm":
+        return lambda v: f"{_mm(v, 4)} N*mm"
     return lambda v: _num(v, 6)
 
 

@@ -544,3 +544,15 @@ def test_design_min_preload_objective(capsys, tmp_path):
     assert d["start_value_Nm"] == pytest.approx(ref, rel=1e-9)
     assert 0.01 < d["optimum_value_Nm"] < ref and d["verified"] and d["robust"] is None
     assert d["assumptions"]["step_height_m"] == PAPER.r
+
+
+def test_design_slope_range_objective(capsys, tmp_path):
+    from rbtools.design.verify import slope_limits_all
+
+    argv = ["--objective", "slope_range", "--variables", "L1", "L2", "--starts", "1"]
+    argv += ["--front-points", "0", "--sensitivity-n", "0", "--map-n", "0"]
+    d = design_json(capsys, tmp_path, *argv)
+    lo, hi = slope_limits_all(PAPER, "wheels")
+    assert d["start_value_rad"] == pytest.approx(min(-lo, hi), abs=1e-10)
+    assert d["optimum_value_rad"] > d["start_value_rad"] and d["verified"]
+    assert "(maximised)" in (tmp_path / "index.md").read_text()

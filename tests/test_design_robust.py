@@ -200,3 +200,25 @@ def test_min_preload_needs_no_preload_where_the_design_can_do_without():
 def test_min_preload_refuses_the_preload_as_a_variable():
     with pytest.raises(ValueError, match="spring_preload"):
         optimise_design(PAPER, "min_preload", ("L1", "spring_preload"))
+
+
+# -- the slope range (issue 19, item 7) ----------------------------------------------------
+def test_slope_range_objective_keeps_every_wheel_loaded_both_ways():
+    """Over the links, wheelbase at most 0.24 m: every wheel keeps its load on every
+    uniform slope within +-the optimum (the posed rover on the profile, 2000 slopes), a
+    wheel lifts just beyond it, and it beats the paper's rover (34.67 deg uphill)."""
+    from rbtools.design.verify import envelope, slope_limits_all
+    from rbtools.statics import reactions_on_slope
+
+    lo0, hi0 = slope_limits_all(PAPER, "wheels")
+    assert math.degrees(hi0) == pytest.approx(34.667, abs=1e-3)
+    opt = optimise_design(PAPER, "slope_range", LENGTHS, constraints={"max_wheelbase": 0.24})
+    ver = opt.verification
+    assert ver["agrees"] and opt.value == pytest.approx(ver["slope_range"], abs=1e-8)
+    assert opt.value > min(-lo0, hi0) + math.radians(10)
+    for a in np.linspace(-opt.value, opt.value, 2000):
+        assert min(reactions_on_slope(opt.rover, float(a)).vertical) > -1e-9 * PAPER.weight
+    beyond = [min(reactions_on_slope(opt.rover, s * opt.value * 1.001).vertical) for s in (-1, 1)]
+    assert min(beyond) < 0
+    assert envelope(opt.rover)["wheelbase"] <= 0.24 + 1e-9
+    assert opt.assumptions.friction is None

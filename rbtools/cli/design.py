@@ -74,7 +74,9 @@ def add_parser(subparsers, name: str, **kw):
         default="climbable_height",
         help="maximise the climbable step height (default), minimise the least "
         "friction to climb the step, the flat-ground load disparity or the least spring "
-        "preload with which every step up to --step-height-mm can be climbed (min_preload)",
+        "preload with which every step up to --step-height-mm can be climbed (min_preload), "
+        "or maximise the slope up and down to which every wheel keeps its load "
+        "(slope_range)",
     )
     g.add_argument(
         "--variables",
@@ -518,6 +520,7 @@ def cmd_design(args) -> int:
     fmt = {
         "m": lambda v: f"{v * 1000:.3f} mm",
         "Nm": lambda v: f"{v * 1000:.4f} N*mm",
+        "rad": lambda v: f"{math.degrees(v):.4f} deg",
     }.get(vu, lambda v: f"{v:.6g}")
     lines = [
         rover_header(args, rover),

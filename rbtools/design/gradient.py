@@ -15,7 +15,7 @@ import numpy as np
 from rbtools import assumptions as asm
 from rbtools.assumptions import MassModel
 from rbtools.design.nlp import Structure, initial_forces, p_index, params, solver
-from rbtools.design.problem import DESIGN_VARIABLES, check_objective, settings
+from rbtools.design.problem import DESIGN_VARIABLES, MAXIMISED, check_objective, settings
 from rbtools.design.verify import numeric_objective
 from rbtools.rover import Rover
 from rbtools.step.designs import DESIGN_FIELDS
@@ -52,7 +52,9 @@ def sensitivities(
     objective variable then the forces, or only the objective variable: the forces are
     then initialised); ``lam_p`` of its solution is ``-d f* / d p``.  Returns
     ``(sensitivities, converged, value)``."""
-    n_frac = len(fractions) if objective in ("climbable_height", "min_preload") else 0
+    n_frac = (
+        len(fractions) if objective in ("climbable_height", "min_preload", "slope_range") else 0
+    )
     st = Structure(objective, (), ckeys, d.value, n_frac, **_limits(r_opt))
     inner, S = solver(st, opt_key)
     P = params(st, r_opt, wl, f, ff, H, levels, scales, W, Ls, Vs, fractions)
@@ -75,7 +77,7 @@ def sensitivities(
             counts[key] += int(stats.get(f"n_call_{key}", 0))
     lam_p = np.asarray(sol["lam_p"], dtype=float).ravel()
     # value = -Vs f* (climbable height, f = -v) or f* (the others); d f*/dp = -lam_p
-    dvalue = Vs * lam_p if objective == "climbable_height" else -Vs * lam_p  # Vs = 1: f, disparity
+    dvalue = Vs * lam_p if objective in MAXIMISED else -Vs * lam_p  # Vs = 1: f, disparity
     out = {n: float(dvalue[p_index(f"theta:{n}")]) for n in DESIGN_FIELDS}
     out["W_b"] = float(dvalue[p_index("W_b")])
     out["W_w"] = float(dvalue[p_index("W_w")])
@@ -122,9 +124,9 @@ def design_gradient(
     if not math.isfinite(ref):
         raise ValueError(f"the {objective} of this rover is not defined (no feasible climb)")
     fractions = []
-    if objective in ("climbable_height", "min_preload"):
+    if objective in ("climbable_height", "min_preload", "slope_range"):
         fractions = [(float(m) / n_heights, 0.0) for m in range(1, n_heights + 1)]
-        if rover.r < (ref if objective == "climbable_height" else H):
+        if objective != "slope_range" and rover.r < (ref if objective == "climbable_height" else H):
             fractions.append((0.0, 1.0))
     counts = {k: 0 for k in ("nlp_f", "nlp_g", "nlp_grad_f", "nlp_jac_g", "nlp_hess_l")}
     counts["iterations"] = 0

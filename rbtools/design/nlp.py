@@ -23,6 +23,7 @@ import numpy as np
 
 from rbtools import assumptions as asm
 from rbtools.design.problem import ENVELOPE
+from rbtools.kernels.artifacts import function, manifest
 from rbtools.step.designs import DESIGN_FIELDS, flat_model, h_max_expr, phase_model
 from rbtools.step.phase import Direction
 
@@ -186,6 +187,9 @@ def _build(st: Structure) -> NLP:
             st, theta, wl, os_, P["step_height"], v, v, Fs, Ls, "step", X, g, names, lb, ub, blocks
         )
         obj = v
+    elif st.objective == "slope_range":  # every wheel loaded on the checked slopes, both ways
+        slope_rows(st, theta, wl, os_, Vs * v, P, p, g, names, lb, ub)
+        obj = -v
     elif st.objective == "min_preload":  # every phase at the checked heights up to the step
         for m in range(st.n_heights):
             H = checked_height(p, m, P["step_height"], theta)
@@ -216,7 +220,7 @@ def _build(st: Structure) -> NLP:
     # the design fixed, for the sensitivities, has none)
     envelope = [c for c in ENVELOPE if c in st.constraints] if st.variables else []
     flat_needed = (
-        st.objective == "load_disparity"
+        st.objective in ("load_disparity", "slope_range")
         or {"max_disparity", "min_flat_load"} & set(st.constraints)
         or envelope
     )
@@ -304,6 +308,44 @@ def flat_block(st, theta, wl, os_, v, P, envelope, g, names, lb, ub) -> dict:
             lb.append(0.0)
             ub.append(math.inf)
     return envelope_rows
+
+
+def slope_reactions(theta, wl, os_, slope):
+    """The vertical reactions (3, N) on a uniform slope of ``slope`` rad (positive: the
+    ground rising toward the rear), from the generated ``reactions_rows_contact``: the
+    flat pose turned about wheel A's contact (the suspension does not articulate), its
+    contacts at ``h_i = x_i sin(slope)`` with ``x_i`` their flat-ground abscissae (the
+    generated ``pose``), every tangent angle the slope (as
+    :func:`rbtools.statics.reactions_on_slope`)."""
+    geom = theta[0:7]
+    lds = ca.vertcat(wl[0], wl[1], theta[7])
+    spring = ca.vertcat(theta[8], theta[9], os_)
+    pts = flat_model(theta, wl, os_)["points"]
+    h = ca.vertcat(pts[0], pts[2], pts[4]) * ca.sin(slope)
+    alpha = ca.vertcat(slope, slope, slope)
+    name = "reactions_rows_contact"
+    c = function(manifest()["functions"][name]["consts"]).call(
+        {"geom": geom, "loads": lds, "spring": spring}
+    )["c"]
+    out = function(name).call(
+        {"c": c, "geom": geom, "h": h, "alpha": alpha, "loads": lds, "spring": spring}
+    )
+    return out["Z"]
+
+
+def slope_rows(st, theta, wl, os_, s, P, p, g, names, lb, ub) -> None:
+    """Every wheel loaded (``R_i / W >= 0``) on the uniform slopes ``+-a_m s`` of the
+    checked fractions ``a_m`` (:func:`checked_height`'s parameters with ``b = 0``)."""
+    W = P["W_b"] + 3 * P["W_w"]
+    for m in range(st.n_heights):
+        a = p[len(P_NAMES) + 2 * m]
+        for sign, side in ((1.0, "+"), (-1.0, "-")):
+            Z = slope_reactions(theta, wl, os_, sign * a * s)
+            for i, w in enumerate("ABC"):
+                g.append(Z[i] / W)
+                names.append(f"slope#{m} ({side}): R_{w} >= 0")
+                lb.append(0.0)
+                ub.append(math.inf)
 
 
 def _limit_heights(st, theta, v, P, p) -> list:

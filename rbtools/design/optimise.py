@@ -37,6 +37,16 @@ Objectives
     ``r``), the same exchange as the climbable height's, verified by
     :func:`rbtools.design.verify.least_preload` (the least preload with
     :func:`rbtools.climbable_height` at least the step, from a scan of preloads).
+``"slope_range"``
+    maximise the slope ``s`` (rad) such that on every uniform slope within ``+-s`` (up
+    and down) every wheel keeps a positive vertical reaction: the generated
+    ``reactions_rows_contact`` on the flat pose turned by each checked slope
+    (:func:`rbtools.design.nlp.slope_reactions`) at fractions of ``s``, both signs; a
+    reaction may dip below zero and rise again (a wheel unloads on a middling slope and
+    reloads on a steeper one), so after each solve the slopes within ``+-s`` are scanned
+    (:func:`rbtools.statics.reactions_on_slope`) and the least reaction of each failing
+    band is added, as for the climbable height; verified by
+    :func:`rbtools.design.verify.slope_limits_all`.
 
 Constraints (``constraints=``): ``"max_disparity"`` (flat-ground disparity <= value),
 ``"min_flat_load"`` (every flat-ground reaction >= value * W), ``"min_height"`` (every
@@ -85,6 +95,7 @@ from rbtools.design.gradient import sensitivities
 from rbtools.design.nlp import Structure, initial_forces, p_index, params, solver
 from rbtools.design.problem import (
     DESIGN_VARIABLES,
+    MAXIMISED,
     OBJECTIVES,
     check_bounds,
     check_objective,
@@ -93,7 +104,14 @@ from rbtools.design.problem import (
     start_points,
 )
 from rbtools.design.robust import MIN_SAMPLES
-from rbtools.design.verify import check_optimum, failing_fractions
+from rbtools.design.verify import (
+    SLOPE_TOL,
+    check_optimum,
+    failing_fractions,
+    numeric_objective,
+    slope_limits_all,
+    slope_margin,
+)
 from rbtools.rover import Rover
 from rbtools.step.limits import climbable_height
 from rbtools.step.phase import Direction
@@ -218,9 +236,15 @@ class _Run:
 
     @property
     def checked(self) -> bool:
-        """The objective checks heights (the climbable height, or the least preload with
-        every height up to the step): checked heights, exchange rounds."""
-        return self.objective in ("climbable_height", "min_preload")
+        """The objective checks heights or slopes (the climbable height, the least
+        preload with every height up to the step, the slope range): checked fractions,
+        exchange rounds."""
+        return self.objective in ("climbable_height", "min_preload", "slope_range")
+
+    @property
+    def maximise(self) -> bool:
+        """The objective is maximised (the climbable height, the slope range)."""
+        return self.objective in MAXIMISED
 
     def rover_of(self, xs) -> Rover:
         """The rover of a solution ``xs`` (scaled; with ``"min_preload"`` its preload the
@@ -266,8 +290,9 @@ def optimise_design(
         The start design; the fields not among ``variables`` stay as they are.
     objective : "climbable_height" (maximised, m), "min_friction" (minimised: the
         least friction to climb ``step_height``), "load_disparity" (minimised: flat
-        ground, ``max_i |R_i - W/3| / (W/3)``) or "min_preload" (minimised, N*m: the
+        ground, ``max_i |R_i - W/3| / (W/3)``), "min_preload" (minimised, N*m: the
         least spring preload with which every step up to ``step_height`` can be climbed)
+        or "slope_range" (maximised, rad: every wheel loaded on every slope within +-it)
     variables : names among :data:`DESIGN_VARIABLES` (L1, L2, L3, L4, r, gamma, beta,
         e, spring_preload, spring_k)
     bounds : {variable: (lower, upper)}, optional
@@ -521,6 +546,9 @@ def _initial_points(run: _Run, starts: int, seed: int) -> list:
             v_init.append(max(0.5 * hk, 1e-3 * rover.r) / Vs)
         elif run.objective == "min_preload":
             v_init.append(max(rover.spring_preload, 0.0) / Vs)
+        elif run.objective == "slope_range":
+            s0 = numeric_objective(r_k, "slope_range", f, ff, run.H, run.direction, run.mass_model)
+            v_init.append(0.5 * s0 / Vs if math.isfinite(s0) and s0 > 0 else 0.05)
         else:
             v_init.append(f if run.objective == "min_friction" else 0.5)
     return [(xu, v0, None) for xu, v0 in zip(pts, v_init)]
@@ -539,7 +567,7 @@ def _exchange(run: _Run, inits: list, n_heights: int, max_rounds: int, notes: li
         [(float(m) / n_heights, 0.0) for m in range(1, n_heights + 1)] if run.checked else []
     )
     verify_evals = len(inits) if run.climb else 0
-    sense = -1.0 if run.climb else 1.0
+    sense = -1.0 if run.maximise else 1.0
     best = None
     for round_no in range(max_rounds if run.checked else 1):
         results = _solve(run, fractions, inits, round_no)
@@ -560,8 +588,20 @@ def _exchange(run: _Run, inits: list, n_heights: int, max_rounds: int, notes: li
         xs = best[2]
         r_opt = run.rover_of(xs)
         h_nlp = run.exchange_height(best[1])
-        fails = failing_fractions(r_opt, h_nlp, run.f, run.ff, run.direction, run.mass_model)
         verify_evals += 1
+        if run.objective == "slope_range":
+            fails = _failing_slopes(run, r_opt, best[1])
+            if not fails:
+                break
+            notes.append(
+                f"round {round_no}: the design keeping every wheel loaded up to "
+                f"{math.degrees(best[1]):.4g} deg loses a wheel at "
+                f"{math.degrees(fails[0][0] * best[1]):.4g} deg; that slope is added"
+            )
+            fractions = sorted(set(fractions) | set(fails))
+            inits = [(xs[: len(variables)], xs[len(variables)], None)]
+            continue
+        fails = failing_fractions(r_opt, h_nlp, run.f, run.ff, run.direction, run.mass_model)
         if not fails:
             break
         what = (
@@ -605,8 +645,8 @@ def _optimum(run: _Run, best, verify: bool, verify_evals: int, notes: list) -> D
         verify_evals += 1
         if not verification["agrees"]:
             notes.append(verification["note"])
-            if run.climb and verification["climbable_height"] < value:
-                value = verification["climbable_height"]  # the heights up to it can start
+            if run.maximise and verification["numeric_value"] < value:
+                value = verification["numeric_value"]  # the heights (slopes) up to it hold
         if run.climb and value > 0:
             verification.update(_knife_edge(run, r_opt, value))
     if not sens_ok:
@@ -662,9 +702,7 @@ def _optimum_sensitivities(run: _Run, x0, sol, r_opt: Rover, fractions):
     # d optimal value / d level of each constraint: the outer problem's multipliers of
     # its parameters (lam_p = -d f*/d p)
     lam_p = np.asarray(sol["lam_p"], dtype=float).ravel()
-    d_opt = (
-        Vs * lam_p if objective == "climbable_height" else -Vs * lam_p
-    )  # Vs = 1: friction, disparity
+    d_opt = Vs * lam_p if run.maximise else -Vs * lam_p  # Vs = 1: friction, disparity
     for c in run.ckeys:
         sens[c] = float(d_opt[p_index(c)])
     return sens, gradient, sens_ok
@@ -711,8 +749,8 @@ def _assumptions(run: _Run, r_opt: Rover) -> Assumptions:
         line="contact",
         direction=d.value,
         step_height=H if objective in ("min_friction", "min_preload") else None,
-        friction=f if objective != "min_friction" else None,
-        face_friction=ff if objective != "min_friction" else None,
+        friction=f if objective not in ("min_friction", "slope_range") else None,
+        face_friction=ff if objective not in ("min_friction", "slope_range") else None,
         weight=r_opt.weight,
         drive_rule="free (any admissible)",
         spring_preload=r_opt.spring_preload,
@@ -720,6 +758,57 @@ def _assumptions(run: _Run, r_opt: Rover) -> Assumptions:
         spring_one_sided=r_opt.spring_one_sided,
         drives=asm.DRIVES,  # the NLP's and the checks' (rbtools.design.nlp.Structure)
     )
+
+
+def _failing_slopes(run: _Run, r_opt: Rover, s_nlp: float) -> list:
+    """The slopes within ``+-s_nlp`` (the NLP's slope range) on which the design loses
+    a wheel, as checked fractions ``(a, 0)`` of the objective (both signs are checked
+    at each): on 480 slopes, in each band of failing ones the worst (the least
+    reaction, where a reaction that dips below zero and rises again has its minimum),
+    else the first failure :func:`rbtools.design.verify.slope_limits_all` finds; []
+    where every slope up to ``s_nlp`` holds."""
+    grid = s_nlp * np.linspace(-1.0, 1.0, 481)
+    least = np.array([slope_margin(r_opt, a, run.mass_model) for a in grid])
+    bad = least < -SLOPE_TOL
+    out = []
+    k = 0
+    while k < grid.size:
+        if not bad[k]:
+            k += 1
+            continue
+        m = k
+        while m + 1 < grid.size and bad[m + 1]:
+            m += 1
+        j = k + int(np.argmin(least[k : m + 1]))
+        # the least reaction between the neighbours (golden section): where it dips
+        # below zero between two checked slopes, the minimum is the one to check
+        a, b = grid[max(j - 1, 0)], grid[min(j + 1, grid.size - 1)]
+        worst = _golden(lambda x: slope_margin(r_opt, x, run.mass_model), a, b)
+        out.append((float(min(1.0, abs(worst) / s_nlp)), 0.0))
+        k = m + 1
+    if not out:
+        lo, hi = slope_limits_all(r_opt, run.mass_model)
+        s = min(-lo, hi)
+        if math.isfinite(s) and s < s_nlp * (1 - 1e-7) - 1e-9:
+            out.append((float(min(1.0, (s + 1e-6) / s_nlp)), 0.0))
+    return sorted(set(out))
+
+
+def _golden(fun, a: float, b: float, iters: int = 40) -> float:
+    """The minimiser of ``fun`` on ``[a, b]`` by golden section (a local one)."""
+    q = (math.sqrt(5) - 1) / 2
+    c, d = b - q * (b - a), a + q * (b - a)
+    fc, fd = fun(c), fun(d)
+    for _ in range(iters):
+        if fc <= fd:
+            b, d, fd = d, c, fc
+            c = b - q * (b - a)
+            fc = fun(c)
+        else:
+            a, c, fc = c, d, fd
+            d = a + q * (b - a)
+            fd = fun(d)
+    return c if fc <= fd else d
 
 
 def _knife_edge(run: _Run, r_opt: Rover, value: float) -> dict:

@@ -18,7 +18,9 @@ from rbtools.traction import FRICTION_MAX
 
 #: the design variables (Rover fields that are inputs of the generated functions)
 DESIGN_VARIABLES = DESIGN_FIELDS
-OBJECTIVES = ("climbable_height", "min_friction", "load_disparity", "min_preload")
+OBJECTIVES = ("climbable_height", "min_friction", "load_disparity", "min_preload", "slope_range")
+#: the objectives that are maximised (the others are minimised)
+MAXIMISED = ("climbable_height", "slope_range")
 #: the envelope and clearance constraints (m), on the flat-ground pose's points
 ENVELOPE = ("max_wheelbase", "min_pivot_height", "max_pivot_height", "min_clearance")
 CONSTRAINTS = ("max_disparity", "min_flat_load", "min_height", *ENVELOPE)

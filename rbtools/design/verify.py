@@ -18,6 +18,7 @@ from rbtools.assumptions import MassModel
 from rbtools.design.problem import default_scale
 from rbtools.pose import flat_pose
 from rbtools.rover import Rover
+from rbtools.statics import reactions_on_slope
 from rbtools.step.designs import (
     climbable_height_designs,
     design_rows,
@@ -96,10 +97,58 @@ def least_preload(rover, f, ff, H, d, mass_model, tol: float = 1e-9) -> float:
     return float(hi)
 
 
+#: the steepest slope examined (rad, 69 deg: far beyond any lift-off)
+SLOPE_MAX = 1.2
+#: a wheel counts as loaded while its reaction is above -this x the weight (the NLP's
+#: constraints hold to 1e-11)
+SLOPE_TOL = 1e-9
+
+
+def slope_margin(rover, slope: float, mass_model) -> float:
+    """The least vertical reaction on a uniform slope of ``slope`` rad, over the weight
+    (:func:`rbtools.statics.reactions_on_slope`, the posed rover on the profile); -inf
+    where the pose does not close there."""
+    try:
+        return min(reactions_on_slope(rover, slope, mass_model).vertical) / rover.weight
+    except ValueError:  # the pose does not close on so steep a slope
+        return -math.inf
+
+
+def slope_limits_all(rover, mass_model, tol: float = 1e-12) -> tuple[float, float]:
+    """The steepest uniform slopes down (< 0) and up (> 0, rad; positive: the ground
+    rising toward the rear) up to which every wheel keeps a positive vertical reaction
+    (:func:`slope_margin` above ``-SLOPE_TOL``): each side scanned on 240 slopes to
+    :data:`SLOPE_MAX` (0.29 deg apart; a reaction that dips below zero and back between
+    two of them is not seen), its first failure bisected to ``tol``; ``(nan, nan)`` where a wheel is
+    unloaded on flat ground."""
+
+    def ok(a: float) -> bool:
+        return slope_margin(rover, a, mass_model) > -SLOPE_TOL
+
+    if not ok(0.0):
+        return (math.nan, math.nan)
+    out = []
+    for sign in (-1.0, 1.0):
+        grid = sign * np.linspace(0.0, SLOPE_MAX, 241)
+        bad = next((k for k in range(1, grid.size) if not ok(grid[k])), None)
+        if bad is None:
+            out.append(float(grid[-1]))
+            continue
+        lo, hi = grid[bad - 1], grid[bad]
+        while abs(hi - lo) > tol:
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if ok(mid) else (lo, mid)
+        out.append(float(lo))
+    return (out[0], out[1])
+
+
 def numeric_objective(rover, objective, f, ff, H, d, mass_model, tol: float = 1e-9) -> float:
     """The objective by the existing numeric functions (NaN where it does not exist)."""
     if objective == "min_preload":
         return least_preload(rover, f, ff, H, d, mass_model)
+    if objective == "slope_range":
+        lo, hi = slope_limits_all(rover, mass_model)
+        return min(-lo, hi)
     try:
         if objective == "climbable_height":
             return climbable_height(
@@ -140,11 +189,15 @@ def check_optimum(r_opt, objective, value, f, ff, H, d, mass_model) -> dict:
     out.update(envelope(r_opt))
     if objective == "min_preload":
         out["least_preload"] = least_preload(r_opt, f, ff, H, d, mass_model)
+    if objective == "slope_range":
+        out["slope_limits"] = slope_limits_all(r_opt, mass_model)
+        out["slope_range"] = min(-out["slope_limits"][0], out["slope_limits"][1])
     ref = {
         "climbable_height": out["climbable_height"],
         "min_friction": out["min_friction"],
         "load_disparity": out["disparity"],
         "min_preload": out.get("least_preload"),
+        "slope_range": out.get("slope_range"),
     }[objective]
     out["numeric_value"] = ref
     tol = 1e-6 * max(1.0, abs(ref)) if objective != "climbable_height" else 1e-8 + 1e-6 * value

@@ -28,9 +28,9 @@ import numpy as np
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
 from rbtools.design.optimise import DesignOptimum, optimise_design
-from rbtools.design.problem import ENVELOPE
+from rbtools.design.problem import ENVELOPE, MAXIMISED
 from rbtools.design.robust import guaranteed_differences
-from rbtools.design.verify import envelope, finite_differences, least_preload
+from rbtools.design.verify import envelope, finite_differences, least_preload, slope_limits_all
 from rbtools.report.design_figures import front_figure, geometry_figure, map_figure, pyplot
 from rbtools.report.design_front import trade_off_front
 from rbtools.report.design_robust import curve_lines, robust_lines, robustness_curve
@@ -57,6 +57,7 @@ OBJECTIVE_UNITS = {
     "min_friction": "",
     "load_disparity": "",
     "min_preload": "Nm",
+    "slope_range": "rad",
 }
 
 
@@ -285,6 +286,9 @@ class _Study:
         """:func:`rover_metrics` of ``rover`` in this study (SI; the least preload with
         the objective ``"min_preload"``)."""
         out = rover_metrics(rover, self.friction, step_height=self.step_height, **self.kw)
+        if self.objective == "slope_range":
+            lo, hi = slope_limits_all(rover, self.mass_model)
+            out["slope_range"] = min(-lo, hi)
         if self.objective == "min_preload":
             H = rover.r if self.step_height is None else self.step_height
             ff = self.friction if self.face_friction is None else self.face_friction
@@ -406,7 +410,7 @@ def _robustness(st: _Study, opt: DesignOptimum) -> list[dict]:
 def _fragility_notes(objective: str, opt: DesignOptimum, robust: list[dict]) -> list[str]:
     """A note where a small change makes the objective much worse (by 10 %; for a
     minimised objective also 1e-3) or not evaluable."""
-    maximise = objective == "climbable_height"
+    maximise = objective in MAXIMISED
     worse = [
         r
         for r in robust
@@ -737,6 +741,8 @@ def _objective_text(objective: str):
         return lambda v: f"{_mm(v, 3)} mm"
     if OBJECTIVE_UNITS[objective] == "Nm":
         return lambda v: f"{_mm(v, 4)} N*mm"
+    if OBJECTIVE_UNITS[objective] == "rad":
+        return lambda v: "-" if not math.isfinite(v) else f"{math.degrees(v):.4f} deg"
     return lambda v: _num(v, 6)
 
 
@@ -751,7 +757,7 @@ def _header_lines(rep: DesignReport, st: _Study) -> list[str]:
         "# rbtools design report",
         "",
         f"Rover: {st.source or 'given'}; objective **{objective}** "
-        f"({'maximised' if objective == 'climbable_height' else 'minimised'}) over "
+        f"({'maximised' if objective in MAXIMISED else 'minimised'}) over "
         f"{', '.join(opt.variables)}, each within +-{100 * st.bounds_fraction:g} % of the "
         f"start; friction {st.friction:g}"
         + (f"; constraints {', '.join(f'{k} = {v:g}' for k, v in cons.items())}" if cons else "")

@@ -556,3 +556,38 @@ def test_design_slope_range_objective(capsys, tmp_path):
     assert d["start_value_rad"] == pytest.approx(min(-lo, hi), abs=1e-10)
     assert d["optimum_value_rad"] > d["start_value_rad"] and d["verified"]
     assert "(maximised)" in (tmp_path / "index.md").read_text()
+
+
+def test_design_checks_the_climb_in_simulation(capsys, tmp_path):
+    """Where MuJoCo is installed the optimum's climb is simulated at 0.95x and 1.05x of
+    its height (rbtools.dynamics.dynamic_agreement), the verdict in the text, the JSON
+    and the report; --no-verify-dynamics skips it."""
+    pytest.importorskip("mujoco")
+    from rbtools.dynamics import dynamic_agreement
+    from rbtools.files.rover import load_rover_file
+
+    d = design_json(
+        capsys,
+        tmp_path / "a",
+        *NOMINAL,
+        "--variables",
+        "L1",
+        "L3",
+        "--starts",
+        "1",
+        "--front-points",
+        "0",
+        "--sensitivity-n",
+        "0",
+        "--map-n",
+        "0",
+    )
+    dyn = d["dynamics"]
+    assert dyn["factors"] == [0.95, 1.05]
+    assert dyn["height_mm"] == pytest.approx(1000 * d["optimum_value_m"], rel=1e-12)
+    rover, _ = load_rover_file(tmp_path / "a" / "optimal_rover.toml")
+    ref = dynamic_agreement(rover, d["optimum_value_m"], 0.55)
+    assert dyn["verdict"] == ref.verdict and dyn["below"]["climbed"] == ref.below.climbed
+    assert "Dynamics (MuJoCo" in (tmp_path / "a" / "index.md").read_text()
+    d = design_json(capsys, tmp_path / "b", *QUICK, "--no-verify-dynamics")
+    assert d["dynamics"] is None

@@ -3,6 +3,7 @@ design report (rbtools.report.design_study)."""
 
 from __future__ import annotations
 
+import argparse
 import math
 import sys
 from pathlib import Path
@@ -140,6 +141,14 @@ def _robust_options(p) -> None:
         f"(default {1000 * TOLERANCE_M:g} for the climbable height, else 0)",
     )
     g.add_argument(
+        "--verify-dynamics",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="simulate the climb (MuJoCo) at 0.95x and 1.05x of the optimum's climbable "
+        "height, at the friction of that height, and say whether simulation and statics "
+        "agree (default: on where MuJoCo is installed, climbable height only)",
+    )
+    g.add_argument(
         "--tolerance-deg",
         dest="tolerance_angle",
         type=Number(0, 10, "deg", deg=True, what="a tolerance"),
@@ -148,6 +157,15 @@ def _robust_options(p) -> None:
         help="half-width of the tolerance box of the angle variables (gamma, beta), in "
         "degrees (default 0)",
     )
+
+
+def _verify_dynamics(args) -> bool:
+    """--verify-dynamics as given, else on where MuJoCo is installed."""
+    if args.verify_dynamics is not None:
+        return bool(args.verify_dynamics)
+    import importlib.util
+
+    return args.objective == "climbable_height" and importlib.util.find_spec("mujoco") is not None
 
 
 def _robustness(args, friction: float, variables) -> tuple[float, dict]:
@@ -337,6 +355,7 @@ def _write_report(args, rover: rb.Rover, friction, cons: dict):
         progress=say,
         friction_margin=df,
         tolerance=tol,
+        verify_dynamics=_verify_dynamics(args),
     )
 
 
@@ -399,6 +418,7 @@ def _design_data(args, rover: rb.Rover, rep, cons: dict, start_value: float, vke
         f"optimum_value{vkey}": opt.value,
         f"nominal_value{vkey}": opt.nominal_value,
         "robust": _robust_data(opt),
+        "dynamics": rep.dynamics,
         "variables": _variable_rows(rover, rep, vkey),
         "active_constraints": [
             {"constraint": a, "multiplier": opt.multipliers[a]} for a in opt.active_constraints
@@ -474,6 +494,21 @@ def _knife_edge_lines(ver: dict) -> list[str]:
     ]
 
 
+def _dynamics_lines(d: dict | None) -> list[str]:
+    """The MuJoCo climb's verdict in one line (none without it)."""
+    if d is None:
+        return []
+    if "skipped" in d:
+        return [f"dynamics (MuJoCo): not checked, {d['skipped']}"]
+    lo, hi = d["factors"]
+    said = {True: "climbs", False: "fails"}
+    return [
+        f"dynamics (MuJoCo, friction {d['friction'][0]:g}): {said[d['below']['climbed']]} at "
+        f"{lo:g} x {d['height_mm']:.3f} mm, {said[d['above']['climbed']]} at {hi:g} x: "
+        f"{d['verdict']}"
+    ]
+
+
 def _value_lines(args, opt, start_value, fmt, verified: bool) -> list[str]:
     """The objective at the start and the optimum; for a robust optimum the guaranteed
     and the nominal values, and a warning where they differ by more than 10 %."""
@@ -526,6 +561,7 @@ def cmd_design(args) -> int:
         rover_header(args, rover),
         a.describe(),
         *_value_lines(args, opt, start_value, fmt, data["verified"]),
+        *_dynamics_lines(rep.dynamics),
         table(
             ["variable", "start", "optimum", "d objective / d variable"],
             [

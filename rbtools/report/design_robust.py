@@ -1,7 +1,8 @@
 """The design report's robustness parts (:mod:`rbtools.report.design_study`): what a
 robust optimum guarantees and how it was checked, or the warning that a nominal one is a
-knife edge, and the climbable height against one length around the optimum (nominal
-and guaranteed) with its figure and CSV.
+knife edge; the climbable height against one length around the optimum (nominal and
+guaranteed) with its figure and CSV; the gradient against one-sided differences (of the
+guaranteed value for a robust optimum); the MuJoCo climb below and above the optimum.
 
 Units: SI inside; the text prints mm where it says so.
 """
@@ -12,7 +13,8 @@ import math
 
 import numpy as np
 
-from rbtools.design.robust import climb_rows, corners
+from rbtools.design.robust import climb_rows, corners, guaranteed_differences
+from rbtools.design.verify import finite_differences
 from rbtools.report.design_figures import robustness_figure
 from rbtools.step.designs import climbable_height_designs, design_rows
 
@@ -164,4 +166,91 @@ def curve_lines(rep, st) -> list[str]:
         )
         + "*",
         "",
+    ]
+
+
+def dynamics_check(st, opt, say) -> dict | None:
+    """The MuJoCo climb at 0.95x and 1.05x of the optimum's climbable height (the
+    guaranteed one for a robust optimum), at the friction of that value (lowered by the
+    margin), with the rover's preload and joint stops
+    (:func:`rbtools.dynamics.dynamic_agreement`): its ``summary()``, or ``{"skipped":
+    reason}``; None where not asked for or not the climbable height."""
+    if not st.verify_dynamics or st.objective != "climbable_height" or not opt.value > 0:
+        return None
+    say("dynamics (MuJoCo)")
+    try:
+        from rbtools.dynamics.climb import dynamic_agreement
+    except ImportError as exc:  # MuJoCo not installed
+        return {"skipped": f"MuJoCo is not available ({exc})"}
+    f = opt.assumptions.friction if opt.assumptions.friction is not None else st.friction
+    try:
+        return dynamic_agreement(opt.rover, opt.value, f, direction=st.direction).summary()
+    except (ValueError, RuntimeError) as exc:
+        return {"skipped": f"the simulation did not run: {exc}"}
+
+
+def dynamics_lines(rep) -> list[str]:
+    """What the MuJoCo climb says about the optimum (none without it)."""
+    d = rep.dynamics
+    if d is None:
+        return []
+    if "skipped" in d:
+        return [f"Dynamics (MuJoCo): not checked, {d['skipped']}.", ""]
+    below, above = d["below"], d["above"]
+
+    def said(c) -> str:
+        return "climbs" if c["climbed"] else "does not climb"
+
+    lo, hi = d["factors"]
+    return [
+        f"Dynamics (MuJoCo, friction {d['friction'][0]:g}, preload {d['preload_Nmm']:.4g} "
+        f"N*mm): the optimal rover {said(below)} a step of {below['height_mm']:.3f} mm "
+        f"({lo:g} x {d['height_mm']:.3f} mm) and {said(above)} one of "
+        f"{above['height_mm']:.3f} mm ({hi:g} x): **{d['verdict']}**"
+        + ("" if d["holds"] else " (the statics' promise does not hold in simulation)")
+        + ".",
+        "",
+    ]
+
+
+def gradient_checks(st, opt) -> list[dict]:
+    """The gradient against one-sided differences of rbtools' numeric functions, per
+    variable: where they differ the objective has a kink or a jump there and the
+    gradient is one-sided (``smooth`` False)."""
+    if st.robust:  # the differences of the guaranteed value
+        ver = opt.verification
+        df = ver["friction_margin"]
+        ff = ver["friction"] if st.face_friction is None else st.face_friction
+        half = np.array([ver["tolerance"][v] for v in st.variables])
+        fd = guaranteed_differences(
+            opt.rover,
+            st.variables,
+            half,
+            ver["friction"] - df,
+            ff - df,
+            st.direction,
+            st.mass_model,
+        )
+    else:
+        fd = finite_differences(
+            opt.rover, st.objective, st.variables, st.friction, step_height=st.step_height, **st.kw
+        )
+    checks = []
+    for v, g in zip(st.variables, opt.gradient):
+        _, fwd, bwd = fd[v]
+        smooth = bool(abs(fwd - bwd) <= 1e-2 * max(abs(fwd), abs(bwd)) + 1e-6)
+        checks.append(
+            {"variable": v, "gradient": g, "forward": fwd, "backward": bwd, "smooth": smooth}
+        )
+    return checks
+
+
+def smoothness_notes(checks: list[dict]) -> list[str]:
+    """A note naming the variables along which the objective is not smooth."""
+    if all(c["smooth"] for c in checks):
+        return []
+    rough = ", ".join(c["variable"] for c in checks if not c["smooth"])
+    return [
+        f"the objective is not smooth at the optimum along {rough} (forward and "
+        "backward differences differ): the gradient there is one-sided"
     ]

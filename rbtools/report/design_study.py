@@ -29,11 +29,18 @@ from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
 from rbtools.design.optimise import DesignOptimum, optimise_design
 from rbtools.design.problem import ENVELOPE, MAXIMISED
-from rbtools.design.robust import guaranteed_differences
-from rbtools.design.verify import envelope, finite_differences, least_preload, slope_limits_all
+from rbtools.design.verify import envelope, least_preload, slope_limits_all
 from rbtools.report.design_figures import front_figure, geometry_figure, map_figure, pyplot
 from rbtools.report.design_front import trade_off_front
-from rbtools.report.design_robust import curve_lines, robust_lines, robustness_curve
+from rbtools.report.design_robust import (
+    curve_lines,
+    dynamics_check,
+    dynamics_lines,
+    gradient_checks,
+    robust_lines,
+    robustness_curve,
+    smoothness_notes,
+)
 from rbtools.rover import Rover
 from rbtools.step.designs import design_rows, flat_loads_designs
 from rbtools.step.limits import climbable_height, min_friction
@@ -97,6 +104,9 @@ class DesignReport:
         optimum): ``field``, ``x`` (m), ``nominal`` (m, at the friction) and, for a robust
         optimum, ``guaranteed`` (m, at the friction lowered by the margin, the least over
         the corners of each point's tolerance box); None for the other objectives.
+    dynamics : dict or None
+        The MuJoCo climb below and above the optimum's climbable height
+        (:func:`rbtools.dynamics.dynamic_agreement`'s summary), with ``verify_dynamics``.
     rover_file_round_trip : bool
         ``optimal_rover.toml`` read back gives the optimal rover (every field to 1e-12
         relative).
@@ -118,6 +128,7 @@ class DesignReport:
     notes: tuple = ()
     assumptions: Assumptions | None = None
     curve: dict | None = None
+    dynamics: dict | None = None
 
 
 def rover_metrics(
@@ -268,6 +279,7 @@ class _Study:
     source: str
     friction_margin: float = 0.0
     tolerance: float | dict = 0.0
+    verify_dynamics: bool = False
 
     @property
     def robust(self) -> bool:
@@ -344,49 +356,6 @@ def _box(rover: Rover, name: str, fraction: float) -> tuple[float, float]:
     if name == "spring_k":
         lo = max(lo, 0.0)
     return lo, hi
-
-
-def _gradient_checks(st: _Study, opt: DesignOptimum) -> list[dict]:
-    """The gradient against one-sided differences of rbtools' numeric functions, per
-    variable: where they differ the objective has a kink or a jump there and the
-    gradient is one-sided (``smooth`` False)."""
-    if st.robust:  # the differences of the guaranteed value
-        ver = opt.verification
-        df = ver["friction_margin"]
-        ff = ver["friction"] if st.face_friction is None else st.face_friction
-        half = np.array([ver["tolerance"][v] for v in st.variables])
-        fd = guaranteed_differences(
-            opt.rover,
-            st.variables,
-            half,
-            ver["friction"] - df,
-            ff - df,
-            st.direction,
-            st.mass_model,
-        )
-    else:
-        fd = finite_differences(
-            opt.rover, st.objective, st.variables, st.friction, step_height=st.step_height, **st.kw
-        )
-    checks = []
-    for v, g in zip(st.variables, opt.gradient):
-        _, fwd, bwd = fd[v]
-        smooth = bool(abs(fwd - bwd) <= 1e-2 * max(abs(fwd), abs(bwd)) + 1e-6)
-        checks.append(
-            {"variable": v, "gradient": g, "forward": fwd, "backward": bwd, "smooth": smooth}
-        )
-    return checks
-
-
-def _smoothness_notes(checks: list[dict]) -> list[str]:
-    """A note naming the variables along which the objective is not smooth."""
-    if all(c["smooth"] for c in checks):
-        return []
-    rough = ", ".join(c["variable"] for c in checks if not c["smooth"])
-    return [
-        f"the objective is not smooth at the optimum along {rough} (forward and "
-        "backward differences differ): the gradient there is one-sided"
-    ]
 
 
 def _robustness(st: _Study, opt: DesignOptimum) -> list[dict]:
@@ -599,6 +568,7 @@ def write_design_report(
     progress=None,
     friction_margin: float = 0.0,
     tolerance: float | dict = 0.0,
+    verify_dynamics: bool = False,
 ) -> DesignReport:
     """Optimise ``rover`` and write the design report into ``out_dir`` (module
     docstring).
@@ -633,6 +603,9 @@ def write_design_report(
     friction_margin, tolerance : as :func:`rbtools.optimise_design`
         A robust optimum (the climbable height that holds for the friction lowered by
         the margin and every rover within the tolerance); 0 and 0: the nominal one.
+    verify_dynamics : bool
+        Simulate the climb (MuJoCo, :func:`rbtools.dynamics.dynamic_agreement`) at 0.95x
+        and 1.05x of the optimum's climbable height (``DesignReport.dynamics``).
 
     Returns
     -------
@@ -668,6 +641,7 @@ def write_design_report(
         source=source,
         friction_margin=friction_margin,
         tolerance=tolerance,
+        verify_dynamics=bool(verify_dynamics),
     )
     return _run_study(st, say)
 
@@ -693,11 +667,9 @@ def _run_study(st: _Study, say) -> DesignReport:
     )
     start_m, best_m = st.metrics(st.rover), st.metrics(opt.rover)
     files: dict = {"figures": [], "data": []}
-    checks = _gradient_checks(st, opt)
+    checks = gradient_checks(st, opt)
     robust = _robustness(st, opt)
-    notes = (
-        list(opt.notes) + _smoothness_notes(checks) + _fragility_notes(st.objective, opt, robust)
-    )
+    notes = list(opt.notes) + smoothness_notes(checks) + _fragility_notes(st.objective, opt, robust)
     round_trip = _write_rover_file(out, opt, st.source)
     files["rover_file"] = "optimal_rover.toml"
     geometry_figure(out / "figures" / "design_geometry.png", st.rover, opt.rover)
@@ -710,6 +682,7 @@ def _run_study(st: _Study, say) -> DesignReport:
         _write_front_csv(out / "data" / "design_front.csv", front, st.variables)
         files["data"].append("design_front.csv")
     curve = robustness_curve(st, opt, files, say)
+    dynamics = dynamics_check(st, opt, say)
     sens = _sensitivity(st, files, say)
     fmap = _feasibility_map(st, opt, files, say)
     rep = DesignReport(
@@ -727,6 +700,7 @@ def _run_study(st: _Study, say) -> DesignReport:
         notes=tuple(notes),
         assumptions=opt.assumptions,
         curve=curve,
+        dynamics=dynamics,
     )
     say("writing")
     _write_pages(out, _markdown(rep, st))
@@ -989,6 +963,7 @@ def _markdown(rep: DesignReport, st: _Study) -> str:
     L += _geometry_lines(rep)
     L += _robustness_lines(rep, st.objective)
     L += curve_lines(rep, st)
+    L += dynamics_lines(rep)
     L += _notes_lines(rep)
     L += _front_lines(rep)
     L += _sensitivity_lines(rep)

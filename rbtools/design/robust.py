@@ -366,7 +366,6 @@ class Scenarios:
         self.solve = None
         self.best = (-math.inf, self.xs, None, self.scen)  # (guaranteed, xs, solve, scen)
         self.sampled: dict = {}  # design (bytes) -> its sampling
-        self.done = False
 
     def rover(self, xs=None):
         x = self.xs if xs is None else xs

@@ -591,3 +591,17 @@ def test_design_checks_the_climb_in_simulation(capsys, tmp_path):
     assert "Dynamics (MuJoCo" in (tmp_path / "a" / "index.md").read_text()
     d = design_json(capsys, tmp_path / "b", *QUICK, "--no-verify-dynamics")
     assert d["dynamics"] is None
+
+
+def test_design_robust_json(capsys, tmp_path):
+    argv = ["--variables", "L1", "--starts", "1", "--front-points", "0", "--sensitivity-n", "0"]
+    argv += ["--map-n", "0", "--no-verify-dynamics", "--tolerance-mm", "0.2"]
+    d = design_json(capsys, tmp_path, *argv)
+    rob = d["robust"]
+    assert rob["guaranteed_m"] == d["optimum_value_m"] and rob["nominal_m"] == d["nominal_value_m"]
+    assert rob["friction"] == 0.55 and rob["friction_margin"] == 0.02
+    assert rob["tolerance_m"] == {"L1": 0.0002} and rob["tolerance_rad"] == {}
+    assert rob["samples"] == 1003 and rob["corners"] == 2
+    assert rob["worst_m"] >= rob["guaranteed_m"] - 1e-8
+    assert set(rob["phase_margins"]) == {"A", "B", "C"}
+    assert d["assumptions"]["friction"] == pytest.approx(0.53)

@@ -461,6 +461,8 @@ def _design_data(args, rover: rb.Rover, rep, cons: dict, start_value: float, vke
 def _robust_data(opt) -> dict | None:
     """The robust optimum's guarantee and checks (units in the keys), None for a
     nominal one."""
+    from rbtools.design.robust import ANGLE_VARIABLES as ANGLES
+
     ver = opt.verification
     if "friction_margin" not in ver:
         return None
@@ -469,7 +471,8 @@ def _robust_data(opt) -> dict | None:
         "nominal_m": opt.nominal_value,
         "friction": ver["friction"],
         "friction_margin": ver["friction_margin"],
-        "tolerance_SI": ver["tolerance"],
+        "tolerance_m": {v: t for v, t in ver["tolerance"].items() if v not in ANGLES},
+        "tolerance_rad": {v: t for v, t in ver["tolerance"].items() if v in ANGLES},
         "worst_m": ver["worst"],
         "worst_limited_by": ver["worst_limited_by"],
         "samples": ver["samples"],

@@ -827,6 +827,7 @@ def _knife_edge(run: _Run, r_opt: Rover, value: float) -> dict:
         run.direction,
         run.mass_model,
         None,
+        ff=run.ff,
     )
     return {
         "phase_margins": dict(zip(order, mg.tolist())),
@@ -895,9 +896,9 @@ def _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0):
     ch = climbable_height(r_opt, run.f, face_friction=run.ff, direction=d, mass_model=mm, tol=1e-9)
     nominal = ch.height
     C = robust.corners(half)
-    mg, mh = robust.margins_up_to(r_opt, variables, C, value, run.f, d, mm, None)
+    mg, mh = robust.margins_up_to(r_opt, variables, C, value, run.f, d, mm, None, ff=run.ff)
     mg0, mh0 = robust.margins_up_to(
-        r_opt, variables, np.zeros((1, len(variables))), value, run.f, d, mm, None
+        r_opt, variables, np.zeros((1, len(variables))), value, run.f, d, mm, None, ff=run.ff
     )
     order = d.order
     verification = check_optimum(r_opt, "climbable_height", nominal, run.f, run.ff, run.H, d, mm)

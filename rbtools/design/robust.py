@@ -172,11 +172,14 @@ def sample_worst(rover, variables, half, f, ff, direction, mass_model, drives, n
     }
 
 
-def margins_up_to(rover, variables, offsets, value, f, direction, mass_model, drives, n=200):
-    """Each phase's margin (``f`` minus the least friction it needs; the face's the
-    ground's) at its worst height in ``(0, value]`` over the rovers moved by
-    ``offsets``: ``(margins (3,), heights (3,))``, on ``n`` heights per rover and
-    ``h = r (1 -+ 1e-9)``, ``r``."""
+def margins_up_to(
+    rover, variables, offsets, value, f, direction, mass_model, drives, n=200, ff=None
+):
+    """Each phase's margin at its worst height in ``(0, value]`` over the rovers moved by
+    ``offsets`` (:func:`rbtools.step.designs.phase_margins`: ``f (1 - s)``, ``s`` the
+    factor on the ground's ``f`` and the face's ``ff`` the phase needs; with ``ff`` None
+    or ``f``, ``f`` minus the least friction it needs): ``(margins (3,), heights (3,))``,
+    on ``n`` heights per rover and ``h = r (1 -+ 1e-9)``, ``r``."""
     m = offsets.shape[0]
     r = rover.r
     hs = np.linspace(value / n, value, n)
@@ -185,7 +188,7 @@ def margins_up_to(rover, variables, offsets, value, f, direction, mass_model, dr
     rows = offset_rows(rover, variables, np.repeat(offsets, hs.size, axis=0), mass_model)
     kw = {} if drives is None else {"drives": drives}
     H = np.tile(hs, m)
-    mg = phase_margins(rows, H, Direction.of(direction).value, f, **kw)  # (m * hs, 3)
+    mg = phase_margins(rows, H, Direction.of(direction).value, f, ff, **kw)  # (m * hs, 3)
     k = np.argmin(mg, axis=0)
     return mg[k, np.arange(3)], H[k]
 

@@ -281,6 +281,32 @@ def test_design_report_is_the_librarys_optimum(capsys, tmp_path):
     assert all(m > 0 for m in active.values())
     assert d["verified"] and d["rover_file_round_trip"]
     assert isinstance(d["assumptions"], dict) and d["assumptions"]["friction"] == 0.55
+    assert d["assumptions"]["drives"] == "propel"
+
+
+def test_design_drives_option(capsys, tmp_path):
+    from rbtools.design.optimise import optimise_design
+
+    d = design_json(
+        capsys,
+        tmp_path,
+        *QUICK[:9],
+        "--front-points",
+        "0",
+        "--sensitivity-n",
+        "0",
+        "--map-n",
+        "0",
+        "--drives",
+        "brake",
+        "--no-verify-dynamics",
+    )
+    bounds = {v: (0.7 * getattr(PAPER, v), 1.3 * getattr(PAPER, v)) for v in ("L1", "L3")}
+    opt = optimise_design(
+        PAPER, "climbable_height", ("L1", "L3"), bounds, 0.55, starts=1, drives="brake"
+    )
+    assert d["optimum_value_m"] == pytest.approx(opt.value, rel=1e-9)
+    assert d["assumptions"]["drives"] == "brake"
 
 
 def test_design_report_files(quick_report):

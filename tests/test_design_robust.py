@@ -222,3 +222,17 @@ def test_slope_range_objective_keeps_every_wheel_loaded_both_ways():
     assert min(beyond) < 0
     assert envelope(opt.rover)["wheelbase"] <= 0.24 + 1e-9
     assert opt.assumptions.friction is None
+
+
+def test_drives_reach_the_optimiser_and_its_checks():
+    """drives="brake" (wheels may brake): the README's nominal optimum of the issue,
+    108.06 mm, whose phases need braking (with drives that only propel it climbs about
+    r); the answer, its checks and its assumptions under the same drives."""
+    opt = optimise_design(PAPER, "climbable_height", LENGTHS, drives="brake", **README)
+    assert opt.value == pytest.approx(0.10806, abs=1e-5) and opt.verification["agrees"]
+    assert opt.assumptions.drives == "brake"
+    h = rb.climbable_height(opt.rover, 0.55, drives="brake", tol=1e-9).height
+    assert opt.value == pytest.approx(h, abs=1e-8)
+    assert rb.climbable_height(opt.rover, 0.55, drives="propel").height < 0.034
+    with pytest.raises(ValueError, match="drives"):
+        optimise_design(PAPER, variables=("L1",), drives="coast")

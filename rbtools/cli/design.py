@@ -24,6 +24,7 @@ from rbtools.cli.options import (
     UserError,
     Whole,
     direction_option,
+    drives_option,
     face_friction_option,
     friction_option,
     mass_model_option,
@@ -102,6 +103,7 @@ def add_parser(subparsers, name: str, **kw):
     )
     mass_model_option(g, "wheels (default) or body (whole weight at D)")
     direction_option(g, "bogie forward (default) or rocker forward")
+    drives_option(g)
     _robust_options(p)
     _constraint_options(p)
     _report_options(p)
@@ -356,6 +358,7 @@ def _write_report(args, rover: rb.Rover, friction, cons: dict):
         friction_margin=df,
         tolerance=tol,
         verify_dynamics=_verify_dynamics(args),
+        drives=args.drives,
     )
 
 

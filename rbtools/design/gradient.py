@@ -18,7 +18,7 @@ from rbtools.design.nlp import Structure, initial_forces, p_index, params, solve
 from rbtools.design.problem import DESIGN_VARIABLES, MAXIMISED, check_objective, settings
 from rbtools.design.verify import numeric_objective
 from rbtools.rover import Rover
-from rbtools.step.designs import DESIGN_FIELDS
+from rbtools.step.designs import DESIGN_FIELDS, check_drives
 from rbtools.step.phase import Direction
 
 
@@ -46,6 +46,7 @@ def sensitivities(
     d,
     opt_key,
     counts,
+    drives: str = asm.DRIVES,
 ):
     """d value / d (every parameter) at a design: the problem with the design held fixed
     (no design variables; the design's numbers as parameters), started at ``x0`` (the
@@ -55,7 +56,7 @@ def sensitivities(
     n_frac = (
         len(fractions) if objective in ("climbable_height", "min_preload", "slope_range") else 0
     )
-    st = Structure(objective, (), ckeys, d.value, n_frac, **_limits(r_opt))
+    st = Structure(objective, (), ckeys, d.value, n_frac, drives=drives, **_limits(r_opt))
     inner, S = solver(st, opt_key)
     P = params(st, r_opt, wl, f, ff, H, levels, scales, W, Ls, Vs, fractions)
     if x0.size > len(inner.names_x):  # the objective's force blocks come first
@@ -104,6 +105,7 @@ def design_gradient(
     direction: Direction | str = asm.DIRECTION,
     mass_model: MassModel = asm.MASS_MODEL,
     n_heights: int = 8,
+    drives: str = asm.DRIVES,
 ) -> tuple[float, dict]:
     """The objective of :func:`optimise_design` at ``rover`` and its exact derivatives
     with respect to ``variables`` (no optimisation): the NLP with the design held fixed,
@@ -120,7 +122,8 @@ def design_gradient(
     d = Direction.of(direction)
     cfg = settings(rover, objective, cons, friction, face_friction, step_height, mass_model)
     f, ff, H = cfg["f"], cfg["ff"], cfg["H"]
-    ref = numeric_objective(rover, objective, f, ff, H, d, mass_model)
+    check_drives(drives)
+    ref = numeric_objective(rover, objective, f, ff, H, d, mass_model, drives=drives)
     if not math.isfinite(ref):
         raise ValueError(f"the {objective} of this rover is not defined (no feasible climb)")
     fractions = []
@@ -148,6 +151,7 @@ def design_gradient(
         d,
         (),
         counts,
+        drives,
     )
     if not ok:
         raise ValueError(f"design_gradient: the fixed-design NLP did not converge at {ref!r}")

@@ -113,6 +113,7 @@ from rbtools.design.verify import (
     slope_margin,
 )
 from rbtools.rover import Rover
+from rbtools.step.designs import check_drives
 from rbtools.step.limits import climbable_height
 from rbtools.step.phase import Direction
 
@@ -226,6 +227,7 @@ class _Run:
     lo: np.ndarray
     hi: np.ndarray
     u0: np.ndarray
+    drives: str = asm.DRIVES
     history: list = field(default_factory=list)
     counts: dict = field(default_factory=dict)
 
@@ -281,6 +283,7 @@ def optimise_design(
     friction_margin: float = 0.0,
     tolerance: float | dict = 0.0,
     samples: int = MIN_SAMPLES,
+    drives: str = asm.DRIVES,
 ) -> DesignOptimum:
     """Optimise the rover's design over the generated model with exact derivatives.
 
@@ -344,6 +347,9 @@ def optimise_design(
     samples : int
         Random rovers of the robust verification (>= 1000; the corners and the centre
         come on top).
+    drives : "propel" (default) or "brake"
+        The signs the free drives may take (docs/model.md, "Drive modes"): in the NLP's
+        grip rows and every check of the answer.
 
     Returns
     -------
@@ -368,6 +374,7 @@ def optimise_design(
         starts,
         n_heights,
         ipopt_options,
+        drives,
     )
     df = robust.check_margin(friction_margin, friction, face_friction)
     half = robust.check_tolerance(tolerance, run.variables)
@@ -400,8 +407,10 @@ def _setup(
     starts,
     n_heights,
     ipopt_options,
+    drives=asm.DRIVES,
 ) -> _Run:
     """:func:`optimise_design`'s inputs checked, and the numbers of its problem."""
+    check_drives(drives)
     variables, cons = check_objective(
         objective, variables, constraints, friction, face_friction, step_height
     )
@@ -443,6 +452,7 @@ def _setup(
         lo,
         hi,
         u0,
+        drives=drives,
         counts=counts,
     )
 
@@ -516,8 +526,15 @@ def _solve(run: _Run, fracs, x_init_list, round_no) -> list:
 
 def _structure(run: _Run, variables, n_frac: int) -> Structure:
     """The NLP's structure of ``run`` with ``variables`` and ``n_frac`` checked heights."""
-    return Structure(run.objective, tuple(variables), run.ckeys, run.direction.value, n_frac,
-                     **_limit_structure(run))  # fmt: skip
+    return Structure(
+        run.objective,
+        tuple(variables),
+        run.ckeys,
+        run.direction.value,
+        n_frac,
+        drives=run.drives,
+        **_limit_structure(run),
+    )
 
 
 def _limit_structure(run: _Run) -> dict:
@@ -539,7 +556,12 @@ def _initial_points(run: _Run, starts: int, seed: int) -> list:
         if run.climb:
             try:
                 hk = climbable_height(
-                    r_k, f, face_friction=ff, direction=run.direction, mass_model=run.mass_model
+                    r_k,
+                    f,
+                    face_friction=ff,
+                    direction=run.direction,
+                    mass_model=run.mass_model,
+                    drives=run.drives,
                 ).height
             except ValueError:
                 hk = 0.0
@@ -601,7 +623,9 @@ def _exchange(run: _Run, inits: list, n_heights: int, max_rounds: int, notes: li
             fractions = sorted(set(fractions) | set(fails))
             inits = [(xs[: len(variables)], xs[len(variables)], None)]
             continue
-        fails = failing_fractions(r_opt, h_nlp, run.f, run.ff, run.direction, run.mass_model)
+        fails = failing_fractions(
+            r_opt, h_nlp, run.f, run.ff, run.direction, run.mass_model, drives=run.drives
+        )
         if not fails:
             break
         what = (
@@ -640,7 +664,15 @@ def _optimum(run: _Run, best, verify: bool, verify_evals: int, notes: list) -> D
     verification = {}
     if verify:
         verification = check_optimum(
-            r_opt, run.objective, value, run.f, run.ff, run.H, run.direction, run.mass_model
+            r_opt,
+            run.objective,
+            value,
+            run.f,
+            run.ff,
+            run.H,
+            run.direction,
+            run.mass_model,
+            run.drives,
         )
         verify_evals += 1
         if not verification["agrees"]:
@@ -697,6 +729,7 @@ def _optimum_sensitivities(run: _Run, x0, sol, r_opt: Rover, fractions):
         run.direction,
         run.opt_key,
         run.counts,
+        run.drives,
     )
     gradient = tuple(float(sens[f"{n}"]) for n in run.variables)
     # d optimal value / d level of each constraint: the outer problem's multipliers of
@@ -756,7 +789,7 @@ def _assumptions(run: _Run, r_opt: Rover) -> Assumptions:
         spring_preload=r_opt.spring_preload,
         spring_k=r_opt.spring_k,
         spring_one_sided=r_opt.spring_one_sided,
-        drives=asm.DRIVES,  # the NLP's and the checks' (rbtools.design.nlp.Structure)
+        drives=run.drives,  # the NLP's and the checks' (rbtools.design.nlp.Structure)
     )
 
 
@@ -826,7 +859,7 @@ def _knife_edge(run: _Run, r_opt: Rover, value: float) -> dict:
         run.f,
         run.direction,
         run.mass_model,
-        None,
+        run.drives,
         ff=run.ff,
     )
     return {
@@ -880,10 +913,10 @@ def _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0):
     r_opt = loop.rover(xs)
     sw = loop.sampled.get(xs[: loop.nv].tobytes())
     evals = run.counts.get("verification", 0)
-    variables, d, mm = run.variables, run.direction, run.mass_model
+    variables, d, mm, dr = run.variables, run.direction, run.mass_model, run.drives
     if sw is None:
         sw = robust.sample_worst(
-            r_opt, variables, half, run_r.f, run_r.ff, d, mm, None, samples, seed + 1, 1e-8
+            r_opt, variables, half, run_r.f, run_r.ff, d, mm, dr, samples, seed + 1, 1e-8
         )
         evals += 1
     value = G
@@ -893,15 +926,19 @@ def _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0):
             f"below the corners' {1000 * G:.6g} mm: the guaranteed value is the sampled one"
         )
         value = sw["worst"]
-    ch = climbable_height(r_opt, run.f, face_friction=run.ff, direction=d, mass_model=mm, tol=1e-9)
+    ch = climbable_height(
+        r_opt, run.f, face_friction=run.ff, direction=d, mass_model=mm, tol=1e-9, drives=dr
+    )
     nominal = ch.height
     C = robust.corners(half)
-    mg, mh = robust.margins_up_to(r_opt, variables, C, value, run.f, d, mm, None, ff=run.ff)
+    mg, mh = robust.margins_up_to(r_opt, variables, C, value, run.f, d, mm, dr, ff=run.ff)
     mg0, mh0 = robust.margins_up_to(
-        r_opt, variables, np.zeros((1, len(variables))), value, run.f, d, mm, None, ff=run.ff
+        r_opt, variables, np.zeros((1, len(variables))), value, run.f, d, mm, dr, ff=run.ff
     )
     order = d.order
-    verification = check_optimum(r_opt, "climbable_height", nominal, run.f, run.ff, run.H, d, mm)
+    verification = check_optimum(
+        r_opt, "climbable_height", nominal, run.f, run.ff, run.H, d, mm, dr
+    )
     verification.update(
         {
             "guaranteed": float(value),

@@ -381,7 +381,14 @@ class Scenarios:
         for round_no in range(at_most):
             r_d = self.rover()
             G, hc, _, C = guaranteed(
-                r_d, variables, self.half, run_r.f, run_r.ff, run.direction, run.mass_model, None
+                r_d,
+                variables,
+                self.half,
+                run_r.f,
+                run_r.ff,
+                run.direction,
+                run.mass_model,
+                run.drives,
             )
             run.counts["verification"] = run.counts.get("verification", 0) + 1
             if G >= self.best[0] - 1e-10:  # a tie: the later (its NLP at G)
@@ -397,7 +404,7 @@ class Scenarios:
                     run_r.ff,
                     run.direction,
                     run.mass_model,
-                    None,
+                    run.drives,
                     samples,
                     seed,
                     1e-8,
@@ -435,7 +442,13 @@ class Scenarios:
                 r_d, variables, [getattr(r_d, v) + cand[k][i] for i, v in enumerate(variables)]
             )
             for fr in failing_fractions(
-                rk, self.h_nlp, run_r.f, run_r.ff, run_r.direction, run_r.mass_model
+                rk,
+                self.h_nlp,
+                run_r.f,
+                run_r.ff,
+                run_r.direction,
+                run_r.mass_model,
+                drives=run_r.drives,
             ):
                 if fr not in self.fractions:
                     self.fractions.append(fr)

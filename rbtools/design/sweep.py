@@ -440,6 +440,7 @@ def sensitivity_sweep(
     direction: Direction | str = asm.DIRECTION,
     chunk_size: int = 20_000,
     progress: bool = False,
+    drives: str = asm.DRIVES,
 ):
     """The sweep's metrics on Saltelli's design (:func:`saltelli_points`): a
     ``pandas.DataFrame`` as :func:`sweep` returns (the parameters, then the metrics),
@@ -461,6 +462,7 @@ def sensitivity_sweep(
         "step_height": None if step_height is None else float(step_height),
         "mass_model": mass_model,
         "direction": Direction.of(direction).value,
+        "drives": check_drives(drives),
     }
     total = len(next(iter(pts.values())))
     frames = []

@@ -29,7 +29,9 @@ from rbtools.step.limits import climbable_height, min_friction
 from rbtools.step.phase import Direction
 
 
-def failing_fractions(r_opt, h, f, ff, d, mass_model, n_dense: int = 240) -> list:
+def failing_fractions(
+    r_opt, h, f, ff, d, mass_model, n_dense: int = 240, drives: str = asm.DRIVES
+) -> list:
     """Heights below ``h`` at which some phase cannot start, as checked heights
     ``(a, b)`` (``H = a h + b r``), [] when there is none: on a dense scan, in each band
     of failing heights the one that fails worst (the largest factor by which the
@@ -41,7 +43,9 @@ def failing_fractions(r_opt, h, f, ff, d, mass_model, n_dense: int = 240) -> lis
     r = r_opt.r
     if r < hs[-1]:
         hs = np.sort(np.r_[hs, r, r * (1 - 1e-9), r * (1 + 1e-9)])
-    need = phase_grip_scales(rows.take(np.zeros(hs.size, dtype=int)), hs, d.value, f, ff)
+    need = phase_grip_scales(
+        rows.take(np.zeros(hs.size, dtype=int)), hs, d.value, f, ff, drives=drives
+    )
     need = need.max(axis=1)
     bad = need > 1.0 + 1e-7
     out = []
@@ -61,14 +65,16 @@ def failing_fractions(r_opt, h, f, ff, d, mass_model, n_dense: int = 240) -> lis
             out.append((0.0, 1.0))
         k = m + 1
     ch = climbable_height(
-        r_opt, f, face_friction=ff, direction=d, mass_model=mass_model, tol=1e-9
+        r_opt, f, face_friction=ff, direction=d, mass_model=mass_model, tol=1e-9, drives=drives
     ).height
     if ch < h * (1 - 1e-6) - 1e-8 and not out:
         out.append((float(min(1.0, (ch + 1e-8) / h)), 0.0))
     return out
 
 
-def least_preload(rover, f, ff, H, d, mass_model, tol: float = 1e-9) -> float:
+def least_preload(
+    rover, f, ff, H, d, mass_model, tol: float = 1e-9, drives: str = asm.DRIVES
+) -> float:
     """The least spring preload ``M_k0 >= 0`` (N*m) with which every step up to ``H``
     can be climbed (:func:`rbtools.climbable_height` of the rover with that preload at
     least ``H``), NaN where none up to ``W max(L_i)`` is: the first feasible preload of
@@ -78,7 +84,9 @@ def least_preload(rover, f, ff, H, d, mass_model, tol: float = 1e-9) -> float:
 
     def ok(preloads) -> np.ndarray:
         rows = design_rows(rover, mass_model, spring_preload=np.asarray(preloads, float))
-        h, _, _ = climbable_height_designs(rows, f, face_friction=ff, direction=d, tol=1e-9)
+        h, _, _ = climbable_height_designs(
+            rows, f, face_friction=ff, direction=d, tol=1e-9, drives=drives
+        )
         return np.nan_to_num(h, nan=0.0) >= H * (1 - 1e-9)
 
     grid = np.linspace(0.0, top, 65)
@@ -142,32 +150,50 @@ def slope_limits_all(rover, mass_model, tol: float = 1e-12) -> tuple[float, floa
     return (out[0], out[1])
 
 
-def numeric_objective(rover, objective, f, ff, H, d, mass_model, tol: float = 1e-9) -> float:
+def numeric_objective(
+    rover, objective, f, ff, H, d, mass_model, tol: float = 1e-9, drives: str = asm.DRIVES
+) -> float:
     """The objective by the existing numeric functions (NaN where it does not exist)."""
     if objective == "min_preload":
-        return least_preload(rover, f, ff, H, d, mass_model)
+        return least_preload(rover, f, ff, H, d, mass_model, drives=drives)
     if objective == "slope_range":
         lo, hi = slope_limits_all(rover, mass_model)
         return min(-lo, hi)
     try:
         if objective == "climbable_height":
             return climbable_height(
-                rover, f, face_friction=ff, direction=d, mass_model=mass_model, tol=tol
+                rover,
+                f,
+                face_friction=ff,
+                direction=d,
+                mass_model=mass_model,
+                tol=tol,
+                drives=drives,
             ).height
         if objective == "min_friction":
-            return min_friction(rover, H, direction=d, mass_model=mass_model).friction
+            return min_friction(
+                rover, H, direction=d, mass_model=mass_model, drives=drives
+            ).friction
     except ValueError:
         return math.nan
     Z, disp, valid = flat_loads_designs(design_rows(rover, mass_model))
     return float(disp[0]) if valid[0] else math.nan
 
 
-def check_optimum(r_opt, objective, value, f, ff, H, d, mass_model) -> dict:
+def check_optimum(
+    r_opt, objective, value, f, ff, H, d, mass_model, drives: str = asm.DRIVES
+) -> dict:
     """The existing numeric functions on the optimal rover."""
     out: dict = {"nlp_value": float(value)}
     try:
         ch = climbable_height(
-            r_opt, f, face_friction=ff, direction=d, mass_model=mass_model, tol=1e-9
+            r_opt,
+            f,
+            face_friction=ff,
+            direction=d,
+            mass_model=mass_model,
+            tol=1e-9,
+            drives=drives,
         )
         out["climbable_height"] = ch.height
         out["climbable_limited_by"] = ch.limited_by
@@ -176,7 +202,7 @@ def check_optimum(r_opt, objective, value, f, ff, H, d, mass_model) -> dict:
         out["climbable_height"] = math.nan
         out["climbable_error"] = str(exc)
     try:
-        mf = min_friction(r_opt, H, direction=d, mass_model=mass_model)
+        mf = min_friction(r_opt, H, direction=d, mass_model=mass_model, drives=drives)
         out["min_friction"] = mf.friction
         out["min_friction_binding"] = mf.binding
     except ValueError as exc:
@@ -188,7 +214,7 @@ def check_optimum(r_opt, objective, value, f, ff, H, d, mass_model) -> dict:
     out["disparity"] = float(disp[0]) if valid[0] else math.nan
     out.update(envelope(r_opt))
     if objective == "min_preload":
-        out["least_preload"] = least_preload(r_opt, f, ff, H, d, mass_model)
+        out["least_preload"] = least_preload(r_opt, f, ff, H, d, mass_model, drives=drives)
     if objective == "slope_range":
         out["slope_limits"] = slope_limits_all(r_opt, mass_model)
         out["slope_range"] = min(-out["slope_limits"][0], out["slope_limits"][1])
@@ -238,6 +264,7 @@ def finite_differences(
     direction: Direction | str = asm.DIRECTION,
     mass_model: MassModel = asm.MASS_MODEL,
     rel_step: float = 1e-4,
+    drives: str = asm.DRIVES,
 ) -> dict:
     """Finite differences of the numeric objective (:func:`rbtools.climbable_height` to
     1e-14 m, :func:`rbtools.min_friction`, the flat-ground disparity) at ``rover``:
@@ -251,7 +278,7 @@ def finite_differences(
     tol = 1e-14
 
     def F(rv):
-        return numeric_objective(rv, objective, f, ff, H, d, mass_model, tol)
+        return numeric_objective(rv, objective, f, ff, H, d, mass_model, tol, drives)
 
     f0 = F(rover)
     out = {}

@@ -111,6 +111,7 @@ def trade_off_front(
     direction: Direction | str = asm.DIRECTION,
     mass_model: MassModel = asm.MASS_MODEL,
     height_optimum: DesignOptimum | None = None,
+    drives: str = asm.DRIVES,
 ) -> tuple[list[dict], list[str]]:
     """Epsilon-constraint points of climbable height against load disparity (module
     docstring): ``points`` levels of each series between the two single-objective
@@ -127,12 +128,18 @@ def trade_off_front(
         direction=direction,
         mass_model=mass_model,
         starts=starts,
+        drives=drives,
     )
     hi = height_optimum or optimise_design(rover, "climbable_height", constraints=cons, **kw)
     lo = optimise_design(rover, "load_disparity", constraints=cons, **kw)
     d_hi = hi.verification["disparity"]
     h_lo = climbable_height(
-        lo.rover, friction, face_friction=face_friction, direction=direction, mass_model=mass_model
+        lo.rover,
+        friction,
+        face_friction=face_friction,
+        direction=direction,
+        mass_model=mass_model,
+        drives=drives,
     ).height
     # the two single-objective optima, then each series between them
     out = [

@@ -95,7 +95,9 @@ def robustness_curve(st, opt, files: dict, say) -> dict | None:
     d, mm = st.direction, st.mass_model
     rows = design_rows(opt.rover, mm, **{field: x})
     f, ff = st.friction, st.face_friction
-    nominal = climbable_height_designs(rows, f, face_friction=ff, direction=d, tol=1e-9)[0]
+    nominal = climbable_height_designs(
+        rows, f, face_friction=ff, direction=d, tol=1e-9, drives=st.drives
+    )[0]
     curve = {"field": field, "x": x, "nominal": nominal, "guaranteed": None}
     ver = opt.verification
     if st.robust:
@@ -113,7 +115,7 @@ def robustness_curve(st, opt, files: dict, say) -> dict | None:
             (f if ff is None else ff) - df,
             d,
             mm,
-            None,
+            st.drives,
             1e-9,
         )
         curve["guaranteed"] = h.reshape(x.size, C.shape[0]).min(axis=1)
@@ -230,6 +232,7 @@ def gradient_checks(st, opt) -> list[dict]:
             ff - df,
             st.direction,
             st.mass_model,
+            st.drives,
         )
     else:
         fd = finite_differences(

@@ -139,6 +139,7 @@ def rover_metrics(
     step_height: float | None = None,
     direction: Direction | str = asm.DIRECTION,
     mass_model: MassModel = asm.MASS_MODEL,
+    drives: str = asm.DRIVES,
 ) -> dict:
     """The design's numbers (SI): ``climbable_height`` (m) and what limits it,
     ``min_friction`` at ``step_height`` (default ``r``), the flat-ground loads (N) and
@@ -153,13 +154,14 @@ def rover_metrics(
             direction=direction,
             mass_model=mass_model,
             tol=1e-9,
+            drives=drives,
         )
         out["climbable_height"], out["climbable_limited_by"] = c.height, c.limited_by
     except ValueError as exc:
         out["climbable_height"], out["climbable_limited_by"] = math.nan, str(exc)
     try:
         out["min_friction"] = min_friction(
-            rover, step_height, direction=direction, mass_model=mass_model
+            rover, step_height, direction=direction, mass_model=mass_model, drives=drives
         ).friction
     except ValueError:
         out["min_friction"] = math.nan
@@ -280,6 +282,7 @@ class _Study:
     friction_margin: float = 0.0
     tolerance: float | dict = 0.0
     verify_dynamics: bool = False
+    drives: str = asm.DRIVES
 
     @property
     def robust(self) -> bool:
@@ -291,7 +294,10 @@ class _Study:
     def kw(self) -> dict:
         """The model's options that every evaluation takes."""
         return dict(
-            face_friction=self.face_friction, direction=self.direction, mass_model=self.mass_model
+            face_friction=self.face_friction,
+            direction=self.direction,
+            mass_model=self.mass_model,
+            drives=self.drives,
         )
 
     def metrics(self, rover: Rover) -> dict:
@@ -305,7 +311,13 @@ class _Study:
             H = rover.r if self.step_height is None else self.step_height
             ff = self.friction if self.face_friction is None else self.face_friction
             out["min_preload"] = least_preload(
-                rover, self.friction, ff, H, Direction.of(self.direction), self.mass_model
+                rover,
+                self.friction,
+                ff,
+                H,
+                Direction.of(self.direction),
+                self.mass_model,
+                drives=self.drives,
             )
         return out
 
@@ -569,6 +581,7 @@ def write_design_report(
     friction_margin: float = 0.0,
     tolerance: float | dict = 0.0,
     verify_dynamics: bool = False,
+    drives: str = asm.DRIVES,
 ) -> DesignReport:
     """Optimise ``rover`` and write the design report into ``out_dir`` (module
     docstring).
@@ -581,7 +594,7 @@ def write_design_report(
         The folder (created): ``index.md``, ``index.html``, ``figures/``, ``data/``,
         ``optimal_rover.toml``.
     objective, variables, friction, face_friction, step_height, constraints, direction,
-    mass_model, starts, seed : as :func:`rbtools.optimise_design`
+    mass_model, starts, seed, drives : as :func:`rbtools.optimise_design`
     bounds_fraction : float
         Bounds of every variable: the start +- this fraction of it (0 < f < 1; an
         angle also within (0, pi)).
@@ -642,6 +655,7 @@ def write_design_report(
         friction_margin=friction_margin,
         tolerance=tolerance,
         verify_dynamics=bool(verify_dynamics),
+        drives=drives,
     )
     return _run_study(st, say)
 

@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 import rbtools as rb
@@ -18,7 +18,7 @@ from rbtools.rover import h_max
 from rbtools.step.preload import DRIVE_RULES, min_preload_batch
 
 PAPER = rb.Rover.paper()
-FAST = settings(max_examples=25, deadline=None)
+FAST = settings(max_examples=60, deadline=None)
 FRICTIONS = np.linspace(0.15, 1.5, 28)
 DIRECTIONS = ("bogie_forward", "rocker_forward")
 MASS_MODELS = ("wheels", "body")
@@ -26,17 +26,25 @@ MASS_MODELS = ("wheels", "body")
 
 @st.composite
 def rovers(draw):
-    """The paper's rover with each link within x0.7..1.3, an eccentricity and a mass
-    split of its own (no spring: the first phase is the flat pose, where it is the
-    preload alone)."""
-    u = [draw(st.floats(0.7, 1.3)) for _ in range(5)]
-    L1, L2, L3, L4, r = (getattr(PAPER, k) * f for k, f in zip(("L1", "L2", "L3", "L4", "r"), u))
-    m = draw(st.floats(0.2, 5.0))
-    share = draw(st.floats(0.3, 0.95))
+    """A rover shaped like the paper's (each link within x0.6..1.6, its angles within
+    +-30 deg) of any size (x0.01..100), mass, gravity, eccentricity and spring (the
+    first phase is the flat pose: the spring's moment there is the preload alone)."""
+    s = math.exp(draw(st.floats(math.log(0.01), math.log(100.0))))
+    u = [draw(st.floats(0.6, 1.6)) for _ in range(5)]
+    L1, L2, L3, L4, r = (
+        getattr(PAPER, k) * s * f for k, f in zip(("L1", "L2", "L3", "L4", "r"), u)
+    )
+    m = math.exp(draw(st.floats(math.log(1e-3), math.log(1e2))))
+    share = draw(st.floats(0.05, 0.95))
     return PAPER.with_(
         L1=L1, L2=L2, L3=L3, L4=L4, r=min(r, 0.45 * (L1 + L2)),
+        gamma=PAPER.gamma + math.radians(draw(st.floats(-30, 30))),
+        beta=PAPER.beta + math.radians(draw(st.floats(-30, 30))),
         m_body=m * share, m_wheel=m * (1 - share) / 3,
-        e=draw(st.floats(-0.03, 0.03)) * (L1 + L2),
+        g=math.exp(draw(st.floats(math.log(0.1), math.log(100.0)))),
+        e=draw(st.floats(-0.05, 0.05)) * (L1 + L2),
+        spring_k=draw(st.sampled_from([0.0, 1.0])) * m * 9.81 * (L1 + L2),
+        spring_one_sided=draw(st.booleans()),
     )  # fmt: skip
 
 
@@ -55,34 +63,58 @@ def heights(draw, rover) -> float:
 
 
 def min_margin(rover, sol, preload: float, f: float) -> float:
-    """The smallest margin (N) of ``against_step`` with the answer's drives at ``preload``."""
+    """The smallest margin (N) of ``against_step`` with the answer's drives at ``preload``
+    (a linear spring: the preload is the moment, of either sign)."""
     c = rb.against_step(
-        rover.with_(spring_preload=preload), sol.wheel, sol.drives, f,
+        rover.with_(spring_preload=preload, spring_one_sided=False), sol.wheel, sol.drives, f,
         mass_model=sol.mass_model, step_height=sol.step_height, direction=sol.direction,
     )  # fmt: skip
     return min(c.margins.values())
 
 
+def _rises(P: np.ndarray, tol: float) -> np.ndarray:
+    """Where a preload (inf: no answer) exceeds the least at a lower friction (last axis)."""
+    low = np.minimum.accumulate(P, axis=-1)
+    return np.isfinite(P[..., 1:]) & (P[..., 1:] > low[..., :-1] + tol)
+
+
 @FAST
 @given(data=st.data())
-def test_the_minimum_preload_never_rises_when_friction_rises(data):
-    """Over a friction grid: "best" answers at every friction above one it answers, and
-    never more; every other rule never more where it answers itself at both (a rule's
-    own drives may be inadmissible at the higher friction: it raises there, or answers
-    the "best" rule's 0 where no preload is needed, ``rule_used``)."""
+def test_the_best_preload_never_rises_when_friction_rises(data):
+    """Over a friction grid, "best" (any admissible drives: a feasible set that only grows
+    with f) answers at every friction above one it answers, and never more; every rule's
+    own answer is at least the "best" one."""
     rover = data.draw(rovers())
     H = heights(data.draw, rover)
-    d = data.draw(st.sampled_from(DIRECTIONS))
-    mm = data.draw(st.sampled_from(MASS_MODELS))
+    kw = dict(step_height=H, direction=data.draw(st.sampled_from(DIRECTIONS)),
+              mass_model=data.draw(st.sampled_from(MASS_MODELS)), on_invalid="mask")  # fmt: skip
     tol = 1e-9 * rover.weight * rover.r
-    for rule in DRIVE_RULES:
-        b = min_preload_batch(rover, FRICTIONS, step_height=H, drive_rule=rule, direction=d,
-                              mass_model=mm, on_invalid="mask")  # fmt: skip
-        P = np.where(b.valid & (b.rule_used == rule), b.preload, np.inf)
-        low = np.minimum.accumulate(P)  # the least at any friction so far
-        assert (P[1:] <= low[:-1] + tol)[np.isfinite(P[1:])].all(), (rule, P)
-        if rule == "best":
-            assert np.isfinite(P[np.argmax(np.isfinite(P)) :]).all(), P
+    best = min_preload_batch(rover, FRICTIONS, drive_rule="best", **kw)
+    P = np.where(best.valid, best.preload, np.inf)
+    assert not _rises(P, tol).any(), P
+    if best.valid.any():
+        assert best.valid[np.argmax(best.valid) :].all(), P
+    for rule in DRIVE_RULES[:-1]:
+        b = min_preload_batch(rover, FRICTIONS, drive_rule=rule, **kw)
+        assert best.valid[b.valid].all()
+        assert (best.preload[b.valid] <= b.preload[b.valid] + tol).all(), rule
+
+
+def test_every_rule_never_rises_when_friction_rises_for_the_paper_rover():
+    """Every drive rule, both directions, over step heights up to 0.97 h_max and f in
+    [0.15, 1.5]: where the rule answers itself at two frictions, the higher needs no more
+    (a rule's own drives change with f, so this is measured, not guaranteed: a rule may
+    refuse at the higher friction, or answer the "best" rule's 0, ``rule_used``)."""
+    H = np.linspace(0.002, 0.97 * h_max(PAPER), 20)
+    Hh, Ff = np.meshgrid(H, FRICTIONS, indexing="ij")
+    tol = 1e-9 * PAPER.weight * PAPER.r
+    for d in DIRECTIONS:
+        for rule in DRIVE_RULES:
+            b = min_preload_batch(PAPER, Ff.ravel(), step_height=Hh.ravel(), drive_rule=rule,
+                                  direction=d, on_invalid="mask")  # fmt: skip
+            own = b.valid & (b.rule_used == rule)
+            P = np.where(own, b.preload, np.inf).reshape(Hh.shape)
+            assert not _rises(P, tol).any(), (d, rule)
 
 
 def test_the_reproducer_of_issue_19_is_monotone():
@@ -101,6 +133,8 @@ def test_lengths_x_s_and_masses_x_s3_give_preloads_x_s4(data):
     H = heights(data.draw, rover)
     d = data.draw(st.sampled_from(DIRECTIONS))
     rule = data.draw(st.sampled_from(DRIVE_RULES))
+    m = (rover.m_body + 3 * rover.m_wheel) * s**3
+    assume(1e-6 <= m and max(rover.m_body, rover.m_wheel) * s**3 <= 1e6 and s * rover.L1 >= 1e-6)
     big = scaled(rover, s)
     kw = dict(drive_rule=rule, direction=d, on_invalid="mask")
     b0 = min_preload_batch(rover, FRICTIONS, step_height=H, **kw)
@@ -136,7 +170,7 @@ def test_the_tolerances_are_relative_to_the_rover(weight):
         assert min_margin(rover, sol, sol.preload, float(F[i])) >= -1e-9 * rover.weight
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=150, deadline=None)
 @given(data=st.data())
 def test_the_answer_passes_against_step_and_099_of_it_fails(data):
     rover = data.draw(rovers())

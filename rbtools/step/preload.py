@@ -329,9 +329,19 @@ def min_preload(
     signed : bool
         If False (default) a step that needs no preload gives 0.0 (also when the rule's
         own end point unloads a wheel but admissible drives start the climb without
-        preload); if True the root of Eq. 10 itself, negative when the step could be
-        started even with a preload of that size in the other sense (clockwise on the
-        rocker, loading A and C).
+        preload); if True the same answer where it is positive, and where it is 0 the
+        least preload, <= 0, with which the step still starts: along the rule's drives
+        down to where a check binds (Eq. 10's root, a wheel unloading on flat ground or
+        in the pressed pose, a drive reaching 0, ...), or the "best" rule's least where
+        that answered; negative when the step could be started even with a preload of
+        that size in the other sense (clockwise on the rocker, loading A and C; the
+        moment itself, which a one-sided spring cannot give).
+
+    The checks hold to a tolerance relative to the rover (1e-10 of its weight, the
+    generated kernels' ``rtol``), so an answer does not depend on units or size:
+    lengths x s and masses x s^3 give preloads x s^4.  "best" never needs more preload
+    when the friction rises (its admissible drives only grow); a rule's own drives change
+    with the friction, so a rule may refuse at a higher friction.
 
     Returns
     -------

@@ -350,14 +350,20 @@ def optimise_preload_of_phases(
     ubg = np.concatenate([np.full(ng - 3, math.inf), np.full(3, W / 3 * (1 + md))])
     lbx = np.concatenate([[lo, -math.inf], np.zeros(nx - 2)])
     ubx = np.concatenate([[hi, math.inf], np.full(nx - 2, float(max_drive))])
+    # solved in the rover's scales (forces over W, the preload over W r), so that the
+    # solver's tolerances are relative to the rover whatever its units or size
+    Fs = W if W > 0 else 1.0
+    scale = np.full(nx, Fs)
+    scale[0] = Fs * float(phases_in[0].rover.r)
+    As = A * scale[None, :] / Fs
     S = _lp_solver(solver, free)
     sol = S(
         g=st.cost,
-        a=ca.DM(st.sparsity, A[st.rows, st.cols]),
-        lba=lbg - a0,
-        uba=ubg - a0,
-        lbx=lbx,
-        ubx=ubx,
+        a=ca.DM(st.sparsity, As[st.rows, st.cols]),
+        lba=(lbg - a0) / Fs,
+        uba=(ubg - a0) / Fs,
+        lbx=lbx / scale,
+        ubx=ubx / scale,
     )
     stats = S.stats()
     status = str(stats.get("return_status", ""))
@@ -366,7 +372,7 @@ def optimise_preload_of_phases(
             f"optimise_preload: the LP solver {solver!r} failed ({status}); check the "
             "bounds (preload_bounds, max_disparity) for consistency"
         )
-    xv = np.asarray(sol["x"], dtype=float).ravel()
+    xv = np.asarray(sol["x"], dtype=float).ravel() * scale
     gv = A @ xv + a0
     M = float(xv[0])
     tv = float(xv[1])
@@ -387,24 +393,24 @@ def optimise_preload_of_phases(
     names_g = st.names_g(d.order)
     grips = {f"{p}: {n}": v for p, m in margins.items() for n, v in m.items() if "grip" in n}
     binding = min(grips, key=grips.get)
-    # active constraints: equalities at the optimum
+    # active constraints: equalities at the optimum, to 1e-7 of the rover's scales
     tol = 1e-7
     active = []
     for name, val, lb, ub in zip(names_g, gv, lbg, ubg):
-        at_lb = math.isfinite(lb) and abs(val - lb) <= tol * (1 + abs(lb))
-        at_ub = math.isfinite(ub) and abs(val - ub) <= tol * (1 + abs(ub))
+        at_lb = math.isfinite(lb) and abs(val - lb) <= tol * (Fs + abs(lb))
+        at_ub = math.isfinite(ub) and abs(val - ub) <= tol * (Fs + abs(ub))
         if at_lb or at_ub:
             active.append(name if "disparity" not in name else f"{name} {'<=' if at_ub else '>='}")
-    for name, val, lb, ub in zip(names_x, xv, lbx, ubx):
+    for name, val, lb, ub, sc in zip(names_x, xv, lbx, ubx, scale):
         if name == "t":
             continue
-        if abs(val - lb) <= tol * (1 + abs(lb)):
+        if abs(val - lb) <= tol * (sc + abs(lb)):
             active.append(f"{name} >= {lb:g}")
-        elif math.isfinite(ub) and abs(val - ub) <= tol * (1 + abs(ub)):
+        elif math.isfinite(ub) and abs(val - ub) <= tol * (sc + abs(ub)):
             active.append(f"{name} <= {ub:g}")
     fl = tuple(float(v) for v in fc + fs * M)
     disparity = max(abs(r - W / 3) for r in fl) / (W / 3)
-    feasible = tv >= -1e-9
+    feasible = tv >= -1e-9 * Fs
     if not feasible and not allow_infeasible:
         raise ValueError(
             f"no preload in [{lo:g}, {hi:g}] N*m with max_disparity = {md:g} makes every phase "

@@ -20,10 +20,11 @@ TOL = 1e-5
 
 @pytest.fixture(scope="module")
 def optimum():
-    """The README's design example's optimum, written once from
+    """The README's first design example's optimum (drives "brake"), written once from
 
     ``rb.optimise_design(rb.Rover.paper(), "climbable_height", ("L1", "L2", "L3", "L4"),
-    friction=0.55, constraints={"max_wheelbase": 0.24, "min_clearance": 0.085}).rover``
+    friction=0.55, drives="brake", constraints={"max_wheelbase": 0.24, "min_clearance":
+    0.085}).rover``
 
     (0.10806 m; every other field the paper's; checked by the slow test below)."""
     return PAPER.with_(
@@ -270,7 +271,7 @@ def test_drives_is_an_assumption():
 @pytest.mark.slow
 def test_the_cached_optimum_is_the_optimisers(optimum):
     opt = rb.optimise_design(
-        PAPER, "climbable_height", LENGTHS, friction=0.55,
+        PAPER, "climbable_height", LENGTHS, friction=0.55, drives="brake",
         constraints={"max_wheelbase": 0.24, "min_clearance": 0.085},
     )  # fmt: skip
     for name in LENGTHS:

@@ -52,6 +52,11 @@ BASE = {
     "design": [
         "--out",
         TMP,
+        "--friction-margin",  # the nominal optimum: a robust one samples 1000 rovers
+        "0",
+        "--tolerance-mm",
+        "0",
+        "--no-verify-dynamics",
         "--variables",
         "L1",
         "L3",

@@ -418,6 +418,9 @@ def solver(st: Structure, options: tuple) -> tuple[NLP, ca.Function]:
                 "expand": True,
                 "print_time": False,
                 "error_on_fail": False,
+                # a NaN at a trial point (a pose that does not close) is IPOPT's to handle
+                # by backtracking; CasADi would print it as a warning on stderr
+                "show_eval_warnings": False,
                 # exact bounds (no relaxation) and a tight violation: the optimum must
                 # pass the numeric checks of rbtools.step.limits, whose tolerance is ~1e-11 N
                 "ipopt": {

@@ -296,6 +296,9 @@ def solver(rs: RobustStructure, options: tuple) -> tuple[NLP, ca.Function]:
                 "expand": True,
                 "print_time": False,
                 "error_on_fail": False,
+                # a NaN at a trial point (a pose that does not close) is IPOPT's to handle
+                # by backtracking; CasADi would print it as a warning on stderr
+                "show_eval_warnings": False,
                 "ipopt": {
                     "print_level": 0,
                     "sb": "yes",

@@ -10,6 +10,7 @@ import rbtools as rb
 from rbtools.kernels.runtime import evaluate_rows
 from rbtools.statics import loads
 from rbtools.step import preload as O
+from rbtools.step import preload_rows as PR
 from rbtools.step.phase import Direction, shared_inputs, step_phase
 
 RULES = [r for r in O.DRIVE_RULES if r != "best"]
@@ -45,7 +46,7 @@ def _close(have, want, rtol=1e-12):
 
 def _kernel(rover, wheel, d, rule, mass_model, H, fg, ff, cA):
     wl = loads(rover, mass_model)
-    fc, fs = O.flat_loads_map(rover, wl)
+    fc, fs = PR.flat_loads_map(rover, wl)
     shared = shared_inputs(rover, wl)
     shared.update(cohesion=np.array([cA]), flat=np.concatenate([fc, fs]))
     rows = {"H": H[:, None], "friction": fg[:, None], "face_friction": ff[:, None]}
@@ -67,8 +68,8 @@ def test_kernel_codes_and_solutions_equal_the_numpy_rows(rover, d, rule):
     for mass_model, cA in CASES:
         out, zero, fc, fs = _kernel(rover, wheel, d, rule, mass_model, H, fg, ff, cA)
         ph = step_phase(rover, wheel, H, d, mass_model, 0.0)
-        R = O._Rows(ph, fg, ff, cA, fc, fs)
-        x, q, fl, code, slope = O._solve(R, rule, Direction(d), fg, cA)
+        R = PR.Rows(ph, fg, ff, cA, fc, fs)
+        x, q, fl, code, slope = PR.solve(R, rule, Direction(d), fg, cA)
         code = np.where(ph.valid, code, -1)
         kc = out["code"].astype(int)
         # the tie of _rows (flat load and push 0 to round-off): "ok", "lifts" or "not
@@ -76,25 +77,25 @@ def test_kernel_codes_and_solutions_equal_the_numpy_rows(rover, d, rule):
         tie = (np.abs(fl).min(axis=1) <= 1e-9) & (np.abs(q[:, wheel_j]) <= 1e-9)
         diff = kc != code
         assert not (diff & ~tie).any()
-        assert np.isin(kc[diff], [O._OK, O._LIFT, O._NOT_PRESSED]).all()
-        assert np.isin(code[diff], [O._OK, O._LIFT, O._NOT_PRESSED]).all()
-        ok = (code == O._OK) & (kc == O._OK)
+        assert np.isin(kc[diff], [PR.OK, PR._LIFT, PR._NOT_PRESSED]).all()
+        assert np.isin(code[diff], [PR.OK, PR._LIFT, PR._NOT_PRESSED]).all()
+        ok = (code == PR.OK) & (kc == PR.OK)
         # codes 1 and 2: no candidate answers (numpy NaN, the kernel x = 0, documented)
-        none = np.isin(kc, [O._SLOPE, O._NO_EQ]) & ph.valid
+        none = np.isin(kc, [PR.SLOPE, PR.NO_EQ]) & ph.valid
         assert (out["x"][none] == 0.0).all() and np.isnan(x[none]).all()
         for have, want in ((out["x"], x), (out["q"], q), (out["flat_loads"], fl)):
             assert _close(have[ok], want[ok])
             assert _close(have[~ok & ph.valid & ~none], want[~ok & ph.valid & ~none], 1e-9)
-        sl = code == O._SLOPE
+        sl = code == PR.SLOPE
         # a slope is a quotient whose denominator vanishes near the singular rows (|slope|
         # up to 4e6 here): it carries that conditioning, 1.4e-12 relative on an AMD EPYC
         # (AVX2: other libm and fused paths than the Xeon where 1e-12 held)
         assert _close(out["slope"][sl], slope[sl], 1e-11)
         # the zero-preload case ("best" at M_k0 = 0: the flat loads bound it there)
-        assert O._preload_bounds(fc, fs, False)[0] == 0.0
-        xb, cb = O._solve_best(R, False, zero_only=True)
-        qb, flb, cb = O._validate(R, xb, cb, fg, cA)
-        okb = (cb == O._OK) & (xb[:, 0] == 0.0)
+        assert PR.preload_bounds(fc, fs, False)[0] == 0.0
+        xb, cb = PR.solve_best(R, False, zero_only=True)
+        qb, flb, cb = PR.validate(R, xb, cb, fg, cA)
+        okb = (cb == PR.OK) & (xb[:, 0] == 0.0)
         assert np.array_equal(zero["ok"] == 1.0, okb)
         for have, want in ((zero["x"], xb), (zero["q"], qb), (zero["flat_loads"], flb)):
             assert _close(have[okb], want[okb])
@@ -111,7 +112,7 @@ def test_every_error_code_occurs_in_the_compared_rows(rover):
                 wheel = Direction(d).order[0]
                 out = _kernel(rover, wheel, d, rule, mass_model, H, fg, ff, cA)[0]
                 seen |= set(out["code"].astype(int).tolist())
-    assert seen >= set(range(O._NO_LP))
+    assert seen >= set(range(PR._NO_LP))
 
 
 @pytest.mark.parametrize("d", DIRECTIONS)

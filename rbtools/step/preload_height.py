@@ -27,7 +27,7 @@ from rbtools.rover import Rover
 from rbtools.statics import loads
 from rbtools.step.designs import check_drives, climbable_height_designs, design_rows
 from rbtools.step.phase import Direction
-from rbtools.step.preload import flat_loads_map
+from rbtools.step.preload_rows import flat_loads_map
 
 __all__ = ["PreloadHeights", "preload_heights"]
 

@@ -25,7 +25,8 @@ from rbtools.pose import WHEELS
 from rbtools.rover import Rover
 from rbtools.statics import loads
 from rbtools.step.phase import Direction, Phase, grip_margins, grip_rows, step_phase
-from rbtools.step.preload import check_choice, flat_loads_map, friction_coefficient
+from rbtools.step.preload import check_choice, friction_coefficient
+from rbtools.step.preload_rows import flat_loads_map
 from rbtools.traction import Traction, as_traction
 
 DriveSplit = Literal["free", "equal"]

@@ -203,6 +203,13 @@ def test_classify_climbed_stuck_slipping_and_climbing():
     # still advancing (e.g. a wheel half way up the face)
     c = classify(t, 0.02 * t, flat, -r + 0 * flat, rim, hs, r)
     assert c.outcome == "climbing" and not c.climbed
+    # a leading wheel rising up a tall face while the chassis rolls back (its bogie
+    # pivots about the contact): progress is the rise, not stuck
+    rising = (r + 0.015 * t)[:, None].repeat(2, 1)
+    c = classify(t, -0.005 * t, rising, -r + 0 * rising, rim, 3 * r, r)
+    assert c.outcome == "climbing" and c.progress == pytest.approx(0.015 * (t[-1] - t[t >= 3][0]))
+    c = classify(t, -0.005 * t, flat, -r + 0 * flat, rim, 3 * r, r)
+    assert c.outcome == "stuck, wheels slipping"
 
 
 def test_peak_torque_and_datasheet_checks():

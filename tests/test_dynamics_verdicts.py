@@ -34,6 +34,17 @@ OPTIMUM = rb.Rover.paper(
 OPTIMUM_HEIGHT = 0.10805735906198818
 #: the paper's rover's climbable height at f = 0.55 (m)
 PAPER_HEIGHT_055 = 0.029802600609621095
+#: the README's robust optimum optimised with +-35 deg bogie stops
+#: (Rover.paper(bogie_range=...), friction_margin 0.02, tolerance 0.5 mm)
+ROBUST_STOPS = rb.Rover.paper(
+    L1=0.09424999999950674,
+    L2=0.07049714213116057,
+    L3=0.12655021667746758,
+    L4=0.05477937205470641,
+    bogie_range=(-math.radians(35.0), math.radians(35.0)),
+)
+#: its guaranteed climbable height at f = 0.53 (m): 75.66 mm, "B pressed (joint limit)"
+ROBUST_STOPS_HEIGHT = 0.07566
 
 
 def _c_loop():
@@ -192,6 +203,28 @@ def test_agreement_on_the_paper_rover():
     assert a.below.bogie_stops == pytest.approx((-math.radians(35), math.radians(35)))
     s = a.summary()
     assert s["agrees"] and s["below"]["outcomes"]["rear"] == "climbed"
+
+
+def test_a_wheel_climbing_a_tall_face_is_not_stuck_while_the_chassis_rolls_back():
+    """Above r, wheel A climbing the face pivots the bogie about its contact and rolls
+    the chassis back (the robust optimum with stops at 0.95x its 75.66 mm: 16.6 mm back
+    over the first 3.3 s while A rises 46 mm).  The stuck stop and the classification
+    count the leading wheels' rise as progress: the front start climbs (it was "stuck,
+    wheels slipping" at the 3 s stuck stop, and climbed when run to the end)."""
+    h = 0.95 * ROBUST_STOPS_HEIGHT
+    p = DynamicsParams(step_height=h)
+    res = rb.simulate(
+        ROBUST_STOPS, "front", (0.55, 0.55), duration=12.0, params=p, stop_when_stuck=3.0
+    )
+    assert res.outcome == "climbed" and res.climbed
+    ramp = p.drive_delay + p.speed / p.acceleration
+    at = np.searchsorted(res.t, ramp + 3.0)
+    back = res.x[at] - res.x[np.searchsorted(res.t, ramp)]
+    assert back < -0.01  # the chassis went back, wheel A up
+    assert res.wheel_z[at, 0] - res.wheel_z[0, 0] > 0.03
+    c = check_climb(ROBUST_STOPS, h, friction=0.55)
+    assert c.climbed and all(o == "climbed" for _, o in c.outcomes)
+    assert c.bogie_stops == pytest.approx(ROBUST_STOPS.bogie_range)
 
 
 def test_check_climb_arguments_and_a_start_the_rover_cannot_take():

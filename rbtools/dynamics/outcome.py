@@ -13,9 +13,10 @@ import numpy as np
 #: the thresholds of :func:`classify`, each written only here
 #: climbed: every leading wheel centre over the step's top and this many r above it
 CLIMB_CLEARANCE = 0.75
-#: stuck: less forward travel than this many r over the final window
+#: stuck: less progress (:func:`climb_progress`: forward travel of the chassis, or the
+#: rise of a leading wheel) than this many r over the final window
 STUCK_PROGRESS = 0.05
-#: wheels slipping: slip ratio ``1 - dx / (omega r dt)`` above this
+#: wheels slipping: slip ratio ``1 - progress / (omega r dt)`` above this
 SLIP_RATIO = 0.5
 #: a motor is stalled when its mean torque over the final window is at least this
 #: fraction of its peak torque (:attr:`GearMotor.peak_torque`) ...
@@ -58,7 +59,8 @@ class Classification:
     slip : float
         Mean slip ratio over the final window (1 = spinning in place).
     progress : float
-        Forward travel over the final window (m).
+        Progress over the final window (m, :func:`climb_progress`): the chassis'
+        forward travel, or the largest rise of a leading wheel's centre if more.
     wheel_states : tuple of str
         Per wheel, one of :data:`WHEEL_STATES` ("stalled", "slipping", "rolling"); empty
         when :func:`classify` had no motor data.
@@ -79,6 +81,21 @@ class Classification:
     end_current: tuple[float, ...] = ()
 
 
+def climb_progress(dx: float, lead_rise) -> float:
+    """The progress of a run over a window (m): the chassis' forward travel ``dx`` or
+    the largest rise of a leading wheel's centre (``lead_rise``, one per leading wheel),
+    whichever is more.
+
+    A wheel climbing the face of a step pivots its bogie about its contact with the
+    face: on a step taller than the wheel radius the chassis rolls back while the wheel
+    rises (the README's robust optimum with +-35 deg stops at 71.9 mm: 16.6 mm back
+    over the first 3.3 s while wheel A rises 46 mm at about 15 mm/s), so forward travel
+    alone would call a climbing rover stuck.  The same measure ends a run early
+    (``simulate(stop_when_stuck=)``) and classifies it (:func:`classify`)."""
+    rise = np.asarray(lead_rise, float)
+    return max(float(dx), float(np.max(rise))) if rise.size else float(dx)
+
+
 def wheel_states(
     progress: float,
     window: float,
@@ -92,7 +109,7 @@ def wheel_states(
 
     Parameters
     ----------
-    progress : forward travel of the rover over the window (m)
+    progress : progress of the rover over the window (m, :func:`climb_progress`)
     window : length of the window (s)
     r : wheel radius (m)
     wheel_speed : (w,) mean wheel speeds over the window (rad/s, positive forward)
@@ -161,11 +178,12 @@ def classify(
 
     Climbed: every leading wheel has its centre over the top of the step, at least
     :data:`CLIMB_CLEARANCE` r above it.  Otherwise, over the final ``window``: less than
-    :data:`STUCK_PROGRESS` r of progress is stuck: "stuck, motors stalled" when some
-    motors are stalled and no wheel slips, "stuck, motors stalled and wheels slipping"
-    when some of each, else "stuck, wheels slipping" with a mean slip ratio ``1 - dx /
-    (omega r dt)`` above :data:`SLIP_RATIO`, else "stuck"; more progress is
-    "climbing".
+    :data:`STUCK_PROGRESS` r of progress (:func:`climb_progress`: the chassis' forward
+    travel, or a leading wheel's rise up the face if more) is stuck: "stuck, motors
+    stalled" when some motors are stalled and no wheel slips, "stuck, motors stalled
+    and wheels slipping" when some of each, else "stuck, wheels slipping" with a mean
+    slip ratio ``1 - progress / (omega r dt)`` above :data:`SLIP_RATIO`, else "stuck";
+    more progress is "climbing".
     """
     t = np.asarray(t, float)
     lead_z = np.atleast_2d(np.asarray(lead_z, float).T).T
@@ -180,7 +198,8 @@ def classify(
     if sel.sum() < 2:
         sel = np.ones_like(t, bool)
     span = float(t[sel][-1] - t[sel][0])
-    progress = float(x[sel][-1] - x[sel][0])
+    zs = lead_z[sel]
+    progress = climb_progress(float(x[sel][-1] - x[sel][0]), zs[-1] - zs[0])
     rim = float(np.trapezoid(wheel_rim_speed[sel], t[sel]))
     slip = 1.0 - progress / rim if rim > 1e-9 else 0.0
     states: tuple[str, ...] = ()

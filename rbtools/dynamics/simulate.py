@@ -52,7 +52,13 @@ from rbtools.dynamics.motors import (
     motor_step,
     reference_speed,
 )
-from rbtools.dynamics.outcome import CLIMB_CLEARANCE, FINAL_WINDOW, STUCK_PROGRESS, classify
+from rbtools.dynamics.outcome import (
+    CLIMB_CLEARANCE,
+    FINAL_WINDOW,
+    STUCK_PROGRESS,
+    classify,
+    climb_progress,
+)
 from rbtools.dynamics.params import DynamicsParams
 from rbtools.dynamics.result import SimResult
 from rbtools.motor import GearMotor
@@ -176,9 +182,12 @@ def simulate(
     record_dt : sampling interval of the returned time series (s)
     stop_when_climbed : end ``after_climb`` s after the leading wheels are up
     stop_when_stuck : float, optional
-        End the run once the chassis has advanced less than :data:`STUCK_PROGRESS` r
-        over the last ``stop_when_stuck`` s (>= :data:`FINAL_WINDOW`), counted from the
-        end of the speed ramp: the run is then "stuck" as it would be later.  Default
+        End the run once it has progressed less than :data:`STUCK_PROGRESS` r over the
+        last ``stop_when_stuck`` s (>= :data:`FINAL_WINDOW`), counted from the end of
+        the speed ramp: the run is then "stuck" as it would be later.  Progress is
+        :func:`~rbtools.dynamics.outcome.climb_progress`, as in the classification: the
+        chassis' forward travel, or the rise of a leading wheel if more (a wheel
+        climbing the face of a step taller than r pulls the chassis back).  Default
         None: run the whole ``duration``.
     progress : callable ``f(t, duration)``, True for a text bar on stderr, or None
     callback : callable ``f(model, data)`` called at every recorded sample (e.g. to
@@ -345,7 +354,11 @@ def _run(run: _Run, messages: list[str]) -> SimResult:
         if (
             t_j >= stuck_from
             and j >= stuck_rows
-            and s * (buf[j - stuck_rows, xc] - row[xc]) < STUCK_PROGRESS * rover.r
+            and climb_progress(
+                s * (buf[j - stuck_rows, xc] - row[xc]),
+                [row[c] - buf[j - stuck_rows, c] for c in lz_cols],
+            )
+            < STUCK_PROGRESS * rover.r
         ):
             break
         if j == nrec:

@@ -1,5 +1,5 @@
 """Design the rover, not only the spring: gradient-based optimisation of the geometry,
-the payload position and the spring over the generated model (issue 14).
+the payload position and the spring over the generated model.
 
 :func:`optimise_design` builds a CasADi NLP whose constraints are the generated
 functions themselves (``step_phase_<wheel>_<direction>`` with its hoisted ``_consts``,
@@ -8,59 +8,11 @@ symbols: every gradient and Hessian IPOPT uses is CasADi's exact automatic deriv
 of the symbolic model, not a finite difference.  It is solved with IPOPT
 (``casadi.nlpsol("ipopt")``) from several starts.
 
-Objectives
-----------
-``"climbable_height"``
-    maximise the step height ``h`` such that every phase (A, B, C pressed with the
-    bogie forward) can start: for each phase ``k`` and each checked height the contact
-    forces ``x_k = (N_A, N_B, N_C, T_A, T_B, T_C)`` are NLP variables with
-    ``M_eq x_k = b_eq`` (the general equilibrium of the pressed pose), ``N >= 0``,
-    ``|T_i| <= f N_i`` (``f_face`` on the pressed wheel); the pose reachable
-    (``s4^2, s5^2 <= 1``), the wheels on top past the edge, and ``h <= h_max`` (Eq. 20).
-    :func:`rbtools.climbable_height` asks that every step *up to* ``h`` can be started,
-    and the set of feasible heights need not be an interval (a band of infeasible
-    heights below a feasible one occurs: the pressed wheel's face contact changes with
-    the height).  The NLP therefore checks the phases at a set of fractions of ``h``
-    (``n_heights``, default 8); after each solve the optimum is checked on a dense scan
-    and with :func:`rbtools.climbable_height`, and a height that fails is added to the
-    set (an exchange method for the semi-infinite constraint), until none does.
-``"min_friction"``
-    minimise the friction coefficient ``f`` (ground and face alike) with which every
-    phase can start at the given ``step_height`` (:func:`rbtools.min_friction`).
-``"load_disparity"``
-    minimise the flat-ground load disparity ``max_i |R_i - W/3| / (W/3)`` (epigraph
-    variable), the reactions from the generated ``reactions_rows_contact``.
-``"min_preload"``
-    minimise the spring preload ``M_k0 >= 0`` (N*m; ``spring_preload`` is the objective,
-    not a variable) with which every phase can start at every step height up to
-    ``step_height`` (default ``r``): the phases' rows at fractions of the step (and at
-    ``r``), the same exchange as the climbable height's, verified by
-    :func:`rbtools.design.verify.least_preload` (the least preload with
-    :func:`rbtools.climbable_height` at least the step, from a scan of preloads).
-``"slope_range"``
-    maximise the slope ``s`` (rad) such that on every uniform slope within ``+-s`` (up
-    and down) every wheel keeps a positive vertical reaction: the generated
-    ``reactions_rows_contact`` on the flat pose turned by each checked slope
-    (:func:`rbtools.design.nlp.slope_reactions`) at fractions of ``s``, both signs; a
-    reaction may dip below zero and rise again (a wheel unloads on a middling slope and
-    reloads on a steeper one), so after each solve the slopes within ``+-s`` are scanned
-    (:func:`rbtools.statics.reactions_on_slope`) and the least reaction of each failing
-    band is added, as for the climbable height; verified by
-    :func:`rbtools.design.verify.slope_limits_all`.
-
-Constraints (``constraints=``): ``"max_disparity"`` (flat-ground disparity <= value),
-``"min_flat_load"`` (every flat-ground reaction >= value * W), ``"min_height"`` (every
-phase can start at this step height, m, with ``friction``): with
-``objective="load_disparity"`` and ``"min_height"`` this is an epsilon-constraint point
-of the front of the two objectives.  The envelope and clearance (m), on the points of
-the flat-ground pose from the generated ``pose`` (wheel A's centre at x = 0, the ground
-at z = 0): ``"max_wheelbase"`` (``x_C - x_A``), ``"min_pivot_height"`` and
-``"max_pivot_height"`` (the height of the rocker pivot D, where the body hangs),
-``"min_clearance"`` (the ground clearance under the bogie and the rocker: both hinges,
-E, the bogie's apex and the rocker's lower end, and D, at least this high; the links
-run straight between the hinges and the wheel centres, so E and D are the lowest
-points of the linkage off the wheels).  :func:`rbtools.design.verify.envelope` gives the
-three quantities of a rover.
+The objectives (``"climbable_height"``, ``"min_friction"``, ``"load_disparity"``,
+``"min_preload"``, ``"slope_range"``) and the constraints (``"max_disparity"``,
+``"min_flat_load"``, ``"min_height"``, the envelope and clearance) are described in
+docs/model.md, "Design optimisation"; robust design (``friction_margin``,
+``tolerance``) is :mod:`rbtools.design.robust`'s.
 
 The NLP is built once per structure (objective, variables, constraints, direction,
 number of checked heights) under a module lock; the numbers (the rover, friction, step

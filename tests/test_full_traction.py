@@ -192,7 +192,8 @@ def test_symmetric_ground_is_the_half_rovers_traction_distribution():
     d = full_traction_distribution(rover, pose)
     _check(rover, pose, d)
     half = half_rover(rover)
-    t = traction_distribution(half, rb.solve_pose(half, h, al))
+    # the whole rover's tangential forces take either sign: the half rover's "brake"
+    t = traction_distribution(half, rb.solve_pose(half, h, al), drives="brake")
     assert d.mu_min == pytest.approx(t.ratio, rel=1e-8)  # both to their bisection tolerance
     assert np.abs(d.lateral).max() < 1e-9 * rover.weight
 

@@ -87,3 +87,19 @@ def test_bad_input_names_the_parameter(kw, match):
     f = args.pop("friction")
     with pytest.raises(ValueError, match=match):
         preload_heights(PAPER, f, **args)
+
+
+def test_the_advice_of_rbtools_design():
+    """preload_advice (printed by `rbtools design`): the ranges at f - margin, Eq. 10's
+    preload at f and whether it keeps the height, JSON-ready."""
+    import json
+
+    from rbtools.step.preload_height import preload_advice
+
+    adv = preload_advice(OPTIMUM, 0.57, friction_margin=0.02, drives="brake")
+    p = preload_heights(OPTIMUM, 0.55, drives="brake", n=61)
+    assert adv["friction"] == pytest.approx(0.55)
+    assert adv["keeping_Nm"] == [list(r) for r in p.keeping]
+    assert adv["eq10_preload_Nm"] == rb.min_preload(OPTIMUM, 0.57)
+    assert adv["eq10_keeps"] == p.keeps(adv["eq10_preload_Nm"])
+    json.dumps(adv, allow_nan=False)

@@ -546,6 +546,40 @@ def _value_lines(args, opt, start_value, fmt, verified: bool) -> list[str]:
     return lines
 
 
+def _preload_advice(args, opt, friction) -> dict | None:
+    """The preload advice for a climbable-height optimum, at the nominal friction of the
+    command line minus the optimum's friction margin."""
+    from rbtools.step.preload_height import preload_advice
+
+    if opt.objective != "climbable_height" or not opt.value > 0:
+        return None
+    a = opt.assumptions
+    df = float(opt.verification.get("friction_margin", 0.0) or 0.0)
+    return preload_advice(
+        opt.rover, static_friction(args, friction), friction_margin=df,
+        face_friction=args.face_friction, direction=a.direction, mass_model=a.mass_model,
+        drives=a.drives,
+    )  # fmt: skip
+
+
+def _preload_lines(adv: dict | None) -> list[str]:
+    if adv is None:
+        return []
+    if "error" in adv:
+        return [f"spring preload: {adv['error']}"]
+    ranges = ", ".join(f"{1000 * lo:.3f}-{1000 * hi:.3f}" for lo, hi in adv["keeping_Nm"])
+    lines = [
+        f"spring preload (the optimal rover at f = {adv['friction']:.4g}): its climbable height "
+        f"{1000 * adv['climbable_height_m']:.3f} mm holds for M_k0 in {ranges} N*mm; the "
+        f"highest climb {1000 * adv['best_height_m']:.3f} mm at "
+        f"{1000 * adv['best_preload_Nm']:.3f} N*mm"
+    ]
+    if "eq10_preload_Nm" in adv:
+        keeps = "keeps it" if adv["eq10_keeps"] else "does NOT keep it (a later phase fails)"
+        lines.append(f"Eq. 10's minimum preload {1000 * adv['eq10_preload_Nm']:.3f} N*mm {keeps}")
+    return lines
+
+
 def cmd_design(args) -> int:
     from rbtools.report.design_study import OBJECTIVE_UNITS
 
@@ -557,6 +591,9 @@ def cmd_design(args) -> int:
     vkey = f"_{vu}" if vu else ""
     start_value = rep.start[args.objective]
     data = _design_data(args, rover, rep, cons, start_value, vkey)
+    advice = _preload_advice(args, opt, friction)
+    if advice is not None:
+        data["preload"] = advice
     a = opt.assumptions
     fmt = {
         "m": lambda v: f"{v * 1000:.3f} mm",
@@ -568,6 +605,7 @@ def cmd_design(args) -> int:
         a.describe(),
         *_value_lines(args, opt, start_value, fmt, data["verified"]),
         *_dynamics_lines(rep.dynamics),
+        *_preload_lines(advice),
         table(
             ["variable", "start", "optimum", "d objective / d variable"],
             [

@@ -29,7 +29,7 @@ from rbtools.step.designs import check_drives, climbable_height_designs, design_
 from rbtools.step.phase import Direction
 from rbtools.step.preload_rows import flat_loads_map
 
-__all__ = ["PreloadHeights", "preload_heights"]
+__all__ = ["PreloadHeights", "preload_advice", "preload_heights"]
 
 
 @dataclass(frozen=True)
@@ -238,3 +238,45 @@ def _refine_best(rover, grid, h, k, f, ff, d, mass_model, drives, tol, eps):
             if hx > best_h:
                 best_M, best_h = float(x), float(hx)
     return best_M, best_h
+
+
+def preload_advice(
+    rover: Rover,
+    friction: float,
+    *,
+    friction_margin: float = 0.0,
+    face_friction: float | None = None,
+    direction: Direction | str = asm.DIRECTION,
+    mass_model: MassModel = asm.MASS_MODEL,
+    drives: str = asm.DRIVES,
+    n: int = 61,
+) -> dict:
+    """What a designer needs of the spring, JSON-ready (N*m, m): the preloads that keep
+    the rover's own climbable height at ``friction - friction_margin``
+    (:func:`preload_heights`), the preload that climbs highest there, and whether Eq.
+    10's minimum preload (:func:`rbtools.min_preload` at ``friction``, drive rule
+    grip_limit) keeps it.  A preload question without an answer is ``{"error": ...}``."""
+    from rbtools.step.preload import min_preload
+
+    f = float(friction) - float(friction_margin)
+    ff = None if face_friction is None else float(face_friction) - float(friction_margin)
+    try:
+        p = preload_heights(
+            rover, f, face_friction=ff, direction=direction, mass_model=mass_model,
+            drives=drives, n=n,
+        )  # fmt: skip
+    except ValueError as exc:
+        return {"error": str(exc)}
+    out = {
+        "friction": f,
+        "climbable_height_m": p.reference_height,
+        "keeping_Nm": [list(r) for r in p.keeping],
+        "best_preload_Nm": p.best_preload,
+        "best_height_m": p.best_height,
+    }
+    try:
+        m = min_preload(rover, friction, mass_model=mass_model, direction=direction)
+        out.update(eq10_preload_Nm=m, eq10_keeps=p.keeps(m))
+    except ValueError as exc:
+        out["eq10_error"] = str(exc)
+    return out

@@ -46,7 +46,6 @@ compat.install()
 if _TYPE_CHECKING:  # the names as static tools see them; at run time see _LAZY
     from rbtools.assumptions import Assumptions
     from rbtools.batch import reactions_batch, solve_pose_batch, static_reactions_batch
-    from rbtools.design.optimise import optimise_design
     from rbtools.design.sweep import sweep
     from rbtools.files.rover import RoverFileError, load_rover_file
     from rbtools.full.model import FullRover, full_pose, full_static_reactions, tip_over_angle
@@ -63,6 +62,7 @@ if _TYPE_CHECKING:  # the names as static tools see them; at run time see _LAZY
     from rbtools.step.preload import min_preload, min_preload_batch, min_preload_solution
     from rbtools.step.preload_lp import optimise_preload
     from rbtools.traction import Traction
+    from rbtools.verified import optimise_design
 
 #: public name -> the module that defines it, imported on first use (PEP 562), so that
 #: ``import rbtools`` loads neither NumPy nor CasADi nor the generated functions
@@ -76,7 +76,7 @@ _LAZY = {
     **dict.fromkeys(("against_step", "against_step_batch", "step_pose", "step_response"),
                     "rbtools.step.contact"),
     **dict.fromkeys(("climbable_height", "min_friction"), "rbtools.step.limits"),
-    "optimise_design": "rbtools.design.optimise",
+    "optimise_design": "rbtools.verified",
     "sweep": "rbtools.design.sweep",
     **dict.fromkeys(
         ("FullRover", "full_pose", "full_static_reactions", "tip_over_angle"), "rbtools.full.model"

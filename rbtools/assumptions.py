@@ -42,6 +42,12 @@ LINES = ("centre", "contact")
 DRIVE_MODES = ("brake", "propel")
 
 
+def check_choice(name: str, value, choices) -> None:
+    """ValueError naming ``name`` and the allowed ``choices`` unless ``value`` is one."""
+    if value not in choices:
+        raise ValueError(f"{name} must be one of {', '.join(map(repr, choices))}, got {value!r}")
+
+
 def check_mass_model(mass_model) -> str:
     if mass_model not in MASS_MODELS:
         raise ValueError(f"mass_model must be 'wheels' or 'body', got {mass_model!r}")

@@ -63,3 +63,15 @@ def as_traction(friction: float | Traction) -> Traction:
     if isinstance(friction, Traction):
         return friction
     return Traction(friction)
+
+
+def friction_coefficient(name: str, value) -> float:
+    """``value`` as a friction coefficient (a number in ``[0, FRICTION_MAX]``), or
+    ValueError naming ``name``."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{name} must be a friction coefficient (number), got {value!r}")
+    if not (0 <= value <= FRICTION_MAX):
+        raise ValueError(
+            f"{name} must be a finite coefficient >= 0 (at most {FRICTION_MAX:g}), got {value!r}"
+        )
+    return float(value)

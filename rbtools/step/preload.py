@@ -21,7 +21,7 @@ from typing import Literal
 import numpy as np
 
 from rbtools import assumptions as asm
-from rbtools.assumptions import Assumptions, MassModel
+from rbtools.assumptions import Assumptions, MassModel, check_choice
 from rbtools.kernels.runtime import evaluate_rows
 from rbtools.pose import WHEELS
 from rbtools.rover import Rover
@@ -50,7 +50,7 @@ from rbtools.step.preload_rows import (
     validate,
     weight_scale,
 )
-from rbtools.traction import FRICTION_MAX, Traction, as_traction
+from rbtools.traction import FRICTION_MAX, Traction, as_traction, friction_coefficient
 
 DriveRule = Literal["grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best"]
 DRIVE_RULES = ("grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best")
@@ -250,24 +250,6 @@ class _Messages:
 
     def __iter__(self):
         return (self[i] for i in range(self._n))
-
-
-def check_choice(name: str, value, choices) -> None:
-    """ValueError naming ``name`` and the allowed ``choices`` unless ``value`` is one."""
-    if value not in choices:
-        raise ValueError(f"{name} must be one of {', '.join(map(repr, choices))}, got {value!r}")
-
-
-def friction_coefficient(name: str, value) -> float:
-    """``value`` as a friction coefficient (a number in ``[0, FRICTION_MAX]``), or
-    ValueError naming ``name``."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ValueError(f"{name} must be a friction coefficient (number), got {value!r}")
-    if not (0 <= value <= FRICTION_MAX):
-        raise ValueError(
-            f"{name} must be a finite coefficient >= 0 (at most {FRICTION_MAX:g}), got {value!r}"
-        )
-    return float(value)
 
 
 def min_preload(

@@ -20,14 +20,13 @@ import casadi as ca
 import numpy as np
 
 from rbtools import assumptions as asm
-from rbtools.assumptions import Assumptions, MassModel
+from rbtools.assumptions import Assumptions, MassModel, check_choice
 from rbtools.pose import WHEELS
 from rbtools.rover import Rover
 from rbtools.statics import loads
 from rbtools.step.phase import Direction, Phase, grip_margins, grip_rows, step_phase
-from rbtools.step.preload import check_choice, friction_coefficient
 from rbtools.step.preload_rows import flat_loads_map
-from rbtools.traction import Traction, as_traction
+from rbtools.traction import Traction, as_traction, friction_coefficient
 
 DriveSplit = Literal["free", "equal"]
 

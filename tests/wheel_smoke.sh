@@ -124,8 +124,10 @@ import importlib.metadata, os, sys
 from pathlib import Path
 
 import rbtools as rb
-from rbtools import _resources, freshness
-from rbtools.kernels.runtime import backend_info, find_compiler
+from rbtools import _resources
+from rbtools.kernels import freshness
+from rbtools.kernels.backends import backend_info
+from rbtools.kernels.compile import find_compiler
 from rbtools.files.rover import PAPER_ROVER_FILE
 
 repo = Path(sys.argv[1]).resolve()

@@ -200,7 +200,7 @@ def test_agreement_on_the_paper_rover():
     assert a.above.outcomes[0][1].startswith("stuck")
     assert a.below.height == pytest.approx(0.95 * PAPER_HEIGHT_055)
     assert a.friction == (0.55, 0.55) and a.preload == 0.0
-    assert a.below.bogie_stops == pytest.approx((-math.radians(35), math.radians(35)))
+    assert a.below.bogie_stops is None  # the statics' model of a rover without stops
     s = a.summary()
     assert s["agrees"] and s["below"]["outcomes"]["rear"] == "climbed"
 
@@ -256,12 +256,25 @@ def test_check_climb_arguments_and_a_start_the_rover_cannot_take():
 def test_the_braking_optimum_disagrees_and_the_propelling_one_agrees():
     """The README optimum's 108.06 mm (drives that may brake) fails in MuJoCo already at
     0.95x (wheel A slips at the face; the middle and rear starts tip over), while its
-    climbable height with drives that only propel (32.57 mm) agrees."""
+    climbable height with drives that only propel (32.57 mm) agrees.  The model is the
+    statics' (no bogie stop: the rover has none)."""
     a = dynamic_agreement(OPTIMUM, OPTIMUM_HEIGHT, 0.55)
     assert not a.agrees and not a.holds
     assert a.verdict == "simulation fails below the statics' height"
     full = check_climb(OPTIMUM, 0.95 * OPTIMUM_HEIGHT, friction=0.55, stop_at_failure=False)
+    assert full.bogie_stops is None  # the rover has none, as in the statics
     assert dict(full.outcomes) == {
+        "front": "stuck, wheels slipping",
+        "middle": "stuck, wheels slipping",
+        "rear": "climbed",
+    }
+    # with DynamicsParams' +-35 deg stops (a stop the statics does not know) the middle
+    # and rear starts, posed beyond them, are snapped back and tip over
+    stopped = check_climb(
+        OPTIMUM, 0.95 * OPTIMUM_HEIGHT, friction=0.55, stop_at_failure=False,
+        params=DynamicsParams(),
+    )  # fmt: skip
+    assert dict(stopped.outcomes) == {
         "front": "stuck, wheels slipping",
         "middle": "tipped over",
         "rear": "tipped over",

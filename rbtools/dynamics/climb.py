@@ -148,8 +148,9 @@ def check_climb(
     Parameters
     ----------
     rover : Rover
-        Its geometry, masses, spring and joint stops (``bogie_range``, where given, is
-        the model's bogie stop; else ``params.bogie_stops``).
+        Its geometry, masses, spring and joint stops: the model's bogie stop is the
+        rover's ``bogie_range``, and a rover without one has none (the statics' model
+        of it) unless ``params`` gives ``bogie_stops``.
     height : float
         Step height (m), > 0.
     preload : float, optional
@@ -188,7 +189,9 @@ def check_climb(
     if not starts or any(s not in STARTS for s in starts):
         raise ValueError(f"starts must be a non-empty selection of {STARTS}, got {starts!r}")
     direction = Direction.of(direction)
-    p = (params or DynamicsParams()).with_(step_height=h)
+    # the statics' limits: no stop where the rover has none (DynamicsParams' +-35 deg
+    # fallback is for simulations of their own, not for a comparison with the statics)
+    p = (params or DynamicsParams(bogie_stops=None)).with_(step_height=h)
     T = climb_duration(rover, h, p) if duration is None else duration
     outcomes: list[tuple[str, str]] = []
     t_up: list[float] = []

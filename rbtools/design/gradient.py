@@ -14,7 +14,7 @@ import numpy as np
 
 from rbtools import assumptions as asm
 from rbtools.assumptions import MassModel
-from rbtools.design.nlp import Structure, initial_forces, p_index, params, solver
+from rbtools.design.nlp import Structure, count_solve, initial_forces, p_index, params, solver
 from rbtools.design.problem import DESIGN_VARIABLES, MAXIMISED, check_objective, settings
 from rbtools.design.verify import numeric_objective
 from rbtools.rover import Rover
@@ -71,11 +71,7 @@ def sensitivities(
         lbx[1 + 6 * k : 4 + 6 * k] = 0.0
     sol = S(x0=x0, p=P, lbx=lbx, ubx=np.inf, lbg=inner.lbg, ubg=inner.ubg)
     stats = S.stats()
-    for key in counts:
-        if key == "iterations":
-            counts[key] += int(stats.get("iter_count", 0))
-        elif key != "verification":
-            counts[key] += int(stats.get(f"n_call_{key}", 0))
+    count_solve(counts, stats)
     lam_p = np.asarray(sol["lam_p"], dtype=float).ravel()
     # value = -Vs f* (climbable height, f = -v) or f* (the others); d f*/dp = -lam_p
     dvalue = Vs * lam_p if objective in MAXIMISED else -Vs * lam_p  # Vs = 1: f, disparity

@@ -404,6 +404,54 @@ def _nlp(st: Structure) -> NLP:
     return _build(st)
 
 
+def variable_bounds(prob: NLP, lo, hi) -> tuple[np.ndarray, np.ndarray]:
+    """``(lbx, ubx)`` of ``prob``: the design within ``[lo, hi]`` (scaled), the
+    objective variable >= 0, every contact's normal forces >= 0, the rest free."""
+    lbx = np.full(len(prob.names_x), -np.inf)
+    ubx = np.full(len(prob.names_x), np.inf)
+    lbx[: prob.n_var], ubx[: prob.n_var] = lo, hi
+    lbx[prob.n_var] = 0.0
+    base = prob.n_var + 1
+    for k in range(len(prob.force_blocks)):
+        lbx[base + 6 * k : base + 6 * k + 3] = 0.0  # N >= 0
+    return lbx, ubx
+
+
+def count_solve(counts: dict, stats: dict) -> None:
+    """Add one IPOPT solve's ``stats`` to ``counts`` (``iterations`` and the
+    ``n_call_<key>`` of each other key but ``verification``, which is not IPOPT's)."""
+    for key in counts:
+        if key == "iterations":
+            counts[key] += int(stats.get("iter_count", 0))
+        elif key != "verification":
+            counts[key] += int(stats.get(f"n_call_{key}", 0))
+
+
+def ipopt_options(options: tuple) -> dict:
+    """The solver options of every design NLP, the caller's IPOPT ``options`` (pairs)
+    over the defaults."""
+    return {
+        "expand": True,
+        "print_time": False,
+        "error_on_fail": False,
+        # a NaN at a trial point (a pose that does not close) is IPOPT's to handle by
+        # backtracking; CasADi would print it as a warning on stderr
+        "show_eval_warnings": False,
+        # exact bounds (no relaxation) and a tight violation: the optimum must pass the
+        # numeric checks of rbtools.step.limits, whose tolerance is ~1e-11 N
+        "ipopt": {
+            "print_level": 0,
+            "sb": "yes",
+            "tol": 1e-10,
+            "constr_viol_tol": 1e-11,
+            "bound_relax_factor": 0.0,
+            "acceptable_tol": 1e-7,
+            "max_iter": 500,
+            **dict(options),
+        },
+    }
+
+
 def solver(st: Structure, options: tuple) -> tuple[NLP, ca.Function]:
     """The NLP of ``st`` (built once, under the module lock) and this thread's IPOPT."""
     cache = getattr(_tls, "solvers", None)
@@ -414,27 +462,7 @@ def solver(st: Structure, options: tuple) -> tuple[NLP, ca.Function]:
     with _lock:
         prob = _nlp(st)
         if S is None:
-            opts = {
-                "expand": True,
-                "print_time": False,
-                "error_on_fail": False,
-                # a NaN at a trial point (a pose that does not close) is IPOPT's to handle
-                # by backtracking; CasADi would print it as a warning on stderr
-                "show_eval_warnings": False,
-                # exact bounds (no relaxation) and a tight violation: the optimum must
-                # pass the numeric checks of rbtools.step.limits, whose tolerance is ~1e-11 N
-                "ipopt": {
-                    "print_level": 0,
-                    "sb": "yes",
-                    "tol": 1e-10,
-                    "constr_viol_tol": 1e-11,
-                    "bound_relax_factor": 0.0,
-                    "acceptable_tol": 1e-7,
-                    "max_iter": 500,
-                    **dict(options),
-                },
-            }
-            S = ca.nlpsol(f"design_{st.objective}", "ipopt", prob.nlp, opts)
+            S = ca.nlpsol(f"design_{st.objective}", "ipopt", prob.nlp, ipopt_options(options))
             cache[key] = S
     return prob, S
 

@@ -44,7 +44,15 @@ from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, MassModel
 from rbtools.design import robust
 from rbtools.design.gradient import sensitivities
-from rbtools.design.nlp import Structure, initial_forces, p_index, params, solver
+from rbtools.design.nlp import (
+    Structure,
+    count_solve,
+    initial_forces,
+    p_index,
+    params,
+    solver,
+    variable_bounds,
+)
 from rbtools.design.problem import (
     DESIGN_VARIABLES,
     MAXIMISED,
@@ -431,13 +439,8 @@ def _solve(run: _Run, fracs, x_init_list, round_no) -> list:
         run.Vs,
         fracs,
     )
-    lbx = np.full(len(prob.names_x), -np.inf)
-    ubx = np.full(len(prob.names_x), np.inf)
-    lbx[: prob.n_var], ubx[: prob.n_var] = run.lo, run.hi
-    lbx[prob.n_var] = 0.0
+    lbx, ubx = variable_bounds(prob, run.lo, run.hi)
     base = prob.n_var + 1
-    for k in range(len(prob.force_blocks)):
-        lbx[base + 6 * k : base + 6 * k + 3] = 0.0  # N >= 0
     out = []
     for k, (xu, v0, forces) in enumerate(x_init_list):
         x0 = np.zeros(len(prob.names_x))
@@ -448,11 +451,7 @@ def _solve(run: _Run, fracs, x_init_list, round_no) -> list:
             x0 = initial_forces(prob, x0, P, run.W)
         sol = S(x0=x0, p=P, lbx=lbx, ubx=ubx, lbg=prob.lbg, ubg=prob.ubg)
         stats = S.stats()
-        for key in counts:
-            if key == "iterations":
-                counts[key] += int(stats.get("iter_count", 0))
-            else:
-                counts[key] += int(stats.get(f"n_call_{key}", 0))
+        count_solve(counts, stats)
         xs = np.asarray(sol["x"], dtype=float).ravel()
         gv = np.asarray(sol["g"], dtype=float).ravel()
         viol = np.maximum(prob.lbg - gv, 0).max(initial=0) + np.maximum(gv - prob.ubg, 0).max(

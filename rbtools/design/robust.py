@@ -41,11 +41,14 @@ from rbtools.design.nlp import (
     Structure,
     checked_height,
     climb_block,
+    count_solve,
     flat_block,
     initial_forces,
+    ipopt_options,
     joint_limit_rows,
     p_index,
     params,
+    variable_bounds,
 )
 from rbtools.design.problem import ENVELOPE, rover_at
 from rbtools.design.verify import failing_fractions
@@ -292,25 +295,7 @@ def solver(rs: RobustStructure, options: tuple) -> tuple[NLP, ca.Function]:
     with _lock:
         prob = _nlp(rs)
         if S is None:
-            opts = {
-                "expand": True,
-                "print_time": False,
-                "error_on_fail": False,
-                # a NaN at a trial point (a pose that does not close) is IPOPT's to handle
-                # by backtracking; CasADi would print it as a warning on stderr
-                "show_eval_warnings": False,
-                "ipopt": {
-                    "print_level": 0,
-                    "sb": "yes",
-                    "tol": 1e-10,
-                    "constr_viol_tol": 1e-11,
-                    "bound_relax_factor": 0.0,
-                    "acceptable_tol": 1e-7,
-                    "max_iter": 500,
-                    **dict(options),
-                },
-            }
-            S = ca.nlpsol("design_robust", "ipopt", prob.nlp, opts)
+            S = ca.nlpsol("design_robust", "ipopt", prob.nlp, ipopt_options(options))
             if len(cache) > 32:
                 cache.clear()
             cache[key] = S
@@ -501,11 +486,7 @@ def scenario_sensitivities(run, structure, r_opt, x0, fractions, scen) -> tuple[
         lbx[1 + 6 * k : 4 + 6 * k] = 0.0
     sol = S(x0=x0, p=P, lbx=lbx, ubx=np.inf, lbg=prob.lbg, ubg=prob.ubg)
     stats = S.stats()
-    for key in run.counts:
-        if key == "iterations":
-            run.counts[key] += int(stats.get("iter_count", 0))
-        elif key != "verification":
-            run.counts[key] += int(stats.get(f"n_call_{key}", 0))
+    count_solve(run.counts, stats)
     dvalue = run.Vs * np.asarray(sol["lam_p"], dtype=float).ravel()
     out = {n: float(dvalue[p_index(f"theta:{n}")]) for n in DESIGN_FIELDS}
     for n in ("W_b", "W_w", "friction", "face_friction"):
@@ -541,23 +522,13 @@ def solve_scenarios(run, structure, fractions, scen: np.ndarray, xs, round_no: i
     )
     P = scenario_params(P0, variables, scen)
     nv = prob.n_var
-    lbx = np.full(len(prob.names_x), -np.inf)
-    ubx = np.full(len(prob.names_x), np.inf)
-    lbx[:nv], ubx[:nv] = run.lo, run.hi
-    lbx[nv] = 0.0
-    base = nv + 1
-    for k in range(len(prob.force_blocks)):
-        lbx[base + 6 * k : base + 6 * k + 3] = 0.0
+    lbx, ubx = variable_bounds(prob, run.lo, run.hi)
     x0 = np.zeros(len(prob.names_x))
     x0[: nv + 1] = xs[: nv + 1]
     x0 = initial_forces(prob, x0, P, run.W)
     sol = S(x0=x0, p=P, lbx=lbx, ubx=ubx, lbg=prob.lbg, ubg=prob.ubg)
     stats = S.stats()
-    for key in counts:
-        if key == "iterations":
-            counts[key] += int(stats.get("iter_count", 0))
-        elif key != "verification":
-            counts[key] += int(stats.get(f"n_call_{key}", 0))
+    count_solve(counts, stats)
     x = np.asarray(sol["x"], dtype=float).ravel()
     gv = np.asarray(sol["g"], dtype=float).ravel()
     viol = max(

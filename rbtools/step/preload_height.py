@@ -27,7 +27,7 @@ from rbtools.rover import Rover
 from rbtools.statics import loads
 from rbtools.step.designs import check_drives, climbable_height_designs, design_rows
 from rbtools.step.phase import Direction
-from rbtools.step.preload_rows import flat_loads_map
+from rbtools.step.preload_rows import flat_loads_map, weight_scale
 
 __all__ = ["PreloadHeights", "preload_advice", "preload_heights"]
 
@@ -163,8 +163,8 @@ def preload_heights(
             "no preload keeps every wheel loaded on flat ground between "
             f"{1000 * lo:.4g} and {1000 * hi:.4g} N*mm"
         )
-    W, r = sum(loads(rover, mass_model)[:1]) + 3 * loads(rover, mass_model)[1], rover.r
-    eps = (1e-6 * W * r) if tol_nm is None else float(tol_nm)
+    Wr = weight_scale(loads(rover, mass_model)) * rover.r
+    eps = 1e-6 * Wr if tol_nm is None else float(tol_nm)
     hi_in = hi - 1e-9 * (hi - lo)  # just inside the lift-off
     M = np.linspace(lo, hi_in, n)
     M0 = float(rover.spring_preload)

@@ -28,6 +28,7 @@ import sympy as sp
 
 from derive import step as ST
 from derive.functions.common import STATUS_BITS, hoist
+from derive.functions.design import build_design_flat, build_design_phases
 from derive.functions.full import (
     build_full_body,
     build_full_pose,
@@ -105,6 +106,18 @@ BUILDERS = {
 for _name in ROW_KERNELS:
     BUILDERS[_name] = functools.partial(lambda n: hoisted(n)[0], _name)
     BUILDERS[f"{_name}_consts"] = functools.partial(lambda n: hoisted(n)[1], _name)
+
+
+def built(name: str) -> ca.Function:
+    """The function ``name`` of :data:`BUILDERS` (for the builders that compose others)."""
+    return BUILDERS[name]()[0]
+
+
+#: the design kernels (one design per row: every input a row input), compositions of the
+#: functions above
+for _dir in ST.ORDER:
+    BUILDERS[f"design_phases_{_dir}"] = functools.partial(build_design_phases, _dir, built)
+BUILDERS["design_flat"] = functools.partial(build_design_flat, built)
 
 # -- C code ----------------------------------------------------------------------------
 C_FILE = "kernels.c"

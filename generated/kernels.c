@@ -56,7 +56,16 @@
 #define casadi_f13 CASADI_PREFIX(f13)
 #define casadi_f130 CASADI_PREFIX(f130)
 #define casadi_f131 CASADI_PREFIX(f131)
+#define casadi_f132 CASADI_PREFIX(f132)
+#define casadi_f133 CASADI_PREFIX(f133)
+#define casadi_f134 CASADI_PREFIX(f134)
+#define casadi_f135 CASADI_PREFIX(f135)
+#define casadi_f136 CASADI_PREFIX(f136)
+#define casadi_f137 CASADI_PREFIX(f137)
+#define casadi_f138 CASADI_PREFIX(f138)
+#define casadi_f139 CASADI_PREFIX(f139)
 #define casadi_f14 CASADI_PREFIX(f14)
+#define casadi_f140 CASADI_PREFIX(f140)
 #define casadi_f15 CASADI_PREFIX(f15)
 #define casadi_f16 CASADI_PREFIX(f16)
 #define casadi_f17 CASADI_PREFIX(f17)
@@ -42091,6 +42100,4505 @@ CASADI_SYMBOL_EXPORT int min_preload_zero_C_rocker_forward_consts_work_bytes(cas
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* design_phases_bogie_forward:(theta[10],wl[2],one_sided,H)->(M_eq_A[24],b_eq_A[4],status_A,psi_A,points_A[10],face_angle_A,M_eq_B[24],b_eq_B[4],status_B,psi_B,points_B[10],face_angle_B,M_eq_C[24],b_eq_C[4],status_C,psi_C,points_C[10],face_angle_C,psi0) */
+static int casadi_f132(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72;
+  a00=arg[0]? arg[0][4] : 0;
+  a01=arg[3]? arg[3][0] : 0;
+  a02=(a00<=a01);
+  a03=-1.5707963267948966e+00;
+  a04=(a02?a03:0);
+  a05=(!a02);
+  a06=(a00-a01);
+  a07=(a06/a00);
+  a08=acos(a07);
+  a08=(-a08);
+  a08=(a05?a08:0);
+  a04=(a04+a08);
+  a08=sin(a04);
+  a09=(-a08);
+  if (res[0]!=0) res[0][0]=a09;
+  a10=cos(a04);
+  if (res[0]!=0) res[0][1]=a10;
+  a11=(a10*a00);
+  a12=arg[0]? arg[0][0] : 0;
+  a13=arg[0]? arg[0][5] : 0;
+  a14=sin(a13);
+  a15=arg[0]? arg[0][1] : 0;
+  a14=(a14*a15);
+  a14=(-a14);
+  a16=cos(a13);
+  a16=(a15*a16);
+  a16=(a12-a16);
+  a14=atan2(a14,a16);
+  a16=(-a14);
+  a17=sin(a16);
+  a17=(a12*a17);
+  a11=(a11+a17);
+  a17=(a08*a11);
+  a18=cos(a14);
+  a18=(a12*a18);
+  a19=(a08*a00);
+  a19=(a18-a19);
+  a20=(a10*a19);
+  a17=(a17+a20);
+  a17=(-a17);
+  if (res[0]!=0) res[0][2]=a17;
+  a17=0.;
+  if (res[0]!=0) res[0][3]=a17;
+  if (res[0]!=0) res[0][4]=a17;
+  a20=1.;
+  if (res[0]!=0) res[0][5]=a20;
+  a21=(a13-a14);
+  a22=cos(a21);
+  a22=(a15*a22);
+  a23=(-a22);
+  if (res[0]!=0) res[0][6]=a23;
+  if (res[0]!=0) res[0][7]=a17;
+  if (res[0]!=0) res[0][8]=a17;
+  if (res[0]!=0) res[0][9]=a20;
+  if (res[0]!=0) res[0][10]=a17;
+  a23=arg[0]? arg[0][6] : 0;
+  a24=sin(a23);
+  a25=arg[0]? arg[0][3] : 0;
+  a26=(a24*a25);
+  a27=arg[0]? arg[0][2] : 0;
+  a28=cos(a23);
+  a28=(a25*a28);
+  a28=(a27-a28);
+  a26=atan2(a26,a28);
+  a29=(a14-a13);
+  a30=sin(a29);
+  a30=(a15*a30);
+  a28=casadi_sq(a28);
+  a24=casadi_sq(a24);
+  a31=casadi_sq(a25);
+  a24=(a24*a31);
+  a28=(a28+a24);
+  a28=sqrt(a28);
+  a28=(a30/a28);
+  a24=asin(a28);
+  a24=(a26-a24);
+  a31=-3.1415926535897931e+00;
+  a24=(a24+a31);
+  a32=(a24+a23);
+  a33=cos(a32);
+  a34=(a33*a25);
+  a35=cos(a24);
+  a35=(a27*a35);
+  a36=(a34-a35);
+  if (res[0]!=0) res[0][11]=a36;
+  a36=(-a10);
+  if (res[0]!=0) res[0][12]=a36;
+  if (res[0]!=0) res[0][13]=a09;
+  a08=(a08*a19);
+  a10=(a10*a11);
+  a08=(a08-a10);
+  if (res[0]!=0) res[0][14]=a08;
+  if (res[0]!=0) res[0][15]=a17;
+  a08=-1.;
+  if (res[0]!=0) res[0][16]=a08;
+  if (res[0]!=0) res[0][17]=a17;
+  a21=sin(a21);
+  a21=(a15*a21);
+  a21=(a00+a21);
+  a21=(-a21);
+  if (res[0]!=0) res[0][18]=a21;
+  if (res[0]!=0) res[0][19]=a17;
+  if (res[0]!=0) res[0][20]=a08;
+  if (res[0]!=0) res[0][21]=a17;
+  if (res[0]!=0) res[0][22]=a17;
+  a21=(-a24);
+  a21=sin(a21);
+  a21=(a27*a21);
+  a21=(a00+a21);
+  a10=(-a32);
+  a11=sin(a10);
+  a11=(a25*a11);
+  a21=(a21-a11);
+  a21=(-a21);
+  if (res[0]!=0) res[0][23]=a21;
+  if (res[1]!=0) res[1][0]=a17;
+  a21=arg[1]? arg[1][0] : 0;
+  a11=3.;
+  a19=arg[1]? arg[1][1] : 0;
+  a09=(a11*a19);
+  a09=(a21+a09);
+  if (res[1]!=0) res[1][1]=a09;
+  a09=arg[2]? arg[2][0] : 0;
+  a36=(a17<a09);
+  a37=arg[0]? arg[0][8] : 0;
+  a38=arg[0]? arg[0][9] : 0;
+  a39=(a38==a17);
+  a39=(!a39);
+  a40=(a23+a31);
+  a41=asin(a28);
+  a42=(a41-a26);
+  a40=(a40-a42);
+  a40=(a40-a14);
+  a43=(a23+a31);
+  a44=sin(a13);
+  a44=(a44*a15);
+  a44=(-a44);
+  a45=cos(a13);
+  a45=(a15*a45);
+  a45=(a12-a45);
+  a44=atan2(a44,a45);
+  a45=(a44-a13);
+  a45=sin(a45);
+  a45=(a15*a45);
+  a46=cos(a23);
+  a46=(a25*a46);
+  a46=(a27-a46);
+  a47=casadi_sq(a46);
+  a48=sin(a23);
+  a49=casadi_sq(a48);
+  a50=casadi_sq(a25);
+  a49=(a49*a50);
+  a47=(a47+a49);
+  a47=sqrt(a47);
+  a45=(a45/a47);
+  a45=asin(a45);
+  a48=(a48*a25);
+  a48=atan2(a48,a46);
+  a45=(a45-a48);
+  a43=(a43-a45);
+  a43=(a43-a44);
+  a44=(a40-a43);
+  a44=(a44*a38);
+  a39=(a39?a44:0);
+  a39=(a37+a39);
+  a44=casadi_fmax(a17,a39);
+  a44=(a36?a44:0);
+  a36=(!a36);
+  a36=(a36?a39:0);
+  a44=(a44+a36);
+  a22=(a22*a19);
+  a22=(a44-a22);
+  a18=(a18*a19);
+  a22=(a22-a18);
+  if (res[1]!=0) res[1][2]=a22;
+  a33=(a33*a21);
+  a33=(a33*a25);
+  a22=arg[0]? arg[0][7] : 0;
+  a18=(a21*a22);
+  a44=(a44+a18);
+  a35=(a35-a34);
+  a35=(a19*a35);
+  a44=(a44+a35);
+  a33=(a33-a44);
+  if (res[1]!=0) res[1][3]=a33;
+  a28=casadi_fabs(a28);
+  a28=(a28<=a20);
+  a28=(!a28);
+  a33=2.;
+  a28=(a28?a33:0);
+  a44=128.;
+  a35=cos(a24);
+  a35=(a27*a35);
+  a32=cos(a32);
+  a32=(a25*a32);
+  a34=(a35-a32);
+  a18=(a07*a34);
+  a36=cos(a14);
+  a36=(a12*a36);
+  a02=(a02?a20:0);
+  a39=casadi_sq(a06);
+  a45=casadi_sq(a00);
+  a39=(a39/a45);
+  a39=(a20-a39);
+  a39=sqrt(a39);
+  a39=(a05?a39:0);
+  a02=(a02+a39);
+  a39=(a02*a00);
+  a45=(a36+a39);
+  a48=(a07*a45);
+  a48=(a05?a48:0);
+  a16=sin(a16);
+  a16=(a12*a16);
+  a46=(a05?a06:0);
+  a46=(a16+a46);
+  a47=(a02*a46);
+  a48=(a48-a47);
+  a48=(a18*a48);
+  a48=(-a48);
+  a48=(a05?a48:0);
+  a47=(a02*a34);
+  a46=(a07*a46);
+  a46=(a05?a46:0);
+  a49=(a13-a14);
+  a50=cos(a49);
+  a51=(a50*a15);
+  a52=(a02*a51);
+  a46=(a46-a52);
+  a45=(a02*a45);
+  a46=(a46+a45);
+  a46=(a47*a46);
+  a48=(a48-a46);
+  a46=casadi_sq(a07);
+  a45=(a50*a46);
+  a45=(a45*a34);
+  a45=(a45*a15);
+  a45=(a05?a45:0);
+  a45=(a05?a45:0);
+  a48=(a48+a45);
+  a45=(a48!=a17);
+  a48=casadi_fabs(a48);
+  a53=casadi_inf;
+  a48=(a48<a53);
+  a54=(a07*a51);
+  a55=(a54*a32);
+  a56=(a07*a36);
+  a57=(a56*a35);
+  a55=(a55+a57);
+  a55=(a05?a55:0);
+  a57=(a02*a16);
+  a58=(a57*a35);
+  a55=(a55-a58);
+  a58=(a54*a35);
+  a58=(-a58);
+  a58=(a05?a58:0);
+  a55=(a55+a58);
+  a56=(a32*a56);
+  a56=(-a56);
+  a56=(a05?a56:0);
+  a55=(a55+a56);
+  a57=(a32*a57);
+  a55=(a55+a57);
+  a24=(-a24);
+  a24=sin(a24);
+  a24=(a27*a24);
+  a24=(a00+a24);
+  a10=sin(a10);
+  a10=(a25*a10);
+  a24=(a24-a10);
+  a10=(a52*a24);
+  a10=(a55+a10);
+  a10=casadi_fabs(a10);
+  a10=(a10<a53);
+  a57=(a46*a39);
+  a56=(-a57);
+  a56=(a05?a56:0);
+  a56=(a05?a56:0);
+  a58=casadi_sq(a02);
+  a59=(a02*a58);
+  a59=(a00*a59);
+  a56=(a56-a59);
+  a60=(a46*a36);
+  a61=(-a60);
+  a61=(a05?a61:0);
+  a61=(a05?a61:0);
+  a56=(a56+a61);
+  a61=(a58*a36);
+  a56=(a56-a61);
+  a62=(a46*a51);
+  a62=(a05?a62:0);
+  a62=(a05?a62:0);
+  a56=(a56+a62);
+  a62=(a58*a51);
+  a56=(a56+a62);
+  a62=(a56*a24);
+  a62=casadi_fabs(a62);
+  a62=(a62<a53);
+  a63=(a46*a35);
+  a64=(a16*a63);
+  a64=(a05?a64:0);
+  a64=(a05?a64:0);
+  a65=(a58*a35);
+  a66=(a16*a65);
+  a64=(a64+a66);
+  a66=(a65*a06);
+  a66=(a05?a66:0);
+  a64=(a64+a66);
+  a66=(a07*a46);
+  a66=(a00*a66);
+  a67=(a66*a35);
+  a67=(a05?a67:0);
+  a67=(a05?a67:0);
+  a67=(a05?a67:0);
+  a64=(a64+a67);
+  a46=(a46*a32);
+  a67=(a46*a16);
+  a67=(-a67);
+  a67=(a05?a67:0);
+  a67=(a05?a67:0);
+  a64=(a64+a67);
+  a58=(a58*a32);
+  a67=(a58*a16);
+  a64=(a64-a67);
+  a06=(a58*a06);
+  a06=(-a06);
+  a06=(a05?a06:0);
+  a64=(a64+a06);
+  a66=(a32*a66);
+  a66=(-a66);
+  a66=(a05?a66:0);
+  a66=(a05?a66:0);
+  a66=(a05?a66:0);
+  a64=(a64+a66);
+  a60=(a05?a60:0);
+  a60=(a05?a60:0);
+  a60=(a60+a61);
+  a60=(a60+a59);
+  a57=(a05?a57:0);
+  a57=(a05?a57:0);
+  a60=(a60+a57);
+  a57=(a60*a24);
+  a57=(a64-a57);
+  a57=casadi_fabs(a57);
+  a57=(a57<a53);
+  a24=(a54*a24);
+  a24=(a05?a24:0);
+  a16=(a07*a16);
+  a61=(a16*a35);
+  a61=(a05?a61:0);
+  a66=(a02*a36);
+  a06=(a66*a32);
+  a61=(a61-a06);
+  a06=(a63*a00);
+  a06=(a05?a06:0);
+  a06=(a05?a06:0);
+  a61=(a61+a06);
+  a06=(a65*a00);
+  a61=(a61+a06);
+  a06=(a52*a35);
+  a61=(a61-a06);
+  a66=(a66*a35);
+  a61=(a61+a66);
+  a66=(a46*a00);
+  a66=(-a66);
+  a66=(a05?a66:0);
+  a66=(a05?a66:0);
+  a61=(a61+a66);
+  a66=(a58*a00);
+  a61=(a61-a66);
+  a16=(a16*a32);
+  a16=(-a16);
+  a16=(a05?a16:0);
+  a61=(a61+a16);
+  a16=(a52*a32);
+  a61=(a61+a16);
+  a24=(a24-a61);
+  a24=casadi_fabs(a24);
+  a24=(a24<a53);
+  a49=sin(a49);
+  a49=(a15*a49);
+  a49=(a00+a49);
+  a16=(a34*a49);
+  a66=(a02*a16);
+  a55=(a55+a66);
+  a55=casadi_fabs(a55);
+  a55=(a55<a53);
+  a66=(a05?a63:0);
+  a66=(a05?a66:0);
+  a66=(a66+a65);
+  a06=(-a46);
+  a06=(a05?a06:0);
+  a06=(a05?a06:0);
+  a66=(a66+a06);
+  a66=(a66-a58);
+  a49=(a66*a49);
+  a64=(a64-a49);
+  a64=casadi_fabs(a64);
+  a64=(a64<a53);
+  a16=(a07*a16);
+  a16=(a05?a16:0);
+  a16=(a16-a61);
+  a16=casadi_fabs(a16);
+  a16=(a16<a53);
+  a47=(a47-a52);
+  a47=casadi_fabs(a47);
+  a47=(a47<a53);
+  a61=casadi_fabs(a56);
+  a61=(a61<a53);
+  a49=(a60-a66);
+  a49=casadi_fabs(a49);
+  a49=(a49<a53);
+  a18=(a54-a18);
+  a18=(-a18);
+  a18=(a05?a18:0);
+  a18=casadi_fabs(a18);
+  a18=(a18<a53);
+  a06=(a11*a19);
+  a06=(a21+a06);
+  a67=(a06*a52);
+  a67=(a67*a34);
+  a68=(a36*a19);
+  a51=(a51*a19);
+  a68=(a68+a51);
+  a51=(a34*a68);
+  a02=(a02*a51);
+  a69=(a21*a22);
+  a70=(a32*a21);
+  a69=(a69-a70);
+  a70=(a34*a19);
+  a70=(a69+a70);
+  a52=(a52*a70);
+  a02=(a02+a52);
+  a67=(a67-a02);
+  a67=casadi_fabs(a67);
+  a67=(a67<a53);
+  a56=(a70*a56);
+  a56=casadi_fabs(a56);
+  a56=(a56<a53);
+  a70=(a70*a60);
+  a68=(a68*a66);
+  a70=(a70+a68);
+  a68=(a63*a36);
+  a66=(a46*a39);
+  a68=(a68-a66);
+  a68=(a05?a68:0);
+  a68=(a05?a68:0);
+  a65=(a65*a36);
+  a68=(a68+a65);
+  a32=(a59*a32);
+  a68=(a68-a32);
+  a46=(a46*a36);
+  a46=(-a46);
+  a46=(a05?a46:0);
+  a46=(a05?a46:0);
+  a68=(a68+a46);
+  a58=(a58*a36);
+  a68=(a68-a58);
+  a63=(a63*a39);
+  a63=(a05?a63:0);
+  a63=(a05?a63:0);
+  a68=(a68+a63);
+  a59=(a59*a35);
+  a68=(a68+a59);
+  a68=(a06*a68);
+  a70=(a70-a68);
+  a70=casadi_fabs(a70);
+  a70=(a70<a53);
+  a50=(a07*a50);
+  a50=(a50*a06);
+  a50=(a50*a34);
+  a50=(a50*a15);
+  a07=(a07*a51);
+  a34=(a34*a19);
+  a69=(a69+a34);
+  a54=(a54*a69);
+  a07=(a07+a54);
+  a50=(a50-a07);
+  a05=(a05?a50:0);
+  a05=casadi_fabs(a05);
+  a05=(a05<a53);
+  a05=(a05?a20:0);
+  a70=(a70?a05:0);
+  a56=(a56?a70:0);
+  a67=(a67?a56:0);
+  a18=(a18?a67:0);
+  a49=(a49?a18:0);
+  a61=(a61?a49:0);
+  a47=(a47?a61:0);
+  a16=(a16?a47:0);
+  a64=(a64?a16:0);
+  a55=(a55?a64:0);
+  a24=(a24?a55:0);
+  a57=(a57?a24:0);
+  a62=(a62?a57:0);
+  a10=(a10?a62:0);
+  a48=(a48?a10:0);
+  a45=(a45?a48:0);
+  a45=(a20-a45);
+  a45=(a44*a45);
+  a28=(a28+a45);
+  a45=256.;
+  a48=(a38==a17);
+  a10=(a48?a20:0);
+  a48=(!a48);
+  a43=casadi_fabs(a43);
+  a43=(a43<a53);
+  a43=(a43?a20:0);
+  a48=(a48?a43:0);
+  a10=(a10+a48);
+  a10=(a20-a10);
+  a10=(a45*a10);
+  a28=(a28+a10);
+  if (res[2]!=0) res[2][0]=a28;
+  if (res[3]!=0) res[3][0]=a40;
+  if (res[4]!=0) res[4][0]=a17;
+  if (res[4]!=0) res[4][1]=a00;
+  a40=cos(a14);
+  a40=(a12*a40);
+  a29=cos(a29);
+  a29=(a15*a29);
+  a29=(a40-a29);
+  if (res[4]!=0) res[4][2]=a29;
+  a14=sin(a14);
+  a14=(a12*a14);
+  a14=(a00-a14);
+  a30=(a30+a14);
+  if (res[4]!=0) res[4][3]=a30;
+  a26=(a26+a23);
+  a26=(a26-a41);
+  a41=cos(a26);
+  a41=(a25*a41);
+  a41=(a40-a41);
+  a30=cos(a42);
+  a30=(a27*a30);
+  a30=(a41+a30);
+  if (res[4]!=0) res[4][4]=a30;
+  a26=sin(a26);
+  a26=(a25*a26);
+  a26=(a14+a26);
+  a42=sin(a42);
+  a42=(a27*a42);
+  a42=(a26+a42);
+  if (res[4]!=0) res[4][5]=a42;
+  if (res[4]!=0) res[4][6]=a41;
+  if (res[4]!=0) res[4][7]=a26;
+  if (res[4]!=0) res[4][8]=a40;
+  if (res[4]!=0) res[4][9]=a14;
+  if (res[5]!=0) res[5][0]=a04;
+  if (res[6]!=0) res[6][0]=a17;
+  if (res[6]!=0) res[6][1]=a20;
+  a04=sin(a13);
+  a14=(a04*a15);
+  a14=(-a14);
+  a40=cos(a13);
+  a40=(a15*a40);
+  a40=(a12-a40);
+  a14=atan2(a14,a40);
+  a40=casadi_sq(a40);
+  a04=casadi_sq(a04);
+  a26=casadi_sq(a15);
+  a04=(a04*a26);
+  a40=(a40+a04);
+  a40=sqrt(a40);
+  a40=(a01/a40);
+  a04=asin(a40);
+  a14=(a14+a04);
+  a04=cos(a14);
+  a04=(a12*a04);
+  a26=(-a04);
+  if (res[6]!=0) res[6][2]=a26;
+  if (res[6]!=0) res[6][3]=a17;
+  a26=(a00<=a01);
+  a41=(a26?a03:0);
+  a42=(!a26);
+  a30=(a00-a01);
+  a29=(a30/a00);
+  a28=acos(a29);
+  a28=(-a28);
+  a28=(a42?a28:0);
+  a41=(a41+a28);
+  a28=sin(a41);
+  a10=(-a28);
+  if (res[6]!=0) res[6][4]=a10;
+  a48=cos(a41);
+  if (res[6]!=0) res[6][5]=a48;
+  a43=(a00*a48);
+  a62=(a13-a14);
+  a57=sin(a62);
+  a57=(a15*a57);
+  a43=(a43+a57);
+  a24=(a43*a28);
+  a62=cos(a62);
+  a62=(a15*a62);
+  a55=(a00*a28);
+  a55=(a62-a55);
+  a64=(a55*a48);
+  a24=(a24+a64);
+  a24=(-a24);
+  if (res[6]!=0) res[6][6]=a24;
+  if (res[6]!=0) res[6][7]=a17;
+  if (res[6]!=0) res[6][8]=a17;
+  if (res[6]!=0) res[6][9]=a20;
+  if (res[6]!=0) res[6][10]=a17;
+  a24=sin(a23);
+  a64=(a24*a25);
+  a16=cos(a23);
+  a16=(a25*a16);
+  a16=(a27-a16);
+  a64=atan2(a64,a16);
+  a47=(a14-a13);
+  a61=sin(a47);
+  a61=(a15*a61);
+  a16=casadi_sq(a16);
+  a24=casadi_sq(a24);
+  a49=casadi_sq(a25);
+  a24=(a24*a49);
+  a16=(a16+a24);
+  a16=sqrt(a16);
+  a16=(a61/a16);
+  a24=asin(a16);
+  a49=(a64-a24);
+  a49=(a49+a31);
+  a18=(a49+a23);
+  a67=cos(a18);
+  a56=(a67*a25);
+  a70=cos(a49);
+  a70=(a27*a70);
+  a05=(a56-a70);
+  if (res[6]!=0) res[6][11]=a05;
+  if (res[6]!=0) res[6][12]=a08;
+  if (res[6]!=0) res[6][13]=a17;
+  a05=(-a14);
+  a05=sin(a05);
+  a05=(a12*a05);
+  a05=(a00+a05);
+  a50=(-a05);
+  if (res[6]!=0) res[6][14]=a50;
+  if (res[6]!=0) res[6][15]=a17;
+  a50=(-a48);
+  if (res[6]!=0) res[6][16]=a50;
+  if (res[6]!=0) res[6][17]=a10;
+  a55=(a55*a28);
+  a43=(a43*a48);
+  a55=(a55-a43);
+  if (res[6]!=0) res[6][18]=a55;
+  if (res[6]!=0) res[6][19]=a17;
+  if (res[6]!=0) res[6][20]=a08;
+  if (res[6]!=0) res[6][21]=a17;
+  if (res[6]!=0) res[6][22]=a17;
+  a49=(-a49);
+  a49=sin(a49);
+  a49=(a27*a49);
+  a49=(a00+a49);
+  a18=(-a18);
+  a18=sin(a18);
+  a18=(a25*a18);
+  a49=(a49-a18);
+  a18=(-a49);
+  if (res[6]!=0) res[6][23]=a18;
+  if (res[7]!=0) res[7][0]=a17;
+  a18=(a11*a19);
+  a18=(a21+a18);
+  if (res[7]!=0) res[7][1]=a18;
+  a18=(a17<a09);
+  a55=(a38==a17);
+  a55=(!a55);
+  a43=(a23+a31);
+  a48=(a24-a64);
+  a43=(a43-a48);
+  a43=(a43-a14);
+  a28=(a23+a31);
+  a10=sin(a13);
+  a10=(a10*a15);
+  a10=(-a10);
+  a50=cos(a13);
+  a50=(a15*a50);
+  a50=(a12-a50);
+  a10=atan2(a10,a50);
+  a50=(a10-a13);
+  a50=sin(a50);
+  a50=(a15*a50);
+  a07=cos(a23);
+  a07=(a25*a07);
+  a07=(a27-a07);
+  a54=casadi_sq(a07);
+  a69=sin(a23);
+  a34=casadi_sq(a69);
+  a51=casadi_sq(a25);
+  a34=(a34*a51);
+  a54=(a54+a34);
+  a54=sqrt(a54);
+  a50=(a50/a54);
+  a50=asin(a50);
+  a69=(a69*a25);
+  a69=atan2(a69,a07);
+  a50=(a50-a69);
+  a28=(a28-a50);
+  a28=(a28-a10);
+  a10=(a43-a28);
+  a10=(a10*a38);
+  a55=(a55?a10:0);
+  a55=(a37+a55);
+  a10=casadi_fmax(a17,a55);
+  a10=(a18?a10:0);
+  a18=(!a18);
+  a18=(a18?a55:0);
+  a10=(a10+a18);
+  a18=(a62*a19);
+  a55=(a10-a18);
+  a50=(a04*a19);
+  a55=(a55-a50);
+  if (res[7]!=0) res[7][2]=a55;
+  a67=(a67*a21);
+  a67=(a67*a25);
+  a55=(a21*a22);
+  a10=(a10+a55);
+  a55=(a70-a56);
+  a69=(a19*a55);
+  a10=(a10+a69);
+  a67=(a67-a10);
+  if (res[7]!=0) res[7][3]=a67;
+  a40=casadi_fabs(a40);
+  a40=(a40<=a20);
+  a40=(!a40);
+  a40=(a40?a20:0);
+  a16=casadi_fabs(a16);
+  a16=(a16<=a20);
+  a16=(!a16);
+  a16=(a16?a33:0);
+  a40=(a40+a16);
+  a16=64.;
+  a47=cos(a47);
+  a47=(a15*a47);
+  a47=(a04-a47);
+  a26=(a26?a20:0);
+  a67=casadi_sq(a30);
+  a10=casadi_sq(a00);
+  a67=(a67/a10);
+  a67=(a20-a67);
+  a67=sqrt(a67);
+  a67=(a42?a67:0);
+  a26=(a26+a67);
+  a67=casadi_fabs(a26);
+  a67=(a00*a67);
+  a67=(a47-a67);
+  a67=(a17<=a67);
+  a67=(a67?a20:0);
+  a67=(a20-a67);
+  a67=(a16*a67);
+  a40=(a40+a67);
+  a67=(a29*a04);
+  a10=(a55*a67);
+  a10=(-a10);
+  a10=(a42?a10:0);
+  a69=(-a29);
+  a69=(a42?a69:0);
+  a69=(a04+a69);
+  a07=(a26*a69);
+  a10=(a10-a07);
+  a10=(a29*a10);
+  a07=(a29*a55);
+  a54=(a26*a00);
+  a34=(a62+a54);
+  a51=(a29*a34);
+  a06=(a42?a51:0);
+  a68=(a42?a30:0);
+  a68=(a68+a57);
+  a59=(a26*a68);
+  a06=(a06-a59);
+  a35=(a07*a06);
+  a10=(a10+a35);
+  a10=(a42?a10:0);
+  a35=(a26*a04);
+  a63=(a55*a35);
+  a06=(a06-a63);
+  a69=(a29*a69);
+  a69=(a42?a69:0);
+  a06=(a06+a69);
+  a06=(a26*a06);
+  a10=(a10+a06);
+  a51=(-a51);
+  a51=(a42?a51:0);
+  a59=(a59+a51);
+  a68=(a29*a68);
+  a68=(a42?a68:0);
+  a34=(a26*a34);
+  a68=(a68+a34);
+  a68=(a55*a68);
+  a59=(a59+a68);
+  a59=(a26*a59);
+  a10=(a10+a59);
+  a59=(a10!=a17);
+  a10=casadi_fabs(a10);
+  a10=(a10<a53);
+  a68=(a70*a67);
+  a34=(a29*a62);
+  a51=(a34*a56);
+  a68=(a68+a51);
+  a68=(a42?a68:0);
+  a51=(a26*a57);
+  a06=(a51*a56);
+  a68=(a68-a06);
+  a34=(a70*a34);
+  a34=(-a34);
+  a34=(a42?a34:0);
+  a68=(a68+a34);
+  a51=(a70*a51);
+  a68=(a68+a51);
+  a51=(a67*a56);
+  a51=(-a51);
+  a51=(a42?a51:0);
+  a68=(a68+a51);
+  a51=(a35*a49);
+  a51=(a68-a51);
+  a51=casadi_fabs(a51);
+  a51=(a51<a53);
+  a34=casadi_sq(a29);
+  a06=(a54*a34);
+  a69=(-a06);
+  a69=(a42?a69:0);
+  a69=(a42?a69:0);
+  a39=casadi_sq(a26);
+  a58=(a26*a39);
+  a58=(a00*a58);
+  a69=(a69-a58);
+  a36=(a62*a34);
+  a46=(-a36);
+  a46=(a42?a46:0);
+  a46=(a42?a46:0);
+  a69=(a69+a46);
+  a46=(a62*a39);
+  a69=(a69-a46);
+  a32=(a04*a34);
+  a32=(a42?a32:0);
+  a32=(a42?a32:0);
+  a69=(a69+a32);
+  a32=(a04*a39);
+  a69=(a69+a32);
+  a32=(a69*a49);
+  a32=casadi_fabs(a32);
+  a32=(a32<a53);
+  a65=(a29*a57);
+  a66=(a70*a65);
+  a66=(a42?a66:0);
+  a60=(a70*a35);
+  a66=(a66-a60);
+  a60=(a70*a34);
+  a02=(a60*a00);
+  a02=(a42?a02:0);
+  a02=(a42?a02:0);
+  a66=(a66+a02);
+  a02=(a70*a39);
+  a52=(a02*a00);
+  a66=(a66+a52);
+  a52=(a26*a62);
+  a71=(a52*a56);
+  a66=(a66-a71);
+  a52=(a70*a52);
+  a66=(a66+a52);
+  a52=(a35*a56);
+  a66=(a66+a52);
+  a65=(a65*a56);
+  a65=(-a65);
+  a65=(a42?a65:0);
+  a66=(a66+a65);
+  a65=(a34*a56);
+  a52=(a65*a00);
+  a52=(-a52);
+  a52=(a42?a52:0);
+  a52=(a42?a52:0);
+  a66=(a66+a52);
+  a39=(a56*a39);
+  a52=(a39*a00);
+  a66=(a66-a52);
+  a52=(a67*a49);
+  a52=(-a52);
+  a52=(a42?a52:0);
+  a52=(a66+a52);
+  a52=casadi_fabs(a52);
+  a52=(a52<a53);
+  a36=(a42?a36:0);
+  a36=(a42?a36:0);
+  a36=(a36+a46);
+  a36=(a36+a58);
+  a06=(a42?a06:0);
+  a06=(a42?a06:0);
+  a36=(a36+a06);
+  a49=(a36*a49);
+  a34=(a29*a34);
+  a34=(a00*a34);
+  a06=(a70*a34);
+  a06=(a42?a06:0);
+  a46=(a60*a57);
+  a06=(a06+a46);
+  a06=(a42?a06:0);
+  a46=(a02*a30);
+  a06=(a06+a46);
+  a06=(a42?a06:0);
+  a46=(a02*a57);
+  a06=(a06+a46);
+  a34=(a34*a56);
+  a34=(-a34);
+  a34=(a42?a34:0);
+  a34=(a42?a34:0);
+  a34=(a42?a34:0);
+  a06=(a06+a34);
+  a30=(a30*a39);
+  a30=(-a30);
+  a30=(a42?a30:0);
+  a06=(a06+a30);
+  a30=(a57*a65);
+  a30=(-a30);
+  a30=(a42?a30:0);
+  a30=(a42?a30:0);
+  a06=(a06+a30);
+  a57=(a57*a39);
+  a06=(a06-a57);
+  a49=(a49-a06);
+  a49=casadi_fabs(a49);
+  a49=(a49<a53);
+  a57=(a55*a05);
+  a30=(a26*a57);
+  a68=(a68-a30);
+  a68=casadi_fabs(a68);
+  a68=(a68<a53);
+  a57=(a29*a57);
+  a57=(-a57);
+  a57=(a42?a57:0);
+  a57=(a57+a66);
+  a57=casadi_fabs(a57);
+  a57=(a57<a53);
+  a66=(a42?a60:0);
+  a66=(a42?a66:0);
+  a66=(a66+a02);
+  a30=(-a65);
+  a30=(a42?a30:0);
+  a30=(a42?a30:0);
+  a66=(a66+a30);
+  a66=(a66-a39);
+  a05=(a66*a05);
+  a05=(a05-a06);
+  a05=casadi_fabs(a05);
+  a05=(a05<a53);
+  a06=(a26*a55);
+  a06=(a35-a06);
+  a06=casadi_fabs(a06);
+  a06=(a06<a53);
+  a30=casadi_fabs(a69);
+  a30=(a30<a53);
+  a34=(a67-a07);
+  a34=(a42?a34:0);
+  a34=casadi_fabs(a34);
+  a34=(a34<a53);
+  a46=(a66-a36);
+  a46=casadi_fabs(a46);
+  a46=(a46<a53);
+  a50=(a50+a18);
+  a18=(a55*a50);
+  a26=(a26*a18);
+  a71=(a11*a19);
+  a71=(a21+a71);
+  a63=(a71*a63);
+  a26=(a26-a63);
+  a63=(a21*a22);
+  a72=(a56*a21);
+  a63=(a63-a72);
+  a55=(a55*a19);
+  a63=(a63+a55);
+  a35=(a63*a35);
+  a26=(a26+a35);
+  a26=casadi_fabs(a26);
+  a26=(a26<a53);
+  a69=(a63*a69);
+  a69=casadi_fabs(a69);
+  a69=(a69<a53);
+  a29=(a29*a18);
+  a67=(a63*a67);
+  a29=(a29+a67);
+  a67=(a04*a71);
+  a67=(a67*a07);
+  a29=(a29-a67);
+  a29=(a42?a29:0);
+  a29=casadi_fabs(a29);
+  a29=(a29<a53);
+  a67=(a60*a62);
+  a67=(a42?a67:0);
+  a67=(a42?a67:0);
+  a02=(a02*a62);
+  a67=(a67+a02);
+  a56=(a58*a56);
+  a67=(a67-a56);
+  a56=(a54*a65);
+  a56=(-a56);
+  a56=(a42?a56:0);
+  a56=(a42?a56:0);
+  a67=(a67+a56);
+  a70=(a70*a58);
+  a67=(a67+a70);
+  a60=(a60*a54);
+  a60=(a42?a60:0);
+  a60=(a42?a60:0);
+  a67=(a67+a60);
+  a65=(a62*a65);
+  a65=(-a65);
+  a65=(a42?a65:0);
+  a42=(a42?a65:0);
+  a67=(a67+a42);
+  a62=(a62*a39);
+  a67=(a67-a62);
+  a71=(a71*a67);
+  a63=(a63*a36);
+  a71=(a71-a63);
+  a50=(a50*a66);
+  a71=(a71-a50);
+  a71=casadi_fabs(a71);
+  a71=(a71<a53);
+  a71=(a71?a20:0);
+  a29=(a29?a71:0);
+  a69=(a69?a29:0);
+  a26=(a26?a69:0);
+  a46=(a46?a26:0);
+  a34=(a34?a46:0);
+  a30=(a30?a34:0);
+  a06=(a06?a30:0);
+  a05=(a05?a06:0);
+  a57=(a57?a05:0);
+  a68=(a68?a57:0);
+  a49=(a49?a68:0);
+  a52=(a52?a49:0);
+  a32=(a32?a52:0);
+  a51=(a51?a32:0);
+  a10=(a10?a51:0);
+  a59=(a59?a10:0);
+  a59=(a20-a59);
+  a59=(a44*a59);
+  a40=(a40+a59);
+  a59=(a38==a17);
+  a10=(a59?a20:0);
+  a59=(!a59);
+  a28=casadi_fabs(a28);
+  a28=(a28<a53);
+  a28=(a28?a20:0);
+  a59=(a59?a28:0);
+  a10=(a10+a59);
+  a10=(a20-a10);
+  a10=(a45*a10);
+  a40=(a40+a10);
+  if (res[8]!=0) res[8][0]=a40;
+  if (res[9]!=0) res[9][0]=a43;
+  if (res[10]!=0) res[10][0]=a17;
+  a43=(a01+a00);
+  if (res[10]!=0) res[10][1]=a43;
+  if (res[10]!=0) res[10][2]=a47;
+  a14=sin(a14);
+  a14=(a12*a14);
+  a43=(a43-a14);
+  a61=(a61+a43);
+  if (res[10]!=0) res[10][3]=a61;
+  a64=(a64+a23);
+  a64=(a64-a24);
+  a24=cos(a64);
+  a24=(a25*a24);
+  a24=(a04-a24);
+  a61=cos(a48);
+  a61=(a27*a61);
+  a61=(a24+a61);
+  if (res[10]!=0) res[10][4]=a61;
+  a64=sin(a64);
+  a64=(a25*a64);
+  a64=(a43+a64);
+  a48=sin(a48);
+  a48=(a27*a48);
+  a48=(a64+a48);
+  if (res[10]!=0) res[10][5]=a48;
+  if (res[10]!=0) res[10][6]=a24;
+  if (res[10]!=0) res[10][7]=a64;
+  if (res[10]!=0) res[10][8]=a04;
+  if (res[10]!=0) res[10][9]=a43;
+  if (res[11]!=0) res[11][0]=a41;
+  if (res[12]!=0) res[12][0]=a17;
+  if (res[12]!=0) res[12][1]=a20;
+  a41=sin(a13);
+  a41=(a41*a15);
+  a41=(-a41);
+  a43=cos(a13);
+  a43=(a15*a43);
+  a43=(a12-a43);
+  a41=atan2(a41,a43);
+  a43=cos(a41);
+  a43=(a12*a43);
+  a04=(-a43);
+  if (res[12]!=0) res[12][2]=a04;
+  if (res[12]!=0) res[12][3]=a17;
+  if (res[12]!=0) res[12][4]=a17;
+  if (res[12]!=0) res[12][5]=a20;
+  a04=(a13-a41);
+  a64=cos(a04);
+  a64=(a15*a64);
+  a24=(-a64);
+  if (res[12]!=0) res[12][6]=a24;
+  if (res[12]!=0) res[12][7]=a17;
+  a24=(a00<=a01);
+  a03=(a24?a03:0);
+  a48=(!a24);
+  a61=(a00-a01);
+  a14=(a61/a00);
+  a47=acos(a14);
+  a47=(-a47);
+  a47=(a48?a47:0);
+  a03=(a03+a47);
+  a47=sin(a03);
+  a40=(-a47);
+  if (res[12]!=0) res[12][8]=a40;
+  a10=cos(a03);
+  if (res[12]!=0) res[12][9]=a10;
+  if (res[12]!=0) res[12][10]=a17;
+  a59=sin(a23);
+  a28=(a59*a25);
+  a51=cos(a23);
+  a51=(a25*a51);
+  a51=(a27-a51);
+  a28=atan2(a28,a51);
+  a32=(a41-a13);
+  a52=sin(a32);
+  a52=(a15*a52);
+  a49=(a52-a01);
+  a51=casadi_sq(a51);
+  a59=casadi_sq(a59);
+  a68=casadi_sq(a25);
+  a59=(a59*a68);
+  a51=(a51+a59);
+  a51=sqrt(a51);
+  a49=(a49/a51);
+  a51=asin(a49);
+  a59=(a28-a51);
+  a59=(a59+a31);
+  a68=(a59+a23);
+  a57=cos(a68);
+  a05=(a57*a25);
+  a06=cos(a59);
+  a06=(a27*a06);
+  a30=(a05-a06);
+  a34=(a47*a00);
+  a30=(a30+a34);
+  a34=(a10*a30);
+  a46=(a10*a00);
+  a59=(-a59);
+  a59=sin(a59);
+  a59=(a27*a59);
+  a46=(a46+a59);
+  a68=(-a68);
+  a68=sin(a68);
+  a26=(a25*a68);
+  a46=(a46-a26);
+  a26=(a47*a46);
+  a34=(a34-a26);
+  if (res[12]!=0) res[12][11]=a34;
+  if (res[12]!=0) res[12][12]=a08;
+  if (res[12]!=0) res[12][13]=a17;
+  a34=(-a41);
+  a26=sin(a34);
+  a26=(a12*a26);
+  a26=(a00+a26);
+  a26=(-a26);
+  if (res[12]!=0) res[12][14]=a26;
+  if (res[12]!=0) res[12][15]=a17;
+  if (res[12]!=0) res[12][16]=a08;
+  if (res[12]!=0) res[12][17]=a17;
+  a04=sin(a04);
+  a04=(a15*a04);
+  a04=(a00+a04);
+  a04=(-a04);
+  if (res[12]!=0) res[12][18]=a04;
+  if (res[12]!=0) res[12][19]=a17;
+  a04=(-a10);
+  if (res[12]!=0) res[12][20]=a04;
+  if (res[12]!=0) res[12][21]=a40;
+  if (res[12]!=0) res[12][22]=a17;
+  a47=(a47*a30);
+  a10=(a10*a46);
+  a47=(a47+a10);
+  a47=(-a47);
+  if (res[12]!=0) res[12][23]=a47;
+  if (res[13]!=0) res[13][0]=a17;
+  a47=(a11*a19);
+  a47=(a21+a47);
+  if (res[13]!=0) res[13][1]=a47;
+  a09=(a17<a09);
+  a47=(a38==a17);
+  a47=(!a47);
+  a10=(a23+a31);
+  a46=(a51-a28);
+  a10=(a10-a46);
+  a10=(a10-a41);
+  a30=(a23+a31);
+  a40=sin(a13);
+  a40=(a40*a15);
+  a40=(-a40);
+  a04=cos(a13);
+  a04=(a15*a04);
+  a04=(a12-a04);
+  a40=atan2(a40,a04);
+  a04=(a40-a13);
+  a04=sin(a04);
+  a04=(a15*a04);
+  a26=cos(a23);
+  a26=(a25*a26);
+  a26=(a27-a26);
+  a69=casadi_sq(a26);
+  a29=sin(a23);
+  a71=casadi_sq(a29);
+  a50=casadi_sq(a25);
+  a71=(a71*a50);
+  a69=(a69+a71);
+  a69=sqrt(a69);
+  a04=(a04/a69);
+  a04=asin(a04);
+  a29=(a29*a25);
+  a29=atan2(a29,a26);
+  a04=(a04-a29);
+  a30=(a30-a04);
+  a30=(a30-a40);
+  a40=(a10-a30);
+  a40=(a40*a38);
+  a47=(a47?a40:0);
+  a37=(a37+a47);
+  a47=casadi_fmax(a17,a37);
+  a47=(a09?a47:0);
+  a09=(!a09);
+  a09=(a09?a37:0);
+  a47=(a47+a09);
+  a64=(a64*a19);
+  a64=(a47-a64);
+  a43=(a43*a19);
+  a64=(a64-a43);
+  if (res[13]!=0) res[13][2]=a64;
+  a57=(a57*a21);
+  a57=(a57*a25);
+  a64=(a21*a22);
+  a47=(a47+a64);
+  a64=(a06-a05);
+  a64=(a19*a64);
+  a47=(a47+a64);
+  a47=(a57-a47);
+  if (res[13]!=0) res[13][3]=a47;
+  a49=casadi_fabs(a49);
+  a49=(a49<=a20);
+  a49=(!a49);
+  a49=(a49?a33:0);
+  a33=cos(a41);
+  a33=(a12*a33);
+  a28=(a28+a23);
+  a28=(a28-a51);
+  a51=cos(a28);
+  a51=(a25*a51);
+  a51=(a33-a51);
+  a47=cos(a46);
+  a47=(a27*a47);
+  a47=(a51+a47);
+  a32=cos(a32);
+  a32=(a15*a32);
+  a32=(a33-a32);
+  a43=(a47-a32);
+  a24=(a24?a20:0);
+  a09=casadi_sq(a61);
+  a37=casadi_sq(a00);
+  a09=(a09/a37);
+  a09=(a20-a09);
+  a09=sqrt(a09);
+  a09=(a48?a09:0);
+  a24=(a24+a09);
+  a09=casadi_fabs(a24);
+  a09=(a00*a09);
+  a43=(a43-a09);
+  a43=(a17<=a43);
+  a09=(a47-a09);
+  a09=(a17<=a09);
+  a09=(a09?a20:0);
+  a43=(a43?a09:0);
+  a43=(a20-a43);
+  a16=(a16*a43);
+  a49=(a49+a16);
+  a16=(a24*a00);
+  a43=(a05-a16);
+  a43=(a43-a06);
+  a09=(a24*a43);
+  a37=(a48?a61:0);
+  a37=(a37+a59);
+  a68=(a68*a25);
+  a37=(a37-a68);
+  a40=(a14*a37);
+  a40=(-a40);
+  a40=(a48?a40:0);
+  a09=(a09+a40);
+  a40=(a20+a09);
+  a04=cos(a41);
+  a29=(a04*a12);
+  a43=(a14*a43);
+  a43=(a48?a43:0);
+  a37=(a24*a37);
+  a43=(a43+a37);
+  a43=(a14*a43);
+  a37=(a29*a43);
+  a37=(a48?a37:0);
+  a26=(a13-a41);
+  a69=cos(a26);
+  a71=(a69*a15);
+  a50=(a24*a71);
+  a37=(a37-a50);
+  a40=(a40*a37);
+  a37=(a24*a29);
+  a66=(a14*a69);
+  a66=(a66*a15);
+  a66=(a48?a66:0);
+  a66=(a09+a66);
+  a66=(a37*a66);
+  a40=(a40+a66);
+  a09=(a29*a09);
+  a09=(a71+a09);
+  a43=(a43*a09);
+  a43=(-a43);
+  a43=(a48?a43:0);
+  a40=(a40+a43);
+  a43=(a24*a69);
+  a43=(a43*a15);
+  a09=(a14*a29);
+  a66=(a48?a09:0);
+  a08=(a08+a66);
+  a43=(a43*a08);
+  a40=(a40-a43);
+  a43=(a40!=a17);
+  a40=casadi_fabs(a40);
+  a40=(a40<a53);
+  a08=(a09*a06);
+  a08=(a48?a08:0);
+  a66=(a68*a50);
+  a63=(a59*a37);
+  a66=(a66+a63);
+  a08=(a08-a66);
+  a66=(a14*a71);
+  a63=(a66*a05);
+  a63=(a48?a63:0);
+  a08=(a08+a63);
+  a63=(a68*a37);
+  a08=(a08+a63);
+  a63=(a59*a50);
+  a08=(a08+a63);
+  a63=(a09*a05);
+  a63=(-a63);
+  a63=(a48?a63:0);
+  a08=(a08+a63);
+  a63=(a66*a06);
+  a63=(-a63);
+  a63=(a48?a63:0);
+  a08=(a08+a63);
+  a08=casadi_fabs(a08);
+  a08=(a08<a53);
+  a63=(a68*a66);
+  a36=(a59*a09);
+  a63=(a63+a36);
+  a36=casadi_sq(a14);
+  a67=(a29*a00);
+  a62=(a36*a67);
+  a62=(a48?a62:0);
+  a63=(a63+a62);
+  a63=(a48?a63:0);
+  a62=casadi_sq(a24);
+  a67=(a67*a62);
+  a63=(a63+a67);
+  a67=(a37*a05);
+  a63=(a63-a67);
+  a67=(a50*a06);
+  a63=(a63-a67);
+  a09=(a68*a09);
+  a09=(-a09);
+  a09=(a48?a09:0);
+  a63=(a63+a09);
+  a66=(a59*a66);
+  a66=(-a66);
+  a66=(a48?a66:0);
+  a63=(a63+a66);
+  a66=(a71*a00);
+  a09=(a36*a66);
+  a09=(-a09);
+  a09=(a48?a09:0);
+  a09=(a48?a09:0);
+  a63=(a63+a09);
+  a37=(a37*a06);
+  a63=(a63+a37);
+  a66=(a66*a62);
+  a63=(a63-a66);
+  a50=(a50*a05);
+  a63=(a63+a50);
+  a63=casadi_fabs(a63);
+  a63=(a63<a53);
+  a61=(a61*a62);
+  a50=(a59*a36);
+  a50=(a48?a50:0);
+  a61=(a61+a50);
+  a61=(a48?a61:0);
+  a59=(a59*a62);
+  a61=(a61+a59);
+  a59=(a14*a36);
+  a59=(a00*a59);
+  a59=(a48?a59:0);
+  a59=(a48?a59:0);
+  a59=(a48?a59:0);
+  a61=(a61+a59);
+  a59=(a68*a36);
+  a59=(-a59);
+  a59=(a48?a59:0);
+  a59=(a48?a59:0);
+  a61=(a61+a59);
+  a68=(a68*a62);
+  a61=(a61-a68);
+  a68=(a29*a61);
+  a59=(a36*a05);
+  a16=(a16*a36);
+  a59=(a59-a16);
+  a59=(a48?a59:0);
+  a59=(a48?a59:0);
+  a05=(a62*a05);
+  a59=(a59+a05);
+  a05=(a24*a62);
+  a05=(a00*a05);
+  a59=(a59-a05);
+  a05=(a36*a06);
+  a05=(-a05);
+  a05=(a48?a05:0);
+  a05=(a48?a05:0);
+  a59=(a59+a05);
+  a06=(a62*a06);
+  a59=(a59-a06);
+  a26=sin(a26);
+  a26=(a15*a26);
+  a26=(a00+a26);
+  a26=(a59*a26);
+  a06=(a68+a26);
+  a06=casadi_fabs(a06);
+  a06=(a06<a53);
+  a61=(a71*a61);
+  a26=(a26+a61);
+  a26=casadi_fabs(a26);
+  a26=(a26<a53);
+  a34=sin(a34);
+  a34=(a12*a34);
+  a34=(a00+a34);
+  a34=(a59*a34);
+  a68=(a68+a34);
+  a68=casadi_fabs(a68);
+  a68=(a68<a53);
+  a34=(a34+a61);
+  a34=casadi_fabs(a34);
+  a34=(a34<a53);
+  a61=(a29-a71);
+  a24=(a24*a61);
+  a05=casadi_fabs(a24);
+  a05=(a05<a53);
+  a16=(a61*a14);
+  a16=(-a16);
+  a16=(a48?a16:0);
+  a16=casadi_fabs(a16);
+  a16=(a16<a53);
+  a36=(a48?a36:0);
+  a36=(a48?a36:0);
+  a36=(a36+a62);
+  a62=(a29*a36);
+  a50=(a59+a62);
+  a50=casadi_fabs(a50);
+  a50=(a50<a53);
+  a66=(a36*a69);
+  a66=(a15*a66);
+  a66=(a59+a66);
+  a66=casadi_fabs(a66);
+  a66=(a66<a53);
+  a22=(a21*a22);
+  a22=(a22+a64);
+  a22=(a22-a57);
+  a24=(a24*a22);
+  a24=casadi_fabs(a24);
+  a24=(a24<a53);
+  a14=(a14*a22);
+  a14=(a14*a61);
+  a14=(-a14);
+  a48=(a48?a14:0);
+  a48=casadi_fabs(a48);
+  a48=(a48<a53);
+  a11=(a11*a19);
+  a21=(a21+a11);
+  a21=(a59*a21);
+  a29=(a21*a29);
+  a11=(a69*a19);
+  a11=(a11*a15);
+  a04=(a04*a19);
+  a04=(a04*a12);
+  a11=(a11+a04);
+  a59=(a59*a11);
+  a29=(a29-a59);
+  a62=(a62*a22);
+  a29=(a29+a62);
+  a29=casadi_fabs(a29);
+  a29=(a29<a53);
+  a71=(a71*a21);
+  a59=(a59-a71);
+  a69=(a69*a22);
+  a69=(a69*a36);
+  a69=(a69*a15);
+  a59=(a59-a69);
+  a59=casadi_fabs(a59);
+  a59=(a59<a53);
+  a59=(a59?a20:0);
+  a29=(a29?a59:0);
+  a48=(a48?a29:0);
+  a24=(a24?a48:0);
+  a66=(a66?a24:0);
+  a50=(a50?a66:0);
+  a16=(a16?a50:0);
+  a05=(a05?a16:0);
+  a34=(a34?a05:0);
+  a68=(a68?a34:0);
+  a68=(a63?a68:0);
+  a68=(a08?a68:0);
+  a26=(a26?a68:0);
+  a06=(a06?a26:0);
+  a63=(a63?a06:0);
+  a08=(a08?a63:0);
+  a40=(a40?a08:0);
+  a43=(a43?a40:0);
+  a43=(a20-a43);
+  a44=(a44*a43);
+  a49=(a49+a44);
+  a38=(a38==a17);
+  a44=(a38?a20:0);
+  a38=(!a38);
+  a30=casadi_fabs(a30);
+  a30=(a30<a53);
+  a30=(a30?a20:0);
+  a38=(a38?a30:0);
+  a44=(a44+a38);
+  a20=(a20-a44);
+  a45=(a45*a20);
+  a49=(a49+a45);
+  if (res[14]!=0) res[14][0]=a49;
+  if (res[15]!=0) res[15][0]=a10;
+  if (res[16]!=0) res[16][0]=a17;
+  a01=(a01+a00);
+  if (res[16]!=0) res[16][1]=a01;
+  if (res[16]!=0) res[16][2]=a32;
+  a41=sin(a41);
+  a41=(a12*a41);
+  a01=(a01-a41);
+  a52=(a52+a01);
+  if (res[16]!=0) res[16][3]=a52;
+  if (res[16]!=0) res[16][4]=a47;
+  a28=sin(a28);
+  a28=(a25*a28);
+  a28=(a01+a28);
+  a46=sin(a46);
+  a46=(a27*a46);
+  a46=(a28+a46);
+  if (res[16]!=0) res[16][5]=a46;
+  if (res[16]!=0) res[16][6]=a51;
+  if (res[16]!=0) res[16][7]=a28;
+  if (res[16]!=0) res[16][8]=a33;
+  if (res[16]!=0) res[16][9]=a01;
+  if (res[17]!=0) res[17][0]=a03;
+  a31=(a23+a31);
+  a03=sin(a13);
+  a03=(a03*a15);
+  a03=(-a03);
+  a01=cos(a13);
+  a01=(a15*a01);
+  a12=(a12-a01);
+  a03=atan2(a03,a12);
+  a13=(a03-a13);
+  a13=sin(a13);
+  a15=(a15*a13);
+  a13=cos(a23);
+  a13=(a25*a13);
+  a27=(a27-a13);
+  a13=casadi_sq(a27);
+  a23=sin(a23);
+  a12=casadi_sq(a23);
+  a01=casadi_sq(a25);
+  a12=(a12*a01);
+  a13=(a13+a12);
+  a13=sqrt(a13);
+  a15=(a15/a13);
+  a15=asin(a15);
+  a23=(a23*a25);
+  a23=atan2(a23,a27);
+  a15=(a15-a23);
+  a31=(a31-a15);
+  a31=(a31-a03);
+  if (res[18]!=0) res[18][0]=a31;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phases_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f132(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int design_phases_bogie_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void design_phases_bogie_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phases_bogie_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phases_bogie_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phases_bogie_forward_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phases_bogie_forward_n_out(void) { return 19;}
+
+CASADI_SYMBOL_EXPORT casadi_real design_phases_bogie_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phases_bogie_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    case 3: return "H";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phases_bogie_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M_eq_A";
+    case 1: return "b_eq_A";
+    case 2: return "status_A";
+    case 3: return "psi_A";
+    case 4: return "points_A";
+    case 5: return "face_angle_A";
+    case 6: return "M_eq_B";
+    case 7: return "b_eq_B";
+    case 8: return "status_B";
+    case 9: return "psi_B";
+    case 10: return "points_B";
+    case 11: return "face_angle_B";
+    case 12: return "M_eq_C";
+    case 13: return "b_eq_C";
+    case 14: return "status_C";
+    case 15: return "psi_C";
+    case 16: return "points_C";
+    case 17: return "face_angle_C";
+    case 18: return "psi0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phases_bogie_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s4;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phases_bogie_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s2;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    case 4: return casadi_s5;
+    case 5: return casadi_s3;
+    case 6: return casadi_s6;
+    case 7: return casadi_s2;
+    case 8: return casadi_s3;
+    case 9: return casadi_s3;
+    case 10: return casadi_s5;
+    case 11: return casadi_s3;
+    case 12: return casadi_s6;
+    case 13: return casadi_s2;
+    case 14: return casadi_s3;
+    case 15: return casadi_s3;
+    case 16: return casadi_s5;
+    case 17: return casadi_s3;
+    case 18: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int design_phases_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 19;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phases_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 19*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* map4096_design_phases_bogie_forward:(theta[10x4096],wl[2x4096],one_sided[1x4096],H[1x4096])->(M_eq_A[24x4096],b_eq_A[4x4096],status_A[1x4096],psi_A[1x4096],points_A[10x4096],face_angle_A[1x4096],M_eq_B[24x4096],b_eq_B[4x4096],status_B[1x4096],psi_B[1x4096],points_B[10x4096],face_angle_B[1x4096],M_eq_C[24x4096],b_eq_C[4x4096],status_C[1x4096],psi_C[1x4096],points_C[10x4096],face_angle_C[1x4096],psi0[1x4096]) */
+static int casadi_f133(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+4;
+  for (i=0; i<4; ++i) arg1[i]=arg[i];
+  res1 = res+19;
+  for (i=0; i<19; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f132(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=10;
+    if (arg1[1]) arg1[1]+=2;
+    if (arg1[2]) arg1[2]+=1;
+    if (arg1[3]) arg1[3]+=1;
+    if (res1[0]) res1[0]+=24;
+    if (res1[1]) res1[1]+=4;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=10;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=24;
+    if (res1[7]) res1[7]+=4;
+    if (res1[8]) res1[8]+=1;
+    if (res1[9]) res1[9]+=1;
+    if (res1[10]) res1[10]+=10;
+    if (res1[11]) res1[11]+=1;
+    if (res1[12]) res1[12]+=24;
+    if (res1[13]) res1[13]+=4;
+    if (res1[14]) res1[14]+=1;
+    if (res1[15]) res1[15]+=1;
+    if (res1[16]) res1[16]+=10;
+    if (res1[17]) res1[17]+=1;
+    if (res1[18]) res1[18]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_phases_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f133(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_phases_bogie_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map4096_design_phases_bogie_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_design_phases_bogie_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_design_phases_bogie_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_design_phases_bogie_forward_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_design_phases_bogie_forward_n_out(void) { return 19;}
+
+CASADI_SYMBOL_EXPORT casadi_real map4096_design_phases_bogie_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_design_phases_bogie_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    case 3: return "H";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_design_phases_bogie_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M_eq_A";
+    case 1: return "b_eq_A";
+    case 2: return "status_A";
+    case 3: return "psi_A";
+    case 4: return "points_A";
+    case 5: return "face_angle_A";
+    case 6: return "M_eq_B";
+    case 7: return "b_eq_B";
+    case 8: return "status_B";
+    case 9: return "psi_B";
+    case 10: return "points_B";
+    case 11: return "face_angle_B";
+    case 12: return "M_eq_C";
+    case 13: return "b_eq_C";
+    case 14: return "status_C";
+    case 15: return "psi_C";
+    case 16: return "points_C";
+    case 17: return "face_angle_C";
+    case 18: return "psi0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_design_phases_bogie_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s37;
+    case 1: return casadi_s35;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_design_phases_bogie_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s38;
+    case 1: return casadi_s23;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s37;
+    case 5: return casadi_s13;
+    case 6: return casadi_s38;
+    case 7: return casadi_s23;
+    case 8: return casadi_s13;
+    case 9: return casadi_s13;
+    case 10: return casadi_s37;
+    case 11: return casadi_s13;
+    case 12: return casadi_s38;
+    case 13: return casadi_s23;
+    case 14: return casadi_s13;
+    case 15: return casadi_s13;
+    case 16: return casadi_s37;
+    case 17: return casadi_s13;
+    case 18: return casadi_s13;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_phases_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 8;
+  if (sz_res) *sz_res = 38;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 73;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_phases_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 38*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 73*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_design_phases_bogie_forward:(theta[10x128],wl[2x128],one_sided[1x128],H[1x128])->(M_eq_A[24x128],b_eq_A[4x128],status_A[1x128],psi_A[1x128],points_A[10x128],face_angle_A[1x128],M_eq_B[24x128],b_eq_B[4x128],status_B[1x128],psi_B[1x128],points_B[10x128],face_angle_B[1x128],M_eq_C[24x128],b_eq_C[4x128],status_C[1x128],psi_C[1x128],points_C[10x128],face_angle_C[1x128],psi0[1x128]) */
+static int casadi_f134(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+4;
+  for (i=0; i<4; ++i) arg1[i]=arg[i];
+  res1 = res+19;
+  for (i=0; i<19; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f132(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=10;
+    if (arg1[1]) arg1[1]+=2;
+    if (arg1[2]) arg1[2]+=1;
+    if (arg1[3]) arg1[3]+=1;
+    if (res1[0]) res1[0]+=24;
+    if (res1[1]) res1[1]+=4;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=10;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=24;
+    if (res1[7]) res1[7]+=4;
+    if (res1[8]) res1[8]+=1;
+    if (res1[9]) res1[9]+=1;
+    if (res1[10]) res1[10]+=10;
+    if (res1[11]) res1[11]+=1;
+    if (res1[12]) res1[12]+=24;
+    if (res1[13]) res1[13]+=4;
+    if (res1[14]) res1[14]+=1;
+    if (res1[15]) res1[15]+=1;
+    if (res1[16]) res1[16]+=10;
+    if (res1[17]) res1[17]+=1;
+    if (res1[18]) res1[18]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_phases_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f134(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_phases_bogie_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map128_design_phases_bogie_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_design_phases_bogie_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_design_phases_bogie_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_design_phases_bogie_forward_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_design_phases_bogie_forward_n_out(void) { return 19;}
+
+CASADI_SYMBOL_EXPORT casadi_real map128_design_phases_bogie_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_design_phases_bogie_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    case 3: return "H";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_design_phases_bogie_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M_eq_A";
+    case 1: return "b_eq_A";
+    case 2: return "status_A";
+    case 3: return "psi_A";
+    case 4: return "points_A";
+    case 5: return "face_angle_A";
+    case 6: return "M_eq_B";
+    case 7: return "b_eq_B";
+    case 8: return "status_B";
+    case 9: return "psi_B";
+    case 10: return "points_B";
+    case 11: return "face_angle_B";
+    case 12: return "M_eq_C";
+    case 13: return "b_eq_C";
+    case 14: return "status_C";
+    case 15: return "psi_C";
+    case 16: return "points_C";
+    case 17: return "face_angle_C";
+    case 18: return "psi0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_design_phases_bogie_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s42;
+    case 1: return casadi_s40;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_design_phases_bogie_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s43;
+    case 1: return casadi_s26;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s42;
+    case 5: return casadi_s17;
+    case 6: return casadi_s43;
+    case 7: return casadi_s26;
+    case 8: return casadi_s17;
+    case 9: return casadi_s17;
+    case 10: return casadi_s42;
+    case 11: return casadi_s17;
+    case 12: return casadi_s43;
+    case 13: return casadi_s26;
+    case 14: return casadi_s17;
+    case 15: return casadi_s17;
+    case 16: return casadi_s42;
+    case 17: return casadi_s17;
+    case 18: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_phases_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 8;
+  if (sz_res) *sz_res = 38;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 73;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_phases_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 38*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 73*sizeof(casadi_real);
+  return 0;
+}
+
+/* design_phases_rocker_forward:(theta[10],wl[2],one_sided,H)->(M_eq_C[24],b_eq_C[4],status_C,psi_C,points_C[10],face_angle_C,M_eq_B[24],b_eq_B[4],status_B,psi_B,points_B[10],face_angle_B,M_eq_A[24],b_eq_A[4],status_A,psi_A,points_A[10],face_angle_A,psi0) */
+static int casadi_f135(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73;
+  a00=0.;
+  if (res[0]!=0) res[0][0]=a00;
+  a01=1.;
+  if (res[0]!=0) res[0][1]=a01;
+  a02=arg[0]? arg[0][0] : 0;
+  a03=arg[0]? arg[0][5] : 0;
+  a04=sin(a03);
+  a05=arg[0]? arg[0][1] : 0;
+  a04=(a04*a05);
+  a04=(-a04);
+  a06=cos(a03);
+  a06=(a05*a06);
+  a06=(a02-a06);
+  a04=atan2(a04,a06);
+  a06=cos(a04);
+  a06=(a02*a06);
+  a07=(-a06);
+  if (res[0]!=0) res[0][2]=a07;
+  if (res[0]!=0) res[0][3]=a00;
+  if (res[0]!=0) res[0][4]=a00;
+  if (res[0]!=0) res[0][5]=a01;
+  a07=(a03-a04);
+  a08=cos(a07);
+  a08=(a05*a08);
+  a09=(-a08);
+  if (res[0]!=0) res[0][6]=a09;
+  if (res[0]!=0) res[0][7]=a00;
+  a09=arg[0]? arg[0][4] : 0;
+  a10=arg[3]? arg[3][0] : 0;
+  a11=(a09<=a10);
+  a12=-1.5707963267948966e+00;
+  a13=(a11?a12:0);
+  a14=(!a11);
+  a15=(a09-a10);
+  a16=(a15/a09);
+  a17=acos(a16);
+  a17=(-a17);
+  a17=(a14?a17:0);
+  a13=(a13+a17);
+  a17=(-a13);
+  a18=sin(a17);
+  a19=(-a18);
+  if (res[0]!=0) res[0][8]=a19;
+  a13=cos(a13);
+  if (res[0]!=0) res[0][9]=a13;
+  if (res[0]!=0) res[0][10]=a00;
+  a19=arg[0]? arg[0][6] : 0;
+  a20=sin(a19);
+  a21=arg[0]? arg[0][3] : 0;
+  a22=(a20*a21);
+  a23=arg[0]? arg[0][2] : 0;
+  a24=cos(a19);
+  a24=(a21*a24);
+  a24=(a23-a24);
+  a22=atan2(a22,a24);
+  a25=(a04-a03);
+  a26=sin(a25);
+  a26=(a05*a26);
+  a24=casadi_sq(a24);
+  a20=casadi_sq(a20);
+  a27=casadi_sq(a21);
+  a20=(a20*a27);
+  a24=(a24+a20);
+  a24=sqrt(a24);
+  a24=(a26/a24);
+  a20=asin(a24);
+  a20=(a22-a20);
+  a27=-3.1415926535897931e+00;
+  a20=(a20+a27);
+  a28=(a20+a19);
+  a29=cos(a28);
+  a30=(a29*a21);
+  a31=cos(a20);
+  a31=(a23*a31);
+  a32=(a30-a31);
+  a33=(a18*a09);
+  a32=(a32+a33);
+  a33=(a13*a32);
+  a34=(a13*a09);
+  a35=(-a20);
+  a35=sin(a35);
+  a35=(a23*a35);
+  a34=(a34+a35);
+  a35=(-a28);
+  a36=sin(a35);
+  a36=(a21*a36);
+  a34=(a34-a36);
+  a36=(a18*a34);
+  a33=(a33-a36);
+  if (res[0]!=0) res[0][11]=a33;
+  if (res[0]!=0) res[0][12]=a01;
+  if (res[0]!=0) res[0][13]=a00;
+  a33=(-a04);
+  a36=sin(a33);
+  a36=(a02*a36);
+  a36=(a09+a36);
+  if (res[0]!=0) res[0][14]=a36;
+  if (res[0]!=0) res[0][15]=a00;
+  if (res[0]!=0) res[0][16]=a01;
+  if (res[0]!=0) res[0][17]=a00;
+  a07=sin(a07);
+  a07=(a05*a07);
+  a07=(a09+a07);
+  if (res[0]!=0) res[0][18]=a07;
+  if (res[0]!=0) res[0][19]=a00;
+  if (res[0]!=0) res[0][20]=a13;
+  if (res[0]!=0) res[0][21]=a18;
+  if (res[0]!=0) res[0][22]=a00;
+  a18=(a18*a32);
+  a13=(a13*a34);
+  a18=(a18+a13);
+  if (res[0]!=0) res[0][23]=a18;
+  if (res[1]!=0) res[1][0]=a00;
+  a18=arg[1]? arg[1][0] : 0;
+  a13=3.;
+  a34=arg[1]? arg[1][1] : 0;
+  a32=(a13*a34);
+  a32=(a18+a32);
+  if (res[1]!=0) res[1][1]=a32;
+  a32=arg[2]? arg[2][0] : 0;
+  a07=(a00<a32);
+  a36=arg[0]? arg[0][8] : 0;
+  a37=arg[0]? arg[0][9] : 0;
+  a38=(a37==a00);
+  a38=(!a38);
+  a39=(a19+a27);
+  a40=asin(a24);
+  a41=(a40-a22);
+  a39=(a39-a41);
+  a39=(a39-a04);
+  a42=(a19+a27);
+  a43=sin(a03);
+  a43=(a43*a05);
+  a43=(-a43);
+  a44=cos(a03);
+  a44=(a05*a44);
+  a44=(a02-a44);
+  a43=atan2(a43,a44);
+  a44=(a43-a03);
+  a44=sin(a44);
+  a44=(a05*a44);
+  a45=cos(a19);
+  a45=(a21*a45);
+  a45=(a23-a45);
+  a46=casadi_sq(a45);
+  a47=sin(a19);
+  a48=casadi_sq(a47);
+  a49=casadi_sq(a21);
+  a48=(a48*a49);
+  a46=(a46+a48);
+  a46=sqrt(a46);
+  a44=(a44/a46);
+  a44=asin(a44);
+  a47=(a47*a21);
+  a47=atan2(a47,a45);
+  a44=(a44-a47);
+  a42=(a42-a44);
+  a42=(a42-a43);
+  a43=(a39-a42);
+  a43=(a43*a37);
+  a38=(a38?a43:0);
+  a38=(a36+a38);
+  a43=casadi_fmax(a00,a38);
+  a43=(a07?a43:0);
+  a07=(!a07);
+  a07=(a07?a38:0);
+  a43=(a43+a07);
+  a08=(a08*a34);
+  a08=(a43-a08);
+  a06=(a06*a34);
+  a08=(a08-a06);
+  if (res[1]!=0) res[1][2]=a08;
+  a29=(a29*a18);
+  a29=(a29*a21);
+  a08=arg[0]? arg[0][7] : 0;
+  a06=(a18*a08);
+  a43=(a43+a06);
+  a31=(a31-a30);
+  a31=(a34*a31);
+  a43=(a43+a31);
+  a29=(a29-a43);
+  if (res[1]!=0) res[1][3]=a29;
+  a24=casadi_fabs(a24);
+  a24=(a24<=a01);
+  a24=(!a24);
+  a29=2.;
+  a24=(a24?a29:0);
+  a43=128.;
+  a31=(a14?a15:0);
+  a30=(-a20);
+  a30=sin(a30);
+  a30=(a23*a30);
+  a31=(a31+a30);
+  a35=sin(a35);
+  a06=(a35*a21);
+  a31=(a31-a06);
+  a06=(a16*a31);
+  a06=(-a06);
+  a06=(a14?a06:0);
+  a11=(a11?a01:0);
+  a07=casadi_sq(a15);
+  a38=casadi_sq(a09);
+  a07=(a07/a38);
+  a07=(a01-a07);
+  a07=sqrt(a07);
+  a07=(a14?a07:0);
+  a11=(a11+a07);
+  a07=(a11*a09);
+  a28=cos(a28);
+  a38=(a28*a21);
+  a44=(a07+a38);
+  a20=cos(a20);
+  a20=(a23*a20);
+  a44=(a44-a20);
+  a47=(a11*a44);
+  a06=(a06-a47);
+  a47=(a01+a06);
+  a45=(a03-a04);
+  a46=cos(a45);
+  a48=(a46*a05);
+  a49=(a11*a48);
+  a50=cos(a04);
+  a51=(a50*a02);
+  a44=(a16*a44);
+  a44=(a14?a44:0);
+  a31=(a11*a31);
+  a44=(a44-a31);
+  a44=(a16*a44);
+  a31=(a51*a44);
+  a31=(a14?a31:0);
+  a31=(a49+a31);
+  a47=(a47*a31);
+  a31=(a11*a51);
+  a52=(a16*a46);
+  a52=(a52*a05);
+  a52=(a14?a52:0);
+  a52=(a06+a52);
+  a52=(a31*a52);
+  a47=(a47-a52);
+  a06=(a51*a06);
+  a06=(a48+a06);
+  a44=(a44*a06);
+  a44=(-a44);
+  a44=(a14?a44:0);
+  a47=(a47+a44);
+  a44=(a11*a46);
+  a44=(a44*a05);
+  a06=-1.;
+  a52=(a16*a51);
+  a53=(a14?a52:0);
+  a06=(a06+a53);
+  a44=(a44*a06);
+  a47=(a47+a44);
+  a44=(a47!=a00);
+  a47=casadi_fabs(a47);
+  a06=casadi_inf;
+  a47=(a47<a06);
+  a35=(a35*a21);
+  a53=(a35*a49);
+  a54=(a30*a31);
+  a53=(a53+a54);
+  a54=(a52*a20);
+  a54=(a14?a54:0);
+  a53=(a53+a54);
+  a54=(a16*a48);
+  a55=(a54*a38);
+  a55=(a14?a55:0);
+  a53=(a53+a55);
+  a55=(a35*a31);
+  a53=(a53-a55);
+  a55=(a30*a49);
+  a53=(a53-a55);
+  a55=(a52*a38);
+  a55=(-a55);
+  a55=(a14?a55:0);
+  a53=(a53+a55);
+  a55=(a54*a20);
+  a55=(-a55);
+  a55=(a14?a55:0);
+  a53=(a53+a55);
+  a53=casadi_fabs(a53);
+  a53=(a53<a06);
+  a55=(a35*a54);
+  a56=(a30*a52);
+  a55=(a55+a56);
+  a56=casadi_sq(a16);
+  a57=(a51*a09);
+  a58=(a56*a57);
+  a58=(a14?a58:0);
+  a55=(a55+a58);
+  a55=(a14?a55:0);
+  a58=casadi_sq(a11);
+  a57=(a57*a58);
+  a55=(a55+a57);
+  a57=(a31*a38);
+  a55=(a55+a57);
+  a57=(a49*a20);
+  a55=(a55+a57);
+  a52=(a35*a52);
+  a52=(-a52);
+  a52=(a14?a52:0);
+  a55=(a55+a52);
+  a54=(a30*a54);
+  a54=(-a54);
+  a54=(a14?a54:0);
+  a55=(a55+a54);
+  a54=(a48*a09);
+  a52=(a56*a54);
+  a52=(-a52);
+  a52=(a14?a52:0);
+  a52=(a14?a52:0);
+  a55=(a55+a52);
+  a31=(a31*a20);
+  a55=(a55-a31);
+  a54=(a54*a58);
+  a55=(a55-a54);
+  a49=(a49*a38);
+  a55=(a55-a49);
+  a55=casadi_fabs(a55);
+  a55=(a55<a06);
+  a07=(a07*a56);
+  a49=(a56*a38);
+  a07=(a07+a49);
+  a07=(a14?a07:0);
+  a07=(a14?a07:0);
+  a49=(a58*a38);
+  a07=(a07+a49);
+  a49=(a11*a58);
+  a49=(a09*a49);
+  a07=(a07+a49);
+  a49=(a56*a20);
+  a49=(-a49);
+  a49=(a14?a49:0);
+  a49=(a14?a49:0);
+  a07=(a07+a49);
+  a49=(a58*a20);
+  a07=(a07-a49);
+  a45=sin(a45);
+  a45=(a05*a45);
+  a45=(a09+a45);
+  a45=(a07*a45);
+  a15=(a15*a58);
+  a49=(a30*a56);
+  a49=(a14?a49:0);
+  a15=(a15+a49);
+  a15=(a14?a15:0);
+  a30=(a30*a58);
+  a15=(a15+a30);
+  a30=(a16*a56);
+  a30=(a09*a30);
+  a30=(a14?a30:0);
+  a30=(a14?a30:0);
+  a30=(a14?a30:0);
+  a15=(a15+a30);
+  a30=(a35*a56);
+  a30=(-a30);
+  a30=(a14?a30:0);
+  a30=(a14?a30:0);
+  a15=(a15+a30);
+  a35=(a35*a58);
+  a15=(a15-a35);
+  a35=(a51*a15);
+  a30=(a45+a35);
+  a30=casadi_fabs(a30);
+  a30=(a30<a06);
+  a15=(a48*a15);
+  a45=(a45+a15);
+  a45=casadi_fabs(a45);
+  a45=(a45<a06);
+  a33=sin(a33);
+  a33=(a02*a33);
+  a33=(a09+a33);
+  a33=(a07*a33);
+  a35=(a33+a35);
+  a35=casadi_fabs(a35);
+  a35=(a35<a06);
+  a33=(a33+a15);
+  a33=casadi_fabs(a33);
+  a33=(a33<a06);
+  a15=(a51-a48);
+  a11=(a11*a15);
+  a49=casadi_fabs(a11);
+  a49=(a49<a06);
+  a54=(a15*a16);
+  a54=(-a54);
+  a54=(a14?a54:0);
+  a54=casadi_fabs(a54);
+  a54=(a54<a06);
+  a56=(a14?a56:0);
+  a56=(a14?a56:0);
+  a56=(a56+a58);
+  a58=(a51*a56);
+  a31=(a07+a58);
+  a31=casadi_fabs(a31);
+  a31=(a31<a06);
+  a52=(a56*a46);
+  a52=(a05*a52);
+  a52=(a07+a52);
+  a52=casadi_fabs(a52);
+  a52=(a52<a06);
+  a57=(a18*a08);
+  a20=(a20-a38);
+  a20=(a34*a20);
+  a57=(a57+a20);
+  a28=(a28*a18);
+  a28=(a28*a21);
+  a57=(a57-a28);
+  a11=(a11*a57);
+  a11=casadi_fabs(a11);
+  a11=(a11<a06);
+  a16=(a16*a57);
+  a16=(a16*a15);
+  a16=(-a16);
+  a14=(a14?a16:0);
+  a14=casadi_fabs(a14);
+  a14=(a14<a06);
+  a16=(a13*a34);
+  a16=(a18+a16);
+  a16=(a07*a16);
+  a51=(a16*a51);
+  a15=(a46*a34);
+  a15=(a15*a05);
+  a50=(a50*a34);
+  a50=(a50*a02);
+  a15=(a15+a50);
+  a07=(a07*a15);
+  a51=(a51-a07);
+  a58=(a58*a57);
+  a51=(a51+a58);
+  a51=casadi_fabs(a51);
+  a51=(a51<a06);
+  a48=(a48*a16);
+  a07=(a07-a48);
+  a46=(a46*a57);
+  a46=(a46*a56);
+  a46=(a46*a05);
+  a07=(a07-a46);
+  a07=casadi_fabs(a07);
+  a07=(a07<a06);
+  a07=(a07?a01:0);
+  a51=(a51?a07:0);
+  a14=(a14?a51:0);
+  a11=(a11?a14:0);
+  a52=(a52?a11:0);
+  a31=(a31?a52:0);
+  a54=(a54?a31:0);
+  a49=(a49?a54:0);
+  a33=(a33?a49:0);
+  a35=(a35?a33:0);
+  a35=(a55?a35:0);
+  a35=(a53?a35:0);
+  a45=(a45?a35:0);
+  a30=(a30?a45:0);
+  a55=(a55?a30:0);
+  a53=(a53?a55:0);
+  a47=(a47?a53:0);
+  a44=(a44?a47:0);
+  a44=(a01-a44);
+  a44=(a43*a44);
+  a24=(a24+a44);
+  a44=256.;
+  a47=(a37==a00);
+  a53=(a47?a01:0);
+  a47=(!a47);
+  a42=casadi_fabs(a42);
+  a42=(a42<a06);
+  a42=(a42?a01:0);
+  a47=(a47?a42:0);
+  a53=(a53+a47);
+  a53=(a01-a53);
+  a53=(a44*a53);
+  a24=(a24+a53);
+  if (res[2]!=0) res[2][0]=a24;
+  if (res[3]!=0) res[3][0]=a39;
+  if (res[4]!=0) res[4][0]=a00;
+  if (res[4]!=0) res[4][1]=a09;
+  a39=cos(a04);
+  a39=(a02*a39);
+  a25=cos(a25);
+  a25=(a05*a25);
+  a25=(a39-a25);
+  if (res[4]!=0) res[4][2]=a25;
+  a04=sin(a04);
+  a04=(a02*a04);
+  a04=(a09-a04);
+  a26=(a26+a04);
+  if (res[4]!=0) res[4][3]=a26;
+  a22=(a22+a19);
+  a22=(a22-a40);
+  a40=cos(a22);
+  a40=(a21*a40);
+  a40=(a39-a40);
+  a26=cos(a41);
+  a26=(a23*a26);
+  a26=(a40+a26);
+  if (res[4]!=0) res[4][4]=a26;
+  a22=sin(a22);
+  a22=(a21*a22);
+  a22=(a04+a22);
+  a41=sin(a41);
+  a41=(a23*a41);
+  a41=(a22+a41);
+  if (res[4]!=0) res[4][5]=a41;
+  if (res[4]!=0) res[4][6]=a40;
+  if (res[4]!=0) res[4][7]=a22;
+  if (res[4]!=0) res[4][8]=a39;
+  if (res[4]!=0) res[4][9]=a04;
+  if (res[5]!=0) res[5][0]=a17;
+  if (res[6]!=0) res[6][0]=a00;
+  if (res[6]!=0) res[6][1]=a01;
+  a17=sin(a03);
+  a17=(a17*a05);
+  a17=(-a17);
+  a04=cos(a03);
+  a04=(a05*a04);
+  a04=(a02-a04);
+  a17=atan2(a17,a04);
+  a04=cos(a17);
+  a04=(a02*a04);
+  a39=(-a04);
+  if (res[6]!=0) res[6][2]=a39;
+  if (res[6]!=0) res[6][3]=a00;
+  a39=(a09<=a10);
+  a22=(a39?a12:0);
+  a40=(!a39);
+  a41=(a09-a10);
+  a26=(a41/a09);
+  a25=acos(a26);
+  a25=(-a25);
+  a25=(a40?a25:0);
+  a22=(a22+a25);
+  a25=(-a22);
+  a24=sin(a25);
+  a53=(-a24);
+  if (res[6]!=0) res[6][4]=a53;
+  a22=cos(a22);
+  if (res[6]!=0) res[6][5]=a22;
+  a53=(a09*a22);
+  a47=(a03-a17);
+  a42=sin(a47);
+  a42=(a05*a42);
+  a53=(a53+a42);
+  a42=(a53*a24);
+  a47=cos(a47);
+  a47=(a05*a47);
+  a55=(a09*a24);
+  a55=(a47-a55);
+  a30=(a55*a22);
+  a42=(a42+a30);
+  a42=(-a42);
+  if (res[6]!=0) res[6][6]=a42;
+  if (res[6]!=0) res[6][7]=a00;
+  if (res[6]!=0) res[6][8]=a00;
+  if (res[6]!=0) res[6][9]=a01;
+  if (res[6]!=0) res[6][10]=a00;
+  a42=sin(a19);
+  a30=(a42*a21);
+  a45=cos(a19);
+  a45=(a21*a45);
+  a45=(a23-a45);
+  a30=atan2(a30,a45);
+  a35=(a17-a03);
+  a33=sin(a35);
+  a33=(a05*a33);
+  a49=(a33+a10);
+  a45=casadi_sq(a45);
+  a42=casadi_sq(a42);
+  a54=casadi_sq(a21);
+  a42=(a42*a54);
+  a45=(a45+a42);
+  a45=sqrt(a45);
+  a49=(a49/a45);
+  a45=asin(a49);
+  a42=(a30-a45);
+  a42=(a42+a27);
+  a54=(a42+a19);
+  a31=cos(a54);
+  a52=(a31*a21);
+  a11=cos(a42);
+  a11=(a23*a11);
+  a14=(a52-a11);
+  if (res[6]!=0) res[6][11]=a14;
+  if (res[6]!=0) res[6][12]=a01;
+  if (res[6]!=0) res[6][13]=a00;
+  a14=(-a17);
+  a51=sin(a14);
+  a51=(a02*a51);
+  a51=(a09+a51);
+  if (res[6]!=0) res[6][14]=a51;
+  if (res[6]!=0) res[6][15]=a00;
+  if (res[6]!=0) res[6][16]=a22;
+  if (res[6]!=0) res[6][17]=a24;
+  a55=(a55*a24);
+  a53=(a53*a22);
+  a55=(a55-a53);
+  a55=(-a55);
+  if (res[6]!=0) res[6][18]=a55;
+  if (res[6]!=0) res[6][19]=a00;
+  if (res[6]!=0) res[6][20]=a01;
+  if (res[6]!=0) res[6][21]=a00;
+  if (res[6]!=0) res[6][22]=a00;
+  a42=(-a42);
+  a42=sin(a42);
+  a42=(a23*a42);
+  a42=(a09+a42);
+  a54=(-a54);
+  a54=sin(a54);
+  a54=(a21*a54);
+  a42=(a42-a54);
+  if (res[6]!=0) res[6][23]=a42;
+  if (res[7]!=0) res[7][0]=a00;
+  a54=(a13*a34);
+  a54=(a18+a54);
+  if (res[7]!=0) res[7][1]=a54;
+  a54=(a00<a32);
+  a55=(a37==a00);
+  a55=(!a55);
+  a53=(a19+a27);
+  a22=(a45-a30);
+  a53=(a53-a22);
+  a53=(a53-a17);
+  a24=(a19+a27);
+  a51=sin(a03);
+  a51=(a51*a05);
+  a51=(-a51);
+  a07=cos(a03);
+  a07=(a05*a07);
+  a07=(a02-a07);
+  a51=atan2(a51,a07);
+  a07=(a51-a03);
+  a07=sin(a07);
+  a07=(a05*a07);
+  a46=cos(a19);
+  a46=(a21*a46);
+  a46=(a23-a46);
+  a56=casadi_sq(a46);
+  a57=sin(a19);
+  a48=casadi_sq(a57);
+  a16=casadi_sq(a21);
+  a48=(a48*a16);
+  a56=(a56+a48);
+  a56=sqrt(a56);
+  a07=(a07/a56);
+  a07=asin(a07);
+  a57=(a57*a21);
+  a57=atan2(a57,a46);
+  a07=(a07-a57);
+  a24=(a24-a07);
+  a24=(a24-a51);
+  a51=(a53-a24);
+  a51=(a51*a37);
+  a55=(a55?a51:0);
+  a55=(a36+a55);
+  a51=casadi_fmax(a00,a55);
+  a51=(a54?a51:0);
+  a54=(!a54);
+  a54=(a54?a55:0);
+  a51=(a51+a54);
+  a47=(a47*a34);
+  a47=(a51-a47);
+  a04=(a04*a34);
+  a47=(a47-a04);
+  if (res[7]!=0) res[7][2]=a47;
+  a31=(a31*a18);
+  a31=(a31*a21);
+  a47=(a18*a08);
+  a51=(a51+a47);
+  a47=(a11-a52);
+  a04=(a34*a47);
+  a51=(a51+a04);
+  a31=(a31-a51);
+  if (res[7]!=0) res[7][3]=a31;
+  a49=casadi_fabs(a49);
+  a49=(a49<=a01);
+  a49=(!a49);
+  a49=(a49?a29:0);
+  a31=64.;
+  a51=cos(a17);
+  a51=(a02*a51);
+  a35=cos(a35);
+  a35=(a05*a35);
+  a35=(a51-a35);
+  a30=(a30+a19);
+  a30=(a30-a45);
+  a45=cos(a30);
+  a45=(a21*a45);
+  a45=(a51-a45);
+  a04=cos(a22);
+  a04=(a23*a04);
+  a04=(a45+a04);
+  a54=(a35-a04);
+  a39=(a39?a01:0);
+  a55=casadi_sq(a41);
+  a07=casadi_sq(a09);
+  a55=(a55/a07);
+  a55=(a01-a55);
+  a55=sqrt(a55);
+  a55=(a40?a55:0);
+  a39=(a39+a55);
+  a55=casadi_fabs(a39);
+  a55=(a09*a55);
+  a54=(a54+a55);
+  a54=(-a54);
+  a54=(a00<=a54);
+  a54=(a54?a01:0);
+  a54=(a01-a54);
+  a54=(a31*a54);
+  a49=(a49+a54);
+  a54=cos(a17);
+  a54=(a02*a54);
+  a55=(-a26);
+  a55=(a40?a55:0);
+  a55=(a54+a55);
+  a07=(a39*a55);
+  a57=(a26*a54);
+  a46=(a47*a57);
+  a46=(-a46);
+  a46=(a40?a46:0);
+  a07=(a07+a46);
+  a07=(a26*a07);
+  a46=(a26*a47);
+  a56=(a40?a41:0);
+  a48=(a03-a17);
+  a16=sin(a48);
+  a16=(a05*a16);
+  a56=(a56+a16);
+  a58=(a39*a56);
+  a48=cos(a48);
+  a48=(a05*a48);
+  a15=(a39*a09);
+  a50=(a48-a15);
+  a28=(a26*a50);
+  a20=(a40?a28:0);
+  a20=(a58+a20);
+  a38=(a46*a20);
+  a07=(a07+a38);
+  a07=(a40?a07:0);
+  a38=(a39*a54);
+  a59=(a47*a38);
+  a20=(a59+a20);
+  a55=(a26*a55);
+  a55=(a40?a55:0);
+  a20=(a20+a55);
+  a20=(a39*a20);
+  a07=(a07-a20);
+  a28=(-a28);
+  a28=(a40?a28:0);
+  a28=(a28-a58);
+  a56=(a26*a56);
+  a56=(a40?a56:0);
+  a50=(a39*a50);
+  a56=(a56-a50);
+  a56=(a47*a56);
+  a28=(a28+a56);
+  a28=(a39*a28);
+  a07=(a07-a28);
+  a28=(a07!=a00);
+  a07=casadi_fabs(a07);
+  a07=(a07<a06);
+  a56=(a11*a57);
+  a50=(a26*a48);
+  a58=(a50*a52);
+  a56=(a56+a58);
+  a56=(a40?a56:0);
+  a58=(a39*a16);
+  a20=(a58*a52);
+  a56=(a56+a20);
+  a50=(a11*a50);
+  a50=(-a50);
+  a50=(a40?a50:0);
+  a56=(a56+a50);
+  a58=(a11*a58);
+  a56=(a56-a58);
+  a58=(a57*a52);
+  a58=(-a58);
+  a58=(a40?a58:0);
+  a56=(a56+a58);
+  a58=(a38*a42);
+  a58=(a56+a58);
+  a58=casadi_fabs(a58);
+  a58=(a58<a06);
+  a50=casadi_sq(a39);
+  a20=(a39*a50);
+  a20=(a09*a20);
+  a55=casadi_sq(a26);
+  a60=(a15*a55);
+  a61=(a40?a60:0);
+  a61=(a40?a61:0);
+  a61=(a20+a61);
+  a62=(a48*a55);
+  a63=(-a62);
+  a63=(a40?a63:0);
+  a63=(a40?a63:0);
+  a61=(a61+a63);
+  a63=(a48*a50);
+  a61=(a61-a63);
+  a64=(a54*a55);
+  a64=(a40?a64:0);
+  a64=(a40?a64:0);
+  a61=(a61+a64);
+  a64=(a54*a50);
+  a61=(a61+a64);
+  a64=(a61*a42);
+  a64=casadi_fabs(a64);
+  a64=(a64<a06);
+  a65=(a57*a42);
+  a65=(a40?a65:0);
+  a66=(a11*a38);
+  a67=(a26*a16);
+  a68=(a11*a67);
+  a68=(a40?a68:0);
+  a66=(a66+a68);
+  a68=(a11*a55);
+  a69=(a68*a09);
+  a69=(a40?a69:0);
+  a69=(a40?a69:0);
+  a66=(a66+a69);
+  a69=(a11*a50);
+  a70=(a69*a09);
+  a66=(a66+a70);
+  a70=(a39*a48);
+  a71=(a70*a52);
+  a66=(a66+a71);
+  a70=(a11*a70);
+  a66=(a66-a70);
+  a70=(a38*a52);
+  a66=(a66-a70);
+  a67=(a67*a52);
+  a67=(-a67);
+  a67=(a40?a67:0);
+  a66=(a66+a67);
+  a67=(a55*a52);
+  a70=(a67*a09);
+  a70=(-a70);
+  a70=(a40?a70:0);
+  a70=(a40?a70:0);
+  a66=(a66+a70);
+  a50=(a52*a50);
+  a70=(a50*a09);
+  a66=(a66-a70);
+  a65=(a65-a66);
+  a65=casadi_fabs(a65);
+  a65=(a65<a06);
+  a55=(a26*a55);
+  a55=(a09*a55);
+  a70=(a11*a55);
+  a70=(a40?a70:0);
+  a71=(a68*a16);
+  a70=(a70+a71);
+  a70=(a40?a70:0);
+  a71=(a69*a41);
+  a70=(a70+a71);
+  a70=(a40?a70:0);
+  a71=(a69*a16);
+  a70=(a70+a71);
+  a55=(a55*a52);
+  a55=(-a55);
+  a55=(a40?a55:0);
+  a55=(a40?a55:0);
+  a55=(a40?a55:0);
+  a70=(a70+a55);
+  a41=(a41*a50);
+  a41=(-a41);
+  a41=(a40?a41:0);
+  a70=(a70+a41);
+  a41=(a16*a67);
+  a41=(-a41);
+  a41=(a40?a41:0);
+  a41=(a40?a41:0);
+  a70=(a70+a41);
+  a16=(a16*a50);
+  a70=(a70-a16);
+  a62=(a40?a62:0);
+  a62=(a40?a62:0);
+  a62=(a62+a63);
+  a62=(a62-a20);
+  a60=(-a60);
+  a60=(a40?a60:0);
+  a60=(a40?a60:0);
+  a62=(a62+a60);
+  a42=(a62*a42);
+  a42=(a70-a42);
+  a42=casadi_fabs(a42);
+  a42=(a42<a06);
+  a14=sin(a14);
+  a14=(a02*a14);
+  a14=(a09+a14);
+  a60=(a47*a14);
+  a63=(a39*a60);
+  a56=(a56+a63);
+  a56=casadi_fabs(a56);
+  a56=(a56<a06);
+  a60=(a26*a60);
+  a60=(a40?a60:0);
+  a60=(a60-a66);
+  a60=casadi_fabs(a60);
+  a60=(a60<a06);
+  a66=(a40?a68:0);
+  a66=(a40?a66:0);
+  a66=(a66+a69);
+  a63=(-a67);
+  a63=(a40?a63:0);
+  a63=(a40?a63:0);
+  a66=(a66+a63);
+  a66=(a66-a50);
+  a14=(a66*a14);
+  a70=(a70-a14);
+  a70=casadi_fabs(a70);
+  a70=(a70<a06);
+  a14=(a39*a47);
+  a14=(a14-a38);
+  a14=casadi_fabs(a14);
+  a14=(a14<a06);
+  a63=casadi_fabs(a61);
+  a63=(a63<a06);
+  a16=(a57-a46);
+  a16=(a40?a16:0);
+  a16=casadi_fabs(a16);
+  a16=(a16<a06);
+  a41=(a66-a62);
+  a41=casadi_fabs(a41);
+  a41=(a41<a06);
+  a55=(a13*a34);
+  a55=(a18+a55);
+  a59=(a55*a59);
+  a71=(a54*a34);
+  a72=(a48*a34);
+  a71=(a71+a72);
+  a72=(a47*a71);
+  a39=(a39*a72);
+  a59=(a59-a39);
+  a39=(a18*a08);
+  a73=(a52*a18);
+  a39=(a39-a73);
+  a47=(a47*a34);
+  a39=(a39+a47);
+  a38=(a39*a38);
+  a59=(a59-a38);
+  a59=casadi_fabs(a59);
+  a59=(a59<a06);
+  a61=(a39*a61);
+  a61=casadi_fabs(a61);
+  a61=(a61<a06);
+  a26=(a26*a72);
+  a57=(a39*a57);
+  a26=(a26+a57);
+  a54=(a54*a55);
+  a54=(a54*a46);
+  a26=(a26-a54);
+  a26=(a40?a26:0);
+  a26=casadi_fabs(a26);
+  a26=(a26<a06);
+  a54=(a68*a48);
+  a54=(a40?a54:0);
+  a54=(a40?a54:0);
+  a69=(a69*a48);
+  a54=(a54+a69);
+  a52=(a20*a52);
+  a54=(a54+a52);
+  a52=(a15*a67);
+  a52=(a40?a52:0);
+  a52=(a40?a52:0);
+  a54=(a54+a52);
+  a11=(a11*a20);
+  a54=(a54-a11);
+  a68=(a68*a15);
+  a68=(-a68);
+  a68=(a40?a68:0);
+  a68=(a40?a68:0);
+  a54=(a54+a68);
+  a67=(a48*a67);
+  a67=(-a67);
+  a67=(a40?a67:0);
+  a40=(a40?a67:0);
+  a54=(a54+a40);
+  a48=(a48*a50);
+  a54=(a54-a48);
+  a55=(a55*a54);
+  a39=(a39*a62);
+  a55=(a55-a39);
+  a71=(a71*a66);
+  a55=(a55-a71);
+  a55=casadi_fabs(a55);
+  a55=(a55<a06);
+  a55=(a55?a01:0);
+  a26=(a26?a55:0);
+  a61=(a61?a26:0);
+  a59=(a59?a61:0);
+  a41=(a41?a59:0);
+  a16=(a16?a41:0);
+  a63=(a63?a16:0);
+  a14=(a14?a63:0);
+  a70=(a70?a14:0);
+  a60=(a60?a70:0);
+  a56=(a56?a60:0);
+  a42=(a42?a56:0);
+  a65=(a65?a42:0);
+  a64=(a64?a65:0);
+  a58=(a58?a64:0);
+  a07=(a07?a58:0);
+  a28=(a28?a07:0);
+  a28=(a01-a28);
+  a28=(a43*a28);
+  a49=(a49+a28);
+  a28=(a37==a00);
+  a07=(a28?a01:0);
+  a28=(!a28);
+  a24=casadi_fabs(a24);
+  a24=(a24<a06);
+  a24=(a24?a01:0);
+  a28=(a28?a24:0);
+  a07=(a07+a28);
+  a07=(a01-a07);
+  a07=(a44*a07);
+  a49=(a49+a07);
+  if (res[8]!=0) res[8][0]=a49;
+  if (res[9]!=0) res[9][0]=a53;
+  if (res[10]!=0) res[10][0]=a00;
+  if (res[10]!=0) res[10][1]=a09;
+  if (res[10]!=0) res[10][2]=a35;
+  a17=sin(a17);
+  a17=(a02*a17);
+  a17=(a09-a17);
+  a33=(a33+a17);
+  if (res[10]!=0) res[10][3]=a33;
+  if (res[10]!=0) res[10][4]=a04;
+  a30=sin(a30);
+  a30=(a21*a30);
+  a30=(a17+a30);
+  a22=sin(a22);
+  a22=(a23*a22);
+  a22=(a30+a22);
+  if (res[10]!=0) res[10][5]=a22;
+  if (res[10]!=0) res[10][6]=a45;
+  if (res[10]!=0) res[10][7]=a30;
+  if (res[10]!=0) res[10][8]=a51;
+  if (res[10]!=0) res[10][9]=a17;
+  if (res[11]!=0) res[11][0]=a25;
+  a25=(a09<=a10);
+  a12=(a25?a12:0);
+  a17=(!a25);
+  a51=(a09-a10);
+  a30=(a51/a09);
+  a45=acos(a30);
+  a45=(-a45);
+  a45=(a17?a45:0);
+  a12=(a12+a45);
+  a45=(-a12);
+  a22=sin(a45);
+  a04=(-a22);
+  if (res[12]!=0) res[12][0]=a04;
+  a12=cos(a12);
+  if (res[12]!=0) res[12][1]=a12;
+  a04=(a12*a09);
+  a33=sin(a03);
+  a35=(a33*a05);
+  a35=(-a35);
+  a53=cos(a03);
+  a53=(a05*a53);
+  a53=(a02-a53);
+  a35=atan2(a35,a53);
+  a53=casadi_sq(a53);
+  a33=casadi_sq(a33);
+  a49=casadi_sq(a05);
+  a33=(a33*a49);
+  a53=(a53+a33);
+  a53=sqrt(a53);
+  a10=(a10/a53);
+  a53=(-a10);
+  a53=asin(a53);
+  a35=(a35+a53);
+  a53=(-a35);
+  a53=sin(a53);
+  a53=(a02*a53);
+  a04=(a04+a53);
+  a33=(a22*a04);
+  a49=cos(a35);
+  a49=(a02*a49);
+  a07=(a22*a09);
+  a07=(a49-a07);
+  a28=(a12*a07);
+  a33=(a33+a28);
+  a33=(-a33);
+  if (res[12]!=0) res[12][2]=a33;
+  if (res[12]!=0) res[12][3]=a00;
+  if (res[12]!=0) res[12][4]=a00;
+  if (res[12]!=0) res[12][5]=a01;
+  a33=(a03-a35);
+  a28=cos(a33);
+  a24=(a05*a28);
+  a58=(-a24);
+  if (res[12]!=0) res[12][6]=a58;
+  if (res[12]!=0) res[12][7]=a00;
+  if (res[12]!=0) res[12][8]=a00;
+  if (res[12]!=0) res[12][9]=a01;
+  if (res[12]!=0) res[12][10]=a00;
+  a58=sin(a19);
+  a64=(a58*a21);
+  a65=cos(a19);
+  a65=(a21*a65);
+  a65=(a23-a65);
+  a64=atan2(a64,a65);
+  a42=(a35-a03);
+  a56=sin(a42);
+  a56=(a05*a56);
+  a65=casadi_sq(a65);
+  a58=casadi_sq(a58);
+  a60=casadi_sq(a21);
+  a58=(a58*a60);
+  a65=(a65+a58);
+  a65=sqrt(a65);
+  a65=(a56/a65);
+  a58=asin(a65);
+  a60=(a64-a58);
+  a60=(a60+a27);
+  a70=(a60+a19);
+  a14=cos(a70);
+  a63=(a14*a21);
+  a16=cos(a60);
+  a16=(a23*a16);
+  a41=(a63-a16);
+  if (res[12]!=0) res[12][11]=a41;
+  if (res[12]!=0) res[12][12]=a12;
+  if (res[12]!=0) res[12][13]=a22;
+  a22=(a22*a07);
+  a12=(a12*a04);
+  a22=(a22-a12);
+  a22=(-a22);
+  if (res[12]!=0) res[12][14]=a22;
+  if (res[12]!=0) res[12][15]=a00;
+  if (res[12]!=0) res[12][16]=a01;
+  if (res[12]!=0) res[12][17]=a00;
+  a33=sin(a33);
+  a33=(a05*a33);
+  a33=(a09+a33);
+  if (res[12]!=0) res[12][18]=a33;
+  if (res[12]!=0) res[12][19]=a00;
+  if (res[12]!=0) res[12][20]=a01;
+  if (res[12]!=0) res[12][21]=a00;
+  if (res[12]!=0) res[12][22]=a00;
+  a60=(-a60);
+  a60=sin(a60);
+  a60=(a23*a60);
+  a60=(a09+a60);
+  a70=(-a70);
+  a70=sin(a70);
+  a70=(a21*a70);
+  a60=(a60-a70);
+  if (res[12]!=0) res[12][23]=a60;
+  if (res[13]!=0) res[13][0]=a00;
+  a70=(a13*a34);
+  a70=(a18+a70);
+  if (res[13]!=0) res[13][1]=a70;
+  a32=(a00<a32);
+  a70=(a37==a00);
+  a70=(!a70);
+  a22=(a19+a27);
+  a12=(a58-a64);
+  a22=(a22-a12);
+  a22=(a22-a35);
+  a04=(a19+a27);
+  a07=sin(a03);
+  a07=(a07*a05);
+  a07=(-a07);
+  a41=cos(a03);
+  a41=(a05*a41);
+  a41=(a02-a41);
+  a07=atan2(a07,a41);
+  a41=(a07-a03);
+  a41=sin(a41);
+  a41=(a05*a41);
+  a59=cos(a19);
+  a59=(a21*a59);
+  a59=(a23-a59);
+  a61=casadi_sq(a59);
+  a26=sin(a19);
+  a55=casadi_sq(a26);
+  a71=casadi_sq(a21);
+  a55=(a55*a71);
+  a61=(a61+a55);
+  a61=sqrt(a61);
+  a41=(a41/a61);
+  a41=asin(a41);
+  a26=(a26*a21);
+  a26=atan2(a26,a59);
+  a41=(a41-a26);
+  a04=(a04-a41);
+  a04=(a04-a07);
+  a07=(a22-a04);
+  a07=(a07*a37);
+  a70=(a70?a07:0);
+  a36=(a36+a70);
+  a70=casadi_fmax(a00,a36);
+  a70=(a32?a70:0);
+  a32=(!a32);
+  a32=(a32?a36:0);
+  a70=(a70+a32);
+  a24=(a24*a34);
+  a24=(a70-a24);
+  a32=(a49*a34);
+  a24=(a24-a32);
+  if (res[13]!=0) res[13][2]=a24;
+  a24=(a14*a18);
+  a24=(a24*a21);
+  a36=(a18*a08);
+  a70=(a70+a36);
+  a63=(a16-a63);
+  a63=(a34*a63);
+  a70=(a70+a63);
+  a24=(a24-a70);
+  if (res[13]!=0) res[13][3]=a24;
+  a10=casadi_fabs(a10);
+  a10=(a10<=a01);
+  a10=(!a10);
+  a10=(a10?a01:0);
+  a65=casadi_fabs(a65);
+  a65=(a65<=a01);
+  a65=(!a65);
+  a65=(a65?a29:0);
+  a10=(a10+a65);
+  a25=(a25?a01:0);
+  a65=casadi_sq(a51);
+  a29=casadi_sq(a09);
+  a65=(a65/a29);
+  a65=(a01-a65);
+  a65=sqrt(a65);
+  a65=(a17?a65:0);
+  a25=(a25+a65);
+  a65=casadi_fabs(a25);
+  a65=(a09*a65);
+  a42=cos(a42);
+  a42=(a05*a42);
+  a42=(a49-a42);
+  a29=(a65-a42);
+  a29=(-a29);
+  a29=(a00<=a29);
+  a64=(a64+a19);
+  a64=(a64-a58);
+  a58=cos(a64);
+  a58=(a21*a58);
+  a58=(a49-a58);
+  a24=cos(a12);
+  a24=(a23*a24);
+  a24=(a58+a24);
+  a65=(a65-a24);
+  a65=(-a65);
+  a65=(a00<=a65);
+  a65=(a65?a01:0);
+  a29=(a29?a65:0);
+  a29=(a01-a29);
+  a31=(a31*a29);
+  a10=(a10+a31);
+  a14=(a21*a14);
+  a31=(a16-a14);
+  a29=(a30*a31);
+  a65=(a25*a09);
+  a70=(a49-a65);
+  a63=(a30*a70);
+  a63=(a17?a63:0);
+  a36=(a17?a51:0);
+  a36=(a53+a36);
+  a07=(a25*a36);
+  a63=(a63+a07);
+  a63=(a29*a63);
+  a63=(-a63);
+  a63=(a17?a63:0);
+  a07=(a25*a31);
+  a41=(a28*a05);
+  a26=(a25*a41);
+  a36=(a30*a36);
+  a36=(a17?a36:0);
+  a36=(a26+a36);
+  a70=(a25*a70);
+  a36=(a36-a70);
+  a36=(a07*a36);
+  a63=(a63+a36);
+  a36=casadi_sq(a30);
+  a70=(a28*a36);
+  a70=(a70*a31);
+  a70=(a70*a05);
+  a70=(a17?a70:0);
+  a70=(a17?a70:0);
+  a63=(a63+a70);
+  a70=(a63!=a00);
+  a63=casadi_fabs(a63);
+  a63=(a63<a06);
+  a59=(a26*a60);
+  a61=(a30*a41);
+  a55=(a61*a14);
+  a71=(a30*a49);
+  a66=(a71*a16);
+  a55=(a55+a66);
+  a55=(a17?a55:0);
+  a66=(a25*a53);
+  a39=(a66*a16);
+  a55=(a55+a39);
+  a39=(a61*a16);
+  a39=(-a39);
+  a39=(a17?a39:0);
+  a55=(a55+a39);
+  a71=(a14*a71);
+  a71=(-a71);
+  a71=(a17?a71:0);
+  a55=(a55+a71);
+  a66=(a14*a66);
+  a55=(a55-a66);
+  a59=(a59-a55);
+  a59=casadi_fabs(a59);
+  a59=(a59<a06);
+  a66=casadi_sq(a25);
+  a71=(a25*a66);
+  a71=(a09*a71);
+  a39=(a36*a65);
+  a62=(a17?a39:0);
+  a62=(a17?a62:0);
+  a62=(a71+a62);
+  a54=(a36*a49);
+  a48=(-a54);
+  a48=(a17?a48:0);
+  a48=(a17?a48:0);
+  a62=(a62+a48);
+  a48=(a66*a49);
+  a62=(a62-a48);
+  a50=(a36*a41);
+  a50=(a17?a50:0);
+  a50=(a17?a50:0);
+  a62=(a62+a50);
+  a50=(a66*a41);
+  a62=(a62+a50);
+  a50=(a62*a60);
+  a50=casadi_fabs(a50);
+  a50=(a50<a06);
+  a54=(a17?a54:0);
+  a54=(a17?a54:0);
+  a54=(a54+a48);
+  a54=(a54-a71);
+  a39=(-a39);
+  a39=(a17?a39:0);
+  a39=(a17?a39:0);
+  a54=(a54+a39);
+  a39=(a54*a60);
+  a48=(a36*a16);
+  a40=(a53*a48);
+  a40=(a17?a40:0);
+  a40=(a17?a40:0);
+  a67=(a66*a16);
+  a68=(a53*a67);
+  a40=(a40+a68);
+  a68=(a67*a51);
+  a68=(a17?a68:0);
+  a40=(a40+a68);
+  a68=(a30*a36);
+  a68=(a09*a68);
+  a15=(a68*a16);
+  a15=(a17?a15:0);
+  a15=(a17?a15:0);
+  a15=(a17?a15:0);
+  a40=(a40+a15);
+  a36=(a36*a14);
+  a15=(a36*a53);
+  a15=(-a15);
+  a15=(a17?a15:0);
+  a15=(a17?a15:0);
+  a40=(a40+a15);
+  a66=(a66*a14);
+  a15=(a66*a53);
+  a40=(a40-a15);
+  a51=(a66*a51);
+  a51=(-a51);
+  a51=(a17?a51:0);
+  a40=(a40+a51);
+  a68=(a14*a68);
+  a68=(-a68);
+  a68=(a17?a68:0);
+  a68=(a17?a68:0);
+  a68=(a17?a68:0);
+  a40=(a40+a68);
+  a39=(a39-a40);
+  a39=casadi_fabs(a39);
+  a39=(a39<a06);
+  a60=(a61*a60);
+  a60=(-a60);
+  a60=(a17?a60:0);
+  a68=(a25*a49);
+  a51=(a68*a14);
+  a53=(a30*a53);
+  a15=(a53*a16);
+  a15=(a17?a15:0);
+  a51=(a51+a15);
+  a15=(a48*a09);
+  a15=(a17?a15:0);
+  a15=(a17?a15:0);
+  a51=(a51+a15);
+  a15=(a67*a09);
+  a51=(a51+a15);
+  a15=(a26*a16);
+  a51=(a51+a15);
+  a68=(a68*a16);
+  a51=(a51-a68);
+  a68=(a36*a09);
+  a68=(-a68);
+  a68=(a17?a68:0);
+  a68=(a17?a68:0);
+  a51=(a51+a68);
+  a68=(a66*a09);
+  a51=(a51-a68);
+  a53=(a53*a14);
+  a53=(-a53);
+  a53=(a17?a53:0);
+  a51=(a51+a53);
+  a53=(a26*a14);
+  a51=(a51-a53);
+  a60=(a60+a51);
+  a60=casadi_fabs(a60);
+  a60=(a60<a06);
+  a53=(a31*a33);
+  a68=(a25*a53);
+  a68=(a68-a55);
+  a68=casadi_fabs(a68);
+  a68=(a68<a06);
+  a55=(a17?a48:0);
+  a55=(a17?a55:0);
+  a55=(a55+a67);
+  a15=(-a36);
+  a15=(a17?a15:0);
+  a15=(a17?a15:0);
+  a55=(a55+a15);
+  a55=(a55-a66);
+  a33=(a55*a33);
+  a33=(a33-a40);
+  a33=casadi_fabs(a33);
+  a33=(a33<a06);
+  a53=(a30*a53);
+  a53=(-a53);
+  a53=(a17?a53:0);
+  a53=(a53+a51);
+  a53=casadi_fabs(a53);
+  a53=(a53<a06);
+  a07=(a26-a07);
+  a07=casadi_fabs(a07);
+  a07=(a07<a06);
+  a51=casadi_fabs(a62);
+  a51=(a51<a06);
+  a40=(a54-a55);
+  a40=casadi_fabs(a40);
+  a40=(a40<a06);
+  a29=(a61-a29);
+  a29=(-a29);
+  a29=(a17?a29:0);
+  a29=casadi_fabs(a29);
+  a29=(a29<a06);
+  a41=(a41*a34);
+  a32=(a32+a41);
+  a41=(a31*a32);
+  a25=(a25*a41);
+  a08=(a18*a08);
+  a15=(a14*a18);
+  a08=(a08-a15);
+  a15=(a31*a34);
+  a08=(a08+a15);
+  a15=(a26*a08);
+  a25=(a25+a15);
+  a13=(a13*a34);
+  a18=(a18+a13);
+  a26=(a18*a26);
+  a26=(a26*a31);
+  a25=(a25-a26);
+  a25=casadi_fabs(a25);
+  a25=(a25<a06);
+  a62=(a08*a62);
+  a62=casadi_fabs(a62);
+  a62=(a62<a06);
+  a54=(a08*a54);
+  a32=(a32*a55);
+  a54=(a54+a32);
+  a32=(a36*a65);
+  a55=(a48*a49);
+  a32=(a32+a55);
+  a32=(a17?a32:0);
+  a32=(a17?a32:0);
+  a67=(a67*a49);
+  a32=(a32+a67);
+  a14=(a71*a14);
+  a32=(a32+a14);
+  a36=(a36*a49);
+  a36=(-a36);
+  a36=(a17?a36:0);
+  a36=(a17?a36:0);
+  a32=(a32+a36);
+  a66=(a66*a49);
+  a32=(a32-a66);
+  a48=(a48*a65);
+  a48=(-a48);
+  a48=(a17?a48:0);
+  a48=(a17?a48:0);
+  a32=(a32+a48);
+  a71=(a71*a16);
+  a32=(a32-a71);
+  a32=(a18*a32);
+  a54=(a54-a32);
+  a54=casadi_fabs(a54);
+  a54=(a54<a06);
+  a28=(a30*a28);
+  a28=(a28*a18);
+  a28=(a28*a31);
+  a28=(a28*a05);
+  a30=(a30*a41);
+  a61=(a61*a08);
+  a30=(a30+a61);
+  a28=(a28-a30);
+  a17=(a17?a28:0);
+  a17=casadi_fabs(a17);
+  a17=(a17<a06);
+  a17=(a17?a01:0);
+  a54=(a54?a17:0);
+  a62=(a62?a54:0);
+  a25=(a25?a62:0);
+  a29=(a29?a25:0);
+  a40=(a40?a29:0);
+  a51=(a51?a40:0);
+  a07=(a07?a51:0);
+  a53=(a53?a07:0);
+  a33=(a33?a53:0);
+  a68=(a68?a33:0);
+  a60=(a60?a68:0);
+  a39=(a39?a60:0);
+  a50=(a50?a39:0);
+  a59=(a59?a50:0);
+  a63=(a63?a59:0);
+  a70=(a70?a63:0);
+  a70=(a01-a70);
+  a43=(a43*a70);
+  a10=(a10+a43);
+  a37=(a37==a00);
+  a43=(a37?a01:0);
+  a37=(!a37);
+  a04=casadi_fabs(a04);
+  a04=(a04<a06);
+  a04=(a04?a01:0);
+  a37=(a37?a04:0);
+  a43=(a43+a37);
+  a01=(a01-a43);
+  a44=(a44*a01);
+  a10=(a10+a44);
+  if (res[14]!=0) res[14][0]=a10;
+  if (res[15]!=0) res[15][0]=a22;
+  if (res[16]!=0) res[16][0]=a00;
+  if (res[16]!=0) res[16][1]=a09;
+  if (res[16]!=0) res[16][2]=a42;
+  a35=sin(a35);
+  a35=(a02*a35);
+  a09=(a09-a35);
+  a56=(a56+a09);
+  if (res[16]!=0) res[16][3]=a56;
+  if (res[16]!=0) res[16][4]=a24;
+  a64=sin(a64);
+  a64=(a21*a64);
+  a64=(a09+a64);
+  a12=sin(a12);
+  a12=(a23*a12);
+  a12=(a64+a12);
+  if (res[16]!=0) res[16][5]=a12;
+  if (res[16]!=0) res[16][6]=a58;
+  if (res[16]!=0) res[16][7]=a64;
+  if (res[16]!=0) res[16][8]=a49;
+  if (res[16]!=0) res[16][9]=a09;
+  if (res[17]!=0) res[17][0]=a45;
+  a27=(a19+a27);
+  a45=sin(a03);
+  a45=(a45*a05);
+  a45=(-a45);
+  a09=cos(a03);
+  a09=(a05*a09);
+  a02=(a02-a09);
+  a45=atan2(a45,a02);
+  a03=(a45-a03);
+  a03=sin(a03);
+  a05=(a05*a03);
+  a03=cos(a19);
+  a03=(a21*a03);
+  a23=(a23-a03);
+  a03=casadi_sq(a23);
+  a19=sin(a19);
+  a02=casadi_sq(a19);
+  a09=casadi_sq(a21);
+  a02=(a02*a09);
+  a03=(a03+a02);
+  a03=sqrt(a03);
+  a05=(a05/a03);
+  a05=asin(a05);
+  a19=(a19*a21);
+  a19=atan2(a19,a23);
+  a05=(a05-a19);
+  a27=(a27-a05);
+  a27=(a27-a45);
+  if (res[18]!=0) res[18][0]=a27;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phases_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f135(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int design_phases_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void design_phases_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phases_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phases_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phases_rocker_forward_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phases_rocker_forward_n_out(void) { return 19;}
+
+CASADI_SYMBOL_EXPORT casadi_real design_phases_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phases_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    case 3: return "H";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phases_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M_eq_C";
+    case 1: return "b_eq_C";
+    case 2: return "status_C";
+    case 3: return "psi_C";
+    case 4: return "points_C";
+    case 5: return "face_angle_C";
+    case 6: return "M_eq_B";
+    case 7: return "b_eq_B";
+    case 8: return "status_B";
+    case 9: return "psi_B";
+    case 10: return "points_B";
+    case 11: return "face_angle_B";
+    case 12: return "M_eq_A";
+    case 13: return "b_eq_A";
+    case 14: return "status_A";
+    case 15: return "psi_A";
+    case 16: return "points_A";
+    case 17: return "face_angle_A";
+    case 18: return "psi0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phases_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s4;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phases_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s2;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    case 4: return casadi_s5;
+    case 5: return casadi_s3;
+    case 6: return casadi_s6;
+    case 7: return casadi_s2;
+    case 8: return casadi_s3;
+    case 9: return casadi_s3;
+    case 10: return casadi_s5;
+    case 11: return casadi_s3;
+    case 12: return casadi_s6;
+    case 13: return casadi_s2;
+    case 14: return casadi_s3;
+    case 15: return casadi_s3;
+    case 16: return casadi_s5;
+    case 17: return casadi_s3;
+    case 18: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int design_phases_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 19;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phases_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 19*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* map4096_design_phases_rocker_forward:(theta[10x4096],wl[2x4096],one_sided[1x4096],H[1x4096])->(M_eq_C[24x4096],b_eq_C[4x4096],status_C[1x4096],psi_C[1x4096],points_C[10x4096],face_angle_C[1x4096],M_eq_B[24x4096],b_eq_B[4x4096],status_B[1x4096],psi_B[1x4096],points_B[10x4096],face_angle_B[1x4096],M_eq_A[24x4096],b_eq_A[4x4096],status_A[1x4096],psi_A[1x4096],points_A[10x4096],face_angle_A[1x4096],psi0[1x4096]) */
+static int casadi_f136(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+4;
+  for (i=0; i<4; ++i) arg1[i]=arg[i];
+  res1 = res+19;
+  for (i=0; i<19; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f135(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=10;
+    if (arg1[1]) arg1[1]+=2;
+    if (arg1[2]) arg1[2]+=1;
+    if (arg1[3]) arg1[3]+=1;
+    if (res1[0]) res1[0]+=24;
+    if (res1[1]) res1[1]+=4;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=10;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=24;
+    if (res1[7]) res1[7]+=4;
+    if (res1[8]) res1[8]+=1;
+    if (res1[9]) res1[9]+=1;
+    if (res1[10]) res1[10]+=10;
+    if (res1[11]) res1[11]+=1;
+    if (res1[12]) res1[12]+=24;
+    if (res1[13]) res1[13]+=4;
+    if (res1[14]) res1[14]+=1;
+    if (res1[15]) res1[15]+=1;
+    if (res1[16]) res1[16]+=10;
+    if (res1[17]) res1[17]+=1;
+    if (res1[18]) res1[18]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_phases_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f136(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_phases_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map4096_design_phases_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_design_phases_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_design_phases_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_design_phases_rocker_forward_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_design_phases_rocker_forward_n_out(void) { return 19;}
+
+CASADI_SYMBOL_EXPORT casadi_real map4096_design_phases_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_design_phases_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    case 3: return "H";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_design_phases_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M_eq_C";
+    case 1: return "b_eq_C";
+    case 2: return "status_C";
+    case 3: return "psi_C";
+    case 4: return "points_C";
+    case 5: return "face_angle_C";
+    case 6: return "M_eq_B";
+    case 7: return "b_eq_B";
+    case 8: return "status_B";
+    case 9: return "psi_B";
+    case 10: return "points_B";
+    case 11: return "face_angle_B";
+    case 12: return "M_eq_A";
+    case 13: return "b_eq_A";
+    case 14: return "status_A";
+    case 15: return "psi_A";
+    case 16: return "points_A";
+    case 17: return "face_angle_A";
+    case 18: return "psi0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_design_phases_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s37;
+    case 1: return casadi_s35;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_design_phases_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s38;
+    case 1: return casadi_s23;
+    case 2: return casadi_s13;
+    case 3: return casadi_s13;
+    case 4: return casadi_s37;
+    case 5: return casadi_s13;
+    case 6: return casadi_s38;
+    case 7: return casadi_s23;
+    case 8: return casadi_s13;
+    case 9: return casadi_s13;
+    case 10: return casadi_s37;
+    case 11: return casadi_s13;
+    case 12: return casadi_s38;
+    case 13: return casadi_s23;
+    case 14: return casadi_s13;
+    case 15: return casadi_s13;
+    case 16: return casadi_s37;
+    case 17: return casadi_s13;
+    case 18: return casadi_s13;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_phases_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 8;
+  if (sz_res) *sz_res = 38;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 74;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_phases_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 38*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 74*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_design_phases_rocker_forward:(theta[10x128],wl[2x128],one_sided[1x128],H[1x128])->(M_eq_C[24x128],b_eq_C[4x128],status_C[1x128],psi_C[1x128],points_C[10x128],face_angle_C[1x128],M_eq_B[24x128],b_eq_B[4x128],status_B[1x128],psi_B[1x128],points_B[10x128],face_angle_B[1x128],M_eq_A[24x128],b_eq_A[4x128],status_A[1x128],psi_A[1x128],points_A[10x128],face_angle_A[1x128],psi0[1x128]) */
+static int casadi_f137(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+4;
+  for (i=0; i<4; ++i) arg1[i]=arg[i];
+  res1 = res+19;
+  for (i=0; i<19; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f135(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=10;
+    if (arg1[1]) arg1[1]+=2;
+    if (arg1[2]) arg1[2]+=1;
+    if (arg1[3]) arg1[3]+=1;
+    if (res1[0]) res1[0]+=24;
+    if (res1[1]) res1[1]+=4;
+    if (res1[2]) res1[2]+=1;
+    if (res1[3]) res1[3]+=1;
+    if (res1[4]) res1[4]+=10;
+    if (res1[5]) res1[5]+=1;
+    if (res1[6]) res1[6]+=24;
+    if (res1[7]) res1[7]+=4;
+    if (res1[8]) res1[8]+=1;
+    if (res1[9]) res1[9]+=1;
+    if (res1[10]) res1[10]+=10;
+    if (res1[11]) res1[11]+=1;
+    if (res1[12]) res1[12]+=24;
+    if (res1[13]) res1[13]+=4;
+    if (res1[14]) res1[14]+=1;
+    if (res1[15]) res1[15]+=1;
+    if (res1[16]) res1[16]+=10;
+    if (res1[17]) res1[17]+=1;
+    if (res1[18]) res1[18]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_phases_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f137(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_phases_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map128_design_phases_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_design_phases_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_design_phases_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_design_phases_rocker_forward_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_design_phases_rocker_forward_n_out(void) { return 19;}
+
+CASADI_SYMBOL_EXPORT casadi_real map128_design_phases_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_design_phases_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    case 3: return "H";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_design_phases_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M_eq_C";
+    case 1: return "b_eq_C";
+    case 2: return "status_C";
+    case 3: return "psi_C";
+    case 4: return "points_C";
+    case 5: return "face_angle_C";
+    case 6: return "M_eq_B";
+    case 7: return "b_eq_B";
+    case 8: return "status_B";
+    case 9: return "psi_B";
+    case 10: return "points_B";
+    case 11: return "face_angle_B";
+    case 12: return "M_eq_A";
+    case 13: return "b_eq_A";
+    case 14: return "status_A";
+    case 15: return "psi_A";
+    case 16: return "points_A";
+    case 17: return "face_angle_A";
+    case 18: return "psi0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_design_phases_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s42;
+    case 1: return casadi_s40;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_design_phases_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s43;
+    case 1: return casadi_s26;
+    case 2: return casadi_s17;
+    case 3: return casadi_s17;
+    case 4: return casadi_s42;
+    case 5: return casadi_s17;
+    case 6: return casadi_s43;
+    case 7: return casadi_s26;
+    case 8: return casadi_s17;
+    case 9: return casadi_s17;
+    case 10: return casadi_s42;
+    case 11: return casadi_s17;
+    case 12: return casadi_s43;
+    case 13: return casadi_s26;
+    case 14: return casadi_s17;
+    case 15: return casadi_s17;
+    case 16: return casadi_s42;
+    case 17: return casadi_s17;
+    case 18: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_phases_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 8;
+  if (sz_res) *sz_res = 38;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 74;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_phases_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 38*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 74*sizeof(casadi_real);
+  return 0;
+}
+
+/* design_flat:(theta[10],wl[2],one_sided)->(Z[3],status) */
+static int casadi_f138(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  a00=arg[0]? arg[0][6] : 0;
+  a01=sin(a00);
+  a02=arg[0]? arg[0][3] : 0;
+  a03=(a01*a02);
+  a04=arg[0]? arg[0][2] : 0;
+  a05=cos(a00);
+  a05=(a02*a05);
+  a05=(a04-a05);
+  a03=atan2(a03,a05);
+  a06=arg[0]? arg[0][1] : 0;
+  a07=arg[0]? arg[0][5] : 0;
+  a08=sin(a07);
+  a08=(a08*a06);
+  a08=(-a08);
+  a09=arg[0]? arg[0][0] : 0;
+  a10=cos(a07);
+  a10=(a06*a10);
+  a10=(a09-a10);
+  a08=atan2(a08,a10);
+  a10=(a08-a07);
+  a10=sin(a10);
+  a10=(a06*a10);
+  a05=casadi_sq(a05);
+  a01=casadi_sq(a01);
+  a11=casadi_sq(a02);
+  a01=(a01*a11);
+  a05=(a05+a01);
+  a05=sqrt(a05);
+  a10=(a10/a05);
+  a05=asin(a10);
+  a01=(a03-a05);
+  a11=-3.1415926535897931e+00;
+  a01=(a01+a11);
+  a12=(a01+a00);
+  a12=cos(a12);
+  a13=(a12*a02);
+  a14=0.;
+  a15=arg[2]? arg[2][0] : 0;
+  a15=(a14<a15);
+  a16=arg[0]? arg[0][8] : 0;
+  a17=arg[0]? arg[0][9] : 0;
+  a18=(a17==a14);
+  a18=(!a18);
+  a19=(a00+a11);
+  a05=(a05-a03);
+  a19=(a19-a05);
+  a19=(a19-a08);
+  a11=(a00+a11);
+  a05=sin(a07);
+  a05=(a05*a06);
+  a05=(-a05);
+  a03=cos(a07);
+  a03=(a06*a03);
+  a03=(a09-a03);
+  a05=atan2(a05,a03);
+  a03=(a05-a07);
+  a03=sin(a03);
+  a03=(a06*a03);
+  a20=cos(a00);
+  a20=(a02*a20);
+  a20=(a04-a20);
+  a21=casadi_sq(a20);
+  a00=sin(a00);
+  a22=casadi_sq(a00);
+  a23=casadi_sq(a02);
+  a22=(a22*a23);
+  a21=(a21+a22);
+  a21=sqrt(a21);
+  a03=(a03/a21);
+  a03=asin(a03);
+  a00=(a00*a02);
+  a00=atan2(a00,a20);
+  a03=(a03-a00);
+  a11=(a11-a03);
+  a11=(a11-a05);
+  a19=(a19-a11);
+  a19=(a19*a17);
+  a18=(a18?a19:0);
+  a16=(a16+a18);
+  a18=casadi_fmax(a14,a16);
+  a18=(a15?a18:0);
+  a15=(!a15);
+  a15=(a15?a16:0);
+  a18=(a18+a15);
+  a15=(a13*a18);
+  a16=cos(a08);
+  a09=(a09*a16);
+  a01=cos(a01);
+  a04=(a04*a01);
+  a01=arg[1]? arg[1][1] : 0;
+  a16=(a04*a01);
+  a19=(a09*a16);
+  a05=(a13*a01);
+  a07=(a07-a08);
+  a07=cos(a07);
+  a06=(a06*a07);
+  a07=(a05*a06);
+  a19=(a19+a07);
+  a05=(a09*a05);
+  a19=(a19-a05);
+  a05=(a16*a06);
+  a19=(a19-a05);
+  a05=(a15+a19);
+  a07=(a04*a18);
+  a05=(a05-a07);
+  a08=arg[1]? arg[1][0] : 0;
+  a03=arg[0]? arg[0][7] : 0;
+  a03=(a08*a03);
+  a00=(a03*a06);
+  a05=(a05+a00);
+  a00=(a06*a18);
+  a05=(a05+a00);
+  a00=(a04*a06);
+  a20=(a00*a08);
+  a05=(a05-a20);
+  a20=(a09*a04);
+  a00=(a20-a00);
+  a06=(a13*a06);
+  a00=(a00+a06);
+  a06=(a13*a09);
+  a00=(a00-a06);
+  a05=(a05/a00);
+  if (res[0]!=0) res[0][0]=a05;
+  a07=(a07+a19);
+  a07=(a07-a15);
+  a20=(a20*a08);
+  a07=(a07+a20);
+  a20=(a09*a03);
+  a07=(a07-a20);
+  a09=(a09*a18);
+  a07=(a07-a09);
+  a07=(a07/a00);
+  if (res[0]!=0) res[0][1]=a07;
+  a08=(a12*a08);
+  a08=(a08*a02);
+  a03=(a03+a16);
+  a03=(a03+a18);
+  a08=(a08-a03);
+  a12=(a12*a01);
+  a12=(a12*a02);
+  a08=(a08+a12);
+  a13=(a13-a04);
+  a08=(a08/a13);
+  if (res[0]!=0) res[0][2]=a08;
+  a10=casadi_fabs(a10);
+  a13=1.;
+  a10=(a10<=a13);
+  a10=(!a10);
+  a04=2.;
+  a10=(a10?a04:0);
+  a04=8.;
+  a05=(a05<a14);
+  a04=(a04*a05);
+  a05=16.;
+  a07=(a07<a14);
+  a05=(a05*a07);
+  a04=(a04+a05);
+  a05=32.;
+  a08=(a08<a14);
+  a05=(a05*a08);
+  a04=(a04+a05);
+  a10=(a10+a04);
+  a04=256.;
+  a17=(a17==a14);
+  a14=(a17?a13:0);
+  a17=(!a17);
+  a11=casadi_fabs(a11);
+  a05=casadi_inf;
+  a11=(a11<a05);
+  a11=(a11?a13:0);
+  a17=(a17?a11:0);
+  a14=(a14+a17);
+  a13=(a13-a14);
+  a04=(a04*a13);
+  a10=(a10+a04);
+  if (res[1]!=0) res[1][0]=a10;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_flat(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f138(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int design_flat_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void design_flat_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void design_flat_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void design_flat_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int design_flat_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int design_flat_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real design_flat_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_flat_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_flat_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "Z";
+    case 1: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_flat_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s4;
+    case 2: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_flat_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int design_flat_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_flat_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* map4096_design_flat:(theta[10x4096],wl[2x4096],one_sided[1x4096])->(Z[3x4096],status[1x4096]) */
+static int casadi_f139(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+3;
+  for (i=0; i<3; ++i) arg1[i]=arg[i];
+  res1 = res+2;
+  for (i=0; i<2; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=10;
+    if (arg1[1]) arg1[1]+=2;
+    if (arg1[2]) arg1[2]+=1;
+    if (res1[0]) res1[0]+=3;
+    if (res1[1]) res1[1]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_flat(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f139(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_flat_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map4096_design_flat_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_design_flat_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_design_flat_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_design_flat_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_design_flat_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real map4096_design_flat_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_design_flat_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_design_flat_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "Z";
+    case 1: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_design_flat_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s37;
+    case 1: return casadi_s35;
+    case 2: return casadi_s13;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_design_flat_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s12;
+    case 1: return casadi_s13;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_flat_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 24;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_flat_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 24*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_design_flat:(theta[10x128],wl[2x128],one_sided[1x128])->(Z[3x128],status[1x128]) */
+static int casadi_f140(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+3;
+  for (i=0; i<3; ++i) arg1[i]=arg[i];
+  res1 = res+2;
+  for (i=0; i<2; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=10;
+    if (arg1[1]) arg1[1]+=2;
+    if (arg1[2]) arg1[2]+=1;
+    if (res1[0]) res1[0]+=3;
+    if (res1[1]) res1[1]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_flat(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f140(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_flat_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map128_design_flat_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_design_flat_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_design_flat_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_design_flat_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_design_flat_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real map128_design_flat_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_design_flat_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_design_flat_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "Z";
+    case 1: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_design_flat_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s42;
+    case 1: return casadi_s40;
+    case 2: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_design_flat_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s16;
+    case 1: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_flat_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 24;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_flat_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 24*sizeof(casadi_real);
   return 0;
 }
 

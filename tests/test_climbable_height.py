@@ -276,3 +276,15 @@ def test_the_cached_optimum_is_the_optimisers(optimum):
     )  # fmt: skip
     for name in LENGTHS:
         assert getattr(opt.rover, name) == pytest.approx(getattr(optimum, name), rel=1e-6)
+
+
+def test_the_design_batches_run_on_the_generated_design_kernels():
+    """The design batches evaluate generated row kernels whose every input is a row
+    input (one design per row), taking the design fields in the order of ``theta``."""
+    from rbtools.kernels.artifacts import manifest
+
+    for name in ("design_phases_bogie_forward", "design_phases_rocker_forward", "design_flat"):
+        meta = manifest()["functions"][name]
+        assert tuple(meta["inputs"]["theta"]) == db.DESIGN_FIELDS
+        assert set(meta["row_inputs"]) == set(meta["inputs"])
+    assert not hasattr(db, "_call_rows") and not hasattr(db, "_rows_function")

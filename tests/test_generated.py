@@ -68,6 +68,10 @@ def _plausible(name, n, rng):
         return rng.uniform(0, 0.02, n)
     if name in ("alpha", "angles"):
         return rng.uniform(-0.3, 0.3, n)
+    if name == "theta" and n == 10:  # a design (L1, L2, L3, L4, r, gamma, beta, e, M_k0, k)
+        return np.r_[_plausible("geom", 7, rng), 0.002, 0.01, 0.02] * rng.uniform(0.9, 1.1, n)
+    if name == "wl":
+        return [4.9, 0.5] * rng.uniform(0.9, 1.1, n)
     if name == "theta":  # (theta1, theta4), twice for the whole rover
         return np.tile([0.785, 0.42], n // 2) + rng.uniform(-0.1, 0.1, n)
     if name in ("y", "u"):  # half tracks; gravity pointing down

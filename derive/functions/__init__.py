@@ -7,5 +7,7 @@
   reactions row kernels;
 * :mod:`derive.functions.full`: the whole rover;
 * :mod:`derive.functions.step`: a wheel against a step (phases, face, grip, contact);
-* :mod:`derive.functions.preload`: the minimum preload kernels.
+* :mod:`derive.functions.preload`: the minimum preload kernels;
+* :mod:`derive.functions.design`: the design kernels (one design per row), compositions
+  of the step phases and the reactions.
 """

@@ -333,6 +333,9 @@ SELF_CHECK_PROBES = 4
 SELF_CHECK_RTOL = 1e-12
 #: the paper's geometry (L1, L2, L3, L4, r, gamma, beta; m, rad), around which the probes lie
 _PROBE_GEOM = np.array([0.0725, 0.0725, 0.12646, 0.05623, 0.033, 1.5708, 2.0944])
+#: a design vector ``theta`` of the design kernels: the geometry, e (m), the spring's
+#: preload (N*m) and stiffness (N*m/rad)
+PROBE_DESIGN = np.r_[_PROBE_GEOM, 0.002, 0.01, 0.02]
 
 
 def _probe_value(name: str, size: int, k: int, rng: np.random.Generator) -> np.ndarray:
@@ -346,6 +349,12 @@ def _probe_value(name: str, size: int, k: int, rng: np.random.Generator) -> np.n
         return u(0.0, 0.2 if wide else 0.02, size)
     if name in ("alpha", "angles"):
         return u(-2.0, 2.0, size) if wide else u(-0.25, 0.25, size)
+    if name == "theta" and size == PROBE_DESIGN.size:
+        return PROBE_DESIGN * (1 + u(-0.03, 0.03, size))
+    if name == "wl" and size == 2:  # (W_b, W_w) N
+        return np.array([4.9, 0.5]) * (1 + u(-0.1, 0.1, 2))
+    if name == "one_sided":
+        return np.array([float(k % 2)])
     if name == "theta" and size == 2:
         return np.array([0.785, 0.42]) + u(-0.05, 0.05, 2)
     if name == "loads" and size == 3:

@@ -26,7 +26,7 @@ import numpy as np
 from rbtools.kernels import simd as vector_kernels
 from rbtools.kernels.artifacts import checked_file, function, manifest
 from rbtools.kernels.backends import backend, generation, kernel
-from rbtools.kernels.compile import cache_dir, find_compiler
+from rbtools.kernels.compile import PROBE_DESIGN, cache_dir, find_compiler
 from rbtools.kernels.freshness import GeneratedArtifactError
 
 log = logging.getLogger("rbtools")
@@ -354,11 +354,19 @@ def _probe_rows(f: ca.Function, row_names, n: int = 33) -> dict[str, np.ndarray]
     """Deterministic probe rows for the check of a vectorised kernel: plausible values,
     and a last row out of reach (NaN and status paths)."""
     rng = np.random.default_rng(12345)
-    ranges = {"h": (0.0, 0.05), "alpha": (-0.3, 0.3), "H": (0.01, 0.09), "M_k0": (-0.02, 0.05)}
+    ranges = {
+        "h": (0.0, 0.05),
+        "alpha": (-0.3, 0.3),
+        "H": (0.01, 0.09),
+        "M_k0": (-0.02, 0.05),
+        "theta": (0.97 * PROBE_DESIGN, 1.03 * PROBE_DESIGN),
+        "wl": ([4.4, 0.45], [5.4, 0.55]),
+    }
     rows = {}
     for nm in row_names:
         lo, hi = ranges.get(nm, (0.0, 1.0))
         a = rng.uniform(lo, hi, (n, f.nnz_in(f.index_in(nm))))
+        a = np.round(a) if nm == "one_sided" else a
         a[-1] = 0.5 if nm in ("h", "H") else a[-1]
         rows[nm] = np.ascontiguousarray(a)
     return rows

@@ -5,17 +5,20 @@ design optimiser (:mod:`rbtools.design.optimise`) and the design sweeps
 The rover's parameters that the generated functions take as inputs are collected in one
 vector ``theta`` (:data:`DESIGN_FIELDS`: the geometry, the payload eccentricity and the
 spring), the weights in ``wl = (W_b, W_w)`` (N; :func:`rbtools.statics.loads`).  The
-same compositions of the generated functions serve two purposes:
+same generated functions serve two purposes:
 
 * :func:`phase_model` and :func:`flat_model` call the loaded generated CasADi functions
   (``step_phase_<wheel>_<direction>`` with its hoisted ``_consts``, ``pose``,
   ``reactions_rows_contact``) on symbols, so that :mod:`rbtools.design.optimise` gets exact
   derivatives of every quantity with respect to the design;
 * :func:`climbable_height_designs`, :func:`min_friction_designs` and
-  :func:`flat_loads_designs` evaluate them numerically over many *designs* at once (one
-  row per design, every input a row input: the batch API of :mod:`rbtools.step.phase` takes
-  one rover per call), with the same answers as :func:`rbtools.climbable_height`,
-  :func:`rbtools.min_friction` and the flat-ground reactions of each design.
+  :func:`flat_loads_designs` evaluate the generated design kernels
+  ``design_phases_<direction>`` and ``design_flat`` (``derive/functions/design.py``: the
+  same compositions, one design per row, every input a row input) through
+  :func:`rbtools.kernels.runtime.evaluate_rows` over many *designs* at once (the batch
+  API of :mod:`rbtools.step.phase` takes one rover per call), with the same answers as
+  :func:`rbtools.climbable_height`, :func:`rbtools.min_friction` and the flat-ground
+  reactions of each design.
 
 The feasibility of a phase (contact forces ``x = (N_A, N_B, N_C, T_A, T_B, T_C)`` with
 ``M_eq x = b_eq``, ``N >= 0`` and ``|T_i| <= w_i N_i``, with ``drives="propel"`` also
@@ -28,9 +31,7 @@ Units: SI (m, N, N*m, rad).
 
 from __future__ import annotations
 
-import functools
 import math
-import threading
 import warnings
 from dataclasses import dataclass
 
@@ -39,7 +40,7 @@ import numpy as np
 
 from rbtools import assumptions as asm
 from rbtools.kernels.artifacts import function, manifest
-from rbtools.kernels.runtime import step_geometry
+from rbtools.kernels.runtime import evaluate_rows, step_geometry
 from rbtools.rover import Rover
 from rbtools.statics import loads
 from rbtools.step import joints
@@ -231,56 +232,13 @@ def design_rows(rovers, mass_model: asm.MassModel = asm.MASS_MODEL, **columns) -
     return DesignRows(np.ascontiguousarray(theta), np.ascontiguousarray(wl), os_, br)
 
 
-_build_lock = threading.RLock()
-
-
-@functools.cache
-def _rows_function(kind: str, direction: str) -> ca.Function:
-    """The numeric row function (expanded to SX: no MX overhead per row)."""
-    theta, wl, os_, H = ca.MX.sym("theta", 10), ca.MX.sym("wl", 2), ca.MX.sym("os"), ca.MX.sym("H")
-    if kind == "phases":
-        outs = []
-        for wheel in Direction(direction).order:
-            ph = phase_model(wheel, direction, theta, wl, os_, H)
-            outs += [ca.vec(ph["M"]), ph["b"], ph["status"], ph["psi"], ph["points"],
-                     ph["face_angle"]]  # fmt: skip
-        outs.append(flat_model(theta, wl, os_)["psi"])  # psi0, the flat pose's
-        f = ca.Function(f"design_phases_{direction}", [theta, wl, os_, H], outs)
-    else:
-        fl = flat_model(theta, wl, os_)
-        f = ca.Function("design_flat", [theta, wl, os_], [fl["Z"], fl["status"]])
-    return f.expand()
-
-
-@functools.cache
-def _mapped(kind: str, direction: str, n: int) -> ca.Function:
-    return _rows_function(kind, direction).map(n, "serial")
-
-
-def _call_rows(kind: str, direction: str, args: list[np.ndarray]) -> list[np.ndarray]:
-    """Evaluate the row function on N rows (``args``: one (N, k) array per input) in
-    chunks of at most 4096 rows; returns one (N, m) array per output."""
-    n = args[0].shape[0]
-    with _build_lock:
-        f = _rows_function(kind, direction)
-    outs = [np.empty((n, f.size1_out(i))) for i in range(f.n_out())]
-    k = 0
-    while k < n:
-        size = min(4096, 1 << max(0, (n - k - 1).bit_length()))
-        m = min(size, n - k)
-        with _build_lock:
-            fm = _mapped(kind, direction, size)
-        chunk = []
-        for a in args:
-            c = np.zeros((size, a.shape[1]))
-            c[:m] = a[k : k + m]
-            c[m:] = a[k]  # padding rows: a copy of a real one
-            chunk.append(c.T)
-        res = fm.call(chunk)
-        for o, r in zip(outs, res):
-            o[k : k + m] = np.asarray(r).T[:m]
-        k += m
-    return outs
+def _design_inputs(rows: DesignRows) -> dict[str, np.ndarray]:
+    """The row inputs ``theta``, ``wl``, ``one_sided`` of the generated design kernels."""
+    return {
+        "theta": np.ascontiguousarray(rows.theta, dtype=float),
+        "wl": np.ascontiguousarray(rows.wl, dtype=float),
+        "one_sided": np.ascontiguousarray(rows.one_sided, dtype=float).reshape(-1, 1),
+    }
 
 
 def _phase_data(rows: DesignRows, H: np.ndarray, direction: str):
@@ -289,20 +247,20 @@ def _phase_data(rows: DesignRows, H: np.ndarray, direction: str):
     pose, :func:`rbtools.step.joints.turn` of the generated ``psi`` of both), and clear
     (N,), no link inside the step (:func:`rbtools.step.joints.link_depths`); both True
     where the pose is not valid (its own code)."""
-    Hc = np.asarray(H, float).reshape(-1, 1)
-    args = [rows.theta, rows.wl, rows.one_sided[:, None], Hc]
-    outs = _call_rows("phases", direction, args)
-    psi0 = outs[-1][:, 0]
+    Hc = np.ascontiguousarray(np.broadcast_to(np.asarray(H, float), len(rows))).reshape(-1, 1)
+    ins = {**_design_inputs(rows), "H": Hc}
+    outs = evaluate_rows(f"design_phases_{direction}", {}, ins, len(rows))
+    psi0 = np.ravel(outs["psi0"])
     lo, hi = rows.bogie_range[:, 0], rows.bogie_range[:, 1]
     d = Direction(direction)
     data = []
-    for p in range(3):
-        Mv, b, st, psi, pts, face = outs[6 * p : 6 * p + 6]
+    for w in d.order:
+        Mv, b, pts = (outs[f"{o}_{w}"].reshape(len(rows), -1) for o in ("M_eq", "b_eq", "points"))
+        st, psi, face = (np.ravel(outs[f"{o}_{w}"]) for o in ("status", "psi", "face_angle"))
         M = Mv.reshape(-1, 6, 4).transpose(0, 2, 1)  # stored column-major
-        valid = st[:, 0] == 0
-        inside = joints.within(joints.turn(psi[:, 0], psi0), lo, hi) | ~valid
-        j = "ABC".index(d.order[p])
-        depth = joints.link_depths(pts, j, face[:, 0], Hc[:, 0], rows.theta[:, 4], d.sign)
+        valid = st == 0
+        inside = joints.within(joints.turn(psi, psi0), lo, hi) | ~valid
+        depth = joints.link_depths(pts, "ABC".index(w), face, Hc[:, 0], rows.theta[:, 4], d.sign)
         clear = joints.clear_of_step(depth, rows.theta[:, 4]) | ~valid
         data.append((M, b, valid, inside, clear))
     return data
@@ -841,8 +799,9 @@ def flat_loads_designs(rows: DesignRows) -> tuple[np.ndarray, np.ndarray, np.nda
     """Vertical reactions on flat ground (N, 3), the load disparity
     ``max_i |R_i - W/3| / (W/3)`` (N,) and a validity mask (N,) (the flat pose exists
     and no wheel lifts off) of N designs, line "contact", with each design's preload."""
-    Z, st = _call_rows("flat", "", [rows.theta, rows.wl, rows.one_sided[:, None]])
+    out = evaluate_rows("design_flat", {}, _design_inputs(rows), len(rows))
+    Z, st = out["Z"].reshape(len(rows), 3), np.ravel(out["status"])
     W3 = rows.weight / 3
     disparity = np.abs(Z - W3[:, None]).max(axis=1) / W3
-    valid = st[:, 0] == 0
+    valid = st == 0
     return Z, disparity, valid

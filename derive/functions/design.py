@@ -1,0 +1,111 @@
+"""The step phases and the flat-ground loads of many designs at once: ``design_phases_
+<direction>`` and ``design_flat``, row kernels whose every input is a row input (one
+design per row), for :mod:`rbtools.step.designs`.
+
+A design is ``theta`` (the Rover fields L1, L2, L3, L4, r, gamma, beta, e,
+spring_preload, spring_k: m, rad, N*m, N*m/rad), ``wl = (W_b, W_w)`` (N) and
+``one_sided`` (1.0 for a one-sided spring).  Each kernel is a composition of the other
+generated functions (the hoisted row kernels ``step_phase_<wheel>_<direction>`` and
+``reactions_rows_contact`` with their ``_consts``, and ``pose``), evaluated on the
+design's own inputs instead of a shared rover, and expanded to one SX function.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import casadi as ca
+
+from derive import step as ST
+
+#: the design vector ``theta``: the Rover fields that are inputs of the generated functions
+DESIGN_FIELDS = ("L1", "L2", "L3", "L4", "r", "gamma", "beta", "e", "spring_preload", "spring_k")
+#: the design kernels' inputs (what each entry is), all row inputs
+DESIGN_INPUTS = {
+    "theta": list(DESIGN_FIELDS),
+    "wl": ["W_b", "W_w"],
+    "one_sided": ["one_sided"],
+    "H": ["H"],
+}
+#: the outputs of ``design_phases_<direction>`` per phase, with the wheel's name appended
+PHASE_OUTPUTS = ("M_eq", "b_eq", "status", "psi", "points", "face_angle")
+
+
+def _split(theta, wl):
+    """``(geom, loads, M_k0, k)`` of a design: the geometry (7), the loads
+    ``(W_b, W_w, e)`` and the spring's preload and stiffness."""
+    return theta[0:7], ca.vertcat(wl[0], wl[1], theta[7]), theta[8], theta[9]
+
+
+def _hoisted_call(built: Callable, name: str, shared: dict, rows: dict) -> dict:
+    """Row kernel ``name`` called on ``rows`` after its ``<name>_consts`` on ``shared``."""
+    c = built(f"{name}_consts").call(shared)["c"]
+    return built(name).call({"c": c, **shared, **rows})
+
+
+def _symbols():
+    return [ca.MX.sym(n, len(k)) for n, k in DESIGN_INPUTS.items()]
+
+
+def build_design_phases(direction: str, built: Callable):
+    """The three step phases (in the order of ``direction``) of one design at step
+    height ``H``, and its flat pose's bogie angle ``psi0``.  ``built(name)`` is the
+    generated function ``name`` of the same export."""
+    theta, wl, one_sided, H = syms = _symbols()
+    geom, loads, M_k0, k = _split(theta, wl)
+    spring = ca.vertcat(k, one_sided)
+    outs, names = [], []
+    for wheel in ST.ORDER[direction]:
+        out = _hoisted_call(
+            built,
+            f"step_phase_{wheel}_{direction}",
+            {"geom": geom, "loads": loads, "spring": spring},
+            {"H": H, "M_k0": M_k0},
+        )
+        outs += [out[o] for o in PHASE_OUTPUTS]
+        names += [f"{o}_{wheel}" for o in PHASE_OUTPUTS]
+    outs.append(
+        built("pose").call({"geom": geom, "h": ca.DM.zeros(3), "alpha": ca.DM.zeros(3)})["psi"]
+    )
+    names.append("psi0")
+    name = f"design_phases_{direction}"
+    f = ca.Function(name, syms, outs, list(DESIGN_INPUTS), names).expand()
+    order = ", ".join(ST.ORDER[direction])
+    meta = {
+        "doc": f"The step phases of a design ({direction}: wheels {order} pressed in turn) "
+        "at step height H (m), every input a row input: theta = (L1, L2, L3, L4, r m, "
+        "gamma, beta rad, e m, spring_preload N*m, spring_k N*m/rad), wl = (W_b, W_w) N, "
+        "one_sided 0/1. Per wheel W, from `step_phase_<W>_"
+        f"{direction}`: M_eq_W (4x6, column-major), b_eq_W, status_W, psi_W, points_W, "
+        "face_angle_W; psi0 (rad) the flat pose's bogie angle (`pose`).",
+        "inputs": dict(DESIGN_INPUTS),
+        "outputs": {n: int(f.nnz_out(i)) for i, n in enumerate(names)},
+        "row_inputs": list(DESIGN_INPUTS),
+    }
+    return f, meta
+
+
+def build_design_flat(built: Callable):
+    """One design standing on flat ground: the vertical reactions (line "contact", the
+    spring moment its preload) and their status, ``reactions_rows_contact``'s."""
+    theta, wl, one_sided = syms = _symbols()[:3]
+    geom, loads, M_k0, k = _split(theta, wl)
+    z3 = ca.DM.zeros(3)
+    out = _hoisted_call(
+        built,
+        "reactions_rows_contact",
+        {"geom": geom, "loads": loads, "spring": ca.vertcat(M_k0, k, one_sided)},
+        {"h": z3, "alpha": z3},
+    )
+    names_in = list(DESIGN_INPUTS)[:3]
+    f = ca.Function("design_flat", syms, [out["Z"], out["status"]], names_in, ["Z", "status"])
+    f = f.expand()
+    meta = {
+        "doc": "A design on flat ground, every input a row input (theta, wl, one_sided as "
+        "`design_phases_<direction>`): Z (N) the vertical reactions of A, B, C and status "
+        "from `reactions_rows_contact` (line contact, the spring moment the preload).",
+        "inputs": {n: DESIGN_INPUTS[n] for n in names_in},
+        "outputs": {"Z": 3, "status": 1},
+        "row_inputs": names_in,
+    }
+    return f, meta

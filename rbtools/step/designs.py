@@ -494,6 +494,194 @@ def _search(rows, good, tasks, kind, d, f, ff, drives, tol):
     return out
 
 
+@dataclass(frozen=True)
+class _Climb:
+    """What the steps of :func:`_climb` share: the designs with a finite Eq. 20
+    (``good``, indices into ``rows``; ``hg`` their h_max), their bracketing grid ``G``
+    (g, m), the frictions ``f``, ``ff`` (one per row of ``rows``), the direction ``d``,
+    the drive mode, the boundaries' precision ``tol`` (m) and whether every interval is
+    wanted (``want``)."""
+
+    rows: DesignRows
+    good: np.ndarray
+    hg: np.ndarray
+    G: np.ndarray
+    f: np.ndarray
+    ff: np.ndarray
+    d: str
+    drives: str
+    tol: float
+    want: bool
+
+    def evaluate(self, designs, H, *args) -> dict:
+        """:func:`_evaluate` of the designs ``good[designs]`` at the heights ``H``."""
+        rows, good = self.rows, self.good
+        return _evaluate(rows, good[designs], H, self.d, self.f, self.ff, self.drives, *args)
+
+    def search(self, tasks, kind: int) -> list:
+        """:func:`_search` of the brackets ``tasks``."""
+        d, f, ff, drives = self.d, self.f, self.ff, self.drives
+        return _search(self.rows, self.good, tasks, kind, d, f, ff, drives, self.tol)
+
+
+def _bands(bd: np.ndarray, want: bool) -> np.ndarray:
+    """The grid's bands from the feasibility at the scales ``1 -+ _NEAR`` (and 1): -2
+    feasible far below the threshold, -1 feasible near it, 1 infeasible near it, 2
+    infeasible far above it (only told apart from 1 with ``want``)."""
+    far_not = ~bd[..., 2] if want else np.ones(bd.shape[:3], dtype=bool)
+    return np.where(bd[..., 0], -2, np.where(bd[..., 1], -1, np.where(far_not, 2, 1)))
+
+
+def _grid_codes(c: _Climb) -> tuple[np.ndarray, np.ndarray]:
+    """Step 1: the failure code (-1 not evaluated) and the band (:func:`_bands`) of
+    each phase at every grid height, in blocks of heights; for the height alone a
+    design leaves after its first failure (what is above cannot lower the answer)."""
+    g, m = c.G.shape
+    scales = (1 - _NEAR, 1.0, 1 + _NEAR) if c.want else (1 - _NEAR, 1.0)
+    code = np.full((g, m), -1, dtype=np.int64)
+    band = np.zeros((g, m, 3), dtype=np.int8)
+    todo = np.arange(g)
+    step = m if c.want else max(_BLOCK, -(-4096 // g))  # (not the answers)
+    for k0 in range(0, m, step):
+        if not todo.size:
+            break
+        ks = np.arange(k0, min(m, k0 + step))
+        ev = c.evaluate(np.repeat(todo, ks.size), c.G[todo][:, ks].ravel(), scales)
+        code[todo[:, None], ks] = ev["code"].reshape(todo.size, ks.size)
+        bd = ev["band"].reshape(todo.size, ks.size, 3, len(scales))
+        band[todo[:, None], ks] = _bands(bd, c.want)
+        if not c.want:
+            todo = todo[(code[todo][:, ks] == 0).all(axis=1)]
+    return code, band
+
+
+def _near_scales(c: _Climb, code: np.ndarray, band: np.ndarray):
+    """Step 2: the grip scales near the threshold and at the neighbours, phase by
+    phase: for the height where a phase is near below it (up to the first failure), for
+    the intervals anywhere.  Returns ``first_bad`` (g,) the first failing grid index
+    (m where none), ``need_h`` and ``need`` (g, m, 3) where the scales are wanted for the
+    height and at all, and ``S`` (g, m, 3) the scales (NaN where not computed)."""
+    g, m = code.shape
+    seen3 = (code >= 0)[:, :, None]
+    first_bad = np.where((code > 0).any(axis=1), np.argmax(code > 0, axis=1), m)
+    below3 = (np.arange(m)[None, :] <= first_bad[:, None])[:, :, None]
+    need_h = _dilate((band == -1) & below3) & below3 & seen3
+    need = need_h
+    if c.want:
+        need = need_h | (_dilate((np.abs(band) == 1) & seen3) & seen3)
+    S = np.full((g, m, 3), np.nan)
+    ii, kk = np.nonzero(need.any(axis=2))
+    if ii.size:
+        bk = band[ii, kk]  # what the grid knows (the same in both modes)
+        known_bad = np.where(bk == -2, 0.0, np.where(bk == -1, 1 - _NEAR, 1.0))
+        known_ok = np.where(bk == -2, 1 - _NEAR, np.where(bk == -1, 1.0, np.inf))
+        start = np.stack([known_bad, known_ok], axis=2)
+        S[ii, kk] = c.evaluate(ii, c.G[ii, kk], (), _RTOL, need[ii, kk], start)["s"]
+    return first_bad, need_h, need, S
+
+
+def _windows(c: _Climb, band, first_bad, need_h, need, S) -> list[list[tuple[float, int]]]:
+    """Step 3: the window searches between the grid points.  For the height: a local
+    maximum of a phase's grip scale below 1 (the phase may fail between the neighbours)
+    below the first failure; for the intervals also those above it and local minima of
+    the largest scale above 1 (every phase may start between them), bracketed above it.
+    Returns per design the ``(height, code)`` of every height the searches evaluated."""
+    g, m, _ = band.shape
+    G, hg = c.G, c.hg
+    lo_h = (np.arange(m)[None, :] < first_bad[:, None])[:, :, None]
+    Sh = np.where(need_h, S, np.nan)
+    found = c.search(_peaks(G, Sh, (band == -1) & lo_h, 1, hg, np.zeros(g)), 1)
+    if c.want:
+        G_fb = G[np.arange(g), np.minimum(first_bad, m - 1)]
+        up = (band == -1) & ~lo_h & need
+        found += c.search(_peaks(G, S, up, 1, hg, G_fb), 1)
+        # the largest scale of the phases that fail (far: +inf; none computed: NaN)
+        fail = np.where(band == 2, np.inf, np.where(band > 0, S, -np.inf))
+        big = fail.max(axis=2, keepdims=True)
+        big = np.where(np.isneginf(big), np.nan, big)
+        low = ((band > 0).any(axis=2) & (band < 2).all(axis=2))[:, :, None]
+        found += c.search(_peaks(G, big, low, -1, hg, G_fb), -1)
+    extra = [[] for _ in range(g)]
+    for i, h, cd in found:
+        extra[i].append((h, cd))
+    return extra
+
+
+def _changes(c: _Climb, code: np.ndarray, extra):
+    """Step 4's brackets: per design the heights evaluated and their codes, sorted
+    (``pts``), and the brackets between neighbours whose feasibility differs (for the
+    height alone only the first): ``(design, left index, lo, hi, ok at lo, code at the
+    failing end)``."""
+    pts, brackets = [], []
+    for i in range(code.shape[0]):
+        ks = np.flatnonzero(code[i] >= 0)
+        h = np.r_[c.G[i, ks], [e[0] for e in extra[i]]]
+        cd = np.r_[code[i, ks], [e[1] for e in extra[i]]].astype(np.int64)
+        o = np.argsort(h, kind="stable")
+        h, cd = h[o], cd[o]
+        pts.append((h, cd))
+        ok = cd == 0
+        ch = np.flatnonzero(ok[1:] != ok[:-1])
+        if not c.want:
+            ch = ch[:1] if ok[0] else ch[:0]
+        for k in ch:
+            brackets.append((i, k, h[k], h[k + 1], ok[k], cd[k + 1] if ok[k] else cd[k]))
+    return pts, brackets
+
+
+def _bisect(c: _Climb, brackets) -> dict:
+    """Step 4: each bracket of :func:`_changes` narrowed to ``tol`` by bisection in
+    eighths (:data:`_SECTIONS` heights per step).  Returns ``{(design, left index):
+    (lo, hi, code of the failure)}``."""
+    if not brackets:
+        return {}
+    bi = np.array([t[0] for t in brackets])
+    lo = np.array([t[2] for t in brackets], dtype=float)
+    hi = np.array([t[3] for t in brackets], dtype=float)
+    okl = np.array([t[4] for t in brackets], dtype=bool)
+    bc = np.array([t[5] for t in brackets], dtype=np.int64)
+    q = _SECTIONS
+    u = np.arange(1, q + 1) / (q + 1)
+    while True:
+        go = np.flatnonzero(hi - lo > c.tol)
+        if not go.size:
+            break
+        x = lo[go, None] + u * (hi[go] - lo[go])[:, None]  # (t, q)
+        cm = c.evaluate(np.repeat(bi[go], q), x.ravel())["code"].reshape(-1, q)
+        like = (cm == 0) == okl[go, None]  # like the low end
+        # the first point unlike the low end (q where none is)
+        j = np.where(like.all(axis=1), q, np.argmax(~like, axis=1))
+        t = np.arange(go.size)
+        j_lo, j_hi = np.maximum(j - 1, 0), np.minimum(j, q - 1)
+        new_lo = np.where(j > 0, x[t, j_lo], lo[go])
+        new_hi = np.where(j < q, x[t, j_hi], hi[go])
+        fail_ok = np.where(j < q, cm[t, j_hi], 0)  # the low end feasible
+        fail_not = np.where(j > 0, cm[t, j_lo], 0)
+        fail = np.where(okl[go], fail_ok, fail_not)
+        bc[go] = np.where(fail != 0, fail, bc[go])
+        lo[go], hi[go] = new_lo, new_hi
+    return {(t[0], t[1]): (lo[k], hi[k], bc[k]) for k, t in enumerate(brackets)}
+
+
+def _intervals(i: int, h: np.ndarray, ok: np.ndarray, bounds: dict) -> list[tuple[float, float]]:
+    """Step 5: the feasible intervals of design ``i`` from its sorted heights ``h``,
+    their feasibility ``ok`` and the boundaries of :func:`_bisect`."""
+    out: list[tuple[float, float]] = []
+    start = 0.0 if ok[0] else None
+    for k in np.flatnonzero(ok[1:] != ok[:-1]):
+        if (i, k) not in bounds:  # the height alone: nothing above the first
+            break
+        blo, bhi, _ = bounds[(i, k)]
+        if ok[k]:
+            out.append((start, float(blo)))
+            start = None
+        else:
+            start = float(bhi)
+    if start is not None:  # feasible up to the last height (Eq. 20)
+        out.append((start, float(h[-1])))
+    return out
+
+
 def _climb(rows, f, ff, d: str, drives: str, tol: float, want_intervals: bool):
     """The climbable heights of N designs: see :func:`climbable_height_designs`.
 
@@ -511,137 +699,20 @@ def _climb(rows, f, ff, d: str, drives: str, tol: float, want_intervals: bool):
         return height, code_out, intervals
     hg = hg_all[good]
     G = _grid(hg, rows.theta[good, 4])  # (g, m)
-    g, m = G.shape
-    scales = (1 - _NEAR, 1.0, 1 + _NEAR) if want_intervals else (1 - _NEAR, 1.0)
-    code = np.full((g, m), -1, dtype=np.int64)  # -1: not evaluated
-    band = np.zeros((g, m, 3), dtype=np.int8)  # -2 far ok, -1 near ok, 1 near, 2 far not
-    # 1. the grid, in blocks of heights (for the height alone a design leaves after its
-    #    first failure: what is above cannot lower the answer)
-    todo = np.arange(g)
-    step = m if want_intervals else max(_BLOCK, -(-4096 // g))  # (not the answers)
-    for k0 in range(0, m, step):
-        if not todo.size:
-            break
-        ks = np.arange(k0, min(m, k0 + step))
-        ev = _evaluate(rows, np.repeat(good[todo], ks.size), G[todo][:, ks].ravel(), d, f,
-                       ff, drives, scales)  # fmt: skip
-        code[todo[:, None], ks] = ev["code"].reshape(todo.size, ks.size)
-        bd = ev["band"].reshape(todo.size, ks.size, 3, len(scales))
-        far_not = ~bd[..., 2] if want_intervals else np.ones(bd.shape[:3], dtype=bool)
-        band[todo[:, None], ks] = np.where(
-            bd[..., 0], -2, np.where(bd[..., 1], -1, np.where(far_not, 2, 1))
-        )
-        if not want_intervals:
-            todo = todo[(code[todo][:, ks] == 0).all(axis=1)]
-    seen = code >= 0
-    col = np.arange(m)[None, :]
-    first_bad = np.where((code > 0).any(axis=1), np.argmax(code > 0, axis=1), m)
-    below = col <= first_bad[:, None]
-    # 2. the grip scales near the threshold and at the neighbours, phase by phase: for
-    #    the height where a phase is near below it (up to the first failure), for the
-    #    intervals anywhere
-    below3, seen3 = below[:, :, None], seen[:, :, None]
-    need_h = _dilate((band == -1) & below3) & below3 & seen3  # (g, m, 3)
-    need = need_h | (_dilate((np.abs(band) == 1) & seen3) & seen3) if want_intervals else need_h
-    S = np.full((g, m, 3), np.nan)
-    ii, kk = np.nonzero(need.any(axis=2))
-    if ii.size:
-        bk = band[ii, kk]  # what the grid knows (the same in both modes)
-        start = np.stack([np.where(bk == -2, 0.0, np.where(bk == -1, 1 - _NEAR, 1.0)),
-                          np.where(bk == -2, 1 - _NEAR, np.where(bk == -1, 1.0, np.inf))],
-                         axis=2)  # fmt: skip
-        S[ii, kk] = _evaluate(rows, good[ii], G[ii, kk], d, f, ff, drives, (), _RTOL,
-                              need[ii, kk], start)["s"]  # fmt: skip
-    # 3. windows between the grid points.  For the height: a local maximum of a phase's
-    #    grip scale below 1 (the phase may fail between the neighbours) below the first
-    #    failure; for the intervals also those above it and local minima of the largest
-    #    scale above 1 (every phase may start between them), bracketed above it
-    zero = np.zeros(g)
-    Sh = np.where(need_h, S, np.nan)
-    lo_h = col < first_bad[:, None]
-    found = _search(rows, good, _peaks(G, Sh, (band == -1) & lo_h[:, :, None], 1, hg, zero),
-                    1, d, f, ff, drives, tol)  # fmt: skip
-    if want_intervals:
-        G_fb = G[np.arange(g), np.minimum(first_bad, m - 1)]
-        up = (band == -1) & ~lo_h[:, :, None] & need
-        found += _search(rows, good, _peaks(G, S, up, 1, hg, G_fb), 1, d, f, ff, drives, tol)
-        # the largest scale of the phases that fail (far: +inf; none computed: NaN)
-        fail = np.where(band == 2, np.inf, np.where(band > 0, S, -np.inf))
-        big = fail.max(axis=2, keepdims=True)
-        big = np.where(np.isneginf(big), np.nan, big)
-        low = ((band > 0).any(axis=2) & (band < 2).all(axis=2))[:, :, None]
-        found += _search(rows, good, _peaks(G, big, low, -1, hg, G_fb), -1, d, f, ff,
-                         drives, tol)  # fmt: skip
-    extra = [[] for _ in range(g)]
-    for i, h, cd in found:
-        extra[i].append((h, cd))
-    # 4. the boundaries: bisection (in eighths) between neighbours whose feasibility
-    #    differs (for the height alone only the first)
-    pts = []
-    B = []  # (design, left index, lo, hi, ok at lo, code at the failing end)
-    for i in range(g):
-        ks = np.flatnonzero(seen[i])
-        h = np.r_[G[i, ks], [e[0] for e in extra[i]]]
-        cd = np.r_[code[i, ks], [e[1] for e in extra[i]]].astype(np.int64)
-        o = np.argsort(h, kind="stable")
-        h, cd = h[o], cd[o]
-        pts.append((h, cd))
+    c = _Climb(rows, good, hg, G, f, ff, d, drives, tol, want_intervals)
+    code, band = _grid_codes(c)
+    first_bad, need_h, need, S = _near_scales(c, code, band)
+    extra = _windows(c, band, first_bad, need_h, need, S)
+    pts, brackets = _changes(c, code, extra)
+    bounds = _bisect(c, brackets)
+    for i, (h, cd) in enumerate(pts):
         ok = cd == 0
-        ch = np.flatnonzero(ok[1:] != ok[:-1])
-        if not want_intervals:
-            ch = ch[:1] if ok[0] else ch[:0]
-        for k in ch:
-            B.append((i, k, h[k], h[k + 1], ok[k], cd[k + 1] if ok[k] else cd[k]))
-    bounds = {}
-    if B:
-        bi = np.array([t[0] for t in B])
-        lo = np.array([t[2] for t in B], dtype=float)
-        hi = np.array([t[3] for t in B], dtype=float)
-        okl = np.array([t[4] for t in B], dtype=bool)
-        bc = np.array([t[5] for t in B], dtype=np.int64)
-        q = _SECTIONS
-        u = np.arange(1, q + 1) / (q + 1)
-        while True:
-            go = np.flatnonzero(hi - lo > tol)
-            if not go.size:
-                break
-            x = lo[go, None] + u * (hi[go] - lo[go])[:, None]  # (t, q)
-            cm = _evaluate(rows, good[np.repeat(bi[go], q)], x.ravel(), d, f, ff, drives)
-            cm = cm["code"].reshape(-1, q)
-            like = (cm == 0) == okl[go, None]  # like the low end
-            # the first point unlike the low end (q where none is)
-            j = np.where(like.all(axis=1), q, np.argmax(~like, axis=1))
-            t = np.arange(go.size)
-            new_lo = np.where(j > 0, x[t, np.maximum(j - 1, 0)], lo[go])
-            new_hi = np.where(j < q, x[t, np.minimum(j, q - 1)], hi[go])
-            fail = np.where(okl[go], np.where(j < q, cm[t, np.minimum(j, q - 1)], 0),
-                            np.where(j > 0, cm[t, np.maximum(j - 1, 0)], 0))  # fmt: skip
-            bc[go] = np.where(fail != 0, fail, bc[go])
-            lo[go], hi[go] = new_lo, new_hi
-        bounds = {(t[0], t[1]): (lo[q], hi[q], bc[q]) for q, t in enumerate(B)}
-    # 5. the intervals and the answer
-    for i in range(g):
-        h, cd = pts[i]
-        ok = cd == 0
-        changes = np.flatnonzero(ok[1:] != ok[:-1])
-        out: list[tuple[float, float]] = []
-        start = 0.0 if ok[0] else None
-        for k in changes:
-            if (i, k) not in bounds:  # the height alone: nothing above the first
-                break
-            blo, bhi, _ = bounds[(i, k)]
-            if ok[k]:
-                out.append((start, float(blo)))
-                start = None
-            else:
-                start = float(bhi)
-        if start is not None:  # feasible up to the last height (Eq. 20)
-            out.append((start, float(h[-1])))
         D = good[i]
-        intervals[D] = out
+        intervals[D] = _intervals(i, h, ok, bounds)
         if ok[0]:
-            height[D] = out[0][1]
-            code_out[D] = bounds[(i, changes[0])][2] if changes.size else 0
+            first = np.flatnonzero(ok[1:] != ok[:-1])
+            height[D] = intervals[D][0][1]
+            code_out[D] = bounds[(i, first[0])][2] if first.size else 0
         else:
             height[D] = 0.0
             code_out[D] = cd[0]

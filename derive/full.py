@@ -45,6 +45,7 @@ U = sp.symbols("u_x u_y u_z", real=True)  # unit vector of gravity
 E1 = sp.symbols("e1_x e1_y e1_z", real=True)  # two unit vectors normal to gravity
 E2 = sp.symbols("e2_x e2_y e2_z", real=True)
 W_b, W_w = sp.symbols("W_b W_w", real=True)  # body and per-wheel weights
+MASSES = sp.symbols("m_body m_wheel", real=True)  # body and per-wheel masses
 M_k = {s: sp.Symbol(f"M_k{s}", real=True) for s in SIDES}  # spring moments (Eq. 14)
 Z = sp.symbols("Z_AL Z_BL Z_CL Z_AR Z_BR Z_CR", real=True)
 tau = sp.Symbol("tau", real=True)
@@ -143,17 +144,26 @@ def linear_system():
     return sp.linear_eq_to_matrix(equilibrium(theta), [*Z, tau])
 
 
+def centre_of_mass(pts, cg):
+    """The whole rover's centre of mass: the body (mass ``m_body``) at ``cg`` and the six
+    wheel-motor units (``m_wheel`` each) at their wheel centres."""
+    m_body, m_wheel = MASSES
+    centres = sum((c for s in SIDES for c in pts[s][0]), sp.zeros(3, 1))
+    return (m_body * cg + m_wheel * centres) / (m_body + 6 * m_wheel)
+
+
 def full_pose():
     """Outputs of the full pose from the twelve contact inputs (upper branches, Eqs. 4-7
-    per side): the four link angles, body pitch and roll, reachability ratios and every
-    point."""
+    per side): the four link angles, body pitch and roll, reachability ratios, every
+    point, the body's centre of mass (its ``CG`` carried by the pitch and roll) and the
+    whole rover's (:func:`centre_of_mass`)."""
     theta, s_ratio = {}, []
     for s in SIDES:
         sub = {**dict(zip(K.HEIGHTS, H[s])), **dict(zip(K.ALPHAS, ALPHA[s]))}
         theta[s] = (K.theta1_upper.subs(sub), K.theta4_upper.subs(sub))
         s_ratio += [K.s4.subs(sub), K.s5.subs(sub)]
-    pts, pitch, roll, _cg = pose_points(theta)
-    return theta, s_ratio, pts, pitch, roll
+    pts, pitch, roll, cg = pose_points(theta)
+    return theta, s_ratio, pts, pitch, roll, cg, centre_of_mass(pts, cg)
 
 
 RHO = sp.symbols("rho_L rho_R", real=True)  # each side's roll moment about its pivot line

@@ -189,6 +189,30 @@ def test_force_angle_margin_vanishes_at_the_rigid_tip_over_slope():
     assert stability(full, pose, slope_gravity(rigid + 0.01, math.pi / 2)).margin < 0
 
 
+def test_the_centre_of_mass_is_the_generated_full_pose_output():
+    """The body's centre of mass is its cg turned by the body's roll about x, then its
+    pitch about the rolled y, from the pivots' midpoint; the whole rover's adds the
+    wheel-motor units at their centres (generated full_pose)."""
+    from rbtools.full.model import centre_of_mass
+
+    full = FullRover.paper().with_(cg=(0.012, -0.006, 0.035), m_body=1.7, pivot_track=0.16)
+    pose = rb.full_pose(full, [0.02, 0.01, 0.0, 0.0, 0.015, 0.005])
+    cr, sr = math.cos(pose.body_roll), math.sin(pose.body_roll)
+    cp, sp = math.cos(pose.body_pitch), math.sin(pose.body_pitch)
+    Rx = np.array([[1.0, 0.0, 0.0], [0.0, cr, -sr], [0.0, sr, cr]])
+    Ry = np.array([[cp, 0.0, -sp], [0.0, 1.0, 0.0], [sp, 0.0, cp]])
+    body = np.array([0.0, 0.0, pose.D[:, 2].mean()]) + Rx @ Ry @ np.array(full.cg)
+    mw = full.side.m_wheel
+    whole = (full.m_body * body + mw * pose.centres.sum(axis=0)) / (full.m_body + 6 * mw)
+    np.testing.assert_allclose(pose.body_cg, body, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(pose.centre_of_mass, whole, rtol=0, atol=1e-15)
+    np.testing.assert_array_equal(centre_of_mass(full, pose), pose.centre_of_mass)
+    heavier = full.with_(m_body=3.0)
+    assert centre_of_mass(heavier, pose)[2] == pytest.approx(
+        (3.0 * body[2] + mw * pose.centres[:, 2].sum()) / (3.0 + 6 * mw), abs=1e-15
+    )
+
+
 def test_turning_resistance_falls_with_the_preload():
     """The paper's next step: the preload moves load from the front and rear wheels to
     the middle ones, so the lateral friction that resists a skid-steer turn falls."""

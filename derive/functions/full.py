@@ -21,11 +21,18 @@ _FULL_POSED = {
 
 @functools.cache
 def build_full_pose():
-    theta, s_ratio, pts, pitch, roll = FULL.full_pose()
+    theta, s_ratio, pts, pitch, roll, cg, com = FULL.full_pose()
     vec = lambda ps: [c for P in ps for c in P]  # noqa: E731
     return function(
         "full_pose",
-        {"geom": K.GEOMETRY, "h": _FULL_H, "alpha": _FULL_ALPHA, "y": FULL.Y},
+        {
+            "geom": K.GEOMETRY,
+            "h": _FULL_H,
+            "alpha": _FULL_ALPHA,
+            "y": FULL.Y,
+            "cg": FULL.CG,
+            "masses": FULL.MASSES,
+        },
         {
             "theta": [*theta["L"], *theta["R"]],
             "s": s_ratio,
@@ -35,13 +42,19 @@ def build_full_pose():
             "contacts": vec([*pts["L"][1], *pts["R"][1]]),
             "E": vec([pts["L"][2], pts["R"][2]]),
             "D": vec([pts["L"][3], pts["R"][3]]),
+            "body_cg": list(cg),
+            "centre_of_mass": list(com),
         },
         "The whole rover (derive/full.py): upper branches of each side's loop closure "
         "(Eqs. 4-7) for contact heights h and tangent angles alpha of (A_L, B_L, C_L, A_R, "
-        "B_R, C_R); y = half tracks of A, B, C and the pivots D (m). theta = (theta1, "
-        "theta4) left then right (rad); s = (s4, s5) left then right (|s| <= 1 "
-        "reachable); pitch (nose up) and roll (left side up) of the body (rad); centres, "
-        "contacts (6 x 3), E and D (2 x 3) in the rover frame (m).",
+        "B_R, C_R); y = half tracks of A, B, C and the pivots D (m); cg the body's centre "
+        "of mass in the body frame from the pivot midpoint (m); masses = (m_body, m_wheel) "
+        "(kg, the body and each wheel-motor unit). theta = (theta1, theta4) left then right "
+        "(rad); s = (s4, s5) left then right (|s| <= 1 reachable); pitch (nose up) and roll "
+        "(left side up) of the body (rad); centres, contacts (6 x 3), E and D (2 x 3), "
+        "body_cg (the body's centre of mass, carried by its pitch and roll) and "
+        "centre_of_mass (the whole rover's, the wheel-motor units at their centres) in the "
+        "rover frame (m).",
     )
 
 

@@ -167,6 +167,10 @@ class FullPose:
         Bogie hinges and rocker pivots.
     h, alpha : (6,)
         The contact heights and tangent angles the pose was solved for.
+    body_cg, centre_of_mass : (3,)
+        The body's centre of mass (its ``cg`` carried by the body's pitch and roll) and
+        the whole rover's (the six wheel-motor units at their centres), for the rover the
+        pose was solved for.
     """
 
     theta: np.ndarray
@@ -181,6 +185,8 @@ class FullPose:
     D: np.ndarray
     h: np.ndarray
     alpha: np.ndarray
+    body_cg: np.ndarray
+    centre_of_mass: np.ndarray
 
 
 def _six(name: str, v) -> np.ndarray:
@@ -199,11 +205,24 @@ def _six(name: str, v) -> np.ndarray:
     return a
 
 
-def _flat(rover: FullRover) -> list[float]:
-    out = scalar("full_pose").call(
-        geom=rover.side.geometry, h=[0.0] * 6, alpha=[0.0] * 6, y=rover.half_tracks
+def _pose_outputs(rover: FullRover, h, alpha) -> np.ndarray:
+    """The generated ``full_pose`` of ``rover`` on contacts ``h``, ``alpha``: all its
+    outputs' entries, in order."""
+    sd = rover.side
+    return np.array(
+        scalar("full_pose").call(
+            geom=sd.geometry,
+            h=h,
+            alpha=alpha,
+            y=rover.half_tracks,
+            cg=rover.cg,
+            masses=(rover.m_body, sd.m_wheel),
+        )
     )
-    return out
+
+
+def _flat(rover: FullRover) -> np.ndarray:
+    return _pose_outputs(rover, [0.0] * 6, [0.0] * 6)
 
 
 def full_pose(rover: FullRover, h, ground=None) -> FullPose:
@@ -222,9 +241,7 @@ def full_pose(rover: FullRover, h, ground=None) -> FullPose:
     if (np.abs(A) > math.pi / 2).any():
         i = int(np.flatnonzero(np.abs(A) > math.pi / 2)[0])
         raise ValueError(f"ground angle of wheel {FULL_WHEELS[i]} must satisfy |a| <= pi/2 rad")
-    out = np.array(
-        scalar("full_pose").call(geom=rover.side.geometry, h=H, alpha=A, y=rover.half_tracks)
-    )
+    out = _pose_outputs(rover, H, A)
     theta, s = out[0:4].reshape(2, 2), out[4:8].reshape(2, 2)
     for k, side in enumerate(("left", "right")):
         if not abs(s[k, 0]) <= 1:
@@ -249,6 +266,8 @@ def full_pose(rover: FullRover, h, ground=None) -> FullPose:
         D=out[52:58].reshape(2, 3),
         h=H,
         alpha=A,
+        body_cg=out[58:61],
+        centre_of_mass=out[61:64],
     )
 
 
@@ -466,15 +485,9 @@ def tip_over_angle(rover: FullRover, direction) -> float:
 def centre_of_mass(rover: FullRover, pose: FullPose) -> np.ndarray:
     """The whole rover's centre of mass in the rover frame (m): the body (its ``cg``
     carried by the body's pitch and roll) and the six wheel-motor units at their
-    centres."""
-    cr, sr = math.cos(pose.body_roll), math.sin(pose.body_roll)
-    cp, sp_ = math.cos(pose.body_pitch), math.sin(pose.body_pitch)
-    Rx = np.array([[1.0, 0.0, 0.0], [0.0, cr, -sr], [0.0, sr, cr]])
-    Ry = np.array([[cp, 0.0, -sp_], [0.0, 1.0, 0.0], [sp_, 0.0, cp]])
-    body = np.array([0.0, 0.0, pose.D[:, 2].mean()]) + Rx @ Ry @ np.asarray(rover.cg)
-    mw = rover.side.m_wheel
-    m = rover.m_body + 6 * mw
-    return (rover.m_body * body + mw * pose.centres.sum(axis=0)) / m
+    centres, from the generated ``full_pose`` of ``rover`` on the contacts ``pose`` was
+    solved for (its ``centre_of_mass`` when ``rover`` is the one it was solved for)."""
+    return _pose_outputs(rover, pose.h, pose.alpha)[61:64]
 
 
 def _hull(points: np.ndarray) -> list[int]:

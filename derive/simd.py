@@ -78,6 +78,50 @@ def _decl() -> str:
     return "\n".join(out) + "\n"
 
 
+def _layout(f: ca.Function, row_inputs):
+    """Where each nonzero goes: ``row`` (per input, whether it is a row input),
+    ``col_of[(input, nz)]`` the column of a row input's nonzero, ``off_of[(input, nz)]``
+    the offset in ``shared`` of a shared input's, ``out_col[(output, nz)]`` the output
+    column."""
+    row = [f.name_in(i) in row_inputs for i in range(f.n_in())]
+    col_of, off_of = {}, {}
+    for i in range(f.n_in()):
+        where = col_of if row[i] else off_of
+        for nz in range(f.nnz_in(i)):
+            where[(i, nz)] = len(where)
+    out_col = {}
+    for i in range(f.n_out()):
+        for nz in range(f.nnz_out(i)):
+            out_col[(i, nz)] = len(out_col)
+    return row, col_of, off_of, out_col
+
+
+def _constant(c: float) -> str:
+    if math.isfinite(c):
+        return repr(c)
+    return "NAN" if c != c else ("-INFINITY" if c < 0 else "INFINITY")
+
+
+def _expression(f: ca.Function, k: int, layout, name, invariant) -> tuple[str, bool]:
+    """C of instruction ``k`` (not an output) and whether it depends only on the shared
+    inputs and constants."""
+    row, col_of, off_of, _ = layout
+    op, ins = f.instruction_id(k), f.instruction_input(k)
+    if op == ca.OP_INPUT:
+        i, nz = ins
+        if row[i]:
+            return f"row{col_of[(i, nz)]}[r]", False
+        return f"shared[{off_of[(i, nz)]}]", True
+    if op == ca.OP_CONST:
+        return _constant(float(f.instruction_constant(k))), True
+    if op in _BINARY:
+        expr = _BINARY[op].format(a=name[ins[0]], b=name[ins[1]])
+        return expr, invariant[ins[0]] and invariant[ins[1]]
+    if op in _UNARY:
+        return _UNARY[op].format(a=name[ins[0]]), invariant[ins[0]]
+    raise NotImplementedError(f"{f.name()}: operation {op} has no SoA form")
+
+
 def soa_kernel(f: ca.Function, row_inputs) -> str:
     """C of ``void <name>_soa(long n, const double *shared, const double *const *rows,
     double *const *outs)``: ``shared`` the shared inputs' nonzeros in input order, ``rows``
@@ -85,59 +129,23 @@ def soa_kernel(f: ca.Function, row_inputs) -> str:
     column per output nonzero."""
     if not f.is_a("SXFunction"):
         raise TypeError(f"{f.name()}: an SX function is needed")
-    row = [f.name_in(i) in row_inputs for i in range(f.n_in())]
-    col_of, off_of = {}, {}
-    k_row = k_sh = 0
-    for i in range(f.n_in()):
-        for nz in range(f.nnz_in(i)):
-            if row[i]:
-                col_of[(i, nz)] = k_row
-                k_row += 1
-            else:
-                off_of[(i, nz)] = k_sh
-                k_sh += 1
-    out_col, k = {}, 0
-    for i in range(f.n_out()):
-        for nz in range(f.nnz_out(i)):
-            out_col[(i, nz)] = k
-            k += 1
+    layout = _layout(f, row_inputs)
+    out_col = layout[3]
     # every instruction's result gets its own name (SSA); results that depend only on the
     # shared inputs and constants are computed once, before the loop (hoisted)
     name: dict[int, str] = {}  # work variable -> current SSA name
     invariant: dict[int, bool] = {}
     pre, body = [], []
     for k in range(f.n_instructions()):
-        op = f.instruction_id(k)
-        ins, outs = f.instruction_input(k), f.instruction_output(k)
-        v = f"v{k}"
-        if op == ca.OP_OUTPUT:
-            src = name[ins[0]]
+        outs = f.instruction_output(k)
+        if f.instruction_id(k) == ca.OP_OUTPUT:
+            src = name[f.instruction_input(k)[0]]
             body.append(f"out{out_col[tuple(outs)]}[r] = {src};")
             continue
-        if op == ca.OP_INPUT:
-            i, nz = ins
-            if row[i]:
-                expr, inv = f"row{col_of[(i, nz)]}[r]", False
-            else:
-                expr, inv = f"shared[{off_of[(i, nz)]}]", True
-        elif op == ca.OP_CONST:
-            c = float(f.instruction_constant(k))
-            if math.isfinite(c):
-                expr = repr(c)
-            else:
-                expr = "NAN" if c != c else ("-INFINITY" if c < 0 else "INFINITY")
-            inv = True
-        elif op in _BINARY:
-            expr = _BINARY[op].format(a=name[ins[0]], b=name[ins[1]])
-            inv = invariant[ins[0]] and invariant[ins[1]]
-        elif op in _UNARY:
-            expr = _UNARY[op].format(a=name[ins[0]])
-            inv = invariant[ins[0]]
-        else:
-            raise NotImplementedError(f"{f.name()}: operation {op} has no SoA form")
-        (pre if inv else body).append(f"const double {v} = {expr};")
-        name[outs[0]], invariant[outs[0]] = v, inv
-    n_rows, n_outs = len(col_of), len(out_col)
+        expr, inv = _expression(f, k, layout, name, invariant)
+        (pre if inv else body).append(f"const double v{k} = {expr};")
+        name[outs[0]], invariant[outs[0]] = f"v{k}", inv
+    n_rows, n_outs = len(layout[1]), len(out_col)
     cols = [f"const double *restrict row{c} = rows[{c}];" for c in range(n_rows)]
     cols += [f"double *restrict out{c} = outs[{c}];" for c in range(n_outs)]
     lines = [

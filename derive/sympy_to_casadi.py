@@ -9,6 +9,7 @@ constant.  Shared sub-trees are converted once (memoised on the SymPy node).
 
 from __future__ import annotations
 
+import operator
 from collections.abc import Mapping
 
 import casadi as ca
@@ -59,6 +60,20 @@ def to_casadi(expr: sp.Expr, symbols: Mapping[sp.Symbol, ca.SX], _memo=None) -> 
 
 def _convert(x, symbols, memo):
     rec = lambda y: to_casadi(y, symbols, memo)  # noqa: E731
+    atom = _atom(x, symbols)
+    if atom is not None:
+        return atom
+    for kind, convert in _COMPOUND:
+        if isinstance(x, kind):
+            return convert(x, rec)
+    func = getattr(x, "func", None)
+    if func in _UNARY and len(x.args) == 1:
+        return _UNARY[func](rec(x.args[0]))
+    raise UnsupportedExpression(f"no CasADi mapping for {type(x).__name__}: {x}")
+
+
+def _atom(x, symbols):
+    """A symbol or a constant as CasADi, None for any other node."""
     if isinstance(x, sp.Symbol):
         if x not in symbols:
             raise UnsupportedExpression(f"free symbol {x!r} has no CasADi counterpart")
@@ -71,48 +86,41 @@ def _convert(x, symbols, memo):
         return ca.SX(float(x))
     if x in (sp.S.NaN, sp.S.Infinity, sp.S.NegativeInfinity, sp.S.ComplexInfinity):
         raise UnsupportedExpression(f"non-finite constant {x!r}")
-    if isinstance(x, sp.Add):
-        terms = [rec(a) for a in x.args]
-        out = terms[0]
-        for t in terms[1:]:
-            out = out + t
-        return out
-    if isinstance(x, sp.Mul):
-        factors = [rec(a) for a in x.args]
-        out = factors[0]
-        for f in factors[1:]:
-            out = out * f
-        return out
-    if isinstance(x, sp.Pow):
-        base, ex = x.args
-        b = rec(base)
-        if ex == sp.S.Half:
-            return ca.sqrt(b)
-        if ex == -sp.S.Half:
-            return 1 / ca.sqrt(b)
-        if isinstance(ex, sp.Integer):
-            n = int(ex)
-            if n == -1:
-                return 1 / b
-            if n == 2:
-                return b * b
-            return ca.power(b, n) if n > 0 else 1 / ca.power(b, -n)
-        return ca.power(b, rec(ex))
-    if isinstance(x, sp.atan2):
-        return ca.atan2(rec(x.args[0]), rec(x.args[1]))
-    if isinstance(x, (sp.Min, sp.Max)):
-        op = ca.fmin if isinstance(x, sp.Min) else ca.fmax
+    return None
+
+
+def _fold(op):
+    """The conversion of an n-ary node: ``op`` applied left to right over its args."""
+
+    def convert(x, rec):
         vals = [rec(a) for a in x.args]
         out = vals[0]
         for v in vals[1:]:
             out = op(out, v)
         return out
-    if isinstance(x, sp.Piecewise):
-        return _piecewise(x, rec)
-    func = getattr(x, "func", None)
-    if func in _UNARY and len(x.args) == 1:
-        return _UNARY[func](rec(x.args[0]))
-    raise UnsupportedExpression(f"no CasADi mapping for {type(x).__name__}: {x}")
+
+    return convert
+
+
+def _pow(x, rec):
+    base, ex = x.args
+    b = rec(base)
+    if ex == sp.S.Half:
+        return ca.sqrt(b)
+    if ex == -sp.S.Half:
+        return 1 / ca.sqrt(b)
+    if isinstance(ex, sp.Integer):
+        n = int(ex)
+        if n == -1:
+            return 1 / b
+        if n == 2:
+            return b * b
+        return ca.power(b, n) if n > 0 else 1 / ca.power(b, -n)
+    return ca.power(b, rec(ex))
+
+
+def _atan2(x, rec):
+    return ca.atan2(rec(x.args[0]), rec(x.args[1]))
 
 
 def _piecewise(x, rec):
@@ -136,6 +144,18 @@ def _condition(c, rec):
         if isinstance(c, kind):
             return op(rec(c.lhs), rec(c.rhs))
     raise UnsupportedExpression(f"no CasADi mapping for condition {c}")
+
+
+#: the compound nodes, in the order they are tried, and their conversions
+_COMPOUND = (
+    (sp.Add, _fold(operator.add)),
+    (sp.Mul, _fold(operator.mul)),
+    (sp.Pow, _pow),
+    (sp.atan2, _atan2),
+    (sp.Min, _fold(ca.fmin)),
+    (sp.Max, _fold(ca.fmax)),
+    (sp.Piecewise, _piecewise),
+)
 
 
 def cse_to_casadi(exprs, symbols: Mapping[sp.Symbol, ca.SX]) -> list[ca.SX]:

@@ -66,6 +66,12 @@
 #define casadi_f139 CASADI_PREFIX(f139)
 #define casadi_f14 CASADI_PREFIX(f14)
 #define casadi_f140 CASADI_PREFIX(f140)
+#define casadi_f141 CASADI_PREFIX(f141)
+#define casadi_f142 CASADI_PREFIX(f142)
+#define casadi_f143 CASADI_PREFIX(f143)
+#define casadi_f144 CASADI_PREFIX(f144)
+#define casadi_f145 CASADI_PREFIX(f145)
+#define casadi_f146 CASADI_PREFIX(f146)
 #define casadi_f15 CASADI_PREFIX(f15)
 #define casadi_f16 CASADI_PREFIX(f16)
 #define casadi_f17 CASADI_PREFIX(f17)
@@ -42230,8 +42236,2489 @@ CASADI_SYMBOL_EXPORT int min_preload_zero_C_rocker_forward_consts_work_bytes(cas
   return 0;
 }
 
-/* design_phases_bogie_forward:(theta[10],wl[2],one_sided,H)->(M_eq_A[24],b_eq_A[4],status_A,psi_A,points_A[10],face_angle_A,M_eq_B[24],b_eq_B[4],status_B,psi_B,points_B[10],face_angle_B,M_eq_C[24],b_eq_C[4],status_C,psi_C,points_C[10],face_angle_C,psi0) */
+/* design_flat:(theta[10],wl[2],one_sided)->(Z[3],status,s[2],points[10],psi) */
 static int casadi_f132(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26;
+  a00=arg[0]? arg[0][6] : 0;
+  a01=sin(a00);
+  a02=arg[0]? arg[0][3] : 0;
+  a03=(a01*a02);
+  a04=arg[0]? arg[0][2] : 0;
+  a05=cos(a00);
+  a05=(a02*a05);
+  a05=(a04-a05);
+  a03=atan2(a03,a05);
+  a06=arg[0]? arg[0][1] : 0;
+  a07=arg[0]? arg[0][5] : 0;
+  a08=sin(a07);
+  a08=(a08*a06);
+  a08=(-a08);
+  a09=arg[0]? arg[0][0] : 0;
+  a10=cos(a07);
+  a10=(a06*a10);
+  a10=(a09-a10);
+  a08=atan2(a08,a10);
+  a10=(a08-a07);
+  a10=sin(a10);
+  a10=(a06*a10);
+  a05=casadi_sq(a05);
+  a01=casadi_sq(a01);
+  a11=casadi_sq(a02);
+  a01=(a01*a11);
+  a05=(a05+a01);
+  a05=sqrt(a05);
+  a10=(a10/a05);
+  a05=asin(a10);
+  a01=(a03-a05);
+  a11=-3.1415926535897931e+00;
+  a01=(a01+a11);
+  a12=(a01+a00);
+  a12=cos(a12);
+  a13=(a12*a02);
+  a14=0.;
+  a15=arg[2]? arg[2][0] : 0;
+  a15=(a14<a15);
+  a16=arg[0]? arg[0][8] : 0;
+  a17=arg[0]? arg[0][9] : 0;
+  a18=(a17==a14);
+  a18=(!a18);
+  a19=(a00+a11);
+  a05=(a05-a03);
+  a19=(a19-a05);
+  a19=(a19-a08);
+  a05=(a00+a11);
+  a03=sin(a07);
+  a03=(a03*a06);
+  a03=(-a03);
+  a20=cos(a07);
+  a20=(a06*a20);
+  a20=(a09-a20);
+  a03=atan2(a03,a20);
+  a20=(a03-a07);
+  a20=sin(a20);
+  a20=(a06*a20);
+  a21=cos(a00);
+  a21=(a02*a21);
+  a21=(a04-a21);
+  a22=casadi_sq(a21);
+  a23=sin(a00);
+  a24=casadi_sq(a23);
+  a25=casadi_sq(a02);
+  a24=(a24*a25);
+  a22=(a22+a24);
+  a22=sqrt(a22);
+  a20=(a20/a22);
+  a20=asin(a20);
+  a23=(a23*a02);
+  a23=atan2(a23,a21);
+  a20=(a20-a23);
+  a05=(a05-a20);
+  a05=(a05-a03);
+  a19=(a19-a05);
+  a19=(a19*a17);
+  a18=(a18?a19:0);
+  a16=(a16+a18);
+  a18=casadi_fmax(a14,a16);
+  a18=(a15?a18:0);
+  a15=(!a15);
+  a15=(a15?a16:0);
+  a18=(a18+a15);
+  a15=(a13*a18);
+  a16=cos(a08);
+  a16=(a09*a16);
+  a01=cos(a01);
+  a01=(a04*a01);
+  a19=arg[1]? arg[1][1] : 0;
+  a03=(a01*a19);
+  a20=(a16*a03);
+  a23=(a13*a19);
+  a08=(a07-a08);
+  a08=cos(a08);
+  a08=(a06*a08);
+  a21=(a23*a08);
+  a20=(a20+a21);
+  a23=(a16*a23);
+  a20=(a20-a23);
+  a23=(a03*a08);
+  a20=(a20-a23);
+  a23=(a15+a20);
+  a21=(a01*a18);
+  a23=(a23-a21);
+  a22=arg[1]? arg[1][0] : 0;
+  a24=arg[0]? arg[0][7] : 0;
+  a24=(a22*a24);
+  a25=(a24*a08);
+  a23=(a23+a25);
+  a25=(a08*a18);
+  a23=(a23+a25);
+  a25=(a01*a08);
+  a26=(a25*a22);
+  a23=(a23-a26);
+  a26=(a16*a01);
+  a25=(a26-a25);
+  a08=(a13*a08);
+  a25=(a25+a08);
+  a08=(a13*a16);
+  a25=(a25-a08);
+  a23=(a23/a25);
+  if (res[0]!=0) res[0][0]=a23;
+  a21=(a21+a20);
+  a21=(a21-a15);
+  a26=(a26*a22);
+  a21=(a21+a26);
+  a26=(a16*a24);
+  a21=(a21-a26);
+  a16=(a16*a18);
+  a21=(a21-a16);
+  a21=(a21/a25);
+  if (res[0]!=0) res[0][1]=a21;
+  a22=(a12*a22);
+  a22=(a22*a02);
+  a24=(a24+a03);
+  a24=(a24+a18);
+  a22=(a22-a24);
+  a12=(a12*a19);
+  a12=(a12*a02);
+  a22=(a22+a12);
+  a13=(a13-a01);
+  a22=(a22/a13);
+  if (res[0]!=0) res[0][2]=a22;
+  a10=casadi_fabs(a10);
+  a13=1.;
+  a10=(a10<=a13);
+  a10=(!a10);
+  a01=2.;
+  a10=(a10?a01:0);
+  a01=8.;
+  a23=(a23<a14);
+  a01=(a01*a23);
+  a23=16.;
+  a21=(a21<a14);
+  a23=(a23*a21);
+  a01=(a01+a23);
+  a23=32.;
+  a22=(a22<a14);
+  a23=(a23*a22);
+  a01=(a01+a23);
+  a10=(a10+a01);
+  a01=256.;
+  a17=(a17==a14);
+  a23=(a17?a13:0);
+  a17=(!a17);
+  a05=casadi_fabs(a05);
+  a22=casadi_inf;
+  a05=(a05<a22);
+  a05=(a05?a13:0);
+  a17=(a17?a05:0);
+  a23=(a23+a17);
+  a13=(a13-a23);
+  a01=(a01*a13);
+  a10=(a10+a01);
+  if (res[1]!=0) res[1][0]=a10;
+  if (res[2]!=0) res[2][0]=a14;
+  a10=sin(a07);
+  a10=(a10*a06);
+  a10=(-a10);
+  a01=cos(a07);
+  a01=(a06*a01);
+  a01=(a09-a01);
+  a10=atan2(a10,a01);
+  a07=(a10-a07);
+  a01=sin(a07);
+  a01=(a06*a01);
+  a13=cos(a00);
+  a13=(a02*a13);
+  a13=(a04-a13);
+  a23=casadi_sq(a13);
+  a17=sin(a00);
+  a05=casadi_sq(a17);
+  a22=casadi_sq(a02);
+  a05=(a05*a22);
+  a23=(a23+a05);
+  a23=sqrt(a23);
+  a23=(a01/a23);
+  a05=(-a23);
+  if (res[2]!=0) res[2][1]=a05;
+  if (res[3]!=0) res[3][0]=a14;
+  a14=arg[0]? arg[0][4] : 0;
+  if (res[3]!=0) res[3][1]=a14;
+  a05=cos(a10);
+  a05=(a09*a05);
+  a07=cos(a07);
+  a06=(a06*a07);
+  a06=(a05-a06);
+  if (res[3]!=0) res[3][2]=a06;
+  a06=sin(a10);
+  a09=(a09*a06);
+  a14=(a14-a09);
+  a01=(a01+a14);
+  if (res[3]!=0) res[3][3]=a01;
+  a17=(a17*a02);
+  a17=atan2(a17,a13);
+  a13=(a17+a00);
+  a23=asin(a23);
+  a13=(a13-a23);
+  a01=cos(a13);
+  a01=(a02*a01);
+  a01=(a05-a01);
+  a23=(a23-a17);
+  a17=cos(a23);
+  a17=(a04*a17);
+  a17=(a01+a17);
+  if (res[3]!=0) res[3][4]=a17;
+  a13=sin(a13);
+  a02=(a02*a13);
+  a02=(a14+a02);
+  a13=sin(a23);
+  a04=(a04*a13);
+  a04=(a02+a04);
+  if (res[3]!=0) res[3][5]=a04;
+  if (res[3]!=0) res[3][6]=a01;
+  if (res[3]!=0) res[3][7]=a02;
+  if (res[3]!=0) res[3][8]=a05;
+  if (res[3]!=0) res[3][9]=a14;
+  a00=(a00+a11);
+  a00=(a00-a23);
+  a00=(a00-a10);
+  if (res[4]!=0) res[4][0]=a00;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_flat(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f132(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int design_flat_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void design_flat_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void design_flat_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void design_flat_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int design_flat_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int design_flat_n_out(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_real design_flat_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_flat_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_flat_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "Z";
+    case 1: return "status";
+    case 2: return "s";
+    case 3: return "points";
+    case 4: return "psi";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_flat_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s4;
+    case 2: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_flat_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s3;
+    case 2: return casadi_s4;
+    case 3: return casadi_s5;
+    case 4: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int design_flat_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 5;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_flat_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 5*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* map4096_design_flat:(theta[10x4096],wl[2x4096],one_sided[1x4096])->(Z[3x4096],status[1x4096],s[2x4096],points[10x4096],psi[1x4096]) */
+static int casadi_f133(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+3;
+  for (i=0; i<3; ++i) arg1[i]=arg[i];
+  res1 = res+5;
+  for (i=0; i<5; ++i) res1[i]=res[i];
+  for (i=0; i<4096; ++i) {
+    if (casadi_f132(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=10;
+    if (arg1[1]) arg1[1]+=2;
+    if (arg1[2]) arg1[2]+=1;
+    if (res1[0]) res1[0]+=3;
+    if (res1[1]) res1[1]+=1;
+    if (res1[2]) res1[2]+=2;
+    if (res1[3]) res1[3]+=10;
+    if (res1[4]) res1[4]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_flat(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f133(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_flat_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map4096_design_flat_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_design_flat_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map4096_design_flat_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_design_flat_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int map4096_design_flat_n_out(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_real map4096_design_flat_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_design_flat_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map4096_design_flat_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "Z";
+    case 1: return "status";
+    case 2: return "s";
+    case 3: return "points";
+    case 4: return "psi";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_design_flat_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s37;
+    case 1: return casadi_s35;
+    case 2: return casadi_s13;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map4096_design_flat_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s12;
+    case 1: return casadi_s13;
+    case 2: return casadi_s35;
+    case 3: return casadi_s37;
+    case 4: return casadi_s13;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_flat_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 10;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 27;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map4096_design_flat_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 10*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 27*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_design_flat:(theta[10x128],wl[2x128],one_sided[1x128])->(Z[3x128],status[1x128],s[2x128],points[10x128],psi[1x128]) */
+static int casadi_f134(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+3;
+  for (i=0; i<3; ++i) arg1[i]=arg[i];
+  res1 = res+5;
+  for (i=0; i<5; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f132(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=10;
+    if (arg1[1]) arg1[1]+=2;
+    if (arg1[2]) arg1[2]+=1;
+    if (res1[0]) res1[0]+=3;
+    if (res1[1]) res1[1]+=1;
+    if (res1[2]) res1[2]+=2;
+    if (res1[3]) res1[3]+=10;
+    if (res1[4]) res1[4]+=1;
+  }
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_flat(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f134(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_flat_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void map128_design_flat_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_design_flat_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void map128_design_flat_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_design_flat_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int map128_design_flat_n_out(void) { return 5;}
+
+CASADI_SYMBOL_EXPORT casadi_real map128_design_flat_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_design_flat_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* map128_design_flat_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "Z";
+    case 1: return "status";
+    case 2: return "s";
+    case 3: return "points";
+    case 4: return "psi";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_design_flat_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s42;
+    case 1: return casadi_s40;
+    case 2: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* map128_design_flat_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s16;
+    case 1: return casadi_s17;
+    case 2: return casadi_s40;
+    case 3: return casadi_s42;
+    case 4: return casadi_s17;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_flat_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 10;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 27;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int map128_design_flat_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 10*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 27*sizeof(casadi_real);
+  return 0;
+}
+
+/* design_phase_A_bogie_forward:(theta[10],wl[2],one_sided,H)->(M_eq[24],b_eq[4],status,s[2],edge_gap[2],face_angle,psi,points[10]) */
+static int casadi_f135(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60;
+  a00=arg[0]? arg[0][4] : 0;
+  a01=arg[3]? arg[3][0] : 0;
+  a02=(a00<=a01);
+  a03=-1.5707963267948966e+00;
+  a03=(a02?a03:0);
+  a04=(!a02);
+  a01=(a00-a01);
+  a05=(a01/a00);
+  a06=acos(a05);
+  a06=(-a06);
+  a06=(a04?a06:0);
+  a03=(a03+a06);
+  a06=sin(a03);
+  a07=(-a06);
+  if (res[0]!=0) res[0][0]=a07;
+  a08=cos(a03);
+  if (res[0]!=0) res[0][1]=a08;
+  a09=(a08*a00);
+  a10=arg[0]? arg[0][0] : 0;
+  a11=arg[0]? arg[0][5] : 0;
+  a12=sin(a11);
+  a13=arg[0]? arg[0][1] : 0;
+  a12=(a12*a13);
+  a12=(-a12);
+  a14=cos(a11);
+  a14=(a13*a14);
+  a14=(a10-a14);
+  a12=atan2(a12,a14);
+  a14=(-a12);
+  a15=sin(a14);
+  a15=(a10*a15);
+  a09=(a09+a15);
+  a15=(a06*a09);
+  a16=cos(a12);
+  a16=(a10*a16);
+  a17=(a06*a00);
+  a17=(a16-a17);
+  a18=(a08*a17);
+  a15=(a15+a18);
+  a15=(-a15);
+  if (res[0]!=0) res[0][2]=a15;
+  a15=0.;
+  if (res[0]!=0) res[0][3]=a15;
+  if (res[0]!=0) res[0][4]=a15;
+  a18=1.;
+  if (res[0]!=0) res[0][5]=a18;
+  a19=(a11-a12);
+  a20=cos(a19);
+  a20=(a13*a20);
+  a21=(-a20);
+  if (res[0]!=0) res[0][6]=a21;
+  if (res[0]!=0) res[0][7]=a15;
+  if (res[0]!=0) res[0][8]=a15;
+  if (res[0]!=0) res[0][9]=a18;
+  if (res[0]!=0) res[0][10]=a15;
+  a21=arg[0]? arg[0][6] : 0;
+  a22=sin(a21);
+  a23=arg[0]? arg[0][3] : 0;
+  a24=(a22*a23);
+  a25=arg[0]? arg[0][2] : 0;
+  a26=cos(a21);
+  a26=(a23*a26);
+  a26=(a25-a26);
+  a24=atan2(a24,a26);
+  a27=(a12-a11);
+  a28=sin(a27);
+  a28=(a13*a28);
+  a26=casadi_sq(a26);
+  a22=casadi_sq(a22);
+  a29=casadi_sq(a23);
+  a22=(a22*a29);
+  a26=(a26+a22);
+  a26=sqrt(a26);
+  a26=(a28/a26);
+  a22=asin(a26);
+  a22=(a24-a22);
+  a29=-3.1415926535897931e+00;
+  a22=(a22+a29);
+  a30=(a22+a21);
+  a31=cos(a30);
+  a32=(a31*a23);
+  a33=cos(a22);
+  a33=(a25*a33);
+  a34=(a32-a33);
+  if (res[0]!=0) res[0][11]=a34;
+  a34=(-a08);
+  if (res[0]!=0) res[0][12]=a34;
+  if (res[0]!=0) res[0][13]=a07;
+  a06=(a06*a17);
+  a08=(a08*a09);
+  a06=(a06-a08);
+  if (res[0]!=0) res[0][14]=a06;
+  if (res[0]!=0) res[0][15]=a15;
+  a06=-1.;
+  if (res[0]!=0) res[0][16]=a06;
+  if (res[0]!=0) res[0][17]=a15;
+  a19=sin(a19);
+  a19=(a13*a19);
+  a19=(a00+a19);
+  a19=(-a19);
+  if (res[0]!=0) res[0][18]=a19;
+  if (res[0]!=0) res[0][19]=a15;
+  if (res[0]!=0) res[0][20]=a06;
+  if (res[0]!=0) res[0][21]=a15;
+  if (res[0]!=0) res[0][22]=a15;
+  a06=(-a22);
+  a06=sin(a06);
+  a06=(a25*a06);
+  a06=(a00+a06);
+  a19=(-a30);
+  a08=sin(a19);
+  a08=(a23*a08);
+  a06=(a06-a08);
+  a06=(-a06);
+  if (res[0]!=0) res[0][23]=a06;
+  if (res[1]!=0) res[1][0]=a15;
+  a06=arg[1]? arg[1][0] : 0;
+  a08=3.;
+  a09=arg[1]? arg[1][1] : 0;
+  a17=(a08*a09);
+  a17=(a06+a17);
+  if (res[1]!=0) res[1][1]=a17;
+  a17=arg[2]? arg[2][0] : 0;
+  a17=(a15<a17);
+  a07=arg[0]? arg[0][8] : 0;
+  a34=arg[0]? arg[0][9] : 0;
+  a35=(a34==a15);
+  a35=(!a35);
+  a36=(a21+a29);
+  a37=asin(a26);
+  a38=(a37-a24);
+  a36=(a36-a38);
+  a36=(a36-a12);
+  a29=(a21+a29);
+  a39=sin(a11);
+  a39=(a39*a13);
+  a39=(-a39);
+  a40=cos(a11);
+  a40=(a13*a40);
+  a40=(a10-a40);
+  a39=atan2(a39,a40);
+  a40=(a39-a11);
+  a40=sin(a40);
+  a40=(a13*a40);
+  a41=cos(a21);
+  a41=(a23*a41);
+  a41=(a25-a41);
+  a42=casadi_sq(a41);
+  a43=sin(a21);
+  a44=casadi_sq(a43);
+  a45=casadi_sq(a23);
+  a44=(a44*a45);
+  a42=(a42+a44);
+  a42=sqrt(a42);
+  a40=(a40/a42);
+  a40=asin(a40);
+  a43=(a43*a23);
+  a43=atan2(a43,a41);
+  a40=(a40-a43);
+  a29=(a29-a40);
+  a29=(a29-a39);
+  a39=(a36-a29);
+  a39=(a39*a34);
+  a35=(a35?a39:0);
+  a07=(a07+a35);
+  a35=casadi_fmax(a15,a07);
+  a35=(a17?a35:0);
+  a17=(!a17);
+  a17=(a17?a07:0);
+  a35=(a35+a17);
+  a20=(a20*a09);
+  a20=(a35-a20);
+  a16=(a16*a09);
+  a20=(a20-a16);
+  if (res[1]!=0) res[1][2]=a20;
+  a31=(a31*a06);
+  a31=(a31*a23);
+  a20=arg[0]? arg[0][7] : 0;
+  a16=(a06*a20);
+  a35=(a35+a16);
+  a33=(a33-a32);
+  a33=(a09*a33);
+  a35=(a35+a33);
+  a31=(a31-a35);
+  if (res[1]!=0) res[1][3]=a31;
+  a31=casadi_fabs(a26);
+  a31=(a31<=a18);
+  a31=(!a31);
+  a35=2.;
+  a31=(a31?a35:0);
+  a35=128.;
+  a33=cos(a22);
+  a33=(a25*a33);
+  a30=cos(a30);
+  a30=(a23*a30);
+  a32=(a33-a30);
+  a16=(a05*a32);
+  a17=cos(a12);
+  a17=(a10*a17);
+  a02=(a02?a18:0);
+  a07=casadi_sq(a01);
+  a39=casadi_sq(a00);
+  a07=(a07/a39);
+  a07=(a18-a07);
+  a07=sqrt(a07);
+  a07=(a04?a07:0);
+  a02=(a02+a07);
+  a07=(a02*a00);
+  a39=(a17+a07);
+  a40=(a05*a39);
+  a40=(a04?a40:0);
+  a14=sin(a14);
+  a14=(a10*a14);
+  a43=(a04?a01:0);
+  a43=(a14+a43);
+  a41=(a02*a43);
+  a40=(a40-a41);
+  a40=(a16*a40);
+  a40=(-a40);
+  a40=(a04?a40:0);
+  a41=(a02*a32);
+  a43=(a05*a43);
+  a43=(a04?a43:0);
+  a11=(a11-a12);
+  a42=cos(a11);
+  a44=(a42*a13);
+  a45=(a02*a44);
+  a43=(a43-a45);
+  a39=(a02*a39);
+  a43=(a43+a39);
+  a43=(a41*a43);
+  a40=(a40-a43);
+  a43=casadi_sq(a05);
+  a39=(a42*a43);
+  a39=(a39*a32);
+  a39=(a39*a13);
+  a39=(a04?a39:0);
+  a39=(a04?a39:0);
+  a40=(a40+a39);
+  a39=(a40!=a15);
+  a40=casadi_fabs(a40);
+  a46=casadi_inf;
+  a40=(a40<a46);
+  a47=(a05*a44);
+  a48=(a47*a30);
+  a49=(a05*a17);
+  a50=(a49*a33);
+  a48=(a48+a50);
+  a48=(a04?a48:0);
+  a50=(a02*a14);
+  a51=(a50*a33);
+  a48=(a48-a51);
+  a51=(a47*a33);
+  a51=(-a51);
+  a51=(a04?a51:0);
+  a48=(a48+a51);
+  a49=(a30*a49);
+  a49=(-a49);
+  a49=(a04?a49:0);
+  a48=(a48+a49);
+  a50=(a30*a50);
+  a48=(a48+a50);
+  a22=(-a22);
+  a22=sin(a22);
+  a22=(a25*a22);
+  a22=(a00+a22);
+  a19=sin(a19);
+  a19=(a23*a19);
+  a22=(a22-a19);
+  a19=(a45*a22);
+  a19=(a48+a19);
+  a19=casadi_fabs(a19);
+  a19=(a19<a46);
+  a50=(a43*a07);
+  a49=(-a50);
+  a49=(a04?a49:0);
+  a49=(a04?a49:0);
+  a51=casadi_sq(a02);
+  a52=(a02*a51);
+  a52=(a00*a52);
+  a49=(a49-a52);
+  a53=(a43*a17);
+  a54=(-a53);
+  a54=(a04?a54:0);
+  a54=(a04?a54:0);
+  a49=(a49+a54);
+  a54=(a51*a17);
+  a49=(a49-a54);
+  a55=(a43*a44);
+  a55=(a04?a55:0);
+  a55=(a04?a55:0);
+  a49=(a49+a55);
+  a55=(a51*a44);
+  a49=(a49+a55);
+  a55=(a49*a22);
+  a55=casadi_fabs(a55);
+  a55=(a55<a46);
+  a56=(a43*a33);
+  a57=(a14*a56);
+  a57=(a04?a57:0);
+  a57=(a04?a57:0);
+  a58=(a51*a33);
+  a59=(a14*a58);
+  a57=(a57+a59);
+  a59=(a58*a01);
+  a59=(a04?a59:0);
+  a57=(a57+a59);
+  a59=(a05*a43);
+  a59=(a00*a59);
+  a60=(a59*a33);
+  a60=(a04?a60:0);
+  a60=(a04?a60:0);
+  a60=(a04?a60:0);
+  a57=(a57+a60);
+  a43=(a43*a30);
+  a60=(a43*a14);
+  a60=(-a60);
+  a60=(a04?a60:0);
+  a60=(a04?a60:0);
+  a57=(a57+a60);
+  a51=(a51*a30);
+  a60=(a51*a14);
+  a57=(a57-a60);
+  a01=(a51*a01);
+  a01=(-a01);
+  a01=(a04?a01:0);
+  a57=(a57+a01);
+  a59=(a30*a59);
+  a59=(-a59);
+  a59=(a04?a59:0);
+  a59=(a04?a59:0);
+  a59=(a04?a59:0);
+  a57=(a57+a59);
+  a53=(a04?a53:0);
+  a53=(a04?a53:0);
+  a53=(a53+a54);
+  a53=(a53+a52);
+  a50=(a04?a50:0);
+  a50=(a04?a50:0);
+  a53=(a53+a50);
+  a50=(a53*a22);
+  a50=(a57-a50);
+  a50=casadi_fabs(a50);
+  a50=(a50<a46);
+  a22=(a47*a22);
+  a22=(a04?a22:0);
+  a14=(a05*a14);
+  a54=(a14*a33);
+  a54=(a04?a54:0);
+  a59=(a02*a17);
+  a01=(a59*a30);
+  a54=(a54-a01);
+  a01=(a56*a00);
+  a01=(a04?a01:0);
+  a01=(a04?a01:0);
+  a54=(a54+a01);
+  a01=(a58*a00);
+  a54=(a54+a01);
+  a01=(a45*a33);
+  a54=(a54-a01);
+  a59=(a59*a33);
+  a54=(a54+a59);
+  a59=(a43*a00);
+  a59=(-a59);
+  a59=(a04?a59:0);
+  a59=(a04?a59:0);
+  a54=(a54+a59);
+  a59=(a51*a00);
+  a54=(a54-a59);
+  a14=(a14*a30);
+  a14=(-a14);
+  a14=(a04?a14:0);
+  a54=(a54+a14);
+  a14=(a45*a30);
+  a54=(a54+a14);
+  a22=(a22-a54);
+  a22=casadi_fabs(a22);
+  a22=(a22<a46);
+  a11=sin(a11);
+  a11=(a13*a11);
+  a11=(a00+a11);
+  a14=(a32*a11);
+  a59=(a02*a14);
+  a48=(a48+a59);
+  a48=casadi_fabs(a48);
+  a48=(a48<a46);
+  a59=(a04?a56:0);
+  a59=(a04?a59:0);
+  a59=(a59+a58);
+  a01=(-a43);
+  a01=(a04?a01:0);
+  a01=(a04?a01:0);
+  a59=(a59+a01);
+  a59=(a59-a51);
+  a11=(a59*a11);
+  a57=(a57-a11);
+  a57=casadi_fabs(a57);
+  a57=(a57<a46);
+  a14=(a05*a14);
+  a14=(a04?a14:0);
+  a14=(a14-a54);
+  a14=casadi_fabs(a14);
+  a14=(a14<a46);
+  a41=(a41-a45);
+  a41=casadi_fabs(a41);
+  a41=(a41<a46);
+  a54=casadi_fabs(a49);
+  a54=(a54<a46);
+  a11=(a53-a59);
+  a11=casadi_fabs(a11);
+  a11=(a11<a46);
+  a16=(a47-a16);
+  a16=(-a16);
+  a16=(a04?a16:0);
+  a16=casadi_fabs(a16);
+  a16=(a16<a46);
+  a08=(a08*a09);
+  a08=(a06+a08);
+  a01=(a08*a45);
+  a01=(a01*a32);
+  a60=(a17*a09);
+  a44=(a44*a09);
+  a60=(a60+a44);
+  a44=(a32*a60);
+  a02=(a02*a44);
+  a20=(a06*a20);
+  a06=(a30*a06);
+  a20=(a20-a06);
+  a06=(a32*a09);
+  a06=(a20+a06);
+  a45=(a45*a06);
+  a02=(a02+a45);
+  a01=(a01-a02);
+  a01=casadi_fabs(a01);
+  a01=(a01<a46);
+  a49=(a06*a49);
+  a49=casadi_fabs(a49);
+  a49=(a49<a46);
+  a06=(a06*a53);
+  a60=(a60*a59);
+  a06=(a06+a60);
+  a60=(a56*a17);
+  a59=(a43*a07);
+  a60=(a60-a59);
+  a60=(a04?a60:0);
+  a60=(a04?a60:0);
+  a58=(a58*a17);
+  a60=(a60+a58);
+  a30=(a52*a30);
+  a60=(a60-a30);
+  a43=(a43*a17);
+  a43=(-a43);
+  a43=(a04?a43:0);
+  a43=(a04?a43:0);
+  a60=(a60+a43);
+  a51=(a51*a17);
+  a60=(a60-a51);
+  a56=(a56*a07);
+  a56=(a04?a56:0);
+  a56=(a04?a56:0);
+  a60=(a60+a56);
+  a52=(a52*a33);
+  a60=(a60+a52);
+  a60=(a08*a60);
+  a06=(a06-a60);
+  a06=casadi_fabs(a06);
+  a06=(a06<a46);
+  a42=(a05*a42);
+  a42=(a42*a08);
+  a42=(a42*a32);
+  a42=(a42*a13);
+  a05=(a05*a44);
+  a32=(a32*a09);
+  a20=(a20+a32);
+  a47=(a47*a20);
+  a05=(a05+a47);
+  a42=(a42-a05);
+  a04=(a04?a42:0);
+  a04=casadi_fabs(a04);
+  a04=(a04<a46);
+  a04=(a04?a18:0);
+  a06=(a06?a04:0);
+  a49=(a49?a06:0);
+  a01=(a01?a49:0);
+  a16=(a16?a01:0);
+  a11=(a11?a16:0);
+  a54=(a54?a11:0);
+  a41=(a41?a54:0);
+  a14=(a14?a41:0);
+  a57=(a57?a14:0);
+  a48=(a48?a57:0);
+  a22=(a22?a48:0);
+  a50=(a50?a22:0);
+  a55=(a55?a50:0);
+  a19=(a19?a55:0);
+  a40=(a40?a19:0);
+  a39=(a39?a40:0);
+  a39=(a18-a39);
+  a35=(a35*a39);
+  a31=(a31+a35);
+  a35=256.;
+  a34=(a34==a15);
+  a39=(a34?a18:0);
+  a34=(!a34);
+  a29=casadi_fabs(a29);
+  a29=(a29<a46);
+  a29=(a29?a18:0);
+  a34=(a34?a29:0);
+  a39=(a39+a34);
+  a39=(a18-a39);
+  a35=(a35*a39);
+  a31=(a31+a35);
+  if (res[2]!=0) res[2][0]=a31;
+  if (res[3]!=0) res[3][0]=a15;
+  a26=(-a26);
+  if (res[3]!=0) res[3][1]=a26;
+  if (res[4]!=0) res[4][0]=a18;
+  if (res[4]!=0) res[4][1]=a18;
+  if (res[5]!=0) res[5][0]=a03;
+  if (res[6]!=0) res[6][0]=a36;
+  if (res[7]!=0) res[7][0]=a15;
+  if (res[7]!=0) res[7][1]=a00;
+  a15=cos(a12);
+  a15=(a10*a15);
+  a27=cos(a27);
+  a13=(a13*a27);
+  a13=(a15-a13);
+  if (res[7]!=0) res[7][2]=a13;
+  a12=sin(a12);
+  a10=(a10*a12);
+  a00=(a00-a10);
+  a28=(a28+a00);
+  if (res[7]!=0) res[7][3]=a28;
+  a24=(a24+a21);
+  a24=(a24-a37);
+  a37=cos(a24);
+  a37=(a23*a37);
+  a37=(a15-a37);
+  a21=cos(a38);
+  a21=(a25*a21);
+  a21=(a37+a21);
+  if (res[7]!=0) res[7][4]=a21;
+  a24=sin(a24);
+  a23=(a23*a24);
+  a23=(a00+a23);
+  a38=sin(a38);
+  a25=(a25*a38);
+  a25=(a23+a25);
+  if (res[7]!=0) res[7][5]=a25;
+  if (res[7]!=0) res[7][6]=a37;
+  if (res[7]!=0) res[7][7]=a23;
+  if (res[7]!=0) res[7][8]=a15;
+  if (res[7]!=0) res[7][9]=a00;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f135(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_A_bogie_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_A_bogie_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_A_bogie_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_A_bogie_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phase_A_bogie_forward_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phase_A_bogie_forward_n_out(void) { return 8;}
+
+CASADI_SYMBOL_EXPORT casadi_real design_phase_A_bogie_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phase_A_bogie_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    case 3: return "H";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phase_A_bogie_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M_eq";
+    case 1: return "b_eq";
+    case 2: return "status";
+    case 3: return "s";
+    case 4: return "edge_gap";
+    case 5: return "face_angle";
+    case 6: return "psi";
+    case 7: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phase_A_bogie_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s4;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phase_A_bogie_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s2;
+    case 2: return casadi_s3;
+    case 3: return casadi_s4;
+    case 4: return casadi_s4;
+    case 5: return casadi_s3;
+    case 6: return casadi_s3;
+    case 7: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_A_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 8;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_A_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 8*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* design_phase_B_bogie_forward:(theta[10],wl[2],one_sided,H)->(M_eq[24],b_eq[4],status,s[2],edge_gap[2],face_angle,psi,points[10]) */
+static int casadi_f136(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64;
+  a00=0.;
+  if (res[0]!=0) res[0][0]=a00;
+  a01=1.;
+  if (res[0]!=0) res[0][1]=a01;
+  a02=arg[0]? arg[0][0] : 0;
+  a03=arg[0]? arg[0][5] : 0;
+  a04=sin(a03);
+  a05=arg[0]? arg[0][1] : 0;
+  a06=(a04*a05);
+  a06=(-a06);
+  a07=cos(a03);
+  a07=(a05*a07);
+  a07=(a02-a07);
+  a06=atan2(a06,a07);
+  a08=arg[3]? arg[3][0] : 0;
+  a07=casadi_sq(a07);
+  a04=casadi_sq(a04);
+  a09=casadi_sq(a05);
+  a04=(a04*a09);
+  a07=(a07+a04);
+  a07=sqrt(a07);
+  a07=(a08/a07);
+  a04=asin(a07);
+  a06=(a06+a04);
+  a04=cos(a06);
+  a04=(a02*a04);
+  a09=(-a04);
+  if (res[0]!=0) res[0][2]=a09;
+  if (res[0]!=0) res[0][3]=a00;
+  a09=arg[0]? arg[0][4] : 0;
+  a10=(a09<=a08);
+  a11=-1.5707963267948966e+00;
+  a11=(a10?a11:0);
+  a12=(!a10);
+  a13=(a09-a08);
+  a14=(a13/a09);
+  a15=acos(a14);
+  a15=(-a15);
+  a15=(a12?a15:0);
+  a11=(a11+a15);
+  a15=sin(a11);
+  a16=(-a15);
+  if (res[0]!=0) res[0][4]=a16;
+  a17=cos(a11);
+  if (res[0]!=0) res[0][5]=a17;
+  a18=(a09*a17);
+  a19=(a03-a06);
+  a20=sin(a19);
+  a20=(a05*a20);
+  a18=(a18+a20);
+  a21=(a18*a15);
+  a19=cos(a19);
+  a19=(a05*a19);
+  a22=(a09*a15);
+  a22=(a19-a22);
+  a23=(a22*a17);
+  a21=(a21+a23);
+  a21=(-a21);
+  if (res[0]!=0) res[0][6]=a21;
+  if (res[0]!=0) res[0][7]=a00;
+  if (res[0]!=0) res[0][8]=a00;
+  if (res[0]!=0) res[0][9]=a01;
+  if (res[0]!=0) res[0][10]=a00;
+  a21=arg[0]? arg[0][6] : 0;
+  a23=sin(a21);
+  a24=arg[0]? arg[0][3] : 0;
+  a25=(a23*a24);
+  a26=arg[0]? arg[0][2] : 0;
+  a27=cos(a21);
+  a27=(a24*a27);
+  a27=(a26-a27);
+  a25=atan2(a25,a27);
+  a28=(a06-a03);
+  a29=sin(a28);
+  a29=(a05*a29);
+  a27=casadi_sq(a27);
+  a23=casadi_sq(a23);
+  a30=casadi_sq(a24);
+  a23=(a23*a30);
+  a27=(a27+a23);
+  a27=sqrt(a27);
+  a27=(a29/a27);
+  a23=asin(a27);
+  a30=(a25-a23);
+  a31=-3.1415926535897931e+00;
+  a30=(a30+a31);
+  a32=(a30+a21);
+  a33=cos(a32);
+  a34=(a33*a24);
+  a35=cos(a30);
+  a35=(a26*a35);
+  a36=(a34-a35);
+  if (res[0]!=0) res[0][11]=a36;
+  a36=-1.;
+  if (res[0]!=0) res[0][12]=a36;
+  if (res[0]!=0) res[0][13]=a00;
+  a37=(-a06);
+  a37=sin(a37);
+  a37=(a02*a37);
+  a37=(a09+a37);
+  a38=(-a37);
+  if (res[0]!=0) res[0][14]=a38;
+  if (res[0]!=0) res[0][15]=a00;
+  a38=(-a17);
+  if (res[0]!=0) res[0][16]=a38;
+  if (res[0]!=0) res[0][17]=a16;
+  a22=(a22*a15);
+  a18=(a18*a17);
+  a22=(a22-a18);
+  if (res[0]!=0) res[0][18]=a22;
+  if (res[0]!=0) res[0][19]=a00;
+  if (res[0]!=0) res[0][20]=a36;
+  if (res[0]!=0) res[0][21]=a00;
+  if (res[0]!=0) res[0][22]=a00;
+  a30=(-a30);
+  a30=sin(a30);
+  a30=(a26*a30);
+  a30=(a09+a30);
+  a32=(-a32);
+  a32=sin(a32);
+  a32=(a24*a32);
+  a30=(a30-a32);
+  a32=(-a30);
+  if (res[0]!=0) res[0][23]=a32;
+  if (res[1]!=0) res[1][0]=a00;
+  a32=arg[1]? arg[1][0] : 0;
+  a36=3.;
+  a22=arg[1]? arg[1][1] : 0;
+  a18=(a36*a22);
+  a18=(a32+a18);
+  if (res[1]!=0) res[1][1]=a18;
+  a18=arg[2]? arg[2][0] : 0;
+  a18=(a00<a18);
+  a17=arg[0]? arg[0][8] : 0;
+  a15=arg[0]? arg[0][9] : 0;
+  a16=(a15==a00);
+  a16=(!a16);
+  a38=(a21+a31);
+  a39=(a23-a25);
+  a38=(a38-a39);
+  a38=(a38-a06);
+  a31=(a21+a31);
+  a40=sin(a03);
+  a40=(a40*a05);
+  a40=(-a40);
+  a41=cos(a03);
+  a41=(a05*a41);
+  a41=(a02-a41);
+  a40=atan2(a40,a41);
+  a03=(a40-a03);
+  a03=sin(a03);
+  a03=(a05*a03);
+  a41=cos(a21);
+  a41=(a24*a41);
+  a41=(a26-a41);
+  a42=casadi_sq(a41);
+  a43=sin(a21);
+  a44=casadi_sq(a43);
+  a45=casadi_sq(a24);
+  a44=(a44*a45);
+  a42=(a42+a44);
+  a42=sqrt(a42);
+  a03=(a03/a42);
+  a03=asin(a03);
+  a43=(a43*a24);
+  a43=atan2(a43,a41);
+  a03=(a03-a43);
+  a31=(a31-a03);
+  a31=(a31-a40);
+  a40=(a38-a31);
+  a40=(a40*a15);
+  a16=(a16?a40:0);
+  a17=(a17+a16);
+  a16=casadi_fmax(a00,a17);
+  a16=(a18?a16:0);
+  a18=(!a18);
+  a18=(a18?a17:0);
+  a16=(a16+a18);
+  a18=(a19*a22);
+  a17=(a16-a18);
+  a40=(a04*a22);
+  a17=(a17-a40);
+  if (res[1]!=0) res[1][2]=a17;
+  a33=(a33*a32);
+  a33=(a33*a24);
+  a17=arg[0]? arg[0][7] : 0;
+  a03=(a32*a17);
+  a16=(a16+a03);
+  a03=(a35-a34);
+  a43=(a22*a03);
+  a16=(a16+a43);
+  a33=(a33-a16);
+  if (res[1]!=0) res[1][3]=a33;
+  a33=casadi_fabs(a07);
+  a33=(a33<=a01);
+  a33=(!a33);
+  a33=(a33?a01:0);
+  a16=casadi_fabs(a27);
+  a16=(a16<=a01);
+  a16=(!a16);
+  a43=2.;
+  a16=(a16?a43:0);
+  a33=(a33+a16);
+  a16=64.;
+  a28=cos(a28);
+  a05=(a05*a28);
+  a05=(a04-a05);
+  a10=(a10?a01:0);
+  a28=casadi_sq(a13);
+  a43=casadi_sq(a09);
+  a28=(a28/a43);
+  a28=(a01-a28);
+  a28=sqrt(a28);
+  a28=(a12?a28:0);
+  a10=(a10+a28);
+  a28=casadi_fabs(a10);
+  a28=(a09*a28);
+  a28=(a05-a28);
+  a43=(a00<=a28);
+  a43=(a43?a01:0);
+  a43=(a01-a43);
+  a16=(a16*a43);
+  a33=(a33+a16);
+  a16=128.;
+  a43=(a14*a04);
+  a41=(a03*a43);
+  a41=(-a41);
+  a41=(a12?a41:0);
+  a42=(-a14);
+  a42=(a12?a42:0);
+  a42=(a04+a42);
+  a44=(a10*a42);
+  a41=(a41-a44);
+  a41=(a14*a41);
+  a44=(a14*a03);
+  a45=(a10*a09);
+  a46=(a19+a45);
+  a47=(a14*a46);
+  a48=(a12?a47:0);
+  a49=(a12?a13:0);
+  a49=(a49+a20);
+  a50=(a10*a49);
+  a48=(a48-a50);
+  a51=(a44*a48);
+  a41=(a41+a51);
+  a41=(a12?a41:0);
+  a51=(a10*a04);
+  a52=(a03*a51);
+  a48=(a48-a52);
+  a42=(a14*a42);
+  a42=(a12?a42:0);
+  a48=(a48+a42);
+  a48=(a10*a48);
+  a41=(a41+a48);
+  a47=(-a47);
+  a47=(a12?a47:0);
+  a50=(a50+a47);
+  a49=(a14*a49);
+  a49=(a12?a49:0);
+  a46=(a10*a46);
+  a49=(a49+a46);
+  a49=(a03*a49);
+  a50=(a50+a49);
+  a50=(a10*a50);
+  a41=(a41+a50);
+  a50=(a41!=a00);
+  a41=casadi_fabs(a41);
+  a49=casadi_inf;
+  a41=(a41<a49);
+  a46=(a35*a43);
+  a47=(a14*a19);
+  a48=(a47*a34);
+  a46=(a46+a48);
+  a46=(a12?a46:0);
+  a48=(a10*a20);
+  a42=(a48*a34);
+  a46=(a46-a42);
+  a47=(a35*a47);
+  a47=(-a47);
+  a47=(a12?a47:0);
+  a46=(a46+a47);
+  a48=(a35*a48);
+  a46=(a46+a48);
+  a48=(a43*a34);
+  a48=(-a48);
+  a48=(a12?a48:0);
+  a46=(a46+a48);
+  a48=(a51*a30);
+  a48=(a46-a48);
+  a48=casadi_fabs(a48);
+  a48=(a48<a49);
+  a47=casadi_sq(a14);
+  a42=(a45*a47);
+  a53=(-a42);
+  a53=(a12?a53:0);
+  a53=(a12?a53:0);
+  a54=casadi_sq(a10);
+  a55=(a10*a54);
+  a55=(a09*a55);
+  a53=(a53-a55);
+  a56=(a19*a47);
+  a57=(-a56);
+  a57=(a12?a57:0);
+  a57=(a12?a57:0);
+  a53=(a53+a57);
+  a57=(a19*a54);
+  a53=(a53-a57);
+  a58=(a04*a47);
+  a58=(a12?a58:0);
+  a58=(a12?a58:0);
+  a53=(a53+a58);
+  a58=(a04*a54);
+  a53=(a53+a58);
+  a58=(a53*a30);
+  a58=casadi_fabs(a58);
+  a58=(a58<a49);
+  a59=(a14*a20);
+  a60=(a35*a59);
+  a60=(a12?a60:0);
+  a61=(a35*a51);
+  a60=(a60-a61);
+  a61=(a35*a47);
+  a62=(a61*a09);
+  a62=(a12?a62:0);
+  a62=(a12?a62:0);
+  a60=(a60+a62);
+  a62=(a35*a54);
+  a63=(a62*a09);
+  a60=(a60+a63);
+  a63=(a10*a19);
+  a64=(a63*a34);
+  a60=(a60-a64);
+  a63=(a35*a63);
+  a60=(a60+a63);
+  a63=(a51*a34);
+  a60=(a60+a63);
+  a59=(a59*a34);
+  a59=(-a59);
+  a59=(a12?a59:0);
+  a60=(a60+a59);
+  a59=(a47*a34);
+  a63=(a59*a09);
+  a63=(-a63);
+  a63=(a12?a63:0);
+  a63=(a12?a63:0);
+  a60=(a60+a63);
+  a54=(a34*a54);
+  a63=(a54*a09);
+  a60=(a60-a63);
+  a63=(a43*a30);
+  a63=(-a63);
+  a63=(a12?a63:0);
+  a63=(a60+a63);
+  a63=casadi_fabs(a63);
+  a63=(a63<a49);
+  a56=(a12?a56:0);
+  a56=(a12?a56:0);
+  a56=(a56+a57);
+  a56=(a56+a55);
+  a42=(a12?a42:0);
+  a42=(a12?a42:0);
+  a56=(a56+a42);
+  a30=(a56*a30);
+  a47=(a14*a47);
+  a47=(a09*a47);
+  a42=(a35*a47);
+  a42=(a12?a42:0);
+  a57=(a61*a20);
+  a42=(a42+a57);
+  a42=(a12?a42:0);
+  a57=(a62*a13);
+  a42=(a42+a57);
+  a42=(a12?a42:0);
+  a57=(a62*a20);
+  a42=(a42+a57);
+  a47=(a47*a34);
+  a47=(-a47);
+  a47=(a12?a47:0);
+  a47=(a12?a47:0);
+  a47=(a12?a47:0);
+  a42=(a42+a47);
+  a13=(a13*a54);
+  a13=(-a13);
+  a13=(a12?a13:0);
+  a42=(a42+a13);
+  a13=(a20*a59);
+  a13=(-a13);
+  a13=(a12?a13:0);
+  a13=(a12?a13:0);
+  a42=(a42+a13);
+  a20=(a20*a54);
+  a42=(a42-a20);
+  a30=(a30-a42);
+  a30=casadi_fabs(a30);
+  a30=(a30<a49);
+  a20=(a03*a37);
+  a13=(a10*a20);
+  a46=(a46-a13);
+  a46=casadi_fabs(a46);
+  a46=(a46<a49);
+  a20=(a14*a20);
+  a20=(-a20);
+  a20=(a12?a20:0);
+  a20=(a20+a60);
+  a20=casadi_fabs(a20);
+  a20=(a20<a49);
+  a60=(a12?a61:0);
+  a60=(a12?a60:0);
+  a60=(a60+a62);
+  a13=(-a59);
+  a13=(a12?a13:0);
+  a13=(a12?a13:0);
+  a60=(a60+a13);
+  a60=(a60-a54);
+  a37=(a60*a37);
+  a37=(a37-a42);
+  a37=casadi_fabs(a37);
+  a37=(a37<a49);
+  a42=(a10*a03);
+  a42=(a51-a42);
+  a42=casadi_fabs(a42);
+  a42=(a42<a49);
+  a13=casadi_fabs(a53);
+  a13=(a13<a49);
+  a47=(a43-a44);
+  a47=(a12?a47:0);
+  a47=casadi_fabs(a47);
+  a47=(a47<a49);
+  a57=(a60-a56);
+  a57=casadi_fabs(a57);
+  a57=(a57<a49);
+  a40=(a40+a18);
+  a18=(a03*a40);
+  a10=(a10*a18);
+  a36=(a36*a22);
+  a36=(a32+a36);
+  a52=(a36*a52);
+  a10=(a10-a52);
+  a17=(a32*a17);
+  a32=(a34*a32);
+  a17=(a17-a32);
+  a03=(a03*a22);
+  a17=(a17+a03);
+  a51=(a17*a51);
+  a10=(a10+a51);
+  a10=casadi_fabs(a10);
+  a10=(a10<a49);
+  a53=(a17*a53);
+  a53=casadi_fabs(a53);
+  a53=(a53<a49);
+  a14=(a14*a18);
+  a43=(a17*a43);
+  a14=(a14+a43);
+  a43=(a04*a36);
+  a43=(a43*a44);
+  a14=(a14-a43);
+  a14=(a12?a14:0);
+  a14=casadi_fabs(a14);
+  a14=(a14<a49);
+  a43=(a61*a19);
+  a43=(a12?a43:0);
+  a43=(a12?a43:0);
+  a62=(a62*a19);
+  a43=(a43+a62);
+  a34=(a55*a34);
+  a43=(a43-a34);
+  a34=(a45*a59);
+  a34=(-a34);
+  a34=(a12?a34:0);
+  a34=(a12?a34:0);
+  a43=(a43+a34);
+  a35=(a35*a55);
+  a43=(a43+a35);
+  a61=(a61*a45);
+  a61=(a12?a61:0);
+  a61=(a12?a61:0);
+  a43=(a43+a61);
+  a59=(a19*a59);
+  a59=(-a59);
+  a59=(a12?a59:0);
+  a12=(a12?a59:0);
+  a43=(a43+a12);
+  a19=(a19*a54);
+  a43=(a43-a19);
+  a36=(a36*a43);
+  a17=(a17*a56);
+  a36=(a36-a17);
+  a40=(a40*a60);
+  a36=(a36-a40);
+  a36=casadi_fabs(a36);
+  a36=(a36<a49);
+  a36=(a36?a01:0);
+  a14=(a14?a36:0);
+  a53=(a53?a14:0);
+  a10=(a10?a53:0);
+  a57=(a57?a10:0);
+  a47=(a47?a57:0);
+  a13=(a13?a47:0);
+  a42=(a42?a13:0);
+  a37=(a37?a42:0);
+  a20=(a20?a37:0);
+  a46=(a46?a20:0);
+  a30=(a30?a46:0);
+  a63=(a63?a30:0);
+  a58=(a58?a63:0);
+  a48=(a48?a58:0);
+  a41=(a41?a48:0);
+  a50=(a50?a41:0);
+  a50=(a01-a50);
+  a16=(a16*a50);
+  a33=(a33+a16);
+  a16=256.;
+  a15=(a15==a00);
+  a50=(a15?a01:0);
+  a15=(!a15);
+  a31=casadi_fabs(a31);
+  a31=(a31<a49);
+  a31=(a31?a01:0);
+  a15=(a15?a31:0);
+  a50=(a50+a15);
+  a50=(a01-a50);
+  a16=(a16*a50);
+  a33=(a33+a16);
+  if (res[2]!=0) res[2][0]=a33;
+  a07=(-a07);
+  if (res[3]!=0) res[3][0]=a07;
+  a27=(-a27);
+  if (res[3]!=0) res[3][1]=a27;
+  if (res[4]!=0) res[4][0]=a28;
+  if (res[4]!=0) res[4][1]=a01;
+  if (res[5]!=0) res[5][0]=a11;
+  if (res[6]!=0) res[6][0]=a38;
+  if (res[7]!=0) res[7][0]=a00;
+  a08=(a08+a09);
+  if (res[7]!=0) res[7][1]=a08;
+  if (res[7]!=0) res[7][2]=a05;
+  a06=sin(a06);
+  a02=(a02*a06);
+  a08=(a08-a02);
+  a29=(a29+a08);
+  if (res[7]!=0) res[7][3]=a29;
+  a25=(a25+a21);
+  a25=(a25-a23);
+  a23=cos(a25);
+  a23=(a24*a23);
+  a23=(a04-a23);
+  a21=cos(a39);
+  a21=(a26*a21);
+  a21=(a23+a21);
+  if (res[7]!=0) res[7][4]=a21;
+  a25=sin(a25);
+  a24=(a24*a25);
+  a24=(a08+a24);
+  a39=sin(a39);
+  a26=(a26*a39);
+  a26=(a24+a26);
+  if (res[7]!=0) res[7][5]=a26;
+  if (res[7]!=0) res[7][6]=a23;
+  if (res[7]!=0) res[7][7]=a24;
+  if (res[7]!=0) res[7][8]=a04;
+  if (res[7]!=0) res[7][9]=a08;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f136(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_B_bogie_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_B_bogie_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_B_bogie_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_B_bogie_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phase_B_bogie_forward_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phase_B_bogie_forward_n_out(void) { return 8;}
+
+CASADI_SYMBOL_EXPORT casadi_real design_phase_B_bogie_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phase_B_bogie_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    case 3: return "H";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phase_B_bogie_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M_eq";
+    case 1: return "b_eq";
+    case 2: return "status";
+    case 3: return "s";
+    case 4: return "edge_gap";
+    case 5: return "face_angle";
+    case 6: return "psi";
+    case 7: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phase_B_bogie_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s4;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phase_B_bogie_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s2;
+    case 2: return casadi_s3;
+    case 3: return casadi_s4;
+    case 4: return casadi_s4;
+    case 5: return casadi_s3;
+    case 6: return casadi_s3;
+    case 7: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_B_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 8;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_B_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 8*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* design_phase_C_bogie_forward:(theta[10],wl[2],one_sided,H)->(M_eq[24],b_eq[4],status,s[2],edge_gap[2],face_angle,psi,points[10]) */
+static int casadi_f137(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57;
+  a00=0.;
+  if (res[0]!=0) res[0][0]=a00;
+  a01=1.;
+  if (res[0]!=0) res[0][1]=a01;
+  a02=arg[0]? arg[0][0] : 0;
+  a03=arg[0]? arg[0][5] : 0;
+  a04=sin(a03);
+  a05=arg[0]? arg[0][1] : 0;
+  a04=(a04*a05);
+  a04=(-a04);
+  a06=cos(a03);
+  a06=(a05*a06);
+  a06=(a02-a06);
+  a04=atan2(a04,a06);
+  a06=cos(a04);
+  a06=(a02*a06);
+  a07=(-a06);
+  if (res[0]!=0) res[0][2]=a07;
+  if (res[0]!=0) res[0][3]=a00;
+  if (res[0]!=0) res[0][4]=a00;
+  if (res[0]!=0) res[0][5]=a01;
+  a07=(a03-a04);
+  a08=cos(a07);
+  a08=(a05*a08);
+  a09=(-a08);
+  if (res[0]!=0) res[0][6]=a09;
+  if (res[0]!=0) res[0][7]=a00;
+  a09=arg[0]? arg[0][4] : 0;
+  a10=arg[3]? arg[3][0] : 0;
+  a11=(a09<=a10);
+  a12=-1.5707963267948966e+00;
+  a12=(a11?a12:0);
+  a13=(!a11);
+  a14=(a09-a10);
+  a15=(a14/a09);
+  a16=acos(a15);
+  a16=(-a16);
+  a16=(a13?a16:0);
+  a12=(a12+a16);
+  a16=sin(a12);
+  a17=(-a16);
+  if (res[0]!=0) res[0][8]=a17;
+  a18=cos(a12);
+  if (res[0]!=0) res[0][9]=a18;
+  if (res[0]!=0) res[0][10]=a00;
+  a19=arg[0]? arg[0][6] : 0;
+  a20=sin(a19);
+  a21=arg[0]? arg[0][3] : 0;
+  a22=(a20*a21);
+  a23=arg[0]? arg[0][2] : 0;
+  a24=cos(a19);
+  a24=(a21*a24);
+  a24=(a23-a24);
+  a22=atan2(a22,a24);
+  a25=(a04-a03);
+  a26=sin(a25);
+  a26=(a05*a26);
+  a27=(a26-a10);
+  a24=casadi_sq(a24);
+  a20=casadi_sq(a20);
+  a28=casadi_sq(a21);
+  a20=(a20*a28);
+  a24=(a24+a20);
+  a24=sqrt(a24);
+  a27=(a27/a24);
+  a24=asin(a27);
+  a20=(a22-a24);
+  a28=-3.1415926535897931e+00;
+  a20=(a20+a28);
+  a29=(a20+a19);
+  a30=cos(a29);
+  a31=(a30*a21);
+  a32=cos(a20);
+  a32=(a23*a32);
+  a33=(a31-a32);
+  a34=(a16*a09);
+  a33=(a33+a34);
+  a34=(a18*a33);
+  a35=(a18*a09);
+  a20=(-a20);
+  a20=sin(a20);
+  a20=(a23*a20);
+  a35=(a35+a20);
+  a29=(-a29);
+  a29=sin(a29);
+  a36=(a21*a29);
+  a35=(a35-a36);
+  a36=(a16*a35);
+  a34=(a34-a36);
+  if (res[0]!=0) res[0][11]=a34;
+  a34=-1.;
+  if (res[0]!=0) res[0][12]=a34;
+  if (res[0]!=0) res[0][13]=a00;
+  a36=(-a04);
+  a37=sin(a36);
+  a37=(a02*a37);
+  a37=(a09+a37);
+  a37=(-a37);
+  if (res[0]!=0) res[0][14]=a37;
+  if (res[0]!=0) res[0][15]=a00;
+  if (res[0]!=0) res[0][16]=a34;
+  if (res[0]!=0) res[0][17]=a00;
+  a07=sin(a07);
+  a07=(a05*a07);
+  a07=(a09+a07);
+  a07=(-a07);
+  if (res[0]!=0) res[0][18]=a07;
+  if (res[0]!=0) res[0][19]=a00;
+  a07=(-a18);
+  if (res[0]!=0) res[0][20]=a07;
+  if (res[0]!=0) res[0][21]=a17;
+  if (res[0]!=0) res[0][22]=a00;
+  a16=(a16*a33);
+  a18=(a18*a35);
+  a16=(a16+a18);
+  a16=(-a16);
+  if (res[0]!=0) res[0][23]=a16;
+  if (res[1]!=0) res[1][0]=a00;
+  a16=arg[1]? arg[1][0] : 0;
+  a18=3.;
+  a35=arg[1]? arg[1][1] : 0;
+  a33=(a18*a35);
+  a33=(a16+a33);
+  if (res[1]!=0) res[1][1]=a33;
+  a33=arg[2]? arg[2][0] : 0;
+  a33=(a00<a33);
+  a17=arg[0]? arg[0][8] : 0;
+  a07=arg[0]? arg[0][9] : 0;
+  a37=(a07==a00);
+  a37=(!a37);
+  a38=(a19+a28);
+  a39=(a24-a22);
+  a38=(a38-a39);
+  a38=(a38-a04);
+  a28=(a19+a28);
+  a40=sin(a03);
+  a40=(a40*a05);
+  a40=(-a40);
+  a41=cos(a03);
+  a41=(a05*a41);
+  a41=(a02-a41);
+  a40=atan2(a40,a41);
+  a41=(a40-a03);
+  a41=sin(a41);
+  a41=(a05*a41);
+  a42=cos(a19);
+  a42=(a21*a42);
+  a42=(a23-a42);
+  a43=casadi_sq(a42);
+  a44=sin(a19);
+  a45=casadi_sq(a44);
+  a46=casadi_sq(a21);
+  a45=(a45*a46);
+  a43=(a43+a45);
+  a43=sqrt(a43);
+  a41=(a41/a43);
+  a41=asin(a41);
+  a44=(a44*a21);
+  a44=atan2(a44,a42);
+  a41=(a41-a44);
+  a28=(a28-a41);
+  a28=(a28-a40);
+  a40=(a38-a28);
+  a40=(a40*a07);
+  a37=(a37?a40:0);
+  a17=(a17+a37);
+  a37=casadi_fmax(a00,a17);
+  a37=(a33?a37:0);
+  a33=(!a33);
+  a33=(a33?a17:0);
+  a37=(a37+a33);
+  a08=(a08*a35);
+  a08=(a37-a08);
+  a06=(a06*a35);
+  a08=(a08-a06);
+  if (res[1]!=0) res[1][2]=a08;
+  a30=(a30*a16);
+  a30=(a30*a21);
+  a08=arg[0]? arg[0][7] : 0;
+  a06=(a16*a08);
+  a37=(a37+a06);
+  a06=(a32-a31);
+  a06=(a35*a06);
+  a37=(a37+a06);
+  a37=(a30-a37);
+  if (res[1]!=0) res[1][3]=a37;
+  a37=casadi_fabs(a27);
+  a37=(a37<=a01);
+  a37=(!a37);
+  a33=2.;
+  a37=(a37?a33:0);
+  a33=64.;
+  a17=cos(a04);
+  a17=(a02*a17);
+  a22=(a22+a19);
+  a22=(a22-a24);
+  a24=cos(a22);
+  a24=(a21*a24);
+  a24=(a17-a24);
+  a19=cos(a39);
+  a19=(a23*a19);
+  a19=(a24+a19);
+  a25=cos(a25);
+  a25=(a05*a25);
+  a25=(a17-a25);
+  a40=(a19-a25);
+  a11=(a11?a01:0);
+  a41=casadi_sq(a14);
+  a44=casadi_sq(a09);
+  a41=(a41/a44);
+  a41=(a01-a41);
+  a41=sqrt(a41);
+  a41=(a13?a41:0);
+  a11=(a11+a41);
+  a41=casadi_fabs(a11);
+  a41=(a09*a41);
+  a40=(a40-a41);
+  a44=(a00<=a40);
+  a41=(a19-a41);
+  a42=(a00<=a41);
+  a42=(a42?a01:0);
+  a44=(a44?a42:0);
+  a44=(a01-a44);
+  a33=(a33*a44);
+  a37=(a37+a33);
+  a33=128.;
+  a44=(a11*a09);
+  a42=(a31-a44);
+  a42=(a42-a32);
+  a43=(a11*a42);
+  a45=(a13?a14:0);
+  a45=(a45+a20);
+  a29=(a29*a21);
+  a45=(a45-a29);
+  a46=(a15*a45);
+  a46=(-a46);
+  a46=(a13?a46:0);
+  a43=(a43+a46);
+  a46=(a01+a43);
+  a47=cos(a04);
+  a48=(a47*a02);
+  a42=(a15*a42);
+  a42=(a13?a42:0);
+  a45=(a11*a45);
+  a42=(a42+a45);
+  a42=(a15*a42);
+  a45=(a48*a42);
+  a45=(a13?a45:0);
+  a03=(a03-a04);
+  a49=cos(a03);
+  a50=(a49*a05);
+  a51=(a11*a50);
+  a45=(a45-a51);
+  a46=(a46*a45);
+  a45=(a11*a48);
+  a52=(a15*a49);
+  a52=(a52*a05);
+  a52=(a13?a52:0);
+  a52=(a43+a52);
+  a52=(a45*a52);
+  a46=(a46+a52);
+  a43=(a48*a43);
+  a43=(a50+a43);
+  a42=(a42*a43);
+  a42=(-a42);
+  a42=(a13?a42:0);
+  a46=(a46+a42);
+  a42=(a11*a49);
+  a42=(a42*a05);
+  a43=(a15*a48);
+  a52=(a13?a43:0);
+  a34=(a34+a52);
+  a42=(a42*a34);
+  a46=(a46-a42);
+  a42=(a46!=a00);
+  a46=casadi_fabs(a46);
+  a34=casadi_inf;
+  a46=(a46<a34);
+  a52=(a43*a32);
+  a52=(a13?a52:0);
+  a53=(a29*a51);
+  a54=(a20*a45);
+  a53=(a53+a54);
+  a52=(a52-a53);
+  a53=(a15*a50);
+  a54=(a53*a31);
+  a54=(a13?a54:0);
+  a52=(a52+a54);
+  a54=(a29*a45);
+  a52=(a52+a54);
+  a54=(a20*a51);
+  a52=(a52+a54);
+  a54=(a43*a31);
+  a54=(-a54);
+  a54=(a13?a54:0);
+  a52=(a52+a54);
+  a54=(a53*a32);
+  a54=(-a54);
+  a54=(a13?a54:0);
+  a52=(a52+a54);
+  a52=casadi_fabs(a52);
+  a52=(a52<a34);
+  a54=(a29*a53);
+  a55=(a20*a43);
+  a54=(a54+a55);
+  a55=casadi_sq(a15);
+  a56=(a48*a09);
+  a57=(a55*a56);
+  a57=(a13?a57:0);
+  a54=(a54+a57);
+  a54=(a13?a54:0);
+  a57=casadi_sq(a11);
+  a56=(a56*a57);
+  a54=(a54+a56);
+  a56=(a45*a31);
+  a54=(a54-a56);
+  a56=(a51*a32);
+  a54=(a54-a56);
+  a43=(a29*a43);
+  a43=(-a43);
+  a43=(a13?a43:0);
+  a54=(a54+a43);
+  a53=(a20*a53);
+  a53=(-a53);
+  a53=(a13?a53:0);
+  a54=(a54+a53);
+  a53=(a50*a09);
+  a43=(a55*a53);
+  a43=(-a43);
+  a43=(a13?a43:0);
+  a43=(a13?a43:0);
+  a54=(a54+a43);
+  a45=(a45*a32);
+  a54=(a54+a45);
+  a53=(a53*a57);
+  a54=(a54-a53);
+  a51=(a51*a31);
+  a54=(a54+a51);
+  a54=casadi_fabs(a54);
+  a54=(a54<a34);
+  a14=(a14*a57);
+  a51=(a20*a55);
+  a51=(a13?a51:0);
+  a14=(a14+a51);
+  a14=(a13?a14:0);
+  a20=(a20*a57);
+  a14=(a14+a20);
+  a20=(a15*a55);
+  a20=(a09*a20);
+  a20=(a13?a20:0);
+  a20=(a13?a20:0);
+  a20=(a13?a20:0);
+  a14=(a14+a20);
+  a20=(a29*a55);
+  a20=(-a20);
+  a20=(a13?a20:0);
+  a20=(a13?a20:0);
+  a14=(a14+a20);
+  a29=(a29*a57);
+  a14=(a14-a29);
+  a29=(a48*a14);
+  a20=(a55*a31);
+  a44=(a44*a55);
+  a20=(a20-a44);
+  a20=(a13?a20:0);
+  a20=(a13?a20:0);
+  a31=(a57*a31);
+  a20=(a20+a31);
+  a31=(a11*a57);
+  a31=(a09*a31);
+  a20=(a20-a31);
+  a31=(a55*a32);
+  a31=(-a31);
+  a31=(a13?a31:0);
+  a31=(a13?a31:0);
+  a20=(a20+a31);
+  a32=(a57*a32);
+  a20=(a20-a32);
+  a03=sin(a03);
+  a03=(a05*a03);
+  a03=(a09+a03);
+  a03=(a20*a03);
+  a32=(a29+a03);
+  a32=casadi_fabs(a32);
+  a32=(a32<a34);
+  a14=(a50*a14);
+  a03=(a03+a14);
+  a03=casadi_fabs(a03);
+  a03=(a03<a34);
+  a36=sin(a36);
+  a36=(a02*a36);
+  a36=(a09+a36);
+  a36=(a20*a36);
+  a29=(a29+a36);
+  a29=casadi_fabs(a29);
+  a29=(a29<a34);
+  a36=(a36+a14);
+  a36=casadi_fabs(a36);
+  a36=(a36<a34);
+  a14=(a48-a50);
+  a11=(a11*a14);
+  a31=casadi_fabs(a11);
+  a31=(a31<a34);
+  a44=(a14*a15);
+  a44=(-a44);
+  a44=(a13?a44:0);
+  a44=casadi_fabs(a44);
+  a44=(a44<a34);
+  a55=(a13?a55:0);
+  a55=(a13?a55:0);
+  a55=(a55+a57);
+  a57=(a48*a55);
+  a51=(a20+a57);
+  a51=casadi_fabs(a51);
+  a51=(a51<a34);
+  a53=(a55*a49);
+  a53=(a05*a53);
+  a53=(a20+a53);
+  a53=casadi_fabs(a53);
+  a53=(a53<a34);
+  a08=(a16*a08);
+  a08=(a08+a06);
+  a08=(a08-a30);
+  a11=(a11*a08);
+  a11=casadi_fabs(a11);
+  a11=(a11<a34);
+  a15=(a15*a08);
+  a15=(a15*a14);
+  a15=(-a15);
+  a13=(a13?a15:0);
+  a13=casadi_fabs(a13);
+  a13=(a13<a34);
+  a18=(a18*a35);
+  a16=(a16+a18);
+  a16=(a20*a16);
+  a48=(a16*a48);
+  a18=(a49*a35);
+  a18=(a18*a05);
+  a47=(a47*a35);
+  a47=(a47*a02);
+  a18=(a18+a47);
+  a20=(a20*a18);
+  a48=(a48-a20);
+  a57=(a57*a08);
+  a48=(a48+a57);
+  a48=casadi_fabs(a48);
+  a48=(a48<a34);
+  a50=(a50*a16);
+  a20=(a20-a50);
+  a49=(a49*a08);
+  a49=(a49*a55);
+  a49=(a49*a05);
+  a20=(a20-a49);
+  a20=casadi_fabs(a20);
+  a20=(a20<a34);
+  a20=(a20?a01:0);
+  a48=(a48?a20:0);
+  a13=(a13?a48:0);
+  a11=(a11?a13:0);
+  a53=(a53?a11:0);
+  a51=(a51?a53:0);
+  a44=(a44?a51:0);
+  a31=(a31?a44:0);
+  a36=(a36?a31:0);
+  a29=(a29?a36:0);
+  a29=(a54?a29:0);
+  a29=(a52?a29:0);
+  a03=(a03?a29:0);
+  a32=(a32?a03:0);
+  a54=(a54?a32:0);
+  a52=(a52?a54:0);
+  a46=(a46?a52:0);
+  a42=(a42?a46:0);
+  a42=(a01-a42);
+  a33=(a33*a42);
+  a37=(a37+a33);
+  a33=256.;
+  a07=(a07==a00);
+  a42=(a07?a01:0);
+  a07=(!a07);
+  a28=casadi_fabs(a28);
+  a28=(a28<a34);
+  a28=(a28?a01:0);
+  a07=(a07?a28:0);
+  a42=(a42+a07);
+  a01=(a01-a42);
+  a33=(a33*a01);
+  a37=(a37+a33);
+  if (res[2]!=0) res[2][0]=a37;
+  if (res[3]!=0) res[3][0]=a00;
+  a27=(-a27);
+  if (res[3]!=0) res[3][1]=a27;
+  if (res[4]!=0) res[4][0]=a41;
+  if (res[4]!=0) res[4][1]=a40;
+  if (res[5]!=0) res[5][0]=a12;
+  if (res[6]!=0) res[6][0]=a38;
+  if (res[7]!=0) res[7][0]=a00;
+  a10=(a10+a09);
+  if (res[7]!=0) res[7][1]=a10;
+  if (res[7]!=0) res[7][2]=a25;
+  a04=sin(a04);
+  a02=(a02*a04);
+  a10=(a10-a02);
+  a26=(a26+a10);
+  if (res[7]!=0) res[7][3]=a26;
+  if (res[7]!=0) res[7][4]=a19;
+  a22=sin(a22);
+  a21=(a21*a22);
+  a21=(a10+a21);
+  a39=sin(a39);
+  a23=(a23*a39);
+  a23=(a21+a23);
+  if (res[7]!=0) res[7][5]=a23;
+  if (res[7]!=0) res[7][6]=a24;
+  if (res[7]!=0) res[7][7]=a21;
+  if (res[7]!=0) res[7][8]=a17;
+  if (res[7]!=0) res[7][9]=a10;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f137(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_C_bogie_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_C_bogie_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_C_bogie_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_C_bogie_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phase_C_bogie_forward_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phase_C_bogie_forward_n_out(void) { return 8;}
+
+CASADI_SYMBOL_EXPORT casadi_real design_phase_C_bogie_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phase_C_bogie_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    case 3: return "H";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phase_C_bogie_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M_eq";
+    case 1: return "b_eq";
+    case 2: return "status";
+    case 3: return "s";
+    case 4: return "edge_gap";
+    case 5: return "face_angle";
+    case 6: return "psi";
+    case 7: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phase_C_bogie_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s4;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phase_C_bogie_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s2;
+    case 2: return casadi_s3;
+    case 3: return casadi_s4;
+    case 4: return casadi_s4;
+    case 5: return casadi_s3;
+    case 6: return casadi_s3;
+    case 7: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_C_bogie_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 8;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_C_bogie_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 8*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* design_phases_bogie_forward:(theta[10],wl[2],one_sided,H)->(M_eq_A[24],b_eq_A[4],status_A,psi_A,points_A[10],face_angle_A,M_eq_B[24],b_eq_B[4],status_B,psi_B,points_B[10],face_angle_B,M_eq_C[24],b_eq_C[4],status_C,psi_C,points_C[10],face_angle_C,psi0) */
+static int casadi_f138(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -43838,7 +46325,7 @@ static int casadi_f132(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int design_phases_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f132(arg, res, iw, w, mem);
+  return casadi_f138(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int design_phases_bogie_forward_checkout(void) {
@@ -43951,7 +46438,7 @@ CASADI_SYMBOL_EXPORT int design_phases_bogie_forward_work_bytes(casadi_int *sz_a
 }
 
 /* map4096_design_phases_bogie_forward:(theta[10x4096],wl[2x4096],one_sided[1x4096],H[1x4096])->(M_eq_A[24x4096],b_eq_A[4x4096],status_A[1x4096],psi_A[1x4096],points_A[10x4096],face_angle_A[1x4096],M_eq_B[24x4096],b_eq_B[4x4096],status_B[1x4096],psi_B[1x4096],points_B[10x4096],face_angle_B[1x4096],M_eq_C[24x4096],b_eq_C[4x4096],status_C[1x4096],psi_C[1x4096],points_C[10x4096],face_angle_C[1x4096],psi0[1x4096]) */
-static int casadi_f133(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f139(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -43960,7 +46447,7 @@ static int casadi_f133(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+19;
   for (i=0; i<19; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f132(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
     if (arg1[1]) arg1[1]+=2;
     if (arg1[2]) arg1[2]+=1;
@@ -43989,7 +46476,7 @@ static int casadi_f133(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map4096_design_phases_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f133(arg, res, iw, w, mem);
+  return casadi_f139(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_design_phases_bogie_forward_checkout(void) {
@@ -44102,7 +46589,7 @@ CASADI_SYMBOL_EXPORT int map4096_design_phases_bogie_forward_work_bytes(casadi_i
 }
 
 /* map128_design_phases_bogie_forward:(theta[10x128],wl[2x128],one_sided[1x128],H[1x128])->(M_eq_A[24x128],b_eq_A[4x128],status_A[1x128],psi_A[1x128],points_A[10x128],face_angle_A[1x128],M_eq_B[24x128],b_eq_B[4x128],status_B[1x128],psi_B[1x128],points_B[10x128],face_angle_B[1x128],M_eq_C[24x128],b_eq_C[4x128],status_C[1x128],psi_C[1x128],points_C[10x128],face_angle_C[1x128],psi0[1x128]) */
-static int casadi_f134(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f140(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -44111,7 +46598,7 @@ static int casadi_f134(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+19;
   for (i=0; i<19; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f132(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
     if (arg1[1]) arg1[1]+=2;
     if (arg1[2]) arg1[2]+=1;
@@ -44140,7 +46627,7 @@ static int casadi_f134(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map128_design_phases_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f134(arg, res, iw, w, mem);
+  return casadi_f140(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_design_phases_bogie_forward_checkout(void) {
@@ -44252,8 +46739,1942 @@ CASADI_SYMBOL_EXPORT int map128_design_phases_bogie_forward_work_bytes(casadi_in
   return 0;
 }
 
+/* design_phase_C_rocker_forward:(theta[10],wl[2],one_sided,H)->(M_eq[24],b_eq[4],status,s[2],edge_gap[2],face_angle,psi,points[10]) */
+static int casadi_f141(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52;
+  a00=0.;
+  if (res[0]!=0) res[0][0]=a00;
+  a01=1.;
+  if (res[0]!=0) res[0][1]=a01;
+  a02=arg[0]? arg[0][0] : 0;
+  a03=arg[0]? arg[0][5] : 0;
+  a04=sin(a03);
+  a05=arg[0]? arg[0][1] : 0;
+  a04=(a04*a05);
+  a04=(-a04);
+  a06=cos(a03);
+  a06=(a05*a06);
+  a06=(a02-a06);
+  a04=atan2(a04,a06);
+  a06=cos(a04);
+  a06=(a02*a06);
+  a07=(-a06);
+  if (res[0]!=0) res[0][2]=a07;
+  if (res[0]!=0) res[0][3]=a00;
+  if (res[0]!=0) res[0][4]=a00;
+  if (res[0]!=0) res[0][5]=a01;
+  a07=(a03-a04);
+  a08=cos(a07);
+  a08=(a05*a08);
+  a09=(-a08);
+  if (res[0]!=0) res[0][6]=a09;
+  if (res[0]!=0) res[0][7]=a00;
+  a09=arg[0]? arg[0][4] : 0;
+  a10=arg[3]? arg[3][0] : 0;
+  a11=(a09<=a10);
+  a12=-1.5707963267948966e+00;
+  a12=(a11?a12:0);
+  a13=(!a11);
+  a10=(a09-a10);
+  a14=(a10/a09);
+  a15=acos(a14);
+  a15=(-a15);
+  a15=(a13?a15:0);
+  a12=(a12+a15);
+  a15=(-a12);
+  a16=sin(a15);
+  a17=(-a16);
+  if (res[0]!=0) res[0][8]=a17;
+  a12=cos(a12);
+  if (res[0]!=0) res[0][9]=a12;
+  if (res[0]!=0) res[0][10]=a00;
+  a17=arg[0]? arg[0][6] : 0;
+  a18=sin(a17);
+  a19=arg[0]? arg[0][3] : 0;
+  a20=(a18*a19);
+  a21=arg[0]? arg[0][2] : 0;
+  a22=cos(a17);
+  a22=(a19*a22);
+  a22=(a21-a22);
+  a20=atan2(a20,a22);
+  a23=(a04-a03);
+  a24=sin(a23);
+  a24=(a05*a24);
+  a22=casadi_sq(a22);
+  a18=casadi_sq(a18);
+  a25=casadi_sq(a19);
+  a18=(a18*a25);
+  a22=(a22+a18);
+  a22=sqrt(a22);
+  a22=(a24/a22);
+  a18=asin(a22);
+  a18=(a20-a18);
+  a25=-3.1415926535897931e+00;
+  a18=(a18+a25);
+  a26=(a18+a17);
+  a27=cos(a26);
+  a28=(a27*a19);
+  a29=cos(a18);
+  a29=(a21*a29);
+  a30=(a28-a29);
+  a31=(a16*a09);
+  a30=(a30+a31);
+  a31=(a12*a30);
+  a32=(a12*a09);
+  a33=(-a18);
+  a33=sin(a33);
+  a33=(a21*a33);
+  a32=(a32+a33);
+  a33=(-a26);
+  a34=sin(a33);
+  a34=(a19*a34);
+  a32=(a32-a34);
+  a34=(a16*a32);
+  a31=(a31-a34);
+  if (res[0]!=0) res[0][11]=a31;
+  if (res[0]!=0) res[0][12]=a01;
+  if (res[0]!=0) res[0][13]=a00;
+  a31=(-a04);
+  a34=sin(a31);
+  a34=(a02*a34);
+  a34=(a09+a34);
+  if (res[0]!=0) res[0][14]=a34;
+  if (res[0]!=0) res[0][15]=a00;
+  if (res[0]!=0) res[0][16]=a01;
+  if (res[0]!=0) res[0][17]=a00;
+  a07=sin(a07);
+  a07=(a05*a07);
+  a07=(a09+a07);
+  if (res[0]!=0) res[0][18]=a07;
+  if (res[0]!=0) res[0][19]=a00;
+  if (res[0]!=0) res[0][20]=a12;
+  if (res[0]!=0) res[0][21]=a16;
+  if (res[0]!=0) res[0][22]=a00;
+  a16=(a16*a30);
+  a12=(a12*a32);
+  a16=(a16+a12);
+  if (res[0]!=0) res[0][23]=a16;
+  if (res[1]!=0) res[1][0]=a00;
+  a16=arg[1]? arg[1][0] : 0;
+  a12=3.;
+  a32=arg[1]? arg[1][1] : 0;
+  a30=(a12*a32);
+  a30=(a16+a30);
+  if (res[1]!=0) res[1][1]=a30;
+  a30=arg[2]? arg[2][0] : 0;
+  a30=(a00<a30);
+  a07=arg[0]? arg[0][8] : 0;
+  a34=arg[0]? arg[0][9] : 0;
+  a35=(a34==a00);
+  a35=(!a35);
+  a36=(a17+a25);
+  a37=asin(a22);
+  a38=(a37-a20);
+  a36=(a36-a38);
+  a36=(a36-a04);
+  a25=(a17+a25);
+  a39=sin(a03);
+  a39=(a39*a05);
+  a39=(-a39);
+  a40=cos(a03);
+  a40=(a05*a40);
+  a40=(a02-a40);
+  a39=atan2(a39,a40);
+  a40=(a39-a03);
+  a40=sin(a40);
+  a40=(a05*a40);
+  a41=cos(a17);
+  a41=(a19*a41);
+  a41=(a21-a41);
+  a42=casadi_sq(a41);
+  a43=sin(a17);
+  a44=casadi_sq(a43);
+  a45=casadi_sq(a19);
+  a44=(a44*a45);
+  a42=(a42+a44);
+  a42=sqrt(a42);
+  a40=(a40/a42);
+  a40=asin(a40);
+  a43=(a43*a19);
+  a43=atan2(a43,a41);
+  a40=(a40-a43);
+  a25=(a25-a40);
+  a25=(a25-a39);
+  a39=(a36-a25);
+  a39=(a39*a34);
+  a35=(a35?a39:0);
+  a07=(a07+a35);
+  a35=casadi_fmax(a00,a07);
+  a35=(a30?a35:0);
+  a30=(!a30);
+  a30=(a30?a07:0);
+  a35=(a35+a30);
+  a08=(a08*a32);
+  a08=(a35-a08);
+  a06=(a06*a32);
+  a08=(a08-a06);
+  if (res[1]!=0) res[1][2]=a08;
+  a27=(a27*a16);
+  a27=(a27*a19);
+  a08=arg[0]? arg[0][7] : 0;
+  a06=(a16*a08);
+  a35=(a35+a06);
+  a29=(a29-a28);
+  a29=(a32*a29);
+  a35=(a35+a29);
+  a27=(a27-a35);
+  if (res[1]!=0) res[1][3]=a27;
+  a27=casadi_fabs(a22);
+  a27=(a27<=a01);
+  a27=(!a27);
+  a35=2.;
+  a27=(a27?a35:0);
+  a35=128.;
+  a29=(a13?a10:0);
+  a28=(-a18);
+  a28=sin(a28);
+  a28=(a21*a28);
+  a29=(a29+a28);
+  a33=sin(a33);
+  a06=(a33*a19);
+  a29=(a29-a06);
+  a06=(a14*a29);
+  a06=(-a06);
+  a06=(a13?a06:0);
+  a11=(a11?a01:0);
+  a30=casadi_sq(a10);
+  a07=casadi_sq(a09);
+  a30=(a30/a07);
+  a30=(a01-a30);
+  a30=sqrt(a30);
+  a30=(a13?a30:0);
+  a11=(a11+a30);
+  a30=(a11*a09);
+  a26=cos(a26);
+  a07=(a26*a19);
+  a39=(a30+a07);
+  a18=cos(a18);
+  a18=(a21*a18);
+  a39=(a39-a18);
+  a40=(a11*a39);
+  a06=(a06-a40);
+  a40=(a01+a06);
+  a03=(a03-a04);
+  a43=cos(a03);
+  a41=(a43*a05);
+  a42=(a11*a41);
+  a44=cos(a04);
+  a45=(a44*a02);
+  a39=(a14*a39);
+  a39=(a13?a39:0);
+  a29=(a11*a29);
+  a39=(a39-a29);
+  a39=(a14*a39);
+  a29=(a45*a39);
+  a29=(a13?a29:0);
+  a29=(a42+a29);
+  a40=(a40*a29);
+  a29=(a11*a45);
+  a46=(a14*a43);
+  a46=(a46*a05);
+  a46=(a13?a46:0);
+  a46=(a06+a46);
+  a46=(a29*a46);
+  a40=(a40-a46);
+  a06=(a45*a06);
+  a06=(a41+a06);
+  a39=(a39*a06);
+  a39=(-a39);
+  a39=(a13?a39:0);
+  a40=(a40+a39);
+  a39=(a11*a43);
+  a39=(a39*a05);
+  a06=-1.;
+  a46=(a14*a45);
+  a47=(a13?a46:0);
+  a06=(a06+a47);
+  a39=(a39*a06);
+  a40=(a40+a39);
+  a39=(a40!=a00);
+  a40=casadi_fabs(a40);
+  a06=casadi_inf;
+  a40=(a40<a06);
+  a33=(a33*a19);
+  a47=(a33*a42);
+  a48=(a28*a29);
+  a47=(a47+a48);
+  a48=(a46*a18);
+  a48=(a13?a48:0);
+  a47=(a47+a48);
+  a48=(a14*a41);
+  a49=(a48*a07);
+  a49=(a13?a49:0);
+  a47=(a47+a49);
+  a49=(a33*a29);
+  a47=(a47-a49);
+  a49=(a28*a42);
+  a47=(a47-a49);
+  a49=(a46*a07);
+  a49=(-a49);
+  a49=(a13?a49:0);
+  a47=(a47+a49);
+  a49=(a48*a18);
+  a49=(-a49);
+  a49=(a13?a49:0);
+  a47=(a47+a49);
+  a47=casadi_fabs(a47);
+  a47=(a47<a06);
+  a49=(a33*a48);
+  a50=(a28*a46);
+  a49=(a49+a50);
+  a50=casadi_sq(a14);
+  a51=(a45*a09);
+  a52=(a50*a51);
+  a52=(a13?a52:0);
+  a49=(a49+a52);
+  a49=(a13?a49:0);
+  a52=casadi_sq(a11);
+  a51=(a51*a52);
+  a49=(a49+a51);
+  a51=(a29*a07);
+  a49=(a49+a51);
+  a51=(a42*a18);
+  a49=(a49+a51);
+  a46=(a33*a46);
+  a46=(-a46);
+  a46=(a13?a46:0);
+  a49=(a49+a46);
+  a48=(a28*a48);
+  a48=(-a48);
+  a48=(a13?a48:0);
+  a49=(a49+a48);
+  a48=(a41*a09);
+  a46=(a50*a48);
+  a46=(-a46);
+  a46=(a13?a46:0);
+  a46=(a13?a46:0);
+  a49=(a49+a46);
+  a29=(a29*a18);
+  a49=(a49-a29);
+  a48=(a48*a52);
+  a49=(a49-a48);
+  a42=(a42*a07);
+  a49=(a49-a42);
+  a49=casadi_fabs(a49);
+  a49=(a49<a06);
+  a30=(a30*a50);
+  a42=(a50*a07);
+  a30=(a30+a42);
+  a30=(a13?a30:0);
+  a30=(a13?a30:0);
+  a42=(a52*a07);
+  a30=(a30+a42);
+  a42=(a11*a52);
+  a42=(a09*a42);
+  a30=(a30+a42);
+  a42=(a50*a18);
+  a42=(-a42);
+  a42=(a13?a42:0);
+  a42=(a13?a42:0);
+  a30=(a30+a42);
+  a42=(a52*a18);
+  a30=(a30-a42);
+  a03=sin(a03);
+  a03=(a05*a03);
+  a03=(a09+a03);
+  a03=(a30*a03);
+  a10=(a10*a52);
+  a42=(a28*a50);
+  a42=(a13?a42:0);
+  a10=(a10+a42);
+  a10=(a13?a10:0);
+  a28=(a28*a52);
+  a10=(a10+a28);
+  a28=(a14*a50);
+  a28=(a09*a28);
+  a28=(a13?a28:0);
+  a28=(a13?a28:0);
+  a28=(a13?a28:0);
+  a10=(a10+a28);
+  a28=(a33*a50);
+  a28=(-a28);
+  a28=(a13?a28:0);
+  a28=(a13?a28:0);
+  a10=(a10+a28);
+  a33=(a33*a52);
+  a10=(a10-a33);
+  a33=(a45*a10);
+  a28=(a03+a33);
+  a28=casadi_fabs(a28);
+  a28=(a28<a06);
+  a10=(a41*a10);
+  a03=(a03+a10);
+  a03=casadi_fabs(a03);
+  a03=(a03<a06);
+  a31=sin(a31);
+  a31=(a02*a31);
+  a31=(a09+a31);
+  a31=(a30*a31);
+  a33=(a31+a33);
+  a33=casadi_fabs(a33);
+  a33=(a33<a06);
+  a31=(a31+a10);
+  a31=casadi_fabs(a31);
+  a31=(a31<a06);
+  a10=(a45-a41);
+  a11=(a11*a10);
+  a42=casadi_fabs(a11);
+  a42=(a42<a06);
+  a48=(a10*a14);
+  a48=(-a48);
+  a48=(a13?a48:0);
+  a48=casadi_fabs(a48);
+  a48=(a48<a06);
+  a50=(a13?a50:0);
+  a50=(a13?a50:0);
+  a50=(a50+a52);
+  a52=(a45*a50);
+  a29=(a30+a52);
+  a29=casadi_fabs(a29);
+  a29=(a29<a06);
+  a46=(a50*a43);
+  a46=(a05*a46);
+  a46=(a30+a46);
+  a46=casadi_fabs(a46);
+  a46=(a46<a06);
+  a08=(a16*a08);
+  a18=(a18-a07);
+  a18=(a32*a18);
+  a08=(a08+a18);
+  a26=(a26*a16);
+  a26=(a26*a19);
+  a08=(a08-a26);
+  a11=(a11*a08);
+  a11=casadi_fabs(a11);
+  a11=(a11<a06);
+  a14=(a14*a08);
+  a14=(a14*a10);
+  a14=(-a14);
+  a13=(a13?a14:0);
+  a13=casadi_fabs(a13);
+  a13=(a13<a06);
+  a12=(a12*a32);
+  a16=(a16+a12);
+  a16=(a30*a16);
+  a45=(a16*a45);
+  a12=(a43*a32);
+  a12=(a12*a05);
+  a44=(a44*a32);
+  a44=(a44*a02);
+  a12=(a12+a44);
+  a30=(a30*a12);
+  a45=(a45-a30);
+  a52=(a52*a08);
+  a45=(a45+a52);
+  a45=casadi_fabs(a45);
+  a45=(a45<a06);
+  a41=(a41*a16);
+  a30=(a30-a41);
+  a43=(a43*a08);
+  a43=(a43*a50);
+  a43=(a43*a05);
+  a30=(a30-a43);
+  a30=casadi_fabs(a30);
+  a30=(a30<a06);
+  a30=(a30?a01:0);
+  a45=(a45?a30:0);
+  a13=(a13?a45:0);
+  a11=(a11?a13:0);
+  a46=(a46?a11:0);
+  a29=(a29?a46:0);
+  a48=(a48?a29:0);
+  a42=(a42?a48:0);
+  a31=(a31?a42:0);
+  a33=(a33?a31:0);
+  a33=(a49?a33:0);
+  a33=(a47?a33:0);
+  a03=(a03?a33:0);
+  a28=(a28?a03:0);
+  a49=(a49?a28:0);
+  a47=(a47?a49:0);
+  a40=(a40?a47:0);
+  a39=(a39?a40:0);
+  a39=(a01-a39);
+  a35=(a35*a39);
+  a27=(a27+a35);
+  a35=256.;
+  a34=(a34==a00);
+  a39=(a34?a01:0);
+  a34=(!a34);
+  a25=casadi_fabs(a25);
+  a25=(a25<a06);
+  a25=(a25?a01:0);
+  a34=(a34?a25:0);
+  a39=(a39+a34);
+  a39=(a01-a39);
+  a35=(a35*a39);
+  a27=(a27+a35);
+  if (res[2]!=0) res[2][0]=a27;
+  if (res[3]!=0) res[3][0]=a00;
+  a22=(-a22);
+  if (res[3]!=0) res[3][1]=a22;
+  if (res[4]!=0) res[4][0]=a01;
+  if (res[4]!=0) res[4][1]=a01;
+  if (res[5]!=0) res[5][0]=a15;
+  if (res[6]!=0) res[6][0]=a36;
+  if (res[7]!=0) res[7][0]=a00;
+  if (res[7]!=0) res[7][1]=a09;
+  a00=cos(a04);
+  a00=(a02*a00);
+  a23=cos(a23);
+  a05=(a05*a23);
+  a05=(a00-a05);
+  if (res[7]!=0) res[7][2]=a05;
+  a04=sin(a04);
+  a02=(a02*a04);
+  a09=(a09-a02);
+  a24=(a24+a09);
+  if (res[7]!=0) res[7][3]=a24;
+  a20=(a20+a17);
+  a20=(a20-a37);
+  a37=cos(a20);
+  a37=(a19*a37);
+  a37=(a00-a37);
+  a17=cos(a38);
+  a17=(a21*a17);
+  a17=(a37+a17);
+  if (res[7]!=0) res[7][4]=a17;
+  a20=sin(a20);
+  a19=(a19*a20);
+  a19=(a09+a19);
+  a38=sin(a38);
+  a21=(a21*a38);
+  a21=(a19+a21);
+  if (res[7]!=0) res[7][5]=a21;
+  if (res[7]!=0) res[7][6]=a37;
+  if (res[7]!=0) res[7][7]=a19;
+  if (res[7]!=0) res[7][8]=a00;
+  if (res[7]!=0) res[7][9]=a09;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f141(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_C_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_C_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_C_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_C_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phase_C_rocker_forward_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phase_C_rocker_forward_n_out(void) { return 8;}
+
+CASADI_SYMBOL_EXPORT casadi_real design_phase_C_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phase_C_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    case 3: return "H";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phase_C_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M_eq";
+    case 1: return "b_eq";
+    case 2: return "status";
+    case 3: return "s";
+    case 4: return "edge_gap";
+    case 5: return "face_angle";
+    case 6: return "psi";
+    case 7: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phase_C_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s4;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phase_C_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s2;
+    case 2: return casadi_s3;
+    case 3: return casadi_s4;
+    case 4: return casadi_s4;
+    case 5: return casadi_s3;
+    case 6: return casadi_s3;
+    case 7: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_C_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 8;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_C_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 8*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* design_phase_B_rocker_forward:(theta[10],wl[2],one_sided,H)->(M_eq[24],b_eq[4],status,s[2],edge_gap[2],face_angle,psi,points[10]) */
+static int casadi_f142(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62;
+  a00=0.;
+  if (res[0]!=0) res[0][0]=a00;
+  a01=1.;
+  if (res[0]!=0) res[0][1]=a01;
+  a02=arg[0]? arg[0][0] : 0;
+  a03=arg[0]? arg[0][5] : 0;
+  a04=sin(a03);
+  a05=arg[0]? arg[0][1] : 0;
+  a04=(a04*a05);
+  a04=(-a04);
+  a06=cos(a03);
+  a06=(a05*a06);
+  a06=(a02-a06);
+  a04=atan2(a04,a06);
+  a06=cos(a04);
+  a06=(a02*a06);
+  a07=(-a06);
+  if (res[0]!=0) res[0][2]=a07;
+  if (res[0]!=0) res[0][3]=a00;
+  a07=arg[0]? arg[0][4] : 0;
+  a08=arg[3]? arg[3][0] : 0;
+  a09=(a07<=a08);
+  a10=-1.5707963267948966e+00;
+  a10=(a09?a10:0);
+  a11=(!a09);
+  a12=(a07-a08);
+  a13=(a12/a07);
+  a14=acos(a13);
+  a14=(-a14);
+  a14=(a11?a14:0);
+  a10=(a10+a14);
+  a14=(-a10);
+  a15=sin(a14);
+  a16=(-a15);
+  if (res[0]!=0) res[0][4]=a16;
+  a10=cos(a10);
+  if (res[0]!=0) res[0][5]=a10;
+  a16=(a07*a10);
+  a17=(a03-a04);
+  a18=sin(a17);
+  a18=(a05*a18);
+  a16=(a16+a18);
+  a18=(a16*a15);
+  a17=cos(a17);
+  a17=(a05*a17);
+  a19=(a07*a15);
+  a19=(a17-a19);
+  a20=(a19*a10);
+  a18=(a18+a20);
+  a18=(-a18);
+  if (res[0]!=0) res[0][6]=a18;
+  if (res[0]!=0) res[0][7]=a00;
+  if (res[0]!=0) res[0][8]=a00;
+  if (res[0]!=0) res[0][9]=a01;
+  if (res[0]!=0) res[0][10]=a00;
+  a18=arg[0]? arg[0][6] : 0;
+  a20=sin(a18);
+  a21=arg[0]? arg[0][3] : 0;
+  a22=(a20*a21);
+  a23=arg[0]? arg[0][2] : 0;
+  a24=cos(a18);
+  a24=(a21*a24);
+  a24=(a23-a24);
+  a22=atan2(a22,a24);
+  a25=(a04-a03);
+  a26=sin(a25);
+  a26=(a05*a26);
+  a08=(a26+a08);
+  a24=casadi_sq(a24);
+  a20=casadi_sq(a20);
+  a27=casadi_sq(a21);
+  a20=(a20*a27);
+  a24=(a24+a20);
+  a24=sqrt(a24);
+  a08=(a08/a24);
+  a24=asin(a08);
+  a20=(a22-a24);
+  a27=-3.1415926535897931e+00;
+  a20=(a20+a27);
+  a28=(a20+a18);
+  a29=cos(a28);
+  a30=(a29*a21);
+  a31=cos(a20);
+  a31=(a23*a31);
+  a32=(a30-a31);
+  if (res[0]!=0) res[0][11]=a32;
+  if (res[0]!=0) res[0][12]=a01;
+  if (res[0]!=0) res[0][13]=a00;
+  a32=(-a04);
+  a33=sin(a32);
+  a33=(a02*a33);
+  a33=(a07+a33);
+  if (res[0]!=0) res[0][14]=a33;
+  if (res[0]!=0) res[0][15]=a00;
+  if (res[0]!=0) res[0][16]=a10;
+  if (res[0]!=0) res[0][17]=a15;
+  a19=(a19*a15);
+  a16=(a16*a10);
+  a19=(a19-a16);
+  a19=(-a19);
+  if (res[0]!=0) res[0][18]=a19;
+  if (res[0]!=0) res[0][19]=a00;
+  if (res[0]!=0) res[0][20]=a01;
+  if (res[0]!=0) res[0][21]=a00;
+  if (res[0]!=0) res[0][22]=a00;
+  a20=(-a20);
+  a20=sin(a20);
+  a20=(a23*a20);
+  a20=(a07+a20);
+  a28=(-a28);
+  a28=sin(a28);
+  a28=(a21*a28);
+  a20=(a20-a28);
+  if (res[0]!=0) res[0][23]=a20;
+  if (res[1]!=0) res[1][0]=a00;
+  a28=arg[1]? arg[1][0] : 0;
+  a19=3.;
+  a16=arg[1]? arg[1][1] : 0;
+  a10=(a19*a16);
+  a10=(a28+a10);
+  if (res[1]!=0) res[1][1]=a10;
+  a10=arg[2]? arg[2][0] : 0;
+  a10=(a00<a10);
+  a15=arg[0]? arg[0][8] : 0;
+  a33=arg[0]? arg[0][9] : 0;
+  a34=(a33==a00);
+  a34=(!a34);
+  a35=(a18+a27);
+  a36=(a24-a22);
+  a35=(a35-a36);
+  a35=(a35-a04);
+  a27=(a18+a27);
+  a37=sin(a03);
+  a37=(a37*a05);
+  a37=(-a37);
+  a38=cos(a03);
+  a38=(a05*a38);
+  a38=(a02-a38);
+  a37=atan2(a37,a38);
+  a38=(a37-a03);
+  a38=sin(a38);
+  a38=(a05*a38);
+  a39=cos(a18);
+  a39=(a21*a39);
+  a39=(a23-a39);
+  a40=casadi_sq(a39);
+  a41=sin(a18);
+  a42=casadi_sq(a41);
+  a43=casadi_sq(a21);
+  a42=(a42*a43);
+  a40=(a40+a42);
+  a40=sqrt(a40);
+  a38=(a38/a40);
+  a38=asin(a38);
+  a41=(a41*a21);
+  a41=atan2(a41,a39);
+  a38=(a38-a41);
+  a27=(a27-a38);
+  a27=(a27-a37);
+  a37=(a35-a27);
+  a37=(a37*a33);
+  a34=(a34?a37:0);
+  a15=(a15+a34);
+  a34=casadi_fmax(a00,a15);
+  a34=(a10?a34:0);
+  a10=(!a10);
+  a10=(a10?a15:0);
+  a34=(a34+a10);
+  a17=(a17*a16);
+  a17=(a34-a17);
+  a06=(a06*a16);
+  a17=(a17-a06);
+  if (res[1]!=0) res[1][2]=a17;
+  a29=(a29*a28);
+  a29=(a29*a21);
+  a17=arg[0]? arg[0][7] : 0;
+  a06=(a28*a17);
+  a34=(a34+a06);
+  a06=(a31-a30);
+  a10=(a16*a06);
+  a34=(a34+a10);
+  a29=(a29-a34);
+  if (res[1]!=0) res[1][3]=a29;
+  a29=casadi_fabs(a08);
+  a29=(a29<=a01);
+  a29=(!a29);
+  a34=2.;
+  a29=(a29?a34:0);
+  a34=64.;
+  a10=cos(a04);
+  a10=(a02*a10);
+  a25=cos(a25);
+  a25=(a05*a25);
+  a25=(a10-a25);
+  a22=(a22+a18);
+  a22=(a22-a24);
+  a24=cos(a22);
+  a24=(a21*a24);
+  a24=(a10-a24);
+  a18=cos(a36);
+  a18=(a23*a18);
+  a18=(a24+a18);
+  a15=(a25-a18);
+  a09=(a09?a01:0);
+  a37=casadi_sq(a12);
+  a38=casadi_sq(a07);
+  a37=(a37/a38);
+  a37=(a01-a37);
+  a37=sqrt(a37);
+  a37=(a11?a37:0);
+  a09=(a09+a37);
+  a37=casadi_fabs(a09);
+  a37=(a07*a37);
+  a15=(a15+a37);
+  a15=(-a15);
+  a37=(a00<=a15);
+  a37=(a37?a01:0);
+  a37=(a01-a37);
+  a34=(a34*a37);
+  a29=(a29+a34);
+  a34=128.;
+  a37=cos(a04);
+  a37=(a02*a37);
+  a38=(-a13);
+  a38=(a11?a38:0);
+  a38=(a37+a38);
+  a41=(a09*a38);
+  a39=(a13*a37);
+  a40=(a06*a39);
+  a40=(-a40);
+  a40=(a11?a40:0);
+  a41=(a41+a40);
+  a41=(a13*a41);
+  a40=(a13*a06);
+  a42=(a11?a12:0);
+  a03=(a03-a04);
+  a43=sin(a03);
+  a43=(a05*a43);
+  a42=(a42+a43);
+  a44=(a09*a42);
+  a03=cos(a03);
+  a05=(a05*a03);
+  a03=(a09*a07);
+  a45=(a05-a03);
+  a46=(a13*a45);
+  a47=(a11?a46:0);
+  a47=(a44+a47);
+  a48=(a40*a47);
+  a41=(a41+a48);
+  a41=(a11?a41:0);
+  a48=(a09*a37);
+  a49=(a06*a48);
+  a47=(a49+a47);
+  a38=(a13*a38);
+  a38=(a11?a38:0);
+  a47=(a47+a38);
+  a47=(a09*a47);
+  a41=(a41-a47);
+  a46=(-a46);
+  a46=(a11?a46:0);
+  a46=(a46-a44);
+  a42=(a13*a42);
+  a42=(a11?a42:0);
+  a45=(a09*a45);
+  a42=(a42-a45);
+  a42=(a06*a42);
+  a46=(a46+a42);
+  a46=(a09*a46);
+  a41=(a41-a46);
+  a46=(a41!=a00);
+  a41=casadi_fabs(a41);
+  a42=casadi_inf;
+  a41=(a41<a42);
+  a45=(a31*a39);
+  a44=(a13*a05);
+  a47=(a44*a30);
+  a45=(a45+a47);
+  a45=(a11?a45:0);
+  a47=(a09*a43);
+  a38=(a47*a30);
+  a45=(a45+a38);
+  a44=(a31*a44);
+  a44=(-a44);
+  a44=(a11?a44:0);
+  a45=(a45+a44);
+  a47=(a31*a47);
+  a45=(a45-a47);
+  a47=(a39*a30);
+  a47=(-a47);
+  a47=(a11?a47:0);
+  a45=(a45+a47);
+  a47=(a48*a20);
+  a47=(a45+a47);
+  a47=casadi_fabs(a47);
+  a47=(a47<a42);
+  a44=casadi_sq(a09);
+  a38=(a09*a44);
+  a38=(a07*a38);
+  a50=casadi_sq(a13);
+  a51=(a03*a50);
+  a52=(a11?a51:0);
+  a52=(a11?a52:0);
+  a52=(a38+a52);
+  a53=(a05*a50);
+  a54=(-a53);
+  a54=(a11?a54:0);
+  a54=(a11?a54:0);
+  a52=(a52+a54);
+  a54=(a05*a44);
+  a52=(a52-a54);
+  a55=(a37*a50);
+  a55=(a11?a55:0);
+  a55=(a11?a55:0);
+  a52=(a52+a55);
+  a55=(a37*a44);
+  a52=(a52+a55);
+  a55=(a52*a20);
+  a55=casadi_fabs(a55);
+  a55=(a55<a42);
+  a56=(a39*a20);
+  a56=(a11?a56:0);
+  a57=(a31*a48);
+  a58=(a13*a43);
+  a59=(a31*a58);
+  a59=(a11?a59:0);
+  a57=(a57+a59);
+  a59=(a31*a50);
+  a60=(a59*a07);
+  a60=(a11?a60:0);
+  a60=(a11?a60:0);
+  a57=(a57+a60);
+  a60=(a31*a44);
+  a61=(a60*a07);
+  a57=(a57+a61);
+  a61=(a09*a05);
+  a62=(a61*a30);
+  a57=(a57+a62);
+  a61=(a31*a61);
+  a57=(a57-a61);
+  a61=(a48*a30);
+  a57=(a57-a61);
+  a58=(a58*a30);
+  a58=(-a58);
+  a58=(a11?a58:0);
+  a57=(a57+a58);
+  a58=(a50*a30);
+  a61=(a58*a07);
+  a61=(-a61);
+  a61=(a11?a61:0);
+  a61=(a11?a61:0);
+  a57=(a57+a61);
+  a44=(a30*a44);
+  a61=(a44*a07);
+  a57=(a57-a61);
+  a56=(a56-a57);
+  a56=casadi_fabs(a56);
+  a56=(a56<a42);
+  a50=(a13*a50);
+  a50=(a07*a50);
+  a61=(a31*a50);
+  a61=(a11?a61:0);
+  a62=(a59*a43);
+  a61=(a61+a62);
+  a61=(a11?a61:0);
+  a62=(a60*a12);
+  a61=(a61+a62);
+  a61=(a11?a61:0);
+  a62=(a60*a43);
+  a61=(a61+a62);
+  a50=(a50*a30);
+  a50=(-a50);
+  a50=(a11?a50:0);
+  a50=(a11?a50:0);
+  a50=(a11?a50:0);
+  a61=(a61+a50);
+  a12=(a12*a44);
+  a12=(-a12);
+  a12=(a11?a12:0);
+  a61=(a61+a12);
+  a12=(a43*a58);
+  a12=(-a12);
+  a12=(a11?a12:0);
+  a12=(a11?a12:0);
+  a61=(a61+a12);
+  a43=(a43*a44);
+  a61=(a61-a43);
+  a53=(a11?a53:0);
+  a53=(a11?a53:0);
+  a53=(a53+a54);
+  a53=(a53-a38);
+  a51=(-a51);
+  a51=(a11?a51:0);
+  a51=(a11?a51:0);
+  a53=(a53+a51);
+  a20=(a53*a20);
+  a20=(a61-a20);
+  a20=casadi_fabs(a20);
+  a20=(a20<a42);
+  a32=sin(a32);
+  a32=(a02*a32);
+  a32=(a07+a32);
+  a51=(a06*a32);
+  a54=(a09*a51);
+  a45=(a45+a54);
+  a45=casadi_fabs(a45);
+  a45=(a45<a42);
+  a51=(a13*a51);
+  a51=(a11?a51:0);
+  a51=(a51-a57);
+  a51=casadi_fabs(a51);
+  a51=(a51<a42);
+  a57=(a11?a59:0);
+  a57=(a11?a57:0);
+  a57=(a57+a60);
+  a54=(-a58);
+  a54=(a11?a54:0);
+  a54=(a11?a54:0);
+  a57=(a57+a54);
+  a57=(a57-a44);
+  a32=(a57*a32);
+  a61=(a61-a32);
+  a61=casadi_fabs(a61);
+  a61=(a61<a42);
+  a32=(a09*a06);
+  a32=(a32-a48);
+  a32=casadi_fabs(a32);
+  a32=(a32<a42);
+  a54=casadi_fabs(a52);
+  a54=(a54<a42);
+  a43=(a39-a40);
+  a43=(a11?a43:0);
+  a43=casadi_fabs(a43);
+  a43=(a43<a42);
+  a12=(a57-a53);
+  a12=casadi_fabs(a12);
+  a12=(a12<a42);
+  a19=(a19*a16);
+  a19=(a28+a19);
+  a49=(a19*a49);
+  a50=(a37*a16);
+  a62=(a05*a16);
+  a50=(a50+a62);
+  a62=(a06*a50);
+  a09=(a09*a62);
+  a49=(a49-a09);
+  a17=(a28*a17);
+  a28=(a30*a28);
+  a17=(a17-a28);
+  a06=(a06*a16);
+  a17=(a17+a06);
+  a48=(a17*a48);
+  a49=(a49-a48);
+  a49=casadi_fabs(a49);
+  a49=(a49<a42);
+  a52=(a17*a52);
+  a52=casadi_fabs(a52);
+  a52=(a52<a42);
+  a13=(a13*a62);
+  a39=(a17*a39);
+  a13=(a13+a39);
+  a37=(a37*a19);
+  a37=(a37*a40);
+  a13=(a13-a37);
+  a13=(a11?a13:0);
+  a13=casadi_fabs(a13);
+  a13=(a13<a42);
+  a37=(a59*a05);
+  a37=(a11?a37:0);
+  a37=(a11?a37:0);
+  a60=(a60*a05);
+  a37=(a37+a60);
+  a30=(a38*a30);
+  a37=(a37+a30);
+  a30=(a03*a58);
+  a30=(a11?a30:0);
+  a30=(a11?a30:0);
+  a37=(a37+a30);
+  a31=(a31*a38);
+  a37=(a37-a31);
+  a59=(a59*a03);
+  a59=(-a59);
+  a59=(a11?a59:0);
+  a59=(a11?a59:0);
+  a37=(a37+a59);
+  a58=(a05*a58);
+  a58=(-a58);
+  a58=(a11?a58:0);
+  a11=(a11?a58:0);
+  a37=(a37+a11);
+  a05=(a05*a44);
+  a37=(a37-a05);
+  a19=(a19*a37);
+  a17=(a17*a53);
+  a19=(a19-a17);
+  a50=(a50*a57);
+  a19=(a19-a50);
+  a19=casadi_fabs(a19);
+  a19=(a19<a42);
+  a19=(a19?a01:0);
+  a13=(a13?a19:0);
+  a52=(a52?a13:0);
+  a49=(a49?a52:0);
+  a12=(a12?a49:0);
+  a43=(a43?a12:0);
+  a54=(a54?a43:0);
+  a32=(a32?a54:0);
+  a61=(a61?a32:0);
+  a51=(a51?a61:0);
+  a45=(a45?a51:0);
+  a20=(a20?a45:0);
+  a56=(a56?a20:0);
+  a55=(a55?a56:0);
+  a47=(a47?a55:0);
+  a41=(a41?a47:0);
+  a46=(a46?a41:0);
+  a46=(a01-a46);
+  a34=(a34*a46);
+  a29=(a29+a34);
+  a34=256.;
+  a33=(a33==a00);
+  a46=(a33?a01:0);
+  a33=(!a33);
+  a27=casadi_fabs(a27);
+  a27=(a27<a42);
+  a27=(a27?a01:0);
+  a33=(a33?a27:0);
+  a46=(a46+a33);
+  a46=(a01-a46);
+  a34=(a34*a46);
+  a29=(a29+a34);
+  if (res[2]!=0) res[2][0]=a29;
+  if (res[3]!=0) res[3][0]=a00;
+  a08=(-a08);
+  if (res[3]!=0) res[3][1]=a08;
+  if (res[4]!=0) res[4][0]=a15;
+  if (res[4]!=0) res[4][1]=a01;
+  if (res[5]!=0) res[5][0]=a14;
+  if (res[6]!=0) res[6][0]=a35;
+  if (res[7]!=0) res[7][0]=a00;
+  if (res[7]!=0) res[7][1]=a07;
+  if (res[7]!=0) res[7][2]=a25;
+  a04=sin(a04);
+  a02=(a02*a04);
+  a07=(a07-a02);
+  a26=(a26+a07);
+  if (res[7]!=0) res[7][3]=a26;
+  if (res[7]!=0) res[7][4]=a18;
+  a22=sin(a22);
+  a21=(a21*a22);
+  a21=(a07+a21);
+  a36=sin(a36);
+  a23=(a23*a36);
+  a23=(a21+a23);
+  if (res[7]!=0) res[7][5]=a23;
+  if (res[7]!=0) res[7][6]=a24;
+  if (res[7]!=0) res[7][7]=a21;
+  if (res[7]!=0) res[7][8]=a10;
+  if (res[7]!=0) res[7][9]=a07;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f142(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_B_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_B_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_B_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_B_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phase_B_rocker_forward_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phase_B_rocker_forward_n_out(void) { return 8;}
+
+CASADI_SYMBOL_EXPORT casadi_real design_phase_B_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phase_B_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    case 3: return "H";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phase_B_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M_eq";
+    case 1: return "b_eq";
+    case 2: return "status";
+    case 3: return "s";
+    case 4: return "edge_gap";
+    case 5: return "face_angle";
+    case 6: return "psi";
+    case 7: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phase_B_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s4;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phase_B_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s2;
+    case 2: return casadi_s3;
+    case 3: return casadi_s4;
+    case 4: return casadi_s4;
+    case 5: return casadi_s3;
+    case 6: return casadi_s3;
+    case 7: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_B_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 8;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_B_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 8*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* design_phase_A_rocker_forward:(theta[10],wl[2],one_sided,H)->(M_eq[24],b_eq[4],status,s[2],edge_gap[2],face_angle,psi,points[10]) */
+static int casadi_f143(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63;
+  a00=arg[0]? arg[0][4] : 0;
+  a01=arg[3]? arg[3][0] : 0;
+  a02=(a00<=a01);
+  a03=-1.5707963267948966e+00;
+  a03=(a02?a03:0);
+  a04=(!a02);
+  a05=(a00-a01);
+  a06=(a05/a00);
+  a07=acos(a06);
+  a07=(-a07);
+  a07=(a04?a07:0);
+  a03=(a03+a07);
+  a07=(-a03);
+  a08=sin(a07);
+  a09=(-a08);
+  if (res[0]!=0) res[0][0]=a09;
+  a03=cos(a03);
+  if (res[0]!=0) res[0][1]=a03;
+  a09=(a03*a00);
+  a10=arg[0]? arg[0][0] : 0;
+  a11=arg[0]? arg[0][5] : 0;
+  a12=sin(a11);
+  a13=arg[0]? arg[0][1] : 0;
+  a14=(a12*a13);
+  a14=(-a14);
+  a15=cos(a11);
+  a15=(a13*a15);
+  a15=(a10-a15);
+  a14=atan2(a14,a15);
+  a15=casadi_sq(a15);
+  a12=casadi_sq(a12);
+  a16=casadi_sq(a13);
+  a12=(a12*a16);
+  a15=(a15+a12);
+  a15=sqrt(a15);
+  a01=(a01/a15);
+  a15=(-a01);
+  a15=asin(a15);
+  a14=(a14+a15);
+  a15=(-a14);
+  a15=sin(a15);
+  a15=(a10*a15);
+  a09=(a09+a15);
+  a12=(a08*a09);
+  a16=cos(a14);
+  a16=(a10*a16);
+  a17=(a08*a00);
+  a17=(a16-a17);
+  a18=(a03*a17);
+  a12=(a12+a18);
+  a12=(-a12);
+  if (res[0]!=0) res[0][2]=a12;
+  a12=0.;
+  if (res[0]!=0) res[0][3]=a12;
+  if (res[0]!=0) res[0][4]=a12;
+  a18=1.;
+  if (res[0]!=0) res[0][5]=a18;
+  a19=(a11-a14);
+  a20=cos(a19);
+  a21=(a13*a20);
+  a22=(-a21);
+  if (res[0]!=0) res[0][6]=a22;
+  if (res[0]!=0) res[0][7]=a12;
+  if (res[0]!=0) res[0][8]=a12;
+  if (res[0]!=0) res[0][9]=a18;
+  if (res[0]!=0) res[0][10]=a12;
+  a22=arg[0]? arg[0][6] : 0;
+  a23=sin(a22);
+  a24=arg[0]? arg[0][3] : 0;
+  a25=(a23*a24);
+  a26=arg[0]? arg[0][2] : 0;
+  a27=cos(a22);
+  a27=(a24*a27);
+  a27=(a26-a27);
+  a25=atan2(a25,a27);
+  a28=(a14-a11);
+  a29=sin(a28);
+  a29=(a13*a29);
+  a27=casadi_sq(a27);
+  a23=casadi_sq(a23);
+  a30=casadi_sq(a24);
+  a23=(a23*a30);
+  a27=(a27+a23);
+  a27=sqrt(a27);
+  a27=(a29/a27);
+  a23=asin(a27);
+  a30=(a25-a23);
+  a31=-3.1415926535897931e+00;
+  a30=(a30+a31);
+  a32=(a30+a22);
+  a33=cos(a32);
+  a34=(a33*a24);
+  a35=cos(a30);
+  a35=(a26*a35);
+  a36=(a34-a35);
+  if (res[0]!=0) res[0][11]=a36;
+  if (res[0]!=0) res[0][12]=a03;
+  if (res[0]!=0) res[0][13]=a08;
+  a08=(a08*a17);
+  a03=(a03*a09);
+  a08=(a08-a03);
+  a08=(-a08);
+  if (res[0]!=0) res[0][14]=a08;
+  if (res[0]!=0) res[0][15]=a12;
+  if (res[0]!=0) res[0][16]=a18;
+  if (res[0]!=0) res[0][17]=a12;
+  a19=sin(a19);
+  a19=(a13*a19);
+  a19=(a00+a19);
+  if (res[0]!=0) res[0][18]=a19;
+  if (res[0]!=0) res[0][19]=a12;
+  if (res[0]!=0) res[0][20]=a18;
+  if (res[0]!=0) res[0][21]=a12;
+  if (res[0]!=0) res[0][22]=a12;
+  a30=(-a30);
+  a30=sin(a30);
+  a30=(a26*a30);
+  a30=(a00+a30);
+  a32=(-a32);
+  a32=sin(a32);
+  a32=(a24*a32);
+  a30=(a30-a32);
+  if (res[0]!=0) res[0][23]=a30;
+  if (res[1]!=0) res[1][0]=a12;
+  a32=arg[1]? arg[1][0] : 0;
+  a08=3.;
+  a03=arg[1]? arg[1][1] : 0;
+  a09=(a08*a03);
+  a09=(a32+a09);
+  if (res[1]!=0) res[1][1]=a09;
+  a09=arg[2]? arg[2][0] : 0;
+  a09=(a12<a09);
+  a17=arg[0]? arg[0][8] : 0;
+  a36=arg[0]? arg[0][9] : 0;
+  a37=(a36==a12);
+  a37=(!a37);
+  a38=(a22+a31);
+  a39=(a23-a25);
+  a38=(a38-a39);
+  a38=(a38-a14);
+  a31=(a22+a31);
+  a40=sin(a11);
+  a40=(a40*a13);
+  a40=(-a40);
+  a41=cos(a11);
+  a41=(a13*a41);
+  a41=(a10-a41);
+  a40=atan2(a40,a41);
+  a11=(a40-a11);
+  a11=sin(a11);
+  a11=(a13*a11);
+  a41=cos(a22);
+  a41=(a24*a41);
+  a41=(a26-a41);
+  a42=casadi_sq(a41);
+  a43=sin(a22);
+  a44=casadi_sq(a43);
+  a45=casadi_sq(a24);
+  a44=(a44*a45);
+  a42=(a42+a44);
+  a42=sqrt(a42);
+  a11=(a11/a42);
+  a11=asin(a11);
+  a43=(a43*a24);
+  a43=atan2(a43,a41);
+  a11=(a11-a43);
+  a31=(a31-a11);
+  a31=(a31-a40);
+  a40=(a38-a31);
+  a40=(a40*a36);
+  a37=(a37?a40:0);
+  a17=(a17+a37);
+  a37=casadi_fmax(a12,a17);
+  a37=(a09?a37:0);
+  a09=(!a09);
+  a09=(a09?a17:0);
+  a37=(a37+a09);
+  a21=(a21*a03);
+  a21=(a37-a21);
+  a09=(a16*a03);
+  a21=(a21-a09);
+  if (res[1]!=0) res[1][2]=a21;
+  a21=(a33*a32);
+  a21=(a21*a24);
+  a17=arg[0]? arg[0][7] : 0;
+  a40=(a32*a17);
+  a37=(a37+a40);
+  a34=(a35-a34);
+  a34=(a03*a34);
+  a37=(a37+a34);
+  a21=(a21-a37);
+  if (res[1]!=0) res[1][3]=a21;
+  a21=casadi_fabs(a01);
+  a21=(a21<=a18);
+  a21=(!a21);
+  a21=(a21?a18:0);
+  a37=casadi_fabs(a27);
+  a37=(a37<=a18);
+  a37=(!a37);
+  a34=2.;
+  a37=(a37?a34:0);
+  a21=(a21+a37);
+  a37=64.;
+  a02=(a02?a18:0);
+  a34=casadi_sq(a05);
+  a40=casadi_sq(a00);
+  a34=(a34/a40);
+  a34=(a18-a34);
+  a34=sqrt(a34);
+  a34=(a04?a34:0);
+  a02=(a02+a34);
+  a34=casadi_fabs(a02);
+  a34=(a00*a34);
+  a28=cos(a28);
+  a28=(a13*a28);
+  a28=(a16-a28);
+  a40=(a34-a28);
+  a40=(-a40);
+  a11=(a12<=a40);
+  a25=(a25+a22);
+  a25=(a25-a23);
+  a23=cos(a25);
+  a23=(a24*a23);
+  a23=(a16-a23);
+  a22=cos(a39);
+  a22=(a26*a22);
+  a22=(a23+a22);
+  a34=(a34-a22);
+  a34=(-a34);
+  a43=(a12<=a34);
+  a43=(a43?a18:0);
+  a11=(a11?a43:0);
+  a11=(a18-a11);
+  a37=(a37*a11);
+  a21=(a21+a37);
+  a37=128.;
+  a33=(a24*a33);
+  a11=(a35-a33);
+  a43=(a06*a11);
+  a41=(a02*a00);
+  a42=(a16-a41);
+  a44=(a06*a42);
+  a44=(a04?a44:0);
+  a45=(a04?a05:0);
+  a45=(a15+a45);
+  a46=(a02*a45);
+  a44=(a44+a46);
+  a44=(a43*a44);
+  a44=(-a44);
+  a44=(a04?a44:0);
+  a46=(a02*a11);
+  a47=(a20*a13);
+  a48=(a02*a47);
+  a45=(a06*a45);
+  a45=(a04?a45:0);
+  a45=(a48+a45);
+  a42=(a02*a42);
+  a45=(a45-a42);
+  a45=(a46*a45);
+  a44=(a44+a45);
+  a45=casadi_sq(a06);
+  a42=(a20*a45);
+  a42=(a42*a11);
+  a42=(a42*a13);
+  a42=(a04?a42:0);
+  a42=(a04?a42:0);
+  a44=(a44+a42);
+  a42=(a44!=a12);
+  a44=casadi_fabs(a44);
+  a49=casadi_inf;
+  a44=(a44<a49);
+  a50=(a48*a30);
+  a51=(a06*a47);
+  a52=(a51*a33);
+  a53=(a06*a16);
+  a54=(a53*a35);
+  a52=(a52+a54);
+  a52=(a04?a52:0);
+  a54=(a02*a15);
+  a55=(a54*a35);
+  a52=(a52+a55);
+  a55=(a51*a35);
+  a55=(-a55);
+  a55=(a04?a55:0);
+  a52=(a52+a55);
+  a53=(a33*a53);
+  a53=(-a53);
+  a53=(a04?a53:0);
+  a52=(a52+a53);
+  a54=(a33*a54);
+  a52=(a52-a54);
+  a50=(a50-a52);
+  a50=casadi_fabs(a50);
+  a50=(a50<a49);
+  a54=casadi_sq(a02);
+  a53=(a02*a54);
+  a53=(a00*a53);
+  a55=(a45*a41);
+  a56=(a04?a55:0);
+  a56=(a04?a56:0);
+  a56=(a53+a56);
+  a57=(a45*a16);
+  a58=(-a57);
+  a58=(a04?a58:0);
+  a58=(a04?a58:0);
+  a56=(a56+a58);
+  a58=(a54*a16);
+  a56=(a56-a58);
+  a59=(a45*a47);
+  a59=(a04?a59:0);
+  a59=(a04?a59:0);
+  a56=(a56+a59);
+  a59=(a54*a47);
+  a56=(a56+a59);
+  a59=(a56*a30);
+  a59=casadi_fabs(a59);
+  a59=(a59<a49);
+  a57=(a04?a57:0);
+  a57=(a04?a57:0);
+  a57=(a57+a58);
+  a57=(a57-a53);
+  a55=(-a55);
+  a55=(a04?a55:0);
+  a55=(a04?a55:0);
+  a57=(a57+a55);
+  a55=(a57*a30);
+  a58=(a45*a35);
+  a60=(a15*a58);
+  a60=(a04?a60:0);
+  a60=(a04?a60:0);
+  a61=(a54*a35);
+  a62=(a15*a61);
+  a60=(a60+a62);
+  a62=(a61*a05);
+  a62=(a04?a62:0);
+  a60=(a60+a62);
+  a62=(a06*a45);
+  a62=(a00*a62);
+  a63=(a62*a35);
+  a63=(a04?a63:0);
+  a63=(a04?a63:0);
+  a63=(a04?a63:0);
+  a60=(a60+a63);
+  a45=(a45*a33);
+  a63=(a45*a15);
+  a63=(-a63);
+  a63=(a04?a63:0);
+  a63=(a04?a63:0);
+  a60=(a60+a63);
+  a54=(a54*a33);
+  a63=(a54*a15);
+  a60=(a60-a63);
+  a05=(a54*a05);
+  a05=(-a05);
+  a05=(a04?a05:0);
+  a60=(a60+a05);
+  a62=(a33*a62);
+  a62=(-a62);
+  a62=(a04?a62:0);
+  a62=(a04?a62:0);
+  a62=(a04?a62:0);
+  a60=(a60+a62);
+  a55=(a55-a60);
+  a55=casadi_fabs(a55);
+  a55=(a55<a49);
+  a30=(a51*a30);
+  a30=(-a30);
+  a30=(a04?a30:0);
+  a62=(a02*a16);
+  a05=(a62*a33);
+  a15=(a06*a15);
+  a63=(a15*a35);
+  a63=(a04?a63:0);
+  a05=(a05+a63);
+  a63=(a58*a00);
+  a63=(a04?a63:0);
+  a63=(a04?a63:0);
+  a05=(a05+a63);
+  a63=(a61*a00);
+  a05=(a05+a63);
+  a63=(a48*a35);
+  a05=(a05+a63);
+  a62=(a62*a35);
+  a05=(a05-a62);
+  a62=(a45*a00);
+  a62=(-a62);
+  a62=(a04?a62:0);
+  a62=(a04?a62:0);
+  a05=(a05+a62);
+  a62=(a54*a00);
+  a05=(a05-a62);
+  a15=(a15*a33);
+  a15=(-a15);
+  a15=(a04?a15:0);
+  a05=(a05+a15);
+  a15=(a48*a33);
+  a05=(a05-a15);
+  a30=(a30+a05);
+  a30=casadi_fabs(a30);
+  a30=(a30<a49);
+  a15=(a11*a19);
+  a62=(a02*a15);
+  a62=(a62-a52);
+  a62=casadi_fabs(a62);
+  a62=(a62<a49);
+  a52=(a04?a58:0);
+  a52=(a04?a52:0);
+  a52=(a52+a61);
+  a63=(-a45);
+  a63=(a04?a63:0);
+  a63=(a04?a63:0);
+  a52=(a52+a63);
+  a52=(a52-a54);
+  a19=(a52*a19);
+  a19=(a19-a60);
+  a19=casadi_fabs(a19);
+  a19=(a19<a49);
+  a15=(a06*a15);
+  a15=(-a15);
+  a15=(a04?a15:0);
+  a15=(a15+a05);
+  a15=casadi_fabs(a15);
+  a15=(a15<a49);
+  a46=(a48-a46);
+  a46=casadi_fabs(a46);
+  a46=(a46<a49);
+  a05=casadi_fabs(a56);
+  a05=(a05<a49);
+  a60=(a57-a52);
+  a60=casadi_fabs(a60);
+  a60=(a60<a49);
+  a43=(a51-a43);
+  a43=(-a43);
+  a43=(a04?a43:0);
+  a43=casadi_fabs(a43);
+  a43=(a43<a49);
+  a47=(a47*a03);
+  a09=(a09+a47);
+  a47=(a11*a09);
+  a02=(a02*a47);
+  a17=(a32*a17);
+  a63=(a33*a32);
+  a17=(a17-a63);
+  a63=(a11*a03);
+  a17=(a17+a63);
+  a63=(a48*a17);
+  a02=(a02+a63);
+  a08=(a08*a03);
+  a32=(a32+a08);
+  a48=(a32*a48);
+  a48=(a48*a11);
+  a02=(a02-a48);
+  a02=casadi_fabs(a02);
+  a02=(a02<a49);
+  a56=(a17*a56);
+  a56=casadi_fabs(a56);
+  a56=(a56<a49);
+  a57=(a17*a57);
+  a09=(a09*a52);
+  a57=(a57+a09);
+  a09=(a45*a41);
+  a52=(a58*a16);
+  a09=(a09+a52);
+  a09=(a04?a09:0);
+  a09=(a04?a09:0);
+  a61=(a61*a16);
+  a09=(a09+a61);
+  a33=(a53*a33);
+  a09=(a09+a33);
+  a45=(a45*a16);
+  a45=(-a45);
+  a45=(a04?a45:0);
+  a45=(a04?a45:0);
+  a09=(a09+a45);
+  a54=(a54*a16);
+  a09=(a09-a54);
+  a58=(a58*a41);
+  a58=(-a58);
+  a58=(a04?a58:0);
+  a58=(a04?a58:0);
+  a09=(a09+a58);
+  a53=(a53*a35);
+  a09=(a09-a53);
+  a09=(a32*a09);
+  a57=(a57-a09);
+  a57=casadi_fabs(a57);
+  a57=(a57<a49);
+  a20=(a06*a20);
+  a20=(a20*a32);
+  a20=(a20*a11);
+  a20=(a20*a13);
+  a06=(a06*a47);
+  a51=(a51*a17);
+  a06=(a06+a51);
+  a20=(a20-a06);
+  a04=(a04?a20:0);
+  a04=casadi_fabs(a04);
+  a04=(a04<a49);
+  a04=(a04?a18:0);
+  a57=(a57?a04:0);
+  a56=(a56?a57:0);
+  a02=(a02?a56:0);
+  a43=(a43?a02:0);
+  a60=(a60?a43:0);
+  a05=(a05?a60:0);
+  a46=(a46?a05:0);
+  a15=(a15?a46:0);
+  a19=(a19?a15:0);
+  a62=(a62?a19:0);
+  a30=(a30?a62:0);
+  a55=(a55?a30:0);
+  a59=(a59?a55:0);
+  a50=(a50?a59:0);
+  a44=(a44?a50:0);
+  a42=(a42?a44:0);
+  a42=(a18-a42);
+  a37=(a37*a42);
+  a21=(a21+a37);
+  a37=256.;
+  a36=(a36==a12);
+  a42=(a36?a18:0);
+  a36=(!a36);
+  a31=casadi_fabs(a31);
+  a31=(a31<a49);
+  a31=(a31?a18:0);
+  a36=(a36?a31:0);
+  a42=(a42+a36);
+  a18=(a18-a42);
+  a37=(a37*a18);
+  a21=(a21+a37);
+  if (res[2]!=0) res[2][0]=a21;
+  if (res[3]!=0) res[3][0]=a01;
+  a27=(-a27);
+  if (res[3]!=0) res[3][1]=a27;
+  if (res[4]!=0) res[4][0]=a34;
+  if (res[4]!=0) res[4][1]=a40;
+  if (res[5]!=0) res[5][0]=a07;
+  if (res[6]!=0) res[6][0]=a38;
+  if (res[7]!=0) res[7][0]=a12;
+  if (res[7]!=0) res[7][1]=a00;
+  if (res[7]!=0) res[7][2]=a28;
+  a14=sin(a14);
+  a10=(a10*a14);
+  a00=(a00-a10);
+  a29=(a29+a00);
+  if (res[7]!=0) res[7][3]=a29;
+  if (res[7]!=0) res[7][4]=a22;
+  a25=sin(a25);
+  a24=(a24*a25);
+  a24=(a00+a24);
+  a39=sin(a39);
+  a26=(a26*a39);
+  a26=(a24+a26);
+  if (res[7]!=0) res[7][5]=a26;
+  if (res[7]!=0) res[7][6]=a23;
+  if (res[7]!=0) res[7][7]=a24;
+  if (res[7]!=0) res[7][8]=a16;
+  if (res[7]!=0) res[7][9]=a00;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f143(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_A_rocker_forward_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_A_rocker_forward_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_A_rocker_forward_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void design_phase_A_rocker_forward_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phase_A_rocker_forward_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int design_phase_A_rocker_forward_n_out(void) { return 8;}
+
+CASADI_SYMBOL_EXPORT casadi_real design_phase_A_rocker_forward_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phase_A_rocker_forward_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    case 3: return "H";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_phase_A_rocker_forward_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M_eq";
+    case 1: return "b_eq";
+    case 2: return "status";
+    case 3: return "s";
+    case 4: return "edge_gap";
+    case 5: return "face_angle";
+    case 6: return "psi";
+    case 7: return "points";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phase_A_rocker_forward_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s4;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_phase_A_rocker_forward_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s2;
+    case 2: return casadi_s3;
+    case 3: return casadi_s4;
+    case 4: return casadi_s4;
+    case 5: return casadi_s3;
+    case 6: return casadi_s3;
+    case 7: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_A_rocker_forward_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 8;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_phase_A_rocker_forward_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 8*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
 /* design_phases_rocker_forward:(theta[10],wl[2],one_sided,H)->(M_eq_C[24],b_eq_C[4],status_C,psi_C,points_C[10],face_angle_C,M_eq_B[24],b_eq_B[4],status_B,psi_B,points_B[10],face_angle_B,M_eq_A[24],b_eq_A[4],status_A,psi_A,points_A[10],face_angle_A,psi0) */
-static int casadi_f135(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f144(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -45861,7 +50282,7 @@ static int casadi_f135(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int design_phases_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f135(arg, res, iw, w, mem);
+  return casadi_f144(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int design_phases_rocker_forward_checkout(void) {
@@ -45974,7 +50395,7 @@ CASADI_SYMBOL_EXPORT int design_phases_rocker_forward_work_bytes(casadi_int *sz_
 }
 
 /* map4096_design_phases_rocker_forward:(theta[10x4096],wl[2x4096],one_sided[1x4096],H[1x4096])->(M_eq_C[24x4096],b_eq_C[4x4096],status_C[1x4096],psi_C[1x4096],points_C[10x4096],face_angle_C[1x4096],M_eq_B[24x4096],b_eq_B[4x4096],status_B[1x4096],psi_B[1x4096],points_B[10x4096],face_angle_B[1x4096],M_eq_A[24x4096],b_eq_A[4x4096],status_A[1x4096],psi_A[1x4096],points_A[10x4096],face_angle_A[1x4096],psi0[1x4096]) */
-static int casadi_f136(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f145(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -45983,7 +50404,7 @@ static int casadi_f136(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+19;
   for (i=0; i<19; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f135(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f144(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
     if (arg1[1]) arg1[1]+=2;
     if (arg1[2]) arg1[2]+=1;
@@ -46012,7 +50433,7 @@ static int casadi_f136(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map4096_design_phases_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f136(arg, res, iw, w, mem);
+  return casadi_f145(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_design_phases_rocker_forward_checkout(void) {
@@ -46125,7 +50546,7 @@ CASADI_SYMBOL_EXPORT int map4096_design_phases_rocker_forward_work_bytes(casadi_
 }
 
 /* map128_design_phases_rocker_forward:(theta[10x128],wl[2x128],one_sided[1x128],H[1x128])->(M_eq_C[24x128],b_eq_C[4x128],status_C[1x128],psi_C[1x128],points_C[10x128],face_angle_C[1x128],M_eq_B[24x128],b_eq_B[4x128],status_B[1x128],psi_B[1x128],points_B[10x128],face_angle_B[1x128],M_eq_A[24x128],b_eq_A[4x128],status_A[1x128],psi_A[1x128],points_A[10x128],face_angle_A[1x128],psi0[1x128]) */
-static int casadi_f137(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f146(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -46134,7 +50555,7 @@ static int casadi_f137(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+19;
   for (i=0; i<19; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f135(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f144(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
     if (arg1[1]) arg1[1]+=2;
     if (arg1[2]) arg1[2]+=1;
@@ -46163,7 +50584,7 @@ static int casadi_f137(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map128_design_phases_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f137(arg, res, iw, w, mem);
+  return casadi_f146(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_design_phases_rocker_forward_checkout(void) {
@@ -46272,460 +50693,6 @@ CASADI_SYMBOL_EXPORT int map128_design_phases_rocker_forward_work_bytes(casadi_i
   if (sz_res) *sz_res = 38*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 74*sizeof(casadi_real);
-  return 0;
-}
-
-/* design_flat:(theta[10],wl[2],one_sided)->(Z[3],status) */
-static int casadi_f138(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
-  a00=arg[0]? arg[0][6] : 0;
-  a01=sin(a00);
-  a02=arg[0]? arg[0][3] : 0;
-  a03=(a01*a02);
-  a04=arg[0]? arg[0][2] : 0;
-  a05=cos(a00);
-  a05=(a02*a05);
-  a05=(a04-a05);
-  a03=atan2(a03,a05);
-  a06=arg[0]? arg[0][1] : 0;
-  a07=arg[0]? arg[0][5] : 0;
-  a08=sin(a07);
-  a08=(a08*a06);
-  a08=(-a08);
-  a09=arg[0]? arg[0][0] : 0;
-  a10=cos(a07);
-  a10=(a06*a10);
-  a10=(a09-a10);
-  a08=atan2(a08,a10);
-  a10=(a08-a07);
-  a10=sin(a10);
-  a10=(a06*a10);
-  a05=casadi_sq(a05);
-  a01=casadi_sq(a01);
-  a11=casadi_sq(a02);
-  a01=(a01*a11);
-  a05=(a05+a01);
-  a05=sqrt(a05);
-  a10=(a10/a05);
-  a05=asin(a10);
-  a01=(a03-a05);
-  a11=-3.1415926535897931e+00;
-  a01=(a01+a11);
-  a12=(a01+a00);
-  a12=cos(a12);
-  a13=(a12*a02);
-  a14=0.;
-  a15=arg[2]? arg[2][0] : 0;
-  a15=(a14<a15);
-  a16=arg[0]? arg[0][8] : 0;
-  a17=arg[0]? arg[0][9] : 0;
-  a18=(a17==a14);
-  a18=(!a18);
-  a19=(a00+a11);
-  a05=(a05-a03);
-  a19=(a19-a05);
-  a19=(a19-a08);
-  a11=(a00+a11);
-  a05=sin(a07);
-  a05=(a05*a06);
-  a05=(-a05);
-  a03=cos(a07);
-  a03=(a06*a03);
-  a03=(a09-a03);
-  a05=atan2(a05,a03);
-  a03=(a05-a07);
-  a03=sin(a03);
-  a03=(a06*a03);
-  a20=cos(a00);
-  a20=(a02*a20);
-  a20=(a04-a20);
-  a21=casadi_sq(a20);
-  a00=sin(a00);
-  a22=casadi_sq(a00);
-  a23=casadi_sq(a02);
-  a22=(a22*a23);
-  a21=(a21+a22);
-  a21=sqrt(a21);
-  a03=(a03/a21);
-  a03=asin(a03);
-  a00=(a00*a02);
-  a00=atan2(a00,a20);
-  a03=(a03-a00);
-  a11=(a11-a03);
-  a11=(a11-a05);
-  a19=(a19-a11);
-  a19=(a19*a17);
-  a18=(a18?a19:0);
-  a16=(a16+a18);
-  a18=casadi_fmax(a14,a16);
-  a18=(a15?a18:0);
-  a15=(!a15);
-  a15=(a15?a16:0);
-  a18=(a18+a15);
-  a15=(a13*a18);
-  a16=cos(a08);
-  a09=(a09*a16);
-  a01=cos(a01);
-  a04=(a04*a01);
-  a01=arg[1]? arg[1][1] : 0;
-  a16=(a04*a01);
-  a19=(a09*a16);
-  a05=(a13*a01);
-  a07=(a07-a08);
-  a07=cos(a07);
-  a06=(a06*a07);
-  a07=(a05*a06);
-  a19=(a19+a07);
-  a05=(a09*a05);
-  a19=(a19-a05);
-  a05=(a16*a06);
-  a19=(a19-a05);
-  a05=(a15+a19);
-  a07=(a04*a18);
-  a05=(a05-a07);
-  a08=arg[1]? arg[1][0] : 0;
-  a03=arg[0]? arg[0][7] : 0;
-  a03=(a08*a03);
-  a00=(a03*a06);
-  a05=(a05+a00);
-  a00=(a06*a18);
-  a05=(a05+a00);
-  a00=(a04*a06);
-  a20=(a00*a08);
-  a05=(a05-a20);
-  a20=(a09*a04);
-  a00=(a20-a00);
-  a06=(a13*a06);
-  a00=(a00+a06);
-  a06=(a13*a09);
-  a00=(a00-a06);
-  a05=(a05/a00);
-  if (res[0]!=0) res[0][0]=a05;
-  a07=(a07+a19);
-  a07=(a07-a15);
-  a20=(a20*a08);
-  a07=(a07+a20);
-  a20=(a09*a03);
-  a07=(a07-a20);
-  a09=(a09*a18);
-  a07=(a07-a09);
-  a07=(a07/a00);
-  if (res[0]!=0) res[0][1]=a07;
-  a08=(a12*a08);
-  a08=(a08*a02);
-  a03=(a03+a16);
-  a03=(a03+a18);
-  a08=(a08-a03);
-  a12=(a12*a01);
-  a12=(a12*a02);
-  a08=(a08+a12);
-  a13=(a13-a04);
-  a08=(a08/a13);
-  if (res[0]!=0) res[0][2]=a08;
-  a10=casadi_fabs(a10);
-  a13=1.;
-  a10=(a10<=a13);
-  a10=(!a10);
-  a04=2.;
-  a10=(a10?a04:0);
-  a04=8.;
-  a05=(a05<a14);
-  a04=(a04*a05);
-  a05=16.;
-  a07=(a07<a14);
-  a05=(a05*a07);
-  a04=(a04+a05);
-  a05=32.;
-  a08=(a08<a14);
-  a05=(a05*a08);
-  a04=(a04+a05);
-  a10=(a10+a04);
-  a04=256.;
-  a17=(a17==a14);
-  a14=(a17?a13:0);
-  a17=(!a17);
-  a11=casadi_fabs(a11);
-  a05=casadi_inf;
-  a11=(a11<a05);
-  a11=(a11?a13:0);
-  a17=(a17?a11:0);
-  a14=(a14+a17);
-  a13=(a13-a14);
-  a04=(a04*a13);
-  a10=(a10+a04);
-  if (res[1]!=0) res[1][0]=a10;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int design_flat(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f138(arg, res, iw, w, mem);
-}
-
-CASADI_SYMBOL_EXPORT int design_flat_checkout(void) {
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT void design_flat_release(int mem) {
-}
-
-CASADI_SYMBOL_EXPORT void design_flat_incref(void) {
-}
-
-CASADI_SYMBOL_EXPORT void design_flat_decref(void) {
-}
-
-CASADI_SYMBOL_EXPORT casadi_int design_flat_n_in(void) { return 3;}
-
-CASADI_SYMBOL_EXPORT casadi_int design_flat_n_out(void) { return 2;}
-
-CASADI_SYMBOL_EXPORT casadi_real design_flat_default_in(casadi_int i) {
-  switch (i) {
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* design_flat_name_in(casadi_int i) {
-  switch (i) {
-    case 0: return "theta";
-    case 1: return "wl";
-    case 2: return "one_sided";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* design_flat_name_out(casadi_int i) {
-  switch (i) {
-    case 0: return "Z";
-    case 1: return "status";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* design_flat_sparsity_in(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s5;
-    case 1: return casadi_s4;
-    case 2: return casadi_s3;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* design_flat_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s1;
-    case 1: return casadi_s3;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT int design_flat_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 3;
-  if (sz_res) *sz_res = 2;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 0;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int design_flat_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 0*sizeof(casadi_real);
-  return 0;
-}
-
-/* map4096_design_flat:(theta[10x4096],wl[2x4096],one_sided[1x4096])->(Z[3x4096],status[1x4096]) */
-static int casadi_f139(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real* *res1;
-  const casadi_real* *arg1;
-  arg1 = arg+3;
-  for (i=0; i<3; ++i) arg1[i]=arg[i];
-  res1 = res+2;
-  for (i=0; i<2; ++i) res1[i]=res[i];
-  for (i=0; i<4096; ++i) {
-    if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=10;
-    if (arg1[1]) arg1[1]+=2;
-    if (arg1[2]) arg1[2]+=1;
-    if (res1[0]) res1[0]+=3;
-    if (res1[1]) res1[1]+=1;
-  }
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int map4096_design_flat(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f139(arg, res, iw, w, mem);
-}
-
-CASADI_SYMBOL_EXPORT int map4096_design_flat_checkout(void) {
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT void map4096_design_flat_release(int mem) {
-}
-
-CASADI_SYMBOL_EXPORT void map4096_design_flat_incref(void) {
-}
-
-CASADI_SYMBOL_EXPORT void map4096_design_flat_decref(void) {
-}
-
-CASADI_SYMBOL_EXPORT casadi_int map4096_design_flat_n_in(void) { return 3;}
-
-CASADI_SYMBOL_EXPORT casadi_int map4096_design_flat_n_out(void) { return 2;}
-
-CASADI_SYMBOL_EXPORT casadi_real map4096_design_flat_default_in(casadi_int i) {
-  switch (i) {
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* map4096_design_flat_name_in(casadi_int i) {
-  switch (i) {
-    case 0: return "theta";
-    case 1: return "wl";
-    case 2: return "one_sided";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* map4096_design_flat_name_out(casadi_int i) {
-  switch (i) {
-    case 0: return "Z";
-    case 1: return "status";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* map4096_design_flat_sparsity_in(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s37;
-    case 1: return casadi_s35;
-    case 2: return casadi_s13;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* map4096_design_flat_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s12;
-    case 1: return casadi_s13;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT int map4096_design_flat_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 6;
-  if (sz_res) *sz_res = 4;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 24;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int map4096_design_flat_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 24*sizeof(casadi_real);
-  return 0;
-}
-
-/* map128_design_flat:(theta[10x128],wl[2x128],one_sided[1x128])->(Z[3x128],status[1x128]) */
-static int casadi_f140(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real* *res1;
-  const casadi_real* *arg1;
-  arg1 = arg+3;
-  for (i=0; i<3; ++i) arg1[i]=arg[i];
-  res1 = res+2;
-  for (i=0; i<2; ++i) res1[i]=res[i];
-  for (i=0; i<128; ++i) {
-    if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
-    if (arg1[0]) arg1[0]+=10;
-    if (arg1[1]) arg1[1]+=2;
-    if (arg1[2]) arg1[2]+=1;
-    if (res1[0]) res1[0]+=3;
-    if (res1[1]) res1[1]+=1;
-  }
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int map128_design_flat(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f140(arg, res, iw, w, mem);
-}
-
-CASADI_SYMBOL_EXPORT int map128_design_flat_checkout(void) {
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT void map128_design_flat_release(int mem) {
-}
-
-CASADI_SYMBOL_EXPORT void map128_design_flat_incref(void) {
-}
-
-CASADI_SYMBOL_EXPORT void map128_design_flat_decref(void) {
-}
-
-CASADI_SYMBOL_EXPORT casadi_int map128_design_flat_n_in(void) { return 3;}
-
-CASADI_SYMBOL_EXPORT casadi_int map128_design_flat_n_out(void) { return 2;}
-
-CASADI_SYMBOL_EXPORT casadi_real map128_design_flat_default_in(casadi_int i) {
-  switch (i) {
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* map128_design_flat_name_in(casadi_int i) {
-  switch (i) {
-    case 0: return "theta";
-    case 1: return "wl";
-    case 2: return "one_sided";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* map128_design_flat_name_out(casadi_int i) {
-  switch (i) {
-    case 0: return "Z";
-    case 1: return "status";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* map128_design_flat_sparsity_in(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s42;
-    case 1: return casadi_s40;
-    case 2: return casadi_s17;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* map128_design_flat_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s17;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT int map128_design_flat_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 6;
-  if (sz_res) *sz_res = 4;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 24;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int map128_design_flat_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 24*sizeof(casadi_real);
   return 0;
 }
 

@@ -1,6 +1,7 @@
-"""The step phases and the flat-ground loads of many designs at once: ``design_phases_
-<direction>`` and ``design_flat``, row kernels whose every input is a row input (one
-design per row), for :mod:`rbtools.step.designs`.
+"""The step phases and the flat ground of a design: ``design_phase_<wheel>_<direction>``
+(one phase, for the design NLP's exact derivatives), ``design_phases_<direction>`` (the
+three phases, a row kernel) and ``design_flat`` (a row kernel), whose every input is a
+row input (one design per row), for :mod:`rbtools.step.designs`.
 
 A design is ``theta`` (the Rover fields L1, L2, L3, L4, r, gamma, beta, e,
 spring_preload, spring_k: m, rad, N*m, N*m/rad), ``wl = (W_b, W_w)`` (N) and
@@ -27,8 +28,10 @@ DESIGN_INPUTS = {
     "one_sided": ["one_sided"],
     "H": ["H"],
 }
-#: the outputs of ``design_phases_<direction>`` per phase, with the wheel's name appended
-PHASE_OUTPUTS = ("M_eq", "b_eq", "status", "psi", "points", "face_angle")
+#: the outputs of ``design_phase_<wheel>_<direction>``: its step phase's
+PHASE_OUTPUTS = ("M_eq", "b_eq", "status", "s", "edge_gap", "face_angle", "psi", "points")
+#: those of them ``design_phases_<direction>`` gives per phase, with the wheel's name appended
+ROW_PHASE_OUTPUTS = ("M_eq", "b_eq", "status", "psi", "points", "face_angle")
 
 
 def _split(theta, wl):
@@ -47,37 +50,56 @@ def _symbols():
     return [ca.MX.sym(n, len(k)) for n, k in DESIGN_INPUTS.items()]
 
 
-def build_design_phases(direction: str, built: Callable):
-    """The three step phases (in the order of ``direction``) of one design at step
-    height ``H``, and its flat pose's bogie angle ``psi0``.  ``built(name)`` is the
-    generated function ``name`` of the same export."""
+def build_design_phase(wheel: str, direction: str, built: Callable):
+    """Wheel ``wheel`` pressed against a step of height ``H`` (travel ``direction``): the
+    generated ``step_phase_<wheel>_<direction>`` (after its ``_consts``) on the design's
+    own inputs.  ``built(name)`` is the generated function ``name`` of the same export."""
     theta, wl, one_sided, H = syms = _symbols()
     geom, loads, M_k0, k = _split(theta, wl)
-    spring = ca.vertcat(k, one_sided)
+    name = f"step_phase_{wheel}_{direction}"
+    out = _hoisted_call(
+        built,
+        name,
+        {"geom": geom, "loads": loads, "spring": ca.vertcat(k, one_sided)},
+        {"H": H, "M_k0": M_k0},
+    )
+    outs = [out[o] for o in PHASE_OUTPUTS]
+    names_in, names_out = list(DESIGN_INPUTS), list(PHASE_OUTPUTS)
+    f = ca.Function(f"design_phase_{wheel}_{direction}", syms, outs, names_in, names_out)
+    f = f.expand()
+    meta = {
+        "doc": f"Wheel {wheel} pressed against a step of height H (m), {direction}, of a "
+        "design: theta = (L1, L2, L3, L4, r m, gamma, beta rad, e m, spring_preload N*m, "
+        "spring_k N*m/rad), wl = (W_b, W_w) N, one_sided 0/1; the outputs M_eq (4x6, "
+        f"column-major), b_eq, status, s, edge_gap, face_angle, psi, points of `{name}`.",
+        "inputs": dict(DESIGN_INPUTS),
+        "outputs": {n: int(f.nnz_out(i)) for i, n in enumerate(PHASE_OUTPUTS)},
+    }
+    return f, meta
+
+
+def build_design_phases(direction: str, built: Callable):
+    """The three step phases (in the order of ``direction``, each
+    ``design_phase_<wheel>_<direction>``) of one design at step height ``H``, and its
+    flat pose's bogie angle ``psi0`` (``design_flat``'s ``psi``)."""
+    syms = _symbols()
+    ins = dict(zip(DESIGN_INPUTS, syms))
     outs, names = [], []
     for wheel in ST.ORDER[direction]:
-        out = _hoisted_call(
-            built,
-            f"step_phase_{wheel}_{direction}",
-            {"geom": geom, "loads": loads, "spring": spring},
-            {"H": H, "M_k0": M_k0},
-        )
-        outs += [out[o] for o in PHASE_OUTPUTS]
-        names += [f"{o}_{wheel}" for o in PHASE_OUTPUTS]
-    outs.append(
-        built("pose").call({"geom": geom, "h": ca.DM.zeros(3), "alpha": ca.DM.zeros(3)})["psi"]
-    )
+        out = built(f"design_phase_{wheel}_{direction}").call(ins)
+        outs += [out[o] for o in ROW_PHASE_OUTPUTS]
+        names += [f"{o}_{wheel}" for o in ROW_PHASE_OUTPUTS]
+    outs.append(built("design_flat").call({n: ins[n] for n in list(DESIGN_INPUTS)[:3]})["psi"])
     names.append("psi0")
     name = f"design_phases_{direction}"
     f = ca.Function(name, syms, outs, list(DESIGN_INPUTS), names).expand()
     order = ", ".join(ST.ORDER[direction])
     meta = {
         "doc": f"The step phases of a design ({direction}: wheels {order} pressed in turn) "
-        "at step height H (m), every input a row input: theta = (L1, L2, L3, L4, r m, "
-        "gamma, beta rad, e m, spring_preload N*m, spring_k N*m/rad), wl = (W_b, W_w) N, "
-        "one_sided 0/1. Per wheel W, from `step_phase_<W>_"
+        "at step height H (m), every input a row input (theta, wl, one_sided as "
+        f"`design_phase_<W>_{direction}`). Per wheel W, from `design_phase_<W>_"
         f"{direction}`: M_eq_W (4x6, column-major), b_eq_W, status_W, psi_W, points_W, "
-        "face_angle_W; psi0 (rad) the flat pose's bogie angle (`pose`).",
+        "face_angle_W; psi0 (rad) the flat pose's bogie angle (`design_flat`'s psi).",
         "inputs": dict(DESIGN_INPUTS),
         "outputs": {n: int(f.nnz_out(i)) for i, n in enumerate(names)},
         "row_inputs": list(DESIGN_INPUTS),
@@ -87,7 +109,8 @@ def build_design_phases(direction: str, built: Callable):
 
 def build_design_flat(built: Callable):
     """One design standing on flat ground: the vertical reactions (line "contact", the
-    spring moment its preload) and their status, ``reactions_rows_contact``'s."""
+    spring moment its preload) and their status, ``reactions_rows_contact``'s, and the
+    flat pose's reach ratios, points and bogie angle, ``pose``'s."""
     theta, wl, one_sided = syms = _symbols()[:3]
     geom, loads, M_k0, k = _split(theta, wl)
     z3 = ca.DM.zeros(3)
@@ -97,15 +120,19 @@ def build_design_flat(built: Callable):
         {"geom": geom, "loads": loads, "spring": ca.vertcat(M_k0, k, one_sided)},
         {"h": z3, "alpha": z3},
     )
+    pose = built("pose").call({"geom": geom, "h": z3, "alpha": z3})
     names_in = list(DESIGN_INPUTS)[:3]
-    f = ca.Function("design_flat", syms, [out["Z"], out["status"]], names_in, ["Z", "status"])
-    f = f.expand()
+    names_out = ["Z", "status", "s", "points", "psi"]
+    outs = [out["Z"], out["status"], pose["s"], pose["points"], pose["psi"]]
+    f = ca.Function("design_flat", syms, outs, names_in, names_out).expand()
     meta = {
         "doc": "A design on flat ground, every input a row input (theta, wl, one_sided as "
         "`design_phases_<direction>`): Z (N) the vertical reactions of A, B, C and status "
-        "from `reactions_rows_contact` (line contact, the spring moment the preload).",
+        "from `reactions_rows_contact` (line contact, the spring moment the preload); s "
+        "= (s4, s5), points (A, B, C, D, E as (x, z), m, wheel A's centre at x = 0) and psi "
+        "(psi0, rad) of the flat pose, from `pose`.",
         "inputs": {n: DESIGN_INPUTS[n] for n in names_in},
-        "outputs": {"Z": 3, "status": 1},
+        "outputs": {n: int(f.nnz_out(i)) for i, n in enumerate(names_out)},
         "row_inputs": names_in,
     }
     return f, meta

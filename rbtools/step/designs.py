@@ -7,14 +7,15 @@ vector ``theta`` (:data:`DESIGN_FIELDS`: the geometry, the payload eccentricity 
 spring), the weights in ``wl = (W_b, W_w)`` (N; :func:`rbtools.statics.loads`).  The
 same generated functions serve two purposes:
 
-* :func:`phase_model` and :func:`flat_model` call the loaded generated CasADi functions
-  (``step_phase_<wheel>_<direction>`` with its hoisted ``_consts``, ``pose``,
-  ``reactions_rows_contact``) on symbols, so that :mod:`rbtools.design.optimise` gets exact
-  derivatives of every quantity with respect to the design;
+* :func:`phase_model` and :func:`flat_model` call the generated design functions
+  ``design_phase_<wheel>_<direction>`` and ``design_flat`` (``derive/functions/design.py``:
+  the step phases, ``pose`` and ``reactions_rows_contact`` on the design's own inputs) on
+  symbols, so that :mod:`rbtools.design.optimise` gets exact derivatives of every
+  quantity with respect to the design;
 * :func:`climbable_height_designs`, :func:`min_friction_designs` and
   :func:`flat_loads_designs` evaluate the generated design kernels
-  ``design_phases_<direction>`` and ``design_flat`` (``derive/functions/design.py``: the
-  same compositions, one design per row, every input a row input) through
+  ``design_phases_<direction>`` (the three phases) and ``design_flat``, one design per
+  row, every input a row input, through
   :func:`rbtools.kernels.runtime.evaluate_rows` over many *designs* at once (the batch
   API of :mod:`rbtools.step.phase` takes one rover per call), with the same answers as
   :func:`rbtools.climbable_height`, :func:`rbtools.min_friction` and the flat-ground
@@ -39,7 +40,7 @@ import casadi as ca
 import numpy as np
 
 from rbtools import assumptions as asm
-from rbtools.kernels.artifacts import function, manifest
+from rbtools.kernels.artifacts import function
 from rbtools.kernels.runtime import evaluate_rows, step_geometry
 from rbtools.rover import Rover
 from rbtools.statics import loads
@@ -80,10 +81,9 @@ RANGE_COLUMNS = ("bogie_min", "bogie_max")
 
 
 # -- the model on symbols -------------------------------------------------------------------
-def _inputs(theta, wl, one_sided):
-    geom = theta[0:7]
-    lds = ca.vertcat(wl[0], wl[1], theta[7])
-    return geom, lds, theta[8], theta[9], one_sided
+def _design(theta, wl, one_sided) -> dict:
+    """The inputs ``theta``, ``wl``, ``one_sided`` of the generated design functions."""
+    return {"theta": theta, "wl": wl, "one_sided": one_sided}
 
 
 def phase_model(wheel: str, direction: str, theta, wl, one_sided, H) -> dict:
@@ -92,24 +92,18 @@ def phase_model(wheel: str, direction: str, theta, wl, one_sided, H) -> dict:
 
     Returns a dict: ``M`` (4x6) and ``b`` (4) the general equilibrium ``M x = b``
     (tangential forces in the travel frame) from the generated
-    ``step_phase_<wheel>_<direction>`` kernel, as are ``status`` its status bits, ``s``
-    (2) the loop-closure ratios ``(s4, s5)`` (reachable where ``|s| <= 1``, Eqs. 6-7),
-    ``gaps`` (one per wheel on top, m) how far each wheel said to be on top stands past
-    the edge of the face (``>= 0`` where it does, ``derive/step.py::past_edge``),
-    ``face_angle``, ``psi`` (the pose's bogie angle, rad: its turn from the flat
-    pose's, :func:`flat_model`'s ``psi``, is what the rover's ``bogie_range`` bounds)
-    and ``points`` (10, the pose's A, B, C, D, E as (x, z), m: its links must stay
-    clear of the step, :func:`rbtools.step.joints.link_depths`); ``on_top`` the wheels
-    on top.
+    ``design_phase_<wheel>_<direction>`` (the step phase on the design's inputs), as are
+    ``status`` its status bits, ``s`` (2) the loop-closure ratios ``(s4, s5)``
+    (reachable where ``|s| <= 1``, Eqs. 6-7), ``gaps`` (one per wheel on top, m) how far
+    each wheel said to be on top stands past the edge of the face (``>= 0`` where it
+    does, ``derive/step.py::past_edge``), ``face_angle``, ``psi`` (the pose's bogie
+    angle, rad: its turn from the flat pose's, :func:`flat_model`'s ``psi``, is what the
+    rover's ``bogie_range`` bounds) and ``points`` (10, the pose's A, B, C, D, E as (x,
+    z), m: its links must stay clear of the step,
+    :func:`rbtools.step.joints.link_depths`); ``on_top`` the wheels on top.
     """
-    geom, lds, M0, k, os_ = _inputs(theta, wl, one_sided)
-    name = f"step_phase_{wheel}_{direction}"
-    spring = ca.vertcat(k, os_)
-    consts = manifest()["functions"][name]["consts"]
-    c = function(consts).call({"geom": geom, "loads": lds, "spring": spring})["c"]
-    out = function(name).call(
-        {"c": c, "geom": geom, "loads": lds, "spring": spring, "H": H, "M_k0": M0}
-    )
+    ins = {**_design(theta, wl, one_sided), "H": H}
+    out = function(f"design_phase_{wheel}_{direction}").call(ins)
     top = tuple(step_geometry()["on_top"][direction][wheel])
     return {
         "M": ca.reshape(out["M_eq"], 4, 6),
@@ -125,29 +119,13 @@ def phase_model(wheel: str, direction: str, theta, wl, one_sided, H) -> dict:
 
 
 def flat_model(theta, wl, one_sided) -> dict:
-    """Standing on flat ground: ``Z`` (3) the vertical reactions (N, line "contact",
-    the spring moment the preload) and ``status`` from the generated
-    ``reactions_rows_contact``; ``s`` (2) the loop-closure ratios of the flat pose and
-    ``points`` (10) its points A, B, C, D, E as (x, z) (m, wheel A's centre at x = 0, the
-    ground at z = 0) and ``psi`` (rad, the flat pose's bogie angle psi0), all from the
-    generated ``pose``."""
-    geom, lds, M0, k, os_ = _inputs(theta, wl, one_sided)
-    name = "reactions_rows_contact"
-    spring = ca.vertcat(M0, k, os_)
-    consts = manifest()["functions"][name]["consts"]
-    c = function(consts).call({"geom": geom, "loads": lds, "spring": spring})["c"]
-    z3 = ca.DM.zeros(3)
-    out = function(name).call(
-        {"c": c, "geom": geom, "h": z3, "alpha": z3, "loads": lds, "spring": spring}
-    )
-    pose = function("pose").call({"geom": geom, "h": z3, "alpha": z3})
-    return {
-        "Z": out["Z"],
-        "status": out["status"],
-        "s": pose["s"],
-        "points": pose["points"],
-        "psi": pose["psi"],
-    }
+    """Standing on flat ground, from the generated ``design_flat``: ``Z`` (3) the
+    vertical reactions (N, line "contact", the spring moment the preload) and
+    ``status``; ``s`` (2) the loop-closure ratios of the flat pose and ``points`` (10)
+    its points A, B, C, D, E as (x, z) (m, wheel A's centre at x = 0, the ground at z =
+    0) and ``psi`` (rad, the flat pose's bogie angle psi0)."""
+    out = function("design_flat").call(_design(theta, wl, one_sided))
+    return {k: out[k] for k in ("Z", "status", "s", "points", "psi")}
 
 
 def h_max_expr(theta):

@@ -28,7 +28,12 @@ import sympy as sp
 
 from derive import step as ST
 from derive.functions.common import STATUS_BITS, hoist
-from derive.functions.design import build_design_flat, build_design_phase, build_design_phases
+from derive.functions.design import (
+    build_design_flat,
+    build_design_phase,
+    build_design_phases,
+    build_design_slope,
+)
 from derive.functions.full import (
     build_full_body,
     build_full_pose,
@@ -116,6 +121,7 @@ def built(name: str) -> ca.Function:
 #: the design kernels (one design per row: every input a row input), compositions of the
 #: functions above
 BUILDERS["design_flat"] = functools.partial(build_design_flat, built)
+BUILDERS["design_slope"] = functools.partial(build_design_slope, built)
 for _dir, _order in ST.ORDER.items():
     for _w in _order:
         BUILDERS[f"design_phase_{_w}_{_dir}"] = functools.partial(

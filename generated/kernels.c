@@ -72,6 +72,7 @@
 #define casadi_f144 CASADI_PREFIX(f144)
 #define casadi_f145 CASADI_PREFIX(f145)
 #define casadi_f146 CASADI_PREFIX(f146)
+#define casadi_f147 CASADI_PREFIX(f147)
 #define casadi_f15 CASADI_PREFIX(f15)
 #define casadi_f16 CASADI_PREFIX(f16)
 #define casadi_f17 CASADI_PREFIX(f17)
@@ -42781,8 +42782,421 @@ CASADI_SYMBOL_EXPORT int map128_design_flat_work_bytes(casadi_int *sz_arg, casad
   return 0;
 }
 
-/* design_phase_A_bogie_forward:(theta[10],wl[2],one_sided,H)->(M_eq[24],b_eq[4],status,s[2],edge_gap[2],face_angle,psi,points[10]) */
+/* design_slope:(theta[10],wl[2],one_sided,slope)->(Z[3],status) */
 static int casadi_f135(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40;
+  a00=arg[0]? arg[0][6] : 0;
+  a01=sin(a00);
+  a02=arg[0]? arg[0][3] : 0;
+  a03=(a01*a02);
+  a04=arg[0]? arg[0][2] : 0;
+  a05=cos(a00);
+  a05=(a02*a05);
+  a05=(a04-a05);
+  a03=atan2(a03,a05);
+  a06=arg[0]? arg[0][1] : 0;
+  a07=arg[0]? arg[0][5] : 0;
+  a08=sin(a07);
+  a09=(a08*a06);
+  a09=(-a09);
+  a10=arg[0]? arg[0][0] : 0;
+  a11=cos(a07);
+  a11=(a06*a11);
+  a11=(a10-a11);
+  a09=atan2(a09,a11);
+  a12=sin(a07);
+  a12=(a12*a06);
+  a12=(-a12);
+  a13=cos(a07);
+  a13=(a06*a13);
+  a13=(a10-a13);
+  a12=atan2(a12,a13);
+  a13=cos(a12);
+  a13=(a10*a13);
+  a12=(a12-a07);
+  a14=cos(a12);
+  a14=(a06*a14);
+  a14=(a13-a14);
+  a15=arg[3]? arg[3][0] : 0;
+  a16=sin(a15);
+  a14=(a14*a16);
+  a11=casadi_sq(a11);
+  a08=casadi_sq(a08);
+  a17=casadi_sq(a06);
+  a08=(a08*a17);
+  a11=(a11+a08);
+  a11=sqrt(a11);
+  a11=(a14/a11);
+  a08=(-a11);
+  a08=asin(a08);
+  a09=(a09+a08);
+  a08=(a09-a07);
+  a08=sin(a08);
+  a08=(a06*a08);
+  a08=(a08-a14);
+  a14=sin(a00);
+  a17=(a14*a02);
+  a18=cos(a00);
+  a18=(a02*a18);
+  a18=(a04-a18);
+  a17=atan2(a17,a18);
+  a19=(a17+a00);
+  a12=sin(a12);
+  a12=(a06*a12);
+  a18=casadi_sq(a18);
+  a14=casadi_sq(a14);
+  a20=casadi_sq(a02);
+  a14=(a14*a20);
+  a18=(a18+a14);
+  a18=sqrt(a18);
+  a12=(a12/a18);
+  a12=asin(a12);
+  a19=(a19-a12);
+  a19=cos(a19);
+  a19=(a02*a19);
+  a13=(a13-a19);
+  a12=(a12-a17);
+  a12=cos(a12);
+  a12=(a04*a12);
+  a13=(a13+a12);
+  a13=(a13*a16);
+  a08=(a08+a13);
+  a05=casadi_sq(a05);
+  a01=casadi_sq(a01);
+  a13=casadi_sq(a02);
+  a01=(a01*a13);
+  a05=(a05+a01);
+  a05=sqrt(a05);
+  a08=(a08/a05);
+  a05=asin(a08);
+  a01=(a03-a05);
+  a13=-3.1415926535897931e+00;
+  a01=(a01+a13);
+  a16=(a01+a00);
+  a16=cos(a16);
+  a12=(a16*a02);
+  a17=0.;
+  a19=arg[2]? arg[2][0] : 0;
+  a19=(a17<a19);
+  a18=arg[0]? arg[0][8] : 0;
+  a14=arg[0]? arg[0][9] : 0;
+  a20=(a14==a17);
+  a20=(!a20);
+  a21=(a00+a13);
+  a05=(a05-a03);
+  a21=(a21-a05);
+  a21=(a21-a09);
+  a13=(a00+a13);
+  a05=sin(a07);
+  a05=(a05*a06);
+  a05=(-a05);
+  a03=cos(a07);
+  a03=(a06*a03);
+  a03=(a10-a03);
+  a05=atan2(a05,a03);
+  a03=(a05-a07);
+  a03=sin(a03);
+  a03=(a06*a03);
+  a22=cos(a00);
+  a22=(a02*a22);
+  a22=(a04-a22);
+  a23=casadi_sq(a22);
+  a00=sin(a00);
+  a24=casadi_sq(a00);
+  a25=casadi_sq(a02);
+  a24=(a24*a25);
+  a23=(a23+a24);
+  a23=sqrt(a23);
+  a03=(a03/a23);
+  a03=asin(a03);
+  a00=(a00*a02);
+  a00=atan2(a00,a22);
+  a03=(a03-a00);
+  a13=(a13-a03);
+  a13=(a13-a05);
+  a21=(a21-a13);
+  a21=(a21*a14);
+  a20=(a20?a21:0);
+  a18=(a18+a20);
+  a20=casadi_fmax(a17,a18);
+  a20=(a19?a20:0);
+  a19=(!a19);
+  a19=(a19?a18:0);
+  a20=(a20+a19);
+  a19=(a12*a20);
+  a18=arg[0]? arg[0][4] : 0;
+  a21=sin(a15);
+  a05=(a18*a21);
+  a03=(a05*a20);
+  a00=(a19+a03);
+  a22=cos(a09);
+  a10=(a10*a22);
+  a01=cos(a01);
+  a04=(a04*a01);
+  a01=arg[1]? arg[1][1] : 0;
+  a22=(a04*a01);
+  a23=(a10*a22);
+  a24=(a12*a01);
+  a07=(a07-a09);
+  a07=cos(a07);
+  a06=(a06*a07);
+  a07=(a24*a06);
+  a23=(a23+a07);
+  a07=(a10*a24);
+  a23=(a23-a07);
+  a07=(a22*a06);
+  a23=(a23-a07);
+  a00=(a00+a23);
+  a07=(a04*a20);
+  a00=(a00-a07);
+  a09=(a05*a10);
+  a25=(a09*a01);
+  a00=(a00-a25);
+  a26=(a05*a06);
+  a27=(a26*a01);
+  a28=(2.*a27);
+  a00=(a00+a28);
+  a28=arg[1]? arg[1][0] : 0;
+  a29=(a26*a28);
+  a00=(a00+a29);
+  a29=sin(a15);
+  a30=(a18*a04);
+  a31=(a29*a30);
+  a32=(a31*a28);
+  a00=(a00+a32);
+  a32=arg[0]? arg[0][7] : 0;
+  a32=(a28*a32);
+  a33=(a32*a06);
+  a00=(a00+a33);
+  a33=(2.*a18);
+  a34=(a29*a33);
+  a35=(a34*a22);
+  a00=(a00+a35);
+  a35=(a06*a20);
+  a00=(a00+a35);
+  a35=(a18*a20);
+  a36=(a29*a35);
+  a00=(a00-a36);
+  a36=(a32*a18);
+  a37=(a29*a36);
+  a00=(a00-a37);
+  a37=(a04*a06);
+  a38=(a37*a28);
+  a00=(a00-a38);
+  a38=casadi_sq(a18);
+  a21=(a21*a38);
+  a38=(a29*a21);
+  a39=3.;
+  a39=(a39*a01);
+  a40=(a38*a39);
+  a00=(a00-a40);
+  a40=(a38*a28);
+  a00=(a00-a40);
+  a34=(a24*a34);
+  a00=(a00-a34);
+  a26=(a26+a31);
+  a31=sin(a15);
+  a21=(a21*a31);
+  a26=(a26+a21);
+  a34=(a10*a04);
+  a26=(a26+a34);
+  a26=(a26-a09);
+  a30=(a30*a31);
+  a26=(a26-a30);
+  a26=(a26-a37);
+  a26=(a26-a38);
+  a06=(a12*a06);
+  a26=(a26+a06);
+  a18=(a12*a18);
+  a06=(a31*a18);
+  a26=(a26+a06);
+  a06=(a12*a10);
+  a26=(a26-a06);
+  a29=(a29*a18);
+  a26=(a26-a29);
+  a00=(a00/a26);
+  if (res[0]!=0) res[0][0]=a00;
+  a07=(a07+a27);
+  a07=(a07+a23);
+  a07=(a07-a19);
+  a07=(a07-a03);
+  a03=-2.;
+  a03=(a03*a25);
+  a07=(a07+a03);
+  a39=(a21*a39);
+  a07=(a07+a39);
+  a21=(a21*a28);
+  a07=(a07+a21);
+  a35=(a35*a31);
+  a07=(a07+a35);
+  a36=(a36*a31);
+  a07=(a07+a36);
+  a31=(a31*a33);
+  a24=(a24*a31);
+  a07=(a07+a24);
+  a34=(a34*a28);
+  a07=(a07+a34);
+  a09=(a09*a28);
+  a07=(a07-a09);
+  a30=(a30*a28);
+  a07=(a07-a30);
+  a30=(a10*a32);
+  a07=(a07-a30);
+  a10=(a10*a20);
+  a07=(a07-a10);
+  a31=(a22*a31);
+  a07=(a07-a31);
+  a07=(a07/a26);
+  if (res[0]!=0) res[0][1]=a07;
+  a28=(a16*a28);
+  a28=(a28*a02);
+  a32=(a32+a22);
+  a32=(a32+a20);
+  a28=(a28-a32);
+  a16=(a16*a01);
+  a16=(a16*a02);
+  a28=(a28+a16);
+  a12=(a12+a05);
+  a12=(a12-a04);
+  a28=(a28/a12);
+  if (res[0]!=0) res[0][2]=a28;
+  a11=casadi_fabs(a11);
+  a12=1.;
+  a11=(a11<=a12);
+  a11=(!a11);
+  a11=(a11?a12:0);
+  a08=casadi_fabs(a08);
+  a08=(a08<=a12);
+  a08=(!a08);
+  a04=2.;
+  a08=(a08?a04:0);
+  a11=(a11+a08);
+  a08=casadi_fabs(a15);
+  a04=1.5707963267948966e+00;
+  a08=(a08<=a04);
+  a05=casadi_fabs(a15);
+  a05=(a05<=a04);
+  a08=(a08&&a05);
+  a15=casadi_fabs(a15);
+  a15=(a15<=a04);
+  a08=(a08&&a15);
+  a08=(!a08);
+  a15=4.;
+  a08=(a08?a15:0);
+  a11=(a11+a08);
+  a08=8.;
+  a00=(a00<a17);
+  a08=(a08*a00);
+  a00=16.;
+  a07=(a07<a17);
+  a00=(a00*a07);
+  a08=(a08+a00);
+  a00=32.;
+  a28=(a28<a17);
+  a00=(a00*a28);
+  a08=(a08+a00);
+  a11=(a11+a08);
+  a08=256.;
+  a14=(a14==a17);
+  a17=(a14?a12:0);
+  a14=(!a14);
+  a13=casadi_fabs(a13);
+  a00=casadi_inf;
+  a13=(a13<a00);
+  a13=(a13?a12:0);
+  a14=(a14?a13:0);
+  a17=(a17+a14);
+  a12=(a12-a17);
+  a08=(a08*a12);
+  a11=(a11+a08);
+  if (res[1]!=0) res[1][0]=a11;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_slope(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f135(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int design_slope_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void design_slope_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void design_slope_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void design_slope_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int design_slope_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int design_slope_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real design_slope_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_slope_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "theta";
+    case 1: return "wl";
+    case 2: return "one_sided";
+    case 3: return "slope";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* design_slope_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "Z";
+    case 1: return "status";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_slope_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s4;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* design_slope_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int design_slope_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int design_slope_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* design_phase_A_bogie_forward:(theta[10],wl[2],one_sided,H)->(M_eq[24],b_eq[4],status,s[2],edge_gap[2],face_angle,psi,points[10]) */
+static int casadi_f136(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -43346,7 +43760,7 @@ static int casadi_f135(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int design_phase_A_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f135(arg, res, iw, w, mem);
+  return casadi_f136(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int design_phase_A_bogie_forward_checkout(void) {
@@ -43437,7 +43851,7 @@ CASADI_SYMBOL_EXPORT int design_phase_A_bogie_forward_work_bytes(casadi_int *sz_
 }
 
 /* design_phase_B_bogie_forward:(theta[10],wl[2],one_sided,H)->(M_eq[24],b_eq[4],status,s[2],edge_gap[2],face_angle,psi,points[10]) */
-static int casadi_f136(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f137(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -44009,7 +44423,7 @@ static int casadi_f136(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int design_phase_B_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f136(arg, res, iw, w, mem);
+  return casadi_f137(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int design_phase_B_bogie_forward_checkout(void) {
@@ -44100,7 +44514,7 @@ CASADI_SYMBOL_EXPORT int design_phase_B_bogie_forward_work_bytes(casadi_int *sz_
 }
 
 /* design_phase_C_bogie_forward:(theta[10],wl[2],one_sided,H)->(M_eq[24],b_eq[4],status,s[2],edge_gap[2],face_angle,psi,points[10]) */
-static int casadi_f137(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f138(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -44627,7 +45041,7 @@ static int casadi_f137(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int design_phase_C_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f137(arg, res, iw, w, mem);
+  return casadi_f138(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int design_phase_C_bogie_forward_checkout(void) {
@@ -44718,7 +45132,7 @@ CASADI_SYMBOL_EXPORT int design_phase_C_bogie_forward_work_bytes(casadi_int *sz_
 }
 
 /* design_phases_bogie_forward:(theta[10],wl[2],one_sided,H)->(M_eq_A[24],b_eq_A[4],status_A,psi_A,points_A[10],face_angle_A,M_eq_B[24],b_eq_B[4],status_B,psi_B,points_B[10],face_angle_B,M_eq_C[24],b_eq_C[4],status_C,psi_C,points_C[10],face_angle_C,psi0) */
-static int casadi_f138(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f139(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -46325,7 +46739,7 @@ static int casadi_f138(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int design_phases_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f138(arg, res, iw, w, mem);
+  return casadi_f139(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int design_phases_bogie_forward_checkout(void) {
@@ -46438,7 +46852,7 @@ CASADI_SYMBOL_EXPORT int design_phases_bogie_forward_work_bytes(casadi_int *sz_a
 }
 
 /* map4096_design_phases_bogie_forward:(theta[10x4096],wl[2x4096],one_sided[1x4096],H[1x4096])->(M_eq_A[24x4096],b_eq_A[4x4096],status_A[1x4096],psi_A[1x4096],points_A[10x4096],face_angle_A[1x4096],M_eq_B[24x4096],b_eq_B[4x4096],status_B[1x4096],psi_B[1x4096],points_B[10x4096],face_angle_B[1x4096],M_eq_C[24x4096],b_eq_C[4x4096],status_C[1x4096],psi_C[1x4096],points_C[10x4096],face_angle_C[1x4096],psi0[1x4096]) */
-static int casadi_f139(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f140(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -46447,7 +46861,7 @@ static int casadi_f139(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+19;
   for (i=0; i<19; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f139(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
     if (arg1[1]) arg1[1]+=2;
     if (arg1[2]) arg1[2]+=1;
@@ -46476,7 +46890,7 @@ static int casadi_f139(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map4096_design_phases_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f139(arg, res, iw, w, mem);
+  return casadi_f140(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_design_phases_bogie_forward_checkout(void) {
@@ -46589,7 +47003,7 @@ CASADI_SYMBOL_EXPORT int map4096_design_phases_bogie_forward_work_bytes(casadi_i
 }
 
 /* map128_design_phases_bogie_forward:(theta[10x128],wl[2x128],one_sided[1x128],H[1x128])->(M_eq_A[24x128],b_eq_A[4x128],status_A[1x128],psi_A[1x128],points_A[10x128],face_angle_A[1x128],M_eq_B[24x128],b_eq_B[4x128],status_B[1x128],psi_B[1x128],points_B[10x128],face_angle_B[1x128],M_eq_C[24x128],b_eq_C[4x128],status_C[1x128],psi_C[1x128],points_C[10x128],face_angle_C[1x128],psi0[1x128]) */
-static int casadi_f140(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f141(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -46598,7 +47012,7 @@ static int casadi_f140(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+19;
   for (i=0; i<19; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f138(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f139(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
     if (arg1[1]) arg1[1]+=2;
     if (arg1[2]) arg1[2]+=1;
@@ -46627,7 +47041,7 @@ static int casadi_f140(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map128_design_phases_bogie_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f140(arg, res, iw, w, mem);
+  return casadi_f141(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_design_phases_bogie_forward_checkout(void) {
@@ -46740,7 +47154,7 @@ CASADI_SYMBOL_EXPORT int map128_design_phases_bogie_forward_work_bytes(casadi_in
 }
 
 /* design_phase_C_rocker_forward:(theta[10],wl[2],one_sided,H)->(M_eq[24],b_eq[4],status,s[2],edge_gap[2],face_angle,psi,points[10]) */
-static int casadi_f141(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f142(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -47263,7 +47677,7 @@ static int casadi_f141(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int design_phase_C_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f141(arg, res, iw, w, mem);
+  return casadi_f142(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int design_phase_C_rocker_forward_checkout(void) {
@@ -47354,7 +47768,7 @@ CASADI_SYMBOL_EXPORT int design_phase_C_rocker_forward_work_bytes(casadi_int *sz
 }
 
 /* design_phase_B_rocker_forward:(theta[10],wl[2],one_sided,H)->(M_eq[24],b_eq[4],status,s[2],edge_gap[2],face_angle,psi,points[10]) */
-static int casadi_f142(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f143(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -47923,7 +48337,7 @@ static int casadi_f142(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int design_phase_B_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f142(arg, res, iw, w, mem);
+  return casadi_f143(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int design_phase_B_rocker_forward_checkout(void) {
@@ -48014,7 +48428,7 @@ CASADI_SYMBOL_EXPORT int design_phase_B_rocker_forward_work_bytes(casadi_int *sz
 }
 
 /* design_phase_A_rocker_forward:(theta[10],wl[2],one_sided,H)->(M_eq[24],b_eq[4],status,s[2],edge_gap[2],face_angle,psi,points[10]) */
-static int casadi_f143(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f144(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -48583,7 +48997,7 @@ static int casadi_f143(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int design_phase_A_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f143(arg, res, iw, w, mem);
+  return casadi_f144(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int design_phase_A_rocker_forward_checkout(void) {
@@ -48674,7 +49088,7 @@ CASADI_SYMBOL_EXPORT int design_phase_A_rocker_forward_work_bytes(casadi_int *sz
 }
 
 /* design_phases_rocker_forward:(theta[10],wl[2],one_sided,H)->(M_eq_C[24],b_eq_C[4],status_C,psi_C,points_C[10],face_angle_C,M_eq_B[24],b_eq_B[4],status_B,psi_B,points_B[10],face_angle_B,M_eq_A[24],b_eq_A[4],status_A,psi_A,points_A[10],face_angle_A,psi0) */
-static int casadi_f144(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f145(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -50282,7 +50696,7 @@ static int casadi_f144(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int design_phases_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f144(arg, res, iw, w, mem);
+  return casadi_f145(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int design_phases_rocker_forward_checkout(void) {
@@ -50395,7 +50809,7 @@ CASADI_SYMBOL_EXPORT int design_phases_rocker_forward_work_bytes(casadi_int *sz_
 }
 
 /* map4096_design_phases_rocker_forward:(theta[10x4096],wl[2x4096],one_sided[1x4096],H[1x4096])->(M_eq_C[24x4096],b_eq_C[4x4096],status_C[1x4096],psi_C[1x4096],points_C[10x4096],face_angle_C[1x4096],M_eq_B[24x4096],b_eq_B[4x4096],status_B[1x4096],psi_B[1x4096],points_B[10x4096],face_angle_B[1x4096],M_eq_A[24x4096],b_eq_A[4x4096],status_A[1x4096],psi_A[1x4096],points_A[10x4096],face_angle_A[1x4096],psi0[1x4096]) */
-static int casadi_f145(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f146(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -50404,7 +50818,7 @@ static int casadi_f145(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+19;
   for (i=0; i<19; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
-    if (casadi_f144(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f145(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
     if (arg1[1]) arg1[1]+=2;
     if (arg1[2]) arg1[2]+=1;
@@ -50433,7 +50847,7 @@ static int casadi_f145(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map4096_design_phases_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f145(arg, res, iw, w, mem);
+  return casadi_f146(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map4096_design_phases_rocker_forward_checkout(void) {
@@ -50546,7 +50960,7 @@ CASADI_SYMBOL_EXPORT int map4096_design_phases_rocker_forward_work_bytes(casadi_
 }
 
 /* map128_design_phases_rocker_forward:(theta[10x128],wl[2x128],one_sided[1x128],H[1x128])->(M_eq_C[24x128],b_eq_C[4x128],status_C[1x128],psi_C[1x128],points_C[10x128],face_angle_C[1x128],M_eq_B[24x128],b_eq_B[4x128],status_B[1x128],psi_B[1x128],points_B[10x128],face_angle_B[1x128],M_eq_A[24x128],b_eq_A[4x128],status_A[1x128],psi_A[1x128],points_A[10x128],face_angle_A[1x128],psi0[1x128]) */
-static int casadi_f146(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f147(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
@@ -50555,7 +50969,7 @@ static int casadi_f146(const casadi_real** arg, casadi_real** res, casadi_int* i
   res1 = res+19;
   for (i=0; i<19; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
-    if (casadi_f144(arg1, res1, iw, w, 0)) return 1;
+    if (casadi_f145(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
     if (arg1[1]) arg1[1]+=2;
     if (arg1[2]) arg1[2]+=1;
@@ -50584,7 +50998,7 @@ static int casadi_f146(const casadi_real** arg, casadi_real** res, casadi_int* i
 }
 
 CASADI_SYMBOL_EXPORT int map128_design_phases_rocker_forward(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f146(arg, res, iw, w, mem);
+  return casadi_f147(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int map128_design_phases_rocker_forward_checkout(void) {

@@ -1,7 +1,8 @@
-"""The step phases and the flat ground of a design: ``design_phase_<wheel>_<direction>``
-(one phase, for the design NLP's exact derivatives), ``design_phases_<direction>`` (the
-three phases, a row kernel) and ``design_flat`` (a row kernel), whose every input is a
-row input (one design per row), for :mod:`rbtools.step.designs`.
+"""The step phases, the flat ground and a uniform slope of a design:
+``design_phase_<wheel>_<direction>`` (one phase) and ``design_slope`` for the design
+NLP's exact derivatives, ``design_phases_<direction>`` (the three phases) and
+``design_flat``, row kernels whose every input is a row input (one design per row), for
+:mod:`rbtools.step.designs` and :mod:`rbtools.design.nlp`.
 
 A design is ``theta`` (the Rover fields L1, L2, L3, L4, r, gamma, beta, e,
 spring_preload, spring_k: m, rad, N*m, N*m/rad), ``wl = (W_b, W_w)`` (N) and
@@ -136,3 +137,36 @@ def build_design_flat(built: Callable):
         "row_inputs": names_in,
     }
     return f, meta
+
+
+def build_design_slope(built: Callable):
+    """One design on a uniform slope of ``slope`` rad (positive: the ground rising toward
+    the rear): its flat pose turned about wheel A's contact (the suspension does not
+    articulate), the contacts at ``h_i = x_i sin(slope)`` with ``x_i`` their flat-ground
+    abscissae, every tangent angle the slope; the vertical reactions (line "contact")
+    and their status, ``reactions_rows_contact``'s."""
+    theta, wl, one_sided = syms = _symbols()[:3]
+    slope = ca.MX.sym("slope")
+    geom, loads, M_k0, k = _split(theta, wl)
+    z3 = ca.DM.zeros(3)
+    pts = built("pose").call({"geom": geom, "h": z3, "alpha": z3})["points"]
+    out = _hoisted_call(
+        built,
+        "reactions_rows_contact",
+        {"geom": geom, "loads": loads, "spring": ca.vertcat(M_k0, k, one_sided)},
+        {"h": ca.vertcat(pts[0], pts[2], pts[4]) * ca.sin(slope), "alpha": ca.repmat(slope, 3)},
+    )
+    names_in = [*list(DESIGN_INPUTS)[:3], "slope"]
+    f = ca.Function(
+        "design_slope", [*syms, slope], [out["Z"], out["status"]], names_in, ["Z", "status"]
+    )
+    meta = {
+        "doc": "A design on a uniform slope (rad, positive rising toward the rear; theta, "
+        "wl, one_sided as `design_phases_<direction>`), for the design NLP: the "
+        "flat pose turned about wheel A's contact, contacts at h_i = x_i sin(slope) (x_i "
+        "the flat pose's, `pose`), tangent angles the slope; Z (N) the vertical reactions "
+        "of A, B, C and status from `reactions_rows_contact` (line contact).",
+        "inputs": {**{n: DESIGN_INPUTS[n] for n in names_in[:3]}, "slope": ["slope"]},
+        "outputs": {"Z": 3, "status": 1},
+    }
+    return f.expand(), meta

@@ -23,7 +23,7 @@ import numpy as np
 
 from rbtools import assumptions as asm
 from rbtools.design.problem import ENVELOPE
-from rbtools.kernels.artifacts import function, manifest
+from rbtools.kernels.artifacts import function
 from rbtools.step.designs import DESIGN_FIELDS, flat_model, h_max_expr, phase_model
 from rbtools.step.phase import Direction
 
@@ -312,25 +312,11 @@ def flat_block(st, theta, wl, os_, v, P, envelope, g, names, lb, ub) -> dict:
 
 def slope_reactions(theta, wl, os_, slope):
     """The vertical reactions (3, N) on a uniform slope of ``slope`` rad (positive: the
-    ground rising toward the rear), from the generated ``reactions_rows_contact``: the
-    flat pose turned about wheel A's contact (the suspension does not articulate), its
-    contacts at ``h_i = x_i sin(slope)`` with ``x_i`` their flat-ground abscissae (the
-    generated ``pose``), every tangent angle the slope (as
-    :func:`rbtools.statics.reactions_on_slope`)."""
-    geom = theta[0:7]
-    lds = ca.vertcat(wl[0], wl[1], theta[7])
-    spring = ca.vertcat(theta[8], theta[9], os_)
-    pts = flat_model(theta, wl, os_)["points"]
-    h = ca.vertcat(pts[0], pts[2], pts[4]) * ca.sin(slope)
-    alpha = ca.vertcat(slope, slope, slope)
-    name = "reactions_rows_contact"
-    c = function(manifest()["functions"][name]["consts"]).call(
-        {"geom": geom, "loads": lds, "spring": spring}
-    )["c"]
-    out = function(name).call(
-        {"c": c, "geom": geom, "h": h, "alpha": alpha, "loads": lds, "spring": spring}
-    )
-    return out["Z"]
+    ground rising toward the rear), from the generated ``design_slope``: the flat pose
+    turned about wheel A's contact (the suspension does not articulate), every tangent
+    angle the slope (as :func:`rbtools.statics.reactions_on_slope`)."""
+    ins = {"theta": theta, "wl": wl, "one_sided": os_, "slope": slope}
+    return function("design_slope").call(ins)["Z"]
 
 
 def slope_rows(st, theta, wl, os_, s, P, p, g, names, lb, ub) -> None:

@@ -2,9 +2,10 @@
 the payload position and the spring over the generated model.
 
 :func:`optimise_design` builds a CasADi NLP whose constraints are the generated
-functions themselves (``step_phase_<wheel>_<direction>`` with its hoisted ``_consts``,
-``pose``, ``reactions_rows_contact``; :mod:`rbtools.step.designs`) called on CasADi
-symbols: every gradient and Hessian IPOPT uses is CasADi's exact automatic derivative
+functions themselves (the design functions ``design_phase_<wheel>_<direction>``,
+``design_flat`` and ``design_slope``, the step phases, ``pose`` and
+``reactions_rows_contact`` on a design's own inputs; :mod:`rbtools.step.designs`) called
+on CasADi symbols: every gradient and Hessian IPOPT uses is CasADi's exact automatic derivative
 of the symbolic model, not a finite difference.  It is solved with IPOPT
 (``casadi.nlpsol("ipopt")``) from several starts.
 

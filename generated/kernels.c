@@ -42237,7 +42237,7 @@ CASADI_SYMBOL_EXPORT int min_preload_zero_C_rocker_forward_consts_work_bytes(cas
   return 0;
 }
 
-/* design_flat:(theta[10],wl[2],one_sided)->(Z[3],status,s[2],points[10],psi) */
+/* design_flat:(theta[10],wl[2],one_sided)->(Z[3],status,s[2],points[10],psi,h_max) */
 static int casadi_f132(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -42426,64 +42426,77 @@ static int casadi_f132(const casadi_real** arg, casadi_real** res, casadi_int* i
   a01=(a06*a01);
   a01=(a09-a01);
   a10=atan2(a10,a01);
-  a07=(a10-a07);
-  a01=sin(a07);
-  a01=(a06*a01);
-  a13=cos(a00);
-  a13=(a02*a13);
-  a13=(a04-a13);
-  a23=casadi_sq(a13);
-  a17=sin(a00);
-  a05=casadi_sq(a17);
-  a22=casadi_sq(a02);
-  a05=(a05*a22);
-  a23=(a23+a05);
-  a23=sqrt(a23);
-  a23=(a01/a23);
-  a05=(-a23);
-  if (res[2]!=0) res[2][1]=a05;
+  a01=(a10-a07);
+  a13=sin(a01);
+  a13=(a06*a13);
+  a23=cos(a00);
+  a23=(a02*a23);
+  a23=(a04-a23);
+  a17=casadi_sq(a23);
+  a05=sin(a00);
+  a22=casadi_sq(a05);
+  a21=casadi_sq(a02);
+  a22=(a22*a21);
+  a17=(a17+a22);
+  a17=sqrt(a17);
+  a17=(a13/a17);
+  a22=(-a17);
+  if (res[2]!=0) res[2][1]=a22;
   if (res[3]!=0) res[3][0]=a14;
   a14=arg[0]? arg[0][4] : 0;
   if (res[3]!=0) res[3][1]=a14;
-  a05=cos(a10);
-  a05=(a09*a05);
-  a07=cos(a07);
-  a06=(a06*a07);
-  a06=(a05-a06);
-  if (res[3]!=0) res[3][2]=a06;
-  a06=sin(a10);
-  a09=(a09*a06);
-  a14=(a14-a09);
-  a01=(a01+a14);
-  if (res[3]!=0) res[3][3]=a01;
-  a17=(a17*a02);
-  a17=atan2(a17,a13);
-  a13=(a17+a00);
-  a23=asin(a23);
-  a13=(a13-a23);
-  a01=cos(a13);
-  a01=(a02*a01);
-  a01=(a05-a01);
+  a22=cos(a10);
+  a22=(a09*a22);
+  a01=cos(a01);
+  a01=(a06*a01);
+  a01=(a22-a01);
+  if (res[3]!=0) res[3][2]=a01;
+  a01=sin(a10);
+  a01=(a09*a01);
+  a01=(a14-a01);
+  a13=(a13+a01);
+  if (res[3]!=0) res[3][3]=a13;
+  a05=(a05*a02);
+  a05=atan2(a05,a23);
+  a23=(a05+a00);
+  a17=asin(a17);
   a23=(a23-a17);
-  a17=cos(a23);
-  a17=(a04*a17);
-  a17=(a01+a17);
-  if (res[3]!=0) res[3][4]=a17;
-  a13=sin(a13);
-  a02=(a02*a13);
-  a02=(a14+a02);
-  a13=sin(a23);
-  a04=(a04*a13);
+  a13=cos(a23);
+  a13=(a02*a13);
+  a13=(a22-a13);
+  a17=(a17-a05);
+  a05=cos(a17);
+  a05=(a04*a05);
+  a05=(a13+a05);
+  if (res[3]!=0) res[3][4]=a05;
+  a23=sin(a23);
+  a02=(a02*a23);
+  a02=(a01+a02);
+  a23=sin(a17);
+  a04=(a04*a23);
   a04=(a02+a04);
   if (res[3]!=0) res[3][5]=a04;
-  if (res[3]!=0) res[3][6]=a01;
+  if (res[3]!=0) res[3][6]=a13;
   if (res[3]!=0) res[3][7]=a02;
-  if (res[3]!=0) res[3][8]=a05;
-  if (res[3]!=0) res[3][9]=a14;
+  if (res[3]!=0) res[3][8]=a22;
+  if (res[3]!=0) res[3][9]=a01;
   a00=(a00+a11);
-  a00=(a00-a23);
+  a00=(a00-a17);
   a00=(a00-a10);
   if (res[4]!=0) res[4][0]=a00;
+  a00=casadi_sq(a09);
+  a10=casadi_sq(a06);
+  a00=(a00+a10);
+  a14=casadi_sq(a14);
+  a00=(a00-a14);
+  a14=-2.;
+  a14=(a14*a09);
+  a14=(a14*a06);
+  a07=cos(a07);
+  a14=(a14*a07);
+  a00=(a00+a14);
+  a00=sqrt(a00);
+  if (res[5]!=0) res[5][0]=a00;
   return 0;
 }
 
@@ -42506,7 +42519,7 @@ CASADI_SYMBOL_EXPORT void design_flat_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int design_flat_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int design_flat_n_out(void) { return 5;}
+CASADI_SYMBOL_EXPORT casadi_int design_flat_n_out(void) { return 6;}
 
 CASADI_SYMBOL_EXPORT casadi_real design_flat_default_in(casadi_int i) {
   switch (i) {
@@ -42530,6 +42543,7 @@ CASADI_SYMBOL_EXPORT const char* design_flat_name_out(casadi_int i) {
     case 2: return "s";
     case 3: return "points";
     case 4: return "psi";
+    case 5: return "h_max";
     default: return 0;
   }
 }
@@ -42550,13 +42564,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* design_flat_sparsity_out(casadi_int i) {
     case 2: return casadi_s4;
     case 3: return casadi_s5;
     case 4: return casadi_s3;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int design_flat_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3;
-  if (sz_res) *sz_res = 5;
+  if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
   return 0;
@@ -42564,21 +42579,21 @@ CASADI_SYMBOL_EXPORT int design_flat_work(casadi_int *sz_arg, casadi_int* sz_res
 
 CASADI_SYMBOL_EXPORT int design_flat_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 5*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* map4096_design_flat:(theta[10x4096],wl[2x4096],one_sided[1x4096])->(Z[3x4096],status[1x4096],s[2x4096],points[10x4096],psi[1x4096]) */
+/* map4096_design_flat:(theta[10x4096],wl[2x4096],one_sided[1x4096])->(Z[3x4096],status[1x4096],s[2x4096],points[10x4096],psi[1x4096],h_max[1x4096]) */
 static int casadi_f133(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
   arg1 = arg+3;
   for (i=0; i<3; ++i) arg1[i]=arg[i];
-  res1 = res+5;
-  for (i=0; i<5; ++i) res1[i]=res[i];
+  res1 = res+6;
+  for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<4096; ++i) {
     if (casadi_f132(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
@@ -42589,6 +42604,7 @@ static int casadi_f133(const casadi_real** arg, casadi_real** res, casadi_int* i
     if (res1[2]) res1[2]+=2;
     if (res1[3]) res1[3]+=10;
     if (res1[4]) res1[4]+=1;
+    if (res1[5]) res1[5]+=1;
   }
   return 0;
 }
@@ -42612,7 +42628,7 @@ CASADI_SYMBOL_EXPORT void map4096_design_flat_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int map4096_design_flat_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int map4096_design_flat_n_out(void) { return 5;}
+CASADI_SYMBOL_EXPORT casadi_int map4096_design_flat_n_out(void) { return 6;}
 
 CASADI_SYMBOL_EXPORT casadi_real map4096_design_flat_default_in(casadi_int i) {
   switch (i) {
@@ -42636,6 +42652,7 @@ CASADI_SYMBOL_EXPORT const char* map4096_design_flat_name_out(casadi_int i) {
     case 2: return "s";
     case 3: return "points";
     case 4: return "psi";
+    case 5: return "h_max";
     default: return 0;
   }
 }
@@ -42656,13 +42673,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* map4096_design_flat_sparsity_out(casadi_i
     case 2: return casadi_s35;
     case 3: return casadi_s37;
     case 4: return casadi_s13;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int map4096_design_flat_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6;
-  if (sz_res) *sz_res = 10;
+  if (sz_res) *sz_res = 12;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 27;
   return 0;
@@ -42670,21 +42688,21 @@ CASADI_SYMBOL_EXPORT int map4096_design_flat_work(casadi_int *sz_arg, casadi_int
 
 CASADI_SYMBOL_EXPORT int map4096_design_flat_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 10*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 12*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 27*sizeof(casadi_real);
   return 0;
 }
 
-/* map128_design_flat:(theta[10x128],wl[2x128],one_sided[1x128])->(Z[3x128],status[1x128],s[2x128],points[10x128],psi[1x128]) */
+/* map128_design_flat:(theta[10x128],wl[2x128],one_sided[1x128])->(Z[3x128],status[1x128],s[2x128],points[10x128],psi[1x128],h_max[1x128]) */
 static int casadi_f134(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
   const casadi_real* *arg1;
   arg1 = arg+3;
   for (i=0; i<3; ++i) arg1[i]=arg[i];
-  res1 = res+5;
-  for (i=0; i<5; ++i) res1[i]=res[i];
+  res1 = res+6;
+  for (i=0; i<6; ++i) res1[i]=res[i];
   for (i=0; i<128; ++i) {
     if (casadi_f132(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=10;
@@ -42695,6 +42713,7 @@ static int casadi_f134(const casadi_real** arg, casadi_real** res, casadi_int* i
     if (res1[2]) res1[2]+=2;
     if (res1[3]) res1[3]+=10;
     if (res1[4]) res1[4]+=1;
+    if (res1[5]) res1[5]+=1;
   }
   return 0;
 }
@@ -42718,7 +42737,7 @@ CASADI_SYMBOL_EXPORT void map128_design_flat_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int map128_design_flat_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int map128_design_flat_n_out(void) { return 5;}
+CASADI_SYMBOL_EXPORT casadi_int map128_design_flat_n_out(void) { return 6;}
 
 CASADI_SYMBOL_EXPORT casadi_real map128_design_flat_default_in(casadi_int i) {
   switch (i) {
@@ -42742,6 +42761,7 @@ CASADI_SYMBOL_EXPORT const char* map128_design_flat_name_out(casadi_int i) {
     case 2: return "s";
     case 3: return "points";
     case 4: return "psi";
+    case 5: return "h_max";
     default: return 0;
   }
 }
@@ -42762,13 +42782,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* map128_design_flat_sparsity_out(casadi_in
     case 2: return casadi_s40;
     case 3: return casadi_s42;
     case 4: return casadi_s17;
+    case 5: return casadi_s17;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int map128_design_flat_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6;
-  if (sz_res) *sz_res = 10;
+  if (sz_res) *sz_res = 12;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 27;
   return 0;
@@ -42776,7 +42797,7 @@ CASADI_SYMBOL_EXPORT int map128_design_flat_work(casadi_int *sz_arg, casadi_int*
 
 CASADI_SYMBOL_EXPORT int map128_design_flat_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 10*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 12*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 27*sizeof(casadi_real);
   return 0;

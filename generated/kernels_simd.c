@@ -18918,6 +18918,7 @@ void design_flat_soa(long n, const double *shared, const double *const *rows,
   double *restrict out14 = outs[14];
   double *restrict out15 = outs[15];
   double *restrict out16 = outs[16];
+  double *restrict out17 = outs[17];
   const double v31 = -3.141592653589793;
   const double v36 = 0.0;
   const double v145 = 1.0;
@@ -18927,6 +18928,7 @@ void design_flat_soa(long n, const double *shared, const double *const *rows,
   const double v157 = 32.0;
   const double v162 = 256.0;
   const double v167 = INFINITY;
+  const double v247 = -2.0;
   #pragma omp simd
   for (long r = 0; r < n; ++r) {
     const double v0 = row6[r];
@@ -19162,6 +19164,18 @@ void design_flat_soa(long n, const double *shared, const double *const *rows,
     const double v239 = (v238 - v222);
     const double v240 = (v239 - v183);
     out16[r] = v240;
+    const double v242 = (v14 * v14);
+    const double v243 = (v9 * v9);
+    const double v244 = (v242 + v243);
+    const double v245 = (v201 * v201);
+    const double v246 = (v244 - v245);
+    const double v248 = (v247 * v14);
+    const double v249 = (v248 * v9);
+    const double v250 = cos(v10 + 0.0);
+    const double v251 = (v249 * v250);
+    const double v252 = (v246 + v251);
+    const double v253 = sqrt(v252);
+    out17[r] = v253;
   }
 }
 

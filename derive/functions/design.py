@@ -110,8 +110,8 @@ def build_design_phases(direction: str, built: Callable):
 
 def build_design_flat(built: Callable):
     """One design standing on flat ground: the vertical reactions (line "contact", the
-    spring moment its preload) and their status, ``reactions_rows_contact``'s, and the
-    flat pose's reach ratios, points and bogie angle, ``pose``'s."""
+    spring moment its preload) and their status, ``reactions_rows_contact``'s, the flat
+    pose's reach ratios, points and bogie angle, ``pose``'s, and Eq. 20's ``h_max``."""
     theta, wl, one_sided = syms = _symbols()[:3]
     geom, loads, M_k0, k = _split(theta, wl)
     z3 = ca.DM.zeros(3)
@@ -122,16 +122,17 @@ def build_design_flat(built: Callable):
         {"h": z3, "alpha": z3},
     )
     pose = built("pose").call({"geom": geom, "h": z3, "alpha": z3})
+    h_max = built("h_max").call({"geom": geom})["h_max"]
     names_in = list(DESIGN_INPUTS)[:3]
-    names_out = ["Z", "status", "s", "points", "psi"]
-    outs = [out["Z"], out["status"], pose["s"], pose["points"], pose["psi"]]
+    names_out = ["Z", "status", "s", "points", "psi", "h_max"]
+    outs = [out["Z"], out["status"], pose["s"], pose["points"], pose["psi"], h_max]
     f = ca.Function("design_flat", syms, outs, names_in, names_out).expand()
     meta = {
         "doc": "A design on flat ground, every input a row input (theta, wl, one_sided as "
         "`design_phases_<direction>`): Z (N) the vertical reactions of A, B, C and status "
         "from `reactions_rows_contact` (line contact, the spring moment the preload); s "
         "= (s4, s5), points (A, B, C, D, E as (x, z), m, wheel A's centre at x = 0) and psi "
-        "(psi0, rad) of the flat pose, from `pose`.",
+        "(psi0, rad) of the flat pose, from `pose`; h_max (m) Eq. 20's limit, `h_max`.",
         "inputs": {n: DESIGN_INPUTS[n] for n in names_in},
         "outputs": {n: int(f.nnz_out(i)) for i, n in enumerate(names_out)},
         "row_inputs": names_in,

@@ -176,11 +176,11 @@ class DesignRows:
         return self.wl[:, 0] + 3 * self.wl[:, 1]
 
     def h_max(self) -> np.ndarray:
-        """Eq. 20 per design (m), NaN where ``r`` is not smaller than the bogie span."""
-        L1, L2, r, g = (self.theta[:, i] for i in (0, 1, 4, 5))
-        p = np.sqrt(L1**2 + L2**2 - 2 * L1 * L2 * np.cos(g))
+        """Eq. 20 per design (m), the generated ``h_max`` (``design_flat``'s), NaN where
+        ``r`` is not smaller than the bogie span."""
+        h = np.ravel(evaluate_rows("design_flat", {}, _design_inputs(self), len(self))["h_max"])
         with np.errstate(invalid="ignore"):
-            return np.where(r < p, p * np.cos(np.arcsin(np.minimum(r / p, 1.0))), np.nan)
+            return np.where(h > 0, h, np.nan)
 
 
 def design_rows(rovers, mass_model: asm.MassModel = asm.MASS_MODEL, **columns) -> DesignRows:

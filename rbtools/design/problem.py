@@ -90,6 +90,79 @@ def start_points(n: int, lo: np.ndarray, hi: np.ndarray, x0: np.ndarray, seed: i
     return np.array(pts)
 
 
+#: what a constraint's level must be: a length (m) for the envelope and ``min_height``
+_LENGTH_LEVELS = (*ENVELOPE, "min_height")
+
+
+def _raise_first(checks) -> None:
+    """Raise ValueError with the message of the first ``(failed, message)`` of
+    ``checks`` whose ``failed`` is true.  ``checks`` is consumed in order and no
+    further, so a generator's later checks may rely on the earlier ones."""
+    for failed, message in checks:
+        if failed:
+            raise ValueError(message)
+
+
+def _is_real(v) -> bool:
+    """``v`` is a plain int or float (a bool is not a number here)."""
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _variable_checks(objective, variables: tuple):
+    """The checks ``(failed, message)`` of the objective and the design variables."""
+    bad = [v for v in variables if v not in DESIGN_VARIABLES]
+    yield (
+        bad or len(set(variables)) != len(variables),
+        f"variables must be distinct names among {', '.join(DESIGN_VARIABLES)}, got {variables!r}",
+    )
+    yield not variables, "variables must name at least one design variable"
+    yield (
+        objective == "min_preload" and "spring_preload" in variables,
+        "variables must not include spring_preload with objective 'min_preload' (the "
+        "preload is the objective)",
+    )
+
+
+def _level_ok(c: str, v) -> bool:
+    """The level ``v`` of constraint ``c`` is a finite number >= 0, and > 0 for a
+    length (m)."""
+    return _is_real(v) and math.isfinite(v) and v >= 0 and not (c in _LENGTH_LEVELS and v <= 0)
+
+
+def _constraint_checks(cons: dict):
+    """The checks ``(failed, message)`` of the constraints: known names, valid levels,
+    the band of the pivot's height (m) not upside down."""
+    bad = [c for c in cons if c not in CONSTRAINTS]
+    yield bad, f"constraints must be among {', '.join(CONSTRAINTS)}, got {bad}"
+    for c, v in cons.items():
+        limit = "a positive length in m" if c in _LENGTH_LEVELS else "a number >= 0"
+        yield not _level_ok(c, v), f"constraints[{c!r}] must be {limit}, got {v!r}"
+    lo, hi = cons.get("min_pivot_height"), cons.get("max_pivot_height")
+    yield (
+        lo is not None and hi is not None and lo > hi,
+        f"constraints['min_pivot_height'] = {lo!r} m is above "
+        f"constraints['max_pivot_height'] = {hi!r} m",
+    )
+
+
+def _condition_checks(friction, face_friction, step_height):
+    """The checks ``(failed, message)`` of the frictions (coefficients in ``[0,
+    FRICTION_MAX]``, the face's may be None) and the step height (None or > 0 m)."""
+    for name, v in (("friction", friction), ("face_friction", face_friction)):
+        yield (
+            not (v is None and name == "face_friction")
+            and not (_is_real(v) and 0 <= v <= FRICTION_MAX),
+            f"{name} must be a coefficient in [0, {FRICTION_MAX:g}], got {v!r}",
+        )
+    yield (
+        step_height is not None
+        and not (
+            isinstance(step_height, (int, float)) and step_height > 0 and math.isfinite(step_height)
+        ),
+        f"step_height must be a positive height in m, got {step_height!r}",
+    )
+
+
 def check_objective(objective, variables, constraints, friction, face_friction, step_height):
     """The objective's inputs checked: ``(variables as a tuple, constraints as a dict)``,
     or ValueError naming the input."""
@@ -98,49 +171,10 @@ def check_objective(objective, variables, constraints, friction, face_friction, 
             f"objective must be one of {', '.join(map(repr, OBJECTIVES))}, got {objective!r}"
         )
     variables = tuple(variables)
-    bad = [v for v in variables if v not in DESIGN_VARIABLES]
-    if bad or len(set(variables)) != len(variables):
-        raise ValueError(
-            f"variables must be distinct names among {', '.join(DESIGN_VARIABLES)}, "
-            f"got {variables!r}"
-        )
-    if not variables:
-        raise ValueError("variables must name at least one design variable")
-    if objective == "min_preload" and "spring_preload" in variables:
-        raise ValueError(
-            "variables must not include spring_preload with objective 'min_preload' (the "
-            "preload is the objective)"
-        )
+    _raise_first(_variable_checks(objective, variables))
     cons = dict(constraints or {})
-    bad = [c for c in cons if c not in CONSTRAINTS]
-    if bad:
-        raise ValueError(f"constraints must be among {', '.join(CONSTRAINTS)}, got {bad}")
-    for c, v in cons.items():
-        positive = c in ENVELOPE or c == "min_height"
-        if (
-            isinstance(v, bool)
-            or not isinstance(v, (int, float))
-            or not math.isfinite(v)
-            or v < 0
-            or (positive and v <= 0)
-        ):
-            limit = "a positive length in m" if positive else "a number >= 0"
-            raise ValueError(f"constraints[{c!r}] must be {limit}, got {v!r}")
-    lo, hi = cons.get("min_pivot_height"), cons.get("max_pivot_height")
-    if lo is not None and hi is not None and lo > hi:
-        raise ValueError(
-            f"constraints['min_pivot_height'] = {lo!r} m is above "
-            f"constraints['max_pivot_height'] = {hi!r} m"
-        )
-    for name, v in (("friction", friction), ("face_friction", face_friction)):
-        if v is None and name == "face_friction":
-            continue
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 <= v <= FRICTION_MAX:
-            raise ValueError(f"{name} must be a coefficient in [0, {FRICTION_MAX:g}], got {v!r}")
-    if step_height is not None and not (
-        isinstance(step_height, (int, float)) and step_height > 0 and math.isfinite(step_height)
-    ):
-        raise ValueError(f"step_height must be a positive height in m, got {step_height!r}")
+    _raise_first(_constraint_checks(cons))
+    _raise_first(_condition_checks(friction, face_friction, step_height))
     return variables, cons
 
 

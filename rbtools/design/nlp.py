@@ -16,7 +16,7 @@ from __future__ import annotations
 import functools
 import math
 import threading
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import casadi as ca
 import numpy as np
@@ -137,7 +137,63 @@ def climb_block(st, theta, wl, os_, H, f, ff, Fs, Ls, label, X, g, names, lb, ub
             ub.append(math.inf)
 
 
-def _build(st: Structure) -> NLP:
+@dataclass(frozen=True)
+class _Symbols:
+    """The CasADi symbols of one design NLP (:func:`_build`).
+
+    Attributes
+    ----------
+    st : Structure
+    p : MX
+        The parameter vector (:data:`P_NAMES`, then the checked heights' ``(a, b)``).
+    P : dict
+        ``{name: p[i]}`` of :data:`P_NAMES`.
+    u : MX
+        The design variables, scaled (``scale:<name>`` times ``u`` is SI).
+    v : MX
+        The objective variable, scaled (``scale:value`` times ``v``: m, rad, N*m or -).
+    theta : MX
+        Every design field of :data:`DESIGN_FIELDS`, SI: a variable, the objective's
+        preload or a parameter.
+    wl : MX
+        The loads ``(W_b, W_w)`` (N).
+    os_ : MX
+        1 for a one-sided spring, else 0.
+    """
+
+    st: Structure
+    p: ca.MX
+    P: dict
+    u: ca.MX
+    v: ca.MX
+    theta: ca.MX
+    wl: ca.MX
+    os_: ca.MX
+
+
+@dataclass(frozen=True)
+class _Rows:
+    """What the blocks of the NLP collect: the contact forces' variables ``X``, the
+    constraint rows ``g`` with their ``names`` and bounds ``lb <= g <= ub``, and the
+    force blocks' ``(label, index in X)``."""
+
+    X: list = field(default_factory=list)
+    g: list = field(default_factory=list)
+    names: list = field(default_factory=list)
+    lb: list = field(default_factory=list)
+    ub: list = field(default_factory=list)
+    blocks: list = field(default_factory=list)
+
+    def add(self, row, name: str, lower: float, upper: float) -> None:
+        """One constraint row ``lower <= row <= upper``."""
+        self.g.append(row)
+        self.names.append(name)
+        self.lb.append(lower)
+        self.ub.append(upper)
+
+
+def _symbols(st: Structure) -> _Symbols:
+    """The parameters, the variables and the design fields of the NLP of ``st``."""
     p = ca.MX.sym("p", len(P_NAMES) + 2 * st.n_heights)
     P = {n: p[i] for i, n in enumerate(P_NAMES)}
     u = ca.MX.sym("u", len(st.variables))
@@ -152,70 +208,65 @@ def _build(st: Structure) -> NLP:
             theta_l.append(P[f"theta:{name}"])
     theta = ca.vertcat(*theta_l)
     wl = ca.vertcat(P["W_b"], P["W_w"])
-    os_ = P["one_sided"]
-    Fs, Ls, Vs = P["scale:force"], P["scale:length"], P["scale:value"]
-    X, g, names, lb, ub, blocks = [], [], [], [], [], []
+    return _Symbols(st, p, P, u, v, theta, wl, P["one_sided"])
+
+
+def _climb(sym: _Symbols, rows: _Rows, H, f, ff, label: str) -> None:
+    """:func:`climb_block` at step height ``H`` (m) with the frictions ``f`` (ground)
+    and ``ff`` (face)."""
+    climb_block(
+        sym.st,
+        sym.theta,
+        sym.wl,
+        sym.os_,
+        H,
+        f,
+        ff,
+        sym.P["scale:force"],
+        sym.P["scale:length"],
+        label,
+        rows.X,
+        rows.g,
+        rows.names,
+        rows.lb,
+        rows.ub,
+        rows.blocks,
+    )
+
+
+def _objective_rows(sym: _Symbols, rows: _Rows):
+    """The rows that define the objective (the phases at its checked heights or its
+    step, the slopes, Eq. 20) and the objective IPOPT minimises (``-v`` where the
+    objective is maximised)."""
+    st, P, p, v = sym.st, sym.P, sym.p, sym.v
     f, ff = P["friction"], P["face_friction"]
     if st.objective == "climbable_height":
-        h = Vs * v
+        h = P["scale:value"] * v
         for m in range(st.n_heights):
-            climb_block(
-                st,
-                theta,
-                wl,
-                os_,
-                checked_height(p, m, h, theta),
-                f,
-                ff,
-                Fs,
-                Ls,
-                f"h#{m}",
-                X,
-                g,
-                names,
-                lb,
-                ub,
-                blocks,
-            )
-        g.append((h_max_expr(theta) - h) / Ls)
-        names.append("h <= h_max (Eq. 20)")
-        lb.append(0.0)
-        ub.append(math.inf)
-        obj = -v
-    elif st.objective == "min_friction":
-        climb_block(
-            st, theta, wl, os_, P["step_height"], v, v, Fs, Ls, "step", X, g, names, lb, ub, blocks
+            _climb(sym, rows, checked_height(p, m, h, sym.theta), f, ff, f"h#{m}")
+        rows.add(
+            (h_max_expr(sym.theta) - h) / P["scale:length"], "h <= h_max (Eq. 20)", 0.0, math.inf
         )
-        obj = v
-    elif st.objective == "slope_range":  # every wheel loaded on the checked slopes, both ways
-        slope_rows(st, theta, wl, os_, Vs * v, P, p, g, names, lb, ub)
-        obj = -v
+        return -v
+    if st.objective == "slope_range":  # every wheel loaded on the checked slopes, both ways
+        s = P["scale:value"] * v
+        slope_rows(st, sym.theta, sym.wl, sym.os_, s, P, p, rows.g, rows.names, rows.lb, rows.ub)
+        return -v
+    if st.objective == "min_friction":
+        _climb(sym, rows, P["step_height"], v, v, "step")
     elif st.objective == "min_preload":  # every phase at the checked heights up to the step
         for m in range(st.n_heights):
-            H = checked_height(p, m, P["step_height"], theta)
-            climb_block(st, theta, wl, os_, H, f, ff, Fs, Ls, f"h#{m}", X, g, names, lb, ub, blocks)
-        obj = v
-    else:
-        obj = v
+            H = checked_height(p, m, P["step_height"], sym.theta)
+            _climb(sym, rows, H, f, ff, f"h#{m}")
+    return v
+
+
+def _design_rows(sym: _Symbols, rows: _Rows) -> dict:
+    """The rows on the design itself: ``min_height``'s phases, the joint limits, the
+    flat-ground rows and the envelope; returns :func:`flat_block`'s envelope rows."""
+    st, P = sym.st, sym.P
     if "min_height" in st.constraints:
-        climb_block(
-            st,
-            theta,
-            wl,
-            os_,
-            P["min_height"],
-            f,
-            ff,
-            Fs,
-            Ls,
-            "min_height",
-            X,
-            g,
-            names,
-            lb,
-            ub,
-            blocks,
-        )
+        _climb(sym, rows, P["min_height"], P["friction"], P["face_friction"], "min_height")
     # the envelope rows constrain the design alone: only where it varies (the problem with
     # the design fixed, for the sensitivities, has none)
     envelope = [c for c in ENVELOPE if c in st.constraints] if st.variables else []
@@ -225,35 +276,55 @@ def _build(st: Structure) -> NLP:
         or envelope
     )
     if st.bogie_range:
-        joint_limit_rows(st, theta, wl, os_, _limit_heights(st, theta, v, P, p), P, g, names,
-                         lb, ub)  # fmt: skip
-    envelope_rows = {}
-    if flat_needed:
-        envelope_rows = flat_block(st, theta, wl, os_, v, P, envelope, g, names, lb, ub)
-    x = ca.vertcat(u, v, *X)
-    names_x = [*st.variables, "objective", *(f"{t}: x{i}" for t, _ in blocks for i in range(6))]
-    nlp = {"x": x, "p": p, "f": obj, "g": ca.vertcat(*g)}
-    # an initial guess of the forces: the equilibria at the initial point
+        heights = _limit_heights(st, sym.theta, sym.v, P, sym.p)
+        joint_limit_rows(
+            st, sym.theta, sym.wl, sym.os_, heights, P, rows.g, rows.names, rows.lb, rows.ub
+        )
+    if not flat_needed:
+        return {}
+    return flat_block(
+        st, sym.theta, sym.wl, sym.os_, sym.v, P, envelope, rows.g, rows.names, rows.lb, rows.ub
+    )
+
+
+def _initial_guess(sym: _Symbols, x) -> ca.Function:
+    """``(x, p) -> (M, b)`` of every force block (the equilibria at the initial point,
+    for :func:`initial_forces`)."""
     Ms, bs = [], []
-    for wheel_block in _equilibria(st, theta, wl, os_, v, P, p):
-        Ms.append(ca.vec(wheel_block[0]))
-        bs.append(wheel_block[1])
-    init = ca.Function(
+    for M, b in _equilibria(sym.st, sym.theta, sym.wl, sym.os_, sym.v, sym.P, sym.p):
+        Ms.append(ca.vec(M))
+        bs.append(b)
+    return ca.Function(
         "init",
-        [x, p],
+        [x, sym.p],
         [ca.vertcat(*Ms) if Ms else ca.DM.zeros(0), ca.vertcat(*bs) if bs else ca.DM.zeros(0)],
     )
+
+
+def _build(st: Structure) -> NLP:
+    """The NLP of ``st``: the objective's rows, then the design's, over the variables
+    ``x = (u, v, the forces of each block)``."""
+    sym = _symbols(st)
+    rows = _Rows()
+    obj = _objective_rows(sym, rows)
+    envelope_rows = _design_rows(sym, rows)
+    x = ca.vertcat(sym.u, sym.v, *rows.X)
+    names_x = [
+        *st.variables,
+        "objective",
+        *(f"{t}: x{i}" for t, _ in rows.blocks for i in range(6)),
+    ]
     return NLP(
         st,
-        nlp,
-        names,
-        np.array(lb),
-        np.array(ub),
+        {"x": x, "p": sym.p, "f": obj, "g": ca.vertcat(*rows.g)},
+        rows.names,
+        np.array(rows.lb),
+        np.array(rows.ub),
         names_x,
         len(st.variables),
         st.n_heights,
-        [t for t, _ in blocks],
-        init,
+        [t for t, _ in rows.blocks],
+        _initial_guess(sym, x),
         envelope_rows,
     )
 

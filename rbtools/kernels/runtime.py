@@ -236,7 +236,6 @@ def evaluate_rows(
     """
     _check_names(name, [*shared, *rows])
     f = kernel(name)
-    names_in = f.name_in()
     consts = manifest()["functions"][name].get("consts")
     if consts is not None:  # the shared-input-only parts, once per rover
         shared = {**shared, "c": _consts(consts, shared)}
@@ -246,8 +245,18 @@ def evaluate_rows(
         lib = simd_library()
         if lib is not None and name in lib_kernels():
             return _evaluate_soa(lib, name, f, shared, rows, n_rows, n_threads)
+    args = _chunk_args(f, shared, rows, n_rows)
+    outs = _row_outputs(f, n_rows)
+    _run_chunks(name, args, list(outs.values()), n_rows, n_threads)
+    return outs
+
+
+def _chunk_args(f: ca.Function, shared: dict, rows: dict, n_rows: int) -> list[tuple]:
+    """The inputs of the chunked maps in input order: ``(True, rows array (n_rows,
+    size))`` for a row input (one of shape ``(1, size)`` repeated in every row), ``(False,
+    flat array (size,))`` for a shared one; each checked for its shape."""
     args = []
-    for i, nm in enumerate(names_in):
+    for i, nm in enumerate(f.name_in()):
         if nm in rows:
             a = rows[nm]
             if a.shape == (1, f.nnz_in(i)) and n_rows > 1:  # one value for every row
@@ -260,13 +269,49 @@ def evaluate_rows(
             if a.size != f.nnz_in(i):
                 raise ValueError(f"{nm} must have {f.nnz_in(i)} entries, got {a.size}")
             args.append((False, a))
+    return args
+
+
+def _row_outputs(f: ca.Function, n_rows: int) -> dict[str, np.ndarray]:
+    """``{output name: empty array (n_rows, size), or (n_rows,) for size 1}``."""
     outs = {}
     for i, nm in enumerate(f.name_out()):
         m = f.nnz_out(i)
         outs[nm] = np.empty((n_rows, m) if m > 1 else n_rows)
-    res = list(outs.values())
-    chunks = [*manifest()["c_code"]["chunks"], 1]
+    return outs
 
+
+def _run_chunks(name: str, args: list[tuple], res: list, n_rows: int, n_threads) -> None:
+    """Fill the output arrays ``res`` from the inputs ``args`` (:func:`_chunk_args`) with
+    the chunked maps of ``name``: the largest chunks shared among the workers, the rest
+    of the rows in smaller chunks on this thread."""
+    chunks = [*manifest()["c_code"]["chunks"], 1]
+    run = _chunk_runner(name, args, res, chunks, n_rows)
+    big = chunks[0]
+    n_big = n_rows // big
+    n_workers = min(threads(n_threads), n_big)
+    if n_workers > 1:
+        # dynamic schedule: each worker takes the next big chunk (next() on a shared
+        # iterator is atomic under the GIL), so a core busy with another process does
+        # not hold the others back
+        todo = iter(range(0, n_big * big, big))
+        futs = [_executor(n_workers).submit(run, big, todo) for _ in range(n_workers)]
+        for fu in futs:
+            fu.result()
+        k = n_big * big
+        rest = chunks[1:]
+    else:
+        k, rest = 0, chunks
+    for size in rest:
+        m = (n_rows - k) // size
+        if m:
+            run(size, range(k, k + m * size, size))
+            k += m * size
+
+
+def _chunk_runner(name: str, args: list[tuple], res: list, chunks: list[int], n_rows: int):
+    """``run(size, starts)``: evaluate the ``size``-row map of ``name`` on the chunks of
+    rows starting at ``starts``, on this thread's buffers."""
     tiled: dict[int, list] = {}  # shared inputs repeated `size` times, once per batch
     for size in chunks:
         if size <= n_rows:
@@ -288,27 +333,7 @@ def evaluate_rows(
             if fb.ret() != 0:
                 raise RuntimeError(f"{name} failed on rows {k}..{k + size - 1}")
 
-    big = chunks[0]
-    n_big = n_rows // big
-    n_workers = min(threads(n_threads), n_big)
-    if n_workers > 1:
-        # dynamic schedule: each worker takes the next big chunk (next() on a shared
-        # iterator is atomic under the GIL), so a core busy with another process does
-        # not hold the others back
-        todo = iter(range(0, n_big * big, big))
-        futs = [_executor(n_workers).submit(run, big, todo) for _ in range(n_workers)]
-        for fu in futs:
-            fu.result()
-        k = n_big * big
-        rest = chunks[1:]
-    else:
-        k, rest = 0, chunks
-    for size in rest:
-        m = (n_rows - k) // size
-        if m:
-            run(size, range(k, k + m * size, size))
-            k += m * size
-    return outs
+    return run
 
 
 @functools.cache
@@ -478,63 +503,11 @@ def _evaluate_soa(lib, name, f, shared, rows, n_rows, n_threads) -> dict[str, np
     pad = vector_kernels.PAD
     n_main = n_rows - n_rows % pad
     chunk = min(_SIMD_CHUNK, max(n_main, pad))
-    sh, cols, fixed, tail = [], [], [], []
-    strided = []  # (index in cols, the strided column)
-    for i, nm in enumerate(f.name_in()):
-        m = f.nnz_in(i)
-        if nm in rows:
-            a = np.asarray(rows[nm], dtype=float)
-            if a.shape == (1, m) and n_rows > 1:  # one value for every row
-                for v in a[0]:
-                    cols.append(np.full(chunk, v))
-                    tail.append(np.full(pad, v))
-                    fixed.append(True)
-                continue
-            if a.shape != (n_rows, m):
-                raise ValueError(f"{nm} must have shape ({n_rows}, {m}) or (1, {m})")
-            t = a.T if m > 1 or not a.flags.c_contiguous else a.reshape(1, n_rows)
-            for c in t:
-                if c.flags.c_contiguous:
-                    cols.append(c)
-                    fixed.append(False)
-                else:  # filled from c for each chunk (a buffer read from its start)
-                    strided.append((len(cols), c))
-                    cols.append(None)
-                    fixed.append(True)
-                last = np.full(pad, c[-1])
-                last[: n_rows - n_main] = c[n_main:]
-                tail.append(last)
-        else:
-            a = np.ascontiguousarray(shared[nm], dtype=float).ravel()
-            if a.size != f.nnz_in(i):
-                raise ValueError(f"{nm} must have {f.nnz_in(i)} entries, got {a.size}")
-            sh.append(a)
-    sh = np.concatenate(sh) if sh else np.zeros(1)
-    res, out_cols = {}, []
-    for i, nm in enumerate(f.name_out()):
-        m = f.nnz_out(i)
-        arr = np.empty((m, n_rows))
-        out_cols.extend(arr)
-        res[nm] = arr[0] if m == 1 else arr.T
+    sh, cols = _soa_inputs(f, shared, rows, n_rows, chunk)
+    res, out_cols = _soa_outputs(f, n_rows)
     starts = list(range(0, n_main, chunk))
     n_workers = min(threads(n_threads), len(starts))
-
-    def runner():
-        """``run(k)``: rows ``k : k + chunk`` (this worker's buffers for the strided
-        columns)."""
-        mine = list(cols)
-        for j, _ in strided:
-            mine[j] = np.empty(chunk)
-        run = lib.bind(name, sh, mine, out_cols, fixed)
-
-        def one(k):
-            stop = min(n_main, k + chunk)
-            for j, c in strided:
-                mine[j][: stop - k] = c[k:stop]
-            run(k, stop)
-
-        return one
-
+    runner = functools.partial(_soa_runner, lib, name, sh, cols, out_cols, chunk, n_main)
     if n_workers > 1:
         todo = iter(starts)
 
@@ -551,7 +524,100 @@ def _evaluate_soa(lib, name, f, shared, rows, n_rows, n_threads) -> dict[str, np
             one(k)
     if n_main < n_rows:  # the last rows, padded
         outs_tail = [np.empty(pad) for _ in out_cols]
-        lib.call(name, sh, tail, outs_tail, 0, pad)
+        lib.call(name, sh, cols.tail, outs_tail, 0, pad)
         for o, t in zip(out_cols, outs_tail):
             o[n_main:] = t[: n_rows - n_main]
     return res
+
+
+class _Columns:
+    """The input columns of a vectorised kernel call.
+
+    ``cols`` (one per input nonzero, in input order): a contiguous column of the rows
+    read in place, a column of ``chunk`` equal values, or None for a strided column
+    (``strided`` holds ``(index in cols, the column)``, copied chunk by chunk into a
+    worker's buffer); ``fixed``: whether the kernel reads the column from its start
+    (not at the row offset); ``tail``: the last rows' values padded to the vector width
+    with copies of the last row."""
+
+    __slots__ = ("cols", "fixed", "tail", "strided")
+
+    def __init__(self):
+        self.cols, self.fixed, self.tail, self.strided = [], [], [], []
+
+    def add_constant(self, v: float, chunk: int, pad: int) -> None:
+        """A column of one value ``v`` for every row."""
+        self.cols.append(np.full(chunk, v))
+        self.tail.append(np.full(pad, v))
+        self.fixed.append(True)
+
+    def add_column(self, c: np.ndarray, n_main: int, pad: int) -> None:
+        """A column ``c`` of the rows (n_rows,), read in place when contiguous."""
+        n_rows = c.shape[0]
+        if c.flags.c_contiguous:
+            self.cols.append(c)
+            self.fixed.append(False)
+        else:  # filled from c for each chunk (a buffer read from its start)
+            self.strided.append((len(self.cols), c))
+            self.cols.append(None)
+            self.fixed.append(True)
+        last = np.full(pad, c[-1])
+        last[: n_rows - n_main] = c[n_main:]
+        self.tail.append(last)
+
+
+def _soa_inputs(f: ca.Function, shared: dict, rows: dict, n_rows: int, chunk: int):
+    """``(sh, columns)``: the shared inputs concatenated (float64 (n,), a zero when there
+    are none) and the :class:`_Columns` of the row inputs, each input checked for its
+    shape."""
+    pad = vector_kernels.PAD
+    n_main = n_rows - n_rows % pad
+    sh, cols = [], _Columns()
+    for i, nm in enumerate(f.name_in()):
+        m = f.nnz_in(i)
+        if nm in rows:
+            a = np.asarray(rows[nm], dtype=float)
+            if a.shape == (1, m) and n_rows > 1:  # one value for every row
+                for v in a[0]:
+                    cols.add_constant(v, chunk, pad)
+                continue
+            if a.shape != (n_rows, m):
+                raise ValueError(f"{nm} must have shape ({n_rows}, {m}) or (1, {m})")
+            t = a.T if m > 1 or not a.flags.c_contiguous else a.reshape(1, n_rows)
+            for c in t:
+                cols.add_column(c, n_main, pad)
+        else:
+            a = np.ascontiguousarray(shared[nm], dtype=float).ravel()
+            if a.size != f.nnz_in(i):
+                raise ValueError(f"{nm} must have {f.nnz_in(i)} entries, got {a.size}")
+            sh.append(a)
+    return (np.concatenate(sh) if sh else np.zeros(1)), cols
+
+
+def _soa_outputs(f: ca.Function, n_rows: int) -> tuple[dict[str, np.ndarray], list]:
+    """``(res, out_cols)``: each output a view (n_rows, size), or (n_rows,) for size 1,
+    of a (size, n_rows) array whose rows are the output columns ``out_cols``."""
+    res, out_cols = {}, []
+    for i, nm in enumerate(f.name_out()):
+        m = f.nnz_out(i)
+        arr = np.empty((m, n_rows))
+        out_cols.extend(arr)
+        res[nm] = arr[0] if m == 1 else arr.T
+    return res, out_cols
+
+
+def _soa_runner(lib, name: str, sh, cols: _Columns, out_cols: list, chunk: int, n_main: int):
+    """``one(k)``: rows ``k : k + chunk`` of the vectorised kernel ``name`` (this
+    worker's buffers for the strided columns)."""
+    mine = list(cols.cols)
+    for j, _ in cols.strided:
+        mine[j] = np.empty(chunk)
+    run = lib.bind(name, sh, mine, out_cols, cols.fixed)
+
+    def one(k):
+        stop = min(n_main, k + chunk)
+        for j, c in cols.strided:
+            mine[j][: stop - k] = c[k:stop]
+        run(k, stop)
+
+    return one

@@ -534,72 +534,96 @@ def _exchange(run: _Run, inits: list, n_heights: int, max_rounds: int, notes: li
     at every height up to its own (:func:`rbtools.design.verify.failing_fractions`); the
     failing heights are added to the checked ones (a note each round) and the NLP is
     re-solved from the two best distinct designs, until none fails or ``max_rounds``."""
-    variables = run.variables
     # the checked heights (a, b): H = a h + b r
     fractions = (
         [(float(m) / n_heights, 0.0) for m in range(1, n_heights + 1)] if run.checked else []
     )
     verify_evals = len(inits) if run.climb else 0
-    sense = -1.0 if run.maximise else 1.0
     best = None
     for round_no in range(max_rounds if run.checked else 1):
-        results = _solve(run, fractions, inits, round_no)
-        feas = [r for r in results if r[0]]
+        feas = _ranked_feasible(run, _solve(run, fractions, inits, round_no))
         if not feas:
             if best is not None:
                 break
-            statuses = sorted({h["status"] for h in run.history})
-            raise ValueError(
-                f"optimise_design: no start converged to a feasible design "
-                f"(IPOPT: {', '.join(statuses)})"
-            )
-        feas.sort(key=lambda r: sense * r[1])
+            raise _no_feasible_design(run)
         best = feas[0]
         if not run.checked:
             break
-        # the exchange: is every height up to h feasible for this design?
-        xs = best[2]
-        r_opt = run.rover_of(xs)
-        h_nlp = run.exchange_height(best[1])
         verify_evals += 1
-        if run.objective == "slope_range":
-            fails = _failing_slopes(run, r_opt, best[1])
-            if not fails:
-                break
-            notes.append(
-                f"round {round_no}: the design keeping every wheel loaded up to "
-                f"{math.degrees(best[1]):.4g} deg loses a wheel at "
-                f"{math.degrees(fails[0][0] * best[1]):.4g} deg; that slope is added"
-            )
-            fractions = sorted(set(fractions) | set(fails))
-            inits = [(xs[: len(variables)], xs[len(variables)], None)]
-            continue
-        fails = failing_fractions(
-            r_opt, h_nlp, run.f, run.ff, run.direction, run.mass_model, drives=run.drives
-        )
+        fails = _round_failures(run, best, round_no, notes)
         if not fails:
             break
-        what = (
-            f"the design reaching h = {1000 * h_nlp:.4g} mm"
-            if run.climb
-            else f"the design with the preload {1000 * best[1]:.4g} N*mm"
-        )
-        notes.append(
-            f"round {round_no}: {what} fails below "
-            f"{'it' if run.climb else f'the step of {1000 * h_nlp:.4g} mm'} "
-            f"(at {', '.join(f'{1000 * (a * h_nlp + b * r_opt.r):.4g}' for a, b in fails)} mm): "
-            "the feasible "
-            "set in h is not an interval there; those heights are added"
-        )
         fractions = sorted(set(fractions) | set(fails))
-        # re-solve from the best designs of this round (the forces re-initialised)
-        inits = []
-        for r in feas:  # the two best distinct designs
-            if len(inits) < 2 and all(
-                np.abs(r[2][: len(variables)] - q[0]).max() > 1e-6 for q in inits
-            ):
-                inits.append((r[2][: len(variables)], r[2][len(variables)], None))
+        inits = _restarts(run, feas)
     return best, verify_evals
+
+
+def _ranked_feasible(run: _Run, results: list) -> list:
+    """The feasible solves of ``results`` (:func:`_solve`), the best objective first."""
+    sense = -1.0 if run.maximise else 1.0
+    feas = [r for r in results if r[0]]
+    feas.sort(key=lambda r: sense * r[1])
+    return feas
+
+
+def _no_feasible_design(run: _Run) -> ValueError:
+    """The error where no start of the first round converged, with IPOPT's statuses."""
+    statuses = sorted({h["status"] for h in run.history})
+    return ValueError(
+        f"optimise_design: no start converged to a feasible design (IPOPT: {', '.join(statuses)})"
+    )
+
+
+def _round_failures(run: _Run, best, round_no: int, notes: list) -> list:
+    """The exchange's check of the round's ``best`` solve: the checked fractions that
+    fail up to its height (m) or slope (rad), a note on them in ``notes``; [] where
+    every height or slope up to it holds."""
+    r_opt = run.rover_of(best[2])
+    value = best[1]
+    if run.objective == "slope_range":
+        fails = _failing_slopes(run, r_opt, value)
+        if fails:
+            notes.append(
+                f"round {round_no}: the design keeping every wheel loaded up to "
+                f"{math.degrees(value):.4g} deg loses a wheel at "
+                f"{math.degrees(fails[0][0] * value):.4g} deg; that slope is added"
+            )
+        return fails
+    h_nlp = run.exchange_height(value)
+    fails = failing_fractions(
+        r_opt, h_nlp, run.f, run.ff, run.direction, run.mass_model, drives=run.drives
+    )
+    if fails:
+        notes.append(_height_note(run, round_no, value, h_nlp, r_opt.r, fails))
+    return fails
+
+
+def _height_note(run: _Run, round_no: int, value: float, h_nlp: float, r: float, fails) -> str:
+    """The note of an exchange round whose best design (objective ``value``) fails at
+    the heights ``a h_nlp + b r`` (m) of the checked fractions ``fails``."""
+    what = (
+        f"the design reaching h = {1000 * h_nlp:.4g} mm"
+        if run.climb
+        else f"the design with the preload {1000 * value:.4g} N*mm"
+    )
+    return (
+        f"round {round_no}: {what} fails below "
+        f"{'it' if run.climb else f'the step of {1000 * h_nlp:.4g} mm'} "
+        f"(at {', '.join(f'{1000 * (a * h_nlp + b * r):.4g}' for a, b in fails)} mm): "
+        "the feasible set in h is not an interval there; those heights are added"
+    )
+
+
+def _restarts(run: _Run, feas: list) -> list:
+    """The starts of the next exchange round, their forces re-initialised: the best
+    design of this round (the slope range) or its two best distinct designs."""
+    nv = len(run.variables)
+    most = 1 if run.objective == "slope_range" else 2
+    inits = []
+    for r in feas:
+        if len(inits) < most and all(np.abs(r[2][:nv] - q[0]).max() > 1e-6 for q in inits):
+            inits.append((r[2][:nv], r[2][nv], None))
+    return inits
 
 
 def _optimum(run: _Run, best, verify: bool, verify_evals: int, notes: list) -> DesignOptimum:

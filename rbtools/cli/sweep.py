@@ -245,6 +245,43 @@ def _range_values(where: str, name: str, spec: str, design: str, n: int | None) 
     return [lo_u, hi_u]
 
 
+def _written_values(where: str, name: str, spec: str, design: str, n: int | None) -> list:
+    """The values of ``spec`` in the unit written: a range's (:func:`_range_values`) or
+    a list ``v1,v2,...`` (a grid's only)."""
+    if ":" in spec:
+        return _range_values(where, name, spec, design, n)
+    if design != "grid":
+        raise UserError(
+            f"{where}: with --design {design} give a range LOW:HIGH, not a list of values"
+        )
+    return [_num(where, s) for s in spec.split(",")]
+
+
+def _to_si(vals_u: list, conv: int | str) -> list:
+    """The values ``vals_u`` in SI: degrees to radians (``conv`` ``"deg"``), else times
+    ``10**conv``, scaled in decimal so that e.g. 60 mm is exactly 0.06 m (``conv`` 0:
+    as written)."""
+    if conv == "deg":
+        return [math.radians(v) for v in vals_u]
+    return [float(Decimal(repr(float(v))).scaleb(int(conv))) if conv else float(v) for v in vals_u]
+
+
+def _check_param_range(where: str, name: str, base: str, unit: str, vals_u, vals) -> None:
+    """UserError where a value (``vals`` in SI, ``vals_u`` as written in ``unit``) lies
+    outside the range of the swept parameter ``base`` (:func:`_param_range`)."""
+    lo, hi, lo_open, hi_open = _param_range(base)
+    si = _KIND_UNIT[_PARAM_KIND[base]]
+    for v_u, v in zip(vals_u, vals):
+        below = v <= lo if lo_open else v < lo
+        above = v >= hi if hi_open else v > hi
+        if below or above:
+            rng = f"{'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
+            raise UserError(
+                f"{where}: {name} = {v_u:g}{' ' + unit if unit else ''} is out of range: "
+                f"{base} must lie in {rng}{' ' + si if si else ''}"
+            )
+
+
 def _parse_param(text: str, design: str, n: int | None) -> tuple[str, list, dict]:
     """One ``--param NAME=LOW:HIGH[:N]`` or ``NAME=v1,v2,...``: (parameter, values in
     SI, its description for --json)."""
@@ -257,31 +294,10 @@ def _parse_param(text: str, design: str, n: int | None) -> tuple[str, list, dict
         )
     base, conv, unit = _split_param_name(name)
     where = f"--param {text}"
-    if ":" in spec:
-        vals_u = _range_values(where, name, spec, design, n)
-    else:
-        if design != "grid":
-            raise UserError(
-                f"{where}: with --design {design} give a range LOW:HIGH, not a list of values"
-            )
-        vals_u = [_num(where, s) for s in spec.split(",")]
-    if conv == "deg":
-        vals = [math.radians(v) for v in vals_u]
-    else:
-        vals = [
-            float(Decimal(repr(float(v))).scaleb(int(conv))) if conv else float(v) for v in vals_u
-        ]
-    lo, hi, lo_open, hi_open = _param_range(base)
+    vals_u = _written_values(where, name, spec, design, n)
+    vals = _to_si(vals_u, conv)
+    _check_param_range(where, name, base, unit, vals_u, vals)
     si = _KIND_UNIT[_PARAM_KIND[base]]
-    for v_u, v in zip(vals_u, vals):
-        below = v <= lo if lo_open else v < lo
-        above = v >= hi if hi_open else v > hi
-        if below or above:
-            rng = f"{'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
-            raise UserError(
-                f"{where}: {name} = {v_u:g}{' ' + unit if unit else ''} is out of range: "
-                f"{base} must lie in {rng}{' ' + si if si else ''}"
-            )
     key = f"_{si}" if si else ""
     desc = {f"low{key}": min(vals), f"high{key}": max(vals), "given": text}
     if design == "grid":

@@ -245,6 +245,71 @@ def _write_chunk(directory: Path, k: int, frame) -> None:
     os.replace(tmp, path)
 
 
+def _spec(rover, metrics, friction, face_friction, step_height, mass_model, d, drives) -> dict:
+    """The plain data every chunk is evaluated with (:func:`evaluate_chunk`): the rover
+    as a dict, the metrics and the settings where they are not swept (frictions, step
+    height in m, mass model, direction ``d``, drives)."""
+    return {
+        "rover": rover.to_dict(),
+        "metrics": list(metrics),
+        "friction": float(friction),
+        "face_friction": None if face_friction is None else float(face_friction),
+        "step_height": None if step_height is None else float(step_height),
+        "mass_model": mass_model,
+        "direction": d,
+        "drives": drives,
+    }
+
+
+def _resumed_chunks(folder: Path, desc: dict, n_chunks: int) -> dict:
+    """``{chunk index: frame}`` of the chunks already in ``folder``, after checking
+    that it holds this sweep (its ``sweep.json``, written if absent, carries the digest
+    of the description ``desc``)."""
+    import pandas as pd
+
+    folder.mkdir(parents=True, exist_ok=True)
+    desc = {**desc, "digest": _digest(desc)}
+    meta = folder / "sweep.json"
+    if meta.exists():
+        old = json.loads(meta.read_text())
+        if old.get("digest") != desc["digest"]:
+            raise ValueError(
+                f"{folder} holds another sweep (its sweep.json differs): use another "
+                "directory or remove it"
+            )
+    else:
+        tmp = meta.with_name(f"sweep.json.{os.getpid()}.tmp")
+        tmp.write_text(json.dumps(desc, indent=1, sort_keys=True))
+        os.replace(tmp, meta)
+    done = {}
+    for k in range(n_chunks):
+        path = _chunk_path(folder, k)
+        if path.exists():
+            done[k] = pd.read_parquet(path)
+    return done
+
+
+def _evaluate_chunks(spec: dict, chunks: list, todo: list, scheduler, finish) -> None:
+    """:func:`evaluate_chunk` on the chunks ``todo``, here (``scheduler`` None) or as
+    tasks on a Dask cluster; ``finish(k, result)`` on each as it is done."""
+    if not todo:
+        return
+    if scheduler is None:
+        for k in todo:
+            finish(k, evaluate_chunk(spec, chunks[k]))
+        return
+    from dask.distributed import Client, as_completed
+
+    client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
+    try:
+        futures = {client.submit(evaluate_chunk, spec, chunks[k], pure=False): k for k in todo}
+        for fut in as_completed(futures):
+            finish(futures[fut], fut.result())
+    finally:
+        if client is not scheduler:
+            client.close()
+
+
 def sweep(
     rover: Rover,
     parameters: dict,
@@ -317,23 +382,13 @@ def sweep(
     loads(rover, mass_model)
     pts = points({k: v.tolist() for k, v in params.items()}, design, n, seed)
     total = len(next(iter(pts.values())))
-    spec = {
-        "rover": rover.to_dict(),
-        "metrics": list(metrics),
-        "friction": float(friction),
-        "face_friction": None if face_friction is None else float(face_friction),
-        "step_height": None if step_height is None else float(step_height),
-        "mass_model": mass_model,
-        "direction": d,
-        "drives": drives,
-    }
-    starts = list(range(0, total, chunk_size))
-    chunks = [{k: v[s : s + chunk_size] for k, v in pts.items()} for s in starts]
-    folder = None
+    spec = _spec(rover, metrics, friction, face_friction, step_height, mass_model, d, drives)
+    chunks = [
+        {k: v[s : s + chunk_size] for k, v in pts.items()} for s in range(0, total, chunk_size)
+    ]
+    folder = None if directory is None else Path(directory)
     done: dict[int, object] = {}
-    if directory is not None:
-        folder = Path(directory)
-        folder.mkdir(parents=True, exist_ok=True)
+    if folder is not None:
         desc = {
             "spec": spec,
             "parameters": {k: v.tolist() for k, v in params.items()},
@@ -343,31 +398,10 @@ def sweep(
             "chunk_size": chunk_size,
             "points": total,
         }
-        desc["digest"] = _digest(desc)
-        meta = folder / "sweep.json"
-        if meta.exists():
-            old = json.loads(meta.read_text())
-            if old.get("digest") != desc["digest"]:
-                raise ValueError(
-                    f"{folder} holds another sweep (its sweep.json differs): use another "
-                    "directory or remove it"
-                )
-        else:
-            tmp = meta.with_name(f"sweep.json.{os.getpid()}.tmp")
-            tmp.write_text(json.dumps(desc, indent=1, sort_keys=True))
-            os.replace(tmp, meta)
-        for k in range(len(chunks)):
-            path = _chunk_path(folder, k)
-            if path.exists():
-                done[k] = pd.read_parquet(path)
-
-    def frame(k, res):
-        cols = {name: chunks[k][name] for name in params}
-        cols.update(res)
-        return pd.DataFrame(cols)
+        done = _resumed_chunks(folder, desc, len(chunks))
 
     def finish(k, res):
-        fr = frame(k, res)
+        fr = pd.DataFrame({**{name: chunks[k][name] for name in params}, **res})
         if folder is not None:
             _write_chunk(folder, k, fr)
         done[k] = fr
@@ -377,20 +411,7 @@ def sweep(
     resumed = len(done)
     bar = _progress(len(chunks), progress and bool(todo))
     bar.set(len(done))
-    if todo and scheduler is None:
-        for k in todo:
-            finish(k, evaluate_chunk(spec, chunks[k]))
-    elif todo:
-        from dask.distributed import Client, as_completed
-
-        client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
-        try:
-            futures = {client.submit(evaluate_chunk, spec, chunks[k], pure=False): k for k in todo}
-            for fut in as_completed(futures):
-                finish(futures[fut], fut.result())
-        finally:
-            if client is not scheduler:
-                client.close()
+    _evaluate_chunks(spec, chunks, todo, scheduler, finish)
     bar.close()
     out = pd.concat([done[k] for k in range(len(chunks))], ignore_index=True)
     out.attrs["sweep"] = {
@@ -540,30 +561,10 @@ def sensitivity(
     import pandas as pd
 
     meta = df.attrs.get("saltelli", {})
-    if parameters is None:
-        if "parameters" not in meta:
-            raise ValueError("give the parameters (the frame carries no Saltelli description)")
-        parameters = list(meta["parameters"])
-    names = list(parameters)
-    missing = [p for p in names if p not in df.columns]
-    if missing:
-        raise ValueError(f"parameter column(s) {missing} not in the table")
-    if metrics is None:
-        metrics = [c for c in df.columns if c not in names and pd.api.types.is_numeric_dtype(df[c])]
-    metrics = list(metrics)
-    bad = [m for m in metrics if m not in df.columns or not pd.api.types.is_numeric_dtype(df[m])]
-    if bad or not metrics:
-        raise ValueError(f"metrics must be numeric columns of the table, got {metrics}")
+    names = _sensitivity_parameters(df, parameters, meta)
+    metrics = _sensitivity_metrics(df, names, metrics)
     X = df[names].to_numpy(dtype=float)
-    if second_order is None:
-        second_order = meta.get("second_order")
-        if second_order is None:
-            second_order = not _saltelli_structure(X, False) and _saltelli_structure(X, True)
-    if not _saltelli_structure(X, bool(second_order)):
-        raise ValueError(
-            "the rows do not follow Saltelli's design (A, AB_j, [BA_j,] B): "
-            "use sensitivity_sweep or saltelli_points"
-        )
+    second_order = _second_order_scheme(X, second_order, meta)
     from SALib.analyze import sobol as sobol_analyze
 
     problem = {
@@ -574,18 +575,72 @@ def sensitivity(
     rows = []
     for m in metrics:
         y = df[m].to_numpy(dtype=float)
-        if np.isfinite(y).all() and np.ptp(y) > 0:
-            s = sobol_analyze.analyze(
-                problem, y, calc_second_order=bool(second_order), conf_level=conf_level, seed=seed
-            )
-            vals = {k: np.asarray(s[k], float) for k in ("S1", "S1_conf", "ST", "ST_conf")}
-        elif np.isfinite(y).all():  # a constant metric: no parameter explains anything
-            vals = {k: np.zeros(len(names)) for k in ("S1", "S1_conf", "ST", "ST_conf")}
-        else:
-            vals = {k: np.full(len(names), np.nan) for k in ("S1", "S1_conf", "ST", "ST_conf")}
+        vals = _sobol_indices(sobol_analyze.analyze, problem, y, second_order, conf_level, seed)
         for i, p in enumerate(names):
             rows.append({"metric": m, "parameter": p, **{k: float(v[i]) for k, v in vals.items()}})
     return pd.DataFrame(rows).set_index(["metric", "parameter"])
+
+
+def _sensitivity_parameters(df, parameters, meta: dict) -> list:
+    """The parameter columns of :func:`sensitivity`: the given names (or a dict's keys),
+    else those of the frame's Saltelli description ``meta``; each a column of ``df``."""
+    if parameters is None:
+        if "parameters" not in meta:
+            raise ValueError("give the parameters (the frame carries no Saltelli description)")
+        parameters = list(meta["parameters"])
+    names = list(parameters)
+    missing = [p for p in names if p not in df.columns]
+    if missing:
+        raise ValueError(f"parameter column(s) {missing} not in the table")
+    return names
+
+
+def _sensitivity_metrics(df, names: list, metrics) -> list:
+    """The metric columns of :func:`sensitivity`: the given ones, else every numeric
+    column that is not a parameter; at least one, each a numeric column of ``df``."""
+    import pandas as pd
+
+    numeric = pd.api.types.is_numeric_dtype
+    if metrics is None:
+        metrics = [c for c in df.columns if c not in names and numeric(df[c])]
+    metrics = list(metrics)
+    bad = [m for m in metrics if m not in df.columns or not numeric(df[m])]
+    if bad or not metrics:
+        raise ValueError(f"metrics must be numeric columns of the table, got {metrics}")
+    return metrics
+
+
+def _second_order_scheme(X: np.ndarray, second_order, meta: dict) -> bool:
+    """Whether the rows ``X`` (points x parameters) are Saltelli's second-order scheme:
+    as given, else as the frame's description ``meta`` says, else as the rows' structure
+    shows; ValueError where the rows do not follow the scheme."""
+    if second_order is None:
+        second_order = meta.get("second_order")
+        if second_order is None:
+            second_order = not _saltelli_structure(X, False) and _saltelli_structure(X, True)
+    if not _saltelli_structure(X, bool(second_order)):
+        raise ValueError(
+            "the rows do not follow Saltelli's design (A, AB_j, [BA_j,] B): "
+            "use sensitivity_sweep or saltelli_points"
+        )
+    return bool(second_order)
+
+
+#: the columns of a :func:`sensitivity` table: first-order and total indices, half-widths
+_INDICES = ("S1", "S1_conf", "ST", "ST_conf")
+
+
+def _sobol_indices(analyze, problem: dict, y: np.ndarray, second_order: bool, conf_level, seed):
+    """``{index: (D,) array}`` of :data:`_INDICES` for the metric values ``y``: those
+    of ``analyze`` (``SALib.analyze.sobol.analyze``) on the SALib ``problem``, zeros for
+    a constant metric (no parameter explains anything), NaN where a value is missing."""
+    n = problem["num_vars"]
+    if np.isfinite(y).all() and np.ptp(y) > 0:
+        s = analyze(problem, y, calc_second_order=second_order, conf_level=conf_level, seed=seed)
+        return {k: np.asarray(s[k], float) for k in _INDICES}
+    if np.isfinite(y).all():
+        return {k: np.zeros(n) for k in _INDICES}
+    return {k: np.full(n, np.nan) for k in _INDICES}
 
 
 def plot_sensitivity(table, path=None, *, title: str | None = None):

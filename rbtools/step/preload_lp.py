@@ -282,6 +282,197 @@ def optimise_preload(
     )
 
 
+@dataclass(frozen=True)
+class _Grip:
+    """The traction of the grip rows: the ground's friction coefficient (Eq. 9), the
+    face's (Eq. 10) and the cohesion force ``cohesion * contact_area`` (N)."""
+
+    friction: float
+    face_friction: float
+    cohesion: float
+
+
+@dataclass(frozen=True)
+class _PhaseForm:
+    """One phase of the LP: the pressed wheel's contact forces as affine forms of the
+    LP's variables ``x = (M_k0, t, the drives)``.
+
+    Attributes
+    ----------
+    label : str
+        ``"<wheel> pressed"``.
+    phase : Phase
+    cols : tuple of int
+        The column of ``x`` of each driver's drive (:attr:`Phase.drivers`' order).
+    Qf : (4, 1 + nx) array
+        ``q = (N_A, N_B, N_C, T_pressed) = Qf[:, 0] + Qf[:, 1:] @ x`` (N).
+    dM : float
+        The spring's part in the phase's pose, ``k (psi - psi0)`` (N*m).
+    """
+
+    label: str
+    phase: Phase
+    cols: tuple
+    Qf: np.ndarray
+    dM: float
+
+
+@dataclass(frozen=True)
+class _PreloadLP:
+    """The LP ``max t  s.t.  lbg <= A x + a0 <= ubg,  lbx <= x <= ubx`` (N, the preload
+    in N*m) and the scales it is solved in: ``scale`` of each variable (N; ``F_s r`` for
+    the preload) and the force scale ``Fs`` (N, the weight)."""
+
+    A: np.ndarray
+    a0: np.ndarray
+    lbg: np.ndarray
+    ubg: np.ndarray
+    lbx: np.ndarray
+    ubx: np.ndarray
+    scale: np.ndarray
+    Fs: float
+
+
+def _phase_form(ph: Phase, cols: tuple, nx: int) -> _PhaseForm:
+    """The affine forms of the forces of phase ``ph`` (one row, linear spring, preload
+    0), from its exact affine map ``q = q0 + J (M_k, F_A, F_B, F_C)`` with
+    ``M_k = M_k0 + dM``."""
+    J = ph.J[0]
+    dM = float(ph.spring_moment[0])  # linear spring, preload 0: k (psi - psi0)
+    # q as an affine form over x: column 0 the constant, then x's columns
+    Qf = np.zeros((4, 1 + nx))
+    Qf[:, 0] = ph.q0[0] + J[:, 0] * dM
+    Qf[:, 1] = J[:, 0]
+    for i, col in zip(ph.drivers, cols):
+        Qf[:, 1 + col] += J[:, 1 + i]
+    return _PhaseForm(f"{ph.wheel} pressed", ph, cols, Qf, dM)
+
+
+def _phase_rows(form: _PhaseForm, grip: _Grip, nx: int) -> np.ndarray:
+    """(7, 1 + nx) the LP's rows of one phase as affine forms over ``x``: the face grip
+    both ways and the drivers' grip (F >= 0 bounds the other side), each minus ``t``,
+    then every wheel loaded (:func:`rbtools.step.phase.grip_rows`)."""
+    j, drivers = form.phase.j, form.phase.drivers
+    Nf = form.Qf[None, :3]
+    Tf = np.zeros((1, 3, 1 + nx))
+    for i, col in zip(drivers, form.cols):
+        Tf[0, i, 1 + col] = 1.0
+    Tf[0, j] = form.Qf[3]
+    g = grip_rows(Nf, Tf, j, grip.friction, grip.face_friction, grip.cohesion)[0]  # (9, 1 + nx)
+    sel = [3 * j, 3 * j + 1, *(3 * i for i in drivers), 2, 5, 8]
+    block = g[sel]
+    block[:4, 2] -= 1.0
+    return block
+
+
+def _constraint_rows(phases_in: list, st: _LPStructure, grip: _Grip, fc, fs):
+    """``(A, a0, forms)``: the LP's rows ``A x + a0`` (N), seven per phase
+    (:func:`_phase_rows`) then the flat-ground loads ``fc + fs M_k0``, and each phase's
+    :class:`_PhaseForm`."""
+    A = np.zeros((st.ng, st.nx))
+    a0 = np.zeros(st.ng)
+    forms = []
+    r = 0
+    for p, ph in enumerate(phases_in):
+        form = _phase_form(ph, st.drive_cols[p], st.nx)
+        block = _phase_rows(form, grip, st.nx)
+        a0[r : r + 7], A[r : r + 7] = block[:, 0], block[:, 1:]
+        r += 7
+        forms.append(form)
+    A[r:, 0] = fs
+    a0[r:] = fc
+    return A, a0, forms
+
+
+def _lp_bounds(st: _LPStructure, W: float, md: float, bounds, max_drive: float) -> tuple:
+    """``(lbg, ubg, lbx, ubx)`` of the LP: every grip row >= t and every wheel loaded,
+    the flat-ground loads within ``W / 3 (1 +- md)`` (N); the preload within ``bounds``
+    (N*m), ``t`` free, the drives within ``[0, max_drive]`` (N)."""
+    nx, ng = st.nx, st.ng
+    lo, hi = bounds
+    lbg = np.concatenate([np.zeros(ng - 3), np.full(3, W / 3 * (1 - md))])
+    ubg = np.concatenate([np.full(ng - 3, math.inf), np.full(3, W / 3 * (1 + md))])
+    lbx = np.concatenate([[lo, -math.inf], np.zeros(nx - 2)])
+    ubx = np.concatenate([[hi, math.inf], np.full(nx - 2, float(max_drive))])
+    return lbg, ubg, lbx, ubx
+
+
+def _lp_scales(W: float, r: float, nx: int) -> tuple[np.ndarray, float]:
+    """``(scale, Fs)``: the rover's scales the LP is solved in (forces over the weight
+    ``W``, N; the preload over ``W r``, N*m), so that the solver's tolerances are
+    relative to the rover whatever its units or size."""
+    Fs = W if W > 0 else 1.0
+    scale = np.full(nx, Fs)
+    scale[0] = Fs * float(r)
+    return scale, Fs
+
+
+def _solve_lp(lp: _PreloadLP, st: _LPStructure, solver: str) -> tuple[np.ndarray, str]:
+    """``(x, status)``: the LP solved in its scales by ``solver``, ``x`` in SI;
+    ValueError where the solver fails."""
+    As = lp.A * lp.scale[None, :] / lp.Fs
+    S = _lp_solver(solver, st.free)
+    sol = S(
+        g=st.cost,
+        a=ca.DM(st.sparsity, As[st.rows, st.cols]),
+        lba=(lp.lbg - lp.a0) / lp.Fs,
+        uba=(lp.ubg - lp.a0) / lp.Fs,
+        lbx=lp.lbx / lp.scale,
+        ubx=lp.ubx / lp.scale,
+    )
+    stats = S.stats()
+    status = str(stats.get("return_status", ""))
+    if not stats.get("success", False):
+        raise ValueError(
+            f"optimise_preload: the LP solver {solver!r} failed ({status}); check the "
+            "bounds (preload_bounds, max_disparity) for consistency"
+        )
+    return np.asarray(sol["x"], dtype=float).ravel() * lp.scale, status
+
+
+def _phase_results(forms: list, xv: np.ndarray, grip: _Grip) -> tuple[dict, dict, dict]:
+    """Per phase at the solution ``xv``: the grip margins (N), the drives ``(F_A, F_B,
+    F_C)`` (N; the pressed wheel's 0) and the spring moment ``M_k0 + dM`` (N*m)."""
+    M = float(xv[0])
+    margins, drives, moments = {}, {}, {}
+    for form in forms:
+        ph = form.phase
+        q = form.Qf[:, 0] + form.Qf[:, 1:] @ xv
+        dr = np.zeros(3)
+        for i, col in zip(ph.drivers, form.cols):
+            dr[i] = xv[col]
+        T = dr.copy()
+        T[ph.j] = q[3]
+        _, m = grip_margins(
+            q[None, :3], T[None], ph.j, grip.friction, grip.face_friction, grip.cohesion
+        )
+        margins[form.label] = {n: float(v[0]) for n, v in m.items()}
+        drives[form.label] = tuple(float(v) for v in dr)
+        moments[form.label] = M + form.dM
+    return margins, drives, moments
+
+
+def _active(lp: _PreloadLP, names_g: list, gv: np.ndarray, names_x: list, xv) -> list:
+    """The constraints and bounds that hold as equalities at the solution (rows ``gv``,
+    variables ``xv``), to 1e-7 of the rover's scales; the disparity rows with their
+    side, the bounds with their value."""
+    tol = 1e-7
+    active = []
+    for name, val, lb, ub in zip(names_g, gv, lp.lbg, lp.ubg):
+        at_lb = math.isfinite(lb) and abs(val - lb) <= tol * (lp.Fs + abs(lb))
+        at_ub = math.isfinite(ub) and abs(val - ub) <= tol * (lp.Fs + abs(ub))
+        if at_lb or at_ub:
+            active.append(name if "disparity" not in name else f"{name} {'<=' if at_ub else '>='}")
+    for name, val, lb, ub, sc in zip(names_x, xv, lp.lbx, lp.ubx, lp.scale):
+        if name == "t":
+            continue
+        if abs(val - lb) <= tol * (sc + abs(lb)):
+            active.append(f"{name} >= {lb:g}")
+        elif math.isfinite(ub) and abs(val - ub) <= tol * (sc + abs(ub)):
+            active.append(f"{name} <= {ub:g}")
+    return active
+
+
 def optimise_preload_of_phases(
     phases_in: list[Phase],
     fc,
@@ -305,112 +496,30 @@ def optimise_preload_of_phases(
     check_choice("solver", solver, ("highs", "qpoases"))
     d, mass_model = phases_in[0].direction, phases_in[0].mass_model
     lo, hi = preload_bounds
-    cA, fg = tr.cohesion * tr.contact_area, tr.friction
-    free = drive_split == "free"
-
+    grip = _Grip(tr.friction, ff, tr.cohesion * tr.contact_area)
     # The LP  max t  s.t.  lbg <= A x + a0 <= ubg,  lbx <= x <= ubx  over
     # x = (M0, t, the drives of each phase): the grip rows of rbtools.step.phase.grip_rows over
     # the exact affine phase maps (q = q0 + J (M_k, F_A, F_B, F_C), M_k = M0 + dM with
     # dM = k (psi - psi0) the spring's part in the phase's pose), minus t
-    st = _lp_structure(free)
-    nx, ng = st.nx, st.ng
-    A = np.zeros((ng, nx))
-    a0 = np.zeros(ng)
-    phases = []
-    r = 0
-    for p, ph in enumerate(phases_in):
-        label = f"{ph.wheel} pressed"
-        j, drivers = ph.j, ph.drivers
-        cols = st.drive_cols[p]  # the x column of each driver's drive
-        J = ph.J[0]
-        dM = float(ph.spring_moment[0])  # linear spring, preload 0: k (psi - psi0)
-        # q as an affine form over x: column 0 the constant, then x's columns
-        Qf = np.zeros((4, 1 + nx))
-        Qf[:, 0] = ph.q0[0] + J[:, 0] * dM
-        Qf[:, 1] = J[:, 0]
-        for i, col in zip(drivers, cols):
-            Qf[:, 1 + col] += J[:, 1 + i]
-        Nf = Qf[None, :3]
-        Tf = np.zeros((1, 3, 1 + nx))
-        for i, col in zip(drivers, cols):
-            Tf[0, i, 1 + col] = 1.0
-        Tf[0, j] = Qf[3]
-        g = grip_rows(Nf, Tf, j, fg, ff, cA)[0]  # (9, 1 + nx)
-        # the face grip both ways, the drivers' grip (F >= 0 bounds the other side),
-        # every wheel loaded; the grip rows minus t
-        sel = [3 * j, 3 * j + 1, *(3 * i for i in drivers), 2, 5, 8]
-        block = g[sel]
-        block[:4, 2] -= 1.0
-        a0[r : r + 7], A[r : r + 7] = block[:, 0], block[:, 1:]
-        r += 7
-        phases.append((label, ph, cols, Qf, dM))
-    A[r:, 0] = fs
-    a0[r:] = fc
-    lbg = np.concatenate([np.zeros(ng - 3), np.full(3, W / 3 * (1 - md))])
-    ubg = np.concatenate([np.full(ng - 3, math.inf), np.full(3, W / 3 * (1 + md))])
-    lbx = np.concatenate([[lo, -math.inf], np.zeros(nx - 2)])
-    ubx = np.concatenate([[hi, math.inf], np.full(nx - 2, float(max_drive))])
-    # solved in the rover's scales (forces over W, the preload over W r), so that the
-    # solver's tolerances are relative to the rover whatever its units or size
-    Fs = W if W > 0 else 1.0
-    scale = np.full(nx, Fs)
-    scale[0] = Fs * float(phases_in[0].rover.r)
-    As = A * scale[None, :] / Fs
-    S = _lp_solver(solver, free)
-    sol = S(
-        g=st.cost,
-        a=ca.DM(st.sparsity, As[st.rows, st.cols]),
-        lba=(lbg - a0) / Fs,
-        uba=(ubg - a0) / Fs,
-        lbx=lbx / scale,
-        ubx=ubx / scale,
+    st = _lp_structure(drive_split == "free")
+    A, a0, forms = _constraint_rows(phases_in, st, grip, fc, fs)
+    lp = _PreloadLP(
+        A,
+        a0,
+        *_lp_bounds(st, W, md, (lo, hi), max_drive),
+        *_lp_scales(W, phases_in[0].rover.r, st.nx),
     )
-    stats = S.stats()
-    status = str(stats.get("return_status", ""))
-    if not stats.get("success", False):
-        raise ValueError(
-            f"optimise_preload: the LP solver {solver!r} failed ({status}); check the "
-            "bounds (preload_bounds, max_disparity) for consistency"
-        )
-    xv = np.asarray(sol["x"], dtype=float).ravel() * scale
-    gv = A @ xv + a0
+    xv, status = _solve_lp(lp, st, solver)
+    gv = lp.A @ xv + lp.a0
     M = float(xv[0])
     tv = float(xv[1])
-    # margins and drives per phase, evaluated at the solution
-    margins, drives, moments = {}, {}, {}
-    for label, ph, cols, Qf, dM in phases:
-        q = Qf[:, 0] + Qf[:, 1:] @ xv
-        dr = np.zeros(3)
-        for i, col in zip(ph.drivers, cols):
-            dr[i] = xv[col]
-        T = dr.copy()
-        T[ph.j] = q[3]
-        _, m = grip_margins(q[None, :3], T[None], ph.j, fg, ff, cA)
-        margins[label] = {n: float(v[0]) for n, v in m.items()}
-        drives[label] = tuple(float(v) for v in dr)
-        moments[label] = M + dM
-    names_x = st.names_x(d.order)
-    names_g = st.names_g(d.order)
+    margins, drives, moments = _phase_results(forms, xv, grip)
     grips = {f"{p}: {n}": v for p, m in margins.items() for n, v in m.items() if "grip" in n}
     binding = min(grips, key=grips.get)
-    # active constraints: equalities at the optimum, to 1e-7 of the rover's scales
-    tol = 1e-7
-    active = []
-    for name, val, lb, ub in zip(names_g, gv, lbg, ubg):
-        at_lb = math.isfinite(lb) and abs(val - lb) <= tol * (Fs + abs(lb))
-        at_ub = math.isfinite(ub) and abs(val - ub) <= tol * (Fs + abs(ub))
-        if at_lb or at_ub:
-            active.append(name if "disparity" not in name else f"{name} {'<=' if at_ub else '>='}")
-    for name, val, lb, ub, sc in zip(names_x, xv, lbx, ubx, scale):
-        if name == "t":
-            continue
-        if abs(val - lb) <= tol * (sc + abs(lb)):
-            active.append(f"{name} >= {lb:g}")
-        elif math.isfinite(ub) and abs(val - ub) <= tol * (sc + abs(ub)):
-            active.append(f"{name} <= {ub:g}")
+    active = _active(lp, st.names_g(d.order), gv, st.names_x(d.order), xv)
     fl = tuple(float(v) for v in fc + fs * M)
     disparity = max(abs(r - W / 3) for r in fl) / (W / 3)
-    feasible = tv >= -1e-9 * Fs
+    feasible = tv >= -1e-9 * lp.Fs
     if not feasible and not allow_infeasible:
         raise ValueError(
             f"no preload in [{lo:g}, {hi:g}] N*m with max_disparity = {md:g} makes every phase "
@@ -434,9 +543,9 @@ def optimise_preload_of_phases(
             mass_model=mass_model,
             line="contact",
             direction=d.value,
-            step_height=float(phases[0][1].step_height[0]),
-            friction=fg,
-            cohesion_force=cA,
+            step_height=float(forms[0].phase.step_height[0]),
+            friction=grip.friction,
+            cohesion_force=grip.cohesion,
             face_friction=ff,
             weight=W,
             spring_k=spring_k,

@@ -335,38 +335,54 @@ SELF_CHECK_RTOL = 1e-12
 _PROBE_GEOM = np.array([0.0725, 0.0725, 0.12646, 0.05623, 0.033, 1.5708, 2.0944])
 
 
+def _probe_spring(size: int, k: int, u) -> np.ndarray:
+    """A spring input: (M_k0 N*m, k N*m/rad, one_sided) or (k, one_sided); k = 0 in
+    probe 0."""
+    stiff = 0.0 if k == 0 else u(0.01, 0.2)
+    vals = [u(0.0, 0.02), stiff, float(k % 2)] if size == 3 else [stiff, float(k % 2)]
+    return np.array(vals[-size:])
+
+
+def _probe_angles(size: int, k: int, wide: bool, u) -> np.ndarray:
+    """Angles (rad): within +-0.25, or +-2 (past pi/2) in the wide probe."""
+    return u(-2.0, 2.0, size) if wide else u(-0.25, 0.25, size)
+
+
+#: the probes of the inputs by name: (the size they apply to, None for any; ``probe(size,
+#: k, wide, u)``, ``u`` the generator's ``uniform`` and ``wide`` whether probe ``k`` is the
+#: last one); SI units (m, rad, N, N*m, N*m/rad)
+_PROBES = {
+    "geom": (7, lambda size, k, wide, u: _PROBE_GEOM * (1 + u(-0.03, 0.03, 7))),
+    "h": (None, lambda size, k, wide, u: u(0.0, 0.2 if wide else 0.02, size)),
+    "alpha": (None, _probe_angles),
+    "angles": (None, _probe_angles),
+    "theta": (2, lambda size, k, wide, u: np.array([0.785, 0.42]) + u(-0.05, 0.05, 2)),
+    "loads": (3, lambda size, k, wide, u: np.array([5.4, 0.52, 0.01]) * (1 + u(-0.1, 0.1, 3))),
+    "spring": (None, lambda size, k, wide, u: _probe_spring(size, k, u)),
+    "M_k": (None, lambda size, k, wide, u: u(-0.02, 0.02, size)),
+    "M_k0": (None, lambda size, k, wide, u: u(0.0, 0.02, size)),
+    "T": (None, lambda size, k, wide, u: u(-0.5, 0.5, size)),
+    "dpsi": (None, lambda size, k, wide, u: u(-0.1, 0.1, size)),
+    "H": (None, lambda size, k, wide, u: u(0.0, 0.2 if wide else 0.04, size)),
+    # flat-ground loads fc + fs M_k0: (fc, fs)
+    "flat": (
+        6,
+        lambda size, k, wide, u: (
+            np.array([1.8, 1.7, 1.9, -20.0, 40.0, -20.0]) * (1 + u(-0.1, 0.1, 6))
+        ),
+    ),
+    "signed": (None, lambda size, k, wide, u: np.array([float(k % 2)])),
+}
+
+
 def _probe_value(name: str, size: int, k: int, rng: np.random.Generator) -> np.ndarray:
-    """Probe ``k`` of an input named ``name``: plausible values (finite outputs), or
-    for the last probe wide ones (unreachable heights, angles past pi/2)."""
-    u = rng.uniform
-    wide = k == SELF_CHECK_PROBES - 1
-    if name == "geom" and size == 7:
-        return _PROBE_GEOM * (1 + u(-0.03, 0.03, 7))
-    if name == "h":
-        return u(0.0, 0.2 if wide else 0.02, size)
-    if name in ("alpha", "angles"):
-        return u(-2.0, 2.0, size) if wide else u(-0.25, 0.25, size)
-    if name == "theta" and size == 2:
-        return np.array([0.785, 0.42]) + u(-0.05, 0.05, 2)
-    if name == "loads" and size == 3:
-        return np.array([5.4, 0.52, 0.01]) * (1 + u(-0.1, 0.1, 3))
-    if name == "spring":  # (M_k0, k, one_sided) or (k, one_sided); k = 0 in probe 0
-        stiff = 0.0 if k == 0 else u(0.01, 0.2)
-        vals = [u(0.0, 0.02), stiff, float(k % 2)] if size == 3 else [stiff, float(k % 2)]
-        return np.array(vals[-size:])
-    if name in ("M_k", "M_k0"):
-        return u(-0.02, 0.02, size) if name == "M_k" else u(0.0, 0.02, size)
-    if name == "T":
-        return u(-0.5, 0.5, size)
-    if name == "dpsi":
-        return u(-0.1, 0.1, size)
-    if name == "H":
-        return u(0.0, 0.2 if wide else 0.04, size)
-    if name == "flat" and size == 6:  # flat-ground loads fc + fs M_k0: (fc, fs)
-        return np.array([1.8, 1.7, 1.9, -20.0, 40.0, -20.0]) * (1 + u(-0.1, 0.1, 6))
-    if name == "signed":
-        return np.array([float(k % 2)])
-    return u(0.0, 1.0, size)
+    """Probe ``k`` of an input named ``name`` (:data:`_PROBES`): plausible values
+    (finite outputs), or for the last probe wide ones (unreachable heights, angles past
+    pi/2); uniform in [0, 1) for an input it does not name."""
+    size_of, probe = _PROBES.get(name, (None, None))
+    if probe is None or (size_of is not None and size != size_of):
+        return rng.uniform(0.0, 1.0, size)
+    return probe(size, k, k == SELF_CHECK_PROBES - 1, rng.uniform)
 
 
 def probe_inputs(name: str) -> list[dict[str, np.ndarray]]:
@@ -430,54 +446,79 @@ def _self_check(importer: ca.Importer) -> None:
     :class:`_LibraryMismatch` naming the function."""
     chunks = manifest()["c_code"]["chunks"]
     for name, meta in manifest()["functions"].items():
-        ref = function(name)
-        probes = probe_inputs(name)
-        names_in = [ref.name_in(i) for i in range(ref.n_in())]
-        names_out = [ref.name_out(i) for i in range(ref.n_out())]
-        sizes_out = [ref.numel_out(i) for i in range(ref.n_out())]
-        # one row per probe: the inputs (one (P, size) array per input) and all outputs'
-        # entries side by side, and the largest finite entry of each output, per column
-        args = [np.stack([np.ravel(p[a]) for p in probes]) for a in names_in]
-        want = np.vstack(
-            [np.hstack(_evaluate(ref, [a[k : k + 1] for a in args], 1)) for k in range(len(probes))]
-        )
-        output_of = np.repeat(np.arange(len(sizes_out)), sizes_out)  # column -> output
-        finite = np.where(np.isfinite(want), np.abs(want), 0.0)
-        scale = np.repeat(
-            [finite[:, output_of == i].max(initial=0.0) for i in range(len(sizes_out))],
-            sizes_out,
-        )
+        ref = _Reference(function(name), probe_inputs(name))
         for n in [1, *(chunks if meta.get("row_inputs") else ())]:
             cname = name if n == 1 else f"map{n}_{name}"
             where = f"disagrees with generated/{meta['file']} on {cname}"
-            try:
-                fc = ca.external(cname, importer)
-            except RuntimeError:
-                raise _LibraryMismatch(
-                    f"lacks the function {cname} of generated/{meta['file']}"
-                ) from None
-            sig_c = [(fc.name_in(i), fc.numel_in(i)) for i in range(fc.n_in())]
-            sig_c += [(fc.name_out(i), fc.numel_out(i)) for i in range(fc.n_out())]
-            sig = [(a, n * ref.numel_in(i)) for i, a in enumerate(names_in)]
-            sig += [(a, n * m) for a, m in zip(names_out, sizes_out)]
-            if sig_c != sig:
-                raise _LibraryMismatch(f"{where}: inputs and outputs {sig_c} instead of {sig}")
+            fc = _library_function(importer, cname, meta, ref, n, where)
             if n == 1:  # each probe on its own
-                rows = np.arange(len(probes))
-                got = scalar_c = np.vstack(
-                    [np.hstack(_evaluate(fc, [a[k : k + 1] for a in args], 1)) for k in rows]
-                )
+                rows = np.arange(ref.probes)
+                got = scalar_c = _each_probe(fc, ref.args, rows)
             else:  # all n rows of the map, row j taking probe j % P
-                rows = np.arange(n) % len(probes)
-                got = np.hstack(_evaluate(fc, [np.ascontiguousarray(a[rows]) for a in args], n))
+                rows = np.arange(n) % ref.probes
+                got = np.hstack(_evaluate(fc, [np.ascontiguousarray(a[rows]) for a in ref.args], n))
                 if (got.view(np.int64) == scalar_c[rows].view(np.int64)).all():
                     continue  # the checked scalar kernel's numbers, bit for bit: fast path
-            bad = _first_disagreement(want[rows], got, scale)
-            if bad is not None:
-                i, j = (int(x) for x in bad)
-                out = names_out[output_of[j]]
-                k = j - sum(sizes_out[: output_of[j]])
-                raise _LibraryMismatch(
-                    f"{where}: row {i} (probe {rows[i]}), {out}[{k}] = {float(got[i, j])!r} "
-                    f"instead of {float(want[rows[i], j])!r}"
-                )
+            ref.compare(got, rows, where)
+
+
+def _each_probe(f: ca.Function, args: list[np.ndarray], rows) -> np.ndarray:
+    """``f`` on each row of ``args`` (one (P, size) array per input) in ``rows`` on its
+    own: all outputs' entries side by side, one row per probe."""
+    return np.vstack([np.hstack(_evaluate(f, [a[k : k + 1] for a in args], 1)) for k in rows])
+
+
+class _Reference:
+    """The serialized function ``f`` on its probes (:func:`probe_inputs`).
+
+    ``probes``: how many (P); ``args``: one (P, size) array per input, a row per probe;
+    ``want``: the outputs' entries side by side, a row per probe; ``scale``: the largest
+    finite entry of each output, per column; ``output_of``: the output of each column."""
+
+    def __init__(self, f: ca.Function, values: list[dict[str, np.ndarray]]):
+        self.f, self.probes = f, len(values)
+        self.names_in = [f.name_in(i) for i in range(f.n_in())]
+        self.names_out = [f.name_out(i) for i in range(f.n_out())]
+        self.sizes_out = [f.numel_out(i) for i in range(f.n_out())]
+        self.args = [np.stack([np.ravel(p[a]) for p in values]) for a in self.names_in]
+        self.want = _each_probe(f, self.args, range(len(values)))
+        self.output_of = np.repeat(np.arange(len(self.sizes_out)), self.sizes_out)
+        finite = np.where(np.isfinite(self.want), np.abs(self.want), 0.0)
+        self.scale = np.repeat(
+            [finite[:, self.output_of == i].max(initial=0.0) for i in range(len(self.sizes_out))],
+            self.sizes_out,
+        )
+
+    def signature(self, n: int) -> list[tuple[str, int]]:
+        """``(name, size)`` of the inputs then the outputs of the ``n``-row map."""
+        sig = [(a, n * self.f.numel_in(i)) for i, a in enumerate(self.names_in)]
+        return sig + [(a, n * m) for a, m in zip(self.names_out, self.sizes_out)]
+
+    def compare(self, got: np.ndarray, rows: np.ndarray, where: str) -> None:
+        """Raise :class:`_LibraryMismatch` at the first entry of ``got`` (a row per entry
+        of ``rows``, the probe it evaluates) that differs from the reference."""
+        bad = _first_disagreement(self.want[rows], got, self.scale)
+        if bad is None:
+            return
+        i, j = (int(x) for x in bad)
+        out = self.names_out[self.output_of[j]]
+        k = j - sum(self.sizes_out[: self.output_of[j]])
+        raise _LibraryMismatch(
+            f"{where}: row {i} (probe {rows[i]}), {out}[{k}] = {float(got[i, j])!r} "
+            f"instead of {float(self.want[rows[i], j])!r}"
+        )
+
+
+def _library_function(importer, cname: str, meta: dict, ref: _Reference, n: int, where: str):
+    """The library's function ``cname`` (the ``n``-row map of ``ref``), checked for its
+    input and output names and sizes; raises :class:`_LibraryMismatch`."""
+    try:
+        fc = ca.external(cname, importer)
+    except RuntimeError:
+        raise _LibraryMismatch(f"lacks the function {cname} of generated/{meta['file']}") from None
+    sig_c = [(fc.name_in(i), fc.numel_in(i)) for i in range(fc.n_in())]
+    sig_c += [(fc.name_out(i), fc.numel_out(i)) for i in range(fc.n_out())]
+    sig = ref.signature(n)
+    if sig_c != sig:
+        raise _LibraryMismatch(f"{where}: inputs and outputs {sig_c} instead of {sig}")
+    return fc

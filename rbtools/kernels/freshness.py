@@ -278,11 +278,44 @@ def check_generated(
         raise FileNotFoundError(f"{mpath} is missing: run `make derive`")
     m = load_manifest(mpath)
     now, files = source_hash(derive_dir)
-    recorded = m.get("sources", {})
+    changed = _changed_sources(files, m.get("sources", {}))
+    arts = manifest_artifacts(m)
+    bad, problems = _artifact_problems(generated_dir, m, arts)
+    why = tables_problem(m)
+    if why:
+        problems.append(why)
+    unlisted = _unlisted_files(generated_dir, {name for _, name, _ in arts})
+    recorded_hash = m.get("source_hash", "")
+    if now != recorded_hash and not changed:
+        changed = ["(manifest source_hash)"]
+    return Freshness(
+        fresh=(now == recorded_hash and not bad and not problems),
+        source_hash=now,
+        recorded_hash=recorded_hash,
+        changed_sources=tuple(changed),
+        bad_artifacts=tuple(bad),
+        checked_artifacts=tuple(name for _, name, _ in arts),
+        unlisted_files=tuple(unlisted),
+        problems=tuple(problems),
+    )
+
+
+def _changed_sources(files: dict[str, str], recorded) -> list[str]:
+    """The derivation files (relative to ``derive/``) whose hash in ``files`` (now)
+    differs from the manifest's ``sources`` table ``recorded``, or that only one of them
+    has, sorted."""
     if not isinstance(recorded, dict):
         recorded = {}
-    changed = sorted(n for n in set(files) | set(recorded) if files.get(n) != recorded.get(n))
-    arts = manifest_artifacts(m)
+    return sorted(n for n in set(files) | set(recorded) if files.get(n) != recorded.get(n))
+
+
+def _artifact_problems(
+    generated_dir: Path, m: dict, arts: list[tuple[str, str, str]]
+) -> tuple[list[str], list[str]]:
+    """``(bad, problems)`` of the manifest ``m``'s artifacts ``arts``
+    (:func:`manifest_artifacts`): the files missing, not matching their hash, named by a
+    path outside ``generated/`` or not holding the function their entry names, and why
+    for those that are not a plain hash mismatch."""
     bad, problems = [], []
     for where, name, digest in arts:
         try:
@@ -300,27 +333,16 @@ def check_generated(
             if why:
                 bad.append(name)
                 problems.append(f"{name}: {why}")
-    why = tables_problem(m)
-    if why:
-        problems.append(why)
-    listed = {name for _, name, _ in arts}
-    unlisted = sorted(
+    return bad, problems
+
+
+def _unlisted_files(generated_dir: Path, listed: set[str]) -> list[str]:
+    """The files of ``generated_dir`` neither in ``listed`` nor in
+    :data:`_NOT_ARTIFACTS`, sorted."""
+    return sorted(
         p.name
         for p in generated_dir.iterdir()
         if p.is_file() and p.name not in listed and p.name not in _NOT_ARTIFACTS
-    )
-    recorded_hash = m.get("source_hash", "")
-    if now != recorded_hash and not changed:
-        changed = ["(manifest source_hash)"]
-    return Freshness(
-        fresh=(now == recorded_hash and not bad and not problems),
-        source_hash=now,
-        recorded_hash=recorded_hash,
-        changed_sources=tuple(changed),
-        bad_artifacts=tuple(bad),
-        checked_artifacts=tuple(name for _, name, _ in arts),
-        unlisted_files=tuple(unlisted),
-        problems=tuple(problems),
     )
 
 

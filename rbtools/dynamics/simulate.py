@@ -223,28 +223,8 @@ def simulate(
         if not isinstance(motor, GearMotor):
             raise ValueError(f"motor must be a GearMotor, got {motor!r}")
         p = p.with_(motor=motor)
-    try:
-        mu_s, mu_d = (float(f) for f in friction)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"friction must be (static, dynamic), got {friction!r}") from exc
-    if not (0 <= mu_d <= mu_s <= FRICTION_MAX):
-        raise ValueError(
-            f"friction must satisfy 0 <= dynamic <= static <= {FRICTION_MAX:g}, got {friction!r}"
-        )
-    T = _default_duration(rover, p) if duration is None else float(duration)
-    if not (math.isfinite(T) and 0 < T <= DURATION_MAX):
-        raise ValueError(f"duration must lie in (0, {DURATION_MAX:g}] s, got {duration!r}")
-    if not (0 < record_dt <= T):
-        raise ValueError(f"record_dt must lie in (0, duration] s, got {record_dt!r}")
-    if stop_when_stuck is not None and not (
-        isinstance(stop_when_stuck, (int, float))
-        and not isinstance(stop_when_stuck, bool)
-        and FINAL_WINDOW <= stop_when_stuck < math.inf
-    ):
-        raise ValueError(
-            f"stop_when_stuck must be None or a time in [{FINAL_WINDOW:g}, inf) s, "
-            f"got {stop_when_stuck!r}"
-        )
+    mu_s, mu_d = _checked_friction(friction)
+    T = _checked_duration(rover, p, duration, record_dt, stop_when_stuck)
     cloop.requested(loop)  # validates
     direction = Direction.of(direction)
     pose, terrain, x_face = start_pose(rover, start, direction, p)
@@ -268,6 +248,44 @@ def simulate(
     )
     with mujoco_messages() as messages:
         return _run(run, messages)
+
+
+def _checked_friction(friction) -> tuple[float, float]:
+    """``(static, dynamic)`` friction coefficients of ``friction`` as floats; a
+    ValueError unless ``0 <= dynamic <= static <= FRICTION_MAX``."""
+    try:
+        mu_s, mu_d = (float(f) for f in friction)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"friction must be (static, dynamic), got {friction!r}") from exc
+    if not (0 <= mu_d <= mu_s <= FRICTION_MAX):
+        raise ValueError(
+            f"friction must satisfy 0 <= dynamic <= static <= {FRICTION_MAX:g}, got {friction!r}"
+        )
+    return mu_s, mu_d
+
+
+def _checked_duration(
+    rover: Rover, p: DynamicsParams, duration, record_dt, stop_when_stuck
+) -> float:
+    """The run's duration (s): ``duration``, or :func:`_default_duration` for None; a
+    ValueError for a duration outside (0, :data:`DURATION_MAX`], a ``record_dt`` (s)
+    outside (0, duration] or a ``stop_when_stuck`` (s) neither None nor in
+    [:data:`FINAL_WINDOW`, inf)."""
+    T = _default_duration(rover, p) if duration is None else float(duration)
+    if not (math.isfinite(T) and 0 < T <= DURATION_MAX):
+        raise ValueError(f"duration must lie in (0, {DURATION_MAX:g}] s, got {duration!r}")
+    if not (0 < record_dt <= T):
+        raise ValueError(f"record_dt must lie in (0, duration] s, got {record_dt!r}")
+    if stop_when_stuck is not None and not (
+        isinstance(stop_when_stuck, (int, float))
+        and not isinstance(stop_when_stuck, bool)
+        and FINAL_WINDOW <= stop_when_stuck < math.inf
+    ):
+        raise ValueError(
+            f"stop_when_stuck must be None or a time in [{FINAL_WINDOW:g}, inf) s, "
+            f"got {stop_when_stuck!r}"
+        )
+    return T
 
 
 @dataclass(frozen=True)
@@ -294,123 +312,23 @@ class _Run:
 
 def _run(run: _Run, messages: list[str]) -> SimResult:
     """The run of :func:`simulate`, MuJoCo's warnings collected in ``messages``."""
-    rover, start, p, direction, pose = run.rover, run.start, run.params, run.direction, run.pose
-    mu_s, mu_d = run.friction
-    T, record_dt, x_face, callback = run.duration, run.record_dt, run.x_face, run.callback
-    terrain = run.terrain
-    hs = terrain.boxes[0].height
-    h = build_model(rover, p, terrain, "full", _initial_friction((mu_s, mu_d), p))
-    m, d = h.model, h.data
-    stiff = spring_step_error(h, rover, p, pose)
-    if stiff is not None:
-        raise ValueError(f"simulate: {stiff}")
-    set_pose(h, rover, pose, "full")
+    rover, p, direction = run.rover, run.params, run.direction
+    hs = run.terrain.boxes[0].height
+    h = _start_model(run)
     s = direction.sign
-    lead = _lead_index(direction, start)
+    lead = _lead_index(direction, run.start)
     lead_cols = [lead, lead + 3]
-    fp = flat_pose(rover)
-    nrec = int(round(T / record_dt))
-    every = max(1, int(round(record_dt / p.timestep)))
-    x0 = float(d.xpos[h.root_body][0])
-    stepper = _stepper(h, rover, p, s, (mu_s, mu_d), run.loop)
-    col = stepper.cols
+    x0 = float(h.data.xpos[h.root_body][0])
+    stepper = _stepper(h, rover, p, s, run.friction, run.loop)
     bar = _progress_bar if run.progress is True else (run.progress or None)
-    xc = col["xpos"].start
-    if run.stop_when_stuck is None:
-        stuck_from, stuck_rows = math.inf, 0
-    else:  # from the end of the speed ramp, over whole record intervals
-        stuck_from = p.drive_delay + p.speed / p.acceleration + run.stop_when_stuck
-        stuck_rows = max(1, int(round(run.stop_when_stuck / record_dt)))
-    t_up = math.nan
-    up_z = hs + CLIMB_CLEARANCE * rover.r
-    lz_cols = [col["wz"].start + i for i in lead_cols]
-    lx_cols = [col["wx"].start + i for i in lead_cols]
-    buf = np.empty((min(nrec, 4095) + 1, col["width"].stop))
     wall0 = time.perf_counter()
-    t_tipped = math.nan
-    # the first sample: the rover at rest, before any step
-    status = stepper.advance(0, buf, 0)
-    j = 0
-    while True:
-        row = buf[j]
-        t_j = float(row[0])
-        if status == cloop.BAD_STATE:
-            raise instability_error(h, rover, p, pose, stepper.t_step, messages)
-        if (
-            math.isnan(t_up)
-            and all(row[c] >= up_z for c in lz_cols)
-            and all(s * (x_face - row[c]) > 0 for c in lx_cols)
-        ):
-            t_up = t_j
-        if callback is not None:
-            callback(m, d)
-        if bar and j % 20 == 0:
-            bar(t_j, T)
-        if status == cloop.TIPPED:
-            t_tipped = t_j
-            break
-        if run.stop_when_climbed and not math.isnan(t_up) and t_j >= t_up + run.after_climb:
-            break
-        if (
-            t_j >= stuck_from
-            and j >= stuck_rows
-            and climb_progress(
-                s * (buf[j - stuck_rows, xc] - row[xc]),
-                [row[c] - buf[j - stuck_rows, c] for c in lz_cols],
-            )
-            < STUCK_PROGRESS * rover.r
-        ):
-            break
-        if j == nrec:
-            break
-        j += 1
-        if j == len(buf):
-            more = np.empty((min(len(buf), nrec + 1 - len(buf)), buf.shape[1]))
-            buf = np.concatenate([buf, more])
-        status = stepper.advance(every, buf, j)
+    rec, t_tipped = _drive(run, h, stepper, lead_cols, bar, messages)
     wall = time.perf_counter() - wall0
     if bar:
-        bar(d.time, T, done=True)
-    rec = buf[: j + 1]
-    arr = {
-        "t": rec[:, 0].copy(),
-        "x": s * (x0 - rec[:, col["xpos"].start]),
-        "y": rec[:, col["xpos"].start + 1].copy(),
-        "z": rec[:, col["xpos"].start + 2].copy(),
-        "pitch": np.array(
-            [math.atan2(a, b) for a, b in rec[:, [col["r20"].start, col["r00"].start]]]
-        ),
-        "tilt": np.arccos(np.clip(rec[:, col["r22"].start], -1.0, 1.0)),
-        "ws": s * rec[:, col["qvel"]],
-        "tau": rec[:, col["tau"]].copy(),  # the motor law's: positive driving forward
-        "cur": rec[:, col["cur"]].copy(),
-        **{k: rec[:, col[k]].copy() for k in ("fn", "fz", "wz", "wx")},
-    }
-    q = rec[:, col["q"]]
-    arr["psi"] = fp.psi + q
-    arr["mk"] = np.array([[-spring_torque(rover, float(qi)) for qi in qs] for qs in q])
-    # sinkage of wheels resting on flat ground (centre below r)
-    low = arr["wz"][arr["wz"] < 0.5 * (rover.r + hs)]
-    min_z_wheels = float(np.min(low)) if low.size else math.inf
-    rim = np.mean(arr["ws"], axis=1) * rover.r
-    lead_past = s * (x_face - arr["wx"][:, lead_cols])
+        bar(h.data.time, run.duration, done=True)
+    arr = _series(rec, stepper.cols, s, x0, rover)
+    cl = _classify_run(run, arr, lead_cols, t_tipped)
     peak = p.motor.peak_torque
-    cl = classify(
-        arr["t"],
-        arr["x"],
-        arr["wz"][:, lead_cols],
-        lead_past,
-        rim,
-        hs,
-        rover.r,
-        wheel_speed=arr["ws"],
-        torque=arr["tau"],
-        current=arr["cur"],
-        peak_torque=peak,
-        drive_speed=p.speed / rover.r,
-        t_tipped=t_tipped,
-    )
-    sink = max(0.0, rover.r - min_z_wheels) if math.isfinite(min_z_wheels) else 0.0
     return SimResult(
         climbed=cl.climbed,
         outcome=cl.outcome,
@@ -431,15 +349,15 @@ def _run(run: _Run, messages: list[str]) -> SimResult:
         wheel_z=arr["wz"],
         psi=arr["psi"],
         spring_moment=arr["mk"],
-        real_time_factor=float(d.time / wall) if wall > 0 else math.inf,
+        real_time_factor=float(h.data.time / wall) if wall > 0 else math.inf,
         wall_time=wall,
-        start=start,
+        start=run.start,
         direction=direction.value,
-        friction=(mu_s, mu_d),
+        friction=run.friction,
         spring_preload=rover.spring_preload,
         spring_k=rover.spring_k,
         timestep=p.timestep,
-        max_sinkage=sink,
+        max_sinkage=_max_sinkage(arr["wz"], rover.r, hs),
         slip=cl.slip,
         wheel_states=cl.wheel_states,
         end_wheel_speed=np.array(cl.end_wheel_speed),
@@ -454,6 +372,185 @@ def _run(run: _Run, messages: list[str]) -> SimResult:
             **({"mujoco_warnings": list(messages)} if messages else {}),
         },
     )
+
+
+def _start_model(run: _Run) -> Handles:
+    """The MuJoCo model of ``run`` with the rover in its starting pose; a ValueError when
+    the spring is too stiff for the time step (:func:`spring_step_error`)."""
+    rover, p, pose = run.rover, run.params, run.pose
+    h = build_model(rover, p, run.terrain, "full", _initial_friction(run.friction, p))
+    stiff = spring_step_error(h, rover, p, pose)
+    if stiff is not None:
+        raise ValueError(f"simulate: {stiff}")
+    set_pose(h, rover, pose, "full")
+    return h
+
+
+@dataclass(frozen=True)
+class _Watch:
+    """What the loop of a run watches in the record rows (columns of
+    :func:`rbtools.dynamics.cloop.record_columns`).
+
+    ``s``: the travel direction's sign; ``x_face`` (m): the step face; ``up_z`` (m):
+    the height the leading wheels' centres pass when they are up; ``lz_cols``,
+    ``lx_cols``: the leading wheels' z and x columns; ``xc``: the chassis' x column;
+    ``stuck_from`` (s): when the stuck test starts (inf: never), over ``stuck_rows``
+    rows; ``r`` (m): the wheel radius."""
+
+    s: float
+    x_face: float
+    up_z: float
+    lz_cols: list[int]
+    lx_cols: list[int]
+    xc: int
+    stuck_from: float
+    stuck_rows: int
+    r: float
+
+    @classmethod
+    def of(cls, run: _Run, col: dict, lead_cols: list[int]) -> _Watch:
+        """The watch of ``run``, whose leading wheels are the columns ``lead_cols``."""
+        p = run.params
+        if run.stop_when_stuck is None:
+            stuck_from, stuck_rows = math.inf, 0
+        else:  # from the end of the speed ramp, over whole record intervals
+            stuck_from = p.drive_delay + p.speed / p.acceleration + run.stop_when_stuck
+            stuck_rows = max(1, int(round(run.stop_when_stuck / run.record_dt)))
+        return cls(
+            s=run.direction.sign,
+            x_face=run.x_face,
+            up_z=run.terrain.boxes[0].height + CLIMB_CLEARANCE * run.rover.r,
+            lz_cols=[col["wz"].start + i for i in lead_cols],
+            lx_cols=[col["wx"].start + i for i in lead_cols],
+            xc=col["xpos"].start,
+            stuck_from=stuck_from,
+            stuck_rows=stuck_rows,
+            r=run.rover.r,
+        )
+
+    def leads_up(self, row: np.ndarray) -> bool:
+        """Whether the leading wheels are up: above ``up_z`` and past the face."""
+        s, x_face = self.s, self.x_face
+        return all(row[c] >= self.up_z for c in self.lz_cols) and all(
+            s * (x_face - row[c]) > 0 for c in self.lx_cols
+        )
+
+    def stuck(self, buf: np.ndarray, j: int) -> bool:
+        """Whether the run, at row ``j`` of ``buf``, progressed less than
+        :data:`STUCK_PROGRESS` r over the last ``stuck_rows`` rows (from
+        ``stuck_from``)."""
+        row = buf[j]
+        if not (float(row[0]) >= self.stuck_from and j >= self.stuck_rows):
+            return False
+        back = buf[j - self.stuck_rows]
+        return (
+            climb_progress(
+                self.s * (back[self.xc] - row[self.xc]),
+                [row[c] - back[c] for c in self.lz_cols],
+            )
+            < STUCK_PROGRESS * self.r
+        )
+
+
+def _drive(run: _Run, h: Handles, stepper, lead_cols: list[int], bar, messages) -> tuple:
+    """Step the run and record a row every record interval until it ends (tipped over,
+    up and ``after_climb`` s on, stuck, or its duration).
+
+    Returns
+    -------
+    rec : the rows recorded (the stepper's columns, time (s) first)
+    t_tipped : float
+        When the chassis tipped over (s), NaN if it did not.
+    """
+    p, T, callback = run.params, run.duration, run.callback
+    nrec = int(round(T / run.record_dt))
+    every = max(1, int(round(run.record_dt / p.timestep)))
+    watch = _Watch.of(run, stepper.cols, lead_cols)
+    buf = np.empty((min(nrec, 4095) + 1, stepper.cols["width"].stop))
+    t_up = t_tipped = math.nan
+    # the first sample: the rover at rest, before any step
+    status = stepper.advance(0, buf, 0)
+    j = 0
+    while True:
+        t_j = float(buf[j, 0])
+        if status == cloop.BAD_STATE:
+            raise instability_error(h, run.rover, p, run.pose, stepper.t_step, messages)
+        if math.isnan(t_up) and watch.leads_up(buf[j]):
+            t_up = t_j
+        if callback is not None:
+            callback(h.model, h.data)
+        if bar and j % 20 == 0:
+            bar(t_j, T)
+        if status == cloop.TIPPED:
+            t_tipped = t_j
+            break
+        if run.stop_when_climbed and not math.isnan(t_up) and t_j >= t_up + run.after_climb:
+            break
+        if watch.stuck(buf, j) or j == nrec:
+            break
+        j += 1
+        if j == len(buf):
+            more = np.empty((min(len(buf), nrec + 1 - len(buf)), buf.shape[1]))
+            buf = np.concatenate([buf, more])
+        status = stepper.advance(every, buf, j)
+    return buf[: j + 1], t_tipped
+
+
+def _series(rec: np.ndarray, col: dict, s: float, x0: float, rover: Rover) -> dict:
+    """The time series of the recorded rows ``rec`` by short name: ``t`` (s), ``x``
+    (m, forward travel of the chassis from ``x0``), ``y``, ``z`` (m), ``pitch``,
+    ``tilt`` (rad), ``ws`` (rad/s, wheel speeds, positive driving forward), ``tau``
+    (N*m), ``cur`` (A), ``fn``, ``fz`` (N), ``wz``, ``wx`` (m, wheel centres), ``psi``
+    (rad) and ``mk`` (N*m, the spring moment)."""
+    arr = {
+        "t": rec[:, 0].copy(),
+        "x": s * (x0 - rec[:, col["xpos"].start]),
+        "y": rec[:, col["xpos"].start + 1].copy(),
+        "z": rec[:, col["xpos"].start + 2].copy(),
+        "pitch": np.array(
+            [math.atan2(a, b) for a, b in rec[:, [col["r20"].start, col["r00"].start]]]
+        ),
+        "tilt": np.arccos(np.clip(rec[:, col["r22"].start], -1.0, 1.0)),
+        "ws": s * rec[:, col["qvel"]],
+        "tau": rec[:, col["tau"]].copy(),  # the motor law's: positive driving forward
+        "cur": rec[:, col["cur"]].copy(),
+        **{k: rec[:, col[k]].copy() for k in ("fn", "fz", "wz", "wx")},
+    }
+    q = rec[:, col["q"]]
+    arr["psi"] = flat_pose(rover).psi + q
+    arr["mk"] = np.array([[-spring_torque(rover, float(qi)) for qi in qs] for qs in q])
+    return arr
+
+
+def _classify_run(run: _Run, arr: dict, lead_cols: list[int], t_tipped: float):
+    """:func:`~rbtools.dynamics.outcome.classify` of the series ``arr``
+    (:func:`_series`), the leading wheels in ``lead_cols``."""
+    rover, p, s = run.rover, run.params, run.direction.sign
+    rim = np.mean(arr["ws"], axis=1) * rover.r
+    lead_past = s * (run.x_face - arr["wx"][:, lead_cols])
+    return classify(
+        arr["t"],
+        arr["x"],
+        arr["wz"][:, lead_cols],
+        lead_past,
+        rim,
+        run.terrain.boxes[0].height,
+        rover.r,
+        wheel_speed=arr["ws"],
+        torque=arr["tau"],
+        current=arr["cur"],
+        peak_torque=p.motor.peak_torque,
+        drive_speed=p.speed / rover.r,
+        t_tipped=t_tipped,
+    )
+
+
+def _max_sinkage(wz: np.ndarray, r: float, hs: float) -> float:
+    """The largest sinkage (m) of the wheels resting on flat ground (centres ``wz`` (m)
+    below ``(r + hs) / 2``, ``hs`` the step height), 0 when none does."""
+    low = wz[wz < 0.5 * (r + hs)]
+    min_z_wheels = float(np.min(low)) if low.size else math.inf
+    return max(0.0, r - min_z_wheels) if math.isfinite(min_z_wheels) else 0.0
 
 
 def tip_cosine(p: DynamicsParams) -> float:

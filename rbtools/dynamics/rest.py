@@ -291,20 +291,15 @@ def settle_full(
     -------
     SettledFull
     """
-    mj = import_mujoco()
+    import_mujoco()
     if wheels not in WHEEL_RULES:
         raise ValueError(f"wheels must be one of {WHEEL_RULES}, got {wheels!r}")
     if not isinstance(rover, FullRover):
         raise ValueError(f"rover must be a FullRover, got {rover!r}")
     p = params or DynamicsParams.crosscheck()
-    H = np.zeros(6) if h is None else np.asarray(h, dtype=float)
-    if H.shape != (6,) or not np.all(np.isfinite(H)) or np.any(H < 0):
-        raise ValueError(f"h must be 6 heights >= 0 (m), got {h!r}")
+    H = _contact_heights(h)
     pose = full_pose(rover, H)
-    u = np.array([0.0, 0.0, -1.0]) if gravity is None else np.asarray(gravity, dtype=float)
-    u = u / np.linalg.norm(u)
-    if u[2] >= 0:
-        raise ValueError(f"gravity must press the rover onto its ground, got {gravity!r}")
+    u = _gravity_direction(gravity)
     um = np.array([-u[0], -u[1], u[2]])  # in the model frame
     terrain = Terrain(_blocks(rover, pose, H), gravity=tuple(um))
     hd = build_model(rover, p, terrain, "full", friction, lock_wheels=(wheels == "locked"))
@@ -316,55 +311,110 @@ def settle_full(
     _place(hd, rover, pose, lift)
     adr = m.jnt_qposadr[m.body_jntadr[hd.root_body]]
     q0 = np.array(d.qpos[adr + 3 : adr + 7])
-    ratio = um[0] / um[2] if wheels == "parallel" else 0.0
-    if abs(ratio) < 1e-12:  # e.g. cos(pi/2) of a cross slope: free wheels
-        ratio = 0.0
+    ratio = _brake_ratio(um, wheels)
     nsteps = int(round(duration / p.timestep))
     nwin = max(1, int(round(window / p.timestep)))
-    const_spring = sd.spring_one_sided or sd.spring_k == 0
-    fn = np.zeros(6)
-    fsum, Fsum, fmin = np.zeros(6), np.zeros((6, 3)), np.full(6, np.inf)
-    support = np.array([H[i] for i in range(6)])
-    zmin = math.inf
     with mujoco_messages() as messages:
-        for k in range(nsteps):
-            if const_spring:
-                q = d.qpos[hd.bogie_qpos]
-                d.qfrc_applied[hd.bogie_dofs] = [spring_torque(sd, float(qi)) for qi in q]
-            if ratio != 0.0:
-                # brake: the wheel's moment about its axle r F_x + tau = 0 with F_x = ratio N
-                d.qfrc_applied[hd.wheel_dofs] = -sd.r * ratio * fn
-            mj.mj_step(m, d)
-            fn, _ = wheel_contacts(hd)
-            if k >= nsteps - nwin:
-                fsum += fn
-                fmin = np.minimum(fmin, fn)
-                Fsum += contact_force_vectors(hd)
-                zmin = min(zmin, float(np.min(d.xpos[hd.wheel_bodies][:, 2] - support)))
+        fsum, Fsum, fmin, zmin = _settle_steps(hd, sd, ratio, H, nsteps, nwin)
     _check_state("settle_full", d, p, messages)
-    n = fsum / nwin
     F = Fsum / nwin
-    F_rover = np.column_stack([-F[:, 0], -F[:, 1], F[:, 2]])
     pitch, roll = _attitude(np.asarray(d.xmat[hd.root_body]))
-    dot = abs(float(np.dot(q0, d.qpos[adr + 3 : adr + 7])))
-    turned = 2 * math.acos(min(1.0, dot / np.linalg.norm(d.qpos[adr + 3 : adr + 7])))
-    rock = []
-    for s in "LR":
-        # world pitch of each rocker: the chassis' plus its joint angle (clockwise)
-        j = mj.mj_name2id(m, mj.mjtObj.mjOBJ_JOINT, f"rocker_{s}")
-        rock.append(pitch - float(d.qpos[m.jnt_qposadr[j]]))
     return SettledFull(
-        normal=n,
-        force=F_rover,
+        normal=fsum / nwin,
+        force=np.column_stack([-F[:, 0], -F[:, 1], F[:, 2]]),
         min_normal=fmin,
         weight=mass * sd.g,
         gravity=u,
         body_pitch=pitch,
         body_roll=roll,
-        rocker=np.array(rock),
+        rocker=_rocker_pitches(hd, pitch),
         residual_speed=float(np.max(np.abs(d.qvel))),
         max_sinkage=max(0.0, sd.r - zmin),
-        gap=d.xpos[hd.wheel_bodies][:, 2] - support - sd.r,
-        turned=turned,
+        gap=d.xpos[hd.wheel_bodies][:, 2] - H - sd.r,
+        turned=_turned(q0, d.qpos[adr + 3 : adr + 7]),
         wheels=wheels,
     )
+
+
+def _contact_heights(h) -> np.ndarray:
+    """The six contact heights (m) of ``h`` (None: all 0) as floats; a ValueError unless
+    they are six finite heights >= 0."""
+    H = np.zeros(6) if h is None else np.asarray(h, dtype=float)
+    if H.shape != (6,) or not np.all(np.isfinite(H)) or np.any(H < 0):
+        raise ValueError(f"h must be 6 heights >= 0 (m), got {h!r}")
+    return H
+
+
+def _gravity_direction(gravity) -> np.ndarray:
+    """The unit direction of ``gravity`` (rover frame; None: straight down); a
+    ValueError unless it presses the rover onto its ground (z < 0)."""
+    u = np.array([0.0, 0.0, -1.0]) if gravity is None else np.asarray(gravity, dtype=float)
+    u = u / np.linalg.norm(u)
+    if u[2] >= 0:
+        raise ValueError(f"gravity must press the rover onto its ground, got {gravity!r}")
+    return u
+
+
+def _brake_ratio(um: np.ndarray, wheels: str) -> float:
+    """The ratio F_x / N of the wheels' longitudinal to normal contact forces the brake
+    holds: ``u_x / u_z`` of the model-frame gravity direction ``um`` for the "parallel"
+    rule, else (and below 1e-12) 0, free wheels."""
+    ratio = um[0] / um[2] if wheels == "parallel" else 0.0
+    if abs(ratio) < 1e-12:  # e.g. cos(pi/2) of a cross slope: free wheels
+        ratio = 0.0
+    return ratio
+
+
+def _settle_steps(hd, sd: Rover, ratio: float, H: np.ndarray, nsteps: int, nwin: int):
+    """Step the settling whole rover ``nsteps`` times: the side's spring moment applied
+    when MuJoCo's joint spring cannot give it (one-sided or k = 0), each wheel braked so
+    that its longitudinal force is ``ratio`` times its normal force N (none for ratio =
+    0).
+
+    Returns
+    -------
+    fsum : (6,) the wheel normal forces (N) summed over the last ``nwin`` steps
+    Fsum : (6, 3) the wheel contact force vectors (N, model frame) summed likewise
+    fmin : (6,) the least normal force (N) over those steps
+    zmin : float
+        The least height (m) of a wheel centre over its support ``H`` (m) in them.
+    """
+    mj = import_mujoco()
+    m, d = hd.model, hd.data
+    const_spring = sd.spring_one_sided or sd.spring_k == 0
+    fn = np.zeros(6)
+    fsum, Fsum, fmin = np.zeros(6), np.zeros((6, 3)), np.full(6, np.inf)
+    zmin = math.inf
+    for k in range(nsteps):
+        if const_spring:
+            q = d.qpos[hd.bogie_qpos]
+            d.qfrc_applied[hd.bogie_dofs] = [spring_torque(sd, float(qi)) for qi in q]
+        if ratio != 0.0:
+            # brake: the wheel's moment about its axle r F_x + tau = 0 with F_x = ratio N
+            d.qfrc_applied[hd.wheel_dofs] = -sd.r * ratio * fn
+        mj.mj_step(m, d)
+        fn, _ = wheel_contacts(hd)
+        if k >= nsteps - nwin:
+            fsum += fn
+            fmin = np.minimum(fmin, fn)
+            Fsum += contact_force_vectors(hd)
+            zmin = min(zmin, float(np.min(d.xpos[hd.wheel_bodies][:, 2] - H)))
+    return fsum, Fsum, fmin, zmin
+
+
+def _turned(q0: np.ndarray, q: np.ndarray) -> float:
+    """The angle (rad) the chassis turned from quaternion ``q0`` to ``q``."""
+    dot = abs(float(np.dot(q0, q)))
+    return 2 * math.acos(min(1.0, dot / np.linalg.norm(q)))
+
+
+def _rocker_pitches(hd, pitch: float) -> np.ndarray:
+    """The world pitch (rad) of the left and right rockers: the chassis' ``pitch`` plus
+    each rocker joint's angle (clockwise)."""
+    mj = import_mujoco()
+    m, d = hd.model, hd.data
+    rock = []
+    for s in "LR":
+        j = mj.mj_name2id(m, mj.mjtObj.mjOBJ_JOINT, f"rocker_{s}")
+        rock.append(pitch - float(d.qpos[m.jnt_qposadr[j]]))
+    return np.array(rock)

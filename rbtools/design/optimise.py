@@ -347,7 +347,8 @@ def optimise_design(
             )
         if not (isinstance(samples, int) and samples >= MIN_SAMPLES):
             raise ValueError(f"samples must be an integer >= {MIN_SAMPLES}, got {samples!r}")
-        return _robust_optimum(run, df, half, starts, seed, n_heights, max_rounds, samples)
+        rbs = _Robustness(df, half, samples, seed)
+        return _robust_optimum(run, rbs, starts, n_heights, max_rounds)
     inits = _initial_points(run, starts, seed)
     best, verify_evals = _exchange(run, inits, n_heights, max_rounds, notes)
     return _optimum(run, best, verify, verify_evals, notes)
@@ -391,27 +392,27 @@ def _setup(
     counts = {k: 0 for k in ("nlp_f", "nlp_g", "nlp_grad_f", "nlp_jac_g", "nlp_hess_l")}
     counts["iterations"] = 0
     return _Run(
-        rover,
-        objective,
-        variables,
-        bnds,
-        cfg["ckeys"],
-        d,
-        mass_model,
-        cfg["f"],
-        cfg["ff"],
-        cfg["H"],
-        cfg["wl"],
-        cfg["W"],
-        scales,
-        cfg["Ls"],
-        cfg["Vs"],
-        cfg["levels"],
-        opt_key,
-        sc,
-        lo,
-        hi,
-        u0,
+        rover=rover,
+        objective=objective,
+        variables=variables,
+        bounds=bnds,
+        ckeys=cfg["ckeys"],
+        direction=d,
+        mass_model=mass_model,
+        f=cfg["f"],
+        ff=cfg["ff"],
+        H=cfg["H"],
+        wl=cfg["wl"],
+        W=cfg["W"],
+        scales=scales,
+        Ls=cfg["Ls"],
+        Vs=cfg["Vs"],
+        levels=cfg["levels"],
+        opt_key=opt_key,
+        sc=sc,
+        lo=lo,
+        hi=hi,
+        u0=u0,
         drives=drives,
         counts=counts,
     )
@@ -845,7 +846,29 @@ def _knife_edge(run: _Run, r_opt: Rover, value: float) -> dict:
 
 
 # -- robust design (friction_margin, tolerance) --------------------------------------------
-def _robust_optimum(run: _Run, df, half, starts, seed, n_heights, max_rounds, samples):
+@dataclass(frozen=True)
+class _Robustness:
+    """What a robust optimum must withstand (:mod:`rbtools.design.robust`).
+
+    Attributes
+    ----------
+    df : float
+        The friction margin (-): the frictions lowered by it.
+    half : ndarray
+        The tolerance's half-width on each variable (SI, in the order of the variables).
+    samples : int
+        The random rovers of the verification.
+    seed : int
+        The seed of the starts (the samples' is ``seed + 1``).
+    """
+
+    df: float
+    half: np.ndarray
+    samples: int
+    seed: int
+
+
+def _robust_optimum(run: _Run, rbs: _Robustness, starts: int, n_heights: int, max_rounds: int):
     """The robust optimum (:mod:`rbtools.design.robust`): the nominal optima at the
     reduced and at the nominal friction start the scenario exchange
     (:class:`rbtools.design.robust.Scenarios`: the corners of the tolerance box whose
@@ -854,6 +877,7 @@ def _robust_optimum(run: _Run, df, half, starts, seed, n_heights, max_rounds, sa
     on with the sampled rovers; the design with the best guaranteed value wins."""
     t0 = time.perf_counter()
     notes: list[str] = []
+    df, half, seed = rbs.df, rbs.half, rbs.seed
     run_r = dataclasses.replace(run, f=run.f - df, ff=run.ff - df)
     found = []
     for rn in (run_r, run) if df > 0 else (run_r,):
@@ -876,11 +900,11 @@ def _robust_optimum(run: _Run, df, half, starts, seed, n_heights, max_rounds, sa
         loops.append(robust.Scenarios(run, run_r, half, found[1], notes, _structure))
         loops[1].rounds()
     loop = max(loops, key=lambda q: q.best[0])
-    loop.rounds(samples=samples, seed=seed + 1)
-    return _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0)
+    loop.rounds(samples=rbs.samples, seed=seed + 1)
+    return _robust_result(run, run_r, rbs, loop, notes, t0)
 
 
-def _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0):
+def _robust_result(run: _Run, run_r: _Run, rbs: _Robustness, loop, notes: list, t0: float):
     """The :class:`DesignOptimum` of a robust optimum: the guaranteed value checked by
     sampling, the nominal value, the phases' margins, the scenario NLP's active
     constraints, multipliers and gradient."""
@@ -888,10 +912,19 @@ def _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0):
     r_opt = loop.rover(xs)
     sw = loop.sampled.get(xs[: loop.nv].tobytes())
     evals = run.counts.get("verification", 0)
-    variables, d, mm, dr = run.variables, run.direction, run.mass_model, run.drives
     if sw is None:
         sw = robust.sample_worst(
-            r_opt, variables, half, run_r.f, run_r.ff, d, mm, dr, samples, seed + 1, 1e-8
+            r_opt,
+            run.variables,
+            rbs.half,
+            run_r.f,
+            run_r.ff,
+            run.direction,
+            run.mass_model,
+            run.drives,
+            rbs.samples,
+            rbs.seed + 1,
+            1e-8,
         )
         evals += 1
     value = G
@@ -901,11 +934,45 @@ def _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0):
             f"below the corners' {1000 * G:.6g} mm: the guaranteed value is the sampled one"
         )
         value = sw["worst"]
+    verification, nominal = _robust_verification(run, rbs, r_opt, value, G, sw, t0)
+    if nominal < value * (1 - 0.1) or nominal > value * 1.1:
+        notes.append(
+            f"the nominal climbable height ({1000 * nominal:.4g} mm at f = {run.f:g}) and "
+            f"the guaranteed one ({1000 * value:.4g} mm) differ by more than 10 %"
+        )
+    active, mult, sens, gradient = _robust_gradient(run, run_r, r_opt, value, solve, scen, notes)
+    run.counts["verification"] = evals
+    return DesignOptimum(
+        rover=r_opt,
+        value=float(value),
+        gradient=gradient,
+        variables=run.variables,
+        bounds=run.bounds,
+        active_constraints=tuple(active),
+        multipliers=mult,
+        sensitivities=sens,
+        evaluations=int(run.counts["nlp_g"]),
+        evaluations_detail=dict(run.counts),
+        history=run.history,
+        verification=verification,
+        notes=tuple(notes),
+        objective=run.objective,
+        assumptions=_assumptions(run_r, r_opt),
+        nominal_value=float(nominal),
+    )
+
+
+def _robust_verification(run: _Run, rbs: _Robustness, r_opt, value, G, sw, t0) -> tuple:
+    """``(verification, nominal)`` of a robust optimum ``r_opt``: the numeric checks at
+    the nominal friction and its climbable height ``nominal`` (m), with the guaranteed
+    ``value`` and the corners' ``G`` (m), the sampled worst ``sw``, each phase's margins
+    (N) over the corners and at the design itself, and the seconds since ``t0``."""
+    variables, d, mm, dr = run.variables, run.direction, run.mass_model, run.drives
     ch = climbable_height(
         r_opt, run.f, face_friction=run.ff, direction=d, mass_model=mm, tol=1e-9, drives=dr
     )
     nominal = ch.height
-    C = robust.corners(half)
+    C = robust.corners(rbs.half)
     mg, mh = robust.margins_up_to(r_opt, variables, C, value, run.f, d, mm, dr, ff=run.ff)
     mg0, mh0 = robust.margins_up_to(
         r_opt, variables, np.zeros((1, len(variables))), value, run.f, d, mm, dr, ff=run.ff
@@ -920,8 +987,8 @@ def _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0):
             "corners_value": float(G),
             "nominal": float(nominal),
             "friction": run.f,
-            "friction_margin": df,
-            "tolerance": dict(zip(variables, half.tolist())),
+            "friction_margin": rbs.df,
+            "tolerance": dict(zip(variables, rbs.half.tolist())),
             "corners": int(C.shape[0]),
             "worst": sw["worst"],
             "samples": sw["samples"],
@@ -935,47 +1002,32 @@ def _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0):
         }
     )
     verification["agrees"] = bool(sw["worst"] >= value * (1 - 1e-7) - 1e-8)
-    if nominal < value * (1 - 0.1) or nominal > value * 1.1:
-        notes.append(
-            f"the nominal climbable height ({1000 * nominal:.4g} mm at f = {run.f:g}) and "
-            f"the guaranteed one ({1000 * value:.4g} mm) differ by more than 10 %"
-        )
-    active, mult, sens, gradient = (), {}, {}, tuple(math.nan for _ in variables)
-    if solve is not None:
-        ok, h_nlp, xs, sol, prob, P, lbx, ubx, fractions = solve
-        active, mult = _active(run_r, prob, sol, xs, lbx, ubx)
-        lam_p = np.asarray(sol["lam_p"], dtype=float).ravel()
-        sens, sens_ok = robust.scenario_sensitivities(
-            run_r, _structure, r_opt, xs[len(variables) :], fractions, scen
-        )
-        if not sens_ok:
-            notes.append("the sensitivity solve did not converge: gradient from the last iterate")
-        if abs(h_nlp - value) > 1e-6 * value + 1e-8:
-            notes.append(
-                f"the gradient is the scenario NLP's at its height {1000 * h_nlp:.6g} mm, "
-                f"not at the guaranteed {1000 * value:.6g} mm"
-            )
-        gradient = tuple(sens[n] for n in variables)
-        for c in run.ckeys:
-            sens[c] = float(run.Vs * lam_p[p_index(c)])
-    else:
+    return verification, nominal
+
+
+def _robust_gradient(run: _Run, run_r: _Run, r_opt, value, solve, scen, notes: list) -> tuple:
+    """``(active, multipliers, sensitivities, gradient)`` of a robust optimum: the
+    scenario NLP's (its solution ``solve`` for the scenarios ``scen``), notes where its
+    height is not the guaranteed ``value`` (m) or its sensitivity solve did not
+    converge; none, with a NaN gradient, where no scenario NLP was needed."""
+    variables = run.variables
+    if solve is None:
         notes.append("no scenario NLP was needed (the nominal optimum holds): no gradient")
-    run.counts["verification"] = evals
-    return DesignOptimum(
-        rover=r_opt,
-        value=float(value),
-        gradient=gradient,
-        variables=variables,
-        bounds=run.bounds,
-        active_constraints=tuple(active),
-        multipliers=mult,
-        sensitivities=sens,
-        evaluations=int(run.counts["nlp_g"]),
-        evaluations_detail=dict(run.counts),
-        history=run.history,
-        verification=verification,
-        notes=tuple(notes),
-        objective=run.objective,
-        assumptions=_assumptions(run_r, r_opt),
-        nominal_value=float(nominal),
+        return (), {}, {}, tuple(math.nan for _ in variables)
+    ok, h_nlp, xs, sol, prob, P, lbx, ubx, fractions = solve
+    active, mult = _active(run_r, prob, sol, xs, lbx, ubx)
+    lam_p = np.asarray(sol["lam_p"], dtype=float).ravel()
+    sens, sens_ok = robust.scenario_sensitivities(
+        run_r, _structure, r_opt, xs[len(variables) :], fractions, scen
     )
+    if not sens_ok:
+        notes.append("the sensitivity solve did not converge: gradient from the last iterate")
+    if abs(h_nlp - value) > 1e-6 * value + 1e-8:
+        notes.append(
+            f"the gradient is the scenario NLP's at its height {1000 * h_nlp:.6g} mm, "
+            f"not at the guaranteed {1000 * value:.6g} mm"
+        )
+    gradient = tuple(sens[n] for n in variables)
+    for c in run.ckeys:
+        sens[c] = float(run.Vs * lam_p[p_index(c)])
+    return active, mult, sens, gradient

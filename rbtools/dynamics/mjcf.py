@@ -175,9 +175,8 @@ def _side(
     fp = flat_pose(rover)
     D = fp.D
     rel = {k: (getattr(fp, k)[0] - D[0], getattr(fp, k)[1] - D[1]) for k in "ABCDE"}
-    r, w, lr = rover.r, p.wheel_width, p.link_radius
+    lr = p.link_radius
     mw = rover.m_wheel
-    mot = p.motor
     ks, kref, _ = spring_attributes(rover)
     sfx = f"_{side}" if side else ""
     stops = _stops_attrs(bogie_stops(rover, p), p)
@@ -193,24 +192,8 @@ def _side(
     lat = dict(zip(WHEELS, dy))
 
     def wheel(name, c, parent):
-        m = mw - take[name]
-        Iax, Ioth = 0.5 * m * r * r, m * (3 * r * r + w * w) / 12
-        shape = (
-            f'type="cylinder" size="{_v(r, w / 2)}" zaxis="0 1 0"'
-            if p.wheel_shape == "cylinder"
-            else f'type="sphere" size="{_v(r)}"'
-        )
-        return (
-            f'<body name="wheel_{name}{sfx}" '
-            f'pos="{_v(c[0] - parent[0], lat[name], c[1] - parent[1])}">'
-            f'<joint name="w_{name}{sfx}" type="hinge" axis="0 -1 0" '
-            f'armature="{mot.armature:.9g}"/>'
-            f'<inertial pos="0 0 0" mass="{m:.9g}" diaginertia="{_v(Ioth, Iax, Ioth)}"/>'
-            f'<geom name="g_{name}{sfx}" class="wheel" {shape}/>'
-            f'<geom class="visual" type="box" size="{_v(0.7 * r, w / 2 + 1e-3, 0.08 * r)}" '
-            f'rgba="0.9 0.9 0.9 1"/>'
-            "</body>"
-        )
+        pos = (c[0] - parent[0], lat[name], c[1] - parent[1])
+        return _wheel(rover, p, f"{name}{sfx}", pos, mw - take[name])
 
     E, A, B, C = rel["E"], rel["A"], rel["B"], rel["C"]
     rc = ((E[0] + C[0]) / 3, (E[1] + C[1]) / 3)
@@ -242,6 +225,29 @@ def _side(
         f"{wheel('A', A, E)}{wheel('B', B, E)}"
         "</body>"
         f"{wheel('C', C, (0.0, 0.0))}"
+        "</body>"
+    )
+
+
+def _wheel(rover: Rover, p: DynamicsParams, name: str, pos: tuple, m: float) -> str:
+    """The body of wheel ``name`` (with its side's suffix) at ``pos`` (m, from its
+    parent's frame): its hinge, its mass ``m`` (kg) and inertia, its contact geom (a
+    cylinder or a sphere of radius ``rover.r``) and a visual spoke."""
+    r, w, mot = rover.r, p.wheel_width, p.motor
+    Iax, Ioth = 0.5 * m * r * r, m * (3 * r * r + w * w) / 12
+    shape = (
+        f'type="cylinder" size="{_v(r, w / 2)}" zaxis="0 1 0"'
+        if p.wheel_shape == "cylinder"
+        else f'type="sphere" size="{_v(r)}"'
+    )
+    return (
+        f'<body name="wheel_{name}" pos="{_v(*pos)}">'
+        f'<joint name="w_{name}" type="hinge" axis="0 -1 0" '
+        f'armature="{mot.armature:.9g}"/>'
+        f'<inertial pos="0 0 0" mass="{m:.9g}" diaginertia="{_v(Ioth, Iax, Ioth)}"/>'
+        f'<geom name="g_{name}" class="wheel" {shape}/>'
+        f'<geom class="visual" type="box" size="{_v(0.7 * r, w / 2 + 1e-3, 0.08 * r)}" '
+        f'rgba="0.9 0.9 0.9 1"/>'
         "</body>"
     )
 
@@ -304,21 +310,110 @@ def mjcf(
     wheel_names(variant)  # validates
     if not (math.isfinite(friction) and friction >= 0):
         raise ValueError(f"friction must be >= 0, got {friction!r}")
+    full, rover = _full_and_side(rover, p, variant)
+    D = flat_pose(rover).D
+    if variant == "full":
+        body, equality = _full_body(rover, full, p, D)
+    else:
+        body, equality = _planar_body(rover, p, D)
+    wheels = wheel_names(variant)
+    if lock_wheels:
+        equality = _with_wheel_locks(equality, wheels)
+    return _document(rover, p, terrain, variant, friction, body, equality, wheels)
+
+
+def _full_and_side(rover: Rover | FullRover, p: DynamicsParams, variant: Variant):
+    """``(full, side)``: the whole rover (None for the planar variant of a
+    :class:`Rover`) and the side :class:`Rover` of ``rover``; a ValueError for a
+    FullRover's planar variant, a FullRover without a body mass, or neither type."""
     if isinstance(rover, FullRover):
         if variant != "full":
             raise ValueError(f"a FullRover has the 'full' variant only, got {variant!r}")
         if not rover.m_body > 0:
             raise ValueError(f"the MuJoCo model needs m_body > 0 kg, got {rover.m_body!r}")
-        full, rover = rover, rover.side
-    elif isinstance(rover, Rover):
-        full = full_rover_of(rover, p) if variant == "full" else None
-    else:
-        raise ValueError(f"rover must be a Rover or a FullRover, got {rover!r}")
-    fp = flat_pose(rover)
-    D = fp.D
-    mot = p.motor
-    sr, si = p.solref, p.solimp
-    hs = [b for b in terrain.boxes]
+        return rover, rover.side
+    if isinstance(rover, Rover):
+        return (full_rover_of(rover, p) if variant == "full" else None), rover
+    raise ValueError(f"rover must be a Rover or a FullRover, got {rover!r}")
+
+
+def _full_body(rover: Rover, full: FullRover, p: DynamicsParams, D) -> tuple[str, str]:
+    """``(body, equality)`` of the "full" variant: the chassis on its free joint with its
+    two sides (rocker joints at D = ``D`` (m), flat pose), and the differential."""
+    L, W, H = p.chassis_size
+    mc = full.m_body
+    cx, cy, cz = (float(c) for c in full.cg)  # rover frame: x forward, y left
+    Ic = _box_inertia(mc, L, W, H)
+    chassis_inertial = (
+        f'<inertial pos="{_v(-cx, 0.0 - cy, cz)}" mass="{mc:.9g}" diaginertia="{_v(*Ic)}"/>'
+    )
+    yA, yB, yC, yD = full.half_tracks
+    # left: y < 0 in this frame; each wheel pair at its half track, outward of D's
+    offsets = {"L": (yD - yA, yD - yB, yD - yC), "R": (yA - yD, yB - yD, yC - yD)}
+    sides = "".join(
+        f'<body name="side_{s}" pos="{_v(0, y, 0)}">'
+        + _side(
+            rover,
+            p,
+            s,
+            f'<joint name="rocker_{s}" type="hinge" axis="0 -1 0" '
+            f"{_stops_attrs(_rocker_stops(rover, s), p)}/>",
+            "",
+            offsets[s],
+        )
+        + "</body>"
+        for s, y in (("L", -yD), ("R", yD))
+    )
+    body = (
+        f'<body name="chassis" pos="{_v(D[0], 0, D[1])}"><freejoint name="root"/>'
+        f"{chassis_inertial}"
+        f'<geom class="visual" type="box" size="{_v(L / 2, W / 2, H / 2)}" '
+        f'pos="{_v(-cx, 0, H / 2 + 0.01)}" rgba="0.3 0.5 0.8 0.6"/>'
+        f"{sides}</body>"
+    )
+    equality = (
+        '<equality><joint name="differential" joint1="rocker_L" joint2="rocker_R" '
+        f'polycoef="0 -1 0 0 0" solref="{_v(*p.solref)}" solimp="0.99 0.999 0.001"/></equality>'
+    )
+    return body, equality
+
+
+def _planar_body(rover: Rover, p: DynamicsParams, D) -> tuple[str, str]:
+    """``(body, equality)`` of the "planar" variant: the half rover on slides in x and z
+    and a hinge at D = ``D`` (m, flat pose), its body mass fixed to the rocker; no
+    equality."""
+    mb = rover.m_body
+    Ip = 1e-6
+    payload = (
+        f'<body name="payload" pos="{_v(-rover.e, 0, 0)}">'
+        f'<inertial pos="0 0 0" mass="{mb:.9g}" diaginertia="{_v(Ip, Ip, Ip)}"/>'
+        f'<geom class="visual" type="sphere" size="0.012" rgba="0.3 0.5 0.8 1"/></body>'
+    )
+    joints = (
+        '<joint name="root_x" type="slide" axis="1 0 0"/>'
+        '<joint name="root_z" type="slide" axis="0 0 1"/>'
+        '<joint name="root_pitch" type="hinge" axis="0 -1 0"/>'
+    )
+    body = (
+        f'<body name="chassis" pos="{_v(D[0], 0, D[1])}">'
+        + _side(rover, p, "", joints, payload)
+        + "</body>"
+    )
+    return body, ""
+
+
+def _with_wheel_locks(equality: str, wheels: tuple[str, ...]) -> str:
+    """``equality`` with joint equalities holding each of ``wheels`` at angle 0."""
+    locks = "".join(f'<joint name="lock_{w}" joint1="w_{w}" polycoef="0 0 0 0 0"/>' for w in wheels)
+    return (
+        equality.replace("</equality>", locks + "</equality>")
+        if equality
+        else (f"<equality>{locks}</equality>")
+    )
+
+
+def _ground(terrain: Terrain) -> str:
+    """The ground plane (tilted by the terrain's slope) and the terrain's blocks."""
     big = 2.0
     ground = (
         f'<geom name="ground" class="ground" type="plane" size="{big} {big} 0.01" '
@@ -328,74 +423,25 @@ def mjcf(
         f'<geom name="step{i}" class="ground" type="box" '
         f'pos="{_v((b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2, b.height / 2)}" '
         f'size="{_v((b.x1 - b.x0) / 2, (b.y1 - b.y0) / 2, b.height / 2)}" rgba="0.55 0.45 0.35 1"/>'
-        for i, b in enumerate(hs)
+        for i, b in enumerate(terrain.boxes)
     )
-    mb = rover.m_body
-    if variant == "full":
-        L, W, H = p.chassis_size
-        mc = full.m_body
-        cx, cy, cz = (float(c) for c in full.cg)  # rover frame: x forward, y left
-        Ic = _box_inertia(mc, L, W, H)
-        chassis_inertial = (
-            f'<inertial pos="{_v(-cx, 0.0 - cy, cz)}" mass="{mc:.9g}" diaginertia="{_v(*Ic)}"/>'
-        )
-        yA, yB, yC, yD = full.half_tracks
-        # left: y < 0 in this frame; each wheel pair at its half track, outward of D's
-        offsets = {"L": (yD - yA, yD - yB, yD - yC), "R": (yA - yD, yB - yD, yC - yD)}
-        sides = "".join(
-            f'<body name="side_{s}" pos="{_v(0, y, 0)}">'
-            + _side(
-                rover,
-                p,
-                s,
-                f'<joint name="rocker_{s}" type="hinge" axis="0 -1 0" '
-                f"{_stops_attrs(_rocker_stops(rover, s), p)}/>",
-                "",
-                offsets[s],
-            )
-            + "</body>"
-            for s, y in (("L", -yD), ("R", yD))
-        )
-        body = (
-            f'<body name="chassis" pos="{_v(D[0], 0, D[1])}"><freejoint name="root"/>'
-            f"{chassis_inertial}"
-            f'<geom class="visual" type="box" size="{_v(L / 2, W / 2, H / 2)}" '
-            f'pos="{_v(-cx, 0, H / 2 + 0.01)}" rgba="0.3 0.5 0.8 0.6"/>'
-            f"{sides}</body>"
-        )
-        equality = (
-            '<equality><joint name="differential" joint1="rocker_L" joint2="rocker_R" '
-            f'polycoef="0 -1 0 0 0" solref="{_v(*sr)}" solimp="0.99 0.999 0.001"/></equality>'
-        )
-        wheels = wheel_names("full")
-    else:
-        Ip = 1e-6
-        payload = (
-            f'<body name="payload" pos="{_v(-rover.e, 0, 0)}">'
-            f'<inertial pos="0 0 0" mass="{mb:.9g}" diaginertia="{_v(Ip, Ip, Ip)}"/>'
-            f'<geom class="visual" type="sphere" size="0.012" rgba="0.3 0.5 0.8 1"/></body>'
-        )
-        joints = (
-            '<joint name="root_x" type="slide" axis="1 0 0"/>'
-            '<joint name="root_z" type="slide" axis="0 0 1"/>'
-            '<joint name="root_pitch" type="hinge" axis="0 -1 0"/>'
-        )
-        body = (
-            f'<body name="chassis" pos="{_v(D[0], 0, D[1])}">'
-            + _side(rover, p, "", joints, payload)
-            + "</body>"
-        )
-        equality = ""
-        wheels = wheel_names("planar")
-    if lock_wheels:
-        locks = "".join(
-            f'<joint name="lock_{w}" joint1="w_{w}" polycoef="0 0 0 0 0"/>' for w in wheels
-        )
-        equality = (
-            equality.replace("</equality>", locks + "</equality>")
-            if equality
-            else (f"<equality>{locks}</equality>")
-        )
+    return ground + boxes
+
+
+def _document(
+    rover: Rover,
+    p: DynamicsParams,
+    terrain: Terrain,
+    variant: Variant,
+    friction: float,
+    body: str,
+    equality: str,
+    wheels: tuple[str, ...],
+) -> str:
+    """The MJCF document: options, assets, defaults (``friction`` the wheels'), the
+    ground and ``body``, ``equality`` and a motor on each of ``wheels``."""
+    mot = p.motor
+    sr, si = p.solref, p.solimp
     actuators = "".join(
         f'<motor name="m_{w}" joint="w_{w}" gear="1" ctrllimited="true" '
         f'ctrlrange="{_v(-mot.torque_limit, mot.torque_limit)}"/>'
@@ -426,7 +472,7 @@ def mjcf(
 </default>
 <worldbody>
   <light pos="0 0 1.5" dir="0 0 -1" directional="true"/>
-  {ground}{boxes}
+  {_ground(terrain)}
   {body}
 </worldbody>
 {equality}

@@ -507,19 +507,18 @@ def _evaluate_soa(lib, name, f, shared, rows, n_rows, n_threads) -> dict[str, np
     res, out_cols = _soa_outputs(f, n_rows)
     starts = list(range(0, n_main, chunk))
     n_workers = min(threads(n_threads), len(starts))
-    runner = functools.partial(_soa_runner, lib, name, sh, cols, out_cols, chunk, n_main)
     if n_workers > 1:
         todo = iter(starts)
 
         def work():
-            one = runner()
+            one = _soa_runner(lib, name, sh, cols, out_cols, chunk, n_main)
             for k in todo:
                 one(k)
 
         for fu in [_executor(n_workers).submit(work) for _ in range(n_workers)]:
             fu.result()
     elif starts:
-        one = runner()
+        one = _soa_runner(lib, name, sh, cols, out_cols, chunk, n_main)
         for k in starts:
             one(k)
     if n_main < n_rows:  # the last rows, padded
@@ -531,7 +530,7 @@ def _evaluate_soa(lib, name, f, shared, rows, n_rows, n_threads) -> dict[str, np
 
 
 class _Columns:
-    """The input columns of a vectorised kernel call.
+    """The input columns of a vectorised kernel call (:func:`_soa_inputs`).
 
     ``cols`` (one per input nonzero, in input order): a contiguous column of the rows
     read in place, a column of ``chunk`` equal values, or None for a strided column
@@ -542,28 +541,8 @@ class _Columns:
 
     __slots__ = ("cols", "fixed", "tail", "strided")
 
-    def __init__(self):
-        self.cols, self.fixed, self.tail, self.strided = [], [], [], []
-
-    def add_constant(self, v: float, chunk: int, pad: int) -> None:
-        """A column of one value ``v`` for every row."""
-        self.cols.append(np.full(chunk, v))
-        self.tail.append(np.full(pad, v))
-        self.fixed.append(True)
-
-    def add_column(self, c: np.ndarray, n_main: int, pad: int) -> None:
-        """A column ``c`` of the rows (n_rows,), read in place when contiguous."""
-        n_rows = c.shape[0]
-        if c.flags.c_contiguous:
-            self.cols.append(c)
-            self.fixed.append(False)
-        else:  # filled from c for each chunk (a buffer read from its start)
-            self.strided.append((len(self.cols), c))
-            self.cols.append(None)
-            self.fixed.append(True)
-        last = np.full(pad, c[-1])
-        last[: n_rows - n_main] = c[n_main:]
-        self.tail.append(last)
+    def __init__(self, cols: list, fixed: list, tail: list, strided: list):
+        self.cols, self.fixed, self.tail, self.strided = cols, fixed, tail, strided
 
 
 def _soa_inputs(f: ca.Function, shared: dict, rows: dict, n_rows: int, chunk: int):
@@ -572,26 +551,38 @@ def _soa_inputs(f: ca.Function, shared: dict, rows: dict, n_rows: int, chunk: in
     shape."""
     pad = vector_kernels.PAD
     n_main = n_rows - n_rows % pad
-    sh, cols = [], _Columns()
+    sh, cols, fixed, tail, strided = [], [], [], [], []
     for i, nm in enumerate(f.name_in()):
         m = f.nnz_in(i)
-        if nm in rows:
-            a = np.asarray(rows[nm], dtype=float)
-            if a.shape == (1, m) and n_rows > 1:  # one value for every row
-                for v in a[0]:
-                    cols.add_constant(v, chunk, pad)
-                continue
-            if a.shape != (n_rows, m):
-                raise ValueError(f"{nm} must have shape ({n_rows}, {m}) or (1, {m})")
-            t = a.T if m > 1 or not a.flags.c_contiguous else a.reshape(1, n_rows)
-            for c in t:
-                cols.add_column(c, n_main, pad)
-        else:
+        if nm not in rows:
             a = np.ascontiguousarray(shared[nm], dtype=float).ravel()
             if a.size != f.nnz_in(i):
                 raise ValueError(f"{nm} must have {f.nnz_in(i)} entries, got {a.size}")
             sh.append(a)
-    return (np.concatenate(sh) if sh else np.zeros(1)), cols
+            continue
+        a = np.asarray(rows[nm], dtype=float)
+        if a.shape == (1, m) and n_rows > 1:  # one value for every row
+            for v in a[0]:
+                cols.append(np.full(chunk, v))
+                tail.append(np.full(pad, v))
+                fixed.append(True)
+            continue
+        if a.shape != (n_rows, m):
+            raise ValueError(f"{nm} must have shape ({n_rows}, {m}) or (1, {m})")
+        t = a.T if m > 1 or not a.flags.c_contiguous else a.reshape(1, n_rows)
+        for c in t:
+            if c.flags.c_contiguous:
+                cols.append(c)
+                fixed.append(False)
+            else:  # filled from c for each chunk (a buffer read from its start)
+                strided.append((len(cols), c))
+                cols.append(None)
+                fixed.append(True)
+            last = np.full(pad, c[-1])
+            last[: n_rows - n_main] = c[n_main:]
+            tail.append(last)
+    sh = np.concatenate(sh) if sh else np.zeros(1)
+    return sh, _Columns(cols, fixed, tail, strided)
 
 
 def _soa_outputs(f: ca.Function, n_rows: int) -> tuple[dict[str, np.ndarray], list]:

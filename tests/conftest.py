@@ -1,13 +1,13 @@
-import fcntl
 import math
 import os
-import pickle
 import shutil
 import stat
 import sys
 from pathlib import Path
 
 import pytest
+from support.problems import README_ROBUST
+from support.shared import once_per_run
 
 import rbtools as rb
 
@@ -55,29 +55,6 @@ def deg(x):
 
 
 # -- expensive fixtures built once per test run, shared by the xdist workers ---------------
-def once_per_run(tmp_path_factory, name: str, build):
-    """``build(folder)`` run once per test run, its result shared by every worker.
-
-    Under pytest-xdist each worker has its own session, so a session fixture would be
-    built once per worker; this builds it in a folder all workers share (the parent of
-    their temporary folders), under a file lock, and hands the pickled result to the
-    others.  The result must not be changed by the tests that use it.
-    """
-    base = tmp_path_factory.getbasetemp()
-    if os.environ.get("PYTEST_XDIST_WORKER"):
-        base = base.parent
-    folder, done = base / f"once-{name}", base / f"once-{name}.pickle"
-    with open(base / f"once-{name}.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        try:
-            if not done.exists():
-                result = build(folder)
-                done.write_bytes(pickle.dumps(result))
-            return pickle.loads(done.read_bytes())
-        finally:
-            fcntl.flock(lock, fcntl.LOCK_UN)
-
-
 @pytest.fixture(scope="session")
 def paper_report(tmp_path_factory):
     """The reproduction report (without the dynamic scenarios), written once per test
@@ -89,3 +66,17 @@ def paper_report(tmp_path_factory):
         return write_report(folder)
 
     return once_per_run(tmp_path_factory, "paper-report", build)
+
+
+@pytest.fixture(scope="session")
+def readme_robust(tmp_path_factory):
+    """The README's robust optimum of the paper's rover (:data:`README_ROBUST`),
+    optimised once per test run; read it, never change it."""
+
+    def build(folder):
+        from rbtools.design.optimise import optimise_design
+
+        kw = dict(README_ROBUST)
+        return optimise_design(rb.Rover.paper(), kw.pop("objective"), kw.pop("variables"), **kw)
+
+    return once_per_run(tmp_path_factory, "readme-robust", build)

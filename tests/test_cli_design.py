@@ -461,14 +461,28 @@ def test_design_bad_input_is_one_line(capsys, tmp_path, argv, names):
 
 
 @pytest.mark.slow
-def test_readme_design_example_runs(capsys):
-    """The README's robust optimum: the numbers its comments print."""
+def test_readme_design_example_runs(capsys, monkeypatch, readme_robust):
+    """The README's robust optimum: the numbers its comments print.  Its one
+    ``rb.optimise_design`` call is the ``readme_robust`` fixture's (tests/support/
+    problems.py ``README_ROBUST``, compared argument by argument), so that optimum,
+    computed once per test run, answers it; any other call would run."""
+    from support.problems import README_ROBUST
+
     from rbtools.kernels import freshness
 
+    real, calls = rb.optimise_design, []
+
+    def optimise_design(rover, objective, variables, **kw):
+        args = dict(objective=objective, variables=tuple(variables), **kw)
+        calls.append(args == README_ROBUST and rover == rb.Rover.paper())
+        return readme_robust if calls[-1] else real(rover, objective, variables, **kw)
+
+    monkeypatch.setattr(rb, "optimise_design", optimise_design)
     text = (freshness.ROOT / "README.md").read_text()
     block = text.split("## Designing the rover", 1)[1].split("```python", 1)[1].split("```")[0]
     assert len([ln for ln in block.splitlines() if ln.strip()]) <= 12
     exec(compile(block, "README.md", "exec"), {})
+    assert calls == [True]
     out = capsys.readouterr().out.splitlines()
     value, nominal = (float(x) for x in out[0].split())
     worst, samples = out[1].split()

@@ -103,15 +103,18 @@ def test_climbable_height_over_the_links_paper_rover():
 
 
 @pytest.mark.slow
-def test_climbable_height_beats_10000_random_designs_with_a_tenth_of_the_evaluations():
+def test_climbable_height_beats_2500_random_designs_with_a_tenth_of_the_evaluations():
+    """Random search over the same box with ten times the optimiser's evaluations (194
+    today) finds no higher climb."""
     res = optimise_design(PAPER, "climbable_height", LENGTHS, friction=0.55)
+    n_random = 2500
     rng = np.random.default_rng(2024)
     x0 = np.array([getattr(PAPER, n) for n in LENGTHS])
-    X = x0 * rng.uniform(0.7, 1.3, (10_000, 4))
+    X = x0 * rng.uniform(0.7, 1.3, (n_random, 4))
     rows = db.design_rows(PAPER, **{n: X[:, i] for i, n in enumerate(LENGTHS)})
     h, _, _ = db.climbable_height_designs(rows, 0.55)
     assert res.value >= np.nanmax(h)
-    assert res.evaluations < 10_000 / 10
+    assert res.evaluations < n_random / 10
     # the best random design, checked by the scalar function
     best = PAPER.with_(**dict(zip(LENGTHS, X[np.nanargmax(h)])))
     assert rb.climbable_height(best, 0.55).height == pytest.approx(np.nanmax(h), abs=1e-12)

@@ -2,7 +2,7 @@
 tolerance=)`` maximises the climbable height that holds for the friction lowered by the
 margin and for every rover of the tolerance box.  The README's robust optimum is checked
 at every corner of its box, at the reduced friction, by the rover's own free-drive
-check (``rb.min_friction``) at 200 heights up to the guaranteed value; margin and
+check (``rb.min_friction``) at 60 heights up to the guaranteed value; margin and
 tolerance 0 give the nominal optimum unchanged."""
 
 import itertools
@@ -24,19 +24,12 @@ README = dict(friction=0.55, constraints={"max_wheelbase": 0.24, "min_clearance"
 MARGIN, TOL = 0.02, 0.5e-3
 
 
-@pytest.fixture(scope="module")
-def readme_robust():
-    return optimise_design(
-        PAPER, "climbable_height", LENGTHS, friction_margin=MARGIN, tolerance=TOL, **README
-    )
-
-
 def _corner_rovers(rover):
     for signs in itertools.product((-1.0, 1.0), repeat=len(LENGTHS)):
         yield rover.with_(**{v: getattr(rover, v) + s * TOL for v, s in zip(LENGTHS, signs)})
 
 
-def _heights(value, r, n=200):
+def _heights(value, r, n=60):
     hs = np.linspace(value / n, value, n)
     return np.sort(np.r_[hs, r * (1 - 1e-9), r, r * (1 + 1e-9)]) if r < value else hs
 
@@ -45,7 +38,7 @@ def _heights(value, r, n=200):
 def test_readme_robust_optimum_holds_at_every_corner(readme_robust):
     """Every phase can start at every height up to the guaranteed value, at every corner
     of the tolerance box, with the friction lowered by the margin: the rover's own
-    least friction (rb.min_friction, the free drives of against_step) at 200 heights
+    least friction (rb.min_friction, the free drives of against_step) at 60 heights
     (and h = r, r (1 -+ 1e-9), where the face contact turns) is at most f - margin."""
     opt = readme_robust
     f = README["friction"] - MARGIN

@@ -16,6 +16,7 @@ docs/reliability.md states what this guarantees and the counts.
 
 from __future__ import annotations
 
+import argparse
 import io
 import json
 import math
@@ -190,6 +191,30 @@ def _slow_simulation(cmd: str, opt: str, values: list[str]) -> bool:
         return False
 
 
+#: design values that repeat another case's check: "-0" parses to 0, "1e-320" is as
+#: small as "1e-9" to every design option (the parser's handling of both is fuzzed on
+#: every other command)
+_DESIGN_REPEATS = (["-0"], ["1e-320"])
+
+
+def _repeated_design_run(cmd: str, opt: str, values: list[str], sp) -> bool:
+    """A ``design`` case that would run a whole optimisation and report to repeat a
+    check another case makes: the values of :data:`_DESIGN_REPEATS`, and an accepted
+    value of an option in metres (``--x-m``) whose millimetre twin (``--x-mm``) runs the
+    same check; their refusals are kept."""
+    if cmd != "design":
+        return False
+    if values in _DESIGN_REPEATS:
+        return True
+    if not opt.endswith("-m") or f"{opt}m" not in sp._option_string_actions:
+        return False
+    try:
+        sp._option_string_actions[opt].type(values[0])
+    except (ValueError, TypeError, IndexError, argparse.ArgumentTypeError):
+        return False
+    return True
+
+
 def table_cases() -> list[tuple[list[str], tuple[str, ...]]]:
     cases = []
     for cmd, sp in _subparsers().items():
@@ -211,7 +236,7 @@ def table_cases() -> list[tuple[list[str], tuple[str, ...]]]:
                 rows.append([])  # the option without its value
             rows += SWEEP_EXTRA.get(opt, [])
             for vals in rows:
-                if _slow_simulation(cmd, opt, vals):
+                if _slow_simulation(cmd, opt, vals) or _repeated_design_run(cmd, opt, vals, sp):
                     continue
                 argv = [x for x in base if x != opt]
                 if opt in base:  # replace the base's own value of this option

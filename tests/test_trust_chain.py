@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support.shared import once_per_run
 
 import rbtools as rb
 import rbtools.kernels.compile as kcompile
@@ -106,27 +107,34 @@ def _install(cache: Path, lib: bytes, record: str | None) -> Path:
     return path
 
 
-_ALTERED: dict = {}  # edit -> the library's bytes, compiled once per session
+#: an altered library only has to load and give other numbers: -O0 compiles it in a
+#: quarter of the time of the runtime's -O2
+ALTERED_CFLAGS = ("-O0", "-fPIC", "-shared")
 
 
-def _altered_library(cache: Path, edit) -> Path:
-    """``edit(kernels.c)`` compiled with the runtime's flags, put into ``cache`` under
-    the expected name with its hash recorded as the runtime records it: a library that
-    passes the hash check but not the self-check."""
-    if edit not in _ALTERED:
+@pytest.fixture(scope="session")
+def altered(tmp_path_factory):
+    """``install(cache, edit)``: ``edit(kernels.c)`` compiled (once per test run, shared
+    by the workers), put into ``cache`` under the expected name with its hash recorded
+    as the runtime records it: a library that passes the hash check but not the
+    self-check."""
+
+    def build(folder: Path, edit) -> bytes:
         src = (artifacts.GENERATED_DIR / kcompile.C_FILE).read_text()
         changed = edit(src)
         assert changed != src
-        cache.mkdir(parents=True, exist_ok=True)
-        c, so = cache / "altered.c", cache / "altered.so"
+        folder.mkdir(parents=True, exist_ok=True)
+        c, so = folder / "altered.c", folder / "altered.so"
         c.write_text(changed)
-        subprocess.run(
-            [kcompile.find_compiler(), *kcompile.CFLAGS, str(c), "-o", str(so), "-lm"], check=True
-        )
-        _ALTERED[edit] = so.read_bytes()
-        c.unlink()
-        so.unlink()
-    return _install(cache, _ALTERED[edit], "auto")
+        cmd = [kcompile.find_compiler(), *ALTERED_CFLAGS, str(c), "-o", str(so), "-lm"]
+        subprocess.run(cmd, check=True)
+        return so.read_bytes()
+
+    def install(cache: Path, edit) -> Path:
+        lib = once_per_run(tmp_path_factory, f"altered-{edit.__name__}", lambda d: build(d, edit))
+        return _install(cache, lib, "auto")
+
+    return install
 
 
 def _edit_vertical(src: str) -> str:
@@ -153,6 +161,7 @@ def _edit_map(name: str, n: int):
         assert body.count(f"i<{n};") == 1
         return src[:i] + body.replace(f"i<{n};", f"i<{n - 1};") + src[j:]
 
+    edit.__name__ = f"map{n}_{name}"
     return edit
 
 
@@ -276,12 +285,12 @@ def test_a_library_without_hash_record_is_recompiled(good_library, tmp_path):
 
 @needs_cc
 @pytest.mark.slow  # the fast suite has the same through the CLI
-def test_a_library_with_an_altered_vertical_kernel_is_refused(tmp_path):
+def test_a_library_with_an_altered_vertical_kernel_is_refused(tmp_path, altered):
     """It passed the old self-check (pose only) and `rbtools loads --h-mm 0 10 20` printed
     2.0470 instead of 2.0267.  Now every function is compared with the serialized one:
     one WARNING naming `vertical`, a new library, the right numbers."""
     cache = tmp_path / "cache"
-    path = _altered_library(cache, _edit_vertical)
+    path = altered(cache, _edit_vertical)
     bad = hashlib.sha256(path.read_bytes()).hexdigest()
     res = _run(cache)
     _assert_right_numbers(res, "c")
@@ -292,12 +301,12 @@ def test_a_library_with_an_altered_vertical_kernel_is_refused(tmp_path):
 
 
 @needs_cc
-def test_the_cli_with_an_altered_library_prints_the_right_loads(tmp_path):
+def test_the_cli_with_an_altered_library_prints_the_right_loads(tmp_path, altered):
     """The issue's reproducer: `rbtools loads --h-mm 0 10 20` printed 2.0470 for wheel C
     with a library whose vertical kernel was changed; and a truncated library killed it
     with SIGBUS.  Now 2.0267, one WARNING line, exit 0."""
     cache = tmp_path / "cache"
-    _altered_library(cache, _edit_vertical)
+    altered(cache, _edit_vertical)
     env = dict(os.environ, RBTOOLS_CACHE_DIR=str(cache))
     cmd = [sys.executable, "-m", "rbtools.cli", "loads", "--h-mm", "0", "10", "20", "--json"]
     for damage in ("altered", "truncated"):
@@ -312,11 +321,11 @@ def test_the_cli_with_an_altered_library_prints_the_right_loads(tmp_path):
 
 
 @needs_cc
-def test_a_library_with_an_altered_map_kernel_falls_back_without_compiler(tmp_path):
+def test_a_library_with_an_altered_map_kernel_falls_back_without_compiler(tmp_path, altered):
     """A changed map4096 kernel made reactions_batch return NaN silently.  Without a
     compiler to rebuild it: the serialized functions, one WARNING naming the map."""
     cache = tmp_path / "cache"
-    _altered_library(cache, _edit_map("reactions_rows_contact", 4096))
+    altered(cache, _edit_map("reactions_rows_contact", 4096))
     res = _run(cache, compiler=False)
     out = _assert_right_numbers(res, "serialized")
     (w,) = _warnings(res)
@@ -326,9 +335,9 @@ def test_a_library_with_an_altered_map_kernel_falls_back_without_compiler(tmp_pa
 
 @needs_cc
 @pytest.mark.slow
-def test_an_altered_library_with_backend_c_and_no_compiler_is_an_error(tmp_path):
+def test_an_altered_library_with_backend_c_and_no_compiler_is_an_error(tmp_path, altered):
     cache = tmp_path / "cache"
-    _altered_library(cache, _edit_map("step_phase_B_bogie_forward", 128))
+    altered(cache, _edit_map("step_phase_B_bogie_forward", 128))
     res = _run(cache, compiler=False, backend="c")
     assert res.returncode == 1  # an exception, not a signal
     assert "RBTOOLS_BACKEND=c but" in res.stderr
@@ -348,10 +357,10 @@ def test_an_altered_library_with_backend_c_and_no_compiler_is_an_error(tmp_path)
     ],
     ids=["vertical", "map4096_contact", "map128_centre", "map4096_pose", "map4096_step_C"],
 )
-def test_the_self_check_names_the_altered_function(edit, tmp_path):
+def test_the_self_check_names_the_altered_function(edit, tmp_path, altered):
     """In process (a library that hashes as recorded is safe to load): the check
     refuses it and names the function."""
-    lib = _altered_library(tmp_path / "cache", edit)
+    lib = altered(tmp_path / "cache", edit)
     with pytest.raises(
         kcompile._LibraryMismatch, match=r"disagrees with generated/\S+\.casadi on "
     ):

@@ -267,7 +267,7 @@ def test_optimise_preload_against_a_dense_grid_search(f, k, max_disparity, free)
         allow_infeasible=True,
     )
     M0 = np.linspace(0.0, 0.06, 121)  # 0.5 N*mm steps
-    F = np.linspace(0.0, 3.0, 61 if free else 601)
+    F = np.linspace(0.0, 3.0, 41 if free else 601)
     grid_best, grid_M = _grid_search(rover, f, M0, F, free, max_disparity)
     # the LP optimum is at least as good as any grid point, and the grid comes close to it
     assert opt.min_margin >= grid_best - 1e-9

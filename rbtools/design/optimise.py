@@ -934,7 +934,7 @@ def _robust_result(run: _Run, run_r: _Run, rbs: _Robustness, loop, notes: list, 
             f"below the corners' {1000 * G:.6g} mm: the guaranteed value is the sampled one"
         )
         value = sw["worst"]
-    verification, nominal = _robust_verification(run, rbs, r_opt, value, G, sw, t0)
+    verification, nominal = robust.verification(run, rbs.df, rbs.half, r_opt, value, G, sw, t0)
     if nominal < value * (1 - 0.1) or nominal > value * 1.1:
         notes.append(
             f"the nominal climbable height ({1000 * nominal:.4g} mm at f = {run.f:g}) and "
@@ -960,49 +960,6 @@ def _robust_result(run: _Run, run_r: _Run, rbs: _Robustness, loop, notes: list, 
         assumptions=_assumptions(run_r, r_opt),
         nominal_value=float(nominal),
     )
-
-
-def _robust_verification(run: _Run, rbs: _Robustness, r_opt, value, G, sw, t0) -> tuple:
-    """``(verification, nominal)`` of a robust optimum ``r_opt``: the numeric checks at
-    the nominal friction and its climbable height ``nominal`` (m), with the guaranteed
-    ``value`` and the corners' ``G`` (m), the sampled worst ``sw``, each phase's margins
-    (N) over the corners and at the design itself, and the seconds since ``t0``."""
-    variables, d, mm, dr = run.variables, run.direction, run.mass_model, run.drives
-    ch = climbable_height(
-        r_opt, run.f, face_friction=run.ff, direction=d, mass_model=mm, tol=1e-9, drives=dr
-    )
-    nominal = ch.height
-    C = robust.corners(rbs.half)
-    mg, mh = robust.margins_up_to(r_opt, variables, C, value, run.f, d, mm, dr, ff=run.ff)
-    mg0, mh0 = robust.margins_up_to(
-        r_opt, variables, np.zeros((1, len(variables))), value, run.f, d, mm, dr, ff=run.ff
-    )
-    order = d.order
-    verification = check_optimum(
-        r_opt, "climbable_height", nominal, run.f, run.ff, run.H, d, mm, dr
-    )
-    verification.update(
-        {
-            "guaranteed": float(value),
-            "corners_value": float(G),
-            "nominal": float(nominal),
-            "friction": run.f,
-            "friction_margin": rbs.df,
-            "tolerance": dict(zip(variables, rbs.half.tolist())),
-            "corners": int(C.shape[0]),
-            "worst": sw["worst"],
-            "samples": sw["samples"],
-            "worst_offset": sw["worst_offset"],
-            "worst_limited_by": sw["worst_limited_by"],
-            "phase_margins": dict(zip(order, mg.tolist())),
-            "phase_margin_heights": dict(zip(order, mh.tolist())),
-            "phase_margins_nominal": dict(zip(order, mg0.tolist())),
-            "phase_margin_heights_nominal": dict(zip(order, mh0.tolist())),
-            "seconds": time.perf_counter() - t0,
-        }
-    )
-    verification["agrees"] = bool(sw["worst"] >= value * (1 - 1e-7) - 1e-8)
-    return verification, nominal
 
 
 def _robust_gradient(run: _Run, run_r: _Run, r_opt, value, solve, scen, notes: list) -> tuple:

@@ -30,6 +30,7 @@ import functools
 import itertools
 import math
 import threading
+import time
 from dataclasses import dataclass
 
 import casadi as ca
@@ -51,7 +52,7 @@ from rbtools.design.nlp import (
     variable_bounds,
 )
 from rbtools.design.problem import ENVELOPE, rover_at
-from rbtools.design.verify import failing_fractions
+from rbtools.design.verify import check_optimum, failing_fractions
 from rbtools.step.designs import (
     DESIGN_FIELDS,
     climbable_height_designs,
@@ -60,6 +61,7 @@ from rbtools.step.designs import (
     phase_margins,
     phase_model,
 )
+from rbtools.step.limits import climbable_height
 from rbtools.step.phase import Direction
 
 #: the variables a single-number tolerance applies to, in m and in rad
@@ -551,3 +553,48 @@ def solve_scenarios(run, structure, fractions, scen: np.ndarray, xs, round_no: i
         }
     )
     return ok, value, x, sol, prob, P, lbx, ubx, list(fractions)
+
+
+def verification(run, df: float, half: np.ndarray, r_opt, value, G, sw, t0) -> tuple:
+    """``(verification, nominal)`` of a robust optimum ``r_opt`` of the design problem
+    ``run`` (:func:`rbtools.design.optimise.optimise_design`'s), the frictions lowered by
+    ``df`` and the lengths within ``+-half`` (SI, the variables' order): the checks at
+    the nominal friction and its climbable height ``nominal`` (m), with the guaranteed
+    ``value`` and the corners' ``G`` (m), the sampled worst ``sw``, each phase's margins
+    (N) over the corners and at the design itself, and the seconds since ``t0``."""
+    variables, d, mm, dr = run.variables, run.direction, run.mass_model, run.drives
+    ch = climbable_height(
+        r_opt, run.f, face_friction=run.ff, direction=d, mass_model=mm, tol=1e-9, drives=dr
+    )
+    nominal = ch.height
+    C = corners(half)
+    mg, mh = margins_up_to(r_opt, variables, C, value, run.f, d, mm, dr, ff=run.ff)
+    mg0, mh0 = margins_up_to(
+        r_opt, variables, np.zeros((1, len(variables))), value, run.f, d, mm, dr, ff=run.ff
+    )
+    order = d.order
+    verification = check_optimum(
+        r_opt, "climbable_height", nominal, run.f, run.ff, run.H, d, mm, dr
+    )
+    verification.update(
+        {
+            "guaranteed": float(value),
+            "corners_value": float(G),
+            "nominal": float(nominal),
+            "friction": run.f,
+            "friction_margin": df,
+            "tolerance": dict(zip(variables, half.tolist())),
+            "corners": int(C.shape[0]),
+            "worst": sw["worst"],
+            "samples": sw["samples"],
+            "worst_offset": sw["worst_offset"],
+            "worst_limited_by": sw["worst_limited_by"],
+            "phase_margins": dict(zip(order, mg.tolist())),
+            "phase_margin_heights": dict(zip(order, mh.tolist())),
+            "phase_margins_nominal": dict(zip(order, mg0.tolist())),
+            "phase_margin_heights_nominal": dict(zip(order, mh0.tolist())),
+            "seconds": time.perf_counter() - t0,
+        }
+    )
+    verification["agrees"] = bool(sw["worst"] >= value * (1 - 1e-7) - 1e-8)
+    return verification, nominal

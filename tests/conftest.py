@@ -80,3 +80,16 @@ def readme_robust(tmp_path_factory):
         return optimise_design(rb.Rover.paper(), kw.pop("objective"), kw.pop("variables"), **kw)
 
     return once_per_run(tmp_path_factory, "readme-robust", build)
+
+
+@pytest.fixture(scope="session")
+def regenerated(tmp_path_factory):
+    """``(folder, manifest)``: what `make derive` writes now (derive.export.export),
+    exported once per test run into a folder of its own; read it, never change it."""
+
+    def build(folder):
+        from derive.export import export
+
+        return folder, export(folder)
+
+    return once_per_run(tmp_path_factory, "regenerated", build)

@@ -43,10 +43,10 @@ def test_every_listed_artifact_exists_and_matches_its_hash():
         )
 
 
-def test_regenerated_functions_agree_numerically(tmp_path):
+def test_regenerated_functions_agree_numerically(regenerated):
     """Regenerate into a temporary folder and compare the functions by their numbers
     (not as text, which changes with SymPy releases)."""
-    export(tmp_path)
+    tmp_path, _ = regenerated
     rng = np.random.default_rng(1)
     for name in BUILDERS:
         old = ca.Function.load(str(DEFAULT_OUT / f"{name}.casadi"))

@@ -554,13 +554,11 @@ def test_the_committed_manifest_hashes_its_tables():
 
 
 @pytest.mark.slow
-def test_regenerated_tables_match_the_committed_ones(tmp_path):
+def test_regenerated_tables_match_the_committed_ones(regenerated):
     """What `make derive` writes now names the same files for the same functions, with
     the same inputs, outputs and metadata (hashes aside, which follow the library
     versions): a swap or a path edit is not what the generator writes."""
-    from derive.export import export
-
-    new = json.loads(json.dumps(export(tmp_path)))
+    new = json.loads(json.dumps(regenerated[1]))
     old = json.loads((freshness.GENERATED_DIR / "manifest.json").read_text())
 
     def strip(t):

@@ -35,7 +35,14 @@ from derive.functions.full import (
     build_full_traction,
 )
 from derive.functions.pose import build_pose, build_pose_rows
-from derive.functions.preload import PRELOAD_RULES, build_min_preload, build_min_preload_zero
+from derive.functions.preload import (
+    MAP_RULES,
+    PRELOAD_RULES,
+    build_min_preload,
+    build_min_preload_map,
+    build_min_preload_map_zero,
+    build_min_preload_zero,
+)
 from derive.functions.statics import (
     build_equilibrium,
     build_pressed,
@@ -76,6 +83,13 @@ for _dir, _order in ST.ORDER.items():
     ROW_KERNELS[f"min_preload_zero_{_order[0]}_{_dir}"] = functools.partial(
         build_min_preload_zero, _order[0], _dir
     )
+    for _rule in MAP_RULES:  # over a given affine map (the whole rover's too)
+        ROW_KERNELS[f"min_preload_map_{_rule}_{_order[0]}_{_dir}"] = functools.partial(
+            build_min_preload_map, _order[0], _dir, _rule
+        )
+    ROW_KERNELS[f"min_preload_map_zero_{_order[0]}_{_dir}"] = functools.partial(
+        build_min_preload_map_zero, _order[0], _dir
+    )
 
 
 @functools.cache
@@ -112,6 +126,13 @@ SIMD_FILE = "kernels_simd.c"
 #: rows per call of the mapped functions in kernels.c; a batch runs whole chunks of the
 #: largest size, then of the next, then single rows (the scalar function)
 CHUNKS = (4096, 128)
+
+
+def vectorised(name: str) -> bool:
+    """Whether row kernel ``name`` goes into ``kernels_simd.c``: all but the preload map
+    kernels (vertex enumerations, large, evaluated on few rows: the whole rover's, the
+    signed rows, the "best" rule), which run as ``kernels.c``'s maps."""
+    return not name.startswith("min_preload_map_")
 
 
 def mapped_name(name: str, n: int) -> str:
@@ -215,7 +236,7 @@ def export(out: Path = DEFAULT_OUT) -> dict:
         loaded[name] = ca.Function.load(str(path))  # C from exactly what was saved
     cpath = write_c(out, loaded, manifest["functions"])
     simd = {n: (loaded[n], m["row_inputs"]) for n, m in manifest["functions"].items()
-            if m.get("row_inputs")}  # fmt: skip
+            if m.get("row_inputs") and vectorised(n)}  # fmt: skip
     spath = out / SIMD_FILE
     spath.write_text(soa_source(simd))
     manifest["c_code"] = {

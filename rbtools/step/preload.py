@@ -5,7 +5,10 @@ The first wheel against the step sits in the flat pose (all wheels on the lower 
 ``Delta psi = 0``), so the spring moment is the preload ``M_k0``, and the forces of that
 phase are affine in ``M_k0`` and the drives (the step-phase engine,
 :mod:`rbtools.step.phase`).  The minimum preload is therefore the root of a small linear
-system, solved exactly, for N rows at once; a scalar call is one row.
+system, solved exactly, for N rows at once; a scalar call is one row.  The drive rules
+are written once, as generated kernels (derive/functions/preload.py): the half rover's
+over its step heights, and the map kernels over a given phase's affine map (the whole
+rover's, :func:`min_preload_of_phase`); this module calls them and words the errors.
 
 The preload that maximises the grip margins of a whole climb (``optimise_preload``, a
 linear programme over the three phases) is :mod:`rbtools.step.preload_lp`.
@@ -15,7 +18,7 @@ from __future__ import annotations
 
 import functools
 import importlib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
@@ -35,21 +38,7 @@ from rbtools.step.phase import (
     shared_inputs,
     step_phase,
 )
-from rbtools.step.preload_rows import (
-    NO_EQ,
-    OK,
-    SLOPE,
-    Rows,
-    flat_loads_map,
-    message,
-    preload_bounds,
-    rtol,
-    signed_rule,
-    solve,
-    solve_best,
-    validate,
-    weight_scale,
-)
+from rbtools.step.preload_rows import codes, flat_loads_map, message, rtol, weight_scale
 from rbtools.traction import FRICTION_MAX, Traction, as_traction, friction_coefficient
 
 DriveRule = Literal["grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best"]
@@ -416,11 +405,14 @@ def min_preload_batch(
     two drives, and each row's Eq. 10 with the rule's drive equations is a 3x3 linear
     system ("best": a 3-variable linear programme), solved with the checks of
     :func:`min_preload`.  Every rule but "best" is one pass of the generated kernel
-    ``min_preload_<rule>_<wheel>_<direction>`` (derive/export.py ``build_min_preload``:
-    the step phase, the grip rows, the rule's solution and the checks, an error code per
-    row); "best" is numpy over the step phase's affine maps.  Rows whose rule fails
-    although admissible drives start the climb without preload answer 0 (rule "best",
-    as :func:`min_preload`; numpy, on those rows only).
+    ``min_preload_<rule>_<wheel>_<direction>`` (derive/functions/preload.py
+    ``build_min_preload``: the step phase, the grip rows, the rule's solution and the
+    checks, an error code per row); "best" is the step phase's affine maps through
+    ``min_preload_map_best_<wheel>_<direction>``.  Rows whose rule fails although
+    admissible drives start the climb without preload answer 0 (rule "best", as
+    :func:`min_preload`: ``min_preload_zero_<wheel>_<direction>`` on those rows only);
+    with ``signed`` the rows that need none go on along the rule, or by the "best"
+    rule's programme without ``M_k0 >= 0`` (the map kernels, on those rows only).
 
     Parameters
     ----------
@@ -443,24 +435,69 @@ def min_preload_batch(
         for bad input (naming the row), or with ``on_invalid="raise"`` a row with no
         minimum preload.
     """
-    return _min_preload_batch(
-        rover, friction, face_friction, drive_rule, mass_model, weight, step_height,
-        direction, signed, on_invalid, threads, kernel=drive_rule != "best",
-    )  # fmt: skip
+    p = _problem(rover, friction, face_friction, drive_rule, mass_model, weight, step_height,
+                 direction, signed, on_invalid, threads)  # fmt: skip
+    if drive_rule == "best":
+        return _batch(_phase_source(p))
+    return _batch(_HalfRover(p))
 
 
-def _min_preload_batch(
-    rover: Rover, friction, face_friction, drive_rule, mass_model, weight, step_height,
-    direction, signed, on_invalid, threads, kernel: bool,
-) -> PreloadBatch:  # fmt: skip
-    """:func:`min_preload_batch`; ``kernel`` False solves a rule other than "best" in
-    numpy over the step phase (:func:`min_preload_of_phase`) instead of its generated
-    kernel (the two agree to round-off; tested)."""
-    if drive_rule not in DRIVE_RULES:
-        check_choice("drive_rule", drive_rule, DRIVE_RULES)
-    d = Direction.of(direction)
-    if on_invalid not in ("raise", "mask"):
-        raise ValueError(f"on_invalid must be 'raise' or 'mask', got {on_invalid!r}")
+@dataclass(frozen=True)
+class _Problem:
+    """A minimum-preload batch: its rows and options, checked.
+
+    ``H``, ``fg``, ``ff`` (n,) the step heights (m; one value for every row allowed),
+    ground and face frictions; ``loads`` ``(W_b, W_w, e)`` (N, N, m); ``r`` (m, the
+    scale of a moment); ``fc + fs M_k0`` (N) the flat-ground loads; ``tr0`` the Traction
+    given (None for plain coefficients) and ``cA`` its cohesion force (N)."""
+
+    wheel: str
+    direction: Direction
+    mass_model: str
+    loads: tuple
+    r: float
+    fc: np.ndarray
+    fs: np.ndarray
+    H: np.ndarray
+    fg: np.ndarray
+    ff: np.ndarray
+    tr0: Traction | None
+    cA: float
+    drive_rule: str
+    signed: bool
+    on_invalid: str
+    rover: Rover | None = None
+    weight: float | None = None
+    threads: int | None = None
+
+    @property
+    def n(self) -> int:
+        return self.fg.size
+
+    @property
+    def drivers(self) -> tuple[int, int]:
+        j = WHEELS.index(self.wheel)
+        return tuple(i for i in range(3) if i != j)
+
+    @property
+    def tol(self) -> float:
+        """The checks' force tolerance (N): :func:`rtol` of the weight."""
+        return rtol() * weight_scale(self.loads)
+
+    def kernel(self, kind: str) -> str:
+        """The name of the generated kernel ``kind`` for this wheel and direction."""
+        return f"min_preload_{kind}_{self.wheel}_{self.direction.value}"
+
+    def map_shared(self, **extra) -> dict:
+        """The map kernels' shared inputs."""
+        return {"loads": np.array(self.loads, dtype=float), "r": np.array([self.r]),
+                "cohesion": np.array([self.cA]), "flat": np.concatenate([self.fc, self.fs]),
+                **extra}  # fmt: skip
+
+
+def _frictions(friction, face_friction):
+    """``(fg, ff, tr0)``: the ground and face frictions as columns, checked, and the
+    Traction given (None for plain coefficients)."""
     if isinstance(friction, Traction):
         tr0, fg = friction, np.array([friction.friction])
     else:
@@ -475,20 +512,30 @@ def _min_preload_batch(
     else:
         ff = column("face_friction", face_friction, "(-)")
     for name, a in (("friction", fg), ("face_friction", ff)):
-        if ((a < 0) | (a > FRICTION_MAX)).any():
-            i = int(np.flatnonzero((a < 0) | (a > FRICTION_MAX))[0])
+        bad = (a < 0) | (a > FRICTION_MAX)
+        if bad.any():
+            i = int(np.flatnonzero(bad)[0])
             where = f"row {i}: " if a.size > 1 else ""
             raise ValueError(
                 f"{where}{name} must be a finite coefficient >= 0 (at most "
                 f"{FRICTION_MAX:g}), got {float(a[i])!r}"
             )
-    wheel = d.order[0]
-    if kernel and drive_rule != "best":
-        asm.check_mass_model(mass_model)
-        H, _ = heights_preloads(rover, step_height, 0.0)
-    else:
-        ph = step_phase(rover, wheel, step_height, d, mass_model, 0.0, weight, threads)
-        H = ph.step_height
+    return fg, ff, tr0
+
+
+def _problem(
+    rover: Rover, friction, face_friction, drive_rule, mass_model, weight, step_height,
+    direction, signed, on_invalid, threads,
+) -> _Problem:  # fmt: skip
+    """:func:`min_preload_batch`'s input, checked, as a :class:`_Problem`."""
+    if drive_rule not in DRIVE_RULES:
+        check_choice("drive_rule", drive_rule, DRIVE_RULES)
+    d = Direction.of(direction)
+    if on_invalid not in ("raise", "mask"):
+        raise ValueError(f"on_invalid must be 'raise' or 'mask', got {on_invalid!r}")
+    fg, ff, tr0 = _frictions(friction, face_friction)
+    asm.check_mass_model(mass_model)
+    H, _ = heights_preloads(rover, step_height, 0.0)
     wl = loads(rover, mass_model, weight)
     sizes = {fg.size, ff.size, H.size}
     n = max(sizes)
@@ -499,79 +546,150 @@ def _min_preload_batch(
         )
     fg, ff = (a if a.size == n else np.full(n, a[0]) for a in (fg, ff))
     fc, fs = flat_loads_map(rover, wl)
-    if kernel and drive_rule != "best":
-        return _min_preload_kernel(
-            rover, wheel, d, mass_model, weight, wl, fc, fs, H, fg, ff, tr0, drive_rule,
-            signed, on_invalid, threads,
-        )  # fmt: skip
-    if on_invalid == "raise":
-        ph.raise_invalid()
-    if len(ph) != n:
-        ph = step_phase(rover, wheel, np.full(n, ph.step_height[0]), d, mass_model,
-                        0.0, weight, threads)  # fmt: skip
-    return min_preload_of_phase(ph, fc, fs, fg, ff, tr0, drive_rule, signed, on_invalid)
+    return _Problem(
+        wheel=d.order[0], direction=d, mass_model=mass_model, loads=wl, r=float(rover.r),
+        fc=fc, fs=fs, H=H, fg=fg, ff=ff, tr0=tr0, cA=_cohesion(tr0), drive_rule=drive_rule,
+        signed=signed, on_invalid=on_invalid, rover=rover, weight=weight, threads=threads,
+    )  # fmt: skip
 
 
-def _min_preload_kernel(
-    rover, wheel, d: Direction, mass_model, weight, wl, fc, fs, H, fg, ff, tr0, drive_rule,
-    signed, on_invalid, threads,
-) -> PreloadBatch:  # fmt: skip
-    """A rule other than "best" in one pass of ``min_preload_<rule>_<wheel>_<dir>``."""
-    n = fg.size
-    cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
-    shared = shared_inputs(rover, wl)
-    # the least signed preload of the rows that need none is _finish's (numpy)
-    shared.update(cohesion=np.array([cA]), flat=np.concatenate([fc, fs]))
-    rows = {"H": H.reshape(-1, 1), "friction": fg.reshape(-1, 1),
-            "face_friction": ff.reshape(-1, 1)}  # fmt: skip
-    if n == 1:
-        rows = {k: np.ascontiguousarray(v) for k, v in rows.items()}
-    out = evaluate_rows(f"min_preload_{drive_rule}_{wheel}_{d.value}", shared, rows, n, threads)
-    code = out["code"].astype(np.int64)
-    Hn = H if H.size == n else np.full(n, H[0])
+def _cohesion(tr0: Traction | None) -> float:
+    """The cohesion force ``c A`` (N) of the Traction given (0 for plain coefficients)."""
+    return 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
 
-    def sub_phase(idx: np.ndarray) -> Phase:
-        """The step phase of rows ``idx`` (rows without a phase: their messages)."""
-        Hs = Hn[idx]
-        return step_phase(rover, wheel, float(Hs[0]) if Hs.size == 1 else Hs, d, mass_model,
-                          0.0, weight, threads)  # fmt: skip
 
-    if on_invalid == "raise" and (code == -1).any():
-        i = int(np.flatnonzero(code == -1)[0])
-        exc = sub_phase(np.array([i])).error(0)
-        raise ValueError(f"row {i}: {exc}") if n > 1 else exc
-    j = WHEELS.index(wheel)
-    drivers = tuple(i for i in range(3) if i != j)
+def _map_rows(ph: Phase, idx, fg, ff) -> dict:
+    """The map kernels' row inputs for rows ``idx`` of ``ph`` (its affine map, zeros
+    where the phase is not valid) with frictions ``fg``, ``ff`` (those rows')."""
+    valid = ph.valid[idx]
+    q0 = np.where(valid[:, None], ph.q0[idx], 0.0)
+    J = np.where(valid[:, None, None], ph.J[idx], 0.0).transpose(0, 2, 1)  # column-major
+    return {"q0": np.ascontiguousarray(q0), "J": np.ascontiguousarray(J.reshape(-1, 16)),
+            "friction": np.ascontiguousarray(fg.reshape(-1, 1)),
+            "face_friction": np.ascontiguousarray(ff.reshape(-1, 1))}  # fmt: skip
 
-    def fallback(idx: np.ndarray):
-        """``min_preload_zero_<wheel>_<dir>`` on the rows ``idx`` (``solve_best``'s
-        zero-preload case: it applies where the flat loads bound M_k0 below at 0)."""
-        bounds = preload_bounds(fc, fs, False, rtol() * weight_scale(wl))
-        if bounds is None or bounds[0] != 0.0:
-            nan = np.full((idx.size, 4), np.nan)
-            return nan[:, :3], nan, nan[:, :3], np.zeros(idx.size, dtype=bool)
-        sub = {k: np.ascontiguousarray(v[idx if v.shape[0] == n else slice(None)])
-               for k, v in rows.items()}  # fmt: skip
-        z = evaluate_rows(f"min_preload_zero_{wheel}_{d.value}", shared, sub, idx.size, threads)
+
+def _rule_solution(out: dict) -> tuple:
+    """``(x, q, fl, code, slope)`` of a rule kernel's output: no solution (NaN) where no
+    candidate answers (codes slope and no_eq), the slope where it is the error."""
+    code, K = out["code"].astype(np.int64), codes()
+    slope = np.where(code == K["slope"], out["slope"], np.nan)
+    none = ((code == K["slope"]) | (code == K["no_eq"]))[:, None]
+    x, q, fl = (np.where(none, np.nan, out[k]) for k in ("x", "q", "flat_loads"))
+    return x, q, fl, code, slope
+
+
+class _Source:
+    """The first phase of a :class:`_Problem`'s rows, as the kernels see it: its
+    solution (:meth:`solve`), the zero-preload case of the "best" rule on some rows
+    (:meth:`fallback`), the affine maps of some rows (:meth:`maps`) and the errors of
+    the rows without a phase (:meth:`phase_error`)."""
+
+    def __init__(self, p: _Problem):
+        self.p = p
+
+    def evaluate(self, name: str, shared: dict, rows: dict, n: int) -> dict:
+        return evaluate_rows(name, shared, rows, n, self.p.threads)
+
+    def maps(self, idx: np.ndarray) -> tuple[Phase, np.ndarray]:
+        """A phase holding rows ``idx`` and the indices of those rows in it."""
+        raise NotImplementedError
+
+    def map_kernel(self, kind: str, idx: np.ndarray, **extra) -> dict:
+        """The map kernel ``kind`` on rows ``idx`` (their phase's maps)."""
+        p = self.p
+        ph, k = self.maps(idx)
+        rows = _map_rows(ph, k, p.fg[idx], p.ff[idx])
+        return self.evaluate(p.kernel(kind), p.map_shared(**extra), rows, idx.size)
+
+
+class _GivenPhase(_Source):
+    """A given first phase (its affine maps): the map kernels on its rows."""
+
+    def __init__(self, p: _Problem, ph: Phase):
+        super().__init__(p)
+        self.ph = ph
+
+    def maps(self, idx):
+        return self.ph, idx
+
+    def solve(self) -> tuple:
+        p, all_ = self.p, np.arange(self.p.n)
+        if p.drive_rule == "best":
+            out = self.map_kernel("map_best", all_, signed=np.zeros(1))
+            code = out["code"].astype(np.int64)
+            sol = out["x"], out["q"], out["flat_loads"], code, np.full(p.n, np.nan)
+        else:
+            sol = _rule_solution(self.map_kernel(f"map_{p.drive_rule}", all_))
+        x, q, fl, code, slope = sol
+        return x, q, fl, np.where(self.ph.valid, code, -1), slope
+
+    def fallback(self, idx):
+        z = self.map_kernel("map_zero", idx)
         return z["x"], z["q"], z["flat_loads"], z["ok"] == 1.0
 
-    def phase_error(idx: np.ndarray):
-        sub = sub_phase(idx)
+    def phase_error(self, idx):
+        return lambda k: self.ph.error(int(idx[k]))
+
+
+class _HalfRover(_Source):
+    """The half rover's step phase at the problem's step heights: the rule's kernel
+    composed with the step phase (a rule other than "best")."""
+
+    def __init__(self, p: _Problem):
+        super().__init__(p)
+        cA = np.array([p.cA])
+        self.shared = shared_inputs(p.rover, p.loads)
+        self.shared.update(cohesion=cA, flat=np.concatenate([p.fc, p.fs]))
+        rows = {"H": p.H.reshape(-1, 1), "friction": p.fg.reshape(-1, 1),
+                "face_friction": p.ff.reshape(-1, 1)}  # fmt: skip
+        if p.n == 1:
+            rows = {k: np.ascontiguousarray(v) for k, v in rows.items()}
+        self.rows = rows
+        self.Hn = p.H if p.H.size == p.n else np.full(p.n, p.H[0])
+
+    def phase(self, idx: np.ndarray) -> Phase:
+        """The step phase of rows ``idx``."""
+        p, Hs = self.p, self.Hn[idx]
+        return step_phase(p.rover, p.wheel, float(Hs[0]) if Hs.size == 1 else Hs,
+                          p.direction, p.mass_model, 0.0, p.weight, p.threads)  # fmt: skip
+
+    def maps(self, idx):
+        return self.phase(idx), np.arange(idx.size)
+
+    def solve(self) -> tuple:
+        p = self.p
+        out = self.evaluate(p.kernel(p.drive_rule), self.shared, self.rows, p.n)
+        sol = _rule_solution(out)
+        code = sol[3]
+        if p.on_invalid == "raise" and (code == -1).any():
+            i = int(np.flatnonzero(code == -1)[0])
+            exc = self.phase(np.array([i])).error(0)
+            raise ValueError(f"row {i}: {exc}") if p.n > 1 else exc
+        return sol
+
+    def fallback(self, idx):
+        p = self.p
+        sub = {k: np.ascontiguousarray(v[idx if v.shape[0] == p.n else slice(None)])
+               for k, v in self.rows.items()}  # fmt: skip
+        z = self.evaluate(p.kernel("zero"), self.shared, sub, idx.size)
+        return z["x"], z["q"], z["flat_loads"], z["ok"] == 1.0
+
+    def phase_error(self, idx):
+        sub = self.phase(idx)
         return lambda k: sub.error(k)
 
-    def rows_of(idx: np.ndarray) -> Rows:
-        """The rows ``idx`` as affine forms (their step phase, numpy)."""
-        return Rows(sub_phase(idx), fg[idx], ff[idx], cA, fc, fs)
 
-    # as solve_rule's: the slope where it is the error, no solution where none answers
-    slope = np.where(code == SLOPE, out["slope"], np.nan)
-    none = ((code == SLOPE) | (code == NO_EQ))[:, None]
-    x, q, fl = (np.where(none, np.nan, out[k]) for k in ("x", "q", "flat_loads"))
-    return _finish(
-        x, q, fl, code, slope, wheel, drivers, d, wl,
-        mass_model, Hn, fg, ff, tr0, cA, drive_rule, signed, on_invalid, fallback, phase_error,
-        rows_of,
-    )  # fmt: skip
+def _phase_source(p: _Problem) -> _GivenPhase:
+    """The half rover's step phase at every row of ``p`` as a given phase (its maps)."""
+    ph = step_phase(p.rover, p.wheel, p.H if p.H.size > 1 else float(p.H[0]), p.direction,
+                    p.mass_model, 0.0, p.weight, p.threads)  # fmt: skip
+    if p.on_invalid == "raise":
+        ph.raise_invalid()
+    if len(ph) != p.n:
+        ph = step_phase(p.rover, p.wheel, np.full(p.n, ph.step_height[0]), p.direction,
+                        p.mass_model, 0.0, p.weight, p.threads)  # fmt: skip
+    return _GivenPhase(replace(p, H=ph.step_height), ph)
 
 
 def min_preload_of_phase(
@@ -581,116 +699,117 @@ def min_preload_of_phase(
     forces in the spring moment and the drives) with the flat-ground loads
     ``fc + fs M_k0`` (N) of its three wheels before the engagement; ``fg``, ``ff`` (n,)
     the frictions, ``tr0`` the Traction given (None for plain coefficients).  The whole
-    rover (:mod:`rbtools.full.step`) calls it with the pressed side's phase: numpy over
-    the phase's affine maps (the generated ``min_preload_<rule>`` kernels take a half
-    rover's step heights, not a given phase)."""
+    rover (:mod:`rbtools.full.step`) calls it with the pressed side's phase: the generated
+    ``min_preload_map_<rule>_<wheel>_<direction>`` kernels over the phase's maps."""
     check_choice("drive_rule", drive_rule, DRIVE_RULES)
-    cA = 0.0 if tr0 is None else tr0.cohesion * tr0.contact_area
-    R = Rows(ph, fg, ff, cA, fc, fs)
-    x, q, fl, code, slope = solve(R, drive_rule, ph.direction, fg, cA)
-    code = np.where(ph.valid, code, -1)
-
-    def fallback(rows: np.ndarray):
-        Rb = R.take(rows)
-        xb, codeb = solve_best(Rb, False, zero_only=True)
-        qb, flb, codeb = validate(Rb, xb, codeb, fg[rows], cA)
-        return xb, qb, flb, (codeb == OK) & (xb[:, 0] == 0.0)
-
-    return _finish(
-        x, q, fl, code, slope, ph.wheel, ph.drivers, ph.direction, ph.loads, ph.mass_model,
-        ph.step_height, fg, ff, tr0, cA, drive_rule, signed, on_invalid, fallback,
-        lambda idx: (lambda k: ph.error(int(idx[k]))), R.take,
+    p = _Problem(
+        wheel=ph.wheel, direction=ph.direction, mass_model=ph.mass_model, loads=ph.loads,
+        r=float(ph.rover.r), fc=fc, fs=fs, H=ph.step_height, fg=fg, ff=ff, tr0=tr0,
+        cA=_cohesion(tr0), drive_rule=drive_rule, signed=signed, on_invalid=on_invalid,
     )  # fmt: skip
+    return _batch(_GivenPhase(p, ph))
 
 
-def _signed(x, q, fl, code, rule_used, drive_rule, d: Direction, fg, cA, rows_of):
-    """``(x, q, fl)`` with the least signed preload (<= 0) on the rows that need none
-    (``code`` ok, ``M_k0 = 0``): along the rule (:func:`signed_rule`) where its own
-    drives answered, else the "best" rule's programme without ``M_k0 >= 0``; a row whose
-    signed answer fails the checks keeps 0."""
-    z = np.flatnonzero((code == OK) & (x[:, 0] == 0.0))
-    if z.size == 0:
-        return x, q, fl
-    S = rows_of(z)
-    xs = np.full((z.size, 3), np.nan)
-    own = (rule_used[z] == drive_rule) if drive_rule != "best" else np.zeros(z.size, bool)
-    for sel, best in ((np.flatnonzero(own), False), (np.flatnonzero(~own), True)):
-        if sel.size == 0:
-            continue
-        if best:
-            xb, cb = solve_best(S.take(sel), True)
-            xs[sel] = np.where((cb == OK)[:, None], xb, np.nan)
-        else:
-            xs[sel] = signed_rule(S.take(sel), drive_rule, d)
-    with np.errstate(invalid="ignore"):
-        qs, fls, cs = validate(S, xs, np.full(z.size, OK), fg[z], cA)
-        keep = (cs == OK) & (xs[:, 0] <= 0.0)
-    x, q, fl = x.copy(), q.copy(), fl.copy()
-    x[z[keep]], q[z[keep]], fl[z[keep]] = xs[keep], qs[keep], fls[keep]
-    x[:, 0] += 0.0  # no -0.0 preload
-    return x, q, fl
-
-
-def _finish(
-    x, q, fl, code, slope, wheel, drivers, d: Direction, wl, mass_model, H, fg, ff, tr0,
-    cA, drive_rule, signed, on_invalid, fallback, phase_error, rows_of,
-) -> PreloadBatch:  # fmt: skip
-    """The batch from a rule's solution (``x = (M_k0, F_1, F_2)``, ``M_k0 >= 0``, forces
-    ``q``, flat loads ``fl``, error ``code`` per row: ``OK``, a failure, or -1 where the
-    phase is not valid): the zero-preload fallback on the failed rows (``fallback(rows)``:
-    the "best" rule's ``x, q, fl`` there and where it holds with no preload); with
-    ``signed`` the least signed preload of the rows that need none (``rows_of(rows)``,
-    their :class:`Rows`: :func:`signed_rule` along the rule, the "best" rule's signed
-    programme where that answered); the messages (``phase_error(rows)(k)``: the error of
-    the k-th of ``rows``, the rows without a phase) and the result."""
-    n = code.size
-    tol = rtol() * weight_scale(wl)
+def _batch(src) -> PreloadBatch:
+    """The batch of a source's rows: its rule's solution (``x = (M_k0, F_1, F_2)``,
+    ``M_k0 >= 0``, forces ``q``, flat loads ``fl``, error code per row: ok, a failure,
+    or -1 where the phase is not valid), the zero-preload fallback on the failed rows
+    (the "best" rule where it holds with no preload), with ``signed`` the least signed
+    preload of the rows that need none (:func:`_signed`), the messages and the result."""
+    p = src.p
+    x, q, fl, code, slope = src.solve()
     none = code == -1
     if none.any():
         x, q, fl = (np.where(none[:, None], np.nan, a) for a in (x, q, fl))
-    rule_used = np.repeat(np.array([drive_rule], dtype=object), n)
-    if drive_rule != "best" and (code > 0).any():
+    rule_used = np.repeat(np.array([p.drive_rule], dtype=object), p.n)
+    if p.drive_rule != "best" and (code > 0).any():
         # a rule whose own end point fails answers "no preload" when admissible drives on
         # the way already satisfy Eq. 10 without preload (the "best" rule)
         rows = np.flatnonzero(code > 0)
-        xb, qb, flb, ok = fallback(rows)
+        xb, qb, flb, ok = src.fallback(rows)
         zero = rows[ok]
         x[zero], q[zero], fl[zero] = xb[ok], qb[ok], flb[ok]
-        code[zero] = OK
+        code[zero] = codes()["ok"]
         rule_used[zero] = "best"
-    if signed:
-        x, q, fl = _signed(x, q, fl, code, rule_used, drive_rule, d, fg, cA, rows_of)
-    bad = code != OK
-    errors = _Messages(n)
-    if bad.any():
-        rows = np.flatnonzero(bad)  # what the messages need, for the failed rows only
-        kept = [a[rows] for a in (code, x, q, fl, slope, fg)]
-        idx = np.flatnonzero(none)
-        err_of = functools.cache(lambda: phase_error(idx))
+    if p.signed:
+        x, q, fl = _signed(src, x, q, fl, code, rule_used)
+    x[:, 0] += 0.0  # no -0.0 preload
+    errors = _errors(src, code, x, q, fl, slope)
+    return _result(p, x, q, fl, code, rule_used, errors)
 
-        def build(k: int) -> str:
-            c = kept[0]
-            if c[k] == -1:
-                return str(err_of()(int(np.searchsorted(idx, rows[k]))))
-            return message(c, k, drivers, *kept[1:5], drive_rule, wheel, kept[5], cA, tol)
 
-        errors = _Messages(n, rows, build)
-        if on_invalid == "raise":
-            i = int(rows[0])
-            raise ValueError(f"row {i}: {errors[i]}" if n > 1 else errors[i])
+def _signed(src, x, q, fl, code, rule_used):
+    """``(x, q, fl)`` with the least signed preload (<= 0) on the rows that need none
+    (``code`` ok, ``M_k0 = 0``): along the rule where its own drives answered (the
+    rule's map kernel's ``x_signed``), else the "best" rule's programme without
+    ``M_k0 >= 0``; a row whose signed answer fails the checks keeps 0."""
+    p = src.p
+    ok = codes()["ok"]
+    z = np.flatnonzero((code == ok) & (x[:, 0] == 0.0))
+    if z.size == 0:
+        return x, q, fl
+    own = (rule_used[z] == p.drive_rule) if p.drive_rule != "best" else np.zeros(z.size, bool)
+    x, q, fl = x.copy(), q.copy(), fl.copy()
+    for sel, best in ((own, False), (~own, True)):
+        rows = z[sel]
+        if rows.size == 0:
+            continue
+        if best:
+            out = src.map_kernel("map_best", rows, signed=np.ones(1))
+            xs, qs, fls = out["x"], out["q"], out["flat_loads"]
+            keep = (out["code"] == ok) & (xs[:, 0] <= 0.0)
+        else:
+            out = src.map_kernel(f"map_{p.drive_rule}", rows)
+            xs, qs, fls = out["x_signed"], out["q_signed"], out["flat_loads_signed"]
+            keep = out["ok_signed"] == 1.0
+        x[rows[keep]], q[rows[keep]], fl[rows[keep]] = xs[keep], qs[keep], fls[keep]
+    return x, q, fl
+
+
+def _errors(src, code, x, q, fl, slope) -> _Messages:
+    """The messages of the failed rows (built when first asked for); with
+    ``on_invalid="raise"`` the first one raised."""
+    p = src.p
+    bad = code != codes()["ok"]
+    if not bad.any():
+        return _Messages(p.n)
+    rows = np.flatnonzero(bad)  # what the messages need, for the failed rows only
+    kept = [a[rows] for a in (code, x, q, fl, slope, p.fg)]
+    idx = np.flatnonzero(code == -1)
+    err_of = functools.cache(lambda: src.phase_error(idx))
+
+    def build(k: int) -> str:
+        c = kept[0]
+        if c[k] == -1:
+            return str(err_of()(int(np.searchsorted(idx, rows[k]))))
+        return message(c, k, p.drivers, *kept[1:5], p.drive_rule, p.wheel, kept[5], p.cA,
+                       p.tol)  # fmt: skip
+
+    errors = _Messages(p.n, rows, build)
+    if p.on_invalid == "raise":
+        i = int(rows[0])
+        raise ValueError(f"row {i}: {errors[i]}" if p.n > 1 else errors[i])
+    return errors
+
+
+def _result(p: _Problem, x, q, fl, code, rule_used, errors) -> PreloadBatch:
+    """The :class:`PreloadBatch` of a solved problem."""
+    bad = code != codes()["ok"]
     preload = np.where(bad, np.nan, x[:, 0])
-    drives = np.zeros((n, 3))
-    drives[:, drivers[0]], drives[:, drivers[1]] = x[:, 1], x[:, 2]
-    tr_a = tr0 if tr0 is not None else Traction(float(fg[0]))
+    drives = np.zeros((p.n, 3))
+    (d1, d2) = p.drivers
+    drives[:, d1], drives[:, d2] = x[:, 1], x[:, 2]
+    tr_a = p.tr0 if p.tr0 is not None else Traction(float(p.fg[0]))
+    wl = p.loads
     a = Assumptions(
-        mass_model=mass_model, line="contact", direction=d.value,
-        step_height=float(H[0]), friction=tr_a.friction,
-        cohesion_force=cA, face_friction=float(ff[0]), weight=wl[0] + 3 * wl[1],
-        drive_rule=drive_rule,
+        mass_model=p.mass_model, line="contact", direction=p.direction.value,
+        step_height=float(p.H[0]), friction=tr_a.friction,
+        cohesion_force=p.cA, face_friction=float(p.ff[0]), weight=wl[0] + 3 * wl[1],
+        drive_rule=p.drive_rule,
     )  # fmt: skip
-    step_height = H if H.size == n else np.broadcast_to(H, n)
+    step_height = p.H if p.H.size == p.n else np.broadcast_to(p.H, p.n)
     return PreloadBatch(
-        preload, ~bad, drives, q, fl, rule_used, fg, ff, step_height, a, errors,
+        preload, ~bad, drives, q, fl, rule_used, p.fg, p.ff, step_height, a, errors,
     )  # fmt: skip
 
 

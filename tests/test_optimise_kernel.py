@@ -23,8 +23,7 @@ from tests.support import preload_oracle as PR
 
 RULES = [r for r in O.DRIVE_RULES if r != "best"]
 DIRECTIONS = ["bogie_forward", "rocker_forward"]
-#: (mass model, cohesion force N) of the compared rows (the kernels answer unsigned: the
-#: least signed preload of a row that needs none is numpy's, test_batch_equals_the_numpy_path)
+#: (mass model, cohesion force N) of the compared rows
 CASES = [("body", 0.0), ("wheels", 0.3), ("body", 0.3), ("wheels", 0.0)]
 
 
@@ -66,7 +65,7 @@ def _kernel(rover, wheel, d, rule, mass_model, H, fg, ff, cA):
 
 @pytest.mark.parametrize("d", DIRECTIONS)
 @pytest.mark.parametrize("rule", RULES)
-def test_kernel_codes_and_solutions_equal_the_numpy_rows(rover, d, rule):
+def test_kernel_codes_and_solutions_equal_the_oracle_rows(rover, d, rule):
     """Per row, the kernel's error code equals the oracle's ``solve_rule`` + ``validate``,
     and its solution (preload, drives), forces and flat loads agree to 1e-12 relative; its
     zero-preload case equals ``solve_best(zero_only=True)`` + ``validate``."""
@@ -88,7 +87,7 @@ def test_kernel_codes_and_solutions_equal_the_numpy_rows(rover, d, rule):
         assert np.isin(kc[diff], [PR.OK, PR._LIFT, PR._NOT_PRESSED]).all()
         assert np.isin(code[diff], [PR.OK, PR._LIFT, PR._NOT_PRESSED]).all()
         ok = (code == PR.OK) & (kc == PR.OK)
-        # codes 1 and 2: no candidate answers (numpy NaN, the kernel x = 0, documented)
+        # codes 1 and 2: no candidate answers (the oracle NaN, the kernel x = 0, documented)
         none = np.isin(kc, [PR.SLOPE, PR.NO_EQ]) & ph.valid
         assert (out["x"][none] == 0.0).all() and np.isnan(x[none]).all()
         for have, want in ((out["x"], x), (out["q"], q), (out["flat_loads"], fl)):
@@ -125,7 +124,19 @@ def test_every_error_code_occurs_in_the_compared_rows(rover):
 
 def _sources(rover, fr, face, rule, H, d, signed, on_invalid):
     """The half rover's kernels and the map kernels over its step phase, one problem."""
-    p = O._problem(rover, fr, face, rule, "body", None, H, d, signed, on_invalid, 1)
+    p = O._problem(
+        rover,
+        fr,
+        face_friction=face,
+        drive_rule=rule,
+        mass_model="body",
+        weight=None,
+        step_height=H,
+        direction=d,
+        signed=signed,
+        on_invalid=on_invalid,
+        threads=1,
+    )
     return O._HalfRover(p), O._phase_source(p)
 
 
@@ -144,8 +155,12 @@ def test_batch_equals_the_map_kernels_over_the_phase(rover, d, rule, signed):
         assert list(a.rule_used) == list(b.rule_used)
         assert list(a._errors) == list(b._errors)
         v = a.valid
-        for have, want in ((b.preload, a.preload), (b.drives, a.drives), (b.normal, a.normal),
-                           (b.flat_loads, a.flat_loads)):  # fmt: skip
+        for have, want in (
+            (b.preload, a.preload),
+            (b.drives, a.drives),
+            (b.normal, a.normal),
+            (b.flat_loads, a.flat_loads),
+        ):
             assert _close(have[v], want[v])
         assert np.isnan(b.preload[~v]).all()
         assert b.assumptions == a.assumptions
@@ -165,8 +180,12 @@ def test_raise_names_the_same_first_row(rover, rule):
 
 def _map_inputs(ph, fg, ff, cA, fc, fs):
     """The map kernels' inputs for the phase ``ph`` (zeros where it is not valid)."""
-    shared = {"loads": np.array(ph.loads, dtype=float), "r": np.array([ph.rover.r]),
-              "cohesion": np.array([cA]), "flat": np.concatenate([fc, fs])}  # fmt: skip
+    shared = {
+        "loads": np.array(ph.loads, dtype=float),
+        "r": np.array([ph.rover.r]),
+        "cohesion": np.array([cA]),
+        "flat": np.concatenate([fc, fs]),
+    }
     return shared, O._map_rows(ph, np.arange(len(ph)), fg, ff)
 
 
@@ -197,8 +216,11 @@ def _compare_maps(ph, fg, ff, cA, fc, fs):
                     qs, fls, cs = PR.validate(R, xs, np.zeros(n, int), fg, cA)
                     keep = (cs == PR.OK) & (xs[:, 0] <= 0.0)
                 assert np.array_equal(out["ok_signed"] == 1.0, keep)
-                for have, want in ((out["x_signed"], xs), (out["q_signed"], qs),
-                                   (out["flat_loads_signed"], fls)):  # fmt: skip
+                for have, want in (
+                    (out["x_signed"], xs),
+                    (out["q_signed"], qs),
+                    (out["flat_loads_signed"], fls),
+                ):
                     assert _close(have[keep], want[keep])
             valid = ph.valid
             assert np.array_equal(kc[valid], code[valid])
@@ -243,9 +265,13 @@ def test_map_kernels_equal_the_oracle_on_the_whole_rovers_phase(d):
         fp = FS.full_step_phase(fr, wheel, "left", h, (0.0, 0.01, -0.005), d)
         fc, fs = FS._flat_map(fr, fp)
         n = 400
-        ph = replace(fp.phase, **{k: np.repeat(getattr(fp.phase, k), n, axis=0) for k in
-                                  ("step_height", "preload", "q0", "J", "spring_moment",
-                                   "status", "valid")})  # fmt: skip
+        ph = replace(
+            fp.phase,
+            **{
+                k: np.repeat(getattr(fp.phase, k), n, axis=0)
+                for k in ("step_height", "preload", "q0", "J", "spring_moment", "status", "valid")
+            },
+        )
         fg, ff = rng.uniform(0.0, 1.5, n), rng.uniform(0.0, 1.5, n)
         for cA in (0.0, 0.3):
             _compare_maps(ph, fg, ff, cA, fc, fs)

@@ -40,10 +40,9 @@ def _affine(e, x) -> ca.SX:
     return ca.horzcat(ca.substitute(e, x, zero), ca.substitute(ca.jacobian(e, x), x, zero))
 
 
-#: the map kernels' inputs: the phase's affine map ``q = q0 + J z`` (rows), the loads (the
-#: tolerance's weight), the wheel radius r (the scale of a moment), the cohesion and the
-#: flat-ground loads (shared)
-MAP_SHARED = ("loads", "r", "cohesion", "flat")
+#: the map kernels' row inputs: the phase's affine map ``q = q0 + J z`` and the frictions
+#: (shared: the loads, the tolerance's weight; the wheel radius r, the scale of a moment;
+#: the cohesion force; the flat-ground loads)
 MAP_ROWS = ("q0", "J", "friction", "face_friction")
 
 
@@ -72,9 +71,20 @@ def _map_rows(wheel: str) -> dict:
     pressed = grip(N=q[:3], T=T, **args)["rows"]
     flat_rows = grip(N=fc + fs * x[0], T=T, **args)["rows"]
     P = {
-        "j": j, "drivers": (i1, i2), "x": x, "q": q,
-        "inputs": {"loads": loads, "r": ell, "cohesion": cA, "flat": flat, "q0": q0,
-                   "J": Jv, "friction": fg, "face_friction": ff},
+        "j": j,
+        "drivers": (i1, i2),
+        "x": x,
+        "q": q,
+        "inputs": {
+            "loads": loads,
+            "r": ell,
+            "cohesion": cA,
+            "flat": flat,
+            "q0": q0,
+            "J": Jv,
+            "friction": fg,
+            "face_friction": ff,
+        },
         "face": _affine(pressed[3 * j], x),
         "limit": {i: _affine(pressed[3 * i], x) for i in (i1, i2)},
         "static_limit": {i: _affine(flat_rows[3 * i], x) for i in (i1, i2)},
@@ -82,7 +92,7 @@ def _map_rows(wheel: str) -> dict:
         "lifted": _affine(q[3], x),
         "drive": [_affine(x[1], x), _affine(x[2], x)],
         "flat_rows": [ca.horzcat(fc[i], fs[i], 0.0, 0.0) for i in range(3)],
-    }  # fmt: skip
+    }
     # the pressed wheel's push at least twice the tolerance (the checks want it above it)
     P["pushed"] = P["loaded"][j] - ca.horzcat(2 * _tol(P), ca.DM.zeros(1, 3))
     return P
@@ -108,10 +118,15 @@ def _preload_checks(P: dict, xs, code) -> tuple[ca.SX, ca.SX, ca.SX]:
     F1, F2, q1, q2 = xs[1], xs[2], qs[i1], qs[i2]
     checks = [  # (holds, error code), in order
         (ca.logic_and(ca.logic_and(fl[0] >= -tol, fl[1] >= -tol), fl[2] >= -tol), "lift"),
-        (F1 >= -tol, "neg_drive"), (q1 >= -tol, "unloads"), (F1 <= cA + fg * q1 + tol, "slips"),
-        (F2 >= -tol, "neg_drive"), (q2 >= -tol, "unloads"), (F2 <= cA + fg * q2 + tol, "slips"),
-        (qs[j] > tol, "not_pressed"), (qs[3] >= -tol, "pulls"),
-    ]  # fmt: skip
+        (F1 >= -tol, "neg_drive"),
+        (q1 >= -tol, "unloads"),
+        (F1 <= cA + fg * q1 + tol, "slips"),
+        (F2 >= -tol, "neg_drive"),
+        (q2 >= -tol, "unloads"),
+        (F2 <= cA + fg * q2 + tol, "slips"),
+        (qs[j] > tol, "not_pressed"),
+        (qs[3] >= -tol, "pulls"),
+    ]
     first = ca.SX(0.0)
     for holds, name in reversed(checks):
         first = ca.if_else(holds, first, _CODE[name])
@@ -200,8 +215,17 @@ def _signed_rule(P: dict, sol: dict) -> ca.SX:
     "equal" (its ``within`` row) binds there, the other candidate (that wheel at its
     limit) carries on from that preload."""
     i1, i2 = P["drivers"]
-    rows = [P["face"], *P["drive"], P["loaded"][i1], P["loaded"][i2], P["limit"][i1],
-            P["limit"][i2], P["pushed"], P["lifted"], *P["flat_rows"]]  # fmt: skip
+    rows = [
+        P["face"],
+        *P["drive"],
+        P["loaded"][i1],
+        P["loaded"][i2],
+        P["limit"][i1],
+        P["limit"][i2],
+        P["pushed"],
+        P["lifted"],
+        *P["flat_rows"],
+    ]
     lines = sol["lines"]
 
     def lower(c: int, M_from):
@@ -310,8 +334,7 @@ def _space_vertex(g, lo, hi, slack, tol) -> tuple[ca.SX, ca.SX]:
         b = [-g[t][0] for t in tri]
 
         def cross(u, v):
-            return (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-                    u[0] * v[1] - u[1] * v[0])  # fmt: skip
+            return (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
 
         c12, c20, c01 = cross(A[1], A[2]), cross(A[2], A[0]), cross(A[0], A[1])
         det = A[0][0] * c12[0] + A[0][1] * c12[1] + A[0][2] * c12[2]
@@ -353,8 +376,10 @@ def _best(P: dict, signed, zero_only: bool = False) -> tuple[ca.SX, ca.SX]:
     x = ca.if_else(has, ca.vertcat(lo_M, y), nan3)
     found = has
     if not zero_only:
-        mag = ca.fmax(ca.fmax(W, ca.if_else(finite_lo, ca.fabs(lo), 0.0)),
-                      ca.if_else(ca.fabs(hi) < math.inf, ca.fabs(hi), 0.0))  # fmt: skip
+        mag = ca.fmax(
+            ca.fmax(W, ca.if_else(finite_lo, ca.fabs(lo), 0.0)),
+            ca.if_else(ca.fabs(hi) < math.inf, ca.fabs(hi), 0.0),
+        )
         good, y3 = _space_vertex(G, lo, hi, 1e-12 * mag, tol)
         x = ca.if_else(has, x, ca.if_else(good, ca.vertcat(y3[0] * ell, y3[1], y3[2]), nan3))
         found = ca.logic_or(has, good)
@@ -424,10 +449,16 @@ def build_min_preload_map(wheel: str, direction: str, rule: str):
         xsg = _signed_rule(P, sol)
         qsg, flsg, csg = _preload_checks(P, xsg, ca.SX(0.0))
         outs = {
-            "x": _clamp(sol["x"]), "q": qs, "flat_loads": fl, "slope": sol["slope"],
-            "code": code, "x_signed": xsg, "q_signed": qsg, "flat_loads_signed": flsg,
+            "x": _clamp(sol["x"]),
+            "q": qs,
+            "flat_loads": fl,
+            "slope": sol["slope"],
+            "code": code,
+            "x_signed": xsg,
+            "q_signed": qsg,
+            "flat_loads_signed": flsg,
             "ok_signed": ca.logic_and(csg == 0, xsg[0] <= 0),
-        }  # fmt: skip
+        }
         what = (
             f"drive_rule={rule!r}: x = (M_k0 N*m, F_1, F_2 N, the two drivers in wheel "
             "order; 0 where code is 1 or 2), q and flat_loads at x, slope (N per N*m, "
@@ -472,11 +503,27 @@ def _compose(wheel: str, direction: str, fmap: ca.Function):
     (geom, loads, spring, H, _M_k0), ph, _parts = step_phase_sx(wheel, direction)
     cA, flat = ca.SX.sym("cohesion"), ca.SX.sym("flat", 6)
     fg, ff = ca.SX.sym("friction"), ca.SX.sym("face_friction")
-    vals = {"q0": ph["q0"], "J": ph["J"], "loads": loads, "r": geom[4], "cohesion": cA,
-            "flat": flat, "friction": fg, "face_friction": ff}  # fmt: skip
+    vals = {
+        "q0": ph["q0"],
+        "J": ph["J"],
+        "loads": loads,
+        "r": geom[4],
+        "cohesion": cA,
+        "flat": flat,
+        "friction": fg,
+        "face_friction": ff,
+    }
     outs = fmap.call({k: vals[k] for k in fmap.name_in()})
-    ins = {"geom": geom, "loads": loads, "spring": spring, "cohesion": cA, "flat": flat,
-           "H": H, "friction": fg, "face_friction": ff}  # fmt: skip
+    ins = {
+        "geom": geom,
+        "loads": loads,
+        "spring": spring,
+        "cohesion": cA,
+        "flat": flat,
+        "H": H,
+        "friction": fg,
+        "face_friction": ff,
+    }
     return ins, outs, ph["status"]
 
 
@@ -495,9 +542,13 @@ def build_min_preload(wheel: str, direction: str, rule: str):
     ins, o, status = _compose(wheel, direction, fmap)
     none = ca.if_else(status == 0, 0.0, math.nan)  # NaN where there is no phase
     outs = {
-        "x": o["x"] + none, "q": o["q"] + none, "flat_loads": o["flat_loads"] + none,
-        "slope": o["slope"], "code": ca.if_else(status == 0, o["code"], -1.0), "status": status,
-    }  # fmt: skip
+        "x": o["x"] + none,
+        "q": o["q"] + none,
+        "flat_loads": o["flat_loads"] + none,
+        "slope": o["slope"],
+        "code": ca.if_else(status == 0, o["code"], -1.0),
+        "status": status,
+    }
     doc = (
         f"One row of min_preload_batch with drive_rule={rule!r}, wheel {wheel} the first "
         + _HALF_DOC.format(wheel=wheel, direction=direction, map=fmap.name())
@@ -507,8 +558,13 @@ def build_min_preload(wheel: str, direction: str, rule: str):
         "is not 0: then x, q, flat_loads NaN; with codes 1 and 2 no candidate answers and x "
         "= 0, q and flat_loads at it."
     )
-    return _function(f"min_preload_{rule}_{wheel}_{direction}", ins,
-                     ("H", "friction", "face_friction"), outs, doc)  # fmt: skip
+    return _function(
+        f"min_preload_{rule}_{wheel}_{direction}",
+        ins,
+        ("H", "friction", "face_friction"),
+        outs,
+        doc,
+    )
 
 
 def build_min_preload_zero(wheel: str, direction: str):
@@ -517,8 +573,12 @@ def build_min_preload_zero(wheel: str, direction: str):
     where the phase is not valid."""
     fmap, _ = build_min_preload_map_zero(wheel, direction)
     ins, o, status = _compose(wheel, direction, fmap)
-    outs = {"x": o["x"], "q": o["q"], "flat_loads": o["flat_loads"],
-            "ok": ca.logic_and(status == 0, o["ok"])}  # fmt: skip
+    outs = {
+        "x": o["x"],
+        "q": o["q"],
+        "flat_loads": o["flat_loads"],
+        "ok": ca.logic_and(status == 0, o["ok"]),
+    }
     doc = (
         f"The zero-preload case of drive_rule='best' with wheel {wheel} the first "
         + _HALF_DOC.format(wheel=wheel, direction=direction, map=fmap.name())
@@ -526,5 +586,6 @@ def build_min_preload_zero(wheel: str, direction: str):
         "where the phase is valid, the flat-ground loads bound M_k0 from below at 0 and "
         "such drives exist and pass the checks."
     )
-    return _function(f"min_preload_zero_{wheel}_{direction}", ins,
-                     ("H", "friction", "face_friction"), outs, doc)  # fmt: skip
+    return _function(
+        f"min_preload_zero_{wheel}_{direction}", ins, ("H", "friction", "face_friction"), outs, doc
+    )

@@ -279,6 +279,3 @@ def build_step_contact(wheel: str, direction: str):
         "row_inputs": ["H", "M_k0", "drive", "friction"],
     }
     return fn, meta
-
-
-#: drive rules with a generated kernel (``"best"``, a linear programme, is numpy)

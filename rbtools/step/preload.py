@@ -435,8 +435,19 @@ def min_preload_batch(
         for bad input (naming the row), or with ``on_invalid="raise"`` a row with no
         minimum preload.
     """
-    p = _problem(rover, friction, face_friction, drive_rule, mass_model, weight, step_height,
-                 direction, signed, on_invalid, threads)  # fmt: skip
+    p = _problem(
+        rover,
+        friction,
+        face_friction=face_friction,
+        drive_rule=drive_rule,
+        mass_model=mass_model,
+        weight=weight,
+        step_height=step_height,
+        direction=direction,
+        signed=signed,
+        on_invalid=on_invalid,
+        threads=threads,
+    )
     if drive_rule == "best":
         return _batch(_phase_source(p))
     return _batch(_HalfRover(p))
@@ -490,9 +501,13 @@ class _Problem:
 
     def map_shared(self, **extra) -> dict:
         """The map kernels' shared inputs."""
-        return {"loads": np.array(self.loads, dtype=float), "r": np.array([self.r]),
-                "cohesion": np.array([self.cA]), "flat": np.concatenate([self.fc, self.fs]),
-                **extra}  # fmt: skip
+        return {
+            "loads": np.array(self.loads, dtype=float),
+            "r": np.array([self.r]),
+            "cohesion": np.array([self.cA]),
+            "flat": np.concatenate([self.fc, self.fs]),
+            **extra,
+        }
 
 
 def _frictions(friction, face_friction):
@@ -524,9 +539,19 @@ def _frictions(friction, face_friction):
 
 
 def _problem(
-    rover: Rover, friction, face_friction, drive_rule, mass_model, weight, step_height,
-    direction, signed, on_invalid, threads,
-) -> _Problem:  # fmt: skip
+    rover: Rover,
+    friction,
+    *,
+    face_friction,
+    drive_rule,
+    mass_model,
+    weight,
+    step_height,
+    direction,
+    signed,
+    on_invalid,
+    threads,
+) -> _Problem:
     """:func:`min_preload_batch`'s input, checked, as a :class:`_Problem`."""
     if drive_rule not in DRIVE_RULES:
         check_choice("drive_rule", drive_rule, DRIVE_RULES)
@@ -547,10 +572,25 @@ def _problem(
     fg, ff = (a if a.size == n else np.full(n, a[0]) for a in (fg, ff))
     fc, fs = flat_loads_map(rover, wl)
     return _Problem(
-        wheel=d.order[0], direction=d, mass_model=mass_model, loads=wl, r=float(rover.r),
-        fc=fc, fs=fs, H=H, fg=fg, ff=ff, tr0=tr0, cA=_cohesion(tr0), drive_rule=drive_rule,
-        signed=signed, on_invalid=on_invalid, rover=rover, weight=weight, threads=threads,
-    )  # fmt: skip
+        wheel=d.order[0],
+        direction=d,
+        mass_model=mass_model,
+        loads=wl,
+        r=float(rover.r),
+        fc=fc,
+        fs=fs,
+        H=H,
+        fg=fg,
+        ff=ff,
+        tr0=tr0,
+        cA=_cohesion(tr0),
+        drive_rule=drive_rule,
+        signed=signed,
+        on_invalid=on_invalid,
+        rover=rover,
+        weight=weight,
+        threads=threads,
+    )
 
 
 def _cohesion(tr0: Traction | None) -> float:
@@ -564,9 +604,12 @@ def _map_rows(ph: Phase, idx, fg, ff) -> dict:
     valid = ph.valid[idx]
     q0 = np.where(valid[:, None], ph.q0[idx], 0.0)
     J = np.where(valid[:, None, None], ph.J[idx], 0.0).transpose(0, 2, 1)  # column-major
-    return {"q0": np.ascontiguousarray(q0), "J": np.ascontiguousarray(J.reshape(-1, 16)),
-            "friction": np.ascontiguousarray(fg.reshape(-1, 1)),
-            "face_friction": np.ascontiguousarray(ff.reshape(-1, 1))}  # fmt: skip
+    return {
+        "q0": np.ascontiguousarray(q0),
+        "J": np.ascontiguousarray(J.reshape(-1, 16)),
+        "friction": np.ascontiguousarray(fg.reshape(-1, 1)),
+        "face_friction": np.ascontiguousarray(ff.reshape(-1, 1)),
+    }
 
 
 def _rule_solution(out: dict) -> tuple:
@@ -641,8 +684,11 @@ class _HalfRover(_Source):
         cA = np.array([p.cA])
         self.shared = shared_inputs(p.rover, p.loads)
         self.shared.update(cohesion=cA, flat=np.concatenate([p.fc, p.fs]))
-        rows = {"H": p.H.reshape(-1, 1), "friction": p.fg.reshape(-1, 1),
-                "face_friction": p.ff.reshape(-1, 1)}  # fmt: skip
+        rows = {
+            "H": p.H.reshape(-1, 1),
+            "friction": p.fg.reshape(-1, 1),
+            "face_friction": p.ff.reshape(-1, 1),
+        }
         if p.n == 1:
             rows = {k: np.ascontiguousarray(v) for k, v in rows.items()}
         self.rows = rows
@@ -651,8 +697,16 @@ class _HalfRover(_Source):
     def phase(self, idx: np.ndarray) -> Phase:
         """The step phase of rows ``idx``."""
         p, Hs = self.p, self.Hn[idx]
-        return step_phase(p.rover, p.wheel, float(Hs[0]) if Hs.size == 1 else Hs,
-                          p.direction, p.mass_model, 0.0, p.weight, p.threads)  # fmt: skip
+        return step_phase(
+            p.rover,
+            p.wheel,
+            float(Hs[0]) if Hs.size == 1 else Hs,
+            p.direction,
+            p.mass_model,
+            0.0,
+            p.weight,
+            p.threads,
+        )
 
     def maps(self, idx):
         return self.phase(idx), np.arange(idx.size)
@@ -670,8 +724,10 @@ class _HalfRover(_Source):
 
     def fallback(self, idx):
         p = self.p
-        sub = {k: np.ascontiguousarray(v[idx if v.shape[0] == p.n else slice(None)])
-               for k, v in self.rows.items()}  # fmt: skip
+        sub = {
+            k: np.ascontiguousarray(v[idx if v.shape[0] == p.n else slice(None)])
+            for k, v in self.rows.items()
+        }
         z = self.evaluate(p.kernel("zero"), self.shared, sub, idx.size)
         return z["x"], z["q"], z["flat_loads"], z["ok"] == 1.0
 
@@ -682,13 +738,29 @@ class _HalfRover(_Source):
 
 def _phase_source(p: _Problem) -> _GivenPhase:
     """The half rover's step phase at every row of ``p`` as a given phase (its maps)."""
-    ph = step_phase(p.rover, p.wheel, p.H if p.H.size > 1 else float(p.H[0]), p.direction,
-                    p.mass_model, 0.0, p.weight, p.threads)  # fmt: skip
+    ph = step_phase(
+        p.rover,
+        p.wheel,
+        p.H if p.H.size > 1 else float(p.H[0]),
+        p.direction,
+        p.mass_model,
+        0.0,
+        p.weight,
+        p.threads,
+    )
     if p.on_invalid == "raise":
         ph.raise_invalid()
     if len(ph) != p.n:
-        ph = step_phase(p.rover, p.wheel, np.full(p.n, ph.step_height[0]), p.direction,
-                        p.mass_model, 0.0, p.weight, p.threads)  # fmt: skip
+        ph = step_phase(
+            p.rover,
+            p.wheel,
+            np.full(p.n, ph.step_height[0]),
+            p.direction,
+            p.mass_model,
+            0.0,
+            p.weight,
+            p.threads,
+        )
     return _GivenPhase(replace(p, H=ph.step_height), ph)
 
 
@@ -703,10 +775,22 @@ def min_preload_of_phase(
     ``min_preload_map_<rule>_<wheel>_<direction>`` kernels over the phase's maps."""
     check_choice("drive_rule", drive_rule, DRIVE_RULES)
     p = _Problem(
-        wheel=ph.wheel, direction=ph.direction, mass_model=ph.mass_model, loads=ph.loads,
-        r=float(ph.rover.r), fc=fc, fs=fs, H=ph.step_height, fg=fg, ff=ff, tr0=tr0,
-        cA=_cohesion(tr0), drive_rule=drive_rule, signed=signed, on_invalid=on_invalid,
-    )  # fmt: skip
+        wheel=ph.wheel,
+        direction=ph.direction,
+        mass_model=ph.mass_model,
+        loads=ph.loads,
+        r=float(ph.rover.r),
+        fc=fc,
+        fs=fs,
+        H=ph.step_height,
+        fg=fg,
+        ff=ff,
+        tr0=tr0,
+        cA=_cohesion(tr0),
+        drive_rule=drive_rule,
+        signed=signed,
+        on_invalid=on_invalid,
+    )
     return _batch(_GivenPhase(p, ph))
 
 
@@ -782,8 +866,7 @@ def _errors(src, code, x, q, fl, slope) -> _Messages:
         c = kept[0]
         if c[k] == -1:
             return str(err_of()(int(np.searchsorted(idx, rows[k]))))
-        return message(c, k, p.drivers, *kept[1:5], p.drive_rule, p.wheel, kept[5], p.cA,
-                       p.tol)  # fmt: skip
+        return message(c, k, p.drivers, *kept[1:5], p.drive_rule, p.wheel, kept[5], p.cA, p.tol)
 
     errors = _Messages(p.n, rows, build)
     if p.on_invalid == "raise":
@@ -802,15 +885,30 @@ def _result(p: _Problem, x, q, fl, code, rule_used, errors) -> PreloadBatch:
     tr_a = p.tr0 if p.tr0 is not None else Traction(float(p.fg[0]))
     wl = p.loads
     a = Assumptions(
-        mass_model=p.mass_model, line="contact", direction=p.direction.value,
-        step_height=float(p.H[0]), friction=tr_a.friction,
-        cohesion_force=p.cA, face_friction=float(p.ff[0]), weight=wl[0] + 3 * wl[1],
+        mass_model=p.mass_model,
+        line="contact",
+        direction=p.direction.value,
+        step_height=float(p.H[0]),
+        friction=tr_a.friction,
+        cohesion_force=p.cA,
+        face_friction=float(p.ff[0]),
+        weight=wl[0] + 3 * wl[1],
         drive_rule=p.drive_rule,
-    )  # fmt: skip
+    )
     step_height = p.H if p.H.size == p.n else np.broadcast_to(p.H, p.n)
     return PreloadBatch(
-        preload, ~bad, drives, q, fl, rule_used, p.fg, p.ff, step_height, a, errors,
-    )  # fmt: skip
+        preload,
+        ~bad,
+        drives,
+        q,
+        fl,
+        rule_used,
+        p.fg,
+        p.ff,
+        step_height,
+        a,
+        errors,
+    )
 
 
 #: the preload LP's names, moved to :mod:`rbtools.step.preload_lp`, still found here for

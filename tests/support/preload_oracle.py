@@ -26,9 +26,20 @@ from rbtools.step.phase import Direction, Phase, grip_rows
 from rbtools.step.preload_rows import codes, rtol, weight_scale
 
 OK, SLOPE, NO_EQ, _LIFT, _NEG_DRIVE, _UNLOADS, _SLIPS, _NOT_PRESSED, _PULLS, _NO_LP = (
-    codes()[k] for k in ("ok", "slope", "no_eq", "lift", "neg_drive", "unloads", "slips",
-                       "not_pressed", "pulls", "no_lp")
-)  # fmt: skip
+    codes()[k]
+    for k in (
+        "ok",
+        "slope",
+        "no_eq",
+        "lift",
+        "neg_drive",
+        "unloads",
+        "slips",
+        "not_pressed",
+        "pulls",
+        "no_lp",
+    )
+)
 
 
 def _solve2(B, r):

@@ -475,16 +475,10 @@ def sensitivity_sweep(
     asm.check_mass_model(mass_model)
     loads(rover, mass_model)
     pts = saltelli_points({k: v.tolist() for k, v in params.items()}, n, seed, second_order)
-    spec = {
-        "rover": rover.to_dict(),
-        "metrics": list(metrics),
-        "friction": float(friction),
-        "face_friction": None if face_friction is None else float(face_friction),
-        "step_height": None if step_height is None else float(step_height),
-        "mass_model": mass_model,
-        "direction": Direction.of(direction).value,
-        "drives": check_drives(drives),
-    }
+    d = Direction.of(direction).value
+    spec = _spec(
+        rover, metrics, friction, face_friction, step_height, mass_model, d, check_drives(drives)
+    )
     total = len(next(iter(pts.values())))
     frames = []
     starts = range(0, total, chunk_size)

@@ -458,8 +458,19 @@ def _plot_turn(path: Path, rovers: list[WholeRover], curves: list[dict]) -> None
 
 
 # -- data and tables ------------------------------------------------------------------------
-def _write_csvs(ctx: Context, rovers: list[WholeRover], curves: list[dict]) -> None:
-    with open(ctx.data / LOADS_CSV, "w", newline="") as fh:
+def _write_loads_csv(path: Path, rovers: list[WholeRover]) -> None:
+    """Write :data:`LOADS_CSV`: each rover's six wheel contacts (m), loads (N), share of the
+    weight (-) and membership of the support polygon, on flat ground and with A_L on a step
+    of :data:`STEP_R` wheel radii.
+
+    Parameters
+    ----------
+    path : Path
+        The CSV file to write.
+    rovers : list of WholeRover
+        The rovers of the section, in table order.
+    """
+    with open(path, "w", newline="") as fh:
         wr = csv.writer(fh)
         wr.writerow(
             [
@@ -496,7 +507,21 @@ def _write_csvs(ctx: Context, rovers: list[WholeRover], curves: list[dict]) -> N
                             "yes" if wn in sup else "no",
                         ]
                     )
-    with open(ctx.data / TIP_CSV, "w", newline="") as fh:
+
+
+def _write_tip_csv(path: Path, rovers: list[WholeRover]) -> None:
+    """Write :data:`TIP_CSV`: each rover's tip-over polar, per azimuth of the downhill
+    direction (deg) the angle of the first loss of a wheel load (deg), that wheel, and
+    :func:`rbtools.full.model.tip_over`'s angle (deg).
+
+    Parameters
+    ----------
+    path : Path
+        The CSV file to write.
+    rovers : list of WholeRover
+        The rovers of the section, in table order.
+    """
+    with open(path, "w", newline="") as fh:
         wr = csv.writer(fh)
         wr.writerow(
             [
@@ -518,7 +543,23 @@ def _write_csvs(ctx: Context, rovers: list[WholeRover], curves: list[dict]) -> N
                         f"{math.degrees(tip):.5f}",
                     ]
                 )
-    with open(ctx.data / TURN_CSV, "w", newline="") as fh:
+
+
+def _write_turn_csv(path: Path, rovers: list[WholeRover], curves: list[dict]) -> None:
+    """Write :data:`TURN_CSV`: each rover's skid-steer turning curve over the spring
+    preload (N*m): the resisting and available yaw moments (N*m) and the least wheel load
+    (N).
+
+    Parameters
+    ----------
+    path : Path
+        The CSV file to write.
+    rovers : list of WholeRover
+        The rovers of the section, in table order.
+    curves : list of dict
+        :func:`_turn_curve` of each rover, in the same order.
+    """
+    with open(path, "w", newline="") as fh:
         wr = csv.writer(fh)
         wr.writerow(["rover_file", "preload_Nm", "resisting_Nm", "available_Nm", "min_load_N"])
         for w, c in zip(rovers, curves):
@@ -532,7 +573,21 @@ def _write_csvs(ctx: Context, rovers: list[WholeRover], curves: list[dict]) -> N
                         f"{c['min_load'][i]:.9g}",
                     ]
                 )
-    with open(ctx.data / TABLE_CSV, "w", newline="") as fh:
+
+
+def _write_table_csv(path: Path, rovers: list[WholeRover]) -> None:
+    """Write :data:`TABLE_CSV`: one row per rover with its weight and flat loads (N), the
+    tip-over angles (deg) and first wheels in the four directions, the turning moments
+    (N*m) and the preloads of the schedule (N*m).
+
+    Parameters
+    ----------
+    path : Path
+        The CSV file to write.
+    rovers : list of WholeRover
+        The rovers of the section, in table order.
+    """
+    with open(path, "w", newline="") as fh:
         wr = csv.writer(fh)
         wr.writerow(
             [
@@ -573,6 +628,25 @@ def _write_csvs(ctx: Context, rovers: list[WholeRover], curves: list[dict]) -> N
                     "" if s.resisting_climb is None else f"{s.resisting_climb:.9g}",
                 ]
             )
+
+
+def _write_csvs(ctx: Context, rovers: list[WholeRover], curves: list[dict]) -> None:
+    """Write the data behind the section's figures and tables to ``ctx.data``
+    (:data:`LOADS_CSV`, :data:`TIP_CSV`, :data:`TURN_CSV`, :data:`TABLE_CSV`).
+
+    Parameters
+    ----------
+    ctx : Context
+        The report's output folders.
+    rovers : list of WholeRover
+        The rovers of the section, in table order.
+    curves : list of dict
+        :func:`_turn_curve` of each rover, in the same order.
+    """
+    _write_loads_csv(ctx.data / LOADS_CSV, rovers)
+    _write_tip_csv(ctx.data / TIP_CSV, rovers)
+    _write_turn_csv(ctx.data / TURN_CSV, rovers, curves)
+    _write_table_csv(ctx.data / TABLE_CSV, rovers)
 
 
 def _shifted(paper: WholeRover) -> tuple[str, dict]:

@@ -43,26 +43,59 @@ def _cases():
     return out
 
 
-def build(ctx: Context) -> Section:
-    rover = rb.Rover.paper()
-    rover_t = rover.with_(m_wheel=M_WHEEL_TABLES)
-    sec = Section(
-        "Section 2: poses and static wheel loads",
-        intro=(
-            "Poses from the loop closure (Eqs. 2-7, upper branch) and vertical ground "
-            "reactions from the general equilibrium model (mass model 'wheels': body-payload "
-            "at D, wheel-motor units at the wheel centres; reactions through the wheel "
-            "centres, line='centre', which is the only choice that reproduces Table III c).\n\n"
-            f"The printed reactions add up to about 6.66 N, while the stated masses "
-            f"(0.50 kg + 3 x 0.052 kg) weigh {rover.weight:.4f} N. A scan over body and "
-            f"wheel masses shows that every printed reaction of Tables II-V is reproduced "
-            "within 0.006 N (printing precision 0.005 N; two rows of Table III a/b also carry the "
-            "paper's 0.03 deg pose offset) with 0.50 kg at D and "
-            f"{M_WHEEL_TABLES} kg per wheel-motor unit (W = {rover_t.weight:.4f} N). The "
-            "tables below give ours with that effective wheel mass beside the paper, and "
-            "the load shares with the stated masses (see errata E3)."
-        ),
+def _intro(rover: rb.Rover, rover_t: rb.Rover) -> str:
+    """The section's introduction: the model behind the tables and why the tables use an
+    effective wheel mass (errata E3).
+
+    Parameters
+    ----------
+    rover : Rover
+        The paper's rover with its stated masses (its weight in N is quoted).
+    rover_t : Rover
+        The same with the wheel-motor mass :data:`M_WHEEL_TABLES` (kg) that reproduces the
+        printed reactions.
+
+    Returns
+    -------
+    str
+        Markdown.
+    """
+    return (
+        "Poses from the loop closure (Eqs. 2-7, upper branch) and vertical ground "
+        "reactions from the general equilibrium model (mass model 'wheels': body-payload "
+        "at D, wheel-motor units at the wheel centres; reactions through the wheel "
+        "centres, line='centre', which is the only choice that reproduces Table III c).\n\n"
+        f"The printed reactions add up to about 6.66 N, while the stated masses "
+        f"(0.50 kg + 3 x 0.052 kg) weigh {rover.weight:.4f} N. A scan over body and "
+        f"wheel masses shows that every printed reaction of Tables II-V is reproduced "
+        "within 0.006 N (printing precision 0.005 N; two rows of Table III a/b also carry the "
+        "paper's 0.03 deg pose offset) with 0.50 kg at D and "
+        f"{M_WHEEL_TABLES} kg per wheel-motor unit (W = {rover_t.weight:.4f} N). The "
+        "tables below give ours with that effective wheel mass beside the paper, and "
+        "the load shares with the stated masses (see errata E3)."
     )
+
+
+def _case_rows(
+    rover: rb.Rover, rover_t: rb.Rover
+) -> tuple[list[Comparison], list[Comparison], list[Comparison]]:
+    """The pose angles, vertical reactions and load shares of every printed case of
+    Tables II-V (:func:`_cases`) beside the paper's.
+
+    Parameters
+    ----------
+    rover : Rover
+        The paper's rover with its stated masses: the poses and the load shares.
+    rover_t : Rover
+        The same with the wheel-motor mass :data:`M_WHEEL_TABLES` (kg): the reactions
+        (N, through the wheel centres).
+
+    Returns
+    -------
+    angles, reactions, shares : list of Comparison
+        Angles in deg (tolerance 0.1 deg, or half a unit of the last printed digit),
+        reactions in N (tolerance 0.0051 N), shares of the weight (-, tolerance 0.01).
+    """
     ang_rows, react_rows, share_rows = [], [], []
     for name, make, ang, R, dec in _cases():
         pose = make(rover)
@@ -97,42 +130,56 @@ def build(ctx: Context) -> Section:
                     note="stated masses",
                 )
             )
-    sec.tables.append(
-        Table(
-            "Poses (Tables II-V)",
-            ang_rows,
-            "Tolerance 0.1 deg, or half a unit of the last printed digit.",
-        )
-    )
-    sec.tables.append(Table("Vertical reactions (Tables II-V)", react_rows))
-    sec.tables.append(
-        Table(
-            "Load shares with the stated masses (W = 6.435 N)",
-            share_rows,
-            "Each reaction divided by the sum, paper and ours; tolerance 0.01.",
-        )
-    )
-    # Table III c with the reactions through the contact points instead
+    return ang_rows, react_rows, share_rows
+
+
+def _contact_line_table(rover_t: rb.Rover) -> Table:
+    """Table III c (a 20 deg slope) with the reactions through the contact points
+    (``line='contact'``) instead of the wheel centres, beside the printed ones.
+
+    Parameters
+    ----------
+    rover_t : Rover
+        The paper's rover with the wheel-motor mass :data:`M_WHEEL_TABLES` (kg).
+
+    Returns
+    -------
+    Table
+        The three vertical reactions (N, tolerance 0.0051 N).
+    """
     pose_c = rb.solve_pose(rover_t, (0, 0, 0), [math.radians(20)] * 3)
     Zk = rb.static_reactions(rover_t, pose_c, line="contact").vertical
-    sec.tables.append(
-        Table(
-            "Table III c with reactions through the contact points (line='contact')",
-            [
-                Comparison(
-                    f"III c R_{w} (contact)",
-                    want,
-                    round(got, 4),
-                    "N",
-                    0.0051,
-                    erratum="e4",
-                    note="tables use line='centre'",
-                )
-                for w, want, got in zip("ABC", P.TABLE_III["III c"][3], Zk)
-            ],
-        )
+    return Table(
+        "Table III c with reactions through the contact points (line='contact')",
+        [
+            Comparison(
+                f"III c R_{w} (contact)",
+                want,
+                round(got, 4),
+                "N",
+                0.0051,
+                erratum="e4",
+                note="tables use line='centre'",
+            )
+            for w, want, got in zip("ABC", P.TABLE_III["III c"][3], Zk)
+        ],
     )
-    # Eq. 1
+
+
+def _eq1_table(rover: rb.Rover) -> Table:
+    """Eq. (1), the flat-ground reactions of an eccentric payload (whole mass at D),
+    beside the general equilibrium model for ``e = +-10 mm``.
+
+    Parameters
+    ----------
+    rover : Rover
+        The paper's rover; its eccentricity ``e`` (m) is replaced.
+
+    Returns
+    -------
+    Table
+        The vertical reactions (N, tolerance 0.01 N).
+    """
     eq1 = []
     for e_mm in (10.0, -10.0):
         rv = rover.with_(e=e_mm / 1000)
@@ -148,7 +195,44 @@ def build(ctx: Context) -> Section:
                     note="Eq. 1 assumes D exactly above B",
                 )
             )
-    sec.tables.append(Table("Eq. 1: eccentric payload on flat ground (whole mass at D)", eq1))
+    return Table("Eq. 1: eccentric payload on flat ground (whole mass at D)", eq1)
+
+
+def build(ctx: Context) -> Section:
+    """The section: poses and reactions of Tables II-V, Table III c through the contact
+    points, Eq. (1), and the slope ranges of Figs. 10 and 18 (figures and their data
+    written to ``ctx``).
+
+    Parameters
+    ----------
+    ctx : Context
+        The report's output folders.
+
+    Returns
+    -------
+    Section
+    """
+    rover = rb.Rover.paper()
+    rover_t = rover.with_(m_wheel=M_WHEEL_TABLES)
+    sec = Section("Section 2: poses and static wheel loads", intro=_intro(rover, rover_t))
+    ang_rows, react_rows, share_rows = _case_rows(rover, rover_t)
+    sec.tables.append(
+        Table(
+            "Poses (Tables II-V)",
+            ang_rows,
+            "Tolerance 0.1 deg, or half a unit of the last printed digit.",
+        )
+    )
+    sec.tables.append(Table("Vertical reactions (Tables II-V)", react_rows))
+    sec.tables.append(
+        Table(
+            "Load shares with the stated masses (W = 6.435 N)",
+            share_rows,
+            "Each reaction divided by the sum, paper and ours; tolerance 0.01.",
+        )
+    )
+    sec.tables.append(_contact_line_table(rover_t))
+    sec.tables.append(_eq1_table(rover))
     sec.tables.append(_fig10(ctx, rover))
     sec.figures += [
         (

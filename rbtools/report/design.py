@@ -509,16 +509,28 @@ def _fig33_rows(curves: list[Fig33Curve], paper_nmm: float, ours_nmm: float) -> 
     return rows
 
 
-def build(ctx: Context) -> Section:
-    rover = rb.Rover.paper()
-    sens_mod = _study("plot_min_preload_sensitivity")
-    ch_mod = _study("plot_climbable_height")
-    data = sens_mod.plot(ctx.figures / "min_preload_sensitivity.png", rover)
+def _reading_rows(path: Path, readings: list[dict]) -> list[Comparison]:
+    """Write the minimum preload under each reading of Section 6's unstated inputs to
+    ``path`` (CSV, N*mm) and compare each with the paper's 13.5 N*mm.
+
+    Parameters
+    ----------
+    path : Path
+        The CSV file to write (``min_preload_readings.csv``).
+    readings : list of dict
+        The study's readings: ``label``, ``nmm`` (the minimum preload, N*mm, None where
+        it has none), ``error`` and ``note``.
+
+    Returns
+    -------
+    list of Comparison
+        One row per reading (tolerance 0.05 N*mm).
+    """
     rows = []
-    with open(ctx.data / "min_preload_readings.csv", "w", newline="") as fh:
+    with open(path, "w", newline="") as fh:
         wr = csv.writer(fh)
         wr.writerow(["reading", "min_preload_Nmm", "error"])
-        for r in data["readings"]:
+        for r in readings:
             wr.writerow([r["label"], "" if r["nmm"] is None else f"{r['nmm']:.4f}", r["error"]])
             rows.append(
                 Comparison(
@@ -531,25 +543,161 @@ def build(ctx: Context) -> Section:
                     note=r["note"] or r["error"],
                 )
             )
-    f13 = sens_mod.friction_for(P.MIN_PRELOAD_NMM, rover)
-    rows.append(
-        Comparison(
-            "friction at which the most faithful reading gives 13.5 N*mm",
-            P.FRICTION_SECTION_6[0],
-            round(f13, 4),
-            "-",
-            0.005,
-            erratum="e20",
-            note="a diagnostic: nothing uses it as an input",
-        )
+    return rows
+
+
+def _friction_row(f13: float) -> Comparison:
+    """The friction coefficient (-) at which the most faithful reading gives the paper's
+    13.5 N*mm, beside Section 6's static friction (a diagnostic, tolerance 0.005)."""
+    return Comparison(
+        "friction at which the most faithful reading gives 13.5 N*mm",
+        P.FRICTION_SECTION_6[0],
+        round(f13, 4),
+        "-",
+        0.005,
+        erratum="e20",
+        note="a diagnostic: nothing uses it as an input",
     )
-    ch = ch_mod.compute(rover)
-    ch_mod.plot(ctx.figures / "climbable_height.png", ch)
-    with open(ctx.data / "climbable_height.csv", "w", newline="") as fh:
+
+
+def _climbable_height_csv(path: Path, ch: dict) -> None:
+    """Write the climbable step height (mm) over friction (-) and preload (N*mm) to
+    ``path`` (CSV): one row per friction, one column per preload.
+
+    Parameters
+    ----------
+    path : Path
+        The CSV file to write (``climbable_height.csv``).
+    ch : dict
+        ``studies/plot_climbable_height.py``'s ``compute``: ``friction``,
+        ``preload_nmm`` and ``height_mm`` (friction x preload).
+    """
+    with open(path, "w", newline="") as fh:
         wr = csv.writer(fh)
         wr.writerow(["friction", *(f"M_k0={m:g}Nmm" for m in ch["preload_nmm"])])
         for f, row in zip(ch["friction"], ch["height_mm"]):
             wr.writerow([f"{f:.4f}", *(f"{h:.3f}" for h in row)])
+
+
+def _intro(faithful: float, f13: float, g13: dict) -> str:
+    """The section's introduction: Section 6's minimum preload, the readings of its
+    unstated inputs and what Fig. 33 shows with the paper's preload.
+
+    Parameters
+    ----------
+    faithful : float
+        The minimum preload of the most faithful reading (N*mm).
+    f13 : float
+        The friction coefficient (-) at which that reading gives 13.5 N*mm.
+    g13 : dict
+        Drive path -> :class:`Fig33Curve` with the paper's preload.
+
+    Returns
+    -------
+    str
+        Markdown.
+    """
+    return (
+        "Section 6 gives the minimum preload as Eq. (10) used as an equality at the "
+        "instant the front wheel is pressed against the step, 'assuming that the driving "
+        "torques on the wheels ... increase together in observance of the adhesion "
+        f"limits', and reports {P.MIN_PRELOAD_NMM} N*mm (f_s, f_d = "
+        f"{P.FRICTION_SECTION_6}). The drives at engagement, which friction applies "
+        "where, the weight and the mass model are not stated; rbtools.min_preload makes "
+        "each an explicit parameter and solves the (linear) problem exactly. No reading "
+        f"the text supports reaches {P.MIN_PRELOAD_NMM} N*mm: the most faithful gives "
+        f"{faithful:.2f} N*mm, and {P.MIN_PRELOAD_NMM} N*mm would need f = {f13:.4f} "
+        "(docs/errata.md#e20). Fig. 33 (the reactions of Eq. 16 vs the torque on the "
+        f"wheels with that preload) shows it: with {P.MIN_PRELOAD_NMM} N*mm, R_AZ still "
+        f"exceeds its limit f (F_B + F_C) by {g13['grip_limit'].excess:.3f} N when B and "
+        "C reach their grip limits."
+    )
+
+
+def _fig33_table(curves: list[Fig33Curve], fs: float, ours_nmm: float, g13: dict) -> Table:
+    """Fig. 33's table: the paper's claim (Eq. 10 an equality at the engagement) beside
+    ours for the paper's preload and min_preload's.
+
+    Parameters
+    ----------
+    curves : list of Fig33Curve
+        :func:`fig33` of both preloads.
+    fs : float
+        Friction coefficient f on ground and face (-).
+    ours_nmm : float
+        min_preload's answer (N*mm).
+    g13 : dict
+        Drive path -> :class:`Fig33Curve` with the paper's preload.
+
+    Returns
+    -------
+    Table
+    """
+    return Table(
+        f"Fig. 33: reactions of Eq. (16) vs torque on the wheels at the minimum preload (f = {fs})",
+        _fig33_rows(curves, P.MIN_PRELOAD_NMM, ours_nmm),
+        "Wheel A pressed against a step of height r, all wheels on the lower level "
+        "(Delta psi = 0), whole weight at D (Eqs. 10-16), f = f_s on ground and face; "
+        "each point from rbtools.against_step. 'Engagement' = the torques on B and C, "
+        "rising together, reach the adhesion limit: both at once when they rise in "
+        "proportion to the loads (min_preload's rule), the first wheel when they are "
+        f"equal. With {P.MIN_PRELOAD_NMM} N*mm, R_AZ reaches its limit f (F_B + F_C) "
+        f"only at {g13['grip_limit'].equality_nmm:.2f} N*mm (proportional) or "
+        f"{g13['equal'].equality_nmm:.2f} N*mm (equal), beyond the "
+        f"{g13['grip_limit'].engagement_nmm:.2f} / {g13['equal'].engagement_nmm:.2f} "
+        f"N*mm at which the drives reach their limits; with min_preload's "
+        f"{ours_nmm:.2f} N*mm the equality falls on the grip limits. Data: "
+        f"data/{_FIG33_CSV}.",
+    )
+
+
+#: the section's figures (file in ``figures/``, caption), in report order
+_FIGURES = (
+    (
+        _FIG33_PNG,
+        "Fig. 33: R_AZ, R_BZ, R_CZ (Eq. 16) and the grip limit f (F_B + F_C) of R_AZ "
+        "(Eq. 10) vs the torque on the wheels, with the paper's 13.5 N*mm (top) and "
+        "min_preload's value (bottom), the torques in proportion to the loads (left) or "
+        "equal (right); the dot marks where Eq. 10 becomes an equality, the dotted line "
+        "where the drives reach their grip limit.",
+    ),
+    (
+        "min_preload_sensitivity.png",
+        "Minimum preload (Eq. 10 as an equality): (a) vs friction for each drive rule; "
+        "(b) each reading of the unstated inputs beside the paper's 13.5 N*mm.",
+    ),
+    (
+        "climbable_height.png",
+        "Highest step the rover can start to climb over preload and friction "
+        "(k = 20 N*mm/rad); the star marks Section 6's 13.5 N*mm at f_s = 0.55.",
+    ),
+)
+
+
+def build(ctx: Context) -> Section:
+    """The section: Section 6's minimum preload under each reading, its multibody
+    outcomes, Fig. 33, the climbable height and the design answers beyond the paper
+    (figures and their data written to ``ctx``).
+
+    Parameters
+    ----------
+    ctx : Context
+        The report's output folders.
+
+    Returns
+    -------
+    Section
+    """
+    rover = rb.Rover.paper()
+    sens_mod = _study("plot_min_preload_sensitivity")
+    ch_mod = _study("plot_climbable_height")
+    data = sens_mod.plot(ctx.figures / "min_preload_sensitivity.png", rover)
+    rows = _reading_rows(ctx.data / "min_preload_readings.csv", data["readings"])
+    f13 = sens_mod.friction_for(P.MIN_PRELOAD_NMM, rover)
+    rows.append(_friction_row(f13))
+    ch = ch_mod.compute(rover)
+    ch_mod.plot(ctx.figures / "climbable_height.png", ch)
+    _climbable_height_csv(ctx.data / "climbable_height.csv", ch)
     faithful = data["readings"][0]["nmm"]
     fs = P.FRICTION_SECTION_6[0]
     ours_nmm = 1000.0 * rb.min_preload(rover, fs, mass_model="body")  # most faithful (E20)
@@ -561,21 +709,7 @@ def build(ctx: Context) -> Section:
     g13 = {c.path: c for c in curves if c.preload_nmm == P.MIN_PRELOAD_NMM}
     sec = Section(
         "Design: minimum and optimal spring preload, friction, climbable height",
-        intro=(
-            "Section 6 gives the minimum preload as Eq. (10) used as an equality at the "
-            "instant the front wheel is pressed against the step, 'assuming that the driving "
-            "torques on the wheels ... increase together in observance of the adhesion "
-            f"limits', and reports {P.MIN_PRELOAD_NMM} N*mm (f_s, f_d = "
-            f"{P.FRICTION_SECTION_6}). The drives at engagement, which friction applies "
-            "where, the weight and the mass model are not stated; rbtools.min_preload makes "
-            "each an explicit parameter and solves the (linear) problem exactly. No reading "
-            f"the text supports reaches {P.MIN_PRELOAD_NMM} N*mm: the most faithful gives "
-            f"{faithful:.2f} N*mm, and {P.MIN_PRELOAD_NMM} N*mm would need f = {f13:.4f} "
-            "(docs/errata.md#e20). Fig. 33 (the reactions of Eq. 16 vs the torque on the "
-            f"wheels with that preload) shows it: with {P.MIN_PRELOAD_NMM} N*mm, R_AZ still "
-            f"exceeds its limit f (F_B + F_C) by {g13['grip_limit'].excess:.3f} N when B and "
-            "C reach their grip limits."
-        ),
+        intro=_intro(faithful, f13, g13),
     )
     sec.tables.append(
         Table(
@@ -593,45 +727,8 @@ def build(ctx: Context) -> Section:
             "Fig. 32 with Fig. 19's k = 20 N*mm/rad (phase A does not depend on k).",
         )
     )
-    sec.tables.append(
-        Table(
-            f"Fig. 33: reactions of Eq. (16) vs torque on the wheels at the minimum preload "
-            f"(f = {fs})",
-            _fig33_rows(curves, P.MIN_PRELOAD_NMM, ours_nmm),
-            "Wheel A pressed against a step of height r, all wheels on the lower level "
-            "(Delta psi = 0), whole weight at D (Eqs. 10-16), f = f_s on ground and face; "
-            "each point from rbtools.against_step. 'Engagement' = the torques on B and C, "
-            "rising together, reach the adhesion limit: both at once when they rise in "
-            "proportion to the loads (min_preload's rule), the first wheel when they are "
-            f"equal. With {P.MIN_PRELOAD_NMM} N*mm, R_AZ reaches its limit f (F_B + F_C) "
-            f"only at {g13['grip_limit'].equality_nmm:.2f} N*mm (proportional) or "
-            f"{g13['equal'].equality_nmm:.2f} N*mm (equal), beyond the "
-            f"{g13['grip_limit'].engagement_nmm:.2f} / {g13['equal'].engagement_nmm:.2f} "
-            f"N*mm at which the drives reach their limits; with min_preload's "
-            f"{ours_nmm:.2f} N*mm the equality falls on the grip limits. Data: "
-            f"data/{_FIG33_CSV}.",
-        )
-    )
-    sec.figures += [
-        (
-            _FIG33_PNG,
-            "Fig. 33: R_AZ, R_BZ, R_CZ (Eq. 16) and the grip limit f (F_B + F_C) of R_AZ "
-            "(Eq. 10) vs the torque on the wheels, with the paper's 13.5 N*mm (top) and "
-            "min_preload's value (bottom), the torques in proportion to the loads (left) or "
-            "equal (right); the dot marks where Eq. 10 becomes an equality, the dotted line "
-            "where the drives reach their grip limit.",
-        ),
-        (
-            "min_preload_sensitivity.png",
-            "Minimum preload (Eq. 10 as an equality): (a) vs friction for each drive rule; "
-            "(b) each reading of the unstated inputs beside the paper's 13.5 N*mm.",
-        ),
-        (
-            "climbable_height.png",
-            "Highest step the rover can start to climb over preload and friction "
-            "(k = 20 N*mm/rad); the star marks Section 6's 13.5 N*mm at f_s = 0.55.",
-        ),
-    ]
+    sec.tables.append(_fig33_table(curves, fs, ours_nmm, g13))
+    sec.figures += _FIGURES
     sec.text_after = _beyond(rover, ch)
     cmp_text = _comparison(ctx, sec)
     if cmp_text:

@@ -146,6 +146,158 @@ def full_crosscheck(
     return rows
 
 
+def _lift_test(
+    rover: FullRover,
+    azimuth: float,
+    params: DynamicsParams | None,
+    lift_fraction: float,
+    runs: list[dict],
+    progress: Callable[[str], None] | None,
+    settle_kw: dict,
+) -> Callable[[float], bool]:
+    """The test of :func:`mujoco_tip_over` at one tilt: settle the MuJoCo rover on level
+    ground under gravity tilted by ``deg`` toward ``azimuth`` and say whether a wheel has
+    lifted, recording the run in ``runs``.
+
+    Parameters
+    ----------
+    rover : FullRover
+    azimuth : float
+        Direction in which the ground falls (rad, :attr:`TipOver.azimuth`).
+    params : DynamicsParams or None
+        The MuJoCo model's parameters (None: the defaults).
+    lift_fraction : float
+        A wheel whose mean normal force is below this fraction of the weight (-) has
+        lifted.
+    runs : list of dict
+        Appended with one JSON-ready record per settled tilt: ``tilt_deg``, ``lifted``,
+        the least loaded ``wheel``, ``least_normal_N``, ``normal_N``, ``max_gap_mm``,
+        ``turned_deg``.
+    progress : callable or None
+        Called with a line per tilt.
+    settle_kw : dict
+        Further options of :func:`settle_full`.
+
+    Returns
+    -------
+    callable
+        ``lifted(deg) -> bool`` with the tilt in deg: a wheel light, more than 0.1 mm
+        clear of the ground, or the chassis turned by more than 1 deg.
+    """
+    W = rover.weight
+
+    def lifted(deg: float) -> bool:
+        s = settle_full(
+            rover, None, slope_gravity(math.radians(deg), azimuth), params=params, **settle_kw
+        )
+        i = int(np.argmin(s.normal))
+        light = bool(s.normal[i] < lift_fraction * W)
+        clear = bool(np.max(s.gap) > 1e-4)
+        moved = bool(s.turned > math.radians(1.0))
+        out = light or clear or moved
+        runs.append(
+            {
+                "tilt_deg": deg,
+                "lifted": out,
+                "wheel": FULL_WHEELS[i],
+                "least_normal_N": float(s.normal[i]),
+                "normal_N": [float(v) for v in s.normal],
+                "max_gap_mm": float(np.max(s.gap)) * 1e3,
+                "turned_deg": math.degrees(s.turned),
+            }
+        )
+        if progress:
+            progress(f"tilt {deg:.4f} deg: {'a wheel lifts' if out else 'all wheels loaded'}")
+        return out
+
+    return lifted
+
+
+def _first_lift_on_grid(
+    lifted: Callable[[float], bool], grid_deg: float
+) -> tuple[float, float | None]:
+    """Tilt the ground by ``grid_deg``, ``2 grid_deg``, ... below 85 deg until a wheel
+    lifts.
+
+    Parameters
+    ----------
+    lifted : callable
+        ``lifted(deg) -> bool`` (:func:`_lift_test`).
+    grid_deg : float
+        The grid step (deg).
+
+    Returns
+    -------
+    lo, hi : float, float or None
+        The last tilt that holds (0 if none) and the first that lifts (None if none below
+        85 deg), in deg.
+    """
+    lo, hi = 0.0, None
+    deg = grid_deg
+    while deg < 85.0:
+        if lifted(deg):
+            hi = deg
+            break
+        lo = deg
+        deg += grid_deg
+    return lo, hi
+
+
+def _bisect_lift(
+    lifted: Callable[[float], bool], lo: float, hi: float, tol_deg: float
+) -> tuple[float, float]:
+    """Bisect the bracket ``[lo, hi]`` (deg; ``lo`` holds, ``hi`` lifts) of the tilt at
+    which a wheel first lifts down to ``tol_deg`` (deg).
+
+    Returns
+    -------
+    lo, hi : float
+        The narrowed bracket (deg).
+    """
+    while hi - lo > tol_deg:
+        mid = 0.5 * (lo + hi)
+        if lifted(mid):
+            hi = mid
+        else:
+            lo = mid
+    return lo, hi
+
+
+def _extrapolated_lift(runs: list[dict], grid_deg: float) -> tuple[float | None, str | None]:
+    """The second estimate of :func:`mujoco_tip_over`: the least mean normal force of the
+    last tilt that holds and of one about 0.3 grid steps below it, extrapolated linearly
+    to zero.
+
+    Parameters
+    ----------
+    runs : list of dict
+        The settled tilts (:func:`_lift_test`'s records).
+    grid_deg : float
+        The grid step (deg).
+
+    Returns
+    -------
+    extrapolated_deg : float or None
+        The tilt (deg) at which that force reaches zero; None with fewer than two tilts
+        that hold, or equal forces.
+    wheel : str or None
+        The least loaded wheel at the last tilt that holds (None if none holds).
+    """
+    held = sorted((r for r in runs if not r["lifted"]), key=lambda r: r["tilt_deg"])
+    ext, wheel = None, held[-1]["wheel"] if held else None
+    if len(held) >= 2:  # a baseline of about a grid step: the last loads are noisy
+        b = held[-1]
+        a = max(
+            (r for r in held[:-1] if r["tilt_deg"] <= b["tilt_deg"] - 0.3 * grid_deg),
+            key=lambda r: r["tilt_deg"],
+            default=held[-2],
+        )
+        fa, fb = a["least_normal_N"], b["least_normal_N"]
+        if fa != fb:
+            ext = b["tilt_deg"] - fb * (b["tilt_deg"] - a["tilt_deg"]) / (fb - fa)
+    return ext, wheel
+
+
 def mujoco_tip_over(
     rover: FullRover,
     direction: str | float = "left",
@@ -169,42 +321,9 @@ def mujoco_tip_over(
     dynamics.
     """
     qs = tip_over(rover, direction)
-    az = qs.azimuth
-    W = rover.weight
     runs = []
-
-    def lifted(deg: float) -> bool:
-        s = settle_full(
-            rover, None, slope_gravity(math.radians(deg), az), params=params, **settle_kw
-        )
-        i = int(np.argmin(s.normal))
-        light = bool(s.normal[i] < lift_fraction * W)
-        clear = bool(np.max(s.gap) > 1e-4)
-        moved = bool(s.turned > math.radians(1.0))
-        out = light or clear or moved
-        runs.append(
-            {
-                "tilt_deg": deg,
-                "lifted": out,
-                "wheel": FULL_WHEELS[i],
-                "least_normal_N": float(s.normal[i]),
-                "normal_N": [float(v) for v in s.normal],
-                "max_gap_mm": float(np.max(s.gap)) * 1e3,
-                "turned_deg": math.degrees(s.turned),
-            }
-        )
-        if progress:
-            progress(f"tilt {deg:.4f} deg: {'a wheel lifts' if out else 'all wheels loaded'}")
-        return out
-
-    lo, hi = 0.0, None
-    deg = grid_deg
-    while deg < 85.0:
-        if lifted(deg):
-            hi = deg
-            break
-        lo = deg
-        deg += grid_deg
+    lifted = _lift_test(rover, qs.azimuth, params, lift_fraction, runs, progress, settle_kw)
+    lo, hi = _first_lift_on_grid(lifted, grid_deg)
     out = {
         "direction": direction if isinstance(direction, str) else float(direction),
         "quasi_static_deg": qs.degrees,
@@ -213,24 +332,8 @@ def mujoco_tip_over(
     }
     if hi is None:
         return {**out, "mujoco_deg": None, "bracket_deg": None, "runs": runs}
-    while hi - lo > tol_deg:
-        mid = 0.5 * (lo + hi)
-        if lifted(mid):
-            hi = mid
-        else:
-            lo = mid
-    held = sorted((r for r in runs if not r["lifted"]), key=lambda r: r["tilt_deg"])
-    ext, wheel = None, held[-1]["wheel"] if held else None
-    if len(held) >= 2:  # a baseline of about a grid step: the last loads are noisy
-        b = held[-1]
-        a = max(
-            (r for r in held[:-1] if r["tilt_deg"] <= b["tilt_deg"] - 0.3 * grid_deg),
-            key=lambda r: r["tilt_deg"],
-            default=held[-2],
-        )
-        fa, fb = a["least_normal_N"], b["least_normal_N"]
-        if fa != fb:
-            ext = b["tilt_deg"] - fb * (b["tilt_deg"] - a["tilt_deg"]) / (fb - fa)
+    lo, hi = _bisect_lift(lifted, lo, hi, tol_deg)
+    ext, wheel = _extrapolated_lift(runs, grid_deg)
     return {
         **out,
         "mujoco_deg": 0.5 * (lo + hi),

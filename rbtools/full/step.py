@@ -44,13 +44,13 @@ from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions
 from rbtools.full.model import FullPose, FullRover, full_pose, full_static_reactions, half_rover
 from rbtools.kernels.runtime import scalar
-from rbtools.pose import flat_pose, solve_pose
+from rbtools.pose import Pose, flat_pose, solve_pose
 from rbtools.rover import Rover
 from rbtools.spring import spring_moment
 from rbtools.statics import static_reactions
 from rbtools.step import joints
 from rbtools.step.phase import Direction, Phase, check_wheel, column, step_phase
-from rbtools.step.preload import DriveRule, min_preload, min_preload_of_phase
+from rbtools.step.preload import DriveRule, PreloadBatch, min_preload, min_preload_of_phase
 from rbtools.step.preload_lp import (
     DriveSplit,
     PreloadOptimum,
@@ -220,6 +220,159 @@ def _rho_row(ph: Phase, y: tuple[float, ...]) -> np.ndarray:
     return c
 
 
+def _check_other_heights(other_heights) -> np.ndarray:
+    """The other side's contact heights (A, B, C) as a (3,) array (m), flat (zeros) for
+    None; a ``ValueError`` unless they are three finite heights."""
+    ho = np.zeros(3) if other_heights is None else np.asarray(other_heights, dtype=float)
+    if ho.shape != (3,) or not np.isfinite(ho).all():
+        raise ValueError(
+            f"other_heights must be 3 finite heights (A, B, C) in m, got {other_heights!r}"
+        )
+    return ho
+
+
+def _step_poses(
+    rover: FullRover, wheel: str, H: float, d: Direction, k: int, ho: np.ndarray
+) -> tuple[FullPose, Pose]:
+    """The whole rover's pose with ``wheel`` of side ``k`` (0 left, 1 right) pressed
+    against a step of height ``H`` (m) and the other side's wheels on the heights ``ho``
+    (m, (A, B, C)), and the other side's own pose on ``ho`` (:func:`rbtools.solve_pose`).
+
+    The pressed side's pose is the step-phase kernel's (at any load: the pose does not
+    depend on it); both sides within their joint limits (:func:`_check_joint_limits`).
+
+    Raises
+    ------
+    ValueError
+        for a pose either side cannot reach or a joint beyond its limit.
+    """
+    sd = rover.side
+    probe = step_phase(_effective(rover, 1.0, 0.0), wheel, H, d, "wheels", 0.0)
+    probe.raise_invalid()
+    if not probe.within_limits[0]:  # the pressed side's bogie stops, links clear
+        raise probe.limit_error(0)
+    hp = probe.heights(0)
+    h6 = np.array([*hp, *ho] if k == 0 else [*ho, *hp])
+    try:
+        pose = full_pose(rover, h6)
+    except ValueError as exc:
+        raise ValueError(f"other side on heights {tuple(ho)} m: {exc}") from None
+    th = pose.theta[k]
+    if not np.allclose(th, probe.theta[0, [0, 3]], atol=1e-9):  # pragma: no cover
+        raise RuntimeError("the step-phase pose and the full pose disagree")
+    pose_o = solve_pose(sd, tuple(ho))
+    _check_joint_limits(sd, pose, pose_o, ho)
+    return pose, pose_o
+
+
+def _other_slack_below(sd: Rover, pose_o: Pose, other_spring_slack: bool) -> float:
+    """The preload (N*m) below which a one-sided spring of the other side is slack (its
+    ``psi`` below ``psi0``: Eq. 14 would pull), 0 for a linear spring or one that is
+    never slack; a ``ValueError`` when ``other_spring_slack`` asks for a slack branch
+    that does not exist."""
+    slack_below = 0.0
+    if sd.spring_one_sided and sd.spring_k != 0:
+        linear = sd.with_(spring_preload=0.0, spring_one_sided=False)
+        slack_below = max(0.0, -spring_moment(linear, pose_o.psi))
+    if other_spring_slack and not slack_below > 0:
+        raise ValueError(
+            "other_spring_slack: the other side's spring is never slack here (a linear "
+            "spring, or its psi not below psi0)"
+        )
+    return slack_below
+
+
+def _body_map(
+    rover: FullRover, pose: FullPose, k: int, W_b: float
+) -> tuple[float, float, float, float]:
+    """The body's loads (generated ``full_body``) in the pose ``pose`` with side ``k``
+    (0 left, 1 right) pressed and the body weight ``W_b`` (N), affine in the roll
+    moments ``(rho_pressed, rho_other)`` (N*m) of the sides' wheel forces about their
+    pivot lines.
+
+    Returns
+    -------
+    P0, tau, gp, go : float
+        ``P_pressed = P0 + gp rho_pressed + go rho_other`` (N, gp and go in 1/m) and the
+        differential's torque ``tau`` on each rocker (N*m).
+    """
+    sd = rover.side
+    y = rover.half_tracks
+
+    def body(rho_p, rho_o):
+        rho = (rho_p, rho_o) if k == 0 else (rho_o, rho_p)
+        out = scalar("full_body").call(
+            geom=sd.geometry,
+            theta=pose.theta.ravel(),
+            h=pose.h,
+            alpha=pose.alpha,
+            y=y,
+            cg=rover.cg,
+            W_b=[W_b],
+            rho=rho,
+        )
+        return out[2 + k], out[4]
+
+    P0, tau = body(0.0, 0.0)
+    gp, go = body(1.0, 0.0)[0] - P0, body(0.0, 1.0)[0] - P0
+    return P0, tau, gp, go
+
+
+def _pressed_map(
+    rover: FullRover, wheel: str, H: float, d: Direction, tau: float, s: float
+) -> tuple[Phase, np.ndarray, np.ndarray, np.ndarray]:
+    """The pressed side's forces ``q = (N_A, N_B, N_C, t)`` (N), affine in its pivot load
+    P (N) at the differential's torque ``tau`` (N*m): the step phase of the effective half
+    rover at the two loads ``s`` and ``2 s`` (N).
+
+    Returns
+    -------
+    ph1 : Phase
+        The phase at the load ``s``.
+    a, b : (4,)
+        ``q = a + b P + J z`` at the drives and spring moment ``z = (M_k, F_A, F_B, F_C)``:
+        ``a`` in N, ``b = dq / dP`` (-).
+    J : (4, 4)
+        The phase's map of ``z`` (:attr:`Phase.J`, the same at every load).
+    """
+    ph1 = step_phase(_effective(rover, s, tau), wheel, H, d, "wheels", 0.0)
+    ph2 = step_phase(_effective(rover, 2 * s, tau), wheel, H, d, "wheels", 0.0)
+    ph1.raise_invalid()
+    b = (ph2.q0[0] - ph1.q0[0]) / s  # d q / d P
+    a = ph1.q0[0] - b * s  # q at P = 0
+    return ph1, a, b, ph1.J[0]
+
+
+def _other_rho_map(
+    rover: FullRover, pose_o: Pose, tau: float, s: float, slack_below: float, slack: bool
+) -> tuple[float, float, float]:
+    """The other side's roll moment about its pivot line, affine in its pivot load P (N)
+    and the preload M0 (N*m) on one branch of the spring law: ``rho_other = r0 + rP P +
+    rM M0`` (N*m).
+
+    On the slack branch (``slack``) the spring's moment is zero and ``rM = 0``;
+    otherwise the line through two preloads at and above ``slack_below`` (N*m), exact
+    there.  ``s`` is the probe pivot load (N), ``tau`` the differential's torque (N*m).
+
+    Returns
+    -------
+    r0, rP, rM : float
+        In N*m, m and - respectively.
+    """
+    y = rover.half_tracks
+
+    def rho_other(P, M0):
+        R = static_reactions(_effective(rover, P, tau, M0), pose_o, "wheels", "contact", "report")
+        return sum((y[i] - y[3]) * R.vertical[i] for i in range(3))
+
+    m1 = 0.0 if slack else slack_below
+    r0 = rho_other(s, m1)
+    rP = (rho_other(2 * s, m1) - r0) / s
+    rM = 0.0 if slack else rho_other(s, m1 + 1.0) - r0
+    r0 -= rP * s + rM * m1
+    return r0, rP, rM
+
+
 def full_step_phase(
     rover: FullRover,
     wheel: str,
@@ -251,78 +404,15 @@ def full_step_phase(
     d = Direction.of(direction)
     sd = rover.side
     H = sd.r if step_height is None else float(column("step_height", step_height, "m", True)[0])
-    ho = np.zeros(3) if other_heights is None else np.asarray(other_heights, dtype=float)
-    if ho.shape != (3,) or not np.isfinite(ho).all():
-        raise ValueError(
-            f"other_heights must be 3 finite heights (A, B, C) in m, got {other_heights!r}"
-        )
+    ho = _check_other_heights(other_heights)
     W_b, W_w = rover.m_body * sd.g, sd.m_wheel * sd.g
     y = rover.half_tracks
-    # the pressed side's pose from the kernel (any load: the pose does not depend on it)
-    probe = step_phase(_effective(rover, 1.0, 0.0), wheel, H, d, "wheels", 0.0)
-    probe.raise_invalid()
-    if not probe.within_limits[0]:  # the pressed side's bogie stops, links clear
-        raise probe.limit_error(0)
-    hp = probe.heights(0)
-    h6 = np.array([*hp, *ho] if k == 0 else [*ho, *hp])
-    try:
-        pose = full_pose(rover, h6)
-    except ValueError as exc:
-        raise ValueError(f"other side on heights {tuple(ho)} m: {exc}") from None
-    th = pose.theta[k]
-    if not np.allclose(th, probe.theta[0, [0, 3]], atol=1e-9):  # pragma: no cover
-        raise RuntimeError("the step-phase pose and the full pose disagree")
-    pose_o = solve_pose(sd, tuple(ho))
-    _check_joint_limits(sd, pose, pose_o, ho)
-    # the preload below which a one-sided spring of the other side is slack (Eq. 14)
-    slack_below = 0.0
-    if sd.spring_one_sided and sd.spring_k != 0:
-        linear = sd.with_(spring_preload=0.0, spring_one_sided=False)
-        slack_below = max(0.0, -spring_moment(linear, pose_o.psi))
-    if other_spring_slack and not slack_below > 0:
-        raise ValueError(
-            "other_spring_slack: the other side's spring is never slack here (a linear "
-            "spring, or its psi not below psi0)"
-        )
-
-    # the body's loads, affine in (rho_pressed, rho_other)  (generated full_body)
-    def body(rho_p, rho_o):
-        rho = (rho_p, rho_o) if k == 0 else (rho_o, rho_p)
-        out = scalar("full_body").call(
-            geom=sd.geometry,
-            theta=pose.theta.ravel(),
-            h=pose.h,
-            alpha=pose.alpha,
-            y=y,
-            cg=rover.cg,
-            W_b=[W_b],
-            rho=rho,
-        )
-        return out[2 + k], out[4]
-
-    P0, tau = body(0.0, 0.0)
-    gp, go = body(1.0, 0.0)[0] - P0, body(0.0, 1.0)[0] - P0
-    # the pressed side's forces, affine in its pivot load P (two loads, the same tau)
-    s = max(W_b / 2, W_w, 1e-3)
-    ph1 = step_phase(_effective(rover, s, tau), wheel, H, d, "wheels", 0.0)
-    ph2 = step_phase(_effective(rover, 2 * s, tau), wheel, H, d, "wheels", 0.0)
-    ph1.raise_invalid()
-    b = (ph2.q0[0] - ph1.q0[0]) / s  # d q / d P
-    a = ph1.q0[0] - b * s  # q at P = 0
-    J = ph1.J[0]
-
-    # the other side's rho, affine in its pivot load and the preload
-    def rho_other(P, M0):
-        R = static_reactions(_effective(rover, P, tau, M0), pose_o, "wheels", "contact", "report")
-        return sum((y[i] - y[3]) * R.vertical[i] for i in range(3))
-
-    # on one branch of the spring law: slack (its moment zero, no preload term) or at
-    # and above slack_below (two preloads there give the line exactly)
-    m1 = 0.0 if other_spring_slack else slack_below
-    r0 = rho_other(s, m1)
-    rP = (rho_other(2 * s, m1) - r0) / s
-    rM = 0.0 if other_spring_slack else rho_other(s, m1 + 1.0) - r0
-    r0 -= rP * s + rM * m1
+    pose, pose_o = _step_poses(rover, wheel, H, d, k, ho)
+    slack_below = _other_slack_below(sd, pose_o, other_spring_slack)
+    P0, tau, gp, go = _body_map(rover, pose, k, W_b)
+    s = max(W_b / 2, W_w, 1e-3)  # the probe pivot load (N)
+    ph1, a, b, J = _pressed_map(rover, wheel, H, d, tau, s)
+    r0, rP, rM = _other_rho_map(rover, pose_o, tau, s, slack_below, other_spring_slack)
     # P = P0 + gp rho_p + go rho_o, rho_p = c . (a + b P + J z), rho_o = r0 + rP (W_b - P)
     # + rM M0 with M0 = M_k - dM: one linear equation for P, affine in z
     c = _rho_row(ph1, y)
@@ -510,6 +600,151 @@ def _six(fp: FullStepPhase, q, Zo) -> np.ndarray:
     return out
 
 
+def _first_wheel(wheel: str | None, d: Direction) -> str:
+    """The wheel first against the step with direction ``d`` (``wheel`` None), or a
+    ``ValueError`` when ``wheel`` is another one (the later phases are in
+    :func:`full_optimise_preload`)."""
+    first = d.order[0]
+    if wheel is None:
+        wheel = first
+    check_wheel(wheel)
+    if wheel != first:
+        raise ValueError(
+            f"wheel {wheel!r} is not the first against the step with direction {d.value!r} "
+            f"(that is {first!r}); the later phases are in full_optimise_preload"
+        )
+    return wheel
+
+
+def _phase_min_preload(
+    rover: FullRover,
+    fp: FullStepPhase,
+    tr: Traction,
+    ff: float,
+    tr0: Traction | None,
+    drive_rule: DriveRule,
+    invalid: str,
+) -> PreloadBatch:
+    """:func:`rbtools.step.preload.min_preload_of_phase` of the pressed side's phase of
+    ``fp`` with its flat-ground loads (:func:`_flat_map`), ground friction ``tr`` and
+    face friction ``ff`` (-); ``invalid`` "raise" or "mask" (an answer-less phase marked
+    invalid)."""
+    return min_preload_of_phase(
+        fp.phase,
+        *_flat_map(rover, fp),
+        np.array([tr.friction]),
+        np.array([ff]),
+        tr0,
+        drive_rule,
+        False,
+        invalid,
+    )
+
+
+def _min_preload_on_its_branch(
+    rover: FullRover,
+    wheel: str,
+    side: str,
+    step_height: float | None,
+    other_heights,
+    d: Direction,
+    tr: Traction,
+    ff: float,
+    tr0: Traction | None,
+    drive_rule: DriveRule,
+) -> tuple[FullStepPhase, PreloadBatch]:
+    """The least preload with the map of the branch of the other side's spring law it
+    lies on.
+
+    With a one-sided spring slack on the other side below ``other_slack_below`` (N*m)
+    the slack branch's answer is taken when it lies there (a kink below
+    :data:`_SLACK_MIN` moves the answer's balance by less than that moment); otherwise
+    the answer of the branch at and above the kink, which must not lie below it.
+
+    Returns
+    -------
+    fp : FullStepPhase
+        The phase of the branch of the answer.
+    b : PreloadBatch
+        Its answer (one row, :func:`rbtools.step.preload.min_preload_of_phase`).
+
+    Raises
+    ------
+    ValueError
+        as :func:`full_step_phase`, when the pressed side has no answer, or when the
+        answer lies below the kink where the slack branch has none.
+    """
+    fp = full_step_phase(rover, wheel, side, step_height, other_heights, d)
+    b = None
+    if fp.other_slack_below > _SLACK_MIN:
+        fs_ = full_step_phase(
+            rover, wheel, side, step_height, other_heights, d, other_spring_slack=True
+        )
+        bs = _phase_min_preload(rover, fs_, tr, ff, tr0, drive_rule, "mask")
+        if bs.valid[0] and float(bs.preload[0]) <= fp.other_slack_below:
+            fp, b = fs_, bs
+    if b is None:
+        b = _phase_min_preload(rover, fp, tr, ff, tr0, drive_rule, "raise")
+        if float(b.preload[0]) < fp.other_slack_below - _SLACK_MIN:
+            # below the kink the other spring is slack, where the slack branch has no answer
+            why = bs.error(0) or f"its least preload lies above {fp.other_slack_below:.6g} N*m"
+            raise ValueError(
+                f"with the other side's one-sided spring slack (preload below "
+                f"{1000 * fp.other_slack_below:.4g} N*mm): {why}"
+            )
+    return fp, b
+
+
+def _half_rover_min_preload(
+    rover: FullRover, friction, face_friction, drive_rule: DriveRule, step_height, d: Direction
+) -> tuple[float | None, str | None]:
+    """:func:`rbtools.min_preload` (N*m) of :func:`rbtools.half_rover` with the same
+    options, and None; or None and the reason where it raises a ``ValueError``."""
+    half, half_err = None, None
+    try:
+        half = min_preload(
+            half_rover(rover),
+            friction,
+            face_friction=face_friction,
+            drive_rule=drive_rule,
+            step_height=step_height,
+            direction=d,
+        )
+    except ValueError as exc:
+        half_err = str(exc)
+    return half, half_err
+
+
+def _balanced_residuals(fp: FullStepPhase, M0: float, drives, weight: float) -> dict:
+    """:func:`_residuals` at the answer (preload ``M0`` in N*m, ``drives`` in N), checked:
+    every one within :data:`_SLACK_MIN` of the weight ``weight`` (N, at least 1 N)."""
+    res = _residuals(fp, M0, drives)
+    worst = max(abs(v) for v in res.values())
+    if not worst <= _SLACK_MIN * max(weight, 1.0):  # pragma: no cover - a broken map
+        raise RuntimeError(f"the whole rover does not balance at the answer: {res}")
+    return res
+
+
+def _min_preload_assumptions(
+    rover: FullRover, fp: FullStepPhase, tr: Traction, ff: float, d: Direction, rule: str
+) -> Assumptions:
+    """The assumptions of :func:`full_min_preload`'s answer (SI units; ``weight`` the
+    whole rover's, N; ``rule`` the drive rule used)."""
+    return Assumptions(
+        mass_model="wheels",
+        line="contact",
+        direction=d.value,
+        step_height=float(fp.phase.step_height[0]),
+        friction=tr.friction,
+        cohesion_force=tr.cohesion * tr.contact_area,
+        face_friction=ff,
+        weight=rover.weight,
+        drive_rule=rule,
+        spring_k=rover.side.spring_k,
+        spring_one_sided=rover.side.spring_one_sided,
+    )
+
+
 def full_min_preload(
     rover: FullRover,
     wheel: str | None = None,
@@ -554,58 +789,14 @@ def full_min_preload(
         climbable (the pressed side's reason, or the other side losing a wheel).
     """
     d = Direction.of(direction)
-    first = d.order[0]
-    if wheel is None:
-        wheel = first
-    check_wheel(wheel)
-    if wheel != first:
-        raise ValueError(
-            f"wheel {wheel!r} is not the first against the step with direction {d.value!r} "
-            f"(that is {first!r}); the later phases are in full_optimise_preload"
-        )
+    wheel = _first_wheel(wheel, d)
     if friction is None:
         raise ValueError("friction is required (a coefficient or a Traction)")
     tr, ff = _frictions(friction, face_friction)
-    fp = full_step_phase(rover, wheel, side, step_height, other_heights, d)
     tr0 = tr if isinstance(friction, Traction) else None
-    b = None
-    if fp.other_slack_below > _SLACK_MIN:
-        # a one-sided spring slack on the other side below other_slack_below: the least
-        # preload is on that branch when its answer lies there (a kink below _SLACK_MIN
-        # moves the answer's balance by less than that moment)
-        fs_ = full_step_phase(
-            rover, wheel, side, step_height, other_heights, d, other_spring_slack=True
-        )
-        bs = min_preload_of_phase(
-            fs_.phase,
-            *_flat_map(rover, fs_),
-            np.array([tr.friction]),
-            np.array([ff]),
-            tr0,
-            drive_rule,
-            False,
-            "mask",
-        )
-        if bs.valid[0] and float(bs.preload[0]) <= fp.other_slack_below:
-            fp, b = fs_, bs
-    if b is None:
-        b = min_preload_of_phase(
-            fp.phase,
-            *_flat_map(rover, fp),
-            np.array([tr.friction]),
-            np.array([ff]),
-            tr0,
-            drive_rule,
-            False,
-            "raise",
-        )
-        if float(b.preload[0]) < fp.other_slack_below - _SLACK_MIN:
-            # below the kink the other spring is slack, where the slack branch has no answer
-            why = bs.error(0) or f"its least preload lies above {fp.other_slack_below:.6g} N*m"
-            raise ValueError(
-                f"with the other side's one-sided spring slack (preload below "
-                f"{1000 * fp.other_slack_below:.4g} N*mm): {why}"
-            )
+    fp, b = _min_preload_on_its_branch(
+        rover, wheel, side, step_height, other_heights, d, tr, ff, tr0, drive_rule
+    )
     M0 = float(b.preload[0])
     drives = b.drives[0]
     z = np.array([M0 + float(fp.phase.spring_moment[0]), *drives])
@@ -613,36 +804,12 @@ def full_min_preload(
     Zo = _other_check(fp, M0, z, what)
     q = b.normal[0]
     P, Po = fp.pivot_loads(z)
-    half, half_err = None, None
-    try:
-        half = min_preload(
-            half_rover(rover),
-            friction,
-            face_friction=face_friction,
-            drive_rule=drive_rule,
-            step_height=step_height,
-            direction=d,
-        )
-    except ValueError as exc:
-        half_err = str(exc)
-    k = fp.pressed
-    res = _residuals(fp, M0, drives)
-    worst = max(abs(v) for v in res.values())
-    if not worst <= _SLACK_MIN * max(rover.weight, 1.0):  # pragma: no cover - a broken map
-        raise RuntimeError(f"the whole rover does not balance at the answer: {res}")
-    a = Assumptions(
-        mass_model="wheels",
-        line="contact",
-        direction=d.value,
-        step_height=float(fp.phase.step_height[0]),
-        friction=tr.friction,
-        cohesion_force=tr.cohesion * tr.contact_area,
-        face_friction=ff,
-        weight=rover.weight,
-        drive_rule=str(b.rule_used[0]),
-        spring_k=rover.side.spring_k,
-        spring_one_sided=rover.side.spring_one_sided,
+    half, half_err = _half_rover_min_preload(
+        rover, friction, face_friction, drive_rule, step_height, d
     )
+    k = fp.pressed
+    res = _balanced_residuals(fp, M0, drives, rover.weight)
+    a = _min_preload_assumptions(rover, fp, tr, ff, d, str(b.rule_used[0]))
     return FullStepPreload(
         preload=M0,
         wheel=wheel,

@@ -1,6 +1,8 @@
 """A wheel pressed against a step (paper Sections 4-6): the step-phase engine and every
 answer built on it.
 
+* :mod:`rbtools.step.problem`: the settings every step answer repeats, checked once
+  (:class:`~rbtools.step.problem.StepProblem`);
 * :mod:`rbtools.step.phase`: the engine, one wheel against a step for N rows at once;
 * :mod:`rbtools.step.contact`: the grip conditions of a phase (``against_step``,
   ``step_response``, ``phase_sweep``; Eqs. 10-13, 15-19, 21);

@@ -20,7 +20,6 @@ modes").
 
 from __future__ import annotations
 
-import math
 import warnings
 from dataclasses import dataclass, field, replace
 
@@ -40,7 +39,7 @@ from rbtools.step.designs import (
     grip_scale,
 )
 from rbtools.step.phase import Direction, step_phase
-from rbtools.traction import FRICTION_MAX
+from rbtools.step.problem import StepProblem
 
 
 @dataclass(frozen=True)
@@ -245,8 +244,10 @@ def min_friction(
         turn and the limit, "joint limit: bogie") or a phase has no equilibrium with
         every wheel loaded.
     """
-    d = Direction.of(direction)
-    check_drives(drives)
+    pb = StepProblem(
+        rover, step_height=step_height, direction=direction, mass_model=mass_model, drives=drives
+    )
+    d = pb.direction
     wheels = d.order if phases is None else tuple(phases)
     out, dist = {}, {}
     w = np.ones(3)
@@ -262,12 +263,7 @@ def min_friction(
         out[f"{wheel} pressed"] = rho
         dist[f"{wheel} pressed"] = _distribution(rho, x, w)
     binding = max(out, key=out.get)
-    a = Assumptions(
-        mass_model=mass_model, line="contact", direction=d.value, step_height=H,
-        weight=rover.weight, spring_preload=rover.spring_preload, spring_k=rover.spring_k,
-        spring_one_sided=rover.spring_one_sided, drive_rule="free (least friction)",
-        drives=drives,
-    )  # fmt: skip
+    a = pb.assumptions("free (least friction)", step_height=H)
     return MinFriction(out[binding], out, binding, dist, a)
 
 
@@ -363,33 +359,26 @@ def climbable_height(
         for a negative friction coefficient, a ``tol`` that is not finite and > 0, or
         an unknown ``drives``.
     """
-    f = float(friction)
-    ff = f if face_friction is None else float(face_friction)
-    if not (math.isfinite(f + ff) and 0 <= f <= FRICTION_MAX and 0 <= ff <= FRICTION_MAX):
-        raise ValueError(
-            f"friction coefficients must be finite and >= 0 (at most {FRICTION_MAX:g}), "
-            f"got {f!r}, {ff!r}"
-        )
+    pb = StepProblem(
+        rover, friction, face_friction, direction=direction, mass_model=mass_model, drives=drives
+    )
     if n_scan is not None:
         warnings.warn(
             "climbable_height: n_scan is ignored (the heights are no longer scanned)",
             DeprecationWarning,
             stacklevel=2,
         )
-    check_drives(drives)
     hg = h_max(rover)
-    d = Direction.of(direction)
-    a = Assumptions(
-        mass_model=mass_model, line="contact", direction=d.value, friction=f,
-        face_friction=ff, weight=rover.weight, spring_preload=rover.spring_preload,
-        spring_k=rover.spring_k, spring_one_sided=rover.spring_one_sided,
-        drive_rule="free (any admissible)", drives=drives,
-    )  # fmt: skip
-
+    a = pb.assumptions("free (any admissible)")
     height, limited, _, iv = climbable_height_designs(
-        design_rows([rover], mass_model), f, face_friction=ff, direction=d, tol=tol,
-        drives=drives, with_intervals=True,
-    )  # fmt: skip
+        design_rows([rover], mass_model),
+        pb.friction,
+        face_friction=pb.face,
+        direction=pb.direction,
+        tol=tol,
+        drives=drives,
+        with_intervals=True,
+    )
     intervals = tuple((float(lo), float(hi)) for lo, hi in iv[0])
     return ClimbableHeight(float(height[0]), str(limited[0]), hg, a, intervals)
 

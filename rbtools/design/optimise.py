@@ -348,7 +348,8 @@ def optimise_design(
             )
         if not (isinstance(samples, int) and samples >= MIN_SAMPLES):
             raise ValueError(f"samples must be an integer >= {MIN_SAMPLES}, got {samples!r}")
-        return _robust_optimum(run, df, half, starts, seed, n_heights, max_rounds, samples)
+        rbs = _Robustness(df, half, samples, seed)
+        return _robust_optimum(run, rbs, starts, n_heights, max_rounds)
     inits = _initial_points(run, starts, seed)
     best, verify_evals = _exchange(run, inits, n_heights, max_rounds, notes)
     return _optimum(run, best, verify, verify_evals, notes)
@@ -392,27 +393,27 @@ def _setup(
     counts = {k: 0 for k in ("nlp_f", "nlp_g", "nlp_grad_f", "nlp_jac_g", "nlp_hess_l")}
     counts["iterations"] = 0
     return _Run(
-        rover,
-        objective,
-        variables,
-        bnds,
-        cfg["ckeys"],
-        d,
-        mass_model,
-        cfg["f"],
-        cfg["ff"],
-        cfg["H"],
-        cfg["wl"],
-        cfg["W"],
-        scales,
-        cfg["Ls"],
-        cfg["Vs"],
-        cfg["levels"],
-        opt_key,
-        sc,
-        lo,
-        hi,
-        u0,
+        rover=rover,
+        objective=objective,
+        variables=variables,
+        bounds=bnds,
+        ckeys=cfg["ckeys"],
+        direction=d,
+        mass_model=mass_model,
+        f=cfg["f"],
+        ff=cfg["ff"],
+        H=cfg["H"],
+        wl=cfg["wl"],
+        W=cfg["W"],
+        scales=scales,
+        Ls=cfg["Ls"],
+        Vs=cfg["Vs"],
+        levels=cfg["levels"],
+        opt_key=opt_key,
+        sc=sc,
+        lo=lo,
+        hi=hi,
+        u0=u0,
         drives=drives,
         counts=counts,
     )
@@ -535,72 +536,96 @@ def _exchange(run: _Run, inits: list, n_heights: int, max_rounds: int, notes: li
     at every height up to its own (:func:`rbtools.design.verify.failing_fractions`); the
     failing heights are added to the checked ones (a note each round) and the NLP is
     re-solved from the two best distinct designs, until none fails or ``max_rounds``."""
-    variables = run.variables
     # the checked heights (a, b): H = a h + b r
     fractions = (
         [(float(m) / n_heights, 0.0) for m in range(1, n_heights + 1)] if run.checked else []
     )
     verify_evals = len(inits) if run.climb else 0
-    sense = -1.0 if run.maximise else 1.0
     best = None
     for round_no in range(max_rounds if run.checked else 1):
-        results = _solve(run, fractions, inits, round_no)
-        feas = [r for r in results if r[0]]
+        feas = _ranked_feasible(run, _solve(run, fractions, inits, round_no))
         if not feas:
             if best is not None:
                 break
-            statuses = sorted({h["status"] for h in run.history})
-            raise ValueError(
-                f"optimise_design: no start converged to a feasible design "
-                f"(IPOPT: {', '.join(statuses)})"
-            )
-        feas.sort(key=lambda r: sense * r[1])
+            raise _no_feasible_design(run)
         best = feas[0]
         if not run.checked:
             break
-        # the exchange: is every height up to h feasible for this design?
-        xs = best[2]
-        r_opt = run.rover_of(xs)
-        h_nlp = run.exchange_height(best[1])
         verify_evals += 1
-        if run.objective == "slope_range":
-            fails = _failing_slopes(run, r_opt, best[1])
-            if not fails:
-                break
-            notes.append(
-                f"round {round_no}: the design keeping every wheel loaded up to "
-                f"{math.degrees(best[1]):.4g} deg loses a wheel at "
-                f"{math.degrees(fails[0][0] * best[1]):.4g} deg; that slope is added"
-            )
-            fractions = sorted(set(fractions) | set(fails))
-            inits = [(xs[: len(variables)], xs[len(variables)], None)]
-            continue
-        fails = failing_fractions(
-            r_opt, h_nlp, run.f, run.ff, run.direction, run.mass_model, drives=run.drives
-        )
+        fails = _round_failures(run, best, round_no, notes)
         if not fails:
             break
-        what = (
-            f"the design reaching h = {1000 * h_nlp:.4g} mm"
-            if run.climb
-            else f"the design with the preload {1000 * best[1]:.4g} N*mm"
-        )
-        notes.append(
-            f"round {round_no}: {what} fails below "
-            f"{'it' if run.climb else f'the step of {1000 * h_nlp:.4g} mm'} "
-            f"(at {', '.join(f'{1000 * (a * h_nlp + b * r_opt.r):.4g}' for a, b in fails)} mm): "
-            "the feasible "
-            "set in h is not an interval there; those heights are added"
-        )
         fractions = sorted(set(fractions) | set(fails))
-        # re-solve from the best designs of this round (the forces re-initialised)
-        inits = []
-        for r in feas:  # the two best distinct designs
-            if len(inits) < 2 and all(
-                np.abs(r[2][: len(variables)] - q[0]).max() > 1e-6 for q in inits
-            ):
-                inits.append((r[2][: len(variables)], r[2][len(variables)], None))
+        inits = _restarts(run, feas)
     return best, verify_evals
+
+
+def _ranked_feasible(run: _Run, results: list) -> list:
+    """The feasible solves of ``results`` (:func:`_solve`), the best objective first."""
+    sense = -1.0 if run.maximise else 1.0
+    feas = [r for r in results if r[0]]
+    feas.sort(key=lambda r: sense * r[1])
+    return feas
+
+
+def _no_feasible_design(run: _Run) -> ValueError:
+    """The error where no start of the first round converged, with IPOPT's statuses."""
+    statuses = sorted({h["status"] for h in run.history})
+    return ValueError(
+        f"optimise_design: no start converged to a feasible design (IPOPT: {', '.join(statuses)})"
+    )
+
+
+def _round_failures(run: _Run, best, round_no: int, notes: list) -> list:
+    """The exchange's check of the round's ``best`` solve: the checked fractions that
+    fail up to its height (m) or slope (rad), a note on them in ``notes``; [] where
+    every height or slope up to it holds."""
+    r_opt = run.rover_of(best[2])
+    value = best[1]
+    if run.objective == "slope_range":
+        fails = _failing_slopes(run, r_opt, value)
+        if fails:
+            notes.append(
+                f"round {round_no}: the design keeping every wheel loaded up to "
+                f"{math.degrees(value):.4g} deg loses a wheel at "
+                f"{math.degrees(fails[0][0] * value):.4g} deg; that slope is added"
+            )
+        return fails
+    h_nlp = run.exchange_height(value)
+    fails = failing_fractions(
+        r_opt, h_nlp, run.f, run.ff, run.direction, run.mass_model, drives=run.drives
+    )
+    if fails:
+        notes.append(_height_note(run, round_no, value, h_nlp, r_opt.r, fails))
+    return fails
+
+
+def _height_note(run: _Run, round_no: int, value: float, h_nlp: float, r: float, fails) -> str:
+    """The note of an exchange round whose best design (objective ``value``) fails at
+    the heights ``a h_nlp + b r`` (m) of the checked fractions ``fails``."""
+    what = (
+        f"the design reaching h = {1000 * h_nlp:.4g} mm"
+        if run.climb
+        else f"the design with the preload {1000 * value:.4g} N*mm"
+    )
+    return (
+        f"round {round_no}: {what} fails below "
+        f"{'it' if run.climb else f'the step of {1000 * h_nlp:.4g} mm'} "
+        f"(at {', '.join(f'{1000 * (a * h_nlp + b * r):.4g}' for a, b in fails)} mm): "
+        "the feasible set in h is not an interval there; those heights are added"
+    )
+
+
+def _restarts(run: _Run, feas: list) -> list:
+    """The starts of the next exchange round, their forces re-initialised: the best
+    design of this round (the slope range) or its two best distinct designs."""
+    nv = len(run.variables)
+    most = 1 if run.objective == "slope_range" else 2
+    inits = []
+    for r in feas:
+        if len(inits) < most and all(np.abs(r[2][:nv] - q[0]).max() > 1e-6 for q in inits):
+            inits.append((r[2][:nv], r[2][nv], None))
+    return inits
 
 
 def _optimum(run: _Run, best, verify: bool, verify_evals: int, notes: list) -> DesignOptimum:
@@ -822,7 +847,29 @@ def _knife_edge(run: _Run, r_opt: Rover, value: float) -> dict:
 
 
 # -- robust design (friction_margin, tolerance) --------------------------------------------
-def _robust_optimum(run: _Run, df, half, starts, seed, n_heights, max_rounds, samples):
+@dataclass(frozen=True)
+class _Robustness:
+    """What a robust optimum must withstand (:mod:`rbtools.design.robust`).
+
+    Attributes
+    ----------
+    df : float
+        The friction margin (-): the frictions lowered by it.
+    half : ndarray
+        The tolerance's half-width on each variable (SI, in the order of the variables).
+    samples : int
+        The random rovers of the verification.
+    seed : int
+        The seed of the starts (the samples' is ``seed + 1``).
+    """
+
+    df: float
+    half: np.ndarray
+    samples: int
+    seed: int
+
+
+def _robust_optimum(run: _Run, rbs: _Robustness, starts: int, n_heights: int, max_rounds: int):
     """The robust optimum (:mod:`rbtools.design.robust`): the nominal optima at the
     reduced and at the nominal friction start the scenario exchange
     (:class:`rbtools.design.robust.Scenarios`: the corners of the tolerance box whose
@@ -831,6 +878,7 @@ def _robust_optimum(run: _Run, df, half, starts, seed, n_heights, max_rounds, sa
     on with the sampled rovers; the design with the best guaranteed value wins."""
     t0 = time.perf_counter()
     notes: list[str] = []
+    df, half, seed = rbs.df, rbs.half, rbs.seed
     run_r = dataclasses.replace(run, f=run.f - df, ff=run.ff - df)
     found = []
     for rn in (run_r, run) if df > 0 else (run_r,):
@@ -853,11 +901,11 @@ def _robust_optimum(run: _Run, df, half, starts, seed, n_heights, max_rounds, sa
         loops.append(robust.Scenarios(run, run_r, half, found[1], notes, _structure))
         loops[1].rounds()
     loop = max(loops, key=lambda q: q.best[0])
-    loop.rounds(samples=samples, seed=seed + 1)
-    return _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0)
+    loop.rounds(samples=rbs.samples, seed=seed + 1)
+    return _robust_result(run, run_r, rbs, loop, notes, t0)
 
 
-def _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0):
+def _robust_result(run: _Run, run_r: _Run, rbs: _Robustness, loop, notes: list, t0: float):
     """The :class:`DesignOptimum` of a robust optimum: the guaranteed value checked by
     sampling, the nominal value, the phases' margins, the scenario NLP's active
     constraints, multipliers and gradient."""
@@ -865,10 +913,19 @@ def _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0):
     r_opt = loop.rover(xs)
     sw = loop.sampled.get(xs[: loop.nv].tobytes())
     evals = run.counts.get("verification", 0)
-    variables, d, mm, dr = run.variables, run.direction, run.mass_model, run.drives
     if sw is None:
         sw = robust.sample_worst(
-            r_opt, variables, half, run_r.f, run_r.ff, d, mm, dr, samples, seed + 1, 1e-8
+            r_opt,
+            run.variables,
+            rbs.half,
+            run_r.f,
+            run_r.ff,
+            run.direction,
+            run.mass_model,
+            run.drives,
+            rbs.samples,
+            rbs.seed + 1,
+            1e-8,
         )
         evals += 1
     value = G
@@ -878,71 +935,19 @@ def _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0):
             f"below the corners' {1000 * G:.6g} mm: the guaranteed value is the sampled one"
         )
         value = sw["worst"]
-    ch = climbable_height(
-        r_opt, run.f, face_friction=run.ff, direction=d, mass_model=mm, tol=1e-9, drives=dr
-    )
-    nominal = ch.height
-    C = robust.corners(half)
-    mg, mh = robust.margins_up_to(r_opt, variables, C, value, run.f, d, mm, dr, ff=run.ff)
-    mg0, mh0 = robust.margins_up_to(
-        r_opt, variables, np.zeros((1, len(variables))), value, run.f, d, mm, dr, ff=run.ff
-    )
-    order = d.order
-    verification = check_optimum(
-        r_opt, "climbable_height", nominal, run.f, run.ff, run.H, d, mm, dr
-    )
-    verification.update(
-        {
-            "guaranteed": float(value),
-            "corners_value": float(G),
-            "nominal": float(nominal),
-            "friction": run.f,
-            "friction_margin": df,
-            "tolerance": dict(zip(variables, half.tolist())),
-            "corners": int(C.shape[0]),
-            "worst": sw["worst"],
-            "samples": sw["samples"],
-            "worst_offset": sw["worst_offset"],
-            "worst_limited_by": sw["worst_limited_by"],
-            "phase_margins": dict(zip(order, mg.tolist())),
-            "phase_margin_heights": dict(zip(order, mh.tolist())),
-            "phase_margins_nominal": dict(zip(order, mg0.tolist())),
-            "phase_margin_heights_nominal": dict(zip(order, mh0.tolist())),
-            "seconds": time.perf_counter() - t0,
-        }
-    )
-    verification["agrees"] = bool(sw["worst"] >= value * (1 - 1e-7) - 1e-8)
+    verification, nominal = robust.verification(run, rbs.df, rbs.half, r_opt, value, G, sw, t0)
     if nominal < value * (1 - 0.1) or nominal > value * 1.1:
         notes.append(
             f"the nominal climbable height ({1000 * nominal:.4g} mm at f = {run.f:g}) and "
             f"the guaranteed one ({1000 * value:.4g} mm) differ by more than 10 %"
         )
-    active, mult, sens, gradient = (), {}, {}, tuple(math.nan for _ in variables)
-    if solve is not None:
-        ok, h_nlp, xs, sol, prob, P, lbx, ubx, fractions = solve
-        active, mult = _active(run_r, prob, sol, xs, lbx, ubx)
-        lam_p = np.asarray(sol["lam_p"], dtype=float).ravel()
-        sens, sens_ok = robust.scenario_sensitivities(
-            run_r, _structure, r_opt, xs[len(variables) :], fractions, scen
-        )
-        if not sens_ok:
-            notes.append("the sensitivity solve did not converge: gradient from the last iterate")
-        if abs(h_nlp - value) > 1e-6 * value + 1e-8:
-            notes.append(
-                f"the gradient is the scenario NLP's at its height {1000 * h_nlp:.6g} mm, "
-                f"not at the guaranteed {1000 * value:.6g} mm"
-            )
-        gradient = tuple(sens[n] for n in variables)
-        for c in run.ckeys:
-            sens[c] = float(run.Vs * lam_p[p_index(c)])
-    else:
-        notes.append("no scenario NLP was needed (the nominal optimum holds): no gradient")
+    active, mult, sens, gradient = _robust_gradient(run, run_r, r_opt, value, solve, scen, notes)
     run.counts["verification"] = evals
     return DesignOptimum(
         rover=r_opt,
         value=float(value),
         gradient=gradient,
-        variables=variables,
+        variables=run.variables,
         bounds=run.bounds,
         active_constraints=tuple(active),
         multipliers=mult,
@@ -956,3 +961,31 @@ def _robust_result(run, run_r, df, half, loop, samples, seed, notes, t0):
         assumptions=_assumptions(run_r, r_opt),
         nominal_value=float(nominal),
     )
+
+
+def _robust_gradient(run: _Run, run_r: _Run, r_opt, value, solve, scen, notes: list) -> tuple:
+    """``(active, multipliers, sensitivities, gradient)`` of a robust optimum: the
+    scenario NLP's (its solution ``solve`` for the scenarios ``scen``), notes where its
+    height is not the guaranteed ``value`` (m) or its sensitivity solve did not
+    converge; none, with a NaN gradient, where no scenario NLP was needed."""
+    variables = run.variables
+    if solve is None:
+        notes.append("no scenario NLP was needed (the nominal optimum holds): no gradient")
+        return (), {}, {}, tuple(math.nan for _ in variables)
+    ok, h_nlp, xs, sol, prob, P, lbx, ubx, fractions = solve
+    active, mult = _active(run_r, prob, sol, xs, lbx, ubx)
+    lam_p = np.asarray(sol["lam_p"], dtype=float).ravel()
+    sens, sens_ok = robust.scenario_sensitivities(
+        run_r, _structure, r_opt, xs[len(variables) :], fractions, scen
+    )
+    if not sens_ok:
+        notes.append("the sensitivity solve did not converge: gradient from the last iterate")
+    if abs(h_nlp - value) > 1e-6 * value + 1e-8:
+        notes.append(
+            f"the gradient is the scenario NLP's at its height {1000 * h_nlp:.6g} mm, "
+            f"not at the guaranteed {1000 * value:.6g} mm"
+        )
+    gradient = tuple(sens[n] for n in variables)
+    for c in run.ckeys:
+        sens[c] = float(run.Vs * lam_p[p_index(c)])
+    return active, mult, sens, gradient

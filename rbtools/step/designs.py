@@ -233,7 +233,7 @@ def _phase_data(rows: DesignRows, H: np.ndarray, direction: str):
     d = Direction(direction)
     data = []
     for w in d.order:
-        Mv, b, pts = (outs[f"{o}_{w}"].reshape(len(rows), -1) for o in ("M_eq", "b_eq", "points"))
+        Mv, b, pts = (outs[f"{o}_{w}"] for o in ("M_eq", "b_eq", "points"))  # (N, size)
         st, psi, face = (np.ravel(outs[f"{o}_{w}"]) for o in ("status", "psi", "face_angle"))
         M = Mv.reshape(-1, 6, 4).transpose(0, 2, 1)  # stored column-major
         valid = st == 0
@@ -849,7 +849,7 @@ def flat_loads_designs(rows: DesignRows) -> tuple[np.ndarray, np.ndarray, np.nda
     ``max_i |R_i - W/3| / (W/3)`` (N,) and a validity mask (N,) (the flat pose exists
     and no wheel lifts off) of N designs, line "contact", with each design's preload."""
     out = evaluate_rows("design_flat", {}, _design_inputs(rows), len(rows))
-    Z, st = out["Z"].reshape(len(rows), 3), np.ravel(out["status"])
+    Z, st = out["Z"], np.ravel(out["status"])
     W3 = rows.weight / 3
     disparity = np.abs(Z - W3[:, None]).max(axis=1) / W3
     valid = st == 0

@@ -370,8 +370,11 @@ def test_the_self_check_names_the_altered_function(edit, tmp_path, altered):
 
 def test_the_self_check_covers_every_function_and_map(monkeypatch):
     """Every function of the manifest and every map the runtime may call is created
-    from the library and compared; the probes give finite numbers on every function
-    (the last, wide, probe may give NaN or flags, compared too)."""
+    from the library and compared; the plausible probes (all but the last, wide, one,
+    which may give NaN or flags, compared too) give every output of every function
+    finite numbers at least once: an output that is NaN by design where a phase has no
+    answer (a signed preload where one is needed) is finite at another probe, and the
+    infinite bounds a kernel's hoisted constants carry by design are never NaN."""
     info = rb.backend() == "c" and backends.backend_info()
     if not info:
         pytest.skip("C backend not active")
@@ -389,10 +392,12 @@ def test_the_self_check_covers_every_function_and_map(monkeypatch):
         f = artifacts.function(name)
         probes = kcompile.probe_inputs(name)
         assert len(probes) == kcompile.SELF_CHECK_PROBES
-        for p in probes[:-1]:
-            out = f(**p)
-            assert all(np.isfinite(np.asarray(v)).all() for v in out.values()), (
-                f"the self-check's probes give non-finite outputs of {name}: teach "
+        outs = [{k: np.asarray(v) for k, v in f(**p).items()} for p in probes[:-1]]
+        for k in outs[0]:
+            finite = any(np.isfinite(o[k]).all() for o in outs)
+            bounds = not any(np.isnan(o[k]).any() for o in outs)
+            assert finite or bounds, (
+                f"the self-check's probes never give finite {k} of {name}: teach "
                 "rbtools.kernels.compile._probe_value its inputs"
             )
 

@@ -387,6 +387,11 @@ _PROBES = {
         ),
     ),
     "signed": (None, lambda size, k, wide, u: np.array([float(k % 2)])),
+    # coefficients (-) and a cohesion force (N) at which the phases have answers
+    "friction": (1, lambda size, k, wide, u: np.array([u(0.7, 1.0)])),
+    "face_friction": (1, lambda size, k, wide, u: np.array([u(0.7, 1.0)])),
+    "cohesion": (1, lambda size, k, wide, u: np.array([u(0.0, 0.2)])),
+    "r": (1, lambda size, k, wide, u: _PROBE_GEOM[4:5] * (1 + u(-0.03, 0.03))),
 }
 
 
@@ -400,10 +405,43 @@ def _probe_value(name: str, size: int, k: int, rng: np.random.Generator) -> np.n
     return probe(size, k, k == SELF_CHECK_PROBES - 1, rng.uniform)
 
 
+#: the prefix of the kernels over a given step phase's affine map (inputs ``q0``, ``J``)
+_MAP_KERNELS = "min_preload_map_"
+
+
+def _evaluated(name: str, p: dict) -> dict:
+    """The generated function ``name`` at the inputs ``p`` (its hoisted ``c`` computed
+    from them first): {output name: flat float64 array}."""
+    consts = manifest()["functions"][name].get("consts")
+    if consts:
+        fc = function(consts)
+        p = {**p, "c": np.asarray(fc(**{n: p[n] for n in fc.name_in()})["c"], float).ravel()}
+    f = function(name)
+    out = f(**{f.name_in(i): p[f.name_in(i)] for i in range(f.n_in())})
+    return {k: np.asarray(v, dtype=float).ravel(order="F") for k, v in out.items()}
+
+
+def _phase_map_probe(name: str, k: int, rng: np.random.Generator) -> dict:
+    """``q0``, ``J`` and ``r`` of a kernel over a step phase's map (``min_preload_map_
+    <rule>_<wheel>_<direction>``): the map of its own ``step_phase_<wheel>_<direction>``
+    at probe ``k`` of that kernel's inputs, so that the probe is a phase that exists."""
+    wheel, direction = name.rsplit("_", 3)[1:3] if name.endswith("forward") else ("", "")
+    phase = f"step_phase_{wheel}_{direction}_forward"
+    f = function(phase)
+    p = {
+        f.name_in(i): _probe_value(f.name_in(i), f.numel_in(i), k, rng)
+        for i in range(f.n_in())
+        if f.name_in(i) != "c"
+    }
+    out = _evaluated(phase, p)
+    return {"q0": out["q0"], "J": out["J"], "r": p["geom"][4:5]}
+
+
 def probe_inputs(name: str) -> list[dict[str, np.ndarray]]:
     """The self-check's :data:`SELF_CHECK_PROBES` deterministic input sets of the
     generated function ``name`` (a hoisted row kernel's ``c`` evaluated by its
-    ``<name>_consts`` from the same shared inputs)."""
+    ``<name>_consts`` from the same shared inputs; a kernel over a phase's map takes the
+    map of its step phase, :func:`_phase_map_probe`)."""
     f = function(name)
     consts = manifest()["functions"][name].get("consts")
     probes = []
@@ -414,6 +452,8 @@ def probe_inputs(name: str) -> list[dict[str, np.ndarray]]:
             for i in range(f.n_in())
             if f.name_in(i) != "c" or not consts
         }
+        if name.startswith(_MAP_KERNELS) and not name.endswith("_consts"):
+            p.update(_phase_map_probe(name, k, rng))
         if consts:
             fc = function(consts)
             p["c"] = np.asarray(fc(**{n: p[n] for n in fc.name_in()})["c"], dtype=float).ravel()

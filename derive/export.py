@@ -196,7 +196,7 @@ README = """# generated/ — do not edit
 Everything in this folder is written by `make derive` (`python -m derive.export`) from
 the SymPy derivations in `derive/`. Edit `derive/` and run `make derive` instead.
 `manifest.json` records the SHA-256 of the derivation sources and of every artifact and
-the library versions; `tests/test_generated.py` fails when it is stale.
+the library versions; `tests/kernels/test_generated.py` fails when it is stale.
 
 Functions (CasADi `Function.save` format; the same functions as C in `kernels.c`, with
 chunked maps `map<n>_<name>` of the row kernels, compiled on first use into a cache
@@ -226,7 +226,7 @@ What is verified, and when (`rbtools.kernels.artifacts`, `rbtools.kernels.compil
   so later processes only hash. A library that fails is recompiled into a new file,
   checked before it replaces the old one; when that is impossible or fails too, the
   serialized functions are used, with one WARNING (`RBTOOLS_BACKEND=c`: an error).
-- `rbtools derive-check` (exit 1 when stale) and `tests/test_freshness.py` check the
+- `rbtools derive-check` (exit 1 when stale) and `tests/kernels/test_freshness.py` check the
   same without SymPy: every hash, `tables_sha256`, the file names and the function
   names; the command line reports a broken artifact in one line (exit 2).
 """

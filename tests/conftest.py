@@ -6,10 +6,10 @@ import sys
 from pathlib import Path
 
 import pytest
-from support.problems import README_ROBUST
-from support.shared import once_per_run
 
 import rbtools as rb
+from tests.support.problems import README_ROBUST
+from tests.support.shared import once_per_run
 
 
 @pytest.fixture(scope="session")

@@ -302,3 +302,14 @@ def test_no_module_over_1000_lines_and_families_are_folders():
     flat = [p.name for p in PACKAGE.glob("*.py")]
     prefixed = [n for n in flat if n.split("_")[0] in ("full", "design", "step", "kernels")]
     assert not prefixed, f"family members outside their folder: {prefixed}"
+
+
+def test_the_tests_mirror_the_families():
+    """Each family (a folder of rbtools/, and derive/) has its tests in a folder of the
+    same name; the tests of the flat core stay at the top of tests/."""
+    tests = ROOT / "tests"
+    families = {p.name for p in PACKAGE.iterdir() if (p / "__init__.py").is_file()}
+    folders = {p.name for p in tests.iterdir() if p.is_dir() and any(p.glob("test_*.py"))}
+    assert folders == families | {"derive"}, (folders, families)
+    names = [p.name for p in tests.rglob("test_*.py")]
+    assert len(names) == len(set(names)), "two test modules of the same name"

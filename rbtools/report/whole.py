@@ -754,7 +754,7 @@ def _one_sided_table(rows: list[tuple]) -> str:
         "Where they agree and why they differ: with every wheel in its rocker pivot's plane "
         "(the paper's rover: one track, the pivots at it) and the centre of mass over the "
         "pivots' midpoint the pressed side carries half the body and no moment differs, so "
-        "the whole rover's answer is the half rover's (tests/test_full_step.py checks it to "
+        "the whole rover's answer is the half rover's (tests/full/test_full_step.py checks it to "
         "1e-9 N*m). A centre of mass off the middle moves body load to one pivot by the "
         "lever rule (the shifted row: more load on the pressed side, more preload). The "
         "OSR, Curiosity and Sawppy run their wheels off the pivots' planes (wider middle "

@@ -409,7 +409,7 @@ def _recorded_scenarios() -> dict:
     import json
     from pathlib import Path
 
-    path = Path(__file__).resolve().parent.parent / "reports" / "data" / "dynamics_scenarios.json"
+    path = Path(__file__).resolve().parents[2] / "reports" / "data" / "dynamics_scenarios.json"
     return {r["key"]: r for r in json.loads(path.read_text())["rows"]}
 
 

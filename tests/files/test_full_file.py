@@ -23,7 +23,7 @@ from rbtools.files.full_rover import (
 from rbtools.files.rover import Friction, RoverFileError
 from rbtools.full.model import FULL_WHEELS, FullRover, half_rover, tip_over
 
-ROVERS = Path(__file__).resolve().parent.parent / "rovers"
+ROVERS = Path(__file__).resolve().parents[2] / "rovers"
 FULL_FILES = sorted(p for p in ROVERS.glob("*.toml") if "full" in tomllib.loads(p.read_text()))
 NAMES = [p.stem for p in FULL_FILES]
 

@@ -20,13 +20,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from support.shared import once_per_run
 
 import rbtools as rb
 import rbtools.kernels.compile as kcompile
 from rbtools import cli
 from rbtools.kernels import artifacts, backends, freshness, runtime
 from rbtools.kernels.freshness import GeneratedArtifactError
+from tests.support.shared import once_per_run
 
 needs_cc = pytest.mark.skipif(kcompile.find_compiler() is None, reason="no C compiler")
 

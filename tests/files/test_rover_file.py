@@ -17,7 +17,7 @@ from rbtools.files.rover import (
 )
 from rbtools.report import paper_values as P
 
-ROVERS = Path(__file__).resolve().parent.parent / "rovers"
+ROVERS = Path(__file__).resolve().parents[2] / "rovers"
 
 GOOD = """
 [geometry]

@@ -17,7 +17,7 @@ from rbtools.step.phase import step_phase
 
 PAPER = rb.Rover.paper()
 STOPS = (math.radians(-35.0), math.radians(35.0))
-#: the README's design optimum (tests/test_climbable_height.py's fixture)
+#: the README's design optimum (tests/step/test_climbable_height.py's fixture)
 OPTIMUM = PAPER.with_(
     L1=0.08708681995371559,
     L2=0.0719810993327648,

@@ -455,7 +455,7 @@ def test_readme_command_runs(capsys, argv, tmp_path, request, monkeypatch):
         args += ["--duration-s", "0.2"]  # the full run is covered by the dynamics tests
         pytest.importorskip("mujoco")
     if args[0] == "design":  # the front, the sensitivity, the map and the simulated
-        # climb are each covered by tests/test_cli_design.py
+        # climb are each covered by tests/cli/test_cli_design.py
         args += ["--front-points", "0", "--sensitivity-n", "0", "--map-n", "0"]
         args += ["--no-verify-dynamics"]
     if args[0] == "reproduce":  # the report itself is built once per run (conftest.py)

@@ -14,7 +14,7 @@ import pytest
 import rbtools as rb
 from rbtools.design import sweep as ds
 
-STUDY = Path(__file__).resolve().parent.parent / "studies" / "plot_design_comparison.py"
+STUDY = Path(__file__).resolve().parents[2] / "studies" / "plot_design_comparison.py"
 
 pytest.importorskip("cma")
 pytest.importorskip("pymoo")

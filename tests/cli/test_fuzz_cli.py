@@ -503,7 +503,7 @@ def test_rover_refuses_a_rover_that_cannot_stand_on_flat_ground(tmp_path):
 
 
 # -- the cases that used to hang: a real process, with a timeout ------------------------------
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 #: a hang guard, far above the time any of these cases takes (a few seconds)
 HANG_GUARD_S = 120.0

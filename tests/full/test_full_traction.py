@@ -14,7 +14,7 @@ from rbtools.full.model import FullRover, full_pose, half_rover, slope_gravity
 from rbtools.full.traction import full_traction_distribution
 from rbtools.step.limits import traction_distribution
 
-ROVERS = Path(__file__).resolve().parent.parent / "rovers"
+ROVERS = Path(__file__).resolve().parents[2] / "rovers"
 FILES = ["paper_full", "osr", "curiosity_chrono", "sawppy"]
 SPRUNG = FullRover.paper(track=0.25).with_(
     side=rb.Rover.paper(spring_preload=0.01, spring_k=0.02), cg=(0.004, 0.01, 0.03)

@@ -16,7 +16,7 @@ import re
 import pytest
 
 from rbtools.files.rover import MAX_FILE_BYTES, PAPER_ROVER_FILE, RoverFileError, load_rover_file
-from tests.test_fuzz_cli import run_cli, strict_json
+from tests.cli.test_fuzz_cli import run_cli, strict_json
 
 PAPER = PAPER_ROVER_FILE.read_text()
 #: (table, key, value) of every number and flag of the paper's file

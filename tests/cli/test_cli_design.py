@@ -466,9 +466,8 @@ def test_readme_design_example_runs(capsys, monkeypatch, readme_robust):
     ``rb.optimise_design`` call is the ``readme_robust`` fixture's (tests/support/
     problems.py ``README_ROBUST``, compared argument by argument), so that optimum,
     computed once per test run, answers it; any other call would run."""
-    from support.problems import README_ROBUST
-
     from rbtools.kernels import freshness
+    from tests.support.problems import README_ROBUST
 
     real, calls = rb.optimise_design, []
 

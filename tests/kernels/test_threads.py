@@ -104,10 +104,9 @@ def test_mixed_workload_from_8_threads_equals_serial(backend):
 
 
 #: modules that compose the generated functions into a CasADi problem of their own (the
-#: design NLP, the robust design's scenario NLP and the many-designs row function, the whole
-#: rover's traction polish):
+#: design NLP, the robust design's scenario NLP, the whole rover's traction polish):
 #: built once per structure, under a module lock, never on the evaluation paths above
-COMPOSERS = {"design/nlp.py", "design/robust.py", "step/designs.py", "full/traction.py"}
+COMPOSERS = {"design/nlp.py", "design/robust.py", "full/traction.py"}
 
 
 def test_no_symbolic_graph_after_import():

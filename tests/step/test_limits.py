@@ -29,7 +29,9 @@ def test_uniform_slope_needs_tan_alpha_on_every_wheel(rover, angle):
     by vertical wheel forces."""
     pose = rb.pose_on_profile(rover, rb.Profile.slope(angle), 0.0)
     d = traction_distribution(rover, pose, drives="brake")  # either slope sign
-    assert d.ratio == pytest.approx(abs(math.tan(angle)), rel=1e-8)
+    # the secant stops at rtol 1e-11 of the ratios' scale (order 1): a few 1e-11 absolute,
+    # 1e-8 relative at a slope of 2 mrad
+    assert d.ratio == pytest.approx(abs(math.tan(angle)), rel=1e-8, abs=1e-10)
     assert set(d.binding) == {"A", "B", "C"}
 
 

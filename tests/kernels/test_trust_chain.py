@@ -112,29 +112,9 @@ def _install(cache: Path, lib: bytes, record: str | None) -> Path:
 ALTERED_CFLAGS = ("-O0", "-fPIC", "-shared")
 
 
-@pytest.fixture(scope="session")
-def altered(tmp_path_factory):
-    """``install(cache, edit)``: ``edit(kernels.c)`` compiled (once per test run, shared
-    by the workers), put into ``cache`` under the expected name with its hash recorded
-    as the runtime records it: a library that passes the hash check but not the
-    self-check."""
-
-    def build(folder: Path, edit) -> bytes:
-        src = (artifacts.GENERATED_DIR / kcompile.C_FILE).read_text()
-        changed = edit(src)
-        assert changed != src
-        folder.mkdir(parents=True, exist_ok=True)
-        c, so = folder / "altered.c", folder / "altered.so"
-        c.write_text(changed)
-        cmd = [kcompile.find_compiler(), *ALTERED_CFLAGS, str(c), "-o", str(so), "-lm"]
-        subprocess.run(cmd, check=True)
-        return so.read_bytes()
-
-    def install(cache: Path, edit) -> Path:
-        lib = once_per_run(tmp_path_factory, f"altered-{edit.__name__}", lambda d: build(d, edit))
-        return _install(cache, lib, "auto")
-
-    return install
+def _switch(edit) -> str:
+    """The environment variable that turns ``edit`` on in the altered library."""
+    return f"RBTOOLS_TEST_ALTER_{edit.__name__}"
 
 
 def _edit_vertical(src: str) -> str:
@@ -144,7 +124,8 @@ def _edit_vertical(src: str) -> str:
     assert body.count("if (res[0]!=0) res[0][2]=") == 1
     k = body.index("res[0][2]=") + len("res[0][2]=")
     var = body[k:].split(";", 1)[0]
-    body = body.replace(f"res[0][2]={var};", f"res[0][2]=1.01*{var};")
+    on = f'getenv("{_switch(_edit_vertical)}")'
+    body = body.replace(f"res[0][2]={var};", f"res[0][2]=({on}?1.01:1.0)*{var};")
     return src[:i] + body + src[j:]
 
 
@@ -159,10 +140,59 @@ def _edit_map(name: str, n: int):
         j = src.index("\n}\n", i)
         body = src[i:j]
         assert body.count(f"i<{n};") == 1
-        return src[:i] + body.replace(f"i<{n};", f"i<{n - 1};") + src[j:]
+        on = f'getenv("{_switch(edit)}")'
+        return src[:i] + body.replace(f"i<{n};", f"i<({on}?{n - 1}:{n});") + src[j:]
 
     edit.__name__ = f"map{n}_{name}"
     return edit
+
+
+#: every edit the tests make, compiled into one library; each acts only where its
+#: environment variable (:func:`_switch`) is set, so the library is the good one else
+EDITS = (
+    _edit_vertical,
+    _edit_map("reactions_rows_contact", 4096),
+    _edit_map("reactions_rows_centre", 128),
+    _edit_map("pose_rows", 4096),
+    _edit_map("step_phase_C_rocker_forward", 4096),
+    _edit_map("step_phase_B_bogie_forward", 128),
+)
+
+
+@pytest.fixture(scope="session")
+def altered_library(tmp_path_factory) -> bytes:
+    """kernels.c with every edit of :data:`EDITS` compiled (once per test run, shared by
+    the workers)."""
+
+    def build(folder: Path) -> bytes:
+        src = (artifacts.GENERATED_DIR / kcompile.C_FILE).read_text()
+        changed = "#include <stdlib.h>\n" + src
+        for edit in EDITS:
+            before, changed = changed, edit(changed)
+            assert changed != before, edit.__name__
+        folder.mkdir(parents=True, exist_ok=True)
+        c, so = folder / "altered.c", folder / "altered.so"
+        c.write_text(changed)
+        cmd = [kcompile.find_compiler(), *ALTERED_CFLAGS, str(c), "-o", str(so), "-lm"]
+        subprocess.run(cmd, check=True)
+        return so.read_bytes()
+
+    return once_per_run(tmp_path_factory, "altered-library", build)
+
+
+@pytest.fixture
+def altered(altered_library, monkeypatch):
+    """``install(cache, edit)``: the altered library with ``edit`` turned on (in this
+    process and the ones it starts), put into ``cache`` under the expected name with its
+    hash recorded as the runtime records it: a library that passes the hash check but not
+    the self-check."""
+
+    def install(cache: Path, edit) -> Path:
+        assert edit in EDITS, edit.__name__
+        monkeypatch.setenv(_switch(edit), "1")
+        return _install(cache, altered_library, "auto")
+
+    return install
 
 
 # -- subprocess runs: the numbers of both backends, or the way the process ended ----------

@@ -617,6 +617,7 @@ ASSUMPTION_RUNS = {
         "0",
         "--map-n",
         "0",
+        "--no-verify-dynamics",  # its verdict's output: tests/cli/test_cli_design.py
     ],
 }
 ASSUMPTION_VARIANTS = [

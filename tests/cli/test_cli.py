@@ -448,6 +448,21 @@ def test_readme_lists_every_subcommand():
     assert {c[1] for c in readme_commands()} >= set(subcommands())
 
 
+def _answer_the_readme_problem(request, monkeypatch) -> None:
+    """The design report's optimisation of the README's robust problem answered by the
+    ``readme_robust`` fixture (the same call, compared argument by argument in
+    tests/support/problems.py; computed once per test run); any other call runs."""
+    import rbtools.report.design_study as study
+    from tests.support.problems import is_readme_robust
+
+    real, fixed = study.optimise_design, request.getfixturevalue("readme_robust")
+
+    def optimise_design(*args, **kw):
+        return fixed if is_readme_robust(*args, **kw) else real(*args, **kw)
+
+    monkeypatch.setattr(study, "optimise_design", optimise_design)
+
+
 @pytest.mark.parametrize("argv", readme_commands(), ids=lambda a: " ".join(a[1:3]))
 def test_readme_command_runs(capsys, argv, tmp_path, request, monkeypatch):
     args = argv[1:]
@@ -458,6 +473,7 @@ def test_readme_command_runs(capsys, argv, tmp_path, request, monkeypatch):
         # climb are each covered by tests/cli/test_cli_design.py
         args += ["--front-points", "0", "--sensitivity-n", "0", "--map-n", "0"]
         args += ["--no-verify-dynamics"]
+        _answer_the_readme_problem(request, monkeypatch)
     if args[0] == "reproduce":  # the report itself is built once per run (conftest.py)
         import rbtools.report.__main__ as report_main
 

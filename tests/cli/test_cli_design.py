@@ -464,17 +464,16 @@ def test_design_bad_input_is_one_line(capsys, tmp_path, argv, names):
 def test_readme_design_example_runs(capsys, monkeypatch, readme_robust):
     """The README's robust optimum: the numbers its comments print.  Its one
     ``rb.optimise_design`` call is the ``readme_robust`` fixture's (tests/support/
-    problems.py ``README_ROBUST``, compared argument by argument), so that optimum,
-    computed once per test run, answers it; any other call would run."""
+    problems.py, compared argument by argument), so that optimum, computed once per test
+    run, answers it; any other call would run."""
     from rbtools.kernels import freshness
-    from tests.support.problems import README_ROBUST
+    from tests.support.problems import is_readme_robust
 
     real, calls = rb.optimise_design, []
 
-    def optimise_design(rover, objective, variables, **kw):
-        args = dict(objective=objective, variables=tuple(variables), **kw)
-        calls.append(args == README_ROBUST and rover == rb.Rover.paper())
-        return readme_robust if calls[-1] else real(rover, objective, variables, **kw)
+    def optimise_design(*args, **kw):
+        calls.append(is_readme_robust(*args, **kw))
+        return readme_robust if calls[-1] else real(*args, **kw)
 
     monkeypatch.setattr(rb, "optimise_design", optimise_design)
     text = (freshness.ROOT / "README.md").read_text()

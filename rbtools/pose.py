@@ -66,6 +66,16 @@ class Pose:
         )
 
 
+def check_pose(pose) -> Pose:
+    """``pose`` itself; TypeError naming ``pose`` unless it is a :class:`Pose`."""
+    if not isinstance(pose, Pose):
+        raise TypeError(
+            "pose must be a Pose (rbtools.solve_pose, flat_pose, pose_on_profile or "
+            f"step_pose), got {type(pose).__name__}"
+        )
+    return pose
+
+
 def _triple_checked(name: str, v) -> tuple[float, float, float]:
     try:
         vals = tuple(float(x) for x in v)

@@ -10,7 +10,7 @@ from typing import Literal
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, Line, MassModel
 from rbtools.kernels.runtime import scalar
-from rbtools.pose import WHEELS, Pose, Profile, pose_on_profile
+from rbtools.pose import WHEELS, Pose, Profile, check_pose, pose_on_profile
 from rbtools.rover import Rover
 from rbtools.spring import spring_moment
 
@@ -118,6 +118,7 @@ def static_reactions(
     """
     if on_liftoff not in ("raise", "report"):
         raise ValueError(f"on_liftoff must be 'raise' or 'report', got {on_liftoff!r}")
+    check_pose(pose)
     Mk = spring_moment(rover, pose.psi)
     lam = line_factor(line)
     wl = loads(rover, mass_model)

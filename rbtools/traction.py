@@ -16,6 +16,15 @@ COHESION_MAX = 1e9
 CONTACT_AREA_MAX = 1e6
 
 
+def _finite(v: int | float) -> bool:
+    """``math.isfinite`` that calls an int beyond the float range (``10**400``) not
+    finite instead of raising OverflowError."""
+    try:
+        return math.isfinite(v)
+    except OverflowError:
+        return False
+
+
 @dataclass(frozen=True)
 class Traction:
     """Mohr-Coulomb soil-wheel traction ``T_max = c A + f N`` (Eq. 9).
@@ -37,7 +46,7 @@ class Traction:
     def __post_init__(self) -> None:
         for name in ("friction", "cohesion", "contact_area"):
             v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not _finite(v):
                 raise ValueError(f"{name} must be a finite number, got {v!r}")
             if v < 0:
                 raise ValueError(f"{name} must be >= 0, got {v!r}")

@@ -198,3 +198,13 @@ def test_flat_pose_only_needed_for_a_stiff_spring():
     assert b.reachable[0] and not b.valid[0]
     with pytest.raises(ValueError, match="row 0: the spring"):
         rb.static_reactions_batch(stiff, [(0, 0, 0.03), (0, 0, 0.03)])
+
+
+def test_a_pose_that_is_not_a_pose_is_named(rover):
+    """static_reactions(r, None) raised AttributeError 'NoneType' has no attribute 'psi'."""
+    from rbtools.step.limits import traction_distribution
+
+    with pytest.raises(TypeError, match="pose must be a Pose"):
+        rb.static_reactions(rover, None)
+    with pytest.raises(TypeError, match="pose must be a Pose"):
+        traction_distribution(rover, (0.0, 0.0, 0.0))

@@ -33,6 +33,7 @@ from rbtools.step.phase import (
     column,
     grip_margins,
     grip_rows,
+    single,
     step_contact,
     step_phase,
 )
@@ -215,6 +216,7 @@ def against_step(
         Step height (m); default ``rover.r`` (the paper's case).
     direction : "bogie_forward" (default) or "rocker_forward"
     """
+    single("step_height", step_height, "against_step_batch")
     tr = as_traction(friction)
     F = _drive(drive)
     b = against_step_batch(rover, wheel, F, tr, mass_model, step_height, direction)

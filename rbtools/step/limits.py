@@ -28,7 +28,7 @@ import numpy as np
 from rbtools import assumptions as asm
 from rbtools.assumptions import Assumptions, Line, MassModel
 from rbtools.kernels.runtime import scalar
-from rbtools.pose import WHEELS, Pose
+from rbtools.pose import WHEELS, Pose, check_pose
 from rbtools.rover import Rover, h_max
 from rbtools.spring import spring_moment
 from rbtools.statics import line_factor, loads
@@ -157,6 +157,7 @@ def traction_distribution(
         propelling.
     """
     check_drives(drives)
+    check_pose(pose)
     a = tuple(pose.alpha) if angles is None else tuple(float(v) for v in angles)
     Mk = spring_moment(rover, pose.psi) if spring is None else float(spring)
     M, b = _equilibrium(

@@ -33,7 +33,7 @@ import numpy as np
 from rbtools import assumptions as asm
 from rbtools.kernels.runtime import evaluate_rows, status_bits, step_geometry
 from rbtools.pose import WHEELS, Pose, flat_pose, solve_pose
-from rbtools.rover import Rover, h_max
+from rbtools.rover import LIMITS, Rover, h_max
 from rbtools.spring import spring_moment
 from rbtools.statics import loads
 from rbtools.step import joints
@@ -110,6 +110,17 @@ def column(name: str, v, unit: str, positive: bool = False) -> np.ndarray:
         where = f"row {i}: " if a.size > 1 else ""
         raise ValueError(f"{where}{name} must be {need} ({unit}), got {float(a[i])!r}")
     return a
+
+
+def single(name: str, v, batch: str) -> None:
+    """ValueError naming ``name`` unless ``v`` is None, a Traction or one value: a scalar
+    function answers one row (``batch``, the function that takes N rows)."""
+    if v is None or not isinstance(v, (list, tuple, np.ndarray)):
+        return
+    if np.ndim(v) != 0:
+        raise ValueError(
+            f"{name} must be one value here, got {np.shape(v)} values: {batch} takes N rows"
+        )
 
 
 # -- the grip conditions, written once (derive/step.py, generated grip_<wheel>) ------------
@@ -465,6 +476,14 @@ def heights_preloads(rover: Rover, step_height, preload) -> tuple[np.ndarray, np
     one value or N rows."""
     H = column("step_height", rover.r if step_height is None else step_height, "m", True)
     M0 = column("preload", rover.spring_preload if preload is None else preload, "N*m")
+    lo, hi, unit = LIMITS["spring_preload"]
+    out = (M0 < lo) | (M0 > hi)
+    if out.any():  # the rover's own limit on its preload (a wheel loaded by 1e308 N*m is inf)
+        i = int(np.flatnonzero(out)[0])
+        where = f"row {i}: " if M0.size > 1 else ""
+        raise ValueError(
+            f"{where}preload must be within [{lo:g}, {hi:g}] {unit}, got {float(M0[i])!r}"
+        )
     if H.size != M0.size and 1 not in (H.size, M0.size):
         raise ValueError(
             f"step_height and preload must have one value or N rows each, got {H.size} "

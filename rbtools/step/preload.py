@@ -36,6 +36,7 @@ from rbtools.step.phase import (
     grip_margins,
     heights_preloads,
     shared_inputs,
+    single,
     step_phase,
 )
 from rbtools.step.preload_rows import codes, flat_loads_map, message, rtol, weight_scale
@@ -43,6 +44,8 @@ from rbtools.traction import FRICTION_MAX, Traction, as_traction, friction_coeff
 
 DriveRule = Literal["grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best"]
 DRIVE_RULES = ("grip_limit", "equal", "static_limit", "rear_only", "middle_only", "best")
+#: the inputs the scalar answers take one value of (min_preload_batch takes N rows)
+SINGLE = ("friction", "face_friction", "step_height")
 #: the free drives of :attr:`PreloadSolution.phases`: only propelling, as every drive rule's
 PHASE_DRIVES = "propel"
 
@@ -324,6 +327,8 @@ def min_preload(
         preload needed lifts a wheel off flat ground, unloads a wheel or needs a negative
         drive in the pressed pose, or more preload does not relieve the first wheel.
     """
+    for name, v in zip(SINGLE, (friction, face_friction, step_height)):
+        single(name, v, "min_preload_batch")
     b = min_preload_batch(
         rover, friction, face_friction=face_friction, drive_rule=drive_rule,
         mass_model=mass_model, weight=weight, step_height=step_height, direction=direction,

@@ -700,3 +700,24 @@ def test_wheel_torque_is_the_drive_times_the_radius(wheel):
         e[k] = 1.0
         dT = resp.wheel_torque(np.array(drive) + e)[i] - resp.wheel_torque(drive)[i]
         assert dT == pytest.approx(rv.r * resp.pressed_per_drive[k], rel=1e-9, abs=1e-15)
+
+
+# -- bad input names its parameter (issue 20's reproducers) ---------------------------------
+def test_a_scalar_answer_refuses_many_step_heights(rover):
+    with pytest.raises(ValueError, match="step_height must be one value.*against_step_batch"):
+        rb.against_step(rover, "A", (0, 0.5, 0.5), 0.6, step_height=[0.01, 0.02])
+
+
+def test_a_preload_beyond_the_rovers_limit_is_refused_not_infinite_forces(rover):
+    """A preload of 1e308 N*m gave valid rows with forces of -inf, inf, -inf."""
+    with pytest.raises(ValueError, match=r"preload must be within \[-1e\+09, 1e\+09\] N\*m"):
+        rb.against_step_batch(rover, "A", [1, 1, 1], 0.6, step_height=0.02, preload=1e308)
+    with pytest.raises(ValueError, match="row 1: preload"):
+        rb.against_step_batch(rover, "A", [1, 1, 1], 0.6, preload=[0.01, -2e9])
+
+
+def test_a_friction_beyond_floats_is_refused_by_name():
+    with pytest.raises(ValueError, match="friction must be a finite number"):
+        rb.Traction(10**400)
+    with pytest.raises(ValueError, match="cohesion must be a finite number"):
+        rb.Traction(0.5, cohesion=-(10**400))

@@ -560,3 +560,16 @@ def test_optimise_preload_does_not_depend_on_earlier_calls(solver):
     for f, md in ((0.4, 1.0), (0.9, 0.05), (0.7, 0.1), (1.1, 1.0)):
         optimise_preload(rover, f, max_disparity=md, **kw)
     assert optimise_preload(rover, 0.55, **kw) == first
+
+
+def test_the_scalar_minimum_preload_refuses_many_rows(rover):
+    """min_preload(r, [1., 2.]) answered 0.0 (the first row) without a word."""
+    many = (
+        {"friction": [1.0, 2.0]},
+        {"friction": 0.6, "step_height": (0.01, 0.02)},
+        {"friction": 0.6, "face_friction": np.array([0.5, 0.6])},
+    )
+    for kw in many:
+        with pytest.raises(ValueError, match="one value here.*min_preload_batch"):
+            rb.min_preload(rover, **kw)
+    assert rb.min_preload(rover, np.float64(0.6)) == rb.min_preload(rover, 0.6)

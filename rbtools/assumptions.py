@@ -48,6 +48,16 @@ def check_choice(name: str, value, choices) -> None:
         raise ValueError(f"{name} must be one of {', '.join(map(repr, choices))}, got {value!r}")
 
 
+def check_flag(name: str, value) -> bool:
+    """``value`` as a bool; TypeError naming ``name`` unless it is True or False (a
+    numpy bool too): ``{}``, ``"abc"`` or 1 are not flags."""
+    if isinstance(value, bool):
+        return value
+    if type(value).__module__ == "numpy" and type(value).__name__ in ("bool", "bool_"):
+        return bool(value)
+    raise TypeError(f"{name} must be True or False, got {value!r}")
+
+
 def check_mass_model(mass_model) -> str:
     if mass_model not in MASS_MODELS:
         raise ValueError(f"mass_model must be 'wheels' or 'body', got {mass_model!r}")

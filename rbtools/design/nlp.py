@@ -509,6 +509,30 @@ def ipopt_options(options: tuple) -> dict:
     }
 
 
+def check_ipopt_options(options) -> tuple:
+    """The caller's IPOPT options (a dict of option names, or None) as sorted pairs;
+    ValueError naming ``ipopt_options`` for anything else."""
+    if options is None:
+        return ()
+    if not isinstance(options, dict) or not all(isinstance(k, str) for k in options):
+        raise ValueError(f"ipopt_options must be a dict of IPOPT option names, got {options!r}")
+    for k, v in options.items():
+        if isinstance(v, bool) or not isinstance(v, (int, float, str)):
+            raise ValueError(f"ipopt_options[{k!r}] must be a number or a string, got {v!r}")
+    return tuple(sorted(options.items()))
+
+
+def nlpsol(name: str, nlp: dict, options: tuple) -> ca.Function:
+    """IPOPT on ``nlp`` with :func:`ipopt_options`; an option IPOPT refuses is a
+    ValueError naming ``ipopt_options`` (CasADi's RuntimeError otherwise)."""
+    try:
+        return ca.nlpsol(name, "ipopt", nlp, ipopt_options(options))
+    except RuntimeError as exc:
+        why = str(exc).strip().splitlines()[-1][:300]
+        given = dict(options)
+        raise ValueError(f"ipopt_options were refused by IPOPT ({given!r}): {why}") from None
+
+
 def solver(st: Structure, options: tuple) -> tuple[NLP, ca.Function]:
     """The NLP of ``st`` (built once, under the module lock) and this thread's IPOPT."""
     cache = getattr(_tls, "solvers", None)
@@ -519,7 +543,7 @@ def solver(st: Structure, options: tuple) -> tuple[NLP, ca.Function]:
     with _lock:
         prob = _nlp(st)
         if S is None:
-            S = ca.nlpsol(f"design_{st.objective}", "ipopt", prob.nlp, ipopt_options(options))
+            S = nlpsol(f"design_{st.objective}", prob.nlp, options)
             cache[key] = S
     return prob, S
 

@@ -47,6 +47,7 @@ from rbtools.design import robust
 from rbtools.design.gradient import sensitivities
 from rbtools.design.nlp import (
     Structure,
+    check_ipopt_options,
     count_solve,
     initial_forces,
     p_index,
@@ -337,6 +338,9 @@ def optimise_design(
         ipopt_options,
         drives,
     )
+    asm.check_flag("verify", verify)
+    if not (isinstance(max_rounds, int) and not isinstance(max_rounds, bool) and max_rounds >= 1):
+        raise ValueError(f"max_rounds must be an integer >= 1, got {max_rounds!r}")
     df = robust.check_margin(friction_margin, friction, face_friction)
     half = robust.check_tolerance(tolerance, run.variables)
     notes: list[str] = []
@@ -385,7 +389,7 @@ def _setup(
     bnds = check_bounds(rover, variables, bounds)
     cfg = settings(rover, objective, cons, friction, face_friction, step_height, mass_model)
     scales = cfg["scales"]
-    opt_key = tuple(sorted((ipopt_options or {}).items()))
+    opt_key = check_ipopt_options(ipopt_options)
     sc = np.array([scales[n] for n in variables])
     lo = np.array([bnds[n][0] for n in variables]) / sc
     hi = np.array([bnds[n][1] for n in variables]) / sc

@@ -45,8 +45,8 @@ from rbtools.design.nlp import (
     count_solve,
     flat_block,
     initial_forces,
-    ipopt_options,
     joint_limit_rows,
+    nlpsol,
     p_index,
     params,
     variable_bounds,
@@ -297,7 +297,7 @@ def solver(rs: RobustStructure, options: tuple) -> tuple[NLP, ca.Function]:
     with _lock:
         prob = _nlp(rs)
         if S is None:
-            S = ca.nlpsol("design_robust", "ipopt", prob.nlp, ipopt_options(options))
+            S = nlpsol("design_robust", prob.nlp, options)
             if len(cache) > 32:
                 cache.clear()
             cache[key] = S

@@ -93,6 +93,8 @@ def check_wheel(wheel) -> int:
 def column(name: str, v, unit: str, positive: bool = False) -> np.ndarray:
     """``v`` (a number or a 1-D sequence) as a float array, every entry finite (and
     > 0 with ``positive``); the error names ``name``, the row and the unit."""
+    if np.iscomplexobj(v):
+        raise ValueError(f"{name} must be real numbers in {unit}, got complex values {v!r}")
     try:
         a = np.atleast_1d(np.asarray(v, dtype=float))
     except (TypeError, ValueError):

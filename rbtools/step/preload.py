@@ -563,6 +563,7 @@ def _problem(
     d = Direction.of(direction)
     if on_invalid not in ("raise", "mask"):
         raise ValueError(f"on_invalid must be 'raise' or 'mask', got {on_invalid!r}")
+    signed = asm.check_flag("signed", signed)
     fg, ff, tr0 = _frictions(friction, face_friction)
     asm.check_mass_model(mass_model)
     H, _ = heights_preloads(rover, step_height, 0.0)

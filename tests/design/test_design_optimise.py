@@ -179,3 +179,16 @@ def test_concurrent_calls_equal_serial_ones():
 def test_bad_input_is_refused(kw, match):
     with pytest.raises(ValueError, match=match):
         optimise_design(PAPER, **kw)
+
+
+def test_solver_options_and_flags_are_checked_before_ipopt():
+    """ipopt_options={"max_iter": "x"} was CasADi's RuntimeError; verify="abc" and
+    max_rounds=nan were accepted."""
+    with pytest.raises(ValueError, match="ipopt_options were refused by IPOPT"):
+        optimise_design(PAPER, "min_friction", ("L1",), ipopt_options={"max_iter": "x"})
+    with pytest.raises(ValueError, match="ipopt_options must be a dict"):
+        optimise_design(PAPER, "min_friction", ("L1",), ipopt_options=[1])
+    with pytest.raises(TypeError, match="verify must be True or False"):
+        optimise_design(PAPER, "min_friction", ("L1",), verify="abc")
+    with pytest.raises(ValueError, match="max_rounds must be an integer"):
+        optimise_design(PAPER, "min_friction", ("L1",), max_rounds=math.nan)

@@ -573,3 +573,12 @@ def test_the_scalar_minimum_preload_refuses_many_rows(rover):
         with pytest.raises(ValueError, match="one value here.*min_preload_batch"):
             rb.min_preload(rover, **kw)
     assert rb.min_preload(rover, np.float64(0.6)) == rb.min_preload(rover, 0.6)
+
+
+def test_flags_and_complex_numbers_are_refused_by_name(rover):
+    """signed={} was accepted, complex frictions lost their imaginary part."""
+    with pytest.raises(TypeError, match="signed must be True or False"):
+        rb.min_preload(rover, 0.55, signed={})
+    assert rb.min_preload(rover, 0.55, signed=np.bool_(False)) == rb.min_preload(rover, 0.55)
+    with pytest.raises(ValueError, match="friction must be real numbers"):
+        rb.min_preload_batch(rover, np.array([0.55 + 1j, 0.6]))

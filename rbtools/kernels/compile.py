@@ -24,6 +24,7 @@ import json
 import logging
 import os
 import platform
+import re
 import shutil
 import subprocess
 import tempfile
@@ -405,36 +406,35 @@ def _probe_value(name: str, size: int, k: int, rng: np.random.Generator) -> np.n
     return probe(size, k, k == SELF_CHECK_PROBES - 1, rng.uniform)
 
 
-#: the prefix of the kernels over a given step phase's affine map (inputs ``q0``, ``J``)
-_MAP_KERNELS = "min_preload_map_"
+#: the kernels over a given step phase's affine map (inputs ``q0``, ``J``): their wheel
+#: and direction
+_MAP_KERNEL = re.compile(r"min_preload_map_\w+_([ABC])_(bogie_forward|rocker_forward)")
 
 
-def _evaluated(name: str, p: dict) -> dict:
-    """The generated function ``name`` at the inputs ``p`` (its hoisted ``c`` computed
-    from them first): {output name: flat float64 array}."""
+def _with_consts(name: str, p: dict) -> dict:
+    """The inputs ``p`` of the generated function ``name`` with its hoisted ``c``
+    (``<name>_consts`` evaluated from the same shared inputs) where it has one."""
     consts = manifest()["functions"][name].get("consts")
-    if consts:
-        fc = function(consts)
-        p = {**p, "c": np.asarray(fc(**{n: p[n] for n in fc.name_in()})["c"], float).ravel()}
-    f = function(name)
-    out = f(**{f.name_in(i): p[f.name_in(i)] for i in range(f.n_in())})
-    return {k: np.asarray(v, dtype=float).ravel(order="F") for k, v in out.items()}
+    if not consts:
+        return p
+    fc = function(consts)
+    return {**p, "c": np.asarray(fc(**{n: p[n] for n in fc.name_in()})["c"], float).ravel()}
 
 
-def _phase_map_probe(name: str, k: int, rng: np.random.Generator) -> dict:
-    """``q0``, ``J`` and ``r`` of a kernel over a step phase's map (``min_preload_map_
-    <rule>_<wheel>_<direction>``): the map of its own ``step_phase_<wheel>_<direction>``
-    at probe ``k`` of that kernel's inputs, so that the probe is a phase that exists."""
-    wheel, direction = name.rsplit("_", 3)[1:3] if name.endswith("forward") else ("", "")
-    phase = f"step_phase_{wheel}_{direction}_forward"
+def _phase_map_probe(phase: str, k: int, rng: np.random.Generator) -> dict:
+    """``q0``, ``J`` and ``r`` for a kernel over a step phase's map: the map of the
+    generated ``phase`` (``step_phase_<wheel>_<direction>``, the kernel's own) at probe
+    ``k`` of that phase's inputs, so that the probe is a phase that exists."""
     f = function(phase)
     p = {
         f.name_in(i): _probe_value(f.name_in(i), f.numel_in(i), k, rng)
         for i in range(f.n_in())
         if f.name_in(i) != "c"
     }
-    out = _evaluated(phase, p)
-    return {"q0": out["q0"], "J": out["J"], "r": p["geom"][4:5]}
+    p = _with_consts(phase, p)
+    out = f(**{f.name_in(i): p[f.name_in(i)] for i in range(f.n_in())})
+    q0, J = (np.asarray(out[n], dtype=float).ravel(order="F") for n in ("q0", "J"))
+    return {"q0": q0, "J": J, "r": p["geom"][4:5]}
 
 
 def probe_inputs(name: str) -> list[dict[str, np.ndarray]]:
@@ -452,12 +452,9 @@ def probe_inputs(name: str) -> list[dict[str, np.ndarray]]:
             for i in range(f.n_in())
             if f.name_in(i) != "c" or not consts
         }
-        if name.startswith(_MAP_KERNELS) and not name.endswith("_consts"):
-            p.update(_phase_map_probe(name, k, rng))
-        if consts:
-            fc = function(consts)
-            p["c"] = np.asarray(fc(**{n: p[n] for n in fc.name_in()})["c"], dtype=float).ravel()
-        probes.append(p)
+        if m := _MAP_KERNEL.fullmatch(name):
+            p.update(_phase_map_probe(f"step_phase_{m[1]}_{m[2]}", k, rng))
+        probes.append(_with_consts(name, p))
     return probes
 
 

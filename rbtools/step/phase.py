@@ -93,12 +93,14 @@ def check_wheel(wheel) -> int:
 def column(name: str, v, unit: str, positive: bool = False) -> np.ndarray:
     """``v`` (a number or a 1-D sequence) as a float array, every entry finite (and
     > 0 with ``positive``); the error names ``name``, the row and the unit."""
-    if np.iscomplexobj(v):
-        raise ValueError(f"{name} must be real numbers in {unit}, got complex values {v!r}")
     try:
-        a = np.atleast_1d(np.asarray(v, dtype=float))
+        raw = np.asarray(v)
+        if not np.iscomplexobj(raw):
+            a = np.atleast_1d(raw.astype(float, copy=False))
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be a number or an (N,) array in {unit}, got {v!r}") from None
+    if np.iscomplexobj(raw):
+        raise ValueError(f"{name} must be real numbers in {unit}, got complex values {v!r}")
     if a.ndim != 1:
         raise ValueError(f"{name} must be a number or an (N,) array, got shape {a.shape}")
     if a.size == 1:
@@ -480,7 +482,7 @@ def heights_preloads(rover: Rover, step_height, preload) -> tuple[np.ndarray, np
     M0 = column("preload", rover.spring_preload if preload is None else preload, "N*m")
     lo, hi, unit = LIMITS["spring_preload"]
     out = (M0 < lo) | (M0 > hi)
-    if out.any():  # the rover's own limit on its preload (a wheel loaded by 1e308 N*m is inf)
+    if out.any():  # the rover's own limit on its preload (far beyond it the forces overflow)
         i = int(np.flatnonzero(out)[0])
         where = f"row {i}: " if M0.size > 1 else ""
         raise ValueError(

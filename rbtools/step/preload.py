@@ -327,14 +327,20 @@ def min_preload(
         preload needed lifts a wheel off flat ground, unloads a wheel or needs a negative
         drive in the pressed pose, or more preload does not relieve the first wheel.
     """
-    for name, v in zip(SINGLE, (friction, face_friction, step_height)):
-        single(name, v, "min_preload_batch")
+    _one_row(friction, face_friction, step_height)
     b = min_preload_batch(
         rover, friction, face_friction=face_friction, drive_rule=drive_rule,
         mass_model=mass_model, weight=weight, step_height=step_height, direction=direction,
         signed=signed,
     )  # fmt: skip
     return float(b.preload[0])
+
+
+def _one_row(friction, face_friction, step_height) -> None:
+    """The scalar answers' inputs, one value each (:func:`min_preload_batch` takes N
+    rows): ValueError naming the first that is not."""
+    for name, v in zip(SINGLE, (friction, face_friction, step_height)):
+        single(name, v, "min_preload_batch")
 
 
 def min_preload_solution(
@@ -353,6 +359,7 @@ def min_preload_solution(
 
     Where the rule's own end point fails but no preload is needed, the solution is that of
     the "best" rule and its ``drive_rule`` says so."""
+    _one_row(friction, face_friction, step_height)
     b = min_preload_batch(
         rover, friction, face_friction=face_friction, drive_rule=drive_rule,
         mass_model=mass_model, weight=weight, step_height=step_height, direction=direction,

@@ -570,8 +570,9 @@ def test_the_scalar_minimum_preload_refuses_many_rows(rover):
         {"friction": 0.6, "face_friction": np.array([0.5, 0.6])},
     )
     for kw in many:
-        with pytest.raises(ValueError, match="one value here.*min_preload_batch"):
-            rb.min_preload(rover, **kw)
+        for answer in (rb.min_preload, rb.min_preload_solution):
+            with pytest.raises(ValueError, match="one value here.*min_preload_batch"):
+                answer(rover, **kw)
     assert rb.min_preload(rover, np.float64(0.6)) == rb.min_preload(rover, 0.6)
 
 
